@@ -1,0 +1,51 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.20)
+project(flatride VERSION 0.1.0 DESCRIPTION "Headless ride-dynamics figures and reports" LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLATRIDE_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(FLATRIDE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FLATRIDE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+include(GNUInstallDirs)
+include(cmake/FlatrideDeps.cmake)
+include(cmake/FlatrideFonts.cmake)
+
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(FLATRIDE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FLATRIDE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# X/Open 7 (POSIX 2008 + XSI) for mkstemp, fsync, realpath, readlink under strict C11.
+add_compile_definitions(_XOPEN_SOURCE=700)
+
+# Layout of the build tree mirrors the install tree, so that the binary finds its data the
+# same way in both: <prefix>/bin/flatride and <prefix>/share/flatride/{fonts,templates}.
+set(FLATRIDE_STAGE_DIR ${CMAKE_BINARY_DIR}/stage)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${FLATRIDE_STAGE_DIR}/bin)
+set(FLATRIDE_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/flatride)
+set(FLATRIDE_STAGE_DATA ${FLATRIDE_STAGE_DIR}/${FLATRIDE_DATA_SUBDIR})
+
+flatride_stage_fonts(${CMAKE_SOURCE_DIR}/fonts/fonts.manifest ${FLATRIDE_STAGE_DATA}/fonts)
+file(COPY ${CMAKE_SOURCE_DIR}/templates/ DESTINATION ${FLATRIDE_STAGE_DATA}/templates)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates)
+
+configure_file(cmake/config.h.in ${CMAKE_BINARY_DIR}/generated/flatride_config.h @ONLY)
+
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)
+
+install(DIRECTORY ${FLATRIDE_STAGE_DATA}/fonts ${CMAKE_SOURCE_DIR}/templates
+        DESTINATION ${FLATRIDE_DATA_SUBDIR})

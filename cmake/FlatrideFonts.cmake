@@ -1,0 +1,31 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Reads fonts/fonts.manifest, finds each font file, checks its sha256 and stages it.
+set(FLATRIDE_FONT_DIRS "/usr/share/fonts/truetype/dejavu" CACHE STRING
+    "Directories searched for the font files named in fonts/fonts.manifest")
+
+function(flatride_stage_fonts manifest dest)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest})
+  file(STRINGS ${manifest} lines REGEX "^[a-z]")
+  file(MAKE_DIRECTORY ${dest})
+  set(summary "")
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "[ \t]+" ";" fields "${line}")
+    list(GET fields 0 role)
+    list(GET fields 1 name)
+    list(GET fields 2 want)
+    unset(path CACHE)
+    find_file(path ${name} PATHS ${FLATRIDE_FONT_DIRS} NO_DEFAULT_PATH)
+    if(NOT path)
+      message(FATAL_ERROR "font ${name} (${role}) not found in ${FLATRIDE_FONT_DIRS}: apt-get install -y fonts-dejavu-core")
+    endif()
+    file(SHA256 ${path} got)
+    if(NOT got STREQUAL want)
+      message(FATAL_ERROR "font ${path}: sha256 ${got} does not match fonts/fonts.manifest (${want})")
+    endif()
+    configure_file(${path} ${dest}/${name} COPYONLY)
+    string(APPEND summary "${role} ${name} ${got}\n")
+    unset(path CACHE)
+  endforeach()
+  # The staged manifest is what the renderer reads at run time (role -> file, hash).
+  file(WRITE ${dest}/fonts.manifest "${summary}")
+endfunction()

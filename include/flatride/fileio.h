@@ -1,0 +1,40 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/fileio.h - whole-file reads and atomic writes.
+ *
+ * Every output flatride writes goes through fr_atomic_*: the bytes go to a temporary file in
+ * the target's directory, are flushed and fsync'ed, and only then renamed over the target.
+ * A failed or interrupted write leaves the previous file (or no file) in place.
+ */
+#ifndef FLATRIDE_FILEIO_H
+#define FLATRIDE_FILEIO_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "flatride/status.h"
+
+typedef struct fr_atomic fr_atomic;
+
+/* Open a temporary sibling of path for writing. Returns NULL and sets err on failure
+ * (missing or read-only directory, ...). */
+fr_atomic *fr_atomic_open(const char *path, fr_error *err);
+/* The stream to write into (owned by the fr_atomic). */
+FILE *fr_atomic_stream(fr_atomic *a);
+/* Flush, fsync, close, rename into place; frees a. On any failure the temporary is removed,
+ * the target is untouched and err says why. */
+fr_status fr_atomic_commit(fr_atomic *a, fr_error *err);
+/* Discard the temporary; frees a. NULL is a no-op. */
+void fr_atomic_abort(fr_atomic *a);
+
+/* Atomically replace path with n_bytes of data. */
+fr_status fr_file_write_atomic(const char *path, const void *data, size_t n_bytes, fr_error *err);
+
+/* Read a whole file (at most max_bytes) into a NUL-terminated malloc'ed buffer. */
+fr_status fr_file_read(const char *path, size_t max_bytes, char **out_data, size_t *out_len,
+                       fr_error *err);
+
+/* Create a directory and its parents (mode 0755); existing directories are fine. */
+fr_status fr_mkdir_p(const char *path, fr_error *err);
+
+#endif

@@ -1,0 +1,36 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/strbuf.h - a growable NUL-terminated byte string (for JSON, CSV, HTML, messages).
+ *
+ * A zero-initialised fr_strbuf is empty and valid. Appends that fail to allocate set the
+ * sticky `failed` flag and leave the content as it was; check it once at the end.
+ * The buffer owns `data`; fr_strbuf_free() releases it (safe on an empty buffer).
+ */
+#ifndef FLATRIDE_STRBUF_H
+#define FLATRIDE_STRBUF_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "flatride/status.h"
+
+typedef struct fr_strbuf {
+    char *data;       /* NUL-terminated when len > 0 or after any append; may be NULL if empty */
+    size_t len;       /* bytes used, excluding the NUL */
+    size_t cap;       /* bytes allocated */
+    bool failed;      /* an allocation failed (sticky) */
+} fr_strbuf;
+
+void fr_strbuf_free(fr_strbuf *sb);
+void fr_strbuf_reset(fr_strbuf *sb);                 /* len = 0, keeps the allocation */
+bool fr_strbuf_reserve(fr_strbuf *sb, size_t extra_bytes);
+void fr_strbuf_append(fr_strbuf *sb, const char *s);
+void fr_strbuf_append_n(fr_strbuf *sb, const char *s, size_t n_bytes);
+void fr_strbuf_append_char(fr_strbuf *sb, char c);
+void fr_strbuf_appendf(fr_strbuf *sb, const char *fmt, ...) FR_PRINTF(2, 3);
+/* Content as a C string ("" when empty); valid until the next append or free. */
+const char *fr_strbuf_cstr(const fr_strbuf *sb);
+/* Hand the allocation to the caller (caller frees); the buffer becomes empty. */
+char *fr_strbuf_take(fr_strbuf *sb);
+
+#endif

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# One static library per area, so that each layer links only what it may use:
+#   core <- draw <- chart, text <- render;  core <- model <- figures <- report <- cli
+# Sources are globbed per area (CONFIGURE_DEPENDS): a new file in an area joins its library.
+function(flatride_area name)
+  cmake_parse_arguments(A "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.c)
+  if(NOT srcs)
+    add_library(fr_${name} INTERFACE)
+    target_link_libraries(fr_${name} INTERFACE ${A_DEPS})
+    return()
+  endif()
+  add_library(fr_${name} STATIC ${srcs})
+  target_include_directories(fr_${name}
+    PUBLIC ${CMAKE_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(fr_${name} PUBLIC ${A_DEPS})
+endfunction()
+
+flatride_area(core    DEPS PkgConfig::FR_NETTLE m)
+flatride_area(draw    DEPS fr_core)
+flatride_area(text    DEPS fr_core PkgConfig::FR_FREETYPE)
+flatride_area(chart   DEPS fr_draw fr_text fr_core)
+flatride_area(render  DEPS fr_draw fr_text fr_core PkgConfig::FR_OSMESA PkgConfig::FR_PNG)
+flatride_area(model   DEPS fr_core PkgConfig::FR_GSL PkgConfig::FR_INIH)
+flatride_area(figures DEPS fr_model fr_chart fr_core)
+flatride_area(report  DEPS fr_figures fr_render fr_chart fr_model fr_core)
+
+add_executable(flatride ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.c)
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c)
+target_sources(flatride PRIVATE ${cli_srcs})
+target_include_directories(flatride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(flatride PRIVATE fr_report fr_figures fr_render fr_chart fr_model fr_core)
+install(TARGETS flatride RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

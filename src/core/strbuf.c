@@ -1,0 +1,101 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "flatride/strbuf.h"
+
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void fr_strbuf_free(fr_strbuf *sb)
+{
+    free(sb->data);
+    *sb = (fr_strbuf){0};
+}
+
+void fr_strbuf_reset(fr_strbuf *sb)
+{
+    sb->len = 0;
+    if (sb->data)
+        sb->data[0] = '\0';
+}
+
+bool fr_strbuf_reserve(fr_strbuf *sb, size_t extra)
+{
+    if (sb->failed)
+        return false;
+    if (extra > SIZE_MAX - sb->len - 1) {
+        sb->failed = true;
+        return false;
+    }
+    size_t need = sb->len + extra + 1;
+    if (need <= sb->cap)
+        return true;
+    size_t cap = sb->cap ? sb->cap : 64;
+    while (cap < need)
+        cap = cap > SIZE_MAX / 2 ? need : cap * 2;
+    char *p = realloc(sb->data, cap);
+    if (!p) {
+        sb->failed = true;
+        return false;
+    }
+    sb->data = p;
+    sb->cap = cap;
+    return true;
+}
+
+void fr_strbuf_append_n(fr_strbuf *sb, const char *s, size_t n)
+{
+    if (!fr_strbuf_reserve(sb, n))
+        return;
+    memcpy(sb->data + sb->len, s, n);
+    sb->len += n;
+    sb->data[sb->len] = '\0';
+}
+
+void fr_strbuf_append(fr_strbuf *sb, const char *s)
+{
+    fr_strbuf_append_n(sb, s, strlen(s));
+}
+
+void fr_strbuf_append_char(fr_strbuf *sb, char c)
+{
+    fr_strbuf_append_n(sb, &c, 1);
+}
+
+void fr_strbuf_appendf(fr_strbuf *sb, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    va_list ap2;
+    va_copy(ap2, ap);
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    if (n < 0) {
+        va_end(ap2);
+        sb->failed = true;
+        return;
+    }
+    if (fr_strbuf_reserve(sb, (size_t)n)) {
+        vsnprintf(sb->data + sb->len, (size_t)n + 1, fmt, ap2);
+        sb->len += (size_t)n;
+    }
+    va_end(ap2);
+}
+
+const char *fr_strbuf_cstr(const fr_strbuf *sb)
+{
+    return sb->data ? sb->data : "";
+}
+
+char *fr_strbuf_take(fr_strbuf *sb)
+{
+    char *p = sb->data;
+    if (!p) {
+        p = malloc(1);
+        if (p)
+            p[0] = '\0';
+    }
+    *sb = (fr_strbuf){0};
+    return p;
+}

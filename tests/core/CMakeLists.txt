@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+flatride_test(test_core_status SOURCES test_status.c LIBS fr_core)
+flatride_test(test_core_numfmt SOURCES test_numfmt.c LIBS fr_core)
+flatride_test(test_core_fileio SOURCES test_fileio.c LIBS fr_core)

@@ -1,0 +1,63 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "flatride/numfmt.h"
+
+static void sig_digits(void **state)
+{
+    (void)state;
+    char b[64];
+    fr_fmt_sig(0.1 + 0.2, 6, b, sizeof b);
+    assert_string_equal(b, "0.3");
+    fr_fmt_sig(1.457123, 4, b, sizeof b);
+    assert_string_equal(b, "1.457");
+    fr_fmt_sig(-0.0, 3, b, sizeof b);
+    assert_string_equal(b, "0");
+    fr_fmt_sig(1.25e-6, 3, b, sizeof b);
+    assert_string_equal(b, "1.25e-06");
+    fr_fmt_sig(99999.6, 5, b, sizeof b);
+    assert_string_equal(b, "100000");
+    fr_fmt_sig(-0.00001, 2, b, sizeof b);
+    assert_string_equal(b, "-1e-05");
+    fr_fmt_sig(NAN, 3, b, sizeof b);
+    assert_string_equal(b, "nan");
+}
+
+static void fixed_digits(void **state)
+{
+    (void)state;
+    char b[64];
+    fr_fmt_fixed(2.5, 2, b, sizeof b);
+    assert_string_equal(b, "2.50");
+    fr_fmt_fixed(-0.001, 2, b, sizeof b);
+    assert_string_equal(b, "0.00");
+}
+
+static void roundtrip_exact(void **state)
+{
+    (void)state;
+    char b[64];
+    const double vals[] = {0.1, 1.0 / 3.0, 1e308, 5e-324, 2364.0, -17.25};
+    for (size_t i = 0; i < sizeof vals / sizeof vals[0]; i++) {
+        fr_fmt_roundtrip(vals[i], b, sizeof b);
+        assert_true(strtod(b, NULL) == vals[i]);
+    }
+    fr_fmt_roundtrip(0.1, b, sizeof b);
+    assert_string_equal(b, "0.1");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(sig_digits),
+        cmocka_unit_test(fixed_digits),
+        cmocka_unit_test(roundtrip_exact),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
