@@ -1,0 +1,47 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/figures.h - the catalogue: every figure and table flatride can produce.
+ *
+ * An entry turns a vehicle into a chart description (flatride/chart.h) and its data export
+ * (flatride/dataset.h). Entries are const data; each area of src/figures/ contributes an
+ * array through a function listed in src/figures/catalogue.c.
+ */
+#ifndef FLATRIDE_FIGURES_H
+#define FLATRIDE_FIGURES_H
+
+#include <stddef.h>
+
+#include "flatride/status.h"
+
+typedef struct fr_vehicle fr_vehicle; /* flatride/vehicle.h */
+typedef struct fr_chart fr_chart;     /* flatride/chart.h */
+typedef struct fr_dataset fr_dataset; /* flatride/dataset.h */
+
+typedef enum fr_item_kind { FR_ITEM_FIGURE, FR_ITEM_TABLE } fr_item_kind;
+
+typedef struct fr_figure_request {
+    const fr_vehicle *vehicle;   /* never NULL */
+    int width_px, height_px;     /* requested size (the entry's standard size by default) */
+    double scale;                /* 1 = standard; 2 = HiDPI (sizes and fonts doubled) */
+} fr_figure_request;
+
+typedef struct fr_figure_def {
+    const char *name;            /* "gain", "elevation", "frequencies", ... */
+    fr_item_kind kind;
+    const char *summary;         /* one line for `flatride list` */
+    int width_px, height_px;     /* standard size (figures) */
+    const char *default_vehicle; /* built-in vehicle the course uses for this item */
+    /* FR_OK when the vehicle has what this item needs; otherwise FR_ERR_INPUT and a one-line
+     * reason in err ("needs pitch inertia"). NULL = applies to every vehicle. */
+    fr_status (*applies)(const fr_vehicle *vehicle, fr_error *err);
+    /* Build the chart (figures; *chart_out left NULL for tables) and fill data (never NULL,
+     * created by the caller with the item's and vehicle's names). Caller owns *chart_out. */
+    fr_status (*build)(const fr_figure_request *req, fr_chart **chart_out, fr_dataset *data,
+                       fr_error *err);
+} fr_figure_def;
+
+size_t fr_catalogue_count(void);
+const fr_figure_def *fr_catalogue_at(size_t i);
+const fr_figure_def *fr_catalogue_find(const char *name); /* NULL if unknown */
+
+#endif

@@ -1,0 +1,46 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <string.h>
+
+#include "catalogue_parts.h"
+#include "flatride/figures.h"
+
+/* Each area returns its own const array; the catalogue is their concatenation in the order
+ * the report uses (course order). Add a part here and in catalogue_parts.h. */
+typedef const fr_figure_def *(*part_fn)(size_t *count);
+
+static const part_fn parts[] = {
+    fr_figures_part_basic,
+};
+
+size_t fr_catalogue_count(void)
+{
+    size_t total = 0;
+    for (size_t p = 0; p < sizeof parts / sizeof parts[0]; p++) {
+        size_t n = 0;
+        parts[p](&n);
+        total += n;
+    }
+    return total;
+}
+
+const fr_figure_def *fr_catalogue_at(size_t i)
+{
+    for (size_t p = 0; p < sizeof parts / sizeof parts[0]; p++) {
+        size_t n = 0;
+        const fr_figure_def *defs = parts[p](&n);
+        if (i < n)
+            return &defs[i];
+        i -= n;
+    }
+    return NULL;
+}
+
+const fr_figure_def *fr_catalogue_find(const char *name)
+{
+    for (size_t i = 0, n = fr_catalogue_count(); i < n; i++) {
+        const fr_figure_def *d = fr_catalogue_at(i);
+        if (strcmp(d->name, name) == 0)
+            return d;
+    }
+    return NULL;
+}

@@ -1,0 +1,12 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The parts of the catalogue, one per area of src/figures/ (see catalogue.c). */
+#ifndef FLATRIDE_CATALOGUE_PARTS_H
+#define FLATRIDE_CATALOGUE_PARTS_H
+
+#include <stddef.h>
+
+#include "flatride/figures.h"
+
+const fr_figure_def *fr_figures_part_basic(size_t *count);    /* demo, bench-gain */
+
+#endif
