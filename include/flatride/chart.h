@@ -1,0 +1,258 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/chart.h - the chart description: what a figure shows, in data units, with no GL.
+ *
+ * A chart is a stack of panels (top to bottom). A panel has an x axis, a y axis and an
+ * optional secondary y axis on the right, and holds series (lines, markers, bands), reference
+ * lines, annotations and - in drawing mode, with equal aspect in data units - line art
+ * (polygons, circles, arcs, dimension lines). fr_chart_emit() lays everything out in pixels
+ * (measuring text with fr_text_measure) and produces a display list (flatride/draw.h) for a
+ * renderer.
+ *
+ * Usage:
+ *     fr_error err = {0};
+ *     fr_chart *c = fr_chart_create(&(fr_chart_config){.title = "Transmissibility"}, &err);
+ *     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
+ *         .x = {.label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = 0.1, .max = 25},
+ *         .y = {.label = "Gain |zs/zr|", .min = 0, .max = 3}});
+ *     fr_panel_add_line(p, "zeta 0.2", f_hz, gain, n, NULL);
+ *     fr_drawlist *dl = NULL;
+ *     if (fr_chart_emit(c, fonts, &dl, &err) != FR_OK) ...
+ *     fr_chart_destroy(c);
+ *
+ * Sizes: every *_px value in these structs is in pixels at scale 1 for the standard
+ * 1600 x 1000 image; the chart multiplies it by the config's scale (2 = HiDPI) and shrinks it
+ * somewhat for images smaller than standard so that text stays in proportion.
+ *
+ * Defaults: every struct is meant for designated initialisers; a zero field means "the
+ * default" as documented next to it. Passing NULL for a style pointer means all defaults.
+ *
+ * Ownership: the chart copies every string and every data array it is given; the caller
+ * keeps its buffers. Panels belong to their chart (no separate destroy).
+ *
+ * Errors are sticky, as in flatride/draw.h: the first failing call (bad argument, empty
+ * series, out of memory) records a message in the chart; later calls are ignored and return
+ * that status, and fr_chart_emit() reports it. Data problems that still leave something to
+ * draw (an all-NaN series next to good ones, non-positive values on a log axis) are warnings,
+ * readable with fr_chart_warning_count()/fr_chart_warning_at(); emit fails with a clear
+ * message when a panel has nothing drawable at all.
+ */
+#ifndef FLATRIDE_CHART_H
+#define FLATRIDE_CHART_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "flatride/draw.h"
+#include "flatride/status.h"
+
+typedef struct fr_fontset fr_fontset; /* flatride/text.h */
+
+typedef struct fr_chart fr_chart;
+typedef struct fr_panel fr_panel;
+
+/* ---- chart --------------------------------------------------------------------------- */
+
+enum { FR_CHART_STANDARD_WIDTH_PX = 1600, FR_CHART_STANDARD_HEIGHT_PX = 1000 };
+
+typedef struct fr_chart_config {
+    int width_px;             /* image width; 0 = 1600 */
+    int height_px;            /* image height; 0 = 1000 */
+    double scale;             /* multiplies fonts, line widths, margins; 0 = 1; 2 = HiDPI */
+    const char *title;        /* figure title above the panels; NULL or "" = none */
+    fr_rgba background;       /* a == 0: white (the light theme) */
+} fr_chart_config;
+
+/* A new, empty chart. cfg may be NULL (all defaults). Returns NULL and sets err for a size
+ * outside 1..FR_IMAGE_MAX_SIDE_PX, a scale outside (0, 16], or out of memory. */
+fr_chart *fr_chart_create(const fr_chart_config *cfg, fr_error *err);
+void fr_chart_destroy(fr_chart *chart); /* NULL is a no-op */
+
+/* FR_OK, or the first error any call on this chart met (copied into err if non-NULL). */
+fr_status fr_chart_status(const fr_chart *chart, fr_error *err);
+
+/* Warnings collected while adding data, one line each ("panel 1: series 'zeta 0.2': 12
+ * non-positive values dropped on the log y axis"). Valid until the chart is destroyed. */
+size_t fr_chart_warning_count(const fr_chart *chart);
+const char *fr_chart_warning_at(const fr_chart *chart, size_t i); /* NULL if out of range */
+
+int fr_chart_width_px(const fr_chart *chart);
+int fr_chart_height_px(const fr_chart *chart);
+
+/* Lay the chart out and append it to a new display list (*out, owned by the caller; left
+ * NULL on failure). fonts is used to measure text (flatride/text.h). Deterministic: the same
+ * chart and fonts give the same list. Emitting does not change the chart. */
+fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawlist **out,
+                        fr_error *err);
+
+/* ---- colours ------------------------------------------------------------------------- */
+
+enum { FR_PALETTE_SIZE = 8 };
+
+/* Okabe-Ito colour-blind-safe palette in the order series take it: blue, vermillion,
+ * bluish green, orange, reddish purple, sky blue, yellow, black; i wraps around. */
+fr_rgba fr_chart_palette(size_t i);
+
+/* ---- panels and axes ----------------------------------------------------------------- */
+
+typedef enum fr_scale {
+    FR_SCALE_LINEAR = 0,
+    FR_SCALE_LOG10 = 1          /* data must be > 0; other values are dropped with a warning */
+} fr_scale;
+
+typedef enum fr_grid {
+    FR_GRID_DEFAULT = 0,        /* major grid lines */
+    FR_GRID_NONE = 1,
+    FR_GRID_MAJOR = 2,
+    FR_GRID_MAJOR_MINOR = 3     /* plus fainter lines at minor ticks (log: 2..9 per decade) */
+} fr_grid;
+
+typedef struct fr_axis_spec {
+    const char *label;          /* with unit: "Frequency (Hz)"; NULL = none */
+    fr_scale scale;
+    double min, max;            /* explicit range in data units when min < max (log: min > 0);
+                                   otherwise auto: the data range rounded out to nice ticks */
+    bool include_zero;          /* auto range on a linear axis: extend it to include 0 */
+    fr_grid grid;               /* grid lines of this axis across the plot area */
+    double tick_step;           /* linear axis: major tick step in data units; 0 = automatic */
+    bool hidden;                /* no axis line, ticks, tick labels or grid (drawing mode) */
+} fr_axis_spec;
+
+typedef enum fr_legend_pos {
+    FR_LEGEND_AUTO = 0,         /* inside the plot area, where it covers the fewest data points */
+    FR_LEGEND_NONE = 1,
+    FR_LEGEND_TOP_LEFT = 2,
+    FR_LEGEND_TOP_RIGHT = 3,
+    FR_LEGEND_BOTTOM_LEFT = 4,
+    FR_LEGEND_BOTTOM_RIGHT = 5
+} fr_legend_pos;
+
+typedef struct fr_panel_spec {
+    const char *title;          /* above the plot area; NULL = none */
+    double height_weight;       /* share of the stack's height relative to other panels; 0 = 1 */
+    bool share_x;               /* share the x axis with the panel above: same range (union of
+                                   both panels' data unless one is explicit), tick labels and
+                                   x label only on the lowest panel of the shared group */
+    bool drawing;               /* drawing mode: one data unit is the same length in x and y;
+                                   the range given (or the data's) is widened to fit the area */
+    fr_axis_spec x;
+    fr_axis_spec y;
+    fr_axis_spec y2;            /* secondary y axis on the right; shown when an item uses it */
+    fr_legend_pos legend;
+} fr_panel_spec;
+
+/* A new panel below the existing ones. spec may be NULL (all defaults). Returns NULL on error
+ * (recorded in the chart; every fr_panel_* call accepts NULL and returns FR_ERR_USAGE). */
+fr_panel *fr_chart_add_panel(fr_chart *chart, const fr_panel_spec *spec);
+
+/* ---- series -------------------------------------------------------------------------- */
+
+typedef enum fr_line_style {
+    FR_LINE_SOLID = 0,
+    FR_LINE_DASHED = 1,
+    FR_LINE_DOTTED = 2,
+    FR_LINE_DASH_DOT = 3,
+    FR_LINE_NONE = 4            /* markers only / fill only */
+} fr_line_style;
+
+typedef enum fr_marker {
+    FR_MARKER_NONE = 0,
+    FR_MARKER_CIRCLE = 1,
+    FR_MARKER_SQUARE = 2,
+    FR_MARKER_TRIANGLE = 3,
+    FR_MARKER_CROSS = 4
+} fr_marker;
+
+typedef struct fr_series_style {
+    fr_rgba color;              /* a == 0: the panel's next palette colour (lines, markers);
+                                   the theme's dark grey for reference lines */
+    float width_px;             /* line width; 0 = theme (3 px for series, 2 px reference) */
+    fr_line_style line;
+    fr_marker marker;
+    float marker_size_px;       /* marker diameter; 0 = theme (12 px) */
+    int marker_every;           /* marker on every n-th point (dense curves); 0 or 1 = every */
+    bool on_y2;                 /* plot against the secondary y axis */
+} fr_series_style;
+
+/* A polyline through (x[i], y[i]) with optional markers; label NULL = not in the legend.
+ * NaN or inf in x or y breaks the line there. n == 0 is an error; a series with no drawable
+ * point (all NaN, or nothing positive on a log axis) is skipped with a warning. */
+fr_status fr_panel_add_line(fr_panel *panel, const char *label, const double *x, const double *y,
+                            size_t n, const fr_series_style *style);
+
+typedef struct fr_fill_style {
+    fr_rgba color;              /* a == 0: the panel's next palette colour at 25% opacity */
+    float outline_width_px;     /* 0 = no outline; otherwise the edges, in the fill's colour
+                                   at full opacity */
+    bool on_y2;                 /* band values are on the secondary y axis */
+} fr_fill_style;
+
+/* The area between y_lo(x) and y_hi(x) (e.g. a tolerance band); label NULL = not in the
+ * legend. A non-finite value breaks the band into pieces. */
+fr_status fr_panel_add_band(fr_panel *panel, const char *label, const double *x,
+                            const double *y_lo, const double *y_hi, size_t n,
+                            const fr_fill_style *style);
+
+/* A horizontal band y0..y1 across the whole plot (a comfort zone), label drawn inside it at
+ * the top left (NULL = none). Bands are drawn under the series. */
+fr_status fr_panel_add_hband(fr_panel *panel, double y0, double y1, const char *label,
+                             const fr_fill_style *style);
+/* A vertical band x0..x1 over the whole height (e.g. a frequency range). */
+fr_status fr_panel_add_vband(fr_panel *panel, double x0, double x1, const char *label,
+                             const fr_fill_style *style);
+
+/* Reference lines across the whole plot area with a small label at their end (NULL = none).
+ * Default style: 2 px dark grey, dashed is a common choice. */
+fr_status fr_panel_add_hline(fr_panel *panel, double y, const char *label,
+                             const fr_series_style *style);
+fr_status fr_panel_add_vline(fr_panel *panel, double x, const char *label,
+                             const fr_series_style *style);
+
+/* One marker at (x, y) with a text label beside it (label NULL = marker only); the style's
+ * marker defaults to a circle. Not in the legend. */
+fr_status fr_panel_add_point(fr_panel *panel, double x, double y, const char *label,
+                             const fr_series_style *style);
+
+typedef struct fr_annotation {
+    const char *text;           /* UTF-8; required */
+    double x, y;                /* where the text is anchored, data units */
+    int anchor;                 /* FR_ANCHOR_* flags (flatride/draw.h); 0 = left, baseline */
+    bool arrow;                 /* draw an arrow from the text to (arrow_x, arrow_y) */
+    double arrow_x, arrow_y;    /* arrow tip, data units */
+    fr_rgba color;              /* a == 0: theme text colour */
+    float size_px;              /* font size; 0 = theme annotation size (18 px) */
+    bool bold;
+    bool on_y2;                 /* y and arrow_y are on the secondary y axis */
+} fr_annotation;
+
+/* Text in data coordinates, optionally with an arrow; drawn on top, clipped to the panel. */
+fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *annotation);
+
+/* ---- drawing mode (line art; usable in any panel, meant for drawing panels) ------------ */
+
+typedef struct fr_shape_style {
+    fr_rgba fill;               /* a == 0: not filled */
+    fr_rgba stroke;             /* a == 0: theme dark grey */
+    float width_px;             /* outline width; 0 = theme (2 px) */
+    fr_line_style line;         /* FR_LINE_NONE = no outline (fill only) */
+} fr_shape_style;
+
+/* A closed polygon through n >= 3 vertices, data units. */
+fr_status fr_panel_add_polygon(fr_panel *panel, const double *x, const double *y, size_t n,
+                               const fr_shape_style *style);
+/* A circle of radius r (data units; in drawing mode it stays round). */
+fr_status fr_panel_add_circle(fr_panel *panel, double cx, double cy, double r,
+                              const fr_shape_style *style);
+/* An arc of radius r from angle a0_deg to a1_deg, counter-clockwise from +x in data space
+ * (stroke only; the style's fill is ignored). */
+fr_status fr_panel_add_arc(fr_panel *panel, double cx, double cy, double r, double a0_deg,
+                           double a1_deg, const fr_shape_style *style);
+
+/* A dimension line measuring (x0, y0)-(x1, y1): the dimension line is drawn parallel to it at
+ * a distance `offset` (data units, positive = to the left going from point 0 to point 1),
+ * with extension lines from the points, arrows at both ends and `label` centred on it
+ * (NULL = none). */
+fr_status fr_panel_add_dimension(fr_panel *panel, double x0, double y0, double x1, double y1,
+                                 double offset, const char *label, const fr_shape_style *style);
+
+#endif
