@@ -4,7 +4,11 @@
  * bitmaps. The chart layer measures with it; the renderer draws with it. No GL here.
  *
  * A fontset is loaded once per process from a fonts directory holding fonts.manifest
- * ("role file sha256" lines, staged by the build) and is then read-only.
+ * ("role file sha256" lines, staged by the build) and is then read-only for its users (it
+ * keeps an internal cache of glyph metrics, so it must not be used from two threads at once).
+ *
+ * Sizes are em sizes in pixels, used at 1/64 px precision. Glyphs are hinted and placed at
+ * integer pixel positions: what fr_text_measure reports is exactly what the renderer draws.
  */
 #ifndef FLATRIDE_TEXT_H
 #define FLATRIDE_TEXT_H
@@ -17,12 +21,18 @@
 
 typedef struct fr_fontset fr_fontset;
 
-/* Load the faces named in fonts_dir/fonts.manifest, verifying each file's sha256. */
+/* Load the faces named in fonts_dir/fonts.manifest, verifying each file's sha256. The roles
+ * "regular" and "bold" are required. Returns NULL and sets err ("manifest:line: problem") on
+ * a missing file, a sha256 mismatch, an unknown role or a face FreeType cannot open.
+ * The caller owns the result (fr_fontset_destroy). */
 fr_fontset *fr_fontset_load(const char *fonts_dir, fr_error *err);
 void fr_fontset_destroy(fr_fontset *fs); /* NULL is a no-op */
 
-/* "DejaVuSans.ttf:<sha256>;DejaVuSans-Bold.ttf:<sha256>" - part of the renderer fingerprint. */
+/* "DejaVuSans.ttf:<sha256>;DejaVuSans-Bold.ttf:<sha256>" - part of the renderer fingerprint.
+ * Owned by fs. */
 const char *fr_fontset_fingerprint(const fr_fontset *fs);
+/* "FreeType 2.12.1" (the library actually loaded). Owned by fs. */
+const char *fr_fontset_freetype_version(const fr_fontset *fs);
 
 typedef struct fr_text_metrics {
     float width_px;      /* advance width of the whole string, kerning included */
@@ -36,5 +46,41 @@ typedef struct fr_text_metrics {
  * an FR_ERR_INPUT error. */
 fr_status fr_text_measure(const fr_fontset *fs, fr_font_style font, float size_px,
                           const char *utf8, fr_text_metrics *out, fr_error *err);
+
+/* One positioned glyph of a shaped string. */
+typedef struct fr_glyph_pos {
+    uint32_t glyph_index; /* FreeType glyph index in the style's face; 0 = .notdef (missing) */
+    uint32_t codepoint;   /* the Unicode scalar value it came from */
+    int x_px;             /* pen position of the glyph origin, integer px from the string origin */
+} fr_glyph_pos;
+
+/* Shape a UTF-8 string: decode (validated), map to glyphs, apply hinted advances and kerning,
+ * place each origin at an integer pixel. glyphs must have room for strlen(utf8) entries (a
+ * string never has more glyphs than bytes); *n_glyphs receives the count. metrics may be NULL.
+ * Invalid UTF-8 is an FR_ERR_INPUT error. */
+fr_status fr_text_shape(const fr_fontset *fs, fr_font_style font, float size_px,
+                        const char *utf8, fr_glyph_pos *glyphs, size_t *n_glyphs,
+                        fr_text_metrics *metrics, fr_error *err);
+
+/* A rendered glyph: 8-bit coverage, rows top-down. */
+typedef struct fr_glyph_bitmap {
+    int width_px, height_px; /* may be 0 (space) */
+    int pitch_bytes;         /* bytes from one row to the next (> 0) */
+    int left_px;             /* x of the bitmap's left column relative to the glyph origin */
+    int top_px;              /* rows of the bitmap above the baseline (y up) */
+    const uint8_t *pixels;   /* valid until the next call on this fontset */
+} fr_glyph_bitmap;
+
+/* Render one hinted, anti-aliased glyph (as used by fr_text_shape) at size_px. */
+fr_status fr_text_glyph_bitmap(const fr_fontset *fs, fr_font_style font, float size_px,
+                               uint32_t glyph_index, fr_glyph_bitmap *out, fr_error *err);
+
+/* Decode one UTF-8 scalar value from s (n bytes available). Returns the number of bytes used
+ * (1..4) and stores the value, or 0 for an invalid sequence (overlong, surrogate, > U+10FFFF,
+ * truncated, stray continuation byte). */
+size_t fr_utf8_decode(const char *s, size_t n, uint32_t *codepoint);
+
+/* Size in 1/64 px exactly as the text layer uses it (cache keys for glyph atlases). */
+int32_t fr_text_size_26_6(float size_px);
 
 #endif
