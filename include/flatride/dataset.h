@@ -1,0 +1,129 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/dataset.h - the data export of one figure or table: scalars, series, tables, notes.
+ *
+ * A figure's build() fills the dataset it is given; `flatride data` writes it as JSON or CSV;
+ * the report and the checksum code read it back through the accessors. All numbers are SI
+ * (the unit strings say which); writers print doubles so that they read back exactly.
+ *
+ * Errors are sticky, like fr_strbuf: an add that fails (out of memory, a bad or duplicate key,
+ * a row with the wrong number of cells) returns its status and records the first failure in the
+ * dataset; later adds still work. Check fr_dataset_error() once at the end; the writers refuse
+ * a failed dataset.
+ *
+ * Naming: scalar and note keys are snake_case [a-z0-9_], starting with a letter, ending in their
+ * SI unit ("sprung_freq_exact_hz", "l_min_m", "dynamic_index" for a pure number), unique within
+ * the dataset. Unit strings are SI spellings ("Hz", "m", "N/m", "m/s^2", "1" or "" for none).
+ *
+ * JSON (fr_dataset_write_json):
+ *   {"figure": "gain", "vehicle": "course",
+ *    "scalars": {"sprung_freq_exact_hz": 1.18, ...},
+ *    "scalar_info": {"sprung_freq_exact_hz": {"unit": "Hz", "description": "..."}, ...},
+ *    "notes": {"comfort_band": "a little uncomfortable", ...},
+ *    "series": [{"label": "road gain", "x": {"name": "frequency", "unit": "Hz", "values": [...]},
+ *                "y": {"name": "gain", "unit": "1", "values": [...]}}, ...],
+ *    "tables": [{"name": "frequencies", "title": "...", "columns": [{"name": "...", "unit": "..."}],
+ *                "rows": [[1.18, "sprung", ...], ...], "display": [["1.18", "sprung"], ...]}]}
+ *   Non-finite numbers are written as null. Key order is insertion order.
+ * CSV (fr_dataset_write_csv), RFC 4180 quoting, "\n" line ends, header cells "name [unit]":
+ *   - with series, all sharing one x (same name, unit and values): wide,
+ *       "frequency [Hz],road gain [1],axle gain [1]" then one row per x;
+ *   - with series of different x: long, "series,x_name,x_unit,x,y_name,y_unit,y", one row per point;
+ *   - without series: each table, header row then rows (numbers exact, text as is), tables
+ *     separated by one empty line;
+ *   - with neither: the scalars, "key,value,unit,description".
+ *   fr_dataset_write_csv_table / _scalars write one part on its own.
+ */
+#ifndef FLATRIDE_DATASET_H
+#define FLATRIDE_DATASET_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "flatride/status.h"
+#include "flatride/strbuf.h"
+
+typedef struct fr_dataset fr_dataset;
+
+/* NULL only when out of memory. Names are copied. */
+fr_dataset *fr_dataset_create(const char *figure_name, const char *vehicle_name);
+void fr_dataset_destroy(fr_dataset *ds); /* NULL is a no-op */
+
+const char *fr_dataset_figure(const fr_dataset *ds);
+const char *fr_dataset_vehicle(const fr_dataset *ds);
+/* The first failure of any add (status FR_OK when none). */
+const fr_error *fr_dataset_error(const fr_dataset *ds);
+
+/* ---- scalars: one number with unit and optional description (NULL = none) ---- */
+fr_status fr_dataset_add_scalar(fr_dataset *ds, const char *key, double value, const char *unit,
+                                const char *description);
+
+/* ---- notes: one text value per key (verdicts, band names, model choices) ---- */
+fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text);
+
+/* ---- series: y(x), n points; arrays are copied ---- */
+fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const char *x_name,
+                                const char *x_unit, const double *x, const char *y_name,
+                                const char *y_unit, const double *y, size_t n);
+
+/* ---- tables: fixed columns, rows filled cell by cell, left to right ---- */
+/* name: snake_case id (e.g. "frequencies"); title: human heading. headers/units: n_columns
+ * strings each (a unit may be "" or NULL for text columns). *table_index receives its index. */
+fr_status fr_dataset_add_table(fr_dataset *ds, const char *name, const char *title,
+                               size_t n_columns, const char *const *headers,
+                               const char *const *units, size_t *table_index);
+/* Append one cell to the table's current row (a new row starts after n_columns cells).
+ * Numbers keep the exact value and a display text: `decimals` digits after the point. */
+fr_status fr_dataset_table_number(fr_dataset *ds, size_t table_index, double value, int decimals);
+/* The same with `sig` significant digits for display (fr_fmt_sig). */
+fr_status fr_dataset_table_number_sig(fr_dataset *ds, size_t table_index, double value, int sig);
+fr_status fr_dataset_table_text(fr_dataset *ds, size_t table_index, const char *text);
+
+/* ---- accessors (indices in insertion order; pointers stay valid until destroy) ---- */
+typedef struct fr_scalar_view {
+    const char *key, *unit, *description; /* description "" when none */
+    double value;
+} fr_scalar_view;
+size_t fr_dataset_scalar_count(const fr_dataset *ds);
+fr_scalar_view fr_dataset_scalar_at(const fr_dataset *ds, size_t i);
+/* true and *value when key exists. */
+bool fr_dataset_scalar_find(const fr_dataset *ds, const char *key, double *value);
+
+size_t fr_dataset_note_count(const fr_dataset *ds);
+void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const char **text);
+const char *fr_dataset_note_find(const fr_dataset *ds, const char *key); /* NULL if absent */
+
+typedef struct fr_series_view {
+    const char *label;
+    const char *x_name, *x_unit, *y_name, *y_unit;
+    const double *x, *y;
+    size_t n;
+} fr_series_view;
+size_t fr_dataset_series_count(const fr_dataset *ds);
+fr_series_view fr_dataset_series_at(const fr_dataset *ds, size_t i);
+
+typedef enum fr_cell_kind { FR_CELL_EMPTY, FR_CELL_NUMBER, FR_CELL_TEXT } fr_cell_kind;
+typedef struct fr_cell_view {
+    fr_cell_kind kind;
+    double value;        /* FR_CELL_NUMBER */
+    const char *text;    /* display text: formatted number, or the text; "" when empty */
+} fr_cell_view;
+size_t fr_dataset_table_count(const fr_dataset *ds);
+size_t fr_dataset_table_find(const fr_dataset *ds, const char *name); /* (size_t)-1 if absent */
+const char *fr_dataset_table_name(const fr_dataset *ds, size_t t);
+const char *fr_dataset_table_title(const fr_dataset *ds, size_t t);
+size_t fr_dataset_table_columns(const fr_dataset *ds, size_t t);
+const char *fr_dataset_table_header(const fr_dataset *ds, size_t t, size_t col);
+const char *fr_dataset_table_unit(const fr_dataset *ds, size_t t, size_t col); /* "" if none */
+/* Rows, counting a partly filled last row (its missing cells are FR_CELL_EMPTY). */
+size_t fr_dataset_table_rows(const fr_dataset *ds, size_t t);
+fr_cell_view fr_dataset_table_cell(const fr_dataset *ds, size_t t, size_t row, size_t col);
+
+/* ---- writers: append to out; FR_ERR_INPUT (the dataset's own error) if it failed ---- */
+fr_status fr_dataset_write_json(const fr_dataset *ds, fr_strbuf *out, fr_error *err);
+fr_status fr_dataset_write_csv(const fr_dataset *ds, fr_strbuf *out, fr_error *err);
+fr_status fr_dataset_write_csv_table(const fr_dataset *ds, size_t t, fr_strbuf *out,
+                                     fr_error *err);
+fr_status fr_dataset_write_csv_scalars(const fr_dataset *ds, fr_strbuf *out, fr_error *err);
+
+#endif

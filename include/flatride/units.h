@@ -1,0 +1,94 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/units.h - physical units of vehicle files: parsing "value unit", conversion to and
+ * from SI, and the display unit of each kind in a unit system.
+ *
+ * Every unit belongs to one kind (mass, stiffness, ...) and converts to SI by a factor
+ * (si = value * to_si). Frequency's SI unit is Hz (rad/s and cpm convert to it); angle's is rad;
+ * ratio's is the plain fraction (percent = 0.01).
+ *
+ * A weight and a mass are both accepted where the course uses either: a quantity wanted as a
+ * mass may be written with a force unit (W = m g, g = 9.80665 m/s^2 exactly), and one wanted as
+ * a force may be written with a mass unit. "lb" alone is the pound (0.45359237 kg); as a force it
+ * is the pound-force. Spellings are forgiving: "lb-s^2/in", "lb*s^2/in", "lb s^2/in",
+ * "lbf-sec^2/in" are one unit; case is ignored; "²" reads as "^2".
+ */
+#ifndef FLATRIDE_UNITS_H
+#define FLATRIDE_UNITS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "flatride/status.h"
+
+#define FR_G_M_PER_S2 9.80665   /* standard gravity, exact */
+#define FR_LB_KG 0.45359237     /* avoirdupois pound, exact */
+#define FR_IN_M 0.0254          /* inch, exact */
+#define FR_FT_M 0.3048          /* foot, exact */
+
+typedef enum fr_unit_kind {
+    FR_KIND_RATIO,       /* dimensionless: bare number or percent (SI: fraction) */
+    FR_KIND_MASS,        /* kg */
+    FR_KIND_FORCE,       /* N */
+    FR_KIND_LENGTH,      /* m */
+    FR_KIND_TIME,        /* s */
+    FR_KIND_SPEED,       /* m/s */
+    FR_KIND_ACCEL,       /* m/s^2 */
+    FR_KIND_FREQUENCY,   /* Hz */
+    FR_KIND_STIFFNESS,   /* N/m */
+    FR_KIND_DAMPING,     /* N s/m */
+    FR_KIND_INERTIA,     /* kg m^2 */
+    FR_KIND_ANGLE,       /* rad */
+    FR_KIND_WAVENUMBER,  /* cycle/m */
+    FR_KIND_COUNT_
+} fr_unit_kind;
+
+typedef enum fr_unit_system { FR_UNITS_SI, FR_UNITS_IMPERIAL } fr_unit_system;
+
+typedef struct fr_unit {
+    const char *name;     /* canonical spelling, e.g. "lb*s^2/in" ("" for the bare ratio) */
+    fr_unit_kind kind;
+    double to_si;         /* si = value * to_si */
+    const char *aliases;  /* extra spellings separated by '|', or NULL */
+} fr_unit;
+
+/* The unit table (every accepted unit, in a stable order). */
+size_t fr_unit_count(void);
+const fr_unit *fr_unit_at(size_t i);
+
+/* Look a unit up by any accepted spelling; NULL if unknown. "" finds the bare ratio. */
+const fr_unit *fr_unit_find(const char *spelling);
+
+/* "stiffness"; examples of its units for messages ("lb/in, N/m"); SI unit name ("N/m"). */
+const char *fr_unit_kind_name(fr_unit_kind kind);
+const char *fr_unit_kind_examples(fr_unit_kind kind);
+const char *fr_unit_kind_si(fr_unit_kind kind);
+
+/* Plain conversions with the unit's own kind. */
+double fr_unit_to_si(const fr_unit *unit, double value);
+double fr_unit_from_si(const fr_unit *unit, double si_value);
+
+/* Conversion of a value written in `unit` to SI of kind `want` (mass <-> force through g).
+ * Returns false when the unit cannot express that kind. */
+bool fr_unit_to_si_as(const fr_unit *unit, fr_unit_kind want, double value, double *si_out);
+/* Inverse: SI value of kind `have` expressed in `unit` (mass <-> force through g). */
+bool fr_unit_from_si_as(const fr_unit *unit, fr_unit_kind have, double si_value,
+                        double *value_out);
+
+/* Parse "3118 lb", "1.907 lb-s^2/in", "0.3" (ratio only), "25 %" into SI of kind `want`.
+ * On failure: FR_ERR_INPUT and a message without location (the caller adds "file:line: key ")
+ * such as "needs a stiffness (e.g. lb/in, N/m), got kg (mass)", "is not a number: 'abc'",
+ * "is not finite", "has no unit (needs a length, e.g. in, mm, m)".
+ * unit_out (may be NULL) receives the unit written. */
+fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
+                            const fr_unit **unit_out, fr_error *err);
+
+/* The unit a report shows a kind in, for a unit system (imperial: lb, in, lb/in, lb*s/in,
+ * mph, lb*ft*s^2, ...; si: kg, m, N/m, N*s/m, km/h, kg*m^2, ...). Frequency is Hz in both. */
+const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system);
+
+/* "imperial" / "si"; parse returns false for anything else. */
+const char *fr_unit_system_name(fr_unit_system system);
+bool fr_unit_system_parse(const char *text, fr_unit_system *out);
+
+#endif
