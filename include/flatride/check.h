@@ -1,0 +1,173 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/check.h - figure checksum regression: image comparison, the golden manifest and
+ * the `flatride check` run.
+ *
+ * Three levels of comparison, strictest first:
+ *   1. data hash: sha256 of the figure's dataset printed at 9 significant digits
+ *      (fr_check_data_sha256). Must always match: a change here is a change in the numbers.
+ *   2. pixel hash: sha256 of the DECODED pixels (fr_check_pixel_sha256), not of the PNG bytes,
+ *      so a zlib or libpng change alone does not break it. Compared only when the manifest was
+ *      made with the same renderer fingerprint (Mesa, FreeType, libpng, font).
+ *   3. tolerance: when the fingerprint differs, the new image is compared with a baseline PNG
+ *      by RMS difference and structural similarity (fr_check_compare) against thresholds that
+ *      each figure may override (fr_check_thresholds).
+ *
+ * Images are plain views (fr_check_image): 8-bit RGB, top row first. Nothing here keeps a
+ * pointer to a caller's pixels after returning.
+ */
+#ifndef FLATRIDE_CHECK_H
+#define FLATRIDE_CHECK_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "flatride/hash.h"
+#include "flatride/status.h"
+
+typedef struct fr_dataset fr_dataset; /* flatride/dataset.h */
+
+/* ---------------------------------------------------------------- images and comparison */
+
+/* A read-only view of an 8-bit RGB image, rows top to bottom. */
+typedef struct fr_check_image {
+    int width_px, height_px;   /* >= 1 each */
+    size_t stride_bytes;       /* bytes from the start of one row to the next, >= 3*width_px */
+    const uint8_t *rgb;        /* R, G, B per pixel; no alpha */
+} fr_check_image;
+
+/* sha256 of the decoded pixels. The hashed message is "flatride-rgb8\n<width> <height>\n"
+ * followed by the rows' RGB bytes without padding, so the same picture gives the same hash
+ * whatever its stride, PNG encoder or compression. FR_ERR_INPUT for an invalid view. */
+fr_status fr_check_pixel_sha256(const fr_check_image *img, char hex[FR_SHA256_HEX],
+                                fr_error *err);
+
+/* Pass/fail limits of the tolerance comparison. Defaults (fr_check_thresholds_default):
+ *   max_rms 2.0          RMS difference over all channels, in levels of 0-255;
+ *   min_ssim 0.99        mean SSIM of the luma (Gaussian 11x11 window, sigma 1.5,
+ *                        K1 0.01, K2 0.03, L 255, Wang et al. 2004);
+ *   min_window_ssim 0.50 worst single window: catches a line that moved, which barely moves
+ *                        the mean of a mostly white chart;
+ *   pixel_tolerance 16   a pixel counts as changed (and is marked red in the diff image) when
+ *                        one channel differs by more than this many levels; smaller
+ *                        differences (anti-aliasing wobble) are marked faintly.
+ * An image passes when its size matches and rms <= max_rms, ssim >= min_ssim and
+ * min_window_ssim >= min_window_ssim. The changed-pixel count is reported, not judged. */
+typedef struct fr_check_thresholds {
+    double max_rms;            /* levels, 0-255 */
+    double min_ssim;           /* -1..1 */
+    double min_window_ssim;    /* -1..1 */
+    int pixel_tolerance;       /* levels, 0-255 */
+} fr_check_thresholds;
+
+fr_check_thresholds fr_check_thresholds_default(void);
+
+typedef struct fr_check_comparison {
+    bool same_size;            /* false: nothing below is computed and passed is false */
+    double rms;                /* RMS difference over all channels, 0-255 */
+    double ssim;               /* mean SSIM of the luma, 1 = identical */
+    double min_window_ssim;    /* worst window's SSIM */
+    int min_window_x_px, min_window_y_px; /* centre of the worst window */
+    int max_abs_diff;          /* largest channel difference, 0-255 */
+    size_t changed_px;         /* pixels with a channel difference > pixel_tolerance */
+    bool passed;               /* judged against the thresholds given */
+} fr_check_comparison;
+
+/* Compare new_img with baseline. Symmetric in its two images (except for the diff image).
+ * FR_ERR_INPUT for an invalid view, FR_ERR_NOMEM when the work buffers cannot be had; a size
+ * mismatch is not an error (same_size = false, passed = false). */
+fr_status fr_check_compare(const fr_check_image *baseline, const fr_check_image *new_img,
+                           const fr_check_thresholds *limits, fr_check_comparison *out,
+                           fr_error *err);
+
+/* Mean SSIM of the luma of two same-size images (also the building block of
+ * fr_check_compare). min_window may be NULL. Images smaller than the 11x11 window are judged
+ * as one window over the whole image. */
+fr_status fr_check_ssim(const fr_check_image *a, const fr_check_image *b, double *mean,
+                        double *min_window, fr_error *err);
+
+/* The diff picture of two same-size images into rgb_out (3*width*height bytes, tightly
+ * packed): the baseline faded to a light grey, pixels differing by more than
+ * pixel_tolerance in strong red (FR_CHECK_DIFF_STRONG) and smaller non-zero differences in
+ * pale orange (FR_CHECK_DIFF_FAINT). */
+#define FR_CHECK_DIFF_STRONG {230, 0, 40}
+#define FR_CHECK_DIFF_FAINT {255, 200, 120}
+fr_status fr_check_diff_image(const fr_check_image *baseline, const fr_check_image *new_img,
+                              int pixel_tolerance, uint8_t *rgb_out, fr_error *err);
+
+/* ---------------------------------------------------------------- data hash */
+
+/* sha256 of a dataset serialised at a fixed precision: every value printed with 9
+ * significant digits by fr_fmt_sig (locale-free, "-0" printed as "0", "nan", "inf"), with
+ * the names, units and shape, so equal numbers hash equally on every platform while any
+ * change in the 9th digit shows. */
+fr_status fr_check_data_sha256(const fr_dataset *data, char hex[FR_SHA256_HEX], fr_error *err);
+
+/* ---------------------------------------------------------------- the manifest */
+
+/* One entry of tests/golden/figures.json. */
+typedef struct fr_check_entry {
+    char *figure;                /* catalogue name */
+    char *vehicle;               /* vehicle name */
+    int width_px, height_px;     /* rendered size */
+    char pixel_sha256[FR_SHA256_HEX];
+    char data_sha256[FR_SHA256_HEX];
+    bool has_thresholds;         /* the entry overrides the default tolerance */
+    fr_check_thresholds thresholds;
+} fr_check_entry;
+
+typedef struct fr_check_manifest fr_check_manifest;
+
+/* An empty manifest (format version 1, no fingerprint). NULL and err on allocation failure. */
+fr_check_manifest *fr_check_manifest_create(fr_error *err);
+void fr_check_manifest_destroy(fr_check_manifest *m); /* NULL is a no-op */
+
+/* Read a manifest file; errors name the file (and the entry) that is wrong. */
+fr_check_manifest *fr_check_manifest_load(const char *path, fr_error *err);
+/* Write atomically: entries sorted by (figure, vehicle), 2-space indent, one key per line,
+ * trailing newline, so that a review diff shows exactly the entries that changed. */
+fr_status fr_check_manifest_save(const fr_check_manifest *m, const char *path, fr_error *err);
+
+/* The renderer fingerprint the manifest was made with ("" if none). */
+const char *fr_check_manifest_fingerprint(const fr_check_manifest *m);
+fr_status fr_check_manifest_set_fingerprint(fr_check_manifest *m, const char *fingerprint,
+                                            fr_error *err);
+
+size_t fr_check_manifest_count(const fr_check_manifest *m);
+/* Entry i in sorted order (0 <= i < count); valid until the manifest changes. */
+const fr_check_entry *fr_check_manifest_at(const fr_check_manifest *m, size_t i);
+/* NULL when absent. */
+const fr_check_entry *fr_check_manifest_find(const fr_check_manifest *m, const char *figure,
+                                             const char *vehicle);
+/* Insert or replace the entry for (e->figure, e->vehicle); the strings are copied. */
+fr_status fr_check_manifest_put(fr_check_manifest *m, const fr_check_entry *e, fr_error *err);
+
+/* ---------------------------------------------------------------- `flatride check` */
+
+typedef struct fr_check_options {
+    const char *manifest_path;     /* NULL = FR_CHECK_DEFAULT_MANIFEST */
+    const char *baseline_dir;      /* NULL = none. Baseline PNGs named <figure>--<vehicle>.png;
+                                      with update, the new images are written there */
+    const char *out_dir;           /* NULL = FR_CHECK_DEFAULT_OUT_DIR; gets index.html */
+    const char *const *vehicles;   /* n_vehicles built-in vehicle names; NULL/0 = all */
+    size_t n_vehicles;
+    bool update;                   /* rewrite the manifest from this run */
+    FILE *log;                     /* result lines (mismatches, fingerprint); NULL = stdout */
+} fr_check_options;
+
+#define FR_CHECK_DEFAULT_MANIFEST "tests/golden/figures.json"
+#define FR_CHECK_DEFAULT_OUT_DIR "out/check"
+
+/* Render every catalogue figure (FR_ITEM_FIGURE) for every vehicle it applies to, at its
+ * standard size, with one renderer; compare with the manifest; write out_dir/index.html.
+ * Writes one line per mismatch to opts->log ("FIGURE (VEHICLE): data changed" or
+ * "...: pixels changed, data unchanged"), preceded by a fingerprint line when the
+ * renderer differs from the manifest's.
+ * Returns the number of mismatches (0 = all match; with update, 0 unless writing failed),
+ * or -1 when the run itself failed (unreadable manifest, renderer unavailable, unwritable
+ * output); err then says why. */
+int fr_check_run(const fr_check_options *opts, fr_error *err);
+
+#endif
