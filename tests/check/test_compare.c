@@ -311,6 +311,31 @@ static void moved_line_fails(void **state)
     synth_free(&b);
 }
 
+static void small_moved_mark_fails_on_worst_window(void **state)
+{
+    (void)state;
+    /* A short grey tick moved by 3 px on a large white image: too small for the RMS and the
+     * mean SSIM thresholds, caught by the worst window. */
+    static const uint8_t grey[3] = {128, 128, 128};
+    synth_image a = synth_new(400, 300, 0, 255), b = synth_new(400, 300, 0, 255);
+    synth_rect(&a, 100, 150, 101, 155, grey);
+    synth_rect(&b, 103, 150, 104, 155, grey);
+    fr_check_image va = synth_view(&a), vb = synth_view(&b);
+    fr_check_comparison c;
+    fr_check_thresholds t = fr_check_thresholds_default();
+    assert_int_equal(fr_check_compare(&va, &vb, &t, &c, NULL), FR_OK);
+    print_message("moved tick: rms %.3f ssim %.5f min window %.4f at (%d,%d)\n", c.rms, c.ssim,
+                  c.min_window_ssim, c.min_window_x_px, c.min_window_y_px);
+    assert_true(c.rms <= t.max_rms);
+    assert_true(c.ssim >= t.min_ssim);
+    assert_true(c.min_window_ssim < t.min_window_ssim);
+    assert_false(c.passed);
+    assert_in_range(c.min_window_x_px, 95, 110);
+    assert_in_range(c.min_window_y_px, 145, 160);
+    synth_free(&a);
+    synth_free(&b);
+}
+
 static void removed_legend_block_fails(void **state)
 {
     (void)state;
@@ -426,6 +451,7 @@ int main(void)
         cmocka_unit_test(identical_passes_with_zero_difference),
         cmocka_unit_test(antialiasing_wobble_passes),
         cmocka_unit_test(moved_line_fails),
+        cmocka_unit_test(small_moved_mark_fails_on_worst_window),
         cmocka_unit_test(removed_legend_block_fails),
         cmocka_unit_test(thresholds_are_honoured),
         cmocka_unit_test(defaults_are_documented_values),
