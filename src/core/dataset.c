@@ -1,0 +1,468 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The data export of a figure or table (flatride/dataset.h): storage and accessors. The JSON
+ * and CSV writers are in dataset_write.c. */
+#include "dataset_private.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flatride/numfmt.h"
+
+static char *dup_or_empty(const char *s)
+{
+    const char *src = s ? s : "";
+    size_t n = strlen(src) + 1;
+    char *d = malloc(n);
+    if (d)
+        memcpy(d, src, n);
+    return d;
+}
+
+/* Grow an array of `elem` bytes to hold one more than *count; false when out of memory. */
+static bool grow(void **items, size_t *cap, size_t count, size_t elem)
+{
+    if (count < *cap)
+        return true;
+    size_t ncap = *cap ? *cap * 2 : 8;
+    void *p = realloc(*items, ncap * elem);
+    if (!p)
+        return false;
+    *items = p;
+    *cap = ncap;
+    return true;
+}
+
+static fr_status fail(fr_dataset *ds, fr_status st, const char *fmt, ...) FR_PRINTF(3, 4);
+static fr_status fail(fr_dataset *ds, fr_status st, const char *fmt, ...)
+{
+    char msg[FR_ERROR_MESSAGE_MAX];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (ds)
+        fr_error_set(&ds->error, st, "data '%s': %s", ds->figure, msg);
+    return st;
+}
+
+fr_dataset *fr_dataset_create(const char *figure_name, const char *vehicle_name)
+{
+    fr_dataset *ds = calloc(1, sizeof *ds);
+    if (!ds)
+        return NULL;
+    ds->figure = dup_or_empty(figure_name);
+    ds->vehicle = dup_or_empty(vehicle_name);
+    if (!ds->figure || !ds->vehicle) {
+        fr_dataset_destroy(ds);
+        return NULL;
+    }
+    fr_error_clear(&ds->error);
+    return ds;
+}
+
+static void free_table(fr_ds_table *t)
+{
+    free(t->name);
+    free(t->title);
+    for (size_t c = 0; c < t->n_columns; c++) {
+        if (t->headers)
+            free(t->headers[c]);
+        if (t->units)
+            free(t->units[c]);
+    }
+    free(t->headers);
+    free(t->units);
+    for (size_t i = 0; i < t->n_cells; i++)
+        free(t->cells[i].text);
+    free(t->cells);
+}
+
+void fr_dataset_destroy(fr_dataset *ds)
+{
+    if (!ds)
+        return;
+    for (size_t i = 0; i < ds->n_scalars; i++) {
+        free(ds->scalars[i].key);
+        free(ds->scalars[i].unit);
+        free(ds->scalars[i].description);
+    }
+    free(ds->scalars);
+    for (size_t i = 0; i < ds->n_notes; i++) {
+        free(ds->notes[i].key);
+        free(ds->notes[i].text);
+    }
+    free(ds->notes);
+    for (size_t i = 0; i < ds->n_series; i++) {
+        fr_ds_series *s = &ds->series[i];
+        free(s->label);
+        free(s->x_name);
+        free(s->x_unit);
+        free(s->y_name);
+        free(s->y_unit);
+        free(s->x);
+        free(s->y);
+    }
+    free(ds->series);
+    for (size_t i = 0; i < ds->n_tables; i++)
+        free_table(&ds->tables[i]);
+    free(ds->tables);
+    free(ds->figure);
+    free(ds->vehicle);
+    free(ds);
+}
+
+const char *fr_dataset_figure(const fr_dataset *ds)
+{
+    return ds->figure;
+}
+
+const char *fr_dataset_vehicle(const fr_dataset *ds)
+{
+    return ds->vehicle;
+}
+
+const fr_error *fr_dataset_error(const fr_dataset *ds)
+{
+    return &ds->error;
+}
+
+/* snake_case: a letter, then [a-z0-9_]. */
+static bool valid_key(const char *key)
+{
+    if (!key || !(key[0] >= 'a' && key[0] <= 'z'))
+        return false;
+    for (const char *p = key; *p; p++)
+        if (!((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '_'))
+            return false;
+    return strlen(key) <= 128;
+}
+
+static bool key_used(const fr_dataset *ds, const char *key)
+{
+    for (size_t i = 0; i < ds->n_scalars; i++)
+        if (strcmp(ds->scalars[i].key, key) == 0)
+            return true;
+    for (size_t i = 0; i < ds->n_notes; i++)
+        if (strcmp(ds->notes[i].key, key) == 0)
+            return true;
+    return false;
+}
+
+static fr_status check_key(fr_dataset *ds, const char *key)
+{
+    if (!valid_key(key))
+        return fail(ds, FR_ERR_USAGE, "key '%s' is not snake_case", key ? key : "(null)");
+    if (key_used(ds, key))
+        return fail(ds, FR_ERR_USAGE, "key '%s' added twice", key);
+    return FR_OK;
+}
+
+fr_status fr_dataset_add_scalar(fr_dataset *ds, const char *key, double value, const char *unit,
+                                const char *description)
+{
+    if (!ds)
+        return FR_ERR_USAGE;
+    fr_status st = check_key(ds, key);
+    if (st != FR_OK)
+        return st;
+    if (!grow((void **)&ds->scalars, &ds->cap_scalars, ds->n_scalars, sizeof *ds->scalars))
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    fr_ds_scalar *s = &ds->scalars[ds->n_scalars];
+    s->key = dup_or_empty(key);
+    s->unit = dup_or_empty(unit);
+    s->description = dup_or_empty(description);
+    s->value = value;
+    if (!s->key || !s->unit || !s->description) {
+        free(s->key);
+        free(s->unit);
+        free(s->description);
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    }
+    ds->n_scalars++;
+    return FR_OK;
+}
+
+fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text)
+{
+    if (!ds)
+        return FR_ERR_USAGE;
+    fr_status st = check_key(ds, key);
+    if (st != FR_OK)
+        return st;
+    if (!grow((void **)&ds->notes, &ds->cap_notes, ds->n_notes, sizeof *ds->notes))
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    fr_ds_note *n = &ds->notes[ds->n_notes];
+    n->key = dup_or_empty(key);
+    n->text = dup_or_empty(text);
+    if (!n->key || !n->text) {
+        free(n->key);
+        free(n->text);
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    }
+    ds->n_notes++;
+    return FR_OK;
+}
+
+static double *dup_values(const double *v, size_t n)
+{
+    double *d = malloc((n ? n : 1) * sizeof *d);
+    if (d && n)
+        memcpy(d, v, n * sizeof *d);
+    return d;
+}
+
+fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const char *x_name,
+                                const char *x_unit, const double *x, const char *y_name,
+                                const char *y_unit, const double *y, size_t n)
+{
+    if (!ds)
+        return FR_ERR_USAGE;
+    if (n > 0 && (!x || !y))
+        return fail(ds, FR_ERR_USAGE, "series '%s' has no values", label ? label : "");
+    if (!grow((void **)&ds->series, &ds->cap_series, ds->n_series, sizeof *ds->series))
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    fr_ds_series *s = &ds->series[ds->n_series];
+    memset(s, 0, sizeof *s);
+    s->label = dup_or_empty(label);
+    s->x_name = dup_or_empty(x_name);
+    s->x_unit = dup_or_empty(x_unit);
+    s->y_name = dup_or_empty(y_name);
+    s->y_unit = dup_or_empty(y_unit);
+    s->x = dup_values(x, n);
+    s->y = dup_values(y, n);
+    s->n = n;
+    if (!s->label || !s->x_name || !s->x_unit || !s->y_name || !s->y_unit || !s->x || !s->y) {
+        free(s->label);
+        free(s->x_name);
+        free(s->x_unit);
+        free(s->y_name);
+        free(s->y_unit);
+        free(s->x);
+        free(s->y);
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    }
+    ds->n_series++;
+    return FR_OK;
+}
+
+fr_status fr_dataset_add_table(fr_dataset *ds, const char *name, const char *title,
+                               size_t n_columns, const char *const *headers,
+                               const char *const *units, size_t *table_index)
+{
+    if (!ds)
+        return FR_ERR_USAGE;
+    if (!valid_key(name))
+        return fail(ds, FR_ERR_USAGE, "table name '%s' is not snake_case", name ? name : "");
+    if (fr_dataset_table_find(ds, name) != (size_t)-1)
+        return fail(ds, FR_ERR_USAGE, "table '%s' added twice", name);
+    if (n_columns == 0 || !headers)
+        return fail(ds, FR_ERR_USAGE, "table '%s' has no columns", name);
+    if (!grow((void **)&ds->tables, &ds->cap_tables, ds->n_tables, sizeof *ds->tables))
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    fr_ds_table *t = &ds->tables[ds->n_tables];
+    memset(t, 0, sizeof *t);
+    t->name = dup_or_empty(name);
+    t->title = dup_or_empty(title);
+    t->headers = calloc(n_columns, sizeof *t->headers);
+    t->units = calloc(n_columns, sizeof *t->units);
+    bool ok = t->name && t->title && t->headers && t->units;
+    if (ok) {
+        t->n_columns = n_columns;
+        for (size_t c = 0; c < n_columns; c++) {
+            t->headers[c] = dup_or_empty(headers[c]);
+            t->units[c] = dup_or_empty(units ? units[c] : "");
+            ok = ok && t->headers[c] && t->units[c];
+        }
+    }
+    if (!ok) {
+        free_table(t);
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    }
+    if (table_index)
+        *table_index = ds->n_tables;
+    ds->n_tables++;
+    return FR_OK;
+}
+
+static fr_status add_cell(fr_dataset *ds, size_t ti, fr_cell_kind kind, double value,
+                          const char *text)
+{
+    if (!ds)
+        return FR_ERR_USAGE;
+    if (ti >= ds->n_tables)
+        return fail(ds, FR_ERR_USAGE, "no table %zu", ti);
+    fr_ds_table *t = &ds->tables[ti];
+    if (!grow((void **)&t->cells, &t->cap_cells, t->n_cells, sizeof *t->cells))
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    fr_ds_cell *c = &t->cells[t->n_cells];
+    c->kind = kind;
+    c->value = value;
+    c->text = dup_or_empty(text);
+    if (!c->text)
+        return fail(ds, FR_ERR_NOMEM, "out of memory");
+    t->n_cells++;
+    return FR_OK;
+}
+
+fr_status fr_dataset_table_number(fr_dataset *ds, size_t table_index, double value, int decimals)
+{
+    char buf[64];
+    fr_fmt_fixed(value, decimals < 0 ? 0 : decimals > 15 ? 15 : decimals, buf, sizeof buf);
+    return add_cell(ds, table_index, FR_CELL_NUMBER, value, buf);
+}
+
+fr_status fr_dataset_table_number_sig(fr_dataset *ds, size_t table_index, double value, int sig)
+{
+    char buf[64];
+    fr_fmt_sig(value, sig < 1 ? 1 : sig > 17 ? 17 : sig, buf, sizeof buf);
+    return add_cell(ds, table_index, FR_CELL_NUMBER, value, buf);
+}
+
+fr_status fr_dataset_table_text(fr_dataset *ds, size_t table_index, const char *text)
+{
+    return add_cell(ds, table_index, FR_CELL_TEXT, NAN, text);
+}
+
+/* ---- accessors ---- */
+
+size_t fr_dataset_scalar_count(const fr_dataset *ds)
+{
+    return ds->n_scalars;
+}
+
+fr_scalar_view fr_dataset_scalar_at(const fr_dataset *ds, size_t i)
+{
+    fr_scalar_view v = {"", "", "", NAN};
+    if (i < ds->n_scalars) {
+        v.key = ds->scalars[i].key;
+        v.unit = ds->scalars[i].unit;
+        v.description = ds->scalars[i].description;
+        v.value = ds->scalars[i].value;
+    }
+    return v;
+}
+
+bool fr_dataset_scalar_find(const fr_dataset *ds, const char *key, double *value)
+{
+    for (size_t i = 0; i < ds->n_scalars; i++)
+        if (strcmp(ds->scalars[i].key, key) == 0) {
+            if (value)
+                *value = ds->scalars[i].value;
+            return true;
+        }
+    return false;
+}
+
+size_t fr_dataset_note_count(const fr_dataset *ds)
+{
+    return ds->n_notes;
+}
+
+void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const char **text)
+{
+    bool ok = i < ds->n_notes;
+    if (key)
+        *key = ok ? ds->notes[i].key : "";
+    if (text)
+        *text = ok ? ds->notes[i].text : "";
+}
+
+const char *fr_dataset_note_find(const fr_dataset *ds, const char *key)
+{
+    for (size_t i = 0; i < ds->n_notes; i++)
+        if (strcmp(ds->notes[i].key, key) == 0)
+            return ds->notes[i].text;
+    return NULL;
+}
+
+size_t fr_dataset_series_count(const fr_dataset *ds)
+{
+    return ds->n_series;
+}
+
+fr_series_view fr_dataset_series_at(const fr_dataset *ds, size_t i)
+{
+    fr_series_view v = {"", "", "", "", "", NULL, NULL, 0};
+    if (i < ds->n_series) {
+        const fr_ds_series *s = &ds->series[i];
+        v.label = s->label;
+        v.x_name = s->x_name;
+        v.x_unit = s->x_unit;
+        v.y_name = s->y_name;
+        v.y_unit = s->y_unit;
+        v.x = s->x;
+        v.y = s->y;
+        v.n = s->n;
+    }
+    return v;
+}
+
+size_t fr_dataset_table_count(const fr_dataset *ds)
+{
+    return ds->n_tables;
+}
+
+size_t fr_dataset_table_find(const fr_dataset *ds, const char *name)
+{
+    for (size_t i = 0; i < ds->n_tables; i++)
+        if (strcmp(ds->tables[i].name, name) == 0)
+            return i;
+    return (size_t)-1;
+}
+
+const char *fr_dataset_table_name(const fr_dataset *ds, size_t t)
+{
+    return t < ds->n_tables ? ds->tables[t].name : "";
+}
+
+const char *fr_dataset_table_title(const fr_dataset *ds, size_t t)
+{
+    return t < ds->n_tables ? ds->tables[t].title : "";
+}
+
+size_t fr_dataset_table_columns(const fr_dataset *ds, size_t t)
+{
+    return t < ds->n_tables ? ds->tables[t].n_columns : 0;
+}
+
+const char *fr_dataset_table_header(const fr_dataset *ds, size_t t, size_t col)
+{
+    if (t >= ds->n_tables || col >= ds->tables[t].n_columns)
+        return "";
+    return ds->tables[t].headers[col];
+}
+
+const char *fr_dataset_table_unit(const fr_dataset *ds, size_t t, size_t col)
+{
+    if (t >= ds->n_tables || col >= ds->tables[t].n_columns)
+        return "";
+    return ds->tables[t].units[col];
+}
+
+size_t fr_dataset_table_rows(const fr_dataset *ds, size_t t)
+{
+    if (t >= ds->n_tables)
+        return 0;
+    const fr_ds_table *tb = &ds->tables[t];
+    return (tb->n_cells + tb->n_columns - 1) / tb->n_columns;
+}
+
+fr_cell_view fr_dataset_table_cell(const fr_dataset *ds, size_t t, size_t row, size_t col)
+{
+    fr_cell_view v = {FR_CELL_EMPTY, NAN, ""};
+    if (t >= ds->n_tables)
+        return v;
+    const fr_ds_table *tb = &ds->tables[t];
+    if (col >= tb->n_columns)
+        return v;
+    size_t i = row * tb->n_columns + col;
+    if (i >= tb->n_cells)
+        return v;
+    v.kind = tb->cells[i].kind;
+    v.value = tb->cells[i].value;
+    v.text = tb->cells[i].text;
+    return v;
+}
