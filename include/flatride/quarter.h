@@ -1,0 +1,104 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/quarter.h - quarter-car natural frequencies, damping, road shock, design guidelines.
+ *
+ * Everything is SI and computed from an fr_quarter_car (flatride/model_params.h). The course's
+ * successive approximations (simple, intermediate, "exact" x-factor iteration; slides 9-16) are
+ * given side by side with the true 2-DOF eigenfrequencies, so a report can show that they agree.
+ *
+ *   fr_quarter_freqs f;
+ *   if (fr_quarter_frequencies(&car, &f, &err) != FR_OK) ...;
+ *   printf("%g Hz\n", f.sprung_exact_hz);
+ */
+#ifndef FLATRIDE_QUARTER_H
+#define FLATRIDE_QUARTER_H
+
+#include <stddef.h>
+
+#include "flatride/model_params.h"
+#include "flatride/status.h"
+
+#define FR_G_STANDARD_M_PER_S2 9.80665   /* standard gravity, W = m g */
+
+/* FR_OK when every field of q is finite and in range (masses and rates > 0, damping >= 0);
+ * otherwise FR_ERR_INPUT naming the first bad field. Every fallible call below checks it. */
+fr_status fr_quarter_validate(const fr_quarter_car *q, fr_error *err);
+
+typedef struct fr_quarter_freqs {
+    /* sprung mass ("bounce") */
+    double sprung_simple_hz;        /* sqrt(ks/ms)/2pi: tire rigid */
+    double sprung_intermediate_hz;  /* ks and kt in series: sqrt(kcs/ms)/2pi */
+    double sprung_exact_hz;         /* course x-factor: sqrt(kt x/mus)/2pi */
+    double sprung_eigen_hz;         /* lower root of the 2-DOF characteristic quartic */
+    double x_factor;                /* converged x of x <- (mus/ms) ks(1-x)/(ks+kt(1-x)) */
+    int x_iterations;               /* iterations the x-factor took to 1e-14 */
+    /* unsprung mass ("wheel hop") */
+    double hop_tire_hz;             /* sqrt(kt/mus)/2pi: body fixed, suspension ignored */
+    double hop_parallel_hz;         /* sqrt((ks+kt)/mus)/2pi: body fixed */
+    double hop_eigen_hz;            /* upper root of the 2-DOF quartic (exact) */
+    /* static */
+    double ride_rate_n_per_m;       /* ks kt/(ks+kt) */
+    double static_deflection_m;     /* ms g/ks: the suspension's static deflection */
+    double static_deflection_total_m; /* ms g/RR: spring and tire together */
+} fr_quarter_freqs;
+
+fr_status fr_quarter_frequencies(const fr_quarter_car *q, fr_quarter_freqs *out, fr_error *err);
+
+/* The course x-factor iteration alone (slides 15-16), from x = 0, to |dx| < 1e-14. Returns the
+ * converged x (in (0, 1)) and stores the iteration count in *iterations (may be NULL). */
+double fr_quarter_x_factor(const fr_quarter_car *q, int *iterations);
+
+/* Both 2-DOF undamped eigenfrequencies: roots in w^2 of
+ * ms mus w^4 - (ms (ks+kt) + mus ks) w^2 + ks kt = 0 (ct, cs ignored). */
+void fr_quarter_eigen_hz(const fr_quarter_car *q, double *low_hz, double *high_hz);
+
+/* ---- damping (slides 17-22) ---- */
+double fr_critical_damping(double rate_n_per_m, double mass_kg);        /* 2 sqrt(k m) */
+double fr_damping_ratio(double c_n_s_per_m, double rate_n_per_m, double mass_kg);
+double fr_damping_coefficient(double zeta, double rate_n_per_m, double mass_kg);
+double fr_damped_frequency_hz(double undamped_hz, double zeta);          /* fn sqrt(1-zeta^2); 0 if zeta >= 1 */
+/* Slide 22: the sprung mass sees the suspension and tire dampers in series, the unsprung mass
+ * in parallel. ct = 0 means "tire damping neglected" (model_params.h), so the series
+ * combination then is cs itself rather than 0. */
+double fr_damper_series(double cs_n_s_per_m, double ct_n_s_per_m);
+double fr_damper_parallel(double cs_n_s_per_m, double ct_n_s_per_m);
+/* The suspension damping ratio of the corner: cs / (2 sqrt(ks ms)). */
+double fr_quarter_damping_ratio(const fr_quarter_car *q);
+/* Copy of q with cs set for damping ratio zeta on ks, ms. */
+fr_quarter_car fr_quarter_with_damping_ratio(const fr_quarter_car *q, double zeta);
+
+/* ---- road shock: a step of height h (slides 23-25) ---- */
+typedef struct fr_step_shock {
+    double course_accel_m_per_s2;   /* 1-DOF: amax = (2 pi fs)^2 h = ks h/ms */
+    double peak_accel_m_per_s2;     /* 2-DOF linear model: max |zs''| after the step */
+    double peak_time_s;             /* when it occurs */
+    double peak_sprung_disp_m;      /* max zs (overshoot above h included) */
+    double peak_tire_force_n;       /* max |kt (zr - zu) + ct (zr' - zu')| dynamic tire load */
+} fr_step_shock;
+
+/* The 2-DOF response is exact: x(t) = x_ss + e^{A t} (x0 - x_ss) with GSL's matrix
+ * exponential; the peak is found on a grid of 1/400 wheel-hop period over duration_s and then
+ * refined with Brent minimisation. A tire damper passes the step as an impulse on the wheel.
+ * duration_s <= 0 picks 4 sprung periods. */
+fr_status fr_quarter_step_shock(const fr_quarter_car *q, double step_m, double duration_s,
+                                fr_step_shock *out, fr_error *err);
+
+/* Sprung acceleration [m/s^2] at the given times after a road step of step_m (same model). */
+fr_status fr_quarter_step_accel(const fr_quarter_car *q, double step_m, const double *t_s,
+                                size_t n, double *accel_out, fr_error *err);
+
+/* ---- design guidelines (course): pass/fail with the numbers ---- */
+typedef struct fr_guideline {
+    const char *name;        /* "sprung frequency", ... */
+    const char *unit;        /* SI unit of value/low/high: "Hz" or "m" */
+    double value, low, high; /* pass = low <= value <= high */
+    int pass;
+} fr_guideline;
+
+enum { FR_QUARTER_GUIDELINE_COUNT = 3 };
+/* out[0]: sprung frequency (2-DOF) in 1.0-1.5 Hz; out[1]: wheel hop (2-DOF) "about 10 Hz",
+ * accepted 8-15 Hz; out[2]: suspension static deflection ms g/ks in 5-6 in. */
+fr_status fr_quarter_guidelines(const fr_quarter_car *q, fr_guideline out[FR_QUARTER_GUIDELINE_COUNT],
+                                fr_error *err);
+
+#endif

@@ -1,0 +1,78 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/road.h - road roughness: spatial PSDs, the temporal input at a speed, random profiles.
+ *
+ * Spatial PSDs are one-sided, per cycle: Gz(n) [m^2/(cycle/m) = m^3] at wavenumber n
+ * [cycle/m]. Two models:
+ *  - Gillespie (seed 001): Gz(n) = G0 [1 + (n0/n)^2] / (2 pi n)^2. G0 is the slope PSD level
+ *    [m/cycle]; the course's 1.25e-5 (rough) and 1.25e-6 (smooth) are ft/cycle (x 0.3048 for
+ *    SI), n0 = 0.05 cycle/ft.
+ *  - ISO 8608 classes A..H: Gd(n) = Gd(n0) (n/n0)^-w, n0 = 0.1 cycle/m, w = 2,
+ *    Gd(n0) = 16e-6 x 4^k m^3 (A = 16, B = 64, C = 256, ...); in angular wavenumber
+ *    Phi(Omega0 = 1 rad/m) = 1e-6 x 4^k m^3 (A = 1, B = 4, C = 16, ... H = 16384).
+ */
+#ifndef FLATRIDE_ROAD_H
+#define FLATRIDE_ROAD_H
+
+#include <stddef.h>
+
+#include "flatride/status.h"
+
+#define FR_FT_M 0.3048
+#define FR_GILLESPIE_G0_ROUGH_FT   1.25e-5   /* ft/cycle */
+#define FR_GILLESPIE_G0_SMOOTH_FT  1.25e-6   /* ft/cycle */
+#define FR_GILLESPIE_NU0_PER_FT    0.05      /* cycle/ft */
+
+typedef enum fr_road_model { FR_ROAD_GILLESPIE, FR_ROAD_ISO8608 } fr_road_model;
+
+typedef struct fr_road_psd {
+    fr_road_model model;
+    double g0_m_per_cycle;      /* Gillespie: G0 in SI */
+    double nu0_cycles_per_m;    /* Gillespie: n0 in SI (0 = pure slope spectrum) */
+    double gd_n0_m3;            /* ISO: Gd(0.1 cycle/m) */
+    double waviness;            /* ISO: w (2 in the standard) */
+} fr_road_psd;
+
+/* Gillespie model from course (ft) values: fr_road_gillespie_ft(1.25e-5, 0.05). */
+fr_road_psd fr_road_gillespie_ft(double g0_ft_per_cycle, double nu0_cycles_per_ft);
+
+/* ---- ISO 8608 ---- */
+enum { FR_ISO8608_CLASS_COUNT = 8 };
+/* class_index 0..7 = 'A'..'H'. */
+fr_road_psd fr_road_iso8608(int class_index);
+double fr_iso8608_gd_n0_m3(int class_index);        /* 16e-6 x 4^k */
+double fr_iso8608_phi_omega0_m3(int class_index);   /* 1e-6 x 4^k */
+/* Class letter ('A'..'H') whose geometric band [Gd/2, 2 Gd) holds gd_n0_m3; '?' if outside. */
+char fr_iso8608_classify(double gd_n0_m3);
+
+/* Spatial elevation PSD Gz(n) [m^3], n > 0 cycle/m. */
+double fr_road_psd_spatial(const fr_road_psd *r, double n_cycles_per_m);
+
+/* At speed V, temporal frequency f = V n:
+ *   elevation Gz_t(f) = Gz(f/V)/V [m^2/Hz], acceleration Ga(f) = (2 pi f)^4 Gz(f/V)/V
+ *   [(m/s^2)^2/Hz] (Gillespie: = 4 pi^2 V G0 (f^2 + n0^2 V^2)). */
+double fr_road_psd_temporal(const fr_road_psd *r, double speed_m_per_s, double freq_hz);
+double fr_road_accel_psd(const fr_road_psd *r, double speed_m_per_s, double freq_hz);
+
+/* ---- random profiles ---- */
+typedef struct fr_profile_spec {
+    fr_road_psd psd;
+    double spacing_m;          /* dx > 0 */
+    unsigned long seed;        /* gsl_rng_mt19937 seed: same seed, same profile */
+    double n_min_cycles_per_m; /* content only in [n_min, n_max]; 0 = from 1/length */
+    double n_max_cycles_per_m; /* 0 = up to Nyquist */
+} fr_profile_spec;
+
+/* n (a power of two, >= 16) elevations z[j] at x = j dx, zero mean: the sum of cosines at the
+ * wavenumbers k/(n dx), amplitude sqrt(2 Gz dn) each, phases uniform from the seeded
+ * generator, summed with GSL's radix-2 inverse FFT (seed 004 s.3.4's method). The profile is
+ * periodic over n dx. */
+fr_status fr_road_profile(const fr_profile_spec *spec, size_t n, double *z_out, fr_error *err);
+
+/* Welch estimate of a one-sided PSD of x[0..n) sampled at fs: segments of seg_len (power of
+ * two) with 50% overlap, Hann window. Fills psd[0..seg_len/2] at freq k fs/seg_len
+ * [unit^2/(unit of fs)]. Needs n >= seg_len. */
+fr_status fr_psd_welch(const double *x, size_t n, double fs, size_t seg_len, double *psd_out,
+                       fr_error *err);
+
+#endif
