@@ -1,0 +1,42 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/pipeline.h - one catalogue item, from vehicle to pixels and data.
+ *
+ * build (figures.h) -> chart -> layout (chart.h, fonts of the renderer) -> display list ->
+ * renderer (render.h) -> RGB image. The CLI, the report and the checksum tool all produce
+ * figures through this one function, with one renderer per process.
+ */
+#ifndef FLATRIDE_PIPELINE_H
+#define FLATRIDE_PIPELINE_H
+
+#include "flatride/figures.h"
+#include "flatride/image.h"
+#include "flatride/render.h"
+#include "flatride/status.h"
+
+typedef struct fr_dataset fr_dataset;
+
+typedef struct fr_item_request {
+    const fr_figure_def *def;     /* the catalogue entry */
+    const fr_vehicle *vehicle;    /* the vehicle (never NULL) */
+    int width_px, height_px;      /* 0 = the entry's standard size */
+    double scale;                 /* 0 = 1 */
+} fr_item_request;
+
+/* Milliseconds per stage of the last fr_item_produce (monotonic clock). */
+typedef struct fr_item_timing {
+    double compute_ms;  /* the entry's build: models and chart description */
+    double layout_ms;   /* fr_chart_emit */
+    double render_ms;   /* fr_renderer_draw (GL, readback) */
+} fr_item_timing;
+
+/* Produce one item: *data_out always (caller destroys); for figures, the picture in image
+ * (caller-owned, resized as needed; may be NULL only for tables) and the chart's warnings
+ * are passed to warn (may be NULL) one line each. Checks that the entry applies to the
+ * vehicle first. timing may be NULL. r may be NULL for tables. */
+fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *image,
+                          fr_dataset **data_out,
+                          void (*warn)(void *ctx, const char *line), void *warn_ctx,
+                          fr_item_timing *timing, fr_error *err);
+
+#endif

@@ -1,0 +1,157 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "args.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int find_long(const fr_args *a, const char *name, size_t len)
+{
+    for (size_t i = 0; i < a->n_options; i++)
+        if (strlen(a->options[i].long_name) == len &&
+            strncmp(a->options[i].long_name, name, len) == 0)
+            return (int)i;
+    return -1;
+}
+
+static int find_short(const fr_args *a, char c)
+{
+    for (size_t i = 0; i < a->n_options; i++)
+        if (a->options[i].short_name == c)
+            return (int)i;
+    return -1;
+}
+
+static fr_status store(fr_args *a, int idx, const char *value, fr_error *err)
+{
+    const fr_option *o = &a->options[idx];
+    if (a->count[idx] > 0 && !o->repeatable && o->takes_value) {
+        /* Later values win, as in most tools; keep one slot. */
+        a->values[idx][0] = value;
+        return FR_OK;
+    }
+    if (a->count[idx] >= FR_ARGS_MAX_REPEAT)
+        return fr_error_set(err, FR_ERR_USAGE, "--%s given more than %d times", o->long_name,
+                            FR_ARGS_MAX_REPEAT);
+    a->values[idx][a->count[idx]++] = value;
+    return FR_OK;
+}
+
+fr_status fr_args_parse(fr_args *a, const fr_option *options, size_t n_options, int argc,
+                        char **argv, fr_error *err)
+{
+    memset(a, 0, sizeof *a);
+    a->options = options;
+    a->n_options = n_options < 32 ? n_options : 32;
+    bool options_done = false;
+    for (int i = 0; i < argc; i++) {
+        const char *w = argv[i];
+        if (!options_done && strcmp(w, "--") == 0) {
+            options_done = true;
+            continue;
+        }
+        if (options_done || w[0] != '-' || w[1] == '\0' ||
+            (w[1] >= '0' && w[1] <= '9')) {
+            if (a->n_positional >= FR_ARGS_MAX_POSITIONAL)
+                return fr_error_set(err, FR_ERR_USAGE, "too many arguments");
+            a->positional[a->n_positional++] = w;
+            continue;
+        }
+        int idx;
+        const char *inline_value = NULL;
+        if (w[1] == '-') {
+            const char *name = w + 2;
+            const char *eq = strchr(name, '=');
+            size_t len = eq ? (size_t)(eq - name) : strlen(name);
+            idx = find_long(a, name, len);
+            if (idx < 0)
+                return fr_error_set(err, FR_ERR_USAGE, "unknown option '%.*s' (see --help)",
+                                    (int)(len + 2), w);
+            if (eq)
+                inline_value = eq + 1;
+        } else {
+            if (w[2] != '\0')
+                return fr_error_set(err, FR_ERR_USAGE, "unknown option '%s' (see --help)", w);
+            idx = find_short(a, w[1]);
+            if (idx < 0)
+                return fr_error_set(err, FR_ERR_USAGE, "unknown option '%s' (see --help)", w);
+        }
+        const fr_option *o = &options[idx];
+        if (!o->takes_value) {
+            if (inline_value)
+                return fr_error_set(err, FR_ERR_USAGE, "--%s takes no value", o->long_name);
+            if (store(a, idx, "", err) != FR_OK)
+                return err->status;
+            continue;
+        }
+        const char *value = inline_value;
+        if (!value) {
+            if (i + 1 >= argc)
+                return fr_error_set(err, FR_ERR_USAGE, "--%s needs a value", o->long_name);
+            value = argv[++i];
+        }
+        if (store(a, idx, value, err) != FR_OK)
+            return err->status;
+    }
+    return FR_OK;
+}
+
+static int index_of(const fr_args *a, const char *name)
+{
+    return find_long(a, name, strlen(name));
+}
+
+bool fr_args_has(const fr_args *a, const char *name)
+{
+    int i = index_of(a, name);
+    return i >= 0 && a->count[i] > 0;
+}
+
+const char *fr_args_value(const fr_args *a, const char *name)
+{
+    int i = index_of(a, name);
+    if (i < 0 || a->count[i] == 0)
+        return NULL;
+    return a->options[i].repeatable ? a->values[i][a->count[i] - 1] : a->values[i][0];
+}
+
+int fr_args_values(const fr_args *a, const char *name, const char *const **values)
+{
+    int i = index_of(a, name);
+    if (i < 0) {
+        *values = NULL;
+        return 0;
+    }
+    *values = a->values[i];
+    return a->count[i];
+}
+
+fr_status fr_args_int(const char *option, const char *text, long min, long max, long *out,
+                      fr_error *err)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(text, &end, 10);
+    if (end == text || *end != '\0' || errno == ERANGE)
+        return fr_error_set(err, FR_ERR_USAGE, "--%s: '%s' is not a whole number", option, text);
+    if (v < min || v > max)
+        return fr_error_set(err, FR_ERR_USAGE, "--%s: %ld is outside %ld..%ld", option, v, min,
+                            max);
+    *out = v;
+    return FR_OK;
+}
+
+fr_status fr_args_double(const char *option, const char *text, double min, double max,
+                         double *out, fr_error *err)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(text, &end);
+    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
+        return fr_error_set(err, FR_ERR_USAGE, "--%s: '%s' is not a number", option, text);
+    if (v < min || v > max)
+        return fr_error_set(err, FR_ERR_USAGE, "--%s: %g is outside %g..%g", option, v, min, max);
+    *out = v;
+    return FR_OK;
+}

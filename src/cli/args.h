@@ -1,0 +1,53 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * args.h - the command line as options (in any order) and positional words.
+ *
+ * Each subcommand declares its options in a table; fr_args_parse accepts "--name value",
+ * "--name=value", "-x value", flags without values, "--" to end options, and reports an
+ * unknown or incomplete option as a usage error (exit 2).
+ */
+#ifndef FLATRIDE_CLI_ARGS_H
+#define FLATRIDE_CLI_ARGS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "flatride/status.h"
+
+enum { FR_ARGS_MAX_POSITIONAL = 16, FR_ARGS_MAX_REPEAT = 64 };
+
+typedef struct fr_option {
+    const char *long_name;  /* "width" for --width */
+    char short_name;        /* 'o' for -o, or 0 */
+    bool takes_value;
+    bool repeatable;        /* --set may be given many times */
+    const char *help;       /* one line; "PX" style metavariable first if it takes a value */
+} fr_option;
+
+typedef struct fr_args {
+    const fr_option *options;
+    size_t n_options;
+    /* per option: how often given and the values (repeatable options keep all) */
+    int count[32];
+    const char *values[32][FR_ARGS_MAX_REPEAT];
+    const char *positional[FR_ARGS_MAX_POSITIONAL];
+    int n_positional;
+} fr_args;
+
+/* Parse argv[0..argc) (the words after the subcommand). */
+fr_status fr_args_parse(fr_args *args, const fr_option *options, size_t n_options, int argc,
+                        char **argv, fr_error *err);
+
+bool fr_args_has(const fr_args *args, const char *long_name);
+/* Last value of an option, or NULL. */
+const char *fr_args_value(const fr_args *args, const char *long_name);
+/* All values of a repeatable option. */
+int fr_args_values(const fr_args *args, const char *long_name, const char *const **values);
+
+/* Strict number parsing for option values: the whole word, finite, within [min, max]. */
+fr_status fr_args_int(const char *option, const char *text, long min, long max, long *out,
+                      fr_error *err);
+fr_status fr_args_double(const char *option, const char *text, double min, double max,
+                         double *out, fr_error *err);
+
+#endif

@@ -1,0 +1,79 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "flatride/pipeline.h"
+
+#include <time.h>
+
+#include "flatride/chart.h"
+#include "flatride/dataset.h"
+#include "flatride/vehicle.h"
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
+fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *image,
+                          fr_dataset **data_out,
+                          void (*warn)(void *ctx, const char *line), void *warn_ctx,
+                          fr_item_timing *timing, fr_error *err)
+{
+    const fr_figure_def *def = req->def;
+    *data_out = NULL;
+    fr_item_timing t = {0};
+    if (def->applies && def->applies(req->vehicle, err) != FR_OK) {
+        fr_error_prefix(err, "%s: not available for vehicle '%s'", def->name,
+                        fr_vehicle_name(req->vehicle));
+        return err->status;
+    }
+    bool is_figure = def->kind == FR_ITEM_FIGURE;
+    if (is_figure && (!r || !image))
+        return fr_error_set(err, FR_ERR_USAGE, "%s: a figure needs a renderer and an image",
+                            def->name);
+    fr_dataset *data = fr_dataset_create(def->name, fr_vehicle_name(req->vehicle));
+    if (!data)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+
+    fr_figure_request freq = {
+        .vehicle = req->vehicle,
+        .width_px = req->width_px > 0 ? req->width_px : def->width_px,
+        .height_px = req->height_px > 0 ? req->height_px : def->height_px,
+        .scale = req->scale > 0 ? req->scale : 1.0,
+    };
+    fr_chart *chart = NULL;
+    fr_drawlist *dl = NULL;
+    double t0 = now_ms();
+    fr_status st = def->build(&freq, &chart, data, err);
+    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
+        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
+                          fr_dataset_error(data)->message);
+    double t1 = now_ms();
+    t.compute_ms = t1 - t0;
+    if (st == FR_OK && is_figure) {
+        if (!chart) {
+            st = fr_error_set(err, FR_ERR_NUMERIC, "%s: produced no chart", def->name);
+        } else {
+            if (warn)
+                for (size_t i = 0; i < fr_chart_warning_count(chart); i++)
+                    warn(warn_ctx, fr_chart_warning_at(chart, i));
+            st = fr_chart_emit(chart, fr_renderer_fontset(r), &dl, err);
+            double t2 = now_ms();
+            t.layout_ms = t2 - t1;
+            if (st == FR_OK)
+                st = fr_renderer_draw(r, dl, image, err);
+            t.render_ms = now_ms() - t2;
+        }
+    }
+    fr_drawlist_destroy(dl);
+    fr_chart_destroy(chart);
+    if (st != FR_OK) {
+        fr_error_prefix(err, "%s", def->name);
+        fr_dataset_destroy(data);
+        return st;
+    }
+    if (timing)
+        *timing = t;
+    *data_out = data;
+    return FR_OK;
+}
