@@ -24,4 +24,48 @@ fr_status fr_check_ssim_at(const fr_check_image *a, const fr_check_image *b, dou
 
 fr_status fr_check_manifest_format(const fr_check_manifest *m, fr_strbuf *sb);
 
+/* ---- the run's per-figure results, shared by run.c and html.c ---- */
+
+typedef enum fr_check_verdict {
+    FR_VERDICT_MATCH,      /* hashes (or tolerance) agree */
+    FR_VERDICT_MISMATCH,   /* data or pixels changed */
+    FR_VERDICT_FAILED,     /* the figure could not be built or rendered */
+    FR_VERDICT_UNCHECKED,  /* data matches; pixels not comparable (other renderer, no baseline) */
+    FR_VERDICT_UPDATED     /* --update: recorded */
+} fr_check_verdict;
+
+enum { FR_CHECK_NAME_MAX = 128, FR_CHECK_FILE_MAX = 300 };
+
+typedef struct fr_check_result {
+    char figure[FR_CHECK_NAME_MAX];
+    char vehicle[FR_CHECK_NAME_MAX];
+    fr_check_verdict verdict;
+    char message[FR_ERROR_MESSAGE_MAX]; /* one line: what changed or why it failed */
+    bool data_changed, pixels_changed;
+    int width_px, height_px;
+    bool has_comparison;                /* cmp holds tolerance numbers */
+    fr_check_comparison cmp;
+    fr_check_thresholds limits;         /* the limits cmp was judged by */
+    char new_png[FR_CHECK_FILE_MAX];    /* file names inside out_dir, "" when absent */
+    char base_png[FR_CHECK_FILE_MAX];
+    char diff_png[FR_CHECK_FILE_MAX];
+} fr_check_result;
+
+typedef struct fr_check_page {
+    const char *manifest_path;
+    const char *manifest_fingerprint;   /* "" when none */
+    const char *renderer_fingerprint;
+    const char *baseline_dir;           /* NULL when none */
+    bool update;
+    const fr_check_result *results;
+    size_t n_results;
+    size_t n_mismatch;
+} fr_check_page;
+
+/* The report page as HTML (self-contained, relative links, all text escaped). */
+fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out);
+
+/* Append text with &, <, >, " and ' escaped. */
+void fr_check_html_escape(fr_strbuf *out, const char *text);
+
 #endif

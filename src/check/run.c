@@ -1,0 +1,568 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * `flatride check`: render every catalogue figure for every vehicle it applies to with one
+ * renderer, hash pixels and data, judge against the manifest (exact hashes when the renderer
+ * fingerprint matches, tolerance against baseline PNGs when it does not), print one line per
+ * mismatch and write the HTML page with the images. With update, record instead of judging.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "check_private.h"
+#include "flatride/chart.h"
+#include "flatride/dataset.h"
+#include "flatride/fileio.h"
+#include "flatride/figures.h"
+#include "flatride/image.h"
+#include "flatride/numfmt.h"
+#include "flatride/render.h"
+#include "flatride/vehicle.h"
+
+typedef struct run_vehicle {
+    fr_vehicle *vehicle;
+    const char *name; /* fr_vehicle_name */
+} run_vehicle;
+
+typedef struct run_ctx {
+    const fr_check_options *opts;
+    FILE *log;
+    const char *manifest_path;
+    const char *out_dir;
+    fr_renderer *renderer;
+    fr_image *img;               /* reused for every figure */
+    fr_check_manifest *old;      /* the committed manifest (empty when updating a new one) */
+    bool *old_seen;              /* per old entry: rendered in this run */
+    fr_check_manifest *next;     /* update: the manifest being written */
+    bool same_renderer;
+    run_vehicle *vehicles;
+    size_t n_vehicles;
+    fr_check_result *results;
+    size_t n_results, cap_results;
+    size_t n_mismatch;
+} run_ctx;
+
+/* ---------------------------------------------------------------- small helpers */
+
+static void copy_name(char *dst, size_t cap, const char *src)
+{
+    snprintf(dst, cap, "%s", src ? src : "");
+}
+
+/* File-name stem for a (figure, vehicle) pair: only [A-Za-z0-9._-], never a leading dot, so
+ * a hostile name cannot leave the output directory or hide a file. */
+static void file_stem(char *dst, size_t cap, const char *figure, const char *vehicle)
+{
+    char raw[2 * FR_CHECK_NAME_MAX + 4];
+    snprintf(raw, sizeof raw, "%s--%s", figure, vehicle);
+    size_t n = 0;
+    for (const char *p = raw; *p && n + 1 < cap; p++) {
+        char c = *p;
+        bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                  c == '-' || c == '_' || (c == '.' && n > 0);
+        dst[n++] = ok ? c : '_';
+    }
+    dst[n] = '\0';
+}
+
+enum { STEM_MAX = 256, PATH_MAX_BYTES = 4096 };
+
+/* dir/file into dst[PATH_MAX_BYTES]; a path that does not fit is an error, never a
+ * truncated name that would write somewhere else. */
+static fr_status join_path(char *dst, const char *dir, const char *file, fr_error *err)
+{
+    int n = snprintf(dst, PATH_MAX_BYTES, "%s/%s", dir, file);
+    if (n < 0 || n >= PATH_MAX_BYTES)
+        return fr_error_set(err, FR_ERR_LIMIT, "%.200s...: path too long", dir);
+    return FR_OK;
+}
+
+static fr_check_image view_of(const fr_image *img)
+{
+    fr_check_image v = {img->width_px, img->height_px, img->stride_bytes, img->pixels};
+    return v;
+}
+
+static fr_check_result *new_result(run_ctx *ctx, const char *figure, const char *vehicle)
+{
+    if (ctx->n_results == ctx->cap_results) {
+        size_t cap = ctx->cap_results ? ctx->cap_results * 2 : 64;
+        fr_check_result *p = realloc(ctx->results, cap * sizeof *p);
+        if (!p)
+            return NULL;
+        ctx->results = p;
+        ctx->cap_results = cap;
+    }
+    fr_check_result *r = &ctx->results[ctx->n_results++];
+    memset(r, 0, sizeof *r);
+    copy_name(r->figure, sizeof r->figure, figure);
+    copy_name(r->vehicle, sizeof r->vehicle, vehicle);
+    r->limits = fr_check_thresholds_default();
+    return r;
+}
+
+static void report_problem(run_ctx *ctx, const fr_check_result *r)
+{
+    ctx->n_mismatch++;
+    fprintf(ctx->log, "%s (%s): %s\n", r->figure, r->vehicle, r->message);
+}
+
+static void append_numbers(char *msg, size_t cap, const fr_check_comparison *c)
+{
+    char rms[32], ssim[32], win[32];
+    fr_fmt_sig(c->rms, 3, rms, sizeof rms);
+    fr_fmt_sig(c->ssim, 5, ssim, sizeof ssim);
+    fr_fmt_sig(c->min_window_ssim, 3, win, sizeof win);
+    size_t n = strlen(msg);
+    snprintf(msg + n, cap - n, " (rms %s, ssim %s, worst window %s at %d,%d, %zu px changed)",
+             rms, ssim, win, c->min_window_x_px, c->min_window_y_px, c->changed_px);
+}
+
+/* ---------------------------------------------------------------- set-up */
+
+static fr_status load_vehicles(run_ctx *ctx, fr_error *err)
+{
+    const fr_check_options *o = ctx->opts;
+    size_t n = (o->vehicles && o->n_vehicles) ? o->n_vehicles : fr_builtin_count();
+    ctx->vehicles = calloc(n ? n : 1, sizeof *ctx->vehicles);
+    if (!ctx->vehicles)
+        return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
+    for (size_t i = 0; i < n; i++) {
+        const char *name = (o->vehicles && o->n_vehicles) ? o->vehicles[i] : fr_builtin_at(i)->name;
+        fr_error e;
+        fr_error_clear(&e);
+        fr_vehicle *v = fr_vehicle_load_builtin(name, &e);
+        if (!v && e.status == FR_ERR_NOT_FOUND && (strchr(name, '/') || strstr(name, ".ini"))) {
+            fr_error_clear(&e);
+            v = fr_vehicle_load_file(name, &e);
+        }
+        if (!v) {
+            if (e.status == FR_ERR_NOT_FOUND && !strchr(name, '/'))
+                return fr_error_set(err, FR_ERR_USAGE,
+                                    "unknown vehicle '%.200s' (flatride list shows the "
+                                    "built-in vehicles)",
+                                    name);
+            return fr_error_set(err, e.status, "%s", e.message);
+        }
+        ctx->vehicles[ctx->n_vehicles].vehicle = v;
+        ctx->vehicles[ctx->n_vehicles].name = fr_vehicle_name(v);
+        ctx->n_vehicles++;
+    }
+    return FR_OK;
+}
+
+static bool vehicle_selected(const run_ctx *ctx, const char *name)
+{
+    for (size_t i = 0; i < ctx->n_vehicles; i++)
+        if (strcmp(ctx->vehicles[i].name, name) == 0)
+            return true;
+    return false;
+}
+
+static fr_status load_manifest(run_ctx *ctx, fr_error *err)
+{
+    fr_error e;
+    fr_error_clear(&e);
+    ctx->old = fr_check_manifest_load(ctx->manifest_path, &e);
+    if (!ctx->old) {
+        if (!(ctx->opts->update && e.status == FR_ERR_NOT_FOUND)) {
+            if (e.status == FR_ERR_NOT_FOUND)
+                return fr_error_set(err, FR_ERR_NOT_FOUND,
+                                    "%s (create it with flatride check --update)", e.message);
+            return fr_error_set(err, e.status, "%s", e.message);
+        }
+        ctx->old = fr_check_manifest_create(err); /* first update: start empty */
+        if (!ctx->old)
+            return FR_ERR_NOMEM;
+    }
+    size_t n = fr_check_manifest_count(ctx->old);
+    ctx->old_seen = calloc(n ? n : 1, sizeof *ctx->old_seen);
+    if (!ctx->old_seen)
+        return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
+    if (!ctx->opts->update)
+        return FR_OK;
+    ctx->next = fr_check_manifest_create(err);
+    if (!ctx->next)
+        return FR_ERR_NOMEM;
+    /* Entries of vehicles outside this run stay as they are. */
+    for (size_t i = 0; i < n; i++) {
+        const fr_check_entry *old = fr_check_manifest_at(ctx->old, i);
+        if (!vehicle_selected(ctx, old->vehicle) &&
+            fr_check_manifest_put(ctx->next, old, err) != FR_OK)
+            return err ? err->status : FR_ERR_NOMEM;
+    }
+    return FR_OK;
+}
+
+/* ---------------------------------------------------------------- one figure */
+
+/* Build and render def for v into ctx->img and hash it. */
+static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const run_vehicle *v,
+                               char pix_hex[FR_SHA256_HEX], char data_hex[FR_SHA256_HEX],
+                               fr_error *err)
+{
+    fr_dataset *ds = fr_dataset_create(def->name, v->name);
+    if (!ds)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    fr_figure_request req = {.vehicle = v->vehicle,
+                             .width_px = def->width_px,
+                             .height_px = def->height_px,
+                             .scale = 1.0};
+    fr_chart *chart = NULL;
+    fr_drawlist *dl = NULL;
+    fr_status st = def->build(&req, &chart, ds, err);
+    if (st == FR_OK && !chart)
+        st = fr_error_set(err, FR_ERR_INPUT, "figure built no chart");
+    if (st == FR_OK)
+        st = fr_chart_emit(chart, fr_renderer_fontset(ctx->renderer), &dl, err);
+    if (st == FR_OK)
+        st = fr_renderer_draw(ctx->renderer, dl, ctx->img, err);
+    if (st == FR_OK) {
+        fr_check_image view = view_of(ctx->img);
+        st = fr_check_pixel_sha256(&view, pix_hex, err);
+    }
+    if (st == FR_OK)
+        st = fr_check_data_sha256(ds, data_hex, err);
+    fr_drawlist_destroy(dl);
+    fr_chart_destroy(chart);
+    fr_dataset_destroy(ds);
+    return st;
+}
+
+/* Tolerance numbers and the baseline/diff pictures, when a baseline PNG exists. Returns
+ * FR_NOT_FOUND (without err) when there is none; other failures are errors of the run. */
+static fr_status compare_with_baseline(run_ctx *ctx, fr_check_result *r, const char *stem,
+                                       const fr_check_thresholds *limits, fr_error *err)
+{
+    char file[FR_CHECK_FILE_MAX], path[PATH_MAX_BYTES];
+    snprintf(file, sizeof file, "%s.png", stem);
+    if (join_path(path, ctx->opts->baseline_dir, file, err) != FR_OK)
+        return FR_ERR_LIMIT;
+    if (access(path, F_OK) != 0)
+        return FR_ERR_NOT_FOUND;
+    fr_image *base = NULL;
+    fr_error e;
+    fr_error_clear(&e);
+    if (fr_png_read(path, &base, &e) != FR_OK)
+        return fr_error_set(err, e.status, "baseline %s", e.message);
+    fr_check_image vb = view_of(base), vn = view_of(ctx->img);
+    r->limits = *limits;
+    fr_status st = fr_check_compare(&vb, &vn, limits, &r->cmp, err);
+    if (st == FR_OK)
+        r->has_comparison = true;
+    /* The baseline is copied next to the page so its links stay relative. */
+    snprintf(r->base_png, sizeof r->base_png, "%s.baseline.png", stem);
+    if (st == FR_OK)
+        st = join_path(path, ctx->out_dir, r->base_png, err);
+    if (st == FR_OK)
+        st = fr_png_write(path, base, err);
+    if (st == FR_OK && r->cmp.same_size) {
+        fr_image *diff = fr_image_create(base->width_px, base->height_px, err);
+        st = diff ? fr_check_diff_image(&vb, &vn, limits->pixel_tolerance, diff->pixels, err)
+                  : FR_ERR_NOMEM;
+        if (st == FR_OK) {
+            snprintf(r->diff_png, sizeof r->diff_png, "%s.diff.png", stem);
+            st = join_path(path, ctx->out_dir, r->diff_png, err);
+            if (st == FR_OK)
+                st = fr_png_write(path, diff, err);
+        }
+        fr_image_destroy(diff);
+    }
+    fr_image_destroy(base);
+    return st;
+}
+
+static void describe_change(fr_check_result *r, const fr_check_entry *entry, bool size_changed)
+{
+    char *m = r->message;
+    size_t cap = sizeof r->message;
+    if (r->data_changed)
+        snprintf(m, cap, "data changed%s", r->pixels_changed ? " and pixels changed" : "");
+    else
+        snprintf(m, cap, "pixels changed, data unchanged");
+    if (size_changed) {
+        size_t n = strlen(m);
+        snprintf(m + n, cap - n, " (size %dx%d, manifest %dx%d)", r->width_px, r->height_px,
+                 entry->width_px, entry->height_px);
+    }
+}
+
+/* Judge one rendered figure against the manifest; write its images. Returns run errors. */
+static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
+                       const char *pix_hex, const char *data_hex, fr_error *err)
+{
+    const fr_check_entry *entry = fr_check_manifest_find(ctx->old, r->figure, r->vehicle);
+    if (entry)
+        ctx->old_seen[entry - fr_check_manifest_at(ctx->old, 0)] = true;
+    fr_check_thresholds limits =
+        entry && entry->has_thresholds ? entry->thresholds : fr_check_thresholds_default();
+    char path[PATH_MAX_BYTES];
+
+    if (ctx->opts->update) {
+        fr_check_entry e = {0};
+        e.figure = r->figure;
+        e.vehicle = r->vehicle;
+        e.width_px = r->width_px;
+        e.height_px = r->height_px;
+        memcpy(e.pixel_sha256, pix_hex, FR_SHA256_HEX);
+        memcpy(e.data_sha256, data_hex, FR_SHA256_HEX);
+        if (entry && entry->has_thresholds) {
+            e.has_thresholds = true;
+            e.thresholds = entry->thresholds;
+        }
+        r->verdict = FR_VERDICT_UPDATED;
+        if (!entry)
+            snprintf(r->message, sizeof r->message, "added");
+        else if (strcmp(entry->data_sha256, data_hex) || strcmp(entry->pixel_sha256, pix_hex) ||
+                 entry->width_px != r->width_px || entry->height_px != r->height_px)
+            snprintf(r->message, sizeof r->message, "changed");
+        else
+            snprintf(r->message, sizeof r->message, "unchanged");
+        fr_status st = fr_check_manifest_put(ctx->next, &e, err);
+        if (st == FR_OK && ctx->opts->baseline_dir) {
+            char file[FR_CHECK_FILE_MAX];
+            snprintf(file, sizeof file, "%s.png", stem);
+            st = join_path(path, ctx->opts->baseline_dir, file, err);
+            if (st == FR_OK)
+                st = fr_png_write(path, ctx->img, err);
+        }
+        return st;
+    }
+
+    if (!entry) {
+        r->verdict = FR_VERDICT_MISMATCH;
+        snprintf(r->message, sizeof r->message,
+                 "not in the manifest (record it with flatride check --update)");
+        report_problem(ctx, r);
+        return FR_OK;
+    }
+    bool size_changed = entry->width_px != r->width_px || entry->height_px != r->height_px;
+    r->data_changed = strcmp(entry->data_sha256, data_hex) != 0;
+    bool have_baseline = false;
+    if (ctx->opts->baseline_dir && (!ctx->same_renderer || strcmp(entry->pixel_sha256, pix_hex))) {
+        fr_status st = compare_with_baseline(ctx, r, stem, &limits, err);
+        if (st != FR_OK && st != FR_ERR_NOT_FOUND)
+            return st;
+        have_baseline = st == FR_OK;
+    }
+    if (ctx->same_renderer) {
+        r->pixels_changed = size_changed || strcmp(entry->pixel_sha256, pix_hex) != 0;
+    } else if (have_baseline) {
+        r->pixels_changed = !r->cmp.passed;
+    } else {
+        r->pixels_changed = size_changed;
+    }
+    if (r->data_changed || r->pixels_changed) {
+        r->verdict = FR_VERDICT_MISMATCH;
+        describe_change(r, entry, size_changed);
+        if (!ctx->same_renderer && have_baseline && r->pixels_changed) {
+            size_t n = strlen(r->message);
+            snprintf(r->message + n, sizeof r->message - n, " beyond tolerance");
+        }
+        if (r->has_comparison)
+            append_numbers(r->message, sizeof r->message, &r->cmp);
+        else if (r->pixels_changed && !ctx->opts->baseline_dir) {
+            size_t n = strlen(r->message);
+            snprintf(r->message + n, sizeof r->message - n,
+                     "; pass --baseline DIR for a diff image");
+        }
+        report_problem(ctx, r);
+    } else if (ctx->same_renderer) {
+        r->verdict = FR_VERDICT_MATCH;
+        snprintf(r->message, sizeof r->message, "data and pixel hashes match");
+    } else if (have_baseline) {
+        r->verdict = FR_VERDICT_MATCH;
+        snprintf(r->message, sizeof r->message, "data hash matches, pixels within tolerance");
+        append_numbers(r->message, sizeof r->message, &r->cmp);
+    } else {
+        r->verdict = FR_VERDICT_UNCHECKED;
+        snprintf(r->message, sizeof r->message,
+                 ctx->opts->baseline_dir ? "data hash matches; no baseline image to compare"
+                                         : "data hash matches; pixels not compared (other "
+                                           "renderer, no --baseline)");
+    }
+    (void)path;
+    return FR_OK;
+}
+
+static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const run_vehicle *v,
+                           fr_error *err)
+{
+    fr_check_result *r = new_result(ctx, def->name, v->name);
+    if (!r)
+        return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
+    r->width_px = def->width_px;
+    r->height_px = def->height_px;
+    char stem[STEM_MAX], pix[FR_SHA256_HEX], data[FR_SHA256_HEX];
+    file_stem(stem, sizeof stem, def->name, v->name);
+    fr_error fe;
+    fr_error_clear(&fe);
+    if (render_figure(ctx, def, v, pix, data, &fe) != FR_OK) {
+        /* A figure that cannot be drawn is a finding of the check, not the end of it. */
+        r->verdict = FR_VERDICT_FAILED;
+        snprintf(r->message, sizeof r->message, "failed: %.1000s", fe.message);
+        report_problem(ctx, r);
+        const fr_check_entry *entry = fr_check_manifest_find(ctx->old, r->figure, r->vehicle);
+        if (entry)
+            ctx->old_seen[entry - fr_check_manifest_at(ctx->old, 0)] = true;
+        if (ctx->opts->update && entry)
+            return fr_check_manifest_put(ctx->next, entry, err); /* keep the old record */
+        return FR_OK;
+    }
+    r->width_px = ctx->img->width_px;
+    r->height_px = ctx->img->height_px;
+    snprintf(r->new_png, sizeof r->new_png, "%s.png", stem);
+    char path[PATH_MAX_BYTES];
+    fr_status st = join_path(path, ctx->out_dir, r->new_png, err);
+    if (st == FR_OK)
+        st = fr_png_write(path, ctx->img, err);
+    if (st != FR_OK)
+        return st;
+    return judge(ctx, r, stem, pix, data, err);
+}
+
+/* Manifest entries of this run's vehicles that nothing rendered (a figure removed or renamed,
+ * or one that no longer applies to the vehicle). */
+static fr_status report_unseen(run_ctx *ctx, fr_error *err)
+{
+    for (size_t i = 0, n = fr_check_manifest_count(ctx->old); i < n; i++) {
+        const fr_check_entry *e = fr_check_manifest_at(ctx->old, i);
+        if (ctx->old_seen[i] || !vehicle_selected(ctx, e->vehicle))
+            continue;
+        fr_check_result *r = new_result(ctx, e->figure, e->vehicle);
+        if (!r)
+            return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
+        r->width_px = e->width_px;
+        r->height_px = e->height_px;
+        if (ctx->opts->update) {
+            r->verdict = FR_VERDICT_UPDATED;
+            snprintf(r->message, sizeof r->message, "removed (no longer rendered)");
+        } else {
+            r->verdict = FR_VERDICT_MISMATCH;
+            snprintf(r->message, sizeof r->message,
+                     "in the manifest but not rendered (figure removed, renamed or no longer "
+                     "applicable)");
+            report_problem(ctx, r);
+        }
+    }
+    return FR_OK;
+}
+
+static fr_status write_page(run_ctx *ctx, fr_error *err)
+{
+    fr_check_page page = {.manifest_path = ctx->manifest_path,
+                          .manifest_fingerprint = fr_check_manifest_fingerprint(ctx->old),
+                          .renderer_fingerprint = fr_renderer_fingerprint(ctx->renderer),
+                          .baseline_dir = ctx->opts->baseline_dir,
+                          .update = ctx->opts->update,
+                          .results = ctx->results,
+                          .n_results = ctx->n_results,
+                          .n_mismatch = ctx->n_mismatch};
+    fr_strbuf sb = {0};
+    char path[PATH_MAX_BYTES];
+    fr_status st = join_path(path, ctx->out_dir, "index.html", err);
+    if (st != FR_OK)
+        return st;
+    st = fr_check_page_html(&page, &sb);
+    if (st != FR_OK)
+        st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+    else
+        st = fr_file_write_atomic(path, sb.data, sb.len, err);
+    fr_strbuf_free(&sb);
+    return st;
+}
+
+/* ---------------------------------------------------------------- the run */
+
+static fr_status run(run_ctx *ctx, fr_error *err)
+{
+    fr_status st = load_vehicles(ctx, err);
+    if (st == FR_OK)
+        st = load_manifest(ctx, err);
+    if (st == FR_OK)
+        st = fr_mkdir_p(ctx->out_dir, err);
+    if (st == FR_OK && ctx->opts->update && ctx->opts->baseline_dir)
+        st = fr_mkdir_p(ctx->opts->baseline_dir, err);
+    if (st != FR_OK)
+        return st;
+    ctx->renderer = fr_renderer_create(NULL, err);
+    if (!ctx->renderer)
+        return err ? err->status : FR_ERR_RENDER;
+    ctx->img = fr_image_create(1, 1, err);
+    if (!ctx->img)
+        return err ? err->status : FR_ERR_NOMEM;
+    const char *fp = fr_renderer_fingerprint(ctx->renderer);
+    ctx->same_renderer = strcmp(fp, fr_check_manifest_fingerprint(ctx->old)) == 0;
+    if (!ctx->opts->update && !ctx->same_renderer) {
+        fprintf(ctx->log, "renderer differs from the manifest's: pixel hashes not comparable; %s\n",
+                ctx->opts->baseline_dir ? "comparing pixels with tolerance against the baseline "
+                                          "images"
+                                        : "pixels not compared (give --baseline DIR)");
+        fprintf(ctx->log, "  manifest: %s\n  this build: %s\n",
+                fr_check_manifest_fingerprint(ctx->old)[0] ? fr_check_manifest_fingerprint(ctx->old)
+                                                           : "(none)",
+                fp);
+    }
+    for (size_t i = 0, n = fr_catalogue_count(); i < n; i++) {
+        const fr_figure_def *def = fr_catalogue_at(i);
+        if (!def || def->kind != FR_ITEM_FIGURE || !def->build)
+            continue;
+        for (size_t k = 0; k < ctx->n_vehicles; k++) {
+            fr_error ae;
+            fr_error_clear(&ae);
+            if (def->applies && def->applies(ctx->vehicles[k].vehicle, &ae) != FR_OK)
+                continue;
+            st = check_one(ctx, def, &ctx->vehicles[k], err);
+            if (st != FR_OK)
+                return st;
+        }
+    }
+    st = report_unseen(ctx, err);
+    if (st == FR_OK && ctx->opts->update) {
+        st = fr_check_manifest_set_fingerprint(ctx->next, fp, err);
+        if (st == FR_OK)
+            st = fr_check_manifest_save(ctx->next, ctx->manifest_path, err);
+    }
+    if (st == FR_OK)
+        st = write_page(ctx, err);
+    if (st != FR_OK)
+        return st;
+    char page[PATH_MAX_BYTES];
+    if (join_path(page, ctx->out_dir, "index.html", err) != FR_OK)
+        return FR_ERR_LIMIT;
+    if (ctx->opts->update)
+        fprintf(ctx->log, "check: %s updated (%zu figures); report %s\n", ctx->manifest_path,
+                ctx->n_results, page);
+    else
+        fprintf(ctx->log, "check: %zu of %zu figures match; report %s\n",
+                ctx->n_results - ctx->n_mismatch, ctx->n_results, page);
+    return FR_OK;
+}
+
+int fr_check_run(const fr_check_options *opts, fr_error *err)
+{
+    fr_check_options defaults = {0};
+    if (!opts)
+        opts = &defaults;
+    run_ctx ctx = {.opts = opts,
+                   .log = opts->log ? opts->log : stdout,
+                   .manifest_path = opts->manifest_path ? opts->manifest_path
+                                                        : FR_CHECK_DEFAULT_MANIFEST,
+                   .out_dir = opts->out_dir ? opts->out_dir : FR_CHECK_DEFAULT_OUT_DIR};
+    fr_status st = run(&ctx, err);
+    fflush(ctx.log);
+    for (size_t i = 0; i < ctx.n_vehicles; i++)
+        fr_vehicle_destroy(ctx.vehicles[i].vehicle);
+    free(ctx.vehicles);
+    fr_image_destroy(ctx.img);
+    fr_renderer_destroy(ctx.renderer);
+    fr_check_manifest_destroy(ctx.old);
+    fr_check_manifest_destroy(ctx.next);
+    free(ctx.old_seen);
+    free(ctx.results);
+    if (st != FR_OK)
+        return -1;
+    /* With update, only figures that failed to render count (they could not be recorded). */
+    return (int)ctx.n_mismatch;
+}
