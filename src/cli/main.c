@@ -1,15 +1,60 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+/* flatride: headless ride-dynamics figures, data and reports. */
 #include <stdio.h>
 #include <string.h>
 
-#include "flatride_config.h"
+#include "cli.h"
+
+static const char usage[] =
+    "usage: flatride COMMAND [OPTIONS]\n"
+    "\n"
+    "Ride-dynamics figures, data and course-style reports, rendered without a display.\n"
+    "\n"
+    "commands:\n"
+    "  report  [-v VEHICLE] [--template report|slides] [-o DIR] [--self-contained] [--quiet]\n"
+    "          [--set KEY=VALUE ...] [--templates DIR]\n"
+    "                             write a design-review report (default out/report/)\n"
+    "  figure  NAME [-v VEHICLE] [--set KEY=VALUE ...] [-o FILE.png] [--width PX]\n"
+    "          [--height PX] [--scale S]\n"
+    "                             render one figure (default out/NAME.png)\n"
+    "  data    NAME [-v VEHICLE] [--set KEY=VALUE ...] [--format csv|json] [-o FILE]\n"
+    "                             the numbers behind a figure or table (default stdout)\n"
+    "  batch   FILE|-             run one 'figure ...' or 'data ...' command per line in one\n"
+    "                             process (one renderer for all)\n"
+    "  check   [--manifest FILE] [--update] [--baseline DIR] [-o DIR] [-v VEHICLE ...]\n"
+    "                             compare every figure with the checksum manifest\n"
+    "  list                       figures, tables and built-in vehicles\n"
+    "  vehicle list | show NAME | keys\n"
+    "                             built-in vehicles; print one as an editable file; all keys\n"
+    "  --version                  version and renderer fingerprint\n"
+    "  --help                     this text\n"
+    "\n"
+    "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI).\n"
+    "Options may come in any order; '--' ends options. Exit status: 0 success, 1 the work\n"
+    "failed, 2 usage error.\n";
 
 int main(int argc, char **argv)
 {
-    if (argc > 1 && strcmp(argv[1], "--version") == 0) {
-        printf("flatride %s\n", FLATRIDE_VERSION);
-        return 0;
+    if (argc < 2) {
+        fputs(usage, stderr);
+        return FR_EXIT_USAGE;
     }
-    fprintf(stderr, "flatride: usage: flatride --version\n");
-    return 2;
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+        fputs(usage, stdout);
+        return FR_EXIT_OK;
+    }
+    static const struct {
+        const char *name;
+        int (*run)(int, char **);
+    } commands[] = {
+        {"figure", fr_cmd_figure}, {"data", fr_cmd_data},       {"batch", fr_cmd_batch},
+        {"list", fr_cmd_list},     {"vehicle", fr_cmd_vehicle}, {"--version", fr_cmd_version},
+        {"version", fr_cmd_version}, {"report", fr_cmd_report}, {"check", fr_cmd_check},
+    };
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (!strcmp(cmd, commands[i].name))
+            return commands[i].run(argc - 2, argv + 2);
+    fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
+    return FR_EXIT_USAGE;
 }

@@ -1,0 +1,30 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* cli.h - the subcommands of the flatride command and what they share. */
+#ifndef FLATRIDE_CLI_H
+#define FLATRIDE_CLI_H
+
+#include "args.h"
+#include "flatride/figures.h"
+#include "flatride/status.h"
+
+/* Exit codes: 0 success, 1 the work failed, 2 usage error. */
+enum { FR_EXIT_OK = 0, FR_EXIT_FAILURE = 1, FR_EXIT_USAGE = 2 };
+
+/* Print "flatride: <message>" on stderr and return the exit code for err's status. */
+int fr_cli_fail(const fr_error *err);
+
+/* The vehicle named by -v (a built-in name or an INI file path; NULL = fallback_builtin),
+ * with every --set applied in order. Caller destroys. */
+fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
+                           const char *const *sets, int n_sets, fr_error *err);
+
+int fr_cmd_figure(int argc, char **argv);   /* flatride figure NAME ... */
+int fr_cmd_data(int argc, char **argv);     /* flatride data NAME ... */
+int fr_cmd_batch(int argc, char **argv);    /* flatride batch FILE */
+int fr_cmd_list(int argc, char **argv);     /* flatride list */
+int fr_cmd_vehicle(int argc, char **argv);  /* flatride vehicle list|show|keys */
+int fr_cmd_version(int argc, char **argv);  /* flatride --version */
+int fr_cmd_report(int argc, char **argv);   /* flatride report ... */
+int fr_cmd_check(int argc, char **argv);    /* flatride check ... */
+
+#endif

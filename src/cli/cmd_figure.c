@@ -1,0 +1,293 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* flatride figure / data / batch: one catalogue item at a time, one renderer per process. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "flatride/dataset.h"
+#include "flatride/fileio.h"
+#include "flatride/pipeline.h"
+#include "flatride/strbuf.h"
+#include "flatride/vehicle.h"
+
+/* What every command of one process shares: the renderer is made on first use only. */
+typedef struct session {
+    fr_renderer *renderer;
+    fr_image *image;
+} session;
+
+static void session_close(session *s)
+{
+    fr_image_destroy(s->image);
+    fr_renderer_destroy(s->renderer);
+}
+
+static fr_status session_renderer(session *s, fr_error *err)
+{
+    if (s->renderer)
+        return FR_OK;
+    s->renderer = fr_renderer_create(NULL, err);
+    if (!s->renderer)
+        return err->status;
+    s->image = fr_image_create(1, 1, err);
+    return s->image ? FR_OK : err->status;
+}
+
+static void print_warning(void *ctx, const char *line)
+{
+    fprintf(stderr, "flatride: warning: %s: %s\n", (const char *)ctx, line);
+}
+
+static const fr_option figure_options[] = {
+    {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (INI)"},
+    {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key for this run"},
+    {"output", 'o', true, false, "FILE  output file"},
+    {"width", 0, true, false, "PX  image width (figures)"},
+    {"height", 0, true, false, "PX  image height (figures)"},
+    {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI"},
+    {"format", 0, true, false, "csv|json  data format (data)"},
+    {"help", 'h', false, false, "this text"},
+};
+enum { N_FIGURE_OPTIONS = sizeof figure_options / sizeof figure_options[0] };
+
+static void print_options(FILE *f, const char *synopsis)
+{
+    fprintf(f, "usage: %s\n", synopsis);
+    for (size_t i = 0; i < N_FIGURE_OPTIONS; i++) {
+        const fr_option *o = &figure_options[i];
+        if (o->short_name)
+            fprintf(f, "  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
+        else
+            fprintf(f, "      --%-8s %s\n", o->long_name, o->help);
+    }
+}
+
+typedef enum { MODE_FIGURE, MODE_DATA } item_mode;
+
+/* One `figure` or `data` command; messages go to err (the caller prints them). */
+static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_error *err)
+{
+    fr_args a;
+    if (fr_args_parse(&a, figure_options, N_FIGURE_OPTIONS, argc, argv, err) != FR_OK)
+        return err->status;
+    const char *what = mode == MODE_FIGURE ? "figure" : "data";
+    if (fr_args_has(&a, "help")) {
+        print_options(stdout, mode == MODE_FIGURE ? "flatride figure NAME [OPTIONS]"
+                                                  : "flatride data NAME [OPTIONS]");
+        return FR_OK;
+    }
+    if (a.n_positional != 1)
+        return fr_error_set(err, FR_ERR_USAGE, "%s needs exactly one NAME (see flatride list)",
+                            what);
+    const char *name = a.positional[0];
+    const fr_figure_def *def = fr_catalogue_find(name);
+    if (!def)
+        return fr_error_set(err, FR_ERR_USAGE, "unknown figure or table '%s' (see flatride list)",
+                            name);
+    if (mode == MODE_FIGURE && def->kind != FR_ITEM_FIGURE)
+        return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table: use flatride data %s", name,
+                            name);
+    long width = 0, height = 0;
+    double scale = 1.0;
+    const char *v;
+    if ((v = fr_args_value(&a, "width")) &&
+        fr_args_int("width", v, 1, FR_IMAGE_MAX_SIDE_PX, &width, err) != FR_OK)
+        return err->status;
+    if ((v = fr_args_value(&a, "height")) &&
+        fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
+        return err->status;
+    if ((v = fr_args_value(&a, "scale")) &&
+        fr_args_double("scale", v, 0.25, 8.0, &scale, err) != FR_OK)
+        return err->status;
+    const char *format = fr_args_value(&a, "format");
+    if (mode == MODE_FIGURE && format)
+        return fr_error_set(err, FR_ERR_USAGE, "--format is for 'flatride data'");
+    if (mode == MODE_DATA && (fr_args_has(&a, "width") || fr_args_has(&a, "height") ||
+                              fr_args_has(&a, "scale")))
+        return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
+    if (!format)
+        format = "csv";
+    if (strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
+        return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
+    /* The image size is checked before anything is computed or allocated. */
+    int w = width ? (int)width : def->width_px, h = height ? (int)height : def->height_px;
+    if (mode == MODE_FIGURE &&
+        fr_image_bytes((int)(w * scale + 0.5), (int)(h * scale + 0.5), 4) == 0)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "image %dx%d px at scale %g exceeds %d px per side", w, h, scale,
+                            FR_IMAGE_MAX_SIDE_PX);
+
+    const char *const *sets;
+    int n_sets = fr_args_values(&a, "set", &sets);
+    fr_vehicle *veh = fr_cli_vehicle(fr_args_value(&a, "vehicle"), def->default_vehicle, sets,
+                                     n_sets, err);
+    if (!veh)
+        return err->status;
+    if (mode == MODE_FIGURE && session_renderer(s, err) != FR_OK) {
+        fr_vehicle_destroy(veh);
+        return err->status;
+    }
+    fr_item_request req = {.def = def, .vehicle = veh, .width_px = (int)width,
+                           .height_px = (int)height, .scale = scale};
+    fr_dataset *data = NULL;
+    fr_status st = fr_item_produce(mode == MODE_FIGURE ? s->renderer : NULL, &req,
+                                   mode == MODE_FIGURE ? s->image : NULL, &data, print_warning,
+                                   (void *)name, NULL, err);
+    fr_vehicle_destroy(veh);
+    if (st != FR_OK)
+        return st;
+
+    const char *out = fr_args_value(&a, "output");
+    if (mode == MODE_FIGURE) {
+        char path[4096];
+        if (!out) {
+            if (fr_mkdir_p("out", err) != FR_OK) {
+                fr_dataset_destroy(data);
+                return err->status;
+            }
+            snprintf(path, sizeof path, "out/%s.png", name);
+            out = path;
+        }
+        st = fr_png_write(out, s->image, err);
+    } else {
+        fr_strbuf sb = {0};
+        st = strcmp(format, "json") == 0 ? fr_dataset_write_json(data, &sb, err)
+                                         : fr_dataset_write_csv(data, &sb, err);
+        if (st == FR_OK && sb.failed)
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        if (st == FR_OK) {
+            if (out && strcmp(out, "-") != 0) {
+                st = fr_file_write_atomic(out, sb.data, sb.len, err);
+            } else if (fwrite(fr_strbuf_cstr(&sb), 1, sb.len, stdout) != sb.len ||
+                       fflush(stdout) != 0) {
+                st = fr_error_set(err, FR_ERR_IO, "stdout: %s", strerror(errno));
+            }
+        }
+        fr_strbuf_free(&sb);
+    }
+    fr_dataset_destroy(data);
+    return st;
+}
+
+static int run_single(item_mode mode, int argc, char **argv)
+{
+    session s = {0};
+    fr_error err = {0};
+    fr_status st = run_item(&s, mode, argc, argv, &err);
+    session_close(&s);
+    return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
+}
+
+int fr_cmd_figure(int argc, char **argv)
+{
+    return run_single(MODE_FIGURE, argc, argv);
+}
+
+int fr_cmd_data(int argc, char **argv)
+{
+    return run_single(MODE_DATA, argc, argv);
+}
+
+enum { BATCH_MAX_WORDS = 128, BATCH_MAX_LINE = 8192 };
+
+/* Split a line into words at blanks; single or double quotes group words. */
+static int split_words(char *line, char **words, int max, const char **problem)
+{
+    int n = 0;
+    char *p = line, *w = line;
+    while (*p) {
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (!*p || *p == '#')
+            break;
+        if (n == max) {
+            *problem = "too many words";
+            return -1;
+        }
+        words[n++] = w;
+        while (*p && *p != ' ' && *p != '\t') {
+            if (*p == '"' || *p == '\'') {
+                char q = *p++;
+                while (*p && *p != q)
+                    *w++ = *p++;
+                if (*p != q) {
+                    *problem = "unterminated quote";
+                    return -1;
+                }
+                p++;
+            } else {
+                *w++ = *p++;
+            }
+        }
+        if (*p)
+            p++;
+        *w++ = '\0';
+    }
+    return n;
+}
+
+int fr_cmd_batch(int argc, char **argv)
+{
+    fr_error err = {0};
+    if (argc == 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"))) {
+        puts("usage: flatride batch FILE|-\n"
+             "Each line is a 'figure ...' or 'data ...' command as on the command line;\n"
+             "blank lines and lines starting with # are skipped. Stops at the first error.");
+        return FR_EXIT_OK;
+    }
+    if (argc != 1) {
+        fr_error_set(&err, FR_ERR_USAGE, "batch needs one FILE (or - for standard input)");
+        return fr_cli_fail(&err);
+    }
+    const char *path = argv[0];
+    FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
+    if (!f) {
+        fr_error_set(&err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+        return fr_cli_fail(&err);
+    }
+    const char *shown = f == stdin ? "<stdin>" : path;
+    session s = {0};
+    char *line = malloc(BATCH_MAX_LINE);
+    fr_status st = line ? FR_OK : fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
+    for (int lineno = 1; st == FR_OK && fgets(line, BATCH_MAX_LINE, f); lineno++) {
+        size_t len = strlen(line);
+        if (len && line[len - 1] == '\n')
+            line[--len] = '\0';
+        else if (!feof(f)) {
+            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "line longer than %d bytes",
+                                 BATCH_MAX_LINE - 2);
+            break;
+        }
+        char *words[BATCH_MAX_WORDS];
+        const char *problem = NULL;
+        int n = split_words(line, words, BATCH_MAX_WORDS, &problem);
+        if (n < 0) {
+            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s", problem);
+            break;
+        }
+        if (n == 0)
+            continue;
+        item_mode mode;
+        if (!strcmp(words[0], "figure"))
+            mode = MODE_FIGURE;
+        else if (!strcmp(words[0], "data"))
+            mode = MODE_DATA;
+        else {
+            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno,
+                                 "'%s': a batch line is 'figure ...' or 'data ...'", words[0]);
+            break;
+        }
+        st = run_item(&s, mode, n - 1, words + 1, &err);
+        if (st != FR_OK)
+            fr_error_prefix(&err, "%s:%d", shown, lineno);
+    }
+    if (st == FR_OK && ferror(f))
+        st = fr_error_set(&err, FR_ERR_IO, "%s: read error", shown);
+    free(line);
+    if (f != stdin)
+        fclose(f);
+    session_close(&s);
+    return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
+}
