@@ -11,12 +11,12 @@
 #include <unistd.h>
 
 #include "check_private.h"
-#include "flatride/chart.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/figures.h"
 #include "flatride/image.h"
 #include "flatride/numfmt.h"
+#include "flatride/pipeline.h"
 #include "flatride/render.h"
 #include "flatride/vehicle.h"
 
@@ -197,35 +197,21 @@ static fr_status load_manifest(run_ctx *ctx, fr_error *err)
 
 /* ---------------------------------------------------------------- one figure */
 
-/* Build and render def for v into ctx->img and hash it. */
+/* Build and render def for v into ctx->img (through the pipeline every command uses) and
+ * hash it. */
 static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const run_vehicle *v,
                                char pix_hex[FR_SHA256_HEX], char data_hex[FR_SHA256_HEX],
                                fr_error *err)
 {
-    fr_dataset *ds = fr_dataset_create(def->name, v->name);
-    if (!ds)
-        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    fr_figure_request req = {.vehicle = v->vehicle,
-                             .width_px = def->width_px,
-                             .height_px = def->height_px,
-                             .scale = 1.0};
-    fr_chart *chart = NULL;
-    fr_drawlist *dl = NULL;
-    fr_status st = def->build(&req, &chart, ds, err);
-    if (st == FR_OK && !chart)
-        st = fr_error_set(err, FR_ERR_INPUT, "figure built no chart");
-    if (st == FR_OK)
-        st = fr_chart_emit(chart, fr_renderer_fontset(ctx->renderer), &dl, err);
-    if (st == FR_OK)
-        st = fr_renderer_draw(ctx->renderer, dl, ctx->img, err);
+    fr_item_request req = {.def = def, .vehicle = v->vehicle};
+    fr_dataset *ds = NULL;
+    fr_status st = fr_item_produce(ctx->renderer, &req, ctx->img, &ds, NULL, NULL, NULL, err);
     if (st == FR_OK) {
         fr_check_image view = view_of(ctx->img);
         st = fr_check_pixel_sha256(&view, pix_hex, err);
     }
     if (st == FR_OK)
         st = fr_check_data_sha256(ds, data_hex, err);
-    fr_drawlist_destroy(dl);
-    fr_chart_destroy(chart);
     fr_dataset_destroy(ds);
     return st;
 }
