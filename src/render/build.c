@@ -1,0 +1,558 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "build.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+void rbuild_reset(rbuild *b)
+{
+    b->n_v = 0;
+    b->n_ops = 0;
+}
+
+void rbuild_free(rbuild *b)
+{
+    free(b->v);
+    free(b->ops);
+    free(b->glyphs);
+    free(b->poly);
+    memset(b, 0, sizeof *b);
+}
+
+static fr_status grow(void **buf, size_t *cap, size_t need, size_t elem, fr_error *err)
+{
+    if (need <= *cap)
+        return FR_OK;
+    size_t c = *cap ? *cap : 1024;
+    while (c < need) {
+        if (c > SIZE_MAX / 2 / elem)
+            return fr_error_set(err, FR_ERR_LIMIT, "render: geometry too large");
+        c *= 2;
+    }
+    void *p = realloc(*buf, c * elem);
+    if (!p)
+        return fr_error_set(err, FR_ERR_NOMEM, "render: out of memory for geometry");
+    *buf = p;
+    *cap = c;
+    return FR_OK;
+}
+
+static rvertex *add_vertices(rbuild *b, size_t n, fr_error *err)
+{
+    if (grow((void **)&b->v, &b->cap_v, b->n_v + n, sizeof *b->v, err) != FR_OK)
+        return NULL;
+    rvertex *v = b->v + b->n_v;
+    b->n_v += n;
+    memset(v, 0, n * sizeof *v);
+    return v;
+}
+
+static rop *add_op(rbuild *b, rop_kind kind, fr_rgba color, const int sc[4], fr_error *err)
+{
+    if (grow((void **)&b->ops, &b->cap_ops, b->n_ops + 1, sizeof *b->ops, err) != FR_OK)
+        return NULL;
+    rop *o = &b->ops[b->n_ops++];
+    memset(o, 0, sizeof *o);
+    o->kind = kind;
+    o->color = color;
+    o->sx = sc[0], o->sy = sc[1], o->sw = sc[2], o->sh = sc[3];
+    o->first = b->n_v;
+    return o;
+}
+
+/* A quad as two triangles, every vertex sharing p and q. Corners in order around. */
+static fr_status quad(rbuild *b, const double c[8], const float p[4], const float q[4],
+                      fr_error *err)
+{
+    static const int order[6] = {0, 1, 2, 0, 2, 3};
+    rvertex *v = add_vertices(b, 6, err);
+    if (!v)
+        return FR_ERR_NOMEM;
+    for (int i = 0; i < 6; i++) {
+        v[i].x = (float)c[2 * order[i]];
+        v[i].y = (float)c[2 * order[i] + 1];
+        memcpy(v[i].p, p, sizeof v[i].p);
+        memcpy(v[i].q, q, sizeof v[i].q);
+    }
+    return FR_OK;
+}
+
+/* Visible region: canvas intersected with the clip rect, as an integer scissor box.
+ * Returns false when nothing is visible. */
+static bool visible_box(const fr_draw_cmd *cmd, int w, int h, int sc[4], double box[4])
+{
+    double x0 = 0, y0 = 0, x1 = w, y1 = h;
+    if (cmd->clipped) {
+        if (!(cmd->clip.x0 < cmd->clip.x1) || !(cmd->clip.y0 < cmd->clip.y1))
+            return false;
+        x0 = fmax(x0, cmd->clip.x0), y0 = fmax(y0, cmd->clip.y0);
+        x1 = fmin(x1, cmd->clip.x1), y1 = fmin(y1, cmd->clip.y1);
+    }
+    int ix0 = (int)floor(x0), iy0 = (int)floor(y0), ix1 = (int)ceil(x1), iy1 = (int)ceil(y1);
+    if (ix1 <= ix0 || iy1 <= iy0)
+        return false;
+    sc[0] = ix0, sc[1] = iy0, sc[2] = ix1 - ix0, sc[3] = iy1 - iy0;
+    box[0] = ix0, box[1] = iy0, box[2] = ix1, box[3] = iy1;
+    return true;
+}
+
+/* ---- strokes ---------------------------------------------------------------------------- */
+
+typedef struct stroke_ctx {
+    rbuild *b;
+    fr_error *err;
+    double hw;          /* half width used for coverage */
+    float alpha_scale;  /* < 1 for lines thinner than 1 px */
+    double lim[4];      /* segments are clipped to this rectangle (visible box + margin) */
+    /* dashes */
+    int n_dash;
+    double dash[FR_DASH_MAX];
+    double period;
+    size_t n_segments;  /* sub-segments emitted for this command */
+} stroke_ctx;
+
+/* Liang-Barsky: parameter range [t0, t1] of a + t (b - a) inside lim. */
+static bool clip_segment(const double lim[4], double ax, double ay, double bx, double by,
+                         double *t0, double *t1)
+{
+    double dx = bx - ax, dy = by - ay;
+    double p[4] = {-dx, dx, -dy, dy};
+    double q[4] = {ax - lim[0], lim[2] - ax, ay - lim[1], lim[3] - ay};
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 4; i++) {
+        if (p[i] == 0) {
+            if (q[i] < 0)
+                return false;
+        } else {
+            double r = q[i] / p[i];
+            if (p[i] < 0) {
+                if (r > hi)
+                    return false;
+                if (r > lo)
+                    lo = r;
+            } else {
+                if (r < lo)
+                    return false;
+                if (r < hi)
+                    hi = r;
+            }
+        }
+    }
+    *t0 = lo, *t1 = hi;
+    return lo <= hi;
+}
+
+/* Emit the piece [u0, u1] (in px along a->b of length len) with the given end styles. */
+static fr_status emit_sub(stroke_ctx *s, double ax, double ay, double ux, double uy,
+                          double u0, double u1, bool round0, bool round1)
+{
+    if (u1 - u0 <= 1e-9 && !(round0 || round1))
+        return FR_OK;
+    double x0 = ax + ux * u0, y0 = ay + uy * u0, x1 = ax + ux * u1, y1 = ay + uy * u1;
+    double nx = -uy, ny = ux;
+    double across = s->hw + 1.0;
+    double e0 = round0 ? s->hw + 1.0 : 1.0, e1 = round1 ? s->hw + 1.0 : 1.0;
+    double c[8] = {
+        x0 - ux * e0 + nx * across, y0 - uy * e0 + ny * across,
+        x1 + ux * e1 + nx * across, y1 + uy * e1 + ny * across,
+        x1 + ux * e1 - nx * across, y1 + uy * e1 - ny * across,
+        x0 - ux * e0 - nx * across, y0 - uy * e0 - ny * across,
+    };
+    const float p[4] = {(float)x0, (float)y0, (float)x1, (float)y1};
+    const float q[4] = {(float)s->hw, s->alpha_scale, round0 ? 1.0f : 0.0f, round1 ? 1.0f : 0.0f};
+    s->n_segments++;
+    return quad(s->b, c, p, q, s->err);
+}
+
+/* Dash element containing position ph (0 <= ph < period): index and offset inside it. */
+static int dash_element(const stroke_ctx *s, double ph, double *off)
+{
+    int k = 0;
+    while (k < s->n_dash - 1 && ph >= s->dash[k]) {
+        ph -= s->dash[k];
+        k++;
+    }
+    *off = ph;
+    return k;
+}
+
+/* One piece (no NaN inside) of a polyline: pts[0..n), closed = last joins the first.
+ * Interior joins are round (overlapping capsules; the max accumulation keeps them from
+ * darkening), the piece's ends are butt. Dashes carry their phase from segment to segment. */
+static fr_status stroke_piece(stroke_ctx *s, const double *pts, size_t n, bool closed)
+{
+    size_t n_seg = closed ? n : n - 1;
+    double phase = 0; /* dash position at the start of the current segment, in [0, period) */
+    for (size_t i = 0; i < n_seg; i++) {
+        double ax = pts[2 * i], ay = pts[2 * i + 1];
+        double bx = pts[2 * ((i + 1) % n)], by = pts[2 * ((i + 1) % n) + 1];
+        double dx = bx - ax, dy = by - ay, len = hypot(dx, dy);
+        if (!(len > 0))
+            continue;
+        double ux = dx / len, uy = dy / len;
+        bool first = !closed && i == 0, last = i == n_seg - 1 && !closed;
+        bool joins_next = !(i == n_seg - 1) || closed;
+        double t0, t1;
+        bool vis = clip_segment(s->lim, ax, ay, bx, by, &t0, &t1);
+        double v0 = t0 * len, v1 = t1 * len;
+        if (s->n_dash == 0) {
+            if (vis) {
+                fr_status st = emit_sub(s, ax, ay, ux, uy, v0, v1, !first && t0 == 0,
+                                        !last && t1 == 1);
+                if (st != FR_OK)
+                    return st;
+            }
+            continue;
+        }
+        if (vis) {
+            /* Start at the visible part directly: a far-away segment must not cost one step
+             * per dash. */
+            double off;
+            int k = dash_element(s, fmod(phase + v0, s->period), &off);
+            for (double u = v0; u < v1;) {
+                double rest = fmax(0.0, s->dash[k] - off);
+                double u_end = fmin(v1, u + rest);
+                if ((k & 1) == 0) {
+                    bool r0 = u == 0 && off > 0 && i > 0;
+                    bool r1 = u_end == len && u + rest > len && joins_next &&
+                              !(closed && i == n_seg - 1);
+                    fr_status st = emit_sub(s, ax, ay, ux, uy, u, u_end, r0, r1);
+                    if (st != FR_OK)
+                        return st;
+                }
+                u += rest;
+                off = 0;
+                k = (k + 1) % s->n_dash;
+            }
+        }
+        phase = fmod(phase + len, s->period);
+    }
+    return FR_OK;
+}
+
+static double snap_coord(double c, bool odd)
+{
+    return odd ? floor(c) + 0.5 : floor(c + 0.5);
+}
+
+static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_error *err)
+{
+    int sc[4];
+    double box[4];
+    if (!visible_box(cmd, w, h, sc, box) || cmd->stroke.color.a == 0)
+        return FR_OK;
+    const fr_stroke_style *st = &cmd->stroke;
+    double width = st->width_px;
+    bool odd = true;
+    if (st->snap) {
+        width = fmax(1.0, floor(width + 0.5));
+        odd = ((long)width & 1) == 1;
+    }
+    stroke_ctx s = {.b = b, .err = err};
+    if (width < 1.0) {
+        s.hw = 0.5;
+        s.alpha_scale = (float)width;
+    } else {
+        s.hw = width / 2;
+        s.alpha_scale = 1.0f;
+    }
+    double m = s.hw + 2.0;
+    s.lim[0] = box[0] - m, s.lim[1] = box[1] - m, s.lim[2] = box[2] + m, s.lim[3] = box[3] + m;
+    s.n_dash = st->n_dash;
+    s.period = 0;
+    for (int i = 0; i < st->n_dash; i++) {
+        s.dash[i] = fmax(0.0, (double)st->dash_px[i]);
+        s.period += s.dash[i];
+    }
+    if (s.n_dash && !(s.period >= 1.0))
+        s.n_dash = 0; /* a sub-pixel pattern is drawn solid */
+    if (s.n_dash && s.dash[0] <= 0)
+        return FR_OK; /* all off */
+
+    size_t first_v = b->n_v;
+    rop *o = add_op(b, ROP_STROKE_MAX, st->color, sc, err);
+    if (!o)
+        return FR_ERR_NOMEM;
+    size_t op_index = b->n_ops - 1;
+
+    /* Pieces between non-finite points, consecutive duplicates dropped, snapped if asked. */
+    fr_status rc = grow((void **)&b->poly, &b->cap_poly, 2 * cmd->n_points + 4, sizeof(double),
+                        err);
+    if (rc != FR_OK)
+        return rc;
+    bool all_finite = true;
+    for (size_t k = 0; k < 2 * cmd->n_points; k++)
+        all_finite = all_finite && isfinite(cmd->xy_px[k]);
+    size_t i = 0;
+    while (i < cmd->n_points) {
+        size_t n = 0;
+        double *pts = b->poly;
+        for (; i < cmd->n_points; i++) {
+            double x = cmd->xy_px[2 * i], y = cmd->xy_px[2 * i + 1];
+            if (!isfinite(x) || !isfinite(y)) {
+                i++;
+                break;
+            }
+            if (st->snap)
+                x = snap_coord(x, odd), y = snap_coord(y, odd);
+            if (n && pts[2 * n - 2] == x && pts[2 * n - 1] == y)
+                continue;
+            pts[2 * n] = x, pts[2 * n + 1] = y;
+            n++;
+        }
+        bool closed = st->closed && n >= 3 && all_finite;
+        if (closed && pts[0] == pts[2 * n - 2] && pts[1] == pts[2 * n - 1])
+            n--;
+        if (n < 2)
+            continue;
+        if (st->snap && !closed) {
+            /* square caps: crisp ends on pixel edges */
+            double dx = pts[2] - pts[0], dy = pts[3] - pts[1], l = hypot(dx, dy);
+            pts[0] -= dx / l * s.hw, pts[1] -= dy / l * s.hw;
+            dx = pts[2 * n - 2] - pts[2 * n - 4], dy = pts[2 * n - 1] - pts[2 * n - 3];
+            l = hypot(dx, dy);
+            pts[2 * n - 2] += dx / l * s.hw, pts[2 * n - 1] += dy / l * s.hw;
+        }
+        rc = stroke_piece(&s, pts, n, closed);
+        if (rc != FR_OK)
+            return rc;
+    }
+    o = &b->ops[op_index];
+    o->count = b->n_v - first_v;
+    if (o->count == 0)
+        b->n_ops--;
+    else if (s.n_segments == 1)
+        o->kind = ROP_STROKE_DIRECT;
+    return FR_OK;
+}
+
+/* ---- fills ------------------------------------------------------------------------------ */
+
+static bool is_axis_rect(const float *xy, size_t n, double r[4])
+{
+    if (n != 4)
+        return false;
+    bool a = xy[1] == xy[3] && xy[2] == xy[4] && xy[5] == xy[7] && xy[6] == xy[0];
+    bool c = xy[0] == xy[2] && xy[3] == xy[5] && xy[4] == xy[6] && xy[7] == xy[1];
+    if (!a && !c)
+        return false;
+    r[0] = fmin(fmin(xy[0], xy[2]), xy[4]);
+    r[2] = fmax(fmax(xy[0], xy[2]), xy[4]);
+    r[1] = fmin(fmin(xy[1], xy[3]), xy[5]);
+    r[3] = fmax(fmax(xy[1], xy[3]), xy[5]);
+    return true;
+}
+
+/* Sutherland-Hodgman against one edge of a rectangle (in place between two buffers).
+ * Keeps winding (and so even-odd parity) inside the rectangle. */
+static size_t clip_poly_edge(const double *in, size_t n, double *out, int edge, double v)
+{
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double *a = in + 2 * i, *c = in + 2 * ((i + 1) % n);
+        int axis = edge & 1; /* 0: x, 1: y */
+        bool keep_less = edge >= 2;
+        double da = a[axis] - v, dc = c[axis] - v;
+        bool ina = keep_less ? da <= 0 : da >= 0, inc = keep_less ? dc <= 0 : dc >= 0;
+        if (ina) {
+            out[2 * m] = a[0], out[2 * m + 1] = a[1];
+            m++;
+        }
+        if (ina != inc) {
+            double t = da / (da - dc);
+            out[2 * m] = a[0] + t * (c[0] - a[0]);
+            out[2 * m + 1] = a[1] + t * (c[1] - a[1]);
+            out[2 * m + axis] = v;
+            m++;
+        }
+    }
+    return m;
+}
+
+static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_error *err)
+{
+    int sc[4];
+    double box[4];
+    if (!visible_box(cmd, w, h, sc, box) || cmd->fill.a == 0)
+        return FR_OK;
+    double lim[4] = {box[0] - 2, box[1] - 2, box[2] + 2, box[3] + 2};
+    double r[4];
+    if (is_axis_rect(cmd->xy_px, cmd->n_points, r)) {
+        for (int i = 0; i < 2; i++) {
+            r[i] = fmax(r[i], lim[i]);
+            r[i + 2] = fmin(r[i + 2], lim[i + 2]);
+        }
+        if (!(r[0] < r[2]) || !(r[1] < r[3]))
+            return FR_OK;
+        rop *o = add_op(b, ROP_RECT, cmd->fill, sc, err);
+        if (!o)
+            return FR_ERR_NOMEM;
+        double c[8] = {r[0] - 1, r[1] - 1, r[2] + 1, r[1] - 1, r[2] + 1, r[3] + 1, r[0] - 1, r[3] + 1};
+        const float p[4] = {(float)r[0], (float)r[1], (float)r[2], (float)r[3]};
+        const float q[4] = {0, 0, 0, 0};
+        fr_status st = quad(b, c, p, q, err);
+        if (st != FR_OK)
+            return st;
+        b->ops[b->n_ops - 1].count = 6;
+        return FR_OK;
+    }
+    /* Clip to the visible box (plus margin) so far-away vertices cannot reach the rasteriser. */
+    size_t n = cmd->n_points;
+    size_t cap = 2 * (n + 8) * 2;
+    fr_status st = grow((void **)&b->poly, &b->cap_poly, 2 * cap, sizeof(double), err);
+    if (st != FR_OK)
+        return st;
+    double *A = b->poly, *B = b->poly + cap;
+    for (size_t i = 0; i < 2 * n; i++)
+        A[i] = cmd->xy_px[i];
+    const double vals[4] = {lim[0], lim[1], lim[2], lim[3]};
+    for (int e = 0; e < 4 && n; e++) {
+        n = clip_poly_edge(A, n, B, e, vals[e]);
+        double *t = A;
+        A = B, B = t;
+    }
+    if (n < 3)
+        return FR_OK;
+    double bb[4] = {A[0], A[1], A[0], A[1]};
+    for (size_t i = 1; i < n; i++) {
+        bb[0] = fmin(bb[0], A[2 * i]), bb[1] = fmin(bb[1], A[2 * i + 1]);
+        bb[2] = fmax(bb[2], A[2 * i]), bb[3] = fmax(bb[3], A[2 * i + 1]);
+    }
+    rop *o = add_op(b, ROP_POLYGON, cmd->fill, sc, err);
+    if (!o)
+        return FR_ERR_NOMEM;
+    size_t op_index = b->n_ops - 1;
+    rvertex *v = add_vertices(b, 3 * (n - 2), err);
+    if (!v)
+        return FR_ERR_NOMEM;
+    for (size_t i = 1; i + 1 < n; i++) {
+        rvertex *t = v + 3 * (i - 1);
+        t[0].x = (float)A[0], t[0].y = (float)A[1];
+        t[1].x = (float)A[2 * i], t[1].y = (float)A[2 * i + 1];
+        t[2].x = (float)A[2 * i + 2], t[2].y = (float)A[2 * i + 3];
+    }
+    b->ops[op_index].count = 3 * (n - 2);
+    b->ops[op_index].first2 = b->n_v;
+    for (size_t i = 0; i < n; i++) {
+        double ax = A[2 * i], ay = A[2 * i + 1];
+        double cx = A[2 * ((i + 1) % n)], cy = A[2 * ((i + 1) % n) + 1];
+        double dx = cx - ax, dy = cy - ay, l = hypot(dx, dy);
+        if (!(l > 0))
+            continue;
+        double ux = dx / l, uy = dy / l, nx = -uy, ny = ux, e = 1.0;
+        double c[8] = {ax - ux * e + nx * e, ay - uy * e + ny * e, cx + ux * e + nx * e,
+                       cy + uy * e + ny * e, cx + ux * e - nx * e, cy + uy * e - ny * e,
+                       ax - ux * e - nx * e, ay - uy * e - ny * e};
+        const float p[4] = {(float)ax, (float)ay, (float)cx, (float)cy};
+        const float q[4] = {0, 0, 0, 0};
+        st = quad(b, c, p, q, err);
+        if (st != FR_OK)
+            return st;
+    }
+    b->ops[op_index].count2 = b->n_v - b->ops[op_index].first2;
+    b->ops[op_index].first3 = b->n_v;
+    double c[8] = {bb[0] - 1, bb[1] - 1, bb[2] + 1, bb[1] - 1, bb[2] + 1, bb[3] + 1, bb[0] - 1, bb[3] + 1};
+    const float z[4] = {0, 0, 0, 0};
+    st = quad(b, c, z, z, err);
+    if (st != FR_OK)
+        return st;
+    b->ops[op_index].count3 = 6;
+    return FR_OK;
+}
+
+/* ---- text ------------------------------------------------------------------------------- */
+
+static fr_status build_text(rbuild *b, const fr_draw_cmd *cmd, int w, int h,
+                            const fr_fontset *fs, fr_atlas *atlas, fr_error *err)
+{
+    int sc[4];
+    double box[4];
+    const fr_text_style *ts = &cmd->text_style;
+    if (!visible_box(cmd, w, h, sc, box) || ts->color.a == 0)
+        return FR_OK;
+    size_t len = strlen(cmd->text);
+    fr_status st = grow((void **)&b->glyphs, &b->cap_glyphs, len + 1, sizeof *b->glyphs, err);
+    if (st != FR_OK)
+        return st;
+    size_t n;
+    fr_text_metrics m;
+    st = fr_text_shape(fs, ts->font, ts->size_px, cmd->text, b->glyphs, &n, &m, err);
+    if (st != FR_OK)
+        return st;
+    /* Anchor offset in the text's own frame (x along the baseline, y down). */
+    double ox = 0, oy = 0;
+    switch (ts->anchor & FR_ANCHOR_HMASK) {
+    case FR_ANCHOR_CENTER: ox = -m.width_px / 2; break;
+    case FR_ANCHOR_RIGHT: ox = -m.width_px; break;
+    default: break;
+    }
+    switch (ts->anchor & FR_ANCHOR_VMASK) {
+    case FR_ANCHOR_TOP: oy = m.ascent_px; break;
+    case FR_ANCHOR_MIDDLE: oy = (m.ascent_px - m.descent_px) / 2; break;
+    case FR_ANCHOR_BOTTOM: oy = -m.descent_px; break;
+    default: break;
+    }
+    bool rot = ts->rotation_deg == 90;
+    /* Text origin on the pixel grid: integer positions keep hinted glyphs sharp. */
+    double x = cmd->xy_px[0], y = cmd->xy_px[1];
+    long gx, gy;
+    if (!rot) {
+        gx = lround(x + ox), gy = lround(y + oy);
+    } else { /* baseline direction (0,-1), "down" of the text (1,0) */
+        gx = lround(x + oy), gy = lround(y - ox);
+    }
+    if (labs(gx) > 1000000 || labs(gy) > 1000000)
+        return FR_OK;
+    rop *o = add_op(b, ROP_TEXT, ts->color, sc, err);
+    if (!o)
+        return FR_ERR_NOMEM;
+    size_t op_index = b->n_ops - 1, first = b->n_v;
+    for (size_t i = 0; i < n; i++) {
+        fr_atlas_glyph g;
+        st = fr_atlas_get(atlas, fs, ts->font, ts->size_px, b->glyphs[i].glyph_index, &g, err);
+        if (st != FR_OK)
+            return st;
+        if (g.w == 0 || g.h == 0)
+            continue;
+        /* unrotated rectangle of the bitmap relative to the origin: x right, y down */
+        double l = b->glyphs[i].x_px + g.left, t = -g.top, rr = l + g.w, bo = t + g.h;
+        double u0 = g.x, v0 = g.y, u1 = g.x + g.w, v1 = g.y + g.h;
+        double c[8];
+        float uv[4][2] = {{(float)u0, (float)v0}, {(float)u1, (float)v0}, {(float)u1, (float)v1},
+                          {(float)u0, (float)v1}};
+        if (!rot) {
+            double cc[8] = {gx + l, gy + t, gx + rr, gy + t, gx + rr, gy + bo, gx + l, gy + bo};
+            memcpy(c, cc, sizeof c);
+        } else { /* (dx, dy) -> (dy, -dx) */
+            double cc[8] = {gx + t, gy - l, gx + t, gy - rr, gx + bo, gy - rr, gx + bo, gy - l};
+            memcpy(c, cc, sizeof c);
+        }
+        static const int order[6] = {0, 1, 2, 0, 2, 3};
+        rvertex *v = add_vertices(b, 6, err);
+        if (!v)
+            return FR_ERR_NOMEM;
+        for (int k = 0; k < 6; k++) {
+            v[k].x = (float)c[2 * order[k]];
+            v[k].y = (float)c[2 * order[k] + 1];
+            v[k].p[0] = uv[order[k]][0];
+            v[k].p[1] = uv[order[k]][1];
+        }
+    }
+    b->ops[op_index].count = b->n_v - first;
+    if (b->ops[op_index].count == 0)
+        b->n_ops--;
+    return FR_OK;
+}
+
+fr_status rbuild_command(rbuild *b, const fr_draw_cmd *cmd, int width_px, int height_px,
+                         const fr_fontset *fs, fr_atlas *atlas, fr_error *err)
+{
+    switch (cmd->kind) {
+    case FR_DRAW_STROKE: return build_stroke(b, cmd, width_px, height_px, err);
+    case FR_DRAW_FILL: return build_fill(b, cmd, width_px, height_px, err);
+    case FR_DRAW_TEXT: return build_text(b, cmd, width_px, height_px, fs, atlas, err);
+    }
+    return fr_error_set(err, FR_ERR_INPUT, "render: unknown draw command %d", (int)cmd->kind);
+}

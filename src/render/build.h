@@ -1,0 +1,60 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Private to src/render: turns display-list commands into vertices and a list of GL
+ * operations on the CPU (no GL here, so it is testable and cheap to reason about).
+ *
+ * Every vertex carries its position in image pixels (y down) and two vec4 parameters whose
+ * meaning depends on the operation (see the shaders in renderer_gl.c).
+ */
+#ifndef FLATRIDE_RENDER_BUILD_H
+#define FLATRIDE_RENDER_BUILD_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "atlas.h"
+#include "flatride/draw.h"
+#include "flatride/text.h"
+
+typedef struct rvertex {
+    float x, y;
+    float p[4];
+    float q[4];
+} rvertex;
+
+typedef enum rop_kind {
+    ROP_STROKE_DIRECT, /* one segment: coverage blended straight into the image */
+    ROP_STROKE_MAX,    /* max-accumulate coverage into alpha, then composite once */
+    ROP_RECT,          /* axis-aligned rectangle, exact area coverage */
+    ROP_POLYGON,       /* even-odd via stencil + anti-aliased fringe, composite once */
+    ROP_TEXT           /* glyph quads from the atlas */
+} rop_kind;
+
+typedef struct rop {
+    rop_kind kind;
+    fr_rgba color;
+    int sx, sy, sw, sh;   /* scissor in image pixels (y down == window y, see renderer) */
+    size_t first, count;  /* vertices: segment quads / rect quad / fan / glyph quads */
+    size_t first2, count2; /* POLYGON: edge fringe quads */
+    size_t first3, count3; /* POLYGON: cover quad */
+} rop;
+
+typedef struct rbuild {
+    rvertex *v;
+    size_t n_v, cap_v;
+    rop *ops;
+    size_t n_ops, cap_ops;
+    fr_glyph_pos *glyphs;
+    size_t cap_glyphs;
+    double *poly; /* polygon clipping scratch, 2 buffers */
+    size_t cap_poly;
+} rbuild;
+
+void rbuild_reset(rbuild *b);
+void rbuild_free(rbuild *b);
+
+/* Append the geometry of one command for a width x height canvas. */
+fr_status rbuild_command(rbuild *b, const fr_draw_cmd *cmd, int width_px, int height_px,
+                         const fr_fontset *fs, fr_atlas *atlas, fr_error *err);
+
+#endif

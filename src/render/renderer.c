@@ -1,0 +1,479 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "atlas.h"
+#include "build.h"
+#include "flatride/datadir.h"
+#include "flatride/render.h"
+#include "gl_backend.h"
+#include "shaders.h"
+
+enum { PROG_STROKE, PROG_RECT, PROG_FRINGE, PROG_SOLID, PROG_TEXT, PROG_COUNT };
+
+typedef struct program {
+    GLuint id;
+    GLint u_size, u_color, u_inside, u_atlas;
+} program;
+
+struct fr_renderer {
+    const fr_gl_backend *backend;
+    fr_gl_context *ctx;
+    fr_fontset *fonts;
+    program prog[PROG_COUNT];
+    GLuint vao, vbo;
+    size_t vbo_bytes;
+    GLuint fbo, rb_color, rb_depth_stencil;
+    int fbo_w, fbo_h;
+    GLint max_side_px;
+    GLuint atlas_tex;
+    int atlas_tex_h;
+    fr_atlas atlas;
+    rbuild build;
+    fr_render_timing timing;
+    char fingerprint[1024];
+};
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
+}
+
+static const char *gl_error_name(GLenum e)
+{
+    switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "unknown GL error";
+    }
+}
+
+/* Any pending GL error becomes an fr_error naming the step. */
+static fr_status check_gl(const char *what, fr_error *err)
+{
+    GLenum e = glGetError(), first = e;
+    while (e != GL_NO_ERROR)
+        e = glGetError();
+    if (first != GL_NO_ERROR)
+        return fr_error_set(err, FR_ERR_RENDER, "OpenGL error %s (0x%x) during %s",
+                            gl_error_name(first), first, what);
+    return FR_OK;
+}
+
+static GLuint compile(GLenum type, const char *src, const char *name, fr_error *err)
+{
+    GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &src, NULL);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[512] = "";
+        glGetShaderInfoLog(s, sizeof log, NULL, log);
+        for (char *c = log; *c; c++)
+            if (*c == '\n')
+                *c = ' ';
+        fr_error_set(err, FR_ERR_RENDER, "shader %s does not compile: %s", name, log);
+        glDeleteShader(s);
+        return 0;
+    }
+    return s;
+}
+
+static fr_status make_program(program *p, const char *frag_src, const char *name, GLuint vs,
+                              fr_error *err)
+{
+    GLuint fs = compile(GL_FRAGMENT_SHADER, frag_src, name, err);
+    if (!fs)
+        return FR_ERR_RENDER;
+    p->id = glCreateProgram();
+    glAttachShader(p->id, vs);
+    glAttachShader(p->id, fs);
+    glBindFragDataLocation(p->id, 0, "o_color");
+    glLinkProgram(p->id);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[512] = "";
+        glGetProgramInfoLog(p->id, sizeof log, NULL, log);
+        return fr_error_set(err, FR_ERR_RENDER, "program %s does not link: %s", name, log);
+    }
+    p->u_size = glGetUniformLocation(p->id, "u_size");
+    p->u_color = glGetUniformLocation(p->id, "u_color");
+    p->u_inside = glGetUniformLocation(p->id, "u_inside");
+    p->u_atlas = glGetUniformLocation(p->id, "u_atlas");
+    return FR_OK;
+}
+
+static fr_status setup_gl(fr_renderer *r, fr_error *err)
+{
+    GLuint vs = compile(GL_VERTEX_SHADER, fr_shader_vertex, "vertex", err);
+    if (!vs)
+        return FR_ERR_RENDER;
+    static const struct {
+        const char *src, *name;
+    } frags[PROG_COUNT] = {{fr_shader_stroke, "stroke"}, {fr_shader_rect, "rect"},
+                           {fr_shader_fringe, "fringe"}, {fr_shader_solid, "solid"},
+                           {fr_shader_text, "text"}};
+    for (int i = 0; i < PROG_COUNT; i++) {
+        fr_status st = make_program(&r->prog[i], frags[i].src, frags[i].name, vs, err);
+        if (st != FR_OK) {
+            glDeleteShader(vs);
+            return st;
+        }
+    }
+    glDeleteShader(vs);
+
+    glGenVertexArrays(1, &r->vao);
+    glBindVertexArray(r->vao);
+    glGenBuffers(1, &r->vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo);
+    glEnableVertexAttribArray(0);
+    glEnableVertexAttribArray(1);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(rvertex),
+                          (const void *)offsetof(rvertex, x));
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(rvertex),
+                          (const void *)offsetof(rvertex, p));
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(rvertex),
+                          (const void *)offsetof(rvertex, q));
+
+    glGenTextures(1, &r->atlas_tex);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r->atlas_tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    GLint rb_max = 0, vp_max[2] = {0, 0};
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &rb_max);
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, vp_max);
+    r->max_side_px = rb_max;
+    if (vp_max[0] < r->max_side_px)
+        r->max_side_px = vp_max[0];
+    if (vp_max[1] < r->max_side_px)
+        r->max_side_px = vp_max[1];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glEnable(GL_BLEND);
+    glEnable(GL_SCISSOR_TEST);
+    return check_gl("renderer set-up", err);
+}
+
+fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
+{
+    double t0 = now_ms();
+    fr_renderer *r = calloc(1, sizeof *r);
+    if (!r) {
+        fr_error_set(err, FR_ERR_NOMEM, "out of memory for the renderer");
+        return NULL;
+    }
+    char dir[4096];
+    const char *fonts_dir = opts ? opts->fonts_dir : NULL;
+    if (!fonts_dir) {
+        if (fr_data_dir(dir, sizeof dir - 8, err) != FR_OK) {
+            free(r);
+            return NULL;
+        }
+        strcat(dir, "/fonts");
+        fonts_dir = dir;
+    }
+    r->fonts = fr_fontset_load(fonts_dir, err);
+    if (!r->fonts || fr_atlas_init(&r->atlas, err) != FR_OK) {
+        fr_renderer_destroy(r);
+        return NULL;
+    }
+    r->backend = fr_gl_backend_osmesa();
+    r->ctx = r->backend->create(err);
+    if (!r->ctx || setup_gl(r, err) != FR_OK) {
+        fr_renderer_destroy(r);
+        return NULL;
+    }
+    snprintf(r->fingerprint, sizeof r->fingerprint,
+             "%s %s; OpenGL %s; %s; libpng %s; fonts %s", r->backend->name,
+             (const char *)glGetString(GL_RENDERER), (const char *)glGetString(GL_VERSION),
+             fr_fontset_freetype_version(r->fonts), png_get_libpng_ver(NULL),
+             fr_fontset_fingerprint(r->fonts));
+    r->timing.setup_ms = now_ms() - t0;
+    return r;
+}
+
+void fr_renderer_destroy(fr_renderer *r)
+{
+    if (!r)
+        return;
+    if (r->ctx && r->backend->make_current(r->ctx, NULL) == FR_OK) {
+        for (int i = 0; i < PROG_COUNT; i++)
+            if (r->prog[i].id)
+                glDeleteProgram(r->prog[i].id);
+        glDeleteBuffers(1, &r->vbo);
+        glDeleteVertexArrays(1, &r->vao);
+        glDeleteTextures(1, &r->atlas_tex);
+        glDeleteFramebuffers(1, &r->fbo);
+        glDeleteRenderbuffers(1, &r->rb_color);
+        glDeleteRenderbuffers(1, &r->rb_depth_stencil);
+    }
+    if (r->backend)
+        r->backend->destroy(r->ctx);
+    fr_fontset_destroy(r->fonts);
+    fr_atlas_free(&r->atlas);
+    rbuild_free(&r->build);
+    free(r);
+}
+
+const fr_fontset *fr_renderer_fontset(const fr_renderer *r) { return r->fonts; }
+const char *fr_renderer_fingerprint(const fr_renderer *r) { return r->fingerprint; }
+fr_render_timing fr_renderer_timing(const fr_renderer *r) { return r->timing; }
+
+/* The framebuffer only grows, so a run of figures allocates it once. */
+static fr_status ensure_fbo(fr_renderer *r, int w, int h, fr_error *err)
+{
+    if (r->fbo && w <= r->fbo_w && h <= r->fbo_h)
+        return FR_OK;
+    int nw = w > r->fbo_w ? w : r->fbo_w, nh = h > r->fbo_h ? h : r->fbo_h;
+    if (!r->fbo) {
+        glGenFramebuffers(1, &r->fbo);
+        glGenRenderbuffers(1, &r->rb_color);
+        glGenRenderbuffers(1, &r->rb_depth_stencil);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, nw, nh);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth_stencil);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, nw, nh);
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              r->rb_depth_stencil);
+    GLenum fs = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    fr_status st = check_gl("framebuffer allocation", err);
+    if (st != FR_OK)
+        return st;
+    if (fs != GL_FRAMEBUFFER_COMPLETE)
+        return fr_error_set(err, FR_ERR_RENDER, "framebuffer %dx%d incomplete (status 0x%x)",
+                            nw, nh, fs);
+    r->fbo_w = nw;
+    r->fbo_h = nh;
+    return FR_OK;
+}
+
+static fr_status upload_atlas(fr_renderer *r, fr_error *err)
+{
+    fr_atlas *a = &r->atlas;
+    glBindTexture(GL_TEXTURE_2D, r->atlas_tex);
+    if (a->resized || r->atlas_tex_h != a->height_px) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, a->width_px, a->height_px, 0, GL_RED,
+                     GL_UNSIGNED_BYTE, a->pixels);
+        r->atlas_tex_h = a->height_px;
+        a->resized = false;
+    } else if (a->dirty_y0 < a->dirty_y1) {
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, a->dirty_y0, a->width_px, a->dirty_y1 - a->dirty_y0,
+                        GL_RED, GL_UNSIGNED_BYTE,
+                        a->pixels + (size_t)a->dirty_y0 * (size_t)a->width_px);
+    }
+    a->dirty_y0 = a->dirty_y1 = 0;
+    return check_gl("glyph atlas upload", err);
+}
+
+static fr_status build_all(fr_renderer *r, const fr_drawlist *dl, fr_error *err)
+{
+    int w = fr_drawlist_width(dl), h = fr_drawlist_height(dl);
+    size_t n = fr_drawlist_count(dl);
+    for (int attempt = 0; attempt < 2; attempt++) {
+        rbuild_reset(&r->build);
+        fr_status st = FR_OK;
+        for (size_t i = 0; i < n && st == FR_OK; i++) {
+            fr_draw_cmd c = fr_drawlist_get(dl, i);
+            st = rbuild_command(&r->build, &c, w, h, r->fonts, &r->atlas, err);
+        }
+        if (st != FR_ERR_LIMIT || (err && err->status != FR_OK))
+            return st;
+        /* The atlas is full of other figures' glyphs: start it afresh, once. */
+        fr_atlas_clear(&r->atlas);
+    }
+    return fr_error_set(err, FR_ERR_LIMIT, "render: the glyphs of one figure do not fit into "
+                                           "a %dx%d atlas", FR_ATLAS_WIDTH_PX,
+                        FR_ATLAS_MAX_HEIGHT_PX);
+}
+
+static void set_color(const program *p, fr_rgba c)
+{
+    glUniform4f(p->u_color, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
+}
+
+static void use(const fr_renderer *r, int which, int w, int h, fr_rgba c)
+{
+    const program *p = &r->prog[which];
+    glUseProgram(p->id);
+    glUniform2f(p->u_size, (float)w, (float)h);
+    set_color(p, c);
+}
+
+/* Ordinary "over" blending of the colour; alpha (the coverage scratch) is left at 0. */
+static void blend_over(void)
+{
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+/* Composite the colour by the coverage held in the image's alpha, and reset alpha to 0 so
+ * that every pixel is composited once however many primitives overlap it. */
+static void blend_composite(void)
+{
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_ZERO, GL_ZERO);
+}
+
+static void blend_alpha(GLenum equation)
+{
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glBlendEquationSeparate(GL_FUNC_ADD, equation);
+}
+
+/* The image's alpha channel is scratch space for coverage: 0 between operations. */
+static void execute(fr_renderer *r, int w, int h)
+{
+    const rbuild *b = &r->build;
+    for (size_t i = 0; i < b->n_ops; i++) {
+        const rop *o = &b->ops[i];
+        glScissor(o->sx, o->sy, o->sw, o->sh);
+        GLint first = (GLint)o->first;
+        GLsizei count = (GLsizei)o->count;
+        switch (o->kind) {
+        case ROP_STROKE_DIRECT:
+            use(r, PROG_STROKE, w, h, o->color);
+            blend_over();
+            glDrawArrays(GL_TRIANGLES, first, count);
+            break;
+        case ROP_STROKE_MAX:
+            use(r, PROG_STROKE, w, h, o->color);
+            blend_alpha(GL_MAX);
+            glDrawArrays(GL_TRIANGLES, first, count);
+            blend_composite();
+            glDrawArrays(GL_TRIANGLES, first, count);
+            break;
+        case ROP_RECT:
+            use(r, PROG_RECT, w, h, o->color);
+            blend_over();
+            glDrawArrays(GL_TRIANGLES, first, count);
+            break;
+        case ROP_TEXT:
+            use(r, PROG_TEXT, w, h, o->color);
+            glUniform1i(r->prog[PROG_TEXT].u_atlas, 0);
+            blend_over();
+            glDrawArrays(GL_TRIANGLES, first, count);
+            break;
+        case ROP_POLYGON: {
+            glEnable(GL_STENCIL_TEST);
+            glStencilMask(1);
+            /* 1: parity of the fan at each pixel centre = even-odd inside */
+            use(r, PROG_SOLID, w, h, o->color);
+            glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glStencilFunc(GL_ALWAYS, 0, 1);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+            glDrawArrays(GL_TRIANGLES, first, count);
+            /* 2: inside gets full coverage */
+            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+            glStencilFunc(GL_EQUAL, 1, 1);
+            blend_alpha(GL_MAX);
+            glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
+            /* 3, 4: near an edge, coverage from the distance to the nearest edge */
+            const program *f = &r->prog[PROG_FRINGE];
+            use(r, PROG_FRINGE, w, h, o->color);
+            glUniform1f(f->u_inside, 1.0f);
+            blend_alpha(GL_MIN);
+            glDrawArrays(GL_TRIANGLES, (GLint)o->first2, (GLsizei)o->count2);
+            glUniform1f(f->u_inside, 0.0f);
+            glStencilFunc(GL_EQUAL, 0, 1);
+            blend_alpha(GL_MAX);
+            glDrawArrays(GL_TRIANGLES, (GLint)o->first2, (GLsizei)o->count2);
+            /* 5: composite once, clearing stencil and alpha */
+            use(r, PROG_SOLID, w, h, o->color);
+            glStencilFunc(GL_ALWAYS, 0, 1);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
+            blend_composite();
+            glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
+            glDisable(GL_STENCIL_TEST);
+            break;
+        }
+        }
+    }
+}
+
+fr_status fr_renderer_draw(fr_renderer *r, const fr_drawlist *dl, fr_image *out, fr_error *err)
+{
+    if (!r || !dl || !out)
+        return fr_error_set(err, FR_ERR_USAGE, "render: renderer, display list and image needed");
+    fr_status st = fr_drawlist_status(dl, err);
+    if (st != FR_OK)
+        return st;
+    int w = fr_drawlist_width(dl), h = fr_drawlist_height(dl);
+    if (w < 1 || h < 1 || w > r->max_side_px || h > r->max_side_px || w > FR_IMAGE_MAX_SIDE_PX ||
+        h > FR_IMAGE_MAX_SIDE_PX || !fr_image_bytes(w, h, 4))
+        return fr_error_set(err, FR_ERR_LIMIT, "render: image %dx%d px exceeds the limit %d",
+                            w, h, r->max_side_px < FR_IMAGE_MAX_SIDE_PX ? r->max_side_px
+                                                                          : FR_IMAGE_MAX_SIDE_PX);
+    double t0 = now_ms();
+    st = build_all(r, dl, err);
+    if (st != FR_OK)
+        return st;
+    double t1 = now_ms();
+    if ((st = r->backend->make_current(r->ctx, err)) != FR_OK ||
+        (st = check_gl("an earlier figure", err)) != FR_OK ||
+        (st = ensure_fbo(r, w, h, err)) != FR_OK || (st = upload_atlas(r, err)) != FR_OK)
+        return st;
+
+    const rbuild *b = &r->build;
+    size_t bytes = b->n_v * sizeof(rvertex);
+    glBindVertexArray(r->vao);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo);
+    if (bytes > r->vbo_bytes) {
+        size_t cap = r->vbo_bytes ? r->vbo_bytes : 1 << 16;
+        while (cap < bytes)
+            cap *= 2;
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)cap, NULL, GL_STREAM_DRAW);
+        r->vbo_bytes = cap;
+    }
+    if (bytes)
+        glBufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)bytes, b->v);
+
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+    glViewport(0, 0, w, h);
+    glScissor(0, 0, w, h);
+    fr_rgba bg = fr_drawlist_background(dl);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilMask(0xff);
+    glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 0.0f);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    execute(r, w, h);
+    glFinish();
+    if ((st = check_gl("drawing", err)) != FR_OK)
+        return st;
+    double t2 = now_ms();
+    if ((st = fr_image_resize(out, w, h, err)) != FR_OK)
+        return st;
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, out->pixels);
+    if ((st = check_gl("glReadPixels", err)) != FR_OK)
+        return st;
+    double t3 = now_ms();
+    r->timing.build_ms = t1 - t0;
+    r->timing.gl_ms = t2 - t1;
+    r->timing.readback_ms = t3 - t2;
+    return FR_OK;
+}
