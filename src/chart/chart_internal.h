@@ -1,0 +1,62 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The chart description as stored (private to the chart area). */
+#ifndef FLATRIDE_CHART_INTERNAL_H
+#define FLATRIDE_CHART_INTERNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "flatride/chart.h"
+
+typedef enum chart_item_kind {
+    ITEM_LINE,
+    ITEM_BAND,
+    ITEM_HBAND,
+    ITEM_VBAND,
+    ITEM_HLINE,
+    ITEM_VLINE,
+    ITEM_POINT,
+    ITEM_TEXT,
+    ITEM_POLYGON,
+    ITEM_CIRCLE,
+    ITEM_ARC,
+    ITEM_DIMENSION
+} chart_item_kind;
+
+/* One thing drawn in a panel. Colours are resolved (palette applied) when it is added. */
+typedef struct chart_item {
+    chart_item_kind kind;
+    char *label;             /* legend label (LINE, BAND), text (bands, ref lines, POINT,
+                                DIMENSION, TEXT); NULL = none */
+    double *x, *y, *y_hi;    /* LINE: x, y; BAND: x, y (= low), y_hi; POLYGON: x, y */
+    size_t n;
+    double v[6];             /* HBAND/VBAND: v0, v1; HLINE/VLINE: v0; POINT: x, y;
+                                CIRCLE: cx, cy, r; ARC: cx, cy, r, a0_deg, a1_deg;
+                                DIMENSION: x0, y0, x1, y1, offset; TEXT: x, y, tip x, tip y */
+    bool on_y2;
+    bool skipped;            /* nothing drawable (a warning was recorded) */
+    fr_series_style series;  /* LINE, HLINE, VLINE, POINT */
+    fr_fill_style fill;      /* BAND, HBAND, VBAND */
+    fr_shape_style shape;    /* POLYGON, CIRCLE, ARC, DIMENSION */
+    fr_annotation ann;       /* TEXT (text points at label) */
+} chart_item;
+
+struct fr_panel {
+    fr_chart *chart;
+    int index;               /* 1-based, for messages */
+    fr_panel_spec spec;      /* strings point at copies owned by the panel */
+    chart_item *items;
+    size_t n_items, cap_items;
+    size_t palette_next;
+};
+
+struct fr_chart {
+    fr_chart_config cfg;     /* resolved defaults; title points at a copy */
+    fr_panel **panels;
+    size_t n_panels, cap_panels;
+    char **warnings;
+    size_t n_warnings, cap_warnings;
+    fr_error err;
+};
+
+#endif

@@ -1,0 +1,87 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Layout state shared by the files that emit a chart (private to the chart area). */
+#ifndef FLATRIDE_CHART_LAYOUT_H
+#define FLATRIDE_CHART_LAYOUT_H
+
+#include <stdbool.h>
+
+#include "chart_internal.h"
+#include "flatride/text.h"
+#include "geom.h"
+#include "theme.h"
+#include "ticks.h"
+
+/* One axis once laid out: range, ticks, and how it maps to pixels. */
+typedef struct axis_layout {
+    const fr_axis_spec *spec;
+    bool used;             /* y2: some item is on it */
+    bool log;
+    double lo, hi;         /* data range shown */
+    double step;           /* linear major step */
+    chart_ticks ticks;
+    bool show_tick_labels; /* false for the upper panels of a shared-x group, hidden axes */
+    bool show_label;
+    float tick_label_extent_px; /* widest y tick label, or x tick label height */
+    double p0, p1;         /* pixel position of lo and hi */
+} axis_layout;
+
+typedef struct data_extent {
+    double lo, hi;         /* NaN when nothing contributed */
+} data_extent;
+
+typedef struct panel_layout {
+    const fr_panel *panel;
+    axis_layout x, y, y2;
+    data_extent ex, ey, ey2;
+    fr_rect_px plot;       /* the plot area */
+    float top_extra_px;    /* above the plot area: title, or half a tick label */
+    float bottom_extra_px; /* below: x tick labels and label */
+    bool group_bottom;     /* lowest panel of its shared-x group */
+    int group_first;       /* index of the first panel of its shared-x group */
+    fbuf *obstacles;       /* clipped pixel polylines of data, for legend placement */
+    size_t n_obstacles, cap_obstacles;
+} panel_layout;
+
+typedef struct emit_ctx {
+    const fr_chart *chart;
+    const fr_fontset *fonts;
+    fr_drawlist *dl;
+    chart_theme th;
+    panel_layout *panels;
+    size_t n_panels;
+    fr_error *err;
+    fr_status status;      /* first failure (also in err) */
+} emit_ctx;
+
+/* Measure text; on failure record it in ctx and return zero metrics. */
+fr_text_metrics ctx_measure(emit_ctx *ctx, fr_font_style font, float size_px, const char *text);
+fr_status ctx_fail(emit_ctx *ctx, fr_status st, const char *fmt, ...) FR_PRINTF(3, 4);
+
+/* Data value -> pixel (double; NaN for values the axis cannot show). Results are limited to
+ * +-1e12 px so that later arithmetic stays finite; clipping removes them. */
+double axis_to_px(const axis_layout *a, double v);
+
+/* Choose range and ticks of an axis spanning pixels p0..p1 (set by the caller) whose labels
+ * are laid out along it (x: horizontal labels side by side; y: stacked vertically), so that
+ * labels never overlap. ext is the data extent (auto ranges); explicit ranges come from the
+ * spec. keep_range: use a->lo, a->hi as they are (drawing mode). */
+void axis_choose(emit_ctx *ctx, axis_layout *a, data_extent ext, bool vertical, bool keep_range);
+
+/* series.c: draw the items of a panel. layer 0: bands under the grid lines' overlay
+ * (hband, vband, band); layer 1: lines, markers, shapes, reference lines; layer 2: text
+ * annotations and labels. */
+void series_emit(emit_ctx *ctx, panel_layout *pl, int layer);
+
+/* Markers in pixel space (also used for legend swatches). */
+void draw_marker(emit_ctx *ctx, fr_marker m, double x, double y, float size_px, fr_rgba color);
+
+/* The stroke style for a series line style. */
+fr_stroke_style line_stroke(fr_line_style line, float width_px, fr_rgba color);
+
+/* legend.c: the panel's legend, placed and drawn (after the data). */
+void legend_emit(emit_ctx *ctx, panel_layout *pl);
+
+/* Record a data polyline for legend placement. */
+void obstacle_add(emit_ctx *ctx, panel_layout *pl, const fbuf *poly);
+
+#endif

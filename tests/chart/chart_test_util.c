@@ -1,0 +1,117 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <string.h>
+
+#include "chart_test_util.h"
+#include "flatride_config.h"
+
+fr_fontset *test_fonts(void)
+{
+    fr_error err = {0};
+    fr_fontset *fs = fr_fontset_load(FLATRIDE_STAGE_DATA_DIR "/fonts", &err);
+    if (!fs)
+        fail_msg("cannot load fonts: %s", err.message);
+    return fs;
+}
+
+fr_rect_px test_text_box(const fr_fontset *fs, const fr_draw_cmd *cmd)
+{
+    fr_text_metrics m;
+    fr_error err = {0};
+    if (fr_text_measure(fs, cmd->text_style.font, cmd->text_style.size_px, cmd->text, &m, &err))
+        fail_msg("measure: %s", err.message);
+    float x = cmd->xy_px[0], y = cmd->xy_px[1];
+    int h = cmd->text_style.anchor & FR_ANCHOR_HMASK, v = cmd->text_style.anchor & FR_ANCHOR_VMASK;
+    /* Along the text (u) and across it (v, down = towards the descent), unrotated. */
+    float u0 = h == FR_ANCHOR_CENTER ? -m.width_px / 2 : h == FR_ANCHOR_RIGHT ? -m.width_px : 0;
+    float base = v == FR_ANCHOR_TOP      ? m.ascent_px
+                 : v == FR_ANCHOR_MIDDLE ? (m.ascent_px - m.descent_px) / 2
+                 : v == FR_ANCHOR_BOTTOM ? -m.descent_px
+                                         : 0;
+    float v0 = base - m.ascent_px, v1 = base + m.descent_px;
+    float u1 = u0 + m.width_px;
+    if (cmd->text_style.rotation_deg == 90) {
+        /* Counter-clockwise: along-text goes up the image, "down" goes right. */
+        return (fr_rect_px){x + v0, y - u1, x + v1, y - u0};
+    }
+    return (fr_rect_px){x + u0, y + v0, x + u1, y + v1};
+}
+
+size_t test_text_overlaps(const fr_fontset *fs, const fr_drawlist *dl, float slack_px)
+{
+    size_t n = fr_drawlist_count(dl), found = 0;
+    for (size_t i = 0; i < n; i++) {
+        fr_draw_cmd a = fr_drawlist_get(dl, i);
+        if (a.kind != FR_DRAW_TEXT)
+            continue;
+        fr_rect_px ra = test_text_box(fs, &a);
+        for (size_t j = i + 1; j < n; j++) {
+            fr_draw_cmd b = fr_drawlist_get(dl, j);
+            if (b.kind != FR_DRAW_TEXT)
+                continue;
+            fr_rect_px rb = test_text_box(fs, &b);
+            float ox = fminf(ra.x1, rb.x1) - fmaxf(ra.x0, rb.x0);
+            float oy = fminf(ra.y1, rb.y1) - fmaxf(ra.y0, rb.y0);
+            if (ox > slack_px && oy > slack_px) {
+                fprintf(stderr, "overlap: \"%s\" [%.1f %.1f %.1f %.1f] and \"%s\" [%.1f %.1f %.1f %.1f]\n",
+                        a.text, ra.x0, ra.y0, ra.x1, ra.y1, b.text, rb.x0, rb.y0, rb.x1, rb.y1);
+                found++;
+            }
+        }
+    }
+    return found;
+}
+
+fr_drawlist *test_emit(const fr_chart *c, const fr_fontset *fs)
+{
+    fr_error err = {0};
+    fr_drawlist *dl = NULL;
+    if (fr_chart_emit(c, fs, &dl, &err) != FR_OK)
+        fail_msg("emit: %s", err.message);
+    return dl;
+}
+
+void test_dump(const fr_drawlist *dl, FILE *f)
+{
+    fprintf(f, "I %d %d\n", fr_drawlist_width(dl), fr_drawlist_height(dl));
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        fr_draw_cmd c = fr_drawlist_get(dl, i);
+        if (c.clipped)
+            fprintf(f, "C %g %g %g %g\n", c.clip.x0, c.clip.y0, c.clip.x1, c.clip.y1);
+        else
+            fprintf(f, "C -\n");
+        if (c.kind == FR_DRAW_TEXT) {
+            fprintf(f, "T %g %d %d %d %d %d %d %g %g %s\n", c.text_style.size_px,
+                    c.text_style.color.r, c.text_style.color.g, c.text_style.color.b,
+                    (int)c.text_style.font, c.text_style.anchor, c.text_style.rotation_deg,
+                    c.xy_px[0], c.xy_px[1], c.text);
+            continue;
+        }
+        if (c.kind == FR_DRAW_STROKE)
+            fprintf(f, "S %g %d %d %d %d %d %d %g %g", c.stroke.width_px, c.stroke.color.r,
+                    c.stroke.color.g, c.stroke.color.b, c.stroke.color.a, (int)c.stroke.closed,
+                    c.stroke.n_dash, c.stroke.dash_px[0], c.stroke.dash_px[1]);
+        else
+            fprintf(f, "F %d %d %d %d", c.fill.r, c.fill.g, c.fill.b, c.fill.a);
+        fprintf(f, " %zu", c.n_points);
+        for (size_t k = 0; k < c.n_points; k++)
+            fprintf(f, " %.2f %.2f", c.xy_px[2 * k], c.xy_px[2 * k + 1]);
+        fprintf(f, "\n");
+    }
+}
+
+bool test_has_text(const fr_drawlist *dl, const char *s)
+{
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        fr_draw_cmd c = fr_drawlist_get(dl, i);
+        if (c.kind == FR_DRAW_TEXT && strcmp(c.text, s) == 0)
+            return true;
+    }
+    return false;
+}
