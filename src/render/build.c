@@ -113,14 +113,29 @@ typedef struct stroke_ctx {
     size_t n_segments;  /* sub-segments emitted for this command */
 } stroke_ctx;
 
-/* Liang-Barsky: parameter range [t0, t1] of a + t (b - a) inside lim. */
-static bool clip_segment(const double lim[4], double ax, double ay, double bx, double by,
-                         double *t0, double *t1)
+/* Point where the line a-b meets the boundary `axis = v` (axis 0: x, 1: y), computed from
+ * the nearer end point so that far-away coordinates do not cancel: a horizontal line from
+ * -1e30 to 1e30 keeps its exact y. */
+static void on_boundary(const double a[2], const double b[2], int axis, double v, double t,
+                        double out[2])
 {
-    double dx = bx - ax, dy = by - ay;
+    const double *base = t < 0.5 ? a : b;
+    int o = 1 - axis;
+    double d_axis = b[axis] - a[axis], d_other = b[o] - a[o];
+    out[axis] = v;
+    out[o] = base[o] + (v - base[axis]) * (d_other / d_axis);
+}
+
+/* Liang-Barsky: the part c0..c1 of segment a-b inside lim; t0, t1 its parameter range
+ * (t0 == 0 means c0 == a exactly, t1 == 1 means c1 == b). */
+static bool clip_segment(const double lim[4], const double a[2], const double b[2], double c0[2],
+                         double c1[2], double *t0, double *t1)
+{
+    double dx = b[0] - a[0], dy = b[1] - a[1];
     double p[4] = {-dx, dx, -dy, dy};
-    double q[4] = {ax - lim[0], lim[2] - ax, ay - lim[1], lim[3] - ay};
+    double q[4] = {a[0] - lim[0], lim[2] - a[0], a[1] - lim[1], lim[3] - a[1]};
     double lo = 0, hi = 1;
+    int lo_edge = -1, hi_edge = -1;
     for (int i = 0; i < 4; i++) {
         if (p[i] == 0) {
             if (q[i] < 0)
@@ -131,17 +146,29 @@ static bool clip_segment(const double lim[4], double ax, double ay, double bx, d
                 if (r > hi)
                     return false;
                 if (r > lo)
-                    lo = r;
+                    lo = r, lo_edge = i;
             } else {
                 if (r < lo)
                     return false;
                 if (r < hi)
-                    hi = r;
+                    hi = r, hi_edge = i;
             }
         }
     }
-    *t0 = lo, *t1 = hi;
-    return lo <= hi;
+    if (lo > hi)
+        return false;
+    const double bound[4] = {lim[0], lim[2], lim[1], lim[3]};
+    if (lo_edge < 0)
+        c0[0] = a[0], c0[1] = a[1];
+    else
+        on_boundary(a, b, lo_edge / 2, bound[lo_edge], lo, c0);
+    if (hi_edge < 0)
+        c1[0] = b[0], c1[1] = b[1];
+    else
+        on_boundary(a, b, hi_edge / 2, bound[hi_edge], hi, c1);
+    *t0 = lo_edge < 0 ? 0 : lo;
+    *t1 = hi_edge < 0 ? 1 : hi;
+    return true;
 }
 
 /* Emit the piece [u0, u1] (in px along a->b of length len) with the given end styles. */
@@ -194,12 +221,14 @@ static fr_status stroke_piece(stroke_ctx *s, const double *pts, size_t n, bool c
         double ux = dx / len, uy = dy / len;
         bool first = !closed && i == 0, last = i == n_seg - 1 && !closed;
         bool joins_next = !(i == n_seg - 1) || closed;
-        double t0, t1;
-        bool vis = clip_segment(s->lim, ax, ay, bx, by, &t0, &t1);
-        double v0 = t0 * len, v1 = t1 * len;
+        double t0, t1, c0[2], c1[2];
+        const double pa[2] = {ax, ay}, pb[2] = {bx, by};
+        bool vis = clip_segment(s->lim, pa, pb, c0, c1, &t0, &t1);
+        /* Distances are measured from c0 (never from a far-away a). */
+        double vlen = vis ? hypot(c1[0] - c0[0], c1[1] - c0[1]) : 0;
         if (s->n_dash == 0) {
             if (vis) {
-                fr_status st = emit_sub(s, ax, ay, ux, uy, v0, v1, !first && t0 == 0,
+                fr_status st = emit_sub(s, c0[0], c0[1], ux, uy, 0, vlen, !first && t0 == 0,
                                         !last && t1 == 1);
                 if (st != FR_OK)
                     return st;
@@ -210,15 +239,15 @@ static fr_status stroke_piece(stroke_ctx *s, const double *pts, size_t n, bool c
             /* Start at the visible part directly: a far-away segment must not cost one step
              * per dash. */
             double off;
-            int k = dash_element(s, fmod(phase + v0, s->period), &off);
-            for (double u = v0; u < v1;) {
+            int k = dash_element(s, fmod(phase + t0 * len, s->period), &off);
+            for (double u = 0; u < vlen;) {
                 double rest = fmax(0.0, s->dash[k] - off);
-                double u_end = fmin(v1, u + rest);
+                double u_end = fmin(vlen, u + rest);
                 if ((k & 1) == 0) {
-                    bool r0 = u == 0 && off > 0 && i > 0;
-                    bool r1 = u_end == len && u + rest > len && joins_next &&
+                    bool r0 = u == 0 && t0 == 0 && off > 0 && i > 0;
+                    bool r1 = u_end == vlen && t1 == 1 && u + rest > vlen && joins_next &&
                               !(closed && i == n_seg - 1);
-                    fr_status st = emit_sub(s, ax, ay, ux, uy, u, u_end, r0, r1);
+                    fr_status st = emit_sub(s, c0[0], c0[1], ux, uy, u, u_end, r0, r1);
                     if (st != FR_OK)
                         return st;
                 }
@@ -361,10 +390,7 @@ static size_t clip_poly_edge(const double *in, size_t n, double *out, int edge, 
             m++;
         }
         if (ina != inc) {
-            double t = da / (da - dc);
-            out[2 * m] = a[0] + t * (c[0] - a[0]);
-            out[2 * m + 1] = a[1] + t * (c[1] - a[1]);
-            out[2 * m + axis] = v;
+            on_boundary(a, c, axis, v, da / (da - dc), out + 2 * m);
             m++;
         }
     }

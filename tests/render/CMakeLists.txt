@@ -3,3 +3,7 @@
 add_executable(render_scene render_scene.c scenes.c)
 target_include_directories(render_scene PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(render_scene PRIVATE fr_render m)
+
+flatride_test(test_render_png SOURCES test_png.c LIBS fr_render)
+flatride_test(test_render_pixels SOURCES test_pixels.c scenes.c LIBS fr_render m)
+add_dependencies(test_render_pixels render_scene)

@@ -1,0 +1,145 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Images and PNG files: size limits, round trip, deterministic bytes, clear errors. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "flatride/fileio.h"
+#include "flatride/image.h"
+
+static bool exists(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0;
+}
+
+static fr_image *pattern(int w, int h)
+{
+    fr_image *img = fr_image_create(w, h, NULL);
+    assert_non_null(img);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            uint8_t *p = fr_image_at(img, x, y);
+            p[0] = (uint8_t)(x * 7 + y);
+            p[1] = (uint8_t)(y * 3);
+            p[2] = (uint8_t)((x ^ y) * 11);
+        }
+    return img;
+}
+
+static void sizes_checked(void **state)
+{
+    (void)state;
+    fr_error e;
+    const int bad[][2] = {{0, 10}, {10, 0}, {-1, 10}, {16385, 10}, {10, 16385}, {1 << 30, 1 << 30}};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        fr_error_clear(&e);
+        assert_null(fr_image_create(bad[i][0], bad[i][1], &e));
+        assert_int_equal(e.status, FR_ERR_LIMIT);
+        assert_int_equal(fr_image_bytes(bad[i][0], bad[i][1], 3), 0);
+    }
+    assert_int_equal(fr_image_bytes(16384, 16384, 4), (size_t)16384 * 16384 * 4);
+    assert_int_equal(fr_image_bytes(3, 2, 3), 18);
+    fr_image *img = fr_image_create(4, 3, &e);
+    assert_non_null(img);
+    assert_int_equal(img->stride_bytes, 12);
+    fr_error_clear(&e);
+    assert_int_equal(fr_image_resize(img, 16385, 2, &e), FR_ERR_LIMIT);
+    assert_int_equal(img->width_px, 4); /* unchanged */
+    assert_int_equal(fr_image_resize(img, 2, 2, &e), FR_OK);
+    assert_int_equal(img->stride_bytes, 6);
+    fr_image_destroy(img);
+    fr_image_destroy(NULL);
+}
+
+static void round_trip_and_deterministic(void **state)
+{
+    (void)state;
+    fr_error e;
+    fr_error_clear(&e);
+    fr_image *img = pattern(37, 23);
+    assert_int_equal(fr_png_write("rt.png", img, &e), FR_OK);
+    fr_image *back = NULL;
+    assert_int_equal(fr_png_read("rt.png", &back, &e), FR_OK);
+    assert_int_equal(back->width_px, 37);
+    assert_int_equal(back->height_px, 23);
+    assert_memory_equal(back->pixels, img->pixels, 37 * 23 * 3);
+    /* Same pixels, same bytes; the file holds only IHDR, IDAT and IEND chunks. */
+    uint8_t *a, *b;
+    size_t na, nb;
+    assert_int_equal(fr_png_encode(img, &a, &na, &e), FR_OK);
+    assert_int_equal(fr_png_encode(img, &b, &nb, &e), FR_OK);
+    assert_int_equal(na, nb);
+    assert_memory_equal(a, b, na);
+    char *file;
+    size_t nf;
+    assert_int_equal(fr_file_read("rt.png", 1 << 20, &file, &nf, &e), FR_OK);
+    assert_int_equal(nf, na);
+    assert_memory_equal(file, a, na);
+    for (size_t at = 8; at + 8 <= na;) {
+        uint32_t len = (uint32_t)a[at] << 24 | (uint32_t)a[at + 1] << 16 |
+                       (uint32_t)a[at + 2] << 8 | a[at + 3];
+        char type[5] = {(char)a[at + 4], (char)a[at + 5], (char)a[at + 6], (char)a[at + 7], 0};
+        assert_true(!strcmp(type, "IHDR") || !strcmp(type, "IDAT") || !strcmp(type, "IEND"));
+        if (!strcmp(type, "IHDR"))
+            assert_int_equal(a[at + 8 + 9], 2); /* colour type 2: RGB */
+        at += 12 + len;
+    }
+    free(a);
+    free(b);
+    free(file);
+    fr_image_destroy(back);
+    fr_image_destroy(img);
+    unlink("rt.png");
+}
+
+static void bad_files_are_clear_errors(void **state)
+{
+    (void)state;
+    fr_error e;
+    fr_error_clear(&e);
+    assert_int_equal(fr_file_write_atomic("not.png", "GIF89a not a png at all", 23, &e), FR_OK);
+    fr_image *img = NULL;
+    assert_int_equal(fr_png_read("not.png", &img, &e), FR_ERR_INPUT);
+    assert_null(img);
+    assert_string_equal(e.message, "not.png: not a PNG file");
+    unlink("not.png");
+    fr_error_clear(&e);
+    assert_int_not_equal(fr_png_read("missing.png", &img, &e), FR_OK);
+    /* A truncated PNG fails to decode. */
+    fr_image *p = pattern(20, 20);
+    uint8_t *data;
+    size_t n;
+    assert_int_equal(fr_png_encode(p, &data, &n, &e), FR_OK);
+    fr_error_clear(&e);
+    assert_int_equal(fr_png_decode(data, n / 2, "half.png", &img, &e), FR_ERR_INPUT);
+    assert_non_null(strstr(e.message, "half.png: bad PNG"));
+    free(data);
+    /* Writing into a missing directory fails and leaves nothing behind. */
+    fr_error_clear(&e);
+    assert_int_not_equal(fr_png_write("no-such-dir/x.png", p, &e), FR_OK);
+    assert_false(exists("no-such-dir/x.png"));
+    /* An image without pixels is refused and no file appears. */
+    fr_image empty = {.width_px = 0, .height_px = 0};
+    fr_error_clear(&e);
+    assert_int_not_equal(fr_png_write("empty.png", &empty, &e), FR_OK);
+    assert_false(exists("empty.png"));
+    fr_image_destroy(p);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(sizes_checked),
+        cmocka_unit_test(round_trip_and_deterministic),
+        cmocka_unit_test(bad_files_are_clear_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
