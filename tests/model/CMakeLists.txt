@@ -9,3 +9,6 @@ flatride_test(test_model_quarter_comfort SOURCES test_quarter_comfort.c LIBS fr_
 # Benchmark of the quarter-car gain sweeps (not a test: run by hand, prints milliseconds).
 add_executable(bench_gain_sweep ${CMAKE_SOURCE_DIR}/tests/bench/bench_gain_sweep.c)
 target_link_libraries(bench_gain_sweep PRIVATE fr_model)
+flatride_test(test_model_olley SOURCES test_olley.c LIBS fr_model)
+flatride_test(test_model_multidof SOURCES test_multidof.c LIBS fr_model)
+flatride_test(test_model_response SOURCES test_response.c LIBS fr_model)

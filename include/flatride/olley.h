@@ -1,0 +1,74 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/olley.h - Olley's flat ride (slides 105-110).
+ *
+ * Each end of the car is a damped 1-DOF on its axle rate with its static share of the sprung
+ * mass (front Ms lr/l, rear Ms lf/l), excited through spring and damper by a step bump h at
+ * t = 0 (front) and t_lag = l/V (rear):
+ *     z(tau) = h [1 - e^(-zeta w tau) (cos wd tau - (zeta w/wd) sin wd tau)],  tau >= 0.
+ * theta = (zf - zr)/l (nose up +). A family of front/rear frequency ratios rho = ff/fr keeps
+ * the mean (ff + fr)/2 of the vehicle's own end frequencies. RMS theta is taken over the
+ * samples t = 0, dt, ..., < duration.
+ *
+ *   fr_olley_config cfg = fr_olley_default_config();   (66.5 mph, 2 in, 3 s, 1 ms)
+ *   fr_olley_trace tr;  fr_olley_traces(&plane, &cfg, 0.9, &tr, &err); ... fr_olley_trace_free(&tr);
+ */
+#ifndef FLATRIDE_OLLEY_H
+#define FLATRIDE_OLLEY_H
+
+#include <stddef.h>
+
+#include "flatride/model_params.h"
+#include "flatride/status.h"
+
+#define FR_MPH_M_PER_S 0.44704
+
+typedef struct fr_olley_config {
+    double speed_m_per_s;   /* V > 0 (default 66.5 mph, half the Jaguar's top speed) */
+    double bump_m;          /* h (default 2 in) */
+    double duration_s;      /* window from the front hit (default 3 s) */
+    double dt_s;            /* sample spacing (default 1 ms) */
+} fr_olley_config;
+
+fr_olley_config fr_olley_default_config(void);
+
+/* The closed-form response of one end (0 for tau < 0). freq_hz > 0, zeta in [0, 1). For
+ * zeta >= 1 the critically/over-damped forms are used. */
+double fr_olley_step_response(double h_m, double freq_hz, double zeta, double tau_s);
+
+typedef struct fr_olley_trace {
+    size_t n;                 /* samples */
+    double dt_s;
+    double ratio;             /* ff/fr used (NAN for the coupled model) */
+    double front_hz, rear_hz; /* end frequencies used */
+    double lag_s;             /* l/V */
+    double *t_s, *zf_m, *zr_m, *dz_m, *theta_rad; /* owned; free with fr_olley_trace_free */
+    double rms_theta_rad, peak_theta_rad;          /* peak = max |theta| */
+} fr_olley_trace;
+
+void fr_olley_trace_free(fr_olley_trace *tr); /* NULL-safe, leaves the struct zeroed */
+
+/* The vehicle's own end frequencies, their mean, and the ratio ff/fr. */
+fr_status fr_olley_own_ratio(const fr_pitch_plane *p, double *front_hz, double *rear_hz,
+                             double *ratio, fr_error *err);
+
+/* Uncoupled end model at front/rear ratio (<= 0: the vehicle's own). */
+fr_status fr_olley_traces(const fr_pitch_plane *p, const fr_olley_config *cfg, double ratio,
+                          fr_olley_trace *out, fr_error *err);
+
+/* RMS theta only (no allocation kept). */
+fr_status fr_olley_rms_theta(const fr_pitch_plane *p, const fr_olley_config *cfg, double ratio,
+                             double *rms_rad, fr_error *err);
+
+/* The ratio in [lo, hi] minimising RMS theta at cfg's speed: a scan (step 0.01) brackets the
+ * global minimum, then GSL's Brent minimiser refines it to 1e-6. */
+fr_status fr_olley_optimum_ratio(const fr_pitch_plane *p, const fr_olley_config *cfg, double lo,
+                                 double hi, double *ratio_out, double *rms_out, fr_error *err);
+
+/* Cross-check: the coupled bounce/pitch body (flatride/multidof.h fr_pitch_plane_system) over
+ * the same bump with the wheelbase delay, exact discretisation; zf/zr are the body at the
+ * axles, theta the body pitch. Uses the vehicle's own rates. */
+fr_status fr_olley_coupled(const fr_pitch_plane *p, const fr_olley_config *cfg,
+                           fr_olley_trace *out, fr_error *err);
+
+#endif

@@ -1,0 +1,81 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/response.h - time responses of the quarter car and the half car to road inputs.
+ *
+ * The linear models of flatride/multidof.h are discretised exactly (zero-order hold: the
+ * matrix exponential of the augmented matrix [A B; 0 0] dt). A step is applied at its exact
+ * time even between samples (the interval is split there); smooth inputs are held at their
+ * value at the middle of each interval. The half car's rear wheel sees the front input
+ * delayed by wheelbase/speed. Random roads are ISO 8608 classes from flatride/road.h
+ * (fr_road_profile, seeded), and the model starts at rest on the road.
+ *
+ *   fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 0.1 };
+ *   fr_response_config cfg = fr_response_default_config();
+ *   fr_response r;  fr_response_quarter(&q, &in, &cfg, &r, &err);  ...  fr_response_free(&r);
+ */
+#ifndef FLATRIDE_RESPONSE_H
+#define FLATRIDE_RESPONSE_H
+
+#include <stddef.h>
+
+#include "flatride/model_params.h"
+#include "flatride/status.h"
+
+typedef enum fr_road_kind { FR_ROAD_STEP, FR_ROAD_BUMP, FR_ROAD_SINE, FR_ROAD_RANDOM } fr_road_kind;
+
+typedef struct fr_road_input {
+    fr_road_kind kind;
+    double height_m;        /* step height; bump height; sine amplitude */
+    double length_m;        /* bump: length along the road of the 1 - cos bump (> 0) */
+    double freq_hz;         /* sine: frequency at the wheel (> 0) */
+    int iso_class;          /* random: 0..7 = ISO 8608 A..H */
+    unsigned long seed;     /* random: generator seed */
+    double speed_m_per_s;   /* > 0; needed by the half car, the bump and the random road */
+} fr_road_input;
+
+typedef struct fr_response_config {
+    double duration_s;      /* > 0 (default 3 s) */
+    double dt_s;            /* > 0 (default 1 ms) */
+    double rms_start_s;     /* RMS acceleration window [start, end) (default 0 .. duration) */
+    double rms_end_s;       /* <= 0: to the end */
+} fr_response_config;
+
+fr_response_config fr_response_default_config(void);
+
+typedef struct fr_response_metrics {
+    double sprung_max_m, sprung_min_m;           /* body at the c.g. */
+    double pitch_max_rad, pitch_min_rad;         /* half car (0 for the quarter car) */
+    double unsprung_max_m[2], unsprung_min_m[2]; /* [front, rear]; quarter car uses [0] */
+    double accel_max_m_s2, accel_min_m_s2;       /* sprung acceleration at the c.g. */
+    double travel_max_m[2], travel_min_m[2];     /* suspension: body at corner - wheel */
+    double wheel_defl_max_m[2], wheel_defl_min_m[2]; /* wheel - road (tire deflection) */
+    double tire_load_max_n[2], tire_load_min_n[2];   /* dynamic tire load kt (zr - zu) + ct (.)' */
+    double rms_accel_m_s2;                       /* over [rms_start_s, rms_end_s) */
+    double rms_start_s, rms_end_s;               /* the window actually used */
+} fr_response_metrics;
+
+typedef struct fr_response {
+    size_t n;                      /* samples at t = k dt, k = 0..n-1 */
+    double dt_s;
+    int wheels;                    /* 1 (quarter) or 2 (half: front, rear) */
+    double *t_s, *sprung_m, *pitch_rad, *accel_m_s2;      /* pitch_rad NULL for the quarter */
+    double *unsprung_m[2], *road_m[2], *travel_m[2], *tire_load_n[2]; /* [1] NULL quarter */
+    fr_response_metrics metrics;
+} fr_response;
+
+void fr_response_free(fr_response *r); /* NULL-safe; leaves it zeroed */
+
+fr_status fr_response_quarter(const fr_quarter_car *q, const fr_road_input *in,
+                              const fr_response_config *cfg, fr_response *out, fr_error *err);
+fr_status fr_response_half(const fr_full_car *car, const fr_road_input *in,
+                           const fr_response_config *cfg, fr_response *out, fr_error *err);
+
+/* Free (unforced) response of any multidof.h model from initial displacements q0 and
+ * velocities v0: total energy at each of the n samples into energy_out (for the tests and
+ * the energy-decay check). */
+struct fr_mdof_system;
+fr_status fr_response_free_energy(const struct fr_mdof_system *s, const double *q0,
+                                  const double *v0, double dt_s, size_t n, double *energy_out,
+                                  fr_error *err);
+
+#endif

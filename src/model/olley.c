@@ -1,0 +1,329 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "flatride/olley.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+
+#include "flatride/multidof.h"
+#include "flatride/pitch.h"
+#include "response_lti.h"
+
+static const double two_pi = 6.283185307179586;
+
+fr_olley_config fr_olley_default_config(void)
+{
+    fr_olley_config c;
+    c.speed_m_per_s = 66.5 * FR_MPH_M_PER_S;
+    c.bump_m = 2.0 * 0.0254;
+    c.duration_s = 3.0;
+    c.dt_s = 0.001;
+    return c;
+}
+
+double fr_olley_step_response(double h, double freq_hz, double zeta, double tau)
+{
+    if (tau < 0.0)
+        return 0.0;
+    double w = two_pi * freq_hz;
+    double decay = exp(-zeta * w * tau);
+    if (zeta < 1.0 - 1e-9) {
+        double wd = w * sqrt(1.0 - zeta * zeta);
+        return h * (1.0 - decay * (cos(wd * tau) - (zeta * w / wd) * sin(wd * tau)));
+    }
+    if (zeta <= 1.0 + 1e-9)
+        return h * (1.0 - decay * (1.0 - w * tau));
+    double wd = w * sqrt(zeta * zeta - 1.0);
+    return h * (1.0 - decay * (cosh(wd * tau) - (zeta * w / wd) * sinh(wd * tau)));
+}
+
+void fr_olley_trace_free(fr_olley_trace *tr)
+{
+    if (!tr)
+        return;
+    free(tr->t_s);
+    free(tr->zf_m);
+    free(tr->zr_m);
+    free(tr->dz_m);
+    free(tr->theta_rad);
+    memset(tr, 0, sizeof *tr);
+}
+
+static fr_status check_cfg(const fr_olley_config *c, fr_error *err)
+{
+    if (!c)
+        return fr_error_set(err, FR_ERR_INPUT, "flat ride: no configuration");
+    if (!isfinite(c->speed_m_per_s) || !(c->speed_m_per_s > 0.0))
+        return fr_error_set(err, FR_ERR_INPUT, "flat ride: speed must be > 0 (got %g m/s)",
+                            c->speed_m_per_s);
+    if (!isfinite(c->bump_m) || c->bump_m == 0.0)
+        return fr_error_set(err, FR_ERR_INPUT, "flat ride: bump height must be non-zero");
+    if (!isfinite(c->duration_s) || !(c->duration_s > 0.0) || !isfinite(c->dt_s) ||
+        !(c->dt_s > 0.0) || c->duration_s / c->dt_s > 1e7)
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "flat ride: need duration > 0 and 0 < dt with at most 1e7 samples "
+                            "(duration %g s, dt %g s)",
+                            c->duration_s, c->dt_s);
+    return FR_OK;
+}
+
+fr_status fr_olley_own_ratio(const fr_pitch_plane *p, double *ff, double *fr, double *ratio,
+                             fr_error *err)
+{
+    fr_pitch_result r;
+    fr_status st = fr_pitch_analyse(p, &r, err);
+    if (st != FR_OK)
+        return st;
+    if (ff)
+        *ff = r.front_end_hz;
+    if (fr)
+        *fr = r.rear_end_hz;
+    if (ratio)
+        *ratio = r.front_end_hz / r.rear_end_hz;
+    return FR_OK;
+}
+
+typedef struct ends {
+    double ff, fr, zf, zr, l, lag;
+    size_t n;
+} ends;
+
+static fr_status setup(const fr_pitch_plane *p, const fr_olley_config *cfg, double ratio, ends *e,
+                       fr_error *err)
+{
+    fr_status st = check_cfg(cfg, err);
+    if (st != FR_OK)
+        return st;
+    double ff, fr, own;
+    st = fr_olley_own_ratio(p, &ff, &fr, &own, err);
+    if (st != FR_OK)
+        return st;
+    if (!isfinite(ratio))
+        return fr_error_set(err, FR_ERR_INPUT, "flat ride: frequency ratio is not finite");
+    if (ratio > 0.0) {
+        double mean = 0.5 * (ff + fr);
+        ff = 2.0 * mean * ratio / (1.0 + ratio);
+        fr = 2.0 * mean / (1.0 + ratio);
+    }
+    e->ff = ff;
+    e->fr = fr;
+    e->zf = p->front_damping_ratio;
+    e->zr = p->rear_damping_ratio;
+    e->l = p->cg_to_front_m + p->cg_to_rear_m;
+    e->lag = e->l / cfg->speed_m_per_s;
+    e->n = (size_t)ceil(cfg->duration_s / cfg->dt_s - 1e-9);
+    if (e->n < 2)
+        e->n = 2;
+    return FR_OK;
+}
+
+static double rms_of(const ends *e, const fr_olley_config *cfg)
+{
+    double acc = 0.0;
+    for (size_t k = 0; k < e->n; k++) {
+        double t = (double)k * cfg->dt_s;
+        double th = (fr_olley_step_response(cfg->bump_m, e->ff, e->zf, t) -
+                     fr_olley_step_response(cfg->bump_m, e->fr, e->zr, t - e->lag)) /
+                    e->l;
+        acc += th * th;
+    }
+    return sqrt(acc / (double)e->n);
+}
+
+static fr_status alloc_trace(fr_olley_trace *out, size_t n, fr_error *err)
+{
+    memset(out, 0, sizeof *out);
+    out->t_s = malloc(n * sizeof(double));
+    out->zf_m = malloc(n * sizeof(double));
+    out->zr_m = malloc(n * sizeof(double));
+    out->dz_m = malloc(n * sizeof(double));
+    out->theta_rad = malloc(n * sizeof(double));
+    if (!out->t_s || !out->zf_m || !out->zr_m || !out->dz_m || !out->theta_rad) {
+        fr_olley_trace_free(out);
+        return fr_error_set(err, FR_ERR_NOMEM, "flat ride: out of memory");
+    }
+    out->n = n;
+    return FR_OK;
+}
+
+static void finish_stats(fr_olley_trace *out)
+{
+    double acc = 0.0, peak = 0.0;
+    for (size_t k = 0; k < out->n; k++) {
+        acc += out->theta_rad[k] * out->theta_rad[k];
+        if (fabs(out->theta_rad[k]) > peak)
+            peak = fabs(out->theta_rad[k]);
+    }
+    out->rms_theta_rad = sqrt(acc / (double)out->n);
+    out->peak_theta_rad = peak;
+}
+
+fr_status fr_olley_traces(const fr_pitch_plane *p, const fr_olley_config *cfg, double ratio,
+                          fr_olley_trace *out, fr_error *err)
+{
+    ends e;
+    fr_status st = setup(p, cfg, ratio, &e, err);
+    if (st != FR_OK)
+        return st;
+    st = alloc_trace(out, e.n, err);
+    if (st != FR_OK)
+        return st;
+    out->dt_s = cfg->dt_s;
+    out->ratio = e.ff / e.fr;
+    out->front_hz = e.ff;
+    out->rear_hz = e.fr;
+    out->lag_s = e.lag;
+    for (size_t k = 0; k < e.n; k++) {
+        double t = (double)k * cfg->dt_s;
+        out->t_s[k] = t;
+        out->zf_m[k] = fr_olley_step_response(cfg->bump_m, e.ff, e.zf, t);
+        out->zr_m[k] = fr_olley_step_response(cfg->bump_m, e.fr, e.zr, t - e.lag);
+        out->dz_m[k] = out->zf_m[k] - out->zr_m[k];
+        out->theta_rad[k] = out->dz_m[k] / e.l;
+    }
+    finish_stats(out);
+    return FR_OK;
+}
+
+fr_status fr_olley_rms_theta(const fr_pitch_plane *p, const fr_olley_config *cfg, double ratio,
+                             double *rms_rad, fr_error *err)
+{
+    ends e;
+    fr_status st = setup(p, cfg, ratio, &e, err);
+    if (st != FR_OK)
+        return st;
+    *rms_rad = rms_of(&e, cfg);
+    return FR_OK;
+}
+
+typedef struct min_ctx {
+    const fr_pitch_plane *p;
+    const fr_olley_config *cfg;
+} min_ctx;
+
+static double rms_at(double ratio, void *vctx)
+{
+    const min_ctx *c = vctx;
+    ends e;
+    if (setup(c->p, c->cfg, ratio, &e, NULL) != FR_OK)
+        return HUGE_VAL;
+    return rms_of(&e, c->cfg);
+}
+
+fr_status fr_olley_optimum_ratio(const fr_pitch_plane *p, const fr_olley_config *cfg, double lo,
+                                 double hi, double *ratio_out, double *rms_out, fr_error *err)
+{
+    ends e;
+    fr_status st = setup(p, cfg, 1.0, &e, err);
+    if (st != FR_OK)
+        return st;
+    if (!(lo > 0.0) || !(hi > lo) || !isfinite(hi))
+        return fr_error_set(err, FR_ERR_INPUT, "flat ride: ratio range must satisfy 0 < lo < hi");
+    min_ctx ctx = { p, cfg };
+    /* scan to bracket the global minimum: RMS theta can have several local minima */
+    int steps = (int)ceil((hi - lo) / 0.01);
+    if (steps < 4)
+        steps = 4;
+    double best = HUGE_VAL;
+    int bi = 0;
+    for (int i = 0; i <= steps; i++) {
+        double r = lo + (hi - lo) * i / steps;
+        double v = rms_at(r, &ctx);
+        if (v < best) {
+            best = v;
+            bi = i;
+        }
+    }
+    double x = lo + (hi - lo) * bi / steps;
+    if (bi == 0 || bi == steps) { /* minimum on the boundary of the range */
+        *ratio_out = x;
+        if (rms_out)
+            *rms_out = best;
+        return FR_OK;
+    }
+    double a = lo + (hi - lo) * (bi - 1) / steps, b = lo + (hi - lo) * (bi + 1) / steps;
+    gsl_function fn = { rms_at, &ctx };
+    gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+    if (!m)
+        return fr_error_set(err, FR_ERR_NOMEM, "flat ride: out of memory");
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    int rc = gsl_min_fminimizer_set_with_values(m, &fn, x, best, a, rms_at(a, &ctx), b,
+                                                rms_at(b, &ctx));
+    for (int it = 0; rc == GSL_SUCCESS && it < 100; it++) {
+        rc = gsl_min_fminimizer_iterate(m);
+        if (rc != GSL_SUCCESS)
+            break;
+        double xl = gsl_min_fminimizer_x_lower(m), xu = gsl_min_fminimizer_x_upper(m);
+        if (gsl_min_test_interval(xl, xu, 1e-6, 0.0) == GSL_SUCCESS)
+            break;
+    }
+    if (rc == GSL_SUCCESS) {
+        x = gsl_min_fminimizer_x_minimum(m);
+        best = gsl_min_fminimizer_f_minimum(m);
+    }
+    gsl_set_error_handler(old);
+    gsl_min_fminimizer_free(m);
+    if (rc != GSL_SUCCESS)
+        return fr_error_set(err, FR_ERR_NUMERIC, "flat ride: minimisation failed (%s)",
+                            gsl_strerror(rc));
+    *ratio_out = x;
+    if (rms_out)
+        *rms_out = best;
+    return FR_OK;
+}
+
+typedef struct bump_ctx {
+    double h, lag;
+} bump_ctx;
+
+static void bump_input(void *vctx, double t, double *u)
+{
+    const bump_ctx *c = vctx;
+    u[0] = t >= 0.0 ? c->h : 0.0;
+    u[1] = t >= c->lag ? c->h : 0.0;
+}
+
+fr_status fr_olley_coupled(const fr_pitch_plane *p, const fr_olley_config *cfg,
+                           fr_olley_trace *out, fr_error *err)
+{
+    ends e;
+    fr_status st = setup(p, cfg, 0.0, &e, err);
+    if (st != FR_OK)
+        return st;
+    fr_mdof_system s;
+    st = fr_pitch_plane_system(p, &s, err);
+    if (st != FR_OK)
+        return st;
+    size_t n = e.n;
+    double *x = malloc(sizeof(double) * 4 * n);
+    if (!x)
+        return fr_error_set(err, FR_ERR_NOMEM, "flat ride: out of memory");
+    bump_ctx bc = { cfg->bump_m, e.lag };
+    double breaks[1] = { e.lag };
+    st = fr_lti_simulate(&s, NULL, cfg->dt_s, n - 1, bump_input, &bc, breaks, 1, x, err);
+    if (st == FR_OK)
+        st = alloc_trace(out, n, err);
+    if (st != FR_OK) {
+        free(x);
+        return st;
+    }
+    out->dt_s = cfg->dt_s;
+    out->ratio = NAN;
+    out->front_hz = e.ff;
+    out->rear_hz = e.fr;
+    out->lag_s = e.lag;
+    for (size_t k = 0; k < n; k++) {
+        double z = x[4 * k], th = x[4 * k + 1];
+        out->t_s[k] = (double)k * cfg->dt_s;
+        out->zf_m[k] = z + p->cg_to_front_m * th;
+        out->zr_m[k] = z - p->cg_to_rear_m * th;
+        out->dz_m[k] = out->zf_m[k] - out->zr_m[k];
+        out->theta_rad[k] = th;
+    }
+    free(x);
+    finish_stats(out);
+    return FR_OK;
+}
