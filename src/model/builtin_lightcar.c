@@ -1,0 +1,47 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Built-in vehicle "lightcar": the light passenger car of seed 002's 7-DOF modal study. */
+#include "builtin_private.h"
+
+const fr_builtin fr_builtin_lightcar = {
+    "lightcar",
+    "light passenger car of the 7-DOF full-car modal paper (seed 002)",
+    "; Light-weight passenger car of the 7-DOF full-car modal analysis paper.\n"
+    "; Source: its Table 1; Table 2 disagrees on the pitch inertia (1094), the rear spring\n"
+    "; (15000) and the rear damper (856); the results use Table 1's rear spring 8650.\n"
+    "\n"
+    "[vehicle]\n"
+    "name = lightcar\n"
+    "title = Light passenger car (7-DOF model)\n"
+    "notes = Full-car modal analysis, Table 1 values (Table 2 gives Iy 1094 kg m^2).\n"
+    "units = si\n"
+    "\n"
+    "[body]\n"
+    "; Table 1: M = 656 kg\n"
+    "sprung_mass = 656 kg\n"
+    "; Table 1: Iy = 1000 kg m^2 (Table 2: 1094), roll Ix = 500 kg m^2\n"
+    "pitch_inertia = 1000 kg*m^2\n"
+    "roll_inertia = 500 kg*m^2\n"
+    "; Table 1: c.g. to front axle L4 = 0.8 m, to rear axle L5 = 1.29 m\n"
+    "cg_to_front = 0.8 m\n"
+    "cg_to_rear = 1.29 m\n"
+    "; Table 1: L7 = L8 = 0.87 m is the half-track\n"
+    "track_front = 1.74 m\n"
+    "track_rear = 1.74 m\n"
+    "\n"
+    "[front]\n"
+    "; Table 1: Ks1 = Ks2 = 15000 N/m, Cs1 = Cs2 = 1189 N s/m, Ku = 150000 N/m,\n"
+    "; Cu = 1500 N s/m, M1 = M2 = 41 kg\n"
+    "spring_rate = 15000 N/m\n"
+    "damper = 1189 N*s/m\n"
+    "tire_rate = 150000 N/m\n"
+    "tire_damping = 1500 N*s/m\n"
+    "unsprung_mass = 41 kg\n"
+    "\n"
+    "[rear]\n"
+    "; Table 1: Ks3 = Ks4 = 8650 N/m, Cs3 = Cs4 = 802 N s/m, M3 = M4 = 46 kg\n"
+    "spring_rate = 8650 N/m\n"
+    "damper = 802 N*s/m\n"
+    "tire_rate = 150000 N/m\n"
+    "tire_damping = 1500 N*s/m\n"
+    "unsprung_mass = 46 kg\n",
+};
