@@ -368,7 +368,7 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
                             fr_unit_kind_name(u->kind));
     }
     if (!isfinite(si))
-        return fr_error_set(err, FR_ERR_INPUT, "is not finite (overflow): '%.40s'", s);
+        return fr_error_set(err, FR_ERR_INPUT, "is out of range (overflow): '%.40s'", s);
     *si_out = si;
     if (unit_out)
         *unit_out = u;

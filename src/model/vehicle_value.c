@@ -149,11 +149,17 @@ static fr_status parse_choice(const fr_key_def *k, const char *text, fr_slot *ou
         out->text = dup_str(fr_unit_system_name(sys));
         return out->text ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
-    char list[128];
-    snprintf(list, sizeof list, "%s", k->info.choices);
-    for (char *p = list; *p; p++)
-        if (*p == '|')
-            *p = ',';
+    char list[160];
+    size_t n = 0;
+    for (const char *p = k->info.choices; *p && n + 3 < sizeof list; p++) {
+        if (*p == '|') {
+            list[n++] = ',';
+            list[n++] = ' ';
+        } else {
+            list[n++] = *p;
+        }
+    }
+    list[n] = '\0';
     return fr_error_set(err, FR_ERR_INPUT, "must be one of %s, got '%s'", list, text);
 }
 
