@@ -1,0 +1,217 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The report's files: written into a temporary sibling of the output directory, listed with
+ * their sha256 in manifest.json, then swapped into place in one step.
+ */
+#define _GNU_SOURCE /* renameat2(RENAME_EXCHANGE) for the atomic swap, where available */
+#include <errno.h>
+#include <fcntl.h>
+#include <ftw.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "flatride/fileio.h"
+#include "flatride/hash.h"
+#include "report_private.h"
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s);
+    char *d = malloc(n + 1);
+    if (d)
+        memcpy(d, s, n + 1);
+    return d;
+}
+
+fr_status rp_files_write(rp_files *f, const char *rel, const void *data, size_t n_bytes,
+                         fr_error *err)
+{
+    size_t path_len = strlen(f->root) + strlen(rel) + 2;
+    char *path = malloc(path_len);
+    if (!path)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    snprintf(path, path_len, "%s/%s", f->root, rel);
+    char *slash = strrchr(path, '/');
+    fr_status st = FR_OK;
+    if (slash && slash > path + strlen(f->root)) {
+        *slash = '\0';
+        st = fr_mkdir_p(path, err);
+        *slash = '/';
+    }
+    if (st == FR_OK)
+        st = fr_file_write_atomic(path, data, n_bytes, err);
+    free(path);
+    if (st != FR_OK)
+        return st;
+    if (f->n == f->cap) {
+        size_t cap = f->cap ? f->cap * 2 : 32;
+        rp_file *p = realloc(f->files, cap * sizeof *p);
+        if (!p)
+            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        f->files = p;
+        f->cap = cap;
+    }
+    rp_file *e = &f->files[f->n];
+    e->path = dup_str(rel);
+    if (!e->path)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    fr_sha256_hex(data, n_bytes, e->sha256);
+    e->bytes = n_bytes;
+    f->n++;
+    return FR_OK;
+}
+
+static int by_path(const void *a, const void *b)
+{
+    return strcmp(((const rp_file *)a)->path, ((const rp_file *)b)->path);
+}
+
+fr_status rp_files_write_manifest(rp_files *f, fr_error *err)
+{
+    qsort(f->files, f->n, sizeof f->files[0], by_path);
+    fr_strbuf sb = {0};
+    fr_strbuf_append(&sb, "{\n  \"files\": [");
+    for (size_t i = 0; i < f->n; i++) {
+        /* Paths are generated from [a-z0-9-./] names: no JSON escaping needed. */
+        fr_strbuf_appendf(&sb, "%s\n    {\"path\": \"%s\", \"sha256\": \"%s\", \"bytes\": %zu}",
+                          i ? "," : "", f->files[i].path, f->files[i].sha256, f->files[i].bytes);
+    }
+    fr_strbuf_append(&sb, "\n  ]\n}\n");
+    if (sb.failed) {
+        fr_strbuf_free(&sb);
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    char path[4096];
+    snprintf(path, sizeof path, "%s/manifest.json", f->root);
+    fr_status st = fr_file_write_atomic(path, sb.data, sb.len, err);
+    fr_strbuf_free(&sb);
+    return st;
+}
+
+void rp_files_free(rp_files *f)
+{
+    for (size_t i = 0; i < f->n; i++)
+        free(f->files[i].path);
+    free(f->files);
+    free(f->root);
+    *f = (rp_files){0};
+}
+
+fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, fr_error *err)
+{
+    *tmp_out = NULL;
+    size_t n = strlen(out_dir);
+    while (n > 1 && out_dir[n - 1] == '/')
+        n--;
+    char *parent = malloc(n + 1);
+    char *tmp = malloc(n + 16);
+    if (!parent || !tmp) {
+        free(parent);
+        free(tmp);
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    memcpy(parent, out_dir, n);
+    parent[n] = '\0';
+    char *slash = strrchr(parent, '/');
+    fr_status st = FR_OK;
+    if (slash && slash != parent) {
+        *slash = '\0';
+        st = fr_mkdir_p(parent, err);
+    }
+    free(parent);
+    if (st != FR_OK) {
+        free(tmp);
+        return st;
+    }
+    memcpy(tmp, out_dir, n);
+    memcpy(tmp + n, ".tmp-XXXXXX", 12);
+    if (!mkdtemp(tmp)) {
+        int e = errno;
+        free(tmp);
+        return fr_error_set(err, FR_ERR_IO, "%.*s: cannot create a temporary directory beside "
+                            "it: %s", (int)n, out_dir, strerror(e));
+    }
+    chmod(tmp, 0755);
+    *tmp_out = tmp;
+    return FR_OK;
+}
+
+fr_status rp_check_output_dir(const char *out_dir, fr_error *err)
+{
+    struct stat sb;
+    if (lstat(out_dir, &sb) != 0)
+        return errno == ENOENT ? FR_OK
+                               : fr_error_set(err, FR_ERR_IO, "%s: %s", out_dir, strerror(errno));
+    if (!S_ISDIR(sb.st_mode))
+        return fr_error_set(err, FR_ERR_USAGE, "%s exists and is not a directory", out_dir);
+    char path[4096];
+    snprintf(path, sizeof path, "%s/manifest.json", out_dir);
+    if (access(path, F_OK) == 0)
+        return FR_OK;
+    /* Not a report: only an empty directory may be replaced. */
+    snprintf(path, sizeof path, "%s", out_dir);
+    if (rmdir(path) == 0 || errno == ENOENT) {
+        mkdir(path, 0755);
+        return FR_OK;
+    }
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "%s exists and is not a flatride report (no manifest.json): refusing to "
+                        "replace it; choose another output directory", out_dir);
+}
+
+static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
+{
+    (void)sb;
+    (void)flag;
+    (void)ftw;
+    remove(path);
+    return 0;
+}
+
+void rp_remove_tree(const char *dir)
+{
+    nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error *err)
+{
+    struct stat sb;
+    if (lstat(out_dir, &sb) != 0) {
+        if (rename(tmp_dir, out_dir) != 0)
+            return fr_error_set(err, FR_ERR_IO, "%s: cannot move the new report into place: %s",
+                                out_dir, strerror(errno));
+        return FR_OK;
+    }
+#ifdef RENAME_EXCHANGE
+    if (renameat2(AT_FDCWD, tmp_dir, AT_FDCWD, out_dir, RENAME_EXCHANGE) == 0) {
+        rp_remove_tree(tmp_dir); /* now holds the old report */
+        return FR_OK;
+    }
+#endif
+    /* Two renames: between them the old report is still whole under its .old name. */
+    size_t n = strlen(out_dir);
+    char *old = malloc(n + 16);
+    if (!old)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    memcpy(old, out_dir, n);
+    memcpy(old + n, ".old-XXXXXX", 12);
+    if (!mkdtemp(old) || rmdir(old) != 0 || rename(out_dir, old) != 0) {
+        int e = errno;
+        free(old);
+        return fr_error_set(err, FR_ERR_IO, "%s: cannot move the old report aside: %s", out_dir,
+                            strerror(e));
+    }
+    if (rename(tmp_dir, out_dir) != 0) {
+        int e = errno;
+        rename(old, out_dir);
+        free(old);
+        return fr_error_set(err, FR_ERR_IO, "%s: cannot move the new report into place: %s",
+                            out_dir, strerror(e));
+    }
+    rp_remove_tree(old);
+    free(old);
+    return FR_OK;
+}

@@ -1,0 +1,95 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Shared between the files of the report assembler. */
+#ifndef FLATRIDE_REPORT_PRIVATE_H
+#define FLATRIDE_REPORT_PRIVATE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "flatride/mustache.h"
+#include "flatride/report.h"
+#include "flatride/status.h"
+#include "flatride/strbuf.h"
+#include "flatride/units.h"
+
+typedef struct fr_vehicle fr_vehicle;
+typedef struct fr_renderer fr_renderer;
+
+/* ---- files of one build (report_files.c) ---- */
+typedef struct rp_file {
+    char *path;                /* relative to the output directory ("figures/gain.png") */
+    char sha256[65];
+    size_t bytes;
+} rp_file;
+
+typedef struct rp_files {
+    char *root;                /* the temporary build directory */
+    rp_file *files;
+    size_t n, cap;
+} rp_files;
+
+/* Write data to root/rel (creating the subdirectory), remember it for the manifest. */
+fr_status rp_files_write(rp_files *f, const char *rel, const void *data, size_t n_bytes,
+                         fr_error *err);
+/* manifest.json of every file written so far, sorted by path; writes it too. */
+fr_status rp_files_write_manifest(rp_files *f, fr_error *err);
+void rp_files_free(rp_files *f);
+
+/* Make a fresh temporary sibling of out_dir (out_dir's parent is created). *tmp_out malloc'ed. */
+fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, fr_error *err);
+/* Refuse an output directory that exists, is not empty and is not a report. */
+fr_status rp_check_output_dir(const char *out_dir, fr_error *err);
+/* Put tmp_dir in place of out_dir (atomic exchange when the system offers it), remove the
+ * old report. */
+fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error *err);
+/* Remove a directory tree (no symlinks followed). */
+void rp_remove_tree(const char *dir);
+
+/* ---- formatting (report_format.c) ---- */
+/* An SI value in the vehicle's display unit with `sig` significant digits ("3118 lb"). */
+void rp_fmt_si(const fr_vehicle *v, fr_unit_kind kind, double si, int sig, char *buf,
+               size_t n);
+/* The unit kind whose SI spelling is unit ("N/m" -> stiffness); false for none/unknown. */
+bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
+/* A dataset scalar for display: value in vehicle units when the unit is known. */
+void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, size_t n);
+/* fr_fmt_sig shorthand. */
+void rp_fmt(double value, int sig, char *buf, size_t n);
+/* "Sprung mass" from "sprung mass" (first letter upper-cased, ASCII only). */
+void rp_sentence(const char *text, char *buf, size_t n);
+
+/* ---- the worked numbers, straight from the model (report_worked.c) ---- */
+/* Each fills `section` (an object of the report context) with paragraphs, equations and a
+ * headline, or returns FR_ERR_INPUT with the reason the vehicle cannot have it. */
+fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err);
+fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err);
+fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err);
+
+/* ---- the vehicle parameters table (report_params.c) ---- */
+/* A table object (title, columns, rows) of every numeric key the file gave or derived. */
+fr_mval *rp_params_table(const fr_vehicle *v);
+
+#endif
+
+/* ---- one build (report.c, report_items.c) ---- */
+typedef struct fr_image fr_image;
+typedef struct fr_figure_def fr_figure_def;
+
+typedef struct rp_build {
+    const fr_report_options *opts;
+    const fr_vehicle *vehicle;
+    fr_renderer *renderer;
+    fr_image *image;              /* reused for every figure */
+    rp_files files;
+    int n_figures, n_tables;      /* numbering so far */
+    size_t progress_i, progress_n;
+    bool progress;                /* figure i of n on stderr */
+    fr_report_stats stats;
+} rp_build;
+
+/* Build one catalogue item: write its PNG/CSV (or keep them as data: URIs) and append its
+ * figure and/or tables to items, a cross-reference sentence to refs. FR_ERR_INPUT from the
+ * item's build (inputs missing) is returned as is so the caller can leave it out. */
+fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, fr_mval *refs,
+                        fr_error *err);
+double rp_now_ms(void);
