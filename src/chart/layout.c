@@ -284,7 +284,7 @@ static void set_pixels(panel_layout *pl)
 }
 
 /* Drawing mode: widen one range so that a data unit has the same length in x and y. */
-static void equal_aspect(panel_layout *pl)
+static void equal_aspect(panel_layout *pl, float margin_px)
 {
     const fr_panel_spec *s = &pl->panel->spec;
     double xl, xh, yl, yh;
@@ -313,7 +313,9 @@ static void equal_aspect(panel_layout *pl)
     if (!(yh > yl))
         yl -= 0.5, yh += 0.5;
     double w = pl->plot.x1 - pl->plot.x0, h = pl->plot.y1 - pl->plot.y0;
-    double sc = fmin(w / (xh - xl), h / (yh - yl)); /* px per data unit */
+    /* The data fit inside the area less a margin, so labels at the edges stay visible. */
+    double wi = fmax(w - 2 * margin_px, w * 0.5), hi = fmax(h - 2 * margin_px, h * 0.5);
+    double sc = fmin(wi / (xh - xl), hi / (yh - yl)); /* px per data unit */
     double cx = (xl + xh) / 2, cy = (yl + yh) / 2;
     pl->x.lo = cx - w / sc / 2;
     pl->x.hi = cx + w / sc / 2;
@@ -369,7 +371,7 @@ static void layout_pass(emit_ctx *ctx, const vsizes *vs, float top_px, float ove
         pl->plot.x1 = roundf(x1);
         set_pixels(pl);
         if (pl->panel->spec.drawing) {
-            equal_aspect(pl);
+            equal_aspect(pl, th->annot_px * 1.5f);
             axis_choose(ctx, &pl->y, pl->ey, true, true);
             axis_choose(ctx, &pl->x, pl->ex, false, true);
         } else {

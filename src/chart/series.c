@@ -414,13 +414,34 @@ static void arrow(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double 
         arrow_head(ctx, x0, y0, -dx, -dy, head, color);
 }
 
-static void text_px(emit_ctx *ctx, const char *s, double x, double y, float size,
-                    fr_font_style font, int anchor, fr_rgba color)
+static void text_box(const fr_text_metrics *m, double x, double y, int anchor, double *bx0,
+                     double *by0, double *bx1, double *by1);
+
+/* Text in the plot, also recorded as an obstacle (its box's diagonals and midline) so the
+ * legend avoids labels too. */
+static void text_px(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double y,
+                    float size, fr_font_style font, int anchor, fr_rgba color)
 {
     if (!(x > -1e6 && x < 1e6 && y > -1e6 && y < 1e6))
         return; /* far outside; clipped anyway */
     fr_text_style ts = {.size_px = size, .color = color, .font = font, .anchor = anchor};
     fr_drawlist_text(ctx->dl, s, (float)x, (float)y, &ts);
+    fr_text_metrics m = ctx_measure(ctx, font, size, s);
+    double x0, y0, x1, y1;
+    text_box(&m, x, y, anchor, &x0, &y0, &x1, &y1);
+    fbuf b = {0};
+    fbuf_push(&b, x0, y0);
+    fbuf_push(&b, x1, y1);
+    fbuf_break(&b);
+    fbuf_push(&b, x0, y1);
+    fbuf_push(&b, x1, y0);
+    fbuf_break(&b);
+    fbuf_push(&b, x0, (y0 + y1) / 2);
+    fbuf_push(&b, x1, (y0 + y1) / 2);
+    obstacle_add(ctx, pl, &b);
+    if (b.failed)
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing the legend");
+    fbuf_free(&b);
 }
 
 static void draw_dimension(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
@@ -472,7 +493,7 @@ static void draw_dimension(emit_ctx *ctx, panel_layout *pl, const chart_item *it
         anchor = FR_ANCHOR_CENTER | (eny > 0 ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
     else
         anchor = FR_ANCHOR_MIDDLE | (enx > 0 ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT);
-    text_px(ctx, it->label, mx, my, ctx->th.annot_px, FR_FONT_REGULAR, anchor, THEME_TEXT_COLOR);
+    text_px(ctx, pl, it->label, mx, my, ctx->th.annot_px, FR_FONT_REGULAR, anchor, THEME_TEXT_COLOR);
 }
 
 /* The box of text drawn at (x, y) with an anchor (unrotated). */
@@ -501,7 +522,7 @@ static void draw_annotation(emit_ctx *ctx, panel_layout *pl, const chart_item *i
     double x = axis_to_px(&pl->x, a->x), y = axis_to_px(ya, a->y);
     if (isnan(x) || isnan(y))
         return;
-    text_px(ctx, a->text, x, y, size, font, a->anchor, a->color);
+    text_px(ctx, pl, a->text, x, y, size, font, a->anchor, a->color);
     if (!a->arrow)
         return;
     double tx = axis_to_px(&pl->x, a->arrow_x), ty = axis_to_px(ya, a->arrow_y);
@@ -537,7 +558,7 @@ static void draw_labels(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
         double p = axis_to_px(yaxis(pl, it), it->v[0]);
         if (!(p >= r->y0 && p <= r->y1))
             return;
-        text_px(ctx, it->label, r->x1 - th->gap_px, p - th->gap_px * 0.5, size,
+        text_px(ctx, pl, it->label, r->x1 - th->gap_px, p - th->gap_px * 0.5, size,
                 FR_FONT_REGULAR, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM, it->series.color);
         break;
     }
@@ -545,7 +566,7 @@ static void draw_labels(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
         double p = axis_to_px(&pl->x, it->v[0]);
         if (!(p >= r->x0 && p <= r->x1))
             return;
-        text_px(ctx, it->label, p + th->gap_px * 0.6, r->y0 + th->gap_px * 0.6, size,
+        text_px(ctx, pl, it->label, p + th->gap_px * 0.6, r->y0 + th->gap_px * 0.6, size,
                 FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_TOP, it->series.color);
         break;
     }
@@ -555,10 +576,10 @@ static void draw_labels(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
             return;
         fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, size, it->label);
         if (p1 - p0 >= m.ascent_px + m.descent_px + th->gap_px)
-            text_px(ctx, it->label, r->x0 + th->gap_px, p0 + th->gap_px * 0.5, size,
+            text_px(ctx, pl, it->label, r->x0 + th->gap_px, p0 + th->gap_px * 0.5, size,
                     FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_TOP, THEME_TEXT_COLOR);
         else
-            text_px(ctx, it->label, r->x0 + th->gap_px, (p0 + p1) / 2, size, FR_FONT_REGULAR,
+            text_px(ctx, pl, it->label, r->x0 + th->gap_px, (p0 + p1) / 2, size, FR_FONT_REGULAR,
                     FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
         break;
     }
@@ -566,7 +587,7 @@ static void draw_labels(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
         double p0, p1;
         if (!span_px(&pl->x, it->v[0], it->v[1], r->x0, r->x1, &p0, &p1))
             return;
-        text_px(ctx, it->label, (p0 + p1) / 2, r->y0 + th->gap_px * 0.6, size,
+        text_px(ctx, pl, it->label, (p0 + p1) / 2, r->y0 + th->gap_px * 0.6, size,
                 FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, THEME_TEXT_COLOR);
         break;
     }
@@ -578,10 +599,10 @@ static void draw_labels(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
         fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, size, it->label);
         double lx = x + ms / 2 + th->gap_px * 0.6;
         if (lx + m.width_px > r->x1)
-            text_px(ctx, it->label, x - ms / 2 - th->gap_px * 0.6, y, size, FR_FONT_REGULAR,
+            text_px(ctx, pl, it->label, x - ms / 2 - th->gap_px * 0.6, y, size, FR_FONT_REGULAR,
                     FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
         else
-            text_px(ctx, it->label, lx, y, size, FR_FONT_REGULAR,
+            text_px(ctx, pl, it->label, lx, y, size, FR_FONT_REGULAR,
                     FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
         break;
     }
