@@ -9,7 +9,10 @@
 typedef const fr_figure_def *(*part_fn)(size_t *count);
 
 static const part_fn parts[] = {
+    fr_figures_part_quarter,
+    fr_figures_part_pitch,
     fr_figures_part_basic,
+    fr_figures_part_demo,
 };
 
 size_t fr_catalogue_count(void)

@@ -7,6 +7,9 @@
 
 #include "flatride/figures.h"
 
-const fr_figure_def *fr_figures_part_basic(size_t *count);    /* demo, bench-gain */
+const fr_figure_def *fr_figures_part_quarter(size_t *count);  /* fig_quarter.h */
+const fr_figure_def *fr_figures_part_pitch(size_t *count);    /* fig_pitch.h */
+const fr_figure_def *fr_figures_part_basic(size_t *count);    /* bench-gain */
+const fr_figure_def *fr_figures_part_demo(size_t *count);     /* demo */
 
 #endif

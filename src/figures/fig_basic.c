@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "catalogue_parts.h"
+#include "fig_demo.h"
 #include "flatride/chart.h"
 #include "flatride/dataset.h"
 #include "flatride/quarter.h"
@@ -89,4 +90,11 @@ const fr_figure_def *fr_figures_part_basic(size_t *count)
     };
     *count = sizeof defs / sizeof defs[0];
     return defs;
+}
+
+/* The demo entry lives with the chart code it exercises (fig_demo.c). */
+const fr_figure_def *fr_figures_part_demo(size_t *count)
+{
+    *count = 1;
+    return fr_demo_figure();
 }
