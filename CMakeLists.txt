@@ -26,6 +26,16 @@ if(FLATRIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(FLATRIDE_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FLATRIDE_FUZZ needs clang (libFuzzer): cmake -DCMAKE_C_COMPILER=clang -DFLATRIDE_FUZZ=ON")
+  endif()
+  # Coverage instrumentation in all project code, so that libFuzzer sees inside the libraries
+  # a target links; each fuzz target links libFuzzer itself with -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # X/Open 7 (POSIX 2008 + XSI) for mkstemp, fsync, realpath, readlink under strict C11.
 add_compile_definitions(_XOPEN_SOURCE=700)
 

@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# libFuzzer targets, built only with -DFLATRIDE_FUZZ=ON and clang (not ctest tests; run them
+# with tests/fuzz/run_fuzz.sh). The crash regression test below runs in every build: each
+# file in tests/fuzz/regressions/<target>/ is an input that once crashed or broke an
+# invariant and must now be handled cleanly.
+set(FUZZ_TARGETS fuzz_vehicle_ini fuzz_vehicle_set)
+
+if(FLATRIDE_FUZZ)
+  foreach(t ${FUZZ_TARGETS})
+    add_executable(${t} ${t}.c)
+    target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${t} PRIVATE fr_model fr_core)
+  endforeach()
+else()
+  # The same entry points driven by a small main over the regression inputs and the seed
+  # corpus, so that every build replays them.
+  foreach(t ${FUZZ_TARGETS})
+    add_executable(${t}_replay ${t}.c fuzz_replay_main.c)
+    target_link_libraries(${t}_replay PRIVATE fr_model fr_core)
+    add_test(NAME ${t}_replay
+             COMMAND ${t}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+    set_tests_properties(${t}_replay PROPERTIES LABELS "fuzz")
+  endforeach()
+endif()
