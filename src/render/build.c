@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "build.h"
+#include "shaders.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -18,6 +19,7 @@ void rbuild_free(rbuild *b)
     free(b->ops);
     free(b->glyphs);
     free(b->poly);
+    free(b->tiles);
     memset(b, 0, sizeof *b);
 }
 
@@ -46,6 +48,11 @@ static rvertex *add_vertices(rbuild *b, size_t n, fr_error *err)
     rvertex *v = b->v + b->n_v;
     b->n_v += n;
     memset(v, 0, n * sizeof *v);
+    const uint8_t c[4] = {b->color.r, b->color.g, b->color.b, b->color.a};
+    for (size_t i = 0; i < n; i++) {
+        memcpy(v[i].rgba, c, 4);
+        v[i].mode = b->mode;
+    }
     return v;
 }
 
@@ -59,6 +66,7 @@ static rop *add_op(rbuild *b, rop_kind kind, fr_rgba color, const int sc[4], fr_
     o->color = color;
     o->sx = sc[0], o->sy = sc[1], o->sw = sc[2], o->sh = sc[3];
     o->first = b->n_v;
+    b->color = color;
     return o;
 }
 
@@ -171,6 +179,57 @@ static bool clip_segment(const double lim[4], const double a[2], const double b[
     return true;
 }
 
+/* Tiles of the canvas that a polyline touches: its colour is composited over these only
+ * (drawing the segments again would cost a second pass of thousands of tiny triangles). */
+enum { TILE_PX = 32 };
+
+static void mark_tiles(rbuild *b, double x0, double y0, double x1, double y1, double r)
+{
+    double len = hypot(x1 - x0, y1 - y0);
+    int steps = (int)(len / TILE_PX) + 1;
+    for (int k = 0; k < steps; k++) {
+        double ta = (double)k / steps, tb = (double)(k + 1) / steps;
+        double ax = x0 + (x1 - x0) * ta, ay = y0 + (y1 - y0) * ta;
+        double bx = x0 + (x1 - x0) * tb, by = y0 + (y1 - y0) * tb;
+        int i0 = (int)floor((fmin(ax, bx) - r) / TILE_PX), i1 = (int)floor((fmax(ax, bx) + r) / TILE_PX);
+        int j0 = (int)floor((fmin(ay, by) - r) / TILE_PX), j1 = (int)floor((fmax(ay, by) + r) / TILE_PX);
+        if (i0 < 0) i0 = 0;
+        if (j0 < 0) j0 = 0;
+        if (i1 >= b->tiles_w) i1 = b->tiles_w - 1;
+        if (j1 >= b->tiles_h) j1 = b->tiles_h - 1;
+        for (int j = j0; j <= j1; j++)
+            for (int i = i0; i <= i1; i++)
+                b->tiles[(size_t)j * (size_t)b->tiles_w + (size_t)i] = 1;
+    }
+}
+
+/* One quad per horizontal run of marked tiles; clears the marks. */
+static fr_status emit_tile_runs(rbuild *b, int w, int h, fr_error *err)
+{
+    const float z[4] = {0, 0, 0, 0};
+    b->mode = FR_MODE_SOLID;
+    for (int j = 0; j < b->tiles_h; j++) {
+        uint8_t *row = b->tiles + (size_t)j * (size_t)b->tiles_w;
+        for (int i = 0; i < b->tiles_w;) {
+            if (!row[i]) {
+                i++;
+                continue;
+            }
+            int i1 = i;
+            while (i1 < b->tiles_w && row[i1])
+                row[i1++] = 0;
+            double x0 = i * TILE_PX, x1 = fmin(w, i1 * TILE_PX);
+            double y0 = j * TILE_PX, y1 = fmin(h, (j + 1) * TILE_PX);
+            double c[8] = {x0, y0, x1, y0, x1, y1, x0, y1};
+            fr_status st = quad(b, c, z, z, err);
+            if (st != FR_OK)
+                return st;
+            i = i1;
+        }
+    }
+    return FR_OK;
+}
+
 /* Emit the piece [u0, u1] (in px along a->b of length len) with the given end styles. */
 static fr_status emit_sub(stroke_ctx *s, double ax, double ay, double ux, double uy,
                           double u0, double u1, bool round0, bool round1)
@@ -190,6 +249,8 @@ static fr_status emit_sub(stroke_ctx *s, double ax, double ay, double ux, double
     const float p[4] = {(float)x0, (float)y0, (float)x1, (float)y1};
     const float q[4] = {(float)s->hw, s->alpha_scale, round0 ? 1.0f : 0.0f, round1 ? 1.0f : 0.0f};
     s->n_segments++;
+    s->b->mode = FR_MODE_STROKE;
+    mark_tiles(s->b, x0, y0, x1, y1, s->hw + 1.0);
     return quad(s->b, c, p, q, s->err);
 }
 
@@ -300,6 +361,14 @@ static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, f
     if (s.n_dash && s.dash[0] <= 0)
         return FR_OK; /* all off */
 
+    int tw = (w + TILE_PX - 1) / TILE_PX, th = (h + TILE_PX - 1) / TILE_PX;
+    fr_status rt = grow((void **)&b->tiles, &b->cap_tiles, (size_t)tw * (size_t)th, 1, err);
+    if (rt != FR_OK)
+        return rt;
+    if (b->tiles_w != tw || b->tiles_h != th)
+        memset(b->tiles, 0, (size_t)tw * (size_t)th);
+    b->tiles_w = tw, b->tiles_h = th;
+
     size_t first_v = b->n_v;
     rop *o = add_op(b, ROP_STROKE_MAX, st->color, sc, err);
     if (!o)
@@ -350,11 +419,19 @@ static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, f
     }
     o = &b->ops[op_index];
     o->count = b->n_v - first_v;
-    if (o->count == 0)
-        b->n_ops--;
-    else if (s.n_segments == 1)
-        o->kind = ROP_STROKE_DIRECT;
-    return FR_OK;
+    if (o->count == 0 || s.n_segments == 1) {
+        memset(b->tiles, 0, (size_t)tw * (size_t)th);
+        if (o->count == 0)
+            b->n_ops--;
+        else
+            o->kind = ROP_STROKE_DIRECT;
+        return FR_OK;
+    }
+    o->first3 = b->n_v;
+    rc = emit_tile_runs(b, w, h, err);
+    o = &b->ops[op_index];
+    o->count3 = b->n_v - o->first3;
+    return rc;
 }
 
 /* ---- fills ------------------------------------------------------------------------------ */
@@ -418,6 +495,7 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
         double c[8] = {r[0] - 1, r[1] - 1, r[2] + 1, r[1] - 1, r[2] + 1, r[3] + 1, r[0] - 1, r[3] + 1};
         const float p[4] = {(float)r[0], (float)r[1], (float)r[2], (float)r[3]};
         const float q[4] = {0, 0, 0, 0};
+        b->mode = FR_MODE_RECT;
         fr_status st = quad(b, c, p, q, err);
         if (st != FR_OK)
             return st;
@@ -450,6 +528,7 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
     if (!o)
         return FR_ERR_NOMEM;
     size_t op_index = b->n_ops - 1;
+    b->mode = FR_MODE_SOLID;
     rvertex *v = add_vertices(b, 3 * (n - 2), err);
     if (!v)
         return FR_ERR_NOMEM;
@@ -461,6 +540,7 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
     }
     b->ops[op_index].count = 3 * (n - 2);
     b->ops[op_index].first2 = b->n_v;
+    b->mode = FR_MODE_FRINGE;
     for (size_t i = 0; i < n; i++) {
         double ax = A[2 * i], ay = A[2 * i + 1];
         double cx = A[2 * ((i + 1) % n)], cy = A[2 * ((i + 1) % n) + 1];
@@ -479,6 +559,7 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
     }
     b->ops[op_index].count2 = b->n_v - b->ops[op_index].first2;
     b->ops[op_index].first3 = b->n_v;
+    b->mode = FR_MODE_SOLID;
     double c[8] = {bb[0] - 1, bb[1] - 1, bb[2] + 1, bb[1] - 1, bb[2] + 1, bb[3] + 1, bb[0] - 1, bb[3] + 1};
     const float z[4] = {0, 0, 0, 0};
     st = quad(b, c, z, z, err);
@@ -536,6 +617,7 @@ static fr_status build_text(rbuild *b, const fr_draw_cmd *cmd, int w, int h,
         return FR_ERR_NOMEM;
     size_t op_index = b->n_ops - 1, first = b->n_v;
     for (size_t i = 0; i < n; i++) {
+        b->mode = FR_MODE_TEXT;
         fr_atlas_glyph g;
         st = fr_atlas_get(atlas, fs, ts->font, ts->size_px, b->glyphs[i].glyph_index, &g, err);
         if (st != FR_OK)
@@ -570,6 +652,26 @@ static fr_status build_text(rbuild *b, const fr_draw_cmd *cmd, int w, int h,
     if (b->ops[op_index].count == 0)
         b->n_ops--;
     return FR_OK;
+}
+
+void rbuild_merge(rbuild *b)
+{
+    size_t m = 0;
+    for (size_t i = 0; i < b->n_ops; i++) {
+        rop *o = &b->ops[i];
+        if (m > 0) {
+            rop *p = &b->ops[m - 1];
+            bool simple = o->kind == ROP_STROKE_DIRECT || o->kind == ROP_RECT ||
+                          o->kind == ROP_TEXT;
+            if (simple && p->kind == o->kind && p->first + p->count == o->first &&
+                p->sx == o->sx && p->sy == o->sy && p->sw == o->sw && p->sh == o->sh) {
+                p->count += o->count;
+                continue;
+            }
+        }
+        b->ops[m++] = *o;
+    }
+    b->n_ops = m;
 }
 
 fr_status rbuild_command(rbuild *b, const fr_draw_cmd *cmd, int width_px, int height_px,

@@ -11,6 +11,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "atlas.h"
 #include "flatride/draw.h"
@@ -20,6 +21,8 @@ typedef struct rvertex {
     float x, y;
     float p[4];
     float q[4];
+    uint8_t rgba[4]; /* colour of the command */
+    float mode;      /* FR_MODE_* (shaders.h): how the fragment shader reads p and q */
 } rvertex;
 
 typedef enum rop_kind {
@@ -36,7 +39,7 @@ typedef struct rop {
     int sx, sy, sw, sh;   /* scissor in image pixels (y down == window y, see renderer) */
     size_t first, count;  /* vertices: segment quads / rect quad / fan / glyph quads */
     size_t first2, count2; /* POLYGON: edge fringe quads */
-    size_t first3, count3; /* POLYGON: cover quad */
+    size_t first3, count3; /* POLYGON: cover quad; STROKE_MAX: cover tiles (composite) */
 } rop;
 
 typedef struct rbuild {
@@ -48,10 +51,19 @@ typedef struct rbuild {
     size_t cap_glyphs;
     double *poly; /* polygon clipping scratch, 2 buffers */
     size_t cap_poly;
+    fr_rgba color; /* colour given to new vertices */
+    float mode;    /* mode given to new vertices */
+    uint8_t *tiles; /* STROKE_MAX: tiles touched by the current polyline */
+    size_t cap_tiles;
+    int tiles_w, tiles_h;
 } rbuild;
 
 void rbuild_reset(rbuild *b);
 void rbuild_free(rbuild *b);
+
+/* Join consecutive operations that can share one draw call (same kind and scissor; GL
+ * blends primitives in order, so the result is unchanged). */
+void rbuild_merge(rbuild *b);
 
 /* Append the geometry of one command for a width x height canvas. */
 fr_status rbuild_command(rbuild *b, const fr_draw_cmd *cmd, int width_px, int height_px,

@@ -15,18 +15,16 @@
 #include "gl_backend.h"
 #include "shaders.h"
 
-enum { PROG_STROKE, PROG_RECT, PROG_FRINGE, PROG_SOLID, PROG_TEXT, PROG_COUNT };
-
 typedef struct program {
     GLuint id;
-    GLint u_size, u_color, u_inside, u_atlas;
+    GLint u_size, u_inside, u_atlas;
 } program;
 
 struct fr_renderer {
     const fr_gl_backend *backend;
     fr_gl_context *ctx;
     fr_fontset *fonts;
-    program prog[PROG_COUNT];
+    program prog;
     GLuint vao, vbo;
     size_t vbo_bytes;
     GLuint fbo, rb_color, rb_depth_stencil;
@@ -111,7 +109,6 @@ static fr_status make_program(program *p, const char *frag_src, const char *name
         return fr_error_set(err, FR_ERR_RENDER, "program %s does not link: %s", name, log);
     }
     p->u_size = glGetUniformLocation(p->id, "u_size");
-    p->u_color = glGetUniformLocation(p->id, "u_color");
     p->u_inside = glGetUniformLocation(p->id, "u_inside");
     p->u_atlas = glGetUniformLocation(p->id, "u_atlas");
     return FR_OK;
@@ -122,19 +119,10 @@ static fr_status setup_gl(fr_renderer *r, fr_error *err)
     GLuint vs = compile(GL_VERTEX_SHADER, fr_shader_vertex, "vertex", err);
     if (!vs)
         return FR_ERR_RENDER;
-    static const struct {
-        const char *src, *name;
-    } frags[PROG_COUNT] = {{fr_shader_stroke, "stroke"}, {fr_shader_rect, "rect"},
-                           {fr_shader_fringe, "fringe"}, {fr_shader_solid, "solid"},
-                           {fr_shader_text, "text"}};
-    for (int i = 0; i < PROG_COUNT; i++) {
-        fr_status st = make_program(&r->prog[i], frags[i].src, frags[i].name, vs, err);
-        if (st != FR_OK) {
-            glDeleteShader(vs);
-            return st;
-        }
-    }
+    fr_status st = make_program(&r->prog, fr_shader_fragment, "fragment", vs, err);
     glDeleteShader(vs);
+    if (st != FR_OK)
+        return st;
 
     glGenVertexArrays(1, &r->vao);
     glBindVertexArray(r->vao);
@@ -143,12 +131,18 @@ static fr_status setup_gl(fr_renderer *r, fr_error *err)
     glEnableVertexAttribArray(0);
     glEnableVertexAttribArray(1);
     glEnableVertexAttribArray(2);
+    glEnableVertexAttribArray(3);
+    glEnableVertexAttribArray(4);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(rvertex),
                           (const void *)offsetof(rvertex, x));
     glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(rvertex),
                           (const void *)offsetof(rvertex, p));
     glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(rvertex),
                           (const void *)offsetof(rvertex, q));
+    glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(rvertex),
+                          (const void *)offsetof(rvertex, rgba));
+    glVertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, sizeof(rvertex),
+                          (const void *)offsetof(rvertex, mode));
 
     glGenTextures(1, &r->atlas_tex);
     glActiveTexture(GL_TEXTURE0);
@@ -216,9 +210,8 @@ void fr_renderer_destroy(fr_renderer *r)
     if (!r)
         return;
     if (r->ctx && r->backend->make_current(r->ctx, NULL) == FR_OK) {
-        for (int i = 0; i < PROG_COUNT; i++)
-            if (r->prog[i].id)
-                glDeleteProgram(r->prog[i].id);
+        if (r->prog.id)
+            glDeleteProgram(r->prog.id);
         glDeleteBuffers(1, &r->vbo);
         glDeleteVertexArrays(1, &r->vao);
         glDeleteTextures(1, &r->atlas_tex);
@@ -298,6 +291,8 @@ static fr_status build_all(fr_renderer *r, const fr_drawlist *dl, fr_error *err)
             fr_draw_cmd c = fr_drawlist_get(dl, i);
             st = rbuild_command(&r->build, &c, w, h, r->fonts, &r->atlas, err);
         }
+        if (st == FR_OK)
+            rbuild_merge(&r->build);
         if (st != FR_ERR_LIMIT || (err && err->status != FR_OK))
             return st;
         /* The atlas is full of other figures' glyphs: start it afresh, once. */
@@ -306,19 +301,6 @@ static fr_status build_all(fr_renderer *r, const fr_drawlist *dl, fr_error *err)
     return fr_error_set(err, FR_ERR_LIMIT, "render: the glyphs of one figure do not fit into "
                                            "a %dx%d atlas", FR_ATLAS_WIDTH_PX,
                         FR_ATLAS_MAX_HEIGHT_PX);
-}
-
-static void set_color(const program *p, fr_rgba c)
-{
-    glUniform4f(p->u_color, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
-}
-
-static void use(const fr_renderer *r, int which, int w, int h, fr_rgba c)
-{
-    const program *p = &r->prog[which];
-    glUseProgram(p->id);
-    glUniform2f(p->u_size, (float)w, (float)h);
-    set_color(p, c);
 }
 
 /* Ordinary "over" blending of the colour; alpha (the coverage scratch) is left at 0. */
@@ -348,6 +330,9 @@ static void blend_alpha(GLenum equation)
 static void execute(fr_renderer *r, int w, int h)
 {
     const rbuild *b = &r->build;
+    glUseProgram(r->prog.id);
+    glUniform2f(r->prog.u_size, (float)w, (float)h);
+    glUniform1i(r->prog.u_atlas, 0);
     for (size_t i = 0; i < b->n_ops; i++) {
         const rop *o = &b->ops[i];
         glScissor(o->sx, o->sy, o->sw, o->sh);
@@ -355,25 +340,20 @@ static void execute(fr_renderer *r, int w, int h)
         GLsizei count = (GLsizei)o->count;
         switch (o->kind) {
         case ROP_STROKE_DIRECT:
-            use(r, PROG_STROKE, w, h, o->color);
             blend_over();
             glDrawArrays(GL_TRIANGLES, first, count);
             break;
         case ROP_STROKE_MAX:
-            use(r, PROG_STROKE, w, h, o->color);
             blend_alpha(GL_MAX);
             glDrawArrays(GL_TRIANGLES, first, count);
             blend_composite();
-            glDrawArrays(GL_TRIANGLES, first, count);
+            glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
             break;
         case ROP_RECT:
-            use(r, PROG_RECT, w, h, o->color);
             blend_over();
             glDrawArrays(GL_TRIANGLES, first, count);
             break;
         case ROP_TEXT:
-            use(r, PROG_TEXT, w, h, o->color);
-            glUniform1i(r->prog[PROG_TEXT].u_atlas, 0);
             blend_over();
             glDrawArrays(GL_TRIANGLES, first, count);
             break;
@@ -381,7 +361,6 @@ static void execute(fr_renderer *r, int w, int h)
             glEnable(GL_STENCIL_TEST);
             glStencilMask(1);
             /* 1: parity of the fan at each pixel centre = even-odd inside */
-            use(r, PROG_SOLID, w, h, o->color);
             glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
             glStencilFunc(GL_ALWAYS, 0, 1);
             glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
@@ -392,8 +371,7 @@ static void execute(fr_renderer *r, int w, int h)
             blend_alpha(GL_MAX);
             glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
             /* 3, 4: near an edge, coverage from the distance to the nearest edge */
-            const program *f = &r->prog[PROG_FRINGE];
-            use(r, PROG_FRINGE, w, h, o->color);
+            const program *f = &r->prog;
             glUniform1f(f->u_inside, 1.0f);
             blend_alpha(GL_MIN);
             glDrawArrays(GL_TRIANGLES, (GLint)o->first2, (GLsizei)o->count2);
@@ -402,7 +380,6 @@ static void execute(fr_renderer *r, int w, int h)
             blend_alpha(GL_MAX);
             glDrawArrays(GL_TRIANGLES, (GLint)o->first2, (GLsizei)o->count2);
             /* 5: composite once, clearing stencil and alpha */
-            use(r, PROG_SOLID, w, h, o->color);
             glStencilFunc(GL_ALWAYS, 0, 1);
             glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
             blend_composite();

@@ -4,7 +4,8 @@
 #ifndef FLATRIDE_RENDER_SHADERS_H
 #define FLATRIDE_RENDER_SHADERS_H
 
-/* Positions are image pixels with y down; mapping y to 2y/H - 1 puts image row 0 at the
+/* Every vertex carries its command's colour (straight alpha), so that consecutive commands
+ * of one kind share a draw call. Positions are image pixels with y down; mapping y to 2y/H - 1 puts image row 0 at the
  * bottom of GL's window space, which is the first row glReadPixels returns: memory comes out
  * top row first and gl_FragCoord.xy is the pixel centre in image coordinates. */
 static const char fr_shader_vertex[] =
@@ -12,88 +13,78 @@ static const char fr_shader_vertex[] =
     "layout(location = 0) in vec2 a_pos;\n"
     "layout(location = 1) in vec4 a_p;\n"
     "layout(location = 2) in vec4 a_q;\n"
+    "layout(location = 3) in vec4 a_color;\n"
+    "layout(location = 4) in float a_mode;\n"
     "uniform vec2 u_size;\n"
+    "flat out vec4 v_color;\n"
+    "flat out float v_mode;\n"
     "flat out vec4 v_p;\n"
     "flat out vec4 v_q;\n"
     "out vec2 v_uv;\n"
     "void main() {\n"
+    "    v_color = a_color;\n"
+    "    v_mode = a_mode;\n"
     "    v_p = a_p;\n"
     "    v_q = a_q;\n"
     "    v_uv = a_p.xy;\n"
     "    gl_Position = vec4(a_pos / u_size * 2.0 - 1.0, 0.0, 1.0);\n"
     "}\n";
 
-/* Stroke segment: p = (a, b) ends, q = (half width, alpha scale, round start, round end).
- * Coverage is a 1-px box filter across the distance to the segment (or to the end point
- * for round ends); butt ends are filtered the same way along the segment. */
-static const char fr_shader_stroke[] =
+/* Geometry kinds (rvertex.mode), one program for all so that llvmpipe compiles few
+ * shader variants (each blend/stencil state of each program costs a JIT compile on first
+ * use, 10-50 ms). */
+#define FR_MODE_STROKE 0.0f
+#define FR_MODE_RECT 1.0f
+#define FR_MODE_TEXT 2.0f
+#define FR_MODE_FRINGE 3.0f
+#define FR_MODE_SOLID 4.0f
+
+/* - stroke segment: p = (a, b) ends, q = (half width, alpha scale, round start, round end).
+ *   Coverage is a 1-px box filter across the distance to the segment (or to the end point
+ *   for round ends); butt ends are filtered the same way along the segment.
+ * - rect: p = (x0, y0, x1, y1), exact area of the pixel inside it.
+ * - text: v_uv = atlas texel coordinates; quads sit on whole pixels, so every pixel centre
+ *   falls on a texel centre (exact copy of the hinted bitmap, also when rotated).
+ * - fringe: polygon edge p = (a, b), coverage from the distance to the edge on the inside
+ *   (u_inside = 1: pixel centre inside by the stencil) or the outside of the polygon.
+ * - solid: full coverage. */
+static const char fr_shader_fragment[] =
     "#version 330 core\n"
     "flat in vec4 v_p;\n"
     "flat in vec4 v_q;\n"
-    "uniform vec4 u_color;\n"
-    "out vec4 o_color;\n"
-    "void main() {\n"
-    "    vec2 p = gl_FragCoord.xy;\n"
-    "    vec2 a = v_p.xy, d = v_p.zw - v_p.xy;\n"
-    "    float len = length(d);\n"
-    "    vec2 u = len > 0.0 ? d / len : vec2(1.0, 0.0);\n"
-    "    vec2 ap = p - a;\n"
-    "    float t = dot(ap, u);\n"
-    "    float dist = abs(u.x * ap.y - u.y * ap.x);\n"
-    "    if ((t < 0.0 && v_q.z > 0.5) || (t > len && v_q.w > 0.5))\n"
-    "        dist = length(p - (a + u * clamp(t, 0.0, len)));\n"
-    "    float cov = clamp(v_q.x + 0.5 - dist, 0.0, 1.0);\n"
-    "    if (v_q.z < 0.5) cov *= clamp(t + 0.5, 0.0, 1.0);\n"
-    "    if (v_q.w < 0.5) cov *= clamp(len - t + 0.5, 0.0, 1.0);\n"
-    "    o_color = vec4(u_color.rgb, u_color.a * v_q.y * cov);\n"
-    "}\n";
-
-/* Axis-aligned rectangle p = (x0, y0, x1, y1): exact area of the pixel inside it. */
-static const char fr_shader_rect[] =
-    "#version 330 core\n"
-    "flat in vec4 v_p;\n"
-    "uniform vec4 u_color;\n"
-    "out vec4 o_color;\n"
-    "void main() {\n"
-    "    vec2 p = gl_FragCoord.xy;\n"
-    "    vec2 e = max(min(p + 0.5, v_p.zw) - max(p - 0.5, v_p.xy), vec2(0.0));\n"
-    "    o_color = vec4(u_color.rgb, u_color.a * e.x * e.y);\n"
-    "}\n";
-
-/* Polygon edge p = (a, b): coverage from the distance to the edge, on the inside
- * (u_inside = 1, pixel centre inside by the stencil) or the outside of the polygon. */
-static const char fr_shader_fringe[] =
-    "#version 330 core\n"
-    "flat in vec4 v_p;\n"
-    "uniform vec4 u_color;\n"
+    "flat in vec4 v_color;\n"
+    "flat in float v_mode;\n"
+    "in vec2 v_uv;\n"
+    "uniform sampler2D u_atlas;\n"
     "uniform float u_inside;\n"
     "out vec4 o_color;\n"
     "void main() {\n"
     "    vec2 p = gl_FragCoord.xy;\n"
-    "    vec2 a = v_p.xy, d = v_p.zw - v_p.xy;\n"
-    "    float t = clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);\n"
-    "    float dist = length(p - (a + d * t));\n"
-    "    float cov = u_inside > 0.5 ? clamp(0.5 + dist, 0.0, 1.0) : clamp(0.5 - dist, 0.0, 1.0);\n"
-    "    o_color = vec4(0.0, 0.0, 0.0, u_color.a * cov);\n"
-    "}\n";
-
-static const char fr_shader_solid[] =
-    "#version 330 core\n"
-    "uniform vec4 u_color;\n"
-    "out vec4 o_color;\n"
-    "void main() { o_color = u_color; }\n";
-
-/* Glyph quad: v_uv = atlas texel coordinates; quads sit on whole pixels, so every pixel
- * centre falls on a texel centre (exact copy of the hinted bitmap, also when rotated). */
-static const char fr_shader_text[] =
-    "#version 330 core\n"
-    "in vec2 v_uv;\n"
-    "uniform vec4 u_color;\n"
-    "uniform sampler2D u_atlas;\n"
-    "out vec4 o_color;\n"
-    "void main() {\n"
-    "    float c = texelFetch(u_atlas, ivec2(floor(v_uv)), 0).r;\n"
-    "    o_color = vec4(u_color.rgb, u_color.a * c);\n"
+    "    float cov = 1.0;\n"
+    "    if (v_mode < 0.5) {\n"
+    "        vec2 a = v_p.xy, d = v_p.zw - v_p.xy;\n"
+    "        float len = length(d);\n"
+    "        vec2 u = len > 0.0 ? d / len : vec2(1.0, 0.0);\n"
+    "        vec2 ap = p - a;\n"
+    "        float t = dot(ap, u);\n"
+    "        float dist = abs(u.x * ap.y - u.y * ap.x);\n"
+    "        if ((t < 0.0 && v_q.z > 0.5) || (t > len && v_q.w > 0.5))\n"
+    "            dist = length(p - (a + u * clamp(t, 0.0, len)));\n"
+    "        cov = clamp(v_q.x + 0.5 - dist, 0.0, 1.0) * v_q.y;\n"
+    "        if (v_q.z < 0.5) cov *= clamp(t + 0.5, 0.0, 1.0);\n"
+    "        if (v_q.w < 0.5) cov *= clamp(len - t + 0.5, 0.0, 1.0);\n"
+    "    } else if (v_mode < 1.5) {\n"
+    "        vec2 e = max(min(p + 0.5, v_p.zw) - max(p - 0.5, v_p.xy), vec2(0.0));\n"
+    "        cov = e.x * e.y;\n"
+    "    } else if (v_mode < 2.5) {\n"
+    "        cov = texelFetch(u_atlas, ivec2(floor(v_uv)), 0).r;\n"
+    "    } else if (v_mode < 3.5) {\n"
+    "        vec2 a = v_p.xy, d = v_p.zw - v_p.xy;\n"
+    "        float t = clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);\n"
+    "        float dist = length(p - (a + d * t));\n"
+    "        cov = u_inside > 0.5 ? clamp(0.5 + dist, 0.0, 1.0) : clamp(0.5 - dist, 0.0, 1.0);\n"
+    "    }\n"
+    "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
     "}\n";
 
 #endif

@@ -7,3 +7,9 @@ target_link_libraries(render_scene PRIVATE fr_render m)
 flatride_test(test_render_png SOURCES test_png.c LIBS fr_render)
 flatride_test(test_render_pixels SOURCES test_pixels.c scenes.c LIBS fr_render m)
 add_dependencies(test_render_pixels render_scene)
+
+# Benchmark (not a test): bench_render [N] [--png]
+add_executable(bench_render ${CMAKE_SOURCE_DIR}/tests/bench/bench_render.c scenes.c)
+target_include_directories(bench_render PRIVATE ${CMAKE_BINARY_DIR}/generated
+                           ${CMAKE_SOURCE_DIR}/src/render ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_render PRIVATE fr_render m)
