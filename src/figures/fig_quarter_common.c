@@ -1,0 +1,168 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Helpers shared by the quarter-car figures, and the part's entry list. */
+#include <math.h>
+#include <string.h>
+
+#include "fig_quarter.h"
+#include "flatride/numfmt.h"
+#include "flatride/quarter.h"
+#include "flatride/transmissibility.h"
+
+#define LBF_N 4.4482216152605
+#define IN_M 0.0254
+
+fq_units fq_units_of(const fr_vehicle *v)
+{
+    fq_units u;
+    if (fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL) {
+        u.imperial = 1;
+        u.weight = (fq_unit){"lb", LBF_N};
+        u.length = (fq_unit){"ft", 0.3048};
+        u.short_len = (fq_unit){"in", IN_M};
+        u.stiffness = (fq_unit){"lb/in", LBF_N / IN_M};
+        u.speed = (fq_unit){"mph", 0.44704};
+        u.force = (fq_unit){"lb", LBF_N};
+        u.accel = (fq_unit){"in/s\xc2\xb2", IN_M};
+        u.mass = (fq_unit){"lb\xc2\xb7s\xc2\xb2/in", LBF_N / IN_M};
+    } else {
+        u.imperial = 0;
+        u.weight = (fq_unit){"kg", FR_G_STANDARD_M_PER_S2};
+        u.length = (fq_unit){"m", 1.0};
+        u.short_len = (fq_unit){"mm", 1e-3};
+        u.stiffness = (fq_unit){"N/mm", 1e3};
+        u.speed = (fq_unit){"km/h", 1.0 / 3.6};
+        u.force = (fq_unit){"N", 1.0};
+        u.accel = (fq_unit){"m/s\xc2\xb2", 1.0};
+        u.mass = (fq_unit){"kg", 1.0};
+    }
+    return u;
+}
+
+double fq_show_weight(const fq_units *u, double weight_n)
+{
+    return weight_n / u->weight.factor;
+}
+
+fr_status fq_quarter(const fr_vehicle *v, fr_quarter_car *q, fr_error *err)
+{
+    fr_status st = fr_vehicle_quarter_car(v, q, err);
+    if (st != FR_OK)
+        return st;
+    return fr_quarter_validate(q, err);
+}
+
+fr_status fq_applies_quarter(const fr_vehicle *v, fr_error *err)
+{
+    fr_quarter_car q;
+    return fq_quarter(v, &q, err);
+}
+
+fr_chart *fq_chart(const fr_figure_request *req, const char *title, fr_error *err)
+{
+    return fr_chart_create(&(fr_chart_config){.width_px = req->width_px,
+                                              .height_px = req->height_px,
+                                              .scale = req->scale,
+                                              .title = title},
+                           err);
+}
+
+fr_status fq_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
+{
+    fr_status st = fr_chart_status(c, err);
+    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
+        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
+                          fr_dataset_error(data)->message);
+    if (st != FR_OK) {
+        fr_chart_destroy(c);
+        return st;
+    }
+    *chart_out = c;
+    return FR_OK;
+}
+
+fr_status fq_finish_table(fr_dataset *data, fr_error *err)
+{
+    const fr_error *e = fr_dataset_error(data);
+    if (e->status != FR_OK)
+        return fr_error_set(err, e->status, "%s", e->message);
+    return FR_OK;
+}
+
+const char *fq_num(double v, int sig, char *buf, size_t size)
+{
+    fr_fmt_sig(v, sig > 0 ? sig : 3, buf, size);
+    return buf;
+}
+
+size_t fq_study_list(const fr_vehicle *v, const char *key, const double *defaults,
+                     size_t n_defaults, double *out, size_t cap)
+{
+    const double *vals = defaults;
+    size_t n = n_defaults;
+    if (fr_vehicle_has(v, key))
+        n = fr_vehicle_list(v, key, &vals);
+    if (n > cap)
+        n = cap;
+    for (size_t i = 0; i < n; i++)
+        out[i] = vals[i];
+    return n;
+}
+
+void fq_gain_grid(const fr_vehicle *v, double *f_hz, double *f_lo, double *f_hi)
+{
+    fr_study s;
+    fr_vehicle_study(v, &s);
+    double lo = s.freq_min_hz > 0 ? s.freq_min_hz : 0.1;
+    double hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
+    fr_logspace(lo, hi, FQ_GAIN_POINTS, f_hz);
+    *f_lo = lo;
+    *f_hi = hi;
+}
+
+#define FIG(nm, sum, fn, veh, app)                                                           \
+    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_px = 1600, .height_px = 1000,   \
+     .default_vehicle = veh, .applies = app, .build = fn}
+#define TAB(nm, sum, fn, veh)                                                                \
+    {.name = nm, .kind = FR_ITEM_TABLE, .summary = sum, .default_vehicle = veh,                \
+     .applies = fq_applies_quarter, .build = fn}
+
+static const fr_figure_def k_defs[] = {
+    TAB("frequencies", "quarter-car natural frequencies: simple, intermediate, exact, 2-DOF",
+        fq_build_frequencies, "course"),
+    FIG("gain", "road, axle and body gains of the quarter car, natural frequencies marked",
+        fq_build_gain, "course", fq_applies_quarter),
+    FIG("contact-unsprung", "road contact: l_min and d_max vs unsprung weight (slides 28, 31)",
+        fq_build_contact_unsprung, "slide28", fq_applies_quarter),
+    FIG("contact-spring", "road contact: l_min and d_max vs spring rate (slides 29, 32)",
+        fq_build_contact_spring, "slide28", fq_applies_quarter),
+    FIG("contact-sprung", "road contact: l_min and d_max vs sprung weight (slides 30, 33)",
+        fq_build_contact_sprung, "slide28", fq_applies_quarter),
+    TAB("contact-table", "slide 28: road contact parameters as the unsprung weight varies",
+        fq_build_contact_table, "slide28"),
+    FIG("road-psd", "road elevation PSD: ISO 8608 classes A-H and Gillespie rough/smooth",
+        fq_build_road_psd, "course", NULL),
+    FIG("accel-psd", "sprung acceleration spectra at several speeds (slides 51-52)",
+        fq_build_accel_psd, "course", fq_applies_quarter),
+    FIG("gain-unsprung", "road gain for several unsprung masses (slide 53)",
+        fq_build_gain_unsprung, "course", fq_applies_quarter),
+    FIG("gain-mass-ratio", "road gain for several mass ratios mus/ms (slide 54)",
+        fq_build_gain_mass_ratio, "course", fq_applies_quarter),
+    FIG("gain-spring-ratio", "road gain for several spring ratios kt/ks (slide 56)",
+        fq_build_gain_spring_ratio, "course", fq_applies_quarter),
+    FIG("gain-damping", "road gain for several damping ratios (slides 57-58)",
+        fq_build_gain_damping, "course", fq_applies_quarter),
+    FIG("gain-tire-damping", "road gain with tire damping ct = 0 ... 0.2 cs (slides 59-61)",
+        fq_build_gain_tire_damping, "course", fq_applies_quarter),
+    FIG("imbalance", "wheel imbalance: axle force and sprung response vs speed (slides 66-68)",
+        fq_build_imbalance, "course", fq_applies_quarter),
+    FIG("road-profile", "seeded random road profile of the ISO class and its estimated PSD",
+        fq_build_road_profile, "course", NULL),
+    TAB("ride-comfort", "RMS sprung acceleration, ISO 2631-1 weighted, and comfort verdict",
+        fq_build_ride_comfort, "course"),
+};
+
+const fr_figure_def *fr_figures_part_quarter(size_t *count)
+{
+    *count = sizeof k_defs / sizeof k_defs[0];
+    return k_defs;
+}

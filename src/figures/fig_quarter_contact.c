@@ -1,0 +1,270 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Road contact figures (slides 26-33): l_min and d_max vs unsprung weight, spring rate and
+ * sprung weight, and the slide-28 table. */
+#include <math.h>
+#include <stdio.h>
+
+#include "fig_quarter.h"
+#include "flatride/contact.h"
+#include "flatride/quarter.h"
+#include "flatride/transmissibility.h"
+
+typedef struct corner {
+    double ws_n, wus_n, k_n_per_m, v_m_per_s;
+} corner;
+
+static fr_status get_corner(const fr_vehicle *v, corner *c, fr_error *err)
+{
+    fr_quarter_car q;
+    if (fq_quarter(v, &q, err) != FR_OK)
+        return err->status;
+    fr_study s;
+    fr_vehicle_study(v, &s);
+    c->ws_n = q.sprung_mass_kg * FR_G_STANDARD_M_PER_S2;
+    c->wus_n = q.unsprung_mass_kg * FR_G_STANDARD_M_PER_S2;
+    c->k_n_per_m = q.spring_rate_n_per_m;
+    c->v_m_per_s = s.speed_m_per_s;
+    if (!(c->v_m_per_s > 0))
+        return fr_error_set(err, FR_ERR_INPUT, "road contact: study.speed must be > 0");
+    return FR_OK;
+}
+
+static void add_nominal_scalars(fr_dataset *data, const fr_contact_row *r)
+{
+    fr_dataset_add_scalar(data, "speed_m_per_s", r->speed_m_per_s, "m/s", "study speed");
+    fr_dataset_add_scalar(data, "sprung_weight_n", r->sprung_weight_n, "N", "Ws");
+    fr_dataset_add_scalar(data, "unsprung_weight_n", r->unsprung_weight_n, "N", "Wus");
+    fr_dataset_add_scalar(data, "spring_rate_n_per_m", r->spring_rate_n_per_m, "N/m", "k");
+    fr_dataset_add_scalar(data, "static_deflection_m", r->static_deflection_m, "m", "Ws/k");
+    fr_dataset_add_scalar(data, "sprung_freq_hz", r->sprung_freq_hz, "Hz", "sqrt(k g/Ws)/2pi");
+    fr_dataset_add_scalar(data, "l_min_m", r->l_min_m, "m", "V pi sqrt(mus/k)");
+    fr_dataset_add_scalar(data, "d_max_m", r->d_max_m, "m", "(Ws + Wus)/k");
+}
+
+enum { DENSE = 151 };
+
+static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep what,
+                                fr_chart **chart_out, fr_dataset *data, fr_error *err)
+{
+    corner cn = {0};
+    if (get_corner(req->vehicle, &cn, err) != FR_OK)
+        return err->status;
+    fq_units u = fq_units_of(req->vehicle);
+    /* dense curve over 0.5x .. 2x the nominal; markers at the slide-28 changes */
+    double fac[DENSE], mk_fac[16];
+    for (int i = 0; i < DENSE; i++)
+        fac[i] = 0.5 + 1.5 * i / (DENSE - 1.0);
+    size_t n_mk = 0;
+    if (what == FR_CONTACT_VS_UNSPRUNG) {
+        double chg[16];
+        n_mk = fq_study_list(req->vehicle, "study.unsprung_changes", fr_contact_table_change_pct,
+                             0, chg, 16);
+        if (n_mk == 0)
+            for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++)
+                chg[n_mk++] = fr_contact_table_change_pct[i] / 100.0;
+        for (size_t i = 0; i < n_mk; i++)
+            mk_fac[i] = 1.0 + chg[i];
+    } else {
+        static const double f7[] = {0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
+        for (n_mk = 0; n_mk < 7; n_mk++)
+            mk_fac[n_mk] = f7[n_mk];
+    }
+    fr_contact_row rows[DENSE], mrows[16], nom;
+    if (fr_contact_sweep_rows(what, cn.ws_n, cn.wus_n, cn.k_n_per_m, cn.v_m_per_s,
+                              FR_G_STANDARD_M_PER_S2, fac, DENSE, rows, err) != FR_OK ||
+        fr_contact_sweep_rows(what, cn.ws_n, cn.wus_n, cn.k_n_per_m, cn.v_m_per_s,
+                              FR_G_STANDARD_M_PER_S2, mk_fac, n_mk, mrows, err) != FR_OK ||
+        fr_contact_compute(cn.ws_n, cn.wus_n, cn.k_n_per_m, cn.v_m_per_s,
+                           FR_G_STANDARD_M_PER_S2, &nom, err) != FR_OK)
+        return err->status;
+
+    double xs[DENSE], xsi[DENSE], l[DENSE], d[DENSE], lsi[DENSE], dsi[DENSE];
+    double mx[16], ml[16], md[16];
+    const char *xname, *xunit_si;
+    char xlabel[96];
+    double nominal_x;
+    for (int pass = 0; pass < 2; pass++) {
+        const fr_contact_row *r = pass ? mrows : rows;
+        size_t n = pass ? n_mk : DENSE;
+        for (size_t i = 0; i < n; i++) {
+            double x_si, x_show;
+            switch (what) {
+            case FR_CONTACT_VS_UNSPRUNG:
+                x_si = r[i].unsprung_weight_n;
+                x_show = fq_show_weight(&u, x_si);
+                break;
+            case FR_CONTACT_VS_SPRING:
+                x_si = r[i].spring_rate_n_per_m;
+                x_show = x_si / u.stiffness.factor;
+                break;
+            default:
+                x_si = r[i].sprung_weight_n;
+                x_show = fq_show_weight(&u, x_si);
+                break;
+            }
+            if (pass) {
+                mx[i] = x_show;
+                ml[i] = r[i].l_min_m / u.length.factor;
+                md[i] = r[i].d_max_m / u.short_len.factor;
+            } else {
+                xsi[i] = x_si;
+                xs[i] = x_show;
+                lsi[i] = r[i].l_min_m;
+                dsi[i] = r[i].d_max_m;
+                l[i] = r[i].l_min_m / u.length.factor;
+                d[i] = r[i].d_max_m / u.short_len.factor;
+            }
+        }
+    }
+    const char *what_text;
+    switch (what) {
+    case FR_CONTACT_VS_UNSPRUNG:
+        what_text = u.imperial ? "unsprung weight" : "unsprung mass";
+        xname = "unsprung_weight";
+        xunit_si = "N";
+        snprintf(xlabel, sizeof xlabel, "%s (%s)",
+                 u.imperial ? "Unsprung weight Wus" : "Unsprung mass mus", u.weight.name);
+        nominal_x = fq_show_weight(&u, nom.unsprung_weight_n);
+        break;
+    case FR_CONTACT_VS_SPRING:
+        what_text = "spring rate";
+        xname = "spring_rate";
+        xunit_si = "N/m";
+        snprintf(xlabel, sizeof xlabel, "Spring rate k (%s)", u.stiffness.name);
+        nominal_x = nom.spring_rate_n_per_m / u.stiffness.factor;
+        break;
+    default:
+        what_text = u.imperial ? "sprung weight" : "sprung mass";
+        xname = "sprung_weight";
+        xunit_si = "N";
+        snprintf(xlabel, sizeof xlabel, "%s (%s)", u.imperial ? "Sprung weight Ws" : "Sprung mass ms",
+                 u.weight.name);
+        nominal_x = fq_show_weight(&u, nom.sprung_weight_n);
+        break;
+    }
+    char title[192], vbuf[32], ylab1[64], ylab2[64];
+    snprintf(title, sizeof title, "Road contact vs %s at %s %s: %s", what_text,
+             fq_num(nom.speed_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name,
+             fr_vehicle_title(req->vehicle));
+    snprintf(ylab1, sizeof ylab1, "Min. dip length l (%s)", u.length.name);
+    snprintf(ylab2, sizeof ylab2, "Max. dip depth d (%s)", u.short_len.name);
+    fr_chart *c = fq_chart(req, title, err);
+    if (!c)
+        return err->status;
+    char t1[128];
+    snprintf(t1, sizeof t1, "shortest dip the wheel follows: l = V \xcf\x80 sqrt(mus/k)%s",
+             what == FR_CONTACT_VS_UNSPRUNG ? " (markers: the slide-28 rows)" : "");
+    fr_panel *p1 = fr_chart_add_panel(
+        c, &(fr_panel_spec){.title = t1,
+                            .x = {.label = xlabel, .grid = FR_GRID_MAJOR},
+                            .y = {.label = ylab1, .include_zero = true, .grid = FR_GRID_MAJOR},
+                            .legend = FR_LEGEND_NONE});
+    fr_panel *p2 = fr_chart_add_panel(
+        c, &(fr_panel_spec){.title = "deepest dip the wheel follows: d = (Ws + Wus)/k",
+                            .share_x = true,
+                            .x = {.label = xlabel, .grid = FR_GRID_MAJOR},
+                            .y = {.label = ylab2, .include_zero = true, .grid = FR_GRID_MAJOR},
+                            .legend = FR_LEGEND_NONE});
+    fr_series_style s1 = {.color = fr_chart_palette(0)}, s2 = {.color = fr_chart_palette(1)};
+    fr_panel_add_line(p1, "l_min", xs, l, DENSE, &s1);
+    fr_panel_add_line(p2, "d_max", xs, d, DENSE, &s2);
+    fr_series_style m1 = {.color = fr_chart_palette(0), .line = FR_LINE_NONE,
+                          .marker = FR_MARKER_CIRCLE};
+    fr_series_style m2 = {.color = fr_chart_palette(1), .line = FR_LINE_NONE,
+                          .marker = FR_MARKER_SQUARE};
+    fr_panel_add_line(p1, NULL, mx, ml, n_mk, &m1);
+    fr_panel_add_line(p2, NULL, mx, md, n_mk, &m2);
+    fr_series_style ref = {.line = FR_LINE_DASHED};
+    char nl[64], nb[32];
+    const char *xu = what == FR_CONTACT_VS_SPRING ? u.stiffness.name : u.weight.name;
+    snprintf(nl, sizeof nl, "nominal %s %s", fq_num(nominal_x, 4, nb, sizeof nb), xu);
+    fr_panel_add_vline(p1, nominal_x, nl, &ref);
+    fr_panel_add_vline(p2, nominal_x, NULL, &ref);
+    fr_dataset_add_series(data, "l_min", xname, xunit_si, xsi, "l_min", "m", lsi, DENSE);
+    fr_dataset_add_series(data, "d_max", xname, xunit_si, xsi, "d_max", "m", dsi, DENSE);
+    add_nominal_scalars(data, &nom);
+    return fq_finish(c, data, chart_out, err);
+}
+
+FQ_BUILD(fq_build_contact_unsprung)
+{
+    return contact_figure(req, FR_CONTACT_VS_UNSPRUNG, chart_out, data, err);
+}
+
+FQ_BUILD(fq_build_contact_spring)
+{
+    return contact_figure(req, FR_CONTACT_VS_SPRING, chart_out, data, err);
+}
+
+FQ_BUILD(fq_build_contact_sprung)
+{
+    return contact_figure(req, FR_CONTACT_VS_SPRUNG, chart_out, data, err);
+}
+
+FQ_BUILD(fq_build_contact_table)
+{
+    (void)chart_out;
+    corner cn = {0};
+    if (get_corner(req->vehicle, &cn, err) != FR_OK)
+        return err->status;
+    fq_units u = fq_units_of(req->vehicle);
+    double chg[16];
+    size_t n = fq_study_list(req->vehicle, "study.unsprung_changes", NULL, 0, chg, 16);
+    if (n == 0)
+        for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++)
+            chg[n++] = fr_contact_table_change_pct[i] / 100.0;
+    char h[9][48];
+    snprintf(h[0], 48, "Ws (%s)", u.weight.name);
+    snprintf(h[1], 48, "Wus (%s)", u.weight.name);
+    snprintf(h[2], 48, "chg (%%Wus)");
+    snprintf(h[3], 48, "k (%s)", u.stiffness.name);
+    snprintf(h[4], 48, "ds (%s)", u.short_len.name);
+    snprintf(h[5], 48, "fn (cpm)");
+    snprintf(h[6], 48, "T (s)");
+    snprintf(h[7], 48, "min l (%s)", u.length.name);
+    snprintf(h[8], 48, "max d (%s)", u.short_len.name);
+    const char *headers[9], *units[9] = {u.weight.name, u.weight.name, "%", u.stiffness.name,
+                                         u.short_len.name, "cpm", "s", u.length.name,
+                                         u.short_len.name};
+    for (int i = 0; i < 9; i++)
+        headers[i] = h[i];
+    size_t t;
+    char vbuf[32], title[160];
+    snprintf(title, sizeof title,
+             "Road contact parameters as unsprung weight varies, at %s %s",
+             fq_num(cn.v_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name);
+    if (fr_dataset_add_table(data, "contact_table", title, 9, headers, units, &t) != FR_OK)
+        return fq_finish_table(data, err);
+    const int dec_short = u.imperial ? 2 : 0, dec_len = u.imperial ? 1 : 2;
+    for (size_t i = 0; i < n; i++) {
+        fr_contact_row r;
+        if (!(chg[i] > -1.0))
+            return fr_error_set(err, FR_ERR_INPUT,
+                                "contact-table: an unsprung change of %g%% leaves no wheel",
+                                chg[i] * 100);
+        if (fr_contact_compute(cn.ws_n, cn.wus_n * (1.0 + chg[i]), cn.k_n_per_m, cn.v_m_per_s,
+                               FR_G_STANDARD_M_PER_S2, &r, err) != FR_OK)
+            return err->status;
+        fr_dataset_table_number(data, t, fq_show_weight(&u, r.sprung_weight_n), 0);
+        fr_dataset_table_number(data, t, fq_show_weight(&u, r.unsprung_weight_n), 0);
+        fr_dataset_table_number(data, t, chg[i] * 100.0, 0);
+        fr_dataset_table_number(data, t, r.spring_rate_n_per_m / u.stiffness.factor,
+                                u.imperial ? 1 : 2);
+        fr_dataset_table_number(data, t, r.static_deflection_m / u.short_len.factor,
+                                u.imperial ? 1 : 0);
+        fr_dataset_table_number(data, t, r.sprung_freq_hz * 60.0, 2);
+        fr_dataset_table_number(data, t, r.sprung_period_s, 3);
+        fr_dataset_table_number(data, t, r.l_min_m / u.length.factor, dec_len);
+        fr_dataset_table_number(data, t, r.d_max_m / u.short_len.factor, dec_short);
+        char key[48];
+        snprintf(key, sizeof key, "l_min_%zu_m", i + 1);
+        fr_dataset_add_scalar(data, key, r.l_min_m, "m", NULL);
+        snprintf(key, sizeof key, "d_max_%zu_m", i + 1);
+        fr_dataset_add_scalar(data, key, r.d_max_m, "m", NULL);
+    }
+    fr_dataset_add_scalar(data, "speed_m_per_s", cn.v_m_per_s, "m/s", "study speed");
+    fr_dataset_add_note(data, "gravity",
+                        "standard g = 9.80665 m/s^2; slide 28 used g = 386.4 in/s^2, "
+                        "hence its fn = 86.04 cpm where standard g gives 86.01");
+    return fq_finish_table(data, err);
+}

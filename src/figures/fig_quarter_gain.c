@@ -1,0 +1,313 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Gain figures: the three gains of one quarter car, and the road-gain families of slides 53-61. */
+#include <math.h>
+#include <stdio.h>
+
+#include "fig_quarter.h"
+#include "flatride/quarter.h"
+#include "flatride/transmissibility.h"
+
+#define ZETA "\xce\xb6" /* U+03B6 */
+#define MU "\xce\xbc"   /* U+03BC */
+
+static void add_freq_scalars(fr_dataset *data, const fr_quarter_freqs *f)
+{
+    fr_dataset_add_scalar(data, "sprung_freq_simple_hz", f->sprung_simple_hz, "Hz",
+                          "sqrt(ks/ms)/2pi");
+    fr_dataset_add_scalar(data, "sprung_freq_exact_hz", f->sprung_eigen_hz, "Hz",
+                          "2-DOF eigenfrequency (= course x-factor value)");
+    fr_dataset_add_scalar(data, "hop_freq_exact_hz", f->hop_eigen_hz, "Hz",
+                          "2-DOF wheel-hop eigenfrequency");
+}
+
+/* Phase unwrapped along the sweep so the curve is continuous, in degrees. */
+static void unwrap_deg(const double *rad, size_t n, double *deg)
+{
+    double offset = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        if (i > 0) {
+            double d = rad[i] - rad[i - 1];
+            if (d > M_PI)
+                offset -= 2.0 * M_PI;
+            else if (d < -M_PI)
+                offset += 2.0 * M_PI;
+        }
+        deg[i] = (rad[i] + offset) * 180.0 / M_PI;
+    }
+}
+
+FQ_BUILD(fq_build_gain)
+{
+    fr_quarter_car q;
+    fr_quarter_freqs fr;
+    if (fq_quarter(req->vehicle, &q, err) != FR_OK ||
+        fr_quarter_frequencies(&q, &fr, err) != FR_OK)
+        return err->status;
+    enum { N = FQ_GAIN_POINTS };
+    double f[N], lo, hi;
+    fq_gain_grid(req->vehicle, f, &lo, &hi);
+    static const char *const names[3] = {"road gain |zs/zr|", "axle gain |ms\xc2\xb7" "as/Fus|",
+                                         "body gain |ms\xc2\xb7" "as/Fs|"};
+    static const char *const keys[3] = {"road_gain", "axle_gain", "body_gain"};
+    static const char *const pkeys[3] = {"road_phase", "axle_phase", "body_phase"};
+    double g[3][N], ph[3][N], rad[3][N];
+    fr_gain pt;
+    for (size_t i = 0; i < N; i++) {
+        pt = fr_quarter_gain_at(&q, f[i]);
+        g[0][i] = pt.road;
+        g[1][i] = pt.axle;
+        g[2][i] = pt.body;
+        rad[0][i] = pt.road_phase_rad;
+        rad[1][i] = pt.axle_phase_rad;
+        rad[2][i] = pt.body_phase_rad;
+    }
+    for (int k = 0; k < 3; k++)
+        unwrap_deg(rad[k], N, ph[k]);
+
+    char title[160], buf[3][32];
+    snprintf(title, sizeof title, "Quarter-car transmissibility: %s (" ZETA " = %s)",
+             fr_vehicle_title(req->vehicle), fq_num(fr_quarter_damping_ratio(&q), 2, buf[0], 32));
+    fr_chart *c = fq_chart(req, title, err);
+    if (!c)
+        return err->status;
+    fr_panel *p = fr_chart_add_panel(
+        c, &(fr_panel_spec){.height_weight = 2.0,
+                            .x = {.label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = lo,
+                                  .max = hi, .grid = FR_GRID_MAJOR_MINOR},
+                            .y = {.label = "Gain (-)", .include_zero = true,
+                                  .grid = FR_GRID_MAJOR},
+                            .legend = FR_LEGEND_TOP_LEFT});
+    fr_panel *pp = fr_chart_add_panel(
+        c, &(fr_panel_spec){.share_x = true,
+                            .x = {.label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = lo,
+                                  .max = hi, .grid = FR_GRID_MAJOR_MINOR},
+                            .y = {.label = "Phase (deg)", .tick_step = 90.0,
+                                  .grid = FR_GRID_MAJOR},
+                            .legend = FR_LEGEND_NONE});
+    for (int k = 0; k < 3; k++) {
+        fr_series_style st = {.color = fr_chart_palette((size_t)k)};
+        fr_panel_add_line(p, names[k], f, g[k], N, &st);
+        fr_panel_add_line(pp, NULL, f, ph[k], N, &st);
+        fr_dataset_add_series(data, names[k], "frequency", "Hz", f, keys[k], "1", g[k], N);
+    }
+    for (int k = 0; k < 3; k++)
+        fr_dataset_add_series(data, pkeys[k], "frequency", "Hz", f, pkeys[k], "deg", ph[k], N);
+    fr_series_style ref = {.line = FR_LINE_DASHED};
+    char lab[64];
+    if (fr.sprung_eigen_hz >= lo && fr.sprung_eigen_hz <= hi) {
+        snprintf(lab, sizeof lab, "fs = %s Hz", fq_num(fr.sprung_eigen_hz, 3, buf[1], 32));
+        fr_panel_add_vline(p, fr.sprung_eigen_hz, lab, &ref);
+        fr_panel_add_vline(pp, fr.sprung_eigen_hz, NULL, &ref);
+    }
+    if (fr.hop_eigen_hz >= lo && fr.hop_eigen_hz <= hi) {
+        snprintf(lab, sizeof lab, "fus = %s Hz", fq_num(fr.hop_eigen_hz, 3, buf[2], 32));
+        fr_panel_add_vline(p, fr.hop_eigen_hz, lab, &ref);
+        fr_panel_add_vline(pp, fr.hop_eigen_hz, NULL, &ref);
+    }
+    add_freq_scalars(data, &fr);
+    fr_dataset_add_scalar(data, "damping_ratio", fr_quarter_damping_ratio(&q), "1",
+                          "cs / 2 sqrt(ks ms)");
+    double pk_hz = 0, pk = 0;
+    if (fr_quarter_road_gain_peak(&q, lo, hi, &pk_hz, &pk, NULL) == FR_OK) {
+        fr_dataset_add_scalar(data, "road_gain_peak", pk, "1", "largest road gain in the band");
+        fr_dataset_add_scalar(data, "road_gain_peak_freq_hz", pk_hz, "Hz", NULL);
+    }
+    return fq_finish(c, data, chart_out, err);
+}
+
+/* ---- families ---- */
+
+typedef struct family {
+    const char *title;       /* chart title */
+    fr_quarter_param param;
+    const char *list_key;    /* study list giving the values */
+    const double *defaults;
+    size_t n_defaults;
+    bool log_y;
+    const char *value_key;   /* dataset scalar prefix for the swept values */
+    const char *value_unit;
+} family;
+
+/* Legend text for one curve. */
+typedef void (*label_fn)(const fq_units *u, const fr_quarter_car *base, double raw,
+                         char *buf, size_t size);
+
+/* Curves of the road gain for each value; the 2-DOF natural frequencies of each curve are
+ * marked on it. values[] are the swept parameter in fr_quarter_vary's meaning. */
+static fr_status family_figure(const fr_figure_request *req, const family *fam,
+                               const double *values, const double *raw, size_t nv,
+                               label_fn label, fr_chart **chart_out, fr_dataset *data,
+                               fr_error *err)
+{
+    fr_quarter_car base;
+    fr_quarter_freqs bf;
+    if (fq_quarter(req->vehicle, &base, err) != FR_OK ||
+        fr_quarter_frequencies(&base, &bf, err) != FR_OK)
+        return err->status;
+    if (nv == 0)
+        return fr_error_set(err, FR_ERR_INPUT, "%s: the study list %s is empty", fam->title,
+                            fam->list_key);
+    enum { N = FQ_GAIN_POINTS };
+    double f[N], lo, hi, g[N];
+    fq_gain_grid(req->vehicle, f, &lo, &hi);
+    fq_units u = fq_units_of(req->vehicle);
+    char title[160];
+    snprintf(title, sizeof title, "%s: %s", fam->title, fr_vehicle_title(req->vehicle));
+    fr_chart *c = fq_chart(req, title, err);
+    if (!c)
+        return err->status;
+    fr_panel *p = fr_chart_add_panel(
+        c, &(fr_panel_spec){
+               .title = "markers: the 2-DOF natural frequencies of each curve",
+               .x = {.label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = lo, .max = hi,
+                     .grid = FR_GRID_MAJOR_MINOR},
+               .y = {.label = "Road gain |zs/zr| (-)",
+                     .scale = fam->log_y ? FR_SCALE_LOG10 : FR_SCALE_LINEAR,
+                     .include_zero = !fam->log_y,
+                     .grid = fam->log_y ? FR_GRID_MAJOR_MINOR : FR_GRID_MAJOR},
+               .legend = FR_LEGEND_TOP_RIGHT});
+    for (size_t k = 0; k < nv; k++) {
+        fr_quarter_car q = fr_quarter_vary(&base, fam->param, values[k]);
+        fr_quarter_freqs qf;
+        if (fr_quarter_validate(&q, err) != FR_OK ||
+            fr_quarter_gain_magnitudes(&q, f, N, g, NULL, NULL, err) != FR_OK ||
+            fr_quarter_frequencies(&q, &qf, err) != FR_OK) {
+            fr_chart_destroy(c);
+            fr_error_prefix(err, "%s", fam->title);
+            return err->status;
+        }
+        char lab[64];
+        label(&u, &base, raw[k], lab, sizeof lab);
+        fr_series_style st = {.color = fr_chart_palette(k)};
+        fr_panel_add_line(p, lab, f, g, N, &st);
+        fr_dataset_add_series(data, lab, "frequency", "Hz", f, "road_gain", "1", g, N);
+        /* the curve's own natural frequencies, as markers on it */
+        fr_series_style mk = {.color = fr_chart_palette(k), .marker = FR_MARKER_CIRCLE,
+                              .marker_size_px = 11};
+        const double fn[2] = {qf.sprung_eigen_hz, qf.hop_eigen_hz};
+        for (int m = 0; m < 2; m++)
+            if (fn[m] >= lo && fn[m] <= hi)
+                fr_panel_add_point(p, fn[m], fr_quarter_gain_at(&q, fn[m]).road, NULL, &mk);
+        char key[64];
+        snprintf(key, sizeof key, "%s_%zu%s", fam->value_key, k + 1, fam->value_unit);
+        fr_dataset_add_scalar(data, key, raw[k], "1", lab);
+        snprintf(key, sizeof key, "sprung_freq_exact_%zu_hz", k + 1);
+        fr_dataset_add_scalar(data, key, qf.sprung_eigen_hz, "Hz", lab);
+        snprintf(key, sizeof key, "hop_freq_exact_%zu_hz", k + 1);
+        fr_dataset_add_scalar(data, key, qf.hop_eigen_hz, "Hz", lab);
+    }
+    fr_dataset_add_note(data, "marked_points", "2-DOF natural frequencies of each curve");
+    return fq_finish(c, data, chart_out, err);
+}
+
+static void label_unsprung(const fq_units *u, const fr_quarter_car *b, double raw, char *buf,
+                           size_t size)
+{
+    char n[32];
+    double mus = b->unsprung_mass_kg * (1.0 + raw);
+    if (u->imperial)
+        snprintf(buf, size, "Wus = %s lb", fq_num(mus * FR_G_STANDARD_M_PER_S2 / u->weight.factor,
+                                                  3, n, sizeof n));
+    else
+        snprintf(buf, size, "mus = %s kg", fq_num(mus, 3, n, sizeof n));
+}
+
+FQ_BUILD(fq_build_gain_unsprung)
+{
+    static const double def[] = {-0.5, -0.25, 0.0, 0.5, 1.0};
+    double raw[16], val[16];
+    size_t n = fq_study_list(req->vehicle, "study.unsprung_changes", def, 5, raw, 16);
+    fr_quarter_car b;
+    if (fq_quarter(req->vehicle, &b, err) != FR_OK)
+        return err->status;
+    for (size_t i = 0; i < n; i++) {
+        if (!(raw[i] > -1.0))
+            return fr_error_set(err, FR_ERR_INPUT,
+                                "gain-unsprung: an unsprung change of %g%% leaves no wheel",
+                                raw[i] * 100);
+        val[i] = b.unsprung_mass_kg * (1.0 + raw[i]);
+    }
+    const family fam = {"Road gain vs unsprung mass", FR_PARAM_UNSPRUNG_MASS,
+                        "study.unsprung_changes", def, 5, false, "unsprung_change", ""};
+    return family_figure(req, &fam, val, raw, n, label_unsprung, chart_out, data, err);
+}
+
+static void label_ratio(const char *sym, double raw, char *buf, size_t size)
+{
+    char n[32];
+    snprintf(buf, size, "%s = %s", sym, fq_num(raw, 3, n, sizeof n));
+}
+
+static void label_mu(const fq_units *u, const fr_quarter_car *b, double raw, char *buf, size_t sz)
+{
+    (void)u;
+    (void)b;
+    label_ratio(MU " = mus/ms", raw, buf, sz);
+}
+
+FQ_BUILD(fq_build_gain_mass_ratio)
+{
+    static const double def[] = {0.05, 0.1, 0.15, 0.2, 0.3};
+    double raw[16];
+    size_t n = fq_study_list(req->vehicle, "study.mass_ratios", def, 5, raw, 16);
+    const family fam = {"Road gain vs mass ratio", FR_PARAM_MASS_RATIO, "study.mass_ratios",
+                        def, 5, true, "mass_ratio", ""};
+    return family_figure(req, &fam, raw, raw, n, label_mu, chart_out, data, err);
+}
+
+static void label_kt(const fq_units *u, const fr_quarter_car *b, double raw, char *buf, size_t sz)
+{
+    (void)u;
+    (void)b;
+    label_ratio("kt/ks", raw, buf, sz);
+}
+
+FQ_BUILD(fq_build_gain_spring_ratio)
+{
+    static const double def[] = {5, 10, 15, 20};
+    double raw[16];
+    size_t n = fq_study_list(req->vehicle, "study.spring_ratios", def, 4, raw, 16);
+    const family fam = {"Road gain vs spring ratio", FR_PARAM_SPRING_RATIO,
+                        "study.spring_ratios", def, 4, false, "spring_ratio", ""};
+    return family_figure(req, &fam, raw, raw, n, label_kt, chart_out, data, err);
+}
+
+static void label_zeta(const fq_units *u, const fr_quarter_car *b, double raw, char *buf,
+                       size_t sz)
+{
+    (void)u;
+    (void)b;
+    label_ratio(ZETA, raw, buf, sz);
+}
+
+FQ_BUILD(fq_build_gain_damping)
+{
+    static const double def[] = {0.1, 0.2, 0.3, 0.5, 0.7};
+    double raw[16];
+    size_t n = fq_study_list(req->vehicle, "study.damping_ratios", def, 5, raw, 16);
+    const family fam = {"Road gain vs damping ratio", FR_PARAM_DAMPING_RATIO,
+                        "study.damping_ratios", def, 5, false, "damping_ratio", ""};
+    return family_figure(req, &fam, raw, raw, n, label_zeta, chart_out, data, err);
+}
+
+static void label_ct(const fq_units *u, const fr_quarter_car *b, double raw, char *buf,
+                     size_t sz)
+{
+    (void)u;
+    (void)b;
+    char n[32];
+    if (raw == 0.0)
+        snprintf(buf, sz, "ct = 0");
+    else
+        snprintf(buf, sz, "ct = %s cs", fq_num(raw, 3, n, sizeof n));
+}
+
+FQ_BUILD(fq_build_gain_tire_damping)
+{
+    static const double def[] = {0, 0.05, 0.1, 0.2};
+    double raw[16];
+    size_t n = fq_study_list(req->vehicle, "study.tire_damping_ratios", def, 4, raw, 16);
+    const family fam = {"Road gain vs tire damping", FR_PARAM_TIRE_DAMPING,
+                        "study.tire_damping_ratios", def, 4, true, "tire_damping_ratio", ""};
+    return family_figure(req, &fam, raw, raw, n, label_ct, chart_out, data, err);
+}

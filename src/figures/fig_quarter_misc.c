@@ -1,0 +1,239 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Wheel imbalance figure (slides 66-68) and the quarter-car frequencies table (slides 9-25). */
+#include <math.h>
+#include <stdio.h>
+
+#include "fig_quarter.h"
+#include "flatride/imbalance.h"
+#include "flatride/quarter.h"
+#include "flatride/transmissibility.h"
+
+/* Rolling radius: geometry.rolling_radius, else geometry.wheel_radius, else slide 67's
+ * 14.09 in. */
+static double rolling_radius(const fr_vehicle *v)
+{
+    fr_geometry g;
+    fr_vehicle_geometry(v, &g);
+    if (fr_vehicle_has(v, "geometry.rolling_radius") || fr_vehicle_has(v, "geometry.wheel_radius"))
+        return g.rolling_radius_m;
+    return FR_IMBALANCE_COURSE_ROLLING_RADIUS_M;
+}
+
+FQ_BUILD(fq_build_imbalance)
+{
+    fr_quarter_car q;
+    fr_quarter_freqs fr;
+    if (fq_quarter(req->vehicle, &q, err) != FR_OK ||
+        fr_quarter_frequencies(&q, &fr, err) != FR_OK)
+        return err->status;
+    fr_study s;
+    fr_vehicle_study(req->vehicle, &s);
+    fq_units u = fq_units_of(req->vehicle);
+    fr_imbalance im = {s.imbalance_mass_kg, s.imbalance_radius_m, rolling_radius(req->vehicle)};
+    const double vlo = s.speed_min_m_per_s > 0 ? s.speed_min_m_per_s : 0.0;
+    const double vhi = s.speed_max_m_per_s > vlo ? s.speed_max_m_per_s : vlo + 50.0;
+    enum { N = 600 };
+    double v[N], vs[N], fw[N], force[N], acc[N], course[N], fsh[N], ash[N], csh[N];
+    fr_imbalance_point pt[N];
+    fr_linspace(vlo, vhi, N, v);
+    if (fr_imbalance_response(&q, &im, v, N, pt, err) != FR_OK)
+        return err->status;
+    for (int i = 0; i < N; i++) {
+        vs[i] = v[i] / u.speed.factor;
+        fw[i] = pt[i].freq_hz;
+        force[i] = pt[i].force_n;
+        acc[i] = pt[i].sprung_accel_m_per_s2;
+        course[i] = pt[i].course_accel_m_per_s2;
+        fsh[i] = force[i] / u.force.factor;
+        ash[i] = acc[i] / u.accel.factor;
+        csh[i] = course[i] / u.accel.factor;
+    }
+    char title[192], b1[32], b2[32], b3[32], xlab[48], y1[64], y2[64];
+    snprintf(title, sizeof title, "Wheel imbalance %s %s at %s %s: %s",
+             fq_num(im.mass_kg * (u.imperial ? 1.0 / 0.45359237 : 1.0), 3, b1, sizeof b1),
+             u.imperial ? "lb" : "kg", fq_num(im.radius_m / u.short_len.factor, 3, b2, sizeof b2),
+             u.short_len.name, fr_vehicle_title(req->vehicle));
+    snprintf(xlab, sizeof xlab, "Vehicle speed (%s)", u.speed.name);
+    snprintf(y1, sizeof y1, "Axle force F = m r \xcf\x89\xc2\xb2 (%s)", u.force.name);
+    snprintf(y2, sizeof y2, "Sprung acceleration (%s)", u.accel.name);
+    fr_chart *c = fq_chart(req, title, err);
+    if (!c)
+        return err->status;
+    fr_panel *p1 = fr_chart_add_panel(
+        c, &(fr_panel_spec){.x = {.label = xlab, .min = vs[0], .max = vs[N - 1],
+                                  .grid = FR_GRID_MAJOR},
+                            .y = {.label = y1, .include_zero = true, .grid = FR_GRID_MAJOR},
+                            .y2 = {.label = "Wheel frequency (Hz)", .include_zero = true},
+                            .legend = FR_LEGEND_TOP_LEFT});
+    fr_panel *p2 = fr_chart_add_panel(
+        c, &(fr_panel_spec){.share_x = true,
+                            .x = {.label = xlab, .min = vs[0], .max = vs[N - 1],
+                                  .grid = FR_GRID_MAJOR},
+                            .y = {.label = y2, .include_zero = true, .grid = FR_GRID_MAJOR},
+                            .legend = FR_LEGEND_TOP_RIGHT});
+    fr_panel_add_line(p1, "axle force", vs, fsh, N,
+                      &(fr_series_style){.color = fr_chart_palette(0)});
+    fr_panel_add_line(p1, "wheel frequency (right axis)", vs, fw, N,
+                      &(fr_series_style){.color = fr_chart_palette(2), .line = FR_LINE_DASHED,
+                                         .on_y2 = true});
+    fr_panel_add_line(p2, "(F/ms) \xc3\x97 axle gain", vs, ash, N,
+                      &(fr_series_style){.color = fr_chart_palette(1)});
+    fr_panel_add_line(p2, "slide 68: (F/mus) \xc3\x97 axle gain (overstated by ms/mus)", vs, csh,
+                      N,
+                      &(fr_series_style){.color = {120, 120, 120, 255}, .line = FR_LINE_DOTTED});
+    /* speed at which the wheel turns at the wheel-hop frequency */
+    const double v_hop = 2.0 * M_PI * fr.hop_eigen_hz * im.rolling_radius_m;
+    if (v_hop >= vlo && v_hop <= vhi) {
+        char lab[64];
+        snprintf(lab, sizeof lab, "wheel hop %s Hz at %s %s", fq_num(fr.hop_eigen_hz, 3, b1, 32),
+                 fq_num(v_hop / u.speed.factor, 3, b3, 32), u.speed.name);
+        fr_series_style ref = {.line = FR_LINE_DASHED};
+        fr_panel_add_vline(p1, v_hop / u.speed.factor, NULL, &ref);
+        fr_panel_add_vline(p2, v_hop / u.speed.factor, lab, &ref);
+    }
+    fr_dataset_add_series(data, "axle force", "speed", "m/s", v, "force", "N", force, N);
+    fr_dataset_add_series(data, "wheel frequency", "speed", "m/s", v, "frequency", "Hz", fw, N);
+    fr_dataset_add_series(data, "sprung acceleration", "speed", "m/s", v, "acceleration",
+                          "m/s^2", acc, N);
+    fr_dataset_add_series(data, "slide 68 F/mus form", "speed", "m/s", v, "acceleration",
+                          "m/s^2", course, N);
+    fr_dataset_add_scalar(data, "imbalance_mass_kg", im.mass_kg, "kg", NULL);
+    fr_dataset_add_scalar(data, "imbalance_radius_m", im.radius_m, "m", NULL);
+    fr_dataset_add_scalar(data, "rolling_radius_m", im.rolling_radius_m, "m", NULL);
+    fr_dataset_add_scalar(data, "hop_freq_exact_hz", fr.hop_eigen_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "hop_speed_m_per_s", v_hop, "m/s",
+                          "speed at which the wheel turns at the wheel-hop frequency");
+    fr_dataset_add_scalar(data, "course_overstatement", q.sprung_mass_kg / q.unsprung_mass_kg,
+                          "1", "ms/mus: slide 68's F/mus over the correct F/ms");
+    return fq_finish(c, data, chart_out, err);
+}
+
+static void freq_row(fr_dataset *d, size_t t, const char *mass, const char *method, double hz)
+{
+    fr_dataset_table_text(d, t, mass);
+    fr_dataset_table_text(d, t, method);
+    fr_dataset_table_number(d, t, hz, 3);
+    fr_dataset_table_number(d, t, hz * 60.0, 1);
+}
+
+static void value_row(fr_dataset *d, size_t t, const char *what, double shown, int sig,
+                      const char *unit)
+{
+    fr_dataset_table_text(d, t, what);
+    fr_dataset_table_number_sig(d, t, shown, sig);
+    fr_dataset_table_text(d, t, unit);
+}
+
+FQ_BUILD(fq_build_frequencies)
+{
+    (void)chart_out;
+    fr_quarter_car q;
+    fr_quarter_freqs f;
+    fr_guideline gl[FR_QUARTER_GUIDELINE_COUNT];
+    fr_study s;
+    fr_vehicle_study(req->vehicle, &s);
+    fr_step_shock sh;
+    if (fq_quarter(req->vehicle, &q, err) != FR_OK ||
+        fr_quarter_frequencies(&q, &f, err) != FR_OK ||
+        fr_quarter_guidelines(&q, gl, err) != FR_OK ||
+        fr_quarter_step_shock(&q, s.bump_height_m, 0.0, &sh, err) != FR_OK)
+        return err->status;
+    fq_units u = fq_units_of(req->vehicle);
+    const double zeta = fr_quarter_damping_ratio(&q);
+
+    size_t t;
+    const char *h1[4] = {"mass", "method", "frequency (Hz)", "frequency (cpm)"};
+    const char *u1[4] = {"", "", "Hz", "cpm"};
+    fr_dataset_add_table(data, "frequencies", "Natural frequencies by successive approximation",
+                         4, h1, u1, &t);
+    char m[96], b[32];
+    freq_row(data, t, "sprung", "simple: sqrt(ks/ms)", f.sprung_simple_hz);
+    freq_row(data, t, "sprung", "intermediate: ks, kt in series", f.sprung_intermediate_hz);
+    snprintf(m, sizeof m, "exact: x-factor, x = %s (%d iterations)",
+             fq_num(f.x_factor, 5, b, sizeof b), f.x_iterations);
+    freq_row(data, t, "sprung", m, f.sprung_exact_hz);
+    freq_row(data, t, "sprung", "2-DOF eigenvalue", f.sprung_eigen_hz);
+    snprintf(m, sizeof m, "damped, \xce\xb6 = %s: fn sqrt(1 - \xce\xb6\xc2\xb2)",
+             fq_num(zeta, 3, b, sizeof b));
+    freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_eigen_hz, zeta));
+    freq_row(data, t, "unsprung", "tire only: sqrt(kt/mus)", f.hop_tire_hz);
+    freq_row(data, t, "unsprung", "ks, kt in parallel: sqrt((ks+kt)/mus)", f.hop_parallel_hz);
+    freq_row(data, t, "unsprung", "2-DOF eigenvalue", f.hop_eigen_hz);
+
+    const char *h2[3] = {"quantity", "value", "unit"};
+    const char *u2[3] = {"", "", ""};
+    fr_dataset_add_table(data, "static_damping", "Rates, static deflection and damping", 3, h2,
+                         u2, &t);
+    const double cc = fr_critical_damping(q.spring_rate_n_per_m, q.sprung_mass_kg);
+    const double dunit = u.imperial ? 4.4482216152605 / 0.0254 : 1.0;
+    const char *dname = u.imperial ? "lb\xc2\xb7s/in" : "N\xc2\xb7s/m";
+    value_row(data, t, "ride rate ks kt/(ks+kt)", f.ride_rate_n_per_m / u.stiffness.factor, 4,
+              u.stiffness.name);
+    value_row(data, t, "static deflection ms g/ks", f.static_deflection_m / u.short_len.factor, 3,
+              u.short_len.name);
+    value_row(data, t, "static deflection with tire ms g/RR",
+              f.static_deflection_total_m / u.short_len.factor, 3, u.short_len.name);
+    value_row(data, t, "critical damping 2 sqrt(ks ms)", cc / dunit, 4, dname);
+    value_row(data, t, "damper cs", q.damping_n_s_per_m / dunit, 4, dname);
+    value_row(data, t, "damping ratio cs/cc", zeta, 3, "");
+    value_row(data, t, "dampers in series (sprung)",
+              fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4, dname);
+    value_row(data, t, "dampers in parallel (unsprung)",
+              fr_damper_parallel(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4,
+              dname);
+
+    const char *h3[4] = {"guideline", "value", "range", "verdict"};
+    const char *u3[4] = {"", "", "", ""};
+    fr_dataset_add_table(data, "guidelines", "Design guidelines", 4, h3, u3, &t);
+    for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
+        const int len = gl[i].unit[0] == 'm';
+        const double k = len ? u.short_len.factor : 1.0;
+        const char *un = len ? u.short_len.name : "Hz";
+        char val[48], rng[64], b2[32];
+        snprintf(val, sizeof val, "%s %s", fq_num(gl[i].value / k, 3, b, sizeof b), un);
+        snprintf(rng, sizeof rng, "%s - %s %s", fq_num(gl[i].low / k, 3, b, sizeof b),
+                 fq_num(gl[i].high / k, 3, b2, sizeof b2), un);
+        fr_dataset_table_text(data, t, gl[i].name);
+        fr_dataset_table_text(data, t, val);
+        fr_dataset_table_text(data, t, rng);
+        fr_dataset_table_text(data, t, gl[i].pass ? "pass" : "fail");
+    }
+
+    const char *h4[3] = {"road shock", "value", "unit"};
+    fr_dataset_add_table(data, "road_shock", "Road shock for a step (slides 23-25)", 3, h4, u2,
+                         &t);
+    value_row(data, t, "step height h", s.bump_height_m / u.short_len.factor, 3, u.short_len.name);
+    value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2 / u.accel.factor,
+              4, u.accel.name);
+    value_row(data, t, "exact 2-DOF peak |zs''|", sh.peak_accel_m_per_s2 / u.accel.factor, 4,
+              u.accel.name);
+    value_row(data, t, "time of the 2-DOF peak", sh.peak_time_s, 3, "s");
+
+    fr_dataset_add_scalar(data, "sprung_freq_simple_hz", f.sprung_simple_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "sprung_freq_intermediate_hz", f.sprung_intermediate_hz, "Hz",
+                          NULL);
+    fr_dataset_add_scalar(data, "sprung_freq_exact_hz", f.sprung_exact_hz, "Hz",
+                          "course x-factor iteration");
+    fr_dataset_add_scalar(data, "sprung_freq_eigen_hz", f.sprung_eigen_hz, "Hz", "2-DOF");
+    fr_dataset_add_scalar(data, "sprung_freq_damped_hz",
+                          fr_damped_frequency_hz(f.sprung_eigen_hz, zeta), "Hz", NULL);
+    fr_dataset_add_scalar(data, "x_factor", f.x_factor, "1", NULL);
+    fr_dataset_add_scalar(data, "hop_freq_tire_hz", f.hop_tire_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "hop_freq_parallel_hz", f.hop_parallel_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "hop_freq_exact_hz", f.hop_eigen_hz, "Hz", "2-DOF");
+    fr_dataset_add_scalar(data, "ride_rate_n_per_m", f.ride_rate_n_per_m, "N/m", NULL);
+    fr_dataset_add_scalar(data, "static_deflection_m", f.static_deflection_m, "m", "ms g/ks");
+    fr_dataset_add_scalar(data, "critical_damping_n_s_per_m", cc, "N*s/m", NULL);
+    fr_dataset_add_scalar(data, "damping_ratio", zeta, "1", NULL);
+    fr_dataset_add_scalar(data, "step_height_m", s.bump_height_m, "m", NULL);
+    fr_dataset_add_scalar(data, "shock_course_m_per_s2", sh.course_accel_m_per_s2, "m/s^2",
+                          "ks h/ms");
+    fr_dataset_add_scalar(data, "shock_peak_2dof_m_per_s2", sh.peak_accel_m_per_s2, "m/s^2",
+                          NULL);
+    for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
+        static const char *const keys[3] = {"guideline_sprung_freq", "guideline_hop_freq",
+                                            "guideline_static_deflection"};
+        fr_dataset_add_note(data, keys[i], gl[i].pass ? "pass" : "fail");
+    }
+    return fq_finish_table(data, err);
+}

@@ -1,0 +1,323 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Road roughness figures: spatial PSDs, sprung acceleration spectra (slides 51-52), a seeded
+ * random profile, and the ride-comfort table (ISO 2631-1). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "fig_quarter.h"
+#include "flatride/comfort.h"
+#include "flatride/quarter.h"
+#include "flatride/road.h"
+#include "flatride/transmissibility.h"
+
+#define MPH 0.44704
+
+static int class_index(const fr_study *s)
+{
+    int k = s->road_class - 'A';
+    return k >= 0 && k < FR_ISO8608_CLASS_COUNT ? k : 2;
+}
+
+static fr_road_psd gillespie_of(const fr_study *s)
+{
+    fr_road_psd r = fr_road_gillespie_ft(s->road_smooth ? FR_GILLESPIE_G0_SMOOTH_FT
+                                                        : FR_GILLESPIE_G0_ROUGH_FT,
+                                         FR_GILLESPIE_NU0_PER_FT);
+    if (s->road_nu0_cycle_per_m > 0)
+        r.nu0_cycles_per_m = s->road_nu0_cycle_per_m;
+    return r;
+}
+
+FQ_BUILD(fq_build_road_psd)
+{
+    fr_study s;
+    fr_vehicle_study(req->vehicle, &s);
+    const int cls = class_index(&s);
+    enum { N = 400 };
+    double n[N], y[N];
+    fr_logspace(0.01, 10.0, N, n);
+    fr_chart *c = fq_chart(req, "Road roughness: elevation PSD", err);
+    if (!c)
+        return err->status;
+    fr_panel *p = fr_chart_add_panel(
+        c, &(fr_panel_spec){
+               .x = {.label = "Wavenumber n (cycle/m)", .scale = FR_SCALE_LOG10, .min = 0.01,
+                     .max = 10.0, .grid = FR_GRID_MAJOR_MINOR},
+               .y = {.label = "Elevation PSD Gd (m\xc2\xb2/(cycle/m))", .scale = FR_SCALE_LOG10,
+                     .min = 1e-9, .max = 1.0, .grid = FR_GRID_MAJOR},
+               .legend = FR_LEGEND_BOTTOM_LEFT});
+    for (int k = 0; k < FR_ISO8608_CLASS_COUNT; k++) {
+        fr_road_psd r = fr_road_iso8608(k);
+        for (int i = 0; i < N; i++)
+            y[i] = fr_road_psd_spatial(&r, n[i]);
+        char lab[48], key[48];
+        snprintf(lab, sizeof lab, "ISO %c%s", 'A' + k, k == cls ? " (study)" : "");
+        fr_series_style st = {.color = fr_chart_palette((size_t)k),
+                              .width_px = k == cls ? 5.0f : 2.5f};
+        fr_panel_add_line(p, lab, n, y, N, &st);
+        fr_dataset_add_series(data, lab, "wavenumber", "cycle/m", n, "elevation_psd", "m^3", y,
+                              N);
+        snprintf(key, sizeof key, "iso_%c_gd_n0_m3", 'a' + k);
+        fr_dataset_add_scalar(data, key, fr_iso8608_gd_n0_m3(k), "m^3", "Gd(0.1 cycle/m)");
+        snprintf(key, sizeof key, "iso_%c_phi_omega0_m3", 'a' + k);
+        fr_dataset_add_scalar(data, key, fr_iso8608_phi_omega0_m3(k), "m^3",
+                              "Phi(1 rad/m)");
+    }
+    static const char *const names[2] = {"Gillespie rough (G0 1.25e-5 ft/cycle)",
+                                         "Gillespie smooth (G0 1.25e-6 ft/cycle)"};
+    for (int g = 0; g < 2; g++) {
+        fr_study t = s;
+        t.road_smooth = g == 1;
+        fr_road_psd r = gillespie_of(&t);
+        for (int i = 0; i < N; i++)
+            y[i] = fr_road_psd_spatial(&r, n[i]);
+        fr_series_style st = {.color = {40, 40, 40, 255},
+                              .line = g ? FR_LINE_DOTTED : FR_LINE_DASHED, .width_px = 3};
+        fr_panel_add_line(p, names[g], n, y, N, &st);
+        fr_dataset_add_series(data, names[g], "wavenumber", "cycle/m", n, "elevation_psd", "m^3",
+                              y, N);
+    }
+    fr_series_style ref = {.line = FR_LINE_DASHED, .width_px = 1.5f};
+    fr_panel_add_vline(p, 0.1, "n0 = 0.1 cycle/m", &ref);
+    fr_dataset_add_note(data, "study_road_class", (const char[2]){(char)('A' + cls), 0});
+    return fq_finish(c, data, chart_out, err);
+}
+
+/* Speeds of the spectra: study.speeds (20, 40, 60, 80 mph). */
+static size_t speeds_of(const fr_vehicle *v, double *out, size_t cap)
+{
+    static const double def[] = {20 * MPH, 40 * MPH, 60 * MPH, 80 * MPH};
+    return fq_study_list(v, "study.speeds", def, 4, out, cap);
+}
+
+FQ_BUILD(fq_build_accel_psd)
+{
+    fr_quarter_car q;
+    fr_quarter_freqs fr;
+    if (fq_quarter(req->vehicle, &q, err) != FR_OK ||
+        fr_quarter_frequencies(&q, &fr, err) != FR_OK)
+        return err->status;
+    fr_study s;
+    fr_vehicle_study(req->vehicle, &s);
+    fr_road_psd road = gillespie_of(&s);
+    fq_units u = fq_units_of(req->vehicle);
+    double v[16];
+    size_t nv = speeds_of(req->vehicle, v, 16);
+    enum { N = 1500 };
+    double f[N], y[N], lo, hi;
+    lo = s.freq_min_hz > 0 ? s.freq_min_hz : 0.1;
+    hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
+    fr_linspace(lo, hi, N, f);
+    char title[160];
+    snprintf(title, sizeof title, "Sprung mass acceleration spectrum, Gillespie %s road: %s",
+             s.road_smooth ? "smooth" : "rough", fr_vehicle_title(req->vehicle));
+    fr_chart *c = fq_chart(req, title, err);
+    if (!c)
+        return err->status;
+    fr_panel *p = fr_chart_add_panel(
+        c, &(fr_panel_spec){
+               .title = "Gzs(f) = |H(f)|\xc2\xb2 Gzr(f); RMS over 0.5-80 Hz, ISO 2631-1 Wk weighted",
+               .x = {.label = "Frequency (Hz)", .min = 0, .max = hi, .grid = FR_GRID_MAJOR},
+               .y = {.label = "Acceleration PSD ((m/s\xc2\xb2)\xc2\xb2/Hz)",
+                     .include_zero = true, .grid = FR_GRID_MAJOR},
+               .legend = FR_LEGEND_TOP_RIGHT});
+    for (size_t k = 0; k < nv; k++) {
+        for (int i = 0; i < N; i++)
+            y[i] = fr_sprung_accel_psd(&q, &road, v[k], f[i]);
+        fr_ride_rms rms;
+        if (fr_ride_rms_band(&q, &road, v[k], 0.5, 80.0, &rms, err) != FR_OK) {
+            fr_chart_destroy(c);
+            return err->status;
+        }
+        char lab[96], b1[32], b2[32];
+        snprintf(lab, sizeof lab, "V = %s %s (aw = %s m/s\xc2\xb2)",
+                 fq_num(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name,
+                 fq_num(rms.weighted_rms_m_per_s2, 2, b2, sizeof b2));
+        fr_series_style st = {.color = fr_chart_palette(k)};
+        fr_panel_add_line(p, lab, f, y, N, &st);
+        fr_dataset_add_series(data, lab, "frequency", "Hz", f, "sprung_accel_psd",
+                              "(m/s^2)^2/Hz", y, N);
+        char key[64];
+        snprintf(key, sizeof key, "speed_%zu_m_per_s", k + 1);
+        fr_dataset_add_scalar(data, key, v[k], "m/s", NULL);
+        snprintf(key, sizeof key, "rms_accel_%zu_m_per_s2", k + 1);
+        fr_dataset_add_scalar(data, key, rms.rms_m_per_s2, "m/s^2", "0.5-80 Hz");
+        snprintf(key, sizeof key, "weighted_rms_accel_%zu_m_per_s2", k + 1);
+        fr_dataset_add_scalar(data, key, rms.weighted_rms_m_per_s2, "m/s^2", "ISO 2631-1 Wk");
+    }
+    fr_series_style ref = {.line = FR_LINE_DASHED};
+    char lab[48], b[32];
+    snprintf(lab, sizeof lab, "fs = %s Hz", fq_num(fr.sprung_eigen_hz, 3, b, sizeof b));
+    fr_panel_add_vline(p, fr.sprung_eigen_hz, lab, &ref);
+    if (fr.hop_eigen_hz < hi) {
+        snprintf(lab, sizeof lab, "fus = %s Hz", fq_num(fr.hop_eigen_hz, 3, b, sizeof b));
+        fr_panel_add_vline(p, fr.hop_eigen_hz, lab, &ref);
+    }
+    fr_dataset_add_scalar(data, "sprung_freq_exact_hz", fr.sprung_eigen_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "hop_freq_exact_hz", fr.hop_eigen_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "road_g0_m_per_cycle", road.g0_m_per_cycle, "m/cycle",
+                          "Gillespie slope PSD level");
+    fr_dataset_add_scalar(data, "road_nu0_cycle_per_m", road.nu0_cycles_per_m, "cycle/m", NULL);
+    return fq_finish(c, data, chart_out, err);
+}
+
+static size_t next_pow2(size_t n)
+{
+    size_t p = 16;
+    while (p < n && p < ((size_t)1 << 24))
+        p <<= 1;
+    return p;
+}
+
+FQ_BUILD(fq_build_road_profile)
+{
+    fr_study s;
+    fr_vehicle_study(req->vehicle, &s);
+    const int cls = class_index(&s);
+    fq_units u = fq_units_of(req->vehicle);
+    const double length = s.road_length_m > 0 ? s.road_length_m : 200.0;
+    if (length > 1e5)
+        return fr_error_set(err, FR_ERR_LIMIT, "road-profile: study.road_length %g m is above "
+                                               "100 km", length);
+    const size_t n = next_pow2((size_t)ceil(length / 0.05));
+    const double dx = length / (double)n;
+    fr_profile_spec sp = {fr_road_iso8608(cls), dx, (unsigned long)s.seed, 0.0, 0.0};
+    sp.n_min_cycles_per_m = fmax(1.0 / length, 0.011);
+    sp.n_max_cycles_per_m = fmin(0.5 / dx, 2.83);
+    double *z = malloc(n * sizeof *z), *x = malloc(n * sizeof *x),
+           *zs = malloc(n * sizeof *zs), *xs = malloc(n * sizeof *xs);
+    enum { SEG = 512 };
+    double psd[SEG / 2 + 1], nk[SEG / 2], est[SEG / 2], tgt[SEG / 2];
+    fr_chart *c = NULL;
+    fr_status st = FR_OK;
+    if (!z || !x || !zs || !xs) {
+        st = fr_error_set(err, FR_ERR_NOMEM, "road-profile: out of memory");
+        goto done;
+    }
+    if ((st = fr_road_profile(&sp, n, z, err)) != FR_OK ||
+        (st = fr_psd_welch(z, n, 1.0 / dx, SEG, psd, err)) != FR_OK)
+        goto done;
+    double ss = 0;
+    for (size_t i = 0; i < n; i++) {
+        x[i] = (double)i * dx;
+        xs[i] = x[i] / u.length.factor;
+        zs[i] = z[i] / u.short_len.factor;
+        ss += z[i] * z[i];
+    }
+    size_t m = 0;
+    for (size_t k = 1; k < SEG / 2; k++) {
+        double nn = (double)k / (SEG * dx);
+        if (nn < sp.n_min_cycles_per_m || nn > sp.n_max_cycles_per_m)
+            continue;
+        nk[m] = nn;
+        est[m] = psd[k];
+        tgt[m] = fr_road_psd_spatial(&sp.psd, nn);
+        m++;
+    }
+    char title[160], ylab[64], xlab[64];
+    snprintf(title, sizeof title, "Random road profile, ISO 8608 class %c, seed %llu",
+             'A' + cls, (unsigned long long)s.seed);
+    snprintf(ylab, sizeof ylab, "Elevation (%s)", u.short_len.name);
+    snprintf(xlab, sizeof xlab, "Distance (%s)", u.length.name);
+    c = fq_chart(req, title, err);
+    if (!c) {
+        st = err->status;
+        goto done;
+    }
+    fr_panel *p1 = fr_chart_add_panel(
+        c, &(fr_panel_spec){.height_weight = 1.2,
+                            .x = {.label = xlab, .min = 0, .max = length / u.length.factor,
+                                  .grid = FR_GRID_MAJOR},
+                            .y = {.label = ylab, .grid = FR_GRID_MAJOR},
+                            .legend = FR_LEGEND_NONE});
+    fr_panel *p2 = fr_chart_add_panel(
+        c, &(fr_panel_spec){.title = "PSD of the profile (Welch, Hann, 50% overlap) vs the class",
+                            .x = {.label = "Wavenumber n (cycle/m)", .scale = FR_SCALE_LOG10,
+                                  .grid = FR_GRID_MAJOR_MINOR},
+                            .y = {.label = "Elevation PSD Gd (m\xc2\xb2/(cycle/m))",
+                                  .scale = FR_SCALE_LOG10, .grid = FR_GRID_MAJOR},
+                            .legend = FR_LEGEND_TOP_RIGHT});
+    fr_series_style s0 = {.color = fr_chart_palette(0), .width_px = 1.5f};
+    fr_panel_add_line(p1, "profile", xs, zs, n, &s0);
+    fr_series_style s1 = {.color = fr_chart_palette(1), .marker = FR_MARKER_CIRCLE,
+                          .marker_size_px = 7, .line = FR_LINE_NONE};
+    fr_series_style s2 = {.color = {40, 40, 40, 255}, .line = FR_LINE_DASHED};
+    char lab[48];
+    snprintf(lab, sizeof lab, "ISO class %c", 'A' + cls);
+    if (m > 0) {
+        fr_panel_add_line(p2, "estimated from the profile", nk, est, m, &s1);
+        fr_panel_add_line(p2, lab, nk, tgt, m, &s2);
+        fr_dataset_add_series(data, "estimated_psd", "wavenumber", "cycle/m", nk,
+                              "elevation_psd", "m^3", est, m);
+        fr_dataset_add_series(data, "class_psd", "wavenumber", "cycle/m", nk, "elevation_psd",
+                              "m^3", tgt, m);
+    }
+    fr_dataset_add_series(data, "profile", "distance", "m", x, "elevation", "m", z, n);
+    fr_dataset_add_scalar(data, "rms_elevation_m", sqrt(ss / (double)n), "m", NULL);
+    fr_dataset_add_scalar(data, "length_m", length, "m", NULL);
+    fr_dataset_add_scalar(data, "spacing_m", dx, "m", NULL);
+    fr_dataset_add_scalar(data, "seed", (double)s.seed, "1", "gsl_rng_mt19937 seed");
+    fr_dataset_add_scalar(data, "gd_n0_m3", sp.psd.gd_n0_m3, "m^3", "class Gd(0.1 cycle/m)");
+    st = fq_finish(c, data, chart_out, err);
+    c = NULL;
+done:
+    fr_chart_destroy(c);
+    free(z);
+    free(x);
+    free(zs);
+    free(xs);
+    return st;
+}
+
+FQ_BUILD(fq_build_ride_comfort)
+{
+    (void)chart_out;
+    fr_quarter_car q;
+    if (fq_quarter(req->vehicle, &q, err) != FR_OK)
+        return err->status;
+    fr_study s;
+    fr_vehicle_study(req->vehicle, &s);
+    fq_units u = fq_units_of(req->vehicle);
+    double v[16];
+    size_t nv = speeds_of(req->vehicle, v, 16);
+    const int cls = class_index(&s);
+    fr_road_psd roads[2] = {fr_road_iso8608(cls), gillespie_of(&s)};
+    char roadname[2][48];
+    snprintf(roadname[0], 48, "ISO 8608 class %c", 'A' + cls);
+    snprintf(roadname[1], 48, "Gillespie %s", s.road_smooth ? "smooth" : "rough");
+    char h0[32];
+    snprintf(h0, sizeof h0, "speed (%s)", u.speed.name);
+    const char *headers[5] = {h0, "road", "RMS a (m/s\xc2\xb2)", "Wk-weighted aw (m/s\xc2\xb2)",
+                              "ISO 2631-1 comfort"};
+    const char *units[5] = {u.speed.name, "", "m/s^2", "m/s^2", ""};
+    size_t t;
+    if (fr_dataset_add_table(data, "ride_comfort",
+                             "Sprung mass RMS acceleration over 0.5-80 Hz and comfort", 5,
+                             headers, units, &t) != FR_OK)
+        return fq_finish_table(data, err);
+    for (int r = 0; r < 2; r++)
+        for (size_t k = 0; k < nv; k++) {
+            fr_ride_rms rms;
+            if (fr_ride_rms_band(&q, &roads[r], v[k], 0.5, 80.0, &rms, err) != FR_OK)
+                return err->status;
+            fr_dataset_table_number(data, t, v[k] / u.speed.factor, 0);
+            fr_dataset_table_text(data, t, roadname[r]);
+            fr_dataset_table_number(data, t, rms.rms_m_per_s2, 3);
+            fr_dataset_table_number(data, t, rms.weighted_rms_m_per_s2, 3);
+            const char *verdict = fr_comfort_verdict(rms.weighted_rms_m_per_s2);
+            fr_dataset_table_text(data, t, verdict);
+            char key[64];
+            snprintf(key, sizeof key, "%s_%zu_weighted_rms_m_per_s2", r ? "gillespie" : "iso",
+                     k + 1);
+            fr_dataset_add_scalar(data, key, rms.weighted_rms_m_per_s2, "m/s^2", roadname[r]);
+            snprintf(key, sizeof key, "%s_%zu_rms_m_per_s2", r ? "gillespie" : "iso", k + 1);
+            fr_dataset_add_scalar(data, key, rms.rms_m_per_s2, "m/s^2", roadname[r]);
+            snprintf(key, sizeof key, "%s_%zu_comfort", r ? "gillespie" : "iso", k + 1);
+            fr_dataset_add_note(data, key, verdict);
+        }
+    fr_dataset_add_note(data, "comfort_bands",
+                        "ISO 2631-1: < 0.315 not uncomfortable; 0.315-0.63 a little; 0.5-1 "
+                        "fairly; 0.8-1.6 uncomfortable; 1.25-2.5 very; > 2 extremely");
+    return fq_finish_table(data, err);
+}

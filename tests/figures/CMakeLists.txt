@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+flatride_test(test_figures_quarter SOURCES test_fig_quarter.c LIBS fr_figures)
