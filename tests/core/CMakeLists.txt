@@ -2,3 +2,4 @@
 flatride_test(test_core_status SOURCES test_status.c LIBS fr_core)
 flatride_test(test_core_numfmt SOURCES test_numfmt.c LIBS fr_core)
 flatride_test(test_core_fileio SOURCES test_fileio.c LIBS fr_core)
+flatride_test(test_core_dataset SOURCES test_dataset.c LIBS fr_core PkgConfig::FR_CJSON)
