@@ -167,7 +167,7 @@ static void draw_line(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scr
     float w = px(ctx, st->width_px, ctx->th.line_width_px);
     if (st->line != FR_LINE_NONE) {
         fbuf_clear(out);
-        clip_rect cr = grown(&pl->plot, 2 * w + 2);
+        clip_rect cr = grown(&pl->plot, w + 1);
         clip_polyline(&cr, s->x, s->y, it->n, out);
         fr_stroke_style ss = line_stroke(st->line, w, st->color);
         stroke_buf(ctx, out, &ss);
@@ -175,7 +175,7 @@ static void draw_line(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scr
     }
     if (st->marker != FR_MARKER_NONE) {
         float ms = px(ctx, st->marker_size_px, ctx->th.marker_px);
-        clip_rect cr = grown(&pl->plot, ms);
+        clip_rect cr = grown(&pl->plot, ms / 2);
         int every = st->marker_every > 1 ? st->marker_every : 1;
         fbuf_clear(out);
         for (size_t i = 0; i < it->n; i += (size_t)every) {
@@ -198,7 +198,7 @@ static void draw_band(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scr
     const axis_layout *ya = yaxis(pl, it);
     if (!scratch_fit(s, 2 * it->n))
         return;
-    clip_rect cr = grown(&pl->plot, 4);
+    clip_rect cr = grown(&pl->plot, 1);
     size_t i = 0;
     while (i < it->n) {
         /* One run of drawable points. */
@@ -305,7 +305,7 @@ static void draw_closed(emit_ctx *ctx, panel_layout *pl, const fr_shape_style *s
                         double *y, size_t n, fbuf *out)
 {
     float w = px(ctx, st->width_px, ctx->th.shape_width_px);
-    clip_rect cr = grown(&pl->plot, 2 * w + 2);
+    clip_rect cr = grown(&pl->plot, w + 1);
     if (st->fill.a > 0) {
         clip_polygon(&cr, x, y, n, out);
         if (out->n >= 3)
@@ -367,7 +367,7 @@ static void draw_shape(emit_ctx *ctx, panel_layout *pl, const chart_item *it, sc
     if (it->shape.line == FR_LINE_NONE)
         return;
     float w = px(ctx, it->shape.width_px, ctx->th.shape_width_px);
-    clip_rect cr = grown(&pl->plot, 2 * w + 2);
+    clip_rect cr = grown(&pl->plot, w + 1);
     fbuf_clear(out);
     clip_polyline(&cr, s->x, s->y, n + 1, out);
     fr_stroke_style ss = line_stroke(it->shape.line, w, it->shape.stroke);
@@ -401,7 +401,7 @@ static void arrow(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double 
     double ex = x1 - dx * head * 0.8, ey = y1 - dy * head * 0.8;
     double lx[2] = {sx, ex}, ly[2] = {sy, ey};
     fbuf seg = {0};
-    clip_rect cr = grown(&pl->plot, 2 * w + 2);
+    clip_rect cr = grown(&pl->plot, w + 1);
     clip_polyline(&cr, lx, ly, 2, &seg);
     fr_stroke_style ss = {.width_px = w, .color = color};
     stroke_buf(ctx, &seg, &ss);
@@ -471,7 +471,7 @@ static void draw_dimension(emit_ctx *ctx, panel_layout *pl, const chart_item *it
         double ex[5] = {p0x + enx * gap, d0x + enx * over, NAN, p1x + enx * gap, d1x + enx * over};
         double ey[5] = {p0y + eny * gap, d0y + eny * over, NAN, p1y + eny * gap, d1y + eny * over};
         fbuf b = {0};
-        clip_rect cr = grown(&pl->plot, 2 * w + 2);
+        clip_rect cr = grown(&pl->plot, w + 1);
         clip_polyline(&cr, ex, ey, 5, &b);
         fr_stroke_style ss = {.width_px = w, .color = st->stroke};
         stroke_buf(ctx, &b, &ss);
@@ -648,7 +648,7 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
                 double x = axis_to_px(&pl->x, it->v[0]);
                 double y = axis_to_px(yaxis(pl, it), it->v[1]);
                 float ms = px(ctx, it->series.marker_size_px, ctx->th.marker_px);
-                clip_rect cr = grown(&pl->plot, ms);
+                clip_rect cr = grown(&pl->plot, ms / 2);
                 if (x >= cr.x0 && x <= cr.x1 && y >= cr.y0 && y <= cr.y1)
                     draw_marker(ctx, it->series.marker, x, y, ms, it->series.color);
             } else if (layer == 2) {

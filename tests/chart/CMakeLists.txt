@@ -5,3 +5,6 @@ target_link_libraries(fr_chart_testutil PUBLIC fr_chart PkgConfig::FR_CMOCKA)
 
 flatride_test(test_chart_ticks SOURCES test_ticks.c LIBS fr_chart)
 flatride_test(test_chart_layout SOURCES test_layout.c LIBS fr_chart_testutil fr_chart)
+flatride_test(test_chart_clip SOURCES test_clip.c LIBS fr_chart_testutil fr_chart)
+flatride_test(test_chart_data SOURCES test_data.c LIBS fr_chart_testutil fr_chart)
+flatride_test(test_chart_legend SOURCES test_legend.c LIBS fr_chart_testutil fr_chart)
