@@ -7,3 +7,15 @@ set(CHECK_CORE_SOURCES ${CHECK_SRC}/compare.c ${CHECK_SRC}/ssim.c ${CHECK_SRC}/p
 flatride_test(test_check_compare SOURCES test_compare.c ${CHECK_CORE_SOURCES} LIBS fr_core)
 flatride_test(test_check_manifest SOURCES test_manifest.c ${CHECK_CORE_SOURCES}
               ${CHECK_SRC}/manifest.c LIBS fr_core PkgConfig::FR_CJSON)
+
+# The whole run on the real catalogue (needs the renderer; skips without one).
+flatride_test(test_check_run SOURCES test_run.c LIBS fr_check)
+set_tests_properties(test_check_run PROPERTIES TIMEOUT 600)
+
+# Load: 2000 figures in one process with flat memory (needs the renderer; skips without one).
+flatride_test(test_check_load SOURCES test_load.c LIBS fr_pipeline LABELS load)
+set_tests_properties(test_check_load PROPERTIES TIMEOUT 1500)
+
+# Faults: full disk, read-only directory and killed runs keep the previous output.
+add_test(NAME check_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:flatride>)
+set_tests_properties(check_faults PROPERTIES LABELS "faults" TIMEOUT 600)
