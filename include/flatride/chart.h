@@ -113,7 +113,8 @@ typedef struct fr_axis_spec {
     double min, max;            /* explicit range in data units when min < max (log: min > 0);
                                    otherwise auto: the data range rounded out to nice ticks */
     bool include_zero;          /* auto range on a linear axis: extend it to include 0 */
-    fr_grid grid;               /* grid lines of this axis across the plot area */
+    fr_grid grid;               /* grid lines of this axis across the plot area (the default is
+                                   major lines; y2 never draws a grid, it would clash with y's) */
     double tick_step;           /* linear axis: major tick step in data units; 0 = automatic */
     bool hidden;                /* no axis line, ticks, tick labels or grid (drawing mode) */
 } fr_axis_spec;
@@ -138,7 +139,8 @@ typedef struct fr_panel_spec {
     fr_axis_spec x;
     fr_axis_spec y;
     fr_axis_spec y2;            /* secondary y axis on the right; shown when an item uses it */
-    fr_legend_pos legend;
+    fr_legend_pos legend;       /* entries: labelled lines and bands, in the order added; the
+                                   box switches to columns when one would be too tall */
 } fr_panel_spec;
 
 /* A new panel below the existing ones. spec may be NULL (all defaults). Returns NULL on error
@@ -164,8 +166,8 @@ typedef enum fr_marker {
 } fr_marker;
 
 typedef struct fr_series_style {
-    fr_rgba color;              /* a == 0: the panel's next palette colour (lines, markers);
-                                   the theme's dark grey for reference lines */
+    fr_rgba color;              /* a == 0: the panel's next palette colour (lines); the
+                                   theme's dark grey for reference lines and points */
     float width_px;             /* line width; 0 = theme (3 px for series, 2 px reference) */
     fr_line_style line;
     fr_marker marker;
@@ -201,8 +203,9 @@ fr_status fr_panel_add_hband(fr_panel *panel, double y0, double y1, const char *
 fr_status fr_panel_add_vband(fr_panel *panel, double x0, double x1, const char *label,
                              const fr_fill_style *style);
 
-/* Reference lines across the whole plot area with a small label at their end (NULL = none).
- * Default style: 2 px dark grey, dashed is a common choice. */
+/* Reference lines across the whole plot area with a small label (NULL = none): an hline's
+ * label sits above its right end, a vline's beside its top. Default style: 2 px dark grey,
+ * solid (FR_LINE_DASHED is a common choice). */
 fr_status fr_panel_add_hline(fr_panel *panel, double y, const char *label,
                              const fr_series_style *style);
 fr_status fr_panel_add_vline(fr_panel *panel, double x, const char *label,
@@ -225,7 +228,8 @@ typedef struct fr_annotation {
     bool on_y2;                 /* y and arrow_y are on the secondary y axis */
 } fr_annotation;
 
-/* Text in data coordinates, optionally with an arrow; drawn on top, clipped to the panel. */
+/* Text in data coordinates, optionally with an arrow from the text's box to the tip; drawn
+ * on top, clipped to the plot area. Not part of the automatic range. */
 fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *annotation);
 
 /* ---- drawing mode (line art; usable in any panel, meant for drawing panels) ------------ */

@@ -48,9 +48,18 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
     g.pad = th->legend_px * 0.6f;
     g.row_h = fmaxf(g.text_h * 1.2f, th->marker_px + 4 * th->k);
     g.swatch_w = th->legend_px * 2.4f;
-    g.width = roundf(2 * g.pad + g.swatch_w + th->gap_px + label_w);
-    g.height = roundf(2 * g.pad * 0.75f + rows * g.row_h);
     const fr_rect_px *r = &pl->plot;
+    /* Entries in columns (filled top to bottom) when one column would take more than about
+     * half the plot's height and the columns still fit across. */
+    float col_w = g.swatch_w + th->gap_px + label_w + g.pad * 1.5f;
+    size_t cols = 1;
+    while (cols < rows && 2 * g.pad * 0.75f + (float)((rows + cols - 1) / cols) * g.row_h >
+                              0.5f * (r->y1 - r->y0) &&
+           (float)(cols + 1) * col_w + g.pad * 0.5f < 0.75f * (r->x1 - r->x0))
+        cols++;
+    size_t per_col = (rows + cols - 1) / cols;
+    g.width = roundf((float)cols * col_w + g.pad * 0.5f);
+    g.height = roundf(2 * g.pad * 0.75f + (float)per_col * g.row_h);
     float inset = th->gap_px * 1.25f;
     float xl = r->x0 + inset, xr = r->x1 - inset - g.width, xc = (r->x0 + r->x1 - g.width) / 2;
     float yt = r->y0 + inset, yb = r->y1 - inset - g.height, yc = (r->y0 + r->y1 - g.height) / 2;
@@ -88,12 +97,15 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
     fr_stroke_style es = {.width_px = th->grid_width_px, .color = THEME_LEGEND_EDGE, .snap = true,
                           .closed = true};
     fr_drawlist_stroke(ctx->dl, edge, 4, &es);
-    float y = by + g.pad * 0.75f + g.row_h / 2;
-    float sx0 = bx + g.pad, sx1 = sx0 + g.swatch_w;
+    size_t entry = 0;
     for (size_t i = 0; i < p->n_items; i++) {
         const chart_item *it = &p->items[i];
         if (!in_legend(it))
             continue;
+        size_t col = entry / per_col, row = entry % per_col;
+        entry++;
+        float y = by + g.pad * 0.75f + g.row_h / 2 + (float)row * g.row_h;
+        float sx0 = bx + g.pad + (float)col * col_w, sx1 = sx0 + g.swatch_w;
         if (it->kind == ITEM_LINE) {
             const fr_series_style *st = &it->series;
             float w = st->width_px > 0 ? st->width_px * th->k : th->line_width_px;
@@ -121,6 +133,5 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
         fr_text_style ts = {.size_px = th->legend_px, .color = THEME_TEXT_COLOR,
                             .font = FR_FONT_REGULAR, .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE};
         fr_drawlist_text(ctx->dl, it->label, sx1 + th->gap_px, y, &ts);
-        y += g.row_h;
     }
 }
