@@ -47,6 +47,9 @@ fr_status fq_quarter(const fr_vehicle *v, fr_quarter_car *q, fr_error *err);
 /* applies() for every entry that needs a quarter car. */
 fr_status fq_applies_quarter(const fr_vehicle *v, fr_error *err);
 
+/* applies() of the road-contact entries: Ws, Wus and k suffice (fig_quarter_contact.c). */
+fr_status fq_applies_contact(const fr_vehicle *v, fr_error *err);
+
 /* A chart of the requested size with a title; NULL and err on failure. */
 fr_chart *fq_chart(const fr_figure_request *req, const char *title, fr_error *err);
 /* Check the chart's sticky status and the dataset's; on success hand the chart over. */

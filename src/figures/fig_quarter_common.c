@@ -122,23 +122,23 @@ void fq_gain_grid(const fr_vehicle *v, double *f_hz, double *f_lo, double *f_hi)
 #define FIG(nm, sum, fn, veh, app)                                                           \
     {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_px = 1600, .height_px = 1000,   \
      .default_vehicle = veh, .applies = app, .build = fn}
-#define TAB(nm, sum, fn, veh)                                                                \
+#define TAB(nm, sum, fn, veh, app)                                                           \
     {.name = nm, .kind = FR_ITEM_TABLE, .summary = sum, .default_vehicle = veh,                \
-     .applies = fq_applies_quarter, .build = fn}
+     .applies = app, .build = fn}
 
 static const fr_figure_def k_defs[] = {
     TAB("frequencies", "quarter-car natural frequencies: simple, intermediate, exact, 2-DOF",
-        fq_build_frequencies, "course"),
+        fq_build_frequencies, "course", fq_applies_quarter),
     FIG("gain", "road, axle and body gains of the quarter car, natural frequencies marked",
         fq_build_gain, "course", fq_applies_quarter),
     FIG("contact-unsprung", "road contact: l_min and d_max vs unsprung weight (slides 28, 31)",
-        fq_build_contact_unsprung, "slide28", fq_applies_quarter),
+        fq_build_contact_unsprung, "slide28", fq_applies_contact),
     FIG("contact-spring", "road contact: l_min and d_max vs spring rate (slides 29, 32)",
-        fq_build_contact_spring, "slide28", fq_applies_quarter),
+        fq_build_contact_spring, "slide28", fq_applies_contact),
     FIG("contact-sprung", "road contact: l_min and d_max vs sprung weight (slides 30, 33)",
-        fq_build_contact_sprung, "slide28", fq_applies_quarter),
+        fq_build_contact_sprung, "slide28", fq_applies_contact),
     TAB("contact-table", "slide 28: road contact parameters as the unsprung weight varies",
-        fq_build_contact_table, "slide28"),
+        fq_build_contact_table, "slide28", fq_applies_contact),
     FIG("road-psd", "road elevation PSD: ISO 8608 classes A-H and Gillespie rough/smooth",
         fq_build_road_psd, "course", NULL),
     FIG("accel-psd", "sprung acceleration spectra at several speeds (slides 51-52)",
@@ -158,7 +158,7 @@ static const fr_figure_def k_defs[] = {
     FIG("road-profile", "seeded random road profile of the ISO class and its estimated PSD",
         fq_build_road_profile, "course", NULL),
     TAB("ride-comfort", "RMS sprung acceleration, ISO 2631-1 weighted, and comfort verdict",
-        fq_build_ride_comfort, "course"),
+        fq_build_ride_comfort, "course", fq_applies_quarter),
 };
 
 const fr_figure_def *fr_figures_part_quarter(size_t *count)

@@ -13,11 +13,25 @@ typedef struct corner {
     double ws_n, wus_n, k_n_per_m, v_m_per_s;
 } corner;
 
+/* Road contact needs only Ws, Wus and k: the full quarter car when the vehicle has one, else
+ * the [quarter] masses and spring rate alone (slide 28 gives no tire rate). */
 static fr_status get_corner(const fr_vehicle *v, corner *c, fr_error *err)
 {
     fr_quarter_car q;
-    if (fq_quarter(v, &q, err) != FR_OK)
-        return err->status;
+    fr_status st = fr_vehicle_quarter_car(v, &q, NULL);
+    if (st != FR_OK) {
+        const char *why = "road contact";
+        if ((st = fr_vehicle_require(v, "quarter.sprung_mass", why, &q.sprung_mass_kg, err)) !=
+                FR_OK ||
+            (st = fr_vehicle_require(v, "quarter.unsprung_mass", why, &q.unsprung_mass_kg,
+                                     err)) != FR_OK ||
+            (st = fr_vehicle_require(v, "quarter.spring_rate", why, &q.spring_rate_n_per_m,
+                                     err)) != FR_OK)
+            return st;
+    }
+    if (!(q.sprung_mass_kg > 0) || !(q.unsprung_mass_kg > 0) || !(q.spring_rate_n_per_m > 0))
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "road contact: masses and spring rate must be > 0");
     fr_study s;
     fr_vehicle_study(v, &s);
     c->ws_n = q.sprung_mass_kg * FR_G_STANDARD_M_PER_S2;
@@ -27,6 +41,12 @@ static fr_status get_corner(const fr_vehicle *v, corner *c, fr_error *err)
     if (!(c->v_m_per_s > 0))
         return fr_error_set(err, FR_ERR_INPUT, "road contact: study.speed must be > 0");
     return FR_OK;
+}
+
+fr_status fq_applies_contact(const fr_vehicle *v, fr_error *err)
+{
+    corner c;
+    return get_corner(v, &c, err);
 }
 
 static void add_nominal_scalars(fr_dataset *data, const fr_contact_row *r)
@@ -47,8 +67,9 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
                                 fr_chart **chart_out, fr_dataset *data, fr_error *err)
 {
     corner cn = {0};
-    if (get_corner(req->vehicle, &cn, err) != FR_OK)
-        return err->status;
+    fr_status gst = get_corner(req->vehicle, &cn, err);
+    if (gst != FR_OK)
+        return gst;
     fq_units u = fq_units_of(req->vehicle);
     /* dense curve over 0.5x .. 2x the nominal; markers at the slide-28 changes */
     double fac[DENSE], mk_fac[16];
@@ -205,8 +226,9 @@ FQ_BUILD(fq_build_contact_table)
 {
     (void)chart_out;
     corner cn = {0};
-    if (get_corner(req->vehicle, &cn, err) != FR_OK)
-        return err->status;
+    fr_status gst = get_corner(req->vehicle, &cn, err);
+    if (gst != FR_OK)
+        return gst;
     fq_units u = fq_units_of(req->vehicle);
     double chg[16];
     size_t n = fq_study_list(req->vehicle, "study.unsprung_changes", NULL, 0, chg, 16);

@@ -163,8 +163,14 @@ static void contact_table_matches_slide_28(void **state)
     (void)state;
     static const char slide28[] = "[vehicle]\nname = slide28\nunits = imperial\n"
                                   "[quarter]\nsprung_weight = 920 lb\nunsprung_weight = 145 lb\n"
-                                  "spring_rate = 193.3 lb/in\ntire_rate = 1500 lb/in\n";
+                                  "spring_rate = 193.3 lb/in\n";
     fr_vehicle *v = load(slide28);
+    /* no tire rate: road contact applies, the gain figures do not */
+    fr_error err;
+    fr_error_clear(&err);
+    assert_int_equal(find("contact-unsprung")->applies(v, &err), FR_OK);
+    assert_int_equal(find("gain")->applies(v, &err), FR_ERR_INPUT);
+    assert_non_null(strstr(err.message, "tire_rate"));
     fr_chart *c = NULL;
     fr_dataset *ds = build("contact-table", v, &c);
     size_t t = fr_dataset_table_find(ds, "contact_table");
