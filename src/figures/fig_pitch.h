@@ -1,0 +1,71 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The pitch-plane and multi-DOF part of the catalogue: bounce/pitch tables and the side
+ * elevation, Olley's flat ride, modes of the half and full car, step and random responses, the
+ * low-mass-vehicle study. Helpers shared by src/figures/fig_pitch*.c are prefixed fp_.
+ */
+#ifndef FLATRIDE_FIG_PITCH_H
+#define FLATRIDE_FIG_PITCH_H
+
+#include <stddef.h>
+
+#include "flatride/chart.h"
+#include "flatride/dataset.h"
+#include "flatride/figures.h"
+#include "flatride/model_params.h"
+#include "flatride/pitch.h"
+#include "flatride/vehicle.h"
+
+/* All entries of this part, in course order. */
+const fr_figure_def *fr_figures_part_pitch(size_t *count);
+
+/* ---- shared by src/figures/fig_pitch*.c ---- */
+
+/* The vehicle's pitch plane (validated) and its analysis. */
+fr_status fp_pitch(const fr_vehicle *v, fr_pitch_plane *p, fr_pitch_result *r, fr_error *err);
+fr_status fp_applies_pitch(const fr_vehicle *v, fr_error *err);
+fr_status fp_applies_full(const fr_vehicle *v, fr_error *err);
+fr_status fp_applies_half(const fr_vehicle *v, fr_error *err);
+/* The full car when the vehicle has one; otherwise a half-car-capable record (roll inertia and
+ * track filled with placeholders). */
+fr_status fp_half_car(const fr_vehicle *v, fr_full_car *out, fr_error *err);
+fr_status fp_applies_quarter(const fr_vehicle *v, fr_error *err);
+fr_status fp_applies_lmv(const fr_vehicle *v, fr_error *err);
+
+/* Roll frequency of the vehicle's full car when it has one (NAN otherwise). */
+double fp_roll_freq_hz(const fr_vehicle *v);
+
+/* Length in the vehicle's display unit (ft or m): factor = SI per display unit. */
+typedef struct fp_len {
+    const char *name;
+    double factor;
+    const char *small_name; /* in or mm */
+    double small_factor;
+} fp_len;
+fp_len fp_len_of(const fr_vehicle *v);
+
+/* Locale-free "%.*f" into buf. */
+const char *fp_fixed(double v, int decimals, char *buf, size_t size);
+
+#define FP_BUILD(name)                                                                      \
+    fr_status name(const fr_figure_request *req, fr_chart **chart_out, fr_dataset *data,     \
+                   fr_error *err)
+/* fig_pitch_tables.c */
+FP_BUILD(fp_build_bounce_pitch);
+FP_BUILD(fp_build_olley_criteria);
+/* fig_pitch_elevation.c */
+FP_BUILD(fp_build_elevation);
+FP_BUILD(fp_build_pitch_node);
+/* fig_pitch_flat.c */
+FP_BUILD(fp_build_flat_ride);
+FP_BUILD(fp_build_flat_ride_speed);
+/* fig_pitch_modes.c */
+FP_BUILD(fp_build_modes);
+/* fig_pitch_response.c */
+FP_BUILD(fp_build_step_quarter);
+FP_BUILD(fp_build_step_half);
+FP_BUILD(fp_build_random_response);
+FP_BUILD(fp_build_step_metrics);
+FP_BUILD(fp_build_lmv);
+
+#endif

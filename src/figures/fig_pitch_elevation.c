@@ -1,0 +1,426 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Figures `elevation` (slide 102: the car in side view with its special points) and
+ * `pitch-node` (slide 104: vertical amplitude along the body in each mode). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fig_pitch.h"
+
+static const fr_rgba k_ink = { 40, 40, 40, 255 };
+static const fr_rgba k_body = { 226, 233, 241, 255 };
+static const fr_rgba k_white = { 255, 255, 255, 255 };
+static const fr_rgba k_blue = { 0, 114, 178, 255 };
+static const fr_rgba k_red = { 213, 94, 0, 255 };
+static const fr_rgba k_green = { 0, 158, 115, 255 };
+static const fr_rgba k_purple = { 204, 121, 167, 255 };
+static const fr_rgba k_grey = { 120, 120, 120, 255 };
+
+static fr_chart *make_chart(const fr_figure_request *req, const char *title, fr_error *err)
+{
+    return fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
+                                               .height_px = req->height_px,
+                                               .scale = req->scale,
+                                               .title = title },
+                           err);
+}
+
+static fr_status finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
+{
+    fr_status st = fr_chart_status(c, err);
+    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
+        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
+                          fr_dataset_error(data)->message);
+    if (st != FR_OK) {
+        fr_chart_destroy(c);
+        return st;
+    }
+    *chart_out = c;
+    return FR_OK;
+}
+
+/* Body side profile in display units, x behind the front axle, y above the ground. */
+static size_t body_profile(const char *style, double l, double fo, double ro, double h_roof,
+                           double h_bonnet, double gc, double *x, double *y)
+{
+    size_t n = 0;
+#define P(px, py) (x[n] = (px), y[n] = (py), n++)
+    if (strcmp(style, "sports") == 0) {
+        /* long bonnet, cockpit set back, rounded tail (an XK150 outline) */
+        P(-fo, gc + 0.10 * h_bonnet);
+        P(-fo - 0.01 * l, 0.45 * h_bonnet);
+        P(-fo + 0.03 * l, 0.74 * h_bonnet);
+        P(-fo + 0.10 * l, 0.88 * h_bonnet);
+        P(0.05 * l, 0.95 * h_bonnet);
+        P(0.25 * l, 0.99 * h_bonnet);
+        P(0.50 * l, h_bonnet);
+        P(0.56 * l, 1.02 * h_bonnet);
+        P(0.68 * l, h_roof);
+        P(0.80 * l, 0.99 * h_roof);
+        P(0.90 * l, 0.93 * h_roof);
+        P(1.02 * l, 1.04 * h_bonnet);
+        P(l + 0.55 * ro, 0.97 * h_bonnet);
+        P(l + 0.90 * ro, 0.85 * h_bonnet);
+        P(l + ro, 0.66 * h_bonnet);
+        P(l + ro, gc + 0.15 * h_bonnet);
+        P(l + 0.85 * ro, gc);
+        P(-fo + 0.10 * l, gc);
+    } else if (strcmp(style, "hatchback") == 0) {
+        P(-fo, gc + 0.1 * h_bonnet);
+        P(-fo, 0.85 * h_bonnet);
+        P(0.15 * l, h_bonnet);
+        P(0.30 * l, 1.03 * h_bonnet);
+        P(0.55 * l, h_roof);
+        P(l + 0.5 * ro, 0.98 * h_roof);
+        P(l + ro, 0.75 * h_roof);
+        P(l + ro, gc + 0.1 * h_bonnet);
+        P(l + 0.8 * ro, gc);
+        P(-fo + 0.2 * fo, gc);
+    } else { /* saloon / generic: three boxes */
+        P(-fo, gc + 0.1 * h_bonnet);
+        P(-fo, 0.85 * h_bonnet);
+        P(-0.5 * fo, h_bonnet);
+        P(0.25 * l, 1.02 * h_bonnet);
+        P(0.42 * l, h_roof);
+        P(0.85 * l, h_roof);
+        P(1.02 * l, 1.05 * h_bonnet);
+        P(l + ro, h_bonnet);
+        P(l + ro, gc + 0.1 * h_bonnet);
+        P(l + 0.8 * ro, gc);
+        P(-fo + 0.2 * fo, gc);
+    }
+#undef P
+    return n;
+}
+
+/* The c.g. symbol: a circle with two opposite quadrants filled. */
+static void cg_symbol(fr_panel *p, double cx, double cy, double r)
+{
+    fr_shape_style circ = { .fill = k_white, .stroke = k_ink, .width_px = 2 };
+    fr_panel_add_circle(p, cx, cy, r, &circ);
+    fr_shape_style q = { .fill = k_ink, .line = FR_LINE_NONE };
+    for (int k = 0; k < 2; k++) {
+        double xs[12], ys[12];
+        xs[0] = cx;
+        ys[0] = cy;
+        double a0 = k == 0 ? 0.0 : M_PI;
+        for (int i = 0; i <= 9; i++) {
+            double a = a0 + (M_PI / 2) * i / 9.0;
+            xs[i + 1] = cx + r * cos(a);
+            ys[i + 1] = cy + r * sin(a);
+        }
+        fr_panel_add_polygon(p, xs, ys, 11, &q);
+    }
+}
+
+static void text(fr_panel *p, const char *s, double x, double y, int anchor, fr_rgba color,
+                 bool bold)
+{
+    fr_annotation a = { .text = s, .x = x, .y = y, .anchor = anchor, .color = color, .bold = bold };
+    fr_panel_add_text(p, &a);
+}
+
+static void arrow_text(fr_panel *p, const char *s, double x, double y, int anchor, double tx,
+                       double ty, fr_rgba color)
+{
+    fr_annotation a = { .text = s, .x = x, .y = y, .anchor = anchor, .arrow = true,
+                        .arrow_x = tx, .arrow_y = ty, .color = color };
+    fr_panel_add_text(p, &a);
+}
+
+FP_BUILD(fp_build_elevation)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_pitch_plane pp;
+    fr_pitch_result r;
+    fr_status st = fp_pitch(v, &pp, &r, err);
+    if (st != FR_OK)
+        return st;
+    fr_geometry g;
+    fr_vehicle_geometry(v, &g);
+    fp_len L = fp_len_of(v);
+    const double u = L.factor;
+    const double l = r.wheelbase_m / u, lf = pp.cg_to_front_m / u;
+    const double fo = g.front_overhang_m / u, ro = g.rear_overhang_m / u;
+    const double R = g.wheel_radius_m / u, hcg = g.cg_height_m / u;
+    const double hroof = g.body_height_m / u, hb = g.bonnet_height_m / u;
+    const double gc = g.ground_clearance_m / u;
+    const char *style = g.style ? g.style : "generic";
+    const double car_len = l + fo + ro;
+
+    /* special points, x behind the front axle (display units) */
+    const fr_pitch_mode *pm = &r.modes[r.pitch_mode], *bm = &r.modes[r.bounce_mode];
+    double x_cg = lf, x_sc = r.spring_centre_alpha_m / u;
+    double x_pn = lf - pm->node_m / u, x_bn = lf - bm->node_m / u;
+    double x_h = lf - r.percussion_h_m / u, x_j = lf + r.percussion_j_m / u;
+    /* show points within 2 car lengths of the car on an extended ground line; farther ones as
+     * an arrow with their distance */
+    const double reach = 2.0 * car_len;
+    double x_lo = -fo, x_hi = l + ro;
+    const double pts[4] = { x_pn, x_bn, x_h, x_j };
+    for (int i = 0; i < 4; i++) {
+        if (!isfinite(pts[i]))
+            continue;
+        if (pts[i] < x_lo && pts[i] > -fo - reach)
+            x_lo = pts[i];
+        if (pts[i] > x_hi && pts[i] < l + ro + reach)
+            x_hi = pts[i];
+    }
+    double pad = 0.06 * (x_hi - x_lo);
+    double X0 = x_lo - pad, X1 = x_hi + pad;
+
+    char title[200];
+    snprintf(title, sizeof title, "%s: side elevation with c.g., spring centre, nodes and "
+                                  "centres of percussion",
+             fr_vehicle_title(v));
+    fr_chart *c = make_chart(req, title, err);
+    if (!c)
+        return err ? err->status : FR_ERR_NOMEM;
+    double ylo = -0.62 * (X1 - X0) * 0.32, yhi = hroof + 0.16 * (X1 - X0);
+    fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
+        .drawing = true,
+        .x = { .min = X0, .max = X1, .hidden = true },
+        .y = { .min = ylo, .max = yhi, .hidden = true },
+        .legend = FR_LEGEND_NONE });
+
+    /* ground: solid under the car, dashed where it is extended to reach far points */
+    double gx[2] = { -fo - 0.02 * car_len, l + ro + 0.02 * car_len }, gy[2] = { 0, 0 };
+    fr_series_style ground = { .color = k_ink, .width_px = 3 };
+    fr_panel_add_line(p, NULL, gx, gy, 2, &ground);
+    fr_series_style ext = { .color = k_grey, .width_px = 2, .line = FR_LINE_DASHED };
+    if (X0 < gx[0]) {
+        double ex[2] = { X0, gx[0] }, ey[2] = { 0, 0 };
+        fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
+    }
+    if (X1 > gx[1]) {
+        double ex[2] = { gx[1], X1 }, ey[2] = { 0, 0 };
+        fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
+        text(p, "extended ground line", X1 - 0.01 * (X1 - X0), 0.15, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM,
+             k_grey, false);
+    }
+
+    /* body and wheels */
+    double bx[32], by[32];
+    size_t nb = body_profile(style, l, fo, ro, hroof, hb, gc, bx, by);
+    fr_shape_style body = { .fill = k_body, .stroke = k_ink, .width_px = 3 };
+    fr_panel_add_polygon(p, bx, by, nb, &body);
+    fr_shape_style arch = { .fill = k_white, .stroke = k_ink, .width_px = 2 };
+    fr_shape_style tire = { .fill = { 70, 70, 70, 255 }, .stroke = k_ink, .width_px = 2 };
+    fr_shape_style rim = { .fill = { 210, 210, 210, 255 }, .stroke = k_ink, .width_px = 2 };
+    for (int w = 0; w < 2; w++) {
+        double wx = w == 0 ? 0.0 : l;
+        fr_panel_add_circle(p, wx, R, 1.12 * R, &arch);
+        fr_panel_add_circle(p, wx, R, R, &tire);
+        fr_panel_add_circle(p, wx, R, 0.58 * R, &rim);
+        fr_panel_add_circle(p, wx, R, 0.08 * R, &(fr_shape_style){ .fill = k_ink, .stroke = k_ink });
+        text(p, w == 0 ? "front axle" : "rear axle", wx, -0.006 * (X1 - X0),
+             FR_ANCHOR_CENTER | FR_ANCHOR_TOP, k_ink, false);
+    }
+
+    /* the longitudinal axis through the c.g. on which the points lie */
+    double ax[2] = { X0 + 0.5 * pad, X1 - 0.5 * pad }, ay[2] = { hcg, hcg };
+    fr_panel_add_line(p, NULL, ax, ay, 2, &(fr_series_style){ .color = k_grey, .width_px = 1.5f,
+                                                              .line = FR_LINE_DASH_DOT });
+    cg_symbol(p, x_cg, hcg, 0.11 * R + 0.012 * car_len);
+    text(p, "c.g.", x_cg, hcg - 0.045 * car_len, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, k_ink, true);
+
+    char buf[160], n1[32], n2[32];
+    /* spring centre */
+    fr_panel_add_point(p, x_sc, hcg, NULL, &(fr_series_style){ .color = k_green,
+                                                               .marker = FR_MARKER_TRIANGLE,
+                                                               .marker_size_px = 18 });
+    arrow_text(p, "spring centre SC", x_sc - 0.02 * car_len, -0.006 * (X1 - X0),
+               FR_ANCHOR_RIGHT | FR_ANCHOR_TOP, x_sc, hcg - 0.01 * car_len, k_green);
+
+    /* nodes and centres of percussion; a far point gets an arrow with its distance */
+    struct {
+        double x, y_label;
+        const char *what;
+        fr_rgba col;
+        double dist;
+    } mark[2] = {
+        { x_pn, hroof + 0.09 * (X1 - X0), NULL, k_blue, pm->node_m / u },
+        { x_bn, hroof + 0.04 * (X1 - X0), NULL, k_red, bm->node_m / u },
+    };
+    char lab0[160], lab1[160];
+    int h_is_pitch = fabs(x_h - x_pn) < 1e-6 * car_len + 1e-9;
+    snprintf(lab0, sizeof lab0, "pitch node X = %s %s %s%s (%s Hz)",
+             fp_fixed(fabs(pm->node_m / u), 2, n1, sizeof n1), L.name,
+             pm->node_m >= 0 ? "ahead" : "behind", h_is_pitch ? (pm->node_m >= 0 ? " = H" : " = J") : "",
+             fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
+    snprintf(lab1, sizeof lab1, "bounce node X = %s %s %s%s (%s Hz)",
+             fp_fixed(fabs(bm->node_m / u), 2, n1, sizeof n1), L.name,
+             bm->node_m >= 0 ? "ahead" : "behind", bm->node_m >= 0 ? " = H" : " = J",
+             fp_fixed(bm->freq_hz, 3, n2, sizeof n2));
+    mark[0].what = lab0;
+    mark[1].what = lab1;
+    for (int i = 0; i < 2; i++) {
+        double x = mark[i].x;
+        if (isfinite(x) && x >= X0 && x <= X1) {
+            fr_panel_add_circle(p, x, hcg, 0.011 * (X1 - X0),
+                                &(fr_shape_style){ .fill = k_white, .stroke = mark[i].col, .width_px = 3 });
+            fr_panel_add_point(p, x, hcg, NULL, &(fr_series_style){ .color = k_purple,
+                                                                    .marker = FR_MARKER_CROSS,
+                                                                    .marker_size_px = 18 });
+            /* vertical leader to the label */
+            double vx[2] = { x, x }, vy[2] = { hcg, mark[i].y_label - 0.01 * (X1 - X0) };
+            fr_panel_add_line(p, NULL, vx, vy, 2, &(fr_series_style){ .color = mark[i].col,
+                                                                      .width_px = 1.5f,
+                                                                      .line = FR_LINE_DOTTED });
+            int anchor = x > 0.5 * (X0 + X1) ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT;
+            if (x > X0 + 0.35 * (X1 - X0) && x < X0 + 0.65 * (X1 - X0))
+                anchor = FR_ANCHOR_CENTER;
+            text(p, mark[i].what, x, mark[i].y_label, anchor | FR_ANCHOR_BOTTOM, mark[i].col, true);
+        } else {
+            /* off the drawing: arrow at the edge with the distance */
+            int behind = !isfinite(x) ? 1 : x > X1;
+            double ex = behind ? X1 - 0.02 * (X1 - X0) : X0 + 0.02 * (X1 - X0);
+            if (isfinite(mark[i].dist))
+                snprintf(buf, sizeof buf, "%s", mark[i].what);
+            else
+                snprintf(buf, sizeof buf, "%s node at infinity (uncoupled)",
+                         i == 0 ? "pitch" : "bounce");
+            arrow_text(p, buf, behind ? ex - 0.25 * (X1 - X0) : ex + 0.25 * (X1 - X0),
+                       mark[i].y_label, (behind ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT) | FR_ANCHOR_MIDDLE,
+                       ex, hcg, mark[i].col);
+        }
+    }
+    text(p, "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)",
+         X0 + 0.01 * (X1 - X0), yhi - 0.01 * (X1 - X0), FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_grey, false);
+
+    /* dimensions below the ground, one row each */
+    double row = 0.045 * (X1 - X0), y0 = -0.02 * (X1 - X0);
+    fr_shape_style dim = { .stroke = k_ink, .width_px = 1.5f };
+#define DIM(xa, xb, k, fmt, val)                                                               \
+    do {                                                                                       \
+        snprintf(buf, sizeof buf, fmt, fp_fixed(val, 2, n1, sizeof n1), L.name);               \
+        fr_panel_add_dimension(p, xa, y0, xb, y0, -(k)*row, buf, &dim);                       \
+    } while (0)
+    DIM(0.0, x_cg, 1, "lf = %s %s", lf);
+    DIM(x_cg, l, 1, "lr = %s %s", l - lf);
+    DIM(0.0, x_sc, 2, "\xce\xb1 = %s %s", x_sc);
+    DIM(x_sc, l, 2, "\xce\xb2 = %s %s", l - x_sc);
+    if (isfinite(x_h) && x_h >= X0) {
+        snprintf(buf, sizeof buf, "r = %s %s", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
+                 L.name);
+        double xa = fmin(x_h, x_cg), xb = fmax(x_h, x_cg);
+        fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, NULL, &dim);
+        text(p, buf, xa - 0.01 * (X1 - X0), y0 - 3 * row, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE, k_ink,
+             false);
+    }
+    if (isfinite(x_j) && x_j <= X1) {
+        DIM(x_cg, x_j, 4, "s = %s %s", r.percussion_j_m / u);
+    } else {
+        snprintf(buf, sizeof buf, "s = %s %s (J beyond the drawing)",
+                 isfinite(r.percussion_j_m) ? fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1) : "\xe2\x88\x9e",
+                 L.name);
+        arrow_text(p, buf, x_cg + 0.05 * (X1 - X0), y0 - 4 * row, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
+                   X1 - 0.01 * (X1 - X0), y0 - 4 * row, k_ink);
+    }
+#undef DIM
+
+    /* data: the points in SI, and the drawing scale */
+    fr_dataset_add_scalar(data, "wheelbase_m", r.wheelbase_m, "m", NULL);
+    fr_dataset_add_scalar(data, "cg_to_front_m", pp.cg_to_front_m, "m", NULL);
+    fr_dataset_add_scalar(data, "cg_height_m", g.cg_height_m, "m", NULL);
+    fr_dataset_add_scalar(data, "spring_centre_from_front_m", r.spring_centre_alpha_m, "m", NULL);
+    fr_dataset_add_scalar(data, "spring_centre_from_rear_m", r.spring_centre_beta_m, "m", NULL);
+    fr_dataset_add_scalar(data, "node_pitch_m", pm->node_m, "m", "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, "node_bounce_m", bm->node_m, "m", "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, "percussion_h_m", r.percussion_h_m, "m", "ahead of the c.g.");
+    fr_dataset_add_scalar(data, "percussion_j_m", r.percussion_j_m, "m", "behind the c.g.");
+    fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "front_overhang_m", g.front_overhang_m, "m", NULL);
+    fr_dataset_add_scalar(data, "rear_overhang_m", g.rear_overhang_m, "m", NULL);
+    fr_dataset_add_note(data, "body_style", style);
+    return finish(c, data, chart_out, err);
+}
+
+FP_BUILD(fp_build_pitch_node)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_pitch_plane pp;
+    fr_pitch_result r;
+    fr_status st = fp_pitch(v, &pp, &r, err);
+    if (st != FR_OK)
+        return st;
+    fr_geometry g;
+    fr_vehicle_geometry(v, &g);
+    fp_len L = fp_len_of(v);
+    const double u = L.factor;
+    const double l = r.wheelbase_m / u, lf = pp.cg_to_front_m / u;
+    const double fo = g.front_overhang_m / u, ro = g.rear_overhang_m / u;
+    char title[200];
+    snprintf(title, sizeof title, "%s: vertical amplitude along the body in each principal mode",
+             fr_vehicle_title(v));
+    fr_chart *c = make_chart(req, title, err);
+    if (!c)
+        return err ? err->status : FR_ERR_NOMEM;
+    char xl[64];
+    snprintf(xl, sizeof xl, "Distance behind the front axle (%s)", L.name);
+    fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
+        .x = { .label = xl, .min = -fo, .max = l + ro },
+        .y = { .label = "Relative amplitude (each mode: largest on the body = 1)", .min = 0,
+               .max = 1.1 },
+        .legend = FR_LEGEND_BOTTOM_RIGHT });
+    enum { N = 201 };
+    double xs[N], amp[2][N];
+    /* amplitude at x (behind the front axle) = |z + (lf - x) theta|, scaled so that each mode's
+     * largest value along the body is 1 */
+    for (int m = 0; m < 2; m++) {
+        const fr_pitch_mode *md = &r.modes[m];
+        double z = md->shape_z_m, th = md->shape_theta_rad;
+        double big = 0.0;
+        for (int i = 0; i < N; i++) {
+            xs[i] = -fo + (l + ro + fo) * i / (N - 1);
+            amp[m][i] = fabs(z + (lf - xs[i]) * u * th);
+            big = fmax(big, amp[m][i]);
+        }
+        for (int i = 0; i < N; i++)
+            amp[m][i] = big > 0 ? amp[m][i] / big : 0.0;
+        char lab[96], n1[32], n2[32];
+        snprintf(lab, sizeof lab, "%s mode, %s Hz (node %s %s %s)",
+                 md->kind == FR_MODE_PITCH ? "pitch" : "bounce",
+                 fp_fixed(md->freq_hz, 3, n1, sizeof n1),
+                 isfinite(md->node_m) ? fp_fixed(fabs(md->node_m / u), 2, n2, sizeof n2) : "\xe2\x88\x9e",
+                 L.name, md->node_m >= 0 ? "ahead of c.g." : "behind c.g.");
+        fr_panel_add_line(p, lab, xs, amp[m], N,
+                          &(fr_series_style){ .color = md->kind == FR_MODE_PITCH ? k_blue : k_red });
+        fr_dataset_add_series(data, lab, "distance_behind_front_axle", "m", xs, "relative_amplitude",
+                              "1", amp[m], N);
+    }
+    fr_panel_add_vline(p, 0.0, "front axle", &(fr_series_style){ .color = k_grey, .line = FR_LINE_DASHED });
+    fr_panel_add_vline(p, l, "rear axle", &(fr_series_style){ .color = k_grey, .line = FR_LINE_DASHED });
+    fr_panel_add_vline(p, lf, "c.g.", &(fr_series_style){ .color = k_ink, .line = FR_LINE_DOTTED });
+    const double seats[2] = { g.seat_front_m, g.seat_rear_m };
+    const char *seat_names[2] = { "front seat", "rear seat" };
+    for (int s = 0; s < 2; s++) {
+        if (!isfinite(seats[s]))
+            continue;
+        double xs_d = seats[s] / u;
+        fr_panel_add_vline(p, xs_d, seat_names[s],
+                           &(fr_series_style){ .color = k_green, .line = FR_LINE_DASH_DOT });
+        for (int m = 0; m < 2; m++) {
+            const fr_pitch_mode *md = &r.modes[m];
+            /* interpolate the amplitude at the seat */
+            double t = (xs_d + fo) / (l + ro + fo) * (N - 1);
+            int i = (int)floor(t);
+            if (i < 0 || i >= N - 1)
+                continue;
+            double a = amp[m][i] + (amp[m][i + 1] - amp[m][i]) * (t - i);
+            char key[64];
+            snprintf(key, sizeof key, "%s_%s_amplitude", s == 0 ? "seat_front" : "seat_rear",
+                     md->kind == FR_MODE_PITCH ? "pitch" : "bounce");
+            fr_dataset_add_scalar(data, key, a, "1", "relative to the mode's largest body amplitude");
+            char lab[48], nb[32];
+            snprintf(lab, sizeof lab, "%s", fp_fixed(a, 2, nb, sizeof nb));
+            fr_panel_add_point(p, xs_d, a, lab,
+                               &(fr_series_style){ .color = md->kind == FR_MODE_PITCH ? k_blue : k_red,
+                                                   .marker = FR_MARKER_CIRCLE, .marker_size_px = 12 });
+        }
+    }
+    fr_dataset_add_scalar(data, "node_pitch_m", r.modes[r.pitch_mode].node_m, "m", NULL);
+    fr_dataset_add_scalar(data, "node_bounce_m", r.modes[r.bounce_mode].node_m, "m", NULL);
+    return finish(c, data, chart_out, err);
+}

@@ -1,0 +1,328 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Figures `flat-ride` (slides 108-110) and `flat-ride-speed` (the optimum ratio vs speed). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fig_pitch.h"
+#include "flatride/olley.h"
+
+static const fr_rgba k_ink = { 20, 20, 20, 255 };
+static const fr_rgba k_grey = { 110, 110, 110, 255 };
+static const double rad_deg = 57.29577951308232;
+
+static fr_status finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
+{
+    fr_status st = fr_chart_status(c, err);
+    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
+        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
+                          fr_dataset_error(data)->message);
+    if (st != FR_OK) {
+        fr_chart_destroy(c);
+        return st;
+    }
+    *chart_out = c;
+    return FR_OK;
+}
+
+typedef struct speed_unit {
+    const char *name;
+    double factor; /* m/s per unit */
+} speed_unit;
+
+static speed_unit speed_of(const fr_vehicle *v)
+{
+    if (fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL)
+        return (speed_unit){ "mph", FR_MPH_M_PER_S };
+    return (speed_unit){ "km/h", 1.0 / 3.6 };
+}
+
+static fr_olley_config config_of(const fr_vehicle *v)
+{
+    fr_study s;
+    fr_vehicle_study(v, &s);
+    fr_olley_config cfg = fr_olley_default_config();
+    if (s.speed_m_per_s > 0)
+        cfg.speed_m_per_s = s.speed_m_per_s;
+    if (s.bump_height_m != 0 && isfinite(s.bump_height_m))
+        cfg.bump_m = s.bump_height_m;
+    if (s.duration_s > 0)
+        cfg.duration_s = s.duration_s;
+    return cfg;
+}
+
+static void key_for_ratio(char *key, size_t cap, const char *prefix, double ratio, const char *suffix)
+{
+    char n[32];
+    fp_fixed(ratio, 2, n, sizeof n);
+    for (char *q = n; *q; q++)
+        if (*q == '.')
+            *q = '_';
+    snprintf(key, cap, "%s_%s_%s", prefix, n, suffix);
+}
+
+FP_BUILD(fp_build_flat_ride)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_pitch_plane pp;
+    fr_pitch_result r;
+    fr_status st = fp_pitch(v, &pp, &r, err);
+    if (st != FR_OK)
+        return st;
+    fr_olley_config cfg = config_of(v);
+    fr_study study;
+    fr_vehicle_study(v, &study);
+    fp_len L = fp_len_of(v);
+    speed_unit su = speed_of(v);
+    double own;
+    st = fr_olley_own_ratio(&pp, NULL, NULL, &own, err);
+    if (st != FR_OK)
+        return st;
+    static const double defaults[6] = { 0.7, 0.8, 0.9, 1.0, 1.1, 1.2 };
+    const double *ratios = defaults;
+    size_t nr = 6;
+    if (fr_vehicle_has(v, "study.frequency_ratios"))
+        nr = fr_vehicle_list(v, "study.frequency_ratios", &ratios);
+    if (nr > 12)
+        nr = 12;
+
+    char title[200], n1[32], n2[32], n3[32];
+    snprintf(title, sizeof title, "%s: Olley's flat ride, %s %s over a %s %s bump",
+             fr_vehicle_title(v), fp_fixed(cfg.speed_m_per_s / su.factor, 1, n1, sizeof n1),
+             su.name, fp_fixed(cfg.bump_m / L.small_factor, L.small_factor < 0.01 ? 1 : 0, n2, sizeof n2),
+             L.small_name);
+    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
+                                                      .height_px = req->height_px,
+                                                      .scale = req->scale,
+                                                      .title = title },
+                                  err);
+    if (!c)
+        return err ? err->status : FR_ERR_NOMEM;
+    char yl1[64];
+    snprintf(yl1, sizeof yl1, "zf - zr (%s)", L.small_name);
+    fr_panel *p1 = fr_chart_add_panel(c, &(fr_panel_spec){
+        .title = "Body height difference front - rear (one curve per front/rear frequency ratio ff/fr at constant mean frequency)",
+        .x = { .label = "Time from the front wheel's hit (s)", .min = 0, .max = cfg.duration_s },
+        .y = { .label = yl1, .include_zero = true },
+        .legend = FR_LEGEND_TOP_RIGHT });
+    fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
+        .share_x = true,
+        .title = "Pitch angle (nose up +)",
+        .x = { .label = "Time from the front wheel's hit (s)", .min = 0, .max = cfg.duration_s },
+        .y = { .label = "\xce\xb8 (deg)", .include_zero = true },
+        .legend = FR_LEGEND_NONE });
+
+    fr_dataset_add_scalar(data, "speed_m_per_s", cfg.speed_m_per_s, "m/s", NULL);
+    fr_dataset_add_scalar(data, "bump_height_m", cfg.bump_m, "m", NULL);
+    fr_dataset_add_scalar(data, "lag_s", r.wheelbase_m / cfg.speed_m_per_s, "s", "l/V");
+    fr_dataset_add_scalar(data, "own_ratio", own, "1", "the vehicle's ff/fr");
+    fr_dataset_add_scalar(data, "front_end_hz", r.front_end_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "rear_end_hz", r.rear_end_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "mean_end_hz", 0.5 * (r.front_end_hz + r.rear_end_hz), "Hz",
+                          "kept constant across the family");
+    fr_dataset_add_scalar(data, "window_s", cfg.duration_s, "s", "RMS window from the front hit");
+
+    for (size_t i = 0; i <= nr; i++) {
+        double ratio = i < nr ? ratios[i] : own;
+        if (!(ratio > 0) || !isfinite(ratio))
+            continue;
+        fr_olley_trace tr;
+        st = fr_olley_traces(&pp, &cfg, ratio, &tr, err);
+        if (st != FR_OK) {
+            fr_chart_destroy(c);
+            return st;
+        }
+        for (size_t k = 0; k < tr.n; k++) {
+            tr.dz_m[k] /= L.small_factor;
+            tr.theta_rad[k] *= rad_deg;
+        }
+        char lab[96];
+        bool is_own = i == nr;
+        if (is_own)
+            snprintf(lab, sizeof lab, "own ff/fr = %s (RMS \xce\xb8 %s\xc2\xb0)",
+                     fp_fixed(ratio, 3, n1, sizeof n1),
+                     fp_fixed(tr.rms_theta_rad * rad_deg, 3, n3, sizeof n3));
+        else
+            snprintf(lab, sizeof lab, "ff/fr = %s (RMS \xce\xb8 %s\xc2\xb0)", fp_fixed(ratio, 2, n1, sizeof n1),
+                     fp_fixed(tr.rms_theta_rad * rad_deg, 3, n3, sizeof n3));
+        fr_series_style sty = { 0 };
+        if (is_own) {
+            sty.color = k_ink;
+            sty.width_px = 5;
+        } else {
+            sty.color = fr_chart_palette(i);
+            sty.width_px = 2.5f;
+        }
+        fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
+        fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
+        char key[80];
+        if (is_own) {
+            fr_dataset_add_scalar(data, "own_rms_theta_rad", tr.rms_theta_rad, "rad", NULL);
+        } else {
+            key_for_ratio(key, sizeof key, "rms_theta_ratio", ratio, "rad");
+            fr_dataset_add_scalar(data, key, tr.rms_theta_rad, "rad", NULL);
+        }
+        /* data in SI */
+        for (size_t k = 0; k < tr.n; k++) {
+            tr.dz_m[k] *= L.small_factor;
+            tr.theta_rad[k] /= rad_deg;
+        }
+        fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "zf_minus_zr", "m", tr.dz_m, tr.n);
+        fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "theta", "rad", tr.theta_rad, tr.n);
+        fr_olley_trace_free(&tr);
+    }
+    if (study.model_coupled) {
+        fr_olley_trace tr;
+        st = fr_olley_coupled(&pp, &cfg, &tr, err);
+        if (st != FR_OK) {
+            fr_chart_destroy(c);
+            return st;
+        }
+        char lab[96];
+        snprintf(lab, sizeof lab, "coupled 2-DOF body, own rates (RMS \xce\xb8 %s\xc2\xb0)",
+                 fp_fixed(tr.rms_theta_rad * rad_deg, 3, n1, sizeof n1));
+        fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "zf_minus_zr", "m", tr.dz_m, tr.n);
+        fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "theta", "rad", tr.theta_rad, tr.n);
+        fr_dataset_add_scalar(data, "coupled_rms_theta_rad", tr.rms_theta_rad, "rad", NULL);
+        for (size_t k = 0; k < tr.n; k++) {
+            tr.dz_m[k] /= L.small_factor;
+            tr.theta_rad[k] *= rad_deg;
+        }
+        fr_series_style sty = { .color = k_grey, .width_px = 3, .line = FR_LINE_DASHED };
+        fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
+        fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
+        fr_olley_trace_free(&tr);
+        fr_dataset_add_note(data, "model", "uncoupled ends (closed form) and the coupled body");
+    } else {
+        fr_dataset_add_note(data, "model", "uncoupled ends (closed form); --set model=coupled adds "
+                                           "the coupled 2-DOF body");
+    }
+    double lag = r.wheelbase_m / cfg.speed_m_per_s;
+    snprintf(title, sizeof title, "rear wheel hits (l/V = %s s)", fp_fixed(lag, 3, n1, sizeof n1));
+    fr_panel_add_vline(p1, lag, title, &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
+    fr_panel_add_vline(p2, lag, NULL, &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
+    return finish(c, data, chart_out, err);
+}
+
+FP_BUILD(fp_build_flat_ride_speed)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_pitch_plane pp;
+    fr_pitch_result r;
+    fr_status st = fp_pitch(v, &pp, &r, err);
+    if (st != FR_OK)
+        return st;
+    fr_olley_config cfg = config_of(v);
+    const double design_speed = cfg.speed_m_per_s;
+    fr_study study;
+    fr_vehicle_study(v, &study);
+    speed_unit su = speed_of(v);
+    double own;
+    st = fr_olley_own_ratio(&pp, NULL, NULL, &own, err);
+    if (st != FR_OK)
+        return st;
+    double v0 = study.speed_min_m_per_s > 0 ? study.speed_min_m_per_s : 20 * FR_MPH_M_PER_S;
+    double v1 = study.speed_max_m_per_s > v0 ? study.speed_max_m_per_s : 130 * FR_MPH_M_PER_S;
+    enum { N = 23 };
+    double spd[N], opt[N], rms_opt[N], rms_own[N];
+    const double lo = 0.3, hi = 1.6;
+    for (int i = 0; i < N; i++) {
+        double vv = v0 + (v1 - v0) * i / (N - 1);
+        cfg.speed_m_per_s = vv;
+        st = fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &opt[i], &rms_opt[i], err);
+        if (st == FR_OK)
+            st = fr_olley_rms_theta(&pp, &cfg, own, &rms_own[i], err);
+        if (st != FR_OK)
+            return st;
+        spd[i] = vv / su.factor;
+        rms_opt[i] *= rad_deg;
+        rms_own[i] *= rad_deg;
+    }
+    char title[200], n1[32], n2[32];
+    snprintf(title, sizeof title, "%s: front/rear frequency ratio for the flattest ride vs speed",
+             fr_vehicle_title(v));
+    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
+                                                      .height_px = req->height_px,
+                                                      .scale = req->scale,
+                                                      .title = title },
+                                  err);
+    if (!c)
+        return err ? err->status : FR_ERR_NOMEM;
+    char xl[64];
+    snprintf(xl, sizeof xl, "Speed (%s)", su.name);
+    fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
+        .title = "Ratio ff/fr minimising RMS pitch over the bump (mean end frequency kept); "
+                 "RMS pitch on the right",
+        .x = { .label = xl, .min = spd[0], .max = spd[N - 1] },
+        .y = { .label = "Front/rear frequency ratio ff/fr", .min = 0.3, .max = 1.2 },
+        .y2 = { .label = "RMS pitch over the window (deg)", .include_zero = true },
+        .legend = FR_LEGEND_BOTTOM_RIGHT });
+    fr_panel_add_hband(p, 0.95, 1.05, "front \xe2\x89\x88 rear", &(fr_fill_style){ .color = { 0, 158, 115, 40 } });
+    fr_panel_add_line(p, "optimum ff/fr", spd, opt, N,
+                      &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 4,
+                                          .marker = FR_MARKER_CIRCLE, .marker_size_px = 10 });
+    fr_panel_add_line(p, "RMS pitch at the optimum", spd, rms_opt, N,
+                      &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 2,
+                                          .line = FR_LINE_DASHED, .on_y2 = true });
+    fr_panel_add_line(p, "RMS pitch with the vehicle's own ratio", spd, rms_own, N,
+                      &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 2,
+                                          .line = FR_LINE_DASHED, .on_y2 = true });
+    snprintf(title, sizeof title, "own ff/fr = %s", fp_fixed(own, 3, n1, sizeof n1));
+    fr_panel_add_hline(p, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 3 });
+    snprintf(title, sizeof title, "design speed %s %s", fp_fixed(design_speed / su.factor, 1, n1, sizeof n1),
+             su.name);
+    fr_panel_add_vline(p, design_speed / su.factor, title,
+                       &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
+    /* Olley's two statements, at 40 and 100 mph */
+    const double s40 = 40 * FR_MPH_M_PER_S / su.factor, s100 = 100 * FR_MPH_M_PER_S / su.factor;
+    double o40 = NAN, o100 = NAN;
+    cfg.speed_m_per_s = 40 * FR_MPH_M_PER_S;
+    if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &o40, NULL, NULL) == FR_OK && s40 >= spd[0] &&
+        s40 <= spd[N - 1]) {
+        fr_annotation a = { .text = "Olley: \"at 40 mph a front end much softer than the rear\"",
+                            .x = s40 + 0.02 * (spd[N - 1] - spd[0]), .y = 0.42,
+                            .arrow = true, .arrow_x = s40, .arrow_y = o40, .bold = true };
+        fr_panel_add_text(p, &a);
+        fr_panel_add_point(p, s40, o40, NULL, &(fr_series_style){ .color = k_ink, .marker = FR_MARKER_SQUARE,
+                                                                  .marker_size_px = 16 });
+    }
+    cfg.speed_m_per_s = 100 * FR_MPH_M_PER_S;
+    if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &o100, NULL, NULL) == FR_OK && s100 >= spd[0] &&
+        s100 <= spd[N - 1]) {
+        fr_annotation a = { .text = "Olley: \"at 100 mph almost equal\"",
+                            .x = s100, .y = o100 - 0.2, .anchor = FR_ANCHOR_CENTER,
+                            .arrow = true, .arrow_x = s100, .arrow_y = o100, .bold = true };
+        fr_panel_add_text(p, &a);
+        fr_panel_add_point(p, s100, o100, NULL, &(fr_series_style){ .color = k_ink, .marker = FR_MARKER_SQUARE,
+                                                                    .marker_size_px = 16 });
+    }
+    /* where the vehicle's own ratio is the optimum */
+    for (int i = 0; i + 1 < N; i++) {
+        if ((opt[i] - own) * (opt[i + 1] - own) <= 0 && opt[i + 1] != opt[i]) {
+            double s = spd[i] + (spd[i + 1] - spd[i]) * (own - opt[i]) / (opt[i + 1] - opt[i]);
+            snprintf(title, sizeof title, "own ratio is optimal at %s %s", fp_fixed(s, 0, n2, sizeof n2),
+                     su.name);
+            fr_panel_add_point(p, s, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 },
+                                                                     .marker = FR_MARKER_CIRCLE,
+                                                                     .marker_size_px = 16 });
+            fr_dataset_add_scalar(data, "own_ratio_optimal_speed_m_per_s", s * su.factor, "m/s", NULL);
+            break;
+        }
+    }
+    double spd_si[N], rr[N], ro[N];
+    for (int i = 0; i < N; i++) {
+        spd_si[i] = spd[i] * su.factor;
+        rr[i] = rms_opt[i] / rad_deg;
+        ro[i] = rms_own[i] / rad_deg;
+    }
+    fr_dataset_add_series(data, "optimum ratio", "speed", "m/s", spd_si, "ratio_ff_fr", "1", opt, N);
+    fr_dataset_add_series(data, "rms theta at the optimum", "speed", "m/s", spd_si, "rms_theta", "rad", rr, N);
+    fr_dataset_add_series(data, "rms theta at the own ratio", "speed", "m/s", spd_si, "rms_theta", "rad", ro, N);
+    fr_dataset_add_scalar(data, "own_ratio", own, "1", NULL);
+    fr_dataset_add_scalar(data, "optimum_ratio_40mph", o40, "1", NULL);
+    fr_dataset_add_scalar(data, "optimum_ratio_100mph", o100, "1", NULL);
+    fr_dataset_add_scalar(data, "window_s", cfg.duration_s, "s", "RMS window from the front hit");
+    fr_dataset_add_note(data, "search", "ratio scanned 0.30-1.60 in steps of 0.01, refined by "
+                                        "Brent's method (GSL)");
+    return finish(c, data, chart_out, err);
+}

@@ -1,0 +1,171 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Figure `modes`: modal participation of the full car (half car when roll data lack), with the
+ * tables of undamped and damped modes in its data. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fig_pitch.h"
+#include "flatride/multidof.h"
+
+static fr_status finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
+{
+    fr_status st = fr_chart_status(c, err);
+    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
+        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
+                          fr_dataset_error(data)->message);
+    if (st != FR_OK) {
+        fr_chart_destroy(c);
+        return st;
+    }
+    *chart_out = c;
+    return FR_OK;
+}
+
+FP_BUILD(fp_build_modes)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_full_car car;
+    fr_mdof_system s;
+    int full = fr_vehicle_full_car(v, &car, NULL) == FR_OK && fr_full_car_check(&car, NULL) == FR_OK;
+    fr_status st = FR_OK;
+    if (!full)
+        st = fp_half_car(v, &car, err);
+    if (st == FR_OK)
+        st = full ? fr_full_car_system(&car, &s, err) : fr_half_car_system(&car, &s, err);
+    if (st != FR_OK)
+        return st;
+    fr_mode m[FR_MDOF_MAX_DOF];
+    fr_damped_mode d[2 * FR_MDOF_MAX_DOF];
+    int nd = 0;
+    st = fr_mdof_modes(&s, m, d, &nd, err);
+    if (st != FR_OK)
+        return st;
+
+    char title[200];
+    snprintf(title, sizeof title, "%s: %s modes and modal participation (kinetic energy share per "
+                                  "coordinate)",
+             fr_vehicle_title(v), full ? "7-DOF full-car" : "4-DOF half-car");
+    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
+                                                      .height_px = req->height_px,
+                                                      .scale = req->scale,
+                                                      .title = title },
+                                  err);
+    if (!c)
+        return err ? err->status : FR_ERR_NOMEM;
+    const int n = s.n;
+    fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
+        .title = "One bar per undamped mode; label: classification, undamped and damped frequency",
+        .x = { .label = "Mode", .min = 0.4, .max = n + 0.6, .tick_step = 1, .grid = FR_GRID_NONE },
+        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = 1.32, .tick_step = 0.2 },
+        .legend = FR_LEGEND_NONE });
+    const fr_rgba dof_col[7] = { { 0, 114, 178, 255 },  { 213, 94, 0, 255 },   { 0, 158, 115, 255 },
+                                 { 230, 159, 0, 255 },  { 86, 180, 233, 255 }, { 204, 121, 167, 255 },
+                                 { 120, 120, 120, 255 } };
+    for (int k = 0; k < n; k++) {
+        double y = 0.0;
+        for (int j = 0; j < n; j++) {
+            double e = m[k].energy[j];
+            if (e <= 1e-4) {
+                y += e;
+                continue;
+            }
+            double xs[4] = { k + 1 - 0.32, k + 1 + 0.32, k + 1 + 0.32, k + 1 - 0.32 };
+            double ys[4] = { y, y, y + e, y + e };
+            fr_panel_add_polygon(p, xs, ys, 4,
+                                 &(fr_shape_style){ .fill = dof_col[j % 7],
+                                                    .stroke = { 255, 255, 255, 255 },
+                                                    .width_px = 1 });
+            y += e;
+        }
+        /* the matching damped mode: same label, else the same rank */
+        const fr_damped_mode *dm = k < nd ? &d[k] : NULL;
+        for (int q = 0; q < nd; q++)
+            if (strcmp(d[q].label, m[k].label) == 0) {
+                dm = &d[q];
+                break;
+            }
+        char l1[64], l2[64], n1[32], n2[32], n3[32];
+        snprintf(l1, sizeof l1, "%s", m[k].label);
+        if (dm)
+            snprintf(l2, sizeof l2, "%s Hz | %s Hz, \xce\xb6 %s", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1),
+                     fp_fixed(dm->freq_im_hz, 2, n2, sizeof n2), fp_fixed(dm->damping_ratio, 2, n3, sizeof n3));
+        else
+            snprintf(l2, sizeof l2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
+        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .x = k + 1, .y = 1.12,
+                                               .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
+                                               .bold = true, .size_px = n > 4 ? 15 : 18 });
+        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .x = k + 1, .y = 1.03,
+                                               .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
+                                               .size_px = n > 4 ? 14 : 17 });
+    }
+    /* colour key along the top */
+    double kx = 0.5;
+    for (int j = 0; j < n; j++) {
+        fr_panel_add_text(p, &(fr_annotation){ .text = s.dof_name[j], .x = kx, .y = 1.27,
+                                               .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
+                                               .color = dof_col[j % 7], .bold = true });
+        kx += n > 4 ? 0.95 : 0.9;
+    }
+    fr_panel_add_text(p, &(fr_annotation){ .text = "labels: undamped | damped Im(\xce\xbb)/2\xcf\x80, damping ratio",
+                                           .x = n + 0.55, .y = 1.27,
+                                           .anchor = FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE,
+                                           .color = { 110, 110, 110, 255 } });
+
+    /* data */
+    fr_dataset_add_note(data, "model", full ? "full car, 7 DOF" : "half car, 4 DOF (no roll data)");
+    const char *hdr_u[2 + FR_MDOF_MAX_DOF];
+    const char *un_u[2 + FR_MDOF_MAX_DOF];
+    char names[FR_MDOF_MAX_DOF][32];
+    hdr_u[0] = "mode";
+    un_u[0] = "";
+    hdr_u[1] = "frequency";
+    un_u[1] = "Hz";
+    for (int j = 0; j < n; j++) {
+        snprintf(names[j], sizeof names[j], "energy %s", s.dof_name[j]);
+        hdr_u[2 + j] = names[j];
+        un_u[2 + j] = "1";
+    }
+    size_t t = 0;
+    fr_dataset_add_table(data, "modes_undamped", "Undamped modes (K v = w^2 M v)", (size_t)(2 + n),
+                         hdr_u, un_u, &t);
+    for (int k = 0; k < n; k++) {
+        fr_dataset_table_text(data, t, m[k].label);
+        fr_dataset_table_number(data, t, m[k].freq_hz, 3);
+        for (int j = 0; j < n; j++)
+            fr_dataset_table_number(data, t, m[k].energy[j], 3);
+    }
+    static const char *const hdr_d[5] = { "mode", "Im(lambda)/2pi", "|lambda|/2pi", "damping ratio",
+                                          "Re(lambda)" };
+    static const char *const un_d[5] = { "", "Hz", "Hz", "1", "1/s" };
+    fr_dataset_add_table(data, "modes_damped", "Damped modes (state-space eigenvalues)", 5, hdr_d,
+                         un_d, &t);
+    for (int k = 0; k < nd; k++) {
+        fr_dataset_table_text(data, t, d[k].label);
+        fr_dataset_table_number(data, t, d[k].freq_im_hz, 3);
+        fr_dataset_table_number(data, t, d[k].freq_abs_hz, 3);
+        fr_dataset_table_number(data, t, d[k].damping_ratio, 3);
+        fr_dataset_table_number(data, t, d[k].re_per_s, 3);
+    }
+    for (int k = 0; k < n; k++) {
+        char key[64];
+        snprintf(key, sizeof key, "%s_hz", m[k].label);
+        for (char *q = key; *q; q++) {
+            if (*q >= 'A' && *q <= 'Z')
+                *q = (char)(*q - 'A' + 'a');
+            if (!((*q >= 'a' && *q <= 'z') || (*q >= '0' && *q <= '9')))
+                *q = '_';
+        }
+        /* collapse runs of '_' so the key stays snake_case */
+        char out[64];
+        size_t o = 0;
+        for (size_t i = 0; key[i] && o + 1 < sizeof out; i++)
+            if (!(key[i] == '_' && o > 0 && out[o - 1] == '_'))
+                out[o++] = key[i];
+        out[o] = '\0';
+        double dummy;
+        if (!fr_dataset_scalar_find(data, out, &dummy))
+            fr_dataset_add_scalar(data, out, m[k].freq_hz, "Hz", "undamped natural frequency");
+    }
+    return finish(c, data, chart_out, err);
+}

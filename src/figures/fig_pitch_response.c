@@ -1,0 +1,495 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Figures `step-quarter`, `step-half`, `random-response`, `lmv`; table `step-metrics`. */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fig_pitch.h"
+#include "flatride/lmv.h"
+#include "flatride/quarter.h"
+#include "flatride/response.h"
+#include "flatride/transmissibility.h"
+
+static const fr_rgba k_blue = { 0, 114, 178, 255 };
+static const fr_rgba k_red = { 213, 94, 0, 255 };
+static const fr_rgba k_green = { 0, 158, 115, 255 };
+static const fr_rgba k_grey = { 110, 110, 110, 255 };
+static const fr_rgba k_orange = { 230, 159, 0, 255 };
+
+static fr_status finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
+{
+    fr_status st = fr_chart_status(c, err);
+    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
+        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
+                          fr_dataset_error(data)->message);
+    if (st != FR_OK) {
+        fr_chart_destroy(c);
+        return st;
+    }
+    *chart_out = c;
+    return FR_OK;
+}
+
+static fr_chart *make_chart(const fr_figure_request *req, const char *title, fr_error *err)
+{
+    return fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
+                                               .height_px = req->height_px,
+                                               .scale = req->scale,
+                                               .title = title },
+                           err);
+}
+
+/* The study's step (or bump when a bump length is set) at its speed. */
+static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
+{
+    fr_study s;
+    fr_vehicle_study(v, &s);
+    fr_road_input in;
+    memset(&in, 0, sizeof in);
+    in.kind = s.bump_length_m > 0 ? FR_ROAD_BUMP : FR_ROAD_STEP;
+    in.height_m = isfinite(s.bump_height_m) && s.bump_height_m != 0 ? s.bump_height_m : 0.1;
+    in.length_m = s.bump_length_m;
+    in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * 0.44704;
+    *cfg = fr_response_default_config();
+    if (s.duration_s > 0)
+        cfg->duration_s = s.duration_s;
+    cfg->dt_s = 5e-4;
+    return in;
+}
+
+static void scaled(const double *x, size_t n, double k, double *out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = x[i] * k;
+}
+
+static void metrics_scalars(fr_dataset *d, const char *prefix, const fr_response *r)
+{
+    const fr_response_metrics *m = &r->metrics;
+    char key[96];
+#define S(name, val, unit)                                                                   \
+    do {                                                                                     \
+        snprintf(key, sizeof key, "%s_%s", prefix, name);                                    \
+        fr_dataset_add_scalar(d, key, val, unit, NULL);                                      \
+    } while (0)
+    S("sprung_max_m", m->sprung_max_m, "m");
+    S("sprung_min_m", m->sprung_min_m, "m");
+    S("accel_max_m_per_s2", m->accel_max_m_s2, "m/s^2");
+    S("accel_min_m_per_s2", m->accel_min_m_s2, "m/s^2");
+    S("rms_accel_m_per_s2", m->rms_accel_m_s2, "m/s^2");
+    S("rms_window_start_s", m->rms_start_s, "s");
+    S("rms_window_end_s", m->rms_end_s, "s");
+    for (int w = 0; w < r->wheels; w++) {
+        const char *end = r->wheels == 1 ? "" : (w == 0 ? "front_" : "rear_");
+        char nm[64];
+        snprintf(nm, sizeof nm, "%sunsprung_max_m", end);
+        S(nm, m->unsprung_max_m[w], "m");
+        snprintf(nm, sizeof nm, "%stravel_max_m", end);
+        S(nm, m->travel_max_m[w], "m");
+        snprintf(nm, sizeof nm, "%stravel_min_m", end);
+        S(nm, m->travel_min_m[w], "m");
+        snprintf(nm, sizeof nm, "%swheel_deflection_max_m", end);
+        S(nm, m->wheel_defl_max_m[w], "m");
+        snprintf(nm, sizeof nm, "%swheel_deflection_min_m", end);
+        S(nm, m->wheel_defl_min_m[w], "m");
+        snprintf(nm, sizeof nm, "%stire_load_max_n", end);
+        S(nm, m->tire_load_max_n[w], "N");
+        snprintf(nm, sizeof nm, "%stire_load_min_n", end);
+        S(nm, m->tire_load_min_n[w], "N");
+    }
+    if (r->pitch_rad) {
+        S("pitch_max_rad", m->pitch_max_rad, "rad");
+        S("pitch_min_rad", m->pitch_min_rad, "rad");
+    }
+#undef S
+}
+
+/* Three stacked panels sharing time: displacements (mm), body acceleration, travel and tire. */
+static fr_status response_chart(const fr_figure_request *req, const char *title,
+                                const fr_response *r, bool half, fr_chart **out, fr_error *err)
+{
+    fr_chart *c = make_chart(req, title, err);
+    if (!c)
+        return err ? err->status : FR_ERR_NOMEM;
+    const size_t n = r->n;
+    double *buf = malloc(sizeof(double) * 4 * n);
+    if (!buf) {
+        fr_chart_destroy(c);
+        return fr_error_set(err, FR_ERR_NOMEM, "response figure: out of memory");
+    }
+    double *tmp[4] = { buf, buf + n, buf + 2 * n, buf + 3 * n };
+    double tmax = r->t_s[n - 1];
+    fr_panel *p1 = fr_chart_add_panel(c, &(fr_panel_spec){
+        .title = "Displacements", .height_weight = 1.3f,
+        .x = { .min = 0, .max = tmax }, .y = { .label = "mm", .include_zero = true },
+        .legend = FR_LEGEND_BOTTOM_RIGHT });
+    fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
+        .share_x = true, .title = "Body acceleration at the c.g.",
+        .x = { .min = 0, .max = tmax }, .y = { .label = "m/s\xc2\xb2" }, .legend = FR_LEGEND_NONE });
+    fr_panel *p3 = fr_chart_add_panel(c, &(fr_panel_spec){
+        .share_x = true, .title = "Suspension travel (body - wheel) and tire deflection (wheel - road)",
+        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "mm" },
+        .legend = FR_LEGEND_BOTTOM_RIGHT });
+    scaled(r->sprung_m, n, 1e3, tmp[0]);
+    fr_panel_add_line(p1, "body at the c.g.", r->t_s, tmp[0], n, &(fr_series_style){ .color = k_blue });
+    for (int w = 0; w < r->wheels; w++) {
+        const char *end = r->wheels == 1 ? "" : (w == 0 ? " front" : " rear");
+        char lab[64];
+        scaled(r->unsprung_m[w], n, 1e3, tmp[1]);
+        snprintf(lab, sizeof lab, "wheel%s", end);
+        fr_panel_add_line(p1, lab, r->t_s, tmp[1], n,
+                          &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_px = 2 });
+        scaled(r->road_m[w], n, 1e3, tmp[2]);
+        snprintf(lab, sizeof lab, "road%s", end);
+        fr_panel_add_line(p1, lab, r->t_s, tmp[2], n,
+                          &(fr_series_style){ .color = k_grey, .width_px = 2,
+                                              .line = w == 0 ? FR_LINE_DASHED : FR_LINE_DOTTED });
+        scaled(r->travel_m[w], n, 1e3, tmp[3]);
+        snprintf(lab, sizeof lab, "suspension travel%s", end);
+        fr_panel_add_line(p3, lab, r->t_s, tmp[3], n,
+                          &(fr_series_style){ .color = w == 0 ? k_green : k_blue, .width_px = 2.5f });
+        for (size_t k = 0; k < n; k++)
+            tmp[3][k] = 1e3 * (r->unsprung_m[w][k] - r->road_m[w][k]);
+        snprintf(lab, sizeof lab, "tire deflection%s", end);
+        fr_panel_add_line(p3, lab, r->t_s, tmp[3], n,
+                          &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_px = 2,
+                                              .line = FR_LINE_DASHED });
+    }
+    fr_panel_add_line(p2, "body acceleration", r->t_s, r->accel_m_s2, n,
+                      &(fr_series_style){ .color = k_blue });
+    char lab[96], n1[32], n2[32], n3[32];
+    snprintf(lab, sizeof lab, "max %s, min %s m/s\xc2\xb2; RMS %s m/s\xc2\xb2 over %s-%s s",
+             fp_fixed(r->metrics.accel_max_m_s2, 2, n1, sizeof n1),
+             fp_fixed(r->metrics.accel_min_m_s2, 2, n2, sizeof n2),
+             fp_fixed(r->metrics.rms_accel_m_s2, 3, n3, sizeof n3), "0",
+             fp_fixed(r->metrics.rms_end_s, 1, n1, sizeof n1));
+    fr_panel_add_hline(p2, 0.0, lab, &(fr_series_style){ .color = k_grey, .width_px = 1 });
+    (void)half;
+    free(buf);
+    *out = c;
+    return FR_OK;
+}
+
+static void add_series(fr_dataset *d, const char *prefix, const fr_response *r)
+{
+    char lab[80];
+    snprintf(lab, sizeof lab, "%s body", prefix);
+    fr_dataset_add_series(d, lab, "time", "s", r->t_s, "displacement", "m", r->sprung_m, r->n);
+    snprintf(lab, sizeof lab, "%s body acceleration", prefix);
+    fr_dataset_add_series(d, lab, "time", "s", r->t_s, "acceleration", "m/s^2", r->accel_m_s2, r->n);
+    for (int w = 0; w < r->wheels; w++) {
+        const char *end = r->wheels == 1 ? "" : (w == 0 ? " front" : " rear");
+        snprintf(lab, sizeof lab, "%s wheel%s", prefix, end);
+        fr_dataset_add_series(d, lab, "time", "s", r->t_s, "displacement", "m", r->unsprung_m[w], r->n);
+        snprintf(lab, sizeof lab, "%s road%s", prefix, end);
+        fr_dataset_add_series(d, lab, "time", "s", r->t_s, "elevation", "m", r->road_m[w], r->n);
+    }
+    if (r->pitch_rad) {
+        snprintf(lab, sizeof lab, "%s pitch", prefix);
+        fr_dataset_add_series(d, lab, "time", "s", r->t_s, "pitch", "rad", r->pitch_rad, r->n);
+    }
+}
+
+FP_BUILD(fp_build_step_quarter)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_quarter_car q;
+    fr_status st = fr_vehicle_quarter_car(v, &q, err);
+    if (st != FR_OK)
+        return st;
+    fr_response_config cfg;
+    fr_road_input in = step_input(v, &cfg);
+    fr_response r;
+    st = fr_response_quarter(&q, &in, &cfg, &r, err);
+    if (st != FR_OK)
+        return st;
+    char title[200], n1[32];
+    snprintf(title, sizeof title, "%s: quarter car over a %s mm road %s", fr_vehicle_title(v),
+             fp_fixed(in.height_m * 1e3, 0, n1, sizeof n1), in.kind == FR_ROAD_STEP ? "step" : "bump");
+    st = response_chart(req, title, &r, false, chart_out, err);
+    if (st == FR_OK) {
+        metrics_scalars(data, "quarter", &r);
+        add_series(data, "quarter", &r);
+        fr_dataset_add_note(data, "discretisation", "exact zero-order hold (matrix exponential), dt 0.5 ms");
+        st = finish(*chart_out, data, chart_out, err);
+    }
+    fr_response_free(&r);
+    return st;
+}
+
+FP_BUILD(fp_build_step_half)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_full_car car;
+    fr_status st = fp_half_car(v, &car, err);
+    if (st != FR_OK)
+        return st;
+    fr_response_config cfg;
+    fr_road_input in = step_input(v, &cfg);
+    fr_response r;
+    st = fr_response_half(&car, &in, &cfg, &r, err);
+    if (st != FR_OK)
+        return st;
+    char title[200], n1[32], n2[32], n3[32];
+    double l = car.cg_to_front_m + car.cg_to_rear_m;
+    snprintf(title, sizeof title, "%s: half car over a %s mm %s at %s m/s (rear delayed %s s)",
+             fr_vehicle_title(v), fp_fixed(in.height_m * 1e3, 0, n1, sizeof n1),
+             in.kind == FR_ROAD_STEP ? "step" : "bump", fp_fixed(in.speed_m_per_s, 1, n2, sizeof n2),
+             fp_fixed(l / in.speed_m_per_s, 3, n3, sizeof n3));
+    st = response_chart(req, title, &r, true, chart_out, err);
+    if (st == FR_OK) {
+        metrics_scalars(data, "half", &r);
+        add_series(data, "half", &r);
+        fr_dataset_add_scalar(data, "lag_s", l / in.speed_m_per_s, "s", "wheelbase/speed");
+        st = finish(*chart_out, data, chart_out, err);
+    }
+    fr_response_free(&r);
+    return st;
+}
+
+FP_BUILD(fp_build_random_response)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_full_car car;
+    fr_quarter_car q;
+    fr_status st = fp_half_car(v, &car, err);
+    if (st != FR_OK)
+        return st;
+    int has_q = fr_vehicle_quarter_car(v, &q, NULL) == FR_OK && fr_quarter_validate(&q, NULL) == FR_OK;
+    fr_study s;
+    fr_vehicle_study(v, &s);
+    fr_road_input in;
+    memset(&in, 0, sizeof in);
+    in.kind = FR_ROAD_RANDOM;
+    in.iso_class = s.road_class >= 'A' && s.road_class <= 'H' ? s.road_class - 'A' : 2;
+    in.seed = (unsigned long)s.seed;
+    in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * 0.44704;
+    fr_response_config cfg = fr_response_default_config();
+    cfg.duration_s = s.duration_s > 0 ? fmax(s.duration_s, 5.0) : 5.0;
+    cfg.dt_s = 1e-3;
+    cfg.rms_start_s = 1.0; /* leave out the start-up second */
+    fr_response rh, rq;
+    memset(&rq, 0, sizeof rq);
+    st = fr_response_half(&car, &in, &cfg, &rh, err);
+    if (st != FR_OK)
+        return st;
+    if (has_q && (st = fr_response_quarter(&q, &in, &cfg, &rq, err)) != FR_OK) {
+        fr_response_free(&rh);
+        return st;
+    }
+    char title[200], n1[32];
+    snprintf(title, sizeof title, "%s: random road, ISO 8608 class %c at %s m/s (seed %lu)",
+             fr_vehicle_title(v), 'A' + in.iso_class, fp_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
+             in.seed);
+    fr_chart *c = make_chart(req, title, err);
+    if (!c) {
+        fr_response_free(&rh);
+        fr_response_free(&rq);
+        return err ? err->status : FR_ERR_NOMEM;
+    }
+    size_t n = rh.n;
+    double *buf = malloc(sizeof(double) * 3 * n);
+    if (!buf) {
+        fr_chart_destroy(c);
+        fr_response_free(&rh);
+        fr_response_free(&rq);
+        return fr_error_set(err, FR_ERR_NOMEM, "random response: out of memory");
+    }
+    double *tmp[3] = { buf, buf + n, buf + 2 * n };
+    double tmax = rh.t_s[n - 1];
+    fr_panel *p1 = fr_chart_add_panel(c, &(fr_panel_spec){
+        .title = "Road under the wheels and body displacement", .x = { .min = 0, .max = tmax },
+        .y = { .label = "mm" }, .legend = FR_LEGEND_BOTTOM_RIGHT });
+    fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
+        .share_x = true, .title = "Body acceleration (RMS after the first second)",
+        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "m/s\xc2\xb2" },
+        .legend = FR_LEGEND_BOTTOM_RIGHT });
+    scaled(rh.road_m[0], n, 1e3, tmp[0]);
+    fr_panel_add_line(p1, "road, front wheel", rh.t_s, tmp[0], n,
+                      &(fr_series_style){ .color = k_grey, .width_px = 1.5f });
+    scaled(rh.road_m[1], n, 1e3, tmp[1]);
+    fr_panel_add_line(p1, "road, rear wheel (delayed l/V)", rh.t_s, tmp[1], n,
+                      &(fr_series_style){ .color = k_orange, .width_px = 1.5f, .line = FR_LINE_DOTTED });
+    scaled(rh.sprung_m, n, 1e3, tmp[2]);
+    fr_panel_add_line(p1, "half car body at the c.g.", rh.t_s, tmp[2], n, &(fr_series_style){ .color = k_blue });
+    char lab[96], n2[32];
+    snprintf(lab, sizeof lab, "half car (RMS %s m/s\xc2\xb2)", fp_fixed(rh.metrics.rms_accel_m_s2, 3, n2, sizeof n2));
+    fr_panel_add_line(p2, lab, rh.t_s, rh.accel_m_s2, n, &(fr_series_style){ .color = k_blue, .width_px = 2 });
+    if (has_q) {
+        scaled(rq.sprung_m, n, 1e3, tmp[2]);
+        fr_panel_add_line(p1, "quarter car body", rq.t_s, tmp[2], n,
+                          &(fr_series_style){ .color = k_red, .width_px = 2, .line = FR_LINE_DASHED });
+        snprintf(lab, sizeof lab, "quarter car (RMS %s m/s\xc2\xb2)",
+                 fp_fixed(rq.metrics.rms_accel_m_s2, 3, n2, sizeof n2));
+        fr_panel_add_line(p2, lab, rq.t_s, rq.accel_m_s2, n,
+                          &(fr_series_style){ .color = k_red, .width_px = 1.5f, .line = FR_LINE_DASHED });
+        metrics_scalars(data, "quarter", &rq);
+        add_series(data, "quarter", &rq);
+    }
+    metrics_scalars(data, "half", &rh);
+    add_series(data, "half", &rh);
+    fr_dataset_add_note(data, "road", "ISO 8608 profile from flatride's seeded generator (road.h)");
+    free(buf);
+    fr_response_free(&rh);
+    fr_response_free(&rq);
+    return finish(c, data, chart_out, err);
+}
+
+FP_BUILD(fp_build_step_metrics)
+{
+    (void)chart_out;
+    const fr_vehicle *v = req->vehicle;
+    fr_quarter_car q;
+    fr_status st = fr_vehicle_quarter_car(v, &q, err);
+    if (st != FR_OK)
+        return st;
+    fr_response_config cfg;
+    fr_road_input in = step_input(v, &cfg);
+    cfg.dt_s = 1e-4;
+    fr_response rq, rh;
+    memset(&rh, 0, sizeof rh);
+    st = fr_response_quarter(&q, &in, &cfg, &rq, err);
+    if (st != FR_OK)
+        return st;
+    fr_full_car car;
+    int has_half = fp_half_car(v, &car, NULL) == FR_OK &&
+                   fr_response_half(&car, &in, &cfg, &rh, NULL) == FR_OK;
+    static const char *const hdr[5] = { "metric", "unit", "quarter car", "half car front",
+                                        "half car rear" };
+    static const char *const un[5] = { "", "", "", "", "" };
+    size_t t = 0;
+    fr_dataset_add_table(data, "step_metrics", "Step response metrics", 5, hdr, un, &t);
+#define ROW(name, unit, qv, hf, hr)                                                            \
+    do {                                                                                       \
+        fr_dataset_table_text(data, t, name);                                                  \
+        fr_dataset_table_text(data, t, unit);                                                  \
+        fr_dataset_table_number_sig(data, t, qv, 4);                                           \
+        if (has_half) {                                                                        \
+            fr_dataset_table_number_sig(data, t, hf, 4);                                       \
+            fr_dataset_table_number_sig(data, t, hr, 4);                                       \
+        } else {                                                                               \
+            fr_dataset_table_text(data, t, "");                                                \
+            fr_dataset_table_text(data, t, "");                                                \
+        }                                                                                      \
+    } while (0)
+    const fr_response_metrics *a = &rq.metrics, *b = &rh.metrics;
+    ROW("peak body displacement (c.g.)", "m", a->sprung_max_m, b->sprung_max_m, NAN);
+    ROW("peak wheel displacement", "m", a->unsprung_max_m[0], b->unsprung_max_m[0], b->unsprung_max_m[1]);
+    ROW("body acceleration max", "m/s^2", a->accel_max_m_s2, b->accel_max_m_s2, NAN);
+    ROW("body acceleration min", "m/s^2", a->accel_min_m_s2, b->accel_min_m_s2, NAN);
+    ROW("suspension travel max", "m", a->travel_max_m[0], b->travel_max_m[0], b->travel_max_m[1]);
+    ROW("suspension travel min", "m", a->travel_min_m[0], b->travel_min_m[0], b->travel_min_m[1]);
+    ROW("wheel deflection max", "m", a->wheel_defl_max_m[0], b->wheel_defl_max_m[0], b->wheel_defl_max_m[1]);
+    ROW("wheel deflection min", "m", a->wheel_defl_min_m[0], b->wheel_defl_min_m[0], b->wheel_defl_min_m[1]);
+    ROW("dynamic tire load max", "N", a->tire_load_max_n[0], b->tire_load_max_n[0], b->tire_load_max_n[1]);
+    ROW("dynamic tire load min", "N", a->tire_load_min_n[0], b->tire_load_min_n[0], b->tire_load_min_n[1]);
+    ROW("RMS body acceleration", "m/s^2", a->rms_accel_m_s2, b->rms_accel_m_s2, NAN);
+    ROW("RMS window end (from 0 s)", "s", a->rms_end_s, b->rms_end_s, NAN);
+#undef ROW
+    metrics_scalars(data, "quarter", &rq);
+    if (has_half)
+        metrics_scalars(data, "half", &rh);
+    fr_dataset_add_note(data, "input", in.kind == FR_ROAD_STEP ? "road step at t = 0 (rear after l/V)"
+                                                               : "1 - cos bump");
+    fr_response_free(&rq);
+    fr_response_free(&rh);
+    const fr_error *e = fr_dataset_error(data);
+    if (e->status != FR_OK)
+        return fr_error_set(err, e->status, "%s", e->message);
+    return FR_OK;
+}
+
+FP_BUILD(fp_build_lmv)
+{
+    const fr_vehicle *v = req->vehicle;
+    fr_quarter_car q;
+    fr_status st = fr_vehicle_quarter_car(v, &q, err);
+    double laden = NAN;
+    if (st == FR_OK)
+        st = fr_vehicle_require(v, "quarter.laden_sprung_mass", "the kerb vs laden study", &laden, err);
+    fr_lmv_study s;
+    if (st == FR_OK)
+        st = fr_lmv_analyse(&q, laden, &s, err);
+    if (st != FR_OK)
+        return st;
+    fr_quarter_car ql = q;
+    ql.sprung_mass_kg = laden;
+    enum { N = 600 };
+    double f[N], gk[N], gl[N];
+    fr_logspace(0.3, 25.0, N, f);
+    st = fr_quarter_gain_magnitudes(&q, f, N, gk, NULL, NULL, err);
+    if (st == FR_OK)
+        st = fr_quarter_gain_magnitudes(&ql, f, N, gl, NULL, NULL, err);
+    if (st != FR_OK)
+        return st;
+    char title[200], n1[32], n2[32], n3[32];
+    snprintf(title, sizeof title, "%s: road transmissibility, kerb vs laden (%s)", fr_vehicle_title(v),
+             s.is_lmv ? "a low-mass vehicle" : "not a low-mass vehicle");
+    fr_chart *c = make_chart(req, title, err);
+    if (!c)
+        return err ? err->status : FR_ERR_NOMEM;
+    snprintf(title, sizeof title,
+             "Sprung frequency kerb %s Hz vs laden %s Hz: %s%% change (LMV when > 25%%)",
+             fp_fixed(s.kerb.sprung_simple_hz, 2, n1, sizeof n1),
+             fp_fixed(s.laden.sprung_simple_hz, 2, n2, sizeof n2),
+             fp_fixed(100 * s.freq_change, 0, n3, sizeof n3));
+    fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
+        .title = title,
+        .x = { .label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = 0.3, .max = 25, .grid = FR_GRID_MAJOR_MINOR },
+        .y = { .label = "Road gain |zs/zr|", .include_zero = true },
+        .legend = FR_LEGEND_TOP_RIGHT });
+    fr_panel_add_vband(p, 1.0, 1.5, "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
+    char lab[128];
+    snprintf(lab, sizeof lab, "kerb %s kg: f %s Hz, \xce\xb6 %s, deflection %s mm",
+             fp_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fp_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
+             fp_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
+             fp_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
+    fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
+    snprintf(lab, sizeof lab, "laden %s kg: f %s Hz, \xce\xb6 %s, deflection %s mm",
+             fp_fixed(laden, 1, n1, sizeof n1), fp_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
+             fp_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
+             fp_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
+    fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = k_blue });
+    fr_dataset_add_series(data, "kerb", "frequency", "Hz", f, "road_gain", "1", gk, N);
+    fr_dataset_add_series(data, "laden", "frequency", "Hz", f, "road_gain", "1", gl, N);
+    fr_dataset_add_scalar(data, "kerb_sprung_hz", s.kerb.sprung_simple_hz, "Hz", "sqrt(ks/ms)/2pi");
+    fr_dataset_add_scalar(data, "laden_sprung_hz", s.laden.sprung_simple_hz, "Hz", "sqrt(ks/ms)/2pi");
+    fr_dataset_add_scalar(data, "kerb_sprung_eigen_hz", s.kerb.sprung_eigen_hz, "Hz", "2-DOF");
+    fr_dataset_add_scalar(data, "laden_sprung_eigen_hz", s.laden.sprung_eigen_hz, "Hz", "2-DOF");
+    fr_dataset_add_scalar(data, "kerb_hop_eigen_hz", s.kerb.hop_eigen_hz, "Hz", "2-DOF");
+    fr_dataset_add_scalar(data, "kerb_static_deflection_m", s.kerb.static_deflection_m, "m", NULL);
+    fr_dataset_add_scalar(data, "laden_static_deflection_m", s.laden.static_deflection_m, "m", NULL);
+    fr_dataset_add_scalar(data, "kerb_damping_ratio", s.kerb.damping_ratio, "1", NULL);
+    fr_dataset_add_scalar(data, "laden_damping_ratio", s.laden.damping_ratio, "1", NULL);
+    fr_dataset_add_scalar(data, "frequency_change", s.freq_change, "1", "kerb/laden - 1");
+    fr_dataset_add_note(data, "lmv_verdict", s.is_lmv ? "low-mass vehicle (change > 25%)"
+                                                      : "not a low-mass vehicle (change <= 25%)");
+    /* the retune table (seed 004 Tables 4.2 and 4.3) */
+    static const double red[6] = { 0, 0.1, 0.2, 0.3, 0.4, 0.5 };
+    fr_lmv_retune_row rows[6];
+    st = fr_lmv_retune(&q, red, 6, rows, err);
+    if (st != FR_OK) {
+        fr_chart_destroy(c);
+        return st;
+    }
+    static const char *const hdr[9] = { "mass reduction", "ms", "f1 with ks kept", "ks retuned",
+                                        "f1 retuned", "f2 retuned", "f1 retuned (2-DOF)",
+                                        "ms/mus", "damping ratio" };
+    static const char *const un[9] = { "1", "kg", "Hz", "N/m", "Hz", "Hz", "Hz", "1", "1" };
+    size_t t = 0;
+    fr_dataset_add_table(data, "lmv_retune", "Stiffness retune for mass reduction", 9, hdr, un, &t);
+    for (int i = 0; i < 6; i++) {
+        fr_dataset_table_number(data, t, rows[i].reduction, 2);
+        fr_dataset_table_number(data, t, rows[i].sprung_mass_kg, 1);
+        fr_dataset_table_number(data, t, rows[i].fixed_sprung_hz, 2);
+        fr_dataset_table_number(data, t, rows[i].retuned_spring_n_per_m, 0);
+        fr_dataset_table_number(data, t, rows[i].retuned_sprung_hz, 2);
+        fr_dataset_table_number(data, t, rows[i].retuned_hop_hz, 2);
+        fr_dataset_table_number(data, t, rows[i].retuned_sprung_eigen_hz, 3);
+        fr_dataset_table_number(data, t, rows[i].mass_ratio, 2);
+        fr_dataset_table_number(data, t, rows[i].retuned_damping_ratio, 3);
+    }
+    return finish(c, data, chart_out, err);
+}

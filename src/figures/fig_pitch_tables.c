@@ -1,0 +1,192 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Tables `bounce-pitch` and `olley-criteria`. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fig_pitch.h"
+
+static fr_status finish_table(fr_dataset *data, fr_error *err)
+{
+    const fr_error *e = fr_dataset_error(data);
+    if (e->status != FR_OK)
+        return fr_error_set(err, e->status, "%s", e->message);
+    return FR_OK;
+}
+
+/* One row of the bounce-pitch table: quantity, SI value and unit, shown value, course value. */
+static void row(fr_dataset *d, size_t t, const char *quantity, double si, const char *unit,
+                const char *shown, const char *course)
+{
+    fr_dataset_table_text(d, t, quantity);
+    fr_dataset_table_number_sig(d, t, si, 6);
+    fr_dataset_table_text(d, t, unit);
+    fr_dataset_table_text(d, t, shown);
+    fr_dataset_table_text(d, t, course ? course : "");
+}
+
+FP_BUILD(fp_build_bounce_pitch)
+{
+    (void)chart_out;
+    fr_pitch_plane p;
+    fr_pitch_result r;
+    fr_status st = fp_pitch(req->vehicle, &p, &r, err);
+    if (st != FR_OK)
+        return st;
+    fp_len L = fp_len_of(req->vehicle);
+    const fr_pitch_mode *pm = &r.modes[r.pitch_mode], *bm = &r.modes[r.bounce_mode];
+    const double lf = L.factor, l2 = L.factor * L.factor;
+
+    fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz",
+                          "principal mode whose node lies inside the wheelbase (exact)");
+    fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz",
+                          "principal mode whose node lies outside the wheelbase (exact)");
+    fr_dataset_add_scalar(data, "pitch_freq_approx_hz", pm->freq_approx_hz, "Hz",
+                          "course approximation (slide 99)");
+    fr_dataset_add_scalar(data, "bounce_freq_approx_hz", bm->freq_approx_hz, "Hz",
+                          "course approximation (slide 99)");
+    fr_dataset_add_scalar(data, "node_pitch_m", pm->node_m, "m", "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, "node_bounce_m", bm->node_m, "m", "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, "node_pitch_approx_m", pm->node_approx_m, "m",
+                          "from the approximate frequency (slide 99)");
+    fr_dataset_add_scalar(data, "node_bounce_approx_m", bm->node_approx_m, "m",
+                          "from the approximate frequency (slide 99's X2 = -19.84 ft)");
+    fr_dataset_add_scalar(data, "f1_hz", r.modes[0].freq_hz, "Hz", "higher principal frequency");
+    fr_dataset_add_scalar(data, "f2_hz", r.modes[1].freq_hz, "Hz", "lower principal frequency");
+    fr_dataset_add_scalar(data, "bounce_uncoupled_hz", r.bounce_uncoupled_hz, "Hz", "sqrt(a)/2pi");
+    fr_dataset_add_scalar(data, "pitch_uncoupled_hz", r.pitch_uncoupled_hz, "Hz", "sqrt(c)/2pi");
+    fr_dataset_add_scalar(data, "beat_hz", r.beat_hz, "Hz", "|f1 - f2| (heterodyning)");
+    fr_dataset_add_scalar(data, "a_per_s2", r.a_per_s2, "1/s^2", "(kf + kr)/Ms");
+    fr_dataset_add_scalar(data, "coupling_coefficient_per_s2", r.coupling_b_m_per_s2, "m/s^2",
+                          "b = (kr lr - kf lf)/Ms (per rad of pitch); 0 = uncoupled");
+    fr_dataset_add_scalar(data, "c_per_s2", r.c_per_s2, "1/s^2", "(kf lf^2 + kr lr^2)/J");
+    fr_dataset_add_scalar(data, "radius_gyration_sq_m2", r.radius_gyration_sq_m2, "m^2", "K^2 = J/Ms");
+    fr_dataset_add_scalar(data, "dynamic_index", r.dynamic_index, "1", "K^2/(lf lr)");
+    fr_dataset_add_scalar(data, "wheelbase_m", r.wheelbase_m, "m", NULL);
+    fr_dataset_add_scalar(data, "spring_centre_from_front_m", r.spring_centre_alpha_m, "m",
+                          "alpha = kr l/(kf + kr), behind the front axle");
+    fr_dataset_add_scalar(data, "spring_centre_from_rear_m", r.spring_centre_beta_m, "m",
+                          "beta = kf l/(kf + kr), ahead of the rear axle");
+    fr_dataset_add_scalar(data, "spring_centre_behind_cg_m", r.spring_centre_behind_cg_m, "m",
+                          "e = alpha - lf");
+    fr_dataset_add_scalar(data, "percussion_h_m", r.percussion_h_m, "m", "r: H ahead of the c.g.");
+    fr_dataset_add_scalar(data, "percussion_j_m", r.percussion_j_m, "m", "s = K^2/r: J behind");
+    fr_dataset_add_scalar(data, "freq_about_h_hz", r.freq_about_h_hz, "Hz", "equals the mode with node at H");
+    fr_dataset_add_scalar(data, "freq_about_j_hz", r.freq_about_j_hz, "Hz", "equals the mode with node at J");
+    fr_dataset_add_scalar(data, "course_freq_about_h_hz", r.course_freq_about_h_hz, "Hz",
+                          "slide 101 with its factor 2 on the axle rates (erratum: sqrt(2) high)");
+    fr_dataset_add_scalar(data, "course_freq_about_j_hz", r.course_freq_about_j_hz, "Hz",
+                          "slide 101 with its factor 2 (erratum)");
+    fr_dataset_add_scalar(data, "front_end_hz", r.front_end_hz, "Hz", "front axle rate on Ms lr/l");
+    fr_dataset_add_scalar(data, "rear_end_hz", r.rear_end_hz, "Hz", "rear axle rate on Ms lf/l");
+    fr_dataset_add_note(data, "mode_1", r.modes[0].kind == FR_MODE_PITCH ? "pitch" : "bounce");
+    fr_dataset_add_note(data, "mode_2", r.modes[1].kind == FR_MODE_PITCH ? "pitch" : "bounce");
+    if (r.naming_ambiguous)
+        fr_dataset_add_note(data, "naming",
+                            "both or neither node inside the wheelbase: the mode with the nearer "
+                            "node is called pitch");
+    fr_dataset_add_note(data, "erratum_slide_99",
+                        "X2 = -19.84 ft on slide 99 comes from the approximate w2; the exact node "
+                        "is the bounce node above, the same point as J");
+    fr_dataset_add_note(data, "erratum_slide_101",
+                        "the factor 2 on kf and kr double-counts axle rates; frequencies about H "
+                        "and J equal the principal frequencies");
+
+    static const char *const hdr[5] = { "quantity", "value", "unit", "shown", "course" };
+    static const char *const units[5] = { "", "", "", "", "" };
+    size_t t = 0;
+    fr_dataset_add_table(data, "bounce_pitch", "Bounce and pitch (exact, with the course's values)",
+                         5, hdr, units, &t);
+    char b1[64], b2[96], n1[32];
+#define SHOW(val, dec, unitname) (snprintf(b1, sizeof b1, "%s %s", fp_fixed(val, dec, n1, sizeof n1), unitname), b1)
+    row(data, t, "a", r.a_per_s2, "1/s^2", SHOW(r.a_per_s2, 2, "1/s\xc2\xb2"), NULL);
+    row(data, t, "b (coupling coefficient)", r.coupling_b_m_per_s2, "m/s^2",
+        SHOW(r.coupling_b_m_per_s2 / lf, 3, L.name), NULL);
+    row(data, t, "c", r.c_per_s2, "1/s^2", SHOW(r.c_per_s2, 2, "1/s\xc2\xb2"), NULL);
+    row(data, t, "K\xc2\xb2", r.radius_gyration_sq_m2, "m^2",
+        SHOW(r.radius_gyration_sq_m2 / l2, 4, L.name), NULL);
+    row(data, t, "dynamic index K\xc2\xb2/(lf lr)", r.dynamic_index, "1",
+        SHOW(r.dynamic_index, 3, ""), NULL);
+    row(data, t, "uncoupled bounce sqrt(a)/2\xcf\x80", r.bounce_uncoupled_hz, "Hz",
+        SHOW(r.bounce_uncoupled_hz, 3, "Hz"), NULL);
+    row(data, t, "uncoupled pitch sqrt(c)/2\xcf\x80", r.pitch_uncoupled_hz, "Hz",
+        SHOW(r.pitch_uncoupled_hz, 3, "Hz"), NULL);
+    for (int m = 0; m < 2; m++) {
+        const fr_pitch_mode *md = &r.modes[m];
+        char q[64];
+        snprintf(q, sizeof q, "f%d (%s)", m + 1, md->kind == FR_MODE_PITCH ? "pitch" : "bounce");
+        snprintf(b2, sizeof b2, "%s Hz (approximate formula)",
+                 fp_fixed(md->freq_approx_hz, 3, n1, sizeof n1));
+        row(data, t, q, md->freq_hz, "Hz", SHOW(md->freq_hz, 3, "Hz"), b2);
+        snprintf(q, sizeof q, "node X%d (+ ahead of c.g.)", m + 1);
+        snprintf(b2, sizeof b2, "%s %s (from the approximate f%d)",
+                 fp_fixed(md->node_approx_m / lf, 2, n1, sizeof n1), L.name, m + 1);
+        row(data, t, q, md->node_m, "m", SHOW(md->node_m / lf, 2, L.name), b2);
+    }
+    row(data, t, "X1 X2 = -K\xc2\xb2", r.modes[0].node_m * r.modes[1].node_m, "m^2",
+        SHOW(r.modes[0].node_m * r.modes[1].node_m / l2, 4, L.name), NULL);
+    row(data, t, "beat |f1 - f2|", r.beat_hz, "Hz", SHOW(r.beat_hz, 3, "Hz"), NULL);
+    row(data, t, "spring centre \xce\xb1 (behind front axle)", r.spring_centre_alpha_m, "m",
+        SHOW(r.spring_centre_alpha_m / lf, 2, L.name), NULL);
+    row(data, t, "spring centre \xce\xb2 (ahead of rear axle)", r.spring_centre_beta_m, "m",
+        SHOW(r.spring_centre_beta_m / lf, 2, L.name), NULL);
+    row(data, t, "e = \xce\xb1 - lf", r.spring_centre_behind_cg_m, "m",
+        SHOW(r.spring_centre_behind_cg_m / lf, 2, L.name), NULL);
+    row(data, t, "H: r (ahead of c.g.)", r.percussion_h_m, "m",
+        SHOW(r.percussion_h_m / lf, 4, L.name), "= the node ahead of the c.g.");
+    row(data, t, "J: s = K\xc2\xb2/r (behind c.g.)", r.percussion_j_m, "m",
+        SHOW(r.percussion_j_m / lf, 2, L.name), "= the node behind the c.g.");
+    snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
+             fp_fixed(r.course_freq_about_h_hz, 2, n1, sizeof n1));
+    row(data, t, "frequency about H", r.freq_about_h_hz, "Hz", SHOW(r.freq_about_h_hz, 3, "Hz"), b2);
+    snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
+             fp_fixed(r.course_freq_about_j_hz, 2, n1, sizeof n1));
+    row(data, t, "frequency about J", r.freq_about_j_hz, "Hz", SHOW(r.freq_about_j_hz, 3, "Hz"), b2);
+    row(data, t, "front end (kf on Ms lr/l)", r.front_end_hz, "Hz", SHOW(r.front_end_hz, 3, "Hz"), NULL);
+    row(data, t, "rear end (kr on Ms lf/l)", r.rear_end_hz, "Hz", SHOW(r.rear_end_hz, 3, "Hz"), NULL);
+#undef SHOW
+    return finish_table(data, err);
+}
+
+FP_BUILD(fp_build_olley_criteria)
+{
+    (void)chart_out;
+    fr_pitch_plane p;
+    fr_pitch_result r;
+    fr_status st = fp_pitch(req->vehicle, &p, &r, err);
+    if (st != FR_OK)
+        return st;
+    double roll = fp_roll_freq_hz(req->vehicle);
+    fr_olley_verdict v;
+    fr_pitch_olley_criteria(&p, &r, roll, &v);
+    static const char *const hdr[5] = { "criterion", "value", "limit", "verdict", "numbers" };
+    static const char *const units[5] = { "", "", "", "", "" };
+    size_t t = 0;
+    fr_dataset_add_table(data, "olley_criteria", "Olley's criteria for a good ride", 5, hdr, units,
+                         &t);
+    static const char *const verdict_text[3] = { "fail", "pass", "not evaluated" };
+    for (int i = 0; i < FR_OLLEY_CRITERIA; i++) {
+        const fr_olley_criterion *c = &v.criteria[i];
+        fr_dataset_table_text(data, t, c->statement);
+        fr_dataset_table_number(data, t, c->value, 3);
+        fr_dataset_table_number(data, t, c->limit, 3);
+        fr_dataset_table_text(data, t, verdict_text[c->verdict]);
+        fr_dataset_table_text(data, t, c->detail);
+        char key[64];
+        snprintf(key, sizeof key, "criterion_%d", i + 1);
+        fr_dataset_add_note(data, key, verdict_text[c->verdict]);
+    }
+    fr_dataset_add_scalar(data, "criteria_passed", v.passed, "1", NULL);
+    fr_dataset_add_scalar(data, "criteria_evaluated", v.evaluated, "1", NULL);
+    fr_dataset_add_scalar(data, "front_to_rear_rate_ratio", p.front_rate_n_per_m / p.rear_rate_n_per_m,
+                          "1", "kf/kr (criterion 1 needs <= 0.70)");
+    fr_dataset_add_scalar(data, "spring_centre_behind_cg_fraction",
+                          r.spring_centre_behind_cg_m / r.wheelbase_m, "1",
+                          "e/l (criterion 1 alternative needs >= 0.065)");
+    fr_dataset_add_scalar(data, "bounce_to_pitch_ratio", r.bounce_freq_hz / r.pitch_freq_hz, "1",
+                          "criterion 2 needs < 1.2");
+    fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "roll_freq_hz", roll, "Hz", "NaN when the vehicle has no roll data");
+    return finish_table(data, err);
+}
