@@ -11,6 +11,7 @@ void rbuild_reset(rbuild *b)
 {
     b->n_v = 0;
     b->n_ops = 0;
+    b->has_polygon = false;
 }
 
 void rbuild_free(rbuild *b)
@@ -234,8 +235,8 @@ static fr_status emit_tile_runs(rbuild *b, int w, int h, fr_error *err)
 static fr_status emit_sub(stroke_ctx *s, double ax, double ay, double ux, double uy,
                           double u0, double u1, bool round0, bool round1)
 {
-    if (u1 - u0 <= 1e-9 && !(round0 || round1))
-        return FR_OK;
+    if (u1 - u0 <= 1e-9)
+        return FR_OK; /* a dash boundary on a vertex: nothing to draw (a dot would show) */
     double x0 = ax + ux * u0, y0 = ay + uy * u0, x1 = ax + ux * u1, y1 = ay + uy * u1;
     double nx = -uy, ny = ux;
     double across = s->hw + 1.0;
@@ -273,6 +274,9 @@ static fr_status stroke_piece(stroke_ctx *s, const double *pts, size_t n, bool c
 {
     size_t n_seg = closed ? n : n - 1;
     double phase = 0; /* dash position at the start of the current segment, in [0, period) */
+    /* short dash pieces across a vertex (see below): set for the next segment */
+    bool skip_next = false, skip_next_start = false;
+    double carry_next = 0, carry_back = 0;
     for (size_t i = 0; i < n_seg; i++) {
         double ax = pts[2 * i], ay = pts[2 * i + 1];
         double bx = pts[2 * ((i + 1) % n)], by = pts[2 * ((i + 1) % n) + 1];
@@ -305,21 +309,99 @@ static fr_status stroke_piece(stroke_ctx *s, const double *pts, size_t n, bool c
                 double rest = fmax(0.0, s->dash[k] - off);
                 double u_end = fmin(vlen, u + rest);
                 if ((k & 1) == 0) {
-                    bool r0 = u == 0 && t0 == 0 && off > 0 && i > 0;
-                    bool r1 = u_end == vlen && t1 == 1 && u + rest > vlen && joins_next &&
-                              !(closed && i == n_seg - 1);
-                    fr_status st = emit_sub(s, c0[0], c0[1], ux, uy, u, u_end, r0, r1);
-                    if (st != FR_OK)
-                        return st;
+                    bool from_prev = u == 0 && t0 == 0 && off > 0 && i > 0;
+                    bool into_next = u_end == vlen && t1 == 1 && u + rest > vlen &&
+                                     joins_next && !(closed && i == n_seg - 1);
+                    double a0 = u, a1 = u_end;
+                    bool r0 = from_prev, r1 = into_next, draw = true;
+                    /* A dash that crosses a vertex by less than the half width would show
+                     * the round join past its end: extend the longer part straight instead
+                     * (butt ends at the right arc length). */
+                    if (from_prev && skip_next_start) {
+                        draw = false;
+                    } else if (from_prev && carry_back > 0) {
+                        a0 = -carry_back;
+                        r0 = false;
+                    }
+                    if (draw && into_next) {
+                        double extra = u + rest - vlen;
+                        if (!r0 && a1 - a0 < s->hw) {
+                            carry_next = a1 - a0;
+                            draw = false;
+                        } else if (extra < s->hw) {
+                            a1 = vlen + extra;
+                            r1 = false;
+                            skip_next = true;
+                        }
+                    }
+                    if (draw) {
+                        fr_status st = emit_sub(s, c0[0], c0[1], ux, uy, a0, a1, r0, r1);
+                        if (st != FR_OK)
+                            return st;
+                    }
                 }
                 u += rest;
                 off = 0;
                 k = (k + 1) % s->n_dash;
             }
         }
+        skip_next_start = skip_next;
+        carry_back = carry_next;
+        skip_next = false;
+        carry_next = 0;
         phase = fmod(phase + len, s->period);
     }
     return FR_OK;
+}
+
+/* Distance from p to segment a-b. */
+static double seg_dist(const double *p, const double *a, const double *b)
+{
+    double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+    double t = l2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2 : 0;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    /* measured from the nearer end, so that a far-away end point cannot cancel */
+    if (t > 0.5)
+        return hypot(p[0] - b[0] - (t - 1) * dx, p[1] - b[1] - (t - 1) * dy);
+    return hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+/* Only points near the canvas are worth simplifying (and only there is the arithmetic
+ * exact enough). */
+static bool near_canvas(const double *p)
+{
+    return fabs(p[0]) < 1e6 && fabs(p[1]) < 1e6;
+}
+
+/* Drop points that lie within SIMPLIFY_PX of the segment joining their neighbours' run:
+ * dense data (thousands of points, a fraction of a pixel apart) then becomes a few hundred
+ * segments that draw the same pixels to within a few grey levels, at a fraction of the
+ * triangles. Runs are capped so the work stays linear. Returns the new count. */
+enum { SIMPLIFY_MAX_RUN = 48 };
+static const double SIMPLIFY_PX = 0.03;
+
+static size_t simplify(double *pts, size_t n)
+{
+    if (n < 3)
+        return n;
+    size_t out = 1, i = 0;
+    while (i < n - 1) {
+        size_t j = i + 1;
+        while (j + 1 < n && j + 1 - i <= SIMPLIFY_MAX_RUN && near_canvas(pts + 2 * i) &&
+               near_canvas(pts + 2 * (j + 1))) {
+            bool ok = true;
+            for (size_t k = i + 1; k <= j && ok; k++)
+                ok = seg_dist(pts + 2 * k, pts + 2 * i, pts + 2 * (j + 1)) <= SIMPLIFY_PX;
+            if (!ok)
+                break;
+            j++;
+        }
+        pts[2 * out] = pts[2 * j];
+        pts[2 * out + 1] = pts[2 * j + 1];
+        out++;
+        i = j;
+    }
+    return out;
 }
 
 static double snap_coord(double c, bool odd)
@@ -405,6 +487,8 @@ static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, f
             n--;
         if (n < 2)
             continue;
+        if (!st->snap)
+            n = simplify(pts, n);
         if (st->snap && !closed) {
             /* square caps: crisp ends on pixel edges */
             double dx = pts[2] - pts[0], dy = pts[3] - pts[1], l = hypot(dx, dy);
@@ -527,6 +611,7 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
     rop *o = add_op(b, ROP_POLYGON, cmd->fill, sc, err);
     if (!o)
         return FR_ERR_NOMEM;
+    b->has_polygon = true;
     size_t op_index = b->n_ops - 1;
     b->mode = FR_MODE_SOLID;
     rvertex *v = add_vertices(b, 3 * (n - 2), err);

@@ -56,6 +56,7 @@ typedef struct rbuild {
     uint8_t *tiles; /* STROKE_MAX: tiles touched by the current polyline */
     size_t cap_tiles;
     int tiles_w, tiles_h;
+    bool has_polygon; /* some operation uses the stencil */
 } rbuild;
 
 void rbuild_reset(rbuild *b);

@@ -29,6 +29,8 @@ struct fr_renderer {
     size_t vbo_bytes;
     GLuint fbo, rb_color, rb_depth_stencil;
     int fbo_w, fbo_h;
+    bool has_stencil;   /* depth-stencil attached */
+    bool stencil_dirty; /* must be cleared before the next polygon */
     GLint max_side_px;
     GLuint atlas_tex;
     int atlas_tex_h;
@@ -231,10 +233,15 @@ const fr_fontset *fr_renderer_fontset(const fr_renderer *r) { return r->fonts; }
 const char *fr_renderer_fingerprint(const fr_renderer *r) { return r->fingerprint; }
 fr_render_timing fr_renderer_timing(const fr_renderer *r) { return r->timing; }
 
-/* The framebuffer only grows, so a run of figures allocates it once. */
-static fr_status ensure_fbo(fr_renderer *r, int w, int h, fr_error *err)
+/* The framebuffer only grows, so a run of figures allocates it once. The stencil buffer
+ * (even-odd polygons only) is attached the first time a figure needs it: most charts never
+ * do, and every megabyte first touched costs time on this kind of machine. It is cleared
+ * once when allocated; every polygon resets the stencil it set, so it stays zero. */
+static fr_status ensure_fbo(fr_renderer *r, int w, int h, bool need_stencil, fr_error *err)
 {
-    if (r->fbo && w <= r->fbo_w && h <= r->fbo_h)
+    bool grow = !r->fbo || w > r->fbo_w || h > r->fbo_h;
+    bool add_stencil = need_stencil && (grow || !r->has_stencil);
+    if (!grow && !add_stencil)
         return FR_OK;
     int nw = w > r->fbo_w ? w : r->fbo_w, nh = h > r->fbo_h ? h : r->fbo_h;
     if (!r->fbo) {
@@ -242,14 +249,21 @@ static fr_status ensure_fbo(fr_renderer *r, int w, int h, fr_error *err)
         glGenRenderbuffers(1, &r->rb_color);
         glGenRenderbuffers(1, &r->rb_depth_stencil);
     }
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, nw, nh);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth_stencil);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, nw, nh);
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              r->rb_depth_stencil);
+    if (grow) {
+        glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, nw, nh);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                  r->rb_color);
+    }
+    if (add_stencil || (grow && r->has_stencil)) {
+        glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth_stencil);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, nw, nh);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                  r->rb_depth_stencil);
+        r->has_stencil = true;
+        r->stencil_dirty = true;
+    }
     GLenum fs = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     fr_status st = check_gl("framebuffer allocation", err);
     if (st != FR_OK)
@@ -411,7 +425,8 @@ fr_status fr_renderer_draw(fr_renderer *r, const fr_drawlist *dl, fr_image *out,
     double t1 = now_ms();
     if ((st = r->backend->make_current(r->ctx, err)) != FR_OK ||
         (st = check_gl("an earlier figure", err)) != FR_OK ||
-        (st = ensure_fbo(r, w, h, err)) != FR_OK || (st = upload_atlas(r, err)) != FR_OK)
+        (st = ensure_fbo(r, w, h, r->build.has_polygon, err)) != FR_OK ||
+        (st = upload_atlas(r, err)) != FR_OK)
         return st;
 
     const rbuild *b = &r->build;
@@ -433,14 +448,24 @@ fr_status fr_renderer_draw(fr_renderer *r, const fr_drawlist *dl, fr_image *out,
     glScissor(0, 0, w, h);
     fr_rgba bg = fr_drawlist_background(dl);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glStencilMask(0xff);
     glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 0.0f);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    GLbitfield clear = GL_COLOR_BUFFER_BIT;
+    if (r->stencil_dirty && r->build.has_polygon) {
+        glScissor(0, 0, r->fbo_w, r->fbo_h);
+        glStencilMask(0xff);
+        glClearStencil(0);
+        clear |= GL_STENCIL_BUFFER_BIT;
+        r->stencil_dirty = false;
+    }
+    glClear(clear);
+    /* Until this figure is complete the stencil may hold leftovers of a failure. */
+    if (r->build.has_polygon)
+        r->stencil_dirty = true;
     execute(r, w, h);
     glFinish();
     if ((st = check_gl("drawing", err)) != FR_OK)
         return st;
+    r->stencil_dirty = false;
     double t2 = now_ms();
     if ((st = fr_image_resize(out, w, h, err)) != FR_OK)
         return st;

@@ -252,6 +252,42 @@ static void far_coordinates_nan_and_dashes(void **state)
     fr_image_destroy(img);
 }
 
+/* A dashed straight line looks the same whatever the number of vertices along it (the
+ * pattern continues over vertices; no round-join stubs at dash ends near a vertex). */
+static void dashes_ignore_vertices(void **state)
+{
+    (void)state;
+    fr_stroke_style dash = {.width_px = 1.5f, .color = {213, 94, 0, 255}, .dash_px = {8, 4},
+                            .n_dash = 2};
+    const int counts[] = {2, 50, 400, 4000};
+    fr_image *ref = NULL;
+    for (size_t c = 0; c < sizeof counts / sizeof counts[0]; c++) {
+        int n = counts[c];
+        float *xy = malloc(2 * (size_t)n * sizeof *xy);
+        for (int i = 0; i < n; i++) {
+            xy[2 * i] = 60 + i * 560.0f / (n - 1);
+            xy[2 * i + 1] = 330 - 160.0f * i / (n - 1);
+        }
+        fr_drawlist *dl = fr_drawlist_create(640, 400, white, NULL);
+        fr_drawlist_stroke(dl, xy, (size_t)n, &dash);
+        free(xy);
+        fr_image *img = draw(dl);
+        if (!ref) {
+            ref = img;
+            continue;
+        }
+        int worst = 0;
+        for (size_t i = 0; i < 640 * 400 * 3; i++) {
+            int d = abs(img->pixels[i] - ref->pixels[i]);
+            worst = d > worst ? d : worst;
+        }
+        print_message("dashes over %d vertices: largest difference %d\n", n, worst);
+        assert_true(worst <= 2);
+        fr_image_destroy(img);
+    }
+    fr_image_destroy(ref);
+}
+
 /* Text ink lies inside the measured box, and nowhere far outside it. */
 static void text_where_measured(void **state)
 {
@@ -388,6 +424,7 @@ int main(void)
         cmocka_unit_test(overlap_does_not_darken),
         cmocka_unit_test(snapped_lines_crisp),
         cmocka_unit_test(far_coordinates_nan_and_dashes),
+        cmocka_unit_test(dashes_ignore_vertices),
         cmocka_unit_test(text_where_measured),
         cmocka_unit_test(same_bytes_in_one_process),
         cmocka_unit_test(same_bytes_across_processes),
