@@ -29,7 +29,7 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
         "tire vertical rate, per wheel"),                                                      \
     NUM(sec, "damping_ratio", NULL, FR_KIND_RATIO, FR_CHECK_ZETA, "0.3", "0.3",                 \
         "damping ratio of this end on its share of the sprung mass (or give damper)"),         \
-    NUM(sec, "damper", NULL, FR_KIND_DAMPING, FR_CHECK_NONNEG, NULL,                            \
+    NUM(sec, "damper", "damping", FR_KIND_DAMPING, FR_CHECK_NONNEG, NULL,                            \
         "from damping_ratio", "damping coefficient at the wheel, per wheel"),                  \
     NUM(sec, "tire_damping", NULL, FR_KIND_DAMPING, FR_CHECK_NONNEG, "0 N*s/m", "0 N*s/m",      \
         "tire damping coefficient, per wheel"),                                                \
@@ -82,7 +82,7 @@ static const fr_key_def k_keys[] = {
         "tire rate (kt)"),
     NUM("quarter", "damping_ratio", NULL, FR_KIND_RATIO, FR_CHECK_ZETA, "0.3", "0.3",
         "cs / (2 sqrt(ks ms)) (or give damping)"),
-    NUM("quarter", "damping", NULL, FR_KIND_DAMPING, FR_CHECK_NONNEG, NULL, "from damping_ratio",
+    NUM("quarter", "damping", "damper", FR_KIND_DAMPING, FR_CHECK_NONNEG, NULL, "from damping_ratio",
         "suspension damping coefficient (cs)"),
     NUM("quarter", "tire_damping", NULL, FR_KIND_DAMPING, FR_CHECK_NONNEG, "0 N*s/m", "0 N*s/m",
         "tire damping coefficient (ct)"),

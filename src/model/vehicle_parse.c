@@ -109,6 +109,9 @@ static const char *nearest_key(const char *section, const char *name)
             if (!cands[c])
                 continue;
             size_t d = edit_distance(name, cands[c]);
+            /* a prefix ("unsprung" for "unsprung_mass") is as good as a near miss */
+            if (strlen(name) >= 4 && strncmp(cands[c], name, strlen(name)) == 0 && d > 1)
+                d = 1;
             if (d < best_d)
                 best_d = d, best = cands[c];
         }
@@ -254,13 +257,29 @@ static int handle(void *user, const char *section, const char *name, const char 
     if (i == (size_t)-1) {
         char others[128];
         other_sections(sec, key, others, sizeof others);
+        const char *near = nearest_key(sec, key);
+        if (others[0] && near)
+            return report(ps, line, "unknown key '%s' in [%s] (did you mean '%s'? '%s' is a "
+                          "key of %s)", key, sec, near, key, others);
         if (others[0])
             return report(ps, line, "unknown key '%s' in [%s] (it belongs in %s)", key, sec,
                           others);
-        const char *near = nearest_key(sec, key);
         if (near)
             return report(ps, line, "unknown key '%s' in [%s] (did you mean '%s'?)", key, sec,
                           near);
+        const char *far = NULL;
+        size_t far_d = 99;
+        for (int o = 0; fr_vehicle_sections[o]; o++) {
+            const char *cand = nearest_key(fr_vehicle_sections[o], key);
+            size_t d = cand ? edit_distance(cand, key) : 99;
+            if (cand && d < far_d)
+                far_d = d, far = cand;
+        }
+        if (far) {
+            other_sections(sec, far, others, sizeof others);
+            return report(ps, line, "unknown key '%s' in [%s] (did you mean '%s' in %s?)", key,
+                          sec, far, others);
+        }
         return report(ps, line, "unknown key '%s' in [%s] (see `flatride vehicle keys`)", key,
                       sec);
     }
