@@ -35,6 +35,19 @@ fr_text_metrics ctx_measure(emit_ctx *ctx, fr_font_style font, float size_px, co
     return m;
 }
 
+/* A title's size, reduced (to at most 0.6 of it) when the text is wider than max_w_px. */
+static float fit_size(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
+                      double max_w_px)
+{
+    fr_text_metrics m = ctx_measure(ctx, font, size_px, text);
+    if (m.width_px <= max_w_px || !(m.width_px > 0))
+        return size_px;
+    float k = (float)(max_w_px / m.width_px);
+    if (k < 0.6f)
+        k = 0.6f;
+    return floorf(size_px * k * 4) / 4;
+}
+
 static float text_height(emit_ctx *ctx, fr_font_style font, float size_px)
 {
     fr_text_metrics m = ctx_measure(ctx, font, size_px, "Hg");
@@ -556,10 +569,12 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
     emit_axis(ctx, pl, &pl->y, 1, vs, &tmp);
     if (pl->y2.used)
         emit_axis(ctx, pl, &pl->y2, 2, vs, &tmp);
-    if (pl->panel->spec.title)
-        text_at(ctx, pl->panel->spec.title, (pl->plot.x0 + pl->plot.x1) / 2,
-                pl->plot.y0 - th->gap_px, th->panel_title_px, FR_FONT_BOLD,
-                FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM, 0, THEME_TEXT_COLOR);
+    if (pl->panel->spec.title) {
+        const char *t = pl->panel->spec.title;
+        float size = fit_size(ctx, FR_FONT_BOLD, th->panel_title_px, t, pl->plot.x1 - pl->plot.x0);
+        text_at(ctx, t, (pl->plot.x0 + pl->plot.x1) / 2, pl->plot.y0 - th->gap_px, size,
+                FR_FONT_BOLD, FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM, 0, THEME_TEXT_COLOR);
+    }
     fr_drawlist_clip(ctx->dl, pl->plot);
     series_emit(ctx, pl, 2);
     legend_emit(ctx, pl);
@@ -628,8 +643,15 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
             ctx.status = err ? err->status : FR_ERR_NOMEM;
     }
     if (ctx.status == FR_OK && cfg->title) {
+        /* Centred over the plots when it fits there, else over the image; shrunk to fit. */
+        double avail = cfg->width_px - 2 * th->pad_px;
+        float size = fit_size(&ctx, FR_FONT_BOLD, th->title_px, cfg->title, avail);
+        fr_text_metrics m = ctx_measure(&ctx, FR_FONT_BOLD, size, cfg->title);
         double cx = (ctx.panels[0].plot.x0 + ctx.panels[0].plot.x1) / 2;
-        text_at(&ctx, cfg->title, cx, th->pad_px, th->title_px, FR_FONT_BOLD,
+        double half = m.width_px / 2;
+        if (cx - half < th->pad_px || cx + half > cfg->width_px - th->pad_px)
+            cx = cfg->width_px / 2.0;
+        text_at(&ctx, cfg->title, cx, th->pad_px, size, FR_FONT_BOLD,
                 FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0, THEME_TEXT_COLOR);
     }
     for (size_t i = 0; i < ctx.n_panels && ctx.status == FR_OK; i++)

@@ -236,11 +236,11 @@ void chart_format_linear(double value, double step, double max_abs, char *buf, s
     typographic_minus(buf, size);
 }
 
-void chart_format_log(int mantissa, int decade, char *buf, size_t size)
+void chart_format_log(int mantissa, int decade, bool plain, char *buf, size_t size)
 {
     if (size == 0)
         return;
-    if (decade >= -3 && decade <= 4) {
+    if (plain) {
         fr_fmt_sig(mantissa_decade(mantissa, decade), 3, buf, size);
         return;
     }
@@ -339,6 +339,9 @@ void chart_ticks_log(double lo, double hi, int level, chart_ticks *out)
     bool minors = decades <= 40;
     int major_stride = decades > CHART_TICKS_MAX / 2 ? decades / (CHART_TICKS_MAX / 2) + 1 : 1;
     int stride = decade_stride(level);
+    /* Plain numbers when every decade reads well that way (0.001 .. 10000); otherwise powers
+     * of ten throughout, so that one axis never mixes 0.001 and 10^-4. */
+    bool plain = d0 >= -3 && d1 <= 4;
     if (stride < major_stride)
         stride = major_stride;
     for (int d = d0; d <= d1; d++) {
@@ -363,7 +366,7 @@ void chart_ticks_log(double lo, double hi, int level, chart_ticks *out)
             if (labelled && out->n > 0) {
                 chart_tick *t = &out->t[out->n - 1];
                 t->labelled = true;
-                chart_format_log(m, d, t->label, sizeof t->label);
+                chart_format_log(m, d, plain, t->label, sizeof t->label);
             }
         }
     }

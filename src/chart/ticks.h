@@ -54,7 +54,8 @@ int chart_log_last_level(double lo, double hi); /* beyond it nothing changes */
  * very large or small values; U+2212 for minus; never "-0". */
 void chart_format_linear(double value, double step, double max_abs, char *buf, size_t size);
 
-/* Label of a log tick m x 10^d. */
-void chart_format_log(int mantissa, int decade, char *buf, size_t size);
+/* Label of a log tick m x 10^d: a plain number ("0.02") or, when plain is false, a power of
+ * ten ("2x10^-5" with superscripts). */
+void chart_format_log(int mantissa, int decade, bool plain, char *buf, size_t size);
 
 #endif

@@ -194,12 +194,19 @@ static void log_decades(void **state)
     /* Far from 1: powers of ten with superscripts. */
     chart_ticks_log(1e-6, 1e6, 2, &t);
     labels_of(&t, all, sizeof all);
-    assert_string_equal(all, "10\xe2\x81\xbb\xe2\x81\xb6 10\xe2\x81\xbb\xe2\x81\xb5 10\xe2\x81\xbb\xe2\x81\xb4 0.001 0.01 "
-                             "0.1 1 10 100 1000 10000 10\xe2\x81\xb5 10\xe2\x81\xb6");
+    assert_string_equal(all, "10\xe2\x81\xbb\xe2\x81\xb6 10\xe2\x81\xbb\xe2\x81\xb5 "
+                             "10\xe2\x81\xbb\xe2\x81\xb4 10\xe2\x81\xbb\xc2\xb3 "
+                             "10\xe2\x81\xbb\xc2\xb2 10\xe2\x81\xbb\xc2\xb9 10\xe2\x81\xb0 "
+                             "10\xc2\xb9 10\xc2\xb2 10\xc2\xb3 10\xe2\x81\xb4 10\xe2\x81\xb5 "
+                             "10\xe2\x81\xb6");
+    /* Within 0.001 .. 10000 plain numbers. */
+    chart_ticks_log(0.001, 10000, 2, &t);
+    labels_of(&t, all, sizeof all);
+    assert_string_equal(all, "0.001 0.01 0.1 1 10 100 1000 10000");
     /* Thinning: every 2nd decade at level 3, every 3rd at level 4. */
     chart_ticks_log(1, 1e6, 3, &t);
     labels_of(&t, all, sizeof all);
-    assert_string_equal(all, "1 100 10000 10\xe2\x81\xb6");
+    assert_string_equal(all, "10\xe2\x81\xb0 10\xc2\xb2 10\xe2\x81\xb4 10\xe2\x81\xb6");
     /* 600 decades: no overflow of the tick table, no minors, still ascending. */
     chart_ticks_log(1e-300, 1e300, chart_log_last_level(1e-300, 1e300), &t);
     assert_true(t.n > 2 && t.n <= CHART_TICKS_MAX);
