@@ -8,15 +8,20 @@
 #include "flatride/fileio.h"
 #include "png_internal.h"
 
-/* Chosen by measurement (tests/bench/bench_render, standard 1600x1000 chart, this machine):
- * see the table printed by `bench_render --png`. Level 1 with the Up filter is about twice
- * as fast as zlib's default level 6 for a few percent more bytes, and libpng's adaptive
- * filter choice costs about twice the time of a fixed filter for no smaller files on charts
- * (large flat areas, thin lines). */
+/* Chosen by measurement: `bench_render --png` on the standard 1600x1000 chart, this machine
+ * (Debian 12, zlib 1.2.13, libpng 1.6.39, 2 shared cores, median of 5; absolute times drift
+ * with load, the ratios hold):
+ *   level 1 default  up        13.5 ms   99.0 kB
+ *   level 1 rle      up        13.1 ms   86.1 kB   <- used
+ *   level 1 rle      none      11.6 ms   80.1 kB   (white charts only: flat colours other
+ *                                                   than greys do not compress without Up)
+ *   level 1 default  adaptive  44.9 ms   89.2 kB   (libpng's default filter choice)
+ *   level 6 default  up        32.7 ms   81.0 kB   (zlib's default level)
+ * Z_RLE only looks for runs, which is what a chart with a row filter consists of; it is as
+ * fast as level 1 and smaller. The Up filter turns flat areas of any colour into zero runs. */
 fr_png_settings fr_png_default_settings(void)
 {
-    fr_png_settings s = {.zlib_level = 1, .zlib_strategy = Z_DEFAULT_STRATEGY,
-                         .filters = PNG_FILTER_UP};
+    fr_png_settings s = {.zlib_level = 1, .zlib_strategy = Z_RLE, .filters = PNG_FILTER_UP};
     return s;
 }
 
