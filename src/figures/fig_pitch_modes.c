@@ -43,9 +43,8 @@ FP_BUILD(fp_build_modes)
         return st;
 
     char title[200];
-    snprintf(title, sizeof title, "%s: %s modes and modal participation (kinetic energy share per "
-                                  "coordinate)",
-             fr_vehicle_title(v), full ? "7-DOF full-car" : "4-DOF half-car");
+    snprintf(title, sizeof title, "%s: %s modes", fr_vehicle_title(v),
+             full ? "full-car (7 DOF)" : "half-car (4 DOF)");
     fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
                                                       .height_px = req->height_px,
                                                       .scale = req->scale,
@@ -55,9 +54,9 @@ FP_BUILD(fp_build_modes)
         return err ? err->status : FR_ERR_NOMEM;
     const int n = s.n;
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
-        .title = "One bar per undamped mode; label: classification, undamped and damped frequency",
+        .title = "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",
         .x = { .label = "Mode", .min = 0.4, .max = n + 0.6, .tick_step = 1, .grid = FR_GRID_NONE },
-        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = 1.32, .tick_step = 0.2 },
+        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = 1.3, .tick_step = 0.2 },
         .legend = FR_LEGEND_NONE });
     const fr_rgba dof_col[7] = { { 0, 114, 178, 255 },  { 213, 94, 0, 255 },   { 0, 158, 115, 255 },
                                  { 230, 159, 0, 255 },  { 86, 180, 233, 255 }, { 204, 121, 167, 255 },
@@ -85,32 +84,43 @@ FP_BUILD(fp_build_modes)
                 dm = &d[q];
                 break;
             }
-        char l1[64], l2[64], n1[32], n2[32], n3[32];
+        char l1[64], l1b[64], l2[64], n1[32], n2[32], n3[32];
         snprintf(l1, sizeof l1, "%s", m[k].label);
+        l1b[0] = '\0';
+        char *paren = strstr(l1, " (");
+        if (paren) { /* "front wheel hop (in phase)" on two lines */
+            snprintf(l1b, sizeof l1b, "%s", paren + 1);
+            *paren = '\0';
+        }
         if (dm)
             snprintf(l2, sizeof l2, "%s Hz | %s Hz, \xce\xb6 %s", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1),
                      fp_fixed(dm->freq_im_hz, 2, n2, sizeof n2), fp_fixed(dm->damping_ratio, 2, n3, sizeof n3));
         else
             snprintf(l2, sizeof l2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
-        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .x = k + 1, .y = 1.12,
+        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .x = k + 1, .y = 1.155,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
                                                .bold = true, .size_px = n > 4 ? 15 : 18 });
-        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .x = k + 1, .y = 1.03,
+        if (l1b[0])
+            fr_panel_add_text(p, &(fr_annotation){ .text = l1b, .x = k + 1, .y = 1.095,
+                                                   .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
+                                                   .size_px = n > 4 ? 14 : 17 });
+        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .x = k + 1, .y = 1.025,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
                                                .size_px = n > 4 ? 14 : 17 });
     }
-    /* colour key along the top */
-    double kx = 0.5;
+    /* colour key along the top, offset from the bars so that it does not read as a label */
+    fr_panel_add_text(p, &(fr_annotation){ .text = "coordinate colours:", .x = 0.5, .y = 1.265,
+                                           .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
+                                           .color = { 110, 110, 110, 255 } });
+    double kx = 0.5 + (n > 4 ? 1.35 : 0.75);
     for (int j = 0; j < n; j++) {
-        fr_panel_add_text(p, &(fr_annotation){ .text = s.dof_name[j], .x = kx, .y = 1.27,
+        char item[48];
+        snprintf(item, sizeof item, "\xe2\x96\xa0 %s", s.dof_name[j]);
+        fr_panel_add_text(p, &(fr_annotation){ .text = item, .x = kx, .y = 1.265,
                                                .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
                                                .color = dof_col[j % 7], .bold = true });
-        kx += n > 4 ? 0.95 : 0.9;
+        kx += n > 4 ? 0.82 : 0.75;
     }
-    fr_panel_add_text(p, &(fr_annotation){ .text = "labels: undamped | damped Im(\xce\xbb)/2\xcf\x80, damping ratio",
-                                           .x = n + 0.55, .y = 1.27,
-                                           .anchor = FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE,
-                                           .color = { 110, 110, 110, 255 } });
 
     /* data */
     fr_dataset_add_note(data, "model", full ? "full car, 7 DOF" : "half car, 4 DOF (no roll data)");

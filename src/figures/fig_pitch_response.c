@@ -123,11 +123,11 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
     double tmax = r->t_s[n - 1];
     fr_panel *p1 = fr_chart_add_panel(c, &(fr_panel_spec){
         .title = "Displacements", .height_weight = 1.3f,
-        .x = { .min = 0, .max = tmax }, .y = { .label = "mm", .include_zero = true },
+        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "mm", .include_zero = true },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = "Body acceleration at the c.g.",
-        .x = { .min = 0, .max = tmax }, .y = { .label = "m/s\xc2\xb2" }, .legend = FR_LEGEND_NONE });
+        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "m/s\xc2\xb2" }, .legend = FR_LEGEND_NONE });
     fr_panel *p3 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = "Suspension travel (body - wheel) and tire deflection (wheel - road)",
         .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "mm" },
@@ -159,12 +159,13 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
     }
     fr_panel_add_line(p2, "body acceleration", r->t_s, r->accel_m_s2, n,
                       &(fr_series_style){ .color = k_blue });
-    char lab[96], n1[32], n2[32], n3[32];
+    char lab[128], n1[32], n2[32], n3[32], n4[32], n5[32];
     snprintf(lab, sizeof lab, "max %s, min %s m/s\xc2\xb2; RMS %s m/s\xc2\xb2 over %s-%s s",
              fp_fixed(r->metrics.accel_max_m_s2, 2, n1, sizeof n1),
              fp_fixed(r->metrics.accel_min_m_s2, 2, n2, sizeof n2),
-             fp_fixed(r->metrics.rms_accel_m_s2, 3, n3, sizeof n3), "0",
-             fp_fixed(r->metrics.rms_end_s, 1, n1, sizeof n1));
+             fp_fixed(r->metrics.rms_accel_m_s2, 3, n3, sizeof n3),
+             fp_fixed(r->metrics.rms_start_s, 1, n4, sizeof n4),
+             fp_fixed(r->metrics.rms_end_s, 1, n5, sizeof n5));
     fr_panel_add_hline(p2, 0.0, lab, &(fr_series_style){ .color = k_grey, .width_px = 1 });
     (void)half;
     free(buf);
@@ -234,7 +235,7 @@ FP_BUILD(fp_build_step_half)
         return st;
     char title[200], n1[32], n2[32], n3[32];
     double l = car.cg_to_front_m + car.cg_to_rear_m;
-    snprintf(title, sizeof title, "%s: half car over a %s mm %s at %s m/s (rear delayed %s s)",
+    snprintf(title, sizeof title, "%s: half car, %s mm %s at %s m/s (rear %s s later)",
              fr_vehicle_title(v), fp_fixed(in.height_m * 1e3, 0, n1, sizeof n1),
              in.kind == FR_ROAD_STEP ? "step" : "bump", fp_fixed(in.speed_m_per_s, 1, n2, sizeof n2),
              fp_fixed(l / in.speed_m_per_s, 3, n3, sizeof n3));
@@ -300,7 +301,8 @@ FP_BUILD(fp_build_random_response)
     double *tmp[3] = { buf, buf + n, buf + 2 * n };
     double tmax = rh.t_s[n - 1];
     fr_panel *p1 = fr_chart_add_panel(c, &(fr_panel_spec){
-        .title = "Road under the wheels and body displacement", .x = { .min = 0, .max = tmax },
+        .title = "Road under the wheels and body displacement",
+        .x = { .label = "Time (s)", .min = 0, .max = tmax },
         .y = { .label = "mm" }, .legend = FR_LEGEND_BOTTOM_RIGHT });
     fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = "Body acceleration (RMS after the first second)",
@@ -425,13 +427,13 @@ FP_BUILD(fp_build_lmv)
     if (st != FR_OK)
         return st;
     char title[200], n1[32], n2[32], n3[32];
-    snprintf(title, sizeof title, "%s: road transmissibility, kerb vs laden (%s)", fr_vehicle_title(v),
+    snprintf(title, sizeof title, "%s: kerb vs laden (%s)", fr_vehicle_title(v),
              s.is_lmv ? "a low-mass vehicle" : "not a low-mass vehicle");
     fr_chart *c = make_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     snprintf(title, sizeof title,
-             "Sprung frequency kerb %s Hz vs laden %s Hz: %s%% change (LMV when > 25%%)",
+             "Road gain; sprung frequency sqrt(ks/ms)/2\xcf\x80 kerb %s Hz, laden %s Hz: %s%% change (LMV when > 25%%)",
              fp_fixed(s.kerb.sprung_simple_hz, 2, n1, sizeof n1),
              fp_fixed(s.laden.sprung_simple_hz, 2, n2, sizeof n2),
              fp_fixed(100 * s.freq_change, 0, n3, sizeof n3));
@@ -442,12 +444,12 @@ FP_BUILD(fp_build_lmv)
         .legend = FR_LEGEND_TOP_RIGHT });
     fr_panel_add_vband(p, 1.0, 1.5, "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
     char lab[128];
-    snprintf(lab, sizeof lab, "kerb %s kg: f %s Hz, \xce\xb6 %s, deflection %s mm",
+    snprintf(lab, sizeof lab, "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
              fp_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fp_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
              fp_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
              fp_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
     fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
-    snprintf(lab, sizeof lab, "laden %s kg: f %s Hz, \xce\xb6 %s, deflection %s mm",
+    snprintf(lab, sizeof lab, "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
              fp_fixed(laden, 1, n1, sizeof n1), fp_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
              fp_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
              fp_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));

@@ -154,7 +154,10 @@ static fr_status make_profile(road_ctx *c, double wheelbase_m, const fr_response
     const fr_road_input *in = c->in;
     double v = in->speed_m_per_s;
     double dx = fmin(0.05, fmax(v * cfg->dt_s, 0.005));
-    double span = v * cfg->duration_s + wheelbase_m + 4.0 * dx;
+    /* a fixed lead-in (at least 5 m, more for a longer wheelbase) so that the quarter car and
+     * the half car's front wheel run on the same road for the same seed */
+    double lead = fmax(5.0, wheelbase_m);
+    double span = v * cfg->duration_s + lead + 4.0 * dx;
     size_t n = 16;
     while ((double)n * dx < span)
         n *= 2;
@@ -177,7 +180,7 @@ static fr_status make_profile(road_ctx *c, double wheelbase_m, const fr_response
         c->profile[j] *= scale;
     c->profile_n = n;
     c->profile_dx_m = dx;
-    c->profile_x0_m = -wheelbase_m - 2.0 * dx; /* the rear wheel starts on the profile too */
+    c->profile_x0_m = -lead - 2.0 * dx; /* the rear wheel starts on the profile too */
     return FR_OK;
 }
 
