@@ -197,7 +197,10 @@ void chart_format_linear(double value, double step, double max_abs, char *buf, s
     if (step > 0 && isfinite(value / step))
         value = nearbyint(value / step) * step;
     int decimals = chart_step_decimals(step);
-    if (max_abs < 1e6 && decimals <= 4) {
+    /* Powers of ten only for large or small magnitudes: a narrow range around 1 reads
+     * better as 1.000000000002 than as 1.000000000002x10^0. */
+    bool sci = max_abs >= 1e6 || (max_abs > 0 && max_abs < 1e-4) || decimals >= 15;
+    if (!sci) {
         /* All labels of an axis get the same decimals ("0.0 0.5 1.0"). */
         fr_fmt_fixed(value, decimals, buf, size);
         typographic_minus(buf, size);

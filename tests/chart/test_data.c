@@ -156,6 +156,88 @@ static void bad_specs(void **state)
     fr_fontset_destroy(fs);
 }
 
+/* Auto ranges from awkward data: one point, constant values, tiny and huge magnitudes, on
+ * linear and log axes. Every case lays out with labels that neither overlap nor leave the
+ * image, and with finite coordinates only. */
+static void awkward_ranges(void **state)
+{
+    (void)state;
+    fr_fontset *fs = test_fonts();
+    const double cases[][3] = {
+        {5, 5, 5}, {0, 0, 0}, {1e-300, 1e-300, 1e-300}, {-1e300, 0, 1e300},
+        {1, 1 + 1e-12, 1 + 2e-12}, {-3e-7, 1e-7, 2.5e-7}, {1e6, 3e6, 2e6}, {123456789, 123456790, 1},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        for (int log = 0; log < 2; log++) {
+            for (size_t n = 1; n <= 3; n += 2) {
+                fr_error err = {0};
+                fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = 640,
+                                                                 .height_px = 400,
+                                                                 .title = "awkward"},
+                                              &err);
+                fr_panel *p = fr_chart_add_panel(
+                    c, &(fr_panel_spec){.x = {.label = "x", .scale = log ? FR_SCALE_LOG10 : 0},
+                                        .y = {.label = "y", .scale = log ? FR_SCALE_LOG10 : 0}});
+                double x[3] = {1, 2, 3};
+                fr_panel_add_line(p, "data", x, cases[k], n, NULL);
+                if (log && cases[k][0] <= 0 && (n == 1 || cases[k][2] <= 0)) {
+                    fr_drawlist *dl = NULL;
+                    assert_int_equal(fr_chart_emit(c, fs, &dl, &err), FR_ERR_INPUT);
+                    fr_chart_destroy(c);
+                    continue;
+                }
+                fr_drawlist *dl = test_emit(c, fs);
+                assert_int_equal(test_text_overlaps(fs, dl, 0.5f), 0);
+                for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+                    fr_draw_cmd cmd = fr_drawlist_get(dl, i);
+                    for (size_t q = 0; q < cmd.n_points; q++)
+                        assert_false(isinf(cmd.xy_px[2 * q]) || isinf(cmd.xy_px[2 * q + 1]));
+                    if (cmd.kind == FR_DRAW_TEXT) {
+                        fr_rect_px r = test_text_box(fs, &cmd);
+                        if (!(r.x0 >= -0.5f && r.x1 <= 640.5f && r.y0 >= -0.5f && r.y1 <= 400.5f))
+                            fail_msg("case %zu log %d n %zu: text \"%s\" leaves the image", k,
+                                     log, n, cmd.text);
+                    }
+                }
+                fr_drawlist_destroy(dl);
+                fr_chart_destroy(c);
+            }
+        }
+    }
+    fr_fontset_destroy(fs);
+}
+
+/* A very long title shrinks (to a limit) and stays centred inside the image. */
+static void long_title_fits(void **state)
+{
+    (void)state;
+    fr_fontset *fs = test_fonts();
+    fr_error err = {0};
+    const char *title = "A rather long figure title that would not fit on one small chart";
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = 900, .height_px = 500,
+                                                     .title = title},
+                                  &err);
+    fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){.title = "and a long panel title too"});
+    double x[2] = {0, 1};
+    fr_panel_add_line(p, NULL, x, x, 2, NULL);
+    fr_drawlist *dl = test_emit(c, fs);
+    bool found = false;
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        fr_draw_cmd cmd = fr_drawlist_get(dl, i);
+        if (cmd.kind != FR_DRAW_TEXT || strcmp(cmd.text, title) != 0)
+            continue;
+        found = true;
+        fr_rect_px r = test_text_box(fs, &cmd);
+        assert_true(r.x0 >= 0 && r.x1 <= 900);
+        assert_true(cmd.text_style.size_px < 28);
+    }
+    assert_true(found);
+    assert_int_equal(test_text_overlaps(fs, dl, 0.5f), 0);
+    fr_drawlist_destroy(dl);
+    fr_chart_destroy(c);
+    fr_fontset_destroy(fs);
+}
+
 /* The same chart twice gives the same display list. */
 static void deterministic(void **state)
 {
@@ -189,7 +271,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(empty_series_is_an_error), cmocka_unit_test(all_nan_series),
         cmocka_unit_test(log_axis_non_positive),    cmocka_unit_test(bad_specs),
-        cmocka_unit_test(deterministic),
+        cmocka_unit_test(deterministic),            cmocka_unit_test(awkward_ranges),
+        cmocka_unit_test(long_title_fits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -78,6 +78,9 @@ static void clean_labels(void **state)
     assert_string_equal(b, "3\xc3\x97" "10\xe2\x81\xbb\xe2\x81\xb7");
     chart_format_linear(1e300, 1e300, 2e300, b, sizeof b);
     assert_string_equal(b, "10\xc2\xb3\xe2\x81\xb0\xe2\x81\xb0");
+    /* A narrow range around 1 stays in plain decimals. */
+    chart_format_linear(1 + 5e-13, 5e-13, 1 + 2e-12, b, sizeof b);
+    assert_string_equal(b, "1.0000000000005");
     /* A whole axis: 0 .. 1 step 0.1 gives one decimal everywhere, nothing longer. */
     chart_ticks t;
     chart_ticks_linear(0, 1, 0.1, &t);
