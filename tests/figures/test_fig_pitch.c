@@ -1,0 +1,196 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Pitch-plane catalogue entries: each builds for its built-in vehicle (a chart for figures,
+ * none for tables), the exported numbers agree with the model API, and vehicles that lack an
+ * input are refused with a clear reason. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <string.h>
+
+#include "figures/fig_pitch.h"
+#include "flatride/chart.h"
+#include "flatride/dataset.h"
+#include "flatride/olley.h"
+#include "flatride/pitch.h"
+#include "flatride/vehicle.h"
+
+#define FT_M 0.3048
+
+static const fr_figure_def *find(const char *name)
+{
+    size_t n = 0;
+    const fr_figure_def *d = fr_figures_part_pitch(&n);
+    for (size_t i = 0; i < n; i++)
+        if (strcmp(d[i].name, name) == 0)
+            return &d[i];
+    return NULL;
+}
+
+static double scalar(const fr_dataset *ds, const char *key)
+{
+    double v = NAN;
+    if (!fr_dataset_scalar_find(ds, key, &v))
+        print_error("missing scalar %s\n", key);
+    return v;
+}
+
+static void near(double got, double want, double tol, const char *what)
+{
+    if (!(fabs(got - want) <= tol)) {
+        print_error("%s: got %.8g, want %.8g +- %.3g\n", what, got, want, tol);
+        fail();
+    }
+}
+
+/* Build one entry for a built-in vehicle; returns the dataset (caller destroys). */
+static fr_dataset *build(const char *item, const char *vehicle, const char *set)
+{
+    const fr_figure_def *d = find(item);
+    assert_non_null(d);
+    fr_error err;
+    fr_error_clear(&err);
+    fr_vehicle *v = fr_vehicle_load_builtin(vehicle, &err);
+    assert_non_null(v);
+    if (set)
+        assert_int_equal(fr_vehicle_set(v, set, &err), FR_OK);
+    if (d->applies && d->applies(v, &err) != FR_OK) {
+        print_error("%s does not apply to %s: %s\n", item, vehicle, err.message);
+        fail();
+    }
+    fr_dataset *ds = fr_dataset_create(item, vehicle);
+    fr_figure_request req = { .vehicle = v, .width_px = d->width_px, .height_px = d->height_px,
+                              .scale = 1.0 };
+    fr_chart *c = NULL;
+    fr_status st = d->build(&req, &c, ds, &err);
+    if (st != FR_OK)
+        print_error("%s / %s: %s\n", item, vehicle, err.message);
+    assert_int_equal(st, FR_OK);
+    if (d->kind == FR_ITEM_FIGURE)
+        assert_non_null(c);
+    else
+        assert_null(c);
+    assert_int_equal(fr_dataset_error(ds)->status, FR_OK);
+    fr_chart_destroy(c);
+    fr_vehicle_destroy(v);
+    return ds;
+}
+
+static void every_entry_builds_for_its_vehicle(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const fr_figure_def *d = fr_figures_part_pitch(&n);
+    assert_true(n >= 12);
+    for (size_t i = 0; i < n; i++) {
+        fr_dataset *ds = build(d[i].name, d[i].default_vehicle, NULL);
+        fr_dataset_destroy(ds);
+        for (size_t j = 0; j < i; j++)
+            assert_string_not_equal(d[i].name, d[j].name);
+    }
+}
+
+static void bounce_pitch_table_carries_the_jaguar_numbers(void **state)
+{
+    (void)state;
+    fr_dataset *ds = build("bounce-pitch", "jaguar", NULL);
+    near(scalar(ds, "pitch_freq_hz"), 1.457, 0.0005, "pitch");
+    near(scalar(ds, "bounce_freq_hz"), 1.157, 0.0005, "bounce");
+    near(scalar(ds, "node_pitch_m") / FT_M, 0.5715, 0.0005, "pitch node");
+    near(scalar(ds, "node_bounce_m") / FT_M, -20.41, 0.005, "bounce node");
+    near(scalar(ds, "spring_centre_from_front_m") / FT_M, 4.64, 0.005, "alpha");
+    near(scalar(ds, "percussion_h_m") / FT_M, 0.5715, 0.0005, "r");
+    near(scalar(ds, "percussion_j_m") / FT_M, 20.41, 0.005, "s");
+    near(scalar(ds, "dynamic_index"), 0.646, 0.0005, "DI");
+    near(scalar(ds, "coupling_coefficient_per_s2") / FT_M, 17.185, 0.002, "b");
+    near(scalar(ds, "course_freq_about_h_hz"), 2.06, 0.005, "course fh (erratum)");
+    assert_true(fr_dataset_table_find(ds, "bounce_pitch") != (size_t)-1);
+    fr_dataset_destroy(ds);
+}
+
+static void olley_table_verdicts(void **state)
+{
+    (void)state;
+    fr_dataset *ds = build("olley-criteria", "jaguar", NULL);
+    size_t t = fr_dataset_table_find(ds, "olley_criteria");
+    assert_true(t != (size_t)-1);
+    assert_int_equal(fr_dataset_table_rows(ds, t), 4);
+    assert_string_equal(fr_dataset_note_find(ds, "criterion_1"), "fail");
+    assert_string_equal(fr_dataset_note_find(ds, "criterion_2"), "pass");
+    assert_string_equal(fr_dataset_note_find(ds, "criterion_3"), "fail");
+    assert_string_equal(fr_dataset_note_find(ds, "criterion_4"), "not evaluated");
+    fr_dataset_destroy(ds);
+}
+
+static void flat_ride_defaults_and_coupled(void **state)
+{
+    (void)state;
+    fr_dataset *ds = build("flat-ride", "jaguar", NULL);
+    near(scalar(ds, "speed_m_per_s"), 66.5 * FR_MPH_M_PER_S, 1e-9, "66.5 mph");
+    near(scalar(ds, "bump_height_m"), 0.0508, 1e-12, "2 in");
+    near(scalar(ds, "own_ratio"), 1.1209 / 1.2089, 0.001, "own ratio");
+    double dummy;
+    assert_false(fr_dataset_scalar_find(ds, "coupled_rms_theta_rad", &dummy));
+    fr_dataset_destroy(ds);
+    ds = build("flat-ride", "jaguar", "model=coupled");
+    assert_true(scalar(ds, "coupled_rms_theta_rad") > 0.0);
+    fr_dataset_destroy(ds);
+    ds = build("flat-ride-speed", "jaguar", NULL);
+    near(scalar(ds, "optimum_ratio_40mph"), 0.6745, 0.002, "optimum at 40 mph");
+    near(scalar(ds, "optimum_ratio_100mph"), 0.8689, 0.002, "optimum at 100 mph");
+    fr_dataset_destroy(ds);
+}
+
+static void modes_and_steps(void **state)
+{
+    (void)state;
+    fr_dataset *ds = build("modes", "lightcar", NULL);
+    near(scalar(ds, "bounce_hz"), 1.297, 0.003, "seed 002 bounce");
+    assert_true(scalar(ds, "front_wheel_hop_in_phase_hz") >= 10.097);
+    assert_true(fr_dataset_table_find(ds, "modes_damped") != (size_t)-1);
+    fr_dataset_destroy(ds);
+    ds = build("step-metrics", "sedan", NULL);
+    /* seed 003 quarter car, Table 3 row 1 (the table was sampled coarsely: a few %) */
+    near(scalar(ds, "quarter_sprung_max_m"), 0.1569, 0.0016, "zs max");
+    near(scalar(ds, "quarter_unsprung_max_m"), 0.1268, 0.0013, "zu max");
+    near(scalar(ds, "quarter_accel_max_m_per_s2"), 16.776, 0.5, "acc max");
+    fr_dataset_destroy(ds);
+    ds = build("lmv", "lmv", NULL);
+    assert_string_equal(fr_dataset_note_find(ds, "lmv_verdict"), "low-mass vehicle (change > 25%)");
+    near(scalar(ds, "laden_damping_ratio"), 0.1375, 1e-4, "laden zeta (erratum)");
+    fr_dataset_destroy(ds);
+}
+
+static void refuses_vehicles_without_inputs(void **state)
+{
+    (void)state;
+    fr_error err;
+    fr_error_clear(&err);
+    fr_vehicle *v = fr_vehicle_load_builtin("slide28", &err);
+    assert_non_null(v);
+    const fr_figure_def *d = find("elevation");
+    fr_error_clear(&err);
+    assert_int_not_equal(d->applies(v, &err), FR_OK);
+    assert_true(strlen(err.message) > 0);
+    assert_null(strchr(err.message, '\n'));
+    fr_vehicle_destroy(v);
+    v = fr_vehicle_load_builtin("jaguar", &err);
+    fr_error_clear(&err);
+    assert_int_not_equal(find("lmv")->applies(v, &err), FR_OK);
+    fr_vehicle_destroy(v);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(every_entry_builds_for_its_vehicle),
+        cmocka_unit_test(bounce_pitch_table_carries_the_jaguar_numbers),
+        cmocka_unit_test(olley_table_verdicts),
+        cmocka_unit_test(flat_ride_defaults_and_coupled),
+        cmocka_unit_test(modes_and_steps),
+        cmocka_unit_test(refuses_vehicles_without_inputs),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
