@@ -155,8 +155,8 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
         ".ok{color:#05651f}.warn{color:#8a5a00}.bad{color:#b00020;font-weight:bold}\n"
         "tr.bad td{background:#fde8eb}.thumb{height:60px}\n"
         ".imgs{display:flex;flex-wrap:wrap;gap:12px}figure{margin:0}"
-        "figure img{width:480px;border:1px solid #999}\n"
-        ".none{width:480px;height:300px;border:1px dashed #999;display:flex;"
+        "figure img{width:min(480px,30vw);border:1px solid #999}\n"
+        ".none{width:min(480px,30vw);height:300px;border:1px dashed #999;display:flex;"
         "align-items:center;justify-content:center;color:#777}\n"
         ".veh{font-weight:normal}code{word-break:break-all}\n"
         "</style></head><body>\n<h1>flatride check</h1>\n");

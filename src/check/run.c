@@ -259,14 +259,17 @@ static fr_status compare_with_baseline(run_ctx *ctx, fr_check_result *r, const c
     return st;
 }
 
-static void describe_change(fr_check_result *r, const fr_check_entry *entry, bool size_changed)
+static void describe_change(fr_check_result *r, const fr_check_entry *entry, bool size_changed,
+                            bool by_tolerance)
 {
     char *m = r->message;
     size_t cap = sizeof r->message;
+    const char *how = by_tolerance ? " beyond tolerance" : "";
     if (r->data_changed)
-        snprintf(m, cap, "data changed%s", r->pixels_changed ? " and pixels changed" : "");
+        snprintf(m, cap, "data changed%s%s", r->pixels_changed ? " and pixels changed" : "",
+                 r->pixels_changed ? how : "");
     else
-        snprintf(m, cap, "pixels changed, data unchanged");
+        snprintf(m, cap, "pixels changed%s, data unchanged", how);
     if (size_changed) {
         size_t n = strlen(m);
         snprintf(m + n, cap - n, " (size %dx%d, manifest %dx%d)", r->width_px, r->height_px,
@@ -341,11 +344,7 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
     }
     if (r->data_changed || r->pixels_changed) {
         r->verdict = FR_VERDICT_MISMATCH;
-        describe_change(r, entry, size_changed);
-        if (!ctx->same_renderer && have_baseline && r->pixels_changed) {
-            size_t n = strlen(r->message);
-            snprintf(r->message + n, sizeof r->message - n, " beyond tolerance");
-        }
+        describe_change(r, entry, size_changed, !ctx->same_renderer && have_baseline);
         if (r->has_comparison)
             append_numbers(r->message, sizeof r->message, &r->cmp);
         else if (r->pixels_changed && !ctx->opts->baseline_dir) {

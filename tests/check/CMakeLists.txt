@@ -7,6 +7,8 @@ set(CHECK_CORE_SOURCES ${CHECK_SRC}/compare.c ${CHECK_SRC}/ssim.c ${CHECK_SRC}/p
 flatride_test(test_check_compare SOURCES test_compare.c ${CHECK_CORE_SOURCES} LIBS fr_core)
 flatride_test(test_check_manifest SOURCES test_manifest.c ${CHECK_CORE_SOURCES}
               ${CHECK_SRC}/manifest.c LIBS fr_core PkgConfig::FR_CJSON)
+flatride_test(test_check_html SOURCES test_html.c ${CHECK_SRC}/html.c ${CHECK_CORE_SOURCES}
+              LIBS fr_core)
 flatride_test(test_check_datahash SOURCES test_datahash.c ${CHECK_SRC}/datahash.c LIBS fr_core)
 
 # The whole run on the real catalogue (needs the renderer; skips without one).

@@ -181,7 +181,7 @@ static void record_check_and_detect_changes(void **state)
     set_manifest_field(NULL, NULL, "some other renderer", true);
     assert_int_equal(run_check(false, BASE, &log, &err), 1);
     assert_true(strncmp(log, "renderer differs", 16) == 0);
-    snprintf(want, sizeof want, "%s (course): pixels changed, data unchanged beyond tolerance",
+    snprintf(want, sizeof want, "%s (course): pixels changed beyond tolerance, data unchanged",
              figure);
     assert_non_null(strstr(log, want));
     free(log);
