@@ -120,6 +120,48 @@ static void flat_colours_exact(void **state)
     fr_image_destroy(img);
 }
 
+/* Anti-aliased polygon edges: the ink of a filled shape equals its area (within 0.5 %), a
+ * star's even-odd hole stays empty, and a clip rectangle keeps everything inside it. */
+static void polygon_area_and_clip(void **state)
+{
+    (void)state;
+    fr_drawlist *dl = fr_drawlist_create(400, 300, white, NULL);
+    /* triangle, area 0.5 * 150 * 97.3 */
+    fr_drawlist_fill(dl, (float[]){20.3f, 30.1f, 170.3f, 30.1f, 60.7f, 127.4f}, 3, black);
+    /* square turned by 30 degrees, side 60 -> area 3600 */
+    float sq[8];
+    for (int i = 0; i < 4; i++) {
+        double a = M_PI / 6 + i * M_PI / 2;
+        sq[2 * i] = (float)(300 + 60 / sqrt(2.0) * cos(a));
+        sq[2 * i + 1] = (float)(80 + 60 / sqrt(2.0) * sin(a));
+    }
+    fr_drawlist_fill(dl, sq, 4, black);
+    /* five-pointed star drawn as one self-intersecting path: the pentagon inside is a hole */
+    float star[10];
+    for (int i = 0; i < 5; i++) {
+        double a = -M_PI / 2 + i * 4 * M_PI / 5;
+        star[2 * i] = (float)(100 + 60 * cos(a));
+        star[2 * i + 1] = (float)(220 + 60 * sin(a));
+    }
+    fr_drawlist_fill(dl, star, 5, black);
+    /* clipped: a big thick stroke and a fill reaching out of the clip rect */
+    fr_drawlist_clip(dl, (fr_rect_px){250, 180, 350, 260});
+    fr_stroke_style st = {.width_px = 9, .color = black};
+    fr_drawlist_stroke(dl, (float[]){200, 150, 400, 300, 220, 290}, 3, &st);
+    fr_drawlist_fill(dl, (float[]){240, 240, 380, 240, 380, 290}, 3, black);
+    fr_image *img = draw(dl);
+    double tri = ink(img, 0, 0, 200, 140), tri_area = 0.5 * 150 * (127.4 - 30.1);
+    double squ = ink(img, 230, 0, 400, 160);
+    print_message("polygon ink: triangle %.1f / %.1f, square %.1f / 3600\n", tri, tri_area, squ);
+    assert_true(fabs(tri / tri_area - 1) < 0.005);
+    assert_true(fabs(squ / 3600 - 1) < 0.005);
+    assert_true(ink_at(img, 100, 220) < 0.01);  /* centre of the star: hole */
+    assert_true(ink_at(img, 100, 172) > 0.99);  /* in the top point */
+    assert_true(ink(img, 230, 160, 400, 300) - ink(img, 250, 180, 350, 260) < 0.01);
+    assert_true(ink(img, 250, 180, 350, 260) > 500);
+    fr_image_destroy(img);
+}
+
 /* A dense 1-px sine keeps the ink of an ideal line (length x width) within 5 %. */
 static void dense_sine_ink(void **state)
 {
@@ -419,6 +461,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(orientation_and_channels),
         cmocka_unit_test(flat_colours_exact),
+        cmocka_unit_test(polygon_area_and_clip),
         cmocka_unit_test(dense_sine_ink),
         cmocka_unit_test(shallow_line_gradient),
         cmocka_unit_test(overlap_does_not_darken),
