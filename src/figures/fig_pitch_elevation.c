@@ -46,25 +46,33 @@ static size_t body_profile(const char *style, double l, double fo, double ro, do
     size_t n = 0;
 #define P(px, py) (x[n] = (px), y[n] = (py), n++)
     if (strcmp(style, "sports") == 0) {
-        /* long bonnet, cockpit set back, rounded tail (an XK150 outline) */
-        P(-fo, gc + 0.10 * h_bonnet);
-        P(-fo - 0.01 * l, 0.45 * h_bonnet);
-        P(-fo + 0.03 * l, 0.74 * h_bonnet);
-        P(-fo + 0.10 * l, 0.88 * h_bonnet);
-        P(0.05 * l, 0.95 * h_bonnet);
-        P(0.25 * l, 0.99 * h_bonnet);
-        P(0.50 * l, h_bonnet);
-        P(0.56 * l, 1.02 * h_bonnet);
-        P(0.68 * l, h_roof);
-        P(0.80 * l, 0.99 * h_roof);
-        P(0.90 * l, 0.93 * h_roof);
-        P(1.02 * l, 1.04 * h_bonnet);
-        P(l + 0.55 * ro, 0.97 * h_bonnet);
-        P(l + 0.90 * ro, 0.85 * h_bonnet);
-        P(l + ro, 0.66 * h_bonnet);
-        P(l + ro, gc + 0.15 * h_bonnet);
-        P(l + 0.85 * ro, gc);
-        P(-fo + 0.10 * l, gc);
+        /* long bonnet with the wings swelling over the wheels, a rounded cabin set back
+         * towards the rear axle, a sloping tail (an XK150 coupe outline) */
+        P(-fo + 0.03 * l, gc + 0.04 * h_bonnet);
+        P(-fo, 0.30 * h_bonnet);
+        P(-fo - 0.01 * l, 0.50 * h_bonnet);
+        P(-fo + 0.01 * l, 0.64 * h_bonnet);
+        P(-fo + 0.05 * l, 0.75 * h_bonnet);
+        P(-0.12 * l, 0.85 * h_bonnet);
+        P(-0.03 * l, 0.92 * h_bonnet);
+        P(0.08 * l, 0.94 * h_bonnet);
+        P(0.22 * l, 0.95 * h_bonnet);
+        P(0.40 * l, 0.97 * h_bonnet);
+        P(0.54 * l, h_bonnet);
+        P(0.60 * l, 0.84 * h_roof + 0.16 * h_bonnet);
+        P(0.65 * l, 0.96 * h_roof);
+        P(0.71 * l, h_roof);
+        P(0.79 * l, 0.99 * h_roof);
+        P(0.87 * l, 0.94 * h_roof);
+        P(0.95 * l, 0.85 * h_roof);
+        P(1.03 * l, 0.16 * h_roof + 0.86 * h_bonnet);
+        P(l + 0.30 * ro, 0.97 * h_bonnet);
+        P(l + 0.60 * ro, 0.90 * h_bonnet);
+        P(l + 0.85 * ro, 0.76 * h_bonnet);
+        P(l + 0.98 * ro, 0.58 * h_bonnet);
+        P(l + ro, 0.40 * h_bonnet);
+        P(l + 0.96 * ro, gc + 0.08 * h_bonnet);
+        P(l + 0.80 * ro, gc);
     } else if (strcmp(style, "hatchback") == 0) {
         P(-fo, gc + 0.1 * h_bonnet);
         P(-fo, 0.85 * h_bonnet);
@@ -168,6 +176,13 @@ FP_BUILD(fp_build_elevation)
     }
     double pad = 0.06 * (x_hi - x_lo);
     double X0 = x_lo - pad, X1 = x_hi + pad;
+    /* room beyond the car for the arrow to a point too far away to draw */
+    for (int i = 0; i < 4; i++) {
+        if (!isfinite(pts[i]) || pts[i] > l + ro + reach)
+            X1 = fmax(X1, l + ro + 0.2 * car_len);
+        if (isfinite(pts[i]) && pts[i] < -fo - reach)
+            X0 = fmin(X0, -fo - 0.2 * car_len);
+    }
 
     char title[200];
     snprintf(title, sizeof title, "%s: side elevation with c.g., spring centre, nodes and "
@@ -195,8 +210,9 @@ FP_BUILD(fp_build_elevation)
     if (X1 > gx[1]) {
         double ex[2] = { gx[1], X1 }, ey[2] = { 0, 0 };
         fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
-        text(p, "extended ground line", X1 - 0.01 * (X1 - X0), 0.15, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM,
-             k_grey, false);
+        if (X1 - gx[1] > 0.3 * (X1 - X0))
+            text(p, "extended ground line", X1 - 0.01 * (X1 - X0), 0.006 * (X1 - X0),
+                 FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM, k_grey, false);
     }
 
     /* body and wheels */
@@ -222,7 +238,7 @@ FP_BUILD(fp_build_elevation)
     fr_panel_add_line(p, NULL, ax, ay, 2, &(fr_series_style){ .color = k_grey, .width_px = 1.5f,
                                                               .line = FR_LINE_DASH_DOT });
     cg_symbol(p, x_cg, hcg, 0.11 * R + 0.012 * car_len);
-    text(p, "c.g.", x_cg, hcg - 0.045 * car_len, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, k_ink, true);
+    text(p, "c.g.", x_cg + 0.035 * car_len, hcg - 0.035 * car_len, FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_ink, true);
 
     char buf[160], n1[32], n2[32];
     /* spring centre */
@@ -280,9 +296,13 @@ FP_BUILD(fp_build_elevation)
             else
                 snprintf(buf, sizeof buf, "%s node at infinity (uncoupled)",
                          i == 0 ? "pitch" : "bounce");
-            arrow_text(p, buf, behind ? ex - 0.25 * (X1 - X0) : ex + 0.25 * (X1 - X0),
-                       mark[i].y_label, (behind ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT) | FR_ANCHOR_MIDDLE,
-                       ex, hcg, mark[i].col);
+            /* the label at the top corner, the arrow down to the axis beyond the car */
+            fr_annotation a = { .text = buf, .x = behind ? X1 - 0.005 * (X1 - X0) : X0 + 0.005 * (X1 - X0),
+                                .y = mark[i].y_label,
+                                .anchor = (behind ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT) | FR_ANCHOR_BOTTOM,
+                                .arrow = true, .arrow_x = ex, .arrow_y = hcg, .color = mark[i].col,
+                                .bold = true };
+            fr_panel_add_text(p, &a);
         }
     }
     text(p, "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)",
