@@ -5,7 +5,7 @@
 # (root in CI); otherwise simulates a full disk with a file-size limit (ulimit -f, SIGXFSZ
 # ignored so writes fail with EFBIG) and a read-only directory with chmod (non-root only).
 #
-# usage: faults.sh FLATRIDE
+# usage: faults.sh FLATRIDE   (FLATRIDE_FAULTS_NO_MOUNT=1 forces the fallbacks)
 set -u
 bin=${1:?usage: faults.sh FLATRIDE}
 bin=$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")
@@ -48,9 +48,9 @@ expect_failure() {
   ok "$desc: $(head -c 160 "$work/stderr")"
 }
 
-if mount -t tmpfs -o size=1m flatride-faults "$mnt" 2>/dev/null; then
+if [ -z "${FLATRIDE_FAULTS_NO_MOUNT:-}" ] && mount -t tmpfs -o size=32m flatride-faults "$mnt" 2>/dev/null; then
   mounted=1
-  echo "using a 1 MB tmpfs"
+  echo "using a 32 MB tmpfs"
 else
   echo "mount not permitted: simulating a full disk with ulimit -f"
 fi
@@ -142,9 +142,11 @@ if [ "$report_ok" = 1 ]; then
     fi
   done
 fi
-left=$(leftovers "$mnt"; find "$mnt" -maxdepth 1 -name '.*' ! -name . -print)
+# Anything besides the outputs themselves is a temporary a killed run could not remove.
+left=$(find "$mnt" -mindepth 1 -maxdepth 1 ! -name fig.png ! -name small.png ! -name report \
+       -printf '%f\n' | sort | tr '\n' ' ')
 if [ -n "$left" ]; then
-  echo "note: temporaries left by killed runs (harmless, hidden): $(echo "$left" | wc -l)"
+  echo "note: left behind by killed runs (never the outputs themselves): $left"
 fi
 
 echo "faults: $fails failure(s)"
