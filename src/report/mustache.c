@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Mustache renderer: walks a parsed program over a context stack of fr_mval values. */
+#include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -139,10 +141,16 @@ static void append_value(fr_strbuf *out, const fr_mval *v, bool escape)
     case FR_MVAL_BOOL:
         s = fr_mval_num(v) != 0 ? "true" : "false";
         break;
-    case FR_MVAL_NUMBER:
-        fr_fmt_roundtrip(fr_mval_num(v), num, sizeof num);
+    case FR_MVAL_NUMBER: {
+        /* Whole numbers as integers ("10", not the shortest "1e+01"); others shortest. */
+        double d = fr_mval_num(v);
+        if (d == floor(d) && fabs(d) < 1e15)
+            snprintf(num, sizeof num, "%.0f", d == 0 ? 0.0 : d);
+        else
+            fr_fmt_roundtrip(d, num, sizeof num);
         s = num;
         break;
+    }
     case FR_MVAL_STRING:
         s = fr_mval_str(v);
         break;

@@ -14,7 +14,7 @@ void rp_fmt(double value, int sig, char *buf, size_t n)
 }
 
 /* "lb*s^2/in" -> "lb·s²/in" for reading (UTF-8). */
-static void pretty_unit(const char *in, char *out, size_t n)
+void rp_pretty_units(const char *in, char *out, size_t n)
 {
     size_t w = 0;
     for (const char *p = in; *p && w + 4 < n; p++) {
@@ -57,7 +57,7 @@ void rp_fmt_si(const fr_vehicle *v, fr_unit_kind kind, double si, int sig, char 
     if (!fr_unit_from_si_as(u, kind, si, &value))
         value = fr_unit_from_si(u, si);
     fr_fmt_sig(value, sig, num, sizeof num);
-    pretty_unit(u->name, unit, sizeof unit);
+    rp_pretty_units(u->name, unit, sizeof unit);
     snprintf(buf, n, unit[0] ? "%s %s" : "%s%s", num, unit);
 }
 
@@ -91,7 +91,7 @@ void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, 
         snprintf(buf, n, "%s", num);
         return;
     }
-    pretty_unit(unit, u, sizeof u);
+    rp_pretty_units(unit, u, sizeof u);
     snprintf(buf, n, "%s %s", num, u);
 }
 

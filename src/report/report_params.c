@@ -35,9 +35,11 @@ fr_mval *rp_params_table(const fr_vehicle *v)
         snprintf(key, sizeof key, "%s.%s", k->section, k->name);
         if (!fr_vehicle_has(v, key))
             continue;
-        fr_vehicle_format_key(v, key, value, sizeof value);
-        if (!value[0])
+        char raw[256];
+        fr_vehicle_format_key(v, key, raw, sizeof raw);
+        if (!raw[0])
             continue;
+        rp_pretty_units(raw, value, sizeof value);
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         cell(cells, k->section, false);

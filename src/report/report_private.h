@@ -53,6 +53,8 @@ void rp_fmt_si(const fr_vehicle *v, fr_unit_kind kind, double si, int sig, char 
 bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
 /* A dataset scalar for display: value in vehicle units when the unit is known. */
 void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, size_t n);
+/* Units as read: "lb-s^2/ft" -> "lb-s²/ft", "N*s/m" -> "N·s/m" (UTF-8). */
+void rp_pretty_units(const char *in, char *out, size_t n);
 /* fr_fmt_sig shorthand. */
 void rp_fmt(double value, int sig, char *buf, size_t n);
 /* "Sprung mass" from "sprung mass" (first letter upper-cased, ASCII only). */

@@ -295,10 +295,17 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     step(&w, "<mi>s</mi>", "<mfrac><msup><mi>K</mi><mn>2</mn></msup><mi>r</mi></mfrac>", js,
          "centre of percussion J, behind the c.g. (= bounce node)");
 
-    double ratio = pm->freq_hz > 0 ? bm->freq_hz / pm->freq_hz : 0;
-    const char *verdict = ratio < 1.0 ? "bounce below pitch" : "pitch below bounce";
-    snprintf(text, sizeof text, "Pitch %s Hz, bounce %s Hz: DI %s, %s, beat %s Hz", fp, fb, di,
-             verdict, beat);
+    /* Headline: the finding in the course's words (slides 99-104). DI near 1 decouples the
+     * motions; close frequencies beat (heterodyne) at f1 - f2. */
+    char fp3[32], fb3[32], di2[32];
+    rp_fmt(pm->freq_hz, 3, fp3, sizeof fp3);
+    rp_fmt(bm->freq_hz, 3, fb3, sizeof fb3);
+    rp_fmt(r.dynamic_index, 2, di2, sizeof di2);
+    const char *finding = r.dynamic_index > 0.9 && r.dynamic_index < 1.1
+                              ? "nearly uncoupled, little heterodyning"
+                              : "allows heterodyning";
+    snprintf(text, sizeof text, "Pitch %s Hz, bounce %s Hz: DI %s %s (beat %s Hz)", fp3, fb3,
+             di2, finding, beat);
     fr_mval_set_string(section, "headline", text);
     snprintf(text, sizeof text, "Nodes: %s %s and %s %s the c.g.", xp,
              pm->node_m >= 0 ? "ahead of" : "behind", xb, bm->node_m >= 0 ? "ahead of" : "behind");

@@ -19,3 +19,17 @@ if(FLATRIDE_FUZZ)
   target_link_options(fuzz_mustache PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_mustache PRIVATE fr_core)
 endif()
+
+flatride_test(test_report_build SOURCES test_report.c
+              LIBS fr_report fr_pipeline fr_figures fr_render fr_chart fr_model fr_core PkgConfig::FR_CJSON)
+
+# The real-browser test: chromium opens the reports from file:// (skips when absent).
+find_program(FR_PYTHON3 NAMES python3 PATHS /usr/bin)
+if(FR_PYTHON3)
+  add_test(NAME test_report_browser
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:flatride>
+                   ${CMAKE_CURRENT_BINARY_DIR}/browser ${CMAKE_SOURCE_DIR}/templates
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(test_report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                       LABELS browser ENVIRONMENT "FLATRIDE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
