@@ -26,8 +26,11 @@ static void osmesa_destroy(fr_gl_context *c)
 {
     if (!c)
         return;
-    if (c->ctx)
+    if (c->ctx) {
+        /* release the current binding first so that OSMesa can free its framebuffer */
+        OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
         OSMesaDestroyContext(c->ctx);
+    }
     free(c);
 }
 
