@@ -352,6 +352,9 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
     if (ulen == 0 && want != FR_KIND_RATIO)
         return fr_error_set(err, FR_ERR_INPUT, "has no unit (needs a %s, e.g. %s)",
                             fr_unit_kind_name(want), fr_unit_kind_examples(want));
+    if (ulen > 1 && ubuf[0] == ',' && isdigit((unsigned char)ubuf[1]))
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "is not a number: '%.40s' (the decimal separator is '.')", s);
     if (ulen > 0 && (isdigit((unsigned char)ubuf[0]) || ubuf[0] == '.' || ubuf[0] == ','))
         return fr_error_set(err, FR_ERR_INPUT, "is not one number: '%.40s'", s);
     const fr_unit *u = fr_unit_find(ubuf);

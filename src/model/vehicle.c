@@ -379,7 +379,9 @@ static bool unit_is_imperial(const fr_unit *u)
     static const char *const words[] = {"lb", "lbf", "slug", "in", "ft", "mph", "mi", NULL};
     char buf[32];
     snprintf(buf, sizeof buf, "%s", u->name);
-    for (char *tok = strtok(buf, "*/^0123456789"); tok; tok = strtok(NULL, "*/^0123456789"))
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, "*/^0123456789", &save); tok;
+         tok = strtok_r(NULL, "*/^0123456789", &save))
         for (int i = 0; words[i]; i++)
             if (strcmp(tok, words[i]) == 0)
                 return true;

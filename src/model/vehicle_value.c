@@ -85,7 +85,8 @@ static fr_status parse_list(const fr_key_def *k, const char *text, fr_slot *out,
     snprintf(buf, sizeof buf, "%s", text);
     char *tokens[MAX_ITEMS + 1];
     size_t nt = 0;
-    for (char *p = strtok(buf, ", \t"); p; p = strtok(NULL, ", \t")) {
+    char *save = NULL;
+    for (char *p = strtok_r(buf, ", \t", &save); p; p = strtok_r(NULL, ", \t", &save)) {
         if (nt == MAX_ITEMS + 1)
             return fr_error_set(err, FR_ERR_INPUT, "has more than %d values", MAX_ITEMS);
         tokens[nt++] = p;

@@ -192,6 +192,7 @@ static void test_parse_errors(void **state)
     parse_fails("12 furlongs", FR_KIND_LENGTH, "unknown unit 'furlongs'");
     parse_fails("1 2 in", FR_KIND_LENGTH, "is not one number");
     parse_fails("0x10 in", FR_KIND_LENGTH, "unknown unit");
+    parse_fails("1,5 mm", FR_KIND_LENGTH, "the decimal separator is '.'");
     parse_fails("30 percent", FR_KIND_SPEED, "needs a speed (e.g. mph, km/h, m/s), got percent (ratio)");
     parse_fails("3 Hz", FR_KIND_RATIO, "needs a ratio");
 }
