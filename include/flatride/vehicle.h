@@ -15,13 +15,14 @@
  *             ride_rate (AXLE ride rate, both wheels, suspension and tire in series: the course's
  *             kf, kr), spring_rate (suspension rate at the wheel, per wheel), tire_rate (per
  *             wheel), damping_ratio (of the end on its share of the sprung mass, default 0.3)
- *             or damper (coefficient at the wheel, per wheel), tire_damping (per wheel),
+ *             or damper (alias damping: coefficient at the wheel, per wheel), tire_damping,
  *             unsprung_mass (alias unsprung_weight, per wheel), corner_weight (static sprung
  *             load on one wheel; the course uses the tire load)
  *  [quarter]  the quarter-car corner: sprung_mass/sprung_weight, unsprung_mass/unsprung_weight,
- *             spring_rate, tire_rate, damping_ratio (cs / 2 sqrt(ks ms), default 0.3) or damping,
- *             tire_damping (default 0); corner = front | rear (which end to derive it from
- *             when the section is absent; default front)
+ *             laden_sprung_mass, spring_rate, tire_rate, damping_ratio (cs / 2 sqrt(ks ms),
+ *             default 0.3) or damping (alias damper), tire_damping (default 0);
+ *             corner = front | rear (which end to derive it from when the section gives no
+ *             masses or rates; default front)
  *  [geometry] wheel_radius, rolling_radius, front_overhang, rear_overhang (axle to bumper),
  *             body_height, ground_clearance, bonnet_height, seat_front, seat_rear (distance
  *             behind the front axle), style = sports | saloon | hatchback | generic
@@ -62,7 +63,13 @@ fr_vehicle *fr_vehicle_clone(const fr_vehicle *v);                    /* NULL: o
 void fr_vehicle_destroy(fr_vehicle *v);                               /* NULL is a no-op */
 
 /* One --set override: "key=value" or "section.key=value" (spaces around '=' allowed), with the
- * same validation as the file; messages start with "--set: ". On failure v is unchanged. */
+ * same validation as the file; messages start with "--set: ". On failure v is unchanged.
+ * A bare key that several sections have is set wherever the vehicle has it (given or
+ * derived), or, when it has none and the key has a default (damping_ratio, tire_damping),
+ * in all of them; otherwise it is ambiguous. An override replaces the keys it contradicts:
+ * damping_ratio <-> damper, pitch_inertia <-> dynamic_index, ride_rate -> spring_rate (which
+ * then follows from ride and tire rate), cg_to_front -> cg_to_rear (follows the wheelbase),
+ * wheelbase -> cg_to_rear. */
 fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err);
 
 /* ---- identity and display ---- */
