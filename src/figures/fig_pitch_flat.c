@@ -273,6 +273,17 @@ FP_BUILD(fp_build_flat_ride_speed)
              su.name);
     fr_panel_add_vline(p, design_speed / su.factor, title,
                        &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
+    /* the optimum at the design speed, next to the vehicle's own ratio */
+    double od = NAN, od_rms = NAN;
+    cfg.speed_m_per_s = design_speed;
+    if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &od, &od_rms, NULL) == FR_OK) {
+        snprintf(title, sizeof title, "optimum %s at the design speed", fp_fixed(od, 3, n1, sizeof n1));
+        fr_panel_add_point(p, design_speed / su.factor, od, title,
+                           &(fr_series_style){ .color = { 0, 114, 178, 255 }, .marker = FR_MARKER_SQUARE,
+                                               .marker_size_px = 14 });
+        fr_dataset_add_scalar(data, "optimum_ratio_design_speed", od, "1", NULL);
+        fr_dataset_add_scalar(data, "design_speed_m_per_s", design_speed, "m/s", NULL);
+    }
     /* Olley's two statements, at 40 and 100 mph */
     const double s40 = 40 * FR_MPH_M_PER_S / su.factor, s100 = 100 * FR_MPH_M_PER_S / su.factor;
     double o40 = NAN, o100 = NAN;

@@ -163,6 +163,22 @@ static void modes_and_steps(void **state)
     fr_dataset_destroy(ds);
 }
 
+static void elevation_for_other_vehicles(void **state)
+{
+    (void)state;
+    /* lightcar: the bounce node and J lie ~30 m behind, beyond the drawing (arrow branch);
+     * sedan and clio: generic body styles */
+    const char *vehicles[3] = { "lightcar", "sedan", "clio" };
+    for (int i = 0; i < 3; i++) {
+        fr_dataset *ds = build("elevation", vehicles[i], NULL);
+        double s = scalar(ds, "percussion_j_m");
+        near(scalar(ds, "node_bounce_m"), -s, 1e-9 * s, "J = bounce node");
+        fr_dataset_destroy(ds);
+        ds = build("pitch-node", vehicles[i], NULL);
+        fr_dataset_destroy(ds);
+    }
+}
+
 static void refuses_vehicles_without_inputs(void **state)
 {
     (void)state;
@@ -190,6 +206,7 @@ int main(void)
         cmocka_unit_test(olley_table_verdicts),
         cmocka_unit_test(flat_ride_defaults_and_coupled),
         cmocka_unit_test(modes_and_steps),
+        cmocka_unit_test(elevation_for_other_vehicles),
         cmocka_unit_test(refuses_vehicles_without_inputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
