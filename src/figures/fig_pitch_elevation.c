@@ -259,10 +259,9 @@ FP_BUILD(fp_build_elevation)
         { x_bn, hroof + 0.04 * (X1 - X0), NULL, k_red, bm->node_m / u },
     };
     char lab0[160], lab1[160];
-    int h_is_pitch = fabs(x_h - x_pn) < 1e-6 * car_len + 1e-9;
     snprintf(lab0, sizeof lab0, "pitch node X = %s %s %s%s (%s Hz)",
              fp_fixed(fabs(pm->node_m / u), 2, n1, sizeof n1), L.name,
-             pm->node_m >= 0 ? "ahead" : "behind", h_is_pitch ? (pm->node_m >= 0 ? " = H" : " = J") : "",
+             pm->node_m >= 0 ? "ahead" : "behind", pm->node_m >= 0 ? " = H" : " = J",
              fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
     snprintf(lab1, sizeof lab1, "bounce node X = %s %s %s%s (%s Hz)",
              fp_fixed(fabs(bm->node_m / u), 2, n1, sizeof n1), L.name,

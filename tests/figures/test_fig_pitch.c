@@ -171,8 +171,12 @@ static void elevation_for_other_vehicles(void **state)
     const char *vehicles[3] = { "lightcar", "sedan", "clio" };
     for (int i = 0; i < 3; i++) {
         fr_dataset *ds = build("elevation", vehicles[i], NULL);
-        double s = scalar(ds, "percussion_j_m");
-        near(scalar(ds, "node_bounce_m"), -s, 1e-9 * s, "J = bounce node");
+        /* H (ahead) and J (behind) are the two nodes, whichever mode each belongs to */
+        double h = scalar(ds, "percussion_h_m"), j = scalar(ds, "percussion_j_m");
+        double a = scalar(ds, "node_pitch_m"), b = scalar(ds, "node_bounce_m");
+        double ahead = a > 0 ? a : b, behind = a > 0 ? b : a;
+        near(h, ahead, 1e-9 * fabs(ahead) + 1e-12, "H = the node ahead");
+        near(j, -behind, 1e-9 * fabs(behind) + 1e-12, "J = the node behind");
         fr_dataset_destroy(ds);
         ds = build("pitch-node", vehicles[i], NULL);
         fr_dataset_destroy(ds);
