@@ -48,6 +48,60 @@ static float fit_size(emit_ctx *ctx, fr_font_style font, float size_px, const ch
     return floorf(size_px * k * 4) / 4;
 }
 
+static float measure_width(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
+                           size_t len)
+{
+    char buf[1024];
+    if (len >= sizeof buf)
+        len = sizeof buf - 1;
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+    return ctx_measure(ctx, font, size_px, buf).width_px;
+}
+
+/* One line at full size if it fits; one line slightly smaller if that fits; otherwise two
+ * lines broken at the space that balances them, shrunk (to at most 0.6) to fit. */
+static title_fit fit_title(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
+                           double max_w_px)
+{
+    title_fit f = {.size_px = size_px, .lines = 0};
+    if (!text || !*text)
+        return f;
+    f.lines = 1;
+    size_t len = strlen(text);
+    float w = measure_width(ctx, font, size_px, text, len);
+    if (w > max_w_px && w * 0.85 <= max_w_px) {
+        f.size_px = fit_size(ctx, font, size_px, text, max_w_px);
+    } else if (w > max_w_px) {
+        float best = INFINITY;
+        for (size_t i = 1; i + 1 < len; i++) {
+            if (text[i] != ' ')
+                continue;
+            float a = measure_width(ctx, font, size_px, text, i);
+            float b = measure_width(ctx, font, size_px, text + i + 1, len - i - 1);
+            if (fmaxf(a, b) < best) {
+                best = fmaxf(a, b);
+                f.split = i;
+            }
+        }
+        if (f.split > 0) {
+            f.lines = 2;
+            if (best > max_w_px)
+                f.size_px = fmaxf(size_px * 0.6f, floorf(size_px * (float)(max_w_px / best) * 4) / 4);
+        } else {
+            f.size_px = fit_size(ctx, font, size_px, text, max_w_px);
+        }
+    }
+    fr_text_metrics m = ctx_measure(ctx, font, f.size_px, "Hg");
+    f.line_h_px = m.ascent_px + m.descent_px;
+    return f;
+}
+
+static float title_height(const title_fit *f)
+{
+    return (float)f->lines * f->line_h_px;
+}
+
 static float text_height(emit_ctx *ctx, fr_font_style font, float size_px)
 {
     fr_text_metrics m = ctx_measure(ctx, font, size_px, "Hg");
@@ -236,7 +290,7 @@ static fr_status shared_groups(emit_ctx *ctx)
 }
 
 typedef struct vsizes {
-    float tick_h, label_h, title_h, panel_title_h;
+    float tick_h, label_h;
 } vsizes;
 
 static fr_status vertical_layout(emit_ctx *ctx, const vsizes *vs, float top_px)
@@ -250,8 +304,11 @@ static fr_status vertical_layout(emit_ctx *ctx, const vsizes *vs, float top_px)
         const fr_panel_spec *s = &pl->panel->spec;
         bool y_visible = !s->y.hidden || (pl->y2.used && !s->y2.hidden);
         pl->top_extra_px = y_visible ? vs->tick_h / 2 : 0;
-        if (s->title)
-            pl->top_extra_px = vs->panel_title_h + th->gap_px;
+        double title_w = pl->plot.x1 > pl->plot.x0 ? pl->plot.x1 - pl->plot.x0
+                                                    : ctx->chart->cfg.width_px - 2 * th->pad_px;
+        pl->title = fit_title(ctx, FR_FONT_BOLD, th->panel_title_px, s->title, title_w);
+        if (pl->title.lines > 0)
+            pl->top_extra_px = title_height(&pl->title) + th->gap_px;
         float be = 0;
         if (!pl->x.spec->hidden) {
             be = th->tick_len_px;
@@ -425,6 +482,35 @@ static void text_at(emit_ctx *ctx, const char *s, double x, double y, float size
     fr_drawlist_text(ctx->dl, s, (float)x, (float)y, &ts);
 }
 
+/* A title in its lines, centred on cx; y is the top (top = true) or the bottom of the block. */
+static void draw_title(emit_ctx *ctx, const char *text, const title_fit *f, double cx, double y,
+                       bool top)
+{
+    int anchor = FR_ANCHOR_CENTER | (top ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
+    if (f->lines == 1) {
+        text_at(ctx, text, cx, y, f->size_px, FR_FONT_BOLD, anchor, 0, THEME_TEXT_COLOR);
+        return;
+    }
+    char first[1024];
+    size_t n = f->split < sizeof first ? f->split : sizeof first - 1;
+    memcpy(first, text, n);
+    first[n] = '\0';
+    const char *second = text + f->split + 1;
+    double y1 = top ? y : y - f->line_h_px, y2 = top ? y + f->line_h_px : y;
+    text_at(ctx, first, cx, y1, f->size_px, FR_FONT_BOLD, anchor, 0, THEME_TEXT_COLOR);
+    text_at(ctx, second, cx, y2, f->size_px, FR_FONT_BOLD, anchor, 0, THEME_TEXT_COLOR);
+}
+
+static float title_width(emit_ctx *ctx, const char *text, const title_fit *f)
+{
+    if (f->lines == 1)
+        return ctx_measure(ctx, FR_FONT_BOLD, f->size_px, text).width_px;
+    size_t len = strlen(text);
+    return fmaxf(measure_width(ctx, FR_FONT_BOLD, f->size_px, text, f->split),
+                 measure_width(ctx, FR_FONT_BOLD, f->size_px, text + f->split + 1,
+                               len - f->split - 1));
+}
+
 static void snapped_lines(emit_ctx *ctx, const fbuf *b, float width, fr_rgba color)
 {
     if (b->n == 0)
@@ -535,23 +621,25 @@ static void emit_axis(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, in
                     FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, 0,
                     THEME_TICK_LABEL_COLOR);
     }
-    /* Axis label. */
+    /* Axis label, shrunk (to at most 0.6) when longer than the plot's side. */
     if (!ax->show_label)
         return;
+    float size = fit_size(ctx, FR_FONT_REGULAR, th->label_px, ax->spec->label,
+                          side == 0 ? r->x1 - r->x0 : r->y1 - r->y0);
     if (side == 0) {
         float y = r->y1 + th->tick_len_px + th->gap_px;
         if (ax->show_tick_labels)
             y += vs->tick_h + th->gap_px;
-        text_at(ctx, ax->spec->label, (r->x0 + r->x1) / 2, y, th->label_px, FR_FONT_REGULAR,
+        text_at(ctx, ax->spec->label, (r->x0 + r->x1) / 2, y, size, FR_FONT_REGULAR,
                 FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0, THEME_TEXT_COLOR);
     } else if (side == 1) {
         /* Rotated 90 degrees counter-clockwise: the text's top faces left. All panels'
          * y labels line up at the left margin. */
-        text_at(ctx, ax->spec->label, th->pad_px, (r->y0 + r->y1) / 2, th->label_px,
+        text_at(ctx, ax->spec->label, th->pad_px, (r->y0 + r->y1) / 2, size,
                 FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 90, THEME_TEXT_COLOR);
     } else {
         text_at(ctx, ax->spec->label, ctx->chart->cfg.width_px - th->pad_px,
-                (r->y0 + r->y1) / 2, th->label_px, FR_FONT_REGULAR,
+                (r->y0 + r->y1) / 2, size, FR_FONT_REGULAR,
                 FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM, 90, THEME_TEXT_COLOR);
     }
 }
@@ -569,12 +657,9 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
     emit_axis(ctx, pl, &pl->y, 1, vs, &tmp);
     if (pl->y2.used)
         emit_axis(ctx, pl, &pl->y2, 2, vs, &tmp);
-    if (pl->panel->spec.title) {
-        const char *t = pl->panel->spec.title;
-        float size = fit_size(ctx, FR_FONT_BOLD, th->panel_title_px, t, pl->plot.x1 - pl->plot.x0);
-        text_at(ctx, t, (pl->plot.x0 + pl->plot.x1) / 2, pl->plot.y0 - th->gap_px, size,
-                FR_FONT_BOLD, FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM, 0, THEME_TEXT_COLOR);
-    }
+    if (pl->title.lines > 0)
+        draw_title(ctx, pl->panel->spec.title, &pl->title, (pl->plot.x0 + pl->plot.x1) / 2,
+                   pl->plot.y0 - th->gap_px, false);
     fr_drawlist_clip(ctx->dl, pl->plot);
     series_emit(ctx, pl, 2);
     legend_emit(ctx, pl);
@@ -620,14 +705,15 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
     }
     const chart_theme *th = &ctx.th;
     vsizes vs = {0};
+    title_fit fig_title = {0};
     float top = th->pad_px;
     if (ctx.status == FR_OK) {
         vs.tick_h = text_height(&ctx, FR_FONT_REGULAR, th->tick_px);
         vs.label_h = text_height(&ctx, FR_FONT_REGULAR, th->label_px);
-        vs.title_h = text_height(&ctx, FR_FONT_BOLD, th->title_px);
-        vs.panel_title_h = text_height(&ctx, FR_FONT_BOLD, th->panel_title_px);
-        if (cfg->title)
-            top += vs.title_h + th->gap_px;
+        fig_title = fit_title(&ctx, FR_FONT_BOLD, th->title_px, cfg->title,
+                              cfg->width_px - 2 * th->pad_px);
+        if (fig_title.lines > 0)
+            top += title_height(&fig_title) + th->gap_px;
     }
     if (ctx.status == FR_OK) {
         float ol = 0, orr = 0;
@@ -642,17 +728,13 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
         if (!ctx.dl)
             ctx.status = err ? err->status : FR_ERR_NOMEM;
     }
-    if (ctx.status == FR_OK && cfg->title) {
-        /* Centred over the plots when it fits there, else over the image; shrunk to fit. */
-        double avail = cfg->width_px - 2 * th->pad_px;
-        float size = fit_size(&ctx, FR_FONT_BOLD, th->title_px, cfg->title, avail);
-        fr_text_metrics m = ctx_measure(&ctx, FR_FONT_BOLD, size, cfg->title);
+    if (ctx.status == FR_OK && fig_title.lines > 0) {
+        /* Centred over the plots when it fits there, else over the image. */
+        float w = title_width(&ctx, cfg->title, &fig_title);
         double cx = (ctx.panels[0].plot.x0 + ctx.panels[0].plot.x1) / 2;
-        double half = m.width_px / 2;
-        if (cx - half < th->pad_px || cx + half > cfg->width_px - th->pad_px)
+        if (cx - w / 2 < th->pad_px || cx + w / 2 > cfg->width_px - th->pad_px)
             cx = cfg->width_px / 2.0;
-        text_at(&ctx, cfg->title, cx, th->pad_px, size, FR_FONT_BOLD,
-                FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0, THEME_TEXT_COLOR);
+        draw_title(&ctx, cfg->title, &fig_title, cx, th->pad_px, true);
     }
     for (size_t i = 0; i < ctx.n_panels && ctx.status == FR_OK; i++)
         emit_panel(&ctx, &ctx.panels[i], &vs);

@@ -29,11 +29,20 @@ typedef struct data_extent {
     double lo, hi;         /* NaN when nothing contributed */
 } data_extent;
 
+/* A title set in one or two lines, shrunk when needed to fit a width. */
+typedef struct title_fit {
+    float size_px;
+    int lines;             /* 0 (no title), 1 or 2 */
+    size_t split;          /* two lines: byte offset of the space that breaks them */
+    float line_h_px;       /* ascent + descent at size_px */
+} title_fit;
+
 typedef struct panel_layout {
     const fr_panel *panel;
     axis_layout x, y, y2;
     data_extent ex, ey, ey2;
     fr_rect_px plot;       /* the plot area */
+    title_fit title;       /* the panel title as laid out */
     float top_extra_px;    /* above the plot area: title, or half a tick label */
     float bottom_extra_px; /* below: x tick labels and label */
     bool group_bottom;     /* lowest panel of its shared-x group */
@@ -80,6 +89,10 @@ fr_stroke_style line_stroke(fr_line_style line, float width_px, fr_rgba color);
 
 /* legend.c: the panel's legend, placed and drawn (after the data). */
 void legend_emit(emit_ctx *ctx, panel_layout *pl);
+
+/* The legend's box when it sits in a named corner (known before the data are drawn, so that
+ * labels can keep clear of it); false for automatic placement or no legend. */
+bool legend_fixed_box(emit_ctx *ctx, const panel_layout *pl, fr_rect_px *box);
 
 /* Record a data polyline for legend placement. */
 void obstacle_add(emit_ctx *ctx, panel_layout *pl, const fbuf *poly);

@@ -2,11 +2,13 @@
 /* The legend: entries with swatches in an opaque box, placed in a named corner or where it
  * covers the least data. */
 #include <math.h>
+#include <string.h>
 
 #include "layout.h"
 
 typedef struct legend_geom {
-    float pad, row_h, swatch_w, text_h, width, height;
+    float font_px, pad, row_h, swatch_w, text_h, col_w, width, height;
+    size_t rows, cols, per_col;
 } legend_geom;
 
 static bool in_legend(const chart_item *it)
@@ -23,46 +25,68 @@ static double coverage(const panel_layout *pl, const clip_rect *box)
     return total;
 }
 
-void legend_emit(emit_ctx *ctx, panel_layout *pl)
+/* Box geometry for a font size: rows, columns (filled top to bottom, used when one column
+ * would take more than about half the plot's height and the columns still fit across). */
+static void legend_measure(emit_ctx *ctx, const panel_layout *pl, float font_px, legend_geom *g)
 {
     const fr_panel *p = pl->panel;
     const chart_theme *th = &ctx->th;
-    if (p->spec.legend == FR_LEGEND_NONE)
-        return;
-    size_t rows = 0;
+    const fr_rect_px *r = &pl->plot;
     float label_w = 0;
+    memset(g, 0, sizeof *g);
     for (size_t i = 0; i < p->n_items; i++) {
         const chart_item *it = &p->items[i];
         if (!in_legend(it))
             continue;
-        fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, th->legend_px, it->label);
+        fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, font_px, it->label);
         if (m.width_px > label_w)
             label_w = m.width_px;
-        rows++;
+        g->rows++;
     }
-    if (rows == 0 || ctx->status != FR_OK)
+    if (g->rows == 0)
         return;
-    fr_text_metrics hm = ctx_measure(ctx, FR_FONT_REGULAR, th->legend_px, "Hg");
-    legend_geom g;
-    g.text_h = hm.ascent_px + hm.descent_px;
-    g.pad = th->legend_px * 0.6f;
-    g.row_h = fmaxf(g.text_h * 1.2f, th->marker_px + 4 * th->k);
-    g.swatch_w = th->legend_px * 2.4f;
+    float k = font_px / th->legend_px;
+    fr_text_metrics hm = ctx_measure(ctx, FR_FONT_REGULAR, font_px, "Hg");
+    g->font_px = font_px;
+    g->text_h = hm.ascent_px + hm.descent_px;
+    g->pad = font_px * 0.6f;
+    g->row_h = fmaxf(g->text_h * 1.2f, (th->marker_px + 4 * th->k) * k);
+    g->swatch_w = font_px * 2.4f;
+    g->col_w = g->swatch_w + th->gap_px * k + label_w + g->pad * 1.5f;
+    g->cols = 1;
+    while (g->cols < g->rows &&
+           2 * g->pad * 0.75f + (float)((g->rows + g->cols - 1) / g->cols) * g->row_h >
+               0.5f * (r->y1 - r->y0) &&
+           (float)(g->cols + 1) * g->col_w + g->pad * 0.5f < 0.75f * (r->x1 - r->x0))
+        g->cols++;
+    g->per_col = (g->rows + g->cols - 1) / g->cols;
+    g->width = roundf((float)g->cols * g->col_w + g->pad * 0.5f);
+    g->height = roundf(2 * g->pad * 0.75f + (float)g->per_col * g->row_h);
+}
+
+/* Size and position of the legend box; false when there is no legend. Automatic placement
+ * uses the obstacles recorded so far unless fixed_only, which answers for named corners
+ * only. */
+static bool legend_place(emit_ctx *ctx, const panel_layout *pl, bool fixed_only, legend_geom *g,
+                         float *bx_out, float *by_out)
+{
+    const fr_panel *p = pl->panel;
+    const chart_theme *th = &ctx->th;
+    if (p->spec.legend == FR_LEGEND_NONE || (fixed_only && p->spec.legend == FR_LEGEND_AUTO))
+        return false;
     const fr_rect_px *r = &pl->plot;
-    /* Entries in columns (filled top to bottom) when one column would take more than about
-     * half the plot's height and the columns still fit across. */
-    float col_w = g.swatch_w + th->gap_px + label_w + g.pad * 1.5f;
-    size_t cols = 1;
-    while (cols < rows && 2 * g.pad * 0.75f + (float)((rows + cols - 1) / cols) * g.row_h >
-                              0.5f * (r->y1 - r->y0) &&
-           (float)(cols + 1) * col_w + g.pad * 0.5f < 0.75f * (r->x1 - r->x0))
-        cols++;
-    size_t per_col = (rows + cols - 1) / cols;
-    g.width = roundf((float)cols * col_w + g.pad * 0.5f);
-    g.height = roundf(2 * g.pad * 0.75f + (float)per_col * g.row_h);
     float inset = th->gap_px * 1.25f;
-    float xl = r->x0 + inset, xr = r->x1 - inset - g.width, xc = (r->x0 + r->x1 - g.width) / 2;
-    float yt = r->y0 + inset, yb = r->y1 - inset - g.height, yc = (r->y0 + r->y1 - g.height) / 2;
+    /* The standard size, or smaller (to 0.6) when the box would not fit inside the plot. */
+    static const float shrink[] = {1.0f, 0.85f, 0.72f, 0.6f};
+    for (size_t k = 0; k < sizeof shrink / sizeof shrink[0]; k++) {
+        legend_measure(ctx, pl, th->legend_px * shrink[k], g);
+        if (g->rows == 0 || ctx->status != FR_OK)
+            return false;
+        if (g->width <= r->x1 - r->x0 - 2 * inset && g->height <= r->y1 - r->y0 - 2 * inset)
+            break;
+    }
+    float xl = r->x0 + inset, xr = r->x1 - inset - g->width, xc = (r->x0 + r->x1 - g->width) / 2;
+    float yt = r->y0 + inset, yb = r->y1 - inset - g->height, yc = (r->y0 + r->y1 - g->height) / 2;
     /* Candidates in order of preference (ties keep the earlier one). */
     const float cand[9][2] = {{xr, yt}, {xl, yt}, {xl, yb}, {xr, yb}, {xr, yc},
                               {xl, yc}, {xc, yb}, {xc, yt}, {xc, yc}};
@@ -78,8 +102,8 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
         by = yt;
         for (int c = 0; c < 9; c++) {
             double m = th->gap_px * 0.5;
-            clip_rect box = {cand[c][0] - m, cand[c][1] - m, cand[c][0] + g.width + m,
-                             cand[c][1] + g.height + m};
+            clip_rect box = {cand[c][0] - m, cand[c][1] - m, cand[c][0] + g->width + m,
+                             cand[c][1] + g->height + m};
             double cov = coverage(pl, &box);
             if (cov < best - 0.5) {
                 best = cov;
@@ -90,8 +114,30 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
         break;
     }
     }
-    bx = roundf(bx);
-    by = roundf(by);
+    *bx_out = roundf(bx);
+    *by_out = roundf(by);
+    return true;
+}
+
+bool legend_fixed_box(emit_ctx *ctx, const panel_layout *pl, fr_rect_px *box)
+{
+    legend_geom g;
+    float bx, by;
+    if (!legend_place(ctx, pl, true, &g, &bx, &by))
+        return false;
+    *box = (fr_rect_px){bx, by, bx + g.width, by + g.height};
+    return true;
+}
+
+void legend_emit(emit_ctx *ctx, panel_layout *pl)
+{
+    const fr_panel *p = pl->panel;
+    const chart_theme *th = &ctx->th;
+    legend_geom g;
+    float bx, by;
+    if (!legend_place(ctx, pl, false, &g, &bx, &by))
+        return;
+
     fr_drawlist_rect(ctx->dl, (fr_rect_px){bx, by, bx + g.width, by + g.height}, THEME_LEGEND_BG);
     float edge[8] = {bx, by, bx + g.width, by, bx + g.width, by + g.height, bx, by + g.height};
     fr_stroke_style es = {.width_px = th->grid_width_px, .color = THEME_LEGEND_EDGE, .snap = true,
@@ -102,10 +148,10 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
         const chart_item *it = &p->items[i];
         if (!in_legend(it))
             continue;
-        size_t col = entry / per_col, row = entry % per_col;
+        size_t col = entry / g.per_col, row = entry % g.per_col;
         entry++;
         float y = by + g.pad * 0.75f + g.row_h / 2 + (float)row * g.row_h;
-        float sx0 = bx + g.pad + (float)col * col_w, sx1 = sx0 + g.swatch_w;
+        float sx0 = bx + g.pad + (float)col * g.col_w, sx1 = sx0 + g.swatch_w;
         if (it->kind == ITEM_LINE) {
             const fr_series_style *st = &it->series;
             float w = st->width_px > 0 ? st->width_px * th->k : th->line_width_px;
@@ -130,8 +176,9 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
                 fr_drawlist_stroke(ctx->dl, e2, 4, &os);
             }
         }
-        fr_text_style ts = {.size_px = th->legend_px, .color = THEME_TEXT_COLOR,
+        fr_text_style ts = {.size_px = g.font_px, .color = THEME_TEXT_COLOR,
                             .font = FR_FONT_REGULAR, .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE};
-        fr_drawlist_text(ctx->dl, it->label, sx1 + th->gap_px, y, &ts);
+        fr_drawlist_text(ctx->dl, it->label, sx1 + th->gap_px * g.font_px / th->legend_px, y,
+                         &ts);
     }
 }

@@ -546,28 +546,69 @@ static void draw_annotation(emit_ctx *ctx, panel_layout *pl, const chart_item *i
     arrow(ctx, pl, sx, sy, tx, ty, ctx->th.ref_width_px * 0.9f, a->color, false);
 }
 
-static void draw_labels(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
+typedef struct label_spot {
+    double x, y;
+    int anchor;
+} label_spot;
+
+/* The first spot whose text box stays clear of the legend (named corners) and inside the
+ * plot; the first spot when none does. */
+static void place_label(emit_ctx *ctx, panel_layout *pl, const char *text, float size,
+                        const label_spot *spots, size_t n, const fr_rect_px *legend,
+                        fr_rgba color)
+{
+    fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, size, text);
+    const fr_rect_px *r = &pl->plot;
+    size_t pick = 0;
+    for (size_t i = 0; i < n; i++) {
+        double x0, y0, x1, y1;
+        text_box(&m, spots[i].x, spots[i].y, spots[i].anchor, &x0, &y0, &x1, &y1);
+        bool inside = x0 >= r->x0 && x1 <= r->x1 && y0 >= r->y0 && y1 <= r->y1;
+        bool clear = !legend || x1 <= legend->x0 || x0 >= legend->x1 || y1 <= legend->y0 ||
+                     y0 >= legend->y1;
+        if (inside && clear) {
+            pick = i;
+            break;
+        }
+    }
+    text_px(ctx, pl, text, spots[pick].x, spots[pick].y, size, FR_FONT_REGULAR,
+            spots[pick].anchor, color);
+}
+
+static void draw_labels(emit_ctx *ctx, panel_layout *pl, const chart_item *it,
+                        const fr_rect_px *legend)
 {
     const chart_theme *th = &ctx->th;
     const fr_rect_px *r = &pl->plot;
     if (!it->label)
         return;
     float size = th->annot_px;
+    double g = th->gap_px;
     switch (it->kind) {
     case ITEM_HLINE: {
         double p = axis_to_px(yaxis(pl, it), it->v[0]);
         if (!(p >= r->y0 && p <= r->y1))
             return;
-        text_px(ctx, pl, it->label, r->x1 - th->gap_px, p - th->gap_px * 0.5, size,
-                FR_FONT_REGULAR, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM, it->series.color);
+        /* Above the right end; else the left end; else below. */
+        const label_spot spots[4] = {
+            {r->x1 - g, p - g * 0.5, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM},
+            {r->x0 + g, p - g * 0.5, FR_ANCHOR_LEFT | FR_ANCHOR_BOTTOM},
+            {r->x1 - g, p + g * 0.5, FR_ANCHOR_RIGHT | FR_ANCHOR_TOP},
+            {r->x0 + g, p + g * 0.5, FR_ANCHOR_LEFT | FR_ANCHOR_TOP}};
+        place_label(ctx, pl, it->label, size, spots, 4, legend, it->series.color);
         break;
     }
     case ITEM_VLINE: {
         double p = axis_to_px(&pl->x, it->v[0]);
         if (!(p >= r->x0 && p <= r->x1))
             return;
-        text_px(ctx, pl, it->label, p + th->gap_px * 0.6, r->y0 + th->gap_px * 0.6, size,
-                FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_TOP, it->series.color);
+        /* Right of the top end; else left of it; else at the bottom. */
+        const label_spot spots[4] = {
+            {p + g * 0.6, r->y0 + g * 0.6, FR_ANCHOR_LEFT | FR_ANCHOR_TOP},
+            {p - g * 0.6, r->y0 + g * 0.6, FR_ANCHOR_RIGHT | FR_ANCHOR_TOP},
+            {p + g * 0.6, r->y1 - g * 0.6, FR_ANCHOR_LEFT | FR_ANCHOR_BOTTOM},
+            {p - g * 0.6, r->y1 - g * 0.6, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM}};
+        place_label(ctx, pl, it->label, size, spots, 4, legend, it->series.color);
         break;
     }
     case ITEM_HBAND: {
@@ -614,6 +655,10 @@ static void draw_labels(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
 void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
 {
     const fr_panel *p = pl->panel;
+    fr_rect_px legend_box;
+    const fr_rect_px *legend = NULL;
+    if (layer == 2 && legend_fixed_box(ctx, pl, &legend_box))
+        legend = &legend_box;
     scratch s = {0};
     fbuf out = {0};
     for (size_t i = 0; i < p->n_items && ctx->status == FR_OK; i++) {
@@ -626,7 +671,7 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
             if (layer == 0)
                 draw_span(ctx, pl, it);
             else if (layer == 2)
-                draw_labels(ctx, pl, it);
+                draw_labels(ctx, pl, it, legend);
             break;
         case ITEM_BAND:
             if (layer == 0)
@@ -641,7 +686,7 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
             if (layer == 1)
                 draw_ref(ctx, pl, it, &out);
             else if (layer == 2)
-                draw_labels(ctx, pl, it);
+                draw_labels(ctx, pl, it, legend);
             break;
         case ITEM_POINT:
             if (layer == 1) {
@@ -652,7 +697,7 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
                 if (x >= cr.x0 && x <= cr.x1 && y >= cr.y0 && y <= cr.y1)
                     draw_marker(ctx, it->series.marker, x, y, ms, it->series.color);
             } else if (layer == 2) {
-                draw_labels(ctx, pl, it);
+                draw_labels(ctx, pl, it, legend);
             }
             break;
         case ITEM_TEXT:
