@@ -150,6 +150,12 @@ void fr_vehicle_format_key(const fr_vehicle *v, const char *key, char *buf, size
 void fr_vehicle_format_si(const fr_vehicle *v, fr_unit_kind kind, double si_value, int sig,
                           char *buf, size_t buf_size);
 
+/* An SI value of a key's kind in the unit the file wrote that key in (the system's display
+ * unit when the key was not given), `sig` significant digits (<= 0 picks 4): a swept spring
+ * rate shown as "2000 lb/ft" beside the file's "2364.0 lb/ft". "" for unknown keys. */
+void fr_vehicle_format_as_key(const fr_vehicle *v, const char *key, double si_value, int sig,
+                              char *buf, size_t buf_size);
+
 /* The vehicle as an INI file (current values including --set overrides, in the units the
  * file used), loadable again. */
 fr_status fr_vehicle_write_ini(const fr_vehicle *v, fr_strbuf *out, fr_error *err);

@@ -718,6 +718,33 @@ void fr_vehicle_format_key(const fr_vehicle *v, const char *key, char *buf, size
     }
 }
 
+void fr_vehicle_format_as_key(const fr_vehicle *v, const char *key, double si_value, int sig,
+                              char *buf, size_t buf_size)
+{
+    if (!buf || buf_size == 0)
+        return;
+    buf[0] = '\0';
+    size_t i = resolve_key(key);
+    if (i == (size_t)-1)
+        return;
+    const fr_key_def *k = fr_key_def_at(i);
+    const fr_slot *s = &v->slots[i];
+    if (k->info.type != FR_KEY_NUMBER && k->info.type != FR_KEY_LIST)
+        return;
+    if (!s->given || !s->unit) {
+        fr_vehicle_format_si(v, k->info.kind, si_value, sig, buf, buf_size);
+        return;
+    }
+    double x = si_value;
+    fr_unit_from_si_as(s->unit, k->info.kind, si_value, &x);
+    char num[64];
+    fr_fmt_sig(x, sig > 0 ? sig : 4, num, sizeof num);
+    if (s->unit->name[0])
+        snprintf(buf, buf_size, "%s %s", num, s->unit->name);
+    else
+        snprintf(buf, buf_size, "%s", num);
+}
+
 fr_status fr_vehicle_write_ini(const fr_vehicle *v, fr_strbuf *out, fr_error *err)
 {
     fr_strbuf_appendf(out, "; %s\n", fr_vehicle_title(v));

@@ -179,6 +179,12 @@ static void test_jaguar(void **state)
     assert_string_equal(buf, "3118 lb");
     fr_vehicle_format_si(v, FR_KIND_STIFFNESS, p.front_rate_n_per_m, 4, buf, sizeof buf);
     assert_string_equal(buf, "197 lb/in");
+    fr_vehicle_format_as_key(v, "front.ride_rate", 2000 * LB_FT_N_M, 4, buf, sizeof buf);
+    assert_string_equal(buf, "2000 lb/ft");
+    fr_vehicle_format_as_key(v, "body.cg_height", 0.5, 3, buf, sizeof buf);
+    assert_string_equal(buf, "19.7 in"); /* the file wrote cg_height in inches */
+    fr_vehicle_format_key(v, "study.speeds", buf, sizeof buf);
+    assert_string_equal(buf, "20, 40, 60, 80 mph");
     /* no unsprung data: no quarter car, no full car */
     fr_quarter_car q;
     fr_error_clear(&err);
