@@ -323,12 +323,28 @@ FP_BUILD(fp_build_elevation)
         snprintf(buf, sizeof buf, "r = %s %s", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
                  L.name);
         double xa = fmin(x_h, x_cg), xb = fmax(x_h, x_cg);
-        fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, NULL, &dim);
-        text(p, buf, xa - 0.01 * (X1 - X0), y0 - 3 * row, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE, k_ink,
-             false);
+        if (xb - xa > 0.15 * (X1 - X0)) {
+            fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, buf, &dim);
+        } else { /* too short for its label: the label beside it */
+            fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, NULL, &dim);
+            text(p, buf, xa - 0.01 * (X1 - X0), y0 - 3 * row, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE,
+                 k_ink, false);
+        }
+    } else {
+        snprintf(buf, sizeof buf, "r = %s %s (H beyond the drawing)", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
+                 L.name);
+        arrow_text(p, buf, x_cg - 0.05 * (X1 - X0), y0 - 3 * row, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE,
+                   X0 + 0.01 * (X1 - X0), y0 - 3 * row, k_ink);
     }
     if (isfinite(x_j) && x_j <= X1) {
-        DIM(x_cg, x_j, 4, "s = %s %s", r.percussion_j_m / u);
+        snprintf(buf, sizeof buf, "s = %s %s", fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), L.name);
+        if (x_j - x_cg > 0.15 * (X1 - X0)) {
+            fr_panel_add_dimension(p, x_cg, y0, x_j, y0, -4 * row, buf, &dim);
+        } else {
+            fr_panel_add_dimension(p, x_cg, y0, x_j, y0, -4 * row, NULL, &dim);
+            text(p, buf, x_j + 0.01 * (X1 - X0), y0 - 4 * row, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, k_ink,
+                 false);
+        }
     } else {
         snprintf(buf, sizeof buf, "s = %s %s (J beyond the drawing)",
                  isfinite(r.percussion_j_m) ? fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1) : "\xe2\x88\x9e",
