@@ -132,11 +132,16 @@ FQ_BUILD(fq_build_frequencies)
     fr_guideline gl[FR_QUARTER_GUIDELINE_COUNT];
     fr_study s;
     fr_vehicle_study(req->vehicle, &s);
-    fr_step_shock sh;
+    fr_step_shock sh, sh0;
     if (fq_quarter(req->vehicle, &q, err) != FR_OK ||
         fr_quarter_frequencies(&q, &f, err) != FR_OK ||
         fr_quarter_guidelines(&q, gl, err) != FR_OK ||
         fr_quarter_step_shock(&q, s.bump_height_m, 0.0, &sh, err) != FR_OK)
+        return err->status;
+    fr_quarter_car undamped = q;
+    undamped.damping_n_s_per_m = 0.0;
+    undamped.tire_damping_n_s_per_m = 0.0;
+    if (fr_quarter_step_shock(&undamped, s.bump_height_m, 0.0, &sh0, err) != FR_OK)
         return err->status;
     fq_units u = fq_units_of(req->vehicle);
     const double zeta = fr_quarter_damping_ratio(&q);
@@ -156,6 +161,8 @@ FQ_BUILD(fq_build_frequencies)
     snprintf(m, sizeof m, "damped, \xce\xb6 = %s: fn sqrt(1 - \xce\xb6\xc2\xb2)",
              fq_num(zeta, 3, b, sizeof b));
     freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_eigen_hz, zeta));
+    snprintf(m, sizeof m, "damped, course (slide 20): simple fn sqrt(1 - \xce\xb6\xc2\xb2)");
+    freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_simple_hz, zeta));
     freq_row(data, t, "unsprung", "tire only: sqrt(kt/mus)", f.hop_tire_hz);
     freq_row(data, t, "unsprung", "ks, kt in parallel: sqrt((ks+kt)/mus)", f.hop_parallel_hz);
     freq_row(data, t, "unsprung", "2-DOF eigenvalue", f.hop_eigen_hz);
@@ -205,8 +212,10 @@ FQ_BUILD(fq_build_frequencies)
     value_row(data, t, "step height h", s.bump_height_m / u.short_len.factor, 3, u.short_len.name);
     value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2 / u.accel.factor,
               4, u.accel.name);
-    value_row(data, t, "exact 2-DOF peak |zs''|", sh.peak_accel_m_per_s2 / u.accel.factor, 4,
-              u.accel.name);
+    value_row(data, t, "exact 2-DOF peak |zs''|, undamped (as the course)",
+              sh0.peak_accel_m_per_s2 / u.accel.factor, 4, u.accel.name);
+    value_row(data, t, "exact 2-DOF peak |zs''|, with the dampers",
+              sh.peak_accel_m_per_s2 / u.accel.factor, 4, u.accel.name);
     value_row(data, t, "time of the 2-DOF peak", sh.peak_time_s, 3, "s");
 
     fr_dataset_add_scalar(data, "sprung_freq_simple_hz", f.sprung_simple_hz, "Hz", NULL);
@@ -229,7 +238,9 @@ FQ_BUILD(fq_build_frequencies)
     fr_dataset_add_scalar(data, "shock_course_m_per_s2", sh.course_accel_m_per_s2, "m/s^2",
                           "ks h/ms");
     fr_dataset_add_scalar(data, "shock_peak_2dof_m_per_s2", sh.peak_accel_m_per_s2, "m/s^2",
-                          NULL);
+                          "ideal step, with the dampers");
+    fr_dataset_add_scalar(data, "shock_peak_2dof_undamped_m_per_s2", sh0.peak_accel_m_per_s2,
+                          "m/s^2", "ideal step, dampers removed");
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
         static const char *const keys[3] = {"guideline_sprung_freq", "guideline_hop_freq",
                                             "guideline_static_deflection"};
