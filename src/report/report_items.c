@@ -79,23 +79,27 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
     for (size_t c = 0; c < nc; c++) {
         const char *unit = fr_dataset_table_unit(ds, t, c);
         fr_unit_kind kind;
-        char head[256];
+        char head[300], name[200];
         bool numeric = false;
+        rp_sentence(fr_dataset_table_header(ds, t, c), name, sizeof name);
         for (size_t r = 0; r < nr; r++)
             if (fr_dataset_table_cell(ds, t, r, c).kind == FR_CELL_NUMBER)
                 numeric = true;
-        if (rp_kind_of_si_unit(unit, &kind) && imperial && fr_unit_display(kind, FR_UNITS_IMPERIAL)) {
+        if (strchr(name, '(') || strchr(name, '[')) {
+            snprintf(head, sizeof head, "%s", name); /* the header names its unit already */
+        } else if (rp_kind_of_si_unit(unit, &kind) && imperial &&
+                   fr_unit_display(kind, FR_UNITS_IMPERIAL)) {
             char u[64];
             rp_fmt_si(v, kind, 1.0, 1, u, sizeof u); /* "x unit": take the unit part */
             const char *sp = strchr(u, ' ');
-            snprintf(head, sizeof head, "%s (%s)", fr_dataset_table_header(ds, t, c), sp ? sp + 1 : u);
+            snprintf(head, sizeof head, "%s (%s)", name, sp ? sp + 1 : u);
         } else if (unit && unit[0] && strcmp(unit, "1") != 0) {
             char u[64];
             rp_fmt_scalar(v, 1.0, unit, u, sizeof u);
             const char *sp = strchr(u, ' ');
-            snprintf(head, sizeof head, "%s (%s)", fr_dataset_table_header(ds, t, c), sp ? sp + 1 : unit);
+            snprintf(head, sizeof head, "%s (%s)", name, sp ? sp + 1 : unit);
         } else {
-            snprintf(head, sizeof head, "%s", fr_dataset_table_header(ds, t, c));
+            snprintf(head, sizeof head, "%s", name);
         }
         add_cell(cols, head, numeric);
     }
@@ -119,7 +123,10 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
                     continue;
                 }
             }
-            add_cell(cells, cv.text, cv.kind == FR_CELL_NUMBER);
+            if (cv.kind == FR_CELL_NUMBER && !isfinite(cv.value))
+                add_cell(cells, "\xe2\x80\x94", true); /* em dash: no value */
+            else
+                add_cell(cells, cv.text, cv.kind == FR_CELL_NUMBER);
         }
         fr_mval_set(row, "cells", cells);
         fr_mval_append(rows, row);
@@ -303,7 +310,12 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
             fr_mval_set_string(tab, "csv", fr_strbuf_cstr(&csv_link));
             key_numbers(b, ds, tab);
             fr_mval_append(items, tab);
-            add_ref(refs, label, anchor, "lists", def->summary);
+            /* One table: the item's summary; several: each one's own title. */
+            char what[512];
+            snprintf(what, sizeof what, "%s", nt > 1 ? fr_dataset_table_title(ds, t) : def->summary);
+            if (what[0] >= 'A' && what[0] <= 'Z' && !(what[1] >= 'A' && what[1] <= 'Z'))
+                what[0] = (char)(what[0] - 'A' + 'a');
+            add_ref(refs, label, anchor, "lists", what);
         }
     }
     fr_strbuf_free(&csv_link);
