@@ -178,7 +178,9 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
         }
         char lab[64];
         label(&u, &base, raw[k], lab, sizeof lab);
-        fr_series_style st = {.color = fr_chart_palette(k)};
+        /* past the palette's 8 colours the curves repeat them dashed */
+        fr_series_style st = {.color = fr_chart_palette(k),
+                              .line = k >= FR_PALETTE_SIZE ? FR_LINE_DASHED : FR_LINE_SOLID};
         fr_panel_add_line(p, lab, f, g, N, &st);
         fr_dataset_add_series(data, lab, "frequency", "Hz", f, "road_gain", "1", g, N);
         /* the curve's own natural frequencies, as markers on it */
