@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 flatride_test(test_figures_quarter SOURCES test_fig_quarter.c LIBS fr_figures)
 flatride_test(test_figures_pitch SOURCES test_fig_pitch.c LIBS fr_figures)
+flatride_test(test_figures_quarter_render SOURCES test_fig_quarter_render.c LIBS fr_pipeline)
