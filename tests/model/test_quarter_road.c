@@ -48,6 +48,10 @@ static void iso8608_classes(void **state)
 static void gillespie_psd(void **state)
 {
     (void)state;
+    /* Errata (seed 001): the G0 exponents are negative, and nu0 = 0.05 cycle/ft (not 0.5). */
+    assert_true(FR_GILLESPIE_G0_ROUGH_FT == 1.25e-5);
+    assert_true(FR_GILLESPIE_G0_SMOOTH_FT == 1.25e-6);
+    assert_true(FR_GILLESPIE_NU0_PER_FT == 0.05);
     fr_road_psd r = fr_road_gillespie_ft(FR_GILLESPIE_G0_ROUGH_FT, FR_GILLESPIE_NU0_PER_FT);
     /* in course units: Gz(nu) = G0 [1 + (nu0/nu)^2]/(2 pi nu)^2 [ft^2/(cycle/ft)] */
     for (double nu_ft = 0.01; nu_ft < 10; nu_ft *= 1.7) {
