@@ -239,6 +239,71 @@ static void secondary_axis(void **state)
     fr_fontset_destroy(fs);
 }
 
+/* Panels sharing x: the same ticks, tick labels and x label only on the lowest panel, plot
+ * areas aligned; the lower panel follows its relative height. */
+static void shared_x_panels(void **state)
+{
+    (void)state;
+    fr_fontset *fs = test_fonts();
+    fr_chart *c = busy_chart(1600, 1000, 1);
+    fr_drawlist *dl = test_emit(c, fs);
+    size_t n_label = 0, n_tick = 0;
+    float spine_x[2] = {-1, -1}, spine_top[2] = {0, 0}, spine_bottom[2] = {0, 0};
+    int spines = 0;
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        fr_draw_cmd cmd = fr_drawlist_get(dl, i);
+        if (cmd.kind == FR_DRAW_TEXT && strcmp(cmd.text, "Time (s)") == 0)
+            n_label++;
+        if (cmd.kind == FR_DRAW_TEXT && strcmp(cmd.text, "1.0") == 0 &&
+            cmd.text_style.anchor == (FR_ANCHOR_CENTER | FR_ANCHOR_TOP))
+            n_tick++;
+        /* y axis lines: snapped vertical 2-point strokes in the axis colour. */
+        if (cmd.kind == FR_DRAW_STROKE && cmd.stroke.snap && cmd.n_points == 2 &&
+            cmd.xy_px[0] == cmd.xy_px[2] && cmd.xy_px[0] < 400 && spines < 2 &&
+            cmd.xy_px[3] - cmd.xy_px[1] > 100) {
+            spine_x[spines] = cmd.xy_px[0];
+            spine_top[spines] = cmd.xy_px[1];
+            spine_bottom[spines] = cmd.xy_px[3];
+            spines++;
+        }
+    }
+    assert_int_equal(n_label, 1);
+    assert_int_equal(n_tick, 1);
+    assert_int_equal(spines, 2);
+    assert_float_equal(spine_x[0], spine_x[1], 1e-3);
+    assert_true(spine_bottom[0] < spine_top[1]);
+    /* Heights 2 : 1. */
+    float h0 = spine_bottom[0] - spine_top[0], h1 = spine_bottom[1] - spine_top[1];
+    assert_float_equal(h0 / h1, 2.0, 0.02);
+    fr_drawlist_destroy(dl);
+    fr_chart_destroy(c);
+    fr_fontset_destroy(fs);
+}
+
+/* Line widths follow the scale as fonts do. */
+static void scale_doubles_lines(void **state)
+{
+    (void)state;
+    fr_fontset *fs = test_fonts();
+    float w[2] = {0, 0};
+    for (int s = 1; s <= 2; s++) {
+        fr_chart *c = gain_chart(1600 * s, 1000 * s, s);
+        fr_drawlist *dl = test_emit(c, fs);
+        for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+            fr_draw_cmd cmd = fr_drawlist_get(dl, i);
+            if (cmd.kind == FR_DRAW_STROKE && cmd.clipped && cmd.n_points > 100) {
+                w[s - 1] = cmd.stroke.width_px;
+                break;
+            }
+        }
+        fr_drawlist_destroy(dl);
+        fr_chart_destroy(c);
+    }
+    assert_true(w[0] >= 2 && w[0] <= 4);
+    assert_float_equal(w[1], 2 * w[0], 1e-4);
+    fr_fontset_destroy(fs);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -246,6 +311,7 @@ int main(void)
         cmocka_unit_test(gain_3200x2000), cmocka_unit_test(busy_400x300),
         cmocka_unit_test(busy_3200x2000), cmocka_unit_test(gain_labels),
         cmocka_unit_test(scale_doubles_text), cmocka_unit_test(secondary_axis),
+        cmocka_unit_test(shared_x_panels),    cmocka_unit_test(scale_doubles_lines),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -7,6 +7,7 @@
 #include <cmocka.h>
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "chart/geom.h"
@@ -152,12 +153,56 @@ static void entries_and_swatches(void **state)
     fr_fontset_destroy(fs);
 }
 
+/* Many entries in a wide, short plot: columns (and a smaller font if needed) keep the box
+ * inside the plot, with no overlapping text. */
+static void many_entries_fit(void **state)
+{
+    (void)state;
+    fr_fontset *fs = test_fonts();
+    fr_error err = {0};
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = 1600, .height_px = 500}, &err);
+    fr_panel *p = fr_chart_add_panel(c, NULL);
+    double x[2] = {0, 1};
+    for (int k = 0; k < 12; k++) {
+        char label[32];
+        snprintf(label, sizeof label, "series %d", k + 1);
+        double y[2] = {k, k + 0.5};
+        fr_panel_add_line(p, label, x, y, 2, NULL);
+    }
+    fr_drawlist *dl = test_emit(c, fs);
+    fr_rect_px box = legend_box(dl);
+    /* The plot clip of the legend's own commands bounds it. */
+    fr_draw_cmd any = {0};
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        any = fr_drawlist_get(dl, i);
+        if (any.clipped)
+            break;
+    }
+    assert_true(box.x0 >= any.clip.x0 && box.x1 <= any.clip.x1);
+    assert_true(box.y0 >= any.clip.y0 && box.y1 <= any.clip.y1);
+    /* More than one column: entries 1 and 12 are side by side, not stacked. */
+    float x1 = 0, x12 = 0;
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        fr_draw_cmd cmd = fr_drawlist_get(dl, i);
+        if (cmd.kind == FR_DRAW_TEXT && strcmp(cmd.text, "series 1") == 0)
+            x1 = cmd.xy_px[0];
+        if (cmd.kind == FR_DRAW_TEXT && strcmp(cmd.text, "series 12") == 0)
+            x12 = cmd.xy_px[0];
+    }
+    assert_true(x12 > x1 + 50);
+    assert_int_equal(test_text_overlaps(fs, dl, 0.5f), 0);
+    fr_drawlist_destroy(dl);
+    fr_chart_destroy(c);
+    fr_fontset_destroy(fs);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(auto_avoids_data),
         cmocka_unit_test(named_corners),
         cmocka_unit_test(entries_and_swatches),
+        cmocka_unit_test(many_entries_fit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
