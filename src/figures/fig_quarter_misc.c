@@ -70,7 +70,7 @@ FQ_BUILD(fq_build_imbalance)
                             .x = {.label = xlab, .min = vs[0], .max = vs[N - 1],
                                   .grid = FR_GRID_MAJOR},
                             .y = {.label = y2, .include_zero = true, .grid = FR_GRID_MAJOR},
-                            .legend = FR_LEGEND_TOP_RIGHT});
+                            .legend = FR_LEGEND_AUTO});
     fr_panel_add_line(p1, "axle force", vs, fsh, N,
                       &(fr_series_style){.color = fr_chart_palette(0)});
     fr_panel_add_line(p1, "wheel frequency (right axis)", vs, fw, N,
@@ -78,7 +78,7 @@ FQ_BUILD(fq_build_imbalance)
                                          .on_y2 = true});
     fr_panel_add_line(p2, "(F/ms) \xc3\x97 axle gain", vs, ash, N,
                       &(fr_series_style){.color = fr_chart_palette(1)});
-    fr_panel_add_line(p2, "slide 68: (F/mus) \xc3\x97 axle gain (overstated by ms/mus)", vs, csh,
+    fr_panel_add_line(p2, "slide 68: (F/mus) \xc3\x97 axle gain (too high)", vs, csh,
                       N,
                       &(fr_series_style){.color = {120, 120, 120, 255}, .line = FR_LINE_DOTTED});
     /* speed at which the wheel turns at the wheel-hop frequency */
