@@ -2,9 +2,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # A short valgrind memcheck run of the flatride binary: a few commands that cover the data
 # paths (vehicle files, --set, figures, data export, the check). Fails on any memory error,
-# and on any leak ("definitely" or "indirectly" lost) whose allocation stack passes through
-# project code; leaks wholly inside system libraries (Mesa, LLVM, fontconfig) are listed but
-# not counted.
+# and on any leak ("definitely" or "indirectly" lost) of a block that project code allocated
+# (the allocator's caller is in the flatride binary); blocks that system libraries allocate
+# for themselves (Mesa's context state, reached through fr_renderer_create) are not counted.
 #
 # usage: tests/check/valgrind_short.sh FLATRIDE [SOURCE_DIR]
 set -u
@@ -42,15 +42,21 @@ for r in "${runs[@]}"; do
     --log-file="$log" "$bin" $r >/dev/null 2>&1
   rc=$?
   errors=$(grep -E "ERROR SUMMARY: [0-9]+" "$log" | sed -E 's/.*ERROR SUMMARY: ([0-9]+).*/\1/' | tail -n 1)
-  # Leak records whose stack names project code (fr_* functions or the flatride binary).
+  # Leak records whose allocation was made by project code: the first frame after the
+  # allocator (malloc, calloc, realloc, strdup...) is in the flatride binary. A block that a
+  # system library allocated for itself (Mesa's context state) is that library's.
   project_leaks=$(awk -v bin="$bin" '
-    /are (definitely|indirectly) lost/ { inrec = 1; rec = $0; proj = 0; next }
+    /are (definitely|indirectly) lost/ { inrec = 1; rec = $0; site = 0; proj = 0; next }
     inrec && /^==[0-9]+==    (at|by) / {
       rec = rec "\n" $0
-      if ($0 ~ /: fr_/ || index($0, "(in " bin ")") || $0 ~ /\/src\/[a-z]+\/[a-z_]+\.c:/) proj = 1
+      if (!site && $0 !~ /vgpreload_memcheck|: (malloc|calloc|realloc|strdup|strndup|memalign|posix_memalign) /) {
+        site = 1
+        # In the binary: "(in /path/flatride)" without debug info, "(file.c:N)" with it.
+        if (index($0, "(in " bin ")") || $0 ~ /\([A-Za-z0-9_]+\.c:[0-9]+\)$/) proj = 1
+      }
       next
     }
-    inrec { if (proj) { print rec; n++ } inrec = 0 }
+    inrec { if (proj) print rec; inrec = 0 }
     END { if (inrec && proj) print rec }' "$log")
   lost=$(grep -E "definitely lost:" "$log" | tail -n 1 | sed 's/^==[0-9]*== *//')
   if [ "${errors:-1}" != 0 ] || [ -n "$project_leaks" ] || [ "$rc" = 99 ]; then
