@@ -358,19 +358,23 @@ FP_BUILD(fp_build_step_metrics)
     fr_full_car car;
     int has_half = fp_half_car(v, &car, NULL) == FR_OK &&
                    fr_response_half(&car, &in, &cfg, &rh, NULL) == FR_OK;
-    static const char *const hdr[5] = { "metric", "unit", "quarter car", "half car front",
-                                        "half car rear" };
+    static const char *const hdr[5] = { "metric", "unit", "quarter car",
+                                        "half car (c.g. or front)", "half car rear" };
     static const char *const un[5] = { "", "", "", "", "" };
     size_t t = 0;
     fr_dataset_add_table(data, "step_metrics", "Step response metrics", 5, hdr, un, &t);
 #define ROW(name, unit, qv, hf, hr)                                                            \
     do {                                                                                       \
+        int dec_ = unit[0] == 'N' ? 0 : unit[0] == 's' ? 1 : unit[1] == '/' ? 3 : 4;             \
         fr_dataset_table_text(data, t, name);                                                  \
         fr_dataset_table_text(data, t, unit);                                                  \
-        fr_dataset_table_number_sig(data, t, qv, 4);                                           \
+        fr_dataset_table_number(data, t, qv, dec_);                                            \
         if (has_half) {                                                                        \
-            fr_dataset_table_number_sig(data, t, hf, 4);                                       \
-            fr_dataset_table_number_sig(data, t, hr, 4);                                       \
+            fr_dataset_table_number(data, t, hf, dec_);                                        \
+            if (isnan(hr))                                                                     \
+                fr_dataset_table_text(data, t, "");                                            \
+            else                                                                               \
+                fr_dataset_table_number(data, t, hr, dec_);                                    \
         } else {                                                                               \
             fr_dataset_table_text(data, t, "");                                                \
             fr_dataset_table_text(data, t, "");                                                \

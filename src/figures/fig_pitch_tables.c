@@ -97,14 +97,19 @@ FP_BUILD(fp_build_bounce_pitch)
     size_t t = 0;
     fr_dataset_add_table(data, "bounce_pitch", "Bounce and pitch (exact, with the course's values)",
                          5, hdr, units, &t);
-    char b1[64], b2[96], n1[32];
-#define SHOW(val, dec, unitname) (snprintf(b1, sizeof b1, "%s %s", fp_fixed(val, dec, n1, sizeof n1), unitname), b1)
+    char b1[64], b2[96], n1[32], sq[16], acc[24];
+    snprintf(sq, sizeof sq, "%s\xc2\xb2", L.name);        /* ft^2 | m^2 */
+    snprintf(acc, sizeof acc, "%s/s\xc2\xb2", L.name);    /* ft/s^2 | m/s^2 */
+#define SHOW(val, dec, unitname)                                                               \
+    (snprintf(b1, sizeof b1, "%s%s%s", fp_fixed(val, dec, n1, sizeof n1), (unitname)[0] ? " " : "", \
+              unitname),                                                                       \
+     b1)
     row(data, t, "a", r.a_per_s2, "1/s^2", SHOW(r.a_per_s2, 2, "1/s\xc2\xb2"), NULL);
     row(data, t, "b (coupling coefficient)", r.coupling_b_m_per_s2, "m/s^2",
-        SHOW(r.coupling_b_m_per_s2 / lf, 3, L.name), NULL);
+        SHOW(r.coupling_b_m_per_s2 / lf, 3, acc), NULL);
     row(data, t, "c", r.c_per_s2, "1/s^2", SHOW(r.c_per_s2, 2, "1/s\xc2\xb2"), NULL);
     row(data, t, "K\xc2\xb2", r.radius_gyration_sq_m2, "m^2",
-        SHOW(r.radius_gyration_sq_m2 / l2, 4, L.name), NULL);
+        SHOW(r.radius_gyration_sq_m2 / l2, 4, sq), NULL);
     row(data, t, "dynamic index K\xc2\xb2/(lf lr)", r.dynamic_index, "1",
         SHOW(r.dynamic_index, 3, ""), NULL);
     row(data, t, "uncoupled bounce sqrt(a)/2\xcf\x80", r.bounce_uncoupled_hz, "Hz",
@@ -124,7 +129,7 @@ FP_BUILD(fp_build_bounce_pitch)
         row(data, t, q, md->node_m, "m", SHOW(md->node_m / lf, 2, L.name), b2);
     }
     row(data, t, "X1 X2 = -K\xc2\xb2", r.modes[0].node_m * r.modes[1].node_m, "m^2",
-        SHOW(r.modes[0].node_m * r.modes[1].node_m / l2, 4, L.name), NULL);
+        SHOW(r.modes[0].node_m * r.modes[1].node_m / l2, 4, sq), NULL);
     row(data, t, "beat |f1 - f2|", r.beat_hz, "Hz", SHOW(r.beat_hz, 3, "Hz"), NULL);
     row(data, t, "spring centre \xce\xb1 (behind front axle)", r.spring_centre_alpha_m, "m",
         SHOW(r.spring_centre_alpha_m / lf, 2, L.name), NULL);
