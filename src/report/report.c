@@ -400,7 +400,10 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     if (strcmp(tmpl, "report") != 0 && strcmp(tmpl, "slides") != 0)
         return fr_error_set(err, FR_ERR_USAGE,
                             "--template %s: unknown template (use report or slides)", tmpl);
-    const char *out_dir = o->output_dir && o->output_dir[0] ? o->output_dir : "out/report";
+    char out_dir[4096];
+    snprintf(out_dir, sizeof out_dir, "%s", o->output_dir && o->output_dir[0] ? o->output_dir : "out/report");
+    for (size_t n = strlen(out_dir); n > 1 && out_dir[n - 1] == '/'; n--)
+        out_dir[n - 1] = '\0'; /* "out/report/" names the same directory */
     char templates_dir[4096];
     if (o->templates_dir) {
         snprintf(templates_dir, sizeof templates_dir, "%s", o->templates_dir);

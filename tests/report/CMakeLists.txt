@@ -11,6 +11,12 @@ flatride_test(test_report_mustache_spec SOURCES test_mustache_spec.c ${FR_MUSTAC
               LIBS fr_core PkgConfig::FR_CJSON)
 flatride_test(test_report_mustache SOURCES test_mustache.c ${FR_MUSTACHE_SOURCES} LIBS fr_core)
 
+# The fuzz target's corpus replayed as an ordinary test (no libFuzzer needed).
+add_executable(test_report_mustache_corpus fuzz_replay.c fuzz_mustache.c ${FR_MUSTACHE_SOURCES})
+target_include_directories(test_report_mustache_corpus PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(test_report_mustache_corpus PRIVATE fr_core)
+add_test(NAME test_report_mustache_corpus COMMAND test_report_mustache_corpus)
+
 # libFuzzer target, built only on request (clang): not a ctest test.
 if(FLATRIDE_FUZZ)
   add_executable(fuzz_mustache fuzz_mustache.c ${FR_MUSTACHE_SOURCES})
