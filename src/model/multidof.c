@@ -246,6 +246,11 @@ static void classify(const fr_mdof_system *s, const double *energy, const double
             return;
         }
     }
+    if (s->n == 4 && shape) { /* half car: both wheels take part */
+        snprintf(label, cap, "wheel hop front + rear (%s)",
+                 shape[2] * shape[3] >= 0.0 ? "in phase" : "antiphase");
+        return;
+    }
     snprintf(label, cap, "wheel hop (mixed)");
 }
 
