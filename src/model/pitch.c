@@ -259,9 +259,10 @@ void fr_pitch_olley_criteria(const fr_pitch_plane *p, const fr_pitch_result *r,
     c[0].value = rate_ratio;
     c[0].limit = 0.70;
     snprintf(c[0].detail, sizeof c[0].detail,
-             "kf/kr = %.3f (front %.1f%% lower, needs >= 30%%); spring centre %.2f%% of "
-             "wheelbase behind c.g. (needs >= 6.5%%)",
-             rate_ratio, 100.0 * (1.0 - rate_ratio), 100.0 * sc_frac);
+             "kf/kr = %.3f (front %.1f%% %s, needs >= 30%% lower); spring centre %.2f%% of "
+             "wheelbase %s the c.g. (needs >= 6.5%% behind)",
+             rate_ratio, 100.0 * fabs(1.0 - rate_ratio), rate_ratio <= 1.0 ? "lower" : "higher",
+             100.0 * fabs(sc_frac), sc_frac >= 0.0 ? "behind" : "ahead of");
 
     /* (2) bounce frequency < 1.2 x pitch frequency */
     set_crit(&c[1], "bounce-vs-pitch", "bounce frequency less than 1.2 x pitch frequency");
