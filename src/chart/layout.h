@@ -81,6 +81,45 @@ void axis_choose(emit_ctx *ctx, axis_layout *a, data_extent ext, bool vertical, 
  * annotations and labels. */
 void series_emit(emit_ctx *ctx, panel_layout *pl, int layer);
 
+/* ---- shared by series.c, shapes.c, labels.c ---- */
+
+/* Two double arrays that grow (pixel coordinates before clipping). */
+typedef struct scratch {
+    double *x, *y;
+    size_t cap;
+    bool failed;
+} scratch;
+bool scratch_fit(scratch *s, size_t n); /* false (and failed set) when out of memory */
+void scratch_free(scratch *s);
+
+/* The plot rect grown by m px: geometry is cut there, the display list clips exactly. */
+clip_rect plot_grown(const fr_rect_px *r, double m);
+/* A stroke of at least two points. */
+void emit_stroke(emit_ctx *ctx, const fbuf *b, const fr_stroke_style *st);
+/* The y axis an item is plotted against. */
+const axis_layout *item_yaxis(const panel_layout *pl, const chart_item *it);
+/* A size given at scale 1 (0 = use dflt, already scaled) in image pixels. */
+float scaled_px(const emit_ctx *ctx, float v_px, float dflt);
+/* A band's extent along its axis in pixels, limited to lim0..lim1; false when empty. */
+bool band_span_px(const axis_layout *a, double v0, double v1, double lim0, double lim1,
+                  double *p0, double *p1);
+
+/* shapes.c: polygons, circles, arcs (layer 1); dimension lines; arrows in pixels. */
+void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s, fbuf *out);
+void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it);
+void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1,
+                float w, fr_rgba color, bool head_at_start);
+
+/* labels.c: the box of text drawn at (x, y) with an anchor (unrotated); text in the plot,
+ * recorded as a legend obstacle; annotations; labels of reference lines, bands, points
+ * (legend: the box of a legend in a named corner, or NULL). */
+void text_box_px(const fr_text_metrics *m, double x, double y, int anchor, double *bx0,
+                 double *by0, double *bx1, double *by1);
+void label_text(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double y, float size,
+                fr_font_style font, int anchor, fr_rgba color);
+void annotation_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it);
+void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, const fr_rect_px *legend);
+
 /* Markers in pixel space (also used for legend swatches). */
 void draw_marker(emit_ctx *ctx, fr_marker m, double x, double y, float size_px, fr_rgba color);
 

@@ -1,0 +1,171 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Line art for drawing panels: polygons, circles, arcs, arrows and dimension lines. */
+#include <math.h>
+
+#include "layout.h"
+
+/* Fill and outline a closed shape given in pixels. */
+static void draw_closed(emit_ctx *ctx, panel_layout *pl, const fr_shape_style *st, double *x,
+                        double *y, size_t n, fbuf *out)
+{
+    float w = scaled_px(ctx, st->width_px, ctx->th.shape_width_px);
+    clip_rect cr = plot_grown(&pl->plot, w + 1);
+    if (st->fill.a > 0) {
+        clip_polygon(&cr, x, y, n, out);
+        if (out->n >= 3)
+            fr_drawlist_fill(ctx->dl, out->v, out->n, st->fill);
+    }
+    if (st->line != FR_LINE_NONE) {
+        /* Close the ring explicitly so clipping can cut the closing edge too. */
+        x[n] = x[0];
+        y[n] = y[0];
+        fbuf_clear(out);
+        clip_polyline(&cr, x, y, n + 1, out);
+        fr_stroke_style ss = line_stroke(st->line, w, st->stroke);
+        emit_stroke(ctx, out, &ss);
+    }
+}
+
+static size_t circle_segments(double r_px)
+{
+    size_t n = (size_t)fmin(360, fmax(24, r_px * 0.8));
+    return n;
+}
+
+void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s,
+                       fbuf *out)
+{
+    const axis_layout *ya = &pl->y;
+    if (it->kind == ITEM_POLYGON) {
+        if (!scratch_fit(s, it->n + 1))
+            return;
+        for (size_t i = 0; i < it->n; i++) {
+            s->x[i] = axis_to_px(&pl->x, it->x[i]);
+            s->y[i] = axis_to_px(ya, it->y[i]);
+        }
+        draw_closed(ctx, pl, &it->shape, s->x, s->y, it->n, out);
+        return;
+    }
+    double cx = it->v[0], cy = it->v[1], r = it->v[2];
+    double rx = fabs(axis_to_px(&pl->x, cx + r) - axis_to_px(&pl->x, cx));
+    double ry = fabs(axis_to_px(ya, cy + r) - axis_to_px(ya, cy));
+    size_t n = circle_segments(fmax(rx, ry));
+    if (!scratch_fit(s, n + 2))
+        return;
+    if (it->kind == ITEM_CIRCLE) {
+        for (size_t i = 0; i < n; i++) {
+            double a = 2 * M_PI * (double)i / (double)n;
+            s->x[i] = axis_to_px(&pl->x, cx + r * cos(a));
+            s->y[i] = axis_to_px(ya, cy + r * sin(a));
+        }
+        draw_closed(ctx, pl, &it->shape, s->x, s->y, n, out);
+        return;
+    }
+    /* ARC */
+    double a0 = it->v[3] * M_PI / 180, a1 = it->v[4] * M_PI / 180;
+    for (size_t i = 0; i <= n; i++) {
+        double a = a0 + (a1 - a0) * (double)i / (double)n;
+        s->x[i] = axis_to_px(&pl->x, cx + r * cos(a));
+        s->y[i] = axis_to_px(ya, cy + r * sin(a));
+    }
+    if (it->shape.line == FR_LINE_NONE)
+        return;
+    float w = scaled_px(ctx, it->shape.width_px, ctx->th.shape_width_px);
+    clip_rect cr = plot_grown(&pl->plot, w + 1);
+    fbuf_clear(out);
+    clip_polyline(&cr, s->x, s->y, n + 1, out);
+    fr_stroke_style ss = line_stroke(it->shape.line, w, it->shape.stroke);
+    emit_stroke(ctx, out, &ss);
+}
+
+/* A filled arrow head with its tip at (tx, ty), pointing along (dx, dy) (unit). */
+static void arrow_head(emit_ctx *ctx, double tx, double ty, double dx, double dy, float len,
+                       fr_rgba color)
+{
+    double bx = tx - dx * len, by = ty - dy * len;
+    double hw = len * 0.38;
+    float tri[6] = {(float)tx, (float)ty, (float)(bx - dy * hw), (float)(by + dx * hw),
+                    (float)(bx + dy * hw), (float)(by - dx * hw)};
+    fr_drawlist_fill(ctx->dl, tri, 3, color);
+}
+
+/* A line from (x0, y0) to an arrow tip at (x1, y1), pixels. */
+void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1,
+                  float w, fr_rgba color, bool head_at_start)
+{
+    double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
+    if (!(len > 1))
+        return;
+    dx /= len;
+    dy /= len;
+    float head = fmaxf(4 * w, 10 * ctx->th.k);
+    if (head > len * 0.45)
+        head = (float)(len * 0.45);
+    double sx = x0 + (head_at_start ? dx * head * 0.8 : 0), sy = y0 + (head_at_start ? dy * head * 0.8 : 0);
+    double ex = x1 - dx * head * 0.8, ey = y1 - dy * head * 0.8;
+    double lx[2] = {sx, ex}, ly[2] = {sy, ey};
+    fbuf seg = {0};
+    clip_rect cr = plot_grown(&pl->plot, w + 1);
+    clip_polyline(&cr, lx, ly, 2, &seg);
+    fr_stroke_style ss = {.width_px = w, .color = color};
+    emit_stroke(ctx, &seg, &ss);
+    if (seg.failed)
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory drawing an arrow");
+    fbuf_free(&seg);
+    if (x1 > cr.x0 && x1 < cr.x1 && y1 > cr.y0 && y1 < cr.y1)
+        arrow_head(ctx, x1, y1, dx, dy, head, color);
+    if (head_at_start && x0 > cr.x0 && x0 < cr.x1 && y0 > cr.y0 && y0 < cr.y1)
+        arrow_head(ctx, x0, y0, -dx, -dy, head, color);
+}
+
+void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
+{
+    const axis_layout *xa = &pl->x, *ya = &pl->y;
+    double x0 = it->v[0], y0 = it->v[1], x1 = it->v[2], y1 = it->v[3], off = it->v[4];
+    double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
+    double nx = -dy / len * off, ny = dx / len * off;
+    /* Pixels */
+    double p0x = axis_to_px(xa, x0), p0y = axis_to_px(ya, y0);
+    double p1x = axis_to_px(xa, x1), p1y = axis_to_px(ya, y1);
+    double d0x = axis_to_px(xa, x0 + nx), d0y = axis_to_px(ya, y0 + ny);
+    double d1x = axis_to_px(xa, x1 + nx), d1y = axis_to_px(ya, y1 + ny);
+    if (isnan(p0x + p0y + p1x + p1y + d0x + d0y + d1x + d1y))
+        return;
+    const fr_shape_style *st = &it->shape;
+    float w = scaled_px(ctx, st->width_px, ctx->th.shape_width_px) * 0.6f;
+    if (w < 1)
+        w = 1;
+    /* Extension lines: from a small gap off the object to a little beyond the dimension
+     * line. */
+    double enx = d0x - p0x, eny = d0y - p0y, el = hypot(enx, eny);
+    if (el > 1) {
+        enx /= el;
+        eny /= el;
+        double gap = fmin(ctx->th.gap_px * 0.6, el * 0.3), over = ctx->th.gap_px;
+        double ex[5] = {p0x + enx * gap, d0x + enx * over, NAN, p1x + enx * gap, d1x + enx * over};
+        double ey[5] = {p0y + eny * gap, d0y + eny * over, NAN, p1y + eny * gap, d1y + eny * over};
+        fbuf b = {0};
+        clip_rect cr = plot_grown(&pl->plot, w + 1);
+        clip_polyline(&cr, ex, ey, 5, &b);
+        fr_stroke_style ss = {.width_px = w, .color = st->stroke};
+        emit_stroke(ctx, &b, &ss);
+        if (b.failed)
+            ctx_fail(ctx, FR_ERR_NOMEM, "out of memory drawing a dimension");
+        fbuf_free(&b);
+    } else {
+        enx = 0;
+        eny = -1;
+    }
+    arrow_emit(ctx, pl, d0x, d0y, d1x, d1y, w, st->stroke, true);
+    if (!it->label)
+        return;
+    /* The label sits on the outer side of the dimension line, centred. */
+    double mx = (d0x + d1x) / 2 + enx * ctx->th.gap_px * 0.5;
+    double my = (d0y + d1y) / 2 + eny * ctx->th.gap_px * 0.5;
+    int anchor;
+    if (fabs(eny) >= fabs(enx))
+        anchor = FR_ANCHOR_CENTER | (eny > 0 ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
+    else
+        anchor = FR_ANCHOR_MIDDLE | (enx > 0 ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT);
+    label_text(ctx, pl, it->label, mx, my, ctx->th.annot_px, FR_FONT_REGULAR, anchor, THEME_TEXT_COLOR);
+}
