@@ -20,6 +20,7 @@ void rbuild_free(rbuild *b)
     free(b->ops);
     free(b->glyphs);
     free(b->poly);
+    free(b->poly2);
     free(b->tiles);
     memset(b, 0, sizeof *b);
 }
@@ -558,6 +559,105 @@ static size_t clip_poly_edge(const double *in, size_t n, double *out, int edge, 
     return m;
 }
 
+/* Convex polygons (markers, most shapes of a drawing) are drawn without the stencil: an
+ * interior fan inset by half a pixel at full coverage plus a one-pixel ring whose coverage
+ * ramps from 1 to 0 across the edge (the box-filter coverage of a straight edge). The pieces
+ * do not overlap, so ordinary blending in one draw call is exact, and the operation merges
+ * with neighbouring ones. Returns false (nothing added) when the polygon is not convex or is
+ * too thin for the inset, so the general path takes it. */
+static bool convex_fill(rbuild *b, const double *A, size_t n_in, fr_rgba color, const int sc[4],
+                        fr_error *err, fr_status *st)
+{
+    enum { MAX_CONVEX = 256 };
+    double p[2 * MAX_CONVEX];
+    size_t n = 0;
+    for (size_t i = 0; i < n_in; i++) {
+        if (n >= MAX_CONVEX)
+            return false;
+        if (n && fabs(A[2 * i] - p[2 * n - 2]) < 1e-6 && fabs(A[2 * i + 1] - p[2 * n - 1]) < 1e-6)
+            continue;
+        p[2 * n] = A[2 * i], p[2 * n + 1] = A[2 * i + 1];
+        n++;
+    }
+    while (n > 1 && fabs(p[0] - p[2 * n - 2]) < 1e-6 && fabs(p[1] - p[2 * n - 1]) < 1e-6)
+        n--;
+    /* drop collinear vertices, check one turning direction and one turn in total */
+    double q[2 * MAX_CONVEX];
+    size_t m = 0;
+    double turn = 0, sign = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double *a = p + 2 * ((i + n - 1) % n), *c = p + 2 * i, *d = p + 2 * ((i + 1) % n);
+        double e0x = c[0] - a[0], e0y = c[1] - a[1], e1x = d[0] - c[0], e1y = d[1] - c[1];
+        double z = e0x * e1y - e0y * e1x, dot = e0x * e1x + e0y * e1y;
+        double l = hypot(e0x, e0y) * hypot(e1x, e1y);
+        if (fabs(z) <= 1e-9 * l && dot > 0)
+            continue;
+        if (fabs(z) <= 1e-9 * l)
+            return false; /* a spike back along itself */
+        if (sign == 0)
+            sign = z > 0 ? 1 : -1;
+        if ((z > 0 ? 1 : -1) != sign)
+            return false;
+        turn += atan2(z, dot);
+        q[2 * m] = c[0], q[2 * m + 1] = c[1];
+        m++;
+    }
+    if (m < 3 || fabs(fabs(turn) - 2 * M_PI) > 1e-3)
+        return false;
+    /* outward unit normals of the edges q[i] -> q[i+1] */
+    double nx[MAX_CONVEX], ny[MAX_CONVEX], cx = 0, cy = 0;
+    for (size_t i = 0; i < m; i++) {
+        const double *a = q + 2 * i, *c = q + 2 * ((i + 1) % m);
+        double dx = c[0] - a[0], dy = c[1] - a[1], l = hypot(dx, dy);
+        nx[i] = sign * dy / l, ny[i] = -sign * dx / l;
+        cx += a[0] / (double)m, cy += a[1] / (double)m;
+    }
+    /* too thin for a half-pixel inset: general path */
+    for (size_t i = 0; i < m; i++)
+        if ((q[2 * i] - cx) * nx[i] + (q[2 * i + 1] - cy) * ny[i] < 1.0)
+            return false;
+    double in[2 * MAX_CONVEX], out[2 * MAX_CONVEX];
+    for (size_t i = 0; i < m; i++) {
+        size_t h = (i + m - 1) % m; /* edges h (into vertex i) and i (out of it) */
+        double mx = nx[h] + nx[i], my = ny[h] + ny[i], k = 1 + nx[h] * nx[i] + ny[h] * ny[i];
+        if (k < 1e-3)
+            return false;
+        mx /= k, my /= k; /* at distance 1 from both edge lines */
+        double ml = hypot(mx, my);
+        if (ml > 4)
+            mx *= 4 / ml, my *= 4 / ml;
+        in[2 * i] = q[2 * i] - 0.5 * mx, in[2 * i + 1] = q[2 * i + 1] - 0.5 * my;
+        out[2 * i] = q[2 * i] + 0.5 * mx, out[2 * i + 1] = q[2 * i + 1] + 0.5 * my;
+    }
+    rop *o = add_op(b, ROP_RECT, color, sc, err);
+    b->mode = FR_MODE_RAMP;
+    rvertex *v = o ? add_vertices(b, 3 * (m - 2) + 6 * m, err) : NULL;
+    if (!v) {
+        *st = FR_ERR_NOMEM;
+        return true;
+    }
+    size_t k = 0;
+#define PUT(X, Y, C) (v[k].x = (float)(X), v[k].y = (float)(Y), v[k].p[0] = (C), k++)
+    for (size_t i = 1; i + 1 < m; i++) {
+        PUT(in[0], in[1], 1.0f);
+        PUT(in[2 * i], in[2 * i + 1], 1.0f);
+        PUT(in[2 * i + 2], in[2 * i + 3], 1.0f);
+    }
+    for (size_t i = 0; i < m; i++) {
+        size_t j = (i + 1) % m;
+        PUT(in[2 * i], in[2 * i + 1], 1.0f);
+        PUT(in[2 * j], in[2 * j + 1], 1.0f);
+        PUT(out[2 * j], out[2 * j + 1], 0.0f);
+        PUT(in[2 * i], in[2 * i + 1], 1.0f);
+        PUT(out[2 * j], out[2 * j + 1], 0.0f);
+        PUT(out[2 * i], out[2 * i + 1], 0.0f);
+    }
+#undef PUT
+    b->ops[b->n_ops - 1].count = k;
+    *st = FR_OK;
+    return true;
+}
+
 static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_error *err)
 {
     int sc[4];
@@ -588,19 +688,26 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
     }
     /* Clip to the visible box (plus margin) so far-away vertices cannot reach the rasteriser. */
     size_t n = cmd->n_points;
-    size_t cap = 2 * (n + 8) * 2;
-    fr_status st = grow((void **)&b->poly, &b->cap_poly, 2 * cap, sizeof(double), err);
+    /* Each clipping stage at most doubles the vertex count (vertex + crossing per edge). */
+    fr_status st = grow((void **)&b->poly, &b->cap_poly, 2 * n, sizeof(double), err);
     if (st != FR_OK)
         return st;
-    double *A = b->poly, *B = b->poly + cap;
     for (size_t i = 0; i < 2 * n; i++)
-        A[i] = cmd->xy_px[i];
+        b->poly[i] = cmd->xy_px[i];
     const double vals[4] = {lim[0], lim[1], lim[2], lim[3]};
     for (int e = 0; e < 4 && n; e++) {
-        n = clip_poly_edge(A, n, B, e, vals[e]);
-        double *t = A;
-        A = B, B = t;
+        if ((st = grow((void **)&b->poly2, &b->cap_poly2, 4 * n + 8, sizeof(double), err)) !=
+            FR_OK)
+            return st;
+        n = clip_poly_edge(b->poly, n, b->poly2, e, vals[e]);
+        double *t = b->poly;
+        size_t tc = b->cap_poly;
+        b->poly = b->poly2, b->cap_poly = b->cap_poly2;
+        b->poly2 = t, b->cap_poly2 = tc;
     }
+    double *A = b->poly;
+    if (n >= 3 && convex_fill(b, A, n, cmd->fill, sc, err, &st))
+        return st;
     if (n < 3)
         return FR_OK;
     double bb[4] = {A[0], A[1], A[0], A[1]};
@@ -746,9 +853,12 @@ void rbuild_merge(rbuild *b)
         rop *o = &b->ops[i];
         if (m > 0) {
             rop *p = &b->ops[m - 1];
+            /* these all draw with the same program and "over" blending */
             bool simple = o->kind == ROP_STROKE_DIRECT || o->kind == ROP_RECT ||
                           o->kind == ROP_TEXT;
-            if (simple && p->kind == o->kind && p->first + p->count == o->first &&
+            bool prev_simple = p->kind == ROP_STROKE_DIRECT || p->kind == ROP_RECT ||
+                               p->kind == ROP_TEXT;
+            if (simple && prev_simple && p->first + p->count == o->first &&
                 p->sx == o->sx && p->sy == o->sy && p->sw == o->sw && p->sh == o->sh) {
                 p->count += o->count;
                 continue;

@@ -28,7 +28,7 @@ typedef struct rvertex {
 typedef enum rop_kind {
     ROP_STROKE_DIRECT, /* one segment: coverage blended straight into the image */
     ROP_STROKE_MAX,    /* max-accumulate coverage into alpha, then composite once */
-    ROP_RECT,          /* axis-aligned rectangle, exact area coverage */
+    ROP_RECT,          /* rectangles (exact area) and convex polygons (ramp fringe) */
     ROP_POLYGON,       /* even-odd via stencil + anti-aliased fringe, composite once */
     ROP_TEXT           /* glyph quads from the atlas */
 } rop_kind;
@@ -49,8 +49,8 @@ typedef struct rbuild {
     size_t n_ops, cap_ops;
     fr_glyph_pos *glyphs;
     size_t cap_glyphs;
-    double *poly; /* polygon clipping scratch, 2 buffers */
-    size_t cap_poly;
+    double *poly, *poly2; /* polygon clipping scratch */
+    size_t cap_poly, cap_poly2;
     fr_rgba color; /* colour given to new vertices */
     float mode;    /* mode given to new vertices */
     uint8_t *tiles; /* STROKE_MAX: tiles touched by the current polyline */

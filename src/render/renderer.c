@@ -347,6 +347,7 @@ static void execute(fr_renderer *r, int w, int h)
     glUseProgram(r->prog.id);
     glUniform2f(r->prog.u_size, (float)w, (float)h);
     glUniform1i(r->prog.u_atlas, 0);
+    bool over = false;
     for (size_t i = 0; i < b->n_ops; i++) {
         const rop *o = &b->ops[i];
         glScissor(o->sx, o->sy, o->sw, o->sh);
@@ -354,7 +355,13 @@ static void execute(fr_renderer *r, int w, int h)
         GLsizei count = (GLsizei)o->count;
         switch (o->kind) {
         case ROP_STROKE_DIRECT:
-            blend_over();
+        case ROP_RECT:
+        case ROP_TEXT:
+            /* Blend state changes cost llvmpipe ~0.15 ms each: set only when different. */
+            if (!over) {
+                blend_over();
+                over = true;
+            }
             glDrawArrays(GL_TRIANGLES, first, count);
             break;
         case ROP_STROKE_MAX:
@@ -362,16 +369,10 @@ static void execute(fr_renderer *r, int w, int h)
             glDrawArrays(GL_TRIANGLES, first, count);
             blend_composite();
             glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
-            break;
-        case ROP_RECT:
-            blend_over();
-            glDrawArrays(GL_TRIANGLES, first, count);
-            break;
-        case ROP_TEXT:
-            blend_over();
-            glDrawArrays(GL_TRIANGLES, first, count);
+            over = false;
             break;
         case ROP_POLYGON: {
+            over = false;
             glEnable(GL_STENCIL_TEST);
             glStencilMask(1);
             /* 1: parity of the fan at each pixel centre = even-odd inside */

@@ -38,6 +38,7 @@ static const char fr_shader_vertex[] =
 #define FR_MODE_TEXT 2.0f
 #define FR_MODE_FRINGE 3.0f
 #define FR_MODE_SOLID 4.0f
+#define FR_MODE_RAMP 5.0f
 
 /* - stroke segment: p = (a, b) ends, q = (half width, alpha scale, round start, round end).
  *   Coverage is a 1-px box filter across the distance to the segment (or to the end point
@@ -47,7 +48,8 @@ static const char fr_shader_vertex[] =
  *   falls on a texel centre (exact copy of the hinted bitmap, also when rotated).
  * - fringe: polygon edge p = (a, b), coverage from the distance to the edge on the inside
  *   (u_inside = 1: pixel centre inside by the stencil) or the outside of the polygon.
- * - solid: full coverage. */
+ * - solid: full coverage.
+ * - ramp: coverage interpolated from p.x at the vertices (convex polygon fringes). */
 static const char fr_shader_fragment[] =
     "#version 330 core\n"
     "flat in vec4 v_p;\n"
@@ -83,6 +85,8 @@ static const char fr_shader_fragment[] =
     "        float t = clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);\n"
     "        float dist = length(p - (a + d * t));\n"
     "        cov = u_inside > 0.5 ? clamp(0.5 + dist, 0.0, 1.0) : clamp(0.5 - dist, 0.0, 1.0);\n"
+    "    } else if (v_mode > 4.5) {\n"
+    "        cov = clamp(v_uv.x, 0.0, 1.0);\n"
     "    }\n"
     "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
     "}\n";

@@ -144,6 +144,13 @@ static void polygon_area_and_clip(void **state)
         star[2 * i + 1] = (float)(220 + 60 * sin(a));
     }
     fr_drawlist_fill(dl, star, 5, black);
+    /* a tiny hexagon (too thin for the convex inset: general path), circumradius 1.2 */
+    float hex[12];
+    for (int i = 0; i < 6; i++) {
+        hex[2 * i] = (float)(200.3 + 1.2 * cos(i * M_PI / 3));
+        hex[2 * i + 1] = (float)(250.6 + 1.2 * sin(i * M_PI / 3));
+    }
+    fr_drawlist_fill(dl, hex, 6, black);
     /* clipped: a big thick stroke and a fill reaching out of the clip rect */
     fr_drawlist_clip(dl, (fr_rect_px){250, 180, 350, 260});
     fr_stroke_style st = {.width_px = 9, .color = black};
@@ -155,6 +162,9 @@ static void polygon_area_and_clip(void **state)
     print_message("polygon ink: triangle %.1f / %.1f, square %.1f / 3600\n", tri, tri_area, squ);
     assert_true(fabs(tri / tri_area - 1) < 0.005);
     assert_true(fabs(squ / 3600 - 1) < 0.005);
+    double hex_ink = ink(img, 195, 245, 206, 256), hex_area = 1.5 * sqrt(3.0) * 1.2 * 1.2;
+    print_message("tiny hexagon: ink %.2f / area %.2f\n", hex_ink, hex_area);
+    assert_true(fabs(hex_ink / hex_area - 1) < 0.1);
     assert_true(ink_at(img, 100, 220) < 0.01);  /* centre of the star: hole */
     assert_true(ink_at(img, 100, 172) > 0.99);  /* in the top point */
     assert_true(ink(img, 230, 160, 400, 300) - ink(img, 250, 180, 350, 260) < 0.01);
