@@ -121,6 +121,7 @@ typedef struct stroke_ctx {
     double dash[FR_DASH_MAX];
     double period;
     size_t n_segments;  /* sub-segments emitted for this command */
+    bool all_axis;      /* every segment horizontal or vertical */
 } stroke_ctx;
 
 /* Point where the line a-b meets the boundary `axis = v` (axis 0: x, 1: y), computed from
@@ -285,6 +286,8 @@ static fr_status stroke_piece(stroke_ctx *s, const double *pts, size_t n, bool c
         if (!(len > 0))
             continue;
         double ux = dx / len, uy = dy / len;
+        if (dx != 0 && dy != 0)
+            s->all_axis = false;
         bool first = !closed && i == 0, last = i == n_seg - 1 && !closed;
         bool joins_next = !(i == n_seg - 1) || closed;
         double t0, t1, c0[2], c1[2];
@@ -423,7 +426,7 @@ static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, f
         width = fmax(1.0, floor(width + 0.5));
         odd = ((long)width & 1) == 1;
     }
-    stroke_ctx s = {.b = b, .err = err};
+    stroke_ctx s = {.b = b, .err = err, .all_axis = true};
     if (width < 1.0) {
         s.hw = 0.5;
         s.alpha_scale = (float)width;
@@ -504,7 +507,10 @@ static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, f
     }
     o = &b->ops[op_index];
     o->count = b->n_v - first_v;
-    if (o->count == 0 || s.n_segments == 1) {
+    /* One segment cannot overlap itself; snapped axis-aligned opaque lines of odd width
+     * have coverage 0 or 1 only, so overlaps (corners) cannot darken either. */
+    bool binary = st->snap && odd && s.all_axis && st->color.a == 255;
+    if (o->count == 0 || s.n_segments == 1 || binary) {
         memset(b->tiles, 0, (size_t)tw * (size_t)th);
         if (o->count == 0)
             b->n_ops--;
