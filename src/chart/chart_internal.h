@@ -59,4 +59,18 @@ struct fr_chart {
     fr_error err;
 };
 
+/* ---- helpers shared by chart.c, items.c, drawing.c ---- */
+
+char *chart_dup_str(const char *s);                   /* NULL for NULL or "" or no memory */
+double *chart_dup_doubles(const double *v, size_t n); /* NULL when out of memory */
+fr_status chart_nomem(fr_chart *chart);               /* records "out of memory" */
+void chart_warn(fr_chart *chart, const char *fmt, ...) FR_PRINTF(2, 3);
+/* The chart's status for a panel call (FR_ERR_USAGE for a NULL panel). */
+fr_status chart_usable(const fr_panel *panel);
+/* A new zeroed item with a copy of label; NULL (error recorded) on failure. */
+chart_item *chart_new_item(fr_panel *p, chart_item_kind kind, const char *label);
+const char *chart_name_of(const char *label);         /* "(unlabelled)" for none */
+fr_scale chart_y_scale(const fr_panel *p, bool on_y2);
+bool chart_drawable_value(double v, fr_scale s);      /* finite, and > 0 on a log scale */
+
 #endif

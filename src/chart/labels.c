@@ -87,7 +87,6 @@ typedef struct label_spot {
     int anchor;
 } label_spot;
 
-
 /* The first spot whose text box stays clear of the legend (named corners) and inside the
  * plot; the first spot when none does. */
 static void place_label(emit_ctx *ctx, panel_layout *pl, const char *text, float size,

@@ -302,17 +302,6 @@ static void draw_ref(emit_ctx *ctx, panel_layout *pl, const chart_item *it, fbuf
     obstacle_add(ctx, pl, out);
 }
 
-
-
-
-
-
-
-
-
-
-
-
 void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
 {
     const fr_panel *p = pl->panel;
