@@ -6,7 +6,11 @@
  *
  * Create one renderer per process and reuse it for every figure: the GL context, shaders,
  * framebuffer, glyph atlas and buffers are made once and reused (buffers only grow). A
- * renderer is not thread-safe. Output is deterministic: the same display list gives the
+ * renderer is not thread-safe. Costs on llvmpipe: creation 50-100 ms; the first figure of a
+ * process another ~100 ms (llvmpipe compiles a few shader variants on first use and the
+ * framebuffer is touched for the first time); later figures a few ms plus the PNG encode.
+ * Mesa's shader cache (default under $HOME/.cache, or MESA_SHADER_CACHE_DIR) makes later
+ * processes start faster. Output is deterministic: the same display list gives the
  * same pixels, in one process and across processes, on one machine and driver.
  *
  * Drawing model (all coordinates in image pixels, y down, see draw.h):
@@ -16,8 +20,10 @@
  *    for `snap` strokes, which land 1-px axis lines on pixel centres); dashes continue along
  *    the polyline; NaN/inf points break it; segments are clipped in float to the canvas/clip
  *    rect before drawing, so far-away coordinates are harmless.
- *  - fills: even-odd polygons with an anti-aliased edge; axis-aligned rectangles get exact
- *    area coverage (pixel-exact on integer edges).
+ *  - fills: even-odd polygons with an anti-aliased edge (about 1 px, box-filter coverage of
+ *    the distance to the nearest edge); axis-aligned rectangles get exact area coverage
+ *    (pixel-exact on integer edges). Convex polygons (markers) take a cheaper path with the
+ *    same edge coverage; others use the stencil.
  *  - text: hinted FreeType glyphs from fr_text_shape at integer positions, alpha-blended;
  *    rotation 90 rotates glyph quads (exact).
  */
