@@ -191,7 +191,10 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
         const char *sec_head = fr_mval_str(fr_mval_get(sec, "headline"));
         const fr_mval *sec_bullets = fr_mval_get(sec, "bullets");
         size_t n_items = fr_mval_length(items);
-        if (n_items == 0) {
+        const fr_mval *worked = fr_mval_get(sec, "worked");
+        /* A section's worked example gets its own slide, with the section's finding as the
+         * headline; so does a section without items. */
+        if (worked || n_items == 0) {
             fr_mval *sl = fr_mval_object();
             fr_mval_set_number(sl, "page", ++page);
             fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
@@ -200,7 +203,6 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 fr_mval_set(sl, "bullets", fr_mval_copy(sec_bullets));
                 fr_mval_set_bool(sl, "has_bullets", true);
             }
-            const fr_mval *worked = fr_mval_get(sec, "worked");
             if (worked)
                 fr_mval_set(sl, "worked", fr_mval_copy(worked));
             fr_mval_set_string(sl, "deck_title", deck_title);
@@ -212,12 +214,13 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             fr_mval_set_number(sl, "page", ++page);
             fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
             char head[600];
-            if (i == 0 && sec_head)
+            bool first = i == 0 && !worked && sec_head;
+            if (first)
                 snprintf(head, sizeof head, "%s", sec_head);
             else
                 snprintf(head, sizeof head, "%s", fr_mval_str(fr_mval_get(it, "caption")));
             fr_mval_set_string(sl, "headline", head);
-            const fr_mval *bl = (i == 0 && sec_bullets) ? sec_bullets : fr_mval_get(it, "bullets");
+            const fr_mval *bl = (first && sec_bullets) ? sec_bullets : fr_mval_get(it, "bullets");
             if (bl && fr_mval_length(bl)) {
                 fr_mval_set(sl, "bullets", fr_mval_copy(bl));
                 fr_mval_set_bool(sl, "has_bullets", true);

@@ -133,8 +133,7 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
          INV_2PI "<msqrt><mfrac><mrow>" KT "<mi>x</mi></mrow>" MUS "</mfrac></msqrt>", fs3, note);
     step(&w, M_SUB("f", "s") "<mtext>(2-DOF)</mtext>", NULL, fs4,
          "lower eigenfrequency of the two-mass model: the independent check");
-    step(&w, M_SUB("f", "us"), "<mtext>upper root of the 2-DOF quartic</mtext>", hop,
-         "wheel hop");
+    step(&w, M_SUB("f", "us"), NULL, hop, "wheel hop: upper root of the 2-DOF quartic");
     step(&w, M_SUB("c", "c"), "<mn>2</mn><msqrt>" KS MS "</msqrt>", cc,
          "critical damping (not 4k/m, see the errata)");
     step(&w, "<mi>\xce\xb6</mi>", "<mfrac>" M_SUB("c", "s") M_SUB("c", "c") "</mfrac>", zeta,
