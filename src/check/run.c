@@ -35,6 +35,7 @@ typedef struct run_ctx {
     fr_check_manifest *old;      /* the committed manifest (empty when updating a new one) */
     bool *old_seen;              /* per old entry: rendered in this run */
     fr_check_manifest *next;     /* update: the manifest being written */
+    fr_atomic *next_file;        /* update: its file, opened before any rendering */
     bool same_renderer;
     run_vehicle *vehicles;
     size_t n_vehicles;
@@ -460,13 +461,40 @@ static fr_status write_page(run_ctx *ctx, fr_error *err)
 
 /* ---------------------------------------------------------------- the run */
 
+static fr_status save_manifest(run_ctx *ctx, fr_error *err)
+{
+    fr_strbuf sb = {0};
+    fr_status st = fr_check_manifest_format(ctx->next, &sb);
+    if (st != FR_OK) {
+        fr_strbuf_free(&sb);
+        return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", ctx->manifest_path);
+    }
+    FILE *f = fr_atomic_stream(ctx->next_file);
+    if (fwrite(sb.data, 1, sb.len, f) != sb.len) {
+        fr_strbuf_free(&sb);
+        return fr_error_set(err, FR_ERR_IO, "%s: write failed", ctx->manifest_path);
+    }
+    fr_strbuf_free(&sb);
+    fr_atomic *a = ctx->next_file;
+    ctx->next_file = NULL; /* commit frees it, whatever happens */
+    return fr_atomic_commit(a, err);
+}
+
 static fr_status run(run_ctx *ctx, fr_error *err)
 {
     fr_status st = load_vehicles(ctx, err);
     if (st == FR_OK)
         st = load_manifest(ctx, err);
-    if (st == FR_OK)
-        st = fr_mkdir_p(ctx->out_dir, err);
+    if (st != FR_OK)
+        return st;
+    /* An unwritable manifest is found now, before any directory is made or any figure
+     * rendered. */
+    if (ctx->opts->update) {
+        ctx->next_file = fr_atomic_open(ctx->manifest_path, err);
+        if (!ctx->next_file)
+            return err ? err->status : FR_ERR_IO;
+    }
+    st = fr_mkdir_p(ctx->out_dir, err);
     if (st == FR_OK && ctx->opts->update && ctx->opts->baseline_dir)
         st = fr_mkdir_p(ctx->opts->baseline_dir, err);
     if (st != FR_OK)
@@ -507,7 +535,7 @@ static fr_status run(run_ctx *ctx, fr_error *err)
     if (st == FR_OK && ctx->opts->update) {
         st = fr_check_manifest_set_fingerprint(ctx->next, fp, err);
         if (st == FR_OK)
-            st = fr_check_manifest_save(ctx->next, ctx->manifest_path, err);
+            st = save_manifest(ctx, err);
     }
     if (st == FR_OK)
         st = write_page(ctx, err);
@@ -544,6 +572,7 @@ int fr_check_run(const fr_check_options *opts, fr_error *err)
     fr_renderer_destroy(ctx.renderer);
     fr_check_manifest_destroy(ctx.old);
     fr_check_manifest_destroy(ctx.next);
+    fr_atomic_abort(ctx.next_file); /* still open only when the run failed */
     free(ctx.old_seen);
     free(ctx.results);
     if (st != FR_OK)
