@@ -12,7 +12,7 @@
 
 #include "flatride/text.h"
 
-enum { FR_ATLAS_WIDTH_PX = 1024, FR_ATLAS_MAX_HEIGHT_PX = 4096 };
+enum { FR_ATLAS_WIDTH_PX = 2048, FR_ATLAS_MAX_HEIGHT_PX = 4096 };
 
 typedef struct fr_atlas_glyph {
     int x, y, w, h;   /* rectangle in the atlas (w or h may be 0) */
