@@ -62,9 +62,49 @@ typedef struct emit_ctx {
     fr_status status;      /* first failure (also in err) */
 } emit_ctx;
 
+/* Heights of the text lines the vertical layout reserves room for. */
+typedef struct vsizes {
+    float tick_h, label_h;
+} vsizes;
+
+/* ---- context.c ---- */
+
 /* Measure text; on failure record it in ctx and return zero metrics. */
 fr_text_metrics ctx_measure(emit_ctx *ctx, fr_font_style font, float size_px, const char *text);
 fr_status ctx_fail(emit_ctx *ctx, fr_status st, const char *fmt, ...) FR_PRINTF(3, 4);
+/* Width of the first len bytes of text. */
+float text_width_n(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
+                   size_t len);
+/* size_px, reduced (to at most 0.6 of it) when the text is wider than max_w_px. */
+float text_fit_size(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
+                    double max_w_px);
+/* A TEXT command. */
+void emit_text(emit_ctx *ctx, const char *s, double x, double y, float size,
+               fr_font_style font, int anchor, int rot, fr_rgba color);
+
+/* ---- titles.c ---- */
+
+title_fit title_fit_text(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
+                         double max_w_px);
+float title_fit_height(const title_fit *f);
+float title_fit_width(emit_ctx *ctx, const char *text, const title_fit *f);
+/* Centred on cx; y is the top (top = true) or the bottom of the block of lines. */
+void title_emit(emit_ctx *ctx, const char *text, const title_fit *f, double cx, double y,
+                bool top);
+
+/* ---- extent.c ---- */
+
+void extent_add(data_extent *e, double v); /* ignores non-finite values */
+/* The panel's x, y and y2 data extents over its drawable items (marks y2 used); an error
+ * when every item was skipped or a range overflows. */
+void panel_extents(emit_ctx *ctx, panel_layout *pl);
+
+/* ---- axes_draw.c ---- */
+
+void grid_emit(emit_ctx *ctx, panel_layout *pl, fbuf *tmp);
+/* side: 0 = bottom (x), 1 = left (y), 2 = right (y2) */
+void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
+               const vsizes *vs, fbuf *tmp);
 
 /* Data value -> pixel (double; NaN for values the axis cannot show). Results are limited to
  * +-1e12 px so that later arithmetic stays finite; clipping removes them. */
