@@ -67,9 +67,12 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     for (int k = 0; k < 3; k++) {
         char label[48];
         snprintf(label, sizeof label, ZETA " = %.2g", zetas[k]);
+        /* The lightest damping also carries markers: the legend shows line and marker. */
         fr_panel_add_line(p, label, f, t[k], DEMO_POINTS,
                           &(fr_series_style){.color = fr_chart_palette((size_t)k),
-                                             .line = styles[k]});
+                                             .line = styles[k],
+                                             .marker = k == 0 ? FR_MARKER_TRIANGLE : 0,
+                                             .marker_every = 50});
         fr_dataset_add_series(data, label, "frequency", "Hz", f, "transmissibility", "1", t[k],
                               DEMO_POINTS);
     }
@@ -90,9 +93,6 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
                                          .marker = FR_MARKER_SQUARE, .marker_size_px = 11});
     fr_dataset_add_series(data, "test rig", "frequency", "Hz", fs, "transmissibility", "1", ts,
                           DEMO_SAMPLES);
-    fr_panel_add_line(p, NULL, f, t[0], DEMO_POINTS,
-                      &(fr_series_style){.color = fr_chart_palette(0), .line = FR_LINE_NONE,
-                                         .marker = FR_MARKER_TRIANGLE, .marker_every = 50});
     fr_panel_add_hline(p, 1.0, "unity gain", &(fr_series_style){.line = FR_LINE_DASHED});
     fr_panel_add_vline(p, DEMO_FN_HZ, "fn", &(fr_series_style){.line = FR_LINE_DOTTED});
     double peak = transmissibility(1.0, zetas[0]);
