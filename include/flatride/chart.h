@@ -24,6 +24,10 @@
  * 1600 x 1000 image; the chart multiplies it by the config's scale (2 = HiDPI) and shrinks it
  * somewhat for images smaller than standard so that text stays in proportion.
  *
+ * Text that does not fit is made to fit: titles break into two lines and shrink, axis labels
+ * and legends shrink (to 0.6 of their size at most), tick labels thin out so they never
+ * overlap.
+ *
  * Defaults: every struct is meant for designated initialisers; a zero field means "the
  * default" as documented next to it. Passing NULL for a style pointer means all defaults.
  *
@@ -237,7 +241,7 @@ fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *annotation);
 typedef struct fr_shape_style {
     fr_rgba fill;               /* a == 0: not filled */
     fr_rgba stroke;             /* a == 0: theme dark grey */
-    float width_px;             /* outline width; 0 = theme (2 px) */
+    float width_px;             /* outline width; 0 = theme (2.5 px) */
     fr_line_style line;         /* FR_LINE_NONE = no outline (fill only) */
 } fr_shape_style;
 
