@@ -9,3 +9,4 @@ flatride_test(test_chart_clip SOURCES test_clip.c LIBS fr_chart_testutil fr_char
 flatride_test(test_chart_data SOURCES test_data.c LIBS fr_chart_testutil fr_chart)
 flatride_test(test_chart_legend SOURCES test_legend.c LIBS fr_chart_testutil fr_chart)
 flatride_test(test_chart_demo SOURCES test_demo.c LIBS fr_chart_testutil fr_figures fr_chart)
+flatride_test(test_chart_robust SOURCES test_robust.c LIBS fr_chart_testutil fr_chart)
