@@ -1,13 +1,16 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * bench_render [N] [--png]: renders a display list resembling the standard benchmark chart
+ * bench_render [N] [--png] [--single]: renders a display list resembling the standard benchmark chart
  * (1600x1000, 3 polylines x 2000 points, grid, ~40 labels, legend) N times in one process
  * and prints the one-time set-up and the per-figure split (median and max, ms):
  * CPU geometry build, GL draw (to glFinish), readback, PNG encode. --png also prints a table
  * of zlib level / strategy / row filter against time and size, the measurement behind the
- * PNG settings in src/render/png.c.
+ * PNG settings in src/render/png.c. Without --single a second pass of N figures reports CPU
+ * time per figure (all threads), which other load on the machine disturbs less than wall
+ * time; --single renders the N figures once (for whole-process timing against the anchors).
  */
 #include <png.h>
+#include <sys/resource.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,6 +28,16 @@ static double now_ms(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
+}
+
+/* CPU time of the whole process (all threads, llvmpipe's included): less sensitive than
+ * wall time to other load on the machine. */
+static double cpu_ms(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1e3 +
+           (double)(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e3;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -75,15 +88,17 @@ static void png_table(const fr_image *img)
 int main(int argc, char **argv)
 {
     int n = 20;
-    int table = 0;
+    int table = 0, single = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--png"))
             table = 1;
+        else if (!strcmp(argv[i], "--single"))
+            single = 1;
         else
             n = atoi(argv[i]);
     }
     if (n < 1 || n > 1000) {
-        fprintf(stderr, "usage: bench_render [N 1..1000] [--png]\n");
+        fprintf(stderr, "usage: bench_render [N 1..1000] [--png] [--single]\n");
         return 2;
     }
     fr_error e;
@@ -130,6 +145,22 @@ int main(int argc, char **argv)
             printf("first figure: render %.1f ms (build %.1f, gl %.1f, readback %.1f), png %.1f ms\n",
                    c - b, t.build_ms, t.gl_ms, t.readback_ms, d - c);
     }
+    double c0 = cpu_ms(), w0 = now_ms();
+    for (int i = 0; i < n && !single; i++) {
+        fr_drawlist *dl = scene_standard_chart(fr_renderer_fontset(r), 0.025 * (i % 12));
+        uint8_t *data;
+        if (fr_renderer_draw(r, dl, img, &e) != FR_OK ||
+            fr_png_encode(img, &data, &png_bytes, &e) != FR_OK) {
+            fprintf(stderr, "bench_render: %s\n", e.message);
+            return 1;
+        }
+        free(data);
+        fr_drawlist_destroy(dl);
+    }
+    if (!single)
+        printf("second pass of %d figures: %.2f ms CPU (all threads) and %.2f ms wall per figure, "
+           "display list + render + png\n",
+           n, (cpu_ms() - c0) / n, (now_ms() - w0) / n);
     double mx = 0;
     for (int i = 1; i < n; i++)
         mx = total[i] > mx ? total[i] : mx;
