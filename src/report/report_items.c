@@ -217,12 +217,53 @@ static void add_ref(fr_mval *refs, const char *label, const char *anchor, const 
     fr_mval_append(refs, r);
 }
 
+/* The dataset's tables as numbered report tables (a table item without tables of its own
+ * shows its scalars instead; a figure shows its tables, if any, after the picture). */
+static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *ds,
+                       const char *summary, const char *csv_href, bool scalars_if_none,
+                       fr_mval *items, fr_mval *refs)
+{
+    size_t nt = fr_dataset_table_count(ds);
+    if (nt == 0 && !scalars_if_none)
+        return;
+    for (size_t t = 0; t < (nt ? nt : 1); t++) {
+        fr_mval *tab = nt ? table_of(b, ds, t) : scalar_table(b, ds);
+        b->n_tables++;
+        b->stats.n_tables++;
+        char label[32], anchor[32], caption[512];
+        snprintf(label, sizeof label, "Table %d", b->n_tables);
+        snprintf(anchor, sizeof anchor, "tab-%d", b->n_tables);
+        rp_sentence(nt ? fr_dataset_table_title(ds, t) : summary, caption, sizeof caption);
+        if (!caption[0])
+            snprintf(caption, sizeof caption, "%s", summary);
+        fr_mval_set_bool(tab, "is_table", true);
+        fr_mval_set_string(tab, "name", def->name);
+        fr_mval_set_number(tab, "number", b->n_tables);
+        fr_mval_set_string(tab, "label", label);
+        fr_mval_set_string(tab, "anchor", anchor);
+        fr_mval_set_string(tab, "caption", caption);
+        fr_mval_set_string(tab, "csv", csv_href);
+        key_numbers(b, ds, tab);
+        fr_mval_append(items, tab);
+        /* One table: the item's summary; several (or a figure's): each one's own title. */
+        char what[512];
+        snprintf(what, sizeof what, "%s",
+                 nt > 1 || def->kind == FR_ITEM_FIGURE ? fr_dataset_table_title(ds, t) : def->summary);
+        if (what[0] >= 'A' && what[0] <= 'Z' && !(what[1] >= 'A' && what[1] <= 'Z'))
+            what[0] = (char)(what[0] - 'A' + 'a');
+        add_ref(refs, label, anchor, "lists", what);
+    }
+}
+
 fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, fr_mval *refs,
                         fr_error *err)
 {
     char stem[96], rel[160], summary[512];
     slug(def->name, stem, sizeof stem);
     rp_sentence(def->summary, summary, sizeof summary);
+    char *semi = strstr(summary, "; its data"); /* list-only remarks stay out of captions */
+    if (semi)
+        *semi = '\0';
     bool is_figure = def->kind == FR_ITEM_FIGURE;
     if (is_figure && b->progress) {
         fprintf(stderr, "\rflatride: figure %zu of %zu (%s)\033[K", ++b->progress_i,
@@ -289,35 +330,8 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
             add_ref(refs, label, anchor, "shows", def->summary);
         }
     }
-    if (st == FR_OK && !is_figure) {
-        size_t nt = fr_dataset_table_count(ds);
-        for (size_t t = 0; t < (nt ? nt : 1); t++) {
-            fr_mval *tab = nt ? table_of(b, ds, t) : scalar_table(b, ds);
-            b->n_tables++;
-            b->stats.n_tables++;
-            char label[32], anchor[32], caption[512];
-            snprintf(label, sizeof label, "Table %d", b->n_tables);
-            snprintf(anchor, sizeof anchor, "tab-%d", b->n_tables);
-            rp_sentence(nt ? fr_dataset_table_title(ds, t) : summary, caption, sizeof caption);
-            if (!caption[0])
-                snprintf(caption, sizeof caption, "%s", summary);
-            fr_mval_set_bool(tab, "is_table", true);
-            fr_mval_set_string(tab, "name", def->name);
-            fr_mval_set_number(tab, "number", b->n_tables);
-            fr_mval_set_string(tab, "label", label);
-            fr_mval_set_string(tab, "anchor", anchor);
-            fr_mval_set_string(tab, "caption", caption);
-            fr_mval_set_string(tab, "csv", fr_strbuf_cstr(&csv_link));
-            key_numbers(b, ds, tab);
-            fr_mval_append(items, tab);
-            /* One table: the item's summary; several: each one's own title. */
-            char what[512];
-            snprintf(what, sizeof what, "%s", nt > 1 ? fr_dataset_table_title(ds, t) : def->summary);
-            if (what[0] >= 'A' && what[0] <= 'Z' && !(what[1] >= 'A' && what[1] <= 'Z'))
-                what[0] = (char)(what[0] - 'A' + 'a');
-            add_ref(refs, label, anchor, "lists", what);
-        }
-    }
+    if (st == FR_OK)
+        add_tables(b, def, ds, summary, fr_strbuf_cstr(&csv_link), !is_figure, items, refs);
     fr_strbuf_free(&csv_link);
 done:
     free(png);

@@ -181,7 +181,9 @@ static void test_every_builtin(void **state)
         fr_error err = {0};
         fr_vehicle *v = fr_vehicle_load_builtin(bi->name, &err);
         assert_non_null(v);
-        for (int t = 0; t < 2; t++) {
+        /* Slides for two vehicles (the layout is the same for all), the page for every one. */
+        bool slides = strcmp(bi->name, "jaguar") == 0 || strcmp(bi->name, "course") == 0;
+        for (int t = 0; t < (slides ? 2 : 1); t++) {
             char dir[512], index[600];
             snprintf(dir, sizeof dir, "out/%s-%s", bi->name, t ? "slides" : "report");
             build_ok(v, t ? "slides" : "report", dir, false);
