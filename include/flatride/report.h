@@ -43,7 +43,8 @@ typedef struct fr_report_stats {
     double setup_ms;               /* renderer (GL context, shaders, fonts) */
     double compute_ms;             /* catalogue builds: model + chart description + data */
     double render_ms;              /* layout + drawing */
-    double encode_ms;              /* PNG encoding and file writes of figures and data */
+    double encode_ms;              /* PNG encoding and file writes of figures */
+    double data_ms;                /* CSV exports of every item and their file writes */
     double html_ms;                /* context, templates, index.html, manifest, swap */
 } fr_report_stats;
 

@@ -293,7 +293,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
         st = store(b, rel, "text/csv", csv.data ? csv.data : "", csv.len, &csv_link, err);
     }
     fr_strbuf_free(&csv);
-    b->stats.encode_ms += rp_now_ms() - t1;
+    b->stats.data_ms += rp_now_ms() - t1;
 
     if (st == FR_OK && is_figure) {
         double t2 = rp_now_ms();
