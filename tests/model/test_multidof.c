@@ -226,13 +226,31 @@ static void energy_decays(void **state)
             v0[i] = 0.05 * (i % 3 - 1);
         }
         enum { N = 4001 };
-        static double e[N];
+        double e[N];
         assert_int_equal(fr_response_free_energy(&sys[k], q0, v0, 0.001, N, e, NULL), FR_OK);
         assert_true(e[0] > 0.0);
         for (size_t i = 1; i < N; i++)
             assert_true(e[i] <= e[i - 1] * (1 + 1e-12));
         assert_true(e[N - 1] < 1e-3 * e[0]);
     }
+}
+
+static void full_car_discretisation_is_exact(void **state)
+{
+    (void)state;
+    /* the 14-state full car (stiff wheel modes): a 10 ms grid and a 0.1 ms grid agree, so the
+     * matrix exponential (GSL scaling and squaring) is exact to round-off at either step */
+    fr_full_car c = seed002();
+    fr_mdof_system s;
+    assert_int_equal(fr_full_car_system(&c, &s, NULL), FR_OK);
+    double q0[FR_MDOF_MAX_DOF] = { 0.02, 0.01, -0.01, 0.005, -0.004, 0.003, 0.0 };
+    double v0[FR_MDOF_MAX_DOF] = { 0 };
+    enum { NC = 101, NF = 10001 };
+    double ec[NC], ef[NF];
+    assert_int_equal(fr_response_free_energy(&s, q0, v0, 0.01, NC, ec, NULL), FR_OK);
+    assert_int_equal(fr_response_free_energy(&s, q0, v0, 0.0001, NF, ef, NULL), FR_OK);
+    for (size_t k = 0; k < NC; k++)
+        near(ec[k], ef[100 * k], 1e-9 * ec[0], "energy on both grids");
 }
 
 static void bad_inputs(void **state)
@@ -263,6 +281,7 @@ int main(void)
         cmocka_unit_test(half_car_matches_full_car_in_phase_modes),
         cmocka_unit_test(uncoupled_full_car_splits),
         cmocka_unit_test(energy_decays),
+        cmocka_unit_test(full_car_discretisation_is_exact),
         cmocka_unit_test(bad_inputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
