@@ -30,10 +30,10 @@ typedef struct fr_item_timing {
     double render_ms;   /* fr_renderer_draw (GL, readback) */
 } fr_item_timing;
 
-/* Produce one item: *data_out always (caller destroys); for figures, the picture in image
- * (caller-owned, resized as needed; may be NULL only for tables) and the chart's warnings
- * are passed to warn (may be NULL) one line each. Checks that the entry applies to the
- * vehicle first. timing may be NULL. r may be NULL for tables. */
+/* Produce one item: *data_out always (caller destroys); for figures with a non-NULL image,
+ * the picture in image (caller-owned, resized as needed), the chart's warnings passed to warn
+ * (may be NULL) one line each. image NULL: data only, nothing is drawn and r may be NULL.
+ * Checks that the entry applies to the vehicle first. timing may be NULL. */
 fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *image,
                           fr_dataset **data_out,
                           void (*warn)(void *ctx, const char *line), void *warn_ctx,

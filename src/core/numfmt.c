@@ -101,10 +101,21 @@ void fr_fmt_roundtrip(double v, char *buf, size_t n)
     if (nonfinite(v, buf, n))
         return;
     char tmp[64];
-    for (int p = 1; p <= 17; p++) {
+    int p = 1;
+    for (; p <= 17; p++) {
         snprintf(tmp, sizeof tmp, "%.*g", p, v);
         if (strtod(tmp, NULL) == v)
             break;
+    }
+    /* %g switches to exponents for round numbers ("-5e+01"); plain digits read better in
+     * CSV cells, so use them wherever they are exact and not absurdly long. */
+    double a = fabs(v);
+    if (strchr(tmp, 'e') && a >= 1e-5 && a < 1e16) {
+        int decimals = p - 1 - (int)floor(log10(a));
+        char plain[64];
+        snprintf(plain, sizeof plain, "%.*f", decimals > 0 ? decimals : 0, v);
+        if (strtod(plain, NULL) == v)
+            memcpy(tmp, plain, sizeof tmp);
     }
     fix_negative_zero(tmp);
     snprintf(buf, n, "%s", tmp);

@@ -27,9 +27,10 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
                         fr_vehicle_name(req->vehicle));
         return err->status;
     }
-    bool is_figure = def->kind == FR_ITEM_FIGURE;
-    if (is_figure && (!r || !image))
-        return fr_error_set(err, FR_ERR_USAGE, "%s: a figure needs a renderer and an image",
+    /* A figure without an image is a data export: built, not drawn. */
+    bool draw = def->kind == FR_ITEM_FIGURE && image;
+    if (draw && !r)
+        return fr_error_set(err, FR_ERR_USAGE, "%s: drawing a figure needs a renderer",
                             def->name);
     fr_dataset *data = fr_dataset_create(def->name, fr_vehicle_name(req->vehicle));
     if (!data)
@@ -50,7 +51,7 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
                           fr_dataset_error(data)->message);
     double t1 = now_ms();
     t.compute_ms = t1 - t0;
-    if (st == FR_OK && is_figure) {
+    if (st == FR_OK && draw) {
         if (!chart) {
             st = fr_error_set(err, FR_ERR_NUMERIC, "%s: produced no chart", def->name);
         } else {

@@ -50,6 +50,14 @@ static void roundtrip_exact(void **state)
     }
     fr_fmt_roundtrip(0.1, b, sizeof b);
     assert_string_equal(b, "0.1");
+    fr_fmt_roundtrip(-50.0, b, sizeof b);
+    assert_string_equal(b, "-50");
+    fr_fmt_roundtrip(20.0, b, sizeof b);
+    assert_string_equal(b, "20");
+    fr_fmt_roundtrip(0.00012, b, sizeof b);
+    assert_string_equal(b, "0.00012");
+    fr_fmt_roundtrip(1e300, b, sizeof b);
+    assert_string_equal(b, "1e+300");
 }
 
 int main(void)
