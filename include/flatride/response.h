@@ -25,7 +25,8 @@ typedef enum fr_road_kind { FR_ROAD_STEP, FR_ROAD_BUMP, FR_ROAD_SINE, FR_ROAD_RA
 
 typedef struct fr_road_input {
     fr_road_kind kind;
-    double height_m;        /* step height; bump height; sine amplitude */
+    double height_m;        /* step height; bump height; sine amplitude; random: a factor on
+                               the class profile (0 = 1, the class itself) */
     double length_m;        /* bump: length along the road of the 1 - cos bump (> 0) */
     double freq_hz;         /* sine: frequency at the wheel (> 0) */
     int iso_class;          /* random: 0..7 = ISO 8608 A..H */
