@@ -147,7 +147,7 @@ FQ_BUILD(fq_build_frequencies)
     const double zeta = fr_quarter_damping_ratio(&q);
 
     size_t t;
-    const char *h1[4] = {"mass", "method", "frequency (Hz)", "frequency (cpm)"};
+    const char *h1[4] = {"mass", "method", "frequency", "frequency"};
     const char *u1[4] = {"", "", "Hz", "cpm"};
     fr_dataset_add_table(data, "frequencies", "Natural frequencies by successive approximation",
                          4, h1, u1, &t);
