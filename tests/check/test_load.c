@@ -23,6 +23,19 @@
 #include "flatride/render.h"
 #include "flatride/vehicle.h"
 
+/* AddressSanitizer keeps freed blocks in quarantine, so the resident set grows by design
+ * there: the memory bound is judged in ordinary builds only. */
+#if defined(__SANITIZE_ADDRESS__)
+#define FR_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FR_UNDER_ASAN 1
+#endif
+#endif
+#ifndef FR_UNDER_ASAN
+#define FR_UNDER_ASAN 0
+#endif
+
 enum { WARMUP = 100, TOTAL = 2000, MAX_GROWTH_KB = 4096, WIDTH_PX = 800, HEIGHT_PX = 500 };
 
 static long rss_kb(void)
@@ -120,7 +133,10 @@ static void many_figures_flat_memory(void **state)
                   rss_end - rss_warm, (t_end - t_warm) * 1e3 / (double)(total - WARMUP),
                   png_bytes);
     (void)t0;
-    assert_true(rss_end - rss_warm <= MAX_GROWTH_KB);
+    if (FR_UNDER_ASAN)
+        print_message("AddressSanitizer build: memory growth reported, not judged\n");
+    else
+        assert_true(rss_end - rss_warm <= MAX_GROWTH_KB);
     fr_image_destroy(img);
     for (size_t i = 0; i < n_jobs; i++)
         fr_vehicle_destroy(jobs[i].vehicle);
