@@ -215,8 +215,11 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
             char head[600];
             bool first = i == 0 && !worked && sec_head;
+            const char *finding = fr_mval_str(fr_mval_get(it, "finding"));
             if (first)
                 snprintf(head, sizeof head, "%s", sec_head);
+            else if (finding)
+                snprintf(head, sizeof head, "%s", finding);
             else
                 snprintf(head, sizeof head, "%s", fr_mval_str(fr_mval_get(it, "caption")));
             fr_mval_set_string(sl, "headline", head);

@@ -101,3 +101,17 @@ void rp_sentence(const char *text, char *buf, size_t n)
     if (buf[0] >= 'a' && buf[0] <= 'z')
         buf[0] = (char)(buf[0] - 'a' + 'A');
 }
+
+/* Pitch-plane lengths and accelerations in the course's units: feet (imperial) or metres. */
+void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, size_t n)
+{
+    const char *name = kind == FR_KIND_LENGTH ? "ft" : "ft/s^2";
+    const fr_unit *u = fr_unit_find(name);
+    if (fr_vehicle_unit_system(v) != FR_UNITS_IMPERIAL || !u || !isfinite(si)) {
+        rp_fmt_si(v, kind, si, 4, buf, n);
+        return;
+    }
+    char num[40];
+    rp_fmt(fr_unit_from_si(u, si), 4, num, sizeof num);
+    snprintf(buf, n, "%s %s", num, kind == FR_KIND_LENGTH ? "ft" : "ft/s\xc2\xb2");
+}

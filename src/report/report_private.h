@@ -49,6 +49,9 @@ void rp_remove_tree(const char *dir);
 /* An SI value in the vehicle's display unit with `sig` significant digits ("3118 lb"). */
 void rp_fmt_si(const fr_vehicle *v, fr_unit_kind kind, double si, int sig, char *buf,
                size_t n);
+/* Body-scale lengths (FR_KIND_LENGTH) and accelerations (FR_KIND_ACCEL) as the course writes
+ * them: feet and ft/s² for imperial vehicles, else as rp_fmt_si; 4 significant digits. */
+void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, size_t n);
 /* The unit kind whose SI spelling is unit ("N/m" -> stiffness); false for none/unknown. */
 bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
 /* A dataset scalar for display: value in vehicle units when the unit is known. */
@@ -66,6 +69,11 @@ void rp_sentence(const char *text, char *buf, size_t n);
 fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err);
 fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err);
 fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err);
+
+/* ---- findings of items (report_findings.c) ---- */
+typedef struct fr_dataset fr_dataset;
+/* A one-line finding for catalogue item `item` from its data; false when there is none. */
+bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, char *buf, size_t n);
 
 /* ---- the vehicle parameters table (report_params.c) ---- */
 /* A table object (title, columns, rows) of every numeric key the file gave or derived. */

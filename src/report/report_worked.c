@@ -199,20 +199,6 @@ fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err)
     return FR_OK;
 }
 
-/* Pitch-plane lengths and accelerations in the course's units: feet (imperial) or metres. */
-static void fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, size_t n)
-{
-    const char *name = kind == FR_KIND_LENGTH ? "ft" : "ft/s^2";
-    const fr_unit *u = fr_unit_find(name);
-    if (fr_vehicle_unit_system(v) != FR_UNITS_IMPERIAL || !u || !isfinite(si)) {
-        rp_fmt_si(v, kind, si, 4, buf, n);
-        return;
-    }
-    char num[40];
-    rp_fmt(fr_unit_from_si(u, si), 4, num, sizeof num);
-    snprintf(buf, n, "%s %s", num, kind == FR_KIND_LENGTH ? "ft" : "ft/s\xc2\xb2");
-}
-
 fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
 {
     fr_pitch_plane p;
@@ -223,24 +209,24 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     char a[32], b[64], c[32], k2[64], di[32], fp[32], fb[32], fpa[32], fba[32], xp[64], xb[64],
         al[64], be[64], hr[64], js[64], fh[32], fj[32], beat[32], text[1024];
     rp_fmt(r.a_per_s2, 4, a, sizeof a);
-    fmt_long(v, FR_KIND_ACCEL, r.coupling_b_m_per_s2, b, sizeof b);
+    rp_fmt_long(v, FR_KIND_ACCEL, r.coupling_b_m_per_s2, b, sizeof b);
     rp_fmt(r.c_per_s2, 4, c, sizeof c);
     rp_fmt(r.dynamic_index, 3, di, sizeof di);
     rp_fmt(pm->freq_hz, 4, fp, sizeof fp);
     rp_fmt(bm->freq_hz, 4, fb, sizeof fb);
     rp_fmt(pm->freq_approx_hz, 4, fpa, sizeof fpa);
     rp_fmt(bm->freq_approx_hz, 4, fba, sizeof fba);
-    fmt_long(v, FR_KIND_LENGTH, fabs(pm->node_m), xp, sizeof xp);
-    fmt_long(v, FR_KIND_LENGTH, fabs(bm->node_m), xb, sizeof xb);
-    fmt_long(v, FR_KIND_LENGTH, r.spring_centre_alpha_m, al, sizeof al);
-    fmt_long(v, FR_KIND_LENGTH, r.spring_centre_beta_m, be, sizeof be);
-    fmt_long(v, FR_KIND_LENGTH, r.percussion_h_m, hr, sizeof hr);
-    fmt_long(v, FR_KIND_LENGTH, r.percussion_j_m, js, sizeof js);
+    rp_fmt_long(v, FR_KIND_LENGTH, fabs(pm->node_m), xp, sizeof xp);
+    rp_fmt_long(v, FR_KIND_LENGTH, fabs(bm->node_m), xb, sizeof xb);
+    rp_fmt_long(v, FR_KIND_LENGTH, r.spring_centre_alpha_m, al, sizeof al);
+    rp_fmt_long(v, FR_KIND_LENGTH, r.spring_centre_beta_m, be, sizeof be);
+    rp_fmt_long(v, FR_KIND_LENGTH, r.percussion_h_m, hr, sizeof hr);
+    rp_fmt_long(v, FR_KIND_LENGTH, r.percussion_j_m, js, sizeof js);
     rp_fmt(r.freq_about_h_hz, 4, fh, sizeof fh);
     rp_fmt(r.freq_about_j_hz, 4, fj, sizeof fj);
     rp_fmt(r.beat_hz, 3, beat, sizeof beat);
     double k2_ft2 = r.radius_gyration_sq_m2;
-    fmt_long(v, FR_KIND_LENGTH, sqrt(k2_ft2), k2, sizeof k2);
+    rp_fmt_long(v, FR_KIND_LENGTH, sqrt(k2_ft2), k2, sizeof k2);
 
     snprintf(text, sizeof text,
              "The body is a beam on two axle springs (slides 76-104). Its bounce and pitch are "

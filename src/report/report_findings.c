@@ -1,0 +1,205 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * One-line findings for figures and tables ("Road gain peaks at 2.14 at 1.16 Hz"), read from
+ * the item's data export: slide headlines and the bold line under a figure. An item whose
+ * data lacks the numbers gets no finding (the caption stands alone).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "flatride/dataset.h"
+#include "flatride/vehicle.h"
+#include "report_private.h"
+
+typedef bool (*finding_fn)(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n);
+
+static bool get(const fr_dataset *ds, const char *key, double *value)
+{
+    return fr_dataset_scalar_find(ds, key, value) && isfinite(*value);
+}
+
+static void hz(double f, char *buf, size_t n)
+{
+    rp_fmt(f, 3, buf, n);
+    strncat(buf, " Hz", n - strlen(buf) - 1);
+}
+
+static bool f_gain(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    (void)v;
+    double peak, f_peak, hop;
+    if (!get(ds, "road_gain_peak", &peak) || !get(ds, "road_gain_peak_freq_hz", &f_peak))
+        return false;
+    char p[32], fp[32], fh[32];
+    rp_fmt(peak, 3, p, sizeof p);
+    hz(f_peak, fp, sizeof fp);
+    if (get(ds, "hop_freq_exact_hz", &hop)) {
+        hz(hop, fh, sizeof fh);
+        snprintf(buf, n, "Road gain peaks at %s near %s; wheel hop at %s, isolation above", p, fp, fh);
+    } else {
+        snprintf(buf, n, "Road gain peaks at %s near %s", p, fp);
+    }
+    return true;
+}
+
+static bool f_contact(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    double l, d;
+    if (!get(ds, "l_min_m", &l) || !get(ds, "d_max_m", &d))
+        return false;
+    char ls[64], dsb[64];
+    rp_fmt_si(v, FR_KIND_LENGTH, l, 3, ls, sizeof ls);
+    rp_fmt_si(v, FR_KIND_LENGTH, d, 3, dsb, sizeof dsb);
+    snprintf(buf, n, "At the vehicle's own weights: l_min %s, d_max %s", ls, dsb);
+    return true;
+}
+
+static bool f_imbalance(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    double vhop, over;
+    if (!get(ds, "hop_speed_m_per_s", &vhop))
+        return false;
+    char s[64], o[32];
+    rp_fmt_si(v, FR_KIND_SPEED, vhop, 3, s, sizeof s);
+    if (get(ds, "course_overstatement", &over)) {
+        rp_fmt(over, 2, o, sizeof o);
+        snprintf(buf, n, "The wheel turns at wheel-hop frequency at %s; F/mus would overstate the body's response %sx", s, o);
+    } else {
+        snprintf(buf, n, "The wheel turns at wheel-hop frequency at %s", s);
+    }
+    return true;
+}
+
+static bool f_flat_ride(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    (void)v;
+    double own, ff, fr;
+    if (!get(ds, "own_ratio", &own) || !get(ds, "front_end_hz", &ff) || !get(ds, "rear_end_hz", &fr))
+        return false;
+    char o[32], a[32], b[32];
+    rp_fmt(own, 3, o, sizeof o);
+    hz(ff, a, sizeof a);
+    hz(fr, b, sizeof b);
+    snprintf(buf, n, "Front %s, rear %s: ff/fr = %s, %s", a, b, o,
+             own < 1 ? "a softer front, as Olley asks" : "the front is not softer than the rear");
+    return true;
+}
+
+static bool f_flat_ride_speed(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    double own, opt, v_design;
+    if (!get(ds, "own_ratio", &own) || !get(ds, "optimum_ratio_design_speed", &opt) ||
+        !get(ds, "design_speed_m_per_s", &v_design))
+        return false;
+    char o[32], p[32], s[64];
+    rp_fmt(own, 3, o, sizeof o);
+    rp_fmt(opt, 3, p, sizeof p);
+    rp_fmt_si(v, FR_KIND_SPEED, v_design, 3, s, sizeof s);
+    snprintf(buf, n, "Flattest ride at %s needs ff/fr = %s; the car has %s", s, p, o);
+    return true;
+}
+
+static bool f_olley(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    (void)v;
+    double passed, evaluated;
+    if (!get(ds, "criteria_passed", &passed) || !get(ds, "criteria_evaluated", &evaluated))
+        return false;
+    snprintf(buf, n, "Olley's criteria: %.0f of %.0f met", passed, evaluated);
+    return true;
+}
+
+static bool f_elevation(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    double np, nb;
+    if (!get(ds, "node_pitch_m", &np) || !get(ds, "node_bounce_m", &nb))
+        return false;
+    char a[64], b[64];
+    rp_fmt_long(v, FR_KIND_LENGTH, fabs(np), a, sizeof a);
+    rp_fmt_long(v, FR_KIND_LENGTH, fabs(nb), b, sizeof b);
+    snprintf(buf, n, "Pitch node %s %s the c.g., bounce node %s %s it", a,
+             np >= 0 ? "ahead of" : "behind", b, nb >= 0 ? "ahead of" : "behind");
+    return true;
+}
+
+static bool f_modes(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    (void)v;
+    double b, p, r;
+    if (!get(ds, "bounce_hz", &b) || !get(ds, "pitch_hz", &p))
+        return false;
+    char sb[32], sp[32], sr[32];
+    hz(b, sb, sizeof sb);
+    hz(p, sp, sizeof sp);
+    if (get(ds, "roll_hz", &r)) {
+        hz(r, sr, sizeof sr);
+        snprintf(buf, n, "Body modes: bounce %s, pitch %s, roll %s", sb, sp, sr);
+    } else {
+        snprintf(buf, n, "Body modes: bounce %s, pitch %s", sb, sp);
+    }
+    return true;
+}
+
+static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    double amax, travel;
+    if (!get(ds, "quarter_accel_max_m_per_s2", &amax))
+        return false;
+    char a[32], t[64];
+    rp_fmt(amax / 9.80665, 3, a, sizeof a);
+    if (get(ds, "quarter_travel_min_m", &travel)) {
+        rp_fmt_si(v, FR_KIND_LENGTH, fabs(travel), 3, t, sizeof t);
+        snprintf(buf, n, "Peak body acceleration %s g, suspension travel up to %s", a, t);
+    } else {
+        snprintf(buf, n, "Peak body acceleration %s g", a);
+    }
+    return true;
+}
+
+static bool f_lmv(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    (void)v;
+    double kerb, laden, change;
+    if (!get(ds, "kerb_sprung_hz", &kerb) || !get(ds, "laden_sprung_hz", &laden) ||
+        !get(ds, "frequency_change", &change))
+        return false;
+    char k[32], l[32], c[32];
+    hz(kerb, k, sizeof k);
+    hz(laden, l, sizeof l);
+    rp_fmt(100 * change, 2, c, sizeof c);
+    snprintf(buf, n, "Kerb %s, laden %s: %s%% change, %s", k, l, c,
+             change > 0.25 ? "a low-mass vehicle" : "not a low-mass vehicle");
+    return true;
+}
+
+static bool f_comfort(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    (void)v;
+    double rms;
+    const char *verdict = fr_dataset_note_find(ds, "iso_1_comfort");
+    if (!verdict || !get(ds, "iso_1_weighted_rms_m_per_s2", &rms))
+        return false;
+    char r[32];
+    rp_fmt(rms, 3, r, sizeof r);
+    snprintf(buf, n, "ISO 2631-1 weighted RMS %s m/s\xc2\xb2 at the first speed: %s", r, verdict);
+    return true;
+}
+
+static const struct {
+    const char *name;
+    finding_fn fn;
+} findings[] = {
+    {"gain", f_gain},           {"contact-unsprung", f_contact}, {"imbalance", f_imbalance},
+    {"flat-ride", f_flat_ride}, {"flat-ride-speed", f_flat_ride_speed},
+    {"olley-criteria", f_olley}, {"elevation", f_elevation},    {"modes", f_modes},
+    {"step-quarter", f_step},   {"lmv", f_lmv},                  {"ride-comfort", f_comfort},
+};
+
+bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, char *buf, size_t n)
+{
+    for (size_t i = 0; i < sizeof findings / sizeof findings[0]; i++)
+        if (strcmp(findings[i].name, item) == 0)
+            return findings[i].fn(v, ds, buf, n);
+    return false;
+}
