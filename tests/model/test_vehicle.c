@@ -185,10 +185,17 @@ static void test_jaguar(void **state)
     assert_string_equal(buf, "19.7 in"); /* the file wrote cg_height in inches */
     fr_vehicle_format_key(v, "study.speeds", buf, sizeof buf);
     assert_string_equal(buf, "20, 40, 60, 80 mph");
-    /* no unsprung data: no quarter car, no full car */
+    /* The quarter car comes from the front corner with the estimated wheel and tire: the
+     * per-wheel ride rate is half the axle's 2364 lb/ft, so ks = RR kt/(kt - RR). */
     fr_quarter_car q;
     fr_error_clear(&err);
-    assert_int_equal(fr_vehicle_quarter_car(v, &q, &err), FR_ERR_INPUT);
+    assert_int_equal(fr_vehicle_quarter_car(v, &q, &err), FR_OK);
+    const double lb_in = 4.4482216152605 / 0.0254, rr = 2364.0 / 12.0 / 2.0;
+    assert_true(fabs(q.spring_rate_n_per_m / lb_in - rr * 1000.0 / (1000.0 - rr)) < 1e-6);
+    assert_true(fabs(q.tire_rate_n_per_m / lb_in - 1000.0) < 1e-9);
+    assert_true(fabs(q.unsprung_mass_kg - 95.0 * 0.45359237) < 1e-9);
+    assert_true(fabs(q.sprung_mass_kg - 3118.0 * 0.45359237 * 4.18 / 8.5 / 2.0) < 0.5);
+    /* no roll data: no full car */
     fr_full_car f;
     fr_error_clear(&err);
     assert_int_equal(fr_vehicle_full_car(v, &f, &err), FR_ERR_INPUT);
