@@ -19,8 +19,9 @@ typedef struct fr_dataset fr_dataset;
 typedef struct fr_item_request {
     const fr_figure_def *def;     /* the catalogue entry */
     const fr_vehicle *vehicle;    /* the vehicle (never NULL) */
-    int width_px, height_px;      /* 0 = the entry's standard size */
-    double scale;                 /* 0 = 1 */
+    int width_px, height_px;      /* logical size; 0 = the entry's standard size */
+    double scale;                 /* 0 = 1; the image is scale x the logical size, with fonts
+                                     and lines scaled alike (2 = HiDPI) */
 } fr_item_request;
 
 /* Milliseconds per stage of the last fr_item_produce (monotonic clock). */

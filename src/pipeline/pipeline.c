@@ -36,12 +36,22 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
     if (!data)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
 
+    /* Sizes are logical pixels: scale 2 (HiDPI) doubles the image and everything in it. */
+    double scale = req->scale > 0 ? req->scale : 1.0;
+    int width_px = req->width_px > 0 ? req->width_px : def->width_px;
+    int height_px = req->height_px > 0 ? req->height_px : def->height_px;
     fr_figure_request freq = {
         .vehicle = req->vehicle,
-        .width_px = req->width_px > 0 ? req->width_px : def->width_px,
-        .height_px = req->height_px > 0 ? req->height_px : def->height_px,
-        .scale = req->scale > 0 ? req->scale : 1.0,
+        .width_px = (int)(width_px * scale + 0.5),
+        .height_px = (int)(height_px * scale + 0.5),
+        .scale = scale,
     };
+    if (draw && fr_image_bytes(freq.width_px, freq.height_px, 4) == 0) {
+        fr_dataset_destroy(data);
+        return fr_error_set(err, FR_ERR_LIMIT,
+                            "%s: image %dx%d px at scale %g exceeds %d px per side", def->name,
+                            width_px, height_px, scale, FR_IMAGE_MAX_SIDE_PX);
+    }
     fr_chart *chart = NULL;
     fr_drawlist *dl = NULL;
     double t0 = now_ms();
