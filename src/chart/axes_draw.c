@@ -55,8 +55,8 @@ void grid_emit(emit_ctx *ctx, panel_layout *pl, fbuf *tmp)
 }
 
 /* side: 0 = bottom (x), 1 = left (y), 2 = right (y2) */
-void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
-                      const vsizes *vs, fbuf *tmp)
+void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side, const vsizes *vs,
+               fbuf *tmp)
 {
     const chart_theme *th = &ctx->th;
     const fr_rect_px *r = &pl->plot;
@@ -98,7 +98,10 @@ void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
         }
         snapped_lines(ctx, tmp, th->axis_width_px, THEME_AXIS_COLOR);
     }
-    /* Tick labels. */
+    /* Tick labels. Beside a y tick, the digits' ink is centred on the tick (the baseline
+     * goes half a digit height below it), as the eye expects, rather than the font's
+     * ascent-descent box, which would sit the digits high. */
+    float half_digit = ctx_measure(ctx, FR_FONT_REGULAR, th->tick_px, "0").ink_top_px / 2;
     for (size_t k = 0; k < ax->ticks.n; k++) {
         const chart_tick *t = &ax->ticks.t[k];
         if (!t->labelled)
@@ -106,36 +109,34 @@ void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
         double p = axis_to_px(ax, t->value);
         if (side == 0)
             emit_text(ctx, t->label, p, r->y1 + th->tick_len_px + th->gap_px, th->tick_px,
-                    FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0,
-                    THEME_TICK_LABEL_COLOR);
+                      FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0, THEME_TICK_LABEL_COLOR);
         else if (side == 1)
-            emit_text(ctx, t->label, r->x0 - th->tick_len_px - th->gap_px, p, th->tick_px,
-                    FR_FONT_REGULAR, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE, 0,
-                    THEME_TICK_LABEL_COLOR);
+            emit_text(ctx, t->label, r->x0 - th->tick_len_px - th->gap_px, p + half_digit,
+                      th->tick_px, FR_FONT_REGULAR, FR_ANCHOR_RIGHT | FR_ANCHOR_BASELINE, 0,
+                      THEME_TICK_LABEL_COLOR);
         else
-            emit_text(ctx, t->label, r->x1 + th->tick_len_px + th->gap_px, p, th->tick_px,
-                    FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, 0,
-                    THEME_TICK_LABEL_COLOR);
+            emit_text(ctx, t->label, r->x1 + th->tick_len_px + th->gap_px, p + half_digit,
+                      th->tick_px, FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_BASELINE, 0,
+                      THEME_TICK_LABEL_COLOR);
     }
     /* Axis label, shrunk (to at most 0.6) when longer than the plot's side. */
     if (!ax->show_label)
         return;
     float size = text_fit_size(ctx, FR_FONT_REGULAR, th->label_px, ax->spec->label,
-                          side == 0 ? r->x1 - r->x0 : r->y1 - r->y0);
+                               side == 0 ? r->x1 - r->x0 : r->y1 - r->y0);
     if (side == 0) {
         float y = r->y1 + th->tick_len_px + th->gap_px;
         if (ax->show_tick_labels)
             y += vs->tick_h + th->gap_px;
         emit_text(ctx, ax->spec->label, (r->x0 + r->x1) / 2, y, size, FR_FONT_REGULAR,
-                FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0, THEME_TEXT_COLOR);
+                  FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0, THEME_TEXT_COLOR);
     } else if (side == 1) {
         /* Rotated 90 degrees counter-clockwise: the text's top faces left. All panels'
          * y labels line up at the left margin. */
-        emit_text(ctx, ax->spec->label, th->pad_px, (r->y0 + r->y1) / 2, size,
-                FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 90, THEME_TEXT_COLOR);
+        emit_text(ctx, ax->spec->label, th->pad_px, (r->y0 + r->y1) / 2, size, FR_FONT_REGULAR,
+                  FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 90, THEME_TEXT_COLOR);
     } else {
-        emit_text(ctx, ax->spec->label, ctx->chart->cfg.width_px - th->pad_px,
-                (r->y0 + r->y1) / 2, size, FR_FONT_REGULAR,
-                FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM, 90, THEME_TEXT_COLOR);
+        emit_text(ctx, ax->spec->label, ctx->chart->cfg.width_px - th->pad_px, (r->y0 + r->y1) / 2,
+                  size, FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM, 90, THEME_TEXT_COLOR);
     }
 }

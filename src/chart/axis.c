@@ -172,8 +172,7 @@ static void choose_linear(emit_ctx *ctx, axis_layout *a, data_extent ext, bool v
             if (!(a->hi > a->lo))
                 a->hi = a->lo + a->step;
         } else {
-            chart_auto_range_linear(ext.lo, ext.hi, mi, s->include_zero, &a->lo, &a->hi,
-                                    &a->step);
+            chart_auto_range_linear(ext.lo, ext.hi, mi, s->include_zero, &a->lo, &a->hi, &a->step);
         }
         chart_ticks_linear(a->lo, a->hi, a->step, &a->ticks);
         if (labels_fit(ctx, a, vertical))

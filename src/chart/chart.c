@@ -57,8 +57,8 @@ fr_chart *fr_chart_create(const fr_chart_config *cfg, fr_error *err)
         c.scale = 1;
     if (c.width_px < 1 || c.height_px < 1 || c.width_px > FR_IMAGE_MAX_SIDE_PX ||
         c.height_px > FR_IMAGE_MAX_SIDE_PX) {
-        fr_error_set(err, FR_ERR_LIMIT, "chart size %dx%d px is outside 1..%d per side",
-                     c.width_px, c.height_px, FR_IMAGE_MAX_SIDE_PX);
+        fr_error_set(err, FR_ERR_LIMIT, "chart size %dx%d px is outside 1..%d per side", c.width_px,
+                     c.height_px, FR_IMAGE_MAX_SIDE_PX);
         return NULL;
     }
     if (!(c.scale > 0 && c.scale <= 16)) {
@@ -183,11 +183,11 @@ void chart_warn(fr_chart *chart, const char *fmt, ...)
 static fr_status check_axis(fr_chart *chart, int panel, const char *name, const fr_axis_spec *a)
 {
     if (a->scale != FR_SCALE_LINEAR && a->scale != FR_SCALE_LOG10)
-        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: %s axis: unknown scale %d",
-                            panel, name, (int)a->scale);
+        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: %s axis: unknown scale %d", panel,
+                            name, (int)a->scale);
     if (a->grid < FR_GRID_DEFAULT || a->grid > FR_GRID_MAJOR_MINOR)
-        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: %s axis: unknown grid %d",
-                            panel, name, (int)a->grid);
+        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: %s axis: unknown grid %d", panel,
+                            name, (int)a->grid);
     if (isnan(a->min) || isnan(a->max) || isinf(a->min) || isinf(a->max))
         return fr_error_set(&chart->err, FR_ERR_INPUT,
                             "panel %d: %s axis: range %g..%g is not finite", panel, name, a->min,
@@ -198,12 +198,12 @@ static fr_status check_axis(fr_chart *chart, int panel, const char *name, const 
                             panel, name, a->min, a->max);
     if (a->min > a->max)
         return fr_error_set(&chart->err, FR_ERR_INPUT,
-                            "panel %d: %s axis: range min %g is above max %g", panel, name,
-                            a->min, a->max);
+                            "panel %d: %s axis: range min %g is above max %g", panel, name, a->min,
+                            a->max);
     if (!(a->tick_step >= 0) || isinf(a->tick_step))
         return fr_error_set(&chart->err, FR_ERR_INPUT,
-                            "panel %d: %s axis: tick step %g must be >= 0 and finite", panel,
-                            name, a->tick_step);
+                            "panel %d: %s axis: tick step %g must be >= 0 and finite", panel, name,
+                            a->tick_step);
     return FR_OK;
 }
 
@@ -217,8 +217,8 @@ fr_panel *fr_chart_add_panel(fr_chart *chart, const fr_panel_spec *spec)
         check_axis(chart, index, "y2", &s.y2))
         return NULL;
     if (!(s.height_weight >= 0) || isinf(s.height_weight)) {
-        fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: height weight %g must be >= 0",
-                     index, s.height_weight);
+        fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: height weight %g must be >= 0", index,
+                     s.height_weight);
         return NULL;
     }
     if (s.height_weight == 0)

@@ -36,7 +36,7 @@ fr_text_metrics ctx_measure(emit_ctx *ctx, fr_font_style font, float size_px, co
 
 /* A title's size, reduced (to at most 0.6 of it) when the text is wider than max_w_px. */
 float text_fit_size(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
-                      double max_w_px)
+                    double max_w_px)
 {
     fr_text_metrics m = ctx_measure(ctx, font, size_px, text);
     if (m.width_px <= max_w_px || !(m.width_px > 0))
@@ -47,8 +47,7 @@ float text_fit_size(emit_ctx *ctx, fr_font_style font, float size_px, const char
     return floorf(size_px * k * 4) / 4;
 }
 
-float text_width_n(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
-                           size_t len)
+float text_width_n(emit_ctx *ctx, fr_font_style font, float size_px, const char *text, size_t len)
 {
     char buf[1024];
     if (len >= sizeof buf)
@@ -58,10 +57,10 @@ float text_width_n(emit_ctx *ctx, fr_font_style font, float size_px, const char 
     return ctx_measure(ctx, font, size_px, buf).width_px;
 }
 
-void emit_text(emit_ctx *ctx, const char *s, double x, double y, float size,
-                    fr_font_style font, int anchor, int rot, fr_rgba color)
+void emit_text(emit_ctx *ctx, const char *s, double x, double y, float size, fr_font_style font,
+               int anchor, int rot, fr_rgba color)
 {
-    fr_text_style ts = {.size_px = size, .color = color, .font = font, .anchor = anchor,
-                        .rotation_deg = rot};
+    fr_text_style ts = {
+        .size_px = size, .color = color, .font = font, .anchor = anchor, .rotation_deg = rot};
     fr_drawlist_text(ctx->dl, s, (float)x, (float)y, &ts);
 }

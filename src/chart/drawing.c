@@ -12,8 +12,8 @@ static fr_status resolve_shape(fr_panel *p, const char *what, const fr_shape_sty
     fr_shape_style s = style ? *style : (fr_shape_style){0};
     if (!(s.width_px >= 0) || !(s.width_px <= 1000) || s.line < FR_LINE_SOLID ||
         s.line > FR_LINE_NONE)
-        return fr_error_set(&p->chart->err, FR_ERR_INPUT, "panel %d: %s: invalid style",
-                            p->index, what);
+        return fr_error_set(&p->chart->err, FR_ERR_INPUT, "panel %d: %s: invalid style", p->index,
+                            what);
     if (s.stroke.a == 0)
         s.stroke = THEME_AXIS_COLOR;
     *out = s;
@@ -25,8 +25,8 @@ static fr_status check_linear_shape(fr_panel *p, const char *what)
     /* Circles and arcs are defined by lengths in data units, which a log axis has not. */
     if (p->spec.x.scale == FR_SCALE_LOG10 || p->spec.y.scale == FR_SCALE_LOG10)
         return fr_error_set(&p->chart->err, FR_ERR_INPUT,
-                            "panel %d: %s needs linear axes (the panel has a log axis)",
-                            p->index, what);
+                            "panel %d: %s needs linear axes (the panel has a log axis)", p->index,
+                            what);
     return FR_OK;
 }
 
@@ -39,8 +39,8 @@ fr_status fr_panel_add_polygon(fr_panel *panel, const double *x, const double *y
     fr_chart *chart = panel->chart;
     if (n < 3 || !x || !y)
         return fr_error_set(&chart->err, FR_ERR_INPUT,
-                            "panel %d: a polygon needs at least 3 vertices (got %zu)",
-                            panel->index, n);
+                            "panel %d: a polygon needs at least 3 vertices (got %zu)", panel->index,
+                            n);
     for (size_t i = 0; i < n; i++)
         if (!chart_drawable_value(x[i], panel->spec.x.scale) ||
             !chart_drawable_value(y[i], panel->spec.y.scale))
@@ -117,9 +117,8 @@ fr_status fr_panel_add_dimension(fr_panel *panel, double x0, double y0, double x
                             "panel %d: dimension '%s': value is not finite", panel->index,
                             chart_name_of(label));
     if (x0 == x1 && y0 == y1)
-        return fr_error_set(&chart->err, FR_ERR_INPUT,
-                            "panel %d: dimension '%s' has zero length", panel->index,
-                            chart_name_of(label));
+        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: dimension '%s' has zero length",
+                            panel->index, chart_name_of(label));
     if (check_linear_shape(panel, "dimension line"))
         return chart->err.status;
     fr_shape_style s;

@@ -48,18 +48,13 @@ static void item_extent(const fr_panel *p, const chart_item *it, data_extent *ex
             if (ok_on(xs, it->v[i]))
                 extent_add(ex, it->v[i]);
         break;
-    case ITEM_HLINE:
-        extent_add(ey, it->v[0]);
-        break;
-    case ITEM_VLINE:
-        extent_add(ex, it->v[0]);
-        break;
+    case ITEM_HLINE: extent_add(ey, it->v[0]); break;
+    case ITEM_VLINE: extent_add(ex, it->v[0]); break;
     case ITEM_POINT:
         extent_add(ex, it->v[0]);
         extent_add(ey, it->v[1]);
         break;
-    case ITEM_TEXT:
-        break;
+    case ITEM_TEXT: break;
     case ITEM_POLYGON:
         for (size_t i = 0; i < it->n; i++) {
             extent_add(ex, it->x[i]);

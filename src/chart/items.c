@@ -17,8 +17,8 @@ static fr_status check_series_style(fr_panel *p, const char *what, const fr_seri
     if (!(s->width_px >= 0) || !(s->width_px <= 1000) || !(s->marker_size_px >= 0) ||
         !(s->marker_size_px <= 1000) || s->marker_every < 0 || s->line < FR_LINE_SOLID ||
         s->line > FR_LINE_NONE || s->marker < FR_MARKER_NONE || s->marker > FR_MARKER_CROSS)
-        return fr_error_set(&p->chart->err, FR_ERR_INPUT, "panel %d: %s: invalid style",
-                            p->index, what);
+        return fr_error_set(&p->chart->err, FR_ERR_INPUT, "panel %d: %s: invalid style", p->index,
+                            what);
     return FR_OK;
 }
 
@@ -42,14 +42,14 @@ static void survey_points(fr_panel *p, chart_item *it, const char *what, const d
     }
     if (nonpos > 0)
         chart_warn(p->chart,
-             "panel %d: %s '%s': %zu point%s with non-positive values on a log axis dropped",
-             p->index, what, chart_name_of(it->label), nonpos, nonpos == 1 ? "" : "s");
+                   "panel %d: %s '%s': %zu point%s with non-positive values on a log axis dropped",
+                   p->index, what, chart_name_of(it->label), nonpos, nonpos == 1 ? "" : "s");
     if (drawable == 0) {
         it->skipped = true;
-        chart_warn(p->chart, "panel %d: %s '%s' has no drawable point (%s); skipped", p->index, what,
-             chart_name_of(it->label),
-             nonpos == 0 ? "all values NaN or infinite"
-                         : "no finite positive values on the log axis");
+        chart_warn(p->chart, "panel %d: %s '%s' has no drawable point (%s); skipped", p->index,
+                   what, chart_name_of(it->label),
+                   nonpos == 0 ? "all values NaN or infinite"
+                               : "no finite positive values on the log axis");
     }
 }
 
@@ -103,17 +103,16 @@ static fr_fill_style resolve_fill(fr_panel *p, const fr_fill_style *style)
     return s;
 }
 
-fr_status fr_panel_add_band(fr_panel *panel, const char *label, const double *x,
-                            const double *y_lo, const double *y_hi, size_t n,
-                            const fr_fill_style *style)
+fr_status fr_panel_add_band(fr_panel *panel, const char *label, const double *x, const double *y_lo,
+                            const double *y_hi, size_t n, const fr_fill_style *style)
 {
     fr_status st = chart_usable(panel);
     if (st != FR_OK)
         return st;
     fr_chart *chart = panel->chart;
     if (n == 0)
-        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: band '%s' is empty",
-                            panel->index, chart_name_of(label));
+        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: band '%s' is empty", panel->index,
+                            chart_name_of(label));
     if (!x || !y_lo || !y_hi)
         return fr_error_set(&chart->err, FR_ERR_USAGE, "panel %d: band '%s' has no data",
                             panel->index, chart_name_of(label));
@@ -143,8 +142,10 @@ static fr_status add_span(fr_panel *panel, chart_item_kind kind, double v0, doub
     fr_chart *chart = panel->chart;
     const char *what = kind == ITEM_HBAND ? "horizontal band" : "vertical band";
     if (!isfinite(v0) || !isfinite(v1))
-        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: %s '%s': bounds %g..%g are "
-                            "not finite", panel->index, what, chart_name_of(label), v0, v1);
+        return fr_error_set(&chart->err, FR_ERR_INPUT,
+                            "panel %d: %s '%s': bounds %g..%g are "
+                            "not finite",
+                            panel->index, what, chart_name_of(label), v0, v1);
     if (style && check_fill_style(panel, style))
         return chart->err.status;
     chart_item *it = chart_new_item(panel, kind, label);
@@ -157,8 +158,8 @@ static fr_status add_span(fr_panel *panel, chart_item_kind kind, double v0, doub
     fr_scale sc = kind == ITEM_HBAND ? chart_y_scale(panel, it->on_y2) : panel->spec.x.scale;
     if (sc == FR_SCALE_LOG10 && !(it->v[1] > 0)) {
         it->skipped = true;
-        chart_warn(chart, "panel %d: %s '%s' lies at or below 0 on a log axis; skipped", panel->index,
-             what, chart_name_of(label));
+        chart_warn(chart, "panel %d: %s '%s' lies at or below 0 on a log axis; skipped",
+                   panel->index, what, chart_name_of(label));
     }
     return chart->err.status;
 }
@@ -201,7 +202,7 @@ static fr_status add_ref(fr_panel *panel, chart_item_kind kind, double v, const 
     if (sc == FR_SCALE_LOG10 && !(v > 0)) {
         it->skipped = true;
         chart_warn(chart, "panel %d: %s '%s' at %g is not drawable on a log axis; skipped",
-             panel->index, what, chart_name_of(label), v);
+                   panel->index, what, chart_name_of(label), v);
     }
     return chart->err.status;
 }
@@ -263,8 +264,8 @@ fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *a)
                             a->text);
     if (!(a->size_px >= 0) || !(a->size_px <= 1000))
         return fr_error_set(&chart->err, FR_ERR_INPUT,
-                            "panel %d: annotation '%s': invalid size %g px", panel->index,
-                            a->text, (double)a->size_px);
+                            "panel %d: annotation '%s': invalid size %g px", panel->index, a->text,
+                            (double)a->size_px);
     chart_item *it = chart_new_item(panel, ITEM_TEXT, a->text);
     if (!it)
         return chart->err.status;
@@ -282,9 +283,10 @@ fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *a)
         (a->arrow && (!chart_drawable_value(a->arrow_x, panel->spec.x.scale) ||
                       !chart_drawable_value(a->arrow_y, ys)))) {
         it->skipped = true;
-        chart_warn(chart, "panel %d: annotation '%s' is placed at a non-positive value on a log "
-             "axis; skipped", panel->index, a->text);
+        chart_warn(chart,
+                   "panel %d: annotation '%s' is placed at a non-positive value on a log "
+                   "axis; skipped",
+                   panel->index, a->text);
     }
     return chart->err.status;
 }
-

@@ -7,8 +7,8 @@
 
 /* Text in the plot, also recorded as an obstacle (its box's diagonals and midline) so the
  * legend avoids labels too. */
-void label_text(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double y,
-                    float size, fr_font_style font, int anchor, fr_rgba color)
+void label_text(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double y, float size,
+                fr_font_style font, int anchor, fr_rgba color)
 {
     if (!(x > -1e6 && x < 1e6 && y > -1e6 && y < 1e6))
         return; /* far outside; clipped anyway */
@@ -33,8 +33,8 @@ void label_text(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double
 }
 
 /* The box of text drawn at (x, y) with an anchor (unrotated). */
-void text_box_px(const fr_text_metrics *m, double x, double y, int anchor, double *bx0,
-                     double *by0, double *bx1, double *by1)
+void text_box_px(const fr_text_metrics *m, double x, double y, int anchor, double *bx0, double *by0,
+                 double *bx1, double *by1)
 {
     double w = m->width_px, asc = m->ascent_px, desc = m->descent_px;
     int h = anchor & FR_ANCHOR_HMASK, v = anchor & FR_ANCHOR_VMASK;
@@ -90,8 +90,7 @@ typedef struct label_spot {
 /* The first spot whose text box stays clear of the legend (named corners) and inside the
  * plot; the first spot when none does. */
 static void place_label(emit_ctx *ctx, panel_layout *pl, const char *text, float size,
-                        const label_spot *spots, size_t n, const fr_rect_px *legend,
-                        fr_rgba color)
+                        const label_spot *spots, size_t n, const fr_rect_px *legend, fr_rgba color)
 {
     fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, size, text);
     const fr_rect_px *r = &pl->plot;
@@ -100,19 +99,18 @@ static void place_label(emit_ctx *ctx, panel_layout *pl, const char *text, float
         double x0, y0, x1, y1;
         text_box_px(&m, spots[i].x, spots[i].y, spots[i].anchor, &x0, &y0, &x1, &y1);
         bool inside = x0 >= r->x0 && x1 <= r->x1 && y0 >= r->y0 && y1 <= r->y1;
-        bool clear = !legend || x1 <= legend->x0 || x0 >= legend->x1 || y1 <= legend->y0 ||
-                     y0 >= legend->y1;
+        bool clear =
+            !legend || x1 <= legend->x0 || x0 >= legend->x1 || y1 <= legend->y0 || y0 >= legend->y1;
         if (inside && clear) {
             pick = i;
             break;
         }
     }
     label_text(ctx, pl, text, spots[pick].x, spots[pick].y, size, FR_FONT_REGULAR,
-            spots[pick].anchor, color);
+               spots[pick].anchor, color);
 }
 
-void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it,
-                        const fr_rect_px *legend)
+void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, const fr_rect_px *legend)
 {
     const chart_theme *th = &ctx->th;
     const fr_rect_px *r = &pl->plot;
@@ -126,11 +124,10 @@ void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it,
         if (!(p >= r->y0 && p <= r->y1))
             return;
         /* Above the right end; else the left end; else below. */
-        const label_spot spots[4] = {
-            {r->x1 - g, p - g * 0.5, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM},
-            {r->x0 + g, p - g * 0.5, FR_ANCHOR_LEFT | FR_ANCHOR_BOTTOM},
-            {r->x1 - g, p + g * 0.5, FR_ANCHOR_RIGHT | FR_ANCHOR_TOP},
-            {r->x0 + g, p + g * 0.5, FR_ANCHOR_LEFT | FR_ANCHOR_TOP}};
+        const label_spot spots[4] = {{r->x1 - g, p - g * 0.5, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM},
+                                     {r->x0 + g, p - g * 0.5, FR_ANCHOR_LEFT | FR_ANCHOR_BOTTOM},
+                                     {r->x1 - g, p + g * 0.5, FR_ANCHOR_RIGHT | FR_ANCHOR_TOP},
+                                     {r->x0 + g, p + g * 0.5, FR_ANCHOR_LEFT | FR_ANCHOR_TOP}};
         place_label(ctx, pl, it->label, size, spots, 4, legend, it->series.color);
         break;
     }
@@ -154,10 +151,10 @@ void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it,
         fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, size, it->label);
         if (p1 - p0 >= m.ascent_px + m.descent_px + th->gap_px)
             label_text(ctx, pl, it->label, r->x0 + th->gap_px, p0 + th->gap_px * 0.5, size,
-                    FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_TOP, THEME_TEXT_COLOR);
+                       FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_TOP, THEME_TEXT_COLOR);
         else
             label_text(ctx, pl, it->label, r->x0 + th->gap_px, (p0 + p1) / 2, size, FR_FONT_REGULAR,
-                    FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
+                       FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
         break;
     }
     case ITEM_VBAND: {
@@ -165,7 +162,7 @@ void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it,
         if (!band_span_px(&pl->x, it->v[0], it->v[1], r->x0, r->x1, &p0, &p1))
             return;
         label_text(ctx, pl, it->label, (p0 + p1) / 2, r->y0 + th->gap_px * 0.6, size,
-                FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, THEME_TEXT_COLOR);
+                   FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, THEME_TEXT_COLOR);
         break;
     }
     case ITEM_POINT: {
@@ -177,13 +174,12 @@ void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it,
         double lx = x + ms / 2 + th->gap_px * 0.6;
         if (lx + m.width_px > r->x1)
             label_text(ctx, pl, it->label, x - ms / 2 - th->gap_px * 0.6, y, size, FR_FONT_REGULAR,
-                    FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
+                       FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
         else
             label_text(ctx, pl, it->label, lx, y, size, FR_FONT_REGULAR,
-                    FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
+                       FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, THEME_TEXT_COLOR);
         break;
     }
-    default:
-        break;
+    default: break;
     }
 }

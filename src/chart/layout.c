@@ -49,8 +49,7 @@ static fr_status shared_groups(emit_ctx *ctx)
                             "panel %d shares x with panel %d but has another x scale",
                             pl->panel->index, first->panel->index);
         if (pl->panel->spec.drawing || first->panel->spec.drawing)
-            return ctx_fail(ctx, FR_ERR_INPUT,
-                            "panel %d: a drawing panel cannot share its x axis",
+            return ctx_fail(ctx, FR_ERR_INPUT, "panel %d: a drawing panel cannot share its x axis",
                             pl->panel->index);
     }
     /* Union of extents and one spec per group (the first explicit range wins). */
@@ -87,7 +86,7 @@ static fr_status vertical_layout(emit_ctx *ctx, const vsizes *vs, float top_px)
         bool y_visible = !s->y.hidden || (pl->y2.used && !s->y2.hidden);
         pl->top_extra_px = y_visible ? vs->tick_h / 2 : 0;
         double title_w = pl->plot.x1 > pl->plot.x0 ? pl->plot.x1 - pl->plot.x0
-                                                    : ctx->chart->cfg.width_px - 2 * th->pad_px;
+                                                   : ctx->chart->cfg.width_px - 2 * th->pad_px;
         pl->title = title_fit_text(ctx, FR_FONT_BOLD, th->panel_title_px, s->title, title_w);
         if (pl->title.lines > 0)
             pl->top_extra_px = title_fit_height(&pl->title) + th->gap_px;
@@ -111,8 +110,7 @@ static fr_status vertical_layout(emit_ctx *ctx, const vsizes *vs, float top_px)
     if (avail < 8 * ctx->n_panels)
         return ctx_fail(ctx, FR_ERR_LIMIT,
                         "chart %dx%d px is too small for its panels and text at scale %g",
-                        ctx->chart->cfg.width_px, ctx->chart->cfg.height_px,
-                        ctx->chart->cfg.scale);
+                        ctx->chart->cfg.width_px, ctx->chart->cfg.height_px, ctx->chart->cfg.scale);
     float y = top_px;
     for (size_t i = 0; i < ctx->n_panels; i++) {
         panel_layout *pl = &ctx->panels[i];
@@ -321,7 +319,7 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
         vs.tick_h = text_height(&ctx, FR_FONT_REGULAR, th->tick_px);
         vs.label_h = text_height(&ctx, FR_FONT_REGULAR, th->label_px);
         fig_title = title_fit_text(&ctx, FR_FONT_BOLD, th->title_px, cfg->title,
-                              cfg->width_px - 2 * th->pad_px);
+                                   cfg->width_px - 2 * th->pad_px);
         if (fig_title.lines > 0)
             top += title_fit_height(&fig_title) + th->gap_px;
     }

@@ -140,9 +140,10 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
 
     fr_drawlist_rect(ctx->dl, (fr_rect_px){bx, by, bx + g.width, by + g.height}, THEME_LEGEND_BG);
     float edge[8] = {bx, by, bx + g.width, by, bx + g.width, by + g.height, bx, by + g.height};
-    fr_stroke_style es = {.width_px = th->grid_width_px, .color = THEME_LEGEND_EDGE, .snap = true,
-                          .closed = true};
+    fr_stroke_style es = {
+        .width_px = th->grid_width_px, .color = THEME_LEGEND_EDGE, .snap = true, .closed = true};
     fr_drawlist_stroke(ctx->dl, edge, 4, &es);
+    float half_cap = ctx_measure(ctx, FR_FONT_REGULAR, g.font_px, "H").ink_top_px / 2;
     size_t entry = 0;
     for (size_t i = 0; i < p->n_items; i++) {
         const chart_item *it = &p->items[i];
@@ -171,14 +172,17 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
                 fr_rgba c = it->fill.color;
                 c.a = 255;
                 float e2[8] = {sx0, y - hh, sx1, y - hh, sx1, y + hh, sx0, y + hh};
-                fr_stroke_style os = {.width_px = it->fill.outline_width_px * th->k,
-                                      .color = c, .closed = true};
+                fr_stroke_style os = {
+                    .width_px = it->fill.outline_width_px * th->k, .color = c, .closed = true};
                 fr_drawlist_stroke(ctx->dl, e2, 4, &os);
             }
         }
-        fr_text_style ts = {.size_px = g.font_px, .color = THEME_TEXT_COLOR,
-                            .font = FR_FONT_REGULAR, .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE};
-        fr_drawlist_text(ctx->dl, it->label, sx1 + th->gap_px * g.font_px / th->legend_px, y,
-                         &ts);
+        /* Capitals centred on the swatch: the baseline half a cap height below it. */
+        fr_text_style ts = {.size_px = g.font_px,
+                            .color = THEME_TEXT_COLOR,
+                            .font = FR_FONT_REGULAR,
+                            .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_BASELINE};
+        fr_drawlist_text(ctx->dl, it->label, sx1 + th->gap_px * g.font_px / th->legend_px,
+                         y + half_cap, &ts);
     }
 }

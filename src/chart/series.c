@@ -29,8 +29,7 @@ fr_stroke_style line_stroke(fr_line_style line, float width_px, fr_rgba color)
         st.dash_px[2] = 1.0f * w;
         st.dash_px[3] = 1.8f * w;
         break;
-    default:
-        break;
+    default: break;
     }
     return st;
 }
@@ -83,8 +82,7 @@ void draw_marker(emit_ctx *ctx, fr_marker m, double x, double y, float size_px, 
         fr_drawlist_stroke(ctx->dl, c, 5, &st);
         return;
     }
-    default:
-        return;
+    default: return;
     }
     fr_drawlist_fill(ctx->dl, pts, n, color);
 }
@@ -155,8 +153,7 @@ float scaled_px(const emit_ctx *ctx, float v_px, float dflt)
     return v_px > 0 ? v_px * ctx->th.k : dflt;
 }
 
-static void draw_line(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s,
-                      fbuf *out)
+static void draw_line(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s, fbuf *out)
 {
     const axis_layout *ya = item_yaxis(pl, it);
     if (!scratch_fit(s, it->n))
@@ -194,8 +191,7 @@ static void draw_line(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scr
     }
 }
 
-static void draw_band(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s,
-                      fbuf *out)
+static void draw_band(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s, fbuf *out)
 {
     const axis_layout *ya = item_yaxis(pl, it);
     if (!scratch_fit(s, 2 * it->n))
@@ -250,8 +246,8 @@ static double bound_px(const axis_layout *a, double v)
     return axis_to_px(a, v);
 }
 
-bool band_span_px(const axis_layout *a, double v0, double v1, double lim0, double lim1,
-                    double *p0, double *p1)
+bool band_span_px(const axis_layout *a, double v0, double v1, double lim0, double lim1, double *p0,
+                  double *p1)
 {
     double a0 = bound_px(a, v0), a1 = bound_px(a, v1);
     *p0 = fmax(fmin(a0, a1), lim0);
@@ -266,13 +262,11 @@ static void draw_span(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
     if (it->kind == ITEM_HBAND) {
         if (!band_span_px(item_yaxis(pl, it), it->v[0], it->v[1], r->y0, r->y1, &p0, &p1))
             return;
-        fr_drawlist_rect(ctx->dl, (fr_rect_px){r->x0, (float)p0, r->x1, (float)p1},
-                         it->fill.color);
+        fr_drawlist_rect(ctx->dl, (fr_rect_px){r->x0, (float)p0, r->x1, (float)p1}, it->fill.color);
     } else {
         if (!band_span_px(&pl->x, it->v[0], it->v[1], r->x0, r->x1, &p0, &p1))
             return;
-        fr_drawlist_rect(ctx->dl, (fr_rect_px){(float)p0, r->y0, (float)p1, r->y1},
-                         it->fill.color);
+        fr_drawlist_rect(ctx->dl, (fr_rect_px){(float)p0, r->y0, (float)p1, r->y1}, it->fill.color);
     }
 }
 

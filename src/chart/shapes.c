@@ -32,8 +32,7 @@ static size_t circle_segments(double r_px)
     return n;
 }
 
-void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s,
-                       fbuf *out)
+void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s, fbuf *out)
 {
     const axis_layout *ya = &pl->y;
     if (it->kind == ITEM_POLYGON) {
@@ -84,14 +83,18 @@ static void arrow_head(emit_ctx *ctx, double tx, double ty, double dx, double dy
 {
     double bx = tx - dx * len, by = ty - dy * len;
     double hw = len * 0.38;
-    float tri[6] = {(float)tx, (float)ty, (float)(bx - dy * hw), (float)(by + dx * hw),
-                    (float)(bx + dy * hw), (float)(by - dx * hw)};
+    float tri[6] = {(float)tx,
+                    (float)ty,
+                    (float)(bx - dy * hw),
+                    (float)(by + dx * hw),
+                    (float)(bx + dy * hw),
+                    (float)(by - dx * hw)};
     fr_drawlist_fill(ctx->dl, tri, 3, color);
 }
 
 /* A line from (x0, y0) to an arrow tip at (x1, y1), pixels. */
 void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1,
-                  float w, fr_rgba color, bool head_at_start)
+                float w, fr_rgba color, bool head_at_start)
 {
     double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
     if (!(len > 1))
@@ -101,7 +104,8 @@ void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1
     float head = fmaxf(4 * w, 10 * ctx->th.k);
     if (head > len * 0.45)
         head = (float)(len * 0.45);
-    double sx = x0 + (head_at_start ? dx * head * 0.8 : 0), sy = y0 + (head_at_start ? dy * head * 0.8 : 0);
+    double sx = x0 + (head_at_start ? dx * head * 0.8 : 0),
+           sy = y0 + (head_at_start ? dy * head * 0.8 : 0);
     double ex = x1 - dx * head * 0.8, ey = y1 - dy * head * 0.8;
     double lx[2] = {sx, ex}, ly[2] = {sy, ey};
     fbuf seg = {0};
@@ -167,5 +171,6 @@ void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
         anchor = FR_ANCHOR_CENTER | (eny > 0 ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
     else
         anchor = FR_ANCHOR_MIDDLE | (enx > 0 ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT);
-    label_text(ctx, pl, it->label, mx, my, ctx->th.annot_px, FR_FONT_REGULAR, anchor, THEME_TEXT_COLOR);
+    label_text(ctx, pl, it->label, mx, my, ctx->th.annot_px, FR_FONT_REGULAR, anchor,
+               THEME_TEXT_COLOR);
 }

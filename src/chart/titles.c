@@ -10,7 +10,7 @@
 /* One line at full size if it fits; one line slightly smaller if that fits; otherwise two
  * lines broken at the space that balances them, shrunk (to at most 0.6) to fit. */
 title_fit title_fit_text(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
-                           double max_w_px)
+                         double max_w_px)
 {
     title_fit f = {.size_px = size_px, .lines = 0};
     if (!text || !*text)
@@ -35,7 +35,8 @@ title_fit title_fit_text(emit_ctx *ctx, fr_font_style font, float size_px, const
         if (f.split > 0) {
             f.lines = 2;
             if (best > max_w_px)
-                f.size_px = fmaxf(size_px * 0.6f, floorf(size_px * (float)(max_w_px / best) * 4) / 4);
+                f.size_px =
+                    fmaxf(size_px * 0.6f, floorf(size_px * (float)(max_w_px / best) * 4) / 4);
         } else {
             f.size_px = text_fit_size(ctx, font, size_px, text, max_w_px);
         }
@@ -51,8 +52,7 @@ float title_fit_height(const title_fit *f)
 }
 
 /* A title in its lines, centred on cx; y is the top (top = true) or the bottom of the block. */
-void title_emit(emit_ctx *ctx, const char *text, const title_fit *f, double cx, double y,
-                       bool top)
+void title_emit(emit_ctx *ctx, const char *text, const title_fit *f, double cx, double y, bool top)
 {
     int anchor = FR_ANCHOR_CENTER | (top ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
     if (f->lines == 1) {
@@ -74,7 +74,7 @@ float title_fit_width(emit_ctx *ctx, const char *text, const title_fit *f)
     if (f->lines == 1)
         return ctx_measure(ctx, FR_FONT_BOLD, f->size_px, text).width_px;
     size_t len = strlen(text);
-    return fmaxf(text_width_n(ctx, FR_FONT_BOLD, f->size_px, text, f->split),
-                 text_width_n(ctx, FR_FONT_BOLD, f->size_px, text + f->split + 1,
-                               len - f->split - 1));
+    return fmaxf(
+        text_width_n(ctx, FR_FONT_BOLD, f->size_px, text, f->split),
+        text_width_n(ctx, FR_FONT_BOLD, f->size_px, text + f->split + 1, len - f->split - 1));
 }
