@@ -358,16 +358,20 @@ static fr_status stroke_piece(stroke_ctx *s, const double *pts, size_t n, bool c
     return FR_OK;
 }
 
-/* Distance from p to segment a-b. */
-static double seg_dist(const double *p, const double *a, const double *b)
+/* Squared distance from p to segment a-b (no square root: the simplifier calls this for
+ * every point of every run). */
+static double seg_dist2(const double *p, const double *a, const double *b)
 {
     double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
     double t = l2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2 : 0;
     t = t < 0 ? 0 : t > 1 ? 1 : t;
     /* measured from the nearer end, so that a far-away end point cannot cancel */
+    double ex, ey;
     if (t > 0.5)
-        return hypot(p[0] - b[0] - (t - 1) * dx, p[1] - b[1] - (t - 1) * dy);
-    return hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+        ex = p[0] - b[0] - (t - 1) * dx, ey = p[1] - b[1] - (t - 1) * dy;
+    else
+        ex = p[0] - a[0] - t * dx, ey = p[1] - a[1] - t * dy;
+    return ex * ex + ey * ey;
 }
 
 /* Only points near the canvas are worth simplifying (and only there is the arithmetic
@@ -395,7 +399,8 @@ static size_t simplify(double *pts, size_t n)
                near_canvas(pts + 2 * (j + 1))) {
             bool ok = true;
             for (size_t k = i + 1; k <= j && ok; k++)
-                ok = seg_dist(pts + 2 * k, pts + 2 * i, pts + 2 * (j + 1)) <= SIMPLIFY_PX;
+                ok = seg_dist2(pts + 2 * k, pts + 2 * i, pts + 2 * (j + 1)) <=
+                     SIMPLIFY_PX * SIMPLIFY_PX;
             if (!ok)
                 break;
             j++;
@@ -679,7 +684,10 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
         }
         if (!(r[0] < r[2]) || !(r[1] < r[3]))
             return FR_OK;
-        rop *o = add_op(b, ROP_RECT, cmd->fill, sc, err);
+        /* Large areas pay per fragment: a program of their own (one more shader variant on
+         * first use, so only when it pays). */
+        bool large = (r[2] - r[0]) * (r[3] - r[1]) > 20000;
+        rop *o = add_op(b, large ? ROP_RECT_LARGE : ROP_RECT, cmd->fill, sc, err);
         if (!o)
             return FR_ERR_NOMEM;
         double c[8] = {r[0] - 1, r[1] - 1, r[2] + 1, r[1] - 1, r[2] + 1, r[3] + 1, r[0] - 1, r[3] + 1};
@@ -864,6 +872,10 @@ void rbuild_merge(rbuild *b)
                           o->kind == ROP_TEXT;
             bool prev_simple = p->kind == ROP_STROKE_DIRECT || p->kind == ROP_RECT ||
                                p->kind == ROP_TEXT;
+            if (o->kind == ROP_RECT_LARGE && p->kind == ROP_RECT_LARGE)
+                simple = prev_simple = true;
+            else if (o->kind == ROP_RECT_LARGE || p->kind == ROP_RECT_LARGE)
+                simple = false;
             if (simple && prev_simple && p->first + p->count == o->first &&
                 p->sx == o->sx && p->sy == o->sy && p->sw == o->sw && p->sh == o->sh) {
                 p->count += o->count;

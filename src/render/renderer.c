@@ -24,7 +24,9 @@ struct fr_renderer {
     const fr_gl_backend *backend;
     fr_gl_context *ctx;
     fr_fontset *fonts;
-    program prog;
+    program prog;       /* the general ("uber") program: every kind of geometry */
+    program prog_solid; /* colour only: composites and stencil passes (large areas) */
+    program prog_rect;  /* exact-area rectangles: large fills */
     GLuint vao, vbo;
     size_t vbo_bytes;
     GLuint fbo, rb_color, rb_depth_stencil;
@@ -121,7 +123,14 @@ static fr_status setup_gl(fr_renderer *r, fr_error *err)
     GLuint vs = compile(GL_VERTEX_SHADER, fr_shader_vertex, "vertex", err);
     if (!vs)
         return FR_ERR_RENDER;
+    /* llvmpipe runs every branch of a shader for every fragment (masked), so large areas
+     * get small programs: measured 11 ns per fragment for the general program, 3 ns for the
+     * rectangle one. */
     fr_status st = make_program(&r->prog, fr_shader_fragment, "fragment", vs, err);
+    if (st == FR_OK)
+        st = make_program(&r->prog_solid, fr_shader_solid, "solid", vs, err);
+    if (st == FR_OK)
+        st = make_program(&r->prog_rect, fr_shader_rect, "rect", vs, err);
     glDeleteShader(vs);
     if (st != FR_OK)
         return st;
@@ -212,8 +221,10 @@ void fr_renderer_destroy(fr_renderer *r)
     if (!r)
         return;
     if (r->ctx && r->backend->make_current(r->ctx, NULL) == FR_OK) {
-        if (r->prog.id)
-            glDeleteProgram(r->prog.id);
+        const program *progs[3] = {&r->prog, &r->prog_solid, &r->prog_rect};
+        for (int i = 0; i < 3; i++)
+            if (progs[i]->id)
+                glDeleteProgram(progs[i]->id);
         glDeleteBuffers(1, &r->vbo);
         glDeleteVertexArrays(1, &r->vao);
         glDeleteTextures(1, &r->atlas_tex);
@@ -344,9 +355,21 @@ static void blend_alpha(GLenum equation)
 static void execute(fr_renderer *r, int w, int h)
 {
     const rbuild *b = &r->build;
+    const program *progs[3] = {&r->prog, &r->prog_solid, &r->prog_rect};
+    for (int i = 0; i < 3; i++) {
+        glUseProgram(progs[i]->id);
+        glUniform2f(progs[i]->u_size, (float)w, (float)h);
+    }
     glUseProgram(r->prog.id);
-    glUniform2f(r->prog.u_size, (float)w, (float)h);
     glUniform1i(r->prog.u_atlas, 0);
+    const program *cur = &r->prog;
+#define USE(p)                      \
+    do {                            \
+        if (cur != (p)) {           \
+            cur = (p);              \
+            glUseProgram(cur->id);  \
+        }                           \
+    } while (0)
     bool over = false;
     for (size_t i = 0; i < b->n_ops; i++) {
         const rop *o = &b->ops[i];
@@ -358,6 +381,15 @@ static void execute(fr_renderer *r, int w, int h)
         case ROP_RECT:
         case ROP_TEXT:
             /* Blend state changes cost llvmpipe ~0.15 ms each: set only when different. */
+            USE(&r->prog);
+            if (!over) {
+                blend_over();
+                over = true;
+            }
+            glDrawArrays(GL_TRIANGLES, first, count);
+            break;
+        case ROP_RECT_LARGE:
+            USE(&r->prog_rect);
             if (!over) {
                 blend_over();
                 over = true;
@@ -365,8 +397,10 @@ static void execute(fr_renderer *r, int w, int h)
             glDrawArrays(GL_TRIANGLES, first, count);
             break;
         case ROP_STROKE_MAX:
+            USE(&r->prog);
             blend_alpha(GL_MAX);
             glDrawArrays(GL_TRIANGLES, first, count);
+            USE(&r->prog_solid);
             blend_composite();
             glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
             over = false;
@@ -376,6 +410,7 @@ static void execute(fr_renderer *r, int w, int h)
             glEnable(GL_STENCIL_TEST);
             glStencilMask(1);
             /* 1: parity of the fan at each pixel centre = even-odd inside */
+            USE(&r->prog_solid);
             glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
             glStencilFunc(GL_ALWAYS, 0, 1);
             glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
@@ -387,6 +422,7 @@ static void execute(fr_renderer *r, int w, int h)
             glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
             /* 3, 4: near an edge, coverage from the distance to the nearest edge */
             const program *f = &r->prog;
+            USE(f);
             glUniform1f(f->u_inside, 1.0f);
             blend_alpha(GL_MIN);
             glDrawArrays(GL_TRIANGLES, (GLint)o->first2, (GLsizei)o->count2);
@@ -395,6 +431,7 @@ static void execute(fr_renderer *r, int w, int h)
             blend_alpha(GL_MAX);
             glDrawArrays(GL_TRIANGLES, (GLint)o->first2, (GLsizei)o->count2);
             /* 5: composite once, clearing stencil and alpha */
+            USE(&r->prog_solid);
             glStencilFunc(GL_ALWAYS, 0, 1);
             glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
             blend_composite();

@@ -91,4 +91,23 @@ static const char fr_shader_fragment[] =
     "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
     "}\n";
 
+/* Colour only (mode solid) and exact-area rectangles (mode rect), as small programs for
+ * passes over large areas. */
+static const char fr_shader_solid[] =
+    "#version 330 core\n"
+    "flat in vec4 v_color;\n"
+    "out vec4 o_color;\n"
+    "void main() { o_color = v_color; }\n";
+
+static const char fr_shader_rect[] =
+    "#version 330 core\n"
+    "flat in vec4 v_p;\n"
+    "flat in vec4 v_color;\n"
+    "out vec4 o_color;\n"
+    "void main() {\n"
+    "    vec2 p = gl_FragCoord.xy;\n"
+    "    vec2 e = max(min(p + 0.5, v_p.zw) - max(p - 0.5, v_p.xy), vec2(0.0));\n"
+    "    o_color = vec4(v_color.rgb, v_color.a * e.x * e.y);\n"
+    "}\n";
+
 #endif
