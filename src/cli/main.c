@@ -36,7 +36,7 @@ static const char usage[] =
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        fputs("flatride: no command given (see flatride --help)\n", stderr);
+        fputs("flatride: usage: flatride COMMAND [OPTIONS]; no command given (see flatride --help)\n", stderr);
         return FR_EXIT_USAGE;
     }
     const char *cmd = argv[1];
