@@ -6,11 +6,12 @@
  *
  * Create one renderer per process and reuse it for every figure: the GL context, shaders,
  * framebuffer, glyph atlas and buffers are made once and reused (buffers only grow). A
- * renderer is not thread-safe. Costs on llvmpipe: creation 50-100 ms; the first figure of a
- * process another ~100 ms (llvmpipe compiles a few shader variants on first use and the
- * framebuffer is touched for the first time); later figures a few ms plus the PNG encode.
- * Mesa's shader cache (default under $HOME/.cache, or MESA_SHADER_CACHE_DIR) makes later
- * processes start faster. Output is deterministic: the same display list gives the
+ * renderer is not thread-safe. Costs on llvmpipe (2 cores): creation 30-60 ms CPU; the first
+ * figure of a process another 30-50 ms (llvmpipe compiles a few shader variants on first use,
+ * the framebuffer is touched for the first time); later figures of the standard chart about
+ * 7 ms CPU plus the PNG encode (about 14 ms). Mesa's shader cache (default under
+ * $HOME/.cache, or MESA_SHADER_CACHE_DIR) makes later processes start faster; so does
+ * GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (fewer page faults in llvmpipe's buffers). Output is deterministic: the same display list gives the
  * same pixels, in one process and across processes, on one machine and driver.
  *
  * Drawing model (all coordinates in image pixels, y down, see draw.h):
