@@ -407,8 +407,9 @@ static void same_bytes_across_processes(void **state)
     (void)state;
     const char *tool = FLATRIDE_BINARY_DIR "/stage/bin/render_scene";
     char cmd[1024];
+    /* the second process with one llvmpipe thread: output must not depend on thread count */
     for (int i = 0; i < 2; i++) {
-        snprintf(cmd, sizeof cmd, "%s mixed proc%d.png", tool, i);
+        snprintf(cmd, sizeof cmd, "%s%s mixed proc%d.png", i ? "LP_NUM_THREADS=1 " : "", tool, i);
         assert_int_equal(system(cmd), 0);
     }
     char *a, *b;
