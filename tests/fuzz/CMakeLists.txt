@@ -22,5 +22,19 @@ else()
              COMMAND ${t}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
                      ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
     set_tests_properties(${t}_replay PROPERTIES LABELS "fuzz")
+    # Inputs that still break an invariant, waiting for a fix in the owning code: each is a
+    # test expected to fail (WILL_FAIL). When one starts passing, the bug is fixed: move the
+    # file to regressions/<target>/.
+    file(GLOB known ${CMAKE_CURRENT_SOURCE_DIR}/known_bugs/${t}/*)
+    foreach(k ${known})
+      get_filename_component(kname ${k} NAME_WE)
+      add_test(NAME ${t}_known_bug_${kname} COMMAND ${t}_replay_one ${k})
+      set_tests_properties(${t}_known_bug_${kname} PROPERTIES WILL_FAIL TRUE LABELS "fuzz;known-bug")
+    endforeach()
+    if(known)
+      add_executable(${t}_replay_one ${t}.c fuzz_replay_main.c)
+      target_compile_definitions(${t}_replay_one PRIVATE FR_REPLAY_FILES=1)
+      target_link_libraries(${t}_replay_one PRIVATE fr_model fr_core)
+    endif()
   endforeach()
 endif()

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * A main() for libFuzzer targets in ordinary builds: feeds every file of the directories
- * given (seed corpus, crash regressions) to LLVMFuzzerTestOneInput once. A crash or abort is
+ * given (seed corpus, crash regressions) to LLVMFuzzerTestOneInput once (built with
+ * FR_REPLAY_FILES: the files given). A crash or abort is
  * the test failing; missing directories are skipped.
  */
 #include <dirent.h>
@@ -10,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -41,6 +44,26 @@ static int run_file(const char *path)
 int main(int argc, char **argv)
 {
     int n = 0;
+#ifdef FR_REPLAY_FILES
+    /* Arguments are files (known-bug inputs), each run in a child so that an abort becomes
+     * an ordinary exit status 1 (ctest's WILL_FAIL inverts statuses, not signals). */
+    for (int i = 1; i < argc; i++) {
+        fflush(stdout);
+        pid_t pid = fork();
+        if (pid == 0)
+            _exit(run_file(argv[i]) ? 0 : 2);
+        int status = 0;
+        if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) ||
+            WEXITSTATUS(status) != 0) {
+            printf("%s: %s\n", argv[i],
+                   pid > 0 && WIFSIGNALED(status) ? "crashed or aborted" : "failed");
+            return 1;
+        }
+        n++;
+    }
+    printf("replayed %d inputs\n", n);
+    return 0;
+#endif
     for (int i = 1; i < argc; i++) {
         DIR *d = opendir(argv[i]);
         if (!d)
