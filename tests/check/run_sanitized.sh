@@ -10,7 +10,7 @@ repo=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$repo"
 cmake --preset asan >/dev/null
 cmake --build --preset asan
-# ASan's shadow memory makes the 2000-figure load test slow without adding coverage over
-# its first hundred figures.
-export FLATRIDE_LOAD_FIGURES=${FLATRIDE_LOAD_FIGURES:-200}
+
+
+
 ctest --preset asan "$@"
