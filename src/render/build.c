@@ -189,7 +189,8 @@ enum { TILE_PX = 32 };
 static void mark_tiles(rbuild *b, double x0, double y0, double x1, double y1, double r)
 {
     double len = hypot(x1 - x0, y1 - y0);
-    int steps = (int)(len / TILE_PX) + 1;
+    /* Thick lines cover their whole box anyway: one step (bounded work for any width). */
+    int steps = r > 4 * TILE_PX ? 1 : (int)(len / TILE_PX) + 1;
     for (int k = 0; k < steps; k++) {
         double ta = (double)k / steps, tb = (double)(k + 1) / steps;
         double ax = x0 + (x1 - x0) * ta, ay = y0 + (y1 - y0) * ta;

@@ -283,10 +283,16 @@ static void far_coordinates_nan_and_dashes(void **state)
     fr_stroke_style dash = {.width_px = 1, .color = black, .dash_px = {10, 10}, .n_dash = 2};
     /* dashes continue over the vertex at x = 55: on 0-10, 20-30, 40-50, 60-70, ... */
     fr_drawlist_stroke(dl, (float[]){0, 50.5f, 55, 50.5f, 200, 50.5f}, 3, &dash);
+    /* an absurdly wide stroke stays bounded work and fills its clip */
+    fr_drawlist_clip(dl, (fr_rect_px){150, 60, 200, 70});
+    fr_stroke_style wide = {.width_px = 1e6f, .color = black};
+    fr_drawlist_stroke(dl, (float[]){0, 0, 1, 1, 2, 0}, 3, &wide);
     /* a huge triangle covering the bottom rows */
     fr_drawlist_clip(dl, (fr_rect_px){0, 80, 200, 100});
     fr_drawlist_fill(dl, (float[]){-1e20f, -1e20f, 1e20f, -1e20f, 0, 1e20f}, 3, black);
     fr_image *img = draw(dl);
+    assert_px(img, 175, 65, 0, 0, 0);
+    assert_px(img, 175, 59, 255, 255, 255);
     for (int x = 0; x < 200; x++) {
         assert_px(img, x, 10, 0, 0, 0);
         assert_px(img, x, 9, 255, 255, 255);
