@@ -10,7 +10,5 @@ repo=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$repo"
 cmake --preset asan >/dev/null
 cmake --build --preset asan
-
-
-
+# The preset runs the load test with 200 figures: the memory bound is not judged under ASan.
 ctest --preset asan "$@"
