@@ -20,6 +20,10 @@ static inline double fr_check_luma(const uint8_t *px)
 fr_status fr_check_ssim_at(const fr_check_image *a, const fr_check_image *b, double *mean,
                            double *min_window, int *min_x, int *min_y, fr_error *err);
 
+/* A manifest from memory (text need not be NUL-terminated); path names it in messages. */
+fr_check_manifest *fr_check_manifest_parse(const char *text, size_t len, const char *path,
+                                           fr_error *err);
+
 /* The manifest text exactly as fr_check_manifest_save writes it (appended to sb). */
 
 fr_status fr_check_manifest_format(const fr_check_manifest *m, fr_strbuf *sb);

@@ -338,28 +338,32 @@ static fr_status load_root(fr_check_manifest *m, const cJSON *root, const char *
     return FR_OK;
 }
 
-fr_check_manifest *fr_check_manifest_load(const char *path, fr_error *err)
+fr_check_manifest *fr_check_manifest_parse(const char *text, size_t len, const char *path,
+                                           fr_error *err)
 {
-    char *text = NULL;
-    size_t len = 0;
-    if (fr_file_read(path, MANIFEST_MAX_BYTES, &text, &len, err) != FR_OK)
-        return NULL;
-    if (strlen(text) != len) {
-        fr_error_set_at(err, FR_ERR_INPUT, path, line_of(text, strlen(text)),
-                        "NUL byte in a JSON manifest");
-        free(text);
+    if (memchr(text, '\0', len)) {
+        size_t at = (size_t)((const char *)memchr(text, '\0', len) - text);
+        fr_error_set_at(err, FR_ERR_INPUT, path, line_of(text, at), "NUL byte in a JSON manifest");
         return NULL;
     }
     const char *end = NULL;
-    /* len + 1: cJSON counts the terminating NUL when it must be the end. */
-    cJSON *root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
+    cJSON *root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
+    /* Only white space may follow the document. */
+    if (root && end) {
+        for (const char *p = end; p < text + len; p++)
+            if (*p != ' ' && *p != '\n' && *p != '\r' && *p != '\t') {
+                cJSON_Delete(root);
+                root = NULL;
+                end = p;
+                break;
+            }
+    }
     if (!root) {
-        size_t off = end ? (size_t)(end - text) : 0;
+        size_t off = end && end >= text ? (size_t)(end - text) : 0;
         if (off > len)
             off = len;
         fr_error_set_at(err, FR_ERR_INPUT, path, line_of(text, off),
                         len == 0 ? "empty file, expected a JSON manifest" : "malformed JSON");
-        free(text);
         return NULL;
     }
     fr_check_manifest *m = fr_check_manifest_create(err);
@@ -368,6 +372,16 @@ fr_check_manifest *fr_check_manifest_load(const char *path, fr_error *err)
         m = NULL;
     }
     cJSON_Delete(root);
+    return m;
+}
+
+fr_check_manifest *fr_check_manifest_load(const char *path, fr_error *err)
+{
+    char *text = NULL;
+    size_t len = 0;
+    if (fr_file_read(path, MANIFEST_MAX_BYTES, &text, &len, err) != FR_OK)
+        return NULL;
+    fr_check_manifest *m = fr_check_manifest_parse(text, len, path, err);
     free(text);
     return m;
 }

@@ -229,6 +229,8 @@ static void bad_manifests_are_clear_errors(void **state)
                         "\"tolerance\":{\"min_ssim\":2}}]}",
              H1, H1);
     expect_load_error(buf, "tolerance \"min_ssim\" must be a number in -1..1");
+    expect_load_error("{\"format\":\"flatride-figures\",\"version\":1,\"figures\":[]}\n\nxyz\n",
+                      "bad_manifest.json:3: malformed JSON");
     expect_load_error("\x89PNG\r\n\x1a\n\x01\x02garbage", "malformed JSON");
 }
 

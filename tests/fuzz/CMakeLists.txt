@@ -4,6 +4,10 @@
 # file in tests/fuzz/regressions/<target>/ is an input that once crashed or broke an
 # invariant and must now be handled cleanly.
 set(FUZZ_TARGETS fuzz_vehicle_ini fuzz_vehicle_set)
+# The manifest reader needs only core and cJSON: its sources are compiled in directly.
+set(CHECK_SRC ${CMAKE_SOURCE_DIR}/src/check)
+set(FUZZ_MANIFEST_SOURCES ${CHECK_SRC}/manifest.c ${CHECK_SRC}/compare.c ${CHECK_SRC}/ssim.c
+    ${CHECK_SRC}/pixhash.c)
 
 if(FLATRIDE_FUZZ)
   foreach(t ${FUZZ_TARGETS})
@@ -12,7 +16,19 @@ if(FLATRIDE_FUZZ)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${t} PRIVATE fr_model fr_core)
   endforeach()
+  add_executable(fuzz_manifest fuzz_manifest.c ${FUZZ_MANIFEST_SOURCES})
+  target_include_directories(fuzz_manifest PRIVATE ${CHECK_SRC})
+  target_compile_options(fuzz_manifest PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_manifest PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_manifest PRIVATE fr_core PkgConfig::FR_CJSON)
 else()
+  add_executable(fuzz_manifest_replay fuzz_manifest.c fuzz_replay_main.c ${FUZZ_MANIFEST_SOURCES})
+  target_include_directories(fuzz_manifest_replay PRIVATE ${CHECK_SRC})
+  target_link_libraries(fuzz_manifest_replay PRIVATE fr_core PkgConfig::FR_CJSON)
+  add_test(NAME fuzz_manifest_replay
+           COMMAND fuzz_manifest_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/fuzz_manifest
+                   ${CMAKE_CURRENT_SOURCE_DIR}/regressions/fuzz_manifest)
+  set_tests_properties(fuzz_manifest_replay PROPERTIES LABELS "fuzz")
   # The same entry points driven by a small main over the regression inputs and the seed
   # corpus, so that every build replays them.
   foreach(t ${FUZZ_TARGETS})
