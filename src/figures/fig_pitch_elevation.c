@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "fig_common.h"
 #include "fig_pitch.h"
 
 static const fr_rgba k_ink = { 40, 40, 40, 255 };
@@ -15,29 +16,6 @@ static const fr_rgba k_red = { 213, 94, 0, 255 };
 static const fr_rgba k_green = { 0, 158, 115, 255 };
 static const fr_rgba k_purple = { 204, 121, 167, 255 };
 static const fr_rgba k_grey = { 120, 120, 120, 255 };
-
-static fr_chart *make_chart(const fr_figure_request *req, const char *title, fr_error *err)
-{
-    return fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
-                                               .height_px = req->height_px,
-                                               .scale = req->scale,
-                                               .title = title },
-                           err);
-}
-
-static fr_status finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
-{
-    fr_status st = fr_chart_status(c, err);
-    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
-        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
-                          fr_dataset_error(data)->message);
-    if (st != FR_OK) {
-        fr_chart_destroy(c);
-        return st;
-    }
-    *chart_out = c;
-    return FR_OK;
-}
 
 /* Body side profile in display units, x behind the front axle, y above the ground. */
 static size_t body_profile(const char *style, double l, double fo, double ro, double h_roof,
@@ -188,7 +166,7 @@ FP_BUILD(fp_build_elevation)
     snprintf(title, sizeof title, "%s: side elevation with c.g., spring centre, nodes and "
                                   "centres of percussion",
              fr_vehicle_title(v));
-    fr_chart *c = make_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     double ylo = -0.62 * (X1 - X0) * 0.32, yhi = hroof + 0.16 * (X1 - X0);
@@ -369,7 +347,7 @@ FP_BUILD(fp_build_elevation)
     fr_dataset_add_scalar(data, "front_overhang_m", g.front_overhang_m, "m", NULL);
     fr_dataset_add_scalar(data, "rear_overhang_m", g.rear_overhang_m, "m", NULL);
     fr_dataset_add_note(data, "body_style", style);
-    return finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 FP_BUILD(fp_build_pitch_node)
@@ -389,7 +367,7 @@ FP_BUILD(fp_build_pitch_node)
     char title[200];
     snprintf(title, sizeof title, "%s: vertical amplitude along the body in each principal mode",
              fr_vehicle_title(v));
-    fr_chart *c = make_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     char xl[64];
@@ -457,5 +435,5 @@ FP_BUILD(fp_build_pitch_node)
     }
     fr_dataset_add_scalar(data, "node_pitch_m", r.modes[r.pitch_mode].node_m, "m", NULL);
     fr_dataset_add_scalar(data, "node_bounce_m", r.modes[r.bounce_mode].node_m, "m", NULL);
-    return finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }

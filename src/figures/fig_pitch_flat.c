@@ -4,26 +4,13 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "fig_common.h"
 #include "fig_pitch.h"
 #include "flatride/olley.h"
 
 static const fr_rgba k_ink = { 20, 20, 20, 255 };
 static const fr_rgba k_grey = { 110, 110, 110, 255 };
 static const double rad_deg = 57.29577951308232;
-
-static fr_status finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
-{
-    fr_status st = fr_chart_status(c, err);
-    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
-        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
-                          fr_dataset_error(data)->message);
-    if (st != FR_OK) {
-        fr_chart_destroy(c);
-        return st;
-    }
-    *chart_out = c;
-    return FR_OK;
-}
 
 typedef struct speed_unit {
     const char *name;
@@ -201,7 +188,7 @@ FP_BUILD(fp_build_flat_ride)
     snprintf(title, sizeof title, "rear wheel hits (l/V = %s s)", fp_fixed(lag, 3, n1, sizeof n1));
     fr_panel_add_vline(p1, lag, title, &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
     fr_panel_add_vline(p2, lag, NULL, &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
-    return finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 FP_BUILD(fp_build_flat_ride_speed)
@@ -335,5 +322,5 @@ FP_BUILD(fp_build_flat_ride_speed)
     fr_dataset_add_scalar(data, "window_s", cfg.duration_s, "s", "RMS window from the front hit");
     fr_dataset_add_note(data, "search", "ratio scanned 0.30-1.60 in steps of 0.01, refined by "
                                         "Brent's method (GSL)");
-    return finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }

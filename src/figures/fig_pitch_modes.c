@@ -5,22 +5,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "fig_common.h"
 #include "fig_pitch.h"
 #include "flatride/multidof.h"
-
-static fr_status finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
-{
-    fr_status st = fr_chart_status(c, err);
-    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
-        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
-                          fr_dataset_error(data)->message);
-    if (st != FR_OK) {
-        fr_chart_destroy(c);
-        return st;
-    }
-    *chart_out = c;
-    return FR_OK;
-}
 
 FP_BUILD(fp_build_modes)
 {
@@ -177,5 +164,5 @@ FP_BUILD(fp_build_modes)
         if (!fr_dataset_scalar_find(data, out, &dummy))
             fr_dataset_add_scalar(data, out, m[k].freq_hz, "Hz", "undamped natural frequency");
     }
-    return finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }

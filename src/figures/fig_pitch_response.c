@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fig_common.h"
 #include "fig_pitch.h"
 #include "flatride/lmv.h"
 #include "flatride/quarter.h"
@@ -17,29 +18,6 @@ static const fr_rgba k_red = { 213, 94, 0, 255 };
 static const fr_rgba k_green = { 0, 158, 115, 255 };
 static const fr_rgba k_grey = { 110, 110, 110, 255 };
 static const fr_rgba k_orange = { 230, 159, 0, 255 };
-
-static fr_status finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
-{
-    fr_status st = fr_chart_status(c, err);
-    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
-        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
-                          fr_dataset_error(data)->message);
-    if (st != FR_OK) {
-        fr_chart_destroy(c);
-        return st;
-    }
-    *chart_out = c;
-    return FR_OK;
-}
-
-static fr_chart *make_chart(const fr_figure_request *req, const char *title, fr_error *err)
-{
-    return fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
-                                               .height_px = req->height_px,
-                                               .scale = req->scale,
-                                               .title = title },
-                           err);
-}
 
 /* The study's step (or bump when a bump length is set) at its speed. */
 static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
@@ -110,7 +88,7 @@ static void metrics_scalars(fr_dataset *d, const char *prefix, const fr_response
 static fr_status response_chart(const fr_figure_request *req, const char *title,
                                 const fr_response *r, bool half, fr_chart **out, fr_error *err)
 {
-    fr_chart *c = make_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     const size_t n = r->n;
@@ -214,7 +192,7 @@ FP_BUILD(fp_build_step_quarter)
         metrics_scalars(data, "quarter", &r);
         add_series(data, "quarter", &r);
         fr_dataset_add_note(data, "discretisation", "exact zero-order hold (matrix exponential), dt 0.5 ms");
-        st = finish(*chart_out, data, chart_out, err);
+        st = fr_fig_finish(*chart_out, data, chart_out, err);
     }
     fr_response_free(&r);
     return st;
@@ -244,7 +222,7 @@ FP_BUILD(fp_build_step_half)
         metrics_scalars(data, "half", &r);
         add_series(data, "half", &r);
         fr_dataset_add_scalar(data, "lag_s", l / in.speed_m_per_s, "s", "wheelbase/speed");
-        st = finish(*chart_out, data, chart_out, err);
+        st = fr_fig_finish(*chart_out, data, chart_out, err);
     }
     fr_response_free(&r);
     return st;
@@ -284,7 +262,7 @@ FP_BUILD(fp_build_random_response)
     snprintf(title, sizeof title, "%s: random road, ISO 8608 class %c at %s m/s (seed %lu)",
              fr_vehicle_title(v), 'A' + in.iso_class, fp_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
              in.seed);
-    fr_chart *c = make_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c) {
         fr_response_free(&rh);
         fr_response_free(&rq);
@@ -336,7 +314,7 @@ FP_BUILD(fp_build_random_response)
     free(buf);
     fr_response_free(&rh);
     fr_response_free(&rq);
-    return finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 FP_BUILD(fp_build_step_metrics)
@@ -433,7 +411,7 @@ FP_BUILD(fp_build_lmv)
     char title[200], n1[32], n2[32], n3[32];
     snprintf(title, sizeof title, "%s: kerb vs laden (%s)", fr_vehicle_title(v),
              s.is_lmv ? "a low-mass vehicle" : "not a low-mass vehicle");
-    fr_chart *c = make_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     snprintf(title, sizeof title,
@@ -497,5 +475,5 @@ FP_BUILD(fp_build_lmv)
         fr_dataset_table_number(data, t, rows[i].mass_ratio, 2);
         fr_dataset_table_number(data, t, rows[i].retuned_damping_ratio, 3);
     }
-    return finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }

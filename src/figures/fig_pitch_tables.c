@@ -4,15 +4,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "fig_common.h"
 #include "fig_pitch.h"
-
-static fr_status finish_table(fr_dataset *data, fr_error *err)
-{
-    const fr_error *e = fr_dataset_error(data);
-    if (e->status != FR_OK)
-        return fr_error_set(err, e->status, "%s", e->message);
-    return FR_OK;
-}
 
 /* One row of the bounce-pitch table: quantity, SI value and unit, shown value, course value. */
 static void row(fr_dataset *d, size_t t, const char *quantity, double si, const char *unit,
@@ -150,7 +143,7 @@ FP_BUILD(fp_build_bounce_pitch)
     row(data, t, "front end (kf on Ms lr/l)", r.front_end_hz, "Hz", SHOW(r.front_end_hz, 3, "Hz"), NULL);
     row(data, t, "rear end (kr on Ms lf/l)", r.rear_end_hz, "Hz", SHOW(r.rear_end_hz, 3, "Hz"), NULL);
 #undef SHOW
-    return finish_table(data, err);
+    return fr_fig_finish_table(data, err);
 }
 
 FP_BUILD(fp_build_olley_criteria)
@@ -193,5 +186,5 @@ FP_BUILD(fp_build_olley_criteria)
     fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "roll_freq_hz", roll, "Hz", "NaN when the vehicle has no roll data");
-    return finish_table(data, err);
+    return fr_fig_finish_table(data, err);
 }

@@ -50,12 +50,7 @@ fr_status fq_applies_quarter(const fr_vehicle *v, fr_error *err);
 /* applies() of the road-contact entries: Ws, Wus and k suffice (fig_quarter_contact.c). */
 fr_status fq_applies_contact(const fr_vehicle *v, fr_error *err);
 
-/* A chart of the requested size with a title; NULL and err on failure. */
-fr_chart *fq_chart(const fr_figure_request *req, const char *title, fr_error *err);
-/* Check the chart's sticky status and the dataset's; on success hand the chart over. */
-fr_status fq_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err);
-/* For tables: check the dataset. */
-fr_status fq_finish_table(fr_dataset *data, fr_error *err);
+/* Charts and the hand-over of chart and data: fig_common.h. */
 
 /* "%.*g" into buf through the locale-free formatter (3 significant digits by default). */
 const char *fq_num(double v, int sig, char *buf, size_t size);

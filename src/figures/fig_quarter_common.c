@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "fig_common.h"
 #include "fig_quarter.h"
 #include "flatride/numfmt.h"
 #include "flatride/quarter.h"
@@ -55,37 +56,6 @@ fr_status fq_applies_quarter(const fr_vehicle *v, fr_error *err)
 {
     fr_quarter_car q;
     return fq_quarter(v, &q, err);
-}
-
-fr_chart *fq_chart(const fr_figure_request *req, const char *title, fr_error *err)
-{
-    return fr_chart_create(&(fr_chart_config){.width_px = req->width_px,
-                                              .height_px = req->height_px,
-                                              .scale = req->scale,
-                                              .title = title},
-                           err);
-}
-
-fr_status fq_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
-{
-    fr_status st = fr_chart_status(c, err);
-    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
-        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
-                          fr_dataset_error(data)->message);
-    if (st != FR_OK) {
-        fr_chart_destroy(c);
-        return st;
-    }
-    *chart_out = c;
-    return FR_OK;
-}
-
-fr_status fq_finish_table(fr_dataset *data, fr_error *err)
-{
-    const fr_error *e = fr_dataset_error(data);
-    if (e->status != FR_OK)
-        return fr_error_set(err, e->status, "%s", e->message);
-    return FR_OK;
 }
 
 const char *fq_num(double v, int sig, char *buf, size_t size)

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "fig_common.h"
 #include "fig_quarter.h"
 #include "flatride/contact.h"
 #include "flatride/quarter.h"
@@ -169,7 +170,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
              fr_vehicle_title(req->vehicle));
     snprintf(ylab1, sizeof ylab1, "Min. dip length l (%s)", u.length.name);
     snprintf(ylab2, sizeof ylab2, "Max. dip depth d (%s)", u.short_len.name);
-    fr_chart *c = fq_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err->status;
     char t1[128];
@@ -204,7 +205,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     fr_dataset_add_series(data, "l_min", xname, xunit_si, xsi, "l_min", "m", lsi, DENSE);
     fr_dataset_add_series(data, "d_max", xname, xunit_si, xsi, "d_max", "m", dsi, DENSE);
     add_nominal_scalars(data, &nom);
-    return fq_finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 FQ_BUILD(fq_build_contact_unsprung)
@@ -256,7 +257,7 @@ FQ_BUILD(fq_build_contact_table)
              "Road contact parameters as unsprung weight varies, at %s %s",
              fq_num(cn.v_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name);
     if (fr_dataset_add_table(data, "contact_table", title, 9, headers, units, &t) != FR_OK)
-        return fq_finish_table(data, err);
+        return fr_fig_finish_table(data, err);
     const int dec_short = u.imperial ? 2 : 0, dec_len = u.imperial ? 1 : 2;
     for (size_t i = 0; i < n; i++) {
         fr_contact_row r;
@@ -288,5 +289,5 @@ FQ_BUILD(fq_build_contact_table)
     fr_dataset_add_note(data, "gravity",
                         "standard g = 9.80665 m/s^2; slide 28 used g = 386.4 in/s^2, "
                         "hence its fn = 86.04 cpm where standard g gives 86.01");
-    return fq_finish_table(data, err);
+    return fr_fig_finish_table(data, err);
 }

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "fig_common.h"
 #include "fig_quarter.h"
 #include "flatride/quarter.h"
 #include "flatride/transmissibility.h"
@@ -67,7 +68,7 @@ FQ_BUILD(fq_build_gain)
     char title[160], buf[3][32];
     snprintf(title, sizeof title, "Quarter-car transmissibility: %s (" ZETA " = %s)",
              fr_vehicle_title(req->vehicle), fq_num(fr_quarter_damping_ratio(&q), 2, buf[0], 32));
-    fr_chart *c = fq_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(
@@ -112,7 +113,7 @@ FQ_BUILD(fq_build_gain)
         fr_dataset_add_scalar(data, "road_gain_peak", pk, "1", "largest road gain in the band");
         fr_dataset_add_scalar(data, "road_gain_peak_freq_hz", pk_hz, "Hz", NULL);
     }
-    return fq_finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 /* ---- families ---- */
@@ -153,7 +154,7 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
     fq_units u = fq_units_of(req->vehicle);
     char title[160];
     snprintf(title, sizeof title, "%s: %s", fam->title, fr_vehicle_title(req->vehicle));
-    fr_chart *c = fq_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(
@@ -199,7 +200,7 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
         fr_dataset_add_scalar(data, key, qf.hop_eigen_hz, "Hz", lab);
     }
     fr_dataset_add_note(data, "marked_points", "2-DOF natural frequencies of each curve");
-    return fq_finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 static void label_unsprung(const fq_units *u, const fr_quarter_car *b, double raw, char *buf,

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "fig_common.h"
 #include "fig_quarter.h"
 #include "flatride/imbalance.h"
 #include "flatride/quarter.h"
@@ -56,7 +57,7 @@ FQ_BUILD(fq_build_imbalance)
     snprintf(xlab, sizeof xlab, "Vehicle speed (%s)", u.speed.name);
     snprintf(y1, sizeof y1, "Axle force F = m r \xcf\x89\xc2\xb2 (%s)", u.force.name);
     snprintf(y2, sizeof y2, "Sprung acceleration (%s)", u.accel.name);
-    fr_chart *c = fq_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err->status;
     fr_panel *p1 = fr_chart_add_panel(
@@ -105,7 +106,7 @@ FQ_BUILD(fq_build_imbalance)
                           "speed at which the wheel turns at the wheel-hop frequency");
     fr_dataset_add_scalar(data, "course_overstatement", q.sprung_mass_kg / q.unsprung_mass_kg,
                           "1", "ms/mus: slide 68's F/mus over the correct F/ms");
-    return fq_finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 static void freq_row(fr_dataset *d, size_t t, const char *mass, const char *method, double hz)
@@ -246,5 +247,5 @@ FQ_BUILD(fq_build_frequencies)
                                             "guideline_static_deflection"};
         fr_dataset_add_note(data, keys[i], gl[i].pass ? "pass" : "fail");
     }
-    return fq_finish_table(data, err);
+    return fr_fig_finish_table(data, err);
 }

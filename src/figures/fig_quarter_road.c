@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "fig_common.h"
 #include "fig_quarter.h"
 #include "flatride/comfort.h"
 #include "flatride/quarter.h"
@@ -37,7 +38,7 @@ FQ_BUILD(fq_build_road_psd)
     enum { N = 400 };
     double n[N], y[N];
     fr_logspace(0.01, 10.0, N, n);
-    fr_chart *c = fq_chart(req, "Road roughness: elevation PSD", err);
+    fr_chart *c = fr_fig_chart(req, "Road roughness: elevation PSD", err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(
@@ -81,7 +82,7 @@ FQ_BUILD(fq_build_road_psd)
     fr_series_style ref = {.line = FR_LINE_DASHED, .width_px = 1.5f};
     fr_panel_add_vline(p, 0.1, "n0 = 0.1 cycle/m", &ref);
     fr_dataset_add_note(data, "study_road_class", (const char[2]){(char)('A' + cls), 0});
-    return fq_finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 /* Speeds of the spectra: study.speeds (20, 40, 60, 80 mph). */
@@ -112,7 +113,7 @@ FQ_BUILD(fq_build_accel_psd)
     char title[160];
     snprintf(title, sizeof title, "Sprung mass acceleration spectrum, Gillespie %s road: %s",
              s.road_smooth ? "smooth" : "rough", fr_vehicle_title(req->vehicle));
-    fr_chart *c = fq_chart(req, title, err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(
@@ -159,7 +160,7 @@ FQ_BUILD(fq_build_accel_psd)
     fr_dataset_add_scalar(data, "road_g0_m_per_cycle", road.g0_m_per_cycle, "m/cycle",
                           "Gillespie slope PSD level");
     fr_dataset_add_scalar(data, "road_nu0_cycle_per_m", road.nu0_cycles_per_m, "cycle/m", NULL);
-    return fq_finish(c, data, chart_out, err);
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 static size_t next_pow2(size_t n)
@@ -220,7 +221,7 @@ FQ_BUILD(fq_build_road_profile)
              'A' + cls, (unsigned long long)s.seed);
     snprintf(ylab, sizeof ylab, "Elevation (%s)", u.short_len.name);
     snprintf(xlab, sizeof xlab, "Distance (%s)", u.length.name);
-    c = fq_chart(req, title, err);
+    c = fr_fig_chart(req, title, err);
     if (!c) {
         st = err->status;
         goto done;
@@ -259,7 +260,7 @@ FQ_BUILD(fq_build_road_profile)
     fr_dataset_add_scalar(data, "spacing_m", dx, "m", NULL);
     fr_dataset_add_scalar(data, "seed", (double)s.seed, "1", "gsl_rng_mt19937 seed");
     fr_dataset_add_scalar(data, "gd_n0_m3", sp.psd.gd_n0_m3, "m^3", "class Gd(0.1 cycle/m)");
-    st = fq_finish(c, data, chart_out, err);
+    st = fr_fig_finish(c, data, chart_out, err);
     c = NULL;
 done:
     fr_chart_destroy(c);
@@ -295,7 +296,7 @@ FQ_BUILD(fq_build_ride_comfort)
     if (fr_dataset_add_table(data, "ride_comfort",
                              "Sprung mass RMS acceleration over 0.5-80 Hz and comfort", 5,
                              headers, units, &t) != FR_OK)
-        return fq_finish_table(data, err);
+        return fr_fig_finish_table(data, err);
     for (int r = 0; r < 2; r++)
         for (size_t k = 0; k < nv; k++) {
             fr_ride_rms rms;
@@ -319,5 +320,5 @@ FQ_BUILD(fq_build_ride_comfort)
     fr_dataset_add_note(data, "comfort_bands",
                         "ISO 2631-1: < 0.315 not uncomfortable; 0.315-0.63 a little; 0.5-1 "
                         "fairly; 0.8-1.6 uncomfortable; 1.25-2.5 very; > 2 extremely");
-    return fq_finish_table(data, err);
+    return fr_fig_finish_table(data, err);
 }

@@ -1,0 +1,32 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "fig_common.h"
+
+fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error *err)
+{
+    return fr_chart_create(&(fr_chart_config){.width_px = req->width_px,
+                                              .height_px = req->height_px,
+                                              .scale = req->scale,
+                                              .title = title},
+                           err);
+}
+
+fr_status fr_fig_finish_table(fr_dataset *data, fr_error *err)
+{
+    const fr_error *e = fr_dataset_error(data);
+    if (e->status != FR_OK)
+        return fr_error_set(err, e->status, "%s", e->message);
+    return FR_OK;
+}
+
+fr_status fr_fig_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err)
+{
+    fr_status st = fr_chart_status(c, err);
+    if (st == FR_OK)
+        st = fr_fig_finish_table(data, err);
+    if (st != FR_OK) {
+        fr_chart_destroy(c);
+        return st;
+    }
+    *chart_out = c;
+    return FR_OK;
+}

@@ -1,0 +1,21 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* fig_common.h - what every catalogue entry does the same way: make the chart at the
+ * requested size and hand it (or a table) back with the first error of chart or data. */
+#ifndef FLATRIDE_FIG_COMMON_H
+#define FLATRIDE_FIG_COMMON_H
+
+#include "flatride/chart.h"
+#include "flatride/dataset.h"
+#include "flatride/figures.h"
+
+/* A chart of the requested size and scale with this title (NULL and err set on failure). */
+fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error *err);
+
+/* Hand c to *chart_out when neither the chart nor the data met an error; otherwise destroy
+ * c and return that error. */
+fr_status fr_fig_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err);
+
+/* The first error the data met, for tables (no chart). */
+fr_status fr_fig_finish_table(fr_dataset *data, fr_error *err);
+
+#endif
