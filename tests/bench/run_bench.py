@@ -71,7 +71,7 @@ def main():
     ap.add_argument("-n", type=int, default=7)
     a = ap.parse_args()
     flatride = os.path.join(a.build, "stage", "bin", "flatride")
-    bench_inproc = os.path.join(a.build, "tests", "bench", "bench_figures")
+    bench_inproc = os.path.join(a.build, "stage", "bin", "bench_figures")
     if not os.access(flatride, os.X_OK):
         sys.exit(f"run_bench: {flatride} not built (cmake --build {a.build})")
     out = tempfile.mkdtemp(prefix="flatride-bench-")
