@@ -180,7 +180,10 @@ static fr_status build_section(rp_build *b, const section_def *sd, const fr_figu
     return fr_mval_append(sections, sec);
 }
 
-/* The slides: one per figure or table, plus one per worked-only section. */
+/* Rows of a table that fit on one slide in the dense style. */
+enum { SLIDE_TABLE_ROWS = 16 };
+
+/* The slides: one per figure or table (long tables continue), one per worked example. */
 static void build_slides(fr_mval *root, const fr_mval *sections, const char *deck_title)
 {
     fr_mval *slides = fr_mval_list();
@@ -210,9 +213,6 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
         }
         for (size_t i = 0; i < n_items; i++) {
             const fr_mval *it = fr_mval_item(items, i);
-            fr_mval *sl = fr_mval_object();
-            fr_mval_set_number(sl, "page", ++page);
-            fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
             char head[600];
             bool first = i == 0 && !worked && sec_head;
             const char *finding = fr_mval_str(fr_mval_get(it, "finding"));
@@ -222,15 +222,44 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 snprintf(head, sizeof head, "%s", finding);
             else
                 snprintf(head, sizeof head, "%s", fr_mval_str(fr_mval_get(it, "caption")));
-            fr_mval_set_string(sl, "headline", head);
             const fr_mval *bl = (first && sec_bullets) ? sec_bullets : fr_mval_get(it, "bullets");
-            if (bl && fr_mval_length(bl)) {
-                fr_mval_set(sl, "bullets", fr_mval_copy(bl));
-                fr_mval_set_bool(sl, "has_bullets", true);
+            /* A long table continues over as many slides as it needs. */
+            const fr_mval *rows = fr_mval_get(it, "rows");
+            size_t n_rows = fr_mval_length(rows);
+            size_t n_parts = n_rows > SLIDE_TABLE_ROWS ? (n_rows + SLIDE_TABLE_ROWS - 1) / SLIDE_TABLE_ROWS : 1;
+            for (size_t part = 0; part < n_parts; part++) {
+                fr_mval *sl = fr_mval_object();
+                fr_mval_set_number(sl, "page", ++page);
+                fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
+                char h[700];
+                if (part == 0)
+                    snprintf(h, sizeof h, "%s", head);
+                else
+                    snprintf(h, sizeof h, "%s (continued)", head);
+                fr_mval_set_string(sl, "headline", h);
+                if (bl && fr_mval_length(bl) && part == 0) {
+                    fr_mval_set(sl, "bullets", fr_mval_copy(bl));
+                    fr_mval_set_bool(sl, "has_bullets", true);
+                }
+                fr_mval *copy = fr_mval_copy(it);
+                if (n_parts > 1 && copy) {
+                    fr_mval *slice = fr_mval_list();
+                    size_t r0 = part * SLIDE_TABLE_ROWS;
+                    for (size_t r = r0; r < n_rows && r < r0 + SLIDE_TABLE_ROWS; r++)
+                        fr_mval_append(slice, fr_mval_copy(fr_mval_item(rows, r)));
+                    fr_mval_set(copy, "rows", slice);
+                    fr_mval_set_bool(copy, "dense", true);
+                    if (part > 0) { /* ids stay unique: tab-1, tab-1-2, ... */
+                        char anchor[64];
+                        snprintf(anchor, sizeof anchor, "%s-%zu",
+                                 fr_mval_str(fr_mval_get(it, "anchor")), part + 1);
+                        fr_mval_set_string(copy, "anchor", anchor);
+                    }
+                }
+                fr_mval_set(sl, "item", copy);
+                fr_mval_set_string(sl, "deck_title", deck_title);
+                fr_mval_append(slides, sl);
             }
-            fr_mval_set(sl, "item", fr_mval_copy(it));
-            fr_mval_set_string(sl, "deck_title", deck_title);
-            fr_mval_append(slides, sl);
         }
     }
     fr_mval_set_number(root, "page_count", page);
