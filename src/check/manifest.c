@@ -22,6 +22,7 @@
  *   }
  */
 #include <cjson/cJSON.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -213,8 +214,9 @@ static fr_status get_int(const cJSON *obj, const char *key, int lo, int hi, int 
     const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, key);
     if (!it)
         return fr_error_set_at(err, FR_ERR_INPUT, path, 0, "%s: missing \"%s\"", where, key);
-    if (!cJSON_IsNumber(it) || it->valuedouble != (double)(int)it->valuedouble ||
-        it->valuedouble < lo || it->valuedouble > hi)
+    /* Range first: converting an out-of-range double to int is undefined. */
+    if (!cJSON_IsNumber(it) || !(it->valuedouble >= lo && it->valuedouble <= hi) ||
+        it->valuedouble != floor(it->valuedouble))
         return fr_error_set_at(err, FR_ERR_INPUT, path, 0,
                                "%s: \"%s\" must be an integer in %d..%d", where, key, lo, hi);
     *out = (int)it->valuedouble;
@@ -273,6 +275,18 @@ static fr_status load_entry(fr_check_manifest *m, const cJSON *item, size_t inde
         st = get_string(item, "vehicle", &vehicle, true, path, where, err);
     if (st != FR_OK)
         return st;
+    /* Names are catalogue and vehicle names: short, printable, one line. */
+    const char *names[2] = {figure, vehicle};
+    for (int k = 0; k < 2; k++) {
+        size_t n = strlen(names[k]);
+        bool printable = n > 0 && n < 100;
+        for (size_t c = 0; printable && c < n; c++)
+            printable = (unsigned char)names[k][c] >= 0x20 && names[k][c] != 0x7f;
+        if (!printable)
+            return fr_error_set_at(err, FR_ERR_INPUT, path, 0,
+                                   "%s: \"%s\" must be 1 to 99 printable characters", where,
+                                   k ? "vehicle" : "figure");
+    }
     /* From here on the entry has a name to point at. */
     snprintf(where, sizeof where, "figures[%zu] (%.60s, %.60s)", index, figure, vehicle);
     fr_check_entry e = {0};
