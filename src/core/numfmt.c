@@ -100,13 +100,20 @@ void fr_fmt_roundtrip(double v, char *buf, size_t n)
 {
     if (nonfinite(v, buf, n))
         return;
+    /* Reading back is monotonic in the precision (more correctly rounded digits never move
+     * further away), so the shortest exact precision is found by bisection; 17 always works. */
     char tmp[64];
-    int p = 1;
-    for (; p <= 17; p++) {
-        snprintf(tmp, sizeof tmp, "%.*g", p, v);
+    int lo = 1, hi = 17;
+    while (lo < hi) {
+        int mid = (lo + hi) / 2;
+        snprintf(tmp, sizeof tmp, "%.*g", mid, v);
         if (strtod(tmp, NULL) == v)
-            break;
+            hi = mid;
+        else
+            lo = mid + 1;
     }
+    int p = lo;
+    snprintf(tmp, sizeof tmp, "%.*g", p, v);
     /* %g switches to exponents for round numbers ("-5e+01"); plain digits read better in
      * CSV cells, so use them wherever they are exact and not absurdly long. */
     double a = fabs(v);

@@ -6,6 +6,8 @@
 #include <cmocka.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
+#include <stdio.h>
 
 #include "flatride/numfmt.h"
 
@@ -39,6 +41,31 @@ static void fixed_digits(void **state)
     assert_string_equal(b, "0.00");
 }
 
+/* The shortest form: no precision below the printed one reads back exactly. */
+static void roundtrip_shortest(void **state)
+{
+    (void)state;
+    char b[64], shorter[400];
+    unsigned long long x = 88172645463325252ULL; /* xorshift: a fixed spread of doubles */
+    for (int i = 0; i < 20000; i++) {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        double v = (double)(x >> 11) * 0x1p-53 * pow(10.0, (double)(i % 40) - 20.0);
+        if (i % 3 == 0)
+            v = -v;
+        fr_fmt_roundtrip(v, b, sizeof b);
+        assert_true(strtod(b, NULL) == v);
+        int digits = 0;
+        for (const char *c = b; *c && *c != 'e'; c++)
+            digits += (*c >= '0' && *c <= '9');
+        if (digits > 1 && strchr(b, 'e')) {
+            snprintf(shorter, sizeof shorter, "%.*g", digits - 1, v);
+            assert_false(strtod(shorter, NULL) == v);
+        }
+    }
+}
+
 static void roundtrip_exact(void **state)
 {
     (void)state;
@@ -66,6 +93,7 @@ int main(void)
         cmocka_unit_test(sig_digits),
         cmocka_unit_test(fixed_digits),
         cmocka_unit_test(roundtrip_exact),
+        cmocka_unit_test(roundtrip_shortest),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
