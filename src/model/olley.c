@@ -120,8 +120,55 @@ static fr_status setup(const fr_pitch_plane *p, const fr_olley_config *cfg, doub
     return FR_OK;
 }
 
+/* One underdamped end's step response at t_k = t0 + k dt by a decaying, rotating phasor:
+ * one complex multiplication per sample instead of exp, cos and sin. The optimum-ratio
+ * search evaluates thousands of samples hundreds of times, so this is its whole cost. */
+typedef struct step_phasor {
+    double re, im;       /* e^{-zeta w t} (cos wd t, sin wd t) at the current sample */
+    double c_re, c_im;   /* the same over one dt: the factor between samples */
+    double k, h;         /* zeta w / wd, bump height */
+} step_phasor;
+
+static step_phasor phasor_start(double h, double freq_hz, double zeta, double t0, double dt)
+{
+    double w = two_pi * freq_hz, wd = w * sqrt(1.0 - zeta * zeta);
+    double d0 = exp(-zeta * w * t0), d1 = exp(-zeta * w * dt);
+    return (step_phasor){d0 * cos(wd * t0), d0 * sin(wd * t0), d1 * cos(wd * dt),
+                         d1 * sin(wd * dt), zeta * w / wd, h};
+}
+
+static double phasor_next(step_phasor *p)
+{
+    double z = p->h * (1.0 - (p->re - p->k * p->im));
+    double re = p->re * p->c_re - p->im * p->c_im;
+    p->im = p->re * p->c_im + p->im * p->c_re;
+    p->re = re;
+    return z;
+}
+
+static double rms_fast(const ends *e, const fr_olley_config *cfg)
+{
+    const double dt = cfg->dt_s;
+    /* first sample at or after the rear hit, by the same test the direct formula uses */
+    size_t kr = 0;
+    while (kr < e->n && (double)kr * dt - e->lag < 0.0)
+        kr++;
+    step_phasor front = phasor_start(cfg->bump_m, e->ff, e->zf, 0.0, dt);
+    step_phasor rear = phasor_start(cfg->bump_m, e->fr, e->zr, (double)kr * dt - e->lag, dt);
+    double acc = 0.0;
+    for (size_t k = 0; k < e->n; k++) {
+        double zf = phasor_next(&front);
+        double zr = k >= kr ? phasor_next(&rear) : 0.0;
+        double th = (zf - zr) / e->l;
+        acc += th * th;
+    }
+    return sqrt(acc / (double)e->n);
+}
+
 static double rms_of(const ends *e, const fr_olley_config *cfg)
 {
+    if (e->zf < 1.0 - 1e-9 && e->zr < 1.0 - 1e-9)
+        return rms_fast(e, cfg);
     double acc = 0.0;
     for (size_t k = 0; k < e->n; k++) {
         double t = (double)k * cfg->dt_s;
