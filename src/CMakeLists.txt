@@ -2,6 +2,8 @@
 # One static library per area, so that each layer links only what it may use:
 #   core <- draw <- chart, text <- render;  core <- model <- figures <- pipeline (+ render) <- report, check <- cli
 # Sources are globbed per area (CONFIGURE_DEPENDS): a new file in an area joins its library.
+find_package(Threads REQUIRED)
+
 function(flatride_area name)
   cmake_parse_arguments(A "" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.c)
@@ -25,7 +27,7 @@ flatride_area(render  DEPS fr_draw fr_text fr_core PkgConfig::FR_OSMESA PkgConfi
 flatride_area(model   DEPS fr_core PkgConfig::FR_GSL PkgConfig::FR_INIH)
 flatride_area(figures DEPS fr_model fr_chart fr_core)
 flatride_area(pipeline DEPS fr_figures fr_render fr_chart fr_model fr_core)
-flatride_area(report  DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
+flatride_area(report  DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core Threads::Threads)
 flatride_area(check   DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core PkgConfig::FR_CJSON)
 
 add_executable(flatride ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.c)

@@ -17,6 +17,7 @@ static const fr_option report_options[] = {
     {"output", 'o', true, false, "DIR  output directory (default out/report)"},
     {"self-contained", 0, false, false, "one HTML file with figures embedded"},
     {"quiet", 'q', false, false, "no progress on stderr"},
+    {"stats", 0, false, false, "print the time of each stage on stderr"},
     {"help", 'h', false, false, "this text"},
 };
 
@@ -67,6 +68,7 @@ int fr_cmd_report(int argc, char **argv)
         }
         input_sha = input_hex;
     }
+    fr_report_stats stats = {0};
     fr_report_options o = {
         .vehicle = v,
         .template_name = tmpl,
@@ -75,8 +77,15 @@ int fr_cmd_report(int argc, char **argv)
         .self_contained = fr_args_has(&a, "self-contained"),
         .quiet = fr_args_has(&a, "quiet"),
         .input_sha256 = input_sha,
+        .stats = &stats,
     };
     fr_status st = fr_report_build(&o, &err);
+    if (st == FR_OK && fr_args_has(&a, "stats"))
+        fprintf(stderr,
+                "report: %zu figures, %zu tables (%zu left out); ms: setup %.1f, compute %.1f, "
+                "render %.1f, PNG %.1f, CSV %.1f, html %.1f\n",
+                stats.n_figures, stats.n_tables, stats.n_left_out, stats.setup_ms,
+                stats.compute_ms, stats.render_ms, stats.encode_ms, stats.data_ms, stats.html_ms);
     fr_vehicle_destroy(v);
     return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }

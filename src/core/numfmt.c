@@ -101,9 +101,18 @@ void fr_fmt_roundtrip(double v, char *buf, size_t n)
     if (nonfinite(v, buf, n))
         return;
     /* Reading back is monotonic in the precision (more correctly rounded digits never move
-     * further away), so the shortest exact precision is found by bisection; 17 always works. */
+     * further away), so the shortest exact precision can be found by bisection; 17 always
+     * works. Computed values (most of an export) need 16 or 17 digits, so 15 is tried first:
+     * when it fails, 16 settles the answer with one more try. */
     char tmp[64];
     int lo = 1, hi = 17;
+    snprintf(tmp, sizeof tmp, "%.15g", v);
+    if (strtod(tmp, NULL) == v) {
+        hi = 15;
+    } else {
+        snprintf(tmp, sizeof tmp, "%.16g", v);
+        lo = hi = strtod(tmp, NULL) == v ? 16 : 17;
+    }
     while (lo < hi) {
         int mid = (lo + hi) / 2;
         snprintf(tmp, sizeof tmp, "%.*g", mid, v);

@@ -473,6 +473,11 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     if (st == FR_OK)
         st = rp_make_temp_dir(out_dir, &tmp, err);
     b.files.root = tmp;
+    if (st == FR_OK && !o->self_contained) {
+        b.writer = rp_writer_start(&b.files, err);
+        if (!b.writer)
+            st = err->status;
+    }
     if (st == FR_OK) {
         const fr_vehicle *v = o->vehicle;
         fr_mval_set_string(root, "title", fr_vehicle_title(v));
@@ -487,6 +492,12 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         fr_mval_set_bool(root, "self_contained", o->self_contained);
         st = build_context(&b, root, err);
     }
+    /* Every item's files are written before the page and the manifest that list them. */
+    fr_error werr = {0};
+    fr_status wst = rp_writer_finish(b.writer, &b.stats, &werr);
+    b.writer = NULL;
+    if (st == FR_OK && wst != FR_OK)
+        st = fr_error_set(err, wst, "%s", werr.message);
     double t1 = rp_now_ms();
     if (st == FR_OK && fr_mval_failed(root))
         st = fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");

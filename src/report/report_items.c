@@ -262,7 +262,7 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
 fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, fr_mval *refs,
                         fr_error *err)
 {
-    char stem[96], rel[160], summary[512];
+    char stem[96], summary[512];
     slug(def->name, stem, sizeof stem);
     rp_sentence(def->summary, summary, sizeof summary);
     char *semi = strstr(summary, "; its data"); /* list-only remarks stay out of captions */
@@ -287,27 +287,33 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     if (st != FR_OK)
         goto done;
 
-    /* The data behind the item. */
-    double t1 = rp_now_ms();
-    fr_strbuf csv = {0};
-    st = fr_dataset_write_csv(ds, &csv, err);
+    /* The data behind the item: written by the writer thread once the page has what it
+     * needs from it, or here when the report embeds its files. */
+    char csv_rel[160], png_rel[160];
+    snprintf(csv_rel, sizeof csv_rel, "data/%s.csv", stem);
+    snprintf(png_rel, sizeof png_rel, "figures/%s.png", stem);
     fr_strbuf csv_link = {0};
-    if (st == FR_OK) {
-        snprintf(rel, sizeof rel, "data/%s.csv", stem);
-        st = store(b, rel, "text/csv", csv.data ? csv.data : "", csv.len, &csv_link, err);
+    if (b->writer) {
+        fr_strbuf_append(&csv_link, csv_rel);
+    } else {
+        double t1 = rp_now_ms();
+        fr_strbuf csv = {0};
+        st = fr_dataset_write_csv(ds, &csv, err);
+        if (st == FR_OK)
+            st = store(b, csv_rel, "text/csv", csv.data ? csv.data : "", csv.len, &csv_link, err);
+        fr_strbuf_free(&csv);
+        b->stats.data_ms += rp_now_ms() - t1;
     }
-    fr_strbuf_free(&csv);
-    b->stats.data_ms += rp_now_ms() - t1;
 
     if (st == FR_OK && is_figure) {
-        double t2 = rp_now_ms();
-        st = fr_png_encode(b->image, &png, &png_len, err);
-        b->stats.encode_ms += rp_now_ms() - t2;
-        if (st == FR_OK) {
-            double t3 = rp_now_ms();
-            snprintf(rel, sizeof rel, "figures/%s.png", stem);
-            st = store(b, rel, "image/png", png, png_len, &href, err);
-            b->stats.encode_ms += rp_now_ms() - t3;
+        if (b->writer) {
+            fr_strbuf_append(&href, png_rel);
+        } else {
+            double t2 = rp_now_ms();
+            st = fr_png_encode(b->image, &png, &png_len, err);
+            if (st == FR_OK)
+                st = store(b, png_rel, "image/png", png, png_len, &href, err);
+            b->stats.encode_ms += rp_now_ms() - t2;
         }
         if (st == FR_OK) {
             b->n_figures++;
@@ -340,6 +346,10 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     if (st == FR_OK)
         add_tables(b, def, ds, summary, fr_strbuf_cstr(&csv_link), !is_figure, items, refs);
     fr_strbuf_free(&csv_link);
+    if (st == FR_OK && b->writer) {
+        st = rp_writer_submit(b->writer, ds, is_figure ? b->image : NULL, csv_rel, png_rel, err);
+        ds = NULL; /* the writer owns it now */
+    }
 done:
     free(png);
     fr_strbuf_free(&href);

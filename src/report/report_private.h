@@ -85,12 +85,27 @@ fr_mval *rp_params_table(const fr_vehicle *v);
 typedef struct fr_image fr_image;
 typedef struct fr_figure_def fr_figure_def;
 
+/* ---- the writer thread: CSV and PNG of each item while the next one renders ---- */
+typedef struct rp_writer rp_writer;
+typedef struct fr_dataset fr_dataset;
+typedef struct fr_image fr_image;
+/* Start the thread; it alone writes into files until rp_writer_finish. */
+rp_writer *rp_writer_start(rp_files *files, fr_error *err);
+/* Queue data (ownership passes to the writer, also on failure) and a copy of image (NULL for
+ * tables), to be written as csv_rel and png_rel. Blocks while the queue is full. */
+fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image,
+                           const char *csv_rel, const char *png_rel, fr_error *err);
+/* Write what is queued, stop the thread, free w (NULL is a no-op); the first write error, if
+ * any; adds the thread's time to stats->data_ms and encode_ms. */
+fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
+
 typedef struct rp_build {
     const fr_report_options *opts;
     const fr_vehicle *vehicle;
     fr_renderer *renderer;
     fr_image *image;              /* reused for every figure */
     rp_files files;
+    rp_writer *writer;            /* NULL: write in place (self-contained reports) */
     int n_figures, n_tables;      /* numbering so far */
     size_t progress_i, progress_n;
     bool progress;                /* figure i of n on stderr */
