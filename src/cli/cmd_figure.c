@@ -11,17 +11,69 @@
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
 #include "flatride/vehicle.h"
+#include "flatride/worker.h"
 
-/* What every command of one process shares: the renderer is made on first use only. */
+/* What every command of one process shares: the renderer is made on first use only. In a
+ * batch, PNGs are encoded and written on a worker thread while the next figure is drawn. */
 typedef struct session {
     fr_renderer *renderer;
     fr_image *image;
+    fr_worker *writer;     /* NULL: write each PNG before returning */
+    const char *where;     /* "file:line" of the batch line being run, for the writer's errors */
 } session;
 
-static void session_close(session *s)
+typedef struct png_job {
+    fr_image *image;       /* a copy: the renderer reuses its image */
+    char where[256];
+    char path[];
+} png_job;
+
+static fr_status run_png_job(void *p, fr_error *err)
 {
+    png_job *j = p;
+    fr_status st = fr_png_write(j->path, j->image, err);
+    if (st != FR_OK && j->where[0])
+        fr_error_prefix(err, "%s", j->where);
+    return st;
+}
+
+static void free_png_job(void *p)
+{
+    png_job *j = p;
+    fr_image_destroy(j->image);
+    free(j);
+}
+
+static fr_status write_png(session *s, const char *path, fr_error *err)
+{
+    if (!s->writer)
+        return fr_png_write(path, s->image, err);
+    size_t n = strlen(path) + 1;
+    png_job *j = calloc(1, sizeof *j + n);
+    if (!j)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    memcpy(j->path, path, n);
+    snprintf(j->where, sizeof j->where, "%s", s->where ? s->where : "");
+    j->image = fr_image_create(s->image->width_px, s->image->height_px, err);
+    if (!j->image) {
+        free(j);
+        return err->status;
+    }
+    for (int y = 0; y < s->image->height_px; y++)
+        memcpy(fr_image_at(j->image, 0, y), fr_image_at(s->image, 0, y),
+               3 * (size_t)s->image->width_px);
+    fr_worker_submit(s->writer, run_png_job, free_png_job, j);
+    return fr_worker_status(s->writer, err);
+}
+
+/* Waits for queued writes; the first write error, if any. */
+static fr_status session_close(session *s, fr_error *err)
+{
+    fr_status st = fr_worker_finish(s->writer, err);
+    s->writer = NULL;
     fr_image_destroy(s->image);
     fr_renderer_destroy(s->renderer);
+    return st;
 }
 
 static fr_status session_renderer(session *s, fr_error *err)
@@ -150,7 +202,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
             snprintf(path, sizeof path, "out/%s.png", name);
             out = path;
         }
-        st = fr_png_write(out, s->image, err);
+        st = write_png(s, out, err);
     } else {
         fr_strbuf sb = {0};
         st = strcmp(format, "json") == 0 ? fr_dataset_write_json(data, &sb, err)
@@ -176,8 +228,8 @@ static int run_single(item_mode mode, int argc, char **argv)
     session s = {0};
     fr_error err = {0};
     fr_status st = run_item(&s, mode, argc, argv, &err);
-    session_close(&s);
-    return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
+    fr_status closed = session_close(&s, &err);
+    return st == FR_OK && closed == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }
 
 int fr_cmd_figure(int argc, char **argv)
@@ -249,8 +301,12 @@ int fr_cmd_batch(int argc, char **argv)
     }
     const char *shown = f == stdin ? "<stdin>" : path;
     session s = {0};
+    char where[256] = "";
+    s.where = where;
+    /* Two queued images at most: about 10 MB at the standard size. */
+    s.writer = fr_worker_start(2, &err);
     char *line = malloc(BATCH_MAX_LINE);
-    fr_status st = line ? FR_OK : fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
+    fr_status st = line && s.writer ? FR_OK : fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
     for (int lineno = 1; st == FR_OK && fgets(line, BATCH_MAX_LINE, f); lineno++) {
         size_t len = strlen(line);
         if (len && line[len - 1] == '\n')
@@ -279,15 +335,16 @@ int fr_cmd_batch(int argc, char **argv)
                                  "'%s': a batch line is 'figure ...' or 'data ...'", words[0]);
             break;
         }
+        snprintf(where, sizeof where, "%s:%d", shown, lineno);
         st = run_item(&s, mode, n - 1, words + 1, &err);
-        if (st != FR_OK)
-            fr_error_prefix(&err, "%s:%d", shown, lineno);
+        if (st != FR_OK && !strstr(err.message, where))
+            fr_error_prefix(&err, "%s", where);
     }
     if (st == FR_OK && ferror(f))
         st = fr_error_set(&err, FR_ERR_IO, "%s: read error", shown);
     free(line);
     if (f != stdin)
         fclose(f);
-    session_close(&s);
-    return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
+    fr_status closed = session_close(&s, &err);
+    return st == FR_OK && closed == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }

@@ -3,7 +3,7 @@
 # The flatride command as a user runs it: help, version, list, figures, data, batch, and a
 # built-in vehicle copied to a file, edited and loaded back.
 set -u
-bin="$1"
+bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 work=$(mktemp -d "${TMPDIR:-/tmp}/flatride-cli.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"

@@ -1,0 +1,40 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/worker.h - one background thread that runs queued jobs in order.
+ *
+ * The GL context belongs to the thread that made it, so figures are drawn one after another;
+ * what follows a figure (PNG encoding, data serialisation, file writes) needs no GL and runs
+ * here, beside the drawing of the next figure. Jobs run in submission order; each job's
+ * output must depend only on the job, so results are the same whatever the timing.
+ *
+ * The first failing job's error is kept; later jobs are then freed without running.
+ */
+#ifndef FLATRIDE_WORKER_H
+#define FLATRIDE_WORKER_H
+
+#include <stddef.h>
+
+#include "flatride/status.h"
+
+typedef struct fr_worker fr_worker;
+
+/* Runs one job; returns FR_OK or fills err. */
+typedef fr_status (*fr_job_run)(void *job, fr_error *err);
+/* Releases one job (run or not). May be NULL. */
+typedef void (*fr_job_free)(void *job);
+
+/* Start the thread. queue_slots (>= 1) bounds how many submitted jobs may wait, and so the
+ * memory they hold. NULL and err set when the thread cannot start. */
+fr_worker *fr_worker_start(size_t queue_slots, fr_error *err);
+
+/* Queue job; blocks while the queue is full. Ownership of job passes to the worker. */
+void fr_worker_submit(fr_worker *w, fr_job_run run, fr_job_free release, void *job);
+
+/* FR_OK so far, or the first job error (copied into err). Does not wait. */
+fr_status fr_worker_status(fr_worker *w, fr_error *err);
+
+/* Run what is queued, stop the thread and free w; the first job error, if any.
+ * NULL is a no-op returning FR_OK. */
+fr_status fr_worker_finish(fr_worker *w, fr_error *err);
+
+#endif
