@@ -206,6 +206,12 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
     case FR_KEY_TEXT:
         if (text[0] == '\0' && strcmp(k->info.name, "name") == 0)
             return fr_error_set(err, FR_ERR_INPUT, "is empty");
+        /* Written back as "key = ;..." it would read as a comment: refuse it here so that
+         * every vehicle flatride accepts can be shown and loaded again unchanged. */
+        if (text[0] == ';' || text[0] == '#')
+            return fr_error_set(err, FR_ERR_INPUT,
+                                "may not start with '%c' (it starts a comment in INI files)",
+                                text[0]);
         out->text = dup_str(text);
         return out->text ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     case FR_KEY_CHOICE:
