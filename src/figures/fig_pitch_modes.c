@@ -2,12 +2,43 @@
 /* Figure `modes`: modal participation of the full car (half car when roll data lack), with the
  * tables of undamped and damped modes in its data. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "fig_common.h"
 #include "fig_pitch.h"
 #include "flatride/multidof.h"
+
+/* Fewer, shorter labels below half the standard linear size (the chart keeps text at no
+ * less than half its standard size, so at 400 x 300 text is twice as large relative to the
+ * image as at 1600 x 1000). */
+static bool is_compact(const fr_figure_request *req)
+{
+    double scale = req->scale > 0 ? req->scale : 1.0;
+    return req->width_px < 0.5 * 1600 * scale || req->height_px < 0.5 * 1000 * scale;
+}
+
+/* The chart's text size factor for this image (its theme: the square root of the linear
+ * size ratio, 0.5 to 1, times the scale). */
+static double key_text_factor(const fr_figure_request *req)
+{
+    double scale = req->scale > 0 ? req->scale : 1.0;
+    double ratio = fmin(req->width_px / (1600 * scale), req->height_px / (1000 * scale));
+    double k = ratio >= 1 ? 1 : sqrt(ratio);
+    return (k < 0.5 ? 0.5 : k) * scale;
+}
+
+/* Replace the first `from` in s by the shorter `to`, in place. */
+static void shorten(char *s, size_t size, const char *from, const char *to)
+{
+    char *at = strstr(s, from);
+    if (!at)
+        return;
+    char rest[64];
+    snprintf(rest, sizeof rest, "%s", at + strlen(from));
+    snprintf(at, size - (size_t)(at - s), "%s%s", to, rest);
+}
 
 FP_BUILD(fp_build_modes)
 {
@@ -40,10 +71,16 @@ FP_BUILD(fp_build_modes)
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     const int n = s.n;
+    /* Small images keep their text at least half size while the columns shrink with the
+     * width: the labels become short (name, phase, undamped frequency; the damped values stay
+     * in the data) and get more room above the bars. */
+    const bool compact = is_compact(req);
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
-        .title = "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",
+        .title = compact ? "Kinetic energy share per coordinate; labels: undamped frequency"
+                         : "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",
         .x = { .label = "Mode", .min = 0.4, .max = n + 0.6, .tick_step = 1, .grid = FR_GRID_NONE },
-        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = 1.3, .tick_step = 0.2 },
+        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = compact ? 1.45 : 1.3,
+               .tick_step = 0.2 },
         .legend = FR_LEGEND_NONE });
     const fr_rgba dof_col[7] = { { 0, 114, 178, 255 },  { 213, 94, 0, 255 },   { 0, 158, 115, 255 },
                                  { 230, 159, 0, 255 },  { 86, 180, 233, 255 }, { 204, 121, 167, 255 },
@@ -79,34 +116,55 @@ FP_BUILD(fp_build_modes)
             snprintf(l1b, sizeof l1b, "%s", paren + 1);
             *paren = '\0';
         }
-        if (dm)
+        if (compact) {
+            shorten(l1, sizeof l1, " wheel hop", " hop");
+            shorten(l1, sizeof l1, "front ", "F ");
+            shorten(l1, sizeof l1, "rear ", "R ");
+            shorten(l1b, sizeof l1b, "antiphase", "anti");
+            shorten(l1b, sizeof l1b, "in phase", "in");
+            snprintf(l2, sizeof l2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
+        } else if (dm)
             snprintf(l2, sizeof l2, "%s Hz | %s Hz, \xce\xb6 %s", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1),
                      fp_fixed(dm->freq_im_hz, 2, n2, sizeof n2), fp_fixed(dm->damping_ratio, 2, n3, sizeof n3));
         else
             snprintf(l2, sizeof l2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
-        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .x = k + 1, .y = 1.155,
+        /* baselines of name, phase and frequency lines (data units above the bars) */
+        const double y_name = compact ? 1.255 : 1.155, y_phase = compact ? 1.17 : 1.095,
+                     y_freq = compact ? 1.02 + (l1b[0] ? 0.065 : 0.0) : 1.025;
+        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .x = k + 1, .y = compact && !l1b[0] ? y_phase : y_name,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
                                                .bold = true, .size_px = n > 4 ? 15 : 18 });
         if (l1b[0])
-            fr_panel_add_text(p, &(fr_annotation){ .text = l1b, .x = k + 1, .y = 1.095,
+            fr_panel_add_text(p, &(fr_annotation){ .text = l1b, .x = k + 1, .y = y_phase,
                                                    .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
                                                    .size_px = n > 4 ? 14 : 17 });
-        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .x = k + 1, .y = 1.025,
+        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .x = k + 1, .y = y_freq,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
                                                .size_px = n > 4 ? 14 : 17 });
     }
     /* colour key along the top, offset from the bars so that it does not read as a label */
-    fr_panel_add_text(p, &(fr_annotation){ .text = "coordinate colours:", .x = 0.5, .y = 1.265,
-                                           .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
-                                           .color = { 110, 110, 110, 255 } });
-    double kx = 0.5 + (n > 4 ? 1.35 : 0.75);
+    const double y_key = compact ? 1.39 : 1.265;
+    if (!compact)
+        fr_panel_add_text(p, &(fr_annotation){ .text = "coordinate colours:", .x = 0.5, .y = y_key,
+                                               .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
+                                               .color = { 110, 110, 110, 255 } });
+    double kx = compact ? 0.5 : 0.5 + (n > 4 ? 1.35 : 0.75);
+    /* compact: items follow each other by their estimated width (bold 18 px text, about
+     * 0.62 em per character, over a plot about 0.86 of the image wide) */
+    const double char_units = 0.62 * 18 * key_text_factor(req) * (n + 0.2) / (0.86 * req->width_px);
     for (int j = 0; j < n; j++) {
         char item[48];
-        snprintf(item, sizeof item, "\xe2\x96\xa0 %s", s.dof_name[j]);
-        fr_panel_add_text(p, &(fr_annotation){ .text = item, .x = kx, .y = 1.265,
+        const char *name = s.dof_name[j];
+        if (compact && strncmp(name, "wheel ", 6) == 0)
+            name += 6;
+        snprintf(item, sizeof item, "\xe2\x96\xa0 %s", name);
+        fr_panel_add_text(p, &(fr_annotation){ .text = item, .x = kx, .y = y_key,
                                                .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
                                                .color = dof_col[j % 7], .bold = true });
-        kx += n > 4 ? 0.82 : 0.75;
+        if (compact)
+            kx += (2.0 + (double)strlen(name) + 1.5) * char_units;
+        else
+            kx += n > 4 ? 0.82 : 0.75;
     }
 
     /* data */
