@@ -2,6 +2,7 @@
 /* Figures `elevation` (slide 102: the car in side view with its special points) and
  * `pitch-node` (slide 104: vertical amplitude along the body in each mode). */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -114,8 +115,18 @@ static void arrow_text(fr_panel *p, const char *s, double x, double y, int ancho
     fr_panel_add_text(p, &a);
 }
 
+/* Fewer, shorter labels below half the standard linear size (the chart keeps text at no
+ * less than half its standard size, so at 400 x 300 text is twice as large relative to the
+ * image as at 1600 x 1000). */
+static bool is_compact(const fr_figure_request *req)
+{
+    double scale = req->scale > 0 ? req->scale : 1.0;
+    return req->width_px < 0.5 * 1600 * scale || req->height_px < 0.5 * 1000 * scale;
+}
+
 FP_BUILD(fp_build_elevation)
 {
+    const bool compact = is_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
     fr_pitch_result r;
@@ -223,7 +234,8 @@ FP_BUILD(fp_build_elevation)
     fr_panel_add_point(p, x_sc, hcg, NULL, &(fr_series_style){ .color = k_green,
                                                                .marker = FR_MARKER_TRIANGLE,
                                                                .marker_size_px = 18 });
-    arrow_text(p, "spring centre SC", x_sc - 0.02 * car_len, -0.006 * (X1 - X0),
+    /* compact: "SC" alone (the key line says what it is), clear of the front axle's label */
+    arrow_text(p, compact ? "SC" : "spring centre SC", x_sc - 0.02 * car_len, -0.006 * (X1 - X0),
                FR_ANCHOR_RIGHT | FR_ANCHOR_TOP, x_sc, hcg - 0.01 * car_len, k_green);
 
     /* nodes and centres of percussion; a far point gets an arrow with its distance */
@@ -233,8 +245,8 @@ FP_BUILD(fp_build_elevation)
         fr_rgba col;
         double dist;
     } mark[2] = {
-        { x_pn, hroof + 0.09 * (X1 - X0), NULL, k_blue, pm->node_m / u },
-        { x_bn, hroof + 0.04 * (X1 - X0), NULL, k_red, bm->node_m / u },
+        { x_pn, hroof + (compact ? 0.075 : 0.09) * (X1 - X0), NULL, k_blue, pm->node_m / u },
+        { x_bn, hroof + (compact ? 0.035 : 0.04) * (X1 - X0), NULL, k_red, bm->node_m / u },
     };
     char lab0[160], lab1[160];
     snprintf(lab0, sizeof lab0, "pitch node X = %s %s %s%s (%s Hz)",
@@ -282,31 +294,41 @@ FP_BUILD(fp_build_elevation)
             fr_panel_add_text(p, &a);
         }
     }
-    text(p, "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)",
+    char key[160];
+    if (compact)
+        snprintf(key, sizeof key, "\xe2\x97\x8b node   \xc3\x97 centre of percussion   SC spring centre   (%s)",
+                 L.name);
+    else
+        snprintf(key, sizeof key, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)");
+    text(p, key,
          X0 + 0.01 * (X1 - X0), yhi - 0.01 * (X1 - X0), FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_grey, false);
 
     /* dimensions below the ground, one row each */
     double row = 0.045 * (X1 - X0), y0 = -0.02 * (X1 - X0);
     fr_shape_style dim = { .stroke = k_ink, .width_px = 1.5f };
+    /* compact: the unit once in the key line instead of in every dimension label */
+    char unit[16];
+    snprintf(unit, sizeof unit, "%s%s", compact ? "" : " ", compact ? "" : L.name);
 #define DIM(xa, xb, k, fmt, val)                                                               \
     do {                                                                                       \
-        snprintf(buf, sizeof buf, fmt, fp_fixed(val, 2, n1, sizeof n1), L.name);               \
+        snprintf(buf, sizeof buf, fmt, fp_fixed(val, 2, n1, sizeof n1), unit);                 \
         fr_panel_add_dimension(p, xa, y0, xb, y0, -(k)*row, buf, &dim);                       \
     } while (0)
-    DIM(0.0, x_cg, 1, "lf = %s %s", lf);
-    DIM(x_cg, l, 1, "lr = %s %s", l - lf);
-    DIM(0.0, x_sc, 2, "\xce\xb1 = %s %s", x_sc);
-    DIM(x_sc, l, 2, "\xce\xb2 = %s %s", l - x_sc);
+    DIM(0.0, x_cg, 1, "lf = %s%s", lf);
+    DIM(x_cg, l, 1, "lr = %s%s", l - lf);
+    DIM(0.0, x_sc, 2, "\xce\xb1 = %s%s", x_sc);
+    DIM(x_sc, l, 2, "\xce\xb2 = %s%s", l - x_sc);
     if (isfinite(x_h) && x_h >= X0) {
-        snprintf(buf, sizeof buf, "r = %s %s", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
-                 L.name);
+        snprintf(buf, sizeof buf, "r = %s%s", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
+                 unit);
         double xa = fmin(x_h, x_cg), xb = fmax(x_h, x_cg);
         if (xb - xa > 0.15 * (X1 - X0)) {
             fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, buf, &dim);
         } else { /* too short for its label: the label beside it */
             fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, NULL, &dim);
-            text(p, buf, xa - 0.01 * (X1 - X0), y0 - 3 * row, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE,
-                 k_ink, false);
+            /* compact: below its line like the dimension labels, clear of the row above */
+            text(p, buf, xa - 0.01 * (X1 - X0), y0 - 3 * row,
+                 FR_ANCHOR_RIGHT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
         }
     } else {
         snprintf(buf, sizeof buf, "r = %s %s (H beyond the drawing)", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
@@ -315,13 +337,13 @@ FP_BUILD(fp_build_elevation)
                    X0 + 0.01 * (X1 - X0), y0 - 3 * row, k_ink);
     }
     if (isfinite(x_j) && x_j <= X1) {
-        snprintf(buf, sizeof buf, "s = %s %s", fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), L.name);
+        snprintf(buf, sizeof buf, "s = %s%s", fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), unit);
         if (x_j - x_cg > 0.15 * (X1 - X0)) {
             fr_panel_add_dimension(p, x_cg, y0, x_j, y0, -4 * row, buf, &dim);
         } else {
             fr_panel_add_dimension(p, x_cg, y0, x_j, y0, -4 * row, NULL, &dim);
-            text(p, buf, x_j + 0.01 * (X1 - X0), y0 - 4 * row, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE, k_ink,
-                 false);
+            text(p, buf, x_j + 0.01 * (X1 - X0), y0 - 4 * row,
+                 FR_ANCHOR_LEFT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
         }
     } else {
         snprintf(buf, sizeof buf, "s = %s %s (J beyond the drawing)",
