@@ -28,6 +28,8 @@ void fr_strbuf_append(fr_strbuf *sb, const char *s);
 void fr_strbuf_append_n(fr_strbuf *sb, const char *s, size_t n_bytes);
 void fr_strbuf_append_char(fr_strbuf *sb, char c);
 void fr_strbuf_appendf(fr_strbuf *sb, const char *fmt, ...) FR_PRINTF(2, 3);
+/* s as a JSON string literal: quotes, backslash, control characters and DEL escaped. */
+void fr_strbuf_append_json_string(fr_strbuf *sb, const char *s);
 /* Content as a C string ("" when empty); valid until the next append or free. */
 const char *fr_strbuf_cstr(const fr_strbuf *sb);
 /* Hand the allocation to the caller (caller frees); the buffer becomes empty. */

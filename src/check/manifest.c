@@ -402,26 +402,6 @@ fr_check_manifest *fr_check_manifest_load(const char *path, fr_error *err)
 
 /* ---------------------------------------------------------------- writing */
 
-static void json_string(fr_strbuf *sb, const char *s)
-{
-    fr_strbuf_append_char(sb, '"');
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-        switch (*p) {
-        case '"': fr_strbuf_append(sb, "\\\""); break;
-        case '\\': fr_strbuf_append(sb, "\\\\"); break;
-        case '\n': fr_strbuf_append(sb, "\\n"); break;
-        case '\r': fr_strbuf_append(sb, "\\r"); break;
-        case '\t': fr_strbuf_append(sb, "\\t"); break;
-        default:
-            if (*p < 0x20)
-                fr_strbuf_appendf(sb, "\\u%04x", *p);
-            else
-                fr_strbuf_append_char(sb, (char)*p);
-        }
-    }
-    fr_strbuf_append_char(sb, '"');
-}
-
 static void json_number(fr_strbuf *sb, double v)
 {
     char buf[64];
@@ -433,15 +413,15 @@ fr_status fr_check_manifest_format(const fr_check_manifest *m, fr_strbuf *sb)
 {
     fr_strbuf_append(sb, "{\n  \"format\": \"" MANIFEST_FORMAT "\",\n");
     fr_strbuf_appendf(sb, "  \"version\": %d,\n  \"renderer\": ", MANIFEST_VERSION);
-    json_string(sb, m->fingerprint);
+    fr_strbuf_append_json_string(sb, m->fingerprint);
     fr_strbuf_append(sb, ",\n  \"figures\": [");
     for (size_t i = 0; i < m->count; i++) {
         const fr_check_entry *e = &m->entries[i];
         fr_strbuf_append(sb, i ? ",\n    {\n" : "\n    {\n");
         fr_strbuf_append(sb, "      \"figure\": ");
-        json_string(sb, e->figure);
+        fr_strbuf_append_json_string(sb, e->figure);
         fr_strbuf_append(sb, ",\n      \"vehicle\": ");
-        json_string(sb, e->vehicle);
+        fr_strbuf_append_json_string(sb, e->vehicle);
         fr_strbuf_appendf(sb, ",\n      \"width\": %d,\n      \"height\": %d,\n", e->width_px,
                           e->height_px);
         fr_strbuf_appendf(sb, "      \"pixel_sha256\": \"%s\",\n", e->pixel_sha256);

@@ -7,26 +7,6 @@
 #include "dataset_private.h"
 #include "flatride/numfmt.h"
 
-static void json_string(fr_strbuf *sb, const char *s)
-{
-    fr_strbuf_append_char(sb, '"');
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-        switch (*p) {
-        case '"': fr_strbuf_append(sb, "\\\""); break;
-        case '\\': fr_strbuf_append(sb, "\\\\"); break;
-        case '\n': fr_strbuf_append(sb, "\\n"); break;
-        case '\r': fr_strbuf_append(sb, "\\r"); break;
-        case '\t': fr_strbuf_append(sb, "\\t"); break;
-        default:
-            if (*p < 0x20 || *p == 0x7f)
-                fr_strbuf_appendf(sb, "\\u%04x", *p);
-            else
-                fr_strbuf_append_char(sb, (char)*p);
-        }
-    }
-    fr_strbuf_append_char(sb, '"');
-}
-
 /* Exact number, or null for NaN/inf (JSON has no literal for them). */
 static void json_number(fr_strbuf *sb, double v)
 {
@@ -54,9 +34,9 @@ static void json_axis(fr_strbuf *sb, const char *name, const char *unit, const d
                       size_t n)
 {
     fr_strbuf_append(sb, "{\"name\": ");
-    json_string(sb, name);
+    fr_strbuf_append_json_string(sb, name);
     fr_strbuf_append(sb, ", \"unit\": ");
-    json_string(sb, unit);
+    fr_strbuf_append_json_string(sb, unit);
     fr_strbuf_append(sb, ", \"values\": ");
     json_values(sb, v, n);
     fr_strbuf_append_char(sb, '}');
@@ -66,15 +46,15 @@ static void json_table(fr_strbuf *sb, const fr_dataset *ds, size_t t)
 {
     const fr_ds_table *tb = &ds->tables[t];
     fr_strbuf_append(sb, "{\"name\": ");
-    json_string(sb, tb->name);
+    fr_strbuf_append_json_string(sb, tb->name);
     fr_strbuf_append(sb, ", \"title\": ");
-    json_string(sb, tb->title);
+    fr_strbuf_append_json_string(sb, tb->title);
     fr_strbuf_append(sb, ",\n     \"columns\": [");
     for (size_t c = 0; c < tb->n_columns; c++) {
         fr_strbuf_append(sb, c ? ", {\"name\": " : "{\"name\": ");
-        json_string(sb, tb->headers[c]);
+        fr_strbuf_append_json_string(sb, tb->headers[c]);
         fr_strbuf_append(sb, ", \"unit\": ");
-        json_string(sb, tb->units[c]);
+        fr_strbuf_append_json_string(sb, tb->units[c]);
         fr_strbuf_append_char(sb, '}');
     }
     size_t rows = fr_dataset_table_rows(ds, t);
@@ -87,11 +67,11 @@ static void json_table(fr_strbuf *sb, const fr_dataset *ds, size_t t)
                     fr_strbuf_append(sb, ", ");
                 fr_cell_view cell = fr_dataset_table_cell(ds, t, r, c);
                 if (pass == 1)
-                    json_string(sb, cell.text);
+                    fr_strbuf_append_json_string(sb, cell.text);
                 else if (cell.kind == FR_CELL_NUMBER)
                     json_number(sb, cell.value);
                 else if (cell.kind == FR_CELL_TEXT)
-                    json_string(sb, cell.text);
+                    fr_strbuf_append_json_string(sb, cell.text);
                 else
                     fr_strbuf_append(sb, "null");
             }
@@ -123,38 +103,38 @@ fr_status fr_dataset_write_json(const fr_dataset *ds, fr_strbuf *out, fr_error *
     if (st != FR_OK)
         return st;
     fr_strbuf_append(out, "{\n  \"figure\": ");
-    json_string(out, ds->figure);
+    fr_strbuf_append_json_string(out, ds->figure);
     fr_strbuf_append(out, ",\n  \"vehicle\": ");
-    json_string(out, ds->vehicle);
+    fr_strbuf_append_json_string(out, ds->vehicle);
     fr_strbuf_append(out, ",\n  \"scalars\": {");
     for (size_t i = 0; i < ds->n_scalars; i++) {
         fr_strbuf_append(out, i ? ",\n    " : "\n    ");
-        json_string(out, ds->scalars[i].key);
+        fr_strbuf_append_json_string(out, ds->scalars[i].key);
         fr_strbuf_append(out, ": ");
         json_number(out, ds->scalars[i].value);
     }
     fr_strbuf_append(out, ds->n_scalars ? "\n  },\n  \"scalar_info\": {" : "},\n  \"scalar_info\": {");
     for (size_t i = 0; i < ds->n_scalars; i++) {
         fr_strbuf_append(out, i ? ",\n    " : "\n    ");
-        json_string(out, ds->scalars[i].key);
+        fr_strbuf_append_json_string(out, ds->scalars[i].key);
         fr_strbuf_append(out, ": {\"unit\": ");
-        json_string(out, ds->scalars[i].unit);
+        fr_strbuf_append_json_string(out, ds->scalars[i].unit);
         fr_strbuf_append(out, ", \"description\": ");
-        json_string(out, ds->scalars[i].description);
+        fr_strbuf_append_json_string(out, ds->scalars[i].description);
         fr_strbuf_append_char(out, '}');
     }
     fr_strbuf_append(out, ds->n_scalars ? "\n  },\n  \"notes\": {" : "},\n  \"notes\": {");
     for (size_t i = 0; i < ds->n_notes; i++) {
         fr_strbuf_append(out, i ? ",\n    " : "\n    ");
-        json_string(out, ds->notes[i].key);
+        fr_strbuf_append_json_string(out, ds->notes[i].key);
         fr_strbuf_append(out, ": ");
-        json_string(out, ds->notes[i].text);
+        fr_strbuf_append_json_string(out, ds->notes[i].text);
     }
     fr_strbuf_append(out, ds->n_notes ? "\n  },\n  \"series\": [" : "},\n  \"series\": [");
     for (size_t i = 0; i < ds->n_series; i++) {
         const fr_ds_series *s = &ds->series[i];
         fr_strbuf_append(out, i ? ",\n    {\"label\": " : "\n    {\"label\": ");
-        json_string(out, s->label);
+        fr_strbuf_append_json_string(out, s->label);
         fr_strbuf_append(out, ",\n     \"x\": ");
         json_axis(out, s->x_name, s->x_unit, s->x, s->n);
         fr_strbuf_append(out, ",\n     \"y\": ");

@@ -83,6 +83,26 @@ void fr_strbuf_appendf(fr_strbuf *sb, const char *fmt, ...)
     va_end(ap2);
 }
 
+void fr_strbuf_append_json_string(fr_strbuf *sb, const char *s)
+{
+    fr_strbuf_append_char(sb, '"');
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        switch (*p) {
+        case '"': fr_strbuf_append(sb, "\\\""); break;
+        case '\\': fr_strbuf_append(sb, "\\\\"); break;
+        case '\n': fr_strbuf_append(sb, "\\n"); break;
+        case '\r': fr_strbuf_append(sb, "\\r"); break;
+        case '\t': fr_strbuf_append(sb, "\\t"); break;
+        default:
+            if (*p < 0x20 || *p == 0x7f)
+                fr_strbuf_appendf(sb, "\\u%04x", *p);
+            else
+                fr_strbuf_append_char(sb, (char)*p);
+        }
+    }
+    fr_strbuf_append_char(sb, '"');
+}
+
 const char *fr_strbuf_cstr(const fr_strbuf *sb)
 {
     return sb->data ? sb->data : "";

@@ -49,6 +49,15 @@ static void strbuf_grows(void **state)
     fr_strbuf_free(&sb);
 }
 
+static void strbuf_json_string(void **state)
+{
+    (void)state;
+    fr_strbuf sb = {0};
+    fr_strbuf_append_json_string(&sb, "a\"b\\c\nd\x01\x7f\xce\xb6");
+    assert_string_equal(fr_strbuf_cstr(&sb), "\"a\\\"b\\\\c\\nd\\u0001\\u007f\xce\xb6\"");
+    fr_strbuf_free(&sb);
+}
+
 static void sha256_known_vector(void **state)
 {
     (void)state;
@@ -63,6 +72,7 @@ int main(void)
         cmocka_unit_test(first_error_is_sticky),
         cmocka_unit_test(messages_are_one_line),
         cmocka_unit_test(strbuf_grows),
+        cmocka_unit_test(strbuf_json_string),
         cmocka_unit_test(sha256_known_vector),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
