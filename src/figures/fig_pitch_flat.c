@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Figures `flat-ride` (slides 108-110) and `flat-ride-speed` (the optimum ratio vs speed). */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -191,8 +192,19 @@ FP_BUILD(fp_build_flat_ride)
     return fr_fig_finish(c, data, chart_out, err);
 }
 
+/* Fewer, shorter labels below half the standard linear size (the chart keeps text at no
+ * less than half its standard size, so at 400 x 300 text is twice as large relative to the
+ * image as at 1600 x 1000). */
+static bool is_compact(const fr_figure_request *req)
+{
+    double scale = req->scale > 0 ? req->scale : 1.0;
+    return req->width_px < 0.5 * 1600 * scale || req->height_px < 0.5 * 1000 * scale;
+}
+
 FP_BUILD(fp_build_flat_ride_speed)
 {
+    /* compact: short legend entries, point label and quotations, clear of each other */
+    const bool compact = is_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
     fr_pitch_result r;
@@ -248,10 +260,11 @@ FP_BUILD(fp_build_flat_ride_speed)
     fr_panel_add_line(p, "optimum ff/fr", spd, opt, N,
                       &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 4,
                                           .marker = FR_MARKER_CIRCLE, .marker_size_px = 10 });
-    fr_panel_add_line(p, "RMS pitch at the optimum", spd, rms_opt, N,
+    fr_panel_add_line(p, compact ? "RMS pitch, optimum" : "RMS pitch at the optimum", spd, rms_opt, N,
                       &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
-    fr_panel_add_line(p, "RMS pitch with the vehicle's own ratio", spd, rms_own, N,
+    fr_panel_add_line(p, compact ? "RMS pitch, own ratio" : "RMS pitch with the vehicle's own ratio",
+                      spd, rms_own, N,
                       &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
     snprintf(title, sizeof title, "own ff/fr = %s", fp_fixed(own, 3, n1, sizeof n1));
@@ -264,7 +277,8 @@ FP_BUILD(fp_build_flat_ride_speed)
     double od = NAN, od_rms = NAN;
     cfg.speed_m_per_s = design_speed;
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &od, &od_rms, NULL) == FR_OK) {
-        snprintf(title, sizeof title, "optimum %s at the design speed", fp_fixed(od, 3, n1, sizeof n1));
+        snprintf(title, sizeof title, compact ? "optimum %s" : "optimum %s at the design speed",
+                 fp_fixed(od, 3, n1, sizeof n1));
         fr_panel_add_point(p, design_speed / su.factor, od, title,
                            &(fr_series_style){ .color = { 0, 114, 178, 255 }, .marker = FR_MARKER_SQUARE,
                                                .marker_size_px = 14 });
@@ -277,8 +291,9 @@ FP_BUILD(fp_build_flat_ride_speed)
     cfg.speed_m_per_s = 40 * FR_MPH_M_PER_S;
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &o40, NULL, NULL) == FR_OK && s40 >= spd[0] &&
         s40 <= spd[N - 1]) {
-        fr_annotation a = { .text = "Olley: \"at 40 mph a front end much softer than the rear\"",
-                            .x = s40 + 0.02 * (spd[N - 1] - spd[0]), .y = 0.42,
+        fr_annotation a = { .text = compact ? "Olley: softer front at 40 mph"
+                                            : "Olley: \"at 40 mph a front end much softer than the rear\"",
+                            .x = s40 + 0.02 * (spd[N - 1] - spd[0]), .y = compact ? 0.6 : 0.42,
                             .arrow = true, .arrow_x = s40, .arrow_y = o40, .bold = true };
         fr_panel_add_text(p, &a);
         fr_panel_add_point(p, s40, o40, NULL, &(fr_series_style){ .color = k_ink, .marker = FR_MARKER_SQUARE,
@@ -288,7 +303,7 @@ FP_BUILD(fp_build_flat_ride_speed)
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &o100, NULL, NULL) == FR_OK && s100 >= spd[0] &&
         s100 <= spd[N - 1]) {
         fr_annotation a = { .text = "Olley: \"at 100 mph almost equal\"",
-                            .x = s100, .y = o100 - 0.2, .anchor = FR_ANCHOR_CENTER,
+                            .x = s100, .y = o100 - (compact ? 0.15 : 0.2), .anchor = FR_ANCHOR_CENTER,
                             .arrow = true, .arrow_x = s100, .arrow_y = o100, .bold = true };
         fr_panel_add_text(p, &a);
         fr_panel_add_point(p, s100, o100, NULL, &(fr_series_style){ .color = k_ink, .marker = FR_MARKER_SQUARE,
