@@ -5,6 +5,8 @@
  * Every output flatride writes goes through fr_atomic_*: the bytes go to a temporary file in
  * the target's directory, are flushed and fsync'ed, and only then renamed over the target.
  * A failed or interrupted write leaves the previous file (or no file) in place.
+ * An existing target that is not a regular file (/dev/null, a FIFO) is written into directly,
+ * never replaced; a directory is an error.
  */
 #ifndef FLATRIDE_FILEIO_H
 #define FLATRIDE_FILEIO_H

@@ -11,11 +11,43 @@
 struct fr_atomic {
     FILE *stream;
     char *target;
-    char *temp;
+    char *temp;     /* NULL: writing straight into a special file (see below) */
 };
+
+/* An existing target that is not a regular file (/dev/null, /dev/stdout, a FIFO) is written
+ * into directly: renaming a temporary over it would replace the device node itself. */
+static fr_atomic *open_special(const char *path, fr_error *err)
+{
+    fr_atomic *a = calloc(1, sizeof *a);
+    char *target = malloc(strlen(path) + 1);
+    if (!a || !target) {
+        free(a);
+        free(target);
+        fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+        return NULL;
+    }
+    strcpy(target, path);
+    a->stream = fopen(path, "wb");
+    if (!a->stream) {
+        fr_error_set(err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+        free(a);
+        free(target);
+        return NULL;
+    }
+    a->target = target;
+    return a;
+}
 
 fr_atomic *fr_atomic_open(const char *path, fr_error *err)
 {
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        if (S_ISDIR(st.st_mode)) {
+            fr_error_set(err, FR_ERR_IO, "%s: is a directory", path);
+            return NULL;
+        }
+        return open_special(path, err);
+    }
     size_t n = strlen(path);
     fr_atomic *a = calloc(1, sizeof *a);
     char *target = malloc(n + 1);
@@ -81,14 +113,15 @@ fr_status fr_atomic_commit(fr_atomic *a, fr_error *err)
         failed_errno = EIO;
     if (!failed_errno && fflush(a->stream) != 0)
         failed_errno = errno;
-    if (!failed_errno && fsync(fileno(a->stream)) != 0)
+    if (!failed_errno && a->temp && fsync(fileno(a->stream)) != 0)
         failed_errno = errno;
     if (fclose(a->stream) != 0 && !failed_errno)
         failed_errno = errno;
-    if (!failed_errno && rename(a->temp, a->target) != 0)
+    if (!failed_errno && a->temp && rename(a->temp, a->target) != 0)
         failed_errno = errno;
     if (failed_errno) {
-        unlink(a->temp);
+        if (a->temp)
+            unlink(a->temp);
         fr_error_set(err, FR_ERR_IO, "%s: write failed: %s", a->target, strerror(failed_errno));
         atomic_free(a);
         return FR_ERR_IO;
@@ -102,7 +135,8 @@ void fr_atomic_abort(fr_atomic *a)
     if (!a)
         return;
     fclose(a->stream);
-    unlink(a->temp);
+    if (a->temp)
+        unlink(a->temp);
     atomic_free(a);
 }
 

@@ -62,6 +62,21 @@ static void missing_directory_is_clear_error(void **state)
     assert_non_null(strstr(e.message, "no/such/dir/x.png"));
 }
 
+/* Writing to /dev/null must not rename a regular file over the device node (as root it
+ * could). */
+static void special_files_are_written_in_place(void **state)
+{
+    (void)state;
+    fr_error e;
+    fr_error_clear(&e);
+    assert_int_equal(fr_file_write_atomic("/dev/null", "abc", 3, &e), FR_OK);
+    struct stat st;
+    assert_int_equal(stat("/dev/null", &st), 0);
+    assert_true(S_ISCHR(st.st_mode));
+    assert_int_equal(fr_file_write_atomic(dir, "abc", 3, &e), FR_ERR_IO); /* a directory */
+    assert_non_null(strstr(e.message, "is a directory"));
+}
+
 static void read_limit(void **state)
 {
     (void)state;
@@ -109,6 +124,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(atomic_write_replaces),
         cmocka_unit_test(missing_directory_is_clear_error),
+        cmocka_unit_test(special_files_are_written_in_place),
         cmocka_unit_test(read_limit),
         cmocka_unit_test(mkdir_parents),
     };
