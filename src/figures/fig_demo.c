@@ -9,6 +9,7 @@
 #include "fig_demo.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "flatride/chart.h"
@@ -33,7 +34,16 @@ static double phase_deg(double r, double zeta)
     return -atan2(num, den) * 180 / M_PI;
 }
 
-static void add_response_panel(fr_chart *c, fr_dataset *data)
+/* Below half the standard linear size the chart keeps text at no less than half its standard
+ * size, so at 400 x 300 text is twice as large relative to the image as at 1600 x 1000: the
+ * figure then leaves out labels that the drawing makes plain. */
+static bool is_compact(const fr_figure_request *req)
+{
+    double scale = req->scale > 0 ? req->scale : 1.0;
+    return req->width_px < 0.5 * 1600 * scale || req->height_px < 0.5 * 1000 * scale;
+}
+
+static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
 {
     fr_panel *p = fr_chart_add_panel(
         c, &(fr_panel_spec){
@@ -93,7 +103,9 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
                                          .marker = FR_MARKER_SQUARE, .marker_size_px = 11});
     fr_dataset_add_series(data, "test rig", "frequency", "Hz", fs, "transmissibility", "1", ts,
                           DEMO_SAMPLES);
-    fr_panel_add_hline(p, 1.0, "unity gain", &(fr_series_style){.line = FR_LINE_DASHED});
+    /* compact: the legend fills the middle height, where this label would sit */
+    fr_panel_add_hline(p, 1.0, compact ? NULL : "unity gain",
+                       &(fr_series_style){.line = FR_LINE_DASHED});
     fr_panel_add_vline(p, DEMO_FN_HZ, "fn", &(fr_series_style){.line = FR_LINE_DOTTED});
     double peak = transmissibility(1.0, zetas[0]);
     fr_panel_add_text(p, &(fr_annotation){.text = "resonance, " ZETA " = 0.15", .x = 0.18,
@@ -161,7 +173,7 @@ static fr_status build_demo(const fr_figure_request *req, fr_chart **chart_out,
                                   err);
     if (!c)
         return err->status;
-    add_response_panel(c, data);
+    add_response_panel(c, data, is_compact(req));
     add_elevation_panel(c, data);
     if (fr_chart_status(c, err) != FR_OK) {
         fr_chart_destroy(c);

@@ -2,3 +2,4 @@
 flatride_test(test_figures_quarter SOURCES test_fig_quarter.c LIBS fr_figures)
 flatride_test(test_figures_pitch SOURCES test_fig_pitch.c LIBS fr_figures)
 flatride_test(test_figures_quarter_render SOURCES test_fig_quarter_render.c LIBS fr_pipeline)
+flatride_test(test_figures_small SOURCES test_fig_small.c LIBS fr_chart_testutil fr_pipeline fr_figures fr_chart fr_render)
