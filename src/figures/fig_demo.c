@@ -34,13 +34,18 @@ static double phase_deg(double r, double zeta)
     return -atan2(num, den) * 180 / M_PI;
 }
 
-/* Below half the standard linear size the chart keeps text at no less than half its standard
- * size, so at 400 x 300 text is twice as large relative to the image as at 1600 x 1000: the
- * figure then leaves out labels that the drawing makes plain. */
+/* Fewer, shorter labels on images small enough that text takes clearly more of them than
+ * at the standard size. */
 static bool is_compact(const fr_figure_request *req)
 {
+    /* How much larger than at the standard size text is relative to the image: the chart
+     * shrinks text only by the square root of the image's linear size ratio, to at least half
+     * (chart.h), and multiplies it by the scale. 1 at the standard and HiDPI sizes, 2 at
+     * 400 x 300. */
     double scale = req->scale > 0 ? req->scale : 1.0;
-    return req->width_px < 0.5 * 1600 * scale || req->height_px < 0.5 * 1000 * scale;
+    double ratio = fmin(req->width_px / 1600.0, req->height_px / 1000.0);
+    double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
+    return k * scale / ratio > 1.1;
 }
 
 static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
@@ -68,8 +73,15 @@ static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
         ph[i] = phase_deg(f[i] / DEMO_FN_HZ, 0.3);
     }
     /* Background first: the isolation region and the envelope of the damping range. */
-    fr_panel_add_vband(p, DEMO_FN_HZ * sqrt(2.0), 30, "isolation",
-                       &(fr_fill_style){.color = {0, 158, 115, 28}});
+    const fr_fill_style iso = {.color = {0, 158, 115, 28}};
+    if (compact) {
+        /* compact: the legend box takes much of the plot and may sit over the band's top,
+         * so the band is named in the legend instead */
+        const double bx[2] = {DEMO_FN_HZ * sqrt(2.0), 30}, b_lo[2] = {0, 0}, b_hi[2] = {4, 4};
+        fr_panel_add_band(p, "isolation", bx, b_lo, b_hi, 2, &iso);
+    } else {
+        fr_panel_add_vband(p, DEMO_FN_HZ * sqrt(2.0), 30, "isolation", &iso);
+    }
     fr_panel_add_band(p, ZETA " 0.15 to 0.6 envelope", f, lo, hi, DEMO_POINTS,
                       &(fr_fill_style){.color = {86, 180, 233, 60}});
     fr_panel_add_hband(p, 0, 0.5, "comfort zone |X/Y| < 0.5",
@@ -106,7 +118,9 @@ static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
     /* compact: the legend fills the middle height, where this label would sit */
     fr_panel_add_hline(p, 1.0, compact ? NULL : "unity gain",
                        &(fr_series_style){.line = FR_LINE_DASHED});
-    fr_panel_add_vline(p, DEMO_FN_HZ, "fn", &(fr_series_style){.line = FR_LINE_DOTTED});
+    /* compact: fn is in the panel title; its label could sit under the legend box */
+    fr_panel_add_vline(p, DEMO_FN_HZ, compact ? NULL : "fn",
+                       &(fr_series_style){.line = FR_LINE_DOTTED});
     double peak = transmissibility(1.0, zetas[0]);
     fr_panel_add_text(p, &(fr_annotation){.text = "resonance, " ZETA " = 0.15", .x = 0.18,
                                           .y = 3.0, .arrow = true, .arrow_x = DEMO_FN_HZ * 0.98,

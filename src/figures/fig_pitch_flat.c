@@ -192,13 +192,18 @@ FP_BUILD(fp_build_flat_ride)
     return fr_fig_finish(c, data, chart_out, err);
 }
 
-/* Fewer, shorter labels below half the standard linear size (the chart keeps text at no
- * less than half its standard size, so at 400 x 300 text is twice as large relative to the
- * image as at 1600 x 1000). */
+/* Fewer, shorter labels on images small enough that text takes clearly more of them than
+ * at the standard size. */
 static bool is_compact(const fr_figure_request *req)
 {
+    /* How much larger than at the standard size text is relative to the image: the chart
+     * shrinks text only by the square root of the image's linear size ratio, to at least half
+     * (chart.h), and multiplies it by the scale. 1 at the standard and HiDPI sizes, 2 at
+     * 400 x 300. */
     double scale = req->scale > 0 ? req->scale : 1.0;
-    return req->width_px < 0.5 * 1600 * scale || req->height_px < 0.5 * 1000 * scale;
+    double ratio = fmin(req->width_px / 1600.0, req->height_px / 1000.0);
+    double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
+    return k * scale / ratio > 1.1;
 }
 
 FP_BUILD(fp_build_flat_ride_speed)

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Figures that place their own annotations (point labels, reference-line labels, dimension
- * labels, free text) lay out without overlapping text at the small 400 x 300 size as well as
- * at the standard 1600 x 1000 and the large 3200 x 2000 (scale 1 and 2) sizes. */
+ * labels, free text) lay out without overlapping text at small sizes (400 x 300 up to
+ * 800 x 500, where they use their compact labels) as well as at the standard 1600 x 1000 and
+ * the large 3200 x 2000 (scale 1, and 1600 x 1000 at scale 2) sizes. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -63,12 +64,15 @@ static void small(void **state)
 {
     (void)state;
     check_size(400, 300, 1);
+    check_size(640, 480, 1);
+    check_size(800, 500, 1);
 }
 
 static void standard(void **state)
 {
     (void)state;
     check_size(1600, 1000, 1);
+    check_size(1280, 800, 1);
 }
 
 static void large(void **state)
