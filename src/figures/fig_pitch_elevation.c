@@ -336,9 +336,10 @@ FP_BUILD(fp_build_elevation)
                  FR_ANCHOR_RIGHT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
         }
     } else {
-        snprintf(buf, sizeof buf, "r = %s %s (H beyond the drawing)", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
-                 L.name);
-        arrow_text(p, buf, x_cg - 0.05 * (X1 - X0), y0 - 3 * row, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE,
+        snprintf(buf, sizeof buf, compact ? "r = %s%s (H beyond)" : "r = %s %s (H beyond the drawing)",
+                 fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1), compact ? "" : L.name);
+        arrow_text(p, buf, x_cg - 0.05 * (X1 - X0), y0 - 3 * row,
+                   FR_ANCHOR_RIGHT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE),
                    X0 + 0.01 * (X1 - X0), y0 - 3 * row, k_ink);
     }
     if (isfinite(x_j) && x_j <= X1) {
@@ -351,10 +352,11 @@ FP_BUILD(fp_build_elevation)
                  FR_ANCHOR_LEFT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
         }
     } else {
-        snprintf(buf, sizeof buf, "s = %s %s (J beyond the drawing)",
+        snprintf(buf, sizeof buf, compact ? "s = %s%s (J beyond)" : "s = %s %s (J beyond the drawing)",
                  isfinite(r.percussion_j_m) ? fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1) : "\xe2\x88\x9e",
-                 L.name);
-        arrow_text(p, buf, x_cg + 0.05 * (X1 - X0), y0 - 4 * row, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
+                 compact ? "" : L.name);
+        arrow_text(p, buf, x_cg + 0.05 * (X1 - X0), y0 - 4 * row,
+                   FR_ANCHOR_LEFT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE),
                    X1 - 0.01 * (X1 - X0), y0 - 4 * row, k_ink);
     }
 #undef DIM

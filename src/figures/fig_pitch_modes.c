@@ -123,6 +123,7 @@ FP_BUILD(fp_build_modes)
         }
         if (compact) {
             shorten(l1, sizeof l1, " wheel hop", " hop");
+            shorten(l1, sizeof l1, "wheel hop", "hop");
             shorten(l1, sizeof l1, "front ", "F ");
             shorten(l1, sizeof l1, "rear ", "R ");
             shorten(l1b, sizeof l1b, "antiphase", "anti");
