@@ -84,7 +84,7 @@ FP_BUILD(fp_build_modes)
         .title = compact ? "Kinetic energy share per coordinate; labels: undamped frequency"
                          : "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",
         .x = { .label = "Mode", .min = 0.4, .max = n + 0.6, .tick_step = 1, .grid = FR_GRID_NONE },
-        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = compact ? 1.45 : 1.3,
+        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = compact ? 1.5 : 1.3,
                .tick_step = 0.2 },
         .legend = FR_LEGEND_NONE });
     const fr_rgba dof_col[7] = { { 0, 114, 178, 255 },  { 213, 94, 0, 255 },   { 0, 158, 115, 255 },
@@ -149,7 +149,7 @@ FP_BUILD(fp_build_modes)
                                                .size_px = n > 4 ? 14 : 17 });
     }
     /* colour key along the top, offset from the bars so that it does not read as a label */
-    const double y_key = compact ? 1.39 : 1.265;
+    const double y_key = compact ? 1.43 : 1.265;
     if (!compact)
         fr_panel_add_text(p, &(fr_annotation){ .text = "coordinate colours:", .x = 0.5, .y = y_key,
                                                .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
