@@ -6,6 +6,7 @@
  * filled envelope, an isolation band, reference lines, an annotated resonance). Lower panel:
  * a car's side elevation in drawing mode (polygons, circles, arcs, a dimension line, text).
  */
+#include "fig_common.h"
 #include "fig_demo.h"
 
 #include <math.h>
@@ -32,20 +33,6 @@ static double phase_deg(double r, double zeta)
     double num = 2 * zeta * r * r * r;
     double den = 1 - r * r + 4 * zeta * zeta * r * r;
     return -atan2(num, den) * 180 / M_PI;
-}
-
-/* Fewer, shorter labels on images small enough that text takes clearly more of them than
- * at the standard size. */
-static bool is_compact(const fr_figure_request *req)
-{
-    /* How much larger than at the standard size text is relative to the image: the chart
-     * shrinks text only by the square root of the image's linear size ratio, to at least half
-     * (chart.h), and multiplies it by the scale. 1 at the standard and HiDPI sizes, 2 at
-     * 400 x 300. */
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    double ratio = fmin(req->width_px / 1600.0, req->height_px / 1000.0);
-    double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
-    return k * scale / ratio > 1.1;
 }
 
 static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
@@ -187,7 +174,7 @@ static fr_status build_demo(const fr_figure_request *req, fr_chart **chart_out,
                                   err);
     if (!c)
         return err->status;
-    add_response_panel(c, data, is_compact(req));
+    add_response_panel(c, data, fr_fig_compact(req));
     add_elevation_panel(c, data);
     if (fr_chart_status(c, err) != FR_OK) {
         fr_chart_destroy(c);

@@ -192,24 +192,10 @@ FP_BUILD(fp_build_flat_ride)
     return fr_fig_finish(c, data, chart_out, err);
 }
 
-/* Fewer, shorter labels on images small enough that text takes clearly more of them than
- * at the standard size. */
-static bool is_compact(const fr_figure_request *req)
-{
-    /* How much larger than at the standard size text is relative to the image: the chart
-     * shrinks text only by the square root of the image's linear size ratio, to at least half
-     * (chart.h), and multiplies it by the scale. 1 at the standard and HiDPI sizes, 2 at
-     * 400 x 300. */
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    double ratio = fmin(req->width_px / 1600.0, req->height_px / 1000.0);
-    double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
-    return k * scale / ratio > 1.1;
-}
-
 FP_BUILD(fp_build_flat_ride_speed)
 {
     /* compact: short legend entries, point label and quotations, clear of each other */
-    const bool compact = is_compact(req);
+    const bool compact = fr_fig_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
     fr_pitch_result r;

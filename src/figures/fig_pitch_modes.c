@@ -10,20 +10,6 @@
 #include "fig_pitch.h"
 #include "flatride/multidof.h"
 
-/* Fewer, shorter labels on images small enough that text takes clearly more of them than
- * at the standard size. */
-static bool is_compact(const fr_figure_request *req)
-{
-    /* How much larger than at the standard size text is relative to the image: the chart
-     * shrinks text only by the square root of the image's linear size ratio, to at least half
-     * (chart.h), and multiplies it by the scale. 1 at the standard and HiDPI sizes, 2 at
-     * 400 x 300. */
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    double ratio = fmin(req->width_px / 1600.0, req->height_px / 1000.0);
-    double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
-    return k * scale / ratio > 1.1;
-}
-
 /* The chart's text size factor for this image (its theme: the square root of the linear
  * size ratio, 0.5 to 1, times the scale). */
 static double key_text_factor(const fr_figure_request *req)
@@ -79,7 +65,7 @@ FP_BUILD(fp_build_modes)
     /* Small images keep their text at least half size while the columns shrink with the
      * width: the labels become short (name, phase, undamped frequency; the damped values stay
      * in the data) and get more room above the bars. */
-    const bool compact = is_compact(req);
+    const bool compact = fr_fig_compact(req);
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
         .title = compact ? "Kinetic energy share per coordinate; labels: undamped frequency"
                          : "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",

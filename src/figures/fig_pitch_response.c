@@ -386,25 +386,11 @@ FP_BUILD(fp_build_step_metrics)
     return FR_OK;
 }
 
-/* Fewer, shorter labels on images small enough that text takes clearly more of them than
- * at the standard size. */
-static bool is_compact(const fr_figure_request *req)
-{
-    /* How much larger than at the standard size text is relative to the image: the chart
-     * shrinks text only by the square root of the image's linear size ratio, to at least half
-     * (chart.h), and multiplies it by the scale. 1 at the standard and HiDPI sizes, 2 at
-     * 400 x 300. */
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    double ratio = fmin(req->width_px / 1600.0, req->height_px / 1000.0);
-    double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
-    return k * scale / ratio > 1.1;
-}
-
 FP_BUILD(fp_build_lmv)
 {
     /* compact: legend entries without the static deflection (it stays in the data), so the
      * legend keeps its size and stays clear of the ride-range label */
-    const bool compact = is_compact(req);
+    const bool compact = fr_fig_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_quarter_car q;
     fr_status st = fr_vehicle_quarter_car(v, &q, err);
