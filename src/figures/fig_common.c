@@ -35,10 +35,10 @@ fr_status fr_fig_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_
 
 bool fr_fig_compact(const fr_figure_request *req)
 {
-    /* Text relative to the image, against the standard size: 1 at 1600x1000 and at HiDPI
-     * sizes (scale 2 doubles image and text alike), 2 at 400x300. */
+    /* Text relative to the image, against the standard size, on the logical size (scale 2
+     * doubles image and text alike): 1 at 1600x1000, 2 at 400x300. */
     double scale = req->scale > 0 ? req->scale : 1.0;
-    double ratio = fmin(req->width_px / 1600.0, req->height_px / 1000.0);
+    double ratio = fmin(req->width_px / scale / 1600.0, req->height_px / scale / 1000.0);
     double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
-    return k * scale / ratio > 1.1;
+    return k / ratio > 1.1;
 }
