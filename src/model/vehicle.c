@@ -473,6 +473,24 @@ static fr_status need(const fr_vehicle *v, const char *sec, const char *name, co
                         fr_vehicle_name(v), sec, name, model);
 }
 
+/* One input a model record needs: where it is in the file and where it goes. */
+typedef struct needed {
+    const char *section, *name;
+    double *out;
+} needed;
+
+/* Every input of the list, in order; the first missing one is the error. */
+static fr_status need_all(const fr_vehicle *v, const char *model, const needed *list, size_t n,
+                          fr_error *err)
+{
+    for (size_t i = 0; i < n; i++) {
+        fr_status st = need(v, list[i].section, list[i].name, model, list[i].out, err);
+        if (st != FR_OK)
+            return st;
+    }
+    return FR_OK;
+}
+
 fr_status fr_vehicle_quarter_car(const fr_vehicle *v, fr_quarter_car *out, fr_error *err)
 {
     const char *model = "quarter car";
@@ -481,13 +499,11 @@ fr_status fr_vehicle_quarter_car(const fr_vehicle *v, fr_quarter_car *out, fr_er
     bool in_use = given(v, "quarter", "sprung_mass") || given(v, "quarter", "unsprung_mass") ||
                   given(v, "quarter", "spring_rate") || given(v, "quarter", "tire_rate");
     if (in_use) {
-        fr_status st = need(v, "quarter", "sprung_mass", model, &q.sprung_mass_kg, err);
-        if (st == FR_OK)
-            st = need(v, "quarter", "unsprung_mass", model, &q.unsprung_mass_kg, err);
-        if (st == FR_OK)
-            st = need(v, "quarter", "spring_rate", model, &q.spring_rate_n_per_m, err);
-        if (st == FR_OK)
-            st = need(v, "quarter", "tire_rate", model, &q.tire_rate_n_per_m, err);
+        const needed list[] = {{"quarter", "sprung_mass", &q.sprung_mass_kg},
+                               {"quarter", "unsprung_mass", &q.unsprung_mass_kg},
+                               {"quarter", "spring_rate", &q.spring_rate_n_per_m},
+                               {"quarter", "tire_rate", &q.tire_rate_n_per_m}};
+        fr_status st = need_all(v, model, list, sizeof list / sizeof list[0], err);
         if (st != FR_OK)
             return st;
         if (!val(v, "quarter", "damping", &q.damping_n_s_per_m))
@@ -497,13 +513,11 @@ fr_status fr_vehicle_quarter_car(const fr_vehicle *v, fr_quarter_car *out, fr_er
         const char *end = fr_vehicle_slot(v, "quarter", "corner")->text;
         if (strcmp(end, "rear") != 0)
             end = "front";
-        fr_status st = need(v, end, "corner_weight", model, &q.sprung_mass_kg, err);
-        if (st == FR_OK)
-            st = need(v, end, "unsprung_mass", model, &q.unsprung_mass_kg, err);
-        if (st == FR_OK)
-            st = need(v, end, "spring_rate", model, &q.spring_rate_n_per_m, err);
-        if (st == FR_OK)
-            st = need(v, end, "tire_rate", model, &q.tire_rate_n_per_m, err);
+        const needed list[] = {{end, "corner_weight", &q.sprung_mass_kg},
+                               {end, "unsprung_mass", &q.unsprung_mass_kg},
+                               {end, "spring_rate", &q.spring_rate_n_per_m},
+                               {end, "tire_rate", &q.tire_rate_n_per_m}};
+        fr_status st = need_all(v, model, list, sizeof list / sizeof list[0], err);
         if (st != FR_OK)
             return st;
         if (!val(v, end, "damper", &q.damping_n_s_per_m)) {
@@ -533,17 +547,13 @@ fr_status fr_vehicle_pitch_plane(const fr_vehicle *v, fr_pitch_plane *out, fr_er
 {
     const char *model = "pitch plane";
     fr_pitch_plane p = {0};
-    fr_status st = need(v, "body", "sprung_mass", model, &p.sprung_mass_kg, err);
-    if (st == FR_OK)
-        st = need(v, "body", "pitch_inertia", model, &p.pitch_inertia_kg_m2, err);
-    if (st == FR_OK)
-        st = need(v, "body", "cg_to_front", model, &p.cg_to_front_m, err);
-    if (st == FR_OK)
-        st = need(v, "body", "cg_to_rear", model, &p.cg_to_rear_m, err);
-    if (st == FR_OK)
-        st = need(v, "front", "ride_rate", model, &p.front_rate_n_per_m, err);
-    if (st == FR_OK)
-        st = need(v, "rear", "ride_rate", model, &p.rear_rate_n_per_m, err);
+    const needed list[] = {{"body", "sprung_mass", &p.sprung_mass_kg},
+                           {"body", "pitch_inertia", &p.pitch_inertia_kg_m2},
+                           {"body", "cg_to_front", &p.cg_to_front_m},
+                           {"body", "cg_to_rear", &p.cg_to_rear_m},
+                           {"front", "ride_rate", &p.front_rate_n_per_m},
+                           {"rear", "ride_rate", &p.rear_rate_n_per_m}};
+    fr_status st = need_all(v, model, list, sizeof list / sizeof list[0], err);
     if (st != FR_OK)
         return st;
     double l = p.cg_to_front_m + p.cg_to_rear_m;
@@ -560,35 +570,22 @@ fr_status fr_vehicle_full_car(const fr_vehicle *v, fr_full_car *out, fr_error *e
     const char *model = "full car";
     fr_full_car f = {0};
     double tf = 0, tr = 0, cwf = 0, cwr = 0;
-    fr_status st = need(v, "body", "sprung_mass", model, &f.sprung_mass_kg, err);
-    if (st == FR_OK)
-        st = need(v, "body", "pitch_inertia", model, &f.pitch_inertia_kg_m2, err);
-    if (st == FR_OK)
-        st = need(v, "body", "roll_inertia", model, &f.roll_inertia_kg_m2, err);
-    if (st == FR_OK)
-        st = need(v, "body", "cg_to_front", model, &f.cg_to_front_m, err);
-    if (st == FR_OK)
-        st = need(v, "body", "cg_to_rear", model, &f.cg_to_rear_m, err);
-    if (st == FR_OK)
-        st = need(v, "body", "track_front", model, &tf, err);
-    if (st == FR_OK)
-        st = need(v, "body", "track_rear", model, &tr, err);
-    if (st == FR_OK)
-        st = need(v, "front", "spring_rate", model, &f.spring_front_n_per_m, err);
-    if (st == FR_OK)
-        st = need(v, "rear", "spring_rate", model, &f.spring_rear_n_per_m, err);
-    if (st == FR_OK)
-        st = need(v, "front", "tire_rate", model, &f.tire_rate_front_n_per_m, err);
-    if (st == FR_OK)
-        st = need(v, "rear", "tire_rate", model, &f.tire_rate_rear_n_per_m, err);
-    if (st == FR_OK)
-        st = need(v, "front", "unsprung_mass", model, &f.unsprung_front_kg, err);
-    if (st == FR_OK)
-        st = need(v, "rear", "unsprung_mass", model, &f.unsprung_rear_kg, err);
-    if (st == FR_OK)
-        st = need(v, "front", "corner_weight", model, &cwf, err);
-    if (st == FR_OK)
-        st = need(v, "rear", "corner_weight", model, &cwr, err);
+    const needed list[] = {{"body", "sprung_mass", &f.sprung_mass_kg},
+                           {"body", "pitch_inertia", &f.pitch_inertia_kg_m2},
+                           {"body", "roll_inertia", &f.roll_inertia_kg_m2},
+                           {"body", "cg_to_front", &f.cg_to_front_m},
+                           {"body", "cg_to_rear", &f.cg_to_rear_m},
+                           {"body", "track_front", &tf},
+                           {"body", "track_rear", &tr},
+                           {"front", "spring_rate", &f.spring_front_n_per_m},
+                           {"rear", "spring_rate", &f.spring_rear_n_per_m},
+                           {"front", "tire_rate", &f.tire_rate_front_n_per_m},
+                           {"rear", "tire_rate", &f.tire_rate_rear_n_per_m},
+                           {"front", "unsprung_mass", &f.unsprung_front_kg},
+                           {"rear", "unsprung_mass", &f.unsprung_rear_kg},
+                           {"front", "corner_weight", &cwf},
+                           {"rear", "corner_weight", &cwr}};
+    fr_status st = need_all(v, model, list, sizeof list / sizeof list[0], err);
     if (st != FR_OK)
         return st;
     f.half_track_front_m = tf / 2.0;
