@@ -470,8 +470,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     fr_mval *root = fr_mval_object();
     fr_status st = b.image && root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     char *tmp = NULL;
+    int lock_fd = -1;
     if (st == FR_OK)
-        st = rp_make_temp_dir(out_dir, &tmp, err);
+        st = rp_make_temp_dir(out_dir, &tmp, &lock_fd, err);
     b.files.root = tmp;
     if (st == FR_OK && !o->self_contained) {
         b.writer = rp_writer_start(&b.files, err);
@@ -510,6 +511,8 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     b.stats.html_ms += rp_now_ms() - t1;
     if (st != FR_OK && tmp)
         rp_remove_tree(tmp);
+    if (lock_fd >= 0)
+        close(lock_fd);
     if (o->stats)
         *o->stats = b.stats;
     fr_mval_destroy(root);

@@ -6,10 +6,12 @@
 #define _GNU_SOURCE /* renameat2(RENAME_EXCHANGE) for the atomic swap, where available */
 #include <errno.h>
 #include <fcntl.h>
+#include <dirent.h>
 #include <ftw.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -100,9 +102,37 @@ void rp_files_free(rp_files *f)
     *f = (rp_files){0};
 }
 
-fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, fr_error *err)
+/* A build holds an exclusive flock on its temporary directory while it runs; the kernel drops
+ * it when the process ends, however it ends. So a sibling "NAME.tmp-XXXXXX" whose lock can be
+ * taken belongs to a run that was killed, and is removed; one still locked is left alone. */
+static void remove_stale_temp_dirs(const char *parent, const char *base)
+{
+    DIR *d = opendir(parent);
+    if (!d)
+        return;
+    size_t base_len = strlen(base);
+    for (struct dirent *e; (e = readdir(d));) {
+        const char *name = e->d_name;
+        if (strncmp(name, base, base_len) != 0 || strncmp(name + base_len, ".tmp-", 5) != 0 ||
+            strlen(name + base_len + 5) != 6)
+            continue;
+        char path[4096];
+        if ((size_t)snprintf(path, sizeof path, "%s/%s", parent, name) >= sizeof path)
+            continue;
+        int fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd < 0)
+            continue;
+        if (flock(fd, LOCK_EX | LOCK_NB) == 0)
+            rp_remove_tree(path);
+        close(fd);
+    }
+    closedir(d);
+}
+
+fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, int *lock_fd_out, fr_error *err)
 {
     *tmp_out = NULL;
+    *lock_fd_out = -1;
     size_t n = strlen(out_dir);
     while (n > 1 && out_dir[n - 1] == '/')
         n--;
@@ -120,6 +150,10 @@ fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, fr_error *err)
     if (slash && slash != parent) {
         *slash = '\0';
         st = fr_mkdir_p(parent, err);
+        if (st == FR_OK)
+            remove_stale_temp_dirs(parent, slash + 1);
+    } else {
+        remove_stale_temp_dirs(slash ? "/" : ".", slash ? slash + 1 : parent);
     }
     free(parent);
     if (st != FR_OK) {
@@ -135,7 +169,18 @@ fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, fr_error *err)
                             "it: %s", (int)n, out_dir, strerror(e));
     }
     chmod(tmp, 0755);
+    int fd = open(tmp, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0 || flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        int e = errno;
+        if (fd >= 0)
+            close(fd);
+        rmdir(tmp);
+        free(tmp);
+        return fr_error_set(err, FR_ERR_IO, "%.*s: cannot lock its temporary directory: %s",
+                            (int)n, out_dir, strerror(e));
+    }
     *tmp_out = tmp;
+    *lock_fd_out = fd;
     return FR_OK;
 }
 

@@ -36,7 +36,9 @@ fr_status rp_files_write_manifest(rp_files *f, fr_error *err);
 void rp_files_free(rp_files *f);
 
 /* Make a fresh temporary sibling of out_dir (out_dir's parent is created). *tmp_out malloc'ed. */
-fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, fr_error *err);
+/* Make DIR.tmp-XXXXXX beside out_dir and lock it for the life of the build (*lock_fd_out:
+ * close it when done); removes the temporary directories of killed earlier runs. */
+fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, int *lock_fd_out, fr_error *err);
 /* Refuse an output directory that exists, is not empty and is not a report. */
 fr_status rp_check_output_dir(const char *out_dir, fr_error *err);
 /* Put tmp_dir in place of out_dir (atomic exchange when the system offers it), remove the

@@ -141,6 +141,28 @@ if [ "$report_ok" = 1 ]; then
       fail "report killed after ${delay}s: the report directory changed"
     fi
   done
+  # The next run clears the temporary directories of killed runs, but never one whose build
+  # is still running (it holds a lock on it).
+  mkdir -p "$mnt/report.tmp-Zz9Yy8"
+  if command -v flock >/dev/null; then
+    mkdir -p "$mnt/report.tmp-Busy01"
+    # the lock holder is the sleeping process itself, so killing it frees the mount
+    (exec 9<"$mnt/report.tmp-Busy01"; flock 9; exec sleep 30) &
+    holder=$!
+    sleep 0.2
+  fi
+  if "$bin" report -o "$mnt/report" >/dev/null 2>&1; then
+    stale=$(find "$mnt" -mindepth 1 -maxdepth 1 -name 'report.tmp-*' ! -name 'report.tmp-Busy01' | wc -l)
+    if [ "$stale" = 0 ]; then ok "a later report removes killed runs' temporaries"
+    else fail "a later report left $stale stale temporary directories"; fi
+    if [ -n "${holder:-}" ]; then
+      if [ -d "$mnt/report.tmp-Busy01" ]; then ok "a running build's temporary directory is left alone"
+      else fail "a locked (running) build's temporary directory was removed"; fi
+    fi
+  else
+    fail "report after killed runs failed"
+  fi
+  if [ -n "${holder:-}" ]; then kill "$holder" 2>/dev/null; wait "$holder" 2>/dev/null; rm -rf "$mnt/report.tmp-Busy01"; fi
 fi
 # Anything besides the outputs themselves is a temporary a killed run could not remove.
 left=$(find "$mnt" -mindepth 1 -maxdepth 1 ! -name fig.png ! -name small.png ! -name report \
