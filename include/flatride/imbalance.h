@@ -14,8 +14,9 @@
 
 #include "flatride/model_params.h"
 #include "flatride/status.h"
+#include "flatride/units.h" /* exact unit constants */
 
-#define FR_IMBALANCE_COURSE_MASS_KG 0.45359237
+#define FR_IMBALANCE_COURSE_MASS_KG FR_LB_KG
 #define FR_IMBALANCE_COURSE_RADIUS_M 0.3048
 #define FR_IMBALANCE_COURSE_ROLLING_RADIUS_M 0.357886  /* 14.09 in */
 

@@ -17,8 +17,8 @@
 #include <stddef.h>
 
 #include "flatride/status.h"
+#include "flatride/units.h" /* FR_FT_M */
 
-#define FR_FT_M 0.3048
 #define FR_GILLESPIE_G0_ROUGH_FT   1.25e-5   /* ft/cycle */
 #define FR_GILLESPIE_G0_SMOOTH_FT  1.25e-6   /* ft/cycle */
 #define FR_GILLESPIE_NU0_PER_FT    0.05      /* cycle/ft */

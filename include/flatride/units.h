@@ -25,6 +25,8 @@
 #define FR_LB_KG 0.45359237     /* avoirdupois pound, exact */
 #define FR_IN_M 0.0254          /* inch, exact */
 #define FR_FT_M 0.3048          /* foot, exact */
+#define FR_LBF_N (FR_LB_KG * FR_G_M_PER_S2) /* pound-force, 4.4482216152605 N exactly */
+#define FR_MPH_M_PER_S 0.44704  /* mile per hour, exact */
 
 typedef enum fr_unit_kind {
     FR_KIND_RATIO,       /* dimensionless: bare number or percent (SI: fraction) */

@@ -125,7 +125,7 @@ double fp_roll_freq_hz(const fr_vehicle *v)
 fp_len fp_len_of(const fr_vehicle *v)
 {
     if (fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL)
-        return (fp_len){ "ft", 0.3048, "in", 0.0254 };
+        return (fp_len){ "ft", FR_FT_M, "in", FR_IN_M };
     return (fp_len){ "m", 1.0, "mm", 1e-3 };
 }
 

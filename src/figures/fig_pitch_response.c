@@ -30,7 +30,7 @@ static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
     in.kind = s.bump_length_m > 0 ? FR_ROAD_BUMP : FR_ROAD_STEP;
     in.height_m = isfinite(s.bump_height_m) && s.bump_height_m != 0 ? s.bump_height_m : 0.1;
     in.length_m = s.bump_length_m;
-    in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * 0.44704;
+    in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * FR_MPH_M_PER_S;
     *cfg = fr_response_default_config();
     if (s.duration_s > 0)
         cfg->duration_s = s.duration_s;
@@ -245,7 +245,7 @@ FP_BUILD(fp_build_random_response)
     in.kind = FR_ROAD_RANDOM;
     in.iso_class = s.road_class >= 'A' && s.road_class <= 'H' ? s.road_class - 'A' : 2;
     in.seed = (unsigned long)s.seed;
-    in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * 0.44704;
+    in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * FR_MPH_M_PER_S;
     fr_response_config cfg = fr_response_default_config();
     cfg.duration_s = s.duration_s > 0 ? fmax(s.duration_s, 5.0) : 5.0;
     cfg.dt_s = 1e-3;

@@ -5,26 +5,25 @@
 
 #include "fig_common.h"
 #include "fig_quarter.h"
+#include "flatride/units.h"
 #include "flatride/numfmt.h"
 #include "flatride/quarter.h"
 #include "flatride/transmissibility.h"
 
-#define LBF_N 4.4482216152605
-#define IN_M 0.0254
 
 fq_units fq_units_of(const fr_vehicle *v)
 {
     fq_units u;
     if (fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL) {
         u.imperial = 1;
-        u.weight = (fq_unit){"lb", LBF_N};
-        u.length = (fq_unit){"ft", 0.3048};
-        u.short_len = (fq_unit){"in", IN_M};
-        u.stiffness = (fq_unit){"lb/in", LBF_N / IN_M};
-        u.speed = (fq_unit){"mph", 0.44704};
-        u.force = (fq_unit){"lb", LBF_N};
-        u.accel = (fq_unit){"in/s\xc2\xb2", IN_M};
-        u.mass = (fq_unit){"lb\xc2\xb7s\xc2\xb2/in", LBF_N / IN_M};
+        u.weight = (fq_unit){"lb", FR_LBF_N};
+        u.length = (fq_unit){"ft", FR_FT_M};
+        u.short_len = (fq_unit){"in", FR_IN_M};
+        u.stiffness = (fq_unit){"lb/in", FR_LBF_N / FR_IN_M};
+        u.speed = (fq_unit){"mph", FR_MPH_M_PER_S};
+        u.force = (fq_unit){"lb", FR_LBF_N};
+        u.accel = (fq_unit){"in/s\xc2\xb2", FR_IN_M};
+        u.mass = (fq_unit){"lb\xc2\xb7s\xc2\xb2/in", FR_LBF_N / FR_IN_M};
     } else {
         u.imperial = 0;
         u.weight = (fq_unit){"kg", FR_G_STANDARD_M_PER_S2};

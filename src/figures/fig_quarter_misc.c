@@ -51,7 +51,7 @@ FQ_BUILD(fq_build_imbalance)
     }
     char title[192], b1[32], b2[32], b3[32], xlab[48], y1[64], y2[64];
     snprintf(title, sizeof title, "Wheel imbalance %s %s at %s %s: %s",
-             fq_num(im.mass_kg * (u.imperial ? 1.0 / 0.45359237 : 1.0), 3, b1, sizeof b1),
+             fq_num(im.mass_kg * (u.imperial ? 1.0 / FR_LB_KG : 1.0), 3, b1, sizeof b1),
              u.imperial ? "lb" : "kg", fq_num(im.radius_m / u.short_len.factor, 3, b2, sizeof b2),
              u.short_len.name, fr_vehicle_title(req->vehicle));
     snprintf(xlab, sizeof xlab, "Vehicle speed (%s)", u.speed.name);
@@ -173,7 +173,7 @@ FQ_BUILD(fq_build_frequencies)
     fr_dataset_add_table(data, "static_damping", "Rates, static deflection and damping", 3, h2,
                          u2, &t);
     const double cc = fr_critical_damping(q.spring_rate_n_per_m, q.sprung_mass_kg);
-    const double dunit = u.imperial ? 4.4482216152605 / 0.0254 : 1.0;
+    const double dunit = u.imperial ? FR_LBF_N / FR_IN_M : 1.0;
     const char *dname = u.imperial ? "lb\xc2\xb7s/in" : "N\xc2\xb7s/m";
     value_row(data, t, "ride rate ks kt/(ks+kt)", f.ride_rate_n_per_m / u.stiffness.factor, 4,
               u.stiffness.name);

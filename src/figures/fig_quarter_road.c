@@ -7,12 +7,12 @@
 
 #include "fig_common.h"
 #include "fig_quarter.h"
+#include "flatride/units.h"
 #include "flatride/comfort.h"
 #include "flatride/quarter.h"
 #include "flatride/road.h"
 #include "flatride/transmissibility.h"
 
-#define MPH 0.44704
 
 static int class_index(const fr_study *s)
 {
@@ -88,7 +88,7 @@ FQ_BUILD(fq_build_road_psd)
 /* Speeds of the spectra: study.speeds (20, 40, 60, 80 mph). */
 static size_t speeds_of(const fr_vehicle *v, double *out, size_t cap)
 {
-    static const double def[] = {20 * MPH, 40 * MPH, 60 * MPH, 80 * MPH};
+    static const double def[] = {20 * FR_MPH_M_PER_S, 40 * FR_MPH_M_PER_S, 60 * FR_MPH_M_PER_S, 80 * FR_MPH_M_PER_S};
     return fq_study_list(v, "study.speeds", def, 4, out, cap);
 }
 

@@ -12,7 +12,7 @@
 
 /* Derived factors, written as products of the exact definitions so that the table is the
  * definition and not a rounded copy. */
-#define LBF_N (FR_LB_KG * FR_G_M_PER_S2)   /* 4.4482216152605 N */
+#define LBF_N FR_LBF_N
 #define KGF_N FR_G_M_PER_S2
 #define PI_ 3.14159265358979323846
 

@@ -10,6 +10,7 @@
 
 #include "flatride/dataset.h"
 #include "flatride/vehicle.h"
+#include "flatride/units.h"
 #include "report_private.h"
 
 typedef bool (*finding_fn)(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n);
@@ -147,7 +148,7 @@ static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
     if (!get(ds, "quarter_accel_max_m_per_s2", &amax))
         return false;
     char a[32], t[64];
-    rp_fmt(amax / 9.80665, 3, a, sizeof a);
+    rp_fmt(amax / FR_G_M_PER_S2, 3, a, sizeof a);
     if (get(ds, "quarter_travel_min_m", &travel)) {
         rp_fmt_si(v, FR_KIND_LENGTH, fabs(travel), 3, t, sizeof t);
         snprintf(buf, n, "Peak body acceleration %s g, suspension travel up to %s", a, t);

@@ -13,6 +13,7 @@
 #include "flatride/pitch.h"
 #include "flatride/quarter.h"
 #include "flatride/vehicle.h"
+#include "flatride/units.h"
 #include "report_private.h"
 
 #define M_SUB(b, s) "<msub><mi>" b "</mi><mi>" s "</mi></msub>"
@@ -180,8 +181,8 @@ fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err)
     SI(FR_KIND_LENGTH, study.bump_height_m, h);
     SI(FR_KIND_ACCEL, s.course_accel_m_per_s2, a1);
     SI(FR_KIND_ACCEL, s.peak_accel_m_per_s2, a2);
-    rp_fmt(s.course_accel_m_per_s2 / 9.80665, 3, g1, sizeof g1);
-    rp_fmt(s.peak_accel_m_per_s2 / 9.80665, 3, g2, sizeof g2);
+    rp_fmt(s.course_accel_m_per_s2 / FR_G_M_PER_S2, 3, g1, sizeof g1);
+    rp_fmt(s.peak_accel_m_per_s2 / FR_G_M_PER_S2, 3, g2, sizeof g2);
     rp_fmt_si(v, FR_KIND_TIME, s.peak_time_s, 3, t, sizeof t);
     snprintf(text, sizeof text,
              "A step of %s in the road (slides 23-25). The course's one-mass formula gives the "
