@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 #include "flatride/dataset.h"
@@ -297,6 +298,12 @@ int fr_cmd_batch(int argc, char **argv)
     FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
     if (!f) {
         fr_error_set(&err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+        return fr_cli_fail(&err);
+    }
+    struct stat st_in;
+    if (f != stdin && fstat(fileno(f), &st_in) == 0 && S_ISDIR(st_in.st_mode)) {
+        fclose(f);
+        fr_error_set(&err, FR_ERR_INPUT, "%s: is a directory, not a batch file", path);
         return fr_cli_fail(&err);
     }
     const char *shown = f == stdin ? "<stdin>" : path;

@@ -65,5 +65,8 @@ if "$bin" batch badjobs.txt 2>err.txt; then bad "a bad batch line must fail"; el
 grep -q "badjobs.txt:2:" err.txt && ok || bad "batch error names file:line: $(cat err.txt)"
 [ ! -f c2.png ] && ok || bad "no output for the failed batch line"
 
+if "$bin" batch "$work" 2>err.txt; then bad "a directory as batch file must fail"; else ok; fi
+grep -q "is a directory" err.txt && ok || bad "batch on a directory: $(cat err.txt)"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
