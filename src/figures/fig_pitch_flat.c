@@ -282,9 +282,16 @@ FP_BUILD(fp_build_flat_ride_speed)
     cfg.speed_m_per_s = 40 * FR_MPH_M_PER_S;
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &o40, NULL, NULL) == FR_OK && s40 >= spd[0] &&
         s40 <= spd[N - 1]) {
+        /* The full-size quotation spans about a quarter of the speed range: it starts just
+         * right of 40 mph unless the design-speed line would cross it, then further left. */
+        const double range = spd[N - 1] - spd[0];
+        double x40 = s40 + 0.02 * range;
+        const double ds = design_speed / su.factor;
+        if (!compact && ds > x40 && ds < x40 + 0.28 * range)
+            x40 = s40 - 0.12 * range;
         fr_annotation a = { .text = compact ? "Olley: softer front at 40 mph"
                                             : "Olley: \"at 40 mph a front end much softer than the rear\"",
-                            .x = s40 + 0.02 * (spd[N - 1] - spd[0]), .y = compact ? 0.6 : 0.42,
+                            .x = x40, .y = compact ? 0.6 : 0.36,
                             .arrow = true, .arrow_x = s40, .arrow_y = o40, .bold = true };
         fr_panel_add_text(p, &a);
         fr_panel_add_point(p, s40, o40, NULL, &(fr_series_style){ .color = k_ink, .marker = FR_MARKER_SQUARE,
