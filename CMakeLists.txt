@@ -15,6 +15,9 @@ option(FLATRIDE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(FLATRIDE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)
+# BUILD_TESTING (from CTest, ON by default): OFF builds only the tool, without the test
+# libraries (cmocka) that the tests need.
+include(CTest)
 include(cmake/FlatrideDeps.cmake)
 include(cmake/FlatrideFonts.cmake)
 
@@ -47,15 +50,26 @@ set(FLATRIDE_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/flatride)
 set(FLATRIDE_STAGE_DATA ${FLATRIDE_STAGE_DIR}/${FLATRIDE_DATA_SUBDIR})
 
 flatride_stage_fonts(${CMAKE_SOURCE_DIR}/fonts/fonts.manifest ${FLATRIDE_STAGE_DATA}/fonts)
-file(COPY ${CMAKE_SOURCE_DIR}/templates/ DESTINATION ${FLATRIDE_STAGE_DATA}/templates)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates)
+# Templates are staged at build time, one copy rule per file, so that an edited template
+# reaches the staged tree with the next `cmake --build` (a configure-time copy would not).
+file(GLOB FLATRIDE_TEMPLATE_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*.mustache)
+set(staged_templates "")
+foreach(src IN LISTS FLATRIDE_TEMPLATE_FILES)
+  get_filename_component(name ${src} NAME)
+  set(dst ${FLATRIDE_STAGE_DATA}/templates/${name})
+  add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} ${dst}
+                     DEPENDS ${src} COMMENT "Staging template ${name}" VERBATIM)
+  list(APPEND staged_templates ${dst})
+endforeach()
+add_custom_target(flatride_stage_templates ALL DEPENDS ${staged_templates})
 
 configure_file(cmake/config.h.in ${CMAKE_BINARY_DIR}/generated/flatride_config.h @ONLY)
 
 add_subdirectory(src)
 
-enable_testing()
-add_subdirectory(tests)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
 
-install(DIRECTORY ${FLATRIDE_STAGE_DATA}/fonts ${CMAKE_SOURCE_DIR}/templates
+install(DIRECTORY ${FLATRIDE_STAGE_DATA}/fonts ${FLATRIDE_STAGE_DATA}/templates
         DESTINATION ${FLATRIDE_DATA_SUBDIR})

@@ -21,4 +21,7 @@ flatride_require(FR_GSL      gsl       libgsl-dev)
 flatride_require(FR_INIH     inih      libinih-dev)
 flatride_require(FR_NETTLE   nettle    nettle-dev)
 flatride_require(FR_CJSON    libcjson  libcjson-dev)
-flatride_require(FR_CMOCKA   cmocka    libcmocka-dev)
+# Only the tests need cmocka; a tool-only build (-DBUILD_TESTING=OFF) does without it.
+if(BUILD_TESTING)
+  flatride_require(FR_CMOCKA cmocka libcmocka-dev)
+endif()
