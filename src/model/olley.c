@@ -18,7 +18,7 @@ fr_olley_config fr_olley_default_config(void)
 {
     fr_olley_config c;
     c.speed_m_per_s = 66.5 * FR_MPH_M_PER_S;
-    c.bump_m = 2.0 * 0.0254;
+    c.bump_m = 2.0 * FR_IN_M;
     c.duration_s = 3.0;
     c.dt_s = 0.001;
     return c;

@@ -156,8 +156,8 @@ fr_status fr_quarter_guidelines(const fr_quarter_car *q, fr_guideline out[FR_QUA
         return st;
     out[0] = (fr_guideline){"sprung frequency", "Hz", f.sprung_eigen_hz, 1.0, 1.5, 0};
     out[1] = (fr_guideline){"wheel hop frequency", "Hz", f.hop_eigen_hz, 8.0, 15.0, 0};
-    out[2] = (fr_guideline){"static deflection", "m", f.static_deflection_m, 5.0 * 0.0254,
-                            6.0 * 0.0254, 0};
+    out[2] = (fr_guideline){"static deflection", "m", f.static_deflection_m, 5.0 * FR_IN_M,
+                            6.0 * FR_IN_M, 0};
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++)
         out[i].pass = out[i].value >= out[i].low && out[i].value <= out[i].high;
     return FR_OK;

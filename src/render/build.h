@@ -4,7 +4,7 @@
  * operations on the CPU (no GL here, so it is testable and cheap to reason about).
  *
  * Every vertex carries its position in image pixels (y down) and two vec4 parameters whose
- * meaning depends on the operation (see the shaders in renderer_gl.c).
+ * meaning depends on the operation (see the shaders in shaders.h).
  */
 #ifndef FLATRIDE_RENDER_BUILD_H
 #define FLATRIDE_RENDER_BUILD_H
