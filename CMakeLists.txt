@@ -19,6 +19,12 @@ include(cmake/FlatrideDeps.cmake)
 include(cmake/FlatrideFonts.cmake)
 
 add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+# No fused multiply-adds in the project's code: gcc contracts a*b+c into an FMA wherever the
+# target has one (and clang and aarch64 do by default), so the same source would compute
+# other layouts and data on another CPU or compiler. Only a scratch build that tests the
+# data hash's robustness sets this to "fast".
+set(FLATRIDE_FP_CONTRACT "off" CACHE STRING "-ffp-contract= for project code (off, fast)")
+add_compile_options(-ffp-contract=${FLATRIDE_FP_CONTRACT})
 if(FLATRIDE_WERROR)
   add_compile_options(-Werror)
 endif()

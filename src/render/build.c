@@ -648,21 +648,30 @@ static bool convex_fill(rbuild *b, const double *A, size_t n_in, fr_rgba color, 
         *st = FR_ERR_NOMEM;
         return true;
     }
+    /* Coverage comes from flat parameters, never from an interpolated varying: llvmpipe
+     * interpolates with a multiply-add that is fused only on CPUs with FMA, which moved
+     * pixels by one level between machines. p = (point on the edge line, outward unit
+     * normal), q.x = coverage offset: cov = q.x - (P - point) . normal, the box-filter
+     * coverage of a straight edge at its signed distance. The interior fan has a zero
+     * normal and q.x = 1 (full coverage). */
     size_t k = 0;
-#define PUT(X, Y, C) (v[k].x = (float)(X), v[k].y = (float)(Y), v[k].p[0] = (C), k++)
+#define PUT(X, Y, PX, PY, NX, NY, OFS)                                                          \
+    (v[k].x = (float)(X), v[k].y = (float)(Y), v[k].p[0] = (float)(PX), v[k].p[1] = (float)(PY), \
+     v[k].p[2] = (float)(NX), v[k].p[3] = (float)(NY), v[k].q[0] = (float)(OFS), k++)
     for (size_t i = 1; i + 1 < m; i++) {
-        PUT(in[0], in[1], 1.0f);
-        PUT(in[2 * i], in[2 * i + 1], 1.0f);
-        PUT(in[2 * i + 2], in[2 * i + 3], 1.0f);
+        PUT(in[0], in[1], 0, 0, 0, 0, 1);
+        PUT(in[2 * i], in[2 * i + 1], 0, 0, 0, 0, 1);
+        PUT(in[2 * i + 2], in[2 * i + 3], 0, 0, 0, 0, 1);
     }
     for (size_t i = 0; i < m; i++) {
         size_t j = (i + 1) % m;
-        PUT(in[2 * i], in[2 * i + 1], 1.0f);
-        PUT(in[2 * j], in[2 * j + 1], 1.0f);
-        PUT(out[2 * j], out[2 * j + 1], 0.0f);
-        PUT(in[2 * i], in[2 * i + 1], 1.0f);
-        PUT(out[2 * j], out[2 * j + 1], 0.0f);
-        PUT(out[2 * i], out[2 * i + 1], 0.0f);
+        const double ex = q[2 * i], ey = q[2 * i + 1];
+        PUT(in[2 * i], in[2 * i + 1], ex, ey, nx[i], ny[i], 0.5);
+        PUT(in[2 * j], in[2 * j + 1], ex, ey, nx[i], ny[i], 0.5);
+        PUT(out[2 * j], out[2 * j + 1], ex, ey, nx[i], ny[i], 0.5);
+        PUT(in[2 * i], in[2 * i + 1], ex, ey, nx[i], ny[i], 0.5);
+        PUT(out[2 * j], out[2 * j + 1], ex, ey, nx[i], ny[i], 0.5);
+        PUT(out[2 * i], out[2 * i + 1], ex, ey, nx[i], ny[i], 0.5);
     }
 #undef PUT
     b->ops[b->n_ops - 1].count = k;

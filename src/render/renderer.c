@@ -2,7 +2,6 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
-#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -178,6 +177,45 @@ static fr_status setup_gl(fr_renderer *r, fr_error *err)
     return check_gl("renderer set-up", err);
 }
 
+/* The CPU architecture the rasteriser runs on (llvmpipe's code generator targets it). */
+static const char *arch_name(void)
+{
+#if defined(__x86_64__)
+    return "x86_64";
+#elif defined(__aarch64__)
+    return "aarch64";
+#elif defined(__i386__)
+    return "i386";
+#elif defined(__powerpc64__)
+    return "ppc64";
+#elif defined(__riscv)
+    return "riscv";
+#else
+    return "other";
+#endif
+}
+
+/* What decides the pixels: backend and driver with its LLVM version, GL and Mesa versions,
+ * the architecture, FreeType with its pinned hinting settings and the font hashes. Not
+ * libpng (pixels are hashed decoded) and not llvmpipe's vector width ("256 bits"), which
+ * changes no pixel. */
+static void make_fingerprint(fr_renderer *r)
+{
+    char driver[256];
+    snprintf(driver, sizeof driver, "%s", (const char *)glGetString(GL_RENDERER));
+    char *bits = strstr(driver, " bits)");
+    if (bits) {
+        char *comma = bits;
+        while (comma > driver && *comma != ',')
+            comma--;
+        if (*comma == ',')
+            memmove(comma, bits + 5, strlen(bits + 5) + 1); /* keep the ')' */
+    }
+    snprintf(r->fingerprint, sizeof r->fingerprint, "%s %s; OpenGL %s; %s; %s; fonts %s",
+             r->backend->name, driver, (const char *)glGetString(GL_VERSION), arch_name(),
+             fr_fontset_freetype_version(r->fonts), fr_fontset_fingerprint(r->fonts));
+}
+
 fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
 {
     double t0 = now_ms();
@@ -207,11 +245,7 @@ fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
         fr_renderer_destroy(r);
         return NULL;
     }
-    snprintf(r->fingerprint, sizeof r->fingerprint,
-             "%s %s; OpenGL %s; %s; libpng %s; fonts %s", r->backend->name,
-             (const char *)glGetString(GL_RENDERER), (const char *)glGetString(GL_VERSION),
-             fr_fontset_freetype_version(r->fonts), png_get_libpng_ver(NULL),
-             fr_fontset_fingerprint(r->fonts));
+    make_fingerprint(r);
     r->timing.setup_ms = now_ms() - t0;
     return r;
 }

@@ -49,7 +49,9 @@ static const char fr_shader_vertex[] =
  * - fringe: polygon edge p = (a, b), coverage from the distance to the edge on the inside
  *   (u_inside = 1: pixel centre inside by the stencil) or the outside of the polygon.
  * - solid: full coverage.
- * - ramp: coverage interpolated from p.x at the vertices (convex polygon fringes). */
+ * - ramp: convex polygon pieces, p = (point on an edge line, outward unit normal), q.x =
+ *   offset: coverage q.x minus the signed distance to the edge, from flat inputs only (an
+ *   interpolated varying would depend on whether the CPU fuses llvmpipe's multiply-add). */
 static const char fr_shader_fragment[] =
     "#version 330 core\n"
     "flat in vec4 v_p;\n"
@@ -86,7 +88,7 @@ static const char fr_shader_fragment[] =
     "        float dist = length(p - (a + d * t));\n"
     "        cov = u_inside > 0.5 ? clamp(0.5 + dist, 0.0, 1.0) : clamp(0.5 - dist, 0.0, 1.0);\n"
     "    } else if (v_mode > 4.5) {\n"
-    "        cov = clamp(v_uv.x, 0.0, 1.0);\n"
+    "        cov = clamp(v_q.x - dot(p - v_p.xy, v_p.zw), 0.0, 1.0);\n"
     "    }\n"
     "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
     "}\n";

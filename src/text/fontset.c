@@ -8,6 +8,37 @@
 #include "flatride/hash.h"
 #include "text_internal.h"
 
+#include FT_DRIVER_H
+#include FT_MODULE_H
+
+/* Hinting settings that change glyph bitmaps, set in code so that FREETYPE_PROPERTIES in the
+ * environment (read by FT_Init_FreeType) cannot change a figure: the TrueType bytecode
+ * interpreter version (35 and 40 hint DejaVu differently), and stem darkening and the
+ * hinting engine of the drivers that have them (fonts other than DejaVu may use them). The
+ * renderer fingerprint names these values. */
+#define FR_FT_PINNED "TrueType interpreter 40, no stem darkening, Adobe CFF engine"
+static fr_status pin_hinting(FT_Library lib, fr_error *err)
+{
+    FT_UInt interpreter = TT_INTERPRETER_VERSION_40;
+    FT_Bool no_darkening = 1;
+    FT_UInt engine = FT_HINTING_ADOBE;
+    FT_Int darkening[8] = {500, 400, 1000, 275, 1667, 275, 2333, 0}; /* FreeType's defaults */
+    if (FT_Property_Set(lib, "truetype", "interpreter-version", &interpreter))
+        return fr_error_set(err, FR_ERR_RENDER,
+                            "FreeType lacks the v40 TrueType interpreter (figures would differ)");
+    /* The autofitter and CFF-family drivers are optional modules: absent ones are not used
+     * by any font flatride can load, so their settings are set where they exist. */
+    static const char *const darkening_modules[] = {"autofitter", "cff", "type1", "t1cid"};
+    for (size_t i = 0; i < sizeof darkening_modules / sizeof darkening_modules[0]; i++) {
+        FT_Property_Set(lib, darkening_modules[i], "no-stem-darkening", &no_darkening);
+        FT_Property_Set(lib, darkening_modules[i], "darkening-parameters", darkening);
+    }
+    static const char *const engine_modules[] = {"cff", "type1", "t1cid"};
+    for (size_t i = 0; i < sizeof engine_modules / sizeof engine_modules[0]; i++)
+        FT_Property_Set(lib, engine_modules[i], "hinting-engine", &engine);
+    return FR_OK;
+}
+
 static const char *const role_names[FR_FONT_STYLE_COUNT] = {"regular", "bold"};
 
 enum { MANIFEST_MAX_BYTES = 64 * 1024 };
@@ -107,10 +138,14 @@ fr_fontset *fr_fontset_load(const char *fonts_dir, fr_error *err)
         fr_fontset_destroy(fs);
         return NULL;
     }
+    if (pin_hinting(s->library, err) != FR_OK) {
+        fr_fontset_destroy(fs);
+        return NULL;
+    }
     FT_Int major, minor, patch;
     FT_Library_Version(s->library, &major, &minor, &patch);
-    snprintf(fs->freetype_version, sizeof fs->freetype_version, "FreeType %d.%d.%d", major,
-             minor, patch);
+    snprintf(fs->freetype_version, sizeof fs->freetype_version, "FreeType %d.%d.%d (%s)", major,
+             minor, patch, FR_FT_PINNED);
 
     size_t fp_len = 0;
     for (int r = 0; r < FR_FONT_STYLE_COUNT; r++) {

@@ -39,7 +39,7 @@ typedef struct fontset_state {
 struct fr_fontset {
     fontset_state *st;
     char fingerprint[512];
-    char freetype_version[64];
+    char freetype_version[160]; /* version and the hinting settings pinned in code */
 };
 
 /* Select size_px on the face of style font (no-op when already set). */

@@ -22,3 +22,9 @@ set_tests_properties(test_check_load PROPERTIES TIMEOUT 1500)
 # Faults: full disk, read-only directory and killed runs keep the previous output.
 add_test(NAME check_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:flatride>)
 set_tests_properties(check_faults PROPERTIES LABELS "faults" TIMEOUT 600)
+
+# Machine-independent pixels: byte-identical figures under a simulated CPU without FMA,
+# 128-bit vectors and FREETYPE_PROPERTIES (one vehicle with every figure kind).
+add_test(NAME check_cpu_independent
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cpu_independent.sh $<TARGET_FILE:flatride>)
+set_tests_properties(check_cpu_independent PROPERTIES TIMEOUT 300)

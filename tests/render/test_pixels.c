@@ -469,7 +469,12 @@ static void bad_lists_and_sizes(void **state)
     assert_px(ok, 12, 36, 255, 0, 0);
     fr_image_destroy(ok);
     assert_non_null(strstr(fr_renderer_fingerprint(R), "OpenGL"));
-    assert_non_null(strstr(fr_renderer_fingerprint(R), "libpng 1."));
+    /* What changes pixels is named; what does not (libpng, llvmpipe's vector width) is not,
+     * so that machines drawing the same pixels share one fingerprint. */
+    assert_null(strstr(fr_renderer_fingerprint(R), "libpng"));
+    assert_null(strstr(fr_renderer_fingerprint(R), " bits)"));
+    assert_non_null(strstr(fr_renderer_fingerprint(R), "FreeType 2."));
+    assert_non_null(strstr(fr_renderer_fingerprint(R), "interpreter 40"));
     assert_non_null(strstr(fr_renderer_fingerprint(R), "DejaVuSans.ttf:"));
 }
 
