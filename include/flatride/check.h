@@ -105,6 +105,18 @@ fr_status fr_check_diff_image(const fr_check_image *baseline, const fr_check_ima
  * change in the 9th digit shows. */
 fr_status fr_check_data_sha256(const fr_dataset *data, char hex[FR_SHA256_HEX], fr_error *err);
 
+/* ---------------------------------------------------------------- display-list hash */
+
+typedef struct fr_drawlist fr_drawlist; /* flatride/draw.h */
+
+/* sha256 of what a figure asks the renderer to draw: every command in order with its
+ * geometry rounded to 1/256 px, colours, stroke styles, clips, and text as its UTF-8 string
+ * with font, size, anchor, rotation and position. It depends on no renderer, CPU or
+ * rasteriser, so it is compared on every machine (the pixel hash only where the renderer
+ * fingerprint matches). FR_ERR_INPUT for NULL or a list in error. */
+fr_status fr_check_drawlist_sha256(const fr_drawlist *dl, char hex[FR_SHA256_HEX],
+                                   fr_error *err);
+
 /* ---------------------------------------------------------------- the manifest */
 
 /* One entry of tests/golden/figures.json. */
@@ -114,6 +126,7 @@ typedef struct fr_check_entry {
     int width_px, height_px;     /* rendered size */
     char pixel_sha256[FR_SHA256_HEX];
     char data_sha256[FR_SHA256_HEX];
+    char drawlist_sha256[FR_SHA256_HEX]; /* "" when the entry has none (older manifests) */
     bool has_thresholds;         /* the entry overrides the default tolerance */
     fr_check_thresholds thresholds;
 } fr_check_entry;
@@ -154,6 +167,9 @@ typedef struct fr_check_options {
     const char *const *vehicles;   /* n_vehicles built-in vehicle names; NULL/0 = all */
     size_t n_vehicles;
     bool update;                   /* rewrite the manifest from this run */
+    bool strict;                   /* CI: a figure whose pixels were not compared (another
+                                      renderer, no baseline) fails the run */
+    FILE *timing_log;              /* NULL, or gets the display-list hashing time */
     FILE *log;                     /* result lines (mismatches, fingerprint); NULL = stdout */
 } fr_check_options;
 
@@ -165,9 +181,15 @@ typedef struct fr_check_options {
  * Writes one line per mismatch to opts->log ("FIGURE (VEHICLE): data changed" or
  * "...: pixels changed, data unchanged"), preceded by a fingerprint line when the
  * renderer differs from the manifest's.
- * Returns the number of mismatches (0 = all match; with update, 0 unless writing failed),
- * or -1 when the run itself failed (unreadable manifest, renderer unavailable, unwritable
- * output); err then says why. */
+ * Judging: the data hash and (when recorded) the display-list hash always; the pixel hash
+ * when the fingerprint matches, else the tolerance comparison against a baseline PNG; else
+ * the pixels are "not compared", which the summary says apart and never counts as a match.
+ * A baseline directory given without update must exist and hold PNGs. An update takes the
+ * manifest's lock (its directory, flock): a second concurrent update fails at once.
+ * Returns the number of mismatches (0 = all match; with update, 0 unless writing failed;
+ * with strict, figures whose pixels were not compared count too), or -1 when the run itself
+ * failed (unreadable manifest, renderer unavailable, unwritable output, missing baseline,
+ * another update running); err then says why. */
 int fr_check_run(const fr_check_options *opts, fr_error *err);
 
 #endif

@@ -15,6 +15,7 @@
 #include "flatride/status.h"
 
 typedef struct fr_dataset fr_dataset;
+typedef struct fr_drawlist fr_drawlist; /* flatride/draw.h */
 
 typedef struct fr_item_request {
     const fr_figure_def *def;     /* the catalogue entry */
@@ -22,6 +23,10 @@ typedef struct fr_item_request {
     int width_px, height_px;      /* logical size; 0 = the entry's standard size */
     double scale;                 /* 0 = 1; the image is scale x the logical size, with fonts
                                      and lines scaled alike (2 = HiDPI) */
+    /* NULL, or called once with the figure's display list after layout and before drawing
+     * (the checksum tool hashes it); the list is valid only during the call. */
+    void (*on_drawlist)(void *ctx, const fr_drawlist *dl);
+    void *on_drawlist_ctx;
 } fr_item_request;
 
 /* Milliseconds per stage of the last fr_item_produce (monotonic clock). */

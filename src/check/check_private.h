@@ -28,13 +28,18 @@ fr_check_manifest *fr_check_manifest_parse(const char *text, size_t len, const c
 
 fr_status fr_check_manifest_format(const fr_check_manifest *m, fr_strbuf *sb);
 
+/* Take the exclusive lock of a manifest update (its directory, flock, non-blocking): FR_OK
+ * and *fd_out to close when done, or an error saying another update is running. */
+fr_status fr_check_lock_manifest(const char *manifest_path, int *fd_out, fr_error *err);
+
 /* ---- the run's per-figure results, shared by run.c and html.c ---- */
 
 typedef enum fr_check_verdict {
     FR_VERDICT_MATCH,      /* hashes (or tolerance) agree */
     FR_VERDICT_MISMATCH,   /* data or pixels changed */
     FR_VERDICT_FAILED,     /* the figure could not be built or rendered */
-    FR_VERDICT_UNCHECKED,  /* data matches; pixels not comparable (other renderer, no baseline) */
+    FR_VERDICT_UNCHECKED,  /* data (and display list) match; pixels not compared (other
+                              renderer, no baseline): never counted as a match */
     FR_VERDICT_UPDATED     /* --update: recorded */
 } fr_check_verdict;
 
@@ -45,7 +50,9 @@ typedef struct fr_check_result {
     char vehicle[FR_CHECK_NAME_MAX];
     fr_check_verdict verdict;
     char message[FR_ERROR_MESSAGE_MAX]; /* one line: what changed or why it failed */
-    bool data_changed, pixels_changed;
+    bool data_changed, pixels_changed, drawlist_changed;
+    bool pixels_compared;               /* by hash or by tolerance against a baseline */
+    bool drawlist_compared;             /* the manifest entry had a display-list hash */
     int width_px, height_px;
     bool has_comparison;                /* cmp holds tolerance numbers */
     fr_check_comparison cmp;
@@ -64,6 +71,7 @@ typedef struct fr_check_page {
     const fr_check_result *results;
     size_t n_results;
     size_t n_mismatch;
+    size_t n_unchecked;                 /* pixels not compared */
 } fr_check_page;
 
 /* The report page as HTML (self-contained, relative links, all text escaped). */

@@ -30,7 +30,7 @@ static const char *verdict_word(fr_check_verdict v)
     case FR_VERDICT_MATCH: return "match";
     case FR_VERDICT_MISMATCH: return "MISMATCH";
     case FR_VERDICT_FAILED: return "FAILED";
-    case FR_VERDICT_UNCHECKED: return "data match, pixels unchecked";
+    case FR_VERDICT_UNCHECKED: return "pixels not compared";
     case FR_VERDICT_UPDATED: return "updated";
     }
     return "?";
@@ -160,15 +160,25 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
         "align-items:center;justify-content:center;color:#777}\n"
         ".veh{font-weight:normal}code{word-break:break-all}\n"
         "</style></head><body>\n<h1>flatride check</h1>\n");
-    size_t n_ok = 0;
-    for (size_t i = 0; i < page->n_results; i++)
+    size_t n_ok = 0, n_match = 0;
+    for (size_t i = 0; i < page->n_results; i++) {
         if (!is_problem(page->results[i].verdict))
             n_ok++;
+        if (page->results[i].verdict == FR_VERDICT_MATCH)
+            n_match++;
+    }
     fr_strbuf_append(out, "<p>");
     if (page->update)
         fr_strbuf_appendf(out, "Manifest updated: %zu figures recorded", n_ok);
-    else if (page->n_mismatch == 0)
+    else if (page->n_mismatch == 0 && page->n_unchecked == 0)
         fr_strbuf_appendf(out, "<span class=\"ok\">All %zu figures match.</span>", n_ok);
+    else if (page->n_mismatch == 0)
+        /* Not compared is not a match: said apart, never counted with the matches. */
+        fr_strbuf_appendf(out,
+                          "<span class=\"ok\">%zu figures match</span>; <span class=\"warn\">"
+                          "%zu pixels not compared (renderer differs; data and display lists "
+                          "judged)</span>.",
+                          n_match, page->n_unchecked);
     else
         fr_strbuf_appendf(out, "<span class=\"bad\">%zu of %zu figures do not match.</span>",
                           page->n_mismatch, page->n_results);
@@ -188,7 +198,8 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
             fr_check_html_escape(out, page->baseline_dir);
             fr_strbuf_append(out, "</code>");
         } else {
-            fr_strbuf_append(out, "not compared (no baseline directory given)");
+            fr_strbuf_append(out, "not compared (no baseline directory given); the "
+                                  "display-list hashes decide");
         }
         fr_strbuf_append(out, "</td></tr>\n");
     }

@@ -16,6 +16,7 @@
  *         "height": 1000,
  *         "pixel_sha256": "<64 hex>",
  *         "data_sha256": "<64 hex>",
+ *         "drawlist_sha256": "<64 hex>",          (optional in older manifests)
  *         "tolerance": { "max_rms": 3, ... }      (optional; missing keys take the defaults)
  *       }
  *     ]
@@ -299,13 +300,18 @@ static fr_status load_entry(fr_check_manifest *m, const cJSON *item, size_t inde
         st = get_string(item, "pixel_sha256", &pix, true, path, where, err);
     if (st == FR_OK)
         st = get_string(item, "data_sha256", &data, true, path, where, err);
+    const char *dlh = NULL;
+    if (st == FR_OK)
+        st = get_string(item, "drawlist_sha256", &dlh, false, path, where, err);
     if (st != FR_OK)
         return st;
-    if (!is_sha256_hex(pix) || !is_sha256_hex(data))
+    if (!is_sha256_hex(pix) || !is_sha256_hex(data) || (dlh && !is_sha256_hex(dlh)))
         return fr_error_set_at(err, FR_ERR_INPUT, path, 0,
                                "%s: hashes must be 64 lower-case hex digits", where);
     memcpy(e.pixel_sha256, pix, FR_SHA256_HEX);
     memcpy(e.data_sha256, data, FR_SHA256_HEX);
+    if (dlh)
+        memcpy(e.drawlist_sha256, dlh, FR_SHA256_HEX);
     const cJSON *tol = cJSON_GetObjectItemCaseSensitive(item, "tolerance");
     if (tol) {
         e.has_thresholds = true;
@@ -426,6 +432,8 @@ fr_status fr_check_manifest_format(const fr_check_manifest *m, fr_strbuf *sb)
                           e->height_px);
         fr_strbuf_appendf(sb, "      \"pixel_sha256\": \"%s\",\n", e->pixel_sha256);
         fr_strbuf_appendf(sb, "      \"data_sha256\": \"%s\"", e->data_sha256);
+        if (e->drawlist_sha256[0])
+            fr_strbuf_appendf(sb, ",\n      \"drawlist_sha256\": \"%s\"", e->drawlist_sha256);
         if (e->has_thresholds) {
             fr_strbuf_append(sb, ",\n      \"tolerance\": {\n        \"max_rms\": ");
             json_number(sb, e->thresholds.max_rms);

@@ -5,9 +5,12 @@
  * fingerprint matches, tolerance against baseline PNGs when it does not), print one line per
  * mismatch and write the HTML page with the images. With update, record instead of judging.
  */
+#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "check_private.h"
@@ -42,6 +45,10 @@ typedef struct run_ctx {
     fr_check_result *results;
     size_t n_results, cap_results;
     size_t n_mismatch;
+    size_t n_unchecked;          /* figures whose pixels were not compared */
+    int lock_fd;                 /* update: the manifest lock, -1 when none */
+    double drawlist_hash_ms;     /* total time spent hashing display lists */
+    size_t n_drawlist_hashes;
 } run_ctx;
 
 /* ---------------------------------------------------------------- small helpers */
@@ -198,15 +205,50 @@ static fr_status load_manifest(run_ctx *ctx, fr_error *err)
 
 /* ---------------------------------------------------------------- one figure */
 
-/* Build and render def for v into ctx->img (through the pipeline every command uses) and
- * hash it. */
-static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const run_vehicle *v,
-                               char pix_hex[FR_SHA256_HEX], char data_hex[FR_SHA256_HEX],
-                               fr_error *err)
+typedef struct figure_hashes {
+    char pixel[FR_SHA256_HEX];
+    char data[FR_SHA256_HEX];
+    char drawlist[FR_SHA256_HEX];
+    fr_status drawlist_status;
+    fr_error drawlist_err;
+    run_ctx *ctx;
+} figure_hashes;
+
+/* CPU time of this thread: what the hashing costs, not what a loaded machine makes it wait. */
+static double thread_cpu_ms(void)
 {
-    fr_item_request req = {.def = def, .vehicle = v->vehicle};
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
+static void hash_drawlist(void *arg, const fr_drawlist *dl)
+{
+    figure_hashes *h = arg;
+    double t0 = thread_cpu_ms();
+    fr_error_clear(&h->drawlist_err);
+    h->drawlist_status = fr_check_drawlist_sha256(dl, h->drawlist, &h->drawlist_err);
+    h->ctx->drawlist_hash_ms += thread_cpu_ms() - t0;
+    h->ctx->n_drawlist_hashes++;
+}
+
+/* Build and render def for v into ctx->img (through the pipeline every command uses) and
+ * hash its pixels, data and display list. */
+static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const run_vehicle *v,
+                               figure_hashes *h, fr_error *err)
+{
+    h->ctx = ctx;
+    h->drawlist_status = FR_ERR_RENDER;
+    snprintf(h->drawlist_err.message, sizeof h->drawlist_err.message, "no display list");
+    fr_item_request req = {.def = def,
+                           .vehicle = v->vehicle,
+                           .on_drawlist = hash_drawlist,
+                           .on_drawlist_ctx = h};
     fr_dataset *ds = NULL;
+    char *pix_hex = h->pixel, *data_hex = h->data;
     fr_status st = fr_item_produce(ctx->renderer, &req, ctx->img, &ds, NULL, NULL, NULL, err);
+    if (st == FR_OK && h->drawlist_status != FR_OK)
+        st = fr_error_set(err, h->drawlist_status, "%s", h->drawlist_err.message);
     if (st == FR_OK) {
         fr_check_image view = view_of(ctx->img);
         st = fr_check_pixel_sha256(&view, pix_hex, err);
@@ -269,8 +311,16 @@ static void describe_change(fr_check_result *r, const fr_check_entry *entry, boo
     if (r->data_changed)
         snprintf(m, cap, "data changed%s%s", r->pixels_changed ? " and pixels changed" : "",
                  r->pixels_changed ? how : "");
-    else
+    else if (r->pixels_changed)
         snprintf(m, cap, "pixels changed%s, data unchanged", how);
+    else
+        snprintf(m, cap, "display list changed (something drawn moved or changed), data "
+                         "unchanged%s",
+                 r->pixels_compared ? "" : "; pixels not compared (renderer differs)");
+    if (r->drawlist_changed && (r->data_changed || r->pixels_changed)) {
+        size_t n = strlen(m);
+        snprintf(m + n, cap - n, "; display list changed");
+    }
     if (size_changed) {
         size_t n = strlen(m);
         snprintf(m + n, cap - n, " (size %dx%d, manifest %dx%d)", r->width_px, r->height_px,
@@ -280,8 +330,9 @@ static void describe_change(fr_check_result *r, const fr_check_entry *entry, boo
 
 /* Judge one rendered figure against the manifest; write its images. Returns run errors. */
 static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
-                       const char *pix_hex, const char *data_hex, fr_error *err)
+                       const figure_hashes *h, fr_error *err)
 {
+    const char *pix_hex = h->pixel, *data_hex = h->data;
     const fr_check_entry *entry = fr_check_manifest_find(ctx->old, r->figure, r->vehicle);
     if (entry)
         ctx->old_seen[entry - fr_check_manifest_at(ctx->old, 0)] = true;
@@ -297,6 +348,7 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
         e.height_px = r->height_px;
         memcpy(e.pixel_sha256, pix_hex, FR_SHA256_HEX);
         memcpy(e.data_sha256, data_hex, FR_SHA256_HEX);
+        memcpy(e.drawlist_sha256, h->drawlist, FR_SHA256_HEX);
         if (entry && entry->has_thresholds) {
             e.has_thresholds = true;
             e.thresholds = entry->thresholds;
@@ -305,6 +357,7 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
         if (!entry)
             snprintf(r->message, sizeof r->message, "added");
         else if (strcmp(entry->data_sha256, data_hex) || strcmp(entry->pixel_sha256, pix_hex) ||
+                 strcmp(entry->drawlist_sha256, h->drawlist) ||
                  entry->width_px != r->width_px || entry->height_px != r->height_px)
             snprintf(r->message, sizeof r->message, "changed");
         else
@@ -329,6 +382,9 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
     }
     bool size_changed = entry->width_px != r->width_px || entry->height_px != r->height_px;
     r->data_changed = strcmp(entry->data_sha256, data_hex) != 0;
+    /* The display list is compared on every machine; pixels only where they can be. */
+    r->drawlist_compared = entry->drawlist_sha256[0] != '\0';
+    r->drawlist_changed = r->drawlist_compared && strcmp(entry->drawlist_sha256, h->drawlist);
     bool have_baseline = false;
     if (ctx->opts->baseline_dir && (!ctx->same_renderer || strcmp(entry->pixel_sha256, pix_hex))) {
         fr_status st = compare_with_baseline(ctx, r, stem, &limits, err);
@@ -338,17 +394,19 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
     }
     if (ctx->same_renderer) {
         r->pixels_changed = size_changed || strcmp(entry->pixel_sha256, pix_hex) != 0;
+        r->pixels_compared = true;
     } else if (have_baseline) {
         r->pixels_changed = !r->cmp.passed;
+        r->pixels_compared = true;
     } else {
         r->pixels_changed = size_changed;
     }
-    if (r->data_changed || r->pixels_changed) {
+    if (r->data_changed || r->pixels_changed || r->drawlist_changed) {
         r->verdict = FR_VERDICT_MISMATCH;
         describe_change(r, entry, size_changed, !ctx->same_renderer && have_baseline);
         if (r->has_comparison)
             append_numbers(r->message, sizeof r->message, &r->cmp);
-        else if (r->pixels_changed && !ctx->opts->baseline_dir) {
+        else if ((r->pixels_changed || r->drawlist_changed) && !ctx->opts->baseline_dir) {
             size_t n = strlen(r->message);
             snprintf(r->message + n, sizeof r->message - n,
                      "; pass --baseline DIR for a diff image");
@@ -356,17 +414,22 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
         report_problem(ctx, r);
     } else if (ctx->same_renderer) {
         r->verdict = FR_VERDICT_MATCH;
-        snprintf(r->message, sizeof r->message, "data and pixel hashes match");
+        snprintf(r->message, sizeof r->message,
+                 r->drawlist_compared ? "data, display-list and pixel hashes match"
+                                      : "data and pixel hashes match");
     } else if (have_baseline) {
         r->verdict = FR_VERDICT_MATCH;
-        snprintf(r->message, sizeof r->message, "data hash matches, pixels within tolerance");
+        snprintf(r->message, sizeof r->message, "%s, pixels within tolerance",
+                 r->drawlist_compared ? "data and display-list hashes match"
+                                      : "data hash matches");
         append_numbers(r->message, sizeof r->message, &r->cmp);
     } else {
         r->verdict = FR_VERDICT_UNCHECKED;
-        snprintf(r->message, sizeof r->message,
-                 ctx->opts->baseline_dir ? "data hash matches; no baseline image to compare"
-                                         : "data hash matches; pixels not compared (other "
-                                           "renderer, no --baseline)");
+        ctx->n_unchecked++;
+        snprintf(r->message, sizeof r->message, "%s; pixels not compared (renderer differs%s)",
+                 r->drawlist_compared ? "data and display-list hashes match"
+                                      : "data hash matches (no display-list hash recorded)",
+                 ctx->opts->baseline_dir ? ", no baseline image" : "");
     }
     (void)path;
     return FR_OK;
@@ -380,11 +443,12 @@ static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const run_veh
         return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
     r->width_px = def->width_px;
     r->height_px = def->height_px;
-    char stem[STEM_MAX], pix[FR_SHA256_HEX], data[FR_SHA256_HEX];
+    char stem[STEM_MAX];
+    figure_hashes h;
     file_stem(stem, sizeof stem, def->name, v->name);
     fr_error fe;
     fr_error_clear(&fe);
-    if (render_figure(ctx, def, v, pix, data, &fe) != FR_OK) {
+    if (render_figure(ctx, def, v, &h, &fe) != FR_OK) {
         /* A figure that cannot be drawn is a finding of the check, not the end of it. */
         r->verdict = FR_VERDICT_FAILED;
         snprintf(r->message, sizeof r->message, "failed: %.1000s", fe.message);
@@ -405,7 +469,7 @@ static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const run_veh
         st = fr_png_write(path, ctx->img, err);
     if (st != FR_OK)
         return st;
-    return judge(ctx, r, stem, pix, data, err);
+    return judge(ctx, r, stem, &h, err);
 }
 
 /* Manifest entries of this run's vehicles that nothing rendered (a figure removed or renamed,
@@ -444,7 +508,8 @@ static fr_status write_page(run_ctx *ctx, fr_error *err)
                           .update = ctx->opts->update,
                           .results = ctx->results,
                           .n_results = ctx->n_results,
-                          .n_mismatch = ctx->n_mismatch};
+                          .n_mismatch = ctx->n_mismatch,
+                          .n_unchecked = ctx->n_unchecked};
     fr_strbuf sb = {0};
     char path[PATH_MAX_BYTES];
     fr_status st = join_path(path, ctx->out_dir, "index.html", err);
@@ -480,9 +545,43 @@ static fr_status save_manifest(run_ctx *ctx, fr_error *err)
     return fr_atomic_commit(a, err);
 }
 
+/* A baseline directory to compare with must exist and hold baseline PNGs: a typo in the path
+ * would otherwise compare nothing and pass. */
+static fr_status check_baseline_dir(const char *dir, fr_error *err)
+{
+    struct stat sb;
+    if (stat(dir, &sb) != 0)
+        return fr_error_set(err, FR_ERR_NOT_FOUND,
+                            "%s: no such baseline directory (write one with flatride check "
+                            "--update --baseline DIR)",
+                            dir);
+    if (!S_ISDIR(sb.st_mode))
+        return fr_error_set(err, FR_ERR_INPUT, "%s: the baseline is not a directory", dir);
+    DIR *d = opendir(dir);
+    if (!d)
+        return fr_error_set(err, FR_ERR_IO, "%s: cannot read the baseline directory", dir);
+    bool any = false;
+    for (struct dirent *e; !any && (e = readdir(d));) {
+        size_t n = strlen(e->d_name);
+        any = e->d_name[0] != '.' && n > 4 && strcmp(e->d_name + n - 4, ".png") == 0;
+    }
+    closedir(d);
+    if (!any)
+        return fr_error_set(err, FR_ERR_NOT_FOUND,
+                            "%s: the baseline directory holds no PNG images (write them with "
+                            "flatride check --update --baseline DIR)",
+                            dir);
+    return FR_OK;
+}
+
 static fr_status run(run_ctx *ctx, fr_error *err)
 {
     fr_status st = load_vehicles(ctx, err);
+    if (st == FR_OK && !ctx->opts->update && ctx->opts->baseline_dir)
+        st = check_baseline_dir(ctx->opts->baseline_dir, err);
+    /* Two updates of one manifest would each write their own entries over the other's. */
+    if (st == FR_OK && ctx->opts->update)
+        st = fr_check_lock_manifest(ctx->manifest_path, &ctx->lock_fd, err);
     if (st == FR_OK)
         st = load_manifest(ctx, err);
     if (st != FR_OK)
@@ -511,7 +610,8 @@ static fr_status run(run_ctx *ctx, fr_error *err)
         fprintf(ctx->log, "renderer differs from the manifest's: pixel hashes not comparable; %s\n",
                 ctx->opts->baseline_dir ? "comparing pixels with tolerance against the baseline "
                                           "images"
-                                        : "pixels not compared (give --baseline DIR)");
+                                        : "pixels not compared (give --baseline DIR); the "
+                                          "display-list hashes decide");
         fprintf(ctx->log, "  manifest: %s\n  this build: %s\n",
                 fr_check_manifest_fingerprint(ctx->old)[0] ? fr_check_manifest_fingerprint(ctx->old)
                                                            : "(none)",
@@ -544,12 +644,28 @@ static fr_status run(run_ctx *ctx, fr_error *err)
     char page[PATH_MAX_BYTES];
     if (join_path(page, ctx->out_dir, "index.html", err) != FR_OK)
         return FR_ERR_LIMIT;
-    if (ctx->opts->update)
+    if (ctx->opts->update) {
         fprintf(ctx->log, "check: %s updated (%zu figures); report %s\n", ctx->manifest_path,
                 ctx->n_results, page);
-    else
-        fprintf(ctx->log, "check: %zu of %zu figures match; report %s\n",
+    } else if (ctx->n_unchecked == 0) {
+        fprintf(ctx->log, "check: %zu of %zu figures match (pixels compared); report %s\n",
                 ctx->n_results - ctx->n_mismatch, ctx->n_results, page);
+    } else {
+        /* Figures whose pixels were not compared are said apart and never counted as
+         * matches. */
+        fprintf(ctx->log,
+                "check: %zu match, %zu pixels not compared (renderer differs; data and display "
+                "lists judged), %zu mismatched, of %zu figures; report %s\n",
+                ctx->n_results - ctx->n_mismatch - ctx->n_unchecked, ctx->n_unchecked,
+                ctx->n_mismatch, ctx->n_results, page);
+        if (ctx->opts->strict)
+            fprintf(ctx->log, "check: --strict: %zu figures were not compared pixel for pixel; "
+                              "fails\n",
+                    ctx->n_unchecked);
+    }
+    if (ctx->opts->timing_log && ctx->n_drawlist_hashes)
+        fprintf(ctx->opts->timing_log, "check: display-list hash %.3f ms CPU per figure (%zu figures)\n",
+                ctx->drawlist_hash_ms / (double)ctx->n_drawlist_hashes, ctx->n_drawlist_hashes);
     return FR_OK;
 }
 
@@ -562,7 +678,8 @@ int fr_check_run(const fr_check_options *opts, fr_error *err)
                    .log = opts->log ? opts->log : stdout,
                    .manifest_path = opts->manifest_path ? opts->manifest_path
                                                         : FR_CHECK_DEFAULT_MANIFEST,
-                   .out_dir = opts->out_dir ? opts->out_dir : FR_CHECK_DEFAULT_OUT_DIR};
+                   .out_dir = opts->out_dir ? opts->out_dir : FR_CHECK_DEFAULT_OUT_DIR,
+                   .lock_fd = -1};
     fr_status st = run(&ctx, err);
     fflush(ctx.log);
     for (size_t i = 0; i < ctx.n_vehicles; i++)
@@ -575,8 +692,10 @@ int fr_check_run(const fr_check_options *opts, fr_error *err)
     fr_atomic_abort(ctx.next_file); /* still open only when the run failed */
     free(ctx.old_seen);
     free(ctx.results);
+    if (ctx.lock_fd >= 0)
+        close(ctx.lock_fd); /* after the manifest is in place */
     if (st != FR_OK)
         return -1;
     /* With update, only figures that failed to render count (they could not be recorded). */
-    return (int)ctx.n_mismatch;
+    return (int)(ctx.n_mismatch + (opts->strict && !opts->update ? ctx.n_unchecked : 0));
 }

@@ -95,7 +95,9 @@ static const fr_option check_options[] = {
     {"update", 0, false, false, "rewrite the manifest from this run"},
     {"baseline", 0, true, false, "DIR  baseline PNGs for the tolerance comparison"},
     {"output", 'o', true, false, "DIR  where index.html goes (default " FR_CHECK_DEFAULT_OUT_DIR ")"},
-    {"vehicle", 'v', true, true, "NAME  only these built-in vehicles (repeatable)"},
+    {"vehicle", 'v', true, true, "NAME|FILE  only these vehicles (repeatable; a path or *.ini is a vehicle file)"},
+    {"strict", 0, false, false, "fail when any figure's pixels were not compared (for CI)"},
+    {"stats", 0, false, false, "print the display-list hashing time to stderr"},
     {"help", 'h', false, false, "this text"},
 };
 
@@ -116,9 +118,16 @@ int fr_cmd_check(int argc, char **argv)
     }
     const char *const *vehicles;
     int n_vehicles = fr_args_values(&a, "vehicle", &vehicles);
+    /* Built-in names win; anything that looks like a path is a vehicle file, loaded (and
+     * its errors reported with file:line) by the run. */
     for (int i = 0; i < n_vehicles; i++)
-        if (!fr_builtin_find(vehicles[i])) {
-            fr_error_set(&err, FR_ERR_USAGE, "-v %s: no such built-in vehicle", vehicles[i]);
+        if (!fr_builtin_find(vehicles[i]) && !strchr(vehicles[i], '/') &&
+            !(strlen(vehicles[i]) > 4 &&
+              strcmp(vehicles[i] + strlen(vehicles[i]) - 4, ".ini") == 0)) {
+            fr_error_set(&err, FR_ERR_USAGE,
+                         "-v %s: no such built-in vehicle (a vehicle file needs a '/' or the "
+                         ".ini ending)",
+                         vehicles[i]);
             return fr_cli_fail(&err);
         }
     fr_check_options o = {
@@ -128,6 +137,8 @@ int fr_cmd_check(int argc, char **argv)
         .vehicles = vehicles,
         .n_vehicles = (size_t)n_vehicles,
         .update = fr_args_has(&a, "update"),
+        .strict = fr_args_has(&a, "strict"),
+        .timing_log = fr_args_has(&a, "stats") ? stderr : NULL,
         .log = stdout,
     };
     int mismatches = fr_check_run(&o, &err);

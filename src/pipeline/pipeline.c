@@ -71,6 +71,8 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
             st = fr_chart_emit(chart, fr_renderer_fontset(r), &dl, err);
             double t2 = now_ms();
             t.layout_ms = t2 - t1;
+            if (st == FR_OK && req->on_drawlist)
+                req->on_drawlist(req->on_drawlist_ctx, dl);
             if (st == FR_OK)
                 st = fr_renderer_draw(r, dl, image, err);
             t.render_ms = now_ms() - t2;

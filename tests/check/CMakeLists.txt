@@ -28,3 +28,7 @@ set_tests_properties(check_faults PROPERTIES LABELS "faults" TIMEOUT 600)
 add_test(NAME check_cpu_independent
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cpu_independent.sh $<TARGET_FILE:flatride>)
 set_tests_properties(check_cpu_independent PROPERTIES TIMEOUT 300)
+
+# The command line: vehicle files, missing baselines, --strict, concurrent updates.
+add_test(NAME check_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.sh $<TARGET_FILE:flatride>)
+set_tests_properties(check_cli PROPERTIES TIMEOUT 300)

@@ -37,7 +37,8 @@ static char *slurp(const char *path)
 }
 
 /* Run the check, returning its result; *log_out gets what it printed (caller frees). */
-static int run_check(bool update, const char *baseline, char **log_out, fr_error *err)
+static int run_check_strict(bool update, bool strict, const char *baseline, char **log_out,
+                            fr_error *err)
 {
     FILE *log = fopen(DIR "/log.txt", "w");
     assert_non_null(log);
@@ -47,6 +48,7 @@ static int run_check(bool update, const char *baseline, char **log_out, fr_error
                           .vehicles = vehicles,
                           .n_vehicles = 1,
                           .update = update,
+                          .strict = strict,
                           .log = log};
     fr_error_clear(err);
     int n = fr_check_run(&o, err);
@@ -54,6 +56,11 @@ static int run_check(bool update, const char *baseline, char **log_out, fr_error
     *log_out = slurp(DIR "/log.txt");
     assert_non_null(*log_out);
     return n;
+}
+
+static int run_check(bool update, const char *baseline, char **log_out, fr_error *err)
+{
+    return run_check_strict(update, false, baseline, log_out, err);
 }
 
 static int setup(void **state)
@@ -87,6 +94,8 @@ static void set_manifest_field(const char *figure, const char *field, const char
         fr_check_entry copy = *e;
         if (strcmp(field, "pixel") == 0)
             memcpy(copy.pixel_sha256, value, FR_SHA256_HEX);
+        else if (strcmp(field, "drawlist") == 0)
+            memcpy(copy.drawlist_sha256, value, FR_SHA256_HEX);
         else
             memcpy(copy.data_sha256, value, FR_SHA256_HEX);
         assert_int_equal(fr_check_manifest_put(m, &copy, NULL), FR_OK);
@@ -118,16 +127,20 @@ static void record_check_and_detect_changes(void **state)
     const fr_check_entry *first = fr_check_manifest_at(m, 0);
     char figure[128];
     snprintf(figure, sizeof figure, "%s", first->figure);
-    char pixel[FR_SHA256_HEX], data[FR_SHA256_HEX];
+    char pixel[FR_SHA256_HEX], data[FR_SHA256_HEX], drawlist[FR_SHA256_HEX];
     memcpy(pixel, first->pixel_sha256, FR_SHA256_HEX);
     memcpy(data, first->data_sha256, FR_SHA256_HEX);
+    memcpy(drawlist, first->drawlist_sha256, FR_SHA256_HEX);
+    assert_int_equal(strlen(drawlist), 64);
     assert_true(fr_check_manifest_fingerprint(m)[0] != '\0');
+    char fingerprint[1024];
+    snprintf(fingerprint, sizeof fingerprint, "%s", fr_check_manifest_fingerprint(m));
     fr_check_manifest_destroy(m);
     print_message("recorded %zu figures; changing '%s'\n", n, figure);
 
-    /* Same build: everything matches, the page says so. */
-    assert_int_equal(run_check(false, NULL, &log, &err), 0);
-    assert_non_null(strstr(log, "match"));
+    /* Same build: everything matches, the page says so; strict passes with pixels compared. */
+    assert_int_equal(run_check_strict(false, true, NULL, &log, &err), 0);
+    assert_non_null(strstr(log, "figures match (pixels compared)"));
     free(log);
     char *page = slurp(OUT "/index.html");
     assert_non_null(page);
@@ -185,13 +198,43 @@ static void record_check_and_detect_changes(void **state)
              figure);
     assert_non_null(strstr(log, want));
     free(log);
-    /* Without baselines, the pixels cannot be judged: not a failure, but said. */
+    /* Without baselines, the pixels cannot be judged: the display lists decide, the summary
+     * says the pixels were not compared and never counts them as matches; --strict fails. */
     assert_int_equal(run_check(false, NULL, &log, &err), 0);
     assert_non_null(strstr(log, "pixels not compared"));
+    assert_non_null(strstr(log, "display-list hashes decide"));
+    snprintf(want, sizeof want, "check: 0 match, %zu pixels not compared", n);
+    assert_non_null(strstr(log, want));
     free(log);
     page = slurp(OUT "/index.html");
-    assert_non_null(strstr(page, "pixels unchecked"));
+    assert_non_null(strstr(page, "pixels not compared"));
     free(page);
+    assert_int_equal(run_check_strict(false, true, NULL, &log, &err), (int)n);
+    assert_non_null(strstr(log, "--strict"));
+    free(log);
+    /* Something drawn moved (a tick, say): the display-list hash catches it on another
+     * renderer, and on this one too. */
+    set_manifest_field(figure, "drawlist",
+                       "2222222222222222222222222222222222222222222222222222222222222222", false);
+    assert_int_equal(run_check(false, NULL, &log, &err), 1);
+    snprintf(want, sizeof want, "%s (course): display list changed", figure);
+    assert_non_null(strstr(log, want));
+    free(log);
+    set_manifest_field(NULL, NULL, fingerprint, true);
+    assert_int_equal(run_check(false, NULL, &log, &err), 1);
+    assert_non_null(strstr(log, want));
+    free(log);
+    set_manifest_field(figure, "drawlist", drawlist, false);
+
+    /* A baseline directory that does not exist or holds no images is an error, not a
+     * comparison of nothing. */
+    assert_int_equal(run_check(false, DIR "/no/such/dir", &log, &err), -1);
+    assert_non_null(strstr(err.message, "no such baseline directory"));
+    free(log);
+    mkdir(DIR "/empty", 0755);
+    assert_int_equal(run_check(false, DIR "/empty", &log, &err), -1);
+    assert_non_null(strstr(err.message, "holds no PNG"));
+    free(log);
 
     /* --update brings it back to a clean state. */
     assert_int_equal(run_check(true, NULL, &log, &err), 0);

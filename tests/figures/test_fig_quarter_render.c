@@ -71,7 +71,7 @@ static void render_all(void **state)
                 continue;
             if (d->applies && d->applies(v, NULL) != FR_OK)
                 continue;
-            fr_item_request rq = {d, v, 0, 0, 0};
+            fr_item_request rq = {.def = d, .vehicle = v};
             fr_dataset *ds = NULL;
             n_warnings = 0;
             fr_error_clear(&err);
