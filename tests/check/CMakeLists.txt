@@ -11,6 +11,9 @@ flatride_test(test_check_html SOURCES test_html.c ${CHECK_SRC}/html.c ${CHECK_CO
               LIBS fr_core)
 flatride_test(test_check_datahash SOURCES test_datahash.c ${CHECK_SRC}/datahash.c LIBS fr_core)
 
+# The display-list hash (and, with a renderer, the same change seen in the pixels).
+flatride_test(test_check_dlhash SOURCES test_dlhash.c LIBS fr_check)
+
 # The whole run on the real catalogue (needs the renderer; skips without one).
 flatride_test(test_check_run SOURCES test_run.c LIBS fr_check)
 set_tests_properties(test_check_run PROPERTIES TIMEOUT 600)
