@@ -4,8 +4,9 @@
  * the `flatride check` run.
  *
  * Three levels of comparison, strictest first:
- *   1. data hash: sha256 of the figure's dataset printed at 9 significant digits
- *      (fr_check_data_sha256). Must always match: a change here is a change in the numbers.
+ *   1. data hash: sha256 of the figure's dataset at 6 significant digits (series relative to
+ *      their scale; fr_check_data_sha256). Must always match: a change in the numbers.
+ *      The display-list hash (fr_check_drawlist_sha256) is compared everywhere too.
  *   2. pixel hash: sha256 of the DECODED pixels (fr_check_pixel_sha256), not of the PNG bytes,
  *      so a zlib or libpng change alone does not break it. Compared only when the manifest was
  *      made with the same renderer fingerprint (Mesa, FreeType, libpng, font).
@@ -99,10 +100,11 @@ fr_status fr_check_diff_image(const fr_check_image *baseline, const fr_check_ima
 
 /* ---------------------------------------------------------------- data hash */
 
-/* sha256 of a dataset serialised at a fixed precision: every value printed with 9
- * significant digits by fr_fmt_sig (locale-free, "-0" printed as "0", "nan", "inf"), with
- * the names, units and shape, so equal numbers hash equally on every platform while any
- * change in the 9th digit shows. */
+/* sha256 of a dataset serialised at the precision the solvers reach, with the names, units
+ * and shape: scalars and table numbers at 6 significant digits (fr_fmt_sig: locale-free,
+ * "-0" as "0", "nan", "inf"), series values at 6 significant digits of their series' largest
+ * magnitude (x and y apart). A build with fused multiply-adds (clang, aarch64) agrees; a
+ * change of about 1e-5 of the scale shows. */
 fr_status fr_check_data_sha256(const fr_dataset *data, char hex[FR_SHA256_HEX], fr_error *err);
 
 /* ---------------------------------------------------------------- display-list hash */

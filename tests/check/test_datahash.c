@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The data hash: exact to 9 significant digits, blind below them, and covering every part. */
+/* The data hash: exact to 6 significant digits (series: of their scale), blind below them
+ * (what a build with fused multiply-adds changes), and covering every part. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -45,7 +46,24 @@ static void known_value_of_documented_message(void **state)
     char got[FR_SHA256_HEX], want[FR_SHA256_HEX];
     hash_of(ds, got);
     /* The message as check.h / datahash.c document it, built by hand. */
-    static const char msg[] = "flatride-data 1\nF\n4:gain6:courseS\n7:freq_hz2:Hz4:1.18";
+    static const char msg[] = "flatride-data 2\nF\n4:gain6:courseS\n7:freq_hz2:Hz4:1.18";
+    fr_sha256_hex(msg, sizeof msg - 1, want);
+    assert_string_equal(got, want);
+    fr_dataset_destroy(ds);
+}
+
+/* Series values relative to their scale: x {0.1, 1, 10} has e = 1, so units of 1e-4; y
+ * {-0.5, 0.000012, 2.5} has e = 0, units of 1e-5 (the tiny value keeps one unit, no more). */
+static void known_value_of_a_series(void **state)
+{
+    (void)state;
+    fr_dataset *ds = fr_dataset_create("g", "v");
+    const double x[3] = {0.1, 1.0, 10.0}, y[3] = {-0.5, 0.000012, 2.5};
+    fr_dataset_add_series(ds, "s", "f", "Hz", x, "gain", "1", y, 3);
+    char got[FR_SHA256_HEX], want[FR_SHA256_HEX];
+    hash_of(ds, got);
+    static const char msg[] = "flatride-data 2\nF\n1:g1:vR\n1:s1:f2:Hz4:gain1:11:3"
+                              "2:e14:10005:100006:1000002:e06:-500001:16:250000";
     fr_sha256_hex(msg, sizeof msg - 1, want);
     assert_string_equal(got, want);
     fr_dataset_destroy(ds);
@@ -63,24 +81,29 @@ static void same_data_same_hash(void **state)
     fr_dataset_destroy(b);
 }
 
-static void blind_below_nine_digits_exact_above(void **state)
+static void blind_below_six_digits_exact_above(void **state)
 {
     (void)state;
     char base[FR_SHA256_HEX], h[FR_SHA256_HEX];
     fr_dataset *a = sample(1.18, 2.5, "road gain", 1.18);
     hash_of(a, base);
-    /* Last-bits noise (what another libm or compiler gives): same hash. */
+    /* Last-bits noise (another libm) and solver noise at 1e-9 relative (a build with fused
+     * multiply-adds: 0.80495535 against 0.80495533): same hash. */
     fr_dataset *b = sample(1.18 * (1 + 4e-15), nextafter(2.5, 3), "road gain", 1.18 + 1e-13);
     hash_of(b, h);
     assert_string_equal(base, h);
-    /* A change in the 9th significant digit of one value: another hash. */
-    fr_dataset *c = sample(1.18000001, 2.5, "road gain", 1.18);
+    fr_dataset *b2 = sample(1.18 * (1 + 1e-9), 2.5 * (1 - 1e-9), "road gain", 1.18 * (1 + 3e-9));
+    hash_of(b2, h);
+    assert_string_equal(base, h);
+    fr_dataset_destroy(b2);
+    /* A change in the 6th significant digit of one value: another hash. */
+    fr_dataset *c = sample(1.18001, 2.5, "road gain", 1.18);
     hash_of(c, h);
     assert_string_not_equal(base, h);
-    fr_dataset *d = sample(1.18, 2.50000001, "road gain", 1.18);
+    fr_dataset *d = sample(1.18, 2.50003, "road gain", 1.18);
     hash_of(d, h);
     assert_string_not_equal(base, h);
-    fr_dataset *e = sample(1.18, 2.5, "road gain", 1.18000001);
+    fr_dataset *e = sample(1.18, 2.5, "road gain", 1.18001);
     hash_of(e, h);
     assert_string_not_equal(base, h);
     fr_dataset_destroy(a);
@@ -155,7 +178,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(known_value_of_documented_message),
         cmocka_unit_test(same_data_same_hash),
-        cmocka_unit_test(blind_below_nine_digits_exact_above),
+        cmocka_unit_test(known_value_of_a_series),
+        cmocka_unit_test(blind_below_six_digits_exact_above),
         cmocka_unit_test(negative_zero_is_zero_nan_is_stable),
         cmocka_unit_test(names_labels_and_kinds_count),
         cmocka_unit_test(failed_dataset_is_refused),
