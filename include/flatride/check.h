@@ -129,6 +129,10 @@ typedef struct fr_check_entry {
     char pixel_sha256[FR_SHA256_HEX];
     char data_sha256[FR_SHA256_HEX];
     char drawlist_sha256[FR_SHA256_HEX]; /* "" when the entry has none (older manifests) */
+    char *invocation;            /* check lists: the list line (part of the key); NULL for
+                                    the catalogue */
+    char *input_path;            /* check lists: the vehicle file as written, or NULL */
+    char input_sha256[FR_SHA256_HEX]; /* its sha256 ("" without input_path) */
     bool has_thresholds;         /* the entry overrides the default tolerance */
     fr_check_thresholds thresholds;
 } fr_check_entry;
@@ -153,21 +157,46 @@ fr_status fr_check_manifest_set_fingerprint(fr_check_manifest *m, const char *fi
 size_t fr_check_manifest_count(const fr_check_manifest *m);
 /* Entry i in sorted order (0 <= i < count); valid until the manifest changes. */
 const fr_check_entry *fr_check_manifest_at(const fr_check_manifest *m, size_t i);
-/* NULL when absent. */
+/* NULL when absent. find looks up catalogue entries (no invocation); find_case the entry of
+ * one check-list line (invocation NULL = find). */
 const fr_check_entry *fr_check_manifest_find(const fr_check_manifest *m, const char *figure,
                                              const char *vehicle);
-/* Insert or replace the entry for (e->figure, e->vehicle); the strings are copied. */
+const fr_check_entry *fr_check_manifest_find_case(const fr_check_manifest *m,
+                                                  const char *figure, const char *vehicle,
+                                                  const char *invocation);
+/* Insert or replace the entry for (e->figure, e->vehicle, e->invocation); the strings are
+ * copied. */
 fr_status fr_check_manifest_put(fr_check_manifest *m, const fr_check_entry *e, fr_error *err);
 
 /* ---------------------------------------------------------------- `flatride check` */
+
+typedef struct fr_vehicle fr_vehicle;       /* flatride/vehicle.h */
+typedef struct fr_figure_def fr_figure_def; /* flatride/figures.h */
+
+/* One line of a user's check list (`flatride check --list FILE`): a figure invocation as in
+ * `flatride batch`. The caller parses the line and owns everything pointed to. */
+typedef struct fr_check_case {
+    const fr_figure_def *def;        /* the figure */
+    const fr_vehicle *vehicle;       /* with the line's --set overrides applied */
+    int width_px, height_px;         /* logical size; 0 = the figure's standard size */
+    double scale;                    /* 0 = 1 */
+    const char *invocation;          /* the line, normalised: its key in the manifest */
+    const char *where;               /* "checks.txt:3", for messages */
+    const char *input_path;          /* the vehicle file as written in the line, or NULL */
+    char input_sha256[FR_SHA256_HEX]; /* sha256 of that file ("" without one) */
+} fr_check_case;
 
 typedef struct fr_check_options {
     const char *manifest_path;     /* NULL = FR_CHECK_DEFAULT_MANIFEST */
     const char *baseline_dir;      /* NULL = none. Baseline PNGs named <figure>--<vehicle>.png;
                                       with update, the new images are written there */
     const char *out_dir;           /* NULL = FR_CHECK_DEFAULT_OUT_DIR; gets index.html */
-    const char *const *vehicles;   /* n_vehicles built-in vehicle names; NULL/0 = all */
+    const char *const *vehicles;   /* n_vehicles vehicle names or files; NULL/0 = all built-ins */
     size_t n_vehicles;
+    const fr_check_case *cases;    /* n_cases > 0: check these (a check list) instead of the
+                                      catalogue; vehicles is then ignored and the manifest
+                                      is the list's own */
+    size_t n_cases;
     bool update;                   /* rewrite the manifest from this run */
     bool strict;                   /* CI: a figure whose pixels were not compared (another
                                       renderer, no baseline) fails the run */

@@ -40,7 +40,8 @@ typedef enum fr_check_verdict {
     FR_VERDICT_FAILED,     /* the figure could not be built or rendered */
     FR_VERDICT_UNCHECKED,  /* data (and display list) match; pixels not compared (other
                               renderer, no baseline): never counted as a match */
-    FR_VERDICT_UPDATED     /* --update: recorded */
+    FR_VERDICT_UPDATED,    /* --update: recorded */
+    FR_VERDICT_INPUT_CHANGED /* check list: the vehicle file differs from the recorded one */
 } fr_check_verdict;
 
 enum { FR_CHECK_NAME_MAX = 128, FR_CHECK_FILE_MAX = 300 };
@@ -48,6 +49,8 @@ enum { FR_CHECK_NAME_MAX = 128, FR_CHECK_FILE_MAX = 300 };
 typedef struct fr_check_result {
     char figure[FR_CHECK_NAME_MAX];
     char vehicle[FR_CHECK_NAME_MAX];
+    char where[FR_CHECK_FILE_MAX];      /* check list: "checks.txt:3", else "" */
+    char invocation[FR_CHECK_FILE_MAX]; /* check list: the line, else "" */
     fr_check_verdict verdict;
     char message[FR_ERROR_MESSAGE_MAX]; /* one line: what changed or why it failed */
     bool data_changed, pixels_changed, drawlist_changed;

@@ -32,6 +32,7 @@ static const char *verdict_word(fr_check_verdict v)
     case FR_VERDICT_FAILED: return "FAILED";
     case FR_VERDICT_UNCHECKED: return "pixels not compared";
     case FR_VERDICT_UPDATED: return "updated";
+    case FR_VERDICT_INPUT_CHANGED: return "input changed";
     }
     return "?";
 }
@@ -107,6 +108,13 @@ static void result_block(fr_strbuf *out, const fr_check_result *r)
     fr_strbuf_appendf(out, ")</span> <span class=\"%s\">", verdict_class(r->verdict));
     fr_check_html_escape(out, verdict_word(r->verdict));
     fr_strbuf_append(out, "</span></h2><p>");
+    if (r->invocation[0]) {
+        fr_strbuf_append(out, "<code>");
+        fr_check_html_escape(out, r->where);
+        fr_strbuf_append(out, ": ");
+        fr_check_html_escape(out, r->invocation);
+        fr_strbuf_append(out, "</code><br>");
+    }
     fr_check_html_escape(out, r->message);
     fr_strbuf_append(out, "</p>");
     if (r->has_comparison)
@@ -124,6 +132,11 @@ static void summary_row(fr_strbuf *out, const fr_check_result *r)
     fr_check_html_escape(out, r->figure);
     fr_strbuf_append(out, "</td><td>");
     fr_check_html_escape(out, r->vehicle);
+    if (r->invocation[0]) {
+        fr_strbuf_append(out, "<br><code>");
+        fr_check_html_escape(out, r->invocation);
+        fr_strbuf_append(out, "</code>");
+    }
     fr_strbuf_appendf(out, "</td><td>%dx%d</td><td>", r->width_px, r->height_px);
     fr_check_html_escape(out, verdict_word(r->verdict));
     fr_strbuf_append(out, "</td><td>");
@@ -141,7 +154,7 @@ static void summary_row(fr_strbuf *out, const fr_check_result *r)
 
 static bool is_problem(fr_check_verdict v)
 {
-    return v == FR_VERDICT_MISMATCH || v == FR_VERDICT_FAILED;
+    return v == FR_VERDICT_MISMATCH || v == FR_VERDICT_FAILED || v == FR_VERDICT_INPUT_CHANGED;
 }
 
 fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)

@@ -17,6 +17,9 @@
  *         "pixel_sha256": "<64 hex>",
  *         "data_sha256": "<64 hex>",
  *         "drawlist_sha256": "<64 hex>",          (optional in older manifests)
+ *         "invocation": "figure gain -v ...",     (check lists: the list line; part of the key)
+ *         "input": "cars/mycar.ini",              (check lists: the vehicle file, if any)
+ *         "input_sha256": "<64 hex>",
  *         "tolerance": { "max_rms": 3, ... }      (optional; missing keys take the defaults)
  *       }
  *     ]
@@ -38,7 +41,7 @@ enum { MANIFEST_VERSION = 1, MANIFEST_MAX_BYTES = 16 * 1024 * 1024 };
 
 struct fr_check_manifest {
     char *fingerprint;
-    fr_check_entry *entries; /* sorted by (figure, vehicle) */
+    fr_check_entry *entries; /* sorted by (figure, vehicle, invocation) */
     size_t count, cap;
 };
 
@@ -71,6 +74,8 @@ void fr_check_manifest_destroy(fr_check_manifest *m)
     for (size_t i = 0; i < m->count; i++) {
         free(m->entries[i].figure);
         free(m->entries[i].vehicle);
+        free(m->entries[i].invocation);
+        free(m->entries[i].input_path);
     }
     free(m->entries);
     free(m->fingerprint);
@@ -103,19 +108,25 @@ const fr_check_entry *fr_check_manifest_at(const fr_check_manifest *m, size_t i)
     return i < m->count ? &m->entries[i] : NULL;
 }
 
-static int entry_cmp(const char *fig_a, const char *veh_a, const char *fig_b, const char *veh_b)
+static const char *or_empty(const char *s) { return s ? s : ""; }
+
+static int entry_cmp(const fr_check_entry *a, const char *fig_b, const char *veh_b,
+                     const char *inv_b)
 {
-    int c = strcmp(fig_a, fig_b);
-    return c ? c : strcmp(veh_a, veh_b);
+    int c = strcmp(a->figure, fig_b);
+    if (!c)
+        c = strcmp(a->vehicle, veh_b);
+    return c ? c : strcmp(or_empty(a->invocation), or_empty(inv_b));
 }
 
-/* Index of the first entry not less than (figure, vehicle). */
-static size_t lower_bound(const fr_check_manifest *m, const char *figure, const char *vehicle)
+/* Index of the first entry not less than (figure, vehicle, invocation). */
+static size_t lower_bound(const fr_check_manifest *m, const char *figure, const char *vehicle,
+                          const char *invocation)
 {
     size_t lo = 0, hi = m->count;
     while (lo < hi) {
         size_t mid = lo + (hi - lo) / 2;
-        if (entry_cmp(m->entries[mid].figure, m->entries[mid].vehicle, figure, vehicle) < 0)
+        if (entry_cmp(&m->entries[mid], figure, vehicle, invocation) < 0)
             lo = mid + 1;
         else
             hi = mid;
@@ -123,13 +134,20 @@ static size_t lower_bound(const fr_check_manifest *m, const char *figure, const 
     return lo;
 }
 
+const fr_check_entry *fr_check_manifest_find_case(const fr_check_manifest *m,
+                                                  const char *figure, const char *vehicle,
+                                                  const char *invocation)
+{
+    size_t i = lower_bound(m, figure, vehicle, invocation);
+    if (i < m->count && entry_cmp(&m->entries[i], figure, vehicle, invocation) == 0)
+        return &m->entries[i];
+    return NULL;
+}
+
 const fr_check_entry *fr_check_manifest_find(const fr_check_manifest *m, const char *figure,
                                              const char *vehicle)
 {
-    size_t i = lower_bound(m, figure, vehicle);
-    if (i < m->count && entry_cmp(m->entries[i].figure, m->entries[i].vehicle, figure, vehicle) == 0)
-        return &m->entries[i];
-    return NULL;
+    return fr_check_manifest_find_case(m, figure, vehicle, NULL);
 }
 
 static bool is_sha256_hex(const char *s)
@@ -146,20 +164,29 @@ fr_status fr_check_manifest_put(fr_check_manifest *m, const fr_check_entry *e, f
 {
     if (!e->figure || !e->vehicle || !e->figure[0] || !e->vehicle[0])
         return fr_error_set(err, FR_ERR_INPUT, "manifest: entry without figure or vehicle");
-    size_t i = lower_bound(m, e->figure, e->vehicle);
-    bool exists = i < m->count &&
-                  entry_cmp(m->entries[i].figure, m->entries[i].vehicle, e->figure, e->vehicle) == 0;
+    const char *inv = e->invocation && e->invocation[0] ? e->invocation : NULL;
+    size_t i = lower_bound(m, e->figure, e->vehicle, inv);
+    bool exists = i < m->count && entry_cmp(&m->entries[i], e->figure, e->vehicle, inv) == 0;
     fr_check_entry copy = *e;
     copy.figure = dup_str(e->figure);
     copy.vehicle = dup_str(e->vehicle);
-    if (!copy.figure || !copy.vehicle) {
+    copy.invocation = inv ? dup_str(inv) : NULL;
+    copy.input_path = e->input_path && e->input_path[0] ? dup_str(e->input_path) : NULL;
+    if (!copy.figure || !copy.vehicle || (inv && !copy.invocation) ||
+        (e->input_path && e->input_path[0] && !copy.input_path)) {
         free(copy.figure);
         free(copy.vehicle);
+        free(copy.invocation);
+        free(copy.input_path);
         return fr_error_set(err, FR_ERR_NOMEM, "manifest: out of memory");
     }
+    if (!copy.input_path)
+        copy.input_sha256[0] = '\0';
     if (exists) {
         free(m->entries[i].figure);
         free(m->entries[i].vehicle);
+        free(m->entries[i].invocation);
+        free(m->entries[i].input_path);
         m->entries[i] = copy;
         return FR_OK;
     }
@@ -169,6 +196,8 @@ fr_status fr_check_manifest_put(fr_check_manifest *m, const fr_check_entry *e, f
         if (!p) {
             free(copy.figure);
             free(copy.vehicle);
+            free(copy.invocation);
+            free(copy.input_path);
             return fr_error_set(err, FR_ERR_NOMEM, "manifest: out of memory");
         }
         m->entries = p;
@@ -300,18 +329,29 @@ static fr_status load_entry(fr_check_manifest *m, const cJSON *item, size_t inde
         st = get_string(item, "pixel_sha256", &pix, true, path, where, err);
     if (st == FR_OK)
         st = get_string(item, "data_sha256", &data, true, path, where, err);
-    const char *dlh = NULL;
+    const char *dlh = NULL, *inv = NULL, *input = NULL, *input_sha = NULL;
     if (st == FR_OK)
         st = get_string(item, "drawlist_sha256", &dlh, false, path, where, err);
+    if (st == FR_OK)
+        st = get_string(item, "invocation", &inv, false, path, where, err);
+    if (st == FR_OK)
+        st = get_string(item, "input", &input, false, path, where, err);
+    if (st == FR_OK)
+        st = get_string(item, "input_sha256", &input_sha, input != NULL, path, where, err);
     if (st != FR_OK)
         return st;
-    if (!is_sha256_hex(pix) || !is_sha256_hex(data) || (dlh && !is_sha256_hex(dlh)))
+    if (!is_sha256_hex(pix) || !is_sha256_hex(data) || (dlh && !is_sha256_hex(dlh)) ||
+        (input_sha && !is_sha256_hex(input_sha)))
         return fr_error_set_at(err, FR_ERR_INPUT, path, 0,
                                "%s: hashes must be 64 lower-case hex digits", where);
     memcpy(e.pixel_sha256, pix, FR_SHA256_HEX);
     memcpy(e.data_sha256, data, FR_SHA256_HEX);
     if (dlh)
         memcpy(e.drawlist_sha256, dlh, FR_SHA256_HEX);
+    e.invocation = (char *)inv;
+    e.input_path = (char *)input;
+    if (input && input_sha)
+        memcpy(e.input_sha256, input_sha, FR_SHA256_HEX);
     const cJSON *tol = cJSON_GetObjectItemCaseSensitive(item, "tolerance");
     if (tol) {
         e.has_thresholds = true;
@@ -319,7 +359,7 @@ static fr_status load_entry(fr_check_manifest *m, const cJSON *item, size_t inde
         if (st != FR_OK)
             return st;
     }
-    if (fr_check_manifest_find(m, figure, vehicle))
+    if (fr_check_manifest_find_case(m, figure, vehicle, inv))
         return fr_error_set_at(err, FR_ERR_INPUT, path, 0, "%s: listed twice", where);
     return fr_check_manifest_put(m, &e, err);
 }
@@ -434,6 +474,15 @@ fr_status fr_check_manifest_format(const fr_check_manifest *m, fr_strbuf *sb)
         fr_strbuf_appendf(sb, "      \"data_sha256\": \"%s\"", e->data_sha256);
         if (e->drawlist_sha256[0])
             fr_strbuf_appendf(sb, ",\n      \"drawlist_sha256\": \"%s\"", e->drawlist_sha256);
+        if (e->invocation) {
+            fr_strbuf_append(sb, ",\n      \"invocation\": ");
+            fr_strbuf_append_json_string(sb, e->invocation);
+        }
+        if (e->input_path) {
+            fr_strbuf_append(sb, ",\n      \"input\": ");
+            fr_strbuf_append_json_string(sb, e->input_path);
+            fr_strbuf_appendf(sb, ",\n      \"input_sha256\": \"%s\"", e->input_sha256);
+        }
         if (e->has_thresholds) {
             fr_strbuf_append(sb, ",\n      \"tolerance\": {\n        \"max_rms\": ");
             json_number(sb, e->thresholds.max_rms);

@@ -113,7 +113,17 @@ static fr_check_result *new_result(run_ctx *ctx, const char *figure, const char 
 static void report_problem(run_ctx *ctx, const fr_check_result *r)
 {
     ctx->n_mismatch++;
-    fprintf(ctx->log, "%s (%s): %s\n", r->figure, r->vehicle, r->message);
+    if (r->where[0])
+        fprintf(ctx->log, "%s: %s (%s): %s\n", r->where, r->figure, r->vehicle, r->message);
+    else
+        fprintf(ctx->log, "%s (%s): %s\n", r->figure, r->vehicle, r->message);
+}
+
+/* The manifest entry of a result (catalogue: figure and vehicle; check list: its line). */
+static const fr_check_entry *entry_of(const run_ctx *ctx, const fr_check_result *r)
+{
+    return fr_check_manifest_find_case(ctx->old, r->figure, r->vehicle,
+                                       r->invocation[0] ? r->invocation : NULL);
 }
 
 static void append_numbers(char *msg, size_t cap, const fr_check_comparison *c)
@@ -132,6 +142,8 @@ static void append_numbers(char *msg, size_t cap, const fr_check_comparison *c)
 static fr_status load_vehicles(run_ctx *ctx, fr_error *err)
 {
     const fr_check_options *o = ctx->opts;
+    if (o->n_cases)
+        return FR_OK; /* a check list brings its own vehicles */
     size_t n = (o->vehicles && o->n_vehicles) ? o->n_vehicles : fr_builtin_count();
     ctx->vehicles = calloc(n ? n : 1, sizeof *ctx->vehicles);
     if (!ctx->vehicles)
@@ -162,6 +174,8 @@ static fr_status load_vehicles(run_ctx *ctx, fr_error *err)
 
 static bool vehicle_selected(const run_ctx *ctx, const char *name)
 {
+    if (ctx->opts->n_cases)
+        return true; /* a check list's manifest is its own: every entry is in the run */
     for (size_t i = 0; i < ctx->n_vehicles; i++)
         if (strcmp(ctx->vehicles[i].name, name) == 0)
             return true;
@@ -234,14 +248,17 @@ static void hash_drawlist(void *arg, const fr_drawlist *dl)
 
 /* Build and render def for v into ctx->img (through the pipeline every command uses) and
  * hash its pixels, data and display list. */
-static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const run_vehicle *v,
-                               figure_hashes *h, fr_error *err)
+static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const fr_vehicle *v,
+                               const fr_check_case *c, figure_hashes *h, fr_error *err)
 {
     h->ctx = ctx;
     h->drawlist_status = FR_ERR_RENDER;
     snprintf(h->drawlist_err.message, sizeof h->drawlist_err.message, "no display list");
     fr_item_request req = {.def = def,
-                           .vehicle = v->vehicle,
+                           .vehicle = v,
+                           .width_px = c ? c->width_px : 0,
+                           .height_px = c ? c->height_px : 0,
+                           .scale = c ? c->scale : 0,
                            .on_drawlist = hash_drawlist,
                            .on_drawlist_ctx = h};
     fr_dataset *ds = NULL;
@@ -330,10 +347,10 @@ static void describe_change(fr_check_result *r, const fr_check_entry *entry, boo
 
 /* Judge one rendered figure against the manifest; write its images. Returns run errors. */
 static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
-                       const figure_hashes *h, fr_error *err)
+                       const fr_check_case *c, const figure_hashes *h, fr_error *err)
 {
     const char *pix_hex = h->pixel, *data_hex = h->data;
-    const fr_check_entry *entry = fr_check_manifest_find(ctx->old, r->figure, r->vehicle);
+    const fr_check_entry *entry = entry_of(ctx, r);
     if (entry)
         ctx->old_seen[entry - fr_check_manifest_at(ctx->old, 0)] = true;
     fr_check_thresholds limits =
@@ -349,6 +366,12 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
         memcpy(e.pixel_sha256, pix_hex, FR_SHA256_HEX);
         memcpy(e.data_sha256, data_hex, FR_SHA256_HEX);
         memcpy(e.drawlist_sha256, h->drawlist, FR_SHA256_HEX);
+        if (c) {
+            e.invocation = (char *)c->invocation;
+            e.input_path = (char *)c->input_path;
+            if (c->input_path)
+                memcpy(e.input_sha256, c->input_sha256, FR_SHA256_HEX);
+        }
         if (entry && entry->has_thresholds) {
             e.has_thresholds = true;
             e.thresholds = entry->thresholds;
@@ -358,6 +381,7 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
             snprintf(r->message, sizeof r->message, "added");
         else if (strcmp(entry->data_sha256, data_hex) || strcmp(entry->pixel_sha256, pix_hex) ||
                  strcmp(entry->drawlist_sha256, h->drawlist) ||
+                 (c && c->input_path && strcmp(entry->input_sha256, c->input_sha256)) ||
                  entry->width_px != r->width_px || entry->height_px != r->height_px)
             snprintf(r->message, sizeof r->message, "changed");
         else
@@ -377,6 +401,19 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
         r->verdict = FR_VERDICT_MISMATCH;
         snprintf(r->message, sizeof r->message,
                  "not in the manifest (record it with flatride check --update)");
+        report_problem(ctx, r);
+        return FR_OK;
+    }
+    /* An edited vehicle file changes the figure on purpose: said as such, not as a plot
+     * regression. */
+    if (c && c->input_path && entry->input_path &&
+        strcmp(entry->input_sha256, c->input_sha256) != 0) {
+        r->verdict = FR_VERDICT_INPUT_CHANGED;
+        snprintf(r->message, sizeof r->message,
+                 "input changed: %.200s is not the file the manifest was recorded with "
+                 "(sha256 %.12s..., recorded %.12s...); not a plot regression: record it with "
+                 "--update if the change is meant",
+                 c->input_path, c->input_sha256, entry->input_sha256);
         report_problem(ctx, r);
         return FR_OK;
     }
@@ -435,25 +472,36 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
     return FR_OK;
 }
 
-static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const run_vehicle *v,
-                           fr_error *err)
+/* One figure: def for vehicle v, or the check-list line c (then def and v are its). */
+static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const fr_vehicle *v,
+                           const fr_check_case *c, fr_error *err)
 {
-    fr_check_result *r = new_result(ctx, def->name, v->name);
+    const char *vname = fr_vehicle_name(v);
+    fr_check_result *r = new_result(ctx, def->name, vname);
     if (!r)
         return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
     r->width_px = def->width_px;
     r->height_px = def->height_px;
     char stem[STEM_MAX];
     figure_hashes h;
-    file_stem(stem, sizeof stem, def->name, v->name);
+    file_stem(stem, sizeof stem, def->name, vname);
+    if (c) {
+        /* File names of a line that stay the same when lines are added or moved. */
+        copy_name(r->where, sizeof r->where, c->where);
+        copy_name(r->invocation, sizeof r->invocation, c->invocation);
+        char ih[FR_SHA256_HEX];
+        fr_sha256_hex(c->invocation, strlen(c->invocation), ih);
+        size_t n = strlen(stem);
+        snprintf(stem + n, sizeof stem - n, "--%.10s", ih);
+    }
     fr_error fe;
     fr_error_clear(&fe);
-    if (render_figure(ctx, def, v, &h, &fe) != FR_OK) {
+    if (render_figure(ctx, def, v, c, &h, &fe) != FR_OK) {
         /* A figure that cannot be drawn is a finding of the check, not the end of it. */
         r->verdict = FR_VERDICT_FAILED;
         snprintf(r->message, sizeof r->message, "failed: %.1000s", fe.message);
         report_problem(ctx, r);
-        const fr_check_entry *entry = fr_check_manifest_find(ctx->old, r->figure, r->vehicle);
+        const fr_check_entry *entry = entry_of(ctx, r);
         if (entry)
             ctx->old_seen[entry - fr_check_manifest_at(ctx->old, 0)] = true;
         if (ctx->opts->update && entry)
@@ -469,7 +517,7 @@ static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const run_veh
         st = fr_png_write(path, ctx->img, err);
     if (st != FR_OK)
         return st;
-    return judge(ctx, r, stem, &h, err);
+    return judge(ctx, r, stem, c, &h, err);
 }
 
 /* Manifest entries of this run's vehicles that nothing rendered (a figure removed or renamed,
@@ -483,6 +531,8 @@ static fr_status report_unseen(run_ctx *ctx, fr_error *err)
         fr_check_result *r = new_result(ctx, e->figure, e->vehicle);
         if (!r)
             return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
+        if (e->invocation)
+            copy_name(r->invocation, sizeof r->invocation, e->invocation);
         r->width_px = e->width_px;
         r->height_px = e->height_px;
         if (ctx->opts->update) {
@@ -491,8 +541,11 @@ static fr_status report_unseen(run_ctx *ctx, fr_error *err)
         } else {
             r->verdict = FR_VERDICT_MISMATCH;
             snprintf(r->message, sizeof r->message,
-                     "in the manifest but not rendered (figure removed, renamed or no longer "
-                     "applicable)");
+                     ctx->opts->n_cases
+                         ? "in the manifest but not in the check list (line removed or "
+                           "changed; record the list with --update)"
+                         : "in the manifest but not rendered (figure removed, renamed or no "
+                           "longer applicable)");
             report_problem(ctx, r);
         }
     }
@@ -617,7 +670,13 @@ static fr_status run(run_ctx *ctx, fr_error *err)
                                                            : "(none)",
                 fp);
     }
-    for (size_t i = 0, n = fr_catalogue_count(); i < n; i++) {
+    for (size_t i = 0; i < ctx->opts->n_cases; i++) {
+        const fr_check_case *c = &ctx->opts->cases[i];
+        st = check_one(ctx, c->def, c->vehicle, c, err);
+        if (st != FR_OK)
+            return st;
+    }
+    for (size_t i = 0, n = ctx->opts->n_cases ? 0 : fr_catalogue_count(); i < n; i++) {
         const fr_figure_def *def = fr_catalogue_at(i);
         if (!def || def->kind != FR_ITEM_FIGURE || !def->build)
             continue;
@@ -626,7 +685,7 @@ static fr_status run(run_ctx *ctx, fr_error *err)
             fr_error_clear(&ae);
             if (def->applies && def->applies(ctx->vehicles[k].vehicle, &ae) != FR_OK)
                 continue;
-            st = check_one(ctx, def, &ctx->vehicles[k], err);
+            st = check_one(ctx, def, ctx->vehicles[k].vehicle, NULL, err);
             if (st != FR_OK)
                 return st;
         }

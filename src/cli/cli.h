@@ -18,6 +18,11 @@ int fr_cli_fail(const fr_error *err);
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
                            const char *const *sets, int n_sets, fr_error *err);
 
+/* Split a line in place into at most max words at blanks (batch files, check lists); single
+ * or double quotes group words; '#' outside a word starts a comment. Returns the count, or
+ * -1 with *problem set ("too many words", "unterminated quote"). */
+int fr_cli_split_words(char *line, char **words, int max, const char **problem);
+
 int fr_cmd_figure(int argc, char **argv);   /* flatride figure NAME ... */
 int fr_cmd_data(int argc, char **argv);     /* flatride data NAME ... */
 int fr_cmd_batch(int argc, char **argv);    /* flatride batch FILE */

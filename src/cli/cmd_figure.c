@@ -245,42 +245,6 @@ int fr_cmd_data(int argc, char **argv)
 
 enum { BATCH_MAX_WORDS = 128, BATCH_MAX_LINE = 8192 };
 
-/* Split a line into words at blanks; single or double quotes group words. */
-static int split_words(char *line, char **words, int max, const char **problem)
-{
-    int n = 0;
-    char *p = line, *w = line;
-    while (*p) {
-        while (*p == ' ' || *p == '\t')
-            p++;
-        if (!*p || *p == '#')
-            break;
-        if (n == max) {
-            *problem = "too many words";
-            return -1;
-        }
-        words[n++] = w;
-        while (*p && *p != ' ' && *p != '\t') {
-            if (*p == '"' || *p == '\'') {
-                char q = *p++;
-                while (*p && *p != q)
-                    *w++ = *p++;
-                if (*p != q) {
-                    *problem = "unterminated quote";
-                    return -1;
-                }
-                p++;
-            } else {
-                *w++ = *p++;
-            }
-        }
-        if (*p)
-            p++;
-        *w++ = '\0';
-    }
-    return n;
-}
-
 int fr_cmd_batch(int argc, char **argv)
 {
     fr_error err = {0};
@@ -325,7 +289,7 @@ int fr_cmd_batch(int argc, char **argv)
         }
         char *words[BATCH_MAX_WORDS];
         const char *problem = NULL;
-        int n = split_words(line, words, BATCH_MAX_WORDS, &problem);
+        int n = fr_cli_split_words(line, words, BATCH_MAX_WORDS, &problem);
         if (n < 0) {
             st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s", problem);
             break;

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check_list.h"
 #include "cli.h"
 #include "flatride/check.h"
 #include "flatride/hash.h"
@@ -91,7 +92,9 @@ int fr_cmd_report(int argc, char **argv)
 }
 
 static const fr_option check_options[] = {
-    {"manifest", 0, true, false, "FILE  checksum manifest (default " FR_CHECK_DEFAULT_MANIFEST ")"},
+    {"list", 0, true, false, "FILE  check the figure lines of FILE instead of the catalogue"},
+    {"manifest", 0, true, false, "FILE  checksum manifest (default " FR_CHECK_DEFAULT_MANIFEST
+                                 "; with --list, the list's name with .json)"},
     {"update", 0, false, false, "rewrite the manifest from this run"},
     {"baseline", 0, true, false, "DIR  baseline PNGs for the tolerance comparison"},
     {"output", 'o', true, false, "DIR  where index.html goes (default " FR_CHECK_DEFAULT_OUT_DIR ")"},
@@ -118,6 +121,12 @@ int fr_cmd_check(int argc, char **argv)
     }
     const char *const *vehicles;
     int n_vehicles = fr_args_values(&a, "vehicle", &vehicles);
+    const char *list_path = fr_args_value(&a, "list");
+    if (list_path && n_vehicles) {
+        fr_error_set(&err, FR_ERR_USAGE, "check: -v and --list do not go together (a list line "
+                                         "names its vehicle)");
+        return fr_cli_fail(&err);
+    }
     /* Built-in names win; anything that looks like a path is a vehicle file, loaded (and
      * its errors reported with file:line) by the run. */
     for (int i = 0; i < n_vehicles; i++)
@@ -130,8 +139,32 @@ int fr_cmd_check(int argc, char **argv)
                          vehicles[i]);
             return fr_cli_fail(&err);
         }
+    fr_cli_check_list list = {0};
+    char list_manifest[4096];
+    const char *manifest = fr_args_value(&a, "manifest");
+    if (list_path) {
+        if (fr_cli_check_list_load(list_path, &list, &err) != FR_OK)
+            return fr_cli_fail(&err);
+        if (!manifest) {
+            /* checks.txt -> checks.json beside it */
+            snprintf(list_manifest, sizeof list_manifest, "%s", list_path);
+            char *dot = strrchr(list_manifest, '.'), *slash = strrchr(list_manifest, '/');
+            if (dot && (!slash || dot > slash + 1))
+                *dot = '\0';
+            size_t n = strlen(list_manifest);
+            if (n + 6 > sizeof list_manifest) {
+                fr_cli_check_list_free(&list);
+                fr_error_set(&err, FR_ERR_LIMIT, "%.200s...: path too long", list_path);
+                return fr_cli_fail(&err);
+            }
+            memcpy(list_manifest + n, ".json", 6);
+            manifest = list_manifest;
+        }
+    }
     fr_check_options o = {
-        .manifest_path = fr_args_value(&a, "manifest"),
+        .manifest_path = manifest,
+        .cases = list.cases,
+        .n_cases = list.n,
         .baseline_dir = fr_args_value(&a, "baseline"),
         .out_dir = fr_args_value(&a, "output"),
         .vehicles = vehicles,
@@ -142,6 +175,7 @@ int fr_cmd_check(int argc, char **argv)
         .log = stdout,
     };
     int mismatches = fr_check_run(&o, &err);
+    fr_cli_check_list_free(&list);
     if (mismatches < 0)
         return fr_cli_fail(&err);
     return mismatches == 0 ? FR_EXIT_OK : FR_EXIT_FAILURE;

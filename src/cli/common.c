@@ -49,3 +49,39 @@ fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *c
     }
     return v;
 }
+
+/* Split a line into words at blanks; single or double quotes group words. */
+int fr_cli_split_words(char *line, char **words, int max, const char **problem)
+{
+    int n = 0;
+    char *p = line, *w = line;
+    while (*p) {
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (!*p || *p == '#')
+            break;
+        if (n == max) {
+            *problem = "too many words";
+            return -1;
+        }
+        words[n++] = w;
+        while (*p && *p != ' ' && *p != '\t') {
+            if (*p == '"' || *p == '\'') {
+                char q = *p++;
+                while (*p && *p != q)
+                    *w++ = *p++;
+                if (*p != q) {
+                    *problem = "unterminated quote";
+                    return -1;
+                }
+                p++;
+            } else {
+                *w++ = *p++;
+            }
+        }
+        if (*p)
+            p++;
+        *w++ = '\0';
+    }
+    return n;
+}

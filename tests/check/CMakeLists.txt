@@ -35,3 +35,7 @@ set_tests_properties(check_cpu_independent PROPERTIES TIMEOUT 300)
 # The command line: vehicle files, missing baselines, --strict, concurrent updates.
 add_test(NAME check_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.sh $<TARGET_FILE:flatride>)
 set_tests_properties(check_cli PROPERTIES TIMEOUT 300)
+
+# A user's check list end to end (vehicle file, input changes, diff page, bad lists).
+add_test(NAME check_list COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_list.sh $<TARGET_FILE:flatride>)
+set_tests_properties(check_list PROPERTIES TIMEOUT 300)

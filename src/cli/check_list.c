@@ -1,0 +1,224 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "check_list.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli.h"
+#include "flatride/fileio.h"
+#include "flatride/hash.h"
+#include "flatride/image.h"
+#include "flatride/vehicle.h"
+
+enum { LIST_MAX_BYTES = 4 << 20, LIST_MAX_WORDS = 128, LIST_MAX_CASES = 10000 };
+
+/* The options a check-list line may carry: those of `flatride figure` that change the
+ * figure (the output file is chosen by the check). */
+static const fr_option line_options[] = {
+    {"vehicle", 'v', true, false, "VEHICLE"},
+    {"set", 0, true, true, "KEY=VALUE"},
+    {"width", 0, true, false, "PX"},
+    {"height", 0, true, false, "PX"},
+    {"scale", 0, true, false, "S"},
+};
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d)
+        memcpy(d, s, n);
+    return d;
+}
+
+static bool looks_like_file(const char *spec)
+{
+    size_t n = strlen(spec);
+    return strchr(spec, '/') || (n > 4 && strcmp(spec + n - 4, ".ini") == 0);
+}
+
+/* The line as its manifest key: the words joined by one space, words with blanks or quotes
+ * quoted, so reformatting a line (spacing, quoting) does not make it another case. */
+static char *normalised(char **words, int n)
+{
+    size_t cap = 1;
+    for (int i = 0; i < n; i++)
+        cap += strlen(words[i]) + 3;
+    char *s = malloc(cap), *p = s;
+    if (!s)
+        return NULL;
+    for (int i = 0; i < n; i++) {
+        if (i)
+            *p++ = ' ';
+        bool quote = strpbrk(words[i], " \t'") != NULL || !words[i][0];
+        if (quote)
+            *p++ = '"';
+        size_t len = strlen(words[i]);
+        memcpy(p, words[i], len);
+        p += len;
+        if (quote)
+            *p++ = '"';
+    }
+    *p = '\0';
+    return s;
+}
+
+static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err)
+{
+    if (strcmp(words[0], "figure") != 0)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "'%s': a check-list line is a 'figure NAME [options]' invocation",
+                            words[0]);
+    fr_args a;
+    if (fr_args_parse(&a, line_options, sizeof line_options / sizeof line_options[0], n - 1,
+                      words + 1, err) != FR_OK)
+        return err->status;
+    if (a.n_positional != 1)
+        return fr_error_set(err, FR_ERR_USAGE, "figure needs exactly one NAME (see flatride list)");
+    const fr_figure_def *def = fr_catalogue_find(a.positional[0]);
+    if (!def)
+        return fr_error_set(err, FR_ERR_USAGE, "unknown figure '%s' (see flatride list)",
+                            a.positional[0]);
+    if (def->kind != FR_ITEM_FIGURE)
+        return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table, not a figure", def->name);
+    long width = 0, height = 0;
+    double scale = 0;
+    const char *v;
+    if ((v = fr_args_value(&a, "width")) &&
+        fr_args_int("width", v, 1, FR_IMAGE_MAX_SIDE_PX, &width, err) != FR_OK)
+        return err->status;
+    if ((v = fr_args_value(&a, "height")) &&
+        fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
+        return err->status;
+    if ((v = fr_args_value(&a, "scale")) &&
+        fr_args_double("scale", v, 0.25, 8.0, &scale, err) != FR_OK)
+        return err->status;
+    int w = width ? (int)width : def->width_px, h = height ? (int)height : def->height_px;
+    double s = scale > 0 ? scale : 1.0;
+    if (fr_image_bytes((int)(w * s + 0.5), (int)(h * s + 0.5), 4) == 0)
+        return fr_error_set(err, FR_ERR_USAGE, "image %dx%d px at scale %g exceeds %d px per side",
+                            w, h, s, FR_IMAGE_MAX_SIDE_PX);
+    const char *spec = fr_args_value(&a, "vehicle");
+    if (spec && looks_like_file(spec)) {
+        struct stat sb;
+        if (stat(spec, &sb) != 0 || !S_ISREG(sb.st_mode))
+            return fr_error_set(err, FR_ERR_INPUT, "%s: no such vehicle file", spec);
+        if (fr_sha256_file_hex(spec, c->input_sha256, err) != FR_OK)
+            return err->status;
+        c->input_path = dup_str(spec);
+        if (!c->input_path)
+            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    const char *const *sets;
+    int n_sets = fr_args_values(&a, "set", &sets);
+    fr_vehicle *veh = fr_cli_vehicle(spec, def->default_vehicle, sets, n_sets, err);
+    if (!veh)
+        return err->status;
+    c->vehicle = veh;
+    c->def = def;
+    c->width_px = (int)width;
+    c->height_px = (int)height;
+    c->scale = scale;
+    c->invocation = normalised(words, n);
+    if (!c->invocation)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    return FR_OK;
+}
+
+static void free_case(fr_check_case *c)
+{
+    fr_vehicle_destroy((fr_vehicle *)c->vehicle);
+    free((char *)c->invocation);
+    free((char *)c->where);
+    free((char *)c->input_path);
+}
+
+void fr_cli_check_list_free(fr_cli_check_list *list)
+{
+    for (size_t i = 0; i < list->n; i++)
+        free_case(&list->cases[i]);
+    free(list->cases);
+    list->cases = NULL;
+    list->n = 0;
+}
+
+fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_error *err)
+{
+    list->cases = NULL;
+    list->n = 0;
+    struct stat sb;
+    if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
+        return fr_error_set(err, FR_ERR_INPUT, "%s: is a directory, not a check list", path);
+    char *text = NULL;
+    size_t len = 0;
+    if (fr_file_read(path, LIST_MAX_BYTES, &text, &len, err) != FR_OK)
+        return err->status;
+    if (memchr(text, '\0', len)) {
+        free(text);
+        return fr_error_set(err, FR_ERR_INPUT, "%s: NUL byte in a check list", path);
+    }
+    size_t cap = 0;
+    fr_status st = FR_OK;
+    int line_no = 0;
+    for (char *line = text, *next; st == FR_OK && line && *line; line = next) {
+        line_no++;
+        next = strchr(line, '\n');
+        if (next)
+            *next++ = '\0';
+        size_t n = strlen(line);
+        if (n && line[n - 1] == '\r') /* CRLF files read as LF files */
+            line[--n] = '\0';
+        char *words[LIST_MAX_WORDS];
+        const char *problem = NULL;
+        int nw = fr_cli_split_words(line, words, LIST_MAX_WORDS, &problem);
+        if (nw < 0) {
+            st = fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s", problem);
+            break;
+        }
+        if (nw == 0)
+            continue;
+        if (list->n == LIST_MAX_CASES) {
+            st = fr_error_set_at(err, FR_ERR_LIMIT, path, line_no, "more than %d lines",
+                                 LIST_MAX_CASES);
+            break;
+        }
+        if (list->n == cap) {
+            cap = cap ? 2 * cap : 16;
+            fr_check_case *p = realloc(list->cases, cap * sizeof *p);
+            if (!p) {
+                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+                break;
+            }
+            list->cases = p;
+        }
+        fr_check_case *c = &list->cases[list->n++];
+        memset(c, 0, sizeof *c);
+        fr_error le;
+        fr_error_clear(&le);
+        st = parse_line(words, nw, c, &le);
+        if (st == FR_OK) {
+            char where[4200];
+            snprintf(where, sizeof where, "%s:%d", path, line_no);
+            c->where = dup_str(where);
+            if (!c->where)
+                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+            for (size_t k = 0; st == FR_OK && k + 1 < list->n; k++)
+                if (strcmp(list->cases[k].invocation, c->invocation) == 0)
+                    st = fr_error_set_at(err, FR_ERR_INPUT, path, line_no,
+                                         "the same invocation as %s", list->cases[k].where);
+        } else if (c->input_path && strncmp(le.message, c->input_path, strlen(c->input_path)) == 0 &&
+                   le.message[strlen(c->input_path)] == ':') {
+            /* A vehicle file's own error names its file and line: one location. */
+            fr_error_set(err, st, "%s", le.message);
+        } else {
+            fr_error_set_at(err, st, path, line_no, "%s", le.message);
+        }
+    }
+    free(text);
+    if (st == FR_OK && list->n == 0)
+        st = fr_error_set(err, FR_ERR_INPUT, "%s: no figure lines in the check list", path);
+    if (st != FR_OK)
+        fr_cli_check_list_free(list);
+    return st;
+}

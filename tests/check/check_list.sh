@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# A user's check list end to end: figure lines with a vehicle file, --set and sizes, recorded
+# with baselines, checked strictly, an edited vehicle file reported as "input changed", a
+# figure that really changed (same recorded input) failing with a diff page that shows the
+# baseline, and bad lists refused with file:line.
+#
+# usage: check_list.sh FLATRIDE
+set -u
+bin=${1:?usage: check_list.sh FLATRIDE}
+bin=$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")
+work=$(mktemp -d "${TMPDIR:-/tmp}/flatride-checklist.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+ok() { echo "ok: $*"; }
+expect() {
+  local want=$1 desc=$2
+  shift 2
+  "$@" >out.txt 2>err.txt
+  local rc=$?
+  if [ "$rc" = "$want" ]; then ok "$desc"; else
+    fail "$desc: exit $rc, expected $want"; cat out.txt err.txt
+  fi
+}
+
+mkdir cars
+"$bin" vehicle show course | sed 's/^name = .*/name = mycar/' >cars/mycar.ini
+cat >checks.txt <<'LIST'
+# figures of my car under CI
+figure gain -v cars/mycar.ini --set damping_ratio=0.25 --width 800 --height 500
+figure step-quarter   -v cars/mycar.ini   --width 640 --height 400
+figure contact-unsprung -v slide28 --width 400 --height 300
+LIST
+
+expect 0 "record the list with baselines" "$bin" check --list checks.txt --update --baseline base -o out
+[ -f checks.json ] || fail "the list's manifest is checks.json beside it"
+grep -q '"invocation": "figure step-quarter -v cars/mycar.ini --width 640 --height 400"' checks.json ||
+  fail "the line is recorded normalised"
+grep -q '"input": "cars/mycar.ini"' checks.json || fail "the vehicle file is recorded"
+grep -q "\"input_sha256\": \"$(sha256sum cars/mycar.ini | cut -c1-64)\"" checks.json ||
+  fail "its sha256 is recorded"
+grep -q '"width": 800' checks.json || fail "the line's size is used"
+[ "$(ls base/*.png | wc -l)" = 3 ] || fail "three baseline PNGs written"
+expect 0 "check --strict passes with pixels compared" "$bin" check --list checks.txt --strict -o out
+grep -q "3 of 3 figures match (pixels compared)" out.txt || fail "summary: $(cat out.txt)"
+
+# An edited vehicle file is an input change, not a plot regression.
+cp cars/mycar.ini mycar.orig
+sed -i 's/^damping_ratio = .*/damping_ratio = 0.45/' cars/mycar.ini
+expect 1 "edited vehicle file fails" "$bin" check --list checks.txt -o out
+grep -q "checks.txt:3: step-quarter (mycar): input changed: cars/mycar.ini" out.txt ||
+  fail "reported as input changed: $(cat out.txt)"
+grep -q "pixels changed" out.txt && fail "an input change is not called a pixel change"
+
+# The same edit with the manifest claiming the file is unchanged stands for a change in the
+# code: the figure fails as changed data and pixels, with a diff page showing the baseline.
+new=$(sha256sum cars/mycar.ini | cut -c1-64)
+sed -i "s/\"input_sha256\": \"[0-9a-f]*\"/\"input_sha256\": \"$new\"/" checks.json
+expect 1 "changed figure fails" "$bin" check --list checks.txt --baseline base -o out
+grep -q "checks.txt:3: step-quarter (mycar): data changed and pixels changed" out.txt ||
+  fail "named as a data and pixel change: $(cat out.txt)"
+grep -q 'step-quarter--mycar--[0-9a-f]*\.baseline\.png' out/index.html || fail "page shows the baseline"
+grep -q 'step-quarter--mycar--[0-9a-f]*\.diff\.png' out/index.html || fail "page shows the diff"
+ls out/step-quarter--mycar--*.diff.png >/dev/null 2>&1 || fail "diff image written"
+grep -q 'figure step-quarter -v cars/mycar.ini' out/index.html || fail "page names the line"
+
+# Another renderer: the display lists decide (and catch the change), --strict asks for pixels.
+cp mycar.orig cars/mycar.ini
+"$bin" check --list checks.txt --update -o out >/dev/null
+sed 's/"renderer": ".*"/"renderer": "another renderer"/' checks.json >other.json
+expect 0 "other renderer passes on display lists" "$bin" check --list checks.txt --manifest other.json -o out
+grep -q "3 pixels not compared" out.txt || fail "says the pixels were not compared: $(cat out.txt)"
+expect 1 "other renderer with --strict fails" "$bin" check --list checks.txt --manifest other.json --strict -o out
+
+# A removed line is reported; bad lines are refused with file:line.
+grep -v slide28 checks.txt >short.txt
+expect 1 "a line missing from the list" "$bin" check --list short.txt --manifest checks.json -o out
+grep -q "not in the check list" out.txt || fail "missing line named"
+printf 'figure gain --output x.png\n' >bad1.txt
+expect 2 "unknown option in a line" "$bin" check --list bad1.txt -o out
+grep -q "bad1.txt:1:" err.txt || fail "bad option located: $(cat err.txt)"
+printf '\nfigure no-such-figure\n' >bad2.txt
+expect 2 "unknown figure" "$bin" check --list bad2.txt -o out
+grep -q "bad2.txt:2: unknown figure" err.txt || fail "unknown figure located: $(cat err.txt)"
+printf 'figure gain -v cars/none.ini\n' >bad3.txt
+expect 1 "missing vehicle file" "$bin" check --list bad3.txt -o out
+grep -q "bad3.txt:1: cars/none.ini: no such vehicle file" err.txt || fail "$(cat err.txt)"
+printf 'data gain\n' >bad4.txt
+expect 2 "a data line" "$bin" check --list bad4.txt -o out
+printf '# nothing\n' >empty.txt
+expect 1 "a list without figures" "$bin" check --list empty.txt -o out
+expect 2 "-v with --list" "$bin" check --list checks.txt -v course -o out
+exit $((fails > 0))
