@@ -4,8 +4,9 @@
  * the `flatride check` run.
  *
  * Three levels of comparison, strictest first:
- *   1. data hash: sha256 of the figure's dataset printed at 9 significant digits
- *      (fr_check_data_sha256). Must always match: a change here is a change in the numbers.
+ *   1. data hash: sha256 of the figure's dataset at 6 significant digits (series relative to
+ *      their scale; fr_check_data_sha256). Must always match: a change in the numbers.
+ *      The display-list hash (fr_check_drawlist_sha256) is compared everywhere too.
  *   2. pixel hash: sha256 of the DECODED pixels (fr_check_pixel_sha256), not of the PNG bytes,
  *      so a zlib or libpng change alone does not break it. Compared only when the manifest was
  *      made with the same renderer fingerprint (Mesa, FreeType, libpng, font).
@@ -99,11 +100,24 @@ fr_status fr_check_diff_image(const fr_check_image *baseline, const fr_check_ima
 
 /* ---------------------------------------------------------------- data hash */
 
-/* sha256 of a dataset serialised at a fixed precision: every value printed with 9
- * significant digits by fr_fmt_sig (locale-free, "-0" printed as "0", "nan", "inf"), with
- * the names, units and shape, so equal numbers hash equally on every platform while any
- * change in the 9th digit shows. */
+/* sha256 of a dataset serialised at the precision the solvers reach, with the names, units
+ * and shape: scalars and table numbers at 6 significant digits (fr_fmt_sig: locale-free,
+ * "-0" as "0", "nan", "inf"), series values at 6 significant digits of their series' largest
+ * magnitude (x and y apart). A build with fused multiply-adds (clang, aarch64) agrees; a
+ * change of about 1e-5 of the scale shows. */
 fr_status fr_check_data_sha256(const fr_dataset *data, char hex[FR_SHA256_HEX], fr_error *err);
+
+/* ---------------------------------------------------------------- display-list hash */
+
+typedef struct fr_drawlist fr_drawlist; /* flatride/draw.h */
+
+/* sha256 of what a figure asks the renderer to draw: every command in order with its
+ * geometry rounded to 1/256 px, colours, stroke styles, clips, and text as its UTF-8 string
+ * with font, size, anchor, rotation and position. It depends on no renderer, CPU or
+ * rasteriser, so it is compared on every machine (the pixel hash only where the renderer
+ * fingerprint matches). FR_ERR_INPUT for NULL or a list in error. */
+fr_status fr_check_drawlist_sha256(const fr_drawlist *dl, char hex[FR_SHA256_HEX],
+                                   fr_error *err);
 
 /* ---------------------------------------------------------------- the manifest */
 
@@ -114,6 +128,11 @@ typedef struct fr_check_entry {
     int width_px, height_px;     /* rendered size */
     char pixel_sha256[FR_SHA256_HEX];
     char data_sha256[FR_SHA256_HEX];
+    char drawlist_sha256[FR_SHA256_HEX]; /* "" when the entry has none (older manifests) */
+    char *invocation;            /* check lists: the list line (part of the key); NULL for
+                                    the catalogue */
+    char *input_path;            /* check lists: the vehicle file as written, or NULL */
+    char input_sha256[FR_SHA256_HEX]; /* its sha256 ("" without input_path) */
     bool has_thresholds;         /* the entry overrides the default tolerance */
     fr_check_thresholds thresholds;
 } fr_check_entry;
@@ -138,22 +157,50 @@ fr_status fr_check_manifest_set_fingerprint(fr_check_manifest *m, const char *fi
 size_t fr_check_manifest_count(const fr_check_manifest *m);
 /* Entry i in sorted order (0 <= i < count); valid until the manifest changes. */
 const fr_check_entry *fr_check_manifest_at(const fr_check_manifest *m, size_t i);
-/* NULL when absent. */
+/* NULL when absent. find looks up catalogue entries (no invocation); find_case the entry of
+ * one check-list line (invocation NULL = find). */
 const fr_check_entry *fr_check_manifest_find(const fr_check_manifest *m, const char *figure,
                                              const char *vehicle);
-/* Insert or replace the entry for (e->figure, e->vehicle); the strings are copied. */
+const fr_check_entry *fr_check_manifest_find_case(const fr_check_manifest *m,
+                                                  const char *figure, const char *vehicle,
+                                                  const char *invocation);
+/* Insert or replace the entry for (e->figure, e->vehicle, e->invocation); the strings are
+ * copied. */
 fr_status fr_check_manifest_put(fr_check_manifest *m, const fr_check_entry *e, fr_error *err);
 
 /* ---------------------------------------------------------------- `flatride check` */
+
+typedef struct fr_vehicle fr_vehicle;       /* flatride/vehicle.h */
+typedef struct fr_figure_def fr_figure_def; /* flatride/figures.h */
+
+/* One line of a user's check list (`flatride check --list FILE`): a figure invocation as in
+ * `flatride batch`. The caller parses the line and owns everything pointed to. */
+typedef struct fr_check_case {
+    const fr_figure_def *def;        /* the figure */
+    const fr_vehicle *vehicle;       /* with the line's --set overrides applied */
+    int width_px, height_px;         /* logical size; 0 = the figure's standard size */
+    double scale;                    /* 0 = 1 */
+    const char *invocation;          /* the line, normalised: its key in the manifest */
+    const char *where;               /* "checks.txt:3", for messages */
+    const char *input_path;          /* the vehicle file as written in the line, or NULL */
+    char input_sha256[FR_SHA256_HEX]; /* sha256 of that file ("" without one) */
+} fr_check_case;
 
 typedef struct fr_check_options {
     const char *manifest_path;     /* NULL = FR_CHECK_DEFAULT_MANIFEST */
     const char *baseline_dir;      /* NULL = none. Baseline PNGs named <figure>--<vehicle>.png;
                                       with update, the new images are written there */
     const char *out_dir;           /* NULL = FR_CHECK_DEFAULT_OUT_DIR; gets index.html */
-    const char *const *vehicles;   /* n_vehicles built-in vehicle names; NULL/0 = all */
+    const char *const *vehicles;   /* n_vehicles vehicle names or files; NULL/0 = all built-ins */
     size_t n_vehicles;
+    const fr_check_case *cases;    /* n_cases > 0: check these (a check list) instead of the
+                                      catalogue; vehicles is then ignored and the manifest
+                                      is the list's own */
+    size_t n_cases;
     bool update;                   /* rewrite the manifest from this run */
+    bool strict;                   /* CI: a figure whose pixels were not compared (another
+                                      renderer, no baseline) fails the run */
+    FILE *timing_log;              /* NULL, or gets the display-list hashing time */
     FILE *log;                     /* result lines (mismatches, fingerprint); NULL = stdout */
 } fr_check_options;
 
@@ -165,9 +212,15 @@ typedef struct fr_check_options {
  * Writes one line per mismatch to opts->log ("FIGURE (VEHICLE): data changed" or
  * "...: pixels changed, data unchanged"), preceded by a fingerprint line when the
  * renderer differs from the manifest's.
- * Returns the number of mismatches (0 = all match; with update, 0 unless writing failed),
- * or -1 when the run itself failed (unreadable manifest, renderer unavailable, unwritable
- * output); err then says why. */
+ * Judging: the data hash and (when recorded) the display-list hash always; the pixel hash
+ * when the fingerprint matches, else the tolerance comparison against a baseline PNG; else
+ * the pixels are "not compared", which the summary says apart and never counts as a match.
+ * A baseline directory given without update must exist and hold PNGs. An update takes the
+ * manifest's lock (its directory, flock): a second concurrent update fails at once.
+ * Returns the number of mismatches (0 = all match; with update, 0 unless writing failed;
+ * with strict, figures whose pixels were not compared count too), or -1 when the run itself
+ * failed (unreadable manifest, renderer unavailable, unwritable output, missing baseline,
+ * another update running); err then says why. */
 int fr_check_run(const fr_check_options *opts, fr_error *err);
 
 #endif
