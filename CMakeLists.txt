@@ -50,6 +50,18 @@ flatride_stage_fonts(${CMAKE_SOURCE_DIR}/fonts/fonts.manifest ${FLATRIDE_STAGE_D
 file(COPY ${CMAKE_SOURCE_DIR}/templates/ DESTINATION ${FLATRIDE_STAGE_DATA}/templates)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates)
 
+# The soname of the OSMesa library that pkg-config found, for dlopen (see gl_context_osmesa.c).
+set(_fr_osmesa_soname libOSMesa.so.8)
+if(FR_OSMESA_LINK_LIBRARIES AND CMAKE_OBJDUMP)
+  list(GET FR_OSMESA_LINK_LIBRARIES 0 _fr_osmesa_lib)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${_fr_osmesa_lib} OUTPUT_VARIABLE _fr_dump
+                  ERROR_QUIET RESULT_VARIABLE _fr_rc)
+  if(_fr_rc EQUAL 0 AND _fr_dump MATCHES "SONAME +([^ \n]+)")
+    set(_fr_osmesa_soname ${CMAKE_MATCH_1})
+  endif()
+endif()
+set(FLATRIDE_OSMESA_LIBRARY ${_fr_osmesa_soname} CACHE STRING "OSMesa library opened with dlopen")
+message(STATUS "flatride: renderer opens ${FLATRIDE_OSMESA_LIBRARY}")
 configure_file(cmake/config.h.in ${CMAKE_BINARY_DIR}/generated/flatride_config.h @ONLY)
 
 add_subdirectory(src)

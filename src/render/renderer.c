@@ -1,7 +1,4 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,6 +9,7 @@
 #include "build.h"
 #include "flatride/datadir.h"
 #include "flatride/render.h"
+#include "gl_api.h"
 #include "gl_backend.h"
 #include "shaders.h"
 
