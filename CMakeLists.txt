@@ -25,6 +25,8 @@ endif()
 if(FLATRIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # The binary keeps its ordinary start-up and shut-down paths for the sanitizers.
+  add_compile_definitions(FLATRIDE_SANITIZED=1)
 endif()
 if(FLATRIDE_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
@@ -35,6 +37,7 @@ if(FLATRIDE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(FLATRIDE_SANITIZED=1)
 endif()
 # X/Open 7 (POSIX 2008 + XSI) for mkstemp, fsync, realpath, readlink under strict C11.
 add_compile_definitions(_XOPEN_SOURCE=700)

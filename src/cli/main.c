@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "tune.h"
 
 static const char usage[] =
     "usage: flatride COMMAND [OPTIONS]\n"
@@ -35,6 +36,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
+    fr_cli_tune_malloc(argc, argv);
     if (argc < 2) {
         fputs("flatride: usage: flatride COMMAND [OPTIONS]; no command given (see flatride --help)\n", stderr);
         return FR_EXIT_USAGE;

@@ -2,3 +2,4 @@
 add_test(NAME cli_readme_matches_ci COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_matches_ci.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh $<TARGET_FILE:flatride>)
 add_test(NAME cli_lazy_gl COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lazy_gl.sh $<TARGET_FILE:flatride>)
+flatride_test(test_cli_tune SOURCES test_tune.c ${CMAKE_SOURCE_DIR}/src/cli/tune.c)

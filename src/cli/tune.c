@@ -1,0 +1,64 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "tune.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static const char tunable[] = "glibc.malloc.hugetlb=1";
+
+static int draws(const char *cmd)
+{
+    static const char *const drawing[] = {"figure", "batch", "report", "check", "--version",
+                                          "version"};
+    for (size_t i = 0; cmd && i < sizeof drawing / sizeof drawing[0]; i++)
+        if (!strcmp(cmd, drawing[i]))
+            return 1;
+    return 0;
+}
+
+int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
+                     const char *ld_preload, char *out, size_t cap)
+{
+    if (!draws(cmd) || (opt_out && !strcmp(opt_out, "0")))
+        return 0;
+    /* Whoever set the tunable (we, before the exec, or the user) has the last word: this is
+     * also what keeps the re-exec from looping. */
+    if (tunables && strstr(tunables, "glibc.malloc.hugetlb"))
+        return 0;
+    /* valgrind preloads its core into every process it runs. */
+    if (ld_preload && strstr(ld_preload, "vgpreload"))
+        return 0;
+    int n = tunables && *tunables ? snprintf(out, cap, "%s:%s", tunables, tunable)
+                                  : snprintf(out, cap, "%s", tunable);
+    return n > 0 && (size_t)n < cap;
+}
+
+void fr_cli_tune_malloc(int argc, char **argv)
+{
+#if defined(FLATRIDE_SANITIZED)
+    /* The sanitizers' allocator replaces glibc's malloc: the tunable would change nothing. */
+    (void)argc;
+    (void)argv;
+#else
+    const char *old = getenv("GLIBC_TUNABLES");
+    char value[4096];
+    if (argc < 2 || !fr_cli_tune_plan(argv[1], old, getenv("FLATRIDE_HUGETLB"),
+                                      getenv("LD_PRELOAD"), value, sizeof value))
+        return;
+    char *saved = old ? strdup(old) : NULL;
+    if ((old && !saved) || setenv("GLIBC_TUNABLES", value, 1) != 0) {
+        free(saved);
+        return;
+    }
+    execv("/proc/self/exe", argv);
+    /* No /proc, or no exec permission: run on with the ordinary heap, and give children the
+     * environment the caller gave us. */
+    if (saved)
+        setenv("GLIBC_TUNABLES", saved, 1);
+    else
+        unsetenv("GLIBC_TUNABLES");
+    free(saved);
+#endif
+}

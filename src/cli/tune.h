@@ -1,0 +1,26 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* tune.h - process set-up that has to happen before anything else runs. */
+#ifndef FLATRIDE_CLI_TUNE_H
+#define FLATRIDE_CLI_TUNE_H
+
+#include <stddef.h>
+
+/* For the commands that draw (figure, batch, report, check, --version), run the process
+ * again with glibc's malloc asked to back its heap with transparent huge pages
+ * (GLIBC_TUNABLES=glibc.malloc.hugetlb=1, added to any tunables already set): llvmpipe's
+ * buffers then take about half the page faults, 0.75-0.9x the wall time of one chart. glibc
+ * reads the variable only at start-up, hence the exec. Returns only when it does not
+ * re-exec: the variable already names the tunable (so it never loops), FLATRIDE_HUGETLB=0
+ * opts out, the build has sanitizers (their allocator ignores it), the process runs under
+ * valgrind (the new image would run outside it), the command draws nothing, or execv
+ * fails. Call first in main, before any other work or output. */
+void fr_cli_tune_malloc(int argc, char **argv);
+
+/* The decision behind fr_cli_tune_malloc, without side effects: for command cmd (argv[1],
+ * may be NULL) and the current values of GLIBC_TUNABLES, FLATRIDE_HUGETLB and LD_PRELOAD
+ * (each NULL when unset), writes the new GLIBC_TUNABLES value into out (cap bytes) and
+ * returns 1 when the process should re-exec, else 0. */
+int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
+                     const char *ld_preload, char *out, size_t cap);
+
+#endif
