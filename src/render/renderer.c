@@ -11,6 +11,7 @@
 #include "flatride/render.h"
 #include "gl_api.h"
 #include "gl_backend.h"
+#include "program_cache.h"
 #include "shaders.h"
 
 typedef struct program {
@@ -91,24 +92,36 @@ static GLuint compile(GLenum type, const char *src, const char *name, fr_error *
     return s;
 }
 
-static fr_status make_program(program *p, const char *frag_src, const char *name, GLuint vs,
-                              fr_error *err)
+/* The vertex shader is shared by all programs and compiled only when a program is not in
+ * the program cache (*vs is 0 until then). */
+static fr_status make_program(program *p, const fr_program_cache *cache, const char *frag_src,
+                              const char *name, GLuint *vs, fr_error *err)
 {
-    GLuint fs = compile(GL_FRAGMENT_SHADER, frag_src, name, err);
-    if (!fs)
-        return FR_ERR_RENDER;
+    const char *sources[] = {fr_shader_vertex, frag_src, "o_color"};
+    char key[65];
+    fr_program_cache_key(cache, sources, 3, key);
     p->id = glCreateProgram();
-    glAttachShader(p->id, vs);
-    glAttachShader(p->id, fs);
-    glBindFragDataLocation(p->id, 0, "o_color");
-    glLinkProgram(p->id);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[512] = "";
-        glGetProgramInfoLog(p->id, sizeof log, NULL, log);
-        return fr_error_set(err, FR_ERR_RENDER, "program %s does not link: %s", name, log);
+    if (!fr_program_cache_load(cache, key, p->id)) {
+        if (!*vs && !(*vs = compile(GL_VERTEX_SHADER, fr_shader_vertex, "vertex", err)))
+            return FR_ERR_RENDER;
+        GLuint fs = compile(GL_FRAGMENT_SHADER, frag_src, name, err);
+        if (!fs)
+            return FR_ERR_RENDER;
+        glAttachShader(p->id, *vs);
+        glAttachShader(p->id, fs);
+        glBindFragDataLocation(p->id, 0, "o_color");
+        if (cache->enabled)
+            glProgramParameteri(p->id, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
+        glLinkProgram(p->id);
+        glDeleteShader(fs);
+        GLint ok = 0;
+        glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
+        if (!ok) {
+            char log[512] = "";
+            glGetProgramInfoLog(p->id, sizeof log, NULL, log);
+            return fr_error_set(err, FR_ERR_RENDER, "program %s does not link: %s", name, log);
+        }
+        fr_program_cache_store(cache, key, p->id);
     }
     p->u_size = glGetUniformLocation(p->id, "u_size");
     p->u_inside = glGetUniformLocation(p->id, "u_inside");
@@ -118,18 +131,19 @@ static fr_status make_program(program *p, const char *frag_src, const char *name
 
 static fr_status setup_gl(fr_renderer *r, fr_error *err)
 {
-    GLuint vs = compile(GL_VERTEX_SHADER, fr_shader_vertex, "vertex", err);
-    if (!vs)
-        return FR_ERR_RENDER;
+    fr_program_cache cache;
+    fr_program_cache_init(&cache);
+    GLuint vs = 0;
     /* llvmpipe runs every branch of a shader for every fragment (masked), so large areas
      * get small programs: measured 11 ns per fragment for the general program, 3 ns for the
      * rectangle one. */
-    fr_status st = make_program(&r->prog, fr_shader_fragment, "fragment", vs, err);
+    fr_status st = make_program(&r->prog, &cache, fr_shader_fragment, "fragment", &vs, err);
     if (st == FR_OK)
-        st = make_program(&r->prog_solid, fr_shader_solid, "solid", vs, err);
+        st = make_program(&r->prog_solid, &cache, fr_shader_solid, "solid", &vs, err);
     if (st == FR_OK)
-        st = make_program(&r->prog_rect, fr_shader_rect, "rect", vs, err);
-    glDeleteShader(vs);
+        st = make_program(&r->prog_rect, &cache, fr_shader_rect, "rect", &vs, err);
+    if (vs)
+        glDeleteShader(vs);
     if (st != FR_OK)
         return st;
 

@@ -6,6 +6,7 @@ target_link_libraries(render_scene PRIVATE fr_render m)
 
 flatride_test(test_render_png SOURCES test_png.c LIBS fr_render)
 flatride_test(test_render_pixels SOURCES test_pixels.c scenes.c LIBS fr_render m)
+flatride_test(test_render_program_cache SOURCES test_program_cache.c scenes.c LIBS fr_render m)
 add_dependencies(test_render_pixels render_scene)
 
 # Benchmark (not a test): bench_render [N] [--png]
