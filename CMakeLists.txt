@@ -13,6 +13,7 @@ endif()
 option(FLATRIDE_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FLATRIDE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FLATRIDE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(FLATRIDE_FAST_EXIT "The binary ends with _exit once its outputs are complete (off with sanitizers)" ON)
 
 include(GNUInstallDirs)
 include(cmake/FlatrideDeps.cmake)

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "tune.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
@@ -72,8 +73,14 @@ static fr_status session_close(session *s, fr_error *err)
 {
     fr_status st = fr_worker_finish(s->writer, err);
     s->writer = NULL;
-    fr_image_destroy(s->image);
-    fr_renderer_destroy(s->renderer);
+    /* Every output is complete now. When the process ends with _exit next, destroying the
+     * GL context and freeing the framebuffers would only cost time. */
+    if (!fr_cli_fast_exit()) {
+        fr_image_destroy(s->image);
+        fr_renderer_destroy(s->renderer);
+    }
+    s->image = NULL;
+    s->renderer = NULL;
     return st;
 }
 

@@ -56,7 +56,7 @@ int main(int argc, char **argv)
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
-            return commands[i].run(argc - 2, argv + 2);
+            return fr_cli_finish(commands[i].run(argc - 2, argv + 2));
     fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
     return FR_EXIT_USAGE;
 }

@@ -1,12 +1,19 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "tune.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 static const char tunable[] = "glibc.malloc.hugetlb=1";
+
+/* valgrind preloads its core into every process it runs */
+static int valgrind_preload(const char *ld_preload)
+{
+    return ld_preload && strstr(ld_preload, "vgpreload") != NULL;
+}
 
 static int draws(const char *cmd)
 {
@@ -27,8 +34,7 @@ int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
      * also what keeps the re-exec from looping. */
     if (tunables && strstr(tunables, "glibc.malloc.hugetlb"))
         return 0;
-    /* valgrind preloads its core into every process it runs. */
-    if (ld_preload && strstr(ld_preload, "vgpreload"))
+    if (valgrind_preload(ld_preload))
         return 0;
     int n = tunables && *tunables ? snprintf(out, cap, "%s:%s", tunables, tunable)
                                   : snprintf(out, cap, "%s", tunable);
@@ -61,4 +67,26 @@ void fr_cli_tune_malloc(int argc, char **argv)
         unsetenv("GLIBC_TUNABLES");
     free(saved);
 #endif
+}
+
+int fr_cli_fast_exit(void)
+{
+#if defined(FLATRIDE_FAST_EXIT) && !defined(FLATRIDE_SANITIZED)
+    return !valgrind_preload(getenv("LD_PRELOAD"));
+#else
+    return 0;
+#endif
+}
+
+int fr_cli_finish(int code)
+{
+    if (fflush(stdout) != 0) {
+        fprintf(stderr, "flatride: standard output: write failed: %s\n", strerror(errno));
+        if (code == 0)
+            code = 1;
+    }
+    fflush(stderr);
+    if (fr_cli_fast_exit())
+        _exit(code);
+    return code;
 }

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tune.h - process set-up that has to happen before anything else runs. */
+/* tune.h - how the process starts (malloc tunables) and ends (without teardown). */
 #ifndef FLATRIDE_CLI_TUNE_H
 #define FLATRIDE_CLI_TUNE_H
 
@@ -22,5 +22,16 @@ void fr_cli_tune_malloc(int argc, char **argv);
  * returns 1 when the process should re-exec, else 0. */
 int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
                      const char *ld_preload, char *out, size_t cap);
+
+/* Whether the process may end with _exit once its outputs are complete, skipping the GL
+ * context's destruction, library destructors and frees (about 12 ms for one chart; the
+ * kernel reclaims everything at once). Off in builds without FLATRIDE_FAST_EXIT (the
+ * sanitizer and fuzz builds, whose leak checks need the ordinary path) and under valgrind. */
+int fr_cli_fast_exit(void);
+
+/* Flush stdout and stderr, then end the process with code: through _exit when
+ * fr_cli_fast_exit(), else by returning it (main returns the result). A failed flush of
+ * stdout (a full disk behind a redirection) is reported and turns a success into 1. */
+int fr_cli_finish(int code);
 
 #endif
