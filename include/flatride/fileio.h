@@ -3,8 +3,11 @@
  * flatride/fileio.h - whole-file reads and atomic writes.
  *
  * Every output flatride writes goes through fr_atomic_*: the bytes go to a temporary file in
- * the target's directory, are flushed and fsync'ed, and only then renamed over the target.
- * A failed or interrupted write leaves the previous file (or no file) in place.
+ * the target's directory, are flushed (and fsync'ed when FLATRIDE_FSYNC=1), and only then
+ * renamed over the target. A failed, interrupted or killed write leaves the previous file
+ * (or no file) in place. Without FLATRIDE_FSYNC=1 a power cut or kernel crash shortly after
+ * a write may leave the previous or an empty file: outputs are reproducible, a rerun makes
+ * them again.
  * An existing target that is not a regular file (/dev/null, a FIFO) is written into directly,
  * never replaced; a directory is an error.
  */
@@ -23,7 +26,7 @@ typedef struct fr_atomic fr_atomic;
 fr_atomic *fr_atomic_open(const char *path, fr_error *err);
 /* The stream to write into (owned by the fr_atomic). */
 FILE *fr_atomic_stream(fr_atomic *a);
-/* Flush, fsync, close, rename into place; frees a. On any failure the temporary is removed,
+/* Flush, fsync (FLATRIDE_FSYNC=1), close, rename into place; frees a. On any failure the temporary is removed,
  * the target is untouched and err says why. */
 fr_status fr_atomic_commit(fr_atomic *a, fr_error *err);
 /* Discard the temporary; frees a. NULL is a no-op. */

@@ -2,6 +2,7 @@
 #include "flatride/fileio.h"
 
 #include <errno.h>
+#include <stdbool.h>
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
@@ -99,6 +100,16 @@ FILE *fr_atomic_stream(fr_atomic *a)
     return a->stream;
 }
 
+/* fsync only on request (FLATRIDE_FSYNC=1): the rename already guarantees that a failed or
+ * killed run leaves the old file or the new one, never half of either. What fsync adds is
+ * the same after a power cut or kernel crash, which costs about 1 ms a file (45 ms of a
+ * report's 50 files) for outputs that a rerun reproduces byte for byte. */
+static bool want_fsync(void)
+{
+    const char *v = getenv("FLATRIDE_FSYNC");
+    return v && !strcmp(v, "1");
+}
+
 static void atomic_free(fr_atomic *a)
 {
     free(a->target);
@@ -113,7 +124,7 @@ fr_status fr_atomic_commit(fr_atomic *a, fr_error *err)
         failed_errno = EIO;
     if (!failed_errno && fflush(a->stream) != 0)
         failed_errno = errno;
-    if (!failed_errno && a->temp && fsync(fileno(a->stream)) != 0)
+    if (!failed_errno && a->temp && want_fsync() && fsync(fileno(a->stream)) != 0)
         failed_errno = errno;
     if (fclose(a->stream) != 0 && !failed_errno)
         failed_errno = errno;
