@@ -1,7 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "flatride/numfmt.h"
 
+#include <float.h>
 #include <math.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -96,33 +99,227 @@ void fr_fmt_fixed(double v, int decimals, char *buf, size_t n)
     snprintf(buf, n, "%s", tmp);
 }
 
+/*
+ * Shortest round-trip digits, fast.
+ *
+ * What it prints is defined by the simple method it replaces (kept in the tests as the
+ * reference): p = the smallest precision, found by the bisection below, for which "%.*g"
+ * (correctly rounded to p significant digits) reads back to v; then "%.*g" with p, or plain
+ * digits where %g would use an exponent for a round number. The old method paid one
+ * snprintf and one strtod per precision tried (0.86 us a number). Here, in the manner of
+ * Grisu3 (a fast path that knows when it cannot decide), one snprintf gives 20 correctly
+ * rounded digits of v; every candidate precision is rounded from them and judged against
+ * v's rounding interval by integer and double arithmetic with a safety margin, and only a
+ * candidate too close to call (about 1 in 10^3) goes through snprintf/strtod as before. So
+ * the output is the reference's by construction; the tests compare the two on random
+ * doubles (10^7 in the benchmark run).
+ */
+enum { WIDE_DIGITS = 20 };
+
+typedef struct decimal {
+    char digits[WIDE_DIGITS + 1]; /* ASCII, no point: d0.d1d2... */
+    int n;                        /* number of digits */
+    int exp10;                    /* value = d0.d1d2... x 10^exp10 */
+    bool negative;
+} decimal;
+
+/* Parses snprintf's "%.*e" output ("-1.2345e-07") with n digits. */
+static void parse_e(const char *s, decimal *d)
+{
+    d->negative = *s == '-';
+    if (d->negative)
+        s++;
+    d->n = 0;
+    for (; *s && *s != 'e'; s++)
+        if (*s != '.')
+            d->digits[d->n++] = *s;
+    d->digits[d->n] = '\0';
+    d->exp10 = *s == 'e' ? atoi(s + 1) : 0;
+}
+
+static void exact_e(double v, int p, decimal *d)
+{
+    char tmp[64];
+    snprintf(tmp, sizeof tmp, "%.*e", p - 1, v);
+    parse_e(tmp, d);
+}
+
+/* The decimal of w's first p digits rounded half-up at digit p. Sets *tie when the
+ * dropped digits are exactly 5000...: only then can w's rounding differ from v's (w is v
+ * rounded to WIDE_DIGITS). *dist_units and *up give |result - w| in units of w's last digit
+ * and its direction. */
+static void round_wide(const decimal *w, int p, decimal *out, bool *tie, uint64_t *dist_units,
+                       bool *up)
+{
+    uint64_t tail = 0, half = 5, scale = 1;
+    for (int i = p; i < w->n; i++) {
+        tail = tail * 10 + (uint64_t)(w->digits[i] - '0');
+        scale *= 10;
+    }
+    for (int i = p + 1; i < w->n; i++)
+        half *= 10;
+    *tie = p < w->n && tail == half;
+    *up = p < w->n && tail >= half;
+    memcpy(out->digits, w->digits, (size_t)p);
+    out->digits[p] = '\0';
+    out->n = p;
+    out->exp10 = w->exp10;
+    out->negative = w->negative;
+    *dist_units = *up ? scale - tail : tail;
+    if (*up) {
+        int i = p - 1;
+        while (i >= 0 && out->digits[i] == '9')
+            out->digits[i--] = '0';
+        if (i >= 0) {
+            out->digits[i]++;
+        } else { /* 999 -> 1000: one more power of ten */
+            out->digits[0] = '1';
+            for (int k = 1; k < p; k++)
+                out->digits[k] = '0';
+            out->exp10++;
+        }
+    }
+}
+
+/* What "%.*g" prints for d rounded to p = d->n digits (C11 7.21.6.1: exponent form when the
+ * exponent is below -4 or at least p; trailing zeros of the fraction removed). */
+static void format_g(const decimal *d, char *out)
+{
+    int p = d->n, last = p - 1;
+    while (last > 0 && d->digits[last] == '0')
+        last--;
+    char *o = out;
+    if (d->negative)
+        *o++ = '-';
+    int x = d->exp10;
+    if (x < -4 || x >= p) {
+        *o++ = d->digits[0];
+        if (last > 0) {
+            *o++ = '.';
+            memcpy(o, d->digits + 1, (size_t)last);
+            o += last;
+        }
+        sprintf(o, "e%c%02d", x < 0 ? '-' : '+', x < 0 ? -x : x);
+        return;
+    }
+    if (x >= 0) {
+        memcpy(o, d->digits, (size_t)x + 1);
+        o += x + 1;
+        if (last > x) {
+            *o++ = '.';
+            memcpy(o, d->digits + x + 1, (size_t)(last - x));
+            o += last - x;
+        }
+    } else {
+        *o++ = '0';
+        *o++ = '.';
+        for (int k = 0; k < -x - 1; k++)
+            *o++ = '0';
+        memcpy(o, d->digits, (size_t)last + 1);
+        o += last + 1;
+    }
+    *o = '\0';
+}
+
+typedef struct roundtrip_ctx {
+    double v;
+    decimal wide;     /* v to WIDE_DIGITS digits */
+    double half_gap;  /* half the gap between v and its neighbours, in units of wide's last
+                         digit; 0 when the fast test does not apply (powers of two,
+                         subnormals) */
+} roundtrip_ctx;
+
+static void roundtrip_init(roundtrip_ctx *c, double v)
+{
+    c->v = v;
+    exact_e(v, WIDE_DIGITS, &c->wide);
+    c->half_gap = 0;
+    int e2;
+    double f = frexp(fabs(v), &e2); /* |v| = f 2^e2, f in [0.5, 1) */
+    if (f == 0.5 || e2 < DBL_MIN_EXP)
+        return; /* the lower gap is half the upper one, or the spacing is not 2^(e2-53) */
+    /* wide's last digit is |v| / W with W the digit string as an integer (relative error
+     * 1e-16 at most), and half the spacing of doubles near v is 2^(e2-54), so the half gap
+     * is W 2^(e2-54) / |v| = W 2^-54 / f units. */
+    double w = 0;
+    for (int i = 0; i < c->wide.n; i++)
+        w = w * 10 + (c->wide.digits[i] - '0');
+    c->half_gap = ldexp(w, -54) / f;
+}
+
+/* Does v rounded to p digits read back to v? Fills d with those digits either way. */
+static bool roundtrips(const roundtrip_ctx *c, int p, decimal *d)
+{
+    bool tie, up;
+    uint64_t dist;
+    round_wide(&c->wide, p, d, &tie, &dist, &up);
+    if (tie)
+        exact_e(c->v, p, d); /* the wide digits cannot tell which way v rounds */
+    else if (c->half_gap > 0) {
+        /* |d - v| is within half a unit of dist (wide is v correctly rounded): decide when
+         * that range is clearly inside or outside the half gap. */
+        const double margin = 0.5 + 1e-6 * c->half_gap;
+        double dd = (double)dist;
+        if (dd + margin < c->half_gap)
+            return true;
+        if (dd - margin > c->half_gap)
+            return false;
+    }
+    char tmp[64];
+    format_g(d, tmp);
+    return strtod(tmp, NULL) == c->v;
+}
+
 void fr_fmt_roundtrip(double v, char *buf, size_t n)
 {
     if (nonfinite(v, buf, n))
         return;
+    if (v == 0.0) { /* "%.1g" of either zero, without the minus sign */
+        snprintf(buf, n, "0");
+        return;
+    }
+    roundtrip_ctx c;
+    roundtrip_init(&c, v);
     /* Reading back is monotonic in the precision (more correctly rounded digits never move
      * further away), so the shortest exact precision can be found by bisection; 17 always
      * works. Computed values (most of an export) need 16 or 17 digits, so 15 is tried first:
-     * when it fails, 16 settles the answer with one more try. */
-    char tmp[64];
+     * when it fails, 16 settles the answer with one more try. The sequence of precisions
+     * tried is the reference's, so the result is too. */
+    decimal d, best;
     int lo = 1, hi = 17;
-    snprintf(tmp, sizeof tmp, "%.15g", v);
-    if (strtod(tmp, NULL) == v) {
+    if (roundtrips(&c, 15, &d)) {
         hi = 15;
+        best = d;
+    } else if (roundtrips(&c, 16, &d)) {
+        lo = hi = 16;
+        best = d;
     } else {
-        snprintf(tmp, sizeof tmp, "%.16g", v);
-        lo = hi = strtod(tmp, NULL) == v ? 16 : 17;
+        lo = hi = 17;
+        bool tie, up;
+        uint64_t dist;
+        round_wide(&c.wide, 17, &best, &tie, &dist, &up);
+        if (tie)
+            exact_e(v, 17, &best);
     }
     while (lo < hi) {
         int mid = (lo + hi) / 2;
-        snprintf(tmp, sizeof tmp, "%.*g", mid, v);
-        if (strtod(tmp, NULL) == v)
+        if (roundtrips(&c, mid, &d)) {
             hi = mid;
-        else
+            best = d;
+        } else {
             lo = mid + 1;
+        }
+    }
+    if (best.n != lo) { /* the bisection ended on a precision it had rejected once: redo */
+        bool tie, up;
+        uint64_t dist;
+        round_wide(&c.wide, lo, &best, &tie, &dist, &up);
+        if (tie)
+            exact_e(v, lo, &best);
     }
     int p = lo;
-    snprintf(tmp, sizeof tmp, "%.*g", p, v);
+    char tmp[64];
+    format_g(&best, tmp);
     /* %g switches to exponents for round numbers ("-5e+01"); plain digits read better in
      * CSV cells, so use them wherever they are exact and not absurdly long. */
     double a = fabs(v);
