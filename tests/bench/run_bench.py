@@ -1,21 +1,26 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""flatride against matplotlib, gnuplot and PLplot on the standard chart, in one run.
+"""flatride against gnuplot, PLplot and matplotlib, every workload in one interleaved run.
 
-  tests/bench/run_bench.py [--build DIR] [-n RUNS]
+  tests/bench/run_bench.py [--build DIR] [-n ROUNDS] [--no-matplotlib] [--numfmt COUNT]
 
-Workloads (architecture notes, "Benchmark workload"):
-  1. one standard chart (1600x1000, 3 curves x 2000 points), whole process;
-  2. the 12-chart report workload (damping sets z0 = 0.20 + 0.025 k), whole process;
-  3. flatride per figure inside one process (bench_figures), stage by stage.
-Each whole-process measurement alternates the tools run by run (A B C A B C ...) so that
-drifts of this noisy machine hit all of them alike; medians and ratios are printed, with
-peak RSS. The competitors come from ../shared/anchors beside the checkout; where that is
-absent (a user's machine) or a tool is not installed, it is skipped with a note.
-Standard library only.
+Workloads (architecture notes, "Benchmark workload"; issue 14's table), each a whole process:
+  one    one standard chart (1600x1000, 3 curves x 2000 points)
+  12     the 12-chart report workload (damping sets z0 = 0.20 + 0.025 k); flatride as one
+         `flatride batch`
+  report the default report (Jaguar: 21 figures, 12 tables, HTML), `flatride report --stats`
+  data   `flatride data gain --format csv`
+Every round runs every command once, in the same order (A B C ... A B C ...), so that the
+drifts of this shared machine hit all of them alike; only ratios within this run mean
+anything. After one warm-up round (Mesa's shader cache and flatride's program cache are
+then warm, as on any machine after the first run) it prints medians, peak RSS, each row of
+the goals table as ratios to the tools that are installed, and flatride's phase split. The
+competitors come from ../shared/anchors beside the checkout; where that is absent or a tool
+is not installed, it is skipped with a note. Standard library only.
 """
 import argparse
 import os
+import re
 import shutil
 import statistics
 import subprocess
@@ -28,47 +33,46 @@ REPO = os.path.dirname(os.path.dirname(HERE))
 ANCHORS = os.path.join(os.path.dirname(REPO), "shared", "anchors")
 
 
-def run_once(cmd, cwd=None):
+def run_once(cmd):
+    """Wall seconds, peak RSS MiB and stderr of one process."""
     t0 = time.monotonic()
-    p = subprocess.Popen(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+    p = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                          stderr=subprocess.PIPE)
+    err = p.stderr.read().decode(errors="replace")
     _, status, ru = os.wait4(p.pid, 0)
     wall = time.monotonic() - t0
-    err = p.stderr.read().decode(errors="replace")
     p.stderr.close()
     code = os.waitstatus_to_exitcode(status)
     if code != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited {code}: {err.strip()[:300]}")
-    return wall, ru.ru_maxrss / 1024.0
+    return wall, ru.ru_maxrss / 1024.0, err
 
 
-def measure(tools, runs):
-    """tools: list of (name, cmd). Returns {name: (walls, peaks)} after one warm-up each."""
-    for _, cmd in tools:
+def measure(jobs, rounds):
+    """jobs: {key: cmd}. One warm-up round, then `rounds` interleaved rounds."""
+    for cmd in jobs.values():
         run_once(cmd)
-    res = {name: ([], []) for name, _ in tools}
-    for _ in range(runs):
-        for name, cmd in tools:
-            w, m = run_once(cmd)
-            res[name][0].append(w)
-            res[name][1].append(m)
+    res = {k: {"wall": [], "rss": [], "err": []} for k in jobs}
+    for _ in range(rounds):
+        for k, cmd in jobs.items():
+            w, m, e = run_once(cmd)
+            res[k]["wall"].append(w)
+            res[k]["rss"].append(m)
+            res[k]["err"].append(e)
     return res
 
 
-def report(title, res, ref="flatride"):
-    print(f"\n== {title} ==")
-    print(f"  {'tool':<22} {'median s':>9} {'min s':>8} {'max s':>8} {'peak MiB':>9} {'tool/flatride':>14}")
-    base = statistics.median(res[ref][0]) if ref in res else None
-    for name, (walls, peaks) in res.items():
-        med = statistics.median(walls)
-        ratio = f"{med / base:14.2f}" if base else ""
-        print(f"  {name:<22} {med:9.3f} {min(walls):8.3f} {max(walls):8.3f} {max(peaks):9.1f} {ratio}")
+def med(res, key):
+    return statistics.median(res[key]["wall"])
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=os.path.join(REPO, "build"))
-    ap.add_argument("-n", type=int, default=7)
+    ap.add_argument("-n", type=int, default=5, help="rounds after the warm-up (default 5)")
+    ap.add_argument("--no-matplotlib", action="store_true", help="skip matplotlib (slowest)")
+    ap.add_argument("--numfmt", type=int, default=0, metavar="COUNT",
+                    help="also compare the number formatter with its reference on COUNT doubles")
     a = ap.parse_args()
     flatride = os.path.join(a.build, "stage", "bin", "flatride")
     bench_inproc = os.path.join(a.build, "stage", "bin", "bench_figures")
@@ -82,23 +86,23 @@ def main():
             f.write(f"figure bench-gain --set quarter.damping_ratio={z_centre:.4f} "
                     f"-o {out}/fr_report_{k:02d}.png\n")
 
-    one = [("flatride", [flatride, "figure", "bench-gain", "-o", f"{out}/fr_gain.png"])]
-    twelve = [("flatride", [flatride, "batch", batch12])]
+    jobs = {
+        ("flatride", "one"): [flatride, "figure", "bench-gain", "-o", f"{out}/fr_gain.png"],
+        ("flatride", "12"): [flatride, "batch", batch12],
+        ("flatride", "report"): [flatride, "report", "--stats", "--quiet", "-o", f"{out}/report"],
+        ("flatride", "data"): [flatride, "data", "gain", "--format", "csv", "-o", f"{out}/gain.csv"],
+        ("flatride", "start"): [flatride, "figure", "--help"],
+    }
+    tools = []
     py = "/usr/bin/python3"
     if not os.path.isdir(ANCHORS):
         print(f"note: {ANCHORS} not found: competitors skipped, flatride only")
     else:
-        have_mpl = subprocess.run([py, "-c", "import matplotlib"], capture_output=True).returncode == 0
-        if have_mpl:
-            mpl = os.path.join(ANCHORS, "mpl_gain.py")
-            one.append(("matplotlib (Agg)", [py, mpl, "--charts", "1", "--out", out]))
-            twelve.append(("matplotlib (Agg)", [py, mpl, "--charts", "12", "--out", out]))
-        else:
-            print("note: matplotlib not installed (apt-get install python3-matplotlib): skipped")
         if shutil.which("gnuplot"):
             gp = os.path.join(ANCHORS, "gain.gp")
-            one.append(("gnuplot (pngcairo)", ["gnuplot", "-e", f"nch=1; outdir='{out}'", gp]))
-            twelve.append(("gnuplot (pngcairo)", ["gnuplot", "-e", f"nch=12; outdir='{out}'", gp]))
+            tools.append("gnuplot")
+            jobs[("gnuplot", "one")] = ["gnuplot", "-e", f"nch=1; outdir='{out}'", gp]
+            jobs[("gnuplot", "12")] = ["gnuplot", "-e", f"nch=12; outdir='{out}'", gp]
         else:
             print("note: gnuplot not installed (apt-get install gnuplot-nox): skipped")
         plbin = os.path.join(out, "plplot_gain")
@@ -106,20 +110,100 @@ def main():
         if pc.returncode == 0:
             subprocess.run(["cc", "-O2", "-o", plbin, os.path.join(ANCHORS, "plplot_gain.c")]
                            + pc.stdout.split() + ["-lm"], check=True)
-            one.append(("PLplot (cairo)", [plbin, "1", out]))
-            twelve.append(("PLplot (cairo)", [plbin, "12", out]))
+            tools.append("PLplot")
+            jobs[("PLplot", "one")] = [plbin, "1", out]
+            jobs[("PLplot", "12")] = [plbin, "12", out]
         else:
             print("note: PLplot not installed (apt-get install libplplot-dev plplot-driver-cairo): skipped")
+        have_mpl = subprocess.run([py, "-c", "import matplotlib"], capture_output=True).returncode == 0
+        if a.no_matplotlib:
+            print("note: matplotlib skipped (--no-matplotlib)")
+        elif have_mpl:
+            mpl = os.path.join(ANCHORS, "mpl_gain.py")
+            tools.append("matplotlib")
+            jobs[("matplotlib", "one")] = [py, mpl, "--charts", "1", "--out", out]
+            jobs[("matplotlib", "12")] = [py, mpl, "--charts", "12", "--out", out]
+        else:
+            print("note: matplotlib not installed (apt-get install python3-matplotlib): skipped")
 
-    print(f"flatride benchmark: {a.n} runs per tool after one warm-up, tools alternating")
-    report("1. one standard chart, whole process", measure(one, a.n))
-    report("2. 12-chart report workload, whole process", measure(twelve, a.n))
+    print(f"flatride benchmark: {a.n} interleaved rounds of {len(jobs)} processes after one warm-up")
+    sys.stdout.flush()
+    res = measure(jobs, a.n)
+
+    print("\n== whole processes: median, min, max (s), peak RSS ==")
+    for (tool, load), r in res.items():
+        print(f"  {tool:<11} {load:<7} {statistics.median(r['wall']):7.3f} {min(r['wall']):7.3f} "
+              f"{max(r['wall']):7.3f}   {max(r['rss']):6.1f} MiB")
+
+    def ratio(fr_key, other):
+        if other not in res:
+            return None
+        return med(res, fr_key) / med(res, other)
+
+    def ratios(fr_key, others):
+        parts = []
+        for tool, load, label in others:
+            q = ratio(fr_key, (tool, load))
+            if q is not None:
+                parts.append(f"{q:.2f}x {label}")
+        return ", ".join(parts) if parts else "(no competitor installed)"
+
+    goals = [
+        ("one standard chart per process", ("flatride", "one"),
+         [(t, "one", t) for t in tools], ("gnuplot", "one"), 0.8, "<= 0.8x gnuplot"),
+        ("12 charts in one batch", ("flatride", "12"),
+         [(t, "12", t + "-12") for t in tools], ("gnuplot", "12"), 0.3, "<= 0.3x gnuplot"),
+        ("default Jaguar report", ("flatride", "report"),
+         [(t, "12", t + "-12") for t in tools if t in ("gnuplot", "matplotlib")],
+         ("gnuplot", "12"), 0.6, "<= 0.6x gnuplot-12"),
+        ("data gain --format csv", ("flatride", "data"),
+         [(t, "one", t + " one chart") for t in tools if t == "gnuplot"],
+         ("gnuplot", "one"), 0.25, "<= 0.25x gnuplot one chart"),
+    ]
+    print("\n== goals (flatride / other, same run) ==")
+    print(f"  {'workload':<32} {'flatride':>9}  {'ratios':<58} {'goal':<28} status")
+    for name, key, others, ref, limit, goal in goals:
+        q = ratio(key, ref)
+        status = "n/a" if q is None else ("met" if q <= limit else "MISSED")
+        print(f"  {name:<32} {med(res, key):8.3f}s  {ratios(key, others):<58} {goal:<28} {status}")
+    stretch = ratio(("flatride", "one"), ("PLplot", "one"))
+    if stretch is not None:
+        print(f"  {'(stretch) one chart vs PLplot':<32} {'':>9}  {stretch:.2f}x PLplot{'':<46} "
+              f"{'<= 1.0x PLplot':<28} {'met' if stretch <= 1.0 else 'missed'}")
+    peak = max(res[("flatride", "report")]["rss"])
+    # ru_maxrss is KiB; the goal's "150 MB" is read as MiB, the unit the README's table has
+    # always been measured in (150 MiB = 157 MB).
+    print(f"  {'report peak memory (max RSS)':<32} {peak:6.1f} MiB  ({peak * 1.048576:.0f} MB){'':<47} "
+          f"{'<= 150 MiB':<28} {'met' if peak <= 150 else 'MISSED'}")
+
+    print("\n== flatride phase split ==")
+    start = med(res, ("flatride", "start"))
+    print(f"  process start (exec, ld.so, malloc re-exec; `figure --help`): {1e3 * start:6.1f} ms")
+    print(f"  data gain --format csv, whole process:                       {1e3 * med(res, ('flatride', 'data')):6.1f} ms")
+    print(f"  one chart, whole process:                                    {1e3 * med(res, ('flatride', 'one')):6.1f} ms")
+    stages = {}
+    for e in res[("flatride", "report")]["err"]:
+        m = re.search(r"ms: (.*)", e)
+        if m:
+            for part in m.group(1).split(","):
+                k, v = part.strip().rsplit(" ", 1)
+                stages.setdefault(k, []).append(float(v))
+    if stages:
+        split = ", ".join(f"{k} {statistics.median(v):.0f}" for k, v in stages.items())
+        print(f"  report --stats (median ms; CPU stages overlap on two threads): {split}")
     if os.access(bench_inproc, os.X_OK):
-        print("\n== 3. flatride per figure, in one process ==")
+        print("  one figure inside a process (bench_figures, 15 runs):")
         sys.stdout.flush()
-        subprocess.run([bench_inproc, "40", out], check=True)
-    print("\nTargets: per figure <= 25 ms in process; one chart no slower than gnuplot; "
-          "12 charts <= 0.4 s whole process; peak memory <= 150 MB.")
+        p = subprocess.run([bench_inproc, "15", out], capture_output=True, text=True, check=True)
+        for line in p.stdout.splitlines():
+            print("    " + line.strip())
+    if a.numfmt:
+        t = os.path.join(a.build, "stage", "bin", "test_core_numfmt_roundtrip")
+        p = subprocess.run([t, str(a.numfmt)], capture_output=True, text=True)
+        lines = [l for l in p.stdout.splitlines() if l.startswith("numfmt")]
+        print("\n== number formatter ==\n  " + (lines[0] if lines else p.stdout[-300:]))
+        if p.returncode != 0:
+            print("  FAILED: the formatter differs from its reference")
     shutil.rmtree(out, ignore_errors=True)
 
 
