@@ -13,6 +13,7 @@ endif()
 option(FLATRIDE_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FLATRIDE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FLATRIDE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(FLATRIDE_FAST_EXIT "The binary ends with _exit once its outputs are complete (off with sanitizers)" ON)
 
 include(GNUInstallDirs)
 # BUILD_TESTING (from CTest, ON by default): OFF builds only the tool, without the test
@@ -34,6 +35,8 @@ endif()
 if(FLATRIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # The binary keeps its ordinary start-up and shut-down paths for the sanitizers.
+  add_compile_definitions(FLATRIDE_SANITIZED=1)
 endif()
 if(FLATRIDE_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
@@ -44,6 +47,7 @@ if(FLATRIDE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(FLATRIDE_SANITIZED=1)
 endif()
 # X/Open 7 (POSIX 2008 + XSI) for mkstemp, fsync, realpath, readlink under strict C11.
 add_compile_definitions(_XOPEN_SOURCE=700)
@@ -69,6 +73,18 @@ foreach(src IN LISTS FLATRIDE_TEMPLATE_FILES)
 endforeach()
 add_custom_target(flatride_stage_templates ALL DEPENDS ${staged_templates})
 
+# The soname of the OSMesa library that pkg-config found, for dlopen (see gl_context_osmesa.c).
+set(_fr_osmesa_soname libOSMesa.so.8)
+if(FR_OSMESA_LINK_LIBRARIES AND CMAKE_OBJDUMP)
+  list(GET FR_OSMESA_LINK_LIBRARIES 0 _fr_osmesa_lib)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${_fr_osmesa_lib} OUTPUT_VARIABLE _fr_dump
+                  ERROR_QUIET RESULT_VARIABLE _fr_rc)
+  if(_fr_rc EQUAL 0 AND _fr_dump MATCHES "SONAME +([^ \n]+)")
+    set(_fr_osmesa_soname ${CMAKE_MATCH_1})
+  endif()
+endif()
+set(FLATRIDE_OSMESA_LIBRARY ${_fr_osmesa_soname} CACHE STRING "OSMesa library opened with dlopen")
+message(STATUS "flatride: renderer opens ${FLATRIDE_OSMESA_LIBRARY}")
 configure_file(cmake/config.h.in ${CMAKE_BINARY_DIR}/generated/flatride_config.h @ONLY)
 
 add_subdirectory(src)

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "tune.h"
 
 static const char usage[] =
     "usage: flatride COMMAND [OPTIONS]\n"
@@ -35,6 +36,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
+    fr_cli_tune_malloc(argc, argv);
     if (argc < 2) {
         fputs("flatride: usage: flatride COMMAND [OPTIONS]; no command given (see flatride --help)\n", stderr);
         return FR_EXIT_USAGE;
@@ -54,7 +56,7 @@ int main(int argc, char **argv)
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
-            return commands[i].run(argc - 2, argv + 2);
+            return fr_cli_finish(commands[i].run(argc - 2, argv + 2));
     fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
     return FR_EXIT_USAGE;
 }
