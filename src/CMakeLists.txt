@@ -27,7 +27,7 @@ flatride_area(render  DEPS fr_draw fr_text fr_core PkgConfig::FR_OSMESA PkgConfi
 flatride_area(model   DEPS fr_core PkgConfig::FR_GSL PkgConfig::FR_INIH)
 flatride_area(figures DEPS fr_model fr_chart fr_core)
 flatride_area(pipeline DEPS fr_figures fr_render fr_chart fr_model fr_core)
-flatride_area(report  DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
+flatride_area(report  DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core PkgConfig::FR_CJSON)
 flatride_area(check   DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core PkgConfig::FR_CJSON)
 
 add_executable(flatride ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.c)

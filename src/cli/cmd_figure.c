@@ -215,7 +215,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                 st = fr_file_write_atomic(out, sb.data, sb.len, err);
             } else if (fwrite(fr_strbuf_cstr(&sb), 1, sb.len, stdout) != sb.len ||
                        fflush(stdout) != 0) {
-                st = fr_error_set(err, FR_ERR_IO, "stdout: %s", strerror(errno));
+                st = fr_error_set(err, FR_ERR_IO, "stdout: write failed: %s", strerror(errno));
             }
         }
         fr_strbuf_free(&sb);

@@ -1,5 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flatride: headless ride-dynamics figures, data and reports. */
+#include <errno.h>
+#include <stdbool.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -33,8 +36,30 @@ static const char usage[] =
     "Options may come in any order; '--' ends options. Exit status: 0 success, 1 the work\n"
     "failed, 2 usage error.\n";
 
+/* What a command printed must have reached stdout: a full disk or a closed pipe behind
+ * `flatride vehicle show jaguar > mycar.ini` is a failure, not a 0-byte success. */
+static int finish_stdout(int rc)
+{
+    errno = 0;
+    int flushed = fflush(stdout);
+    int e = errno;
+    bool failed = flushed != 0 || ferror(stdout);
+    if (fclose(stdout) != 0 && !failed) {
+        failed = true;
+        e = errno;
+    }
+    /* A command that failed has said why in its one line already. */
+    if (!failed || rc != FR_EXIT_OK)
+        return rc;
+    fprintf(stderr, "flatride: stdout: write failed: %s\n", e ? strerror(e) : "write error");
+    return FR_EXIT_FAILURE;
+}
+
 int main(int argc, char **argv)
 {
+    /* Over a file-size limit (ulimit -f) a write must fail with EFBIG and be reported like a
+     * full disk, with the temporary removed, instead of the signal killing the process. */
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         fputs("flatride: usage: flatride COMMAND [OPTIONS]; no command given (see flatride --help)\n", stderr);
         return FR_EXIT_USAGE;
@@ -42,7 +67,7 @@ int main(int argc, char **argv)
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
         fputs(usage, stdout);
-        return FR_EXIT_OK;
+        return finish_stdout(FR_EXIT_OK);
     }
     static const struct {
         const char *name;
@@ -54,7 +79,7 @@ int main(int argc, char **argv)
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
-            return commands[i].run(argc - 2, argv + 2);
+            return finish_stdout(commands[i].run(argc - 2, argv + 2));
     fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
     return FR_EXIT_USAGE;
 }

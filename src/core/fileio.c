@@ -1,18 +1,69 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#define _GNU_SOURCE /* flock; fopencookie, so that a failed write's errno is kept */
 #include "flatride/fileio.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
+#include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+/* A temporary is ".NAME" TEMP_TAG "PID-XXXXXX" beside NAME. The tag, the writer's pid in
+ * the name and the writer's flock on the open file are what prove a leftover is flatride's
+ * own and its writer gone; a file without all three is never removed. */
+#define TEMP_TAG ".tmp-flatride-"
+
 struct fr_atomic {
     FILE *stream;
+    int fd;
+    int write_errno; /* errno of the first failed write(2); 0 while all went well */
     char *target;
     char *temp;     /* NULL: writing straight into a special file (see below) */
 };
+
+/* The stream writes through these so that the reason of a failed write (EFBIG, ENOSPC, EIO)
+ * reaches the message; stdio's error flag alone does not say why. */
+static ssize_t cookie_write(void *cookie, const char *buf, size_t n)
+{
+    fr_atomic *a = cookie;
+    size_t done = 0;
+    while (done < n) {
+        ssize_t w = write(a->fd, buf + done, n - done);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0) {
+            if (!a->write_errno)
+                a->write_errno = w < 0 ? errno : EIO;
+            errno = a->write_errno;
+            return done ? (ssize_t)done : -1;
+        }
+        done += (size_t)w;
+    }
+    return (ssize_t)done;
+}
+
+static int cookie_close(void *cookie)
+{
+    fr_atomic *a = cookie;
+    int rc = close(a->fd);
+    a->fd = -1;
+    return rc;
+}
+
+/* A write stream on fd whose failures are recorded in a; NULL (fd still open) on failure. */
+static FILE *open_stream(fr_atomic *a, int fd)
+{
+    a->fd = fd;
+    a->write_errno = 0;
+    cookie_io_functions_t io = {.write = cookie_write, .close = cookie_close};
+    return fopencookie(a, "wb", io);
+}
 
 /* An existing target that is not a regular file (/dev/null, /dev/stdout, a FIFO) is written
  * into directly: renaming a temporary over it would replace the device node itself. */
@@ -27,15 +78,74 @@ static fr_atomic *open_special(const char *path, fr_error *err)
         return NULL;
     }
     strcpy(target, path);
-    a->stream = fopen(path, "wb");
+    int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    a->stream = fd >= 0 ? open_stream(a, fd) : NULL;
     if (!a->stream) {
         fr_error_set(err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+        if (fd >= 0)
+            close(fd);
         free(a);
         free(target);
         return NULL;
     }
     a->target = target;
     return a;
+}
+
+/* Whether the process pid is certainly gone (not merely someone else's). */
+static bool pid_is_dead(long pid)
+{
+    return pid > 0 && pid != (long)getpid() && kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+/* A killed writer's temporary: "." base TEMP_TAG "PID-XXXXXX", a regular file of ours, its
+ * writer dead, its lock free. */
+static bool stale_own_temp(int dir_fd, const char *name, const char *base, size_t base_len)
+{
+    static const size_t tag_len = sizeof TEMP_TAG - 1;
+    if (name[0] != '.' || strncmp(name + 1, base, base_len) != 0 ||
+        strncmp(name + 1 + base_len, TEMP_TAG, tag_len) != 0)
+        return false;
+    const char *p = name + 1 + base_len + tag_len;
+    char *end;
+    errno = 0;
+    long pid = strtol(p, &end, 10);
+    if (end == p || *p < '1' || *p > '9' || errno || *end != '-' || strlen(end + 1) != 6 ||
+        !pid_is_dead(pid))
+        return false;
+    int fd = openat(dir_fd, name, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        return false;
+    struct stat st;
+    bool stale = fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_uid == geteuid() &&
+                 flock(fd, LOCK_EX | LOCK_NB) == 0;
+    if (stale)
+        unlinkat(dir_fd, name, 0);
+    close(fd);
+    return stale;
+}
+
+/* Remove what killed earlier writes of path left behind (best effort: failures are silent,
+ * the new write does not depend on them). */
+static void remove_stale_temps(const char *path, size_t dir_len)
+{
+    char dir[4096];
+    if (dir_len >= sizeof dir)
+        return;
+    if (dir_len) {
+        memcpy(dir, path, dir_len);
+        dir[dir_len] = '\0';
+    } else {
+        strcpy(dir, ".");
+    }
+    const char *base = path + dir_len;
+    size_t base_len = strlen(base);
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    for (struct dirent *e; (e = readdir(d));)
+        stale_own_temp(dirfd(d), e->d_name, base, base_len);
+    closedir(d);
 }
 
 fr_atomic *fr_atomic_open(const char *path, fr_error *err)
@@ -49,9 +159,18 @@ fr_atomic *fr_atomic_open(const char *path, fr_error *err)
         return open_special(path, err);
     }
     size_t n = strlen(path);
+    /* A dot-prefixed sibling in the same directory, so rename() stays on one file system. */
+    const char *slash = strrchr(path, '/');
+    size_t dir_len = slash ? (size_t)(slash - path) + 1 : 0;
+    if (dir_len == n) {
+        fr_error_set(err, FR_ERR_IO, "%s: is a directory", path);
+        return NULL;
+    }
+    char suffix[64];
+    int suffix_len = snprintf(suffix, sizeof suffix, TEMP_TAG "%ld-XXXXXX", (long)getpid());
     fr_atomic *a = calloc(1, sizeof *a);
     char *target = malloc(n + 1);
-    char *temp = malloc(n + 16);
+    char *temp = malloc(n + 2 + (size_t)suffix_len);
     if (!a || !target || !temp) {
         free(a);
         free(target);
@@ -60,13 +179,11 @@ fr_atomic *fr_atomic_open(const char *path, fr_error *err)
         return NULL;
     }
     memcpy(target, path, n + 1);
-    /* A dot-prefixed sibling in the same directory, so rename() stays on one file system. */
-    const char *slash = strrchr(path, '/');
-    size_t dir_len = slash ? (size_t)(slash - path) + 1 : 0;
     memcpy(temp, path, dir_len);
     temp[dir_len] = '.';
     memcpy(temp + dir_len + 1, path + dir_len, n - dir_len);
-    memcpy(temp + n + 1, ".tmpXXXXXX", 11);
+    memcpy(temp + n + 1, suffix, (size_t)suffix_len + 1);
+    remove_stale_temps(path, dir_len);
     int fd = mkstemp(temp);
     if (fd < 0) {
         fr_error_set(err, FR_ERR_IO, "%s: cannot create file: %s", path, strerror(errno));
@@ -75,11 +192,13 @@ fr_atomic *fr_atomic_open(const char *path, fr_error *err)
         free(temp);
         return NULL;
     }
+    /* Held until the stream is closed: a later run leaves a locked temporary alone. */
+    (void)flock(fd, LOCK_EX | LOCK_NB);
     /* mkstemp makes 0600; outputs are ordinary files. */
     mode_t mask = umask(0);
     umask(mask);
     fchmod(fd, 0666 & ~mask);
-    a->stream = fdopen(fd, "wb");
+    a->stream = open_stream(a, fd);
     if (!a->stream) {
         fr_error_set(err, FR_ERR_IO, "%s: %s", path, strerror(errno));
         close(fd);
@@ -110,13 +229,13 @@ fr_status fr_atomic_commit(fr_atomic *a, fr_error *err)
 {
     int failed_errno = 0;
     if (ferror(a->stream))
-        failed_errno = EIO;
+        failed_errno = a->write_errno ? a->write_errno : EIO;
     if (!failed_errno && fflush(a->stream) != 0)
-        failed_errno = errno;
-    if (!failed_errno && a->temp && fsync(fileno(a->stream)) != 0)
+        failed_errno = a->write_errno ? a->write_errno : errno;
+    if (!failed_errno && a->temp && fsync(a->fd) != 0)
         failed_errno = errno;
     if (fclose(a->stream) != 0 && !failed_errno)
-        failed_errno = errno;
+        failed_errno = a->write_errno ? a->write_errno : errno;
     if (!failed_errno && a->temp && rename(a->temp, a->target) != 0)
         failed_errno = errno;
     if (failed_errno) {
@@ -146,7 +265,7 @@ fr_status fr_file_write_atomic(const char *path, const void *data, size_t n, fr_
     if (!a)
         return err ? err->status : FR_ERR_IO;
     if (n && fwrite(data, 1, n, a->stream) != n) {
-        int e = errno;
+        int e = a->write_errno ? a->write_errno : EIO;
         fr_atomic_abort(a);
         return fr_error_set(err, FR_ERR_IO, "%s: write failed: %s", path, strerror(e));
     }

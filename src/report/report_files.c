@@ -75,7 +75,9 @@ fr_status rp_files_write_manifest(rp_files *f, fr_error *err)
 {
     qsort(f->files, f->n, sizeof f->files[0], by_path);
     fr_strbuf sb = {0};
-    fr_strbuf_append(&sb, "{\n  \"files\": [");
+    /* The format key is how a later run proves the directory is a report it may replace. */
+    fr_strbuf_appendf(&sb, "{\n  \"format\": \"%s\",\n  \"format_version\": %d,\n  \"files\": [",
+                      RP_REPORT_FORMAT, RP_REPORT_FORMAT_VERSION);
     for (size_t i = 0; i < f->n; i++) {
         /* Paths are generated from [a-z0-9-./] names: no JSON escaping needed. */
         fr_strbuf_appendf(&sb, "%s\n    {\"path\": \"%s\", \"sha256\": \"%s\", \"bytes\": %zu}",
@@ -102,33 +104,6 @@ void rp_files_free(rp_files *f)
     *f = (rp_files){0};
 }
 
-/* A build holds an exclusive flock on its temporary directory while it runs; the kernel drops
- * it when the process ends, however it ends. So a sibling "NAME.tmp-XXXXXX" whose lock can be
- * taken belongs to a run that was killed, and is removed; one still locked is left alone. */
-static void remove_stale_temp_dirs(const char *parent, const char *base)
-{
-    DIR *d = opendir(parent);
-    if (!d)
-        return;
-    size_t base_len = strlen(base);
-    for (struct dirent *e; (e = readdir(d));) {
-        const char *name = e->d_name;
-        if (strncmp(name, base, base_len) != 0 || strncmp(name + base_len, ".tmp-", 5) != 0 ||
-            strlen(name + base_len + 5) != 6)
-            continue;
-        char path[4096];
-        if ((size_t)snprintf(path, sizeof path, "%s/%s", parent, name) >= sizeof path)
-            continue;
-        int fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-        if (fd < 0)
-            continue;
-        if (flock(fd, LOCK_EX | LOCK_NB) == 0)
-            rp_remove_tree(path);
-        close(fd);
-    }
-    closedir(d);
-}
-
 fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, int *lock_fd_out, fr_error *err)
 {
     *tmp_out = NULL;
@@ -151,9 +126,9 @@ fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, int *lock_fd_out
         *slash = '\0';
         st = fr_mkdir_p(parent, err);
         if (st == FR_OK)
-            remove_stale_temp_dirs(parent, slash + 1);
+            rp_remove_stale_builds(parent, slash + 1);
     } else {
-        remove_stale_temp_dirs(slash ? "/" : ".", slash ? slash + 1 : parent);
+        rp_remove_stale_builds(slash ? "/" : ".", slash ? slash + 1 : parent);
     }
     free(parent);
     if (st != FR_OK) {
@@ -179,6 +154,13 @@ fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, int *lock_fd_out
         return fr_error_set(err, FR_ERR_IO, "%.*s: cannot lock its temporary directory: %s",
                             (int)n, out_dir, strerror(e));
     }
+    /* The marker goes in under the lock, so no one sees a marked, unlocked live build. */
+    if (rp_mark_build_dir(tmp, err) != FR_OK) {
+        close(fd);
+        rmdir(tmp);
+        free(tmp);
+        return err->status;
+    }
     *tmp_out = tmp;
     *lock_fd_out = fd;
     return FR_OK;
@@ -191,20 +173,15 @@ fr_status rp_check_output_dir(const char *out_dir, fr_error *err)
         return errno == ENOENT ? FR_OK
                                : fr_error_set(err, FR_ERR_IO, "%s: %s", out_dir, strerror(errno));
     if (!S_ISDIR(sb.st_mode))
-        return fr_error_set(err, FR_ERR_USAGE, "%s exists and is not a directory", out_dir);
-    char path[4096];
-    snprintf(path, sizeof path, "%s/manifest.json", out_dir);
-    if (access(path, F_OK) == 0)
-        return FR_OK;
-    /* Not a report: only an empty directory may be replaced. */
-    snprintf(path, sizeof path, "%s", out_dir);
-    if (rmdir(path) == 0 || errno == ENOENT) {
-        mkdir(path, 0755);
+        return fr_error_set(err, FR_ERR_INPUT, "%s exists and is not a directory", out_dir);
+    /* An empty directory holds nothing to lose. */
+    if (rmdir(out_dir) == 0) {
+        if (mkdir(out_dir, 0755) != 0)
+            return fr_error_set(err, FR_ERR_IO, "%s: cannot create directory: %s", out_dir,
+                                strerror(errno));
         return FR_OK;
     }
-    return fr_error_set(err, FR_ERR_USAGE,
-                        "%s exists and is not a flatride report (no manifest.json): refusing to "
-                        "replace it; choose another output directory", out_dir);
+    return rp_prove_own_report(out_dir, err);
 }
 
 static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
@@ -223,6 +200,9 @@ void rp_remove_tree(const char *dir)
 
 fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error *err)
 {
+    /* The finished build is a report by its manifest now; the marker has done its work. */
+    if (rp_unmark_build_dir(tmp_dir, err) != FR_OK)
+        return err->status;
     struct stat sb;
     if (lstat(out_dir, &sb) != 0) {
         if (rename(tmp_dir, out_dir) != 0)
@@ -230,6 +210,9 @@ fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error 
                                 out_dir, strerror(errno));
         return FR_OK;
     }
+    /* Checked again: the directory may have changed while the report was built. */
+    if (rp_check_output_dir(out_dir, err) != FR_OK)
+        return err->status;
 #ifdef RENAME_EXCHANGE
     if (renameat2(AT_FDCWD, tmp_dir, AT_FDCWD, out_dir, RENAME_EXCHANGE) == 0) {
         rp_remove_tree(tmp_dir); /* now holds the old report */

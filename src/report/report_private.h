@@ -39,8 +39,25 @@ void rp_files_free(rp_files *f);
 /* Make DIR.tmp-XXXXXX beside out_dir and lock it for the life of the build (*lock_fd_out:
  * close it when done); removes the temporary directories of killed earlier runs. */
 fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, int *lock_fd_out, fr_error *err);
-/* Refuse an output directory that exists, is not empty and is not a report. */
+/* Refuse an output directory that exists, is not empty and is not a report flatride wrote
+ * (FR_ERR_INPUT naming the directory and the reason). */
 fr_status rp_check_output_dir(const char *out_dir, fr_error *err);
+
+/* ---- what flatride may delete (report_owned.c) ---- */
+#define RP_REPORT_FORMAT "flatride-report" /* manifest.json "format" */
+enum { RP_REPORT_FORMAT_VERSION = 1 };
+/* A build directory's marker file and its exact content. */
+#define RP_BUILD_MARKER ".flatride-build"
+#define RP_BUILD_MARKER_TEXT "flatride report build directory (removed when the build ends)\n"
+/* FR_OK when dir is a report flatride wrote: its manifest.json has the format key and lists
+ * every file in the directory. Otherwise FR_ERR_INPUT with a one-line reason naming dir. */
+fr_status rp_prove_own_report(const char *dir, fr_error *err);
+/* Put the build marker in / take it out of a locked build directory. */
+fr_status rp_mark_build_dir(const char *tmp_dir, fr_error *err);
+fr_status rp_unmark_build_dir(const char *tmp_dir, fr_error *err);
+/* Remove parent/base.tmp-XXXXXX directories of killed builds: flatride's marker (or a
+ * finished report) inside, same owner, lock free. Everything else stays. */
+void rp_remove_stale_builds(const char *parent, const char *base);
 /* Put tmp_dir in place of out_dir (atomic exchange when the system offers it), remove the
  * old report. */
 fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error *err);

@@ -141,9 +141,12 @@ if [ "$report_ok" = 1 ]; then
       fail "report killed after ${delay}s: the report directory changed"
     fi
   done
-  # The next run clears the temporary directories of killed runs, but never one whose build
-  # is still running (it holds a lock on it).
-  mkdir -p "$mnt/report.tmp-Zz9Yy8"
+  # The next run clears the temporary directories of killed runs (flatride's marker inside),
+  # but never one whose build is still running (it holds a lock on it), nor a user's
+  # directory that merely has a temporary's name.
+  marker='flatride report build directory (removed when the build ends)'
+  mkdir -p "$mnt/report.tmp-Zz9Yy8" && printf '%s\n' "$marker" >"$mnt/report.tmp-Zz9Yy8/.flatride-build"
+  mkdir -p "$mnt/report.tmp-backup" && echo precious >"$mnt/report.tmp-backup/notes.txt"
   if command -v flock >/dev/null; then
     mkdir -p "$mnt/report.tmp-Busy01"
     # the lock holder is the sleeping process itself, so killing it frees the mount
@@ -152,6 +155,9 @@ if [ "$report_ok" = 1 ]; then
     sleep 0.2
   fi
   if "$bin" report -o "$mnt/report" >/dev/null 2>&1; then
+    if [ "$(cat "$mnt/report.tmp-backup/notes.txt" 2>/dev/null)" = precious ]; then ok "a user's report.tmp-backup/ is left alone"
+    else fail "a user's report.tmp-backup/ was removed"; fi
+    rm -rf "$mnt/report.tmp-backup"
     stale=$(find "$mnt" -mindepth 1 -maxdepth 1 -name 'report.tmp-*' ! -name 'report.tmp-Busy01' | wc -l)
     if [ "$stale" = 0 ]; then ok "a later report removes killed runs' temporaries"
     else fail "a later report left $stale stale temporary directories"; fi

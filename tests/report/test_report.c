@@ -324,9 +324,17 @@ static void test_output_dir_safety(void **state)
     /* A directory that is not a report is never replaced. */
     assert_int_equal(fr_mkdir_p("out/precious", &err), FR_OK);
     write_text("out/precious/thesis.txt", "keep me");
-    assert_int_equal(build(v, "report", "out/precious", false, &err), FR_ERR_USAGE);
-    assert_non_null(strstr(err.message, "not a flatride report"));
+    assert_int_equal(build(v, "report", "out/precious", false, &err), FR_ERR_INPUT);
+    assert_non_null(strstr(err.message, "out/precious exists and is not a report flatride wrote"));
     char *kept = read_all("out/precious/thesis.txt");
+    assert_string_equal(kept, "keep me");
+    free(kept);
+    /* Nor is one that only happens to hold a manifest.json (a browser extension). */
+    write_text("out/precious/manifest.json", "{\"manifest_version\": 3}");
+    fr_error_clear(&err);
+    assert_int_equal(build(v, "report", "out/precious", false, &err), FR_ERR_INPUT);
+    assert_non_null(strstr(err.message, "manifest.json was not written by flatride"));
+    kept = read_all("out/precious/thesis.txt");
     assert_string_equal(kept, "keep me");
     free(kept);
 

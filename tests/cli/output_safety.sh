@@ -1,0 +1,138 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# flatride never deletes or replaces what it cannot prove it wrote: a report directory is
+# replaced only when its manifest is flatride's and lists every file in it; stale temporaries
+# are removed only when they carry flatride's marker and no running process holds them.
+# Also: stdout write errors fail the command, and a file-size limit is a write error.
+#
+# usage: output_safety.sh FLATRIDE
+set -u
+bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+work=$(mktemp -d "${TMPDIR:-/tmp}/flatride-safety.XXXXXX")
+holder=""
+cleanup() {
+  if [ -n "$holder" ]; then kill "$holder" 2>/dev/null; wait "$holder" 2>/dev/null; fi
+  rm -rf "$work"
+}
+trap cleanup EXIT
+cd "$work"
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+tree_sum() { (cd "$1" && find . -print0 | sort -z | xargs -0 -r -n 64 sh -c 'for f; do if [ -f "$f" ]; then sha256sum "$f"; else echo "dir $f"; fi; done' _); }
+
+# refuse DESC DIR: `report -o DIR` must fail with exit 1, one stderr line naming DIR, and leave
+# DIR exactly as it was.
+refuse() {
+  local desc=$1 dir=$2 before after rc
+  before=$(tree_sum "$dir")
+  "$bin" report -q -o "$dir" >stdout.txt 2>stderr.txt
+  rc=$?
+  after=$(tree_sum "$dir")
+  if [ "$rc" != 1 ]; then bad "$desc: exit $rc, expected 1: $(head -c 300 stderr.txt)"; return; fi
+  if [ "$(wc -l <stderr.txt)" != 1 ]; then bad "$desc: stderr has $(wc -l <stderr.txt) lines"; return; fi
+  if ! grep -qF -- "$dir" stderr.txt; then bad "$desc: message does not name $dir: $(cat stderr.txt)"; return; fi
+  if [ "$before" != "$after" ]; then bad "$desc: the directory changed"; return; fi
+  ok
+}
+
+# ---- report -o over directories that are not flatride's
+mkdir ext && echo '{"manifest_version": 3, "name": "my extension"}' >ext/manifest.json && echo 'x()' >ext/background.js
+refuse "a web extension with a manifest.json" ext
+mkdir -p files/sub && echo 1 >files/a.txt && echo 2 >files/sub/b.txt
+refuse "a directory of user files" files
+mkdir forged && printf '{"format": "flatride-report", "format_version": 1, "files": []}\n' >forged/manifest.json
+echo keep >forged/thesis.tex
+refuse "a manifest with flatride's key that does not list every file" forged
+mkdir notjson && printf 'format flatride-report\n' >notjson/manifest.json
+refuse "a manifest.json that is not JSON" notjson
+
+# ---- a report flatride wrote is replaced; one a user added to is not
+if "$bin" report -q -o rep >stdout.txt 2>stderr.txt; then ok; else bad "first report: $(cat stderr.txt)"; fi
+grep -q '"format": "flatride-report"' rep/manifest.json && ok || bad "the report's manifest lacks the format key"
+[ ! -e rep/.flatride-build ] && ok || bad "the build marker stayed in the finished report"
+if "$bin" report -q -o rep >stdout.txt 2>stderr.txt; then ok; else bad "rebuilding a report over itself: $(cat stderr.txt)"; fi
+echo "my notes" >rep/notes.txt
+refuse "a report with a file the user added" rep
+rm rep/notes.txt
+ln -s /etc/passwd rep/figures/link.png
+refuse "a report with a symlink inside" rep
+rm rep/figures/link.png
+mkdir empty
+if "$bin" report -q -o empty --self-contained >stdout.txt 2>stderr.txt && [ -f empty/index.html ]; then ok; else bad "an empty directory is fine: $(cat stderr.txt)"; fi
+
+# ---- stale build directories: only flatride's own (marker inside, unlocked) are removed
+mkdir rep.tmp-backup && echo precious >rep.tmp-backup/data.txt          # the user's
+mkdir rep.tmp-Ab12Cd                                                    # the user's, empty
+mkdir rep.tmp-Zz9Yy8 && printf 'flatride report build directory (removed when the build ends)\n' >rep.tmp-Zz9Yy8/.flatride-build \
+  && echo half >rep.tmp-Zz9Yy8/index.html                               # a killed build
+cp -r rep rep.tmp-Qq7Rr6                                                # killed after the swap
+mkdir rep.tmp-Busy01 && printf 'flatride report build directory (removed when the build ends)\n' >rep.tmp-Busy01/.flatride-build
+if command -v flock >/dev/null; then
+  (exec 9<rep.tmp-Busy01; flock 9; exec sleep 30) &
+  holder=$!
+  sleep 0.2
+fi
+if "$bin" report -q -o rep >stdout.txt 2>stderr.txt; then ok; else bad "report beside stale builds: $(cat stderr.txt)"; fi
+[ "$(cat rep.tmp-backup/data.txt 2>/dev/null)" = precious ] && ok || bad "the user's rep.tmp-backup/ was removed"
+[ -d rep.tmp-Ab12Cd ] && ok || bad "the user's empty rep.tmp-Ab12Cd/ was removed"
+[ ! -e rep.tmp-Zz9Yy8 ] && ok || bad "a killed build's directory (marker inside) was left"
+[ ! -e rep.tmp-Qq7Rr6 ] && ok || bad "a killed build's finished report was left"
+if [ -n "$holder" ]; then
+  [ -d rep.tmp-Busy01 ] && ok || bad "a locked (running) build's directory was removed"
+  kill "$holder" 2>/dev/null; wait "$holder" 2>/dev/null; holder=""
+fi
+
+# ---- stale temporaries of single files: only flatride's own, of a dead writer, unlocked
+mkdir fig
+sleep 0 & dead=$!; wait $dead
+echo user >fig/.g.png.tmpAbCdEf                       # an older or foreign name: kept
+echo user >fig/.g.png.tmp-backup1                     # the user's: kept
+echo half >"fig/.g.png.tmp-flatride-$dead-Xy12Ab"     # a killed writer's: removed
+echo busy >"fig/.g.png.tmp-flatride-$$-Xy12Ab"        # a live process's: kept
+if "$bin" figure bench-gain --width 400 --height 300 -o fig/g.png 2>stderr.txt; then ok; else bad "figure beside stale temporaries: $(cat stderr.txt)"; fi
+[ -f fig/.g.png.tmpAbCdEf ] && [ -f fig/.g.png.tmp-backup1 ] && ok || bad "a user's file that looks like a temporary was removed"
+[ ! -e "fig/.g.png.tmp-flatride-$dead-Xy12Ab" ] && ok || bad "a killed figure's temporary was left"
+[ -f "fig/.g.png.tmp-flatride-$$-Xy12Ab" ] && ok || bad "a live process's temporary was removed"
+
+# ---- a killed check --update: its manifest temporary goes on the next run
+cp "$(dirname "$0")/../bad/cli/fixtures/empty_manifest.json" m.json 2>/dev/null ||
+  printf '{\n  "format": "flatride-figures",\n  "version": 1,\n  "renderer": "",\n  "figures": []\n}\n' >m.json
+"$bin" check --update --manifest m.json -v course -o chk >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 50); do [ -n "$(find . -maxdepth 1 -name '.m.json.tmp*')" ] && break; sleep 0.05; done
+kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+[ -n "$(find . -maxdepth 1 -name '.m.json.tmp-flatride-*')" ] && ok || bad "setup: a killed check --update left no temporary"
+if "$bin" check --update --manifest m.json -v course -o chk >stdout.txt 2>stderr.txt; then ok; else bad "check --update after a killed one: $(cat stderr.txt)"; fi
+[ -z "$(find . -maxdepth 1 -name '.m.json.tmp*')" ] && ok || bad "check --update left the killed run's temporary: $(find . -maxdepth 1 -name '.m.json.tmp*')"
+
+# ---- a file-size limit is a write error (the process ignores SIGXFSZ itself)
+mkdir lim
+for args in "figure bench-gain -o lim/f.png" "data gain -v course --format json -o lim/g.json" \
+            "check --update --manifest m.json -v course -o lim/chk"; do
+  before=$(sha256sum m.json)
+  bash -c 'ulimit -f 8; exec "$0" "$@"' "$bin" $args >stdout.txt 2>stderr.txt
+  rc=$?
+  if [ "$rc" = 1 ] && [ "$(wc -l <stderr.txt)" = 1 ] && grep -q "write failed: File too large" stderr.txt; then ok
+  else bad "$args over ulimit -f: exit $rc: $(head -c 300 stderr.txt)"; fi
+  left=$(find lim . -maxdepth 1 -name '.*.tmp*' ! -name '.g.png*')
+  [ -z "$left" ] && ok || bad "$args over ulimit -f left $left"
+  [ "$before" = "$(sha256sum m.json)" ] && ok || bad "$args over ulimit -f changed m.json"
+done
+[ ! -e lim/f.png ] && [ ! -e lim/g.json ] && ok || bad "a half file was left under ulimit -f"
+
+# ---- stdout write errors: exit 1 with one message
+if [ -w /dev/full ]; then
+  for args in "list" "vehicle show jaguar" "vehicle keys" "vehicle list" "--help" "--version" \
+              "data frequencies" "figure --help" "report --help" "check --help" \
+              "batch --help"; do
+    "$bin" $args >/dev/full 2>stderr.txt
+    rc=$?
+    if [ "$rc" = 1 ] && [ "$(wc -l <stderr.txt)" = 1 ] && grep -q "^flatride: stdout: write failed" stderr.txt; then ok
+    else bad "$args > /dev/full: exit $rc: $(head -c 200 stderr.txt)"; fi
+  done
+fi
+
+echo "output safety: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
