@@ -18,6 +18,7 @@
 
 #include "flatride/draw.h"
 #include "flatride/status.h"
+#include "flatride/utf8.h" /* fr_utf8_decode */
 
 typedef struct fr_fontset fr_fontset;
 
@@ -74,11 +75,6 @@ typedef struct fr_glyph_bitmap {
 /* Render one hinted, anti-aliased glyph (as used by fr_text_shape) at size_px. */
 fr_status fr_text_glyph_bitmap(const fr_fontset *fs, fr_font_style font, float size_px,
                                uint32_t glyph_index, fr_glyph_bitmap *out, fr_error *err);
-
-/* Decode one UTF-8 scalar value from s (n bytes available). Returns the number of bytes used
- * (1..4) and stores the value, or 0 for an invalid sequence (overlong, surrogate, > U+10FFFF,
- * truncated, stray continuation byte). */
-size_t fr_utf8_decode(const char *s, size_t n, uint32_t *codepoint);
 
 /* Size in 1/64 px exactly as the text layer uses it (cache keys for glyph atlases). */
 int32_t fr_text_size_26_6(float size_px);

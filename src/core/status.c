@@ -35,12 +35,19 @@ void fr_error_clear(fr_error *err)
     }
 }
 
-/* Messages are single lines: newlines from callers' strings would split stderr output. */
+/* Messages are single lines of plain text: newlines from callers' strings would split stderr
+ * output, and other control characters (ESC, C1 codes written as UTF-8) would reach the
+ * terminal from a hostile file name or value. */
 static void flatten_newlines(char *s)
 {
-    for (; *s; s++)
-        if (*s == '\n' || *s == '\r')
-            *s = ' ';
+    for (unsigned char *p = (unsigned char *)s; *p; p++) {
+        if (*p == '\n' || *p == '\r' || *p == '\t')
+            *p = ' ';
+        else if (*p < 0x20 || *p == 0x7f)
+            *p = '?';
+        else if (*p == 0xc2 && p[1] >= 0x80 && p[1] <= 0x9f)
+            p[0] = p[1] = '?', p++;
+    }
 }
 
 static fr_status set_v(fr_error *err, fr_status status, const char *prefix, const char *fmt,

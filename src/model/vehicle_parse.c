@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "flatride/fileio.h"
+#include "flatride/utf8.h"
 #include "vehicle_private.h"
 
 enum { MAX_FILE_BYTES = 1 << 20, MAX_LINE_CHARS = INI_MAX_LINE - 2 };
@@ -307,32 +308,32 @@ static int handle(void *user, const char *section, const char *name, const char 
     return 1;
 }
 
-/* Refuse binary data and invalid UTF-8 before inih sees it. */
+/* Refuse binary data and invalid UTF-8 before inih sees it: the same strict check as every
+ * text value gets (fr_text_char), with line ends allowed between the lines. */
 static bool check_text(parse_state *ps)
 {
     int line = 1;
-    const unsigned char *p = (const unsigned char *)ps->text;
-    for (size_t i = 0; i < ps->len; i++) {
-        unsigned char c = p[i];
-        if (c == '\n') {
+    const char *p = ps->text;
+    for (size_t i = 0; i < ps->len;) {
+        if (p[i] == '\n')
             line++;
+        if (p[i] == '\n' || p[i] == '\r') {
+            i++;
             continue;
         }
-        if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
-            report(ps, line, "binary data (byte 0x%02x): not a vehicle file", c);
+        uint32_t cp;
+        fr_text_fault fault;
+        size_t used = fr_text_char(p + i, ps->len - i, &cp, &fault);
+        if (used == 0) {
+            char what[64];
+            fr_text_fault_describe(p, i, fault, cp, what, sizeof what);
+            if (fault == FR_TEXT_CONTROL && cp < 0x20)
+                report(ps, line, "binary data (byte 0x%02x): not a vehicle file", (unsigned)cp);
+            else
+                report(ps, line, "%s: not a text vehicle file", what);
             return false;
         }
-        if (c < 0x80)
-            continue;
-        size_t extra = (c & 0xE0) == 0xC0 ? 1 : (c & 0xF0) == 0xE0 ? 2 : (c & 0xF8) == 0xF0 ? 3 : 0;
-        bool ok = extra > 0 && c >= 0xC2 && c <= 0xF4 && i + extra < ps->len;
-        for (size_t k = 1; ok && k <= extra; k++)
-            ok = (p[i + k] & 0xC0) == 0x80;
-        if (!ok) {
-            report(ps, line, "invalid UTF-8 (byte 0x%02x): not a text vehicle file", c);
-            return false;
-        }
-        i += extra;
+        i += used;
     }
     return true;
 }
@@ -463,6 +464,19 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
     char buf[512];
     if (!assignment || strlen(assignment) >= sizeof buf)
         return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value");
+    /* The same check a vehicle file gets, before any of it is echoed in a message. */
+    uint32_t cp;
+    fr_text_fault fault;
+    size_t n_bytes = strlen(assignment);
+    size_t bad_at = fr_text_find_fault(assignment, n_bytes, &cp, &fault);
+    if (bad_at < n_bytes) {
+        char what[64];
+        return fr_error_set(err, FR_ERR_INPUT, "--set: %s at byte %zu; text must be UTF-8 "
+                            "without control characters",
+                            fr_text_fault_describe(assignment, bad_at, fault, cp, what,
+                                                   sizeof what),
+                            bad_at + 1);
+    }
     snprintf(buf, sizeof buf, "%s", assignment);
     char *eq = strchr(buf, '=');
     if (!eq)

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "flatride/utf8.h"
 #include "vehicle_private.h"
 
 /* Beyond this an SI value is certainly a typo (1e308 lb would overflow any model). */
@@ -203,9 +204,22 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
     }
     case FR_KEY_LIST:
         return parse_list(k, text, out, err);
-    case FR_KEY_TEXT:
+    case FR_KEY_TEXT: {
         if (text[0] == '\0' && strcmp(k->info.name, "name") == 0)
             return fr_error_set(err, FR_ERR_INPUT, "is empty");
+        /* Files and --set alike: the text goes into HTML, JSON, SVG titles and back into an
+         * INI file, all of which need valid UTF-8 without control characters. */
+        uint32_t cp;
+        fr_text_fault fault;
+        size_t n = strlen(text);
+        size_t at = fr_text_find_fault(text, n, &cp, &fault);
+        if (at < n) {
+            char what[64];
+            return fr_error_set(err, FR_ERR_INPUT, "has %s at byte %zu; text must be UTF-8 "
+                                "without control characters",
+                                fr_text_fault_describe(text, at, fault, cp, what, sizeof what),
+                                at + 1);
+        }
         /* Written back as "key = ;..." it would read as a comment: refuse it here so that
          * every vehicle flatride accepts can be shown and loaded again unchanged. */
         if (text[0] == ';' || text[0] == '#')
@@ -214,6 +228,7 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
                                 text[0]);
         out->text = dup_str(text);
         return out->text ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
     case FR_KEY_CHOICE:
         return parse_choice(k, text, out, err);
     case FR_KEY_INTEGER:
