@@ -3,6 +3,8 @@
 #ifndef FLATRIDE_CLI_H
 #define FLATRIDE_CLI_H
 
+#include <stdbool.h>
+
 #include "args.h"
 #include "flatride/figures.h"
 #include "flatride/status.h"
@@ -12,6 +14,10 @@ enum { FR_EXIT_OK = 0, FR_EXIT_FAILURE = 1, FR_EXIT_USAGE = 2 };
 
 /* Print "flatride: <message>" on stderr and return the exit code for err's status. */
 int fr_cli_fail(const fr_error *err);
+
+/* Whether -v spec names a vehicle file rather than a built-in: it contains '/' or ends in
+ * ".ini", or it is no built-in's name and a file of that name exists. */
+bool fr_cli_vehicle_is_file(const char *spec);
 
 /* The vehicle named by -v (a built-in name or an INI file path; NULL = fallback_builtin),
  * with every --set applied in order. Caller destroys. */

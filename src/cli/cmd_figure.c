@@ -1,16 +1,20 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flatride figure / data / batch: one catalogue item at a time, one renderer per process. */
 #include <errno.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
+#include "flatride/utf8.h"
 #include "flatride/vehicle.h"
 #include "flatride/worker.h"
 
@@ -29,10 +33,26 @@ typedef struct png_job {
     char path[];
 } png_job;
 
+static fr_status write_bytes(const char *out, const char *data, size_t n_bytes, fr_error *err);
+
+/* A PNG into path, or onto stdout for "-". */
+static fr_status png_out(const char *path, const fr_image *img, fr_error *err)
+{
+    if (strcmp(path, "-") != 0)
+        return fr_png_write(path, img, err);
+    uint8_t *data;
+    size_t len;
+    fr_status st = fr_png_encode(img, &data, &len, err);
+    if (st == FR_OK)
+        st = write_bytes(NULL, (const char *)data, len, err);
+    free(data);
+    return st;
+}
+
 static fr_status run_png_job(void *p, fr_error *err)
 {
     png_job *j = p;
-    fr_status st = fr_png_write(j->path, j->image, err);
+    fr_status st = png_out(j->path, j->image, err);
     if (st != FR_OK && j->where[0])
         fr_error_prefix(err, "%s", j->where);
     return st;
@@ -48,7 +68,7 @@ static void free_png_job(void *p)
 static fr_status write_png(session *s, const char *path, fr_error *err)
 {
     if (!s->writer)
-        return fr_png_write(path, s->image, err);
+        return png_out(path, s->image, err);
     size_t n = strlen(path) + 1;
     png_job *j = calloc(1, sizeof *j + n);
     if (!j)
@@ -64,7 +84,68 @@ static fr_status write_png(session *s, const char *path, fr_error *err)
         memcpy(fr_image_at(j->image, 0, y), fr_image_at(s->image, 0, y),
                3 * (size_t)s->image->width_px);
     fr_worker_submit(s->writer, run_png_job, free_png_job, j);
-    return fr_worker_status(s->writer, err);
+    return FR_OK; /* an earlier line's failed write is the batch loop's to report */
+}
+
+/* A data export: written to a file (atomically) or to stdout ("-" or no -o). */
+static fr_status write_bytes(const char *out, const char *data, size_t n_bytes, fr_error *err)
+{
+    if (out && strcmp(out, "-") != 0)
+        return fr_file_write_atomic(out, data, n_bytes, err);
+    if (fwrite(data, 1, n_bytes, stdout) != n_bytes || fflush(stdout) != 0)
+        return fr_error_set(err, FR_ERR_IO, "stdout: write failed: %s", strerror(errno));
+    return FR_OK;
+}
+
+typedef struct bytes_job {
+    char where[256];
+    char *out;             /* NULL: stdout */
+    size_t n_bytes;
+    char data[];
+} bytes_job;
+
+static fr_status run_bytes_job(void *p, fr_error *err)
+{
+    bytes_job *j = p;
+    fr_status st = write_bytes(j->out, j->data, j->n_bytes, err);
+    if (st != FR_OK && j->where[0])
+        fr_error_prefix(err, "%s", j->where);
+    return st;
+}
+
+static void free_bytes_job(void *p)
+{
+    bytes_job *j = p;
+    free(j->out);
+    free(j);
+}
+
+/* In a batch, data goes through the same queue as the PNGs: in line order, and not at all
+ * once an earlier line's write has failed. */
+static fr_status queue_bytes(session *s, const char *out, const char *data, size_t n_bytes,
+                             fr_error *err)
+{
+    if (!s->writer)
+        return write_bytes(out, data, n_bytes, err);
+    bytes_job *j = malloc(sizeof *j + n_bytes + 1);
+    if (!j)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    snprintf(j->where, sizeof j->where, "%s", s->where ? s->where : "");
+    j->out = NULL;
+    if (out && strcmp(out, "-") != 0) {
+        size_t n = strlen(out) + 1;
+        j->out = malloc(n);
+        if (!j->out) {
+            free(j);
+            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        }
+        memcpy(j->out, out, n);
+    }
+    j->n_bytes = n_bytes;
+    if (n_bytes)
+        memcpy(j->data, data, n_bytes);
+    fr_worker_submit(s->writer, run_bytes_job, free_bytes_job, j);
+    return FR_OK;
 }
 
 /* Waits for queued writes; the first write error, if any. */
@@ -96,7 +177,7 @@ static void print_warning(void *ctx, const char *line)
 static const fr_option figure_options[] = {
     {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (INI)"},
     {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key for this run"},
-    {"output", 'o', true, false, "FILE  output file"},
+    {"output", 'o', true, false, "FILE  output file ('-': stdout)"},
     {"width", 0, true, false, "PX  image width (figures)"},
     {"height", 0, true, false, "PX  image height (figures)"},
     {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI"},
@@ -172,6 +253,13 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                             "image %dx%d px at scale %g exceeds %d px per side", w, h, scale,
                             FR_IMAGE_MAX_SIDE_PX);
 
+    const char *out = fr_args_value(&a, "output");
+    if (out && !*out)
+        return fr_error_set(err, FR_ERR_USAGE, "-o '': an empty file name ('-' is stdout)");
+    if (mode == MODE_FIGURE && out && strcmp(out, "-") == 0 && isatty(STDOUT_FILENO))
+        return fr_error_set(err, FR_ERR_USAGE, "-o -: refusing to write a PNG to a terminal "
+                            "(redirect stdout to a file or a pipe)");
+
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     fr_vehicle *veh = fr_cli_vehicle(fr_args_value(&a, "vehicle"), def->default_vehicle, sets,
@@ -192,7 +280,6 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (st != FR_OK)
         return st;
 
-    const char *out = fr_args_value(&a, "output");
     if (mode == MODE_FIGURE) {
         char path[4096];
         if (!out) {
@@ -210,14 +297,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                                          : fr_dataset_write_csv(data, &sb, err);
         if (st == FR_OK && sb.failed)
             st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-        if (st == FR_OK) {
-            if (out && strcmp(out, "-") != 0) {
-                st = fr_file_write_atomic(out, sb.data, sb.len, err);
-            } else if (fwrite(fr_strbuf_cstr(&sb), 1, sb.len, stdout) != sb.len ||
-                       fflush(stdout) != 0) {
-                st = fr_error_set(err, FR_ERR_IO, "stdout: write failed: %s", strerror(errno));
-            }
-        }
+        if (st == FR_OK)
+            st = queue_bytes(s, out, fr_strbuf_cstr(&sb), sb.len, err);
         fr_strbuf_free(&sb);
     }
     fr_dataset_destroy(data);
@@ -281,6 +362,47 @@ static int split_words(char *line, char **words, int max, const char **problem)
     return n;
 }
 
+/* One line of f into buf (NUL-terminated, newline kept), its length in *len including any NUL
+ * bytes in it; stops at cap - 1 bytes (the caller sees a full buffer). False at end of file. */
+static bool read_line(FILE *f, char *buf, size_t cap, size_t *len)
+{
+    size_t n = 0;
+    int c = EOF;
+    while (n + 1 < cap && (c = getc(f)) != EOF) {
+        buf[n++] = (char)c;
+        if (c == '\n')
+            break;
+    }
+    buf[n] = '\0';
+    *len = n;
+    return n > 0;
+}
+
+/* Whether msg starts with a location "FILE:LINE: " (a vehicle file's error). */
+static bool has_location(const char *msg)
+{
+    const char *colon = strstr(msg, ": ");
+    if (!colon)
+        return false;
+    const char *p = colon;
+    while (p > msg && p[-1] >= '0' && p[-1] <= '9')
+        p--;
+    return p < colon && p > msg + 1 && p[-1] == ':' && !memchr(msg, ' ', (size_t)(p - msg));
+}
+
+/* One location per message: the batch line's, unless the error has a more precise one of its
+ * own (a vehicle file's line); then the batch line is named in words at the end. */
+static void locate_batch_error(fr_error *err, const char *shown, int lineno)
+{
+    if (!has_location(err->message)) {
+        fr_error_prefix(err, "%s:%d", shown, lineno);
+        return;
+    }
+    size_t used = strlen(err->message);
+    snprintf(err->message + used, sizeof err->message - used, " (batch %s, line %d)", shown,
+             lineno);
+}
+
 int fr_cmd_batch(int argc, char **argv)
 {
     fr_error err = {0};
@@ -314,18 +436,42 @@ int fr_cmd_batch(int argc, char **argv)
     s.writer = fr_worker_start(2, &err);
     char *line = malloc(BATCH_MAX_LINE);
     fr_status st = line && s.writer ? FR_OK : fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
-    for (int lineno = 1; st == FR_OK && fgets(line, BATCH_MAX_LINE, f); lineno++) {
-        size_t len = strlen(line);
-        if (len && line[len - 1] == '\n')
-            line[--len] = '\0';
-        else if (!feof(f)) {
+    size_t len;
+    for (int lineno = 1; st == FR_OK && read_line(f, line, BATCH_MAX_LINE, &len); lineno++) {
+        /* A write of an earlier line that failed stops the batch before this line runs; its
+         * message already names its own line. */
+        if ((st = fr_worker_status(s.writer, &err)) != FR_OK)
+            break;
+        if (len == BATCH_MAX_LINE - 1 && line[len - 1] != '\n') {
             st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "line longer than %d bytes",
                                  BATCH_MAX_LINE - 2);
             break;
         }
+        /* The same care as a vehicle file: a byte order mark, CRLF line ends, and nothing
+         * that is not UTF-8 text. */
+        char *text = line;
+        if (lineno == 1 && len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) {
+            text += 3;
+            len -= 3;
+        }
+        if (len && text[len - 1] == '\n')
+            text[--len] = '\0';
+        if (len && text[len - 1] == '\r')
+            text[--len] = '\0';
+        uint32_t cp;
+        fr_text_fault fault;
+        size_t bad_at = fr_text_find_fault(text, len, &cp, &fault);
+        if (bad_at < len) {
+            char what[64];
+            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s at byte %zu: not a text "
+                                 "batch file", fr_text_fault_describe(text, bad_at, fault, cp,
+                                                                      what, sizeof what),
+                                 bad_at + 1);
+            break;
+        }
         char *words[BATCH_MAX_WORDS];
         const char *problem = NULL;
-        int n = split_words(line, words, BATCH_MAX_WORDS, &problem);
+        int n = split_words(text, words, BATCH_MAX_WORDS, &problem);
         if (n < 0) {
             st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s", problem);
             break;
@@ -344,14 +490,18 @@ int fr_cmd_batch(int argc, char **argv)
         }
         snprintf(where, sizeof where, "%s:%d", shown, lineno);
         st = run_item(&s, mode, n - 1, words + 1, &err);
-        if (st != FR_OK && !strstr(err.message, where))
-            fr_error_prefix(&err, "%s", where);
+        if (st != FR_OK)
+            locate_batch_error(&err, shown, lineno);
     }
     if (st == FR_OK && ferror(f))
         st = fr_error_set(&err, FR_ERR_IO, "%s: read error", shown);
     free(line);
     if (f != stdin)
         fclose(f);
-    fr_status closed = session_close(&s, &err);
+    /* An earlier line's write that failed while a later line ran is the first error. */
+    fr_error werr = {0};
+    fr_status closed = session_close(&s, &werr);
+    if (closed != FR_OK)
+        err = werr;
     return st == FR_OK && closed == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }

@@ -1,10 +1,15 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flatride report / check: the whole catalogue at once. */
+#include <errno.h>
+#include <stdbool.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "flatride/check.h"
+#include "flatride/fileio.h"
 #include "flatride/hash.h"
 #include "flatride/report.h"
 #include "flatride/vehicle.h"
@@ -14,7 +19,7 @@ static const fr_option report_options[] = {
     {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key"},
     {"template", 0, true, false, "report|slides  page layout (default report)"},
     {"templates", 0, true, false, "DIR  templates directory (default: installed)"},
-    {"output", 'o', true, false, "DIR  output directory (default out/report)"},
+    {"output", 'o', true, false, "DIR  output directory (default out/report; '-' with --self-contained: stdout)"},
     {"self-contained", 0, false, false, "one HTML file with figures embedded"},
     {"quiet", 'q', false, false, "no progress on stderr"},
     {"stats", 0, false, false, "print the time of each stage on stderr"},
@@ -29,6 +34,38 @@ static void print_help(const fr_option *opts, size_t n, const char *synopsis)
             printf("  -%c, --%-15s %s\n", opts[i].short_name, opts[i].long_name, opts[i].help);
         else
             printf("      --%-15s %s\n", opts[i].long_name, opts[i].help);
+    }
+}
+
+/* report -o - --self-contained: the staged page onto stdout. */
+static fr_status copy_page_to_stdout(const char *stage, fr_error *err)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/index.html", stage);
+    char *html = NULL;
+    size_t len = 0;
+    fr_status st = fr_file_read(path, (size_t)1 << 30, &html, &len, err);
+    if (st == FR_OK && (fwrite(html, 1, len, stdout) != len || fflush(stdout) != 0))
+        st = fr_error_set(err, FR_ERR_IO, "stdout: write failed: %s", strerror(errno));
+    free(html);
+    return st;
+}
+
+/* The staging directory holds the page and its manifest only; anything else stays. */
+static void remove_stage(const char *stage)
+{
+    static const char *const files[] = {"index.html", "manifest.json"};
+    char path[4200];
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", stage, files[i]);
+        unlink(path);
+    }
+    rmdir(stage);
+    snprintf(path, sizeof path, "%s", stage);
+    char *slash = strrchr(path, '/');
+    if (slash) {
+        *slash = '\0';
+        rmdir(path);
     }
 }
 
@@ -61,7 +98,7 @@ int fr_cmd_report(int argc, char **argv)
     /* The footer names the input file's hash; a built-in's input is its own text. */
     char input_hex[FR_SHA256_HEX];
     const char *input_sha = NULL;
-    if (spec && !fr_builtin_find(spec)) {
+    if (spec && fr_cli_vehicle_is_file(spec)) {
         if (fr_sha256_file_hex(spec, input_hex, &err) != FR_OK) {
             fr_vehicle_destroy(v);
             return fr_cli_fail(&err);
@@ -69,17 +106,51 @@ int fr_cmd_report(int argc, char **argv)
         input_sha = input_hex;
     }
     fr_report_stats stats = {0};
+    const char *out = fr_args_value(&a, "output");
+    if (out && !*out) {
+        fr_vehicle_destroy(v);
+        fr_error_set(&err, FR_ERR_USAGE, "report -o '': an empty directory name");
+        return fr_cli_fail(&err);
+    }
+    bool to_stdout = out && strcmp(out, "-") == 0;
+    char stage[4096];
+    if (to_stdout && !fr_args_has(&a, "self-contained")) {
+        fr_vehicle_destroy(v);
+        fr_error_set(&err, FR_ERR_USAGE, "report -o -: a report is a directory of files; "
+                     "add --self-contained for one HTML page on stdout");
+        return fr_cli_fail(&err);
+    }
+    if (to_stdout) {
+        /* Built in a private directory, then the one page goes to stdout. */
+        const char *tmpdir = getenv("TMPDIR");
+        snprintf(stage, sizeof stage, "%s/flatride-report.XXXXXX",
+                 tmpdir && *tmpdir ? tmpdir : "/tmp");
+        if (!mkdtemp(stage)) {
+            fr_vehicle_destroy(v);
+            fr_error_set(&err, FR_ERR_IO, "%s: cannot create a temporary directory: %s", stage,
+                         strerror(errno));
+            return fr_cli_fail(&err);
+        }
+        size_t used = strlen(stage);
+        snprintf(stage + used, sizeof stage - used, "/report");
+        out = stage;
+    }
     fr_report_options o = {
         .vehicle = v,
         .template_name = tmpl,
         .templates_dir = fr_args_value(&a, "templates"),
-        .output_dir = fr_args_value(&a, "output"),
+        .output_dir = out,
         .self_contained = fr_args_has(&a, "self-contained"),
         .quiet = fr_args_has(&a, "quiet"),
         .input_sha256 = input_sha,
         .stats = &stats,
     };
     fr_status st = fr_report_build(&o, &err);
+    if (to_stdout) {
+        if (st == FR_OK)
+            st = copy_page_to_stdout(stage, &err);
+        remove_stage(stage);
+    }
     if (st == FR_OK && fr_args_has(&a, "stats"))
         fprintf(stderr,
                 "report: %zu figures, %zu tables (%zu left out); ms: setup %.1f, compute %.1f, "
@@ -112,6 +183,12 @@ int fr_cmd_check(int argc, char **argv)
     }
     if (a.n_positional != 0) {
         fr_error_set(&err, FR_ERR_USAGE, "check: unexpected argument '%s'", a.positional[0]);
+        return fr_cli_fail(&err);
+    }
+    const char *check_out = fr_args_value(&a, "output");
+    if (check_out && (strcmp(check_out, "-") == 0 || !*check_out)) {
+        fr_error_set(&err, FR_ERR_USAGE, "check -o '%s': the check writes a directory (a page "
+                     "and its images); give a directory", check_out);
         return fr_cli_fail(&err);
     }
     const char *const *vehicles;

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 #include "cli.h"
@@ -18,13 +20,28 @@ static int is_regular_file(const char *path)
     return stat(path, &st) == 0 && S_ISREG(st.st_mode);
 }
 
+static bool looks_like_path(const char *spec)
+{
+    size_t n = strlen(spec);
+    return strchr(spec, '/') || (n >= 4 && strcasecmp(spec + n - 4, ".ini") == 0);
+}
+
+bool fr_cli_vehicle_is_file(const char *spec)
+{
+    /* A built-in name means the built-in even when a file of that name lies in the current
+     * directory (a stray "jaguar" must not silently replace the course's car); "./jaguar"
+     * or "jaguar.ini" name the file. Any other word is a file when one exists. */
+    if (looks_like_path(spec))
+        return true;
+    return !fr_builtin_find(spec) && is_regular_file(spec);
+}
+
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *const *sets,
                            int n_sets, fr_error *err)
 {
     const char *name = spec ? spec : (fallback ? fallback : "course");
     fr_vehicle *v = NULL;
-    /* A path-looking word or an existing file is a vehicle file; otherwise a built-in. */
-    if (strchr(name, '/') || strstr(name, ".ini") || is_regular_file(name)) {
+    if (fr_cli_vehicle_is_file(name)) {
         v = fr_vehicle_load_file(name, err);
     } else if (fr_builtin_find(name)) {
         v = fr_vehicle_load_builtin(name, err);

@@ -32,7 +32,9 @@ static const char usage[] =
     "  --version                  version and renderer fingerprint\n"
     "  --help                     this text\n"
     "\n"
-    "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI).\n"
+    "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI). A\n"
+    "built-in name means the built-in even if a file of that name is in the current\n"
+    "directory; write ./NAME or NAME.ini for the file. -o - writes to stdout.\n"
     "Options may come in any order; '--' ends options. Exit status: 0 success, 1 the work\n"
     "failed, 2 usage error.\n";
 

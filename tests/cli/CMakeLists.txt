@@ -3,3 +3,5 @@ add_test(NAME cli_readme_matches_ci COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/readm
 add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh $<TARGET_FILE:flatride>)
 add_test(NAME cli_output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_safety.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_output_safety PROPERTIES LABELS "cli;faults" TIMEOUT 600)
+add_test(NAME cli_batch_names_stdout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_names_stdout.sh $<TARGET_FILE:flatride>)
+set_tests_properties(cli_batch_names_stdout PROPERTIES LABELS "cli" TIMEOUT 300)
