@@ -25,7 +25,34 @@ typedef struct session {
     fr_image *image;
     fr_worker *writer;     /* NULL: write each PNG before returning */
     const char *where;     /* "file:line" of the batch line being run, for the writer's errors */
+    struct stat input;     /* the batch file being read (st_ino 0: none) */
 } session;
+
+/* Whether path names the same file as st (an existing file, followed through links). */
+static bool same_file(const char *path, const struct stat *st)
+{
+    struct stat o;
+    return st->st_ino != 0 && stat(path, &o) == 0 && o.st_dev == st->st_dev &&
+           o.st_ino == st->st_ino;
+}
+
+/* An output must not replace an input of the same run: `-o mycar.ini -v mycar.ini` would
+ * turn the user's vehicle into a CSV, `-o jobs.txt` in jobs.txt the batch file. */
+static fr_status refuse_input_as_output(const session *s, const char *vehicle_spec,
+                                        const char *out, fr_error *err)
+{
+    if (!out || strcmp(out, "-") == 0)
+        return FR_OK;
+    struct stat in;
+    if (same_file(out, &s->input))
+        return fr_error_set(err, FR_ERR_USAGE, "-o %s is the batch file being read; refusing "
+                            "to overwrite it", out);
+    if (vehicle_spec && fr_cli_vehicle_is_file(vehicle_spec) && stat(vehicle_spec, &in) == 0 &&
+        S_ISREG(in.st_mode) && same_file(out, &in))
+        return fr_error_set(err, FR_ERR_USAGE, "-o %s is the vehicle file being read; refusing "
+                            "to overwrite it", out);
+    return FR_OK;
+}
 
 typedef struct png_job {
     fr_image *image;       /* a copy: the renderer reuses its image */
@@ -260,6 +287,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         return fr_error_set(err, FR_ERR_USAGE, "-o -: refusing to write a PNG to a terminal "
                             "(redirect stdout to a file or a pipe)");
 
+    if (refuse_input_as_output(s, fr_args_value(&a, "vehicle"), out, err) != FR_OK)
+        return err->status;
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     fr_vehicle *veh = fr_cli_vehicle(fr_args_value(&a, "vehicle"), def->default_vehicle, sets,
@@ -422,7 +451,7 @@ int fr_cmd_batch(int argc, char **argv)
         fr_error_set(&err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
         return fr_cli_fail(&err);
     }
-    struct stat st_in;
+    struct stat st_in = {0};
     if (f != stdin && fstat(fileno(f), &st_in) == 0 && S_ISDIR(st_in.st_mode)) {
         fclose(f);
         fr_error_set(&err, FR_ERR_INPUT, "%s: is a directory, not a batch file", path);
@@ -432,6 +461,8 @@ int fr_cmd_batch(int argc, char **argv)
     session s = {0};
     char where[256] = "";
     s.where = where;
+    if (f != stdin && S_ISREG(st_in.st_mode))
+        s.input = st_in;
     /* Two queued images at most: about 10 MB at the standard size. */
     s.writer = fr_worker_start(2, &err);
     char *line = malloc(BATCH_MAX_LINE);

@@ -82,6 +82,8 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
             return finish_stdout(commands[i].run(argc - 2, argv + 2));
-    fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
-    return FR_EXIT_USAGE;
+    /* Through fr_error, which keeps control characters of the word off the terminal. */
+    fr_error err = {0};
+    fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);
+    return fr_cli_fail(&err);
 }

@@ -63,5 +63,15 @@ printf 'figure bench-gain %s -o -\n' "$small" | "$bin" batch - >batch.png 2>err.
 grep -q '</html>' page.html && ok || bad "report -o - wrote no page"
 [ ! -e ./- ] && ok || bad "report -o - wrote a directory named '-'"
 
+# ---- an output never replaces an input of the same run
+"$bin" vehicle show course >mine.ini && cp mine.ini mine.orig
+if "$bin" data frequencies -v mine.ini -o mine.ini 2>err.txt; then bad "-o the vehicle file itself must be refused"; else ok; fi
+cmp -s mine.ini mine.orig && ok || bad "-o the vehicle file replaced it: $(cat err.txt)"
+if "$bin" figure bench-gain -v ./mine.ini $small -o "$work/mine.ini" 2>err.txt; then bad "figure -o the vehicle file must be refused"; else ok; fi
+cmp -s mine.ini mine.orig && ok || bad "figure -o the vehicle file replaced it"
+printf 'data frequencies -o jobs.txt\n' >jobs.txt && cp jobs.txt jobs.orig
+if "$bin" batch jobs.txt 2>err.txt; then bad "-o the batch file itself must be refused"; else ok; fi
+cmp -s jobs.txt jobs.orig && ok || bad "-o the batch file replaced it"
+
 echo "batch, names, stdout: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
