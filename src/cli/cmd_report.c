@@ -170,6 +170,24 @@ static const fr_option check_options[] = {
     {"help", 'h', false, false, "this text"},
 };
 
+/* check -o DIR writes DIR/index.html: a page there that the check did not write (a user's
+ * website, a report) is not replaced. */
+static fr_status refuse_foreign_check_page(const char *dir, fr_error *err)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/index.html", dir);
+    char *html = NULL;
+    fr_error e = {0};
+    if (fr_file_read(path, (size_t)64 << 20, &html, NULL, &e) != FR_OK)
+        return e.status == FR_ERR_NOT_FOUND ? FR_OK : fr_error_set(err, e.status, "%s", e.message);
+    bool ours = strstr(html, "<title>flatride check</title>") != NULL;
+    free(html);
+    if (ours)
+        return FR_OK;
+    return fr_error_set(err, FR_ERR_INPUT, "%s is not a page flatride check wrote: refusing to "
+                        "replace it; choose another -o directory", path);
+}
+
 int fr_cmd_check(int argc, char **argv)
 {
     fr_error err = {0};
@@ -191,6 +209,8 @@ int fr_cmd_check(int argc, char **argv)
                      "and its images); give a directory", check_out);
         return fr_cli_fail(&err);
     }
+    if (refuse_foreign_check_page(check_out ? check_out : FR_CHECK_DEFAULT_OUT_DIR, &err) != FR_OK)
+        return fr_cli_fail(&err);
     const char *const *vehicles;
     int n_vehicles = fr_args_values(&a, "vehicle", &vehicles);
     for (int i = 0; i < n_vehicles; i++)

@@ -107,6 +107,14 @@ kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
 if "$bin" check --update --manifest m.json -v course -o chk >stdout.txt 2>stderr.txt; then ok; else bad "check --update after a killed one: $(cat stderr.txt)"; fi
 [ -z "$(find . -maxdepth 1 -name '.m.json.tmp*')" ] && ok || bad "check --update left the killed run's temporary: $(find . -maxdepth 1 -name '.m.json.tmp*')"
 
+# ---- check -o DIR replaces its own page, never someone else's index.html
+if "$bin" check --manifest m.json -v course -o chk >stdout.txt 2>stderr.txt; then ok; else bad "check over its own page: $(cat stderr.txt)"; fi
+mkdir site && echo '<html>my site</html>' >site/index.html
+"$bin" check --manifest m.json -v course -o site >stdout.txt 2>stderr.txt
+rc=$?
+[ "$rc" = 1 ] && grep -q "site/index.html" stderr.txt && [ "$(cat site/index.html)" = '<html>my site</html>' ] && [ "$(ls site)" = index.html ] && ok ||
+  bad "check -o over a user's index.html: exit $rc: $(cat stderr.txt)"
+
 # ---- a file-size limit is a write error (the process ignores SIGXFSZ itself)
 mkdir lim
 for args in "figure bench-gain -o lim/f.png" "data gain -v course --format json -o lim/g.json" \
