@@ -7,6 +7,12 @@
  * A failed or interrupted write leaves the previous file (or no file) in place.
  * An existing target that is not a regular file (/dev/null, a FIFO) is written into directly,
  * never replaced; a directory is an error.
+ *
+ * The temporary is ".NAME.tmp-flatride-PID-XXXXXX", locked (flock) while it is written. A run
+ * that was killed leaves it behind; the next fr_atomic_open of the same target removes every
+ * such sibling whose writer pid is dead, whose lock is free and which belongs to this user,
+ * and nothing else. A write error keeps its errno for the message ("write failed: File too
+ * large"); a program should ignore SIGXFSZ so that a file-size limit is such an error.
  */
 #ifndef FLATRIDE_FILEIO_H
 #define FLATRIDE_FILEIO_H
