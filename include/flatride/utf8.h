@@ -34,6 +34,11 @@ size_t fr_text_char(const char *s, size_t n, uint32_t *codepoint, fr_text_fault 
  * fills *fault and *codepoint as fr_text_char does. */
 size_t fr_text_find_fault(const char *s, size_t n, uint32_t *codepoint, fr_text_fault *fault);
 
+/* The same for a text file: line ends ('\n', '\r') are allowed, and *line (1-based) says
+ * on which line the offending character is. */
+size_t fr_text_find_fault_in_lines(const char *s, size_t n, int *line, uint32_t *codepoint,
+                                   fr_text_fault *fault);
+
 /* Describe the fault at s[at] in buf: "invalid UTF-8 (byte 0xe9)" or "control character
  * U+001B". Returns buf. */
 const char *fr_text_fault_describe(const char *s, size_t at, fr_text_fault fault,

@@ -66,6 +66,26 @@ size_t fr_text_find_fault(const char *s, size_t n, uint32_t *codepoint, fr_text_
     return n;
 }
 
+size_t fr_text_find_fault_in_lines(const char *s, size_t n, int *line, uint32_t *codepoint,
+                                   fr_text_fault *fault)
+{
+    *fault = FR_TEXT_OK;
+    *codepoint = 0;
+    *line = 1;
+    for (size_t at = 0; at < n;) {
+        if (s[at] == '\n' || s[at] == '\r') {
+            *line += s[at] == '\n';
+            at++;
+            continue;
+        }
+        size_t len = fr_text_char(s + at, n - at, codepoint, fault);
+        if (len == 0)
+            return at;
+        at += len;
+    }
+    return n;
+}
+
 const char *fr_text_fault_describe(const char *s, size_t at, fr_text_fault fault,
                                    uint32_t codepoint, char *buf, size_t buf_size)
 {

@@ -309,33 +309,22 @@ static int handle(void *user, const char *section, const char *name, const char 
 }
 
 /* Refuse binary data and invalid UTF-8 before inih sees it: the same strict check as every
- * text value gets (fr_text_char), with line ends allowed between the lines. */
+ * text value gets (flatride/utf8.h), with line ends allowed. */
 static bool check_text(parse_state *ps)
 {
-    int line = 1;
-    const char *p = ps->text;
-    for (size_t i = 0; i < ps->len;) {
-        if (p[i] == '\n')
-            line++;
-        if (p[i] == '\n' || p[i] == '\r') {
-            i++;
-            continue;
-        }
-        uint32_t cp;
-        fr_text_fault fault;
-        size_t used = fr_text_char(p + i, ps->len - i, &cp, &fault);
-        if (used == 0) {
-            char what[64];
-            fr_text_fault_describe(p, i, fault, cp, what, sizeof what);
-            if (fault == FR_TEXT_CONTROL && cp < 0x20)
-                report(ps, line, "binary data (byte 0x%02x): not a vehicle file", (unsigned)cp);
-            else
-                report(ps, line, "%s: not a text vehicle file", what);
-            return false;
-        }
-        i += used;
-    }
-    return true;
+    int line;
+    uint32_t cp;
+    fr_text_fault fault;
+    size_t at = fr_text_find_fault_in_lines(ps->text, ps->len, &line, &cp, &fault);
+    if (at == ps->len)
+        return true;
+    char what[64];
+    fr_text_fault_describe(ps->text, at, fault, cp, what, sizeof what);
+    if (fault == FR_TEXT_CONTROL && cp < 0x20)
+        report(ps, line, "binary data (byte 0x%02x): not a vehicle file", (unsigned)cp);
+    else
+        report(ps, line, "%s: not a text vehicle file", what);
+    return false;
 }
 
 fr_vehicle *fr_vehicle_parse(const char *text, size_t len, const char *source_name,

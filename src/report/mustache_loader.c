@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include "flatride/fileio.h"
+#include "flatride/utf8.h"
 #include "flatride/mustache.h"
 
 enum { TEMPLATE_MAX_BYTES = 4 * 1024 * 1024 };
@@ -65,7 +66,22 @@ fr_status fr_mustache_dir_loader(void *user, const char *name, char **text_out, 
     if (stat(real_file, &sb) != 0 || !S_ISREG(sb.st_mode))
         return fr_error_set(err, FR_ERR_INPUT, "%s: not a regular file", path);
     size_t len = 0;
-    return fr_file_read(real_file, TEMPLATE_MAX_BYTES, text_out, &len, err);
+    fr_status st = fr_file_read(real_file, TEMPLATE_MAX_BYTES, text_out, &len, err);
+    if (st != FR_OK)
+        return st;
+    /* A template is text like a vehicle file: what it holds goes into the page verbatim. */
+    int line;
+    uint32_t cp;
+    fr_text_fault fault;
+    size_t at = fr_text_find_fault_in_lines(*text_out, len, &line, &cp, &fault);
+    if (at < len) {
+        char what[64];
+        fr_text_fault_describe(*text_out, at, fault, cp, what, sizeof what);
+        free(*text_out);
+        *text_out = NULL;
+        return fr_error_set_at(err, FR_ERR_INPUT, path, line, "%s: not a text template", what);
+    }
+    return FR_OK;
 }
 
 /* The directory loader, but a missing partial is an error. */

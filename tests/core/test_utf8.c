@@ -92,8 +92,28 @@ static void describe(void **state)
                         "control character U+001B");
 }
 
+static void lines(void **state)
+{
+    (void)state;
+    int line;
+    uint32_t cp;
+    fr_text_fault fault;
+    const char *ok = "a = 1\r\nb\t= 2\n\n";
+    assert_int_equal(fr_text_find_fault_in_lines(ok, strlen(ok), &line, &cp, &fault), strlen(ok));
+    assert_int_equal(fault, FR_TEXT_OK);
+    const char *bad = "one\r\ntwo\nthr\xed\xa0\x80" "ee\n";
+    assert_int_equal(fr_text_find_fault_in_lines(bad, strlen(bad), &line, &cp, &fault), 12);
+    assert_int_equal(line, 3);
+    assert_int_equal(fault, FR_TEXT_INVALID_UTF8);
+    const char *esc = "x\n\x1b";
+    assert_int_equal(fr_text_find_fault_in_lines(esc, 3, &line, &cp, &fault), 2);
+    assert_int_equal(line, 2);
+    assert_int_equal(fault, FR_TEXT_CONTROL);
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(boundaries), cmocka_unit_test(describe)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(boundaries), cmocka_unit_test(describe),
+                                       cmocka_unit_test(lines)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
