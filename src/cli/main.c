@@ -1,5 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flatride: headless ride-dynamics figures, data and reports. */
+#include <errno.h>
+#include <stdbool.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -30,13 +33,18 @@ static const char usage[] =
     "  --version                  version and renderer fingerprint\n"
     "  --help                     this text\n"
     "\n"
-    "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI).\n"
+    "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI). A\n"
+    "built-in name means the built-in even if a file of that name is in the current\n"
+    "directory; write ./NAME or NAME.ini for the file. -o - writes to stdout.\n"
     "Options may come in any order; '--' ends options. Exit status: 0 success, 1 the work\n"
     "failed, 2 usage error.\n";
 
 int main(int argc, char **argv)
 {
     fr_cli_tune_malloc(argc, argv);
+    /* Over a file-size limit (ulimit -f) a write must fail with EFBIG and be reported like a
+     * full disk, with the temporary removed, instead of the signal killing the process. */
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         fputs("flatride: usage: flatride COMMAND [OPTIONS]; no command given (see flatride --help)\n", stderr);
         return FR_EXIT_USAGE;
@@ -44,7 +52,7 @@ int main(int argc, char **argv)
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
         fputs(usage, stdout);
-        return FR_EXIT_OK;
+        return fr_cli_finish(FR_EXIT_OK);
     }
     static const struct {
         const char *name;
@@ -57,6 +65,8 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
             return fr_cli_finish(commands[i].run(argc - 2, argv + 2));
-    fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
-    return FR_EXIT_USAGE;
+    /* Through fr_error, which keeps control characters of the word off the terminal. */
+    fr_error err = {0};
+    fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);
+    return fr_cli_fail(&err);
 }

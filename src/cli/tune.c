@@ -80,10 +80,20 @@ int fr_cli_fast_exit(void)
 
 int fr_cli_finish(int code)
 {
-    if (fflush(stdout) != 0) {
-        fprintf(stderr, "flatride: standard output: write failed: %s\n", strerror(errno));
-        if (code == 0)
-            code = 1;
+    /* What a command printed must have reached stdout: a full disk or a closed pipe behind
+     * `flatride vehicle show jaguar > mycar.ini` is a failure, not a 0-byte success. */
+    errno = 0;
+    int flushed = fflush(stdout);
+    int e = errno;
+    int failed = flushed != 0 || ferror(stdout);
+    if (fclose(stdout) != 0 && !failed) {
+        failed = 1;
+        e = errno;
+    }
+    /* A command that failed has said why in its one line already. */
+    if (failed && code == 0) {
+        fprintf(stderr, "flatride: stdout: write failed: %s\n", e ? strerror(e) : "write error");
+        code = 1;
     }
     fflush(stderr);
     if (fr_cli_fast_exit())
