@@ -102,4 +102,49 @@ enum { FR_QUARTER_GUIDELINE_COUNT = 3 };
 fr_status fr_quarter_guidelines(const fr_quarter_car *q, fr_guideline out[FR_QUARTER_GUIDELINE_COUNT],
                                 fr_error *err);
 
+/* ---- the course's quantities one step from the ones above (quarter_course.c) ---- */
+
+/* One mode of the damped 2-DOF quarter car: the eigenvalues lambda of
+ * det(M s^2 + C s + K) = 0 (the quartic
+ * (ms s^2 + cs s + ks)(mus s^2 + (cs+ct) s + ks+kt) - (cs s + ks)^2), one per conjugate pair.
+ * An overdamped mode (two real roots r1, r2) has freq_damped_hz = 0, |lambda| = sqrt(r1 r2)
+ * and zeta = -(r1 + r2)/(2 sqrt(r1 r2)). */
+typedef struct fr_quarter_damped_mode {
+    double re_per_s, im_rad_s;   /* lambda of the underdamped pair (Im >= 0); NaN when overdamped */
+    double freq_damped_hz;       /* Im(lambda)/2pi: the frequency the mass rings at */
+    double freq_undamped_hz;     /* |lambda|/2pi: the undamped-equivalent frequency */
+    double damping_ratio;        /* modal zeta = -Re(lambda)/|lambda| */
+} fr_quarter_damped_mode;
+
+/* modes[0] the body ("sprung") mode, modes[1] the wheel-hop mode, by |lambda|. For the
+ * course car: 1.18 Hz damped, zeta 0.28, and 13.1 Hz. This is not fn sqrt(1 - zeta^2) of the
+ * 1-DOF body (1.162 Hz): the modal zeta is the 2-DOF one, not cs/(2 sqrt(ks ms)). */
+fr_status fr_quarter_damped_modes(const fr_quarter_car *q, fr_quarter_damped_mode modes[2],
+                                  fr_error *err);
+
+/* Both roots of the x-factor equation (slides 15-16) written as a quadratic:
+ * ms kt x^2 - (ms (ks+kt) + mus ks) x + mus ks = 0. x_ride (< 1) is the root the course's
+ * iteration converges to, sqrt(kt x_ride/mus)/2pi = the body frequency; x_hop (> 1) is the
+ * wheel-hop branch, sqrt(kt x_hop/mus)/2pi = the wheel-hop frequency. */
+void fr_quarter_x_factor_roots(const fr_quarter_car *q, double *x_ride, double *x_hop);
+
+/* Supremum over all t >= 0 of |zs''| after a step h with the dampers removed: the two modes
+ * never decay, zs''(t) = A (cos w1 t - cos w2 t) with A = h w1^2 w2^2/(w2^2 - w1^2), so the
+ * supremum is 2 |A| (approached, reached only when w2/w1 is rational). Any finite window gives
+ * a value <= this. */
+double fr_quarter_shock_undamped_sup(const fr_quarter_car *q, double step_m);
+
+/* The course's road shock with the series ride rate in place of the spring rate:
+ * amax = kcs h/ms, kcs = ks kt/(ks+kt). */
+double fr_quarter_shock_ride_rate(const fr_quarter_car *q, double step_m);
+
+/* Design rules of the course (slide 10: "1 Hz", "6 in" static deflection), 1-DOF on rate k:
+ * static deflection for a frequency d = g/(2 pi f)^2; the sprung mass that gives frequency f,
+ * ms = k/(2 pi f)^2; the sprung mass that gives static deflection d, ms = k d/g; and the
+ * frequency of a static deflection, sqrt(g/d)/2pi. */
+double fr_design_static_deflection_m(double freq_hz);
+double fr_design_mass_for_freq_kg(double rate_n_per_m, double freq_hz);
+double fr_design_mass_for_deflection_kg(double rate_n_per_m, double deflection_m);
+double fr_design_freq_for_deflection_hz(double deflection_m);
+
 #endif

@@ -6,6 +6,7 @@ flatride_test(test_model_quarter_imbalance SOURCES test_quarter_imbalance.c LIBS
 flatride_test(test_model_quarter_gain SOURCES test_quarter_gain.c LIBS fr_model)
 flatride_test(test_model_quarter_road SOURCES test_quarter_road.c LIBS fr_model)
 flatride_test(test_model_quarter_comfort SOURCES test_quarter_comfort.c LIBS fr_model)
+flatride_test(test_model_quarter_course SOURCES test_quarter_course.c LIBS fr_model)
 # Benchmark of the quarter-car gain sweeps (not a test: run by hand, prints milliseconds).
 add_executable(bench_gain_sweep ${CMAKE_SOURCE_DIR}/tests/bench/bench_gain_sweep.c)
 target_link_libraries(bench_gain_sweep PRIVATE fr_model)

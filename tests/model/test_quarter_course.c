@@ -1,0 +1,168 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The course quantities one step from the basic quarter-car ones: damped 2-DOF modes (quartic
+ * roots vs the state-space eigen-solver), both x-factor roots, the undamped road-shock
+ * supremum (closed form vs the time march), the shock on the ride rate and the design rules
+ * (seed 004's printed payload limits). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+
+#include "flatride/multidof.h"
+#include "flatride/quarter.h"
+#include "quarter_fixtures.h"
+
+/* The quartic's roots against GSL's nonsymmetric eigen-solver on the 4x4 state matrix
+ * (fr_mdof_modes), for the course car, the Clio and a car with tire damping. */
+static void damped_modes_match_state_space(void **state)
+{
+    (void)state;
+    fr_quarter_car cars[3] = {qf_course_car(), qf_clio(), qf_course_car()};
+    cars[2].tire_damping_n_s_per_m = 0.1 * cars[2].damping_n_s_per_m;
+    for (int c = 0; c < 3; c++) {
+        fr_quarter_damped_mode m[2];
+        assert_int_equal(fr_quarter_damped_modes(&cars[c], m, NULL), FR_OK);
+        fr_mdof_system s;
+        assert_int_equal(fr_quarter_car_system(&cars[c], &s, NULL), FR_OK);
+        fr_mode um[FR_MDOF_MAX_DOF];
+        fr_damped_mode dm[2 * FR_MDOF_MAX_DOF];
+        int nd = 0;
+        assert_int_equal(fr_mdof_modes(&s, um, dm, &nd, NULL), FR_OK);
+        assert_int_equal(nd, 2);
+        for (int i = 0; i < 2; i++) {
+            qf_rel(m[i].freq_damped_hz, dm[i].freq_im_hz, 1e-9, "Im(lambda)/2pi");
+            qf_rel(m[i].freq_undamped_hz, dm[i].freq_abs_hz, 1e-9, "|lambda|/2pi");
+            qf_rel(m[i].damping_ratio, dm[i].damping_ratio, 1e-8, "modal zeta");
+            qf_rel(m[i].freq_damped_hz,
+                   m[i].freq_undamped_hz * sqrt(1.0 - m[i].damping_ratio * m[i].damping_ratio),
+                   1e-12, "fd = |lambda| sqrt(1 - zeta^2) within a mode");
+        }
+    }
+}
+
+/* Course car: about 1.18 Hz with zeta 0.28 and 13.1 Hz; not the 1-DOF 1.162 Hz. */
+static void course_car_damped_modes(void **state)
+{
+    (void)state;
+    fr_quarter_car q = qf_course_car();
+    fr_quarter_damped_mode m[2];
+    assert_int_equal(fr_quarter_damped_modes(&q, m, NULL), FR_OK);
+    qf_near(m[0].freq_damped_hz, 1.18, 0.005, "body damped 1.18 Hz");
+    qf_near(m[0].damping_ratio, 0.28, 0.005, "body modal zeta 0.28");
+    qf_near(m[1].freq_damped_hz, 13.1, 0.05, "wheel hop damped 13.1 Hz");
+    fr_quarter_freqs f;
+    assert_int_equal(fr_quarter_frequencies(&q, &f, NULL), FR_OK);
+    const double one_dof = fr_damped_frequency_hz(f.sprung_eigen_hz, 0.3);
+    qf_near(one_dof, 1.162, 0.0005, "1-DOF fn sqrt(1 - zeta^2)");
+    assert_true(fabs(m[0].freq_damped_hz - one_dof) > 0.01);
+    /* Vieta: the product of the four roots is ks kt/(ms mus), whatever the damping. */
+    const double w1 = 2 * M_PI * m[0].freq_undamped_hz, w2 = 2 * M_PI * m[1].freq_undamped_hz;
+    qf_rel(pow(w1 * w2, 2),
+           q.spring_rate_n_per_m * q.tire_rate_n_per_m / (q.sprung_mass_kg * q.unsprung_mass_kg),
+           1e-10, "product of roots");
+}
+
+/* Limits: no damping gives the undamped eigenfrequencies and zeta 0; heavy damping makes the
+ * body mode overdamped (a real pair, damped frequency 0, zeta > 1) and Vieta still holds. */
+static void damped_modes_limits(void **state)
+{
+    (void)state;
+    fr_quarter_car q = qf_course_car();
+    q.damping_n_s_per_m = 0.0;
+    fr_quarter_damped_mode m[2];
+    assert_int_equal(fr_quarter_damped_modes(&q, m, NULL), FR_OK);
+    double lo, hi;
+    fr_quarter_eigen_hz(&q, &lo, &hi);
+    qf_rel(m[0].freq_damped_hz, lo, 1e-10, "undamped body");
+    qf_rel(m[1].freq_damped_hz, hi, 1e-10, "undamped hop");
+    qf_near(m[0].damping_ratio, 0.0, 1e-9, "zeta 0");
+    fr_quarter_car h = fr_quarter_with_damping_ratio(&q, 1.9);
+    assert_int_equal(fr_quarter_damped_modes(&h, m, NULL), FR_OK);
+    qf_near(m[0].freq_damped_hz, 0.0, 0.0, "overdamped body rings at 0 Hz");
+    assert_true(m[0].damping_ratio > 1.0);
+    assert_true(m[1].freq_damped_hz > 1.0);
+    const double w1 = 2 * M_PI * m[0].freq_undamped_hz, w2 = 2 * M_PI * m[1].freq_undamped_hz;
+    qf_rel(pow(w1 * w2, 2),
+           h.spring_rate_n_per_m * h.tire_rate_n_per_m / (h.sprung_mass_kg * h.unsprung_mass_kg),
+           1e-9, "product of roots, overdamped");
+    q.sprung_mass_kg = -1.0;
+    assert_int_equal(fr_quarter_damped_modes(&q, m, NULL), FR_ERR_INPUT);
+}
+
+/* Both x-factor roots: the small one is the iteration's, the large one gives the wheel hop. */
+static void x_factor_both_roots(void **state)
+{
+    (void)state;
+    fr_quarter_car cars[2] = {qf_course_car(), qf_clio()};
+    for (int c = 0; c < 2; c++) {
+        const fr_quarter_car *q = &cars[c];
+        double xr, xh;
+        fr_quarter_x_factor_roots(q, &xr, &xh);
+        qf_rel(xr, fr_quarter_x_factor(q, NULL), 1e-10, "ride root = iteration");
+        assert_true(xr < 1.0 && xh > 1.0);
+        double lo, hi;
+        fr_quarter_eigen_hz(q, &lo, &hi);
+        qf_rel(sqrt(q->tire_rate_n_per_m * xh / q->unsprung_mass_kg) / (2 * M_PI), hi, 1e-10,
+               "hop root gives the wheel-hop frequency");
+        /* each root satisfies the fixed-point form x = (mus/ms) ks (1-x)/(ks + kt (1-x)) */
+        const double ms = q->sprung_mass_kg, mus = q->unsprung_mass_kg;
+        const double ks = q->spring_rate_n_per_m, kt = q->tire_rate_n_per_m;
+        qf_rel(xh, (mus / ms) * ks * (1 - xh) / (ks + kt * (1 - xh)), 1e-10, "fixed point");
+    }
+}
+
+/* The undamped supremum bounds every window and is approached by a long one. */
+static void undamped_shock_supremum(void **state)
+{
+    (void)state;
+    fr_quarter_car q = qf_course_car();
+    q.damping_n_s_per_m = 0.0;
+    const double h = 2 * QF_IN_M, sup = fr_quarter_shock_undamped_sup(&q, h);
+    /* in course units: 2 h w1^2 w2^2/(w2^2 - w1^2) = 236 in/s^2 */
+    qf_near(sup / QF_IN_M, 236.3, 0.2, "sup in/s^2");
+    fr_step_shock short_w, long_w;
+    assert_int_equal(fr_quarter_step_shock(&q, h, 0.0, &short_w, NULL), FR_OK);
+    assert_int_equal(fr_quarter_step_shock(&q, h, 60.0, &long_w, NULL), FR_OK);
+    assert_true(short_w.peak_accel_m_per_s2 <= sup * (1 + 1e-9));
+    assert_true(long_w.peak_accel_m_per_s2 <= sup * (1 + 1e-9));
+    assert_true(long_w.peak_accel_m_per_s2 >= short_w.peak_accel_m_per_s2);
+    qf_rel(long_w.peak_accel_m_per_s2, sup, 2e-3, "60 s window approaches the sup");
+}
+
+/* Road shock on the ride rate, and the design rules with seed 004's printed limits. */
+static void shock_ride_rate_and_design_rules(void **state)
+{
+    (void)state;
+    fr_quarter_car q = qf_course_car();
+    const double h = 2 * QF_IN_M;
+    qf_near(fr_quarter_shock_ride_rate(&q, h) / QF_IN_M, 111.799 * 2 / 1.907, 0.01,
+            "kcs h/ms in/s^2");
+    assert_true(fr_quarter_shock_ride_rate(&q, h) < q.spring_rate_n_per_m * h / q.sprung_mass_kg);
+    qf_near(fr_design_static_deflection_m(1.0) / QF_IN_M, 9.78, 0.005, "1 Hz -> 9.78 in");
+    qf_near(fr_design_freq_for_deflection_hz(6 * QF_IN_M), 1.277, 0.0005, "6 in -> 1.277 Hz");
+    qf_rel(fr_design_freq_for_deflection_hz(fr_design_static_deflection_m(1.3)), 1.3, 1e-12,
+           "round trip");
+    /* seed 004 s.4.5: Ks 14900 N/m carries 377 kg at 1 Hz, 231.5 kg at 6 in */
+    qf_near(fr_design_mass_for_freq_kg(14900.0, 1.0), 377.0, 0.5, "Ms for 1 Hz");
+    qf_near(fr_design_mass_for_deflection_kg(14900.0, 6 * QF_IN_M), 231.5, 0.1, "Ms for 6 in");
+    fr_quarter_car c = q;
+    c.sprung_mass_kg = fr_design_mass_for_freq_kg(q.spring_rate_n_per_m, 1.1);
+    fr_quarter_freqs f;
+    assert_int_equal(fr_quarter_frequencies(&c, &f, NULL), FR_OK);
+    qf_rel(f.sprung_simple_hz, 1.1, 1e-12, "mass for a frequency gives it");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(damped_modes_match_state_space),
+        cmocka_unit_test(course_car_damped_modes),
+        cmocka_unit_test(damped_modes_limits),
+        cmocka_unit_test(x_factor_both_roots),
+        cmocka_unit_test(undamped_shock_supremum),
+        cmocka_unit_test(shock_ride_rate_and_design_rules),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
