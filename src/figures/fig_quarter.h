@@ -12,6 +12,7 @@
 #include "flatride/dataset.h"
 #include "flatride/figures.h"
 #include "flatride/model_params.h"
+#include "flatride/quarter.h"
 #include "flatride/vehicle.h"
 
 /* All quarter-car entries, in course order. */
@@ -88,5 +89,10 @@ FQ_BUILD(fq_build_ride_comfort);
 /* fig_quarter_misc.c */
 FQ_BUILD(fq_build_imbalance);
 FQ_BUILD(fq_build_frequencies);
+/* fig_quarter_course.c: the frequencies table's damped 2-DOF modes, design rules and the
+ * scalars of the quantities the course prints one step from the basic ones. */
+void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
+                         const fr_quarter_freqs *f, const fr_quarter_damped_mode dm[2],
+                         double shock_window_s, fr_dataset *data);
 
 #endif

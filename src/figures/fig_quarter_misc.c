@@ -134,15 +134,22 @@ FQ_BUILD(fq_build_frequencies)
     fr_study s;
     fr_vehicle_study(req->vehicle, &s);
     fr_step_shock sh, sh0;
+    fr_quarter_damped_mode dm[2];
     if (fq_quarter(req->vehicle, &q, err) != FR_OK ||
         fr_quarter_frequencies(&q, &f, err) != FR_OK ||
         fr_quarter_guidelines(&q, gl, err) != FR_OK ||
-        fr_quarter_step_shock(&q, s.bump_height_m, 0.0, &sh, err) != FR_OK)
+        fr_quarter_damped_modes(&q, dm, err) != FR_OK)
+        return err->status;
+    /* The peaks below are the largest in a window of four body periods (what
+     * fr_quarter_step_shock picks by default); the undamped one grows with the window, so the
+     * table states it and gives the supremum over all time beside it. */
+    const double shock_window_s = 4.0 / f.sprung_eigen_hz;
+    if (fr_quarter_step_shock(&q, s.bump_height_m, shock_window_s, &sh, err) != FR_OK)
         return err->status;
     fr_quarter_car undamped = q;
     undamped.damping_n_s_per_m = 0.0;
     undamped.tire_damping_n_s_per_m = 0.0;
-    if (fr_quarter_step_shock(&undamped, s.bump_height_m, 0.0, &sh0, err) != FR_OK)
+    if (fr_quarter_step_shock(&undamped, s.bump_height_m, shock_window_s, &sh0, err) != FR_OK)
         return err->status;
     fq_units u = fq_units_of(req->vehicle);
     const double zeta = fr_quarter_damping_ratio(&q);
@@ -159,14 +166,28 @@ FQ_BUILD(fq_build_frequencies)
              fq_num(f.x_factor, 5, b, sizeof b), f.x_iterations);
     freq_row(data, t, "sprung", m, f.sprung_exact_hz);
     freq_row(data, t, "sprung", "2-DOF eigenvalue", f.sprung_eigen_hz);
-    snprintf(m, sizeof m, "damped, \xce\xb6 = %s: fn sqrt(1 - \xce\xb6\xc2\xb2)",
+    snprintf(m, sizeof m, "damped 1-DOF body, \xce\xb6 = %s: fn sqrt(1 - \xce\xb6\xc2\xb2)",
              fq_num(zeta, 3, b, sizeof b));
     freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_eigen_hz, zeta));
     snprintf(m, sizeof m, "damped, course (slide 20): simple fn sqrt(1 - \xce\xb6\xc2\xb2)");
     freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_simple_hz, zeta));
+    snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",
+             fq_num(dm[0].damping_ratio, 3, b, sizeof b));
+    freq_row(data, t, "sprung", m, dm[0].freq_damped_hz);
+    freq_row(data, t, "sprung", "damped 2-DOF mode: |\xce\xbb|/2\xcf\x80", dm[0].freq_undamped_hz);
     freq_row(data, t, "unsprung", "tire only: sqrt(kt/mus)", f.hop_tire_hz);
     freq_row(data, t, "unsprung", "ks, kt in parallel: sqrt((ks+kt)/mus)", f.hop_parallel_hz);
     freq_row(data, t, "unsprung", "2-DOF eigenvalue", f.hop_eigen_hz);
+    double x_ride, x_hop;
+    fr_quarter_x_factor_roots(&q, &x_ride, &x_hop);
+    snprintf(m, sizeof m, "x-factor, second root x = %s (wheel-hop branch)",
+             fq_num(x_hop, 5, b, sizeof b));
+    freq_row(data, t, "unsprung", m,
+             sqrt(q.tire_rate_n_per_m * x_hop / q.unsprung_mass_kg) / (2.0 * M_PI));
+    snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",
+             fq_num(dm[1].damping_ratio, 3, b, sizeof b));
+    freq_row(data, t, "unsprung", m, dm[1].freq_damped_hz);
+    freq_row(data, t, "unsprung", "damped 2-DOF mode: |\xce\xbb|/2\xcf\x80", dm[1].freq_undamped_hz);
 
     const char *h2[3] = {"quantity", "value", "unit"};
     const char *u2[3] = {"", "", ""};
@@ -184,6 +205,8 @@ FQ_BUILD(fq_build_frequencies)
     value_row(data, t, "critical damping 2 sqrt(ks ms)", cc / dunit, 4, dname);
     value_row(data, t, "damper cs", q.damping_n_s_per_m / dunit, 4, dname);
     value_row(data, t, "damping ratio cs/cc", zeta, 3, "");
+    value_row(data, t, "body period 1/fs (2-DOF)", 1.0 / f.sprung_eigen_hz, 4, "s");
+    value_row(data, t, "body period, damped 2-DOF mode 1/fd", 1.0 / dm[0].freq_damped_hz, 4, "s");
     value_row(data, t, "dampers in series (sprung)",
               fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4, dname);
     value_row(data, t, "dampers in parallel (unsprung)",
@@ -213,11 +236,17 @@ FQ_BUILD(fq_build_frequencies)
     value_row(data, t, "step height h", s.bump_height_m / u.short_len.factor, 3, u.short_len.name);
     value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2 / u.accel.factor,
               4, u.accel.name);
+    value_row(data, t, "course 1-DOF on the ride rate: amax = kcs h/ms",
+              fr_quarter_shock_ride_rate(&q, s.bump_height_m) / u.accel.factor, 4, u.accel.name);
     value_row(data, t, "exact 2-DOF peak |zs''|, undamped (as the course)",
               sh0.peak_accel_m_per_s2 / u.accel.factor, 4, u.accel.name);
     value_row(data, t, "exact 2-DOF peak |zs''|, with the dampers",
               sh.peak_accel_m_per_s2 / u.accel.factor, 4, u.accel.name);
     value_row(data, t, "time of the 2-DOF peak", sh.peak_time_s, 3, "s");
+    value_row(data, t, "time window of the peaks above: 4 body periods", shock_window_s, 3, "s");
+    value_row(data, t, "undamped 2-DOF supremum over all time: 2h w1\xc2\xb2w2\xc2\xb2/(w2\xc2\xb2-w1\xc2\xb2)",
+              fr_quarter_shock_undamped_sup(&q, s.bump_height_m) / u.accel.factor, 4,
+              u.accel.name);
 
     fr_dataset_add_scalar(data, "sprung_freq_simple_hz", f.sprung_simple_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "sprung_freq_intermediate_hz", f.sprung_intermediate_hz, "Hz",
@@ -226,7 +255,8 @@ FQ_BUILD(fq_build_frequencies)
                           "course x-factor iteration");
     fr_dataset_add_scalar(data, "sprung_freq_eigen_hz", f.sprung_eigen_hz, "Hz", "2-DOF");
     fr_dataset_add_scalar(data, "sprung_freq_damped_hz",
-                          fr_damped_frequency_hz(f.sprung_eigen_hz, zeta), "Hz", NULL);
+                          fr_damped_frequency_hz(f.sprung_eigen_hz, zeta), "Hz",
+                          "1-DOF body: fn sqrt(1 - zeta^2), fn the 2-DOF eigenvalue");
     fr_dataset_add_scalar(data, "x_factor", f.x_factor, "1", NULL);
     fr_dataset_add_scalar(data, "hop_freq_tire_hz", f.hop_tire_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "hop_freq_parallel_hz", f.hop_parallel_hz, "Hz", NULL);
@@ -242,6 +272,7 @@ FQ_BUILD(fq_build_frequencies)
                           "ideal step, with the dampers");
     fr_dataset_add_scalar(data, "shock_peak_2dof_undamped_m_per_s2", sh0.peak_accel_m_per_s2,
                           "m/s^2", "ideal step, dampers removed");
+    fq_frequencies_more(req, &q, &f, dm, shock_window_s, data);
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
         static const char *const keys[3] = {"guideline_sprung_freq", "guideline_hop_freq",
                                             "guideline_static_deflection"};

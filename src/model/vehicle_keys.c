@@ -156,6 +156,10 @@ static const fr_key_def k_keys[] = {
          "ct/cs ratios of the gain-tire-damping sweep"),
     LIST("study", "frequency_ratios", FR_KIND_RATIO, FR_CHECK_POSITIVE,
          "0.8, 0.9, 1.0, 1.1, 1.2", "front/rear frequency ratios of the flat-ride family"),
+    NUM("study", "design_freq", NULL, FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "1 Hz", "1 Hz",
+        "target body frequency of the design rules (static deflection, sprung mass)"),
+    NUM("study", "design_static_deflection", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "6 in",
+        "6 in", "target static deflection of the design rules (frequency, sprung mass)"),
 };
 
 #define KEY_COUNT (sizeof k_keys / sizeof k_keys[0])

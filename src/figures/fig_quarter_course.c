@@ -1,0 +1,110 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The frequencies table's course quantities one step from the basic ones: the damped 2-DOF
+ * modes, the "1 Hz / 6 in" design rules (slide 10) and their scalars. */
+#include <math.h>
+#include <stdio.h>
+
+#include "fig_quarter.h"
+#include "flatride/quarter.h"
+
+static void mode_row(fr_dataset *d, size_t t, const char *name,
+                     const fr_quarter_damped_mode *m)
+{
+    fr_dataset_table_text(d, t, name);
+    fr_dataset_table_number(d, t, m->freq_damped_hz, 3);
+    fr_dataset_table_number(d, t, m->freq_undamped_hz, 3);
+    fr_dataset_table_number(d, t, m->damping_ratio, 3);
+    fr_dataset_table_number_sig(d, t, isnan(m->re_per_s) ? NAN : m->re_per_s, 4);
+}
+
+static void rule_row(fr_dataset *d, size_t t, const char *what, double shown, const char *unit)
+{
+    fr_dataset_table_text(d, t, what);
+    fr_dataset_table_number_sig(d, t, shown, 4);
+    fr_dataset_table_text(d, t, unit);
+}
+
+void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
+                         const fr_quarter_freqs *f, const fr_quarter_damped_mode dm[2],
+                         double shock_window_s, fr_dataset *data)
+{
+    fr_study s;
+    fr_vehicle_study(req->vehicle, &s);
+    const fq_units u = fq_units_of(req->vehicle);
+    size_t t;
+    const char *h1[5] = {"mode", "damped Im(\xce\xbb)/2\xcf\x80", "undamped |\xce\xbb|/2\xcf\x80",
+                         "modal damping ratio", "Re(\xce\xbb)"};
+    const char *u1[5] = {"", "Hz", "Hz", "1", "1/s"};
+    fr_dataset_add_table(data, "damped_modes",
+                         "Damped 2-DOF modes: eigenvalues of the quarter car with its dampers",
+                         5, h1, u1, &t);
+    mode_row(data, t, "body (sprung)", &dm[0]);
+    mode_row(data, t, "wheel hop (unsprung)", &dm[1]);
+
+    double design_freq_hz, design_defl_m;
+    fr_vehicle_value(req->vehicle, "study.design_freq", &design_freq_hz);
+    fr_vehicle_value(req->vehicle, "study.design_static_deflection", &design_defl_m);
+    const double ks = q->spring_rate_n_per_m;
+    const double defl_for_f = fr_design_static_deflection_m(design_freq_hz);
+    const double f_for_defl = fr_design_freq_for_deflection_hz(design_defl_m);
+    const double ms_for_f = fr_design_mass_for_freq_kg(ks, design_freq_hz);
+    const double ms_for_defl = fr_design_mass_for_deflection_kg(ks, design_defl_m);
+    char what[128], fb[32], db[32];
+    fq_num(design_freq_hz, 3, fb, sizeof fb);
+    fq_num(design_defl_m / u.short_len.factor, 3, db, sizeof db);
+    const char *h2[3] = {"design rule", "value", "unit"};
+    const char *u2[3] = {"", "", ""};
+    fr_dataset_add_table(data, "design_rules",
+                         "Design rules on the spring rate ks (1-DOF body, slide 10)", 3, h2, u2,
+                         &t);
+    snprintf(what, sizeof what, "static deflection for %s Hz: g/(2\xcf\x80 f)\xc2\xb2", fb);
+    rule_row(data, t, what, defl_for_f / u.short_len.factor, u.short_len.name);
+    snprintf(what, sizeof what, "frequency for %s %s static deflection: sqrt(g/d)/2\xcf\x80", db,
+             u.short_len.name);
+    rule_row(data, t, what, f_for_defl, "Hz");
+    snprintf(what, sizeof what, "sprung mass for %s Hz: ks/(2\xcf\x80 f)\xc2\xb2", fb);
+    rule_row(data, t, what, ms_for_f / u.mass.factor, u.mass.name);
+    snprintf(what, sizeof what, "sprung weight for %s Hz", fb);
+    rule_row(data, t, what, fq_show_weight(&u, ms_for_f * FR_G_STANDARD_M_PER_S2), u.weight.name);
+    snprintf(what, sizeof what, "sprung mass for %s %s: ks d/g", db, u.short_len.name);
+    rule_row(data, t, what, ms_for_defl / u.mass.factor, u.mass.name);
+    snprintf(what, sizeof what, "sprung weight for %s %s", db, u.short_len.name);
+    rule_row(data, t, what, fq_show_weight(&u, ms_for_defl * FR_G_STANDARD_M_PER_S2),
+             u.weight.name);
+
+    double x_ride, x_hop;
+    fr_quarter_x_factor_roots(q, &x_ride, &x_hop);
+    fr_dataset_add_scalar(data, "sprung_freq_damped_2dof_hz", dm[0].freq_damped_hz, "Hz",
+                          "body mode of the damped 2-DOF system: Im(lambda)/2pi");
+    fr_dataset_add_scalar(data, "sprung_freq_undamped_2dof_hz", dm[0].freq_undamped_hz, "Hz",
+                          "body mode of the damped 2-DOF system: |lambda|/2pi");
+    fr_dataset_add_scalar(data, "sprung_modal_damping_ratio", dm[0].damping_ratio, "1",
+                          "body mode: -Re(lambda)/|lambda|");
+    fr_dataset_add_scalar(data, "hop_freq_damped_2dof_hz", dm[1].freq_damped_hz, "Hz",
+                          "wheel-hop mode of the damped 2-DOF system: Im(lambda)/2pi");
+    fr_dataset_add_scalar(data, "hop_freq_undamped_2dof_hz", dm[1].freq_undamped_hz, "Hz",
+                          "wheel-hop mode of the damped 2-DOF system: |lambda|/2pi");
+    fr_dataset_add_scalar(data, "hop_modal_damping_ratio", dm[1].damping_ratio, "1",
+                          "wheel-hop mode: -Re(lambda)/|lambda|");
+    fr_dataset_add_scalar(data, "x_factor_hop", x_hop, "1",
+                          "second root of the x-factor quadratic (wheel-hop branch)");
+    fr_dataset_add_scalar(data, "body_period_s", 1.0 / f->sprung_eigen_hz, "s", "1/fs, 2-DOF");
+    fr_dataset_add_scalar(data, "shock_ride_rate_m_per_s2",
+                          fr_quarter_shock_ride_rate(q, s.bump_height_m), "m/s^2", "kcs h/ms");
+    fr_dataset_add_scalar(data, "shock_window_s", shock_window_s, "s",
+                          "time window of shock_peak_2dof*: 4 body periods");
+    fr_dataset_add_scalar(data, "shock_peak_2dof_undamped_sup_m_per_s2",
+                          fr_quarter_shock_undamped_sup(q, s.bump_height_m), "m/s^2",
+                          "dampers removed, supremum over all time: 2h w1^2 w2^2/(w2^2-w1^2)");
+    fr_dataset_add_scalar(data, "design_freq_hz", design_freq_hz, "Hz", "study.design_freq");
+    fr_dataset_add_scalar(data, "design_static_deflection_m", design_defl_m, "m",
+                          "study.design_static_deflection");
+    fr_dataset_add_scalar(data, "design_deflection_for_freq_m", defl_for_f, "m",
+                          "g/(2 pi f)^2 at design_freq");
+    fr_dataset_add_scalar(data, "design_freq_for_deflection_hz", f_for_defl, "Hz",
+                          "sqrt(g/d)/2pi at design_static_deflection");
+    fr_dataset_add_scalar(data, "design_mass_for_freq_kg", ms_for_f, "kg",
+                          "ks/(2 pi f)^2 at design_freq");
+    fr_dataset_add_scalar(data, "design_mass_for_deflection_kg", ms_for_defl, "kg",
+                          "ks d/g at design_static_deflection");
+}

@@ -1,0 +1,136 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The course quantities in the exports: each scalar agrees with the model API (or a closed
+ * form written here), study keys move them, and each sits in the table a reader expects. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <string.h>
+
+#include "figures/fig_quarter.h"
+#include "flatride/dataset.h"
+#include "flatride/quarter.h"
+#include "flatride/vehicle.h"
+
+#define IN_M 0.0254
+
+static const char clio_ini[] = "[vehicle]\nname = clio\nunits = si\n"
+                               "[quarter]\nsprung_mass = 168 kg\nunsprung_mass = 38.42 kg\n"
+                               "spring_rate = 14900 N/m\ntire_rate = 150000 N/m\n"
+                               "damping = 475 N*s/m\n";
+
+static fr_vehicle *load(const char *text)
+{
+    fr_error err;
+    fr_error_clear(&err);
+    fr_vehicle *v = fr_vehicle_parse(text, strlen(text), "test.ini", &err);
+    if (!v)
+        print_error("vehicle: %s\n", err.message);
+    assert_non_null(v);
+    return v;
+}
+
+static fr_dataset *build_quarter(const char *name, const fr_vehicle *v)
+{
+    size_t n = 0;
+    const fr_figure_def *d = fr_figures_part_quarter(&n), *def = NULL;
+    for (size_t i = 0; i < n; i++)
+        if (strcmp(d[i].name, name) == 0)
+            def = &d[i];
+    assert_non_null(def);
+    fr_dataset *ds = fr_dataset_create(name, fr_vehicle_name(v));
+    fr_chart *c = NULL;
+    fr_error err;
+    fr_error_clear(&err);
+    fr_figure_request req = {v, def->width_px, def->height_px, 1.0};
+    if (def->build(&req, &c, ds, &err) != FR_OK)
+        print_error("%s: %s\n", name, err.message);
+    assert_int_equal(fr_dataset_error(ds)->status, FR_OK);
+    fr_chart_destroy(c);
+    return ds;
+}
+
+static double scalar(const fr_dataset *ds, const char *key)
+{
+    double x = NAN;
+    if (!fr_dataset_scalar_find(ds, key, &x)) {
+        print_error("no scalar %s\n", key);
+        fail();
+    }
+    return x;
+}
+
+static void near(double got, double want, double tol, const char *what)
+{
+    if (!(fabs(got - want) <= tol)) {
+        print_error("%s: got %.10g, want %.10g +- %.3g\n", what, got, want, tol);
+        fail();
+    }
+}
+
+/* Row of table `name` whose first cell starts with `prefix`; its column `col` as a number. */
+static double row_number(const fr_dataset *ds, const char *name, const char *prefix, size_t col)
+{
+    size_t t = fr_dataset_table_find(ds, name);
+    assert_true(t != (size_t)-1);
+    for (size_t r = 0; r < fr_dataset_table_rows(ds, t); r++) {
+        fr_cell_view c0 = fr_dataset_table_cell(ds, t, r, 0);
+        if (strncmp(c0.text, prefix, strlen(prefix)) == 0)
+            return fr_dataset_table_cell(ds, t, r, col).value;
+    }
+    print_error("table %s has no row '%s'\n", name, prefix);
+    fail();
+    return NAN;
+}
+
+/* The frequencies item: damped modes, x-factor roots, shock window and supremum, design
+ * rules (seed 004 s.4.5 prints 377 kg for 1 Hz and 231.5 kg for 6 in on Ks 14900 N/m). */
+static void frequencies_course_quantities(void **state)
+{
+    (void)state;
+    fr_vehicle *v = load(clio_ini);
+    fr_dataset *ds = build_quarter("frequencies", v);
+    fr_quarter_car q;
+    assert_int_equal(fr_vehicle_quarter_car(v, &q, NULL), FR_OK);
+    fr_quarter_damped_mode m[2];
+    assert_int_equal(fr_quarter_damped_modes(&q, m, NULL), FR_OK);
+    near(scalar(ds, "sprung_freq_damped_2dof_hz"), m[0].freq_damped_hz, 1e-12, "body fd");
+    near(scalar(ds, "hop_modal_damping_ratio"), m[1].damping_ratio, 1e-12, "hop zeta");
+    near(row_number(ds, "damped_modes", "body", 1), m[0].freq_damped_hz, 1e-12, "table fd");
+    near(row_number(ds, "damped_modes", "wheel hop", 3), m[1].damping_ratio, 1e-12, "table z");
+    double lo, hi;
+    fr_quarter_eigen_hz(&q, &lo, &hi);
+    near(sqrt(q.tire_rate_n_per_m * scalar(ds, "x_factor_hop") / q.unsprung_mass_kg) /
+             (2 * M_PI), hi, 1e-9, "x_hop gives the wheel hop");
+    near(scalar(ds, "body_period_s"), 1.0 / lo, 1e-12, "period");
+    near(scalar(ds, "shock_window_s"), 4.0 / lo, 1e-12, "window 4 body periods");
+    assert_true(scalar(ds, "shock_peak_2dof_undamped_m_per_s2") <=
+                scalar(ds, "shock_peak_2dof_undamped_sup_m_per_s2"));
+    near(scalar(ds, "shock_ride_rate_m_per_s2"),
+         14900.0 * 150000.0 / 164900.0 * 2 * IN_M / 168.0, 1e-9, "kcs h/ms");
+    near(scalar(ds, "design_mass_for_freq_kg"), 377.0, 0.5, "seed 004: 377 kg at 1 Hz");
+    near(scalar(ds, "design_mass_for_deflection_kg"), 231.5, 0.1, "seed 004: 231.5 kg at 6 in");
+    near(row_number(ds, "design_rules", "sprung mass for 1 Hz", 1), 377.0, 0.5, "table kg");
+    fr_dataset_destroy(ds);
+    /* the targets are study keys */
+    assert_int_equal(fr_vehicle_set(v, "study.design_freq=1.5 Hz", NULL), FR_OK);
+    assert_int_equal(fr_vehicle_set(v, "study.design_static_deflection=100 mm", NULL), FR_OK);
+    ds = build_quarter("frequencies", v);
+    near(scalar(ds, "design_deflection_for_freq_m"), 9.80665 / pow(3 * M_PI, 2), 1e-12,
+         "g/(2 pi 1.5)^2");
+    near(scalar(ds, "design_freq_for_deflection_hz"), sqrt(98.0665) / (2 * M_PI), 1e-12,
+         "sqrt(g/0.1)/2pi");
+    near(scalar(ds, "design_mass_for_deflection_kg"), 14900.0 * 0.1 / 9.80665, 1e-9, "ks d/g");
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(frequencies_course_quantities),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
