@@ -75,4 +75,11 @@ fr_status fr_road_profile(const fr_profile_spec *spec, size_t n, double *z_out, 
 fr_status fr_psd_welch(const double *x, size_t n, double fs, size_t seg_len, double *psd_out,
                        fr_error *err);
 
+/* RMS of the road's own acceleration PSD Ga(f) over [f_lo, f_hi] at speed V, in closed form:
+ * Gillespie sqrt(4 pi^2 V G0 [(f_hi^3 - f_lo^3)/3 + n0^2 V^2 (f_hi - f_lo)]); ISO
+ * sqrt((2 pi)^4 Gd(n0) (V n0)^w / V x int f^(4-w) df). FR_ERR_INPUT unless
+ * 0 < f_lo < f_hi < inf and V > 0. (road_accel.c) */
+fr_status fr_road_accel_rms_band(const fr_road_psd *r, double speed_m_per_s, double f_lo_hz,
+                                 double f_hi_hz, double *rms_m_per_s2, fr_error *err);
+
 #endif

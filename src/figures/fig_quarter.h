@@ -13,6 +13,7 @@
 #include "flatride/figures.h"
 #include "flatride/model_params.h"
 #include "flatride/quarter.h"
+#include "flatride/road.h"
 #include "flatride/vehicle.h"
 
 /* All quarter-car entries, in course order. */
@@ -94,5 +95,14 @@ FQ_BUILD(fq_build_frequencies);
 void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
                          const fr_quarter_freqs *f, const fr_quarter_damped_mode dm[2],
                          double shock_window_s, fr_dataset *data);
+/* The band of RMS values, study.rms_band (0.5, 80 Hz): FR_ERR_INPUT unless two frequencies
+ * 0 < low < high. label gets "0.5-80 Hz". */
+fr_status fq_rms_band(const fr_vehicle *v, double *lo_hz, double *hi_hz, char *label,
+                      size_t label_size, fr_error *err);
+/* ride-comfort's table of the road's own acceleration RMS over the band beside the sprung
+ * one, for roads[2] named roadname[2] at speeds v[nv]. */
+fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
+                              const fr_road_psd roads[2], char roadname[2][48], const double *v,
+                              size_t nv, fr_dataset *data, fr_error *err);
 
 #endif

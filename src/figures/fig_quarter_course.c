@@ -5,7 +5,9 @@
 #include <stdio.h>
 
 #include "fig_quarter.h"
+#include "flatride/comfort.h"
 #include "flatride/quarter.h"
+#include "flatride/road.h"
 
 static void mode_row(fr_dataset *d, size_t t, const char *name,
                      const fr_quarter_damped_mode *m)
@@ -107,4 +109,61 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
                           "ks/(2 pi f)^2 at design_freq");
     fr_dataset_add_scalar(data, "design_mass_for_deflection_kg", ms_for_defl, "kg",
                           "ks d/g at design_static_deflection");
+}
+
+fr_status fq_rms_band(const fr_vehicle *v, double *lo_hz, double *hi_hz, char *label,
+                      size_t label_size, fr_error *err)
+{
+    const double *b = NULL;
+    const size_t n = fr_vehicle_list(v, "study.rms_band", &b);
+    if (n != 2 || !(b[0] > 0.0) || !(b[1] > b[0]))
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "study.rms_band must be two frequencies, low then high "
+                            "(e.g. 0.5..25 Hz)");
+    *lo_hz = b[0];
+    *hi_hz = b[1];
+    char b1[32], b2[32];
+    snprintf(label, label_size, "%s-%s Hz", fq_num(b[0], 3, b1, sizeof b1),
+             fq_num(b[1], 3, b2, sizeof b2));
+    return FR_OK;
+}
+
+fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
+                              const fr_road_psd roads[2], char roadname[2][48], const double *v,
+                              size_t nv, fr_dataset *data, fr_error *err)
+{
+    const fq_units u = fq_units_of(veh);
+    double lo, hi;
+    char band[64], title[128], h0[32];
+    fr_status st = fq_rms_band(veh, &lo, &hi, band, sizeof band, err);
+    if (st != FR_OK)
+        return st;
+    snprintf(title, sizeof title, "Road input acceleration and sprung response, RMS over %s",
+             band);
+    snprintf(h0, sizeof h0, "speed (%s)", u.speed.name);
+    const char *headers[5] = {h0, "road", "road input RMS (m/s\xc2\xb2)",
+                              "sprung RMS (m/s\xc2\xb2)", "sprung/road"};
+    const char *units[5] = {u.speed.name, "", "m/s^2", "m/s^2", "1"};
+    size_t t;
+    fr_dataset_add_table(data, "road_input", title, 5, headers, units, &t);
+    for (int r = 0; r < 2; r++)
+        for (size_t k = 0; k < nv; k++) {
+            fr_ride_rms rms;
+            double road_rms;
+            if ((st = fr_ride_rms_band(q, &roads[r], v[k], lo, hi, &rms, err)) != FR_OK ||
+                (st = fr_road_accel_rms_band(&roads[r], v[k], lo, hi, &road_rms, err)) != FR_OK)
+                return st;
+            fr_dataset_table_number(data, t, v[k] / u.speed.factor, 0);
+            fr_dataset_table_text(data, t, roadname[r]);
+            fr_dataset_table_number_sig(data, t, road_rms, 4);
+            fr_dataset_table_number(data, t, rms.rms_m_per_s2, 3);
+            fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2 / road_rms, 3);
+            char key[64];
+            snprintf(key, sizeof key, "%s_%zu_road_accel_rms_m_per_s2", r ? "gillespie" : "iso",
+                     k + 1);
+            fr_dataset_add_scalar(data, key, road_rms, "m/s^2", roadname[r]);
+        }
+    fr_dataset_add_scalar(data, "rms_band_low_hz", lo, "Hz", "study.rms_band");
+    fr_dataset_add_scalar(data, "rms_band_high_hz", hi, "Hz", "study.rms_band");
+    return FR_OK;
 }

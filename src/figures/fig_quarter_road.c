@@ -105,8 +105,14 @@ FQ_BUILD(fq_build_accel_psd)
     fq_units u = fq_units_of(req->vehicle);
     double v[16];
     size_t nv = speeds_of(req->vehicle, v, 16);
+    double band_lo, band_hi;
+    char band[64], ptitle[160];
+    if (fq_rms_band(req->vehicle, &band_lo, &band_hi, band, sizeof band, err) != FR_OK)
+        return err->status;
+    snprintf(ptitle, sizeof ptitle,
+             "Gzs(f) = |H(f)|\xc2\xb2 Gzr(f); RMS over %s, ISO 2631-1 Wk weighted", band);
     enum { N = 1500 };
-    double f[N], y[N], lo, hi;
+    double f[N], y[N], ya[N], lo, hi;
     lo = s.freq_min_hz > 0 ? s.freq_min_hz : 0.1;
     hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
     fr_linspace(lo, hi, N, f);
@@ -118,7 +124,7 @@ FQ_BUILD(fq_build_accel_psd)
         return err->status;
     fr_panel *p = fr_chart_add_panel(
         c, &(fr_panel_spec){
-               .title = "Gzs(f) = |H(f)|\xc2\xb2 Gzr(f); RMS over 0.5-80 Hz, ISO 2631-1 Wk weighted",
+               .title = ptitle,
                .x = {.label = "Frequency (Hz)", .min = 0, .max = hi, .grid = FR_GRID_MAJOR},
                .y = {.label = "Acceleration PSD ((m/s\xc2\xb2)\xc2\xb2/Hz)",
                      .include_zero = true, .grid = FR_GRID_MAJOR},
@@ -127,7 +133,9 @@ FQ_BUILD(fq_build_accel_psd)
         for (int i = 0; i < N; i++)
             y[i] = fr_sprung_accel_psd(&q, &road, v[k], f[i]);
         fr_ride_rms rms;
-        if (fr_ride_rms_band(&q, &road, v[k], 0.5, 80.0, &rms, err) != FR_OK) {
+        double road_rms;
+        if (fr_ride_rms_band(&q, &road, v[k], band_lo, band_hi, &rms, err) != FR_OK ||
+            fr_road_accel_rms_band(&road, v[k], band_lo, band_hi, &road_rms, err) != FR_OK) {
             fr_chart_destroy(c);
             return err->status;
         }
@@ -139,13 +147,24 @@ FQ_BUILD(fq_build_accel_psd)
         fr_panel_add_line(p, lab, f, y, N, &st);
         fr_dataset_add_series(data, lab, "frequency", "Hz", f, "sprung_accel_psd",
                               "(m/s^2)^2/Hz", y, N);
+        /* the road's own acceleration spectrum at this speed (data only: it rises as f^2 and
+         * would flatten the sprung curves on a shared axis) */
+        for (int i = 0; i < N; i++)
+            ya[i] = fr_road_accel_psd(&road, v[k], f[i]);
+        char rlab[112];
+        snprintf(rlab, sizeof rlab, "road input at V = %s %s",
+                 fq_num(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name);
+        fr_dataset_add_series(data, rlab, "frequency", "Hz", f, "road_accel_psd",
+                              "(m/s^2)^2/Hz", ya, N);
         char key[64];
         snprintf(key, sizeof key, "speed_%zu_m_per_s", k + 1);
         fr_dataset_add_scalar(data, key, v[k], "m/s", NULL);
         snprintf(key, sizeof key, "rms_accel_%zu_m_per_s2", k + 1);
-        fr_dataset_add_scalar(data, key, rms.rms_m_per_s2, "m/s^2", "0.5-80 Hz");
+        fr_dataset_add_scalar(data, key, rms.rms_m_per_s2, "m/s^2", band);
         snprintf(key, sizeof key, "weighted_rms_accel_%zu_m_per_s2", k + 1);
         fr_dataset_add_scalar(data, key, rms.weighted_rms_m_per_s2, "m/s^2", "ISO 2631-1 Wk");
+        snprintf(key, sizeof key, "road_accel_rms_%zu_m_per_s2", k + 1);
+        fr_dataset_add_scalar(data, key, road_rms, "m/s^2", "road input acceleration, band");
     }
     fr_series_style ref = {.line = FR_LINE_DASHED};
     char lab[48], b[32];
@@ -160,6 +179,8 @@ FQ_BUILD(fq_build_accel_psd)
     fr_dataset_add_scalar(data, "road_g0_m_per_cycle", road.g0_m_per_cycle, "m/cycle",
                           "Gillespie slope PSD level");
     fr_dataset_add_scalar(data, "road_nu0_cycle_per_m", road.nu0_cycles_per_m, "cycle/m", NULL);
+    fr_dataset_add_scalar(data, "rms_band_low_hz", band_lo, "Hz", "study.rms_band");
+    fr_dataset_add_scalar(data, "rms_band_high_hz", band_hi, "Hz", "study.rms_band");
     return fr_fig_finish(c, data, chart_out, err);
 }
 
@@ -292,15 +313,18 @@ FQ_BUILD(fq_build_ride_comfort)
     const char *headers[5] = {h0, "road", "RMS a (m/s\xc2\xb2)", "Wk-weighted aw (m/s\xc2\xb2)",
                               "ISO 2631-1 comfort"};
     const char *units[5] = {u.speed.name, "", "m/s^2", "m/s^2", ""};
+    double band_lo, band_hi;
+    char band[64], title[128];
+    if (fq_rms_band(req->vehicle, &band_lo, &band_hi, band, sizeof band, err) != FR_OK)
+        return err->status;
+    snprintf(title, sizeof title, "Sprung mass RMS acceleration over %s and comfort", band);
     size_t t;
-    if (fr_dataset_add_table(data, "ride_comfort",
-                             "Sprung mass RMS acceleration over 0.5-80 Hz and comfort", 5,
-                             headers, units, &t) != FR_OK)
+    if (fr_dataset_add_table(data, "ride_comfort", title, 5, headers, units, &t) != FR_OK)
         return fr_fig_finish_table(data, err);
     for (int r = 0; r < 2; r++)
         for (size_t k = 0; k < nv; k++) {
             fr_ride_rms rms;
-            if (fr_ride_rms_band(&q, &roads[r], v[k], 0.5, 80.0, &rms, err) != FR_OK)
+            if (fr_ride_rms_band(&q, &roads[r], v[k], band_lo, band_hi, &rms, err) != FR_OK)
                 return err->status;
             fr_dataset_table_number(data, t, v[k] / u.speed.factor, 0);
             fr_dataset_table_text(data, t, roadname[r]);
@@ -317,6 +341,8 @@ FQ_BUILD(fq_build_ride_comfort)
             snprintf(key, sizeof key, "%s_%zu_comfort", r ? "gillespie" : "iso", k + 1);
             fr_dataset_add_note(data, key, verdict);
         }
+    if (fq_road_input_table(req->vehicle, &q, roads, roadname, v, nv, data, err) != FR_OK)
+        return err->status;
     fr_dataset_add_note(data, "comfort_bands",
                         "ISO 2631-1: < 0.315 not uncomfortable; 0.315-0.63 a little; 0.5-1 "
                         "fairly; 0.8-1.6 uncomfortable; 1.25-2.5 very; > 2 extremely");

@@ -160,6 +160,8 @@ static const fr_key_def k_keys[] = {
         "target body frequency of the design rules (static deflection, sprung mass)"),
     NUM("study", "design_static_deflection", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "6 in",
         "6 in", "target static deflection of the design rules (frequency, sprung mass)"),
+    LIST("study", "rms_band", FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "0.5, 80 Hz",
+         "band of the RMS accelerations: low, high (ISO 2631-1: 0.5, 80 Hz)"),
 };
 
 #define KEY_COUNT (sizeof k_keys / sizeof k_keys[0])

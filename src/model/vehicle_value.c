@@ -83,6 +83,11 @@ static fr_status parse_list(const fr_key_def *k, const char *text, fr_slot *out,
     enum { MAX_ITEMS = 256 };
     char buf[512];
     snprintf(buf, sizeof buf, "%s", text);
+    /* A range "0.5..25 Hz" (a band) is the list "0.5, 25 Hz". */
+    for (char *dd = strstr(buf, ".."); dd; dd = strstr(dd, "..")) {
+        dd[0] = ',';
+        dd[1] = ' ';
+    }
     char *tokens[MAX_ITEMS + 1];
     size_t nt = 0;
     char *save = NULL;
@@ -94,6 +99,17 @@ static fr_status parse_list(const fr_key_def *k, const char *text, fr_slot *out,
     size_t nnum = 0;
     while (nnum < nt && looks_numeric(tokens[nnum]))
         nnum++;
+    /* "0.5, 25Hz": the unit glued to the last number is the list's unit. */
+    char glued[128] = "";
+    if (nnum > 0 && nnum == nt) {
+        char *last = tokens[nnum - 1], *end = NULL;
+        (void)strtod(last, &end);
+        if (end && end != last && *end && isalpha((unsigned char)*end)) {
+            snprintf(glued, sizeof glued, "%s", end);
+            *end = '\0';
+            tokens[nt++] = glued;
+        }
+    }
     if (nnum == 0)
         return fr_error_set(err, FR_ERR_INPUT, "needs a list of numbers (e.g. %s), got '%s'",
                             k->info.default_text, text);

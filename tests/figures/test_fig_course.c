@@ -10,8 +10,10 @@
 #include <string.h>
 
 #include "figures/fig_quarter.h"
+#include "flatride/comfort.h"
 #include "flatride/dataset.h"
 #include "flatride/quarter.h"
+#include "flatride/road.h"
 #include "flatride/vehicle.h"
 
 #define IN_M 0.0254
@@ -127,10 +129,67 @@ static void frequencies_course_quantities(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* study.rms_band moves every RMS of ride-comfort and accel-psd; the default is ISO 2631-1's
+ * 0.5-80 Hz; the road input RMS agrees with the model; a bad band is refused. */
+static void rms_band_and_road_input(void **state)
+{
+    (void)state;
+    fr_vehicle *v = load(clio_ini);
+    fr_quarter_car q;
+    assert_int_equal(fr_vehicle_quarter_car(v, &q, NULL), FR_OK);
+    const double speed = 20 * 0.44704;
+    const fr_road_psd iso = fr_road_iso8608(2);
+    fr_ride_rms wide, narrow;
+    assert_int_equal(fr_ride_rms_band(&q, &iso, speed, 0.5, 80.0, &wide, NULL), FR_OK);
+    assert_int_equal(fr_ride_rms_band(&q, &iso, speed, 0.5, 25.0, &narrow, NULL), FR_OK);
+    fr_dataset *ds = build_quarter("ride-comfort", v);
+    near(scalar(ds, "iso_1_rms_m_per_s2"), wide.rms_m_per_s2, 1e-12, "default band 0.5-80");
+    near(scalar(ds, "rms_band_high_hz"), 80.0, 0.0, "default high");
+    double road_rms;
+    assert_int_equal(fr_road_accel_rms_band(&iso, speed, 0.5, 80.0, &road_rms, NULL), FR_OK);
+    near(scalar(ds, "iso_1_road_accel_rms_m_per_s2"), road_rms, 1e-12, "road input RMS");
+    near(row_number(ds, "road_input", "32", 2), road_rms, 1e-12, "road input table");
+    fr_dataset_destroy(ds);
+    /* the spelling of a band */
+    assert_int_equal(fr_vehicle_set(v, "study.rms_band=0.5..25Hz", NULL), FR_OK);
+    ds = build_quarter("ride-comfort", v);
+    near(scalar(ds, "iso_1_rms_m_per_s2"), narrow.rms_m_per_s2, 1e-12, "band 0.5-25");
+    assert_true(narrow.rms_m_per_s2 < wide.rms_m_per_s2);
+    size_t t = fr_dataset_table_find(ds, "ride_comfort");
+    assert_non_null(strstr(fr_dataset_table_title(ds, t), "0.5-25 Hz"));
+    fr_dataset_destroy(ds);
+    ds = build_quarter("accel-psd", v);
+    near(scalar(ds, "rms_band_high_hz"), 25.0, 0.0, "accel-psd band");
+    /* each speed's road input spectrum is exported beside the sprung one */
+    fr_series_view road = fr_dataset_series_at(ds, 1);
+    assert_string_equal(road.y_name, "road_accel_psd");
+    fr_dataset_destroy(ds);
+    /* one value, or high below low: refused */
+    static const char *const bad[2] = {"study.rms_band=25 Hz", "study.rms_band=25, 0.5 Hz"};
+    for (int i = 0; i < 2; i++) {
+        assert_int_equal(fr_vehicle_set(v, bad[i], NULL), FR_OK);
+        size_t n = 0;
+        const fr_figure_def *d = fr_figures_part_quarter(&n), *def = NULL;
+        for (size_t k = 0; k < n; k++)
+            if (strcmp(d[k].name, "ride-comfort") == 0)
+                def = &d[k];
+        fr_dataset *bd = fr_dataset_create("ride-comfort", "clio");
+        fr_chart *c = NULL;
+        fr_error err;
+        fr_error_clear(&err);
+        fr_figure_request req = {v, def->width_px, def->height_px, 1.0};
+        assert_int_equal(def->build(&req, &c, bd, &err), FR_ERR_INPUT);
+        assert_non_null(strstr(err.message, "study.rms_band"));
+        fr_dataset_destroy(bd);
+    }
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(frequencies_course_quantities),
+        cmocka_unit_test(rms_band_and_road_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

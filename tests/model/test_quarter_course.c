@@ -10,7 +10,10 @@
 #include <cmocka.h>
 #include <math.h>
 
+#include <gsl/gsl_integration.h>
+
 #include "flatride/multidof.h"
+#include "flatride/road.h"
 #include "flatride/quarter.h"
 #include "quarter_fixtures.h"
 
@@ -154,6 +157,44 @@ static void shock_ride_rate_and_design_rules(void **state)
     qf_rel(f.sprung_simple_hz, 1.1, 1e-12, "mass for a frequency gives it");
 }
 
+static double road_accel(double f, void *p)
+{
+    const fr_road_psd *r = p;
+    return fr_road_accel_psd(r, 25.0, f);
+}
+
+/* The road-input acceleration RMS in closed form against adaptive quadrature of Ga(f), for
+ * Gillespie, ISO (w = 2), a steeper waviness and the logarithmic case w = 5. */
+static void road_accel_rms_vs_quadrature(void **state)
+{
+    (void)state;
+    fr_road_psd roads[4] = {fr_road_gillespie_ft(FR_GILLESPIE_G0_ROUGH_FT, 0.05),
+                            fr_road_iso8608(2), fr_road_iso8608(3), fr_road_iso8608(1)};
+    roads[2].waviness = 3.0;
+    roads[3].waviness = 5.0;
+    const double bands[2][2] = {{0.5, 80.0}, {0.5, 25.0}};
+    gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
+    for (int r = 0; r < 4; r++)
+        for (int b = 0; b < 2; b++) {
+            gsl_function fn = {road_accel, &roads[r]};
+            double ms = 0, abserr = 0;
+            assert_int_equal(gsl_integration_qag(&fn, bands[b][0], bands[b][1], 0.0, 1e-11,
+                                                 1000, GSL_INTEG_GAUSS61, ws, &ms, &abserr),
+                             0);
+            double rms = 0;
+            assert_int_equal(fr_road_accel_rms_band(&roads[r], 25.0, bands[b][0], bands[b][1],
+                                                    &rms, NULL),
+                             FR_OK);
+            qf_rel(rms, sqrt(ms), 1e-9, "closed form vs quadrature");
+        }
+    gsl_integration_workspace_free(ws);
+    double rms;
+    assert_int_equal(fr_road_accel_rms_band(&roads[0], 25.0, 25.0, 0.5, &rms, NULL),
+                     FR_ERR_INPUT);
+    assert_int_equal(fr_road_accel_rms_band(&roads[0], 0.0, 0.5, 25.0, &rms, NULL),
+                     FR_ERR_INPUT);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -163,6 +204,7 @@ int main(void)
         cmocka_unit_test(x_factor_both_roots),
         cmocka_unit_test(undamped_shock_supremum),
         cmocka_unit_test(shock_ride_rate_and_design_rules),
+        cmocka_unit_test(road_accel_rms_vs_quadrature),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
