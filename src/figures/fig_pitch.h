@@ -13,6 +13,7 @@
 #include "flatride/dataset.h"
 #include "flatride/figures.h"
 #include "flatride/model_params.h"
+#include "flatride/multidof.h"
 #include "flatride/pitch.h"
 #include "flatride/vehicle.h"
 
@@ -61,6 +62,9 @@ FP_BUILD(fp_build_flat_ride);
 FP_BUILD(fp_build_flat_ride_speed);
 /* fig_pitch_modes.c */
 FP_BUILD(fp_build_modes);
+/* fig_pitch_matrices.c: M, K and C of the model as tables mass_matrix, stiffness_matrix,
+ * damping_matrix (rows and columns in DOF order) and a note on their units. */
+void fp_add_system_matrices(const fr_mdof_system *s, fr_dataset *data);
 /* fig_pitch_response.c */
 FP_BUILD(fp_build_step_quarter);
 FP_BUILD(fp_build_step_half);

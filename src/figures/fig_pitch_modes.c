@@ -194,6 +194,7 @@ FP_BUILD(fp_build_modes)
         fr_dataset_table_number(data, t, d[k].damping_ratio, 3);
         fr_dataset_table_number(data, t, d[k].re_per_s, 3);
     }
+    fp_add_system_matrices(&s, data);
     for (int k = 0; k < n; k++) {
         char key[64];
         snprintf(key, sizeof key, "%s_hz", m[k].label);

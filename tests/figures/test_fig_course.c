@@ -9,6 +9,11 @@
 #include <math.h>
 #include <string.h>
 
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_sort_vector.h>
+
+#include "figures/fig_pitch.h"
 #include "figures/fig_quarter.h"
 #include "flatride/comfort.h"
 #include "flatride/dataset.h"
@@ -52,6 +57,33 @@ static fr_dataset *build_quarter(const char *name, const fr_vehicle *v)
     assert_int_equal(fr_dataset_error(ds)->status, FR_OK);
     fr_chart_destroy(c);
     return ds;
+}
+
+static fr_dataset *build_pitch(const char *name, const fr_vehicle *v)
+{
+    size_t n = 0;
+    const fr_figure_def *d = fr_figures_part_pitch(&n), *def = NULL;
+    for (size_t i = 0; i < n; i++)
+        if (strcmp(d[i].name, name) == 0)
+            def = &d[i];
+    assert_non_null(def);
+    fr_dataset *ds = fr_dataset_create(name, fr_vehicle_name(v));
+    fr_chart *c = NULL;
+    fr_error err;
+    fr_error_clear(&err);
+    fr_figure_request req = {v, def->width_px, def->height_px, 1.0};
+    if (def->build(&req, &c, ds, &err) != FR_OK)
+        print_error("%s: %s\n", name, err.message);
+    assert_int_equal(fr_dataset_error(ds)->status, FR_OK);
+    fr_chart_destroy(c);
+    return ds;
+}
+
+static fr_vehicle *builtin(const char *name)
+{
+    fr_vehicle *v = fr_vehicle_load_builtin(name, NULL);
+    assert_non_null(v);
+    return v;
 }
 
 static double scalar(const fr_dataset *ds, const char *key)
@@ -185,11 +217,71 @@ static void rms_band_and_road_input(void **state)
     fr_vehicle_destroy(v);
 }
 
+static double cell(const fr_dataset *ds, size_t t, size_t r, size_t c)
+{
+    fr_cell_view v = fr_dataset_table_cell(ds, t, r, c);
+    assert_int_equal(v.kind, FR_CELL_NUMBER);
+    return v.value;
+}
+
+/* The 7-DOF matrices in the modes export: entries written out from seed 002's Table 1
+ * (M 656, Iy 1000, Ix 500 kg m^2, lf 0.8, lr 1.29, half-track 0.87 m, ks 15000 / 8650,
+ * cs 1189 / 802, kt 150000, ct 1500), symmetric, and their eigenvalues (GSL gensymm on the
+ * exported numbers) give the undamped modes table. */
+static void modes_export_matrices(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("lightcar");
+    fr_dataset *ds = build_pitch("modes", v);
+    const size_t tm = fr_dataset_table_find(ds, "mass_matrix");
+    const size_t tk = fr_dataset_table_find(ds, "stiffness_matrix");
+    const size_t tc = fr_dataset_table_find(ds, "damping_matrix");
+    assert_true(tm != (size_t)-1 && tk != (size_t)-1 && tc != (size_t)-1);
+    assert_int_equal(fr_dataset_table_rows(ds, tk), 7);
+    assert_int_equal(fr_dataset_table_columns(ds, tk), 8);
+    const double lf = 0.8, lr = 1.29, b = 0.87, kf = 15000, kr = 8650, cf = 1189, cr = 802;
+    static const double mdiag[7] = {656, 1000, 500, 41, 41, 46, 46};
+    for (size_t i = 0; i < 7; i++)
+        near(cell(ds, tm, i, 1 + i), mdiag[i], 1e-9, "M diagonal");
+    near(cell(ds, tk, 0, 1), 2 * (kf + kr), 1e-9, "K zz");
+    near(cell(ds, tk, 0, 2), 2 * (kf * lf - kr * lr), 1e-9, "K z theta");
+    near(cell(ds, tk, 1, 2), 2 * (kf * lf * lf + kr * lr * lr), 1e-9, "K theta theta");
+    near(cell(ds, tk, 2, 3), 2 * b * b * (kf + kr), 1e-9, "K phi phi");
+    near(cell(ds, tk, 3, 4), kf + 150000, 1e-9, "K wheel FL");
+    near(cell(ds, tk, 1, 4), -kf * lf, 1e-9, "K theta, wheel FL");
+    near(cell(ds, tc, 0, 1), 2 * (cf + cr), 1e-9, "C zz");
+    near(cell(ds, tc, 1, 2), 2 * (cf * lf * lf + cr * lr * lr), 1e-9, "C theta theta");
+    near(cell(ds, tc, 6, 7), cr + 1500, 1e-9, "C wheel RR");
+    double M[49], K[49];
+    for (size_t i = 0; i < 7; i++)
+        for (size_t j = 0; j < 7; j++) {
+            near(cell(ds, tk, i, 1 + j), cell(ds, tk, j, 1 + i), 1e-9, "K symmetric");
+            near(cell(ds, tc, i, 1 + j), cell(ds, tc, j, 1 + i), 1e-9, "C symmetric");
+            M[i * 7 + j] = cell(ds, tm, i, 1 + j);
+            K[i * 7 + j] = cell(ds, tk, i, 1 + j);
+        }
+    gsl_matrix_view km = gsl_matrix_view_array(K, 7, 7), mm = gsl_matrix_view_array(M, 7, 7);
+    gsl_vector *ev = gsl_vector_alloc(7);
+    gsl_eigen_gensymm_workspace *w = gsl_eigen_gensymm_alloc(7);
+    assert_int_equal(gsl_eigen_gensymm(&km.matrix, &mm.matrix, ev, w), 0);
+    gsl_sort_vector(ev);
+    const size_t tu = fr_dataset_table_find(ds, "modes_undamped");
+    for (size_t k = 0; k < 7; k++)
+        near(cell(ds, tu, k, 1), sqrt(gsl_vector_get(ev, k)) / (2 * M_PI), 1e-9,
+             "undamped modes from the exported M, K");
+    gsl_eigen_gensymm_free(w);
+    gsl_vector_free(ev);
+    assert_non_null(fr_dataset_note_find(ds, "matrix_units"));
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(frequencies_course_quantities),
         cmocka_unit_test(rms_band_and_road_input),
+        cmocka_unit_test(modes_export_matrices),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
