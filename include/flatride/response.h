@@ -32,6 +32,8 @@ typedef struct fr_road_input {
     int iso_class;          /* random: 0..7 = ISO 8608 A..H */
     unsigned long seed;     /* random: generator seed */
     double speed_m_per_s;   /* > 0; needed by the half car, the bump and the random road */
+    int simultaneous;       /* half car: 1 = both wheels meet the input at once (no l/V lag);
+                               0 (default) = the rear wheel l/V after the front */
 } fr_road_input;
 
 typedef struct fr_response_config {
@@ -78,5 +80,18 @@ struct fr_mdof_system;
 fr_status fr_response_free_energy(const struct fr_mdof_system *s, const double *q0,
                                   const double *v0, double dt_s, size_t n, double *energy_out,
                                   fr_error *err);
+
+/* The time of each peak of a response: the first sample at which the series reaches its
+ * metric (fr_response_metrics); [1] and the pitch times are NaN where the model has none. */
+typedef struct fr_response_peak_times {
+    double sprung_max_s, sprung_min_s;
+    double pitch_max_s, pitch_min_s;
+    double accel_max_s, accel_min_s;
+    double unsprung_max_s[2];
+    double travel_max_s[2], travel_min_s[2];
+    double wheel_defl_max_s[2], wheel_defl_min_s[2];
+    double tire_load_max_s[2], tire_load_min_s[2];
+} fr_response_peak_times;
+void fr_response_peak_times_of(const fr_response *r, fr_response_peak_times *out);
 
 #endif

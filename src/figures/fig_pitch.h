@@ -14,6 +14,7 @@
 #include "flatride/figures.h"
 #include "flatride/model_params.h"
 #include "flatride/multidof.h"
+#include "flatride/response.h"
 #include "flatride/pitch.h"
 #include "flatride/vehicle.h"
 
@@ -65,6 +66,13 @@ FP_BUILD(fp_build_modes);
 /* fig_pitch_matrices.c: M, K and C of the model as tables mass_matrix, stiffness_matrix,
  * damping_matrix (rows and columns in DOF order) and a note on their units. */
 void fp_add_system_matrices(const fr_mdof_system *s, fr_dataset *data);
+/* fig_pitch_peaks.c: the time of each step-response peak as scalars "<prefix>_<metric>_time_s";
+ * step-metrics' tables of those times and of the half car with the rear wheel delayed l/V
+ * beside both wheels at once (rh, car NULL without a half car). */
+void fp_peak_time_scalars(fr_dataset *data, const char *prefix, const fr_response *r);
+void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_response *rh,
+                           const fr_full_car *car, const fr_road_input *in,
+                           const fr_response_config *cfg);
 /* fig_pitch_response.c */
 FP_BUILD(fp_build_step_quarter);
 FP_BUILD(fp_build_step_half);

@@ -31,6 +31,7 @@ static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
     in.height_m = isfinite(s.bump_height_m) && s.bump_height_m != 0 ? s.bump_height_m : 0.1;
     in.length_m = s.bump_length_m;
     in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * FR_MPH_M_PER_S;
+    in.simultaneous = strcmp(fr_vehicle_text(v, "study.wheel_timing"), "simultaneous") == 0;
     *cfg = fr_response_default_config();
     if (s.duration_s > 0)
         cfg->duration_s = s.duration_s;
@@ -191,6 +192,7 @@ FP_BUILD(fp_build_step_quarter)
     st = response_chart(req, title, &r, false, chart_out, err);
     if (st == FR_OK) {
         metrics_scalars(data, "quarter", &r);
+        fp_peak_time_scalars(data, "quarter", &r);
         add_series(data, "quarter", &r);
         fr_dataset_add_note(data, "discretisation", "exact zero-order hold (matrix exponential), dt 0.5 ms");
         st = fr_fig_finish(*chart_out, data, chart_out, err);
@@ -212,17 +214,24 @@ FP_BUILD(fp_build_step_half)
     st = fr_response_half(&car, &in, &cfg, &r, err);
     if (st != FR_OK)
         return st;
-    char title[200], n1[32], n2[32], n3[32];
+    char title[200], n1[32], n2[32], n3[32], lag[48];
     double l = car.cg_to_front_m + car.cg_to_rear_m;
-    snprintf(title, sizeof title, "%s: half car, %s mm %s at %s m/s (rear %s s later)",
+    if (in.simultaneous)
+        snprintf(lag, sizeof lag, "both wheels at once");
+    else
+        snprintf(lag, sizeof lag, "rear %s s later", fp_fixed(l / in.speed_m_per_s, 3, n3, sizeof n3));
+    snprintf(title, sizeof title, "%s: half car, %s mm %s at %s m/s (%s)",
              fr_vehicle_title(v), fp_fixed(in.height_m * 1e3, 0, n1, sizeof n1),
              in.kind == FR_ROAD_STEP ? "step" : "bump", fp_fixed(in.speed_m_per_s, 1, n2, sizeof n2),
-             fp_fixed(l / in.speed_m_per_s, 3, n3, sizeof n3));
+             lag);
     st = response_chart(req, title, &r, true, chart_out, err);
     if (st == FR_OK) {
         metrics_scalars(data, "half", &r);
         add_series(data, "half", &r);
         fr_dataset_add_scalar(data, "lag_s", l / in.speed_m_per_s, "s", "wheelbase/speed");
+        fp_peak_time_scalars(data, "half", &r);
+        fr_dataset_add_note(data, "wheel_timing", in.simultaneous ? "both wheels at t = 0"
+                                                                  : "rear wheel after l/V");
         st = fr_fig_finish(*chart_out, data, chart_out, err);
     }
     fr_response_free(&r);
@@ -376,8 +385,11 @@ FP_BUILD(fp_build_step_metrics)
     metrics_scalars(data, "quarter", &rq);
     if (has_half)
         metrics_scalars(data, "half", &rh);
-    fr_dataset_add_note(data, "input", in.kind == FR_ROAD_STEP ? "road step at t = 0 (rear after l/V)"
-                                                               : "1 - cos bump");
+    fp_step_timing_tables(data, &rq, has_half ? &rh : NULL, has_half ? &car : NULL, &in, &cfg);
+    fr_dataset_add_note(data, "input", in.kind == FR_ROAD_STEP
+                                           ? (in.simultaneous ? "road step at t = 0 under both wheels"
+                                                              : "road step at t = 0 (rear after l/V)")
+                                           : "1 - cos bump");
     fr_response_free(&rq);
     fr_response_free(&rh);
     const fr_error *e = fr_dataset_error(data);

@@ -194,8 +194,9 @@ static fr_status run(const fr_mdof_system *s, const fr_road_input *in,
     c.in = in;
     c.m = s->m;
     for (int i = 0; i < s->m; i++)
-        c.delay_s[i] = s->input_behind_front_m[i] > 0.0 ? s->input_behind_front_m[i] / in->speed_m_per_s
-                                                         : 0.0;
+        c.delay_s[i] = s->input_behind_front_m[i] > 0.0 && !in->simultaneous
+                           ? s->input_behind_front_m[i] / in->speed_m_per_s
+                           : 0.0;
     fr_status st = FR_OK;
     if (in->kind == FR_ROAD_RANDOM)
         st = make_profile(&c, wheelbase_m, cfg, err);

@@ -162,6 +162,8 @@ static const fr_key_def k_keys[] = {
         "6 in", "target static deflection of the design rules (frequency, sprung mass)"),
     LIST("study", "rms_band", FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "0.5, 80 Hz",
          "band of the RMS accelerations: low, high (ISO 2631-1: 0.5, 80 Hz)"),
+    CHOICE("study", "wheel_timing", "delayed|simultaneous", "delayed",
+           "half-car step: rear wheel wheelbase/speed after the front, or both wheels at once"),
 };
 
 #define KEY_COUNT (sizeof k_keys / sizeof k_keys[0])

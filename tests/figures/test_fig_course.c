@@ -276,12 +276,40 @@ static void modes_export_matrices(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* study.wheel_timing: step-metrics shows both timings, the step-half figure follows the key,
+ * and every peak has its time. */
+static void step_wheel_timing_and_peak_times(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("sedan");
+    fr_dataset *ds = build_pitch("step-metrics", v);
+    assert_true(fr_dataset_table_find(ds, "step_peak_times") != (size_t)-1);
+    const size_t t = fr_dataset_table_find(ds, "half_car_wheel_timing");
+    assert_true(t != (size_t)-1);
+    near(cell(ds, t, 0, 2), scalar(ds, "half_sprung_max_m"), 0.0, "delayed = today's half car");
+    near(cell(ds, t, 0, 4), scalar(ds, "half_simultaneous_sprung_max_m"), 0.0, "simultaneous");
+    near(cell(ds, t, 0, 3), scalar(ds, "half_sprung_max_time_s"), 0.0, "time column");
+    assert_true(scalar(ds, "half_rear_unsprung_max_time_s") > 0.0);
+    const double delayed_pitch = scalar(ds, "half_pitch_max_rad");
+    const double sim_pitch = scalar(ds, "half_simultaneous_pitch_max_rad");
+    assert_true(sim_pitch < 0.1 * delayed_pitch);
+    fr_dataset_destroy(ds);
+    assert_int_equal(fr_vehicle_set(v, "study.wheel_timing=simultaneous", NULL), FR_OK);
+    ds = build_pitch("step-half", v);
+    near(scalar(ds, "half_pitch_max_rad"), sim_pitch, 1e-4, "figure follows the key");
+    assert_string_equal(fr_dataset_note_find(ds, "wheel_timing"), "both wheels at t = 0");
+    (void)scalar(ds, "half_accel_max_time_s");
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(frequencies_course_quantities),
         cmocka_unit_test(rms_band_and_road_input),
         cmocka_unit_test(modes_export_matrices),
+        cmocka_unit_test(step_wheel_timing_and_peak_times),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -13,6 +13,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "flatride/multidof.h"
+#include "flatride/response.h"
 #include "flatride/road.h"
 #include "flatride/quarter.h"
 #include "quarter_fixtures.h"
@@ -195,6 +196,60 @@ static void road_accel_rms_vs_quadrature(void **state)
                      FR_ERR_INPUT);
 }
 
+/* A half car with identical ends (lf = lr, same rates and wheels) hit under both wheels at
+ * once is a pure bounce: no pitch, and the body moves as the quarter car with ms = M/4 (the
+ * half car lumps two wheels per axle). With the rear delayed by l/V it pitches, and the rear
+ * peaks come after the lag. Each peak time is a sample at which the series has its metric. */
+static void half_car_wheel_timing(void **state)
+{
+    (void)state;
+    fr_full_car c = {0};
+    c.sprung_mass_kg = 1200;
+    c.pitch_inertia_kg_m2 = 1500;
+    c.roll_inertia_kg_m2 = 400;
+    c.cg_to_front_m = c.cg_to_rear_m = 1.3;
+    c.half_track_front_m = c.half_track_rear_m = 0.75;
+    c.spring_front_n_per_m = c.spring_rear_n_per_m = 20000;
+    c.damper_front_n_s_per_m = c.damper_rear_n_s_per_m = 1500;
+    c.tire_rate_front_n_per_m = c.tire_rate_rear_n_per_m = 180000;
+    c.unsprung_front_kg = c.unsprung_rear_kg = 40;
+    fr_quarter_car q = {0};
+    q.sprung_mass_kg = 300;
+    q.unsprung_mass_kg = 40;
+    q.spring_rate_n_per_m = 20000;
+    q.tire_rate_n_per_m = 180000;
+    q.damping_n_s_per_m = 1500;
+    fr_road_input in = {.kind = FR_ROAD_STEP, .height_m = 0.05, .speed_m_per_s = 10.0,
+                        .simultaneous = 1};
+    fr_response_config cfg = fr_response_default_config();
+    cfg.duration_s = 2.0;
+    cfg.dt_s = 1e-3;
+    fr_response rh, rq, rd;
+    assert_int_equal(fr_response_half(&c, &in, &cfg, &rh, NULL), FR_OK);
+    assert_int_equal(fr_response_quarter(&q, &in, &cfg, &rq, NULL), FR_OK);
+    for (size_t k = 0; k < rh.n; k++) {
+        qf_near(rh.pitch_rad[k], 0.0, 1e-12, "no pitch");
+        qf_near(rh.sprung_m[k], rq.sprung_m[k], 1e-9, "bounce = quarter car M/4");
+    }
+    in.simultaneous = 0;
+    assert_int_equal(fr_response_half(&c, &in, &cfg, &rd, NULL), FR_OK);
+    assert_true(rd.metrics.pitch_max_rad > 1e-3);
+    fr_response_peak_times p;
+    fr_response_peak_times_of(&rd, &p);
+    const double lag = 2.6 / 10.0;
+    assert_true(p.unsprung_max_s[1] > lag && p.tire_load_max_s[1] >= lag);
+    assert_true(p.unsprung_max_s[0] < lag);
+    const size_t k = (size_t)llround(p.accel_max_s / cfg.dt_s);
+    qf_near(rd.accel_m_s2[k], rd.metrics.accel_max_m_s2, 0.0, "accel max at its time");
+    const size_t j = (size_t)llround(p.pitch_min_s / cfg.dt_s);
+    qf_near(rd.pitch_rad[j], rd.metrics.pitch_min_rad, 0.0, "pitch min at its time");
+    fr_response_peak_times_of(&rq, &p);
+    assert_true(isnan(p.pitch_max_s) && isnan(p.travel_max_s[1]));
+    fr_response_free(&rh);
+    fr_response_free(&rq);
+    fr_response_free(&rd);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -205,6 +260,7 @@ int main(void)
         cmocka_unit_test(undamped_shock_supremum),
         cmocka_unit_test(shock_ride_rate_and_design_rules),
         cmocka_unit_test(road_accel_rms_vs_quadrature),
+        cmocka_unit_test(half_car_wheel_timing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
