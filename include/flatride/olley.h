@@ -27,6 +27,9 @@ typedef struct fr_olley_config {
     double bump_m;          /* h (default 2 in) */
     double duration_s;      /* window from the front hit (default 3 s) */
     double dt_s;            /* sample spacing (default 1 ms) */
+    int spring_only;        /* 1: the bump acts through the spring only (the course's variant,
+                               fr_olley_step_response_spring); 0 (default): spring and damper.
+                               The coupled cross-check always uses spring and damper. */
 } fr_olley_config;
 
 fr_olley_config fr_olley_default_config(void);
@@ -34,6 +37,10 @@ fr_olley_config fr_olley_default_config(void);
 /* The closed-form response of one end (0 for tau < 0). freq_hz > 0, zeta in [0, 1). For
  * zeta >= 1 the critically/over-damped forms are used. */
 double fr_olley_step_response(double h_m, double freq_hz, double zeta, double tau_s);
+/* The same end with the bump through the spring only (z'' + 2 zeta w z' + w^2 z = w^2 h):
+ *     z(tau) = h [1 - e^(-zeta w tau) (cos wd tau + (zeta w/wd) sin wd tau)],  tau >= 0,
+ * which starts with zero velocity instead of the damper's kick 2 zeta w h. (olley_spring.c) */
+double fr_olley_step_response_spring(double h_m, double freq_hz, double zeta, double tau_s);
 
 typedef struct fr_olley_trace {
     size_t n;                 /* samples */

@@ -14,6 +14,7 @@
 #include "flatride/figures.h"
 #include "flatride/model_params.h"
 #include "flatride/multidof.h"
+#include "flatride/olley.h"
 #include "flatride/response.h"
 #include "flatride/pitch.h"
 #include "flatride/vehicle.h"
@@ -70,6 +71,11 @@ void fp_add_system_matrices(const fr_mdof_system *s, fr_dataset *data);
  * step-metrics' tables of those times and of the half car with the rear wheel delayed l/V
  * beside both wheels at once (rh, car NULL without a half car). */
 void fp_peak_time_scalars(fr_dataset *data, const char *prefix, const fr_response *r);
+/* fig_pitch_olley_input.c: flat-ride's table of RMS and peak pitch with the bump through
+ * spring and damper beside the spring only, for ratios[nr] and the vehicle's own ratio. */
+fr_status fp_olley_input_table(fr_dataset *data, const fr_pitch_plane *pp,
+                               const fr_olley_config *cfg, const double *ratios, size_t nr,
+                               double own, fr_error *err);
 void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_response *rh,
                            const fr_full_car *car, const fr_road_input *in,
                            const fr_response_config *cfg);

@@ -36,6 +36,7 @@ static fr_olley_config config_of(const fr_vehicle *v)
         cfg.bump_m = s.bump_height_m;
     if (s.duration_s > 0)
         cfg.duration_s = s.duration_s;
+    cfg.spring_only = strcmp(fr_vehicle_text(v, "study.olley_input"), "spring") == 0;
     return cfg;
 }
 
@@ -184,6 +185,10 @@ FP_BUILD(fp_build_flat_ride)
     } else {
         fr_dataset_add_note(data, "model", "uncoupled ends (closed form); --set model=coupled adds "
                                            "the coupled 2-DOF body");
+    }
+    if ((st = fp_olley_input_table(data, &pp, &cfg, ratios, nr, own, err)) != FR_OK) {
+        fr_chart_destroy(c);
+        return st;
     }
     double lag = r.wheelbase_m / cfg.speed_m_per_s;
     snprintf(title, sizeof title, "rear wheel hits (l/V = %s s)", fp_fixed(lag, 3, n1, sizeof n1));

@@ -129,12 +129,22 @@ typedef struct step_phasor {
     double k, h;         /* zeta w / wd, bump height */
 } step_phasor;
 
-static step_phasor phasor_start(double h, double freq_hz, double zeta, double t0, double dt)
+static step_phasor phasor_start(double h, double freq_hz, double zeta, double t0, double dt,
+                                int spring_only)
 {
     double w = two_pi * freq_hz, wd = w * sqrt(1.0 - zeta * zeta);
     double d0 = exp(-zeta * w * t0), d1 = exp(-zeta * w * dt);
+    /* spring only: the sine term changes sign (olley.h) */
+    const double k = (spring_only ? -1.0 : 1.0) * zeta * w / wd;
     return (step_phasor){d0 * cos(wd * t0), d0 * sin(wd * t0), d1 * cos(wd * dt),
-                         d1 * sin(wd * dt), zeta * w / wd, h};
+                         d1 * sin(wd * dt), k, h};
+}
+
+/* One end's response with the input the configuration names. */
+static double end_response(const fr_olley_config *cfg, double freq_hz, double zeta, double tau)
+{
+    return cfg->spring_only ? fr_olley_step_response_spring(cfg->bump_m, freq_hz, zeta, tau)
+                            : fr_olley_step_response(cfg->bump_m, freq_hz, zeta, tau);
 }
 
 static double phasor_next(step_phasor *p)
@@ -153,8 +163,9 @@ static double rms_fast(const ends *e, const fr_olley_config *cfg)
     size_t kr = 0;
     while (kr < e->n && (double)kr * dt - e->lag < 0.0)
         kr++;
-    step_phasor front = phasor_start(cfg->bump_m, e->ff, e->zf, 0.0, dt);
-    step_phasor rear = phasor_start(cfg->bump_m, e->fr, e->zr, (double)kr * dt - e->lag, dt);
+    step_phasor front = phasor_start(cfg->bump_m, e->ff, e->zf, 0.0, dt, cfg->spring_only);
+    step_phasor rear = phasor_start(cfg->bump_m, e->fr, e->zr, (double)kr * dt - e->lag, dt,
+                                    cfg->spring_only);
     double acc = 0.0;
     for (size_t k = 0; k < e->n; k++) {
         double zf = phasor_next(&front);
@@ -172,8 +183,8 @@ static double rms_of(const ends *e, const fr_olley_config *cfg)
     double acc = 0.0;
     for (size_t k = 0; k < e->n; k++) {
         double t = (double)k * cfg->dt_s;
-        double th = (fr_olley_step_response(cfg->bump_m, e->ff, e->zf, t) -
-                     fr_olley_step_response(cfg->bump_m, e->fr, e->zr, t - e->lag)) /
+        double th = (end_response(cfg, e->ff, e->zf, t) -
+                     end_response(cfg, e->fr, e->zr, t - e->lag)) /
                     e->l;
         acc += th * th;
     }
@@ -226,8 +237,8 @@ fr_status fr_olley_traces(const fr_pitch_plane *p, const fr_olley_config *cfg, d
     for (size_t k = 0; k < e.n; k++) {
         double t = (double)k * cfg->dt_s;
         out->t_s[k] = t;
-        out->zf_m[k] = fr_olley_step_response(cfg->bump_m, e.ff, e.zf, t);
-        out->zr_m[k] = fr_olley_step_response(cfg->bump_m, e.fr, e.zr, t - e.lag);
+        out->zf_m[k] = end_response(cfg, e.ff, e.zf, t);
+        out->zr_m[k] = end_response(cfg, e.fr, e.zr, t - e.lag);
         out->dz_m[k] = out->zf_m[k] - out->zr_m[k];
         out->theta_rad[k] = out->dz_m[k] / e.l;
     }

@@ -164,6 +164,8 @@ static const fr_key_def k_keys[] = {
          "band of the RMS accelerations: low, high (ISO 2631-1: 0.5, 80 Hz)"),
     CHOICE("study", "wheel_timing", "delayed|simultaneous", "delayed",
            "half-car step: rear wheel wheelbase/speed after the front, or both wheels at once"),
+    CHOICE("study", "olley_input", "spring_damper|spring", "spring_damper",
+           "flat ride: the bump acts on each end through spring and damper, or the spring only"),
 };
 
 #define KEY_COUNT (sizeof k_keys / sizeof k_keys[0])

@@ -303,6 +303,28 @@ static void step_wheel_timing_and_peak_times(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* flat-ride: spring-only beside spring-and-damper in its table; study.olley_input picks the
+ * drawn curves (their RMS scalars follow). */
+static void flat_ride_spring_only(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("jaguar");
+    fr_dataset *ds = build_pitch("flat-ride", v);
+    const size_t t = fr_dataset_table_find(ds, "olley_input");
+    assert_true(t != (size_t)-1);
+    const double both = scalar(ds, "rms_theta_ratio_0_80_rad");
+    const double spring = scalar(ds, "spring_only_rms_theta_ratio_0_80_rad");
+    near(row_number(ds, "olley_input", "0.80", 1), both, 0.0, "table, spring and damper");
+    near(row_number(ds, "olley_input", "0.80", 2), spring, 0.0, "table, spring only");
+    assert_true(fabs(both - spring) > 1e-5);
+    fr_dataset_destroy(ds);
+    assert_int_equal(fr_vehicle_set(v, "study.olley_input=spring", NULL), FR_OK);
+    ds = build_pitch("flat-ride", v);
+    near(scalar(ds, "rms_theta_ratio_0_80_rad"), spring, 1e-15, "curves follow the key");
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -310,6 +332,7 @@ int main(void)
         cmocka_unit_test(rms_band_and_road_input),
         cmocka_unit_test(modes_export_matrices),
         cmocka_unit_test(step_wheel_timing_and_peak_times),
+        cmocka_unit_test(flat_ride_spring_only),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -10,9 +10,13 @@
 #include <cmocka.h>
 #include <math.h>
 
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <gsl/gsl_odeiv2.h>
 
 #include "flatride/multidof.h"
+#include "flatride/olley.h"
+#include "flatride/pitch.h"
 #include "flatride/response.h"
 #include "flatride/road.h"
 #include "flatride/quarter.h"
@@ -250,6 +254,74 @@ static void half_car_wheel_timing(void **state)
     fr_response_free(&rd);
 }
 
+typedef struct end_1dof {
+    double w, zeta, h;
+} end_1dof;
+
+/* z'' + 2 zeta w z' + w^2 z = w^2 h: the bump through the spring only */
+static int spring_only_rhs(double t, const double y[], double dydt[], void *p)
+{
+    (void)t;
+    const end_1dof *e = p;
+    dydt[0] = y[1];
+    dydt[1] = e->w * e->w * (e->h - y[0]) - 2.0 * e->zeta * e->w * y[1];
+    return GSL_SUCCESS;
+}
+
+/* Olley's spring-only end in closed form against GSL's ODE solver (under-, critically and
+ * over-damped); it differs from the spring-and-damper form by the damper's kick, the
+ * impulse response h (2 zeta w/wd) e^(-zeta w t) sin wd t. */
+static void olley_spring_only_vs_ode(void **state)
+{
+    (void)state;
+    const double zetas[3] = {0.3, 1.0, 1.5}, f = 1.2, h = 0.05;
+    for (int z = 0; z < 3; z++) {
+        end_1dof e = {2 * M_PI * f, zetas[z], h};
+        gsl_odeiv2_system sys = {spring_only_rhs, NULL, 2, &e};
+        gsl_odeiv2_driver *d =
+            gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-4, 1e-12, 0.0);
+        double y[2] = {0.0, 0.0}, t = 0.0;
+        for (int k = 1; k <= 30; k++) {
+            const double tk = 0.1 * k;
+            assert_int_equal(gsl_odeiv2_driver_apply(d, &t, tk, y), GSL_SUCCESS);
+            qf_near(fr_olley_step_response_spring(h, f, zetas[z], tk), y[0], 1e-9,
+                    "spring-only closed form vs ODE");
+        }
+        gsl_odeiv2_driver_free(d);
+    }
+    const double w = 2 * M_PI * f, zeta = 0.3, wd = w * sqrt(1 - zeta * zeta);
+    for (double t = 0.0; t < 3.0; t += 0.07)
+        qf_near(fr_olley_step_response(h, f, zeta, t) - fr_olley_step_response_spring(h, f, zeta, t),
+                h * 2 * zeta * w / wd * exp(-zeta * w * t) * sin(wd * t), 1e-12, "damper kick");
+    qf_near(fr_olley_step_response_spring(h, f, zeta, -0.1), 0.0, 0.0, "before the bump");
+}
+
+/* The spring-only flat ride: the RMS search's phasor route equals the direct trace. */
+static void olley_spring_only_traces(void **state)
+{
+    (void)state;
+    fr_pitch_plane p = {0};
+    p.sprung_mass_kg = 96.91 * QF_LBF_N / QF_FT_M;
+    p.pitch_inertia_kg_m2 = 1130.5 * QF_LBF_N * QF_FT_M;
+    p.cg_to_front_m = 4.32 * QF_FT_M;
+    p.cg_to_rear_m = 4.18 * QF_FT_M;
+    p.front_rate_n_per_m = 2364.0 * QF_LBF_N / QF_FT_M;
+    p.rear_rate_n_per_m = 2841.6 * QF_LBF_N / QF_FT_M;
+    p.front_damping_ratio = p.rear_damping_ratio = 0.3;
+    fr_olley_config cfg = fr_olley_default_config();
+    cfg.spring_only = 1;
+    for (double ratio = 0.7; ratio < 1.25; ratio += 0.1) {
+        fr_olley_trace tr;
+        assert_int_equal(fr_olley_traces(&p, &cfg, ratio, &tr, NULL), FR_OK);
+        double rms;
+        assert_int_equal(fr_olley_rms_theta(&p, &cfg, ratio, &rms, NULL), FR_OK);
+        qf_rel(rms, tr.rms_theta_rad, 1e-9, "phasor vs direct");
+        qf_near(tr.zf_m[500], fr_olley_step_response_spring(cfg.bump_m, tr.front_hz, 0.3, 0.5),
+                1e-15, "front end trace");
+        fr_olley_trace_free(&tr);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -261,6 +333,8 @@ int main(void)
         cmocka_unit_test(shock_ride_rate_and_design_rules),
         cmocka_unit_test(road_accel_rms_vs_quadrature),
         cmocka_unit_test(half_car_wheel_timing),
+        cmocka_unit_test(olley_spring_only_vs_ode),
+        cmocka_unit_test(olley_spring_only_traces),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
