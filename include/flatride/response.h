@@ -34,6 +34,8 @@ typedef struct fr_road_input {
     double speed_m_per_s;   /* > 0; needed by the half car, the bump and the random road */
     int simultaneous;       /* half car: 1 = both wheels meet the input at once (no l/V lag);
                                0 (default) = the rear wheel l/V after the front */
+    const struct fr_road_psd *psd; /* random: the spectrum (flatride/road.h); NULL = the ISO
+                                      8608 class iso_class */
 } fr_road_input;
 
 typedef struct fr_response_config {

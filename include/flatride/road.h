@@ -31,6 +31,7 @@ typedef struct fr_road_psd {
     double nu0_cycles_per_m;    /* Gillespie: n0 in SI (0 = pure slope spectrum) */
     double gd_n0_m3;            /* ISO: Gd(0.1 cycle/m) */
     double waviness;            /* ISO: w (2 in the standard) */
+    double ref_n_cycles_per_m;  /* ISO: reference wavenumber of gd_n0_m3; 0 = 0.1 cycle/m */
 } fr_road_psd;
 
 /* Gillespie model from course (ft) values: fr_road_gillespie_ft(1.25e-5, 0.05). */
@@ -42,6 +43,17 @@ enum { FR_ISO8608_CLASS_COUNT = 8 };
 fr_road_psd fr_road_iso8608(int class_index);
 double fr_iso8608_gd_n0_m3(int class_index);        /* 16e-6 x 4^k */
 double fr_iso8608_phi_omega0_m3(int class_index);   /* 1e-6 x 4^k */
+/* Named forms of the class spectra Gd(n) = Gd(nref) (n/nref)^-w:
+ *  - FR_ROAD_PRESET_ISO8608: ISO 8608, nref = 0.1 cycle/m, Gd(nref) = 16e-6 x 4^k m^3;
+ *  - FR_ROAD_PRESET_LMV_THESIS: the low-mass-vehicle thesis (seed 004 eq. 3.11),
+ *    Phi(Omega) = Phi(Omega0) (Omega/Omega0)^-w in angular wavenumber, Omega0 = 1 rad/m,
+ *    Phi(Omega0) = 1e-6 x 4^k m^3 (its A and E; its B-D are wrong, errata), i.e.
+ *    nref = 1/(2 pi) cycle/m and Gd(nref) = 2 pi Phi(Omega0). With w = 2 it lies 0.53% below
+ *    ISO (ISO's two tables are rounded: 2 pi 0.1^2 16e-6 = 1.005e-6).
+ * waviness: w (> 0; both use 2). (road_accel.c) */
+typedef enum fr_road_preset { FR_ROAD_PRESET_ISO8608, FR_ROAD_PRESET_LMV_THESIS } fr_road_preset;
+fr_road_psd fr_road_class_preset(fr_road_preset preset, int class_index, double waviness);
+
 /* Class letter ('A'..'H') whose geometric band [Gd/2, 2 Gd) holds gd_n0_m3; '?' if outside. */
 char fr_iso8608_classify(double gd_n0_m3);
 

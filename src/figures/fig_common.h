@@ -9,6 +9,8 @@
 #include "flatride/chart.h"
 #include "flatride/dataset.h"
 #include "flatride/figures.h"
+#include "flatride/road.h"
+#include "flatride/vehicle.h"
 
 /* A chart of the requested size and scale with this title (NULL and err set on failure). */
 fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error *err);
@@ -24,5 +26,13 @@ bool fr_fig_compact(const fr_figure_request *req);
 
 /* The first error the data met, for tables (no chart). */
 fr_status fr_fig_finish_table(fr_dataset *data, fr_error *err);
+
+/* The study's road-class spectrum: class study.road_class in the form study.road_psd
+ * (iso8608 | lmv_thesis) with waviness study.road_waviness; name gets "ISO 8608 class C" or
+ * "LMV thesis class C" (with "w = 2.5" when w is not 2). fig_road_preset.c */
+fr_road_psd fr_fig_study_road(const fr_vehicle *v, char *name, size_t name_size);
+/* The same as data: note road_psd, scalars road_waviness, road_ref_wavenumber_cycle_per_m and
+ * road_gd_ref_m3. */
+void fr_fig_study_road_data(const fr_road_psd *r, const char *name, fr_dataset *data);
 
 #endif

@@ -255,6 +255,9 @@ FP_BUILD(fp_build_random_response)
     in.iso_class = s.road_class >= 'A' && s.road_class <= 'H' ? s.road_class - 'A' : 2;
     in.seed = (unsigned long)s.seed;
     in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * FR_MPH_M_PER_S;
+    char roadname[48];
+    const fr_road_psd road = fr_fig_study_road(v, roadname, sizeof roadname);
+    in.psd = &road;
     fr_response_config cfg = fr_response_default_config();
     cfg.duration_s = s.duration_s > 0 ? fmax(s.duration_s, 5.0) : 5.0;
     cfg.dt_s = 1e-3;
@@ -269,8 +272,8 @@ FP_BUILD(fp_build_random_response)
         return st;
     }
     char title[200], n1[32];
-    snprintf(title, sizeof title, "%s: random road, ISO 8608 class %c at %s m/s (seed %lu)",
-             fr_vehicle_title(v), 'A' + in.iso_class, fp_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
+    snprintf(title, sizeof title, "%s: random road, %s at %s m/s (seed %lu)",
+             fr_vehicle_title(v), roadname, fp_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
              in.seed);
     fr_chart *c = fr_fig_chart(req, title, err);
     if (!c) {
@@ -321,6 +324,7 @@ FP_BUILD(fp_build_random_response)
     metrics_scalars(data, "half", &rh);
     add_series(data, "half", &rh);
     fr_dataset_add_note(data, "road", "ISO 8608 profile from flatride's seeded generator (road.h)");
+    fr_fig_study_road_data(&road, roadname, data);
     free(buf);
     fr_response_free(&rh);
     fr_response_free(&rq);

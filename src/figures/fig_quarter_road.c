@@ -204,7 +204,9 @@ FQ_BUILD(fq_build_road_profile)
                                                "100 km", length);
     const size_t n = next_pow2((size_t)ceil(length / 0.05));
     const double dx = length / (double)n;
-    fr_profile_spec sp = {fr_road_iso8608(cls), dx, (unsigned long)s.seed, 0.0, 0.0};
+    char roadname[48];
+    fr_profile_spec sp = {fr_fig_study_road(req->vehicle, roadname, sizeof roadname), dx,
+                          (unsigned long)s.seed, 0.0, 0.0};
     sp.n_min_cycles_per_m = fmax(1.0 / length, 0.011);
     sp.n_max_cycles_per_m = fmin(0.5 / dx, 2.83);
     double *z = malloc(n * sizeof *z), *x = malloc(n * sizeof *x),
@@ -238,8 +240,8 @@ FQ_BUILD(fq_build_road_profile)
         m++;
     }
     char title[160], ylab[64], xlab[64];
-    snprintf(title, sizeof title, "Random road profile, ISO 8608 class %c, seed %llu",
-             'A' + cls, (unsigned long long)s.seed);
+    snprintf(title, sizeof title, "Random road profile, %s, seed %llu", roadname,
+             (unsigned long long)s.seed);
     snprintf(ylab, sizeof ylab, "Elevation (%s)", u.short_len.name);
     snprintf(xlab, sizeof xlab, "Distance (%s)", u.length.name);
     c = fr_fig_chart(req, title, err);
@@ -280,7 +282,8 @@ FQ_BUILD(fq_build_road_profile)
     fr_dataset_add_scalar(data, "length_m", length, "m", NULL);
     fr_dataset_add_scalar(data, "spacing_m", dx, "m", NULL);
     fr_dataset_add_scalar(data, "seed", (double)s.seed, "1", "gsl_rng_mt19937 seed");
-    fr_dataset_add_scalar(data, "gd_n0_m3", sp.psd.gd_n0_m3, "m^3", "class Gd(0.1 cycle/m)");
+    fr_dataset_add_scalar(data, "gd_n0_m3", sp.psd.gd_n0_m3, "m^3", "class Gd at road_ref_wavenumber (ISO: 0.1 cycle/m)");
+    fr_fig_study_road_data(&sp.psd, roadname, data);
     st = fr_fig_finish(c, data, chart_out, err);
     c = NULL;
 done:
@@ -303,10 +306,10 @@ FQ_BUILD(fq_build_ride_comfort)
     fq_units u = fq_units_of(req->vehicle);
     double v[16];
     size_t nv = speeds_of(req->vehicle, v, 16);
-    const int cls = class_index(&s);
-    fr_road_psd roads[2] = {fr_road_iso8608(cls), gillespie_of(&s)};
+    fr_road_psd roads[2];
     char roadname[2][48];
-    snprintf(roadname[0], 48, "ISO 8608 class %c", 'A' + cls);
+    roads[0] = fr_fig_study_road(req->vehicle, roadname[0], sizeof roadname[0]);
+    roads[1] = gillespie_of(&s);
     snprintf(roadname[1], 48, "Gillespie %s", s.road_smooth ? "smooth" : "rough");
     char h0[32];
     snprintf(h0, sizeof h0, "speed (%s)", u.speed.name);
@@ -343,6 +346,7 @@ FQ_BUILD(fq_build_ride_comfort)
         }
     if (fq_road_input_table(req->vehicle, &q, roads, roadname, v, nv, data, err) != FR_OK)
         return err->status;
+    fr_fig_study_road_data(&roads[0], roadname[0], data);
     fr_dataset_add_note(data, "comfort_bands",
                         "ISO 2631-1: < 0.315 not uncomfortable; 0.315-0.63 a little; 0.5-1 "
                         "fairly; 0.8-1.6 uncomfortable; 1.25-2.5 very; > 2 extremely");

@@ -168,7 +168,7 @@ static fr_status make_profile(road_ctx *c, double wheelbase_m, const fr_response
         return fr_error_set(err, FR_ERR_NOMEM, "response: out of memory");
     fr_profile_spec spec;
     memset(&spec, 0, sizeof spec);
-    spec.psd = fr_road_iso8608(in->iso_class);
+    spec.psd = in->psd ? *in->psd : fr_road_iso8608(in->iso_class);
     spec.spacing_m = dx;
     spec.seed = in->seed;
     fr_status st = fr_road_profile(&spec, n, c->profile, err);

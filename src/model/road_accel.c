@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The road's own acceleration spectrum at a speed, integrated over a band in closed form. */
+/* The road's own acceleration spectrum at a speed, integrated over a band in closed form;
+ * the named forms of the class spectra. */
 #include <math.h>
 
 #include "flatride/road.h"
@@ -23,8 +24,8 @@ fr_status fr_road_accel_rms_band(const fr_road_psd *r, double speed_m_per_s, dou
     const double v = speed_m_per_s;
     double ms;
     if (r->model == FR_ROAD_ISO8608) {
-        /* Ga(f) = (2 pi f)^4 Gd(n0) (f/(V n0))^-w / V, n0 = 0.1 cycle/m */
-        const double n0 = 0.1;
+        /* Ga(f) = (2 pi f)^4 Gd(n0) (f/(V n0))^-w / V, n0 the reference (0.1 cycle/m) */
+        const double n0 = r->ref_n_cycles_per_m > 0.0 ? r->ref_n_cycles_per_m : 0.1;
         ms = pow(2.0 * M_PI, 4) * r->gd_n0_m3 * pow(v * n0, r->waviness) / v *
              power_integral(4.0 - r->waviness, f_lo_hz, f_hi_hz);
     } else {
@@ -34,4 +35,15 @@ fr_status fr_road_accel_rms_band(const fr_road_psd *r, double speed_m_per_s, dou
     }
     *rms_m_per_s2 = sqrt(ms > 0.0 ? ms : 0.0);
     return FR_OK;
+}
+
+fr_road_psd fr_road_class_preset(fr_road_preset preset, int class_index, double waviness)
+{
+    fr_road_psd r = fr_road_iso8608(class_index);
+    r.waviness = waviness;
+    if (preset == FR_ROAD_PRESET_LMV_THESIS) {
+        r.ref_n_cycles_per_m = 1.0 / (2.0 * M_PI);
+        r.gd_n0_m3 = 2.0 * M_PI * fr_iso8608_phi_omega0_m3(class_index);
+    }
+    return r;
 }

@@ -325,6 +325,31 @@ static void flat_ride_spring_only(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* study.road_psd = lmv_thesis: the comfort RMS scales by the square root of the spectra's
+ * ratio, the name says which form, and the random entries follow. */
+static void road_psd_preset(void **state)
+{
+    (void)state;
+    fr_vehicle *v = load(clio_ini);
+    fr_dataset *ds = build_quarter("ride-comfort", v);
+    const double iso = scalar(ds, "iso_1_rms_m_per_s2");
+    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "ISO 8608 class C");
+    fr_dataset_destroy(ds);
+    assert_int_equal(fr_vehicle_set(v, "study.road_psd=lmv_thesis", NULL), FR_OK);
+    ds = build_quarter("ride-comfort", v);
+    near(scalar(ds, "iso_1_rms_m_per_s2"), iso * sqrt(1.0 / (2 * M_PI * 0.16)), 1e-9 * iso,
+         "RMS scales by sqrt(thesis/ISO)");
+    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "LMV thesis class C");
+    near(scalar(ds, "road_ref_wavenumber_cycle_per_m"), 1.0 / (2 * M_PI), 1e-15, "1 rad/m");
+    fr_dataset_destroy(ds);
+    assert_int_equal(fr_vehicle_set(v, "study.road_waviness=2.5", NULL), FR_OK);
+    ds = build_quarter("road-profile", v);
+    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "LMV thesis class C, w = 2.5");
+    near(scalar(ds, "road_waviness"), 2.5, 0.0, "waviness key");
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -333,6 +358,7 @@ int main(void)
         cmocka_unit_test(modes_export_matrices),
         cmocka_unit_test(step_wheel_timing_and_peak_times),
         cmocka_unit_test(flat_ride_spring_only),
+        cmocka_unit_test(road_psd_preset),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

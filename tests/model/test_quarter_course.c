@@ -173,13 +173,14 @@ static double road_accel(double f, void *p)
 static void road_accel_rms_vs_quadrature(void **state)
 {
     (void)state;
-    fr_road_psd roads[4] = {fr_road_gillespie_ft(FR_GILLESPIE_G0_ROUGH_FT, 0.05),
-                            fr_road_iso8608(2), fr_road_iso8608(3), fr_road_iso8608(1)};
+    fr_road_psd roads[5] = {fr_road_gillespie_ft(FR_GILLESPIE_G0_ROUGH_FT, 0.05),
+                            fr_road_iso8608(2), fr_road_iso8608(3), fr_road_iso8608(1),
+                            fr_road_class_preset(FR_ROAD_PRESET_LMV_THESIS, 4, 2.5)};
     roads[2].waviness = 3.0;
     roads[3].waviness = 5.0;
     const double bands[2][2] = {{0.5, 80.0}, {0.5, 25.0}};
     gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
-    for (int r = 0; r < 4; r++)
+    for (int r = 0; r < 5; r++)
         for (int b = 0; b < 2; b++) {
             gsl_function fn = {road_accel, &roads[r]};
             double ms = 0, abserr = 0;
@@ -322,6 +323,38 @@ static void olley_spring_only_traces(void **state)
     }
 }
 
+/* The thesis form written out in its own variables (seed 004 eq. 3.11: Phi(Omega) =
+ * Phi(Omega0) (Omega/Omega0)^-w, Omega0 = 1 rad/m, class A 1e-6 and E 256e-6 m^3 as it
+ * prints them), converted to cycles (Gd(n) = 2 pi Phi(2 pi n)); and its 0.53% offset from ISO
+ * at w = 2. */
+static void road_thesis_preset(void **state)
+{
+    (void)state;
+    const double phi0[2] = {1e-6, 256e-6};
+    const int cls[2] = {0, 4};
+    const double ws[3] = {2.0, 1.5, 3.0};
+    for (int c = 0; c < 2; c++)
+        for (int j = 0; j < 3; j++) {
+            fr_road_psd r = fr_road_class_preset(FR_ROAD_PRESET_LMV_THESIS, cls[c], ws[j]);
+            for (double n = 0.01; n < 10.0; n *= 1.7) {
+                const double omega = 2 * M_PI * n;
+                qf_rel(fr_road_psd_spatial(&r, n), 2 * M_PI * phi0[c] * pow(omega / 1.0, -ws[j]),
+                       1e-12, "thesis Phi(Omega) in cycles");
+            }
+        }
+    fr_road_psd iso = fr_road_class_preset(FR_ROAD_PRESET_ISO8608, 2, 2.0);
+    fr_road_psd plain = fr_road_iso8608(2);
+    fr_road_psd th = fr_road_class_preset(FR_ROAD_PRESET_LMV_THESIS, 2, 2.0);
+    qf_rel(fr_road_psd_spatial(&iso, 0.3), fr_road_psd_spatial(&plain, 0.3), 1e-15,
+           "ISO preset = fr_road_iso8608");
+    qf_rel(fr_road_psd_spatial(&th, 0.3) / fr_road_psd_spatial(&iso, 0.3),
+           1.0 / (2 * M_PI * 0.01 * 16.0), 1e-12, "thesis / ISO at w = 2");
+    /* a steeper waviness pivots the ISO form about 0.1 cycle/m */
+    fr_road_psd steep = fr_road_class_preset(FR_ROAD_PRESET_ISO8608, 2, 3.0);
+    qf_rel(fr_road_psd_spatial(&steep, 0.1), 256e-6, 1e-12, "pivot at n0");
+    qf_rel(fr_road_psd_spatial(&steep, 1.0), 256e-9, 1e-12, "w = 3: a decade down is 1e-3");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -335,6 +368,7 @@ int main(void)
         cmocka_unit_test(half_car_wheel_timing),
         cmocka_unit_test(olley_spring_only_vs_ode),
         cmocka_unit_test(olley_spring_only_traces),
+        cmocka_unit_test(road_thesis_preset),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,46 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The study's road-class spectrum in its named form (ISO 8608 or the low-mass-vehicle
+ * thesis), shared by the road spectra, comfort and random-road entries. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fig_common.h"
+#include "flatride/numfmt.h"
+
+fr_road_psd fr_fig_study_road(const fr_vehicle *v, char *name, size_t name_size)
+{
+    fr_study s;
+    fr_vehicle_study(v, &s);
+    int k = s.road_class - 'A';
+    if (k < 0 || k >= FR_ISO8608_CLASS_COUNT)
+        k = 2;
+    double w = 2.0;
+    fr_vehicle_value(v, "study.road_waviness", &w);
+    const int thesis = strcmp(fr_vehicle_text(v, "study.road_psd"), "lmv_thesis") == 0;
+    fr_road_psd r = fr_road_class_preset(thesis ? FR_ROAD_PRESET_LMV_THESIS
+                                                : FR_ROAD_PRESET_ISO8608,
+                                         k, w);
+    if (name) {
+        char wb[32] = "";
+        if (w != 2.0) {
+            char n[24];
+            fr_fmt_sig(w, 3, n, sizeof n);
+            snprintf(wb, sizeof wb, ", w = %s", n);
+        }
+        snprintf(name, name_size, "%s class %c%s", thesis ? "LMV thesis" : "ISO 8608", 'A' + k,
+                 wb);
+    }
+    return r;
+}
+
+void fr_fig_study_road_data(const fr_road_psd *r, const char *name, fr_dataset *data)
+{
+    const double ref = r->ref_n_cycles_per_m > 0.0 ? r->ref_n_cycles_per_m : 0.1;
+    fr_dataset_add_note(data, "road_psd", name);
+    fr_dataset_add_scalar(data, "road_waviness", r->waviness, "1", "Gd ~ n^-w");
+    fr_dataset_add_scalar(data, "road_ref_wavenumber_cycle_per_m", ref, "cycle/m",
+                          "reference wavenumber of the class level");
+    fr_dataset_add_scalar(data, "road_gd_ref_m3", r->gd_n0_m3, "m^3",
+                          "class level Gd at the reference wavenumber");
+}
