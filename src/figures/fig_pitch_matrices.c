@@ -14,7 +14,7 @@ static void matrix_table(fr_dataset *data, const fr_mdof_system *s, const char *
     un[0] = "";
     for (int j = 0; j < s->n; j++) {
         hdr[1 + j] = s->dof_name[j];
-        un[1 + j] = "SI";
+        un[1 + j] = ""; /* mixed per entry: the title and the note name them */
     }
     size_t t = 0;
     fr_dataset_add_table(data, name, title, (size_t)(1 + s->n), hdr, un, &t);
@@ -27,10 +27,14 @@ static void matrix_table(fr_dataset *data, const fr_mdof_system *s, const char *
 
 void fp_add_system_matrices(const fr_mdof_system *s, fr_dataset *data)
 {
-    matrix_table(data, s, "mass_matrix", "Mass matrix M (M q'' + C q' + K q = road input)",
+    matrix_table(data, s, "mass_matrix",
+                 "Mass matrix M of M q'' + C q' + K q = road input, SI: kg, kg\xc2\xb7m\xc2\xb2",
                  s->M);
-    matrix_table(data, s, "stiffness_matrix", "Stiffness matrix K", s->K);
-    matrix_table(data, s, "damping_matrix", "Damping matrix C", s->C);
+    matrix_table(data, s, "stiffness_matrix",
+                 "Stiffness matrix K, SI: N/m, N/rad, N\xc2\xb7m/rad", s->K);
+    matrix_table(data, s, "damping_matrix",
+                 "Damping matrix C, SI: N\xc2\xb7s/m, N\xc2\xb7s/rad, N\xc2\xb7m\xc2\xb7s/rad",
+                 s->C);
     fr_dataset_add_note(data, "matrix_units",
                         "SI; q = bounce (m), pitch (rad, nose up), roll (rad, left up), wheels "
                         "(m): M in kg, kg*m^2; K in N/m, N/rad, N*m/rad; C in N*s/m, N*s/rad, "

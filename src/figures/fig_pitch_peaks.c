@@ -73,7 +73,7 @@ void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_res
     fr_response_peak_times_of(rq, &pq);
     if (rh)
         fr_response_peak_times_of(rh, &ph);
-    static const char *const hdr[4] = {"peak", "quarter car", "half car (c.g. or front)",
+    static const char *const hdr[4] = {"peak", "quarter car", "half car, c.g. or front",
                                        "half car rear"};
     static const char *const un[4] = {"", "s", "s", "s"};
     size_t t = 0;

@@ -34,11 +34,14 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     fr_vehicle_study(req->vehicle, &s);
     const fq_units u = fq_units_of(req->vehicle);
     size_t t;
-    const char *h1[5] = {"mode", "damped Im(\xce\xbb)/2\xcf\x80", "undamped |\xce\xbb|/2\xcf\x80",
-                         "modal damping ratio", "Re(\xce\xbb)"};
+    /* headers without parentheses: the report appends each column's unit */
+    const char *h1[5] = {"mode", "damped frequency", "undamped frequency", "modal damping ratio",
+                         "real part"};
     const char *u1[5] = {"", "Hz", "Hz", "1", "1/s"};
     fr_dataset_add_table(data, "damped_modes",
-                         "Damped 2-DOF modes: eigenvalues of the quarter car with its dampers",
+                         "Damped 2-DOF modes: eigenvalues \xce\xbb of the quarter car with its "
+                         "dampers; damped Im(\xce\xbb)/2\xcf\x80, undamped |\xce\xbb|/2\xcf\x80, "
+                         "real part Re(\xce\xbb)",
                          5, h1, u1, &t);
     mode_row(data, t, "body (sprung)", &dm[0]);
     mode_row(data, t, "wheel hop (unsprung)", &dm[1]);
@@ -141,8 +144,7 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
     snprintf(title, sizeof title, "Road input acceleration and sprung response, RMS over %s",
              band);
     snprintf(h0, sizeof h0, "speed (%s)", u.speed.name);
-    const char *headers[5] = {h0, "road", "road input RMS (m/s\xc2\xb2)",
-                              "sprung RMS (m/s\xc2\xb2)", "sprung/road"};
+    const char *headers[5] = {h0, "road", "road input RMS", "sprung RMS", "sprung/road"};
     const char *units[5] = {u.speed.name, "", "m/s^2", "m/s^2", "1"};
     size_t t;
     fr_dataset_add_table(data, "road_input", title, 5, headers, units, &t);

@@ -313,8 +313,9 @@ FQ_BUILD(fq_build_ride_comfort)
     snprintf(roadname[1], 48, "Gillespie %s", s.road_smooth ? "smooth" : "rough");
     char h0[32];
     snprintf(h0, sizeof h0, "speed (%s)", u.speed.name);
-    const char *headers[5] = {h0, "road", "RMS a (m/s\xc2\xb2)", "Wk-weighted aw (m/s\xc2\xb2)",
-                              "ISO 2631-1 comfort"};
+    /* no unit in the headers: the report names the unit its values are shown in (in/s^2 for
+     * an imperial vehicle) */
+    const char *headers[5] = {h0, "road", "RMS a", "Wk-weighted aw", "ISO 2631-1 comfort"};
     const char *units[5] = {u.speed.name, "", "m/s^2", "m/s^2", ""};
     double band_lo, band_hi;
     char band[64], title[128];
