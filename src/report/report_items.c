@@ -94,10 +94,11 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
             const char *sp = strchr(u, ' ');
             snprintf(head, sizeof head, "%s (%s)", name, sp ? sp + 1 : u);
         } else if (unit && unit[0] && strcmp(unit, "1") != 0) {
+            /* the values stay in `unit` here (only imperial tables are converted below), so
+             * the header names it rather than the system's display unit (rad, not deg) */
             char u[64];
-            rp_fmt_scalar(v, 1.0, unit, u, sizeof u);
-            const char *sp = strchr(u, ' ');
-            snprintf(head, sizeof head, "%s (%s)", name, sp ? sp + 1 : unit);
+            rp_pretty_units(unit, u, sizeof u);
+            snprintf(head, sizeof head, "%s (%s)", name, u);
         } else {
             snprintf(head, sizeof head, "%s", name);
         }
