@@ -3,7 +3,7 @@
  * flatride/pipeline.h - one catalogue item, from vehicle to pixels and data.
  *
  * build (figures.h) -> chart -> layout (chart.h, fonts of the renderer) -> display list ->
- * renderer (render.h) -> RGB image. The CLI, the report and the checksum tool all produce
+ * renderer (render.h) -> RGB image, or the display list for the vector backend (vector.h). The CLI, the report and the checksum tool all produce
  * figures through this one function, with one renderer per process.
  */
 #ifndef FLATRIDE_PIPELINE_H
@@ -39,5 +39,14 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
                           fr_dataset **data_out,
                           void (*warn)(void *ctx, const char *line), void *warn_ctx,
                           fr_item_timing *timing, fr_error *err);
+
+/* As fr_item_produce, but a figure is laid out into a display list instead of being drawn
+ * (for the vector backend, vector.h): *dl_out (caller destroys) for figures, NULL for tables.
+ * Text is measured with fs (a renderer's fontset, or one loaded from the same fonts). No GL
+ * is needed. On failure *dl_out and *data_out are NULL. render_ms of timing stays 0. */
+fr_status fr_item_layout(const fr_fontset *fs, const fr_item_request *req, fr_drawlist **dl_out,
+                         fr_dataset **data_out,
+                         void (*warn)(void *ctx, const char *line), void *warn_ctx,
+                         fr_item_timing *timing, fr_error *err);
 
 #endif

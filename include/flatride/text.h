@@ -33,6 +33,10 @@ void fr_fontset_destroy(fr_fontset *fs); /* NULL is a no-op */
 const char *fr_fontset_fingerprint(const fr_fontset *fs);
 /* "FreeType 2.12.1" (the library actually loaded). Owned by fs. */
 const char *fr_fontset_freetype_version(const fr_fontset *fs);
+/* Path of the (sha256-verified) font file of one style, for backends that load the same face
+ * themselves (the vector backend embeds it in PDF and SVG). NULL for an unknown style. Owned
+ * by fs. */
+const char *fr_fontset_file(const fr_fontset *fs, fr_font_style font);
 
 typedef struct fr_text_metrics {
     float width_px;      /* advance width of the whole string, kerning included */

@@ -7,18 +7,25 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "flatride/datadir.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
+#include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "flatride/worker.h"
+#include "flatride_config.h"
+#include "outformat.h"
 
-/* What every command of one process shares: the renderer is made on first use only. In a
- * batch, PNGs are encoded and written on a worker thread while the next figure is drawn. */
+/* What every command of one process shares: the renderer and the vector writer are made on
+ * first use only (SVG and PDF need no GL, only the fonts). In a batch, PNGs are encoded and
+ * written on a worker thread while the next figure is drawn. */
 typedef struct session {
     fr_renderer *renderer;
     fr_image *image;
+    fr_fontset *fonts;     /* the vector writer's when no renderer was made first */
+    fr_vector_writer *vector;
     fr_worker *writer;     /* NULL: write each PNG before returning */
     const char *where;     /* "file:line" of the batch line being run, for the writer's errors */
 } session;
@@ -67,13 +74,65 @@ static fr_status write_png(session *s, const char *path, fr_error *err)
     return fr_worker_status(s->writer, err);
 }
 
+static void print_warning(void *ctx, const char *line)
+{
+    fprintf(stderr, "flatride: warning: %s: %s\n", (const char *)ctx, line);
+}
+
 /* Waits for queued writes; the first write error, if any. */
 static fr_status session_close(session *s, fr_error *err)
 {
     fr_status st = fr_worker_finish(s->writer, err);
     s->writer = NULL;
+    fr_vector_writer_destroy(s->vector);
+    fr_fontset_destroy(s->fonts);
     fr_image_destroy(s->image);
     fr_renderer_destroy(s->renderer);
+    return st;
+}
+
+static fr_status session_vector(session *s, fr_error *err)
+{
+    if (s->vector)
+        return FR_OK;
+    const fr_fontset *fs = s->renderer ? fr_renderer_fontset(s->renderer) : NULL;
+    if (!fs) {
+        char dir[4096], fonts_dir[4200];
+        if (fr_data_dir(dir, sizeof dir, err) != FR_OK)
+            return err->status;
+        snprintf(fonts_dir, sizeof fonts_dir, "%s/fonts", dir);
+        if (!(s->fonts = fr_fontset_load(fonts_dir, err)))
+            return err->status;
+        fs = s->fonts;
+    }
+    s->vector = fr_vector_writer_create(fs, err);
+    return s->vector ? FR_OK : err->status;
+}
+
+/* Lay the figure out and write it as SVG or PDF (dates from SOURCE_DATE_EPOCH only). */
+static fr_status write_vector(session *s, const fr_item_request *req, fr_out_format format,
+                              const char *path, fr_dataset **data, fr_error *err)
+{
+    char date[21];
+    bool has_date;
+    if (fr_vector_source_date(date, &has_date, err) != FR_OK)
+        return err->status;
+    if (session_vector(s, err) != FR_OK)
+        return err->status;
+    const fr_fontset *fs = s->renderer ? fr_renderer_fontset(s->renderer) : s->fonts;
+    fr_drawlist *dl = NULL;
+    fr_status st = fr_item_layout(fs, req, &dl, data, print_warning, (void *)req->def->name,
+                                  NULL, err);
+    if (st != FR_OK)
+        return st;
+    char title[256];
+    snprintf(title, sizeof title, "%s: %s", req->def->name, req->def->summary);
+    const fr_vector_options opts = {.title = title,
+                                    .creator = "flatride " FLATRIDE_VERSION,
+                                    .date_utc = has_date ? date : NULL};
+    st = fr_vector_write(s->vector, dl, format == FR_OUT_SVG ? FR_VECTOR_SVG : FR_VECTOR_PDF,
+                         &opts, path, err);
+    fr_drawlist_destroy(dl);
     return st;
 }
 
@@ -88,11 +147,6 @@ static fr_status session_renderer(session *s, fr_error *err)
     return s->image ? FR_OK : err->status;
 }
 
-static void print_warning(void *ctx, const char *line)
-{
-    fprintf(stderr, "flatride: warning: %s: %s\n", (const char *)ctx, line);
-}
-
 static const fr_option figure_options[] = {
     {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (INI)"},
     {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key for this run"},
@@ -100,7 +154,8 @@ static const fr_option figure_options[] = {
     {"width", 0, true, false, "PX  image width (figures)"},
     {"height", 0, true, false, "PX  image height (figures)"},
     {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI"},
-    {"format", 0, true, false, "csv|json  data format (data)"},
+    {"format", 0, true, false, "FMT  png|svg|pdf (figure; default: from -o's extension), "
+                               "csv|json (data)"},
     {"help", 'h', false, false, "this text"},
 };
 enum { N_FIGURE_OPTIONS = sizeof figure_options / sizeof figure_options[0] };
@@ -155,14 +210,16 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         fr_args_double("scale", v, 0.25, 8.0, &scale, err) != FR_OK)
         return err->status;
     const char *format = fr_args_value(&a, "format");
-    if (mode == MODE_FIGURE && format)
-        return fr_error_set(err, FR_ERR_USAGE, "--format is for 'flatride data'");
+    fr_out_format figure_format = FR_OUT_PNG;
+    if (mode == MODE_FIGURE && fr_out_format_choose(format, fr_args_value(&a, "output"),
+                                                    &figure_format, err) != FR_OK)
+        return err->status;
     if (mode == MODE_DATA && (fr_args_has(&a, "width") || fr_args_has(&a, "height") ||
                               fr_args_has(&a, "scale")))
         return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
     if (!format)
         format = "csv";
-    if (strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
+    if (mode == MODE_DATA && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
         return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
     /* The image size is checked before anything is computed or allocated. */
     int w = width ? (int)width : def->width_px, h = height ? (int)height : def->height_px;
@@ -178,13 +235,30 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                                      n_sets, err);
     if (!veh)
         return err->status;
-    if (mode == MODE_FIGURE && session_renderer(s, err) != FR_OK) {
+    bool vector = mode == MODE_FIGURE && figure_format != FR_OUT_PNG;
+    if (mode == MODE_FIGURE && !vector && session_renderer(s, err) != FR_OK) {
         fr_vehicle_destroy(veh);
         return err->status;
     }
     fr_item_request req = {.def = def, .vehicle = veh, .width_px = (int)width,
                            .height_px = (int)height, .scale = scale};
     fr_dataset *data = NULL;
+    const char *out = fr_args_value(&a, "output");
+    char path[4096];
+    if (mode == MODE_FIGURE && !out) {
+        if (fr_mkdir_p("out", err) != FR_OK) {
+            fr_vehicle_destroy(veh);
+            return err->status;
+        }
+        snprintf(path, sizeof path, "out/%s.%s", name, fr_out_format_ext(figure_format));
+        out = path;
+    }
+    if (vector) {
+        fr_status st = write_vector(s, &req, figure_format, out, &data, err);
+        fr_vehicle_destroy(veh);
+        fr_dataset_destroy(data);
+        return st;
+    }
     fr_status st = fr_item_produce(mode == MODE_FIGURE ? s->renderer : NULL, &req,
                                    mode == MODE_FIGURE ? s->image : NULL, &data, print_warning,
                                    (void *)name, NULL, err);
@@ -192,17 +266,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (st != FR_OK)
         return st;
 
-    const char *out = fr_args_value(&a, "output");
     if (mode == MODE_FIGURE) {
-        char path[4096];
-        if (!out) {
-            if (fr_mkdir_p("out", err) != FR_OK) {
-                fr_dataset_destroy(data);
-                return err->status;
-            }
-            snprintf(path, sizeof path, "out/%s.png", name);
-            out = path;
-        }
         st = write_png(s, out, err);
     } else {
         fr_strbuf sb = {0};

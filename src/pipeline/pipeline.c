@@ -14,13 +14,17 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
-fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *image,
-                          fr_dataset **data_out,
-                          void (*warn)(void *ctx, const char *line), void *warn_ctx,
-                          fr_item_timing *timing, fr_error *err)
+/* Draws with r into image, or (dl_out non-NULL) hands the display list laid out with fs over
+ * to the caller instead. */
+static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_request *req,
+                         fr_image *image, fr_drawlist **dl_out, fr_dataset **data_out,
+                         void (*warn)(void *ctx, const char *line), void *warn_ctx,
+                         fr_item_timing *timing, fr_error *err)
 {
     const fr_figure_def *def = req->def;
     *data_out = NULL;
+    if (dl_out)
+        *dl_out = NULL;
     fr_item_timing t = {0};
     if (def->applies && def->applies(req->vehicle, err) != FR_OK) {
         fr_error_prefix(err, "%s: not available for vehicle '%s'", def->name,
@@ -28,8 +32,8 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
         return err->status;
     }
     /* A figure without an image is a data export: built, not drawn. */
-    bool draw = def->kind == FR_ITEM_FIGURE && image;
-    if (draw && !r)
+    bool draw = def->kind == FR_ITEM_FIGURE && (image || dl_out);
+    if (draw && !fs)
         return fr_error_set(err, FR_ERR_USAGE, "%s: drawing a figure needs a renderer",
                             def->name);
     fr_dataset *data = fr_dataset_create(def->name, fr_vehicle_name(req->vehicle));
@@ -46,7 +50,7 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
         .height_px = (int)(height_px * scale + 0.5),
         .scale = scale,
     };
-    if (draw && fr_image_bytes(freq.width_px, freq.height_px, 4) == 0) {
+    if (draw && image && fr_image_bytes(freq.width_px, freq.height_px, 4) == 0) {
         fr_dataset_destroy(data);
         return fr_error_set(err, FR_ERR_LIMIT,
                             "%s: image %dx%d px at scale %g exceeds %d px per side", def->name,
@@ -68,11 +72,15 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
             if (warn)
                 for (size_t i = 0; i < fr_chart_warning_count(chart); i++)
                     warn(warn_ctx, fr_chart_warning_at(chart, i));
-            st = fr_chart_emit(chart, fr_renderer_fontset(r), &dl, err);
+            st = fr_chart_emit(chart, fs, &dl, err);
             double t2 = now_ms();
             t.layout_ms = t2 - t1;
-            if (st == FR_OK)
+            if (st == FR_OK && dl_out) {
+                *dl_out = dl;
+                dl = NULL;
+            } else if (st == FR_OK) {
                 st = fr_renderer_draw(r, dl, image, err);
+            }
             t.render_ms = now_ms() - t2;
         }
     }
@@ -81,10 +89,31 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
     if (st != FR_OK) {
         fr_error_prefix(err, "%s", def->name);
         fr_dataset_destroy(data);
+        if (dl_out) {
+            fr_drawlist_destroy(*dl_out);
+            *dl_out = NULL;
+        }
         return st;
     }
     if (timing)
         *timing = t;
     *data_out = data;
     return FR_OK;
+}
+
+fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *image,
+                          fr_dataset **data_out,
+                          void (*warn)(void *ctx, const char *line), void *warn_ctx,
+                          fr_item_timing *timing, fr_error *err)
+{
+    const fr_fontset *fs = r ? fr_renderer_fontset(r) : NULL;
+    return produce(r, fs, req, image, NULL, data_out, warn, warn_ctx, timing, err);
+}
+
+fr_status fr_item_layout(const fr_fontset *fs, const fr_item_request *req, fr_drawlist **dl_out,
+                         fr_dataset **data_out,
+                         void (*warn)(void *ctx, const char *line), void *warn_ctx,
+                         fr_item_timing *timing, fr_error *err)
+{
+    return produce(NULL, fs, req, NULL, dl_out, data_out, warn, warn_ctx, timing, err);
 }

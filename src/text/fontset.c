@@ -142,6 +142,7 @@ fr_fontset *fr_fontset_load(const char *fonts_dir, fr_error *err)
             fr_fontset_destroy(fs);
             return NULL;
         }
+        memcpy(fs->file_path[r], file_path, sizeof file_path);
         fp_len += (size_t)snprintf(fs->fingerprint + fp_len, sizeof fs->fingerprint - fp_len,
                                    "%s%s:%s", r ? ";" : "", entries[r].file, hex);
     }
@@ -165,6 +166,13 @@ void fr_fontset_destroy(fr_fontset *fs)
 
 const char *fr_fontset_fingerprint(const fr_fontset *fs) { return fs->fingerprint; }
 const char *fr_fontset_freetype_version(const fr_fontset *fs) { return fs->freetype_version; }
+
+const char *fr_fontset_file(const fr_fontset *fs, fr_font_style font)
+{
+    if ((int)font < 0 || font >= FR_FONT_STYLE_COUNT)
+        return NULL;
+    return fs->file_path[font];
+}
 
 int32_t fr_text_size_26_6(float size_px)
 {

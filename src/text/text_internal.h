@@ -40,6 +40,7 @@ struct fr_fontset {
     fontset_state *st;
     char fingerprint[512];
     char freetype_version[64];
+    char file_path[FR_FONT_STYLE_COUNT][4400]; /* the verified font file of each style */
 };
 
 /* Select size_px on the face of style font (no-op when already set). */

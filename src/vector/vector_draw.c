@@ -1,0 +1,318 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Display-list commands as cairo paths, fills and glyphs, following the PNG renderer's
+ * drawing model (render.h) so the vector figure is the same chart. */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vector_internal.h"
+
+static fr_status grow(void **buf, size_t *cap, size_t need, size_t elem, fr_error *err)
+{
+    if (need <= *cap)
+        return FR_OK;
+    size_t c = *cap ? *cap : 256;
+    while (c < need) {
+        if (c > SIZE_MAX / 2 / elem)
+            return fr_error_set(err, FR_ERR_LIMIT, "vector: path too large");
+        c *= 2;
+    }
+    void *p = realloc(*buf, c * elem);
+    if (!p)
+        return fr_error_set(err, FR_ERR_NOMEM, "vector: out of memory");
+    *buf = p;
+    *cap = c;
+    return FR_OK;
+}
+
+static void set_color(cairo_t *cr, fr_rgba c)
+{
+    cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
+}
+
+/* The visible box of a command: canvas, intersected with its clip rect, widened to whole
+ * pixels as the PNG renderer's scissor box is. */
+static bool visible_box(const fr_draw_cmd *cmd, int w, int h, double box[4])
+{
+    double x0 = 0, y0 = 0, x1 = w, y1 = h;
+    if (cmd->clipped) {
+        if (!(cmd->clip.x0 < cmd->clip.x1) || !(cmd->clip.y0 < cmd->clip.y1))
+            return false;
+        x0 = fmax(x0, cmd->clip.x0), y0 = fmax(y0, cmd->clip.y0);
+        x1 = fmin(x1, cmd->clip.x1), y1 = fmin(y1, cmd->clip.y1);
+    }
+    x0 = floor(x0), y0 = floor(y0), x1 = ceil(x1), y1 = ceil(y1);
+    if (!(x0 < x1) || !(y0 < y1))
+        return false;
+    box[0] = x0, box[1] = y0, box[2] = x1, box[3] = y1;
+    return true;
+}
+
+/* ---- strokes ---------------------------------------------------------------------------- */
+
+/* Same rule as the PNG renderer: odd widths on pixel centres, even widths on pixel edges. */
+static double snap_coord(double c, bool odd)
+{
+    return odd ? floor(c) + 0.5 : floor(c + 0.5);
+}
+
+/* Liang-Barsky: the part c0..c1 of a-b inside lim; *whole0 / *whole1 say the ends are a, b. */
+static bool clip_segment(const double lim[4], const double a[2], const double b[2], double c0[2],
+                         double c1[2], bool *whole0, bool *whole1)
+{
+    double dx = b[0] - a[0], dy = b[1] - a[1];
+    double p[4] = {-dx, dx, -dy, dy};
+    double q[4] = {a[0] - lim[0], lim[2] - a[0], a[1] - lim[1], lim[3] - a[1]};
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 4; i++) {
+        if (p[i] == 0) {
+            if (q[i] < 0)
+                return false;
+            continue;
+        }
+        double r = q[i] / p[i];
+        if (p[i] < 0 && r > lo)
+            lo = r;
+        else if (p[i] > 0 && r < hi)
+            hi = r;
+    }
+    if (lo > hi)
+        return false;
+    *whole0 = lo == 0, *whole1 = hi == 1;
+    c0[0] = *whole0 ? a[0] : a[0] + lo * dx, c0[1] = *whole0 ? a[1] : a[1] + lo * dy;
+    c1[0] = *whole1 ? b[0] : a[0] + hi * dx, c1[1] = *whole1 ? b[1] : a[1] + hi * dy;
+    return true;
+}
+
+/* Append one piece (finite points, no repeats) to the path; segments outside lim are left
+ * out, which breaks the piece there. */
+static void path_piece(cairo_t *cr, const double *pts, size_t n, bool closed, const double lim[4])
+{
+    size_t n_seg = closed ? n : n - 1;
+    bool pen = false, whole = true;
+    for (size_t i = 0; i < n_seg; i++) {
+        const double *a = pts + 2 * i, *b = pts + 2 * ((i + 1) % n);
+        double c0[2], c1[2];
+        bool w0, w1;
+        if (!clip_segment(lim, a, b, c0, c1, &w0, &w1)) {
+            pen = false, whole = false;
+            continue;
+        }
+        if (!pen || !w0)
+            cairo_move_to(cr, c0[0], c0[1]);
+        cairo_line_to(cr, c1[0], c1[1]);
+        pen = w1;
+        whole = whole && w0 && w1;
+    }
+    if (closed && whole)
+        cairo_close_path(cr);
+}
+
+static fr_status draw_stroke(fr_vector_writer *w, cairo_t *cr, const fr_draw_cmd *cmd,
+                             const double box[4], fr_error *err)
+{
+    const fr_stroke_style *st = &cmd->stroke;
+    if (st->color.a == 0)
+        return FR_OK;
+    double width = st->width_px;
+    bool odd = true;
+    if (st->snap) {
+        width = fmax(1.0, floor(width + 0.5));
+        odd = ((long)width & 1) == 1;
+    }
+    double hw = width / 2;
+    double dash[FR_DASH_MAX], period = 0;
+    int n_dash = st->n_dash;
+    for (int i = 0; i < n_dash; i++) {
+        dash[i] = fmax(0.0, (double)st->dash_px[i]);
+        period += dash[i];
+    }
+    if (n_dash && !(period >= 1.0))
+        n_dash = 0; /* a sub-pixel pattern is drawn solid, as in the PNG */
+    if (n_dash && dash[0] <= 0)
+        return FR_OK;
+    /* Far enough out that no visible pixel changes, near enough for cairo's 24.8 fixed point. */
+    double m = hw + 64.0;
+    const double lim[4] = {box[0] - m, box[1] - m, box[2] + m, box[3] + m};
+
+    fr_status rc = grow((void **)&w->pts, &w->cap_pts, 2 * cmd->n_points + 4, sizeof(double), err);
+    if (rc != FR_OK)
+        return rc;
+    bool all_finite = true;
+    for (size_t k = 0; k < 2 * cmd->n_points; k++)
+        all_finite = all_finite && isfinite(cmd->xy_px[k]);
+    cairo_new_path(cr);
+    size_t i = 0;
+    while (i < cmd->n_points) {
+        size_t n = 0;
+        double *pts = w->pts;
+        for (; i < cmd->n_points; i++) {
+            double x = cmd->xy_px[2 * i], y = cmd->xy_px[2 * i + 1];
+            if (!isfinite(x) || !isfinite(y)) {
+                i++;
+                break;
+            }
+            if (st->snap)
+                x = snap_coord(x, odd), y = snap_coord(y, odd);
+            if (n && pts[2 * n - 2] == x && pts[2 * n - 1] == y)
+                continue;
+            pts[2 * n] = x, pts[2 * n + 1] = y;
+            n++;
+        }
+        bool closed = st->closed && n >= 3 && all_finite;
+        if (closed && pts[0] == pts[2 * n - 2] && pts[1] == pts[2 * n - 1])
+            n--;
+        if (n < 2)
+            continue;
+        if (st->snap && !closed) {
+            /* square ends on the piece only (not on every dash), as in the PNG */
+            double dx = pts[2] - pts[0], dy = pts[3] - pts[1], l = hypot(dx, dy);
+            pts[0] -= dx / l * hw, pts[1] -= dy / l * hw;
+            dx = pts[2 * n - 2] - pts[2 * n - 4], dy = pts[2 * n - 1] - pts[2 * n - 3];
+            l = hypot(dx, dy);
+            pts[2 * n - 2] += dx / l * hw, pts[2 * n - 1] += dy / l * hw;
+        }
+        path_piece(cr, pts, n, closed, lim);
+    }
+    set_color(cr, st->color);
+    cairo_set_line_width(cr, width);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    cairo_set_dash(cr, dash, n_dash, 0);
+    cairo_stroke(cr);
+    return FR_OK;
+}
+
+/* ---- fills ------------------------------------------------------------------------------ */
+
+static void draw_fill(cairo_t *cr, const fr_draw_cmd *cmd)
+{
+    if (cmd->fill.a == 0 || cmd->n_points < 3)
+        return;
+    cairo_new_path(cr);
+    cairo_move_to(cr, cmd->xy_px[0], cmd->xy_px[1]);
+    for (size_t i = 1; i < cmd->n_points; i++)
+        cairo_line_to(cr, cmd->xy_px[2 * i], cmd->xy_px[2 * i + 1]);
+    cairo_close_path(cr);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+    set_color(cr, cmd->fill);
+    cairo_fill(cr);
+}
+
+/* ---- text ------------------------------------------------------------------------------- */
+
+static fr_status draw_text(fr_vector_writer *w, cairo_t *cr, const fr_draw_cmd *cmd,
+                           fr_error *err)
+{
+    const fr_text_style *ts = &cmd->text_style;
+    if (ts->color.a == 0)
+        return FR_OK;
+    size_t len = strlen(cmd->text);
+    if (grow((void **)&w->shaped, &w->cap_glyphs, len + 1, sizeof *w->shaped, err) != FR_OK)
+        return err->status;
+    /* the three scratch arrays share one capacity */
+    size_t cap = w->cap_glyphs;
+    cairo_glyph_t *g = realloc(w->glyphs, cap * sizeof *g);
+    if (g)
+        w->glyphs = g;
+    cairo_text_cluster_t *cl = g ? realloc(w->clusters, cap * sizeof *cl) : NULL;
+    if (cl)
+        w->clusters = cl;
+    if (!g || !cl)
+        return fr_error_set(err, FR_ERR_NOMEM, "vector: out of memory");
+    size_t n;
+    fr_text_metrics m;
+    fr_status st = fr_text_shape(w->fonts, ts->font, ts->size_px, cmd->text, w->shaped, &n, &m,
+                                 err);
+    if (st != FR_OK)
+        return st;
+    if (n == 0)
+        return FR_OK;
+    /* The anchor and the whole-pixel origin exactly as the PNG renderer computes them. */
+    double ox = 0, oy = 0;
+    switch (ts->anchor & FR_ANCHOR_HMASK) {
+    case FR_ANCHOR_CENTER: ox = -m.width_px / 2; break;
+    case FR_ANCHOR_RIGHT: ox = -m.width_px; break;
+    default: break;
+    }
+    switch (ts->anchor & FR_ANCHOR_VMASK) {
+    case FR_ANCHOR_TOP: oy = m.ascent_px; break;
+    case FR_ANCHOR_MIDDLE: oy = (m.ascent_px - m.descent_px) / 2; break;
+    case FR_ANCHOR_BOTTOM: oy = -m.descent_px; break;
+    default: break;
+    }
+    bool rot = ts->rotation_deg == 90;
+    double x = cmd->xy_px[0], y = cmd->xy_px[1];
+    long gx, gy;
+    if (!rot)
+        gx = lround(x + ox), gy = lround(y + oy);
+    else
+        gx = lround(x + oy), gy = lround(y - ox);
+    if (labs(gx) > 1000000 || labs(gy) > 1000000)
+        return FR_OK;
+    /* One cluster per code point: the PDF maps every glyph back to its character. */
+    size_t at = 0;
+    for (size_t i = 0; i < n; i++) {
+        uint32_t cp;
+        size_t used = fr_utf8_decode(cmd->text + at, len - at, &cp);
+        w->glyphs[i] = (cairo_glyph_t){.index = w->shaped[i].glyph_index,
+                                       .x = w->shaped[i].x_px, .y = 0};
+        w->clusters[i] = (cairo_text_cluster_t){.num_bytes = (int)used, .num_glyphs = 1};
+        at += used;
+    }
+    cairo_save(cr);
+    cairo_translate(cr, (double)gx, (double)gy);
+    if (rot)
+        cairo_rotate(cr, -M_PI / 2); /* reading bottom to top */
+    cairo_set_font_face(cr, w->faces[ts->font]);
+    /* the size the text layer measured with (1/64 px) */
+    cairo_set_font_size(cr, fr_text_size_26_6(ts->size_px) / 64.0);
+    set_color(cr, ts->color);
+    cairo_show_text_glyphs(cr, cmd->text, (int)len, w->glyphs, (int)n, w->clusters, (int)n, 0);
+    cairo_restore(cr);
+    return FR_OK;
+}
+
+fr_status fr_vector_draw_list(fr_vector_writer *w, cairo_t *cr, const fr_drawlist *dl,
+                              fr_error *err)
+{
+    if (fr_drawlist_status(dl, err) != FR_OK)
+        return err->status;
+    int width = fr_drawlist_width(dl), height = fr_drawlist_height(dl);
+    cairo_font_options_t *fo = cairo_font_options_create();
+    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+    cairo_set_font_options(cr, fo);
+    cairo_font_options_destroy(fo);
+
+    set_color(cr, fr_drawlist_background(dl));
+    cairo_rectangle(cr, 0, 0, width, height);
+    cairo_fill(cr);
+    for (size_t i = 0, n = fr_drawlist_count(dl); i < n; i++) {
+        fr_draw_cmd cmd = fr_drawlist_get(dl, i);
+        double box[4];
+        if (!visible_box(&cmd, width, height, box))
+            continue;
+        cairo_save(cr);
+        if (cmd.clipped) {
+            cairo_rectangle(cr, box[0], box[1], box[2] - box[0], box[3] - box[1]);
+            cairo_clip(cr);
+        }
+        fr_status st = FR_OK;
+        switch (cmd.kind) {
+        case FR_DRAW_STROKE: st = draw_stroke(w, cr, &cmd, box, err); break;
+        case FR_DRAW_FILL: draw_fill(cr, &cmd); break;
+        case FR_DRAW_TEXT: st = draw_text(w, cr, &cmd, err); break;
+        default: st = fr_error_set(err, FR_ERR_INPUT, "vector: unknown draw command %d",
+                                   (int)cmd.kind);
+        }
+        cairo_restore(cr);
+        if (st != FR_OK)
+            return st;
+        if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
+            return fr_error_set(err, FR_ERR_RENDER, "cairo: %s",
+                                cairo_status_to_string(cairo_status(cr)));
+    }
+    return FR_OK;
+}
