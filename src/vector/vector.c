@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* SVG and PDF documents from a display list: cairo surfaces written into memory, then to a
  * file atomically. */
+#define _GNU_SOURCE /* memmem */
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,6 +64,55 @@ static fr_status surface_error(cairo_surface_t *s, fr_error *err)
                         "cairo: %s", cairo_status_to_string(cs));
 }
 
+/* cairo numbers SVG surface ids ("surface17") from a counter shared by every surface of the
+ * process, so the second figure of a batch would differ from the same figure drawn alone.
+ * Renumber them 1, 2, ... in order of first appearance (the other ids - glyph, clip - are
+ * counted per document already). */
+static fr_status renumber_surface_ids(fr_strbuf *out, size_t start, fr_error *err)
+{
+    enum { MAX_IDS = 64 };
+    static const char tag[] = "surface";
+    const size_t tag_len = sizeof tag - 1;
+    unsigned long seen[MAX_IDS];
+    int n_seen = 0;
+    fr_strbuf sb = {0};
+    const char *p = out->data + start, *end = out->data + out->len;
+    while (p < end) {
+        const char *hit = memmem(p, (size_t)(end - p), tag, tag_len);
+        const char *digits = hit ? hit + tag_len : end;
+        if (!hit || digits >= end || *digits < '0' || *digits > '9') {
+            const char *stop = hit ? digits : end;
+            fr_strbuf_append_n(&sb, p, (size_t)(stop - p));
+            p = stop;
+            continue;
+        }
+        char *after;
+        unsigned long id = strtoul(digits, &after, 10);
+        int k = 0;
+        while (k < n_seen && seen[k] != id)
+            k++;
+        if (k == n_seen) {
+            if (n_seen == MAX_IDS) {
+                fr_strbuf_free(&sb);
+                return fr_error_set(err, FR_ERR_LIMIT, "vector: more than %d SVG surfaces",
+                                    MAX_IDS);
+            }
+            seen[n_seen++] = id;
+        }
+        fr_strbuf_append_n(&sb, p, (size_t)(digits - p));
+        fr_strbuf_appendf(&sb, "%d", k + 1);
+        p = after;
+    }
+    if (sb.failed) {
+        fr_strbuf_free(&sb);
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    out->len = start;
+    fr_strbuf_append_n(out, sb.data, sb.len);
+    fr_strbuf_free(&sb);
+    return out->failed ? fr_error_set(err, FR_ERR_NOMEM, "out of memory") : FR_OK;
+}
+
 fr_status fr_vector_render(fr_vector_writer *w, const fr_drawlist *dl, fr_vector_format format,
                            const fr_vector_options *opts, fr_strbuf *out, fr_error *err)
 {
@@ -72,6 +122,7 @@ fr_status fr_vector_render(fr_vector_writer *w, const fr_drawlist *dl, fr_vector
     if (!opts)
         opts = &none;
     double width = fr_drawlist_width(dl), height = fr_drawlist_height(dl);
+    size_t start = out->len;
     cairo_surface_t *s;
     double scale = 1.0;
     if (format == FR_VECTOR_SVG) {
@@ -107,6 +158,8 @@ fr_status fr_vector_render(fr_vector_writer *w, const fr_drawlist *dl, fr_vector
     cairo_surface_destroy(s);
     if (st == FR_OK && out->failed)
         st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    if (st == FR_OK && format == FR_VECTOR_SVG)
+        st = renumber_surface_ids(out, start, err);
     return st;
 }
 
