@@ -9,7 +9,9 @@
  *
  * Output (DIR = output_dir):
  *   DIR/index.html       the page (report: one long page; slides: one 16:9 page per item)
- *   DIR/figures/NAME.png every figure of the catalogue that applies to the vehicle
+ *   DIR/figures/NAME.png every figure of the catalogue that applies to the vehicle (NAME.svg
+ *                        with figures = FR_REPORT_FIGURES_SVG: vector, the same chart, so a
+ *                        page printed to PDF keeps its figures sharp at any zoom)
  *   DIR/data/NAME.csv    the data behind each figure and table
  *   DIR/manifest.json    {"files": [{"path": ..., "sha256": ..., "bytes": N}, ...]} sorted
  * With self_contained, DIR holds only index.html (figures and data as base64 data: URIs) and
@@ -43,10 +45,15 @@ typedef struct fr_report_stats {
     double setup_ms;               /* renderer (GL context, shaders, fonts) */
     double compute_ms;             /* catalogue builds: model + chart description + data */
     double render_ms;              /* layout + drawing */
-    double encode_ms;              /* PNG encoding and file writes of figures */
+    double encode_ms;              /* PNG (or SVG) encoding and file writes of figures */
     double data_ms;                /* CSV exports of every item and their file writes */
     double html_ms;                /* context, templates, index.html, manifest, swap */
 } fr_report_stats;
+
+typedef enum fr_report_figures {
+    FR_REPORT_FIGURES_PNG = 0,    /* OSMesa PNGs (the default) */
+    FR_REPORT_FIGURES_SVG         /* SVG through cairo (vector.h) */
+} fr_report_figures;
 
 typedef struct fr_report_options {
     const fr_vehicle *vehicle;     /* required; not modified */
@@ -55,6 +62,7 @@ typedef struct fr_report_options {
     const char *fonts_dir;         /* NULL = the renderer's default (fr_data_dir()/fonts) */
     const char *output_dir;        /* NULL = "out/report" */
     bool self_contained;           /* one HTML file with data: URIs */
+    fr_report_figures figures;     /* file format of the figures */
     bool quiet;                    /* no progress on stderr */
     /* sha256 (hex) of the input file for the footer; NULL = sha256 of the vehicle as an INI
      * file (fr_vehicle_write_ini), which is what a built-in vehicle's text gives. */

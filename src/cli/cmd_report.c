@@ -16,6 +16,7 @@ static const fr_option report_options[] = {
     {"templates", 0, true, false, "DIR  templates directory (default: installed)"},
     {"output", 'o', true, false, "DIR  output directory (default out/report)"},
     {"self-contained", 0, false, false, "one HTML file with figures embedded"},
+    {"figures", 0, true, false, "png|svg  figure files (default png; svg stays vector in print)"},
     {"quiet", 'q', false, false, "no progress on stderr"},
     {"stats", 0, false, false, "print the time of each stage on stderr"},
     {"help", 'h', false, false, "this text"},
@@ -52,6 +53,11 @@ int fr_cmd_report(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "--template: '%s' is not report or slides", tmpl);
         return fr_cli_fail(&err);
     }
+    const char *figs = fr_args_value(&a, "figures");
+    if (figs && strcmp(figs, "png") != 0 && strcmp(figs, "svg") != 0) {
+        fr_error_set(&err, FR_ERR_USAGE, "--figures: '%s' is not png or svg", figs);
+        return fr_cli_fail(&err);
+    }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     const char *spec = fr_args_value(&a, "vehicle");
@@ -75,6 +81,7 @@ int fr_cmd_report(int argc, char **argv)
         .templates_dir = fr_args_value(&a, "templates"),
         .output_dir = fr_args_value(&a, "output"),
         .self_contained = fr_args_has(&a, "self-contained"),
+        .figures = figs && !strcmp(figs, "svg") ? FR_REPORT_FIGURES_SVG : FR_REPORT_FIGURES_PNG,
         .quiet = fr_args_has(&a, "quiet"),
         .input_sha256 = input_sha,
         .stats = &stats,

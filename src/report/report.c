@@ -14,6 +14,7 @@
 #include "flatride/hash.h"
 #include "flatride/image.h"
 #include "flatride/render.h"
+#include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
 #include "report_private.h"
@@ -465,6 +466,13 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     b.renderer = fr_renderer_create(&(fr_renderer_options){.fonts_dir = o->fonts_dir}, err);
     if (!b.renderer)
         return err->status;
+    if (o->figures == FR_REPORT_FIGURES_SVG) {
+        b.vector = fr_vector_writer_create(fr_renderer_fontset(b.renderer), err);
+        if (!b.vector) {
+            fr_renderer_destroy(b.renderer);
+            return err->status;
+        }
+    }
     b.stats.setup_ms = rp_now_ms() - t0;
     b.image = fr_image_create(1, 1, err);
     fr_mval *root = fr_mval_object();
@@ -518,6 +526,7 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     fr_mval_destroy(root);
     rp_files_free(&b.files);
     fr_image_destroy(b.image);
+    fr_vector_writer_destroy(b.vector);
     fr_renderer_destroy(b.renderer);
     return st;
 }

@@ -17,6 +17,7 @@
 #include "flatride/numfmt.h"
 #include "flatride/pipeline.h"
 #include "flatride/render.h"
+#include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "report_private.h"
 
@@ -277,21 +278,36 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     fr_item_request req = {.def = def, .vehicle = b->vehicle};
     fr_dataset *ds = NULL;
     fr_item_timing tm = {0};
-    fr_status st = fr_item_produce(b->renderer, &req, is_figure ? b->image : NULL, &ds, NULL,
-                                   NULL, &tm, err);
+    fr_drawlist *dl = NULL; /* SVG figures: the chart as drawn, for the vector writer */
+    fr_status st = b->vector ? fr_item_layout(fr_renderer_fontset(b->renderer), &req,
+                                              is_figure ? &dl : NULL, &ds, NULL, NULL, &tm, err)
+                             : fr_item_produce(b->renderer, &req, is_figure ? b->image : NULL,
+                                               &ds, NULL, NULL, &tm, err);
     b->stats.compute_ms += tm.compute_ms;
     b->stats.render_ms += tm.layout_ms + tm.render_ms;
     fr_strbuf href = {0};
     uint8_t *png = NULL;
     size_t png_len = 0;
+    fr_strbuf svg = {0};
+    int width_px = 0, height_px = 0;
     if (st != FR_OK)
         goto done;
+    if (is_figure && dl) {
+        double t0 = rp_now_ms();
+        st = fr_vector_render(b->vector, dl, FR_VECTOR_SVG, NULL, &svg, err);
+        b->stats.encode_ms += rp_now_ms() - t0;
+        width_px = fr_drawlist_width(dl), height_px = fr_drawlist_height(dl);
+        if (st != FR_OK)
+            goto done;
+    } else if (is_figure) {
+        width_px = b->image->width_px, height_px = b->image->height_px;
+    }
 
     /* The data behind the item: written by the writer thread once the page has what it
      * needs from it, or here when the report embeds its files. */
     char csv_rel[160], png_rel[160];
     snprintf(csv_rel, sizeof csv_rel, "data/%s.csv", stem);
-    snprintf(png_rel, sizeof png_rel, "figures/%s.png", stem);
+    snprintf(png_rel, sizeof png_rel, "figures/%s.%s", stem, dl ? "svg" : "png");
     fr_strbuf csv_link = {0};
     if (b->writer) {
         fr_strbuf_append(&csv_link, csv_rel);
@@ -308,6 +324,8 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     if (st == FR_OK && is_figure) {
         if (b->writer) {
             fr_strbuf_append(&href, png_rel);
+        } else if (dl) {
+            st = store(b, png_rel, "image/svg+xml", svg.data, svg.len, &href, err);
         } else {
             double t2 = rp_now_ms();
             st = fr_png_encode(b->image, &png, &png_len, err);
@@ -332,8 +350,8 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
             fr_mval_set_string(it, "caption", summary);
             fr_mval_set_string(it, "alt", alt);
             fr_mval_set_string(it, "src", fr_strbuf_cstr(&href));
-            fr_mval_set_number(it, "width", b->image->width_px);
-            fr_mval_set_number(it, "height", b->image->height_px);
+            fr_mval_set_number(it, "width", width_px);
+            fr_mval_set_number(it, "height", height_px);
             fr_mval_set_string(it, "csv", fr_strbuf_cstr(&csv_link));
             key_numbers(b, ds, it);
             char finding[512];
@@ -346,12 +364,19 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     if (st == FR_OK)
         add_tables(b, def, ds, summary, fr_strbuf_cstr(&csv_link), !is_figure, items, refs);
     fr_strbuf_free(&csv_link);
-    if (st == FR_OK && b->writer) {
+    if (st == FR_OK && b->writer && dl) {
+        size_t n = svg.len;
+        st = rp_writer_submit_bytes(b->writer, ds, csv_rel, fr_strbuf_take(&svg), n, png_rel,
+                                    err);
+        ds = NULL; /* the writer owns both now */
+    } else if (st == FR_OK && b->writer) {
         st = rp_writer_submit(b->writer, ds, is_figure ? b->image : NULL, csv_rel, png_rel, err);
         ds = NULL; /* the writer owns it now */
     }
 done:
     free(png);
+    fr_strbuf_free(&svg);
+    fr_drawlist_destroy(dl);
     fr_strbuf_free(&href);
     fr_dataset_destroy(ds);
     return st;

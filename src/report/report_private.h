@@ -86,6 +86,7 @@ fr_mval *rp_params_table(const fr_vehicle *v);
 /* ---- one build (report.c, report_items.c) ---- */
 typedef struct fr_image fr_image;
 typedef struct fr_figure_def fr_figure_def;
+typedef struct fr_vector_writer fr_vector_writer;
 
 /* ---- the writer thread: CSV and PNG of each item while the next one renders ---- */
 typedef struct rp_writer rp_writer;
@@ -97,6 +98,11 @@ rp_writer *rp_writer_start(rp_files *files, fr_error *err);
  * tables), to be written as csv_rel and png_rel. Blocks while the queue is full. */
 fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image,
                            const char *csv_rel, const char *png_rel, fr_error *err);
+/* As rp_writer_submit for a figure already encoded: bytes (ownership passes to the writer,
+ * also on failure; n_bytes of them) are written as fig_rel. */
+fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, const char *csv_rel,
+                                 char *bytes, size_t n_bytes, const char *fig_rel,
+                                 fr_error *err);
 /* Write what is queued, stop the thread, free w (NULL is a no-op); the first write error, if
  * any; adds the thread's time to stats->data_ms and encode_ms. */
 fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
@@ -106,6 +112,7 @@ typedef struct rp_build {
     const fr_vehicle *vehicle;
     fr_renderer *renderer;
     fr_image *image;              /* reused for every figure */
+    fr_vector_writer *vector;     /* SVG figures: the writer; NULL for PNG figures */
     rp_files files;
     rp_writer *writer;            /* NULL: write in place (self-contained reports) */
     int n_figures, n_tables;      /* numbering so far */

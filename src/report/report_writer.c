@@ -25,9 +25,11 @@ struct rp_writer {
 typedef struct job {
     rp_writer *writer;
     fr_dataset *data;       /* owned */
-    fr_image *image;        /* owned; NULL for tables */
+    fr_image *image;        /* owned; NULL for tables and encoded figures */
+    char *bytes;            /* owned: an encoded figure (SVG), or NULL */
+    size_t n_bytes;
     char csv_rel[160];
-    char png_rel[160];
+    char png_rel[160];      /* the figure's file (PNG, or SVG for bytes) */
 } job;
 
 static void free_job(void *p)
@@ -35,6 +37,7 @@ static void free_job(void *p)
     job *j = p;
     fr_dataset_destroy(j->data);
     fr_image_destroy(j->image);
+    free(j->bytes);
     free(j);
 }
 
@@ -52,6 +55,10 @@ static fr_status run_job(void *p, fr_error *err)
     fr_strbuf_free(&csv);
     double t1 = rp_now_ms();
     w->data_ms += t1 - t0;
+    if (st == FR_OK && j->bytes) {
+        st = rp_files_write(w->files, j->png_rel, j->bytes, j->n_bytes, err);
+        w->encode_ms += rp_now_ms() - t1;
+    }
     if (st != FR_OK || !j->image)
         return st;
     uint8_t *png = NULL;
@@ -105,6 +112,26 @@ fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image
     }
     fr_worker_submit(w->worker, run_job, free_job, j);
     /* A failed write stops the report at the next item rather than at the end. */
+    return fr_worker_status(w->worker, err);
+}
+
+fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, const char *csv_rel,
+                                 char *bytes, size_t n_bytes, const char *fig_rel,
+                                 fr_error *err)
+{
+    job *j = calloc(1, sizeof *j);
+    if (!j) {
+        fr_dataset_destroy(data);
+        free(bytes);
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    j->writer = w;
+    j->data = data;
+    j->bytes = bytes;
+    j->n_bytes = n_bytes;
+    snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
+    snprintf(j->png_rel, sizeof j->png_rel, "%s", fig_rel);
+    fr_worker_submit(w->worker, run_job, free_job, j);
     return fr_worker_status(w->worker, err);
 }
 

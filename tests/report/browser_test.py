@@ -4,13 +4,16 @@
 
 usage: browser_test.py FLATRIDE_BINARY WORK_DIR [TEMPLATES_DIR]
 
-Builds the Jaguar report, its self-contained version and its slides, then drives chromium
+Builds the Jaguar report, its self-contained version and its slides (PNG and SVG figures),
+then drives chromium
 over the DevTools protocol (--remote-debugging-pipe, python3 standard library only):
   - every <img> has decoded (complete and naturalWidth > 0);
   - nothing was logged to the console as an error, no exception was thrown, no request
     failed;
   - a screenshot of the page is not blank (many distinct colours, enough dark pixels);
-  - print-to-PDF of the slides gives exactly one page per slide, each 16:9 (pdfinfo).
+  - print-to-PDF of the slides gives exactly one page per slide, each 16:9 (pdfinfo);
+  - with --figures svg the printed slides hold no raster image (the figures stay vector),
+    with PNG figures one image per figure at least (pdfimages).
 Screenshots and the PDF stay in WORK_DIR for people to look at.
 Exit 77 (ctest SKIP_RETURN_CODE) when chromium or pdfinfo is absent.
 """
@@ -229,6 +232,13 @@ def pdf_pages(pdf_path):
     return pages, float(size.group(1)), float(size.group(2))
 
 
+def pdf_images(pdf_path):
+    """Number of raster images in a PDF (pdfimages -list: two header lines, one per image)."""
+    out = subprocess.run(["pdfimages", "-list", pdf_path], capture_output=True, text=True,
+                         check=True).stdout
+    return max(0, len(out.splitlines()) - 2)
+
+
 def main():
     if len(sys.argv) < 3:
         print(__doc__)
@@ -242,7 +252,8 @@ def main():
         skip("pdfinfo not found (apt-get install poppler-utils): real-browser test not run")
     os.makedirs(work, exist_ok=True)
     env = dict(os.environ, SOURCE_DATE_EPOCH="1765670400")
-    builds = {"report": [], "single": ["--self-contained"], "slides": ["--template", "slides"]}
+    builds = {"report": [], "single": ["--self-contained"], "slides": ["--template", "slides"],
+              "slides-svg": ["--template", "slides", "--figures", "svg"]}
     for name, extra in builds.items():
         cmd = [flatride, "report", "-v", "jaguar", "-o", os.path.join(work, name), "--quiet"] + extra
         if templates:
@@ -284,15 +295,24 @@ def main():
                                     {"format": "png", "captureBeyondViewport": True})
                 with open(os.path.join(work, "report-full.png"), "wb") as f:
                     f.write(base64.b64decode(full["data"]))
-            if name == "slides":
+            if name.startswith("slides"):
                 n_slides = browser.evaluate("document.querySelectorAll('section.slide').length")
                 pdf = browser.send("Page.printToPDF", {"preferCSSPageSize": True,
                                                        "printBackground": True}, timeout_s=120)
-                pdf_path = os.path.join(work, "slides.pdf")
+                pdf_path = os.path.join(work, name + ".pdf")
                 with open(pdf_path, "wb") as f:
                     f.write(base64.b64decode(pdf["data"]))
                 pages, w_pt, h_pt = pdf_pages(pdf_path)
-                print("slides: %d slides, PDF %d pages of %.0f x %.0f pt" % (n_slides, pages, w_pt, h_pt))
+                print("%s: %d slides, PDF %d pages of %.0f x %.0f pt" % (name, n_slides, pages, w_pt, h_pt))
+                # PNG figures print as images; SVG figures stay vector (no image at all)
+                n_images = pdf_images(pdf_path)
+                print("%s: %d raster images in the PDF" % (name, n_images))
+                if name == "slides-svg" and n_images != 0:
+                    failures.append("slides-svg: %d raster images in the printed PDF, expected "
+                                    "none (SVG figures)" % n_images)
+                if name == "slides" and n_images < n_figures:
+                    failures.append("slides: %d raster images in the printed PDF for %d PNG "
+                                    "figures" % (n_images, n_figures))
                 if pages != n_slides:
                     failures.append("slides: %d slides printed to %d PDF pages" % (n_slides, pages))
                 if abs(w_pt / h_pt - 16.0 / 9.0) > 0.01:

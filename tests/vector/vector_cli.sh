@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # SVG and PDF through the command line: the extension picks the format, --format overrides
 # it, `figure` and `batch` write the same bytes, a rerun (a second later) writes the same
-# bytes, SOURCE_DATE_EPOCH (and only it) gives the PDF its dates.
+# bytes, SOURCE_DATE_EPOCH (and only it) gives the PDF its dates; report --figures svg.
 # usage: vector_cli.sh FLATRIDE
 set -eu
 bin=$1
@@ -47,4 +47,12 @@ grep -aq 'CreationDate (D\{0,1\}:\{0,1\}20231114221320Z)' d1.pdf || fail "Creati
 if SOURCE_DATE_EPOCH=soon "$bin" figure gain -o e.pdf 2>err.txt; then fail "bad SOURCE_DATE_EPOCH accepted"; fi
 grep -q "SOURCE_DATE_EPOCH" err.txt || fail "bad SOURCE_DATE_EPOCH not named"
 [ ! -e e.pdf ] || fail "e.pdf written after an error"
+# the report with SVG figures: every figure an SVG, linked from the page, no PNG left
+"$bin" report -v course --figures svg -o rep --quiet
+n_svg=$(ls rep/figures/*.svg | wc -l)
+[ "$n_svg" -ge 5 ] || fail "report --figures svg wrote $n_svg SVGs"
+if ls rep/figures/*.png >/dev/null 2>&1; then fail "report --figures svg wrote PNGs"; fi
+[ "$(grep -c 'src="figures/[a-z0-9-]*\.svg"' rep/index.html)" -eq "$n_svg" ] ||
+  fail "index.html does not show each SVG once"
+grep -q '"path": "figures/gain.svg"' rep/manifest.json || fail "manifest lacks figures/gain.svg"
 echo "vector_cli: ok"
