@@ -9,6 +9,7 @@
 #ifndef FLATRIDE_FIGURES_H
 #define FLATRIDE_FIGURES_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "flatride/status.h"
@@ -43,5 +44,8 @@ typedef struct fr_figure_def {
 size_t fr_catalogue_count(void);
 const fr_figure_def *fr_catalogue_at(size_t i);
 const fr_figure_def *fr_catalogue_find(const char *name); /* NULL if unknown */
+/* The entry whose name is nearest a misspelt one (figures only, or figures and tables), for
+ * "did you mean"; NULL when nothing is close (flatride/spell.h). */
+const fr_figure_def *fr_catalogue_nearest(const char *name, bool figures_only);
 
 #endif

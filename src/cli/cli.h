@@ -3,6 +3,8 @@
 #ifndef FLATRIDE_CLI_H
 #define FLATRIDE_CLI_H
 
+#include <stdbool.h>
+
 #include "args.h"
 #include "flatride/figures.h"
 #include "flatride/status.h"
@@ -17,6 +19,9 @@ int fr_cli_fail(const fr_error *err);
  * with every --set applied in order. Caller destroys. */
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
                            const char *const *sets, int n_sets, fr_error *err);
+
+/* argv is exactly "--help" or "-h". */
+bool fr_cli_wants_help(int argc, char **argv);
 
 int fr_cmd_figure(int argc, char **argv);   /* flatride figure NAME ... */
 int fr_cmd_data(int argc, char **argv);     /* flatride data NAME ... */

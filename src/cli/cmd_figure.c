@@ -160,7 +160,26 @@ static const fr_option figure_options[] = {
 };
 enum { N_FIGURE_OPTIONS = sizeof figure_options / sizeof figure_options[0] };
 
-static void print_options(FILE *f, const char *synopsis)
+/* The names of one kind of catalogue item, wrapped at 80 columns. */
+static void print_names(FILE *f, const char *heading, fr_item_kind kind)
+{
+    fprintf(f, "\n%s (see flatride list for what each shows):\n", heading);
+    int col = 0;
+    for (size_t i = 0, n = fr_catalogue_count(); i < n; i++) {
+        const fr_figure_def *d = fr_catalogue_at(i);
+        if (d->kind != kind)
+            continue;
+        int len = (int)strlen(d->name);
+        if (col && col + 1 + len > 78) {
+            fputc('\n', f);
+            col = 0;
+        }
+        col += fprintf(f, "%s%s", col ? " " : "  ", d->name);
+    }
+    fputc('\n', f);
+}
+
+static void print_options(FILE *f, const char *synopsis, bool tables)
 {
     fprintf(f, "usage: %s\n", synopsis);
     for (size_t i = 0; i < N_FIGURE_OPTIONS; i++) {
@@ -170,6 +189,9 @@ static void print_options(FILE *f, const char *synopsis)
         else
             fprintf(f, "      --%-8s %s\n", o->long_name, o->help);
     }
+    print_names(f, "figures", FR_ITEM_FIGURE);
+    if (tables)
+        print_names(f, "tables", FR_ITEM_TABLE);
 }
 
 typedef enum { MODE_FIGURE, MODE_DATA } item_mode;
@@ -183,7 +205,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     const char *what = mode == MODE_FIGURE ? "figure" : "data";
     if (fr_args_has(&a, "help")) {
         print_options(stdout, mode == MODE_FIGURE ? "flatride figure NAME [OPTIONS]"
-                                                  : "flatride data NAME [OPTIONS]");
+                                                  : "flatride data NAME [OPTIONS]",
+                      mode == MODE_DATA);
         return FR_OK;
     }
     if (a.n_positional != 1)
@@ -191,9 +214,15 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                             what);
     const char *name = a.positional[0];
     const fr_figure_def *def = fr_catalogue_find(name);
-    if (!def)
-        return fr_error_set(err, FR_ERR_USAGE, "unknown figure or table '%s' (see flatride list)",
-                            name);
+    if (!def) {
+        const fr_figure_def *near = fr_catalogue_nearest(name, mode == MODE_FIGURE);
+        if (near)
+            return fr_error_set(err, FR_ERR_USAGE, "unknown %s '%s' (did you mean '%s'?)",
+                                mode == MODE_FIGURE ? "figure" : "figure or table", name,
+                                near->name);
+        return fr_error_set(err, FR_ERR_USAGE, "unknown %s '%s' (see flatride %s --help)",
+                            mode == MODE_FIGURE ? "figure" : "figure or table", name, what);
+    }
     if (mode == MODE_FIGURE && def->kind != FR_ITEM_FIGURE)
         return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table: use flatride data %s", name,
                             name);

@@ -11,8 +11,12 @@
 
 int fr_cmd_version(int argc, char **argv)
 {
-    (void)argv;
     fr_error err = {0};
+    if (fr_cli_wants_help(argc, argv)) {
+        puts("usage: flatride --version\nThe version and the renderer fingerprint (Mesa, "
+             "FreeType, libpng, font hashes).");
+        return FR_EXIT_OK;
+    }
     if (argc != 0) {
         fr_error_set(&err, FR_ERR_USAGE, "--version takes no arguments");
         return fr_cli_fail(&err);
@@ -29,7 +33,11 @@ int fr_cmd_version(int argc, char **argv)
 
 int fr_cmd_list(int argc, char **argv)
 {
-    (void)argv;
+    if (fr_cli_wants_help(argc, argv)) {
+        puts("usage: flatride list\nEvery figure and table (with its default vehicle) and "
+             "every built-in vehicle.");
+        return FR_EXIT_OK;
+    }
     if (argc != 0) {
         fr_error err = {0};
         fr_error_set(&err, FR_ERR_USAGE, "list takes no arguments");
@@ -79,6 +87,13 @@ static const char *key_type_text(const fr_vehicle_key_info *k, char *buf, size_t
 int fr_cmd_vehicle(int argc, char **argv)
 {
     fr_error err = {0};
+    if (fr_cli_wants_help(argc, argv)) {
+        puts("usage: flatride vehicle list | show NAME | keys\n"
+             "  list       the built-in vehicles\n"
+             "  show NAME  a vehicle as an editable INI file\n"
+             "  keys       every key: unit kind, default, meaning");
+        return FR_EXIT_OK;
+    }
     const char *sub = argc > 0 ? argv[0] : "";
     if (!strcmp(sub, "list") && argc == 1) {
         for (size_t i = 0; i < fr_builtin_count(); i++)

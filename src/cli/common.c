@@ -49,3 +49,8 @@ fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *c
     }
     return v;
 }
+
+bool fr_cli_wants_help(int argc, char **argv)
+{
+    return argc == 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"));
+}

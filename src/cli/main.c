@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flatride: headless ride-dynamics figures, data and reports. */
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -27,6 +28,7 @@ static const char usage[] =
     "  vehicle list | show NAME | keys\n"
     "                             built-in vehicles; print one as an editable file; all keys\n"
     "  --version                  version and renderer fingerprint\n"
+    "  help [COMMAND]             this text, or the options of one command\n"
     "  --help                     this text\n"
     "\n"
     "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI).\n"
@@ -40,7 +42,17 @@ int main(int argc, char **argv)
         return FR_EXIT_USAGE;
     }
     const char *cmd = argv[1];
-    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+    /* "help COMMAND" is "COMMAND --help" */
+    char help_flag[] = "--help";
+    char *help_argv[1] = {help_flag};
+    bool help = !strcmp(cmd, "help") && argc >= 3;
+    if (help) {
+        if (argc > 3) {
+            fputs("flatride: usage: flatride help [COMMAND]\n", stderr);
+            return FR_EXIT_USAGE;
+        }
+        cmd = argv[2];
+    } else if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
         fputs(usage, stdout);
         return FR_EXIT_OK;
     }
@@ -54,7 +66,7 @@ int main(int argc, char **argv)
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
-            return commands[i].run(argc - 2, argv + 2);
+            return help ? commands[i].run(1, help_argv) : commands[i].run(argc - 2, argv + 2);
     fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
     return FR_EXIT_USAGE;
 }

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include <string.h>
 
+#include "flatride/spell.h"
+
 #include "catalogue_parts.h"
 #include "flatride/figures.h"
 
@@ -46,4 +48,19 @@ const fr_figure_def *fr_catalogue_find(const char *name)
             return d;
     }
     return NULL;
+}
+
+const fr_figure_def *fr_catalogue_nearest(const char *name, bool figures_only)
+{
+    const fr_figure_def *best = NULL;
+    size_t limit = fr_spell_limit(name), best_d = limit + 1;
+    for (size_t i = 0, n = fr_catalogue_count(); i < n; i++) {
+        const fr_figure_def *d = fr_catalogue_at(i);
+        if (figures_only && d->kind != FR_ITEM_FIGURE)
+            continue;
+        size_t dist = fr_edit_distance(name, d->name);
+        if (dist < best_d)
+            best_d = dist, best = d;
+    }
+    return best;
 }

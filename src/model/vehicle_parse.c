@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "flatride/fileio.h"
+#include "flatride/spell.h"
 #include "vehicle_private.h"
 
 enum { MAX_FILE_BYTES = 1 << 20, MAX_LINE_CHARS = INI_MAX_LINE - 2 };
@@ -56,39 +57,12 @@ static void lower_copy(const char *in, char *out, size_t n)
     out[i] = '\0';
 }
 
-/* Levenshtein distance, for "did you mean". */
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 63 || lb > 63)
-        return 99;
-    size_t row[64];
-    for (size_t j = 0; j <= lb; j++)
-        row[j] = j;
-    for (size_t i = 1; i <= la; i++) {
-        size_t diag = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= lb; j++) {
-            size_t up = row[j];
-            size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            size_t best = diag + cost;
-            if (row[j] + 1 < best)
-                best = row[j] + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
-            row[j] = best;
-            diag = up;
-        }
-    }
-    return row[lb];
-}
-
 static const char *nearest_section(const char *name)
 {
     const char *best = NULL;
     size_t best_d = 3;
     for (int i = 0; fr_vehicle_sections[i]; i++) {
-        size_t d = edit_distance(name, fr_vehicle_sections[i]);
+        size_t d = fr_edit_distance(name, fr_vehicle_sections[i]);
         if (d < best_d)
             best_d = d, best = fr_vehicle_sections[i];
     }
@@ -99,7 +73,7 @@ static const char *nearest_section(const char *name)
 static const char *nearest_key(const char *section, const char *name)
 {
     const char *best = NULL;
-    size_t limit = strlen(name) / 3 + 2, best_d = limit + 1;
+    size_t limit = fr_spell_limit(name), best_d = limit + 1;
     for (size_t i = 0; i < fr_key_def_count(); i++) {
         const fr_vehicle_key_info *k = &fr_key_def_at(i)->info;
         if (strcmp(k->section, section) != 0)
@@ -108,7 +82,7 @@ static const char *nearest_key(const char *section, const char *name)
         for (int c = 0; c < 2; c++) {
             if (!cands[c])
                 continue;
-            size_t d = edit_distance(name, cands[c]);
+            size_t d = fr_edit_distance(name, cands[c]);
             /* a prefix ("unsprung" for "unsprung_mass") is as good as a near miss */
             if (strlen(name) >= 4 && strncmp(cands[c], name, strlen(name)) == 0 && d > 1)
                 d = 1;
@@ -271,7 +245,7 @@ static int handle(void *user, const char *section, const char *name, const char 
         size_t far_d = 99;
         for (int o = 0; fr_vehicle_sections[o]; o++) {
             const char *cand = nearest_key(fr_vehicle_sections[o], key);
-            size_t d = cand ? edit_distance(cand, key) : 99;
+            size_t d = cand ? fr_edit_distance(cand, key) : 99;
             if (cand && d < far_d)
                 far_d = d, far = cand;
         }
@@ -511,7 +485,7 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
             size_t best_d = strlen(name) / 3 + 3;
             for (int s = 0; fr_vehicle_sections[s]; s++) {
                 const char *near = nearest_key(fr_vehicle_sections[s], name);
-                size_t d = near ? edit_distance(near, name) : 99;
+                size_t d = near ? fr_edit_distance(near, name) : 99;
                 if (near && d < best_d)
                     best_d = d, best = near, best_sec = fr_vehicle_sections[s];
             }

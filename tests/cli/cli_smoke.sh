@@ -21,6 +21,22 @@ png_size() { # width x height from the IHDR chunk
 
 check help "$bin" --help
 grep -q "^usage: flatride" out.txt && ok || bad "help text"
+check figure_help "$bin" figure --help
+cp out.txt figure_help.txt
+for item in gain flat-ride-speed elevation demo; do
+  grep -q " $item\( \|$\)" out.txt && ok || bad "figure --help lacks $item"
+done
+grep -q "bounce-pitch" out.txt && bad "figure --help lists a table" || ok
+check help_figure "$bin" help figure
+cmp -s out.txt figure_help.txt && ok || bad "help figure differs from figure --help"
+check data_help "$bin" data --help
+for item in gain olley-criteria step-metrics; do
+  grep -q " $item\( \|$\)" out.txt && ok || bad "data --help lacks $item"
+done
+for c in report check batch list vehicle; do
+  check "help_$c" "$bin" help $c
+  grep -q "^usage: flatride $c" out.txt && ok || bad "help $c: no usage line"
+done
 check version "$bin" --version
 grep -q "^flatride [0-9]" out.txt && grep -q "^renderer: .*FreeType.*libpng.*DejaVuSans" out.txt && ok || bad "version fingerprint"
 check list "$bin" list
