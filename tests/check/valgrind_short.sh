@@ -29,6 +29,8 @@ runs=(
   "data bench-gain -v $src/tests/bad/cli/fixtures/good.ini --set quarter.damping_ratio=0.25 -o $work/d.csv"
   "data bench-gain -v $src/tests/bad/cli/fixtures/wrong_unit.ini -o $work/bad.csv"
   "figure bench-gain --width 400 --height 250 -o $work/f.png"
+  "figure bench-gain --width 400 --height 250 -o $work/f.svg"
+  "figure demo --width 400 --height 250 -o $work/f.pdf"
   "figure no-such-figure"
 )
 status=0
