@@ -24,4 +24,7 @@ flatride_require(FR_CAIRO_FT  cairo-ft  libcairo2-dev)
 flatride_require(FR_CAIRO_SVG cairo-svg libcairo2-dev)
 flatride_require(FR_CAIRO_PDF cairo-pdf libcairo2-dev)
 flatride_require(FR_CJSON    libcjson  libcjson-dev)
-flatride_require(FR_CMOCKA   cmocka    libcmocka-dev)
+# Only the tests need cmocka; a tool-only build (-DBUILD_TESTING=OFF) does without it.
+if(BUILD_TESTING)
+  flatride_require(FR_CMOCKA cmocka libcmocka-dev)
+endif()

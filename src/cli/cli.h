@@ -23,6 +23,11 @@ fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
 /* argv is exactly "--help" or "-h". */
 bool fr_cli_wants_help(int argc, char **argv);
 
+/* Split a line in place into at most max words at blanks (batch files, check lists); single
+ * or double quotes group words; '#' outside a word starts a comment. Returns the count, or
+ * -1 with *problem set ("too many words", "unterminated quote"). */
+int fr_cli_split_words(char *line, char **words, int max, const char **problem);
+
 int fr_cmd_figure(int argc, char **argv);   /* flatride figure NAME ... */
 int fr_cmd_data(int argc, char **argv);     /* flatride data NAME ... */
 int fr_cmd_batch(int argc, char **argv);    /* flatride batch FILE */

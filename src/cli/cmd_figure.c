@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "flatride/datadir.h"
+#include "tune.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
@@ -84,10 +85,18 @@ static fr_status session_close(session *s, fr_error *err)
 {
     fr_status st = fr_worker_finish(s->writer, err);
     s->writer = NULL;
-    fr_vector_writer_destroy(s->vector);
-    fr_fontset_destroy(s->fonts);
-    fr_image_destroy(s->image);
-    fr_renderer_destroy(s->renderer);
+    /* Every output is complete now. When the process ends with _exit next, destroying the
+     * GL context, the fonts and the framebuffers would only cost time. */
+    if (!fr_cli_fast_exit()) {
+        fr_vector_writer_destroy(s->vector);
+        fr_fontset_destroy(s->fonts);
+        fr_image_destroy(s->image);
+        fr_renderer_destroy(s->renderer);
+    }
+    s->vector = NULL;
+    s->fonts = NULL;
+    s->image = NULL;
+    s->renderer = NULL;
     return st;
 }
 
@@ -338,42 +347,6 @@ int fr_cmd_data(int argc, char **argv)
 
 enum { BATCH_MAX_WORDS = 128, BATCH_MAX_LINE = 8192 };
 
-/* Split a line into words at blanks; single or double quotes group words. */
-static int split_words(char *line, char **words, int max, const char **problem)
-{
-    int n = 0;
-    char *p = line, *w = line;
-    while (*p) {
-        while (*p == ' ' || *p == '\t')
-            p++;
-        if (!*p || *p == '#')
-            break;
-        if (n == max) {
-            *problem = "too many words";
-            return -1;
-        }
-        words[n++] = w;
-        while (*p && *p != ' ' && *p != '\t') {
-            if (*p == '"' || *p == '\'') {
-                char q = *p++;
-                while (*p && *p != q)
-                    *w++ = *p++;
-                if (*p != q) {
-                    *problem = "unterminated quote";
-                    return -1;
-                }
-                p++;
-            } else {
-                *w++ = *p++;
-            }
-        }
-        if (*p)
-            p++;
-        *w++ = '\0';
-    }
-    return n;
-}
-
 int fr_cmd_batch(int argc, char **argv)
 {
     fr_error err = {0};
@@ -418,7 +391,7 @@ int fr_cmd_batch(int argc, char **argv)
         }
         char *words[BATCH_MAX_WORDS];
         const char *problem = NULL;
-        int n = split_words(line, words, BATCH_MAX_WORDS, &problem);
+        int n = fr_cli_split_words(line, words, BATCH_MAX_WORDS, &problem);
         if (n < 0) {
             st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s", problem);
             break;

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check_list.h"
 #include "cli.h"
 #include "flatride/check.h"
 #include "flatride/hash.h"
@@ -98,11 +99,15 @@ int fr_cmd_report(int argc, char **argv)
 }
 
 static const fr_option check_options[] = {
-    {"manifest", 0, true, false, "FILE  checksum manifest (default " FR_CHECK_DEFAULT_MANIFEST ")"},
+    {"list", 0, true, false, "FILE  check the figure lines of FILE instead of the catalogue"},
+    {"manifest", 0, true, false, "FILE  checksum manifest (default " FR_CHECK_DEFAULT_MANIFEST
+                                 "; with --list, the list's name with .json)"},
     {"update", 0, false, false, "rewrite the manifest from this run"},
     {"baseline", 0, true, false, "DIR  baseline PNGs for the tolerance comparison"},
     {"output", 'o', true, false, "DIR  where index.html goes (default " FR_CHECK_DEFAULT_OUT_DIR ")"},
-    {"vehicle", 'v', true, true, "NAME  only these built-in vehicles (repeatable)"},
+    {"vehicle", 'v', true, true, "NAME|FILE  only these vehicles (repeatable; a path or *.ini is a vehicle file)"},
+    {"strict", 0, false, false, "fail when any figure's pixels were not compared (for CI)"},
+    {"stats", 0, false, false, "print the display-list hashing time to stderr"},
     {"help", 'h', false, false, "this text"},
 };
 
@@ -123,21 +128,61 @@ int fr_cmd_check(int argc, char **argv)
     }
     const char *const *vehicles;
     int n_vehicles = fr_args_values(&a, "vehicle", &vehicles);
+    const char *list_path = fr_args_value(&a, "list");
+    if (list_path && n_vehicles) {
+        fr_error_set(&err, FR_ERR_USAGE, "check: -v and --list do not go together (a list line "
+                                         "names its vehicle)");
+        return fr_cli_fail(&err);
+    }
+    /* Built-in names win; anything that looks like a path is a vehicle file, loaded (and
+     * its errors reported with file:line) by the run. */
     for (int i = 0; i < n_vehicles; i++)
-        if (!fr_builtin_find(vehicles[i])) {
-            fr_error_set(&err, FR_ERR_USAGE, "-v %s: no such built-in vehicle", vehicles[i]);
+        if (!fr_builtin_find(vehicles[i]) && !strchr(vehicles[i], '/') &&
+            !(strlen(vehicles[i]) > 4 &&
+              strcmp(vehicles[i] + strlen(vehicles[i]) - 4, ".ini") == 0)) {
+            fr_error_set(&err, FR_ERR_USAGE,
+                         "-v %s: no such built-in vehicle (a vehicle file needs a '/' or the "
+                         ".ini ending)",
+                         vehicles[i]);
             return fr_cli_fail(&err);
         }
+    fr_cli_check_list list = {0};
+    char list_manifest[4096];
+    const char *manifest = fr_args_value(&a, "manifest");
+    if (list_path) {
+        if (fr_cli_check_list_load(list_path, &list, &err) != FR_OK)
+            return fr_cli_fail(&err);
+        if (!manifest) {
+            /* checks.txt -> checks.json beside it */
+            snprintf(list_manifest, sizeof list_manifest, "%s", list_path);
+            char *dot = strrchr(list_manifest, '.'), *slash = strrchr(list_manifest, '/');
+            if (dot && (!slash || dot > slash + 1))
+                *dot = '\0';
+            size_t n = strlen(list_manifest);
+            if (n + 6 > sizeof list_manifest) {
+                fr_cli_check_list_free(&list);
+                fr_error_set(&err, FR_ERR_LIMIT, "%.200s...: path too long", list_path);
+                return fr_cli_fail(&err);
+            }
+            memcpy(list_manifest + n, ".json", 6);
+            manifest = list_manifest;
+        }
+    }
     fr_check_options o = {
-        .manifest_path = fr_args_value(&a, "manifest"),
+        .manifest_path = manifest,
+        .cases = list.cases,
+        .n_cases = list.n,
         .baseline_dir = fr_args_value(&a, "baseline"),
         .out_dir = fr_args_value(&a, "output"),
         .vehicles = vehicles,
         .n_vehicles = (size_t)n_vehicles,
         .update = fr_args_has(&a, "update"),
+        .strict = fr_args_has(&a, "strict"),
+        .timing_log = fr_args_has(&a, "stats") ? stderr : NULL,
         .log = stdout,
     };
     int mismatches = fr_check_run(&o, &err);
+    fr_cli_check_list_free(&list);
     if (mismatches < 0)
         return fr_cli_fail(&err);
     return mismatches == 0 ? FR_EXIT_OK : FR_EXIT_FAILURE;

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "tune.h"
 
 static const char usage[] =
     "usage: flatride COMMAND [OPTIONS]\n"
@@ -22,8 +23,8 @@ static const char usage[] =
     "                             the numbers behind a figure or table (default stdout)\n"
     "  batch   FILE|-             run one 'figure ...' or 'data ...' command per line in one\n"
     "                             process (one renderer for all)\n"
-    "  check   [--manifest FILE] [--update] [--baseline DIR] [-o DIR] [-v VEHICLE ...]\n"
-    "                             compare every figure with the checksum manifest\n"
+    "  check   [--manifest FILE] [--update] [--strict] [--baseline DIR] [-o DIR]\n"
+    "          [-v VEHICLE ...]   compare every figure with the checksum manifest\n"
     "  list                       figures, tables and built-in vehicles\n"
     "  vehicle list | show NAME | keys\n"
     "                             built-in vehicles; print one as an editable file; all keys\n"
@@ -37,6 +38,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
+    fr_cli_tune_malloc(argc, argv);
     if (argc < 2) {
         fputs("flatride: usage: flatride COMMAND [OPTIONS]; no command given (see flatride --help)\n", stderr);
         return FR_EXIT_USAGE;
@@ -66,7 +68,8 @@ int main(int argc, char **argv)
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
-            return help ? commands[i].run(1, help_argv) : commands[i].run(argc - 2, argv + 2);
+            return fr_cli_finish(help ? commands[i].run(1, help_argv)
+                                      : commands[i].run(argc - 2, argv + 2));
     fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
     return FR_EXIT_USAGE;
 }

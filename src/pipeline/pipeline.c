@@ -75,6 +75,8 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
             st = fr_chart_emit(chart, fs, &dl, err);
             double t2 = now_ms();
             t.layout_ms = t2 - t1;
+            if (st == FR_OK && req->on_drawlist)
+                req->on_drawlist(req->on_drawlist_ctx, dl);
             if (st == FR_OK && dl_out) {
                 *dl_out = dl;
                 dl = NULL;
