@@ -114,6 +114,10 @@ static void every_figure_matches_its_png(void **state)
     double worst_svg = 1, worst_pdf = 1;
     const char *worst_svg_name = "", *worst_pdf_name = "";
     int n_figures = 0;
+    /* the limit must be able to fail: the previous figure's SVG against this figure's PNG */
+    char prev_svg_png[512] = "";
+    int prev_w = 0, prev_h = 0;
+    double best_wrong = -1;
     for (size_t i = 0; i < fr_catalogue_count(); i++) {
         const fr_figure_def *def = fr_catalogue_at(i);
         if (def->kind != FR_ITEM_FIGURE)
@@ -161,6 +165,13 @@ static void every_figure_matches_its_png(void **state)
         assert_int_equal(run("pdftoppm -png -singlefile -scale-to-x %d -scale-to-y %d '%s' "
                              "'%s'", W, H, pdf, pdf_base), 0);
         double s_svg = raster_ssim(svg_png, png), s_pdf = raster_ssim(pdf_png, png);
+        if (prev_svg_png[0] && prev_w == W && prev_h == H) {
+            double wrong = raster_ssim(prev_svg_png, png);
+            if (wrong > best_wrong)
+                best_wrong = wrong;
+        }
+        snprintf(prev_svg_png, sizeof prev_svg_png, "%s", svg_png);
+        prev_w = W, prev_h = H;
         print_message("%-22s %4dx%-4d SSIM svg %.4f pdf %.4f\n", def->name, W, H, s_svg, s_pdf);
         if (s_svg < worst_svg)
             worst_svg = s_svg, worst_svg_name = def->name;
@@ -174,6 +185,10 @@ static void every_figure_matches_its_png(void **state)
     print_message("%d figures; lowest SSIM: svg %.4f (%s), pdf %.4f (%s); limit %.2f\n",
                   n_figures, worst_svg, worst_svg_name, worst_pdf, worst_pdf_name, MIN_SSIM);
     assert_true(n_figures >= 20);
+    /* neighbouring catalogue entries are often one family (gain-damping beside
+     * gain-tire-damping): even the most alike pair of different charts must score below */
+    print_message("the most alike pair of different figures: SSIM %.4f\n", best_wrong);
+    assert_true(best_wrong > 0 && best_wrong < MIN_SSIM);
     /* every SVG well-formed; every PDF with fonts, all embedded (pdffonts' "emb" column) */
     assert_int_equal(run("xmllint --noout '%s'/*.svg", dir), 0);
     assert_int_equal(run("for f in '%s'/*.pdf; do pdffonts \"$f\" | awk -v f=\"$f\" "
