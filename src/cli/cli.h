@@ -24,6 +24,9 @@ bool fr_cli_vehicle_is_file(const char *spec);
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
                            const char *const *sets, int n_sets, fr_error *err);
 
+/* argv is exactly "--help" or "-h". */
+bool fr_cli_wants_help(int argc, char **argv);
+
 /* Split a line in place into at most max words at blanks (batch files, check lists); single
  * or double quotes group words; '#' outside a word starts a comment. Returns the count, or
  * -1 with *problem set ("too many words", "unterminated quote"). */

@@ -102,3 +102,8 @@ int fr_cli_split_words(char *line, char **words, int max, const char **problem)
     }
     return n;
 }
+
+bool fr_cli_wants_help(int argc, char **argv)
+{
+    return argc == 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"));
+}

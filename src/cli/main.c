@@ -16,10 +16,10 @@ static const char usage[] =
     "\n"
     "commands:\n"
     "  report  [-v VEHICLE] [--template report|slides] [-o DIR] [--self-contained] [--quiet]\n"
-    "          [--set KEY=VALUE ...] [--templates DIR]\n"
+    "          [--set KEY=VALUE ...] [--templates DIR] [--figures png|svg]\n"
     "                             write a design-review report (default out/report/)\n"
-    "  figure  NAME [-v VEHICLE] [--set KEY=VALUE ...] [-o FILE.png] [--width PX]\n"
-    "          [--height PX] [--scale S]\n"
+    "  figure  NAME [-v VEHICLE] [--set KEY=VALUE ...] [-o FILE.png|.svg|.pdf]\n"
+    "          [--format png|svg|pdf] [--width PX] [--height PX] [--scale S]\n"
     "                             render one figure (default out/NAME.png)\n"
     "  data    NAME [-v VEHICLE] [--set KEY=VALUE ...] [--format csv|json] [-o FILE]\n"
     "                             the numbers behind a figure or table (default stdout)\n"
@@ -31,6 +31,7 @@ static const char usage[] =
     "  vehicle list | show NAME | keys\n"
     "                             built-in vehicles; print one as an editable file; all keys\n"
     "  --version                  version and renderer fingerprint\n"
+    "  help [COMMAND]             this text, or the options of one command\n"
     "  --help                     this text\n"
     "\n"
     "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI). A\n"
@@ -50,7 +51,17 @@ int main(int argc, char **argv)
         return FR_EXIT_USAGE;
     }
     const char *cmd = argv[1];
-    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+    /* "help COMMAND" is "COMMAND --help" */
+    char help_flag[] = "--help";
+    char *help_argv[1] = {help_flag};
+    bool help = !strcmp(cmd, "help") && argc >= 3;
+    if (help) {
+        if (argc > 3) {
+            fputs("flatride: usage: flatride help [COMMAND]\n", stderr);
+            return FR_EXIT_USAGE;
+        }
+        cmd = argv[2];
+    } else if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
         fputs(usage, stdout);
         return fr_cli_finish(FR_EXIT_OK);
     }
@@ -64,7 +75,8 @@ int main(int argc, char **argv)
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
-            return fr_cli_finish(commands[i].run(argc - 2, argv + 2));
+            return fr_cli_finish(help ? commands[i].run(1, help_argv)
+                                      : commands[i].run(argc - 2, argv + 2));
     /* Through fr_error, which keeps control characters of the word off the terminal. */
     fr_error err = {0};
     fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);

@@ -6,3 +6,4 @@ flatride_test(test_core_dataset SOURCES test_dataset.c LIBS fr_core PkgConfig::F
 flatride_test(test_core_worker SOURCES test_worker.c LIBS fr_core)
 flatride_test(test_core_numfmt_roundtrip SOURCES test_numfmt_roundtrip.c LIBS fr_core m)
 flatride_test(test_core_utf8 SOURCES test_utf8.c LIBS fr_core)
+flatride_test(test_core_spell SOURCES test_spell.c LIBS fr_core)
