@@ -58,8 +58,9 @@ fr_status fr_renderer_draw(fr_renderer *r, const fr_drawlist *dl, fr_image *out,
 /* The fontset the renderer draws with (for measuring text exactly as drawn). Owned by r. */
 const fr_fontset *fr_renderer_fontset(const fr_renderer *r);
 
-/* One line describing everything that changes output bytes: GL renderer and version strings,
- * FreeType and libpng versions, font files and sha256s. Owned by r. */
+/* One line naming what changes the pixels: backend and driver with its LLVM version (not the
+ * vector width), GL and Mesa versions, architecture, FreeType version and its pinned hinting
+ * settings, font files and sha256s. Not libpng (pixels are compared decoded). Owned by r. */
 const char *fr_renderer_fingerprint(const fr_renderer *r);
 
 /* Time spent in the last fr_renderer_draw, for benchmarks (milliseconds, monotonic clock). */

@@ -32,6 +32,13 @@ fr_status fr_check_manifest_format(const fr_check_manifest *m, fr_strbuf *sb);
  * and *fd_out to close when done, or an error saying another update is running. */
 fr_status fr_check_lock_manifest(const char *manifest_path, int *fd_out, fr_error *err);
 
+typedef struct fr_renderer fr_renderer; /* flatride/render.h */
+
+/* The fingerprint a manifest records: fr_renderer_fingerprint plus "; probe <16 hex>", the
+ * pixel hash of a small render with every kind of primitive (fingerprint.c). */
+enum { FR_CHECK_FINGERPRINT_MAX = 1200 };
+fr_status fr_check_fingerprint(fr_renderer *r, char *out, size_t cap, fr_error *err);
+
 /* ---- the run's per-figure results, shared by run.c and html.c ---- */
 
 typedef enum fr_check_verdict {

@@ -47,6 +47,7 @@ typedef struct run_ctx {
     size_t n_mismatch;
     size_t n_unchecked;          /* figures whose pixels were not compared */
     int lock_fd;                 /* update: the manifest lock, -1 when none */
+    char fingerprint[FR_CHECK_FINGERPRINT_MAX]; /* renderer + probe render */
     double drawlist_hash_ms;     /* total time spent hashing display lists */
     size_t n_drawlist_hashes;
 } run_ctx;
@@ -556,7 +557,7 @@ static fr_status write_page(run_ctx *ctx, fr_error *err)
 {
     fr_check_page page = {.manifest_path = ctx->manifest_path,
                           .manifest_fingerprint = fr_check_manifest_fingerprint(ctx->old),
-                          .renderer_fingerprint = fr_renderer_fingerprint(ctx->renderer),
+                          .renderer_fingerprint = ctx->fingerprint,
                           .baseline_dir = ctx->opts->baseline_dir,
                           .update = ctx->opts->update,
                           .results = ctx->results,
@@ -657,7 +658,10 @@ static fr_status run(run_ctx *ctx, fr_error *err)
     ctx->img = fr_image_create(1, 1, err);
     if (!ctx->img)
         return err ? err->status : FR_ERR_NOMEM;
-    const char *fp = fr_renderer_fingerprint(ctx->renderer);
+    st = fr_check_fingerprint(ctx->renderer, ctx->fingerprint, sizeof ctx->fingerprint, err);
+    if (st != FR_OK)
+        return st;
+    const char *fp = ctx->fingerprint;
     ctx->same_renderer = strcmp(fp, fr_check_manifest_fingerprint(ctx->old)) == 0;
     if (!ctx->opts->update && !ctx->same_renderer) {
         fprintf(ctx->log, "renderer differs from the manifest's: pixel hashes not comparable; %s\n",

@@ -133,7 +133,11 @@ static void record_check_and_detect_changes(void **state)
     memcpy(drawlist, first->drawlist_sha256, FR_SHA256_HEX);
     assert_int_equal(strlen(drawlist), 64);
     assert_true(fr_check_manifest_fingerprint(m)[0] != '\0');
-    char fingerprint[1024];
+    /* The recorded fingerprint ends with the hash of the probe render (what it draws). */
+    const char *probe = strstr(fr_check_manifest_fingerprint(m), "; probe ");
+    assert_non_null(probe);
+    assert_int_equal(strlen(probe + 8), 16);
+    char fingerprint[1200];
     snprintf(fingerprint, sizeof fingerprint, "%s", fr_check_manifest_fingerprint(m));
     fr_check_manifest_destroy(m);
     print_message("recorded %zu figures; changing '%s'\n", n, figure);
