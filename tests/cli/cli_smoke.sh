@@ -22,7 +22,7 @@ png_size() { # width x height from the IHDR chunk
 check help "$bin" --help
 grep -q "^usage: flatride" out.txt && ok || bad "help text"
 check version "$bin" --version
-grep -q "^flatride [0-9]" out.txt && grep -q "^renderer: .*FreeType.*libpng.*DejaVuSans" out.txt && ok || bad "version fingerprint"
+grep -q "^flatride [0-9]" out.txt && grep -q "^renderer: .*FreeType.*interpreter 40.*DejaVuSans" out.txt && ! grep -q "libpng" out.txt && ok || bad "version fingerprint"
 check list "$bin" list
 for item in bench-gain demo gain elevation flat-ride frequencies bounce-pitch jaguar course; do
   grep -q "^  $item " out.txt && ok || bad "list lacks $item"
