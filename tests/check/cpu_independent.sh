@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Machine-independent pixels: the figures must come out byte-identical on a CPU without FMA
 # and with 128-bit vectors (llvmpipe told so by GALLIUM_OVERRIDE_CPU_CAPS and
-# LP_NATIVE_VECTOR_WIDTH) and whatever FREETYPE_PROPERTIES says, because the pixel hashes of
+# LP_NATIVE_VECTOR_WIDTH, glibc by GLIBC_TUNABLES) and whatever FREETYPE_PROPERTIES says, because the pixel hashes of
 # the manifest are compared on every machine with the same fingerprint. To stay fast it
 # renders the figures of one vehicle that has every figure of the catalogue (clio: 24
 # figures, each figure kind once) instead of all 139.
@@ -28,7 +28,9 @@ record() {
 }
 
 record native
-record sse41 GALLIUM_OVERRIDE_CPU_CAPS=sse4.1 LP_NATIVE_VECTOR_WIDTH=128
+# A CPU without FMA or AVX2 as far as llvmpipe and glibc's libm (its ifunc variants) can tell.
+record sse41 GALLIUM_OVERRIDE_CPU_CAPS=sse4.1 LP_NATIVE_VECTOR_WIDTH=128 \
+  GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX512F
 record ft35 FREETYPE_PROPERTIES=truetype:interpreter-version=35
 n=$(grep -c '"pixel_sha256"' "$work/native.json")
 if [ "$n" -lt 20 ]; then
