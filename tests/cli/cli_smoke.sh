@@ -38,7 +38,7 @@ for c in report check batch list vehicle; do
   grep -q "^usage: flatride $c" out.txt && ok || bad "help $c: no usage line"
 done
 check version "$bin" --version
-grep -q "^flatride [0-9]" out.txt && grep -q "^renderer: .*FreeType.*DejaVuSans" out.txt && ok || bad "version fingerprint"
+grep -q "^flatride [0-9]" out.txt && grep -q "^renderer: .*FreeType.*interpreter 40.*DejaVuSans" out.txt && ! grep -q "libpng" out.txt && ok || bad "version fingerprint"
 check list "$bin" list
 for item in bench-gain demo gain elevation flat-ride frequencies bounce-pitch jaguar course; do
   grep -q "^  $item " out.txt && ok || bad "list lacks $item"
