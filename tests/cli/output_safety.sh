@@ -134,7 +134,8 @@ done
 if [ -w /dev/full ]; then
   for args in "list" "vehicle show jaguar" "vehicle keys" "vehicle list" "--help" "--version" \
               "data frequencies" "figure --help" "report --help" "check --help" \
-              "batch --help"; do
+              "batch --help" "figure bench-gain --width 300 --height 200 -o -" \
+              "report -q -v course --self-contained -o -"; do
     "$bin" $args >/dev/full 2>stderr.txt
     rc=$?
     if [ "$rc" = 1 ] && [ "$(wc -l <stderr.txt)" = 1 ] && grep -q "^flatride: stdout: write failed" stderr.txt; then ok
