@@ -30,8 +30,9 @@ static const char *verdict_word(fr_check_verdict v)
     case FR_VERDICT_MATCH: return "match";
     case FR_VERDICT_MISMATCH: return "MISMATCH";
     case FR_VERDICT_FAILED: return "FAILED";
-    case FR_VERDICT_UNCHECKED: return "data match, pixels unchecked";
+    case FR_VERDICT_UNCHECKED: return "pixels not compared";
     case FR_VERDICT_UPDATED: return "updated";
+    case FR_VERDICT_INPUT_CHANGED: return "input changed";
     }
     return "?";
 }
@@ -107,6 +108,13 @@ static void result_block(fr_strbuf *out, const fr_check_result *r)
     fr_strbuf_appendf(out, ")</span> <span class=\"%s\">", verdict_class(r->verdict));
     fr_check_html_escape(out, verdict_word(r->verdict));
     fr_strbuf_append(out, "</span></h2><p>");
+    if (r->invocation[0]) {
+        fr_strbuf_append(out, "<code>");
+        fr_check_html_escape(out, r->where);
+        fr_strbuf_append(out, ": ");
+        fr_check_html_escape(out, r->invocation);
+        fr_strbuf_append(out, "</code><br>");
+    }
     fr_check_html_escape(out, r->message);
     fr_strbuf_append(out, "</p>");
     if (r->has_comparison)
@@ -124,6 +132,11 @@ static void summary_row(fr_strbuf *out, const fr_check_result *r)
     fr_check_html_escape(out, r->figure);
     fr_strbuf_append(out, "</td><td>");
     fr_check_html_escape(out, r->vehicle);
+    if (r->invocation[0]) {
+        fr_strbuf_append(out, "<br><code>");
+        fr_check_html_escape(out, r->invocation);
+        fr_strbuf_append(out, "</code>");
+    }
     fr_strbuf_appendf(out, "</td><td>%dx%d</td><td>", r->width_px, r->height_px);
     fr_check_html_escape(out, verdict_word(r->verdict));
     fr_strbuf_append(out, "</td><td>");
@@ -141,7 +154,7 @@ static void summary_row(fr_strbuf *out, const fr_check_result *r)
 
 static bool is_problem(fr_check_verdict v)
 {
-    return v == FR_VERDICT_MISMATCH || v == FR_VERDICT_FAILED;
+    return v == FR_VERDICT_MISMATCH || v == FR_VERDICT_FAILED || v == FR_VERDICT_INPUT_CHANGED;
 }
 
 fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
@@ -160,15 +173,25 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
         "align-items:center;justify-content:center;color:#777}\n"
         ".veh{font-weight:normal}code{word-break:break-all}\n"
         "</style></head><body>\n<h1>flatride check</h1>\n");
-    size_t n_ok = 0;
-    for (size_t i = 0; i < page->n_results; i++)
+    size_t n_ok = 0, n_match = 0;
+    for (size_t i = 0; i < page->n_results; i++) {
         if (!is_problem(page->results[i].verdict))
             n_ok++;
+        if (page->results[i].verdict == FR_VERDICT_MATCH)
+            n_match++;
+    }
     fr_strbuf_append(out, "<p>");
     if (page->update)
         fr_strbuf_appendf(out, "Manifest updated: %zu figures recorded", n_ok);
-    else if (page->n_mismatch == 0)
+    else if (page->n_mismatch == 0 && page->n_unchecked == 0)
         fr_strbuf_appendf(out, "<span class=\"ok\">All %zu figures match.</span>", n_ok);
+    else if (page->n_mismatch == 0)
+        /* Not compared is not a match: said apart, never counted with the matches. */
+        fr_strbuf_appendf(out,
+                          "<span class=\"ok\">%zu figures match</span>; <span class=\"warn\">"
+                          "%zu pixels not compared (renderer differs; data and display lists "
+                          "judged)</span>.",
+                          n_match, page->n_unchecked);
     else
         fr_strbuf_appendf(out, "<span class=\"bad\">%zu of %zu figures do not match.</span>",
                           page->n_mismatch, page->n_results);
@@ -188,7 +211,8 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
             fr_check_html_escape(out, page->baseline_dir);
             fr_strbuf_append(out, "</code>");
         } else {
-            fr_strbuf_append(out, "not compared (no baseline directory given)");
+            fr_strbuf_append(out, "not compared (no baseline directory given); the "
+                                  "display-list hashes decide");
         }
         fr_strbuf_append(out, "</td></tr>\n");
     }

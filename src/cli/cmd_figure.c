@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "tune.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
@@ -180,8 +181,14 @@ static fr_status session_close(session *s, fr_error *err)
 {
     fr_status st = fr_worker_finish(s->writer, err);
     s->writer = NULL;
-    fr_image_destroy(s->image);
-    fr_renderer_destroy(s->renderer);
+    /* Every output is complete now. When the process ends with _exit next, destroying the
+     * GL context and freeing the framebuffers would only cost time. */
+    if (!fr_cli_fast_exit()) {
+        fr_image_destroy(s->image);
+        fr_renderer_destroy(s->renderer);
+    }
+    s->image = NULL;
+    s->renderer = NULL;
     return st;
 }
 
@@ -355,42 +362,6 @@ int fr_cmd_data(int argc, char **argv)
 
 enum { BATCH_MAX_WORDS = 128, BATCH_MAX_LINE = 8192 };
 
-/* Split a line into words at blanks; single or double quotes group words. */
-static int split_words(char *line, char **words, int max, const char **problem)
-{
-    int n = 0;
-    char *p = line, *w = line;
-    while (*p) {
-        while (*p == ' ' || *p == '\t')
-            p++;
-        if (!*p || *p == '#')
-            break;
-        if (n == max) {
-            *problem = "too many words";
-            return -1;
-        }
-        words[n++] = w;
-        while (*p && *p != ' ' && *p != '\t') {
-            if (*p == '"' || *p == '\'') {
-                char q = *p++;
-                while (*p && *p != q)
-                    *w++ = *p++;
-                if (*p != q) {
-                    *problem = "unterminated quote";
-                    return -1;
-                }
-                p++;
-            } else {
-                *w++ = *p++;
-            }
-        }
-        if (*p)
-            p++;
-        *w++ = '\0';
-    }
-    return n;
-}
-
 /* One line of f into buf (NUL-terminated, newline kept), its length in *len including any NUL
  * bytes in it; stops at cap - 1 bytes (the caller sees a full buffer). False at end of file. */
 static bool read_line(FILE *f, char *buf, size_t cap, size_t *len)
@@ -502,7 +473,7 @@ int fr_cmd_batch(int argc, char **argv)
         }
         char *words[BATCH_MAX_WORDS];
         const char *problem = NULL;
-        int n = split_words(text, words, BATCH_MAX_WORDS, &problem);
+        int n = fr_cli_split_words(text, words, BATCH_MAX_WORDS, &problem);
         if (n < 0) {
             st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s", problem);
             break;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "tune.h"
 
 static const char usage[] =
     "usage: flatride COMMAND [OPTIONS]\n"
@@ -24,8 +25,8 @@ static const char usage[] =
     "                             the numbers behind a figure or table (default stdout)\n"
     "  batch   FILE|-             run one 'figure ...' or 'data ...' command per line in one\n"
     "                             process (one renderer for all)\n"
-    "  check   [--manifest FILE] [--update] [--baseline DIR] [-o DIR] [-v VEHICLE ...]\n"
-    "                             compare every figure with the checksum manifest\n"
+    "  check   [--manifest FILE] [--update] [--strict] [--baseline DIR] [-o DIR]\n"
+    "          [-v VEHICLE ...]   compare every figure with the checksum manifest\n"
     "  list                       figures, tables and built-in vehicles\n"
     "  vehicle list | show NAME | keys\n"
     "                             built-in vehicles; print one as an editable file; all keys\n"
@@ -38,27 +39,9 @@ static const char usage[] =
     "Options may come in any order; '--' ends options. Exit status: 0 success, 1 the work\n"
     "failed, 2 usage error.\n";
 
-/* What a command printed must have reached stdout: a full disk or a closed pipe behind
- * `flatride vehicle show jaguar > mycar.ini` is a failure, not a 0-byte success. */
-static int finish_stdout(int rc)
-{
-    errno = 0;
-    int flushed = fflush(stdout);
-    int e = errno;
-    bool failed = flushed != 0 || ferror(stdout);
-    if (fclose(stdout) != 0 && !failed) {
-        failed = true;
-        e = errno;
-    }
-    /* A command that failed has said why in its one line already. */
-    if (!failed || rc != FR_EXIT_OK)
-        return rc;
-    fprintf(stderr, "flatride: stdout: write failed: %s\n", e ? strerror(e) : "write error");
-    return FR_EXIT_FAILURE;
-}
-
 int main(int argc, char **argv)
 {
+    fr_cli_tune_malloc(argc, argv);
     /* Over a file-size limit (ulimit -f) a write must fail with EFBIG and be reported like a
      * full disk, with the temporary removed, instead of the signal killing the process. */
     signal(SIGXFSZ, SIG_IGN);
@@ -69,7 +52,7 @@ int main(int argc, char **argv)
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
         fputs(usage, stdout);
-        return finish_stdout(FR_EXIT_OK);
+        return fr_cli_finish(FR_EXIT_OK);
     }
     static const struct {
         const char *name;
@@ -81,7 +64,7 @@ int main(int argc, char **argv)
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
-            return finish_stdout(commands[i].run(argc - 2, argv + 2));
+            return fr_cli_finish(commands[i].run(argc - 2, argv + 2));
     /* Through fr_error, which keeps control characters of the word off the terminal. */
     fr_error err = {0};
     fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);

@@ -1,8 +1,4 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
-#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +8,9 @@
 #include "build.h"
 #include "flatride/datadir.h"
 #include "flatride/render.h"
+#include "gl_api.h"
 #include "gl_backend.h"
+#include "program_cache.h"
 #include "shaders.h"
 
 typedef struct program {
@@ -93,24 +91,36 @@ static GLuint compile(GLenum type, const char *src, const char *name, fr_error *
     return s;
 }
 
-static fr_status make_program(program *p, const char *frag_src, const char *name, GLuint vs,
-                              fr_error *err)
+/* The vertex shader is shared by all programs and compiled only when a program is not in
+ * the program cache (*vs is 0 until then). */
+static fr_status make_program(program *p, const fr_program_cache *cache, const char *frag_src,
+                              const char *name, GLuint *vs, fr_error *err)
 {
-    GLuint fs = compile(GL_FRAGMENT_SHADER, frag_src, name, err);
-    if (!fs)
-        return FR_ERR_RENDER;
+    const char *sources[] = {fr_shader_vertex, frag_src, "o_color"};
+    char key[65];
+    fr_program_cache_key(cache, sources, 3, key);
     p->id = glCreateProgram();
-    glAttachShader(p->id, vs);
-    glAttachShader(p->id, fs);
-    glBindFragDataLocation(p->id, 0, "o_color");
-    glLinkProgram(p->id);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[512] = "";
-        glGetProgramInfoLog(p->id, sizeof log, NULL, log);
-        return fr_error_set(err, FR_ERR_RENDER, "program %s does not link: %s", name, log);
+    if (!fr_program_cache_load(cache, key, p->id)) {
+        if (!*vs && !(*vs = compile(GL_VERTEX_SHADER, fr_shader_vertex, "vertex", err)))
+            return FR_ERR_RENDER;
+        GLuint fs = compile(GL_FRAGMENT_SHADER, frag_src, name, err);
+        if (!fs)
+            return FR_ERR_RENDER;
+        glAttachShader(p->id, *vs);
+        glAttachShader(p->id, fs);
+        glBindFragDataLocation(p->id, 0, "o_color");
+        if (cache->enabled)
+            glProgramParameteri(p->id, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
+        glLinkProgram(p->id);
+        glDeleteShader(fs);
+        GLint ok = 0;
+        glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
+        if (!ok) {
+            char log[512] = "";
+            glGetProgramInfoLog(p->id, sizeof log, NULL, log);
+            return fr_error_set(err, FR_ERR_RENDER, "program %s does not link: %s", name, log);
+        }
+        fr_program_cache_store(cache, key, p->id);
     }
     p->u_size = glGetUniformLocation(p->id, "u_size");
     p->u_inside = glGetUniformLocation(p->id, "u_inside");
@@ -120,18 +130,19 @@ static fr_status make_program(program *p, const char *frag_src, const char *name
 
 static fr_status setup_gl(fr_renderer *r, fr_error *err)
 {
-    GLuint vs = compile(GL_VERTEX_SHADER, fr_shader_vertex, "vertex", err);
-    if (!vs)
-        return FR_ERR_RENDER;
+    fr_program_cache cache;
+    fr_program_cache_init(&cache);
+    GLuint vs = 0;
     /* llvmpipe runs every branch of a shader for every fragment (masked), so large areas
      * get small programs: measured 11 ns per fragment for the general program, 3 ns for the
      * rectangle one. */
-    fr_status st = make_program(&r->prog, fr_shader_fragment, "fragment", vs, err);
+    fr_status st = make_program(&r->prog, &cache, fr_shader_fragment, "fragment", &vs, err);
     if (st == FR_OK)
-        st = make_program(&r->prog_solid, fr_shader_solid, "solid", vs, err);
+        st = make_program(&r->prog_solid, &cache, fr_shader_solid, "solid", &vs, err);
     if (st == FR_OK)
-        st = make_program(&r->prog_rect, fr_shader_rect, "rect", vs, err);
-    glDeleteShader(vs);
+        st = make_program(&r->prog_rect, &cache, fr_shader_rect, "rect", &vs, err);
+    if (vs)
+        glDeleteShader(vs);
     if (st != FR_OK)
         return st;
 
@@ -178,6 +189,45 @@ static fr_status setup_gl(fr_renderer *r, fr_error *err)
     return check_gl("renderer set-up", err);
 }
 
+/* The CPU architecture the rasteriser runs on (llvmpipe's code generator targets it). */
+static const char *arch_name(void)
+{
+#if defined(__x86_64__)
+    return "x86_64";
+#elif defined(__aarch64__)
+    return "aarch64";
+#elif defined(__i386__)
+    return "i386";
+#elif defined(__powerpc64__)
+    return "ppc64";
+#elif defined(__riscv)
+    return "riscv";
+#else
+    return "other";
+#endif
+}
+
+/* What decides the pixels: backend and driver with its LLVM version, GL and Mesa versions,
+ * the architecture, FreeType with its pinned hinting settings and the font hashes. Not
+ * libpng (pixels are hashed decoded) and not llvmpipe's vector width ("256 bits"), which
+ * changes no pixel. */
+static void make_fingerprint(fr_renderer *r)
+{
+    char driver[256];
+    snprintf(driver, sizeof driver, "%s", (const char *)glGetString(GL_RENDERER));
+    char *bits = strstr(driver, " bits)");
+    if (bits) {
+        char *comma = bits;
+        while (comma > driver && *comma != ',')
+            comma--;
+        if (*comma == ',')
+            memmove(comma, bits + 5, strlen(bits + 5) + 1); /* keep the ')' */
+    }
+    snprintf(r->fingerprint, sizeof r->fingerprint, "%s %s; OpenGL %s; %s; %s; fonts %s",
+             r->backend->name, driver, (const char *)glGetString(GL_VERSION), arch_name(),
+             fr_fontset_freetype_version(r->fonts), fr_fontset_fingerprint(r->fonts));
+}
+
 fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
 {
     double t0 = now_ms();
@@ -207,11 +257,7 @@ fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
         fr_renderer_destroy(r);
         return NULL;
     }
-    snprintf(r->fingerprint, sizeof r->fingerprint,
-             "%s %s; OpenGL %s; %s; libpng %s; fonts %s", r->backend->name,
-             (const char *)glGetString(GL_RENDERER), (const char *)glGetString(GL_VERSION),
-             fr_fontset_freetype_version(r->fonts), png_get_libpng_ver(NULL),
-             fr_fontset_fingerprint(r->fonts));
+    make_fingerprint(r);
     r->timing.setup_ms = now_ms() - t0;
     return r;
 }

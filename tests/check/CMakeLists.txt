@@ -11,6 +11,9 @@ flatride_test(test_check_html SOURCES test_html.c ${CHECK_SRC}/html.c ${CHECK_CO
               LIBS fr_core)
 flatride_test(test_check_datahash SOURCES test_datahash.c ${CHECK_SRC}/datahash.c LIBS fr_core)
 
+# The display-list hash (and, with a renderer, the same change seen in the pixels).
+flatride_test(test_check_dlhash SOURCES test_dlhash.c LIBS fr_check)
+
 # The whole run on the real catalogue (needs the renderer; skips without one).
 flatride_test(test_check_run SOURCES test_run.c LIBS fr_check)
 set_tests_properties(test_check_run PROPERTIES TIMEOUT 600)
@@ -22,3 +25,17 @@ set_tests_properties(test_check_load PROPERTIES TIMEOUT 1500)
 # Faults: full disk, read-only directory and killed runs keep the previous output.
 add_test(NAME check_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:flatride>)
 set_tests_properties(check_faults PROPERTIES LABELS "faults" TIMEOUT 600)
+
+# Machine-independent pixels: byte-identical figures under a simulated CPU without FMA,
+# 128-bit vectors and FREETYPE_PROPERTIES (one vehicle with every figure kind).
+add_test(NAME check_cpu_independent
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cpu_independent.sh $<TARGET_FILE:flatride>)
+set_tests_properties(check_cpu_independent PROPERTIES TIMEOUT 300)
+
+# The command line: vehicle files, missing baselines, --strict, concurrent updates.
+add_test(NAME check_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.sh $<TARGET_FILE:flatride>)
+set_tests_properties(check_cli PROPERTIES TIMEOUT 300)
+
+# A user's check list end to end (vehicle file, input changes, diff page, bad lists).
+add_test(NAME check_list COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_list.sh $<TARGET_FILE:flatride>)
+set_tests_properties(check_list PROPERTIES TIMEOUT 300)
