@@ -78,26 +78,20 @@ int fr_cli_fast_exit(void)
 #endif
 }
 
-/* What a command printed must have reached stdout: a full disk or a closed descriptor behind
- * `flatride vehicle show jaguar > mycar.ini` is a failure, not a 0-byte success. The error
- * flag catches a write that failed long before the end; fclose catches a late one. */
-static int stdout_failed(int *err_no)
-{
-    errno = 0;
-    int failed = fflush(stdout) != 0 || ferror(stdout);
-    *err_no = errno;
-    if (fclose(stdout) != 0 && !failed) {
-        failed = 1;
-        *err_no = errno;
-    }
-    return failed;
-}
-
 int fr_cli_finish(int code)
 {
-    int e = 0;
+    /* What a command printed must have reached stdout: a full disk or a closed pipe behind
+     * `flatride vehicle show jaguar > mycar.ini` is a failure, not a 0-byte success. */
+    errno = 0;
+    int flushed = fflush(stdout);
+    int e = errno;
+    int failed = flushed != 0 || ferror(stdout);
+    if (fclose(stdout) != 0 && !failed) {
+        failed = 1;
+        e = errno;
+    }
     /* A command that failed has said why in its one line already. */
-    if (stdout_failed(&e) && code == 0) {
+    if (failed && code == 0) {
         fprintf(stderr, "flatride: stdout: write failed: %s\n", e ? strerror(e) : "write error");
         code = 1;
     }

@@ -29,10 +29,9 @@ int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
  * sanitizer and fuzz builds, whose leak checks need the ordinary path) and under valgrind. */
 int fr_cli_fast_exit(void);
 
-/* Flush and close stdout, flush stderr, then end the process with code: through _exit when
- * fr_cli_fast_exit(), else by returning it (main returns the result). A failed write to
- * stdout at any point (a full disk behind a redirection) turns a success into 1 with one
- * message; a failure keeps its own message and code. Call once, last. */
+/* Flush stdout and stderr, then end the process with code: through _exit when
+ * fr_cli_fast_exit(), else by returning it (main returns the result). A failed flush of
+ * stdout (a full disk behind a redirection) is reported and turns a success into 1. */
 int fr_cli_finish(int code);
 
 #endif

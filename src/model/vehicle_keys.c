@@ -156,6 +156,21 @@ static const fr_key_def k_keys[] = {
          "ct/cs ratios of the gain-tire-damping sweep"),
     LIST("study", "frequency_ratios", FR_KIND_RATIO, FR_CHECK_POSITIVE,
          "0.8, 0.9, 1.0, 1.1, 1.2", "front/rear frequency ratios of the flat-ride family"),
+    NUM("study", "design_freq", NULL, FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "1 Hz", "1 Hz",
+        "target body frequency of the design rules (static deflection, sprung mass)"),
+    NUM("study", "design_static_deflection", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "6 in",
+        "6 in", "target static deflection of the design rules (frequency, sprung mass)"),
+    LIST("study", "rms_band", FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "0.5, 80 Hz",
+         "band of the RMS accelerations: low, high (ISO 2631-1: 0.5, 80 Hz)"),
+    CHOICE("study", "wheel_timing", "delayed|simultaneous", "delayed",
+           "half-car step: rear wheel wheelbase/speed after the front, or both wheels at once"),
+    CHOICE("study", "olley_input", "spring_damper|spring", "spring_damper",
+           "flat ride: the bump acts on each end through spring and damper, or the spring only"),
+    CHOICE("study", "road_psd", "iso8608|lmv_thesis", "iso8608",
+           "form of the road_class spectrum: ISO 8608 (Gd at 0.1 cycle/m) or the low-mass-vehicle "
+           "thesis (Phi at 1 rad/m)"),
+    NUM("study", "road_waviness", NULL, FR_KIND_RATIO, FR_CHECK_POSITIVE, "2", "2",
+        "waviness w of the road_class spectrum, Gd ~ n^-w"),
 };
 
 #define KEY_COUNT (sizeof k_keys / sizeof k_keys[0])
