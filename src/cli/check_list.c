@@ -9,6 +9,7 @@
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
 #include "flatride/image.h"
+#include "flatride/utf8.h"
 #include "flatride/vehicle.h"
 
 enum { LIST_MAX_BYTES = 4 << 20, LIST_MAX_WORDS = 128, LIST_MAX_CASES = 10000 };
@@ -169,6 +170,18 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
         size_t n = strlen(line);
         if (n && line[n - 1] == '\r') /* CRLF files read as LF files */
             line[--n] = '\0';
+        /* Text as a batch file's or a vehicle file's: strict UTF-8, no control characters. */
+        uint32_t cp;
+        fr_text_fault fault;
+        size_t bad_at = fr_text_find_fault(line, n, &cp, &fault);
+        if (bad_at < n) {
+            char what[64];
+            st = fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s at byte %zu: not a text "
+                                 "check list", fr_text_fault_describe(line, bad_at, fault, cp,
+                                                                      what, sizeof what),
+                                 bad_at + 1);
+            break;
+        }
         char *words[LIST_MAX_WORDS];
         const char *problem = NULL;
         int nw = fr_cli_split_words(line, words, LIST_MAX_WORDS, &problem);
