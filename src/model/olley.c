@@ -16,7 +16,7 @@ static const double two_pi = 6.283185307179586;
 
 fr_olley_config fr_olley_default_config(void)
 {
-    fr_olley_config c;
+    fr_olley_config c = {0};
     c.speed_m_per_s = 66.5 * FR_MPH_M_PER_S;
     c.bump_m = 2.0 * 0.0254;
     c.duration_s = 3.0;
