@@ -33,6 +33,9 @@
  *     separated by one empty line;
  *   - with neither: the scalars, "key,value,unit,description".
  *   fr_dataset_write_csv_table / _scalars write one part on its own.
+ *   Non-finite numbers are written as empty cells.
+ * A table number's display text is "" for NaN and "infinite" / "minus infinity" for infinities:
+ * no export carries the C library's "nan" or "inf".
  */
 #ifndef FLATRIDE_DATASET_H
 #define FLATRIDE_DATASET_H

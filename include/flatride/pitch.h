@@ -22,14 +22,22 @@
 
 enum { FR_PITCH_MODE_1 = 0, FR_PITCH_MODE_2 = 1 }; /* mode 1 = higher frequency */
 
+/* Relative tolerance below which |kr lr - kf lf| / (kf lf + kr lr) (and |a - c| / (a + c) for a
+ * repeated frequency) counts as zero: the inputs pass through unit conversions that leave a few
+ * ulps of noise where the user wrote an exact equality. */
+#define FR_PITCH_UNCOUPLED_REL 1e-12
+
 typedef enum fr_pitch_mode_kind { FR_MODE_PITCH, FR_MODE_BOUNCE } fr_pitch_mode_kind;
 
 typedef struct fr_pitch_mode {
     double omega_rad_s;        /* exact principal circular frequency */
     double freq_hz;            /* exact principal frequency */
-    double freq_approx_hz;     /* the course's approximation (slide 99) */
-    double node_m;             /* exact node, + ahead of the c.g.; +-INFINITY when uncoupled */
-    double node_approx_m;      /* node from the approximate frequency (slide 99's X values) */
+    double freq_approx_hz;     /* the course's approximation (slide 99); NAN where it is not
+                                * defined (see fr_pitch_result.approx_undefined) */
+    double node_m;             /* exact node, + ahead of the c.g.; INFINITY for the bounce mode
+                                * of an uncoupled car (pure bounce has no node) */
+    double node_approx_m;      /* node from the approximate frequency (slide 99's X values);
+                                * NAN where the approximation is not defined */
     bool node_inside_wheelbase;
     fr_pitch_mode_kind kind;   /* pitch when the node lies inside the wheelbase */
     /* Mode shape normalised to theta = 1 rad (bounce amplitude at the c.g. in m per rad);
@@ -49,6 +57,21 @@ typedef struct fr_pitch_result {
     fr_pitch_mode modes[2];           /* [0] higher (w1), [1] lower (w2) */
     int pitch_mode, bounce_mode;      /* indices into modes[] */
     bool naming_ambiguous;            /* both or neither node inside: named by |node| */
+    /* Uncoupled: kf lf = kr lr to FR_PITCH_UNCOUPLED_REL (b, e are then exactly 0). The modes
+     * are pure bounce (node at infinity) and pitch about the c.g. (node 0), H is the c.g. and J
+     * lies at infinity, so X1 X2 = -K^2 holds only as a limit. */
+    bool uncoupled;
+    /* Degenerate: uncoupled with a = c (to FR_PITCH_UNCOUPLED_REL), the two frequencies are one
+     * repeated frequency and every combination of bounce and pitch is a mode: every point is a
+     * node of some mode. modes[] then hold the pure bounce and the pitch about the c.g. */
+    bool modes_degenerate;
+    /* Why the course's approximate frequencies (slide 99) are NAN, or NULL when defined. The
+     * approximation divides by c - a and may give a negative w^2 when c is close to a. */
+    const char *approx_undefined;
+    /* Dynamic index 1 (to FR_PITCH_UNCOUPLED_REL) on a coupled car: the nodes are the axles
+     * themselves (exactly lf and -lr), each end moves on its own spring at front_end_hz /
+     * rear_end_hz, and both nodes lie on the wheelbase's ends (naming_ambiguous is set). */
+    bool nodes_at_axles;
     double pitch_freq_hz, bounce_freq_hz; /* = modes[pitch_mode/bounce_mode].freq_hz */
     double beat_hz;                   /* |f1 - f2| (heterodyning) */
     /* Spring centre (slides 92-94): alpha behind the front axle, beta ahead of the rear. */

@@ -307,9 +307,22 @@ static fr_status add_cell(fr_dataset *ds, size_t ti, fr_cell_kind kind, double v
     return FR_OK;
 }
 
+/* The display text of a cell with no finite value: empty for NaN ("no value"), the sign of
+ * infinity in words, never the C library's "nan"/"inf". Figures that know why a value is
+ * missing put the reason in a text cell instead. */
+static bool nonfinite_display(double value, char *buf, size_t size)
+{
+    if (isfinite(value))
+        return false;
+    snprintf(buf, size, "%s", isnan(value) ? "" : value > 0 ? "infinite" : "minus infinity");
+    return true;
+}
+
 fr_status fr_dataset_table_number(fr_dataset *ds, size_t table_index, double value, int decimals)
 {
     char buf[64];
+    if (nonfinite_display(value, buf, sizeof buf))
+        return add_cell(ds, table_index, FR_CELL_NUMBER, value, buf);
     fr_fmt_fixed(value, decimals < 0 ? 0 : decimals > 15 ? 15 : decimals, buf, sizeof buf);
     return add_cell(ds, table_index, FR_CELL_NUMBER, value, buf);
 }
@@ -317,6 +330,8 @@ fr_status fr_dataset_table_number(fr_dataset *ds, size_t table_index, double val
 fr_status fr_dataset_table_number_sig(fr_dataset *ds, size_t table_index, double value, int sig)
 {
     char buf[64];
+    if (nonfinite_display(value, buf, sizeof buf))
+        return add_cell(ds, table_index, FR_CELL_NUMBER, value, buf);
     fr_fmt_sig(value, sig < 1 ? 1 : sig > 17 ? 17 : sig, buf, sizeof buf);
     return add_cell(ds, table_index, FR_CELL_NUMBER, value, buf);
 }

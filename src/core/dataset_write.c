@@ -177,9 +177,13 @@ static void csv_header(fr_strbuf *sb, const char *name, const char *unit)
     csv_field(sb, buf);
 }
 
-/* Exact number; CSV readers take nan/inf as text, which is what they are. */
+/* Exact number, or an empty cell for NaN/inf: spreadsheets read "nan"/"inf" as text or as
+ * numbers depending on their locale, an empty cell as "no value" everywhere (the same rule
+ * as JSON's null). */
 static void csv_number(fr_strbuf *sb, double v)
 {
+    if (!isfinite(v))
+        return;
     char buf[64];
     fr_fmt_roundtrip(v, buf, sizeof buf);
     fr_strbuf_append(sb, buf);

@@ -240,14 +240,27 @@ FP_BUILD(fp_build_elevation)
         { x_bn, hroof + (compact ? 0.035 : 0.04) * (X1 - X0), NULL, k_red, bm->node_m / u },
     };
     char lab0[160], lab1[160];
-    snprintf(lab0, sizeof lab0, "pitch node X = %s %s %s%s (%s Hz)",
-             fp_fixed(fabs(pm->node_m / u), 2, n1, sizeof n1), L.name,
-             pm->node_m >= 0 ? "ahead" : "behind", pm->node_m >= 0 ? " = H" : " = J",
-             fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
+    if (pm->node_m == 0.0) /* uncoupled: pitch about the c.g. itself */
+        snprintf(lab0, sizeof lab0, "pitch node at the c.g. = H (%s Hz)",
+                 fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
+    else
+        snprintf(lab0, sizeof lab0, "pitch node X = %s %s %s%s (%s Hz)",
+                 fp_fixed(fabs(pm->node_m / u), 2, n1, sizeof n1), L.name,
+                 pm->node_m >= 0 ? "ahead" : "behind", pm->node_m >= 0 ? " = H" : " = J",
+                 fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
     snprintf(lab1, sizeof lab1, "bounce node X = %s %s %s%s (%s Hz)",
              fp_fixed(fabs(bm->node_m / u), 2, n1, sizeof n1), L.name,
              bm->node_m >= 0 ? "ahead" : "behind", bm->node_m >= 0 ? " = H" : " = J",
              fp_fixed(bm->freq_hz, 3, n2, sizeof n2));
+    if (r.nodes_at_axles) { /* DI = 1: each end on its own spring, its node on the other axle */
+        const fr_pitch_mode *md[2] = { pm, bm };
+        char *lab[2] = { lab0, lab1 };
+        for (int i = 0; i < 2; i++)
+            snprintf(lab[i], sizeof lab0, "node on the %s axle = %s (%s Hz: the %s end on its spring)",
+                     md[i]->node_m > 0 ? "front" : "rear", md[i]->node_m > 0 ? "H" : "J",
+                     fp_fixed(md[i]->freq_hz, 3, n2, sizeof n2),
+                     md[i]->node_m > 0 ? "rear" : "front");
+    }
     mark[0].what = lab0;
     mark[1].what = lab1;
     for (int i = 0; i < 2; i++) {
@@ -289,6 +302,8 @@ FP_BUILD(fp_build_elevation)
     if (compact)
         snprintf(key, sizeof key, "\xe2\x97\x8b node   \xc3\x97 centre of percussion   SC spring centre   (%s)",
                  L.name);
+    else if (r.modes_degenerate)
+        snprintf(key, sizeof key, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion   (degenerate: one repeated frequency, every point is a node of some mode)");
     else
         snprintf(key, sizeof key, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)");
     text(p, key,
@@ -313,7 +328,11 @@ FP_BUILD(fp_build_elevation)
         snprintf(buf, sizeof buf, "r = %s%s", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
                  unit);
         double xa = fmin(x_h, x_cg), xb = fmax(x_h, x_cg);
-        if (xb - xa > 0.15 * (X1 - X0)) {
+        if (r.percussion_h_m == 0.0) { /* uncoupled: H is the c.g., a dimension of no length */
+            snprintf(buf, sizeof buf, compact ? "r = 0 (H at c.g.)" : "r = 0: H is the c.g.");
+            text(p, buf, x_cg - 0.01 * (X1 - X0), y0 - 3 * row,
+                 FR_ANCHOR_RIGHT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
+        } else if (xb - xa > 0.15 * (X1 - X0)) {
             fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, buf, &dim);
         } else { /* too short for its label: the label beside it */
             fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, NULL, &dim);
@@ -338,9 +357,13 @@ FP_BUILD(fp_build_elevation)
                  FR_ANCHOR_LEFT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
         }
     } else {
-        snprintf(buf, sizeof buf, compact ? "s = %s%s (J beyond)" : "s = %s %s (J beyond the drawing)",
-                 isfinite(r.percussion_j_m) ? fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1) : "\xe2\x88\x9e",
-                 compact ? "" : L.name);
+        if (isfinite(r.percussion_j_m))
+            snprintf(buf, sizeof buf,
+                     compact ? "s = %s%s (J beyond)" : "s = %s %s (J beyond the drawing)",
+                     fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), compact ? "" : L.name);
+        else
+            snprintf(buf, sizeof buf, "%s",
+                     compact ? "J at infinity" : "J at infinity (uncoupled: e = 0)");
         arrow_text(p, buf, x_cg + 0.05 * (X1 - X0), y0 - 4 * row,
                    FR_ANCHOR_LEFT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE),
                    X1 - 0.01 * (X1 - X0), y0 - 4 * row, k_ink);
@@ -408,12 +431,19 @@ FP_BUILD(fp_build_pitch_node)
         }
         for (int i = 0; i < N; i++)
             amp[m][i] = big > 0 ? amp[m][i] / big : 0.0;
-        char lab[96], n1[32], n2[32];
-        snprintf(lab, sizeof lab, "%s mode, %s Hz (node %s %s %s)",
+        char lab[128], n1[32], n2[32], where[64];
+        if (isinf(md->node_m))
+            snprintf(where, sizeof where, "no node: pure bounce");
+        else if (md->node_m == 0.0)
+            snprintf(where, sizeof where, "node at the c.g.");
+        else
+            snprintf(where, sizeof where, "node %s %s %s",
+                     fp_fixed(fabs(md->node_m / u), 2, n2, sizeof n2), L.name,
+                     md->node_m >= 0 ? "ahead of c.g." : "behind c.g.");
+        snprintf(lab, sizeof lab, "%s mode, %s Hz (%s%s)",
                  md->kind == FR_MODE_PITCH ? "pitch" : "bounce",
-                 fp_fixed(md->freq_hz, 3, n1, sizeof n1),
-                 isfinite(md->node_m) ? fp_fixed(fabs(md->node_m / u), 2, n2, sizeof n2) : "\xe2\x88\x9e",
-                 L.name, md->node_m >= 0 ? "ahead of c.g." : "behind c.g.");
+                 fp_fixed(md->freq_hz, 3, n1, sizeof n1), where,
+                 r.modes_degenerate ? "; repeated frequency" : "");
         /* compact: a legend narrow enough to stay clear of the seat values (nodes in data) */
         char short_lab[64];
         snprintf(short_lab, sizeof short_lab, "%s mode, %s Hz",

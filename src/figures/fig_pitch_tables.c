@@ -74,6 +74,20 @@ FP_BUILD(fp_build_bounce_pitch)
     fr_dataset_add_scalar(data, "rear_end_hz", r.rear_end_hz, "Hz", "rear axle rate on Ms lf/l");
     fr_dataset_add_note(data, "mode_1", r.modes[0].kind == FR_MODE_PITCH ? "pitch" : "bounce");
     fr_dataset_add_note(data, "mode_2", r.modes[1].kind == FR_MODE_PITCH ? "pitch" : "bounce");
+    if (r.uncoupled)
+        fr_dataset_add_note(data, "coupling",
+                            "uncoupled (kf lf = kr lr): pure bounce with its node at infinity and "
+                            "pitch about the c.g.; J lies at infinity");
+    if (r.modes_degenerate)
+        fr_dataset_add_note(data, "degenerate_modes",
+                            "a = c as well: one repeated frequency, every combination of bounce "
+                            "and pitch is a mode; bounce and pitch about the c.g. are shown");
+    if (r.nodes_at_axles)
+        fr_dataset_add_note(data, "nodes_at_axles",
+                            "dynamic index 1: the nodes are the axles; each end moves on its own "
+                            "spring at the front and rear end frequencies");
+    if (r.approx_undefined)
+        fr_dataset_add_note(data, "approximation", r.approx_undefined);
     if (r.naming_ambiguous)
         fr_dataset_add_note(data, "naming",
                             "both or neither node inside the wheelbase: the mode with the nearer "
@@ -90,7 +104,7 @@ FP_BUILD(fp_build_bounce_pitch)
     size_t t = 0;
     fr_dataset_add_table(data, "bounce_pitch", "Bounce and pitch (exact, with the course's values)",
                          5, hdr, units, &t);
-    char b1[64], b2[96], n1[32], sq[16], acc[24];
+    char b1[64], b2[160], n1[32], sq[16], acc[24];
     snprintf(sq, sizeof sq, "%s\xc2\xb2", L.name);        /* ft^2 | m^2 */
     snprintf(acc, sizeof acc, "%s/s\xc2\xb2", L.name);    /* ft/s^2 | m/s^2 */
 #define SHOW(val, dec, unitname)                                                               \
@@ -113,16 +127,34 @@ FP_BUILD(fp_build_bounce_pitch)
         const fr_pitch_mode *md = &r.modes[m];
         char q[64];
         snprintf(q, sizeof q, "f%d (%s)", m + 1, md->kind == FR_MODE_PITCH ? "pitch" : "bounce");
-        snprintf(b2, sizeof b2, "%s Hz (approximate formula)",
-                 fp_fixed(md->freq_approx_hz, 3, n1, sizeof n1));
+        if (isfinite(md->freq_approx_hz))
+            snprintf(b2, sizeof b2, "%s Hz (approximate formula)",
+                     fp_fixed(md->freq_approx_hz, 3, n1, sizeof n1));
+        else
+            snprintf(b2, sizeof b2, "approximate formula not defined: %s", r.approx_undefined);
         row(data, t, q, md->freq_hz, "Hz", SHOW(md->freq_hz, 3, "Hz"), b2);
         snprintf(q, sizeof q, "node X%d (+ ahead of c.g.)", m + 1);
-        snprintf(b2, sizeof b2, "%s %s (from the approximate f%d)",
-                 fp_fixed(md->node_approx_m / lf, 2, n1, sizeof n1), L.name, m + 1);
-        row(data, t, q, md->node_m, "m", SHOW(md->node_m / lf, 2, L.name), b2);
+        if (isfinite(md->node_approx_m))
+            snprintf(b2, sizeof b2, "%s %s (from the approximate f%d)",
+                     fp_fixed(md->node_approx_m / lf, 2, n1, sizeof n1), L.name, m + 1);
+        else if (isinf(md->node_approx_m))
+            snprintf(b2, sizeof b2, "at infinity (from the approximate f%d)", m + 1);
+        else
+            snprintf(b2, sizeof b2, "not defined (no approximate f%d)", m + 1);
+        const char *shown = isfinite(md->node_m) ? SHOW(md->node_m / lf, 2, L.name)
+                                                 : "at infinity (pure bounce: uncoupled)";
+        row(data, t, q, md->node_m, "m", shown, b2);
     }
-    row(data, t, "X1 X2 = -K\xc2\xb2", r.modes[0].node_m * r.modes[1].node_m, "m^2",
-        SHOW(r.modes[0].node_m * r.modes[1].node_m / l2, 4, sq), NULL);
+    if (r.uncoupled)
+        row(data, t, "X1 X2 = -K\xc2\xb2", NAN, "m^2",
+            "a limit only: X2 is at infinity, X1 at the c.g. (uncoupled)", NULL);
+    else
+        row(data, t, "X1 X2 = -K\xc2\xb2", r.modes[0].node_m * r.modes[1].node_m, "m^2",
+            SHOW(r.modes[0].node_m * r.modes[1].node_m / l2, 4, sq), NULL);
+    if (r.modes_degenerate)
+        row(data, t, "modes", NAN, "",
+            "degenerate: one repeated frequency; every combination of bounce and pitch is a mode "
+            "(any point is a node)", NULL);
     row(data, t, "beat |f1 - f2|", r.beat_hz, "Hz", SHOW(r.beat_hz, 3, "Hz"), NULL);
     row(data, t, "spring centre \xce\xb1 (behind front axle)", r.spring_centre_alpha_m, "m",
         SHOW(r.spring_centre_alpha_m / lf, 2, L.name), NULL);
@@ -133,7 +165,9 @@ FP_BUILD(fp_build_bounce_pitch)
     row(data, t, "H: r (ahead of c.g.)", r.percussion_h_m, "m",
         SHOW(r.percussion_h_m / lf, 4, L.name), "= the node ahead of the c.g.");
     row(data, t, "J: s = K\xc2\xb2/r (behind c.g.)", r.percussion_j_m, "m",
-        SHOW(r.percussion_j_m / lf, 2, L.name), "= the node behind the c.g.");
+        isfinite(r.percussion_j_m) ? SHOW(r.percussion_j_m / lf, 2, L.name)
+                                   : "at infinity (e = 0: H is the c.g.)",
+        "= the node behind the c.g.");
     snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
              fp_fixed(r.course_freq_about_h_hz, 2, n1, sizeof n1));
     row(data, t, "frequency about H", r.freq_about_h_hz, "Hz", SHOW(r.freq_about_h_hz, 3, "Hz"), b2);
@@ -185,6 +219,6 @@ FP_BUILD(fp_build_olley_criteria)
                           "criterion 2 needs < 1.2");
     fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "roll_freq_hz", roll, "Hz", "NaN when the vehicle has no roll data");
+    fr_dataset_add_scalar(data, "roll_freq_hz", roll, "Hz", "none (null, an empty CSV cell) when the vehicle has no roll data");
     return fr_fig_finish_table(data, err);
 }

@@ -93,7 +93,10 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
     const double kf = p->front_rate_n_per_m, kr = p->rear_rate_n_per_m;
     const double k2 = j / ms;
     const double a = (kf + kr) / ms;
-    const double b = (kr * lr - kf * lf) / ms;
+    /* uncoupled within the unit-conversion noise: then b and e are exactly 0 */
+    const double moment_diff = kr * lr - kf * lf, moment_sum = kf * lf + kr * lr;
+    const bool uncoupled = fabs(moment_diff) <= FR_PITCH_UNCOUPLED_REL * moment_sum;
+    const double b = uncoupled ? 0.0 : moment_diff / ms;
     const double c = (kf * lf * lf + kr * lr * lr) / j;
 
     out->wheelbase_m = l;
@@ -104,25 +107,49 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
     out->dynamic_index = k2 / (lf * lr);
     out->bounce_uncoupled_hz = sqrt(a) / two_pi;
     out->pitch_uncoupled_hz = sqrt(c) / two_pi;
+    out->uncoupled = uncoupled;
 
     /* w^4 - (a + c) w^2 + ac - b^2/K^2 = 0, written to avoid cancellation. */
-    double half_sum = 0.5 * (a + c);
-    double disc = 0.25 * (a - c) * (a - c) + b * b / k2;
-    if (!(disc >= 0.0))
-        return fr_error_set(err, FR_ERR_NUMERIC, "pitch plane: no real principal frequencies");
-    double root = sqrt(disc);
-    double w1sq = half_sum + root;
-    double w2sq = (a * c - b * b / k2) / w1sq; /* product of roots */
+    double w1sq, w2sq;
+    if (uncoupled) { /* the roots are a and c themselves */
+        w1sq = fmax(a, c);
+        w2sq = fmin(a, c);
+        out->modes_degenerate = (w1sq - w2sq) <= FR_PITCH_UNCOUPLED_REL * (w1sq + w2sq);
+    } else {
+        double half_sum = 0.5 * (a + c);
+        double disc = 0.25 * (a - c) * (a - c) + b * b / k2;
+        if (!(disc >= 0.0))
+            return fr_error_set(err, FR_ERR_NUMERIC, "pitch plane: no real principal frequencies");
+        w1sq = half_sum + sqrt(disc);
+        w2sq = (a * c - b * b / k2) / w1sq; /* product of roots */
+    }
     if (!(w2sq > 0.0))
         return fr_error_set(err, FR_ERR_NUMERIC,
                             "pitch plane: a principal frequency is not positive (unstable body)");
-    /* Course approximation (slide 99), defined when c != a. */
-    double corr = (c != a) ? b * b / (k2 * (c - a)) : NAN;
-    double w1sq_approx = c + corr, w2sq_approx = a - corr;
-    if (c < a) { /* the approximation pairs the c-root with the higher mode only if c > a */
-        double t = w1sq_approx;
-        w1sq_approx = w2sq_approx;
-        w2sq_approx = t;
+    /* Course approximation (slide 99): w^2 = c + b^2/(K^2 (c - a)) and a - the same; it assumes
+     * the coupling is small against |c - a|, so it is undefined at c = a and may give w^2 < 0
+     * near it. For an uncoupled car it is exact. */
+    double w1sq_approx, w2sq_approx;
+    if (uncoupled) {
+        w1sq_approx = w1sq;
+        w2sq_approx = w2sq;
+    } else if (c != a) {
+        double corr = b * b / (k2 * (c - a));
+        w1sq_approx = c + corr;
+        w2sq_approx = a - corr;
+        if (c < a) { /* the approximation pairs the c-root with the higher mode only if c > a */
+            double t = w1sq_approx;
+            w1sq_approx = w2sq_approx;
+            w2sq_approx = t;
+        }
+        if (!(w1sq_approx > 0.0 && w2sq_approx > 0.0)) {
+            out->approx_undefined = "the approximation gives a negative w\xc2\xb2 (c is too close "
+                                    "to a for it)";
+            w1sq_approx = w2sq_approx = NAN;
+        }
+    } else {
+        out->approx_undefined = "the approximation divides by c - a = 0";
+        w1sq_approx = w2sq_approx = NAN;
     }
     const double wsq[2] = { w1sq, w2sq };
     const double wsq_approx[2] = { w1sq_approx, w2sq_approx };
@@ -130,12 +157,36 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
         fr_pitch_mode *md = &out->modes[m];
         md->omega_rad_s = sqrt(wsq[m]);
         md->freq_hz = md->omega_rad_s / two_pi;
-        md->freq_approx_hz = wsq_approx[m] > 0.0 ? sqrt(wsq_approx[m]) / two_pi : NAN;
-        md->node_m = node_for(a, b, c, k2, wsq[m], &md->shape_z_m, &md->shape_theta_rad);
-        md->node_approx_m = (wsq_approx[m] != a && isfinite(wsq_approx[m]))
-                                ? b / (wsq_approx[m] - a)
-                                : NAN;
+        md->freq_approx_hz = isfinite(wsq_approx[m]) ? sqrt(wsq_approx[m]) / two_pi : NAN;
+        if (uncoupled) {
+            /* pitch about the c.g. is the c-root, pure bounce the a-root; when they coincide
+             * (degenerate) mode 1 is called the pitch mode */
+            bool pitch = out->modes_degenerate ? m == 0 : wsq[m] == c;
+            md->shape_z_m = pitch ? 0.0 : 1.0;
+            md->shape_theta_rad = pitch ? 1.0 : 0.0;
+            md->node_m = pitch ? 0.0 : INFINITY;
+            md->node_approx_m = md->node_m;
+        } else {
+            md->node_m = node_for(a, b, c, k2, wsq[m], &md->shape_z_m, &md->shape_theta_rad);
+            md->node_approx_m = (isfinite(wsq_approx[m]) && wsq_approx[m] != a)
+                                    ? b / (wsq_approx[m] - a)
+                                    : NAN;
+        }
         md->node_inside_wheelbase = md->node_m <= lf && md->node_m >= -lr;
+    }
+    /* DI = 1: the nodes are the axles (slide 103); snap them there so that rounding does not
+     * decide which lies "inside" the wheelbase. The mode at kr l/(Ms lf) is the rear end on its
+     * spring, with its node on the front axle. */
+    if (!uncoupled && fabs(out->dynamic_index - 1.0) <= FR_PITCH_UNCOUPLED_REL) {
+        const double wr2 = kr * l / (ms * lf), wf2 = kf * l / (ms * lr);
+        out->nodes_at_axles = true;
+        for (int m = 0; m < 2; m++) {
+            fr_pitch_mode *md = &out->modes[m];
+            md->node_m = fabs(wsq[m] - wr2) <= fabs(wsq[m] - wf2) ? lf : -lr;
+            md->shape_z_m = -md->node_m;
+            md->shape_theta_rad = 1.0;
+            md->node_inside_wheelbase = true;
+        }
     }
     bool in0 = out->modes[0].node_inside_wheelbase, in1 = out->modes[1].node_inside_wheelbase;
     int pm;
@@ -158,7 +209,9 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
     double alpha = kr * l / (kf + kr), beta = kf * l / (kf + kr);
     out->spring_centre_alpha_m = alpha;
     out->spring_centre_beta_m = beta;
-    double e = alpha - lf;
+    /* e = alpha - lf = (kr lr - kf lf)/(kf + kr), from the difference so that an uncoupled car
+     * has e = 0 exactly instead of the rounding left by alpha - lf */
+    double e = uncoupled ? 0.0 : moment_diff / (kf + kr);
     out->spring_centre_behind_cg_m = e;
     double c2 = alpha * beta;
     out->percussion_c2_m2 = c2;

@@ -303,6 +303,113 @@ static void dynamic_index_one_puts_nodes_on_axles(void **state)
     near(r.percussion_j_m, p.cg_to_rear_m, 1e-9, "J on the rear axle");
 }
 
+/* tests/vehicles/uncoupled.ini in SI: kf lf = kr lr = 10800 lb exactly in the file, a few ulps
+ * apart after the unit conversions. */
+static fr_pitch_plane uncoupled_car(void)
+{
+    fr_pitch_plane p = jaguar();
+    p.cg_to_front_m = 4.0 * FT_M;
+    p.cg_to_rear_m = 4.5 * FT_M;
+    p.front_rate_n_per_m = 2700.0 * LBF_N / FT_M;
+    p.rear_rate_n_per_m = 2400.0 * LBF_N / FT_M;
+    return p;
+}
+
+static void uncoupled_car_has_exact_zero_coupling(void **state)
+{
+    (void)state;
+    fr_pitch_plane p = uncoupled_car();
+    fr_pitch_result r;
+    assert_int_equal(fr_pitch_analyse(&p, &r, NULL), FR_OK);
+    assert_true(r.uncoupled);
+    assert_false(r.modes_degenerate);
+    assert_true(r.coupling_b_m_per_s2 == 0.0);
+    assert_true(r.spring_centre_behind_cg_m == 0.0);
+    /* pure bounce at sqrt(a), pitch about the c.g. at sqrt(c) */
+    const fr_pitch_mode *pm = &r.modes[r.pitch_mode], *bm = &r.modes[r.bounce_mode];
+    assert_true(pm->node_m == 0.0);
+    assert_true(isinf(bm->node_m));
+    assert_true(bm->shape_theta_rad == 0.0 && bm->shape_z_m == 1.0);
+    near(pm->freq_hz, sqrt((p.front_rate_n_per_m * p.cg_to_front_m * p.cg_to_front_m +
+                            p.rear_rate_n_per_m * p.cg_to_rear_m * p.cg_to_rear_m) /
+                           p.pitch_inertia_kg_m2) / (2 * M_PI),
+         1e-12, "pitch = sqrt(c)/2pi");
+    near(bm->freq_hz, sqrt((p.front_rate_n_per_m + p.rear_rate_n_per_m) / p.sprung_mass_kg) /
+                          (2 * M_PI),
+         1e-12, "bounce = sqrt(a)/2pi");
+    /* the approximation is exact without coupling, and has a defined node for both modes */
+    assert_null(r.approx_undefined);
+    near(pm->freq_approx_hz, pm->freq_hz, 1e-12, "approximate pitch");
+    near(bm->freq_approx_hz, bm->freq_hz, 1e-12, "approximate bounce");
+    assert_true(pm->node_approx_m == 0.0 && isinf(bm->node_approx_m));
+    /* H is the c.g., J at infinity; frequencies about them are the modes' */
+    assert_true(r.percussion_h_m == 0.0 && isinf(r.percussion_j_m));
+    near(r.freq_about_h_hz, pm->freq_hz, 1e-12, "about H");
+    near(r.freq_about_j_hz, bm->freq_hz, 1e-12, "about J");
+    /* independent route: the GSL eigenproblem gives the same frequencies */
+    double f[2], x[2];
+    assert_int_equal(fr_pitch_modes_eigen(&p, f, x, NULL), FR_OK);
+    near(f[0], r.modes[0].freq_hz, 1e-9, "eigen f1");
+    near(f[1], r.modes[1].freq_hz, 1e-9, "eigen f2");
+}
+
+static void uncoupled_dynamic_index_one_is_degenerate(void **state)
+{
+    (void)state;
+    fr_pitch_plane p = uncoupled_car();
+    p.pitch_inertia_kg_m2 = p.sprung_mass_kg * p.cg_to_front_m * p.cg_to_rear_m; /* DI = 1 */
+    fr_pitch_result r;
+    assert_int_equal(fr_pitch_analyse(&p, &r, NULL), FR_OK);
+    assert_true(r.uncoupled);
+    assert_true(r.modes_degenerate);
+    assert_false(r.nodes_at_axles); /* every point is a node: the axles are not special */
+    near(r.modes[0].freq_hz, r.modes[1].freq_hz, 1e-12, "one repeated frequency");
+    near(r.beat_hz, 0.0, 1e-12, "no beat");
+    /* the basis shown: pitch about the c.g. and pure bounce, never two pitches */
+    const fr_pitch_mode *pm = &r.modes[r.pitch_mode], *bm = &r.modes[r.bounce_mode];
+    assert_int_not_equal(r.pitch_mode, r.bounce_mode);
+    assert_true(pm->node_m == 0.0 && pm->shape_theta_rad == 1.0);
+    assert_true(isinf(bm->node_m) && bm->shape_theta_rad == 0.0);
+    assert_true(isfinite(pm->freq_approx_hz) && isfinite(bm->freq_approx_hz));
+}
+
+static void dynamic_index_one_approximation_undefined(void **state)
+{
+    (void)state;
+    /* the Jaguar at DI = 1: c is within 0.25% of a, the slide 99 correction b^2/(K^2 (c - a))
+     * exceeds a, so the approximation has no real frequencies */
+    fr_pitch_plane p = jaguar();
+    p.pitch_inertia_kg_m2 = p.sprung_mass_kg * p.cg_to_front_m * p.cg_to_rear_m;
+    fr_pitch_result r;
+    assert_int_equal(fr_pitch_analyse(&p, &r, NULL), FR_OK);
+    assert_true(r.nodes_at_axles);
+    assert_false(r.uncoupled);
+    assert_non_null(r.approx_undefined);
+    for (int m = 0; m < 2; m++) {
+        assert_true(isnan(r.modes[m].freq_approx_hz));
+        assert_true(isnan(r.modes[m].node_approx_m));
+    }
+    /* the exact nodes are exactly the axles, so X1 X2 = -K^2 = -lf lr */
+    assert_true(r.modes[0].node_m == p.cg_to_front_m);
+    assert_true(r.modes[1].node_m == -p.cg_to_rear_m);
+    near(r.modes[0].node_m * r.modes[1].node_m, -r.radius_gyration_sq_m2, 1e-12, "X1 X2");
+    assert_true(r.naming_ambiguous);
+    /* lf = lr: c = a exactly, the approximation divides by zero */
+    p.cg_to_front_m = p.cg_to_rear_m = 4.25 * FT_M;
+    p.pitch_inertia_kg_m2 = p.sprung_mass_kg * p.cg_to_front_m * p.cg_to_rear_m;
+    assert_int_equal(fr_pitch_analyse(&p, &r, NULL), FR_OK);
+    assert_non_null(r.approx_undefined);
+    assert_non_null(strstr(r.approx_undefined, "c - a"));
+    assert_true(isnan(r.modes[0].freq_approx_hz));
+    near(r.modes[0].node_m, 4.25 * FT_M, 1e-15, "node on the front axle");
+    near(r.modes[1].node_m, -4.25 * FT_M, 1e-15, "node on the rear axle");
+    double f[2], x[2];
+    assert_int_equal(fr_pitch_modes_eigen(&p, f, x, NULL), FR_OK);
+    near(f[0], r.modes[0].freq_hz, 1e-9, "eigen f1");
+    near(x[0], r.modes[0].node_m, 1e-9, "eigen X1");
+    near(x[1], r.modes[1].node_m, 1e-9, "eigen X2");
+}
+
 static void bad_inputs(void **state)
 {
     (void)state;
@@ -338,6 +445,9 @@ int main(void)
         cmocka_unit_test(seed001_problem_1),
         cmocka_unit_test(seed001_problem_2_sweep),
         cmocka_unit_test(dynamic_index_one_puts_nodes_on_axles),
+        cmocka_unit_test(uncoupled_car_has_exact_zero_coupling),
+        cmocka_unit_test(uncoupled_dynamic_index_one_is_degenerate),
+        cmocka_unit_test(dynamic_index_one_approximation_undefined),
         cmocka_unit_test(bad_inputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
