@@ -59,8 +59,8 @@ double fr_damping_ratio(double c_n_s_per_m, double rate_n_per_m, double mass_kg)
 double fr_damping_coefficient(double zeta, double rate_n_per_m, double mass_kg);
 double fr_damped_frequency_hz(double undamped_hz, double zeta);          /* fn sqrt(1-zeta^2); 0 if zeta >= 1 */
 /* Slide 22: the sprung mass sees the suspension and tire dampers in series, the unsprung mass
- * in parallel. ct = 0 means "tire damping neglected" (model_params.h), so the series
- * combination then is cs itself rather than 0. */
+ * in parallel. Series: cs ct/(cs + ct), continuous down to 0 when either damper is 0 (no tire
+ * damper passes no damping force in series: the tire spring alone carries the load). */
 double fr_damper_series(double cs_n_s_per_m, double ct_n_s_per_m);
 double fr_damper_parallel(double cs_n_s_per_m, double ct_n_s_per_m);
 /* The suspension damping ratio of the corner: cs / (2 sqrt(ks ms)). */

@@ -184,8 +184,15 @@ FQ_BUILD(fq_build_frequencies)
     value_row(data, t, "critical damping 2 sqrt(ks ms)", cc / dunit, 4, dname);
     value_row(data, t, "damper cs", q.damping_n_s_per_m / dunit, 4, dname);
     value_row(data, t, "damping ratio cs/cc", zeta, 3, "");
-    value_row(data, t, "dampers in series (sprung)",
-              fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4, dname);
+    if (q.tire_damping_n_s_per_m > 0.0) {
+        value_row(data, t, "dampers in series (sprung)",
+                  fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4,
+                  dname);
+    } else { /* 0, and why: the series combination passes nothing without a tire damper */
+        fr_dataset_table_text(data, t, "dampers in series (sprung)");
+        fr_dataset_table_number(data, t, 0.0, 0);
+        fr_dataset_table_text(data, t, "no tire damper");
+    }
     value_row(data, t, "dampers in parallel (unsprung)",
               fr_damper_parallel(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4,
               dname);

@@ -123,10 +123,8 @@ double fr_damped_frequency_hz(double undamped_hz, double zeta)
 
 double fr_damper_series(double cs_n_s_per_m, double ct_n_s_per_m)
 {
-    if (ct_n_s_per_m <= 0.0)
-        return cs_n_s_per_m;
-    if (cs_n_s_per_m <= 0.0)
-        return ct_n_s_per_m;
+    if (!(cs_n_s_per_m > 0.0 && ct_n_s_per_m > 0.0)) /* the limit of the product form */
+        return 0.0;
     return cs_n_s_per_m * ct_n_s_per_m / (cs_n_s_per_m + ct_n_s_per_m);
 }
 

@@ -159,7 +159,11 @@ static void damping(void **state)
     assert_true(fr_damped_frequency_hz(1.0, 1.0) == 0.0);
     qf_rel(fr_damper_series(100.0, 300.0), 75.0, 1e-14, "series");
     qf_rel(fr_damper_parallel(100.0, 300.0), 400.0, 1e-14, "parallel");
-    qf_rel(fr_damper_series(100.0, 0.0), 100.0, 1e-14, "ct = 0: neglected");
+    /* ct = 0: no tire damper, nothing passes in series; continuous as ct -> 0 */
+    assert_true(fr_damper_series(100.0, 0.0) == 0.0);
+    assert_true(fr_damper_series(0.0, 100.0) == 0.0);
+    qf_rel(fr_damper_series(100.0, 1e-6), 1e-6 * 100.0 / (100.0 + 1e-6), 1e-12, "ct = 1e-6");
+    assert_true(fr_damper_series(100.0, 1e-300) <= 1.000001e-300);
     fr_quarter_car z = fr_quarter_with_damping_ratio(&q, 0.5);
     qf_rel(fr_quarter_damping_ratio(&z), 0.5, 1e-14, "with damping ratio");
 }
