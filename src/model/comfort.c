@@ -2,7 +2,9 @@
 /* Sprung acceleration spectra, band RMS and ISO 2631-1 Wk comfort. */
 #include <complex.h>
 #include <math.h>
+#include <stdbool.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
@@ -65,14 +67,26 @@ static fr_status integrate(rms_ctx *c, double lo, double hi, double *out, fr_err
         return fr_error_set(err, FR_ERR_NOMEM, "RMS: out of memory");
     gsl_function fn = {integrand, c};
     double res = 0.0, abserr = 0.0;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    fr_gsl_quiet();
     int rc = gsl_integration_qag(&fn, log(lo), log(hi), 0.0, 1e-9, 2000, GSL_INTEG_GAUSS41, ws,
                                  &res, &abserr);
-    gsl_set_error_handler(old);
     gsl_integration_workspace_free(ws);
-    if (rc != GSL_SUCCESS && rc != GSL_EROUND)
-        return fr_error_set(err, FR_ERR_NUMERIC, "RMS: integration failed (%s)",
-                            gsl_strerror(rc));
+    if (rc != GSL_SUCCESS && rc != GSL_EROUND) {
+        static const char *const what[3] = { "RMS sprung acceleration",
+                                             "ISO 2631 weighted RMS acceleration",
+                                             "RMS road elevation" };
+        /* the usual cause: no damping, so the resonance peaks of the PSD are infinite */
+        const bool undamped = c->what != 2 && !(c->q->damping_n_s_per_m > 0.0) &&
+                              !(c->q->tire_damping_n_s_per_m > 0.0);
+        if (undamped)
+            return fr_error_set(err, FR_ERR_NUMERIC,
+                                "%s over %g-%g Hz is unbounded: damping_ratio = 0 (no damper) "
+                                "leaves the resonances undamped on a random road; give "
+                                "damping_ratio > 0",
+                                what[c->what], lo, hi);
+        return fr_error_set(err, FR_ERR_NUMERIC, "%s over %g-%g Hz: %s", what[c->what], lo, hi,
+                            fr_gsl_explain(rc));
+    }
     *out = sqrt(res > 0.0 ? res : 0.0);
     return FR_OK;
 }

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_complex.h>
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_eigen.h>
@@ -282,7 +283,7 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
     gsl_vector_complex *lam = gsl_vector_complex_alloc(N);
     gsl_matrix_complex *Z = gsl_matrix_complex_alloc(N, N);
     gsl_eigen_nonsymmv_workspace *wn = gsl_eigen_nonsymmv_alloc(N);
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    fr_gsl_quiet();
     if (!K || !M || !V || !ev || !w || !A || !lam || !Z || !wn) {
         st = fr_error_set(err, FR_ERR_NOMEM, "modes: out of memory");
         goto done;
@@ -381,7 +382,6 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
             *n_damped = cnt;
     }
 done:
-    gsl_set_error_handler(old);
     gsl_matrix_free(K);
     gsl_matrix_free(M);
     gsl_matrix_free(V);

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
 
@@ -296,7 +297,7 @@ fr_status fr_olley_optimum_ratio(const fr_pitch_plane *p, const fr_olley_config 
     gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
     if (!m)
         return fr_error_set(err, FR_ERR_NOMEM, "flat ride: out of memory");
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    fr_gsl_quiet();
     int rc = gsl_min_fminimizer_set_with_values(m, &fn, x, best, a, rms_at(a, &ctx), b,
                                                 rms_at(b, &ctx));
     for (int it = 0; rc == GSL_SUCCESS && it < 100; it++) {
@@ -311,7 +312,6 @@ fr_status fr_olley_optimum_ratio(const fr_pitch_plane *p, const fr_olley_config 
         x = gsl_min_fminimizer_x_minimum(m);
         best = gsl_min_fminimizer_f_minimum(m);
     }
-    gsl_set_error_handler(old);
     gsl_min_fminimizer_free(m);
     if (rc != GSL_SUCCESS)
         return fr_error_set(err, FR_ERR_NUMERIC, "flat ride: minimisation failed (%s)",

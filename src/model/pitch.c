@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
@@ -262,11 +263,10 @@ fr_status fr_pitch_modes_eigen(const fr_pitch_plane *p, double freq_hz[2], doubl
         gsl_eigen_gensymmv_free(w);
         return fr_error_set(err, FR_ERR_NOMEM, "pitch plane: out of memory");
     }
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    fr_gsl_quiet();
     int rc = gsl_eigen_gensymmv(&kv.matrix, &mv.matrix, eval, evec, w);
     if (rc == GSL_SUCCESS)
         rc = gsl_eigen_gensymmv_sort(eval, evec, GSL_EIGEN_SORT_VAL_DESC);
-    gsl_set_error_handler(old);
     if (rc == GSL_SUCCESS) {
         for (int m = 0; m < 2; m++) {
             double w2 = gsl_vector_get(eval, (size_t)m);

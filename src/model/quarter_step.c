@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
@@ -43,6 +44,7 @@ static void build_model(const fr_quarter_car *q, double h, step_model *m)
 
 static int state_at(const step_model *m, double t, double x[4])
 {
+    fr_gsl_quiet();
     double At[16], eAt[16];
     for (int i = 0; i < 16; i++)
         At[i] = m->A[i] * t;
@@ -116,10 +118,21 @@ fr_status fr_quarter_step_shock(const fr_quarter_car *q, double step_m, double d
 
     /* March with the one-step transition matrix Phi = e^{A dt} (exact discretisation). */
     const double dt = 1.0 / (400.0 * f.hop_eigen_hz);
-    size_t steps = (size_t)ceil(duration_s / dt);
-    if (steps > 2000000)
-        return fr_error_set(err, FR_ERR_LIMIT, "step response: %g s is too long to sample",
-                            duration_s);
+    /* the count in double first: a wheel hop of 1e140 Hz (unsprung_mass 1e-290 kg) would
+     * overflow size_t */
+    const double steps_d = ceil(duration_s / dt);
+    if (!(steps_d <= 2000000.0))
+        return fr_error_set(err, FR_ERR_LIMIT,
+                            "road shock: %g s at 400 samples per wheel-hop period (%g Hz, from "
+                            "unsprung_mass and tire_rate) needs more than 2000000 steps; check "
+                            "unsprung_mass, tire_rate and sprung_mass",
+                            duration_s, f.hop_eigen_hz);
+    if (!(dt > 0.0) || !isfinite(f.sprung_eigen_hz))
+        return fr_error_set(err, FR_ERR_NUMERIC,
+                            "road shock: the natural frequencies cannot be resolved; check "
+                            "sprung_mass, unsprung_mass, spring_rate and tire_rate");
+    const size_t steps = (size_t)steps_d;
+    fr_gsl_quiet();
     double Adt[16], Phi[16];
     for (int i = 0; i < 16; i++)
         Adt[i] = m.A[i] * dt;
@@ -158,7 +171,7 @@ fr_status fr_quarter_step_shock(const fr_quarter_car *q, double step_m, double d
     if (lo < 0.0)
         lo = 0.0;
     if (best_t > lo && best_t < hi) {
-        gsl_error_handler_t *old = gsl_set_error_handler_off();
+        fr_gsl_quiet();
         gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
         gsl_function fn = {neg_abs_accel, &m};
         if (mz && gsl_min_fminimizer_set(mz, &fn, best_t, lo, hi) == GSL_SUCCESS) {
@@ -176,7 +189,6 @@ fr_status fr_quarter_step_shock(const fr_quarter_car *q, double step_m, double d
             }
         }
         gsl_min_fminimizer_free(mz);
-        gsl_set_error_handler(old);
     }
 
     out->course_accel_m_per_s2 = q->spring_rate_n_per_m * fabs(step_m) / q->sprung_mass_kg;

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 
@@ -129,12 +130,11 @@ static fr_status static_state(const fr_mdof_system *s, const double *u, double *
     gsl_permutation *perm = gsl_permutation_alloc(n);
     if (!perm)
         return fr_error_set(err, FR_ERR_NOMEM, "response: out of memory");
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    fr_gsl_quiet();
     int sign = 0;
     int rc = gsl_linalg_LU_decomp(&kv.matrix, perm, &sign);
     if (rc == GSL_SUCCESS)
         rc = gsl_linalg_LU_solve(&kv.matrix, perm, &bv.vector, &qv.vector);
-    gsl_set_error_handler(old);
     gsl_permutation_free(perm);
     if (rc != GSL_SUCCESS)
         return fr_error_set(err, FR_ERR_NUMERIC, "response: singular stiffness matrix");

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
@@ -28,14 +29,13 @@ fr_status fr_lti_state_space(const fr_lti *s, double *A, double *B, double *Minv
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++)
             gsl_matrix_set(lu, (size_t)i, (size_t)j, s->M[i][j]);
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    fr_gsl_quiet();
     int sign = 0;
     int rc = gsl_linalg_LU_decomp(lu, perm, &sign);
     if (rc == GSL_SUCCESS && fabs(gsl_linalg_LU_det(lu, sign)) > 0.0)
         rc = gsl_linalg_LU_invert(lu, perm, inv);
     else if (rc == GSL_SUCCESS)
         rc = GSL_ESING;
-    gsl_set_error_handler(old);
     if (rc == GSL_SUCCESS)
         for (int i = 0; i < n; i++)
             for (int j = 0; j < n; j++)
@@ -99,9 +99,8 @@ fr_status fr_lti_discretise(int N, int m, const double *A, const double *B, doub
         for (int c = 0; c < m; c++)
             gsl_matrix_set(aug, (size_t)i, (size_t)(N + c), B[i * m + c] * dt);
     }
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    fr_gsl_quiet();
     int rc = gsl_linalg_exponential_ss(aug, ex, GSL_PREC_DOUBLE);
-    gsl_set_error_handler(old);
     if (rc == GSL_SUCCESS) {
         for (int i = 0; i < N; i++) {
             for (int j = 0; j < N; j++)

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_fft_halfcomplex.h>
 #include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_rng.h>
@@ -28,6 +29,7 @@ fr_status fr_road_profile(const fr_profile_spec *spec, size_t n, double *z_out, 
     const double n_hi = spec->n_max_cycles_per_m > 0.0 ? spec->n_max_cycles_per_m
                                                        : 0.5 / spec->spacing_m;
 
+    fr_gsl_quiet();
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     if (!rng)
         return fr_error_set(err, FR_ERR_NOMEM, "road profile: out of memory");
@@ -58,6 +60,7 @@ fr_status fr_road_profile(const fr_profile_spec *spec, size_t n, double *z_out, 
 fr_status fr_psd_welch(const double *x, size_t n, double fs, size_t seg_len, double *psd_out,
                        fr_error *err)
 {
+    fr_gsl_quiet();
     if (!is_pow2(seg_len) || seg_len < 8 || n < seg_len)
         return fr_error_set(err, FR_ERR_INPUT,
                             "PSD: segment length %zu must be a power of two >= 8 and <= %zu",

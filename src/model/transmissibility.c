@@ -3,6 +3,7 @@
 #include <complex.h>
 #include <math.h>
 
+#include "gsl_quiet.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
 
@@ -129,7 +130,7 @@ fr_status fr_quarter_road_gain_peak(const fr_quarter_car *q, double f_lo_hz, dou
     double f0 = f_lo_hz * exp(r * (double)best);
     if (best > 0 && best < N - 1) {
         double a = f_lo_hz * exp(r * (double)(best - 1)), b = f_lo_hz * exp(r * (double)(best + 1));
-        gsl_error_handler_t *old = gsl_set_error_handler_off();
+        fr_gsl_quiet();
         gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
         gsl_function fn = {neg_road_gain, (void *)q};
         if (m && gsl_min_fminimizer_set(m, &fn, f0, a, b) == GSL_SUCCESS) {
@@ -148,7 +149,6 @@ fr_status fr_quarter_road_gain_peak(const fr_quarter_car *q, double f_lo_hz, dou
             }
         }
         gsl_min_fminimizer_free(m);
-        gsl_set_error_handler(old);
     }
     if (peak_hz)
         *peak_hz = f0;

@@ -264,12 +264,27 @@ static void bad_input(void **state)
     assert_int_equal(fr_quarter_validate(NULL, NULL), FR_ERR_INPUT);
 }
 
+/* A wheel hop no time step can resolve (1e-290 kg unsprung mass: 1e147 Hz) is refused by
+ * name, without converting an overflowing step count to size_t (undefined behaviour). */
+static void road_shock_unresolvable_hop(void **state)
+{
+    (void)state;
+    fr_quarter_car q = qf_course_car();
+    q.unsprung_mass_kg = 1e-290;
+    fr_step_shock s;
+    fr_error err;
+    fr_error_clear(&err);
+    assert_int_equal(fr_quarter_step_shock(&q, 0.05, 0.0, &s, &err), FR_ERR_LIMIT);
+    assert_non_null(strstr(err.message, "unsprung_mass"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(course_car_frequencies), cmocka_unit_test(eigen_route_agrees),
         cmocka_unit_test(clio_seed_004),          cmocka_unit_test(mustang_seed_001),
         cmocka_unit_test(damping),                cmocka_unit_test(road_shock),
+        cmocka_unit_test(road_shock_unresolvable_hop),
         cmocka_unit_test(guidelines),             cmocka_unit_test(bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

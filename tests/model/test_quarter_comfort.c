@@ -128,6 +128,25 @@ static void spectrum(void **state)
     qf_rel(fr_sprung_accel_psd(&q, &r, v, 0.01), fr_road_accel_psd(&r, v, 0.01), 1e-3, "low f");
 }
 
+/* No damping: the resonance peaks of the PSD are infinite and the RMS is unbounded. The error
+ * names the quantity and the key (not GSL's bare "singularity"), and GSL does not abort. */
+static void undamped_rms_is_refused_by_name(void **state)
+{
+    (void)state;
+    fr_quarter_car q = qf_course_car();
+    q.damping_n_s_per_m = 0.0;
+    q.tire_damping_n_s_per_m = 0.0;
+    fr_road_psd rough = fr_road_gillespie_ft(FR_GILLESPIE_G0_ROUGH_FT, 0.05);
+    fr_ride_rms a;
+    fr_error err;
+    fr_error_clear(&err);
+    assert_int_equal(fr_ride_rms_band(&q, &rough, 60 * QF_MPH_M_S, 0.5, 80, &a, &err),
+                     FR_ERR_NUMERIC);
+    assert_non_null(strstr(err.message, "RMS sprung acceleration"));
+    assert_non_null(strstr(err.message, "damping_ratio"));
+    assert_null(strstr(err.message, "singularity or extremely bad"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -135,6 +154,7 @@ int main(void)
         cmocka_unit_test(verdicts),
         cmocka_unit_test(rms),
         cmocka_unit_test(spectrum),
+        cmocka_unit_test(undamped_rms_is_refused_by_name),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
