@@ -77,6 +77,11 @@ const char *fr_vehicle_name(const fr_vehicle *v);    /* [vehicle] name (required
 const char *fr_vehicle_title(const fr_vehicle *v);   /* title, or the name when absent */
 const char *fr_vehicle_notes(const fr_vehicle *v);   /* "" when absent */
 const char *fr_vehicle_source(const fr_vehicle *v);  /* the source name it was parsed from */
+/* Given values outside their key's plausible (soft) range, one line each appended to out
+ * ("mycar.ini:12: warning: quarter.unsprung_mass = 1 kg is outside the plausible range 5 to
+ * 500 kg", "--set: warning: ..." for an override); returns the count. The hard range is
+ * enforced when loading (an error); these values load and compute, but are unlike a car. */
+size_t fr_vehicle_warnings(const fr_vehicle *v, fr_strbuf *out);
 fr_unit_system fr_vehicle_unit_system(const fr_vehicle *v);
 
 /* ---- generic access by key ("section.key" or an unambiguous bare key) ---- */
@@ -168,6 +173,10 @@ typedef enum fr_key_type {
     FR_KEY_CHOICE, /* one word of `choices` */
     FR_KEY_INTEGER /* a non-negative integer */
 } fr_key_type;
+/* At most this many values in a [study] list (speeds, mass_ratios, ...): each becomes one
+ * curve of a sweep, with its own colour and legend line. Longer lists are refused. */
+#define FR_SWEEP_MAX_VALUES 16
+
 typedef struct fr_vehicle_key_info {
     const char *section;       /* "body" */
     const char *name;          /* "sprung_mass" */
@@ -177,6 +186,10 @@ typedef struct fr_vehicle_key_info {
     const char *choices;       /* CHOICE: "imperial|si" */
     const char *default_text;  /* "0.3", "30 mph", "" when none */
     const char *meaning;       /* one line */
+    /* NUMBER and LIST, in SI (NAN: no bound): outside [soft_min, soft_max] loading warns
+     * (fr_vehicle_warning_at), outside [hard_min, hard_max] it fails naming the key; the
+     * hard range is what the models can resolve. */
+    struct { double soft_min, soft_max, hard_min, hard_max; } range;
 } fr_vehicle_key_info;
 size_t fr_vehicle_key_count(void);
 const fr_vehicle_key_info *fr_vehicle_key_at(size_t i);

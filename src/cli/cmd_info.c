@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flatride --version / list / vehicle: what the program knows, printed on stdout. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -103,10 +104,18 @@ int fr_cmd_vehicle(int argc, char **argv)
                 section = k->section;
             }
             char type[96];
-            printf("  %-24s %-22s default %-12s %s%s%s\n", k->name,
+            char range[128] = "";
+            if (isfinite(k->range.hard_min) || isfinite(k->range.hard_max)) {
+                const char *su = fr_unit_kind_si(k->kind);
+                snprintf(range, sizeof range,
+                         "; plausible %g to %g%s%s (warning outside), accepted %g to %g%s%s",
+                         k->range.soft_min, k->range.soft_max, su[0] ? " " : "", su,
+                         k->range.hard_min, k->range.hard_max, su[0] ? " " : "", su);
+            }
+            printf("  %-24s %-22s default %-12s %s%s%s%s\n", k->name,
                    key_type_text(k, type, sizeof type),
                    k->default_text && *k->default_text ? k->default_text : "-", k->meaning,
-                   k->alias ? "; also " : "", k->alias ? k->alias : "");
+                   k->alias ? "; also " : "", k->alias ? k->alias : "", range);
         }
         return FR_EXIT_OK;
     }

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "flatride/strbuf.h"
 #include "flatride/vehicle.h"
 
 int fr_cli_fail(const fr_error *err)
@@ -47,5 +48,14 @@ fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *c
             return NULL;
         }
     }
+    /* values outside the plausible range load and compute, with a warning each */
+    fr_strbuf warn = {0};
+    if (fr_vehicle_warnings(v, &warn) > 0)
+        for (const char *p = fr_strbuf_cstr(&warn); *p;) {
+            const char *nl = strchr(p, '\n');
+            fprintf(stderr, "flatride: %.*s\n", (int)(nl - p), p);
+            p = nl + 1;
+        }
+    fr_strbuf_free(&warn);
     return v;
 }

@@ -117,20 +117,22 @@ fr_status fr_quarter_step_shock(const fr_quarter_car *q, double step_m, double d
     build_model(q, step_m, &m);
 
     /* March with the one-step transition matrix Phi = e^{A dt} (exact discretisation). */
-    const double dt = 1.0 / (400.0 * f.hop_eigen_hz);
-    /* the count in double first: a wheel hop of 1e140 Hz (unsprung_mass 1e-290 kg) would
-     * overflow size_t */
-    const double steps_d = ceil(duration_s / dt);
-    if (!(steps_d <= 2000000.0))
-        return fr_error_set(err, FR_ERR_LIMIT,
-                            "road shock: %g s at 400 samples per wheel-hop period (%g Hz, from "
-                            "unsprung_mass and tire_rate) needs more than 2000000 steps; check "
-                            "unsprung_mass, tire_rate and sprung_mass",
-                            duration_s, f.hop_eigen_hz);
-    if (!(dt > 0.0) || !isfinite(f.sprung_eigen_hz))
+    /* 400 samples per wheel-hop period, fewer (down to 20, the peak is then refined on the
+     * exact solution) when that would take more than 2000000 steps. The count is kept in
+     * double until it is known to fit: a 1e140 Hz wheel hop would overflow size_t. */
+    if (!(f.hop_eigen_hz > 0.0 && isfinite(f.hop_eigen_hz) && isfinite(f.sprung_eigen_hz)))
         return fr_error_set(err, FR_ERR_NUMERIC,
                             "road shock: the natural frequencies cannot be resolved; check "
                             "sprung_mass, unsprung_mass, spring_rate and tire_rate");
+    enum { MAX_STEPS = 2000000 };
+    const double dt = fmax(1.0 / (400.0 * f.hop_eigen_hz), duration_s / MAX_STEPS);
+    if (!(dt <= 1.0 / (20.0 * f.hop_eigen_hz)))
+        return fr_error_set(err, FR_ERR_LIMIT,
+                            "road shock: %g s at 20 or more samples per wheel-hop period "
+                            "(%g Hz, from unsprung_mass and tire_rate) needs more than %d "
+                            "steps; check unsprung_mass, tire_rate and sprung_mass",
+                            duration_s, f.hop_eigen_hz, MAX_STEPS);
+    const double steps_d = ceil(duration_s / dt);
     const size_t steps = (size_t)steps_d;
     fr_gsl_quiet();
     double Adt[16], Phi[16];

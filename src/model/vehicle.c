@@ -765,3 +765,37 @@ fr_status fr_vehicle_write_ini(const fr_vehicle *v, fr_strbuf *out, fr_error *er
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     return FR_OK;
 }
+
+static bool outside_soft(const fr_vehicle_key_info *k, double si)
+{
+    return (isfinite(k->range.soft_min) && si < k->range.soft_min) ||
+           (isfinite(k->range.soft_max) && si > k->range.soft_max);
+}
+
+size_t fr_vehicle_warnings(const fr_vehicle *v, fr_strbuf *out)
+{
+    size_t n = 0;
+    for (size_t i = 0; v && i < v->n_slots; i++) {
+        const fr_slot *sl = &v->slots[i];
+        const fr_vehicle_key_info *k = &fr_key_def_at(i)->info;
+        if (!sl->given || (k->type != FR_KEY_NUMBER && k->type != FR_KEY_LIST))
+            continue;
+        bool out_of = k->type == FR_KEY_NUMBER && outside_soft(k, sl->value);
+        for (size_t j = 0; !out_of && k->type == FR_KEY_LIST && j < sl->n_list; j++)
+            out_of = outside_soft(k, sl->list[j]);
+        if (!out_of)
+            continue;
+        const char *su = fr_unit_kind_si(k->kind);
+        if (sl->line > 0)
+            fr_strbuf_appendf(out, "%s:%d: ", v->source, sl->line);
+        else
+            fr_strbuf_append(out, "--set: ");
+        fr_strbuf_appendf(out,
+                          "warning: %s.%s = %s is outside the plausible range %g to %g%s%s "
+                          "(results are computed, but this is unlike a road car)\n",
+                          k->section, k->name, sl->raw ? sl->raw : "?", k->range.soft_min,
+                          k->range.soft_max, su[0] ? " " : "", su);
+        n++;
+    }
+    return n;
+}

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The vehicle file's keys: one table for parsing, defaults, validation and
  * `flatride vehicle keys`. */
+#include <math.h>
 #include <string.h>
 #include <strings.h>
 
@@ -9,35 +10,42 @@
 const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear",
                                            "quarter", "geometry", "study", NULL};
 
-#define NUM(sec, name, alias, kind, check, defv, deft, meaning) \
-    {{sec, name, alias, FR_KEY_NUMBER, kind, NULL, deft, meaning}, check, defv}
-#define LIST(sec, name, kind, check, defv, meaning) \
-    {{sec, name, NULL, FR_KEY_LIST, kind, NULL, defv, meaning}, check, defv}
+/* Plausible and resolvable ranges of a number, SI: soft_min, soft_max (outside: a warning),
+ * hard_min, hard_max (outside: an error). The hard range is what every model resolves (a wheel
+ * hop the road-shock march can sample, a mass whose frequencies do not overflow); the soft
+ * range is what road cars have. */
+#define RANGE(smin, smax, hmin, hmax) {smin, smax, hmin, hmax}
+#define NUM(sec, name, alias, kind, check, defv, deft, meaning, range) \
+    {{sec, name, alias, FR_KEY_NUMBER, kind, NULL, deft, meaning, range}, check, defv}
+#define LIST(sec, name, kind, check, defv, meaning, range) \
+    {{sec, name, NULL, FR_KEY_LIST, kind, NULL, defv, meaning, range}, check, defv}
+#define NO_RANGE {NAN, NAN, NAN, NAN}
 #define TEXT(sec, name, meaning) \
-    {{sec, name, NULL, FR_KEY_TEXT, FR_KIND_RATIO, NULL, "", meaning}, FR_CHECK_NONE, NULL}
+    {{sec, name, NULL, FR_KEY_TEXT, FR_KIND_RATIO, NULL, "", meaning, NO_RANGE}, FR_CHECK_NONE, NULL}
 #define CHOICE(sec, name, choices, defv, meaning) \
-    {{sec, name, NULL, FR_KEY_CHOICE, FR_KIND_RATIO, choices, defv, meaning}, FR_CHECK_NONE, defv}
+    {{sec, name, NULL, FR_KEY_CHOICE, FR_KIND_RATIO, choices, defv, meaning, NO_RANGE}, \
+     FR_CHECK_NONE, defv}
 
 /* Keys of one end of the car; [front] and [rear] share them. */
 #define END_KEYS(sec)                                                                           \
     NUM(sec, "ride_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL,                     \
         "2 ks kt/(ks+kt)",                                                                      \
-        "axle ride rate, both wheels, suspension and tire in series (the course's kf, kr)"),   \
+        "axle ride rate, both wheels, suspension and tire in series (the course's kf, kr)", RANGE(5e3, 1e6, 1, 1e8)),   \
     NUM(sec, "spring_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL,                   \
-        "from ride_rate and tire_rate", "suspension rate at the wheel, per wheel"),            \
+        "from ride_rate and tire_rate", "suspension rate at the wheel, per wheel", RANGE(2e3, 5e5, 1, 1e8)),            \
     NUM(sec, "tire_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL, "",                 \
-        "tire vertical rate, per wheel"),                                                      \
+        "tire vertical rate, per wheel", RANGE(5e4, 2e6, 1e2, 1e8)),                                                      \
     NUM(sec, "damping_ratio", NULL, FR_KIND_RATIO, FR_CHECK_ZETA, "0.3", "0.3",                 \
-        "damping ratio of this end on its share of the sprung mass (or give damper)"),         \
+        "damping ratio of this end on its share of the sprung mass (or give damper)", RANGE(0, 1, 0, 2)),         \
     NUM(sec, "damper", "damping", FR_KIND_DAMPING, FR_CHECK_NONNEG, NULL,                            \
-        "from damping_ratio", "damping coefficient at the wheel, per wheel"),                  \
+        "from damping_ratio", "damping coefficient at the wheel, per wheel", RANGE(0, 2e4, 0, 1e7)),                  \
     NUM(sec, "tire_damping", NULL, FR_KIND_DAMPING, FR_CHECK_NONNEG, "0 N*s/m", "0 N*s/m",      \
-        "tire damping coefficient, per wheel"),                                                \
+        "tire damping coefficient, per wheel", RANGE(0, 2e3, 0, 1e7)),                                                \
     NUM(sec, "unsprung_mass", "unsprung_weight", FR_KIND_MASS, FR_CHECK_POSITIVE, NULL, "",     \
-        "unsprung mass (or weight) of one wheel"),                                             \
+        "unsprung mass (or weight) of one wheel", RANGE(5, 500, 0.1, 1e4)),                                             \
     NUM(sec, "corner_weight", NULL, FR_KIND_MASS, FR_CHECK_POSITIVE, NULL,                      \
         "sprung_mass share / 2",                                                               \
-        "static sprung load on one wheel (the course uses the tire load)")
+        "static sprung load on one wheel (the course uses the tire load)", RANGE(20, 3000, 1, 1e5))
 
 static const fr_key_def k_keys[] = {
     /* [vehicle] */
@@ -48,114 +56,114 @@ static const fr_key_def k_keys[] = {
            "unit system of tables and reports (default: the one most of the file's units use)"),
     /* [body] */
     NUM("body", "sprung_mass", "sprung_weight", FR_KIND_MASS, FR_CHECK_POSITIVE, NULL,
-        "2 x (front + rear corner_weight)", "sprung mass (or weight) of the whole body"),
+        "2 x (front + rear corner_weight)", "sprung mass (or weight) of the whole body", RANGE(100, 3e4, 1, 1e6)),
     NUM("body", "pitch_inertia", NULL, FR_KIND_INERTIA, FR_CHECK_POSITIVE, NULL,
-        "dynamic_index x Ms lf lr", "pitch moment of inertia about the c.g."),
+        "dynamic_index x Ms lf lr", "pitch moment of inertia about the c.g.", RANGE(10, 1e5, 1e-3, 1e8)),
     NUM("body", "dynamic_index", NULL, FR_KIND_RATIO, FR_CHECK_POSITIVE, NULL, "",
-        "K^2/(lf lr), instead of pitch_inertia"),
+        "K^2/(lf lr), instead of pitch_inertia", RANGE(0.5, 1.5, 0.05, 20)),
     NUM("body", "roll_inertia", NULL, FR_KIND_INERTIA, FR_CHECK_POSITIVE, NULL, "",
-        "roll moment of inertia about the c.g."),
+        "roll moment of inertia about the c.g.", RANGE(10, 1e5, 1e-3, 1e8)),
     NUM("body", "wheelbase", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "cg_to_front + cg_to_rear",
-        "front axle to rear axle"),
+        "front axle to rear axle", RANGE(1, 6, 0.1, 50)),
     NUM("body", "cg_to_front", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL,
-        "from corner weights", "c.g. to front axle (lf)"),
+        "from corner weights", "c.g. to front axle (lf)", RANGE(0.2, 4, 0.01, 50)),
     NUM("body", "cg_to_rear", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL,
-        "from corner weights", "c.g. to rear axle (lr)"),
+        "from corner weights", "c.g. to rear axle (lr)", RANGE(0.2, 4, 0.01, 50)),
     NUM("body", "cg_height", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "0.5 m (drawing only)",
-        "c.g. height above the ground"),
+        "c.g. height above the ground", RANGE(0.1, 2, 0.001, 20)),
     NUM("body", "track_front", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "",
-        "front track (wheel centre to wheel centre)"),
-    NUM("body", "track_rear", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "", "rear track"),
+        "front track (wheel centre to wheel centre)", RANGE(0.5, 3, 0.05, 20)),
+    NUM("body", "track_rear", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "", "rear track", RANGE(0.5, 3, 0.05, 20)),
     /* [front], [rear] */
     END_KEYS("front"),
     END_KEYS("rear"),
     /* [quarter] */
     NUM("quarter", "sprung_mass", "sprung_weight", FR_KIND_MASS, FR_CHECK_POSITIVE, NULL, "",
-        "sprung mass (or weight) of the corner (ms)"),
+        "sprung mass (or weight) of the corner (ms)", RANGE(20, 3000, 1, 1e5)),
     NUM("quarter", "laden_sprung_mass", "laden_sprung_weight", FR_KIND_MASS, FR_CHECK_POSITIVE,
-        NULL, "", "sprung mass of the corner fully laden (kerb vs laden studies)"),
+        NULL, "", "sprung mass of the corner fully laden (kerb vs laden studies)", RANGE(20, 3000, 1, 1e5)),
     NUM("quarter", "unsprung_mass", "unsprung_weight", FR_KIND_MASS, FR_CHECK_POSITIVE, NULL, "",
-        "unsprung mass (or weight) of the wheel (mus)"),
+        "unsprung mass (or weight) of the wheel (mus)", RANGE(5, 500, 0.1, 1e4)),
     NUM("quarter", "spring_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL, "",
-        "suspension ride rate at the wheel (ks)"),
+        "suspension ride rate at the wheel (ks)", RANGE(2e3, 5e5, 1, 1e8)),
     NUM("quarter", "tire_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL, "",
-        "tire rate (kt)"),
+        "tire rate (kt)", RANGE(5e4, 2e6, 1e2, 1e8)),
     NUM("quarter", "damping_ratio", NULL, FR_KIND_RATIO, FR_CHECK_ZETA, "0.3", "0.3",
-        "cs / (2 sqrt(ks ms)) (or give damping)"),
+        "cs / (2 sqrt(ks ms)) (or give damping)", RANGE(0, 1, 0, 2)),
     NUM("quarter", "damping", "damper", FR_KIND_DAMPING, FR_CHECK_NONNEG, NULL, "from damping_ratio",
-        "suspension damping coefficient (cs)"),
+        "suspension damping coefficient (cs)", RANGE(0, 2e4, 0, 1e7)),
     NUM("quarter", "tire_damping", NULL, FR_KIND_DAMPING, FR_CHECK_NONNEG, "0 N*s/m", "0 N*s/m",
-        "tire damping coefficient (ct)"),
+        "tire damping coefficient (ct)", RANGE(0, 2e3, 0, 1e7)),
     CHOICE("quarter", "corner", "front|rear", "front",
            "end the quarter car is taken from when sprung/unsprung mass and rates are not given here"),
     /* [geometry] (side elevation, imbalance) */
     NUM("geometry", "wheel_radius", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "0.30 m", "0.30 m",
-        "tire outer radius"),
+        "tire outer radius", RANGE(0.15, 0.6, 0.01, 5)),
     NUM("geometry", "rolling_radius", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL,
-        "wheel_radius", "loaded rolling radius (wheel speed for imbalance)"),
+        "wheel_radius", "loaded rolling radius (wheel speed for imbalance)", RANGE(0.15, 0.6, 0.01, 5)),
     NUM("geometry", "front_overhang", NULL, FR_KIND_LENGTH, FR_CHECK_NONNEG, NULL,
-        "0.3 x wheelbase", "front axle to front bumper"),
+        "0.3 x wheelbase", "front axle to front bumper", RANGE(0, 3, 0, 50)),
     NUM("geometry", "rear_overhang", NULL, FR_KIND_LENGTH, FR_CHECK_NONNEG, NULL,
-        "0.3 x wheelbase", "rear axle to rear bumper"),
+        "0.3 x wheelbase", "rear axle to rear bumper", RANGE(0, 3, 0, 50)),
     NUM("geometry", "body_height", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "1.40 m", "1.40 m",
-        "overall height (ground to roof)"),
+        "overall height (ground to roof)", RANGE(0.8, 3, 0.1, 20)),
     NUM("geometry", "ground_clearance", NULL, FR_KIND_LENGTH, FR_CHECK_NONNEG, "0.15 m", "0.15 m",
-        "ground to the underside of the body"),
+        "ground to the underside of the body", RANGE(0.03, 0.6, 0, 10)),
     NUM("geometry", "bonnet_height", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "0.80 m", "0.80 m",
-        "ground to the top of the bonnet (belt line)"),
+        "ground to the top of the bonnet (belt line)", RANGE(0.4, 2, 0.05, 20)),
     NUM("geometry", "seat_front", NULL, FR_KIND_LENGTH, FR_CHECK_FINITE, NULL, "",
-        "front seat (hip point) behind the front axle"),
+        "front seat (hip point) behind the front axle", RANGE(-1, 6, -50, 50)),
     NUM("geometry", "seat_rear", NULL, FR_KIND_LENGTH, FR_CHECK_FINITE, NULL, "",
-        "rear seat (hip point) behind the front axle"),
+        "rear seat (hip point) behind the front axle", RANGE(-1, 6, -50, 50)),
     CHOICE("geometry", "style", "sports|saloon|hatchback|generic", "generic",
            "body outline of the side elevation"),
     /* [study] */
     NUM("study", "speed", NULL, FR_KIND_SPEED, FR_CHECK_POSITIVE, "30 mph", "30 mph",
-        "vehicle speed (road contact, flat ride, road spectra)"),
+        "vehicle speed (road contact, flat ride, road spectra)", RANGE(1, 70, 0.01, 300)),
     NUM("study", "bump_height", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "2 in", "2 in",
-        "height of the road step or bump"),
+        "height of the road step or bump", RANGE(1e-3, 0.3, 1e-6, 5)),
     NUM("study", "bump_length", NULL, FR_KIND_LENGTH, FR_CHECK_NONNEG, "0 m", "0 m",
-        "length of the bump (0 = a step)"),
+        "length of the bump (0 = a step)", RANGE(0, 10, 0, 1e3)),
     CHOICE("study", "road_class", "A|B|C|D|E|F|G|H", "C", "ISO 8608 road class"),
     CHOICE("study", "road", "rough|smooth", "rough",
            "Gillespie road PSD level (G0 1.25e-5 rough, 1.25e-6 smooth)"),
     NUM("study", "road_nu0", NULL, FR_KIND_WAVENUMBER, FR_CHECK_POSITIVE, "0.05 cycle/ft",
-        "0.05 cycle/ft", "Gillespie road PSD cut-on wavenumber"),
+        "0.05 cycle/ft", "Gillespie road PSD cut-on wavenumber", RANGE(0.01, 2, 1e-4, 100)),
     {{"study", "seed", NULL, FR_KEY_INTEGER, FR_KIND_RATIO, NULL, "1",
-      "random seed of road profiles"}, FR_CHECK_NONNEG, "1"},
+      "random seed of road profiles", NO_RANGE}, FR_CHECK_NONNEG, "1"},
     NUM("study", "road_length", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "200 m", "200 m",
-        "length of a random road profile"),
+        "length of a random road profile", RANGE(10, 5000, 1, 1e5)),
     NUM("study", "duration", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "3 s", "3 s",
-        "time window of time responses"),
+        "time window of time responses", RANGE(0.1, 60, 1e-3, 600)),
     NUM("study", "imbalance_mass", NULL, FR_KIND_MASS, FR_CHECK_POSITIVE, "1 lb", "1 lb",
-        "wheel imbalance mass (slide 66)"),
+        "wheel imbalance mass (slide 66)", RANGE(1e-3, 1, 1e-6, 100)),
     NUM("study", "imbalance_radius", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "12 in", "12 in",
-        "radius of the imbalance mass"),
+        "radius of the imbalance mass", RANGE(0.05, 0.5, 1e-3, 5)),
     NUM("study", "freq_min", NULL, FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "0.1 Hz", "0.1 Hz",
-        "lowest frequency of spectra and gain plots"),
+        "lowest frequency of spectra and gain plots", RANGE(0.01, 200, 1e-4, 1e4)),
     NUM("study", "freq_max", NULL, FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "25 Hz", "25 Hz",
-        "highest frequency of spectra and gain plots"),
+        "highest frequency of spectra and gain plots", RANGE(0.01, 200, 1e-4, 1e4)),
     NUM("study", "speed_min", NULL, FR_KIND_SPEED, FR_CHECK_POSITIVE, "20 mph", "20 mph",
-        "lowest speed of speed sweeps"),
+        "lowest speed of speed sweeps", RANGE(1, 70, 0.01, 300)),
     NUM("study", "speed_max", NULL, FR_KIND_SPEED, FR_CHECK_POSITIVE, "130 mph", "130 mph",
-        "highest speed of speed sweeps"),
+        "highest speed of speed sweeps", RANGE(1, 70, 0.01, 300)),
     CHOICE("study", "model", "uncoupled|coupled", "uncoupled",
            "flat ride model: two 1-DOF ends (Olley) or the coupled pitch plane"),
     LIST("study", "speeds", FR_KIND_SPEED, FR_CHECK_POSITIVE, "20, 40, 60, 80 mph",
-         "speeds of the acceleration spectra"),
+         "speeds of the acceleration spectra", RANGE(1, 70, 0.01, 300)),
     LIST("study", "unsprung_changes", FR_KIND_RATIO, FR_CHECK_FINITE,
          "-50, -45, -36, -27, -19, 0, 19, 27, 36, 45, 100 percent",
-         "changes of the unsprung weight (slide 28 table)"),
+         "changes of the unsprung weight (slide 28 table)", RANGE(-0.9, 5, -0.99, 100)),
     LIST("study", "damping_ratios", FR_KIND_RATIO, FR_CHECK_ZETA, "0.1, 0.2, 0.3, 0.5, 0.7",
-         "damping ratios of the gain-damping sweep"),
+         "damping ratios of the gain-damping sweep", RANGE(0, 1, 0, 2)),
     LIST("study", "mass_ratios", FR_KIND_RATIO, FR_CHECK_POSITIVE, "0.05, 0.1, 0.15, 0.2, 0.3",
-         "unsprung/sprung mass ratios of the gain-mass-ratio sweep"),
+         "unsprung/sprung mass ratios of the gain-mass-ratio sweep", RANGE(0.01, 1, 1e-4, 10)),
     LIST("study", "spring_ratios", FR_KIND_RATIO, FR_CHECK_POSITIVE, "5, 10, 15, 20",
-         "kt/ks ratios of the gain-spring-ratio sweep"),
+         "kt/ks ratios of the gain-spring-ratio sweep", RANGE(1, 100, 0.01, 1e4)),
     LIST("study", "tire_damping_ratios", FR_KIND_RATIO, FR_CHECK_NONNEG, "0, 0.05, 0.1, 0.2",
-         "ct/cs ratios of the gain-tire-damping sweep"),
+         "ct/cs ratios of the gain-tire-damping sweep", RANGE(0, 1, 0, 100)),
     LIST("study", "frequency_ratios", FR_KIND_RATIO, FR_CHECK_POSITIVE,
-         "0.8, 0.9, 1.0, 1.1, 1.2", "front/rear frequency ratios of the flat-ride family"),
+         "0.8, 0.9, 1.0, 1.1, 1.2", "front/rear frequency ratios of the flat-ride family", RANGE(0.5, 2, 0.01, 100)),
 };
 
 #define KEY_COUNT (sizeof k_keys / sizeof k_keys[0])

@@ -66,6 +66,15 @@ static fr_status check_value(const fr_key_def *k, double si, const char *shown, 
     case FR_CHECK_NONE:
         break;
     }
+    /* the range every model resolves (vehicle_keys.c) */
+    const double lo = k->info.range.hard_min, hi = k->info.range.hard_max;
+    if ((isfinite(lo) && si < lo) || (isfinite(hi) && si > hi)) {
+        const char *su = fr_unit_kind_si(k->info.kind);
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "is outside the range flatride's models can resolve (%g to %g%s%s), "
+                            "got %s",
+                            lo, hi, su[0] ? " " : "", su, shown);
+    }
     return FR_OK;
 }
 
@@ -97,8 +106,11 @@ static fr_status parse_list(const fr_key_def *k, const char *text, fr_slot *out,
     if (nnum == 0)
         return fr_error_set(err, FR_ERR_INPUT, "needs a list of numbers (e.g. %s), got '%s'",
                             k->info.default_text, text);
-    if (nnum > MAX_ITEMS)
-        return fr_error_set(err, FR_ERR_INPUT, "has more than %d values", MAX_ITEMS);
+    if (nnum > FR_SWEEP_MAX_VALUES)
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "has %zu values; a sweep has at most %d (one curve, colour and "
+                            "legend line each)",
+                            nnum, FR_SWEEP_MAX_VALUES);
     char unit[128] = "";
     for (size_t i = nnum; i < nt; i++) {
         if (looks_numeric(tokens[i]))

@@ -516,6 +516,53 @@ static void test_key_catalogue(void **state)
     assert_null(fr_vehicle_key_at(n));
 }
 
+/* Every physical key has a plausible (soft) range inside its resolvable (hard) one, the
+ * built-in vehicles lie inside the soft ranges, and a value outside gives one warning with its
+ * file:line and key (it still loads). */
+static void test_key_ranges(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < fr_vehicle_key_count(); i++) {
+        const fr_vehicle_key_info *k = fr_vehicle_key_at(i);
+        if (k->type != FR_KEY_NUMBER && k->type != FR_KEY_LIST)
+            continue;
+        if (!(k->range.hard_min <= k->range.soft_min && k->range.soft_min <= k->range.soft_max &&
+              k->range.soft_max <= k->range.hard_max))
+            fail_msg("%s.%s: ranges not nested", k->section, k->name);
+    }
+    for (size_t b = 0; b < fr_builtin_count(); b++) {
+        fr_error err = { 0 };
+        fr_vehicle *v = fr_vehicle_load_builtin(fr_builtin_at(b)->name, &err);
+        assert_non_null(v);
+        fr_strbuf w = { 0 };
+        size_t n = fr_vehicle_warnings(v, &w);
+        if (n)
+            fail_msg("%s: %s", fr_builtin_at(b)->name, fr_strbuf_cstr(&w));
+        fr_strbuf_free(&w);
+        fr_vehicle_destroy(v);
+    }
+    const char *text = "[vehicle]\nname = light\n[quarter]\nsprung_mass = 300 kg\n"
+                       "unsprung_mass = 1 kg\nspring_rate = 20000 N/m\ntire_rate = 200000 N/m\n";
+    fr_error err = { 0 };
+    fr_vehicle *v = fr_vehicle_parse(text, strlen(text), "light.ini", &err);
+    assert_non_null(v);
+    fr_strbuf w = { 0 };
+    assert_int_equal(fr_vehicle_warnings(v, &w), 1);
+    assert_non_null(strstr(fr_strbuf_cstr(&w), "light.ini:5: warning: quarter.unsprung_mass = 1 kg"));
+    assert_non_null(strstr(fr_strbuf_cstr(&w), "plausible range 5 to 500 kg"));
+    fr_strbuf_reset(&w);
+    assert_int_equal(fr_vehicle_set(v, "quarter.unsprung_mass=40 kg", &err), FR_OK);
+    assert_int_equal(fr_vehicle_warnings(v, &w), 0);
+    assert_int_equal(fr_vehicle_set(v, "quarter.spring_rate=1 N/m", &err), FR_OK);
+    assert_int_equal(fr_vehicle_warnings(v, &w), 1);
+    assert_non_null(strstr(fr_strbuf_cstr(&w), "--set: warning: quarter.spring_rate"));
+    /* and beyond the hard range an error naming the key */
+    assert_int_equal(fr_vehicle_set(v, "quarter.spring_rate=0.5 N/m", &err), FR_ERR_INPUT);
+    assert_non_null(strstr(err.message, "quarter.spring_rate is outside the range"));
+    fr_strbuf_free(&w);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -530,6 +577,7 @@ int main(void)
         cmocka_unit_test(test_set_overrides),
         cmocka_unit_test(test_presence_defaults_and_derivations),
         cmocka_unit_test(test_key_catalogue),
+        cmocka_unit_test(test_key_ranges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
