@@ -71,8 +71,8 @@ FP_BUILD(fp_build_flat_ride)
     size_t nr = 6;
     if (fr_vehicle_has(v, "study.frequency_ratios"))
         nr = fr_vehicle_list(v, "study.frequency_ratios", &ratios);
-    if (nr > 12)
-        nr = 12;
+    if (nr > FR_SWEEP_MAX_VALUES) /* the parser refuses longer lists */
+        nr = FR_SWEEP_MAX_VALUES;
 
     char title[200], n1[32], n2[32], n3[32];
     snprintf(title, sizeof title, "%s: Olley's flat ride, %s %s over a %s %s bump",

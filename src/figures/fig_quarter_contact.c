@@ -73,14 +73,14 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
         return gst;
     fq_units u = fq_units_of(req->vehicle);
     /* dense curve over 0.5x .. 2x the nominal; markers at the slide-28 changes */
-    double fac[DENSE], mk_fac[16];
+    double fac[DENSE], mk_fac[FR_SWEEP_MAX_VALUES];
     for (int i = 0; i < DENSE; i++)
         fac[i] = 0.5 + 1.5 * i / (DENSE - 1.0);
     size_t n_mk = 0;
     if (what == FR_CONTACT_VS_UNSPRUNG) {
-        double chg[16];
+        double chg[FR_SWEEP_MAX_VALUES];
         n_mk = fq_study_list(req->vehicle, "study.unsprung_changes", fr_contact_table_change_pct,
-                             0, chg, 16);
+                             0, chg, FR_SWEEP_MAX_VALUES);
         if (n_mk == 0)
             for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++)
                 chg[n_mk++] = fr_contact_table_change_pct[i] / 100.0;
@@ -91,7 +91,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
         for (n_mk = 0; n_mk < 7; n_mk++)
             mk_fac[n_mk] = f7[n_mk];
     }
-    fr_contact_row rows[DENSE], mrows[16], nom;
+    fr_contact_row rows[DENSE], mrows[FR_SWEEP_MAX_VALUES], nom;
     if (fr_contact_sweep_rows(what, cn.ws_n, cn.wus_n, cn.k_n_per_m, cn.v_m_per_s,
                               FR_G_STANDARD_M_PER_S2, fac, DENSE, rows, err) != FR_OK ||
         fr_contact_sweep_rows(what, cn.ws_n, cn.wus_n, cn.k_n_per_m, cn.v_m_per_s,
@@ -101,7 +101,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
         return err->status;
 
     double xs[DENSE], xsi[DENSE], l[DENSE], d[DENSE], lsi[DENSE], dsi[DENSE];
-    double mx[16], ml[16], md[16];
+    double mx[FR_SWEEP_MAX_VALUES], ml[FR_SWEEP_MAX_VALUES], md[FR_SWEEP_MAX_VALUES];
     const char *xname, *xunit_si;
     char xlabel[96];
     double nominal_x;
@@ -231,8 +231,8 @@ FQ_BUILD(fq_build_contact_table)
     if (gst != FR_OK)
         return gst;
     fq_units u = fq_units_of(req->vehicle);
-    double chg[16];
-    size_t n = fq_study_list(req->vehicle, "study.unsprung_changes", NULL, 0, chg, 16);
+    double chg[FR_SWEEP_MAX_VALUES];
+    size_t n = fq_study_list(req->vehicle, "study.unsprung_changes", NULL, 0, chg, FR_SWEEP_MAX_VALUES);
     if (n == 0)
         for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++)
             chg[n++] = fr_contact_table_change_pct[i] / 100.0;

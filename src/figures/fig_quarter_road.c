@@ -103,8 +103,8 @@ FQ_BUILD(fq_build_accel_psd)
     fr_vehicle_study(req->vehicle, &s);
     fr_road_psd road = gillespie_of(&s);
     fq_units u = fq_units_of(req->vehicle);
-    double v[16];
-    size_t nv = speeds_of(req->vehicle, v, 16);
+    double v[FR_SWEEP_MAX_VALUES];
+    size_t nv = speeds_of(req->vehicle, v, FR_SWEEP_MAX_VALUES);
     enum { N = 1500 };
     double f[N], y[N], lo, hi;
     lo = s.freq_min_hz > 0 ? s.freq_min_hz : 0.1;
@@ -280,8 +280,8 @@ FQ_BUILD(fq_build_ride_comfort)
     fr_study s;
     fr_vehicle_study(req->vehicle, &s);
     fq_units u = fq_units_of(req->vehicle);
-    double v[16];
-    size_t nv = speeds_of(req->vehicle, v, 16);
+    double v[FR_SWEEP_MAX_VALUES];
+    size_t nv = speeds_of(req->vehicle, v, FR_SWEEP_MAX_VALUES);
     const int cls = class_index(&s);
     fr_road_psd roads[2] = {fr_road_iso8608(cls), gillespie_of(&s)};
     char roadname[2][48];

@@ -8,6 +8,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "figures/fig_pitch.h"
@@ -202,9 +203,28 @@ static void refuses_vehicles_without_inputs(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* A sweep of the longest list the parser accepts is drawn whole: 16 frequency ratios give 16
+ * curves plus the vehicle's own ratio per panel quantity (the old figure cut at 12). */
+static void flat_ride_draws_every_ratio(void **state)
+{
+    (void)state;
+    char set[256] = "frequency_ratios=";
+    for (int i = 0; i < FR_SWEEP_MAX_VALUES; i++)
+        snprintf(set + strlen(set), sizeof set - strlen(set), "%s%.2f", i ? "," : "",
+                 0.7 + 0.04 * i);
+    fr_dataset *ds = build("flat-ride", "jaguar", set);
+    fr_dataset *ds0 = build("flat-ride", "jaguar", "frequency_ratios=1.0");
+    size_t per_ratio = fr_dataset_series_count(ds0) / 2; /* one ratio + the own ratio */
+    assert_true(per_ratio >= 1);
+    assert_int_equal(fr_dataset_series_count(ds), per_ratio * (FR_SWEEP_MAX_VALUES + 1));
+    fr_dataset_destroy(ds);
+    fr_dataset_destroy(ds0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(flat_ride_draws_every_ratio),
         cmocka_unit_test(every_entry_builds_for_its_vehicle),
         cmocka_unit_test(bounce_pitch_table_carries_the_jaguar_numbers),
         cmocka_unit_test(olley_table_verdicts),
