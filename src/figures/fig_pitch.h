@@ -24,6 +24,8 @@ const fr_figure_def *fr_figures_part_pitch(size_t *count);
 /* The vehicle's pitch plane (validated) and its analysis. */
 fr_status fp_pitch(const fr_vehicle *v, fr_pitch_plane *p, fr_pitch_result *r, fr_error *err);
 fr_status fp_applies_pitch(const fr_vehicle *v, fr_error *err);
+/* The pitch plane and a geometry the side elevation can draw (fig_pitch_elevation.c). */
+fr_status fp_applies_elevation(const fr_vehicle *v, fr_error *err);
 fr_status fp_applies_full(const fr_vehicle *v, fr_error *err);
 fr_status fp_applies_half(const fr_vehicle *v, fr_error *err);
 /* The full car when the vehicle has one; otherwise a half-car-capable record (roll inertia and

@@ -150,7 +150,7 @@ static const fr_figure_def k_defs[] = {
         fp_build_olley_criteria, "jaguar", fp_applies_pitch),
     FIG("elevation", "side elevation with c.g., axles, spring centre, nodes and centres of "
                      "percussion H, J (slide 102)",
-        fp_build_elevation, "jaguar", fp_applies_pitch, 1600, 1000),
+        fp_build_elevation, "jaguar", fp_applies_elevation, 1600, 1000),
     FIG("pitch-node", "vertical amplitude along the body in each principal mode (slide 104)",
         fp_build_pitch_node, "jaguar", fp_applies_pitch, 1600, 1000),
     FIG("flat-ride", "Olley's flat ride: zf - zr and pitch over a bump for several front/rear "

@@ -115,6 +115,65 @@ static void arrow_text(fr_panel *p, const char *s, double x, double y, int ancho
     fr_panel_add_text(p, &a);
 }
 
+/* Geometry the side elevation can draw: wheels (arches 1.12 x the radius) apart from each
+ * other and lower than the body, the bonnet between the sill and the roof, the c.g. inside the
+ * body's height. Anything else is refused naming the keys instead of drawing overlapping
+ * wheels over the title. */
+static fr_status elevation_geometry_check(const fr_vehicle *v, const fr_geometry *g,
+                                          double wheelbase_m, fr_error *err)
+{
+    char a[48], b[48];
+    const double arch = 1.12 * g->wheel_radius_m;
+    if (!(2.0 * arch < wheelbase_m)) {
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, g->wheel_radius_m, 4, a, sizeof a);
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, wheelbase_m, 4, b, sizeof b);
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "geometry.wheel_radius = %s is too large for "
+                            "body.wheelbase = %s: the wheels and their arches would overlap "
+                            "(the radius must be below wheelbase / 2.24)",
+                            a, b);
+    }
+    if (!(2.0 * arch < g->body_height_m)) {
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, g->wheel_radius_m, 4, a, sizeof a);
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, g->body_height_m, 4, b, sizeof b);
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "geometry.wheel_radius = %s is too large for "
+                            "geometry.body_height = %s: the wheels would stand above the roof "
+                            "(the radius must be below body_height / 2.24)",
+                            a, b);
+    }
+    if (!(g->ground_clearance_m < g->bonnet_height_m && g->bonnet_height_m <= g->body_height_m)) {
+        char c[48];
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, g->ground_clearance_m, 4, a, sizeof a);
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, g->bonnet_height_m, 4, b, sizeof b);
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, g->body_height_m, 4, c, sizeof c);
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "the side elevation needs geometry.ground_clearance (%s) < bonnet_height (%s) "
+                            "<= body_height (%s)",
+                            a, b, c);
+    }
+    if (!(g->cg_height_m < g->body_height_m)) {
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, g->cg_height_m, 4, a, sizeof a);
+        fr_vehicle_format_si(v, FR_KIND_LENGTH, g->body_height_m, 4, b, sizeof b);
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "body.cg_height = %s is above geometry.body_height = %s",
+                            a, b);
+    }
+    return FR_OK;
+}
+
+fr_status fp_applies_elevation(const fr_vehicle *v, fr_error *err)
+{
+    fr_pitch_plane pp;
+    fr_pitch_result r;
+    fr_status st = fp_pitch(v, &pp, &r, err);
+    if (st != FR_OK)
+        return st;
+    fr_geometry g;
+    fr_vehicle_geometry(v, &g);
+    return elevation_geometry_check(v, &g, r.wheelbase_m, err);
+}
+
 FP_BUILD(fp_build_elevation)
 {
     const bool compact = fr_fig_compact(req);
@@ -126,6 +185,8 @@ FP_BUILD(fp_build_elevation)
         return st;
     fr_geometry g;
     fr_vehicle_geometry(v, &g);
+    if ((st = elevation_geometry_check(v, &g, r.wheelbase_m, err)) != FR_OK)
+        return st;
     fp_len L = fp_len_of(v);
     const double u = L.factor;
     const double l = r.wheelbase_m / u, lf = pp.cg_to_front_m / u;

@@ -221,9 +221,44 @@ static void flat_ride_draws_every_ratio(void **state)
     fr_dataset_destroy(ds0);
 }
 
+/* Geometry the side elevation cannot draw is refused naming the keys, both by the entry's
+ * applies() (the report leaves the figure out with the reason) and by its build. */
+static void elevation_refuses_undrawable_geometry(void **state)
+{
+    (void)state;
+    static const struct { const char *set, *key1, *key2; } cases[] = {
+        { "wheel_radius=60 in", "geometry.wheel_radius", "body.wheelbase" },
+        { "wheel_radius=30 in", "geometry.wheel_radius", "geometry.body_height" },
+        { "bonnet_height=60 in", "bonnet_height", "body_height" },
+        { "cg_height=60 in", "body.cg_height", "geometry.body_height" },
+    };
+    const fr_figure_def *d = find("elevation");
+    assert_non_null(d);
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        fr_error err;
+        fr_error_clear(&err);
+        fr_vehicle *v = fr_vehicle_load_builtin("jaguar", &err);
+        assert_non_null(v);
+        assert_int_equal(fr_vehicle_set(v, cases[k].set, &err), FR_OK);
+        assert_int_equal(d->applies(v, &err), FR_ERR_INPUT);
+        if (!strstr(err.message, cases[k].key1) || !strstr(err.message, cases[k].key2))
+            fail_msg("%s: %s", cases[k].set, err.message);
+        fr_dataset *ds = fr_dataset_create("elevation", "jaguar");
+        fr_figure_request req = { .vehicle = v, .width_px = 1600, .height_px = 1000, .scale = 1 };
+        fr_chart *c = NULL;
+        fr_error_clear(&err);
+        assert_int_equal(d->build(&req, &c, ds, &err), FR_ERR_INPUT);
+        assert_null(c);
+        assert_non_null(strstr(err.message, cases[k].key1));
+        fr_dataset_destroy(ds);
+        fr_vehicle_destroy(v);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(elevation_refuses_undrawable_geometry),
         cmocka_unit_test(flat_ride_draws_every_ratio),
         cmocka_unit_test(every_entry_builds_for_its_vehicle),
         cmocka_unit_test(bounce_pitch_table_carries_the_jaguar_numbers),
