@@ -96,6 +96,8 @@ static const char *const k_pitch_items[] = { "elevation", "pitch-node", "flat-ri
                                              "flat-ride-speed", "modes", "step-half" };
 static const int k_sizes[][2] = { { 1600, 1000 }, { 640, 480 } };
 
+/* The pitch-plane figures must apply to these cars; every other figure that applies is laid
+ * out and checked too. */
 static void every_pitch_figure(const char *file, const char *const *sets)
 {
     fr_fontset *fs = test_fonts();
@@ -103,6 +105,13 @@ static void every_pitch_figure(const char *file, const char *const *sets)
     for (size_t i = 0; i < sizeof k_pitch_items / sizeof k_pitch_items[0]; i++)
         for (size_t s = 0; s < sizeof k_sizes / sizeof k_sizes[0]; s++)
             fr_drawlist_destroy(draw(fs, k_pitch_items[i], v, k_sizes[s][0], k_sizes[s][1], NULL));
+    for (size_t i = 0; i < fr_catalogue_count(); i++) {
+        const fr_figure_def *d = fr_catalogue_at(i);
+        fr_error err = { 0 };
+        if (d->kind != FR_ITEM_FIGURE || (d->applies && d->applies(v, &err) != FR_OK))
+            continue;
+        fr_drawlist_destroy(draw(fs, d->name, v, d->width_px, d->height_px, NULL));
+    }
     fr_vehicle_destroy(v);
     fr_fontset_destroy(fs);
 }
@@ -179,6 +188,26 @@ static void degenerate_modes(void **state)
     fr_fontset_destroy(fs);
 }
 
+/* The same text check for every figure of every built-in vehicle. */
+static void builtin_figures(void **state)
+{
+    (void)state;
+    fr_fontset *fs = test_fonts();
+    for (size_t b = 0; b < fr_builtin_count(); b++) {
+        fr_error err = { 0 };
+        fr_vehicle *v = fr_vehicle_load_builtin(fr_builtin_at(b)->name, &err);
+        assert_non_null(v);
+        for (size_t i = 0; i < fr_catalogue_count(); i++) {
+            const fr_figure_def *d = fr_catalogue_at(i);
+            if (d->kind != FR_ITEM_FIGURE || (d->applies && d->applies(v, &err) != FR_OK))
+                continue;
+            fr_drawlist_destroy(draw(fs, d->name, v, d->width_px, d->height_px, NULL));
+        }
+        fr_vehicle_destroy(v);
+    }
+    fr_fontset_destroy(fs);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -186,6 +215,7 @@ int main(void)
         cmocka_unit_test(symmetric_uncoupled_car),
         cmocka_unit_test(dynamic_index_one),
         cmocka_unit_test(degenerate_modes),
+        cmocka_unit_test(builtin_figures),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
