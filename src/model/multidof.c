@@ -297,7 +297,9 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
     if (rc == GSL_SUCCESS)
         rc = gsl_eigen_gensymmv_sort(ev, V, GSL_EIGEN_SORT_VAL_ASC);
     if (rc != GSL_SUCCESS) {
-        st = fr_error_set(err, FR_ERR_NUMERIC, "modes: eigenproblem failed (%s)", gsl_strerror(rc));
+        st = fr_error_set(err, FR_ERR_NUMERIC, "modes: the undamped eigenproblem has no solution: %s; check "
+                          "sprung_mass, pitch_inertia, roll_inertia, unsprung_mass and the "
+                          "spring and tire rates", fr_gsl_explain(rc));
         goto done;
     }
     for (size_t k = 0; k < n; k++) {
@@ -330,8 +332,9 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
                 gsl_matrix_set(A, i, j, a[i * N + j]);
         rc = gsl_eigen_nonsymmv(A, lam, Z, wn);
         if (rc != GSL_SUCCESS) {
-            st = fr_error_set(err, FR_ERR_NUMERIC, "damped modes: eigenproblem failed (%s)",
-                              gsl_strerror(rc));
+            st = fr_error_set(err, FR_ERR_NUMERIC, "damped modes: the eigenproblem has no solution: %s; check the "
+                              "dampers (damping_ratio, damper, tire_damping)",
+                              fr_gsl_explain(rc));
             goto done;
         }
         int cnt = 0;

@@ -314,8 +314,9 @@ fr_status fr_olley_optimum_ratio(const fr_pitch_plane *p, const fr_olley_config 
     }
     gsl_min_fminimizer_free(m);
     if (rc != GSL_SUCCESS)
-        return fr_error_set(err, FR_ERR_NUMERIC, "flat ride: minimisation failed (%s)",
-                            gsl_strerror(rc));
+        return fr_error_set(err, FR_ERR_NUMERIC, "flat ride: the front/rear frequency ratio of least pitch cannot be "
+                            "found: %s; check speed, ride_rate and damping_ratio",
+                            fr_gsl_explain(rc));
     *ratio_out = x;
     if (rms_out)
         *rms_out = best;

@@ -279,8 +279,9 @@ fr_status fr_pitch_modes_eigen(const fr_pitch_plane *p, double freq_hz[2], doubl
     gsl_matrix_free(evec);
     gsl_eigen_gensymmv_free(w);
     if (rc != GSL_SUCCESS)
-        return fr_error_set(err, FR_ERR_NUMERIC, "pitch plane: eigenproblem failed (%s)",
-                            gsl_strerror(rc));
+        return fr_error_set(err, FR_ERR_NUMERIC, "pitch plane: the eigenproblem has no solution: %s; check "
+                            "sprung_mass, pitch_inertia and ride_rate",
+                            fr_gsl_explain(rc));
     return FR_OK;
 }
 

@@ -112,8 +112,9 @@ fr_status fr_lti_discretise(int N, int m, const double *A, const double *B, doub
     gsl_matrix_free(aug);
     gsl_matrix_free(ex);
     if (rc != GSL_SUCCESS)
-        return fr_error_set(err, FR_ERR_NUMERIC, "matrix exponential failed (%s)",
-                            gsl_strerror(rc));
+        return fr_error_set(err, FR_ERR_NUMERIC, "time response: the step of %g s cannot be sampled: %s; check "
+                            "duration and the masses and rates behind the highest frequency",
+                            dt, fr_gsl_explain(rc));
     for (int i = 0; i < N * N; i++)
         if (!isfinite(Ad[i]))
             return fr_error_set(err, FR_ERR_NUMERIC, "matrix exponential is not finite");
