@@ -200,6 +200,21 @@ fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err)
     return FR_OK;
 }
 
+/* "node 0.57 ft ahead of the c.g.", "node at the c.g." or "no node: pure bounce, its node at
+ * infinity" (uncoupled car). */
+static void node_phrase(const fr_vehicle *v, double node_m, char *buf, size_t size)
+{
+    char x[64];
+    if (isinf(node_m)) {
+        snprintf(buf, size, "no node: pure bounce, its node at infinity");
+    } else if (node_m == 0.0) {
+        snprintf(buf, size, "node at the c.g.");
+    } else {
+        rp_fmt_long(v, FR_KIND_LENGTH, fabs(node_m), x, sizeof x);
+        snprintf(buf, size, "node %s %s the c.g.", x, node_m > 0 ? "ahead of" : "behind");
+    }
+}
+
 fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
 {
     fr_pitch_plane p;
@@ -223,6 +238,12 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     rp_fmt_long(v, FR_KIND_LENGTH, r.spring_centre_beta_m, be, sizeof be);
     rp_fmt_long(v, FR_KIND_LENGTH, r.percussion_h_m, hr, sizeof hr);
     rp_fmt_long(v, FR_KIND_LENGTH, r.percussion_j_m, js, sizeof js);
+    /* an uncoupled car: the bounce node and J lie at infinity, said in words */
+    char node_p[96], node_b[96];
+    node_phrase(v, pm->node_m, node_p, sizeof node_p);
+    node_phrase(v, bm->node_m, node_b, sizeof node_b);
+    if (isinf(r.percussion_j_m))
+        snprintf(js, sizeof js, "at infinity");
     rp_fmt(r.freq_about_h_hz, 4, fh, sizeof fh);
     rp_fmt(r.freq_about_j_hz, 4, fj, sizeof fj);
     rp_fmt(r.beat_hz, 3, beat, sizeof beat);
@@ -233,9 +254,11 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
              "The body is a beam on two axle springs (slides 76-104). Its bounce and pitch are "
              "coupled unless b = 0; the dynamic index DI = K\xc2\xb2/(l_f l_r) says how far apart "
              "the two motions are. Here DI = %s and the two principal modes are pitch at %s Hz "
-             "(node %s %s the c.g.) and bounce at %s Hz (node %s %s the c.g.).",
-             di, fp, xp, pm->node_m >= 0 ? "ahead of" : "behind", fb, xb,
-             bm->node_m >= 0 ? "ahead of" : "behind");
+             "(%s) and bounce at %s Hz (%s).%s",
+             di, fp, node_p, fb, node_b,
+             r.modes_degenerate ? " The two frequencies coincide: the modes are degenerate, and "
+                                  "every combination of bounce and pitch is a mode too."
+                                : "");
     para(section, text);
     snprintf(text, sizeof text,
              "The spring centre lies %s behind the front axle and %s ahead of the rear. The "
@@ -293,12 +316,12 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     snprintf(text, sizeof text, "Pitch %s Hz, bounce %s Hz: DI %s %s (beat %s Hz)", fp3, fb3,
              di2, finding, beat);
     fr_mval_set_string(section, "headline", text);
-    snprintf(text, sizeof text, "Nodes: %s %s and %s %s the c.g.", xp,
-             pm->node_m >= 0 ? "ahead of" : "behind", xb, bm->node_m >= 0 ? "ahead of" : "behind");
+    snprintf(text, sizeof text, "Nodes: pitch %s, bounce %s", node_p, node_b);
     bullet(section, text);
     snprintf(text, sizeof text, "Spring centre %s behind the front axle", al);
     bullet(section, text);
-    snprintf(text, sizeof text, "H and J at %s ahead and %s behind: the nodes", hr, js);
+    snprintf(text, sizeof text, "H and J at %s ahead and %s%s: the nodes", hr, js,
+             isinf(r.percussion_j_m) ? "" : " behind");
     bullet(section, text);
     return FR_OK;
 }
