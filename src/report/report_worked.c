@@ -242,8 +242,9 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     char node_p[96], node_b[96];
     node_phrase(v, pm->node_m, node_p, sizeof node_p);
     node_phrase(v, bm->node_m, node_b, sizeof node_b);
-    if (isinf(r.percussion_j_m))
-        snprintf(js, sizeof js, "at infinity");
+    char js_words[80]; /* prose; the worked step keeps the symbol */
+    snprintf(js_words, sizeof js_words, "%s%s", isinf(r.percussion_j_m) ? "at infinity" : js,
+             isinf(r.percussion_j_m) ? "" : " behind");
     rp_fmt(r.freq_about_h_hz, 4, fh, sizeof fh);
     rp_fmt(r.freq_about_j_hz, 4, fj, sizeof fj);
     rp_fmt(r.beat_hz, 3, beat, sizeof beat);
@@ -262,9 +263,9 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     para(section, text);
     snprintf(text, sizeof text,
              "The spring centre lies %s behind the front axle and %s ahead of the rear. The "
-             "conjugate centres of percussion H (%s ahead of the c.g.) and J (%s behind) are "
+             "conjugate centres of percussion H (%s ahead of the c.g.) and J (%s) are "
              "the two nodes; the frequencies about them, %s and %s Hz, equal the principal "
-             "frequencies. The two motions beat at %s Hz.", al, be, hr, js, fh, fj, beat);
+             "frequencies. The two motions beat at %s Hz.", al, be, hr, js_words, fh, fj, beat);
     para(section, text);
 
     worked w = start(section, "Bounce and pitch, worked through");
@@ -288,10 +289,17 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
          "<mfrac><msup><mi>K</mi><mn>2</mn></msup><mrow>" M_SUB("l", "f") M_SUB("l", "r")
          "</mrow></mfrac>", di, "dynamic index (1 = the axles are the conjugate points)");
     char note[200];
-    snprintf(note, sizeof note, "pitch, exact from the quartic (course approximation %s Hz)", fpa);
+    /* the slide 99 approximation is undefined near c = a (DI = 1 and similar): say so */
+    if (!isfinite(pm->freq_approx_hz))
+        snprintf(fpa, sizeof fpa, "not defined");
+    if (!isfinite(bm->freq_approx_hz))
+        snprintf(fba, sizeof fba, "not defined");
+    snprintf(note, sizeof note, "pitch, exact from the quartic (course approximation %s%s)", fpa,
+             isfinite(pm->freq_approx_hz) ? " Hz" : r.approx_undefined ? ": c is too close to a" : "");
     snprintf(val, sizeof val, "%s Hz", fp);
     step(&w, M_SUB("f", "pitch"), NULL, val, note);
-    snprintf(note, sizeof note, "bounce, exact (course approximation %s Hz)", fba);
+    snprintf(note, sizeof note, "bounce, exact (course approximation %s%s)", fba,
+             isfinite(bm->freq_approx_hz) ? " Hz" : r.approx_undefined ? ": c is too close to a" : "");
     snprintf(val, sizeof val, "%s Hz", fb);
     step(&w, M_SUB("f", "bounce"), NULL, val, note);
     step(&w, "<mi>X</mi>", "<mfrac><mi>b</mi><mrow><msup><mi>\xcf\x89</mi><mn>2</mn></msup><mo>"
@@ -316,12 +324,11 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     snprintf(text, sizeof text, "Pitch %s Hz, bounce %s Hz: DI %s %s (beat %s Hz)", fp3, fb3,
              di2, finding, beat);
     fr_mval_set_string(section, "headline", text);
-    snprintf(text, sizeof text, "Nodes: pitch %s, bounce %s", node_p, node_b);
+    snprintf(text, sizeof text, "Pitch mode: %s; bounce mode: %s", node_p, node_b);
     bullet(section, text);
     snprintf(text, sizeof text, "Spring centre %s behind the front axle", al);
     bullet(section, text);
-    snprintf(text, sizeof text, "H and J at %s ahead and %s%s: the nodes", hr, js,
-             isinf(r.percussion_j_m) ? "" : " behind");
+    snprintf(text, sizeof text, "H and J at %s ahead and %s: the nodes", hr, js_words);
     bullet(section, text);
     return FR_OK;
 }
