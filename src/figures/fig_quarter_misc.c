@@ -207,8 +207,15 @@ FQ_BUILD(fq_build_frequencies)
     value_row(data, t, "damping ratio cs/cc", zeta, 3, "");
     value_row(data, t, "body period 1/fs (2-DOF)", 1.0 / f.sprung_eigen_hz, 4, "s");
     value_row(data, t, "body period, damped 2-DOF mode 1/fd", 1.0 / dm[0].freq_damped_hz, 4, "s");
-    value_row(data, t, "dampers in series (sprung)",
-              fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4, dname);
+    if (q.tire_damping_n_s_per_m > 0.0) {
+        value_row(data, t, "dampers in series (sprung)",
+                  fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4,
+                  dname);
+    } else { /* 0, and why: the series combination passes nothing without a tire damper */
+        fr_dataset_table_text(data, t, "dampers in series (sprung)");
+        fr_dataset_table_number(data, t, 0.0, 0);
+        fr_dataset_table_text(data, t, "no tire damper");
+    }
     value_row(data, t, "dampers in parallel (unsprung)",
               fr_damper_parallel(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4,
               dname);

@@ -103,8 +103,8 @@ FQ_BUILD(fq_build_accel_psd)
     fr_vehicle_study(req->vehicle, &s);
     fr_road_psd road = gillespie_of(&s);
     fq_units u = fq_units_of(req->vehicle);
-    double v[16];
-    size_t nv = speeds_of(req->vehicle, v, 16);
+    double v[FR_SWEEP_MAX_VALUES];
+    size_t nv = speeds_of(req->vehicle, v, FR_SWEEP_MAX_VALUES);
     double band_lo, band_hi;
     char band[64], ptitle[160];
     if (fq_rms_band(req->vehicle, &band_lo, &band_hi, band, sizeof band, err) != FR_OK)
@@ -304,8 +304,8 @@ FQ_BUILD(fq_build_ride_comfort)
     fr_study s;
     fr_vehicle_study(req->vehicle, &s);
     fq_units u = fq_units_of(req->vehicle);
-    double v[16];
-    size_t nv = speeds_of(req->vehicle, v, 16);
+    double v[FR_SWEEP_MAX_VALUES];
+    size_t nv = speeds_of(req->vehicle, v, FR_SWEEP_MAX_VALUES);
     fr_road_psd roads[2];
     char roadname[2][48];
     roads[0] = fr_fig_study_road(req->vehicle, roadname[0], sizeof roadname[0]);

@@ -5,3 +5,5 @@ flatride_test(test_figures_quarter_render SOURCES test_fig_quarter_render.c LIBS
 flatride_test(test_figures_small SOURCES test_fig_small.c LIBS fr_chart_testutil fr_pipeline fr_figures fr_chart fr_render)
 flatride_test(test_figures_course SOURCES test_fig_course.c LIBS fr_figures)
 flatride_test(test_figures_catalogue_spell SOURCES test_catalogue_spell.c LIBS fr_figures)
+flatride_test(test_figures_exports SOURCES test_fig_exports.c LIBS fr_figures)
+flatride_test(test_figures_degenerate SOURCES test_fig_degenerate.c LIBS fr_chart_testutil fr_pipeline fr_figures fr_chart fr_render)
