@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Base64 for data: URIs and the reproducible report date. */
-#include <errno.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "flatride/report.h"
+#include "flatride/sourcedate.h"
 
 void fr_base64_append(fr_strbuf *out, const void *data, size_t n)
 {
@@ -37,21 +37,12 @@ void fr_base64_append(fr_strbuf *out, const void *data, size_t n)
 
 fr_status fr_report_date(char buf[11], fr_error *err)
 {
-    const char *sde = getenv("SOURCE_DATE_EPOCH");
     time_t t;
-    if (sde && *sde) {
-        for (const char *p = sde; *p; p++)
-            if (*p < '0' || *p > '9')
-                return fr_error_set(err, FR_ERR_INPUT,
-                                    "SOURCE_DATE_EPOCH='%s' is not a number of seconds", sde);
-        errno = 0;
-        unsigned long long v = strtoull(sde, NULL, 10);
-        if (errno || v > 253402300799ULL) /* 9999-12-31 */
-            return fr_error_set(err, FR_ERR_INPUT, "SOURCE_DATE_EPOCH='%s' is out of range", sde);
-        t = (time_t)v;
-    } else {
+    bool has;
+    if (fr_source_date_epoch(&t, &has, err) != FR_OK)
+        return err->status;
+    if (!has)
         t = time(NULL);
-    }
     struct tm tm;
     if (!gmtime_r(&t, &tm) || strftime(buf, 11, "%Y-%m-%d", &tm) != 10)
         return fr_error_set(err, FR_ERR_INPUT, "cannot format the date");

@@ -2,7 +2,6 @@
 /* SVG and PDF documents from a display list: cairo surfaces written into memory, then to a
  * file atomically. */
 #define _GNU_SOURCE /* memmem */
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -11,6 +10,7 @@
 #include <cairo-svg.h>
 
 #include "flatride/fileio.h"
+#include "flatride/sourcedate.h"
 #include "vector_internal.h"
 
 /* One display-list pixel in PDF points: a CSS px is 1/96 in, a point 1/72 in. */
@@ -176,22 +176,15 @@ fr_status fr_vector_write(fr_vector_writer *w, const fr_drawlist *dl, fr_vector_
 
 fr_status fr_vector_source_date(char buf[21], bool *has, fr_error *err)
 {
-    *has = false;
-    const char *sde = getenv("SOURCE_DATE_EPOCH");
-    if (!sde || !*sde)
+    time_t t;
+    if (fr_source_date_epoch(&t, has, err) != FR_OK)
+        return err->status;
+    if (!*has)
         return FR_OK;
-    for (const char *p = sde; *p; p++)
-        if (*p < '0' || *p > '9')
-            return fr_error_set(err, FR_ERR_INPUT,
-                                "SOURCE_DATE_EPOCH='%s' is not a number of seconds", sde);
-    errno = 0;
-    unsigned long long v = strtoull(sde, NULL, 10);
-    if (errno || v > 253402300799ULL) /* 9999-12-31T23:59:59Z */
-        return fr_error_set(err, FR_ERR_INPUT, "SOURCE_DATE_EPOCH='%s' is out of range", sde);
-    time_t t = (time_t)v;
     struct tm tm;
-    if (!gmtime_r(&t, &tm) || strftime(buf, 21, "%Y-%m-%dT%H:%M:%SZ", &tm) != 20)
-        return fr_error_set(err, FR_ERR_INPUT, "cannot format SOURCE_DATE_EPOCH='%s'", sde);
-    *has = true;
+    if (!gmtime_r(&t, &tm) || strftime(buf, 21, "%Y-%m-%dT%H:%M:%SZ", &tm) != 20) {
+        *has = false;
+        return fr_error_set(err, FR_ERR_INPUT, "cannot format SOURCE_DATE_EPOCH");
+    }
     return FR_OK;
 }
