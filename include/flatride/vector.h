@@ -70,6 +70,10 @@ fr_status fr_vector_render(fr_vector_writer *w, const fr_drawlist *dl, fr_vector
 fr_status fr_vector_write(fr_vector_writer *w, const fr_drawlist *dl, fr_vector_format format,
                           const fr_vector_options *opts, const char *path, fr_error *err);
 
+/* "cairo 1.16.0" into buf (n_bytes): the library loaded at run time, which writes the SVG and
+ * PDF bytes (the PDF names it as its Producer too). */
+void fr_vector_fingerprint(char *buf, size_t n_bytes);
+
 /* SOURCE_DATE_EPOCH as "YYYY-MM-DDThh:mm:ssZ" into buf when set (*has = true); unset or
  * empty: *has = false. A value that is not a non-negative integer of seconds up to the year
  * 9999 is FR_ERR_INPUT. */

@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "flatride/render.h"
 #include "flatride/units.h"
+#include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
 
@@ -14,7 +15,7 @@ int fr_cmd_version(int argc, char **argv)
     fr_error err = {0};
     if (fr_cli_wants_help(argc, argv)) {
         puts("usage: flatride --version\nThe version and the renderer fingerprint (Mesa, "
-             "FreeType, libpng, font hashes).");
+             "FreeType, font hashes) and\nof the SVG/PDF writer (cairo).");
         return FR_EXIT_OK;
     }
     if (argc != 0) {
@@ -28,6 +29,9 @@ int fr_cmd_version(int argc, char **argv)
         return fr_cli_fail(&err);
     printf("renderer: %s\n", fr_renderer_fingerprint(r));
     fr_renderer_destroy(r);
+    char vector[64];
+    fr_vector_fingerprint(vector, sizeof vector);
+    printf("vector: %s (SVG, PDF)\n", vector);
     return FR_EXIT_OK;
 }
 

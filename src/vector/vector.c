@@ -2,6 +2,7 @@
 /* SVG and PDF documents from a display list: cairo surfaces written into memory, then to a
  * file atomically. */
 #define _GNU_SOURCE /* memmem */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -187,4 +188,9 @@ fr_status fr_vector_source_date(char buf[21], bool *has, fr_error *err)
         return fr_error_set(err, FR_ERR_INPUT, "cannot format SOURCE_DATE_EPOCH");
     }
     return FR_OK;
+}
+
+void fr_vector_fingerprint(char *buf, size_t n_bytes)
+{
+    snprintf(buf, n_bytes, "cairo %s", cairo_version_string());
 }

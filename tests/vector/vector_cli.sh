@@ -55,4 +55,6 @@ if ls rep/figures/*.png >/dev/null 2>&1; then fail "report --figures svg wrote P
 [ "$(grep -c 'src="figures/[a-z0-9-]*\.svg"' rep/index.html)" -eq "$n_svg" ] ||
   fail "index.html does not show each SVG once"
 grep -q '"path": "figures/gain.svg"' rep/manifest.json || fail "manifest lacks figures/gain.svg"
+# the version names the library that writes the vector bytes
+"$bin" --version | grep -q '^vector: cairo [0-9]' || fail "--version does not name cairo"
 echo "vector_cli: ok"
