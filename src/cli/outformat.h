@@ -11,7 +11,7 @@ typedef enum fr_out_format { FR_OUT_PNG, FR_OUT_SVG, FR_OUT_PDF } fr_out_format;
 #define FR_OUT_FORMATS "png|svg|pdf"
 
 /* The format for option (--format, may be NULL) and path (-o, may be NULL). --format wins;
- * otherwise the extension decides (case ignored); neither given: PNG. An unknown --format or
+ * otherwise the extension decides (case ignored); neither given (or path "-", stdout): PNG. An unknown --format or
  * extension is FR_ERR_USAGE naming the supported ones. */
 fr_status fr_out_format_choose(const char *option, const char *path, fr_out_format *out,
                                fr_error *err);

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "flatride/utf8.h"
 #include "vehicle_private.h"
 
 /* Beyond this an SI value is certainly a typo (1e308 lb would overflow any model). */
@@ -83,6 +84,11 @@ static fr_status parse_list(const fr_key_def *k, const char *text, fr_slot *out,
     enum { MAX_ITEMS = 256 };
     char buf[512];
     snprintf(buf, sizeof buf, "%s", text);
+    /* A range "0.5..25 Hz" (a band) is the list "0.5, 25 Hz". */
+    for (char *dd = strstr(buf, ".."); dd; dd = strstr(dd, "..")) {
+        dd[0] = ',';
+        dd[1] = ' ';
+    }
     char *tokens[MAX_ITEMS + 1];
     size_t nt = 0;
     char *save = NULL;
@@ -94,6 +100,17 @@ static fr_status parse_list(const fr_key_def *k, const char *text, fr_slot *out,
     size_t nnum = 0;
     while (nnum < nt && looks_numeric(tokens[nnum]))
         nnum++;
+    /* "0.5, 25Hz": the unit glued to the last number is the list's unit. */
+    char glued[128] = "";
+    if (nnum > 0 && nnum == nt) {
+        char *last = tokens[nnum - 1], *end = NULL;
+        (void)strtod(last, &end);
+        if (end && end != last && *end && isalpha((unsigned char)*end)) {
+            snprintf(glued, sizeof glued, "%s", end);
+            *end = '\0';
+            tokens[nt++] = glued;
+        }
+    }
     if (nnum == 0)
         return fr_error_set(err, FR_ERR_INPUT, "needs a list of numbers (e.g. %s), got '%s'",
                             k->info.default_text, text);
@@ -203,9 +220,22 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
     }
     case FR_KEY_LIST:
         return parse_list(k, text, out, err);
-    case FR_KEY_TEXT:
+    case FR_KEY_TEXT: {
         if (text[0] == '\0' && strcmp(k->info.name, "name") == 0)
             return fr_error_set(err, FR_ERR_INPUT, "is empty");
+        /* Files and --set alike: the text goes into HTML, JSON, SVG titles and back into an
+         * INI file, all of which need valid UTF-8 without control characters. */
+        uint32_t cp;
+        fr_text_fault fault;
+        size_t n = strlen(text);
+        size_t at = fr_text_find_fault(text, n, &cp, &fault);
+        if (at < n) {
+            char what[64];
+            return fr_error_set(err, FR_ERR_INPUT, "has %s at byte %zu; text must be UTF-8 "
+                                "without control characters",
+                                fr_text_fault_describe(text, at, fault, cp, what, sizeof what),
+                                at + 1);
+        }
         /* Written back as "key = ;..." it would read as a comment: refuse it here so that
          * every vehicle flatride accepts can be shown and loaded again unchanged. */
         if (text[0] == ';' || text[0] == '#')
@@ -214,6 +244,7 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
                                 text[0]);
         out->text = dup_str(text);
         return out->text ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
     case FR_KEY_CHOICE:
         return parse_choice(k, text, out, err);
     case FR_KEY_INTEGER:
