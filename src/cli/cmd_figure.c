@@ -247,13 +247,14 @@ static fr_status write_vector(session *s, const fr_item_request *req, fr_out_for
     const fr_vector_options opts = {.title = title,
                                     .creator = "flatride " FLATRIDE_VERSION,
                                     .date_utc = has_date ? date : NULL};
-    fr_strbuf sb = {0};
+    fr_strbuf doc = {0};
     st = fr_vector_render(s->vector, dl, format == FR_OUT_SVG ? FR_VECTOR_SVG : FR_VECTOR_PDF,
-                          &opts, &sb, err);
+                          &opts, &doc, err);
     fr_drawlist_destroy(dl);
+    /* a file (atomically) or stdout for "-", in line order in a batch */
     if (st == FR_OK)
-        st = write_bytes(path, sb.data, sb.len, err); /* "-": stdout */
-    fr_strbuf_free(&sb);
+        st = queue_bytes(s, path, doc.data ? doc.data : "", doc.len, err);
+    fr_strbuf_free(&doc);
     return st;
 }
 

@@ -32,8 +32,8 @@ fr_status fr_out_format_choose(const char *option, const char *path, fr_out_form
         *out = (fr_out_format)f;
         return FR_OK;
     }
-    if (!path || strcmp(path, "-") == 0) /* stdout: PNG unless --format says otherwise */
-        return FR_OK;
+    if (!path || !*path || strcmp(path, "-") == 0)
+        return FR_OK; /* no file name to go by: PNG unless --format says otherwise */
     const char *base = strrchr(path, '/');
     base = base ? base + 1 : path;
     const char *dot = strrchr(base, '.');
