@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # One static library per area, so that each layer links only what it may use:
-#   core <- draw <- chart, text <- render;  core <- model <- figures <- pipeline (+ render) <- report, check <- cli
+#   core <- draw <- chart, text <- render;  core <- model <- figures <- pipeline (+ render) <- report, check, study <- cli
 # Sources are globbed per area (CONFIGURE_DEPENDS): a new file in an area joins its library.
 find_package(Threads REQUIRED)
 
@@ -28,11 +28,12 @@ flatride_area(model   DEPS fr_core PkgConfig::FR_GSL PkgConfig::FR_INIH)
 flatride_area(figures DEPS fr_model fr_chart fr_core)
 flatride_area(pipeline DEPS fr_figures fr_render fr_chart fr_model fr_core)
 flatride_area(report  DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
+flatride_area(study   DEPS fr_pipeline fr_figures fr_chart fr_model fr_core)
 flatride_area(check   DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core PkgConfig::FR_CJSON)
 
 add_executable(flatride ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.c)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c)
 target_sources(flatride PRIVATE ${cli_srcs})
 target_include_directories(flatride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(flatride PRIVATE fr_check fr_report fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
+target_link_libraries(flatride PRIVATE fr_study fr_check fr_report fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
 install(TARGETS flatride RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

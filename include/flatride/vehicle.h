@@ -72,6 +72,23 @@ void fr_vehicle_destroy(fr_vehicle *v);                               /* NULL is
  * wheelbase -> cg_to_rear. */
 fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err);
 
+typedef struct fr_vehicle_key_info fr_vehicle_key_info; /* below */
+/* Where a --set of `key` lands on this vehicle, without changing it (same resolution and
+ * messages as fr_vehicle_set): a sweep uses it to label its axis and mark the vehicle's own
+ * value. */
+typedef struct fr_vehicle_set_target {
+    char key[96];                      /* "front.ride_rate": the first key it lands on */
+    size_t n_keys;                     /* keys it lands on (a bare damping_ratio: front, rear) */
+    const fr_vehicle_key_info *info;   /* that key's catalogue entry */
+    const fr_unit *unit;               /* NUMBER/LIST: the unit the vehicle wrote it in, or its
+                                          unit system's display unit; NULL otherwise */
+    bool present;                      /* given or derived */
+    double si_value;                   /* NUMBER/INTEGER: current value, SI (a default when
+                                          absent, NaN when it has none) */
+} fr_vehicle_set_target;
+fr_status fr_vehicle_set_target_of(const fr_vehicle *v, const char *key,
+                                   fr_vehicle_set_target *out, fr_error *err);
+
 /* ---- identity and display ---- */
 const char *fr_vehicle_name(const fr_vehicle *v);    /* [vehicle] name (required) */
 const char *fr_vehicle_title(const fr_vehicle *v);   /* title, or the name when absent */
@@ -168,7 +185,7 @@ typedef enum fr_key_type {
     FR_KEY_CHOICE, /* one word of `choices` */
     FR_KEY_INTEGER /* a non-negative integer */
 } fr_key_type;
-typedef struct fr_vehicle_key_info {
+struct fr_vehicle_key_info {
     const char *section;       /* "body" */
     const char *name;          /* "sprung_mass" */
     const char *alias;         /* "sprung_weight" or NULL */
@@ -177,7 +194,7 @@ typedef struct fr_vehicle_key_info {
     const char *choices;       /* CHOICE: "imperial|si" */
     const char *default_text;  /* "0.3", "30 mph", "" when none */
     const char *meaning;       /* one line */
-} fr_vehicle_key_info;
+};
 size_t fr_vehicle_key_count(void);
 const fr_vehicle_key_info *fr_vehicle_key_at(size_t i);
 

@@ -14,7 +14,7 @@
 
 #include "flatride/status.h"
 
-enum { FR_ARGS_MAX_POSITIONAL = 16, FR_ARGS_MAX_REPEAT = 64 };
+enum { FR_ARGS_MAX_POSITIONAL = 1024, FR_ARGS_MAX_REPEAT = 64 };
 
 typedef struct fr_option {
     const char *long_name;  /* "width" for --width */

@@ -18,6 +18,9 @@ int fr_cli_fail(const fr_error *err);
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
                            const char *const *sets, int n_sets, fr_error *err);
 
+/* --shard K/N: shard K (1-based) of N. */
+fr_status fr_cli_shard(const char *text, unsigned *k, unsigned *n, fr_error *err);
+
 int fr_cmd_figure(int argc, char **argv);   /* flatride figure NAME ... */
 int fr_cmd_data(int argc, char **argv);     /* flatride data NAME ... */
 int fr_cmd_batch(int argc, char **argv);    /* flatride batch FILE */
@@ -26,5 +29,7 @@ int fr_cmd_vehicle(int argc, char **argv);  /* flatride vehicle list|show|keys *
 int fr_cmd_version(int argc, char **argv);  /* flatride --version */
 int fr_cmd_report(int argc, char **argv);   /* flatride report ... */
 int fr_cmd_check(int argc, char **argv);    /* flatride check ... */
+int fr_cmd_sweep(int argc, char **argv);    /* flatride sweep KEY=RANGE ... --metric ... */
+int fr_cmd_merge(int argc, char **argv);    /* flatride merge SHARD... -o FILE */
 
 #endif

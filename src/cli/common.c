@@ -49,3 +49,17 @@ fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *c
     }
     return v;
 }
+
+fr_status fr_cli_shard(const char *text, unsigned *k, unsigned *n, fr_error *err)
+{
+    unsigned long kk = 0, nn = 0;
+    char tail = 0;
+    if (!text || sscanf(text, "%lu/%lu%c", &kk, &nn, &tail) != 2 || text[0] == '-' ||
+        !strchr(text, '/') || strchr(text, '/')[1] == '-' || nn == 0 || nn > 1000000 ||
+        kk < 1 || kk > nn)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "--shard: '%s' is not K/N with 1 <= K <= N <= 1000000", text ? text : "");
+    *k = (unsigned)kk;
+    *n = (unsigned)nn;
+    return FR_OK;
+}

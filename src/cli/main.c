@@ -21,6 +21,13 @@ static const char usage[] =
     "                             the numbers behind a figure or table (default stdout)\n"
     "  batch   FILE|-             run one 'figure ...' or 'data ...' command per line in one\n"
     "                             process (one renderer for all)\n"
+    "  sweep   KEY=FROM..TO[unit][:N|/STEP] [KEY2=...] --metric NAME[,NAME...] [-v VEHICLE]\n"
+    "          [-o FILE.png|.csv|.json] [--shard K/N]\n"
+    "                             a parameter study: metrics vs one key, or a grid of two\n"
+    "  sweep   --metrics [-v VEHICLE]\n"
+    "                             every scalar that can be a metric, with its unit\n"
+    "  merge   SHARD_OUTPUT... [-o FILE]\n"
+    "                             join the outputs of sweep --shard K/N into the unsharded one\n"
     "  check   [--manifest FILE] [--update] [--baseline DIR] [-o DIR] [-v VEHICLE ...]\n"
     "                             compare every figure with the checksum manifest\n"
     "  list                       figures, tables and built-in vehicles\n"
@@ -51,6 +58,7 @@ int main(int argc, char **argv)
         {"figure", fr_cmd_figure}, {"data", fr_cmd_data},       {"batch", fr_cmd_batch},
         {"list", fr_cmd_list},     {"vehicle", fr_cmd_vehicle}, {"--version", fr_cmd_version},
         {"version", fr_cmd_version}, {"report", fr_cmd_report}, {"check", fr_cmd_check},
+        {"sweep", fr_cmd_sweep},   {"merge", fr_cmd_merge},
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))

@@ -458,24 +458,11 @@ static void trim(char *s)
         s[--n] = '\0';
 }
 
-fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
+/* The keys a --set of `key` (lower case, "section.key" or bare) lands on for this vehicle:
+ * one section.key, or every section where a bare key applies. *name_out points into key. */
+static fr_status set_targets(const fr_vehicle *v, char *key, size_t targets[8], size_t *n_out,
+                             const char **name_out, fr_error *err)
 {
-    char buf[512];
-    if (!assignment || strlen(assignment) >= sizeof buf)
-        return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value");
-    snprintf(buf, sizeof buf, "%s", assignment);
-    char *eq = strchr(buf, '=');
-    if (!eq)
-        return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value, got '%s'", assignment);
-    *eq = '\0';
-    char *value = eq + 1;
-    trim(buf);
-    trim(value);
-    char key[128];
-    lower_copy(buf, key, sizeof key);
-
-    /* targets: one section.key, or every section where a bare key applies */
-    size_t targets[8];
     size_t nt = 0;
     const char *name = key;
     char *dot = strchr(key, '.');
@@ -541,6 +528,33 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
         }
     }
 
+    *n_out = nt;
+    *name_out = name;
+    return FR_OK;
+}
+
+fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
+{
+    char buf[512];
+    if (!assignment || strlen(assignment) >= sizeof buf)
+        return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value");
+    snprintf(buf, sizeof buf, "%s", assignment);
+    char *eq = strchr(buf, '=');
+    if (!eq)
+        return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value, got '%s'", assignment);
+    *eq = '\0';
+    char *value = eq + 1;
+    trim(buf);
+    trim(value);
+    char key[128];
+    lower_copy(buf, key, sizeof key);
+
+    size_t targets[8];
+    size_t nt = 0;
+    const char *name = key;
+    if (set_targets(v, key, targets, &nt, &name, err) != FR_OK)
+        return err->status;
+
     fr_vehicle *c = fr_vehicle_clone(v);
     if (!c)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
@@ -574,5 +588,32 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
     v->slots = c->slots;
     c->slots = old;
     fr_vehicle_destroy(c);
+    return FR_OK;
+}
+
+fr_status fr_vehicle_set_target_of(const fr_vehicle *v, const char *key,
+                                   fr_vehicle_set_target *out, fr_error *err)
+{
+    memset(out, 0, sizeof *out);
+    char low[128];
+    if (!key || strlen(key) >= sizeof low)
+        return fr_error_set(err, FR_ERR_INPUT, "--set: expected a key");
+    lower_copy(key, low, sizeof low);
+    trim(low);
+    size_t targets[8];
+    size_t nt = 0;
+    const char *name = low;
+    if (set_targets(v, low, targets, &nt, &name, err) != FR_OK)
+        return err->status;
+    const fr_key_def *k = fr_key_def_at(targets[0]);
+    const fr_slot *s = &v->slots[targets[0]];
+    snprintf(out->key, sizeof out->key, "%s.%s", k->info.section, k->info.name);
+    out->n_keys = nt;
+    out->info = &k->info;
+    out->present = s->given || s->derived;
+    out->si_value = s->value;
+    if (k->info.type == FR_KEY_NUMBER || k->info.type == FR_KEY_LIST)
+        out->unit = s->given && s->unit ? s->unit
+                                        : fr_unit_display(k->info.kind, fr_vehicle_unit_system(v));
     return FR_OK;
 }

@@ -1,0 +1,291 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* flatride sweep (a parameter study) and flatride merge (its shards back into one output). */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "flatride/chart.h"
+#include "flatride/draw.h"
+#include "flatride/fileio.h"
+#include "flatride/image.h"
+#include "flatride/render.h"
+#include "flatride/strbuf.h"
+#include "flatride/sweep.h"
+#include "flatride/vehicle.h"
+
+enum { SHOWN_GAPS = 5 };
+
+static const fr_option sweep_options[] = {
+    {"metric", 'm', true, true, "NAME[,NAME...]  scalars of `flatride data` to compute"},
+    {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (default jaguar)"},
+    {"set", 0, true, true, "KEY=VALUE  override a key for the whole sweep"},
+    {"output", 'o', true, false, "FILE  .png (chart), .csv or .json (every point); default "
+                                 "CSV on stdout"},
+    {"format", 0, true, false, "png|csv|json  instead of the extension"},
+    {"shard", 0, true, false, "K/N  compute only shard K of N (merge with flatride merge)"},
+    {"width", 0, true, false, "PX  chart width"},
+    {"height", 0, true, false, "PX  chart height"},
+    {"scale", 0, true, false, "S  chart size factor (2 = HiDPI)"},
+    {"metrics", 0, false, false, "list the metrics of the vehicle, with units"},
+    {"help", 'h', false, false, "this text"},
+};
+enum { N_SWEEP_OPTIONS = sizeof sweep_options / sizeof sweep_options[0] };
+
+static void sweep_help(void)
+{
+    puts("usage: flatride sweep KEY=FROM..TO[unit][:N|/STEP] [KEY2=...] --metric NAME[,NAME...]\n"
+         "                      [-v VEHICLE] [-o FILE.png|.csv|.json] [--shard K/N]\n"
+         "       flatride sweep --metrics [-v VEHICLE]\n"
+         "KEY is any numeric key of `flatride vehicle keys`, as --set takes it; a list A,B,C[unit]\n"
+         "instead of a range; a second key makes a grid (one curve per value). A point a model\n"
+         "refuses is a gap with a note, not an error. Example:\n"
+         "  flatride sweep front.ride_rate=20..40kN/m:21 --metric pitch_freq_hz,bounce_freq_hz"
+         " -v jaguar -o pitch.png");
+    for (size_t i = 0; i < N_SWEEP_OPTIONS; i++) {
+        const fr_option *o = &sweep_options[i];
+        if (o->short_name)
+            printf("  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
+        else
+            printf("      --%-8s %s\n", o->long_name, o->help);
+    }
+}
+
+typedef enum { OUT_CSV, OUT_JSON, OUT_PNG } out_format;
+
+static fr_status pick_format(const char *format, const char *out, out_format *f, fr_error *err)
+{
+    const char *name = format;
+    if (!name) {
+        const char *dot = out ? strrchr(out, '.') : NULL;
+        if (!out || strcmp(out, "-") == 0)
+            name = "csv";
+        else if (!dot || strchr(dot, '/'))
+            return fr_error_set(err, FR_ERR_USAGE,
+                                "-o %s: no extension; use .png, .csv or .json, or --format", out);
+        else
+            name = dot + 1;
+    }
+    if (strcmp(name, "png") == 0)
+        *f = OUT_PNG;
+    else if (strcmp(name, "csv") == 0)
+        *f = OUT_CSV;
+    else if (strcmp(name, "json") == 0)
+        *f = OUT_JSON;
+    else
+        return fr_error_set(err, FR_ERR_USAGE, "%s '%s': sweep writes png, csv or json",
+                            format ? "--format" : "-o: extension", name);
+    return FR_OK;
+}
+
+static fr_status write_text(const char *out, const fr_strbuf *sb, fr_error *err)
+{
+    if (sb->failed)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    if (out && strcmp(out, "-") != 0)
+        return fr_file_write_atomic(out, sb->data, sb->len, err);
+    if (fwrite(fr_strbuf_cstr(sb), 1, sb->len, stdout) != sb->len || fflush(stdout) != 0)
+        return fr_error_set(err, FR_ERR_IO, "stdout: %s", strerror(errno));
+    return FR_OK;
+}
+
+/* The chart, drawn by the one renderer this process makes, after every point is computed. */
+static fr_status write_chart(const fr_sweep *s, const fr_args *a, const char *out,
+                             fr_error *err)
+{
+    long width = 0, height = 0;
+    double scale = 1.0;
+    const char *v;
+    if ((v = fr_args_value(a, "width")) &&
+        fr_args_int("width", v, 1, FR_IMAGE_MAX_SIDE_PX, &width, err) != FR_OK)
+        return err->status;
+    if ((v = fr_args_value(a, "height")) &&
+        fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
+        return err->status;
+    if ((v = fr_args_value(a, "scale")) &&
+        fr_args_double("scale", v, 0.25, 8.0, &scale, err) != FR_OK)
+        return err->status;
+    int w = (int)((width ? width : FR_CHART_STANDARD_WIDTH_PX) * scale + 0.5);
+    int h = (int)((height ? height : FR_CHART_STANDARD_HEIGHT_PX) * scale + 0.5);
+    if (fr_image_bytes(w, h, 4) == 0)
+        return fr_error_set(err, FR_ERR_USAGE, "image %dx%d px exceeds %d px per side", w, h,
+                            FR_IMAGE_MAX_SIDE_PX);
+    fr_chart *chart = NULL;
+    if (fr_sweep_chart(s, w, h, scale, &chart, err) != FR_OK)
+        return err->status;
+    for (size_t i = 0; i < fr_chart_warning_count(chart); i++)
+        fprintf(stderr, "flatride: warning: sweep chart: %s\n", fr_chart_warning_at(chart, i));
+    fr_renderer *r = fr_renderer_create(NULL, err);
+    fr_image *img = r ? fr_image_create(1, 1, err) : NULL;
+    fr_drawlist *dl = NULL;
+    fr_status st = img ? fr_chart_emit(chart, fr_renderer_fontset(r), &dl, err) : err->status;
+    if (st == FR_OK)
+        st = fr_renderer_draw(r, dl, img, err);
+    if (st == FR_OK)
+        st = fr_png_write(out, img, err);
+    fr_drawlist_destroy(dl);
+    fr_image_destroy(img);
+    fr_renderer_destroy(r);
+    fr_chart_destroy(chart);
+    return st;
+}
+
+static fr_status add_metrics(fr_sweep *s, const fr_args *a, fr_error *err)
+{
+    const char *const *lists;
+    int n = fr_args_values(a, "metric", &lists);
+    if (n == 0)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "sweep needs --metric NAME (see flatride sweep --metrics)");
+    for (int i = 0; i < n; i++) {
+        char buf[1024];
+        snprintf(buf, sizeof buf, "%s", lists[i]);
+        for (char *save = NULL, *m = strtok_r(buf, ",", &save); m; m = strtok_r(NULL, ",", &save))
+            if (fr_sweep_add_metric(s, m, err) != FR_OK)
+                return err->status;
+    }
+    return FR_OK;
+}
+
+static fr_status run_sweep(const fr_args *a, fr_error *err)
+{
+    const char *const *sets;
+    int n_sets = fr_args_values(a, "set", &sets);
+    fr_vehicle *veh = fr_cli_vehicle(fr_args_value(a, "vehicle"), "jaguar", sets, n_sets, err);
+    if (!veh)
+        return err->status;
+    if (fr_args_has(a, "metrics")) {
+        fr_strbuf sb = {0};
+        fr_strbuf_appendf(&sb, "%-44s %-9s %-17s %s\n", "metric", "unit", "from", "meaning");
+        fr_status st = fr_sweep_list_metrics(veh, &sb, err);
+        if (st == FR_OK)
+            st = write_text(NULL, &sb, err);
+        fr_strbuf_free(&sb);
+        fr_vehicle_destroy(veh);
+        return st;
+    }
+    const char *out = fr_args_value(a, "output");
+    out_format format = OUT_CSV;
+    if (pick_format(fr_args_value(a, "format"), out, &format, err) != FR_OK) {
+        fr_vehicle_destroy(veh);
+        return err->status;
+    }
+    if (format == OUT_PNG && !out) {
+        fr_vehicle_destroy(veh);
+        return fr_error_set(err, FR_ERR_USAGE, "--format png needs -o FILE");
+    }
+    unsigned k = 1, n = 1;
+    const char *shard = fr_args_value(a, "shard");
+    if (shard && fr_cli_shard(shard, &k, &n, err) != FR_OK) {
+        fr_vehicle_destroy(veh);
+        return err->status;
+    }
+    if (shard && format == OUT_PNG) {
+        fr_vehicle_destroy(veh);
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "--shard writes CSV or JSON (merge the shards, then chart)");
+    }
+    fr_sweep *s = fr_sweep_create(veh, err);
+    fr_vehicle_destroy(veh);
+    if (!s)
+        return err->status;
+    fr_status st = a->n_positional > 0
+                       ? FR_OK
+                       : fr_error_set(err, FR_ERR_USAGE,
+                                      "sweep needs KEY=FROM..TO (see flatride sweep --help)");
+    for (int i = 0; st == FR_OK && i < a->n_positional; i++)
+        st = fr_sweep_add_axis(s, a->positional[i], err);
+    if (st == FR_OK)
+        st = add_metrics(s, a, err);
+    size_t begin = 0, end = 0;
+    if (st == FR_OK) {
+        fr_sweep_shard_range(fr_sweep_point_count(s), k, n, &begin, &end);
+        st = fr_sweep_run(s, begin, end, err);
+    }
+    if (st == FR_OK) {
+        size_t shown = 0, gaps = 0;
+        for (size_t p = begin; p < end; p++) {
+            const char *note = fr_sweep_note(s, p);
+            if (!note)
+                continue;
+            if (gaps++ < SHOWN_GAPS) {
+                char where[512];
+                fr_sweep_point_text(s, p, where, sizeof where);
+                fprintf(stderr, "flatride: warning: sweep point %zu (%s) is a gap: %s\n", p,
+                        where, note);
+                shown++;
+            }
+        }
+        if (gaps > shown)
+            fprintf(stderr, "flatride: warning: %zu more gaps (each point's note is in the CSV "
+                            "or JSON)\n",
+                    gaps - shown);
+        if (format == OUT_PNG) {
+            st = write_chart(s, a, out, err);
+        } else {
+            fr_strbuf sb = {0};
+            st = fr_sweep_write(s, format == OUT_JSON ? FR_SWEEP_JSON : FR_SWEEP_CSV, begin, end,
+                                &sb, err);
+            if (st == FR_OK)
+                st = write_text(out, &sb, err);
+            fr_strbuf_free(&sb);
+        }
+    }
+    fr_sweep_destroy(s);
+    return st;
+}
+
+int fr_cmd_sweep(int argc, char **argv)
+{
+    fr_error err = {0};
+    fr_args a;
+    if (fr_args_parse(&a, sweep_options, N_SWEEP_OPTIONS, argc, argv, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    if (fr_args_has(&a, "help")) {
+        sweep_help();
+        return FR_EXIT_OK;
+    }
+    return run_sweep(&a, &err) == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
+}
+
+static const fr_option merge_options[] = {
+    {"output", 'o', true, false, "FILE  the merged output (default stdout)"},
+    {"help", 'h', false, false, "this text"},
+};
+
+enum { MERGE_MAX_BYTES = 1 << 30 };
+
+int fr_cmd_merge(int argc, char **argv)
+{
+    fr_error err = {0};
+    fr_args a;
+    if (fr_args_parse(&a, merge_options, 2, argc, argv, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    if (fr_args_has(&a, "help")) {
+        puts("usage: flatride merge SHARD_OUTPUT... [-o FILE]\n"
+             "Joins the CSV or JSON outputs of `flatride sweep --shard K/N` (in any order) into\n"
+             "exactly the bytes of the unsharded sweep; every point must appear once.");
+        return FR_EXIT_OK;
+    }
+    int n = a.n_positional;
+    if (n == 0) {
+        fr_error_set(&err, FR_ERR_USAGE, "merge needs the shards' outputs (see merge --help)");
+        return fr_cli_fail(&err);
+    }
+    char *texts[FR_ARGS_MAX_POSITIONAL] = {0};
+    size_t lens[FR_ARGS_MAX_POSITIONAL] = {0};
+    fr_status st = FR_OK;
+    for (int i = 0; i < n && st == FR_OK; i++)
+        st = fr_file_read(a.positional[i], MERGE_MAX_BYTES, &texts[i], &lens[i], &err);
+    fr_strbuf sb = {0};
+    if (st == FR_OK)
+        st = fr_sweep_merge((const char *const *)texts, lens, a.positional, (size_t)n, &sb,
+                            &err);
+    if (st == FR_OK)
+        st = write_text(fr_args_value(&a, "output"), &sb, &err);
+    fr_strbuf_free(&sb);
+    for (int i = 0; i < n; i++)
+        free(texts[i]);
+    return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
+}
