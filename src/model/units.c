@@ -154,10 +154,36 @@ static bool spelling_matches(const char *spelling, const char *canon_in)
     return canonical(spelling, c, sizeof c) && strcmp(c, canon_in) == 0;
 }
 
+/* A spelling written exactly as the table has it (every default value, most files): no
+ * canonical forms needed. The same unit as the canonical search finds, because no two units
+ * share a canonical spelling (tested). */
+static const fr_unit *find_exact(const char *spelling)
+{
+    size_t n = strlen(spelling);
+    for (size_t i = 0; i < UNIT_COUNT; i++) {
+        const fr_unit *u = &k_units[i];
+        if (strcmp(u->name, spelling) == 0)
+            return u;
+        for (const char *a = u->aliases; a && *a;) {
+            const char *bar = strchr(a, '|');
+            size_t len = bar ? (size_t)(bar - a) : strlen(a);
+            if (len == n && memcmp(a, spelling, n) == 0)
+                return u;
+            a += len + (bar ? 1 : 0);
+        }
+    }
+    return NULL;
+}
+
 const fr_unit *fr_unit_find(const char *spelling)
 {
     char c[CANON_MAX];
-    if (!spelling || !canonical(spelling, c, sizeof c))
+    if (!spelling)
+        return NULL;
+    const fr_unit *exact = find_exact(spelling);
+    if (exact)
+        return exact;
+    if (!canonical(spelling, c, sizeof c))
         return NULL;
     for (size_t i = 0; i < UNIT_COUNT; i++) {
         const fr_unit *u = &k_units[i];

@@ -7,7 +7,9 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <ctype.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "flatride/units.h"
@@ -178,6 +180,29 @@ static void test_spellings(void **state)
     assert_true(rel(parse_ok("  -1.5e2 mm  ", FR_KIND_LENGTH), -0.15) < 1e-15);
 }
 
+/* Every spelling of the table finds its own unit, both written exactly (the fast path) and in
+ * capitals (the canonical search): no two units share a canonical spelling. */
+static void test_every_spelling_finds_its_unit(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < fr_unit_count(); i++) {
+        const fr_unit *u = fr_unit_at(i);
+        char spellings[512];
+        snprintf(spellings, sizeof spellings, "%s%s%s", u->name, u->aliases ? "|" : "",
+                 u->aliases ? u->aliases : "");
+        for (char *save = NULL, *w = strtok_r(spellings, "|", &save); w;
+             w = strtok_r(NULL, "|", &save)) {
+            char upper[64];
+            size_t n = 0;
+            for (; w[n] && n + 1 < sizeof upper; n++)
+                upper[n] = (char)toupper((unsigned char)w[n]);
+            upper[n] = '\0';
+            if (fr_unit_find(w) != u || fr_unit_find(upper) != u)
+                fail_msg("'%s' (or '%s') does not find unit '%s'", w, upper, u->name);
+        }
+    }
+}
+
 static void test_parse_errors(void **state)
 {
     (void)state;
@@ -223,6 +248,7 @@ int main(void)
         cmocka_unit_test(test_round_trip_every_unit),
         cmocka_unit_test(test_exact_conversions),
         cmocka_unit_test(test_spellings),
+        cmocka_unit_test(test_every_spelling_finds_its_unit),
         cmocka_unit_test(test_parse_errors),
         cmocka_unit_test(test_display_units),
     };
