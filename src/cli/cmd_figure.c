@@ -11,6 +11,7 @@
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
+#include "flatride/sweep.h"
 #include "flatride/vehicle.h"
 #include "flatride/worker.h"
 
@@ -281,20 +282,94 @@ static int split_words(char *line, char **words, int max, const char **problem)
     return n;
 }
 
+/* Read the batch lines of f. Commands (non-blank, non-comment lines) are numbered from 0; those
+ * with a number in [begin, end) run (run = false: only checked and counted). *count gets the
+ * number of commands. */
+static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, size_t begin,
+                             size_t end, size_t *count, fr_error *err)
+{
+    char where[256] = "";
+    s->where = where;
+    char *line = malloc(BATCH_MAX_LINE);
+    fr_status st = line ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    size_t command = 0;
+    for (int lineno = 1; st == FR_OK && fgets(line, BATCH_MAX_LINE, f); lineno++) {
+        size_t len = strlen(line);
+        if (len && line[len - 1] == '\n')
+            line[--len] = '\0';
+        else if (!feof(f)) {
+            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "line longer than %d bytes",
+                                 BATCH_MAX_LINE - 2);
+            break;
+        }
+        char *words[BATCH_MAX_WORDS];
+        const char *problem = NULL;
+        int n = split_words(line, words, BATCH_MAX_WORDS, &problem);
+        if (n < 0) {
+            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "%s", problem);
+            break;
+        }
+        if (n == 0)
+            continue;
+        item_mode mode;
+        if (!strcmp(words[0], "figure"))
+            mode = MODE_FIGURE;
+        else if (!strcmp(words[0], "data"))
+            mode = MODE_DATA;
+        else {
+            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno,
+                                 "'%s': a batch line is 'figure ...' or 'data ...'", words[0]);
+            break;
+        }
+        size_t index = command++;
+        if (!run || index < begin || index >= end)
+            continue;
+        snprintf(where, sizeof where, "%s:%d", shown, lineno);
+        st = run_item(s, mode, n - 1, words + 1, err);
+        if (st != FR_OK && !strstr(err->message, where))
+            fr_error_prefix(err, "%s", where);
+    }
+    if (st == FR_OK && ferror(f))
+        st = fr_error_set(err, FR_ERR_IO, "%s: read error", shown);
+    free(line);
+    s->where = NULL;
+    *count = command;
+    return st;
+}
+
+static const fr_option batch_options[] = {
+    {"shard", 0, true, false, "K/N  run only shard K of N of the commands"},
+    {"help", 'h', false, false, "this text"},
+};
+
 int fr_cmd_batch(int argc, char **argv)
 {
     fr_error err = {0};
-    if (argc == 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"))) {
-        puts("usage: flatride batch FILE|-\n"
+    fr_args a;
+    if (fr_args_parse(&a, batch_options, 2, argc, argv, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    if (fr_args_has(&a, "help")) {
+        puts("usage: flatride batch [--shard K/N] FILE|-\n"
              "Each line is a 'figure ...' or 'data ...' command as on the command line;\n"
-             "blank lines and lines starting with # are skipped. Stops at the first error.");
+             "blank lines and lines starting with # are skipped. Stops at the first error.\n"
+             "--shard K/N runs the K-th of N contiguous blocks of the commands: the shards'\n"
+             "files are the unsharded run's, and their standard outputs, joined in K order,\n"
+             "are its standard output.");
         return FR_EXIT_OK;
     }
-    if (argc != 1) {
+    if (a.n_positional != 1) {
         fr_error_set(&err, FR_ERR_USAGE, "batch needs one FILE (or - for standard input)");
         return fr_cli_fail(&err);
     }
-    const char *path = argv[0];
+    unsigned k = 1, n_shards = 1;
+    const char *shard = fr_args_value(&a, "shard");
+    if (shard && fr_cli_shard(shard, &k, &n_shards, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    const char *path = a.positional[0];
+    if (shard && strcmp(path, "-") == 0) {
+        fr_error_set(&err, FR_ERR_USAGE, "--shard needs a batch FILE (each shard reads it whole)");
+        return fr_cli_fail(&err);
+    }
     FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
     if (!f) {
         fr_error_set(&err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
@@ -308,48 +383,21 @@ int fr_cmd_batch(int argc, char **argv)
     }
     const char *shown = f == stdin ? "<stdin>" : path;
     session s = {0};
-    char where[256] = "";
-    s.where = where;
-    /* Two queued images at most: about 10 MB at the standard size. */
-    s.writer = fr_worker_start(2, &err);
-    char *line = malloc(BATCH_MAX_LINE);
-    fr_status st = line && s.writer ? FR_OK : fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
-    for (int lineno = 1; st == FR_OK && fgets(line, BATCH_MAX_LINE, f); lineno++) {
-        size_t len = strlen(line);
-        if (len && line[len - 1] == '\n')
-            line[--len] = '\0';
-        else if (!feof(f)) {
-            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "line longer than %d bytes",
-                                 BATCH_MAX_LINE - 2);
-            break;
-        }
-        char *words[BATCH_MAX_WORDS];
-        const char *problem = NULL;
-        int n = split_words(line, words, BATCH_MAX_WORDS, &problem);
-        if (n < 0) {
-            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s", problem);
-            break;
-        }
-        if (n == 0)
-            continue;
-        item_mode mode;
-        if (!strcmp(words[0], "figure"))
-            mode = MODE_FIGURE;
-        else if (!strcmp(words[0], "data"))
-            mode = MODE_DATA;
-        else {
-            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno,
-                                 "'%s': a batch line is 'figure ...' or 'data ...'", words[0]);
-            break;
-        }
-        snprintf(where, sizeof where, "%s:%d", shown, lineno);
-        st = run_item(&s, mode, n - 1, words + 1, &err);
-        if (st != FR_OK && !strstr(err.message, where))
-            fr_error_prefix(&err, "%s", where);
+    size_t commands = 0, begin = 0, end = (size_t)-1;
+    fr_status st = FR_OK;
+    if (shard) {
+        /* the partition needs the number of commands: count them, then read again */
+        st = batch_lines(&s, f, shown, false, 0, 0, &commands, &err);
+        fr_sweep_shard_range(commands, k, n_shards, &begin, &end);
+        if (st == FR_OK && fseek(f, 0, SEEK_SET) != 0)
+            st = fr_error_set(&err, FR_ERR_IO, "%s: cannot read twice: %s", shown,
+                              strerror(errno));
     }
-    if (st == FR_OK && ferror(f))
-        st = fr_error_set(&err, FR_ERR_IO, "%s: read error", shown);
-    free(line);
+    /* Two queued images at most: about 10 MB at the standard size. */
+    if (st == FR_OK && !(s.writer = fr_worker_start(2, &err)))
+        st = fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
+    if (st == FR_OK)
+        st = batch_lines(&s, f, shown, true, begin, end, &commands, &err);
     if (f != stdin)
         fclose(f);
     fr_status closed = session_close(&s, &err);
