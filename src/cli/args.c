@@ -27,8 +27,9 @@ static fr_status store(fr_args *a, int idx, const char *value, fr_error *err)
 {
     const fr_option *o = &a->options[idx];
     if (a->count[idx] > 0 && !o->repeatable && o->takes_value) {
-        /* Later values win, as in most tools; keep one slot. */
+        /* Later values win, as in most tools; keep one slot, count every time given. */
         a->values[idx][0] = value;
+        a->count[idx]++;
         return FR_OK;
     }
     if (a->count[idx] >= FR_ARGS_MAX_REPEAT)
@@ -124,7 +125,13 @@ int fr_args_values(const fr_args *a, const char *name, const char *const **value
         return 0;
     }
     *values = a->values[i];
-    return a->count[i];
+    return a->options[i].repeatable || a->count[i] == 0 ? a->count[i] : 1;
+}
+
+int fr_args_count(const fr_args *a, const char *name)
+{
+    int i = index_of(a, name);
+    return i < 0 ? 0 : a->count[i];
 }
 
 fr_status fr_args_int(const char *option, const char *text, long min, long max, long *out,

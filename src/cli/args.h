@@ -44,6 +44,9 @@ const char *fr_args_value(const fr_args *args, const char *long_name);
 /* All values of a repeatable option. */
 int fr_args_values(const fr_args *args, const char *long_name, const char *const **values);
 
+/* How often an option was given (a non-repeatable one keeps only its last value). */
+int fr_args_count(const fr_args *args, const char *long_name);
+
 /* Strict number parsing for option values: the whole word, finite, within [min, max]. */
 fr_status fr_args_int(const char *option, const char *text, long min, long max, long *out,
                       fr_error *err);

@@ -52,6 +52,13 @@ int fr_cmd_report(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "--template: '%s' is not report or slides", tmpl);
         return fr_cli_fail(&err);
     }
+    if (fr_args_count(&a, "vehicle") > 1) {
+        /* a comparison report is not built yet: say so rather than report on the last one */
+        fr_error_set(&err, FR_ERR_USAGE,
+                     "report takes one -v VEHICLE; compare vehicles with figure NAME -v A -v B "
+                     "or data NAME -v A -v B");
+        return fr_cli_fail(&err);
+    }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     const char *spec = fr_args_value(&a, "vehicle");

@@ -150,6 +150,10 @@ static fr_status add_metrics(fr_sweep *s, const fr_args *a, fr_error *err)
 
 static fr_status run_sweep(const fr_args *a, fr_error *err)
 {
+    if (fr_args_count(a, "vehicle") > 1)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "sweep takes one -v VEHICLE (sweep each, or compare vehicles with "
+                            "figure/data -v A -v B)");
     const char *const *sets;
     int n_sets = fr_args_values(a, "set", &sets);
     fr_vehicle *veh = fr_cli_vehicle(fr_args_value(a, "vehicle"), "jaguar", sets, n_sets, err);

@@ -16,6 +16,14 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
+/* CPU time of this process: on a shared machine it varies far less than the wall clock. */
+static double cpu_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
 int main(int argc, char **argv)
 {
     long points = argc > 1 ? strtol(argv[1], NULL, 10) : 1000;
@@ -32,10 +40,10 @@ int main(int argc, char **argv)
     fr_status st = s ? fr_sweep_add_axis(s, spec, &err) : FR_ERR_NOMEM;
     for (size_t i = 0; st == FR_OK && i < sizeof metrics / sizeof metrics[0]; i++)
         st = fr_sweep_add_metric(s, metrics[i], &err);
-    double t1 = now_ms();
+    double t1 = now_ms(), c1 = cpu_ms();
     if (st == FR_OK)
         st = fr_sweep_run(s, 0, fr_sweep_point_count(s), &err);
-    double t2 = now_ms();
+    double t2 = now_ms(), c2 = cpu_ms();
     fr_strbuf sb = {0};
     if (st == FR_OK)
         st = fr_sweep_write(s, FR_SWEEP_CSV, 0, fr_sweep_point_count(s), &sb, &err);
@@ -45,8 +53,10 @@ int main(int argc, char **argv)
         return 1;
     }
     printf("sweep setup (axis, 4 metrics resolved on the vehicle): %.2f ms\n", t1 - t0);
-    printf("sweep of %ld points, 4 bounce-pitch metrics: %.1f ms (%.1f us per point), %zu gaps\n",
-           points, t2 - t1, 1e3 * (t2 - t1) / (double)points, fr_sweep_gap_count(s));
+    printf("sweep of %ld points, 4 bounce-pitch metrics: %.1f ms wall (%.1f us per point), "
+           "%.1f ms CPU (%.1f us per point), %zu gaps\n",
+           points, t2 - t1, 1e3 * (t2 - t1) / (double)points, c2 - c1,
+           1e3 * (c2 - c1) / (double)points, fr_sweep_gap_count(s));
     printf("CSV of every point: %.2f ms, %zu bytes\n", t3 - t2, sb.len);
     fr_strbuf_free(&sb);
     fr_sweep_destroy(s);
