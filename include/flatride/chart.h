@@ -263,4 +263,28 @@ fr_status fr_panel_add_arc(fr_panel *panel, double cx, double cy, double r, doub
 fr_status fr_panel_add_dimension(fr_panel *panel, double x0, double y0, double x1, double y1,
                                  double offset, const char *label, const fr_shape_style *style);
 
+/* ---- charts of charts: one figure for several vehicles --------------------------------- */
+
+/* true when the charts (the same figure for different vehicles) can share their axes: the
+ * same panels, none in drawing mode or holding shapes (bars, outlines), the same axis scales
+ * and labels (so the same units). */
+bool fr_chart_can_overlay(const fr_chart *const *charts, size_t n);
+
+/* One chart with panel k holding panel k of every chart: chart i's lines, reference lines
+ * and points take palette colour i, each panel's lines of one chart are told apart by line
+ * style (solid, dashed, dotted, dash-dot: the figure's own families), legend entries read
+ * "names[i]: label" (names[i] alone for a panel's only line). Bands and text come from the
+ * first chart only. Explicit axis ranges widen to hold every chart. title NULL = the first
+ * chart's. NULL with FR_ERR_USAGE when !fr_chart_can_overlay. Caller destroys. */
+fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *names, size_t n,
+                           const char *title, fr_error *err);
+
+/* The chart's title ("" when none). */
+const char *fr_chart_title(const fr_chart *chart);
+
+/* Small multiples: every panel of every chart stacked top to bottom in a chart of the given
+ * size, each chart's first panel titled with names[i]. Items are copied unchanged. */
+fr_chart *fr_chart_stack(const fr_chart *const *charts, const char *const *names, size_t n,
+                         int width_px, int height_px, const char *title, fr_error *err);
+
 #endif

@@ -126,4 +126,15 @@ fr_status fr_dataset_write_csv_table(const fr_dataset *ds, size_t t, fr_strbuf *
                                      fr_error *err);
 fr_status fr_dataset_write_csv_scalars(const fr_dataset *ds, fr_strbuf *out, fr_error *err);
 
+/* ---- one item for several vehicles (compare): names[i] labels ds[i] ---- */
+/* {"figure": ..., "names": [...], "vehicles": [<fr_dataset_write_json of each>, ...]} */
+fr_status fr_dataset_write_json_many(const fr_dataset *const *ds, const char *const *names,
+                                     size_t n, fr_strbuf *out, fr_error *err);
+/* Series on one shared x grid: wide, "x [unit],NAME: label [unit],..."; on different grids:
+ * long with a first column "vehicle". Without series: the scalars as
+ * "key,unit,NAME1,NAME2,...,description" (a column per vehicle), then each table once with
+ * a first column "vehicle" and the rows of every vehicle. */
+fr_status fr_dataset_write_csv_many(const fr_dataset *const *ds, const char *const *names,
+                                    size_t n, fr_strbuf *out, fr_error *err);
+
 #endif

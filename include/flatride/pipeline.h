@@ -9,6 +9,8 @@
 #ifndef FLATRIDE_PIPELINE_H
 #define FLATRIDE_PIPELINE_H
 
+#include <stdbool.h>
+
 #include "flatride/figures.h"
 #include "flatride/image.h"
 #include "flatride/render.h"
@@ -39,5 +41,20 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
                           fr_dataset **data_out,
                           void (*warn)(void *ctx, const char *line), void *warn_ctx,
                           fr_item_timing *timing, fr_error *err);
+
+enum { FR_COMPARE_MAX_VEHICLES = 8 };
+
+/* One item for n vehicles (1..FR_COMPARE_MAX_VEHICLES; req->vehicle is ignored): each
+ * vehicle's data in data_out[i] (n entries; caller destroys), and for a figure with a non-NULL
+ * image one picture: the vehicles' charts overlaid (fr_chart_overlay: a colour per vehicle,
+ * legend entries named by names[i]) when they share their axes, otherwise stacked as small
+ * multiples (fr_chart_stack, taller than one figure). *overlaid (may be NULL) says which.
+ * The caller puts the vehicles in one unit system first (vehicle.units), so that the axes
+ * agree. */
+fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
+                                  const fr_vehicle *const *vehicles, const char *const *names,
+                                  size_t n, fr_image *image, fr_dataset **data_out,
+                                  bool *overlaid, void (*warn)(void *ctx, const char *line),
+                                  void *warn_ctx, fr_error *err);
 
 #endif

@@ -18,6 +18,20 @@ int fr_cli_fail(const fr_error *err);
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
                            const char *const *sets, int n_sets, fr_error *err);
 
+/* Several -v vehicles (each with every --set), in one unit system: `units` ("si" |
+ * "imperial") or, when NULL, the first vehicle's. names: the titles, or the file names where
+ * two titles are the same. */
+typedef struct fr_cli_vehicle_set {
+    fr_vehicle *vehicles[8];
+    char names[8][160];
+    const char *names_p[8];   /* pointers into names */
+    int n;
+} fr_cli_vehicle_set;
+fr_status fr_cli_vehicles(const char *const *specs, int n, const char *fallback_builtin,
+                          const char *const *sets, int n_sets, const char *units,
+                          fr_cli_vehicle_set *out, fr_error *err);
+void fr_cli_vehicles_free(fr_cli_vehicle_set *vs);
+
 /* --shard K/N: shard K (1-based) of N. */
 fr_status fr_cli_shard(const char *text, unsigned *k, unsigned *n, fr_error *err);
 

@@ -95,13 +95,15 @@ static void print_warning(void *ctx, const char *line)
 }
 
 static const fr_option figure_options[] = {
-    {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (INI)"},
+    {"vehicle", 'v', true, true, "VEHICLE  built-in name or vehicle file (INI); up to 8 to compare"},
     {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key for this run"},
     {"output", 'o', true, false, "FILE  output file"},
     {"width", 0, true, false, "PX  image width (figures)"},
     {"height", 0, true, false, "PX  image height (figures)"},
     {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI"},
     {"format", 0, true, false, "csv|json  data format (data)"},
+    {"units", 0, true, false, "si|imperial  one unit system for every vehicle (default: the "
+                              "first vehicle's)"},
     {"help", 'h', false, false, "this text"},
 };
 enum { N_FIGURE_OPTIONS = sizeof figure_options / sizeof figure_options[0] };
@@ -119,6 +121,71 @@ static void print_options(FILE *f, const char *synopsis)
 }
 
 typedef enum { MODE_FIGURE, MODE_DATA } item_mode;
+
+/* `figure NAME -v A -v B ...` / `data NAME -v A -v B ...`: one picture or one export for
+ * several vehicles, all in one unit system. */
+static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *def,
+                             const fr_args *a, const fr_item_request *size, const char *format,
+                             fr_error *err)
+{
+    const char *const *specs, *const *sets;
+    int n = fr_args_values(a, "vehicle", &specs);
+    int n_sets = fr_args_values(a, "set", &sets);
+    if (n > FR_COMPARE_MAX_VEHICLES)
+        return fr_error_set(err, FR_ERR_USAGE, "-v given %d times; compare at most %d vehicles",
+                            n, FR_COMPARE_MAX_VEHICLES);
+    const char *one[1] = {NULL};
+    if (n == 0) {
+        specs = one;
+        n = 1;
+    }
+    fr_cli_vehicle_set vs;
+    if (fr_cli_vehicles(specs, n, def->default_vehicle, sets, n_sets, fr_args_value(a, "units"),
+                        &vs, err) != FR_OK)
+        return err->status;
+    fr_status st = mode == MODE_FIGURE ? session_renderer(s, err) : FR_OK;
+    fr_dataset *data[FR_COMPARE_MAX_VEHICLES] = {0};
+    fr_item_request req = *size;
+    req.def = def;
+    req.vehicle = vs.vehicles[0];
+    if (st == FR_OK)
+        st = fr_item_produce_compare(mode == MODE_FIGURE ? s->renderer : NULL, &req,
+                                     (const fr_vehicle *const *)vs.vehicles, vs.names_p,
+                                     (size_t)n, mode == MODE_FIGURE ? s->image : NULL, data,
+                                     NULL, print_warning, (void *)def->name, err);
+    const char *out = fr_args_value(a, "output");
+    if (st == FR_OK && mode == MODE_FIGURE) {
+        char path[4096];
+        if (!out) {
+            st = fr_mkdir_p("out", err);
+            snprintf(path, sizeof path, "out/%s.png", def->name);
+            out = path;
+        }
+        if (st == FR_OK)
+            st = write_png(s, out, err);
+    } else if (st == FR_OK) {
+        fr_strbuf sb = {0};
+        st = strcmp(format, "json") == 0
+                 ? fr_dataset_write_json_many((const fr_dataset *const *)data, vs.names_p,
+                                              (size_t)n, &sb, err)
+                 : fr_dataset_write_csv_many((const fr_dataset *const *)data, vs.names_p,
+                                             (size_t)n, &sb, err);
+        if (st == FR_OK && sb.failed)
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        if (st == FR_OK) {
+            if (out && strcmp(out, "-") != 0)
+                st = fr_file_write_atomic(out, sb.data, sb.len, err);
+            else if (fwrite(fr_strbuf_cstr(&sb), 1, sb.len, stdout) != sb.len ||
+                     fflush(stdout) != 0)
+                st = fr_error_set(err, FR_ERR_IO, "stdout: %s", strerror(errno));
+        }
+        fr_strbuf_free(&sb);
+    }
+    for (int i = 0; i < n; i++)
+        fr_dataset_destroy(data[i]);
+    fr_cli_vehicles_free(&vs);
+    return st;
+}
 
 /* One `figure` or `data` command; messages go to err (the caller prints them). */
 static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_error *err)
@@ -173,12 +240,30 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                             "image %dx%d px at scale %g exceeds %d px per side", w, h, scale,
                             FR_IMAGE_MAX_SIDE_PX);
 
+    if (fr_args_count(&a, "vehicle") > 1) {
+        fr_item_request size = {.width_px = (int)width, .height_px = (int)height, .scale = scale};
+        return run_compare(s, mode, def, &a, &size, format, err);
+    }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     fr_vehicle *veh = fr_cli_vehicle(fr_args_value(&a, "vehicle"), def->default_vehicle, sets,
                                      n_sets, err);
     if (!veh)
         return err->status;
+    const char *units = fr_args_value(&a, "units");
+    if (units) {
+        fr_unit_system system;
+        char set[64];
+        snprintf(set, sizeof set, "vehicle.units=%s", units);
+        if (!fr_unit_system_parse(units, &system)) {
+            fr_vehicle_destroy(veh);
+            return fr_error_set(err, FR_ERR_USAGE, "--units: '%s' is not si or imperial", units);
+        }
+        if (fr_vehicle_set(veh, set, err) != FR_OK) {
+            fr_vehicle_destroy(veh);
+            return err->status;
+        }
+    }
     if (mode == MODE_FIGURE && session_renderer(s, err) != FR_OK) {
         fr_vehicle_destroy(veh);
         return err->status;

@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include <stdbool.h>
+
 #include "flatride/vehicle.h"
 
 int fr_cli_fail(const fr_error *err)
@@ -61,5 +63,62 @@ fr_status fr_cli_shard(const char *text, unsigned *k, unsigned *n, fr_error *err
                             "--shard: '%s' is not K/N with 1 <= K <= N <= 1000000", text ? text : "");
     *k = (unsigned)kk;
     *n = (unsigned)nn;
+    return FR_OK;
+}
+
+void fr_cli_vehicles_free(fr_cli_vehicle_set *vs)
+{
+    for (int i = 0; i < vs->n; i++)
+        fr_vehicle_destroy(vs->vehicles[i]);
+    vs->n = 0;
+}
+
+static const char *base_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+fr_status fr_cli_vehicles(const char *const *specs, int n, const char *fallback,
+                          const char *const *sets, int n_sets, const char *units,
+                          fr_cli_vehicle_set *out, fr_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (n < 1 || n > 8)
+        return fr_error_set(err, FR_ERR_USAGE, "compare 1 to 8 vehicles, not %d", n);
+    fr_unit_system system = FR_UNITS_SI;
+    if (units && !fr_unit_system_parse(units, &system))
+        return fr_error_set(err, FR_ERR_USAGE, "--units: '%s' is not si or imperial", units);
+    for (int i = 0; i < n; i++) {
+        fr_vehicle *v = fr_cli_vehicle(specs[i], fallback, sets, n_sets, err);
+        if (!v) {
+            fr_cli_vehicles_free(out);
+            return err->status;
+        }
+        out->vehicles[out->n++] = v;
+        if (i == 0 && !units)
+            system = fr_vehicle_unit_system(v);
+        char set[64];
+        snprintf(set, sizeof set, "vehicle.units=%s", fr_unit_system_name(system));
+        if (fr_vehicle_set(v, set, err) != FR_OK) {
+            fr_cli_vehicles_free(out);
+            return err->status;
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        bool twin = false;
+        for (int j = 0; j < n; j++)
+            twin = twin || (j != i && strcmp(fr_vehicle_title(out->vehicles[i]),
+                                              fr_vehicle_title(out->vehicles[j])) == 0);
+        const char *src = fr_vehicle_source(out->vehicles[i]);
+        if (strncmp(src, "builtin:", 8) == 0)
+            src += 8;
+        if (twin)
+            snprintf(out->names[i], sizeof out->names[i], "%s (%s)",
+                     fr_vehicle_title(out->vehicles[i]), base_name(src));
+        else
+            snprintf(out->names[i], sizeof out->names[i], "%s", fr_vehicle_title(out->vehicles[i]));
+        out->names_p[i] = out->names[i];
+    }
     return FR_OK;
 }
