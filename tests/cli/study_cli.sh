@@ -1,0 +1,93 @@
+#!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Design studies from the command line: sweep (outputs, gaps, exit codes, no GL context for
+# data) and compare (several -v on figures and data).
+set -u
+bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+work=$(mktemp -d "${TMPDIR:-/tmp}/flatride-study.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+check() { # check NAME COMMAND...: the command must succeed
+  name=$1; shift
+  if "$@" >out.txt 2>err.txt; then ok; else bad "$name (exit $?): $(head -c 300 err.txt)"; fi
+}
+status() { # status WANT NAME COMMAND...: the command must exit with WANT
+  want=$1; name=$2; shift 2
+  "$@" >out.txt 2>err.txt
+  got=$?
+  [ "$got" -eq "$want" ] && ok || bad "$name: exit $got, expected $want: $(head -c 300 err.txt)"
+}
+png_size() {
+  od -An -tu1 -j16 -N8 "$1" | awk '{printf "%dx%d", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'
+}
+
+# --- sweep ---
+check sweep_csv_stdout "$bin" sweep front.ride_rate=20..40kN/m:21 --metric pitch_freq_hz,bounce_freq_hz -v jaguar
+[ "$(head -1 out.txt)" = "point [of 21],front.ride_rate [N/m],pitch_freq_hz [Hz],bounce_freq_hz [Hz],note" ] \
+  && ok || bad "sweep CSV header: $(head -1 out.txt)"
+[ "$(wc -l < out.txt)" -eq 22 ] && ok || bad "sweep CSV rows: $(wc -l < out.txt)"
+grep -q "^20,40000," out.txt && ok || bad "last point is 40 kN/m in SI"
+check sweep_json "$bin" sweep front.ride_rate=20..40kN/m:5 --metric pitch_freq_hz -v jaguar -o s.json
+grep -q '"display_unit": "lb/ft"' s.json && grep -q '"item": "bounce-pitch"' s.json && ok \
+  || bad "sweep JSON names the vehicle's unit and the metric's item"
+[ "$(grep -c '^{"point": ' s.json)" -eq 5 ] && ok || bad "sweep JSON has one line per point"
+check sweep_png "$bin" sweep front.ride_rate=20..40kN/m:21 --metric pitch_freq_hz,node_pitch_m -v jaguar -o s.png --width 800 --height 500
+[ "$(png_size s.png)" = "800x500" ] && ok || bad "sweep chart size $(png_size s.png)"
+check sweep_grid "$bin" sweep front.ride_rate=20..40kN/m:5 rear.ride_rate=30,40kN/m --metric pitch_freq_hz -v jaguar -o g.png
+check sweep_step_list "$bin" sweep speed=20,40,60mph --metric step-metrics.quarter_rms_accel_m_per_s2 -v sedan
+[ "$(wc -l < out.txt)" -eq 4 ] && ok || bad "a 3-value list gives 3 points"
+# gaps: a note per refused point, the rest computed, exit 0
+check sweep_gaps "$bin" sweep body.cg_to_front=-1..5ft:7 --metric pitch_freq_hz -v jaguar -o gaps.csv
+grep -q "warning: sweep point 0 (body.cg_to_front=-1 ft) is a gap" err.txt && ok || bad "gap warning: $(cat err.txt)"
+grep -q '^0,-0.3048,,"body.cg_to_front must be greater than zero' gaps.csv && ok || bad "gap row: $(sed -n 2p gaps.csv)"
+grep -q '^6,1.524,1\.' gaps.csv && ok || bad "points after the gaps are computed"
+# data sweeps create no GL context: with OpenGL 3.3 made impossible they still work
+MESA_GL_VERSION_OVERRIDE=1.0 "$bin" sweep front.ride_rate=20..40kN/m:3 --metric pitch_freq_hz -v jaguar -o nogl.csv 2>err.txt \
+  && ok || bad "a CSV sweep needed a GL context: $(cat err.txt)"
+MESA_GL_VERSION_OVERRIDE=1.0 "$bin" sweep front.ride_rate=20..40kN/m:3 --metric pitch_freq_hz -v jaguar -o nogl.png 2>err.txt \
+  && bad "the GL override did not stop the renderer (the test above proves nothing)" || ok
+check sweep_metrics "$bin" sweep --metrics -v jaguar
+grep -q "^pitch_freq_hz  *Hz  *bounce-pitch " out.txt && ok || bad "--metrics lists pitch_freq_hz"
+grep -q "^olley-criteria.pitch_freq_hz " out.txt && ok || bad "--metrics qualifies a name's second item"
+status 1 sweep_bad_unit "$bin" sweep front.ride_rate=20..40kg --metric pitch_freq_hz -v jaguar -o x.csv
+grep -q "needs a stiffness" err.txt && [ ! -e x.csv ] && ok || bad "wrong unit: $(cat err.txt)"
+status 2 sweep_no_metric "$bin" sweep front.ride_rate=20..40kN/m -v jaguar
+status 2 sweep_bad_metric "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_frq -v jaguar
+status 2 sweep_bad_range "$bin" sweep front.ride_rate=20..40kN/m:1 --metric pitch_freq_hz
+status 2 sweep_ext "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_freq_hz -o s.txt
+status 2 sweep_two_vehicles "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_freq_hz -v jaguar -v mustang
+status 2 sweep_shard_png "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_freq_hz --shard 1/2 -o s.png
+status 2 sweep_bad_shard "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_freq_hz --shard 3/2
+status 2 sweep_three_units "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_freq_hz,node_pitch_m,dynamic_index -o t.png
+status 1 merge_foreign "$bin" merge out.txt
+
+# --- compare ---
+check compare_gain "$bin" figure gain -v course -v jaguar -o cmp.png --width 800 --height 500
+[ "$(png_size cmp.png)" = "800x500" ] && ok || bad "overlay keeps the figure's size: $(png_size cmp.png)"
+check single_gain "$bin" figure gain -v jaguar -o one.png --width 800 --height 500
+cmp -s cmp.png one.png && bad "the comparison drew one vehicle only" || ok
+check compare_elevation "$bin" figure elevation -v jaguar -v mustang -o el.png --width 800 --height 500
+[ "$(png_size el.png)" = "800x800" ] && ok || bad "small multiples are taller: $(png_size el.png)"
+check compare_data_csv "$bin" data bounce-pitch -v jaguar -v mustang
+[ "$(head -1 out.txt)" = "key,unit,1958 Jaguar XK150S,5.0 L Mustang,description" ] && ok || bad "compare CSV header: $(head -1 out.txt)"
+grep -q "^pitch_freq_hz,Hz,1.456[0-9]*,1.069[0-9]*," out.txt && ok || bad "a column per vehicle: $(grep pitch_freq_hz, out.txt)"
+check compare_data_json "$bin" data bounce-pitch -v jaguar -v mustang --format json
+[ "$(grep -c '"figure": "bounce-pitch"' out.txt)" -eq 3 ] && grep -q '"vehicle": "mustang"' out.txt && ok \
+  || bad "compare JSON has an object per vehicle"
+# twins get their file names
+"$bin" vehicle show jaguar > jag.ini
+check compare_twins "$bin" data bounce-pitch -v jaguar -v jag.ini --set front.ride_rate=2000lb/ft
+head -1 out.txt | grep -q "(jaguar),1958 Jaguar XK150S (jag.ini)," && ok || bad "twin names: $(head -1 out.txt)"
+# one unit system: an SI copy of the Jaguar compares in the first vehicle's units
+check compare_units "$bin" figure flat-ride-speed -v jaguar -v mustang --units si -o u.png
+status 2 compare_nine "$bin" figure gain -v course -v course -v course -v course -v course -v course -v course -v course -v course
+status 2 compare_bad_units "$bin" figure gain -v course -v jaguar --units furlongs
+status 1 compare_not_applicable "$bin" figure elevation -v jaguar -v course
+status 2 report_two "$bin" report -v jaguar -v mustang -o r
+
+echo "study_cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
