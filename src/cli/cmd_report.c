@@ -4,13 +4,15 @@
 #include <string.h>
 
 #include "cli.h"
+#include "flatride/compare_report.h"
 #include "flatride/check.h"
 #include "flatride/hash.h"
 #include "flatride/report.h"
 #include "flatride/vehicle.h"
 
 static const fr_option report_options[] = {
-    {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (default jaguar)"},
+    {"vehicle", 'v', true, true, "VEHICLE  built-in name or vehicle file (default jaguar); "
+                                 "-v BASE -v CANDIDATE: a comparison"},
     {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key"},
     {"template", 0, true, false, "report|slides  page layout (default report)"},
     {"templates", 0, true, false, "DIR  templates directory (default: installed)"},
@@ -30,6 +32,40 @@ static void print_help(const fr_option *opts, size_t n, const char *synopsis)
         else
             printf("      --%-15s %s\n", opts[i].long_name, opts[i].help);
     }
+}
+
+/* report -v BASE -v CANDIDATE: the comparison report (templates/compare.mustache). */
+static int compare_report(const fr_args *a, const char *tmpl)
+{
+    fr_error err = {0};
+    const char *const *specs, *const *sets;
+    int n = fr_args_values(a, "vehicle", &specs);
+    int n_sets = fr_args_values(a, "set", &sets);
+    if (n != 2) {
+        fr_error_set(&err, FR_ERR_USAGE,
+                     "a comparison report takes -v BASE -v CANDIDATE (two vehicles, not %d)", n);
+        return fr_cli_fail(&err);
+    }
+    if (tmpl || fr_args_has(a, "self-contained")) {
+        fr_error_set(&err, FR_ERR_USAGE,
+                     "--template and --self-contained are for one vehicle's report");
+        return fr_cli_fail(&err);
+    }
+    fr_cli_vehicle_set vs;
+    if (fr_cli_vehicles(specs, n, "jaguar", sets, n_sets, NULL, &vs, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    fr_compare_report_options o = {
+        .base = vs.vehicles[0],
+        .candidate = vs.vehicles[1],
+        .base_name = vs.names[0],
+        .candidate_name = vs.names[1],
+        .templates_dir = fr_args_value(a, "templates"),
+        .output_dir = fr_args_value(a, "output") ? fr_args_value(a, "output") : "out/compare",
+        .quiet = fr_args_has(a, "quiet"),
+    };
+    fr_status st = fr_compare_report_build(&o, &err);
+    fr_cli_vehicles_free(&vs);
+    return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }
 
 int fr_cmd_report(int argc, char **argv)
@@ -52,13 +88,8 @@ int fr_cmd_report(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "--template: '%s' is not report or slides", tmpl);
         return fr_cli_fail(&err);
     }
-    if (fr_args_count(&a, "vehicle") > 1) {
-        /* a comparison report is not built yet: say so rather than report on the last one */
-        fr_error_set(&err, FR_ERR_USAGE,
-                     "report takes one -v VEHICLE; compare vehicles with figure NAME -v A -v B "
-                     "or data NAME -v A -v B");
-        return fr_cli_fail(&err);
-    }
+    if (fr_args_count(&a, "vehicle") > 1)
+        return compare_report(&a, tmpl);
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     const char *spec = fr_args_value(&a, "vehicle");

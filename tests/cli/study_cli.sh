@@ -87,7 +87,19 @@ check compare_units "$bin" figure flat-ride-speed -v jaguar -v mustang --units s
 status 2 compare_nine "$bin" figure gain -v course -v course -v course -v course -v course -v course -v course -v course -v course
 status 2 compare_bad_units "$bin" figure gain -v course -v jaguar --units furlongs
 status 1 compare_not_applicable "$bin" figure elevation -v jaguar -v course
-status 2 report_two "$bin" report -v jaguar -v mustang -o r
+# the comparison report: what changed, every scalar with its change, verdicts, figures
+sed 's/^ride_rate = 2364.0 lb\/ft/ride_rate = 1800 lb\/ft/; s/^title = .*/title = Softer front/' jag.ini > soft.ini
+check compare_report "$bin" report -v jaguar -v soft.ini -o cmp --quiet
+grep -q '<td>front.ride_rate</td><td class="num">2364.0 lb/ft</td><td class="num">1800 lb/ft</td>' cmp/index.html \
+  && ok || bad "the report names the changed input"
+grep -q 'bounce_freq_hz</td><td>Hz</td><td class="num">1.1573</td><td class="num">[0-9.]*</td><td class="num changed">-' cmp/index.html \
+  && ok || bad "a softer front lowers the bounce frequency, with its change"
+grep -q '<td>olley-criteria</td><td>criterion_1</td><td class="changed">fail</td><td class="changed">pass</td>' cmp/index.html \
+  && ok || bad "Olley's first criterion passes with the softer front"
+[ -s cmp/gain.png ] && [ -s cmp/elevation.png ] && ok || bad "the comparison report's figures"
+grep -q '<td>body.wheelbase</td>' cmp/index.html && bad "an unchanged input is listed as changed" || ok
+status 2 report_three "$bin" report -v jaguar -v mustang -v clio -o r
+status 2 report_two_slides "$bin" report -v jaguar -v mustang --template slides -o r
 
 echo "study_cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,0 +1,29 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/compare_report.h - a design-review comparison of a base and a candidate vehicle:
+ * the inputs that differ, every scalar of every item both vehicles have with both values and
+ * the change (absolute and %), the text results (verdicts) side by side, and the figures with
+ * the two vehicles overlaid (or stacked), written as OUTPUT_DIR/index.html and one PNG per
+ * figure from the template "compare".
+ */
+#ifndef FLATRIDE_COMPARE_REPORT_H
+#define FLATRIDE_COMPARE_REPORT_H
+
+#include <stdbool.h>
+
+#include "flatride/status.h"
+
+typedef struct fr_vehicle fr_vehicle;
+
+typedef struct fr_compare_report_options {
+    const fr_vehicle *base, *candidate; /* required, in one unit system (vehicle.units) */
+    const char *base_name, *candidate_name; /* legend and table headings */
+    const char *templates_dir;          /* NULL = fr_data_dir()/templates */
+    const char *output_dir;             /* NULL = "out/compare" */
+    const char *date;                   /* "YYYY-MM-DD"; NULL = SOURCE_DATE_EPOCH or today */
+    bool quiet;                         /* no progress on stderr */
+} fr_compare_report_options;
+
+fr_status fr_compare_report_build(const fr_compare_report_options *opts, fr_error *err);
+
+#endif

@@ -1,0 +1,275 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The comparison report: base vs candidate, inputs that differ, every scalar with its change,
+ * verdicts side by side, overlaid figures. Built beside the single-vehicle report, from the
+ * same catalogue and pipeline. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "flatride/compare_report.h"
+#include "flatride/datadir.h"
+#include "flatride/dataset.h"
+#include "flatride/fileio.h"
+#include "flatride/image.h"
+#include "flatride/mustache.h"
+#include "flatride/numfmt.h"
+#include "flatride/pipeline.h"
+#include "flatride/render.h"
+#include "flatride/report.h"
+#include "flatride/vehicle.h"
+#include "flatride_config.h"
+
+enum { FIGURE_WIDTH_PX = 1200, FIGURE_HEIGHT_PX = 750 };
+
+static bool same_number(double a, double b)
+{
+    return a == b || (isnan(a) && isnan(b)) || fabs(a - b) <= 1e-12 * fmax(fabs(a), fabs(b));
+}
+
+/* One key's value as a vehicle shows it ("2364 lb/ft", "-" when absent). */
+static void shown_key(const fr_vehicle *v, const fr_vehicle_key_info *k, const char *key,
+                      char *buf, size_t n)
+{
+    if (k->type == FR_KEY_TEXT || k->type == FR_KEY_CHOICE) {
+        snprintf(buf, n, "%s", fr_vehicle_text(v, key));
+    } else if (!fr_vehicle_has(v, key)) {
+        snprintf(buf, n, "-");
+    } else {
+        fr_vehicle_format_key(v, key, buf, n);
+        if (!buf[0]) {
+            double x;
+            fr_vehicle_value(v, key, &x);
+            fr_fmt_sig(x, 6, buf, n);
+        }
+    }
+}
+
+static bool key_differs(const fr_vehicle *a, const fr_vehicle *b, const fr_vehicle_key_info *k,
+                        const char *key)
+{
+    if (k->type == FR_KEY_TEXT || k->type == FR_KEY_CHOICE)
+        return strcmp(fr_vehicle_text(a, key), fr_vehicle_text(b, key)) != 0;
+    if (fr_vehicle_has(a, key) != fr_vehicle_has(b, key))
+        return true;
+    if (k->type == FR_KEY_LIST) {
+        const double *x, *y;
+        size_t nx = fr_vehicle_list(a, key, &x);
+        size_t ny = fr_vehicle_list(b, key, &y);
+        if (nx != ny)
+            return true;
+        for (size_t i = 0; i < nx; i++)
+            if (!same_number(x[i], y[i]))
+                return true;
+        return false;
+    }
+    double x, y;
+    fr_vehicle_value(a, key, &x);
+    fr_vehicle_value(b, key, &y);
+    return !same_number(x, y);
+}
+
+static fr_mval *changes(const fr_vehicle *a, const fr_vehicle *b)
+{
+    fr_mval *list = fr_mval_list();
+    for (size_t i = 0; i < fr_vehicle_key_count(); i++) {
+        const fr_vehicle_key_info *k = fr_vehicle_key_at(i);
+        char key[128];
+        snprintf(key, sizeof key, "%s.%s", k->section, k->name);
+        /* the unit system was made one for the comparison */
+        if (strcmp(key, "vehicle.units") == 0 || !key_differs(a, b, k, key))
+            continue;
+        char va[256], vb[256];
+        shown_key(a, k, key, va, sizeof va);
+        shown_key(b, k, key, vb, sizeof vb);
+        fr_mval *row = fr_mval_object();
+        fr_mval_set_string(row, "key", key);
+        fr_mval_set_string(row, "base", va);
+        fr_mval_set_string(row, "candidate", vb);
+        fr_mval_append(list, row);
+    }
+    return list;
+}
+
+static void sig(double v, char *buf, size_t n)
+{
+    if (isnan(v))
+        snprintf(buf, n, "-");
+    else
+        fr_fmt_sig(v, 5, buf, n);
+}
+
+/* The scalars of one item: both values, change, change in %. */
+static fr_mval *scalar_rows(const fr_dataset *a, const fr_dataset *b)
+{
+    fr_mval *list = fr_mval_list();
+    for (size_t i = 0; i < fr_dataset_scalar_count(a); i++) {
+        fr_scalar_view s = fr_dataset_scalar_at(a, i);
+        double cand = NAN;
+        fr_dataset_scalar_find(b, s.key, &cand);
+        double change = cand - s.value;
+        double pct = s.value != 0 ? 100.0 * change / fabs(s.value) : NAN;
+        char vb[64], vc[64], vd[80], vp[64], d[64];
+        sig(s.value, vb, sizeof vb);
+        sig(cand, vc, sizeof vc);
+        sig(change, d, sizeof d);
+        snprintf(vd, sizeof vd, "%s%s", !isnan(change) && change > 0 ? "+" : "", d);
+        if (isnan(pct))
+            snprintf(vp, sizeof vp, "-");
+        else
+            snprintf(vp, sizeof vp, "%+.2f %%", pct);
+        fr_mval *row = fr_mval_object();
+        fr_mval_set_string(row, "key", s.key);
+        fr_mval_set_string(row, "unit", s.unit[0] ? s.unit : "1");
+        fr_mval_set_string(row, "description", s.description);
+        fr_mval_set_string(row, "base", vb);
+        fr_mval_set_string(row, "candidate", vc);
+        fr_mval_set_string(row, "change", vd);
+        fr_mval_set_string(row, "percent", vp);
+        fr_mval_set_bool(row, "changed", !same_number(s.value, cand));
+        fr_mval_append(list, row);
+    }
+    return list;
+}
+
+static void verdict_rows(fr_mval *list, const char *item, const fr_dataset *a,
+                         const fr_dataset *b)
+{
+    for (size_t i = 0; i < fr_dataset_note_count(a); i++) {
+        const char *key, *text;
+        fr_dataset_note_at(a, i, &key, &text);
+        const char *other = fr_dataset_note_find(b, key);
+        /* a verdict is a short result (pass, a comfort band, a mode's name); long notes
+         * explain the method and are the same for both */
+        if (strlen(text) > 60 && (!other || strlen(other) > 60))
+            continue;
+        fr_mval *row = fr_mval_object();
+        fr_mval_set_string(row, "item", item);
+        fr_mval_set_string(row, "key", key);
+        fr_mval_set_string(row, "base", text);
+        fr_mval_set_string(row, "candidate", other ? other : "-");
+        fr_mval_set_bool(row, "changed", !other || strcmp(other, text) != 0);
+        fr_mval_append(list, row);
+    }
+}
+
+static void progress(const fr_compare_report_options *o, const char *name)
+{
+    if (!o->quiet)
+        fprintf(stderr, "compare: %s\n", name);
+}
+
+fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *err)
+{
+    if (!o || !o->base || !o->candidate)
+        return fr_error_set(err, FR_ERR_USAGE, "a comparison needs a base and a candidate");
+    char templates_dir[4096];
+    if (o->templates_dir) {
+        snprintf(templates_dir, sizeof templates_dir, "%s", o->templates_dir);
+    } else {
+        char data[4000];
+        if (fr_data_dir(data, sizeof data, err) != FR_OK)
+            return err->status;
+        snprintf(templates_dir, sizeof templates_dir, "%s/templates", data);
+    }
+    char date[11];
+    if (o->date)
+        snprintf(date, sizeof date, "%s", o->date);
+    else if (fr_report_date(date, err) != FR_OK)
+        return err->status;
+    const char *dir = o->output_dir ? o->output_dir : "out/compare";
+    if (fr_mkdir_p(dir, err) != FR_OK)
+        return err->status;
+    const fr_vehicle *pair[2] = {o->base, o->candidate};
+    const char *names[2] = {o->base_name ? o->base_name : fr_vehicle_title(o->base),
+                            o->candidate_name ? o->candidate_name
+                                              : fr_vehicle_title(o->candidate)};
+
+    fr_mval *root = fr_mval_object();
+    fr_mval_set_string(root, "version", FLATRIDE_VERSION);
+    fr_mval_set_string(root, "base", names[0]);
+    fr_mval_set_string(root, "candidate", names[1]);
+    fr_mval_set_string(root, "base_source", fr_vehicle_source(o->base));
+    fr_mval_set_string(root, "candidate_source", fr_vehicle_source(o->candidate));
+    fr_mval_set_string(root, "date", date);
+    fr_mval *ch = changes(o->base, o->candidate);
+    fr_mval_set_bool(root, "has_changes", fr_mval_length(ch) > 0);
+    fr_mval_set(root, "changes", ch);
+    fr_mval *items = fr_mval_list(), *figures = fr_mval_list(), *verdicts = fr_mval_list(),
+            *left_out = fr_mval_list();
+
+    fr_renderer *r = fr_renderer_create(NULL, err);
+    fr_image *img = r ? fr_image_create(1, 1, err) : NULL;
+    fr_status st = img ? FR_OK : err->status;
+    /* tables first, then figures: the order of `flatride list` within each kind */
+    for (int pass = 0; pass < 2 && st == FR_OK; pass++) {
+        for (size_t i = 0; i < fr_catalogue_count() && st == FR_OK; i++) {
+            const fr_figure_def *def = fr_catalogue_at(i);
+            if ((def->kind == FR_ITEM_TABLE) != (pass == 0) || strcmp(def->name, "demo") == 0 ||
+                strcmp(def->name, "bench-gain") == 0)
+                continue;
+            fr_error why = {0};
+            bool applies = true;
+            for (int k = 0; k < 2 && applies; k++)
+                applies = !def->applies || def->applies(pair[k], &why) == FR_OK;
+            if (!applies) {
+                fr_mval *row = fr_mval_object();
+                fr_mval_set_string(row, "name", def->name);
+                fr_mval_set_string(row, "reason", why.message);
+                fr_mval_append(left_out, row);
+                continue;
+            }
+            progress(o, def->name);
+            fr_dataset *data[2] = {NULL, NULL};
+            bool draw = def->kind == FR_ITEM_FIGURE;
+            fr_item_request req = {.def = def, .vehicle = o->base, .width_px = FIGURE_WIDTH_PX,
+                                   .height_px = FIGURE_HEIGHT_PX, .scale = 1};
+            st = fr_item_produce_compare(draw ? r : NULL, &req, pair, names, 2,
+                                         draw ? img : NULL, data, NULL, NULL, NULL, err);
+            if (st == FR_OK && draw) {
+                char file[256], path[4400];
+                snprintf(file, sizeof file, "%s.png", def->name);
+                snprintf(path, sizeof path, "%s/%s", dir, file);
+                st = fr_png_write(path, img, err);
+                fr_mval *f = fr_mval_object();
+                fr_mval_set_string(f, "name", def->name);
+                fr_mval_set_string(f, "summary", def->summary);
+                fr_mval_set_string(f, "file", file);
+                fr_mval_set_string(f, "base", names[0]);
+                fr_mval_set_string(f, "candidate", names[1]);
+                fr_mval_set_number(f, "width", img->width_px);
+                fr_mval_append(figures, f);
+            }
+            if (st == FR_OK && fr_dataset_scalar_count(data[0]) > 0) {
+                fr_mval *it = fr_mval_object();
+                fr_mval_set_string(it, "name", def->name);
+                fr_mval_set_string(it, "summary", def->summary);
+                fr_mval_set(it, "scalars", scalar_rows(data[0], data[1]));
+                fr_mval_append(items, it);
+            }
+            if (st == FR_OK)
+                verdict_rows(verdicts, def->name, data[0], data[1]);
+            fr_dataset_destroy(data[0]);
+            fr_dataset_destroy(data[1]);
+        }
+    }
+    fr_image_destroy(img);
+    fr_renderer_destroy(r);
+    fr_mval_set(root, "items", items);
+    fr_mval_set(root, "figures", figures);
+    fr_mval_set(root, "verdicts", verdicts);
+    fr_mval_set(root, "left_out", left_out);
+    if (st == FR_OK && fr_mval_failed(root))
+        st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    fr_strbuf html = {0};
+    if (st == FR_OK)
+        st = fr_mustache_render_dir(templates_dir, "compare", root, &html, err);
+    if (st == FR_OK) {
+        char path[4400];
+        snprintf(path, sizeof path, "%s/index.html", dir);
+        st = html.failed ? fr_error_set(err, FR_ERR_NOMEM, "out of memory")
+                         : fr_file_write_atomic(path, html.data, html.len, err);
+    }
+    fr_strbuf_free(&html);
+    fr_mval_destroy(root);
+    return st;
+}
