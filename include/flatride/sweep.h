@@ -125,6 +125,11 @@ fr_status fr_sweep_merge(const char *const *texts, const size_t *lens, const cha
 fr_status fr_sweep_chart(const fr_sweep *s, int width_px, int height_px, double scale,
                          fr_chart **chart_out, fr_error *err);
 
+/* A heat map of one metric over a grid of two keys (FR_ERR_USAGE otherwise): cells coloured
+ * by the metric (viridis; gaps blank), the vehicle's own point marked, a colour scale below. */
+fr_status fr_sweep_chart_map(const fr_sweep *s, int width_px, int height_px, double scale,
+                             fr_chart **chart_out, fr_error *err);
+
 /* The metrics this vehicle offers: every scalar of every applicable catalogue item, as lines
  * "NAME  UNIT  ITEM  description" (the first item for a name; later items' copies qualified
  * as ITEM.NAME). */

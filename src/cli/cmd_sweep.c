@@ -28,6 +28,7 @@ static const fr_option sweep_options[] = {
     {"width", 0, true, false, "PX  chart width"},
     {"height", 0, true, false, "PX  chart height"},
     {"scale", 0, true, false, "S  chart size factor (2 = HiDPI)"},
+    {"map", 0, false, false, "a heat map of one metric over a grid of two keys (.png)"},
     {"metrics", 0, false, false, "list the metrics of the vehicle, with units"},
     {"help", 'h', false, false, "this text"},
 };
@@ -112,7 +113,8 @@ static fr_status write_chart(const fr_sweep *s, const fr_args *a, const char *ou
         return fr_error_set(err, FR_ERR_USAGE, "image %dx%d px exceeds %d px per side", w, h,
                             FR_IMAGE_MAX_SIDE_PX);
     fr_chart *chart = NULL;
-    if (fr_sweep_chart(s, w, h, scale, &chart, err) != FR_OK)
+    if ((fr_args_has(a, "map") ? fr_sweep_chart_map(s, w, h, scale, &chart, err)
+                               : fr_sweep_chart(s, w, h, scale, &chart, err)) != FR_OK)
         return err->status;
     for (size_t i = 0; i < fr_chart_warning_count(chart); i++)
         fprintf(stderr, "flatride: warning: sweep chart: %s\n", fr_chart_warning_at(chart, i));
@@ -184,6 +186,10 @@ static fr_status run_sweep(const fr_args *a, fr_error *err)
     if (shard && fr_cli_shard(shard, &k, &n, err) != FR_OK) {
         fr_vehicle_destroy(veh);
         return err->status;
+    }
+    if (fr_args_has(a, "map") && format != OUT_PNG) {
+        fr_vehicle_destroy(veh);
+        return fr_error_set(err, FR_ERR_USAGE, "--map draws a chart: write -o FILE.png");
     }
     if (shard && format == OUT_PNG) {
         fr_vehicle_destroy(veh);

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The chart of a sweep: key on x in the vehicle's unit, metrics on one or two y axes. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -168,6 +169,134 @@ fr_status fr_sweep_chart(const fr_sweep *s, int width_px, int height_px, double 
     }
     free(x);
     free(y);
+    if (fr_chart_status(c, err) != FR_OK) {
+        fr_chart_destroy(c);
+        return err->status;
+    }
+    *chart_out = c;
+    return FR_OK;
+}
+
+/* Viridis at 5 stops, linearly between them: perceptually ordered, colour-blind safe. */
+static fr_rgba heat_colour(double t)
+{
+    static const double stops[5][3] = {
+        {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+    if (!(t >= 0))
+        t = 0;
+    if (t > 1)
+        t = 1;
+    double s = t * 4;
+    int i = s >= 4 ? 3 : (int)s;
+    double f = s - i;
+    fr_rgba c = {0, 0, 0, 255};
+    c.r = (uint8_t)lround(stops[i][0] + f * (stops[i + 1][0] - stops[i][0]));
+    c.g = (uint8_t)lround(stops[i][1] + f * (stops[i + 1][1] - stops[i][1]));
+    c.b = (uint8_t)lround(stops[i][2] + f * (stops[i + 1][2] - stops[i][2]));
+    return c;
+}
+
+/* Cell edges of value i of a sorted or reversed axis: halfway to the neighbours. */
+static void cell_edges(const double *v, size_t n, size_t i, double *lo, double *hi)
+{
+    double left = i > 0 ? (v[i - 1] + v[i]) / 2 : v[0] - (n > 1 ? (v[1] - v[0]) / 2 : 0.5);
+    double right = i + 1 < n ? (v[i] + v[i + 1]) / 2
+                             : v[n - 1] + (n > 1 ? (v[n - 1] - v[n - 2]) / 2 : 0.5);
+    *lo = fmin(left, right);
+    *hi = fmax(left, right);
+}
+
+fr_status fr_sweep_chart_map(const fr_sweep *s, int width_px, int height_px, double scale,
+                             fr_chart **chart_out, fr_error *err)
+{
+    *chart_out = NULL;
+    if (!s->values)
+        return fr_error_set(err, FR_ERR_USAGE, "sweep: nothing computed yet");
+    if (s->n_axes != 2 || s->n_metrics != 1)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "--map draws one metric over a grid of two keys (%zu keys, %zu "
+                            "metrics given)",
+                            s->n_axes, s->n_metrics);
+    const fr_sweep_axis *ax = &s->axes[0], *ay = &s->axes[1];
+    const fr_sweep_metric *m = &s->metrics[0];
+    shown sh = metric_shown(s, m);
+    size_t nx = ax->n, ny = ay->n;
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t p = 0; p < nx * ny; p++) {
+        double v = to_shown(&sh, s->values[p]);
+        if (isfinite(v)) {
+            lo = fmin(lo, v);
+            hi = fmax(hi, v);
+        }
+    }
+    if (!(lo <= hi))
+        return fr_error_set(err, FR_ERR_INPUT, "sweep: every point is a gap; nothing to map");
+    double span = hi > lo ? hi - lo : 1;
+
+    char title[1024], xl[256], yl[256], bl[256];
+    snprintf(title, sizeof title, "%s over %s and %s: %s", m->name, ax->key, ay->key,
+             fr_vehicle_title(s->base));
+    axis_label(ax->key, ax->display_unit ? ax->display_unit->name : "", xl, sizeof xl);
+    axis_label(ay->key, ay->display_unit ? ay->display_unit->name : "", yl, sizeof yl);
+    axis_label(m->name, sh.unit_name, bl, sizeof bl);
+    fr_chart *c = fr_chart_create(
+        &(fr_chart_config){.width_px = width_px, .height_px = height_px, .scale = scale,
+                           .title = title},
+        err);
+    if (!c)
+        return err->status;
+    fr_panel *p = fr_chart_add_panel(
+        c, &(fr_panel_spec){.x = {.label = xl, .grid = FR_GRID_NONE},
+                            .y = {.label = yl, .grid = FR_GRID_NONE},
+                            .legend = FR_LEGEND_NONE});
+    double *xv = malloc(nx * sizeof *xv), *yv = malloc(ny * sizeof *yv);
+    if (!xv || !yv) {
+        free(xv);
+        free(yv);
+        fr_chart_destroy(c);
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    for (size_t i = 0; i < nx; i++)
+        xv[i] = axis_shown(ax, ax->si[i]);
+    for (size_t j = 0; j < ny; j++)
+        yv[j] = axis_shown(ay, ay->si[j]);
+    for (size_t j = 0; j < ny; j++)
+        for (size_t i = 0; i < nx; i++) {
+            double v = to_shown(&sh, s->values[(j * nx + i) * s->n_metrics]);
+            if (!isfinite(v))
+                continue; /* a gap stays blank */
+            double x0, x1, y0, y1;
+            cell_edges(xv, nx, i, &x0, &x1);
+            cell_edges(yv, ny, j, &y0, &y1);
+            double px[4] = {x0, x1, x1, x0}, py[4] = {y0, y0, y1, y1};
+            /* an outline in the fill's colour closes the anti-aliased seams between cells */
+            fr_rgba colour = heat_colour((v - lo) / span);
+            fr_panel_add_polygon(p, px, py, 4,
+                                 &(fr_shape_style){.fill = colour, .stroke = colour,
+                                                   .width_px = 1.5f});
+        }
+    if (ax->has_vehicle_value && ay->has_vehicle_value)
+        fr_panel_add_point(p, axis_shown(ax, ax->vehicle_si), axis_shown(ay, ay->vehicle_si),
+                           fr_vehicle_name(s->base),
+                           &(fr_series_style){.color = {255, 255, 255, 255},
+                                              .marker = FR_MARKER_CROSS,
+                                              .marker_size_px = 18});
+    /* the colour scale: a thin panel below, the metric on its x axis */
+    fr_panel *bar = fr_chart_add_panel(
+        c, &(fr_panel_spec){.height_weight = 0.12, .x = {.label = bl, .min = lo, .max = lo + span},
+                            .y = {.hidden = true, .min = 0, .max = 1},
+                            .legend = FR_LEGEND_NONE});
+    enum { STEPS = 64 };
+    for (int k = 0; k < STEPS; k++) {
+        double a = lo + span * k / STEPS, b = lo + span * (k + 1) / STEPS;
+        double px[4] = {a, b, b, a}, py[4] = {0, 0, 1, 1};
+        fr_rgba colour = heat_colour((k + 0.5) / STEPS);
+        fr_panel_add_polygon(bar, px, py, 4,
+                             &(fr_shape_style){.fill = colour, .stroke = colour,
+                                               .width_px = 1.5f});
+    }
+    free(xv);
+    free(yv);
     if (fr_chart_status(c, err) != FR_OK) {
         fr_chart_destroy(c);
         return err->status;

@@ -38,6 +38,10 @@ grep -q '"display_unit": "lb/ft"' s.json && grep -q '"item": "bounce-pitch"' s.j
 check sweep_png "$bin" sweep front.ride_rate=20..40kN/m:21 --metric pitch_freq_hz,node_pitch_m -v jaguar -o s.png --width 800 --height 500
 [ "$(png_size s.png)" = "800x500" ] && ok || bad "sweep chart size $(png_size s.png)"
 check sweep_grid "$bin" sweep front.ride_rate=20..40kN/m:5 rear.ride_rate=30,40kN/m --metric pitch_freq_hz -v jaguar -o g.png
+check sweep_map "$bin" sweep front.ride_rate=20..40kN/m:9 rear.ride_rate=30..50kN/m:9 --metric pitch_freq_hz -v jaguar --map -o map.png
+[ "$(png_size map.png)" = "1600x1000" ] && ok || bad "heat map size $(png_size map.png)"
+status 2 sweep_map_csv "$bin" sweep front.ride_rate=20..40kN/m:9 rear.ride_rate=30..50kN/m:9 --metric pitch_freq_hz --map -o map.csv
+status 2 sweep_map_one_key "$bin" sweep front.ride_rate=20..40kN/m:9 --metric pitch_freq_hz --map -o map1.png
 check sweep_step_list "$bin" sweep speed=20,40,60mph --metric step-metrics.quarter_rms_accel_m_per_s2 -v sedan
 [ "$(wc -l < out.txt)" -eq 4 ] && ok || bad "a 3-value list gives 3 points"
 # gaps: a note per refused point, the rest computed, exit 0

@@ -206,6 +206,21 @@ static void test_chart_axes(void **state)
     assert_int_equal(fr_sweep_chart(s, 800, 500, 1, &c, &err), FR_OK);
     assert_non_null(c);
     fr_chart_destroy(c);
+    /* a heat map shows one metric */
+    c = NULL;
+    assert_int_equal(fr_sweep_chart_map(s, 800, 500, 1, &c, &err), FR_ERR_USAGE);
+    assert_null(c);
+    fr_sweep_destroy(s);
+    fr_error_clear(&err);
+    s = sweep_of(v, "front.ride_rate=20..40kN/m:5", &err);
+    assert_int_equal(fr_sweep_add_axis(s, "body.cg_to_front=-1,2,4ft", &err), FR_OK);
+    assert_int_equal(fr_sweep_add_metric(s, "pitch_freq_hz", &err), FR_OK);
+    assert_int_equal(fr_sweep_run(s, 0, 15, &err), FR_OK);
+    assert_int_equal(fr_sweep_gap_count(s), 5); /* the row of cg_to_front = -1 ft */
+    assert_int_equal(fr_sweep_chart_map(s, 800, 500, 1, &c, &err), FR_OK);
+    assert_non_null(c);
+    assert_int_equal(fr_chart_warning_count(c), 0);
+    fr_chart_destroy(c);
     fr_sweep_destroy(s);
 
     /* a third unit has no axis */
