@@ -3,7 +3,7 @@
  * flatride/pipeline.h - one catalogue item, from vehicle to pixels and data.
  *
  * build (figures.h) -> chart -> layout (chart.h, fonts of the renderer) -> display list ->
- * renderer (render.h) -> RGB image. The CLI, the report and the checksum tool all produce
+ * renderer (render.h) -> RGB image, or the display list for the vector backend (vector.h). The CLI, the report and the checksum tool all produce
  * figures through this one function, with one renderer per process.
  */
 #ifndef FLATRIDE_PIPELINE_H
@@ -17,6 +17,7 @@
 #include "flatride/status.h"
 
 typedef struct fr_dataset fr_dataset;
+typedef struct fr_drawlist fr_drawlist; /* flatride/draw.h */
 
 typedef struct fr_item_request {
     const fr_figure_def *def;     /* the catalogue entry */
@@ -24,6 +25,10 @@ typedef struct fr_item_request {
     int width_px, height_px;      /* logical size; 0 = the entry's standard size */
     double scale;                 /* 0 = 1; the image is scale x the logical size, with fonts
                                      and lines scaled alike (2 = HiDPI) */
+    /* NULL, or called once with the figure's display list after layout and before drawing
+     * (the checksum tool hashes it); the list is valid only during the call. */
+    void (*on_drawlist)(void *ctx, const fr_drawlist *dl);
+    void *on_drawlist_ctx;
 } fr_item_request;
 
 /* Milliseconds per stage of the last fr_item_produce (monotonic clock). */
@@ -41,6 +46,15 @@ fr_status fr_item_produce(fr_renderer *r, const fr_item_request *req, fr_image *
                           fr_dataset **data_out,
                           void (*warn)(void *ctx, const char *line), void *warn_ctx,
                           fr_item_timing *timing, fr_error *err);
+
+/* As fr_item_produce, but a figure is laid out into a display list instead of being drawn
+ * (for the vector backend, vector.h): *dl_out (caller destroys) for figures, NULL for tables.
+ * Text is measured with fs (a renderer's fontset, or one loaded from the same fonts). No GL
+ * is needed. On failure *dl_out and *data_out are NULL. render_ms of timing stays 0. */
+fr_status fr_item_layout(const fr_fontset *fs, const fr_item_request *req, fr_drawlist **dl_out,
+                         fr_dataset **data_out,
+                         void (*warn)(void *ctx, const char *line), void *warn_ctx,
+                         fr_item_timing *timing, fr_error *err);
 
 enum { FR_COMPARE_MAX_VEHICLES = 8 };
 

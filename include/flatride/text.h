@@ -18,6 +18,7 @@
 
 #include "flatride/draw.h"
 #include "flatride/status.h"
+#include "flatride/utf8.h" /* fr_utf8_decode */
 
 typedef struct fr_fontset fr_fontset;
 
@@ -33,6 +34,10 @@ void fr_fontset_destroy(fr_fontset *fs); /* NULL is a no-op */
 const char *fr_fontset_fingerprint(const fr_fontset *fs);
 /* "FreeType 2.12.1" (the library actually loaded). Owned by fs. */
 const char *fr_fontset_freetype_version(const fr_fontset *fs);
+/* Path of the (sha256-verified) font file of one style, for backends that load the same face
+ * themselves (the vector backend embeds it in PDF and SVG). NULL for an unknown style. Owned
+ * by fs. */
+const char *fr_fontset_file(const fr_fontset *fs, fr_font_style font);
 
 typedef struct fr_text_metrics {
     float width_px;      /* advance width of the whole string, kerning included */
@@ -74,11 +79,6 @@ typedef struct fr_glyph_bitmap {
 /* Render one hinted, anti-aliased glyph (as used by fr_text_shape) at size_px. */
 fr_status fr_text_glyph_bitmap(const fr_fontset *fs, fr_font_style font, float size_px,
                                uint32_t glyph_index, fr_glyph_bitmap *out, fr_error *err);
-
-/* Decode one UTF-8 scalar value from s (n bytes available). Returns the number of bytes used
- * (1..4) and stores the value, or 0 for an invalid sequence (overlong, surrogate, > U+10FFFF,
- * truncated, stray continuation byte). */
-size_t fr_utf8_decode(const char *s, size_t n, uint32_t *codepoint);
 
 /* Size in 1/64 px exactly as the text layer uses it (cache keys for glyph atlases). */
 int32_t fr_text_size_26_6(float size_px);

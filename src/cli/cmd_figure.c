@@ -1,28 +1,67 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flatride figure / data / batch: one catalogue item at a time, one renderer per process. */
 #include <errno.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
+#include "flatride/datadir.h"
+#include "tune.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
 #include "flatride/sweep.h"
+#include "flatride/utf8.h"
+#include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "flatride/worker.h"
+#include "flatride_config.h"
+#include "outformat.h"
 
-/* What every command of one process shares: the renderer is made on first use only. In a
- * batch, PNGs are encoded and written on a worker thread while the next figure is drawn. */
+/* What every command of one process shares: the renderer and the vector writer are made on
+ * first use only (SVG and PDF need no GL, only the fonts). In a batch, PNGs are encoded and
+ * written on a worker thread while the next figure is drawn. */
 typedef struct session {
     fr_renderer *renderer;
     fr_image *image;
+    fr_fontset *fonts;     /* the vector writer's when no renderer was made first */
+    fr_vector_writer *vector;
     fr_worker *writer;     /* NULL: write each PNG before returning */
     const char *where;     /* "file:line" of the batch line being run, for the writer's errors */
+    struct stat input;     /* the batch file being read (st_ino 0: none) */
 } session;
+
+/* Whether path names the same file as st (an existing file, followed through links). */
+static bool same_file(const char *path, const struct stat *st)
+{
+    struct stat o;
+    return st->st_ino != 0 && stat(path, &o) == 0 && o.st_dev == st->st_dev &&
+           o.st_ino == st->st_ino;
+}
+
+/* An output must not replace an input of the same run: `-o mycar.ini -v mycar.ini` would
+ * turn the user's vehicle into a CSV, `-o jobs.txt` in jobs.txt the batch file. */
+static fr_status refuse_input_as_output(const session *s, const char *vehicle_spec,
+                                        const char *out, fr_error *err)
+{
+    if (!out || strcmp(out, "-") == 0)
+        return FR_OK;
+    struct stat in;
+    if (same_file(out, &s->input))
+        return fr_error_set(err, FR_ERR_USAGE, "-o %s is the batch file being read; refusing "
+                            "to overwrite it", out);
+    if (vehicle_spec && fr_cli_vehicle_is_file(vehicle_spec) && stat(vehicle_spec, &in) == 0 &&
+        S_ISREG(in.st_mode) && same_file(out, &in))
+        return fr_error_set(err, FR_ERR_USAGE, "-o %s is the vehicle file being read; refusing "
+                            "to overwrite it", out);
+    return FR_OK;
+}
 
 typedef struct png_job {
     fr_image *image;       /* a copy: the renderer reuses its image */
@@ -30,10 +69,26 @@ typedef struct png_job {
     char path[];
 } png_job;
 
+static fr_status write_bytes(const char *out, const char *data, size_t n_bytes, fr_error *err);
+
+/* A PNG into path, or onto stdout for "-". */
+static fr_status png_out(const char *path, const fr_image *img, fr_error *err)
+{
+    if (strcmp(path, "-") != 0)
+        return fr_png_write(path, img, err);
+    uint8_t *data;
+    size_t len;
+    fr_status st = fr_png_encode(img, &data, &len, err);
+    if (st == FR_OK)
+        st = write_bytes(NULL, (const char *)data, len, err);
+    free(data);
+    return st;
+}
+
 static fr_status run_png_job(void *p, fr_error *err)
 {
     png_job *j = p;
-    fr_status st = fr_png_write(j->path, j->image, err);
+    fr_status st = png_out(j->path, j->image, err);
     if (st != FR_OK && j->where[0])
         fr_error_prefix(err, "%s", j->where);
     return st;
@@ -49,7 +104,7 @@ static void free_png_job(void *p)
 static fr_status write_png(session *s, const char *path, fr_error *err)
 {
     if (!s->writer)
-        return fr_png_write(path, s->image, err);
+        return png_out(path, s->image, err);
     size_t n = strlen(path) + 1;
     png_job *j = calloc(1, sizeof *j + n);
     if (!j)
@@ -65,7 +120,73 @@ static fr_status write_png(session *s, const char *path, fr_error *err)
         memcpy(fr_image_at(j->image, 0, y), fr_image_at(s->image, 0, y),
                3 * (size_t)s->image->width_px);
     fr_worker_submit(s->writer, run_png_job, free_png_job, j);
-    return fr_worker_status(s->writer, err);
+    return FR_OK; /* an earlier line's failed write is the batch loop's to report */
+}
+
+/* A data export: written to a file (atomically) or to stdout ("-" or no -o). */
+static fr_status write_bytes(const char *out, const char *data, size_t n_bytes, fr_error *err)
+{
+    if (out && strcmp(out, "-") != 0)
+        return fr_file_write_atomic(out, data, n_bytes, err);
+    if (fwrite(data, 1, n_bytes, stdout) != n_bytes || fflush(stdout) != 0)
+        return fr_error_set(err, FR_ERR_IO, "stdout: write failed: %s", strerror(errno));
+    return FR_OK;
+}
+
+typedef struct bytes_job {
+    char where[256];
+    char *out;             /* NULL: stdout */
+    size_t n_bytes;
+    char data[];
+} bytes_job;
+
+static fr_status run_bytes_job(void *p, fr_error *err)
+{
+    bytes_job *j = p;
+    fr_status st = write_bytes(j->out, j->data, j->n_bytes, err);
+    if (st != FR_OK && j->where[0])
+        fr_error_prefix(err, "%s", j->where);
+    return st;
+}
+
+static void free_bytes_job(void *p)
+{
+    bytes_job *j = p;
+    free(j->out);
+    free(j);
+}
+
+/* In a batch, data goes through the same queue as the PNGs: in line order, and not at all
+ * once an earlier line's write has failed. */
+static fr_status queue_bytes(session *s, const char *out, const char *data, size_t n_bytes,
+                             fr_error *err)
+{
+    if (!s->writer)
+        return write_bytes(out, data, n_bytes, err);
+    bytes_job *j = malloc(sizeof *j + n_bytes + 1);
+    if (!j)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    snprintf(j->where, sizeof j->where, "%s", s->where ? s->where : "");
+    j->out = NULL;
+    if (out && strcmp(out, "-") != 0) {
+        size_t n = strlen(out) + 1;
+        j->out = malloc(n);
+        if (!j->out) {
+            free(j);
+            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        }
+        memcpy(j->out, out, n);
+    }
+    j->n_bytes = n_bytes;
+    if (n_bytes)
+        memcpy(j->data, data, n_bytes);
+    fr_worker_submit(s->writer, run_bytes_job, free_bytes_job, j);
+    return FR_OK;
+}
+
+static void print_warning(void *ctx, const char *line)
+{
+    fprintf(stderr, "flatride: warning: %s: %s\n", (const char *)ctx, line);
 }
 
 /* Waits for queued writes; the first write error, if any. */
@@ -73,8 +194,67 @@ static fr_status session_close(session *s, fr_error *err)
 {
     fr_status st = fr_worker_finish(s->writer, err);
     s->writer = NULL;
-    fr_image_destroy(s->image);
-    fr_renderer_destroy(s->renderer);
+    /* Every output is complete now. When the process ends with _exit next, destroying the
+     * GL context, the fonts and the framebuffers would only cost time. */
+    if (!fr_cli_fast_exit()) {
+        fr_vector_writer_destroy(s->vector);
+        fr_fontset_destroy(s->fonts);
+        fr_image_destroy(s->image);
+        fr_renderer_destroy(s->renderer);
+    }
+    s->vector = NULL;
+    s->fonts = NULL;
+    s->image = NULL;
+    s->renderer = NULL;
+    return st;
+}
+
+static fr_status session_vector(session *s, fr_error *err)
+{
+    if (s->vector)
+        return FR_OK;
+    const fr_fontset *fs = s->renderer ? fr_renderer_fontset(s->renderer) : NULL;
+    if (!fs) {
+        char dir[4096], fonts_dir[4200];
+        if (fr_data_dir(dir, sizeof dir, err) != FR_OK)
+            return err->status;
+        snprintf(fonts_dir, sizeof fonts_dir, "%s/fonts", dir);
+        if (!(s->fonts = fr_fontset_load(fonts_dir, err)))
+            return err->status;
+        fs = s->fonts;
+    }
+    s->vector = fr_vector_writer_create(fs, err);
+    return s->vector ? FR_OK : err->status;
+}
+
+/* Lay the figure out and write it as SVG or PDF (dates from SOURCE_DATE_EPOCH only). */
+static fr_status write_vector(session *s, const fr_item_request *req, fr_out_format format,
+                              const char *path, fr_dataset **data, fr_error *err)
+{
+    char date[21];
+    bool has_date;
+    if (fr_vector_source_date(date, &has_date, err) != FR_OK)
+        return err->status;
+    if (session_vector(s, err) != FR_OK)
+        return err->status;
+    const fr_fontset *fs = s->renderer ? fr_renderer_fontset(s->renderer) : s->fonts;
+    fr_drawlist *dl = NULL;
+    fr_status st = fr_item_layout(fs, req, &dl, data, print_warning, (void *)req->def->name,
+                                  NULL, err);
+    if (st != FR_OK)
+        return st;
+    char title[256];
+    snprintf(title, sizeof title, "%s: %s", req->def->name, req->def->summary);
+    const fr_vector_options opts = {.title = title,
+                                    .creator = "flatride " FLATRIDE_VERSION,
+                                    .date_utc = has_date ? date : NULL};
+    fr_strbuf sb = {0};
+    st = fr_vector_render(s->vector, dl, format == FR_OUT_SVG ? FR_VECTOR_SVG : FR_VECTOR_PDF,
+                          &opts, &sb, err);
+    fr_drawlist_destroy(dl);
+    if (st == FR_OK)
+        st = write_bytes(path, sb.data, sb.len, err); /* "-": stdout */
+    fr_strbuf_free(&sb);
     return st;
 }
 
@@ -89,26 +269,41 @@ static fr_status session_renderer(session *s, fr_error *err)
     return s->image ? FR_OK : err->status;
 }
 
-static void print_warning(void *ctx, const char *line)
-{
-    fprintf(stderr, "flatride: warning: %s: %s\n", (const char *)ctx, line);
-}
-
 static const fr_option figure_options[] = {
     {"vehicle", 'v', true, true, "VEHICLE  built-in name or vehicle file (INI); up to 8 to compare"},
     {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key for this run"},
-    {"output", 'o', true, false, "FILE  output file"},
+    {"output", 'o', true, false, "FILE  output file ('-': stdout)"},
     {"width", 0, true, false, "PX  image width (figures)"},
     {"height", 0, true, false, "PX  image height (figures)"},
     {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI"},
-    {"format", 0, true, false, "csv|json  data format (data)"},
+    {"format", 0, true, false, "FMT  png|svg|pdf (figure; default: from -o's extension), "
+                               "csv|json (data)"},
     {"units", 0, true, false, "si|imperial  one unit system for every vehicle (default: the "
                               "first vehicle's)"},
     {"help", 'h', false, false, "this text"},
 };
 enum { N_FIGURE_OPTIONS = sizeof figure_options / sizeof figure_options[0] };
 
-static void print_options(FILE *f, const char *synopsis)
+/* The names of one kind of catalogue item, wrapped at 80 columns. */
+static void print_names(FILE *f, const char *heading, fr_item_kind kind)
+{
+    fprintf(f, "\n%s (see flatride list for what each shows):\n", heading);
+    int col = 0;
+    for (size_t i = 0, n = fr_catalogue_count(); i < n; i++) {
+        const fr_figure_def *d = fr_catalogue_at(i);
+        if (d->kind != kind)
+            continue;
+        int len = (int)strlen(d->name);
+        if (col && col + 1 + len > 78) {
+            fputc('\n', f);
+            col = 0;
+        }
+        col += fprintf(f, "%s%s", col ? " " : "  ", d->name);
+    }
+    fputc('\n', f);
+}
+
+static void print_options(FILE *f, const char *synopsis, bool tables)
 {
     fprintf(f, "usage: %s\n", synopsis);
     for (size_t i = 0; i < N_FIGURE_OPTIONS; i++) {
@@ -118,6 +313,9 @@ static void print_options(FILE *f, const char *synopsis)
         else
             fprintf(f, "      --%-8s %s\n", o->long_name, o->help);
     }
+    print_names(f, "figures", FR_ITEM_FIGURE);
+    if (tables)
+        print_names(f, "tables", FR_ITEM_TABLE);
 }
 
 typedef enum { MODE_FIGURE, MODE_DATA } item_mode;
@@ -196,7 +394,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     const char *what = mode == MODE_FIGURE ? "figure" : "data";
     if (fr_args_has(&a, "help")) {
         print_options(stdout, mode == MODE_FIGURE ? "flatride figure NAME [OPTIONS]"
-                                                  : "flatride data NAME [OPTIONS]");
+                                                  : "flatride data NAME [OPTIONS]",
+                      mode == MODE_DATA);
         return FR_OK;
     }
     if (a.n_positional != 1)
@@ -204,9 +403,15 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                             what);
     const char *name = a.positional[0];
     const fr_figure_def *def = fr_catalogue_find(name);
-    if (!def)
-        return fr_error_set(err, FR_ERR_USAGE, "unknown figure or table '%s' (see flatride list)",
-                            name);
+    if (!def) {
+        const fr_figure_def *near = fr_catalogue_nearest(name, mode == MODE_FIGURE);
+        if (near)
+            return fr_error_set(err, FR_ERR_USAGE, "unknown %s '%s' (did you mean '%s'?)",
+                                mode == MODE_FIGURE ? "figure" : "figure or table", name,
+                                near->name);
+        return fr_error_set(err, FR_ERR_USAGE, "unknown %s '%s' (see flatride %s --help)",
+                            mode == MODE_FIGURE ? "figure" : "figure or table", name, what);
+    }
     if (mode == MODE_FIGURE && def->kind != FR_ITEM_FIGURE)
         return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table: use flatride data %s", name,
                             name);
@@ -223,14 +428,19 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         fr_args_double("scale", v, 0.25, 8.0, &scale, err) != FR_OK)
         return err->status;
     const char *format = fr_args_value(&a, "format");
-    if (mode == MODE_FIGURE && format)
-        return fr_error_set(err, FR_ERR_USAGE, "--format is for 'flatride data'");
+    const char *out = fr_args_value(&a, "output");
+    if (out && !*out)
+        return fr_error_set(err, FR_ERR_USAGE, "-o '': an empty file name ('-' is stdout)");
+    fr_out_format figure_format = FR_OUT_PNG;
+    if (mode == MODE_FIGURE && fr_out_format_choose(format, out,
+                                                    &figure_format, err) != FR_OK)
+        return err->status;
     if (mode == MODE_DATA && (fr_args_has(&a, "width") || fr_args_has(&a, "height") ||
                               fr_args_has(&a, "scale")))
         return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
     if (!format)
         format = "csv";
-    if (strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
+    if (mode == MODE_DATA && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
         return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
     /* The image size is checked before anything is computed or allocated. */
     int w = width ? (int)width : def->width_px, h = height ? (int)height : def->height_px;
@@ -240,7 +450,16 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                             "image %dx%d px at scale %g exceeds %d px per side", w, h, scale,
                             FR_IMAGE_MAX_SIDE_PX);
 
+    if (mode == MODE_FIGURE && out && strcmp(out, "-") == 0 && isatty(STDOUT_FILENO))
+        return fr_error_set(err, FR_ERR_USAGE, "-o -: refusing to write a PNG to a terminal "
+                            "(redirect stdout to a file or a pipe)");
+
+    if (refuse_input_as_output(s, fr_args_value(&a, "vehicle"), out, err) != FR_OK)
+        return err->status;
     if (fr_args_count(&a, "vehicle") > 1) {
+        if (mode == MODE_FIGURE && figure_format != FR_OUT_PNG)
+            return fr_error_set(err, FR_ERR_USAGE,
+                                "comparing vehicles draws PNG only (-o FILE.png)");
         fr_item_request size = {.width_px = (int)width, .height_px = (int)height, .scale = scale};
         return run_compare(s, mode, def, &a, &size, format, err);
     }
@@ -264,13 +483,29 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
             return err->status;
         }
     }
-    if (mode == MODE_FIGURE && session_renderer(s, err) != FR_OK) {
+    bool vector = mode == MODE_FIGURE && figure_format != FR_OUT_PNG;
+    if (mode == MODE_FIGURE && !vector && session_renderer(s, err) != FR_OK) {
         fr_vehicle_destroy(veh);
         return err->status;
     }
     fr_item_request req = {.def = def, .vehicle = veh, .width_px = (int)width,
                            .height_px = (int)height, .scale = scale};
     fr_dataset *data = NULL;
+    char path[4096];
+    if (mode == MODE_FIGURE && !out) {
+        if (fr_mkdir_p("out", err) != FR_OK) {
+            fr_vehicle_destroy(veh);
+            return err->status;
+        }
+        snprintf(path, sizeof path, "out/%s.%s", name, fr_out_format_ext(figure_format));
+        out = path;
+    }
+    if (vector) {
+        fr_status st = write_vector(s, &req, figure_format, out, &data, err);
+        fr_vehicle_destroy(veh);
+        fr_dataset_destroy(data);
+        return st;
+    }
     fr_status st = fr_item_produce(mode == MODE_FIGURE ? s->renderer : NULL, &req,
                                    mode == MODE_FIGURE ? s->image : NULL, &data, print_warning,
                                    (void *)name, NULL, err);
@@ -278,17 +513,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (st != FR_OK)
         return st;
 
-    const char *out = fr_args_value(&a, "output");
     if (mode == MODE_FIGURE) {
-        char path[4096];
-        if (!out) {
-            if (fr_mkdir_p("out", err) != FR_OK) {
-                fr_dataset_destroy(data);
-                return err->status;
-            }
-            snprintf(path, sizeof path, "out/%s.png", name);
-            out = path;
-        }
         st = write_png(s, out, err);
     } else {
         fr_strbuf sb = {0};
@@ -296,14 +521,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                                          : fr_dataset_write_csv(data, &sb, err);
         if (st == FR_OK && sb.failed)
             st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-        if (st == FR_OK) {
-            if (out && strcmp(out, "-") != 0) {
-                st = fr_file_write_atomic(out, sb.data, sb.len, err);
-            } else if (fwrite(fr_strbuf_cstr(&sb), 1, sb.len, stdout) != sb.len ||
-                       fflush(stdout) != 0) {
-                st = fr_error_set(err, FR_ERR_IO, "stdout: %s", strerror(errno));
-            }
-        }
+        if (st == FR_OK)
+            st = queue_bytes(s, out, fr_strbuf_cstr(&sb), sb.len, err);
         fr_strbuf_free(&sb);
     }
     fr_dataset_destroy(data);
@@ -331,40 +550,45 @@ int fr_cmd_data(int argc, char **argv)
 
 enum { BATCH_MAX_WORDS = 128, BATCH_MAX_LINE = 8192 };
 
-/* Split a line into words at blanks; single or double quotes group words. */
-static int split_words(char *line, char **words, int max, const char **problem)
+/* One line of f into buf (NUL-terminated, newline kept), its length in *len including any NUL
+ * bytes in it; stops at cap - 1 bytes (the caller sees a full buffer). False at end of file. */
+static bool read_line(FILE *f, char *buf, size_t cap, size_t *len)
 {
-    int n = 0;
-    char *p = line, *w = line;
-    while (*p) {
-        while (*p == ' ' || *p == '\t')
-            p++;
-        if (!*p || *p == '#')
+    size_t n = 0;
+    int c = EOF;
+    while (n + 1 < cap && (c = getc(f)) != EOF) {
+        buf[n++] = (char)c;
+        if (c == '\n')
             break;
-        if (n == max) {
-            *problem = "too many words";
-            return -1;
-        }
-        words[n++] = w;
-        while (*p && *p != ' ' && *p != '\t') {
-            if (*p == '"' || *p == '\'') {
-                char q = *p++;
-                while (*p && *p != q)
-                    *w++ = *p++;
-                if (*p != q) {
-                    *problem = "unterminated quote";
-                    return -1;
-                }
-                p++;
-            } else {
-                *w++ = *p++;
-            }
-        }
-        if (*p)
-            p++;
-        *w++ = '\0';
     }
-    return n;
+    buf[n] = '\0';
+    *len = n;
+    return n > 0;
+}
+
+/* Whether msg starts with a location "FILE:LINE: " (a vehicle file's error). */
+static bool has_location(const char *msg)
+{
+    const char *colon = strstr(msg, ": ");
+    if (!colon)
+        return false;
+    const char *p = colon;
+    while (p > msg && p[-1] >= '0' && p[-1] <= '9')
+        p--;
+    return p < colon && p > msg + 1 && p[-1] == ':' && !memchr(msg, ' ', (size_t)(p - msg));
+}
+
+/* One location per message: the batch line's, unless the error has a more precise one of its
+ * own (a vehicle file's line); then the batch line is named in words at the end. */
+static void locate_batch_error(fr_error *err, const char *shown, int lineno)
+{
+    if (!has_location(err->message)) {
+        fr_error_prefix(err, "%s:%d", shown, lineno);
+        return;
+    }
+    size_t used = strlen(err->message);
+    snprintf(err->message + used, sizeof err->message - used, " (batch %s, line %d)", shown,
+             lineno);
 }
 
 /* Read the batch lines of f. Commands (non-blank, non-comment lines) are numbered from 0; those
@@ -377,19 +601,42 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
     s->where = where;
     char *line = malloc(BATCH_MAX_LINE);
     fr_status st = line ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    size_t command = 0;
-    for (int lineno = 1; st == FR_OK && fgets(line, BATCH_MAX_LINE, f); lineno++) {
-        size_t len = strlen(line);
-        if (len && line[len - 1] == '\n')
-            line[--len] = '\0';
-        else if (!feof(f)) {
+    size_t command = 0, len;
+    for (int lineno = 1; st == FR_OK && read_line(f, line, BATCH_MAX_LINE, &len); lineno++) {
+        /* A write of an earlier line that failed stops the batch before this line runs; its
+         * message already names its own line. */
+        if (run && (st = fr_worker_status(s->writer, err)) != FR_OK)
+            break;
+        if (len == BATCH_MAX_LINE - 1 && line[len - 1] != '\n') {
             st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "line longer than %d bytes",
                                  BATCH_MAX_LINE - 2);
             break;
         }
+        /* The same care as a vehicle file: a byte order mark, CRLF line ends, and nothing
+         * that is not UTF-8 text. */
+        char *text = line;
+        if (lineno == 1 && len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) {
+            text += 3;
+            len -= 3;
+        }
+        if (len && text[len - 1] == '\n')
+            text[--len] = '\0';
+        if (len && text[len - 1] == '\r')
+            text[--len] = '\0';
+        uint32_t cp;
+        fr_text_fault fault;
+        size_t bad_at = fr_text_find_fault(text, len, &cp, &fault);
+        if (bad_at < len) {
+            char what[64];
+            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "%s at byte %zu: not a text "
+                                 "batch file", fr_text_fault_describe(text, bad_at, fault, cp,
+                                                                      what, sizeof what),
+                                 bad_at + 1);
+            break;
+        }
         char *words[BATCH_MAX_WORDS];
         const char *problem = NULL;
-        int n = split_words(line, words, BATCH_MAX_WORDS, &problem);
+        int n = fr_cli_split_words(text, words, BATCH_MAX_WORDS, &problem);
         if (n < 0) {
             st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "%s", problem);
             break;
@@ -411,8 +658,8 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
             continue;
         snprintf(where, sizeof where, "%s:%d", shown, lineno);
         st = run_item(s, mode, n - 1, words + 1, err);
-        if (st != FR_OK && !strstr(err->message, where))
-            fr_error_prefix(err, "%s", where);
+        if (st != FR_OK)
+            locate_batch_error(err, shown, lineno);
     }
     if (st == FR_OK && ferror(f))
         st = fr_error_set(err, FR_ERR_IO, "%s: read error", shown);
@@ -460,7 +707,7 @@ int fr_cmd_batch(int argc, char **argv)
         fr_error_set(&err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
         return fr_cli_fail(&err);
     }
-    struct stat st_in;
+    struct stat st_in = {0};
     if (f != stdin && fstat(fileno(f), &st_in) == 0 && S_ISDIR(st_in.st_mode)) {
         fclose(f);
         fr_error_set(&err, FR_ERR_INPUT, "%s: is a directory, not a batch file", path);
@@ -468,6 +715,8 @@ int fr_cmd_batch(int argc, char **argv)
     }
     const char *shown = f == stdin ? "<stdin>" : path;
     session s = {0};
+    if (f != stdin && S_ISREG(st_in.st_mode))
+        s.input = st_in;
     size_t commands = 0, begin = 0, end = (size_t)-1;
     fr_status st = FR_OK;
     if (shard) {
@@ -485,6 +734,10 @@ int fr_cmd_batch(int argc, char **argv)
         st = batch_lines(&s, f, shown, true, begin, end, &commands, &err);
     if (f != stdin)
         fclose(f);
-    fr_status closed = session_close(&s, &err);
+    /* An earlier line's write that failed while a later line ran is the first error. */
+    fr_error werr = {0};
+    fr_status closed = session_close(&s, &werr);
+    if (closed != FR_OK)
+        err = werr;
     return st == FR_OK && closed == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }

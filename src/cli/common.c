@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 #include "cli.h"
@@ -20,13 +22,28 @@ static int is_regular_file(const char *path)
     return stat(path, &st) == 0 && S_ISREG(st.st_mode);
 }
 
+static bool looks_like_path(const char *spec)
+{
+    size_t n = strlen(spec);
+    return strchr(spec, '/') || (n >= 4 && strcasecmp(spec + n - 4, ".ini") == 0);
+}
+
+bool fr_cli_vehicle_is_file(const char *spec)
+{
+    /* A built-in name means the built-in even when a file of that name lies in the current
+     * directory (a stray "jaguar" must not silently replace the course's car); "./jaguar"
+     * or "jaguar.ini" name the file. Any other word is a file when one exists. */
+    if (looks_like_path(spec))
+        return true;
+    return !fr_builtin_find(spec) && is_regular_file(spec);
+}
+
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *const *sets,
                            int n_sets, fr_error *err)
 {
     const char *name = spec ? spec : (fallback ? fallback : "course");
     fr_vehicle *v = NULL;
-    /* A path-looking word or an existing file is a vehicle file; otherwise a built-in. */
-    if (strchr(name, '/') || strstr(name, ".ini") || is_regular_file(name)) {
+    if (fr_cli_vehicle_is_file(name)) {
         v = fr_vehicle_load_file(name, err);
     } else if (fr_builtin_find(name)) {
         v = fr_vehicle_load_builtin(name, err);
@@ -121,4 +138,45 @@ fr_status fr_cli_vehicles(const char *const *specs, int n, const char *fallback,
         out->names_p[i] = out->names[i];
     }
     return FR_OK;
+}
+
+/* Split a line into words at blanks; single or double quotes group words. */
+int fr_cli_split_words(char *line, char **words, int max, const char **problem)
+{
+    int n = 0;
+    char *p = line, *w = line;
+    while (*p) {
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (!*p || *p == '#')
+            break;
+        if (n == max) {
+            *problem = "too many words";
+            return -1;
+        }
+        words[n++] = w;
+        while (*p && *p != ' ' && *p != '\t') {
+            if (*p == '"' || *p == '\'') {
+                char q = *p++;
+                while (*p && *p != q)
+                    *w++ = *p++;
+                if (*p != q) {
+                    *problem = "unterminated quote";
+                    return -1;
+                }
+                p++;
+            } else {
+                *w++ = *p++;
+            }
+        }
+        if (*p)
+            p++;
+        *w++ = '\0';
+    }
+    return n;
+}
+
+bool fr_cli_wants_help(int argc, char **argv)
+{
+    return argc == 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"));
 }

@@ -1,9 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flatride: headless ride-dynamics figures, data and reports. */
+#include <errno.h>
+#include <stdbool.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cli.h"
+#include "tune.h"
 
 static const char usage[] =
     "usage: flatride COMMAND [OPTIONS]\n"
@@ -12,13 +16,14 @@ static const char usage[] =
     "\n"
     "commands:\n"
     "  report  [-v VEHICLE] [--template report|slides] [-o DIR] [--self-contained] [--quiet]\n"
-    "          [--set KEY=VALUE ...] [--templates DIR]\n"
+    "          [--set KEY=VALUE ...] [--templates DIR] [--figures png|svg]\n"
     "                             write a design-review report (default out/report/)\n"
     "  report  -v BASE -v CANDIDATE [-o DIR] [--set KEY=VALUE ...]\n"
     "                             a comparison: inputs changed, every result and its\n"
     "                             change, verdicts, overlaid figures (default out/compare/)\n"
-    "  figure  NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [-o FILE.png] [--width PX]\n"
-    "          [--height PX] [--scale S] [--units si|imperial]\n"
+    "  figure  NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [-o FILE.png|.svg|.pdf]\n"
+    "          [--format png|svg|pdf] [--width PX] [--height PX] [--scale S]\n"
+    "          [--units si|imperial]\n"
     "                             render one figure (default out/NAME.png); several -v\n"
     "                             (up to 8) compare vehicles in one figure\n"
     "  data    NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [--format csv|json] [-o FILE]\n"
@@ -34,28 +39,45 @@ static const char usage[] =
     "                             every scalar that can be a metric, with its unit\n"
     "  merge   SHARD_OUTPUT... [-o FILE]\n"
     "                             join the outputs of sweep --shard K/N into the unsharded one\n"
-    "  check   [--manifest FILE] [--update] [--baseline DIR] [-o DIR] [-v VEHICLE ...]\n"
-    "                             compare every figure with the checksum manifest\n"
+    "  check   [--manifest FILE] [--update] [--strict] [--baseline DIR] [-o DIR]\n"
+    "          [-v VEHICLE ...]   compare every figure with the checksum manifest\n"
     "  list                       figures, tables and built-in vehicles\n"
     "  vehicle list | show NAME | keys\n"
     "                             built-in vehicles; print one as an editable file; all keys\n"
     "  --version                  version and renderer fingerprint\n"
+    "  help [COMMAND]             this text, or the options of one command\n"
     "  --help                     this text\n"
     "\n"
-    "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI).\n"
+    "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI). A\n"
+    "built-in name means the built-in even if a file of that name is in the current\n"
+    "directory; write ./NAME or NAME.ini for the file. -o - writes to stdout.\n"
     "Options may come in any order; '--' ends options. Exit status: 0 success, 1 the work\n"
     "failed, 2 usage error.\n";
 
 int main(int argc, char **argv)
 {
+    fr_cli_tune_malloc(argc, argv);
+    /* Over a file-size limit (ulimit -f) a write must fail with EFBIG and be reported like a
+     * full disk, with the temporary removed, instead of the signal killing the process. */
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         fputs("flatride: usage: flatride COMMAND [OPTIONS]; no command given (see flatride --help)\n", stderr);
         return FR_EXIT_USAGE;
     }
     const char *cmd = argv[1];
-    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+    /* "help COMMAND" is "COMMAND --help" */
+    char help_flag[] = "--help";
+    char *help_argv[1] = {help_flag};
+    bool help = !strcmp(cmd, "help") && argc >= 3;
+    if (help) {
+        if (argc > 3) {
+            fputs("flatride: usage: flatride help [COMMAND]\n", stderr);
+            return FR_EXIT_USAGE;
+        }
+        cmd = argv[2];
+    } else if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
         fputs(usage, stdout);
-        return FR_EXIT_OK;
+        return fr_cli_finish(FR_EXIT_OK);
     }
     static const struct {
         const char *name;
@@ -68,7 +90,10 @@ int main(int argc, char **argv)
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))
-            return commands[i].run(argc - 2, argv + 2);
-    fprintf(stderr, "flatride: unknown command '%s' (see flatride --help)\n", cmd);
-    return FR_EXIT_USAGE;
+            return fr_cli_finish(help ? commands[i].run(1, help_argv)
+                                      : commands[i].run(argc - 2, argv + 2));
+    /* Through fr_error, which keeps control characters of the word off the terminal. */
+    fr_error err = {0};
+    fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);
+    return fr_cli_fail(&err);
 }

@@ -168,7 +168,7 @@ static fr_status make_profile(road_ctx *c, double wheelbase_m, const fr_response
         return fr_error_set(err, FR_ERR_NOMEM, "response: out of memory");
     fr_profile_spec spec;
     memset(&spec, 0, sizeof spec);
-    spec.psd = fr_road_iso8608(in->iso_class);
+    spec.psd = in->psd ? *in->psd : fr_road_iso8608(in->iso_class);
     spec.spacing_m = dx;
     spec.seed = in->seed;
     fr_status st = fr_road_profile(&spec, n, c->profile, err);
@@ -194,8 +194,9 @@ static fr_status run(const fr_mdof_system *s, const fr_road_input *in,
     c.in = in;
     c.m = s->m;
     for (int i = 0; i < s->m; i++)
-        c.delay_s[i] = s->input_behind_front_m[i] > 0.0 ? s->input_behind_front_m[i] / in->speed_m_per_s
-                                                         : 0.0;
+        c.delay_s[i] = s->input_behind_front_m[i] > 0.0 && !in->simultaneous
+                           ? s->input_behind_front_m[i] / in->speed_m_per_s
+                           : 0.0;
     fr_status st = FR_OK;
     if (in->kind == FR_ROAD_RANDOM)
         st = make_profile(&c, wheelbase_m, cfg, err);

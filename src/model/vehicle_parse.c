@@ -14,6 +14,8 @@
 #include <string.h>
 
 #include "flatride/fileio.h"
+#include "flatride/utf8.h"
+#include "flatride/spell.h"
 #include "vehicle_private.h"
 
 enum { MAX_FILE_BYTES = 1 << 20, MAX_LINE_CHARS = INI_MAX_LINE - 2 };
@@ -56,39 +58,12 @@ static void lower_copy(const char *in, char *out, size_t n)
     out[i] = '\0';
 }
 
-/* Levenshtein distance, for "did you mean". */
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 63 || lb > 63)
-        return 99;
-    size_t row[64];
-    for (size_t j = 0; j <= lb; j++)
-        row[j] = j;
-    for (size_t i = 1; i <= la; i++) {
-        size_t diag = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= lb; j++) {
-            size_t up = row[j];
-            size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            size_t best = diag + cost;
-            if (row[j] + 1 < best)
-                best = row[j] + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
-            row[j] = best;
-            diag = up;
-        }
-    }
-    return row[lb];
-}
-
 static const char *nearest_section(const char *name)
 {
     const char *best = NULL;
     size_t best_d = 3;
     for (int i = 0; fr_vehicle_sections[i]; i++) {
-        size_t d = edit_distance(name, fr_vehicle_sections[i]);
+        size_t d = fr_edit_distance(name, fr_vehicle_sections[i]);
         if (d < best_d)
             best_d = d, best = fr_vehicle_sections[i];
     }
@@ -99,7 +74,7 @@ static const char *nearest_section(const char *name)
 static const char *nearest_key(const char *section, const char *name)
 {
     const char *best = NULL;
-    size_t limit = strlen(name) / 3 + 2, best_d = limit + 1;
+    size_t limit = fr_spell_limit(name), best_d = limit + 1;
     for (size_t i = 0; i < fr_key_def_count(); i++) {
         const fr_vehicle_key_info *k = &fr_key_def_at(i)->info;
         if (strcmp(k->section, section) != 0)
@@ -108,7 +83,7 @@ static const char *nearest_key(const char *section, const char *name)
         for (int c = 0; c < 2; c++) {
             if (!cands[c])
                 continue;
-            size_t d = edit_distance(name, cands[c]);
+            size_t d = fr_edit_distance(name, cands[c]);
             /* a prefix ("unsprung" for "unsprung_mass") is as good as a near miss */
             if (strlen(name) >= 4 && strncmp(cands[c], name, strlen(name)) == 0 && d > 1)
                 d = 1;
@@ -271,7 +246,7 @@ static int handle(void *user, const char *section, const char *name, const char 
         size_t far_d = 99;
         for (int o = 0; fr_vehicle_sections[o]; o++) {
             const char *cand = nearest_key(fr_vehicle_sections[o], key);
-            size_t d = cand ? edit_distance(cand, key) : 99;
+            size_t d = cand ? fr_edit_distance(cand, key) : 99;
             if (cand && d < far_d)
                 far_d = d, far = cand;
         }
@@ -307,34 +282,23 @@ static int handle(void *user, const char *section, const char *name, const char 
     return 1;
 }
 
-/* Refuse binary data and invalid UTF-8 before inih sees it. */
+/* Refuse binary data and invalid UTF-8 before inih sees it: the same strict check as every
+ * text value gets (flatride/utf8.h), with line ends allowed. */
 static bool check_text(parse_state *ps)
 {
-    int line = 1;
-    const unsigned char *p = (const unsigned char *)ps->text;
-    for (size_t i = 0; i < ps->len; i++) {
-        unsigned char c = p[i];
-        if (c == '\n') {
-            line++;
-            continue;
-        }
-        if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
-            report(ps, line, "binary data (byte 0x%02x): not a vehicle file", c);
-            return false;
-        }
-        if (c < 0x80)
-            continue;
-        size_t extra = (c & 0xE0) == 0xC0 ? 1 : (c & 0xF0) == 0xE0 ? 2 : (c & 0xF8) == 0xF0 ? 3 : 0;
-        bool ok = extra > 0 && c >= 0xC2 && c <= 0xF4 && i + extra < ps->len;
-        for (size_t k = 1; ok && k <= extra; k++)
-            ok = (p[i + k] & 0xC0) == 0x80;
-        if (!ok) {
-            report(ps, line, "invalid UTF-8 (byte 0x%02x): not a text vehicle file", c);
-            return false;
-        }
-        i += extra;
-    }
-    return true;
+    int line;
+    uint32_t cp;
+    fr_text_fault fault;
+    size_t at = fr_text_find_fault_in_lines(ps->text, ps->len, &line, &cp, &fault);
+    if (at == ps->len)
+        return true;
+    char what[64];
+    fr_text_fault_describe(ps->text, at, fault, cp, what, sizeof what);
+    if (fault == FR_TEXT_CONTROL && cp < 0x20)
+        report(ps, line, "binary data (byte 0x%02x): not a vehicle file", (unsigned)cp);
+    else
+        report(ps, line, "%s: not a text vehicle file", what);
+    return false;
 }
 
 fr_vehicle *fr_vehicle_parse(const char *text, size_t len, const char *source_name,
@@ -498,7 +462,7 @@ static fr_status set_targets(const fr_vehicle *v, char *key, size_t targets[8], 
             size_t best_d = strlen(name) / 3 + 3;
             for (int s = 0; fr_vehicle_sections[s]; s++) {
                 const char *near = nearest_key(fr_vehicle_sections[s], name);
-                size_t d = near ? edit_distance(near, name) : 99;
+                size_t d = near ? fr_edit_distance(near, name) : 99;
                 if (near && d < best_d)
                     best_d = d, best = near, best_sec = fr_vehicle_sections[s];
             }
@@ -538,6 +502,19 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
     char buf[512];
     if (!assignment || strlen(assignment) >= sizeof buf)
         return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value");
+    /* The same check a vehicle file gets, before any of it is echoed in a message. */
+    uint32_t cp;
+    fr_text_fault fault;
+    size_t n_bytes = strlen(assignment);
+    size_t bad_at = fr_text_find_fault(assignment, n_bytes, &cp, &fault);
+    if (bad_at < n_bytes) {
+        char what[64];
+        return fr_error_set(err, FR_ERR_INPUT, "--set: %s at byte %zu; text must be UTF-8 "
+                            "without control characters",
+                            fr_text_fault_describe(assignment, bad_at, fault, cp, what,
+                                                   sizeof what),
+                            bad_at + 1);
+    }
     snprintf(buf, sizeof buf, "%s", assignment);
     char *eq = strchr(buf, '=');
     if (!eq)

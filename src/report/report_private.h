@@ -39,8 +39,25 @@ void rp_files_free(rp_files *f);
 /* Make DIR.tmp-XXXXXX beside out_dir and lock it for the life of the build (*lock_fd_out:
  * close it when done); removes the temporary directories of killed earlier runs. */
 fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, int *lock_fd_out, fr_error *err);
-/* Refuse an output directory that exists, is not empty and is not a report. */
+/* Refuse an output directory that exists, is not empty and is not a report flatride wrote
+ * (FR_ERR_INPUT naming the directory and the reason). */
 fr_status rp_check_output_dir(const char *out_dir, fr_error *err);
+
+/* ---- what flatride may delete (report_owned.c) ---- */
+#define RP_REPORT_FORMAT "flatride-report" /* manifest.json "format" */
+enum { RP_REPORT_FORMAT_VERSION = 1 };
+/* A build directory's marker file and its exact content. */
+#define RP_BUILD_MARKER ".flatride-build"
+#define RP_BUILD_MARKER_TEXT "flatride report build directory (removed when the build ends)\n"
+/* FR_OK when dir is a report flatride wrote: its manifest.json has the format key and lists
+ * every file in the directory. Otherwise FR_ERR_INPUT with a one-line reason naming dir. */
+fr_status rp_prove_own_report(const char *dir, fr_error *err);
+/* Put the build marker in / take it out of a locked build directory. */
+fr_status rp_mark_build_dir(const char *tmp_dir, fr_error *err);
+fr_status rp_unmark_build_dir(const char *tmp_dir, fr_error *err);
+/* Remove parent/base.tmp-XXXXXX directories of killed builds: flatride's marker (or a
+ * finished report) inside, same owner, lock free. Everything else stays. */
+void rp_remove_stale_builds(const char *parent, const char *base);
 /* Put tmp_dir in place of out_dir (atomic exchange when the system offers it), remove the
  * old report. */
 fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error *err);
@@ -86,6 +103,7 @@ fr_mval *rp_params_table(const fr_vehicle *v);
 /* ---- one build (report.c, report_items.c) ---- */
 typedef struct fr_image fr_image;
 typedef struct fr_figure_def fr_figure_def;
+typedef struct fr_vector_writer fr_vector_writer;
 
 /* ---- the writer thread: CSV and PNG of each item while the next one renders ---- */
 typedef struct rp_writer rp_writer;
@@ -97,6 +115,11 @@ rp_writer *rp_writer_start(rp_files *files, fr_error *err);
  * tables), to be written as csv_rel and png_rel. Blocks while the queue is full. */
 fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image,
                            const char *csv_rel, const char *png_rel, fr_error *err);
+/* As rp_writer_submit for a figure already encoded: bytes (ownership passes to the writer,
+ * also on failure; n_bytes of them) are written as fig_rel. */
+fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, const char *csv_rel,
+                                 char *bytes, size_t n_bytes, const char *fig_rel,
+                                 fr_error *err);
 /* Write what is queued, stop the thread, free w (NULL is a no-op); the first write error, if
  * any; adds the thread's time to stats->data_ms and encode_ms. */
 fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
@@ -106,6 +129,7 @@ typedef struct rp_build {
     const fr_vehicle *vehicle;
     fr_renderer *renderer;
     fr_image *image;              /* reused for every figure */
+    fr_vector_writer *vector;     /* SVG figures: the writer; NULL for PNG figures */
     rp_files files;
     rp_writer *writer;            /* NULL: write in place (self-contained reports) */
     int n_figures, n_tables;      /* numbering so far */
