@@ -24,6 +24,23 @@ bool fr_cli_vehicle_is_file(const char *spec);
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
                            const char *const *sets, int n_sets, fr_error *err);
 
+/* Several -v vehicles (each with every --set), in one unit system: `units` ("si" |
+ * "imperial") or, when NULL, the first vehicle's. names: the titles, or the file names where
+ * two titles are the same. */
+typedef struct fr_cli_vehicle_set {
+    fr_vehicle *vehicles[8];
+    char names[8][160];
+    const char *names_p[8];   /* pointers into names */
+    int n;
+} fr_cli_vehicle_set;
+fr_status fr_cli_vehicles(const char *const *specs, int n, const char *fallback_builtin,
+                          const char *const *sets, int n_sets, const char *units,
+                          fr_cli_vehicle_set *out, fr_error *err);
+void fr_cli_vehicles_free(fr_cli_vehicle_set *vs);
+
+/* --shard K/N: shard K (1-based) of N. */
+fr_status fr_cli_shard(const char *text, unsigned *k, unsigned *n, fr_error *err);
+
 /* argv is exactly "--help" or "-h". */
 bool fr_cli_wants_help(int argc, char **argv);
 
@@ -40,5 +57,7 @@ int fr_cmd_vehicle(int argc, char **argv);  /* flatride vehicle list|show|keys *
 int fr_cmd_version(int argc, char **argv);  /* flatride --version */
 int fr_cmd_report(int argc, char **argv);   /* flatride report ... */
 int fr_cmd_check(int argc, char **argv);    /* flatride check ... */
+int fr_cmd_sweep(int argc, char **argv);    /* flatride sweep KEY=RANGE ... --metric ... */
+int fr_cmd_merge(int argc, char **argv);    /* flatride merge SHARD... -o FILE */
 
 #endif

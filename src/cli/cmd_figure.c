@@ -16,6 +16,7 @@
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
+#include "flatride/sweep.h"
 #include "flatride/utf8.h"
 #include "flatride/vector.h"
 #include "flatride/vehicle.h"
@@ -270,7 +271,7 @@ static fr_status session_renderer(session *s, fr_error *err)
 }
 
 static const fr_option figure_options[] = {
-    {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (INI)"},
+    {"vehicle", 'v', true, true, "VEHICLE  built-in name or vehicle file (INI); up to 8 to compare"},
     {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key for this run"},
     {"output", 'o', true, false, "FILE  output file ('-': stdout)"},
     {"width", 0, true, false, "PX  image width (figures)"},
@@ -278,6 +279,8 @@ static const fr_option figure_options[] = {
     {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI"},
     {"format", 0, true, false, "FMT  png|svg|pdf (figure; default: from -o's extension), "
                                "csv|json (data)"},
+    {"units", 0, true, false, "si|imperial  one unit system for every vehicle (default: the "
+                              "first vehicle's)"},
     {"help", 'h', false, false, "this text"},
 };
 enum { N_FIGURE_OPTIONS = sizeof figure_options / sizeof figure_options[0] };
@@ -317,6 +320,71 @@ static void print_options(FILE *f, const char *synopsis, bool tables)
 }
 
 typedef enum { MODE_FIGURE, MODE_DATA } item_mode;
+
+/* `figure NAME -v A -v B ...` / `data NAME -v A -v B ...`: one picture or one export for
+ * several vehicles, all in one unit system. */
+static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *def,
+                             const fr_args *a, const fr_item_request *size, const char *format,
+                             fr_error *err)
+{
+    const char *const *specs, *const *sets;
+    int n = fr_args_values(a, "vehicle", &specs);
+    int n_sets = fr_args_values(a, "set", &sets);
+    if (n > FR_COMPARE_MAX_VEHICLES)
+        return fr_error_set(err, FR_ERR_USAGE, "-v given %d times; compare at most %d vehicles",
+                            n, FR_COMPARE_MAX_VEHICLES);
+    const char *one[1] = {NULL};
+    if (n == 0) {
+        specs = one;
+        n = 1;
+    }
+    fr_cli_vehicle_set vs;
+    if (fr_cli_vehicles(specs, n, def->default_vehicle, sets, n_sets, fr_args_value(a, "units"),
+                        &vs, err) != FR_OK)
+        return err->status;
+    fr_status st = mode == MODE_FIGURE ? session_renderer(s, err) : FR_OK;
+    fr_dataset *data[FR_COMPARE_MAX_VEHICLES] = {0};
+    fr_item_request req = *size;
+    req.def = def;
+    req.vehicle = vs.vehicles[0];
+    if (st == FR_OK)
+        st = fr_item_produce_compare(mode == MODE_FIGURE ? s->renderer : NULL, &req,
+                                     (const fr_vehicle *const *)vs.vehicles, vs.names_p,
+                                     (size_t)n, mode == MODE_FIGURE ? s->image : NULL, data,
+                                     NULL, print_warning, (void *)def->name, err);
+    const char *out = fr_args_value(a, "output");
+    if (st == FR_OK && mode == MODE_FIGURE) {
+        char path[4096];
+        if (!out) {
+            st = fr_mkdir_p("out", err);
+            snprintf(path, sizeof path, "out/%s.png", def->name);
+            out = path;
+        }
+        if (st == FR_OK)
+            st = write_png(s, out, err);
+    } else if (st == FR_OK) {
+        fr_strbuf sb = {0};
+        st = strcmp(format, "json") == 0
+                 ? fr_dataset_write_json_many((const fr_dataset *const *)data, vs.names_p,
+                                              (size_t)n, &sb, err)
+                 : fr_dataset_write_csv_many((const fr_dataset *const *)data, vs.names_p,
+                                             (size_t)n, &sb, err);
+        if (st == FR_OK && sb.failed)
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        if (st == FR_OK) {
+            if (out && strcmp(out, "-") != 0)
+                st = fr_file_write_atomic(out, sb.data, sb.len, err);
+            else if (fwrite(fr_strbuf_cstr(&sb), 1, sb.len, stdout) != sb.len ||
+                     fflush(stdout) != 0)
+                st = fr_error_set(err, FR_ERR_IO, "stdout: %s", strerror(errno));
+        }
+        fr_strbuf_free(&sb);
+    }
+    for (int i = 0; i < n; i++)
+        fr_dataset_destroy(data[i]);
+    fr_cli_vehicles_free(&vs);
+    return st;
+}
 
 /* One `figure` or `data` command; messages go to err (the caller prints them). */
 static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_error *err)
@@ -389,12 +457,33 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
 
     if (refuse_input_as_output(s, fr_args_value(&a, "vehicle"), out, err) != FR_OK)
         return err->status;
+    if (fr_args_count(&a, "vehicle") > 1) {
+        if (mode == MODE_FIGURE && figure_format != FR_OUT_PNG)
+            return fr_error_set(err, FR_ERR_USAGE,
+                                "comparing vehicles draws PNG only (-o FILE.png)");
+        fr_item_request size = {.width_px = (int)width, .height_px = (int)height, .scale = scale};
+        return run_compare(s, mode, def, &a, &size, format, err);
+    }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     fr_vehicle *veh = fr_cli_vehicle(fr_args_value(&a, "vehicle"), def->default_vehicle, sets,
                                      n_sets, err);
     if (!veh)
         return err->status;
+    const char *units = fr_args_value(&a, "units");
+    if (units) {
+        fr_unit_system system;
+        char set[64];
+        snprintf(set, sizeof set, "vehicle.units=%s", units);
+        if (!fr_unit_system_parse(units, &system)) {
+            fr_vehicle_destroy(veh);
+            return fr_error_set(err, FR_ERR_USAGE, "--units: '%s' is not si or imperial", units);
+        }
+        if (fr_vehicle_set(veh, set, err) != FR_OK) {
+            fr_vehicle_destroy(veh);
+            return err->status;
+        }
+    }
     bool vector = mode == MODE_FIGURE && figure_format != FR_OUT_PNG;
     if (mode == MODE_FIGURE && !vector && session_renderer(s, err) != FR_OK) {
         fr_vehicle_destroy(veh);
@@ -503,49 +592,24 @@ static void locate_batch_error(fr_error *err, const char *shown, int lineno)
              lineno);
 }
 
-int fr_cmd_batch(int argc, char **argv)
+/* Read the batch lines of f. Commands (non-blank, non-comment lines) are numbered from 0; those
+ * with a number in [begin, end) run (run = false: only checked and counted). *count gets the
+ * number of commands. */
+static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, size_t begin,
+                             size_t end, size_t *count, fr_error *err)
 {
-    fr_error err = {0};
-    if (argc == 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"))) {
-        puts("usage: flatride batch FILE|-\n"
-             "Each line is a 'figure ...' or 'data ...' command as on the command line;\n"
-             "blank lines and lines starting with # are skipped. Stops at the first error.");
-        return FR_EXIT_OK;
-    }
-    if (argc != 1) {
-        fr_error_set(&err, FR_ERR_USAGE, "batch needs one FILE (or - for standard input)");
-        return fr_cli_fail(&err);
-    }
-    const char *path = argv[0];
-    FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
-    if (!f) {
-        fr_error_set(&err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
-        return fr_cli_fail(&err);
-    }
-    struct stat st_in = {0};
-    if (f != stdin && fstat(fileno(f), &st_in) == 0 && S_ISDIR(st_in.st_mode)) {
-        fclose(f);
-        fr_error_set(&err, FR_ERR_INPUT, "%s: is a directory, not a batch file", path);
-        return fr_cli_fail(&err);
-    }
-    const char *shown = f == stdin ? "<stdin>" : path;
-    session s = {0};
     char where[256] = "";
-    s.where = where;
-    if (f != stdin && S_ISREG(st_in.st_mode))
-        s.input = st_in;
-    /* Two queued images at most: about 10 MB at the standard size. */
-    s.writer = fr_worker_start(2, &err);
+    s->where = where;
     char *line = malloc(BATCH_MAX_LINE);
-    fr_status st = line && s.writer ? FR_OK : fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
-    size_t len;
+    fr_status st = line ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    size_t command = 0, len;
     for (int lineno = 1; st == FR_OK && read_line(f, line, BATCH_MAX_LINE, &len); lineno++) {
         /* A write of an earlier line that failed stops the batch before this line runs; its
          * message already names its own line. */
-        if ((st = fr_worker_status(s.writer, &err)) != FR_OK)
+        if (run && (st = fr_worker_status(s->writer, err)) != FR_OK)
             break;
         if (len == BATCH_MAX_LINE - 1 && line[len - 1] != '\n') {
-            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "line longer than %d bytes",
+            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "line longer than %d bytes",
                                  BATCH_MAX_LINE - 2);
             break;
         }
@@ -565,7 +629,7 @@ int fr_cmd_batch(int argc, char **argv)
         size_t bad_at = fr_text_find_fault(text, len, &cp, &fault);
         if (bad_at < len) {
             char what[64];
-            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s at byte %zu: not a text "
+            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "%s at byte %zu: not a text "
                                  "batch file", fr_text_fault_describe(text, bad_at, fault, cp,
                                                                       what, sizeof what),
                                  bad_at + 1);
@@ -575,7 +639,7 @@ int fr_cmd_batch(int argc, char **argv)
         const char *problem = NULL;
         int n = fr_cli_split_words(text, words, BATCH_MAX_WORDS, &problem);
         if (n < 0) {
-            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno, "%s", problem);
+            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "%s", problem);
             break;
         }
         if (n == 0)
@@ -586,18 +650,89 @@ int fr_cmd_batch(int argc, char **argv)
         else if (!strcmp(words[0], "data"))
             mode = MODE_DATA;
         else {
-            st = fr_error_set_at(&err, FR_ERR_INPUT, shown, lineno,
+            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno,
                                  "'%s': a batch line is 'figure ...' or 'data ...'", words[0]);
             break;
         }
+        size_t index = command++;
+        if (!run || index < begin || index >= end)
+            continue;
         snprintf(where, sizeof where, "%s:%d", shown, lineno);
-        st = run_item(&s, mode, n - 1, words + 1, &err);
+        st = run_item(s, mode, n - 1, words + 1, err);
         if (st != FR_OK)
-            locate_batch_error(&err, shown, lineno);
+            locate_batch_error(err, shown, lineno);
     }
     if (st == FR_OK && ferror(f))
-        st = fr_error_set(&err, FR_ERR_IO, "%s: read error", shown);
+        st = fr_error_set(err, FR_ERR_IO, "%s: read error", shown);
     free(line);
+    s->where = NULL;
+    *count = command;
+    return st;
+}
+
+static const fr_option batch_options[] = {
+    {"shard", 0, true, false, "K/N  run only shard K of N of the commands"},
+    {"help", 'h', false, false, "this text"},
+};
+
+int fr_cmd_batch(int argc, char **argv)
+{
+    fr_error err = {0};
+    fr_args a;
+    if (fr_args_parse(&a, batch_options, 2, argc, argv, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    if (fr_args_has(&a, "help")) {
+        puts("usage: flatride batch [--shard K/N] FILE|-\n"
+             "Each line is a 'figure ...' or 'data ...' command as on the command line;\n"
+             "blank lines and lines starting with # are skipped. Stops at the first error.\n"
+             "--shard K/N runs the K-th of N contiguous blocks of the commands: the shards'\n"
+             "files are the unsharded run's, and their standard outputs, joined in K order,\n"
+             "are its standard output.");
+        return FR_EXIT_OK;
+    }
+    if (a.n_positional != 1) {
+        fr_error_set(&err, FR_ERR_USAGE, "batch needs one FILE (or - for standard input)");
+        return fr_cli_fail(&err);
+    }
+    unsigned k = 1, n_shards = 1;
+    const char *shard = fr_args_value(&a, "shard");
+    if (shard && fr_cli_shard(shard, &k, &n_shards, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    const char *path = a.positional[0];
+    if (shard && strcmp(path, "-") == 0) {
+        fr_error_set(&err, FR_ERR_USAGE, "--shard needs a batch FILE (each shard reads it whole)");
+        return fr_cli_fail(&err);
+    }
+    FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
+    if (!f) {
+        fr_error_set(&err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+        return fr_cli_fail(&err);
+    }
+    struct stat st_in = {0};
+    if (f != stdin && fstat(fileno(f), &st_in) == 0 && S_ISDIR(st_in.st_mode)) {
+        fclose(f);
+        fr_error_set(&err, FR_ERR_INPUT, "%s: is a directory, not a batch file", path);
+        return fr_cli_fail(&err);
+    }
+    const char *shown = f == stdin ? "<stdin>" : path;
+    session s = {0};
+    if (f != stdin && S_ISREG(st_in.st_mode))
+        s.input = st_in;
+    size_t commands = 0, begin = 0, end = (size_t)-1;
+    fr_status st = FR_OK;
+    if (shard) {
+        /* the partition needs the number of commands: count them, then read again */
+        st = batch_lines(&s, f, shown, false, 0, 0, &commands, &err);
+        fr_sweep_shard_range(commands, k, n_shards, &begin, &end);
+        if (st == FR_OK && fseek(f, 0, SEEK_SET) != 0)
+            st = fr_error_set(&err, FR_ERR_IO, "%s: cannot read twice: %s", shown,
+                              strerror(errno));
+    }
+    /* Two queued images at most: about 10 MB at the standard size. */
+    if (st == FR_OK && !(s.writer = fr_worker_start(2, &err)))
+        st = fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
+    if (st == FR_OK)
+        st = batch_lines(&s, f, shown, true, begin, end, &commands, &err);
     if (f != stdin)
         fclose(f);
     /* An earlier line's write that failed while a later line ran is the first error. */

@@ -18,13 +18,27 @@ static const char usage[] =
     "  report  [-v VEHICLE] [--template report|slides] [-o DIR] [--self-contained] [--quiet]\n"
     "          [--set KEY=VALUE ...] [--templates DIR] [--figures png|svg]\n"
     "                             write a design-review report (default out/report/)\n"
-    "  figure  NAME [-v VEHICLE] [--set KEY=VALUE ...] [-o FILE.png|.svg|.pdf]\n"
+    "  report  -v BASE -v CANDIDATE [-o DIR] [--set KEY=VALUE ...]\n"
+    "                             a comparison: inputs changed, every result and its\n"
+    "                             change, verdicts, overlaid figures (default out/compare/)\n"
+    "  figure  NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [-o FILE.png|.svg|.pdf]\n"
     "          [--format png|svg|pdf] [--width PX] [--height PX] [--scale S]\n"
-    "                             render one figure (default out/NAME.png)\n"
-    "  data    NAME [-v VEHICLE] [--set KEY=VALUE ...] [--format csv|json] [-o FILE]\n"
-    "                             the numbers behind a figure or table (default stdout)\n"
-    "  batch   FILE|-             run one 'figure ...' or 'data ...' command per line in one\n"
+    "          [--units si|imperial]\n"
+    "                             render one figure (default out/NAME.png); several -v\n"
+    "                             (up to 8) compare vehicles in one figure\n"
+    "  data    NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [--format csv|json] [-o FILE]\n"
+    "                             the numbers behind a figure or table (default stdout);\n"
+    "                             several -v: a column (CSV) or an object (JSON) per vehicle\n"
+    "  batch   [--shard K/N] FILE|-\n"
+    "                             run one 'figure ...' or 'data ...' command per line in one\n"
     "                             process (one renderer for all)\n"
+    "  sweep   KEY=FROM..TO[unit][:N|/STEP] [KEY2=...] --metric NAME[,NAME...] [-v VEHICLE]\n"
+    "          [-o FILE.png|.csv|.json] [--shard K/N]\n"
+    "                             a parameter study: metrics vs one key, or a grid of two\n"
+    "  sweep   --metrics [-v VEHICLE]\n"
+    "                             every scalar that can be a metric, with its unit\n"
+    "  merge   SHARD_OUTPUT... [-o FILE]\n"
+    "                             join the outputs of sweep --shard K/N into the unsharded one\n"
     "  check   [--manifest FILE] [--update] [--strict] [--baseline DIR] [-o DIR]\n"
     "          [-v VEHICLE ...]   compare every figure with the checksum manifest\n"
     "  list                       figures, tables and built-in vehicles\n"
@@ -72,6 +86,7 @@ int main(int argc, char **argv)
         {"figure", fr_cmd_figure}, {"data", fr_cmd_data},       {"batch", fr_cmd_batch},
         {"list", fr_cmd_list},     {"vehicle", fr_cmd_vehicle}, {"--version", fr_cmd_version},
         {"version", fr_cmd_version}, {"report", fr_cmd_report}, {"check", fr_cmd_check},
+        {"sweep", fr_cmd_sweep},   {"merge", fr_cmd_merge},
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (!strcmp(cmd, commands[i].name))

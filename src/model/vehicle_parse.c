@@ -422,37 +422,11 @@ static void trim(char *s)
         s[--n] = '\0';
 }
 
-fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
+/* The keys a --set of `key` (lower case, "section.key" or bare) lands on for this vehicle:
+ * one section.key, or every section where a bare key applies. *name_out points into key. */
+static fr_status set_targets(const fr_vehicle *v, char *key, size_t targets[8], size_t *n_out,
+                             const char **name_out, fr_error *err)
 {
-    char buf[512];
-    if (!assignment || strlen(assignment) >= sizeof buf)
-        return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value");
-    /* The same check a vehicle file gets, before any of it is echoed in a message. */
-    uint32_t cp;
-    fr_text_fault fault;
-    size_t n_bytes = strlen(assignment);
-    size_t bad_at = fr_text_find_fault(assignment, n_bytes, &cp, &fault);
-    if (bad_at < n_bytes) {
-        char what[64];
-        return fr_error_set(err, FR_ERR_INPUT, "--set: %s at byte %zu; text must be UTF-8 "
-                            "without control characters",
-                            fr_text_fault_describe(assignment, bad_at, fault, cp, what,
-                                                   sizeof what),
-                            bad_at + 1);
-    }
-    snprintf(buf, sizeof buf, "%s", assignment);
-    char *eq = strchr(buf, '=');
-    if (!eq)
-        return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value, got '%s'", assignment);
-    *eq = '\0';
-    char *value = eq + 1;
-    trim(buf);
-    trim(value);
-    char key[128];
-    lower_copy(buf, key, sizeof key);
-
-    /* targets: one section.key, or every section where a bare key applies */
-    size_t targets[8];
     size_t nt = 0;
     const char *name = key;
     char *dot = strchr(key, '.');
@@ -518,6 +492,46 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
         }
     }
 
+    *n_out = nt;
+    *name_out = name;
+    return FR_OK;
+}
+
+fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
+{
+    char buf[512];
+    if (!assignment || strlen(assignment) >= sizeof buf)
+        return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value");
+    /* The same check a vehicle file gets, before any of it is echoed in a message. */
+    uint32_t cp;
+    fr_text_fault fault;
+    size_t n_bytes = strlen(assignment);
+    size_t bad_at = fr_text_find_fault(assignment, n_bytes, &cp, &fault);
+    if (bad_at < n_bytes) {
+        char what[64];
+        return fr_error_set(err, FR_ERR_INPUT, "--set: %s at byte %zu; text must be UTF-8 "
+                            "without control characters",
+                            fr_text_fault_describe(assignment, bad_at, fault, cp, what,
+                                                   sizeof what),
+                            bad_at + 1);
+    }
+    snprintf(buf, sizeof buf, "%s", assignment);
+    char *eq = strchr(buf, '=');
+    if (!eq)
+        return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value, got '%s'", assignment);
+    *eq = '\0';
+    char *value = eq + 1;
+    trim(buf);
+    trim(value);
+    char key[128];
+    lower_copy(buf, key, sizeof key);
+
+    size_t targets[8];
+    size_t nt = 0;
+    const char *name = key;
+    if (set_targets(v, key, targets, &nt, &name, err) != FR_OK)
+        return err->status;
+
     fr_vehicle *c = fr_vehicle_clone(v);
     if (!c)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
@@ -551,5 +565,32 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
     v->slots = c->slots;
     c->slots = old;
     fr_vehicle_destroy(c);
+    return FR_OK;
+}
+
+fr_status fr_vehicle_set_target_of(const fr_vehicle *v, const char *key,
+                                   fr_vehicle_set_target *out, fr_error *err)
+{
+    memset(out, 0, sizeof *out);
+    char low[128];
+    if (!key || strlen(key) >= sizeof low)
+        return fr_error_set(err, FR_ERR_INPUT, "--set: expected a key");
+    lower_copy(key, low, sizeof low);
+    trim(low);
+    size_t targets[8];
+    size_t nt = 0;
+    const char *name = low;
+    if (set_targets(v, low, targets, &nt, &name, err) != FR_OK)
+        return err->status;
+    const fr_key_def *k = fr_key_def_at(targets[0]);
+    const fr_slot *s = &v->slots[targets[0]];
+    snprintf(out->key, sizeof out->key, "%s.%s", k->info.section, k->info.name);
+    out->n_keys = nt;
+    out->info = &k->info;
+    out->present = s->given || s->derived;
+    out->si_value = s->value;
+    if (k->info.type == FR_KEY_NUMBER || k->info.type == FR_KEY_LIST)
+        out->unit = s->given && s->unit ? s->unit
+                                        : fr_unit_display(k->info.kind, fr_vehicle_unit_system(v));
     return FR_OK;
 }
