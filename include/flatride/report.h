@@ -48,6 +48,16 @@ typedef struct fr_report_stats {
     double html_ms;                /* context, templates, index.html, manifest, swap */
 } fr_report_stats;
 
+/* Who reads the report. Course: slide references, the course's formulas beside the model's,
+ * the errata appendix (the default for the built-in course vehicles). Review: the vehicle's
+ * results and verdicts, no slide numbers, an erratum only as a footnote where a course formula
+ * is used (the default for vehicle files). */
+typedef enum fr_report_profile {
+    FR_REPORT_PROFILE_AUTO,   /* course for built-in vehicles, review for files */
+    FR_REPORT_PROFILE_COURSE,
+    FR_REPORT_PROFILE_REVIEW,
+} fr_report_profile;
+
 typedef struct fr_report_options {
     const fr_vehicle *vehicle;     /* required; not modified */
     const char *template_name;     /* "report" (default when NULL) or "slides" */
@@ -61,7 +71,16 @@ typedef struct fr_report_options {
     const char *input_sha256;
     const char *date;              /* "YYYY-MM-DD"; NULL = SOURCE_DATE_EPOCH or today */
     fr_report_stats *stats;        /* filled when non-NULL */
+    fr_report_profile profile;     /* FR_REPORT_PROFILE_AUTO (0) by default */
+    /* Comma-separated section ids to keep (NULL = all) and to leave out (NULL = none):
+     * params, quarter, shock, holding, trans, road, imbalance, pitch, olley, modes, step,
+     * lmv, other. An unknown id is FR_ERR_USAGE. */
+    const char *sections;
+    const char *skip_sections;
 } fr_report_options;
+
+/* The section ids in report order, NULL-terminated (for --sections and its help). */
+const char *const *fr_report_section_ids(void);
 
 /* Build the report. Errors: FR_ERR_USAGE (no vehicle, unknown template name, an output
  * directory that is not a report), FR_ERR_TEMPLATE (template:line: problem), the renderer's

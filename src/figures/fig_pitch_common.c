@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "fig_pitch.h"
+#include "flatride/display_units.h"
 #include "flatride/multidof.h"
 #include "flatride/numfmt.h"
 #include "flatride/quarter.h"
@@ -124,9 +125,10 @@ double fp_roll_freq_hz(const fr_vehicle *v)
 
 fp_len fp_len_of(const fr_vehicle *v)
 {
-    if (fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL)
-        return (fp_len){ "ft", FR_FT_M, "in", FR_IN_M };
-    return (fp_len){ "m", 1.0, "mm", 1e-3 };
+    fr_unit_system sys = fr_vehicle_unit_system(v);
+    const fr_display_unit *body = fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_BODY);
+    const fr_display_unit *part = fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART);
+    return (fp_len){body->text, body->si_per_unit, part->text, part->si_per_unit};
 }
 
 const char *fp_fixed(double v, int decimals, char *buf, size_t size)

@@ -9,6 +9,7 @@
 
 #include "fig_common.h"
 #include "fig_pitch.h"
+#include "flatride/display_units.h"
 #include "flatride/lmv.h"
 #include "flatride/quarter.h"
 #include "flatride/response.h"
@@ -85,7 +86,8 @@ static void metrics_scalars(fr_dataset *d, const char *prefix, const fr_response
 #undef S
 }
 
-/* Three stacked panels sharing time: displacements (mm), body acceleration, travel and tire. */
+/* Three stacked panels sharing time: displacements, body acceleration, travel and tire, in
+ * the vehicle's display units (mm, m/s² or in, in/s²). */
 static fr_status response_chart(const fr_figure_request *req, const char *title,
                                 const fr_response *r, bool half, fr_chart **out, fr_error *err)
 {
@@ -100,49 +102,55 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
     }
     double *tmp[4] = { buf, buf + n, buf + 2 * n, buf + 3 * n };
     double tmax = r->t_s[n - 1];
+    const fr_unit_system sys = fr_vehicle_unit_system(req->vehicle);
+    const fr_display_unit *len = fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART);
+    const fr_display_unit *acc = fr_display_unit_of(sys, FR_KIND_ACCEL, FR_SCALE_PART);
+    const double per_m = 1.0 / len->si_per_unit;
     fr_panel *p1 = fr_chart_add_panel(c, &(fr_panel_spec){
         .title = "Displacements", .height_weight = 1.3f,
-        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "mm", .include_zero = true },
+        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = len->text, .include_zero = true },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = "Body acceleration at the c.g.",
-        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "m/s\xc2\xb2" }, .legend = FR_LEGEND_NONE });
+        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = acc->text }, .legend = FR_LEGEND_NONE });
     fr_panel *p3 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = "Suspension travel (body - wheel) and tire deflection (wheel - road)",
-        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "mm" },
+        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = len->text },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
-    scaled(r->sprung_m, n, 1e3, tmp[0]);
+    scaled(r->sprung_m, n, per_m, tmp[0]);
     fr_panel_add_line(p1, "body at the c.g.", r->t_s, tmp[0], n, &(fr_series_style){ .color = k_blue });
     for (int w = 0; w < r->wheels; w++) {
         const char *end = r->wheels == 1 ? "" : (w == 0 ? " front" : " rear");
         char lab[64];
-        scaled(r->unsprung_m[w], n, 1e3, tmp[1]);
+        scaled(r->unsprung_m[w], n, per_m, tmp[1]);
         snprintf(lab, sizeof lab, "wheel%s", end);
         fr_panel_add_line(p1, lab, r->t_s, tmp[1], n,
                           &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_px = 2 });
-        scaled(r->road_m[w], n, 1e3, tmp[2]);
+        scaled(r->road_m[w], n, per_m, tmp[2]);
         snprintf(lab, sizeof lab, "road%s", end);
         fr_panel_add_line(p1, lab, r->t_s, tmp[2], n,
                           &(fr_series_style){ .color = k_grey, .width_px = 2,
                                               .line = w == 0 ? FR_LINE_DASHED : FR_LINE_DOTTED });
-        scaled(r->travel_m[w], n, 1e3, tmp[3]);
+        scaled(r->travel_m[w], n, per_m, tmp[3]);
         snprintf(lab, sizeof lab, "suspension travel%s", end);
         fr_panel_add_line(p3, lab, r->t_s, tmp[3], n,
                           &(fr_series_style){ .color = w == 0 ? k_green : k_blue, .width_px = 2.5f });
         for (size_t k = 0; k < n; k++)
-            tmp[3][k] = 1e3 * (r->unsprung_m[w][k] - r->road_m[w][k]);
+            tmp[3][k] = per_m * (r->unsprung_m[w][k] - r->road_m[w][k]);
         snprintf(lab, sizeof lab, "tire deflection%s", end);
         fr_panel_add_line(p3, lab, r->t_s, tmp[3], n,
                           &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_px = 2,
                                               .line = FR_LINE_DASHED });
     }
-    fr_panel_add_line(p2, "body acceleration", r->t_s, r->accel_m_s2, n,
+    scaled(r->accel_m_s2, n, 1.0 / acc->si_per_unit, tmp[0]);
+    fr_panel_add_line(p2, "body acceleration", r->t_s, tmp[0], n,
                       &(fr_series_style){ .color = k_blue });
     char lab[128], n1[32], n2[32], n3[32], n4[32], n5[32];
-    snprintf(lab, sizeof lab, "max %s, min %s m/s\xc2\xb2; RMS %s m/s\xc2\xb2 over %s-%s s",
-             fp_fixed(r->metrics.accel_max_m_s2, 2, n1, sizeof n1),
-             fp_fixed(r->metrics.accel_min_m_s2, 2, n2, sizeof n2),
-             fp_fixed(r->metrics.rms_accel_m_s2, 3, n3, sizeof n3),
+    snprintf(lab, sizeof lab, "max %s, min %s %s; RMS %s %s over %s-%s s",
+             fp_fixed(fr_display_from_si(acc, r->metrics.accel_max_m_s2), 2, n1, sizeof n1),
+             fp_fixed(fr_display_from_si(acc, r->metrics.accel_min_m_s2), 2, n2, sizeof n2),
+             acc->text, fp_fixed(fr_display_from_si(acc, r->metrics.rms_accel_m_s2), 3, n3, sizeof n3),
+             acc->text,
              fp_fixed(r->metrics.rms_start_s, 1, n4, sizeof n4),
              fp_fixed(r->metrics.rms_end_s, 1, n5, sizeof n5));
     fr_panel_add_hline(p2, 0.0, lab, &(fr_series_style){ .color = k_grey, .width_px = 1 });
@@ -186,8 +194,11 @@ FP_BUILD(fp_build_step_quarter)
     if (st != FR_OK)
         return st;
     char title[200], n1[32];
-    snprintf(title, sizeof title, "%s: quarter car over a %s mm road %s", fr_vehicle_title(v),
-             fp_fixed(in.height_m * 1e3, 0, n1, sizeof n1), in.kind == FR_ROAD_STEP ? "step" : "bump");
+    fr_unit_system sys = fr_vehicle_unit_system(v);
+    fr_display_format(fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART), in.height_m, 3, n1,
+                      sizeof n1);
+    snprintf(title, sizeof title, "%s: quarter car over a %s road %s", fr_vehicle_title(v), n1,
+             in.kind == FR_ROAD_STEP ? "step" : "bump");
     st = response_chart(req, title, &r, false, chart_out, err);
     if (st == FR_OK) {
         metrics_scalars(data, "quarter", &r);
@@ -214,9 +225,13 @@ FP_BUILD(fp_build_step_half)
         return st;
     char title[200], n1[32], n2[32], n3[32];
     double l = car.cg_to_front_m + car.cg_to_rear_m;
-    snprintf(title, sizeof title, "%s: half car, %s mm %s at %s m/s (rear %s s later)",
-             fr_vehicle_title(v), fp_fixed(in.height_m * 1e3, 0, n1, sizeof n1),
-             in.kind == FR_ROAD_STEP ? "step" : "bump", fp_fixed(in.speed_m_per_s, 1, n2, sizeof n2),
+    fr_unit_system sys = fr_vehicle_unit_system(v);
+    fr_display_format(fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART), in.height_m, 3, n1,
+                      sizeof n1);
+    fr_display_format(fr_display_unit_of(sys, FR_KIND_SPEED, FR_SCALE_PART), in.speed_m_per_s, 3,
+                      n2, sizeof n2);
+    snprintf(title, sizeof title, "%s: half car, %s %s at %s (rear %s s later)",
+             fr_vehicle_title(v), n1, in.kind == FR_ROAD_STEP ? "step" : "bump", n2,
              fp_fixed(l / in.speed_m_per_s, 3, n3, sizeof n3));
     st = response_chart(req, title, &r, true, chart_out, err);
     if (st == FR_OK) {
@@ -279,32 +294,39 @@ FP_BUILD(fp_build_random_response)
     }
     double *tmp[3] = { buf, buf + n, buf + 2 * n };
     double tmax = rh.t_s[n - 1];
+    const fr_unit_system sys = fr_vehicle_unit_system(v);
+    const fr_display_unit *len = fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART);
+    const fr_display_unit *acc = fr_display_unit_of(sys, FR_KIND_ACCEL, FR_SCALE_PART);
+    const double per_m = 1.0 / len->si_per_unit, per_acc = 1.0 / acc->si_per_unit;
     fr_panel *p1 = fr_chart_add_panel(c, &(fr_panel_spec){
         .title = "Road under the wheels and body displacement",
         .x = { .label = "Time (s)", .min = 0, .max = tmax },
-        .y = { .label = "mm" }, .legend = FR_LEGEND_BOTTOM_RIGHT });
+        .y = { .label = len->text }, .legend = FR_LEGEND_BOTTOM_RIGHT });
     fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = "Body acceleration (RMS after the first second)",
-        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = "m/s\xc2\xb2" },
+        .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = acc->text },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
-    scaled(rh.road_m[0], n, 1e3, tmp[0]);
+    scaled(rh.road_m[0], n, per_m, tmp[0]);
     fr_panel_add_line(p1, "road, front wheel", rh.t_s, tmp[0], n,
                       &(fr_series_style){ .color = k_grey, .width_px = 1.5f });
-    scaled(rh.road_m[1], n, 1e3, tmp[1]);
+    scaled(rh.road_m[1], n, per_m, tmp[1]);
     fr_panel_add_line(p1, "road, rear wheel (delayed l/V)", rh.t_s, tmp[1], n,
                       &(fr_series_style){ .color = k_orange, .width_px = 1.5f, .line = FR_LINE_DOTTED });
-    scaled(rh.sprung_m, n, 1e3, tmp[2]);
+    scaled(rh.sprung_m, n, per_m, tmp[2]);
     fr_panel_add_line(p1, "half car body at the c.g.", rh.t_s, tmp[2], n, &(fr_series_style){ .color = k_blue });
     char lab[96], n2[32];
-    snprintf(lab, sizeof lab, "half car (RMS %s m/s\xc2\xb2)", fp_fixed(rh.metrics.rms_accel_m_s2, 3, n2, sizeof n2));
-    fr_panel_add_line(p2, lab, rh.t_s, rh.accel_m_s2, n, &(fr_series_style){ .color = k_blue, .width_px = 2 });
+    snprintf(lab, sizeof lab, "half car (RMS %s %s)",
+             fp_fixed(rh.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
+    scaled(rh.accel_m_s2, n, per_acc, tmp[0]);
+    fr_panel_add_line(p2, lab, rh.t_s, tmp[0], n, &(fr_series_style){ .color = k_blue, .width_px = 2 });
     if (has_q) {
-        scaled(rq.sprung_m, n, 1e3, tmp[2]);
+        scaled(rq.sprung_m, n, per_m, tmp[2]);
         fr_panel_add_line(p1, "quarter car body", rq.t_s, tmp[2], n,
                           &(fr_series_style){ .color = k_red, .width_px = 2, .line = FR_LINE_DASHED });
-        snprintf(lab, sizeof lab, "quarter car (RMS %s m/s\xc2\xb2)",
-                 fp_fixed(rq.metrics.rms_accel_m_s2, 3, n2, sizeof n2));
-        fr_panel_add_line(p2, lab, rq.t_s, rq.accel_m_s2, n,
+        snprintf(lab, sizeof lab, "quarter car (RMS %s %s)",
+                 fp_fixed(rq.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
+        scaled(rq.accel_m_s2, n, per_acc, tmp[1]);
+        fr_panel_add_line(p2, lab, rq.t_s, tmp[1], n,
                           &(fr_series_style){ .color = k_red, .width_px = 1.5f, .line = FR_LINE_DASHED });
         metrics_scalars(data, "quarter", &rq);
         add_series(data, "quarter", &rq);

@@ -43,7 +43,7 @@ FP_BUILD(fp_build_bounce_pitch)
     fr_dataset_add_scalar(data, "node_pitch_approx_m", pm->node_approx_m, "m",
                           "from the approximate frequency (slide 99)");
     fr_dataset_add_scalar(data, "node_bounce_approx_m", bm->node_approx_m, "m",
-                          "from the approximate frequency (slide 99's X2 = -19.84 ft)");
+                          "from the approximate frequency (slide 99)");
     fr_dataset_add_scalar(data, "f1_hz", r.modes[0].freq_hz, "Hz", "higher principal frequency");
     fr_dataset_add_scalar(data, "f2_hz", r.modes[1].freq_hz, "Hz", "lower principal frequency");
     fr_dataset_add_scalar(data, "bounce_uncoupled_hz", r.bounce_uncoupled_hz, "Hz", "sqrt(a)/2pi");
@@ -78,9 +78,18 @@ FP_BUILD(fp_build_bounce_pitch)
         fr_dataset_add_note(data, "naming",
                             "both or neither node inside the wheelbase: the mode with the nearer "
                             "node is called pitch");
-    fr_dataset_add_note(data, "erratum_slide_99",
-                        "X2 = -19.84 ft on slide 99 comes from the approximate w2; the exact node "
-                        "is the bounce node above, the same point as J");
+    /* Where the slide-99 approximation puts this vehicle's bounce node, and which centre of
+     * percussion the exact node is (J behind the c.g., H ahead: it depends on the car). */
+    {
+        char ex[48], ap[48], note[320];
+        fp_fixed(bm->node_m / lf, 2, ex, sizeof ex);
+        fp_fixed(bm->node_approx_m / lf, 2, ap, sizeof ap);
+        snprintf(note, sizeof note,
+                 "the approximate frequency of slide 99 puts the bounce node at %s %s; the exact "
+                 "node is at %s %s (+ ahead of the c.g.), the same point as %s", ap, L.name, ex,
+                 L.name, bm->node_m < 0 ? "J (behind the c.g.)" : "H (ahead of the c.g.)");
+        fr_dataset_add_note(data, "erratum_slide_99", note);
+    }
     fr_dataset_add_note(data, "erratum_slide_101",
                         "the factor 2 on kf and kr double-counts axle rates; frequencies about H "
                         "and J equal the principal frequencies");
@@ -131,9 +140,11 @@ FP_BUILD(fp_build_bounce_pitch)
     row(data, t, "e = \xce\xb1 - lf", r.spring_centre_behind_cg_m, "m",
         SHOW(r.spring_centre_behind_cg_m / lf, 2, L.name), NULL);
     row(data, t, "H: r (ahead of c.g.)", r.percussion_h_m, "m",
-        SHOW(r.percussion_h_m / lf, 4, L.name), "= the node ahead of the c.g.");
+        SHOW(r.percussion_h_m / lf, 4, L.name),
+        pm->node_m >= 0 ? "= the pitch node" : "= the bounce node");
     row(data, t, "J: s = K\xc2\xb2/r (behind c.g.)", r.percussion_j_m, "m",
-        SHOW(r.percussion_j_m / lf, 2, L.name), "= the node behind the c.g.");
+        SHOW(r.percussion_j_m / lf, 2, L.name),
+        pm->node_m >= 0 ? "= the bounce node" : "= the pitch node");
     snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
              fp_fixed(r.course_freq_about_h_hz, 2, n1, sizeof n1));
     row(data, t, "frequency about H", r.freq_about_h_hz, "Hz", SHOW(r.freq_about_h_hz, 3, "Hz"), b2);

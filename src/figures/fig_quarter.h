@@ -35,11 +35,10 @@ typedef struct fq_units {
     fq_unit speed;      /* mph | km/h */
     fq_unit force;      /* lb | N */
     fq_unit accel;      /* in/s^2 | m/s^2 */
-    fq_unit mass;       /* lb*s^2/in | kg */
 } fq_units;
 
 fq_units fq_units_of(const fr_vehicle *v);
-/* Weight shown: lb of force (imperial) or kg of mass (si) from a weight in N. */
+/* Weight shown: lb (imperial) or N (si) from a weight in N. */
 double fq_show_weight(const fq_units *u, double weight_n);
 
 /* The vehicle's quarter car, with a message naming the figure when it has none. */

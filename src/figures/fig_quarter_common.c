@@ -5,36 +5,32 @@
 
 #include "fig_common.h"
 #include "fig_quarter.h"
+#include "flatride/display_units.h"
 #include "flatride/units.h"
 #include "flatride/numfmt.h"
 #include "flatride/quarter.h"
 #include "flatride/transmissibility.h"
 
 
+/* Every unit from the presentation-units table (flatride/display_units.h). */
+static fq_unit fq_unit_of(fr_unit_system sys, int kind, fr_display_scale scale)
+{
+    const fr_display_unit *d = fr_display_unit_of(sys, kind, scale);
+    return (fq_unit){d->text, d->si_per_unit};
+}
+
 fq_units fq_units_of(const fr_vehicle *v)
 {
+    fr_unit_system sys = fr_vehicle_unit_system(v);
     fq_units u;
-    if (fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL) {
-        u.imperial = 1;
-        u.weight = (fq_unit){"lb", FR_LBF_N};
-        u.length = (fq_unit){"ft", FR_FT_M};
-        u.short_len = (fq_unit){"in", FR_IN_M};
-        u.stiffness = (fq_unit){"lb/in", FR_LBF_N / FR_IN_M};
-        u.speed = (fq_unit){"mph", FR_MPH_M_PER_S};
-        u.force = (fq_unit){"lb", FR_LBF_N};
-        u.accel = (fq_unit){"in/s\xc2\xb2", FR_IN_M};
-        u.mass = (fq_unit){"lb\xc2\xb7s\xc2\xb2/in", FR_LBF_N / FR_IN_M};
-    } else {
-        u.imperial = 0;
-        u.weight = (fq_unit){"kg", FR_G_STANDARD_M_PER_S2};
-        u.length = (fq_unit){"m", 1.0};
-        u.short_len = (fq_unit){"mm", 1e-3};
-        u.stiffness = (fq_unit){"N/mm", 1e3};
-        u.speed = (fq_unit){"km/h", 1.0 / 3.6};
-        u.force = (fq_unit){"N", 1.0};
-        u.accel = (fq_unit){"m/s\xc2\xb2", 1.0};
-        u.mass = (fq_unit){"kg", 1.0};
-    }
+    u.imperial = sys == FR_UNITS_IMPERIAL;
+    u.weight = fq_unit_of(sys, FR_KIND_FORCE, FR_SCALE_PART); /* a weight is a force */
+    u.length = fq_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_BODY);
+    u.short_len = fq_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART);
+    u.stiffness = fq_unit_of(sys, FR_KIND_STIFFNESS, FR_SCALE_PART);
+    u.speed = fq_unit_of(sys, FR_KIND_SPEED, FR_SCALE_PART);
+    u.force = fq_unit_of(sys, FR_KIND_FORCE, FR_SCALE_PART);
+    u.accel = fq_unit_of(sys, FR_KIND_ACCEL, FR_SCALE_PART);
     return u;
 }
 

@@ -141,11 +141,11 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     const char *what_text;
     switch (what) {
     case FR_CONTACT_VS_UNSPRUNG:
-        what_text = u.imperial ? "unsprung weight" : "unsprung mass";
+        what_text = "unsprung weight"; /* a weight, lb or N */
         xname = "unsprung_weight";
         xunit_si = "N";
         snprintf(xlabel, sizeof xlabel, "%s (%s)",
-                 u.imperial ? "Unsprung weight Wus" : "Unsprung mass mus", u.weight.name);
+                 "Unsprung weight Wus", u.weight.name);
         nominal_x = fq_show_weight(&u, nom.unsprung_weight_n);
         break;
     case FR_CONTACT_VS_SPRING:
@@ -156,10 +156,10 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
         nominal_x = nom.spring_rate_n_per_m / u.stiffness.factor;
         break;
     default:
-        what_text = u.imperial ? "sprung weight" : "sprung mass";
+        what_text = "sprung weight";
         xname = "sprung_weight";
         xunit_si = "N";
-        snprintf(xlabel, sizeof xlabel, "%s (%s)", u.imperial ? "Sprung weight Ws" : "Sprung mass ms",
+        snprintf(xlabel, sizeof xlabel, "%s (%s)", "Sprung weight Ws",
                  u.weight.name);
         nominal_x = fq_show_weight(&u, nom.sprung_weight_n);
         break;
@@ -175,7 +175,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
         return err->status;
     char t1[128];
     snprintf(t1, sizeof t1, "shortest dip the wheel follows: l = V \xcf\x80 sqrt(mus/k)%s",
-             what == FR_CONTACT_VS_UNSPRUNG ? " (markers: the slide-28 rows)" : "");
+             what == FR_CONTACT_VS_UNSPRUNG ? " (markers: the contact-table rows)" : "");
     fr_panel *p1 = fr_chart_add_panel(
         c, &(fr_panel_spec){.title = t1,
                             .x = {.label = xlabel, .grid = FR_GRID_MAJOR},
@@ -236,21 +236,9 @@ FQ_BUILD(fq_build_contact_table)
     if (n == 0)
         for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++)
             chg[n++] = fr_contact_table_change_pct[i] / 100.0;
-    char h[9][48];
-    snprintf(h[0], 48, "Ws (%s)", u.weight.name);
-    snprintf(h[1], 48, "Wus (%s)", u.weight.name);
-    snprintf(h[2], 48, "chg (%%Wus)");
-    snprintf(h[3], 48, "k (%s)", u.stiffness.name);
-    snprintf(h[4], 48, "ds (%s)", u.short_len.name);
-    snprintf(h[5], 48, "fn (cpm)");
-    snprintf(h[6], 48, "T (s)");
-    snprintf(h[7], 48, "min l (%s)", u.length.name);
-    snprintf(h[8], 48, "max d (%s)", u.short_len.name);
-    const char *headers[9], *units[9] = {u.weight.name, u.weight.name, "%", u.stiffness.name,
-                                         u.short_len.name, "cpm", "s", u.length.name,
-                                         u.short_len.name};
-    for (int i = 0; i < 9; i++)
-        headers[i] = h[i];
+    /* SI columns; the report shows them in the vehicle's display units. */
+    const char *headers[9] = {"Ws", "Wus", "chg", "k", "ds", "fn", "T", "min l", "max d"};
+    const char *units[9] = {"N", "N", "%", "N/m", "m", "Hz", "s", "m", "m"};
     size_t t;
     char vbuf[32], title[160];
     snprintf(title, sizeof title,
@@ -258,7 +246,6 @@ FQ_BUILD(fq_build_contact_table)
              fq_num(cn.v_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name);
     if (fr_dataset_add_table(data, "contact_table", title, 9, headers, units, &t) != FR_OK)
         return fr_fig_finish_table(data, err);
-    const int dec_short = u.imperial ? 2 : 0, dec_len = u.imperial ? 1 : 2;
     for (size_t i = 0; i < n; i++) {
         fr_contact_row r;
         if (!(chg[i] > -1.0))
@@ -268,17 +255,15 @@ FQ_BUILD(fq_build_contact_table)
         if (fr_contact_compute(cn.ws_n, cn.wus_n * (1.0 + chg[i]), cn.k_n_per_m, cn.v_m_per_s,
                                FR_G_STANDARD_M_PER_S2, &r, err) != FR_OK)
             return err->status;
-        fr_dataset_table_number(data, t, fq_show_weight(&u, r.sprung_weight_n), 0);
-        fr_dataset_table_number(data, t, fq_show_weight(&u, r.unsprung_weight_n), 0);
-        fr_dataset_table_number(data, t, chg[i] * 100.0, 0);
-        fr_dataset_table_number(data, t, r.spring_rate_n_per_m / u.stiffness.factor,
-                                u.imperial ? 1 : 2);
-        fr_dataset_table_number(data, t, r.static_deflection_m / u.short_len.factor,
-                                u.imperial ? 1 : 0);
-        fr_dataset_table_number(data, t, r.sprung_freq_hz * 60.0, 2);
-        fr_dataset_table_number(data, t, r.sprung_period_s, 3);
-        fr_dataset_table_number(data, t, r.l_min_m / u.length.factor, dec_len);
-        fr_dataset_table_number(data, t, r.d_max_m / u.short_len.factor, dec_short);
+        fr_dataset_table_number_sig(data, t, r.sprung_weight_n, 6);
+        fr_dataset_table_number_sig(data, t, r.unsprung_weight_n, 6);
+        fr_dataset_table_number_sig(data, t, chg[i] * 100.0, 6);
+        fr_dataset_table_number_sig(data, t, r.spring_rate_n_per_m, 6);
+        fr_dataset_table_number_sig(data, t, r.static_deflection_m, 6);
+        fr_dataset_table_number_sig(data, t, r.sprung_freq_hz, 6);
+        fr_dataset_table_number_sig(data, t, r.sprung_period_s, 6);
+        fr_dataset_table_number_sig(data, t, r.l_min_m, 6);
+        fr_dataset_table_number_sig(data, t, r.d_max_m, 6);
         char key[48];
         snprintf(key, sizeof key, "l_min_%zu_m", i + 1);
         fr_dataset_add_scalar(data, key, r.l_min_m, "m", NULL);

@@ -117,11 +117,11 @@ static void freq_row(fr_dataset *d, size_t t, const char *mass, const char *meth
     fr_dataset_table_number(d, t, hz * 60.0, 1);
 }
 
-static void value_row(fr_dataset *d, size_t t, const char *what, double shown, int sig,
+static void value_row(fr_dataset *d, size_t t, const char *what, double si, int sig,
                       const char *unit)
 {
     fr_dataset_table_text(d, t, what);
-    fr_dataset_table_number_sig(d, t, shown, sig);
+    fr_dataset_table_number_sig(d, t, si, sig);
     fr_dataset_table_text(d, t, unit);
 }
 
@@ -144,7 +144,6 @@ FQ_BUILD(fq_build_frequencies)
     undamped.tire_damping_n_s_per_m = 0.0;
     if (fr_quarter_step_shock(&undamped, s.bump_height_m, 0.0, &sh0, err) != FR_OK)
         return err->status;
-    fq_units u = fq_units_of(req->vehicle);
     const double zeta = fr_quarter_damping_ratio(&q);
 
     size_t t;
@@ -168,56 +167,46 @@ FQ_BUILD(fq_build_frequencies)
     freq_row(data, t, "unsprung", "ks, kt in parallel: sqrt((ks+kt)/mus)", f.hop_parallel_hz);
     freq_row(data, t, "unsprung", "2-DOF eigenvalue", f.hop_eigen_hz);
 
+    /* Values in SI with their SI unit per row (the report shows them in display units). */
     const char *h2[3] = {"quantity", "value", "unit"};
     const char *u2[3] = {"", "", ""};
     fr_dataset_add_table(data, "static_damping", "Rates, static deflection and damping", 3, h2,
                          u2, &t);
     const double cc = fr_critical_damping(q.spring_rate_n_per_m, q.sprung_mass_kg);
-    const double dunit = u.imperial ? FR_LBF_N / FR_IN_M : 1.0;
-    const char *dname = u.imperial ? "lb\xc2\xb7s/in" : "N\xc2\xb7s/m";
-    value_row(data, t, "ride rate ks kt/(ks+kt)", f.ride_rate_n_per_m / u.stiffness.factor, 4,
-              u.stiffness.name);
-    value_row(data, t, "static deflection ms g/ks", f.static_deflection_m / u.short_len.factor, 3,
-              u.short_len.name);
-    value_row(data, t, "static deflection with tire ms g/RR",
-              f.static_deflection_total_m / u.short_len.factor, 3, u.short_len.name);
-    value_row(data, t, "critical damping 2 sqrt(ks ms)", cc / dunit, 4, dname);
-    value_row(data, t, "damper cs", q.damping_n_s_per_m / dunit, 4, dname);
-    value_row(data, t, "damping ratio cs/cc", zeta, 3, "");
+    value_row(data, t, "ride rate ks kt/(ks+kt)", f.ride_rate_n_per_m, 6, "N/m");
+    value_row(data, t, "static deflection ms g/ks", f.static_deflection_m, 6, "m");
+    value_row(data, t, "static deflection with tire ms g/RR", f.static_deflection_total_m, 6,
+              "m");
+    value_row(data, t, "critical damping 2 sqrt(ks ms)", cc, 6, "N*s/m");
+    value_row(data, t, "damper cs", q.damping_n_s_per_m, 6, "N*s/m");
+    value_row(data, t, "damping ratio cs/cc", zeta, 6, "");
     value_row(data, t, "dampers in series (sprung)",
-              fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4, dname);
+              fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m), 6, "N*s/m");
     value_row(data, t, "dampers in parallel (unsprung)",
-              fr_damper_parallel(q.damping_n_s_per_m, q.tire_damping_n_s_per_m) / dunit, 4,
-              dname);
+              fr_damper_parallel(q.damping_n_s_per_m, q.tire_damping_n_s_per_m), 6, "N*s/m");
 
-    const char *h3[4] = {"guideline", "value", "range", "verdict"};
-    const char *u3[4] = {"", "", "", ""};
-    fr_dataset_add_table(data, "guidelines", "Design guidelines", 4, h3, u3, &t);
+    const char *h3[6] = {"guideline", "value", "lower limit", "upper limit", "unit", "verdict"};
+    const char *u3[6] = {"", "", "", "", "", ""};
+    fr_dataset_add_table(data, "guidelines", "Design guidelines", 6, h3, u3, &t);
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
-        const int len = gl[i].unit[0] == 'm';
-        const double k = len ? u.short_len.factor : 1.0;
-        const char *un = len ? u.short_len.name : "Hz";
-        char val[48], rng[64], b2[32];
-        snprintf(val, sizeof val, "%s %s", fq_num(gl[i].value / k, 3, b, sizeof b), un);
-        snprintf(rng, sizeof rng, "%s - %s %s", fq_num(gl[i].low / k, 3, b, sizeof b),
-                 fq_num(gl[i].high / k, 3, b2, sizeof b2), un);
         fr_dataset_table_text(data, t, gl[i].name);
-        fr_dataset_table_text(data, t, val);
-        fr_dataset_table_text(data, t, rng);
+        fr_dataset_table_number_sig(data, t, gl[i].value, 6);
+        fr_dataset_table_number_sig(data, t, gl[i].low, 6);
+        fr_dataset_table_number_sig(data, t, gl[i].high, 6);
+        fr_dataset_table_text(data, t, gl[i].unit);
         fr_dataset_table_text(data, t, gl[i].pass ? "pass" : "fail");
     }
 
     const char *h4[3] = {"road shock", "value", "unit"};
     fr_dataset_add_table(data, "road_shock", "Road shock for a step (slides 23-25)", 3, h4, u2,
                          &t);
-    value_row(data, t, "step height h", s.bump_height_m / u.short_len.factor, 3, u.short_len.name);
-    value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2 / u.accel.factor,
-              4, u.accel.name);
+    value_row(data, t, "step height h", s.bump_height_m, 6, "m");
+    value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2, 6, "m/s^2");
     value_row(data, t, "exact 2-DOF peak |zs''|, undamped (as the course)",
-              sh0.peak_accel_m_per_s2 / u.accel.factor, 4, u.accel.name);
-    value_row(data, t, "exact 2-DOF peak |zs''|, with the dampers",
-              sh.peak_accel_m_per_s2 / u.accel.factor, 4, u.accel.name);
-    value_row(data, t, "time of the 2-DOF peak", sh.peak_time_s, 3, "s");
+              sh0.peak_accel_m_per_s2, 6, "m/s^2");
+    value_row(data, t, "exact 2-DOF peak |zs''|, with the dampers", sh.peak_accel_m_per_s2, 6,
+              "m/s^2");
+    value_row(data, t, "time of the 2-DOF peak", sh.peak_time_s, 6, "s");
 
     fr_dataset_add_scalar(data, "sprung_freq_simple_hz", f.sprung_simple_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "sprung_freq_intermediate_hz", f.sprung_intermediate_hz, "Hz",

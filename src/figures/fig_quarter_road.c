@@ -106,7 +106,10 @@ FQ_BUILD(fq_build_accel_psd)
     double v[16];
     size_t nv = speeds_of(req->vehicle, v, 16);
     enum { N = 1500 };
-    double f[N], y[N], lo, hi;
+    double f[N], y[N], y_shown[N], lo, hi;
+    const double a_unit = u.accel.factor; /* SI per shown unit of acceleration */
+    char ylab[96];
+    snprintf(ylab, sizeof ylab, "Acceleration PSD ((%s)\xc2\xb2/Hz)", u.accel.name);
     lo = s.freq_min_hz > 0 ? s.freq_min_hz : 0.1;
     hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
     fr_linspace(lo, hi, N, f);
@@ -120,8 +123,7 @@ FQ_BUILD(fq_build_accel_psd)
         c, &(fr_panel_spec){
                .title = "Gzs(f) = |H(f)|\xc2\xb2 Gzr(f); RMS over 0.5-80 Hz, ISO 2631-1 Wk weighted",
                .x = {.label = "Frequency (Hz)", .min = 0, .max = hi, .grid = FR_GRID_MAJOR},
-               .y = {.label = "Acceleration PSD ((m/s\xc2\xb2)\xc2\xb2/Hz)",
-                     .include_zero = true, .grid = FR_GRID_MAJOR},
+               .y = {.label = ylab, .include_zero = true, .grid = FR_GRID_MAJOR},
                .legend = FR_LEGEND_TOP_RIGHT});
     for (size_t k = 0; k < nv; k++) {
         for (int i = 0; i < N; i++)
@@ -132,11 +134,13 @@ FQ_BUILD(fq_build_accel_psd)
             return err->status;
         }
         char lab[96], b1[32], b2[32];
-        snprintf(lab, sizeof lab, "V = %s %s (aw = %s m/s\xc2\xb2)",
+        snprintf(lab, sizeof lab, "V = %s %s (aw = %s %s)",
                  fq_num(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name,
-                 fq_num(rms.weighted_rms_m_per_s2, 2, b2, sizeof b2));
+                 fq_num(rms.weighted_rms_m_per_s2 / a_unit, 3, b2, sizeof b2), u.accel.name);
         fr_series_style st = {.color = fr_chart_palette(k)};
-        fr_panel_add_line(p, lab, f, y, N, &st);
+        for (int i = 0; i < N; i++)
+            y_shown[i] = y[i] / (a_unit * a_unit);
+        fr_panel_add_line(p, lab, f, y_shown, N, &st);
         fr_dataset_add_series(data, lab, "frequency", "Hz", f, "sprung_accel_psd",
                               "(m/s^2)^2/Hz", y, N);
         char key[64];
@@ -279,7 +283,6 @@ FQ_BUILD(fq_build_ride_comfort)
         return err->status;
     fr_study s;
     fr_vehicle_study(req->vehicle, &s);
-    fq_units u = fq_units_of(req->vehicle);
     double v[16];
     size_t nv = speeds_of(req->vehicle, v, 16);
     const int cls = class_index(&s);
@@ -287,11 +290,9 @@ FQ_BUILD(fq_build_ride_comfort)
     char roadname[2][48];
     snprintf(roadname[0], 48, "ISO 8608 class %c", 'A' + cls);
     snprintf(roadname[1], 48, "Gillespie %s", s.road_smooth ? "smooth" : "rough");
-    char h0[32];
-    snprintf(h0, sizeof h0, "speed (%s)", u.speed.name);
-    const char *headers[5] = {h0, "road", "RMS a (m/s\xc2\xb2)", "Wk-weighted aw (m/s\xc2\xb2)",
-                              "ISO 2631-1 comfort"};
-    const char *units[5] = {u.speed.name, "", "m/s^2", "m/s^2", ""};
+    /* SI columns; the report shows them in the vehicle's display units. */
+    const char *headers[5] = {"speed", "road", "RMS a", "Wk-weighted aw", "ISO 2631-1 comfort"};
+    const char *units[5] = {"m/s", "", "m/s^2", "m/s^2", ""};
     size_t t;
     if (fr_dataset_add_table(data, "ride_comfort",
                              "Sprung mass RMS acceleration over 0.5-80 Hz and comfort", 5,
@@ -302,10 +303,10 @@ FQ_BUILD(fq_build_ride_comfort)
             fr_ride_rms rms;
             if (fr_ride_rms_band(&q, &roads[r], v[k], 0.5, 80.0, &rms, err) != FR_OK)
                 return err->status;
-            fr_dataset_table_number(data, t, v[k] / u.speed.factor, 0);
+            fr_dataset_table_number_sig(data, t, v[k], 6);
             fr_dataset_table_text(data, t, roadname[r]);
-            fr_dataset_table_number(data, t, rms.rms_m_per_s2, 3);
-            fr_dataset_table_number(data, t, rms.weighted_rms_m_per_s2, 3);
+            fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2, 6);
+            fr_dataset_table_number_sig(data, t, rms.weighted_rms_m_per_s2, 6);
             const char *verdict = fr_comfort_verdict(rms.weighted_rms_m_per_s2);
             fr_dataset_table_text(data, t, verdict);
             char key[64];

@@ -14,7 +14,7 @@ const fr_builtin fr_builtin_sedan = {
     "\n"
     "[vehicle]\n"
     "name = sedan\n"
-    "title = Passenger sedan (step response)\n"
+    "title = Passenger sedan (quarter/half-car step-response paper)\n"
     "notes = Quarter and half car responses to a 10 cm road step (Jonjo and Nyalloma, 2020).\n"
     "units = si\n"
     "\n"

@@ -14,6 +14,7 @@
 #include "flatride/hash.h"
 #include "flatride/image.h"
 #include "flatride/render.h"
+#include "flatride/multidof.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
 #include "report_private.h"
@@ -39,9 +40,9 @@ static const section_def plan[] = {
      "full two-mass answer.",
      rp_worked_shock, {"road-shock", "shock", "step-shock", NULL}},
     {"holding", "Road holding",
-     "A wheel that leaves the road cannot steer or brake. The minimum tire load l and the "
-     "largest tire deflection d measure how well the tire stays in contact as the unsprung "
-     "weight, spring rate and sprung weight change (slide 28).",
+     "A wheel that leaves the road cannot steer or brake. The shortest road wavelength l the "
+     "wheel can follow and the deepest dip d it can follow measure how well the tire stays in "
+     "contact as the unsprung weight, spring rate and sprung weight change (slide 28).",
      NULL, {"contact-table", "contact-unsprung", "contact-spring", "contact-sprung", NULL}},
     {"trans", "Transmissibility",
      "The gains from road, axle and body inputs to the body show where the suspension "
@@ -69,8 +70,7 @@ static const section_def plan[] = {
      "and the body bounces flat instead of pitching: Olley's rule of a softer front.",
      NULL, {"flat-ride", "flat-ride-speed", "olley-criteria", NULL}},
     {"modes", "Full-car modes",
-     "The half car and full car add roll and the four wheels: their modes, undamped and "
-     "damped, classified by shape.",
+     NULL, /* said for the vehicle: a half car has no roll (modes_intro) */
      NULL, {"modes", "modes-table", "modes-half", NULL}},
     {"step", "Step responses",
      "Time responses of the quarter car and half car to a road step, a bump and a random road, "
@@ -85,6 +85,17 @@ static const section_def plan[] = {
 static bool excluded(const char *name)
 {
     return strcmp(name, "bench-gain") == 0 || strcmp(name, "demo") == 0;
+}
+
+/* The modes section's introduction for the model the vehicle has. */
+static const char *modes_intro(const fr_vehicle *v)
+{
+    fr_full_car c;
+    if (fr_vehicle_full_car(v, &c, NULL) == FR_OK && fr_full_car_check(&c, NULL) == FR_OK)
+        return "The full car adds roll and the four wheels to bounce and pitch: its modes, "
+               "undamped and damped, classified by shape.";
+    return "The half car adds the two wheels to bounce and pitch (it has no roll): its modes, "
+           "undamped and damped, classified by shape.";
 }
 
 static void append_str(fr_mval *list, const char *s)
@@ -116,6 +127,8 @@ static fr_status build_section(rp_build *b, const section_def *sd, const fr_figu
     fr_mval_set_string(sec, "heading", sd->heading);
     if (sd->intro)
         fr_mval_set_string(sec, "intro", sd->intro);
+    else if (strcmp(sd->id, "modes") == 0)
+        fr_mval_set_string(sec, "intro", modes_intro(v));
     char reason[FR_ERROR_MESSAGE_MAX] = "";
     bool has_worked = false;
     if (sd->worked) {
@@ -183,10 +196,35 @@ static fr_status build_section(rp_build *b, const section_def *sd, const fr_figu
 /* Rows of a table that fit on one slide in the dense style. */
 enum { SLIDE_TABLE_ROWS = 16 };
 
+/* Bullets seen so far in the deck: a bullet says its thing once. */
+typedef struct seen_bullets {
+    const char *text[256];
+    size_t n;
+} seen_bullets;
+
+/* The bullets of bl not yet on an earlier slide and not the headline itself, at most three. */
+static fr_mval *fresh_bullets(seen_bullets *seen, const fr_mval *bl, const char *headline)
+{
+    fr_mval *out = fr_mval_list();
+    for (size_t i = 0; i < fr_mval_length(bl) && fr_mval_length(out) < 3; i++) {
+        const char *t = fr_mval_str(fr_mval_item(bl, i));
+        bool dup = !t || (headline && strcmp(t, headline) == 0);
+        for (size_t k = 0; k < seen->n && !dup; k++)
+            dup = strcmp(seen->text[k], t) == 0;
+        if (dup)
+            continue;
+        if (seen->n < sizeof seen->text / sizeof seen->text[0])
+            seen->text[seen->n++] = t;
+        fr_mval_append(out, fr_mval_string(t));
+    }
+    return out;
+}
+
 /* The slides: one per figure or table (long tables continue), one per worked example. */
 static void build_slides(fr_mval *root, const fr_mval *sections, const char *deck_title)
 {
     fr_mval *slides = fr_mval_list();
+    seen_bullets seen = {.n = 0};
     int page = 1; /* the title slide */
     for (size_t s = 0; s < fr_mval_length(sections); s++) {
         const fr_mval *sec = fr_mval_item(sections, s);
@@ -202,10 +240,9 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             fr_mval_set_number(sl, "page", ++page);
             fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
             fr_mval_set_string(sl, "headline", sec_head ? sec_head : fr_mval_str(fr_mval_get(sec, "heading")));
-            if (sec_bullets && fr_mval_length(sec_bullets)) {
-                fr_mval_set(sl, "bullets", fr_mval_copy(sec_bullets));
-                fr_mval_set_bool(sl, "has_bullets", true);
-            }
+            fr_mval *fresh = fresh_bullets(&seen, sec_bullets, sec_head);
+            fr_mval_set_bool(sl, "has_bullets", fr_mval_length(fresh) > 0);
+            fr_mval_set(sl, "bullets", fresh);
             if (worked)
                 fr_mval_set(sl, "worked", fr_mval_copy(worked));
             fr_mval_set_string(sl, "deck_title", deck_title);
@@ -237,9 +274,10 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 else
                     snprintf(h, sizeof h, "%s (continued)", head);
                 fr_mval_set_string(sl, "headline", h);
-                if (bl && fr_mval_length(bl) && part == 0) {
-                    fr_mval_set(sl, "bullets", fr_mval_copy(bl));
-                    fr_mval_set_bool(sl, "has_bullets", true);
+                if (part == 0) {
+                    fr_mval *fresh = fresh_bullets(&seen, bl, head);
+                    fr_mval_set_bool(sl, "has_bullets", fr_mval_length(fresh) > 0);
+                    fr_mval_set(sl, "bullets", fresh);
                 }
                 fr_mval *copy = fr_mval_copy(it);
                 if (n_parts > 1 && copy) {
@@ -460,6 +498,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         return err->status;
 
     rp_build b = {.opts = o, .vehicle = o->vehicle};
+    b.review = o->profile == FR_REPORT_PROFILE_REVIEW ||
+               (o->profile == FR_REPORT_PROFILE_AUTO &&
+                strncmp(fr_vehicle_source(o->vehicle), "builtin:", 8) != 0);
     b.progress = !o->quiet && isatty(STDERR_FILENO);
     double t0 = rp_now_ms();
     b.renderer = fr_renderer_create(&(fr_renderer_options){.fonts_dir = o->fonts_dir}, err);

@@ -52,7 +52,8 @@ static bool f_contact(const fr_vehicle *v, const fr_dataset *ds, char *buf, size
     char ls[64], dsb[64];
     rp_fmt_si(v, FR_KIND_LENGTH, l, 3, ls, sizeof ls);
     rp_fmt_si(v, FR_KIND_LENGTH, d, 3, dsb, sizeof dsb);
-    snprintf(buf, n, "At the vehicle's own weights: l_min %s, d_max %s", ls, dsb);
+    snprintf(buf, n, "At the vehicle's own weights the wheel follows road dips down to l = %s "
+             "long and d = %s deep", ls, dsb);
     return true;
 }
 
@@ -176,14 +177,30 @@ static bool f_lmv(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n
 
 static bool f_comfort(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
-    (void)v;
     double rms;
     const char *verdict = fr_dataset_note_find(ds, "iso_1_comfort");
     if (!verdict || !get(ds, "iso_1_weighted_rms_m_per_s2", &rms))
         return false;
-    char r[32];
-    rp_fmt(rms, 3, r, sizeof r);
-    snprintf(buf, n, "ISO 2631-1 weighted RMS %s m/s\xc2\xb2 at the first speed: %s", r, verdict);
+    double speed = NAN;
+    const char *road = "the first road";
+    char r[64], g[32], s[64] = "";
+    rp_fmt_si(v, FR_KIND_ACCEL, rms, 3, r, sizeof r);
+    rp_fmt(rms / FR_G_M_PER_S2, 2, g, sizeof g);
+    if (fr_dataset_table_count(ds) > 0 && fr_dataset_table_rows(ds, 0) > 0) {
+        fr_cell_view cv = fr_dataset_table_cell(ds, 0, 0, 0);
+        if (cv.kind == FR_CELL_NUMBER)
+            speed = cv.value;
+        fr_cell_view rv = fr_dataset_table_cell(ds, 0, 0, 1);
+        if (rv.kind == FR_CELL_TEXT && rv.text[0])
+            road = rv.text;
+    }
+    if (isfinite(speed)) {
+        char sp[48];
+        rp_fmt_si(v, FR_KIND_SPEED, speed, 3, sp, sizeof sp);
+        snprintf(s, sizeof s, " at %s", sp);
+    }
+    snprintf(buf, n, "On %s%s the weighted RMS body acceleration is %s (%s g): %s", road, s, r,
+             g, verdict);
     return true;
 }
 

@@ -1,9 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Numbers with units for the report's text and tables, in the vehicle's unit system. */
+/* Numbers with units for the report's text and tables, through the presentation-units layer
+ * (flatride/display_units.h): one display unit per quantity kind in the vehicle's system. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "flatride/display_units.h"
 #include "flatride/numfmt.h"
 #include "flatride/vehicle.h"
 #include "report_private.h"
@@ -36,53 +38,45 @@ void rp_pretty_units(const char *in, char *out, size_t n)
     out[w] = '\0';
 }
 
+void rp_fmt_scaled(const fr_vehicle *v, int kind, fr_display_scale scale, double si, int sig,
+                   char *buf, size_t n)
+{
+    const fr_display_unit *u = fr_display_unit_of(fr_vehicle_unit_system(v), kind, scale);
+    if (!u) {
+        fr_fmt_sig(si, sig, buf, n);
+        return;
+    }
+    fr_display_format(u, si, sig, buf, n);
+}
+
 void rp_fmt_si(const fr_vehicle *v, fr_unit_kind kind, double si, int sig, char *buf, size_t n)
 {
-    char num[64], unit[64];
-    if (!isfinite(si)) {
-        snprintf(buf, n, "%s", isnan(si) ? "n/a" : "\xe2\x88\x9e"); /* U+221E infinity */
-        return;
-    }
-    const fr_unit *u = fr_unit_display(kind, fr_vehicle_unit_system(v));
-    /* The course gives long imperial lengths (wheelbase, nodes) in feet. */
-    if (kind == FR_KIND_LENGTH && fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL &&
-        fabs(si) >= 1.0 && fr_unit_find("ft"))
-        u = fr_unit_find("ft");
-    if (!u) {
-        fr_fmt_sig(si, sig, num, sizeof num);
-        snprintf(buf, n, "%s %s", num, fr_unit_kind_si(kind));
-        return;
-    }
-    double value = 0;
-    if (!fr_unit_from_si_as(u, kind, si, &value))
-        value = fr_unit_from_si(u, si);
-    fr_fmt_sig(value, sig, num, sizeof num);
-    rp_pretty_units(u->name, unit, sizeof unit);
-    snprintf(buf, n, unit[0] ? "%s %s" : "%s%s", num, unit);
+    /* A length alone is its own group: body scale from a metre up. */
+    fr_display_scale scale = kind == FR_KIND_LENGTH ? fr_display_scale_for(si) : FR_SCALE_PART;
+    rp_fmt_scaled(v, (int)kind, scale, si, sig, buf, n);
+}
+
+const char *rp_unit_text(const fr_vehicle *v, int kind, fr_display_scale scale)
+{
+    const fr_display_unit *u = fr_display_unit_of(fr_vehicle_unit_system(v), kind, scale);
+    return u ? u->text : "";
 }
 
 bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind)
 {
-    if (!unit || !unit[0] || strcmp(unit, "1") == 0)
+    int k = fr_display_kind_of_si(unit);
+    if (k < 0 || k >= FR_KIND_COUNT_)
         return false;
-    for (int k = 1; k < FR_KIND_COUNT_; k++) {
-        if (strcmp(unit, fr_unit_kind_si((fr_unit_kind)k)) == 0) {
-            *kind = (fr_unit_kind)k;
-            return true;
-        }
-    }
-    if (strcmp(unit, "N s/m") == 0 || strcmp(unit, "Ns/m") == 0) {
-        *kind = FR_KIND_DAMPING;
-        return true;
-    }
-    return false;
+    *kind = (fr_unit_kind)k;
+    return true;
 }
 
 void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, size_t n)
 {
-    fr_unit_kind kind;
-    if (rp_kind_of_si_unit(unit, &kind)) {
-        rp_fmt_si(v, kind, si, 4, buf, n);
+    int kind = fr_display_kind_of_si(unit);
+    if (kind >= 0) {
+        fr_display_scale scale = kind == FR_KIND_LENGTH ? fr_display_scale_for(si) : FR_SCALE_PART;
+        rp_fmt_scaled(v, kind, scale, si, 4, buf, n);
         return;
     }
     char num[64], u[64];
@@ -95,23 +89,40 @@ void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, 
     snprintf(buf, n, "%s %s", num, u);
 }
 
+/* A first word of four or more lower-case letters is an ordinary word; anything shorter or
+ * with capitals, digits or symbols ("k", "ds", "fn", "kt/ks", "l/V", "ct") is a symbol and keeps
+ * its case. */
+static bool ordinary_word(const char *text)
+{
+    size_t n = 0;
+    for (const char *p = text; *p && *p != ' '; p++, n++)
+        if (!((*p >= 'a' && *p <= 'z') || *p == '-'))
+            return false;
+    return n >= 4;
+}
+
 void rp_sentence(const char *text, char *buf, size_t n)
 {
     snprintf(buf, n, "%s", text ? text : "");
-    if (buf[0] >= 'a' && buf[0] <= 'z')
+    if (ordinary_word(buf))
         buf[0] = (char)(buf[0] - 'a' + 'A');
 }
 
-/* Pitch-plane lengths and accelerations in the course's units: feet (imperial) or metres. */
+void rp_lower_first(char *text)
+{
+    /* "Road contact ..." -> "road contact ..."; names ("Olley's", "ISO") and symbols stay. */
+    if (!(text[0] >= 'A' && text[0] <= 'Z'))
+        return;
+    size_t n = 0;
+    for (const char *p = text + 1; *p && *p != ' '; p++, n++)
+        if (!(*p >= 'a' && *p <= 'z'))
+            return;
+    if (n >= 3 && strncmp(text, "Olley", 5) != 0 && strncmp(text, "Gillespie", 9) != 0)
+        text[0] = (char)(text[0] - 'A' + 'a');
+}
+
+/* Pitch-plane lengths and accelerations at body scale (ft, ft/s²; m, m/s²). */
 void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, size_t n)
 {
-    const char *name = kind == FR_KIND_LENGTH ? "ft" : "ft/s^2";
-    const fr_unit *u = fr_unit_find(name);
-    if (fr_vehicle_unit_system(v) != FR_UNITS_IMPERIAL || !u || !isfinite(si)) {
-        rp_fmt_si(v, kind, si, 4, buf, n);
-        return;
-    }
-    char num[40];
-    rp_fmt(fr_unit_from_si(u, si), 4, num, sizeof num);
-    snprintf(buf, n, "%s %s", num, kind == FR_KIND_LENGTH ? "ft" : "ft/s\xc2\xb2");
+    rp_fmt_scaled(v, (int)kind, FR_SCALE_BODY, si, 4, buf, n);
 }

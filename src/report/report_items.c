@@ -8,10 +8,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <time.h>
 
 #include "flatride/chart.h"
 #include "flatride/dataset.h"
+#include "flatride/display_units.h"
 #include "flatride/figures.h"
 #include "flatride/image.h"
 #include "flatride/numfmt.h"
@@ -19,8 +21,6 @@
 #include "flatride/render.h"
 #include "flatride/vehicle.h"
 #include "report_private.h"
-
-enum { KEY_NUMBERS_MAX = 6 };
 
 double rp_now_ms(void)
 {
@@ -67,72 +67,150 @@ static void add_cell(fr_mval *cells, const char *text, bool numeric)
     fr_mval_append(cells, c);
 }
 
-/* A dataset table as a template table; numbers shown in the vehicle's units when the column's
- * SI unit is known and the vehicle uses imperial units. */
+/* A cell that shows a number of the dataset's table: where it came from (row, column), so a
+ * reader of the HTML (the unit cross-check test) can find the SI value behind it. */
+static void add_data_cell(fr_mval *cells, const char *text, size_t row, size_t col)
+{
+    fr_mval *c = fr_mval_object();
+    fr_mval_set_string(c, "text", text);
+    fr_mval_set_bool(c, "numeric", true);
+    char ref[48];
+    snprintf(ref, sizeof ref, "%zu,%zu", row, col);
+    fr_mval_set_string(c, "ref", ref);
+    fr_mval_append(cells, c);
+}
+
+static bool lengthlike(int kind)
+{
+    return kind == FR_KIND_LENGTH || kind == FR_KIND_ACCEL || kind == FR_DISPLAY_AREA;
+}
+
+static bool same_word(const char *a, const char *b)
+{
+    return a && strcasecmp(a, b) == 0;
+}
+
+/* "RMS a (m/s²)" -> "RMS a": the report states the display unit itself. */
+static void strip_unit(char *name)
+{
+    size_t n = strlen(name);
+    if (n && (name[n - 1] == ')' || name[n - 1] == ']')) {
+        char *open = strrchr(name, name[n - 1] == ')' ? '(' : '[');
+        if (open && open > name) {
+            *open = '\0';
+            for (n = strlen(name); n && name[n - 1] == ' '; n--)
+                name[n - 1] = '\0';
+        }
+    }
+}
+
+/* A dataset table (SI) as a template table in the vehicle's display units. Lengths, and the
+ * accelerations and areas built on them, share one scale per column, or per table when the
+ * rows carry their own units (a "unit" column): body scale when the largest is >= 1 m. The
+ * "shown" column of such tables (the figure's own formatting) is left out. */
 static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
 {
     const fr_vehicle *v = b->vehicle;
-    bool imperial = fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL;
     size_t nc = fr_dataset_table_columns(ds, t), nr = fr_dataset_table_rows(ds, t);
+    size_t unit_col = (size_t)-1;
+    for (size_t c = 0; c < nc; c++)
+        if (same_word(fr_dataset_table_header(ds, t, c), "unit"))
+            unit_col = c;
+    int col_kind[64];
+    fr_display_scale col_scale[64];
+    bool skip[64] = {false}, numeric[64] = {false};
+    if (nc > 64)
+        nc = 64;
+    double row_len_max = 0; /* the largest length in a table whose rows carry units */
+    for (size_t c = 0; c < nc; c++) {
+        col_kind[c] = fr_display_kind_of_si(fr_dataset_table_unit(ds, t, c));
+        double len_max = 0;
+        for (size_t r = 0; r < nr; r++) {
+            fr_cell_view cv = fr_dataset_table_cell(ds, t, r, c);
+            if (cv.kind != FR_CELL_NUMBER)
+                continue;
+            numeric[c] = true;
+            if (isfinite(cv.value) && fabs(cv.value) > len_max)
+                len_max = fabs(cv.value);
+            if (unit_col != (size_t)-1 &&
+                fr_display_kind_of_si(fr_dataset_table_cell(ds, t, r, unit_col).text) ==
+                    FR_KIND_LENGTH &&
+                isfinite(cv.value) && fabs(cv.value) > row_len_max)
+                row_len_max = fabs(cv.value);
+        }
+        col_scale[c] = col_kind[c] == FR_KIND_LENGTH ? fr_display_scale_for(len_max) : FR_SCALE_PART;
+        if (unit_col != (size_t)-1 && same_word(fr_dataset_table_header(ds, t, c), "shown"))
+            skip[c] = true;
+    }
+    fr_display_scale row_scale = fr_display_scale_for(row_len_max);
+
     fr_mval *tab = fr_mval_object();
     fr_mval *cols = fr_mval_list();
     for (size_t c = 0; c < nc; c++) {
+        if (skip[c])
+            continue;
         const char *unit = fr_dataset_table_unit(ds, t, c);
-        fr_unit_kind kind;
         char head[300], name[200];
-        bool numeric = false;
         rp_sentence(fr_dataset_table_header(ds, t, c), name, sizeof name);
-        for (size_t r = 0; r < nr; r++)
-            if (fr_dataset_table_cell(ds, t, r, c).kind == FR_CELL_NUMBER)
-                numeric = true;
-        if (strchr(name, '(') || strchr(name, '[')) {
-            snprintf(head, sizeof head, "%s", name); /* the header names its unit already */
-        } else if (rp_kind_of_si_unit(unit, &kind) && imperial &&
-                   fr_unit_display(kind, FR_UNITS_IMPERIAL)) {
+        if (col_kind[c] >= 0) {
+            strip_unit(name);
+            const char *ut = rp_unit_text(v, col_kind[c], col_scale[c]);
+            if (ut[0])
+                snprintf(head, sizeof head, "%s (%s)", name, ut);
+            else
+                snprintf(head, sizeof head, "%s", name);
+        } else if (unit && unit[0] && strcmp(unit, "1") != 0 && !strchr(name, '(')) {
             char u[64];
-            rp_fmt_si(v, kind, 1.0, 1, u, sizeof u); /* "x unit": take the unit part */
-            const char *sp = strchr(u, ' ');
-            snprintf(head, sizeof head, "%s (%s)", name, sp ? sp + 1 : u);
-        } else if (unit && unit[0] && strcmp(unit, "1") != 0) {
-            char u[64];
-            rp_fmt_scalar(v, 1.0, unit, u, sizeof u);
-            const char *sp = strchr(u, ' ');
-            snprintf(head, sizeof head, "%s (%s)", name, sp ? sp + 1 : unit);
+            rp_pretty_units(unit, u, sizeof u);
+            snprintf(head, sizeof head, "%s (%s)", name, u);
         } else {
             snprintf(head, sizeof head, "%s", name);
         }
-        add_cell(cols, head, numeric);
+        add_cell(cols, head, numeric[c]);
     }
     fr_mval_set(tab, "columns", cols);
     fr_mval *rows = fr_mval_list();
     for (size_t r = 0; r < nr; r++) {
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
+        int rk = -1;
+        if (unit_col != (size_t)-1)
+            rk = fr_display_kind_of_si(fr_dataset_table_cell(ds, t, r, unit_col).text);
+        fr_display_scale rs = lengthlike(rk) ? row_scale : FR_SCALE_PART;
         for (size_t c = 0; c < nc; c++) {
+            if (skip[c])
+                continue;
             fr_cell_view cv = fr_dataset_table_cell(ds, t, r, c);
-            const char *unit = fr_dataset_table_unit(ds, t, c);
-            fr_unit_kind kind;
-            if (cv.kind == FR_CELL_NUMBER && imperial && rp_kind_of_si_unit(unit, &kind) &&
-                kind != FR_KIND_FREQUENCY) {
-                const fr_unit *u = fr_unit_display(kind, FR_UNITS_IMPERIAL);
-                double value;
-                char num[64];
-                if (u && fr_unit_from_si_as(u, kind, cv.value, &value)) {
-                    fr_fmt_sig(value, 4, num, sizeof num);
-                    add_cell(cells, num, true);
-                    continue;
-                }
+            if (c == unit_col) {
+                char u[64];
+                rp_pretty_units(cv.text, u, sizeof u);
+                add_cell(cells, rk >= 0 ? rp_unit_text(v, rk, rs) : (strcmp(u, "1") ? u : ""),
+                         false);
+                continue;
             }
-            if (cv.kind == FR_CELL_NUMBER && !isfinite(cv.value))
+            if (cv.kind != FR_CELL_NUMBER) {
+                add_cell(cells, cv.text, false);
+                continue;
+            }
+            if (!isfinite(cv.value)) {
                 add_cell(cells, "\xe2\x80\x94", true); /* em dash: no value */
-            else
-                add_cell(cells, cv.text, cv.kind == FR_CELL_NUMBER);
+                continue;
+            }
+            int kind = unit_col != (size_t)-1 ? rk : col_kind[c];
+            fr_display_scale sc = unit_col != (size_t)-1 ? rs : col_scale[c];
+            char num[64];
+            const fr_display_unit *du =
+                kind >= 0 ? fr_display_unit_of(fr_vehicle_unit_system(v), kind, sc) : NULL;
+            fr_fmt_sig(du ? fr_display_from_si(du, cv.value) : cv.value, 4, num, sizeof num);
+            add_data_cell(cells, num, r, c);
         }
         fr_mval_set(row, "cells", cells);
         fr_mval_append(rows, row);
     }
     fr_mval_set_bool(tab, "dense", nr > 12);
     fr_mval_set(tab, "rows", rows);
+    fr_mval_set_string(tab, "data_table", fr_dataset_table_name(ds, t));
+    fr_mval_set_bool(tab, "unit_col", unit_col != (size_t)-1);
     return tab;
 }
 
@@ -170,40 +248,26 @@ static fr_mval *scalar_table(rp_build *b, const fr_dataset *ds)
     return tab;
 }
 
-/* Up to KEY_NUMBERS_MAX described scalars ("Sprung frequency (exact)": "1.18 Hz") and the
- * notes, for the figure's caption block and the slide's bullets. */
+/* The value list (report_values.c) and the slide's bullets: what the curves show across the
+ * family, then the item's notes; never a list of bare scalars. */
 static void key_numbers(rp_build *b, const fr_dataset *ds, fr_mval *item)
 {
-    fr_mval *list = fr_mval_list();
     fr_mval *bullets = fr_mval_list();
-    size_t n_out = 0;
-    for (size_t i = 0, n = fr_dataset_scalar_count(ds); i < n && n_out < KEY_NUMBERS_MAX; i++) {
-        fr_scalar_view s = fr_dataset_scalar_at(ds, i);
-        if (!s.description[0] || !isfinite(s.value))
-            continue;
-        char value[96], label[256], bullet[400];
-        rp_fmt_scalar(b->vehicle, s.value, s.unit, value, sizeof value);
-        rp_sentence(s.description, label, sizeof label);
-        fr_mval *o = fr_mval_object();
-        fr_mval_set_string(o, "label", label);
-        fr_mval_set_string(o, "value", value);
-        fr_mval_append(list, o);
-        if (n_out < 3) {
-            snprintf(bullet, sizeof bullet, "%s: %s", label, value);
-            fr_mval_append(bullets, fr_mval_string(bullet));
-        }
-        n_out++;
-    }
+    char summary[512];
+    if (rp_values(b->vehicle, ds, item, summary, sizeof summary))
+        fr_mval_append(bullets, fr_mval_string(summary));
     for (size_t i = 0, n = fr_dataset_note_count(ds); i < n && fr_mval_length(bullets) < 3; i++) {
         const char *key, *text;
         fr_dataset_note_at(ds, i, &key, &text);
+        if (strncmp(key, "erratum", 7) == 0 && b->review)
+            continue;
         char sentence[400];
         rp_sentence(text, sentence, sizeof sentence);
         fr_mval_append(bullets, fr_mval_string(sentence));
     }
-    fr_mval_set_bool(item, "has_key_numbers", fr_mval_length(list) > 0);
-    fr_mval_set(item, "key_numbers", list);
     fr_mval_set(item, "bullets", bullets);
+    if (summary[0])
+        fr_mval_set_string(item, "family_summary", summary);
 }
 
 static void add_ref(fr_mval *refs, const char *label, const char *anchor, const char *verb,
@@ -253,8 +317,7 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
         char what[512];
         snprintf(what, sizeof what, "%s",
                  nt > 1 || def->kind == FR_ITEM_FIGURE ? fr_dataset_table_title(ds, t) : def->summary);
-        if (what[0] >= 'A' && what[0] <= 'Z' && !(what[1] >= 'A' && what[1] <= 'Z'))
-            what[0] = (char)(what[0] - 'A' + 'a');
+        rp_lower_first(what);
         add_ref(refs, label, anchor, "lists", what);
     }
 }

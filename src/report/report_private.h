@@ -10,6 +10,7 @@
 #include "flatride/report.h"
 #include "flatride/status.h"
 #include "flatride/strbuf.h"
+#include "flatride/display_units.h"
 #include "flatride/units.h"
 
 typedef struct fr_vehicle fr_vehicle;
@@ -47,12 +48,18 @@ fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error 
 /* Remove a directory tree (no symlinks followed). */
 void rp_remove_tree(const char *dir);
 
-/* ---- formatting (report_format.c) ---- */
-/* An SI value in the vehicle's display unit with `sig` significant digits ("3118 lb"). */
+/* ---- formatting (report_format.c), all through flatride/display_units.h ---- */
+/* SI value of kind (fr_unit_kind or fr_display_extra) in the display unit at scale. */
+void rp_fmt_scaled(const fr_vehicle *v, int kind, fr_display_scale scale, double si, int sig,
+                   char *buf, size_t n);
+/* The display unit's text ("lb/in", "m/s²") of kind at scale; "" for ratios. */
+const char *rp_unit_text(const fr_vehicle *v, int kind, fr_display_scale scale);
+/* An SI value in the vehicle's display unit with `sig` significant digits ("3118 lb"); a
+ * length alone at the scale its own size asks for. */
 void rp_fmt_si(const fr_vehicle *v, fr_unit_kind kind, double si, int sig, char *buf,
                size_t n);
-/* Body-scale lengths (FR_KIND_LENGTH) and accelerations (FR_KIND_ACCEL) as the course writes
- * them: feet and ft/s² for imperial vehicles, else as rp_fmt_si; 4 significant digits. */
+/* Body-scale lengths (FR_KIND_LENGTH) and accelerations (FR_KIND_ACCEL): ft, ft/s² or m,
+ * m/s²; 4 significant digits. */
 void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, size_t n);
 /* The unit kind whose SI spelling is unit ("N/m" -> stiffness); false for none/unknown. */
 bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
@@ -62,8 +69,11 @@ void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, 
 void rp_pretty_units(const char *in, char *out, size_t n);
 /* fr_fmt_sig shorthand. */
 void rp_fmt(double value, int sig, char *buf, size_t n);
-/* "Sprung mass" from "sprung mass" (first letter upper-cased, ASCII only). */
+/* "Sprung mass" from "sprung mass": an ordinary first word is capitalised; a symbol ("ds",
+ * "kt/ks") keeps its case. */
 void rp_sentence(const char *text, char *buf, size_t n);
+/* The first letter of an ordinary first word lower-cased, for use inside a sentence. */
+void rp_lower_first(char *text);
 
 /* ---- the worked numbers, straight from the model (report_worked.c) ---- */
 /* Each fills `section` (an object of the report context) with paragraphs, equations and a
@@ -76,6 +86,13 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err);
 typedef struct fr_dataset fr_dataset;
 /* A one-line finding for catalogue item `item` from its data; false when there is none. */
 bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, char *buf, size_t n);
+
+/* ---- the value list under a figure (report_values.c) ---- */
+/* Sets item's key_numbers (named values with display units and their data keys) and, for a
+ * family of curves, family (a row per curve). True with summary ("Wheel-hop frequency goes
+ * from 15.1 Hz (Wus = 47.5 lb) to 7.57 Hz (Wus = 190 lb)") when a family quantity changes. */
+bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
+               size_t summary_n);
 
 /* ---- the vehicle parameters table (report_params.c) ---- */
 /* A table object (title, columns, rows) of every numeric key the file gave or derived. */
@@ -111,6 +128,7 @@ typedef struct rp_build {
     int n_figures, n_tables;      /* numbering so far */
     size_t progress_i, progress_n;
     bool progress;                /* figure i of n on stderr */
+    bool review;                  /* review profile: no slide references, errata as footnotes */
     fr_report_stats stats;
 } rp_build;
 

@@ -257,10 +257,10 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     snprintf(val, sizeof val, "%s s\xe2\x81\xbb\xc2\xb2", c);
     step(&w, "<mi>c</mi>",
          "<mfrac><mrow>" M_SUB("k", "f") "<msubsup><mi>l</mi><mi>f</mi><mn>2</mn></msubsup><mo>+"
-         "</mo>" M_SUB("k", "r") "<msubsup><mi>l</mi><mi>r</mi><mn>2</mn></msubsup></mrow><mi>J"
-         "</mi></mfrac>", val, "pitch stiffness per unit inertia");
-    step(&w, "<mi>K</mi>", "<msqrt><mfrac><mi>J</mi>" M_SUB("M", "s") "</mfrac></msqrt>", k2,
-         "radius of gyration");
+         "</mo>" M_SUB("k", "r") "<msubsup><mi>l</mi><mi>r</mi><mn>2</mn></msubsup></mrow>"
+         M_SUB("I", "y") "</mfrac>", val, "pitch stiffness per unit pitch inertia I_y");
+    step(&w, "<mi>K</mi>", "<msqrt><mfrac>" M_SUB("I", "y") M_SUB("M", "s") "</mfrac></msqrt>", k2,
+         "radius of gyration in pitch");
     step(&w, "<mi>DI</mi>",
          "<mfrac><msup><mi>K</mi><mn>2</mn></msup><mrow>" M_SUB("l", "f") M_SUB("l", "r")
          "</mrow></mfrac>", di, "dynamic index (1 = the axles are the conjugate points)");
@@ -271,15 +271,25 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     snprintf(note, sizeof note, "bounce, exact (course approximation %s Hz)", fba);
     snprintf(val, sizeof val, "%s Hz", fb);
     step(&w, M_SUB("f", "bounce"), NULL, val, note);
-    step(&w, "<mi>X</mi>", "<mfrac><mi>b</mi><mrow><msup><mi>\xcf\x89</mi><mn>2</mn></msup><mo>"
-                           "\xe2\x88\x92</mo><mi>a</mi></mrow></mfrac>", xb,
-         "bounce node from the c.g. (the pitch node is the other root)");
+    /* Signed as in Table 8 (+ ahead of the c.g.): b/(w^2 - a) of the bounce mode. */
+    char xs[64];
+    rp_fmt_long(v, FR_KIND_LENGTH, bm->node_m, xs, sizeof xs);
+    snprintf(note, sizeof note, "bounce node, + ahead of the c.g. (%s %s it); the pitch node is "
+             "the other root", xb, bm->node_m >= 0 ? "ahead of" : "behind");
+    step(&w, M_SUB("X", "bounce"), "<mfrac><mi>b</mi><mrow><msubsup><mi>\xcf\x89</mi><mi>bounce</mi><mn>2</mn></msubsup><mo>"
+                           "\xe2\x88\x92</mo><mi>a</mi></mrow></mfrac>", xs, note);
     step(&w, "<mi>\xce\xb1</mi>",
          "<mfrac><mrow>" M_SUB("k", "r") "<mi>l</mi></mrow><mrow>" M_SUB("k", "f") "<mo>+</mo>"
          M_SUB("k", "r") "</mrow></mfrac>", al, "spring centre behind the front axle");
-    step(&w, "<mi>r</mi>", NULL, hr, "centre of percussion H, ahead of the c.g. (= pitch node)");
+    /* H is the node ahead of the c.g., J the one behind: which mode's node each is depends on
+     * the car (the Jaguar's pitch node is ahead; a DI > 1 car's bounce node is). */
+    const char *h_mode = pm->node_m >= 0 ? "pitch" : "bounce";
+    const char *j_mode = pm->node_m >= 0 ? "bounce" : "pitch";
+    snprintf(note, sizeof note, "centre of percussion H, ahead of the c.g. (= the %s node)", h_mode);
+    step(&w, "<mi>r</mi>", NULL, hr, note);
+    snprintf(note, sizeof note, "centre of percussion J, behind the c.g. (= the %s node)", j_mode);
     step(&w, "<mi>s</mi>", "<mfrac><msup><mi>K</mi><mn>2</mn></msup><mi>r</mi></mfrac>", js,
-         "centre of percussion J, behind the c.g. (= bounce node)");
+         note);
 
     /* Headline: the finding in the course's words (slides 99-104). DI near 1 decouples the
      * motions; close frequencies beat (heterodyne) at f1 - f2. */
@@ -298,7 +308,9 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     bullet(section, text);
     snprintf(text, sizeof text, "Spring centre %s behind the front axle", al);
     bullet(section, text);
-    snprintf(text, sizeof text, "H and J at %s ahead and %s behind: the nodes", hr, js);
+    snprintf(text, sizeof text,
+             "Centres of percussion H (%s ahead) and J (%s behind) are the %s and %s nodes", hr,
+             js, h_mode, j_mode);
     bullet(section, text);
     return FR_OK;
 }

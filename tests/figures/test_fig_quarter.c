@@ -176,15 +176,18 @@ static void contact_table_matches_slide_28(void **state)
     size_t t = fr_dataset_table_find(ds, "contact_table");
     assert_true(t != (size_t)-1);
     assert_int_equal(fr_dataset_table_rows(ds, t), 11);
-    static const char *const l[11] = {"4.3", "4.5", "4.9", "5.2", "5.5", "6.1",
-                                      "6.6", "6.9", "7.1", "7.3", "8.6"};
-    static const char *const d[11] = {"5.13", "5.17", "5.24", "5.31", "5.37", "5.51",
-                                      "5.65", "5.71", "5.78", "5.85", "6.26"};
+    /* Slide 28's l (ft) and d (in), as it rounds them; the table itself is SI. */
+    static const double l_ft[11] = {4.3, 4.5, 4.9, 5.2, 5.5, 6.1, 6.6, 6.9, 7.1, 7.3, 8.6};
+    static const double d_in[11] = {5.13, 5.17, 5.24, 5.31, 5.37, 5.51,
+                                    5.65, 5.71, 5.78, 5.85, 6.26};
+    assert_string_equal(fr_dataset_table_unit(ds, t, 7), "m");
+    assert_string_equal(fr_dataset_table_unit(ds, t, 8), "m");
+    assert_string_equal(fr_dataset_table_unit(ds, t, 5), "Hz");
     for (size_t r = 0; r < 11; r++) {
-        assert_string_equal(fr_dataset_table_cell(ds, t, r, 7).text, l[r]);
-        assert_string_equal(fr_dataset_table_cell(ds, t, r, 8).text, d[r]);
+        assert_true(fabs(fr_dataset_table_cell(ds, t, r, 7).value / FR_FT_M - l_ft[r]) <= 0.05);
+        assert_true(fabs(fr_dataset_table_cell(ds, t, r, 8).value / FR_IN_M - d_in[r]) <= 0.005);
         /* standard g: 86.01 cpm (slide 28 printed 86.04 with g = 386.4 in/s^2) */
-        assert_string_equal(fr_dataset_table_cell(ds, t, r, 5).text, "86.01");
+        assert_true(fabs(fr_dataset_table_cell(ds, t, r, 5).value * 60.0 - 86.01) < 0.005);
     }
     fr_dataset_destroy(ds);
     fr_vehicle_destroy(v);

@@ -1,0 +1,65 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * flatride/display_units.h - the presentation-units layer: the one table of the units a reader
+ * sees. Every table, caption, finding, worked example, figure axis and legend takes its unit
+ * from here, so one document speaks one unit system.
+ *
+ * Per unit system there is one display unit per quantity kind, and for lengths (and the
+ * accelerations and areas built on them) a second, body-scale unit:
+ *   part scale  in | mm      deflections, travel, heights, radii, bump heights
+ *   body scale  ft | m       wheelbase, positions along the body (nodes, centres of
+ *                            percussion, spring centre), radius of gyration, road wavelengths
+ * The rule for a group of lengths shown together (one table column, one list, one sentence):
+ * body scale when the largest of them is at least FR_DISPLAY_BODY_SCALE_M, else part scale
+ * (fr_display_scale_for). Weights are shown as masses in kg (si) and as pounds (imperial), as
+ * the course writes them; frequency is Hz in both.
+ *
+ * Data exports never use this layer: they stay SI.
+ */
+#ifndef FLATRIDE_DISPLAY_UNITS_H
+#define FLATRIDE_DISPLAY_UNITS_H
+
+#include <stddef.h>
+
+#include "flatride/units.h"
+
+/* A group of lengths whose largest is at least this many metres is shown at body scale. */
+#define FR_DISPLAY_BODY_SCALE_M 1.0
+
+typedef enum fr_display_scale { FR_SCALE_PART, FR_SCALE_BODY } fr_display_scale;
+
+/* Quantities that are not one of the unit kinds of vehicle files. */
+typedef enum fr_display_extra {
+    FR_DISPLAY_AREA = FR_KIND_COUNT_, /* m^2: K^2, products of positions */
+    FR_DISPLAY_PER_S2,                /* 1/s^2: a and c of the pitch plane */
+    FR_DISPLAY_WEIGHT,                /* N of weight, shown as the mass it weighs (kg, lb) */
+    FR_DISPLAY_KIND_COUNT_
+} fr_display_extra;
+
+typedef struct fr_display_unit {
+    const char *ascii;    /* "lb*s/in", "m/s^2"; "" for ratios (plain text, charts) */
+    const char *text;     /* "lb·s/in", "m/s²" (UTF-8, for HTML and chart text) */
+    double si_per_unit;   /* si = shown * si_per_unit (weights: kg or lb of mass per N) */
+} fr_display_unit;
+
+/* The display unit of kind (an fr_unit_kind or fr_display_extra) at scale in system; never
+ * NULL for a kind below FR_DISPLAY_KIND_COUNT_ (NULL otherwise). Force is shown as the weight
+ * it equals (kg, lb), so force's si_per_unit converts N. */
+const fr_display_unit *fr_display_unit_of(fr_unit_system system, int kind,
+                                          fr_display_scale scale);
+
+/* The scale for a group of lengths whose largest magnitude is max_abs_m (NaN: part). */
+fr_display_scale fr_display_scale_for(double max_abs_m);
+
+/* SI value in the display unit. */
+double fr_display_from_si(const fr_display_unit *u, double si);
+
+/* "7.02 in", "1.12 Hz", "0.3" with `sig` significant digits; "n/a" for NaN, "∞" for
+ * infinities. */
+void fr_display_format(const fr_display_unit *u, double si, int sig, char *buf, size_t n);
+
+/* The kind whose SI spelling is unit in data exports ("N/m", "m/s^2", "m^2", "1/s^2", "N s/m");
+ * -1 for none, "1" and unknown units. */
+int fr_display_kind_of_si(const char *unit);
+
+#endif

@@ -1,0 +1,335 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The value list under a figure: every number named by its quantity, in its display unit,
+ * with why it is there. Scalars of a family of curves ("hop_freq_exact_3_hz" for the third
+ * curve) become one table with a row per curve, so every curve is listed; the others are a
+ * list of named values. The quantity names live here, keyed by the scalar's stem.
+ */
+#define _GNU_SOURCE /* strcasestr */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flatride/dataset.h"
+#include "flatride/display_units.h"
+#include "flatride/numfmt.h"
+#include "flatride/vehicle.h"
+#include "report_private.h"
+
+/* Stems (the key without its index and SI-unit suffix) and what the reader calls them. */
+static const struct {
+    const char *stem, *name;
+} k_names[] = {
+    {"sprung_freq_exact", "body frequency (2-DOF)"},
+    {"sprung_freq_simple", "body frequency, tire rigid"},
+    {"hop_freq_exact", "wheel-hop frequency (2-DOF)"},
+    {"unsprung_change", "change of unsprung weight"},
+    {"mass_ratio", "mass ratio \xce\xbc = mus/ms"},
+    {"spring_ratio", "spring ratio kt/ks"},
+    {"damping_ratio", "damping ratio \xce\xb6"},
+    {"tire_damping_ratio", "tire damping ct/cs"},
+    {"road_gain_peak", "largest road gain"},
+    {"road_gain_peak_freq", "frequency of the largest road gain"},
+    {"rms_accel", "RMS body acceleration, 0.5-80 Hz"},
+    {"weighted_rms_accel", "ISO 2631-1 Wk-weighted RMS acceleration"},
+    {"iso_rms", "RMS body acceleration, 0.5-80 Hz"},
+    {"iso_weighted_rms", "ISO 2631-1 Wk-weighted RMS acceleration"},
+    {"gillespie_rms", "RMS body acceleration, 0.5-80 Hz"},
+    {"gillespie_weighted_rms", "ISO 2631-1 Wk-weighted RMS acceleration"},
+    {"speed", "speed"},
+    {"sprung_weight", "sprung weight Ws"},
+    {"unsprung_weight", "unsprung weight Wus"},
+    {"spring_rate", "spring rate k"},
+    {"static_deflection", "static deflection Ws/k"},
+    {"sprung_freq", "body frequency sqrt(k g/Ws)/2\xcf\x80"},
+    {"l_min", "shortest road wavelength the wheel follows, l"},
+    {"d_max", "largest tire deflection d"},
+    {"node_pitch", "pitch node (+ ahead of the c.g.)"},
+    {"node_bounce", "bounce node (+ ahead of the c.g.)"},
+    {"percussion_h", "centre of percussion H, ahead of the c.g."},
+    {"percussion_j", "centre of percussion J, behind the c.g."},
+    {"seat_front_pitch_amplitude", "front seat amplitude in the pitch mode"},
+    {"seat_front_bounce_amplitude", "front seat amplitude in the bounce mode"},
+    {"seat_rear_pitch_amplitude", "rear seat amplitude in the pitch mode"},
+    {"seat_rear_bounce_amplitude", "rear seat amplitude in the bounce mode"},
+    {"hop_speed", "speed at which the wheel turns at wheel-hop frequency"},
+    {"course_overstatement", "slide 68's F/mus over the correct F/ms"},
+    {"lag", "delay of the rear wheel l/V"},
+    {"own_ratio", "the vehicle's ff/fr"},
+    {"front_end", "front end frequency"},
+    {"rear_end", "rear end frequency"},
+    {"optimum_ratio_design_speed", "ff/fr of the flattest ride at the design speed"},
+    {"design_speed", "design speed"},
+    {"quarter_accel_max", "largest body acceleration (quarter car)"},
+    {"quarter_travel_min", "largest suspension compression (quarter car)"},
+    {"quarter_rms_accel", "RMS body acceleration (quarter car)"},
+    {"half_rms_accel", "RMS body acceleration (half car)"},
+    {"half_pitch_max", "largest pitch angle (half car)"},
+    {"kerb_sprung", "body frequency, kerb"},
+    {"laden_sprung", "body frequency, laden"},
+    {"bounce", "bounce frequency"},
+    {"pitch", "pitch frequency"},
+    {"roll", "roll frequency"},
+    {"gd_n0", "Gd at 0.1 cycle/m"},
+    {"rms_elevation", "RMS road elevation"},
+    {"imbalance_mass", "imbalance mass"},
+    {"imbalance_radius", "imbalance radius"},
+};
+
+/* SI-unit suffixes of scalar keys, longest first. */
+static const char *const k_suffixes[] = {
+    "_n_s_per_m", "_m_per_s2", "_m_per_cycle", "_cycle_per_m", "_n_per_m", "_m_per_s",
+    "_per_s2", "_hz", "_m2", "_m3", "_rad", "_kg", "_m", "_n", "_s",
+};
+
+/* The key without a purely numeric part (*index gets it, or 0) and without its unit suffix. */
+static void stem_of(const char *key, char *stem, size_t n, int *index)
+{
+    *index = 0;
+    size_t w = 0;
+    const char *p = key;
+    while (*p && w + 1 < n) {
+        const char *e = strchr(p, '_');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        bool digits = len > 0 && !*index;
+        for (size_t i = 0; i < len && digits; i++)
+            digits = p[i] >= '0' && p[i] <= '9';
+        if (digits) {
+            *index = atoi(p);
+        } else {
+            if (w && w + 1 < n)
+                stem[w++] = '_';
+            for (size_t i = 0; i < len && w + 1 < n; i++)
+                stem[w++] = p[i];
+        }
+        p += len;
+        if (*p == '_')
+            p++;
+    }
+    stem[w] = '\0';
+    for (size_t i = 0; i < sizeof k_suffixes / sizeof k_suffixes[0]; i++) {
+        size_t ls = strlen(k_suffixes[i]), lk = strlen(stem);
+        if (lk > ls && strcmp(stem + lk - ls, k_suffixes[i]) == 0) {
+            stem[lk - ls] = '\0';
+            break;
+        }
+    }
+}
+
+static const char *name_of_stem(const char *stem)
+{
+    for (size_t i = 0; i < sizeof k_names / sizeof k_names[0]; i++)
+        if (strcmp(k_names[i].stem, stem) == 0)
+            return k_names[i].name;
+    return NULL;
+}
+
+/* Lengths measured along the body or the road are body scale (ft, m); the others
+ * (deflections, travel, heights, radii) part scale (in, mm), whatever their size. */
+static fr_display_scale scale_of_stem(const char *stem)
+{
+    static const char *const body[] = {"node", "percussion", "spring_centre", "wheelbase",
+                                       "cg_to", "overhang", "l_min", "length", "seat"};
+    for (size_t i = 0; i < sizeof body / sizeof body[0]; i++)
+        if (strstr(stem, body[i]))
+            return FR_SCALE_BODY;
+    return FR_SCALE_PART;
+}
+
+static void format_value(const fr_vehicle *v, int kind, fr_display_scale scale, double si,
+                         const char *unit, char *buf, size_t n)
+{
+    if (kind >= 0) {
+        rp_fmt_scaled(v, kind, scale, si, 4, buf, n);
+        return;
+    }
+    rp_fmt_scalar(v, si, unit, buf, n);
+}
+
+enum { FAMILY_MAX_QTY = 6, FAMILY_MAX_ROWS = 24 };
+
+bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
+               size_t summary_n)
+{
+    size_t n = fr_dataset_scalar_count(ds);
+    if (summary_n)
+        summary[0] = '\0';
+    /* Family quantities: stems that come with an index, in first-seen order. */
+    char fam[FAMILY_MAX_QTY][96];
+    int fam_kind[FAMILY_MAX_QTY];
+    size_t n_fam = 0;
+    int max_index = 0;
+    for (size_t i = 0; i < n; i++) {
+        fr_scalar_view s = fr_dataset_scalar_at(ds, i);
+        char stem[96];
+        int idx;
+        stem_of(s.key, stem, sizeof stem, &idx);
+        if (idx <= 0 || idx > FAMILY_MAX_ROWS)
+            continue;
+        if (idx > max_index)
+            max_index = idx;
+        bool known = false;
+        for (size_t f = 0; f < n_fam; f++)
+            known = known || strcmp(fam[f], stem) == 0;
+        if (!known && n_fam < FAMILY_MAX_QTY) {
+            snprintf(fam[n_fam], sizeof fam[0], "%s", stem);
+            fam_kind[n_fam++] = fr_display_kind_of_si(s.unit);
+        }
+    }
+    fr_mval *list = fr_mval_list();
+    for (size_t i = 0; i < n; i++) {
+        fr_scalar_view s = fr_dataset_scalar_at(ds, i);
+        char stem[96];
+        int idx;
+        stem_of(s.key, stem, sizeof stem, &idx);
+        if ((idx > 0 && idx <= FAMILY_MAX_ROWS && n_fam) || !isfinite(s.value))
+            continue;
+        const char *name = name_of_stem(stem);
+        if (!name && !s.description[0])
+            continue; /* nothing to call it by: the data export has it */
+        int kind = fr_display_kind_of_si(s.unit);
+        char value[96], label[256];
+        format_value(v, kind, scale_of_stem(stem), s.value, s.unit, value, sizeof value);
+        rp_sentence(name ? name : s.description, label, sizeof label);
+        /* "iso_c_gd_n0": the road class is part of the key */
+        if (strncmp(s.key, "iso_", 4) == 0 && s.key[4] && s.key[5] == '_') {
+            size_t l = strlen(label);
+            snprintf(label + l, sizeof label - l, ", ISO class %c", s.key[4] - 'a' + 'A');
+        }
+        fr_mval *o = fr_mval_object();
+        fr_mval_set_string(o, "label", label);
+        fr_mval_set_string(o, "value", value);
+        fr_mval_set_string(o, "key", s.key);
+        if (name && s.description[0] && !strcasestr(name, s.description))
+            fr_mval_set_string(o, "why", s.description);
+        fr_mval_append(list, o);
+    }
+    fr_mval_set_bool(item, "has_key_numbers", fr_mval_length(list) > 0);
+    fr_mval_set(item, "key_numbers", list);
+    if (!n_fam)
+        return false;
+
+    /* The family table: a row per curve (its legend text), a column per quantity. */
+    fr_mval *fam_tab = fr_mval_object();
+    fr_mval *cols = fr_mval_list();
+    fr_mval *c0 = fr_mval_object();
+    fr_mval_set_string(c0, "text", "Curve");
+    fr_mval_append(cols, c0);
+    for (size_t f = 0; f < n_fam; f++) {
+        const char *name = name_of_stem(fam[f]);
+        char head[200], label[160];
+        rp_sentence(name ? name : fam[f], label, sizeof label);
+        const char *ut = fam_kind[f] >= 0 ? rp_unit_text(v, fam_kind[f], scale_of_stem(fam[f])) : "";
+        if (ut[0])
+            snprintf(head, sizeof head, "%s (%s)", label, ut);
+        else
+            snprintf(head, sizeof head, "%s", label);
+        fr_mval *c = fr_mval_object();
+        fr_mval_set_string(c, "text", head);
+        fr_mval_append(cols, c);
+    }
+    fr_mval_set(fam_tab, "columns", cols);
+    fr_mval *rows = fr_mval_list();
+    /* The quantity that changes most across the curves makes the summary. */
+    double first[FAMILY_MAX_QTY], last[FAMILY_MAX_QTY];
+    char first_label[128] = "", last_label[128] = "";
+    for (size_t f = 0; f < n_fam; f++)
+        first[f] = last[f] = NAN;
+    /* Curves are named by their scalars' descriptions when those tell them apart. */
+    bool distinct = false;
+    {
+        const char *d1 = NULL;
+        for (size_t i = 0; i < n && !distinct; i++) {
+            fr_scalar_view s = fr_dataset_scalar_at(ds, i);
+            char stem[96];
+            int k;
+            stem_of(s.key, stem, sizeof stem, &k);
+            if (k <= 0 || !s.description[0])
+                continue;
+            if (!d1)
+                d1 = s.description;
+            else if (strcmp(d1, s.description) != 0)
+                distinct = true;
+        }
+    }
+    for (int idx = 1; idx <= max_index; idx++) {
+        fr_mval *row = fr_mval_object();
+        fr_mval *cells = fr_mval_list();
+        char curve[128] = "";
+        fr_mval *vals = fr_mval_list();
+        bool any = false;
+        for (size_t f = 0; f < n_fam; f++) {
+            fr_mval *c = fr_mval_object();
+            for (size_t i = 0; i < n; i++) {
+                fr_scalar_view s = fr_dataset_scalar_at(ds, i);
+                char stem[96];
+                int k;
+                stem_of(s.key, stem, sizeof stem, &k);
+                if (k != idx || strcmp(stem, fam[f]) != 0)
+                    continue;
+                char value[64];
+                const fr_display_unit *du = fam_kind[f] >= 0
+                    ? fr_display_unit_of(fr_vehicle_unit_system(v), fam_kind[f],
+                                         scale_of_stem(fam[f]))
+                    : NULL;
+                fr_fmt_sig(du ? fr_display_from_si(du, s.value) : s.value, 4, value, sizeof value);
+                if (!isfinite(s.value))
+                    snprintf(value, sizeof value, "\xe2\x80\x94");
+                fr_mval_set_string(c, "text", value);
+                fr_mval_set_string(c, "key", s.key);
+                if (!curve[0] && s.description[0])
+                    snprintf(curve, sizeof curve, "%s", s.description);
+                if (isnan(first[f]))
+                    first[f] = s.value;
+                last[f] = s.value;
+                any = true;
+            }
+            if (!fr_mval_get(c, "text"))
+                fr_mval_set_string(c, "text", "");
+            fr_mval_append(vals, c);
+        }
+        if (!any) {
+            fr_mval_destroy(row);
+            fr_mval_destroy(cells);
+            fr_mval_destroy(vals);
+            continue;
+        }
+        if (!curve[0] || !distinct)
+            snprintf(curve, sizeof curve, "%d", idx);
+        if (!first_label[0])
+            snprintf(first_label, sizeof first_label, "%s", curve);
+        snprintf(last_label, sizeof last_label, "%s", curve);
+        fr_mval_set_string(row, "curve", curve);
+        fr_mval_set(row, "values", vals);
+        fr_mval_destroy(cells);
+        fr_mval_append(rows, row);
+    }
+    fr_mval_set(fam_tab, "rows", rows);
+    fr_mval_set(item, "family", fam_tab);
+    fr_mval_set_bool(item, "has_family", true);
+
+    size_t best = (size_t)-1;
+    double best_change = 0.01;
+    for (size_t f = 0; f < n_fam; f++) {
+        if (fam_kind[f] < 0 || !isfinite(first[f]) || !isfinite(last[f]) || first[f] == 0)
+            continue;
+        double change = fabs(last[f] - first[f]) / fabs(first[f]);
+        if (change > best_change) {
+            best_change = change;
+            best = f;
+        }
+    }
+    if (best == (size_t)-1 || !summary_n || strcmp(first_label, last_label) == 0)
+        return false;
+    const char *name = name_of_stem(fam[best]);
+    fr_display_scale sc = scale_of_stem(fam[best]);
+    char a[64], b[64];
+    rp_fmt_scaled(v, fam_kind[best], sc, first[best], 3, a, sizeof a);
+    rp_fmt_scaled(v, fam_kind[best], sc, last[best], 3, b, sizeof b);
+    char what[160];
+    rp_sentence(name ? name : fam[best], what, sizeof what);
+    snprintf(summary, summary_n, "%s goes from %s (%s) to %s (%s)", what, a, first_label, b,
+             last_label);
+    return true;
+}
