@@ -104,6 +104,8 @@ typedef struct fr_erratum {
     const char *course;   /* what the course says */
     const char *correct;  /* what is right */
     const char *why;      /* one sentence */
+    bool formula;         /* a course formula every report applies, corrected (the review
+                             profile's footnotes); false: a number of one source's car */
 } fr_erratum;
 size_t fr_errata_count(void);
 const fr_erratum *fr_erratum_at(size_t i);

@@ -16,6 +16,12 @@ static const fr_option report_options[] = {
     {"templates", 0, true, false, "DIR  templates directory (default: installed)"},
     {"output", 'o', true, false, "DIR  output directory (default out/report)"},
     {"self-contained", 0, false, false, "one HTML file with figures embedded"},
+    {"profile", 0, true, false,
+     "course|review  slide references and errata (course, default for built-ins) or the "
+     "vehicle's results only (review, default for files)"},
+    {"sections", 0, true, false, "A,B  only these sections (params, quarter, shock, holding, "
+     "trans, road, imbalance, pitch, olley, modes, step, lmv, other)"},
+    {"skip", 0, true, false, "A,B  leave these sections out"},
     {"quiet", 'q', false, false, "no progress on stderr"},
     {"stats", 0, false, false, "print the time of each stage on stderr"},
     {"help", 'h', false, false, "this text"},
@@ -52,6 +58,16 @@ int fr_cmd_report(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "--template: '%s' is not report or slides", tmpl);
         return fr_cli_fail(&err);
     }
+    const char *profile = fr_args_value(&a, "profile");
+    fr_report_profile prof = FR_REPORT_PROFILE_AUTO;
+    if (profile && strcmp(profile, "course") == 0)
+        prof = FR_REPORT_PROFILE_COURSE;
+    else if (profile && strcmp(profile, "review") == 0)
+        prof = FR_REPORT_PROFILE_REVIEW;
+    else if (profile) {
+        fr_error_set(&err, FR_ERR_USAGE, "--profile: '%s' is not course or review", profile);
+        return fr_cli_fail(&err);
+    }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     const char *spec = fr_args_value(&a, "vehicle");
@@ -78,8 +94,17 @@ int fr_cmd_report(int argc, char **argv)
         .quiet = fr_args_has(&a, "quiet"),
         .input_sha256 = input_sha,
         .stats = &stats,
+        .profile = prof,
+        .sections = fr_args_value(&a, "sections"),
+        .skip_sections = fr_args_value(&a, "skip"),
     };
     fr_status st = fr_report_build(&o, &err);
+    if (st == FR_OK && !o.quiet) {
+        /* Where the output went, as Quarto says it. */
+        const char *dir = o.output_dir && o.output_dir[0] ? o.output_dir : "out/report";
+        size_t n = strlen(dir);
+        fprintf(stderr, "Output created: %s%sindex.html\n", dir, n && dir[n - 1] == '/' ? "" : "/");
+    }
     if (st == FR_OK && fr_args_has(&a, "stats"))
         fprintf(stderr,
                 "report: %zu figures, %zu tables (%zu left out); ms: setup %.1f, compute %.1f, "

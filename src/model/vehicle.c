@@ -289,6 +289,8 @@ fr_status fr_vehicle_finalize_at(fr_vehicle *v, const char *where, fr_error *err
             if (st != FR_OK)
                 return fr_error_set(err, st, "out of memory");
         }
+    if (fr_vehicle_unit_system(v) == FR_UNITS_SI && fr_vehicle_apply_si_defaults(v) != FR_OK)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     const fr_slot *name = fr_vehicle_slot(v, "vehicle", "name");
     if (!name->given)
         return problem(&c, section_line(v, "vehicle"),

@@ -58,6 +58,9 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
 void fr_slot_clear(fr_slot *s);
 /* Put slot i back to its default (not given, not derived). */
 fr_status fr_vehicle_slot_restore_default(fr_vehicle *v, size_t i);
+/* The study defaults of an SI vehicle in SI round numbers (50 km/h, 50 mm, 0.5 kg at
+ * 300 mm, 30/60/90/120 km/h) where the file gave none (vehicle_value.c). */
+fr_status fr_vehicle_apply_si_defaults(fr_vehicle *v);
 /* Reset every slot to its default. */
 fr_status fr_vehicle_reset_defaults(fr_vehicle *v);
 /* Recompute derived values and check cross-key consistency; messages name `source` and the

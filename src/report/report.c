@@ -81,6 +81,125 @@ static const section_def plan[] = {
      NULL, {"lmv", "lmv-table", NULL}},
 };
 
+const char *const *fr_report_section_ids(void)
+{
+    static const char *const ids[] = {"params", "quarter", "shock", "holding", "trans",
+                                      "road", "imbalance", "pitch", "olley", "modes",
+                                      "step", "lmv", "other", NULL};
+    return ids;
+}
+
+/* Whether id is in the comma-separated list (NULL: no list). */
+static bool in_list(const char *list, const char *id)
+{
+    size_t n = strlen(id);
+    for (const char *p = list; p && *p;) {
+        const char *e = strchr(p, ',');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        if (len == n && strncmp(p, id, n) == 0)
+            return true;
+        p = e ? e + 1 : p + len;
+    }
+    return false;
+}
+
+/* Every id of list is a section id; else FR_ERR_USAGE naming it. */
+static fr_status check_list(const char *option, const char *list, fr_error *err)
+{
+    for (const char *p = list; p && *p;) {
+        const char *e = strchr(p, ',');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        bool ok = false;
+        for (const char *const *id = fr_report_section_ids(); *id && !ok; id++)
+            ok = strlen(*id) == len && strncmp(*id, p, len) == 0;
+        if (!ok)
+            return fr_error_set(err, FR_ERR_USAGE,
+                                "%s: unknown section '%.*s' (params, quarter, shock, holding, "
+                                "trans, road, imbalance, pitch, olley, modes, step, lmv, other)",
+                                option, (int)len, p);
+        p = e ? e + 1 : p + len;
+    }
+    return FR_OK;
+}
+
+static bool section_wanted(const fr_report_options *o, const char *id)
+{
+    if (o->sections && !in_list(o->sections, id))
+        return false;
+    return !in_list(o->skip_sections, id);
+}
+
+/* The review profile's text: the course apparatus removed. " (slide 28)", " (slides 23-25)",
+ * " (seed 003)" and a leading "slide 28: " go; the rest stays as written. */
+static void strip_course_refs(const char *in, char *out, size_t n)
+{
+    size_t w = 0;
+    for (const char *p = in; *p && w + 1 < n;) {
+        if (strncmp(p, " (slide", 7) == 0 || strncmp(p, " (seed ", 7) == 0) {
+            const char *close = strchr(p, ')');
+            if (close) {
+                p = close + 1;
+                continue;
+            }
+        }
+        if (p == in && strncmp(p, "slide ", 6) == 0) {
+            const char *colon = strstr(p, ": ");
+            if (colon && colon - p < 16) {
+                p = colon + 2;
+                continue;
+            }
+        }
+        out[w++] = *p++;
+    }
+    out[w] = '\0';
+}
+
+/* Rewrite the string, or list of strings, at obj[key] without course references. */
+static void strip_refs_at(fr_mval *obj, const char *key)
+{
+    const fr_mval *v = fr_mval_get(obj, key);
+    char buf[2048];
+    if (fr_mval_str(v)) {
+        strip_course_refs(fr_mval_str(v), buf, sizeof buf);
+        fr_mval_set_string(obj, key, buf);
+    } else if (v && fr_mval_kind_of(v) == FR_MVAL_LIST) {
+        fr_mval *list = fr_mval_list();
+        for (size_t i = 0; i < fr_mval_length(v); i++) {
+            const char *t = fr_mval_str(fr_mval_item(v, i));
+            if (!t) {
+                fr_mval_append(list, fr_mval_copy(fr_mval_item(v, i)));
+                continue;
+            }
+            strip_course_refs(t, buf, sizeof buf);
+            fr_mval_append(list, fr_mval_string(buf));
+        }
+        fr_mval_set(obj, key, list);
+    }
+}
+
+/* The review profile: no slide or seed numbers anywhere in a section. */
+static void strip_section_refs(fr_mval *sec)
+{
+    static const char *const sec_keys[] = {"intro", "paras", "headline", "bullets"};
+    static const char *const item_keys[] = {"caption", "alt", "finding", "bullets", "text"};
+    for (size_t k = 0; k < sizeof sec_keys / sizeof sec_keys[0]; k++)
+        strip_refs_at(sec, sec_keys[k]);
+    static const char *const lists[] = {"items", "refs"};
+    for (size_t l = 0; l < 2; l++) {
+        const fr_mval *items = fr_mval_get(sec, lists[l]);
+        for (size_t i = 0; i < fr_mval_length(items); i++) {
+            fr_mval *it = (fr_mval *)fr_mval_item(items, i);
+            for (size_t k = 0; k < sizeof item_keys / sizeof item_keys[0]; k++)
+                strip_refs_at(it, item_keys[k]);
+            const fr_mval *keys = fr_mval_get(it, "key_numbers");
+            for (size_t j = 0; j < fr_mval_length(keys); j++) {
+                strip_refs_at((fr_mval *)fr_mval_item(keys, j), "label");
+                strip_refs_at((fr_mval *)fr_mval_item(keys, j), "why");
+            }
+        }
+    }
+}
+
 /* Catalogue items that are not part of the report (benchmark and showcase). */
 static bool excluded(const char *name)
 {
@@ -185,6 +304,21 @@ static fr_status build_section(rp_build *b, const section_def *sd, const fr_figu
         }
         return FR_OK;
     }
+    if (b->review) {
+        strip_section_refs(sec);
+        /* An erratum is a footnote where the section uses the course's formula. */
+        fr_mval *foot = fr_mval_list();
+        for (size_t i = 0; i < fr_errata_count(); i++) {
+            const fr_erratum *e = fr_erratum_at(i);
+            if (strcmp(e->section, sd->id) != 0 || !e->formula)
+                continue;
+            char text[1024];
+            snprintf(text, sizeof text, "Note on a course formula (%s): %s; correct: %s (%s).",
+                     e->source, e->course, e->correct, e->why);
+            fr_mval_append(foot, fr_mval_string(text));
+        }
+        fr_mval_set(sec, "footnotes", foot);
+    }
     ++*number;
     fr_mval_set_number(sec, "number", *number);
     char anchor[64];
@@ -194,7 +328,18 @@ static fr_status build_section(rp_build *b, const section_def *sd, const fr_figu
 }
 
 /* Rows of a table that fit on one slide in the dense style. */
-enum { SLIDE_TABLE_ROWS = 16 };
+enum { SLIDE_TABLE_ROWS = 12 };
+
+/* A headline stays on one line: longer ones get a smaller size (slides.mustache). */
+static void set_headline(fr_mval *slide, const char *text)
+{
+    fr_mval_set_string(slide, "headline", text);
+    size_t n = strlen(text);
+    if (n > 100)
+        fr_mval_set_string(slide, "headline_class", "longer");
+    else if (n > 78)
+        fr_mval_set_string(slide, "headline_class", "long");
+}
 
 /* Bullets seen so far in the deck: a bullet says its thing once. */
 typedef struct seen_bullets {
@@ -239,7 +384,7 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             fr_mval *sl = fr_mval_object();
             fr_mval_set_number(sl, "page", ++page);
             fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
-            fr_mval_set_string(sl, "headline", sec_head ? sec_head : fr_mval_str(fr_mval_get(sec, "heading")));
+            set_headline(sl, sec_head ? sec_head : fr_mval_str(fr_mval_get(sec, "heading")));
             fr_mval *fresh = fresh_bullets(&seen, sec_bullets, sec_head);
             fr_mval_set_bool(sl, "has_bullets", fr_mval_length(fresh) > 0);
             fr_mval_set(sl, "bullets", fresh);
@@ -273,7 +418,7 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                     snprintf(h, sizeof h, "%s", head);
                 else
                     snprintf(h, sizeof h, "%s (continued)", head);
-                fr_mval_set_string(sl, "headline", h);
+                set_headline(sl, h);
                 if (part == 0) {
                     fr_mval *fresh = fresh_bullets(&seen, bl, head);
                     fr_mval_set_bool(sl, "has_bullets", fr_mval_length(fresh) > 0);
@@ -349,7 +494,8 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval *sections = fr_mval_list(), *left_out = fr_mval_list();
     int number = 0;
 
-    /* Section 0: the vehicle's parameters (always). */
+    /* Section 0: the vehicle's parameters (unless left out with --skip / --sections). */
+    bool want_params = section_wanted(b->opts, "params");
     fr_mval *params = fr_mval_object();
     fr_mval_set_string(params, "id", "params");
     fr_mval_set_string(params, "heading", "Vehicle parameters");
@@ -385,7 +531,13 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_bool(ptab, "dense", fr_mval_length(fr_mval_get(ptab, "rows")) > 12);
     fr_mval_set(params, "refs", prefs);
     fr_mval_set_string(params, "headline", fr_vehicle_title(v));
-    fr_mval_append(sections, params);
+    if (want_params) {
+        fr_mval_append(sections, params);
+    } else {
+        fr_mval_destroy(params);
+        b->n_tables = 0;
+        number = 0;
+    }
 
     /* Which catalogue entries each section gets, and how many figures will be drawn. */
     size_t n_cat = fr_catalogue_count();
@@ -415,6 +567,9 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     }
     free(claimed);
     for (size_t s = 0; s <= n_plan; s++)
+        if (!section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
+            per_section[s].n = 0;
+    for (size_t s = 0; s <= n_plan; s++)
         for (size_t i = 0; i < per_section[s].n; i++)
             if (per_section[s].defs[i]->kind == FR_ITEM_FIGURE &&
                 (!per_section[s].defs[i]->applies ||
@@ -426,17 +581,23 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
                                         NULL, {NULL}};
     fr_status st = FR_OK;
     for (size_t s = 0; s <= n_plan && st == FR_OK; s++)
-        st = build_section(b, s < n_plan ? &plan[s] : &further, per_section[s].defs,
+        if (section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
+            st = build_section(b, s < n_plan ? &plan[s] : &further, per_section[s].defs,
                            per_section[s].n, sections, left_out, &number, err);
     if (b->progress && b->progress_i)
-        fputc('\n', stderr);
+        fputs("\r\033[K", stderr); /* the progress line goes; "Output created" follows */
     if (st != FR_OK) {
         fr_mval_destroy(sections);
         fr_mval_destroy(left_out);
         return st;
     }
     /* The table of contents shows the sections in order with the appendix last. */
-    build_errata(root, sections);
+    if (b->review) {
+        fr_mval_set_bool(root, "has_errata", false);
+        fr_mval_set(root, "errata", fr_mval_list());
+    } else {
+        build_errata(root, sections);
+    }
     char deck[512];
     snprintf(deck, sizeof deck, "%s - ride analysis", fr_vehicle_title(v));
     build_slides(root, sections, deck);
@@ -486,6 +647,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
             return err->status;
         snprintf(templates_dir, sizeof templates_dir, "%s/templates", data);
     }
+    if (check_list("--sections", o->sections, err) != FR_OK ||
+        check_list("--skip", o->skip_sections, err) != FR_OK)
+        return err->status;
     if (rp_check_output_dir(out_dir, err) != FR_OK)
         return err->status;
     char date[11];
@@ -554,6 +718,8 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         rp_remove_tree(tmp);
     if (lock_fd >= 0)
         close(lock_fd);
+    b.stats.n_figures = (size_t)b.n_figures; /* as the page counts them (Table 1 included) */
+    b.stats.n_tables = (size_t)b.n_tables;
     if (o->stats)
         *o->stats = b.stats;
     fr_mval_destroy(root);

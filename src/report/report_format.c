@@ -126,3 +126,32 @@ void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, s
 {
     rp_fmt_scaled(v, (int)kind, FR_SCALE_BODY, si, 4, buf, n);
 }
+
+/* Greek and operator names as the reader writes them: "lambda" -> λ, "2pi" -> 2π, "omega"
+ * -> ω, "zeta" -> ζ, "mu" alone -> μ (UTF-8). */
+void rp_pretty_symbols(const char *in, char *out, size_t n)
+{
+    static const struct {
+        const char *ascii, *utf8;
+    } k_sym[] = {{"lambda", "\xce\xbb"}, {"omega", "\xcf\x89"}, {"zeta", "\xce\xb6"},
+                 {"2pi", "2\xcf\x80"}, {"theta", "\xce\xb8"}, {"alpha", "\xce\xb1"}};
+    size_t w = 0;
+    for (const char *p = in ? in : ""; *p && w + 4 < n;) {
+        bool done = false;
+        for (size_t k = 0; k < sizeof k_sym / sizeof k_sym[0] && !done; k++) {
+            size_t l = strlen(k_sym[k].ascii);
+            if (strncmp(p, k_sym[k].ascii, l) == 0) {
+                size_t u = strlen(k_sym[k].utf8);
+                if (w + u + 1 >= n)
+                    break;
+                memcpy(out + w, k_sym[k].utf8, u);
+                w += u;
+                p += l;
+                done = true;
+            }
+        }
+        if (!done)
+            out[w++] = *p++;
+    }
+    out[w] = '\0';
+}

@@ -90,13 +90,17 @@ static bool same_word(const char *a, const char *b)
     return a && strcasecmp(a, b) == 0;
 }
 
-/* "RMS a (m/s²)" -> "RMS a": the report states the display unit itself. */
+/* "RMS a (m/s²)" -> "RMS a": the report states the display unit itself. A parenthesis that
+ * is not a unit ("Re(lambda)") stays. */
 static void strip_unit(char *name)
 {
     size_t n = strlen(name);
     if (n && (name[n - 1] == ')' || name[n - 1] == ']')) {
         char *open = strrchr(name, name[n - 1] == ')' ? '(' : '[');
-        if (open && open > name) {
+        char inner[64] = "";
+        if (open && (size_t)(name + n - 1 - open - 1) < sizeof inner)
+            memcpy(inner, open + 1, (size_t)(name + n - 1 - open - 1));
+        if (open && open > name && (fr_unit_find(inner) || strcmp(inner, "%") == 0)) {
             *open = '\0';
             for (n = strlen(name); n && name[n - 1] == ' '; n--)
                 name[n - 1] = '\0';
@@ -141,6 +145,8 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
         col_scale[c] = col_kind[c] == FR_KIND_LENGTH ? fr_display_scale_for(len_max) : FR_SCALE_PART;
         if (unit_col != (size_t)-1 && same_word(fr_dataset_table_header(ds, t, c), "shown"))
             skip[c] = true;
+        if (b->review && same_word(fr_dataset_table_header(ds, t, c), "course"))
+            skip[c] = true; /* the course's own numbers: the course profile's business */
     }
     fr_display_scale row_scale = fr_display_scale_for(row_len_max);
 
@@ -151,7 +157,9 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
             continue;
         const char *unit = fr_dataset_table_unit(ds, t, c);
         char head[300], name[200];
-        rp_sentence(fr_dataset_table_header(ds, t, c), name, sizeof name);
+        char raw[200];
+        rp_pretty_symbols(fr_dataset_table_header(ds, t, c), raw, sizeof raw);
+        rp_sentence(raw, name, sizeof name);
         if (col_kind[c] >= 0) {
             strip_unit(name);
             const char *ut = rp_unit_text(v, col_kind[c], col_scale[c]);
@@ -159,7 +167,7 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
                 snprintf(head, sizeof head, "%s (%s)", name, ut);
             else
                 snprintf(head, sizeof head, "%s", name);
-        } else if (unit && unit[0] && strcmp(unit, "1") != 0 && !strchr(name, '(')) {
+        } else if (unit && unit[0] && strcmp(unit, "1") != 0) {
             char u[64];
             rp_pretty_units(unit, u, sizeof u);
             snprintf(head, sizeof head, "%s (%s)", name, u);

@@ -67,6 +67,8 @@ bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
 void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, size_t n);
 /* Units as read: "lb-s^2/ft" -> "lb-s²/ft", "N*s/m" -> "N·s/m" (UTF-8). */
 void rp_pretty_units(const char *in, char *out, size_t n);
+/* "Im(lambda)/2pi" -> "Im(λ)/2π": Greek letters and 2π as symbols (UTF-8). */
+void rp_pretty_symbols(const char *in, char *out, size_t n);
 /* fr_fmt_sig shorthand. */
 void rp_fmt(double value, int sig, char *buf, size_t n);
 /* "Sprung mass" from "sprung mass": an ordinary first word is capitalised; a symbol ("ds",

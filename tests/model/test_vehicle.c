@@ -441,6 +441,23 @@ static void test_set_overrides(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* An imperial vehicle keeps the course's study defaults: 30 mph, 2 in, 1 lb at 12 in. */
+static void test_imperial_study_defaults(void **state)
+{
+    (void)state;
+    fr_vehicle *v = parse("[vehicle]\nname = imp\nunits = imperial\n[body]\n"
+                          "cg_to_front = 50 in\ncg_to_rear = 55 in\nsprung_weight = 2000 lb\n");
+    double x = 0;
+    assert_false(fr_vehicle_value(v, "study.speed", &x));
+    near_rel(x, 30 * 0.44704, 1e-12, "default speed (imperial)");
+    assert_false(fr_vehicle_value(v, "study.bump_height", &x));
+    near_rel(x, 2 * 0.0254, 1e-12, "default bump (imperial)");
+    const double *sp = NULL;
+    assert_int_equal(fr_vehicle_list(v, "speeds", &sp), 4);
+    near_rel(sp[3], 80 * 0.44704, 1e-12, "default speeds (imperial)");
+    fr_vehicle_destroy(v);
+}
+
 static void test_presence_defaults_and_derivations(void **state)
 {
     (void)state;
@@ -456,9 +473,14 @@ static void test_presence_defaults_and_derivations(void **state)
     double x = 0;
     assert_false(fr_vehicle_value(v, "body.pitch_inertia", &x));
     assert_true(isnan(x));
-    /* absent study keys give their documented defaults */
+    /* absent study keys give their documented defaults, in the vehicle's unit system: this
+     * file is mostly SI, so 50 km/h and 50 mm rather than 30 mph and 2 in converted */
     assert_false(fr_vehicle_value(v, "study.speed", &x));
-    near_rel(x, 30 * 0.44704, 1e-12, "default speed");
+    near_rel(x, 50 / 3.6, 1e-12, "default speed (si)");
+    assert_false(fr_vehicle_value(v, "study.bump_height", &x));
+    near_rel(x, 0.050, 1e-12, "default bump (si)");
+    assert_false(fr_vehicle_value(v, "study.imbalance_radius", &x));
+    near_rel(x, 0.300, 1e-12, "default imbalance radius (si)");
     assert_false(fr_vehicle_value(v, "front.damping_ratio", &x));
     near_rel(x, 0.3, 1e-15, "default zeta");
     /* ambiguous bare key */
@@ -529,6 +551,7 @@ int main(void)
         cmocka_unit_test(test_write_ini_round_trip),
         cmocka_unit_test(test_set_overrides),
         cmocka_unit_test(test_presence_defaults_and_derivations),
+        cmocka_unit_test(test_imperial_study_defaults),
         cmocka_unit_test(test_key_catalogue),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -10,7 +10,10 @@ over the DevTools protocol (--remote-debugging-pipe, python3 standard library on
   - nothing was logged to the console as an error, no exception was thrown, no request
     failed;
   - a screenshot of the page is not blank (many distinct colours, enough dark pixels);
-  - print-to-PDF of the slides gives exactly one page per slide, each 16:9 (pdfinfo).
+  - print-to-PDF of the slides gives exactly one page per slide, each 16:9 (pdfinfo);
+  - at 1920x1080, for the Jaguar's, the course car's and an SI car's slides, no slide's
+    content reaches past its footer or edges, and every chart is drawn at least 70% as
+    wide as the slide (one screenshot per slide in WORK_DIR/slides*-shots/).
 Screenshots and the PDF stay in WORK_DIR for people to look at.
 Exit 77 (ctest SKIP_RETURN_CODE) when chromium or pdfinfo is absent.
 """
@@ -229,6 +232,54 @@ def pdf_pages(pdf_path):
     return pages, float(size.group(1)), float(size.group(2))
 
 
+# Every slide: nothing of the head or body reaches past the footer or the slide's edges, and
+# every chart is drawn at least 70% as wide as the slide (object-fit: contain draws the
+# picture at the smaller of the box's width and its height times the aspect ratio).
+SLIDE_LAYOUT_JS = r"""
+Array.from(document.querySelectorAll('section.slide:not(.title-slide)')).flatMap(s => {
+  const r = s.getBoundingClientRect();
+  const foot = s.querySelector('.slide-foot');
+  const limit = foot ? foot.getBoundingClientRect().top : r.bottom;
+  const out = [];
+  s.querySelectorAll('.slide-head *, .slide-body *').forEach(e => {
+    const b = e.getBoundingClientRect();
+    if (b.width === 0 && b.height === 0) return;
+    if (getComputedStyle(e).display === 'none') return;
+    if (b.bottom > limit + 1 || b.right > r.right + 1 || b.left < r.left - 1)
+      out.push(s.id + ': ' + e.tagName.toLowerCase() + (e.className ? '.' + e.className : '') +
+               ' leaves its page (bottom ' + Math.round(b.bottom - limit) + ' px past the footer)');
+  });
+  s.querySelectorAll('.slide-main img').forEach(i => {
+    const b = i.getBoundingClientRect();
+    const drawn = Math.min(b.width, b.height * i.naturalWidth / i.naturalHeight);
+    if (drawn < 0.7 * r.width)
+      out.push(s.id + ': chart drawn ' + Math.round(100 * drawn / r.width) +
+               '% of the slide width (needs >= 70%)');
+  });
+  return out.slice(0, 3);
+})
+"""
+
+
+def slide_layout_problems(browser):
+    return browser.evaluate(SLIDE_LAYOUT_JS)
+
+
+def save_slide_shots(browser, out_dir):
+    """One 1920x1080 screenshot per slide, for people to look at."""
+    os.makedirs(out_dir, exist_ok=True)
+    rects = browser.evaluate(
+        "Array.from(document.querySelectorAll('section.slide')).map(s => {"
+        " const r = s.getBoundingClientRect();"
+        " return [s.id, r.left + window.scrollX, r.top + window.scrollY, r.width, r.height]; })")
+    for sid, x, y, w, h in rects:
+        shot = browser.send("Page.captureScreenshot", {
+            "format": "png", "captureBeyondViewport": True,
+            "clip": {"x": x, "y": y, "width": w, "height": h, "scale": 1920.0 / w}})
+        with open(os.path.join(out_dir, sid + ".png"), "wb") as f:
+            f.write(base64.b64decode(shot["data"]))
+
+
 def main():
     if len(sys.argv) < 3:
         print(__doc__)
@@ -242,7 +293,11 @@ def main():
         skip("pdfinfo not found (apt-get install poppler-utils): real-browser test not run")
     os.makedirs(work, exist_ok=True)
     env = dict(os.environ, SOURCE_DATE_EPOCH="1765670400")
-    builds = {"report": [], "single": ["--self-contained"], "slides": ["--template", "slides"]}
+    src = os.environ.get("FLATRIDE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+    si_car = os.path.join(src, "tests", "report", "cars", "si_hatch.ini")
+    builds = {"report": [], "single": ["--self-contained"], "slides": ["--template", "slides"],
+              "slides-course": ["--template", "slides", "-v", "course"],
+              "slides-si": ["--template", "slides", "-v", si_car]}
     for name, extra in builds.items():
         cmd = [flatride, "report", "-v", "jaguar", "-o", os.path.join(work, name), "--quiet"] + extra
         if templates:
@@ -259,12 +314,16 @@ def main():
         for name in builds:
             index = os.path.join(work, name, "index.html")
             browser.open("file://" + index)
+            if name.startswith("slides"):
+                browser.send("Emulation.setDeviceMetricsOverride",
+                             {"width": 1920, "height": 1080, "deviceScaleFactor": 1,
+                              "mobile": False})
             images = browser.evaluate(
                 "Array.from(document.images).map(i => [i.getAttribute('src').slice(0, 48),"
                 " i.complete, i.naturalWidth, i.naturalHeight])")
             bad = [i for i in images if not i[1] or i[2] <= 0]
             print("%s: %d images, %d not decoded" % (name, len(images), len(bad)))
-            if len(images) != n_figures:
+            if "-" not in name and len(images) != n_figures:
                 failures.append("%s: %d images on the page, the report has %d figures" %
                                 (name, len(images), n_figures))
             for b in bad:
@@ -284,6 +343,9 @@ def main():
                                     {"format": "png", "captureBeyondViewport": True})
                 with open(os.path.join(work, "report-full.png"), "wb") as f:
                     f.write(base64.b64decode(full["data"]))
+            if name.startswith("slides"):
+                failures += ["%s: %s" % (name, p) for p in slide_layout_problems(browser)]
+                save_slide_shots(browser, os.path.join(work, name + "-shots"))
             if name == "slides":
                 n_slides = browser.evaluate("document.querySelectorAll('section.slide').length")
                 pdf = browser.send("Page.printToPDF", {"preferCSSPageSize": True,

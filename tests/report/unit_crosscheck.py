@@ -1,0 +1,250 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Every number a report shows, read back from the page and checked against `flatride data`.
+
+usage: unit_crosscheck.py FLATRIDE_BINARY WORK_DIR VEHICLE...
+
+For each vehicle (a built-in name or a vehicle file) it builds the report, parses every table
+and every value list in index.html, converts each shown number from the unit its column
+header, row or label states into SI, and compares it with the SI number of the same item
+from `flatride data ITEM --format json` (rtol 1e-3: the page shows 4 significant digits).
+A table whose header names one unit while its numbers are in another (in/s^2 under
+"m/s²") fails, and so does a value list that says what a number is in the wrong unit.
+
+The page says where each number came from: a table cell carries data-ref="row,col" of the
+dataset table named by its <table data-item data-table>, a value carries data-key (the
+scalar's key). Numeric cells without either fail the test (every number must be checked).
+python3 standard library only.
+"""
+import html.parser
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+# Display units as the page writes them -> SI factor. "lb" is a pound of mass or of force:
+# the SI unit of the data decides (kg or N).
+LB_KG = 0.45359237
+G = 9.80665
+IN = 0.0254
+FT = 0.3048
+DISPLAY = {
+    "": 1.0, "%": 1.0, "Hz": 1.0, "cpm": 1.0 / 60.0, "s": 1.0, "kg": 1.0, "N": 1.0,
+    "mm": 1e-3, "m": 1.0, "in": IN, "ft": FT, "km/h": 1 / 3.6, "mph": 0.44704, "m/s": 1.0,
+    "m/s²": 1.0, "in/s²": IN, "ft/s²": FT, "N/mm": 1e3, "N/m": 1.0, "lb/in": LB_KG * G / IN,
+    "N·s/m": 1.0, "lb·s/in": LB_KG * G / IN, "kg·m²": 1.0, "lb·ft·s²": LB_KG * G * FT,
+    "°": math.pi / 180, "cycle/m": 1.0, "cycle/ft": 1 / FT, "m²": 1.0, "ft²": FT * FT,
+    "mm²": 1e-6, "in²": IN * IN, "s⁻²": 1.0, "m³": 1.0, "m/cycle": 1.0, "rad": 1.0,
+    "1/s": 1.0, "deg": math.pi / 180,
+}
+# SI units of the data exports -> factor to the base SI unit.
+DATA = {"": 1.0, "1": 1.0, "%": 1.0, "cpm": 1.0 / 60.0, "1/s^2": 1.0}
+
+
+def si_of_display(value, unit, data_unit):
+    if unit == "lb":
+        return value * (LB_KG * G if data_unit == "N" else LB_KG)
+    if unit not in DISPLAY:
+        raise KeyError("unknown display unit %r" % unit)
+    return value * DISPLAY[unit]
+
+
+def si_of_data(value, unit):
+    return value * DATA.get(unit, 1.0)
+
+
+NUM = re.compile(r"^\s*([-+\u2212]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
+
+
+def parse_number(text):
+    m = NUM.match(text.replace("\u2212", "-"))
+    if not m:
+        return None, None
+    return float(m.group(1)), m.group(2)
+
+
+def header_unit(text):
+    m = re.search(r"\(([^()]*)\)\s*$", text)
+    return m.group(1) if m else ""
+
+
+class Page(html.parser.HTMLParser):
+    """Tables (with their data attributes, headers, cells) and value lists of a report."""
+
+    def __init__(self):
+        super().__init__()
+        self.tables, self.values = [], []
+        self.stack = []  # open elements of interest
+        self.table = None
+        self.cell = None
+        self.dl_item = None
+        self.text = None
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "table":
+            self.table = {"item": a.get("data-item"), "table": a.get("data-table"),
+                          "unit_col": a.get("data-unit-col") == "1", "head": [], "rows": [],
+                          "values": "values" in (a.get("class") or "")}
+        elif tag == "tr" and self.table is not None:
+            self.row = []
+        elif tag in ("td", "th") and self.table is not None:
+            self.cell = {"tag": tag, "attrs": a, "text": ""}
+        elif tag == "dl" and "keys" in (a.get("class") or ""):
+            self.dl_item = a.get("data-item")
+        elif tag == "dd" and self.dl_item is not None:
+            self.text = {"key": a.get("data-key"), "text": ""}
+
+    def handle_data(self, data):
+        if self.cell is not None:
+            self.cell["text"] += data
+        if self.text is not None:
+            self.text["text"] += data
+
+    def handle_endtag(self, tag):
+        if tag in ("td", "th") and self.cell is not None:
+            self.row.append(self.cell)
+            self.cell = None
+        elif tag == "tr" and self.table is not None:
+            if self.row and all(c["tag"] == "th" for c in self.row) and not self.table["head"]:
+                self.table["head"] = [c["text"].strip() for c in self.row]
+            else:
+                self.table["rows"].append(self.row)
+        elif tag == "table" and self.table is not None:
+            self.tables.append(self.table)
+            self.table = None
+        elif tag == "dd" and self.text is not None:
+            self.values.append((self.dl_item, self.text["key"], self.text["text"].strip()))
+            self.text = None
+        elif tag == "dl":
+            self.dl_item = None
+
+
+class Checker:
+    def __init__(self, exe, vehicle):
+        self.exe, self.vehicle = exe, vehicle
+        self.cache = {}
+        self.failures, self.checked = [], 0
+
+    def data(self, item):
+        if item not in self.cache:
+            out = subprocess.run([self.exe, "data", item, "-v", self.vehicle, "--format", "json"],
+                                 capture_output=True, text=True, check=True).stdout
+            self.cache[item] = json.loads(out)
+        return self.cache[item]
+
+    def compare(self, where, shown, unit, si_value, data_unit):
+        try:
+            got = si_of_display(shown, unit, data_unit)
+        except KeyError as e:
+            self.failures.append("%s: %s" % (where, e))
+            return
+        want = si_of_data(si_value, data_unit)
+        self.checked += 1
+        if not math.isclose(got, want, rel_tol=1e-3, abs_tol=1e-12):
+            self.failures.append("%s: page shows %g %s = %g SI, data says %g %s" %
+                                 (where, shown, unit, got, si_value, data_unit))
+
+    def table(self, t):
+        if t["values"]:
+            return self.family(t)
+        if not t["item"] or not t["table"]:
+            return  # the vehicle parameters table: as given in the file, not a data export
+        d = self.data(t["item"])
+        tabs = [x for x in d["tables"] if x["name"] == t["table"]]
+        if not tabs:
+            self.failures.append("%s: no table %s in its data" % (t["item"], t["table"]))
+            return
+        dt = tabs[0]
+        cols = [c["name"].lower() for c in dt["columns"]]
+        unit_col = cols.index("unit") if t["unit_col"] else None
+        shown_unit_col = None
+        if t["unit_col"]:
+            shown_unit_col = [h.lower() for h in t["head"]].index("unit")
+        for row in t["rows"]:
+            for ci, cell in enumerate(row):
+                ref = cell["attrs"].get("data-ref")
+                text = cell["text"].strip()
+                value, _ = parse_number(text)
+                if not ref:
+                    if value is not None and "n" in (cell["attrs"].get("class") or "").split():
+                        self.failures.append("%s/%s: number %r without data-ref" %
+                                             (t["item"], t["table"], text))
+                    continue
+                r, c = (int(x) for x in ref.split(","))
+                si_value = dt["rows"][r][c]
+                where = "%s/%s row %d col %d (%s)" % (t["item"], t["table"], r, c, self.vehicle)
+                if si_value is None or value is None:
+                    self.failures.append("%s: %r vs %r" % (where, text, si_value))
+                    continue
+                if unit_col is not None:
+                    data_unit = dt["rows"][r][unit_col]
+                    unit = row[shown_unit_col]["text"].strip()
+                else:
+                    data_unit = dt["columns"][c]["unit"]
+                    unit = header_unit(t["head"][ci])
+                self.compare(where, value, unit, si_value, data_unit)
+
+    def family(self, t):
+        d = self.data(t["item"])
+        for row in t["rows"]:
+            for ci, cell in enumerate(row):
+                key = cell["attrs"].get("data-key")
+                if not key:
+                    continue
+                value, _ = parse_number(cell["text"])
+                info = d["scalar_info"][key]
+                where = "%s value %s (%s)" % (t["item"], key, self.vehicle)
+                if value is None:
+                    if d["scalars"][key] is not None:
+                        self.failures.append("%s: %r not a number" % (where, cell["text"]))
+                    continue
+                self.compare(where, value, header_unit(t["head"][ci]), d["scalars"][key],
+                             info["unit"])
+
+    def value(self, item, key, text):
+        where = "%s value %s (%s)" % (item, key, self.vehicle)
+        if not key:
+            self.failures.append("%s: a value without data-key: %r" % (where, text))
+            return
+        d = self.data(item)
+        value, unit = parse_number(text)
+        if value is None:
+            self.failures.append("%s: %r is not a number" % (where, text))
+            return
+        self.compare(where, value, unit, d["scalars"][key], d["scalar_info"][key]["unit"])
+
+
+def main():
+    if len(sys.argv) < 4:
+        print(__doc__)
+        return 2
+    exe, work = sys.argv[1], sys.argv[2]
+    os.makedirs(work, exist_ok=True)
+    failures, total = [], 0
+    for vehicle in sys.argv[3:]:
+        out = os.path.join(work, os.path.splitext(os.path.basename(vehicle))[0])
+        subprocess.run([exe, "report", "-q", "-v", vehicle, "-o", out], check=True)
+        page = Page()
+        with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
+            page.feed(f.read())
+        ck = Checker(exe, vehicle)
+        for t in page.tables:
+            ck.table(t)
+        for item, key, text in page.values:
+            ck.value(item, key, text)
+        print("%s: %d numbers checked, %d wrong" % (vehicle, ck.checked, len(ck.failures)))
+        if ck.checked < 50:
+            ck.failures.append("%s: only %d numbers found on the page" % (vehicle, ck.checked))
+        failures += ck.failures
+        total += ck.checked
+    for f in failures[:60]:
+        print("FAIL " + f)
+    print("%d numbers checked, %d failures" % (total, len(failures)))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
