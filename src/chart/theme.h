@@ -7,7 +7,7 @@
 
 #define THEME_TEXT_COLOR ((fr_rgba){34, 34, 34, 255})
 #define THEME_AXIS_COLOR ((fr_rgba){68, 68, 68, 255})
-#define THEME_TICK_LABEL_COLOR ((fr_rgba){51, 51, 51, 255})
+#define THEME_TICK_LABEL_COLOR ((fr_rgba){17, 17, 17, 255}) /* near black: read from afar */
 #define THEME_GRID_COLOR ((fr_rgba){221, 221, 221, 255})
 #define THEME_MINOR_GRID_COLOR ((fr_rgba){238, 238, 238, 255})
 #define THEME_LEGEND_BG ((fr_rgba){255, 255, 255, 255})

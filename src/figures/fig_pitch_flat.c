@@ -138,7 +138,12 @@ FP_BUILD(fp_build_flat_ride)
             sty.color = k_ink;
             sty.width_px = 5;
         } else {
-            sty.color = fr_chart_palette(i);
+            /* Distinct hues in ratio order (the palette's sixth, sky blue, is too close to its
+             * first for 0.70 beside 1.20); black is the vehicle's own ratio. */
+            static const fr_rgba family[6] = {{0, 114, 178, 255}, {0, 158, 115, 255},
+                                              {230, 159, 0, 255}, {213, 94, 0, 255},
+                                              {204, 121, 167, 255}, {140, 86, 40, 255}};
+            sty.color = i < 6 ? family[i] : fr_chart_palette(i);
             sty.width_px = 2.5f;
         }
         fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);

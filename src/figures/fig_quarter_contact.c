@@ -237,7 +237,8 @@ FQ_BUILD(fq_build_contact_table)
         for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++)
             chg[n++] = fr_contact_table_change_pct[i] / 100.0;
     /* SI columns; the report shows them in the vehicle's display units. */
-    const char *headers[9] = {"Ws", "Wus", "chg", "k", "ds", "fn", "T", "min l", "max d"};
+    const char *headers[9] = {"Ws", "Wus", "Wus change", "k", "ds", "fn", "T",
+                              "l, shortest road wavelength", "d, deepest dip followed"};
     const char *units[9] = {"N", "N", "%", "N/m", "m", "Hz", "s", "m", "m"};
     size_t t;
     char vbuf[32], title[160];

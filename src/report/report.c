@@ -385,7 +385,8 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             fr_mval_set_number(sl, "page", ++page);
             fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
             set_headline(sl, sec_head ? sec_head : fr_mval_str(fr_mval_get(sec, "heading")));
-            fr_mval *fresh = fresh_bullets(&seen, sec_bullets, sec_head);
+            /* A worked example takes the slide's width; a section without one has bullets. */
+            fr_mval *fresh = worked ? fr_mval_list() : fresh_bullets(&seen, sec_bullets, sec_head);
             fr_mval_set_bool(sl, "has_bullets", fr_mval_length(fresh) > 0);
             fr_mval_set(sl, "bullets", fresh);
             if (worked)
@@ -404,7 +405,10 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 snprintf(head, sizeof head, "%s", finding);
             else
                 snprintf(head, sizeof head, "%s", fr_mval_str(fr_mval_get(it, "caption")));
-            const fr_mval *bl = (first && sec_bullets) ? sec_bullets : fr_mval_get(it, "bullets");
+            /* The section's bullets go with its first chart or table (not beside the worked
+             * example, which needs the slide's width); later items bring their own. */
+            const fr_mval *bl = (i == 0 && fr_mval_length(sec_bullets)) ? sec_bullets
+                                                                         : fr_mval_get(it, "bullets");
             /* A long table continues over as many slides as it needs. */
             const fr_mval *rows = fr_mval_get(it, "rows");
             size_t n_rows = fr_mval_length(rows);

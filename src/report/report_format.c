@@ -95,9 +95,12 @@ void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, 
 static bool ordinary_word(const char *text)
 {
     size_t n = 0;
-    for (const char *p = text; *p && *p != ' '; p++, n++)
+    for (const char *p = text; *p && *p != ' '; p++, n++) {
+        if ((*p == ',' || *p == ':' || *p == ';') && (p[1] == ' ' || !p[1]))
+            break; /* "road, axle and body gains" */
         if (!((*p >= 'a' && *p <= 'z') || *p == '-'))
             return false;
+    }
     return n >= 4;
 }
 

@@ -209,13 +209,20 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
             char num[64];
             const fr_display_unit *du =
                 kind >= 0 ? fr_display_unit_of(fr_vehicle_unit_system(v), kind, sc) : NULL;
-            fr_fmt_sig(du ? fr_display_from_si(du, cv.value) : cv.value, 4, num, sizeof num);
+            double shown = du ? fr_display_from_si(du, cv.value) : cv.value;
+            if (kind < 0 && fabs(shown) < 1e-12)
+                shown = 0; /* a share of 5e-33 is rounding noise: none */
+            fr_fmt_sig(shown, 4, num, sizeof num);
             add_data_cell(cells, num, r, c);
         }
         fr_mval_set(row, "cells", cells);
         fr_mval_append(rows, row);
     }
     fr_mval_set_bool(tab, "dense", nr > 12);
+    size_t shown_cols = 0;
+    for (size_t c = 0; c < nc; c++)
+        shown_cols += !skip[c];
+    fr_mval_set_bool(tab, "wide", shown_cols > 6); /* smaller text on a slide */
     fr_mval_set(tab, "rows", rows);
     fr_mval_set_string(tab, "data_table", fr_dataset_table_name(ds, t));
     fr_mval_set_bool(tab, "unit_col", unit_col != (size_t)-1);
@@ -269,6 +276,8 @@ static void key_numbers(rp_build *b, const fr_dataset *ds, fr_mval *item)
         fr_dataset_note_at(ds, i, &key, &text);
         if (strncmp(key, "erratum", 7) == 0 && b->review)
             continue;
+        if (strlen(text) < 24 || !strchr(text, ' '))
+            continue; /* a bare value ("pitch", "pass") is not a finding */
         char sentence[400];
         rp_sentence(text, sentence, sizeof sentence);
         fr_mval_append(bullets, fr_mval_string(sentence));

@@ -201,8 +201,10 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         fr_mval_set_string(o, "label", label);
         fr_mval_set_string(o, "value", value);
         fr_mval_set_string(o, "key", s.key);
-        if (name && s.description[0] && !strcasestr(name, s.description))
-            fr_mval_set_string(o, "why", s.description);
+        char why[256];
+        rp_pretty_symbols(s.description, why, sizeof why);
+        if (name && why[0] && !strcasestr(name, why) && !strcasestr(why, name))
+            fr_mval_set_string(o, "why", why);
         fr_mval_append(list, o);
     }
     fr_mval_set_bool(item, "has_key_numbers", fr_mval_length(list) > 0);

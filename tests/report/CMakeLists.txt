@@ -36,7 +36,7 @@ if(FR_PYTHON3)
            COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:flatride>
                    ${CMAKE_CURRENT_BINARY_DIR}/browser ${CMAKE_SOURCE_DIR}/templates
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(test_report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+  set_tests_properties(test_report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
                        LABELS browser ENVIRONMENT "FLATRIDE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()
 

@@ -13,7 +13,8 @@ over the DevTools protocol (--remote-debugging-pipe, python3 standard library on
   - print-to-PDF of the slides gives exactly one page per slide, each 16:9 (pdfinfo);
   - at 1920x1080, for the Jaguar's, the course car's and an SI car's slides, no slide's
     content reaches past its footer or edges, and every chart is drawn at least 70% as
-    wide as the slide (one screenshot per slide in WORK_DIR/slides*-shots/).
+    wide as the slide (one screenshot per Jaguar slide in WORK_DIR/slides-shots/;
+    FLATRIDE_SLIDE_SHOTS=all shoots every deck).
 Screenshots and the PDF stay in WORK_DIR for people to look at.
 Exit 77 (ctest SKIP_RETURN_CODE) when chromium or pdfinfo is absent.
 """
@@ -345,7 +346,8 @@ def main():
                     f.write(base64.b64decode(full["data"]))
             if name.startswith("slides"):
                 failures += ["%s: %s" % (name, p) for p in slide_layout_problems(browser)]
-                save_slide_shots(browser, os.path.join(work, name + "-shots"))
+                if name == "slides" or os.environ.get("FLATRIDE_SLIDE_SHOTS") == "all":
+                    save_slide_shots(browser, os.path.join(work, name + "-shots"))
             if name == "slides":
                 n_slides = browser.evaluate("document.querySelectorAll('section.slide').length")
                 pdf = browser.send("Page.printToPDF", {"preferCSSPageSize": True,
