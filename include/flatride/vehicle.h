@@ -82,6 +82,8 @@ fr_unit_system fr_vehicle_unit_system(const fr_vehicle *v);
 /* ---- generic access by key ("section.key" or an unambiguous bare key) ---- */
 /* true when the file, a --set or a derivation gave the key. Unknown keys are false. */
 bool fr_vehicle_has(const fr_vehicle *v, const char *key);
+/* true when the key was derived from others (not given by the file or a --set). */
+bool fr_vehicle_derived(const fr_vehicle *v, const char *key);
 /* Numeric key in SI: returns presence; *si_value gets the value, or the key's documented
  * default when absent (NaN when it has none). */
 bool fr_vehicle_value(const fr_vehicle *v, const char *key, double *si_value);

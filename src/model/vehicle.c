@@ -417,6 +417,12 @@ bool fr_vehicle_has(const fr_vehicle *v, const char *key)
     return i != (size_t)-1 && present(&v->slots[i]);
 }
 
+bool fr_vehicle_derived(const fr_vehicle *v, const char *key)
+{
+    size_t i = resolve_key(key);
+    return i != (size_t)-1 && !v->slots[i].given && v->slots[i].derived;
+}
+
 bool fr_vehicle_value(const fr_vehicle *v, const char *key, double *si_value)
 {
     size_t i = resolve_key(key);

@@ -520,7 +520,8 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_number(ptab, "number", b->n_tables);
     fr_mval_set_string(ptab, "label", label);
     fr_mval_set_string(ptab, "anchor", anchor);
-    fr_mval_set_string(ptab, "caption", "Vehicle parameters as given in the file");
+    fr_mval_set_string(ptab, "caption",
+                       "Vehicle parameters: given in the file, or derived from what it gives");
     fr_mval *pitems = fr_mval_list(), *prefs = fr_mval_list();
     fr_mval_append(pitems, ptab);
     fr_mval *r = fr_mval_object();

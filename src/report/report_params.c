@@ -18,8 +18,8 @@ fr_mval *rp_params_table(const fr_vehicle *v)
 {
     fr_mval *t = fr_mval_object();
     fr_mval *cols = fr_mval_list();
-    const char *heads[] = {"Section", "Parameter", "Value", "Meaning"};
-    for (int i = 0; i < 4; i++) {
+    const char *heads[] = {"Section", "Parameter", "Value", "Source", "Meaning"};
+    for (int i = 0; i < 5; i++) {
         fr_mval *c = fr_mval_object();
         fr_mval_set_string(c, "text", heads[i]);
         fr_mval_set_bool(c, "numeric", i == 2);
@@ -45,6 +45,7 @@ fr_mval *rp_params_table(const fr_vehicle *v)
         cell(cells, k->section, false);
         cell(cells, k->name, false);
         cell(cells, value, true);
+        cell(cells, fr_vehicle_derived(v, key) ? "derived" : "given", false);
         cell(cells, k->meaning ? k->meaning : "", false);
         fr_mval_set(row, "cells", cells);
         fr_mval_append(rows, row);
