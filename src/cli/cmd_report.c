@@ -25,6 +25,12 @@ static const fr_option report_options[] = {
     {"output", 'o', true, false, "DIR  output directory (default out/report; '-' with --self-contained: stdout)"},
     {"self-contained", 0, false, false, "one HTML file with figures embedded"},
     {"figures", 0, true, false, "png|svg  figure files (default png; svg stays vector in print)"},
+    {"profile", 0, true, false,
+     "course|review  slide references and errata (course, default for built-ins) or the "
+     "vehicle's results only (review, default for files)"},
+    {"sections", 0, true, false, "A,B  only these sections (params, quarter, shock, holding, "
+     "trans, road, imbalance, pitch, olley, modes, step, lmv, other)"},
+    {"skip", 0, true, false, "A,B  leave these sections out"},
     {"quiet", 'q', false, false, "no progress on stderr"},
     {"stats", 0, false, false, "print the time of each stage on stderr"},
     {"help", 'h', false, false, "this text"},
@@ -134,6 +140,16 @@ int fr_cmd_report(int argc, char **argv)
     }
     if (fr_args_count(&a, "vehicle") > 1)
         return compare_report(&a, tmpl);
+    const char *profile = fr_args_value(&a, "profile");
+    fr_report_profile prof = FR_REPORT_PROFILE_AUTO;
+    if (profile && strcmp(profile, "course") == 0)
+        prof = FR_REPORT_PROFILE_COURSE;
+    else if (profile && strcmp(profile, "review") == 0)
+        prof = FR_REPORT_PROFILE_REVIEW;
+    else if (profile) {
+        fr_error_set(&err, FR_ERR_USAGE, "--profile: '%s' is not course or review", profile);
+        return fr_cli_fail(&err);
+    }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     const char *spec = fr_args_value(&a, "vehicle");
@@ -190,12 +206,20 @@ int fr_cmd_report(int argc, char **argv)
         .quiet = fr_args_has(&a, "quiet"),
         .input_sha256 = input_sha,
         .stats = &stats,
+        .profile = prof,
+        .sections = fr_args_value(&a, "sections"),
+        .skip_sections = fr_args_value(&a, "skip"),
     };
     fr_status st = fr_report_build(&o, &err);
     if (to_stdout) {
         if (st == FR_OK)
             st = copy_page_to_stdout(stage, &err);
         remove_stage(stage);
+    } else if (st == FR_OK && !o.quiet) {
+        /* Where the output went, as Quarto says it. */
+        const char *dir = o.output_dir && o.output_dir[0] ? o.output_dir : "out/report";
+        size_t n = strlen(dir);
+        fprintf(stderr, "Output created: %s%sindex.html\n", dir, n && dir[n - 1] == '/' ? "" : "/");
     }
     if (st == FR_OK && fr_args_has(&a, "stats"))
         fprintf(stderr,

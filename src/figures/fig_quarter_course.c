@@ -19,10 +19,10 @@ static void mode_row(fr_dataset *d, size_t t, const char *name,
     fr_dataset_table_number_sig(d, t, isnan(m->re_per_s) ? NAN : m->re_per_s, 4);
 }
 
-static void rule_row(fr_dataset *d, size_t t, const char *what, double shown, const char *unit)
+static void rule_row(fr_dataset *d, size_t t, const char *what, double value_si, const char *unit)
 {
     fr_dataset_table_text(d, t, what);
-    fr_dataset_table_number_sig(d, t, shown, 4);
+    fr_dataset_table_number_sig(d, t, value_si, 6);
     fr_dataset_table_text(d, t, unit);
 }
 
@@ -60,22 +60,21 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     const char *h2[3] = {"design rule", "value", "unit"};
     const char *u2[3] = {"", "", ""};
     fr_dataset_add_table(data, "design_rules",
-                         "Design rules on the spring rate ks (1-DOF body, slide 10)", 3, h2, u2,
+                         "Design rules on the spring rate ks (1-DOF body, slide 10; values in SI)", 3, h2, u2,
                          &t);
     snprintf(what, sizeof what, "static deflection for %s Hz: g/(2\xcf\x80 f)\xc2\xb2", fb);
-    rule_row(data, t, what, defl_for_f / u.short_len.factor, u.short_len.name);
+    rule_row(data, t, what, defl_for_f, "m");
     snprintf(what, sizeof what, "frequency for %s %s static deflection: sqrt(g/d)/2\xcf\x80", db,
              u.short_len.name);
     rule_row(data, t, what, f_for_defl, "Hz");
     snprintf(what, sizeof what, "sprung mass for %s Hz: ks/(2\xcf\x80 f)\xc2\xb2", fb);
-    rule_row(data, t, what, ms_for_f / u.mass.factor, u.mass.name);
+    rule_row(data, t, what, ms_for_f, "kg");
     snprintf(what, sizeof what, "sprung weight for %s Hz", fb);
-    rule_row(data, t, what, fq_show_weight(&u, ms_for_f * FR_G_STANDARD_M_PER_S2), u.weight.name);
+    rule_row(data, t, what, ms_for_f * FR_G_STANDARD_M_PER_S2, "N");
     snprintf(what, sizeof what, "sprung mass for %s %s: ks d/g", db, u.short_len.name);
-    rule_row(data, t, what, ms_for_defl / u.mass.factor, u.mass.name);
+    rule_row(data, t, what, ms_for_defl, "kg");
     snprintf(what, sizeof what, "sprung weight for %s %s", db, u.short_len.name);
-    rule_row(data, t, what, fq_show_weight(&u, ms_for_defl * FR_G_STANDARD_M_PER_S2),
-             u.weight.name);
+    rule_row(data, t, what, ms_for_defl * FR_G_STANDARD_M_PER_S2, "N");
 
     double x_ride, x_hop;
     fr_quarter_x_factor_roots(q, &x_ride, &x_hop);
@@ -135,17 +134,16 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
                               const fr_road_psd roads[2], char roadname[2][48], const double *v,
                               size_t nv, fr_dataset *data, fr_error *err)
 {
-    const fq_units u = fq_units_of(veh);
     double lo, hi;
-    char band[64], title[128], h0[32];
+    char band[64], title[128];
     fr_status st = fq_rms_band(veh, &lo, &hi, band, sizeof band, err);
     if (st != FR_OK)
         return st;
     snprintf(title, sizeof title, "Road input acceleration and sprung response, RMS over %s",
              band);
-    snprintf(h0, sizeof h0, "speed (%s)", u.speed.name);
-    const char *headers[5] = {h0, "road", "road input RMS", "sprung RMS", "sprung/road"};
-    const char *units[5] = {u.speed.name, "", "m/s^2", "m/s^2", "1"};
+    /* SI columns; the report shows them in the vehicle's display units. */
+    const char *headers[5] = {"speed", "road", "road input RMS", "sprung RMS", "sprung/road"};
+    const char *units[5] = {"m/s", "", "m/s^2", "m/s^2", "1"};
     size_t t;
     fr_dataset_add_table(data, "road_input", title, 5, headers, units, &t);
     for (int r = 0; r < 2; r++)
@@ -155,11 +153,11 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
             if ((st = fr_ride_rms_band(q, &roads[r], v[k], lo, hi, &rms, err)) != FR_OK ||
                 (st = fr_road_accel_rms_band(&roads[r], v[k], lo, hi, &road_rms, err)) != FR_OK)
                 return st;
-            fr_dataset_table_number(data, t, v[k] / u.speed.factor, 0);
+            fr_dataset_table_number_sig(data, t, v[k], 6);
             fr_dataset_table_text(data, t, roadname[r]);
-            fr_dataset_table_number_sig(data, t, road_rms, 4);
-            fr_dataset_table_number(data, t, rms.rms_m_per_s2, 3);
-            fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2 / road_rms, 3);
+            fr_dataset_table_number_sig(data, t, road_rms, 6);
+            fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2, 6);
+            fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2 / road_rms, 6);
             char key[64];
             snprintf(key, sizeof key, "%s_%zu_road_accel_rms_m_per_s2", r ? "gillespie" : "iso",
                      k + 1);

@@ -143,7 +143,7 @@ static void frequencies_course_quantities(void **state)
     assert_true(scalar(ds, "shock_peak_2dof_undamped_m_per_s2") <=
                 scalar(ds, "shock_peak_2dof_undamped_sup_m_per_s2"));
     near(scalar(ds, "shock_ride_rate_m_per_s2"),
-         14900.0 * 150000.0 / 164900.0 * 2 * IN_M / 168.0, 1e-9, "kcs h/ms");
+         14900.0 * 150000.0 / 164900.0 * 0.050 / 168.0, 1e-9, "kcs h/ms"); /* SI car: 50 mm step */
     near(scalar(ds, "design_mass_for_freq_kg"), 377.0, 0.5, "seed 004: 377 kg at 1 Hz");
     near(scalar(ds, "design_mass_for_deflection_kg"), 231.5, 0.1, "seed 004: 231.5 kg at 6 in");
     near(row_number(ds, "design_rules", "sprung mass for 1 Hz", 1), 377.0, 0.5, "table kg");
@@ -180,7 +180,7 @@ static void rms_band_and_road_input(void **state)
     double road_rms;
     assert_int_equal(fr_road_accel_rms_band(&iso, speed, 0.5, 80.0, &road_rms, NULL), FR_OK);
     near(scalar(ds, "iso_1_road_accel_rms_m_per_s2"), road_rms, 1e-12, "road input RMS");
-    near(row_number(ds, "road_input", "32", 2), road_rms, 1e-12, "road input table");
+    near(row_number(ds, "road_input", "8.9408", 2), road_rms, 1e-12, "road input table");
     fr_dataset_destroy(ds);
     /* the spelling of a band */
     assert_int_equal(fr_vehicle_set(v, "study.rms_band=0.5..25Hz", NULL), FR_OK);
