@@ -10,8 +10,11 @@
  * figure of a process another 30-50 ms (llvmpipe compiles a few shader variants on first use,
  * the framebuffer is touched for the first time); later figures of the standard chart about
  * 7 ms CPU plus the PNG encode (about 14 ms). Mesa's shader cache (default under
- * $HOME/.cache, or MESA_SHADER_CACHE_DIR) makes later processes start faster; so does
- * GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (fewer page faults in llvmpipe's buffers). Output is deterministic: the same display list gives the
+ * $HOME/.cache, or MESA_SHADER_CACHE_DIR) makes later processes start faster, and so does
+ * the renderer's own cache of linked programs ($XDG_CACHE_HOME/flatride/programs, or
+ * FLATRIDE_CACHE_DIR; "off" disables it); so does GLIBC_TUNABLES=glibc.malloc.hugetlb=1
+ * (fewer page faults in llvmpipe's buffers), which the flatride command sets for itself.
+ * libOSMesa is opened with dlopen by the first fr_renderer_create, not at program start. Output is deterministic: the same display list gives the
  * same pixels, in one process and across processes, on one machine and driver.
  *
  * Drawing model (all coordinates in image pixels, y down, see draw.h):

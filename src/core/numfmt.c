@@ -144,6 +144,72 @@ static void exact_e(double v, int p, decimal *d)
     parse_e(tmp, d);
 }
 
+#if defined(__SIZEOF_INT128__)
+/* v to WIDE_DIGITS correctly rounded digits (ties to even, as printf) with integer arithmetic,
+ * for 1e-5 <= |v| < 1e16, where export values mostly are: v = m 2^q with m < 2^53, and
+ * v 10^k = m 5^k 2^(q+k) with 5^k < 2^56 here, so m 5^k fits in 128 bits and one shift
+ * gives the digits with the exact remainder. Returns false outside that range. */
+static bool wide_digits_int(double v, decimal *d)
+{
+    double a = fabs(v);
+    if (!(a >= 1e-5 && a < 1e16))
+        return false;
+    int e2;
+    double f = frexp(a, &e2);
+    uint64_t m = (uint64_t)ldexp(f, 53); /* exact: f has 53 bits */
+    int q = e2 - 53;
+    int e10 = (int)floor(log10(a));
+    for (int attempt = 0; attempt < 3; attempt++) {
+        int k = WIDE_DIGITS - 1 - e10; /* 4 <= k <= 25 */
+        unsigned __int128 n = m;
+        for (int i = 0; i < k; i++)
+            n *= 5;
+        int s = q + k;
+        if (s >= 0) {
+            n <<= s;
+        } else {
+            int r = -s;
+            if (r >= 128)
+                return false;
+            unsigned __int128 rem = n & ((((unsigned __int128)1) << r) - 1);
+            unsigned __int128 half = ((unsigned __int128)1) << (r - 1);
+            n >>= r;
+            if (rem > half || (rem == half && (n & 1)))
+                n++;
+        }
+        const unsigned __int128 lo = (unsigned __int128)10000000000000000000u; /* 10^19 */
+        if (n < lo) {
+            e10--;
+            continue;
+        }
+        if (n >= lo * 10) {
+            e10++;
+            continue;
+        }
+        uint64_t hi_part = (uint64_t)(n / 10000000000u), lo_part = (uint64_t)(n % 10000000000u);
+        for (int i = 9; i >= 0; i--) {
+            d->digits[10 + i] = (char)('0' + lo_part % 10);
+            lo_part /= 10;
+            d->digits[i] = (char)('0' + hi_part % 10);
+            hi_part /= 10;
+        }
+        d->digits[WIDE_DIGITS] = '\0';
+        d->n = WIDE_DIGITS;
+        d->exp10 = e10;
+        d->negative = v < 0;
+        return true;
+    }
+    return false;
+}
+#else
+static bool wide_digits_int(double v, decimal *d)
+{
+    (void)v;
+    (void)d;
+    return false;
+}
+#endif
+
 /* The decimal of w's first p digits rounded half-up at digit p. Sets *tie when the
  * dropped digits are exactly 5000...: only then can w's rounding differ from v's (w is v
  * rounded to WIDE_DIGITS). *dist_units and *up give |result - w| in units of w's last digit
@@ -232,7 +298,8 @@ typedef struct roundtrip_ctx {
 static void roundtrip_init(roundtrip_ctx *c, double v)
 {
     c->v = v;
-    exact_e(v, WIDE_DIGITS, &c->wide);
+    if (!wide_digits_int(v, &c->wide))
+        exact_e(v, WIDE_DIGITS, &c->wide);
     c->half_gap = 0;
     int e2;
     double f = frexp(fabs(v), &e2); /* |v| = f 2^e2, f in [0.5, 1) */
@@ -331,5 +398,11 @@ void fr_fmt_roundtrip(double v, char *buf, size_t n)
             memcpy(tmp, plain, sizeof tmp);
     }
     fix_negative_zero(tmp);
-    snprintf(buf, n, "%s", tmp);
+    if (n) { /* snprintf(buf, n, "%s", tmp) without the cost of a format */
+        size_t len = strlen(tmp);
+        if (len > n - 1)
+            len = n - 1;
+        memcpy(buf, tmp, len);
+        buf[len] = '\0';
+    }
 }

@@ -39,6 +39,7 @@ for r in "${runs[@]}"; do
   # shellcheck disable=SC2086
   valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite,indirect \
     --errors-for-leak-kinds=none --error-exitcode=99 --num-callers=30 \
+    --suppressions="$src/tests/check/valgrind.supp" \
     --log-file="$log" "$bin" $r >/dev/null 2>&1
   rc=$?
   errors=$(grep -E "ERROR SUMMARY: [0-9]+" "$log" | sed -E 's/.*ERROR SUMMARY: ([0-9]+).*/\1/' | tail -n 1)
