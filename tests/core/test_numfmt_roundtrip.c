@@ -4,7 +4,7 @@
  * precision tried, copied below unchanged): the same bytes for every double tried, and
  * every result reads back exactly.
  *
- *   test_core_numfmt_roundtrip [COUNT]    (default 200000; the benchmark runs 10000000)
+ *   test_core_numfmt_roundtrip [COUNT]    (default 100000; run_bench.py --numfmt 10000000 for the full count)
  *
  * Prints the time per number of both.
  */
@@ -22,7 +22,7 @@
 
 #include "flatride/numfmt.h"
 
-static long count = 200000;
+static long count = 100000;
 
 static void fix_negative_zero(char *s)
 {
