@@ -300,6 +300,8 @@ def main():
         skip("chromium not found (apt-get install chromium): real-browser test not run")
     if not shutil.which("pdfinfo"):
         skip("pdfinfo not found (apt-get install poppler-utils): real-browser test not run")
+    # A fresh work directory: reports left by an older build are not ones this build may replace.
+    shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work, exist_ok=True)
     env = dict(os.environ, SOURCE_DATE_EPOCH="1765670400")
     src = os.environ.get("FLATRIDE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -309,7 +311,9 @@ def main():
               "slides-si": ["--template", "slides", "-v", si_car],
               "slides-svg": ["--template", "slides", "--figures", "svg"]}
     for name, extra in builds.items():
-        cmd = [flatride, "report", "-v", "jaguar", "-o", os.path.join(work, name), "--quiet"] + extra
+        # one vehicle per deck: the Jaguar unless the build names its own
+        vehicle = [] if "-v" in extra else ["-v", "jaguar"]
+        cmd = [flatride, "report"] + vehicle + ["-o", os.path.join(work, name), "--quiet"] + extra
         if templates:
             cmd += ["--templates", templates]
         subprocess.run(cmd, check=True, env=env)
