@@ -45,10 +45,10 @@ static double axis_shown(const fr_sweep_axis *a, double si)
 
 static void axis_label(const char *names, const char *unit, char *buf, size_t n)
 {
-    if (unit[0])
-        snprintf(buf, n, "%s (%s)", names, unit);
-    else
-        snprintf(buf, n, "%s", names);
+    /* A label longer than buf is cut: the axis shows what fits. */
+    int len = unit[0] ? snprintf(buf, n, "%s (%s)", names, unit) : snprintf(buf, n, "%s", names);
+    if (len < 0 && n)
+        buf[0] = '\0';
 }
 
 fr_status fr_sweep_chart(const fr_sweep *s, int width_px, int height_px, double scale,
