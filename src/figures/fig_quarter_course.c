@@ -60,7 +60,7 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     const char *h2[3] = {"design rule", "value", "unit"};
     const char *u2[3] = {"", "", ""};
     fr_dataset_add_table(data, "design_rules",
-                         "Design rules on the spring rate ks (1-DOF body, slide 10; values in SI)", 3, h2, u2,
+                         "Design rules on the spring rate ks (1-DOF body, slide 10)", 3, h2, u2,
                          &t);
     snprintf(what, sizeof what, "static deflection for %s Hz: g/(2\xcf\x80 f)\xc2\xb2", fb);
     rule_row(data, t, what, defl_for_f, "m");
