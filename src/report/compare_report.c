@@ -4,7 +4,9 @@
  * same catalogue and pipeline. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "flatride/compare_report.h"
 #include "flatride/datadir.h"
@@ -18,6 +20,7 @@
 #include "flatride/report.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
+#include "report_private.h"
 
 enum { FIGURE_WIDTH_PX = 1200, FIGURE_HEIGHT_PX = 750 };
 
@@ -177,8 +180,21 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     else if (fr_report_date(date, err) != FR_OK)
         return err->status;
     const char *dir = o->output_dir ? o->output_dir : "out/compare";
+    /* The same rule as the report: only an empty directory or one that flatride's manifest
+     * proves it wrote may be replaced; that one is emptied first, so the new manifest lists
+     * every file in it. */
+    if (rp_check_output_dir(dir, err) != FR_OK)
+        return err->status;
+    struct stat sb;
+    if (lstat(dir, &sb) == 0)
+        rp_remove_tree(dir);
     if (fr_mkdir_p(dir, err) != FR_OK)
         return err->status;
+    char *root_dir = malloc(strlen(dir) + 1);
+    if (!root_dir)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    strcpy(root_dir, dir);
+    rp_files files = {.root = root_dir}; /* owns root_dir */
     const fr_vehicle *pair[2] = {o->base, o->candidate};
     const char *names[2] = {o->base_name ? o->base_name : fr_vehicle_title(o->base),
                             o->candidate_name ? o->candidate_name
@@ -226,10 +242,14 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             st = fr_item_produce_compare(draw ? r : NULL, &req, pair, names, 2,
                                          draw ? img : NULL, data, NULL, NULL, NULL, err);
             if (st == FR_OK && draw) {
-                char file[256], path[4400];
+                char file[256];
                 snprintf(file, sizeof file, "%s.png", def->name);
-                snprintf(path, sizeof path, "%s/%s", dir, file);
-                st = fr_png_write(path, img, err);
+                uint8_t *png = NULL;
+                size_t png_len = 0;
+                st = fr_png_encode(img, &png, &png_len, err);
+                if (st == FR_OK)
+                    st = rp_files_write(&files, file, png, png_len, err);
+                free(png);
                 fr_mval *f = fr_mval_object();
                 fr_mval_set_string(f, "name", def->name);
                 fr_mval_set_string(f, "summary", def->summary);
@@ -263,12 +283,12 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_strbuf html = {0};
     if (st == FR_OK)
         st = fr_mustache_render_dir(templates_dir, "compare", root, &html, err);
-    if (st == FR_OK) {
-        char path[4400];
-        snprintf(path, sizeof path, "%s/index.html", dir);
+    if (st == FR_OK)
         st = html.failed ? fr_error_set(err, FR_ERR_NOMEM, "out of memory")
-                         : fr_file_write_atomic(path, html.data, html.len, err);
-    }
+                         : rp_files_write(&files, "index.html", html.data, html.len, err);
+    if (st == FR_OK)
+        st = rp_files_write_manifest(&files, err);
+    rp_files_free(&files);
     fr_strbuf_free(&html);
     fr_mval_destroy(root);
     return st;

@@ -102,6 +102,13 @@ grep -q '<td>olley-criteria</td><td>criterion_1</td><td class="changed">fail</td
   && ok || bad "Olley's first criterion passes with the softer front"
 [ -s cmp/gain.png ] && [ -s cmp/elevation.png ] && ok || bad "the comparison report's figures"
 grep -q '<td>body.wheelbase</td>' cmp/index.html && bad "an unchanged input is listed as changed" || ok
+# The comparison report replaces only what flatride proves it wrote: its own earlier output
+# (a manifest listing every file), never a user's directory.
+check compare_report_rerun "$bin" report -v jaguar -v soft.ini -o cmp --quiet
+grep -q '"format": "flatride-report"' cmp/manifest.json && ok || bad "comparison report manifest"
+mkdir -p site && echo mine > site/index.html
+status 1 compare_report_foreign_dir "$bin" report -v jaguar -v soft.ini -o site --quiet
+[ "$(cat site/index.html)" = mine ] && ok || bad "a user's index.html was replaced by the comparison report"
 status 2 report_three "$bin" report -v jaguar -v mustang -v clio -o r
 status 2 report_two_slides "$bin" report -v jaguar -v mustang --template slides -o r
 
