@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The unit table and "value unit" parsing (flatride/units.h). */
 #include "flatride/units.h"
+#include "flatride/display_units.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -423,6 +424,17 @@ const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system)
     if ((unsigned)kind >= FR_KIND_COUNT_)
         return NULL;
     const char *name = system == FR_UNITS_IMPERIAL ? imp_names[kind] : si_names[kind];
+    /* One display unit per kind: the presentation layer's choice, so that Table 1 and
+     * `vehicle show` agree with the rest of a document (N/mm, not N/m, for an SI spring).
+     * Lengths, masses and forces keep the choices above: the layer shows them by scale or as
+     * weights, which one unit per kind cannot say. */
+    if (kind != FR_KIND_LENGTH && kind != FR_KIND_MASS && kind != FR_KIND_FORCE &&
+        kind != FR_KIND_RATIO) {
+        const fr_display_unit *d = fr_display_unit_of(system, (int)kind, FR_SCALE_PART);
+        for (size_t i = 0; d && i < UNIT_COUNT; i++)
+            if (strcmp(k_units[i].name, d->ascii) == 0 && k_units[i].kind == kind)
+                return &k_units[i];
+    }
     for (size_t i = 0; i < UNIT_COUNT; i++)
         if (strcmp(k_units[i].name, name) == 0)
             return &k_units[i];
