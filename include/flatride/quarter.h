@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 
+#include "flatride/damping.h"
 #include "flatride/model_params.h"
 #include "flatride/status.h"
 #include "flatride/units.h" /* exact unit constants */
@@ -53,10 +54,7 @@ double fr_quarter_x_factor(const fr_quarter_car *q, int *iterations);
  * ms mus w^4 - (ms (ks+kt) + mus ks) w^2 + ks kt = 0 (ct, cs ignored). */
 void fr_quarter_eigen_hz(const fr_quarter_car *q, double *low_hz, double *high_hz);
 
-/* ---- damping (slides 17-22) ---- */
-double fr_critical_damping(double rate_n_per_m, double mass_kg);        /* 2 sqrt(k m) */
-double fr_damping_ratio(double c_n_s_per_m, double rate_n_per_m, double mass_kg);
-double fr_damping_coefficient(double zeta, double rate_n_per_m, double mass_kg);
+/* ---- damping (slides 17-22); c <-> zeta itself is in flatride/damping.h ---- */
 double fr_damped_frequency_hz(double undamped_hz, double zeta);          /* fn sqrt(1-zeta^2); 0 if zeta >= 1 */
 /* Slide 22: the sprung mass sees the suspension and tire dampers in series, the unsprung mass
  * in parallel. Series: cs ct/(cs + ct), continuous down to 0 when either damper is 0 (no tire

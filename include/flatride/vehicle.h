@@ -126,8 +126,12 @@ fr_status fr_vehicle_quarter_car(const fr_vehicle *v, fr_quarter_car *out, fr_er
 /* Ms, J, lf, lr, kf and kr (axle ride rates), damping ratios (default 0.3). */
 fr_status fr_vehicle_pitch_plane(const fr_vehicle *v, fr_pitch_plane *out, fr_error *err);
 /* Per-wheel rates (spring from ride rate and tire rate when only those are given), dampers
- * from damping ratios when no damper is given. */
+ * from damping ratios on each wheel's share of Ms (flatride/damping.h) when no damper is given. */
 fr_status fr_vehicle_full_car(const fr_vehicle *v, fr_full_car *out, fr_error *err);
+/* The bounce-pitch half car: the full car when the file has one, else the same record from the
+ * pitch-plane keys alone (no roll inertia or track needed; both set to 1, unused by the half
+ * car). Not validated: call fr_full_car_check. */
+fr_status fr_vehicle_half_car(const fr_vehicle *v, fr_full_car *out, fr_error *err);
 
 /* Study settings with their defaults applied (see `flatride vehicle keys`). */
 typedef struct fr_study {

@@ -35,54 +35,8 @@ fr_status fp_applies_full(const fr_vehicle *v, fr_error *err)
 
 fr_status fp_half_car(const fr_vehicle *v, fr_full_car *f, fr_error *err)
 {
-    if (fr_vehicle_full_car(v, f, NULL) == FR_OK)
-        return fr_full_car_check(f, err);
-    /* the half car needs neither roll inertia nor track: build it from the pitch-plane keys */
-    const char *why = "the half car";
-    memset(f, 0, sizeof *f);
-    fr_status st = fr_vehicle_require(v, "body.sprung_mass", why, &f->sprung_mass_kg, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "body.pitch_inertia", why, &f->pitch_inertia_kg_m2, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "body.cg_to_front", why, &f->cg_to_front_m, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "body.cg_to_rear", why, &f->cg_to_rear_m, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "front.spring_rate", why, &f->spring_front_n_per_m, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "rear.spring_rate", why, &f->spring_rear_n_per_m, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "front.tire_rate", why, &f->tire_rate_front_n_per_m, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "rear.tire_rate", why, &f->tire_rate_rear_n_per_m, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "front.unsprung_mass", why, &f->unsprung_front_kg, err);
-    if (st == FR_OK)
-        st = fr_vehicle_require(v, "rear.unsprung_mass", why, &f->unsprung_rear_kg, err);
-    if (st != FR_OK)
-        return st;
-    double l = f->cg_to_front_m + f->cg_to_rear_m;
-    double mf = 0.5 * f->sprung_mass_kg * f->cg_to_rear_m / l;
-    double mr = 0.5 * f->sprung_mass_kg * f->cg_to_front_m / l;
-    double z;
-    if (!fr_vehicle_value(v, "front.damper", &f->damper_front_n_s_per_m)) {
-        fr_vehicle_value(v, "front.damping_ratio", &z);
-        f->damper_front_n_s_per_m = 2.0 * (isfinite(z) ? z : 0.3) * sqrt(f->spring_front_n_per_m * mf);
-    }
-    if (!fr_vehicle_value(v, "rear.damper", &f->damper_rear_n_s_per_m)) {
-        fr_vehicle_value(v, "rear.damping_ratio", &z);
-        f->damper_rear_n_s_per_m = 2.0 * (isfinite(z) ? z : 0.3) * sqrt(f->spring_rear_n_per_m * mr);
-    }
-    fr_vehicle_value(v, "front.tire_damping", &f->tire_damping_front_n_s_per_m);
-    fr_vehicle_value(v, "rear.tire_damping", &f->tire_damping_rear_n_s_per_m);
-    if (!isfinite(f->tire_damping_front_n_s_per_m))
-        f->tire_damping_front_n_s_per_m = 0.0;
-    if (!isfinite(f->tire_damping_rear_n_s_per_m))
-        f->tire_damping_rear_n_s_per_m = 0.0;
-    /* placeholders the half car does not use */
-    f->roll_inertia_kg_m2 = 1.0;
-    f->half_track_front_m = f->half_track_rear_m = 1.0;
-    return fr_full_car_check(f, err);
+    fr_status st = fr_vehicle_half_car(v, f, err);
+    return st != FR_OK ? st : fr_full_car_check(f, err);
 }
 
 fr_status fp_applies_half(const fr_vehicle *v, fr_error *err)

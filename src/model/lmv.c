@@ -17,7 +17,7 @@ static void condition(const fr_quarter_car *q, fr_lmv_condition *c)
                        two_pi;
     fr_quarter_eigen_hz(q, &c->sprung_eigen_hz, &c->hop_eigen_hz);
     c->static_deflection_m = q->sprung_mass_kg * FR_G_STANDARD_M_PER_S2 / q->spring_rate_n_per_m;
-    c->damping_ratio = q->damping_n_s_per_m / (2.0 * sqrt(q->spring_rate_n_per_m * q->sprung_mass_kg));
+    c->damping_ratio = fr_quarter_damping_ratio(q);
     c->freq_in_range = c->sprung_simple_hz >= FR_LMV_RIDE_LOW_HZ - 1e-12 &&
                        c->sprung_simple_hz <= FR_LMV_RIDE_HIGH_HZ + 1e-12;
     c->deflection_in_range = c->static_deflection_m >= FR_LMV_DEFLECTION_LOW_M - 1e-12 &&

@@ -12,6 +12,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
 
+#include "flatride/damping.h"
 #include "flatride/pitch.h"
 #include "response_lti.h"
 
@@ -199,9 +200,11 @@ fr_status fr_pitch_plane_system(const fr_pitch_plane *p, fr_mdof_system *s, fr_e
     s->input_name[0] = "front";
     s->input_name[1] = "rear";
     double l = p->cg_to_front_m + p->cg_to_rear_m;
-    double mf = p->sprung_mass_kg * p->cg_to_rear_m / l, mr = p->sprung_mass_kg * p->cg_to_front_m / l;
-    double cf = 2.0 * p->front_damping_ratio * sqrt(p->front_rate_n_per_m * mf);
-    double cr = 2.0 * p->rear_damping_ratio * sqrt(p->rear_rate_n_per_m * mr);
+    double ms = p->sprung_mass_kg, lf = p->cg_to_front_m, lr = p->cg_to_rear_m;
+    double cf = fr_damping_coefficient(p->front_damping_ratio, p->front_rate_n_per_m,
+                                    fr_axle_share_kg(ms, lf, lr, FR_AXLE_FRONT));
+    double cr = fr_damping_coefficient(p->rear_damping_ratio, p->rear_rate_n_per_m,
+                                    fr_axle_share_kg(ms, lf, lr, FR_AXLE_REAR));
     s->input_behind_front_m[0] = 0.0;
     s->input_behind_front_m[1] = l;
     add_corner(s, 2, p->cg_to_front_m, 0.0, -1, 0, p->front_rate_n_per_m, cf, 0.0, 0.0);

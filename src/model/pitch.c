@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "flatride/damping.h"
 #include "gsl_quiet.h"
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
@@ -179,7 +180,8 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
      * decide which lies "inside" the wheelbase. The mode at kr l/(Ms lf) is the rear end on its
      * spring, with its node on the front axle. */
     if (!uncoupled && fabs(out->dynamic_index - 1.0) <= FR_PITCH_UNCOUPLED_REL) {
-        const double wr2 = kr * l / (ms * lf), wf2 = kf * l / (ms * lr);
+        const double wr2 = kr / fr_axle_share_kg(ms, lf, lr, FR_AXLE_REAR),
+                     wf2 = kf / fr_axle_share_kg(ms, lf, lr, FR_AXLE_FRONT);
         out->nodes_at_axles = true;
         for (int m = 0; m < 2; m++) {
             fr_pitch_mode *md = &out->modes[m];
@@ -237,8 +239,8 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
     out->course_freq_about_h_hz = sqrt(2.0) * out->freq_about_h_hz;
     out->course_freq_about_j_hz = sqrt(2.0) * out->freq_about_j_hz;
 
-    out->front_end_hz = sqrt(kf / (ms * lr / l)) / two_pi;
-    out->rear_end_hz = sqrt(kr / (ms * lf / l)) / two_pi;
+    out->front_end_hz = sqrt(kf / fr_axle_share_kg(ms, lf, lr, FR_AXLE_FRONT)) / two_pi;
+    out->rear_end_hz = sqrt(kr / fr_axle_share_kg(ms, lf, lr, FR_AXLE_REAR)) / two_pi;
     return FR_OK;
 }
 

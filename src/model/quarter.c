@@ -99,21 +99,6 @@ fr_status fr_quarter_frequencies(const fr_quarter_car *q, fr_quarter_freqs *out,
     return FR_OK;
 }
 
-double fr_critical_damping(double rate_n_per_m, double mass_kg)
-{
-    return 2.0 * sqrt(rate_n_per_m * mass_kg);
-}
-
-double fr_damping_ratio(double c_n_s_per_m, double rate_n_per_m, double mass_kg)
-{
-    return c_n_s_per_m / fr_critical_damping(rate_n_per_m, mass_kg);
-}
-
-double fr_damping_coefficient(double zeta, double rate_n_per_m, double mass_kg)
-{
-    return zeta * fr_critical_damping(rate_n_per_m, mass_kg);
-}
-
 double fr_damped_frequency_hz(double undamped_hz, double zeta)
 {
     if (zeta >= 1.0)

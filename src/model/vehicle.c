@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/damping.h"
 #include "flatride/numfmt.h"
 #include "vehicle_private.h"
 
@@ -236,9 +237,9 @@ static void derive_all(fr_vehicle *v)
     }
     if (val(v, "body", "sprung_mass", &ms) && has_lf && has_lr && lf + lr > 0) {
         if (!val(v, "front", "corner_weight", &cwf))
-            derive(v, "front", "corner_weight", ms * lr / (lf + lr) / 2.0);
+            derive(v, "front", "corner_weight", fr_corner_share_kg(ms, lf, lr, FR_AXLE_FRONT));
         if (!val(v, "rear", "corner_weight", &cwr))
-            derive(v, "rear", "corner_weight", ms * lf / (lf + lr) / 2.0);
+            derive(v, "rear", "corner_weight", fr_corner_share_kg(ms, lf, lr, FR_AXLE_REAR));
     }
     double j;
     if (!val(v, "body", "pitch_inertia", &j) && val(v, "body", "dynamic_index", &di) &&
@@ -515,7 +516,8 @@ fr_status fr_vehicle_quarter_car(const fr_vehicle *v, fr_quarter_car *out, fr_er
         if (st != FR_OK)
             return st;
         if (!val(v, "quarter", "damping", &q.damping_n_s_per_m))
-            q.damping_n_s_per_m = 2.0 * zeta * sqrt(q.spring_rate_n_per_m * q.sprung_mass_kg);
+            q.damping_n_s_per_m =
+                fr_damping_coefficient(zeta, q.spring_rate_n_per_m, q.sprung_mass_kg);
         q.tire_damping_n_s_per_m = val_or_default(v, "quarter", "tire_damping");
     } else {
         const char *end = fr_vehicle_slot(v, "quarter", "corner")->text;
@@ -531,7 +533,8 @@ fr_status fr_vehicle_quarter_car(const fr_vehicle *v, fr_quarter_car *out, fr_er
         if (!val(v, end, "damper", &q.damping_n_s_per_m)) {
             if (!given(v, "quarter", "damping_ratio"))
                 zeta = val_or_default(v, end, "damping_ratio");
-            q.damping_n_s_per_m = 2.0 * zeta * sqrt(q.spring_rate_n_per_m * q.sprung_mass_kg);
+            q.damping_n_s_per_m =
+                fr_damping_coefficient(zeta, q.spring_rate_n_per_m, q.sprung_mass_kg);
         }
         q.tire_damping_n_s_per_m = given(v, "quarter", "tire_damping")
                                        ? val_or_default(v, "quarter", "tire_damping")
@@ -541,13 +544,14 @@ fr_status fr_vehicle_quarter_car(const fr_vehicle *v, fr_quarter_car *out, fr_er
     return FR_OK;
 }
 
-/* Damping ratio of one end of the pitch plane: given, from the per-wheel damper, or default. */
-static double end_zeta(const fr_vehicle *v, const char *end, double axle_rate, double end_mass)
+/* Damping ratio of one end of the pitch plane: given, from the per-wheel damper (both wheels
+ * of the axle on the axle's ride rate and share of Ms), or the key's default. */
+static double end_zeta(const fr_vehicle *v, const char *end, double axle_rate, double axle_mass)
 {
     double c;
     if (!given(v, end, "damping_ratio") && val(v, end, "damper", &c) && axle_rate > 0 &&
-        end_mass > 0)
-        return 2.0 * c / (2.0 * sqrt(axle_rate * end_mass));
+        axle_mass > 0)
+        return fr_damping_ratio(FR_WHEELS_PER_AXLE * c, axle_rate, axle_mass);
     return val_or_default(v, end, "damping_ratio");
 }
 
@@ -564,20 +568,40 @@ fr_status fr_vehicle_pitch_plane(const fr_vehicle *v, fr_pitch_plane *out, fr_er
     fr_status st = need_all(v, model, list, sizeof list / sizeof list[0], err);
     if (st != FR_OK)
         return st;
-    double l = p.cg_to_front_m + p.cg_to_rear_m;
-    p.front_damping_ratio =
-        end_zeta(v, "front", p.front_rate_n_per_m, p.sprung_mass_kg * p.cg_to_rear_m / l);
-    p.rear_damping_ratio =
-        end_zeta(v, "rear", p.rear_rate_n_per_m, p.sprung_mass_kg * p.cg_to_front_m / l);
+    double ms = p.sprung_mass_kg, lf = p.cg_to_front_m, lr = p.cg_to_rear_m;
+    p.front_damping_ratio = end_zeta(v, "front", p.front_rate_n_per_m,
+                                     fr_axle_share_kg(ms, lf, lr, FR_AXLE_FRONT));
+    p.rear_damping_ratio = end_zeta(v, "rear", p.rear_rate_n_per_m,
+                                    fr_axle_share_kg(ms, lf, lr, FR_AXLE_REAR));
     *out = p;
     return FR_OK;
 }
 
-fr_status fr_vehicle_full_car(const fr_vehicle *v, fr_full_car *out, fr_error *err)
+/* Per-wheel damper of one end: given, or from its damping ratio on the wheel's spring rate and
+ * the wheel's share of the sprung mass (Ms lr / l / 2 at the front). The share comes from Ms and
+ * the c.g., not from a given corner_weight: that key may hold the tire load (see its meaning),
+ * and the body the model moves is Ms on lf, lr. */
+static double end_damper(const fr_vehicle *v, const char *end, const fr_full_car *f)
 {
-    const char *model = "full car";
+    double c;
+    if (val(v, end, "damper", &c))
+        return c;
+    fr_axle axle = strcmp(end, "front") == 0 ? FR_AXLE_FRONT : FR_AXLE_REAR;
+    double k = axle == FR_AXLE_FRONT ? f->spring_front_n_per_m : f->spring_rear_n_per_m;
+    return fr_damping_coefficient(val_or_default(v, end, "damping_ratio"), k,
+                               fr_corner_share_kg(f->sprung_mass_kg, f->cg_to_front_m,
+                                                  f->cg_to_rear_m, axle));
+}
+
+/* The full car's record from the file; `with_roll` false leaves roll inertia and track out of
+ * the needed inputs (the half car) and sets them to 1 (the bounce-pitch model never reads them,
+ * fr_full_car_check wants them > 0). */
+static fr_status body_car(const fr_vehicle *v, const char *model, bool with_roll, fr_full_car *out,
+                          fr_error *err)
+{
     fr_full_car f = {0};
-    double tf = 0, tr = 0, cwf = 0, cwr = 0;
+    double tf = 2.0, tr = 2.0;
+    f.roll_inertia_kg_m2 = 1.0;
     const needed list[] = {{"body", "sprung_mass", &f.sprung_mass_kg},
                            {"body", "pitch_inertia", &f.pitch_inertia_kg_m2},
                            {"body", "roll_inertia", &f.roll_inertia_kg_m2},
@@ -590,24 +614,36 @@ fr_status fr_vehicle_full_car(const fr_vehicle *v, fr_full_car *out, fr_error *e
                            {"front", "tire_rate", &f.tire_rate_front_n_per_m},
                            {"rear", "tire_rate", &f.tire_rate_rear_n_per_m},
                            {"front", "unsprung_mass", &f.unsprung_front_kg},
-                           {"rear", "unsprung_mass", &f.unsprung_rear_kg},
-                           {"front", "corner_weight", &cwf},
-                           {"rear", "corner_weight", &cwr}};
-    fr_status st = need_all(v, model, list, sizeof list / sizeof list[0], err);
-    if (st != FR_OK)
-        return st;
+                           {"rear", "unsprung_mass", &f.unsprung_rear_kg}};
+    for (size_t i = 0; i < sizeof list / sizeof list[0]; i++) {
+        bool roll_key = strcmp(list[i].name, "roll_inertia") == 0 ||
+                        strncmp(list[i].name, "track_", 6) == 0;
+        if (roll_key && !with_roll)
+            continue;
+        fr_status st = need(v, list[i].section, list[i].name, model, list[i].out, err);
+        if (st != FR_OK)
+            return st;
+    }
     f.half_track_front_m = tf / 2.0;
     f.half_track_rear_m = tr / 2.0;
-    if (!val(v, "front", "damper", &f.damper_front_n_s_per_m))
-        f.damper_front_n_s_per_m = 2.0 * val_or_default(v, "front", "damping_ratio") *
-                                   sqrt(f.spring_front_n_per_m * cwf);
-    if (!val(v, "rear", "damper", &f.damper_rear_n_s_per_m))
-        f.damper_rear_n_s_per_m = 2.0 * val_or_default(v, "rear", "damping_ratio") *
-                                  sqrt(f.spring_rear_n_per_m * cwr);
+    f.damper_front_n_s_per_m = end_damper(v, "front", &f);
+    f.damper_rear_n_s_per_m = end_damper(v, "rear", &f);
     f.tire_damping_front_n_s_per_m = val_or_default(v, "front", "tire_damping");
     f.tire_damping_rear_n_s_per_m = val_or_default(v, "rear", "tire_damping");
     *out = f;
     return FR_OK;
+}
+
+fr_status fr_vehicle_full_car(const fr_vehicle *v, fr_full_car *out, fr_error *err)
+{
+    return body_car(v, "full car", true, out, err);
+}
+
+fr_status fr_vehicle_half_car(const fr_vehicle *v, fr_full_car *out, fr_error *err)
+{
+    if (fr_vehicle_full_car(v, out, NULL) == FR_OK)
+        return FR_OK;
+    return body_car(v, "half car", false, out, err);
 }
 
 /* ---- study and geometry ---- */
