@@ -32,15 +32,9 @@ fr_status fr_contact_compute(double sprung_weight_n, double unsprung_weight_n,
                              double spring_rate_n_per_m, double speed_m_per_s, double g_m_per_s2,
                              fr_contact_row *out, fr_error *err);
 
-/* The course's 11 unsprung weight changes of slide 28, in percent:
- * -50 -45 -36 -27 -19 0 19 27 36 45 100. */
-enum { FR_CONTACT_TABLE_ROWS = 11 };
-extern const double fr_contact_table_change_pct[FR_CONTACT_TABLE_ROWS];
-
-/* Slide 28's table for a nominal car: row i has Wus = nominal_wus (1 + chg_i/100). */
-fr_status fr_contact_table(double sprung_weight_n, double nominal_unsprung_weight_n,
-                           double spring_rate_n_per_m, double speed_m_per_s, double g_m_per_s2,
-                           fr_contact_row out[FR_CONTACT_TABLE_ROWS], fr_error *err);
+/* Slide 28's table is a sweep of the unsprung weight (FR_CONTACT_VS_UNSPRUNG, factor
+ * 1 + change) over the changes of study.unsprung_changes, whose default in the key table is the
+ * slide's list. */
 
 typedef enum fr_contact_sweep {
     FR_CONTACT_VS_UNSPRUNG, /* vary Wus */

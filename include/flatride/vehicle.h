@@ -30,7 +30,7 @@
  *             road_nu0, seed, road_length, duration, imbalance_mass, imbalance_radius,
  *             freq_min, freq_max, speed_min, speed_max, model = uncoupled | coupled, and sweep
  *             lists (one unit after the numbers, e.g. `speeds = 20, 40, 60 mph`): speeds,
- *             unsprung_changes, damping_ratios, mass_ratios, spring_ratios, tire_damping_ratios,
+ *             unsprung_changes, unsprung_gain_changes, damping_ratios, mass_ratios, spring_ratios, tire_damping_ratios,
  *             frequency_ratios
  *
  * Keys are written "section.key"; a bare key is accepted where it names one key only

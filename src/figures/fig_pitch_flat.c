@@ -67,11 +67,8 @@ FP_BUILD(fp_build_flat_ride)
     st = fr_olley_own_ratio(&pp, NULL, NULL, &own, err);
     if (st != FR_OK)
         return st;
-    static const double defaults[6] = { 0.7, 0.8, 0.9, 1.0, 1.1, 1.2 };
-    const double *ratios = defaults;
-    size_t nr = 6;
-    if (fr_vehicle_has(v, "study.frequency_ratios"))
-        nr = fr_vehicle_list(v, "study.frequency_ratios", &ratios);
+    const double *ratios = NULL;
+    size_t nr = fr_vehicle_list(v, "study.frequency_ratios", &ratios); /* or the key's default */
     if (nr > FR_SWEEP_MAX_VALUES) /* the parser refuses longer lists */
         nr = FR_SWEEP_MAX_VALUES;
 

@@ -56,10 +56,9 @@ fr_status fq_applies_contact(const fr_vehicle *v, fr_error *err);
 /* "%.*g" into buf through the locale-free formatter (3 significant digits by default). */
 const char *fq_num(double v, int sig, char *buf, size_t size);
 
-/* List key of the study, or the given defaults when the vehicle file did not set it.
- * Returns the count (<= cap). */
-size_t fq_study_list(const fr_vehicle *v, const char *key, const double *defaults,
-                     size_t n_defaults, double *out, size_t cap);
+/* List key of the study: the vehicle's values, or the key table's default list (the one
+ * source of every study default: `flatride vehicle keys`). Returns the count (<= cap). */
+size_t fq_study_list(const fr_vehicle *v, const char *key, double *out, size_t cap);
 
 /* The frequency grid of gain plots: study.freq_min..freq_max (0.1-25 Hz), log spaced. */
 enum { FQ_GAIN_POINTS = 1200 };

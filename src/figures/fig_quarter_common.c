@@ -59,13 +59,10 @@ const char *fq_num(double v, int sig, char *buf, size_t size)
     return buf;
 }
 
-size_t fq_study_list(const fr_vehicle *v, const char *key, const double *defaults,
-                     size_t n_defaults, double *out, size_t cap)
+size_t fq_study_list(const fr_vehicle *v, const char *key, double *out, size_t cap)
 {
-    const double *vals = defaults;
-    size_t n = n_defaults;
-    if (fr_vehicle_has(v, key))
-        n = fr_vehicle_list(v, key, &vals);
+    const double *vals = NULL;
+    size_t n = fr_vehicle_list(v, key, &vals);
     if (n > cap)
         n = cap;
     for (size_t i = 0; i < n; i++)

@@ -79,11 +79,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     size_t n_mk = 0;
     if (what == FR_CONTACT_VS_UNSPRUNG) {
         double chg[FR_SWEEP_MAX_VALUES];
-        n_mk = fq_study_list(req->vehicle, "study.unsprung_changes", fr_contact_table_change_pct,
-                             0, chg, FR_SWEEP_MAX_VALUES);
-        if (n_mk == 0)
-            for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++)
-                chg[n_mk++] = fr_contact_table_change_pct[i] / 100.0;
+        n_mk = fq_study_list(req->vehicle, "study.unsprung_changes", chg, FR_SWEEP_MAX_VALUES);
         for (size_t i = 0; i < n_mk; i++)
             mk_fac[i] = 1.0 + chg[i];
     } else {
@@ -232,10 +228,7 @@ FQ_BUILD(fq_build_contact_table)
         return gst;
     fq_units u = fq_units_of(req->vehicle);
     double chg[FR_SWEEP_MAX_VALUES];
-    size_t n = fq_study_list(req->vehicle, "study.unsprung_changes", NULL, 0, chg, FR_SWEEP_MAX_VALUES);
-    if (n == 0)
-        for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++)
-            chg[n++] = fr_contact_table_change_pct[i] / 100.0;
+    size_t n = fq_study_list(req->vehicle, "study.unsprung_changes", chg, FR_SWEEP_MAX_VALUES);
     /* SI columns; the report shows them in the vehicle's display units. */
     const char *headers[9] = {"Ws", "Wus", "Wus change", "k", "ds", "fn", "T",
                               "l, shortest road wavelength", "d, deepest dip followed"};

@@ -122,8 +122,6 @@ typedef struct family {
     const char *title;       /* chart title */
     fr_quarter_param param;
     const char *list_key;    /* study list giving the values */
-    const double *defaults;
-    size_t n_defaults;
     bool log_y;
     const char *value_key;   /* dataset scalar prefix for the swept values */
     const char *value_unit;
@@ -217,9 +215,8 @@ static void label_unsprung(const fq_units *u, const fr_quarter_car *b, double ra
 
 FQ_BUILD(fq_build_gain_unsprung)
 {
-    static const double def[] = {-0.5, -0.25, 0.0, 0.5, 1.0};
     double raw[FR_SWEEP_MAX_VALUES], val[FR_SWEEP_MAX_VALUES];
-    size_t n = fq_study_list(req->vehicle, "study.unsprung_changes", def, 5, raw, FR_SWEEP_MAX_VALUES);
+    size_t n = fq_study_list(req->vehicle, "study.unsprung_gain_changes", raw, FR_SWEEP_MAX_VALUES);
     fr_quarter_car b;
     if (fq_quarter(req->vehicle, &b, err) != FR_OK)
         return err->status;
@@ -231,7 +228,7 @@ FQ_BUILD(fq_build_gain_unsprung)
         val[i] = b.unsprung_mass_kg * (1.0 + raw[i]);
     }
     const family fam = {"Road gain vs unsprung mass", FR_PARAM_UNSPRUNG_MASS,
-                        "study.unsprung_changes", def, 5, false, "unsprung_change", ""};
+                        "study.unsprung_gain_changes", false, "unsprung_change", ""};
     return family_figure(req, &fam, val, raw, n, label_unsprung, chart_out, data, err);
 }
 
@@ -250,11 +247,9 @@ static void label_mu(const fq_units *u, const fr_quarter_car *b, double raw, cha
 
 FQ_BUILD(fq_build_gain_mass_ratio)
 {
-    static const double def[] = {0.05, 0.1, 0.15, 0.2, 0.3};
     double raw[FR_SWEEP_MAX_VALUES];
-    size_t n = fq_study_list(req->vehicle, "study.mass_ratios", def, 5, raw, FR_SWEEP_MAX_VALUES);
-    const family fam = {"Road gain vs mass ratio", FR_PARAM_MASS_RATIO, "study.mass_ratios",
-                        def, 5, true, "mass_ratio", ""};
+    size_t n = fq_study_list(req->vehicle, "study.mass_ratios", raw, FR_SWEEP_MAX_VALUES);
+    const family fam = {"Road gain vs mass ratio", FR_PARAM_MASS_RATIO, "study.mass_ratios", true, "mass_ratio", ""};
     return family_figure(req, &fam, raw, raw, n, label_mu, chart_out, data, err);
 }
 
@@ -267,11 +262,10 @@ static void label_kt(const fq_units *u, const fr_quarter_car *b, double raw, cha
 
 FQ_BUILD(fq_build_gain_spring_ratio)
 {
-    static const double def[] = {5, 10, 15, 20};
     double raw[FR_SWEEP_MAX_VALUES];
-    size_t n = fq_study_list(req->vehicle, "study.spring_ratios", def, 4, raw, FR_SWEEP_MAX_VALUES);
+    size_t n = fq_study_list(req->vehicle, "study.spring_ratios", raw, FR_SWEEP_MAX_VALUES);
     const family fam = {"Road gain vs spring ratio", FR_PARAM_SPRING_RATIO,
-                        "study.spring_ratios", def, 4, false, "spring_ratio", ""};
+                        "study.spring_ratios", false, "spring_ratio", ""};
     return family_figure(req, &fam, raw, raw, n, label_kt, chart_out, data, err);
 }
 
@@ -285,11 +279,10 @@ static void label_zeta(const fq_units *u, const fr_quarter_car *b, double raw, c
 
 FQ_BUILD(fq_build_gain_damping)
 {
-    static const double def[] = {0.1, 0.2, 0.3, 0.5, 0.7};
     double raw[FR_SWEEP_MAX_VALUES];
-    size_t n = fq_study_list(req->vehicle, "study.damping_ratios", def, 5, raw, FR_SWEEP_MAX_VALUES);
+    size_t n = fq_study_list(req->vehicle, "study.damping_ratios", raw, FR_SWEEP_MAX_VALUES);
     const family fam = {"Road gain vs damping ratio", FR_PARAM_DAMPING_RATIO,
-                        "study.damping_ratios", def, 5, false, "damping_ratio", ""};
+                        "study.damping_ratios", false, "damping_ratio", ""};
     return family_figure(req, &fam, raw, raw, n, label_zeta, chart_out, data, err);
 }
 
@@ -307,10 +300,9 @@ static void label_ct(const fq_units *u, const fr_quarter_car *b, double raw, cha
 
 FQ_BUILD(fq_build_gain_tire_damping)
 {
-    static const double def[] = {0, 0.05, 0.1, 0.2};
     double raw[FR_SWEEP_MAX_VALUES];
-    size_t n = fq_study_list(req->vehicle, "study.tire_damping_ratios", def, 4, raw, FR_SWEEP_MAX_VALUES);
+    size_t n = fq_study_list(req->vehicle, "study.tire_damping_ratios", raw, FR_SWEEP_MAX_VALUES);
     const family fam = {"Road gain vs tire damping", FR_PARAM_TIRE_DAMPING,
-                        "study.tire_damping_ratios", def, 4, true, "tire_damping_ratio", ""};
+                        "study.tire_damping_ratios", true, "tire_damping_ratio", ""};
     return family_figure(req, &fam, raw, raw, n, label_ct, chart_out, data, err);
 }

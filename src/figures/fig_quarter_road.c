@@ -85,11 +85,10 @@ FQ_BUILD(fq_build_road_psd)
     return fr_fig_finish(c, data, chart_out, err);
 }
 
-/* Speeds of the spectra: study.speeds (20, 40, 60, 80 mph). */
+/* Speeds of the spectra: study.speeds. */
 static size_t speeds_of(const fr_vehicle *v, double *out, size_t cap)
 {
-    static const double def[] = {20 * FR_MPH_M_PER_S, 40 * FR_MPH_M_PER_S, 60 * FR_MPH_M_PER_S, 80 * FR_MPH_M_PER_S};
-    return fq_study_list(v, "study.speeds", def, 4, out, cap);
+    return fq_study_list(v, "study.speeds", out, cap);
 }
 
 FQ_BUILD(fq_build_accel_psd)

@@ -4,10 +4,6 @@
 
 #include "flatride/contact.h"
 
-const double fr_contact_table_change_pct[FR_CONTACT_TABLE_ROWS] = {
-    -50.0, -45.0, -36.0, -27.0, -19.0, 0.0, 19.0, 27.0, 36.0, 45.0, 100.0,
-};
-
 static int bad(double v)
 {
     return !isfinite(v) || v <= 0.0;
@@ -34,20 +30,6 @@ fr_status fr_contact_compute(double sprung_weight_n, double unsprung_weight_n,
     r.l_min_m = speed_m_per_s * M_PI * sqrt(mus / k);
     r.d_max_m = (sprung_weight_n + unsprung_weight_n) / k;
     *out = r;
-    return FR_OK;
-}
-
-fr_status fr_contact_table(double sprung_weight_n, double nominal_unsprung_weight_n,
-                           double spring_rate_n_per_m, double speed_m_per_s, double g_m_per_s2,
-                           fr_contact_row out[FR_CONTACT_TABLE_ROWS], fr_error *err)
-{
-    for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++) {
-        double wus = nominal_unsprung_weight_n * (1.0 + fr_contact_table_change_pct[i] / 100.0);
-        fr_status st = fr_contact_compute(sprung_weight_n, wus, spring_rate_n_per_m,
-                                          speed_m_per_s, g_m_per_s2, &out[i], err);
-        if (st != FR_OK)
-            return st;
-    }
     return FR_OK;
 }
 

@@ -16,15 +16,23 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
  * range is what road cars have. */
 #define RANGE(smin, smax, hmin, hmax) {smin, smax, hmin, hmax}
 #define NUM(sec, name, alias, kind, check, defv, deft, meaning, range) \
-    {{sec, name, alias, FR_KEY_NUMBER, kind, NULL, deft, meaning, range}, check, defv}
+    {{sec, name, alias, FR_KEY_NUMBER, kind, NULL, deft, meaning, range}, check, defv, NULL}
 #define LIST(sec, name, kind, check, defv, meaning, range) \
-    {{sec, name, NULL, FR_KEY_LIST, kind, NULL, defv, meaning, range}, check, defv}
+    {{sec, name, NULL, FR_KEY_LIST, kind, NULL, defv, meaning, range}, check, defv, NULL}
+/* A study key whose default for an SI vehicle is a round number in its own units, not the
+ * imperial default converted (32/64/97/129 km/h, 0.454 kg at 305 mm). */
+#define NUM_SI(sec, name, kind, check, defv, si_defv, meaning, range) \
+    {{sec, name, NULL, FR_KEY_NUMBER, kind, NULL, defv " (SI: " si_defv ")", meaning, range}, \
+     check, defv, si_defv}
+#define LIST_SI(sec, name, kind, check, defv, si_defv, meaning, range) \
+    {{sec, name, NULL, FR_KEY_LIST, kind, NULL, defv " (SI: " si_defv ")", meaning, range}, \
+     check, defv, si_defv}
 #define NO_RANGE {NAN, NAN, NAN, NAN}
 #define TEXT(sec, name, meaning) \
-    {{sec, name, NULL, FR_KEY_TEXT, FR_KIND_RATIO, NULL, "", meaning, NO_RANGE}, FR_CHECK_NONE, NULL}
+    {{sec, name, NULL, FR_KEY_TEXT, FR_KIND_RATIO, NULL, "", meaning, NO_RANGE}, FR_CHECK_NONE, NULL, NULL}
 #define CHOICE(sec, name, choices, defv, meaning) \
     {{sec, name, NULL, FR_KEY_CHOICE, FR_KIND_RATIO, choices, defv, meaning, NO_RANGE}, \
-     FR_CHECK_NONE, defv}
+     FR_CHECK_NONE, defv, NULL}
 
 /* Keys of one end of the car; [front] and [rear] share them. */
 #define END_KEYS(sec)                                                                           \
@@ -118,9 +126,9 @@ static const fr_key_def k_keys[] = {
     CHOICE("geometry", "style", "sports|saloon|hatchback|generic", "generic",
            "body outline of the side elevation"),
     /* [study] */
-    NUM("study", "speed", NULL, FR_KIND_SPEED, FR_CHECK_POSITIVE, "30 mph", "30 mph",
+    NUM_SI("study", "speed", FR_KIND_SPEED, FR_CHECK_POSITIVE, "30 mph", "50 km/h",
         "vehicle speed (road contact, flat ride, road spectra)", RANGE(1, 70, 0.01, 300)),
-    NUM("study", "bump_height", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "2 in", "2 in",
+    NUM_SI("study", "bump_height", FR_KIND_LENGTH, FR_CHECK_POSITIVE, "2 in", "50 mm",
         "height of the road step or bump", RANGE(1e-3, 0.3, 1e-6, 5)),
     NUM("study", "bump_length", NULL, FR_KIND_LENGTH, FR_CHECK_NONNEG, "0 m", "0 m",
         "length of the bump (0 = a step)", RANGE(0, 10, 0, 1e3)),
@@ -130,30 +138,33 @@ static const fr_key_def k_keys[] = {
     NUM("study", "road_nu0", NULL, FR_KIND_WAVENUMBER, FR_CHECK_POSITIVE, "0.05 cycle/ft",
         "0.05 cycle/ft", "Gillespie road PSD cut-on wavenumber", RANGE(0.01, 2, 1e-4, 100)),
     {{"study", "seed", NULL, FR_KEY_INTEGER, FR_KIND_RATIO, NULL, "1",
-      "random seed of road profiles", NO_RANGE}, FR_CHECK_NONNEG, "1"},
+      "random seed of road profiles", NO_RANGE}, FR_CHECK_NONNEG, "1", NULL},
     NUM("study", "road_length", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "200 m", "200 m",
         "length of a random road profile", RANGE(10, 5000, 1, 1e5)),
     NUM("study", "duration", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "3 s", "3 s",
         "time window of time responses", RANGE(0.1, 60, 1e-3, 600)),
-    NUM("study", "imbalance_mass", NULL, FR_KIND_MASS, FR_CHECK_POSITIVE, "1 lb", "1 lb",
+    NUM_SI("study", "imbalance_mass", FR_KIND_MASS, FR_CHECK_POSITIVE, "1 lb", "0.5 kg",
         "wheel imbalance mass (slide 66)", RANGE(1e-3, 1, 1e-6, 100)),
-    NUM("study", "imbalance_radius", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "12 in", "12 in",
+    NUM_SI("study", "imbalance_radius", FR_KIND_LENGTH, FR_CHECK_POSITIVE, "12 in", "300 mm",
         "radius of the imbalance mass", RANGE(0.05, 0.5, 1e-3, 5)),
     NUM("study", "freq_min", NULL, FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "0.1 Hz", "0.1 Hz",
         "lowest frequency of spectra and gain plots", RANGE(0.01, 200, 1e-4, 1e4)),
     NUM("study", "freq_max", NULL, FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "25 Hz", "25 Hz",
         "highest frequency of spectra and gain plots", RANGE(0.01, 200, 1e-4, 1e4)),
-    NUM("study", "speed_min", NULL, FR_KIND_SPEED, FR_CHECK_POSITIVE, "20 mph", "20 mph",
+    NUM_SI("study", "speed_min", FR_KIND_SPEED, FR_CHECK_POSITIVE, "20 mph", "30 km/h",
         "lowest speed of speed sweeps", RANGE(1, 70, 0.01, 300)),
-    NUM("study", "speed_max", NULL, FR_KIND_SPEED, FR_CHECK_POSITIVE, "130 mph", "130 mph",
+    NUM_SI("study", "speed_max", FR_KIND_SPEED, FR_CHECK_POSITIVE, "130 mph", "200 km/h",
         "highest speed of speed sweeps", RANGE(1, 70, 0.01, 300)),
     CHOICE("study", "model", "uncoupled|coupled", "uncoupled",
            "flat ride model: two 1-DOF ends (Olley) or the coupled pitch plane"),
-    LIST("study", "speeds", FR_KIND_SPEED, FR_CHECK_POSITIVE, "20, 40, 60, 80 mph",
+    LIST_SI("study", "speeds", FR_KIND_SPEED, FR_CHECK_POSITIVE, "20, 40, 60, 80 mph",
+            "30, 60, 90, 120 km/h",
          "speeds of the acceleration spectra", RANGE(1, 70, 0.01, 300)),
     LIST("study", "unsprung_changes", FR_KIND_RATIO, FR_CHECK_FINITE,
          "-50, -45, -36, -27, -19, 0, 19, 27, 36, 45, 100 percent",
-         "changes of the unsprung weight (slide 28 table)", RANGE(-0.9, 5, -0.99, 100)),
+         "changes of the unsprung weight (slide 28 table; contact figures)", RANGE(-0.9, 5, -0.99, 100)),
+    LIST("study", "unsprung_gain_changes", FR_KIND_RATIO, FR_CHECK_FINITE, "-50, -25, 0, 50, 100 percent",
+         "changes of the unsprung mass of the gain-unsprung family (slide 53)", RANGE(-0.9, 5, -0.99, 100)),
     LIST("study", "damping_ratios", FR_KIND_RATIO, FR_CHECK_ZETA, "0.1, 0.2, 0.3, 0.5, 0.7",
          "damping ratios of the gain-damping sweep", RANGE(0, 1, 0, 2)),
     LIST("study", "mass_ratios", FR_KIND_RATIO, FR_CHECK_POSITIVE, "0.05, 0.1, 0.15, 0.2, 0.3",
@@ -163,7 +174,7 @@ static const fr_key_def k_keys[] = {
     LIST("study", "tire_damping_ratios", FR_KIND_RATIO, FR_CHECK_NONNEG, "0, 0.05, 0.1, 0.2",
          "ct/cs ratios of the gain-tire-damping sweep", RANGE(0, 1, 0, 100)),
     LIST("study", "frequency_ratios", FR_KIND_RATIO, FR_CHECK_POSITIVE,
-         "0.8, 0.9, 1.0, 1.1, 1.2", "front/rear frequency ratios of the flat-ride family",
+         "0.7, 0.8, 0.9, 1.0, 1.1, 1.2", "front/rear frequency ratios of the flat-ride family",
          RANGE(0.5, 2, 0.01, 100)),
     NUM("study", "design_freq", NULL, FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "1 Hz", "1 Hz",
         "target body frequency of the design rules (static deflection, sprung mass)",

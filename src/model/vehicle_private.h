@@ -18,6 +18,7 @@ typedef struct fr_key_def {
     fr_vehicle_key_info info;
     fr_key_check check;
     const char *default_value; /* parseable default ("30 mph"), NULL when none or computed */
+    const char *si_default_value; /* parseable default of an SI vehicle, NULL: default_value */
 } fr_key_def;
 
 size_t fr_key_def_count(void);

@@ -286,30 +286,19 @@ static fr_status slot_default(const fr_key_def *k, fr_slot *s)
     return FR_OK;
 }
 
-/* Study defaults of an SI vehicle: round numbers in its own units, not the imperial
- * defaults of the key table converted (32/64/97/129 km/h, 0.454 kg at 305 mm). */
-static const struct {
-    const char *section, *name, *si_default;
-} k_si_defaults[] = {
-    {"study", "speed", "50 km/h"},        {"study", "bump_height", "50 mm"},
-    {"study", "imbalance_mass", "0.5 kg"}, {"study", "imbalance_radius", "300 mm"},
-    {"study", "speed_min", "30 km/h"},    {"study", "speed_max", "200 km/h"},
-    {"study", "speeds", "30, 60, 90, 120 km/h"},
-};
-
+/* The key table's SI defaults (si_default_value) for keys the file did not give. */
 fr_status fr_vehicle_apply_si_defaults(fr_vehicle *v)
 {
-    for (size_t i = 0; i < sizeof k_si_defaults / sizeof k_si_defaults[0]; i++) {
-        size_t at = fr_key_def_find(k_si_defaults[i].section, k_si_defaults[i].name);
-        fr_slot *s = fr_vehicle_slot(v, k_si_defaults[i].section, k_si_defaults[i].name);
-        if (at == (size_t)-1 || !s || s->given || s->derived)
+    for (size_t at = 0; at < fr_key_def_count(); at++) {
+        const fr_key_def *k = fr_key_def_at(at);
+        fr_slot *s = fr_vehicle_slot(v, k->info.section, k->info.name);
+        if (!k->si_default_value || !s || s->given || s->derived)
             continue;
         fr_error e;
         fr_error_clear(&e);
         fr_slot tmp;
-        if (fr_vehicle_parse_value(fr_key_def_at(at), k_si_defaults[i].si_default, &tmp, &e) !=
-            FR_OK)
-            return FR_ERR_INPUT; /* a bad default is a bug in this table (tested) */
+        if (fr_vehicle_parse_value(k, k->si_default_value, &tmp, &e) != FR_OK)
+            return FR_ERR_INPUT; /* a bad default is a bug in the key table (tested) */
         tmp.unit = NULL;
         fr_slot_clear(s);
         *s = tmp;

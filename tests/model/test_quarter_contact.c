@@ -8,6 +8,7 @@
 #include <math.h>
 
 #include "flatride/contact.h"
+#include "flatride/vehicle.h"
 #include "quarter_fixtures.h"
 
 #define G_COURSE (386.4 * QF_IN_M) /* the g slide 28 was computed with (errata) */
@@ -17,16 +18,31 @@ static const double wus_pr[11] = {73, 80, 93, 106, 117, 145, 173, 184, 197, 210,
 static const double l_pr[11] = {4.3, 4.5, 4.9, 5.2, 5.5, 6.1, 6.6, 6.9, 7.1, 7.3, 8.6};
 static const double d_pr[11] = {5.13, 5.17, 5.24, 5.31, 5.37, 5.51, 5.65, 5.71, 5.78, 5.85, 6.26};
 
+/* The slide's table is the sweep over study.unsprung_changes; its default in the key table
+ * (a vehicle that does not set it) must be the slide's 11 changes, in this order. */
 static void slide_28_table(void **state)
 {
     (void)state;
-    fr_contact_row rows[FR_CONTACT_TABLE_ROWS];
+    static const char ini[] = "[vehicle]\nname = t\n";
     fr_error err;
     fr_error_clear(&err);
-    assert_int_equal(fr_contact_table(920 * QF_LBF_N, 145 * QF_LBF_N, 193.3 * QF_LBIN,
-                                      30 * QF_MPH_M_S, G_COURSE, rows, &err),
+    fr_vehicle *v = fr_vehicle_parse(ini, sizeof ini - 1, "t.ini", &err);
+    assert_non_null(v);
+    const double *chg = NULL;
+    assert_int_equal(fr_vehicle_list(v, "study.unsprung_changes", &chg), 11);
+    static const double slide_pct[11] = {-50, -45, -36, -27, -19, 0, 19, 27, 36, 45, 100};
+    double factor[11];
+    for (int i = 0; i < 11; i++) {
+        qf_near(chg[i] * 100, slide_pct[i], 1e-12, "key-table default = slide 28's changes");
+        factor[i] = 1.0 + chg[i];
+    }
+    fr_vehicle_destroy(v);
+    fr_contact_row rows[11];
+    assert_int_equal(fr_contact_sweep_rows(FR_CONTACT_VS_UNSPRUNG, 920 * QF_LBF_N, 145 * QF_LBF_N,
+                                           193.3 * QF_LBIN, 30 * QF_MPH_M_S, G_COURSE, factor, 11,
+                                           rows, &err),
                      FR_OK);
-    for (int i = 0; i < FR_CONTACT_TABLE_ROWS; i++) {
+    for (int i = 0; i < 11; i++) {
         const fr_contact_row *r = &rows[i];
         qf_near(r->unsprung_weight_n / QF_LBF_N, wus_pr[i], 0.5, "Wus lb");
         qf_near(r->static_deflection_m / QF_IN_M, 4.8, 0.05, "ds in");
@@ -35,7 +51,7 @@ static void slide_28_table(void **state)
         qf_near(r->l_min_m / QF_FT_M, l_pr[i], 0.05, "l ft");
         qf_near(r->d_max_m / QF_IN_M, d_pr[i], 0.005, "d in");
         /* the definitions, in course units */
-        double wus = 145 * (1 + fr_contact_table_change_pct[i] / 100);
+        double wus = 145 * (1 + slide_pct[i] / 100);
         qf_rel(r->l_min_m / QF_FT_M, 44.0 * M_PI * sqrt(wus / 386.4 / 193.3), 1e-12, "l formula");
         qf_rel(r->d_max_m / QF_IN_M, (920 + wus) / 193.3, 1e-12, "d formula");
     }

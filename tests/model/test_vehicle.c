@@ -458,6 +458,29 @@ static void test_imperial_study_defaults(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* The key table is the one source of study defaults: its SI column for an SI car, and each
+ * sweep's own list (the slide-28 contact table and the gain-unsprung family differ). */
+static void test_study_defaults_from_the_key_table(void **state)
+{
+    (void)state;
+    fr_vehicle *v = parse("[vehicle]\nname = si\nunits = si\n[body]\n"
+                          "cg_to_front = 1.2 m\ncg_to_rear = 1.3 m\nsprung_mass = 1000 kg\n");
+    const double *sp = NULL;
+    assert_int_equal(fr_vehicle_list(v, "study.speeds", &sp), 4);
+    for (int i = 0; i < 4; i++)
+        near_rel(sp[i], 30.0 * (i + 1) / 3.6, 1e-12, "SI default speeds 30..120 km/h");
+    double x = 0;
+    assert_false(fr_vehicle_value(v, "study.speed", &x));
+    near_rel(x, 50 / 3.6, 1e-12, "SI default speed");
+    assert_int_equal(fr_vehicle_list(v, "study.unsprung_changes", &sp), 11);
+    near_rel(sp[4], -0.19, 1e-12, "slide 28's fifth change");
+    assert_int_equal(fr_vehicle_list(v, "study.unsprung_gain_changes", &sp), 5);
+    near_rel(sp[1], -0.25, 1e-12, "gain-unsprung's second change");
+    assert_int_equal(fr_vehicle_list(v, "study.frequency_ratios", &sp), 6);
+    near_rel(sp[0], 0.7, 1e-12, "flat-ride family's first ratio");
+    fr_vehicle_destroy(v);
+}
+
 static void test_presence_defaults_and_derivations(void **state)
 {
     (void)state;
@@ -599,6 +622,7 @@ int main(void)
         cmocka_unit_test(test_set_overrides),
         cmocka_unit_test(test_presence_defaults_and_derivations),
         cmocka_unit_test(test_imperial_study_defaults),
+        cmocka_unit_test(test_study_defaults_from_the_key_table),
         cmocka_unit_test(test_key_catalogue),
         cmocka_unit_test(test_key_ranges),
     };
