@@ -48,6 +48,13 @@ typedef struct fr_display_unit {
 const fr_display_unit *fr_display_unit_of(fr_unit_system system, int kind,
                                           fr_display_scale scale);
 
+/* The vehicle-file spelling ("lbf", "N/mm", "in", "m") of the unit a single value of `kind` is
+ * written in where the text must read back as a vehicle file (`vehicle show`, Table 1, sweep
+ * axes; fr_unit_display finds the parseable unit): the part-scale display unit, except a length
+ * (SI: m, imperial: in, where no group decides the scale), a mass (the mass pound) and a force
+ * (lbf: "lb" parses as a mass). NULL for a kind that is not an fr_unit_kind. */
+const char *fr_display_value_unit(fr_unit_system system, fr_unit_kind kind);
+
 /* The scale for a group of lengths whose largest magnitude is max_abs_m (NaN: part). */
 fr_display_scale fr_display_scale_for(double max_abs_m);
 

@@ -85,8 +85,9 @@ bool fr_unit_from_si_as(const fr_unit *unit, fr_unit_kind have, double si_value,
 fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
                             const fr_unit **unit_out, fr_error *err);
 
-/* The unit a report shows a kind in, for a unit system (imperial: lb, in, lb/in, lb*s/in,
- * mph, lb*ft*s^2, ...; si: kg, m, N/m, N*s/m, km/h, kg*m^2, ...). Frequency is Hz in both. */
+/* The parseable unit that a value of `kind` is written in when shown alone in vehicle-file
+ * spelling (`vehicle show`, Table 1, sweep axes): the unit fr_display_value_unit
+ * (flatride/display_units.h) chooses. NULL for an unknown kind. */
 const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system);
 
 /* "imperial" / "si"; parse returns false for anything else. */

@@ -52,10 +52,10 @@ static void fix_negative_zero(char *s)
     memmove(s, s + 1, strlen(s));
 }
 
-void fr_fmt_sig(double v, int sig, char *buf, size_t n)
+const char *fr_fmt_sig(double v, int sig, char *buf, size_t n)
 {
     if (nonfinite(v, buf, n))
-        return;
+        return buf;
     if (sig < 1)
         sig = 1;
     if (sig > 17)
@@ -63,7 +63,7 @@ void fr_fmt_sig(double v, int sig, char *buf, size_t n)
     char tmp[64];
     if (v == 0.0) {
         snprintf(buf, n, "0");
-        return;
+        return buf;
     }
     /* Round first, then choose the notation from the rounded magnitude. */
     snprintf(tmp, sizeof tmp, "%.*e", sig - 1, v);
@@ -83,12 +83,13 @@ void fr_fmt_sig(double v, int sig, char *buf, size_t n)
     }
     fix_negative_zero(tmp);
     snprintf(buf, n, "%s", tmp);
+    return buf;
 }
 
-void fr_fmt_fixed(double v, int decimals, char *buf, size_t n)
+const char *fr_fmt_fixed(double v, int decimals, char *buf, size_t n)
 {
     if (nonfinite(v, buf, n))
-        return;
+        return buf;
     if (decimals < 0)
         decimals = 0;
     if (decimals > 17)
@@ -97,6 +98,7 @@ void fr_fmt_fixed(double v, int decimals, char *buf, size_t n)
     snprintf(tmp, sizeof tmp, "%.*f", decimals, v);
     fix_negative_zero(tmp);
     snprintf(buf, n, "%s", tmp);
+    return buf;
 }
 
 /*

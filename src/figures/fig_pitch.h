@@ -14,6 +14,7 @@
 #include "flatride/figures.h"
 #include "flatride/model_params.h"
 #include "flatride/multidof.h"
+#include "flatride/numfmt.h" /* fr_fmt_fixed, fr_fmt_sig for labels */
 #include "flatride/olley.h"
 #include "flatride/response.h"
 #include "flatride/pitch.h"
@@ -48,9 +49,6 @@ typedef struct fp_len {
     double small_factor;
 } fp_len;
 fp_len fp_len_of(const fr_vehicle *v);
-
-/* Locale-free "%.*f" into buf. */
-const char *fp_fixed(double v, int decimals, char *buf, size_t size);
 
 #define FP_BUILD(name)                                                                      \
     fr_status name(const fr_figure_request *req, fr_chart **chart_out, fr_dataset *data,     \

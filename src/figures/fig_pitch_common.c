@@ -85,12 +85,6 @@ fp_len fp_len_of(const fr_vehicle *v)
     return (fp_len){body->text, body->si_per_unit, part->text, part->si_per_unit};
 }
 
-const char *fp_fixed(double v, int decimals, char *buf, size_t size)
-{
-    fr_fmt_fixed(v, decimals, buf, size);
-    return buf;
-}
-
 #define FIG(nm, sum, fn, veh, app, w, h)                                                     \
     {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_px = w, .height_px = h,         \
      .default_vehicle = veh, .applies = app, .build = fn}

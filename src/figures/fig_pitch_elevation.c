@@ -303,23 +303,23 @@ FP_BUILD(fp_build_elevation)
     char lab0[160], lab1[160];
     if (pm->node_m == 0.0) /* uncoupled: pitch about the c.g. itself */
         snprintf(lab0, sizeof lab0, "pitch node at the c.g. = H (%s Hz)",
-                 fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
+                 fr_fmt_fixed(pm->freq_hz, 3, n2, sizeof n2));
     else
         snprintf(lab0, sizeof lab0, "pitch node X = %s %s %s%s (%s Hz)",
-                 fp_fixed(fabs(pm->node_m / u), 2, n1, sizeof n1), L.name,
+                 fr_fmt_fixed(fabs(pm->node_m / u), 2, n1, sizeof n1), L.name,
                  pm->node_m >= 0 ? "ahead" : "behind", pm->node_m >= 0 ? " = H" : " = J",
-                 fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
+                 fr_fmt_fixed(pm->freq_hz, 3, n2, sizeof n2));
     snprintf(lab1, sizeof lab1, "bounce node X = %s %s %s%s (%s Hz)",
-             fp_fixed(fabs(bm->node_m / u), 2, n1, sizeof n1), L.name,
+             fr_fmt_fixed(fabs(bm->node_m / u), 2, n1, sizeof n1), L.name,
              bm->node_m >= 0 ? "ahead" : "behind", bm->node_m >= 0 ? " = H" : " = J",
-             fp_fixed(bm->freq_hz, 3, n2, sizeof n2));
+             fr_fmt_fixed(bm->freq_hz, 3, n2, sizeof n2));
     if (r.nodes_at_axles) { /* DI = 1: each end on its own spring, its node on the other axle */
         const fr_pitch_mode *md[2] = { pm, bm };
         char *lab[2] = { lab0, lab1 };
         for (int i = 0; i < 2; i++)
             snprintf(lab[i], sizeof lab0, "node on the %s axle = %s (%s Hz: the %s end on its spring)",
                      md[i]->node_m > 0 ? "front" : "rear", md[i]->node_m > 0 ? "H" : "J",
-                     fp_fixed(md[i]->freq_hz, 3, n2, sizeof n2),
+                     fr_fmt_fixed(md[i]->freq_hz, 3, n2, sizeof n2),
                      md[i]->node_m > 0 ? "rear" : "front");
     }
     mark[0].what = lab0;
@@ -378,7 +378,7 @@ FP_BUILD(fp_build_elevation)
     snprintf(unit, sizeof unit, "%s%s", compact ? "" : " ", compact ? "" : L.name);
 #define DIM(xa, xb, k, fmt, val)                                                               \
     do {                                                                                       \
-        snprintf(buf, sizeof buf, fmt, fp_fixed(val, 2, n1, sizeof n1), unit);                 \
+        snprintf(buf, sizeof buf, fmt, fr_fmt_fixed(val, 2, n1, sizeof n1), unit);                 \
         fr_panel_add_dimension(p, xa, y0, xb, y0, -(k)*row, buf, &dim);                       \
     } while (0)
     DIM(0.0, x_cg, 1, "lf = %s%s", lf);
@@ -386,7 +386,7 @@ FP_BUILD(fp_build_elevation)
     DIM(0.0, x_sc, 2, "\xce\xb1 = %s%s", x_sc);
     DIM(x_sc, l, 2, "\xce\xb2 = %s%s", l - x_sc);
     if (isfinite(x_h) && x_h >= X0) {
-        snprintf(buf, sizeof buf, "r = %s%s", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
+        snprintf(buf, sizeof buf, "r = %s%s", fr_fmt_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
                  unit);
         double xa = fmin(x_h, x_cg), xb = fmax(x_h, x_cg);
         if (r.percussion_h_m == 0.0) { /* uncoupled: H is the c.g., a dimension of no length */
@@ -403,13 +403,13 @@ FP_BUILD(fp_build_elevation)
         }
     } else {
         snprintf(buf, sizeof buf, compact ? "r = %s%s (H beyond)" : "r = %s %s (H beyond the drawing)",
-                 fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1), compact ? "" : L.name);
+                 fr_fmt_fixed(r.percussion_h_m / u, 2, n1, sizeof n1), compact ? "" : L.name);
         arrow_text(p, buf, x_cg - 0.05 * (X1 - X0), y0 - 3 * row,
                    FR_ANCHOR_RIGHT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE),
                    X0 + 0.01 * (X1 - X0), y0 - 3 * row, k_ink);
     }
     if (isfinite(x_j) && x_j <= X1) {
-        snprintf(buf, sizeof buf, "s = %s%s", fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), unit);
+        snprintf(buf, sizeof buf, "s = %s%s", fr_fmt_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), unit);
         if (x_j - x_cg > 0.15 * (X1 - X0)) {
             fr_panel_add_dimension(p, x_cg, y0, x_j, y0, -4 * row, buf, &dim);
         } else {
@@ -421,7 +421,7 @@ FP_BUILD(fp_build_elevation)
         if (isfinite(r.percussion_j_m))
             snprintf(buf, sizeof buf,
                      compact ? "s = %s%s (J beyond)" : "s = %s %s (J beyond the drawing)",
-                     fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), compact ? "" : L.name);
+                     fr_fmt_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), compact ? "" : L.name);
         else
             snprintf(buf, sizeof buf, "%s",
                      compact ? "J at infinity" : "J at infinity (uncoupled: e = 0)");
@@ -499,11 +499,11 @@ FP_BUILD(fp_build_pitch_node)
             snprintf(where, sizeof where, "node at the c.g.");
         else
             snprintf(where, sizeof where, "node %s %s %s",
-                     fp_fixed(fabs(md->node_m / u), 2, n2, sizeof n2), L.name,
+                     fr_fmt_fixed(fabs(md->node_m / u), 2, n2, sizeof n2), L.name,
                      md->node_m >= 0 ? "ahead of c.g." : "behind c.g.");
         snprintf(lab, sizeof lab, "%s mode, %s Hz (%s%s)",
                  md->kind == FR_MODE_PITCH ? "pitch" : "bounce",
-                 fp_fixed(md->freq_hz, 3, n1, sizeof n1), where,
+                 fr_fmt_fixed(md->freq_hz, 3, n1, sizeof n1), where,
                  r.modes_degenerate ? "; repeated frequency" : "");
         /* compact: a legend narrow enough to stay clear of the seat values (nodes in data) */
         char short_lab[64];
@@ -540,7 +540,7 @@ FP_BUILD(fp_build_pitch_node)
                      md->kind == FR_MODE_PITCH ? "pitch" : "bounce");
             fr_dataset_add_scalar(data, key, a, "1", "relative to the mode's largest body amplitude");
             char lab[48], nb[32];
-            snprintf(lab, sizeof lab, "%s", fp_fixed(a, 2, nb, sizeof nb));
+            snprintf(lab, sizeof lab, "%s", fr_fmt_fixed(a, 2, nb, sizeof nb));
             fr_panel_add_point(p, xs_d, a, lab,
                                &(fr_series_style){ .color = md->kind == FR_MODE_PITCH ? k_blue : k_red,
                                                    .marker = FR_MARKER_CIRCLE, .marker_size_px = 12 });

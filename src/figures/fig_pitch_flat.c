@@ -7,6 +7,7 @@
 
 #include "fig_common.h"
 #include "fig_pitch.h"
+#include "flatride/display_units.h"
 #include "flatride/olley.h"
 
 static const fr_rgba k_ink = { 20, 20, 20, 255 };
@@ -20,9 +21,9 @@ typedef struct speed_unit {
 
 static speed_unit speed_of(const fr_vehicle *v)
 {
-    if (fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL)
-        return (speed_unit){ "mph", FR_MPH_M_PER_S };
-    return (speed_unit){ "km/h", 1.0 / 3.6 };
+    const fr_display_unit *d =
+        fr_display_unit_of(fr_vehicle_unit_system(v), FR_KIND_SPEED, FR_SCALE_PART);
+    return (speed_unit){ d->text, d->si_per_unit };
 }
 
 static fr_olley_config config_of(const fr_vehicle *v)
@@ -43,7 +44,7 @@ static fr_olley_config config_of(const fr_vehicle *v)
 static void key_for_ratio(char *key, size_t cap, const char *prefix, double ratio, const char *suffix)
 {
     char n[32];
-    fp_fixed(ratio, 2, n, sizeof n);
+    fr_fmt_fixed(ratio, 2, n, sizeof n);
     for (char *q = n; *q; q++)
         if (*q == '.')
             *q = '_';
@@ -74,8 +75,8 @@ FP_BUILD(fp_build_flat_ride)
 
     char title[200], n1[32], n2[32], n3[32];
     snprintf(title, sizeof title, "%s: Olley's flat ride, %s %s over a %s %s bump",
-             fr_vehicle_title(v), fp_fixed(cfg.speed_m_per_s / su.factor, 1, n1, sizeof n1),
-             su.name, fp_fixed(cfg.bump_m / L.small_factor, L.small_factor < 0.01 ? 1 : 0, n2, sizeof n2),
+             fr_vehicle_title(v), fr_fmt_fixed(cfg.speed_m_per_s / su.factor, 1, n1, sizeof n1),
+             su.name, fr_fmt_fixed(cfg.bump_m / L.small_factor, L.small_factor < 0.01 ? 1 : 0, n2, sizeof n2),
              L.small_name);
     fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
                                                       .height_px = req->height_px,
@@ -126,11 +127,11 @@ FP_BUILD(fp_build_flat_ride)
         bool is_own = i == nr;
         if (is_own)
             snprintf(lab, sizeof lab, "own ff/fr = %s (RMS \xce\xb8 %s\xc2\xb0)",
-                     fp_fixed(ratio, 3, n1, sizeof n1),
-                     fp_fixed(tr.rms_theta_rad * rad_deg, 3, n3, sizeof n3));
+                     fr_fmt_fixed(ratio, 3, n1, sizeof n1),
+                     fr_fmt_fixed(tr.rms_theta_rad * rad_deg, 3, n3, sizeof n3));
         else
-            snprintf(lab, sizeof lab, "ff/fr = %s (RMS \xce\xb8 %s\xc2\xb0)", fp_fixed(ratio, 2, n1, sizeof n1),
-                     fp_fixed(tr.rms_theta_rad * rad_deg, 3, n3, sizeof n3));
+            snprintf(lab, sizeof lab, "ff/fr = %s (RMS \xce\xb8 %s\xc2\xb0)", fr_fmt_fixed(ratio, 2, n1, sizeof n1),
+                     fr_fmt_fixed(tr.rms_theta_rad * rad_deg, 3, n3, sizeof n3));
         fr_series_style sty = { 0 };
         if (is_own) {
             sty.color = k_ink;
@@ -171,7 +172,7 @@ FP_BUILD(fp_build_flat_ride)
         }
         char lab[96];
         snprintf(lab, sizeof lab, "coupled 2-DOF body, own rates (RMS \xce\xb8 %s\xc2\xb0)",
-                 fp_fixed(tr.rms_theta_rad * rad_deg, 3, n1, sizeof n1));
+                 fr_fmt_fixed(tr.rms_theta_rad * rad_deg, 3, n1, sizeof n1));
         fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "zf_minus_zr", "m", tr.dz_m, tr.n);
         fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "theta", "rad", tr.theta_rad, tr.n);
         fr_dataset_add_scalar(data, "coupled_rms_theta_rad", tr.rms_theta_rad, "rad", NULL);
@@ -193,7 +194,7 @@ FP_BUILD(fp_build_flat_ride)
         return st;
     }
     double lag = r.wheelbase_m / cfg.speed_m_per_s;
-    snprintf(title, sizeof title, "rear wheel hits (l/V = %s s)", fp_fixed(lag, 3, n1, sizeof n1));
+    snprintf(title, sizeof title, "rear wheel hits (l/V = %s s)", fr_fmt_fixed(lag, 3, n1, sizeof n1));
     fr_panel_add_vline(p1, lag, title, &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
     fr_panel_add_vline(p2, lag, NULL, &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
     return fr_fig_finish(c, data, chart_out, err);
@@ -218,7 +219,7 @@ FP_BUILD(fp_build_flat_ride_speed)
     st = fr_olley_own_ratio(&pp, NULL, NULL, &own, err);
     if (st != FR_OK)
         return st;
-    double v0 = study.speed_min_m_per_s > 0 ? study.speed_min_m_per_s : 20 * FR_MPH_M_PER_S;
+    double v0 = study.speed_min_m_per_s; /* > 0: the key table's check */
     double v1 = study.speed_max_m_per_s > v0 ? study.speed_max_m_per_s : 130 * FR_MPH_M_PER_S;
     enum { N = 23 };
     double spd[N], opt[N], rms_opt[N], rms_own[N];
@@ -265,9 +266,9 @@ FP_BUILD(fp_build_flat_ride_speed)
                       spd, rms_own, N,
                       &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
-    snprintf(title, sizeof title, "own ff/fr = %s", fp_fixed(own, 3, n1, sizeof n1));
+    snprintf(title, sizeof title, "own ff/fr = %s", fr_fmt_fixed(own, 3, n1, sizeof n1));
     fr_panel_add_hline(p, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 3 });
-    snprintf(title, sizeof title, "design speed %s %s", fp_fixed(design_speed / su.factor, 1, n1, sizeof n1),
+    snprintf(title, sizeof title, "design speed %s %s", fr_fmt_fixed(design_speed / su.factor, 1, n1, sizeof n1),
              su.name);
     fr_panel_add_vline(p, design_speed / su.factor, title,
                        &(fr_series_style){ .color = k_grey, .line = FR_LINE_DOTTED });
@@ -276,7 +277,7 @@ FP_BUILD(fp_build_flat_ride_speed)
     cfg.speed_m_per_s = design_speed;
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &od, &od_rms, NULL) == FR_OK) {
         snprintf(title, sizeof title, compact ? "optimum %s" : "optimum %s at the design speed",
-                 fp_fixed(od, 3, n1, sizeof n1));
+                 fr_fmt_fixed(od, 3, n1, sizeof n1));
         fr_panel_add_point(p, design_speed / su.factor, od, title,
                            &(fr_series_style){ .color = { 0, 114, 178, 255 }, .marker = FR_MARKER_SQUARE,
                                                .marker_size_px = 14 });
@@ -318,7 +319,7 @@ FP_BUILD(fp_build_flat_ride_speed)
     for (int i = 0; i + 1 < N; i++) {
         if ((opt[i] - own) * (opt[i + 1] - own) <= 0 && opt[i + 1] != opt[i]) {
             double s = spd[i] + (spd[i + 1] - spd[i]) * (own - opt[i]) / (opt[i + 1] - opt[i]);
-            snprintf(title, sizeof title, "own ratio is optimal at %s %s", fp_fixed(s, 0, n2, sizeof n2),
+            snprintf(title, sizeof title, "own ratio is optimal at %s %s", fr_fmt_fixed(s, 0, n2, sizeof n2),
                      su.name);
             fr_panel_add_point(p, s, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 },
                                                                      .marker = FR_MARKER_CIRCLE,

@@ -114,12 +114,12 @@ FP_BUILD(fp_build_modes)
             shorten(l1, sizeof l1, "rear ", "R ");
             shorten(l1b, sizeof l1b, "antiphase", "anti");
             shorten(l1b, sizeof l1b, "in phase", "in");
-            snprintf(l2, sizeof l2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
+            snprintf(l2, sizeof l2, "%s Hz", fr_fmt_fixed(m[k].freq_hz, 2, n1, sizeof n1));
         } else if (dm)
-            snprintf(l2, sizeof l2, "%s Hz | %s Hz, \xce\xb6 %s", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1),
-                     fp_fixed(dm->freq_im_hz, 2, n2, sizeof n2), fp_fixed(dm->damping_ratio, 2, n3, sizeof n3));
+            snprintf(l2, sizeof l2, "%s Hz | %s Hz, \xce\xb6 %s", fr_fmt_fixed(m[k].freq_hz, 2, n1, sizeof n1),
+                     fr_fmt_fixed(dm->freq_im_hz, 2, n2, sizeof n2), fr_fmt_fixed(dm->damping_ratio, 2, n3, sizeof n3));
         else
-            snprintf(l2, sizeof l2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
+            snprintf(l2, sizeof l2, "%s Hz", fr_fmt_fixed(m[k].freq_hz, 2, n1, sizeof n1));
         /* baselines of name, phase and frequency lines (data units above the bars) */
         const double y_name = compact ? 1.255 : 1.155, y_phase = compact ? 1.17 : 1.095,
                      y_freq = compact ? 1.02 + (l1b[0] ? 0.065 : 0.0) : 1.025;

@@ -10,7 +10,7 @@
 static void ratio_key(char *key, size_t cap, double ratio, const char *what)
 {
     char n[32];
-    fp_fixed(ratio, 2, n, sizeof n);
+    fr_fmt_fixed(ratio, 2, n, sizeof n);
     for (char *q = n; *q; q++)
         if (*q == '.')
             *q = '_';

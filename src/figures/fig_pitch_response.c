@@ -31,7 +31,7 @@ static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
     in.kind = s.bump_length_m > 0 ? FR_ROAD_BUMP : FR_ROAD_STEP;
     in.height_m = isfinite(s.bump_height_m) && s.bump_height_m != 0 ? s.bump_height_m : 0.1;
     in.length_m = s.bump_length_m;
-    in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * FR_MPH_M_PER_S;
+    in.speed_m_per_s = s.speed_m_per_s; /* > 0: the key table's check and default */
     in.simultaneous = strcmp(fr_vehicle_text(v, "study.wheel_timing"), "simultaneous") == 0;
     *cfg = fr_response_default_config();
     if (s.duration_s > 0)
@@ -148,12 +148,12 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
                       &(fr_series_style){ .color = k_blue });
     char lab[128], n1[32], n2[32], n3[32], n4[32], n5[32];
     snprintf(lab, sizeof lab, "max %s, min %s %s; RMS %s %s over %s-%s s",
-             fp_fixed(fr_display_from_si(acc, r->metrics.accel_max_m_s2), 2, n1, sizeof n1),
-             fp_fixed(fr_display_from_si(acc, r->metrics.accel_min_m_s2), 2, n2, sizeof n2),
-             acc->text, fp_fixed(fr_display_from_si(acc, r->metrics.rms_accel_m_s2), 3, n3, sizeof n3),
+             fr_fmt_fixed(fr_display_from_si(acc, r->metrics.accel_max_m_s2), 2, n1, sizeof n1),
+             fr_fmt_fixed(fr_display_from_si(acc, r->metrics.accel_min_m_s2), 2, n2, sizeof n2),
+             acc->text, fr_fmt_fixed(fr_display_from_si(acc, r->metrics.rms_accel_m_s2), 3, n3, sizeof n3),
              acc->text,
-             fp_fixed(r->metrics.rms_start_s, 1, n4, sizeof n4),
-             fp_fixed(r->metrics.rms_end_s, 1, n5, sizeof n5));
+             fr_fmt_fixed(r->metrics.rms_start_s, 1, n4, sizeof n4),
+             fr_fmt_fixed(r->metrics.rms_end_s, 1, n5, sizeof n5));
     fr_panel_add_hline(p2, 0.0, lab, &(fr_series_style){ .color = k_grey, .width_px = 1 });
     (void)half;
     free(buf);
@@ -235,7 +235,7 @@ FP_BUILD(fp_build_step_half)
     if (in.simultaneous)
         snprintf(lag, sizeof lag, "both wheels at once");
     else
-        snprintf(lag, sizeof lag, "rear %s s later", fp_fixed(l / in.speed_m_per_s, 3, n3, sizeof n3));
+        snprintf(lag, sizeof lag, "rear %s s later", fr_fmt_fixed(l / in.speed_m_per_s, 3, n3, sizeof n3));
     snprintf(title, sizeof title, "%s: half car, %s %s at %s (%s)", fr_vehicle_title(v), n1,
              in.kind == FR_ROAD_STEP ? "step" : "bump", n2, lag);
     st = response_chart(req, title, &r, true, chart_out, err);
@@ -268,7 +268,7 @@ FP_BUILD(fp_build_random_response)
     in.kind = FR_ROAD_RANDOM;
     in.iso_class = s.road_class >= 'A' && s.road_class <= 'H' ? s.road_class - 'A' : 2;
     in.seed = (unsigned long)s.seed;
-    in.speed_m_per_s = s.speed_m_per_s > 0 ? s.speed_m_per_s : 30 * FR_MPH_M_PER_S;
+    in.speed_m_per_s = s.speed_m_per_s; /* > 0: the key table's check and default */
     char roadname[48];
     const fr_road_psd road = fr_fig_study_road(v, roadname, sizeof roadname);
     in.psd = &road;
@@ -287,7 +287,7 @@ FP_BUILD(fp_build_random_response)
     }
     char title[200], n1[32];
     snprintf(title, sizeof title, "%s: random road, %s at %s m/s (seed %lu)",
-             fr_vehicle_title(v), roadname, fp_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
+             fr_vehicle_title(v), roadname, fr_fmt_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
              in.seed);
     fr_chart *c = fr_fig_chart(req, title, err);
     if (!c) {
@@ -327,7 +327,7 @@ FP_BUILD(fp_build_random_response)
     fr_panel_add_line(p1, "half car body at the c.g.", rh.t_s, tmp[2], n, &(fr_series_style){ .color = k_blue });
     char lab[96], n2[32];
     snprintf(lab, sizeof lab, "half car (RMS %s %s)",
-             fp_fixed(rh.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
+             fr_fmt_fixed(rh.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
     scaled(rh.accel_m_s2, n, per_acc, tmp[0]);
     fr_panel_add_line(p2, lab, rh.t_s, tmp[0], n, &(fr_series_style){ .color = k_blue, .width_px = 2 });
     if (has_q) {
@@ -335,7 +335,7 @@ FP_BUILD(fp_build_random_response)
         fr_panel_add_line(p1, "quarter car body", rq.t_s, tmp[2], n,
                           &(fr_series_style){ .color = k_red, .width_px = 2, .line = FR_LINE_DASHED });
         snprintf(lab, sizeof lab, "quarter car (RMS %s %s)",
-                 fp_fixed(rq.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
+                 fr_fmt_fixed(rq.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
         scaled(rq.accel_m_s2, n, per_acc, tmp[1]);
         fr_panel_add_line(p2, lab, rq.t_s, tmp[1], n,
                           &(fr_series_style){ .color = k_red, .width_px = 1.5f, .line = FR_LINE_DASHED });
@@ -457,9 +457,9 @@ FP_BUILD(fp_build_lmv)
         return err ? err->status : FR_ERR_NOMEM;
     snprintf(title, sizeof title,
              "Road gain; sprung frequency sqrt(ks/ms)/2\xcf\x80 kerb %s Hz, laden %s Hz: %s%% change (LMV when > 25%%)",
-             fp_fixed(s.kerb.sprung_simple_hz, 2, n1, sizeof n1),
-             fp_fixed(s.laden.sprung_simple_hz, 2, n2, sizeof n2),
-             fp_fixed(100 * s.freq_change, 0, n3, sizeof n3));
+             fr_fmt_fixed(s.kerb.sprung_simple_hz, 2, n1, sizeof n1),
+             fr_fmt_fixed(s.laden.sprung_simple_hz, 2, n2, sizeof n2),
+             fr_fmt_fixed(100 * s.freq_change, 0, n3, sizeof n3));
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
         .title = title,
         .x = { .label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = 0.3, .max = 25, .grid = FR_GRID_MAJOR_MINOR },
@@ -469,15 +469,15 @@ FP_BUILD(fp_build_lmv)
     char lab[128];
     snprintf(lab, sizeof lab, compact ? "kerb %s kg: f %s Hz, \xce\xb6 %s%.0s"
                                       : "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
-             fp_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fp_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
-             fp_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
-             fp_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
+             fr_fmt_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fr_fmt_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
+             fr_fmt_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
+             fr_fmt_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
     fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
     snprintf(lab, sizeof lab, compact ? "laden %s kg: f %s Hz, \xce\xb6 %s%.0s"
                                       : "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
-             fp_fixed(laden, 1, n1, sizeof n1), fp_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
-             fp_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
-             fp_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
+             fr_fmt_fixed(laden, 1, n1, sizeof n1), fr_fmt_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
+             fr_fmt_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
+             fr_fmt_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
     fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = k_blue });
     fr_dataset_add_series(data, "kerb", "frequency", "Hz", f, "road_gain", "1", gk, N);
     fr_dataset_add_series(data, "laden", "frequency", "Hz", f, "road_gain", "1", gl, N);

@@ -100,8 +100,8 @@ FP_BUILD(fp_build_bounce_pitch)
                             "for this vehicle (uncoupled or dynamic index 1): nothing to compare");
     } else {
         char ex[48], ap[48], note[320];
-        fp_fixed(bm->node_m / lf, 2, ex, sizeof ex);
-        fp_fixed(bm->node_approx_m / lf, 2, ap, sizeof ap);
+        fr_fmt_fixed(bm->node_m / lf, 2, ex, sizeof ex);
+        fr_fmt_fixed(bm->node_approx_m / lf, 2, ap, sizeof ap);
         snprintf(note, sizeof note,
                  "the approximate frequency of slide 99 puts the bounce node at %s %s; the exact "
                  "node is at %s %s (+ ahead of the c.g.), the same point as %s", ap, L.name, ex,
@@ -121,7 +121,7 @@ FP_BUILD(fp_build_bounce_pitch)
     snprintf(sq, sizeof sq, "%s\xc2\xb2", L.name);        /* ft^2 | m^2 */
     snprintf(acc, sizeof acc, "%s/s\xc2\xb2", L.name);    /* ft/s^2 | m/s^2 */
 #define SHOW(val, dec, unitname)                                                               \
-    (snprintf(b1, sizeof b1, "%s%s%s", fp_fixed(val, dec, n1, sizeof n1), (unitname)[0] ? " " : "", \
+    (snprintf(b1, sizeof b1, "%s%s%s", fr_fmt_fixed(val, dec, n1, sizeof n1), (unitname)[0] ? " " : "", \
               unitname),                                                                       \
      b1)
     row(data, t, "a", r.a_per_s2, "1/s^2", SHOW(r.a_per_s2, 2, "1/s\xc2\xb2"), NULL);
@@ -142,14 +142,14 @@ FP_BUILD(fp_build_bounce_pitch)
         snprintf(q, sizeof q, "f%d (%s)", m + 1, md->kind == FR_MODE_PITCH ? "pitch" : "bounce");
         if (isfinite(md->freq_approx_hz))
             snprintf(b2, sizeof b2, "%s Hz (approximate formula)",
-                     fp_fixed(md->freq_approx_hz, 3, n1, sizeof n1));
+                     fr_fmt_fixed(md->freq_approx_hz, 3, n1, sizeof n1));
         else
             snprintf(b2, sizeof b2, "approximate formula not defined: %s", r.approx_undefined);
         row(data, t, q, md->freq_hz, "Hz", SHOW(md->freq_hz, 3, "Hz"), b2);
         snprintf(q, sizeof q, "node X%d (+ ahead of c.g.)", m + 1);
         if (isfinite(md->node_approx_m))
             snprintf(b2, sizeof b2, "%s %s (from the approximate f%d)",
-                     fp_fixed(md->node_approx_m / lf, 2, n1, sizeof n1), L.name, m + 1);
+                     fr_fmt_fixed(md->node_approx_m / lf, 2, n1, sizeof n1), L.name, m + 1);
         else if (isinf(md->node_approx_m))
             snprintf(b2, sizeof b2, "at infinity (from the approximate f%d)", m + 1);
         else
@@ -183,10 +183,10 @@ FP_BUILD(fp_build_bounce_pitch)
                                    : "at infinity (e = 0: H is the c.g.)",
         pm->node_m >= 0 ? "= the bounce node" : "= the pitch node");
     snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
-             fp_fixed(r.course_freq_about_h_hz, 2, n1, sizeof n1));
+             fr_fmt_fixed(r.course_freq_about_h_hz, 2, n1, sizeof n1));
     row(data, t, "frequency about H", r.freq_about_h_hz, "Hz", SHOW(r.freq_about_h_hz, 3, "Hz"), b2);
     snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
-             fp_fixed(r.course_freq_about_j_hz, 2, n1, sizeof n1));
+             fr_fmt_fixed(r.course_freq_about_j_hz, 2, n1, sizeof n1));
     row(data, t, "frequency about J", r.freq_about_j_hz, "Hz", SHOW(r.freq_about_j_hz, 3, "Hz"), b2);
     row(data, t, "front end (kf on Ms lr/l)", r.front_end_hz, "Hz", SHOW(r.front_end_hz, 3, "Hz"), NULL);
     row(data, t, "rear end (kr on Ms lf/l)", r.rear_end_hz, "Hz", SHOW(r.rear_end_hz, 3, "Hz"), NULL);

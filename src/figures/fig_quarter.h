@@ -12,6 +12,7 @@
 #include "flatride/dataset.h"
 #include "flatride/figures.h"
 #include "flatride/model_params.h"
+#include "flatride/numfmt.h" /* fr_fmt_sig for labels */
 #include "flatride/quarter.h"
 #include "flatride/road.h"
 #include "flatride/vehicle.h"
@@ -30,7 +31,8 @@ typedef struct fq_unit {
 
 typedef struct fq_units {
     int imperial;
-    fq_unit weight;     /* lb (force) | kg (as mass: W/g) */
+    fq_unit weight;     /* lb | N (a weight is a force) */
+    fq_unit mass;       /* lb | kg */
     fq_unit length;     /* ft | m */
     fq_unit short_len;  /* in | mm */
     fq_unit stiffness;  /* lb/in | N/mm */
@@ -52,9 +54,6 @@ fr_status fq_applies_quarter(const fr_vehicle *v, fr_error *err);
 fr_status fq_applies_contact(const fr_vehicle *v, fr_error *err);
 
 /* Charts and the hand-over of chart and data: fig_common.h. */
-
-/* "%.*g" into buf through the locale-free formatter (3 significant digits by default). */
-const char *fq_num(double v, int sig, char *buf, size_t size);
 
 /* List key of the study: the vehicle's values, or the key table's default list (the one
  * source of every study default: `flatride vehicle keys`). Returns the count (<= cap). */

@@ -25,6 +25,7 @@ fq_units fq_units_of(const fr_vehicle *v)
     fq_units u;
     u.imperial = sys == FR_UNITS_IMPERIAL;
     u.weight = fq_unit_of(sys, FR_KIND_FORCE, FR_SCALE_PART); /* a weight is a force */
+    u.mass = fq_unit_of(sys, FR_KIND_MASS, FR_SCALE_PART);
     u.length = fq_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_BODY);
     u.short_len = fq_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART);
     u.stiffness = fq_unit_of(sys, FR_KIND_STIFFNESS, FR_SCALE_PART);
@@ -53,12 +54,6 @@ fr_status fq_applies_quarter(const fr_vehicle *v, fr_error *err)
     return fq_quarter(v, &q, err);
 }
 
-const char *fq_num(double v, int sig, char *buf, size_t size)
-{
-    fr_fmt_sig(v, sig > 0 ? sig : 3, buf, size);
-    return buf;
-}
-
 size_t fq_study_list(const fr_vehicle *v, const char *key, double *out, size_t cap)
 {
     const double *vals = NULL;
@@ -74,7 +69,7 @@ void fq_gain_grid(const fr_vehicle *v, double *f_hz, double *f_lo, double *f_hi)
 {
     fr_study s;
     fr_vehicle_study(v, &s);
-    double lo = s.freq_min_hz > 0 ? s.freq_min_hz : 0.1;
+    double lo = s.freq_min_hz; /* > 0: the key table's check and default */
     double hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
     fr_logspace(lo, hi, FQ_GAIN_POINTS, f_hz);
     *f_lo = lo;

@@ -162,7 +162,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     }
     char title[192], vbuf[32], ylab1[64], ylab2[64];
     snprintf(title, sizeof title, "Road contact vs %s at %s %s: %s", what_text,
-             fq_num(nom.speed_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name,
+             fr_fmt_sig(nom.speed_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name,
              fr_vehicle_title(req->vehicle));
     snprintf(ylab1, sizeof ylab1, "Min. dip length l (%s)", u.length.name);
     snprintf(ylab2, sizeof ylab2, "Max. dip depth d (%s)", u.short_len.name);
@@ -195,7 +195,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     fr_series_style ref = {.line = FR_LINE_DASHED};
     char nl[64], nb[32];
     const char *xu = what == FR_CONTACT_VS_SPRING ? u.stiffness.name : u.weight.name;
-    snprintf(nl, sizeof nl, "nominal %s %s", fq_num(nominal_x, 4, nb, sizeof nb), xu);
+    snprintf(nl, sizeof nl, "nominal %s %s", fr_fmt_sig(nominal_x, 4, nb, sizeof nb), xu);
     fr_panel_add_vline(p1, nominal_x, nl, &ref);
     fr_panel_add_vline(p2, nominal_x, NULL, &ref);
     fr_dataset_add_series(data, "l_min", xname, xunit_si, xsi, "l_min", "m", lsi, DENSE);
@@ -237,7 +237,7 @@ FQ_BUILD(fq_build_contact_table)
     char vbuf[32], title[160];
     snprintf(title, sizeof title,
              "Road contact parameters as unsprung weight varies, at %s %s",
-             fq_num(cn.v_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name);
+             fr_fmt_sig(cn.v_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name);
     if (fr_dataset_add_table(data, "contact_table", title, 9, headers, units, &t) != FR_OK)
         return fr_fig_finish_table(data, err);
     for (size_t i = 0; i < n; i++) {

@@ -55,8 +55,8 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     const double ms_for_f = fr_design_mass_for_freq_kg(ks, design_freq_hz);
     const double ms_for_defl = fr_design_mass_for_deflection_kg(ks, design_defl_m);
     char what[128], fb[32], db[32];
-    fq_num(design_freq_hz, 3, fb, sizeof fb);
-    fq_num(design_defl_m / u.short_len.factor, 3, db, sizeof db);
+    fr_fmt_sig(design_freq_hz, 3, fb, sizeof fb);
+    fr_fmt_sig(design_defl_m / u.short_len.factor, 3, db, sizeof db);
     const char *h2[3] = {"design rule", "value", "unit"};
     const char *u2[3] = {"", "", ""};
     fr_dataset_add_table(data, "design_rules",
@@ -125,8 +125,8 @@ fr_status fq_rms_band(const fr_vehicle *v, double *lo_hz, double *hi_hz, char *l
     *lo_hz = b[0];
     *hi_hz = b[1];
     char b1[32], b2[32];
-    snprintf(label, label_size, "%s-%s Hz", fq_num(b[0], 3, b1, sizeof b1),
-             fq_num(b[1], 3, b2, sizeof b2));
+    snprintf(label, label_size, "%s-%s Hz", fr_fmt_sig(b[0], 3, b1, sizeof b1),
+             fr_fmt_sig(b[1], 3, b2, sizeof b2));
     return FR_OK;
 }
 

@@ -67,7 +67,7 @@ FQ_BUILD(fq_build_gain)
 
     char title[160], buf[3][32];
     snprintf(title, sizeof title, "Quarter-car transmissibility: %s (" ZETA " = %s)",
-             fr_vehicle_title(req->vehicle), fq_num(fr_quarter_damping_ratio(&q), 2, buf[0], 32));
+             fr_vehicle_title(req->vehicle), fr_fmt_sig(fr_quarter_damping_ratio(&q), 2, buf[0], 32));
     fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err->status;
@@ -96,12 +96,12 @@ FQ_BUILD(fq_build_gain)
     fr_series_style ref = {.line = FR_LINE_DASHED};
     char lab[64];
     if (fr.sprung_eigen_hz >= lo && fr.sprung_eigen_hz <= hi) {
-        snprintf(lab, sizeof lab, "fs = %s Hz", fq_num(fr.sprung_eigen_hz, 3, buf[1], 32));
+        snprintf(lab, sizeof lab, "fs = %s Hz", fr_fmt_sig(fr.sprung_eigen_hz, 3, buf[1], 32));
         fr_panel_add_vline(p, fr.sprung_eigen_hz, lab, &ref);
         fr_panel_add_vline(pp, fr.sprung_eigen_hz, NULL, &ref);
     }
     if (fr.hop_eigen_hz >= lo && fr.hop_eigen_hz <= hi) {
-        snprintf(lab, sizeof lab, "fus = %s Hz", fq_num(fr.hop_eigen_hz, 3, buf[2], 32));
+        snprintf(lab, sizeof lab, "fus = %s Hz", fr_fmt_sig(fr.hop_eigen_hz, 3, buf[2], 32));
         fr_panel_add_vline(p, fr.hop_eigen_hz, lab, &ref);
         fr_panel_add_vline(pp, fr.hop_eigen_hz, NULL, &ref);
     }
@@ -207,10 +207,10 @@ static void label_unsprung(const fq_units *u, const fr_quarter_car *b, double ra
     char n[32];
     double mus = b->unsprung_mass_kg * (1.0 + raw);
     if (u->imperial)
-        snprintf(buf, size, "Wus = %s lb", fq_num(mus * FR_G_STANDARD_M_PER_S2 / u->weight.factor,
+        snprintf(buf, size, "Wus = %s lb", fr_fmt_sig(mus * FR_G_STANDARD_M_PER_S2 / u->weight.factor,
                                                   3, n, sizeof n));
     else
-        snprintf(buf, size, "mus = %s kg", fq_num(mus, 3, n, sizeof n));
+        snprintf(buf, size, "mus = %s kg", fr_fmt_sig(mus, 3, n, sizeof n));
 }
 
 FQ_BUILD(fq_build_gain_unsprung)
@@ -235,7 +235,7 @@ FQ_BUILD(fq_build_gain_unsprung)
 static void label_ratio(const char *sym, double raw, char *buf, size_t size)
 {
     char n[32];
-    snprintf(buf, size, "%s = %s", sym, fq_num(raw, 3, n, sizeof n));
+    snprintf(buf, size, "%s = %s", sym, fr_fmt_sig(raw, 3, n, sizeof n));
 }
 
 static void label_mu(const fq_units *u, const fr_quarter_car *b, double raw, char *buf, size_t sz)
@@ -295,7 +295,7 @@ static void label_ct(const fq_units *u, const fr_quarter_car *b, double raw, cha
     if (raw == 0.0)
         snprintf(buf, sz, "ct = 0");
     else
-        snprintf(buf, sz, "ct = %s cs", fq_num(raw, 3, n, sizeof n));
+        snprintf(buf, sz, "ct = %s cs", fr_fmt_sig(raw, 3, n, sizeof n));
 }
 
 FQ_BUILD(fq_build_gain_tire_damping)

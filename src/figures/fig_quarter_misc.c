@@ -51,8 +51,8 @@ FQ_BUILD(fq_build_imbalance)
     }
     char title[192], b1[32], b2[32], b3[32], xlab[48], y1[64], y2[64];
     snprintf(title, sizeof title, "Wheel imbalance %s %s at %s %s: %s",
-             fq_num(im.mass_kg * (u.imperial ? 1.0 / FR_LB_KG : 1.0), 3, b1, sizeof b1),
-             u.imperial ? "lb" : "kg", fq_num(im.radius_m / u.short_len.factor, 3, b2, sizeof b2),
+             fr_fmt_sig(im.mass_kg / u.mass.factor, 3, b1, sizeof b1), u.mass.name,
+             fr_fmt_sig(im.radius_m / u.short_len.factor, 3, b2, sizeof b2),
              u.short_len.name, fr_vehicle_title(req->vehicle));
     snprintf(xlab, sizeof xlab, "Vehicle speed (%s)", u.speed.name);
     snprintf(y1, sizeof y1, "Axle force F = m r \xcf\x89\xc2\xb2 (%s)", u.force.name);
@@ -86,8 +86,8 @@ FQ_BUILD(fq_build_imbalance)
     const double v_hop = 2.0 * M_PI * fr.hop_eigen_hz * im.rolling_radius_m;
     if (v_hop >= vlo && v_hop <= vhi) {
         char lab[64];
-        snprintf(lab, sizeof lab, "wheel hop %s Hz at %s %s", fq_num(fr.hop_eigen_hz, 3, b1, 32),
-                 fq_num(v_hop / u.speed.factor, 3, b3, 32), u.speed.name);
+        snprintf(lab, sizeof lab, "wheel hop %s Hz at %s %s", fr_fmt_sig(fr.hop_eigen_hz, 3, b1, 32),
+                 fr_fmt_sig(v_hop / u.speed.factor, 3, b3, 32), u.speed.name);
         fr_series_style ref = {.line = FR_LINE_DASHED};
         fr_panel_add_vline(p1, v_hop / u.speed.factor, NULL, &ref);
         fr_panel_add_vline(p2, v_hop / u.speed.factor, lab, &ref);
@@ -162,16 +162,16 @@ FQ_BUILD(fq_build_frequencies)
     freq_row(data, t, "sprung", "simple: sqrt(ks/ms)", f.sprung_simple_hz);
     freq_row(data, t, "sprung", "intermediate: ks, kt in series", f.sprung_intermediate_hz);
     snprintf(m, sizeof m, "exact: x-factor, x = %s (%d iterations)",
-             fq_num(f.x_factor, 5, b, sizeof b), f.x_iterations);
+             fr_fmt_sig(f.x_factor, 5, b, sizeof b), f.x_iterations);
     freq_row(data, t, "sprung", m, f.sprung_exact_hz);
     freq_row(data, t, "sprung", "2-DOF eigenvalue", f.sprung_eigen_hz);
     snprintf(m, sizeof m, "damped 1-DOF body, \xce\xb6 = %s: fn sqrt(1 - \xce\xb6\xc2\xb2)",
-             fq_num(zeta, 3, b, sizeof b));
+             fr_fmt_sig(zeta, 3, b, sizeof b));
     freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_eigen_hz, zeta));
     snprintf(m, sizeof m, "damped, course (slide 20): simple fn sqrt(1 - \xce\xb6\xc2\xb2)");
     freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_simple_hz, zeta));
     snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",
-             fq_num(dm[0].damping_ratio, 3, b, sizeof b));
+             fr_fmt_sig(dm[0].damping_ratio, 3, b, sizeof b));
     freq_row(data, t, "sprung", m, dm[0].freq_damped_hz);
     freq_row(data, t, "sprung", "damped 2-DOF mode: |\xce\xbb|/2\xcf\x80", dm[0].freq_undamped_hz);
     freq_row(data, t, "unsprung", "tire only: sqrt(kt/mus)", f.hop_tire_hz);
@@ -180,11 +180,11 @@ FQ_BUILD(fq_build_frequencies)
     double x_ride, x_hop;
     fr_quarter_x_factor_roots(&q, &x_ride, &x_hop);
     snprintf(m, sizeof m, "x-factor, second root x = %s (wheel-hop branch)",
-             fq_num(x_hop, 5, b, sizeof b));
+             fr_fmt_sig(x_hop, 5, b, sizeof b));
     freq_row(data, t, "unsprung", m,
              sqrt(q.tire_rate_n_per_m * x_hop / q.unsprung_mass_kg) / (2.0 * M_PI));
     snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",
-             fq_num(dm[1].damping_ratio, 3, b, sizeof b));
+             fr_fmt_sig(dm[1].damping_ratio, 3, b, sizeof b));
     freq_row(data, t, "unsprung", m, dm[1].freq_damped_hz);
     freq_row(data, t, "unsprung", "damped 2-DOF mode: |\xce\xbb|/2\xcf\x80", dm[1].freq_undamped_hz);
 

@@ -142,8 +142,8 @@ FQ_BUILD(fq_build_accel_psd)
         }
         char lab[96], b1[32], b2[32];
         snprintf(lab, sizeof lab, "V = %s %s (aw = %s %s)",
-                 fq_num(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name,
-                 fq_num(rms.weighted_rms_m_per_s2 / a_unit, 3, b2, sizeof b2), u.accel.name);
+                 fr_fmt_sig(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name,
+                 fr_fmt_sig(rms.weighted_rms_m_per_s2 / a_unit, 3, b2, sizeof b2), u.accel.name);
         fr_series_style st = {.color = fr_chart_palette(k)};
         for (int i = 0; i < N; i++)
             y_shown[i] = y[i] / (a_unit * a_unit);
@@ -156,7 +156,7 @@ FQ_BUILD(fq_build_accel_psd)
             ya[i] = fr_road_accel_psd(&road, v[k], f[i]);
         char rlab[112];
         snprintf(rlab, sizeof rlab, "road input at V = %s %s",
-                 fq_num(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name);
+                 fr_fmt_sig(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name);
         fr_dataset_add_series(data, rlab, "frequency", "Hz", f, "road_accel_psd",
                               "(m/s^2)^2/Hz", ya, N);
         char key[64];
@@ -171,10 +171,10 @@ FQ_BUILD(fq_build_accel_psd)
     }
     fr_series_style ref = {.line = FR_LINE_DASHED};
     char lab[48], b[32];
-    snprintf(lab, sizeof lab, "fs = %s Hz", fq_num(fr.sprung_eigen_hz, 3, b, sizeof b));
+    snprintf(lab, sizeof lab, "fs = %s Hz", fr_fmt_sig(fr.sprung_eigen_hz, 3, b, sizeof b));
     fr_panel_add_vline(p, fr.sprung_eigen_hz, lab, &ref);
     if (fr.hop_eigen_hz < hi) {
-        snprintf(lab, sizeof lab, "fus = %s Hz", fq_num(fr.hop_eigen_hz, 3, b, sizeof b));
+        snprintf(lab, sizeof lab, "fus = %s Hz", fr_fmt_sig(fr.hop_eigen_hz, 3, b, sizeof b));
         fr_panel_add_vline(p, fr.hop_eigen_hz, lab, &ref);
     }
     fr_dataset_add_scalar(data, "sprung_freq_exact_hz", fr.sprung_eigen_hz, "Hz", NULL);

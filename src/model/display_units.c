@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The presentation-units table (flatride/display_units.h): the one place display units live. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -60,6 +61,19 @@ const fr_display_unit *fr_display_unit_of(fr_unit_system system, int kind, fr_di
         return NULL;
     const row *r = system == FR_UNITS_IMPERIAL ? &k_imperial[kind] : &k_si[kind];
     return scale == FR_SCALE_BODY ? &r->body : &r->part;
+}
+
+const char *fr_display_value_unit(fr_unit_system system, fr_unit_kind kind)
+{
+    if ((int)kind < 0 || kind >= FR_KIND_COUNT_)
+        return NULL;
+    bool imperial = system == FR_UNITS_IMPERIAL;
+    switch (kind) {
+    case FR_KIND_LENGTH: return imperial ? "in" : "m";
+    case FR_KIND_MASS: return imperial ? "lb" : "kg";
+    case FR_KIND_FORCE: return imperial ? "lbf" : "N";
+    default: return fr_display_unit_of(system, (int)kind, FR_SCALE_PART)->ascii;
+    }
 }
 
 fr_display_scale fr_display_scale_for(double max_abs_m)

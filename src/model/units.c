@@ -407,36 +407,10 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
 
 const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system)
 {
-    static const char *const si_names[FR_KIND_COUNT_] = {
-        [FR_KIND_RATIO] = "", [FR_KIND_MASS] = "kg", [FR_KIND_FORCE] = "N",
-        [FR_KIND_LENGTH] = "m", [FR_KIND_TIME] = "s", [FR_KIND_SPEED] = "km/h",
-        [FR_KIND_ACCEL] = "m/s^2", [FR_KIND_FREQUENCY] = "Hz", [FR_KIND_STIFFNESS] = "N/m",
-        [FR_KIND_DAMPING] = "N*s/m", [FR_KIND_INERTIA] = "kg*m^2", [FR_KIND_ANGLE] = "deg",
-        [FR_KIND_WAVENUMBER] = "cycle/m",
-    };
-    static const char *const imp_names[FR_KIND_COUNT_] = {
-        [FR_KIND_RATIO] = "", [FR_KIND_MASS] = "lb", [FR_KIND_FORCE] = "lbf",
-        [FR_KIND_LENGTH] = "in", [FR_KIND_TIME] = "s", [FR_KIND_SPEED] = "mph",
-        [FR_KIND_ACCEL] = "in/s^2", [FR_KIND_FREQUENCY] = "Hz", [FR_KIND_STIFFNESS] = "lb/in",
-        [FR_KIND_DAMPING] = "lb*s/in", [FR_KIND_INERTIA] = "lb*ft*s^2", [FR_KIND_ANGLE] = "deg",
-        [FR_KIND_WAVENUMBER] = "cycle/ft",
-    };
-    if ((unsigned)kind >= FR_KIND_COUNT_)
-        return NULL;
-    const char *name = system == FR_UNITS_IMPERIAL ? imp_names[kind] : si_names[kind];
-    /* One display unit per kind: the presentation layer's choice, so that Table 1 and
-     * `vehicle show` agree with the rest of a document (N/mm, not N/m, for an SI spring).
-     * Lengths, masses and forces keep the choices above: the layer shows them by scale or as
-     * weights, which one unit per kind cannot say. */
-    if (kind != FR_KIND_LENGTH && kind != FR_KIND_MASS && kind != FR_KIND_FORCE &&
-        kind != FR_KIND_RATIO) {
-        const fr_display_unit *d = fr_display_unit_of(system, (int)kind, FR_SCALE_PART);
-        for (size_t i = 0; d && i < UNIT_COUNT; i++)
-            if (strcmp(k_units[i].name, d->ascii) == 0 && k_units[i].kind == kind)
-                return &k_units[i];
-    }
-    for (size_t i = 0; i < UNIT_COUNT; i++)
-        if (strcmp(k_units[i].name, name) == 0)
+    /* the choice is the presentation layer's; this only finds the parseable unit it names */
+    const char *name = fr_display_value_unit(system, kind);
+    for (size_t i = 0; name && i < UNIT_COUNT; i++)
+        if (strcmp(k_units[i].name, name) == 0 && k_units[i].kind == kind)
             return &k_units[i];
     return NULL;
 }

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "flatride/display_units.h"
 #include "flatride/units.h"
 
 static double rel(double a, double b)
@@ -233,7 +234,24 @@ static void test_display_units(void **state)
         assert_int_equal(si->kind, k);
         assert_int_equal(imp->kind, k);
         assert_true(strlen(fr_unit_kind_name((fr_unit_kind)k)) > 0);
+        /* one choice: the presentation table's, and the same conversion as its display unit
+         * wherever the spelling is the same unit (lengths, masses, forces differ by design) */
+        for (int sys = 0; sys < 2; sys++) {
+            fr_unit_system us = sys ? FR_UNITS_IMPERIAL : FR_UNITS_SI;
+            const fr_unit *u = sys ? imp : si;
+            assert_string_equal(u->name, fr_display_value_unit(us, (fr_unit_kind)k));
+            const fr_display_unit *d = fr_display_unit_of(us, k, FR_SCALE_PART);
+            if (k != FR_KIND_LENGTH && k != FR_KIND_MASS && k != FR_KIND_FORCE) {
+                double x = NAN;
+                assert_true(fr_unit_from_si_as(u, (fr_unit_kind)k, 7.0, &x));
+                if (!(fabs(x - fr_display_from_si(d, 7.0)) <= 1e-12 * fabs(x)))
+                    fail_msg("kind %d system %d: %s gives %g, display %s gives %g", k, sys,
+                             u->name, x, d->ascii, fr_display_from_si(d, 7.0));
+            }
+        }
     }
+    assert_string_equal(fr_unit_display(FR_KIND_STIFFNESS, FR_UNITS_SI)->name, "N/mm");
+    assert_string_equal(fr_unit_display(FR_KIND_FORCE, FR_UNITS_IMPERIAL)->name, "lbf");
     assert_string_equal(fr_unit_display(FR_KIND_STIFFNESS, FR_UNITS_IMPERIAL)->name, "lb/in");
     assert_string_equal(fr_unit_display(FR_KIND_MASS, FR_UNITS_SI)->name, "kg");
     fr_unit_system s;
