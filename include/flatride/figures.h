@@ -26,6 +26,14 @@ typedef struct fr_figure_request {
     double scale;                /* 1 = standard; 2 = HiDPI (sizes and fonts doubled) */
 } fr_figure_request;
 
+/* Where a report shows a catalogue item: the report's plan is derived from these. */
+typedef struct fr_report_place {
+    const char *section; /* a section id of fr_report_section_ids ("trans"); NULL: "other"
+                          * (Further figures) */
+    int order;           /* position among the section's items, ascending; ties keep
+                          * catalogue order */
+} fr_report_place;
+
 typedef struct fr_figure_def {
     const char *name;            /* "gain", "elevation", "frequencies", ... */
     fr_item_kind kind;
@@ -39,6 +47,8 @@ typedef struct fr_figure_def {
      * created by the caller with the item's and vehicle's names). Caller owns *chart_out. */
     fr_status (*build)(const fr_figure_request *req, fr_chart **chart_out, fr_dataset *data,
                        fr_error *err);
+    fr_report_place report;      /* its section of the report */
+    bool not_in_report;          /* benchmark and showcase entries: never in a report */
 } fr_figure_def;
 
 size_t fr_catalogue_count(void);

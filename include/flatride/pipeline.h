@@ -29,7 +29,15 @@ typedef struct fr_item_request {
      * (the checksum tool hashes it); the list is valid only during the call. */
     void (*on_drawlist)(void *ctx, const fr_drawlist *dl);
     void *on_drawlist_ctx;
+    /* true: the caller had fr_item_applies return FR_OK for this vehicle, so producing does
+     * not ask again (the check builds the models the item needs). */
+    bool applies_checked;
 } fr_item_request;
+
+/* Whether the entry applies to the vehicle: FR_OK, or FR_ERR_INPUT (or the status the entry's
+ * check gave) with its one-line reason in err, unprefixed. The one caller of a catalogue
+ * entry's applies(): a report, check or comparison asks here once per item and vehicle. */
+fr_status fr_item_applies(const fr_figure_def *def, const fr_vehicle *vehicle, fr_error *err);
 
 /* Milliseconds per stage of the last fr_item_produce (monotonic clock). */
 typedef struct fr_item_timing {

@@ -687,7 +687,7 @@ static fr_status run(run_ctx *ctx, fr_error *err)
         for (size_t k = 0; k < ctx->n_vehicles; k++) {
             fr_error ae;
             fr_error_clear(&ae);
-            if (def->applies && def->applies(ctx->vehicles[k].vehicle, &ae) != FR_OK)
+            if (fr_item_applies(def, ctx->vehicles[k].vehicle, &ae) != FR_OK)
                 continue;
             st = check_one(ctx, def, ctx->vehicles[k].vehicle, NULL, err);
             if (st != FR_OK)

@@ -86,7 +86,8 @@ const fr_figure_def *fr_figures_part_basic(size_t *count)
          .height_px = 1000,
          .default_vehicle = "course",
          .applies = bench_applies,
-         .build = build_bench_gain},
+         .build = build_bench_gain,
+         .not_in_report = true},
     };
     *count = sizeof defs / sizeof defs[0];
     return defs;

@@ -195,6 +195,7 @@ const fr_figure_def *fr_demo_figure(void)
         .default_vehicle = "course",
         .applies = NULL,
         .build = build_demo,
+        .not_in_report = true,
     };
     return &def;
 }

@@ -85,43 +85,43 @@ fp_len fp_len_of(const fr_vehicle *v)
     return (fp_len){body->text, body->si_per_unit, part->text, part->si_per_unit};
 }
 
-#define FIG(nm, sum, fn, veh, app, w, h)                                                     \
+#define FIG(nm, sum, fn, veh, app, w, h, sec, ord)                                         \
     {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_px = w, .height_px = h,         \
-     .default_vehicle = veh, .applies = app, .build = fn}
-#define TAB(nm, sum, fn, veh, app)                                                           \
+     .default_vehicle = veh, .applies = app, .build = fn, .report = {sec, ord}}
+#define TAB(nm, sum, fn, veh, app, sec, ord)                                               \
     {.name = nm, .kind = FR_ITEM_TABLE, .summary = sum, .default_vehicle = veh,                \
-     .applies = app, .build = fn}
+     .applies = app, .build = fn, .report = {sec, ord}}
 
 static const fr_figure_def k_defs[] = {
     TAB("bounce-pitch", "bounce/pitch: a, b, c, DI, principal modes exact and approximate, nodes, "
                         "spring centre, centres of percussion (slides 97-101)",
-        fp_build_bounce_pitch, "jaguar", fp_applies_pitch),
+        fp_build_bounce_pitch, "jaguar", fp_applies_pitch, "pitch", 1),
     TAB("olley-criteria", "Olley's criteria for a good ride, pass/fail with the numbers",
-        fp_build_olley_criteria, "jaguar", fp_applies_pitch),
+        fp_build_olley_criteria, "jaguar", fp_applies_pitch, "olley", 3),
     FIG("elevation", "side elevation with c.g., axles, spring centre, nodes and centres of "
                      "percussion H, J (slide 102)",
-        fp_build_elevation, "jaguar", fp_applies_elevation, 1600, 1000),
+        fp_build_elevation, "jaguar", fp_applies_elevation, 1600, 1000, "pitch", 2),
     FIG("pitch-node", "vertical amplitude along the body in each principal mode (slide 104)",
-        fp_build_pitch_node, "jaguar", fp_applies_pitch, 1600, 1000),
+        fp_build_pitch_node, "jaguar", fp_applies_pitch, 1600, 1000, "pitch", 3),
     FIG("flat-ride", "Olley's flat ride: zf - zr and pitch over a bump for several front/rear "
                      "frequency ratios (slides 108-110)",
-        fp_build_flat_ride, "jaguar", fp_applies_pitch, 1600, 1000),
+        fp_build_flat_ride, "jaguar", fp_applies_pitch, 1600, 1000, "olley", 1),
     FIG("flat-ride-speed", "the front/rear frequency ratio that minimises RMS pitch, vs speed",
-        fp_build_flat_ride_speed, "jaguar", fp_applies_pitch, 1600, 1000),
+        fp_build_flat_ride_speed, "jaguar", fp_applies_pitch, 1600, 1000, "olley", 2),
     FIG("modes", "full-car (or half-car) modes: frequencies and modal participation; its data "
                  "holds the table of undamped and damped modes",
-        fp_build_modes, "lightcar", fp_applies_half, 1600, 1000),
+        fp_build_modes, "lightcar", fp_applies_half, 1600, 1000, "modes", 1),
     FIG("step-quarter", "quarter-car response to a road step (seed 003)", fp_build_step_quarter,
-        "sedan", fp_applies_quarter, 1600, 1000),
+        "sedan", fp_applies_quarter, 1600, 1000, "step", 1),
     FIG("step-half", "half-car response to a road step, rear wheel delayed by l/V",
-        fp_build_step_half, "sedan", fp_applies_half, 1600, 1000),
+        fp_build_step_half, "sedan", fp_applies_half, 1600, 1000, "step", 2),
     FIG("random-response", "quarter and half car on a seeded random road of the ISO class",
-        fp_build_random_response, "sedan", fp_applies_half, 1600, 1000),
+        fp_build_random_response, "sedan", fp_applies_half, 1600, 1000, "step", 3),
     TAB("step-metrics", "step-response metrics of the quarter and half car (peaks, travel, "
                         "tire load, RMS acceleration)",
-        fp_build_step_metrics, "sedan", fp_applies_quarter),
+        fp_build_step_metrics, "sedan", fp_applies_quarter, "step", 4),
     FIG("lmv", "low-mass vehicle: transmissibility kerb vs laden, the LMV criterion",
-        fp_build_lmv, "lmv", fp_applies_lmv, 1600, 1000),
+        fp_build_lmv, "lmv", fp_applies_lmv, 1600, 1000, "lmv", 1),
 };
 
 const fr_figure_def *fr_figures_part_pitch(size_t *count)

@@ -54,7 +54,7 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
     fr_status st = FR_OK;
     for (size_t i = 0; i < n && st == FR_OK; i++) {
         const fr_vehicle *v = vehicles[i];
-        if (def->applies && def->applies(v, err) != FR_OK) {
+        if (!req->applies_checked && fr_item_applies(def, v, err) != FR_OK) {
             fr_error_prefix(err, "%s: not available for vehicle '%s'", def->name,
                             fr_vehicle_name(v));
             st = err->status;

@@ -14,6 +14,11 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
+fr_status fr_item_applies(const fr_figure_def *def, const fr_vehicle *vehicle, fr_error *err)
+{
+    return def->applies ? def->applies(vehicle, err) : FR_OK;
+}
+
 /* Draws with r into image, or (dl_out non-NULL) hands the display list laid out with fs over
  * to the caller instead. */
 static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_request *req,
@@ -26,7 +31,7 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
     if (dl_out)
         *dl_out = NULL;
     fr_item_timing t = {0};
-    if (def->applies && def->applies(req->vehicle, err) != FR_OK) {
+    if (!req->applies_checked && fr_item_applies(def, req->vehicle, err) != FR_OK) {
         fr_error_prefix(err, "%s: not available for vehicle '%s'", def->name,
                         fr_vehicle_name(req->vehicle));
         return err->status;

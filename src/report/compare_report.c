@@ -220,13 +220,12 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     for (int pass = 0; pass < 2 && st == FR_OK; pass++) {
         for (size_t i = 0; i < fr_catalogue_count() && st == FR_OK; i++) {
             const fr_figure_def *def = fr_catalogue_at(i);
-            if ((def->kind == FR_ITEM_TABLE) != (pass == 0) || strcmp(def->name, "demo") == 0 ||
-                strcmp(def->name, "bench-gain") == 0)
+            if ((def->kind == FR_ITEM_TABLE) != (pass == 0) || def->not_in_report)
                 continue;
             fr_error why = {0};
             bool applies = true;
             for (int k = 0; k < 2 && applies; k++)
-                applies = !def->applies || def->applies(pair[k], &why) == FR_OK;
+                applies = fr_item_applies(def, pair[k], &why) == FR_OK;
             if (!applies) {
                 fr_mval *row = fr_mval_object();
                 fr_mval_set_string(row, "name", def->name);
@@ -238,7 +237,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             fr_dataset *data[2] = {NULL, NULL};
             bool draw = def->kind == FR_ITEM_FIGURE;
             fr_item_request req = {.def = def, .vehicle = o->base, .width_px = FIGURE_WIDTH_PX,
-                                   .height_px = FIGURE_HEIGHT_PX, .scale = 1};
+                                   .height_px = FIGURE_HEIGHT_PX, .scale = 1,
+                                   .applies_checked = true};
             st = fr_item_produce_compare(draw ? r : NULL, &req, pair, names, 2,
                                          draw ? img : NULL, data, NULL, NULL, NULL, err);
             if (st == FR_OK && draw) {

@@ -16,6 +16,7 @@
 #include "flatride/render.h"
 #include "flatride/vector.h"
 #include "flatride/multidof.h"
+#include "flatride/pipeline.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
 #include "report_private.h"
@@ -27,60 +28,68 @@ typedef struct section_def {
     const char *heading;
     const char *intro;
     worked_fn worked;
-    const char *const items[8]; /* catalogue names, NULL-terminated */
 } section_def;
 
-/* Course order (the list). Items not named here go into "Further figures". */
+/* Course order (the issue's list). Each catalogue entry names its section and its place in it
+ * (fr_figure_def.report); entries of no section here go into "Further figures". */
 static const section_def plan[] = {
     {"quarter", "Natural frequencies and damping",
      "The quarter car - one corner's share of the body on its spring and damper, the wheel on "
      "its tire - sets the ride frequency the rest of the course builds on.",
-     rp_worked_quarter, {"frequencies", NULL}},
+     rp_worked_quarter},
     {"shock", "Road shock",
      "How hard a step in the road hits the body: the course's spring-only estimate beside the "
      "full two-mass answer.",
-     rp_worked_shock, {"road-shock", "shock", "step-shock", NULL}},
+     rp_worked_shock},
     {"holding", "Road holding",
      "A wheel that leaves the road cannot steer or brake. The shortest road wavelength l the "
      "wheel can follow and the deepest dip d it can follow measure how well the tire stays in "
      "contact as the unsprung weight, spring rate and sprung weight change (slide 28).",
-     NULL, {"contact-table", "contact-unsprung", "contact-spring", "contact-sprung", NULL}},
+     NULL},
     {"trans", "Transmissibility",
      "The gains from road, axle and body inputs to the body show where the suspension "
      "isolates and where it amplifies: the body resonance near the ride frequency, wheel hop "
      "near 10 Hz, and isolation above.",
-     NULL,
-     {"gain", "gain-unsprung", "gain-mass-ratio", "gain-spring-ratio", "gain-damping",
-      "gain-tire-damping", NULL}},
+     NULL},
     {"road", "Road roughness and ride comfort",
      "A road is a random profile with a falling spectrum. Passed through the suspension's gain "
      "it gives the body's acceleration spectrum, whose frequency-weighted RMS (ISO 2631-1) "
      "decides how comfortable the ride is.",
-     NULL, {"road-psd", "road-profile", "accel-psd", "ride-comfort", NULL}},
+     NULL},
     {"imbalance", "Wheel imbalance",
      "An out-of-balance wheel forces the axle once per revolution; the force grows with the "
      "square of speed and the body feels it through the axle gain.",
-     NULL, {"imbalance", NULL}},
+     NULL},
     {"pitch", "Bounce and pitch",
      "Front and rear springs couple bounce and pitch. The principal modes, their nodes, the "
      "spring centre and the conjugate centres of percussion tell where on the car the ride is "
      "best and how the two motions interact.",
-     rp_worked_pitch, {"bounce-pitch", "elevation", "pitch-node", "beat", NULL}},
+     rp_worked_pitch},
     {"olley", "Olley's flat ride",
      "The front wheels meet a bump first. If the rear then oscillates faster, it catches up "
      "and the body bounces flat instead of pitching: Olley's rule of a softer front.",
-     NULL, {"flat-ride", "flat-ride-speed", "olley-criteria", NULL}},
+     NULL},
     {"modes", "Full-car modes",
      NULL, /* said for the vehicle: a half car has no roll (modes_intro) */
-     NULL, {"modes", "modes-table", "modes-half", NULL}},
+     NULL},
     {"step", "Step responses",
      "Time responses of the quarter car and half car to a road step, a bump and a random road, "
      "with the peaks a designer checks.",
-     NULL, {"step-quarter", "step-half", "random-response", "step-metrics", NULL}},
+     NULL},
     {"lmv", "Low-mass vehicle",
      "A light car's ride changes with its load more than a heavy one's: kerb against laden.",
-     NULL, {"lmv", "lmv-table", NULL}},
+     NULL},
 };
+
+/* The plan's id of the section def is placed in (pointer-comparable), NULL for Further
+ * figures (no section, "other", or an id the plan does not have). */
+static const char *rp_plan_section_of(const fr_figure_def *def)
+{
+    for (size_t s = 0; def->report.section && s < sizeof plan / sizeof plan[0]; s++)
+        if (strcmp(plan[s].id, def->report.section) == 0)
+            return plan[s].id;
+    return NULL;
+}
 
 const char *const *fr_report_section_ids(void)
 {
@@ -201,12 +210,6 @@ static void strip_section_refs(fr_mval *sec)
     }
 }
 
-/* Catalogue items that are not part of the report (benchmark and showcase). */
-static bool excluded(const char *name)
-{
-    return strcmp(name, "bench-gain") == 0 || strcmp(name, "demo") == 0;
-}
-
 /* The modes section's introduction for the model the vehicle has. */
 static const char *modes_intro(const fr_vehicle *v)
 {
@@ -231,12 +234,15 @@ static void note_left_out(fr_mval *notes, const fr_figure_def *def, const char *
     append_str(notes, text);
 }
 
-typedef struct planned {
-    const fr_figure_def *defs[32];
-    size_t n;
-} planned;
+/* One item of a section and whether it applies to the vehicle (asked once, through the
+ * pipeline, when the report is planned). */
+typedef struct plan_item {
+    const fr_figure_def *def;
+    fr_status applies;
+    fr_error why; /* the reason when applies != FR_OK */
+} plan_item;
 
-static fr_status build_section(rp_build *b, const section_def *sd, const fr_figure_def **defs,
+static fr_status build_section(rp_build *b, const section_def *sd, const plan_item *plan_items,
                                size_t n_defs, fr_mval *sections, fr_mval *left_out,
                                int *number, fr_error *err)
 {
@@ -269,9 +275,9 @@ static fr_status build_section(rp_build *b, const section_def *sd, const fr_figu
         }
     }
     for (size_t i = 0; i < n_defs; i++) {
-        const fr_figure_def *def = defs[i];
-        fr_error ierr = {0};
-        fr_status st = def->applies ? def->applies(v, &ierr) : FR_OK;
+        const fr_figure_def *def = plan_items[i].def;
+        fr_error ierr = plan_items[i].why;
+        fr_status st = plan_items[i].applies;
         if (st == FR_OK)
             st = rp_build_item(b, def, items, refs, &ierr);
         if (st == FR_OK)
@@ -545,51 +551,50 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
         number = 0;
     }
 
-    /* Which catalogue entries each section gets, and how many figures will be drawn. */
-    size_t n_cat = fr_catalogue_count();
-    bool *claimed = calloc(n_cat + 1, sizeof *claimed);
-    if (!claimed)
+    /* Which catalogue entries each section gets (in their report order), whether each applies
+     * (asked once), and how many figures will be drawn. */
+    size_t n_cat = fr_catalogue_count(), n_plan = sizeof plan / sizeof plan[0];
+    plan_item *all = calloc(n_cat + 1, sizeof *all);
+    size_t *first = calloc(n_plan + 2, sizeof *first); /* section s: all[first[s]..first[s+1]) */
+    if (!all || !first) {
+        free(all);
+        free(first);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    planned per_section[sizeof plan / sizeof plan[0] + 1];
-    memset(per_section, 0, sizeof per_section);
-    size_t n_plan = sizeof plan / sizeof plan[0];
-    for (size_t s = 0; s < n_plan; s++) {
-        for (size_t k = 0; plan[s].items[k]; k++) {
-            for (size_t c = 0; c < n_cat; c++) {
-                const fr_figure_def *d = fr_catalogue_at(c);
-                if (!claimed[c] && strcmp(d->name, plan[s].items[k]) == 0 &&
-                    per_section[s].n < 32) {
-                    claimed[c] = true;
-                    per_section[s].defs[per_section[s].n++] = d;
-                }
+    }
+    size_t n_all = 0;
+    for (size_t s = 0; s <= n_plan; s++) {
+        first[s] = n_all;
+        if (!section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
+            continue;
+        for (size_t c = 0; c < n_cat; c++) {
+            const fr_figure_def *d = fr_catalogue_at(c);
+            if (d->not_in_report || rp_plan_section_of(d) != (s < n_plan ? plan[s].id : NULL))
+                continue;
+            /* insertion by report order; equal orders keep catalogue order */
+            size_t at = n_all;
+            while (at > first[s] && all[at - 1].def->report.order > d->report.order) {
+                all[at] = all[at - 1];
+                at--;
             }
+            all[at] = (plan_item){.def = d};
+            all[at].applies = fr_item_applies(d, v, &all[at].why);
+            n_all++;
+            if (d->kind == FR_ITEM_FIGURE && all[at].applies == FR_OK)
+                b->progress_n++;
         }
     }
-    planned *other = &per_section[n_plan];
-    for (size_t c = 0; c < n_cat; c++) {
-        const fr_figure_def *d = fr_catalogue_at(c);
-        if (!claimed[c] && !excluded(d->name) && other->n < 32)
-            other->defs[other->n++] = d;
-    }
-    free(claimed);
-    for (size_t s = 0; s <= n_plan; s++)
-        if (!section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
-            per_section[s].n = 0;
-    for (size_t s = 0; s <= n_plan; s++)
-        for (size_t i = 0; i < per_section[s].n; i++)
-            if (per_section[s].defs[i]->kind == FR_ITEM_FIGURE &&
-                (!per_section[s].defs[i]->applies ||
-                 per_section[s].defs[i]->applies(v, NULL) == FR_OK))
-                b->progress_n++;
+    first[n_plan + 1] = n_all;
 
     static const section_def further = {"other", "Further figures",
                                         "Other figures of the catalogue for this vehicle.",
-                                        NULL, {NULL}};
+                                        NULL};
     fr_status st = FR_OK;
     for (size_t s = 0; s <= n_plan && st == FR_OK; s++)
         if (section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
-            st = build_section(b, s < n_plan ? &plan[s] : &further, per_section[s].defs,
-                           per_section[s].n, sections, left_out, &number, err);
+            st = build_section(b, s < n_plan ? &plan[s] : &further, all + first[s],
+                               first[s + 1] - first[s], sections, left_out, &number, err);
+    free(all);
+    free(first);
     if (b->progress && b->progress_i)
         fputs("\r\033[K", stderr); /* the progress line goes; "Output created" follows */
     if (st != FR_OK) {

@@ -357,7 +357,8 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
                 b->progress_n, def->name);
         fflush(stderr);
     }
-    fr_item_request req = {.def = def, .vehicle = b->vehicle};
+    /* the plan asked fr_item_applies already */
+    fr_item_request req = {.def = def, .vehicle = b->vehicle, .applies_checked = true};
     fr_dataset *ds = NULL;
     fr_item_timing tm = {0};
     fr_drawlist *dl = NULL; /* SVG figures: the chart as drawn, for the vector writer */

@@ -51,3 +51,5 @@ if(FR_PYTHON3)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(test_report_units PROPERTIES TIMEOUT 600)
 endif()
+flatride_test(test_report_plan SOURCES test_report_plan.c
+              LIBS fr_report fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
