@@ -20,9 +20,11 @@
  *     if (fr_chart_emit(c, fonts, &dl, &err) != FR_OK) ...
  *     fr_chart_destroy(c);
  *
- * Sizes: every *_px value in these structs is in pixels at scale 1 for the standard
- * 1600 x 1000 image; the chart multiplies it by the config's scale (2 = HiDPI) and shrinks it
- * somewhat for images smaller than standard so that text stays in proportion.
+ * Sizes: the chart is given a logical size (_lpx: a logical pixel is an image pixel at scale 1)
+ * and a scale; it alone turns them into image pixels (fr_chart_image_size). Style sizes in
+ * these structs (line widths, marker sizes) are still logical at the standard 1600 x 1000
+ * image, although named *_px: the chart multiplies them by the scale (2 = HiDPI) and shrinks
+ * them somewhat for images smaller than standard so that text stays in proportion.
  *
  * Text that does not fit is made to fit: titles break into two lines and shrink, axis labels
  * and legends shrink (to 0.6 of their size at most), tick labels thin out so they never
@@ -59,16 +61,28 @@ typedef struct fr_panel fr_panel;
 
 enum { FR_CHART_STANDARD_WIDTH_PX = 1600, FR_CHART_STANDARD_HEIGHT_PX = 1000 };
 
+/* The one valid range of a scale (fonts, lines and image alike). */
+#define FR_CHART_SCALE_MIN 0.25
+#define FR_CHART_SCALE_MAX 8.0
+
 typedef struct fr_chart_config {
-    int width_px;             /* image width; 0 = 1600 */
-    int height_px;            /* image height; 0 = 1000 */
-    double scale;             /* multiplies fonts, line widths, margins; 0 = 1; 2 = HiDPI */
+    int width_lpx;            /* logical width; 0 = 1600 */
+    int height_lpx;           /* logical height; 0 = 1000 */
+    double scale;             /* FR_CHART_SCALE_MIN..MAX, 0 = 1; 2 = HiDPI: the image is
+                                 scale x the logical size, fonts, lines and margins alike */
     const char *title;        /* figure title above the panels; NULL or "" = none */
     fr_rgba background;       /* a == 0: white (the light theme) */
 } fr_chart_config;
 
-/* A new, empty chart. cfg may be NULL (all defaults). Returns NULL and sets err for a size
- * outside 1..FR_IMAGE_MAX_SIDE_PX, a scale outside (0, 16], or out of memory. */
+/* Image pixels of a logical size at a scale (0 = 1): round(lpx x scale) per side. FR_ERR_INPUT
+ * for a scale outside FR_CHART_SCALE_MIN..MAX, FR_ERR_LIMIT for a side outside
+ * 1..FR_IMAGE_MAX_SIDE_PX ("image 16000x1000 px at scale 2 exceeds 16384 px per side"). Every
+ * caller that checks a size before building a chart asks here. width_px/height_px may be NULL. */
+fr_status fr_chart_image_size(int width_lpx, int height_lpx, double scale, int *width_px,
+                              int *height_px, fr_error *err);
+
+/* A new, empty chart. cfg may be NULL (all defaults). Returns NULL and sets err for a size or
+ * scale fr_chart_image_size refuses, or out of memory. */
 fr_chart *fr_chart_create(const fr_chart_config *cfg, fr_error *err);
 void fr_chart_destroy(fr_chart *chart); /* NULL is a no-op */
 
@@ -283,8 +297,9 @@ fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *nam
 const char *fr_chart_title(const fr_chart *chart);
 
 /* Small multiples: every panel of every chart stacked top to bottom in a chart of the given
- * size, each chart's first panel titled with names[i]. Items are copied unchanged. */
+ * logical size at the first chart's scale, each chart's first panel titled with names[i].
+ * Items are copied unchanged. */
 fr_chart *fr_chart_stack(const fr_chart *const *charts, const char *const *names, size_t n,
-                         int width_px, int height_px, const char *title, fr_error *err);
+                         int width_lpx, int height_lpx, const char *title, fr_error *err);
 
 #endif

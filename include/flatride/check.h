@@ -178,7 +178,7 @@ typedef struct fr_figure_def fr_figure_def; /* flatride/figures.h */
 typedef struct fr_check_case {
     const fr_figure_def *def;        /* the figure */
     const fr_vehicle *vehicle;       /* with the line's --set overrides applied */
-    int width_px, height_px;         /* logical size; 0 = the figure's standard size */
+    int width_lpx, height_lpx;       /* logical size; 0 = the figure's standard size */
     double scale;                    /* 0 = 1 */
     const char *invocation;          /* the line, normalised: its key in the manifest */
     const char *where;               /* "checks.txt:3", for messages */

@@ -22,7 +22,8 @@ typedef enum fr_item_kind { FR_ITEM_FIGURE, FR_ITEM_TABLE } fr_item_kind;
 
 typedef struct fr_figure_request {
     const fr_vehicle *vehicle;   /* never NULL */
-    int width_px, height_px;     /* requested size (the entry's standard size by default) */
+    int width_lpx, height_lpx;   /* logical size (the entry's standard size by default); the
+                                    chart makes the image scale x this */
     double scale;                /* 1 = standard; 2 = HiDPI (sizes and fonts doubled) */
 } fr_figure_request;
 
@@ -38,7 +39,7 @@ typedef struct fr_figure_def {
     const char *name;            /* "gain", "elevation", "frequencies", ... */
     fr_item_kind kind;
     const char *summary;         /* one line for `flatride list` */
-    int width_px, height_px;     /* standard size (figures) */
+    int width_lpx, height_lpx;   /* standard logical size (figures) */
     const char *default_vehicle; /* built-in vehicle the course uses for this item */
     /* FR_OK when the vehicle has what this item needs; otherwise FR_ERR_INPUT and a one-line
      * reason in err ("needs pitch inertia"). NULL = applies to every vehicle. */

@@ -22,7 +22,7 @@ typedef struct fr_drawlist fr_drawlist; /* flatride/draw.h */
 typedef struct fr_item_request {
     const fr_figure_def *def;     /* the catalogue entry */
     const fr_vehicle *vehicle;    /* the vehicle (never NULL) */
-    int width_px, height_px;      /* logical size; 0 = the entry's standard size */
+    int width_lpx, height_lpx;    /* logical size; 0 = the entry's standard size */
     double scale;                 /* 0 = 1; the image is scale x the logical size, with fonts
                                      and lines scaled alike (2 = HiDPI) */
     /* NULL, or called once with the figure's display list after layout and before drawing

@@ -122,12 +122,12 @@ fr_status fr_sweep_merge(const char *const *texts, const size_t *lens, const cha
  * unit system (a second y axis for a second unit; more than two units is FR_ERR_USAGE), one
  * curve per metric (and per value of the second axis), the vehicle's own value marked.
  * Caller destroys the chart. */
-fr_status fr_sweep_chart(const fr_sweep *s, int width_px, int height_px, double scale,
+fr_status fr_sweep_chart(const fr_sweep *s, int width_lpx, int height_lpx, double scale,
                          fr_chart **chart_out, fr_error *err);
 
 /* A heat map of one metric over a grid of two keys (FR_ERR_USAGE otherwise): cells coloured
  * by the metric (viridis; gaps blank), the vehicle's own point marked, a colour scale below. */
-fr_status fr_sweep_chart_map(const fr_sweep *s, int width_px, int height_px, double scale,
+fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, double scale,
                              fr_chart **chart_out, fr_error *err);
 
 /* The metrics this vehicle offers: every scalar of every applicable catalogue item, as lines

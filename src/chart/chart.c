@@ -46,25 +46,39 @@ double *chart_dup_doubles(const double *v, size_t n)
     return d;
 }
 
+fr_status fr_chart_image_size(int width_lpx, int height_lpx, double scale, int *width_px,
+                              int *height_px, fr_error *err)
+{
+    if (scale == 0)
+        scale = 1;
+    if (!(scale >= FR_CHART_SCALE_MIN && scale <= FR_CHART_SCALE_MAX))
+        return fr_error_set(err, FR_ERR_INPUT, "scale %g is outside %g..%g", scale,
+                            FR_CHART_SCALE_MIN, FR_CHART_SCALE_MAX);
+    double w = width_lpx * scale + 0.5, h = height_lpx * scale + 0.5;
+    if (!(w >= 1 && h >= 1))
+        return fr_error_set(err, FR_ERR_LIMIT, "image %dx%d at scale %g has no pixels",
+                            width_lpx, height_lpx, scale);
+    if (w >= FR_IMAGE_MAX_SIDE_PX + 1 || h >= FR_IMAGE_MAX_SIDE_PX + 1)
+        return fr_error_set(err, FR_ERR_LIMIT, "image %dx%d px at scale %g exceeds %d px per side",
+                            width_lpx, height_lpx, scale, FR_IMAGE_MAX_SIDE_PX);
+    if (width_px)
+        *width_px = (int)w;
+    if (height_px)
+        *height_px = (int)h;
+    return FR_OK;
+}
+
 fr_chart *fr_chart_create(const fr_chart_config *cfg, fr_error *err)
 {
-    fr_chart_config c = cfg ? *cfg : (fr_chart_config){0};
-    if (c.width_px == 0)
-        c.width_px = FR_CHART_STANDARD_WIDTH_PX;
-    if (c.height_px == 0)
-        c.height_px = FR_CHART_STANDARD_HEIGHT_PX;
-    if (c.scale == 0)
-        c.scale = 1;
-    if (c.width_px < 1 || c.height_px < 1 || c.width_px > FR_IMAGE_MAX_SIDE_PX ||
-        c.height_px > FR_IMAGE_MAX_SIDE_PX) {
-        fr_error_set(err, FR_ERR_LIMIT, "chart size %dx%d px is outside 1..%d per side", c.width_px,
-                     c.height_px, FR_IMAGE_MAX_SIDE_PX);
+    fr_chart_config given = cfg ? *cfg : (fr_chart_config){0};
+    chart_cfg c = {.width_lpx = given.width_lpx ? given.width_lpx : FR_CHART_STANDARD_WIDTH_PX,
+                   .height_lpx = given.height_lpx ? given.height_lpx : FR_CHART_STANDARD_HEIGHT_PX,
+                   .scale = given.scale == 0 ? 1 : given.scale,
+                   .title = given.title,
+                   .background = given.background};
+    if (fr_chart_image_size(c.width_lpx, c.height_lpx, c.scale, &c.width_px, &c.height_px, err) !=
+        FR_OK)
         return NULL;
-    }
-    if (!(c.scale > 0 && c.scale <= 16)) {
-        fr_error_set(err, FR_ERR_INPUT, "chart scale %g is outside (0, 16]", c.scale);
-        return NULL;
-    }
     if (c.background.a == 0)
         c.background = (fr_rgba){255, 255, 255, 255};
     fr_chart *chart = calloc(1, sizeof *chart);

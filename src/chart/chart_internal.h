@@ -50,8 +50,18 @@ struct fr_panel {
     size_t palette_next;
 };
 
+/* The resolved configuration: the logical size given and the image pixels computed from it
+ * (fr_chart_image_size: the one place a logical size becomes pixels). */
+typedef struct chart_cfg {
+    int width_lpx, height_lpx; /* logical size */
+    double scale;              /* > 0 */
+    int width_px, height_px;   /* the image */
+    const char *title;         /* NULL or a copy */
+    fr_rgba background;
+} chart_cfg;
+
 struct fr_chart {
-    fr_chart_config cfg;     /* resolved defaults; title points at a copy */
+    chart_cfg cfg;           /* resolved defaults; title points at a copy */
     fr_panel **panels;
     size_t n_panels, cap_panels;
     char **warnings;

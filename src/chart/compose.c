@@ -93,8 +93,9 @@ fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *nam
         return NULL;
     }
     const fr_chart *c0 = charts[0];
-    fr_chart_config cfg = c0->cfg;
-    cfg.title = title ? title : c0->cfg.title;
+    fr_chart_config cfg = {.width_lpx = c0->cfg.width_lpx, .height_lpx = c0->cfg.height_lpx,
+                           .scale = c0->cfg.scale, .background = c0->cfg.background,
+                           .title = title ? title : c0->cfg.title};
     fr_chart *out = fr_chart_create(&cfg, err);
     if (!out)
         return NULL;
@@ -154,16 +155,15 @@ fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *nam
 }
 
 fr_chart *fr_chart_stack(const fr_chart *const *charts, const char *const *names, size_t n,
-                         int width_px, int height_px, const char *title, fr_error *err)
+                         int width_lpx, int height_lpx, const char *title, fr_error *err)
 {
     if (n == 0 || !charts[0]) {
         fr_error_set(err, FR_ERR_USAGE, "nothing to stack");
         return NULL;
     }
-    fr_chart_config cfg = charts[0]->cfg;
-    cfg.width_px = width_px;
-    cfg.height_px = height_px;
-    cfg.title = title ? title : charts[0]->cfg.title;
+    const chart_cfg *c0 = &charts[0]->cfg;
+    fr_chart_config cfg = {.width_lpx = width_lpx, .height_lpx = height_lpx, .scale = c0->scale,
+                           .background = c0->background, .title = title ? title : c0->title};
     fr_chart *out = fr_chart_create(&cfg, err);
     if (!out)
         return NULL;

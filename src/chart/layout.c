@@ -286,9 +286,9 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
         return fr_error_set(err, FR_ERR_USAGE, "fr_chart_emit: chart, fonts and out are required");
     if (chart->err.status != FR_OK)
         return fr_chart_status(chart, err);
-    const fr_chart_config *cfg = &chart->cfg;
+    const chart_cfg *cfg = &chart->cfg;
     emit_ctx ctx = {.chart = chart, .fonts = fonts, .err = err};
-    ctx.th = chart_theme_make(cfg->width_px, cfg->height_px, cfg->scale);
+    ctx.th = chart_theme_make(cfg->width_lpx, cfg->height_lpx, cfg->scale);
     if (chart->n_panels == 0)
         return fr_error_set(err, FR_ERR_INPUT, "chart has no panel");
     ctx.panels = calloc(chart->n_panels, sizeof *ctx.panels);

@@ -10,11 +10,11 @@ static float crisp(float w)
     return r < 1 ? 1 : r;
 }
 
-chart_theme chart_theme_make(int width_px, int height_px, double scale)
+chart_theme chart_theme_make(int width_lpx, int height_lpx, double scale)
 {
-    /* Shrink text for small images by their logical size (the image divided by the scale),
-     * so that a scale-2 image is the scale-1 layout at twice the resolution. */
-    double ratio = fmin(width_px / scale / 1600.0, height_px / scale / 1000.0);
+    /* Shrink text for small images by their logical size, so that a scale-2 image is the
+     * scale-1 layout at twice the resolution. */
+    double ratio = fmin(width_lpx / 1600.0, height_lpx / 1000.0);
     double size = ratio >= 1 ? 1 : sqrt(ratio);
     if (size < 0.5)
         size = 0.5;

@@ -36,6 +36,6 @@ typedef struct chart_theme {
 /* Sizes for an image of width x height px at a given scale: the standard sizes are for
  * 1600 x 1000 at scale 1; smaller images shrink them (by the square root of the linear size
  * ratio, to at most half), larger images keep them (use scale for HiDPI). */
-chart_theme chart_theme_make(int width_px, int height_px, double scale);
+chart_theme chart_theme_make(int width_lpx, int height_lpx, double scale);
 
 #endif

@@ -257,8 +257,8 @@ static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const fr_
     snprintf(h->drawlist_err.message, sizeof h->drawlist_err.message, "no display list");
     fr_item_request req = {.def = def,
                            .vehicle = v,
-                           .width_px = c ? c->width_px : 0,
-                           .height_px = c ? c->height_px : 0,
+                           .width_lpx = c ? c->width_lpx : 0,
+                           .height_lpx = c ? c->height_lpx : 0,
                            .scale = c ? c->scale : 0,
                            .on_drawlist = hash_drawlist,
                            .on_drawlist_ctx = h};
@@ -481,8 +481,8 @@ static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const fr_vehi
     fr_check_result *r = new_result(ctx, def->name, vname);
     if (!r)
         return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
-    r->width_px = def->width_px;
-    r->height_px = def->height_px;
+    r->width_px = def->width_lpx;
+    r->height_px = def->height_lpx;
     char stem[STEM_MAX];
     figure_hashes h;
     file_stem(stem, sizeof stem, def->name, vname);

@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
+#include "flatride/chart.h"
 #include "flatride/image.h"
 #include "flatride/utf8.h"
 #include "flatride/vehicle.h"
@@ -93,13 +94,13 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
         fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
         return err->status;
     if ((v = fr_args_value(&a, "scale")) &&
-        fr_args_double("scale", v, 0.25, 8.0, &scale, err) != FR_OK)
+        fr_args_double("scale", v, FR_CHART_SCALE_MIN, FR_CHART_SCALE_MAX, &scale, err) != FR_OK)
         return err->status;
-    int w = width ? (int)width : def->width_px, h = height ? (int)height : def->height_px;
-    double s = scale > 0 ? scale : 1.0;
-    if (fr_image_bytes((int)(w * s + 0.5), (int)(h * s + 0.5), 4) == 0)
-        return fr_error_set(err, FR_ERR_USAGE, "image %dx%d px at scale %g exceeds %d px per side",
-                            w, h, s, FR_IMAGE_MAX_SIDE_PX);
+    fr_error size_err = {0};
+    if (fr_chart_image_size(width ? (int)width : def->width_lpx,
+                            height ? (int)height : def->height_lpx, scale, NULL, NULL,
+                            &size_err) != FR_OK)
+        return fr_error_set(err, FR_ERR_USAGE, "%s", size_err.message);
     const char *spec = fr_args_value(&a, "vehicle");
     if (spec && looks_like_file(spec)) {
         struct stat sb;
@@ -118,8 +119,8 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
         return err->status;
     c->vehicle = veh;
     c->def = def;
-    c->width_px = (int)width;
-    c->height_px = (int)height;
+    c->width_lpx = (int)width;
+    c->height_lpx = (int)height;
     c->scale = scale;
     c->invocation = normalised(words, n);
     if (!c->invocation)

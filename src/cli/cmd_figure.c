@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "flatride/chart.h"
 #include "flatride/datadir.h"
 #include "tune.h"
 #include "flatride/dataset.h"
@@ -426,7 +427,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
         return err->status;
     if ((v = fr_args_value(&a, "scale")) &&
-        fr_args_double("scale", v, 0.25, 8.0, &scale, err) != FR_OK)
+        fr_args_double("scale", v, FR_CHART_SCALE_MIN, FR_CHART_SCALE_MAX, &scale, err) != FR_OK)
         return err->status;
     const char *format = fr_args_value(&a, "format");
     const char *out = fr_args_value(&a, "output");
@@ -444,12 +445,12 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (mode == MODE_DATA && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
         return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
     /* The image size is checked before anything is computed or allocated. */
-    int w = width ? (int)width : def->width_px, h = height ? (int)height : def->height_px;
+    fr_error size_err = {0};
     if (mode == MODE_FIGURE &&
-        fr_image_bytes((int)(w * scale + 0.5), (int)(h * scale + 0.5), 4) == 0)
-        return fr_error_set(err, FR_ERR_USAGE,
-                            "image %dx%d px at scale %g exceeds %d px per side", w, h, scale,
-                            FR_IMAGE_MAX_SIDE_PX);
+        fr_chart_image_size(width ? (int)width : def->width_lpx,
+                            height ? (int)height : def->height_lpx, scale, NULL, NULL,
+                            &size_err) != FR_OK)
+        return fr_error_set(err, FR_ERR_USAGE, "%s", size_err.message);
 
     if (mode == MODE_FIGURE && out && strcmp(out, "-") == 0 && isatty(STDOUT_FILENO))
         return fr_error_set(err, FR_ERR_USAGE, "-o -: refusing to write a PNG to a terminal "
@@ -461,7 +462,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         if (mode == MODE_FIGURE && figure_format != FR_OUT_PNG)
             return fr_error_set(err, FR_ERR_USAGE,
                                 "comparing vehicles draws PNG only (-o FILE.png)");
-        fr_item_request size = {.width_px = (int)width, .height_px = (int)height, .scale = scale};
+        fr_item_request size = {.width_lpx = (int)width, .height_lpx = (int)height,
+                                .scale = scale};
         return run_compare(s, mode, def, &a, &size, format, err);
     }
     const char *const *sets;
@@ -489,8 +491,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         fr_vehicle_destroy(veh);
         return err->status;
     }
-    fr_item_request req = {.def = def, .vehicle = veh, .width_px = (int)width,
-                           .height_px = (int)height, .scale = scale};
+    fr_item_request req = {.def = def, .vehicle = veh, .width_lpx = (int)width,
+                           .height_lpx = (int)height, .scale = scale};
     fr_dataset *data = NULL;
     char path[4096];
     if (mode == MODE_FIGURE && !out) {

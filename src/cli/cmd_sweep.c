@@ -105,13 +105,13 @@ static fr_status write_chart(const fr_sweep *s, const fr_args *a, const char *ou
         fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
         return err->status;
     if ((v = fr_args_value(a, "scale")) &&
-        fr_args_double("scale", v, 0.25, 8.0, &scale, err) != FR_OK)
+        fr_args_double("scale", v, FR_CHART_SCALE_MIN, FR_CHART_SCALE_MAX, &scale, err) != FR_OK)
         return err->status;
-    int w = (int)((width ? width : FR_CHART_STANDARD_WIDTH_PX) * scale + 0.5);
-    int h = (int)((height ? height : FR_CHART_STANDARD_HEIGHT_PX) * scale + 0.5);
-    if (fr_image_bytes(w, h, 4) == 0)
-        return fr_error_set(err, FR_ERR_USAGE, "image %dx%d px exceeds %d px per side", w, h,
-                            FR_IMAGE_MAX_SIDE_PX);
+    int w = width ? (int)width : FR_CHART_STANDARD_WIDTH_PX;
+    int h = height ? (int)height : FR_CHART_STANDARD_HEIGHT_PX;
+    fr_error size_err = {0};
+    if (fr_chart_image_size(w, h, scale, NULL, NULL, &size_err) != FR_OK)
+        return fr_error_set(err, FR_ERR_USAGE, "%s", size_err.message);
     fr_chart *chart = NULL;
     if ((fr_args_has(a, "map") ? fr_sweep_chart_map(s, w, h, scale, &chart, err)
                                : fr_sweep_chart(s, w, h, scale, &chart, err)) != FR_OK)

@@ -29,8 +29,8 @@ static fr_status build_bench_gain(const fr_figure_request *req, fr_chart **chart
     double f_hz[BENCH_POINTS];
     fr_logspace(0.1, 25.0, BENCH_POINTS, f_hz);
 
-    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = req->width_px,
-                                                     .height_px = req->height_px,
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = req->width_lpx,
+                                                     .height_lpx = req->height_lpx,
                                                      .scale = req->scale,
                                                      .title = "Sprung mass transmissibility"},
                                   err);
@@ -82,8 +82,8 @@ const fr_figure_def *fr_figures_part_basic(size_t *count)
         {.name = "bench-gain",
          .kind = FR_ITEM_FIGURE,
          .summary = "standard benchmark chart: road gain for three damping ratios",
-         .width_px = 1600,
-         .height_px = 1000,
+         .width_lpx = 1600,
+         .height_lpx = 1000,
          .default_vehicle = "course",
          .applies = bench_applies,
          .build = build_bench_gain,

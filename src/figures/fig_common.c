@@ -5,8 +5,8 @@
 
 fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error *err)
 {
-    return fr_chart_create(&(fr_chart_config){.width_px = req->width_px,
-                                              .height_px = req->height_px,
+    return fr_chart_create(&(fr_chart_config){.width_lpx = req->width_lpx,
+                                              .height_lpx = req->height_lpx,
                                               .scale = req->scale,
                                               .title = title},
                            err);
@@ -37,8 +37,7 @@ bool fr_fig_compact(const fr_figure_request *req)
 {
     /* Text relative to the image, against the standard size, on the logical size (scale 2
      * doubles image and text alike): 1 at 1600x1000, 2 at 400x300. */
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    double ratio = fmin(req->width_px / scale / 1600.0, req->height_px / scale / 1000.0);
+    double ratio = fmin(req->width_lpx / 1600.0, req->height_lpx / 1000.0);
     double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
     return k / ratio > 1.1;
 }

@@ -167,8 +167,8 @@ static void add_elevation_panel(fr_chart *c, fr_dataset *data)
 static fr_status build_demo(const fr_figure_request *req, fr_chart **chart_out,
                             fr_dataset *data, fr_error *err)
 {
-    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = req->width_px,
-                                                     .height_px = req->height_px,
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = req->width_lpx,
+                                                     .height_lpx = req->height_lpx,
                                                      .scale = req->scale,
                                                      .title = "flatride chart features"},
                                   err);
@@ -190,8 +190,8 @@ const fr_figure_def *fr_demo_figure(void)
         .name = "demo",
         .kind = FR_ITEM_FIGURE,
         .summary = "chart features: log axis, styles, markers, y2, bands, annotations, drawing",
-        .width_px = 1600,
-        .height_px = 1000,
+        .width_lpx = 1600,
+        .height_lpx = 1000,
         .default_vehicle = "course",
         .applies = NULL,
         .build = build_demo,

@@ -86,7 +86,7 @@ fp_len fp_len_of(const fr_vehicle *v)
 }
 
 #define FIG(nm, sum, fn, veh, app, w, h, sec, ord)                                         \
-    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_px = w, .height_px = h,         \
+    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_lpx = w, .height_lpx = h,         \
      .default_vehicle = veh, .applies = app, .build = fn, .report = {sec, ord}}
 #define TAB(nm, sum, fn, veh, app, sec, ord)                                               \
     {.name = nm, .kind = FR_ITEM_TABLE, .summary = sum, .default_vehicle = veh,                \

@@ -78,8 +78,8 @@ FP_BUILD(fp_build_flat_ride)
              fr_vehicle_title(v), fr_fmt_fixed(cfg.speed_m_per_s / su.factor, 1, n1, sizeof n1),
              su.name, fr_fmt_fixed(cfg.bump_m / L.small_factor, L.small_factor < 0.01 ? 1 : 0, n2, sizeof n2),
              L.small_name);
-    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
-                                                      .height_px = req->height_px,
+    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
+                                                      .height_lpx = req->height_lpx,
                                                       .scale = req->scale,
                                                       .title = title },
                                   err);
@@ -239,8 +239,8 @@ FP_BUILD(fp_build_flat_ride_speed)
     char title[200], n1[32], n2[32];
     snprintf(title, sizeof title, "%s: front/rear frequency ratio for the flattest ride vs speed",
              fr_vehicle_title(v));
-    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
-                                                      .height_px = req->height_px,
+    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
+                                                      .height_lpx = req->height_lpx,
                                                       .scale = req->scale,
                                                       .title = title },
                                   err);

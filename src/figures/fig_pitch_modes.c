@@ -10,12 +10,17 @@
 #include "fig_pitch.h"
 #include "flatride/multidof.h"
 
+static double scale_of(const fr_figure_request *req)
+{
+    return req->scale > 0 ? req->scale : 1.0;
+}
+
 /* The chart's text size factor for this image (its theme: the square root of the linear
  * size ratio, 0.5 to 1, times the scale). */
 static double key_text_factor(const fr_figure_request *req)
 {
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    double ratio = fmin(req->width_px / 1600.0, req->height_px / 1000.0);
+    double scale = scale_of(req);
+    double ratio = fmin(req->width_lpx / 1600.0, req->height_lpx / 1000.0);
     double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
     return k * scale;
 }
@@ -54,8 +59,8 @@ FP_BUILD(fp_build_modes)
     char title[200];
     snprintf(title, sizeof title, "%s: %s modes", fr_vehicle_title(v),
              full ? "full-car (7 DOF)" : "half-car (4 DOF)");
-    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,
-                                                      .height_px = req->height_px,
+    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
+                                                      .height_lpx = req->height_lpx,
                                                       .scale = req->scale,
                                                       .title = title },
                                   err);
@@ -143,7 +148,7 @@ FP_BUILD(fp_build_modes)
     double kx = compact ? 0.5 : 0.5 + (n > 4 ? 1.35 : 0.75);
     /* compact: items follow each other by their estimated width (bold 18 px text, about
      * 0.62 em per character, over a plot about 0.86 of the image wide) */
-    const double char_units = 0.62 * 18 * key_text_factor(req) * (n + 0.2) / (0.86 * req->width_px);
+    const double char_units = 0.62 * 18 * key_text_factor(req) * (n + 0.2) / (0.86 * req->width_lpx * scale_of(req));
     for (int j = 0; j < n; j++) {
         char item[48];
         const char *name = s.dof_name[j];

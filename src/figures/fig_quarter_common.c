@@ -77,7 +77,7 @@ void fq_gain_grid(const fr_vehicle *v, double *f_hz, double *f_lo, double *f_hi)
 }
 
 #define FIG(nm, sum, fn, veh, app, sec, ord)                                               \
-    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_px = 1600, .height_px = 1000,   \
+    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_lpx = 1600, .height_lpx = 1000,   \
      .default_vehicle = veh, .applies = app, .build = fn, .report = {sec, ord}}
 #define TAB(nm, sum, fn, veh, app, sec, ord)                                               \
     {.name = nm, .kind = FR_ITEM_TABLE, .summary = sum, .default_vehicle = veh,                \

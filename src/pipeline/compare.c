@@ -48,8 +48,8 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
         return fr_error_set(err, FR_ERR_USAGE, "%s: drawing a figure needs a renderer",
                             def->name);
     double scale = req->scale > 0 ? req->scale : 1.0;
-    int width_px = (int)((req->width_px > 0 ? req->width_px : def->width_px) * scale + 0.5);
-    int height_px = (int)((req->height_px > 0 ? req->height_px : def->height_px) * scale + 0.5);
+    int width_lpx = req->width_lpx > 0 ? req->width_lpx : def->width_lpx;
+    int height_lpx = req->height_lpx > 0 ? req->height_lpx : def->height_lpx;
     fr_chart *charts[FR_COMPARE_MAX_VEHICLES] = {0};
     fr_status st = FR_OK;
     for (size_t i = 0; i < n && st == FR_OK; i++) {
@@ -65,8 +65,8 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
             st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
             break;
         }
-        fr_figure_request freq = {.vehicle = v, .width_px = width_px, .height_px = height_px,
-                                  .scale = scale};
+        fr_figure_request freq = {.vehicle = v, .width_lpx = width_lpx,
+                                  .height_lpx = height_lpx, .scale = scale};
         st = def->build(&freq, &charts[i], data_out[i], err);
         if (st == FR_OK && fr_dataset_error(data_out[i])->status != FR_OK)
             st = fr_error_set(err, fr_dataset_error(data_out[i])->status, "%s",
@@ -89,10 +89,11 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
             c = fr_chart_overlay((const fr_chart *const *)charts, names, n, title, err);
         } else {
             /* each vehicle's panels at 60% of the figure's height after the first */
-            long h = height_px + (long)(n - 1) * height_px * 3 / 5;
-            if (h > FR_IMAGE_MAX_SIDE_PX)
-                h = FR_IMAGE_MAX_SIDE_PX;
-            c = fr_chart_stack((const fr_chart *const *)charts, names, n, width_px, (int)h,
+            long h = height_lpx + (long)(n - 1) * height_lpx * 3 / 5;
+            long h_max = (long)(FR_IMAGE_MAX_SIDE_PX / scale); /* the image's limit */
+            if (h > h_max)
+                h = h_max;
+            c = fr_chart_stack((const fr_chart *const *)charts, names, n, width_lpx, (int)h,
                                title, err);
         }
         if (!c)

@@ -45,21 +45,21 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
     if (!data)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
 
-    /* Sizes are logical pixels: scale 2 (HiDPI) doubles the image and everything in it. */
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    int width_px = req->width_px > 0 ? req->width_px : def->width_px;
-    int height_px = req->height_px > 0 ? req->height_px : def->height_px;
+    /* The logical size and the scale go to the figure as they are: its chart alone makes
+     * pixels of them (scale 2, HiDPI, doubles the image and everything in it). */
     fr_figure_request freq = {
         .vehicle = req->vehicle,
-        .width_px = (int)(width_px * scale + 0.5),
-        .height_px = (int)(height_px * scale + 0.5),
-        .scale = scale,
+        .width_lpx = req->width_lpx > 0 ? req->width_lpx : def->width_lpx,
+        .height_lpx = req->height_lpx > 0 ? req->height_lpx : def->height_lpx,
+        .scale = req->scale > 0 ? req->scale : 1.0,
     };
-    if (draw && image && fr_image_bytes(freq.width_px, freq.height_px, 4) == 0) {
+    /* refused before the models run, in the chart's own terms */
+    if (draw && image &&
+        fr_chart_image_size(freq.width_lpx, freq.height_lpx, freq.scale, NULL, NULL, err) !=
+            FR_OK) {
         fr_dataset_destroy(data);
-        return fr_error_set(err, FR_ERR_LIMIT,
-                            "%s: image %dx%d px at scale %g exceeds %d px per side", def->name,
-                            width_px, height_px, scale, FR_IMAGE_MAX_SIDE_PX);
+        fr_error_prefix(err, "%s", def->name);
+        return err->status;
     }
     fr_chart *chart = NULL;
     fr_drawlist *dl = NULL;

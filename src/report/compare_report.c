@@ -22,7 +22,7 @@
 #include "flatride_config.h"
 #include "report_private.h"
 
-enum { FIGURE_WIDTH_PX = 1200, FIGURE_HEIGHT_PX = 750 };
+enum { FIGURE_WIDTH_LPX = 1200, FIGURE_HEIGHT_LPX = 750 };
 
 static bool same_number(double a, double b)
 {
@@ -236,8 +236,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             progress(o, def->name);
             fr_dataset *data[2] = {NULL, NULL};
             bool draw = def->kind == FR_ITEM_FIGURE;
-            fr_item_request req = {.def = def, .vehicle = o->base, .width_px = FIGURE_WIDTH_PX,
-                                   .height_px = FIGURE_HEIGHT_PX, .scale = 1,
+            fr_item_request req = {.def = def, .vehicle = o->base, .width_lpx = FIGURE_WIDTH_LPX,
+                                   .height_lpx = FIGURE_HEIGHT_LPX, .scale = 1,
                                    .applies_checked = true};
             st = fr_item_produce_compare(draw ? r : NULL, &req, pair, names, 2,
                                          draw ? img : NULL, data, NULL, NULL, NULL, err);

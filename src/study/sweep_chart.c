@@ -51,7 +51,7 @@ static void axis_label(const char *names, const char *unit, char *buf, size_t n)
         buf[0] = '\0';
 }
 
-fr_status fr_sweep_chart(const fr_sweep *s, int width_px, int height_px, double scale,
+fr_status fr_sweep_chart(const fr_sweep *s, int width_lpx, int height_lpx, double scale,
                          fr_chart **chart_out, fr_error *err)
 {
     *chart_out = NULL;
@@ -97,7 +97,7 @@ fr_status fr_sweep_chart(const fr_sweep *s, int width_px, int height_px, double 
     axis_label(names[1], units[1] ? units[1] : "", y2l, sizeof y2l);
 
     fr_chart *c = fr_chart_create(
-        &(fr_chart_config){.width_px = width_px, .height_px = height_px, .scale = scale,
+        &(fr_chart_config){.width_lpx = width_lpx, .height_lpx = height_lpx, .scale = scale,
                            .title = title},
         err);
     if (!c)
@@ -206,7 +206,7 @@ static void cell_edges(const double *v, size_t n, size_t i, double *lo, double *
     *hi = fmax(left, right);
 }
 
-fr_status fr_sweep_chart_map(const fr_sweep *s, int width_px, int height_px, double scale,
+fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, double scale,
                              fr_chart **chart_out, fr_error *err)
 {
     *chart_out = NULL;
@@ -240,7 +240,7 @@ fr_status fr_sweep_chart_map(const fr_sweep *s, int width_px, int height_px, dou
     axis_label(ay->key, ay->display_unit ? ay->display_unit->name : "", yl, sizeof yl);
     axis_label(m->name, sh.unit_name, bl, sizeof bl);
     fr_chart *c = fr_chart_create(
-        &(fr_chart_config){.width_px = width_px, .height_px = height_px, .scale = scale,
+        &(fr_chart_config){.width_lpx = width_lpx, .height_lpx = height_lpx, .scale = scale,
                            .title = title},
         err);
     if (!c)

@@ -108,7 +108,7 @@ static void huge_values_clipped(void **state)
     fr_fontset *fs = test_fonts();
     fr_error err = {0};
     for (int log = 0; log < 2; log++) {
-        fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = 800, .height_px = 500}, &err);
+        fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = 800, .height_lpx = 500}, &err);
         fr_panel *p = fr_chart_add_panel(
             c, &(fr_panel_spec){.x = {.min = 1, .max = 10, .scale = log ? FR_SCALE_LOG10 : 0},
                                 .y = {.min = 1, .max = 2, .scale = log ? FR_SCALE_LOG10 : 0}});
@@ -185,7 +185,7 @@ static void drawing_mode_equal_aspect(void **state)
     (void)state;
     fr_fontset *fs = test_fonts();
     fr_error err = {0};
-    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = 1200, .height_px = 500}, &err);
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = 1200, .height_lpx = 500}, &err);
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){.drawing = true, .x = {.hidden = true},
                                                          .y = {.hidden = true}});
     fr_rgba fill = {1, 2, 3, 255};

@@ -115,11 +115,45 @@ static void log_axis_non_positive(void **state)
     fr_fontset_destroy(fs);
 }
 
+/* The chart alone makes pixels of a logical size: round(lpx x scale), one scale range, one
+ * side limit; a chart's image is that size. */
+static void image_size_from_logical(void **state)
+{
+    (void)state;
+    fr_error err = {0};
+    int w = 0, h = 0;
+    assert_int_equal(fr_chart_image_size(801, 499, 1.5, &w, &h, &err), FR_OK);
+    assert_int_equal(w, 1202); /* 1201.5 rounds up */
+    assert_int_equal(h, 749);  /* 748.5 */
+    assert_int_equal(fr_chart_image_size(1600, 1000, 0, &w, &h, &err), FR_OK);
+    assert_int_equal(w, 1600); /* scale 0 = 1 */
+    assert_int_equal(fr_chart_image_size(100, 100, FR_CHART_SCALE_MIN, &w, &h, &err), FR_OK);
+    assert_int_equal(w, 25);
+    assert_int_equal(fr_chart_image_size(100, 100, FR_CHART_SCALE_MIN * 0.99, NULL, NULL, &err),
+                     FR_ERR_INPUT);
+    assert_int_equal(fr_chart_image_size(100, 100, FR_CHART_SCALE_MAX * 1.01, NULL, NULL, &err),
+                     FR_ERR_INPUT);
+    assert_int_equal(fr_chart_image_size(8192, 100, 2, NULL, NULL, &err), FR_OK);
+    fr_error_clear(&err);
+    assert_int_equal(fr_chart_image_size(8193, 100, 2, NULL, NULL, &err), FR_ERR_LIMIT);
+    assert_non_null(strstr(err.message, "exceeds"));
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = 801, .height_lpx = 499,
+                                                     .scale = 1.5},
+                                  &err);
+    assert_non_null(c);
+    assert_int_equal(fr_chart_width_px(c), 1202);
+    assert_int_equal(fr_chart_height_px(c), 749);
+    fr_chart_destroy(c);
+    fr_error_clear(&err);
+    assert_null(fr_chart_create(&(fr_chart_config){.scale = 16}, &err)); /* was accepted */
+    assert_int_equal(err.status, FR_ERR_INPUT);
+}
+
 static void bad_specs(void **state)
 {
     (void)state;
     fr_error err = {0};
-    assert_null(fr_chart_create(&(fr_chart_config){.width_px = 20000}, &err));
+    assert_null(fr_chart_create(&(fr_chart_config){.width_lpx = 20000}, &err));
     assert_int_equal(err.status, FR_ERR_LIMIT);
     fr_error_clear(&err);
     assert_null(fr_chart_create(&(fr_chart_config){.scale = -1}, &err));
@@ -145,7 +179,7 @@ static void bad_specs(void **state)
     fr_chart_destroy(c);
     /* Too small for its text: a clear error, not garbage. */
     fr_fontset *fs = test_fonts();
-    c = fr_chart_create(&(fr_chart_config){.width_px = 60, .height_px = 40, .title = "T"}, &err);
+    c = fr_chart_create(&(fr_chart_config){.width_lpx = 60, .height_lpx = 40, .title = "T"}, &err);
     p = fr_chart_add_panel(c, &(fr_panel_spec){.x = {.label = "x"}, .y = {.label = "y"}});
     fr_panel_add_line(p, "a", x, x, 2, NULL);
     fr_drawlist *dl = NULL;
@@ -171,8 +205,8 @@ static void awkward_ranges(void **state)
         for (int log = 0; log < 2; log++) {
             for (size_t n = 1; n <= 3; n += 2) {
                 fr_error err = {0};
-                fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = 640,
-                                                                 .height_px = 400,
+                fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = 640,
+                                                                 .height_lpx = 400,
                                                                  .title = "awkward"},
                                               &err);
                 fr_panel *p = fr_chart_add_panel(
@@ -214,7 +248,7 @@ static void long_title_fits(void **state)
     fr_fontset *fs = test_fonts();
     fr_error err = {0};
     const char *title = "A rather long figure title that would not fit on one small chart";
-    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = 900, .height_px = 500,
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = 900, .height_lpx = 500,
                                                      .title = title},
                                   &err);
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){.title = "and a long panel title too"});
@@ -271,6 +305,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(empty_series_is_an_error), cmocka_unit_test(all_nan_series),
         cmocka_unit_test(log_axis_non_positive),    cmocka_unit_test(bad_specs),
+        cmocka_unit_test(image_size_from_logical),
         cmocka_unit_test(deterministic),            cmocka_unit_test(awkward_ranges),
         cmocka_unit_test(long_title_fits),
     };

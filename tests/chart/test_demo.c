@@ -25,7 +25,7 @@ static fr_drawlist *build(const fr_fontset *fs, int w, int h, double scale, size
     fr_vehicle *v = fr_vehicle_load_builtin(def->default_vehicle, &err);
     if (!v)
         fail_msg("vehicle: %s", err.message);
-    fr_figure_request req = {.vehicle = v, .width_px = w, .height_px = h, .scale = scale};
+    fr_figure_request req = {.vehicle = v, .width_lpx = w, .height_lpx = h, .scale = scale};
     fr_chart *c = NULL;
     if (def->build(&req, &c, data, &err) != FR_OK)
         fail_msg("demo: %s", err.message);
@@ -76,12 +76,13 @@ static void sizes(void **state)
 {
     (void)state;
     fr_fontset *fs = test_fonts();
-    const int dims[3][3] = {{3200, 2000, 2}, {800, 500, 1}, {400, 300, 1}};
+    /* logical size and scale: the first is a 3200 x 2000 image */
+    const int dims[3][3] = {{1600, 1000, 2}, {800, 500, 1}, {400, 300, 1}};
     for (int k = 0; k < 3; k++) {
         size_t warnings = 99;
         fr_drawlist *dl = build(fs, dims[k][0], dims[k][1], dims[k][2], &warnings);
         assert_int_equal(warnings, 0);
-        assert_int_equal(fr_drawlist_width(dl), dims[k][0]);
+        assert_int_equal(fr_drawlist_width(dl), dims[k][0] * dims[k][2]);
         if (k == 0)
             assert_int_equal(test_text_overlaps(fs, dl, 0.5f), 0);
         fr_drawlist_destroy(dl);

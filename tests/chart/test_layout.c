@@ -29,7 +29,7 @@ static fr_chart *gain_chart(int w, int h, double scale)
 {
     fr_error err = {0};
     fr_chart *c = fr_chart_create(
-        &(fr_chart_config){.width_px = w, .height_px = h, .scale = scale,
+        &(fr_chart_config){.width_lpx = w, .height_lpx = h, .scale = scale,
                            .title = "Sprung mass transmissibility"},
         &err);
     assert_non_null(c);
@@ -54,7 +54,7 @@ static fr_chart *gain_chart(int w, int h, double scale)
 static fr_chart *busy_chart(int w, int h, double scale)
 {
     fr_error err = {0};
-    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = w, .height_px = h,
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = w, .height_lpx = h,
                                                      .scale = scale, .title = "Step response"},
                                   &err);
     assert_non_null(c);
@@ -85,11 +85,14 @@ static fr_chart *busy_chart(int w, int h, double scale)
     return c;
 }
 
-static void check_no_overlap(fr_chart *(*make)(int, int, double), int w, int h, double scale)
+/* w_lpx x h_lpx logical at scale: an image of (w, h) = logical x scale. */
+static void check_no_overlap(fr_chart *(*make)(int, int, double), int w_lpx, int h_lpx,
+                             double scale)
 {
     fr_fontset *fs = test_fonts();
-    fr_chart *c = make(w, h, scale);
+    fr_chart *c = make(w_lpx, h_lpx, scale);
     fr_drawlist *dl = test_emit(c, fs);
+    int w = (int)(w_lpx * scale + 0.5), h = (int)(h_lpx * scale + 0.5);
     assert_int_equal(fr_drawlist_width(dl), w);
     size_t texts = 0;
     for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
@@ -136,7 +139,7 @@ static void gain_3200x2000(void **state)
 {
     (void)state;
     check_no_overlap(gain_chart, 3200, 2000, 1);
-    check_no_overlap(gain_chart, 3200, 2000, 2);
+    check_no_overlap(gain_chart, 1600, 1000, 2);
 }
 
 static void busy_400x300(void **state)
@@ -148,7 +151,7 @@ static void busy_400x300(void **state)
 static void busy_3200x2000(void **state)
 {
     (void)state;
-    check_no_overlap(busy_chart, 3200, 2000, 2);
+    check_no_overlap(busy_chart, 1600, 1000, 2);
     check_no_overlap(busy_chart, 1600, 1000, 1);
 }
 
@@ -184,7 +187,7 @@ static void scale_doubles_text(void **state)
     fr_fontset *fs = test_fonts();
     float size[2] = {0, 0};
     for (int s = 1; s <= 2; s++) {
-        fr_chart *c = gain_chart(1600 * s, 1000 * s, s);
+        fr_chart *c = gain_chart(1600, 1000, s);
         fr_drawlist *dl = test_emit(c, fs);
         for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
             fr_draw_cmd cmd = fr_drawlist_get(dl, i);
@@ -287,7 +290,7 @@ static void scale_doubles_lines(void **state)
     fr_fontset *fs = test_fonts();
     float w[2] = {0, 0};
     for (int s = 1; s <= 2; s++) {
-        fr_chart *c = gain_chart(1600 * s, 1000 * s, s);
+        fr_chart *c = gain_chart(1600, 1000, s);
         fr_drawlist *dl = test_emit(c, fs);
         for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
             fr_draw_cmd cmd = fr_drawlist_get(dl, i);

@@ -160,7 +160,7 @@ static void many_entries_fit(void **state)
     (void)state;
     fr_fontset *fs = test_fonts();
     fr_error err = {0};
-    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = 1600, .height_px = 500}, &err);
+    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = 1600, .height_lpx = 500}, &err);
     fr_panel *p = fr_chart_add_panel(c, NULL);
     double x[2] = {0, 1};
     for (int k = 0; k < 12; k++) {

@@ -48,7 +48,7 @@ static void random_charts(void **state)
     for (int k = 0; k < 150; k++) {
         fr_error err = {0};
         int w = 200 + (int)(next(&seed) % 1400), h = 150 + (int)(next(&seed) % 900);
-        fr_chart *c = fr_chart_create(&(fr_chart_config){.width_px = w, .height_px = h,
+        fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = w, .height_lpx = h,
                                                          .scale = 0.5 + uniform(&seed) * 1.5,
                                                          .title = k % 3 ? "Random chart" : NULL},
                                       &err);

@@ -108,8 +108,8 @@ static void many_figures_flat_memory(void **state)
     size_t png_bytes = 0;
     for (long k = 0; k < total; k++) {
         const job *j = &jobs[(size_t)k % n_jobs];
-        fr_item_request req = {.def = j->def, .vehicle = j->vehicle, .width_px = WIDTH_PX,
-                               .height_px = HEIGHT_PX};
+        fr_item_request req = {.def = j->def, .vehicle = j->vehicle, .width_lpx = WIDTH_PX,
+                               .height_lpx = HEIGHT_PX};
         fr_dataset *ds = NULL;
         fr_error_clear(&err);
         if (fr_item_produce(r, &req, img, &ds, NULL, NULL, NULL, &err) != FR_OK)

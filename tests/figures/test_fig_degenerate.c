@@ -74,7 +74,7 @@ static fr_drawlist *draw(fr_fontset *fs, const char *item, const fr_vehicle *v, 
     if (def->applies && def->applies(v, &err) != FR_OK)
         fail_msg("%s does not apply: %s", item, err.message);
     fr_dataset *data = fr_dataset_create(item, "test");
-    fr_figure_request req = { .vehicle = v, .width_px = w, .height_px = h, .scale = 1.0 };
+    fr_figure_request req = { .vehicle = v, .width_lpx = w, .height_lpx = h, .scale = 1.0 };
     fr_chart *c = NULL;
     if (def->build(&req, &c, data, &err) != FR_OK)
         fail_msg("%s: %s", item, err.message);
@@ -110,7 +110,7 @@ static void every_pitch_figure(const char *file, const char *const *sets)
         fr_error err = { 0 };
         if (d->kind != FR_ITEM_FIGURE || (d->applies && d->applies(v, &err) != FR_OK))
             continue;
-        fr_drawlist_destroy(draw(fs, d->name, v, d->width_px, d->height_px, NULL));
+        fr_drawlist_destroy(draw(fs, d->name, v, d->width_lpx, d->height_lpx, NULL));
     }
     fr_vehicle_destroy(v);
     fr_fontset_destroy(fs);
@@ -201,7 +201,7 @@ static void builtin_figures(void **state)
             const fr_figure_def *d = fr_catalogue_at(i);
             if (d->kind != FR_ITEM_FIGURE || (d->applies && d->applies(v, &err) != FR_OK))
                 continue;
-            fr_drawlist_destroy(draw(fs, d->name, v, d->width_px, d->height_px, NULL));
+            fr_drawlist_destroy(draw(fs, d->name, v, d->width_lpx, d->height_lpx, NULL));
         }
         fr_vehicle_destroy(v);
     }

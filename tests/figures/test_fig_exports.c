@@ -61,8 +61,8 @@ static void export_all(fr_vehicle *v, const char *vehicle_name)
             continue; /* left out with a reason: nothing is exported */
         fr_dataset *ds = fr_dataset_create(d->name, vehicle_name);
         assert_non_null(ds);
-        fr_figure_request req = { .vehicle = v, .width_px = d->width_px,
-                                  .height_px = d->height_px, .scale = 1.0 };
+        fr_figure_request req = { .vehicle = v, .width_lpx = d->width_lpx,
+                                  .height_lpx = d->height_lpx, .scale = 1.0 };
         fr_chart *c = NULL;
         fr_status st = d->build(&req, &c, ds, &err);
         fr_chart_destroy(c);

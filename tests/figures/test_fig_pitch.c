@@ -62,7 +62,7 @@ static fr_dataset *build(const char *item, const char *vehicle, const char *set)
         fail();
     }
     fr_dataset *ds = fr_dataset_create(item, vehicle);
-    fr_figure_request req = { .vehicle = v, .width_px = d->width_px, .height_px = d->height_px,
+    fr_figure_request req = { .vehicle = v, .width_lpx = d->width_lpx, .height_lpx = d->height_lpx,
                               .scale = 1.0 };
     fr_chart *c = NULL;
     fr_status st = d->build(&req, &c, ds, &err);
@@ -244,7 +244,7 @@ static void elevation_refuses_undrawable_geometry(void **state)
         if (!strstr(err.message, cases[k].key1) || !strstr(err.message, cases[k].key2))
             fail_msg("%s: %s", cases[k].set, err.message);
         fr_dataset *ds = fr_dataset_create("elevation", "jaguar");
-        fr_figure_request req = { .vehicle = v, .width_px = 1600, .height_px = 1000, .scale = 1 };
+        fr_figure_request req = { .vehicle = v, .width_lpx = 1600, .height_lpx = 1000, .scale = 1 };
         fr_chart *c = NULL;
         fr_error_clear(&err);
         assert_int_equal(d->build(&req, &c, ds, &err), FR_ERR_INPUT);

@@ -85,7 +85,7 @@ static void all_entries_build(void **state)
                 assert_int_equal(d->applies(v, &err), FR_OK);
             fr_dataset *ds = fr_dataset_create(d->name, fr_vehicle_name(v));
             fr_chart *c = NULL;
-            fr_figure_request req = {v, d->width_px, d->height_px, 1.0};
+            fr_figure_request req = {v, d->width_lpx, d->height_lpx, 1.0};
             fr_status st = d->build(&req, &c, ds, &err);
             if (st != FR_OK) {
                 print_error("%s (%s): %s\n", d->name, fr_vehicle_name(v), err.message);

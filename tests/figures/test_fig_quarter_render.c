@@ -80,8 +80,8 @@ static void render_all(void **state)
                 fail();
             }
             assert_int_equal(n_warnings, 0);
-            assert_int_equal(img->width_px, d->width_px);
-            assert_int_equal(img->height_px, d->height_px);
+            assert_int_equal(img->width_px, d->width_lpx);
+            assert_int_equal(img->height_px, d->height_lpx); /* at scale 1 */
             assert_true(distinct_colours(img) > 8);
             fr_dataset_destroy(ds);
             ds = NULL;

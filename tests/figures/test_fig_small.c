@@ -31,11 +31,8 @@ static size_t overlaps_at(const fr_fontset *fs, const char *name, int w, int h, 
         fail_msg("%s: vehicle: %s", name, err.message);
     fr_dataset *data = fr_dataset_create(name, def->default_vehicle);
     assert_non_null(data);
-    /* the request carries the image size: logical size times scale, as the pipeline makes it */
-    fr_figure_request req = {.vehicle = v,
-                             .width_px = (int)(w * scale + 0.5),
-                             .height_px = (int)(h * scale + 0.5),
-                             .scale = scale};
+    /* the request carries the logical size and the scale; the chart makes the pixels */
+    fr_figure_request req = {.vehicle = v, .width_lpx = w, .height_lpx = h, .scale = scale};
     fr_chart *c = NULL;
     if (def->build(&req, &c, data, &err) != FR_OK)
         fail_msg("%s: %s", name, err.message);

@@ -124,8 +124,8 @@ static void every_figure_matches_its_png(void **state)
             continue;
         fr_vehicle *v = fr_vehicle_load_builtin(def->default_vehicle, &err);
         assert_non_null(v);
-        fr_item_request req = {.def = def, .vehicle = v, .width_px = def->width_px / 2,
-                               .height_px = def->height_px / 2};
+        fr_item_request req = {.def = def, .vehicle = v, .width_lpx = def->width_lpx / 2,
+                               .height_lpx = def->height_lpx / 2};
         fr_drawlist *dl = NULL;
         fr_dataset *data = NULL;
         if (fr_item_layout(fs, &req, &dl, &data, NULL, NULL, NULL, &err) != FR_OK)
