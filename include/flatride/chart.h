@@ -22,9 +22,10 @@
  *
  * Sizes: the chart is given a logical size (_lpx: a logical pixel is an image pixel at scale 1)
  * and a scale; it alone turns them into image pixels (fr_chart_image_size). Style sizes in
- * these structs (line widths, marker sizes) are still logical at the standard 1600 x 1000
- * image, although named *_px: the chart multiplies them by the scale (2 = HiDPI) and shrinks
- * them somewhat for images smaller than standard so that text stays in proportion.
+ * these structs are logical too, at the standard 1600 x 1000 image: line and outline widths
+ * (width_lpx) and, not yet renamed, marker_size_px, outline_width_px and the font size_px
+ * fields. The chart multiplies them by the scale (2 = HiDPI) and shrinks them somewhat for
+ * images smaller than standard so that text stays in proportion.
  *
  * Text that does not fit is made to fit: titles break into two lines and shrink, axis labels
  * and legends shrink (to 0.6 of their size at most), tick labels thin out so they never
@@ -186,7 +187,7 @@ typedef enum fr_marker {
 typedef struct fr_series_style {
     fr_rgba color;              /* a == 0: the panel's next palette colour (lines); the
                                    theme's dark grey for reference lines and points */
-    float width_px;             /* line width; 0 = theme (3 px for series, 2 px reference) */
+    float width_lpx;            /* line width, logical; 0 = theme (3 for series, 2 reference) */
     fr_line_style line;
     fr_marker marker;
     float marker_size_px;       /* marker diameter; 0 = theme (12 px) */
@@ -255,7 +256,7 @@ fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *annotation);
 typedef struct fr_shape_style {
     fr_rgba fill;               /* a == 0: not filled */
     fr_rgba stroke;             /* a == 0: theme dark grey */
-    float width_px;             /* outline width; 0 = theme (2.5 px) */
+    float width_lpx;            /* outline width, logical; 0 = theme (2.5) */
     fr_line_style line;         /* FR_LINE_NONE = no outline (fill only) */
 } fr_shape_style;
 

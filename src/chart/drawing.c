@@ -10,7 +10,7 @@ static fr_status resolve_shape(fr_panel *p, const char *what, const fr_shape_sty
                                fr_shape_style *out)
 {
     fr_shape_style s = style ? *style : (fr_shape_style){0};
-    if (!(s.width_px >= 0) || !(s.width_px <= 1000) || s.line < FR_LINE_SOLID ||
+    if (!(s.width_lpx >= 0) || !(s.width_lpx <= 1000) || s.line < FR_LINE_SOLID ||
         s.line > FR_LINE_NONE)
         return fr_error_set(&p->chart->err, FR_ERR_INPUT, "panel %d: %s: invalid style", p->index,
                             what);

@@ -14,7 +14,7 @@ static fr_rgba next_palette(fr_panel *p)
 
 static fr_status check_series_style(fr_panel *p, const char *what, const fr_series_style *s)
 {
-    if (!(s->width_px >= 0) || !(s->width_px <= 1000) || !(s->marker_size_px >= 0) ||
+    if (!(s->width_lpx >= 0) || !(s->width_lpx <= 1000) || !(s->marker_size_px >= 0) ||
         !(s->marker_size_px <= 1000) || s->marker_every < 0 || s->line < FR_LINE_SOLID ||
         s->line > FR_LINE_NONE || s->marker < FR_MARKER_NONE || s->marker > FR_MARKER_CROSS)
         return fr_error_set(&p->chart->err, FR_ERR_INPUT, "panel %d: %s: invalid style", p->index,

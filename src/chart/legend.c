@@ -155,7 +155,7 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
         float sx0 = bx + g.pad + (float)col * g.col_w, sx1 = sx0 + g.swatch_w;
         if (it->kind == ITEM_LINE) {
             const fr_series_style *st = &it->series;
-            float w = st->width_px > 0 ? st->width_px * th->k : th->line_width_px;
+            float w = st->width_lpx > 0 ? st->width_lpx * th->k : th->line_width_px;
             if (st->line != FR_LINE_NONE) {
                 float seg[4] = {sx0, y, sx1, y};
                 fr_stroke_style ss = line_stroke(st->line, w, st->color);

@@ -163,7 +163,7 @@ static void draw_line(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scr
         s->y[i] = axis_to_px(ya, it->y[i]);
     }
     const fr_series_style *st = &it->series;
-    float w = scaled_px(ctx, st->width_px, ctx->th.line_width_px);
+    float w = scaled_px(ctx, st->width_lpx, ctx->th.line_width_px);
     if (st->line != FR_LINE_NONE) {
         fbuf_clear(out);
         clip_rect cr = plot_grown(&pl->plot, w + 1);
@@ -273,7 +273,7 @@ static void draw_span(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
 static void draw_ref(emit_ctx *ctx, panel_layout *pl, const chart_item *it, fbuf *out)
 {
     const fr_rect_px *r = &pl->plot;
-    float w = scaled_px(ctx, it->series.width_px, ctx->th.ref_width_px);
+    float w = scaled_px(ctx, it->series.width_lpx, ctx->th.ref_width_px);
     fbuf_clear(out);
     if (it->kind == ITEM_HLINE) {
         double p = axis_to_px(item_yaxis(pl, it), it->v[0]);

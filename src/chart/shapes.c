@@ -8,7 +8,7 @@
 static void draw_closed(emit_ctx *ctx, panel_layout *pl, const fr_shape_style *st, double *x,
                         double *y, size_t n, fbuf *out)
 {
-    float w = scaled_px(ctx, st->width_px, ctx->th.shape_width_px);
+    float w = scaled_px(ctx, st->width_lpx, ctx->th.shape_width_px);
     clip_rect cr = plot_grown(&pl->plot, w + 1);
     if (st->fill.a > 0) {
         clip_polygon(&cr, x, y, n, out);
@@ -69,7 +69,7 @@ void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *
     }
     if (it->shape.line == FR_LINE_NONE)
         return;
-    float w = scaled_px(ctx, it->shape.width_px, ctx->th.shape_width_px);
+    float w = scaled_px(ctx, it->shape.width_lpx, ctx->th.shape_width_px);
     clip_rect cr = plot_grown(&pl->plot, w + 1);
     fbuf_clear(out);
     clip_polyline(&cr, s->x, s->y, n + 1, out);
@@ -136,7 +136,7 @@ void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
     if (isnan(p0x + p0y + p1x + p1y + d0x + d0y + d1x + d1y))
         return;
     const fr_shape_style *st = &it->shape;
-    float w = scaled_px(ctx, st->width_px, ctx->th.shape_width_px) * 0.6f;
+    float w = scaled_px(ctx, st->width_lpx, ctx->th.shape_width_px) * 0.6f;
     if (w < 1)
         w = 1;
     /* Extension lines: from a small gap off the object to a little beyond the dimension

@@ -87,7 +87,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
     }
     fr_panel_add_line(p, "phase, " ZETA " = 0.3", f, ph, DEMO_POINTS,
                       &(fr_series_style){.color = fr_chart_palette(4), .line = FR_LINE_DASH_DOT,
-                                         .width_px = 2, .on_y2 = true});
+                                         .width_lpx = 2, .on_y2 = true});
     fr_dataset_add_series(data, "phase", "frequency", "Hz", f, "phase", "deg", ph, DEMO_POINTS);
     /* "Measured" points: the model at 12 frequencies with a fixed scatter. */
     static const double scatter[DEMO_SAMPLES] = {0.03, -0.02, 0.05, -0.04, 0.08, -0.1,
@@ -132,7 +132,7 @@ static void add_elevation_panel(fr_chart *c, fr_dataset *data)
     static const double bx[] = {-0.85, -0.85, -0.7, 0.45, 1.05, 2.25, 2.95, 3.45, 3.45, 3.35};
     static const double by[] = {0.22, 0.55, 0.72, 0.82, 1.32, 1.34, 0.9, 0.85, 0.5, 0.22};
     fr_panel_add_polygon(p, bx, by, sizeof bx / sizeof bx[0],
-                         &(fr_shape_style){.fill = {220, 228, 236, 255}, .width_px = 2.5});
+                         &(fr_shape_style){.fill = {220, 228, 236, 255}, .width_lpx = 2.5});
     /* Windows as a second, darker polygon. */
     static const double wx[] = {1.12, 2.18, 2.72, 0.6};
     static const double wy[] = {1.24, 1.26, 0.92, 0.88};
@@ -142,11 +142,11 @@ static void add_elevation_panel(fr_chart *c, fr_dataset *data)
     for (int i = 0; i < 2; i++) {
         /* Wheel arch above the wheel, then tyre and hub. */
         fr_panel_add_arc(p, axle_x[i], r_wheel_m, r_wheel_m + 0.07, 0, 180,
-                         &(fr_shape_style){.width_px = 2.5});
+                         &(fr_shape_style){.width_lpx = 2.5});
         fr_panel_add_circle(p, axle_x[i], r_wheel_m, r_wheel_m,
                             &(fr_shape_style){.fill = {60, 60, 60, 255}});
         fr_panel_add_circle(p, axle_x[i], r_wheel_m, r_wheel_m * 0.5,
-                            &(fr_shape_style){.fill = {190, 190, 190, 255}, .width_px = 1.5});
+                            &(fr_shape_style){.fill = {190, 190, 190, 255}, .width_lpx = 1.5});
     }
     /* Ground line. */
     const double gx[4] = {-1.2, 3.8, 3.8, -1.2}, gy[4] = {0, 0, -0.04, -0.04};

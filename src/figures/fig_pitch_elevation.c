@@ -83,7 +83,7 @@ static size_t body_profile(const char *style, double l, double fo, double ro, do
 /* The c.g. symbol: a circle with two opposite quadrants filled. */
 static void cg_symbol(fr_panel *p, double cx, double cy, double r)
 {
-    fr_shape_style circ = { .fill = k_white, .stroke = k_ink, .width_px = 2 };
+    fr_shape_style circ = { .fill = k_white, .stroke = k_ink, .width_lpx = 2 };
     fr_panel_add_circle(p, cx, cy, r, &circ);
     fr_shape_style q = { .fill = k_ink, .line = FR_LINE_NONE };
     for (int k = 0; k < 2; k++) {
@@ -241,9 +241,9 @@ FP_BUILD(fp_build_elevation)
 
     /* ground: solid under the car, dashed where it is extended to reach far points */
     double gx[2] = { -fo - 0.02 * car_len, l + ro + 0.02 * car_len }, gy[2] = { 0, 0 };
-    fr_series_style ground = { .color = k_ink, .width_px = 3 };
+    fr_series_style ground = { .color = k_ink, .width_lpx = 3 };
     fr_panel_add_line(p, NULL, gx, gy, 2, &ground);
-    fr_series_style ext = { .color = k_grey, .width_px = 2, .line = FR_LINE_DASHED };
+    fr_series_style ext = { .color = k_grey, .width_lpx = 2, .line = FR_LINE_DASHED };
     if (X0 < gx[0]) {
         double ex[2] = { X0, gx[0] }, ey[2] = { 0, 0 };
         fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
@@ -259,11 +259,11 @@ FP_BUILD(fp_build_elevation)
     /* body and wheels */
     double bx[32], by[32];
     size_t nb = body_profile(style, l, fo, ro, hroof, hb, gc, bx, by);
-    fr_shape_style body = { .fill = k_body, .stroke = k_ink, .width_px = 3 };
+    fr_shape_style body = { .fill = k_body, .stroke = k_ink, .width_lpx = 3 };
     fr_panel_add_polygon(p, bx, by, nb, &body);
-    fr_shape_style arch = { .fill = k_white, .stroke = k_ink, .width_px = 2 };
-    fr_shape_style tire = { .fill = { 70, 70, 70, 255 }, .stroke = k_ink, .width_px = 2 };
-    fr_shape_style rim = { .fill = { 210, 210, 210, 255 }, .stroke = k_ink, .width_px = 2 };
+    fr_shape_style arch = { .fill = k_white, .stroke = k_ink, .width_lpx = 2 };
+    fr_shape_style tire = { .fill = { 70, 70, 70, 255 }, .stroke = k_ink, .width_lpx = 2 };
+    fr_shape_style rim = { .fill = { 210, 210, 210, 255 }, .stroke = k_ink, .width_lpx = 2 };
     for (int w = 0; w < 2; w++) {
         double wx = w == 0 ? 0.0 : l;
         fr_panel_add_circle(p, wx, R, 1.12 * R, &arch);
@@ -276,7 +276,7 @@ FP_BUILD(fp_build_elevation)
 
     /* the longitudinal axis through the c.g. on which the points lie */
     double ax[2] = { X0 + 0.5 * pad, X1 - 0.5 * pad }, ay[2] = { hcg, hcg };
-    fr_panel_add_line(p, NULL, ax, ay, 2, &(fr_series_style){ .color = k_grey, .width_px = 1.5f,
+    fr_panel_add_line(p, NULL, ax, ay, 2, &(fr_series_style){ .color = k_grey, .width_lpx = 1.5f,
                                                               .line = FR_LINE_DASH_DOT });
     cg_symbol(p, x_cg, hcg, 0.11 * R + 0.012 * car_len);
     text(p, "c.g.", x_cg + 0.035 * car_len, hcg - 0.035 * car_len, FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_ink, true);
@@ -328,14 +328,14 @@ FP_BUILD(fp_build_elevation)
         double x = mark[i].x;
         if (isfinite(x) && x >= X0 && x <= X1) {
             fr_panel_add_circle(p, x, hcg, 0.011 * (X1 - X0),
-                                &(fr_shape_style){ .fill = k_white, .stroke = mark[i].col, .width_px = 3 });
+                                &(fr_shape_style){ .fill = k_white, .stroke = mark[i].col, .width_lpx = 3 });
             fr_panel_add_point(p, x, hcg, NULL, &(fr_series_style){ .color = k_purple,
                                                                     .marker = FR_MARKER_CROSS,
                                                                     .marker_size_px = 18 });
             /* vertical leader to the label */
             double vx[2] = { x, x }, vy[2] = { hcg, mark[i].y_label - 0.01 * (X1 - X0) };
             fr_panel_add_line(p, NULL, vx, vy, 2, &(fr_series_style){ .color = mark[i].col,
-                                                                      .width_px = 1.5f,
+                                                                      .width_lpx = 1.5f,
                                                                       .line = FR_LINE_DOTTED });
             int anchor = x > 0.5 * (X0 + X1) ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT;
             if (x > X0 + 0.35 * (X1 - X0) && x < X0 + 0.65 * (X1 - X0))
@@ -372,7 +372,7 @@ FP_BUILD(fp_build_elevation)
 
     /* dimensions below the ground, one row each */
     double row = 0.045 * (X1 - X0), y0 = -0.02 * (X1 - X0);
-    fr_shape_style dim = { .stroke = k_ink, .width_px = 1.5f };
+    fr_shape_style dim = { .stroke = k_ink, .width_lpx = 1.5f };
     /* compact: the unit once in the key line instead of in every dimension label */
     char unit[16];
     snprintf(unit, sizeof unit, "%s%s", compact ? "" : " ", compact ? "" : L.name);

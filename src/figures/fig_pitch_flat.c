@@ -135,7 +135,7 @@ FP_BUILD(fp_build_flat_ride)
         fr_series_style sty = { 0 };
         if (is_own) {
             sty.color = k_ink;
-            sty.width_px = 5;
+            sty.width_lpx = 5;
         } else {
             /* Distinct hues in ratio order (the palette's sixth, sky blue, is too close to its
              * first for 0.70 beside 1.20); black is the vehicle's own ratio. */
@@ -143,7 +143,7 @@ FP_BUILD(fp_build_flat_ride)
                                               {230, 159, 0, 255}, {213, 94, 0, 255},
                                               {204, 121, 167, 255}, {140, 86, 40, 255}};
             sty.color = i < 6 ? family[i] : fr_chart_palette(i);
-            sty.width_px = 2.5f;
+            sty.width_lpx = 2.5f;
         }
         fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
         fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
@@ -180,7 +180,7 @@ FP_BUILD(fp_build_flat_ride)
             tr.dz_m[k] /= L.small_factor;
             tr.theta_rad[k] *= rad_deg;
         }
-        fr_series_style sty = { .color = k_grey, .width_px = 3, .line = FR_LINE_DASHED };
+        fr_series_style sty = { .color = k_grey, .width_lpx = 3, .line = FR_LINE_DASHED };
         fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
         fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
         fr_olley_trace_free(&tr);
@@ -257,17 +257,17 @@ FP_BUILD(fp_build_flat_ride_speed)
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     fr_panel_add_hband(p, 0.95, 1.05, "front \xe2\x89\x88 rear", &(fr_fill_style){ .color = { 0, 158, 115, 40 } });
     fr_panel_add_line(p, "optimum ff/fr", spd, opt, N,
-                      &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 4,
+                      &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_lpx = 4,
                                           .marker = FR_MARKER_CIRCLE, .marker_size_px = 10 });
     fr_panel_add_line(p, compact ? "RMS pitch, optimum" : "RMS pitch at the optimum", spd, rms_opt, N,
-                      &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 2,
+                      &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_lpx = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
     fr_panel_add_line(p, compact ? "RMS pitch, own ratio" : "RMS pitch with the vehicle's own ratio",
                       spd, rms_own, N,
-                      &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 2,
+                      &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_lpx = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
     snprintf(title, sizeof title, "own ff/fr = %s", fr_fmt_fixed(own, 3, n1, sizeof n1));
-    fr_panel_add_hline(p, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 3 });
+    fr_panel_add_hline(p, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_lpx = 3 });
     snprintf(title, sizeof title, "design speed %s %s", fr_fmt_fixed(design_speed / su.factor, 1, n1, sizeof n1),
              su.name);
     fr_panel_add_vline(p, design_speed / su.factor, title,

@@ -94,7 +94,7 @@ FP_BUILD(fp_build_modes)
             fr_panel_add_polygon(p, xs, ys, 4,
                                  &(fr_shape_style){ .fill = dof_col[j % 7],
                                                     .stroke = { 255, 255, 255, 255 },
-                                                    .width_px = 1 });
+                                                    .width_lpx = 1 });
             y += e;
         }
         /* the matching damped mode: same label, else the same rank */

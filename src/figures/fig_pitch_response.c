@@ -126,21 +126,21 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
         scaled(r->unsprung_m[w], n, per_m, tmp[1]);
         snprintf(lab, sizeof lab, "wheel%s", end);
         fr_panel_add_line(p1, lab, r->t_s, tmp[1], n,
-                          &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_px = 2 });
+                          &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_lpx = 2 });
         scaled(r->road_m[w], n, per_m, tmp[2]);
         snprintf(lab, sizeof lab, "road%s", end);
         fr_panel_add_line(p1, lab, r->t_s, tmp[2], n,
-                          &(fr_series_style){ .color = k_grey, .width_px = 2,
+                          &(fr_series_style){ .color = k_grey, .width_lpx = 2,
                                               .line = w == 0 ? FR_LINE_DASHED : FR_LINE_DOTTED });
         scaled(r->travel_m[w], n, per_m, tmp[3]);
         snprintf(lab, sizeof lab, "suspension travel%s", end);
         fr_panel_add_line(p3, lab, r->t_s, tmp[3], n,
-                          &(fr_series_style){ .color = w == 0 ? k_green : k_blue, .width_px = 2.5f });
+                          &(fr_series_style){ .color = w == 0 ? k_green : k_blue, .width_lpx = 2.5f });
         for (size_t k = 0; k < n; k++)
             tmp[3][k] = per_m * (r->unsprung_m[w][k] - r->road_m[w][k]);
         snprintf(lab, sizeof lab, "tire deflection%s", end);
         fr_panel_add_line(p3, lab, r->t_s, tmp[3], n,
-                          &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_px = 2,
+                          &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_lpx = 2,
                                               .line = FR_LINE_DASHED });
     }
     scaled(r->accel_m_s2, n, 1.0 / acc->si_per_unit, tmp[0]);
@@ -154,7 +154,7 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
              acc->text,
              fr_fmt_fixed(r->metrics.rms_start_s, 1, n4, sizeof n4),
              fr_fmt_fixed(r->metrics.rms_end_s, 1, n5, sizeof n5));
-    fr_panel_add_hline(p2, 0.0, lab, &(fr_series_style){ .color = k_grey, .width_px = 1 });
+    fr_panel_add_hline(p2, 0.0, lab, &(fr_series_style){ .color = k_grey, .width_lpx = 1 });
     (void)half;
     free(buf);
     *out = c;
@@ -319,26 +319,26 @@ FP_BUILD(fp_build_random_response)
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     scaled(rh.road_m[0], n, per_m, tmp[0]);
     fr_panel_add_line(p1, "road, front wheel", rh.t_s, tmp[0], n,
-                      &(fr_series_style){ .color = k_grey, .width_px = 1.5f });
+                      &(fr_series_style){ .color = k_grey, .width_lpx = 1.5f });
     scaled(rh.road_m[1], n, per_m, tmp[1]);
     fr_panel_add_line(p1, "road, rear wheel (delayed l/V)", rh.t_s, tmp[1], n,
-                      &(fr_series_style){ .color = k_orange, .width_px = 1.5f, .line = FR_LINE_DOTTED });
+                      &(fr_series_style){ .color = k_orange, .width_lpx = 1.5f, .line = FR_LINE_DOTTED });
     scaled(rh.sprung_m, n, per_m, tmp[2]);
     fr_panel_add_line(p1, "half car body at the c.g.", rh.t_s, tmp[2], n, &(fr_series_style){ .color = k_blue });
     char lab[96], n2[32];
     snprintf(lab, sizeof lab, "half car (RMS %s %s)",
              fr_fmt_fixed(rh.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
     scaled(rh.accel_m_s2, n, per_acc, tmp[0]);
-    fr_panel_add_line(p2, lab, rh.t_s, tmp[0], n, &(fr_series_style){ .color = k_blue, .width_px = 2 });
+    fr_panel_add_line(p2, lab, rh.t_s, tmp[0], n, &(fr_series_style){ .color = k_blue, .width_lpx = 2 });
     if (has_q) {
         scaled(rq.sprung_m, n, per_m, tmp[2]);
         fr_panel_add_line(p1, "quarter car body", rq.t_s, tmp[2], n,
-                          &(fr_series_style){ .color = k_red, .width_px = 2, .line = FR_LINE_DASHED });
+                          &(fr_series_style){ .color = k_red, .width_lpx = 2, .line = FR_LINE_DASHED });
         snprintf(lab, sizeof lab, "quarter car (RMS %s %s)",
                  fr_fmt_fixed(rq.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
         scaled(rq.accel_m_s2, n, per_acc, tmp[1]);
         fr_panel_add_line(p2, lab, rq.t_s, tmp[1], n,
-                          &(fr_series_style){ .color = k_red, .width_px = 1.5f, .line = FR_LINE_DASHED });
+                          &(fr_series_style){ .color = k_red, .width_lpx = 1.5f, .line = FR_LINE_DASHED });
         metrics_scalars(data, "quarter", &rq);
         add_series(data, "quarter", &rq);
     }

@@ -55,7 +55,7 @@ FQ_BUILD(fq_build_road_psd)
         char lab[48], key[48];
         snprintf(lab, sizeof lab, "ISO %c%s", 'A' + k, k == cls ? " (study)" : "");
         fr_series_style st = {.color = fr_chart_palette((size_t)k),
-                              .width_px = k == cls ? 5.0f : 2.5f};
+                              .width_lpx = k == cls ? 5.0f : 2.5f};
         fr_panel_add_line(p, lab, n, y, N, &st);
         fr_dataset_add_series(data, lab, "wavenumber", "cycle/m", n, "elevation_psd", "m^3", y,
                               N);
@@ -74,12 +74,12 @@ FQ_BUILD(fq_build_road_psd)
         for (int i = 0; i < N; i++)
             y[i] = fr_road_psd_spatial(&r, n[i]);
         fr_series_style st = {.color = {40, 40, 40, 255},
-                              .line = g ? FR_LINE_DOTTED : FR_LINE_DASHED, .width_px = 3};
+                              .line = g ? FR_LINE_DOTTED : FR_LINE_DASHED, .width_lpx = 3};
         fr_panel_add_line(p, names[g], n, y, N, &st);
         fr_dataset_add_series(data, names[g], "wavenumber", "cycle/m", n, "elevation_psd", "m^3",
                               y, N);
     }
-    fr_series_style ref = {.line = FR_LINE_DASHED, .width_px = 1.5f};
+    fr_series_style ref = {.line = FR_LINE_DASHED, .width_lpx = 1.5f};
     fr_panel_add_vline(p, 0.1, "n0 = 0.1 cycle/m", &ref);
     fr_dataset_add_note(data, "study_road_class", (const char[2]){(char)('A' + cls), 0});
     return fr_fig_finish(c, data, chart_out, err);
@@ -265,7 +265,7 @@ FQ_BUILD(fq_build_road_profile)
                             .y = {.label = "Elevation PSD Gd (m\xc2\xb2/(cycle/m))",
                                   .scale = FR_SCALE_LOG10, .grid = FR_GRID_MAJOR},
                             .legend = FR_LEGEND_TOP_RIGHT});
-    fr_series_style s0 = {.color = fr_chart_palette(0), .width_px = 1.5f};
+    fr_series_style s0 = {.color = fr_chart_palette(0), .width_lpx = 1.5f};
     fr_panel_add_line(p1, "profile", xs, zs, n, &s0);
     fr_series_style s1 = {.color = fr_chart_palette(1), .marker = FR_MARKER_CIRCLE,
                           .marker_size_px = 7, .line = FR_LINE_NONE};

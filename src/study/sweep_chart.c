@@ -273,7 +273,7 @@ fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, d
             fr_rgba colour = heat_colour((v - lo) / span);
             fr_panel_add_polygon(p, px, py, 4,
                                  &(fr_shape_style){.fill = colour, .stroke = colour,
-                                                   .width_px = 1.5f});
+                                                   .width_lpx = 1.5f});
         }
     if (ax->has_vehicle_value && ay->has_vehicle_value)
         fr_panel_add_point(p, axis_shown(ax, ax->vehicle_si), axis_shown(ay, ay->vehicle_si),
@@ -293,7 +293,7 @@ fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, d
         fr_rgba colour = heat_colour((k + 0.5) / STEPS);
         fr_panel_add_polygon(bar, px, py, 4,
                              &(fr_shape_style){.fill = colour, .stroke = colour,
-                                               .width_px = 1.5f});
+                                               .width_lpx = 1.5f});
     }
     free(xv);
     free(yv);
