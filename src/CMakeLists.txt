@@ -1,12 +1,28 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# One static library per area, so that each layer links only what it may use:
-#   core <- draw <- chart, text <- render, vector;  core <- model <- figures <- pipeline (+ render) <- report (+ vector), check, study <- cli
+# One static library per area, so that each layer links only what it may use (an arrow points
+# at what a library links; nothing links upward):
+#   core <- image (libpng); core <- draw <- chart, text <- render (+ image), vector
+#   core <- model (the physics: GSL only)          core <- vehicle (files and units: inih)
+#   core <- mustache (the template engine)          core, draw <- compare (check's comparisons)
+#   model, vehicle, chart <- figures <- pipeline (+ render) <- report (+ mustache, vector),
+#   check (+ compare), study <- cli
+# The vehicle reader and the physics are siblings: the models take plain parameter structs
+# (model_params.h), so they build, link and fuzz without the INI parser.
 # Sources are globbed per area (CONFIGURE_DEPENDS): a new file in an area joins its library.
 find_package(Threads REQUIRED)
 
+# flatride_area(name [DIR dir] [FILES f.c ...] DEPS ...): library fr_<name> from every .c file
+# in src/<dir> (dir defaults to name), or from the listed FILES of that directory only.
 function(flatride_area name)
-  cmake_parse_arguments(A "" "" "DEPS" ${ARGN})
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.c)
+  cmake_parse_arguments(A "" "DIR" "DEPS;FILES" ${ARGN})
+  if(NOT A_DIR)
+    set(A_DIR ${name})
+  endif()
+  if(A_FILES)
+    list(TRANSFORM A_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${A_DIR}/ OUTPUT_VARIABLE srcs)
+  else()
+    file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${A_DIR}/*.c)
+  endif()
   if(NOT srcs)
     add_library(fr_${name} INTERFACE)
     target_link_libraries(fr_${name} INTERFACE ${A_DEPS})
@@ -15,30 +31,69 @@ function(flatride_area name)
   add_library(fr_${name} STATIC ${srcs})
   target_include_directories(fr_${name}
     PUBLIC ${CMAKE_SOURCE_DIR}/include
-    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${CMAKE_BINARY_DIR}/generated)
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${A_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(fr_${name} PUBLIC ${A_DEPS})
 endfunction()
 
 flatride_area(core    DEPS PkgConfig::FR_NETTLE Threads::Threads m)
+# An RGB pixel buffer and its PNG codec: all that comparing or storing images needs, no GL.
+flatride_area(image   DEPS fr_core PkgConfig::FR_PNG)
+# draw takes only the side limit (a constant) from image.h.
 flatride_area(draw    DEPS fr_core)
 flatride_area(text    DEPS fr_core PkgConfig::FR_FREETYPE)
 flatride_area(chart   DEPS fr_draw fr_text fr_core)
 # OSMesa: headers only; the renderer opens the library with dlopen when it first draws.
-flatride_area(render  DEPS fr_draw fr_text fr_core PkgConfig::FR_PNG ${CMAKE_DL_LIBS})
+flatride_area(render  DEPS fr_image fr_draw fr_text fr_core ${CMAKE_DL_LIBS})
 target_include_directories(fr_render PRIVATE ${FR_OSMESA_INCLUDE_DIRS})
 flatride_area(vector  DEPS fr_draw fr_text fr_core PkgConfig::FR_CAIRO_FT PkgConfig::FR_CAIRO_SVG PkgConfig::FR_CAIRO_PDF m)
-flatride_area(model   DEPS fr_core PkgConfig::FR_GSL PkgConfig::FR_INIH)
-flatride_area(figures DEPS fr_model fr_chart fr_core)
-flatride_area(pipeline DEPS fr_figures fr_render fr_chart fr_model fr_core)
-flatride_area(report  DEPS fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_core PkgConfig::FR_CJSON)
-flatride_area(study   DEPS fr_pipeline fr_figures fr_chart fr_model fr_core)
-flatride_area(check   DEPS fr_pipeline fr_figures fr_render fr_chart fr_model fr_core PkgConfig::FR_CJSON)
+# The ride models (GSL) and the vehicle files with their units (inih) are separate libraries;
+# the models must never link the INI parser.
+flatride_area(model   DEPS fr_core PkgConfig::FR_GSL m)
+flatride_area(vehicle DEPS fr_core PkgConfig::FR_INIH m)
+flatride_area(mustache DEPS fr_core)
+flatride_area(figures DEPS fr_model fr_vehicle fr_chart fr_core)
+flatride_area(pipeline DEPS fr_figures fr_render fr_chart fr_model fr_vehicle fr_core)
+flatride_area(report  DEPS fr_mustache fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
+flatride_area(study   DEPS fr_pipeline fr_figures fr_chart fr_model fr_vehicle fr_core)
+# check's comparisons (hashes, tolerances, the manifest, the HTML diff page) draw nothing and
+# link no renderer; the run that renders every figure is fr_check.
+flatride_area(compare DIR check FILES compare.c ssim.c pixhash.c manifest.c manifest_lock.c html.c
+              datahash.c dlhash.c DEPS fr_image fr_draw fr_core PkgConfig::FR_CJSON)
+flatride_area(check   FILES run.c fingerprint.c
+              DEPS fr_compare fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
+# src/check is split by list, not by glob: a new file there must be placed in one of the two.
+file(GLOB check_all RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/check CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/check/*.c)
+get_target_property(check_listed fr_check SOURCES)
+get_target_property(compare_listed fr_compare SOURCES)
+foreach(f IN LISTS check_all)
+  if(NOT "${check_listed};${compare_listed}" MATCHES "/check/${f}(;|$)")
+    message(FATAL_ERROR "src/check/${f} is in neither fr_compare nor fr_check (src/CMakeLists.txt)")
+  endif()
+endforeach()
+
+# The direction of the layers, checked at configure time: a library below must not link one
+# above it (or the parser a physics library must do without).
+function(flatride_forbid target)
+  get_target_property(direct ${target} LINK_LIBRARIES)
+  foreach(bad IN LISTS ARGN)
+    if(bad IN_LIST direct)
+      message(FATAL_ERROR "${target} must not link ${bad} (see the layer graph in src/CMakeLists.txt)")
+    endif()
+  endforeach()
+endfunction()
+flatride_forbid(fr_model PkgConfig::FR_INIH fr_vehicle fr_figures fr_chart fr_render)
+flatride_forbid(fr_vehicle PkgConfig::FR_GSL fr_model fr_figures fr_chart fr_render)
+flatride_forbid(fr_image fr_draw fr_render fr_chart)
+flatride_forbid(fr_draw fr_render fr_chart fr_text)
+flatride_forbid(fr_mustache fr_report fr_figures fr_model fr_vehicle fr_render)
+flatride_forbid(fr_compare fr_render fr_pipeline fr_figures fr_chart)
 
 add_executable(flatride ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.c)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c)
 target_sources(flatride PRIVATE ${cli_srcs})
 target_include_directories(flatride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(flatride PRIVATE fr_study fr_check fr_report fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
+target_link_libraries(flatride PRIVATE fr_study fr_check fr_report fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core)
 add_dependencies(flatride flatride_stage_templates)
 if(FLATRIDE_FAST_EXIT AND NOT FLATRIDE_SANITIZE AND NOT FLATRIDE_FUZZ)
   target_compile_definitions(flatride PRIVATE FLATRIDE_FAST_EXIT=1)

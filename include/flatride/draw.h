@@ -21,6 +21,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "flatride/image.h" /* FR_IMAGE_MAX_SIDE_PX, checked before allocating */
 #include "flatride/status.h"
 
 typedef struct fr_rgba {
@@ -81,9 +82,6 @@ typedef struct fr_draw_cmd {
 } fr_draw_cmd;
 
 typedef struct fr_drawlist fr_drawlist;
-
-/* Limits checked here, before anything is allocated for the image. */
-enum { FR_IMAGE_MAX_SIDE_PX = 16384 };
 
 /* A list for a width x height image cleared to an opaque background. Returns NULL and sets
  * err for a size outside 1..FR_IMAGE_MAX_SIDE_PX or an allocation failure. */

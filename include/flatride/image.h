@@ -12,8 +12,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "flatride/draw.h" /* FR_IMAGE_MAX_SIDE_PX */
 #include "flatride/status.h"
+
+/* The largest side of any image flatride makes (display lists, charts, renders and decoded
+ * PNGs alike): above 16384 px OSMesa fails silently, so every layer checks this before it
+ * allocates. */
+enum { FR_IMAGE_MAX_SIDE_PX = 16384 };
 
 typedef struct fr_image {
     int width_px;        /* 1..FR_IMAGE_MAX_SIDE_PX */

@@ -5,7 +5,7 @@
  * and prints the one-time set-up and the per-figure split (median and max, ms):
  * CPU geometry build, GL draw (to glFinish), readback, PNG encode. --png also prints a table
  * of zlib level / strategy / row filter against time and size, the measurement behind the
- * PNG settings in src/render/png.c. Without --single a second pass of N figures reports CPU
+ * PNG settings in src/image/png.c. Without --single a second pass of N figures reports CPU
  * time per figure (all threads), which other load on the machine disturbs less than wall
  * time; --single renders the N figures once (for whole-process timing against the anchors).
  */

@@ -2,14 +2,11 @@
 # The comparison core and the manifest need only core (and cJSON); compiling their sources
 # into the tests keeps those tests independent of the renderer and the catalogue, which
 # fr_check links for the run.
-set(CHECK_SRC ${CMAKE_SOURCE_DIR}/src/check)
-set(CHECK_CORE_SOURCES ${CHECK_SRC}/compare.c ${CHECK_SRC}/ssim.c ${CHECK_SRC}/pixhash.c)
-flatride_test(test_check_compare SOURCES test_compare.c ${CHECK_CORE_SOURCES} LIBS fr_core)
-flatride_test(test_check_manifest SOURCES test_manifest.c ${CHECK_CORE_SOURCES}
-              ${CHECK_SRC}/manifest.c LIBS fr_core PkgConfig::FR_CJSON)
-flatride_test(test_check_html SOURCES test_html.c ${CHECK_SRC}/html.c ${CHECK_CORE_SOURCES}
-              LIBS fr_core)
-flatride_test(test_check_datahash SOURCES test_datahash.c ${CHECK_SRC}/datahash.c LIBS fr_core)
+# The comparisons link fr_compare only (no renderer, no figures).
+flatride_test(test_check_compare SOURCES test_compare.c LIBS fr_compare)
+flatride_test(test_check_manifest SOURCES test_manifest.c LIBS fr_compare PkgConfig::FR_CJSON)
+flatride_test(test_check_html SOURCES test_html.c LIBS fr_compare)
+flatride_test(test_check_datahash SOURCES test_datahash.c LIBS fr_compare)
 
 # The display-list hash (and, with a renderer, the same change seen in the pixels).
 flatride_test(test_check_dlhash SOURCES test_dlhash.c LIBS fr_check)

@@ -4,27 +4,24 @@
 # file in tests/fuzz/regressions/<target>/ is an input that once crashed or broke an
 # invariant and must now be handled cleanly.
 set(FUZZ_TARGETS fuzz_vehicle_ini fuzz_vehicle_set)
-# The manifest reader needs only core and cJSON: its sources are compiled in directly.
-set(CHECK_SRC ${CMAKE_SOURCE_DIR}/src/check)
-set(FUZZ_MANIFEST_SOURCES ${CHECK_SRC}/manifest.c ${CHECK_SRC}/compare.c ${CHECK_SRC}/ssim.c
-    ${CHECK_SRC}/pixhash.c)
+# The manifest reader is in fr_compare (core, cJSON; no renderer).
 
 if(FLATRIDE_FUZZ)
   foreach(t ${FUZZ_TARGETS})
     add_executable(${t} ${t}.c)
     target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${t} PRIVATE fr_model fr_core)
+    target_link_libraries(${t} PRIVATE fr_vehicle fr_core)
   endforeach()
-  add_executable(fuzz_manifest fuzz_manifest.c ${FUZZ_MANIFEST_SOURCES})
-  target_include_directories(fuzz_manifest PRIVATE ${CHECK_SRC})
+  add_executable(fuzz_manifest fuzz_manifest.c)
+  target_include_directories(fuzz_manifest PRIVATE ${CMAKE_SOURCE_DIR}/src/check)
   target_compile_options(fuzz_manifest PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_manifest PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_manifest PRIVATE fr_core PkgConfig::FR_CJSON)
+  target_link_libraries(fuzz_manifest PRIVATE fr_compare)
 else()
-  add_executable(fuzz_manifest_replay fuzz_manifest.c fuzz_replay_main.c ${FUZZ_MANIFEST_SOURCES})
-  target_include_directories(fuzz_manifest_replay PRIVATE ${CHECK_SRC})
-  target_link_libraries(fuzz_manifest_replay PRIVATE fr_core PkgConfig::FR_CJSON)
+  add_executable(fuzz_manifest_replay fuzz_manifest.c fuzz_replay_main.c)
+  target_include_directories(fuzz_manifest_replay PRIVATE ${CMAKE_SOURCE_DIR}/src/check)
+  target_link_libraries(fuzz_manifest_replay PRIVATE fr_compare)
   add_test(NAME fuzz_manifest_replay
            COMMAND fuzz_manifest_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/fuzz_manifest
                    ${CMAKE_CURRENT_SOURCE_DIR}/regressions/fuzz_manifest)
@@ -33,7 +30,7 @@ else()
   # corpus, so that every build replays them.
   foreach(t ${FUZZ_TARGETS})
     add_executable(${t}_replay ${t}.c fuzz_replay_main.c)
-    target_link_libraries(${t}_replay PRIVATE fr_model fr_core)
+    target_link_libraries(${t}_replay PRIVATE fr_vehicle fr_core)
     add_test(NAME ${t}_replay
              COMMAND ${t}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
                      ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
@@ -50,7 +47,7 @@ else()
     if(known)
       add_executable(${t}_replay_one ${t}.c fuzz_replay_main.c)
       target_compile_definitions(${t}_replay_one PRIVATE FR_REPLAY_FILES=1)
-      target_link_libraries(${t}_replay_one PRIVATE fr_model fr_core)
+      target_link_libraries(${t}_replay_one PRIVATE fr_vehicle fr_core)
     endif()
   endforeach()
 endif()

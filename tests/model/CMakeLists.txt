@@ -14,7 +14,3 @@ flatride_test(test_model_olley SOURCES test_olley.c LIBS fr_model)
 flatride_test(test_model_multidof SOURCES test_multidof.c LIBS fr_model)
 flatride_test(test_model_response SOURCES test_response.c LIBS fr_model)
 flatride_test(test_model_lmv SOURCES test_lmv.c LIBS fr_model)
-# Units, vehicle files and built-in vehicles.
-flatride_test(test_model_units SOURCES test_units.c LIBS fr_model)
-flatride_test(test_model_vehicle_bad SOURCES test_vehicle_bad.c LIBS fr_model)
-flatride_test(test_model_vehicle SOURCES test_vehicle.c LIBS fr_model)

@@ -1,33 +1,26 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The template engine depends only on core; its tests build its sources directly so that they
-# do not wait on the areas the report assembler links.
-set(FR_MUSTACHE_SOURCES
-  ${CMAKE_SOURCE_DIR}/src/report/mval.c
-  ${CMAKE_SOURCE_DIR}/src/report/mustache.c
-  ${CMAKE_SOURCE_DIR}/src/report/mustache_parse.c
-  ${CMAKE_SOURCE_DIR}/src/report/mustache_loader.c)
-
-flatride_test(test_report_mustache_spec SOURCES test_mustache_spec.c ${FR_MUSTACHE_SOURCES}
-              LIBS fr_core PkgConfig::FR_CJSON)
-flatride_test(test_report_mustache SOURCES test_mustache.c ${FR_MUSTACHE_SOURCES} LIBS fr_core)
+# The template engine is its own library (src/mustache, on core only): its tests link it alone.
+flatride_test(test_report_mustache_spec SOURCES test_mustache_spec.c
+              LIBS fr_mustache PkgConfig::FR_CJSON)
+flatride_test(test_report_mustache SOURCES test_mustache.c LIBS fr_mustache)
 
 # The fuzz target's corpus replayed as an ordinary test (no libFuzzer needed).
-add_executable(test_report_mustache_corpus fuzz_replay.c fuzz_mustache.c ${FR_MUSTACHE_SOURCES})
+add_executable(test_report_mustache_corpus fuzz_replay.c fuzz_mustache.c)
 target_include_directories(test_report_mustache_corpus PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(test_report_mustache_corpus PRIVATE fr_core)
+target_link_libraries(test_report_mustache_corpus PRIVATE fr_mustache)
 add_test(NAME test_report_mustache_corpus COMMAND test_report_mustache_corpus)
 
 # libFuzzer target, built only on request (clang): not a ctest test.
 if(FLATRIDE_FUZZ)
-  add_executable(fuzz_mustache fuzz_mustache.c ${FR_MUSTACHE_SOURCES})
-  target_include_directories(fuzz_mustache PRIVATE ${CMAKE_SOURCE_DIR}/src/report)
+  add_executable(fuzz_mustache fuzz_mustache.c)
+  target_include_directories(fuzz_mustache PRIVATE ${CMAKE_SOURCE_DIR}/src/mustache)
   target_compile_options(fuzz_mustache PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_mustache PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_mustache PRIVATE fr_core)
+  target_link_libraries(fuzz_mustache PRIVATE fr_mustache)
 endif()
 
 flatride_test(test_report_build SOURCES test_report.c
-              LIBS fr_report fr_pipeline fr_figures fr_render fr_chart fr_model fr_core PkgConfig::FR_CJSON)
+              LIBS fr_report PkgConfig::FR_CJSON)
 
 # The real-browser test: chromium opens the reports from file:// (skips when absent).
 find_program(FR_PYTHON3 NAMES python3 PATHS /usr/bin)

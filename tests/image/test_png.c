@@ -2,6 +2,7 @@
 /* Images and PNG files: size limits, round trip, deterministic bytes, clear errors. */
 #include <setjmp.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
