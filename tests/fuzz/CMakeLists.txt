@@ -3,7 +3,11 @@
 # with tests/fuzz/run_fuzz.sh). The crash regression test below runs in every build: each
 # file in tests/fuzz/regressions/<target>/ is an input that once crashed or broke an
 # invariant and must now be handled cleanly.
-set(FUZZ_TARGETS fuzz_vehicle_ini fuzz_vehicle_set)
+set(FUZZ_TARGETS fuzz_vehicle_ini fuzz_vehicle_set fuzz_model)
+# What each target links: the vehicle reader, or the physics alone (no INI parser).
+set(fuzz_vehicle_ini_LIBS fr_vehicle)
+set(fuzz_vehicle_set_LIBS fr_vehicle)
+set(fuzz_model_LIBS fr_model)
 # The manifest reader is in fr_compare (core, cJSON; no renderer).
 
 if(FLATRIDE_FUZZ)
@@ -11,7 +15,7 @@ if(FLATRIDE_FUZZ)
     add_executable(${t} ${t}.c)
     target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${t} PRIVATE fr_vehicle fr_core)
+    target_link_libraries(${t} PRIVATE ${${t}_LIBS})
   endforeach()
   add_executable(fuzz_manifest fuzz_manifest.c)
   target_include_directories(fuzz_manifest PRIVATE ${CMAKE_SOURCE_DIR}/src/check)
@@ -30,7 +34,7 @@ else()
   # corpus, so that every build replays them.
   foreach(t ${FUZZ_TARGETS})
     add_executable(${t}_replay ${t}.c fuzz_replay_main.c)
-    target_link_libraries(${t}_replay PRIVATE fr_vehicle fr_core)
+    target_link_libraries(${t}_replay PRIVATE ${${t}_LIBS})
     add_test(NAME ${t}_replay
              COMMAND ${t}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
                      ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
@@ -47,7 +51,7 @@ else()
     if(known)
       add_executable(${t}_replay_one ${t}.c fuzz_replay_main.c)
       target_compile_definitions(${t}_replay_one PRIVATE FR_REPLAY_FILES=1)
-      target_link_libraries(${t}_replay_one PRIVATE fr_vehicle fr_core)
+      target_link_libraries(${t}_replay_one PRIVATE ${${t}_LIBS})
     endif()
   endforeach()
 endif()

@@ -26,6 +26,7 @@ cmake -S "$repo" -B "$build" -DCMAKE_C_COMPILER=clang -DFLATRIDE_FUZZ=ON \
 targets=(
   "fuzz_vehicle_ini:tests/fuzz/corpus/fuzz_vehicle_ini"
   "fuzz_vehicle_set:tests/fuzz/corpus/fuzz_vehicle_set"
+  "fuzz_model:tests/fuzz/corpus/fuzz_model"
   "fuzz_manifest:tests/fuzz/corpus/fuzz_manifest"
   "fuzz_mustache:tests/report/corpus/mustache"
 )
