@@ -26,7 +26,8 @@ typedef struct clip_rect {
     double x0, y0, x1, y1;
 } clip_rect;
 
-/* Liang-Barsky: clip segment (x0,y0)-(x1,y1) to r; false when nothing is inside. On return
+/* Clipping through flatride/drawgeom.h, the one clipper of the display list's users.
+ * Liang-Barsky: clip segment (x0,y0)-(x1,y1) to r; false when nothing is inside. On return
  * t0 <= t1 are the parameters of the visible part. */
 bool clip_segment(const clip_rect *r, double *x0, double *y0, double *x1, double *y1, double *t0,
                   double *t1);
@@ -35,8 +36,8 @@ bool clip_segment(const clip_rect *r, double *x0, double *y0, double *x1, double
  * breaks between visible pieces. */
 void clip_polyline(const clip_rect *r, const double *x, const double *y, size_t n, fbuf *out);
 
-/* Sutherland-Hodgman: the polygon (x[i], y[i]) (all finite) clipped to r, replacing out's
- * contents. A polygon entirely outside leaves out empty. */
+/* Sutherland-Hodgman (sides x0, y0, x1, y1 in turn): the polygon (x[i], y[i]) (all finite)
+ * clipped to r, replacing out's contents. A polygon entirely outside leaves out empty. */
 void clip_polygon(const clip_rect *r, const double *x, const double *y, size_t n, fbuf *out);
 
 /* Length of the segments of a (NaN-broken) polyline that lies inside r. */

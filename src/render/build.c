@@ -2,6 +2,8 @@
 #include "build.h"
 #include "shaders.h"
 
+#include "flatride/drawgeom.h"
+
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -124,64 +126,6 @@ typedef struct stroke_ctx {
     bool all_axis;      /* every segment horizontal or vertical */
 } stroke_ctx;
 
-/* Point where the line a-b meets the boundary `axis = v` (axis 0: x, 1: y), computed from
- * the nearer end point so that far-away coordinates do not cancel: a horizontal line from
- * -1e30 to 1e30 keeps its exact y. */
-static void on_boundary(const double a[2], const double b[2], int axis, double v, double t,
-                        double out[2])
-{
-    const double *base = t < 0.5 ? a : b;
-    int o = 1 - axis;
-    double d_axis = b[axis] - a[axis], d_other = b[o] - a[o];
-    out[axis] = v;
-    out[o] = base[o] + (v - base[axis]) * (d_other / d_axis);
-}
-
-/* Liang-Barsky: the part c0..c1 of segment a-b inside lim; t0, t1 its parameter range
- * (t0 == 0 means c0 == a exactly, t1 == 1 means c1 == b). */
-static bool clip_segment(const double lim[4], const double a[2], const double b[2], double c0[2],
-                         double c1[2], double *t0, double *t1)
-{
-    double dx = b[0] - a[0], dy = b[1] - a[1];
-    double p[4] = {-dx, dx, -dy, dy};
-    double q[4] = {a[0] - lim[0], lim[2] - a[0], a[1] - lim[1], lim[3] - a[1]};
-    double lo = 0, hi = 1;
-    int lo_edge = -1, hi_edge = -1;
-    for (int i = 0; i < 4; i++) {
-        if (p[i] == 0) {
-            if (q[i] < 0)
-                return false;
-        } else {
-            double r = q[i] / p[i];
-            if (p[i] < 0) {
-                if (r > hi)
-                    return false;
-                if (r > lo)
-                    lo = r, lo_edge = i;
-            } else {
-                if (r < lo)
-                    return false;
-                if (r < hi)
-                    hi = r, hi_edge = i;
-            }
-        }
-    }
-    if (lo > hi)
-        return false;
-    const double bound[4] = {lim[0], lim[2], lim[1], lim[3]};
-    if (lo_edge < 0)
-        c0[0] = a[0], c0[1] = a[1];
-    else
-        on_boundary(a, b, lo_edge / 2, bound[lo_edge], lo, c0);
-    if (hi_edge < 0)
-        c1[0] = b[0], c1[1] = b[1];
-    else
-        on_boundary(a, b, hi_edge / 2, bound[hi_edge], hi, c1);
-    *t0 = lo_edge < 0 ? 0 : lo;
-    *t1 = hi_edge < 0 ? 1 : hi;
-    return true;
-}
-
 /* Tiles of the canvas that a polyline touches: its colour is composited over these only
  * (drawing the segments again would cost a second pass of thousands of tiny triangles). */
 enum { TILE_PX = 32 };
@@ -293,7 +237,7 @@ static fr_status stroke_piece(stroke_ctx *s, const double *pts, size_t n, bool c
         bool joins_next = !(i == n_seg - 1) || closed;
         double t0, t1, c0[2], c1[2];
         const double pa[2] = {ax, ay}, pb[2] = {bx, by};
-        bool vis = clip_segment(s->lim, pa, pb, c0, c1, &t0, &t1);
+        bool vis = fr_clip_segment(s->lim, pa, pb, c0, c1, &t0, &t1);
         /* Distances are measured from c0 (never from a far-away a). */
         double vlen = vis ? hypot(c1[0] - c0[0], c1[1] - c0[1]) : 0;
         if (s->n_dash == 0) {
@@ -414,11 +358,6 @@ static size_t simplify(double *pts, size_t n)
     return out;
 }
 
-static double snap_coord(double c, bool odd)
-{
-    return odd ? floor(c) + 0.5 : floor(c + 0.5);
-}
-
 static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_error *err)
 {
     int sc[4];
@@ -426,12 +365,11 @@ static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, f
     if (!visible_box(cmd, w, h, sc, box) || cmd->stroke.color.a == 0)
         return FR_OK;
     const fr_stroke_style *st = &cmd->stroke;
-    double width = st->width_px;
-    bool odd = true;
-    if (st->snap) {
-        width = fmax(1.0, floor(width + 0.5));
-        odd = ((long)width & 1) == 1;
-    }
+    const fr_stroke_shape shape = fr_stroke_shape_of(st);
+    if (shape.invisible)
+        return FR_OK;
+    double width = shape.width_px;
+    bool odd = shape.odd;
     stroke_ctx s = {.b = b, .err = err, .all_axis = true};
     if (width < 1.0) {
         s.hw = 0.5;
@@ -442,16 +380,9 @@ static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, f
     }
     double m = s.hw + 2.0;
     s.lim[0] = box[0] - m, s.lim[1] = box[1] - m, s.lim[2] = box[2] + m, s.lim[3] = box[3] + m;
-    s.n_dash = st->n_dash;
-    s.period = 0;
-    for (int i = 0; i < st->n_dash; i++) {
-        s.dash[i] = fmax(0.0, (double)st->dash_px[i]);
-        s.period += s.dash[i];
-    }
-    if (s.n_dash && !(s.period >= 1.0))
-        s.n_dash = 0; /* a sub-pixel pattern is drawn solid */
-    if (s.n_dash && s.dash[0] <= 0)
-        return FR_OK; /* all off */
+    s.n_dash = shape.n_dash;
+    s.period = shape.period_px;
+    memcpy(s.dash, shape.dash_px, sizeof s.dash);
 
     int tw = (w + TILE_PX - 1) / TILE_PX, th = (h + TILE_PX - 1) / TILE_PX;
     fr_status rt = grow((void **)&b->tiles, &b->cap_tiles, (size_t)tw * (size_t)th, 1, err);
@@ -472,41 +403,17 @@ static fr_status build_stroke(rbuild *b, const fr_draw_cmd *cmd, int w, int h, f
                         err);
     if (rc != FR_OK)
         return rc;
-    bool all_finite = true;
-    for (size_t k = 0; k < 2 * cmd->n_points; k++)
-        all_finite = all_finite && isfinite(cmd->xy_px[k]);
     size_t i = 0;
     while (i < cmd->n_points) {
-        size_t n = 0;
         double *pts = b->poly;
-        for (; i < cmd->n_points; i++) {
-            double x = cmd->xy_px[2 * i], y = cmd->xy_px[2 * i + 1];
-            if (!isfinite(x) || !isfinite(y)) {
-                i++;
-                break;
-            }
-            if (st->snap)
-                x = snap_coord(x, odd), y = snap_coord(y, odd);
-            if (n && pts[2 * n - 2] == x && pts[2 * n - 1] == y)
-                continue;
-            pts[2 * n] = x, pts[2 * n + 1] = y;
-            n++;
-        }
-        bool closed = st->closed && n >= 3 && all_finite;
-        if (closed && pts[0] == pts[2 * n - 2] && pts[1] == pts[2 * n - 1])
-            n--;
+        bool closed;
+        size_t n = fr_stroke_next_piece(cmd, &shape, &i, pts, &closed);
         if (n < 2)
             continue;
         if (!st->snap)
             n = simplify(pts, n);
-        if (st->snap && !closed) {
-            /* square caps: crisp ends on pixel edges */
-            double dx = pts[2] - pts[0], dy = pts[3] - pts[1], l = hypot(dx, dy);
-            pts[0] -= dx / l * s.hw, pts[1] -= dy / l * s.hw;
-            dx = pts[2 * n - 2] - pts[2 * n - 4], dy = pts[2 * n - 1] - pts[2 * n - 3];
-            l = hypot(dx, dy);
-            pts[2 * n - 2] += dx / l * s.hw, pts[2 * n - 1] += dy / l * s.hw;
-        }
+        if (st->snap && !closed)
+            fr_stroke_square_ends(pts, n, s.hw); /* crisp ends on pixel edges */
         rc = stroke_piece(&s, pts, n, closed);
         if (rc != FR_OK)
             return rc;
@@ -546,29 +453,6 @@ static bool is_axis_rect(const float *xy, size_t n, double r[4])
     r[1] = fmin(fmin(xy[1], xy[3]), xy[5]);
     r[3] = fmax(fmax(xy[1], xy[3]), xy[5]);
     return true;
-}
-
-/* Sutherland-Hodgman against one edge of a rectangle (in place between two buffers).
- * Keeps winding (and so even-odd parity) inside the rectangle. */
-static size_t clip_poly_edge(const double *in, size_t n, double *out, int edge, double v)
-{
-    size_t m = 0;
-    for (size_t i = 0; i < n; i++) {
-        const double *a = in + 2 * i, *c = in + 2 * ((i + 1) % n);
-        int axis = edge & 1; /* 0: x, 1: y */
-        bool keep_less = edge >= 2;
-        double da = a[axis] - v, dc = c[axis] - v;
-        bool ina = keep_less ? da <= 0 : da >= 0, inc = keep_less ? dc <= 0 : dc >= 0;
-        if (ina) {
-            out[2 * m] = a[0], out[2 * m + 1] = a[1];
-            m++;
-        }
-        if (ina != inc) {
-            on_boundary(a, c, axis, v, da / (da - dc), out + 2 * m);
-            m++;
-        }
-    }
-    return m;
 }
 
 /* Convex polygons (markers, most shapes of a drawing) are drawn without the stencil: an
@@ -712,23 +596,13 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
     }
     /* Clip to the visible box (plus margin) so far-away vertices cannot reach the rasteriser. */
     size_t n = cmd->n_points;
-    /* Each clipping stage at most doubles the vertex count (vertex + crossing per edge). */
     fr_status st = grow((void **)&b->poly, &b->cap_poly, 2 * n, sizeof(double), err);
     if (st != FR_OK)
         return st;
     for (size_t i = 0; i < 2 * n; i++)
         b->poly[i] = cmd->xy_px[i];
-    const double vals[4] = {lim[0], lim[1], lim[2], lim[3]};
-    for (int e = 0; e < 4 && n; e++) {
-        if ((st = grow((void **)&b->poly2, &b->cap_poly2, 4 * n + 8, sizeof(double), err)) !=
-            FR_OK)
-            return st;
-        n = clip_poly_edge(b->poly, n, b->poly2, e, vals[e]);
-        double *t = b->poly;
-        size_t tc = b->cap_poly;
-        b->poly = b->poly2, b->cap_poly = b->cap_poly2;
-        b->poly2 = t, b->cap_poly2 = tc;
-    }
+    if (!fr_clip_polygon(lim, &b->poly, &b->cap_poly, &b->poly2, &b->cap_poly2, &n))
+        return fr_error_set(err, FR_ERR_NOMEM, "render: out of memory for geometry");
     double *A = b->poly;
     if (n >= 3 && convex_fill(b, A, n, cmd->fill, sc, err, &st))
         return st;

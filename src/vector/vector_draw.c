@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/drawgeom.h"
 #include "vector_internal.h"
 
 static fr_status grow(void **buf, size_t *cap, size_t need, size_t elem, fr_error *err)
@@ -51,40 +52,6 @@ static bool visible_box(const fr_draw_cmd *cmd, int w, int h, double box[4])
 
 /* ---- strokes ---------------------------------------------------------------------------- */
 
-/* Same rule as the PNG renderer: odd widths on pixel centres, even widths on pixel edges. */
-static double snap_coord(double c, bool odd)
-{
-    return odd ? floor(c) + 0.5 : floor(c + 0.5);
-}
-
-/* Liang-Barsky: the part c0..c1 of a-b inside lim; *whole0 / *whole1 say the ends are a, b. */
-static bool clip_segment(const double lim[4], const double a[2], const double b[2], double c0[2],
-                         double c1[2], bool *whole0, bool *whole1)
-{
-    double dx = b[0] - a[0], dy = b[1] - a[1];
-    double p[4] = {-dx, dx, -dy, dy};
-    double q[4] = {a[0] - lim[0], lim[2] - a[0], a[1] - lim[1], lim[3] - a[1]};
-    double lo = 0, hi = 1;
-    for (int i = 0; i < 4; i++) {
-        if (p[i] == 0) {
-            if (q[i] < 0)
-                return false;
-            continue;
-        }
-        double r = q[i] / p[i];
-        if (p[i] < 0 && r > lo)
-            lo = r;
-        else if (p[i] > 0 && r < hi)
-            hi = r;
-    }
-    if (lo > hi)
-        return false;
-    *whole0 = lo == 0, *whole1 = hi == 1;
-    c0[0] = *whole0 ? a[0] : a[0] + lo * dx, c0[1] = *whole0 ? a[1] : a[1] + lo * dy;
-    c1[0] = *whole1 ? b[0] : a[0] + hi * dx, c1[1] = *whole1 ? b[1] : a[1] + hi * dy;
-    return true;
-}
-
 /* Append one piece (finite points, no repeats) to the path; segments outside lim are left
  * out, which breaks the piece there. */
 static void path_piece(cairo_t *cr, const double *pts, size_t n, bool closed, const double lim[4])
@@ -93,12 +60,12 @@ static void path_piece(cairo_t *cr, const double *pts, size_t n, bool closed, co
     bool pen = false, whole = true;
     for (size_t i = 0; i < n_seg; i++) {
         const double *a = pts + 2 * i, *b = pts + 2 * ((i + 1) % n);
-        double c0[2], c1[2];
-        bool w0, w1;
-        if (!clip_segment(lim, a, b, c0, c1, &w0, &w1)) {
+        double c0[2], c1[2], t0, t1;
+        if (!fr_clip_segment(lim, a, b, c0, c1, &t0, &t1)) {
             pen = false, whole = false;
             continue;
         }
+        bool w0 = t0 == 0, w1 = t1 == 1; /* the ends are a and b themselves */
         if (!pen || !w0)
             cairo_move_to(cr, c0[0], c0[1]);
         cairo_line_to(cr, c1[0], c1[1]);
@@ -113,25 +80,11 @@ static fr_status draw_stroke(fr_vector_writer *w, cairo_t *cr, const fr_draw_cmd
                              const double box[4], fr_error *err)
 {
     const fr_stroke_style *st = &cmd->stroke;
-    if (st->color.a == 0)
+    const fr_stroke_shape shape = fr_stroke_shape_of(st);
+    if (shape.invisible)
         return FR_OK;
-    double width = st->width_px;
-    bool odd = true;
-    if (st->snap) {
-        width = fmax(1.0, floor(width + 0.5));
-        odd = ((long)width & 1) == 1;
-    }
+    double width = shape.width_px;
     double hw = width / 2;
-    double dash[FR_DASH_MAX], period = 0;
-    int n_dash = st->n_dash;
-    for (int i = 0; i < n_dash; i++) {
-        dash[i] = fmax(0.0, (double)st->dash_px[i]);
-        period += dash[i];
-    }
-    if (n_dash && !(period >= 1.0))
-        n_dash = 0; /* a sub-pixel pattern is drawn solid, as in the PNG */
-    if (n_dash && dash[0] <= 0)
-        return FR_OK;
     /* Far enough out that no visible pixel changes, near enough for cairo's 24.8 fixed point. */
     double m = hw + 64.0;
     const double lim[4] = {box[0] - m, box[1] - m, box[2] + m, box[3] + m};
@@ -139,47 +92,23 @@ static fr_status draw_stroke(fr_vector_writer *w, cairo_t *cr, const fr_draw_cmd
     fr_status rc = grow((void **)&w->pts, &w->cap_pts, 2 * cmd->n_points + 4, sizeof(double), err);
     if (rc != FR_OK)
         return rc;
-    bool all_finite = true;
-    for (size_t k = 0; k < 2 * cmd->n_points; k++)
-        all_finite = all_finite && isfinite(cmd->xy_px[k]);
     cairo_new_path(cr);
     size_t i = 0;
     while (i < cmd->n_points) {
-        size_t n = 0;
         double *pts = w->pts;
-        for (; i < cmd->n_points; i++) {
-            double x = cmd->xy_px[2 * i], y = cmd->xy_px[2 * i + 1];
-            if (!isfinite(x) || !isfinite(y)) {
-                i++;
-                break;
-            }
-            if (st->snap)
-                x = snap_coord(x, odd), y = snap_coord(y, odd);
-            if (n && pts[2 * n - 2] == x && pts[2 * n - 1] == y)
-                continue;
-            pts[2 * n] = x, pts[2 * n + 1] = y;
-            n++;
-        }
-        bool closed = st->closed && n >= 3 && all_finite;
-        if (closed && pts[0] == pts[2 * n - 2] && pts[1] == pts[2 * n - 1])
-            n--;
+        bool closed;
+        size_t n = fr_stroke_next_piece(cmd, &shape, &i, pts, &closed);
         if (n < 2)
             continue;
-        if (st->snap && !closed) {
-            /* square ends on the piece only (not on every dash), as in the PNG */
-            double dx = pts[2] - pts[0], dy = pts[3] - pts[1], l = hypot(dx, dy);
-            pts[0] -= dx / l * hw, pts[1] -= dy / l * hw;
-            dx = pts[2 * n - 2] - pts[2 * n - 4], dy = pts[2 * n - 1] - pts[2 * n - 3];
-            l = hypot(dx, dy);
-            pts[2 * n - 2] += dx / l * hw, pts[2 * n - 1] += dy / l * hw;
-        }
+        if (st->snap && !closed)
+            fr_stroke_square_ends(pts, n, hw); /* on the piece only (not every dash), as in the PNG */
         path_piece(cr, pts, n, closed, lim);
     }
     set_color(cr, st->color);
     cairo_set_line_width(cr, width);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-    cairo_set_dash(cr, dash, n_dash, 0);
+    cairo_set_dash(cr, shape.dash_px, shape.n_dash, 0);
     cairo_stroke(cr);
     return FR_OK;
 }
