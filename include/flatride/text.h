@@ -67,6 +67,13 @@ fr_status fr_text_shape(const fr_fontset *fs, fr_font_style font, float size_px,
                         const char *utf8, fr_glyph_pos *glyphs, size_t *n_glyphs,
                         fr_text_metrics *metrics, fr_error *err);
 
+/* The whole-pixel origin (*gx_px, *gy_px) of a shaped string drawn at (x_px, y_px) with the
+ * anchor and rotation of ts, metrics m: integer positions keep hinted glyphs sharp. Every
+ * backend places text with this, so PNG, SVG and PDF agree. Returns false when the origin is
+ * more than a million pixels away (nothing to draw). */
+bool fr_text_origin(const fr_text_style *ts, const fr_text_metrics *m, double x_px, double y_px,
+                    long *gx_px, long *gy_px);
+
 /* A rendered glyph: 8-bit coverage, rows top-down. */
 typedef struct fr_glyph_bitmap {
     int width_px, height_px; /* may be 0 (space) */

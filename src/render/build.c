@@ -678,29 +678,9 @@ static fr_status build_text(rbuild *b, const fr_draw_cmd *cmd, int w, int h,
     st = fr_text_shape(fs, ts->font, ts->size_px, cmd->text, b->glyphs, &n, &m, err);
     if (st != FR_OK)
         return st;
-    /* Anchor offset in the text's own frame (x along the baseline, y down). */
-    double ox = 0, oy = 0;
-    switch (ts->anchor & FR_ANCHOR_HMASK) {
-    case FR_ANCHOR_CENTER: ox = -m.width_px / 2; break;
-    case FR_ANCHOR_RIGHT: ox = -m.width_px; break;
-    default: break;
-    }
-    switch (ts->anchor & FR_ANCHOR_VMASK) {
-    case FR_ANCHOR_TOP: oy = m.ascent_px; break;
-    case FR_ANCHOR_MIDDLE: oy = (m.ascent_px - m.descent_px) / 2; break;
-    case FR_ANCHOR_BOTTOM: oy = -m.descent_px; break;
-    default: break;
-    }
     bool rot = ts->rotation_deg == 90;
-    /* Text origin on the pixel grid: integer positions keep hinted glyphs sharp. */
-    double x = cmd->xy_px[0], y = cmd->xy_px[1];
     long gx, gy;
-    if (!rot) {
-        gx = lround(x + ox), gy = lround(y + oy);
-    } else { /* baseline direction (0,-1), "down" of the text (1,0) */
-        gx = lround(x + oy), gy = lround(y - ox);
-    }
-    if (labs(gx) > 1000000 || labs(gy) > 1000000)
+    if (!fr_text_origin(ts, &m, cmd->xy_px[0], cmd->xy_px[1], &gx, &gy))
         return FR_OK;
     rop *o = add_op(b, ROP_TEXT, ts->color, sc, err);
     if (!o)

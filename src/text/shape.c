@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -156,4 +157,28 @@ fr_status fr_text_glyph_bitmap(const fr_fontset *fs, fr_font_style font, float s
     out->top_px = face->glyph->bitmap_top;
     out->pixels = b->buffer;
     return FR_OK;
+}
+
+bool fr_text_origin(const fr_text_style *ts, const fr_text_metrics *m, double x_px, double y_px,
+                    long *gx_px, long *gy_px)
+{
+    /* Anchor offset in the text's own frame (x along the baseline, y down). */
+    double ox = 0, oy = 0;
+    switch (ts->anchor & FR_ANCHOR_HMASK) {
+    case FR_ANCHOR_CENTER: ox = -m->width_px / 2; break;
+    case FR_ANCHOR_RIGHT: ox = -m->width_px; break;
+    default: break;
+    }
+    switch (ts->anchor & FR_ANCHOR_VMASK) {
+    case FR_ANCHOR_TOP: oy = m->ascent_px; break;
+    case FR_ANCHOR_MIDDLE: oy = (m->ascent_px - m->descent_px) / 2; break;
+    case FR_ANCHOR_BOTTOM: oy = -m->descent_px; break;
+    default: break;
+    }
+    if (ts->rotation_deg != 90) {
+        *gx_px = lround(x_px + ox), *gy_px = lround(y_px + oy);
+    } else { /* baseline direction (0,-1), "down" of the text (1,0) */
+        *gx_px = lround(x_px + oy), *gy_px = lround(y_px - ox);
+    }
+    return labs(*gx_px) <= 1000000 && labs(*gy_px) <= 1000000;
 }

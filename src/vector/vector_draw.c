@@ -159,26 +159,9 @@ static fr_status draw_text(fr_vector_writer *w, cairo_t *cr, const fr_draw_cmd *
     if (n == 0)
         return FR_OK;
     /* The anchor and the whole-pixel origin exactly as the PNG renderer computes them. */
-    double ox = 0, oy = 0;
-    switch (ts->anchor & FR_ANCHOR_HMASK) {
-    case FR_ANCHOR_CENTER: ox = -m.width_px / 2; break;
-    case FR_ANCHOR_RIGHT: ox = -m.width_px; break;
-    default: break;
-    }
-    switch (ts->anchor & FR_ANCHOR_VMASK) {
-    case FR_ANCHOR_TOP: oy = m.ascent_px; break;
-    case FR_ANCHOR_MIDDLE: oy = (m.ascent_px - m.descent_px) / 2; break;
-    case FR_ANCHOR_BOTTOM: oy = -m.descent_px; break;
-    default: break;
-    }
     bool rot = ts->rotation_deg == 90;
-    double x = cmd->xy_px[0], y = cmd->xy_px[1];
     long gx, gy;
-    if (!rot)
-        gx = lround(x + ox), gy = lround(y + oy);
-    else
-        gx = lround(x + oy), gy = lround(y - ox);
-    if (labs(gx) > 1000000 || labs(gy) > 1000000)
+    if (!fr_text_origin(ts, &m, cmd->xy_px[0], cmd->xy_px[1], &gx, &gy))
         return FR_OK;
     /* One cluster per code point: the PDF maps every glyph back to its character. */
     size_t at = 0;
