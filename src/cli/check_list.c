@@ -167,28 +167,12 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
         next = strchr(line, '\n');
         if (next)
             *next++ = '\0';
-        size_t n = strlen(line);
-        if (n && line[n - 1] == '\r') /* CRLF files read as LF files */
-            line[--n] = '\0';
-        /* Text as a batch file's or a vehicle file's: strict UTF-8, no control characters. */
-        uint32_t cp;
-        fr_text_fault fault;
-        size_t bad_at = fr_text_find_fault(line, n, &cp, &fault);
-        if (bad_at < n) {
-            char what[64];
-            st = fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s at byte %zu: not a text "
-                                 "check list", fr_text_fault_describe(line, bad_at, fault, cp,
-                                                                      what, sizeof what),
-                                 bad_at + 1);
-            break;
-        }
         char *words[LIST_MAX_WORDS];
-        const char *problem = NULL;
-        int nw = fr_cli_split_words(line, words, LIST_MAX_WORDS, &problem);
-        if (nw < 0) {
-            st = fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s", problem);
+        int nw;
+        st = fr_cli_line_words(line, strlen(line), path, line_no, "check list", words,
+                               LIST_MAX_WORDS, &nw, err);
+        if (st != FR_OK)
             break;
-        }
         if (nw == 0)
             continue;
         if (list->n == LIST_MAX_CASES) {

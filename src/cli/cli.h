@@ -49,6 +49,14 @@ bool fr_cli_wants_help(int argc, char **argv);
  * -1 with *problem set ("too many words", "unterminated quote"). */
 int fr_cli_split_words(char *line, char **words, int max, const char **problem);
 
+/* One line of a batch file or check list (kind: "batch file", "check list"), in place: a
+ * trailing CR is dropped (CRLF files read as LF files), the text is checked as a vehicle
+ * file's is (strict UTF-8, no control characters) and split into words, *n_words of them
+ * (0 for a blank or comment line). FR_ERR_INPUT with "path:line_no: ..." on a fault. */
+fr_status fr_cli_line_words(char *line, size_t len, const char *path, int line_no,
+                            const char *kind, char **words, int max, int *n_words,
+                            fr_error *err);
+
 int fr_cmd_figure(int argc, char **argv);   /* flatride figure NAME ... */
 int fr_cmd_data(int argc, char **argv);     /* flatride data NAME ... */
 int fr_cmd_batch(int argc, char **argv);    /* flatride batch FILE */

@@ -622,26 +622,12 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
         }
         if (len && text[len - 1] == '\n')
             text[--len] = '\0';
-        if (len && text[len - 1] == '\r')
-            text[--len] = '\0';
-        uint32_t cp;
-        fr_text_fault fault;
-        size_t bad_at = fr_text_find_fault(text, len, &cp, &fault);
-        if (bad_at < len) {
-            char what[64];
-            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "%s at byte %zu: not a text "
-                                 "batch file", fr_text_fault_describe(text, bad_at, fault, cp,
-                                                                      what, sizeof what),
-                                 bad_at + 1);
-            break;
-        }
         char *words[BATCH_MAX_WORDS];
-        const char *problem = NULL;
-        int n = fr_cli_split_words(text, words, BATCH_MAX_WORDS, &problem);
-        if (n < 0) {
-            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "%s", problem);
+        int n;
+        st = fr_cli_line_words(text, len, shown, lineno, "batch file", words, BATCH_MAX_WORDS,
+                               &n, err);
+        if (st != FR_OK)
             break;
-        }
         if (n == 0)
             continue;
         item_mode mode;

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
@@ -7,6 +8,7 @@
 
 #include "cli.h"
 #include "flatride/strbuf.h"
+#include "flatride/utf8.h"
 #include "flatride/vehicle.h"
 
 int fr_cli_fail(const fr_error *err)
@@ -187,4 +189,28 @@ int fr_cli_split_words(char *line, char **words, int max, const char **problem)
 bool fr_cli_wants_help(int argc, char **argv)
 {
     return argc == 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"));
+}
+
+fr_status fr_cli_line_words(char *line, size_t len, const char *path, int line_no,
+                            const char *kind, char **words, int max, int *n_words,
+                            fr_error *err)
+{
+    *n_words = 0;
+    if (len && line[len - 1] == '\r')
+        line[--len] = '\0';
+    uint32_t cp;
+    fr_text_fault fault;
+    size_t bad_at = fr_text_find_fault(line, len, &cp, &fault);
+    if (bad_at < len) {
+        char what[64];
+        return fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s at byte %zu: not a text %s",
+                               fr_text_fault_describe(line, bad_at, fault, cp, what, sizeof what),
+                               bad_at + 1, kind);
+    }
+    const char *problem = NULL;
+    int n = fr_cli_split_words(line, words, max, &problem);
+    if (n < 0)
+        return fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s", problem);
+    *n_words = n;
+    return FR_OK;
 }
