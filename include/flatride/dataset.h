@@ -129,6 +129,13 @@ fr_status fr_dataset_write_csv_table(const fr_dataset *ds, size_t t, fr_strbuf *
                                      fr_error *err);
 fr_status fr_dataset_write_csv_scalars(const fr_dataset *ds, fr_strbuf *out, fr_error *err);
 
+/* ---- CSV cells, for every CSV writer (these and the sweep's) ---- */
+/* s as one cell: as is, or in double quotes with quotes doubled when it holds a comma, a
+ * quote or a line end (RFC 4180). */
+void fr_csv_field(fr_strbuf *sb, const char *s);
+/* A header cell "name [unit]" ("name" when unit is NULL or ""), quoted as one field. */
+void fr_csv_header(fr_strbuf *sb, const char *name, const char *unit);
+
 /* ---- one item for several vehicles (compare): names[i] labels ds[i] ---- */
 /* {"figure": ..., "names": [...], "vehicles": [<fr_dataset_write_json of each>, ...]} */
 fr_status fr_dataset_write_json_many(const fr_dataset *const *ds, const char *const *names,

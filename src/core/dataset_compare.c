@@ -8,31 +8,6 @@
 #include "flatride/dataset.h"
 #include "flatride/numfmt.h"
 
-static void csv_field(fr_strbuf *sb, const char *s)
-{
-    if (strpbrk(s, ",\"\r\n") == NULL) {
-        fr_strbuf_append(sb, s);
-        return;
-    }
-    fr_strbuf_append_char(sb, '"');
-    for (const char *p = s; *p; p++) {
-        if (*p == '"')
-            fr_strbuf_append_char(sb, '"');
-        fr_strbuf_append_char(sb, *p);
-    }
-    fr_strbuf_append_char(sb, '"');
-}
-
-static void csv_header(fr_strbuf *sb, const char *name, const char *unit)
-{
-    char buf[640];
-    if (unit && unit[0])
-        snprintf(buf, sizeof buf, "%s [%s]", name, unit);
-    else
-        snprintf(buf, sizeof buf, "%s", name);
-    csv_field(sb, buf);
-}
-
 static void csv_number(fr_strbuf *sb, double v)
 {
     char buf[64];
@@ -101,14 +76,14 @@ static void csv_series_wide(const fr_dataset *const *ds, const char *const *name
                             fr_strbuf *out)
 {
     fr_series_view a = fr_dataset_series_at(ds[0], 0);
-    csv_header(out, a.x_name, a.x_unit);
+    fr_csv_header(out, a.x_name, a.x_unit);
     for (size_t i = 0; i < n; i++)
         for (size_t s = 0; s < fr_dataset_series_count(ds[i]); s++) {
             fr_series_view v = fr_dataset_series_at(ds[i], s);
             char name[512];
             snprintf(name, sizeof name, "%s: %s", names[i], v.label);
             fr_strbuf_append_char(out, ',');
-            csv_header(out, name, v.y_unit);
+            fr_csv_header(out, name, v.y_unit);
         }
     fr_strbuf_append_char(out, '\n');
     for (size_t k = 0; k < a.n; k++) {
@@ -132,14 +107,14 @@ static void csv_series_long(const fr_dataset *const *ds, const char *const *name
             for (size_t k = 0; k < v.n; k++) {
                 const char *cells[] = {names[i], v.label, v.x_name, v.x_unit};
                 for (size_t c = 0; c < 4; c++) {
-                    csv_field(out, cells[c]);
+                    fr_csv_field(out, cells[c]);
                     fr_strbuf_append_char(out, ',');
                 }
                 csv_number(out, v.x[k]);
                 fr_strbuf_append_char(out, ',');
-                csv_field(out, v.y_name);
+                fr_csv_field(out, v.y_name);
                 fr_strbuf_append_char(out, ',');
-                csv_field(out, v.y_unit);
+                fr_csv_field(out, v.y_unit);
                 fr_strbuf_append_char(out, ',');
                 csv_number(out, v.y[k]);
                 fr_strbuf_append_char(out, '\n');
@@ -155,7 +130,7 @@ static void csv_scalars(const fr_dataset *const *ds, const char *const *names, s
     fr_strbuf_append(out, "key,unit");
     for (size_t i = 0; i < n; i++) {
         fr_strbuf_append_char(out, ',');
-        csv_field(out, names[i]);
+        fr_csv_field(out, names[i]);
     }
     fr_strbuf_append(out, ",description\n");
     for (size_t i = 0; i < n; i++)
@@ -166,9 +141,9 @@ static void csv_scalars(const fr_dataset *const *ds, const char *const *names, s
                 earlier = fr_dataset_scalar_find(ds[j], sv.key, NULL);
             if (earlier)
                 continue;
-            csv_field(out, sv.key);
+            fr_csv_field(out, sv.key);
             fr_strbuf_append_char(out, ',');
-            csv_field(out, sv.unit);
+            fr_csv_field(out, sv.unit);
             for (size_t j = 0; j < n; j++) {
                 double v;
                 fr_strbuf_append_char(out, ',');
@@ -176,7 +151,7 @@ static void csv_scalars(const fr_dataset *const *ds, const char *const *names, s
                     csv_number(out, v);
             }
             fr_strbuf_append_char(out, ',');
-            csv_field(out, sv.description);
+            fr_csv_field(out, sv.description);
             fr_strbuf_append_char(out, '\n');
         }
 }
@@ -191,7 +166,7 @@ static void csv_tables(const fr_dataset *const *ds, const char *const *names, si
         fr_strbuf_append(out, "\nvehicle");
         for (size_t c = 0; c < cols; c++) {
             fr_strbuf_append_char(out, ',');
-            csv_header(out, fr_dataset_table_header(ds[0], t, c),
+            fr_csv_header(out, fr_dataset_table_header(ds[0], t, c),
                        fr_dataset_table_unit(ds[0], t, c));
         }
         fr_strbuf_append_char(out, '\n');
@@ -200,14 +175,14 @@ static void csv_tables(const fr_dataset *const *ds, const char *const *names, si
             if (ti == (size_t)-1 || fr_dataset_table_columns(ds[i], ti) != cols)
                 continue;
             for (size_t r = 0; r < fr_dataset_table_rows(ds[i], ti); r++) {
-                csv_field(out, names[i]);
+                fr_csv_field(out, names[i]);
                 for (size_t c = 0; c < cols; c++) {
                     fr_cell_view cell = fr_dataset_table_cell(ds[i], ti, r, c);
                     fr_strbuf_append_char(out, ',');
                     if (cell.kind == FR_CELL_NUMBER)
                         csv_number(out, cell.value);
                     else
-                        csv_field(out, cell.text);
+                        fr_csv_field(out, cell.text);
                 }
                 fr_strbuf_append_char(out, '\n');
             }

@@ -152,31 +152,6 @@ fr_status fr_dataset_write_json(const fr_dataset *ds, fr_strbuf *out, fr_error *
 
 /* ---- CSV ---- */
 
-static void csv_field(fr_strbuf *sb, const char *s)
-{
-    if (strpbrk(s, ",\"\r\n") == NULL) {
-        fr_strbuf_append(sb, s);
-        return;
-    }
-    fr_strbuf_append_char(sb, '"');
-    for (const char *p = s; *p; p++) {
-        if (*p == '"')
-            fr_strbuf_append_char(sb, '"');
-        fr_strbuf_append_char(sb, *p);
-    }
-    fr_strbuf_append_char(sb, '"');
-}
-
-static void csv_header(fr_strbuf *sb, const char *name, const char *unit)
-{
-    char buf[512];
-    if (unit && unit[0])
-        snprintf(buf, sizeof buf, "%s [%s]", name, unit);
-    else
-        snprintf(buf, sizeof buf, "%s", name);
-    csv_field(sb, buf);
-}
-
 /* Exact number, or an empty cell for NaN/inf: spreadsheets read "nan"/"inf" as text or as
  * numbers depending on their locale, an empty cell as "no value" everywhere (the same rule
  * as JSON's null). */
@@ -206,10 +181,10 @@ static void csv_series(const fr_dataset *ds, fr_strbuf *out)
         wide = wide && same_x(&ds->series[0], &ds->series[i]);
     if (wide) {
         const fr_ds_series *s0 = &ds->series[0];
-        csv_header(out, s0->x_name, s0->x_unit);
+        fr_csv_header(out, s0->x_name, s0->x_unit);
         for (size_t i = 0; i < ds->n_series; i++) {
             fr_strbuf_append_char(out, ',');
-            csv_header(out, ds->series[i].label, ds->series[i].y_unit);
+            fr_csv_header(out, ds->series[i].label, ds->series[i].y_unit);
         }
         fr_strbuf_append_char(out, '\n');
         for (size_t r = 0; r < s0->n; r++) {
@@ -226,17 +201,17 @@ static void csv_series(const fr_dataset *ds, fr_strbuf *out)
     for (size_t i = 0; i < ds->n_series; i++) {
         const fr_ds_series *s = &ds->series[i];
         for (size_t r = 0; r < s->n; r++) {
-            csv_field(out, s->label);
+            fr_csv_field(out, s->label);
             fr_strbuf_append_char(out, ',');
-            csv_field(out, s->x_name);
+            fr_csv_field(out, s->x_name);
             fr_strbuf_append_char(out, ',');
-            csv_field(out, s->x_unit);
+            fr_csv_field(out, s->x_unit);
             fr_strbuf_append_char(out, ',');
             csv_number(out, s->x[r]);
             fr_strbuf_append_char(out, ',');
-            csv_field(out, s->y_name);
+            fr_csv_field(out, s->y_name);
             fr_strbuf_append_char(out, ',');
-            csv_field(out, s->y_unit);
+            fr_csv_field(out, s->y_unit);
             fr_strbuf_append_char(out, ',');
             csv_number(out, s->y[r]);
             fr_strbuf_append_char(out, '\n');
@@ -250,7 +225,7 @@ static void csv_table(const fr_dataset *ds, size_t t, fr_strbuf *out)
     for (size_t c = 0; c < tb->n_columns; c++) {
         if (c)
             fr_strbuf_append_char(out, ',');
-        csv_header(out, tb->headers[c], tb->units[c]);
+        fr_csv_header(out, tb->headers[c], tb->units[c]);
     }
     fr_strbuf_append_char(out, '\n');
     size_t rows = fr_dataset_table_rows(ds, t);
@@ -262,7 +237,7 @@ static void csv_table(const fr_dataset *ds, size_t t, fr_strbuf *out)
             if (cell.kind == FR_CELL_NUMBER)
                 csv_number(out, cell.value);
             else
-                csv_field(out, cell.text);
+                fr_csv_field(out, cell.text);
         }
         fr_strbuf_append_char(out, '\n');
     }
@@ -272,13 +247,13 @@ static void csv_scalars(const fr_dataset *ds, fr_strbuf *out)
 {
     fr_strbuf_append(out, "key,value,unit,description\n");
     for (size_t i = 0; i < ds->n_scalars; i++) {
-        csv_field(out, ds->scalars[i].key);
+        fr_csv_field(out, ds->scalars[i].key);
         fr_strbuf_append_char(out, ',');
         csv_number(out, ds->scalars[i].value);
         fr_strbuf_append_char(out, ',');
-        csv_field(out, ds->scalars[i].unit);
+        fr_csv_field(out, ds->scalars[i].unit);
         fr_strbuf_append_char(out, ',');
-        csv_field(out, ds->scalars[i].description);
+        fr_csv_field(out, ds->scalars[i].description);
         fr_strbuf_append_char(out, '\n');
     }
 }

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/dataset.h"
 #include "flatride/numfmt.h"
 #include "flatride/vehicle.h"
 #include "sweep_private.h"
@@ -14,21 +15,6 @@ static const char csv_first[] = "point [of ";
 static const char json_first[] = "{\"sweep\": ";
 static const char json_row[] = "{\"point\": ";
 static const char json_footer[] = "]}";
-
-static void csv_field(fr_strbuf *sb, const char *s)
-{
-    if (strpbrk(s, ",\"\r\n") == NULL) {
-        fr_strbuf_append(sb, s);
-        return;
-    }
-    fr_strbuf_append_char(sb, '"');
-    for (const char *p = s; *p; p++) {
-        if (*p == '"')
-            fr_strbuf_append_char(sb, '"');
-        fr_strbuf_append_char(sb, *p);
-    }
-    fr_strbuf_append_char(sb, '"');
-}
 
 static void number(fr_strbuf *sb, double v, const char *non_finite)
 {
@@ -49,18 +35,13 @@ static const char *axis_si_unit(const fr_sweep_axis *a)
 static void csv_header(const fr_sweep *s, fr_strbuf *out)
 {
     fr_strbuf_appendf(out, "%s%zu]", csv_first, s->n_points);
-    char cell[256];
     for (size_t a = 0; a < s->n_axes; a++) {
-        const char *u = axis_si_unit(&s->axes[a]);
-        snprintf(cell, sizeof cell, u[0] ? "%s [%s]" : "%s", s->axes[a].key, u);
         fr_strbuf_append_char(out, ',');
-        csv_field(out, cell);
+        fr_csv_header(out, s->axes[a].key, axis_si_unit(&s->axes[a]));
     }
     for (size_t m = 0; m < s->n_metrics; m++) {
-        const char *u = s->metrics[m].unit;
-        snprintf(cell, sizeof cell, u[0] ? "%s [%s]" : "%s", s->metrics[m].name, u);
         fr_strbuf_append_char(out, ',');
-        csv_field(out, cell);
+        fr_csv_header(out, s->metrics[m].name, s->metrics[m].unit);
     }
     fr_strbuf_append(out, ",note\n");
 }
@@ -86,7 +67,7 @@ static void csv_row(const fr_sweep *s, size_t p, fr_strbuf *out)
     }
     fr_strbuf_append_char(out, ',');
     if (s->notes[p])
-        csv_field(out, s->notes[p]);
+        fr_csv_field(out, s->notes[p]);
     fr_strbuf_append_char(out, '\n');
 }
 
