@@ -33,6 +33,10 @@ typedef struct fr_image {
 fr_image *fr_image_create(int width_px, int height_px, fr_error *err);
 void fr_image_destroy(fr_image *img); /* NULL is a no-op */
 
+/* A new image with img's size and pixels (the caller owns it); NULL and err set
+ * (FR_ERR_NOMEM) when out of memory. */
+fr_image *fr_image_clone(const fr_image *img, fr_error *err);
+
 /* Change the size of img, keeping its buffer when it is large enough (pixel contents are
  * then unspecified). Same limits as fr_image_create; on failure img is unchanged. */
 fr_status fr_image_resize(fr_image *img, int width_px, int height_px, fr_error *err);

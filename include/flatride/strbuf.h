@@ -35,4 +35,8 @@ const char *fr_strbuf_cstr(const fr_strbuf *sb);
 /* Hand the allocation to the caller (caller frees); the buffer becomes empty. */
 char *fr_strbuf_take(fr_strbuf *sb);
 
+/* A malloc'ed copy of s (NULL s is copied as ""), or NULL when out of memory; the caller
+ * frees it. The one string duplicator of the project (C11 has no strdup). */
+char *fr_str_dup(const char *s);
+
 #endif

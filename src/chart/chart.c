@@ -8,6 +8,7 @@
 
 #include "chart_internal.h"
 #include "theme.h"
+#include "flatride/strbuf.h"
 
 static const fr_rgba okabe_ito[FR_PALETTE_SIZE] = {
     {0, 114, 178, 255},   /* blue */
@@ -27,13 +28,7 @@ fr_rgba fr_chart_palette(size_t i)
 
 char *chart_dup_str(const char *s)
 {
-    if (!s || !*s)
-        return NULL;
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
+    return !s || !*s ? NULL : fr_str_dup(s);
 }
 
 double *chart_dup_doubles(const double *v, size_t n)

@@ -45,20 +45,11 @@ struct fr_check_manifest {
     size_t count, cap;
 };
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 fr_check_manifest *fr_check_manifest_create(fr_error *err)
 {
     fr_check_manifest *m = calloc(1, sizeof *m);
     if (m)
-        m->fingerprint = dup_str("");
+        m->fingerprint = fr_str_dup("");
     if (!m || !m->fingerprint) {
         free(m);
         fr_error_set(err, FR_ERR_NOMEM, "manifest: out of memory");
@@ -90,7 +81,7 @@ const char *fr_check_manifest_fingerprint(const fr_check_manifest *m)
 fr_status fr_check_manifest_set_fingerprint(fr_check_manifest *m, const char *fingerprint,
                                             fr_error *err)
 {
-    char *d = dup_str(fingerprint ? fingerprint : "");
+    char *d = fr_str_dup(fingerprint ? fingerprint : "");
     if (!d)
         return fr_error_set(err, FR_ERR_NOMEM, "manifest: out of memory");
     free(m->fingerprint);
@@ -168,10 +159,10 @@ fr_status fr_check_manifest_put(fr_check_manifest *m, const fr_check_entry *e, f
     size_t i = lower_bound(m, e->figure, e->vehicle, inv);
     bool exists = i < m->count && entry_cmp(&m->entries[i], e->figure, e->vehicle, inv) == 0;
     fr_check_entry copy = *e;
-    copy.figure = dup_str(e->figure);
-    copy.vehicle = dup_str(e->vehicle);
-    copy.invocation = inv ? dup_str(inv) : NULL;
-    copy.input_path = e->input_path && e->input_path[0] ? dup_str(e->input_path) : NULL;
+    copy.figure = fr_str_dup(e->figure);
+    copy.vehicle = fr_str_dup(e->vehicle);
+    copy.invocation = inv ? fr_str_dup(inv) : NULL;
+    copy.input_path = e->input_path && e->input_path[0] ? fr_str_dup(e->input_path) : NULL;
     if (!copy.figure || !copy.vehicle || (inv && !copy.invocation) ||
         (e->input_path && e->input_path[0] && !copy.input_path)) {
         free(copy.figure);

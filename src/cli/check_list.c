@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "flatride/strbuf.h"
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
 #include "flatride/image.h"
@@ -23,15 +24,6 @@ static const fr_option line_options[] = {
     {"height", 0, true, false, "PX"},
     {"scale", 0, true, false, "S"},
 };
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
 
 static bool looks_like_file(const char *spec)
 {
@@ -107,7 +99,7 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
             return fr_error_set(err, FR_ERR_INPUT, "%s: no such vehicle file", spec);
         if (fr_sha256_file_hex(spec, c->input_sha256, err) != FR_OK)
             return err->status;
-        c->input_path = dup_str(spec);
+        c->input_path = fr_str_dup(spec);
         if (!c->input_path)
             return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
@@ -197,7 +189,7 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
         if (st == FR_OK) {
             char where[4200];
             snprintf(where, sizeof where, "%s:%d", path, line_no);
-            c->where = dup_str(where);
+            c->where = fr_str_dup(where);
             if (!c->where)
                 st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
             for (size_t k = 0; st == FR_OK && k + 1 < list->n; k++)

@@ -111,14 +111,11 @@ static fr_status write_png(session *s, const char *path, fr_error *err)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     memcpy(j->path, path, n);
     snprintf(j->where, sizeof j->where, "%s", s->where ? s->where : "");
-    j->image = fr_image_create(s->image->width_px, s->image->height_px, err);
+    j->image = fr_image_clone(s->image, err);
     if (!j->image) {
         free(j);
         return err->status;
     }
-    for (int y = 0; y < s->image->height_px; y++)
-        memcpy(fr_image_at(j->image, 0, y), fr_image_at(s->image, 0, y),
-               3 * (size_t)s->image->width_px);
     fr_worker_submit(s->writer, run_png_job, free_png_job, j);
     return FR_OK; /* an earlier line's failed write is the batch loop's to report */
 }

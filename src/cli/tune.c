@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "tune.h"
 
+#include "flatride/strbuf.h"
+
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -53,7 +55,7 @@ void fr_cli_tune_malloc(int argc, char **argv)
     if (argc < 2 || !fr_cli_tune_plan(argv[1], old, getenv("FLATRIDE_HUGETLB"),
                                       getenv("LD_PRELOAD"), value, sizeof value))
         return;
-    char *saved = old ? strdup(old) : NULL;
+    char *saved = old ? fr_str_dup(old) : NULL;
     if ((old && !saved) || setenv("GLIBC_TUNABLES", value, 1) != 0) {
         free(saved);
         return;

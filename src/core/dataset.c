@@ -11,16 +11,6 @@
 
 #include "flatride/numfmt.h"
 
-static char *dup_or_empty(const char *s)
-{
-    const char *src = s ? s : "";
-    size_t n = strlen(src) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, src, n);
-    return d;
-}
-
 /* Grow an array of `elem` bytes to hold one more than *count; false when out of memory. */
 static bool grow(void **items, size_t *cap, size_t count, size_t elem)
 {
@@ -53,8 +43,8 @@ fr_dataset *fr_dataset_create(const char *figure_name, const char *vehicle_name)
     fr_dataset *ds = calloc(1, sizeof *ds);
     if (!ds)
         return NULL;
-    ds->figure = dup_or_empty(figure_name);
-    ds->vehicle = dup_or_empty(vehicle_name);
+    ds->figure = fr_str_dup(figure_name);
+    ds->vehicle = fr_str_dup(vehicle_name);
     if (!ds->figure || !ds->vehicle) {
         fr_dataset_destroy(ds);
         return NULL;
@@ -171,9 +161,9 @@ fr_status fr_dataset_add_scalar(fr_dataset *ds, const char *key, double value, c
     if (!grow((void **)&ds->scalars, &ds->cap_scalars, ds->n_scalars, sizeof *ds->scalars))
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_scalar *s = &ds->scalars[ds->n_scalars];
-    s->key = dup_or_empty(key);
-    s->unit = dup_or_empty(unit);
-    s->description = dup_or_empty(description);
+    s->key = fr_str_dup(key);
+    s->unit = fr_str_dup(unit);
+    s->description = fr_str_dup(description);
     s->value = value;
     if (!s->key || !s->unit || !s->description) {
         free(s->key);
@@ -195,8 +185,8 @@ fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text)
     if (!grow((void **)&ds->notes, &ds->cap_notes, ds->n_notes, sizeof *ds->notes))
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_note *n = &ds->notes[ds->n_notes];
-    n->key = dup_or_empty(key);
-    n->text = dup_or_empty(text);
+    n->key = fr_str_dup(key);
+    n->text = fr_str_dup(text);
     if (!n->key || !n->text) {
         free(n->key);
         free(n->text);
@@ -226,11 +216,11 @@ fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const char *x
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_series *s = &ds->series[ds->n_series];
     memset(s, 0, sizeof *s);
-    s->label = dup_or_empty(label);
-    s->x_name = dup_or_empty(x_name);
-    s->x_unit = dup_or_empty(x_unit);
-    s->y_name = dup_or_empty(y_name);
-    s->y_unit = dup_or_empty(y_unit);
+    s->label = fr_str_dup(label);
+    s->x_name = fr_str_dup(x_name);
+    s->x_unit = fr_str_dup(x_unit);
+    s->y_name = fr_str_dup(y_name);
+    s->y_unit = fr_str_dup(y_unit);
     s->x = dup_values(x, n);
     s->y = dup_values(y, n);
     s->n = n;
@@ -264,16 +254,16 @@ fr_status fr_dataset_add_table(fr_dataset *ds, const char *name, const char *tit
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_table *t = &ds->tables[ds->n_tables];
     memset(t, 0, sizeof *t);
-    t->name = dup_or_empty(name);
-    t->title = dup_or_empty(title);
+    t->name = fr_str_dup(name);
+    t->title = fr_str_dup(title);
     t->headers = calloc(n_columns, sizeof *t->headers);
     t->units = calloc(n_columns, sizeof *t->units);
     bool ok = t->name && t->title && t->headers && t->units;
     if (ok) {
         t->n_columns = n_columns;
         for (size_t c = 0; c < n_columns; c++) {
-            t->headers[c] = dup_or_empty(headers[c]);
-            t->units[c] = dup_or_empty(units ? units[c] : "");
+            t->headers[c] = fr_str_dup(headers[c]);
+            t->units[c] = fr_str_dup(units ? units[c] : "");
             ok = ok && t->headers[c] && t->units[c];
         }
     }
@@ -300,7 +290,7 @@ static fr_status add_cell(fr_dataset *ds, size_t ti, fr_cell_kind kind, double v
     fr_ds_cell *c = &t->cells[t->n_cells];
     c->kind = kind;
     c->value = value;
-    c->text = dup_or_empty(text);
+    c->text = fr_str_dup(text);
     if (!c->text)
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     t->n_cells++;

@@ -119,3 +119,13 @@ char *fr_strbuf_take(fr_strbuf *sb)
     *sb = (fr_strbuf){0};
     return p;
 }
+
+char *fr_str_dup(const char *s)
+{
+    const char *src = s ? s : "";
+    size_t n = strlen(src) + 1;
+    char *d = malloc(n);
+    if (d)
+        memcpy(d, src, n);
+    return d;
+}

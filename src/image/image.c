@@ -100,3 +100,13 @@ fr_status fr_image_resize(fr_image *img, int width_px, int height_px, fr_error *
     img->stride_bytes = 3 * (size_t)width_px;
     return FR_OK;
 }
+
+fr_image *fr_image_clone(const fr_image *img, fr_error *err)
+{
+    fr_image *copy = fr_image_create(img->width_px, img->height_px, err);
+    if (!copy)
+        return NULL;
+    for (int y = 0; y < img->height_px; y++)
+        memcpy(fr_image_at(copy, 0, y), fr_image_at(img, 0, y), 3 * (size_t)img->width_px);
+    return copy;
+}

@@ -15,18 +15,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "flatride/strbuf.h"
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
 #include "report_private.h"
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s);
-    char *d = malloc(n + 1);
-    if (d)
-        memcpy(d, s, n + 1);
-    return d;
-}
 
 fr_status rp_files_write(rp_files *f, const char *rel, const void *data, size_t n_bytes,
                          fr_error *err)
@@ -57,7 +49,7 @@ fr_status rp_files_write(rp_files *f, const char *rel, const void *data, size_t 
         f->cap = cap;
     }
     rp_file *e = &f->files[f->n];
-    e->path = dup_str(rel);
+    e->path = fr_str_dup(rel);
     if (!e->path)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     fr_sha256_hex(data, n_bytes, e->sha256);

@@ -100,14 +100,11 @@ fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image
     snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
     if (image) {
         /* The renderer reuses its image for the next figure: the job keeps a copy. */
-        j->image = fr_image_create(image->width_px, image->height_px, err);
+        j->image = fr_image_clone(image, err);
         if (!j->image) {
             free_job(j);
             return err->status;
         }
-        for (int y = 0; y < image->height_px; y++)
-            memcpy(fr_image_at(j->image, 0, y), fr_image_at(image, 0, y),
-                   3 * (size_t)image->width_px);
         snprintf(j->png_rel, sizeof j->png_rel, "%s", png_rel);
     }
     fr_worker_submit(w->worker, run_job, free_job, j);

@@ -10,15 +10,6 @@
 #include "flatride/numfmt.h"
 #include "vehicle_private.h"
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 fr_vehicle *fr_vehicle_new_(const char *source)
 {
     fr_vehicle *v = calloc(1, sizeof *v);
@@ -26,7 +17,7 @@ fr_vehicle *fr_vehicle_new_(const char *source)
         return NULL;
     v->n_slots = fr_key_def_count();
     v->slots = calloc(v->n_slots, sizeof *v->slots);
-    v->source = dup_str(source ? source : "(vehicle)");
+    v->source = fr_str_dup(source ? source : "(vehicle)");
     if (!v->slots || !v->source || fr_vehicle_reset_defaults(v) != FR_OK) {
         fr_vehicle_destroy(v);
         return NULL;
@@ -52,9 +43,9 @@ static bool copy_slot(fr_slot *d, const fr_slot *s)
     d->raw = NULL;
     d->list = NULL;
     d->text = NULL;
-    if (s->raw && !(d->raw = dup_str(s->raw)))
+    if (s->raw && !(d->raw = fr_str_dup(s->raw)))
         return false;
-    if (s->text && !(d->text = dup_str(s->text)))
+    if (s->text && !(d->text = fr_str_dup(s->text)))
         return false;
     if (s->list) {
         d->list = malloc(s->n_list * sizeof *d->list);
@@ -74,7 +65,7 @@ fr_vehicle *fr_vehicle_clone(const fr_vehicle *v)
         return NULL;
     c->n_slots = v->n_slots;
     c->slots = calloc(v->n_slots, sizeof *c->slots);
-    c->source = dup_str(v->source);
+    c->source = fr_str_dup(v->source);
     memcpy(c->section_line, v->section_line, sizeof c->section_line);
     bool ok = c->slots && c->source;
     for (size_t i = 0; ok && i < v->n_slots; i++)

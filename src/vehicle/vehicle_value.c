@@ -13,15 +13,6 @@
 /* Beyond this an SI value is certainly a typo (1e308 lb would overflow any model). */
 #define FR_VALUE_LIMIT 1e12
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 void fr_slot_clear(fr_slot *s)
 {
     free(s->raw);
@@ -176,7 +167,7 @@ static fr_status parse_choice(const fr_key_def *k, const char *text, fr_slot *ou
     /* "metric" and "us" are common names of the two systems */
     fr_unit_system sys;
     if (strcmp(k->info.name, "units") == 0 && fr_unit_system_parse(text, &sys)) {
-        out->text = dup_str(fr_unit_system_name(sys));
+        out->text = fr_str_dup(fr_unit_system_name(sys));
         return out->text ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     char list[160];
@@ -254,7 +245,7 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
             return fr_error_set(err, FR_ERR_INPUT,
                                 "may not start with '%c' (it starts a comment in INI files)",
                                 text[0]);
-        out->text = dup_str(text);
+        out->text = fr_str_dup(text);
         return out->text ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     case FR_KEY_CHOICE:
@@ -279,7 +270,7 @@ static fr_status slot_default(const fr_key_def *k, fr_slot *s)
         tmp.unit = NULL;         /* a default has no unit "as written" */
         *s = tmp;
     } else if (k->info.type == FR_KEY_TEXT || k->info.type == FR_KEY_CHOICE) {
-        s->text = dup_str("");
+        s->text = fr_str_dup("");
         if (!s->text)
             return FR_ERR_NOMEM;
     }

@@ -60,6 +60,34 @@ static void sizes_checked(void **state)
     fr_image_destroy(NULL);
 }
 
+/* A clone has the source's size and every pixel, in its own buffer: a source grown and shrunk
+ * (capacity larger than its pixels) copies only its own rows. */
+static void clone_copies_pixels(void **state)
+{
+    (void)state;
+    fr_error e;
+    fr_error_clear(&e);
+    fr_image *src = pattern(37, 23);
+    assert_int_equal(fr_image_resize(src, 40, 30, &e), FR_OK);
+    assert_int_equal(fr_image_resize(src, 11, 7, &e), FR_OK);
+    for (int y = 0; y < 7; y++)
+        for (int x = 0; x < 11; x++) {
+            uint8_t *p = fr_image_at(src, x, y);
+            p[0] = (uint8_t)(x * 20), p[1] = (uint8_t)(y * 30), p[2] = (uint8_t)(x + 11 * y);
+        }
+    fr_image *copy = fr_image_clone(src, &e);
+    assert_non_null(copy);
+    assert_int_equal(copy->width_px, 11);
+    assert_int_equal(copy->height_px, 7);
+    assert_ptr_not_equal(copy->pixels, src->pixels);
+    for (int y = 0; y < 7; y++)
+        assert_memory_equal(fr_image_at(copy, 0, y), fr_image_at(src, 0, y), 33);
+    fr_image_at(src, 3, 4)[1] = 255;
+    assert_int_equal(fr_image_at(copy, 3, 4)[1], 120);
+    fr_image_destroy(copy);
+    fr_image_destroy(src);
+}
+
 static void round_trip_and_deterministic(void **state)
 {
     (void)state;
@@ -139,6 +167,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(sizes_checked),
+        cmocka_unit_test(clone_copies_pixels),
         cmocka_unit_test(round_trip_and_deterministic),
         cmocka_unit_test(bad_files_are_clear_errors),
     };
