@@ -16,12 +16,13 @@
 
 #include "flatride/model_params.h"
 #include "flatride/status.h"
+#include "flatride/units.h" /* FR_IN_M */
 
 #define FR_LMV_FREQ_CHANGE_LIMIT 0.25
 #define FR_LMV_RIDE_LOW_HZ 1.0
 #define FR_LMV_RIDE_HIGH_HZ 1.5
-#define FR_LMV_DEFLECTION_LOW_M (5.0 * 0.0254)
-#define FR_LMV_DEFLECTION_HIGH_M (6.0 * 0.0254)
+#define FR_LMV_DEFLECTION_LOW_M (5.0 * FR_IN_M)
+#define FR_LMV_DEFLECTION_HIGH_M (6.0 * FR_IN_M)
 
 typedef struct fr_lmv_condition {
     double sprung_mass_kg;

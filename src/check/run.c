@@ -356,7 +356,6 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
         ctx->old_seen[entry - fr_check_manifest_at(ctx->old, 0)] = true;
     fr_check_thresholds limits =
         entry && entry->has_thresholds ? entry->thresholds : fr_check_thresholds_default();
-    char path[PATH_MAX_BYTES];
 
     if (ctx->opts->update) {
         fr_check_entry e = {0};
@@ -389,7 +388,7 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
             snprintf(r->message, sizeof r->message, "unchanged");
         fr_status st = fr_check_manifest_put(ctx->next, &e, err);
         if (st == FR_OK && ctx->opts->baseline_dir) {
-            char file[FR_CHECK_FILE_MAX];
+            char file[FR_CHECK_FILE_MAX], path[PATH_MAX_BYTES];
             snprintf(file, sizeof file, "%s.png", stem);
             st = join_path(path, ctx->opts->baseline_dir, file, err);
             if (st == FR_OK)
@@ -469,7 +468,6 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
                                       : "data hash matches (no display-list hash recorded)",
                  ctx->opts->baseline_dir ? ", no baseline image" : "");
     }
-    (void)path;
     return FR_OK;
 }
 

@@ -117,8 +117,6 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
 /* A table object (title, columns, rows) of every numeric key the file gave or derived. */
 fr_mval *rp_params_table(const fr_vehicle *v);
 
-#endif
-
 /* ---- one build (report.c, report_items.c) ---- */
 typedef struct fr_image fr_image;
 typedef struct fr_figure_def fr_figure_def;
@@ -126,8 +124,6 @@ typedef struct fr_vector_writer fr_vector_writer;
 
 /* ---- the writer thread: CSV and PNG of each item while the next one renders ---- */
 typedef struct rp_writer rp_writer;
-typedef struct fr_dataset fr_dataset;
-typedef struct fr_image fr_image;
 /* Start the thread; it alone writes into files until rp_writer_finish. */
 rp_writer *rp_writer_start(rp_files *files, fr_error *err);
 /* Queue data (ownership passes to the writer, also on failure) and a copy of image (NULL for
@@ -164,3 +160,5 @@ typedef struct rp_build {
 fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, fr_mval *refs,
                         fr_error *err);
 double rp_now_ms(void);
+
+#endif
