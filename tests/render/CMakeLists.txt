@@ -13,3 +13,6 @@ add_executable(bench_render ${CMAKE_SOURCE_DIR}/tests/bench/bench_render.c scene
 target_include_directories(bench_render PRIVATE ${CMAKE_BINARY_DIR}/generated
                            ${CMAKE_SOURCE_DIR}/src/image ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_render PRIVATE fr_render m)
+
+# The CPU geometry of the renderer (build.c), tested without a GL context.
+flatride_test(test_render_build SOURCES test_build.c LIBS fr_render m)
