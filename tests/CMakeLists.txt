@@ -14,7 +14,7 @@ function(flatride_test name)
 endfunction()
 
 # Each area adds its tests in tests/<area>/CMakeLists.txt.
-foreach(area core image draw text render vector chart model vehicle mustache figures study report check cli bad fuzz bench)
+foreach(area core image draw text render vector chart model vehicle mustache figures study report check cli bad fuzz alloc bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

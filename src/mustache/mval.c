@@ -237,7 +237,19 @@ fr_mval *fr_mval_copy(const fr_mval *v)
 
 bool fr_mval_failed(const fr_mval *v)
 {
-    return !v || v->failed;
+    if (!v || v->failed)
+        return true;
+    /* A value set into a container after the container was itself inserted marks only its
+     * own container: look through the whole tree (once per page, cheap). */
+    if (v->kind == FR_MVAL_LIST)
+        for (size_t i = 0; i < v->n; i++)
+            if (fr_mval_failed(v->items[i]))
+                return true;
+    if (v->kind == FR_MVAL_OBJECT)
+        for (size_t i = 0; i < v->n; i++)
+            if (fr_mval_failed(v->pairs[i].value))
+                return true;
+    return false;
 }
 
 fr_mval_kind fr_mval_kind_of(const fr_mval *v)

@@ -523,8 +523,9 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_string(ptab, "anchor", anchor);
     fr_mval_set_string(ptab, "caption",
                        "Vehicle parameters: given in the file, or derived from what it gives");
+    fr_mval_set_bool(ptab, "dense", fr_mval_length(fr_mval_get(ptab, "rows")) > 12);
     fr_mval *pitems = fr_mval_list(), *prefs = fr_mval_list();
-    fr_mval_append(pitems, ptab);
+    fr_mval_append(pitems, ptab); /* owns ptab from here, also when it fails (frees it) */
     fr_mval *r = fr_mval_object();
     fr_mval_set_string(r, "label", label);
     fr_mval_set_string(r, "anchor", anchor);
@@ -534,7 +535,6 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set(params, "items", pitems);
     fr_mval_set(params, "notes", fr_mval_list());
     fr_mval_set_bool(params, "has_refs", true);
-    fr_mval_set_bool(ptab, "dense", fr_mval_length(fr_mval_get(ptab, "rows")) > 12);
     fr_mval_set(params, "refs", prefs);
     fr_mval_set_string(params, "headline", fr_vehicle_title(v));
     if (want_params) {
@@ -548,8 +548,11 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     /* Which catalogue entries each section gets, and how many figures will be drawn. */
     size_t n_cat = fr_catalogue_count();
     bool *claimed = calloc(n_cat + 1, sizeof *claimed);
-    if (!claimed)
+    if (!claimed) {
+        fr_mval_destroy(sections);
+        fr_mval_destroy(left_out);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
     planned per_section[sizeof plan / sizeof plan[0] + 1];
     memset(per_section, 0, sizeof per_section);
     size_t n_plan = sizeof plan / sizeof plan[0];
