@@ -37,6 +37,11 @@ size_t fr_clip_polygon_side(const double *in, size_t n, double *out, int side, d
 bool fr_clip_polygon(const double lim[4], double **buf, size_t *cap_buf, double **spare,
                      size_t *cap_spare, size_t *n);
 
+/* The visible box of a command on a width x height canvas: the canvas, intersected with the
+ * command's clip rectangle, widened to whole pixels (the PNG renderer's scissor box).
+ * false when nothing of it is visible. */
+bool fr_draw_visible_box(const fr_draw_cmd *cmd, int width_px, int height_px, double box[4]);
+
 /* ---- strokes: how a stroke command is drawn, the same in every backend ---------------- */
 
 typedef struct fr_stroke_shape {

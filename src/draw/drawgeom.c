@@ -120,6 +120,22 @@ bool fr_clip_polygon(const double lim[4], double **buf, size_t *cap_buf, double 
     return true;
 }
 
+bool fr_draw_visible_box(const fr_draw_cmd *cmd, int width_px, int height_px, double box[4])
+{
+    double x0 = 0, y0 = 0, x1 = width_px, y1 = height_px;
+    if (cmd->clipped) {
+        if (!(cmd->clip.x0 < cmd->clip.x1) || !(cmd->clip.y0 < cmd->clip.y1))
+            return false;
+        x0 = fmax(x0, cmd->clip.x0), y0 = fmax(y0, cmd->clip.y0);
+        x1 = fmin(x1, cmd->clip.x1), y1 = fmin(y1, cmd->clip.y1);
+    }
+    x0 = floor(x0), y0 = floor(y0), x1 = ceil(x1), y1 = ceil(y1);
+    if (!(x0 < x1) || !(y0 < y1))
+        return false;
+    box[0] = x0, box[1] = y0, box[2] = x1, box[3] = y1;
+    return true;
+}
+
 fr_stroke_shape fr_stroke_shape_of(const fr_stroke_style *st)
 {
     fr_stroke_shape s = {.width_px = st->width_px, .odd = true, .n_dash = st->n_dash};

@@ -95,18 +95,10 @@ static fr_status quad(rbuild *b, const double c[8], const float p[4], const floa
  * Returns false when nothing is visible. */
 static bool visible_box(const fr_draw_cmd *cmd, int w, int h, int sc[4], double box[4])
 {
-    double x0 = 0, y0 = 0, x1 = w, y1 = h;
-    if (cmd->clipped) {
-        if (!(cmd->clip.x0 < cmd->clip.x1) || !(cmd->clip.y0 < cmd->clip.y1))
-            return false;
-        x0 = fmax(x0, cmd->clip.x0), y0 = fmax(y0, cmd->clip.y0);
-        x1 = fmin(x1, cmd->clip.x1), y1 = fmin(y1, cmd->clip.y1);
-    }
-    int ix0 = (int)floor(x0), iy0 = (int)floor(y0), ix1 = (int)ceil(x1), iy1 = (int)ceil(y1);
-    if (ix1 <= ix0 || iy1 <= iy0)
+    if (!fr_draw_visible_box(cmd, w, h, box))
         return false;
-    sc[0] = ix0, sc[1] = iy0, sc[2] = ix1 - ix0, sc[3] = iy1 - iy0;
-    box[0] = ix0, box[1] = iy0, box[2] = ix1, box[3] = iy1;
+    sc[0] = (int)box[0], sc[1] = (int)box[1];
+    sc[2] = (int)(box[2] - box[0]), sc[3] = (int)(box[3] - box[1]);
     return true;
 }
 

@@ -32,24 +32,6 @@ static void set_color(cairo_t *cr, fr_rgba c)
     cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
 }
 
-/* The visible box of a command: canvas, intersected with its clip rect, widened to whole
- * pixels as the PNG renderer's scissor box is. */
-static bool visible_box(const fr_draw_cmd *cmd, int w, int h, double box[4])
-{
-    double x0 = 0, y0 = 0, x1 = w, y1 = h;
-    if (cmd->clipped) {
-        if (!(cmd->clip.x0 < cmd->clip.x1) || !(cmd->clip.y0 < cmd->clip.y1))
-            return false;
-        x0 = fmax(x0, cmd->clip.x0), y0 = fmax(y0, cmd->clip.y0);
-        x1 = fmin(x1, cmd->clip.x1), y1 = fmin(y1, cmd->clip.y1);
-    }
-    x0 = floor(x0), y0 = floor(y0), x1 = ceil(x1), y1 = ceil(y1);
-    if (!(x0 < x1) || !(y0 < y1))
-        return false;
-    box[0] = x0, box[1] = y0, box[2] = x1, box[3] = y1;
-    return true;
-}
-
 /* ---- strokes ---------------------------------------------------------------------------- */
 
 /* Append one piece (finite points, no repeats) to the path; segments outside lim are left
@@ -204,7 +186,7 @@ fr_status fr_vector_draw_list(fr_vector_writer *w, cairo_t *cr, const fr_drawlis
     for (size_t i = 0, n = fr_drawlist_count(dl); i < n; i++) {
         fr_draw_cmd cmd = fr_drawlist_get(dl, i);
         double box[4];
-        if (!visible_box(&cmd, width, height, box))
+        if (!fr_draw_visible_box(&cmd, width, height, box))
             continue;
         cairo_save(cr);
         if (cmd.clipped) {
