@@ -1,13 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# One static library per area, so that each layer links only what it may use (an arrow points
-# at what a library links; nothing links upward):
+# One static library per area, so that each layer links only what it may use ("a <- b": b
+# links a; nothing links upward):
 #   core <- image (libpng); core <- draw <- chart, text <- render (+ image), vector
 #   core <- model (the physics: GSL only)          core <- vehicle (files and units: inih)
 #   core <- mustache (the template engine)          core, draw <- compare (check's comparisons)
 #   model, vehicle, chart <- figures <- pipeline (+ render) <- report (+ mustache, vector),
 #   check (+ compare), study <- cli
 # The vehicle reader and the physics are siblings: the models take plain parameter structs
-# (model_params.h), so they build, link and fuzz without the INI parser.
+# (model_params.h), so they build, link and fuzz without the INI parser. The reader may come
+# to use the models (vehicle -> model); the models never use the reader.
 # Sources are globbed per area (CONFIGURE_DEPENDS): a new file in an area joins its library.
 find_package(Threads REQUIRED)
 
@@ -83,7 +84,8 @@ function(flatride_forbid target)
   endforeach()
 endfunction()
 flatride_forbid(fr_model PkgConfig::FR_INIH fr_vehicle fr_figures fr_chart fr_render)
-flatride_forbid(fr_vehicle PkgConfig::FR_GSL fr_model fr_figures fr_chart fr_render)
+# The reader may use the models (a damping rule, say); the models never use the reader.
+flatride_forbid(fr_vehicle fr_figures fr_chart fr_render)
 flatride_forbid(fr_image fr_draw fr_render fr_chart)
 flatride_forbid(fr_draw fr_render fr_chart fr_text)
 flatride_forbid(fr_mustache fr_report fr_figures fr_model fr_vehicle fr_render)
