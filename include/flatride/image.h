@@ -12,8 +12,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "flatride/draw.h" /* FR_IMAGE_MAX_SIDE_PX */
 #include "flatride/status.h"
+
+/* The largest side of any image flatride makes (display lists, charts, renders and decoded
+ * PNGs alike): above 16384 px OSMesa fails silently, so every layer checks this before it
+ * allocates. */
+enum { FR_IMAGE_MAX_SIDE_PX = 16384 };
 
 typedef struct fr_image {
     int width_px;        /* 1..FR_IMAGE_MAX_SIDE_PX */
@@ -28,6 +32,10 @@ typedef struct fr_image {
  * failure. The caller owns the result (fr_image_destroy). */
 fr_image *fr_image_create(int width_px, int height_px, fr_error *err);
 void fr_image_destroy(fr_image *img); /* NULL is a no-op */
+
+/* A new image with img's size and pixels (the caller owns it); NULL and err set
+ * (FR_ERR_NOMEM) when out of memory. */
+fr_image *fr_image_clone(const fr_image *img, fr_error *err);
 
 /* Change the size of img, keeping its buffer when it is large enough (pixel contents are
  * then unspecified). Same limits as fr_image_create; on failure img is unchanged. */

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "flatride/strbuf.h"
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
 #include "flatride/chart.h"
@@ -24,15 +25,6 @@ static const fr_option line_options[] = {
     {"height", 0, true, false, "PX"},
     {"scale", 0, true, false, "S"},
 };
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
 
 static bool looks_like_file(const char *spec)
 {
@@ -108,7 +100,7 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
             return fr_error_set(err, FR_ERR_INPUT, "%s: no such vehicle file", spec);
         if (fr_sha256_file_hex(spec, c->input_sha256, err) != FR_OK)
             return err->status;
-        c->input_path = dup_str(spec);
+        c->input_path = fr_str_dup(spec);
         if (!c->input_path)
             return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
@@ -168,28 +160,12 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
         next = strchr(line, '\n');
         if (next)
             *next++ = '\0';
-        size_t n = strlen(line);
-        if (n && line[n - 1] == '\r') /* CRLF files read as LF files */
-            line[--n] = '\0';
-        /* Text as a batch file's or a vehicle file's: strict UTF-8, no control characters. */
-        uint32_t cp;
-        fr_text_fault fault;
-        size_t bad_at = fr_text_find_fault(line, n, &cp, &fault);
-        if (bad_at < n) {
-            char what[64];
-            st = fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s at byte %zu: not a text "
-                                 "check list", fr_text_fault_describe(line, bad_at, fault, cp,
-                                                                      what, sizeof what),
-                                 bad_at + 1);
-            break;
-        }
         char *words[LIST_MAX_WORDS];
-        const char *problem = NULL;
-        int nw = fr_cli_split_words(line, words, LIST_MAX_WORDS, &problem);
-        if (nw < 0) {
-            st = fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s", problem);
+        int nw;
+        st = fr_cli_line_words(line, strlen(line), path, line_no, "check list", words,
+                               LIST_MAX_WORDS, &nw, err);
+        if (st != FR_OK)
             break;
-        }
         if (nw == 0)
             continue;
         if (list->n == LIST_MAX_CASES) {
@@ -214,7 +190,7 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
         if (st == FR_OK) {
             char where[4200];
             snprintf(where, sizeof where, "%s:%d", path, line_no);
-            c->where = dup_str(where);
+            c->where = fr_str_dup(where);
             if (!c->where)
                 st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
             for (size_t k = 0; st == FR_OK && k + 1 < list->n; k++)

@@ -529,8 +529,9 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_string(ptab, "anchor", anchor);
     fr_mval_set_string(ptab, "caption",
                        "Vehicle parameters: given in the file, or derived from what it gives");
+    fr_mval_set_bool(ptab, "dense", fr_mval_length(fr_mval_get(ptab, "rows")) > 12);
     fr_mval *pitems = fr_mval_list(), *prefs = fr_mval_list();
-    fr_mval_append(pitems, ptab);
+    fr_mval_append(pitems, ptab); /* owns ptab from here, also when it fails (frees it) */
     fr_mval *r = fr_mval_object();
     fr_mval_set_string(r, "label", label);
     fr_mval_set_string(r, "anchor", anchor);
@@ -540,7 +541,6 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set(params, "items", pitems);
     fr_mval_set(params, "notes", fr_mval_list());
     fr_mval_set_bool(params, "has_refs", true);
-    fr_mval_set_bool(ptab, "dense", fr_mval_length(fr_mval_get(ptab, "rows")) > 12);
     fr_mval_set(params, "refs", prefs);
     fr_mval_set_string(params, "headline", fr_vehicle_title(v));
     if (want_params) {
@@ -559,6 +559,8 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     if (!all || !first) {
         free(all);
         free(first);
+        fr_mval_destroy(sections);
+        fr_mval_destroy(left_out);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     size_t n_all = 0;
