@@ -207,8 +207,10 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
                 add_cell(cells, "\xe2\x80\x94", true); /* em dash: no value */
                 continue;
             }
-            int kind = unit_col != (size_t)-1 ? rk : col_kind[c];
-            fr_display_scale sc = unit_col != (size_t)-1 ? rs : col_scale[c];
+            /* a column with a unit of its own ("at (s)") keeps it beside the row's unit */
+            bool by_row = unit_col != (size_t)-1 && col_kind[c] < 0;
+            int kind = by_row ? rk : col_kind[c];
+            fr_display_scale sc = by_row ? rs : col_scale[c];
             char num[64];
             const fr_display_unit *du =
                 kind >= 0 ? fr_display_unit_of(fr_vehicle_unit_system(v), kind, sc) : NULL;

@@ -179,11 +179,13 @@ class Checker:
                 if si_value is None or value is None:
                     self.failures.append("%s: %r vs %r" % (where, text, si_value))
                     continue
-                if unit_col is not None:
+                col_unit = dt["columns"][c]["unit"]
+                if unit_col is not None and not (col_unit and col_unit != "1"):
+                    # the row's unit, unless the column has one of its own ("at (s)")
                     data_unit = dt["rows"][r][unit_col]
                     unit = row[shown_unit_col]["text"].strip()
                 else:
-                    data_unit = dt["columns"][c]["unit"]
+                    data_unit = col_unit
                     unit = header_unit(t["head"][ci])
                 self.compare(where, value, unit, si_value, data_unit)
 
