@@ -522,14 +522,15 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_string(ptab, "label", label);
     fr_mval_set_string(ptab, "anchor", anchor);
     fr_mval_set_string(ptab, "caption",
-                       "Vehicle parameters: given in the file, or derived from what it gives");
+                       "Vehicle parameters in the report's units: given in the file (as written "
+                       "when that differs), or derived from what it gives (in italics)");
     fr_mval *pitems = fr_mval_list(), *prefs = fr_mval_list();
     fr_mval_append(pitems, ptab);
     fr_mval *r = fr_mval_object();
     fr_mval_set_string(r, "label", label);
     fr_mval_set_string(r, "anchor", anchor);
     fr_mval_set_string(r, "verb", "lists");
-    fr_mval_set_string(r, "text", "the parameters of the vehicle in its own units");
+    fr_mval_set_string(r, "text", "the parameters of the vehicle, given and derived");
     fr_mval_append(prefs, r);
     fr_mval_set(params, "items", pitems);
     fr_mval_set(params, "notes", fr_mval_list());

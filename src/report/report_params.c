@@ -1,8 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The vehicle parameters table: every numeric key the file gave (or that was derived). */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "flatride/display_units.h"
 #include "flatride/vehicle.h"
 #include "report_private.h"
 
@@ -12,6 +14,27 @@ static void cell(fr_mval *cells, const char *text, bool numeric)
     fr_mval_set_string(c, "text", text);
     fr_mval_set_bool(c, "numeric", numeric);
     fr_mval_append(cells, c);
+}
+
+static bool ends_with_unit(const char *text, const char *unit)
+{
+    size_t n = strlen(text), u = strlen(unit);
+    return u && n > u && text[n - u - 1] == ' ' && strcmp(text + n - u, unit) == 0;
+}
+
+/* A length written in one of the system's two display units keeps it (51.5 in stays 51.5
+ * in beside an 8.5 ft wheelbase); any other is shown at the scale rule's choice. */
+static fr_display_scale length_scale(const fr_vehicle *v, fr_unit_kind kind, const char *written,
+                                     double si)
+{
+    if (kind != FR_KIND_LENGTH)
+        return FR_SCALE_PART;
+    fr_unit_system sys = fr_vehicle_unit_system(v);
+    if (ends_with_unit(written, fr_display_unit_of(sys, kind, FR_SCALE_BODY)->text))
+        return FR_SCALE_BODY;
+    if (ends_with_unit(written, fr_display_unit_of(sys, kind, FR_SCALE_PART)->text))
+        return FR_SCALE_PART;
+    return fr_display_scale_for(si);
 }
 
 fr_mval *rp_params_table(const fr_vehicle *v)
@@ -35,18 +58,36 @@ fr_mval *rp_params_table(const fr_vehicle *v)
         snprintf(key, sizeof key, "%s.%s", k->section, k->name);
         if (!fr_vehicle_has(v, key))
             continue;
-        char raw[256];
+        /* as written in the file (its own unit spelling, or the derived value's default) */
+        char raw[256], written[256];
         fr_vehicle_format_key(v, key, raw, sizeof raw);
         if (!raw[0])
             continue;
-        rp_pretty_units(raw, value, sizeof value);
+        rp_pretty_units(raw, written, sizeof written);
+        /* shown in the document's display unit, the unit every other table uses; a length
+         * alone takes its own scale (0.55 m -> 550 mm, 2.5 m) */
+        double si;
+        if (k->type == FR_KEY_NUMBER && k->kind != FR_KIND_RATIO && fr_vehicle_value(v, key, &si))
+            rp_fmt_scaled(v, (int)k->kind, length_scale(v, k->kind, written, si), si, 5, value,
+                          sizeof value);
+        else
+            snprintf(value, sizeof value, "%s", written);
+        bool derived = fr_vehicle_derived(v, key);
+        char source[300];
+        if (derived)
+            snprintf(source, sizeof source, "derived");
+        else if (strtod(value, NULL) != strtod(written, NULL)) /* not only a spelling */
+            snprintf(source, sizeof source, "given as %s", written);
+        else
+            snprintf(source, sizeof source, "given");
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         cell(cells, k->section, false);
         cell(cells, k->name, false);
         cell(cells, value, true);
-        cell(cells, fr_vehicle_derived(v, key) ? "derived" : "given", false);
+        cell(cells, source, false);
         cell(cells, k->meaning ? k->meaning : "", false);
+        fr_mval_set_bool(row, "derived", derived);
         fr_mval_set(row, "cells", cells);
         fr_mval_append(rows, row);
     }
