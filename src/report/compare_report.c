@@ -11,6 +11,7 @@
 #include "flatride/compare_report.h"
 #include "flatride/datadir.h"
 #include "flatride/dataset.h"
+#include "flatride/display_units.h"
 #include "flatride/fileio.h"
 #include "flatride/image.h"
 #include "flatride/mustache.h"
@@ -31,12 +32,17 @@ static bool same_number(double a, double b)
 
 /* One key's value as a vehicle shows it ("2364 lb/ft", "-" when absent). */
 static void shown_key(const fr_vehicle *v, const fr_vehicle_key_info *k, const char *key,
-                      char *buf, size_t n)
+                      fr_display_scale scale, char *buf, size_t n)
 {
     if (k->type == FR_KEY_TEXT || k->type == FR_KEY_CHOICE) {
         snprintf(buf, n, "%s", fr_vehicle_text(v, key));
     } else if (!fr_vehicle_has(v, key)) {
         snprintf(buf, n, "-");
+    } else if (k->type == FR_KEY_NUMBER && k->kind != FR_KIND_RATIO) {
+        /* in the comparison's display unit, as every result below */
+        double si;
+        fr_vehicle_value(v, key, &si);
+        rp_fmt_scaled(v, (int)k->kind, scale, si, 5, buf, n);
     } else {
         fr_vehicle_format_key(v, key, buf, n);
         if (!buf[0]) {
@@ -81,9 +87,18 @@ static fr_mval *changes(const fr_vehicle *a, const fr_vehicle *b)
         /* the unit system was made one for the comparison */
         if (strcmp(key, "vehicle.units") == 0 || !key_differs(a, b, k, key))
             continue;
+        /* both sides of a length at one scale, from the larger */
+        double xa = 0, xb = 0;
+        if (k->type != FR_KEY_NUMBER || !fr_vehicle_value(a, key, &xa) || !isfinite(xa))
+            xa = 0;
+        if (k->type != FR_KEY_NUMBER || !fr_vehicle_value(b, key, &xb) || !isfinite(xb))
+            xb = 0;
+        fr_display_scale scale = k->kind == FR_KIND_LENGTH
+                                     ? fr_display_scale_for(fmax(fabs(xa), fabs(xb)))
+                                     : FR_SCALE_PART;
         char va[256], vb[256];
-        shown_key(a, k, key, va, sizeof va);
-        shown_key(b, k, key, vb, sizeof vb);
+        shown_key(a, k, key, scale, va, sizeof va);
+        shown_key(b, k, key, scale, vb, sizeof vb);
         fr_mval *row = fr_mval_object();
         fr_mval_set_string(row, "key", key);
         fr_mval_set_string(row, "base", va);
@@ -101,8 +116,9 @@ static void sig(double v, char *buf, size_t n)
         fr_fmt_sig(v, 5, buf, n);
 }
 
-/* The scalars of one item: both values, change, change in %. */
-static fr_mval *scalar_rows(const fr_dataset *a, const fr_dataset *b)
+/* The scalars of one item in the display units of the comparison's unit system (the data
+ * exports stay SI): both values, change, change in %. A length pair shares one scale. */
+static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_dataset *b)
 {
     fr_mval *list = fr_mval_list();
     for (size_t i = 0; i < fr_dataset_scalar_count(a); i++) {
@@ -111,10 +127,22 @@ static fr_mval *scalar_rows(const fr_dataset *a, const fr_dataset *b)
         fr_dataset_scalar_find(b, s.key, &cand);
         double change = cand - s.value;
         double pct = s.value != 0 ? 100.0 * change / fabs(s.value) : NAN;
+        int kind = fr_display_kind_of_si(s.unit);
+        double largest = fmax(isfinite(s.value) ? fabs(s.value) : 0, isfinite(cand) ? fabs(cand) : 0);
+        fr_display_scale scale = kind == FR_KIND_LENGTH ? fr_display_scale_for(largest) : FR_SCALE_PART;
+        const fr_display_unit *du =
+            kind >= 0 ? fr_display_unit_of(fr_vehicle_unit_system(v), kind, scale) : NULL;
+        char unit[64];
+        if (du)
+            snprintf(unit, sizeof unit, "%s", du->text);
+        else if (s.unit[0] && strcmp(s.unit, "1") != 0)
+            rp_pretty_units(s.unit, unit, sizeof unit);
+        else
+            unit[0] = '\0';
         char vb[64], vc[64], vd[80], vp[64], d[64];
-        sig(s.value, vb, sizeof vb);
-        sig(cand, vc, sizeof vc);
-        sig(change, d, sizeof d);
+        sig(du ? fr_display_from_si(du, s.value) : s.value, vb, sizeof vb);
+        sig(du ? fr_display_from_si(du, cand) : cand, vc, sizeof vc);
+        sig(du ? fr_display_from_si(du, change) : change, d, sizeof d);
         snprintf(vd, sizeof vd, "%s%s", !isnan(change) && change > 0 ? "+" : "", d);
         if (isnan(pct))
             snprintf(vp, sizeof vp, "-");
@@ -122,8 +150,8 @@ static fr_mval *scalar_rows(const fr_dataset *a, const fr_dataset *b)
             snprintf(vp, sizeof vp, "%+.2f %%", pct);
         fr_mval *row = fr_mval_object();
         fr_mval_set_string(row, "key", s.key);
-        fr_mval_set_string(row, "unit", s.unit[0] ? s.unit : "1");
-        fr_mval_set_string(row, "description", s.description);
+        fr_mval_set_string(row, "unit", unit);
+        fr_mval_set_string(row, "description", s.description[0] ? s.description : s.key);
         fr_mval_set_string(row, "base", vb);
         fr_mval_set_string(row, "candidate", vc);
         fr_mval_set_string(row, "change", vd);
@@ -207,6 +235,9 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_mval_set_string(root, "base_source", fr_vehicle_source(o->base));
     fr_mval_set_string(root, "candidate_source", fr_vehicle_source(o->candidate));
     fr_mval_set_string(root, "date", date);
+    fr_mval_set_string(root, "units", fr_vehicle_unit_system(o->base) == FR_UNITS_IMPERIAL
+                                          ? "imperial (in, ft, lb, mph)"
+                                          : "SI (mm, m, kg, km/h)");
     fr_mval *ch = changes(o->base, o->candidate);
     fr_mval_set_bool(root, "has_changes", fr_mval_length(ch) > 0);
     fr_mval_set(root, "changes", ch);
@@ -263,7 +294,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 fr_mval *it = fr_mval_object();
                 fr_mval_set_string(it, "name", def->name);
                 fr_mval_set_string(it, "summary", def->summary);
-                fr_mval_set(it, "scalars", scalar_rows(data[0], data[1]));
+                fr_mval_set(it, "scalars", scalar_rows(o->base, data[0], data[1]));
                 fr_mval_append(items, it);
             }
             if (st == FR_OK)

@@ -41,13 +41,16 @@ if(FR_PYTHON3)
 endif()
 
 # Every number on the report pages read back and checked, in the unit its header or label
-# states, against `flatride data` (every built-in vehicle and two test cars).
+# states, against `flatride data` (every built-in vehicle, two test cars, and the comparison
+# report in either unit system).
 if(FR_PYTHON3)
   add_test(NAME test_report_units
            COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/unit_crosscheck.py $<TARGET_FILE:flatride>
                    ${CMAKE_CURRENT_BINARY_DIR}/units course slide28 jaguar mustang lightcar sedan
                    clio lmv ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_hatch.ini
                    ${CMAKE_CURRENT_SOURCE_DIR}/cars/imperial_saloon.ini
+                   jaguar+${CMAKE_CURRENT_SOURCE_DIR}/cars/si_hatch.ini
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_hatch.ini+${CMAKE_CURRENT_SOURCE_DIR}/cars/imperial_saloon.ini
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(test_report_units PROPERTIES TIMEOUT 600)
 endif()

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Every number a report shows, read back from the page and checked against `flatride data`.
 
-usage: unit_crosscheck.py FLATRIDE_BINARY WORK_DIR VEHICLE...
+usage: unit_crosscheck.py FLATRIDE_BINARY WORK_DIR VEHICLE... [BASE+CANDIDATE...]
 
 For each vehicle (a built-in name or a vehicle file) it builds the report, parses every table
 and every value list in index.html, converts each shown number from the unit its column
@@ -14,6 +14,9 @@ A table whose header names one unit while its numbers are in another (in/s^2 und
 The page says where each number came from: a table cell carries data-ref="row,col" of the
 dataset table named by its <table data-item data-table>, a value carries data-key (the
 scalar's key). Numeric cells without either fail the test (every number must be checked).
+An argument BASE+CANDIDATE builds the comparison report of the two instead and checks every
+value of its results tables (both columns) in the unit its row states, against `flatride
+data` of each vehicle in the comparison's unit system (the base's).
 python3 standard library only.
 """
 import html.parser
@@ -87,6 +90,7 @@ class Page(html.parser.HTMLParser):
         if tag == "table":
             self.table = {"item": a.get("data-item"), "table": a.get("data-table"),
                           "unit_col": a.get("data-unit-col") == "1", "head": [], "rows": [],
+                          "compare": a.get("data-compare") == "1",
                           "values": "values" in (a.get("class") or "")}
         elif tag == "tr" and self.table is not None:
             self.row = []
@@ -123,15 +127,17 @@ class Page(html.parser.HTMLParser):
 
 
 class Checker:
-    def __init__(self, exe, vehicle):
-        self.exe, self.vehicle = exe, vehicle
+    def __init__(self, exe, vehicle, units=None):
+        self.exe, self.vehicle, self.units = exe, vehicle, units
         self.cache = {}
         self.failures, self.checked = [], 0
 
     def data(self, item):
         if item not in self.cache:
-            out = subprocess.run([self.exe, "data", item, "-v", self.vehicle, "--format", "json"],
-                                 capture_output=True, text=True, check=True).stdout
+            cmd = [self.exe, "data", item, "-v", self.vehicle, "--format", "json"]
+            if self.units:
+                cmd += ["--set", "vehicle.units=" + self.units]
+            out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
             self.cache[item] = json.loads(out)
         return self.cache[item]
 
@@ -219,6 +225,71 @@ class Checker:
         self.compare(where, value, unit, d["scalars"][key], d["scalar_info"][key]["unit"])
 
 
+# Units a document of one system must not show for a kind that has a display unit.
+FOREIGN = {
+    "imperial": {"mm", "m", "kg", "N", "km/h", "m/s", "m/s²", "N/mm", "N/m", "N·s/m", "kg·m²",
+                 "cycle/m", "mm²", "m²"},
+    "si": {"in", "ft", "lb", "mph", "in/s²", "ft/s²", "lb/in", "lb·s/in", "lb·ft·s²",
+           "cycle/ft", "in²", "ft²", "N/m", "m/s", "rad"},
+}
+
+
+def unit_system(exe, vehicle):
+    if os.path.exists(vehicle) and ("/" in vehicle or vehicle.endswith(".ini")):
+        with open(vehicle, encoding="utf-8") as f:
+            shown = f.read()
+    else:
+        shown = subprocess.run([exe, "vehicle", "show", vehicle], capture_output=True,
+                               text=True, check=True).stdout
+    m = re.search(r"^units\s*=\s*(\w+)", shown, re.M)
+    return m.group(1) if m else "imperial"
+
+
+def check_compare(exe, work, pair):
+    """The comparison report of BASE+CANDIDATE: every base and candidate value of its results
+    tables against each vehicle's data, in the unit of the row."""
+    base, cand = pair.split("+", 1)
+    out = os.path.join(work, "compare-" + "-".join(
+        os.path.splitext(os.path.basename(x))[0] for x in (base, cand)))
+    subprocess.run([exe, "report", "-q", "-v", base, "-v", cand, "-o", out], check=True)
+    page = Page()
+    with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
+        page.feed(f.read())
+    units = unit_system(exe, base)
+    ck = {"base": Checker(exe, base, units), "candidate": Checker(exe, cand, units)}
+    failures, checked = [], 0
+    for t in page.tables:
+        if not t["compare"]:
+            continue
+        ui = [h.lower() for h in t["head"]].index("unit")
+        for row in t["rows"]:
+            unit = row[ui]["text"].strip()
+            if unit in FOREIGN.get(units, ()):
+                failures.append("compare %s: %s shown in %s in a %s document" %
+                                (t["item"], row[0]["text"].strip(), unit, units))
+            for cell in row:
+                key, side = cell["attrs"].get("data-key"), cell["attrs"].get("data-side")
+                if not key:
+                    continue
+                c = ck[side]
+                d = c.data(t["item"])
+                value, _ = parse_number(cell["text"])
+                si = d["scalars"].get(key)
+                where = "compare %s %s value %s (%s)" % (t["item"], side, key, c.vehicle)
+                if value is None or si is None:
+                    if (value is None) != (si is None):
+                        failures.append("%s: %r vs %r" % (where, cell["text"], si))
+                    continue
+                c.compare(where, value, unit, si, d["scalar_info"][key]["unit"])
+    for c in ck.values():
+        failures += c.failures
+        checked += c.checked
+    print("%s: %d numbers checked, %d wrong" % (pair, checked, len(failures)))
+    if checked < 100:
+        failures.append("%s: only %d numbers found on the page" % (pair, checked))
+    return failures, checked
+
+
 def main():
     if len(sys.argv) < 4:
         print(__doc__)
@@ -227,6 +298,11 @@ def main():
     os.makedirs(work, exist_ok=True)
     failures, total = [], 0
     for vehicle in sys.argv[3:]:
+        if "+" in vehicle:
+            f, n = check_compare(exe, work, vehicle)
+            failures += f
+            total += n
+            continue
         out = os.path.join(work, os.path.splitext(os.path.basename(vehicle))[0])
         subprocess.run([exe, "report", "-q", "-v", vehicle, "-o", out], check=True)
         page = Page()
