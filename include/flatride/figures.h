@@ -24,6 +24,8 @@ typedef struct fr_figure_request {
     const fr_vehicle *vehicle;   /* never NULL */
     int width_px, height_px;     /* requested size (the entry's standard size by default) */
     double scale;                /* 1 = standard; 2 = HiDPI (sizes and fonts doubled) */
+    bool review;                 /* a design review: leave out curves drawn only to show the
+                                    course's own (wrong) numbers; the data keeps them */
 } fr_figure_request;
 
 typedef struct fr_figure_def {

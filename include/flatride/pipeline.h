@@ -29,6 +29,7 @@ typedef struct fr_item_request {
      * (the checksum tool hashes it); the list is valid only during the call. */
     void (*on_drawlist)(void *ctx, const fr_drawlist *dl);
     void *on_drawlist_ctx;
+    bool review; /* fr_figure_request.review */
 } fr_item_request;
 
 /* Milliseconds per stage of the last fr_item_produce (monotonic clock). */

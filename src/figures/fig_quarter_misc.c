@@ -79,9 +79,10 @@ FQ_BUILD(fq_build_imbalance)
                                          .on_y2 = true});
     fr_panel_add_line(p2, "(F/ms) \xc3\x97 axle gain", vs, ash, N,
                       &(fr_series_style){.color = fr_chart_palette(1)});
-    fr_panel_add_line(p2, "slide 68: (F/mus) \xc3\x97 axle gain (too high)", vs, csh,
-                      N,
-                      &(fr_series_style){.color = {120, 120, 120, 255}, .line = FR_LINE_DOTTED});
+    if (!req->review) /* the course's formula beside the right one: a teaching point */
+        fr_panel_add_line(p2, "slide 68: (F/mus) \xc3\x97 axle gain (too high)", vs, csh,
+                          N,
+                          &(fr_series_style){.color = {120, 120, 120, 255}, .line = FR_LINE_DOTTED});
     /* speed at which the wheel turns at the wheel-hop frequency */
     const double v_hop = 2.0 * M_PI * fr.hop_eigen_hz * im.rolling_radius_m;
     if (v_hop >= vlo && v_hop <= vhi) {

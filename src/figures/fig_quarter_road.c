@@ -85,11 +85,18 @@ FQ_BUILD(fq_build_road_psd)
     return fr_fig_finish(c, data, chart_out, err);
 }
 
-/* Speeds of the spectra: study.speeds (20, 40, 60, 80 mph). */
+/* Speeds of the spectra: study.speeds, whose default is in the vehicle's unit system (20, 40,
+ * 60, 80 mph; 30, 60, 90, 120 km/h for an SI vehicle, not the miles converted). */
 static size_t speeds_of(const fr_vehicle *v, double *out, size_t cap)
 {
     static const double def[] = {20 * FR_MPH_M_PER_S, 40 * FR_MPH_M_PER_S, 60 * FR_MPH_M_PER_S, 80 * FR_MPH_M_PER_S};
-    return fq_study_list(v, "study.speeds", def, 4, out, cap);
+    const double *vals = NULL;
+    size_t n = fr_vehicle_list(v, "study.speeds", &vals);
+    if (n == 0)
+        return fq_study_list(v, "study.speeds", def, 4, out, cap);
+    for (size_t i = 0; i < n && i < cap; i++)
+        out[i] = vals[i];
+    return n < cap ? n : cap;
 }
 
 FQ_BUILD(fq_build_accel_psd)

@@ -49,6 +49,7 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
         .width_px = (int)(width_px * scale + 0.5),
         .height_px = (int)(height_px * scale + 0.5),
         .scale = scale,
+        .review = req->review,
     };
     if (draw && image && fr_image_bytes(freq.width_px, freq.height_px, 4) == 0) {
         fr_dataset_destroy(data);

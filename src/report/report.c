@@ -143,6 +143,13 @@ static void strip_course_refs(const char *in, char *out, size_t n)
                 continue;
             }
         }
+        if (strncmp(p, ", slide ", 8) == 0 || strncmp(p, ", slides ", 9) == 0) {
+            const char *close = strchr(p, ')'); /* "(1-DOF body, slide 10)" -> "(1-DOF body)" */
+            if (close && close - p < 20) {
+                p = close;
+                continue;
+            }
+        }
         if (p == in && strncmp(p, "slide ", 6) == 0) {
             const char *colon = strstr(p, ": ");
             if (colon && colon - p < 16) {
@@ -193,9 +200,29 @@ static void strip_section_refs(fr_mval *sec)
             for (size_t k = 0; k < sizeof item_keys / sizeof item_keys[0]; k++)
                 strip_refs_at(it, item_keys[k]);
             const fr_mval *keys = fr_mval_get(it, "key_numbers");
+            fr_mval *kept = fr_mval_list();
             for (size_t j = 0; j < fr_mval_length(keys); j++) {
-                strip_refs_at((fr_mval *)fr_mval_item(keys, j), "label");
-                strip_refs_at((fr_mval *)fr_mval_item(keys, j), "why");
+                const char *key = fr_mval_str(fr_mval_get(fr_mval_item(keys, j), "key"));
+                if (key && strncmp(key, "course_", 7) == 0)
+                    continue; /* the course's own (wrong) number: the course profile's */
+                fr_mval *k = fr_mval_copy(fr_mval_item(keys, j));
+                strip_refs_at(k, "label");
+                strip_refs_at(k, "why");
+                fr_mval_append(kept, k);
+            }
+            if (keys)
+                fr_mval_set(it, "key_numbers", kept);
+            else
+                fr_mval_destroy(kept);
+            /* table headers and cells: "damped, course (slide 20)" */
+            const fr_mval *cols = fr_mval_get(it, "columns");
+            for (size_t j = 0; j < fr_mval_length(cols); j++)
+                strip_refs_at((fr_mval *)fr_mval_item(cols, j), "text");
+            const fr_mval *rows = fr_mval_get(it, "rows");
+            for (size_t j = 0; j < fr_mval_length(rows); j++) {
+                const fr_mval *cells = fr_mval_get(fr_mval_item(rows, j), "cells");
+                for (size_t c = 0; c < fr_mval_length(cells); c++)
+                    strip_refs_at((fr_mval *)fr_mval_item(cells, c), "text");
             }
         }
     }

@@ -359,7 +359,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
                 b->progress_n, def->name);
         fflush(stderr);
     }
-    fr_item_request req = {.def = def, .vehicle = b->vehicle};
+    fr_item_request req = {.def = def, .vehicle = b->vehicle, .review = b->review};
     fr_dataset *ds = NULL;
     fr_item_timing tm = {0};
     fr_drawlist *dl = NULL; /* SVG figures: the chart as drawn, for the vector writer */

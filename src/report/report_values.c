@@ -75,6 +75,13 @@ static const struct {
     {"rms_elevation", "RMS road elevation"},
     {"imbalance_mass", "imbalance mass"},
     {"imbalance_radius", "imbalance radius"},
+    {"rms_band_low", "lower end of the RMS band"},
+    {"rms_band_high", "upper end of the RMS band"},
+    {"road_g0", "Gillespie road PSD level G0"},
+    {"road_nu0", "Gillespie break wavenumber Î½0"},
+    {"road_waviness", "waviness w of the class PSD (Gd ~ n^-w)"},
+    {"own_rms_theta", "RMS pitch of the vehicle's own ff/fr"},
+    {"mean_end", "mean of the end frequencies, kept across the family"},
 };
 
 /* SI-unit suffixes of scalar keys, longest first. */
@@ -92,10 +99,15 @@ static void stem_of(const char *key, char *stem, size_t n, int *index)
     while (*p && w + 1 < n) {
         const char *e = strchr(p, '_');
         size_t len = e ? (size_t)(e - p) : strlen(p);
-        bool digits = len > 0 && !*index;
+        bool digits = len > 0 && *index == 0;
         for (size_t i = 0; i < len && digits; i++)
             digits = p[i] >= '0' && p[i] <= '9';
-        if (digits) {
+        /* "ratio_1_00": two numeric parts spell a number (ff/fr = 1.00), not a curve index */
+        const char *next = e ? e + 1 : NULL;
+        bool decimal = digits && next && *next >= '0' && *next <= '9';
+        if (decimal)
+            *index = -1;
+        if (digits && !decimal && *index == 0) {
             *index = atoi(p);
         } else {
             if (w && w + 1 < n)
@@ -149,6 +161,64 @@ static void format_value(const fr_vehicle *v, int kind, fr_display_scale scale, 
 
 enum { FAMILY_MAX_QTY = 6, FAMILY_MAX_ROWS = 24 };
 
+/* A number (not a whole one: those recur by chance) that a table of the dataset shows. */
+static bool in_a_table(const fr_dataset *ds, double x)
+{
+    if (!isfinite(x) || x == floor(x))
+        return false;
+    for (size_t t = 0; t < fr_dataset_table_count(ds); t++)
+        for (size_t r = 0, nr = fr_dataset_table_rows(ds, t); r < nr; r++)
+            for (size_t c = 0, nc = fr_dataset_table_columns(ds, t); c < nc; c++) {
+                fr_cell_view cv = fr_dataset_table_cell(ds, t, r, c);
+                if (cv.kind == FR_CELL_NUMBER && fabs(cv.value - x) <= 1e-9 * fabs(x))
+                    return true;
+            }
+    return false;
+}
+
+/* More than one scalar of the dataset has this description. */
+static bool description_shared(const fr_dataset *ds, const char *description)
+{
+    int n = 0;
+    for (size_t i = 0; description[0] && i < fr_dataset_scalar_count(ds) && n < 2; i++)
+        n += strcmp(fr_dataset_scalar_at(ds, i).description, description) == 0;
+    return n > 1;
+}
+
+/* The key's stem in words: "quarter_accel_max_time" -> "quarter car, body acceleration max". */
+static void words_of(const char *stem, char *buf, size_t n)
+{
+    static const struct {
+        const char *word, *say;
+    } k_words[] = {
+        {"quarter", "quarter car,"}, {"half", "half car,"}, {"accel", "body acceleration"},
+        {"sprung", "body displacement"}, {"unsprung", "wheel displacement"},
+        {"travel", "suspension travel"}, {"rms", "RMS"}, {"theta", "pitch"},
+        {"hz", ""}, {"time", ""}, {"rear", "rear"}, {"front", "front"},
+    };
+    size_t w = 0;
+    buf[0] = '\0';
+    for (const char *p = stem; *p && w + 1 < n;) {
+        const char *e = strchr(p, '_');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        char word[64];
+        snprintf(word, sizeof word, "%.*s", (int)(len < 63 ? len : 63), p);
+        const char *say = word;
+        for (size_t i = 0; i < sizeof k_words / sizeof k_words[0]; i++)
+            if (strcmp(k_words[i].word, word) == 0)
+                say = k_words[i].say;
+        if (say[0])
+            w += (size_t)snprintf(buf + w, n - w, "%s%s", w ? " " : "", say);
+        if (w >= n)
+            w = n - 1;
+        p += len;
+        if (*p == '_')
+            p++;
+    }
+    if (w && buf[w - 1] == ',')
+        buf[w - 1] = '\0';
+}
+
 bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
                size_t summary_n)
 {
@@ -188,10 +258,19 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         const char *name = name_of_stem(stem);
         if (!name && !s.description[0])
             continue; /* nothing to call it by: the data export has it */
+        if (in_a_table(ds, s.value))
+            continue; /* a table of the item shows it already, named by its row and column */
         int kind = fr_display_kind_of_si(s.unit);
         char value[96], label[256];
         format_value(v, kind, scale_of_stem(stem), s.value, s.unit, value, sizeof value);
         rp_sentence(name ? name : s.description, label, sizeof label);
+        if (!name && strncmp(s.key, "iso_", 4) != 0 && description_shared(ds, s.description)) {
+            /* "time of the peak after the front wheel's input" for ten peaks: say which */
+            char which[128];
+            words_of(stem, which, sizeof which);
+            size_t l = strlen(label);
+            snprintf(label + l, sizeof label - l, ": %s", which);
+        }
         /* "iso_c_gd_n0": the road class is part of the key */
         if (strncmp(s.key, "iso_", 4) == 0 && s.key[4] && s.key[5] == '_') {
             size_t l = strlen(label);
@@ -247,8 +326,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
             char stem[96];
             int k;
             stem_of(s.key, stem, sizeof stem, &k);
-            if (k <= 0 || !s.description[0])
-                continue;
+            if (k <= 0 || !s.description[0] || strcmp(stem, fam[0]) != 0)
+                continue; /* the first quantity's descriptions name the curves, or none do */
             if (!d1)
                 d1 = s.description;
             else if (strcmp(d1, s.description) != 0)
@@ -297,7 +376,10 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
             fr_mval_destroy(vals);
             continue;
         }
-        if (!curve[0] || !distinct)
+        if ((!curve[0] || !distinct) && fam_kind[0] >= 0 && isfinite(last[0]))
+            /* no names: the first quantity tells the curves apart ("32.2 km/h") */
+            rp_fmt_scaled(v, fam_kind[0], scale_of_stem(fam[0]), last[0], 3, curve, sizeof curve);
+        else if (!curve[0] || !distinct)
             snprintf(curve, sizeof curve, "%d", idx);
         if (!first_label[0])
             snprintf(first_label, sizeof first_label, "%s", curve);

@@ -51,7 +51,7 @@ static fr_dataset *build_quarter(const char *name, const fr_vehicle *v)
     fr_chart *c = NULL;
     fr_error err;
     fr_error_clear(&err);
-    fr_figure_request req = {v, def->width_px, def->height_px, 1.0};
+    fr_figure_request req = {.vehicle = v, .width_px = def->width_px, .height_px = def->height_px, .scale = 1.0};
     if (def->build(&req, &c, ds, &err) != FR_OK)
         print_error("%s: %s\n", name, err.message);
     assert_int_equal(fr_dataset_error(ds)->status, FR_OK);
@@ -71,7 +71,7 @@ static fr_dataset *build_pitch(const char *name, const fr_vehicle *v)
     fr_chart *c = NULL;
     fr_error err;
     fr_error_clear(&err);
-    fr_figure_request req = {v, def->width_px, def->height_px, 1.0};
+    fr_figure_request req = {.vehicle = v, .width_px = def->width_px, .height_px = def->height_px, .scale = 1.0};
     if (def->build(&req, &c, ds, &err) != FR_OK)
         print_error("%s: %s\n", name, err.message);
     assert_int_equal(fr_dataset_error(ds)->status, FR_OK);
@@ -209,7 +209,7 @@ static void rms_band_and_road_input(void **state)
         fr_chart *c = NULL;
         fr_error err;
         fr_error_clear(&err);
-        fr_figure_request req = {v, def->width_px, def->height_px, 1.0};
+        fr_figure_request req = {.vehicle = v, .width_px = def->width_px, .height_px = def->height_px, .scale = 1.0};
         assert_int_equal(def->build(&req, &c, bd, &err), FR_ERR_INPUT);
         assert_non_null(strstr(err.message, "study.rms_band"));
         fr_dataset_destroy(bd);

@@ -85,7 +85,7 @@ static void all_entries_build(void **state)
                 assert_int_equal(d->applies(v, &err), FR_OK);
             fr_dataset *ds = fr_dataset_create(d->name, fr_vehicle_name(v));
             fr_chart *c = NULL;
-            fr_figure_request req = {v, d->width_px, d->height_px, 1.0};
+            fr_figure_request req = {.vehicle = v, .width_px = d->width_px, .height_px = d->height_px, .scale = 1.0};
             fr_status st = d->build(&req, &c, ds, &err);
             if (st != FR_OK) {
                 print_error("%s (%s): %s\n", d->name, fr_vehicle_name(v), err.message);
@@ -116,7 +116,7 @@ static fr_dataset *build(const char *name, fr_vehicle *v, fr_chart **c)
     const fr_figure_def *d = find(name);
     assert_non_null(d);
     fr_dataset *ds = fr_dataset_create(name, fr_vehicle_name(v));
-    fr_figure_request req = {v, 1600, 1000, 1.0};
+    fr_figure_request req = {.vehicle = v, .width_px = 1600, .height_px = 1000, .scale = 1.0};
     fr_error err;
     fr_error_clear(&err);
     assert_int_equal(d->build(&req, c, ds, &err), FR_OK);
