@@ -169,7 +169,7 @@ static void rms_band_and_road_input(void **state)
     fr_vehicle *v = load(clio_ini);
     fr_quarter_car q;
     assert_int_equal(fr_vehicle_quarter_car(v, &q, NULL), FR_OK);
-    const double speed = 20 * 0.44704;
+    const double speed = 30 / 3.6; /* the Clio is SI: its first default speed is 30 km/h */
     const fr_road_psd iso = fr_road_iso8608(2);
     fr_ride_rms wide, narrow;
     assert_int_equal(fr_ride_rms_band(&q, &iso, speed, 0.5, 80.0, &wide, NULL), FR_OK);
@@ -180,7 +180,7 @@ static void rms_band_and_road_input(void **state)
     double road_rms;
     assert_int_equal(fr_road_accel_rms_band(&iso, speed, 0.5, 80.0, &road_rms, NULL), FR_OK);
     near(scalar(ds, "iso_1_road_accel_rms_m_per_s2"), road_rms, 1e-12, "road input RMS");
-    near(row_number(ds, "road_input", "8.9408", 2), road_rms, 1e-12, "road input table");
+    near(row_number(ds, "road_input", "8.3333", 2), road_rms, 1e-12, "road input table");
     fr_dataset_destroy(ds);
     /* the spelling of a band */
     assert_int_equal(fr_vehicle_set(v, "study.rms_band=0.5..25Hz", NULL), FR_OK);
