@@ -49,6 +49,14 @@ typedef struct fp_len {
 } fp_len;
 fp_len fp_len_of(const fr_vehicle *v);
 
+/* A principal mode's signed shape along the body: the vertical displacement z + a theta at
+ * n points x_disp[i] behind the front axle (display units; lf_disp the c.g.'s, si_per_disp
+ * the unit's SI factor, a = (lf - x) in metres), scaled so that the largest magnitude on the
+ * body is 1 and of positive sign. A pitch mode's ends come out of opposite sign; a bounce
+ * mode's node is where the shape crosses zero. */
+void fp_mode_shape(double z_m, double theta_rad, double lf_disp, double si_per_disp,
+                   const double *x_disp, size_t n, double *shape_out);
+
 /* Locale-free "%.*f" into buf. */
 const char *fp_fixed(double v, int decimals, char *buf, size_t size);
 

@@ -131,6 +131,19 @@ fp_len fp_len_of(const fr_vehicle *v)
     return (fp_len){body->text, body->si_per_unit, part->text, part->si_per_unit};
 }
 
+void fp_mode_shape(double z_m, double theta_rad, double lf_disp, double si_per_disp,
+                   const double *x_disp, size_t n, double *shape_out)
+{
+    double big = 0.0; /* the largest displacement, with its sign */
+    for (size_t i = 0; i < n; i++) {
+        shape_out[i] = z_m + (lf_disp - x_disp[i]) * si_per_disp * theta_rad;
+        if (fabs(shape_out[i]) > fabs(big))
+            big = shape_out[i];
+    }
+    for (size_t i = 0; i < n; i++)
+        shape_out[i] = big != 0.0 ? shape_out[i] / big : 0.0;
+}
+
 const char *fp_fixed(double v, int decimals, char *buf, size_t size)
 {
     fr_fmt_fixed(v, decimals, buf, size);
@@ -153,7 +166,7 @@ static const fr_figure_def k_defs[] = {
     FIG("elevation", "side elevation with c.g., axles, spring centre, nodes and centres of "
                      "percussion H, J (slide 102)",
         fp_build_elevation, "jaguar", fp_applies_elevation, 1600, 1000),
-    FIG("pitch-node", "vertical amplitude along the body in each principal mode (slide 104)",
+    FIG("pitch-node", "signed vertical displacement along the body in each principal mode (slide 104)",
         fp_build_pitch_node, "jaguar", fp_applies_pitch, 1600, 1000),
     FIG("flat-ride", "Olley's flat ride: zf - zr and pitch over a bump for several front/rear "
                      "frequency ratios (slides 108-110)",

@@ -465,7 +465,7 @@ FP_BUILD(fp_build_pitch_node)
     const double l = r.wheelbase_m / u, lf = pp.cg_to_front_m / u;
     const double fo = g.front_overhang_m / u, ro = g.rear_overhang_m / u;
     char title[200];
-    snprintf(title, sizeof title, "%s: vertical amplitude along the body in each principal mode",
+    snprintf(title, sizeof title, "%s: signed vertical displacement along the body in each principal mode",
              fr_vehicle_title(v));
     fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
@@ -474,24 +474,17 @@ FP_BUILD(fp_build_pitch_node)
     snprintf(xl, sizeof xl, "Distance behind the front axle (%s)", L.name);
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
         .x = { .label = xl, .min = -fo, .max = l + ro },
-        .y = { .label = "Relative amplitude (each mode: largest on the body = 1)", .min = 0,
-               .max = 1.1 },
+        .y = { .label = "Relative displacement (each mode: largest on the body = +1)",
+               .min = -1.1, .max = 1.1 },
         .legend = compact ? FR_LEGEND_AUTO : FR_LEGEND_BOTTOM_RIGHT });
     enum { N = 201 };
     double xs[N], amp[2][N];
-    /* amplitude at x (behind the front axle) = |z + (lf - x) theta|, scaled so that each mode's
-     * largest value along the body is 1 */
+    /* the signed shape: a pitch mode's ends move in opposite directions */
+    for (int i = 0; i < N; i++)
+        xs[i] = -fo + (l + ro + fo) * i / (N - 1);
     for (int m = 0; m < 2; m++) {
         const fr_pitch_mode *md = &r.modes[m];
-        double z = md->shape_z_m, th = md->shape_theta_rad;
-        double big = 0.0;
-        for (int i = 0; i < N; i++) {
-            xs[i] = -fo + (l + ro + fo) * i / (N - 1);
-            amp[m][i] = fabs(z + (lf - xs[i]) * u * th);
-            big = fmax(big, amp[m][i]);
-        }
-        for (int i = 0; i < N; i++)
-            amp[m][i] = big > 0 ? amp[m][i] / big : 0.0;
+        fp_mode_shape(md->shape_z_m, md->shape_theta_rad, lf, u, xs, N, amp[m]);
         char lab[128], n1[32], n2[32], where[64];
         if (isinf(md->node_m))
             snprintf(where, sizeof where, "no node: pure bounce");

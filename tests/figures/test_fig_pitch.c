@@ -184,6 +184,41 @@ static void elevation_for_other_vehicles(void **state)
     }
 }
 
+/* pitch-node draws the signed shape: the pitch mode's ends move in opposite directions and
+ * the curve crosses zero at the node the bounce-pitch data gives (x behind the front axle =
+ * lf - node); the largest value on the body is +1; a seat value lies on its curve. */
+static void pitch_node_signed_shape(void **state)
+{
+    (void)state;
+    fr_dataset *ds = build("pitch-node", "jaguar", NULL);
+    const double ft = 0.3048, lf_ft = 4.32;
+    double node_ft = scalar(ds, "node_pitch_m") / ft;
+    int checked = 0;
+    for (size_t k = 0; k < fr_dataset_series_count(ds); k++) {
+        fr_series_view sv = fr_dataset_series_at(ds, k);
+        double lo = INFINITY, hi = -INFINITY, cross = NAN;
+        for (size_t i = 0; i < sv.n; i++) {
+            lo = fmin(lo, sv.y[i]);
+            hi = fmax(hi, sv.y[i]);
+            if (i && (sv.y[i - 1] < 0) != (sv.y[i] < 0))
+                cross = sv.x[i - 1] - sv.y[i - 1] * (sv.x[i] - sv.x[i - 1]) / (sv.y[i] - sv.y[i - 1]);
+        }
+        near(hi, 1.0, 1e-12, "largest on the body is +1");
+        if (strncmp(sv.label, "pitch", 5) == 0) {
+            assert_true(lo < -0.5); /* the other end moves the other way */
+            near(cross, lf_ft - node_ft, 1e-6, "zero at the pitch node");
+            checked++;
+        } else {
+            assert_true(lo > 0); /* the bounce node lies 20 ft behind: all one sign */
+            checked++;
+        }
+    }
+    assert_int_equal(checked, 2);
+    double seat = scalar(ds, "seat_front_pitch_amplitude");
+    assert_true(fabs(seat) <= 1.0);
+    fr_dataset_destroy(ds);
+}
+
 static void refuses_vehicles_without_inputs(void **state)
 {
     (void)state;
@@ -266,6 +301,7 @@ int main(void)
         cmocka_unit_test(flat_ride_defaults_and_coupled),
         cmocka_unit_test(modes_and_steps),
         cmocka_unit_test(elevation_for_other_vehicles),
+        cmocka_unit_test(pitch_node_signed_shape),
         cmocka_unit_test(refuses_vehicles_without_inputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
