@@ -64,6 +64,11 @@ size_t fq_study_list(const fr_vehicle *v, const char *key, const double *default
 /* The frequency grid of gain plots: study.freq_min..freq_max (0.1-25 Hz), log spaced. */
 enum { FQ_GAIN_POINTS = 1200 };
 void fq_gain_grid(const fr_vehicle *v, double *f_hz, double *f_lo, double *f_hi);
+/* The same grid, widened so that every marked frequency marks[0..n) lies inside it with a
+ * margin (a quarter beyond the outermost, out to a round 1-1.5-2-3-4-5-6-8 value): a family's
+ * wheel hop at 25.5 Hz is drawn, not cut at the 25 Hz default. */
+void fq_gain_grid_covering(const fr_vehicle *v, const double *marks, size_t n, double *f_hz,
+                           double *f_lo, double *f_hi);
 
 /* The entries' build functions (fr_figure_def.build), by file. */
 #define FQ_BUILD(name)                                                                      \

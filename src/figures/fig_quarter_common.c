@@ -84,6 +84,45 @@ void fq_gain_grid(const fr_vehicle *v, double *f_hz, double *f_lo, double *f_hi)
     *f_hi = hi;
 }
 
+/* The smallest round value (1, 1.5, 2, 3, 4, 5, 6, 8 x 10^k) at least x; the largest at most
+ * x when down. */
+static double round_hz(double x, bool up)
+{
+    static const double steps[] = {1, 1.5, 2, 3, 4, 5, 6, 8};
+    double decade = pow(10.0, floor(log10(x)));
+    if (up) {
+        for (size_t i = 0; i < sizeof steps / sizeof steps[0]; i++)
+            if (steps[i] * decade >= x * (1 - 1e-12))
+                return steps[i] * decade;
+        return 10 * decade;
+    }
+    for (size_t i = sizeof steps / sizeof steps[0]; i-- > 0;)
+        if (steps[i] * decade <= x * (1 + 1e-12))
+            return steps[i] * decade;
+    return decade;
+}
+
+void fq_gain_grid_covering(const fr_vehicle *v, const double *marks, size_t n, double *f_hz,
+                           double *f_lo, double *f_hi)
+{
+    fq_gain_grid(v, f_hz, f_lo, f_hi);
+    const double margin = 1.25;
+    double lo = *f_lo, hi = *f_hi;
+    for (size_t i = 0; i < n; i++) {
+        if (!(marks[i] > 0) || !isfinite(marks[i]))
+            continue;
+        if (marks[i] * margin > hi)
+            hi = round_hz(marks[i] * margin, true);
+        if (marks[i] / margin < lo)
+            lo = round_hz(marks[i] / margin, false);
+    }
+    if (lo != *f_lo || hi != *f_hi) {
+        fr_logspace(lo, hi, FQ_GAIN_POINTS, f_hz);
+        *f_lo = lo;
+        *f_hi = hi;
+    }
+}
+
 #define FIG(nm, sum, fn, veh, app)                                                           \
     {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_px = 1600, .height_px = 1000,   \
      .default_vehicle = veh, .applies = app, .build = fn}

@@ -46,7 +46,8 @@ FQ_BUILD(fq_build_gain)
         return err->status;
     enum { N = FQ_GAIN_POINTS };
     double f[N], lo, hi;
-    fq_gain_grid(req->vehicle, f, &lo, &hi);
+    const double marks[2] = {fr.sprung_eigen_hz, fr.hop_eigen_hz};
+    fq_gain_grid_covering(req->vehicle, marks, 2, f, &lo, &hi);
     static const char *const names[3] = {"road gain |zs/zr|", "axle gain |ms\xc2\xb7" "as/Fus|",
                                          "body gain |ms\xc2\xb7" "as/Fs|"};
     static const char *const keys[3] = {"road_gain", "axle_gain", "body_gain"};
@@ -149,8 +150,21 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
         return fr_error_set(err, FR_ERR_INPUT, "%s: the study list %s is empty", fam->title,
                             fam->list_key);
     enum { N = FQ_GAIN_POINTS };
+    /* every curve's natural frequencies first: the axis covers all the markers */
+    double marks[2 * FR_SWEEP_MAX_VALUES];
+    size_t n_marks = 0;
+    for (size_t k = 0; k < nv && n_marks + 2 <= sizeof marks / sizeof marks[0]; k++) {
+        fr_quarter_car q = fr_quarter_vary(&base, fam->param, values[k]);
+        fr_quarter_freqs qf;
+        fr_error ignored = {0};
+        if (fr_quarter_validate(&q, &ignored) == FR_OK &&
+            fr_quarter_frequencies(&q, &qf, &ignored) == FR_OK) {
+            marks[n_marks++] = qf.sprung_eigen_hz;
+            marks[n_marks++] = qf.hop_eigen_hz;
+        }
+    }
     double f[N], lo, hi, g[N];
-    fq_gain_grid(req->vehicle, f, &lo, &hi);
+    fq_gain_grid_covering(req->vehicle, marks, n_marks, f, &lo, &hi);
     fq_units u = fq_units_of(req->vehicle);
     char title[160];
     snprintf(title, sizeof title, "%s: %s", fam->title, fr_vehicle_title(req->vehicle));

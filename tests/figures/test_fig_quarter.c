@@ -123,6 +123,38 @@ static fr_dataset *build(const char *name, fr_vehicle *v, fr_chart **c)
     return ds;
 }
 
+/* Every marked natural frequency of a gain family lies inside the frequency axis with a
+ * margin: the course car's mu = 0.05 wheel hop (25.2 Hz) is past the 25 Hz default end. The
+ * default range stays where nothing is past it (the damping family, 12.6 Hz). */
+static void gain_axis_covers_markers(void **state)
+{
+    (void)state;
+    fr_vehicle *v = load(course_ini);
+    static const char *const fams[] = {"gain-mass-ratio", "gain-unsprung", "gain-spring-ratio",
+                                       "gain-damping", "gain"};
+    for (size_t k = 0; k < sizeof fams / sizeof fams[0]; k++) {
+        fr_chart *c = NULL;
+        fr_dataset *ds = build(fams[k], v, &c);
+        fr_series_view s = fr_dataset_series_at(ds, 0);
+        double top = s.x[s.n - 1], marked = 0;
+        for (size_t i = 0; i < fr_dataset_scalar_count(ds); i++) {
+            fr_scalar_view sv = fr_dataset_scalar_at(ds, i);
+            if (strncmp(sv.key, "hop_freq_exact", 14) == 0 && sv.value > marked)
+                marked = sv.value;
+        }
+        assert_true(marked > 0);
+        if (!(top >= 1.25 * marked * (1 - 1e-9))) {
+            print_error("%s: axis ends at %g Hz, marker at %g Hz\n", fams[k], top, marked);
+            fail();
+        }
+        if (1.25 * marked <= 25.0)
+            assert_true(fabs(top - 25.0) < 1e-9); /* nothing past the default: unchanged */
+        fr_chart_destroy(c);
+        fr_dataset_destroy(ds);
+    }
+    fr_vehicle_destroy(v);
+}
+
 static void gain_data_match_model(void **state)
 {
     (void)state;
@@ -198,6 +230,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(all_entries_build),
         cmocka_unit_test(gain_data_match_model),
+        cmocka_unit_test(gain_axis_covers_markers),
         cmocka_unit_test(contact_table_matches_slide_28),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
