@@ -393,6 +393,43 @@ static fr_mval *fresh_bullets(seen_bullets *seen, const fr_mval *bl, const char 
     return out;
 }
 
+/* Characters of a cell's text (UTF-8 continuation bytes not counted). */
+static size_t text_chars(const fr_mval *cell)
+{
+    const char *t = fr_mval_str(fr_mval_get(cell, "text"));
+    size_t n = 0;
+    for (; t && *t; t++)
+        n += ((unsigned char)*t & 0xc0) != 0x80;
+    return n;
+}
+
+/* A table alone on a slide is set as large as the room allows: about 140 pt of type for its
+ * rows and header together (a slide body is ~375 pt tall, a row ~2.2 times its type), and
+ * no wider than the ~880 pt body (a character ~0.55 of the type, a cell's padding 1.4),
+ * between the usual 13 pt and 22 pt; beside bullets, or with more than six columns, it
+ * keeps the stylesheet's size (0). */
+static double slide_table_pt(const fr_mval *table, size_t rows, bool beside_bullets)
+{
+    const fr_mval *cols = fr_mval_get(table, "columns"), *all = fr_mval_get(table, "rows");
+    size_t nc = fr_mval_length(cols);
+    if (beside_bullets || nc > 6 || nc == 0)
+        return 0;
+    size_t chars = 0;
+    for (size_t c = 0; c < nc; c++) {
+        size_t widest = text_chars(fr_mval_item(cols, c));
+        for (size_t r = 0; r < fr_mval_length(all); r++) {
+            size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(all, r), "cells"), c));
+            widest = w > widest ? w : widest;
+        }
+        chars += widest;
+    }
+    double pt = 140.0 / (double)(rows + 1);
+    double by_width = 880.0 / (0.55 * (double)chars + 1.4 * (double)nc);
+    pt = pt < by_width ? pt : by_width;
+    pt = pt > 22.0 ? 22.0 : pt < 13.0 ? 13.0 : pt;
+    return (double)(int)(pt * 2.0) / 2.0;
+}
+
 /* The slides: one per figure or table (long tables continue), one per worked example. */
 static void build_slides(fr_mval *root, const fr_mval *sections, const char *deck_title)
 {
@@ -441,6 +478,7 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             const fr_mval *rows = fr_mval_get(it, "rows");
             size_t n_rows = fr_mval_length(rows);
             size_t n_parts = n_rows > SLIDE_TABLE_ROWS ? (n_rows + SLIDE_TABLE_ROWS - 1) / SLIDE_TABLE_ROWS : 1;
+            size_t per_part = (n_rows + n_parts - 1) / n_parts; /* balanced: 10 + 10 + 8, not 12 + 12 + 4 */
             for (size_t part = 0; part < n_parts; part++) {
                 fr_mval *sl = fr_mval_object();
                 fr_mval_set_number(sl, "page", ++page);
@@ -451,16 +489,21 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 else
                     snprintf(h, sizeof h, "%s (continued)", head);
                 set_headline(sl, h);
+                bool has_bullets = false;
                 if (part == 0) {
                     fr_mval *fresh = fresh_bullets(&seen, bl, head);
-                    fr_mval_set_bool(sl, "has_bullets", fr_mval_length(fresh) > 0);
+                    has_bullets = fr_mval_length(fresh) > 0;
+                    fr_mval_set_bool(sl, "has_bullets", has_bullets);
                     fr_mval_set(sl, "bullets", fresh);
                 }
                 fr_mval *copy = fr_mval_copy(it);
+                double pt = slide_table_pt(it, n_parts > 1 ? per_part : n_rows, has_bullets);
+                if (copy && n_rows && pt > 0)
+                    fr_mval_set_number(copy, "slide_pt", pt);
                 if (n_parts > 1 && copy) {
                     fr_mval *slice = fr_mval_list();
-                    size_t r0 = part * SLIDE_TABLE_ROWS;
-                    for (size_t r = r0; r < n_rows && r < r0 + SLIDE_TABLE_ROWS; r++)
+                    size_t r0 = part * per_part;
+                    for (size_t r = r0; r < n_rows && r < r0 + per_part; r++)
                         fr_mval_append(slice, fr_mval_copy(fr_mval_item(rows, r)));
                     fr_mval_set(copy, "rows", slice);
                     fr_mval_set_bool(copy, "dense", true);
