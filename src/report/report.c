@@ -162,13 +162,25 @@ static void strip_course_refs(const char *in, char *out, size_t n)
     out[w] = '\0';
 }
 
-/* Rewrite the string, or list of strings, at obj[key] without course references. */
-static void strip_refs_at(fr_mval *obj, const char *key)
+/* The text as the reader gets it: symbols in Unicode (sqrt( -> √(, w^2 -> ω², mu -> μ) and,
+ * in the review profile, no course references. */
+static void reader_text(const char *in, char *out, size_t n, bool review)
+{
+    char sym[2048];
+    rp_pretty_symbols(in, sym, sizeof sym);
+    if (review)
+        strip_course_refs(sym, out, n);
+    else
+        snprintf(out, n, "%s", sym);
+}
+
+/* Rewrite the string, or list of strings, at obj[key] as reader_text. */
+static void text_at(fr_mval *obj, const char *key, bool review)
 {
     const fr_mval *v = fr_mval_get(obj, key);
     char buf[2048];
     if (fr_mval_str(v)) {
-        strip_course_refs(fr_mval_str(v), buf, sizeof buf);
+        reader_text(fr_mval_str(v), buf, sizeof buf, review);
         fr_mval_set_string(obj, key, buf);
     } else if (v && fr_mval_kind_of(v) == FR_MVAL_LIST) {
         fr_mval *list = fr_mval_list();
@@ -178,51 +190,52 @@ static void strip_refs_at(fr_mval *obj, const char *key)
                 fr_mval_append(list, fr_mval_copy(fr_mval_item(v, i)));
                 continue;
             }
-            strip_course_refs(t, buf, sizeof buf);
+            reader_text(t, buf, sizeof buf, review);
             fr_mval_append(list, fr_mval_string(buf));
         }
         fr_mval_set(obj, key, list);
     }
 }
 
-/* The review profile: no slide or seed numbers anywhere in a section. */
-static void strip_section_refs(fr_mval *sec)
+/* Every text of a section as the reader gets it (reader_text): symbols in Unicode; in the
+ * review profile no slide or seed numbers, nor the course's own numbers in value lists. */
+static void reader_section(fr_mval *sec, bool review)
 {
     static const char *const sec_keys[] = {"intro", "paras", "headline", "bullets"};
     static const char *const item_keys[] = {"caption", "alt", "finding", "bullets", "text"};
     for (size_t k = 0; k < sizeof sec_keys / sizeof sec_keys[0]; k++)
-        strip_refs_at(sec, sec_keys[k]);
+        text_at(sec, sec_keys[k], review);
     static const char *const lists[] = {"items", "refs"};
     for (size_t l = 0; l < 2; l++) {
         const fr_mval *items = fr_mval_get(sec, lists[l]);
         for (size_t i = 0; i < fr_mval_length(items); i++) {
             fr_mval *it = (fr_mval *)fr_mval_item(items, i);
             for (size_t k = 0; k < sizeof item_keys / sizeof item_keys[0]; k++)
-                strip_refs_at(it, item_keys[k]);
+                text_at(it, item_keys[k], review);
             const fr_mval *keys = fr_mval_get(it, "key_numbers");
             fr_mval *kept = fr_mval_list();
             for (size_t j = 0; j < fr_mval_length(keys); j++) {
                 const char *key = fr_mval_str(fr_mval_get(fr_mval_item(keys, j), "key"));
-                if (key && strncmp(key, "course_", 7) == 0)
+                if (review && key && strncmp(key, "course_", 7) == 0)
                     continue; /* the course's own (wrong) number: the course profile's */
                 fr_mval *k = fr_mval_copy(fr_mval_item(keys, j));
-                strip_refs_at(k, "label");
-                strip_refs_at(k, "why");
+                text_at(k, "label", review);
+                text_at(k, "why", review);
                 fr_mval_append(kept, k);
             }
             if (keys)
                 fr_mval_set(it, "key_numbers", kept);
             else
                 fr_mval_destroy(kept);
-            /* table headers and cells: "damped, course (slide 20)" */
+            /* table headers and cells: "damped, course (slide 20)", "2 sqrt(ks ms)" */
             const fr_mval *cols = fr_mval_get(it, "columns");
             for (size_t j = 0; j < fr_mval_length(cols); j++)
-                strip_refs_at((fr_mval *)fr_mval_item(cols, j), "text");
+                text_at((fr_mval *)fr_mval_item(cols, j), "text", review);
             const fr_mval *rows = fr_mval_get(it, "rows");
             for (size_t j = 0; j < fr_mval_length(rows); j++) {
                 const fr_mval *cells = fr_mval_get(fr_mval_item(rows, j), "cells");
                 for (size_t c = 0; c < fr_mval_length(cells); c++)
-                    strip_refs_at((fr_mval *)fr_mval_item(cells, c), "text");
+                    text_at((fr_mval *)fr_mval_item(cells, c), "text", review);
             }
         }
     }
@@ -332,8 +345,8 @@ static fr_status build_section(rp_build *b, const section_def *sd, const fr_figu
         }
         return FR_OK;
     }
+    reader_section(sec, b->review);
     if (b->review) {
-        strip_section_refs(sec);
         /* An erratum is a footnote where the section uses the course's formula. */
         fr_mval *foot = fr_mval_list();
         for (size_t i = 0; i < fr_errata_count(); i++) {
@@ -343,7 +356,9 @@ static fr_status build_section(rp_build *b, const section_def *sd, const fr_figu
             char text[1024];
             snprintf(text, sizeof text, "Note on a course formula (%s): %s; correct: %s (%s).",
                      e->source, e->course, e->correct, e->why);
-            fr_mval_append(foot, fr_mval_string(text));
+            char pretty[1200];
+            rp_pretty_symbols(text, pretty, sizeof pretty);
+            fr_mval_append(foot, fr_mval_string(pretty));
         }
         fr_mval_set(sec, "footnotes", foot);
     }
@@ -542,6 +557,9 @@ static void build_errata(fr_mval *root, const fr_mval *sections)
         fr_mval_set_string(o, "course", e->course);
         fr_mval_set_string(o, "correct", e->correct);
         fr_mval_set_string(o, "why", e->why);
+        text_at(o, "course", false);
+        text_at(o, "correct", false);
+        text_at(o, "why", false);
         fr_mval_append(list, o);
     }
     fr_mval_set_bool(root, "has_errata", fr_mval_length(list) > 0);

@@ -132,26 +132,47 @@ void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, s
 
 /* Greek and operator names as the reader writes them: "lambda" -> λ, "2pi" -> 2π, "omega"
  * -> ω, "zeta" -> ζ, "mu" alone -> μ (UTF-8). */
+static bool word_char(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
 void rp_pretty_symbols(const char *in, char *out, size_t n)
 {
+    /* Longer spellings first; `word`: only where the spelling is a word of its own ("pi" but
+     * not "pitch", "mu" but not "mus"). */
     static const struct {
         const char *ascii, *utf8;
-    } k_sym[] = {{"lambda", "\xce\xbb"}, {"omega", "\xcf\x89"}, {"zeta", "\xce\xb6"},
-                 {"2pi", "2\xcf\x80"}, {"theta", "\xce\xb8"}, {"alpha", "\xce\xb1"}};
+        bool word;
+    } k_sym[] = {
+        {"lambda", "\xce\xbb", false}, {"omega", "\xcf\x89", false},
+        {"zeta", "\xce\xb6", false},   {"theta", "\xce\xb8", false},
+        {"alpha", "\xce\xb1", false},  {"2pi", "2\xcf\x80", false},
+        {"sqrt(", "\xe2\x88\x9a(", false},
+        {"^-w", "\xe2\x81\xbb\xca\xb7", false}, /* Gd ~ n^-w */
+        {"w^2", "\xcf\x89\xc2\xb2", true},        /* the angular frequency squared */
+        {"^2", "\xc2\xb2", false},                   {"^3", "\xc2\xb3", false},
+        {"pi", "\xcf\x80", true},                    {"mu", "\xce\xbc", true},
+        {"l_min", "l\xe2\x82\x98\xe1\xb5\xa2\xe2\x82\x99", true},  /* l with "min" below */
+        {"d_max", "d\xe2\x82\x98\xe2\x82\x90\xe2\x82\x93", true},  /* d with "max" below */
+    };
     size_t w = 0;
-    for (const char *p = in ? in : ""; *p && w + 4 < n;) {
+    const char *start = in ? in : "";
+    for (const char *p = start; *p && w + 4 < n;) {
         bool done = false;
         for (size_t k = 0; k < sizeof k_sym / sizeof k_sym[0] && !done; k++) {
             size_t l = strlen(k_sym[k].ascii);
-            if (strncmp(p, k_sym[k].ascii, l) == 0) {
-                size_t u = strlen(k_sym[k].utf8);
-                if (w + u + 1 >= n)
-                    break;
-                memcpy(out + w, k_sym[k].utf8, u);
-                w += u;
-                p += l;
-                done = true;
-            }
+            if (strncmp(p, k_sym[k].ascii, l) != 0)
+                continue;
+            if (k_sym[k].word && ((p > start && word_char(p[-1])) || word_char(p[l])))
+                continue;
+            size_t u = strlen(k_sym[k].utf8);
+            if (w + u + 1 >= n)
+                break;
+            memcpy(out + w, k_sym[k].utf8, u);
+            w += u;
+            p += l;
+            done = true;
         }
         if (!done)
             out[w++] = *p++;
