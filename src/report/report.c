@@ -150,6 +150,10 @@ static void strip_course_refs(const char *in, char *out, size_t n)
                 continue;
             }
         }
+        if (strncmp(p, ", with the course's values", 26) == 0) {
+            p += 26; /* the review leaves the course's column out */
+            continue;
+        }
         if (p == in && strncmp(p, "slide ", 6) == 0) {
             const char *colon = strstr(p, ": ");
             if (colon && colon - p < 16) {
@@ -205,6 +209,18 @@ static void reader_section(fr_mval *sec, bool review)
     static const char *const item_keys[] = {"caption", "alt", "finding", "bullets", "text"};
     for (size_t k = 0; k < sizeof sec_keys / sizeof sec_keys[0]; k++)
         text_at(sec, sec_keys[k], review);
+    /* paragraphs as HTML: their inline equations are MathML */
+    const fr_mval *paras = fr_mval_get(sec, "paras");
+    if (paras) {
+        fr_mval *html = fr_mval_list();
+        for (size_t i = 0; i < fr_mval_length(paras); i++) {
+            fr_strbuf sb = {0};
+            rp_para_html(fr_mval_str(fr_mval_item(paras, i)), &sb);
+            fr_mval_append(html, fr_mval_string(fr_strbuf_cstr(&sb)));
+            fr_strbuf_free(&sb);
+        }
+        fr_mval_set(sec, "paras_html", html);
+    }
     static const char *const lists[] = {"items", "refs"};
     for (size_t l = 0; l < 2; l++) {
         const fr_mval *items = fr_mval_get(sec, lists[l]);

@@ -57,6 +57,23 @@ static bool f_contact(const fr_vehicle *v, const fr_dataset *ds, char *buf, size
     return true;
 }
 
+/* The review profile's: the wheel-hop speed and frequency, without the course's F/mus. */
+static bool f_imbalance_review(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    double vhop, fhop;
+    if (!get(ds, "hop_speed_m_per_s", &vhop))
+        return false;
+    char s[64], f[64];
+    rp_fmt_si(v, FR_KIND_SPEED, vhop, 3, s, sizeof s);
+    if (get(ds, "hop_freq_exact_hz", &fhop)) {
+        rp_fmt_si(v, FR_KIND_FREQUENCY, fhop, 3, f, sizeof f);
+        snprintf(buf, n, "At %s the wheel turns at the %s wheel-hop frequency", s, f);
+    } else {
+        snprintf(buf, n, "The wheel turns at wheel-hop frequency at %s", s);
+    }
+    return true;
+}
+
 static bool f_imbalance(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double vhop, over;
@@ -66,7 +83,7 @@ static bool f_imbalance(const fr_vehicle *v, const fr_dataset *ds, char *buf, si
     rp_fmt_si(v, FR_KIND_SPEED, vhop, 3, s, sizeof s);
     if (get(ds, "course_overstatement", &over)) {
         rp_fmt(over, 2, o, sizeof o);
-        snprintf(buf, n, "The wheel turns at wheel-hop frequency at %s; F/mus would overstate the body's response %sx", s, o);
+        snprintf(buf, n, "The wheel turns at wheel-hop frequency at %s; F/mus (slide 68) would overstate the body's response %sx", s, o);
     } else {
         snprintf(buf, n, "The wheel turns at wheel-hop frequency at %s", s);
     }
@@ -214,8 +231,11 @@ static const struct {
     {"step-quarter", f_step},   {"lmv", f_lmv},                  {"ride-comfort", f_comfort},
 };
 
-bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, char *buf, size_t n)
+bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, bool review,
+                char *buf, size_t n)
 {
+    if (review && strcmp(item, "imbalance") == 0)
+        return f_imbalance_review(v, ds, buf, n);
     for (size_t i = 0; i < sizeof findings / sizeof findings[0]; i++)
         if (strcmp(findings[i].name, item) == 0)
             return findings[i].fn(v, ds, buf, n);

@@ -179,3 +179,26 @@ void rp_pretty_symbols(const char *in, char *out, size_t n)
     }
     out[w] = '\0';
 }
+
+void rp_para_html(const char *text, fr_strbuf *out)
+{
+    bool math = false;
+    for (const char *p = text ? text : ""; *p; p++) {
+        if (*p == RP_MATH_OPEN[0] || *p == RP_MATH_CLOSE[0]) {
+            math = *p == RP_MATH_OPEN[0];
+            continue;
+        }
+        if (math) {
+            fr_strbuf_append_char(out, *p);
+            continue;
+        }
+        switch (*p) {
+        case '&': fr_strbuf_append(out, "&amp;"); break;
+        case '<': fr_strbuf_append(out, "&lt;"); break;
+        case '>': fr_strbuf_append(out, "&gt;"); break;
+        case '"': fr_strbuf_append(out, "&quot;"); break;
+        case '\'': fr_strbuf_append(out, "&#39;"); break;
+        default: fr_strbuf_append_char(out, *p);
+        }
+    }
+}

@@ -332,7 +332,7 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
         key_numbers(b, ds, tab);
         char finding[512];
         if (t == 0 && def->kind == FR_ITEM_TABLE &&
-            rp_finding(b->vehicle, def->name, ds, finding, sizeof finding))
+            rp_finding(b->vehicle, def->name, ds, b->review, finding, sizeof finding))
             fr_mval_set_string(tab, "finding", finding);
         fr_mval_append(items, tab);
         /* One table: the item's summary; several (or a figure's): each one's own title. */
@@ -439,7 +439,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
             fr_mval_set_string(it, "csv", fr_strbuf_cstr(&csv_link));
             key_numbers(b, ds, it);
             char finding[512];
-            if (rp_finding(b->vehicle, def->name, ds, finding, sizeof finding))
+            if (rp_finding(b->vehicle, def->name, ds, b->review, finding, sizeof finding))
                 fr_mval_set_string(it, "finding", finding);
             fr_mval_append(items, it);
             add_ref(refs, label, anchor, "shows", def->summary);

@@ -101,10 +101,17 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
 fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err);
 fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err);
 
+/* A paragraph's inline equation: MathML the report itself wrote, between these markers; the
+ * rest of the text is plain. rp_para_html gives the paragraph as HTML (text escaped). */
+#define RP_MATH_OPEN "\x01"
+#define RP_MATH_CLOSE "\x02"
+void rp_para_html(const char *text, fr_strbuf *out);
+
 /* ---- findings of items (report_findings.c) ---- */
 typedef struct fr_dataset fr_dataset;
 /* A one-line finding for catalogue item `item` from its data; false when there is none. */
-bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, char *buf, size_t n);
+bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, bool review,
+                char *buf, size_t n);
 
 /* ---- the value list under a figure (report_values.c) ---- */
 /* Sets item's key_numbers (named values with display units and their data keys) and, for a

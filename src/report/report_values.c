@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "flatride/dataset.h"
 #include "flatride/display_units.h"
@@ -161,6 +162,29 @@ static void format_value(const fr_vehicle *v, int kind, fr_display_scale scale, 
 
 enum { FAMILY_MAX_QTY = 6, FAMILY_MAX_ROWS = 24 };
 
+/* text without its "the "s, lower case */
+static void without_the(const char *in, char *out, size_t n)
+{
+    size_t w = 0;
+    for (const char *p = in; *p && w + 1 < n; p++) {
+        if (strncasecmp(p, "the ", 4) == 0 && (p == in || p[-1] == ' ')) {
+            p += 3;
+            continue;
+        }
+        out[w++] = (char)(*p >= 'A' && *p <= 'Z' ? *p - 'A' + 'a' : *p);
+    }
+    out[w] = '\0';
+}
+
+/* One text contains the other, "the"s aside: the second would only repeat the first. */
+static bool says_the_same(const char *a, const char *b)
+{
+    char x[256], y[256];
+    without_the(a, x, sizeof x);
+    without_the(b, y, sizeof y);
+    return strstr(x, y) || strstr(y, x);
+}
+
 /* A number (not a whole one: those recur by chance) that a table of the dataset shows. */
 static bool in_a_table(const fr_dataset *ds, double x)
 {
@@ -282,7 +306,7 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         fr_mval_set_string(o, "key", s.key);
         char why[256];
         rp_pretty_symbols(s.description, why, sizeof why);
-        if (name && why[0] && !strcasestr(name, why) && !strcasestr(why, name))
+        if (name && why[0] && !says_the_same(name, why))
             fr_mval_set_string(o, "why", why);
         fr_mval_append(list, o);
     }

@@ -17,6 +17,8 @@
 #include "report_private.h"
 
 #define M_SUB(b, s) "<msub><mi>" b "</mi><mi>" s "</mi></msub>"
+/* An equation inside a paragraph: MathML between the markers rp_para_html knows. */
+#define MATH_IN(mathml) RP_MATH_OPEN "<math>" mathml "</math>" RP_MATH_CLOSE
 #define MS M_SUB("m", "s")
 #define MUS M_SUB("m", "us")
 #define KS M_SUB("k", "s")
@@ -136,7 +138,7 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
          "lower eigenfrequency of the two-mass model: the independent check");
     step(&w, M_SUB("f", "us"), NULL, hop, "wheel hop: upper root of the 2-DOF quartic");
     step(&w, M_SUB("c", "c"), "<mn>2</mn><msqrt>" KS MS "</msqrt>", cc,
-         "critical damping (not 4k/m, see the errata)");
+         "critical damping (not the course's 4k/m)");
     step(&w, "<mi>\xce\xb6</mi>", "<mfrac>" M_SUB("c", "s") M_SUB("c", "c") "</mfrac>", zeta,
          "damping ratio of the corner");
     step(&w, "<mi>\xce\xb4</mi>", "<mfrac><mrow>" MS "<mi>g</mi></mrow>" KS "</mfrac>", dst,
@@ -253,8 +255,12 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
 
     snprintf(text, sizeof text,
              "The body is a beam on two axle springs (slides 76-104). Its bounce and pitch are "
-             "coupled unless b = 0; the dynamic index DI = K\xc2\xb2/(l_f l_r) says how far apart "
-             "the two motions are. Here DI = %s and the two principal modes are pitch at %s Hz "
+             "coupled unless " MATH_IN("<mi>b</mi><mo>=</mo><mn>0</mn>") "; the dynamic index "
+             MATH_IN("<mi>DI</mi><mo>=</mo><mfrac><msup><mi>K</mi><mn>2</mn></msup><mrow>"
+                     M_SUB("l", "f") M_SUB("l", "r") "</mrow></mfrac>")
+             " says how far apart the two motions are. Here "
+             MATH_IN("<mi>DI</mi><mo>=</mo><mn>%s</mn>")
+             " and the two principal modes are pitch at %s Hz "
              "(%s) and bounce at %s Hz (%s).%s",
              di, fp, node_p, fb, node_b,
              r.modes_degenerate ? " The two frequencies coincide: the modes are degenerate, and "
