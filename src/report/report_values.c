@@ -145,8 +145,9 @@ static fr_display_scale scale_of_stem(const char *stem)
     static const char *const body[] = {"node", "percussion", "spring_centre", "wheelbase",
                                        "cg_to", "overhang", "l_min", "length", "seat"};
     for (size_t i = 0; i < sizeof body / sizeof body[0]; i++)
-        if (strstr(stem, body[i]))
-            return FR_SCALE_BODY;
+        for (const char *at = strstr(stem, body[i]); at; at = strstr(at + 1, body[i]))
+            if (at == stem || at[-1] == '_') /* a word of the key: not "trave(l_min)" */
+                return FR_SCALE_BODY;
     return FR_SCALE_PART;
 }
 
