@@ -201,6 +201,23 @@ static void text_at(fr_mval *obj, const char *key, bool review)
     }
 }
 
+/* Two value lists with the same keys and values (an empty one is never "the same"). */
+static bool same_values(const fr_mval *a, const fr_mval *b)
+{
+    size_t n = fr_mval_length(a);
+    if (n == 0 || n != fr_mval_length(b))
+        return false;
+    for (size_t i = 0; i < n; i++) {
+        const char *ka = fr_mval_str(fr_mval_get(fr_mval_item(a, i), "key"));
+        const char *kb = fr_mval_str(fr_mval_get(fr_mval_item(b, i), "key"));
+        const char *va = fr_mval_str(fr_mval_get(fr_mval_item(a, i), "value"));
+        const char *vb = fr_mval_str(fr_mval_get(fr_mval_item(b, i), "value"));
+        if (!ka || !kb || !va || !vb || strcmp(ka, kb) != 0 || strcmp(va, vb) != 0)
+            return false;
+    }
+    return true;
+}
+
 /* Every text of a section as the reader gets it (reader_text): symbols in Unicode; in the
  * review profile no slide or seed numbers, nor the course's own numbers in value lists. */
 static void reader_section(fr_mval *sec, bool review)
@@ -221,6 +238,22 @@ static void reader_section(fr_mval *sec, bool review)
         }
         fr_mval_set(sec, "paras_html", html);
     }
+    /* a figure's value list that repeats the one before (three road-contact figures of the
+     * same car) is shown once */
+    const fr_mval *its = fr_mval_get(sec, "items");
+    fr_mval *shown = NULL; /* the last list kept */
+    for (size_t i = 0; i < fr_mval_length(its); i++) {
+        fr_mval *it = (fr_mval *)fr_mval_item(its, i);
+        const fr_mval *kn = fr_mval_get(it, "key_numbers");
+        if (shown && same_values(shown, kn)) {
+            fr_mval_set(it, "key_numbers", fr_mval_list());
+            fr_mval_set_bool(it, "has_key_numbers", false);
+        } else if (fr_mval_length(kn)) {
+            fr_mval_destroy(shown);
+            shown = fr_mval_copy(kn);
+        }
+    }
+    fr_mval_destroy(shown);
     static const char *const lists[] = {"items", "refs"};
     for (size_t l = 0; l < 2; l++) {
         const fr_mval *items = fr_mval_get(sec, lists[l]);

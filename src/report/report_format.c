@@ -89,7 +89,7 @@ void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, 
     snprintf(buf, n, "%s %s", num, u);
 }
 
-/* A first word of four or more lower-case letters is an ordinary word; anything shorter or
+/* A first word of four or more lower-case letters, or "the", is an ordinary word; anything shorter or
  * with capitals, digits or symbols ("k", "ds", "fn", "kt/ks", "l/V", "ct") is a symbol and keeps
  * its case. */
 static bool ordinary_word(const char *text)
@@ -101,7 +101,7 @@ static bool ordinary_word(const char *text)
         if (!((*p >= 'a' && *p <= 'z') || *p == '-'))
             return false;
     }
-    return n >= 4;
+    return n >= 4 || (n == 3 && strncmp(text, "the", 3) == 0);
 }
 
 void rp_sentence(const char *text, char *buf, size_t n)

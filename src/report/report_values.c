@@ -79,7 +79,7 @@ static const struct {
     {"rms_band_low", "lower end of the RMS band"},
     {"rms_band_high", "upper end of the RMS band"},
     {"road_g0", "Gillespie road PSD level G0"},
-    {"road_nu0", "Gillespie break wavenumber Î½0"},
+    {"road_nu0", "Gillespie break wavenumber \xce\xbd" "0"},
     {"road_waviness", "waviness w of the class PSD (Gd ~ n^-w)"},
     {"own_rms_theta", "RMS pitch of the vehicle's own ff/fr"},
     {"mean_end", "mean of the end frequencies, kept across the family"},
@@ -307,7 +307,11 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         fr_mval_set_string(o, "key", s.key);
         char why[256];
         rp_pretty_symbols(s.description, why, sizeof why);
-        if (name && why[0] && !says_the_same(name, why))
+        char pretty_name[256];
+        rp_pretty_symbols(name ? name : "", pretty_name, sizeof pretty_name);
+        /* a note that repeats the name, or names a key (study.rms_band), says nothing */
+        if (name && why[0] && !says_the_same(pretty_name, why) && !strchr(why, '_') &&
+            !strstr(why, "study."))
             fr_mval_set_string(o, "why", why);
         fr_mval_append(list, o);
     }
