@@ -15,8 +15,9 @@ over the DevTools protocol (--remote-debugging-pipe, python3 standard library on
   - with --figures svg the printed slides hold no raster image (the figures stay vector),
     with PNG figures one image per figure at least (pdfimages).
   - at 1920x1080, for the Jaguar's, the course car's and an SI car's slides, no slide's
-    content reaches past its footer or edges, and every chart is drawn at least 70% as
-    wide as the slide (one screenshot per Jaguar slide in WORK_DIR/slides-shots/;
+    content reaches past its footer or edges, every chart is drawn at least 70% as
+    wide as the slide, and a short table alone on its slide is set for the room (14 pt or
+    more, or 30% of the slide's height) (one screenshot per Jaguar slide in WORK_DIR/slides-shots/;
     FLATRIDE_SLIDE_SHOTS=all shoots every deck).
 Screenshots and the PDF stay in WORK_DIR for people to look at.
 Exit 77 (ctest SKIP_RETURN_CODE) when chromium or pdfinfo is absent.
@@ -265,6 +266,20 @@ Array.from(document.querySelectorAll('section.slide:not(.title-slide)')).flatMap
       out.push(s.id + ': chart drawn ' + Math.round(100 * drawn / r.width) +
                '% of the slide width (needs >= 70%)');
   });
+  // a short table alone on its slide is set for the room: type of 14 pt or more, or a table
+  // at least 30% of the slide's height (the 13 pt default left two thirds empty)
+  const tab = s.querySelector('.slide-main figure.table table');
+  if (tab && !s.querySelector('.slide-main img') && !s.querySelector('.bullets li') &&
+      !s.querySelector('.worked')) {
+    const rows = tab.querySelectorAll('tbody tr').length;
+    const cols = tab.querySelectorAll('thead th').length;
+    const cell = tab.querySelector('tbody td');
+    const pt = cell ? parseFloat(getComputedStyle(cell).fontSize) * 0.75 : 0;
+    const share = tab.getBoundingClientRect().height / r.height;
+    if (rows <= 8 && cols <= 6 && pt < 14 && share < 0.3)
+      out.push(s.id + ': a ' + rows + '-row table alone on its slide is set in ' + pt.toFixed(1) +
+               ' pt and fills ' + Math.round(100 * share) + '% of the height');
+  }
   return out.slice(0, 3);
 })
 """
