@@ -86,7 +86,9 @@ fr_mval *rp_params_table(const fr_vehicle *v)
         cell(cells, k->name, false);
         cell(cells, value, true);
         cell(cells, source, false);
-        cell(cells, k->meaning ? k->meaning : "", false);
+        char meaning[512];
+        rp_pretty_symbols(k->meaning ? k->meaning : "", meaning, sizeof meaning);
+        cell(cells, meaning, false);
         fr_mval_set_bool(row, "derived", derived);
         fr_mval_set(row, "cells", cells);
         fr_mval_append(rows, row);

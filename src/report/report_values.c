@@ -76,6 +76,8 @@ static const struct {
     {"rms_elevation", "RMS road elevation"},
     {"imbalance_mass", "imbalance mass"},
     {"imbalance_radius", "imbalance radius"},
+    {"road_accel_rms", "road input RMS acceleration"},
+    {"seed", "seed of the random road (GSL mt19937)"},
     {"rms_band_low", "lower end of the RMS band"},
     {"rms_band_high", "upper end of the RMS band"},
     {"road_g0", "Gillespie road PSD level G0"},
