@@ -469,7 +469,8 @@ static size_t text_chars(const fr_mval *cell)
 
 /* A table alone on a slide is set as large as the room allows: about 140 pt of type for its
  * rows and header together (a slide body is ~375 pt tall, a row ~2.2 times its type), and
- * no wider than the ~880 pt body (a character ~0.55 of the type, a cell's padding 1.4),
+ * no wider than the ~880 pt body (a character ~0.55 of the type, a cell's padding 1.4; a
+ * header may take two lines),
  * between the usual 13 pt and 22 pt; beside bullets, or with more than six columns, it
  * keeps the stylesheet's size (0). */
 static double slide_table_pt(const fr_mval *table, size_t rows, bool beside_bullets)
@@ -480,7 +481,13 @@ static double slide_table_pt(const fr_mval *table, size_t rows, bool beside_bull
         return 0;
     size_t chars = 0;
     for (size_t c = 0; c < nc; c++) {
-        size_t widest = text_chars(fr_mval_item(cols, c));
+        /* the header may wrap onto two lines here (the stylesheet lets it) */
+        size_t head = text_chars(fr_mval_item(cols, c)), widest = (head + 1) / 2;
+        const char *h = fr_mval_str(fr_mval_get(fr_mval_item(cols, c), "text"));
+        for (size_t run = 0; h && *h; h++) { /* ... but not inside a word */
+            run = *h == ' ' ? 0 : run + 1;
+            widest = run > widest ? run : widest;
+        }
         for (size_t r = 0; r < fr_mval_length(all); r++) {
             size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(all, r), "cells"), c));
             widest = w > widest ? w : widest;
