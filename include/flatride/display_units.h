@@ -62,4 +62,13 @@ void fr_display_format(const fr_display_unit *u, double si, int sig, char *buf, 
  * -1 for none, "1" and unknown units. */
 int fr_display_kind_of_si(const char *unit);
 
+/* The kind of a named quantity: fr_display_kind_of_si(unit), except that a force the name calls a
+ * weight (the word "weight", not "weighted", or a weight symbol W, Ws, Wus, Wf, Wr) is
+ * FR_DISPLAY_WEIGHT, so every weight in a document shows in kg (si) or lb (imperial) whatever
+ * table, list or figure it is in. name may be a key ("sprung_weight_n"), a header or a label. */
+int fr_display_kind_of_quantity(const char *si_unit, const char *name);
+
+/* Whether name calls its quantity a weight (the rule of fr_display_kind_of_quantity). */
+int fr_display_names_weight(const char *name);
+
 #endif

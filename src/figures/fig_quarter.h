@@ -40,7 +40,7 @@ typedef struct fq_units {
 } fq_units;
 
 fq_units fq_units_of(const fr_vehicle *v);
-/* Weight shown: lb (imperial) or N (si) from a weight in N. */
+/* Weight shown: lb (imperial) or kg (si, the mass it weighs) from a weight in N. */
 double fq_show_weight(const fq_units *u, double weight_n);
 
 /* The vehicle's quarter car, with a message naming the figure when it has none. */

@@ -24,7 +24,7 @@ fq_units fq_units_of(const fr_vehicle *v)
     fr_unit_system sys = fr_vehicle_unit_system(v);
     fq_units u;
     u.imperial = sys == FR_UNITS_IMPERIAL;
-    u.weight = fq_unit_of(sys, FR_KIND_FORCE, FR_SCALE_PART); /* a weight is a force */
+    u.weight = fq_unit_of(sys, FR_DISPLAY_WEIGHT, FR_SCALE_PART); /* kg or lb, as tables show it */
     u.length = fq_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_BODY);
     u.short_len = fq_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART);
     u.stiffness = fq_unit_of(sys, FR_KIND_STIFFNESS, FR_SCALE_PART);

@@ -141,7 +141,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     const char *what_text;
     switch (what) {
     case FR_CONTACT_VS_UNSPRUNG:
-        what_text = "unsprung weight"; /* a weight, lb or N */
+        what_text = "unsprung weight"; /* a weight, lb or kg */
         xname = "unsprung_weight";
         xunit_si = "N";
         snprintf(xlabel, sizeof xlabel, "%s (%s)",

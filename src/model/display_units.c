@@ -106,3 +106,28 @@ int fr_display_kind_of_si(const char *unit)
             return extra[i].kind;
     return -1;
 }
+
+int fr_display_names_weight(const char *name)
+{
+    if (!name)
+        return 0;
+    for (const char *p = name; (p = strstr(p, "weight")) != NULL; p += 6)
+        if (strncmp(p + 6, "ed", 2) != 0)
+            return 1; /* "sprung weight", "unsprung_weight_n"; not "weighted RMS" */
+    /* a symbol alone or first: W, Ws, Wus, Wf, Wr (upper-case W, then at most two letters) */
+    if (name[0] != 'W')
+        return 0;
+    size_t n = 1;
+    while (name[n] >= 'a' && name[n] <= 'z')
+        n++;
+    return n <= 3 && (name[n] == '\0' || name[n] == ' ' || name[n] == ',' || name[n] == '_' ||
+                      name[n] == '(');
+}
+
+int fr_display_kind_of_quantity(const char *si_unit, const char *name)
+{
+    int kind = fr_display_kind_of_si(si_unit);
+    if (kind == FR_KIND_FORCE && fr_display_names_weight(name))
+        return FR_DISPLAY_WEIGHT;
+    return kind;
+}

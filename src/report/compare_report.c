@@ -127,7 +127,7 @@ static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_d
         fr_dataset_scalar_find(b, s.key, &cand);
         double change = cand - s.value;
         double pct = s.value != 0 ? 100.0 * change / fabs(s.value) : NAN;
-        int kind = fr_display_kind_of_si(s.unit);
+        int kind = fr_display_kind_of_quantity(s.unit, s.key);
         double largest = fmax(isfinite(s.value) ? fabs(s.value) : 0, isfinite(cand) ? fabs(cand) : 0);
         fr_display_scale scale = kind == FR_KIND_LENGTH ? fr_display_scale_for(largest) : FR_SCALE_PART;
         const fr_display_unit *du =

@@ -128,7 +128,8 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
         nc = 64;
     double row_len_max = 0; /* the largest length in a table whose rows carry units */
     for (size_t c = 0; c < nc; c++) {
-        col_kind[c] = fr_display_kind_of_si(fr_dataset_table_unit(ds, t, c));
+        col_kind[c] = fr_display_kind_of_quantity(fr_dataset_table_unit(ds, t, c),
+                                                  fr_dataset_table_header(ds, t, c));
         double len_max = 0;
         for (size_t r = 0; r < nr; r++) {
             fr_cell_view cv = fr_dataset_table_cell(ds, t, r, c);
@@ -185,8 +186,11 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         int rk = -1;
-        if (unit_col != (size_t)-1)
-            rk = fr_display_kind_of_si(fr_dataset_table_cell(ds, t, r, unit_col).text);
+        if (unit_col != (size_t)-1) {
+            fr_cell_view label = fr_dataset_table_cell(ds, t, r, 0);
+            rk = fr_display_kind_of_quantity(fr_dataset_table_cell(ds, t, r, unit_col).text,
+                                             label.kind == FR_CELL_NUMBER ? NULL : label.text);
+        }
         fr_display_scale rs = lengthlike(rk) ? row_scale : FR_SCALE_PART;
         for (size_t c = 0; c < nc; c++) {
             if (skip[c])
@@ -246,7 +250,7 @@ static fr_mval *scalar_table(rp_build *b, const fr_dataset *ds)
     for (size_t i = 0, n = fr_dataset_scalar_count(ds); i < n; i++) {
         fr_scalar_view s = fr_dataset_scalar_at(ds, i);
         char value[96];
-        rp_fmt_scalar(b->vehicle, s.value, s.unit, value, sizeof value);
+        rp_fmt_scalar(b->vehicle, s.value, s.unit, s.key, value, sizeof value);
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         add_cell(cells, s.description[0] ? s.description : s.key, false);

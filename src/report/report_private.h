@@ -81,7 +81,9 @@ void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, s
 /* The unit kind whose SI spelling is unit ("N/m" -> stiffness); false for none/unknown. */
 bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
 /* A dataset scalar for display: value in vehicle units when the unit is known. */
-void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, size_t n);
+/* name (a key, header or label) says whether a force is a weight (fr_display_kind_of_quantity). */
+void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, const char *name, char *buf,
+                   size_t n);
 /* Units as read: "lb-s^2/ft" -> "lb-s²/ft", "N*s/m" -> "N·s/m" (UTF-8). */
 void rp_pretty_units(const char *in, char *out, size_t n);
 /* "Im(lambda)/2pi" -> "Im(λ)/2π": Greek letters and 2π as symbols (UTF-8). */

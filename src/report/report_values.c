@@ -160,7 +160,7 @@ static void format_value(const fr_vehicle *v, int kind, fr_display_scale scale, 
         rp_fmt_scaled(v, kind, scale, si, 4, buf, n);
         return;
     }
-    rp_fmt_scalar(v, si, unit, buf, n);
+    rp_fmt_scalar(v, si, unit, NULL, buf, n);
 }
 
 enum { FAMILY_MAX_QTY = 6, FAMILY_MAX_ROWS = 24 };
@@ -271,7 +271,7 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
             known = known || strcmp(fam[f], stem) == 0;
         if (!known && n_fam < FAMILY_MAX_QTY) {
             snprintf(fam[n_fam], sizeof fam[0], "%s", stem);
-            fam_kind[n_fam++] = fr_display_kind_of_si(s.unit);
+            fam_kind[n_fam++] = fr_display_kind_of_quantity(s.unit, s.key);
         }
     }
     fr_mval *list = fr_mval_list();
@@ -287,7 +287,7 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
             continue; /* nothing to call it by: the data export has it */
         if (in_a_table(ds, s.value))
             continue; /* a table of the item shows it already, named by its row and column */
-        int kind = fr_display_kind_of_si(s.unit);
+        int kind = fr_display_kind_of_quantity(s.unit, s.key);
         char value[96], label[256];
         format_value(v, kind, scale_of_stem(stem), s.value, s.unit, value, sizeof value);
         rp_sentence(name ? name : s.description, label, sizeof label);

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "flatride/display_units.h"
 #include "flatride/units.h"
 
 static double rel(double a, double b)
@@ -242,6 +243,30 @@ static void test_display_units(void **state)
     assert_false(fr_unit_system_parse("cgs", &s));
 }
 
+/* A force named a weight shows as the mass it weighs: 2986 N of sprung weight reads 304.5 kg
+ * in SI and 671.3 lb in imperial; a force that is not a weight (a tire load) stays N / lb. */
+static void test_weight_is_one_kind(void **state)
+{
+    (void)state;
+    const char *weights[] = {"sprung_weight_n", "Ws", "Wus", "Wus change", "sprung weight for 1 Hz",
+                             "Unsprung weight Wus", "W"};
+    for (size_t i = 0; i < sizeof weights / sizeof weights[0]; i++)
+        assert_int_equal(fr_display_kind_of_quantity("N", weights[i]), FR_DISPLAY_WEIGHT);
+    const char *forces[] = {"dynamic tire load max", "Wheel load", "iso_1_weighted_rms", "F0", NULL};
+    for (size_t i = 0; i < sizeof forces / sizeof forces[0]; i++)
+        assert_int_equal(fr_display_kind_of_quantity("N", forces[i]), FR_KIND_FORCE);
+    /* only forces: a weighted acceleration or a spring "Wk" in N/m keeps its kind */
+    assert_int_equal(fr_display_kind_of_quantity("m/s^2", "weighted RMS"), FR_KIND_ACCEL);
+    assert_int_equal(fr_display_kind_of_quantity("N/m", "Ws"), FR_KIND_STIFFNESS);
+    const fr_display_unit *si = fr_display_unit_of(FR_UNITS_SI, FR_DISPLAY_WEIGHT, FR_SCALE_PART);
+    const fr_display_unit *imp =
+        fr_display_unit_of(FR_UNITS_IMPERIAL, FR_DISPLAY_WEIGHT, FR_SCALE_PART);
+    assert_string_equal(si->text, "kg");
+    assert_string_equal(imp->text, "lb");
+    assert_true(rel(fr_display_from_si(si, 2986.0), 2986.0 / 9.80665) < 1e-12);
+    assert_true(rel(fr_display_from_si(imp, 2986.0), 2986.0 / (0.45359237 * 9.80665)) < 1e-12);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -251,6 +276,7 @@ int main(void)
         cmocka_unit_test(test_every_spelling_finds_its_unit),
         cmocka_unit_test(test_parse_errors),
         cmocka_unit_test(test_display_units),
+        cmocka_unit_test(test_weight_is_one_kind),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

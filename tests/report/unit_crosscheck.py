@@ -46,9 +46,17 @@ DISPLAY = {
 DATA = {"": 1.0, "1": 1.0, "%": 1.0, "cpm": 1.0 / 60.0, "1/s^2": 1.0}
 
 
+# A weight (a force in N the page names a weight: "Ws", "sprung weight", sprung_weight_n) is
+# shown as the mass it weighs, kg or lb, in every table, list and figure of both systems.
+WEIGHT_NAME = re.compile(r"weight(?!ed)|^W[a-z]{0,2}\b")
+WEIGHT_UNITS = {"kg", "lb"}
+
+
 def si_of_display(value, unit, data_unit):
     if unit == "lb":
         return value * (LB_KG * G if data_unit == "N" else LB_KG)
+    if unit == "kg" and data_unit == "N":
+        return value * G  # a weight shown as its mass
     if unit not in DISPLAY:
         raise KeyError("unknown display unit %r" % unit)
     return value * DISPLAY[unit]
@@ -141,7 +149,11 @@ class Checker:
             self.cache[item] = json.loads(out)
         return self.cache[item]
 
-    def compare(self, where, shown, unit, si_value, data_unit):
+    def compare(self, where, shown, unit, si_value, data_unit, name=""):
+        if data_unit == "N" and WEIGHT_NAME.search(name or "") and unit not in WEIGHT_UNITS:
+            self.failures.append("%s: the weight %r is shown in %r, not kg or lb" %
+                                 (where, name, unit))
+            return
         try:
             got = si_of_display(shown, unit, data_unit)
         except KeyError as e:
@@ -190,10 +202,12 @@ class Checker:
                     # the row's unit, unless the column has one of its own ("at (s)")
                     data_unit = dt["rows"][r][unit_col]
                     unit = row[shown_unit_col]["text"].strip()
+                    name = str(dt["rows"][r][0])
                 else:
                     data_unit = col_unit
                     unit = header_unit(t["head"][ci])
-                self.compare(where, value, unit, si_value, data_unit)
+                    name = dt["columns"][c]["name"]
+                self.compare(where, value, unit, si_value, data_unit, name)
 
     def family(self, t):
         d = self.data(t["item"])
@@ -210,7 +224,7 @@ class Checker:
                         self.failures.append("%s: %r not a number" % (where, cell["text"]))
                     continue
                 self.compare(where, value, header_unit(t["head"][ci]), d["scalars"][key],
-                             info["unit"])
+                             info["unit"], key)
 
     def value(self, item, key, text):
         where = "%s value %s (%s)" % (item, key, self.vehicle)
@@ -222,7 +236,7 @@ class Checker:
         if value is None:
             self.failures.append("%s: %r is not a number" % (where, text))
             return
-        self.compare(where, value, unit, d["scalars"][key], d["scalar_info"][key]["unit"])
+        self.compare(where, value, unit, d["scalars"][key], d["scalar_info"][key]["unit"], key)
 
 
 # Units a document of one system must not show for a kind that has a display unit.
@@ -280,7 +294,7 @@ def check_compare(exe, work, pair):
                     if (value is None) != (si is None):
                         failures.append("%s: %r vs %r" % (where, cell["text"], si))
                     continue
-                c.compare(where, value, unit, si, d["scalar_info"][key]["unit"])
+                c.compare(where, value, unit, si, d["scalar_info"][key]["unit"], key)
     for c in ck.values():
         failures += c.failures
         checked += c.checked
