@@ -25,6 +25,8 @@ typedef struct fr_figure_request {
     int width_lpx, height_lpx;   /* logical size (the entry's standard size by default); the
                                     chart makes the image scale x this */
     double scale;                /* 1 = standard; 2 = HiDPI (sizes and fonts doubled) */
+    bool review;                 /* a design review: leave out curves drawn only to show the
+                                    course's own (wrong) numbers; the data keeps them */
 } fr_figure_request;
 
 /* Where a report shows a catalogue item: the report's plan is derived from these. */

@@ -32,6 +32,7 @@ typedef struct fr_item_request {
     /* true: the caller had fr_item_applies return FR_OK for this vehicle, so producing does
      * not ask again (the check builds the models the item needs). */
     bool applies_checked;
+    bool review; /* fr_figure_request.review */
 } fr_item_request;
 
 /* Whether the entry applies to the vehicle: FR_OK, or FR_ERR_INPUT (or the status the entry's

@@ -52,6 +52,7 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
         .width_lpx = req->width_lpx > 0 ? req->width_lpx : def->width_lpx,
         .height_lpx = req->height_lpx > 0 ? req->height_lpx : def->height_lpx,
         .scale = req->scale > 0 ? req->scale : 1.0,
+        .review = req->review,
     };
     /* refused before the models run, in the chart's own terms */
     if (draw && image &&

@@ -152,6 +152,17 @@ static void strip_course_refs(const char *in, char *out, size_t n)
                 continue;
             }
         }
+        if (strncmp(p, ", slide ", 8) == 0 || strncmp(p, ", slides ", 9) == 0) {
+            const char *close = strchr(p, ')'); /* "(1-DOF body, slide 10)" -> "(1-DOF body)" */
+            if (close && close - p < 20) {
+                p = close;
+                continue;
+            }
+        }
+        if (strncmp(p, ", with the course's values", 26) == 0) {
+            p += 26; /* the review leaves the course's column out */
+            continue;
+        }
         if (p == in && strncmp(p, "slide ", 6) == 0) {
             const char *colon = strstr(p, ": ");
             if (colon && colon - p < 16) {
@@ -164,13 +175,25 @@ static void strip_course_refs(const char *in, char *out, size_t n)
     out[w] = '\0';
 }
 
-/* Rewrite the string, or list of strings, at obj[key] without course references. */
-static void strip_refs_at(fr_mval *obj, const char *key)
+/* The text as the reader gets it: symbols in Unicode (sqrt( -> √(, w^2 -> ω², mu -> μ) and,
+ * in the review profile, no course references. */
+static void reader_text(const char *in, char *out, size_t n, bool review)
+{
+    char sym[2048];
+    rp_pretty_symbols(in, sym, sizeof sym);
+    if (review)
+        strip_course_refs(sym, out, n);
+    else
+        snprintf(out, n, "%s", sym);
+}
+
+/* Rewrite the string, or list of strings, at obj[key] as reader_text. */
+static void text_at(fr_mval *obj, const char *key, bool review)
 {
     const fr_mval *v = fr_mval_get(obj, key);
     char buf[2048];
     if (fr_mval_str(v)) {
-        strip_course_refs(fr_mval_str(v), buf, sizeof buf);
+        reader_text(fr_mval_str(v), buf, sizeof buf, review);
         fr_mval_set_string(obj, key, buf);
     } else if (v && fr_mval_kind_of(v) == FR_MVAL_LIST) {
         fr_mval *list = fr_mval_list();
@@ -180,31 +203,97 @@ static void strip_refs_at(fr_mval *obj, const char *key)
                 fr_mval_append(list, fr_mval_copy(fr_mval_item(v, i)));
                 continue;
             }
-            strip_course_refs(t, buf, sizeof buf);
+            reader_text(t, buf, sizeof buf, review);
             fr_mval_append(list, fr_mval_string(buf));
         }
         fr_mval_set(obj, key, list);
     }
 }
 
-/* The review profile: no slide or seed numbers anywhere in a section. */
-static void strip_section_refs(fr_mval *sec)
+/* Two value lists with the same keys and values (an empty one is never "the same"). */
+static bool same_values(const fr_mval *a, const fr_mval *b)
+{
+    size_t n = fr_mval_length(a);
+    if (n == 0 || n != fr_mval_length(b))
+        return false;
+    for (size_t i = 0; i < n; i++) {
+        const char *ka = fr_mval_str(fr_mval_get(fr_mval_item(a, i), "key"));
+        const char *kb = fr_mval_str(fr_mval_get(fr_mval_item(b, i), "key"));
+        const char *va = fr_mval_str(fr_mval_get(fr_mval_item(a, i), "value"));
+        const char *vb = fr_mval_str(fr_mval_get(fr_mval_item(b, i), "value"));
+        if (!ka || !kb || !va || !vb || strcmp(ka, kb) != 0 || strcmp(va, vb) != 0)
+            return false;
+    }
+    return true;
+}
+
+/* Every text of a section as the reader gets it (reader_text): symbols in Unicode; in the
+ * review profile no slide or seed numbers, nor the course's own numbers in value lists. */
+static void reader_section(fr_mval *sec, bool review)
 {
     static const char *const sec_keys[] = {"intro", "paras", "headline", "bullets"};
     static const char *const item_keys[] = {"caption", "alt", "finding", "bullets", "text"};
     for (size_t k = 0; k < sizeof sec_keys / sizeof sec_keys[0]; k++)
-        strip_refs_at(sec, sec_keys[k]);
+        text_at(sec, sec_keys[k], review);
+    /* paragraphs as HTML: their inline equations are MathML */
+    const fr_mval *paras = fr_mval_get(sec, "paras");
+    if (paras) {
+        fr_mval *html = fr_mval_list();
+        for (size_t i = 0; i < fr_mval_length(paras); i++) {
+            fr_strbuf sb = {0};
+            rp_para_html(fr_mval_str(fr_mval_item(paras, i)), &sb);
+            fr_mval_append(html, fr_mval_string(fr_strbuf_cstr(&sb)));
+            fr_strbuf_free(&sb);
+        }
+        fr_mval_set(sec, "paras_html", html);
+    }
+    /* a figure's value list that repeats the one before (three road-contact figures of the
+     * same car) is shown once */
+    const fr_mval *its = fr_mval_get(sec, "items");
+    fr_mval *shown = NULL; /* the last list kept */
+    for (size_t i = 0; i < fr_mval_length(its); i++) {
+        fr_mval *it = (fr_mval *)fr_mval_item(its, i);
+        const fr_mval *kn = fr_mval_get(it, "key_numbers");
+        if (shown && same_values(shown, kn)) {
+            fr_mval_set(it, "key_numbers", fr_mval_list());
+            fr_mval_set_bool(it, "has_key_numbers", false);
+        } else if (fr_mval_length(kn)) {
+            fr_mval_destroy(shown);
+            shown = fr_mval_copy(kn);
+        }
+    }
+    fr_mval_destroy(shown);
     static const char *const lists[] = {"items", "refs"};
     for (size_t l = 0; l < 2; l++) {
         const fr_mval *items = fr_mval_get(sec, lists[l]);
         for (size_t i = 0; i < fr_mval_length(items); i++) {
             fr_mval *it = (fr_mval *)fr_mval_item(items, i);
             for (size_t k = 0; k < sizeof item_keys / sizeof item_keys[0]; k++)
-                strip_refs_at(it, item_keys[k]);
+                text_at(it, item_keys[k], review);
             const fr_mval *keys = fr_mval_get(it, "key_numbers");
+            fr_mval *kept = fr_mval_list();
             for (size_t j = 0; j < fr_mval_length(keys); j++) {
-                strip_refs_at((fr_mval *)fr_mval_item(keys, j), "label");
-                strip_refs_at((fr_mval *)fr_mval_item(keys, j), "why");
+                const char *key = fr_mval_str(fr_mval_get(fr_mval_item(keys, j), "key"));
+                if (review && key && strncmp(key, "course_", 7) == 0)
+                    continue; /* the course's own (wrong) number: the course profile's */
+                fr_mval *k = fr_mval_copy(fr_mval_item(keys, j));
+                text_at(k, "label", review);
+                text_at(k, "why", review);
+                fr_mval_append(kept, k);
+            }
+            if (keys)
+                fr_mval_set(it, "key_numbers", kept);
+            else
+                fr_mval_destroy(kept);
+            /* table headers and cells: "damped, course (slide 20)", "2 sqrt(ks ms)" */
+            const fr_mval *cols = fr_mval_get(it, "columns");
+            for (size_t j = 0; j < fr_mval_length(cols); j++)
+                text_at((fr_mval *)fr_mval_item(cols, j), "text", review);
+            const fr_mval *rows = fr_mval_get(it, "rows");
+            for (size_t j = 0; j < fr_mval_length(rows); j++) {
+                const fr_mval *cells = fr_mval_get(fr_mval_item(rows, j), "cells");
+                for (size_t c = 0; c < fr_mval_length(cells); c++)
+                    text_at((fr_mval *)fr_mval_item(cells, c), "text", review);
             }
         }
     }
@@ -311,8 +400,8 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         }
         return FR_OK;
     }
+    reader_section(sec, b->review);
     if (b->review) {
-        strip_section_refs(sec);
         /* An erratum is a footnote where the section uses the course's formula. */
         fr_mval *foot = fr_mval_list();
         for (size_t i = 0; i < fr_errata_count(); i++) {
@@ -322,7 +411,9 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
             char text[1024];
             snprintf(text, sizeof text, "Note on a course formula (%s): %s; correct: %s (%s).",
                      e->source, e->course, e->correct, e->why);
-            fr_mval_append(foot, fr_mval_string(text));
+            char pretty[1200];
+            rp_pretty_symbols(text, pretty, sizeof pretty);
+            fr_mval_append(foot, fr_mval_string(pretty));
         }
         fr_mval_set(sec, "footnotes", foot);
     }
@@ -370,6 +461,50 @@ static fr_mval *fresh_bullets(seen_bullets *seen, const fr_mval *bl, const char 
         fr_mval_append(out, fr_mval_string(t));
     }
     return out;
+}
+
+/* Characters of a cell's text (UTF-8 continuation bytes not counted). */
+static size_t text_chars(const fr_mval *cell)
+{
+    const char *t = fr_mval_str(fr_mval_get(cell, "text"));
+    size_t n = 0;
+    for (; t && *t; t++)
+        n += ((unsigned char)*t & 0xc0) != 0x80;
+    return n;
+}
+
+/* A table alone on a slide is set as large as the room allows: about 140 pt of type for its
+ * rows and header together (a slide body is ~375 pt tall, a row ~2.2 times its type), and
+ * no wider than the ~880 pt body (a character ~0.55 of the type, a cell's padding 1.4; a
+ * header may take two lines),
+ * between the usual 13 pt and 22 pt; beside bullets, or with more than six columns, it
+ * keeps the stylesheet's size (0). */
+static double slide_table_pt(const fr_mval *table, size_t rows, bool beside_bullets)
+{
+    const fr_mval *cols = fr_mval_get(table, "columns"), *all = fr_mval_get(table, "rows");
+    size_t nc = fr_mval_length(cols);
+    if (beside_bullets || nc > 6 || nc == 0)
+        return 0;
+    size_t chars = 0;
+    for (size_t c = 0; c < nc; c++) {
+        /* the header may wrap onto two lines here (the stylesheet lets it) */
+        size_t head = text_chars(fr_mval_item(cols, c)), widest = (head + 1) / 2;
+        const char *h = fr_mval_str(fr_mval_get(fr_mval_item(cols, c), "text"));
+        for (size_t run = 0; h && *h; h++) { /* ... but not inside a word */
+            run = *h == ' ' ? 0 : run + 1;
+            widest = run > widest ? run : widest;
+        }
+        for (size_t r = 0; r < fr_mval_length(all); r++) {
+            size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(all, r), "cells"), c));
+            widest = w > widest ? w : widest;
+        }
+        chars += widest;
+    }
+    double pt = 140.0 / (double)(rows + 1);
+    double by_width = 880.0 / (0.55 * (double)chars + 1.4 * (double)nc);
+    pt = pt < by_width ? pt : by_width;
+    pt = pt > 22.0 ? 22.0 : pt < 13.0 ? 13.0 : pt;
+    return (double)(int)(pt * 2.0) / 2.0;
 }
 
 /* The slides: one per figure or table (long tables continue), one per worked example. */
@@ -420,6 +555,7 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             const fr_mval *rows = fr_mval_get(it, "rows");
             size_t n_rows = fr_mval_length(rows);
             size_t n_parts = n_rows > SLIDE_TABLE_ROWS ? (n_rows + SLIDE_TABLE_ROWS - 1) / SLIDE_TABLE_ROWS : 1;
+            size_t per_part = (n_rows + n_parts - 1) / n_parts; /* balanced: 10 + 10 + 8, not 12 + 12 + 4 */
             for (size_t part = 0; part < n_parts; part++) {
                 fr_mval *sl = fr_mval_object();
                 fr_mval_set_number(sl, "page", ++page);
@@ -430,16 +566,21 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 else
                     snprintf(h, sizeof h, "%s (continued)", head);
                 set_headline(sl, h);
+                bool has_bullets = false;
                 if (part == 0) {
                     fr_mval *fresh = fresh_bullets(&seen, bl, head);
-                    fr_mval_set_bool(sl, "has_bullets", fr_mval_length(fresh) > 0);
+                    has_bullets = fr_mval_length(fresh) > 0;
+                    fr_mval_set_bool(sl, "has_bullets", has_bullets);
                     fr_mval_set(sl, "bullets", fresh);
                 }
                 fr_mval *copy = fr_mval_copy(it);
+                double pt = slide_table_pt(it, n_parts > 1 ? per_part : n_rows, has_bullets);
+                if (copy && n_rows && pt > 0)
+                    fr_mval_set_number(copy, "slide_pt", pt);
                 if (n_parts > 1 && copy) {
                     fr_mval *slice = fr_mval_list();
-                    size_t r0 = part * SLIDE_TABLE_ROWS;
-                    for (size_t r = r0; r < n_rows && r < r0 + SLIDE_TABLE_ROWS; r++)
+                    size_t r0 = part * per_part;
+                    for (size_t r = r0; r < n_rows && r < r0 + per_part; r++)
                         fr_mval_append(slice, fr_mval_copy(fr_mval_item(rows, r)));
                     fr_mval_set(copy, "rows", slice);
                     fr_mval_set_bool(copy, "dense", true);
@@ -478,6 +619,9 @@ static void build_errata(fr_mval *root, const fr_mval *sections)
         fr_mval_set_string(o, "course", e->course);
         fr_mval_set_string(o, "correct", e->correct);
         fr_mval_set_string(o, "why", e->why);
+        text_at(o, "course", false);
+        text_at(o, "correct", false);
+        text_at(o, "why", false);
         fr_mval_append(list, o);
     }
     fr_mval_set_bool(root, "has_errata", fr_mval_length(list) > 0);
@@ -528,7 +672,8 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_string(ptab, "label", label);
     fr_mval_set_string(ptab, "anchor", anchor);
     fr_mval_set_string(ptab, "caption",
-                       "Vehicle parameters: given in the file, or derived from what it gives");
+                       "Vehicle parameters in the report's units: given in the file (as written "
+                       "when that differs), or derived from what it gives (in italics)");
     fr_mval_set_bool(ptab, "dense", fr_mval_length(fr_mval_get(ptab, "rows")) > 12);
     fr_mval *pitems = fr_mval_list(), *prefs = fr_mval_list();
     fr_mval_append(pitems, ptab); /* owns ptab from here, also when it fails (frees it) */
@@ -536,7 +681,7 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_string(r, "label", label);
     fr_mval_set_string(r, "anchor", anchor);
     fr_mval_set_string(r, "verb", "lists");
-    fr_mval_set_string(r, "text", "the parameters of the vehicle in its own units");
+    fr_mval_set_string(r, "text", "the parameters of the vehicle, given and derived");
     fr_mval_append(prefs, r);
     fr_mval_set(params, "items", pitems);
     fr_mval_set(params, "notes", fr_mval_list());

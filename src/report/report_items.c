@@ -128,7 +128,8 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
         nc = 64;
     double row_len_max = 0; /* the largest length in a table whose rows carry units */
     for (size_t c = 0; c < nc; c++) {
-        col_kind[c] = fr_display_kind_of_si(fr_dataset_table_unit(ds, t, c));
+        col_kind[c] = fr_display_kind_of_quantity(fr_dataset_table_unit(ds, t, c),
+                                                  fr_dataset_table_header(ds, t, c));
         double len_max = 0;
         for (size_t r = 0; r < nr; r++) {
             fr_cell_view cv = fr_dataset_table_cell(ds, t, r, c);
@@ -185,8 +186,11 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         int rk = -1;
-        if (unit_col != (size_t)-1)
-            rk = fr_display_kind_of_si(fr_dataset_table_cell(ds, t, r, unit_col).text);
+        if (unit_col != (size_t)-1) {
+            fr_cell_view label = fr_dataset_table_cell(ds, t, r, 0);
+            rk = fr_display_kind_of_quantity(fr_dataset_table_cell(ds, t, r, unit_col).text,
+                                             label.kind == FR_CELL_NUMBER ? NULL : label.text);
+        }
         fr_display_scale rs = lengthlike(rk) ? row_scale : FR_SCALE_PART;
         for (size_t c = 0; c < nc; c++) {
             if (skip[c])
@@ -207,8 +211,10 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
                 add_cell(cells, "\xe2\x80\x94", true); /* em dash: no value */
                 continue;
             }
-            int kind = unit_col != (size_t)-1 ? rk : col_kind[c];
-            fr_display_scale sc = unit_col != (size_t)-1 ? rs : col_scale[c];
+            /* a column with a unit of its own ("at (s)") keeps it beside the row's unit */
+            bool by_row = unit_col != (size_t)-1 && col_kind[c] < 0;
+            int kind = by_row ? rk : col_kind[c];
+            fr_display_scale sc = by_row ? rs : col_scale[c];
             char num[64];
             const fr_display_unit *du =
                 kind >= 0 ? fr_display_unit_of(fr_vehicle_unit_system(v), kind, sc) : NULL;
@@ -244,7 +250,7 @@ static fr_mval *scalar_table(rp_build *b, const fr_dataset *ds)
     for (size_t i = 0, n = fr_dataset_scalar_count(ds); i < n; i++) {
         fr_scalar_view s = fr_dataset_scalar_at(ds, i);
         char value[96];
-        rp_fmt_scalar(b->vehicle, s.value, s.unit, value, sizeof value);
+        rp_fmt_scalar(b->vehicle, s.value, s.unit, s.key, value, sizeof value);
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         add_cell(cells, s.description[0] ? s.description : s.key, false);
@@ -330,7 +336,7 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
         key_numbers(b, ds, tab);
         char finding[512];
         if (t == 0 && def->kind == FR_ITEM_TABLE &&
-            rp_finding(b->vehicle, def->name, ds, finding, sizeof finding))
+            rp_finding(b->vehicle, def->name, ds, b->review, finding, sizeof finding))
             fr_mval_set_string(tab, "finding", finding);
         fr_mval_append(items, tab);
         /* One table: the item's summary; several (or a figure's): each one's own title. */
@@ -358,7 +364,8 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
         fflush(stderr);
     }
     /* the plan asked fr_item_applies already */
-    fr_item_request req = {.def = def, .vehicle = b->vehicle, .applies_checked = true};
+    fr_item_request req = {.def = def, .vehicle = b->vehicle, .applies_checked = true,
+                              .review = b->review};
     fr_dataset *ds = NULL;
     fr_item_timing tm = {0};
     fr_drawlist *dl = NULL; /* SVG figures: the chart as drawn, for the vector writer */
@@ -438,7 +445,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
             fr_mval_set_string(it, "csv", fr_strbuf_cstr(&csv_link));
             key_numbers(b, ds, it);
             char finding[512];
-            if (rp_finding(b->vehicle, def->name, ds, finding, sizeof finding))
+            if (rp_finding(b->vehicle, def->name, ds, b->review, finding, sizeof finding))
                 fr_mval_set_string(it, "finding", finding);
             fr_mval_append(items, it);
             add_ref(refs, label, anchor, "shows", def->summary);

@@ -81,7 +81,9 @@ void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, s
 /* The unit kind whose SI spelling is unit ("N/m" -> stiffness); false for none/unknown. */
 bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
 /* A dataset scalar for display: value in vehicle units when the unit is known. */
-void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, char *buf, size_t n);
+/* name (a key, header or label) says whether a force is a weight (fr_display_kind_of_quantity). */
+void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, const char *name, char *buf,
+                   size_t n);
 /* Units as read: "lb-s^2/ft" -> "lb-s²/ft", "N*s/m" -> "N·s/m" (UTF-8). */
 void rp_pretty_units(const char *in, char *out, size_t n);
 /* "Im(lambda)/2pi" -> "Im(λ)/2π": Greek letters and 2π as symbols (UTF-8). */
@@ -101,10 +103,17 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
 fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err);
 fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err);
 
+/* A paragraph's inline equation: MathML the report itself wrote, between these markers; the
+ * rest of the text is plain. rp_para_html gives the paragraph as HTML (text escaped). */
+#define RP_MATH_OPEN "\x01"
+#define RP_MATH_CLOSE "\x02"
+void rp_para_html(const char *text, fr_strbuf *out);
+
 /* ---- findings of items (report_findings.c) ---- */
 typedef struct fr_dataset fr_dataset;
 /* A one-line finding for catalogue item `item` from its data; false when there is none. */
-bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, char *buf, size_t n);
+bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, bool review,
+                char *buf, size_t n);
 
 /* ---- the value list under a figure (report_values.c) ---- */
 /* Sets item's key_numbers (named values with display units and their data keys) and, for a

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "flatride/dataset.h"
 #include "flatride/display_units.h"
@@ -49,10 +50,10 @@ static const struct {
     {"node_bounce", "bounce node (+ ahead of the c.g.)"},
     {"percussion_h", "centre of percussion H, ahead of the c.g."},
     {"percussion_j", "centre of percussion J, behind the c.g."},
-    {"seat_front_pitch_amplitude", "front seat amplitude in the pitch mode"},
-    {"seat_front_bounce_amplitude", "front seat amplitude in the bounce mode"},
-    {"seat_rear_pitch_amplitude", "rear seat amplitude in the pitch mode"},
-    {"seat_rear_bounce_amplitude", "rear seat amplitude in the bounce mode"},
+    {"seat_front_pitch_amplitude", "front seat displacement in the pitch mode"},
+    {"seat_front_bounce_amplitude", "front seat displacement in the bounce mode"},
+    {"seat_rear_pitch_amplitude", "rear seat displacement in the pitch mode"},
+    {"seat_rear_bounce_amplitude", "rear seat displacement in the bounce mode"},
     {"hop_speed", "speed at which the wheel turns at wheel-hop frequency"},
     {"course_overstatement", "slide 68's F/mus over the correct F/ms"},
     {"lag", "delay of the rear wheel l/V"},
@@ -75,6 +76,15 @@ static const struct {
     {"rms_elevation", "RMS road elevation"},
     {"imbalance_mass", "imbalance mass"},
     {"imbalance_radius", "imbalance radius"},
+    {"road_accel_rms", "road input RMS acceleration"},
+    {"seed", "seed of the random road (GSL mt19937)"},
+    {"rms_band_low", "lower end of the RMS band"},
+    {"rms_band_high", "upper end of the RMS band"},
+    {"road_g0", "Gillespie road PSD level G0"},
+    {"road_nu0", "Gillespie break wavenumber \xce\xbd" "0"},
+    {"road_waviness", "waviness w of the class PSD (Gd ~ n^-w)"},
+    {"own_rms_theta", "RMS pitch of the vehicle's own ff/fr"},
+    {"mean_end", "mean of the end frequencies, kept across the family"},
 };
 
 /* SI-unit suffixes of scalar keys, longest first. */
@@ -92,10 +102,15 @@ static void stem_of(const char *key, char *stem, size_t n, int *index)
     while (*p && w + 1 < n) {
         const char *e = strchr(p, '_');
         size_t len = e ? (size_t)(e - p) : strlen(p);
-        bool digits = len > 0 && !*index;
+        bool digits = len > 0 && *index == 0;
         for (size_t i = 0; i < len && digits; i++)
             digits = p[i] >= '0' && p[i] <= '9';
-        if (digits) {
+        /* "ratio_1_00": two numeric parts spell a number (ff/fr = 1.00), not a curve index */
+        const char *next = e ? e + 1 : NULL;
+        bool decimal = digits && next && *next >= '0' && *next <= '9';
+        if (decimal)
+            *index = -1;
+        if (digits && !decimal && *index == 0) {
             *index = atoi(p);
         } else {
             if (w && w + 1 < n)
@@ -132,8 +147,9 @@ static fr_display_scale scale_of_stem(const char *stem)
     static const char *const body[] = {"node", "percussion", "spring_centre", "wheelbase",
                                        "cg_to", "overhang", "l_min", "length", "seat"};
     for (size_t i = 0; i < sizeof body / sizeof body[0]; i++)
-        if (strstr(stem, body[i]))
-            return FR_SCALE_BODY;
+        for (const char *at = strstr(stem, body[i]); at; at = strstr(at + 1, body[i]))
+            if (at == stem || at[-1] == '_') /* a word of the key: not "trave(l_min)" */
+                return FR_SCALE_BODY;
     return FR_SCALE_PART;
 }
 
@@ -144,10 +160,91 @@ static void format_value(const fr_vehicle *v, int kind, fr_display_scale scale, 
         rp_fmt_scaled(v, kind, scale, si, 4, buf, n);
         return;
     }
-    rp_fmt_scalar(v, si, unit, buf, n);
+    rp_fmt_scalar(v, si, unit, NULL, buf, n);
 }
 
 enum { FAMILY_MAX_QTY = 6, FAMILY_MAX_ROWS = 24 };
+
+/* text without its "the "s, lower case */
+static void without_the(const char *in, char *out, size_t n)
+{
+    size_t w = 0;
+    for (const char *p = in; *p && w + 1 < n; p++) {
+        if (strncasecmp(p, "the ", 4) == 0 && (p == in || p[-1] == ' ')) {
+            p += 3;
+            continue;
+        }
+        out[w++] = (char)(*p >= 'A' && *p <= 'Z' ? *p - 'A' + 'a' : *p);
+    }
+    out[w] = '\0';
+}
+
+/* One text contains the other, "the"s aside: the second would only repeat the first. */
+static bool says_the_same(const char *a, const char *b)
+{
+    char x[256], y[256];
+    without_the(a, x, sizeof x);
+    without_the(b, y, sizeof y);
+    return strstr(x, y) || strstr(y, x);
+}
+
+/* A number (not a whole one: those recur by chance) that a table of the dataset shows. */
+static bool in_a_table(const fr_dataset *ds, double x)
+{
+    if (!isfinite(x) || x == floor(x))
+        return false;
+    for (size_t t = 0; t < fr_dataset_table_count(ds); t++)
+        for (size_t r = 0, nr = fr_dataset_table_rows(ds, t); r < nr; r++)
+            for (size_t c = 0, nc = fr_dataset_table_columns(ds, t); c < nc; c++) {
+                fr_cell_view cv = fr_dataset_table_cell(ds, t, r, c);
+                if (cv.kind == FR_CELL_NUMBER && fabs(cv.value - x) <= 1e-9 * fabs(x))
+                    return true;
+            }
+    return false;
+}
+
+/* More than one scalar of the dataset has this description. */
+static bool description_shared(const fr_dataset *ds, const char *description)
+{
+    int n = 0;
+    for (size_t i = 0; description[0] && i < fr_dataset_scalar_count(ds) && n < 2; i++)
+        n += strcmp(fr_dataset_scalar_at(ds, i).description, description) == 0;
+    return n > 1;
+}
+
+/* The key's stem in words: "quarter_accel_max_time" -> "quarter car, body acceleration max". */
+static void words_of(const char *stem, char *buf, size_t n)
+{
+    static const struct {
+        const char *word, *say;
+    } k_words[] = {
+        {"quarter", "quarter car,"}, {"half", "half car,"}, {"accel", "body acceleration"},
+        {"sprung", "body displacement"}, {"unsprung", "wheel displacement"},
+        {"travel", "suspension travel"}, {"rms", "RMS"}, {"theta", "pitch"},
+        {"hz", ""}, {"time", ""}, {"rear", "rear"}, {"front", "front"},
+    };
+    size_t w = 0;
+    buf[0] = '\0';
+    for (const char *p = stem; *p && w + 1 < n;) {
+        const char *e = strchr(p, '_');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        char word[64];
+        snprintf(word, sizeof word, "%.*s", (int)(len < 63 ? len : 63), p);
+        const char *say = word;
+        for (size_t i = 0; i < sizeof k_words / sizeof k_words[0]; i++)
+            if (strcmp(k_words[i].word, word) == 0)
+                say = k_words[i].say;
+        if (say[0])
+            w += (size_t)snprintf(buf + w, n - w, "%s%s", w ? " " : "", say);
+        if (w >= n)
+            w = n - 1;
+        p += len;
+        if (*p == '_')
+            p++;
+    }
+    if (w && buf[w - 1] == ',')
+        buf[w - 1] = '\0';
+}
 
 bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
                size_t summary_n)
@@ -174,7 +271,7 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
             known = known || strcmp(fam[f], stem) == 0;
         if (!known && n_fam < FAMILY_MAX_QTY) {
             snprintf(fam[n_fam], sizeof fam[0], "%s", stem);
-            fam_kind[n_fam++] = fr_display_kind_of_si(s.unit);
+            fam_kind[n_fam++] = fr_display_kind_of_quantity(s.unit, s.key);
         }
     }
     fr_mval *list = fr_mval_list();
@@ -188,10 +285,19 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         const char *name = name_of_stem(stem);
         if (!name && !s.description[0])
             continue; /* nothing to call it by: the data export has it */
-        int kind = fr_display_kind_of_si(s.unit);
+        if (in_a_table(ds, s.value))
+            continue; /* a table of the item shows it already, named by its row and column */
+        int kind = fr_display_kind_of_quantity(s.unit, s.key);
         char value[96], label[256];
         format_value(v, kind, scale_of_stem(stem), s.value, s.unit, value, sizeof value);
         rp_sentence(name ? name : s.description, label, sizeof label);
+        if (!name && strncmp(s.key, "iso_", 4) != 0 && description_shared(ds, s.description)) {
+            /* "time of the peak after the front wheel's input" for ten peaks: say which */
+            char which[128];
+            words_of(stem, which, sizeof which);
+            size_t l = strlen(label);
+            snprintf(label + l, sizeof label - l, ": %s", which);
+        }
         /* "iso_c_gd_n0": the road class is part of the key */
         if (strncmp(s.key, "iso_", 4) == 0 && s.key[4] && s.key[5] == '_') {
             size_t l = strlen(label);
@@ -203,7 +309,11 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         fr_mval_set_string(o, "key", s.key);
         char why[256];
         rp_pretty_symbols(s.description, why, sizeof why);
-        if (name && why[0] && !strcasestr(name, why) && !strcasestr(why, name))
+        char pretty_name[256];
+        rp_pretty_symbols(name ? name : "", pretty_name, sizeof pretty_name);
+        /* a note that repeats the name, or names a key (study.rms_band), says nothing */
+        if (name && why[0] && !says_the_same(pretty_name, why) && !strchr(why, '_') &&
+            !strstr(why, "study."))
             fr_mval_set_string(o, "why", why);
         fr_mval_append(list, o);
     }
@@ -247,8 +357,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
             char stem[96];
             int k;
             stem_of(s.key, stem, sizeof stem, &k);
-            if (k <= 0 || !s.description[0])
-                continue;
+            if (k <= 0 || !s.description[0] || strcmp(stem, fam[0]) != 0)
+                continue; /* the first quantity's descriptions name the curves, or none do */
             if (!d1)
                 d1 = s.description;
             else if (strcmp(d1, s.description) != 0)
@@ -297,7 +407,10 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
             fr_mval_destroy(vals);
             continue;
         }
-        if (!curve[0] || !distinct)
+        if ((!curve[0] || !distinct) && fam_kind[0] >= 0 && isfinite(last[0]))
+            /* no names: the first quantity tells the curves apart ("32.2 km/h") */
+            rp_fmt_scaled(v, fam_kind[0], scale_of_stem(fam[0]), last[0], 3, curve, sizeof curve);
+        else if (!curve[0] || !distinct)
             snprintf(curve, sizeof curve, "%d", idx);
         if (!first_label[0])
             snprintf(first_label, sizeof first_label, "%s", curve);

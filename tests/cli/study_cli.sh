@@ -94,9 +94,9 @@ status 1 compare_not_applicable "$bin" figure elevation -v jaguar -v course
 # the comparison report: what changed, every scalar with its change, verdicts, figures
 sed 's/^ride_rate = 2364.0 lb\/ft/ride_rate = 1800 lb\/ft/; s/^title = .*/title = Softer front/' jag.ini > soft.ini
 check compare_report "$bin" report -v jaguar -v soft.ini -o cmp --quiet
-grep -q '<td>front.ride_rate</td><td class="num">2364.0 lb/ft</td><td class="num">1800 lb/ft</td>' cmp/index.html \
+grep -q '<td>front.ride_rate</td><td class="num">197 lb/in</td><td class="num">150 lb/in</td>' cmp/index.html \
   && ok || bad "the report names the changed input"
-grep -q 'bounce_freq_hz</td><td>Hz</td><td class="num">1.1573</td><td class="num">[0-9.]*</td><td class="num changed">-' cmp/index.html \
+grep -q '<code>bounce_freq_hz</code></td><td>Hz</td><td class="num"[^>]*>1.1573</td><td class="num"[^>]*>[0-9.]*</td><td class="num changed">-' cmp/index.html \
   && ok || bad "a softer front lowers the bounce frequency, with its change"
 grep -q '<td>olley-criteria</td><td>criterion_1</td><td class="changed">fail</td><td class="changed">pass</td>' cmp/index.html \
   && ok || bad "Olley's first criterion passes with the softer front"
