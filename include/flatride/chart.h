@@ -220,6 +220,32 @@ fr_status fr_panel_add_vline(fr_panel *panel, double x, const char *label,
 fr_status fr_panel_add_point(fr_panel *panel, double x, double y, const char *label,
                              const fr_series_style *style);
 
+/* ---- label placement ------------------------------------------------------------------ */
+
+/* Every text the chart draws inside a plot - annotations, point labels, reference-line and
+ * band labels, dimension labels - is placed by the chart, not by the figure: the layout
+ * collects them per panel, then places them one by one, higher priority first (ties in the
+ * order added), each at the first of its candidate positions (the given one, then the eight
+ * around its anchor, then farther out) that stays inside the plot clear of text already
+ * placed, of markers, arrow tips and the legend, preferring spots over the fewest data
+ * lines. When no spot fits, the short form is tried; when that does not fit either, the label
+ * is left out (FR_PLACE_KEEP: drawn at its least crowded spot instead). Deterministic. */
+enum {
+    FR_PLACE_FIXED = 1,         /* exactly where given, never moved nor dropped (placed first) */
+    FR_PLACE_KEEP = 2           /* never dropped */
+};
+enum { FR_PRIORITY_LOW = -10, FR_PRIORITY_NORMAL = 0, FR_PRIORITY_HIGH = 10 };
+
+typedef struct fr_label_opts {
+    const char *short_text;     /* used when the full text fits nowhere; NULL = none */
+    int priority;               /* FR_PRIORITY_*, any int; 0 = normal */
+    int placement;              /* FR_PLACE_* flags; 0 = candidates as described above */
+} fr_label_opts;
+
+/* Placement options for the label of the item added last to the panel (a point, a reference
+ * line, a band, a dimension or an annotation); FR_ERR_USAGE when it has no label. */
+fr_status fr_panel_set_label_opts(fr_panel *panel, const fr_label_opts *opts);
+
 typedef struct fr_annotation {
     const char *text;           /* UTF-8; required */
     double x, y;                /* where the text is anchored, data units */
@@ -230,10 +256,14 @@ typedef struct fr_annotation {
     float size_px;              /* font size; 0 = theme annotation size (18 px) */
     bool bold;
     bool on_y2;                 /* y and arrow_y are on the secondary y axis */
+    const char *short_text;     /* placement (see above): the short form; NULL = none */
+    int priority;               /* FR_PRIORITY_*; 0 = normal */
+    int placement;              /* FR_PLACE_* flags */
 } fr_annotation;
 
 /* Text in data coordinates, optionally with an arrow from the text's box to the tip; drawn
- * on top, clipped to the plot area. Not part of the automatic range. */
+ * on top, clipped to the plot area, placed as described above ((x, y) with the anchor is the
+ * first candidate). Not part of the automatic range. */
 fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *annotation);
 
 /* ---- drawing mode (line art; usable in any panel, meant for drawing panels) ------------ */

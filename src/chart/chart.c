@@ -88,6 +88,7 @@ fr_chart *fr_chart_create(const fr_chart_config *cfg, fr_error *err)
 static void free_item(chart_item *it)
 {
     free(it->label);
+    free(it->short_label);
     free(it->x);
     free(it->y);
     free(it->y_hi);

@@ -38,7 +38,10 @@ typedef struct chart_item {
     fr_series_style series;  /* LINE, HLINE, VLINE, POINT */
     fr_fill_style fill;      /* BAND, HBAND, VBAND */
     fr_shape_style shape;    /* POLYGON, CIRCLE, ARC, DIMENSION */
-    fr_annotation ann;       /* TEXT (text points at label) */
+    fr_annotation ann;       /* TEXT (text points at label, short_text at short_label) */
+    char *short_label;       /* the label's short form; NULL = none */
+    int priority;            /* label placement (fr_label_opts) */
+    int placement;
 } chart_item;
 
 struct fr_panel {

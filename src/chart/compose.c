@@ -18,14 +18,19 @@ static chart_item *copy_item(fr_panel *p, const chart_item *src, const char *lab
     *it = *src;
     it->label = own;
     it->x = it->y = it->y_hi = NULL;
+    it->short_label = NULL;
+    if (src->short_label && !(it->short_label = chart_dup_str(src->short_label)))
+        goto nomem;
     if (src->x && !(it->x = chart_dup_doubles(src->x, src->n)))
         goto nomem;
     if (src->y && !(it->y = chart_dup_doubles(src->y, src->n)))
         goto nomem;
     if (src->y_hi && !(it->y_hi = chart_dup_doubles(src->y_hi, src->n)))
         goto nomem;
-    if (src->kind == ITEM_TEXT)
+    if (src->kind == ITEM_TEXT) {
         it->ann.text = it->label;
+        it->ann.short_text = it->short_label;
+    }
     return it;
 nomem:
     chart_nomem(p->chart);

@@ -2,6 +2,7 @@
 /* Series, bands, reference lines, points and annotations: copied, checked, surveyed for
  * undrawable values (warnings). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "chart_internal.h"
@@ -271,6 +272,12 @@ fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *a)
         return chart->err.status;
     it->ann = *a;
     it->ann.text = it->label;
+    it->ann.short_text = NULL;
+    if (a->short_text && *a->short_text && !(it->short_label = chart_dup_str(a->short_text)))
+        return chart_nomem(chart);
+    it->ann.short_text = it->short_label;
+    it->priority = a->priority;
+    it->placement = a->placement;
     if (it->ann.color.a == 0)
         it->ann.color = THEME_TEXT_COLOR;
     it->on_y2 = a->on_y2;
@@ -289,4 +296,25 @@ fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *a)
                    panel->index, a->text);
     }
     return chart->err.status;
+}
+
+fr_status fr_panel_set_label_opts(fr_panel *panel, const fr_label_opts *opts)
+{
+    fr_status st = chart_usable(panel);
+    if (st != FR_OK)
+        return st;
+    fr_chart *chart = panel->chart;
+    chart_item *it = panel->n_items ? &panel->items[panel->n_items - 1] : NULL;
+    if (!opts || !it || !it->label)
+        return fr_error_set(&chart->err, FR_ERR_USAGE,
+                            "panel %d: label options for an item without a label", panel->index);
+    free(it->short_label);
+    it->short_label = NULL;
+    if (opts->short_text && *opts->short_text && !(it->short_label = chart_dup_str(opts->short_text)))
+        return chart_nomem(chart);
+    if (it->kind == ITEM_TEXT)
+        it->ann.short_text = it->short_label;
+    it->priority = opts->priority;
+    it->placement = opts->placement;
+    return FR_OK;
 }

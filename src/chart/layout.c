@@ -269,7 +269,9 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
         title_emit(ctx, pl->panel->spec.title, &pl->title, (pl->plot.x0 + pl->plot.x1) / 2,
                    pl->plot.y0 - th->gap_px, false);
     fr_drawlist_clip(ctx->dl, pl->plot);
-    series_emit(ctx, pl, 2);
+    series_emit(ctx, pl, 2); /* labels (with the dimension labels of layer 1) submitted */
+    legend_prepare(ctx, pl);
+    place_run(ctx, pl);
     legend_emit(ctx, pl);
     fr_drawlist_clip_none(ctx->dl);
     if (tmp.failed)
@@ -356,6 +358,9 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
         for (size_t k = 0; k < pl->n_obstacles; k++)
             fbuf_free(&pl->obstacles[k]);
         free(pl->obstacles);
+        rect_list_free(&pl->markers);
+        rect_list_free(&pl->taken);
+        free(pl->reqs);
     }
     free(ctx.panels);
     if (ctx.status != FR_OK) {

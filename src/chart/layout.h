@@ -29,13 +29,49 @@ typedef struct data_extent {
     double lo, hi;         /* NaN when nothing contributed */
 } data_extent;
 
-/* A title set in one or two lines, shrunk when needed to fit a width. */
+/* A title set in one or two lines, shrunk (to 0.6 of its size at most) when needed to fit a
+ * width, and shortened with an ellipsis when even that is too wide. */
 typedef struct title_fit {
     float size_px;
     int lines;             /* 0 (no title), 1 or 2 */
-    size_t split;          /* two lines: byte offset of the space that breaks them */
+    size_t start[2], len[2]; /* each line: bytes of the title it shows */
+    bool ellipsis[2];      /* the line ends in "…" (cut short) */
     float line_h_px;       /* ascent + descent at size_px */
 } title_fit;
+
+/* A candidate position for a label: the text drawn at (x, y) with an anchor, pixels. */
+typedef struct label_spot {
+    double x, y;
+    int anchor;
+} label_spot;
+
+enum { LABEL_MAX_SPOTS = 32 };
+
+/* A label waiting for placement (place.c). Strings belong to the chart. */
+typedef struct label_req {
+    const char *text, *short_text;
+    fr_font_style font;
+    float size_px;
+    fr_rgba color;
+    label_spot spot[LABEL_MAX_SPOTS];
+    size_t n_spots;
+    int priority, placement; /* fr_label_opts */
+    size_t order;            /* submission order: ties in priority keep it */
+    bool arrow;              /* an arrow from the placed box to (tip_x, tip_y), pixels */
+    double tip_x, tip_y;
+} label_req;
+
+/* A growing array of pixel rectangles. */
+typedef struct rect_list {
+    fr_rect_px *r;
+    size_t n, cap;
+} rect_list;
+
+/* The legend box's geometry at its chosen font size (legend.c). */
+typedef struct legend_geom {
+    float font_px, pad, row_h, swatch_w, text_h, col_w, width, height;
+    size_t rows, cols, per_col;
+} legend_geom;
 
 typedef struct panel_layout {
     const fr_panel *panel;
@@ -49,6 +85,13 @@ typedef struct panel_layout {
     int group_first;       /* index of the first panel of its shared-x group */
     fbuf *obstacles;       /* clipped pixel polylines of data, for legend placement */
     size_t n_obstacles, cap_obstacles;
+    rect_list markers;     /* boxes of markers and arrow tips: no text over them */
+    rect_list taken;       /* boxes of placed text and the legend */
+    label_req *reqs;       /* labels waiting for placement */
+    size_t n_reqs, cap_reqs;
+    bool legend_on;        /* the legend, placed before the labels */
+    legend_geom legend;
+    float legend_x, legend_y;
 } panel_layout;
 
 typedef struct emit_ctx {
@@ -146,7 +189,7 @@ bool band_span_px(const axis_layout *a, double v0, double v1, double lim0, doubl
 
 /* shapes.c: polygons, circles, arcs (layer 1); dimension lines; arrows in pixels. */
 void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s, fbuf *out);
-void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it);
+void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
 void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1,
                 float w, fr_rgba color, bool head_at_start);
 
@@ -157,8 +200,9 @@ void text_box_px(const fr_text_metrics *m, double x, double y, int anchor, doubl
                  double *by0, double *bx1, double *by1);
 void label_text(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double y, float size,
                 fr_font_style font, int anchor, fr_rgba color);
-void annotation_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it);
-void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, const fr_rect_px *legend);
+/* Submit the label of an item (annotation, reference line, band, point, dimension). */
+void annotation_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
+void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
 
 /* Markers in pixel space (also used for legend swatches). */
 void draw_marker(emit_ctx *ctx, fr_marker m, double x, double y, float size_px, fr_rgba color);
@@ -166,12 +210,25 @@ void draw_marker(emit_ctx *ctx, fr_marker m, double x, double y, float size_px, 
 /* The stroke style for a series line style. */
 fr_stroke_style line_stroke(fr_line_style line, float width_px, fr_rgba color);
 
-/* legend.c: the panel's legend, placed and drawn (after the data). */
+/* legend.c: place the panel's legend (after the data and the collection of labels, before
+ * the labels are placed: its box becomes taken), then draw it (after the labels). */
+void legend_prepare(emit_ctx *ctx, panel_layout *pl);
 void legend_emit(emit_ctx *ctx, panel_layout *pl);
 
-/* The legend's box when it sits in a named corner (known before the data are drawn, so that
- * labels can keep clear of it); false for automatic placement or no legend. */
-bool legend_fixed_box(emit_ctx *ctx, const panel_layout *pl, fr_rect_px *box);
+/* place.c: labels placed by priority against what the panel holds (see flatride/chart.h). */
+void rect_list_add(emit_ctx *ctx, rect_list *l, fr_rect_px r);
+void rect_list_free(rect_list *l);
+bool rects_overlap(fr_rect_px a, fr_rect_px b, double slack_px);
+/* A box where no text may go (a marker, an arrow tip). */
+void marker_add(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1);
+/* A label request; its spots are tried in order. */
+void place_submit(emit_ctx *ctx, panel_layout *pl, const label_req *req);
+/* Spots around the point (x, y) at distances d (pixels) and further by line heights. */
+void spots_around(label_req *req, double x, double y, double d, double line_h_px);
+/* Place and draw every submitted label (and annotation arrows); empties the queue. */
+void place_run(emit_ctx *ctx, panel_layout *pl);
+/* The box of the first spot of a request (full text). */
+fr_rect_px place_first_box(emit_ctx *ctx, const label_req *req);
 
 /* Record a data polyline for legend placement. */
 void obstacle_add(emit_ctx *ctx, panel_layout *pl, const fbuf *poly);

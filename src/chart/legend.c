@@ -1,27 +1,32 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The legend: entries with swatches in an opaque box, placed in a named corner or where it
- * covers the least data. */
+ * covers the least (matplotlib's loc="best"): no marker, arrow tip or label anchor if that
+ * can be had, then the least data line length. */
 #include <math.h>
 #include <string.h>
 
 #include "layout.h"
-
-typedef struct legend_geom {
-    float font_px, pad, row_h, swatch_w, text_h, col_w, width, height;
-    size_t rows, cols, per_col;
-} legend_geom;
 
 static bool in_legend(const chart_item *it)
 {
     return !it->skipped && it->label && (it->kind == ITEM_LINE || it->kind == ITEM_BAND);
 }
 
-/* Data length (px) under the box, markers counted by their size. */
-static double coverage(const panel_layout *pl, const clip_rect *box)
+/* The score of a box: markers, arrow tips and the first spots of the labels waiting for
+ * placement under it count most (each as much as a long line), then data length (px). */
+static double coverage(emit_ctx *ctx, const panel_layout *pl, const clip_rect *box)
 {
     double total = 0;
     for (size_t i = 0; i < pl->n_obstacles; i++)
         total += covered_length(box, pl->obstacles[i].v, pl->obstacles[i].n);
+    fr_rect_px b = {(float)box->x0, (float)box->y0, (float)box->x1, (float)box->y1};
+    double heavy = 1e5;
+    for (size_t i = 0; i < pl->markers.n; i++)
+        if (rects_overlap(b, pl->markers.r[i], 0))
+            total += heavy;
+    for (size_t i = 0; i < pl->n_reqs; i++)
+        if (rects_overlap(b, place_first_box(ctx, &pl->reqs[i]), 0))
+            total += heavy * 0.5;
     return total;
 }
 
@@ -65,14 +70,13 @@ static void legend_measure(emit_ctx *ctx, const panel_layout *pl, float font_px,
 }
 
 /* Size and position of the legend box; false when there is no legend. Automatic placement
- * uses the obstacles recorded so far unless fixed_only, which answers for named corners
- * only. */
-static bool legend_place(emit_ctx *ctx, const panel_layout *pl, bool fixed_only, legend_geom *g,
-                         float *bx_out, float *by_out)
+ * uses the obstacles recorded so far. */
+static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, float *bx_out,
+                         float *by_out)
 {
     const fr_panel *p = pl->panel;
     const chart_theme *th = &ctx->th;
-    if (p->spec.legend == FR_LEGEND_NONE || (fixed_only && p->spec.legend == FR_LEGEND_AUTO))
+    if (p->spec.legend == FR_LEGEND_NONE)
         return false;
     const fr_rect_px *r = &pl->plot;
     float inset = th->gap_px * 1.25f;
@@ -90,53 +94,62 @@ static bool legend_place(emit_ctx *ctx, const panel_layout *pl, bool fixed_only,
     /* Candidates in order of preference (ties keep the earlier one). */
     const float cand[9][2] = {{xr, yt}, {xl, yt}, {xl, yb}, {xr, yb}, {xr, yc},
                               {xl, yc}, {xc, yb}, {xc, yt}, {xc, yc}};
-    float bx, by;
+    /* A named corner is the figure's preference: kept unless it covers markers, labels or
+     * clearly more data than the best candidate (then the legend moves there). */
+    int pref = 0;
     switch (p->spec.legend) {
-    case FR_LEGEND_TOP_LEFT: bx = xl, by = yt; break;
-    case FR_LEGEND_BOTTOM_LEFT: bx = xl, by = yb; break;
-    case FR_LEGEND_BOTTOM_RIGHT: bx = xr, by = yb; break;
-    case FR_LEGEND_TOP_RIGHT: bx = xr, by = yt; break;
-    default: {
-        double best = INFINITY;
-        bx = xr;
-        by = yt;
-        for (int c = 0; c < 9; c++) {
-            double m = th->gap_px * 0.5;
-            clip_rect box = {cand[c][0] - m, cand[c][1] - m, cand[c][0] + g->width + m,
-                             cand[c][1] + g->height + m};
-            double cov = coverage(pl, &box);
-            if (cov < best - 0.5) {
-                best = cov;
-                bx = cand[c][0];
-                by = cand[c][1];
-            }
+    case FR_LEGEND_TOP_LEFT: pref = 1; break;
+    case FR_LEGEND_BOTTOM_LEFT: pref = 2; break;
+    case FR_LEGEND_BOTTOM_RIGHT: pref = 3; break;
+    default: pref = 0; break;
+    }
+    double m = th->gap_px * 0.5, score[9], best = INFINITY;
+    int pick = pref;
+    for (int c = 0; c < 9; c++) {
+        clip_rect box = {cand[c][0] - m, cand[c][1] - m, cand[c][0] + g->width + m,
+                         cand[c][1] + g->height + m};
+        score[c] = coverage(ctx, pl, &box);
+        if (score[c] < best - 0.5) {
+            best = score[c];
+            if (p->spec.legend == FR_LEGEND_AUTO)
+                pick = c;
         }
-        break;
     }
+    if (p->spec.legend != FR_LEGEND_AUTO) {
+        double slack = 0.03 * (r->x1 - r->x0);
+        if (score[pref] > best + slack)
+            for (int c = 0; c < 9; c++)
+                if (score[c] <= best + 0.5) {
+                    pick = c;
+                    break;
+                }
     }
+    float bx = cand[pick][0], by = cand[pick][1];
     *bx_out = roundf(bx);
     *by_out = roundf(by);
     return true;
 }
 
-bool legend_fixed_box(emit_ctx *ctx, const panel_layout *pl, fr_rect_px *box)
+void legend_prepare(emit_ctx *ctx, panel_layout *pl)
 {
-    legend_geom g;
     float bx, by;
-    if (!legend_place(ctx, pl, true, &g, &bx, &by))
-        return false;
-    *box = (fr_rect_px){bx, by, bx + g.width, by + g.height};
-    return true;
+    pl->legend_on = legend_place(ctx, pl, &pl->legend, &bx, &by);
+    if (!pl->legend_on)
+        return;
+    pl->legend_x = bx;
+    pl->legend_y = by;
+    rect_list_add(ctx, &pl->taken,
+                  (fr_rect_px){bx, by, bx + pl->legend.width, by + pl->legend.height});
 }
 
 void legend_emit(emit_ctx *ctx, panel_layout *pl)
 {
     const fr_panel *p = pl->panel;
     const chart_theme *th = &ctx->th;
-    legend_geom g;
-    float bx, by;
-    if (!legend_place(ctx, pl, false, &g, &bx, &by))
+    if (!pl->legend_on)
         return;
+    legend_geom g = pl->legend;
+    float bx = pl->legend_x, by = pl->legend_y;
 
     fr_drawlist_rect(ctx->dl, (fr_rect_px){bx, by, bx + g.width, by + g.height}, THEME_LEGEND_BG);
     float edge[8] = {bx, by, bx + g.width, by, bx + g.width, by + g.height, bx, by + g.height};

@@ -182,6 +182,7 @@ static void draw_line(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scr
             if (!(x >= cr.x0 && x <= cr.x1 && y >= cr.y0 && y <= cr.y1))
                 continue; /* also drops NaN */
             draw_marker(ctx, st->marker, x, y, ms, st->color);
+            marker_add(ctx, pl, x - ms / 2, y - ms / 2, x + ms / 2, y + ms / 2);
             /* A marker is an obstacle the size of its diameter. */
             fbuf_push(out, x - ms / 2, y);
             fbuf_push(out, x + ms / 2, y);
@@ -299,10 +300,6 @@ static void draw_ref(emit_ctx *ctx, panel_layout *pl, const chart_item *it, fbuf
 void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
 {
     const fr_panel *p = pl->panel;
-    fr_rect_px legend_box;
-    const fr_rect_px *legend = NULL;
-    if (layer == 2 && legend_fixed_box(ctx, pl, &legend_box))
-        legend = &legend_box;
     scratch s = {0};
     fbuf out = {0};
     for (size_t i = 0; i < p->n_items && ctx->status == FR_OK; i++) {
@@ -315,7 +312,7 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
             if (layer == 0)
                 draw_span(ctx, pl, it);
             else if (layer == 2)
-                labels_emit(ctx, pl, it, legend);
+                labels_submit(ctx, pl, it, i);
             break;
         case ITEM_BAND:
             if (layer == 0)
@@ -330,7 +327,7 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
             if (layer == 1)
                 draw_ref(ctx, pl, it, &out);
             else if (layer == 2)
-                labels_emit(ctx, pl, it, legend);
+                labels_submit(ctx, pl, it, i);
             break;
         case ITEM_POINT:
             if (layer == 1) {
@@ -338,15 +335,17 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
                 double y = axis_to_px(item_yaxis(pl, it), it->v[1]);
                 float ms = scaled_px(ctx, it->series.marker_size_px, ctx->th.marker_px);
                 clip_rect cr = plot_grown(&pl->plot, ms / 2);
-                if (x >= cr.x0 && x <= cr.x1 && y >= cr.y0 && y <= cr.y1)
+                if (x >= cr.x0 && x <= cr.x1 && y >= cr.y0 && y <= cr.y1) {
                     draw_marker(ctx, it->series.marker, x, y, ms, it->series.color);
+                    marker_add(ctx, pl, x - ms / 2, y - ms / 2, x + ms / 2, y + ms / 2);
+                }
             } else if (layer == 2) {
-                labels_emit(ctx, pl, it, legend);
+                labels_submit(ctx, pl, it, i);
             }
             break;
         case ITEM_TEXT:
             if (layer == 2)
-                annotation_emit(ctx, pl, it);
+                annotation_submit(ctx, pl, it, i);
             break;
         case ITEM_POLYGON:
         case ITEM_CIRCLE:
@@ -356,7 +355,7 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, int layer)
             break;
         case ITEM_DIMENSION:
             if (layer == 1)
-                dimension_emit(ctx, pl, it);
+                dimension_emit(ctx, pl, it, i);
             break;
         }
     }

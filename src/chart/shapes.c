@@ -23,6 +23,7 @@ static void draw_closed(emit_ctx *ctx, panel_layout *pl, const fr_shape_style *s
         clip_polyline(&cr, x, y, n + 1, out);
         fr_stroke_style ss = line_stroke(st->line, w, st->stroke);
         emit_stroke(ctx, out, &ss);
+        obstacle_add(ctx, pl, out); /* labels prefer spots off the outline */
     }
 }
 
@@ -58,6 +59,10 @@ void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *
             s->y[i] = axis_to_px(ya, cy + r * sin(a));
         }
         draw_closed(ctx, pl, &it->shape, s->x, s->y, n, out);
+        /* A small circle is a symbol (a hub, the c.g.): no text over it. */
+        double rpx = fmax(rx, ry), px = axis_to_px(&pl->x, cx), py = axis_to_px(ya, cy);
+        if (rpx <= 2 * ctx->th.marker_px)
+            marker_add(ctx, pl, px - rpx, py - rpx, px + rpx, py + rpx);
         return;
     }
     /* ARC */
@@ -122,7 +127,7 @@ void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1
         arrow_head(ctx, x0, y0, -dx, -dy, head, color);
 }
 
-void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
+void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order)
 {
     const axis_layout *xa = &pl->x, *ya = &pl->y;
     double x0 = it->v[0], y0 = it->v[1], x1 = it->v[2], y1 = it->v[3], off = it->v[4];
@@ -161,16 +166,41 @@ void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
         eny = -1;
     }
     arrow_emit(ctx, pl, d0x, d0y, d1x, d1y, w, st->stroke, true);
+    /* The dimension and extension lines are data for label placement. */
+    fbuf ob = {0};
+    const double ox[8] = {d0x, d1x, NAN, p0x, d0x, NAN, p1x, d1x};
+    const double oy[8] = {d0y, d1y, NAN, p0y, d0y, NAN, p1y, d1y};
+    clip_polyline(&(clip_rect){pl->plot.x0, pl->plot.y0, pl->plot.x1, pl->plot.y1}, ox, oy, 8, &ob);
+    obstacle_add(ctx, pl, &ob);
+    if (ob.failed)
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory drawing a dimension");
+    fbuf_free(&ob);
     if (!it->label)
         return;
-    /* The label sits on the outer side of the dimension line, centred. */
-    double mx = (d0x + d1x) / 2 + enx * ctx->th.gap_px * 0.5;
-    double my = (d0y + d1y) / 2 + eny * ctx->th.gap_px * 0.5;
-    int anchor;
-    if (fabs(eny) >= fabs(enx))
-        anchor = FR_ANCHOR_CENTER | (eny > 0 ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
-    else
-        anchor = FR_ANCHOR_MIDDLE | (enx > 0 ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT);
-    label_text(ctx, pl, it->label, mx, my, ctx->th.annot_px, FR_FONT_REGULAR, anchor,
-               THEME_TEXT_COLOR);
+    /* The label sits on the outer side of the dimension line, centred; else on the inner
+     * side, or moved along the line towards either end. */
+    label_req q = {.text = it->label,
+                   .short_text = it->short_label,
+                   .font = FR_FONT_REGULAR,
+                   .size_px = ctx->th.annot_px,
+                   .color = THEME_TEXT_COLOR,
+                   .priority = it->priority,
+                   .placement = it->placement,
+                   .order = order};
+    double gp = ctx->th.gap_px * 0.5;
+    const double along[5] = {0.5, 0.3, 0.7, 0.15, 0.85};
+    for (int side = 0; side < 2; side++) {
+        double sx = side == 0 ? enx : -enx, sy = side == 0 ? eny : -eny;
+        int anchor;
+        if (fabs(sy) >= fabs(sx))
+            anchor = FR_ANCHOR_CENTER | (sy > 0 ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
+        else
+            anchor = FR_ANCHOR_MIDDLE | (sx > 0 ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT);
+        for (int k = 0; k < 5; k++) {
+            double mx = d0x + (d1x - d0x) * along[k] + sx * gp;
+            double my = d0y + (d1y - d0y) * along[k] + sy * gp;
+            q.spot[q.n_spots++] = (label_spot){mx, my, anchor};
+        }
+    }
+    place_submit(ctx, pl, &q);
 }

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Figure and panel titles: one line, or two balanced lines, shrunk to fit a width. */
+/* Figure and panel titles: one line, or two balanced lines, shrunk to a floor to fit a width,
+ * then cut short with an ellipsis: never wider than the room they are given. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -7,41 +8,104 @@
 
 #include "layout.h"
 
-/* One line at full size if it fits; one line slightly smaller if that fits; otherwise two
- * lines broken at the space that balances them, shrunk (to at most 0.6) to fit. */
+static const char k_ellipsis[] = "\xe2\x80\xa6"; /* U+2026 */
+
+enum { TITLE_LINE_MAX = 1024 };
+
+/* Line i of a fitted title as a string (with its ellipsis). */
+static void line_text(const char *text, const title_fit *f, int i, char *out, size_t cap)
+{
+    size_t n = f->len[i] < cap - sizeof k_ellipsis ? f->len[i] : cap - sizeof k_ellipsis;
+    memcpy(out, text + f->start[i], n);
+    out[n] = '\0';
+    if (f->ellipsis[i])
+        memcpy(out + n, k_ellipsis, sizeof k_ellipsis);
+}
+
+static float line_width(emit_ctx *ctx, const char *text, const title_fit *f, int i, float size)
+{
+    char buf[TITLE_LINE_MAX];
+    line_text(text, f, i, buf, sizeof buf);
+    return ctx_measure(ctx, FR_FONT_BOLD, size, buf).width_px;
+}
+
+static float widest(emit_ctx *ctx, const char *text, const title_fit *f, float size)
+{
+    float w = 0;
+    for (int i = 0; i < f->lines; i++)
+        w = fmaxf(w, line_width(ctx, text, f, i, size));
+    return w;
+}
+
+/* The largest size (in quarter pixels, down to floor) at which every line fits. */
+static float fit_size(emit_ctx *ctx, const char *text, const title_fit *f, float size,
+                      float floor_px, double max_w_px)
+{
+    float w = widest(ctx, text, f, size);
+    if (w <= max_w_px || !(w > 0))
+        return size;
+    float s = fmaxf(floor_px, floorf(size * (float)(max_w_px / w) * 4) / 4);
+    while (s > floor_px && widest(ctx, text, f, s) > max_w_px)
+        s = fmaxf(floor_px, s - 0.25f);
+    return s;
+}
+
+/* Back a line off, at a UTF-8 boundary and preferably a space, until it fits with "…". */
+static void ellipsise(emit_ctx *ctx, const char *text, title_fit *f, int i, double max_w_px)
+{
+    while (f->len[i] > 1 && line_width(ctx, text, f, i, f->size_px) > max_w_px) {
+        size_t n = f->len[i] - 1;
+        while (n > 1 && ((unsigned char)text[f->start[i] + n] & 0xC0) == 0x80)
+            n--; /* not in the middle of a character */
+        while (n > 1 && text[f->start[i] + n - 1] == ' ')
+            n--; /* no space before the ellipsis */
+        f->len[i] = n;
+        f->ellipsis[i] = true;
+    }
+}
+
+/* One line at full size if it fits; one line somewhat smaller if that fits; otherwise two
+ * lines broken at the space that balances them, shrunk (to at most 0.6) to fit; lines still
+ * too wide end in an ellipsis. */
 title_fit title_fit_text(emit_ctx *ctx, fr_font_style font, float size_px, const char *text,
                          double max_w_px)
 {
+    (void)font; /* titles are bold */
     title_fit f = {.size_px = size_px, .lines = 0};
     if (!text || !*text)
         return f;
-    f.lines = 1;
     size_t len = strlen(text);
-    float w = text_width_n(ctx, font, size_px, text, len);
+    if (len > TITLE_LINE_MAX - 8)
+        len = TITLE_LINE_MAX - 8;
+    f.lines = 1;
+    f.len[0] = len;
+    float w = widest(ctx, text, &f, size_px);
     if (w > max_w_px && w * 0.85 <= max_w_px) {
-        f.size_px = text_fit_size(ctx, font, size_px, text, max_w_px);
+        f.size_px = fit_size(ctx, text, &f, size_px, size_px * 0.85f, max_w_px);
     } else if (w > max_w_px) {
         float best = INFINITY;
+        size_t split = 0;
         for (size_t i = 1; i + 1 < len; i++) {
             if (text[i] != ' ')
                 continue;
-            float a = text_width_n(ctx, font, size_px, text, i);
-            float b = text_width_n(ctx, font, size_px, text + i + 1, len - i - 1);
+            float a = text_width_n(ctx, FR_FONT_BOLD, size_px, text, i);
+            float b = text_width_n(ctx, FR_FONT_BOLD, size_px, text + i + 1, len - i - 1);
             if (fmaxf(a, b) < best) {
                 best = fmaxf(a, b);
-                f.split = i;
+                split = i;
             }
         }
-        if (f.split > 0) {
+        if (split > 0) {
             f.lines = 2;
-            if (best > max_w_px)
-                f.size_px =
-                    fmaxf(size_px * 0.6f, floorf(size_px * (float)(max_w_px / best) * 4) / 4);
-        } else {
-            f.size_px = text_fit_size(ctx, font, size_px, text, max_w_px);
+            f.len[0] = split;
+            f.start[1] = split + 1;
+            f.len[1] = len - split - 1;
         }
+        f.size_px = fit_size(ctx, text, &f, size_px, size_px * 0.6f, max_w_px);
     }
-    fr_text_metrics m = ctx_measure(ctx, font, f.size_px, "Hg");
+    for (int i = 0; i < f.lines; i++)
+        ellipsise(ctx, text, &f, i, max_w_px);
+    fr_text_metrics m = ctx_measure(ctx, FR_FONT_BOLD, f.size_px, "Hg");
     f.line_h_px = m.ascent_px + m.descent_px;
     return f;
 }
@@ -55,26 +119,16 @@ float title_fit_height(const title_fit *f)
 void title_emit(emit_ctx *ctx, const char *text, const title_fit *f, double cx, double y, bool top)
 {
     int anchor = FR_ANCHOR_CENTER | (top ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
-    if (f->lines == 1) {
-        emit_text(ctx, text, cx, y, f->size_px, FR_FONT_BOLD, anchor, 0, THEME_TEXT_COLOR);
-        return;
+    double y0 = top ? y : y - (f->lines - 1) * f->line_h_px;
+    for (int i = 0; i < f->lines; i++) {
+        char buf[TITLE_LINE_MAX];
+        line_text(text, f, i, buf, sizeof buf);
+        emit_text(ctx, buf, cx, y0 + i * f->line_h_px, f->size_px, FR_FONT_BOLD, anchor, 0,
+                  THEME_TEXT_COLOR);
     }
-    char first[1024];
-    size_t n = f->split < sizeof first ? f->split : sizeof first - 1;
-    memcpy(first, text, n);
-    first[n] = '\0';
-    const char *second = text + f->split + 1;
-    double y1 = top ? y : y - f->line_h_px, y2 = top ? y + f->line_h_px : y;
-    emit_text(ctx, first, cx, y1, f->size_px, FR_FONT_BOLD, anchor, 0, THEME_TEXT_COLOR);
-    emit_text(ctx, second, cx, y2, f->size_px, FR_FONT_BOLD, anchor, 0, THEME_TEXT_COLOR);
 }
 
 float title_fit_width(emit_ctx *ctx, const char *text, const title_fit *f)
 {
-    if (f->lines == 1)
-        return ctx_measure(ctx, FR_FONT_BOLD, f->size_px, text).width_px;
-    size_t len = strlen(text);
-    return fmaxf(
-        text_width_n(ctx, FR_FONT_BOLD, f->size_px, text, f->split),
-        text_width_n(ctx, FR_FONT_BOLD, f->size_px, text + f->split + 1, len - f->split - 1));
+    return widest(ctx, text, f, f->size_px);
 }

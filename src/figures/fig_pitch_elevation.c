@@ -100,18 +100,21 @@ static void cg_symbol(fr_panel *p, double cx, double cy, double r)
     }
 }
 
-static void text(fr_panel *p, const char *s, double x, double y, int anchor, fr_rgba color,
-                 bool bold)
+/* Text at (x, y) that the chart may move around that point (or shorten, or leave out). */
+static void text(fr_panel *p, const char *s, const char *short_s, double x, double y, int anchor,
+                 fr_rgba color, bool bold, int priority)
 {
-    fr_annotation a = { .text = s, .x = x, .y = y, .anchor = anchor, .color = color, .bold = bold };
+    fr_annotation a = { .text = s, .short_text = short_s, .x = x, .y = y, .anchor = anchor,
+                        .color = color, .bold = bold, .priority = priority };
     fr_panel_add_text(p, &a);
 }
 
-static void arrow_text(fr_panel *p, const char *s, double x, double y, int anchor, double tx,
-                       double ty, fr_rgba color)
+static void arrow_text(fr_panel *p, const char *s, const char *short_s, double x, double y,
+                       int anchor, double tx, double ty, fr_rgba color, int priority)
 {
-    fr_annotation a = { .text = s, .x = x, .y = y, .anchor = anchor, .arrow = true,
-                        .arrow_x = tx, .arrow_y = ty, .color = color };
+    fr_annotation a = { .text = s, .short_text = short_s, .x = x, .y = y, .anchor = anchor,
+                        .arrow = true, .arrow_x = tx, .arrow_y = ty, .color = color,
+                        .priority = priority };
     fr_panel_add_text(p, &a);
 }
 
@@ -174,9 +177,307 @@ fr_status fp_applies_elevation(const fr_vehicle *v, fr_error *err)
     return elevation_geometry_check(v, &g, r.wheelbase_m, err);
 }
 
+/* The drawing in display units: x behind the front axle, y above the ground. */
+typedef struct elev {
+    fp_len L;
+    double u;                         /* metres per display unit */
+    double l, lf, fo, ro, R, hcg, hroof, hb, gc, car_len;
+    double x_cg, x_sc, x_pn, x_bn, x_h, x_j;
+    double X0, X1, ylo, yhi, span;    /* the drawing's range; span = X1 - X0 */
+    const char *style;
+} elev;
+
+static void elev_frame(const fr_pitch_plane *pp, const fr_pitch_result *r, const fr_geometry *g,
+                       fp_len L, elev *e)
+{
+    e->L = L;
+    e->u = L.factor;
+    const double u = e->u;
+    e->l = r->wheelbase_m / u, e->lf = pp->cg_to_front_m / u;
+    e->fo = g->front_overhang_m / u, e->ro = g->rear_overhang_m / u;
+    e->R = g->wheel_radius_m / u, e->hcg = g->cg_height_m / u;
+    e->hroof = g->body_height_m / u, e->hb = g->bonnet_height_m / u;
+    e->gc = g->ground_clearance_m / u;
+    e->style = g->style ? g->style : "generic";
+    e->car_len = e->l + e->fo + e->ro;
+    const fr_pitch_mode *pm = &r->modes[r->pitch_mode], *bm = &r->modes[r->bounce_mode];
+    e->x_cg = e->lf, e->x_sc = r->spring_centre_alpha_m / u;
+    e->x_pn = e->lf - pm->node_m / u, e->x_bn = e->lf - bm->node_m / u;
+    e->x_h = e->lf - r->percussion_h_m / u, e->x_j = e->lf + r->percussion_j_m / u;
+    /* show points within 2 car lengths of the car on an extended ground line; farther ones as
+     * an arrow with their distance */
+    const double reach = 2.0 * e->car_len;
+    double x_lo = -e->fo, x_hi = e->l + e->ro;
+    const double pts[4] = { e->x_pn, e->x_bn, e->x_h, e->x_j };
+    for (int i = 0; i < 4; i++) {
+        if (!isfinite(pts[i]))
+            continue;
+        if (pts[i] < x_lo && pts[i] > -e->fo - reach)
+            x_lo = pts[i];
+        if (pts[i] > x_hi && pts[i] < e->l + e->ro + reach)
+            x_hi = pts[i];
+    }
+    double pad = 0.06 * (x_hi - x_lo);
+    e->X0 = x_lo - pad, e->X1 = x_hi + pad;
+    /* room beyond the car for the arrow to a point too far away to draw */
+    for (int i = 0; i < 4; i++) {
+        if (!isfinite(pts[i]) || pts[i] > e->l + e->ro + reach)
+            e->X1 = fmax(e->X1, e->l + e->ro + 0.2 * e->car_len);
+        if (isfinite(pts[i]) && pts[i] < -e->fo - reach)
+            e->X0 = fmin(e->X0, -e->fo - 0.2 * e->car_len);
+    }
+    e->span = e->X1 - e->X0;
+    e->ylo = -0.62 * e->span * 0.32, e->yhi = e->hroof + 0.16 * e->span;
+}
+
+/* Ground: solid under the car, dashed where it is extended to reach far points. */
+static void elev_ground(fr_panel *p, const elev *e)
+{
+    double gx[2] = { -e->fo - 0.02 * e->car_len, e->l + e->ro + 0.02 * e->car_len }, gy[2] = { 0, 0 };
+    fr_panel_add_line(p, NULL, gx, gy, 2, &(fr_series_style){ .color = k_ink, .width_px = 3 });
+    fr_series_style ext = { .color = k_grey, .width_px = 2, .line = FR_LINE_DASHED };
+    if (e->X0 < gx[0]) {
+        double ex[2] = { e->X0, gx[0] }, ey[2] = { 0, 0 };
+        fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
+    }
+    if (e->X1 > gx[1]) {
+        double ex[2] = { gx[1], e->X1 }, ey[2] = { 0, 0 };
+        fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
+        if (e->X1 - gx[1] > 0.3 * e->span)
+            text(p, "extended ground line", "ground", e->X1 - 0.01 * e->span, 0.006 * e->span,
+                 FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM, k_grey, false, FR_PRIORITY_LOW);
+    }
+}
+
+static void elev_body(fr_panel *p, const elev *e)
+{
+    double bx[32], by[32];
+    size_t nb = body_profile(e->style, e->l, e->fo, e->ro, e->hroof, e->hb, e->gc, bx, by);
+    fr_panel_add_polygon(p, bx, by, nb, &(fr_shape_style){ .fill = k_body, .stroke = k_ink, .width_px = 3 });
+    fr_shape_style arch = { .fill = k_white, .stroke = k_ink, .width_px = 2 };
+    fr_shape_style tire = { .fill = { 70, 70, 70, 255 }, .stroke = k_ink, .width_px = 2 };
+    fr_shape_style rim = { .fill = { 210, 210, 210, 255 }, .stroke = k_ink, .width_px = 2 };
+    for (int w = 0; w < 2; w++) {
+        double wx = w == 0 ? 0.0 : e->l;
+        fr_panel_add_circle(p, wx, e->R, 1.12 * e->R, &arch);
+        fr_panel_add_circle(p, wx, e->R, e->R, &tire);
+        fr_panel_add_circle(p, wx, e->R, 0.58 * e->R, &rim);
+        fr_panel_add_circle(p, wx, e->R, 0.08 * e->R, &(fr_shape_style){ .fill = k_ink, .stroke = k_ink });
+        text(p, w == 0 ? "front axle" : "rear axle", w == 0 ? "front" : "rear", wx,
+             -0.006 * e->span, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, k_ink, false, FR_PRIORITY_NORMAL);
+    }
+}
+
+static double cg_radius(const elev *e)
+{
+    return 0.11 * e->R + 0.012 * e->car_len;
+}
+
+/* The longitudinal axis through the c.g. on which the points lie, and the c.g. itself (drawn
+ * after the node markers, so that a node at the c.g. does not hide it). */
+static void elev_axis(fr_panel *p, const elev *e)
+{
+    double ax[2] = { e->X0 + 0.03 * e->span, e->X1 - 0.03 * e->span }, ay[2] = { e->hcg, e->hcg };
+    fr_panel_add_line(p, NULL, ax, ay, 2, &(fr_series_style){ .color = k_grey, .width_px = 1.5f,
+                                                              .line = FR_LINE_DASH_DOT });
+}
+
+static void elev_cg(fr_panel *p, const elev *e)
+{
+    double rc = cg_radius(e);
+    cg_symbol(p, e->x_cg, e->hcg, rc);
+    fr_annotation a = { .text = "c.g.", .x = e->x_cg + 1.2 * rc, .y = e->hcg - 1.2 * rc,
+                        .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_TOP, .color = k_ink, .bold = true,
+                        .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_KEEP };
+    fr_panel_add_text(p, &a);
+}
+
+/* The spring centre: a triangle just under the axis (clear of the c.g. symbol), named from
+ * below the ground line with an arrow. */
+static void elev_spring_centre(fr_panel *p, const elev *e)
+{
+    double y_mark = e->hcg - 1.9 * cg_radius(e);
+    fr_panel_add_point(p, e->x_sc, y_mark, NULL, &(fr_series_style){ .color = k_green,
+                                                                     .marker = FR_MARKER_TRIANGLE,
+                                                                     .marker_size_px = 16 });
+    arrow_text(p, "spring centre SC", "SC", e->x_sc - 0.02 * e->car_len, -0.006 * e->span,
+               FR_ANCHOR_RIGHT | FR_ANCHOR_TOP, e->x_sc, y_mark - 0.012 * e->car_len, k_green,
+               FR_PRIORITY_NORMAL);
+}
+
+/* "pitch node X = 1.07 ft ahead = H (1.069 Hz)" and its short form. */
+static void node_labels(const fr_pitch_result *r, const elev *e, char lab[2][160],
+                        char shortlab[2][80])
+{
+    const fr_pitch_mode *md[2] = { &r->modes[r->pitch_mode], &r->modes[r->bounce_mode] };
+    const char *kind[2] = { "pitch", "bounce" };
+    char n1[32], n2[32];
+    for (int i = 0; i < 2; i++) {
+        const fr_pitch_mode *m = md[i];
+        fp_fixed(m->freq_hz, 3, n2, sizeof n2);
+        snprintf(shortlab[i], 80, "%s node (%s Hz)", kind[i], n2);
+        if (r->nodes_at_axles) /* DI = 1: each end on its own spring, its node on the other axle */
+            snprintf(lab[i], 160, "node on the %s axle = %s (%s Hz: the %s end on its spring)",
+                     m->node_m > 0 ? "front" : "rear", m->node_m > 0 ? "H" : "J", n2,
+                     m->node_m > 0 ? "rear" : "front");
+        else if (m->node_m == 0.0) /* uncoupled: pitch about the c.g. itself */
+            snprintf(lab[i], 160, "%s node at the c.g. = H (%s Hz)", kind[i], n2);
+        else if (!isfinite(m->node_m))
+            snprintf(lab[i], 160, "%s node at infinity (uncoupled)", kind[i]);
+        else
+            snprintf(lab[i], 160, "%s node X = %s %s %s%s (%s Hz)", kind[i],
+                     fp_fixed(fabs(m->node_m / e->u), 2, n1, sizeof n1), e->L.name,
+                     m->node_m >= 0 ? "ahead" : "behind", m->node_m >= 0 ? " = H" : " = J", n2);
+    }
+}
+
+/* Nodes and centres of percussion on the axis, each with a leader up to its label; a point
+ * off the drawing gets an arrow at the edge with its distance. */
+static void elev_nodes(fr_panel *p, const elev *e, const fr_pitch_result *r)
+{
+    char lab[2][160], shortlab[2][80];
+    node_labels(r, e, lab, shortlab);
+    const double xs[2] = { e->x_pn, e->x_bn }, y_label[2] = { e->hroof + 0.09 * e->span,
+                                                              e->hroof + 0.04 * e->span };
+    const fr_rgba col[2] = { k_blue, k_red };
+    for (int i = 0; i < 2; i++) {
+        double x = xs[i];
+        if (isfinite(x) && x >= e->X0 && x <= e->X1) {
+            fr_panel_add_circle(p, x, e->hcg, 0.011 * e->span,
+                                &(fr_shape_style){ .fill = k_white, .stroke = col[i], .width_px = 3 });
+            fr_panel_add_point(p, x, e->hcg, NULL, &(fr_series_style){ .color = k_purple,
+                                                                       .marker = FR_MARKER_CROSS,
+                                                                       .marker_size_px = 18 });
+            double vx[2] = { x, x }, vy[2] = { e->hcg + 0.011 * e->span, y_label[i] - 0.01 * e->span };
+            fr_panel_add_line(p, NULL, vx, vy, 2, &(fr_series_style){ .color = col[i], .width_px = 1.5f,
+                                                                      .line = FR_LINE_DOTTED });
+            int anchor = x > 0.5 * (e->X0 + e->X1) ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT;
+            if (x > e->X0 + 0.35 * e->span && x < e->X0 + 0.65 * e->span)
+                anchor = FR_ANCHOR_CENTER;
+            fr_annotation a = { .text = lab[i], .short_text = shortlab[i], .x = x, .y = y_label[i],
+                                .anchor = anchor | FR_ANCHOR_BOTTOM, .color = col[i], .bold = true,
+                                .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_KEEP };
+            fr_panel_add_text(p, &a);
+        } else {
+            bool behind = !isfinite(x) || x > e->X1;
+            double ex = behind ? e->X1 - 0.02 * e->span : e->X0 + 0.02 * e->span;
+            fr_annotation a = { .text = lab[i], .short_text = shortlab[i],
+                                .x = behind ? e->X1 - 0.005 * e->span : e->X0 + 0.005 * e->span,
+                                .y = y_label[i],
+                                .anchor = (behind ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT) | FR_ANCHOR_BOTTOM,
+                                .arrow = true, .arrow_x = ex, .arrow_y = e->hcg, .color = col[i],
+                                .bold = true, .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_KEEP };
+            fr_panel_add_text(p, &a);
+        }
+    }
+}
+
+/* The key line at the top left: what the symbols mean. */
+static void elev_key(fr_panel *p, const elev *e, const fr_pitch_result *r)
+{
+    char full[200], brief[120];
+    snprintf(brief, sizeof brief, "\xe2\x97\x8b node   \xc3\x97 centre of percussion   SC spring centre   (%s)",
+             e->L.name);
+    if (r->modes_degenerate)
+        snprintf(full, sizeof full, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion   (degenerate: one repeated frequency, every point is a node of some mode)");
+    else
+        snprintf(full, sizeof full, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)");
+    text(p, full, brief, e->X0 + 0.01 * e->span, e->yhi - 0.01 * e->span,
+         FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_grey, false, FR_PRIORITY_HIGH);
+}
+
+/* A dimension labelled "name = value unit" (short form without the unit). */
+static void dimension(fr_panel *p, const elev *e, double xa, double xb, double y0, double offset,
+                      const char *name, double value)
+{
+    char full[80], brief[64], n1[32];
+    fp_fixed(value, 2, n1, sizeof n1);
+    snprintf(full, sizeof full, "%s = %s %s", name, n1, e->L.name);
+    snprintf(brief, sizeof brief, "%s = %s", name, n1);
+    fr_panel_add_dimension(p, xa, y0, xb, y0, offset, full,
+                           &(fr_shape_style){ .stroke = k_ink, .width_px = 1.5f });
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
+}
+
+/* A distance from the c.g. to a centre of percussion (H ahead: side -1, J behind: +1), on its
+ * own row: a dimension, or the label beside a short one, or an arrow when it is beyond the
+ * drawing. */
+static void percussion_row(fr_panel *p, const elev *e, double x_pt, double dist, int side,
+                           double y0, double offset, const char *name, const char *letter)
+{
+    const double y_row = y0 + offset;
+    char full[96], brief[64], n1[32];
+    fp_fixed(dist / e->u, 2, n1, sizeof n1);
+    bool drawable = isfinite(x_pt) && (side < 0 ? x_pt >= e->X0 : x_pt <= e->X1);
+    int beside = (side < 0 ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT) | FR_ANCHOR_MIDDLE;
+    if (!drawable) {
+        if (isfinite(dist)) {
+            snprintf(full, sizeof full, "%s = %s %s (%s beyond the drawing)", name, n1, e->L.name, letter);
+            snprintf(brief, sizeof brief, "%s = %s (%s beyond)", name, n1, letter);
+        } else {
+            snprintf(full, sizeof full, "%s at infinity (uncoupled: e = 0)", letter);
+            snprintf(brief, sizeof brief, "%s at infinity", letter);
+        }
+        arrow_text(p, full, brief, e->x_cg + side * 0.05 * e->span, y_row, beside,
+                   side < 0 ? e->X0 + 0.01 * e->span : e->X1 - 0.01 * e->span, y_row, k_ink,
+                   FR_PRIORITY_NORMAL);
+        return;
+    }
+    if (dist == 0.0) { /* uncoupled: H is the c.g., a dimension of no length */
+        snprintf(full, sizeof full, "%s = 0: %s is the c.g.", name, letter);
+        snprintf(brief, sizeof brief, "%s = 0 (%s at c.g.)", name, letter);
+        text(p, full, brief, e->x_cg + side * 0.01 * e->span, y_row, beside, k_ink, false,
+             FR_PRIORITY_NORMAL);
+        return;
+    }
+    double xa = fmin(x_pt, e->x_cg), xb = fmax(x_pt, e->x_cg);
+    if (xb - xa > 0.15 * e->span) {
+        dimension(p, e, xa, xb, y0, offset, name, dist / e->u);
+        return;
+    }
+    /* too short for its label: the label beside it */
+    fr_panel_add_dimension(p, xa, y0, xb, y0, offset, NULL,
+                           &(fr_shape_style){ .stroke = k_ink, .width_px = 1.5f });
+    snprintf(full, sizeof full, "%s = %s %s", name, n1, e->L.name);
+    snprintf(brief, sizeof brief, "%s = %s", name, n1);
+    text(p, full, brief, side < 0 ? xa - 0.01 * e->span : xb + 0.01 * e->span, y_row, beside,
+         k_ink, false, FR_PRIORITY_NORMAL);
+}
+
+/* Dimensions below the ground, one row each. */
+static void elev_dimensions(fr_panel *p, const elev *e, const fr_pitch_result *r)
+{
+    double row = 0.045 * e->span, y0 = -0.02 * e->span;
+    dimension(p, e, 0.0, e->x_cg, y0, -row, "lf", e->lf);
+    dimension(p, e, e->x_cg, e->l, y0, -row, "lr", e->l - e->lf);
+    dimension(p, e, 0.0, e->x_sc, y0, -2 * row, "\xce\xb1", e->x_sc);
+    dimension(p, e, e->x_sc, e->l, y0, -2 * row, "\xce\xb2", e->l - e->x_sc);
+    percussion_row(p, e, e->x_h, r->percussion_h_m, -1, y0, -3 * row, "r", "H");
+    percussion_row(p, e, e->x_j, r->percussion_j_m, +1, y0, -4 * row, "s", "J");
+}
+
+static void elev_data(fr_dataset *data, const fr_pitch_plane *pp, const fr_pitch_result *r,
+                      const fr_geometry *g, const char *style)
+{
+    const fr_pitch_mode *pm = &r->modes[r->pitch_mode], *bm = &r->modes[r->bounce_mode];
+    fr_dataset_add_scalar(data, "wheelbase_m", r->wheelbase_m, "m", NULL);
+    fr_dataset_add_scalar(data, "cg_to_front_m", pp->cg_to_front_m, "m", NULL);
+    fr_dataset_add_scalar(data, "cg_height_m", g->cg_height_m, "m", NULL);
+    fr_dataset_add_scalar(data, "spring_centre_from_front_m", r->spring_centre_alpha_m, "m", NULL);
+    fr_dataset_add_scalar(data, "spring_centre_from_rear_m", r->spring_centre_beta_m, "m", NULL);
+    fr_dataset_add_scalar(data, "node_pitch_m", pm->node_m, "m", "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, "node_bounce_m", bm->node_m, "m", "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, "percussion_h_m", r->percussion_h_m, "m", "ahead of the c.g.");
+    fr_dataset_add_scalar(data, "percussion_j_m", r->percussion_j_m, "m", "behind the c.g.");
+    fr_dataset_add_scalar(data, "pitch_freq_hz", r->pitch_freq_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "bounce_freq_hz", r->bounce_freq_hz, "Hz", NULL);
+    fr_dataset_add_scalar(data, "front_overhang_m", g->front_overhang_m, "m", NULL);
+    fr_dataset_add_scalar(data, "rear_overhang_m", g->rear_overhang_m, "m", NULL);
+    fr_dataset_add_note(data, "body_style", style);
+}
+
 FP_BUILD(fp_build_elevation)
 {
-    const bool compact = fr_fig_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
     fr_pitch_result r;
@@ -187,44 +488,8 @@ FP_BUILD(fp_build_elevation)
     fr_vehicle_geometry(v, &g);
     if ((st = elevation_geometry_check(v, &g, r.wheelbase_m, err)) != FR_OK)
         return st;
-    fp_len L = fp_len_of(v);
-    const double u = L.factor;
-    const double l = r.wheelbase_m / u, lf = pp.cg_to_front_m / u;
-    const double fo = g.front_overhang_m / u, ro = g.rear_overhang_m / u;
-    const double R = g.wheel_radius_m / u, hcg = g.cg_height_m / u;
-    const double hroof = g.body_height_m / u, hb = g.bonnet_height_m / u;
-    const double gc = g.ground_clearance_m / u;
-    const char *style = g.style ? g.style : "generic";
-    const double car_len = l + fo + ro;
-
-    /* special points, x behind the front axle (display units) */
-    const fr_pitch_mode *pm = &r.modes[r.pitch_mode], *bm = &r.modes[r.bounce_mode];
-    double x_cg = lf, x_sc = r.spring_centre_alpha_m / u;
-    double x_pn = lf - pm->node_m / u, x_bn = lf - bm->node_m / u;
-    double x_h = lf - r.percussion_h_m / u, x_j = lf + r.percussion_j_m / u;
-    /* show points within 2 car lengths of the car on an extended ground line; farther ones as
-     * an arrow with their distance */
-    const double reach = 2.0 * car_len;
-    double x_lo = -fo, x_hi = l + ro;
-    const double pts[4] = { x_pn, x_bn, x_h, x_j };
-    for (int i = 0; i < 4; i++) {
-        if (!isfinite(pts[i]))
-            continue;
-        if (pts[i] < x_lo && pts[i] > -fo - reach)
-            x_lo = pts[i];
-        if (pts[i] > x_hi && pts[i] < l + ro + reach)
-            x_hi = pts[i];
-    }
-    double pad = 0.06 * (x_hi - x_lo);
-    double X0 = x_lo - pad, X1 = x_hi + pad;
-    /* room beyond the car for the arrow to a point too far away to draw */
-    for (int i = 0; i < 4; i++) {
-        if (!isfinite(pts[i]) || pts[i] > l + ro + reach)
-            X1 = fmax(X1, l + ro + 0.2 * car_len);
-        if (isfinite(pts[i]) && pts[i] < -fo - reach)
-            X0 = fmin(X0, -fo - 0.2 * car_len);
-    }
-
+    elev e;
+    elev_frame(&pp, &r, &g, fp_len_of(v), &e);
     char title[200];
     snprintf(title, sizeof title, "%s: side elevation with c.g., spring centre, nodes and "
                                   "centres of percussion",
@@ -232,220 +497,20 @@ FP_BUILD(fp_build_elevation)
     fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
-    double ylo = -0.62 * (X1 - X0) * 0.32, yhi = hroof + 0.16 * (X1 - X0);
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
         .drawing = true,
-        .x = { .min = X0, .max = X1, .hidden = true },
-        .y = { .min = ylo, .max = yhi, .hidden = true },
+        .x = { .min = e.X0, .max = e.X1, .hidden = true },
+        .y = { .min = e.ylo, .max = e.yhi, .hidden = true },
         .legend = FR_LEGEND_NONE });
-
-    /* ground: solid under the car, dashed where it is extended to reach far points */
-    double gx[2] = { -fo - 0.02 * car_len, l + ro + 0.02 * car_len }, gy[2] = { 0, 0 };
-    fr_series_style ground = { .color = k_ink, .width_px = 3 };
-    fr_panel_add_line(p, NULL, gx, gy, 2, &ground);
-    fr_series_style ext = { .color = k_grey, .width_px = 2, .line = FR_LINE_DASHED };
-    if (X0 < gx[0]) {
-        double ex[2] = { X0, gx[0] }, ey[2] = { 0, 0 };
-        fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
-    }
-    if (X1 > gx[1]) {
-        double ex[2] = { gx[1], X1 }, ey[2] = { 0, 0 };
-        fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
-        if (X1 - gx[1] > 0.3 * (X1 - X0))
-            text(p, "extended ground line", X1 - 0.01 * (X1 - X0), 0.006 * (X1 - X0),
-                 FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM, k_grey, false);
-    }
-
-    /* body and wheels */
-    double bx[32], by[32];
-    size_t nb = body_profile(style, l, fo, ro, hroof, hb, gc, bx, by);
-    fr_shape_style body = { .fill = k_body, .stroke = k_ink, .width_px = 3 };
-    fr_panel_add_polygon(p, bx, by, nb, &body);
-    fr_shape_style arch = { .fill = k_white, .stroke = k_ink, .width_px = 2 };
-    fr_shape_style tire = { .fill = { 70, 70, 70, 255 }, .stroke = k_ink, .width_px = 2 };
-    fr_shape_style rim = { .fill = { 210, 210, 210, 255 }, .stroke = k_ink, .width_px = 2 };
-    for (int w = 0; w < 2; w++) {
-        double wx = w == 0 ? 0.0 : l;
-        fr_panel_add_circle(p, wx, R, 1.12 * R, &arch);
-        fr_panel_add_circle(p, wx, R, R, &tire);
-        fr_panel_add_circle(p, wx, R, 0.58 * R, &rim);
-        fr_panel_add_circle(p, wx, R, 0.08 * R, &(fr_shape_style){ .fill = k_ink, .stroke = k_ink });
-        text(p, w == 0 ? "front axle" : "rear axle", wx, -0.006 * (X1 - X0),
-             FR_ANCHOR_CENTER | FR_ANCHOR_TOP, k_ink, false);
-    }
-
-    /* the longitudinal axis through the c.g. on which the points lie */
-    double ax[2] = { X0 + 0.5 * pad, X1 - 0.5 * pad }, ay[2] = { hcg, hcg };
-    fr_panel_add_line(p, NULL, ax, ay, 2, &(fr_series_style){ .color = k_grey, .width_px = 1.5f,
-                                                              .line = FR_LINE_DASH_DOT });
-    cg_symbol(p, x_cg, hcg, 0.11 * R + 0.012 * car_len);
-    text(p, "c.g.", x_cg + 0.035 * car_len, hcg - 0.035 * car_len, FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_ink, true);
-
-    char buf[160], n1[32], n2[32];
-    /* spring centre */
-    fr_panel_add_point(p, x_sc, hcg, NULL, &(fr_series_style){ .color = k_green,
-                                                               .marker = FR_MARKER_TRIANGLE,
-                                                               .marker_size_px = 18 });
-    /* compact: "SC" alone (the key line says what it is), clear of the front axle's label */
-    arrow_text(p, compact ? "SC" : "spring centre SC", x_sc - 0.02 * car_len, -0.006 * (X1 - X0),
-               FR_ANCHOR_RIGHT | FR_ANCHOR_TOP, x_sc, hcg - 0.01 * car_len, k_green);
-
-    /* nodes and centres of percussion; a far point gets an arrow with its distance */
-    struct {
-        double x, y_label;
-        const char *what;
-        fr_rgba col;
-        double dist;
-    } mark[2] = {
-        { x_pn, hroof + (compact ? 0.075 : 0.09) * (X1 - X0), NULL, k_blue, pm->node_m / u },
-        { x_bn, hroof + (compact ? 0.035 : 0.04) * (X1 - X0), NULL, k_red, bm->node_m / u },
-    };
-    char lab0[160], lab1[160];
-    if (pm->node_m == 0.0) /* uncoupled: pitch about the c.g. itself */
-        snprintf(lab0, sizeof lab0, "pitch node at the c.g. = H (%s Hz)",
-                 fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
-    else
-        snprintf(lab0, sizeof lab0, "pitch node X = %s %s %s%s (%s Hz)",
-                 fp_fixed(fabs(pm->node_m / u), 2, n1, sizeof n1), L.name,
-                 pm->node_m >= 0 ? "ahead" : "behind", pm->node_m >= 0 ? " = H" : " = J",
-                 fp_fixed(pm->freq_hz, 3, n2, sizeof n2));
-    snprintf(lab1, sizeof lab1, "bounce node X = %s %s %s%s (%s Hz)",
-             fp_fixed(fabs(bm->node_m / u), 2, n1, sizeof n1), L.name,
-             bm->node_m >= 0 ? "ahead" : "behind", bm->node_m >= 0 ? " = H" : " = J",
-             fp_fixed(bm->freq_hz, 3, n2, sizeof n2));
-    if (r.nodes_at_axles) { /* DI = 1: each end on its own spring, its node on the other axle */
-        const fr_pitch_mode *md[2] = { pm, bm };
-        char *lab[2] = { lab0, lab1 };
-        for (int i = 0; i < 2; i++)
-            snprintf(lab[i], sizeof lab0, "node on the %s axle = %s (%s Hz: the %s end on its spring)",
-                     md[i]->node_m > 0 ? "front" : "rear", md[i]->node_m > 0 ? "H" : "J",
-                     fp_fixed(md[i]->freq_hz, 3, n2, sizeof n2),
-                     md[i]->node_m > 0 ? "rear" : "front");
-    }
-    mark[0].what = lab0;
-    mark[1].what = lab1;
-    for (int i = 0; i < 2; i++) {
-        double x = mark[i].x;
-        if (isfinite(x) && x >= X0 && x <= X1) {
-            fr_panel_add_circle(p, x, hcg, 0.011 * (X1 - X0),
-                                &(fr_shape_style){ .fill = k_white, .stroke = mark[i].col, .width_px = 3 });
-            fr_panel_add_point(p, x, hcg, NULL, &(fr_series_style){ .color = k_purple,
-                                                                    .marker = FR_MARKER_CROSS,
-                                                                    .marker_size_px = 18 });
-            /* vertical leader to the label */
-            double vx[2] = { x, x }, vy[2] = { hcg, mark[i].y_label - 0.01 * (X1 - X0) };
-            fr_panel_add_line(p, NULL, vx, vy, 2, &(fr_series_style){ .color = mark[i].col,
-                                                                      .width_px = 1.5f,
-                                                                      .line = FR_LINE_DOTTED });
-            int anchor = x > 0.5 * (X0 + X1) ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT;
-            if (x > X0 + 0.35 * (X1 - X0) && x < X0 + 0.65 * (X1 - X0))
-                anchor = FR_ANCHOR_CENTER;
-            text(p, mark[i].what, x, mark[i].y_label, anchor | FR_ANCHOR_BOTTOM, mark[i].col, true);
-        } else {
-            /* off the drawing: arrow at the edge with the distance */
-            int behind = !isfinite(x) ? 1 : x > X1;
-            double ex = behind ? X1 - 0.02 * (X1 - X0) : X0 + 0.02 * (X1 - X0);
-            if (isfinite(mark[i].dist))
-                snprintf(buf, sizeof buf, "%s", mark[i].what);
-            else
-                snprintf(buf, sizeof buf, "%s node at infinity (uncoupled)",
-                         i == 0 ? "pitch" : "bounce");
-            /* the label at the top corner, the arrow down to the axis beyond the car */
-            fr_annotation a = { .text = buf, .x = behind ? X1 - 0.005 * (X1 - X0) : X0 + 0.005 * (X1 - X0),
-                                .y = mark[i].y_label,
-                                .anchor = (behind ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT) | FR_ANCHOR_BOTTOM,
-                                .arrow = true, .arrow_x = ex, .arrow_y = hcg, .color = mark[i].col,
-                                .bold = true };
-            fr_panel_add_text(p, &a);
-        }
-    }
-    char key[160];
-    if (compact)
-        snprintf(key, sizeof key, "\xe2\x97\x8b node   \xc3\x97 centre of percussion   SC spring centre   (%s)",
-                 L.name);
-    else if (r.modes_degenerate)
-        snprintf(key, sizeof key, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion   (degenerate: one repeated frequency, every point is a node of some mode)");
-    else
-        snprintf(key, sizeof key, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)");
-    text(p, key,
-         X0 + 0.01 * (X1 - X0), yhi - 0.01 * (X1 - X0), FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_grey, false);
-
-    /* dimensions below the ground, one row each */
-    double row = 0.045 * (X1 - X0), y0 = -0.02 * (X1 - X0);
-    fr_shape_style dim = { .stroke = k_ink, .width_px = 1.5f };
-    /* compact: the unit once in the key line instead of in every dimension label */
-    char unit[16];
-    snprintf(unit, sizeof unit, "%s%s", compact ? "" : " ", compact ? "" : L.name);
-#define DIM(xa, xb, k, fmt, val)                                                               \
-    do {                                                                                       \
-        snprintf(buf, sizeof buf, fmt, fp_fixed(val, 2, n1, sizeof n1), unit);                 \
-        fr_panel_add_dimension(p, xa, y0, xb, y0, -(k)*row, buf, &dim);                       \
-    } while (0)
-    DIM(0.0, x_cg, 1, "lf = %s%s", lf);
-    DIM(x_cg, l, 1, "lr = %s%s", l - lf);
-    DIM(0.0, x_sc, 2, "\xce\xb1 = %s%s", x_sc);
-    DIM(x_sc, l, 2, "\xce\xb2 = %s%s", l - x_sc);
-    if (isfinite(x_h) && x_h >= X0) {
-        snprintf(buf, sizeof buf, "r = %s%s", fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1),
-                 unit);
-        double xa = fmin(x_h, x_cg), xb = fmax(x_h, x_cg);
-        if (r.percussion_h_m == 0.0) { /* uncoupled: H is the c.g., a dimension of no length */
-            snprintf(buf, sizeof buf, compact ? "r = 0 (H at c.g.)" : "r = 0: H is the c.g.");
-            text(p, buf, x_cg - 0.01 * (X1 - X0), y0 - 3 * row,
-                 FR_ANCHOR_RIGHT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
-        } else if (xb - xa > 0.15 * (X1 - X0)) {
-            fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, buf, &dim);
-        } else { /* too short for its label: the label beside it */
-            fr_panel_add_dimension(p, xa, y0, xb, y0, -3 * row, NULL, &dim);
-            /* compact: below its line like the dimension labels, clear of the row above */
-            text(p, buf, xa - 0.01 * (X1 - X0), y0 - 3 * row,
-                 FR_ANCHOR_RIGHT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
-        }
-    } else {
-        snprintf(buf, sizeof buf, compact ? "r = %s%s (H beyond)" : "r = %s %s (H beyond the drawing)",
-                 fp_fixed(r.percussion_h_m / u, 2, n1, sizeof n1), compact ? "" : L.name);
-        arrow_text(p, buf, x_cg - 0.05 * (X1 - X0), y0 - 3 * row,
-                   FR_ANCHOR_RIGHT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE),
-                   X0 + 0.01 * (X1 - X0), y0 - 3 * row, k_ink);
-    }
-    if (isfinite(x_j) && x_j <= X1) {
-        snprintf(buf, sizeof buf, "s = %s%s", fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), unit);
-        if (x_j - x_cg > 0.15 * (X1 - X0)) {
-            fr_panel_add_dimension(p, x_cg, y0, x_j, y0, -4 * row, buf, &dim);
-        } else {
-            fr_panel_add_dimension(p, x_cg, y0, x_j, y0, -4 * row, NULL, &dim);
-            text(p, buf, x_j + 0.01 * (X1 - X0), y0 - 4 * row,
-                 FR_ANCHOR_LEFT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE), k_ink, false);
-        }
-    } else {
-        if (isfinite(r.percussion_j_m))
-            snprintf(buf, sizeof buf,
-                     compact ? "s = %s%s (J beyond)" : "s = %s %s (J beyond the drawing)",
-                     fp_fixed(r.percussion_j_m / u, 2, n1, sizeof n1), compact ? "" : L.name);
-        else
-            snprintf(buf, sizeof buf, "%s",
-                     compact ? "J at infinity" : "J at infinity (uncoupled: e = 0)");
-        arrow_text(p, buf, x_cg + 0.05 * (X1 - X0), y0 - 4 * row,
-                   FR_ANCHOR_LEFT | (compact ? FR_ANCHOR_TOP : FR_ANCHOR_MIDDLE),
-                   X1 - 0.01 * (X1 - X0), y0 - 4 * row, k_ink);
-    }
-#undef DIM
-
-    /* data: the points in SI, and the drawing scale */
-    fr_dataset_add_scalar(data, "wheelbase_m", r.wheelbase_m, "m", NULL);
-    fr_dataset_add_scalar(data, "cg_to_front_m", pp.cg_to_front_m, "m", NULL);
-    fr_dataset_add_scalar(data, "cg_height_m", g.cg_height_m, "m", NULL);
-    fr_dataset_add_scalar(data, "spring_centre_from_front_m", r.spring_centre_alpha_m, "m", NULL);
-    fr_dataset_add_scalar(data, "spring_centre_from_rear_m", r.spring_centre_beta_m, "m", NULL);
-    fr_dataset_add_scalar(data, "node_pitch_m", pm->node_m, "m", "+ ahead of the c.g.");
-    fr_dataset_add_scalar(data, "node_bounce_m", bm->node_m, "m", "+ ahead of the c.g.");
-    fr_dataset_add_scalar(data, "percussion_h_m", r.percussion_h_m, "m", "ahead of the c.g.");
-    fr_dataset_add_scalar(data, "percussion_j_m", r.percussion_j_m, "m", "behind the c.g.");
-    fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "front_overhang_m", g.front_overhang_m, "m", NULL);
-    fr_dataset_add_scalar(data, "rear_overhang_m", g.rear_overhang_m, "m", NULL);
-    fr_dataset_add_note(data, "body_style", style);
+    elev_ground(p, &e);
+    elev_body(p, &e);
+    elev_axis(p, &e);
+    elev_spring_centre(p, &e);
+    elev_nodes(p, &e, &r);
+    elev_cg(p, &e);
+    elev_key(p, &e, &r);
+    elev_dimensions(p, &e, &r);
+    elev_data(data, &pp, &r, &g, e.style);
     return fr_fig_finish(c, data, chart_out, err);
 }
 

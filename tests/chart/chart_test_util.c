@@ -115,3 +115,82 @@ bool test_has_text(const fr_drawlist *dl, const char *s)
     }
     return false;
 }
+
+/* Markers and arrowheads: small filled circles (24 points), squares and triangles, and the
+ * two-stroke cross. Legend swatches count too (legend text sits beside them). */
+static bool marker_box(const fr_draw_cmd *c, float max_px, fr_rect_px *box)
+{
+    size_t n = c->n_points;
+    if (c->kind == FR_DRAW_FILL ? !(n == 24 || n == 3 || n == 4)
+                                : !(c->kind == FR_DRAW_STROKE && n == 5 && isnan(c->xy_px[4])))
+        return false;
+    fr_rect_px r = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (size_t k = 0; k < n; k++) {
+        float x = c->xy_px[2 * k], y = c->xy_px[2 * k + 1];
+        if (isnan(x))
+            continue;
+        r.x0 = fminf(r.x0, x), r.y0 = fminf(r.y0, y);
+        r.x1 = fmaxf(r.x1, x), r.y1 = fmaxf(r.y1, y);
+    }
+    float w = r.x1 - r.x0, h = r.y1 - r.y0;
+    if (!(w > 1 && h > 1 && w <= max_px && h <= max_px))
+        return false;
+    if (n == 4 && (fabsf(w - h) > 0.5f || c->xy_px[1] != c->xy_px[3]))
+        return false; /* a rectangle (bar, swatch, legend box), not a square marker */
+    *box = r;
+    return true;
+}
+
+static bool boxes_overlap(fr_rect_px a, fr_rect_px b, float slack_px)
+{
+    float ox = fminf(a.x1, b.x1) - fmaxf(a.x0, b.x0);
+    float oy = fminf(a.y1, b.y1) - fmaxf(a.y0, b.y0);
+    return ox > slack_px && oy > slack_px;
+}
+
+test_layout_faults test_layout_check(const fr_fontset *fs, const fr_drawlist *dl, float slack_px,
+                                     const char *what)
+{
+    test_layout_faults f = {0};
+    size_t n = fr_drawlist_count(dl);
+    float w = (float)fr_drawlist_width(dl), h = (float)fr_drawlist_height(dl);
+    float max_marker = 0.03f * fminf(w, h) + 4;
+    for (size_t i = 0; i < n; i++) {
+        fr_draw_cmd a = fr_drawlist_get(dl, i);
+        if (a.kind != FR_DRAW_TEXT)
+            continue;
+        fr_rect_px ra = test_text_box(fs, &a);
+        fr_rect_px lim = a.clipped ? a.clip : (fr_rect_px){0, 0, w, h};
+        if (ra.x0 < lim.x0 - slack_px || ra.y0 < lim.y0 - slack_px || ra.x1 > lim.x1 + slack_px ||
+            ra.y1 > lim.y1 + slack_px) {
+            fprintf(stderr, "%s: \"%s\" [%.1f %.1f %.1f %.1f] leaves %s [%.0f %.0f %.0f %.0f]\n",
+                    what, a.text, ra.x0, ra.y0, ra.x1, ra.y1, a.clipped ? "its clip" : "the image",
+                    lim.x0, lim.y0, lim.x1, lim.y1);
+            f.outside++;
+        }
+        for (size_t j = i + 1; j < n; j++) {
+            fr_draw_cmd b = fr_drawlist_get(dl, j);
+            if (b.kind != FR_DRAW_TEXT)
+                continue;
+            fr_rect_px rb = test_text_box(fs, &b);
+            if (boxes_overlap(ra, rb, slack_px)) {
+                fprintf(stderr, "%s: \"%s\" overlaps \"%s\"\n", what, a.text, b.text);
+                f.text_text++;
+            }
+        }
+        for (size_t j = 0; j < n; j++) {
+            fr_draw_cmd b = fr_drawlist_get(dl, j);
+            fr_rect_px rb;
+            if (b.kind == FR_DRAW_TEXT || !marker_box(&b, max_marker, &rb))
+                continue;
+            if (b.clipped && !boxes_overlap(rb, b.clip, 0))
+                continue; /* clipped away */
+            if (boxes_overlap(ra, rb, slack_px)) {
+                fprintf(stderr, "%s: \"%s\" covers a marker at [%.1f %.1f %.1f %.1f]\n", what,
+                        a.text, rb.x0, rb.y0, rb.x1, rb.y1);
+                f.text_marker++;
+            }
+        }
+    }
+    return f;
+}

@@ -20,6 +20,17 @@ fr_rect_px test_text_box(const fr_fontset *fs, const fr_draw_cmd *cmd);
  * and prints each to stderr. */
 size_t test_text_overlaps(const fr_fontset *fs, const fr_drawlist *dl, float slack_px);
 
+/* What a layout got wrong: text boxes overlapping each other, text over a marker (or an
+ * arrowhead), text leaving the image (or, for clipped text, its clip rect, where it would be
+ * cut). */
+typedef struct test_layout_faults {
+    size_t text_text, text_marker, outside;
+} test_layout_faults;
+
+/* Counts the faults of a display list, each printed to stderr after `what`. */
+test_layout_faults test_layout_check(const fr_fontset *fs, const fr_drawlist *dl, float slack_px,
+                                     const char *what);
+
 /* Emit a chart, failing the test on error. */
 fr_drawlist *test_emit(const fr_chart *c, const fr_fontset *fs);
 

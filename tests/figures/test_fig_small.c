@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Figures that place their own annotations (point labels, reference-line labels, dimension
- * labels, free text) lay out without overlapping text at small sizes (400 x 300 up to
- * 800 x 500, where they use their compact labels) as well as at the standard 1600 x 1000 and
- * the large 3200 x 2000 (scale 1, and 1600 x 1000 at scale 2) sizes. */
+/* Every catalogue figure for every built-in vehicle and three test cars (dynamic index > 1,
+ * uncoupled, a 179-character title) lays out at 640 x 400, 800 x 500, 1600 x 1000 and
+ * 3200 x 2000 (and 1600 x 1000 at scale 2) with no text box over another text box or over a
+ * marker, and none leaving the image (or its clip rect). Layout only: display lists, no
+ * rasterising. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -10,84 +11,111 @@
 #include <cmocka.h>
 
 #include <stdio.h>
+#include <string.h>
 
 #include "chart/chart_test_util.h"
 #include "flatride/chart.h"
 #include "flatride/dataset.h"
 #include "flatride/figures.h"
 #include "flatride/vehicle.h"
+#include "flatride_config.h"
 
-static const char *const annotated[] = {"modes", "elevation", "pitch-node",
-                                        "flat-ride-speed", "lmv", "demo"};
+static const char *const test_cars[] = {"di_big", "uncoupled", "long_title"};
 
-static size_t overlaps_at(const fr_fontset *fs, const char *name, int w, int h, double scale)
+typedef struct size_case {
+    int w, h;
+    double scale;
+} size_case;
+
+static const size_case sizes[] = {{640, 400, 1}, {800, 500, 1}, {1600, 1000, 1},
+                                  {3200, 2000, 1}, {1600, 1000, 2}};
+enum { N_SIZES = sizeof sizes / sizeof sizes[0] };
+
+typedef struct tally {
+    size_t cases, failed_cases;
+    test_layout_faults f;
+} tally;
+
+static fr_vehicle *load_vehicle(size_t i, char *name, size_t cap)
 {
-    const fr_figure_def *def = fr_catalogue_find(name);
-    if (!def)
-        fail_msg("no catalogue entry \"%s\"", name);
     fr_error err = {0};
-    fr_vehicle *v = fr_vehicle_load_builtin(def->default_vehicle, &err);
+    fr_vehicle *v;
+    if (i < fr_builtin_count()) {
+        snprintf(name, cap, "%s", fr_builtin_at(i)->name);
+        v = fr_vehicle_load_builtin(name, &err);
+    } else {
+        char path[512];
+        snprintf(name, cap, "%s", test_cars[i - fr_builtin_count()]);
+        snprintf(path, sizeof path, "%s/tests/vehicles/%s.ini", FLATRIDE_SOURCE_DIR, name);
+        v = fr_vehicle_load_file(path, &err);
+    }
     if (!v)
-        fail_msg("%s: vehicle: %s", name, err.message);
-    fr_dataset *data = fr_dataset_create(name, def->default_vehicle);
+        fail_msg("vehicle %s: %s", name, err.message);
+    return v;
+}
+
+static void check_case(const fr_fontset *fs, const fr_figure_def *def, const fr_vehicle *v,
+                       const char *vname, const size_case *sz, tally *t)
+{
+    fr_error err = {0};
+    fr_dataset *data = fr_dataset_create(def->name, vname);
     assert_non_null(data);
     /* the request carries the image size: logical size times scale, as the pipeline makes it */
     fr_figure_request req = {.vehicle = v,
-                             .width_px = (int)(w * scale + 0.5),
-                             .height_px = (int)(h * scale + 0.5),
-                             .scale = scale};
+                             .width_px = (int)(sz->w * sz->scale + 0.5),
+                             .height_px = (int)(sz->h * sz->scale + 0.5),
+                             .scale = sz->scale};
     fr_chart *c = NULL;
     if (def->build(&req, &c, data, &err) != FR_OK)
-        fail_msg("%s: %s", name, err.message);
+        fail_msg("%s -v %s: %s", def->name, vname, err.message);
     fr_drawlist *dl = test_emit(c, fs);
-    assert_int_equal(fr_drawlist_width(dl), (int)(w * scale + 0.5));
-    fprintf(stderr, "%s at %dx%d scale %g:\n", name, w, h, scale);
-    size_t n = test_text_overlaps(fs, dl, 0.5f);
+    assert_int_equal(fr_drawlist_width(dl), req.width_px);
+    char what[160];
+    snprintf(what, sizeof what, "%s -v %s %dx%d@%g", def->name, vname, sz->w, sz->h, sz->scale);
+    test_layout_faults f = test_layout_check(fs, dl, 0.5f, what);
+    t->cases++;
+    if (f.text_text + f.text_marker + f.outside > 0)
+        t->failed_cases++;
+    t->f.text_text += f.text_text;
+    t->f.text_marker += f.text_marker;
+    t->f.outside += f.outside;
     fr_drawlist_destroy(dl);
     fr_chart_destroy(c);
     fr_dataset_destroy(data);
-    fr_vehicle_destroy(v);
-    return n;
 }
 
-static void check_size(int w, int h, double scale)
+static void every_figure_every_vehicle(void **state)
 {
+    (void)state;
     fr_fontset *fs = test_fonts();
-    size_t total = 0;
-    for (size_t i = 0; i < sizeof annotated / sizeof annotated[0]; i++)
-        total += overlaps_at(fs, annotated[i], w, h, scale);
+    tally t = {0};
+    size_t n_vehicles = fr_builtin_count() + sizeof test_cars / sizeof test_cars[0];
+    for (size_t vi = 0; vi < n_vehicles; vi++) {
+        char vname[64];
+        fr_vehicle *v = load_vehicle(vi, vname, sizeof vname);
+        for (size_t i = 0; i < fr_catalogue_count(); i++) {
+            const fr_figure_def *def = fr_catalogue_at(i);
+            fr_error err = {0};
+            if (def->kind != FR_ITEM_FIGURE || (def->applies && def->applies(v, &err) != FR_OK))
+                continue;
+            for (size_t s = 0; s < N_SIZES; s++)
+                check_case(fs, def, v, vname, &sizes[s], &t);
+        }
+        fr_vehicle_destroy(v);
+    }
     fr_fontset_destroy(fs);
-    assert_int_equal(total, 0);
-}
-
-static void small(void **state)
-{
-    (void)state;
-    check_size(400, 300, 1);
-    check_size(640, 480, 1);
-    check_size(800, 500, 1);
-}
-
-static void standard(void **state)
-{
-    (void)state;
-    check_size(1600, 1000, 1);
-    check_size(1280, 800, 1);
-}
-
-static void large(void **state)
-{
-    (void)state;
-    check_size(3200, 2000, 1);
-    check_size(1600, 1000, 2);
+    fprintf(stderr,
+            "%zu layouts, %zu with faults: %zu text/text overlaps, %zu text over markers, "
+            "%zu text leaving the image\n",
+            t.cases, t.failed_cases, t.f.text_text, t.f.text_marker, t.f.outside);
+    assert_true(t.cases > 400);
+    assert_int_equal(t.failed_cases, 0);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(small),
-        cmocka_unit_test(standard),
-        cmocka_unit_test(large),
+        cmocka_unit_test(every_figure_every_vehicle),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,226 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Label placement: the labels of a panel are collected, then placed greedily by priority,
+ * each at the first candidate spot that stays inside the plot and clear of placed text, the
+ * legend, markers and arrow tips, preferring spots over the least data. A label that fits
+ * nowhere tries its short form, then is left out (unless it must stay). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "layout.h"
+
+void rect_list_add(emit_ctx *ctx, rect_list *l, fr_rect_px r)
+{
+    if (l->n == l->cap) {
+        size_t cap = l->cap ? l->cap * 2 : 16;
+        fr_rect_px *p = realloc(l->r, cap * sizeof *p);
+        if (!p) {
+            ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
+            return;
+        }
+        l->r = p;
+        l->cap = cap;
+    }
+    l->r[l->n++] = r;
+}
+
+void rect_list_free(rect_list *l)
+{
+    free(l->r);
+    memset(l, 0, sizeof *l);
+}
+
+bool rects_overlap(fr_rect_px a, fr_rect_px b, double slack_px)
+{
+    return fmin(a.x1, b.x1) - fmax(a.x0, b.x0) > slack_px &&
+           fmin(a.y1, b.y1) - fmax(a.y0, b.y0) > slack_px;
+}
+
+void marker_add(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1)
+{
+    if (!(x1 >= pl->plot.x0 && x0 <= pl->plot.x1 && y1 >= pl->plot.y0 && y0 <= pl->plot.y1))
+        return; /* outside the plot: clipped away */
+    rect_list_add(ctx, &pl->markers, (fr_rect_px){(float)x0, (float)y0, (float)x1, (float)y1});
+}
+
+void place_submit(emit_ctx *ctx, panel_layout *pl, const label_req *req)
+{
+    if (!req->text || req->n_spots == 0)
+        return;
+    if (pl->n_reqs == pl->cap_reqs) {
+        size_t cap = pl->cap_reqs ? pl->cap_reqs * 2 : 8;
+        label_req *r = realloc(pl->reqs, cap * sizeof *r);
+        if (!r) {
+            ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
+            return;
+        }
+        pl->reqs = r;
+        pl->cap_reqs = cap;
+    }
+    pl->reqs[pl->n_reqs++] = *req;
+}
+
+static void add_spot(label_req *req, double x, double y, int anchor)
+{
+    if (req->n_spots < LABEL_MAX_SPOTS)
+        req->spot[req->n_spots++] = (label_spot){x, y, anchor};
+}
+
+void spots_around(label_req *req, double x, double y, double d, double line_h_px)
+{
+    /* right, left, above, below first (text beside a point reads best level with it), then
+     * the corners; the same again one and two line heights further out */
+    for (int ring = 0; ring < 3; ring++) {
+        double e = d + ring * line_h_px, c = d * 0.7 + ring * line_h_px * 0.7;
+        add_spot(req, x + e, y, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE);
+        add_spot(req, x - e, y, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE);
+        add_spot(req, x, y - e, FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM);
+        add_spot(req, x, y + e, FR_ANCHOR_CENTER | FR_ANCHOR_TOP);
+        add_spot(req, x + c, y - c, FR_ANCHOR_LEFT | FR_ANCHOR_BOTTOM);
+        add_spot(req, x - c, y - c, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM);
+        add_spot(req, x + c, y + c, FR_ANCHOR_LEFT | FR_ANCHOR_TOP);
+        add_spot(req, x - c, y + c, FR_ANCHOR_RIGHT | FR_ANCHOR_TOP);
+    }
+}
+
+static fr_rect_px box_at(const fr_text_metrics *m, const label_spot *s)
+{
+    double x0, y0, x1, y1;
+    text_box_px(m, s->x, s->y, s->anchor, &x0, &y0, &x1, &y1);
+    return (fr_rect_px){(float)x0, (float)y0, (float)x1, (float)y1};
+}
+
+fr_rect_px place_first_box(emit_ctx *ctx, const label_req *req)
+{
+    fr_text_metrics m = ctx_measure(ctx, req->font, req->size_px, req->text);
+    return box_at(&m, &req->spot[0]);
+}
+
+/* Data line length under the box (grown by grow px). */
+static double data_under(const panel_layout *pl, fr_rect_px b, double grow)
+{
+    clip_rect c = {b.x0 - grow, b.y0 - grow, b.x1 + grow, b.y1 + grow};
+    double total = 0;
+    for (size_t i = 0; i < pl->n_obstacles; i++)
+        total += covered_length(&c, pl->obstacles[i].v, pl->obstacles[i].n);
+    return total;
+}
+
+/* Hard conflicts of a box: outside the plot, over placed text, the legend or a marker. */
+static size_t conflicts(const panel_layout *pl, fr_rect_px b, bool count_all)
+{
+    const fr_rect_px *r = &pl->plot;
+    size_t n = 0;
+    if (b.x0 < r->x0 + 1 || b.x1 > r->x1 - 1 || b.y0 < r->y0 + 1 || b.y1 > r->y1 - 1) {
+        if (!count_all)
+            return 1;
+        n += 4;
+    }
+    for (size_t i = 0; i < pl->taken.n; i++)
+        if (rects_overlap(b, pl->taken.r[i], 0.5) && (n++, !count_all))
+            return n;
+    for (size_t i = 0; i < pl->markers.n; i++)
+        if (rects_overlap(b, pl->markers.r[i], 0.5) && (n++, !count_all))
+            return n;
+    return n;
+}
+
+/* The best free spot for text: least data underneath, earlier spots preferred by a pixel
+ * each; -1 when every spot conflicts. */
+static int best_spot(emit_ctx *ctx, const panel_layout *pl, const label_req *q, const char *text)
+{
+    fr_text_metrics m = ctx_measure(ctx, q->font, q->size_px, text);
+    double grow = 0, best = INFINITY;
+    int pick = -1;
+    for (size_t i = 0; i < q->n_spots; i++) {
+        fr_rect_px b = box_at(&m, &q->spot[i]);
+        if (conflicts(pl, b, false))
+            continue;
+        double cost = data_under(pl, b, grow) * 4 + (double)i * ctx->th.k;
+        if (cost < best) {
+            best = cost;
+            pick = (int)i;
+        }
+    }
+    return pick;
+}
+
+/* The least crowded spot (for labels that must stay). */
+static int least_bad_spot(emit_ctx *ctx, const panel_layout *pl, const label_req *q,
+                          const char *text)
+{
+    fr_text_metrics m = ctx_measure(ctx, q->font, q->size_px, text);
+    double best = INFINITY;
+    int pick = 0;
+    for (size_t i = 0; i < q->n_spots; i++) {
+        fr_rect_px b = box_at(&m, &q->spot[i]);
+        double cost = (double)conflicts(pl, b, true) * 1e6 + data_under(pl, b, 0) + (double)i;
+        if (cost < best) {
+            best = cost;
+            pick = (int)i;
+        }
+    }
+    return pick;
+}
+
+static void draw_arrow(emit_ctx *ctx, panel_layout *pl, const label_req *q, fr_rect_px box)
+{
+    double g = ctx->th.gap_px * 0.5;
+    double bx0 = box.x0 - g, by0 = box.y0 - g, bx1 = box.x1 + g, by1 = box.y1 + g;
+    double tx = q->tip_x, ty = q->tip_y;
+    if (tx >= bx0 && tx <= bx1 && ty >= by0 && ty <= by1)
+        return; /* the tip is under the text */
+    /* Start where the line from the box centre to the tip leaves the box. */
+    double sx = (bx0 + bx1) / 2, sy = (by0 + by1) / 2, ex = tx, ey = ty, t0, t1;
+    clip_rect cb = {bx0, by0, bx1, by1};
+    if (clip_segment(&cb, &sx, &sy, &ex, &ey, &t0, &t1)) {
+        sx = ex;
+        sy = ey;
+    }
+    arrow_emit(ctx, pl, sx, sy, tx, ty, ctx->th.ref_width_px * 0.9f, q->color, false);
+}
+
+static void place_one(emit_ctx *ctx, panel_layout *pl, const label_req *q)
+{
+    const char *text = q->text;
+    int pick = 0;
+    if (!(q->placement & FR_PLACE_FIXED)) {
+        pick = best_spot(ctx, pl, q, text);
+        if (pick < 0 && q->short_text) {
+            text = q->short_text;
+            pick = best_spot(ctx, pl, q, text);
+        }
+        if (pick < 0) {
+            if (!(q->placement & FR_PLACE_KEEP))
+                return; /* fits nowhere: left out */
+            pick = least_bad_spot(ctx, pl, q, text);
+        }
+    }
+    const label_spot *s = &q->spot[pick];
+    fr_text_metrics m = ctx_measure(ctx, q->font, q->size_px, text);
+    fr_rect_px box = box_at(&m, s);
+    label_text(ctx, pl, text, s->x, s->y, q->size_px, q->font, s->anchor, q->color);
+    rect_list_add(ctx, &pl->taken, box);
+    if (q->arrow)
+        draw_arrow(ctx, pl, q, box);
+}
+
+/* Fixed labels first (the others must avoid them), then by priority, then in order. */
+static int by_priority(const void *pa, const void *pb)
+{
+    const label_req *a = pa, *b = pb;
+    int fa = (a->placement & FR_PLACE_FIXED) != 0, fb = (b->placement & FR_PLACE_FIXED) != 0;
+    if (fa != fb)
+        return fb - fa;
+    if (a->priority != b->priority)
+        return a->priority > b->priority ? -1 : 1;
+    return a->order < b->order ? -1 : a->order > b->order;
+}
+
+void place_run(emit_ctx *ctx, panel_layout *pl)
+{
+    qsort(pl->reqs, pl->n_reqs, sizeof *pl->reqs, by_priority);
+    for (size_t i = 0; i < pl->n_reqs && ctx->status == FR_OK; i++)
+        place_one(ctx, pl, &pl->reqs[i]);
+    pl->n_reqs = 0;
+}
