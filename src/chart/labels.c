@@ -86,7 +86,7 @@ void annotation_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, si
             q.arrow = true;
             q.tip_x = tx;
             q.tip_y = ty;
-            double h = fmax(10 * ctx->th.k, 4 * ctx->th.ref_width_px) * 0.5;
+            double h = fmax(10 * ctx->th.k, 3.6 * ctx->th.ref_width_px); /* the head */
             marker_add(ctx, pl, tx - h, ty - h, tx + h, ty + h);
         }
     }

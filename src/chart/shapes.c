@@ -166,7 +166,10 @@ void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_
         eny = -1;
     }
     arrow_emit(ctx, pl, d0x, d0y, d1x, d1y, w, st->stroke, true);
-    /* The dimension and extension lines are data for label placement. */
+    /* Its arrowheads are marks no text may cover; the lines are data for label placement. */
+    double hh = fmax(4 * w, 10 * ctx->th.k);
+    marker_add(ctx, pl, d0x - hh, d0y - hh, d0x + hh, d0y + hh);
+    marker_add(ctx, pl, d1x - hh, d1y - hh, d1x + hh, d1y + hh);
     fbuf ob = {0};
     const double ox[8] = {d0x, d1x, NAN, p0x, d0x, NAN, p1x, d1x};
     const double oy[8] = {d0y, d1y, NAN, p0y, d0y, NAN, p1y, d1y};
