@@ -232,7 +232,9 @@ fr_status fr_panel_add_point(fr_panel *panel, double x, double y, const char *la
  * is left out (FR_PLACE_KEEP: drawn at its least crowded spot instead). Deterministic. */
 enum {
     FR_PLACE_FIXED = 1,         /* exactly where given, never moved nor dropped (placed first) */
-    FR_PLACE_KEEP = 2           /* never dropped */
+    FR_PLACE_KEEP = 2,          /* never dropped */
+    FR_PLACE_STILL = 4          /* only where given: shortened or dropped, never moved (labels
+                                   in a row, such as those above bars) */
 };
 enum { FR_PRIORITY_LOW = -10, FR_PRIORITY_NORMAL = 0, FR_PRIORITY_HIGH = 10 };
 

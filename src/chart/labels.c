@@ -92,7 +92,8 @@ void annotation_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, si
     }
     /* The alternatives: the box turned around the given point, so that it still reads as
      * the label of what is there. */
-    spots_around(&q, x, y, ctx->th.gap_px * 0.3, line_height(ctx, q.font, q.size_px));
+    if (!(it->placement & FR_PLACE_STILL))
+        spots_around(&q, x, y, ctx->th.gap_px * 0.3, line_height(ctx, q.font, q.size_px));
     place_submit(ctx, pl, &q);
 }
 

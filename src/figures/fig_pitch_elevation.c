@@ -516,7 +516,6 @@ FP_BUILD(fp_build_elevation)
 
 FP_BUILD(fp_build_pitch_node)
 {
-    const bool compact = fr_fig_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
     fr_pitch_result r;
@@ -541,7 +540,7 @@ FP_BUILD(fp_build_pitch_node)
         .x = { .label = xl, .min = -fo, .max = l + ro },
         .y = { .label = "Relative amplitude (each mode: largest on the body = 1)", .min = 0,
                .max = 1.1 },
-        .legend = compact ? FR_LEGEND_AUTO : FR_LEGEND_BOTTOM_RIGHT });
+        .legend = FR_LEGEND_BOTTOM_RIGHT });
     enum { N = 201 };
     double xs[N], amp[2][N];
     /* amplitude at x (behind the front axle) = |z + (lf - x) theta|, scaled so that each mode's
@@ -570,11 +569,7 @@ FP_BUILD(fp_build_pitch_node)
                  md->kind == FR_MODE_PITCH ? "pitch" : "bounce",
                  fp_fixed(md->freq_hz, 3, n1, sizeof n1), where,
                  r.modes_degenerate ? "; repeated frequency" : "");
-        /* compact: a legend narrow enough to stay clear of the seat values (nodes in data) */
-        char short_lab[64];
-        snprintf(short_lab, sizeof short_lab, "%s mode, %s Hz",
-                 md->kind == FR_MODE_PITCH ? "pitch" : "bounce", n1);
-        fr_panel_add_line(p, compact ? short_lab : lab, xs, amp[m], N,
+        fr_panel_add_line(p, lab, xs, amp[m], N,
                           &(fr_series_style){ .color = md->kind == FR_MODE_PITCH ? k_blue : k_red });
         fr_dataset_add_series(data, lab, "distance_behind_front_axle", "m", xs, "relative_amplitude",
                               "1", amp[m], N);
@@ -588,10 +583,9 @@ FP_BUILD(fp_build_pitch_node)
         if (!isfinite(seats[s]))
             continue;
         double xs_d = seats[s] / u;
-        /* compact: the seats are too close together for two labels; one says "seats" */
-        const char *seat_label = !compact ? seat_names[s] : s == 0 || !isfinite(seats[0]) ? "seats" : NULL;
-        fr_panel_add_vline(p, xs_d, seat_label,
+        fr_panel_add_vline(p, xs_d, seat_names[s],
                            &(fr_series_style){ .color = k_green, .line = FR_LINE_DASH_DOT });
+        fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "seat", .priority = FR_PRIORITY_LOW });
         for (int m = 0; m < 2; m++) {
             const fr_pitch_mode *md = &r.modes[m];
             /* interpolate the amplitude at the seat */

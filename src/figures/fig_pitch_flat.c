@@ -204,8 +204,6 @@ FP_BUILD(fp_build_flat_ride)
 
 FP_BUILD(fp_build_flat_ride_speed)
 {
-    /* compact: short legend entries, point label and quotations, clear of each other */
-    const bool compact = fr_fig_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
     fr_pitch_result r;
@@ -261,10 +259,10 @@ FP_BUILD(fp_build_flat_ride_speed)
     fr_panel_add_line(p, "optimum ff/fr", spd, opt, N,
                       &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 4,
                                           .marker = FR_MARKER_CIRCLE, .marker_size_px = 10 });
-    fr_panel_add_line(p, compact ? "RMS pitch, optimum" : "RMS pitch at the optimum", spd, rms_opt, N,
+    fr_panel_add_line(p, "RMS pitch at the optimum", spd, rms_opt, N,
                       &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
-    fr_panel_add_line(p, compact ? "RMS pitch, own ratio" : "RMS pitch with the vehicle's own ratio",
+    fr_panel_add_line(p, "RMS pitch with the vehicle's own ratio",
                       spd, rms_own, N,
                       &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
@@ -278,11 +276,13 @@ FP_BUILD(fp_build_flat_ride_speed)
     double od = NAN, od_rms = NAN;
     cfg.speed_m_per_s = design_speed;
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &od, &od_rms, NULL) == FR_OK) {
-        snprintf(title, sizeof title, compact ? "optimum %s" : "optimum %s at the design speed",
-                 fp_fixed(od, 3, n1, sizeof n1));
+        char brief[64];
+        snprintf(title, sizeof title, "optimum %s at the design speed", fp_fixed(od, 3, n1, sizeof n1));
+        snprintf(brief, sizeof brief, "optimum %s", n1);
         fr_panel_add_point(p, design_speed / su.factor, od, title,
                            &(fr_series_style){ .color = { 0, 114, 178, 255 }, .marker = FR_MARKER_SQUARE,
                                                .marker_size_px = 14 });
+        fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief, .priority = FR_PRIORITY_HIGH });
         fr_dataset_add_scalar(data, "optimum_ratio_design_speed", od, "1", NULL);
         fr_dataset_add_scalar(data, "design_speed_m_per_s", design_speed, "m/s", NULL);
     }
@@ -297,11 +297,11 @@ FP_BUILD(fp_build_flat_ride_speed)
         const double range = spd[N - 1] - spd[0];
         double x40 = s40 + 0.02 * range;
         const double ds = design_speed / su.factor;
-        if (!compact && ds > x40 && ds < x40 + 0.28 * range)
+        if (ds > x40 && ds < x40 + 0.28 * range)
             x40 = s40 - 0.12 * range;
-        fr_annotation a = { .text = compact ? "Olley: softer front at 40 mph"
-                                            : "Olley: \"at 40 mph a front end much softer than the rear\"",
-                            .x = x40, .y = compact ? 0.6 : 0.36,
+        fr_annotation a = { .text = "Olley: \"at 40 mph a front end much softer than the rear\"",
+                            .short_text = "Olley: softer front at 40 mph",
+                            .x = x40, .y = 0.36,
                             .arrow = true, .arrow_x = s40, .arrow_y = o40, .bold = true };
         fr_panel_add_text(p, &a);
         fr_panel_add_point(p, s40, o40, NULL, &(fr_series_style){ .color = k_ink, .marker = FR_MARKER_SQUARE,
@@ -311,7 +311,8 @@ FP_BUILD(fp_build_flat_ride_speed)
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &o100, NULL, NULL) == FR_OK && s100 >= spd[0] &&
         s100 <= spd[N - 1]) {
         fr_annotation a = { .text = "Olley: \"at 100 mph almost equal\"",
-                            .x = s100, .y = o100 - (compact ? 0.15 : 0.2), .anchor = FR_ANCHOR_CENTER,
+                            .short_text = "Olley: 100 mph almost equal",
+                            .x = s100, .y = o100 - 0.2, .anchor = FR_ANCHOR_CENTER,
                             .arrow = true, .arrow_x = s100, .arrow_y = o100, .bold = true };
         fr_panel_add_text(p, &a);
         fr_panel_add_point(p, s100, o100, NULL, &(fr_series_style){ .color = k_ink, .marker = FR_MARKER_SQUARE,

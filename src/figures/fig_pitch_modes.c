@@ -62,15 +62,12 @@ FP_BUILD(fp_build_modes)
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     const int n = s.n;
-    /* Small images keep their text at least half size while the columns shrink with the
-     * width: the labels become short (name, phase, undamped frequency; the damped values stay
-     * in the data) and get more room above the bars. */
-    const bool compact = fr_fig_compact(req);
+    /* The labels above the bars and the colour key state their full and short forms; the
+     * chart places them (and shortens or leaves out what does not fit). */
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
-        .title = compact ? "Kinetic energy share per coordinate; labels: undamped frequency"
-                         : "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",
+        .title = "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",
         .x = { .label = "Mode", .min = 0.4, .max = n + 0.6, .tick_step = 1, .grid = FR_GRID_NONE },
-        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = compact ? 1.5 : 1.3,
+        .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = 1.4,
                .tick_step = 0.2 },
         .legend = FR_LEGEND_NONE });
     const fr_rgba dof_col[7] = { { 0, 114, 178, 255 },  { 213, 94, 0, 255 },   { 0, 158, 115, 255 },
@@ -99,7 +96,7 @@ FP_BUILD(fp_build_modes)
                 dm = &d[q];
                 break;
             }
-        char l1[64], l1b[64], l2[64], n1[32], n2[32], n3[32];
+        char l1[64], l1b[64], l2[64], s1[64], s1b[64], s2[32], n1[32], n2[32], n3[32];
         snprintf(l1, sizeof l1, "%s", m[k].label);
         l1b[0] = '\0';
         char *paren = strstr(l1, " (");
@@ -107,56 +104,56 @@ FP_BUILD(fp_build_modes)
             snprintf(l1b, sizeof l1b, "%s", paren + 1);
             *paren = '\0';
         }
-        if (compact) {
-            shorten(l1, sizeof l1, " wheel hop", " hop");
-            shorten(l1, sizeof l1, "wheel hop", "hop");
-            shorten(l1, sizeof l1, "front ", "F ");
-            shorten(l1, sizeof l1, "rear ", "R ");
-            shorten(l1b, sizeof l1b, "antiphase", "anti");
-            shorten(l1b, sizeof l1b, "in phase", "in");
-            snprintf(l2, sizeof l2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
-        } else if (dm)
-            snprintf(l2, sizeof l2, "%s Hz | %s Hz, \xce\xb6 %s", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1),
+        /* short forms: "F hop", "(anti)", the undamped frequency alone */
+        snprintf(s1, sizeof s1, "%s", l1);
+        shorten(s1, sizeof s1, " wheel hop", " hop");
+        shorten(s1, sizeof s1, "wheel hop", "hop");
+        shorten(s1, sizeof s1, "front ", "F ");
+        shorten(s1, sizeof s1, "rear ", "R ");
+        snprintf(s1b, sizeof s1b, "%s", l1b);
+        shorten(s1b, sizeof s1b, "antiphase", "anti");
+        shorten(s1b, sizeof s1b, "in phase", "in");
+        snprintf(s2, sizeof s2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
+        if (dm)
+            snprintf(l2, sizeof l2, "%s Hz | %s Hz, \xce\xb6 %s", n1,
                      fp_fixed(dm->freq_im_hz, 2, n2, sizeof n2), fp_fixed(dm->damping_ratio, 2, n3, sizeof n3));
         else
-            snprintf(l2, sizeof l2, "%s Hz", fp_fixed(m[k].freq_hz, 2, n1, sizeof n1));
+            snprintf(l2, sizeof l2, "%s", s2);
         /* baselines of name, phase and frequency lines (data units above the bars) */
-        const double y_name = compact ? 1.255 : 1.155, y_phase = compact ? 1.17 : 1.095,
-                     y_freq = compact ? 1.02 + (l1b[0] ? 0.065 : 0.0) : 1.025;
-        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .x = k + 1, .y = compact && !l1b[0] ? y_phase : y_name,
+        const double y_name = 1.2, y_phase = 1.12, y_freq = 1.035;
+        const float big = n > 4 ? 19 : 23, small = n > 4 ? 18 : 22;
+        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .short_text = s1, .x = k + 1, .y = y_name,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
-                                               .bold = true, .size_px = n > 4 ? 15 : 18 });
+                                               .bold = true, .size_px = big,
+                                               .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_STILL });
         if (l1b[0])
-            fr_panel_add_text(p, &(fr_annotation){ .text = l1b, .x = k + 1, .y = y_phase,
+            fr_panel_add_text(p, &(fr_annotation){ .text = l1b, .short_text = s1b, .x = k + 1, .y = y_phase,
                                                    .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
-                                                   .size_px = n > 4 ? 14 : 17 });
-        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .x = k + 1, .y = y_freq,
+                                                   .size_px = small, .placement = FR_PLACE_STILL });
+        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .short_text = s2, .x = k + 1, .y = y_freq,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
-                                               .size_px = n > 4 ? 14 : 17 });
+                                               .size_px = small, .priority = FR_PRIORITY_HIGH,
+                                               .placement = FR_PLACE_STILL });
     }
     /* colour key along the top, offset from the bars so that it does not read as a label */
-    const double y_key = compact ? 1.43 : 1.265;
-    if (!compact)
-        fr_panel_add_text(p, &(fr_annotation){ .text = "coordinate colours:", .x = 0.5, .y = y_key,
-                                               .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
-                                               .color = { 110, 110, 110, 255 } });
-    double kx = compact ? 0.5 : 0.5 + (n > 4 ? 1.35 : 0.75);
-    /* compact: items follow each other by their estimated width (bold 18 px text, about
-     * 0.62 em per character, over a plot about 0.86 of the image wide) */
+    const double y_key = 1.32;
+    fr_panel_add_text(p, &(fr_annotation){ .text = "coordinate colours:", .x = 0.5, .y = y_key,
+                                           .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
+                                           .color = { 70, 70, 70, 255 }, .priority = FR_PRIORITY_LOW });
+    /* items follow each other by their estimated width (bold 18 px text, about 0.62 em per
+     * character, over a plot about 0.86 of the image wide) */
     const double char_units = 0.62 * 18 * key_text_factor(req) * (n + 0.2) / (0.86 * req->width_px);
+    double kx = 0.5 + 21 * char_units; /* after "coordinate colours:" */
     for (int j = 0; j < n; j++) {
-        char item[48];
+        char item[48], brief[48];
         const char *name = s.dof_name[j];
-        if (compact && strncmp(name, "wheel ", 6) == 0)
-            name += 6;
         snprintf(item, sizeof item, "\xe2\x96\xa0 %s", name);
-        fr_panel_add_text(p, &(fr_annotation){ .text = item, .x = kx, .y = y_key,
+        snprintf(brief, sizeof brief, "\xe2\x96\xa0 %s", strncmp(name, "wheel ", 6) == 0 ? name + 6 : name);
+        fr_panel_add_text(p, &(fr_annotation){ .text = item, .short_text = brief, .x = kx, .y = y_key,
                                                .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
-                                               .color = dof_col[j % 7], .bold = true });
-        if (compact)
-            kx += (2.0 + (double)strlen(name) + 1.5) * char_units;
-        else
-            kx += n > 4 ? 0.82 : 0.75;
+                                               .color = dof_col[j % 7], .bold = true,
+                                               .placement = FR_PLACE_STILL });
+        kx += (2.0 + (double)strlen(name) + 1.5) * char_units;
     }
 
     /* data */
