@@ -1,7 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "fig_common.h"
 
-#include <math.h>
 
 fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error *err)
 {
@@ -31,14 +30,4 @@ fr_status fr_fig_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_
     }
     *chart_out = c;
     return FR_OK;
-}
-
-bool fr_fig_compact(const fr_figure_request *req)
-{
-    /* Text relative to the image, against the standard size, on the logical size (scale 2
-     * doubles image and text alike): 1 at 1600x1000, 2 at 400x300. */
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    double ratio = fmin(req->width_px / scale / 1600.0, req->height_px / scale / 1000.0);
-    double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
-    return k / ratio > 1.1;
 }

@@ -19,11 +19,6 @@ fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error
  * c and return that error. */
 fr_status fr_fig_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_error *err);
 
-/* True when text is notably larger relative to the image than at the standard 1600x1000:
- * the chart shrinks text only by the square root of a smaller image's linear size (to at
- * least half), so below about 1280x800 a figure should drop or shorten secondary labels. */
-bool fr_fig_compact(const fr_figure_request *req);
-
 /* The first error the data met, for tables (no chart). */
 fr_status fr_fig_finish_table(fr_dataset *data, fr_error *err);
 

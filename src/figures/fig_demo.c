@@ -35,7 +35,7 @@ static double phase_deg(double r, double zeta)
     return -atan2(num, den) * 180 / M_PI;
 }
 
-static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
+static void add_response_panel(fr_chart *c, fr_dataset *data)
 {
     fr_panel *p = fr_chart_add_panel(
         c, &(fr_panel_spec){
@@ -61,14 +61,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
     }
     /* Background first: the isolation region and the envelope of the damping range. */
     const fr_fill_style iso = {.color = {0, 158, 115, 28}};
-    if (compact) {
-        /* compact: the legend box takes much of the plot and may sit over the band's top,
-         * so the band is named in the legend instead */
-        const double bx[2] = {DEMO_FN_HZ * sqrt(2.0), 30}, b_lo[2] = {0, 0}, b_hi[2] = {4, 4};
-        fr_panel_add_band(p, "isolation", bx, b_lo, b_hi, 2, &iso);
-    } else {
-        fr_panel_add_vband(p, DEMO_FN_HZ * sqrt(2.0), 30, "isolation", &iso);
-    }
+    fr_panel_add_vband(p, DEMO_FN_HZ * sqrt(2.0), 30, "isolation", &iso);
     fr_panel_add_band(p, ZETA " 0.15 to 0.6 envelope", f, lo, hi, DEMO_POINTS,
                       &(fr_fill_style){.color = {86, 180, 233, 60}});
     fr_panel_add_hband(p, 0, 0.5, "comfort zone |X/Y| < 0.5",
@@ -102,12 +95,11 @@ static void add_response_panel(fr_chart *c, fr_dataset *data, bool compact)
                                          .marker = FR_MARKER_SQUARE, .marker_size_px = 11});
     fr_dataset_add_series(data, "test rig", "frequency", "Hz", fs, "transmissibility", "1", ts,
                           DEMO_SAMPLES);
-    /* compact: the legend fills the middle height, where this label would sit */
-    fr_panel_add_hline(p, 1.0, compact ? NULL : "unity gain",
-                       &(fr_series_style){.line = FR_LINE_DASHED});
-    /* compact: fn is in the panel title; its label could sit under the legend box */
-    fr_panel_add_vline(p, DEMO_FN_HZ, compact ? NULL : "fn",
-                       &(fr_series_style){.line = FR_LINE_DOTTED});
+    fr_panel_add_hline(p, 1.0, "unity gain", &(fr_series_style){.line = FR_LINE_DASHED});
+    fr_panel_set_label_opts(p, &(fr_label_opts){.short_text = "1", .priority = FR_PRIORITY_LOW});
+    /* fn is in the panel title too: its label may give way */
+    fr_panel_add_vline(p, DEMO_FN_HZ, "fn", &(fr_series_style){.line = FR_LINE_DOTTED});
+    fr_panel_set_label_opts(p, &(fr_label_opts){.priority = FR_PRIORITY_LOW});
     double peak = transmissibility(1.0, zetas[0]);
     fr_panel_add_text(p, &(fr_annotation){.text = "resonance, " ZETA " = 0.15", .x = 0.18,
                                           .y = 3.0, .arrow = true, .arrow_x = DEMO_FN_HZ * 0.98,
@@ -174,7 +166,7 @@ static fr_status build_demo(const fr_figure_request *req, fr_chart **chart_out,
                                   err);
     if (!c)
         return err->status;
-    add_response_panel(c, data, fr_fig_compact(req));
+    add_response_panel(c, data);
     add_elevation_panel(c, data);
     if (fr_chart_status(c, err) != FR_OK) {
         fr_chart_destroy(c);

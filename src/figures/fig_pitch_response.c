@@ -425,9 +425,6 @@ FP_BUILD(fp_build_step_metrics)
 
 FP_BUILD(fp_build_lmv)
 {
-    /* compact: legend entries without the static deflection (it stays in the data), so the
-     * legend keeps its size and stays clear of the ride-range label */
-    const bool compact = fr_fig_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_quarter_car q;
     fr_status st = fr_vehicle_quarter_car(v, &q, err);
@@ -465,16 +462,15 @@ FP_BUILD(fp_build_lmv)
         .x = { .label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = 0.3, .max = 25, .grid = FR_GRID_MAJOR_MINOR },
         .y = { .label = "Road gain |zs/zr|", .include_zero = true },
         .legend = FR_LEGEND_TOP_RIGHT });
-    fr_panel_add_vband(p, 1.0, 1.5, compact ? "ride range" : "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
+    fr_panel_add_vband(p, 1.0, 1.5, "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "ride range" });
     char lab[128];
-    snprintf(lab, sizeof lab, compact ? "kerb %s kg: f %s Hz, \xce\xb6 %s%.0s"
-                                      : "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
+    snprintf(lab, sizeof lab, "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
              fp_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fp_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
              fp_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
              fp_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
     fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
-    snprintf(lab, sizeof lab, compact ? "laden %s kg: f %s Hz, \xce\xb6 %s%.0s"
-                                      : "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
+    snprintf(lab, sizeof lab, "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
              fp_fixed(laden, 1, n1, sizeof n1), fp_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
              fp_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
              fp_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
