@@ -62,6 +62,15 @@ static label_req req_for(emit_ctx *ctx, const chart_item *it, const char *text, 
     return q;
 }
 
+/* The colour of a reference line's label: the line's own, unless that is a grey (a light
+ * grey reads poorly on a projector), then the theme's text colour. */
+static fr_rgba label_color(fr_rgba line)
+{
+    int hi = line.r > line.g ? (line.r > line.b ? line.r : line.b) : (line.g > line.b ? line.g : line.b);
+    int lo = line.r < line.g ? (line.r < line.b ? line.r : line.b) : (line.g < line.b ? line.g : line.b);
+    return hi - lo < 40 ? THEME_TEXT_COLOR : line;
+}
+
 static float line_height(emit_ctx *ctx, fr_font_style font, float size)
 {
     fr_text_metrics m = ctx_measure(ctx, font, size, "Hg");
@@ -111,7 +120,7 @@ void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t
         double p = axis_to_px(item_yaxis(pl, it), it->v[0]);
         if (!(p >= r->y0 && p <= r->y1))
             return;
-        q.color = it->series.color;
+        q.color = label_color(it->series.color);
         /* Above the right end; else the left end; else below; then towards the middle. */
         const double xs[3] = {r->x1 - g, r->x0 + g, (r->x0 + r->x1) / 2};
         const int hs[3] = {FR_ANCHOR_RIGHT, FR_ANCHOR_LEFT, FR_ANCHOR_CENTER};
@@ -130,7 +139,7 @@ void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t
         double p = axis_to_px(&pl->x, it->v[0]);
         if (!(p >= r->x0 && p <= r->x1))
             return;
-        q.color = it->series.color;
+        q.color = label_color(it->series.color);
         /* Right of the top end; else left of it; else at the bottom; then lower down. */
         for (int k = 0; k < 8; k++) {
             double y = k == 0   ? r->y0 + g * 0.6

@@ -32,7 +32,8 @@ static double coverage(emit_ctx *ctx, const panel_layout *pl, const clip_rect *b
 
 /* Box geometry for a font size: rows, columns (filled top to bottom, used when one column
  * would take more than about half the plot's height and the columns still fit across). */
-static void legend_measure(emit_ctx *ctx, const panel_layout *pl, float font_px, legend_geom *g)
+static void legend_measure(emit_ctx *ctx, const panel_layout *pl, float font_px, size_t cols,
+                           legend_geom *g)
 {
     const fr_panel *p = pl->panel;
     const chart_theme *th = &ctx->th;
@@ -59,43 +60,34 @@ static void legend_measure(emit_ctx *ctx, const panel_layout *pl, float font_px,
     g->swatch_w = font_px * 2.4f;
     g->col_w = g->swatch_w + th->gap_px * k + label_w + g->pad * 1.5f;
     g->cols = 1;
-    while (g->cols < g->rows &&
+    while (cols == 0 && g->cols < g->rows &&
            2 * g->pad * 0.75f + (float)((g->rows + g->cols - 1) / g->cols) * g->row_h >
                0.5f * (r->y1 - r->y0) &&
            (float)(g->cols + 1) * g->col_w + g->pad * 0.5f < 0.75f * (r->x1 - r->x0))
         g->cols++;
+    if (cols > 0)
+        g->cols = cols < g->rows ? cols : g->rows;
     g->per_col = (g->rows + g->cols - 1) / g->cols;
     g->width = roundf((float)g->cols * g->col_w + g->pad * 0.5f);
     g->height = roundf(2 * g->pad * 0.75f + (float)g->per_col * g->row_h);
 }
 
-/* Size and position of the legend box; false when there is no legend. Automatic placement
- * uses the obstacles recorded so far. */
-static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, float *bx_out,
-                         float *by_out)
+/* The best of the nine candidate positions of a box of geometry g: the named corner (the
+ * figure's preference) unless it covers markers, labels or clearly more data than the best
+ * candidate; automatic: the least covered, ties to the earlier. */
+static int best_position(emit_ctx *ctx, const panel_layout *pl, const legend_geom *g,
+                         float cand[9][2], double *score_out)
 {
     const fr_panel *p = pl->panel;
     const chart_theme *th = &ctx->th;
-    if (p->spec.legend == FR_LEGEND_NONE)
-        return false;
     const fr_rect_px *r = &pl->plot;
     float inset = th->gap_px * 1.25f;
-    /* The standard size, or smaller (to 0.6) when the box would not fit inside the plot. */
-    static const float shrink[] = {1.0f, 0.85f, 0.72f, 0.6f};
-    for (size_t k = 0; k < sizeof shrink / sizeof shrink[0]; k++) {
-        legend_measure(ctx, pl, th->legend_px * shrink[k], g);
-        if (g->rows == 0 || ctx->status != FR_OK)
-            return false;
-        if (g->width <= r->x1 - r->x0 - 2 * inset && g->height <= r->y1 - r->y0 - 2 * inset)
-            break;
-    }
     float xl = r->x0 + inset, xr = r->x1 - inset - g->width, xc = (r->x0 + r->x1 - g->width) / 2;
     float yt = r->y0 + inset, yb = r->y1 - inset - g->height, yc = (r->y0 + r->y1 - g->height) / 2;
-    /* Candidates in order of preference (ties keep the earlier one). */
-    const float cand[9][2] = {{xr, yt}, {xl, yt}, {xl, yb}, {xr, yb}, {xr, yc},
-                              {xl, yc}, {xc, yb}, {xc, yt}, {xc, yc}};
-    /* A named corner is the figure's preference: kept unless it covers markers, labels or
-     * clearly more data than the best candidate (then the legend moves there). */
+    /* Candidates in order of preference. */
+    const float c9[9][2] = {{xr, yt}, {xl, yt}, {xl, yb}, {xr, yb}, {xr, yc},
+                            {xl, yc}, {xc, yb}, {xc, yt}, {xc, yc}};
+    memcpy(cand, c9, sizeof c9);
     int pref = 0;
     switch (p->spec.legend) {
     case FR_LEGEND_TOP_LEFT: pref = 1; break;
@@ -124,7 +116,58 @@ static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, 
                     break;
                 }
     }
+    *score_out = score[pick];
+    return pick;
+}
+
+/* Size and position of the legend box; false when there is no legend. The standard size
+ * first (smaller, to 0.6, when it would not fit inside the plot); when every position covers
+ * data, smaller sizes (to 0.72) and more columns are tried, and the least covering kept. */
+static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, float *bx_out,
+                         float *by_out)
+{
+    const fr_panel *p = pl->panel;
+    const chart_theme *th = &ctx->th;
+    if (p->spec.legend == FR_LEGEND_NONE)
+        return false;
+    const fr_rect_px *r = &pl->plot;
+    float inset = th->gap_px * 1.25f;
+    static const float shrink[] = {1.0f, 0.85f, 0.72f, 0.6f};
+    size_t k0 = 0;
+    for (; k0 < sizeof shrink / sizeof shrink[0]; k0++) {
+        legend_measure(ctx, pl, th->legend_px * shrink[k0], 0, g);
+        if (g->rows == 0 || ctx->status != FR_OK)
+            return false;
+        if (g->width <= r->x1 - r->x0 - 2 * inset && g->height <= r->y1 - r->y0 - 2 * inset)
+            break;
+    }
+    if (k0 == sizeof shrink / sizeof shrink[0])
+        k0--;
+    float cand[9][2];
+    double best_score;
+    int pick = best_position(ctx, pl, g, cand, &best_score);
     float bx = cand[pick][0], by = cand[pick][1];
+    legend_geom best_g = *g;
+    size_t auto_cols = g->cols;
+    for (size_t k = k0; k < 3 && best_score > 0.5; k++) {
+        float size = th->legend_px * fmaxf(shrink[k], 0.72f);
+        for (size_t cols = auto_cols; cols <= g->rows && best_score > 0.5; cols++) {
+            legend_geom t;
+            legend_measure(ctx, pl, size, cols, &t);
+            if (t.width > r->x1 - r->x0 - 2 * inset || t.height > r->y1 - r->y0 - 2 * inset)
+                continue;
+            float tc[9][2];
+            double sc;
+            int tp = best_position(ctx, pl, &t, tc, &sc);
+            if (sc < best_score - 0.5) {
+                best_score = sc;
+                best_g = t;
+                bx = tc[tp][0];
+                by = tc[tp][1];
+            }
+        }
+    }
+    *g = best_g;
     *bx_out = roundf(bx);
     *by_out = roundf(by);
     return true;

@@ -69,8 +69,8 @@ static void add_spot(label_req *req, double x, double y, int anchor)
 void spots_around(label_req *req, double x, double y, double d, double line_h_px)
 {
     /* right, left, above, below first (text beside a point reads best level with it), then
-     * the corners; the same again one and two line heights further out */
-    for (int ring = 0; ring < 3; ring++) {
+     * the corners; the same again one, two and three line heights further out */
+    for (int ring = 0; ring < 4; ring++) {
         double e = d + ring * line_h_px, c = d * 0.7 + ring * line_h_px * 0.7;
         add_spot(req, x + e, y, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE);
         add_spot(req, x - e, y, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE);
@@ -180,19 +180,32 @@ static void draw_arrow(emit_ctx *ctx, panel_layout *pl, const label_req *q, fr_r
     arrow_emit(ctx, pl, sx, sy, tx, ty, ctx->th.ref_width_px * 0.9f, q->color, false);
 }
 
-static void place_one(emit_ctx *ctx, panel_layout *pl, const label_req *q)
+static void place_one(emit_ctx *ctx, panel_layout *pl, const label_req *in)
 {
+    label_req sized = *in;
+    label_req *q = &sized;
     const char *text = q->text;
     int pick = 0;
     if (!(q->placement & FR_PLACE_FIXED)) {
-        pick = best_spot(ctx, pl, q, text);
-        if (pick < 0 && q->short_text) {
-            text = q->short_text;
+        /* the full text, the short one, then both somewhat smaller */
+        static const float shrink[] = {1.0f, 0.85f};
+        float size0 = q->size_px;
+        for (size_t k = 0; k < sizeof shrink / sizeof shrink[0]; k++) {
+            q->size_px = size0 * shrink[k];
+            text = q->text;
             pick = best_spot(ctx, pl, q, text);
+            if (pick < 0 && q->short_text) {
+                text = q->short_text;
+                pick = best_spot(ctx, pl, q, text);
+            }
+            if (pick >= 0)
+                break;
         }
         if (pick < 0) {
             if (!(q->placement & FR_PLACE_KEEP))
                 return; /* fits nowhere: left out */
+            q->size_px = size0;
+            text = q->short_text ? q->short_text : q->text;
             pick = least_bad_spot(ctx, pl, q, text);
         }
     }

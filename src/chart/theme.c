@@ -19,14 +19,18 @@ chart_theme chart_theme_make(int width_px, int height_px, double scale)
     if (size < 0.5)
         size = 0.5;
     float k = (float)(size * scale);
+    /* Text read on its own (tick labels, legend, annotations) never goes below matplotlib's
+     * default, 10 pt at 100 dpi (13.9 px), at the same image size: small images shrink their
+     * margins and lines, not the words. */
+    float floor_px = (float)(13.9 * scale);
     chart_theme t = {
         .k = k,
         .title_px = 30 * k,
         .panel_title_px = 23 * k,
         .label_px = 23 * k,
-        .tick_px = 19 * k,
-        .legend_px = 19 * k,
-        .annot_px = 18 * k,
+        .tick_px = fmaxf(19 * k, floor_px),
+        .legend_px = fmaxf(19 * k, floor_px),
+        .annot_px = fmaxf(18 * k, floor_px),
         .axis_width_px = crisp(1.6f * k),
         .grid_width_px = crisp(1.0f * k),
         .tick_len_px = 9 * k,

@@ -17,6 +17,7 @@ static const fr_rgba k_red = { 213, 94, 0, 255 };
 static const fr_rgba k_green = { 0, 158, 115, 255 };
 static const fr_rgba k_purple = { 204, 121, 167, 255 };
 static const fr_rgba k_grey = { 120, 120, 120, 255 };
+static const fr_rgba k_note = { 80, 80, 80, 255 }; /* grey text, still dark enough to read */
 
 /* Body side profile in display units, x behind the front axle, y above the ground. */
 static size_t body_profile(const char *style, double l, double fo, double ro, double h_roof,
@@ -245,7 +246,7 @@ static void elev_ground(fr_panel *p, const elev *e)
         fr_panel_add_line(p, NULL, ex, ey, 2, &ext);
         if (e->X1 - gx[1] > 0.3 * e->span)
             text(p, "extended ground line", "ground", e->X1 - 0.01 * e->span, 0.006 * e->span,
-                 FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM, k_grey, false, FR_PRIORITY_LOW);
+                 FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM, k_note, false, FR_PRIORITY_LOW);
     }
 }
 
@@ -383,7 +384,7 @@ static void elev_key(fr_panel *p, const elev *e, const fr_pitch_result *r)
     else
         snprintf(full, sizeof full, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)");
     text(p, full, brief, e->X0 + 0.01 * e->span, e->yhi - 0.01 * e->span,
-         FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_grey, false, FR_PRIORITY_HIGH);
+         FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_note, false, FR_PRIORITY_HIGH);
 }
 
 /* A dimension labelled "name = value unit" (short form without the unit). */
