@@ -242,6 +242,8 @@ typedef struct fr_label_opts {
     const char *short_text;     /* used when the full text fits nowhere; NULL = none */
     int priority;               /* FR_PRIORITY_*, any int; 0 = normal */
     int placement;              /* FR_PLACE_* flags; 0 = candidates as described above */
+    int group;                  /* non-zero: labels of one group (in one panel) take their
+                                   short forms together when any of them needs it */
 } fr_label_opts;
 
 /* Placement options for the label of the item added last to the panel (a point, a reference
@@ -261,6 +263,7 @@ typedef struct fr_annotation {
     const char *short_text;     /* placement (see above): the short form; NULL = none */
     int priority;               /* FR_PRIORITY_*; 0 = normal */
     int placement;              /* FR_PLACE_* flags */
+    int group;                  /* fr_label_opts.group */
 } fr_annotation;
 
 /* Text in data coordinates, optionally with an arrow from the text's box to the tip; drawn

@@ -42,6 +42,7 @@ typedef struct chart_item {
     char *short_label;       /* the label's short form; NULL = none */
     int priority;            /* label placement (fr_label_opts) */
     int placement;
+    int group;
 } chart_item;
 
 struct fr_panel {

@@ -278,6 +278,7 @@ fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *a)
     it->ann.short_text = it->short_label;
     it->priority = a->priority;
     it->placement = a->placement;
+    it->group = a->group;
     if (it->ann.color.a == 0)
         it->ann.color = THEME_TEXT_COLOR;
     it->on_y2 = a->on_y2;
@@ -316,5 +317,6 @@ fr_status fr_panel_set_label_opts(fr_panel *panel, const fr_label_opts *opts)
         it->ann.short_text = it->short_label;
     it->priority = opts->priority;
     it->placement = opts->placement;
+    it->group = opts->group;
     return FR_OK;
 }

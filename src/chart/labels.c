@@ -58,6 +58,7 @@ static label_req req_for(emit_ctx *ctx, const chart_item *it, const char *text, 
                    .color = THEME_TEXT_COLOR,
                    .priority = it->priority,
                    .placement = it->placement,
+                   .group = it->group,
                    .order = order};
     return q;
 }

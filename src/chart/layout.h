@@ -55,7 +55,7 @@ typedef struct label_req {
     fr_rgba color;
     label_spot spot[LABEL_MAX_SPOTS];
     size_t n_spots;
-    int priority, placement; /* fr_label_opts */
+    int priority, placement, group; /* fr_label_opts */
     size_t order;            /* submission order: ties in priority keep it */
     bool arrow;              /* an arrow from the placed box to (tip_x, tip_y), pixels */
     double tip_x, tip_y;

@@ -180,42 +180,58 @@ static void draw_arrow(emit_ctx *ctx, panel_layout *pl, const label_req *q, fr_r
     arrow_emit(ctx, pl, sx, sy, tx, ty, ctx->th.ref_width_px * 0.9f, q->color, false);
 }
 
-static void place_one(emit_ctx *ctx, panel_layout *pl, const label_req *in)
+/* Where a label goes: its text (full or short), size and spot; shown false when left out. */
+typedef struct placed {
+    bool shown, used_short;
+    const char *text;
+    float size_px;
+    int pick;
+} placed;
+
+static placed decide(emit_ctx *ctx, panel_layout *pl, const label_req *q, bool force_short)
 {
-    label_req sized = *in;
-    label_req *q = &sized;
-    const char *text = q->text;
-    int pick = 0;
+    placed d = {.shown = true, .text = q->text, .size_px = q->size_px, .pick = 0};
+    label_req t = *q;
     if (!(q->placement & FR_PLACE_FIXED)) {
         /* the full text, the short one, then both somewhat smaller */
         static const float shrink[] = {1.0f, 0.85f};
-        float size0 = q->size_px;
-        for (size_t k = 0; k < sizeof shrink / sizeof shrink[0]; k++) {
-            q->size_px = size0 * shrink[k];
-            text = q->text;
-            pick = best_spot(ctx, pl, q, text);
-            if (pick < 0 && q->short_text) {
-                text = q->short_text;
-                pick = best_spot(ctx, pl, q, text);
+        d.pick = -1;
+        for (size_t k = 0; k < sizeof shrink / sizeof shrink[0] && d.pick < 0; k++) {
+            t.size_px = q->size_px * shrink[k];
+            d.text = q->text;
+            if (!(force_short && q->short_text))
+                d.pick = best_spot(ctx, pl, &t, d.text);
+            if (d.pick < 0 && q->short_text) {
+                d.text = q->short_text;
+                d.pick = best_spot(ctx, pl, &t, d.text);
             }
-            if (pick >= 0)
-                break;
         }
-        if (pick < 0) {
-            if (!(q->placement & FR_PLACE_KEEP))
-                return; /* fits nowhere: left out */
-            q->size_px = size0;
-            text = q->short_text ? q->short_text : q->text;
-            pick = least_bad_spot(ctx, pl, q, text);
+        d.size_px = t.size_px;
+        if (d.pick < 0) {
+            if (!(q->placement & FR_PLACE_KEEP)) {
+                d.shown = false; /* fits nowhere: left out */
+                return d;
+            }
+            t.size_px = d.size_px = q->size_px;
+            d.text = q->short_text ? q->short_text : q->text;
+            d.pick = least_bad_spot(ctx, pl, &t, d.text);
         }
     }
-    const label_spot *s = &q->spot[pick];
-    fr_text_metrics m = ctx_measure(ctx, q->font, q->size_px, text);
-    fr_rect_px box = box_at(&m, s);
-    label_text(ctx, pl, text, s->x, s->y, q->size_px, q->font, s->anchor, q->color);
-    rect_list_add(ctx, &pl->taken, box);
+    d.used_short = d.text != q->text;
+    fr_text_metrics m = ctx_measure(ctx, q->font, d.size_px, d.text);
+    rect_list_add(ctx, &pl->taken, box_at(&m, &q->spot[d.pick]));
+    return d;
+}
+
+static void emit_placed(emit_ctx *ctx, panel_layout *pl, const label_req *q, const placed *d)
+{
+    if (!d->shown)
+        return;
+    const label_spot *s = &q->spot[d->pick];
+    fr_text_metrics m = ctx_measure(ctx, q->font, d->size_px, d->text);
+    label_text(ctx, pl, d->text, s->x, s->y, d->size_px, q->font, s->anchor, q->color);
     if (q->arrow)
-        draw_arrow(ctx, pl, q, box);
+        draw_arrow(ctx, pl, q, box_at(&m, s));
 }
 
 /* Fixed labels first (the others must avoid them), then by priority, then in order. */
@@ -230,10 +246,48 @@ static int by_priority(const void *pa, const void *pb)
     return a->order < b->order ? -1 : a->order > b->order;
 }
 
+/* Is group g (non-zero) among the first n_forced entries of forced? */
+static bool is_forced(const int *forced, size_t n_forced, int g)
+{
+    for (size_t i = 0; i < n_forced; i++)
+        if (forced[i] == g)
+            return true;
+    return false;
+}
+
 void place_run(emit_ctx *ctx, panel_layout *pl)
 {
-    qsort(pl->reqs, pl->n_reqs, sizeof *pl->reqs, by_priority);
-    for (size_t i = 0; i < pl->n_reqs && ctx->status == FR_OK; i++)
-        place_one(ctx, pl, &pl->reqs[i]);
+    size_t n = pl->n_reqs, taken0 = pl->taken.n, n_forced = 0;
+    qsort(pl->reqs, n, sizeof *pl->reqs, by_priority);
+    placed *d = calloc(n ? n : 1, sizeof *d);
+    int *forced = calloc(n ? n : 1, sizeof *forced);
+    if (!d || !forced) {
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
+        free(d);
+        free(forced);
+        return;
+    }
+    /* A group whose labels cannot all be shown in full is placed again in short forms (each
+     * pass forces at least one more group, so this ends). */
+    for (;;) {
+        pl->taken.n = taken0;
+        for (size_t i = 0; i < n && ctx->status == FR_OK; i++) {
+            const label_req *q = &pl->reqs[i];
+            d[i] = decide(ctx, pl, q, q->group != 0 && is_forced(forced, n_forced, q->group));
+        }
+        size_t before = n_forced;
+        for (size_t i = 0; i < n; i++) {
+            int g = pl->reqs[i].group;
+            if (g != 0 && pl->reqs[i].short_text && (d[i].used_short || !d[i].shown) &&
+                !is_forced(forced, n_forced, g))
+                forced[n_forced++] = g;
+        }
+        if (n_forced == before || ctx->status != FR_OK)
+            break;
+    }
+    for (size_t i = 0; i < n && ctx->status == FR_OK; i++)
+        emit_placed(ctx, pl, &pl->reqs[i], &d[i]);
+    free(d);
+    free(forced);
     pl->n_reqs = 0;
 }

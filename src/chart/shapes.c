@@ -189,6 +189,7 @@ void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_
                    .color = THEME_TEXT_COLOR,
                    .priority = it->priority,
                    .placement = it->placement,
+                   .group = it->group,
                    .order = order};
     double gp = ctx->th.gap_px * 0.5;
     const double along[5] = {0.5, 0.3, 0.7, 0.15, 0.85};

@@ -20,6 +20,29 @@ static double key_text_factor(const fr_figure_request *req)
     return k * scale;
 }
 
+/* One colour per coordinate kind, the same for every vehicle and model (Okabe-Ito): body
+ * bounce blue, pitch vermillion, roll bluish green; the wheels orange (front left, or the
+ * half car's front), sky blue (front right), reddish purple (rear left, or the half car's
+ * rear), grey (rear right). */
+static fr_rgba coordinate_colour(const char *name)
+{
+    static const struct {
+        const char *name;
+        fr_rgba colour;
+    } kinds[] = {
+        { "bounce", { 0, 114, 178, 255 } },       { "sprung", { 0, 114, 178, 255 } },
+        { "pitch", { 213, 94, 0, 255 } },         { "roll", { 0, 158, 115, 255 } },
+        { "wheel FL", { 230, 159, 0, 255 } },     { "wheel front", { 230, 159, 0, 255 } },
+        { "wheel", { 230, 159, 0, 255 } },        { "wheel FR", { 86, 180, 233, 255 } },
+        { "wheel RL", { 204, 121, 167, 255 } },   { "wheel rear", { 204, 121, 167, 255 } },
+        { "wheel RR", { 100, 100, 100, 255 } },
+    };
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+        if (strcmp(name, kinds[i].name) == 0)
+            return kinds[i].colour;
+    return (fr_rgba){ 0, 0, 0, 255 };
+}
+
 /* Replace the first `from` in s by the shorter `to`, in place. */
 static void shorten(char *s, size_t size, const char *from, const char *to)
 {
@@ -62,17 +85,18 @@ FP_BUILD(fp_build_modes)
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     const int n = s.n;
-    /* The labels above the bars and the colour key state their full and short forms; the
-     * chart places them (and shortens or leaves out what does not fit). */
+    /* The labels above the bars and the colour key state their full and short forms, one
+     * group per row (a row is all full or all short); the chart places them and shortens or
+     * leaves out what does not fit. */
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
         .title = "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",
         .x = { .label = "Mode", .min = 0.4, .max = n + 0.6, .tick_step = 1, .grid = FR_GRID_NONE },
         .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = 1.4,
                .tick_step = 0.2 },
         .legend = FR_LEGEND_NONE });
-    const fr_rgba dof_col[7] = { { 0, 114, 178, 255 },  { 213, 94, 0, 255 },   { 0, 158, 115, 255 },
-                                 { 230, 159, 0, 255 },  { 86, 180, 233, 255 }, { 204, 121, 167, 255 },
-                                 { 120, 120, 120, 255 } };
+    fr_rgba dof_col[FR_MDOF_MAX_DOF];
+    for (int j = 0; j < n; j++)
+        dof_col[j] = coordinate_colour(s.dof_name[j]);
     for (int k = 0; k < n; k++) {
         double y = 0.0;
         for (int j = 0; j < n; j++) {
@@ -84,7 +108,7 @@ FP_BUILD(fp_build_modes)
             double xs[4] = { k + 1 - 0.32, k + 1 + 0.32, k + 1 + 0.32, k + 1 - 0.32 };
             double ys[4] = { y, y, y + e, y + e };
             fr_panel_add_polygon(p, xs, ys, 4,
-                                 &(fr_shape_style){ .fill = dof_col[j % 7],
+                                 &(fr_shape_style){ .fill = dof_col[j],
                                                     .stroke = { 255, 255, 255, 255 },
                                                     .width_px = 1 });
             y += e;
@@ -125,15 +149,17 @@ FP_BUILD(fp_build_modes)
         fr_panel_add_text(p, &(fr_annotation){ .text = l1, .short_text = s1, .x = k + 1, .y = y_name,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
                                                .bold = true, .size_px = big,
-                                               .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_STILL });
+                                               .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_STILL,
+                                               .group = 1 });
         if (l1b[0])
             fr_panel_add_text(p, &(fr_annotation){ .text = l1b, .short_text = s1b, .x = k + 1, .y = y_phase,
                                                    .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
-                                                   .size_px = small, .placement = FR_PLACE_STILL });
+                                                   .size_px = small, .placement = FR_PLACE_STILL,
+                                                   .group = 2 });
         fr_panel_add_text(p, &(fr_annotation){ .text = l2, .short_text = s2, .x = k + 1, .y = y_freq,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
                                                .size_px = small, .priority = FR_PRIORITY_HIGH,
-                                               .placement = FR_PLACE_STILL });
+                                               .placement = FR_PLACE_STILL, .group = 3 });
     }
     /* colour key along the top, offset from the bars so that it does not read as a label */
     const double y_key = 1.32;
@@ -151,8 +177,8 @@ FP_BUILD(fp_build_modes)
         snprintf(brief, sizeof brief, "\xe2\x96\xa0 %s", strncmp(name, "wheel ", 6) == 0 ? name + 6 : name);
         fr_panel_add_text(p, &(fr_annotation){ .text = item, .short_text = brief, .x = kx, .y = y_key,
                                                .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
-                                               .color = dof_col[j % 7], .bold = true,
-                                               .placement = FR_PLACE_STILL });
+                                               .color = dof_col[j], .bold = true,
+                                               .placement = FR_PLACE_STILL, .group = 4 });
         kx += (2.0 + (double)strlen(name) + 1.5) * char_units;
     }
 
