@@ -103,6 +103,19 @@ title_fit title_fit_text(emit_ctx *ctx, fr_font_style font, float size_px, const
         }
         f.size_px = fit_size(ctx, text, &f, size_px, size_px * 0.6f, max_w_px);
     }
+    if (f.lines == 2 && widest(ctx, text, &f, f.size_px) > max_w_px) {
+        /* Too long even at the floor: the first line as many words as fit, the rest on the
+         * second line, which ends in the ellipsis. */
+        size_t split = 0;
+        for (size_t i = 1; i + 1 < len; i++)
+            if (text[i] == ' ' && text_width_n(ctx, FR_FONT_BOLD, f.size_px, text, i) <= max_w_px)
+                split = i;
+        if (split > 0) {
+            f.len[0] = split;
+            f.start[1] = split + 1;
+            f.len[1] = len - split - 1;
+        }
+    }
     for (int i = 0; i < f.lines; i++)
         ellipsise(ctx, text, &f, i, max_w_px);
     fr_text_metrics m = ctx_measure(ctx, FR_FONT_BOLD, f.size_px, "Hg");

@@ -491,7 +491,7 @@ FP_BUILD(fp_build_elevation)
         return st;
     elev e;
     elev_frame(&pp, &r, &g, fp_len_of(v), &e);
-    char title[200];
+    char title[400];
     snprintf(title, sizeof title, "%s: side elevation with c.g., spring centre, nodes and "
                                   "centres of percussion",
              fr_vehicle_title(v));
@@ -529,7 +529,7 @@ FP_BUILD(fp_build_pitch_node)
     const double u = L.factor;
     const double l = r.wheelbase_m / u, lf = pp.cg_to_front_m / u;
     const double fo = g.front_overhang_m / u, ro = g.rear_overhang_m / u;
-    char title[200];
+    char title[400];
     snprintf(title, sizeof title, "%s: vertical amplitude along the body in each principal mode",
              fr_vehicle_title(v));
     fr_chart *c = fr_fig_chart(req, title, err);

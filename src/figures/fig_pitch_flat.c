@@ -75,7 +75,7 @@ FP_BUILD(fp_build_flat_ride)
     if (nr > FR_SWEEP_MAX_VALUES) /* the parser refuses longer lists */
         nr = FR_SWEEP_MAX_VALUES;
 
-    char title[200], n1[32], n2[32], n3[32];
+    char title[400], n1[32], n2[32], n3[32];
     snprintf(title, sizeof title, "%s: Olley's flat ride, %s %s over a %s %s bump",
              fr_vehicle_title(v), fp_fixed(cfg.speed_m_per_s / su.factor, 1, n1, sizeof n1),
              su.name, fp_fixed(cfg.bump_m / L.small_factor, L.small_factor < 0.01 ? 1 : 0, n2, sizeof n2),
@@ -236,7 +236,7 @@ FP_BUILD(fp_build_flat_ride_speed)
         rms_opt[i] *= rad_deg;
         rms_own[i] *= rad_deg;
     }
-    char title[200], n1[32], n2[32];
+    char title[400], n1[32], n2[32];
     snprintf(title, sizeof title, "%s: front/rear frequency ratio for the flattest ride vs speed",
              fr_vehicle_title(v));
     fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,

@@ -74,7 +74,7 @@ FP_BUILD(fp_build_modes)
     if (st != FR_OK)
         return st;
 
-    char title[200];
+    char title[400];
     snprintf(title, sizeof title, "%s: %s modes", fr_vehicle_title(v),
              full ? "full-car (7 DOF)" : "half-car (4 DOF)");
     fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_px = req->width_px,

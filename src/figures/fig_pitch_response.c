@@ -194,7 +194,7 @@ FP_BUILD(fp_build_step_quarter)
     st = fr_response_quarter(&q, &in, &cfg, &r, err);
     if (st != FR_OK)
         return st;
-    char title[200], n1[32];
+    char title[400], n1[32];
     fr_unit_system sys = fr_vehicle_unit_system(v);
     fr_display_format(fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART), in.height_m, 3, n1,
                       sizeof n1);
@@ -225,7 +225,7 @@ FP_BUILD(fp_build_step_half)
     st = fr_response_half(&car, &in, &cfg, &r, err);
     if (st != FR_OK)
         return st;
-    char title[200], n1[32], n2[32], n3[32], lag[48];
+    char title[400], n1[32], n2[32], n3[32], lag[48];
     double l = car.cg_to_front_m + car.cg_to_rear_m;
     fr_unit_system sys = fr_vehicle_unit_system(v);
     fr_display_format(fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART), in.height_m, 3, n1,
@@ -285,7 +285,7 @@ FP_BUILD(fp_build_random_response)
         fr_response_free(&rh);
         return st;
     }
-    char title[200], n1[32];
+    char title[400], n1[32];
     snprintf(title, sizeof title, "%s: random road, %s at %s m/s (seed %lu)",
              fr_vehicle_title(v), roadname, fp_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
              in.seed);
@@ -446,7 +446,7 @@ FP_BUILD(fp_build_lmv)
         st = fr_quarter_gain_magnitudes(&ql, f, N, gl, NULL, NULL, err);
     if (st != FR_OK)
         return st;
-    char title[200], n1[32], n2[32], n3[32];
+    char title[400], n1[32], n2[32], n3[32];
     snprintf(title, sizeof title, "%s: kerb vs laden (%s)", fr_vehicle_title(v),
              s.is_lmv ? "a low-mass vehicle" : "not a low-mass vehicle");
     fr_chart *c = fr_fig_chart(req, title, err);

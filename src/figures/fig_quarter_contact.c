@@ -164,7 +164,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
         nominal_x = fq_show_weight(&u, nom.sprung_weight_n);
         break;
     }
-    char title[192], vbuf[32], ylab1[64], ylab2[64];
+    char title[400], vbuf[32], ylab1[64], ylab2[64];
     snprintf(title, sizeof title, "Road contact vs %s at %s %s: %s", what_text,
              fq_num(nom.speed_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name,
              fr_vehicle_title(req->vehicle));

@@ -65,7 +65,7 @@ FQ_BUILD(fq_build_gain)
     for (int k = 0; k < 3; k++)
         unwrap_deg(rad[k], N, ph[k]);
 
-    char title[160], buf[3][32];
+    char title[400], buf[3][32];
     snprintf(title, sizeof title, "Quarter-car transmissibility: %s (" ZETA " = %s)",
              fr_vehicle_title(req->vehicle), fq_num(fr_quarter_damping_ratio(&q), 2, buf[0], 32));
     fr_chart *c = fr_fig_chart(req, title, err);
@@ -152,7 +152,7 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
     double f[N], lo, hi, g[N];
     fq_gain_grid(req->vehicle, f, &lo, &hi);
     fq_units u = fq_units_of(req->vehicle);
-    char title[160];
+    char title[400];
     snprintf(title, sizeof title, "%s: %s", fam->title, fr_vehicle_title(req->vehicle));
     fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)

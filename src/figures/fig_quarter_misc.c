@@ -49,7 +49,7 @@ FQ_BUILD(fq_build_imbalance)
         ash[i] = acc[i] / u.accel.factor;
         csh[i] = course[i] / u.accel.factor;
     }
-    char title[192], b1[32], b2[32], b3[32], xlab[48], y1[64], y2[64];
+    char title[400], b1[32], b2[32], b3[32], xlab[48], y1[64], y2[64];
     snprintf(title, sizeof title, "Wheel imbalance %s %s at %s %s: %s",
              fq_num(im.mass_kg * (u.imperial ? 1.0 / FR_LB_KG : 1.0), 3, b1, sizeof b1),
              u.imperial ? "lb" : "kg", fq_num(im.radius_m / u.short_len.factor, 3, b2, sizeof b2),

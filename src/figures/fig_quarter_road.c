@@ -119,7 +119,7 @@ FQ_BUILD(fq_build_accel_psd)
     lo = s.freq_min_hz > 0 ? s.freq_min_hz : 0.1;
     hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
     fr_linspace(lo, hi, N, f);
-    char title[160];
+    char title[400];
     snprintf(title, sizeof title, "Sprung mass acceleration spectrum, Gillespie %s road: %s",
              s.road_smooth ? "smooth" : "rough", fr_vehicle_title(req->vehicle));
     fr_chart *c = fr_fig_chart(req, title, err);
@@ -243,7 +243,7 @@ FQ_BUILD(fq_build_road_profile)
         tgt[m] = fr_road_psd_spatial(&sp.psd, nn);
         m++;
     }
-    char title[160], ylab[64], xlab[64];
+    char title[400], ylab[64], xlab[64];
     snprintf(title, sizeof title, "Random road profile, %s, seed %llu", roadname,
              (unsigned long long)s.seed);
     snprintf(ylab, sizeof ylab, "Elevation (%s)", u.short_len.name);

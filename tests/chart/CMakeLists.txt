@@ -11,3 +11,4 @@ flatride_test(test_chart_legend SOURCES test_legend.c LIBS fr_chart_testutil fr_
 flatride_test(test_chart_demo SOURCES test_demo.c LIBS fr_chart_testutil fr_figures fr_chart)
 flatride_test(test_chart_robust SOURCES test_robust.c LIBS fr_chart_testutil fr_chart)
 flatride_test(test_chart_compose SOURCES test_compose.c LIBS fr_chart)
+flatride_test(test_chart_place SOURCES test_place.c LIBS fr_chart_testutil fr_chart)
