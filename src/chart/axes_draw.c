@@ -54,8 +54,7 @@ void grid_emit(emit_ctx *ctx, panel_layout *pl, fbuf *tmp)
     }
 }
 
-/* side: 0 = bottom (x), 1 = left (y), 2 = right (y2) */
-void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side, const vsizes *vs,
+void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, axis_side side, const vsizes *vs,
                fbuf *tmp)
 {
     const chart_theme *th = &ctx->th;
@@ -64,11 +63,11 @@ void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
         return;
     /* Axis line. */
     fbuf_clear(tmp);
-    if (side == 0) {
+    if (side == SIDE_BOTTOM) {
         fbuf_push(tmp, r->x0, r->y1);
         fbuf_push(tmp, r->x1, r->y1);
     } else {
-        double x = side == 1 ? r->x0 : r->x1;
+        double x = side == SIDE_LEFT ? r->x0 : r->x1;
         fbuf_push(tmp, x, r->y0);
         fbuf_push(tmp, x, r->y1);
     }
@@ -84,10 +83,10 @@ void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
             if (!major && !ax->log && ax->spec->grid != FR_GRID_MAJOR_MINOR)
                 continue; /* linear minors only with a minor grid */
             double p = axis_to_px(ax, t->value);
-            if (side == 0) {
+            if (side == SIDE_BOTTOM) {
                 fbuf_push(tmp, p, r->y1);
                 fbuf_push(tmp, p, r->y1 + len);
-            } else if (side == 1) {
+            } else if (side == SIDE_LEFT) {
                 fbuf_push(tmp, r->x0, p);
                 fbuf_push(tmp, r->x0 - len, p);
             } else {
@@ -107,10 +106,10 @@ void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
         if (!t->labelled)
             continue;
         double p = axis_to_px(ax, t->value);
-        if (side == 0)
+        if (side == SIDE_BOTTOM)
             emit_text(ctx, t->label, p, r->y1 + th->tick_len_px + th->gap_px, th->tick_px,
                       FR_FONT_REGULAR, FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0, THEME_TICK_LABEL_COLOR);
-        else if (side == 1)
+        else if (side == SIDE_LEFT)
             emit_text(ctx, t->label, r->x0 - th->tick_len_px - th->gap_px, p + half_digit,
                       th->tick_px, FR_FONT_REGULAR, FR_ANCHOR_RIGHT | FR_ANCHOR_BASELINE, 0,
                       THEME_TICK_LABEL_COLOR);
@@ -123,14 +122,14 @@ void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
     if (!ax->show_label)
         return;
     float size = text_fit_size(ctx, FR_FONT_REGULAR, th->label_px, ax->spec->label,
-                               side == 0 ? r->x1 - r->x0 : r->y1 - r->y0);
-    if (side == 0) {
+                               side == SIDE_BOTTOM ? r->x1 - r->x0 : r->y1 - r->y0);
+    if (side == SIDE_BOTTOM) {
         float y = r->y1 + th->tick_len_px + th->gap_px;
         if (ax->show_tick_labels)
             y += vs->tick_h + th->gap_px;
         emit_text(ctx, ax->spec->label, (r->x0 + r->x1) / 2, y, size, FR_FONT_REGULAR,
                   FR_ANCHOR_CENTER | FR_ANCHOR_TOP, 0, THEME_TEXT_COLOR);
-    } else if (side == 1) {
+    } else if (side == SIDE_LEFT) {
         /* Rotated 90 degrees counter-clockwise: the text's top faces left. All panels'
          * y labels line up at the left margin. */
         emit_text(ctx, ax->spec->label, th->pad_px, (r->y0 + r->y1) / 2, size, FR_FONT_REGULAR,

@@ -3,51 +3,7 @@
  * reference lines, bands and points, submitted for placement (place.c). */
 #include <math.h>
 
-#include "layout.h"
-
-/* Text in the plot, also recorded as an obstacle (its box's diagonals and midline) so the
- * legend avoids labels too. */
-void label_text(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double y, float size,
-                fr_font_style font, int anchor, fr_rgba color)
-{
-    if (!(x > -1e6 && x < 1e6 && y > -1e6 && y < 1e6))
-        return; /* far outside; clipped anyway */
-    fr_text_style ts = {.size_px = size, .color = color, .font = font, .anchor = anchor};
-    fr_drawlist_text(ctx->dl, s, (float)x, (float)y, &ts);
-    fr_text_metrics m = ctx_measure(ctx, font, size, s);
-    double x0, y0, x1, y1;
-    text_box_px(&m, x, y, anchor, &x0, &y0, &x1, &y1);
-    fbuf b = {0};
-    fbuf_push(&b, x0, y0);
-    fbuf_push(&b, x1, y1);
-    fbuf_break(&b);
-    fbuf_push(&b, x0, y1);
-    fbuf_push(&b, x1, y0);
-    fbuf_break(&b);
-    fbuf_push(&b, x0, (y0 + y1) / 2);
-    fbuf_push(&b, x1, (y0 + y1) / 2);
-    obstacle_add(ctx, pl, &b);
-    if (b.failed)
-        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing the legend");
-    fbuf_free(&b);
-}
-
-/* The box of text drawn at (x, y) with an anchor (unrotated). */
-void text_box_px(const fr_text_metrics *m, double x, double y, int anchor, double *bx0, double *by0,
-                 double *bx1, double *by1)
-{
-    double w = m->width_px, asc = m->ascent_px, desc = m->descent_px;
-    int h = anchor & FR_ANCHOR_HMASK, v = anchor & FR_ANCHOR_VMASK;
-    double left = h == FR_ANCHOR_CENTER ? x - w / 2 : h == FR_ANCHOR_RIGHT ? x - w : x;
-    double base = v == FR_ANCHOR_TOP      ? y + asc
-                  : v == FR_ANCHOR_MIDDLE ? y + (asc - desc) / 2
-                  : v == FR_ANCHOR_BOTTOM ? y - desc
-                                          : y;
-    *bx0 = left;
-    *bx1 = left + w;
-    *by0 = base - asc;
-    *by1 = base + desc;
-}
+#include "paint.h"
 
 static label_req req_for(emit_ctx *ctx, const chart_item *it, const char *text, size_t order)
 {

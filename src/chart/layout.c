@@ -258,18 +258,18 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
     fbuf tmp = {0};
     grid_emit(ctx, pl, &tmp);
     fr_drawlist_clip(ctx->dl, pl->plot);
-    series_emit(ctx, pl, 0);
-    series_emit(ctx, pl, 1);
+    series_emit(ctx, pl, LAYER_UNDER);
+    series_emit(ctx, pl, LAYER_DATA);
     fr_drawlist_clip_none(ctx->dl);
-    axis_emit(ctx, pl, &pl->x, 0, vs, &tmp);
-    axis_emit(ctx, pl, &pl->y, 1, vs, &tmp);
+    axis_emit(ctx, pl, &pl->x, SIDE_BOTTOM, vs, &tmp);
+    axis_emit(ctx, pl, &pl->y, SIDE_LEFT, vs, &tmp);
     if (pl->y2.used)
-        axis_emit(ctx, pl, &pl->y2, 2, vs, &tmp);
+        axis_emit(ctx, pl, &pl->y2, SIDE_RIGHT, vs, &tmp);
     if (pl->title.lines > 0)
         title_emit(ctx, pl->panel->spec.title, &pl->title, (pl->plot.x0 + pl->plot.x1) / 2,
                    pl->plot.y0 - th->gap_px, false);
     fr_drawlist_clip(ctx->dl, pl->plot);
-    series_emit(ctx, pl, 2); /* labels (with the dimension labels of layer 1) submitted */
+    series_emit(ctx, pl, LAYER_LABELS); /* labels (with the dimension labels of layer 1) submitted */
     legend_prepare(ctx, pl);
     place_run(ctx, pl);
     legend_emit(ctx, pl);

@@ -9,6 +9,7 @@
 #include "flatride/text.h"
 #include "geom.h"
 #include "theme.h"
+#include "place.h"
 #include "ticks.h"
 
 /* One axis once laid out: range, ticks, and how it maps to pixels. */
@@ -38,34 +39,6 @@ typedef struct title_fit {
     bool ellipsis[2];      /* the line ends in "…" (cut short) */
     float line_h_px;       /* ascent + descent at size_px */
 } title_fit;
-
-/* A candidate position for a label: the text drawn at (x, y) with an anchor, pixels. */
-typedef struct label_spot {
-    double x, y;
-    int anchor;
-} label_spot;
-
-enum { LABEL_MAX_SPOTS = 40 };
-
-/* A label waiting for placement (place.c). Strings belong to the chart. */
-typedef struct label_req {
-    const char *text, *short_text;
-    fr_font_style font;
-    float size_px;
-    fr_rgba color;
-    label_spot spot[LABEL_MAX_SPOTS];
-    size_t n_spots;
-    int priority, placement, group; /* fr_label_opts */
-    size_t order;            /* submission order: ties in priority keep it */
-    bool arrow;              /* an arrow from the placed box to (tip_x, tip_y), pixels */
-    double tip_x, tip_y;
-} label_req;
-
-/* A growing array of pixel rectangles. */
-typedef struct rect_list {
-    fr_rect_px *r;
-    size_t n, cap;
-} rect_list;
 
 /* The legend box's geometry at its chosen font size (legend.c). */
 typedef struct legend_geom {
@@ -144,9 +117,12 @@ void panel_extents(emit_ctx *ctx, panel_layout *pl);
 
 /* ---- axes_draw.c ---- */
 
+/* The edge of the plot an axis is drawn on. */
+typedef enum axis_side { SIDE_BOTTOM, SIDE_LEFT, SIDE_RIGHT } axis_side;
+
 void grid_emit(emit_ctx *ctx, panel_layout *pl, fbuf *tmp);
-/* side: 0 = bottom (x), 1 = left (y), 2 = right (y2) */
-void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
+/* x at the bottom, y on the left, y2 on the right. */
+void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, axis_side side,
                const vsizes *vs, fbuf *tmp);
 
 /* Data value -> pixel (double; NaN for values the axis cannot show). Results are limited to
@@ -159,12 +135,15 @@ double axis_to_px(const axis_layout *a, double v);
  * spec. keep_range: use a->lo, a->hi as they are (drawing mode). */
 void axis_choose(emit_ctx *ctx, axis_layout *a, data_extent ext, bool vertical, bool keep_range);
 
-/* series.c: draw the items of a panel. layer 0: bands under the grid lines' overlay
- * (hband, vband, band); layer 1: lines, markers, shapes, reference lines; layer 2: text
- * annotations and labels. */
-void series_emit(emit_ctx *ctx, panel_layout *pl, int layer);
+/* The passes over a panel's items, in drawing order. */
+typedef enum series_layer {
+    LAYER_UNDER,   /* bands (hband, vband, band), under the data */
+    LAYER_DATA,    /* lines, markers, shapes, reference lines, dimension lines */
+    LAYER_LABELS   /* text: annotations and labels, submitted for placement */
+} series_layer;
 
-/* ---- shared by series.c, shapes.c, labels.c ---- */
+/* series.c: draw (or submit the labels of) the items of a panel for one layer. */
+void series_emit(emit_ctx *ctx, panel_layout *pl, series_layer layer);
 
 /* Two double arrays that grow (pixel coordinates before clipping). */
 typedef struct scratch {
@@ -172,65 +151,19 @@ typedef struct scratch {
     size_t cap;
     bool failed;
 } scratch;
-bool scratch_fit(scratch *s, size_t n); /* false (and failed set) when out of memory */
-void scratch_free(scratch *s);
 
-/* The plot rect grown by m px: geometry is cut there, the display list clips exactly. */
-clip_rect plot_grown(const fr_rect_px *r, double m);
-/* A stroke of at least two points. */
-void emit_stroke(emit_ctx *ctx, const fbuf *b, const fr_stroke_style *st);
-/* The y axis an item is plotted against. */
-const axis_layout *item_yaxis(const panel_layout *pl, const chart_item *it);
-/* A size given at scale 1 (0 = use dflt, already scaled) in image pixels. */
-float scaled_px(const emit_ctx *ctx, float v_px, float dflt);
-/* A band's extent along its axis in pixels, limited to lim0..lim1; false when empty. */
-bool band_span_px(const axis_layout *a, double v0, double v1, double lim0, double lim1,
-                  double *p0, double *p1);
-
-/* shapes.c: polygons, circles, arcs (layer 1); dimension lines; arrows in pixels. */
+/* shapes.c: polygons, circles, arcs (LAYER_DATA); dimension lines, their labels submitted. */
 void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s, fbuf *out);
 void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
-void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1,
-                float w, fr_rgba color, bool head_at_start);
 
-/* labels.c: the box of text drawn at (x, y) with an anchor (unrotated); text in the plot,
- * recorded as a legend obstacle; annotations; labels of reference lines, bands, points
- * (legend: the box of a legend in a named corner, or NULL). */
-void text_box_px(const fr_text_metrics *m, double x, double y, int anchor, double *bx0,
-                 double *by0, double *bx1, double *by1);
-void label_text(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double y, float size,
-                fr_font_style font, int anchor, fr_rgba color);
-/* Submit the label of an item (annotation, reference line, band, point, dimension). */
+/* labels.c: the candidate spots of annotations and of the labels of reference lines, bands
+ * and points, submitted for placement (order: the item's index). */
 void annotation_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
 void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
-
-/* Markers in pixel space (also used for legend swatches). */
-void draw_marker(emit_ctx *ctx, fr_marker m, double x, double y, float size_px, fr_rgba color);
-
-/* The stroke style for a series line style. */
-fr_stroke_style line_stroke(fr_line_style line, float width_px, fr_rgba color);
 
 /* legend.c: place the panel's legend (after the data and the collection of labels, before
  * the labels are placed: its box becomes taken), then draw it (after the labels). */
 void legend_prepare(emit_ctx *ctx, panel_layout *pl);
 void legend_emit(emit_ctx *ctx, panel_layout *pl);
-
-/* place.c: labels placed by priority against what the panel holds (see flatride/chart.h). */
-void rect_list_add(emit_ctx *ctx, rect_list *l, fr_rect_px r);
-void rect_list_free(rect_list *l);
-bool rects_overlap(fr_rect_px a, fr_rect_px b, double slack_px);
-/* A box where no text may go (a marker, an arrow tip). */
-void marker_add(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1);
-/* A label request; its spots are tried in order. */
-void place_submit(emit_ctx *ctx, panel_layout *pl, const label_req *req);
-/* Spots around the point (x, y) at distances d (pixels) and further by line heights. */
-void spots_around(label_req *req, double x, double y, double d, double line_h_px);
-/* Place and draw every submitted label (and annotation arrows); empties the queue. */
-void place_run(emit_ctx *ctx, panel_layout *pl);
-/* The box of the first spot of a request (full text). */
-fr_rect_px place_first_box(emit_ctx *ctx, const label_req *req);
-
-/* Record a data polyline for legend placement. */
-void obstacle_add(emit_ctx *ctx, panel_layout *pl, const fbuf *poly);
 
 #endif

@@ -5,7 +5,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "layout.h"
+#include "paint.h"
 
 static bool in_legend(const chart_item *it)
 {

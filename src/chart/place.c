@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "layout.h"
+#include "paint.h"
 
 void rect_list_add(emit_ctx *ctx, rect_list *l, fr_rect_px r)
 {

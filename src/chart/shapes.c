@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Line art for drawing panels: polygons, circles, arcs, arrows and dimension lines. */
+/* Line art for drawing panels: polygons, circles, arcs and dimension lines (their labels
+ * submitted for placement). */
 #include <math.h>
 
-#include "layout.h"
+#include "paint.h"
 
 /* Fill and outline a closed shape given in pixels. */
 static void draw_closed(emit_ctx *ctx, panel_layout *pl, const fr_shape_style *st, double *x,
@@ -80,51 +81,6 @@ void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *
     clip_polyline(&cr, s->x, s->y, n + 1, out);
     fr_stroke_style ss = line_stroke(it->shape.line, w, it->shape.stroke);
     emit_stroke(ctx, out, &ss);
-}
-
-/* A filled arrow head with its tip at (tx, ty), pointing along (dx, dy) (unit). */
-static void arrow_head(emit_ctx *ctx, double tx, double ty, double dx, double dy, float len,
-                       fr_rgba color)
-{
-    double bx = tx - dx * len, by = ty - dy * len;
-    double hw = len * 0.38;
-    float tri[6] = {(float)tx,
-                    (float)ty,
-                    (float)(bx - dy * hw),
-                    (float)(by + dx * hw),
-                    (float)(bx + dy * hw),
-                    (float)(by - dx * hw)};
-    fr_drawlist_fill(ctx->dl, tri, 3, color);
-}
-
-/* A line from (x0, y0) to an arrow tip at (x1, y1), pixels. */
-void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1,
-                float w, fr_rgba color, bool head_at_start)
-{
-    double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
-    if (!(len > 1))
-        return;
-    dx /= len;
-    dy /= len;
-    float head = fmaxf(4 * w, 10 * ctx->th.k);
-    if (head > len * 0.45)
-        head = (float)(len * 0.45);
-    double sx = x0 + (head_at_start ? dx * head * 0.8 : 0),
-           sy = y0 + (head_at_start ? dy * head * 0.8 : 0);
-    double ex = x1 - dx * head * 0.8, ey = y1 - dy * head * 0.8;
-    double lx[2] = {sx, ex}, ly[2] = {sy, ey};
-    fbuf seg = {0};
-    clip_rect cr = plot_grown(&pl->plot, w + 1);
-    clip_polyline(&cr, lx, ly, 2, &seg);
-    fr_stroke_style ss = {.width_px = w, .color = color};
-    emit_stroke(ctx, &seg, &ss);
-    if (seg.failed)
-        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory drawing an arrow");
-    fbuf_free(&seg);
-    if (x1 > cr.x0 && x1 < cr.x1 && y1 > cr.y0 && y1 < cr.y1)
-        arrow_head(ctx, x1, y1, dx, dy, head, color);
-    if (head_at_start && x0 > cr.x0 && x0 < cr.x1 && y0 > cr.y0 && y0 < cr.y1)
-        arrow_head(ctx, x0, y0, -dx, -dy, head, color);
 }
 
 void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order)
