@@ -90,6 +90,12 @@ static fr_status vertical_layout(emit_ctx *ctx, const vsizes *vs, float top_px)
         pl->title = title_fit_text(ctx, FR_FONT_BOLD, th->panel_title_px, s->title, title_w);
         if (pl->title.lines > 0)
             pl->top_extra_px = title_fit_height(&pl->title) + th->gap_px;
+        pl->legend_strip_px = 0;
+        if (pl->legend_outside) {
+            pl->legend_strip_w = title_w;
+            pl->legend_strip_px = legend_strip_height(ctx, pl, title_w);
+            pl->top_extra_px += pl->legend_strip_px + th->gap_px;
+        }
         float be = 0;
         if (!pl->x.spec->hidden) {
             be = th->tick_len_px;
@@ -267,11 +273,15 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
         axis_emit(ctx, pl, &pl->y2, SIDE_RIGHT, vs, &tmp);
     if (pl->title.lines > 0)
         title_emit(ctx, pl->panel->spec.title, &pl->title, (pl->plot.x0 + pl->plot.x1) / 2,
-                   pl->plot.y0 - th->gap_px, false);
+                   pl->plot.y0 - th->gap_px -
+                       (pl->legend_outside ? pl->legend_strip_px + th->gap_px : 0),
+                   false);
     fr_drawlist_clip(ctx->dl, pl->plot);
     series_emit(ctx, pl, LAYER_LABELS); /* labels (with the dimension labels of layer 1) submitted */
     legend_prepare(ctx, pl);
     place_run(ctx, pl);
+    if (pl->legend_outside)
+        fr_drawlist_clip_none(ctx->dl); /* above the plot */
     legend_emit(ctx, pl);
     fr_drawlist_clip_none(ctx->dl);
     if (tmp.failed)
@@ -279,15 +289,11 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
     fbuf_free(&tmp);
 }
 
-fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawlist **out,
-                        fr_error *err)
+/* One layout and emission. outside[i]: panel i's legend goes right of the plots; on return
+ * crowded[i] says whether its legend, inside, still sits on data (or markers). */
+static fr_status emit_attempt(const fr_chart *chart, const fr_fontset *fonts, const bool *outside,
+                              bool *crowded, fr_drawlist **out, fr_error *err)
 {
-    if (out)
-        *out = NULL;
-    if (!chart || !fonts || !out)
-        return fr_error_set(err, FR_ERR_USAGE, "fr_chart_emit: chart, fonts and out are required");
-    if (chart->err.status != FR_OK)
-        return fr_chart_status(chart, err);
     const fr_chart_config *cfg = &chart->cfg;
     emit_ctx ctx = {.chart = chart, .fonts = fonts, .err = err};
     ctx.th = chart_theme_make(cfg->width_px, cfg->height_px, cfg->scale);
@@ -300,6 +306,7 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
     for (size_t i = 0; i < ctx.n_panels; i++) {
         panel_layout *pl = &ctx.panels[i];
         pl->panel = chart->panels[i];
+        pl->legend_outside = outside[i];
         panel_extents(&ctx, pl);
         init_axis(&pl->x, &pl->panel->spec.x);
         init_axis(&pl->y, &pl->panel->spec.y);
@@ -355,6 +362,7 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
     }
     for (size_t i = 0; i < ctx.n_panels; i++) {
         panel_layout *pl = &ctx.panels[i];
+        crowded[i] = pl->legend_crowded;
         for (size_t k = 0; k < pl->n_obstacles; k++)
             fbuf_free(&pl->obstacles[k]);
         free(pl->obstacles);
@@ -369,4 +377,44 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
     }
     *out = ctx.dl;
     return FR_OK;
+}
+
+fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawlist **out,
+                        fr_error *err)
+{
+    if (out)
+        *out = NULL;
+    if (!chart || !fonts || !out)
+        return fr_error_set(err, FR_ERR_USAGE, "fr_chart_emit: chart, fonts and out are required");
+    if (chart->err.status != FR_OK)
+        return fr_chart_status(chart, err);
+    if (chart->n_panels == 0)
+        return fr_error_set(err, FR_ERR_INPUT, "chart has no panel");
+    bool *outside = calloc(chart->n_panels, sizeof *outside);
+    bool *crowded = calloc(chart->n_panels, sizeof *crowded);
+    if (!outside || !crowded) {
+        free(outside);
+        free(crowded);
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory laying out the chart");
+    }
+    /* A legend that finds no place inside its plot clear of the data moves out, to a strip
+     * above the plot (which gets lower for it); the chart is laid out once more. */
+    fr_status st = emit_attempt(chart, fonts, outside, crowded, out, err);
+    bool again = false;
+    for (size_t i = 0; i < chart->n_panels && st == FR_OK; i++)
+        if (crowded[i])
+            again = outside[i] = true;
+    if (again) {
+        fr_drawlist *first = *out;
+        *out = NULL;
+        fr_error e2 = {0};
+        if (emit_attempt(chart, fonts, outside, crowded, out, &e2) == FR_OK) {
+            fr_drawlist_destroy(first);
+        } else {
+            *out = first; /* too small for it: keep the first layout */
+        }
+    }
+    free(outside);
+    free(crowded);
+    return st;
 }

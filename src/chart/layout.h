@@ -63,6 +63,10 @@ typedef struct panel_layout {
     label_req *reqs;       /* labels waiting for placement */
     size_t n_reqs, cap_reqs;
     bool legend_on;        /* the legend, placed before the labels */
+    bool legend_outside;   /* in a strip above the plot (it found no clear place inside) */
+    float legend_strip_px; /* that strip's height */
+    double legend_strip_w; /* the width it was measured for */
+    bool legend_crowded;   /* inside, the best place still covers data or markers */
     legend_geom legend;
     float legend_x, legend_y;
 } panel_layout;
@@ -164,6 +168,8 @@ void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t
 /* legend.c: place the panel's legend (after the data and the collection of labels, before
  * the labels are placed: its box becomes taken), then draw it (after the labels). */
 void legend_prepare(emit_ctx *ctx, panel_layout *pl);
+/* The height of a legend set above a plot max_w_px wide, in as many columns as fit. */
+float legend_strip_height(emit_ctx *ctx, const panel_layout *pl, double max_w_px);
 void legend_emit(emit_ctx *ctx, panel_layout *pl);
 
 #endif

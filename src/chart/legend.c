@@ -72,6 +72,26 @@ static void legend_measure(emit_ctx *ctx, const panel_layout *pl, float font_px,
     g->height = roundf(2 * g->pad * 0.75f + (float)g->per_col * g->row_h);
 }
 
+/* A legend strip at most max_w_px wide: the lowest of the column counts and sizes (to 0.85)
+ * that fit, the larger size on a tie; one column at 0.85 when nothing fits. */
+static void strip_measure(emit_ctx *ctx, const panel_layout *pl, double max_w_px, legend_geom *g)
+{
+    static const float shrink[] = {1.0f, 0.85f};
+    legend_measure(ctx, pl, ctx->th.legend_px * 0.85f, 1, g);
+    legend_geom best = *g;
+    bool found = false;
+    for (size_t k = 0; k < sizeof shrink / sizeof shrink[0]; k++)
+        for (size_t cols = 1; cols <= best.rows; cols++) {
+            legend_geom t;
+            legend_measure(ctx, pl, ctx->th.legend_px * shrink[k], cols, &t);
+            if (t.width <= max_w_px && (!found || t.height < best.height)) {
+                best = t;
+                found = true;
+            }
+        }
+    *g = best;
+}
+
 /* The best of the nine candidate positions of a box of geometry g: the named corner (the
  * figure's preference) unless it covers markers, labels or clearly more data than the best
  * candidate; automatic: the least covered, ties to the earlier. */
@@ -122,10 +142,12 @@ static int best_position(emit_ctx *ctx, const panel_layout *pl, const legend_geo
 
 /* Size and position of the legend box; false when there is no legend. The standard size
  * first (smaller, to 0.6, when it would not fit inside the plot); when every position covers
- * data, smaller sizes (to 0.72) and more columns are tried, and the least covering kept. */
+ * data, smaller sizes (to 0.72) and more columns are tried, kept when they clear the data
+ * (or at least the markers and labels). */
 static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, float *bx_out,
-                         float *by_out)
+                         float *by_out, double *cover_out)
 {
+    *cover_out = 0;
     const fr_panel *p = pl->panel;
     const chart_theme *th = &ctx->th;
     if (p->spec.legend == FR_LEGEND_NONE)
@@ -133,6 +155,16 @@ static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, 
     const fr_rect_px *r = &pl->plot;
     float inset = th->gap_px * 1.25f;
     static const float shrink[] = {1.0f, 0.85f, 0.72f, 0.6f};
+    if (pl->legend_outside) {
+        /* a strip above the plot, centred, in as many columns as fit its width */
+        strip_measure(ctx, pl, pl->legend_strip_w, g);
+        if (g->rows == 0 || ctx->status != FR_OK)
+            return false;
+        float x = fmaxf(th->pad_px, (r->x0 + r->x1 - g->width) / 2);
+        *bx_out = roundf(fminf(x, (float)ctx->chart->cfg.width_px - th->pad_px - g->width));
+        *by_out = roundf(r->y0 - th->gap_px * 0.5f - g->height);
+        return true;
+    }
     size_t k0 = 0;
     for (; k0 < sizeof shrink / sizeof shrink[0]; k0++) {
         legend_measure(ctx, pl, th->legend_px * shrink[k0], 0, g);
@@ -159,7 +191,8 @@ static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, 
             float tc[9][2];
             double sc;
             int tp = best_position(ctx, pl, &t, tc, &sc);
-            if (sc < best_score - 0.5) {
+            /* smaller only when that clears the data, or gets off markers and labels */
+            if ((sc <= 0.5 || best_score >= 1e4) && sc < best_score - 0.5) {
                 best_score = sc;
                 best_g = t;
                 bx = tc[tp][0];
@@ -168,17 +201,32 @@ static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, 
         }
     }
     *g = best_g;
+    *cover_out = best_score;
     *bx_out = roundf(bx);
     *by_out = roundf(by);
     return true;
 }
 
+float legend_strip_height(emit_ctx *ctx, const panel_layout *pl, double max_w_px)
+{
+    legend_geom g;
+    strip_measure(ctx, pl, max_w_px, &g);
+    return g.rows > 0 ? g.height : 0;
+}
+
 void legend_prepare(emit_ctx *ctx, panel_layout *pl)
 {
     float bx, by;
-    pl->legend_on = legend_place(ctx, pl, &pl->legend, &bx, &by);
+    double cover;
+    pl->legend_on = legend_place(ctx, pl, &pl->legend, &bx, &by, &cover);
     if (!pl->legend_on)
         return;
+    /* On data for more than a quarter of its width (or on a marker or a label): crowded,
+     * and moved out when a strip above the plot would take less than a third of its height
+     * (a lower plot is worse than a legend over some lines). */
+    const fr_rect_px *r = &pl->plot;
+    pl->legend_crowded = !pl->legend_outside && cover > 0.25 * pl->legend.width &&
+                         legend_strip_height(ctx, pl, r->x1 - r->x0) < (r->y1 - r->y0) / 3;
     pl->legend_x = bx;
     pl->legend_y = by;
     rect_list_add(ctx, &pl->taken,

@@ -13,12 +13,12 @@
 #include "chart/geom.h"
 #include "chart_test_util.h"
 
-/* The legend box: the opaque white rectangle drawn inside the plot clip. */
+/* The legend box: the opaque white rectangle (inside the plot, or in a strip above it). */
 static fr_rect_px legend_box(const fr_drawlist *dl)
 {
     for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
         fr_draw_cmd c = fr_drawlist_get(dl, i);
-        if (c.kind == FR_DRAW_FILL && c.clipped && c.n_points == 4 && c.fill.r == 255 &&
+        if (c.kind == FR_DRAW_FILL && c.n_points == 4 && c.fill.r == 255 &&
             c.fill.g == 255 && c.fill.b == 255 && c.fill.a == 255) {
             fr_rect_px r = {c.xy_px[0], c.xy_px[1], c.xy_px[0], c.xy_px[1]};
             for (size_t k = 1; k < 4; k++) {
@@ -171,7 +171,8 @@ static void many_entries_fit(void **state)
     }
     fr_drawlist *dl = test_emit(c, fs);
     fr_rect_px box = legend_box(dl);
-    /* The plot clip of the legend's own commands bounds it. */
+    /* Twelve lines across the whole plot leave no clear place inside it: the legend moves to
+     * a strip above the plot, within the plot's width. */
     fr_draw_cmd any = {0};
     for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
         any = fr_drawlist_get(dl, i);
@@ -179,7 +180,7 @@ static void many_entries_fit(void **state)
             break;
     }
     assert_true(box.x0 >= any.clip.x0 && box.x1 <= any.clip.x1);
-    assert_true(box.y0 >= any.clip.y0 && box.y1 <= any.clip.y1);
+    assert_true(box.y0 >= 0 && box.y1 <= any.clip.y0);
     /* More than one column: entries 1 and 12 are side by side, not stacked. */
     float x1 = 0, x12 = 0;
     for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
