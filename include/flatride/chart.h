@@ -247,7 +247,9 @@ typedef struct fr_label_opts {
 } fr_label_opts;
 
 /* Placement options for the label of the item added last to the panel (a point, a reference
- * line, a band, a dimension or an annotation); FR_ERR_USAGE when it has no label. */
+ * line, a band, a dimension or an annotation); FR_ERR_USAGE when it has no label. For a
+ * labelled line or band the short text is its legend entry's short form: the legend uses
+ * the short forms when the full ones would shrink it or put it on the data. */
 fr_status fr_panel_set_label_opts(fr_panel *panel, const fr_label_opts *opts);
 
 typedef struct fr_annotation {

@@ -67,6 +67,7 @@ typedef struct panel_layout {
     float legend_strip_px; /* that strip's height */
     double legend_strip_w; /* the width it was measured for */
     bool legend_crowded;   /* inside, the best place still covers data or markers */
+    bool legend_short;     /* its entries in their short forms (fr_label_opts) */
     legend_geom legend;
     float legend_x, legend_y;
 } panel_layout;

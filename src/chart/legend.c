@@ -7,6 +7,12 @@
 
 #include "paint.h"
 
+/* The text of an entry: its short form when the panel's legend uses them. */
+static const char *entry_text(const panel_layout *pl, const chart_item *it)
+{
+    return pl->legend_short && it->short_label ? it->short_label : it->label;
+}
+
 static bool in_legend(const chart_item *it)
 {
     return !it->skipped && it->label && (it->kind == ITEM_LINE || it->kind == ITEM_BAND);
@@ -44,7 +50,7 @@ static void legend_measure(emit_ctx *ctx, const panel_layout *pl, float font_px,
         const chart_item *it = &p->items[i];
         if (!in_legend(it))
             continue;
-        fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, font_px, it->label);
+        fr_text_metrics m = ctx_measure(ctx, FR_FONT_REGULAR, font_px, entry_text(pl, it));
         if (m.width_px > label_w)
             label_w = m.width_px;
         g->rows++;
@@ -214,13 +220,40 @@ float legend_strip_height(emit_ctx *ctx, const panel_layout *pl, double max_w_px
     return g.rows > 0 ? g.height : 0;
 }
 
+static bool has_short_entries(const panel_layout *pl)
+{
+    for (size_t i = 0; i < pl->panel->n_items; i++)
+        if (in_legend(&pl->panel->items[i]) && pl->panel->items[i].short_label)
+            return true;
+    return false;
+}
+
 void legend_prepare(emit_ctx *ctx, panel_layout *pl)
 {
     float bx, by;
     double cover;
+    pl->legend_short = false;
     pl->legend_on = legend_place(ctx, pl, &pl->legend, &bx, &by, &cover);
     if (!pl->legend_on)
         return;
+    /* The entries' short forms, when the full ones had to shrink or sit on the data and the
+     * short ones do better (larger, or clear of more). */
+    if (!pl->legend_outside && has_short_entries(pl) &&
+        (pl->legend.font_px < ctx->th.legend_px * 0.85f || cover > 0.25 * pl->legend.width)) {
+        legend_geom g2;
+        float bx2, by2;
+        double cover2;
+        pl->legend_short = true;
+        legend_place(ctx, pl, &g2, &bx2, &by2, &cover2);
+        bool bigger = g2.font_px > pl->legend.font_px + 0.25f && cover2 <= cover + 0.5;
+        bool clearer = g2.font_px >= pl->legend.font_px - 0.25f && cover2 < cover - 0.5;
+        if (bigger || clearer) {
+            pl->legend = g2;
+            bx = bx2, by = by2, cover = cover2;
+        } else {
+            pl->legend_short = false;
+        }
+    }
     /* On data for more than a quarter of its width (or on a marker or a label): crowded,
      * and moved out when a strip above the plot would take less than a third of its height
      * (a lower plot is worse than a legend over some lines). */
@@ -286,7 +319,7 @@ void legend_emit(emit_ctx *ctx, panel_layout *pl)
                             .color = THEME_TEXT_COLOR,
                             .font = FR_FONT_REGULAR,
                             .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_BASELINE};
-        fr_drawlist_text(ctx->dl, it->label, sx1 + th->gap_px * g.font_px / th->legend_px,
+        fr_drawlist_text(ctx->dl, entry_text(pl, it), sx1 + th->gap_px * g.font_px / th->legend_px,
                          y + half_cap, &ts);
     }
 }

@@ -262,10 +262,12 @@ FP_BUILD(fp_build_flat_ride_speed)
     fr_panel_add_line(p, "RMS pitch at the optimum", spd, rms_opt, N,
                       &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_px = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "RMS pitch, optimum" });
     fr_panel_add_line(p, "RMS pitch with the vehicle's own ratio",
                       spd, rms_own, N,
                       &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "RMS pitch, own ratio" });
     snprintf(title, sizeof title, "own ff/fr = %s", fp_fixed(own, 3, n1, sizeof n1));
     fr_panel_add_hline(p, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_px = 3 });
     snprintf(title, sizeof title, "design speed %s %s", fp_fixed(design_speed / su.factor, 1, n1, sizeof n1),

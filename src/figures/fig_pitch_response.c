@@ -470,11 +470,16 @@ FP_BUILD(fp_build_lmv)
              fp_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
              fp_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
     fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
+    char brief[128]; /* the static deflection stays in the data */
+    snprintf(brief, sizeof brief, "kerb %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
     snprintf(lab, sizeof lab, "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
              fp_fixed(laden, 1, n1, sizeof n1), fp_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
              fp_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
              fp_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
     fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = k_blue });
+    snprintf(brief, sizeof brief, "laden %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
     fr_dataset_add_series(data, "kerb", "frequency", "Hz", f, "road_gain", "1", gk, N);
     fr_dataset_add_series(data, "laden", "frequency", "Hz", f, "road_gain", "1", gl, N);
     fr_dataset_add_scalar(data, "kerb_sprung_hz", s.kerb.sprung_simple_hz, "Hz", "sqrt(ks/ms)/2pi");
