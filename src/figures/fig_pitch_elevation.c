@@ -572,8 +572,9 @@ FP_BUILD(fp_build_pitch_node)
                  r.modes_degenerate ? "; repeated frequency" : "");
         fr_panel_add_line(p, lab, xs, amp[m], N,
                           &(fr_series_style){ .color = md->kind == FR_MODE_PITCH ? k_blue : k_red });
-        char brief[64]; /* the node stays in the data */
-        snprintf(brief, sizeof brief, "%s mode, %s Hz", md->kind == FR_MODE_PITCH ? "pitch" : "bounce", n1);
+        char brief[80]; /* the node stays in the data */
+        snprintf(brief, sizeof brief, "%s mode, %s Hz%s", md->kind == FR_MODE_PITCH ? "pitch" : "bounce",
+                 n1, r.modes_degenerate ? " (repeated frequency)" : "");
         fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
         fr_dataset_add_series(data, lab, "distance_behind_front_axle", "m", xs, "relative_amplitude",
                               "1", amp[m], N);
