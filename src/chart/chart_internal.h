@@ -66,6 +66,9 @@ struct fr_chart {
 /* ---- helpers shared by chart.c, items.c, drawing.c ---- */
 
 char *chart_dup_str(const char *s);                   /* NULL for NULL or "" or no memory */
+/* short_form.c: does brief keep the unit of every number it shares with full? If not, why
+ * (a sentence) is written to why. */
+bool chart_short_keeps_units(const char *full, const char *brief, char *why, size_t cap);
 double *chart_dup_doubles(const double *v, size_t n); /* NULL when out of memory */
 fr_status chart_nomem(fr_chart *chart);               /* records "out of memory" */
 void chart_warn(fr_chart *chart, const char *fmt, ...) FR_PRINTF(2, 3);

@@ -273,6 +273,10 @@ fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *a)
     it->ann = *a;
     it->ann.text = it->label;
     it->ann.short_text = NULL;
+    char why[400];
+    if (!chart_short_keeps_units(a->text, a->short_text, why, sizeof why))
+        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: annotation: %s", panel->index,
+                            why);
     if (a->short_text && *a->short_text && !(it->short_label = chart_dup_str(a->short_text)))
         return chart_nomem(chart);
     it->ann.short_text = it->short_label;
@@ -309,6 +313,9 @@ fr_status fr_panel_set_label_opts(fr_panel *panel, const fr_label_opts *opts)
     if (!opts || !it || !it->label)
         return fr_error_set(&chart->err, FR_ERR_USAGE,
                             "panel %d: label options for an item without a label", panel->index);
+    char why[400];
+    if (!chart_short_keeps_units(it->label, opts->short_text, why, sizeof why))
+        return fr_error_set(&chart->err, FR_ERR_INPUT, "panel %d: %s", panel->index, why);
     free(it->short_label);
     it->short_label = NULL;
     if (opts->short_text && *opts->short_text && !(it->short_label = chart_dup_str(opts->short_text)))

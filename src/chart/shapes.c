@@ -162,5 +162,16 @@ void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_
             q.spot[q.n_spots++] = (label_spot){mx, my, anchor};
         }
     }
+    /* A dimension too short for its text has it beyond an end, level with the line (as a
+     * drawing office does), so the full text with its unit can still be read. */
+    double ux = d1x - d0x, uy = d1y - d0y, ul = hypot(ux, uy);
+    if (ul > 0 && fabs(uy) < 0.5 * ul) {
+        double hd = hh + gp;
+        bool right = ux > 0;
+        q.spot[q.n_spots++] = (label_spot){right ? d1x + hd : d1x - hd, d1y,
+                                           FR_ANCHOR_MIDDLE | (right ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT)};
+        q.spot[q.n_spots++] = (label_spot){right ? d0x - hd : d0x + hd, d0y,
+                                           FR_ANCHOR_MIDDLE | (right ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT)};
+    }
     place_submit(ctx, pl, &q);
 }

@@ -387,14 +387,15 @@ static void elev_key(fr_panel *p, const elev *e, const fr_pitch_result *r)
          FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_note, false, FR_PRIORITY_HIGH);
 }
 
-/* A dimension labelled "name = value unit" (short form without the unit). */
+/* A dimension labelled "name = value unit" (short form "name=value unit": tighter, with
+ * its unit). */
 static void dimension(fr_panel *p, const elev *e, double xa, double xb, double y0, double offset,
                       const char *name, double value)
 {
     char full[80], brief[64], n1[32];
     fp_fixed(value, 2, n1, sizeof n1);
     snprintf(full, sizeof full, "%s = %s %s", name, n1, e->L.name);
-    snprintf(brief, sizeof brief, "%s = %s", name, n1);
+    snprintf(brief, sizeof brief, "%s=%s %s", name, n1, e->L.name);
     fr_panel_add_dimension(p, xa, y0, xb, y0, offset, full,
                            &(fr_shape_style){ .stroke = k_ink, .width_px = 1.5f });
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
@@ -414,7 +415,7 @@ static void percussion_row(fr_panel *p, const elev *e, double x_pt, double dist,
     if (!drawable) {
         if (isfinite(dist)) {
             snprintf(full, sizeof full, "%s = %s %s (%s beyond the drawing)", name, n1, e->L.name, letter);
-            snprintf(brief, sizeof brief, "%s = %s (%s beyond)", name, n1, letter);
+            snprintf(brief, sizeof brief, "%s = %s %s (%s beyond)", name, n1, e->L.name, letter);
         } else {
             snprintf(full, sizeof full, "%s at infinity (uncoupled: e = 0)", letter);
             snprintf(brief, sizeof brief, "%s at infinity", letter);
@@ -440,7 +441,7 @@ static void percussion_row(fr_panel *p, const elev *e, double x_pt, double dist,
     fr_panel_add_dimension(p, xa, y0, xb, y0, offset, NULL,
                            &(fr_shape_style){ .stroke = k_ink, .width_px = 1.5f });
     snprintf(full, sizeof full, "%s = %s %s", name, n1, e->L.name);
-    snprintf(brief, sizeof brief, "%s = %s", name, n1);
+    snprintf(brief, sizeof brief, "%s=%s %s", name, n1, e->L.name);
     text(p, full, brief, side < 0 ? xa - 0.01 * e->span : xb + 0.01 * e->span, y_row, beside,
          k_ink, false, FR_PRIORITY_NORMAL);
 }

@@ -302,6 +302,45 @@ static void label_opts_usage(void **state)
     fr_chart_destroy(c);
 }
 
+/* A short form may drop words, never the unit of a number it keeps; it is refused naming
+ * the number. */
+static void short_form_keeps_units(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *full, *brief;
+        fr_status want;
+    } cases[] = {
+        {"\xce\xb1 = 1.24 m", "\xce\xb1 = 1.24", FR_ERR_INPUT},
+        {"\xce\xb1 = 1.24 m", "\xce\xb1=1.24 m", FR_OK},
+        {"r = 6.80 m (H beyond the drawing)", "r = 6.80 (H beyond)", FR_ERR_INPUT},
+        {"nominal 766.7 lb (kerb)", "766.7 lb", FR_OK},
+        {"pitch node X = 0.53 m behind (0.906 Hz)", "pitch node (0.906 Hz)", FR_OK},
+        {"pitch node X = 0.53 m behind (0.906 Hz)", "node 0.53, 0.906 Hz", FR_ERR_INPUT},
+        {"optimum 0.805 at the design speed", "optimum 0.805", FR_OK},
+        {"Olley: 40 mph softer front", "40 mph", FR_OK},
+        {"Olley: 40 mph softer front", "Olley 40", FR_ERR_INPUT},
+        {"wheel J2 at 3 Hz", "J2", FR_OK},
+        {"5% overshoot", "5 %", FR_OK},
+        {"5% overshoot", "5 over", FR_ERR_INPUT},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        fr_panel *p;
+        fr_chart *c = small_chart(640, 400, &p, FR_LEGEND_NONE);
+        fr_panel_add_hline(p, 0.5, cases[i].full, NULL);
+        fr_status st = fr_panel_set_label_opts(p, &(fr_label_opts){.short_text = cases[i].brief});
+        if (st != cases[i].want)
+            fail_msg("'%s' for '%s': status %d, want %d", cases[i].brief, cases[i].full, (int)st,
+                     (int)cases[i].want);
+        fr_chart_destroy(c);
+        c = small_chart(640, 400, &p, FR_LEGEND_NONE);
+        st = fr_panel_add_text(p, &(fr_annotation){.text = cases[i].full, .short_text = cases[i].brief,
+                                                    .x = 0.5, .y = 0.5});
+        assert_int_equal(st, cases[i].want);
+        fr_chart_destroy(c);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -310,6 +349,7 @@ int main(void)
         cmocka_unit_test(markers_kept_clear),    cmocka_unit_test(group_short_together),
         cmocka_unit_test(legend_avoids_markers), cmocka_unit_test(long_title_ellipsis),
         cmocka_unit_test(deterministic),         cmocka_unit_test(label_opts_usage),
+        cmocka_unit_test(short_form_keeps_units),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
