@@ -118,9 +118,21 @@ void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t
             q.spot[q.n_spots++] = (label_spot){r->x0 + g, p1 - g * 0.5, FR_ANCHOR_LEFT | FR_ANCHOR_BOTTOM};
             q.spot[q.n_spots++] = (label_spot){r->x1 - g, p1 - g * 0.5, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM};
             q.spot[q.n_spots++] = (label_spot){(r->x0 + r->x1) / 2, p0 + g * 0.5, FR_ANCHOR_CENTER | FR_ANCHOR_TOP};
+            /* along the band, then just outside its edges (still beside what it names) */
+            for (int k = 1; k < 4; k += 2) {
+                double x = r->x0 + (r->x1 - r->x0) * k / 4.0;
+                q.spot[q.n_spots++] = (label_spot){x, p0 + g * 0.5, FR_ANCHOR_CENTER | FR_ANCHOR_TOP};
+                q.spot[q.n_spots++] = (label_spot){x, p1 - g * 0.5, FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM};
+            }
         } else {
             q.spot[q.n_spots++] = (label_spot){r->x0 + g, (p0 + p1) / 2, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE};
             q.spot[q.n_spots++] = (label_spot){r->x1 - g, (p0 + p1) / 2, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE};
+        }
+        for (int k = 0; k < 5; k++) {
+            double x = k == 0 ? r->x1 - g : k == 1 ? r->x0 + g : r->x0 + (r->x1 - r->x0) * (k - 1) / 4.0;
+            int h = k == 0 ? FR_ANCHOR_RIGHT : k == 1 ? FR_ANCHOR_LEFT : FR_ANCHOR_CENTER;
+            q.spot[q.n_spots++] = (label_spot){x, p0 - g * 0.3, h | FR_ANCHOR_BOTTOM};
+            q.spot[q.n_spots++] = (label_spot){x, p1 + g * 0.3, h | FR_ANCHOR_TOP};
         }
         break;
     }
@@ -128,8 +140,10 @@ void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t
         double p0, p1;
         if (!band_span_px(&pl->x, it->v[0], it->v[1], r->x0, r->x1, &p0, &p1))
             return;
-        for (int k = 0; k < 6; k++) {
-            double y = r->y0 + g * 0.6 + (lh + g * 0.3) * k;
+        for (int k = 0; k < 24; k++) { /* down the band a line at a time */
+            double y = r->y0 + g * 0.6 + (lh + g * 0.3) * k * 0.5;
+            if (y + lh > r->y1 - g * 0.6)
+                break;
             q.spot[q.n_spots++] = (label_spot){(p0 + p1) / 2, y, FR_ANCHOR_CENTER | FR_ANCHOR_TOP};
         }
         q.spot[q.n_spots++] = (label_spot){(p0 + p1) / 2, r->y1 - g * 0.6, FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM};

@@ -69,8 +69,8 @@ static void add_spot(label_req *req, double x, double y, int anchor)
 void spots_around(label_req *req, double x, double y, double d, double line_h_px)
 {
     /* right, left, above, below first (text beside a point reads best level with it), then
-     * the corners; the same again one, two and three line heights further out */
-    for (int ring = 0; ring < 4; ring++) {
+     * the corners; the same again one to five line heights further out */
+    for (int ring = 0; ring < 6; ring++) {
         double e = d + ring * line_h_px, c = d * 0.7 + ring * line_h_px * 0.7;
         add_spot(req, x + e, y, FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE);
         add_spot(req, x - e, y, FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE);
@@ -80,6 +80,11 @@ void spots_around(label_req *req, double x, double y, double d, double line_h_px
         add_spot(req, x - c, y - c, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM);
         add_spot(req, x + c, y + c, FR_ANCHOR_LEFT | FR_ANCHOR_TOP);
         add_spot(req, x - c, y + c, FR_ANCHOR_RIGHT | FR_ANCHOR_TOP);
+        /* above and below, but beside a vertical through the point (a line up to it) */
+        add_spot(req, x + d * 0.5, y - e, FR_ANCHOR_LEFT | FR_ANCHOR_BOTTOM);
+        add_spot(req, x - d * 0.5, y - e, FR_ANCHOR_RIGHT | FR_ANCHOR_BOTTOM);
+        add_spot(req, x + d * 0.5, y + e, FR_ANCHOR_LEFT | FR_ANCHOR_TOP);
+        add_spot(req, x - d * 0.5, y + e, FR_ANCHOR_RIGHT | FR_ANCHOR_TOP);
     }
 }
 
@@ -125,9 +130,16 @@ static size_t conflicts(const panel_layout *pl, fr_rect_px b, bool count_all)
     return n;
 }
 
+/* Line ink a label may have across its box, as a fraction of the box's width, in the first
+ * pass: about one upright crossing of a short label, or a curve clipping a corner. A label
+ * with more reads as lying on the line; it tries its short form and a smaller size first. */
+#define CLEAR_CROSSING 0.2
+
 /* The best free spot for text: least data underneath, earlier spots preferred by a pixel
- * each; -1 when every spot conflicts. */
-static int best_spot(emit_ctx *ctx, const panel_layout *pl, const label_req *q, const char *text)
+ * each; -1 when every spot conflicts (or, when clear, has more line across it than
+ * CLEAR_CROSSING of its width). */
+static int best_spot(emit_ctx *ctx, const panel_layout *pl, const label_req *q, const char *text,
+                     bool clear)
 {
     fr_text_metrics m = ctx_measure(ctx, q->font, q->size_px, text);
     double grow = 0, best = INFINITY;
@@ -136,7 +148,10 @@ static int best_spot(emit_ctx *ctx, const panel_layout *pl, const label_req *q, 
         fr_rect_px b = box_at(&m, &q->spot[i]);
         if (conflicts(pl, b, false))
             continue;
-        double cost = data_under(pl, b, grow) * 4 + (double)i * ctx->th.k;
+        double under = data_under(pl, b, grow);
+        if (clear && under > CLEAR_CROSSING * (b.x1 - b.x0))
+            continue;
+        double cost = under * 4 + (double)i * ctx->th.k;
         if (cost < best) {
             best = cost;
             pick = (int)i;
@@ -163,21 +178,48 @@ static int least_bad_spot(emit_ctx *ctx, const panel_layout *pl, const label_req
     return pick;
 }
 
-static void draw_arrow(emit_ctx *ctx, panel_layout *pl, const label_req *q, fr_rect_px box)
+/* Where an arrow from a label's box to its tip starts: where the line from the box centre
+ * to the tip leaves the box (grown by half a gap); false when the tip is under the text. */
+static bool arrow_start(const emit_ctx *ctx, const label_req *q, fr_rect_px box, double *sx,
+                        double *sy)
 {
     double g = ctx->th.gap_px * 0.5;
     double bx0 = box.x0 - g, by0 = box.y0 - g, bx1 = box.x1 + g, by1 = box.y1 + g;
     double tx = q->tip_x, ty = q->tip_y;
     if (tx >= bx0 && tx <= bx1 && ty >= by0 && ty <= by1)
-        return; /* the tip is under the text */
-    /* Start where the line from the box centre to the tip leaves the box. */
-    double sx = (bx0 + bx1) / 2, sy = (by0 + by1) / 2, ex = tx, ey = ty, t0, t1;
+        return false;
+    double ex = tx, ey = ty, t0, t1;
+    *sx = (bx0 + bx1) / 2;
+    *sy = (by0 + by1) / 2;
     clip_rect cb = {bx0, by0, bx1, by1};
-    if (clip_segment(&cb, &sx, &sy, &ex, &ey, &t0, &t1)) {
-        sx = ex;
-        sy = ey;
+    if (clip_segment(&cb, sx, sy, &ex, &ey, &t0, &t1)) {
+        *sx = ex;
+        *sy = ey;
     }
-    arrow_emit(ctx, pl, sx, sy, tx, ty, ctx->th.ref_width_px * 0.9f, q->color, false);
+    return true;
+}
+
+static void draw_arrow(emit_ctx *ctx, panel_layout *pl, const label_req *q, fr_rect_px box)
+{
+    double sx, sy;
+    if (arrow_start(ctx, q, box, &sx, &sy))
+        arrow_emit(ctx, pl, sx, sy, q->tip_x, q->tip_y, ctx->th.ref_width_px * 0.9f, q->color,
+                   false);
+}
+
+/* A placed label's arrow is a line the labels placed after it keep off. */
+static void arrow_obstacle(emit_ctx *ctx, panel_layout *pl, const label_req *q, fr_rect_px box)
+{
+    double sx, sy;
+    if (!q->arrow || !arrow_start(ctx, q, box, &sx, &sy))
+        return;
+    fbuf b = {0};
+    fbuf_push(&b, sx, sy);
+    fbuf_push(&b, q->tip_x, q->tip_y);
+    obstacle_add(ctx, pl, &b);
+    if (b.failed)
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
+    fbuf_free(&b);
 }
 
 /* Where a label goes: its text (full or short), size and spot; shown false when left out. */
@@ -196,14 +238,18 @@ static placed decide(emit_ctx *ctx, panel_layout *pl, const label_req *q, bool f
         /* the full text, the short one, then both somewhat smaller */
         static const float shrink[] = {1.0f, 0.85f};
         d.pick = -1;
-        for (size_t k = 0; k < sizeof shrink / sizeof shrink[0] && d.pick < 0; k++) {
-            t.size_px = q->size_px * shrink[k];
-            d.text = q->text;
-            if (!(force_short && q->short_text))
-                d.pick = best_spot(ctx, pl, &t, d.text);
-            if (d.pick < 0 && q->short_text) {
-                d.text = q->short_text;
-                d.pick = best_spot(ctx, pl, &t, d.text);
+        /* first clear of lines, then anywhere free */
+        for (int pass = 0; pass < 2 && d.pick < 0; pass++) {
+            bool clear = pass == 0;
+            for (size_t k = 0; k < sizeof shrink / sizeof shrink[0] && d.pick < 0; k++) {
+                t.size_px = q->size_px * shrink[k];
+                d.text = q->text;
+                if (!(force_short && q->short_text))
+                    d.pick = best_spot(ctx, pl, &t, d.text, clear);
+                if (d.pick < 0 && q->short_text) {
+                    d.text = q->short_text;
+                    d.pick = best_spot(ctx, pl, &t, d.text, clear);
+                }
             }
         }
         d.size_px = t.size_px;
@@ -219,7 +265,9 @@ static placed decide(emit_ctx *ctx, panel_layout *pl, const label_req *q, bool f
     }
     d.used_short = d.text != q->text;
     fr_text_metrics m = ctx_measure(ctx, q->font, d.size_px, d.text);
-    rect_list_add(ctx, &pl->taken, box_at(&m, &q->spot[d.pick]));
+    fr_rect_px box = box_at(&m, &q->spot[d.pick]);
+    rect_list_add(ctx, &pl->taken, box);
+    arrow_obstacle(ctx, pl, q, box);
     return d;
 }
 
@@ -257,7 +305,7 @@ static bool is_forced(const int *forced, size_t n_forced, int g)
 
 void place_run(emit_ctx *ctx, panel_layout *pl)
 {
-    size_t n = pl->n_reqs, taken0 = pl->taken.n, n_forced = 0;
+    size_t n = pl->n_reqs, taken0 = pl->taken.n, obstacles0 = pl->n_obstacles, n_forced = 0;
     qsort(pl->reqs, n, sizeof *pl->reqs, by_priority);
     placed *d = calloc(n ? n : 1, sizeof *d);
     int *forced = calloc(n ? n : 1, sizeof *forced);
@@ -271,6 +319,8 @@ void place_run(emit_ctx *ctx, panel_layout *pl)
      * pass forces at least one more group, so this ends). */
     for (;;) {
         pl->taken.n = taken0;
+        while (pl->n_obstacles > obstacles0) /* the arrows of the last pass */
+            fbuf_free(&pl->obstacles[--pl->n_obstacles]);
         for (size_t i = 0; i < n && ctx->status == FR_OK; i++) {
             const label_req *q = &pl->reqs[i];
             d[i] = decide(ctx, pl, q, q->group != 0 && is_forced(forced, n_forced, q->group));

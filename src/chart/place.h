@@ -19,7 +19,7 @@ typedef struct label_spot {
     int anchor;
 } label_spot;
 
-enum { LABEL_MAX_SPOTS = 40 };
+enum { LABEL_MAX_SPOTS = 80 };
 
 /* A label waiting for placement (place.c). Strings belong to the chart. */
 typedef struct label_req {

@@ -329,6 +329,9 @@ FP_BUILD(fp_build_flat_ride_speed)
             fr_panel_add_point(p, s, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 },
                                                                      .marker = FR_MARKER_CIRCLE,
                                                                      .marker_size_px = 16 });
+            char brief[64];
+            snprintf(brief, sizeof brief, "optimal at %s %s", n2, su.name);
+            fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
             fr_dataset_add_scalar(data, "own_ratio_optimal_speed_m_per_s", s * su.factor, "m/s", NULL);
             break;
         }

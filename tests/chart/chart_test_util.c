@@ -194,3 +194,91 @@ test_layout_faults test_layout_check(const fr_fontset *fs, const fr_drawlist *dl
     }
     return f;
 }
+
+/* Length of the segment (ax, ay)-(bx, by) inside r (Liang-Barsky). */
+static double seg_in_rect(double ax, double ay, double bx, double by, fr_rect_px r)
+{
+    double t0 = 0, t1 = 1, dx = bx - ax, dy = by - ay;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {ax - r.x0, r.x1 - ax, ay - r.y0, r.y1 - ay};
+    for (int i = 0; i < 4; i++) {
+        if (p[i] == 0) {
+            if (q[i] < 0)
+                return 0;
+            continue;
+        }
+        double t = q[i] / p[i];
+        if (p[i] < 0)
+            t0 = fmax(t0, t);
+        else
+            t1 = fmin(t1, t);
+        if (t0 >= t1)
+            return 0;
+    }
+    return (t1 - t0) * hypot(dx, dy);
+}
+
+static bool rect_inside(fr_rect_px in, fr_rect_px out)
+{
+    return in.x0 >= out.x0 && in.y0 >= out.y0 && in.x1 <= out.x1 && in.y1 <= out.y1;
+}
+
+/* A light grey stroke (a grid line) does not hamper reading the text over it. */
+static bool is_grid_ink(fr_rgba c)
+{
+    return c.r == c.g && c.g == c.b && c.r >= 200;
+}
+
+double test_text_crossing(const fr_fontset *fs, const fr_drawlist *dl, size_t text_index)
+{
+    fr_draw_cmd t = fr_drawlist_get(dl, text_index);
+    fr_rect_px box = test_text_box(fs, &t);
+    float w = box.x1 - box.x0;
+    if (!(w > 0))
+        return 0;
+    /* Ink under an opaque fill drawn later (the legend box) is hidden. */
+    size_t from = 0;
+    for (size_t j = 0; j < text_index; j++) {
+        fr_draw_cmd f = fr_drawlist_get(dl, j);
+        if (f.kind != FR_DRAW_FILL || f.fill.a != 255 || f.n_points != 4)
+            continue;
+        fr_rect_px r = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+        for (size_t k = 0; k < 4; k++) {
+            r.x0 = fminf(r.x0, f.xy_px[2 * k]), r.y0 = fminf(r.y0, f.xy_px[2 * k + 1]);
+            r.x1 = fmaxf(r.x1, f.xy_px[2 * k]), r.y1 = fmaxf(r.y1, f.xy_px[2 * k + 1]);
+        }
+        if (rect_inside(box, r))
+            from = j + 1;
+    }
+    double len = 0;
+    for (size_t j = from; j < text_index; j++) {
+        fr_draw_cmd s = fr_drawlist_get(dl, j);
+        if (s.kind != FR_DRAW_STROKE || !s.clipped || is_grid_ink(s.stroke.color))
+            continue;
+        size_t n = s.n_points;
+        for (size_t k = 0; k + 1 < n + (s.stroke.closed ? 1 : 0); k++) {
+            size_t k1 = (k + 1) % n;
+            double ax = s.xy_px[2 * k], ay = s.xy_px[2 * k + 1];
+            double bx = s.xy_px[2 * k1], by = s.xy_px[2 * k1 + 1];
+            if (isnan(ax + ay + bx + by))
+                continue;
+            len += seg_in_rect(ax, ay, bx, by, box);
+        }
+    }
+    return len / w;
+}
+
+bool test_text_in_plot(const fr_fontset *fs, const fr_drawlist *dl, size_t text_index)
+{
+    fr_draw_cmd t = fr_drawlist_get(dl, text_index);
+    if (t.kind != FR_DRAW_TEXT)
+        return false;
+    fr_rect_px box = test_text_box(fs, &t);
+    for (size_t j = 0; j < fr_drawlist_count(dl); j++) {
+        fr_draw_cmd s = fr_drawlist_get(dl, j);
+        if (s.kind == FR_DRAW_STROKE && s.clipped && !is_grid_ink(s.stroke.color) &&
+            rect_inside(box, s.clip))
+            return true;
+    }
+    return false;
+}

@@ -31,6 +31,14 @@ typedef struct test_layout_faults {
 test_layout_faults test_layout_check(const fr_fontset *fs, const fr_drawlist *dl, float slack_px,
                                      const char *what);
 
+/* Text over lines: the length of visible line ink (strokes clipped to a plot, not light grey
+ * grid lines, not hidden under an opaque box drawn later such as the legend's) inside the box
+ * of TEXT command text_index, as a fraction of the box's width. A line running along the text
+ * gives about 1, one crossing it upright about height/width. */
+double test_text_crossing(const fr_fontset *fs, const fr_drawlist *dl, size_t text_index);
+/* Does TEXT command text_index lie inside the clip rect of a plot (where data is drawn)? */
+bool test_text_in_plot(const fr_fontset *fs, const fr_drawlist *dl, size_t text_index);
+
 /* Emit a chart, failing the test on error. */
 fr_drawlist *test_emit(const fr_chart *c, const fr_fontset *fs);
 

@@ -2,8 +2,9 @@
 /* Every catalogue figure for every built-in vehicle and three test cars (dynamic index > 1,
  * uncoupled, a 179-character title) lays out at 640 x 400, 800 x 500, 1600 x 1000 and
  * 3200 x 2000 (and 1600 x 1000 at scale 2) with no text box over another text box or over a
- * marker, and none leaving the image (or its clip rect). Layout only: display lists, no
- * rasterising. */
+ * marker, none leaving the image (or its clip rect), and none in a plot lying on its lines
+ * (data curves, shape outlines, dimension and reference lines, arrows). Layout only: display
+ * lists, no rasterising. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -34,7 +35,16 @@ enum { N_SIZES = sizeof sizes / sizeof sizes[0] };
 typedef struct tally {
     size_t cases, failed_cases;
     test_layout_faults f;
+    size_t crossed;
+    double worst_crossing;
 } tally;
+
+/* Line ink inside a label's box, as a fraction of its width, above which the label reads as
+ * lying on a line: a line along a quarter of the text, or one crossing a short label ("0.01")
+ * upright from top to bottom (height/width is about 0.5 there). A curve clipping a corner of
+ * the box, or an upright crossing of a longer label, stays below. The placer's first pass
+ * keeps 0.2, a margin for its obstacles being the undashed lines. */
+#define CROSSING_MAX 0.25
 
 static fr_vehicle *load_vehicle(size_t i, char *name, size_t cap)
 {
@@ -79,6 +89,18 @@ static void check_case(const fr_fontset *fs, const fr_figure_def *def, const fr_
     t->f.text_text += f.text_text;
     t->f.text_marker += f.text_marker;
     t->f.outside += f.outside;
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        if (!test_text_in_plot(fs, dl, i))
+            continue;
+        double x = test_text_crossing(fs, dl, i);
+        if (x > t->worst_crossing)
+            t->worst_crossing = x;
+        if (x > CROSSING_MAX) {
+            fprintf(stderr, "%s: \"%s\" lies on lines (%.2f of its width)\n", what,
+                    fr_drawlist_get(dl, i).text, x);
+            t->crossed++;
+        }
+    }
     fr_drawlist_destroy(dl);
     fr_chart_destroy(c);
     fr_dataset_destroy(data);
@@ -106,10 +128,12 @@ static void every_figure_every_vehicle(void **state)
     fr_fontset_destroy(fs);
     fprintf(stderr,
             "%zu layouts, %zu with faults: %zu text/text overlaps, %zu text over markers, "
-            "%zu text leaving the image\n",
-            t.cases, t.failed_cases, t.f.text_text, t.f.text_marker, t.f.outside);
+            "%zu text leaving the image, %zu labels on lines (worst %.2f of a width)\n",
+            t.cases, t.failed_cases, t.f.text_text, t.f.text_marker, t.f.outside, t.crossed,
+            t.worst_crossing);
     assert_true(t.cases > 400);
     assert_int_equal(t.failed_cases, 0);
+    assert_int_equal(t.crossed, 0);
 }
 
 int main(void)
