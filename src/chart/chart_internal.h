@@ -38,7 +38,11 @@ typedef struct chart_item {
     fr_series_style series;  /* LINE, HLINE, VLINE, POINT */
     fr_fill_style fill;      /* BAND, HBAND, VBAND */
     fr_shape_style shape;    /* POLYGON, CIRCLE, ARC, DIMENSION */
-    fr_annotation ann;       /* TEXT (text points at label) */
+    fr_annotation ann;       /* TEXT (text points at label, short_text at short_label) */
+    char *short_label;       /* the label's short form; NULL = none */
+    int priority;            /* label placement (fr_label_opts) */
+    int placement;
+    int group;
 } chart_item;
 
 struct fr_panel {
@@ -72,6 +76,9 @@ struct fr_chart {
 /* ---- helpers shared by chart.c, items.c, drawing.c ---- */
 
 char *chart_dup_str(const char *s);                   /* NULL for NULL or "" or no memory */
+/* short_form.c: does brief keep the unit of every number it shares with full? If not, why
+ * (a sentence) is written to why. */
+bool chart_short_keeps_units(const char *full, const char *brief, char *why, size_t cap);
 double *chart_dup_doubles(const double *v, size_t n); /* NULL when out of memory */
 fr_status chart_nomem(fr_chart *chart);               /* records "out of memory" */
 void chart_warn(fr_chart *chart, const char *fmt, ...) FR_PRINTF(2, 3);

@@ -9,6 +9,7 @@
 #include "flatride/text.h"
 #include "geom.h"
 #include "theme.h"
+#include "place.h"
 #include "ticks.h"
 
 /* One axis once laid out: range, ticks, and how it maps to pixels. */
@@ -29,13 +30,21 @@ typedef struct data_extent {
     double lo, hi;         /* NaN when nothing contributed */
 } data_extent;
 
-/* A title set in one or two lines, shrunk when needed to fit a width. */
+/* A title set in one or two lines, shrunk (to 0.6 of its size at most) when needed to fit a
+ * width, and shortened with an ellipsis when even that is too wide. */
 typedef struct title_fit {
     float size_px;
     int lines;             /* 0 (no title), 1 or 2 */
-    size_t split;          /* two lines: byte offset of the space that breaks them */
+    size_t start[2], len[2]; /* each line: bytes of the title it shows */
+    bool ellipsis[2];      /* the line ends in "…" (cut short) */
     float line_h_px;       /* ascent + descent at size_px */
 } title_fit;
+
+/* The legend box's geometry at its chosen font size (legend.c). */
+typedef struct legend_geom {
+    float font_px, pad, row_h, swatch_w, text_h, col_w, width, height;
+    size_t rows, cols, per_col;
+} legend_geom;
 
 typedef struct panel_layout {
     const fr_panel *panel;
@@ -49,6 +58,18 @@ typedef struct panel_layout {
     int group_first;       /* index of the first panel of its shared-x group */
     fbuf *obstacles;       /* clipped pixel polylines of data, for legend placement */
     size_t n_obstacles, cap_obstacles;
+    rect_list markers;     /* boxes of markers and arrow tips: no text over them */
+    rect_list taken;       /* boxes of placed text and the legend */
+    label_req *reqs;       /* labels waiting for placement */
+    size_t n_reqs, cap_reqs;
+    bool legend_on;        /* the legend, placed before the labels */
+    bool legend_outside;   /* in a strip above the plot (it found no clear place inside) */
+    float legend_strip_px; /* that strip's height */
+    double legend_strip_w; /* the width it was measured for */
+    bool legend_crowded;   /* inside, the best place still covers data or markers */
+    bool legend_short;     /* its entries in their short forms (fr_label_opts) */
+    legend_geom legend;
+    float legend_x, legend_y;
 } panel_layout;
 
 typedef struct emit_ctx {
@@ -101,9 +122,12 @@ void panel_extents(emit_ctx *ctx, panel_layout *pl);
 
 /* ---- axes_draw.c ---- */
 
+/* The edge of the plot an axis is drawn on. */
+typedef enum axis_side { SIDE_BOTTOM, SIDE_LEFT, SIDE_RIGHT } axis_side;
+
 void grid_emit(emit_ctx *ctx, panel_layout *pl, fbuf *tmp);
-/* side: 0 = bottom (x), 1 = left (y), 2 = right (y2) */
-void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, int side,
+/* x at the bottom, y on the left, y2 on the right. */
+void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, axis_side side,
                const vsizes *vs, fbuf *tmp);
 
 /* Data value -> pixel (double; NaN for values the axis cannot show). Results are limited to
@@ -116,12 +140,15 @@ double axis_to_px(const axis_layout *a, double v);
  * spec. keep_range: use a->lo, a->hi as they are (drawing mode). */
 void axis_choose(emit_ctx *ctx, axis_layout *a, data_extent ext, bool vertical, bool keep_range);
 
-/* series.c: draw the items of a panel. layer 0: bands under the grid lines' overlay
- * (hband, vband, band); layer 1: lines, markers, shapes, reference lines; layer 2: text
- * annotations and labels. */
-void series_emit(emit_ctx *ctx, panel_layout *pl, int layer);
+/* The passes over a panel's items, in drawing order. */
+typedef enum series_layer {
+    LAYER_UNDER,   /* bands (hband, vband, band), under the data */
+    LAYER_DATA,    /* lines, markers, shapes, reference lines, dimension lines */
+    LAYER_LABELS   /* text: annotations and labels, submitted for placement */
+} series_layer;
 
-/* ---- shared by series.c, shapes.c, labels.c ---- */
+/* series.c: draw (or submit the labels of) the items of a panel for one layer. */
+void series_emit(emit_ctx *ctx, panel_layout *pl, series_layer layer);
 
 /* Two double arrays that grow (pixel coordinates before clipping). */
 typedef struct scratch {
@@ -129,51 +156,21 @@ typedef struct scratch {
     size_t cap;
     bool failed;
 } scratch;
-bool scratch_fit(scratch *s, size_t n); /* false (and failed set) when out of memory */
-void scratch_free(scratch *s);
 
-/* The plot rect grown by m px: geometry is cut there, the display list clips exactly. */
-clip_rect plot_grown(const fr_rect_px *r, double m);
-/* A stroke of at least two points. */
-void emit_stroke(emit_ctx *ctx, const fbuf *b, const fr_stroke_style *st);
-/* The y axis an item is plotted against. */
-const axis_layout *item_yaxis(const panel_layout *pl, const chart_item *it);
-/* A size given at scale 1 (0 = use dflt, already scaled) in image pixels. */
-float scaled_px(const emit_ctx *ctx, float v_px, float dflt);
-/* A band's extent along its axis in pixels, limited to lim0..lim1; false when empty. */
-bool band_span_px(const axis_layout *a, double v0, double v1, double lim0, double lim1,
-                  double *p0, double *p1);
-
-/* shapes.c: polygons, circles, arcs (layer 1); dimension lines; arrows in pixels. */
+/* shapes.c: polygons, circles, arcs (LAYER_DATA); dimension lines, their labels submitted. */
 void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *s, fbuf *out);
-void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it);
-void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1,
-                float w, fr_rgba color, bool head_at_start);
+void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
 
-/* labels.c: the box of text drawn at (x, y) with an anchor (unrotated); text in the plot,
- * recorded as a legend obstacle; annotations; labels of reference lines, bands, points
- * (legend: the box of a legend in a named corner, or NULL). */
-void text_box_px(const fr_text_metrics *m, double x, double y, int anchor, double *bx0,
-                 double *by0, double *bx1, double *by1);
-void label_text(emit_ctx *ctx, panel_layout *pl, const char *s, double x, double y, float size,
-                fr_font_style font, int anchor, fr_rgba color);
-void annotation_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it);
-void labels_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, const fr_rect_px *legend);
+/* labels.c: the candidate spots of annotations and of the labels of reference lines, bands
+ * and points, submitted for placement (order: the item's index). */
+void annotation_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
+void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order);
 
-/* Markers in pixel space (also used for legend swatches). */
-void draw_marker(emit_ctx *ctx, fr_marker m, double x, double y, float size_px, fr_rgba color);
-
-/* The stroke style for a series line style. */
-fr_stroke_style line_stroke(fr_line_style line, float width_px, fr_rgba color);
-
-/* legend.c: the panel's legend, placed and drawn (after the data). */
+/* legend.c: place the panel's legend (after the data and the collection of labels, before
+ * the labels are placed: its box becomes taken), then draw it (after the labels). */
+void legend_prepare(emit_ctx *ctx, panel_layout *pl);
+/* The height of a legend set above a plot max_w_px wide, in as many columns as fit. */
+float legend_strip_height(emit_ctx *ctx, const panel_layout *pl, double max_w_px);
 void legend_emit(emit_ctx *ctx, panel_layout *pl);
-
-/* The legend's box when it sits in a named corner (known before the data are drawn, so that
- * labels can keep clear of it); false for automatic placement or no legend. */
-bool legend_fixed_box(emit_ctx *ctx, const panel_layout *pl, fr_rect_px *box);
-
-/* Record a data polyline for legend placement. */
-void obstacle_add(emit_ctx *ctx, panel_layout *pl, const fbuf *poly);
 
 #endif

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Line art for drawing panels: polygons, circles, arcs, arrows and dimension lines. */
+/* Line art for drawing panels: polygons, circles, arcs and dimension lines (their labels
+ * submitted for placement). */
 #include <math.h>
 
-#include "layout.h"
+#include "paint.h"
 
 /* Fill and outline a closed shape given in pixels. */
 static void draw_closed(emit_ctx *ctx, panel_layout *pl, const fr_shape_style *st, double *x,
@@ -23,6 +24,7 @@ static void draw_closed(emit_ctx *ctx, panel_layout *pl, const fr_shape_style *s
         clip_polyline(&cr, x, y, n + 1, out);
         fr_stroke_style ss = line_stroke(st->line, w, st->stroke);
         emit_stroke(ctx, out, &ss);
+        obstacle_add(ctx, pl, out); /* labels prefer spots off the outline */
     }
 }
 
@@ -58,6 +60,10 @@ void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *
             s->y[i] = axis_to_px(ya, cy + r * sin(a));
         }
         draw_closed(ctx, pl, &it->shape, s->x, s->y, n, out);
+        /* A small circle is a symbol (a hub, the c.g.): no text over it. */
+        double rpx = fmax(rx, ry), px = axis_to_px(&pl->x, cx), py = axis_to_px(ya, cy);
+        if (rpx <= 2 * ctx->th.marker_px)
+            marker_add(ctx, pl, px - rpx, py - rpx, px + rpx, py + rpx);
         return;
     }
     /* ARC */
@@ -77,52 +83,7 @@ void shape_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, scratch *
     emit_stroke(ctx, out, &ss);
 }
 
-/* A filled arrow head with its tip at (tx, ty), pointing along (dx, dy) (unit). */
-static void arrow_head(emit_ctx *ctx, double tx, double ty, double dx, double dy, float len,
-                       fr_rgba color)
-{
-    double bx = tx - dx * len, by = ty - dy * len;
-    double hw = len * 0.38;
-    float tri[6] = {(float)tx,
-                    (float)ty,
-                    (float)(bx - dy * hw),
-                    (float)(by + dx * hw),
-                    (float)(bx + dy * hw),
-                    (float)(by - dx * hw)};
-    fr_drawlist_fill(ctx->dl, tri, 3, color);
-}
-
-/* A line from (x0, y0) to an arrow tip at (x1, y1), pixels. */
-void arrow_emit(emit_ctx *ctx, panel_layout *pl, double x0, double y0, double x1, double y1,
-                float w, fr_rgba color, bool head_at_start)
-{
-    double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
-    if (!(len > 1))
-        return;
-    dx /= len;
-    dy /= len;
-    float head = fmaxf(4 * w, 10 * ctx->th.k);
-    if (head > len * 0.45)
-        head = (float)(len * 0.45);
-    double sx = x0 + (head_at_start ? dx * head * 0.8 : 0),
-           sy = y0 + (head_at_start ? dy * head * 0.8 : 0);
-    double ex = x1 - dx * head * 0.8, ey = y1 - dy * head * 0.8;
-    double lx[2] = {sx, ex}, ly[2] = {sy, ey};
-    fbuf seg = {0};
-    clip_rect cr = plot_grown(&pl->plot, w + 1);
-    clip_polyline(&cr, lx, ly, 2, &seg);
-    fr_stroke_style ss = {.width_px = w, .color = color};
-    emit_stroke(ctx, &seg, &ss);
-    if (seg.failed)
-        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory drawing an arrow");
-    fbuf_free(&seg);
-    if (x1 > cr.x0 && x1 < cr.x1 && y1 > cr.y0 && y1 < cr.y1)
-        arrow_head(ctx, x1, y1, dx, dy, head, color);
-    if (head_at_start && x0 > cr.x0 && x0 < cr.x1 && y0 > cr.y0 && y0 < cr.y1)
-        arrow_head(ctx, x0, y0, -dx, -dy, head, color);
-}
-
-void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
+void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t order)
 {
     const axis_layout *xa = &pl->x, *ya = &pl->y;
     double x0 = it->v[0], y0 = it->v[1], x1 = it->v[2], y1 = it->v[3], off = it->v[4];
@@ -161,16 +122,56 @@ void dimension_emit(emit_ctx *ctx, panel_layout *pl, const chart_item *it)
         eny = -1;
     }
     arrow_emit(ctx, pl, d0x, d0y, d1x, d1y, w, st->stroke, true);
+    /* Its arrowheads are marks no text may cover; the lines are data for label placement. */
+    double hh = fmax(4 * w, 10 * ctx->th.k);
+    marker_add(ctx, pl, d0x - hh, d0y - hh, d0x + hh, d0y + hh);
+    marker_add(ctx, pl, d1x - hh, d1y - hh, d1x + hh, d1y + hh);
+    fbuf ob = {0};
+    const double ox[8] = {d0x, d1x, NAN, p0x, d0x, NAN, p1x, d1x};
+    const double oy[8] = {d0y, d1y, NAN, p0y, d0y, NAN, p1y, d1y};
+    clip_polyline(&(clip_rect){pl->plot.x0, pl->plot.y0, pl->plot.x1, pl->plot.y1}, ox, oy, 8, &ob);
+    obstacle_add(ctx, pl, &ob);
+    if (ob.failed)
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory drawing a dimension");
+    fbuf_free(&ob);
     if (!it->label)
         return;
-    /* The label sits on the outer side of the dimension line, centred. */
-    double mx = (d0x + d1x) / 2 + enx * ctx->th.gap_px * 0.5;
-    double my = (d0y + d1y) / 2 + eny * ctx->th.gap_px * 0.5;
-    int anchor;
-    if (fabs(eny) >= fabs(enx))
-        anchor = FR_ANCHOR_CENTER | (eny > 0 ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
-    else
-        anchor = FR_ANCHOR_MIDDLE | (enx > 0 ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT);
-    label_text(ctx, pl, it->label, mx, my, ctx->th.annot_px, FR_FONT_REGULAR, anchor,
-               THEME_TEXT_COLOR);
+    /* The label sits on the outer side of the dimension line, centred; else on the inner
+     * side, or moved along the line towards either end. */
+    label_req q = {.text = it->label,
+                   .short_text = it->short_label,
+                   .font = FR_FONT_REGULAR,
+                   .size_px = ctx->th.annot_px,
+                   .color = THEME_TEXT_COLOR,
+                   .priority = it->priority,
+                   .placement = it->placement,
+                   .group = it->group,
+                   .order = order};
+    double gp = ctx->th.gap_px * 0.5;
+    const double along[5] = {0.5, 0.3, 0.7, 0.15, 0.85};
+    for (int side = 0; side < 2; side++) {
+        double sx = side == 0 ? enx : -enx, sy = side == 0 ? eny : -eny;
+        int anchor;
+        if (fabs(sy) >= fabs(sx))
+            anchor = FR_ANCHOR_CENTER | (sy > 0 ? FR_ANCHOR_TOP : FR_ANCHOR_BOTTOM);
+        else
+            anchor = FR_ANCHOR_MIDDLE | (sx > 0 ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT);
+        for (int k = 0; k < 5; k++) {
+            double mx = d0x + (d1x - d0x) * along[k] + sx * gp;
+            double my = d0y + (d1y - d0y) * along[k] + sy * gp;
+            q.spot[q.n_spots++] = (label_spot){mx, my, anchor};
+        }
+    }
+    /* A dimension too short for its text has it beyond an end, level with the line (as a
+     * drawing office does), so the full text with its unit can still be read. */
+    double ux = d1x - d0x, uy = d1y - d0y, ul = hypot(ux, uy);
+    if (ul > 0 && fabs(uy) < 0.5 * ul) {
+        double hd = hh + gp;
+        bool right = ux > 0;
+        q.spot[q.n_spots++] = (label_spot){right ? d1x + hd : d1x - hd, d1y,
+                                           FR_ANCHOR_MIDDLE | (right ? FR_ANCHOR_LEFT : FR_ANCHOR_RIGHT)};
+        q.spot[q.n_spots++] = (label_spot){right ? d0x - hd : d0x + hd, d0y,
+                                           FR_ANCHOR_MIDDLE | (right ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT)};
+    }
+    place_submit(ctx, pl, &q);
 }

@@ -194,7 +194,7 @@ FP_BUILD(fp_build_step_quarter)
     st = fr_response_quarter(&q, &in, &cfg, &r, err);
     if (st != FR_OK)
         return st;
-    char title[200], n1[32];
+    char title[400], n1[32];
     fr_unit_system sys = fr_vehicle_unit_system(v);
     fr_display_format(fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART), in.height_m, 3, n1,
                       sizeof n1);
@@ -225,7 +225,7 @@ FP_BUILD(fp_build_step_half)
     st = fr_response_half(&car, &in, &cfg, &r, err);
     if (st != FR_OK)
         return st;
-    char title[200], n1[32], n2[32], n3[32], lag[48];
+    char title[400], n1[32], n2[32], n3[32], lag[48];
     double l = car.cg_to_front_m + car.cg_to_rear_m;
     fr_unit_system sys = fr_vehicle_unit_system(v);
     fr_display_format(fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART), in.height_m, 3, n1,
@@ -285,7 +285,7 @@ FP_BUILD(fp_build_random_response)
         fr_response_free(&rh);
         return st;
     }
-    char title[200], n1[32];
+    char title[400], n1[32];
     snprintf(title, sizeof title, "%s: random road, %s at %s m/s (seed %lu)",
              fr_vehicle_title(v), roadname, fr_fmt_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
              in.seed);
@@ -425,9 +425,6 @@ FP_BUILD(fp_build_step_metrics)
 
 FP_BUILD(fp_build_lmv)
 {
-    /* compact: legend entries without the static deflection (it stays in the data), so the
-     * legend keeps its size and stays clear of the ride-range label */
-    const bool compact = fr_fig_compact(req);
     const fr_vehicle *v = req->vehicle;
     fr_quarter_car q;
     fr_status st = fr_vehicle_quarter_car(v, &q, err);
@@ -449,7 +446,7 @@ FP_BUILD(fp_build_lmv)
         st = fr_quarter_gain_magnitudes(&ql, f, N, gl, NULL, NULL, err);
     if (st != FR_OK)
         return st;
-    char title[200], n1[32], n2[32], n3[32];
+    char title[400], n1[32], n2[32], n3[32];
     snprintf(title, sizeof title, "%s: kerb vs laden (%s)", fr_vehicle_title(v),
              s.is_lmv ? "a low-mass vehicle" : "not a low-mass vehicle");
     fr_chart *c = fr_fig_chart(req, title, err);
@@ -465,20 +462,24 @@ FP_BUILD(fp_build_lmv)
         .x = { .label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = 0.3, .max = 25, .grid = FR_GRID_MAJOR_MINOR },
         .y = { .label = "Road gain |zs/zr|", .include_zero = true },
         .legend = FR_LEGEND_TOP_RIGHT });
-    fr_panel_add_vband(p, 1.0, 1.5, compact ? "ride range" : "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
+    fr_panel_add_vband(p, 1.0, 1.5, "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "ride range" });
     char lab[128];
-    snprintf(lab, sizeof lab, compact ? "kerb %s kg: f %s Hz, \xce\xb6 %s%.0s"
-                                      : "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
+    snprintf(lab, sizeof lab, "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
              fr_fmt_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fr_fmt_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
              fr_fmt_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
              fr_fmt_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
     fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
-    snprintf(lab, sizeof lab, compact ? "laden %s kg: f %s Hz, \xce\xb6 %s%.0s"
-                                      : "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
+    char brief[128]; /* the static deflection stays in the data */
+    snprintf(brief, sizeof brief, "kerb %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
+    snprintf(lab, sizeof lab, "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
              fr_fmt_fixed(laden, 1, n1, sizeof n1), fr_fmt_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
              fr_fmt_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
              fr_fmt_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
     fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = k_blue });
+    snprintf(brief, sizeof brief, "laden %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
+    fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
     fr_dataset_add_series(data, "kerb", "frequency", "Hz", f, "road_gain", "1", gk, N);
     fr_dataset_add_series(data, "laden", "frequency", "Hz", f, "road_gain", "1", gl, N);
     fr_dataset_add_scalar(data, "kerb_sprung_hz", s.kerb.sprung_simple_hz, "Hz", "sqrt(ks/ms)/2pi");

@@ -49,7 +49,7 @@ FQ_BUILD(fq_build_imbalance)
         ash[i] = acc[i] / u.accel.factor;
         csh[i] = course[i] / u.accel.factor;
     }
-    char title[192], b1[32], b2[32], b3[32], xlab[48], y1[64], y2[64];
+    char title[400], b1[32], b2[32], b3[32], xlab[48], y1[64], y2[64];
     snprintf(title, sizeof title, "Wheel imbalance %s %s at %s %s: %s",
              fr_fmt_sig(im.mass_kg / u.mass.factor, 3, b1, sizeof b1), u.mass.name,
              fr_fmt_sig(im.radius_m / u.short_len.factor, 3, b2, sizeof b2),
