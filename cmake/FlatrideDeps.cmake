@@ -16,6 +16,7 @@ endfunction()
 
 flatride_require(FR_OSMESA   osmesa    libosmesa6-dev)
 flatride_require(FR_PNG      libpng    libpng-dev)
+flatride_require(FR_ISAL     libisal   libisal-dev)
 flatride_require(FR_FREETYPE freetype2 libfreetype-dev)
 flatride_require(FR_GSL      gsl       libgsl-dev)
 flatride_require(FR_INIH     inih      libinih-dev)

@@ -24,7 +24,7 @@ flatride_area(draw    DEPS fr_core)
 flatride_area(text    DEPS fr_core PkgConfig::FR_FREETYPE)
 flatride_area(chart   DEPS fr_draw fr_text fr_core)
 # OSMesa: headers only; the renderer opens the library with dlopen when it first draws.
-flatride_area(render  DEPS fr_draw fr_text fr_core PkgConfig::FR_PNG ${CMAKE_DL_LIBS})
+flatride_area(render  DEPS fr_draw fr_text fr_core PkgConfig::FR_PNG PkgConfig::FR_ISAL ${CMAKE_DL_LIBS})
 target_include_directories(fr_render PRIVATE ${FR_OSMESA_INCLUDE_DIRS})
 flatride_area(vector  DEPS fr_draw fr_text fr_core PkgConfig::FR_CAIRO_FT PkgConfig::FR_CAIRO_SVG PkgConfig::FR_CAIRO_PDF m)
 flatride_area(model   DEPS fr_core PkgConfig::FR_GSL PkgConfig::FR_INIH)

@@ -9,19 +9,24 @@
 #include "png_internal.h"
 
 /* Chosen by measurement: `bench_render --png` on the standard 1600x1000 chart, this machine
- * (Debian 12, zlib 1.2.13, libpng 1.6.39, 2 shared cores, median of 5; absolute times drift
- * with load, the ratios hold):
- *   level 1 default  up        13.5 ms   99.0 kB
- *   level 1 rle      up        13.1 ms   86.1 kB   <- used
- *   level 1 rle      none      11.6 ms   80.1 kB   (white charts only: flat colours other
- *                                                   than greys do not compress without Up)
- *   level 1 default  adaptive  44.9 ms   89.2 kB   (libpng's default filter choice)
- *   level 6 default  up        32.7 ms   81.0 kB   (zlib's default level)
- * Z_RLE only looks for runs, which is what a chart with a row filter consists of; it is as
- * fast as level 1 and smaller. The Up filter turns flat areas of any colour into zero runs. */
+ * (Debian 12, zlib 1.2.13, libpng 1.6.39, ISA-L 2.30, 2 shared cores, median of 5; absolute
+ * times drift with load, the ratios hold):
+ *   zlib level 1 default  up        13.5 ms   99.0 kB
+ *   zlib level 1 rle      up        13.1 ms   86.1 kB   (the setting before ISA-L)
+ *   zlib level 1 rle      none      11.6 ms   80.1 kB   (white charts only: flat colours other
+ *                                                        than greys do not compress without Up)
+ *   zlib level 1 default  adaptive  44.9 ms   89.2 kB   (libpng's default filter choice)
+ *   zlib level 6 default  up        32.7 ms   81.0 kB   (zlib's default level)
+ *   ISA-L level 1         up        see bench_render --png: about a fifth of zlib level 1
+ *                                   rle up, and 2% smaller on the report's 21 figures
+ * Both only look for what a chart with a row filter consists of: runs of zero bytes and
+ * repeated short strings. The Up filter turns flat areas of any colour into zero runs. ISA-L
+ * picks its code path by CPU (SSE4.2, AVX, AVX2, AVX-512); the pixels are the same whatever
+ * it picks (figure checksums hash pixels, never PNG bytes). */
 fr_png_settings fr_png_default_settings(void)
 {
-    fr_png_settings s = {.zlib_level = 1, .zlib_strategy = Z_RLE, .filters = PNG_FILTER_UP};
+    fr_png_settings s = {.deflater = FR_PNG_ISAL, .zlib_level = 1, .zlib_strategy = Z_RLE,
+                         .filters = PNG_FILTER_UP};
     return s;
 }
 
@@ -79,6 +84,8 @@ fr_status fr_png_encode_with(const fr_image *img, const fr_png_settings *s, uint
     *out_len = 0;
     if (!img || !img->pixels || !fr_image_bytes(img->width_px, img->height_px, 3))
         return fr_error_set(err, FR_ERR_USAGE, "PNG: no image or bad image size");
+    if (s->deflater == FR_PNG_ISAL)
+        return fr_png_encode_isal(img, s, out_png, out_len, err);
     png_errctx ectx = {{0}};
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ectx, on_png_error,
                                               on_png_warning);

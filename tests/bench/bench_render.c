@@ -69,7 +69,7 @@ static void png_table(const fr_image *img)
     for (size_t l = 0; l < sizeof levels / sizeof levels[0]; l++)
         for (size_t s = 0; s < sizeof strategies / sizeof strategies[0]; s++)
             for (size_t f = 0; f < sizeof filters / sizeof filters[0]; f++) {
-                fr_png_settings set = {levels[l], strategies[s].s, filters[f].f};
+                fr_png_settings set = {FR_PNG_ZLIB, levels[l], strategies[s].s, filters[f].f};
                 double t[5];
                 size_t bytes = 0;
                 for (int k = 0; k < 5; k++) {
@@ -80,9 +80,25 @@ static void png_table(const fr_image *img)
                     t[k] = now_ms() - t0;
                     free(data);
                 }
-                printf("  level %d %-8s %-8s %7.2f ms %8zu bytes\n", levels[l],
+                printf("  zlib  level %d %-8s %-8s %7.2f ms %8zu bytes\n", levels[l],
                        strategies[s].name, filters[f].name, median(t, 5), bytes);
             }
+    for (int l = 0; l <= 2; l++)
+        for (int f = 0; f < 2; f++) {
+            fr_png_settings set = {FR_PNG_ISAL, l, 0, f ? PNG_FILTER_UP : PNG_FILTER_NONE};
+            double t[5];
+            size_t bytes = 0;
+            for (int k = 0; k < 5; k++) {
+                uint8_t *data;
+                double t0 = now_ms();
+                if (fr_png_encode_with(img, &set, &data, &bytes, NULL) != FR_OK)
+                    return;
+                t[k] = now_ms() - t0;
+                free(data);
+            }
+            printf("  ISA-L level %d %-8s %-8s %7.2f ms %8zu bytes\n", l, "", f ? "up" : "none",
+                   median(t, 5), bytes);
+        }
 }
 
 int main(int argc, char **argv)

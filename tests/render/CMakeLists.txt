@@ -5,6 +5,7 @@ target_include_directories(render_scene PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(render_scene PRIVATE fr_render m)
 
 flatride_test(test_render_png SOURCES test_png.c LIBS fr_render)
+target_include_directories(test_render_png PRIVATE ${CMAKE_SOURCE_DIR}/src/render)
 flatride_test(test_render_pixels SOURCES test_pixels.c scenes.c LIBS fr_render m)
 flatride_test(test_render_program_cache SOURCES test_program_cache.c scenes.c LIBS fr_render m)
 add_dependencies(test_render_pixels render_scene)

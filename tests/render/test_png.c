@@ -13,6 +13,8 @@
 
 #include "flatride/fileio.h"
 #include "flatride/image.h"
+#include "png.h"
+#include "png_internal.h"
 
 static bool exists(const char *p)
 {
@@ -134,12 +136,87 @@ static void bad_files_are_clear_errors(void **state)
     fr_image_destroy(p);
 }
 
+/* Decodes png (as a whole file) and asserts it holds img's pixels. */
+static void assert_decodes_to(const uint8_t *png, size_t n, const fr_image *img)
+{
+    fr_error e;
+    fr_error_clear(&e);
+    fr_image *back = NULL;
+    assert_int_equal(fr_png_decode(png, n, "t.png", &back, &e), FR_OK);
+    assert_int_equal(back->width_px, img->width_px);
+    assert_int_equal(back->height_px, img->height_px);
+    for (int y = 0; y < img->height_px; y++)
+        assert_memory_equal(fr_image_at(back, 0, y), fr_image_at(img, 0, y),
+                            3 * (size_t)img->width_px);
+    fr_image_destroy(back);
+}
+
+/* The ISA-L writer (the default) against libpng + zlib: same pixels back on shapes that hit
+ * its edges: one pixel, one row, heights around its 16-row stripes, noise that does not
+ * compress (the output outgrows its first buffer) and a flat chart-like picture; each level
+ * and filter it takes; a setting it does not take is an error, not a different file. */
+static void isal_writer_matches_zlib_pixels(void **state)
+{
+    (void)state;
+    const int sizes[][2] = {{1, 1}, {1, 40}, {300, 1}, {17, 15}, {17, 16}, {17, 17},
+                            {33, 48}, {640, 480}};
+    for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++)
+        for (int kind = 0; kind < 3; kind++) {
+            int w = sizes[i][0], h = sizes[i][1];
+            fr_image *img = pattern(w, h);
+            uint32_t x = 12345u + (uint32_t)i;
+            for (int y = 0; y < h; y++)
+                for (int c = 0; c < 3 * w; c++) {
+                    uint8_t *p = fr_image_at(img, 0, y) + c;
+                    if (kind == 1) { /* noise */
+                        x = x * 1103515245u + 12345u;
+                        *p = (uint8_t)(x >> 16);
+                    } else if (kind == 2) { /* flat with a diagonal line */
+                        *p = (c / 3 == y % w) ? 20 : (uint8_t)(230 + c % 3);
+                    }
+                }
+            fr_error e;
+            fr_error_clear(&e);
+            uint8_t *a, *b;
+            size_t na, nb;
+            fr_png_settings zs = {FR_PNG_ZLIB, 6, 0, PNG_ALL_FILTERS};
+            assert_int_equal(fr_png_encode_with(img, &zs, &b, &nb, &e), FR_OK);
+            assert_decodes_to(b, nb, img);
+            for (int level = 0; level <= 2; level++)
+                for (int f = 0; f < 2; f++) {
+                    fr_png_settings is = {FR_PNG_ISAL, level, 0,
+                                          f ? PNG_FILTER_UP : PNG_FILTER_NONE};
+                    assert_int_equal(fr_png_encode_with(img, &is, &a, &na, &e), FR_OK);
+                    assert_decodes_to(a, na, img);
+                    free(a);
+                }
+            assert_int_equal(fr_png_encode(img, &a, &na, &e), FR_OK);
+            assert_decodes_to(a, na, img);
+            free(a);
+            free(b);
+            fr_image_destroy(img);
+        }
+    fr_image *img = pattern(8, 8);
+    fr_png_settings bad[] = {{FR_PNG_ISAL, 3, 0, PNG_FILTER_UP},
+                             {FR_PNG_ISAL, 1, 0, PNG_FILTER_PAETH}};
+    for (size_t i = 0; i < 2; i++) {
+        fr_error e;
+        fr_error_clear(&e);
+        uint8_t *a = NULL;
+        size_t na = 0;
+        assert_int_equal(fr_png_encode_with(img, &bad[i], &a, &na, &e), FR_ERR_USAGE);
+        assert_null(a);
+    }
+    fr_image_destroy(img);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(sizes_checked),
         cmocka_unit_test(round_trip_and_deterministic),
         cmocka_unit_test(bad_files_are_clear_errors),
+        cmocka_unit_test(isal_writer_matches_zlib_pixels),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
