@@ -33,6 +33,17 @@ void fr_image_destroy(fr_image *img); /* NULL is a no-op */
  * then unspecified). Same limits as fr_image_create; on failure img is unchanged. */
 fr_status fr_image_resize(fr_image *img, int width_px, int height_px, fr_error *err);
 
+/* A thread-safe pool of images, for handing a drawn image to a writer thread and drawing
+ * the next figure into a recycled one instead of copying the pixels. take returns a kept
+ * image (its size and pixels those it had: resize it) or a new 1x1 one; give keeps img for a
+ * later take (or frees it when the pool is full); NULL is a no-op. Destroying the pool frees
+ * the images it keeps, not those taken out. */
+typedef struct fr_image_pool fr_image_pool;
+fr_image_pool *fr_image_pool_create(fr_error *err);
+fr_image *fr_image_pool_take(fr_image_pool *p, fr_error *err);
+void fr_image_pool_give(fr_image_pool *p, fr_image *img);
+void fr_image_pool_destroy(fr_image_pool *p); /* NULL is a no-op */
+
 /* Bytes needed for an RGB8 (channels = 3) or RGBA8 (4) image of that size, or 0 when a side
  * is outside 1..FR_IMAGE_MAX_SIDE_PX or the product overflows size_t. */
 size_t fr_image_bytes(int width_px, int height_px, int channels);

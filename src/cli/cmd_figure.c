@@ -33,6 +33,7 @@ typedef struct session {
     fr_fontset *fonts;     /* the vector writer's when no renderer was made first */
     fr_vector_writer *vector;
     fr_worker *writer;     /* NULL: write each PNG before returning */
+    fr_image_pool *images; /* the writer's: drawn images go to its jobs and come back here */
     const char *where;     /* "file:line" of the batch line being run, for the writer's errors */
     struct stat input;     /* the batch file being read (st_ino 0: none) */
 } session;
@@ -64,7 +65,8 @@ static fr_status refuse_input_as_output(const session *s, const char *vehicle_sp
 }
 
 typedef struct png_job {
-    fr_image *image;       /* a copy: the renderer reuses its image */
+    fr_image *image;       /* the drawn image (the session draws on into a recycled one) */
+    fr_image_pool *pool;   /* where the image goes back */
     char where[256];
     char path[];
 } png_job;
@@ -97,7 +99,7 @@ static fr_status run_png_job(void *p, fr_error *err)
 static void free_png_job(void *p)
 {
     png_job *j = p;
-    fr_image_destroy(j->image);
+    fr_image_pool_give(j->pool, j->image);
     free(j);
 }
 
@@ -111,14 +113,15 @@ static fr_status write_png(session *s, const char *path, fr_error *err)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     memcpy(j->path, path, n);
     snprintf(j->where, sizeof j->where, "%s", s->where ? s->where : "");
-    j->image = fr_image_create(s->image->width_px, s->image->height_px, err);
-    if (!j->image) {
+    /* The job takes the drawn image; the next figure is drawn into a recycled one. */
+    fr_image *next = fr_image_pool_take(s->images, err);
+    if (!next) {
         free(j);
         return err->status;
     }
-    for (int y = 0; y < s->image->height_px; y++)
-        memcpy(fr_image_at(j->image, 0, y), fr_image_at(s->image, 0, y),
-               3 * (size_t)s->image->width_px);
+    j->image = s->image;
+    j->pool = s->images;
+    s->image = next;
     fr_worker_submit(s->writer, run_png_job, free_png_job, j);
     return FR_OK; /* an earlier line's failed write is the batch loop's to report */
 }
@@ -194,6 +197,8 @@ static fr_status session_close(session *s, fr_error *err)
 {
     fr_status st = fr_worker_finish(s->writer, err);
     s->writer = NULL;
+    fr_image_pool_destroy(s->images);
+    s->images = NULL;
     /* Every output is complete now. When the process ends with _exit next, destroying the
      * GL context, the fonts and the framebuffers would only cost time. */
     if (!fr_cli_fast_exit()) {
@@ -729,7 +734,8 @@ int fr_cmd_batch(int argc, char **argv)
                               strerror(errno));
     }
     /* Two queued images at most: about 10 MB at the standard size. */
-    if (st == FR_OK && !(s.writer = fr_worker_start(2, &err)))
+    if (st == FR_OK && (!(s.images = fr_image_pool_create(&err)) ||
+                        !(s.writer = fr_worker_start(2, &err))))
         st = fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
     if (st == FR_OK)
         st = batch_lines(&s, f, shown, true, begin, end, &commands, &err);

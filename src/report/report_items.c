@@ -452,7 +452,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
                                     err);
         ds = NULL; /* the writer owns both now */
     } else if (st == FR_OK && b->writer) {
-        st = rp_writer_submit(b->writer, ds, is_figure ? b->image : NULL, csv_rel, png_rel, err);
+        st = rp_writer_submit(b->writer, ds, is_figure ? &b->image : NULL, csv_rel, png_rel, err);
         ds = NULL; /* the writer owns it now */
     }
 done:

@@ -130,9 +130,12 @@ typedef struct fr_dataset fr_dataset;
 typedef struct fr_image fr_image;
 /* Start the thread; it alone writes into files until rp_writer_finish. */
 rp_writer *rp_writer_start(rp_files *files, fr_error *err);
-/* Queue data (ownership passes to the writer, also on failure) and a copy of image (NULL for
- * tables), to be written as csv_rel and png_rel. Blocks while the queue is full. */
-fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image,
+/* Queue data (ownership passes to the writer, also on failure) and the image *image (NULL for
+ * tables), to be written as csv_rel and png_rel. The writer takes the image itself and puts a
+ * recycled one (of unspecified size and pixels: the renderer resizes it) in its place, so no
+ * pixels are copied; on failure *image is still a valid image. Blocks while the queue is
+ * full. */
+fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, fr_image **image,
                            const char *csv_rel, const char *png_rel, fr_error *err);
 /* As rp_writer_submit for a figure already encoded: bytes (ownership passes to the writer,
  * also on failure; n_bytes of them) are written as fig_rel. */

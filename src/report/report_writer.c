@@ -2,7 +2,8 @@
 /*
  * The report's writer: the CSV and PNG of figure k are made and written on a worker thread
  * (flatride/worker.h) while figure k+1 is computed and drawn on the main thread, which owns
- * the GL context. Every file's bytes depend only on its own item, so the output is the same
+ * the GL context. The job takes the drawn image and the renderer draws the next figure into
+ * a recycled one (no copy of the pixels). Every file's bytes depend only on its own item, so the output is the same
  * whatever the timing; the manifest is sorted before it is written.
  */
 #include <stdio.h>
@@ -18,6 +19,7 @@ enum { QUEUE_SLOTS = 2 }; /* bounds the memory held by waiting jobs (images are 
 
 struct rp_writer {
     fr_worker *worker;
+    fr_image_pool *images;  /* the drawn images go to the jobs and come back here */
     rp_files *files;        /* only the worker writes into it until rp_writer_finish */
     double data_ms, encode_ms; /* the worker's time, read after it has stopped */
 };
@@ -25,7 +27,7 @@ struct rp_writer {
 typedef struct job {
     rp_writer *writer;
     fr_dataset *data;       /* owned */
-    fr_image *image;        /* owned; NULL for tables and encoded figures */
+    fr_image *image;        /* owned, back to the pool after use; NULL for tables and SVG */
     char *bytes;            /* owned: an encoded figure (SVG), or NULL */
     size_t n_bytes;
     char csv_rel[160];
@@ -36,7 +38,7 @@ static void free_job(void *p)
 {
     job *j = p;
     fr_dataset_destroy(j->data);
-    fr_image_destroy(j->image);
+    fr_image_pool_give(j->writer->images, j->image);
     free(j->bytes);
     free(j);
 }
@@ -79,15 +81,17 @@ rp_writer *rp_writer_start(rp_files *files, fr_error *err)
         return NULL;
     }
     w->files = files;
-    w->worker = fr_worker_start(QUEUE_SLOTS, err);
+    w->images = fr_image_pool_create(err);
+    w->worker = w->images ? fr_worker_start(QUEUE_SLOTS, err) : NULL;
     if (!w->worker) {
+        fr_image_pool_destroy(w->images);
         free(w);
         return NULL;
     }
     return w;
 }
 
-fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image,
+fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, fr_image **image,
                            const char *csv_rel, const char *png_rel, fr_error *err)
 {
     job *j = calloc(1, sizeof *j);
@@ -99,15 +103,14 @@ fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image
     j->data = data;
     snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
     if (image) {
-        /* The renderer reuses its image for the next figure: the job keeps a copy. */
-        j->image = fr_image_create(image->width_px, image->height_px, err);
-        if (!j->image) {
+        /* The job takes the drawn image; the next figure is drawn into a recycled one. */
+        fr_image *next = fr_image_pool_take(w->images, err);
+        if (!next) {
             free_job(j);
             return err->status;
         }
-        for (int y = 0; y < image->height_px; y++)
-            memcpy(fr_image_at(j->image, 0, y), fr_image_at(image, 0, y),
-                   3 * (size_t)image->width_px);
+        j->image = *image;
+        *image = next;
         snprintf(j->png_rel, sizeof j->png_rel, "%s", png_rel);
     }
     fr_worker_submit(w->worker, run_job, free_job, j);
@@ -140,6 +143,7 @@ fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err)
     if (!w)
         return FR_OK;
     fr_status st = fr_worker_finish(w->worker, err);
+    fr_image_pool_destroy(w->images);
     if (stats) {
         stats->data_ms += w->data_ms;
         stats->encode_ms += w->encode_ms;

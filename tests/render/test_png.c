@@ -210,6 +210,37 @@ static void isal_writer_matches_zlib_pixels(void **state)
     fr_image_destroy(img);
 }
 
+/* The image pool hands back what it was given (no copy, no new allocation) and frees what
+ * it cannot keep; a new image when empty. */
+static void image_pool_recycles(void **state)
+{
+    (void)state;
+    fr_error e;
+    fr_error_clear(&e);
+    fr_image_pool *p = fr_image_pool_create(&e);
+    assert_non_null(p);
+    fr_image *a = fr_image_pool_take(p, &e);
+    assert_non_null(a);
+    assert_int_equal(a->width_px, 1);
+    assert_int_equal(fr_image_resize(a, 640, 480, &e), FR_OK);
+    uint8_t *pixels = a->pixels;
+    fr_image_pool_give(p, a);
+    fr_image *b = fr_image_pool_take(p, &e);
+    assert_ptr_equal(b, a);
+    assert_ptr_equal(b->pixels, pixels);
+    assert_int_equal(b->width_px, 640);
+    fr_image *c = fr_image_pool_take(p, &e); /* empty again: a new one */
+    assert_non_null(c);
+    assert_ptr_not_equal(c, b);
+    fr_image_pool_give(p, b);
+    fr_image_pool_give(p, c);
+    fr_image_pool_give(p, NULL);
+    for (int i = 0; i < 20; i++) /* more than it keeps: the rest are freed (sanitizers) */
+        fr_image_pool_give(p, fr_image_create(2, 2, &e));
+    fr_image_pool_destroy(p);
+    fr_image_pool_destroy(NULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -217,6 +248,7 @@ int main(void)
         cmocka_unit_test(round_trip_and_deterministic),
         cmocka_unit_test(bad_files_are_clear_errors),
         cmocka_unit_test(isal_writer_matches_zlib_pixels),
+        cmocka_unit_test(image_pool_recycles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
