@@ -15,7 +15,10 @@
 #include "flatride/worker.h"
 #include "report_private.h"
 
-enum { QUEUE_SLOTS = 2 }; /* bounds the memory held by waiting jobs (images are ~5 MB) */
+/* Bounds the memory held by waiting jobs (images are 6 MB in huge pages). One is enough
+ * since a job (CSV and ISA-L PNG, ~10 ms) is shorter than drawing the next figure; a second
+ * slot only raised the report's peak (149 -> 146 MiB with one, same wall time). */
+enum { QUEUE_SLOTS = 1 };
 
 struct rp_writer {
     fr_worker *worker;

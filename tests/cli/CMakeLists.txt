@@ -9,3 +9,5 @@ add_test(NAME cli_output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_
 set_tests_properties(cli_output_safety PROPERTIES LABELS "cli;faults" TIMEOUT 600)
 add_test(NAME cli_batch_names_stdout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_names_stdout.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_batch_names_stdout PROPERTIES LABELS "cli" TIMEOUT 300)
+add_test(NAME cli_handoff_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handoff_determinism.sh $<TARGET_FILE:flatride>)
+set_tests_properties(cli_handoff_determinism PROPERTIES LABELS "cli" TIMEOUT 300)

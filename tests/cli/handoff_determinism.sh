@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The drawing thread hands each drawn image to the PNG writer thread and draws the next
+# figure into a recycled image of another figure's size and pixels (fr_image_pool). Whatever
+# the timing and thread count, every file must be the one a fresh process writes: a batch
+# of figures of different sizes against one `figure` process per line, and the report with
+# llvmpipe on one thread and on its default against each other, byte for byte.
+#
+# usage: handoff_determinism.sh FLATRIDE
+set -u
+bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+work=$(mktemp -d "${TMPDIR:-/tmp}/flatride-handoff.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# A large figure, then smaller and larger ones: each recycled image held other pixels.
+lines=(
+  "figure gain --scale 2 -o b0.png"
+  "figure bench-gain --width 300 --height 200 -o b1.png"
+  "figure modes -o b2.png"
+  "figure flat-ride --width 640 --height 480 -o b3.png"
+  "figure gain --width 300 --height 200 -o b4.png"
+  "figure step-quarter -o b5.png"
+)
+printf '%s\n' "${lines[@]}" >jobs.txt
+if "$bin" batch jobs.txt 2>err.txt; then ok; else bad "batch: $(cat err.txt)"; fi
+for i in "${!lines[@]}"; do
+  line=${lines[$i]}
+  one=${line/-o b$i.png/-o s$i.png}
+  # shellcheck disable=SC2086  # the line's words are the arguments
+  if "$bin" $one 2>err.txt; then ok; else bad "$one: $(cat err.txt)"; fi
+  cmp -s "b$i.png" "s$i.png" && ok || bad "batch line $((i + 1)) ($line) differs from its own process"
+done
+
+if LP_NUM_THREADS=1 "$bin" report --quiet -o r1 2>err.txt; then ok; else bad "report (1 thread): $(cat err.txt)"; fi
+if "$bin" report --quiet -o r2 2>err.txt; then ok; else bad "report: $(cat err.txt)"; fi
+n=$(find r1 -name '*.png' | wc -l)
+[ "$n" -ge 20 ] && ok || bad "the report wrote only $n PNGs"
+diff -r r1 r2 >diff.txt && ok || bad "report differs with LP_NUM_THREADS=1: $(head -5 diff.txt)"
+
+echo "handoff_determinism: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
