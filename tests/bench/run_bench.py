@@ -62,6 +62,15 @@ def measure(jobs, rounds):
     return res
 
 
+def loadavg():
+    """The 1, 5 and 15 minute load averages (this benchmark's own load is in them too)."""
+    try:
+        with open("/proc/loadavg") as f:
+            return " ".join(f.read().split()[:3])
+    except OSError:
+        return "unknown"
+
+
 def med(res, key):
     return statistics.median(res[key]["wall"])
 
@@ -127,8 +136,11 @@ def main():
             print("note: matplotlib not installed (apt-get install python3-matplotlib): skipped")
 
     print(f"flatride benchmark: {a.n} interleaved rounds of {len(jobs)} processes after one warm-up")
+    print(f"load average before: {loadavg()} ({os.cpu_count()} CPUs; other load slows every "
+          "command alike, but a run with load well above 0 is not a quiet run)")
     sys.stdout.flush()
     res = measure(jobs, a.n)
+    print(f"load average after:  {loadavg()}")
 
     print("\n== whole processes: median, min, max (s), peak RSS ==")
     for (tool, load), r in res.items():
