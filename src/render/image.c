@@ -16,14 +16,16 @@ enum { HUGE_PAGE_BYTES = 2 * 1024 * 1024 };
 
 static uint8_t *alloc_pixels(size_t n, size_t *capacity)
 {
-    if (n >= HUGE_PAGE_BYTES && n <= SIZE_MAX - HUGE_PAGE_BYTES) {
-        size_t rounded = (n + HUGE_PAGE_BYTES - 1) / HUGE_PAGE_BYTES * HUGE_PAGE_BYTES;
+    if (n >= HUGE_PAGE_BYTES) {
+        /* Aligned, so that the whole huge pages of the buffer are huge pages, but not rounded
+         * up: a 1600x1000 image (4.8 MB) would hold 6 MB, and the report keeps three. */
         void *p = NULL;
-        if (posix_memalign(&p, HUGE_PAGE_BYTES, rounded) == 0) {
+        if (posix_memalign(&p, HUGE_PAGE_BYTES, n) == 0) {
 #ifdef MADV_HUGEPAGE
-            (void)madvise(p, rounded, MADV_HUGEPAGE); /* advice only: failure is harmless */
+            size_t whole = n / HUGE_PAGE_BYTES * HUGE_PAGE_BYTES;
+            (void)madvise(p, whole, MADV_HUGEPAGE); /* advice only: failure is harmless */
 #endif
-            *capacity = rounded;
+            *capacity = n;
             return p;
         }
     }
