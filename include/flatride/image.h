@@ -55,7 +55,7 @@ static inline uint8_t *fr_image_at(const fr_image *img, int x, int y)
 }
 
 /* Encode img as an RGB PNG into a malloc'ed buffer (*out_png, *out_len; caller frees).
- * zlib level and row filter are fixed (chosen by measurement, see png.c). */
+ * Deflate (ISA-L level 1) and row filter (Up) are fixed, chosen by measurement (png.c). */
 fr_status fr_png_encode(const fr_image *img, uint8_t **out_png, size_t *out_len, fr_error *err);
 
 /* Write img to path as a PNG, atomically (temporary file + rename, see fileio.h): on any
