@@ -105,9 +105,13 @@ fr_status fr_png_encode_isal(const fr_image *img, const fr_png_settings *s, uint
     size_t level_buf_size = s->zlib_level == 0 ? 0
                             : s->zlib_level == 1 ? ISAL_DEF_LVL1_DEFAULT
                                                  : ISAL_DEF_LVL2_DEFAULT;
-    struct isal_zstream *z = malloc(sizeof *z);
+    /* Zeroed: igzip looks match candidates up in hash tables kept in level_buf and checks
+     * each one, so garbage there still gives a valid stream, but not always the same one
+     * (a match may point to another copy of the same bytes). Zeroed, the bytes are the same
+     * run after run. */
+    struct isal_zstream *z = calloc(1, sizeof *z);
     uint8_t *stripe = malloc(stripe_cap);
-    uint8_t *level_buf = level_buf_size ? malloc(level_buf_size) : NULL;
+    uint8_t *level_buf = level_buf_size ? calloc(1, level_buf_size) : NULL;
     /* The compressed image is usually 2-4% of the raw one. */
     outbuf o = {0};
     int ok = z && stripe && (level_buf || !level_buf_size) &&
