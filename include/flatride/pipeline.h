@@ -29,7 +29,30 @@ typedef struct fr_item_request {
      * (the checksum tool hashes it); the list is valid only during the call. */
     void (*on_drawlist)(void *ctx, const fr_drawlist *dl);
     void *on_drawlist_ctx;
+    /* NULL, or the entry's model part already run for this request by fr_item_build (on
+     * any thread): fr_item_produce / fr_item_layout then use and consume it. */
+    struct fr_item_built *built;
 } fr_item_request;
+
+typedef struct fr_chart fr_chart; /* flatride/chart.h */
+
+/* The model part of an item (its applies check, dataset and chart description; no renderer,
+ * no fonts), run ahead of drawing, possibly on another thread than the one that draws. */
+typedef struct fr_item_built {
+    fr_chart *chart;     /* owned; NULL for tables or on failure */
+    fr_dataset *data;    /* owned; NULL on failure */
+    fr_status status;
+    fr_error err;        /* when status != FR_OK (not yet prefixed with the entry's name,
+                          * unless not_applicable) */
+    bool not_applicable; /* the entry does not apply to the vehicle (err says why) */
+    double compute_ms;
+} fr_item_built;
+
+/* Run req's model part into out (req->built is ignored). Thread-safe: models and chart
+ * descriptions touch no shared state. */
+void fr_item_build(const fr_item_request *req, fr_item_built *out);
+/* Free what out still owns (NULL parts are skipped). */
+void fr_item_built_release(fr_item_built *out);
 
 /* Milliseconds per stage of the last fr_item_produce (monotonic clock). */
 typedef struct fr_item_timing {

@@ -14,6 +14,66 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
+/* The figure request (physical pixels) of req. */
+static fr_figure_request figure_request(const fr_item_request *req)
+{
+    const fr_figure_def *def = req->def;
+    /* Sizes are logical pixels: scale 2 (HiDPI) doubles the image and everything in it. */
+    double scale = req->scale > 0 ? req->scale : 1.0;
+    int width_px = req->width_px > 0 ? req->width_px : def->width_px;
+    int height_px = req->height_px > 0 ? req->height_px : def->height_px;
+    fr_figure_request freq = {
+        .vehicle = req->vehicle,
+        .width_px = (int)(width_px * scale + 0.5),
+        .height_px = (int)(height_px * scale + 0.5),
+        .scale = scale,
+    };
+    return freq;
+}
+
+void fr_item_build(const fr_item_request *req, fr_item_built *out)
+{
+    const fr_figure_def *def = req->def;
+    *out = (fr_item_built){0};
+    fr_error *err = &out->err;
+    if (def->applies && def->applies(req->vehicle, err) != FR_OK) {
+        fr_error_prefix(err, "%s: not available for vehicle '%s'", def->name,
+                        fr_vehicle_name(req->vehicle));
+        out->status = err->status;
+        out->not_applicable = true;
+        return;
+    }
+    fr_dataset *data = fr_dataset_create(def->name, fr_vehicle_name(req->vehicle));
+    if (!data) {
+        out->status = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        return;
+    }
+    fr_figure_request freq = figure_request(req);
+    fr_chart *chart = NULL;
+    double t0 = now_ms();
+    fr_status st = def->build(&freq, &chart, data, err);
+    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
+        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
+                          fr_dataset_error(data)->message);
+    out->compute_ms = now_ms() - t0;
+    out->status = st;
+    if (st != FR_OK) {
+        fr_chart_destroy(chart);
+        fr_dataset_destroy(data);
+        return;
+    }
+    out->chart = chart;
+    out->data = data;
+}
+
+void fr_item_built_release(fr_item_built *out)
+{
+    fr_chart_destroy(out->chart);
+    fr_dataset_destroy(out->data);
+    out->chart = NULL;
+    out->data = NULL;
+}
+
 /* Draws with r into image, or (dl_out non-NULL) hands the display list laid out with fs over
  * to the caller instead. */
 static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_request *req,
@@ -26,46 +86,57 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
     if (dl_out)
         *dl_out = NULL;
     fr_item_timing t = {0};
-    if (def->applies && def->applies(req->vehicle, err) != FR_OK) {
+    fr_item_built local, *built = req->built;
+    /* The checks in this order: applies, renderer, size, then the build's own errors. */
+    if (built && built->not_applicable) {
+        fr_status st = fr_error_set(err, built->status, "%s", built->err.message);
+        fr_item_built_release(built);
+        return st;
+    }
+    if (!built && def->applies && def->applies(req->vehicle, err) != FR_OK) {
         fr_error_prefix(err, "%s: not available for vehicle '%s'", def->name,
                         fr_vehicle_name(req->vehicle));
         return err->status;
     }
     /* A figure without an image is a data export: built, not drawn. */
     bool draw = def->kind == FR_ITEM_FIGURE && (image || dl_out);
-    if (draw && !fs)
-        return fr_error_set(err, FR_ERR_USAGE, "%s: drawing a figure needs a renderer",
-                            def->name);
-    fr_dataset *data = fr_dataset_create(def->name, fr_vehicle_name(req->vehicle));
-    if (!data)
-        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-
-    /* Sizes are logical pixels: scale 2 (HiDPI) doubles the image and everything in it. */
-    double scale = req->scale > 0 ? req->scale : 1.0;
-    int width_px = req->width_px > 0 ? req->width_px : def->width_px;
-    int height_px = req->height_px > 0 ? req->height_px : def->height_px;
-    fr_figure_request freq = {
-        .vehicle = req->vehicle,
-        .width_px = (int)(width_px * scale + 0.5),
-        .height_px = (int)(height_px * scale + 0.5),
-        .scale = scale,
-    };
-    if (draw && image && fr_image_bytes(freq.width_px, freq.height_px, 4) == 0) {
-        fr_dataset_destroy(data);
-        return fr_error_set(err, FR_ERR_LIMIT,
-                            "%s: image %dx%d px at scale %g exceeds %d px per side", def->name,
-                            width_px, height_px, scale, FR_IMAGE_MAX_SIDE_PX);
+    fr_figure_request freq = figure_request(req);
+    fr_status st = FR_OK;
+    if (draw && !fs) {
+        st = fr_error_set(err, FR_ERR_USAGE, "%s: drawing a figure needs a renderer", def->name);
+    } else if (draw && image && fr_image_bytes(freq.width_px, freq.height_px, 4) == 0) {
+        double scale = req->scale > 0 ? req->scale : 1.0;
+        st = fr_error_set(err, FR_ERR_LIMIT,
+                          "%s: image %dx%d px at scale %g exceeds %d px per side", def->name,
+                          req->width_px > 0 ? req->width_px : def->width_px,
+                          req->height_px > 0 ? req->height_px : def->height_px, scale,
+                          FR_IMAGE_MAX_SIDE_PX);
     }
-    fr_chart *chart = NULL;
+    if (st != FR_OK) {
+        if (built)
+            fr_item_built_release(built);
+        return st;
+    }
+    if (!built) {
+        fr_item_build(req, &local);
+        built = &local;
+    }
+    st = built->status;
+    if (st != FR_OK) {
+        fr_error_set(err, st, "%s", built->err.message);
+        if (!built->not_applicable)
+            fr_error_prefix(err, "%s", def->name);
+        fr_item_built_release(built);
+        return st;
+    }
+    fr_chart *chart = built->chart;
+    fr_dataset *data = built->data;
+    built->chart = NULL;
+    built->data = NULL;
+    t.compute_ms = built->compute_ms;
     fr_drawlist *dl = NULL;
-    double t0 = now_ms();
-    fr_status st = def->build(&freq, &chart, data, err);
-    if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
-        st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
-                          fr_dataset_error(data)->message);
     double t1 = now_ms();
-    t.compute_ms = t1 - t0;
-    if (st == FR_OK && draw) {
+    if (draw) {
         if (!chart) {
             st = fr_error_set(err, FR_ERR_NUMERIC, "%s: produced no chart", def->name);
         } else {

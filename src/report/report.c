@@ -585,11 +585,26 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     static const section_def further = {"other", "Further figures",
                                         "Other figures of the catalogue for this vehicle.",
                                         NULL, {NULL}};
+    /* The items the sections will build, in their order, for the model thread. */
+    const fr_figure_def *order[(sizeof plan / sizeof plan[0] + 1) * 32];
+    size_t n_order = 0;
+    for (size_t s = 0; s <= n_plan; s++)
+        if (section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
+            for (size_t i = 0; i < per_section[s].n; i++) {
+                const fr_figure_def *d = per_section[s].defs[i];
+                if (!d->applies || d->applies(v, NULL) == FR_OK)
+                    order[n_order++] = d;
+            }
     fr_status st = FR_OK;
+    b->prebuild = rp_prebuild_start(v, order, n_order, err);
+    if (!b->prebuild)
+        st = err->status;
     for (size_t s = 0; s <= n_plan && st == FR_OK; s++)
         if (section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
             st = build_section(b, s < n_plan ? &plan[s] : &further, per_section[s].defs,
                            per_section[s].n, sections, left_out, &number, err);
+    rp_prebuild_stop(b->prebuild);
+    b->prebuild = NULL;
     if (b->progress && b->progress_i)
         fputs("\r\033[K", stderr); /* the progress line goes; "Output created" follows */
     if (st != FR_OK) {

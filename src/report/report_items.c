@@ -358,6 +358,9 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
         fflush(stderr);
     }
     fr_item_request req = {.def = def, .vehicle = b->vehicle};
+    fr_item_built built;
+    if (rp_prebuild_take(b->prebuild, def, &built))
+        req.built = &built; /* produce consumes it */
     fr_dataset *ds = NULL;
     fr_item_timing tm = {0};
     fr_drawlist *dl = NULL; /* SVG figures: the chart as drawn, for the vector writer */

@@ -146,6 +146,18 @@ fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, const char *csv
  * any; adds the thread's time to stats->data_ms and encode_ms. */
 fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
 
+/* ---- the model thread: each item's model part one item ahead of drawing ---- */
+typedef struct rp_prebuild rp_prebuild;
+typedef struct fr_item_built fr_item_built;
+/* Start building defs[0..n) for v, in that order (the order the report takes them). */
+rp_prebuild *rp_prebuild_start(const fr_vehicle *v, const fr_figure_def *const *defs, size_t n,
+                               fr_error *err);
+/* When def is the next item of the list, wait for it and move it into *out (true); else
+ * false (the caller builds it itself). NULL p: false. */
+bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out);
+/* Stop the thread and free what was built and not taken (NULL is a no-op). */
+void rp_prebuild_stop(rp_prebuild *p);
+
 typedef struct rp_build {
     const fr_report_options *opts;
     const fr_vehicle *vehicle;
@@ -154,6 +166,7 @@ typedef struct rp_build {
     fr_vector_writer *vector;     /* SVG figures: the writer; NULL for PNG figures */
     rp_files files;
     rp_writer *writer;            /* NULL: write in place (self-contained reports) */
+    rp_prebuild *prebuild;        /* the items' model parts, built ahead (NULL: inline) */
     int n_figures, n_tables;      /* numbering so far */
     size_t progress_i, progress_n;
     bool progress;                /* figure i of n on stderr */

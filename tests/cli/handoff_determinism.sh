@@ -4,7 +4,11 @@
 # figure into a recycled image of another figure's size and pixels (fr_image_pool). Whatever
 # the timing and thread count, every file must be the one a fresh process writes: a batch
 # of figures of different sizes against one `figure` process per line, and the report with
-# llvmpipe on one thread and on its default against each other, byte for byte.
+# llvmpipe on one thread and on its default against each other, byte for byte. The report
+# builds each item's model on a thread of its own, ahead of drawing: its figures must be the
+# ones `batch` draws with everything on one thread (that thread must compute with the GL
+# thread's floating-point environment: Mesa sets flush-to-zero there, and one figure of the
+# Jaguar report changes without it).
 #
 # usage: handoff_determinism.sh FLATRIDE
 set -u
@@ -41,6 +45,15 @@ if "$bin" report --quiet -o r2 2>err.txt; then ok; else bad "report: $(cat err.t
 n=$(find r1 -name '*.png' | wc -l)
 [ "$n" -ge 20 ] && ok || bad "the report wrote only $n PNGs"
 diff -r r1 r2 >diff.txt && ok || bad "report differs with LP_NUM_THREADS=1: $(head -5 diff.txt)"
+mkdir one
+for f in r2/figures/*.png; do
+  name=$(basename "$f" .png)
+  echo "figure $name -v jaguar -o one/$name.png"
+done >report_figures.txt
+if "$bin" batch report_figures.txt 2>err.txt; then ok; else bad "batch of the report's figures: $(cat err.txt)"; fi
+for f in r2/figures/*.png; do
+  cmp -s "$f" "one/$(basename "$f")" && ok || bad "report figure $(basename "$f") differs from batch's"
+done
 
 echo "handoff_determinism: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

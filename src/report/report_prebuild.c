@@ -1,0 +1,135 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The report's model thread: runs each item's model part (fr_item_build: applies check,
+ * dataset, chart description) one item ahead of the main thread, which owns the GL context
+ * and only lays out and draws. Without it the main thread computed, drew and waited for the
+ * rasteriser in turn, and its chain was the report's wall time. Items are built in the order
+ * the report asks for them; each result depends only on its item, so the output is the same
+ * whatever the timing. At most AHEAD results wait (datasets of a few MB).
+ */
+#include <fenv.h>
+#include <pthread.h>
+#include <stdbool.h>
+#include <stdlib.h>
+
+#include "flatride/pipeline.h"
+#include "report_private.h"
+
+enum { AHEAD = 1 }; /* the next item is built while the current one is drawn */
+
+struct rp_prebuild {
+    pthread_t thread;
+    pthread_mutex_t lock;
+    pthread_cond_t changed;
+    const fr_vehicle *vehicle;
+    const fr_figure_def **defs;
+    fr_item_built *built;
+    bool *done;
+    size_t n, taken;
+    bool closing;
+    fenv_t fenv; /* the main thread's floating-point environment */
+};
+
+static void *prebuild_main(void *arg)
+{
+    rp_prebuild *p = arg;
+    /* The same arithmetic as on the main thread: Mesa sets flush-to-zero and
+     * denormals-are-zero on the thread that makes its context current, and the figures (and
+     * their checksums) have always been computed there. */
+    (void)fesetenv(&p->fenv);
+    for (size_t i = 0; i < p->n; i++) {
+        pthread_mutex_lock(&p->lock);
+        while (!p->closing && i >= p->taken + AHEAD)
+            pthread_cond_wait(&p->changed, &p->lock);
+        bool stop = p->closing;
+        pthread_mutex_unlock(&p->lock);
+        if (stop)
+            break;
+        fr_item_request req = {.def = p->defs[i], .vehicle = p->vehicle};
+        fr_item_built b;
+        fr_item_build(&req, &b);
+        pthread_mutex_lock(&p->lock);
+        p->built[i] = b;
+        p->done[i] = true;
+        pthread_cond_broadcast(&p->changed);
+        pthread_mutex_unlock(&p->lock);
+    }
+    return NULL;
+}
+
+rp_prebuild *rp_prebuild_start(const fr_vehicle *v, const fr_figure_def *const *defs, size_t n,
+                               fr_error *err)
+{
+    rp_prebuild *p = calloc(1, sizeof *p);
+    if (p) {
+        p->defs = malloc((n ? n : 1) * sizeof *p->defs);
+        p->built = calloc(n ? n : 1, sizeof *p->built);
+        p->done = calloc(n ? n : 1, sizeof *p->done);
+    }
+    if (!p || !p->defs || !p->built || !p->done) {
+        if (p) {
+            free(p->defs);
+            free(p->built);
+            free(p->done);
+        }
+        free(p);
+        fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        return NULL;
+    }
+    for (size_t i = 0; i < n; i++)
+        p->defs[i] = defs[i];
+    p->n = n;
+    p->vehicle = v;
+    (void)fegetenv(&p->fenv);
+    pthread_mutex_init(&p->lock, NULL);
+    pthread_cond_init(&p->changed, NULL);
+    if (pthread_create(&p->thread, NULL, prebuild_main, p) != 0) {
+        pthread_cond_destroy(&p->changed);
+        pthread_mutex_destroy(&p->lock);
+        free(p->defs);
+        free(p->built);
+        free(p->done);
+        free(p);
+        fr_error_set(err, FR_ERR_NOMEM, "cannot start a thread");
+        return NULL;
+    }
+    return p;
+}
+
+bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out)
+{
+    if (!p)
+        return false;
+    pthread_mutex_lock(&p->lock);
+    bool next = p->taken < p->n && p->defs[p->taken] == def;
+    if (next) {
+        while (!p->done[p->taken])
+            pthread_cond_wait(&p->changed, &p->lock);
+        *out = p->built[p->taken];
+        p->built[p->taken] = (fr_item_built){0};
+        p->taken++;
+        pthread_cond_broadcast(&p->changed);
+    }
+    pthread_mutex_unlock(&p->lock);
+    return next;
+}
+
+void rp_prebuild_stop(rp_prebuild *p)
+{
+    if (!p)
+        return;
+    pthread_mutex_lock(&p->lock);
+    p->closing = true;
+    pthread_cond_broadcast(&p->changed);
+    pthread_mutex_unlock(&p->lock);
+    pthread_join(p->thread, NULL);
+    for (size_t i = 0; i < p->n; i++)
+        if (p->done[i])
+            fr_item_built_release(&p->built[i]);
+    pthread_cond_destroy(&p->changed);
+    pthread_mutex_destroy(&p->lock);
+    free(p->defs);
+    free(p->built);
+    free(p->done);
+    free(p);
+}
