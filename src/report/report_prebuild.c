@@ -33,9 +33,9 @@ struct rp_prebuild {
 static void *prebuild_main(void *arg)
 {
     rp_prebuild *p = arg;
-    /* The same arithmetic as on the main thread: Mesa sets flush-to-zero and
-     * denormals-are-zero on the thread that makes its context current, and the figures (and
-     * their checksums) have always been computed there. */
+    /* The same arithmetic as on the main thread, where the figures (and their checksums)
+     * have always been computed: rounding and denormal modes are per thread, and GL drivers
+     * may change them on theirs. */
     (void)fesetenv(&p->fenv);
     for (size_t i = 0; i < p->n; i++) {
         pthread_mutex_lock(&p->lock);

@@ -6,9 +6,8 @@
 # of figures of different sizes against one `figure` process per line, and the report with
 # llvmpipe on one thread and on its default against each other, byte for byte. The report
 # builds each item's model on a thread of its own, ahead of drawing: its figures must be the
-# ones `batch` draws with everything on one thread (that thread must compute with the GL
-# thread's floating-point environment: Mesa sets flush-to-zero there, and one figure of the
-# Jaguar report changes without it).
+# ones `batch` draws with everything on one thread. (This comparison also caught PNG bytes
+# that changed about one report in twenty while igzip's buffers held heap garbage.)
 #
 # usage: handoff_determinism.sh FLATRIDE
 set -u
