@@ -41,6 +41,17 @@ fr_image *fr_image_clone(const fr_image *img, fr_error *err);
  * then unspecified). Same limits as fr_image_create; on failure img is unchanged. */
 fr_status fr_image_resize(fr_image *img, int width_px, int height_px, fr_error *err);
 
+/* A thread-safe pool of images, for handing a drawn image to a writer thread and drawing
+ * the next figure into a recycled one instead of copying the pixels. take returns a kept
+ * image (its size and pixels those it had: resize it) or a new 1x1 one; give keeps img for a
+ * later take (or frees it when the pool is full); NULL is a no-op. Destroying the pool frees
+ * the images it keeps, not those taken out. */
+typedef struct fr_image_pool fr_image_pool;
+fr_image_pool *fr_image_pool_create(fr_error *err);
+fr_image *fr_image_pool_take(fr_image_pool *p, fr_error *err);
+void fr_image_pool_give(fr_image_pool *p, fr_image *img);
+void fr_image_pool_destroy(fr_image_pool *p); /* NULL is a no-op */
+
 /* Bytes needed for an RGB8 (channels = 3) or RGBA8 (4) image of that size, or 0 when a side
  * is outside 1..FR_IMAGE_MAX_SIDE_PX or the product overflows size_t. */
 size_t fr_image_bytes(int width_px, int height_px, int channels);
@@ -52,7 +63,7 @@ static inline uint8_t *fr_image_at(const fr_image *img, int x, int y)
 }
 
 /* Encode img as an RGB PNG into a malloc'ed buffer (*out_png, *out_len; caller frees).
- * zlib level and row filter are fixed (chosen by measurement, see png.c). */
+ * Deflate (ISA-L level 1) and row filter (Up) are fixed, chosen by measurement (png.c). */
 fr_status fr_png_encode(const fr_image *img, uint8_t **out_png, size_t *out_len, fr_error *err);
 
 /* Write img to path as a PNG, atomically (temporary file + rename, see fileio.h): on any

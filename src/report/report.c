@@ -735,11 +735,26 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     static const section_def further = {"other", "Further figures",
                                         "Other figures of the catalogue for this vehicle.",
                                         NULL};
+    /* The items the sections will build, in their order, for the model thread (only those
+     * that apply: the plan asked each once). */
+    const fr_figure_def **order = calloc(n_all + 1, sizeof *order);
+    size_t n_order = 0;
+    for (size_t i = 0; order && i < n_all; i++)
+        if (all[i].applies == FR_OK)
+            order[n_order++] = all[i].def;
     fr_status st = FR_OK;
+    b->prebuild = order ? rp_prebuild_start(v, b->review, order, n_order, err) : NULL;
+    if (!order)
+        st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    else if (!b->prebuild)
+        st = err->status;
     for (size_t s = 0; s <= n_plan && st == FR_OK; s++)
         if (section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
             st = build_section(b, s < n_plan ? &plan[s] : &further, all + first[s],
                                first[s + 1] - first[s], sections, left_out, &number, err);
+    rp_prebuild_stop(b->prebuild);
+    b->prebuild = NULL;
+    free(order);
     free(all);
     free(first);
     if (b->progress && b->progress_i)

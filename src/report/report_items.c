@@ -366,6 +366,9 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     /* the plan asked fr_item_applies already */
     fr_item_request req = {.def = def, .vehicle = b->vehicle, .applies_checked = true,
                               .review = b->review};
+    fr_item_built built;
+    if (rp_prebuild_take(b->prebuild, def, &built))
+        req.built = &built; /* produce consumes it */
     fr_dataset *ds = NULL;
     fr_item_timing tm = {0};
     fr_drawlist *dl = NULL; /* SVG figures: the chart as drawn, for the vector writer */
@@ -460,7 +463,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
                                     err);
         ds = NULL; /* the writer owns both now */
     } else if (st == FR_OK && b->writer) {
-        st = rp_writer_submit(b->writer, ds, is_figure ? b->image : NULL, csv_rel, png_rel, err);
+        st = rp_writer_submit(b->writer, ds, is_figure ? &b->image : NULL, csv_rel, png_rel, err);
         ds = NULL; /* the writer owns it now */
     }
 done:

@@ -135,9 +135,12 @@ typedef struct fr_vector_writer fr_vector_writer;
 typedef struct rp_writer rp_writer;
 /* Start the thread; it alone writes into files until rp_writer_finish. */
 rp_writer *rp_writer_start(rp_files *files, fr_error *err);
-/* Queue data (ownership passes to the writer, also on failure) and a copy of image (NULL for
- * tables), to be written as csv_rel and png_rel. Blocks while the queue is full. */
-fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, const fr_image *image,
+/* Queue data (ownership passes to the writer, also on failure) and the image *image (NULL for
+ * tables), to be written as csv_rel and png_rel. The writer takes the image itself and puts a
+ * recycled one (of unspecified size and pixels: the renderer resizes it) in its place, so no
+ * pixels are copied; on failure *image is still a valid image. Blocks while the queue is
+ * full. */
+fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, fr_image **image,
                            const char *csv_rel, const char *png_rel, fr_error *err);
 /* As rp_writer_submit for a figure already encoded: bytes (ownership passes to the writer,
  * also on failure; n_bytes of them) are written as fig_rel. */
@@ -148,6 +151,18 @@ fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, const char *csv
  * any; adds the thread's time to stats->data_ms and encode_ms. */
 fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
 
+/* ---- the model thread: each item's model part one item ahead of drawing ---- */
+typedef struct rp_prebuild rp_prebuild;
+typedef struct fr_item_built fr_item_built;
+/* Start building defs[0..n) for v, in that order (the order the report takes them). */
+rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure_def *const *defs,
+                               size_t n, fr_error *err);
+/* When def is the next item of the list, wait for it and move it into *out (true); else
+ * false (the caller builds it itself). NULL p: false. */
+bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out);
+/* Stop the thread and free what was built and not taken (NULL is a no-op). */
+void rp_prebuild_stop(rp_prebuild *p);
+
 typedef struct rp_build {
     const fr_report_options *opts;
     const fr_vehicle *vehicle;
@@ -156,6 +171,7 @@ typedef struct rp_build {
     fr_vector_writer *vector;     /* SVG figures: the writer; NULL for PNG figures */
     rp_files files;
     rp_writer *writer;            /* NULL: write in place (self-contained reports) */
+    rp_prebuild *prebuild;        /* the items' model parts, built ahead (NULL: inline) */
     int n_figures, n_tables;      /* numbering so far */
     size_t progress_i, progress_n;
     bool progress;                /* figure i of n on stderr */
