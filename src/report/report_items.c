@@ -211,6 +211,14 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
                 add_cell(cells, "\xe2\x80\x94", true); /* em dash: no value */
                 continue;
             }
+            if (rp_matrix_table(fr_dataset_table_name(ds, t))) {
+                char entry[96];
+                rp_matrix_cell(v, fr_dataset_table_name(ds, t),
+                               fr_dataset_table_cell(ds, t, r, 0).text,
+                               fr_dataset_table_header(ds, t, c), cv.value, entry, sizeof entry);
+                add_data_cell(cells, entry, r, c);
+                continue;
+            }
             /* a column with a unit of its own ("at (s)") keeps it beside the row's unit */
             bool by_row = unit_col != (size_t)-1 && col_kind[c] < 0;
             int kind = by_row ? rk : col_kind[c];
@@ -324,6 +332,15 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
         snprintf(label, sizeof label, "Table %d", b->n_tables);
         snprintf(anchor, sizeof anchor, "tab-%d", b->n_tables);
         rp_sentence(nt ? fr_dataset_table_title(ds, t) : summary, caption, sizeof caption);
+        if (nt && rp_matrix_table(fr_dataset_table_name(ds, t))) {
+            bool rot = false;
+            for (size_t r = 0; r < fr_dataset_table_rows(ds, t); r++) {
+                const char *dof = fr_dataset_table_cell(ds, t, r, 0).text;
+                rot = rot || (dof && (strstr(dof, "pitch") || strstr(dof, "roll")));
+            }
+            rp_matrix_caption(b->vehicle, fr_dataset_table_name(ds, t), rot, caption,
+                              sizeof caption);
+        }
         if (!caption[0])
             snprintf(caption, sizeof caption, "%s", summary);
         fr_mval_set_bool(tab, "is_table", true);
@@ -343,6 +360,9 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
         char what[512];
         snprintf(what, sizeof what, "%s",
                  nt > 1 || def->kind == FR_ITEM_FIGURE ? fr_dataset_table_title(ds, t) : def->summary);
+        char *si_note = strstr(what, ", SI: "); /* a matrix: its caption names the units shown */
+        if (si_note && rp_matrix_table(fr_dataset_table_name(ds, t)))
+            *si_note = '\0';
         rp_lower_first(what);
         add_ref(refs, label, anchor, "lists", what);
     }

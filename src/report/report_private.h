@@ -84,6 +84,14 @@ bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
 /* name (a key, header or label) says whether a force is a weight (fr_display_kind_of_quantity). */
 void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, const char *name, char *buf,
                    size_t n);
+/* The system matrices (report_matrix.c): whether a data table is M, C or K; one entry in the
+ * document's unit system with its unit (row and column coordinates decide it); the caption
+ * that names the units. */
+bool rp_matrix_table(const char *table);
+void rp_matrix_cell(const fr_vehicle *v, const char *table, const char *row_dof,
+                    const char *col_dof, double si, char *buf, size_t n);
+void rp_matrix_caption(const fr_vehicle *v, const char *table, bool has_rotation, char *buf,
+                       size_t n);
 /* Units as read: "lb-s^2/ft" -> "lb-s²/ft", "N*s/m" -> "N·s/m" (UTF-8). */
 void rp_pretty_units(const char *in, char *out, size_t n);
 /* "Im(lambda)/2pi" -> "Im(λ)/2π": Greek letters and 2π as symbols (UTF-8). */

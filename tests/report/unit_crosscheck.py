@@ -41,7 +41,13 @@ DISPLAY = {
     "°": math.pi / 180, "cycle/m": 1.0, "cycle/ft": 1 / FT, "m²": 1.0, "ft²": FT * FT,
     "mm²": 1e-6, "in²": IN * IN, "s⁻²": 1.0, "m³": 1.0, "m/cycle": 1.0, "rad": 1.0,
     "1/s": 1.0, "deg": math.pi / 180,
+    # entries of the system matrices (M, C, K): by the kinds of row and column coordinate
+    "kg·m": 1.0, "N/rad": 1.0, "N·m/rad": 1.0, "N·s/rad": 1.0, "N·m·s/rad": 1.0,
+    "lb·s²": LB_KG * G, "lb/rad": LB_KG * G, "lb·ft/rad": LB_KG * G * FT,
+    "lb·s/rad": LB_KG * G, "lb·ft·s/rad": LB_KG * G * FT,
 }
+# Data tables whose entries carry their own unit (the unit depends on row and column).
+MATRICES = {"mass_matrix", "stiffness_matrix", "damping_matrix"}
 # SI units of the data exports -> factor to the base SI unit.
 DATA = {"": 1.0, "1": 1.0, "%": 1.0, "cpm": 1.0 / 60.0, "1/s^2": 1.0}
 
@@ -135,8 +141,9 @@ class Page(html.parser.HTMLParser):
 
 
 class Checker:
-    def __init__(self, exe, vehicle, units=None):
+    def __init__(self, exe, vehicle, units=None, system=None):
         self.exe, self.vehicle, self.units = exe, vehicle, units
+        self.system = system or units
         self.cache = {}
         self.failures, self.checked = [], 0
 
@@ -198,6 +205,17 @@ class Checker:
                     self.failures.append("%s: %r vs %r" % (where, text, si_value))
                     continue
                 col_unit = dt["columns"][c]["unit"]
+                if t["table"] in MATRICES:
+                    # each entry names its unit; the document's system, not SI, for a
+                    # non-zero one
+                    _, unit = parse_number(text)
+                    if value != 0 and not unit:
+                        self.failures.append("%s: matrix entry %r without a unit" % (where, text))
+                    if unit in FOREIGN.get(self.system, ()):
+                        self.failures.append("%s: %r in a %s document" % (where, text,
+                                                                          self.system))
+                    self.compare(where, value, unit, si_value, col_unit)
+                    continue
                 if unit_col is not None and not (col_unit and col_unit != "1"):
                     # the row's unit, unless the column has one of its own ("at (s)")
                     data_unit = dt["rows"][r][unit_col]
@@ -242,9 +260,10 @@ class Checker:
 # Units a document of one system must not show for a kind that has a display unit.
 FOREIGN = {
     "imperial": {"mm", "m", "kg", "N", "km/h", "m/s", "m/s²", "N/mm", "N/m", "N·s/m", "kg·m²",
-                 "cycle/m", "mm²", "m²"},
+                 "cycle/m", "mm²", "m²", "kg·m", "N/rad", "N·m/rad", "N·s/rad", "N·m·s/rad"},
     "si": {"in", "ft", "lb", "mph", "in/s²", "ft/s²", "lb/in", "lb·s/in", "lb·ft·s²",
-           "cycle/ft", "in²", "ft²", "N/m", "m/s", "rad"},
+           "cycle/ft", "in²", "ft²", "N/m", "m/s", "rad", "lb·s²", "lb/rad", "lb·ft/rad",
+           "lb·s/rad", "lb·ft·s/rad"},
 }
 
 
@@ -322,7 +341,7 @@ def main():
         page = Page()
         with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
             page.feed(f.read())
-        ck = Checker(exe, vehicle)
+        ck = Checker(exe, vehicle, system=unit_system(exe, vehicle))
         for t in page.tables:
             ck.table(t)
         for item, key, text in page.values:
