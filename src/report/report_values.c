@@ -153,6 +153,31 @@ static fr_display_scale scale_of_stem(const char *stem)
     return FR_SCALE_PART;
 }
 
+/* "quarter_accel_max_time": the time of a step-response peak. */
+static bool is_peak_time(const char *stem)
+{
+    size_t n = strlen(stem);
+    return n > 5 && strcmp(stem + n - 5, "_time") == 0 &&
+           (strstr(stem, "_max") || strstr(stem, "_min"));
+}
+
+/* The time of a peak the list names ("quarter_accel_max_time" -> "time of the largest body
+ * acceleration (quarter car)"): the reader gets the finding's peaks and when they come, not ten
+ * peak times (the table of peak times lists them all). true for a peak time; buf empty when
+ * its peak has no name here. */
+static bool peak_time_name(const char *stem, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    if (!is_peak_time(stem))
+        return false;
+    char peak[96];
+    snprintf(peak, sizeof peak, "%.*s", (int)(strlen(stem) - 5), stem);
+    const char *name = name_of_stem(peak);
+    if (name)
+        snprintf(buf, n, "time of the %s", name);
+    return true;
+}
+
 static void format_value(const fr_vehicle *v, int kind, fr_display_scale scale, double si,
                          const char *unit, char *buf, size_t n)
 {
@@ -283,6 +308,11 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         if ((idx > 0 && idx <= FAMILY_MAX_ROWS && n_fam) || !isfinite(s.value))
             continue;
         const char *name = name_of_stem(stem);
+        char peak_time[160];
+        if (peak_time_name(stem, peak_time, sizeof peak_time))
+            name = peak_time[0] ? peak_time : NULL;
+        if (!name && is_peak_time(stem))
+            continue; /* a peak the list does not show: the table of peak times has it */
         if (!name && !s.description[0])
             continue; /* nothing to call it by: the data export has it */
         if (in_a_table(ds, s.value))
