@@ -293,6 +293,8 @@ static void key_numbers(rp_build *b, const fr_dataset *ds, fr_mval *item)
         fr_dataset_note_at(ds, i, &key, &text);
         if (strncmp(key, "erratum", 7) == 0 && b->review)
             continue;
+        if (strcmp(key, "matrix_units") == 0)
+            continue; /* the data's SI units; the matrices' captions name the units shown */
         if (strlen(text) < 24 || !strchr(text, ' '))
             continue; /* a bare value ("pitch", "pass") is not a finding */
         char sentence[400];
