@@ -54,6 +54,11 @@ static void step(worked *w, const char *lhs, const char *rhs, const char *value,
     fr_mval *o = fr_mval_object();
     fr_mval_set_string(o, "math", fr_strbuf_cstr(&sb));
     fr_mval_set_string(o, "note", note);
+    /* the note as HTML: its text escaped, its equations (MATH_IN, built here) MathML */
+    fr_strbuf nh = {0};
+    rp_para_html(note, &nh);
+    fr_mval_set_string(o, "note_html", fr_strbuf_cstr(&nh));
+    fr_strbuf_free(&nh);
     fr_mval_append(w->steps, o);
     fr_strbuf_free(&sb);
 }
@@ -98,7 +103,7 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
     if (fr_vehicle_quarter_car(v, &q, err) != FR_OK || fr_quarter_frequencies(&q, &f, err) != FR_OK)
         return err->status;
     char ms[64], mus[64], ks[64], kt[64], rr[64], fs1[64], fs2[64], fs3[64], fs4[64], hop[64],
-        cc[64], zeta[64], dst[64], text[1024];
+        cc[64], zeta[64], dst[64], text[2048];
     SI(FR_KIND_MASS, q.sprung_mass_kg, ms);
     SI(FR_KIND_MASS, q.unsprung_mass_kg, mus);
     SI(FR_KIND_STIFFNESS, q.spring_rate_n_per_m, ks);
@@ -116,8 +121,12 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
 
     snprintf(text, sizeof text,
              "The quarter car carries %s of sprung mass on a %s spring, with %s of unsprung "
-             "mass on a %s tire. The simple formula treats the tire as rigid; the intermediate "
-             "one puts spring and tire in series; the course's exact route iterates the x "
+             "mass on a %s tire. The simple formula, "
+             MATH_IN(M_SUB("f", "s") "<mo>=</mo>" INV_2PI "<msqrt><mfrac>" KS MS
+                     "</mfrac></msqrt>") ", treats the tire as rigid; the intermediate one puts "
+             "spring and tire in series, "
+             MATH_IN("<mi>RR</mi><mo>=</mo><mfrac><mrow>" KS KT "</mrow><mrow>" KS "<mo>+</mo>"
+                     KT "</mrow></mfrac>") "; the course's exact route iterates the x "
              "factor. All three are checked against the eigenvalues of the two-mass model.",
              ms, ks, mus, kt);
     para(section, text);
@@ -131,14 +140,16 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
          "the usual design value");
     char xf[32], note[160];
     rp_fmt(f.x_factor, 4, xf, sizeof xf);
-    snprintf(note, sizeof note, "course's iteration, x = %s", xf);
+    snprintf(note, sizeof note, "course's iteration, " MATH_IN("<mi>x</mi><mo>=</mo><mn>%s</mn>"),
+             xf);
     step(&w, M_SUB("f", "s") "<mtext>(exact)</mtext>",
          INV_2PI "<msqrt><mfrac><mrow>" KT "<mi>x</mi></mrow>" MUS "</mfrac></msqrt>", fs3, note);
     step(&w, M_SUB("f", "s") "<mtext>(2-DOF)</mtext>", NULL, fs4,
          "lower eigenfrequency of the two-mass model: the independent check");
     step(&w, M_SUB("f", "us"), NULL, hop, "wheel hop: upper root of the 2-DOF quartic");
     step(&w, M_SUB("c", "c"), "<mn>2</mn><msqrt>" KS MS "</msqrt>", cc,
-         "critical damping (not the course's 4k/m)");
+         "critical damping (not the course's "
+         MATH_IN("<mfrac><mrow><mn>4</mn><mi>k</mi></mrow><mi>m</mi></mfrac>") ")");
     step(&w, "<mi>\xce\xb6</mi>", "<mfrac>" M_SUB("c", "s") M_SUB("c", "c") "</mfrac>", zeta,
          "damping ratio of the corner");
     step(&w, "<mi>\xce\xb4</mi>", "<mfrac><mrow>" MS "<mi>g</mi></mrow>" KS "</mfrac>", dst,
@@ -179,7 +190,7 @@ fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err)
     fr_step_shock s;
     if (fr_quarter_step_shock(&q, study.bump_height_m, 0, &s, err) != FR_OK)
         return err->status;
-    char h[64], a1[64], a2[64], g1[32], g2[32], t[64], text[1024];
+    char h[64], a1[64], a2[64], g1[32], g2[32], t[64], text[2048];
     SI(FR_KIND_LENGTH, study.bump_height_m, h);
     SI(FR_KIND_ACCEL, s.course_accel_m_per_s2, a1);
     SI(FR_KIND_ACCEL, s.peak_accel_m_per_s2, a2);
@@ -187,7 +198,9 @@ fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err)
     rp_fmt(s.peak_accel_m_per_s2 / FR_G_M_PER_S2, 3, g2, sizeof g2);
     rp_fmt_si(v, FR_KIND_TIME, s.peak_time_s, 3, t, sizeof t);
     snprintf(text, sizeof text,
-             "A step of %s in the road (slides 23-25). The course's one-mass formula gives the "
+             "A step of %s in the road (slides 23-25). The course's one-mass formula, "
+             MATH_IN(M_SUB("a", "max") "<mo>=</mo><mfrac><mrow>" KS "<mi>h</mi></mrow>" MS
+                     "</mfrac>") ", gives the "
              "largest body acceleration the spring alone can produce; the two-mass model, with "
              "its damper and tire, gives the peak the body actually sees.", h);
     para(section, text);
@@ -283,17 +296,20 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     step(&w, "<mi>b</mi>",
          "<mfrac><mrow>" M_SUB("k", "r") M_SUB("l", "r") "<mo>\xe2\x88\x92</mo>" M_SUB("k", "f")
          M_SUB("l", "f") "</mrow>" M_SUB("M", "s") "</mfrac>", b,
-         "coupling coefficient (0 = uncoupled)");
+         "coupling coefficient (uncoupled when "
+         MATH_IN("<mi>b</mi><mo>=</mo><mn>0</mn>") ")");
     snprintf(val, sizeof val, "%s s\xe2\x81\xbb\xc2\xb2", c);
     step(&w, "<mi>c</mi>",
          "<mfrac><mrow>" M_SUB("k", "f") "<msubsup><mi>l</mi><mi>f</mi><mn>2</mn></msubsup><mo>+"
          "</mo>" M_SUB("k", "r") "<msubsup><mi>l</mi><mi>r</mi><mn>2</mn></msubsup></mrow>"
-         M_SUB("I", "y") "</mfrac>", val, "pitch stiffness per unit pitch inertia I_y");
+         M_SUB("I", "y") "</mfrac>", val, "pitch stiffness per unit pitch inertia "
+         MATH_IN(M_SUB("I", "y")));
     step(&w, "<mi>K</mi>", "<msqrt><mfrac>" M_SUB("I", "y") M_SUB("M", "s") "</mfrac></msqrt>", k2,
          "radius of gyration in pitch");
     step(&w, "<mi>DI</mi>",
          "<mfrac><msup><mi>K</mi><mn>2</mn></msup><mrow>" M_SUB("l", "f") M_SUB("l", "r")
-         "</mrow></mfrac>", di, "dynamic index (1 = the axles are the conjugate points)");
+         "</mrow></mfrac>", di, "dynamic index ("
+         MATH_IN("<mi>DI</mi><mo>=</mo><mn>1</mn>") ": the axles are the conjugate points)");
     char note[200];
     /* the slide 99 approximation is undefined near c = a (DI = 1 and similar): say so */
     if (!isfinite(pm->freq_approx_hz))

@@ -195,6 +195,15 @@ static void test_every_builtin(void **state)
             assert_true(files >= 1);
             assert_non_null(strstr(html, "2025-12-14"));
             assert_non_null(strstr(html, "flatride " FLATRIDE_VERSION));
+            if (!t && strcmp(bi->name, "course") == 0) {
+                /* worked examples: inline MathML in a paragraph and in a step's note, the
+                 * note's own text escaped around it */
+                assert_non_null(strstr(html, "The simple formula, <math><msub><mi>f</mi>"));
+                assert_non_null(strstr(html, "<p class=\"why\">critical damping (not the "
+                                             "course&#39;s <math><mfrac>"));
+                assert_non_null(strstr(html, "<p class=\"why\">course&#39;s iteration, "
+                                             "<math><mi>x</mi><mo>=</mo><mn>"));
+            }
             fprintf(stderr, "%-9s %-7s %zu files, %zu links/images\n", bi->name,
                     t ? "slides" : "report", files, links);
             free(html);
