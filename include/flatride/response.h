@@ -96,4 +96,10 @@ typedef struct fr_response_peak_times {
 } fr_response_peak_times;
 void fr_response_peak_times_of(const fr_response *r, fr_response_peak_times *out);
 
+/* The settling time of y(t) about final: the first sample time after which |y - final| stays
+ * within band_frac * |final| to the end of the record (t[0] if it never leaves the band; NaN
+ * when the last sample is outside it, or for n = 0, final = 0 or band_frac <= 0). */
+double fr_settling_time_s(const double *t_s, const double *y, size_t n, double final,
+                          double band_frac);
+
 #endif

@@ -39,3 +39,16 @@ void fr_response_peak_times_of(const fr_response *r, fr_response_peak_times *out
     }
     *out = p;
 }
+
+double fr_settling_time_s(const double *t_s, const double *y, size_t n, double final,
+                          double band_frac)
+{
+    if (n == 0 || !t_s || !y || !(final != 0.0) || !(band_frac > 0.0))
+        return NAN;
+    double band = band_frac * fabs(final);
+    /* from the end back to the last sample outside the band */
+    for (size_t k = n; k-- > 0;)
+        if (!(fabs(y[k] - final) <= band))
+            return k + 1 < n ? t_s[k + 1] : NAN;
+    return t_s[0];
+}

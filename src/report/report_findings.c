@@ -11,6 +11,7 @@
 #include "flatride/dataset.h"
 #include "flatride/vehicle.h"
 #include "flatride/units.h"
+#include "flatride/response.h"
 #include "report_private.h"
 
 typedef bool (*finding_fn)(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n);
@@ -172,6 +173,23 @@ static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
         snprintf(buf, n, "Peak body acceleration %s g, suspension travel up to %s", a, t);
     } else {
         snprintf(buf, n, "Peak body acceleration %s g", a);
+    }
+    /* the settling: when the body stays within 5% of the step for good */
+    fr_series_view body = {0}, road = {0};
+    for (size_t i = 0; i < fr_dataset_series_count(ds); i++) {
+        fr_series_view s = fr_dataset_series_at(ds, i);
+        if (s.label && strcmp(s.label, "quarter body") == 0 && strcmp(s.y_unit, "m") == 0)
+            body = s;
+        if (s.label && strcmp(s.label, "quarter road") == 0)
+            road = s;
+    }
+    if (body.n && road.n == body.n) {
+        double ts = fr_settling_time_s(body.x, body.y, body.n, road.y[road.n - 1], 0.05);
+        char st[64];
+        size_t l = strlen(buf);
+        rp_fmt_si(v, FR_KIND_TIME, ts, 2, st, sizeof st);
+        if (isfinite(ts))
+            snprintf(buf + l, n - l, "; the body settles within 5%% of the step after %s", st);
     }
     return true;
 }

@@ -187,6 +187,37 @@ static void bad_inputs(void **state)
     assert_int_equal(fr_response_quarter(&seed003, &in, &cfg, &r, NULL), FR_ERR_INPUT);
 }
 
+/* A decaying oscillation 1 - e^(-t/tau) cos(w t) sampled finely: its last excursion past 5%
+ * ends before the envelope tau ln(20) and after the last crossing of the 5% band, found here by
+ * its own search of the envelope peaks; a record that ends outside the band has none. */
+static void settling_time_of_a_decay(void **state)
+{
+    (void)state;
+    enum { N = 20001 };
+    static double t[N], y[N];
+    const double tau = 0.3, w = 2 * M_PI * 1.5, dt = 1e-4;
+    for (int k = 0; k < N; k++) {
+        t[k] = k * dt;
+        y[k] = 1.0 - exp(-t[k] / tau) * cos(w * t[k]);
+    }
+    double ts = fr_settling_time_s(t, y, N, 1.0, 0.05);
+    assert_true(ts > 0 && ts <= tau * log(20.0) + dt);
+    /* independent: the last sample whose error exceeds 5% is one step before ts */
+    int last = -1;
+    for (int k = 0; k < N; k++)
+        if (fabs(y[k] - 1.0) > 0.05)
+            last = k;
+    assert_true(last >= 0);
+    assert_true(fabs(ts - t[last + 1]) < 1e-12);
+    /* inside from the start; ends outside; degenerate inputs */
+    double flat[3] = {1.0, 1.01, 0.99}, tt[3] = {0, 1, 2};
+    assert_true(fr_settling_time_s(tt, flat, 3, 1.0, 0.05) == 0.0);
+    double late[3] = {1.0, 1.0, 2.0};
+    assert_true(isnan(fr_settling_time_s(tt, late, 3, 1.0, 0.05)));
+    assert_true(isnan(fr_settling_time_s(tt, flat, 0, 1.0, 0.05)));
+    assert_true(isnan(fr_settling_time_s(tt, flat, 3, 0.0, 0.05)));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -196,6 +227,7 @@ int main(void)
         cmocka_unit_test(half_car_delay_and_bump),
         cmocka_unit_test(random_road_is_seeded),
         cmocka_unit_test(bad_inputs),
+        cmocka_unit_test(settling_time_of_a_decay),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
