@@ -213,13 +213,6 @@ static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, 
     return true;
 }
 
-float legend_strip_height(emit_ctx *ctx, const panel_layout *pl, double max_w_px)
-{
-    legend_geom g;
-    strip_measure(ctx, pl, max_w_px, &g);
-    return g.rows > 0 ? g.height : 0;
-}
-
 static bool has_short_entries(const panel_layout *pl)
 {
     for (size_t i = 0; i < pl->panel->n_items; i++)
@@ -228,11 +221,35 @@ static bool has_short_entries(const panel_layout *pl)
     return false;
 }
 
+/* Would the strip above the plot be lower in the entries' short forms? */
+static bool strip_prefers_short(emit_ctx *ctx, const panel_layout *pl, double max_w_px)
+{
+    if (!has_short_entries(pl))
+        return false;
+    panel_layout t = *pl; /* read only: measured with the other entry texts */
+    legend_geom full, brief;
+    t.legend_short = false;
+    strip_measure(ctx, &t, max_w_px, &full);
+    t.legend_short = true;
+    strip_measure(ctx, &t, max_w_px, &brief);
+    return brief.rows > 0 && (brief.height < full.height - 0.5f || brief.font_px > full.font_px + 0.25f);
+}
+
+float legend_strip_height(emit_ctx *ctx, const panel_layout *pl, double max_w_px)
+{
+    panel_layout t = *pl;
+    t.legend_short = strip_prefers_short(ctx, pl, max_w_px);
+    legend_geom g;
+    strip_measure(ctx, &t, max_w_px, &g);
+    return g.rows > 0 ? g.height : 0;
+}
+
 void legend_prepare(emit_ctx *ctx, panel_layout *pl)
 {
     float bx, by;
     double cover;
-    pl->legend_short = false;
+    /* a strip above the plot takes the short forms when they make it lower */
+    pl->legend_short = pl->legend_outside && strip_prefers_short(ctx, pl, pl->legend_strip_w);
     pl->legend_on = legend_place(ctx, pl, &pl->legend, &bx, &by, &cover);
     if (!pl->legend_on)
         return;
@@ -256,10 +273,18 @@ void legend_prepare(emit_ctx *ctx, panel_layout *pl)
     }
     /* On data for more than a quarter of its width (or on a marker or a label): crowded,
      * and moved out when a strip above the plot would take less than a third of its height
-     * (a lower plot is worse than a legend over some lines). */
+     * (a lower plot is worse than a legend over some lines). A plot in a stack of plots is
+     * short, so that even two rows of entries would not pass: there, up to half its height
+     * (the stack's other plots keep theirs), and a legend that only cleared the data by
+     * shrinking below 0.8 of its size (unreadable on a slide) moves out too. */
     const fr_rect_px *r = &pl->plot;
-    pl->legend_crowded = !pl->legend_outside && cover > 0.25 * pl->legend.width &&
-                         legend_strip_height(ctx, pl, r->x1 - r->x0) < (r->y1 - r->y0) / 3;
+    size_t plots = 0;
+    for (size_t i = 0; i < ctx->chart->n_panels; i++)
+        plots += !ctx->chart->panels[i]->spec.drawing;
+    double limit = (r->y1 - r->y0) / (plots > 1 ? 2.0 : 3.0);
+    bool tiny = plots > 1 && pl->legend.font_px < ctx->th.legend_px * 0.8f;
+    pl->legend_crowded = !pl->legend_outside && (cover > 0.25 * pl->legend.width || tiny) &&
+                         legend_strip_height(ctx, pl, r->x1 - r->x0) < limit;
     pl->legend_x = bx;
     pl->legend_y = by;
     rect_list_add(ctx, &pl->taken,

@@ -148,6 +148,9 @@ FP_BUILD(fp_build_flat_ride)
             sty.width_px = 2.5f;
         }
         fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
+        char brief[96]; /* the angle is the lower panel's; the full label stays in the data */
+        snprintf(brief, sizeof brief, "%sff/fr %s (RMS %s\xc2\xb0)", is_own ? "own " : "", n1, n3);
+        fr_panel_set_label_opts(p1, &(fr_label_opts){ .short_text = brief });
         fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
         char key[80];
         if (is_own) {
