@@ -414,8 +414,13 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
         fr_drawlist *first = *out;
         *out = NULL;
         fr_error e2 = {0};
-        if (emit_attempt(chart, fonts, outside, crowded, out, &e2) == FR_OK) {
+        fr_status st2 = emit_attempt(chart, fonts, outside, crowded, out, &e2);
+        if (st2 == FR_OK) {
             fr_drawlist_destroy(first);
+        } else if (st2 == FR_ERR_NOMEM) {
+            /* out of memory is a failure, not a layout that does not fit */
+            fr_drawlist_destroy(first);
+            st = fr_error_set(err, st2, "%s", e2.message);
         } else {
             *out = first; /* too small for it: keep the first layout */
         }
