@@ -151,8 +151,9 @@ static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_d
         fr_mval *row = fr_mval_object();
         fr_mval_set_string(row, "key", s.key);
         fr_mval_set_string(row, "unit", unit);
-        char what[512];
-        rp_pretty_symbols(s.description[0] ? s.description : s.key, what, sizeof what);
+        char what[512], name[256];
+        rp_scalar_name(s.key, s.description, name, sizeof name);
+        rp_pretty_symbols(name, what, sizeof what);
         fr_mval_set_string(row, "description", what);
         fr_mval_set_string(row, "base", vb);
         fr_mval_set_string(row, "candidate", vc);

@@ -127,6 +127,10 @@ bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, boo
 /* Sets item's key_numbers (named values with display units and their data keys) and, for a
  * family of curves, family (a row per curve). True with summary ("Wheel-hop frequency goes
  * from 15.1 Hz (Wus = 47.5 lb) to 7.57 Hz (Wus = 190 lb)") when a family quantity changes. */
+/* What the reader calls the scalar key of a dataset: the name of its stem (the key without
+ * its index and SI-unit suffix), else its description, else its words; an index follows in
+ * parentheses. One naming for value lists and the comparison report. */
+void rp_scalar_name(const char *key, const char *description, char *out, size_t n);
 bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
                size_t summary_n);
 

@@ -85,6 +85,36 @@ static const struct {
     {"road_waviness", "waviness w of the class PSD (Gd ~ n^-w)"},
     {"own_rms_theta", "RMS pitch of the vehicle's own ff/fr"},
     {"mean_end", "mean of the end frequencies, kept across the family"},
+    {"bounce_freq", "bounce frequency (exact)"},
+    {"pitch_freq", "pitch frequency (exact)"},
+    {"bounce_freq_approx", "bounce frequency, course approximation"},
+    {"pitch_freq_approx", "pitch frequency, course approximation"},
+    {"node_pitch_approx", "pitch node from the approximate frequency"},
+    {"node_bounce_approx", "bounce node from the approximate frequency"},
+    {"ride_rate", "ride rate ks kt/(ks + kt)"},
+    {"sprung_freq_intermediate", "body frequency, ride rate"},
+    {"sprung_freq_eigen", "body frequency (2-DOF eigenvalue)"},
+    {"sprung_freq_damped", "damped body frequency"},
+    {"x_factor", "x-factor"},
+    {"hop_freq_tire", "wheel-hop frequency, tire alone"},
+    {"hop_freq_parallel", "wheel-hop frequency, tire and spring"},
+    {"critical_damping", "critical damping"},
+    {"step_height", "step height"},
+    {"shock_course", "road shock, the course's formula"},
+    {"shock_peak_2dof", "largest body acceleration over the step (2-DOF)"},
+    {"shock_peak_2dof_undamped", "largest body acceleration over the step, undamped"},
+    {"shock_ride_rate", "road shock kcs h/ms"},
+    {"rolling_radius", "rolling radius"},
+    {"design_freq", "design body frequency"},
+    {"design_static_deflection", "design static deflection"},
+    {"design_deflection_for_freq", "static deflection for the design frequency"},
+    {"design_freq_for_deflection", "body frequency for the design static deflection"},
+    {"design_mass_for_freq", "sprung mass for the design frequency"},
+    {"design_mass_for_deflection", "sprung mass for the design static deflection"},
+    {"shock_window", "time window of the shock peaks: 4 body periods"},
+    {"body_period", "body period 1/fs (2-DOF)"},
+    {"shock_peak_2dof_undamped_sup", "largest body acceleration over all time, dampers removed"},
+    {"dynamic_index", "dynamic index DI = K\xc2\xb2/(lf lr)"},
 };
 
 /* SI-unit suffixes of scalar keys, longest first. */
@@ -269,6 +299,27 @@ static void words_of(const char *stem, char *buf, size_t n)
     }
     if (w && buf[w - 1] == ',')
         buf[w - 1] = '\0';
+}
+
+void rp_scalar_name(const char *key, const char *description, char *out, size_t n)
+{
+    char stem[96];
+    int idx;
+    stem_of(key, stem, sizeof stem, &idx);
+    const char *name = name_of_stem(stem);
+    if (name) {
+        snprintf(out, n, "%s", name);
+    } else if (description && description[0]) {
+        snprintf(out, n, "%s", description);
+    } else {
+        words_of(stem, out, n);
+        if (!out[0])
+            snprintf(out, n, "%s", key);
+    }
+    if (idx > 0) {
+        size_t l = strlen(out);
+        snprintf(out + l, n > l ? n - l : 0, " (%d)", idx);
+    }
 }
 
 bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
