@@ -531,7 +531,7 @@ FP_BUILD(fp_build_pitch_node)
     const double l = r.wheelbase_m / u, lf = pp.cg_to_front_m / u;
     const double fo = g.front_overhang_m / u, ro = g.rear_overhang_m / u;
     char title[400];
-    snprintf(title, sizeof title, "%s: vertical amplitude along the body in each principal mode",
+    snprintf(title, sizeof title, "%s: signed vertical displacement along the body in each principal mode",
              fr_vehicle_title(v));
     fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
@@ -540,8 +540,8 @@ FP_BUILD(fp_build_pitch_node)
     snprintf(xl, sizeof xl, "Distance behind the front axle (%s)", L.name);
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
         .x = { .label = xl, .min = -fo, .max = l + ro },
-        .y = { .label = "Relative amplitude (each mode: largest on the body = 1)", .min = 0,
-               .max = 1.1 },
+        .y = { .label = "Relative displacement (each mode: largest on the body = +1)",
+               .min = -1.1, .max = 1.1 },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     enum { N = 201 };
     double xs[N], amp[2][N];
