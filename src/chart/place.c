@@ -306,7 +306,8 @@ static bool is_forced(const int *forced, size_t n_forced, int g)
 void place_run(emit_ctx *ctx, panel_layout *pl)
 {
     size_t n = pl->n_reqs, taken0 = pl->taken.n, obstacles0 = pl->n_obstacles, n_forced = 0;
-    qsort(pl->reqs, n, sizeof *pl->reqs, by_priority);
+    if (n > 1) /* qsort wants a valid base even for no element: reqs is NULL when empty */
+        qsort(pl->reqs, n, sizeof *pl->reqs, by_priority);
     placed *d = calloc(n ? n : 1, sizeof *d);
     int *forced = calloc(n ? n : 1, sizeof *forced);
     if (!d || !forced) {
