@@ -6,6 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/chart.h"
+#include "flatride/image.h"
+
 static int find_long(const fr_args *a, const char *name, size_t len)
 {
     for (size_t i = 0; i < a->n_options; i++)
@@ -160,5 +163,29 @@ fr_status fr_args_double(const char *option, const char *text, double min, doubl
     if (v < min || v > max)
         return fr_error_set(err, FR_ERR_USAGE, "--%s: %g is outside %g..%g", option, v, min, max);
     *out = v;
+    return FR_OK;
+}
+
+fr_status fr_args_image_size(const fr_args *args, int default_w_lpx, int default_h_lpx,
+                             int *w_lpx, int *h_lpx, double *scale, fr_error *err)
+{
+    long width = 0, height = 0;
+    const char *v;
+    if ((v = fr_args_value(args, "width")) &&
+        fr_args_int("width", v, 1, FR_IMAGE_MAX_SIDE_PX, &width, err) != FR_OK)
+        return err->status;
+    if ((v = fr_args_value(args, "height")) &&
+        fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
+        return err->status;
+    if ((v = fr_args_value(args, "scale")) &&
+        fr_args_double("scale", v, FR_CHART_SCALE_MIN, FR_CHART_SCALE_MAX, scale, err) != FR_OK)
+        return err->status;
+    fr_error size_err = {0};
+    if (fr_chart_image_size(width ? (int)width : default_w_lpx,
+                            height ? (int)height : default_h_lpx, *scale, NULL, NULL,
+                            &size_err) != FR_OK)
+        return fr_error_set(err, FR_ERR_USAGE, "%s", size_err.message);
+    *w_lpx = (int)width;
+    *h_lpx = (int)height;
     return FR_OK;
 }

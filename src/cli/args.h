@@ -53,4 +53,11 @@ fr_status fr_args_int(const char *option, const char *text, long min, long max, 
 fr_status fr_args_double(const char *option, const char *text, double min, double max,
                          double *out, fr_error *err);
 
+/* --width, --height and --scale of a drawing command: *w_lpx and *h_lpx are 0 when not given,
+ * *scale keeps the caller's default when not given. The image they make (default_w_lpx and
+ * default_h_lpx standing in for a size not given) is checked against the chart's limits, so
+ * a bad size is a usage error before anything is computed. */
+fr_status fr_args_image_size(const fr_args *args, int default_w_lpx, int default_h_lpx,
+                             int *w_lpx, int *h_lpx, double *scale, fr_error *err);
+
 #endif

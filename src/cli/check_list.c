@@ -76,23 +76,11 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
                             a.positional[0]);
     if (def->kind != FR_ITEM_FIGURE)
         return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table, not a figure", def->name);
-    long width = 0, height = 0;
-    double scale = 0;
-    const char *v;
-    if ((v = fr_args_value(&a, "width")) &&
-        fr_args_int("width", v, 1, FR_IMAGE_MAX_SIDE_PX, &width, err) != FR_OK)
+    int width = 0, height = 0;
+    double scale = 0; /* 0: not given (the case records only what the line says) */
+    if (fr_args_image_size(&a, def->width_lpx, def->height_lpx, &width, &height, &scale, err) !=
+        FR_OK)
         return err->status;
-    if ((v = fr_args_value(&a, "height")) &&
-        fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
-        return err->status;
-    if ((v = fr_args_value(&a, "scale")) &&
-        fr_args_double("scale", v, FR_CHART_SCALE_MIN, FR_CHART_SCALE_MAX, &scale, err) != FR_OK)
-        return err->status;
-    fr_error size_err = {0};
-    if (fr_chart_image_size(width ? (int)width : def->width_lpx,
-                            height ? (int)height : def->height_lpx, scale, NULL, NULL,
-                            &size_err) != FR_OK)
-        return fr_error_set(err, FR_ERR_USAGE, "%s", size_err.message);
     const char *spec = fr_args_value(&a, "vehicle");
     if (spec && looks_like_file(spec)) {
         struct stat sb;
@@ -111,8 +99,8 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
         return err->status;
     c->vehicle = veh;
     c->def = def;
-    c->width_lpx = (int)width;
-    c->height_lpx = (int)height;
+    c->width_lpx = width;
+    c->height_lpx = height;
     c->scale = scale;
     c->invocation = normalised(words, n);
     if (!c->invocation)

@@ -422,17 +422,14 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (mode == MODE_FIGURE && def->kind != FR_ITEM_FIGURE)
         return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table: use flatride data %s", name,
                             name);
-    long width = 0, height = 0;
+    int width = 0, height = 0; /* 0: the entry's standard size */
     double scale = 1.0;
-    const char *v;
-    if ((v = fr_args_value(&a, "width")) &&
-        fr_args_int("width", v, 1, FR_IMAGE_MAX_SIDE_PX, &width, err) != FR_OK)
-        return err->status;
-    if ((v = fr_args_value(&a, "height")) &&
-        fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
-        return err->status;
-    if ((v = fr_args_value(&a, "scale")) &&
-        fr_args_double("scale", v, FR_CHART_SCALE_MIN, FR_CHART_SCALE_MAX, &scale, err) != FR_OK)
+    if (mode == MODE_DATA && (fr_args_has(&a, "width") || fr_args_has(&a, "height") ||
+                              fr_args_has(&a, "scale")))
+        return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
+    /* The image size is checked before anything is computed or allocated. */
+    if (mode == MODE_FIGURE && fr_args_image_size(&a, def->width_lpx, def->height_lpx, &width,
+                                                  &height, &scale, err) != FR_OK)
         return err->status;
     const char *format = fr_args_value(&a, "format");
     const char *out = fr_args_value(&a, "output");
@@ -442,20 +439,10 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (mode == MODE_FIGURE && fr_out_format_choose(format, out,
                                                     &figure_format, err) != FR_OK)
         return err->status;
-    if (mode == MODE_DATA && (fr_args_has(&a, "width") || fr_args_has(&a, "height") ||
-                              fr_args_has(&a, "scale")))
-        return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
     if (!format)
         format = "csv";
     if (mode == MODE_DATA && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
         return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
-    /* The image size is checked before anything is computed or allocated. */
-    fr_error size_err = {0};
-    if (mode == MODE_FIGURE &&
-        fr_chart_image_size(width ? (int)width : def->width_lpx,
-                            height ? (int)height : def->height_lpx, scale, NULL, NULL,
-                            &size_err) != FR_OK)
-        return fr_error_set(err, FR_ERR_USAGE, "%s", size_err.message);
 
     if (mode == MODE_FIGURE && out && strcmp(out, "-") == 0 && isatty(STDOUT_FILENO))
         return fr_error_set(err, FR_ERR_USAGE, "-o -: refusing to write a PNG to a terminal "
@@ -467,7 +454,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         if (mode == MODE_FIGURE && figure_format != FR_OUT_PNG)
             return fr_error_set(err, FR_ERR_USAGE,
                                 "comparing vehicles draws PNG only (-o FILE.png)");
-        fr_item_request size = {.width_lpx = (int)width, .height_lpx = (int)height,
+        fr_item_request size = {.width_lpx = width, .height_lpx = height,
                                 .scale = scale};
         return run_compare(s, mode, def, &a, &size, format, err);
     }
@@ -496,8 +483,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         fr_vehicle_destroy(veh);
         return err->status;
     }
-    fr_item_request req = {.def = def, .vehicle = veh, .width_lpx = (int)width,
-                           .height_lpx = (int)height, .scale = scale};
+    fr_item_request req = {.def = def, .vehicle = veh, .width_lpx = width,
+                           .height_lpx = height, .scale = scale};
     fr_dataset *data = NULL;
     char path[4096];
     if (mode == MODE_FIGURE && !out) {

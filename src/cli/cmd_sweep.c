@@ -95,23 +95,13 @@ static fr_status write_text(const char *out, const fr_strbuf *sb, fr_error *err)
 static fr_status write_chart(const fr_sweep *s, const fr_args *a, const char *out,
                              fr_error *err)
 {
-    long width = 0, height = 0;
+    int w = 0, h = 0;
     double scale = 1.0;
-    const char *v;
-    if ((v = fr_args_value(a, "width")) &&
-        fr_args_int("width", v, 1, FR_IMAGE_MAX_SIDE_PX, &width, err) != FR_OK)
+    if (fr_args_image_size(a, FR_CHART_STANDARD_WIDTH_PX, FR_CHART_STANDARD_HEIGHT_PX, &w, &h,
+                           &scale, err) != FR_OK)
         return err->status;
-    if ((v = fr_args_value(a, "height")) &&
-        fr_args_int("height", v, 1, FR_IMAGE_MAX_SIDE_PX, &height, err) != FR_OK)
-        return err->status;
-    if ((v = fr_args_value(a, "scale")) &&
-        fr_args_double("scale", v, FR_CHART_SCALE_MIN, FR_CHART_SCALE_MAX, &scale, err) != FR_OK)
-        return err->status;
-    int w = width ? (int)width : FR_CHART_STANDARD_WIDTH_PX;
-    int h = height ? (int)height : FR_CHART_STANDARD_HEIGHT_PX;
-    fr_error size_err = {0};
-    if (fr_chart_image_size(w, h, scale, NULL, NULL, &size_err) != FR_OK)
-        return fr_error_set(err, FR_ERR_USAGE, "%s", size_err.message);
+    w = w ? w : FR_CHART_STANDARD_WIDTH_PX;
+    h = h ? h : FR_CHART_STANDARD_HEIGHT_PX;
     fr_chart *chart = NULL;
     if ((fr_args_has(a, "map") ? fr_sweep_chart_map(s, w, h, scale, &chart, err)
                                : fr_sweep_chart(s, w, h, scale, &chart, err)) != FR_OK)
