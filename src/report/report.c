@@ -642,6 +642,22 @@ static fr_status input_sha(const fr_report_options *o, char hex[FR_SHA256_HEX], 
     return st;
 }
 
+static fr_status start_renderer(rp_build *b, fr_error *err)
+{
+    double t0 = rp_now_ms();
+    b->renderer = fr_renderer_create(&(fr_renderer_options){.fonts_dir = b->opts->fonts_dir},
+                                     err);
+    if (!b->renderer)
+        return err->status;
+    if (b->opts->figures == FR_REPORT_FIGURES_SVG) {
+        b->vector = fr_vector_writer_create(fr_renderer_fontset(b->renderer), err);
+        if (!b->vector)
+            return err->status;
+    }
+    b->stats.setup_ms += rp_now_ms() - t0;
+    return FR_OK;
+}
+
 /* Everything that goes into the page: sections, items, slides, errata, footer. */
 static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
 {
@@ -748,6 +764,10 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
         st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     else if (!b->prebuild)
         st = err->status;
+    /* The renderer (libOSMesa loaded, context, programs: tens of ms) is set up while the
+     * model thread builds the first items. */
+    if (st == FR_OK)
+        st = start_renderer(b, err);
     for (size_t s = 0; s <= n_plan && st == FR_OK; s++)
         if (section_wanted(b->opts, s < n_plan ? plan[s].id : "other"))
             st = build_section(b, s < n_plan ? &plan[s] : &further, all + first[s],
@@ -839,18 +859,6 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
                (o->profile == FR_REPORT_PROFILE_AUTO &&
                 strncmp(fr_vehicle_source(o->vehicle), "builtin:", 8) != 0);
     b.progress = !o->quiet && isatty(STDERR_FILENO);
-    double t0 = rp_now_ms();
-    b.renderer = fr_renderer_create(&(fr_renderer_options){.fonts_dir = o->fonts_dir}, err);
-    if (!b.renderer)
-        return err->status;
-    if (o->figures == FR_REPORT_FIGURES_SVG) {
-        b.vector = fr_vector_writer_create(fr_renderer_fontset(b.renderer), err);
-        if (!b.vector) {
-            fr_renderer_destroy(b.renderer);
-            return err->status;
-        }
-    }
-    b.stats.setup_ms = rp_now_ms() - t0;
     b.image = fr_image_create(1, 1, err);
     fr_mval *root = fr_mval_object();
     fr_status st = b.image && root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
@@ -872,12 +880,13 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         fr_mval_set_string(root, "source", fr_vehicle_source(v));
         fr_mval_set_string(root, "units", fr_unit_system_name(fr_vehicle_unit_system(v)));
         fr_mval_set_string(root, "version", FLATRIDE_VERSION);
-        fr_mval_set_string(root, "fingerprint", fr_renderer_fingerprint(b.renderer));
         fr_mval_set_string(root, "input_sha256", sha);
         fr_mval_set_string(root, "date", date);
         fr_mval_set_bool(root, "self_contained", o->self_contained);
         st = build_context(&b, root, err);
     }
+    if (st == FR_OK)
+        fr_mval_set_string(root, "fingerprint", fr_renderer_fingerprint(b.renderer));
     /* Every item's files are written before the page and the manifest that list them. */
     fr_error werr = {0};
     fr_status wst = rp_writer_finish(b.writer, &b.stats, &werr);

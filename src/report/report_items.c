@@ -389,7 +389,8 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     fr_item_request req = {.def = def, .vehicle = b->vehicle, .applies_checked = true,
                               .review = b->review};
     fr_item_built built;
-    if (rp_prebuild_take(b->prebuild, def, &built))
+    rp_csv csv = {0}; /* the data as CSV when the model thread formatted it */
+    if (rp_prebuild_take(b->prebuild, def, &built, &csv))
         req.built = &built; /* produce consumes it */
     fr_dataset *ds = NULL;
     fr_item_timing tm = {0};
@@ -428,12 +429,16 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
         fr_strbuf_append(&csv_link, csv_rel);
     } else {
         double t1 = rp_now_ms();
-        fr_strbuf csv = {0};
-        st = fr_dataset_write_csv(ds, &csv, err);
+        if (!csv.ready) {
+            rp_csv_free(&csv);
+            st = fr_dataset_write_csv(ds, &csv.text, err);
+            if (st == FR_OK && csv.text.failed)
+                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        }
         if (st == FR_OK)
-            st = store(b, csv_rel, "text/csv", csv.data ? csv.data : "", csv.len, &csv_link, err);
-        fr_strbuf_free(&csv);
-        b->stats.data_ms += rp_now_ms() - t1;
+            st = store(b, csv_rel, "text/csv", csv.text.data ? csv.text.data : "", csv.text.len,
+                       &csv_link, err);
+        b->stats.data_ms += rp_now_ms() - t1 + csv.ms;
     }
 
     if (st == FR_OK && is_figure) {
@@ -481,14 +486,16 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     fr_strbuf_free(&csv_link);
     if (st == FR_OK && b->writer && dl) {
         size_t n = svg.len;
-        st = rp_writer_submit_bytes(b->writer, ds, csv_rel, fr_strbuf_take(&svg), n, png_rel,
-                                    err);
+        st = rp_writer_submit_bytes(b->writer, ds, &csv, csv_rel, fr_strbuf_take(&svg), n,
+                                    png_rel, err);
         ds = NULL; /* the writer owns both now */
     } else if (st == FR_OK && b->writer) {
-        st = rp_writer_submit(b->writer, ds, is_figure ? &b->image : NULL, csv_rel, png_rel, err);
+        st = rp_writer_submit(b->writer, ds, &csv, is_figure ? &b->image : NULL, csv_rel,
+                              png_rel, err);
         ds = NULL; /* the writer owns it now */
     }
 done:
+    rp_csv_free(&csv);
     free(png);
     fr_strbuf_free(&svg);
     fr_drawlist_destroy(dl);

@@ -3,19 +3,24 @@
  * The report's model thread: runs each item's model part (fr_item_build: applies check,
  * dataset, chart description) one item ahead of the main thread, which owns the GL context
  * and only lays out and draws. Without it the main thread computed, drew and waited for the
- * rasteriser in turn, and its chain was the report's wall time. Items are built in the order
- * the report asks for them; each result depends only on its item, so the output is the same
- * whatever the timing. At most AHEAD results wait (datasets of a few MB).
+ * rasteriser in turn, and its chain was the report's wall time. The thread also formats each
+ * item's CSV, which would otherwise lengthen the writer thread's chain (PNG deflate), the
+ * longest of the three. Items are built in the order the report asks for them; each result
+ * depends only on its item, so the output is the same whatever the timing. At most AHEAD
+ * results wait (datasets and CSV text of a few MB).
  */
 #include <fenv.h>
 #include <pthread.h>
 #include <stdbool.h>
 #include <stdlib.h>
 
+#include "flatride/dataset.h"
 #include "flatride/pipeline.h"
 #include "report_private.h"
 
-enum { AHEAD = 1 }; /* the next item is built while the current one is drawn */
+/* Three items ahead: the model thread fills the ~50 ms in which the main thread loads
+ * libOSMesa and creates the context (one ahead: 4% slower wall time, same peak memory). */
+enum { AHEAD = 3 };
 
 struct rp_prebuild {
     pthread_t thread;
@@ -25,6 +30,7 @@ struct rp_prebuild {
     bool review;                   /* fr_item_request.review of every item */
     const fr_figure_def **defs;
     fr_item_built *built;
+    rp_csv *csv;                   /* each item's data as CSV (empty where it failed) */
     bool *done;
     size_t n, taken;
     bool closing;
@@ -51,8 +57,12 @@ static void *prebuild_main(void *arg)
                                .review = p->review};
         fr_item_built b;
         fr_item_build(&req, &b);
+        rp_csv csv = {0};
+        if (b.status == FR_OK && b.data)
+            rp_csv_format(b.data, &csv);
         pthread_mutex_lock(&p->lock);
         p->built[i] = b;
+        p->csv[i] = csv;
         p->done[i] = true;
         pthread_cond_broadcast(&p->changed);
         pthread_mutex_unlock(&p->lock);
@@ -67,12 +77,14 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure
     if (p) {
         p->defs = malloc((n ? n : 1) * sizeof *p->defs);
         p->built = calloc(n ? n : 1, sizeof *p->built);
+        p->csv = calloc(n ? n : 1, sizeof *p->csv);
         p->done = calloc(n ? n : 1, sizeof *p->done);
     }
-    if (!p || !p->defs || !p->built || !p->done) {
+    if (!p || !p->defs || !p->built || !p->csv || !p->done) {
         if (p) {
             free(p->defs);
             free(p->built);
+            free(p->csv);
             free(p->done);
         }
         free(p);
@@ -92,6 +104,7 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure
         pthread_mutex_destroy(&p->lock);
         free(p->defs);
         free(p->built);
+        free(p->csv);
         free(p->done);
         free(p);
         fr_error_set(err, FR_ERR_NOMEM, "cannot start a thread");
@@ -100,7 +113,8 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure
     return p;
 }
 
-bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out)
+bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out,
+                      rp_csv *csv_out)
 {
     if (!p)
         return false;
@@ -111,6 +125,8 @@ bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *o
             pthread_cond_wait(&p->changed, &p->lock);
         *out = p->built[p->taken];
         p->built[p->taken] = (fr_item_built){0};
+        *csv_out = p->csv[p->taken];
+        p->csv[p->taken] = (rp_csv){0};
         p->taken++;
         pthread_cond_broadcast(&p->changed);
     }
@@ -128,12 +144,15 @@ void rp_prebuild_stop(rp_prebuild *p)
     pthread_mutex_unlock(&p->lock);
     pthread_join(p->thread, NULL);
     for (size_t i = 0; i < p->n; i++)
-        if (p->done[i])
+        if (p->done[i]) {
             fr_item_built_release(&p->built[i]);
+            rp_csv_free(&p->csv[i]);
+        }
     pthread_cond_destroy(&p->changed);
     pthread_mutex_destroy(&p->lock);
     free(p->defs);
     free(p->built);
+    free(p->csv);
     free(p->done);
     free(p);
 }

@@ -143,20 +143,31 @@ typedef struct fr_image fr_image;
 typedef struct fr_figure_def fr_figure_def;
 typedef struct fr_vector_writer fr_vector_writer;
 
+/* ---- an item's data formatted as CSV ahead of its writing (report_writer.c) ---- */
+typedef struct rp_csv {
+    fr_strbuf text;  /* empty when formatting failed: the writer formats again and reports */
+    bool ready;      /* text holds the whole CSV */
+    double ms;       /* the time it took */
+} rp_csv;
+/* Format data into csv (ready only when it all fit in memory). */
+void rp_csv_format(const fr_dataset *data, rp_csv *csv);
+void rp_csv_free(rp_csv *csv);
+
 /* ---- the writer thread: CSV and PNG of each item while the next one renders ---- */
 typedef struct rp_writer rp_writer;
 /* Start the thread; it alone writes into files until rp_writer_finish. */
 rp_writer *rp_writer_start(rp_files *files, fr_error *err);
 /* Queue data (ownership passes to the writer, also on failure) and the image *image (NULL for
- * tables), to be written as csv_rel and png_rel. The writer takes the image itself and puts a
+ * tables), to be written as csv_rel and png_rel. csv (NULL or not ready: the writer formats
+ * data itself) is data already formatted; the writer takes its text. The writer takes the image itself and puts a
  * recycled one (of unspecified size and pixels: the renderer resizes it) in its place, so no
  * pixels are copied; on failure *image is still a valid image. Blocks while the queue is
  * full. */
-fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, fr_image **image,
+fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_image **image,
                            const char *csv_rel, const char *png_rel, fr_error *err);
 /* As rp_writer_submit for a figure already encoded: bytes (ownership passes to the writer,
  * also on failure; n_bytes of them) are written as fig_rel. */
-fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, const char *csv_rel,
+fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, rp_csv *csv, const char *csv_rel,
                                  char *bytes, size_t n_bytes, const char *fig_rel,
                                  fr_error *err);
 /* Write what is queued, stop the thread, free w (NULL is a no-op); the first write error, if
@@ -169,9 +180,10 @@ typedef struct fr_item_built fr_item_built;
 /* Start building defs[0..n) for v, in that order (the order the report takes them). */
 rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure_def *const *defs,
                                size_t n, fr_error *err);
-/* When def is the next item of the list, wait for it and move it into *out (true); else
- * false (the caller builds it itself). NULL p: false. */
-bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out);
+/* When def is the next item of the list, wait for it and move it into *out and its CSV into
+ * *csv_out (true); else false (the caller builds it itself). NULL p: false. */
+bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out,
+                      rp_csv *csv_out);
 /* Stop the thread and free what was built and not taken (NULL is a no-op). */
 void rp_prebuild_stop(rp_prebuild *p);
 

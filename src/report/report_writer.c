@@ -30,6 +30,7 @@ struct rp_writer {
 typedef struct job {
     rp_writer *writer;
     fr_dataset *data;       /* owned */
+    rp_csv csv;             /* owned: data formatted ahead, or not ready */
     fr_image *image;        /* owned, back to the pool after use; NULL for tables and SVG */
     char *bytes;            /* owned: an encoded figure (SVG), or NULL */
     size_t n_bytes;
@@ -41,6 +42,7 @@ static void free_job(void *p)
 {
     job *j = p;
     fr_dataset_destroy(j->data);
+    rp_csv_free(&j->csv);
     fr_image_pool_give(j->writer->images, j->image);
     free(j->bytes);
     free(j);
@@ -51,15 +53,18 @@ static fr_status run_job(void *p, fr_error *err)
     job *j = p;
     rp_writer *w = j->writer;
     double t0 = rp_now_ms();
-    fr_strbuf csv = {0};
-    fr_status st = fr_dataset_write_csv(j->data, &csv, err);
-    if (st == FR_OK && csv.failed)
-        st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    fr_status st = FR_OK;
+    if (!j->csv.ready) {
+        rp_csv_free(&j->csv);
+        st = fr_dataset_write_csv(j->data, &j->csv.text, err);
+        if (st == FR_OK && j->csv.text.failed)
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    const fr_strbuf *csv = &j->csv.text;
     if (st == FR_OK)
-        st = rp_files_write(w->files, j->csv_rel, csv.data ? csv.data : "", csv.len, err);
-    fr_strbuf_free(&csv);
+        st = rp_files_write(w->files, j->csv_rel, csv->data ? csv->data : "", csv->len, err);
     double t1 = rp_now_ms();
-    w->data_ms += t1 - t0;
+    w->data_ms += t1 - t0 + j->csv.ms;
     if (st == FR_OK && j->bytes) {
         st = rp_files_write(w->files, j->png_rel, j->bytes, j->n_bytes, err);
         w->encode_ms += rp_now_ms() - t1;
@@ -74,6 +79,32 @@ static fr_status run_job(void *p, fr_error *err)
     free(png);
     w->encode_ms += rp_now_ms() - t1;
     return st;
+}
+
+void rp_csv_format(const fr_dataset *data, rp_csv *csv)
+{
+    double t0 = rp_now_ms();
+    *csv = (rp_csv){0};
+    fr_error err = {0};
+    csv->ready = fr_dataset_write_csv(data, &csv->text, &err) == FR_OK && !csv->text.failed;
+    if (!csv->ready)
+        fr_strbuf_free(&csv->text);
+    csv->ms = rp_now_ms() - t0;
+}
+
+void rp_csv_free(rp_csv *csv)
+{
+    fr_strbuf_free(&csv->text);
+    *csv = (rp_csv){0};
+}
+
+/* The job takes csv's text (a zeroed csv: the job formats data itself). */
+static void take_csv(job *j, rp_csv *csv)
+{
+    if (!csv)
+        return;
+    j->csv = *csv;
+    *csv = (rp_csv){0};
 }
 
 rp_writer *rp_writer_start(rp_files *files, fr_error *err)
@@ -94,16 +125,19 @@ rp_writer *rp_writer_start(rp_files *files, fr_error *err)
     return w;
 }
 
-fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, fr_image **image,
+fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_image **image,
                            const char *csv_rel, const char *png_rel, fr_error *err)
 {
     job *j = calloc(1, sizeof *j);
     if (!j) {
         fr_dataset_destroy(data);
+        if (csv)
+            rp_csv_free(csv);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     j->writer = w;
     j->data = data;
+    take_csv(j, csv);
     snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
     if (image) {
         /* The job takes the drawn image; the next figure is drawn into a recycled one. */
@@ -121,18 +155,21 @@ fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, fr_image **image,
     return fr_worker_status(w->worker, err);
 }
 
-fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, const char *csv_rel,
-                                 char *bytes, size_t n_bytes, const char *fig_rel,
-                                 fr_error *err)
+fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, rp_csv *csv,
+                                 const char *csv_rel, char *bytes, size_t n_bytes,
+                                 const char *fig_rel, fr_error *err)
 {
     job *j = calloc(1, sizeof *j);
     if (!j) {
         fr_dataset_destroy(data);
+        if (csv)
+            rp_csv_free(csv);
         free(bytes);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     j->writer = w;
     j->data = data;
+    take_csv(j, csv);
     j->bytes = bytes;
     j->n_bytes = n_bytes;
     snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
