@@ -570,10 +570,7 @@ static fr_status build_fill(rbuild *b, const fr_draw_cmd *cmd, int w, int h, fr_
         }
         if (!(r[0] < r[2]) || !(r[1] < r[3]))
             return FR_OK;
-        /* Large areas pay per fragment: a program of their own (one more shader variant on
-         * first use, so only when it pays). */
-        bool large = (r[2] - r[0]) * (r[3] - r[1]) > 20000;
-        rop *o = add_op(b, large ? ROP_RECT_LARGE : ROP_RECT, cmd->fill, sc, err);
+        rop *o = add_op(b, ROP_RECT, cmd->fill, sc, err);
         if (!o)
             return FR_ERR_NOMEM;
         double c[8] = {r[0] - 1, r[1] - 1, r[2] + 1, r[1] - 1, r[2] + 1, r[3] + 1, r[0] - 1, r[3] + 1};
@@ -723,16 +720,11 @@ void rbuild_merge(rbuild *b)
         rop *o = &b->ops[i];
         if (m > 0) {
             rop *p = &b->ops[m - 1];
-            /* these all draw with the same program and "over" blending */
-            bool simple = o->kind == ROP_STROKE_DIRECT || o->kind == ROP_RECT ||
-                          o->kind == ROP_TEXT;
-            bool prev_simple = p->kind == ROP_STROKE_DIRECT || p->kind == ROP_RECT ||
-                               p->kind == ROP_TEXT;
-            if (o->kind == ROP_RECT_LARGE && p->kind == ROP_RECT_LARGE)
-                simple = prev_simple = true;
-            else if (o->kind == ROP_RECT_LARGE || p->kind == ROP_RECT_LARGE)
-                simple = false;
-            if (simple && prev_simple && p->first + p->count == o->first &&
+            /* one program and "over" blending: one draw call */
+            bool simple = o->kind == p->kind &&
+                          (o->kind == ROP_STROKE_DIRECT || o->kind == ROP_RECT ||
+                           o->kind == ROP_TEXT);
+            if (simple && p->first + p->count == o->first &&
                 p->sx == o->sx && p->sy == o->sy && p->sw == o->sw && p->sh == o->sh) {
                 p->count += o->count;
                 continue;

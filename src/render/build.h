@@ -28,8 +28,7 @@ typedef struct rvertex {
 typedef enum rop_kind {
     ROP_STROKE_DIRECT, /* one segment: coverage blended straight into the image */
     ROP_STROKE_MAX,    /* max-accumulate coverage into alpha, then composite once */
-    ROP_RECT,          /* small rectangles (exact area) and convex polygons (ramp fringe) */
-    ROP_RECT_LARGE,    /* a large rectangle: same, with the small rectangle program */
+    ROP_RECT,          /* rectangles (exact area) and convex polygons (ramp fringe) */
     ROP_POLYGON,       /* even-odd via stencil + anti-aliased fringe, composite once */
     ROP_TEXT           /* glyph quads from the atlas */
 } rop_kind;

@@ -18,13 +18,29 @@ typedef struct program {
     GLint u_size, u_inside, u_atlas;
 } program;
 
+/* One small program per kind of geometry (shaders.h says why). */
+typedef enum prog_id {
+    PROG_STROKE, /* stroke segments */
+    PROG_TEXT,   /* glyph quads */
+    PROG_FILL,   /* rectangles and convex fills */
+    PROG_FRINGE, /* polygon edge fringes */
+    PROG_SOLID,  /* colour only: composites and stencil passes (large areas) */
+    PROG_COUNT
+} prog_id;
+
+static const struct {
+    const char *source, *name;
+} prog_sources[PROG_COUNT] = {
+    [PROG_STROKE] = {fr_shader_stroke, "stroke"}, [PROG_TEXT] = {fr_shader_text, "text"},
+    [PROG_FILL] = {fr_shader_fill, "fill"},       [PROG_FRINGE] = {fr_shader_fringe, "fringe"},
+    [PROG_SOLID] = {fr_shader_solid, "solid"},
+};
+
 struct fr_renderer {
     const fr_gl_backend *backend;
     fr_gl_context *ctx;
     fr_fontset *fonts;
-    program prog;       /* the general ("uber") program: every kind of geometry */
-    program prog_solid; /* colour only: composites and stencil passes (large areas) */
-    program prog_rect;  /* exact-area rectangles: large fills */
+    program prog[PROG_COUNT];
     GLuint vao, vbo;
     size_t vbo_bytes;
     GLuint fbo, rb_color, rb_depth_stencil;
@@ -133,14 +149,10 @@ static fr_status setup_gl(fr_renderer *r, fr_error *err)
     fr_program_cache cache;
     fr_program_cache_init(&cache);
     GLuint vs = 0;
-    /* llvmpipe runs every branch of a shader for every fragment (masked), so large areas
-     * get small programs: measured 11 ns per fragment for the general program, 3 ns for the
-     * rectangle one. */
-    fr_status st = make_program(&r->prog, &cache, fr_shader_fragment, "fragment", &vs, err);
-    if (st == FR_OK)
-        st = make_program(&r->prog_solid, &cache, fr_shader_solid, "solid", &vs, err);
-    if (st == FR_OK)
-        st = make_program(&r->prog_rect, &cache, fr_shader_rect, "rect", &vs, err);
+    fr_status st = FR_OK;
+    for (int i = 0; i < PROG_COUNT && st == FR_OK; i++)
+        st = make_program(&r->prog[i], &cache, prog_sources[i].source, prog_sources[i].name, &vs,
+                          err);
     if (vs)
         glDeleteShader(vs);
     if (st != FR_OK)
@@ -267,10 +279,9 @@ void fr_renderer_destroy(fr_renderer *r)
     if (!r)
         return;
     if (r->ctx && r->backend->make_current(r->ctx, NULL) == FR_OK) {
-        const program *progs[3] = {&r->prog, &r->prog_solid, &r->prog_rect};
-        for (int i = 0; i < 3; i++)
-            if (progs[i]->id)
-                glDeleteProgram(progs[i]->id);
+        for (int i = 0; i < PROG_COUNT; i++)
+            if (r->prog[i].id)
+                glDeleteProgram(r->prog[i].id);
         glDeleteBuffers(1, &r->vbo);
         glDeleteVertexArrays(1, &r->vao);
         glDeleteTextures(1, &r->atlas_tex);
@@ -401,20 +412,19 @@ static void blend_alpha(GLenum equation)
 static void execute(fr_renderer *r, int w, int h)
 {
     const rbuild *b = &r->build;
-    const program *progs[3] = {&r->prog, &r->prog_solid, &r->prog_rect};
-    for (int i = 0; i < 3; i++) {
-        glUseProgram(progs[i]->id);
-        glUniform2f(progs[i]->u_size, (float)w, (float)h);
+    for (int i = 0; i < PROG_COUNT; i++) {
+        glUseProgram(r->prog[i].id);
+        glUniform2f(r->prog[i].u_size, (float)w, (float)h);
+        if (r->prog[i].u_atlas >= 0)
+            glUniform1i(r->prog[i].u_atlas, 0);
     }
-    glUseProgram(r->prog.id);
-    glUniform1i(r->prog.u_atlas, 0);
-    const program *cur = &r->prog;
-#define USE(p)                      \
-    do {                            \
-        if (cur != (p)) {           \
-            cur = (p);              \
-            glUseProgram(cur->id);  \
-        }                           \
+    const program *cur = &r->prog[PROG_COUNT - 1]; /* the one in use after the loop */
+#define USE(k)                           \
+    do {                                 \
+        if (cur != &r->prog[k]) {        \
+            cur = &r->prog[k];           \
+            glUseProgram(cur->id);       \
+        }                                \
     } while (0)
     bool over = false;
     for (size_t i = 0; i < b->n_ops; i++) {
@@ -427,15 +437,9 @@ static void execute(fr_renderer *r, int w, int h)
         case ROP_RECT:
         case ROP_TEXT:
             /* Blend state changes cost llvmpipe ~0.15 ms each: set only when different. */
-            USE(&r->prog);
-            if (!over) {
-                blend_over();
-                over = true;
-            }
-            glDrawArrays(GL_TRIANGLES, first, count);
-            break;
-        case ROP_RECT_LARGE:
-            USE(&r->prog_rect);
+            USE(o->kind == ROP_STROKE_DIRECT ? PROG_STROKE
+                : o->kind == ROP_RECT        ? PROG_FILL
+                                             : PROG_TEXT);
             if (!over) {
                 blend_over();
                 over = true;
@@ -443,10 +447,10 @@ static void execute(fr_renderer *r, int w, int h)
             glDrawArrays(GL_TRIANGLES, first, count);
             break;
         case ROP_STROKE_MAX:
-            USE(&r->prog);
+            USE(PROG_STROKE);
             blend_alpha(GL_MAX);
             glDrawArrays(GL_TRIANGLES, first, count);
-            USE(&r->prog_solid);
+            USE(PROG_SOLID);
             blend_composite();
             glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
             over = false;
@@ -456,7 +460,7 @@ static void execute(fr_renderer *r, int w, int h)
             glEnable(GL_STENCIL_TEST);
             glStencilMask(1);
             /* 1: parity of the fan at each pixel centre = even-odd inside */
-            USE(&r->prog_solid);
+            USE(PROG_SOLID);
             glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
             glStencilFunc(GL_ALWAYS, 0, 1);
             glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
@@ -467,8 +471,8 @@ static void execute(fr_renderer *r, int w, int h)
             blend_alpha(GL_MAX);
             glDrawArrays(GL_TRIANGLES, (GLint)o->first3, (GLsizei)o->count3);
             /* 3, 4: near an edge, coverage from the distance to the nearest edge */
-            const program *f = &r->prog;
-            USE(f);
+            const program *f = &r->prog[PROG_FRINGE];
+            USE(PROG_FRINGE);
             glUniform1f(f->u_inside, 1.0f);
             blend_alpha(GL_MIN);
             glDrawArrays(GL_TRIANGLES, (GLint)o->first2, (GLsizei)o->count2);
@@ -477,7 +481,7 @@ static void execute(fr_renderer *r, int w, int h)
             blend_alpha(GL_MAX);
             glDrawArrays(GL_TRIANGLES, (GLint)o->first2, (GLsizei)o->count2);
             /* 5: composite once, clearing stencil and alpha */
-            USE(&r->prog_solid);
+            USE(PROG_SOLID);
             glStencilFunc(GL_ALWAYS, 0, 1);
             glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
             blend_composite();

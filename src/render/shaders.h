@@ -30,9 +30,12 @@ static const char fr_shader_vertex[] =
     "    gl_Position = vec4(a_pos / u_size * 2.0 - 1.0, 0.0, 1.0);\n"
     "}\n";
 
-/* Geometry kinds (rvertex.mode), one program for all so that llvmpipe compiles few
- * shader variants (each blend/stencil state of each program costs a JIT compile on first
- * use, 10-50 ms). */
+/* Geometry kinds (rvertex.mode). Each kind has its own small program: llvmpipe runs every
+ * branch of a shader for every fragment (masked), so one program for all kinds made a
+ * stroke pixel pay for the text fetch and the fill arithmetic too (measured: 100 one-pixel
+ * lines 800 px long took 7.2 ms with the general program, 3.6 ms with a stroke-only one). The
+ * fill program keeps three kinds (rect, solid, ramp) that are cheap together and that one
+ * convex fill mixes. */
 #define FR_MODE_STROKE 0.0f
 #define FR_MODE_RECT 1.0f
 #define FR_MODE_TEXT 2.0f
@@ -52,64 +55,73 @@ static const char fr_shader_vertex[] =
  * - ramp: convex polygon pieces, p = (point on an edge line, outward unit normal), q.x =
  *   offset: coverage q.x minus the signed distance to the edge, from flat inputs only (an
  *   interpolated varying would depend on whether the CPU fuses llvmpipe's multiply-add). */
-static const char fr_shader_fragment[] =
-    "#version 330 core\n"
-    "flat in vec4 v_p;\n"
-    "flat in vec4 v_q;\n"
-    "flat in vec4 v_color;\n"
-    "flat in float v_mode;\n"
-    "in vec2 v_uv;\n"
-    "uniform sampler2D u_atlas;\n"
-    "uniform float u_inside;\n"
+#define FR_FRAGMENT_HEAD                                                                     \
+    "#version 330 core\n"                                                                    \
+    "flat in vec4 v_p;\n"                                                                    \
+    "flat in vec4 v_q;\n"                                                                    \
+    "flat in vec4 v_color;\n"                                                                \
+    "flat in float v_mode;\n"                                                                \
+    "in vec2 v_uv;\n"                                                                        \
     "out vec4 o_color;\n"
+
+static const char fr_shader_stroke[] =
+    FR_FRAGMENT_HEAD
+    "void main() {\n"
+    "    vec2 p = gl_FragCoord.xy;\n"
+    "    vec2 a = v_p.xy, d = v_p.zw - v_p.xy;\n"
+    "    float len = length(d);\n"
+    "    vec2 u = len > 0.0 ? d / len : vec2(1.0, 0.0);\n"
+    "    vec2 ap = p - a;\n"
+    "    float t = dot(ap, u);\n"
+    "    float dist = abs(u.x * ap.y - u.y * ap.x);\n"
+    "    if ((t < 0.0 && v_q.z > 0.5) || (t > len && v_q.w > 0.5))\n"
+    "        dist = length(p - (a + u * clamp(t, 0.0, len)));\n"
+    "    float cov = clamp(v_q.x + 0.5 - dist, 0.0, 1.0) * v_q.y;\n"
+    "    if (v_q.z < 0.5) cov *= clamp(t + 0.5, 0.0, 1.0);\n"
+    "    if (v_q.w < 0.5) cov *= clamp(len - t + 0.5, 0.0, 1.0);\n"
+    "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
+    "}\n";
+
+static const char fr_shader_text[] =
+    FR_FRAGMENT_HEAD
+    "uniform sampler2D u_atlas;\n"
+    "void main() {\n"
+    "    float cov = texelFetch(u_atlas, ivec2(floor(v_uv)), 0).r;\n"
+    "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
+    "}\n";
+
+/* Rectangles (rect), convex fills (solid interior, ramp edges). */
+static const char fr_shader_fill[] =
+    FR_FRAGMENT_HEAD
     "void main() {\n"
     "    vec2 p = gl_FragCoord.xy;\n"
     "    float cov = 1.0;\n"
-    "    if (v_mode < 0.5) {\n"
-    "        vec2 a = v_p.xy, d = v_p.zw - v_p.xy;\n"
-    "        float len = length(d);\n"
-    "        vec2 u = len > 0.0 ? d / len : vec2(1.0, 0.0);\n"
-    "        vec2 ap = p - a;\n"
-    "        float t = dot(ap, u);\n"
-    "        float dist = abs(u.x * ap.y - u.y * ap.x);\n"
-    "        if ((t < 0.0 && v_q.z > 0.5) || (t > len && v_q.w > 0.5))\n"
-    "            dist = length(p - (a + u * clamp(t, 0.0, len)));\n"
-    "        cov = clamp(v_q.x + 0.5 - dist, 0.0, 1.0) * v_q.y;\n"
-    "        if (v_q.z < 0.5) cov *= clamp(t + 0.5, 0.0, 1.0);\n"
-    "        if (v_q.w < 0.5) cov *= clamp(len - t + 0.5, 0.0, 1.0);\n"
-    "    } else if (v_mode < 1.5) {\n"
+    "    if (v_mode < 1.5) {\n"
     "        vec2 e = max(min(p + 0.5, v_p.zw) - max(p - 0.5, v_p.xy), vec2(0.0));\n"
     "        cov = e.x * e.y;\n"
-    "    } else if (v_mode < 2.5) {\n"
-    "        cov = texelFetch(u_atlas, ivec2(floor(v_uv)), 0).r;\n"
-    "    } else if (v_mode < 3.5) {\n"
-    "        vec2 a = v_p.xy, d = v_p.zw - v_p.xy;\n"
-    "        float t = clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);\n"
-    "        float dist = length(p - (a + d * t));\n"
-    "        cov = u_inside > 0.5 ? clamp(0.5 + dist, 0.0, 1.0) : clamp(0.5 - dist, 0.0, 1.0);\n"
     "    } else if (v_mode > 4.5) {\n"
     "        cov = clamp(v_q.x - dot(p - v_p.xy, v_p.zw), 0.0, 1.0);\n"
     "    }\n"
     "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
     "}\n";
 
-/* Colour only (mode solid) and exact-area rectangles (mode rect), as small programs for
- * passes over large areas. */
+static const char fr_shader_fringe[] =
+    FR_FRAGMENT_HEAD
+    "uniform float u_inside;\n"
+    "void main() {\n"
+    "    vec2 p = gl_FragCoord.xy;\n"
+    "    vec2 a = v_p.xy, d = v_p.zw - v_p.xy;\n"
+    "    float t = clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);\n"
+    "    float dist = length(p - (a + d * t));\n"
+    "    float cov = u_inside > 0.5 ? clamp(0.5 + dist, 0.0, 1.0) : clamp(0.5 - dist, 0.0, 1.0);\n"
+    "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
+    "}\n";
+
+/* Colour only (mode solid), for passes over large areas. */
 static const char fr_shader_solid[] =
     "#version 330 core\n"
     "flat in vec4 v_color;\n"
     "out vec4 o_color;\n"
     "void main() { o_color = v_color; }\n";
-
-static const char fr_shader_rect[] =
-    "#version 330 core\n"
-    "flat in vec4 v_p;\n"
-    "flat in vec4 v_color;\n"
-    "out vec4 o_color;\n"
-    "void main() {\n"
-    "    vec2 p = gl_FragCoord.xy;\n"
-    "    vec2 e = max(min(p + 0.5, v_p.zw) - max(p - 0.5, v_p.xy), vec2(0.0));\n"
-    "    o_color = vec4(v_color.rgb, v_color.a * e.x * e.y);\n"
-    "}\n";
 
 #endif

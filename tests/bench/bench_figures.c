@@ -64,6 +64,8 @@ int main(int argc, char **argv)
     double *compute = calloc((size_t)n, sizeof(double)), *layout = calloc((size_t)n, sizeof(double));
     double *render = calloc((size_t)n, sizeof(double)), *encode = calloc((size_t)n, sizeof(double));
     double *total = calloc((size_t)n, sizeof(double));
+    double *geom = calloc((size_t)n, sizeof(double)), *gl = calloc((size_t)n, sizeof(double));
+    double *readback = calloc((size_t)n, sizeof(double));
     for (int i = 0; i < n; i++) {
         fr_item_request req = {.def = def, .vehicle = v};
         fr_item_timing t;
@@ -85,6 +87,10 @@ int main(int argc, char **argv)
         compute[i] = t.compute_ms;
         layout[i] = t.layout_ms;
         render[i] = t.render_ms;
+        fr_render_timing rt = fr_renderer_timing(r);
+        geom[i] = rt.build_ms;
+        gl[i] = rt.gl_ms;
+        readback[i] = rt.readback_ms;
         encode[i] = c - b;
         total[i] = c - a;
     }
@@ -94,6 +100,9 @@ int main(int argc, char **argv)
     summary("compute (model + chart)", compute, n);
     summary("layout (chart -> list)", layout, n);
     summary("render (GL + readback)", render, n);
+    summary("  geometry (CPU)", geom, n);
+    summary("  GL drawing", gl, n);
+    summary("  readback", readback, n);
     summary("PNG encode + write", encode, n);
     summary("per figure, total", total, n);
     free(compute);
@@ -101,6 +110,9 @@ int main(int argc, char **argv)
     free(render);
     free(encode);
     free(total);
+    free(geom);
+    free(gl);
+    free(readback);
     fr_image_destroy(img);
     fr_renderer_destroy(r);
     fr_vehicle_destroy(v);

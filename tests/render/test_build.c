@@ -229,7 +229,7 @@ static void snapped_lines_sit_on_pixel_centres(void **state)
     rbuild_free(&b);
 }
 
-/* Axis-aligned rectangles: one exact-area quad; large ones get their own program. */
+/* Axis-aligned rectangles: one exact-area quad, clipped to the canvas plus 2 px. */
 static void rectangles(void **state)
 {
     (void)state;
@@ -247,12 +247,12 @@ static void rectangles(void **state)
     assert_float_equal(v->p[2], 30, 0);
     assert_float_equal(v->p[3], 25, 0);
     rbuild_reset(&b);
-    /* the whole canvas and beyond: clipped to it plus 2 px, large */
+    /* the whole canvas and beyond: clipped to it plus 2 px */
     const float big[] = {-1e9f, -1e9f, 1e9f, -1e9f, 1e9f, 1e9f, -1e9f, 1e9f};
     c = fill(big, 4);
     build(&b, &c);
     assert_int_equal(b.n_ops, 1);
-    assert_int_equal(b.ops[0].kind, ROP_RECT_LARGE);
+    assert_int_equal(b.ops[0].kind, ROP_RECT);
     v = &b.v[0];
     assert_float_equal(v->p[0], -2, 0);
     assert_float_equal(v->p[3], H + 2, 0);
