@@ -170,6 +170,8 @@ static fr_status emit_tile_runs(rbuild *b, int w, int h, fr_error *err)
     return FR_OK;
 }
 
+static const double STROKE_REACH_PX = 0.5 + 1.0 / 16.0;
+
 /* Emit the piece [u0, u1] (in px along a->b of length len) with the given end styles. */
 static fr_status emit_sub(stroke_ctx *s, double ax, double ay, double ux, double uy,
                           double u0, double u1, bool round0, bool round1)
@@ -178,8 +180,12 @@ static fr_status emit_sub(stroke_ctx *s, double ax, double ay, double ux, double
         return FR_OK; /* a dash boundary on a vertex: nothing to draw (a dot would show) */
     double x0 = ax + ux * u0, y0 = ay + uy * u0, x1 = ax + ux * u1, y1 = ay + uy * u1;
     double nx = -uy, ny = ux;
-    double across = s->hw + 1.0;
-    double e0 = round0 ? s->hw + 1.0 : 1.0, e1 = round1 ? s->hw + 1.0 : 1.0;
+    /* Coverage is 0 from hw + 0.5 on (a 1-px box filter), so the quad reaches that far plus
+     * a margin for the rasteriser's 1/256-px vertex snapping: fragments beyond it would only
+     * blend nothing (22-29% fewer fragments for 1-2 px lines than a 1-px margin). */
+    double across = s->hw + STROKE_REACH_PX;
+    double e0 = round0 ? s->hw + STROKE_REACH_PX : STROKE_REACH_PX;
+    double e1 = round1 ? s->hw + STROKE_REACH_PX : STROKE_REACH_PX;
     double c[8] = {
         x0 - ux * e0 + nx * across, y0 - uy * e0 + ny * across,
         x1 + ux * e1 + nx * across, y1 + uy * e1 + ny * across,
