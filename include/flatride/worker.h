@@ -1,13 +1,15 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * flatride/worker.h - one background thread that runs queued jobs in order.
+ * flatride/worker.h - background threads that run queued jobs.
  *
  * The GL context belongs to the thread that made it, so figures are drawn one after another;
  * what follows a figure (PNG encoding, data serialisation, file writes) needs no GL and runs
- * here, beside the drawing of the next figure. Jobs run in submission order; each job's
- * output must depend only on the job, so results are the same whatever the timing.
+ * here, beside the drawing of the next figure. Jobs start in submission order (with one
+ * thread they also end in it); each job's output must depend only on the job, so results are
+ * the same whatever the timing.
  *
- * The first failing job's error is kept; later jobs are then freed without running.
+ * The error of the earliest submitted job that failed is kept (the same whatever the timing);
+ * jobs submitted after it that have not started are freed without running.
  */
 #ifndef FLATRIDE_WORKER_H
 #define FLATRIDE_WORKER_H
@@ -23,9 +25,13 @@ typedef fr_status (*fr_job_run)(void *job, fr_error *err);
 /* Releases one job (run or not). May be NULL. */
 typedef void (*fr_job_free)(void *job);
 
-/* Start the thread. queue_slots (>= 1) bounds how many submitted jobs may wait, and so the
- * memory they hold. NULL and err set when the thread cannot start. */
+/* Start one thread. queue_slots (>= 1) bounds how many submitted jobs the worker holds,
+ * waiting or running, and so the memory they hold. NULL and err set when the thread cannot
+ * start. */
 fr_worker *fr_worker_start(size_t queue_slots, fr_error *err);
+/* As fr_worker_start with n_threads (1..8) threads taking jobs from one queue; queue_slots
+ * is raised to n_threads when lower. */
+fr_worker *fr_worker_start_threads(size_t n_threads, size_t queue_slots, fr_error *err);
 
 /* Queue job; blocks while the queue is full. Ownership of job passes to the worker. */
 void fr_worker_submit(fr_worker *w, fr_job_run run, fr_job_free release, void *job);

@@ -3,22 +3,29 @@
 
 #include <pthread.h>
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdlib.h>
+
+enum { MAX_THREADS = 8 };
 
 typedef struct slot {
     fr_job_run run;
     fr_job_free release;
     void *job;
+    uint64_t seq; /* submission number */
 } slot;
 
 struct fr_worker {
-    pthread_t thread;
+    pthread_t threads[MAX_THREADS];
+    size_t n_threads;
     pthread_mutex_t lock;
     pthread_cond_t changed;
-    slot *queue;
-    size_t cap, head, count;
+    slot *queue;       /* jobs not yet taken, in submission order */
+    size_t cap, head, waiting, running;
+    uint64_t next_seq;
     bool closing;
-    fr_error err; /* written by the thread under lock */
+    fr_error err;      /* the failure of the earliest submitted job that failed */
+    uint64_t err_seq;  /* its submission number */
 };
 
 static void *worker_main(void *arg)
@@ -26,32 +33,53 @@ static void *worker_main(void *arg)
     fr_worker *w = arg;
     pthread_mutex_lock(&w->lock);
     for (;;) {
-        while (w->count == 0 && !w->closing)
+        while (w->waiting == 0 && !w->closing)
             pthread_cond_wait(&w->changed, &w->lock);
-        if (w->count == 0)
+        if (w->waiting == 0)
             break;
         slot s = w->queue[w->head];
-        bool failed = w->err.status != FR_OK;
+        w->head = (w->head + 1) % w->cap;
+        w->waiting--;
+        w->running++;
+        /* A job taken after a failure of an earlier one is freed without running. */
+        bool failed = w->err.status != FR_OK && w->err_seq < s.seq;
         pthread_mutex_unlock(&w->lock);
         fr_error e = {0};
         fr_status st = failed ? FR_OK : s.run(s.job, &e);
         if (s.release)
             s.release(s.job);
         pthread_mutex_lock(&w->lock);
-        if (st != FR_OK && w->err.status == FR_OK)
+        if (st != FR_OK && (w->err.status == FR_OK || s.seq < w->err_seq)) {
             w->err = e;
-        w->head = (w->head + 1) % w->cap;
-        w->count--;
+            w->err_seq = s.seq;
+        }
+        w->running--;
         pthread_cond_broadcast(&w->changed);
     }
     pthread_mutex_unlock(&w->lock);
     return NULL;
 }
 
-fr_worker *fr_worker_start(size_t queue_slots, fr_error *err)
+static void stop_threads(fr_worker *w)
 {
+    pthread_mutex_lock(&w->lock);
+    w->closing = true;
+    pthread_cond_broadcast(&w->changed);
+    pthread_mutex_unlock(&w->lock);
+    for (size_t i = 0; i < w->n_threads; i++)
+        pthread_join(w->threads[i], NULL);
+}
+
+fr_worker *fr_worker_start_threads(size_t n_threads, size_t queue_slots, fr_error *err)
+{
+    if (n_threads < 1)
+        n_threads = 1;
+    if (n_threads > MAX_THREADS)
+        n_threads = MAX_THREADS;
+    if (queue_slots < n_threads)
+        queue_slots = n_threads;
     fr_worker *w = calloc(1, sizeof *w);
-    slot *q = calloc(queue_slots ? queue_slots : 1, sizeof *q);
+    slot *q = calloc(queue_slots, sizeof *q);
     if (!w || !q) {
         free(w);
         free(q);
@@ -59,10 +87,14 @@ fr_worker *fr_worker_start(size_t queue_slots, fr_error *err)
         return NULL;
     }
     w->queue = q;
-    w->cap = queue_slots ? queue_slots : 1;
+    w->cap = queue_slots;
     pthread_mutex_init(&w->lock, NULL);
     pthread_cond_init(&w->changed, NULL);
-    if (pthread_create(&w->thread, NULL, worker_main, w) != 0) {
+    for (; w->n_threads < n_threads; w->n_threads++)
+        if (pthread_create(&w->threads[w->n_threads], NULL, worker_main, w) != 0)
+            break;
+    if (w->n_threads < n_threads) {
+        stop_threads(w);
         pthread_cond_destroy(&w->changed);
         pthread_mutex_destroy(&w->lock);
         free(q);
@@ -73,13 +105,18 @@ fr_worker *fr_worker_start(size_t queue_slots, fr_error *err)
     return w;
 }
 
+fr_worker *fr_worker_start(size_t queue_slots, fr_error *err)
+{
+    return fr_worker_start_threads(1, queue_slots, err);
+}
+
 void fr_worker_submit(fr_worker *w, fr_job_run run, fr_job_free release, void *job)
 {
     pthread_mutex_lock(&w->lock);
-    while (w->count == w->cap)
+    while (w->waiting + w->running >= w->cap)
         pthread_cond_wait(&w->changed, &w->lock);
-    w->queue[(w->head + w->count) % w->cap] = (slot){run, release, job};
-    w->count++;
+    w->queue[(w->head + w->waiting) % w->cap] = (slot){run, release, job, w->next_seq++};
+    w->waiting++;
     pthread_cond_broadcast(&w->changed);
     pthread_mutex_unlock(&w->lock);
 }
@@ -98,11 +135,7 @@ fr_status fr_worker_finish(fr_worker *w, fr_error *err)
 {
     if (!w)
         return FR_OK;
-    pthread_mutex_lock(&w->lock);
-    w->closing = true;
-    pthread_cond_broadcast(&w->changed);
-    pthread_mutex_unlock(&w->lock);
-    pthread_join(w->thread, NULL);
+    stop_threads(w);
     pthread_cond_destroy(&w->changed);
     pthread_mutex_destroy(&w->lock);
     fr_status st = w->err.status;

@@ -43,9 +43,9 @@ struct fr_renderer {
     program prog[PROG_COUNT];
     GLuint vao, vbo;
     size_t vbo_bytes;
-    GLuint fbo, rb_color, rb_depth_stencil;
+    GLuint fbo, rb_color, rb_stencil;
     int fbo_w, fbo_h;
-    bool has_stencil;   /* depth-stencil attached */
+    bool has_stencil;   /* stencil attached */
     bool stencil_dirty; /* must be cleared before the next polygon */
     GLint max_side_px;
     GLuint atlas_tex;
@@ -287,7 +287,7 @@ void fr_renderer_destroy(fr_renderer *r)
         glDeleteTextures(1, &r->atlas_tex);
         glDeleteFramebuffers(1, &r->fbo);
         glDeleteRenderbuffers(1, &r->rb_color);
-        glDeleteRenderbuffers(1, &r->rb_depth_stencil);
+        glDeleteRenderbuffers(1, &r->rb_stencil);
     }
     if (r->backend)
         r->backend->destroy(r->ctx);
@@ -315,7 +315,7 @@ static fr_status ensure_fbo(fr_renderer *r, int w, int h, bool need_stencil, fr_
     if (!r->fbo) {
         glGenFramebuffers(1, &r->fbo);
         glGenRenderbuffers(1, &r->rb_color);
-        glGenRenderbuffers(1, &r->rb_depth_stencil);
+        glGenRenderbuffers(1, &r->rb_stencil);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
     if (grow) {
@@ -325,10 +325,12 @@ static fr_status ensure_fbo(fr_renderer *r, int w, int h, bool need_stencil, fr_
                                   r->rb_color);
     }
     if (add_stencil || (grow && r->has_stencil)) {
-        glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth_stencil);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, nw, nh);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                                  r->rb_depth_stencil);
+        /* Stencil only (1 byte a pixel: 1.6 MB at 1600x1000 against 6.4 MB with depth);
+         * nothing here tests depth. */
+        glBindRenderbuffer(GL_RENDERBUFFER, r->rb_stencil);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_STENCIL_INDEX8, nw, nh);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                  r->rb_stencil);
         r->has_stencil = true;
         r->stencil_dirty = true;
     }

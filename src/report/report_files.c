@@ -20,17 +20,18 @@
 #include "flatride/hash.h"
 #include "report_private.h"
 
-fr_status rp_files_write(rp_files *f, const char *rel, const void *data, size_t n_bytes,
-                         fr_error *err)
+fr_status rp_files_put(const char *root, const char *rel, const void *data, size_t n_bytes,
+                       rp_file *out, fr_error *err)
 {
-    size_t path_len = strlen(f->root) + strlen(rel) + 2;
+    *out = (rp_file){0};
+    size_t path_len = strlen(root) + strlen(rel) + 2;
     char *path = malloc(path_len);
     if (!path)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    snprintf(path, path_len, "%s/%s", f->root, rel);
+    snprintf(path, path_len, "%s/%s", root, rel);
     char *slash = strrchr(path, '/');
     fr_status st = FR_OK;
-    if (slash && slash > path + strlen(f->root)) {
+    if (slash && slash > path + strlen(root)) {
         *slash = '\0';
         st = fr_mkdir_p(path, err);
         *slash = '/';
@@ -40,22 +41,38 @@ fr_status rp_files_write(rp_files *f, const char *rel, const void *data, size_t 
     free(path);
     if (st != FR_OK)
         return st;
+    out->path = fr_str_dup(rel);
+    if (!out->path)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    fr_sha256_hex(data, n_bytes, out->sha256);
+    out->bytes = n_bytes;
+    return FR_OK;
+}
+
+fr_status rp_files_record(rp_files *f, rp_file *entry, fr_error *err)
+{
     if (f->n == f->cap) {
         size_t cap = f->cap ? f->cap * 2 : 32;
         rp_file *p = realloc(f->files, cap * sizeof *p);
-        if (!p)
+        if (!p) {
+            free(entry->path);
+            *entry = (rp_file){0};
             return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        }
         f->files = p;
         f->cap = cap;
     }
-    rp_file *e = &f->files[f->n];
-    e->path = fr_str_dup(rel);
-    if (!e->path)
-        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    fr_sha256_hex(data, n_bytes, e->sha256);
-    e->bytes = n_bytes;
-    f->n++;
+    f->files[f->n++] = *entry;
+    *entry = (rp_file){0};
     return FR_OK;
+}
+
+fr_status rp_files_write(rp_files *f, const char *rel, const void *data, size_t n_bytes,
+                         fr_error *err)
+{
+    rp_file e;
+    fr_status st = rp_files_put(f->root, rel, data, n_bytes, &e, err);
+    return st == FR_OK ? rp_files_record(f, &e, err) : st;
 }
 
 static int by_path(const void *a, const void *b)

@@ -32,6 +32,12 @@ typedef struct rp_files {
 /* Write data to root/rel (creating the subdirectory), remember it for the manifest. */
 fr_status rp_files_write(rp_files *f, const char *rel, const void *data, size_t n_bytes,
                          fr_error *err);
+/* The two halves of rp_files_write, for writers on several threads: put writes the file and
+ * fills *out (touching nothing shared); record moves *out into f's list (callers hold a
+ * lock), freeing it on failure. */
+fr_status rp_files_put(const char *root, const char *rel, const void *data, size_t n_bytes,
+                       rp_file *out, fr_error *err);
+fr_status rp_files_record(rp_files *f, rp_file *entry, fr_error *err);
 /* manifest.json of every file written so far, sorted by path; writes it too. */
 fr_status rp_files_write_manifest(rp_files *f, fr_error *err);
 void rp_files_free(rp_files *f);

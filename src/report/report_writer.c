@@ -1,11 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The report's writer: the CSV and PNG of figure k are made and written on a worker thread
+ * The report's writer: the CSV and PNG of figure k are made and written on worker threads
  * (flatride/worker.h) while figure k+1 is computed and drawn on the main thread, which owns
  * the GL context. The job takes the drawn image and the renderer draws the next figure into
- * a recycled one (no copy of the pixels). Every file's bytes depend only on its own item, so the output is the same
- * whatever the timing; the manifest is sorted before it is written.
+ * a recycled one (no copy of the pixels). Every file's bytes depend only on its own item, so
+ * the output is the same whatever the timing; the manifest is sorted before it is written.
  */
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,17 +16,39 @@
 #include "flatride/worker.h"
 #include "report_private.h"
 
-/* Bounds the memory held by waiting jobs (images are 6 MB in huge pages). One is enough
- * since a job (CSV and PNG, ~15 ms) is shorter than drawing the next figure; a second
- * slot only raised the report's peak (149 -> 146 MiB with one, same wall time). */
-enum { QUEUE_SLOTS = 1 };
+/* Two threads, each encoding one figure, and no job waiting (images are 4.8 MB): PNG
+ * deflate is the longest of the report's chains (~20 ms a figure against ~15 ms of drawing),
+ * so with one thread the main thread waited for it while the model thread idled; with two,
+ * whichever core is free encodes. */
+enum { WRITER_THREADS = 2, QUEUE_SLOTS = 2 };
 
 struct rp_writer {
     fr_worker *worker;
     fr_image_pool *images;  /* the drawn images go to the jobs and come back here */
-    rp_files *files;        /* only the worker writes into it until rp_writer_finish */
-    double data_ms, encode_ms; /* the worker's time, read after it has stopped */
+    pthread_mutex_t lock;   /* guards files and the times */
+    rp_files *files;        /* only the workers write into it until rp_writer_finish */
+    double data_ms, encode_ms; /* the workers' time, read after they have stopped */
 };
+
+/* Write one file and record it for the manifest. */
+static fr_status put(rp_writer *w, const char *rel, const void *data, size_t n, fr_error *err)
+{
+    rp_file e;
+    fr_status st = rp_files_put(w->files->root, rel, data, n, &e, err);
+    if (st != FR_OK)
+        return st;
+    pthread_mutex_lock(&w->lock);
+    st = rp_files_record(w->files, &e, err);
+    pthread_mutex_unlock(&w->lock);
+    return st;
+}
+
+static void add_time(rp_writer *w, double *total_ms, double ms)
+{
+    pthread_mutex_lock(&w->lock);
+    *total_ms += ms;
+    pthread_mutex_unlock(&w->lock);
+}
 
 typedef struct job {
     rp_writer *writer;
@@ -62,12 +85,12 @@ static fr_status run_job(void *p, fr_error *err)
     }
     const fr_strbuf *csv = &j->csv.text;
     if (st == FR_OK)
-        st = rp_files_write(w->files, j->csv_rel, csv->data ? csv->data : "", csv->len, err);
+        st = put(w, j->csv_rel, csv->data ? csv->data : "", csv->len, err);
     double t1 = rp_now_ms();
-    w->data_ms += t1 - t0 + j->csv.ms;
+    add_time(w, &w->data_ms, t1 - t0 + j->csv.ms);
     if (st == FR_OK && j->bytes) {
-        st = rp_files_write(w->files, j->png_rel, j->bytes, j->n_bytes, err);
-        w->encode_ms += rp_now_ms() - t1;
+        st = put(w, j->png_rel, j->bytes, j->n_bytes, err);
+        add_time(w, &w->encode_ms, rp_now_ms() - t1);
     }
     if (st != FR_OK || !j->image)
         return st;
@@ -75,9 +98,9 @@ static fr_status run_job(void *p, fr_error *err)
     size_t png_len = 0;
     st = fr_png_encode(j->image, &png, &png_len, err);
     if (st == FR_OK)
-        st = rp_files_write(w->files, j->png_rel, png, png_len, err);
+        st = put(w, j->png_rel, png, png_len, err);
     free(png);
-    w->encode_ms += rp_now_ms() - t1;
+    add_time(w, &w->encode_ms, rp_now_ms() - t1);
     return st;
 }
 
@@ -115,10 +138,12 @@ rp_writer *rp_writer_start(rp_files *files, fr_error *err)
         return NULL;
     }
     w->files = files;
+    pthread_mutex_init(&w->lock, NULL);
     w->images = fr_image_pool_create(err);
-    w->worker = w->images ? fr_worker_start(QUEUE_SLOTS, err) : NULL;
+    w->worker = w->images ? fr_worker_start_threads(WRITER_THREADS, QUEUE_SLOTS, err) : NULL;
     if (!w->worker) {
         fr_image_pool_destroy(w->images);
+        pthread_mutex_destroy(&w->lock);
         free(w);
         return NULL;
     }
@@ -184,6 +209,7 @@ fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err)
         return FR_OK;
     fr_status st = fr_worker_finish(w->worker, err);
     fr_image_pool_destroy(w->images);
+    pthread_mutex_destroy(&w->lock);
     if (stats) {
         stats->data_ms += w->data_ms;
         stats->encode_ms += w->encode_ms;

@@ -4,7 +4,9 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include <pthread.h>
 #include <stdlib.h>
+#include <time.h>
 
 #include "flatride/worker.h"
 
@@ -75,11 +77,89 @@ static void first_error_stops_the_rest(void **state)
     assert_int_equal(fr_worker_finish(NULL, &err), FR_OK);
 }
 
+/* Several threads: every job runs once and is freed once, at most queue_slots at a time;
+ * the error kept is the earliest submitted job's, whichever failed first in time. */
+typedef struct shared {
+    pthread_mutex_t lock;
+    int ran[64];
+    int active, most_active, n_freed;
+} shared;
+
+typedef struct tjob {
+    shared *sh;
+    int id, fail;
+} tjob;
+
+static fr_status trun(void *p, fr_error *err)
+{
+    tjob *j = p;
+    pthread_mutex_lock(&j->sh->lock);
+    j->sh->ran[j->id]++;
+    if (++j->sh->active > j->sh->most_active)
+        j->sh->most_active = j->sh->active;
+    pthread_mutex_unlock(&j->sh->lock);
+    /* the earlier failing job takes longer, so it fails after the later one */
+    struct timespec ts = {0, j->fail == 1 ? 20000000 : 1000000};
+    nanosleep(&ts, NULL);
+    pthread_mutex_lock(&j->sh->lock);
+    j->sh->active--;
+    pthread_mutex_unlock(&j->sh->lock);
+    return j->fail ? fr_error_set(err, FR_ERR_IO, "job %d failed", j->id) : FR_OK;
+}
+
+static void trelease(void *p)
+{
+    tjob *j = p;
+    pthread_mutex_lock(&j->sh->lock);
+    j->sh->n_freed++;
+    pthread_mutex_unlock(&j->sh->lock);
+    free(j);
+}
+
+static void threads_share_the_queue(void **state)
+{
+    (void)state;
+    shared sh = {.lock = PTHREAD_MUTEX_INITIALIZER};
+    fr_error err = {0};
+    fr_worker *w = fr_worker_start_threads(2, 2, &err);
+    assert_non_null(w);
+    for (int i = 0; i < 64; i++) {
+        tjob *j = malloc(sizeof *j);
+        *j = (tjob){&sh, i, 0};
+        fr_worker_submit(w, trun, trelease, j);
+    }
+    assert_int_equal(fr_worker_finish(w, &err), FR_OK);
+    for (int i = 0; i < 64; i++)
+        assert_int_equal(sh.ran[i], 1);
+    assert_int_equal(sh.n_freed, 64);
+    assert_true(sh.most_active >= 1 && sh.most_active <= 2);
+}
+
+static void threads_keep_the_earliest_error(void **state)
+{
+    (void)state;
+    shared sh = {.lock = PTHREAD_MUTEX_INITIALIZER};
+    fr_error err = {0};
+    fr_worker *w = fr_worker_start_threads(2, 2, &err);
+    for (int i = 0; i < 8; i++) {
+        tjob *j = malloc(sizeof *j);
+        *j = (tjob){&sh, i, i == 2 ? 1 : i == 3 ? 2 : 0};
+        fr_worker_submit(w, trun, trelease, j);
+    }
+    assert_int_equal(fr_worker_finish(w, &err), FR_ERR_IO);
+    assert_string_equal(err.message, "job 2 failed");
+    assert_int_equal(sh.n_freed, 8);
+    for (int i = 5; i < 8; i++) /* started after both failures were known */
+        assert_int_equal(sh.ran[i], 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(jobs_run_in_order),
         cmocka_unit_test(first_error_stops_the_rest),
+        cmocka_unit_test(threads_share_the_queue),
+        cmocka_unit_test(threads_keep_the_earliest_error),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

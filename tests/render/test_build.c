@@ -57,8 +57,8 @@ static void bounds(const rbuild *b, size_t first, size_t count, double box[4])
     }
 }
 
-/* One segment: one quad drawn straight (no max accumulation), reaching hw + 1 px across and
- * 1 px past each butt end; the fragment shader gets the segment and the half width. */
+/* One segment: one quad drawn straight (no max accumulation), reaching hw + 0.5625 px across
+ * and 0.5625 px past each butt end; the fragment shader gets the segment and the half width. */
 static void single_segment_is_one_direct_quad(void **state)
 {
     (void)state;
@@ -73,10 +73,10 @@ static void single_segment_is_one_direct_quad(void **state)
     assert_int_equal(b.ops[0].sw, W);
     double box[4];
     bounds(&b, b.ops[0].first, 6, box);
-    assert_float_equal(box[0], 9, 1e-6);
-    assert_float_equal(box[2], 51, 1e-6);
-    assert_float_equal(box[1], 18, 1e-6);
-    assert_float_equal(box[3], 22, 1e-6);
+    assert_float_equal(box[0], 9.4375, 1e-6);
+    assert_float_equal(box[2], 50.5625, 1e-6);
+    assert_float_equal(box[1], 18.4375, 1e-6);
+    assert_float_equal(box[3], 21.5625, 1e-6);
     const rvertex *v = &b.v[0];
     assert_float_equal(v->p[0], 10, 0);
     assert_float_equal(v->p[2], 50, 0);
@@ -341,10 +341,82 @@ static void far_polygon_is_clipped(void **state)
     rbuild_free(&b);
 }
 
+/* The stroke shader's coverage (shaders.h) at pixel centre (px, py) of a segment vertex. */
+static double stroke_coverage(const rvertex *v, double px, double py)
+{
+    double ax = v->p[0], ay = v->p[1], dx = v->p[2] - ax, dy = v->p[3] - ay;
+    double len = hypot(dx, dy), ux = len > 0 ? dx / len : 1, uy = len > 0 ? dy / len : 0;
+    double apx = px - ax, apy = py - ay, t = apx * ux + apy * uy;
+    double dist = fabs(ux * apy - uy * apx);
+    bool r0 = v->q[2] > 0.5, r1 = v->q[3] > 0.5;
+    if ((t < 0 && r0) || (t > len && r1)) {
+        double tc = fmin(fmax(t, 0), len);
+        dist = hypot(px - (ax + ux * tc), py - (ay + uy * tc));
+    }
+    double cov = fmin(fmax(v->q[0] + 0.5 - dist, 0), 1) * v->q[1];
+    if (!r0)
+        cov *= fmin(fmax(t + 0.5, 0), 1);
+    if (!r1)
+        cov *= fmin(fmax(len - t + 0.5, 0), 1);
+    return cov;
+}
+
+/* Twice the signed area of (a, b, p): which side of a->b p lies on. */
+static double side(const rvertex *a, const rvertex *b, double px, double py)
+{
+    return (b->x - a->x) * (py - a->y) - (b->y - a->y) * (px - a->x);
+}
+
+/* Every pixel centre a segment covers at all lies inside its quad, with room for the
+ * rasteriser's vertex snapping (1/256 px): the quad is tight, never short. Widths and angles
+ * as charts draw them, butt and round ends. */
+static void stroke_quads_hold_all_coverage(void **state)
+{
+    (void)state;
+    const float widths[] = {0.5f, 1, 1.5f, 2, 2.5f, 3, 4.5f};
+    int checked = 0;
+    for (size_t wi = 0; wi < sizeof widths / sizeof widths[0]; wi++)
+        for (int k = 0; k < 24; k++) {
+            double ang = k * 0.2618 + 0.05, l = 7.3 + k;
+            float xy[6] = {60.3f, 50.7f, (float)(60.3 + l * cos(ang)), (float)(50.7 + l * sin(ang)),
+                           (float)(60.3 + l * cos(ang) + 9), (float)(50.7 + l * sin(ang) - 4)};
+            rbuild b = {0};
+            fr_draw_cmd c = stroke(xy, k % 2 ? 3 : 2, widths[wi]);
+            build(&b, &c);
+            for (size_t q = 0; q < b.n_ops; q++) {
+                const rop *o = &b.ops[q];
+                if (o->kind != ROP_STROKE_DIRECT && o->kind != ROP_STROKE_MAX)
+                    continue;
+                for (size_t i = o->first; i + 5 < o->first + o->count + 1; i += 6) {
+                    const rvertex *v = &b.v[i]; /* two triangles: 0 1 2, 0 2 3 of the quad */
+                    const rvertex *c4[4] = {&v[0], &v[1], &v[2], &v[5]};
+                    for (int py = 0; py < H; py++)
+                        for (int px = 0; px < W; px++) {
+                            double x = px + 0.5, y = py + 0.5;
+                            if (stroke_coverage(v, x, y) <= 0)
+                                continue;
+                            checked++;
+                            double s0 = side(c4[0], c4[1], x, y);
+                            for (int e = 0; e < 4; e++) {
+                                double se = side(c4[e], c4[(e + 1) % 4], x, y);
+                                double edge = hypot(c4[(e + 1) % 4]->x - c4[e]->x,
+                                                    c4[(e + 1) % 4]->y - c4[e]->y);
+                                /* same side as the others, by more than the snapping */
+                                assert_true(se * (s0 >= 0 ? 1 : -1) > edge / 256.0);
+                            }
+                        }
+                }
+            }
+            rbuild_free(&b);
+        }
+    assert_true(checked > 1000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(single_segment_is_one_direct_quad),
+        cmocka_unit_test(stroke_quads_hold_all_coverage),
         cmocka_unit_test(polyline_joins_round_and_composites_tiles),
         cmocka_unit_test(dashes_cut_the_line),
         cmocka_unit_test(far_points_are_clipped),
