@@ -21,8 +21,7 @@ typedef struct program {
 /* One small program per kind of geometry (shaders.h says why). */
 typedef enum prog_id {
     PROG_STROKE, /* stroke segments */
-    PROG_TEXT,   /* glyph quads */
-    PROG_FILL,   /* rectangles and convex fills */
+    PROG_SHAPE,  /* glyph quads, rectangles and convex fills */
     PROG_FRINGE, /* polygon edge fringes */
     PROG_SOLID,  /* colour only: composites and stencil passes (large areas) */
     PROG_COUNT
@@ -31,8 +30,8 @@ typedef enum prog_id {
 static const struct {
     const char *source, *name;
 } prog_sources[PROG_COUNT] = {
-    [PROG_STROKE] = {fr_shader_stroke, "stroke"}, [PROG_TEXT] = {fr_shader_text, "text"},
-    [PROG_FILL] = {fr_shader_fill, "fill"},       [PROG_FRINGE] = {fr_shader_fringe, "fringe"},
+    [PROG_STROKE] = {fr_shader_stroke, "stroke"}, [PROG_SHAPE] = {fr_shader_shape, "shape"},
+    [PROG_FRINGE] = {fr_shader_fringe, "fringe"},
     [PROG_SOLID] = {fr_shader_solid, "solid"},
 };
 
@@ -439,9 +438,7 @@ static void execute(fr_renderer *r, int w, int h)
         case ROP_RECT:
         case ROP_TEXT:
             /* Blend state changes cost llvmpipe ~0.15 ms each: set only when different. */
-            USE(o->kind == ROP_STROKE_DIRECT ? PROG_STROKE
-                : o->kind == ROP_RECT        ? PROG_FILL
-                                             : PROG_TEXT);
+            USE(o->kind == ROP_STROKE_DIRECT ? PROG_STROKE : PROG_SHAPE);
             if (!over) {
                 blend_over();
                 over = true;

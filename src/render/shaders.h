@@ -30,12 +30,13 @@ static const char fr_shader_vertex[] =
     "    gl_Position = vec4(a_pos / u_size * 2.0 - 1.0, 0.0, 1.0);\n"
     "}\n";
 
-/* Geometry kinds (rvertex.mode). Each kind has its own small program: llvmpipe runs every
- * branch of a shader for every fragment (masked), so one program for all kinds made a
- * stroke pixel pay for the text fetch and the fill arithmetic too (measured: 100 one-pixel
- * lines 800 px long took 7.2 ms with the general program, 3.6 ms with a stroke-only one). The
- * fill program keeps three kinds (rect, solid, ramp) that are cheap together and that one
- * convex fill mixes. */
+/* Geometry kinds (rvertex.mode) and their programs. llvmpipe runs every branch of a shader
+ * for every fragment (masked), so with one program for all kinds a stroke pixel paid for the
+ * text fetch and the fill arithmetic too (100 one-pixel lines 800 px long: 7.2 ms with the
+ * general program, 3.6 ms with a stroke-only one). Strokes, most of a chart's pixels, get a
+ * program of their own; glyphs and fills share one ("shape"), since every program costs a
+ * few shader variants per process (one chart: +12% time with text and fills apart, +4%
+ * together); polygon fringes and solid passes have theirs. */
 #define FR_MODE_STROKE 0.0f
 #define FR_MODE_RECT 1.0f
 #define FR_MODE_TEXT 2.0f
@@ -82,23 +83,19 @@ static const char fr_shader_stroke[] =
     "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
     "}\n";
 
-static const char fr_shader_text[] =
+/* Glyphs (text), rectangles (rect) and convex fills (solid interior, ramp edges): the kinds
+ * that are not strokes. */
+static const char fr_shader_shape[] =
     FR_FRAGMENT_HEAD
     "uniform sampler2D u_atlas;\n"
-    "void main() {\n"
-    "    float cov = texelFetch(u_atlas, ivec2(floor(v_uv)), 0).r;\n"
-    "    o_color = vec4(v_color.rgb, v_color.a * cov);\n"
-    "}\n";
-
-/* Rectangles (rect), convex fills (solid interior, ramp edges). */
-static const char fr_shader_fill[] =
-    FR_FRAGMENT_HEAD
     "void main() {\n"
     "    vec2 p = gl_FragCoord.xy;\n"
     "    float cov = 1.0;\n"
     "    if (v_mode < 1.5) {\n"
     "        vec2 e = max(min(p + 0.5, v_p.zw) - max(p - 0.5, v_p.xy), vec2(0.0));\n"
     "        cov = e.x * e.y;\n"
+    "    } else if (v_mode < 2.5) {\n"
+    "        cov = texelFetch(u_atlas, ivec2(floor(v_uv)), 0).r;\n"
     "    } else if (v_mode > 4.5) {\n"
     "        cov = clamp(v_q.x - dot(p - v_p.xy, v_p.zw), 0.0, 1.0);\n"
     "    }\n"

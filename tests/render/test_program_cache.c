@@ -125,7 +125,7 @@ static void stores_then_loads_the_same_pixels(void **state)
         fr_image_destroy(first);
         skip(); /* a driver without program binary formats (Mesa's shader cache disabled) */
     }
-    assert_int_equal(n, 5); /* stroke, text, fill, fringe and solid programs */
+    assert_int_equal(n, 4); /* stroke, shape, fringe and solid programs */
     fr_image *second = render_once(); /* loads */
     assert_same_pixels(plain, first);
     assert_same_pixels(plain, second);
