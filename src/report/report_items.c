@@ -419,7 +419,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
         width_px = b->image->width_px, height_px = b->image->height_px;
     }
 
-    /* The data behind the item: written by the writer thread once the page has what it
+    /* The data behind the item: written by a writer thread once the page has what it
      * needs from it, or here when the report embeds its files. */
     char csv_rel[160], png_rel[160];
     snprintf(csv_rel, sizeof csv_rel, "data/%s.csv", stem);

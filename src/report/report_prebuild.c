@@ -1,10 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The report's model thread: runs each item's model part (fr_item_build: applies check,
- * dataset, chart description) one item ahead of the main thread, which owns the GL context
+ * dataset, chart description) ahead of the main thread, which owns the GL context
  * and only lays out and draws. Without it the main thread computed, drew and waited for the
  * rasteriser in turn, and its chain was the report's wall time. The thread also formats each
- * item's CSV, which would otherwise lengthen the writer thread's chain (PNG deflate), the
+ * item's CSV, which would otherwise lengthen the writer threads' chain (PNG deflate), the
  * longest of the three. Items are built in the order the report asks for them; each result
  * depends only on its item, so the output is the same whatever the timing. At most AHEAD
  * results wait (datasets and CSV text of a few MB).

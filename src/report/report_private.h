@@ -159,7 +159,7 @@ typedef struct rp_csv {
 void rp_csv_format(const fr_dataset *data, rp_csv *csv);
 void rp_csv_free(rp_csv *csv);
 
-/* ---- the writer thread: CSV and PNG of each item while the next one renders ---- */
+/* ---- the writer threads: CSV and PNG of each item while the next one renders ---- */
 typedef struct rp_writer rp_writer;
 /* Start the thread; it alone writes into files until rp_writer_finish. */
 rp_writer *rp_writer_start(rp_files *files, fr_error *err);
@@ -180,7 +180,7 @@ fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, rp_csv *csv, co
  * any; adds the thread's time to stats->data_ms and encode_ms. */
 fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
 
-/* ---- the model thread: each item's model part one item ahead of drawing ---- */
+/* ---- the model thread: each item's model part and CSV, ahead of drawing ---- */
 typedef struct rp_prebuild rp_prebuild;
 typedef struct fr_item_built fr_item_built;
 /* Start building defs[0..n) for v, in that order (the order the report takes them). */
