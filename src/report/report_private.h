@@ -165,10 +165,10 @@ typedef struct rp_writer rp_writer;
 rp_writer *rp_writer_start(rp_files *files, fr_error *err);
 /* Queue data (ownership passes to the writer, also on failure) and the image *image (NULL for
  * tables), to be written as csv_rel and png_rel. csv (NULL or not ready: the writer formats
- * data itself) is data already formatted; the writer takes its text. The writer takes the image itself and puts a
- * recycled one (of unspecified size and pixels: the renderer resizes it) in its place, so no
- * pixels are copied; on failure *image is still a valid image. Blocks while the queue is
- * full. */
+ * data itself) is data already formatted; the writer takes its text. The writer takes the
+ * image itself and puts a recycled one (of unspecified size and pixels: the renderer resizes
+ * it) in its place, so no pixels are copied; when no image can be had, *image is NULL and
+ * the error is returned. Blocks while both writer threads are busy. */
 fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_image **image,
                            const char *csv_rel, const char *png_rel, fr_error *err);
 /* As rp_writer_submit for a figure already encoded: bytes (ownership passes to the writer,

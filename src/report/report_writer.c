@@ -165,17 +165,19 @@ fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_image
     take_csv(j, csv);
     snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
     if (image) {
-        /* The job takes the drawn image; the next figure is drawn into a recycled one. */
-        fr_image *next = fr_image_pool_take(w->images, err);
-        if (!next) {
-            free_job(j);
-            return err->status;
-        }
-        j->image = *image;
-        *image = next;
+        j->image = *image; /* the job takes the drawn image */
+        *image = NULL;
         snprintf(j->png_rel, sizeof j->png_rel, "%s", png_rel);
     }
     fr_worker_submit(w->worker, run_job, free_job, j);
+    if (image) {
+        /* The next figure is drawn into a recycled image, taken once the job is queued: a
+         * job that finished meanwhile has given its image back, so three images at most
+         * exist (two encoding, one drawing) rather than four. */
+        *image = fr_image_pool_take(w->images, err);
+        if (!*image)
+            return err->status;
+    }
     /* A failed write stops the report at the next item rather than at the end. */
     return fr_worker_status(w->worker, err);
 }
