@@ -151,6 +151,14 @@ static void exact_e(double v, int p, decimal *d)
  * for 1e-5 <= |v| < 1e16, where export values mostly are: v = m 2^q with m < 2^53, and
  * v 10^k = m 5^k 2^(q+k) with 5^k < 2^56 here, so m 5^k fits in 128 bits and one shift
  * gives the digits with the exact remainder. Returns false outside that range. */
+/* 5^k for k = 0..27 (5^27 < 2^64). */
+static const uint64_t POW5[] = {
+    1u, 5u, 25u, 125u, 625u, 3125u, 15625u, 78125u, 390625u, 1953125u, 9765625u, 48828125u,
+    244140625u, 1220703125u, 6103515625u, 30517578125u, 152587890625u, 762939453125u,
+    3814697265625u, 19073486328125u, 95367431640625u, 476837158203125u, 2384185791015625u,
+    11920928955078125u, 59604644775390625u, 298023223876953125u, 1490116119384765625u,
+    7450580596923828125u};
+
 static bool wide_digits_int(double v, decimal *d)
 {
     double a = fabs(v);
@@ -163,9 +171,9 @@ static bool wide_digits_int(double v, decimal *d)
     int e10 = (int)floor(log10(a));
     for (int attempt = 0; attempt < 3; attempt++) {
         int k = WIDE_DIGITS - 1 - e10; /* 4 <= k <= 25 */
-        unsigned __int128 n = m;
-        for (int i = 0; i < k; i++)
-            n *= 5;
+        if (k < 0 || k >= (int)(sizeof POW5 / sizeof POW5[0]))
+            return false;
+        unsigned __int128 n = (unsigned __int128)m * POW5[k]; /* one multiply, not k */
         int s = q + k;
         if (s >= 0) {
             n <<= s;
