@@ -217,8 +217,38 @@ fr_status rp_unmark_build_dir(const char *tmp_dir, fr_error *err)
     return FR_OK;
 }
 
-/* Whether the directory path is a build of a killed run: ours (same owner, flatride's marker
- * or a finished report inside) and unlocked. A build in progress holds the lock, so it fails
+/* Whether the directory (dir_fd) holds only flatride's marker cut short (a prefix of its
+ * text): what a run killed while writing the marker leaves. An empty directory is not taken
+ * for one: it may be the user's. */
+static bool marker_cut_short_fd(int dir_fd)
+{
+    int walk_fd = fcntl(dir_fd, F_DUPFD_CLOEXEC, 0);
+    DIR *d = walk_fd >= 0 ? fdopendir(walk_fd) : NULL;
+    if (!d) {
+        if (walk_fd >= 0)
+            close(walk_fd);
+        return false;
+    }
+    bool only_marker = true, has_marker = false;
+    for (struct dirent *e; only_marker && (e = readdir(d));) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+            continue;
+        has_marker = strcmp(e->d_name, RP_BUILD_MARKER) == 0;
+        only_marker = has_marker;
+    }
+    closedir(d);
+    if (!only_marker || !has_marker)
+        return false;
+    size_t len = 0;
+    char *marker = read_small_file(dir_fd, RP_BUILD_MARKER, 4096, &len);
+    bool prefix = marker && len < strlen(RP_BUILD_MARKER_TEXT) &&
+                  memcmp(marker, RP_BUILD_MARKER_TEXT, len) == 0;
+    free(marker);
+    return prefix;
+}
+
+/* Whether the directory path is a build of a killed run: ours (same owner, flatride's marker,
+ * a finished report inside, or only that marker cut short) and unlocked. A build in progress holds the lock, so it fails
  * the test; so does everything the user made. Returns the directory's descriptor, holding
  * its lock (close it after the removal), or -1. */
 static int lock_stale_own_build(const char *path)
@@ -233,7 +263,7 @@ static int lock_stale_own_build(const char *path)
         char *marker = read_small_file(fd, RP_BUILD_MARKER, 4096, &len);
         char why[512];
         ok = (marker && strcmp(marker, RP_BUILD_MARKER_TEXT) == 0) ||
-             owned_report_fd(fd, why, sizeof why);
+             owned_report_fd(fd, why, sizeof why) || marker_cut_short_fd(fd);
         free(marker);
     }
     if (ok && flock(fd, LOCK_EX | LOCK_NB) == 0)

@@ -147,6 +147,9 @@ if [ "$report_ok" = 1 ]; then
   marker='flatride report build directory (removed when the build ends)'
   mkdir -p "$mnt/report.tmp-Zz9Yy8" && printf '%s\n' "$marker" >"$mnt/report.tmp-Zz9Yy8/.flatride-build"
   mkdir -p "$mnt/report.tmp-backup" && echo precious >"$mnt/report.tmp-backup/notes.txt"
+  # a run killed while writing its build marker
+  mkdir -p "$mnt/report.tmp-Part01"
+  printf 'flatride report bui' >"$mnt/report.tmp-Part01/.flatride-build"
   if command -v flock >/dev/null; then
     mkdir -p "$mnt/report.tmp-Busy01"
     # the lock holder is the sleeping process itself, so killing it frees the mount

@@ -65,6 +65,9 @@ if "$bin" report -q -o empty --self-contained >stdout.txt 2>stderr.txt && [ -f e
 # ---- stale build directories: only flatride's own (marker inside, unlocked) are removed
 mkdir rep.tmp-backup && echo precious >rep.tmp-backup/data.txt          # the user's
 mkdir rep.tmp-Ab12Cd                                                    # the user's, empty
+mkdir rep.tmp-Pp5Cut && printf 'flatride report' >rep.tmp-Pp5Cut/.flatride-build  # marker cut short
+mkdir rep.tmp-Nn4Usr && printf 'flatride report' >rep.tmp-Nn4Usr/.flatride-build \
+  && echo mine >rep.tmp-Nn4Usr/notes.txt                                # not only the marker
 mkdir rep.tmp-Zz9Yy8 && printf 'flatride report build directory (removed when the build ends)\n' >rep.tmp-Zz9Yy8/.flatride-build \
   && echo half >rep.tmp-Zz9Yy8/index.html                               # a killed build
 cp -r rep rep.tmp-Qq7Rr6                                                # killed after the swap
@@ -77,6 +80,8 @@ fi
 if "$bin" report -q -o rep >stdout.txt 2>stderr.txt; then ok; else bad "report beside stale builds: $(cat stderr.txt)"; fi
 [ "$(cat rep.tmp-backup/data.txt 2>/dev/null)" = precious ] && ok || bad "the user's rep.tmp-backup/ was removed"
 [ -d rep.tmp-Ab12Cd ] && ok || bad "the user's empty rep.tmp-Ab12Cd/ was removed"
+[ ! -e rep.tmp-Pp5Cut ] && ok || bad "a killed build's directory (marker cut short) was left"
+[ "$(cat rep.tmp-Nn4Usr/notes.txt 2>/dev/null)" = mine ] && ok || bad "rep.tmp-Nn4Usr/ (a file beside a short marker) was removed"
 [ ! -e rep.tmp-Zz9Yy8 ] && ok || bad "a killed build's directory (marker inside) was left"
 [ ! -e rep.tmp-Qq7Rr6 ] && ok || bad "a killed build's finished report was left"
 if [ -n "$holder" ]; then
