@@ -113,6 +113,26 @@ static void strip_unit(char *name)
  * accelerations and areas built on them, share one scale per column, or per table when the
  * rows carry their own units (a "unit" column): body scale when the largest is >= 1 m. The
  * "shown" column of such tables (the figure's own formatting) is left out. */
+
+/* Whether row r (a weight in N) is row m (a mass in kg) times g in every numeric column: in a
+ * document that shows weights as the mass they weigh, the two rows would read the same. */
+static bool weight_repeats_mass(const fr_dataset *ds, size_t t, size_t r, size_t m, size_t nc,
+                                size_t unit_col)
+{
+    bool any = false;
+    for (size_t c = 0; c < nc; c++) {
+        if (c == unit_col)
+            continue;
+        fr_cell_view w = fr_dataset_table_cell(ds, t, r, c), k = fr_dataset_table_cell(ds, t, m, c);
+        if (w.kind != FR_CELL_NUMBER || k.kind != FR_CELL_NUMBER)
+            continue;
+        if (!(fabs(w.value - k.value * FR_G_M_PER_S2) <= 1e-9 * fabs(w.value)))
+            return false;
+        any = true;
+    }
+    return any;
+}
+
 static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
 {
     const fr_vehicle *v = b->vehicle;
@@ -182,15 +202,23 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
     }
     fr_mval_set(tab, "columns", cols);
     fr_mval *rows = fr_mval_list();
+    int prev_kind = -1;
+    size_t prev_row = 0;
     for (size_t r = 0; r < nr; r++) {
-        fr_mval *row = fr_mval_object();
-        fr_mval *cells = fr_mval_list();
         int rk = -1;
         if (unit_col != (size_t)-1) {
             fr_cell_view label = fr_dataset_table_cell(ds, t, r, 0);
             rk = fr_display_kind_of_quantity(fr_dataset_table_cell(ds, t, r, unit_col).text,
                                              label.kind == FR_CELL_NUMBER ? NULL : label.text);
         }
+        bool repeats = rk == FR_DISPLAY_WEIGHT && prev_kind == FR_KIND_MASS &&
+                       weight_repeats_mass(ds, t, r, prev_row, nc, unit_col);
+        prev_kind = rk;
+        prev_row = r;
+        if (repeats)
+            continue; /* the document shows weights as masses: the row above says it */
+        fr_mval *row = fr_mval_object();
+        fr_mval *cells = fr_mval_list();
         fr_display_scale rs = lengthlike(rk) ? row_scale : FR_SCALE_PART;
         for (size_t c = 0; c < nc; c++) {
             if (skip[c])

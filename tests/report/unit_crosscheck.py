@@ -188,6 +188,17 @@ class Checker:
         shown_unit_col = None
         if t["unit_col"]:
             shown_unit_col = [h.lower() for h in t["head"]].index("unit")
+        # A weight shown as its mass must not repeat the mass row above it word for word
+        # ("sprung mass for 1 Hz 377.4 kg" then "sprung weight for 1 Hz 377.4 kg").
+        prev = None
+        for row in t["rows"]:
+            label = row[0]["text"].strip() if row else ""
+            shown = [c["text"].strip() for c in row[1:]]
+            if (prev and WEIGHT_NAME.search(label) and "mass" in prev[0] and shown == prev[1]
+                    and any(u in shown for u in WEIGHT_UNITS)):
+                self.failures.append("%s/%s (%s): %r repeats %r" %
+                                     (t["item"], t["table"], self.vehicle, label, prev[0]))
+            prev = (label, shown)
         for row in t["rows"]:
             for ci, cell in enumerate(row):
                 ref = cell["attrs"].get("data-ref")
