@@ -94,7 +94,7 @@ FP_BUILD(fp_build_modes)
      * group per row (a row is all full or all short); the chart places them and shortens or
      * leaves out what does not fit. */
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
-        .title = "Kinetic energy share per coordinate; labels: undamped | damped Im(\xce\xbb)/2\xcf\x80 and damping ratio",
+        .title = "Kinetic energy share per coordinate",
         .x = { .label = "Mode", .min = 0.4, .max = n + 0.6, .tick_step = 1, .grid = FR_GRID_NONE },
         .y = { .label = "Share of the mode's kinetic energy", .min = 0, .max = 1.4,
                .tick_step = 0.2 },
@@ -168,6 +168,14 @@ FP_BUILD(fp_build_modes)
     }
     /* colour key along the top, offset from the bars so that it does not read as a label */
     const double y_key = 1.32;
+    /* What the frequency labels show, in their group: when they take their short forms (the
+     * undamped frequency alone) this says so too. */
+    fr_panel_add_text(p, &(fr_annotation){ .text = "labels: undamped | damped Im(\xce\xbb)/2\xcf\x80, damping ratio \xce\xb6",
+                                           .short_text = "labels: undamped frequency",
+                                           .x = n + 0.5, .y = y_key,
+                                           .anchor = FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE,
+                                           .color = { 70, 70, 70, 255 }, .priority = FR_PRIORITY_LOW,
+                                           .placement = FR_PLACE_STILL, .group = 3 });
     fr_panel_add_text(p, &(fr_annotation){ .text = "coordinate colours:", .x = 0.5, .y = y_key,
                                            .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
                                            .color = { 70, 70, 70, 255 }, .priority = FR_PRIORITY_LOW });
