@@ -22,16 +22,21 @@
  * libOSMesa and creates the context (one ahead: 4% slower wall time, same peak memory). */
 enum { AHEAD = 3 };
 
+/* One item of the list: what the model thread made of it, once done. */
+typedef struct slot {
+    const fr_figure_def *def;
+    fr_item_built built;
+    rp_csv csv;  /* the item's data as CSV (not ready where formatting failed) */
+    bool done;
+} slot;
+
 struct rp_prebuild {
     pthread_t thread;
     pthread_mutex_t lock;
     pthread_cond_t changed;
     const fr_vehicle *vehicle;
     bool review;                   /* fr_item_request.review of every item */
-    const fr_figure_def **defs;
-    fr_item_built *built;
-    rp_csv *csv;                   /* each item's data as CSV (empty where it failed) */
-    bool *done;
+    slot *items;
     size_t n, taken;
     bool closing;
     fenv_t fenv; /* the main thread's floating-point environment */
@@ -53,17 +58,17 @@ static void *prebuild_main(void *arg)
         if (stop)
             break;
         /* the plan asked fr_item_applies already and gave only the items that apply */
-        fr_item_request req = {.def = p->defs[i], .vehicle = p->vehicle, .applies_checked = true,
-                               .review = p->review};
+        fr_item_request req = {.def = p->items[i].def, .vehicle = p->vehicle,
+                               .applies_checked = true, .review = p->review};
         fr_item_built b;
         fr_item_build(&req, &b);
         rp_csv csv = {0};
         if (b.status == FR_OK && b.data)
             rp_csv_format(b.data, &csv);
         pthread_mutex_lock(&p->lock);
-        p->built[i] = b;
-        p->csv[i] = csv;
-        p->done[i] = true;
+        p->items[i].built = b;
+        p->items[i].csv = csv;
+        p->items[i].done = true;
         pthread_cond_broadcast(&p->changed);
         pthread_mutex_unlock(&p->lock);
     }
@@ -74,25 +79,16 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure
                                size_t n, fr_error *err)
 {
     rp_prebuild *p = calloc(1, sizeof *p);
-    if (p) {
-        p->defs = malloc((n ? n : 1) * sizeof *p->defs);
-        p->built = calloc(n ? n : 1, sizeof *p->built);
-        p->csv = calloc(n ? n : 1, sizeof *p->csv);
-        p->done = calloc(n ? n : 1, sizeof *p->done);
-    }
-    if (!p || !p->defs || !p->built || !p->csv || !p->done) {
-        if (p) {
-            free(p->defs);
-            free(p->built);
-            free(p->csv);
-            free(p->done);
-        }
+    slot *items = calloc(n ? n : 1, sizeof *items);
+    if (!p || !items) {
         free(p);
+        free(items);
         fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         return NULL;
     }
     for (size_t i = 0; i < n; i++)
-        p->defs[i] = defs[i];
+        items[i].def = defs[i];
+    p->items = items;
     p->n = n;
     p->vehicle = v;
     p->review = review;
@@ -102,10 +98,7 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure
     if (pthread_create(&p->thread, NULL, prebuild_main, p) != 0) {
         pthread_cond_destroy(&p->changed);
         pthread_mutex_destroy(&p->lock);
-        free(p->defs);
-        free(p->built);
-        free(p->csv);
-        free(p->done);
+        free(items);
         free(p);
         fr_error_set(err, FR_ERR_NOMEM, "cannot start a thread");
         return NULL;
@@ -119,14 +112,15 @@ bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *o
     if (!p)
         return false;
     pthread_mutex_lock(&p->lock);
-    bool next = p->taken < p->n && p->defs[p->taken] == def;
+    bool next = p->taken < p->n && p->items[p->taken].def == def;
     if (next) {
-        while (!p->done[p->taken])
+        slot *it = &p->items[p->taken];
+        while (!it->done)
             pthread_cond_wait(&p->changed, &p->lock);
-        *out = p->built[p->taken];
-        p->built[p->taken] = (fr_item_built){0};
-        *csv_out = p->csv[p->taken];
-        p->csv[p->taken] = (rp_csv){0};
+        *out = it->built;
+        *csv_out = it->csv;
+        it->built = (fr_item_built){0};
+        it->csv = (rp_csv){0};
         p->taken++;
         pthread_cond_broadcast(&p->changed);
     }
@@ -143,16 +137,13 @@ void rp_prebuild_stop(rp_prebuild *p)
     pthread_cond_broadcast(&p->changed);
     pthread_mutex_unlock(&p->lock);
     pthread_join(p->thread, NULL);
-    for (size_t i = 0; i < p->n; i++)
-        if (p->done[i]) {
-            fr_item_built_release(&p->built[i]);
-            rp_csv_free(&p->csv[i]);
+    for (size_t i = 0; i < p->n; i++) /* taken ones are zeroed; unbuilt ones hold nothing */
+        if (p->items[i].done) {
+            fr_item_built_release(&p->items[i].built);
+            rp_csv_free(&p->items[i].csv);
         }
     pthread_cond_destroy(&p->changed);
     pthread_mutex_destroy(&p->lock);
-    free(p->defs);
-    free(p->built);
-    free(p->csv);
-    free(p->done);
+    free(p->items);
     free(p);
 }
