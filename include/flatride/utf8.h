@@ -11,6 +11,7 @@
 #ifndef FLATRIDE_UTF8_H
 #define FLATRIDE_UTF8_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -43,5 +44,9 @@ size_t fr_text_find_fault_in_lines(const char *s, size_t n, int *line, uint32_t 
  * U+001B". Returns buf. */
 const char *fr_text_fault_describe(const char *s, size_t at, fr_text_fault fault,
                                    uint32_t codepoint, char *buf, size_t buf_size);
+
+/* fr_text_find_fault and fr_text_fault_describe in one: true when s[0..n) has a fault, with
+ * its offset in *at and its description in what. */
+bool fr_text_first_fault(const char *s, size_t n, size_t *at, char *what, size_t what_size);
 
 #endif

@@ -198,15 +198,11 @@ fr_status fr_cli_line_words(char *line, size_t len, const char *path, int line_n
     *n_words = 0;
     if (len && line[len - 1] == '\r')
         line[--len] = '\0';
-    uint32_t cp;
-    fr_text_fault fault;
-    size_t bad_at = fr_text_find_fault(line, len, &cp, &fault);
-    if (bad_at < len) {
-        char what[64];
+    size_t bad_at;
+    char what[64];
+    if (fr_text_first_fault(line, len, &bad_at, what, sizeof what))
         return fr_error_set_at(err, FR_ERR_INPUT, path, line_no, "%s at byte %zu: not a text %s",
-                               fr_text_fault_describe(line, bad_at, fault, cp, what, sizeof what),
-                               bad_at + 1, kind);
-    }
+                               what, bad_at + 1, kind);
     const char *problem = NULL;
     int n = fr_cli_split_words(line, words, max, &problem);
     if (n < 0)

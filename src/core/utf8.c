@@ -97,3 +97,14 @@ const char *fr_text_fault_describe(const char *s, size_t at, fr_text_fault fault
         snprintf(buf, buf_size, "valid text");
     return buf;
 }
+
+bool fr_text_first_fault(const char *s, size_t n, size_t *at, char *what, size_t what_size)
+{
+    uint32_t cp;
+    fr_text_fault fault;
+    *at = fr_text_find_fault(s, n, &cp, &fault);
+    if (*at >= n)
+        return false;
+    fr_text_fault_describe(s, *at, fault, cp, what, what_size);
+    return true;
+}

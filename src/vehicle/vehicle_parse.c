@@ -503,18 +503,11 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
     if (!assignment || strlen(assignment) >= sizeof buf)
         return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value");
     /* The same check a vehicle file gets, before any of it is echoed in a message. */
-    uint32_t cp;
-    fr_text_fault fault;
-    size_t n_bytes = strlen(assignment);
-    size_t bad_at = fr_text_find_fault(assignment, n_bytes, &cp, &fault);
-    if (bad_at < n_bytes) {
-        char what[64];
+    size_t bad_at;
+    char what[64];
+    if (fr_text_first_fault(assignment, strlen(assignment), &bad_at, what, sizeof what))
         return fr_error_set(err, FR_ERR_INPUT, "--set: %s at byte %zu; text must be UTF-8 "
-                            "without control characters",
-                            fr_text_fault_describe(assignment, bad_at, fault, cp, what,
-                                                   sizeof what),
-                            bad_at + 1);
-    }
+                            "without control characters", what, bad_at + 1);
     snprintf(buf, sizeof buf, "%s", assignment);
     char *eq = strchr(buf, '=');
     if (!eq)

@@ -228,17 +228,11 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
             return fr_error_set(err, FR_ERR_INPUT, "is empty");
         /* Files and --set alike: the text goes into HTML, JSON, SVG titles and back into an
          * INI file, all of which need valid UTF-8 without control characters. */
-        uint32_t cp;
-        fr_text_fault fault;
-        size_t n = strlen(text);
-        size_t at = fr_text_find_fault(text, n, &cp, &fault);
-        if (at < n) {
-            char what[64];
+        size_t at;
+        char what[64];
+        if (fr_text_first_fault(text, strlen(text), &at, what, sizeof what))
             return fr_error_set(err, FR_ERR_INPUT, "has %s at byte %zu; text must be UTF-8 "
-                                "without control characters",
-                                fr_text_fault_describe(text, at, fault, cp, what, sizeof what),
-                                at + 1);
-        }
+                                "without control characters", what, at + 1);
         /* Written back as "key = ;..." it would read as a comment: refuse it here so that
          * every vehicle flatride accepts can be shown and loaded again unchanged. */
         if (text[0] == ';' || text[0] == '#')

@@ -92,6 +92,22 @@ static void describe(void **state)
                         "control character U+001B");
 }
 
+/* Both steps in one: the offset and the description, or false for clean text. */
+static void first_fault(void **state)
+{
+    (void)state;
+    char what[64] = "unchanged";
+    size_t at = 99;
+    assert_false(fr_text_first_fault("fine \xc3\xa9", 7, &at, what, sizeof what));
+    assert_int_equal(at, 7);
+    assert_string_equal(what, "unchanged");
+    assert_true(fr_text_first_fault("ok\xe9", 3, &at, what, sizeof what));
+    assert_int_equal(at, 2);
+    assert_string_equal(what, "invalid UTF-8 (byte 0xe9)");
+    assert_true(fr_text_first_fault("a\x7f", 2, &at, what, sizeof what));
+    assert_int_equal(at, 1);
+}
+
 static void lines(void **state)
 {
     (void)state;
@@ -114,6 +130,7 @@ static void lines(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(boundaries), cmocka_unit_test(describe),
+                                       cmocka_unit_test(first_fault),
                                        cmocka_unit_test(lines)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
