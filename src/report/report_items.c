@@ -457,12 +457,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
         fr_strbuf_append(&csv_link, csv_rel);
     } else {
         double t1 = rp_now_ms();
-        if (!csv.ready) {
-            rp_csv_free(&csv);
-            st = fr_dataset_write_csv(ds, &csv.text, err);
-            if (st == FR_OK && csv.text.failed)
-                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-        }
+        st = rp_csv_ensure(ds, &csv, err);
         if (st == FR_OK)
             st = store(b, csv_rel, "text/csv", csv.text.data ? csv.text.data : "", csv.text.len,
                        &csv_link, err);

@@ -157,6 +157,8 @@ typedef struct rp_csv {
 } rp_csv;
 /* Format data into csv (ready only when it all fit in memory). */
 void rp_csv_format(const fr_dataset *data, rp_csv *csv);
+/* csv as it is when ready, else data formatted now; the formatting's error otherwise. */
+fr_status rp_csv_ensure(const fr_dataset *data, rp_csv *csv, fr_error *err);
 void rp_csv_free(rp_csv *csv);
 
 /* ---- the writer threads: CSV and PNG of each item while the next one renders ---- */

@@ -76,13 +76,7 @@ static fr_status run_job(void *p, fr_error *err)
     job *j = p;
     rp_writer *w = j->writer;
     double t0 = rp_now_ms();
-    fr_status st = FR_OK;
-    if (!j->csv.ready) {
-        rp_csv_free(&j->csv);
-        st = fr_dataset_write_csv(j->data, &j->csv.text, err);
-        if (st == FR_OK && j->csv.text.failed)
-            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    }
+    fr_status st = rp_csv_ensure(j->data, &j->csv, err);
     const fr_strbuf *csv = &j->csv.text;
     if (st == FR_OK)
         st = put(w, j->csv_rel, csv->data ? csv->data : "", csv->len, err);
@@ -104,14 +98,26 @@ static fr_status run_job(void *p, fr_error *err)
     return st;
 }
 
+fr_status rp_csv_ensure(const fr_dataset *data, rp_csv *csv, fr_error *err)
+{
+    if (csv->ready)
+        return FR_OK;
+    fr_strbuf_free(&csv->text);
+    fr_status st = fr_dataset_write_csv(data, &csv->text, err);
+    if (st == FR_OK && csv->text.failed)
+        st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    csv->ready = st == FR_OK;
+    if (!csv->ready)
+        fr_strbuf_free(&csv->text);
+    return st;
+}
+
 void rp_csv_format(const fr_dataset *data, rp_csv *csv)
 {
     double t0 = rp_now_ms();
     *csv = (rp_csv){0};
-    fr_error err = {0};
-    csv->ready = fr_dataset_write_csv(data, &csv->text, &err) == FR_OK && !csv->text.failed;
-    if (!csv->ready)
-        fr_strbuf_free(&csv->text);
+    fr_error err = {0}; /* a failure is formatted and reported again by whoever writes it */
+    (void)rp_csv_ensure(data, csv, &err);
     csv->ms = rp_now_ms() - t0;
 }
 
