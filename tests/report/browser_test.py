@@ -230,6 +230,23 @@ def check_screenshot(png, name):
     return ok
 
 
+def print_width_problems(browser):
+    """Tables wider than an A4 page's text (180 mm, 680 CSS px) in print: paper does not
+    scroll, so their last columns would be cut off."""
+    browser.send("Emulation.setEmulatedMedia", {"media": "print"})
+    browser.send("Emulation.setDeviceMetricsOverride",
+                 {"width": 680, "height": 960, "deviceScaleFactor": 1, "mobile": False})
+    wide = browser.evaluate(
+        "Array.from(document.querySelectorAll('main table')).filter(t =>"
+        " t.getBoundingClientRect().right > document.querySelector('main')"
+        ".getBoundingClientRect().right + 1).map(t => (t.closest('figure') || t)"
+        ".querySelector('figcaption') ? t.closest('figure').querySelector('figcaption')"
+        ".textContent.trim().slice(0, 40) : 'a table')")
+    browser.send("Emulation.setEmulatedMedia", {"media": ""})
+    browser.send("Emulation.clearDeviceMetricsOverride")
+    return ["printed, %s is wider than the page" % w for w in wide]
+
+
 def pdf_pages(pdf_path):
     out = subprocess.run(["pdfinfo", pdf_path], capture_output=True, text=True, check=True).stdout
     pages = int(re.search(r"^Pages:\s+(\d+)", out, re.M).group(1))
@@ -372,6 +389,7 @@ def main():
                                     {"format": "png", "captureBeyondViewport": True})
                 with open(os.path.join(work, "report-full.png"), "wb") as f:
                     f.write(base64.b64decode(full["data"]))
+                failures += ["report: %s" % p for p in print_width_problems(browser)]
             if name.startswith("slides"):
                 failures += ["%s: %s" % (name, p) for p in slide_layout_problems(browser)]
                 if name == "slides" or os.environ.get("FLATRIDE_SLIDE_SHOTS") == "all":
