@@ -704,16 +704,28 @@ void fr_vehicle_format_si(const fr_vehicle *v, fr_unit_kind kind, double si_valu
         snprintf(buf, buf_size, "%s", num);
 }
 
-void fr_vehicle_format_key(const fr_vehicle *v, const char *key, char *buf, size_t buf_size)
+/* The key's definition and slot for a format function, buf emptied; false (nothing to
+ * write) for no buffer or an unknown key. */
+static bool format_target(const fr_vehicle *v, const char *key, char *buf, size_t buf_size,
+                          const fr_key_def **k, const fr_slot **s)
 {
     if (!buf || buf_size == 0)
-        return;
+        return false;
     buf[0] = '\0';
     size_t i = resolve_key(key);
     if (i == (size_t)-1)
+        return false;
+    *k = fr_key_def_at(i);
+    *s = &v->slots[i];
+    return true;
+}
+
+void fr_vehicle_format_key(const fr_vehicle *v, const char *key, char *buf, size_t buf_size)
+{
+    const fr_key_def *k;
+    const fr_slot *s;
+    if (!format_target(v, key, buf, buf_size, &k, &s))
         return;
-    const fr_key_def *k = fr_key_def_at(i);
-    const fr_slot *s = &v->slots[i];
     switch (k->info.type) {
     case FR_KEY_TEXT:
     case FR_KEY_CHOICE:
@@ -753,14 +765,10 @@ void fr_vehicle_format_key(const fr_vehicle *v, const char *key, char *buf, size
 void fr_vehicle_format_as_key(const fr_vehicle *v, const char *key, double si_value, int sig,
                               char *buf, size_t buf_size)
 {
-    if (!buf || buf_size == 0)
+    const fr_key_def *k;
+    const fr_slot *s;
+    if (!format_target(v, key, buf, buf_size, &k, &s))
         return;
-    buf[0] = '\0';
-    size_t i = resolve_key(key);
-    if (i == (size_t)-1)
-        return;
-    const fr_key_def *k = fr_key_def_at(i);
-    const fr_slot *s = &v->slots[i];
     if (k->info.type != FR_KEY_NUMBER && k->info.type != FR_KEY_LIST)
         return;
     if (!s->given || !s->unit) {
