@@ -16,12 +16,29 @@
 
 enum { FR_ARGS_MAX_POSITIONAL = 1024, FR_ARGS_MAX_REPEAT = 64 };
 
+/* What an option's value (or a command's positional words) names on disk, so that one check
+ * (io_guard.c) can refuse an output that is an input, for every command and option. */
+typedef enum fr_io_role {
+    FR_IO_NONE = 0,
+    FR_IO_IN_VEHICLE,    /* -v: a vehicle file when fr_cli_vehicle_is_file, else a built-in */
+    FR_IO_IN_BATCH,      /* a batch file ("-": stdin) */
+    FR_IO_IN_CHECK_LIST, /* a check list */
+    FR_IO_IN_MANIFEST,   /* a checksum manifest: read, or written with --update */
+    FR_IO_IN_BASELINE,   /* a directory of baseline PNGs: read, or written with --update */
+    FR_IO_IN_TEMPLATES,  /* a templates directory */
+    FR_IO_IN_SHARD,      /* a shard's output, read by merge */
+    FR_IO_OUT_FILE,      /* a file written ("-": stdout) */
+    FR_IO_OUT_DIR,       /* a directory written */
+    FR_IO_ROLE_COUNT
+} fr_io_role;
+
 typedef struct fr_option {
     const char *long_name;  /* "width" for --width */
     char short_name;        /* 'o' for -o, or 0 */
     bool takes_value;
     bool repeatable;        /* --set may be given many times */
     const char *help;       /* one line; "PX" style metavariable first if it takes a value */
+    fr_io_role io;          /* what the value names on disk (FR_IO_NONE: nothing) */
 } fr_option;
 
 typedef struct fr_args {

@@ -19,11 +19,11 @@ enum { LIST_MAX_BYTES = 4 << 20, LIST_MAX_WORDS = 128, LIST_MAX_CASES = 10000 };
 /* The options a check-list line may carry: those of `flatride figure` that change the
  * figure (the output file is chosen by the check). */
 static const fr_option line_options[] = {
-    {"vehicle", 'v', true, false, "VEHICLE"},
-    {"set", 0, true, true, "KEY=VALUE"},
-    {"width", 0, true, false, "PX"},
-    {"height", 0, true, false, "PX"},
-    {"scale", 0, true, false, "S"},
+    {"vehicle", 'v', true, false, "VEHICLE", FR_IO_IN_VEHICLE},
+    {"set", 0, true, true, "KEY=VALUE", FR_IO_NONE},
+    {"width", 0, true, false, "PX", FR_IO_NONE},
+    {"height", 0, true, false, "PX", FR_IO_NONE},
+    {"scale", 0, true, false, "S", FR_IO_NONE},
 };
 
 static bool looks_like_file(const char *spec)

@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "commands.h"
+#include "io_guard.h"
 #include "flatride/chart.h"
 #include "flatride/datadir.h"
 #include "tune.h"
@@ -36,34 +38,8 @@ typedef struct session {
     fr_worker *writer;     /* NULL: write each PNG before returning */
     fr_image_pool *images; /* the writer's: drawn images go to its jobs and come back here */
     const char *where;     /* "file:line" of the batch line being run, for the writer's errors */
-    struct stat input;     /* the batch file being read (st_ino 0: none) */
+    const char *input;     /* the batch file being read (NULL: none, or stdin) */
 } session;
-
-/* Whether path names the same file as st (an existing file, followed through links). */
-static bool same_file(const char *path, const struct stat *st)
-{
-    struct stat o;
-    return st->st_ino != 0 && stat(path, &o) == 0 && o.st_dev == st->st_dev &&
-           o.st_ino == st->st_ino;
-}
-
-/* An output must not replace an input of the same run: `-o mycar.ini -v mycar.ini` would
- * turn the user's vehicle into a CSV, `-o jobs.txt` in jobs.txt the batch file. */
-static fr_status refuse_input_as_output(const session *s, const char *vehicle_spec,
-                                        const char *out, fr_error *err)
-{
-    if (!out || strcmp(out, "-") == 0)
-        return FR_OK;
-    struct stat in;
-    if (same_file(out, &s->input))
-        return fr_error_set(err, FR_ERR_USAGE, "-o %s is the batch file being read; refusing "
-                            "to overwrite it", out);
-    if (vehicle_spec && fr_cli_vehicle_is_file(vehicle_spec) && stat(vehicle_spec, &in) == 0 &&
-        S_ISREG(in.st_mode) && same_file(out, &in))
-        return fr_error_set(err, FR_ERR_USAGE, "-o %s is the vehicle file being read; refusing "
-                            "to overwrite it", out);
-    return FR_OK;
-}
 
 typedef struct png_job {
     fr_image *image;       /* the drawn image (the session draws on into a recycled one) */
@@ -276,20 +252,22 @@ static fr_status session_renderer(session *s, fr_error *err)
     return s->image ? FR_OK : err->status;
 }
 
-static const fr_option figure_options[] = {
-    {"vehicle", 'v', true, true, "VEHICLE  built-in name or vehicle file (INI); up to 8 to compare"},
-    {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key for this run"},
-    {"output", 'o', true, false, "FILE  output file ('-': stdout)"},
-    {"width", 0, true, false, "PX  image width (figures)"},
-    {"height", 0, true, false, "PX  image height (figures)"},
-    {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI"},
+const fr_option fr_cli_figure_options[] = {
+    {"vehicle", 'v', true, true, "VEHICLE  built-in name or vehicle file (INI); up to 8 to compare",
+     FR_IO_IN_VEHICLE},
+    {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key for this run", FR_IO_NONE},
+    {"output", 'o', true, false, "FILE  output file ('-': stdout)", FR_IO_OUT_FILE},
+    {"width", 0, true, false, "PX  image width (figures)", FR_IO_NONE},
+    {"height", 0, true, false, "PX  image height (figures)", FR_IO_NONE},
+    {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI", FR_IO_NONE},
     {"format", 0, true, false, "FMT  png|svg|pdf (figure; default: from -o's extension), "
-                               "csv|json (data)"},
+                               "csv|json (data)", FR_IO_NONE},
     {"units", 0, true, false, "si|imperial  one unit system for every vehicle (default: the "
-                              "first vehicle's)"},
-    {"help", 'h', false, false, "this text"},
+                              "first vehicle's)", FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
-enum { N_FIGURE_OPTIONS = sizeof figure_options / sizeof figure_options[0] };
+enum { N_FIGURE_OPTIONS = sizeof fr_cli_figure_options / sizeof fr_cli_figure_options[0] };
+const size_t fr_cli_figure_n_options = N_FIGURE_OPTIONS;
 
 /* The names of one kind of catalogue item, wrapped at 80 columns. */
 static void print_names(FILE *f, const char *heading, fr_item_kind kind)
@@ -314,7 +292,7 @@ static void print_options(FILE *f, const char *synopsis, bool tables)
 {
     fprintf(f, "usage: %s\n", synopsis);
     for (size_t i = 0; i < N_FIGURE_OPTIONS; i++) {
-        const fr_option *o = &figure_options[i];
+        const fr_option *o = &fr_cli_figure_options[i];
         if (o->short_name)
             fprintf(f, "  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
         else
@@ -396,7 +374,7 @@ static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *de
 static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_error *err)
 {
     fr_args a;
-    if (fr_args_parse(&a, figure_options, N_FIGURE_OPTIONS, argc, argv, err) != FR_OK)
+    if (fr_args_parse(&a, fr_cli_figure_options, N_FIGURE_OPTIONS, argc, argv, err) != FR_OK)
         return err->status;
     const char *what = mode == MODE_FIGURE ? "figure" : "data";
     if (fr_args_has(&a, "help")) {
@@ -405,6 +383,15 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                       mode == MODE_DATA);
         return FR_OK;
     }
+    /* An output must not replace an input of the same run: `-o mycar.ini -v mycar.ini` would
+     * turn the user's vehicle into a CSV, `-o jobs.txt` in jobs.txt the batch file. */
+    fr_io_set io = {0};
+    fr_io_add_args(&io, &a, FR_IO_NONE);
+    fr_io_add_input(&io, "batch file", s->input, FR_IO_FILE);
+    fr_status guarded = fr_io_refuse_overlap(&io, err);
+    fr_io_set_free(&io);
+    if (guarded != FR_OK)
+        return guarded;
     if (a.n_positional != 1)
         return fr_error_set(err, FR_ERR_USAGE, "%s needs exactly one NAME (see flatride list)",
                             what);
@@ -448,8 +435,6 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         return fr_error_set(err, FR_ERR_USAGE, "-o -: refusing to write a PNG to a terminal "
                             "(redirect stdout to a file or a pipe)");
 
-    if (refuse_input_as_output(s, fr_args_value(&a, "vehicle"), out, err) != FR_OK)
-        return err->status;
     if (fr_args_count(&a, "vehicle") > 1) {
         if (mode == MODE_FIGURE && figure_format != FR_OUT_PNG)
             return fr_error_set(err, FR_ERR_USAGE,
@@ -650,16 +635,17 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
     return st;
 }
 
-static const fr_option batch_options[] = {
-    {"shard", 0, true, false, "K/N  run only shard K of N of the commands"},
-    {"help", 'h', false, false, "this text"},
+const fr_option fr_cli_batch_options[] = {
+    {"shard", 0, true, false, "K/N  run only shard K of N of the commands", FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
+const size_t fr_cli_batch_n_options = sizeof fr_cli_batch_options / sizeof fr_cli_batch_options[0];
 
 int fr_cmd_batch(int argc, char **argv)
 {
     fr_error err = {0};
     fr_args a;
-    if (fr_args_parse(&a, batch_options, 2, argc, argv, &err) != FR_OK)
+    if (fr_args_parse(&a, fr_cli_batch_options, fr_cli_batch_n_options, argc, argv, &err) != FR_OK)
         return fr_cli_fail(&err);
     if (fr_args_has(&a, "help")) {
         puts("usage: flatride batch [--shard K/N] FILE|-\n"
@@ -696,8 +682,8 @@ int fr_cmd_batch(int argc, char **argv)
     }
     const char *shown = f == stdin ? "<stdin>" : path;
     session s = {0};
-    if (f != stdin && S_ISREG(st_in.st_mode))
-        s.input = st_in;
+    if (f != stdin)
+        s.input = path;
     size_t commands = 0, begin = 0, end = (size_t)-1;
     fr_status st = FR_OK;
     if (shard) {

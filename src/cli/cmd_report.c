@@ -9,6 +9,8 @@
 
 #include "check_list.h"
 #include "cli.h"
+#include "commands.h"
+#include "io_guard.h"
 #include "flatride/compare_report.h"
 #include "flatride/check.h"
 #include "flatride/fileio.h"
@@ -16,25 +18,28 @@
 #include "flatride/report.h"
 #include "flatride/vehicle.h"
 
-static const fr_option report_options[] = {
+const fr_option fr_cli_report_options[] = {
     {"vehicle", 'v', true, true, "VEHICLE  built-in name or vehicle file (default jaguar); "
-                                 "-v BASE -v CANDIDATE: a comparison"},
-    {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key"},
-    {"template", 0, true, false, "report|slides  page layout (default report)"},
-    {"templates", 0, true, false, "DIR  templates directory (default: installed)"},
-    {"output", 'o', true, false, "DIR  output directory (default out/report; '-' with --self-contained: stdout)"},
-    {"self-contained", 0, false, false, "one HTML file with figures embedded"},
-    {"figures", 0, true, false, "png|svg  figure files (default png; svg stays vector in print)"},
+                                 "-v BASE -v CANDIDATE: a comparison", FR_IO_IN_VEHICLE},
+    {"set", 0, true, true, "KEY=VALUE  override a vehicle or study key", FR_IO_NONE},
+    {"template", 0, true, false, "report|slides  page layout (default report)", FR_IO_NONE},
+    {"templates", 0, true, false, "DIR  templates directory (default: installed)",
+     FR_IO_IN_TEMPLATES},
+    {"output", 'o', true, false, "DIR  output directory (default out/report; '-' with --self-contained: stdout)",
+     FR_IO_OUT_DIR},
+    {"self-contained", 0, false, false, "one HTML file with figures embedded", FR_IO_NONE},
+    {"figures", 0, true, false, "png|svg  figure files (default png; svg stays vector in print)", FR_IO_NONE},
     {"profile", 0, true, false,
      "course|review  slide references and errata (course, default for built-ins) or the "
-     "vehicle's results only (review, default for files)"},
+     "vehicle's results only (review, default for files)", FR_IO_NONE},
     {"sections", 0, true, false, "A,B  only these sections (params, quarter, shock, holding, "
-     "trans, road, imbalance, pitch, olley, modes, step, lmv, other)"},
-    {"skip", 0, true, false, "A,B  leave these sections out"},
-    {"quiet", 'q', false, false, "no progress on stderr"},
-    {"stats", 0, false, false, "print the time of each stage on stderr"},
-    {"help", 'h', false, false, "this text"},
+     "trans, road, imbalance, pitch, olley, modes, step, lmv, other)", FR_IO_NONE},
+    {"skip", 0, true, false, "A,B  leave these sections out", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no progress on stderr", FR_IO_NONE},
+    {"stats", 0, false, false, "print the time of each stage on stderr", FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
+const size_t fr_cli_report_n_options = sizeof fr_cli_report_options / sizeof fr_cli_report_options[0];
 
 static void print_help(const fr_option *opts, size_t n, const char *synopsis)
 {
@@ -117,13 +122,18 @@ int fr_cmd_report(int argc, char **argv)
 {
     fr_error err = {0};
     fr_args a;
-    const size_t n_opts = sizeof report_options / sizeof report_options[0];
-    if (fr_args_parse(&a, report_options, n_opts, argc, argv, &err) != FR_OK)
+    const size_t n_opts = fr_cli_report_n_options;
+    if (fr_args_parse(&a, fr_cli_report_options, n_opts, argc, argv, &err) != FR_OK)
         return fr_cli_fail(&err);
     if (fr_args_has(&a, "help")) {
-        print_help(report_options, n_opts, "flatride report [OPTIONS]");
+        print_help(fr_cli_report_options, n_opts, "flatride report [OPTIONS]");
         return FR_EXIT_OK;
     }
+    /* The output directory is replaced whole: no input may be it or lie in it. */
+    if (fr_io_guard_args(&a, FR_IO_NONE,
+                         fr_args_count(&a, "vehicle") > 1 ? "out/compare" : "out/report",
+                         FR_IO_DIR, &err) != FR_OK)
+        return fr_cli_fail(&err);
     if (a.n_positional != 0) {
         fr_error_set(&err, FR_ERR_USAGE, "report: unexpected argument '%s'", a.positional[0]);
         return fr_cli_fail(&err);
@@ -231,18 +241,23 @@ int fr_cmd_report(int argc, char **argv)
     return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }
 
-static const fr_option check_options[] = {
-    {"list", 0, true, false, "FILE  check the figure lines of FILE instead of the catalogue"},
+const fr_option fr_cli_check_options[] = {
+    {"list", 0, true, false, "FILE  check the figure lines of FILE instead of the catalogue",
+     FR_IO_IN_CHECK_LIST},
     {"manifest", 0, true, false, "FILE  checksum manifest (default " FR_CHECK_DEFAULT_MANIFEST
-                                 "; with --list, the list's name with .json)"},
-    {"update", 0, false, false, "rewrite the manifest from this run"},
-    {"baseline", 0, true, false, "DIR  baseline PNGs for the tolerance comparison"},
-    {"output", 'o', true, false, "DIR  where index.html goes (default " FR_CHECK_DEFAULT_OUT_DIR ")"},
-    {"vehicle", 'v', true, true, "NAME|FILE  only these vehicles (repeatable; a path or *.ini is a vehicle file)"},
-    {"strict", 0, false, false, "fail when any figure's pixels were not compared (for CI)"},
-    {"stats", 0, false, false, "print the display-list hashing time to stderr"},
-    {"help", 'h', false, false, "this text"},
+                                 "; with --list, the list's name with .json)", FR_IO_IN_MANIFEST},
+    {"update", 0, false, false, "rewrite the manifest from this run", FR_IO_NONE},
+    {"baseline", 0, true, false, "DIR  baseline PNGs for the tolerance comparison",
+     FR_IO_IN_BASELINE},
+    {"output", 'o', true, false, "DIR  where index.html goes (default " FR_CHECK_DEFAULT_OUT_DIR ")",
+     FR_IO_OUT_DIR},
+    {"vehicle", 'v', true, true, "NAME|FILE  only these vehicles (repeatable; a path or *.ini is a vehicle file)",
+     FR_IO_IN_VEHICLE},
+    {"strict", 0, false, false, "fail when any figure's pixels were not compared (for CI)", FR_IO_NONE},
+    {"stats", 0, false, false, "print the display-list hashing time to stderr", FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
+const size_t fr_cli_check_n_options = sizeof fr_cli_check_options / sizeof fr_cli_check_options[0];
 
 /* check -o DIR writes DIR/index.html: a page there that the check did not write (a user's
  * website, a report) is not replaced. */
@@ -266,11 +281,11 @@ int fr_cmd_check(int argc, char **argv)
 {
     fr_error err = {0};
     fr_args a;
-    const size_t n_opts = sizeof check_options / sizeof check_options[0];
-    if (fr_args_parse(&a, check_options, n_opts, argc, argv, &err) != FR_OK)
+    const size_t n_opts = fr_cli_check_n_options;
+    if (fr_args_parse(&a, fr_cli_check_options, n_opts, argc, argv, &err) != FR_OK)
         return fr_cli_fail(&err);
     if (fr_args_has(&a, "help")) {
-        print_help(check_options, n_opts, "flatride check [OPTIONS]");
+        print_help(fr_cli_check_options, n_opts, "flatride check [OPTIONS]");
         return FR_EXIT_OK;
     }
     if (a.n_positional != 0) {
@@ -326,6 +341,27 @@ int fr_cmd_check(int argc, char **argv)
             memcpy(list_manifest + n, ".json", 6);
             manifest = list_manifest;
         }
+    }
+    /* Nothing this run reads may be what it writes: `check --baseline bl -o bl` would write
+     * each new render over its baseline and then compare it with itself. */
+    fr_io_set io = {0};
+    fr_io_add_args(&io, &a, FR_IO_NONE);
+    if (!check_out)
+        fr_io_add_output(&io, "-o", FR_CHECK_DEFAULT_OUT_DIR, FR_IO_DIR);
+    if (!fr_args_value(&a, "manifest")) {
+        const char *m = manifest ? manifest : FR_CHECK_DEFAULT_MANIFEST;
+        if (fr_args_has(&a, "update"))
+            fr_io_add_output(&io, "manifest", m, FR_IO_FILE);
+        else
+            fr_io_add_input(&io, "manifest", m, FR_IO_FILE);
+    }
+    for (size_t i = 0; i < list.n; i++)
+        fr_io_add_input(&io, "check list's vehicle", list.cases[i].input_path, FR_IO_FILE);
+    fr_status guarded = fr_io_refuse_overlap(&io, &err);
+    fr_io_set_free(&io);
+    if (guarded != FR_OK) {
+        fr_cli_check_list_free(&list);
+        return fr_cli_fail(&err);
     }
     fr_check_options o = {
         .manifest_path = manifest,

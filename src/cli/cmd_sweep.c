@@ -6,6 +6,8 @@
 #include <string.h>
 
 #include "cli.h"
+#include "commands.h"
+#include "io_guard.h"
 #include "flatride/chart.h"
 #include "flatride/draw.h"
 #include "flatride/fileio.h"
@@ -17,22 +19,24 @@
 
 enum { SHOWN_GAPS = 5 };
 
-static const fr_option sweep_options[] = {
-    {"metric", 'm', true, true, "NAME[,NAME...]  scalars of `flatride data` to compute"},
-    {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (default jaguar)"},
-    {"set", 0, true, true, "KEY=VALUE  override a key for the whole sweep"},
+const fr_option fr_cli_sweep_options[] = {
+    {"metric", 'm', true, true, "NAME[,NAME...]  scalars of `flatride data` to compute", FR_IO_NONE},
+    {"vehicle", 'v', true, false, "VEHICLE  built-in name or vehicle file (default jaguar)",
+     FR_IO_IN_VEHICLE},
+    {"set", 0, true, true, "KEY=VALUE  override a key for the whole sweep", FR_IO_NONE},
     {"output", 'o', true, false, "FILE  .png (chart), .csv or .json (every point); default "
-                                 "CSV on stdout"},
-    {"format", 0, true, false, "png|csv|json  instead of the extension"},
-    {"shard", 0, true, false, "K/N  compute only shard K of N (merge with flatride merge)"},
-    {"width", 0, true, false, "PX  chart width"},
-    {"height", 0, true, false, "PX  chart height"},
-    {"scale", 0, true, false, "S  chart size factor (2 = HiDPI)"},
-    {"map", 0, false, false, "a heat map of one metric over a grid of two keys (.png)"},
-    {"metrics", 0, false, false, "list the metrics of the vehicle, with units"},
-    {"help", 'h', false, false, "this text"},
+                                 "CSV on stdout", FR_IO_OUT_FILE},
+    {"format", 0, true, false, "png|csv|json  instead of the extension", FR_IO_NONE},
+    {"shard", 0, true, false, "K/N  compute only shard K of N (merge with flatride merge)", FR_IO_NONE},
+    {"width", 0, true, false, "PX  chart width", FR_IO_NONE},
+    {"height", 0, true, false, "PX  chart height", FR_IO_NONE},
+    {"scale", 0, true, false, "S  chart size factor (2 = HiDPI)", FR_IO_NONE},
+    {"map", 0, false, false, "a heat map of one metric over a grid of two keys (.png)", FR_IO_NONE},
+    {"metrics", 0, false, false, "list the metrics of the vehicle, with units", FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
-enum { N_SWEEP_OPTIONS = sizeof sweep_options / sizeof sweep_options[0] };
+enum { N_SWEEP_OPTIONS = sizeof fr_cli_sweep_options / sizeof fr_cli_sweep_options[0] };
+const size_t fr_cli_sweep_n_options = N_SWEEP_OPTIONS;
 
 static void sweep_help(void)
 {
@@ -45,7 +49,7 @@ static void sweep_help(void)
          "  flatride sweep front.ride_rate=20..40kN/m:21 --metric pitch_freq_hz,bounce_freq_hz"
          " -v jaguar -o pitch.png");
     for (size_t i = 0; i < N_SWEEP_OPTIONS; i++) {
-        const fr_option *o = &sweep_options[i];
+        const fr_option *o = &fr_cli_sweep_options[i];
         if (o->short_name)
             printf("  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
         else
@@ -240,19 +244,22 @@ int fr_cmd_sweep(int argc, char **argv)
 {
     fr_error err = {0};
     fr_args a;
-    if (fr_args_parse(&a, sweep_options, N_SWEEP_OPTIONS, argc, argv, &err) != FR_OK)
+    if (fr_args_parse(&a, fr_cli_sweep_options, N_SWEEP_OPTIONS, argc, argv, &err) != FR_OK)
         return fr_cli_fail(&err);
     if (fr_args_has(&a, "help")) {
         sweep_help();
         return FR_EXIT_OK;
     }
+    if (fr_io_guard_args(&a, FR_IO_NONE, NULL, FR_IO_FILE, &err) != FR_OK)
+        return fr_cli_fail(&err);
     return run_sweep(&a, &err) == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }
 
-static const fr_option merge_options[] = {
-    {"output", 'o', true, false, "FILE  the merged output (default stdout)"},
-    {"help", 'h', false, false, "this text"},
+const fr_option fr_cli_merge_options[] = {
+    {"output", 'o', true, false, "FILE  the merged output (default stdout)", FR_IO_OUT_FILE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
+const size_t fr_cli_merge_n_options = sizeof fr_cli_merge_options / sizeof fr_cli_merge_options[0];
 
 enum { MERGE_MAX_BYTES = 1 << 30 };
 
@@ -260,7 +267,7 @@ int fr_cmd_merge(int argc, char **argv)
 {
     fr_error err = {0};
     fr_args a;
-    if (fr_args_parse(&a, merge_options, 2, argc, argv, &err) != FR_OK)
+    if (fr_args_parse(&a, fr_cli_merge_options, fr_cli_merge_n_options, argc, argv, &err) != FR_OK)
         return fr_cli_fail(&err);
     if (fr_args_has(&a, "help")) {
         puts("usage: flatride merge SHARD_OUTPUT... [-o FILE]\n"
@@ -268,6 +275,8 @@ int fr_cmd_merge(int argc, char **argv)
              "exactly the bytes of the unsharded sweep; every point must appear once.");
         return FR_EXIT_OK;
     }
+    if (fr_io_guard_args(&a, FR_IO_IN_SHARD, NULL, FR_IO_FILE, &err) != FR_OK)
+        return fr_cli_fail(&err);
     int n = a.n_positional;
     if (n == 0) {
         fr_error_set(&err, FR_ERR_USAGE, "merge needs the shards' outputs (see merge --help)");

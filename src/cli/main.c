@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "commands.h"
 #include "tune.h"
 
 static const char usage[] =
@@ -46,6 +47,7 @@ static const char usage[] =
     "                             built-in vehicles; print one as an editable file; all keys\n"
     "  --version                  version and renderer fingerprint\n"
     "  help [COMMAND]             this text, or the options of one command\n"
+    "  help --files               every option that names a file: command, option, role\n"
     "  --help                     this text\n"
     "\n"
     "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI). A\n"
@@ -79,19 +81,13 @@ int main(int argc, char **argv)
         fputs(usage, stdout);
         return fr_cli_finish(FR_EXIT_OK);
     }
-    static const struct {
-        const char *name;
-        int (*run)(int, char **);
-    } commands[] = {
-        {"figure", fr_cmd_figure}, {"data", fr_cmd_data},       {"batch", fr_cmd_batch},
-        {"list", fr_cmd_list},     {"vehicle", fr_cmd_vehicle}, {"--version", fr_cmd_version},
-        {"version", fr_cmd_version}, {"report", fr_cmd_report}, {"check", fr_cmd_check},
-        {"sweep", fr_cmd_sweep},   {"merge", fr_cmd_merge},
-    };
-    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (!strcmp(cmd, commands[i].name))
-            return fr_cli_finish(help ? commands[i].run(1, help_argv)
-                                      : commands[i].run(argc - 2, argv + 2));
+    if (help && !strcmp(cmd, "--files")) {
+        fr_cli_print_files(stdout);
+        return fr_cli_finish(FR_EXIT_OK);
+    }
+    const fr_cli_command *c = fr_cli_command_find(cmd);
+    if (c)
+        return fr_cli_finish(help ? c->run(1, help_argv) : c->run(argc - 2, argv + 2));
     /* Through fr_error, which keeps control characters of the word off the terminal. */
     fr_error err = {0};
     fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);

@@ -11,3 +11,5 @@ add_test(NAME cli_batch_names_stdout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ba
 set_tests_properties(cli_batch_names_stdout PROPERTIES LABELS "cli" TIMEOUT 300)
 add_test(NAME cli_handoff_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handoff_determinism.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_handoff_determinism PROPERTIES LABELS "cli" TIMEOUT 300)
+add_test(NAME cli_io_overlap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io_overlap.sh $<TARGET_FILE:flatride>)
+set_tests_properties(cli_io_overlap PROPERTIES LABELS "cli;faults" TIMEOUT 600)
