@@ -9,9 +9,11 @@
  * a write may leave the previous or an empty file: outputs are reproducible, a rerun makes
  * them again.
  * An existing target that is not a regular file (/dev/null, a FIFO) is written into directly,
- * never replaced; a directory is an error.
+ * never replaced; a directory is an error. A target that is a symlink is written through: the
+ * file it points to is replaced and the link stays. A replaced file keeps its mode; a new one
+ * gets 0666 less the umask.
  *
- * The temporary is ".NAME.tmp-flatride-PID-XXXXXX", locked (flock) while it is written. A run
+ * The temporary is ".NAME.tmp-flatride-PID-XXXXXX" (NAME cut to fit a file name), locked (flock) while it is written. A run
  * that was killed leaves it behind; the next fr_atomic_open of the same target removes every
  * such sibling whose writer pid is dead, whose lock is free and which belongs to this user,
  * and nothing else. A write error keeps its errno for the message ("write failed: File too
@@ -45,7 +47,14 @@ fr_status fr_file_write_atomic(const char *path, const void *data, size_t n_byte
 fr_status fr_file_read(const char *path, size_t max_bytes, char **out_data, size_t *out_len,
                        fr_error *err);
 
-/* Create a directory and its parents (mode 0755); existing directories are fine. */
+/* As fr_file_read for a file flatride reads by itself (a cache entry, a manifest, a template,
+ * its own page): never blocks (a FIFO's open would wait for a writer) and anything but a
+ * regular file is FR_ERR_INPUT "not a regular file". */
+fr_status fr_file_read_regular(const char *path, size_t max_bytes, char **out_data,
+                               size_t *out_len, fr_error *err);
+
+/* Create a directory and its parents (mode 0777 less the umask); existing directories are
+ * fine. */
 fr_status fr_mkdir_p(const char *path, fr_error *err);
 
 #endif

@@ -430,7 +430,7 @@ fr_check_manifest *fr_check_manifest_load(const char *path, fr_error *err)
 {
     char *text = NULL;
     size_t len = 0;
-    if (fr_file_read(path, MANIFEST_MAX_BYTES, &text, &len, err) != FR_OK)
+    if (fr_file_read_regular(path, MANIFEST_MAX_BYTES, &text, &len, err) != FR_OK)
         return NULL;
     fr_check_manifest *m = fr_check_manifest_parse(text, len, path, err);
     free(text);

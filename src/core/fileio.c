@@ -5,6 +5,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -125,21 +126,20 @@ static bool stale_own_temp(int dir_fd, const char *name, const char *base, size_
     return stale;
 }
 
-/* Remove what killed earlier writes of path left behind (best effort: failures are silent,
- * the new write does not depend on them). */
-static void remove_stale_temps(const char *path, size_t dir_len)
+/* Remove what killed earlier writes left behind: temp holds dir "." base, base base_len
+ * bytes long (best effort: failures are silent, the new write does not depend on them). */
+static void remove_stale_temps(const char *temp, size_t dir_len, size_t base_len)
 {
     char dir[4096];
     if (dir_len >= sizeof dir)
         return;
     if (dir_len) {
-        memcpy(dir, path, dir_len);
+        memcpy(dir, temp, dir_len);
         dir[dir_len] = '\0';
     } else {
         strcpy(dir, ".");
     }
-    const char *base = path + dir_len;
-    size_t base_len = strlen(base);
+    const char *base = temp + dir_len + 1;
     DIR *d = opendir(dir);
     if (!d)
         return;
@@ -148,42 +148,75 @@ static void remove_stale_temps(const char *path, size_t dir_len)
     closedir(d);
 }
 
+/* The base name a temporary carries: the target's, cut so that "." base TEMP_TAG
+ * "PID-XXXXXX" fits a file name (a 250-byte output name still gets its temporary). The stale
+ * temporaries of a target are found by the same cut name. */
+static size_t temp_base_len(size_t base_len, int suffix_len)
+{
+    size_t max = NAME_MAX - 1 - (size_t)suffix_len;
+    return base_len < max ? base_len : max;
+}
+
+/* The file an output replaces: a symlink is written through (its target is replaced, the
+ * link stays), as a shell's `>` would; anything else is the path itself. malloc'ed. */
+static char *resolve_target(const char *path)
+{
+    struct stat lst;
+    if (lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode)) {
+        char *real = realpath(path, NULL);
+        if (real)
+            return real;
+        /* a dangling link: replaced by the new file, as before */
+    }
+    size_t n = strlen(path);
+    char *copy = malloc(n + 1);
+    if (copy)
+        memcpy(copy, path, n + 1);
+    return copy;
+}
+
 fr_atomic *fr_atomic_open(const char *path, fr_error *err)
 {
     struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    bool exists = stat(path, &st) == 0;
+    if (exists && !S_ISREG(st.st_mode)) {
         if (S_ISDIR(st.st_mode)) {
             fr_error_set(err, FR_ERR_IO, "%s: is a directory", path);
             return NULL;
         }
         return open_special(path, err);
     }
-    size_t n = strlen(path);
+    char *target = resolve_target(path);
+    if (!target) {
+        fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+        return NULL;
+    }
+    size_t n = strlen(target);
     /* A dot-prefixed sibling in the same directory, so rename() stays on one file system. */
-    const char *slash = strrchr(path, '/');
-    size_t dir_len = slash ? (size_t)(slash - path) + 1 : 0;
+    const char *slash = strrchr(target, '/');
+    size_t dir_len = slash ? (size_t)(slash - target) + 1 : 0;
     if (dir_len == n) {
         fr_error_set(err, FR_ERR_IO, "%s: is a directory", path);
+        free(target);
         return NULL;
     }
     char suffix[64];
     int suffix_len = snprintf(suffix, sizeof suffix, TEMP_TAG "%ld-XXXXXX", (long)getpid());
+    size_t base_len = temp_base_len(n - dir_len, suffix_len);
     fr_atomic *a = calloc(1, sizeof *a);
-    char *target = malloc(n + 1);
-    char *temp = malloc(n + 2 + (size_t)suffix_len);
-    if (!a || !target || !temp) {
+    char *temp = malloc(dir_len + base_len + 2 + (size_t)suffix_len);
+    if (!a || !temp) {
         free(a);
         free(target);
         free(temp);
         fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
         return NULL;
     }
-    memcpy(target, path, n + 1);
-    memcpy(temp, path, dir_len);
+    memcpy(temp, target, dir_len);
     temp[dir_len] = '.';
-    memcpy(temp + dir_len + 1, path + dir_len, n - dir_len);
-    memcpy(temp + n + 1, suffix, (size_t)suffix_len + 1);
-    remove_stale_temps(path, dir_len);
+    memcpy(temp + dir_len + 1, target + dir_len, base_len);
+    memcpy(temp + dir_len + 1 + base_len, suffix, (size_t)suffix_len + 1);
+    remove_stale_temps(temp, dir_len, base_len);
     int fd = mkstemp(temp);
     if (fd < 0) {
         fr_error_set(err, FR_ERR_IO, "%s: cannot create file: %s", path, strerror(errno));
@@ -194,10 +227,11 @@ fr_atomic *fr_atomic_open(const char *path, fr_error *err)
     }
     /* Held until the stream is closed: a later run leaves a locked temporary alone. */
     (void)flock(fd, LOCK_EX | LOCK_NB);
-    /* mkstemp makes 0600; outputs are ordinary files. */
+    /* mkstemp makes 0600. A file replaced keeps its mode (a 0600 file stays private); a new
+     * one gets what the umask gives an ordinary file. */
     mode_t mask = umask(0);
     umask(mask);
-    fchmod(fd, 0666 & ~mask);
+    fchmod(fd, exists ? st.st_mode & 07777 : 0666 & ~mask);
     a->stream = open_stream(a, fd);
     if (!a->stream) {
         fr_error_set(err, FR_ERR_IO, "%s: %s", path, strerror(errno));
@@ -282,20 +316,32 @@ fr_status fr_file_write_atomic(const char *path, const void *data, size_t n, fr_
     return fr_atomic_commit(a, err);
 }
 
-fr_status fr_file_read(const char *path, size_t max_bytes, char **out_data, size_t *out_len,
-                       fr_error *err)
+/* regular_only: opened without blocking (a FIFO's open waits for a writer) and refused
+ * unless it is a regular file. */
+static fr_status read_file(const char *path, size_t max_bytes, bool regular_only,
+                           char **out_data, size_t *out_len, fr_error *err)
 {
     *out_data = NULL;
     if (out_len)
         *out_len = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f)
+    int fd = open(path, O_RDONLY | O_CLOEXEC | (regular_only ? O_NONBLOCK : 0));
+    if (fd < 0)
         return fr_error_set(err, errno == ENOENT ? FR_ERR_NOT_FOUND : FR_ERR_IO,
                             "%s: cannot open: %s", path, strerror(errno));
     struct stat st;
-    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-        fclose(f);
+    if (fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+        close(fd);
         return fr_error_set(err, FR_ERR_INPUT, "%s: is a directory", path);
+    }
+    if (regular_only && !S_ISREG(st.st_mode)) {
+        close(fd);
+        return fr_error_set(err, FR_ERR_INPUT, "%s: not a regular file", path);
+    }
+    FILE *f = fdopen(fd, "rb");
+    if (!f) {
+        int e = errno;
+        close(fd);
+        return fr_error_set(err, FR_ERR_NOMEM, "%s: cannot read: %s", path, strerror(e));
     }
     size_t cap = 4096, len = 0;
     char *buf = malloc(cap);
@@ -342,6 +388,18 @@ fr_status fr_file_read(const char *path, size_t max_bytes, char **out_data, size
     return FR_OK;
 }
 
+fr_status fr_file_read(const char *path, size_t max_bytes, char **out_data, size_t *out_len,
+                       fr_error *err)
+{
+    return read_file(path, max_bytes, false, out_data, out_len, err);
+}
+
+fr_status fr_file_read_regular(const char *path, size_t max_bytes, char **out_data,
+                               size_t *out_len, fr_error *err)
+{
+    return read_file(path, max_bytes, true, out_data, out_len, err);
+}
+
 fr_status fr_mkdir_p(const char *path, fr_error *err)
 {
     size_t n = strlen(path);
@@ -354,7 +412,7 @@ fr_status fr_mkdir_p(const char *path, fr_error *err)
             continue;
         char saved = p[i];
         p[i] = '\0';
-        if (mkdir(p, 0755) != 0 && errno != EEXIST) {
+        if (mkdir(p, 0777) != 0 && errno != EEXIST) { /* the umask decides */
             int e = errno;
             fr_error_set(err, FR_ERR_IO, "%s: cannot create directory: %s", p, strerror(e));
             free(p);

@@ -177,7 +177,7 @@ fr_status fr_png_read(const char *path, fr_image **out, fr_error *err)
     *out = NULL;
     char *data;
     size_t len;
-    fr_status st = fr_file_read(path, PNG_READ_MAX_BYTES, &data, &len, err);
+    fr_status st = fr_file_read_regular(path, PNG_READ_MAX_BYTES, &data, &len, err);
     if (st != FR_OK)
         return st;
     st = fr_png_decode(data, len, path, out, err);

@@ -66,7 +66,7 @@ fr_status fr_mustache_dir_loader(void *user, const char *name, char **text_out, 
     if (stat(real_file, &sb) != 0 || !S_ISREG(sb.st_mode))
         return fr_error_set(err, FR_ERR_INPUT, "%s: not a regular file", path);
     size_t len = 0;
-    fr_status st = fr_file_read(real_file, TEMPLATE_MAX_BYTES, text_out, &len, err);
+    fr_status st = fr_file_read_regular(real_file, TEMPLATE_MAX_BYTES, text_out, &len, err);
     if (st != FR_OK)
         return st;
     /* A template is text like a vehicle file: what it holds goes into the page verbatim. */

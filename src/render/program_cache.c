@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
@@ -91,7 +92,7 @@ bool fr_program_cache_load(const fr_program_cache *c, const char *key_hex, GLuin
     char *data = NULL;
     size_t len = 0;
     fr_error quiet = {0};
-    if (fr_file_read(path, MAX_BINARY_BYTES + HEADER_BYTES, &data, &len, &quiet) != FR_OK)
+    if (fr_file_read_regular(path, MAX_BINARY_BYTES + HEADER_BYTES, &data, &len, &quiet) != FR_OK)
         return false;
     const unsigned char *u = (const unsigned char *)data;
     bool ok = len > HEADER_BYTES && !memcmp(data, magic, sizeof magic) &&
@@ -130,7 +131,11 @@ void fr_program_cache_store(const fr_program_cache *c, const char *key_hex, GLui
         memcpy(buf, magic, sizeof magic);
         put_u32(buf + 8, (uint32_t)format);
         put_u32(buf + 12, (uint32_t)got);
-        fr_file_write_atomic(path, buf, HEADER_BYTES + (size_t)got, &quiet);
+        /* Only a regular file (or none) is replaced: writing into a FIFO or a device that
+         * took an entry's name would block or go nowhere. */
+        struct stat st;
+        if (lstat(path, &st) != 0 || S_ISREG(st.st_mode))
+            fr_file_write_atomic(path, buf, HEADER_BYTES + (size_t)got, &quiet);
     }
     free(buf);
 }

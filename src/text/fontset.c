@@ -116,7 +116,7 @@ fr_fontset *fr_fontset_load(const char *fonts_dir, fr_error *err)
     }
     char *text = NULL;
     size_t len = 0;
-    if (fr_file_read(path, MANIFEST_MAX_BYTES, &text, &len, err) != FR_OK)
+    if (fr_file_read_regular(path, MANIFEST_MAX_BYTES, &text, &len, err) != FR_OK)
         return NULL;
     manifest_entry entries[FR_FONT_STYLE_COUNT];
     memset(entries, 0, sizeof entries);
