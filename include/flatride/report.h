@@ -31,6 +31,7 @@
 #define FLATRIDE_REPORT_H
 
 #include <stdbool.h>
+#include <stdio.h>
 #include <stddef.h>
 
 #include "flatride/status.h"
@@ -72,6 +73,10 @@ typedef struct fr_report_options {
     const char *fonts_dir;         /* NULL = the renderer's default (fr_data_dir()/fonts) */
     const char *output_dir;        /* NULL = "out/report" */
     bool self_contained;           /* one HTML file with data: URIs */
+    /* With self_contained: the page goes to this stream instead of into output_dir, which
+     * only names the build (output_dir.tmp-XXXXXX, removed at the end; one a killed run
+     * left is removed by the next run with the same output_dir). */
+    FILE *page_stream;
     fr_report_figures figures;     /* file format of the figures */
     bool quiet;                    /* no progress on stderr */
     /* sha256 (hex) of the input file for the footer; NULL = sha256 of the vehicle as an INI

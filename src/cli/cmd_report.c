@@ -86,38 +86,6 @@ static int compare_report(const fr_args *a, const char *tmpl)
     return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }
 
-/* report -o - --self-contained: the staged page onto stdout. */
-static fr_status copy_page_to_stdout(const char *stage, fr_error *err)
-{
-    char path[4200];
-    snprintf(path, sizeof path, "%s/index.html", stage);
-    char *html = NULL;
-    size_t len = 0;
-    fr_status st = fr_file_read(path, (size_t)1 << 30, &html, &len, err);
-    if (st == FR_OK && (fwrite(html, 1, len, stdout) != len || fflush(stdout) != 0))
-        st = fr_error_set(err, FR_ERR_IO, "stdout: write failed: %s", strerror(errno));
-    free(html);
-    return st;
-}
-
-/* The staging directory holds the page and its manifest only; anything else stays. */
-static void remove_stage(const char *stage)
-{
-    static const char *const files[] = {"index.html", "manifest.json"};
-    char path[4200];
-    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
-        snprintf(path, sizeof path, "%s/%s", stage, files[i]);
-        unlink(path);
-    }
-    rmdir(stage);
-    snprintf(path, sizeof path, "%s", stage);
-    char *slash = strrchr(path, '/');
-    if (slash) {
-        *slash = '\0';
-        rmdir(path);
-    }
-}
-
 int fr_cmd_report(int argc, char **argv)
 {
     fr_error err = {0};
@@ -192,18 +160,12 @@ int fr_cmd_report(int argc, char **argv)
         return fr_cli_fail(&err);
     }
     if (to_stdout) {
-        /* Built in a private directory, then the one page goes to stdout. */
+        /* Built as TMPDIR/flatride-stdout-report.tmp-XXXXXX, like any report build: the page
+         * goes to stdout and the build is removed; one a killed run left behind is removed
+         * by the next run. */
         const char *tmpdir = getenv("TMPDIR");
-        snprintf(stage, sizeof stage, "%s/flatride-report.XXXXXX",
+        snprintf(stage, sizeof stage, "%s/flatride-stdout-report",
                  tmpdir && *tmpdir ? tmpdir : "/tmp");
-        if (!mkdtemp(stage)) {
-            fr_vehicle_destroy(v);
-            fr_error_set(&err, FR_ERR_IO, "%s: cannot create a temporary directory: %s", stage,
-                         strerror(errno));
-            return fr_cli_fail(&err);
-        }
-        size_t used = strlen(stage);
-        snprintf(stage + used, sizeof stage - used, "/report");
         out = stage;
     }
     fr_report_options o = {
@@ -219,13 +181,10 @@ int fr_cmd_report(int argc, char **argv)
         .profile = prof,
         .sections = fr_args_value(&a, "sections"),
         .skip_sections = fr_args_value(&a, "skip"),
+        .page_stream = to_stdout ? stdout : NULL,
     };
     fr_status st = fr_report_build(&o, &err);
-    if (to_stdout) {
-        if (st == FR_OK)
-            st = copy_page_to_stdout(stage, &err);
-        remove_stage(stage);
-    } else if (st == FR_OK && !o.quiet) {
+    if (st == FR_OK && !o.quiet && !to_stdout) {
         /* Where the output went, as Quarto says it. */
         const char *dir = o.output_dir && o.output_dir[0] ? o.output_dir : "out/report";
         size_t n = strlen(dir);
@@ -267,7 +226,7 @@ static fr_status refuse_foreign_check_page(const char *dir, fr_error *err)
     snprintf(path, sizeof path, "%s/index.html", dir);
     char *html = NULL;
     fr_error e = {0};
-    if (fr_file_read(path, (size_t)64 << 20, &html, NULL, &e) != FR_OK)
+    if (fr_file_read_regular(path, (size_t)64 << 20, &html, NULL, &e) != FR_OK)
         return e.status == FR_ERR_NOT_FOUND ? FR_OK : fr_error_set(err, e.status, "%s", e.message);
     bool ours = strstr(html, "<title>flatride check</title>") != NULL;
     free(html);

@@ -6,7 +6,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "flatride/compare_report.h"
 #include "flatride/datadir.h"
@@ -211,20 +210,17 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     else if (fr_report_date(date, err) != FR_OK)
         return err->status;
     const char *dir = o->output_dir ? o->output_dir : "out/compare";
-    /* The same rule as the report: only an empty directory or one that flatride's manifest
-     * proves it wrote may be replaced; that one is emptied first, so the new manifest lists
-     * every file in it. */
-    if (rp_check_output_dir(dir, err) != FR_OK)
+    /* As the report is: built beside the target and swapped in whole, so a failure or a kill
+     * leaves the previous comparison as it was. Only an empty directory or one that
+     * flatride's manifest proves it wrote may be replaced. */
+    rp_dir_build build;
+    if (rp_dir_build_begin(dir, &build, err) != FR_OK)
         return err->status;
-    struct stat sb;
-    if (lstat(dir, &sb) == 0)
-        rp_remove_tree(dir);
-    if (fr_mkdir_p(dir, err) != FR_OK)
-        return err->status;
-    char *root_dir = malloc(strlen(dir) + 1);
-    if (!root_dir)
+    char *root_dir = fr_str_dup(build.tmp);
+    if (!root_dir) {
+        rp_dir_build_abort(&build);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    strcpy(root_dir, dir);
+    }
     rp_files files = {.root = root_dir}; /* owns root_dir */
     const fr_vehicle *pair[2] = {o->base, o->candidate};
     const char *names[2] = {o->base_name ? o->base_name : fr_vehicle_title(o->base),
@@ -322,6 +318,10 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                          : rp_files_write(&files, "index.html", html.data, html.len, err);
     if (st == FR_OK)
         st = rp_files_write_manifest(&files, err);
+    if (st == FR_OK)
+        st = rp_dir_build_commit(&build, err);
+    else
+        rp_dir_build_abort(&build);
     rp_files_free(&files);
     fr_strbuf_free(&html);
     fr_mval_destroy(root);

@@ -4,12 +4,14 @@
  * applies to the vehicle, fill the template context, render index.html, write the manifest
  * and swap the finished directory into place.
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "flatride/datadir.h"
+#include "flatride/fileio.h"
 #include "flatride/figures.h"
 #include "flatride/hash.h"
 #include "flatride/image.h"
@@ -819,6 +821,20 @@ static fr_status render_page(rp_build *b, const char *templates_dir, const char 
     return st;
 }
 
+/* The built page onto a stream (report --self-contained -o -). */
+static fr_status copy_page(const char *build_dir, FILE *to, fr_error *err)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/index.html", build_dir);
+    char *html = NULL;
+    size_t len = 0;
+    fr_status st = fr_file_read_regular(path, (size_t)1 << 30, &html, &len, err);
+    if (st == FR_OK && (fwrite(html, 1, len, to) != len || fflush(to) != 0))
+        st = fr_error_set(err, FR_ERR_IO, "stdout: write failed: %s", strerror(errno));
+    free(html);
+    return st;
+}
+
 fr_status fr_report_build(const fr_report_options *o, fr_error *err)
 {
     if (!o || !o->vehicle)
@@ -862,11 +878,11 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     b.image = fr_image_create(1, 1, err);
     fr_mval *root = fr_mval_object();
     fr_status st = b.image && root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    char *tmp = NULL;
-    int lock_fd = -1;
+    rp_dir_build dir = {.lock_fd = -1};
     if (st == FR_OK)
-        st = rp_make_temp_dir(out_dir, &tmp, &lock_fd, err);
-    b.files.root = tmp;
+        st = rp_dir_build_begin(out_dir, &dir, err);
+    if (st == FR_OK && !(b.files.root = fr_str_dup(dir.tmp)))
+        st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     if (st == FR_OK && !o->self_contained) {
         b.writer = rp_writer_start(&b.files, err);
         if (!b.writer)
@@ -900,13 +916,13 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         st = render_page(&b, templates_dir, tmpl, root, err);
     if (st == FR_OK)
         st = rp_files_write_manifest(&b.files, err);
-    if (st == FR_OK)
-        st = rp_swap_into_place(tmp, out_dir, err);
+    if (st == FR_OK && o->page_stream)
+        st = copy_page(dir.tmp, o->page_stream, err);
+    if (st == FR_OK && !o->page_stream)
+        st = rp_dir_build_commit(&dir, err);
+    else
+        rp_dir_build_abort(&dir);
     b.stats.html_ms += rp_now_ms() - t1;
-    if (st != FR_OK && tmp)
-        rp_remove_tree(tmp);
-    if (lock_fd >= 0)
-        close(lock_fd);
     b.stats.n_figures = (size_t)b.n_figures; /* as the page counts them (Table 1 included) */
     b.stats.n_tables = (size_t)b.n_tables;
     if (o->stats)

@@ -112,7 +112,10 @@ static bool walk_all_listed(int dir_fd, const char *prefix, int depth, const lis
         } else if (!S_ISREG(st.st_mode)) {
             snprintf(why, why_n, "'%.200s' is not a regular file", rel);
             ok = false;
-        } else if (!(depth == 0 && !strcmp(rel, "manifest.json")) && !listed(l, rel)) {
+        } else if (!(depth == 0 && (!strcmp(rel, "manifest.json") ||
+                                    !strcmp(rel, RP_BUILD_MARKER))) &&
+                   !listed(l, rel)) {
+            /* (the marker: a run killed just after its swap left it in the new report) */
             snprintf(why, why_n, "'%.200s' is not listed in its manifest.json", rel);
             ok = false;
         }
@@ -247,10 +250,12 @@ static bool marker_cut_short_fd(int dir_fd)
     return prefix;
 }
 
-/* Whether the directory path is a build of a killed run: ours (same owner, flatride's marker,
- * a finished report inside, or only that marker cut short) and unlocked. A build in progress holds the lock, so it fails
- * the test; so does everything the user made. Returns the directory's descriptor, holding
- * its lock (close it after the removal), or -1. */
+/* Whether the directory path is a build of a killed run: ours (same owner, flatride's marker
+ * inside, or only that marker cut short) and unlocked. A build in progress holds the lock, so
+ * it fails the test; so does everything the user made, a finished report the user keeps
+ * under such a name included (a swap marks the old report before it takes the build's
+ * name). Returns the directory's descriptor, holding its lock (close it after the removal),
+ * or -1. */
 static int lock_stale_own_build(const char *path)
 {
     int fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
@@ -261,9 +266,7 @@ static int lock_stale_own_build(const char *path)
     if (ok) {
         size_t len = 0;
         char *marker = read_small_file(fd, RP_BUILD_MARKER, 4096, &len);
-        char why[512];
-        ok = (marker && strcmp(marker, RP_BUILD_MARKER_TEXT) == 0) ||
-             owned_report_fd(fd, why, sizeof why) || marker_cut_short_fd(fd);
+        ok = (marker && strcmp(marker, RP_BUILD_MARKER_TEXT) == 0) || marker_cut_short_fd(fd);
         free(marker);
     }
     if (ok && flock(fd, LOCK_EX | LOCK_NB) == 0)
@@ -280,8 +283,9 @@ void rp_remove_stale_builds(const char *parent, const char *base)
     size_t base_len = strlen(base);
     for (struct dirent *e; (e = readdir(d));) {
         const char *name = e->d_name;
-        if (strncmp(name, base, base_len) != 0 || strncmp(name + base_len, ".tmp-", 5) != 0 ||
-            strlen(name + base_len + 5) != 6)
+        if (strncmp(name, base, base_len) != 0 ||
+            strncmp(name + base_len, RP_BUILD_SUFFIX, sizeof RP_BUILD_SUFFIX - 7) != 0 ||
+            strlen(name + base_len + sizeof RP_BUILD_SUFFIX - 7) != 6)
             continue;
         char path[4096];
         if ((size_t)snprintf(path, sizeof path, "%s/%s", parent, name) >= sizeof path)

@@ -68,6 +68,22 @@ void rp_remove_stale_builds(const char *parent, const char *base);
 /* Put tmp_dir in place of out_dir (atomic exchange when the system offers it), remove the
  * old report. */
 fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error *err);
+/* A build's directory name beside base: base (cut to fit NAME_MAX) RP_BUILD_SUFFIX. */
+#define RP_BUILD_SUFFIX ".tmp-XXXXXX"
+void rp_build_base(const char *base, char *out, size_t n);
+
+/* One directory output built beside its target and swapped in whole, for every command that
+ * writes a directory: begin checks the target (empty, or a report flatride wrote) and makes
+ * the locked, marked build directory `tmp`; commit swaps it in; abort (or a failed commit)
+ * removes it and leaves the target as it was. */
+typedef struct rp_dir_build {
+    char *out_dir;
+    char *tmp;      /* write the files here */
+    int lock_fd;
+} rp_dir_build;
+fr_status rp_dir_build_begin(const char *out_dir, rp_dir_build *b, fr_error *err);
+fr_status rp_dir_build_commit(rp_dir_build *b, fr_error *err);
+void rp_dir_build_abort(rp_dir_build *b);
 /* Remove a directory tree (no symlinks followed). */
 void rp_remove_tree(const char *dir);
 
