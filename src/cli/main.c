@@ -59,6 +59,8 @@ static const char usage[] =
 int main(int argc, char **argv)
 {
     fr_cli_tune_malloc(argc, argv);
+    if (argc >= 2 && (fr_cli_command_draws(argv[1]) || !strcmp(argv[1], "sweep")))
+        fr_cli_quiet_mesa_cache();
     /* Over a file-size limit (ulimit -f) a write must fail with EFBIG and be reported like a
      * full disk, with the temporary removed, instead of the signal killing the process. */
     signal(SIGXFSZ, SIG_IGN);

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/auxv.h>
 #include <unistd.h>
 
 static const char tunable[] = "glibc.malloc.hugetlb=1";
@@ -17,7 +18,7 @@ static int valgrind_preload(const char *ld_preload)
     return ld_preload && strstr(ld_preload, "vgpreload") != NULL;
 }
 
-static int draws(const char *cmd)
+int fr_cli_command_draws(const char *cmd)
 {
     static const char *const drawing[] = {"figure", "batch", "report", "check", "--version",
                                           "version"};
@@ -30,7 +31,7 @@ static int draws(const char *cmd)
 int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
                      const char *ld_preload, char *out, size_t cap)
 {
-    if (!draws(cmd) || (opt_out && !strcmp(opt_out, "0")))
+    if (!fr_cli_command_draws(cmd) || (opt_out && !strcmp(opt_out, "0")))
         return 0;
     /* Whoever set the tunable (we, before the exec, or the user) has the last word: this is
      * also what keeps the re-exec from looping. */
@@ -60,7 +61,12 @@ void fr_cli_tune_malloc(int argc, char **argv)
         free(saved);
         return;
     }
-    execv("/proc/self/exe", argv);
+    /* Started through the dynamic loader (`ld.so ./flatride ...`), /proc/self/exe is the
+     * loader itself, which would take argv[1] for the program to run: the kernel gives a
+     * program it loaded with an interpreter that interpreter's base (AT_BASE), and 0 to a
+     * loader run as the program. Then run on with the ordinary heap. */
+    if (getauxval(AT_BASE) != 0)
+        execv("/proc/self/exe", argv);
     /* No /proc, or no exec permission: run on with the ordinary heap, and give children the
      * environment the caller gave us. */
     if (saved)

@@ -23,6 +23,15 @@ void fr_cli_tune_malloc(int argc, char **argv);
 int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
                      const char *ld_preload, char *out, size_t cap);
 
+/* Whether cmd (argv[1]) is a command that draws, so loads the renderer (libOSMesa). */
+int fr_cli_command_draws(const char *cmd);
+
+/* Before the renderer's library is loaded: when the directory Mesa would keep its own shader
+ * cache in cannot be one (not a directory, not writable, an empty XDG_CACHE_HOME), turn
+ * Mesa's cache off (MESA_SHADER_CACHE_DISABLE) so that its "---disabling" line does not
+ * reach stderr; it would not cache anything there either. Call at start-up, before threads. */
+void fr_cli_quiet_mesa_cache(void);
+
 /* Whether the process may end with _exit once its outputs are complete, skipping the GL
  * context's destruction, library destructors and frees (about 12 ms for one chart; the
  * kernel reclaims everything at once). Off in builds without FLATRIDE_FAST_EXIT (the
