@@ -70,7 +70,8 @@ mkdir rep.tmp-Nn4Usr && printf 'flatride report' >rep.tmp-Nn4Usr/.flatride-build
   && echo mine >rep.tmp-Nn4Usr/notes.txt                                # not only the marker
 mkdir rep.tmp-Zz9Yy8 && printf 'flatride report build directory (removed when the build ends)\n' >rep.tmp-Zz9Yy8/.flatride-build \
   && echo half >rep.tmp-Zz9Yy8/index.html                               # a killed build
-cp -r rep rep.tmp-Qq7Rr6                                                # killed after the swap
+cp -r rep rep.tmp-Qq7Rr6                                                # the user's copy of a report
+cp -r rep rep.tmp-Kk3Old && printf 'flatride report build directory (removed when the build ends)\n' >rep.tmp-Kk3Old/.flatride-build  # an old report a killed swap left
 mkdir rep.tmp-Busy01 && printf 'flatride report build directory (removed when the build ends)\n' >rep.tmp-Busy01/.flatride-build
 if command -v flock >/dev/null; then
   (exec 9<rep.tmp-Busy01; flock 9; exec sleep 30) &
@@ -83,7 +84,8 @@ if "$bin" report -q -o rep >stdout.txt 2>stderr.txt; then ok; else bad "report b
 [ ! -e rep.tmp-Pp5Cut ] && ok || bad "a killed build's directory (marker cut short) was left"
 [ "$(cat rep.tmp-Nn4Usr/notes.txt 2>/dev/null)" = mine ] && ok || bad "rep.tmp-Nn4Usr/ (a file beside a short marker) was removed"
 [ ! -e rep.tmp-Zz9Yy8 ] && ok || bad "a killed build's directory (marker inside) was left"
-[ ! -e rep.tmp-Qq7Rr6 ] && ok || bad "a killed build's finished report was left"
+[ "$(tree_sum rep.tmp-Qq7Rr6)" = "$(cd rep && tree_sum .)" ] 2>/dev/null && ok || bad "the user's finished report copy rep.tmp-Qq7Rr6/ was removed or changed"
+[ ! -e rep.tmp-Kk3Old ] && ok || bad "the marked old report a killed swap left was not removed"
 if [ -n "$holder" ]; then
   [ -d rep.tmp-Busy01 ] && ok || bad "a locked (running) build's directory was removed"
   kill "$holder" 2>/dev/null; wait "$holder" 2>/dev/null; holder=""
@@ -134,6 +136,98 @@ for args in "figure bench-gain -o lim/f.png" "data gain -v course --format json 
   [ "$before" = "$(sha256sum m.json)" ] && ok || bad "$args over ulimit -f changed m.json"
 done
 [ ! -e lim/f.png ] && [ ! -e lim/g.json ] && ok || bad "a half file was left under ulimit -f"
+
+# ---- the comparison report is built beside its directory and swapped in whole
+if "$bin" report -q -v jaguar -v course -o cmp >stdout.txt 2>stderr.txt; then ok; else bad "comparison report: $(cat stderr.txt)"; fi
+first=$(tree_sum cmp)
+mkdir badtpl && echo '{{#never}}' >badtpl/compare.mustache
+"$bin" report -q -v jaguar -v course -o cmp --templates badtpl >stdout.txt 2>stderr.txt
+rc=$?
+[ "$rc" = 1 ] && [ "$(tree_sum cmp)" = "$first" ] && ok || bad "a bad template changed the previous comparison (exit $rc)"
+bash -c 'ulimit -f 64; exec "$0" "$@"' "$bin" report -q -v jaguar -v course -o cmp >stdout.txt 2>stderr.txt
+rc=$?
+[ "$rc" = 1 ] && grep -q "File too large" stderr.txt && [ "$(tree_sum cmp)" = "$first" ] && ok ||
+  bad "ulimit -f changed the previous comparison (exit $rc): $(head -c 200 stderr.txt)"
+"$bin" report -q -v jaguar -v course -o cmp >stdout.txt 2>stderr.txt &
+pid=$!
+for _ in $(seq 200); do [ -n "$(find . -maxdepth 1 -name 'cmp.tmp-*')" ] && break; sleep 0.01; done
+kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+[ "$(tree_sum cmp)" = "$first" ] && ok || bad "a killed comparison changed the previous one"
+if "$bin" report -q -v jaguar -v course -o cmp >stdout.txt 2>stderr.txt; then ok; else bad "comparison after a killed one: $(cat stderr.txt)"; fi
+[ -z "$(find . -maxdepth 1 -name 'cmp.tmp-*')" ] && ok || bad "the killed comparison's build was left: $(find . -maxdepth 1 -name 'cmp.tmp-*')"
+
+# ---- modes: a replaced file keeps its own, new files and directories follow the umask
+"$bin" data frequencies -o private.csv && chmod 600 private.csv && "$bin" data frequencies -o private.csv
+[ "$(stat -c %a private.csv)" = 600 ] && ok || bad "a replaced 0600 file became $(stat -c %a private.csv)"
+(umask 077 && "$bin" report -q -v course --self-contained -o rep077) 2>stderr.txt
+[ "$(stat -c %a rep077 2>/dev/null)" = 700 ] && [ "$(stat -c %a rep077/index.html 2>/dev/null)" = 600 ] && ok ||
+  bad "under umask 077 the report is $(stat -c %a rep077 rep077/index.html 2>&1 | tr '\n' ' ')"
+mkdir rep700 && chmod 700 rep700 && "$bin" report -q -v course --self-contained -o rep700 2>stderr.txt
+[ "$(stat -c %a rep700)" = 700 ] && ok || bad "an existing 0700 report directory became $(stat -c %a rep700)"
+mkdir sgid && chmod 2775 sgid && "$bin" report -q -v course --self-contained -o sgid/rep 2>stderr.txt
+[ -g sgid/rep ] && ok || bad "a report in a setgid directory lost the setgid bit ($(stat -c %a sgid/rep))"
+mkdir -p deep && (umask 002 && "$bin" report -q -v course -o deep/rep) 2>stderr.txt
+[ "$(stat -c %a deep/rep/figures 2>/dev/null)" = 775 ] && ok || bad "under umask 002 a report's figures/ is $(stat -c %a deep/rep/figures 2>&1)"
+
+# ---- check --update writes a symlinked manifest through its link
+cp m.json real-manifest.json && ln -s real-manifest.json linked.json
+if "$bin" check --update --manifest linked.json -v course -o chk >stdout.txt 2>stderr.txt; then ok; else bad "check --update through a symlink: $(cat stderr.txt)"; fi
+[ -L linked.json ] && grep -q '"figures": \[$' real-manifest.json && ok || bad "check --update replaced the symlinked manifest instead of writing through it"
+
+# ---- no file flatride reads by itself may block: a FIFO in the program cache is skipped
+mkdir pcache
+FLATRIDE_CACHE_DIR=$PWD/pcache "$bin" figure bench-gain --width 300 --height 200 -o pc1.png 2>stderr.txt
+for e in pcache/programs/*; do rm -f "$e" && mkfifo "$e"; done
+timeout 30 env FLATRIDE_CACHE_DIR="$PWD/pcache" "$bin" figure bench-gain --width 300 --height 200 -o pc2.png 2>stderr.txt
+rc=$?
+[ "$rc" = 0 ] && [ -s pc2.png ] && ok || bad "a FIFO in the program cache: exit $rc (124: it hung): $(head -c 200 stderr.txt)"
+mkdir fifopage && mkfifo fifopage/index.html
+timeout 20 "$bin" check --manifest m.json -v course -o fifopage >stdout.txt 2>stderr.txt
+rc=$?
+[ "$rc" = 1 ] && grep -q "not a regular file" stderr.txt && ok || bad "a FIFO as check's index.html: exit $rc (124: it hung): $(head -c 200 stderr.txt)"
+
+# ---- odd ways to start and odd names
+ldso=$(readelf -l "$bin" 2>/dev/null | sed -n 's/.*interpreter: \(.*\)]$/\1/p')
+if [ -n "$ldso" ] && [ -x "$ldso" ]; then
+  "$ldso" "$bin" figure bench-gain --width 300 --height 200 -o ldso.png 2>stderr.txt
+  rc=$?
+  [ "$rc" = 0 ] && [ -s ldso.png ] && ok || bad "$ldso flatride figure: exit $rc: $(head -c 200 stderr.txt)"
+fi
+long=$(printf 'n%.0s' $(seq 246))
+"$bin" data frequencies -o "$long.csv" 2>stderr.txt && [ -s "$long.csv" ] && ok || bad "a 250-byte output name: $(head -c 200 stderr.txt)"
+"$bin" report -q -v course --self-contained -o "$long" 2>stderr.txt && [ -s "$long/index.html" ] && ok ||
+  bad "a 246-byte report directory name: $(head -c 200 stderr.txt)"
+ln -s rep reportlink
+"$bin" report -q -o reportlink >stdout.txt 2>stderr.txt
+rc=$?
+[ "$rc" = 1 ] && grep -q "symbolic link" stderr.txt && ! grep -q "not a directory" stderr.txt && ok ||
+  bad "report -o onto a symlink: exit $rc: $(cat stderr.txt)"
+mkdir mnt
+if mount -t tmpfs -o size=4m flatride-mnt mnt 2>/dev/null; then
+  "$bin" report -q -v course --self-contained -o mnt >stdout.txt 2>stderr.txt
+  rc=$?
+  umount mnt
+  [ "$rc" = 1 ] && grep -q "mount point" stderr.txt && grep -q "mnt/report" stderr.txt && ok ||
+    bad "report -o an empty mount point: exit $rc: $(cat stderr.txt)"
+fi
+
+# ---- a killed report --self-contained -o - leaves nothing for good
+mkdir stagetmp
+TMPDIR=$PWD/stagetmp "$bin" report -v jaguar --self-contained -o - >page.html 2>/dev/null &
+pid=$!
+for _ in $(seq 300); do [ -n "$(ls -A stagetmp)" ] && break; sleep 0.01; done
+kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+[ -n "$(ls -A stagetmp)" ] && ok || bad "setup: the killed run left no staging directory"
+TMPDIR=$PWD/stagetmp "$bin" report -q -v course --self-contained -o - >page.html 2>stderr.txt
+[ -s page.html ] && [ -z "$(ls -A stagetmp)" ] && ok || bad "the next -o - run left the staging: $(ls -A stagetmp)"
+
+# ---- Mesa's own shader cache says nothing on stderr
+touch notadir
+for env in "XDG_CACHE_HOME=$PWD/notadir" "XDG_CACHE_HOME=" "MESA_SHADER_CACHE_DIR=$PWD/notadir"; do
+  env "$env" FLATRIDE_CACHE_DIR=off "$bin" figure bench-gain --width 300 --height 200 -o mesa.png 2>stderr.txt
+  rc=$?
+  [ "$rc" = 0 ] && [ ! -s stderr.txt ] && ok || bad "$env: exit $rc, stderr: $(head -c 200 stderr.txt)"
+done
 
 # ---- stdout write errors: exit 1 with one message
 if [ -w /dev/full ]; then
