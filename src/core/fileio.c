@@ -423,6 +423,10 @@ fr_status fr_mkdir_p(const char *path, fr_error *err)
     struct stat st;
     if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
         free(p);
+        struct stat lst;
+        if (lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode))
+            return fr_error_set(err, FR_ERR_IO, "%s: a symbolic link to %s, not to a directory",
+                                path, stat(path, &st) == 0 ? "a file" : "nothing");
         return fr_error_set(err, FR_ERR_IO, "%s: not a directory", path);
     }
     free(p);

@@ -202,6 +202,10 @@ ln -s rep reportlink
 rc=$?
 [ "$rc" = 1 ] && grep -q "symbolic link" stderr.txt && ! grep -q "not a directory" stderr.txt && ok ||
   bad "report -o onto a symlink: exit $rc: $(cat stderr.txt)"
+ln -s no-such-dir danglink
+"$bin" check --manifest m.json -v course -o danglink >stdout.txt 2>stderr.txt
+rc=$?
+[ "$rc" = 1 ] && grep -q "symbolic link to nothing" stderr.txt && ok || bad "check -o a dangling symlink: exit $rc: $(cat stderr.txt)"
 mkdir mnt
 if mount -t tmpfs -o size=4m flatride-mnt mnt 2>/dev/null; then
   "$bin" report -q -v course --self-contained -o mnt >stdout.txt 2>stderr.txt
