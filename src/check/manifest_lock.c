@@ -7,6 +7,8 @@
  */
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/file.h>
@@ -17,8 +19,13 @@
 fr_status fr_check_lock_manifest(const char *manifest_path, int *fd_out, fr_error *err)
 {
     *fd_out = -1;
+    /* The directory the manifest is written in: a symlinked manifest is written through its
+     * link (fr_atomic_open), so two runs that name it by the link and by its target lock the
+     * same directory. */
+    char real[PATH_MAX];
+    const char *written = realpath(manifest_path, real) ? real : manifest_path;
     char dir[4096];
-    int n = snprintf(dir, sizeof dir, "%s", manifest_path);
+    int n = snprintf(dir, sizeof dir, "%s", written);
     if (n < 0 || (size_t)n >= sizeof dir)
         return fr_error_set(err, FR_ERR_LIMIT, "%.200s...: path too long", manifest_path);
     char *slash = strrchr(dir, '/');

@@ -174,6 +174,20 @@ cp m.json real-manifest.json && ln -s real-manifest.json linked.json
 if "$bin" check --update --manifest linked.json -v course -o chk >stdout.txt 2>stderr.txt; then ok; else bad "check --update through a symlink: $(cat stderr.txt)"; fi
 [ -L linked.json ] && grep -q '"figures": \[$' real-manifest.json && ok || bad "check --update replaced the symlinked manifest instead of writing through it"
 
+# ... and locks the directory it writes in, not the link's
+if command -v flock >/dev/null; then
+  mkdir lockreal lockother && cp m.json lockreal/m.json && ln -s ../lockreal/m.json lockother/m.json
+  (exec 9<lockreal; flock 9; exec sleep 20) &
+  holder=$!
+  sleep 0.3
+  before=$(sha256sum <lockreal/m.json)
+  "$bin" check --update --manifest lockother/m.json -v course -o chk >stdout.txt 2>stderr.txt
+  rc=$?
+  kill "$holder" 2>/dev/null; wait "$holder" 2>/dev/null; holder=""
+  [ "$rc" = 1 ] && grep -q "another 'flatride check --update'" stderr.txt && [ "$before" = "$(sha256sum <lockreal/m.json)" ] && ok ||
+    bad "check --update through a link while the target's directory is locked: exit $rc: $(cat stderr.txt)"
+fi
+
 # ---- no file flatride reads by itself may block: a FIFO in the program cache is skipped
 mkdir pcache
 FLATRIDE_CACHE_DIR=$PWD/pcache "$bin" figure bench-gain --width 300 --height 200 -o pc1.png 2>stderr.txt
