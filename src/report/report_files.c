@@ -152,7 +152,7 @@ fr_status rp_make_temp_dir(const char *out_dir, char **tmp_out, int *lock_fd_out
     size_t n = strlen(out_dir);
     while (n > 1 && out_dir[n - 1] == '/')
         n--;
-    char *parent = malloc(n + 3);
+    char *parent = malloc(n + 1);
     char *tmp = malloc(n + 16);
     if (!parent || !tmp) {
         free(parent);
