@@ -39,6 +39,10 @@ typedef struct session {
     fr_image_pool *images; /* the writer's: drawn images go to its jobs and come back here */
     const char *where;     /* "file:line" of the batch line being run, for the writer's errors */
     const char *input;     /* the batch file being read (NULL: none, or stdin) */
+    char **line_inputs;    /* vehicle files the batch's lines read (every line's when the
+                            * batch file could be read ahead, else those run so far) */
+    size_t n_line_inputs, cap_line_inputs;
+    bool read_ahead;       /* line_inputs holds every line's (the file was read twice) */
 } session;
 
 typedef struct png_job {
@@ -388,6 +392,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     fr_io_set io = {0};
     fr_io_add_args(&io, &a, FR_IO_NONE);
     fr_io_add_input(&io, "batch file", s->input, FR_IO_FILE);
+    for (size_t i = 0; i < s->n_line_inputs; i++)
+        fr_io_add_input(&io, "batch line's -v", s->line_inputs[i], FR_IO_FILE);
     fr_status guarded = fr_io_refuse_overlap(&io, err);
     fr_io_set_free(&io);
     if (guarded != FR_OK)
@@ -571,6 +577,45 @@ static void locate_batch_error(fr_error *err, const char *shown, int lineno)
              lineno);
 }
 
+/* Remember the vehicle files a batch line reads, so that no line's output replaces what
+ * another line reads. A line that does not parse is left to the run to report. */
+static void note_line_inputs(session *s, int argc, char **argv)
+{
+    fr_args a;
+    fr_error ignored = {0};
+    if (fr_args_parse(&a, fr_cli_figure_options, N_FIGURE_OPTIONS, argc, argv, &ignored) != FR_OK)
+        return;
+    const char *const *specs;
+    int n = fr_args_values(&a, "vehicle", &specs);
+    for (int i = 0; i < n; i++) {
+        bool known = false;
+        for (size_t k = 0; k < s->n_line_inputs && !known; k++)
+            known = strcmp(s->line_inputs[k], specs[i]) == 0;
+        if (known || !fr_cli_vehicle_is_file(specs[i]))
+            continue;
+        if (s->n_line_inputs == s->cap_line_inputs) {
+            size_t cap = s->cap_line_inputs ? 2 * s->cap_line_inputs : 16;
+            char **p = realloc(s->line_inputs, cap * sizeof *p);
+            if (!p)
+                return;
+            s->line_inputs = p;
+            s->cap_line_inputs = cap;
+        }
+        char *copy = fr_str_dup(specs[i]);
+        if (copy)
+            s->line_inputs[s->n_line_inputs++] = copy;
+    }
+}
+
+static void free_line_inputs(session *s)
+{
+    for (size_t i = 0; i < s->n_line_inputs; i++)
+        free(s->line_inputs[i]);
+    free(s->line_inputs);
+    s->line_inputs = NULL;
+    s->n_line_inputs = s->cap_line_inputs = 0;
+}
+
 /* Read the batch lines of f. Commands (non-blank, non-comment lines) are numbered from 0; those
  * with a number in [begin, end) run (run = false: only checked and counted). *count gets the
  * number of commands. */
@@ -620,12 +665,16 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
             break;
         }
         size_t index = command++;
+        if (!run)
+            note_line_inputs(s, n - 1, words + 1);
         if (!run || index < begin || index >= end)
             continue;
         snprintf(where, sizeof where, "%s:%d", shown, lineno);
         st = run_item(s, mode, n - 1, words + 1, err);
         if (st != FR_OK)
             locate_batch_error(err, shown, lineno);
+        else if (!s->read_ahead)
+            note_line_inputs(s, n - 1, words + 1); /* stdin: what later lines must not write */
     }
     if (st == FR_OK && ferror(f))
         st = fr_error_set(err, FR_ERR_IO, "%s: read error", shown);
@@ -686,10 +735,13 @@ int fr_cmd_batch(int argc, char **argv)
         s.input = path;
     size_t commands = 0, begin = 0, end = (size_t)-1;
     fr_status st = FR_OK;
-    if (shard) {
-        /* the partition needs the number of commands: count them, then read again */
+    if (shard || (f != stdin && S_ISREG(st_in.st_mode))) {
+        /* the partition needs the number of commands, and every line's output is checked
+         * against the files all lines read: read the lines, then read again */
         st = batch_lines(&s, f, shown, false, 0, 0, &commands, &err);
-        fr_sweep_shard_range(commands, k, n_shards, &begin, &end);
+        s.read_ahead = true;
+        if (shard)
+            fr_sweep_shard_range(commands, k, n_shards, &begin, &end);
         if (st == FR_OK && fseek(f, 0, SEEK_SET) != 0)
             st = fr_error_set(&err, FR_ERR_IO, "%s: cannot read twice: %s", shown,
                               strerror(errno));
@@ -705,6 +757,7 @@ int fr_cmd_batch(int argc, char **argv)
     /* An earlier line's write that failed while a later line ran is the first error. */
     fr_error werr = {0};
     fr_status closed = session_close(&s, &werr);
+    free_line_inputs(&s);
     if (closed != FR_OK)
         err = werr;
     return st == FR_OK && closed == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);

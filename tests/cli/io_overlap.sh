@@ -171,6 +171,21 @@ rc=$?
   bad "check --list whose manifest (the list's name .json) lies in -o DIR: exit $rc: $(cat stderr.txt)"
 cd "$work"
 
+# ---- a batch line's output is no other line's input: a later line's (file) or an earlier one's (stdin)
+d=$work/batchcase && mkdir -p "$d" && cd "$d" && cp "$work/proto/car.ini" car.ini
+printf 'data frequencies -v jaguar -o car.ini\ndata frequencies -v car.ini -o -\n' >jobs.txt
+before=$(sha256sum <car.ini)
+"$bin" batch jobs.txt >stdout.txt 2>stderr.txt
+rc=$?
+[ "$rc" = 2 ] && grep -q refusing stderr.txt && [ "$before" = "$(sha256sum <car.ini)" ] && ok ||
+  bad "batch line 1 writing what line 2 reads: exit $rc: $(cat stderr.txt)"
+printf 'data frequencies -v car.ini -o x.csv\ndata frequencies -v jaguar -o car.ini\n' |
+  "$bin" batch - >stdout.txt 2>stderr.txt
+rc=$?
+[ "$rc" = 2 ] && grep -q refusing stderr.txt && [ "$before" = "$(sha256sum <car.ini)" ] && ok ||
+  bad "stdin batch line 2 writing what line 1 read: exit $rc: $(cat stderr.txt)"
+cd "$work"
+
 # ---- and what is not an overlap still runs
 "$bin" data frequencies -v proto/car.ini -v jaguar -o other.csv 2>stderr.txt && [ -s other.csv ] && ok ||
   bad "data with two -v into another file: $(cat stderr.txt)"
