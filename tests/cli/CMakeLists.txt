@@ -11,3 +11,12 @@ add_test(NAME cli_batch_names_stdout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ba
 set_tests_properties(cli_batch_names_stdout PROPERTIES LABELS "cli" TIMEOUT 300)
 add_test(NAME cli_handoff_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handoff_determinism.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_handoff_determinism PROPERTIES LABELS "cli" TIMEOUT 300)
+# The README's distributed examples on real engines (an sshd, a one-node Slurm cluster) that the
+# tests start and stop themselves; exit 77 where the Debian packages are absent. Label
+# "engines": they exercise the README's scripts and the daemons, not new code paths, so the
+# sanitizer run leaves them out.
+foreach(engine ssh slurm)
+  add_test(NAME cli_shard_${engine}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/shard_${engine}.sh $<TARGET_FILE:flatride> ${CMAKE_SOURCE_DIR}/README.md)
+  set_tests_properties(cli_shard_${engine} PROPERTIES LABELS "cli;engines" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
