@@ -9,15 +9,27 @@ set -u
 bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 readme=$2
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/engines.sh"
 skip() { echo "SKIP: $*"; exit 77; }
 [ "$(id -u)" -eq 0 ] || skip "needs root (slurmd starts the jobs)"
-for tool in munged mungekey slurmctld slurmd sbatch squeue scontrol python3; do
+for tool in munged mungekey slurmctld slurmd sbatch squeue scontrol scancel sinfo python3; do
   command -v "$tool" >/dev/null 2>&1 || skip "$tool is missing (Debian packages slurm-wlm, munge)"
 done
 
+# the test's cluster only: no variable of a real cluster (or of a job this test runs in) applies
+for var in $(env | sed -n 's/^\(\(SLURM\|SBATCH\|SQUEUE\|SALLOC\|SRUN\|SCANCEL\|SINFO\)_[A-Za-z0-9_]*\)=.*/\1/p'); do
+  unset "$var"
+done
 work=$(mktemp -d "${TMPDIR:-/tmp}/flatride-slurm.XXXXXX")
 pids=
 stop() {
+  # jobs first (slurmd's step daemons outlive slurmd), then the daemons
+  jobs=$( [ "${SLURM_CONF-}" = "$work/slurm.conf" ] && squeue -h -o %A 2>/dev/null)
+  if [ -n "$jobs" ]; then
+    # shellcheck disable=SC2086 # one word per job id
+    scancel --quiet --full $jobs 2>/dev/null
+    n=0; while [ -n "$(squeue -h 2>/dev/null)" ] && [ "$n" -lt 50 ]; do n=$((n + 1)); sleep 0.2; done
+  fi
   for pid in $pids; do kill "$pid" 2>/dev/null; done
   for pid in $pids; do wait "$pid" 2>/dev/null; done
   rm -rf "$work"
@@ -44,7 +56,6 @@ metric=$(sed -n 's/.*--metric \([^ ]*\).*/\1/p' "$work/study/study.sh")
 cp "$work/study/study.sh" "$work/study/submit.sh" "$work/broken/"
 
 cd "$work" || exit 1
-freeport() { python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 # munged wants its key private and every folder above its socket searchable by all
 chmod 755 "$work"
 mkdir -m 700 munge
@@ -55,12 +66,13 @@ munged -F --socket="$work/munge-socket/munge.socket" --key-file="$work/munge/mun
   > daemon/munged.log 2>&1 &
 pids="$!"
 # slurmd refuses a node that claims more memory than it has
+ports=$(free_ports 2)
 memory_mb=$(awk '/^MemTotal:/ { print int($2 / 1024) - 512 }' /proc/meminfo)
 cat > slurm.conf <<EOF
 ClusterName=flatride-test
 SlurmctldHost=localhost(127.0.0.1)
-SlurmctldPort=$(freeport)
-SlurmdPort=$(freeport)
+SlurmctldPort=$(echo "$ports" | sed -n 1p)
+SlurmdPort=$(echo "$ports" | sed -n 2p)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -109,12 +121,12 @@ wait_empty() {
 }
 # submit DIR NAME: the README's submit.sh in DIR, with flatride off PATH and in FLATRIDE
 submit() {
-  (cd "$1" && FLATRIDE="$bin" sh submit.sh "$2") > "$1/submit.out" 2>&1 || { cat "$1/submit.out"; return 1; }
+  (cd "$1" && PATH=$plain_path FLATRIDE="$bin" sh submit.sh "$2") > "$1/submit.out" 2>&1 || { cat "$1/submit.out"; return 1; }
   shards_job=$(sed -n 's/.*shards in job \([0-9]*\),.*/\1/p' "$1/submit.out")
   merge_job=$(sed -n 's/.*merge in job \([0-9]*\)$/\1/p' "$1/submit.out")
   if [ -z "$shards_job" ] || [ -z "$merge_job" ]; then cat "$1/submit.out"; return 1; fi
 }
-command -v flatride >/dev/null 2>&1 && fatal "flatride is on PATH: the test would not show that tasks need FLATRIDE"
+plain_path=$(path_without_flatride)
 
 "$bin" vehicle show jaguar > study/car.ini || fatal "vehicle show jaguar"
 # shellcheck disable=SC2086 # the grid is two words
@@ -128,7 +140,7 @@ cmp -s study/whole.csv "$out/study.csv" || bad "the merged study differs from th
 [ "$(find "$out/logs" -name "${shards_job}_*.out" | wc -l)" -eq 3 ] || bad "expected 3 task logs in logs/: $(ls "$out/logs")"
 [ -z "$(find "$out" -name 'slurm-*.out')" ] || bad "slurm-*.out left beside the parts"
 [ "$(find "$out" -name 'part*.csv' | wc -l)" -eq 3 ] || bad "expected 3 parts"
-(cd study && FLATRIDE="$bin" sh submit.sh quarter-map) > /dev/null 2>&1 && bad "submit.sh reused an existing study folder"
+(cd study && PATH=$plain_path FLATRIDE="$bin" sh submit.sh quarter-map) > /dev/null 2>&1 && bad "submit.sh reused an existing study folder"
 [ -z "$(squeue -h)" ] || bad "a second submit.sh into the same folder submitted jobs"
 
 # a vehicle file that every task refuses: the merge must be cancelled, not left pending
@@ -140,6 +152,10 @@ state=$(job_state "$merge_job")
 scontrol -o show job "$merge_job" | grep -q 'Reason=DependencyNeverSatisfied' || bad "the cancelled merge does not say DependencyNeverSatisfied"
 [ ! -e broken/quarter-map/study.csv ] || bad "a study.csv was written from failed tasks"
 grep -q 'no_such_key' broken/quarter-map/logs/"${shards_job}"_1.out || bad "the failed task's log does not say why"
+# the README's other way: sbatch --wait returns non-zero when a task failed
+if (cd broken/quarter-map && PATH=$plain_path sbatch --wait --quiet --export=ALL,FLATRIDE="$bin" study.sh) >/dev/null 2>&1; then
+  bad "sbatch --wait returned 0 although the tasks failed"
+fi
 
 [ "$failed" -eq 0 ] && echo "shard_slurm: all passed"
 exit "$failed"

@@ -13,6 +13,7 @@ set -u
 bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 readme=$2
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/engines.sh"
 skip() { echo "SKIP: $*"; exit 77; }
 [ "$(id -u)" -eq 0 ] || skip "needs root (sshd, and a mount namespace for the remote home)"
 for tool in /usr/sbin/sshd ssh ssh-keygen rsync parallel unshare python3; do
@@ -43,7 +44,7 @@ sed -e "s|$readme_grid|$small_grid|" -e 's|^n=16$|n=5|' "$work/readme.sh" > "$wo
 metric=$(sed -n 's/.*--metric \([^ ]*\).*/\1/p' "$work/example.sh")
 [ -n "$metric" ] || fatal "no --metric in the README's ssh example"
 
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+port=$(free_ports 1)
 cd "$work" || exit 1
 mkdir home remote-home
 ssh-keygen -q -t ed25519 -N '' -C flatride-test-host -f host_key || fatal "ssh-keygen (host key)"
@@ -66,6 +67,7 @@ PrintMotd no
 PrintLastLog no
 MaxStartups 100
 MaxSessions 100
+SetEnv PATH="$(path_without_flatride)"
 EOF
 # host1 and host2 of the README: two logins on the one sshd
 cat > ssh_config <<EOF
@@ -89,6 +91,7 @@ unshare -m sh -c "mount -t tmpfs tmpfs /run && mkdir /run/sshd &&
   mount --bind '$work/remote-home' /root && exec /usr/sbin/sshd -D -e -f '$work/sshd_config'" \
   > sshd.log 2>&1 &
 sshd_pid=$!
+unset PARALLEL PARALLEL_SSHLOGIN   # the user's own defaults for parallel do not apply
 export PARALLEL_SSH="ssh -F $work/ssh_config"
 tries=0
 until $PARALLEL_SSH host1 true 2>/dev/null; do
@@ -97,7 +100,7 @@ until $PARALLEL_SSH host1 true 2>/dev/null; do
   [ "$tries" -lt 50 ] || fatal "sshd does not answer on 127.0.0.1:$port"
   sleep 0.1
 done
-# the remote login's PATH must not reach this build (the README gives the absolute path)
+# the remote login's PATH (sshd's SetEnv) reaches no flatride: the README gives the absolute path
 $PARALLEL_SSH host1 'command -v flatride' >/dev/null 2>&1 && fatal "flatride is on the remote PATH: the test proves nothing"
 
 "$bin" vehicle show jaguar > home/car.ini || fatal "vehicle show jaguar"
