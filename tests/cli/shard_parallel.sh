@@ -10,7 +10,9 @@ if ! command -v parallel >/dev/null 2>&1; then
 fi
 work=$(mktemp -d "${TMPDIR:-/tmp}/flatride-shard.XXXXXX")
 trap 'rm -rf "$work"' EXIT
-cd "$work"
+cd "$work" || exit 1
+# parallel keeps a cache in ~/.parallel and the renderer one in ~/.cache: both in the test's folder
+export HOME="$work"
 failed=0
 bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
 

@@ -56,6 +56,9 @@ metric=$(sed -n 's/.*--metric \([^ ]*\).*/\1/p' "$work/study/study.sh")
 cp "$work/study/study.sh" "$work/study/submit.sh" "$work/broken/"
 
 cd "$work" || exit 1
+# the tasks inherit HOME: caches (~/.cache) of theirs and the test's own stay in the folder
+mkdir home
+export HOME="$work/home"
 # munged wants its key private and every folder above its socket searchable by all
 chmod 755 "$work"
 mkdir -m 700 munge
@@ -153,7 +156,7 @@ scontrol -o show job "$merge_job" | grep -q 'Reason=DependencyNeverSatisfied' ||
 [ ! -e broken/quarter-map/study.csv ] || bad "a study.csv was written from failed tasks"
 grep -q 'no_such_key' broken/quarter-map/logs/"${shards_job}"_1.out || bad "the failed task's log does not say why"
 # the README's other way: sbatch --wait returns non-zero when a task failed
-if (cd broken/quarter-map && PATH=$plain_path sbatch --wait --quiet --export=ALL,FLATRIDE="$bin" study.sh) >/dev/null 2>&1; then
+if (cd broken/quarter-map && PATH=$plain_path FLATRIDE="$bin" sbatch --wait --quiet --export=ALL study.sh) >/dev/null 2>&1; then
   bad "sbatch --wait returned 0 although the tasks failed"
 fi
 

@@ -5,7 +5,7 @@
 # study must be the unsharded bytes.
 #
 # Nothing outside the test's folder is touched. The client reads only the test's ssh config
-# (ssh -F: its key, its known_hosts), parallel runs with HOME in the test's folder, and sshd runs
+# (ssh -F: its key, its known_hosts), HOME is a folder of the test's, and sshd runs
 # in a mount namespace of its own where /root (the remote home) is a folder of the test and /run
 # a fresh tmpfs (for the privilege-separation folder /run/sshd). sshd is stopped by its PID on exit.
 # Exit 77 (skipped) without root, sshd, rsync, GNU Parallel or mount namespaces.
@@ -47,6 +47,7 @@ metric=$(sed -n 's/.*--metric \([^ ]*\).*/\1/p' "$work/example.sh")
 port=$(free_ports 1)
 cd "$work" || exit 1
 mkdir home remote-home
+export HOME="$work/home"   # parallel's cache (~/.parallel) and the renderer's (~/.cache)
 ssh-keygen -q -t ed25519 -N '' -C flatride-test-host -f host_key || fatal "ssh-keygen (host key)"
 ssh-keygen -q -t ed25519 -N '' -C flatride-test-client -f client_key || fatal "ssh-keygen (client key)"
 cp client_key.pub authorized_keys
@@ -106,7 +107,7 @@ $PARALLEL_SSH host1 'command -v flatride' >/dev/null 2>&1 && fatal "flatride is 
 "$bin" vehicle show jaguar > home/car.ini || fatal "vehicle show jaguar"
 # shellcheck disable=SC2086 # the grid is two words
 (cd home && "$bin" sweep $small_grid --metric "$metric" -v car.ini -o whole.csv) || fatal "unsharded sweep"
-if ! (cd home && HOME="$work/home" PATH="$(dirname "$bin"):$PATH" sh -e "$work/example.sh") \
+if ! (cd home && PATH="$(dirname "$bin"):$PATH" sh -e "$work/example.sh") \
     > example.out 2>&1; then
   sed 's/^/example: /' example.out
   bad "the README's ssh example failed"
