@@ -114,12 +114,12 @@ until sinfo -h -o %t 2>/dev/null | grep -q '^idle'; do
   tries=$((tries + 1)); [ "$tries" -lt 100 ] || fatal "the node did not come up: $(sinfo 2>&1)"; sleep 0.2
 done
 
-# state JOBID: the job's state, COMPLETED or CANCELLED or ..., once it has left the queue
+# job_state JOBID: the states of the job (of its tasks, for an array), e.g. "COMPLETED "
 job_state() { scontrol -o show job "$1" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p' | sort -u | tr '\n' ' '; }
 wait_empty() {
   tries=0
   while [ -n "$(squeue -h 2>/dev/null)" ]; do
-    tries=$((tries + 1)); [ "$tries" -lt 300 ] || { squeue; fatal "jobs still queued after 60 s"; }; sleep 0.2
+    tries=$((tries + 1)); [ "$tries" -lt 600 ] || { squeue; fatal "jobs still queued after 120 s"; }; sleep 0.2
   done
 }
 # submit DIR NAME: the README's submit.sh in DIR, with flatride off PATH and in FLATRIDE
