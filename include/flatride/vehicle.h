@@ -227,4 +227,13 @@ size_t fr_builtin_count(void);
 const fr_builtin *fr_builtin_at(size_t i);
 const fr_builtin *fr_builtin_find(const char *name); /* NULL if unknown */
 
+/* ---- a -v word: one rule for every command, check list and check run ---- */
+/* Whether spec names a vehicle file: it contains '/' or ends in ".ini" (any case), or it is
+ * no built-in's name and a regular file of that name exists. A built-in name names the
+ * built-in even when a file of that name is in the current directory. */
+bool fr_vehicle_spec_is_file(const char *spec);
+/* The vehicle spec names (fr_vehicle_spec_is_file decides). FR_ERR_USAGE "-v X: no such
+ * built-in vehicle or file (built-ins: ...)" when it names neither. */
+fr_vehicle *fr_vehicle_load_spec(const char *spec, fr_error *err);
+
 #endif

@@ -153,19 +153,9 @@ static fr_status load_vehicles(run_ctx *ctx, fr_error *err)
         const char *name = (o->vehicles && o->n_vehicles) ? o->vehicles[i] : fr_builtin_at(i)->name;
         fr_error e;
         fr_error_clear(&e);
-        fr_vehicle *v = fr_vehicle_load_builtin(name, &e);
-        if (!v && e.status == FR_ERR_NOT_FOUND && (strchr(name, '/') || strstr(name, ".ini"))) {
-            fr_error_clear(&e);
-            v = fr_vehicle_load_file(name, &e);
-        }
-        if (!v) {
-            if (e.status == FR_ERR_NOT_FOUND && !strchr(name, '/'))
-                return fr_error_set(err, FR_ERR_USAGE,
-                                    "unknown vehicle '%.200s' (flatride list shows the "
-                                    "built-in vehicles)",
-                                    name);
+        fr_vehicle *v = fr_vehicle_load_spec(name, &e);
+        if (!v)
             return fr_error_set(err, e.status, "%s", e.message);
-        }
         ctx->vehicles[ctx->n_vehicles].vehicle = v;
         ctx->vehicles[ctx->n_vehicles].name = fr_vehicle_name(v);
         ctx->n_vehicles++;

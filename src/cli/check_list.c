@@ -26,12 +26,6 @@ static const fr_option line_options[] = {
     {"scale", 0, true, false, "S"},
 };
 
-static bool looks_like_file(const char *spec)
-{
-    size_t n = strlen(spec);
-    return strchr(spec, '/') || (n > 4 && strcmp(spec + n - 4, ".ini") == 0);
-}
-
 /* The line as its manifest key: the words joined by one space, words with blanks or quotes
  * quoted, so reformatting a line (spacing, quoting) does not make it another case. */
 static char *normalised(char **words, int n)
@@ -70,6 +64,13 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
         return err->status;
     if (a.n_positional != 1)
         return fr_error_set(err, FR_ERR_USAGE, "figure needs exactly one NAME (see flatride list)");
+    /* `figure NAME -v A -v B` draws A and B overlaid, which a check case (one vehicle, one
+     * manifest entry) cannot record: refused rather than checked as B alone. */
+    if (fr_args_count(&a, "vehicle") > 1)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "-v given %d times: a check-list line checks one vehicle (write one "
+                            "line per vehicle)",
+                            fr_args_count(&a, "vehicle"));
     const fr_figure_def *def = fr_catalogue_find(a.positional[0]);
     if (!def)
         return fr_error_set(err, FR_ERR_USAGE, "unknown figure '%s' (see flatride list)",
@@ -82,7 +83,7 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
         FR_OK)
         return err->status;
     const char *spec = fr_args_value(&a, "vehicle");
-    if (spec && looks_like_file(spec)) {
+    if (spec && fr_vehicle_spec_is_file(spec)) {
         struct stat sb;
         if (stat(spec, &sb) != 0 || !S_ISREG(sb.st_mode))
             return fr_error_set(err, FR_ERR_INPUT, "%s: no such vehicle file", spec);

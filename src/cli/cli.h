@@ -15,11 +15,7 @@ enum { FR_EXIT_OK = 0, FR_EXIT_FAILURE = 1, FR_EXIT_USAGE = 2 };
 /* Print "flatride: <message>" on stderr and return the exit code for err's status. */
 int fr_cli_fail(const fr_error *err);
 
-/* Whether -v spec names a vehicle file rather than a built-in: it contains '/' or ends in
- * ".ini", or it is no built-in's name and a file of that name exists. */
-bool fr_cli_vehicle_is_file(const char *spec);
-
-/* The vehicle named by -v (a built-in name or an INI file path; NULL = fallback_builtin),
+/* The vehicle named by -v (fr_vehicle_load_spec; NULL = fallback_builtin),
  * with every --set applied in order. Caller destroys. */
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
                            const char *const *sets, int n_sets, fr_error *err);
@@ -50,7 +46,8 @@ bool fr_cli_wants_help(int argc, char **argv);
 int fr_cli_split_words(char *line, char **words, int max, const char **problem);
 
 /* One line of a batch file or check list (kind: "batch file", "check list"), in place: a
- * trailing CR is dropped (CRLF files read as LF files), the text is checked as a vehicle
+ * UTF-8 byte order mark before line 1 and a trailing LF or CRLF are dropped (so a file
+ * from any editor reads the same), the text is checked as a vehicle
  * file's is (strict UTF-8, no control characters) and split into words, *n_words of them
  * (0 for a blank or comment line). FR_ERR_INPUT with "path:line_no: ..." on a fault. */
 fr_status fr_cli_line_words(char *line, size_t len, const char *path, int line_no,

@@ -58,7 +58,7 @@ static fr_status refuse_input_as_output(const session *s, const char *vehicle_sp
     if (same_file(out, &s->input))
         return fr_error_set(err, FR_ERR_USAGE, "-o %s is the batch file being read; refusing "
                             "to overwrite it", out);
-    if (vehicle_spec && fr_cli_vehicle_is_file(vehicle_spec) && stat(vehicle_spec, &in) == 0 &&
+    if (vehicle_spec && fr_vehicle_spec_is_file(vehicle_spec) && stat(vehicle_spec, &in) == 0 &&
         S_ISREG(in.st_mode) && same_file(out, &in))
         return fr_error_set(err, FR_ERR_USAGE, "-o %s is the vehicle file being read; refusing "
                             "to overwrite it", out);
@@ -607,18 +607,9 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
                                  BATCH_MAX_LINE - 2);
             break;
         }
-        /* The same care as a vehicle file: a byte order mark, CRLF line ends, and nothing
-         * that is not UTF-8 text. */
-        char *text = line;
-        if (lineno == 1 && len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) {
-            text += 3;
-            len -= 3;
-        }
-        if (len && text[len - 1] == '\n')
-            text[--len] = '\0';
         char *words[BATCH_MAX_WORDS];
         int n;
-        st = fr_cli_line_words(text, len, shown, lineno, "batch file", words, BATCH_MAX_WORDS,
+        st = fr_cli_line_words(line, len, shown, lineno, "batch file", words, BATCH_MAX_WORDS,
                                &n, err);
         if (st != FR_OK)
             break;

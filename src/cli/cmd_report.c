@@ -159,7 +159,7 @@ int fr_cmd_report(int argc, char **argv)
     /* The footer names the input file's hash; a built-in's input is its own text. */
     char input_hex[FR_SHA256_HEX];
     const char *input_sha = NULL;
-    if (spec && fr_cli_vehicle_is_file(spec)) {
+    if (spec && fr_vehicle_spec_is_file(spec)) {
         if (fr_sha256_file_hex(spec, input_hex, &err) != FR_OK) {
             fr_vehicle_destroy(v);
             return fr_cli_fail(&err);
@@ -238,7 +238,7 @@ static const fr_option check_options[] = {
     {"update", 0, false, false, "rewrite the manifest from this run"},
     {"baseline", 0, true, false, "DIR  baseline PNGs for the tolerance comparison"},
     {"output", 'o', true, false, "DIR  where index.html goes (default " FR_CHECK_DEFAULT_OUT_DIR ")"},
-    {"vehicle", 'v', true, true, "NAME|FILE  only these vehicles (repeatable; a path or *.ini is a vehicle file)"},
+    {"vehicle", 'v', true, true, "NAME|FILE  only these vehicles (repeatable; a built-in name, else a vehicle file)"},
     {"strict", 0, false, false, "fail when any figure's pixels were not compared (for CI)"},
     {"stats", 0, false, false, "print the display-list hashing time to stderr"},
     {"help", 'h', false, false, "this text"},
@@ -293,16 +293,12 @@ int fr_cmd_check(int argc, char **argv)
                                          "names its vehicle)");
         return fr_cli_fail(&err);
     }
-    /* Built-in names win; anything that looks like a path is a vehicle file, loaded (and
-     * its errors reported with file:line) by the run. */
+    /* Each -v names a built-in or a vehicle file by the rule every command uses; a word that
+     * names neither is a usage error before anything runs (a file's own faults are reported
+     * with file:line by the run). */
     for (int i = 0; i < n_vehicles; i++)
-        if (!fr_builtin_find(vehicles[i]) && !strchr(vehicles[i], '/') &&
-            !(strlen(vehicles[i]) > 4 &&
-              strcmp(vehicles[i] + strlen(vehicles[i]) - 4, ".ini") == 0)) {
-            fr_error_set(&err, FR_ERR_USAGE,
-                         "-v %s: no such built-in vehicle (a vehicle file needs a '/' or the "
-                         ".ini ending)",
-                         vehicles[i]);
+        if (!fr_builtin_find(vehicles[i]) && !fr_vehicle_spec_is_file(vehicles[i])) {
+            fr_vehicle_destroy(fr_vehicle_load_spec(vehicles[i], &err));
             return fr_cli_fail(&err);
         }
     fr_cli_check_list list = {0};

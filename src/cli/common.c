@@ -3,8 +3,6 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
-#include <strings.h>
-#include <sys/stat.h>
 
 #include "cli.h"
 #include "flatride/strbuf.h"
@@ -17,48 +15,11 @@ int fr_cli_fail(const fr_error *err)
     return err->status == FR_ERR_USAGE ? FR_EXIT_USAGE : FR_EXIT_FAILURE;
 }
 
-static int is_regular_file(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0 && S_ISREG(st.st_mode);
-}
-
-static bool looks_like_path(const char *spec)
-{
-    size_t n = strlen(spec);
-    return strchr(spec, '/') || (n >= 4 && strcasecmp(spec + n - 4, ".ini") == 0);
-}
-
-bool fr_cli_vehicle_is_file(const char *spec)
-{
-    /* A built-in name means the built-in even when a file of that name lies in the current
-     * directory (a stray "jaguar" must not silently replace the course's car); "./jaguar"
-     * or "jaguar.ini" name the file. Any other word is a file when one exists. */
-    if (looks_like_path(spec))
-        return true;
-    return !fr_builtin_find(spec) && is_regular_file(spec);
-}
-
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *const *sets,
                            int n_sets, fr_error *err)
 {
     const char *name = spec ? spec : (fallback ? fallback : "course");
-    fr_vehicle *v = NULL;
-    if (fr_cli_vehicle_is_file(name)) {
-        v = fr_vehicle_load_file(name, err);
-    } else if (fr_builtin_find(name)) {
-        v = fr_vehicle_load_builtin(name, err);
-    } else {
-        char names[512] = "";
-        for (size_t i = 0; i < fr_builtin_count(); i++) {
-            if (i)
-                strncat(names, ", ", sizeof names - strlen(names) - 1);
-            strncat(names, fr_builtin_at(i)->name, sizeof names - strlen(names) - 1);
-        }
-        fr_error_set(err, FR_ERR_USAGE,
-                     "-v %s: no such built-in vehicle or file (built-ins: %s)", name, names);
-        return NULL;
-    }
+    fr_vehicle *v = fr_vehicle_load_spec(name, err);
     if (!v)
         return NULL;
     for (int i = 0; i < n_sets; i++) {
@@ -196,6 +157,14 @@ fr_status fr_cli_line_words(char *line, size_t len, const char *path, int line_n
                             fr_error *err)
 {
     *n_words = 0;
+    /* The same care as a vehicle file: a byte order mark before the first line, LF or CRLF
+     * line ends, and nothing that is not UTF-8 text. */
+    if (line_no == 1 && len >= 3 && memcmp(line, "\xEF\xBB\xBF", 3) == 0) {
+        line += 3;
+        len -= 3;
+    }
+    if (len && line[len - 1] == '\n')
+        line[--len] = '\0';
     if (len && line[len - 1] == '\r')
         line[--len] = '\0';
     size_t bad_at;

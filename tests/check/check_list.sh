@@ -92,4 +92,26 @@ expect 2 "a data line" "$bin" check --list bad4.txt -o out
 printf '# nothing\n' >empty.txt
 expect 1 "a list without figures" "$bin" check --list empty.txt -o out
 expect 2 "-v with --list" "$bin" check --list checks.txt -v course -o out
+
+# A -v word means what it means on the command line (one rule, fr_vehicle_spec_is_file): an
+# upper-case .INI and an existing file without an extension are vehicle files, so their
+# sha256 is recorded and an edit reads "input changed", not "data changed".
+"$bin" vehicle show course | sed 's/^name = .*/name = upper/' >CAR.INI
+"$bin" vehicle show course | sed 's/^name = .*/name = bare/' >carfile
+printf 'figure gain -v CAR.INI\nfigure gain -v carfile\n' >words.txt
+expect 0 "record vehicle words" "$bin" check --list words.txt --update -o out
+for f in CAR.INI carfile; do
+  grep -q "\"input\": \"$f\"" words.json || fail "$f recorded as the line's input"
+  grep -q "\"input_sha256\": \"$(sha256sum $f | cut -c1-64)\"" words.json || fail "$f hashed"
+done
+sed -i 's/^damping_ratio = .*/damping_ratio = 0.45/' CAR.INI carfile
+expect 1 "edited CAR.INI and carfile fail" "$bin" check --list words.txt -o out
+grep -q "words.txt:1: gain (upper): input changed: CAR.INI" out.txt || fail "CAR.INI: $(cat out.txt)"
+grep -q "words.txt:2: gain (bare): input changed: carfile" out.txt || fail "carfile: $(cat out.txt)"
+
+# A byte order mark (Windows editors) before the first line is read as in a batch file.
+printf '\xef\xbb\xbffigure contact-unsprung -v slide28 --width 400 --height 300\r\n' >bom.txt
+expect 0 "a list with a byte order mark" "$bin" check --list bom.txt --update -o out
+grep -q '"invocation": "figure contact-unsprung -v slide28 --width 400 --height 300"' bom.json ||
+  fail "the BOM is not part of the line"
 exit $((fails > 0))
