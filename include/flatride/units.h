@@ -85,6 +85,11 @@ bool fr_unit_from_si_as(const fr_unit *unit, fr_unit_kind have, double si_value,
 fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
                             const fr_unit **unit_out, fr_error *err);
 
+/* The number at the start of s as fr_quantity_parse reads it: [+-]digits[.digits][e[+-]digits]
+ * (no blanks before it, no hex, "inf" or "nan"); *end is just after it. False when s does
+ * not start with such a number; a number too large for a double reads as infinite. */
+bool fr_number_scan(const char *s, double *value, const char **end);
+
 /* The parseable unit that a value of `kind` is written in when shown alone in vehicle-file
  * spelling (`vehicle show`, Table 1, sweep axes): the unit fr_display_value_unit
  * (flatride/display_units.h) chooses. NULL for an unknown kind. */

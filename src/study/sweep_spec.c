@@ -1,7 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Reading one sweep axis: KEY=FROM..TO[unit][:N|/STEP][unit] or KEY=A,B,C[unit]. */
 #include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,17 +20,32 @@ static void trim_copy(const char *in, size_t n, char *out, size_t out_size)
     out[n] = '\0';
 }
 
-/* A number at *p (leading blanks skipped); advances *p. */
+/* A number at *p (leading blanks skipped), written as --set reads numbers (no hex, no
+ * "inf"); advances *p. */
 static bool read_number(const char **p, double *out)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(*p, &end);
-    if (end == *p || errno == ERANGE || !isfinite(v))
+    const char *q = *p, *end = NULL;
+    while (isspace((unsigned char)*q))
+        q++;
+    double v;
+    if (!fr_number_scan(q, &v, &end) || !isfinite(v))
         return false;
+    if ((*end == 'x' || *end == 'X') && isxdigit((unsigned char)end[1]))
+        return false; /* "0x10": --set refuses hex, so a sweep does too */
     *p = end;
     *out = v;
     return true;
+}
+
+/* Unit text as a spec may carry it: empty, or a word that cannot be the rest of a number, a
+ * count or another range ("kN/m", not ".40", ":21" or ",60"). */
+static bool unit_text_ok(const char *u)
+{
+    if (!u[0])
+        return true;
+    if (isdigit((unsigned char)u[0]) || strchr(".+-/", u[0]))
+        return false;
+    return !strpbrk(u, ":,");
 }
 
 /* The whole of text is one number. */
@@ -52,12 +66,21 @@ static fr_status usage(fr_error *err, const char *spec, const char *what)
                         spec, what);
 }
 
-/* Unit text u1 (after FROM) and u2 (after TO or the count) must agree when both are given. */
+/* Unit text u1 (after FROM) and u2 (after TO or the count): the unit goes after TO, or the
+ * same unit on both ends. A unit after FROM alone is refused, as in a list, where the unit
+ * goes once after the last value: "20kN/m..40" could mean 40 N/m as well. */
 static fr_status pick_unit(const char *spec, const char *u1, const char *u2, char *out,
                            size_t out_size, fr_error *err)
 {
+    if (!unit_text_ok(u1) || !unit_text_ok(u2)) {
+        char what[96];
+        snprintf(what, sizeof what, "'%.40s' is not a unit", unit_text_ok(u1) ? u2 : u1);
+        return usage(err, spec, what);
+    }
     if (u1[0] && u2[0] && strcmp(u1, u2) != 0)
         return usage(err, spec, "two different units");
+    if (u1[0] && !u2[0])
+        return usage(err, spec, "the unit goes after TO (or the same unit after FROM and TO)");
     snprintf(out, out_size, "%s", u1[0] ? u1 : u2);
     return FR_OK;
 }
@@ -74,6 +97,8 @@ static fr_status parse_range(const char *spec, const char *text, const char *dot
         return usage(err, spec, "FROM is not a number");
     trim_copy(p, strlen(p), u1, sizeof u1);
     p = dots + 2;
+    if (*p == '.')
+        return usage(err, spec, "FROM and TO are separated by exactly two dots");
     if (!read_number(&p, &to))
         return usage(err, spec, "TO is not a number");
     trim_copy(p, strlen(p), tail, sizeof tail);
@@ -108,8 +133,12 @@ static fr_status parse_range(const char *spec, const char *text, const char *dot
             return usage(err, spec, "a unit on both sides of the count");
         snprintf(u2, sizeof u2, "%s", before[0] ? before : after);
         if (kind == ':') {
-            if (num != floor(num) || num < 2 || num > FR_SWEEP_MAX_POINTS)
-                return usage(err, spec, "N must be a whole number of points, at least 2");
+            if (num != floor(num) || num < 2 || num > FR_SWEEP_MAX_POINTS) {
+                char what[96];
+                snprintf(what, sizeof what, "N must be a whole number of points from 2 to %d",
+                         (int)FR_SWEEP_MAX_POINTS);
+                return usage(err, spec, what);
+            }
             count = (long)num;
         } else {
             if (!(num > 0))
@@ -127,8 +156,11 @@ static fr_status parse_range(const char *spec, const char *text, const char *dot
         return usage(err, spec, "FROM and TO are equal");
     if (step > 0) {
         double span = fabs(to - from) / step;
-        if (span + 1 > FR_SWEEP_MAX_POINTS)
-            return usage(err, spec, "too many points");
+        if (span + 1 > FR_SWEEP_MAX_POINTS) {
+            char what[96];
+            snprintf(what, sizeof what, "STEP makes more than %d points", (int)FR_SWEEP_MAX_POINTS);
+            return usage(err, spec, what);
+        }
         /* a step that lands on TO within rounding includes TO */
         count = (long)floor(span + 1e-9) + 1;
         if (count < 2)
@@ -173,8 +205,14 @@ static fr_status parse_list(const char *spec, const char *text, fr_sweep_axis *a
         trim_copy(p, (size_t)(end - p), unit, sizeof unit);
         if (unit[0] && i + 1 < n)
             return usage(err, spec, "the unit goes once, after the last value");
-        if (i + 1 == n)
+        if (i + 1 == n) {
+            if (!unit_text_ok(unit)) {
+                char what[96];
+                snprintf(what, sizeof what, "'%.40s' is not a unit", unit);
+                return usage(err, spec, what);
+            }
             snprintf(ax->unit_text, sizeof ax->unit_text, "%s", unit);
+        }
         p = *end ? end + 1 : end;
     }
     ax->n = n;
@@ -214,7 +252,14 @@ fr_status fr_sweep_parse_axis(const fr_vehicle *v, const char *spec, fr_sweep_ax
 
     const char *text = eq + 1;
     const char *dots = strstr(text, "..");
-    fr_status st = dots ? parse_range(spec, text, dots, ax, err) : parse_list(spec, text, ax, err);
+    fr_status st = FR_OK;
+    if (dots && strstr(dots + 2, ".."))
+        st = usage(err, spec, strstr(text, "...") ? "FROM and TO are separated by exactly two dots"
+                                                  : "one range has one '..'");
+    else if (dots && strchr(text, ','))
+        st = usage(err, spec, "a range FROM..TO or a list A,B,C, not both");
+    if (st == FR_OK)
+        st = dots ? parse_range(spec, text, dots, ax, err) : parse_list(spec, text, ax, err);
     if (st != FR_OK) {
         fr_sweep_axis_free(ax);
         return st;

@@ -347,6 +347,12 @@ static bool scan_number(const char *s, double *value, const char **end, bool *no
     return true;
 }
 
+bool fr_number_scan(const char *s, double *value, const char **end)
+{
+    bool word;
+    return scan_number(s, value, end, &word);
+}
+
 fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
                             const fr_unit **unit_out, fr_error *err)
 {
