@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "batch_read.h"
 #include "cli.h"
 #include "flatride/chart.h"
 #include "flatride/datadir.h"
@@ -543,24 +544,6 @@ int fr_cmd_data(int argc, char **argv)
     return run_single(MODE_DATA, argc, argv);
 }
 
-enum { BATCH_MAX_WORDS = 128, BATCH_MAX_LINE = 8192 };
-
-/* One line of f into buf (NUL-terminated, newline kept), its length in *len including any NUL
- * bytes in it; stops at cap - 1 bytes (the caller sees a full buffer). False at end of file. */
-static bool read_line(FILE *f, char *buf, size_t cap, size_t *len)
-{
-    size_t n = 0;
-    int c = EOF;
-    while (n + 1 < cap && (c = getc(f)) != EOF) {
-        buf[n++] = (char)c;
-        if (c == '\n')
-            break;
-    }
-    buf[n] = '\0';
-    *len = n;
-    return n > 0;
-}
-
 /* Whether msg starts with a location "FILE:LINE: " (a vehicle file's error). */
 static bool has_location(const char *msg)
 {
@@ -594,48 +577,30 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
 {
     char where[256] = "";
     s->where = where;
-    char *line = malloc(BATCH_MAX_LINE);
-    fr_status st = line ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    size_t command = 0, len;
-    for (int lineno = 1; st == FR_OK && read_line(f, line, BATCH_MAX_LINE, &len); lineno++) {
+    fr_cli_batch_reader *r = malloc(sizeof *r);
+    fr_status st = r ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    if (r)
+        *r = (fr_cli_batch_reader){.f = f, .shown = shown};
+    size_t command = 0;
+    while (st == FR_OK) {
         /* A write of an earlier line that failed stops the batch before this line runs; its
          * message already names its own line. */
         if (run && (st = fr_worker_status(s->writer, err)) != FR_OK)
             break;
-        if (len == BATCH_MAX_LINE - 1 && line[len - 1] != '\n') {
-            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno, "line longer than %d bytes",
-                                 BATCH_MAX_LINE - 2);
-            break;
-        }
-        char *words[BATCH_MAX_WORDS];
+        char *words[FR_BATCH_MAX_WORDS];
         int n;
-        st = fr_cli_line_words(line, len, shown, lineno, "batch file", words, BATCH_MAX_WORDS,
-                               &n, err);
-        if (st != FR_OK)
+        if ((st = fr_cli_batch_next(r, words, &n, err)) != FR_OK || n == 0)
             break;
-        if (n == 0)
-            continue;
-        item_mode mode;
-        if (!strcmp(words[0], "figure"))
-            mode = MODE_FIGURE;
-        else if (!strcmp(words[0], "data"))
-            mode = MODE_DATA;
-        else {
-            st = fr_error_set_at(err, FR_ERR_INPUT, shown, lineno,
-                                 "'%s': a batch line is 'figure ...' or 'data ...'", words[0]);
-            break;
-        }
+        item_mode mode = strcmp(words[0], "figure") == 0 ? MODE_FIGURE : MODE_DATA;
         size_t index = command++;
         if (!run || index < begin || index >= end)
             continue;
-        snprintf(where, sizeof where, "%s:%d", shown, lineno);
+        snprintf(where, sizeof where, "%s:%d", shown, r->line_no);
         st = run_item(s, mode, n - 1, words + 1, err);
         if (st != FR_OK)
-            locate_batch_error(err, shown, lineno);
+            locate_batch_error(err, shown, r->line_no);
     }
-    if (st == FR_OK && ferror(f))
-        st = fr_error_set(err, FR_ERR_IO, "%s: read error", shown);
-    free(line);
+    free(r);
     s->where = NULL;
     *count = command;
     return st;
