@@ -26,27 +26,47 @@ static const fr_option line_options[] = {
     {"scale", 0, true, false, "S"},
 };
 
-/* The line as its manifest key: the words joined by one space, words with blanks or quotes
- * quoted, so reformatting a line (spacing, quoting) does not make it another case. */
+/* Whether fr_cli_split_words would read word differently if written bare. */
+static bool needs_quotes(const char *word)
+{
+    return !word[0] || word[0] == '#' || strpbrk(word, " \t'\"") != NULL;
+}
+
+/* The line as its manifest key: the words joined by one space, each written so that
+ * fr_cli_split_words reads it back as the same word (bare, or in double quotes, or, for
+ * a '"', in single quotes), so reformatting a line (spacing, quoting) does not make it another
+ * case and the key read as a line is the same line. */
 static char *normalised(char **words, int n)
 {
     size_t cap = 1;
     for (int i = 0; i < n; i++)
-        cap += strlen(words[i]) + 3;
+        cap += 3 * strlen(words[i]) + 3; /* at worst each byte its own quoted run */
     char *s = malloc(cap), *p = s;
     if (!s)
         return NULL;
     for (int i = 0; i < n; i++) {
         if (i)
             *p++ = ' ';
-        bool quote = strpbrk(words[i], " \t'") != NULL || !words[i][0];
-        if (quote)
+        const char *w = words[i];
+        if (!needs_quotes(w)) {
+            size_t len = strlen(w);
+            memcpy(p, w, len);
+            p += len;
+            continue;
+        }
+        if (!*w) {
             *p++ = '"';
-        size_t len = strlen(words[i]);
-        memcpy(p, words[i], len);
-        p += len;
-        if (quote)
             *p++ = '"';
+        }
+        /* Runs of the word, each in the quote it does not contain: "..." unless the run is
+         * of '"', which goes in '...'. Adjacent quoted runs make one word. */
+        while (*w) {
+            char q = *w == '"' ? '\'' : '"';
+            *p++ = q;
+            while (*w && *w != q)
+                *p++ = *w++;
+            *p++ = q;
+        }
     }
     *p = '\0';
     return s;
