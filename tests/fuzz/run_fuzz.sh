@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Bounded fuzzing: builds the libFuzzer targets with clang in their own build directory and
-# runs each for a fixed time on a copy of its seed corpus. A crash leaves its input in
-# <build>/fuzz-artifacts/<target>/; copy it into tests/fuzz/regressions/<target>/ (or the
-# owning area's regression folder) so that every ordinary build replays it.
+# runs each on a copy of its seed corpus, with the dictionary generated from the program's
+# tables (fuzz_dict: keys, units, figures, grammar tokens). The time is a fixed total shared
+# equally by the targets, so that adding a target does not lengthen CI. A crash leaves its
+# input in <build>/fuzz-artifacts/<target>/; copy it into tests/fuzz/regressions/<target>/
+# (or known_bugs/<target>/ until the owning code is fixed) so that every ordinary build
+# replays it.
 #
-# usage: tests/fuzz/run_fuzz.sh [SECONDS_PER_TARGET] [BUILD_DIR]
-#   default 60 s per target, build dir <repo>/build-fuzz. Exit 1 if any target failed.
+# usage: tests/fuzz/run_fuzz.sh [TOTAL_SECONDS] [BUILD_DIR]
+#   default 300 s in all (each of the N targets gets TOTAL/N, at least 10 s), build dir
+#   <repo>/build-fuzz. Exit 1 if any target failed.
 set -euo pipefail
 
-seconds=${1:-60}
+total=${1:-300}
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 build=${2:-$repo/build-fuzz}
 jobs=${FLATRIDE_JOBS:-2}
@@ -29,10 +33,18 @@ targets=(
   "fuzz_model:tests/fuzz/corpus/fuzz_model"
   "fuzz_manifest:tests/fuzz/corpus/fuzz_manifest"
   "fuzz_mustache:tests/report/corpus/mustache"
+  "fuzz_sweep_axis:tests/fuzz/corpus/fuzz_sweep_axis"
+  "fuzz_sweep_merge:tests/fuzz/corpus/fuzz_sweep_merge"
+  "fuzz_check_list:tests/fuzz/corpus/fuzz_check_list"
+  "fuzz_batch_lines:tests/fuzz/corpus/fuzz_batch_lines"
 )
 names=()
 for t in "${targets[@]}"; do names+=("${t%%:*}"); done
-cmake --build "$build" --target "${names[@]}" -j"$jobs" >/dev/null
+cmake --build "$build" --target "${names[@]}" fuzz_dictionary -j"$jobs" >/dev/null
+dict=$(find "$build" -type f -name flatride.dict | head -n 1)
+seconds=$((total / ${#targets[@]}))
+if [ "$seconds" -lt 10 ]; then seconds=10; fi
+echo "== ${#targets[@]} targets, ${seconds}s each (${total}s in all), dictionary ${dict#$build/}"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -51,7 +63,7 @@ for t in "${targets[@]}"; do
   # Fuzz a working copy: the committed seed corpus stays small and reviewed.
   if [ -d "$seeds" ]; then cp -r "$seeds"/. "$work"/; fi
   echo "== $name: ${seconds}s, seeds from ${t#*:}"
-  if "$exe" "$work" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 \
+  if "$exe" "$work" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 -dict="$dict" \
         -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" \
         >"$build/$name.log" 2>&1; then
     tail -n 12 "$build/$name.log" | grep -E "stat::number_of_executed_units|stat::peak_rss_mb|cov:" | tail -n 3
