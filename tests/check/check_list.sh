@@ -114,4 +114,12 @@ printf '\xef\xbb\xbffigure contact-unsprung -v slide28 --width 400 --height 300\
 expect 0 "a list with a byte order mark" "$bin" check --list bom.txt --update -o out
 grep -q '"invocation": "figure contact-unsprung -v slide28 --width 400 --height 300"' bom.json ||
   fail "the BOM is not part of the line"
+
+# Write, read back, write again: an --update with nothing changed rewrites the same bytes.
+printf '%s\n' 'figure gain -v course --set "vehicle.title=A \"quoted\" car" --width 500 --height 300' \
+  "figure modes -v 'jaguar'" >again.txt
+expect 0 "record a list" "$bin" check --list again.txt --update -o out
+cp again.json again.first
+expect 0 "record it again" "$bin" check --list again.txt --update -o out
+cmp -s again.first again.json || fail "a second --update changed the manifest: $(diff again.first again.json | head -5)"
 exit $((fails > 0))

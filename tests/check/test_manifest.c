@@ -162,6 +162,61 @@ static void empty_manifest_round_trips(void **state)
     unlink("empty_manifest.json");
 }
 
+/* Write, read back, write again: the same bytes. The golden manifest as committed (written by
+ * check --update) saves to its own bytes; a check list's entries (invocations with quotes and
+ * blanks, an input file, thresholds) save, load and save to the same bytes and fields. */
+static void written_manifests_read_back_to_their_bytes(void **state)
+{
+    (void)state;
+    const char *src = getenv("FLATRIDE_SOURCE_DIR");
+    assert_non_null(src);
+    char golden[4096];
+    snprintf(golden, sizeof golden, "%s/tests/golden/figures.json", src);
+    fr_check_manifest *g = fr_check_manifest_load(golden, NULL);
+    assert_non_null(g);
+    assert_true(fr_check_manifest_count(g) > 100);
+    assert_int_equal(fr_check_manifest_save(g, "golden_again.json", NULL), FR_OK);
+    char *want = NULL, *got = slurp("golden_again.json");
+    assert_int_equal(fr_file_read(golden, 1 << 22, &want, NULL, NULL), FR_OK);
+    assert_string_equal(got, want);
+    free(want);
+    free(got);
+    fr_check_manifest_destroy(g);
+    unlink("golden_again.json");
+
+    fr_check_manifest *m = fr_check_manifest_create(NULL);
+    assert_int_equal(fr_check_manifest_set_fingerprint(m, "osmesa llvmpipe \"x\"", NULL), FR_OK);
+    fr_check_entry a = entry("gain", "my car", H1, H2);
+    a.invocation = "figure gain -v \"cars/my car.ini\" --set 'vehicle.title=x\"y' --width 800";
+    a.input_path = "cars/my car.ini";
+    memcpy(a.input_sha256, HA, FR_SHA256_HEX);
+    a.has_thresholds = true;
+    a.thresholds = fr_check_thresholds_default();
+    a.thresholds.max_rms = 0.125;
+    assert_int_equal(fr_check_manifest_put(m, &a, NULL), FR_OK);
+    fr_check_entry b = entry("modes", "jaguar", H2, H1);
+    b.invocation = "figure modes -v jaguar";
+    assert_int_equal(fr_check_manifest_put(m, &b, NULL), FR_OK);
+    assert_int_equal(fr_check_manifest_save(m, "list_once.json", NULL), FR_OK);
+    fr_check_manifest *back = fr_check_manifest_load("list_once.json", NULL);
+    assert_non_null(back);
+    assert_int_equal(fr_check_manifest_save(back, "list_twice.json", NULL), FR_OK);
+    char *once = slurp("list_once.json"), *twice = slurp("list_twice.json");
+    assert_string_equal(once, twice);
+    const fr_check_entry *e = fr_check_manifest_find_case(back, "gain", "my car", a.invocation);
+    assert_non_null(e);
+    assert_string_equal(e->input_path, a.input_path);
+    assert_string_equal(e->input_sha256, HA);
+    assert_true(e->has_thresholds);
+    assert_true(e->thresholds.max_rms == 0.125);
+    free(once);
+    free(twice);
+    fr_check_manifest_destroy(m);
+    fr_check_manifest_destroy(back);
+    unlink("list_once.json");
+    unlink("list_twice.json");
+}
+
 /* A bad manifest is one clear message that names the file (and the entry or line). */
 static void expect_load_error(const char *content, const char *want_substring)
 {
@@ -270,6 +325,7 @@ int main(void)
         cmocka_unit_test(save_is_sorted_and_stable),
         cmocka_unit_test(put_replaces_existing),
         cmocka_unit_test(empty_manifest_round_trips),
+        cmocka_unit_test(written_manifests_read_back_to_their_bytes),
         cmocka_unit_test(bad_manifests_are_clear_errors),
         cmocka_unit_test(partial_tolerance_takes_defaults),
         cmocka_unit_test(missing_file_is_not_found),
