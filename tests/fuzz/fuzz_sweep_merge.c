@@ -63,14 +63,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fr_error_clear(&err);
     if (fr_sweep_merge((const char *const *)texts, lens, names, n, &out, &err) == FR_OK) {
         const char *once = fr_strbuf_cstr(&out);
-        size_t once_len = strlen(once);
+        size_t once_len = out.len;
         fr_strbuf again = {0};
         fr_error_clear(&err);
         if (fr_sweep_merge(&once, &once_len, names, 1, &again, &err) != FR_OK) {
             fprintf(stderr, "a merged output does not merge again: %s\n", err.message);
             abort();
         }
-        if (strcmp(fr_strbuf_cstr(&again), once) != 0) {
+        if (again.len != once_len || memcmp(fr_strbuf_cstr(&again), once, once_len) != 0) {
             fprintf(stderr, "merging a merged output changes it\n");
             abort();
         }
