@@ -298,6 +298,8 @@ int fr_cmd_check(int argc, char **argv)
      * with file:line by the run). */
     for (int i = 0; i < n_vehicles; i++)
         if (!fr_builtin_find(vehicles[i]) && !fr_vehicle_spec_is_file(vehicles[i])) {
+            /* the word names neither: the loader refuses it with the message every command
+             * gives (the built-ins listed) */
             fr_vehicle_destroy(fr_vehicle_load_spec(vehicles[i], &err));
             return fr_cli_fail(&err);
         }
