@@ -69,18 +69,21 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 2 || size > 512)
         return 0;
-    const fr_builtin *b = fr_builtin_at(data[0] % fr_builtin_count());
-    fr_vehicle *base = fr_vehicle_load_builtin(b->name, NULL);
-    if (!base)
+    /* Each built-in is read once per process (the sweep works on its own copy): parsing it
+     * anew for every input was most of the time of an execution. */
+    static fr_vehicle *loaded[16];
+    size_t which = data[0] % fr_builtin_count();
+    if (which >= sizeof loaded / sizeof loaded[0])
+        return 0;
+    if (!loaded[which] && !(loaded[which] = fr_vehicle_load_builtin(fr_builtin_at(which)->name, NULL)))
         abort(); /* built-ins always load */
+    const fr_vehicle *base = loaded[which];
     char text[513];
     memcpy(text, data + 1, size - 1);
     text[size - 1] = '\0';
     fr_sweep *s = fr_sweep_create(base, NULL);
-    if (!s) {
-        fr_vehicle_destroy(base);
+    if (!s)
         return 0;
-    }
     bool ok = true;
     char *save = NULL;
     for (char *spec = strtok_r(text, "\n", &save); spec; spec = strtok_r(NULL, "\n", &save)) {
@@ -112,6 +115,5 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         check_point_text(s, base, n - 1);
     }
     fr_sweep_destroy(s);
-    fr_vehicle_destroy(base);
     return 0;
 }
