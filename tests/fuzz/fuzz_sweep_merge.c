@@ -3,12 +3,17 @@
  * libFuzzer target: merging sweep shard outputs (fr_sweep_merge, CSV and JSON). The input is
  * up to FUZZ_MAX_SHARDS shard files separated by a line "%%" (the part before each separator
  * keeps its final newline). A refused merge gives one line; an accepted one is a sweep output
- * that flatride reads back: merged again on its own it gives the same bytes.
+ * as fr_sweep_write writes them (a reader refuses what its writer could not have written):
+ * text without NUL bytes, for JSON one JSON document, for CSV rows of the header's number of
+ * fields; and flatride reads it back: merged again on its own it gives the same bytes.
  */
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <cjson/cJSON.h>
 
 #include "flatride/strbuf.h"
 #include "flatride/sweep.h"
@@ -32,6 +37,45 @@ static void refusal_ok(const fr_error *err)
         fprintf(stderr, "bad refusal: '%s'\n", err->message);
         abort();
     }
+}
+
+/* Fields of the CSV line at p (to its newline), '"' quoting commas; *next: the line after. */
+static size_t csv_fields(const char *p, const char *end, const char **next)
+{
+    size_t n = 1;
+    bool quoted = false;
+    for (; p < end && (*p != '\n' || quoted); p++) {
+        if (*p == '"')
+            quoted = !quoted;
+        else if (*p == ',' && !quoted)
+            n++;
+    }
+    *next = p < end ? p + 1 : end;
+    return n;
+}
+
+/* Whether text is shaped as fr_sweep_write writes a sweep (see the comment at the top). */
+static bool written_shape(const char *text, size_t len, const char **why)
+{
+    if (memchr(text, '\0', len)) {
+        *why = "a NUL byte";
+        return false;
+    }
+    if (text[0] == '{') {
+        cJSON *doc = cJSON_ParseWithLength(text, len);
+        bool ok = doc && cJSON_IsArray(cJSON_GetObjectItemCaseSensitive(doc, "points"));
+        cJSON_Delete(doc);
+        *why = "not a JSON document with points";
+        return ok;
+    }
+    const char *p = text, *end = text + len;
+    size_t want = csv_fields(p, end, &p);
+    while (p < end)
+        if (csv_fields(p, end, &p) != want) {
+            *why = "a CSV row with another number of fields than the header";
+            return false;
+        }
+    return true;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -64,6 +108,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (fr_sweep_merge((const char *const *)texts, lens, names, n, &out, &err) == FR_OK) {
         const char *once = fr_strbuf_cstr(&out);
         size_t once_len = out.len;
+        const char *why = NULL;
+        if (!written_shape(once, once_len, &why)) {
+            fprintf(stderr, "the merge accepted and wrote what no sweep writes: %s\n", why);
+            abort();
+        }
         fr_strbuf again = {0};
         fr_error_clear(&err);
         if (fr_sweep_merge(&once, &once_len, names, 1, &again, &err) != FR_OK) {
