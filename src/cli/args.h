@@ -20,7 +20,7 @@ enum { FR_ARGS_MAX_POSITIONAL = 1024, FR_ARGS_MAX_REPEAT = 64 };
  * (io_guard.c) can refuse an output that is an input, for every command and option. */
 typedef enum fr_io_role {
     FR_IO_NONE = 0,
-    FR_IO_IN_VEHICLE,    /* -v: a vehicle file when fr_cli_vehicle_is_file, else a built-in */
+    FR_IO_IN_VEHICLE,    /* -v: a vehicle file when fr_vehicle_spec_is_file, else a built-in */
     FR_IO_IN_BATCH,      /* a batch file ("-": stdin) */
     FR_IO_IN_CHECK_LIST, /* a check list */
     FR_IO_IN_MANIFEST,   /* a checksum manifest: read, or written with --update */

@@ -26,33 +26,47 @@ static const fr_option line_options[] = {
     {"scale", 0, true, false, "S", FR_IO_NONE},
 };
 
-static bool looks_like_file(const char *spec)
+/* Whether fr_cli_split_words would read word differently if written bare. */
+static bool needs_quotes(const char *word)
 {
-    size_t n = strlen(spec);
-    return strchr(spec, '/') || (n > 4 && strcmp(spec + n - 4, ".ini") == 0);
+    return !word[0] || word[0] == '#' || strpbrk(word, " \t'\"") != NULL;
 }
 
-/* The line as its manifest key: the words joined by one space, words with blanks or quotes
- * quoted, so reformatting a line (spacing, quoting) does not make it another case. */
+/* The line as its manifest key: the words joined by one space, each written so that
+ * fr_cli_split_words reads it back as the same word (bare, or in double quotes, or, for
+ * a '"', in single quotes), so reformatting a line (spacing, quoting) does not make it another
+ * case and the key read as a line is the same line. */
 static char *normalised(char **words, int n)
 {
     size_t cap = 1;
     for (int i = 0; i < n; i++)
-        cap += strlen(words[i]) + 3;
+        cap += 3 * strlen(words[i]) + 3; /* at worst each byte its own quoted run */
     char *s = malloc(cap), *p = s;
     if (!s)
         return NULL;
     for (int i = 0; i < n; i++) {
         if (i)
             *p++ = ' ';
-        bool quote = strpbrk(words[i], " \t'") != NULL || !words[i][0];
-        if (quote)
+        const char *w = words[i];
+        if (!needs_quotes(w)) {
+            size_t len = strlen(w);
+            memcpy(p, w, len);
+            p += len;
+            continue;
+        }
+        if (!*w) {
             *p++ = '"';
-        size_t len = strlen(words[i]);
-        memcpy(p, words[i], len);
-        p += len;
-        if (quote)
             *p++ = '"';
+        }
+        /* Runs of the word, each in the quote it does not contain: "..." unless the run is
+         * of '"', which goes in '...'. Adjacent quoted runs make one word. */
+        while (*w) {
+            char q = *w == '"' ? '\'' : '"';
+            *p++ = q;
+            while (*w && *w != q)
+                *p++ = *w++;
+            *p++ = q;
+        }
     }
     *p = '\0';
     return s;
@@ -70,6 +84,13 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
         return err->status;
     if (a.n_positional != 1)
         return fr_error_set(err, FR_ERR_USAGE, "figure needs exactly one NAME (see flatride list)");
+    /* `figure NAME -v A -v B` draws A and B overlaid, which a check case (one vehicle, one
+     * manifest entry) cannot record: refused rather than checked as B alone. */
+    if (fr_args_count(&a, "vehicle") > 1)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "-v given %d times: a check-list line checks one vehicle (write one "
+                            "line per vehicle)",
+                            fr_args_count(&a, "vehicle"));
     const fr_figure_def *def = fr_catalogue_find(a.positional[0]);
     if (!def)
         return fr_error_set(err, FR_ERR_USAGE, "unknown figure '%s' (see flatride list)",
@@ -82,7 +103,7 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
         FR_OK)
         return err->status;
     const char *spec = fr_args_value(&a, "vehicle");
-    if (spec && looks_like_file(spec)) {
+    if (spec && fr_vehicle_spec_is_file(spec)) {
         struct stat sb;
         if (stat(spec, &sb) != 0 || !S_ISREG(sb.st_mode))
             return fr_error_set(err, FR_ERR_INPUT, "%s: no such vehicle file", spec);

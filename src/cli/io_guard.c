@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "flatride/vehicle.h"
 
 /* An option's role as this run uses it: input or output, file or directory. A manifest and
  * a baseline directory are what `check --update` writes. */
@@ -77,7 +78,7 @@ void fr_io_add_args(fr_io_set *s, const fr_args *a, fr_io_role positional)
         int n = o->repeatable || a->count[i] == 0 ? a->count[i] : 1;
         for (int k = 0; k < n; k++) {
             const char *v = a->values[i][k];
-            if (o->io == FR_IO_IN_VEHICLE && !fr_cli_vehicle_is_file(v))
+            if (o->io == FR_IO_IN_VEHICLE && !fr_vehicle_spec_is_file(v))
                 continue; /* a built-in */
             if (role_is_output(o->io, updating))
                 fr_io_add_output(s, what, v, role_shape(o->io));
