@@ -27,7 +27,21 @@ enum { FR_PITCH_MODE_1 = 0, FR_PITCH_MODE_2 = 1 }; /* mode 1 = higher frequency 
  * ulps of noise where the user wrote an exact equality. */
 #define FR_PITCH_UNCOUPLED_REL 1e-12
 
-typedef enum fr_pitch_mode_kind { FR_MODE_PITCH, FR_MODE_BOUNCE } fr_pitch_mode_kind;
+/* Near dynamic index 1 both nodes sit on the axles: each mode is one end moving on its own
+ * spring, and which one is "pitch" would be decided by rounding. A mode whose node lies within
+ * this fraction of the wheelbase of an axle, with the other mode's node on the other axle, is
+ * called the front end (node on the rear axle) or rear end (node on the front axle) mode. */
+#define FR_PITCH_END_MODE_NODE_FRAC 0.01
+
+typedef enum fr_pitch_mode_kind {
+    FR_MODE_PITCH,
+    FR_MODE_BOUNCE,
+    FR_MODE_FRONT_END, /* near DI = 1: the front end on its spring, node on the rear axle */
+    FR_MODE_REAR_END   /* near DI = 1: the rear end on its spring, node on the front axle */
+} fr_pitch_mode_kind;
+
+/* "pitch", "bounce", "front end" or "rear end". */
+const char *fr_pitch_mode_kind_name(fr_pitch_mode_kind kind);
 
 typedef struct fr_pitch_mode {
     double omega_rad_s;        /* exact principal circular frequency */
@@ -39,7 +53,8 @@ typedef struct fr_pitch_mode {
     double node_approx_m;      /* node from the approximate frequency (slide 99's X values);
                                 * NAN where the approximation is not defined */
     bool node_inside_wheelbase;
-    fr_pitch_mode_kind kind;   /* pitch when the node lies inside the wheelbase */
+    fr_pitch_mode_kind kind;   /* pitch when the node lies inside the wheelbase; front/rear
+                                * end when both nodes sit on the axles (end_modes) */
     /* Mode shape normalised to theta = 1 rad (bounce amplitude at the c.g. in m per rad);
      * theta = 0, z = 1 for the uncoupled bounce mode. */
     double shape_z_m, shape_theta_rad;
@@ -55,7 +70,12 @@ typedef struct fr_pitch_result {
     double bounce_uncoupled_hz;       /* sqrt(a)/2pi */
     double pitch_uncoupled_hz;        /* sqrt(c)/2pi */
     fr_pitch_mode modes[2];           /* [0] higher (w1), [1] lower (w2) */
-    int pitch_mode, bounce_mode;      /* indices into modes[] */
+    /* Indices into modes[]. With end_modes the pitch index is the mode whose node is nearer
+     * the c.g. (so it does not swap at DI = 1); kind says what each mode is. */
+    int pitch_mode, bounce_mode;
+    /* Both nodes within FR_PITCH_END_MODE_NODE_FRAC of the wheelbase of opposite axles: the
+     * modes are the front end and the rear end, neither bounce nor pitch. */
+    bool end_modes;
     bool naming_ambiguous;            /* both or neither node inside: named by |node| */
     /* Uncoupled: kf lf = kr lr to FR_PITCH_UNCOUPLED_REL (b, e are then exactly 0). The modes
      * are pure bounce (node at infinity) and pitch about the c.g. (node 0), H is the c.g. and J
@@ -129,5 +149,9 @@ typedef struct fr_olley_verdict {
  * flatride's; Olley gives none). roll_freq_hz NAN or <= 0: (4) is not evaluated. */
 void fr_pitch_olley_criteria(const fr_pitch_plane *p, const fr_pitch_result *r,
                              double roll_freq_hz, fr_olley_verdict *out);
+
+/* Criterion (2)'s number: bounce over pitch frequency; with end_modes the higher over the lower
+ * (either mode may be read as bounce there, and this is the reading that can fail). */
+double fr_pitch_bounce_to_pitch_ratio(const fr_pitch_result *r);
 
 #endif

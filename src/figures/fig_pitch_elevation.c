@@ -311,22 +311,22 @@ static void node_labels(const fr_pitch_result *r, const elev *e, char lab[2][160
                         char shortlab[2][80])
 {
     const fr_pitch_mode *md[2] = { &r->modes[r->pitch_mode], &r->modes[r->bounce_mode] };
-    const char *kind[2] = { "pitch", "bounce" };
     char n1[32], n2[32];
     for (int i = 0; i < 2; i++) {
         const fr_pitch_mode *m = md[i];
+        const char *kind = fr_pitch_mode_kind_name(m->kind);
         fr_fmt_fixed(m->freq_hz, 3, n2, sizeof n2);
-        snprintf(shortlab[i], 80, "%s node (%s Hz)", kind[i], n2);
+        snprintf(shortlab[i], 80, "%s node (%s Hz)", kind, n2);
         if (r->nodes_at_axles) /* DI = 1: each end on its own spring, its node on the other axle */
             snprintf(lab[i], 160, "node on the %s axle = %s (%s Hz: the %s end on its spring)",
                      m->node_m > 0 ? "front" : "rear", m->node_m > 0 ? "H" : "J", n2,
                      m->node_m > 0 ? "rear" : "front");
         else if (m->node_m == 0.0) /* uncoupled: pitch about the c.g. itself */
-            snprintf(lab[i], 160, "%s node at the c.g. = H (%s Hz)", kind[i], n2);
+            snprintf(lab[i], 160, "%s node at the c.g. = H (%s Hz)", kind, n2);
         else if (!isfinite(m->node_m))
-            snprintf(lab[i], 160, "%s node at infinity (uncoupled)", kind[i]);
+            snprintf(lab[i], 160, "%s node at infinity (uncoupled)", kind);
         else
-            snprintf(lab[i], 160, "%s node X = %s %s %s%s (%s Hz)", kind[i],
+            snprintf(lab[i], 160, "%s node X = %s %s %s%s (%s Hz)", kind,
                      fr_fmt_fixed(fabs(m->node_m / e->u), 2, n1, sizeof n1), e->L.name,
                      m->node_m >= 0 ? "ahead" : "behind", m->node_m >= 0 ? " = H" : " = J", n2);
     }
@@ -561,13 +561,13 @@ FP_BUILD(fp_build_pitch_node)
                      fr_fmt_fixed(fabs(md->node_m / u), 2, n2, sizeof n2), L.name,
                      md->node_m >= 0 ? "ahead of c.g." : "behind c.g.");
         snprintf(lab, sizeof lab, "%s mode, %s Hz (%s%s)",
-                 md->kind == FR_MODE_PITCH ? "pitch" : "bounce",
+                 fr_pitch_mode_kind_name(md->kind),
                  fr_fmt_fixed(md->freq_hz, 3, n1, sizeof n1), where,
                  r.modes_degenerate ? "; repeated frequency" : "");
         fr_panel_add_line(p, lab, xs, amp[m], N,
-                          &(fr_series_style){ .color = md->kind == FR_MODE_PITCH ? k_blue : k_red });
+                          &(fr_series_style){ .color = m == r.pitch_mode ? k_blue : k_red });
         char brief[80]; /* the node stays in the data */
-        snprintf(brief, sizeof brief, "%s mode, %s Hz%s", md->kind == FR_MODE_PITCH ? "pitch" : "bounce",
+        snprintf(brief, sizeof brief, "%s mode, %s Hz%s", fr_pitch_mode_kind_name(md->kind),
                  n1, r.modes_degenerate ? " (repeated frequency)" : "");
         fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
         fr_dataset_add_series(data, lab, "distance_behind_front_axle", "m", xs, "relative_amplitude",
@@ -586,7 +586,6 @@ FP_BUILD(fp_build_pitch_node)
                            &(fr_series_style){ .color = k_green, .line = FR_LINE_DASH_DOT });
         fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "seat", .priority = FR_PRIORITY_LOW });
         for (int m = 0; m < 2; m++) {
-            const fr_pitch_mode *md = &r.modes[m];
             /* interpolate the amplitude at the seat */
             double t = (xs_d + fo) / (l + ro + fo) * (N - 1);
             int i = (int)floor(t);
@@ -595,12 +594,12 @@ FP_BUILD(fp_build_pitch_node)
             double a = amp[m][i] + (amp[m][i + 1] - amp[m][i]) * (t - i);
             char key[64];
             snprintf(key, sizeof key, "%s_%s_amplitude", s == 0 ? "seat_front" : "seat_rear",
-                     md->kind == FR_MODE_PITCH ? "pitch" : "bounce");
+                     m == r.pitch_mode ? "pitch" : "bounce"); /* stable keys */
             fr_dataset_add_scalar(data, key, a, "1", "relative to the mode's largest body amplitude");
             char lab[48], nb[32];
             snprintf(lab, sizeof lab, "%s", fr_fmt_fixed(a, 2, nb, sizeof nb));
             fr_panel_add_point(p, xs_d, a, lab,
-                               &(fr_series_style){ .color = md->kind == FR_MODE_PITCH ? k_blue : k_red,
+                               &(fr_series_style){ .color = m == r.pitch_mode ? k_blue : k_red,
                                                    .marker = FR_MARKER_CIRCLE, .marker_size_px = 12 });
         }
     }

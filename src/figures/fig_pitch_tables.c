@@ -72,8 +72,8 @@ FP_BUILD(fp_build_bounce_pitch)
                           "slide 101 with its factor 2 (erratum)");
     fr_dataset_add_scalar(data, "front_end_hz", r.front_end_hz, "Hz", "front axle rate on Ms lr/l");
     fr_dataset_add_scalar(data, "rear_end_hz", r.rear_end_hz, "Hz", "rear axle rate on Ms lf/l");
-    fr_dataset_add_note(data, "mode_1", r.modes[0].kind == FR_MODE_PITCH ? "pitch" : "bounce");
-    fr_dataset_add_note(data, "mode_2", r.modes[1].kind == FR_MODE_PITCH ? "pitch" : "bounce");
+    fr_dataset_add_note(data, "mode_1", fr_pitch_mode_kind_name(r.modes[0].kind));
+    fr_dataset_add_note(data, "mode_2", fr_pitch_mode_kind_name(r.modes[1].kind));
     if (r.uncoupled)
         fr_dataset_add_note(data, "coupling",
                             "uncoupled (kf lf = kr lr): pure bounce with its node at infinity and "
@@ -88,7 +88,13 @@ FP_BUILD(fp_build_bounce_pitch)
                             "spring at the front and rear end frequencies");
     if (r.approx_undefined)
         fr_dataset_add_note(data, "approximation", r.approx_undefined);
-    if (r.naming_ambiguous)
+    if (r.end_modes)
+        fr_dataset_add_note(data, "naming",
+                            "dynamic index near 1: both nodes lie on the axles, so the modes are "
+                            "the front end (node on the rear axle) and the rear end (node on the "
+                            "front axle), neither bounce nor pitch; pitch_* keys hold the mode "
+                            "with the nearer node");
+    else if (r.naming_ambiguous)
         fr_dataset_add_note(data, "naming",
                             "both or neither node inside the wheelbase: the mode with the nearer "
                             "node is called pitch");
@@ -139,7 +145,7 @@ FP_BUILD(fp_build_bounce_pitch)
     for (int m = 0; m < 2; m++) {
         const fr_pitch_mode *md = &r.modes[m];
         char q[64];
-        snprintf(q, sizeof q, "f%d (%s)", m + 1, md->kind == FR_MODE_PITCH ? "pitch" : "bounce");
+        snprintf(q, sizeof q, "f%d (%s)", m + 1, fr_pitch_mode_kind_name(md->kind));
         if (isfinite(md->freq_approx_hz))
             snprintf(b2, sizeof b2, "%s Hz (approximate formula)",
                      fr_fmt_fixed(md->freq_approx_hz, 3, n1, sizeof n1));
@@ -229,8 +235,10 @@ FP_BUILD(fp_build_olley_criteria)
     fr_dataset_add_scalar(data, "spring_centre_behind_cg_fraction",
                           r.spring_centre_behind_cg_m / r.wheelbase_m, "1",
                           "e/l (criterion 1 alternative needs >= 0.065)");
-    fr_dataset_add_scalar(data, "bounce_to_pitch_ratio", r.bounce_freq_hz / r.pitch_freq_hz, "1",
-                          "criterion 2 needs < 1.2");
+    fr_dataset_add_scalar(data, "bounce_to_pitch_ratio", fr_pitch_bounce_to_pitch_ratio(&r), "1",
+                          r.end_modes ? "criterion 2 needs < 1.2; front and rear end modes "
+                                        "(DI near 1): the higher over the lower frequency"
+                                      : "criterion 2 needs < 1.2");
     fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "roll_freq_hz", roll, "Hz", "none (null, an empty CSV cell) when the vehicle has no roll data");

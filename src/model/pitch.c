@@ -199,10 +199,22 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
         out->naming_ambiguous = true;
         pm = fabs(out->modes[0].node_m) <= fabs(out->modes[1].node_m) ? 0 : 1;
     }
+    /* Near DI = 1 one node crosses an axle: named by inside/outside, pitch and bounce would
+     * swap between DI = 1 - 1e-9 and 1 + 1e-9. Both nodes on the axles: name the ends, and keep
+     * the pitch index on the nearer node, which does not swap there. */
+    const double tol_m = FR_PITCH_END_MODE_NODE_FRAC * l;
+    const double x0 = out->modes[0].node_m, x1 = out->modes[1].node_m;
+    out->end_modes = !uncoupled && ((fabs(x0 - lf) <= tol_m && fabs(x1 + lr) <= tol_m) ||
+                                    (fabs(x1 - lf) <= tol_m && fabs(x0 + lr) <= tol_m));
+    if (out->end_modes)
+        pm = fabs(x0) <= fabs(x1) ? 0 : 1;
     out->pitch_mode = pm;
     out->bounce_mode = 1 - pm;
     out->modes[pm].kind = FR_MODE_PITCH;
     out->modes[1 - pm].kind = FR_MODE_BOUNCE;
+    if (out->end_modes)
+        for (int m = 0; m < 2; m++)
+            out->modes[m].kind = out->modes[m].node_m < 0.0 ? FR_MODE_FRONT_END : FR_MODE_REAR_END;
     out->pitch_freq_hz = out->modes[pm].freq_hz;
     out->bounce_freq_hz = out->modes[1 - pm].freq_hz;
     out->beat_hz = fabs(out->modes[0].freq_hz - out->modes[1].freq_hz);
@@ -287,6 +299,20 @@ fr_status fr_pitch_modes_eigen(const fr_pitch_plane *p, double freq_hz[2], doubl
     return FR_OK;
 }
 
+const char *fr_pitch_mode_kind_name(fr_pitch_mode_kind kind)
+{
+    static const char *const names[4] = { "pitch", "bounce", "front end", "rear end" };
+    return (unsigned)kind < 4 ? names[kind] : "?";
+}
+
+double fr_pitch_bounce_to_pitch_ratio(const fr_pitch_result *r)
+{
+    if (r->end_modes)
+        return fmax(r->modes[0].freq_hz, r->modes[1].freq_hz) /
+               fmin(r->modes[0].freq_hz, r->modes[1].freq_hz);
+    return r->bounce_freq_hz / r->pitch_freq_hz;
+}
+
 static void set_crit(fr_olley_criterion *c, const char *name, const char *statement)
 {
     c->name = name;
@@ -320,14 +346,23 @@ void fr_pitch_olley_criteria(const fr_pitch_plane *p, const fr_pitch_result *r,
              rate_ratio, 100.0 * fabs(1.0 - rate_ratio), rate_ratio <= 1.0 ? "lower" : "higher",
              100.0 * fabs(sc_frac), sc_frac >= 0.0 ? "behind" : "ahead of");
 
-    /* (2) bounce frequency < 1.2 x pitch frequency */
+    /* (2) bounce frequency < 1.2 x pitch frequency. With end modes (DI near 1) neither mode is
+     * bounce or pitch and either reading is as good: the higher over the lower is the one that
+     * can fail, and it does not jump as DI passes through 1. */
     set_crit(&c[1], "bounce-vs-pitch", "bounce frequency less than 1.2 x pitch frequency");
-    double fb_fp = r->bounce_freq_hz / r->pitch_freq_hz;
+    double fb_fp = fr_pitch_bounce_to_pitch_ratio(r);
     c[1].value = fb_fp;
     c[1].limit = 1.2;
     c[1].verdict = fb_fp < 1.2 ? FR_VERDICT_PASS : FR_VERDICT_FAIL;
-    snprintf(c[1].detail, sizeof c[1].detail, "bounce %.3f Hz / pitch %.3f Hz = %.3f (needs < 1.2)",
-             r->bounce_freq_hz, r->pitch_freq_hz, fb_fp);
+    if (r->end_modes)
+        snprintf(c[1].detail, sizeof c[1].detail,
+                 "dynamic index %.4f: the modes are the front end %.3f Hz and the rear end "
+                 "%.3f Hz, neither is bounce or pitch; higher / lower = %.3f (needs < 1.2)",
+                 r->dynamic_index, r->front_end_hz, r->rear_end_hz, fb_fp);
+    else
+        snprintf(c[1].detail, sizeof c[1].detail,
+                 "bounce %.3f Hz / pitch %.3f Hz = %.3f (needs < 1.2)", r->bounce_freq_hz,
+                 r->pitch_freq_hz, fb_fp);
 
     /* (3) both below 1.3 Hz */
     set_crit(&c[2], "both-below-1.3hz", "neither pitch nor bounce frequency above 1.3 Hz");

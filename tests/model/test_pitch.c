@@ -410,6 +410,49 @@ static void dynamic_index_one_approximation_undefined(void **state)
     near(x[1], r.modes[1].node_m, 1e-9, "eigen X2");
 }
 
+/* Through DI = 1 the two modes change continuously (each is one end on its spring), so what
+ * they are called and Olley's criteria must not jump between DI = 1 - 1e-9 and 1 + 1e-9: the
+ * names swapped there, and criterion 2 read 0.927 below and 1.078 above. */
+static void dynamic_index_one_end_modes_continuous(void **state)
+{
+    (void)state;
+    const double di[3] = { 1.0 - 1e-9, 1.0, 1.0 + 1e-9 };
+    fr_olley_verdict v[3];
+    fr_pitch_result r[3];
+    for (int i = 0; i < 3; i++) {
+        fr_pitch_plane p = jaguar();
+        p.pitch_inertia_kg_m2 = di[i] * p.sprung_mass_kg * p.cg_to_front_m * p.cg_to_rear_m;
+        assert_int_equal(fr_pitch_analyse(&p, &r[i], NULL), FR_OK);
+        fr_pitch_olley_criteria(&p, &r[i], NAN, &v[i]);
+        assert_true(r[i].end_modes);
+        /* the higher mode has its node on the front axle: the rear end on its spring */
+        assert_int_equal(r[i].modes[0].kind, FR_MODE_REAR_END);
+        assert_int_equal(r[i].modes[1].kind, FR_MODE_FRONT_END);
+        assert_string_equal(fr_pitch_mode_kind_name(r[i].modes[1].kind), "front end");
+        near(r[i].modes[0].freq_hz, r[i].rear_end_hz, 1e-6, "rear end mode = kr on its share");
+        near(r[i].modes[1].freq_hz, r[i].front_end_hz, 1e-6, "front end mode = kf on its share");
+        /* criterion 2: the higher over the lower, 1.2089/1.1209 for the Jaguar's rates */
+        near(v[i].criteria[1].value, 1.07846, 5e-5, "criterion 2 at DI = 1");
+        near(fr_pitch_bounce_to_pitch_ratio(&r[i]), v[i].criteria[1].value, 0.0, "ratio");
+        assert_int_equal(v[i].criteria[1].verdict, FR_VERDICT_PASS);
+    }
+    for (int i = 1; i < 3; i++) {
+        near(v[i].criteria[1].value, v[0].criteria[1].value, 1e-8, "criterion 2 continuous");
+        near(v[i].criteria[2].value, v[0].criteria[2].value, 1e-8, "criterion 3 continuous");
+        near(r[i].pitch_freq_hz, r[0].pitch_freq_hz, 1e-8, "pitch index does not swap");
+        assert_int_equal(r[i].pitch_mode, r[0].pitch_mode);
+    }
+    /* far from DI = 1 the modes are bounce and pitch as before (the Jaguar, DI 0.646) */
+    fr_pitch_plane p = jaguar();
+    fr_pitch_result rj;
+    fr_olley_verdict vj;
+    assert_int_equal(fr_pitch_analyse(&p, &rj, NULL), FR_OK);
+    fr_pitch_olley_criteria(&p, &rj, NAN, &vj);
+    assert_false(rj.end_modes);
+    assert_int_equal(rj.modes[0].kind, FR_MODE_PITCH);
+    near(vj.criteria[1].value, 1.157 / 1.457, 5e-4, "Jaguar bounce/pitch");
+}
+
 static void bad_inputs(void **state)
 {
     (void)state;
@@ -448,6 +491,7 @@ int main(void)
         cmocka_unit_test(uncoupled_car_has_exact_zero_coupling),
         cmocka_unit_test(uncoupled_dynamic_index_one_is_degenerate),
         cmocka_unit_test(dynamic_index_one_approximation_undefined),
+        cmocka_unit_test(dynamic_index_one_end_modes_continuous),
         cmocka_unit_test(bad_inputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
