@@ -24,7 +24,7 @@ fr_status fr_fig_finish_table(fr_dataset *data, fr_error *err);
 
 /* The study's road-class spectrum: class study.road_class in the form study.road_psd
  * (iso8608 | lmv_thesis) with waviness study.road_waviness; name gets "ISO 8608 class C" or
- * "LMV thesis class C" (with "w = 2.5" when w is not 2). fig_road_preset.c */
+ * "ISO 8608 class C, LMV thesis form" (with "w = 2.5" when w is not 2). fig_road_preset.c */
 fr_road_psd fr_fig_study_road(const fr_vehicle *v, char *name, size_t name_size);
 /* The same as data: note road_psd, scalars road_waviness, road_ref_wavenumber_cycle_per_m and
  * road_gd_ref_m3. */

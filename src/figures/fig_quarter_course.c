@@ -55,8 +55,9 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     const double ms_for_f = fr_design_mass_for_freq_kg(ks, design_freq_hz);
     const double ms_for_defl = fr_design_mass_for_deflection_kg(ks, design_defl_m);
     char what[128], fb[32], db[32];
-    fr_fmt_sig(design_freq_hz, 3, fb, sizeof fb);
-    fr_fmt_sig(design_defl_m / u.short_len.factor, 3, db, sizeof db);
+    /* The targets as they are used, to 6 digits: 6 in shown in mm is 152.4, not "152". */
+    fr_fmt_sig(design_freq_hz, 6, fb, sizeof fb);
+    fr_fmt_sig(design_defl_m / u.short_len.factor, 6, db, sizeof db);
     const char *h2[3] = {"design rule", "value", "unit"};
     const char *u2[3] = {"", "", ""};
     fr_dataset_add_table(data, "design_rules",
@@ -92,11 +93,12 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
                           "wheel-hop mode: -Re(lambda)/|lambda|");
     fr_dataset_add_scalar(data, "x_factor_hop", x_hop, "1",
                           "second root of the x-factor quadratic (wheel-hop branch)");
-    fr_dataset_add_scalar(data, "body_period_s", 1.0 / f->sprung_eigen_hz, "s", "1/fs, 2-DOF");
+    fr_dataset_add_scalar(data, "body_period_2dof_s", 1.0 / f->sprung_eigen_hz, "s",
+                          "1/f1, f1 the lower 2-DOF eigenfrequency");
     fr_dataset_add_scalar(data, "shock_ride_rate_m_per_s2",
                           fr_quarter_shock_ride_rate(q, s.bump_height_m), "m/s^2", "kcs h/ms");
     fr_dataset_add_scalar(data, "shock_window_s", shock_window_s, "s",
-                          "time window of shock_peak_2dof*: 4 body periods");
+                          "time window of shock_peak_2dof*: 4 body periods 1/f1 (2-DOF)");
     fr_dataset_add_scalar(data, "shock_peak_2dof_undamped_sup_m_per_s2",
                           fr_quarter_shock_undamped_sup(q, s.bump_height_m), "m/s^2",
                           "dampers removed, supremum over all time: 2h w1^2 w2^2/(w2^2-w1^2)");

@@ -166,10 +166,11 @@ FQ_BUILD(fq_build_frequencies)
              fr_fmt_sig(f.x_factor, 5, b, sizeof b), f.x_iterations);
     freq_row(data, t, "sprung", m, f.sprung_exact_hz);
     freq_row(data, t, "sprung", "2-DOF eigenvalue", f.sprung_eigen_hz);
-    snprintf(m, sizeof m, "damped 1-DOF body, \xce\xb6 = %s: fn sqrt(1 - \xce\xb6\xc2\xb2)",
+    /* The course's damped frequency is the simple one times sqrt(1 - zeta^2); the damped body
+     * mode of the 2-DOF car is the eigenvalue below. (The 2-DOF undamped frequency times
+     * sqrt(1 - zeta^2) is neither and is not shown.) */
+    snprintf(m, sizeof m, "damped, course (slide 20): simple fs sqrt(1 - \xce\xb6\xc2\xb2), \xce\xb6 = %s",
              fr_fmt_sig(zeta, 3, b, sizeof b));
-    freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_eigen_hz, zeta));
-    snprintf(m, sizeof m, "damped, course (slide 20): simple fn sqrt(1 - \xce\xb6\xc2\xb2)");
     freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_simple_hz, zeta));
     snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",
              fr_fmt_sig(dm[0].damping_ratio, 3, b, sizeof b));
@@ -202,7 +203,7 @@ FQ_BUILD(fq_build_frequencies)
     value_row(data, t, "critical damping 2 sqrt(ks ms)", cc, 6, "N*s/m");
     value_row(data, t, "damper cs", q.damping_n_s_per_m, 6, "N*s/m");
     value_row(data, t, "damping ratio cs/cc", zeta, 6, "");
-    value_row(data, t, "body period 1/fs (2-DOF)", 1.0 / f.sprung_eigen_hz, 6, "s");
+    value_row(data, t, "body period 1/f1 (2-DOF eigenvalue)", 1.0 / f.sprung_eigen_hz, 6, "s");
     value_row(data, t, "body period, damped 2-DOF mode 1/fd", 1.0 / dm[0].freq_damped_hz, 6, "s");
     /* 0 without a tire damper: the series combination passes nothing (cs ct/(cs+ct) -> 0) */
     value_row(data, t,
@@ -229,6 +230,8 @@ FQ_BUILD(fq_build_frequencies)
                          &t);
     value_row(data, t, "step height h", s.bump_height_m, 6, "m");
     value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2, 6, "m/s^2");
+    value_row(data, t, "course body period 1/fs, fs = sqrt(ks/ms)/2\xcf\x80 (slide 24)",
+              1.0 / f.sprung_simple_hz, 6, "s");
     value_row(data, t, "course 1-DOF on the ride rate: amax = kcs h/ms",
               fr_quarter_shock_ride_rate(&q, s.bump_height_m), 6, "m/s^2");
     value_row(data, t, "exact 2-DOF peak |zs''|, undamped (as the course)",
@@ -236,7 +239,8 @@ FQ_BUILD(fq_build_frequencies)
     value_row(data, t, "exact 2-DOF peak |zs''|, with the dampers", sh.peak_accel_m_per_s2, 6,
               "m/s^2");
     value_row(data, t, "time of the 2-DOF peak", sh.peak_time_s, 6, "s");
-    value_row(data, t, "time window of the peaks above: 4 body periods", shock_window_s, 6, "s");
+    value_row(data, t, "time window of the peaks above: 4 body periods 1/f1 (2-DOF)",
+              shock_window_s, 6, "s");
     value_row(data, t,
               "undamped 2-DOF supremum over all time: 2h w1\xc2\xb2w2\xc2\xb2/(w2\xc2\xb2-w1\xc2\xb2)",
               fr_quarter_shock_undamped_sup(&q, s.bump_height_m), 6, "m/s^2");
@@ -247,9 +251,9 @@ FQ_BUILD(fq_build_frequencies)
     fr_dataset_add_scalar(data, "sprung_freq_exact_hz", f.sprung_exact_hz, "Hz",
                           "course x-factor iteration");
     fr_dataset_add_scalar(data, "sprung_freq_eigen_hz", f.sprung_eigen_hz, "Hz", "2-DOF");
-    fr_dataset_add_scalar(data, "sprung_freq_damped_hz",
-                          fr_damped_frequency_hz(f.sprung_eigen_hz, zeta), "Hz",
-                          "1-DOF body: fn sqrt(1 - zeta^2), fn the 2-DOF eigenvalue");
+    fr_dataset_add_scalar(data, "sprung_freq_damped_simple_hz",
+                          fr_damped_frequency_hz(f.sprung_simple_hz, zeta), "Hz",
+                          "course (slide 20): simple fs sqrt(1 - zeta^2)");
     fr_dataset_add_scalar(data, "x_factor", f.x_factor, "1", NULL);
     fr_dataset_add_scalar(data, "hop_freq_tire_hz", f.hop_tire_hz, "Hz", NULL);
     fr_dataset_add_scalar(data, "hop_freq_parallel_hz", f.hop_parallel_hz, "Hz", NULL);
@@ -261,6 +265,9 @@ FQ_BUILD(fq_build_frequencies)
     fr_dataset_add_scalar(data, "step_height_m", s.bump_height_m, "m", NULL);
     fr_dataset_add_scalar(data, "shock_course_m_per_s2", sh.course_accel_m_per_s2, "m/s^2",
                           "ks h/ms");
+    fr_dataset_add_scalar(data, "body_period_simple_s", 1.0 / f.sprung_simple_hz, "s",
+                          "1/fs, fs = sqrt(ks/ms)/2pi: the course's period (slide 24) behind "
+                          "amax = ks h/ms");
     fr_dataset_add_scalar(data, "shock_peak_2dof_m_per_s2", sh.peak_accel_m_per_s2, "m/s^2",
                           "ideal step, with the dampers");
     fr_dataset_add_scalar(data, "shock_peak_2dof_undamped_m_per_s2", sh0.peak_accel_m_per_s2,

@@ -28,8 +28,9 @@ fr_road_psd fr_fig_study_road(const fr_vehicle *v, char *name, size_t name_size)
             fr_fmt_sig(w, 3, n, sizeof n);
             snprintf(wb, sizeof wb, ", w = %s", n);
         }
-        snprintf(name, name_size, "%s class %c%s", thesis ? "LMV thesis" : "ISO 8608", 'A' + k,
-                 wb);
+        /* the thesis's form with ISO's levels: say both, the class is ISO's */
+        snprintf(name, name_size, "ISO 8608 class %c%s%s", 'A' + k,
+                 thesis ? ", LMV thesis form" : "", wb);
     }
     return r;
 }
@@ -43,4 +44,12 @@ void fr_fig_study_road_data(const fr_road_psd *r, const char *name, fr_dataset *
                           "reference wavenumber of the class level");
     fr_dataset_add_scalar(data, "road_gd_ref_m3", r->gd_n0_m3, "m^3",
                           "class level Gd at the reference wavenumber");
+    if (ref != 0.1) /* FR_ROAD_PRESET_LMV_THESIS: what is the thesis's and what is not */
+        fr_dataset_add_note(data, "road_psd_levels",
+                            "the low-mass-vehicle thesis's form (eq. 3.11: Phi in angular "
+                            "wavenumber at Omega0 = 1 rad/m) with ISO 8608's tabulated levels "
+                            "Phi(Omega0) = 1, 4, 16, 64 ... e-6 m^3 for A, B, C, D ...; 0.53% "
+                            "below iso8608 at w = 2, where ISO's two tables round differently. "
+                            "The thesis's own B, C, D levels (64.75, 128.5, 192.25 e-6 m^3) "
+                            "are wrong (errata) and not used");
 }

@@ -190,8 +190,9 @@ static const fr_key_def k_keys[] = {
     CHOICE("study", "olley_input", "spring_damper|spring", "spring_damper",
            "flat ride: the bump acts on each end through spring and damper, or the spring only"),
     CHOICE("study", "road_psd", "iso8608|lmv_thesis", "iso8608",
-           "form of the road_class spectrum: ISO 8608 (Gd at 0.1 cycle/m) or the low-mass-vehicle "
-           "thesis (Phi at 1 rad/m)"),
+           "form of the road_class spectrum: ISO 8608 (Gd at 0.1 cycle/m), or the low-mass-"
+           "vehicle thesis's form (Phi at 1 rad/m) with ISO's tabulated Phi levels, 0.53% below "
+           "(not the thesis's wrong B-D levels)"),
     NUM("study", "road_waviness", NULL, FR_KIND_RATIO, FR_CHECK_POSITIVE, "2", "2",
         "waviness w of the road_class spectrum, Gd ~ n^-w", RANGE(1.5, 3.5, 0.5, 5)),
 };

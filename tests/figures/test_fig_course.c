@@ -119,6 +119,35 @@ static double row_number(const fr_dataset *ds, const char *name, const char *pre
     return NAN;
 }
 
+/* Each name gives the quantity it names (course car, slides 20-25): the course's period 1/fs
+ * of the simple body frequency sits beside amax = ks h/ms, the 2-DOF 1/f1 has its own name,
+ * and the damped frequencies are the course's simple one and the damped 2-DOF mode (the
+ * 2-DOF undamped frequency times sqrt(1 - zeta^2), 1.1622 Hz, was exported as
+ * sprung_freq_damped_hz and is neither). */
+static void course_names_match_numbers(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("course");
+    fr_dataset *ds = build_quarter("frequencies", v);
+    near(scalar(ds, "body_period_simple_s"), 0.8001, 1e-4, "1/fs, slide 24");
+    near(scalar(ds, "body_period_2dof_s"), 0.8208, 1e-4, "1/f1, 2-DOF");
+    near(scalar(ds, "body_period_simple_s"), 1.0 / scalar(ds, "sprung_freq_simple_hz"), 1e-12,
+         "1/fs");
+    near(row_number(ds, "road_shock", "course body period 1/fs", 1), 0.8001, 1e-4, "shock row");
+    near(row_number(ds, "static_damping", "body period 1/f1", 1), 0.8208, 1e-4, "1/f1 row");
+    near(scalar(ds, "sprung_freq_damped_simple_hz"), 1.1923, 1e-4, "course damped fs");
+    near(scalar(ds, "sprung_freq_damped_2dof_hz"), 1.1795, 1e-4, "damped 2-DOF mode");
+    double x;
+    assert_false(fr_dataset_scalar_find(ds, "sprung_freq_damped_hz", &x));
+    assert_false(fr_dataset_scalar_find(ds, "body_period_s", &x));
+    /* no row of the frequencies table holds the hybrid 1.1622 Hz */
+    size_t t = fr_dataset_table_find(ds, "frequencies");
+    for (size_t r = 0; r < fr_dataset_table_rows(ds, t); r++)
+        assert_false(fabs(fr_dataset_table_cell(ds, t, r, 2).value - 1.1622) < 1e-4);
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 /* The frequencies item: damped modes, x-factor roots, shock window and supremum, design
  * rules (seed 004 s.4.5 prints 377 kg for 1 Hz and 231.5 kg for 6 in on Ks 14900 N/m). */
 static void frequencies_course_quantities(void **state)
@@ -138,7 +167,7 @@ static void frequencies_course_quantities(void **state)
     fr_quarter_eigen_hz(&q, &lo, &hi);
     near(sqrt(q.tire_rate_n_per_m * scalar(ds, "x_factor_hop") / q.unsprung_mass_kg) /
              (2 * M_PI), hi, 1e-9, "x_hop gives the wheel hop");
-    near(scalar(ds, "body_period_s"), 1.0 / lo, 1e-12, "period");
+    near(scalar(ds, "body_period_2dof_s"), 1.0 / lo, 1e-12, "period");
     near(scalar(ds, "shock_window_s"), 4.0 / lo, 1e-12, "window 4 body periods");
     assert_true(scalar(ds, "shock_peak_2dof_undamped_m_per_s2") <=
                 scalar(ds, "shock_peak_2dof_undamped_sup_m_per_s2"));
@@ -147,6 +176,10 @@ static void frequencies_course_quantities(void **state)
     near(scalar(ds, "design_mass_for_freq_kg"), 377.0, 0.5, "seed 004: 377 kg at 1 Hz");
     near(scalar(ds, "design_mass_for_deflection_kg"), 231.5, 0.1, "seed 004: 231.5 kg at 6 in");
     near(row_number(ds, "design_rules", "sprung mass for 1 Hz", 1), 377.0, 0.5, "table kg");
+    /* an SI car shows the 6 in target as the 152.4 mm it computes with, not "152 mm" */
+    near(row_number(ds, "design_rules", "sprung mass for 152.4 mm", 1), 231.5, 0.1, "152.4 mm");
+    near(row_number(ds, "design_rules", "frequency for 152.4 mm static deflection", 1),
+         sqrt(FR_G_STANDARD_M_PER_S2 / 0.1524) / (2 * M_PI), 1e-9, "f for 152.4 mm");
     fr_dataset_destroy(ds);
     /* the targets are study keys */
     assert_int_equal(fr_vehicle_set(v, "study.design_freq=1.5 Hz", NULL), FR_OK);
@@ -339,12 +372,19 @@ static void road_psd_preset(void **state)
     ds = build_quarter("ride-comfort", v);
     near(scalar(ds, "iso_1_rms_m_per_s2"), iso * sqrt(1.0 / (2 * M_PI * 0.16)), 1e-9 * iso,
          "RMS scales by sqrt(thesis/ISO)");
-    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "LMV thesis class C");
+    /* the thesis's form with ISO's levels, named so (not the thesis's own 128.5e-6 for C) */
+    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "ISO 8608 class C, LMV thesis form");
+    const char *levels = fr_dataset_note_find(ds, "road_psd_levels");
+    assert_non_null(levels);
+    assert_non_null(strstr(levels, "ISO 8608's tabulated levels"));
+    assert_non_null(strstr(levels, "128.5"));
+    near(scalar(ds, "road_gd_ref_m3"), 2 * M_PI * 16e-6, 1e-18, "ISO's Phi(1 rad/m) for C");
     near(scalar(ds, "road_ref_wavenumber_cycle_per_m"), 1.0 / (2 * M_PI), 1e-15, "1 rad/m");
     fr_dataset_destroy(ds);
     assert_int_equal(fr_vehicle_set(v, "study.road_waviness=2.5", NULL), FR_OK);
     ds = build_quarter("road-profile", v);
-    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "LMV thesis class C, w = 2.5");
+    assert_string_equal(fr_dataset_note_find(ds, "road_psd"),
+                        "ISO 8608 class C, LMV thesis form, w = 2.5");
     near(scalar(ds, "road_waviness"), 2.5, 0.0, "waviness key");
     fr_dataset_destroy(ds);
     fr_vehicle_destroy(v);
@@ -354,6 +394,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(frequencies_course_quantities),
+        cmocka_unit_test(course_names_match_numbers),
         cmocka_unit_test(rms_band_and_road_input),
         cmocka_unit_test(modes_export_matrices),
         cmocka_unit_test(step_wheel_timing_and_peak_times),
