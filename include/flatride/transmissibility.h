@@ -51,7 +51,9 @@ typedef enum fr_quarter_param {
 /* Copy of base with one parameter set to value (see above). */
 fr_quarter_car fr_quarter_vary(const fr_quarter_car *base, fr_quarter_param what, double value);
 
-/* Frequency [Hz] of the largest road gain on [f_lo, f_hi] (grid + Brent refinement). */
+/* Frequency [Hz] of the largest road gain on [f_lo, f_hi] (grid + Brent refinement). With no
+ * damper at all (cs = ct = 0) and a natural frequency in the band the peak is unbounded:
+ * *peak_gain = INFINITY at that natural frequency (the lower one when both are in the band). */
 fr_status fr_quarter_road_gain_peak(const fr_quarter_car *q, double f_lo_hz, double f_hi_hz,
                                     double *peak_hz, double *peak_gain, fr_error *err);
 

@@ -111,8 +111,20 @@ FQ_BUILD(fq_build_gain)
                           "cs / 2 sqrt(ks ms)");
     double pk_hz = 0, pk = 0;
     if (fr_quarter_road_gain_peak(&q, lo, hi, &pk_hz, &pk, NULL) == FR_OK) {
-        fr_dataset_add_scalar(data, "road_gain_peak", pk, "1", "largest road gain in the band");
-        fr_dataset_add_scalar(data, "road_gain_peak_freq_hz", pk_hz, "Hz", NULL);
+        /* an undamped car's peak is unbounded: null (empty in CSV) with the reason, never the
+         * largest value the frequency grid happened to reach */
+        char why[200] = "";
+        if (isinf(pk))
+            snprintf(why, sizeof why,
+                     "unbounded: no damper (cs = ct = 0), the road gain is infinite at the "
+                     "natural frequency %s Hz",
+                     fr_fmt_sig(pk_hz, 4, buf[1], 32));
+        fr_dataset_add_scalar(data, "road_gain_peak", pk, "1",
+                              why[0] ? why : "largest road gain in the band");
+        fr_dataset_add_scalar(data, "road_gain_peak_freq_hz", pk_hz, "Hz",
+                              why[0] ? "the natural frequency where the gain is infinite" : NULL);
+        if (why[0])
+            fr_dataset_add_note(data, "road_gain_peak_unbounded", why);
     }
     return fr_fig_finish(c, data, chart_out, err);
 }

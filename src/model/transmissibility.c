@@ -116,6 +116,20 @@ fr_status fr_quarter_road_gain_peak(const fr_quarter_car *q, double f_lo_hz, dou
         return st;
     if (!(f_lo_hz > 0.0) || !(f_hi_hz > f_lo_hz) || !isfinite(f_hi_hz))
         return fr_error_set(err, FR_ERR_INPUT, "gain peak: need 0 < f_lo < f_hi");
+    /* Without any damper the gain is infinite at a natural frequency: a grid would only
+     * return how close it came to one. */
+    if (q->damping_n_s_per_m == 0.0 && q->tire_damping_n_s_per_m == 0.0) {
+        double f1, f2;
+        fr_quarter_eigen_hz(q, &f1, &f2);
+        const double fn = f1 >= f_lo_hz && f1 <= f_hi_hz ? f1 : f2;
+        if (fn >= f_lo_hz && fn <= f_hi_hz) {
+            if (peak_hz)
+                *peak_hz = fn;
+            if (peak_gain)
+                *peak_gain = INFINITY;
+            return FR_OK;
+        }
+    }
     enum { N = 2001 };
     const double r = log(f_hi_hz / f_lo_hz) / (N - 1);
     size_t best = 0;

@@ -31,9 +31,16 @@ static bool f_gain(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
 {
     (void)v;
     double peak, f_peak, hop;
+    char p[32], fp[32], fh[32];
+    const char *unbounded = fr_dataset_note_find(ds, "road_gain_peak_unbounded");
+    if (unbounded && get(ds, "road_gain_peak_freq_hz", &f_peak)) {
+        hz(f_peak, fp, sizeof fp);
+        snprintf(buf, n, "Road gain is unbounded at %s: with no damper the resonance has no "
+                 "finite peak, and the curve's height there is only the frequency grid's", fp);
+        return true;
+    }
     if (!get(ds, "road_gain_peak", &peak) || !get(ds, "road_gain_peak_freq_hz", &f_peak))
         return false;
-    char p[32], fp[32], fh[32];
     rp_fmt(peak, 3, p, sizeof p);
     hz(f_peak, fp, sizeof fp);
     if (get(ds, "hop_freq_exact_hz", &hop)) {

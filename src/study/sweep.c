@@ -203,6 +203,16 @@ static char *note_dup(const char *text)
     return d;
 }
 
+static const char *scalar_description(const fr_dataset *data, const char *key)
+{
+    for (size_t i = 0; i < fr_dataset_scalar_count(data); i++) {
+        fr_scalar_view v = fr_dataset_scalar_at(data, i);
+        if (strcmp(v.key, key) == 0 && v.description && v.description[0])
+            return v.description;
+    }
+    return "no finite value at this point";
+}
+
 /* The vehicle at point p with every axis applied, or NULL and the reason. */
 static fr_vehicle *point_vehicle(const fr_sweep *s, size_t p, fr_error *err)
 {
@@ -251,9 +261,14 @@ fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
                 if (s->metrics[k].item != s->metrics[m].item)
                     continue;
                 double x;
-                if (fr_dataset_scalar_find(data, s->metrics[k].name, &x))
+                if (fr_dataset_scalar_find(data, s->metrics[k].name, &x)) {
                     s->values[p * s->n_metrics + k] = x;
-                else if (!e.message[0])
+                    /* a null metric (unbounded, not defined here) is a gap with its reason,
+                     * which the scalar's description gives */
+                    if (!isfinite(x) && !e.message[0])
+                        fr_error_set(&e, FR_ERR_NUMERIC, "%s: %s", s->metrics[k].name,
+                                     scalar_description(data, s->metrics[k].name));
+                } else if (!e.message[0])
                     fr_error_set(&e, FR_ERR_INPUT, "%s: no %s at this point",
                                  s->metrics[k].item->name, s->metrics[k].name);
             }

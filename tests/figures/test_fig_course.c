@@ -19,6 +19,7 @@
 #include "flatride/dataset.h"
 #include "flatride/quarter.h"
 #include "flatride/road.h"
+#include "flatride/strbuf.h"
 #include "flatride/vehicle.h"
 
 #define IN_M 0.0254
@@ -390,6 +391,29 @@ static void road_psd_preset(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* gain of an undamped car: road_gain_peak is null with its reason (a note and the scalar's
+ * description), never the grid's 1.45e8. */
+static void undamped_gain_peak_null(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("course");
+    assert_int_equal(fr_vehicle_set(v, "quarter.damping_ratio=0", NULL), FR_OK);
+    fr_dataset *ds = build_quarter("gain", v);
+    const double pk = scalar(ds, "road_gain_peak");
+    assert_true(isinf(pk));
+    near(scalar(ds, "road_gain_peak_freq_hz"), scalar(ds, "sprung_freq_exact_hz"), 1e-6,
+         "at the body frequency");
+    const char *why = fr_dataset_note_find(ds, "road_gain_peak_unbounded");
+    assert_non_null(why);
+    assert_non_null(strstr(why, "unbounded"));
+    fr_strbuf out = {0};
+    assert_int_equal(fr_dataset_write_json(ds, &out, NULL), FR_OK);
+    assert_non_null(strstr(fr_strbuf_cstr(&out), "\"road_gain_peak\": null"));
+    fr_strbuf_free(&out);
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -400,6 +424,7 @@ int main(void)
         cmocka_unit_test(step_wheel_timing_and_peak_times),
         cmocka_unit_test(flat_ride_spring_only),
         cmocka_unit_test(road_psd_preset),
+        cmocka_unit_test(undamped_gain_peak_null),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -89,6 +89,32 @@ static void slide_49_swap(void **state)
     qf_near(pk_sw, 976.0, 1.0, "slide-49 labels peak near 976");
 }
 
+/* No damper at all: the road gain is infinite at the natural frequencies, so the peak is
+ * INFINITY at the lower one, not the 1.45e8 the frequency grid happened to reach; any damper,
+ * the tire's alone included, bounds it. */
+static void undamped_peak_is_unbounded(void **state)
+{
+    (void)state;
+    fr_quarter_car q = qf_course_car();
+    q.damping_n_s_per_m = 0.0;
+    q.tire_damping_n_s_per_m = 0.0;
+    double f1, f2, pk_hz = 0, pk = 0;
+    fr_quarter_eigen_hz(&q, &f1, &f2);
+    assert_int_equal(fr_quarter_road_gain_peak(&q, 0.1, 50, &pk_hz, &pk, NULL), FR_OK);
+    assert_true(isinf(pk) && pk > 0);
+    qf_near(pk_hz, f1, 0.0, "at the body frequency");
+    /* a band above the body frequency: the wheel hop is the unbounded one */
+    assert_int_equal(fr_quarter_road_gain_peak(&q, 5.0, 50, &pk_hz, &pk, NULL), FR_OK);
+    assert_true(isinf(pk));
+    qf_near(pk_hz, f2, 0.0, "at the wheel-hop frequency");
+    /* no natural frequency in the band: finite */
+    assert_int_equal(fr_quarter_road_gain_peak(&q, 2.0, 5.0, &pk_hz, &pk, NULL), FR_OK);
+    assert_true(isfinite(pk));
+    q.tire_damping_n_s_per_m = 50.0;
+    assert_int_equal(fr_quarter_road_gain_peak(&q, 0.1, 50, &pk_hz, &pk, NULL), FR_OK);
+    assert_true(isfinite(pk));
+}
+
 static void limits(void **state)
 {
     (void)state;
@@ -200,6 +226,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(closed_forms_agree), cmocka_unit_test(slide_49_swap),
+        cmocka_unit_test(undamped_peak_is_unbounded),
         cmocka_unit_test(limits),             cmocka_unit_test(peaks),
         cmocka_unit_test(families),           cmocka_unit_test(magnitudes_match_full),
     };
