@@ -57,6 +57,14 @@ typedef struct fr_response_metrics {
     double tire_load_max_n[2], tire_load_min_n[2];   /* dynamic tire load kt (zr - zu) + ct (.)' */
     double rms_accel_m_s2;                       /* over [rms_start_s, rms_end_s) */
     double rms_start_s, rms_end_s;               /* the window actually used */
+    /* Wheel lift-off: the linear model lets the tire pull on the road. Its static load (the
+     * quarter car's (ms + mus) g; the half car's per axle, Ms g lr/l + 2 mus g at the front)
+     * plus the dynamic load below -static means the tire has left the road, and the response
+     * after lift_off_s is not physical. */
+    double static_tire_load_n[2];
+    double tire_force_min_n[2];     /* static + the lowest dynamic load; < 0: lift-off */
+    double lift_off_s[2];           /* first sample time with a negative tire force; NaN: none */
+    double airborne_s[2];           /* total time with a negative tire force */
 } fr_response_metrics;
 
 typedef struct fr_response {

@@ -85,6 +85,7 @@ static void metrics_scalars(fr_dataset *d, const char *prefix, const fr_response
         S("pitch_min_rad", m->pitch_min_rad, "rad");
     }
 #undef S
+    fp_lift_off_data(d, prefix, r);
 }
 
 /* Three stacked panels sharing time: displacements, body acceleration, travel and tire, in
@@ -114,8 +115,11 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
     fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = "Body acceleration at the c.g.",
         .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = acc->text }, .legend = FR_LEGEND_NONE });
+    char t3[256];
+    fp_lift_off_title(&r, 1, "Suspension travel (body - wheel) and tire deflection (wheel - road)",
+                      t3, sizeof t3);
     fr_panel *p3 = fr_chart_add_panel(c, &(fr_panel_spec){
-        .share_x = true, .title = "Suspension travel (body - wheel) and tire deflection (wheel - road)",
+        .share_x = true, .title = t3,
         .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = len->text },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     scaled(r->sprung_m, n, per_m, tmp[0]);
@@ -146,6 +150,7 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
     scaled(r->accel_m_s2, n, 1.0 / acc->si_per_unit, tmp[0]);
     fr_panel_add_line(p2, "body acceleration", r->t_s, tmp[0], n,
                       &(fr_series_style){ .color = k_blue });
+    fp_lift_off_marks(p3, r);
     char lab[128], n1[32], n2[32], n3[32], n4[32], n5[32];
     snprintf(lab, sizeof lab, "max %s, min %s %s; RMS %s %s over %s-%s s",
              fr_fmt_fixed(fr_display_from_si(acc, r->metrics.accel_max_m_s2), 2, n1, sizeof n1),
@@ -313,8 +318,12 @@ FP_BUILD(fp_build_random_response)
         .title = "Road under the wheels and body displacement",
         .x = { .label = "Time (s)", .min = 0, .max = tmax },
         .y = { .label = len->text }, .legend = FR_LEGEND_BOTTOM_RIGHT });
+    char t2[256];
+    const fr_response *lifted[2] = { &rh, has_q ? &rq : NULL };
+    fp_lift_off_title(lifted, 2, "Body acceleration (RMS after the first second)", t2,
+                      sizeof t2);
     fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
-        .share_x = true, .title = "Body acceleration (RMS after the first second)",
+        .share_x = true, .title = t2,
         .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = acc->text },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     scaled(rh.road_m[0], n, per_m, tmp[0]);
@@ -344,6 +353,9 @@ FP_BUILD(fp_build_random_response)
     }
     metrics_scalars(data, "half", &rh);
     add_series(data, "half", &rh);
+    fp_lift_off_marks(p2, &rh);
+    if (has_q)
+        fp_lift_off_marks(p2, &rq);
     fr_dataset_add_note(data, "road", "ISO 8608 profile from flatride's seeded generator (road.h)");
     fr_fig_study_road_data(&road, roadname, data);
     free(buf);
@@ -404,9 +416,22 @@ FP_BUILD(fp_build_step_metrics)
     ROW("wheel deflection min", "m", a->wheel_defl_min_m[0], b->wheel_defl_min_m[0], b->wheel_defl_min_m[1]);
     ROW("dynamic tire load max", "N", a->tire_load_max_n[0], b->tire_load_max_n[0], b->tire_load_max_n[1]);
     ROW("dynamic tire load min", "N", a->tire_load_min_n[0], b->tire_load_min_n[0], b->tire_load_min_n[1]);
+    ROW("lowest tire force (static + dynamic; < 0: lift-off)", "N", a->tire_force_min_n[0],
+        b->tire_force_min_n[0], b->tire_force_min_n[1]);
     ROW("RMS body acceleration", "m/s^2", a->rms_accel_m_s2, b->rms_accel_m_s2, NAN);
     ROW("RMS window end (from 0 s)", "s", a->rms_end_s, b->rms_end_s, NAN);
 #undef ROW
+    /* the first lift-off, to the sample (blank: the tire stays on the road) */
+    fr_dataset_table_text(data, t, "wheel lift-off (tire force < 0) at");
+    fr_dataset_table_text(data, t, "s");
+    const double lo[3] = { a->lift_off_s[0], has_half ? b->lift_off_s[0] : NAN,
+                           has_half ? b->lift_off_s[1] : NAN };
+    for (int k = 0; k < 3; k++) {
+        if (isnan(lo[k]))
+            fr_dataset_table_text(data, t, "");
+        else
+            fr_dataset_table_number(data, t, lo[k], 4);
+    }
     metrics_scalars(data, "quarter", &rq);
     if (has_half)
         metrics_scalars(data, "half", &rh);

@@ -11,6 +11,7 @@
 
 #include "flatride/multidof.h"
 #include "flatride/road.h"
+#include "flatride/units.h"
 #include "response_lti.h"
 
 static const double two_pi = 6.283185307179586;
@@ -184,9 +185,25 @@ static fr_status make_profile(road_ctx *c, double wheelbase_m, const fr_response
     return FR_OK;
 }
 
+/* Static tire load + dynamic: the first time it goes below zero, how low and for how long. */
+static void lift_off(fr_response *out, int w, double static_n)
+{
+    fr_response_metrics *m = &out->metrics;
+    m->static_tire_load_n[w] = static_n;
+    m->tire_force_min_n[w] = static_n + m->tire_load_min_n[w];
+    m->lift_off_s[w] = NAN;
+    m->airborne_s[w] = 0.0;
+    for (size_t k = 0; k < out->n; k++)
+        if (static_n + out->tire_load_n[w][k] < 0.0) {
+            if (isnan(m->lift_off_s[w]))
+                m->lift_off_s[w] = out->t_s[k];
+            m->airborne_s[w] += out->dt_s;
+        }
+}
+
 static fr_status run(const fr_mdof_system *s, const fr_road_input *in,
                      const fr_response_config *cfg, double wheelbase_m, int wheels,
-                     fr_response *out, fr_error *err)
+                     const double static_tire_n[2], fr_response *out, fr_error *err)
 {
     memset(out, 0, sizeof *out);
     road_ctx c;
@@ -329,6 +346,8 @@ static fr_status run(const fr_mdof_system *s, const fr_road_input *in,
     m->rms_accel_m_s2 = cnt ? sqrt(acc / (double)cnt) : 0.0;
     m->rms_start_s = r0;
     m->rms_end_s = r1;
+    for (int w = 0; w < wheels; w++)
+        lift_off(out, w, static_tire_n[w]);
     return FR_OK;
 }
 
@@ -343,7 +362,8 @@ fr_status fr_response_quarter(const fr_quarter_car *q, const fr_road_input *in,
     st = fr_quarter_car_system(q, &s, err);
     if (st != FR_OK)
         return st;
-    return run(&s, in, cfg, 0.0, 1, out, err);
+    const double static_n[2] = {(q->sprung_mass_kg + q->unsprung_mass_kg) * FR_G_M_PER_S2, 0.0};
+    return run(&s, in, cfg, 0.0, 1, static_n, out, err);
 }
 
 fr_status fr_response_half(const fr_full_car *car, const fr_road_input *in,
@@ -356,7 +376,14 @@ fr_status fr_response_half(const fr_full_car *car, const fr_road_input *in,
     st = fr_half_car_system(car, &s, err);
     if (st != FR_OK)
         return st;
-    return run(&s, in, cfg, car->cg_to_front_m + car->cg_to_rear_m, 2, out, err);
+    /* per axle, as the half car's wheels are: the body's static share and both wheels */
+    const double l = car->cg_to_front_m + car->cg_to_rear_m;
+    const double static_n[2] = {
+        (car->sprung_mass_kg * car->cg_to_rear_m / l + 2.0 * car->unsprung_front_kg) *
+            FR_G_M_PER_S2,
+        (car->sprung_mass_kg * car->cg_to_front_m / l + 2.0 * car->unsprung_rear_kg) *
+            FR_G_M_PER_S2};
+    return run(&s, in, cfg, l, 2, static_n, out, err);
 }
 
 fr_status fr_response_free_energy(const struct fr_mdof_system *s, const double *q0,

@@ -168,6 +168,55 @@ static bool f_modes(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t
     return true;
 }
 
+/* Road holding of the item's time responses: for each "<base>road_holding" note that fails,
+ * "road holding fails, half car: the front tire leaves the road at 0.0391 s (dynamic load
+ * -2041 lbf against a static 1080 lbf)" from the <base> scalars in display units, appended
+ * to buf. True when one failed. */
+static bool lift_off_findings(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    bool any = false;
+    for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
+        const char *key, *text;
+        fr_dataset_note_at(ds, i, &key, &text);
+        const size_t kl = strlen(key), sl = strlen("road_holding");
+        if (kl < sl || kl - sl >= 64 || strcmp(key + kl - sl, "road_holding") != 0 ||
+            strncmp(text, "fail: ", 6) != 0)
+            continue;
+        char base[64], k[96];
+        snprintf(base, sizeof base, "%.*s", (int)(kl - sl), key);
+        double t, dyn, stat;
+        snprintf(k, sizeof k, "%slift_off_s", base);
+        const bool ok_t = get(ds, k, &t);
+        snprintf(k, sizeof k, "%stire_load_min_n", base);
+        const bool ok_d = get(ds, k, &dyn);
+        snprintf(k, sizeof k, "%sstatic_tire_load_n", base);
+        if (!ok_t || !ok_d || !get(ds, k, &stat))
+            continue;
+        char ts[48], ds_[48], ss[48];
+        rp_fmt_si(v, FR_KIND_TIME, t, 3, ts, sizeof ts);
+        rp_fmt_si(v, FR_KIND_FORCE, dyn, 4, ds_, sizeof ds_);
+        rp_fmt_si(v, FR_KIND_FORCE, stat, 4, ss, sizeof ss);
+        const bool half = strncmp(base, "half", 4) == 0;
+        const char *wheel = strstr(base, "front") ? "front " : strstr(base, "rear") ? "rear " : "";
+        const size_t l = strlen(buf);
+        snprintf(buf + l, n - l,
+                 "%sroad holding fails, %s: the %stire leaves the road at %s (dynamic load %s "
+                 "against a static %s), and the linear model is not physical after that",
+                 l ? "; " : "", half ? "half car" : "quarter car", wheel, ts, ds_, ss);
+        any = true;
+    }
+    return any;
+}
+
+static bool f_lift_off(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    if (!lift_off_findings(v, ds, buf, n))
+        return false;
+    buf[0] = (char)(buf[0] - 'a' + 'A'); /* "Road holding fails, ..." */
+    return true;
+}
+
 static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double amax, travel;
@@ -198,6 +247,7 @@ static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
         if (isfinite(ts))
             snprintf(buf + l, n - l, "; the body settles within 5%% of the step after %s", st);
     }
+    lift_off_findings(v, ds, buf, n);
     return true;
 }
 
@@ -254,6 +304,7 @@ static const struct {
     {"flat-ride", f_flat_ride}, {"flat-ride-speed", f_flat_ride_speed},
     {"olley-criteria", f_olley}, {"elevation", f_elevation},    {"modes", f_modes},
     {"step-quarter", f_step},   {"lmv", f_lmv},                  {"ride-comfort", f_comfort},
+    {"step-half", f_lift_off},  {"random-response", f_lift_off}, {"step-metrics", f_lift_off},
 };
 
 bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, bool review,

@@ -414,6 +414,32 @@ static void undamped_gain_peak_null(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* step-quarter of the course car: its tire leaves the road at about 0.025 s, and the data
+ * says so (road_holding fails, lift-off time, lowest tire force); step-metrics' table too. */
+static void step_lift_off_reported(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("course");
+    fr_dataset *ds = build_pitch("step-quarter", v);
+    const char *rh = fr_dataset_note_find(ds, "quarter_road_holding");
+    assert_non_null(rh);
+    assert_int_equal(strncmp(rh, "fail: the tire leaves the road at 0.025 s", 41), 0);
+    near(scalar(ds, "quarter_lift_off_s"), 0.025, 1e-3, "lift-off time");
+    near(scalar(ds, "quarter_static_tire_load_n"), 3852.1, 0.5, "static load");
+    assert_true(scalar(ds, "quarter_tire_force_min_n") < -7000.0);
+    fr_dataset_destroy(ds);
+    ds = build_pitch("step-metrics", v);
+    near(row_number(ds, "step_metrics", "wheel lift-off", 2), 0.025, 1e-3, "table row");
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+    v = builtin("jaguar"); /* 2 in at the Jaguar's rates: the tire stays on */
+    ds = build_pitch("step-quarter", v);
+    assert_int_equal(strncmp(fr_dataset_note_find(ds, "quarter_road_holding"), "pass: ", 6), 0);
+    assert_true(isnan(scalar(ds, "quarter_lift_off_s")));
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -425,6 +451,7 @@ int main(void)
         cmocka_unit_test(flat_ride_spring_only),
         cmocka_unit_test(road_psd_preset),
         cmocka_unit_test(undamped_gain_peak_null),
+        cmocka_unit_test(step_lift_off_reported),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

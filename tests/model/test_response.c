@@ -145,6 +145,74 @@ static void half_car_delay_and_bump(void **state)
     fr_response_free(&r);
 }
 
+/* Wheel lift-off: the course car (slides 10-25) over its 2 in step pulls its tire to a
+ * dynamic load of about -11186 N against a static (ms + mus) g = 3852 N, so the tire leaves
+ * the road; every response says when and by how much. A sine at the wheel-hop frequency
+ * lifts the wheel off above an amplitude, and the half car checks each axle on its own
+ * static share. */
+static void lift_off_against_static_load(void **state)
+{
+    (void)state;
+    const double lb_s2_in = 4.4482216152605 / 0.0254, lb_in = 4.4482216152605 / 0.0254;
+    const fr_quarter_car course = { 1.907 * lb_s2_in, 0.336 * lb_s2_in, 117.6 * lb_in,
+                                    2266.5 * lb_in,
+                                    0.3 * 2.0 * sqrt(117.6 * lb_in * 1.907 * lb_s2_in), 0 };
+    fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 2 * 0.0254 };
+    fr_response_config cfg = fr_response_default_config();
+    cfg.dt_s = 1e-4;
+    fr_response r;
+    assert_int_equal(fr_response_quarter(&course, &in, &cfg, &r, NULL), FR_OK);
+    const fr_response_metrics *m = &r.metrics;
+    near(m->static_tire_load_n[0], (1.907 + 0.336) * 386.08858 * 4.4482216152605, 0.5,
+         "static (ms + mus) g");
+    near(m->tire_load_min_n[0], -11186, 15, "dynamic load");
+    near(m->tire_force_min_n[0], m->static_tire_load_n[0] + m->tire_load_min_n[0], 1e-9,
+         "static + dynamic");
+    assert_true(m->tire_force_min_n[0] < -7000);
+    assert_true(m->lift_off_s[0] > 0.02 && m->lift_off_s[0] < 0.03);
+    assert_true(m->static_tire_load_n[0] + r.tire_load_n[0][(size_t)(m->lift_off_s[0] / cfg.dt_s + 0.5)] < 0);
+    assert_true(m->airborne_s[0] > 0.0);
+    fr_response_free(&r);
+    /* seed 003's car on its 0.1 m step keeps its tire on the road */
+    assert_int_equal(fr_response_quarter(&seed003, &(fr_road_input){ .kind = FR_ROAD_STEP,
+                                                                     .height_m = 0.1 },
+                                         &cfg, &r, NULL), FR_OK);
+    assert_true(isnan(r.metrics.lift_off_s[0]));
+    assert_true(r.metrics.tire_force_min_n[0] > 0.0);
+    near(r.metrics.airborne_s[0], 0.0, 0.0, "never airborne");
+    fr_response_free(&r);
+    /* harmonic input at the wheel-hop frequency: 1 mm stays on, 30 mm lifts off */
+    cfg = fr_response_default_config();
+    fr_road_input sine = { .kind = FR_ROAD_SINE, .height_m = 0.001, .freq_hz = 10.0 };
+    assert_int_equal(fr_response_quarter(&seed003, &sine, &cfg, &r, NULL), FR_OK);
+    assert_true(isnan(r.metrics.lift_off_s[0]));
+    fr_response_free(&r);
+    sine.height_m = 0.03;
+    assert_int_equal(fr_response_quarter(&seed003, &sine, &cfg, &r, NULL), FR_OK);
+    assert_true(r.metrics.lift_off_s[0] > 0.0);
+    fr_response_free(&r);
+    /* half car: each axle against its own share, Ms g lr/l + 2 mus g at the front */
+    fr_full_car c = { 0 };
+    c.sprung_mass_kg = 400;
+    c.pitch_inertia_kg_m2 = 1100;
+    c.roll_inertia_kg_m2 = 300;
+    c.cg_to_front_m = 1.4;
+    c.cg_to_rear_m = 1.47;
+    c.half_track_front_m = c.half_track_rear_m = 0.7;
+    c.spring_front_n_per_m = c.spring_rear_n_per_m = 10500;
+    c.damper_front_n_s_per_m = c.damper_rear_n_s_per_m = 750;
+    c.tire_rate_front_n_per_m = c.tire_rate_rear_n_per_m = 75000;
+    c.unsprung_front_kg = c.unsprung_rear_kg = 20;
+    fr_road_input step = { .kind = FR_ROAD_STEP, .height_m = 0.1, .speed_m_per_s = 10.0 };
+    assert_int_equal(fr_response_half(&c, &step, &cfg, &r, NULL), FR_OK);
+    near(r.metrics.static_tire_load_n[0], (400 * 1.47 / 2.87 + 40) * 9.80665, 1e-9, "front");
+    near(r.metrics.static_tire_load_n[1], (400 * 1.4 / 2.87 + 40) * 9.80665, 1e-9, "rear");
+    for (int w = 0; w < 2; w++)
+        assert_true(isnan(r.metrics.lift_off_s[w]) ==
+                    (r.metrics.tire_force_min_n[w] >= 0.0));
+    fr_response_free(&r);
+}
+
 static void random_road_is_seeded(void **state)
 {
     (void)state;
@@ -226,6 +294,7 @@ int main(void)
         cmocka_unit_test(sine_steady_state_matches_transfer_function),
         cmocka_unit_test(half_car_delay_and_bump),
         cmocka_unit_test(random_road_is_seeded),
+        cmocka_unit_test(lift_off_against_static_load),
         cmocka_unit_test(bad_inputs),
         cmocka_unit_test(settling_time_of_a_decay),
     };
