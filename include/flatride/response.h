@@ -104,6 +104,17 @@ typedef struct fr_response_peak_times {
 } fr_response_peak_times;
 void fr_response_peak_times_of(const fr_response *r, fr_response_peak_times *out);
 
+/* The travel limits of one wheel's suspension (travel = body - wheel, compression < 0): the
+ * first time the travel goes past the bump stop (below -bump_m) and past full droop (above
+ * droop_m), NaN when it does not, and how far the extreme goes past each limit (> 0 past it;
+ * NaN for a limit not given: bump_m or droop_m NaN or <= 0). response_limits.c */
+typedef struct fr_travel_limits {
+    double bump_s, bump_past_m;
+    double droop_s, droop_past_m;
+} fr_travel_limits;
+void fr_response_travel_limits(const fr_response *r, int wheel, double bump_m, double droop_m,
+                               fr_travel_limits *out);
+
 /* The settling time of y(t) about final: the first sample time after which |y - final| stays
  * within band_frac * |final| to the end of the record (t[0] if it never leaves the band; NaN
  * when the last sample is outside it, or for n = 0, final = 0 or band_frac <= 0). */

@@ -25,7 +25,77 @@ static const char *wheel_text(const fr_response *r, int w)
     return r->wheels == 1 ? "" : (w == 0 ? "front " : "rear ");
 }
 
-void fp_lift_off_data(fr_dataset *d, const char *prefix, const fr_response *r)
+/* The vehicle's travel limit key for wheel w of r ("bump_travel" or "droop_travel"): the
+ * quarter car's own, else the end it is taken from; the half car's ends. NaN when absent. */
+static double travel_key(const fr_vehicle *v, const fr_response *r, int w, const char *name)
+{
+    char key[64];
+    double x = NAN;
+    if (r->wheels == 1) {
+        snprintf(key, sizeof key, "quarter.%s", name);
+        if (fr_vehicle_value(v, key, &x))
+            return x;
+        const char *corner = fr_vehicle_text(v, "quarter.corner");
+        snprintf(key, sizeof key, "%s.%s", corner && strcmp(corner, "rear") == 0 ? "rear" : "front",
+                 name);
+    } else {
+        snprintf(key, sizeof key, "%s.%s", w == 0 ? "front" : "rear", name);
+    }
+    return fr_vehicle_value(v, key, &x) ? x : NAN;
+}
+
+/* Bump stop and full droop, where the vehicle gives them: scalars and a verdict note. */
+static void travel_data(fr_dataset *d, const fr_vehicle *v, const char *prefix,
+                        const fr_response *r, int w)
+{
+    const double bump = travel_key(v, r, w, "bump_travel"),
+                 droop = travel_key(v, r, w, "droop_travel");
+    if (isnan(bump) && isnan(droop))
+        return;
+    fr_travel_limits lim;
+    fr_response_travel_limits(r, w, bump, droop, &lim);
+    const char *wk = wheel_key(r, w), *wt = wheel_text(r, w);
+    char key[96], why[400] = "", a[32], b[32], c[32];
+    const struct {
+        const char *name, *stop;
+        double limit, at, past, extreme;
+    } side[2] = {
+        {"bump", "its bump stop", bump, lim.bump_s, lim.bump_past_m, -r->metrics.travel_min_m[w]},
+        {"droop", "full droop", droop, lim.droop_s, lim.droop_past_m, r->metrics.travel_max_m[w]},
+    };
+    bool fails = false;
+    for (int i = 0; i < 2; i++) {
+        if (isnan(side[i].limit))
+            continue;
+        snprintf(key, sizeof key, "%s_%s%s_stop_s", prefix, wk, side[i].name);
+        fr_dataset_add_scalar(d, key, side[i].at, "s",
+                              isnan(side[i].at) ? "none (null): the travel stays inside the limit"
+                                                : "first time the travel goes past the limit");
+        snprintf(key, sizeof key, "%s_%s%s_past_m", prefix, wk, side[i].name);
+        fr_dataset_add_scalar(d, key, side[i].past, "m",
+                              "largest travel past the limit (< 0: room left)");
+        const size_t l = strlen(why);
+        fr_fmt_sig(side[i].extreme, 3, b, sizeof b);
+        fr_fmt_sig(side[i].limit, 3, c, sizeof c);
+        if (!isnan(side[i].at)) {
+            fails = true;
+            snprintf(why + l, sizeof why - l, "%sthe %ssuspension reaches %s at %s s (%s m "
+                     "against %s m)", l ? "; " : "", wt, side[i].stop,
+                     fr_fmt_sig(side[i].at, 3, a, sizeof a), b, c);
+        } else {
+            snprintf(why + l, sizeof why - l, "%s%s travel %s m of %s m", l ? "; " : "",
+                     side[i].name, b, c);
+        }
+    }
+    char text[440];
+    snprintf(text, sizeof text, "%s: %s%s", fails ? "fail" : "pass", why,
+             fails ? "; the linear model is not physical after that" : "");
+    snprintf(key, sizeof key, "%s_%stravel_limits", prefix, wk);
+    fr_dataset_add_note(d, key, text);
+}
+
+void fp_lift_off_data(fr_dataset *d, const fr_vehicle *v, const char *prefix,
+                      const fr_response *r)
 {
     const fr_response_metrics *m = &r->metrics;
     for (int w = 0; w < r->wheels; w++) {
@@ -63,38 +133,58 @@ void fp_lift_off_data(fr_dataset *d, const char *prefix, const fr_response *r)
         }
         snprintf(key, sizeof key, "%s_%sroad_holding", prefix, wk);
         fr_dataset_add_note(d, key, why);
+        travel_data(d, v, prefix, r, w);
     }
 }
 
-void fp_lift_off_title(const fr_response *const *r, size_t nr, const char *base, char *buf,
-                       size_t size)
+/* "<sep><t> s (<who>)" appended to buf for one event time; sep becomes ", ". */
+static void add_time(char *buf, size_t size, const char **sep, double t, const fr_response *r,
+                     int w, size_t nr)
+{
+    if (isnan(t))
+        return;
+    char a[32];
+    const size_t l = strlen(buf);
+    const char *model = nr > 1 ? (r->wheels == 1 ? "quarter" : "half ") : "";
+    const char *wheel = r->wheels == 1 ? (nr > 1 ? "" : "tire") : (w == 0 ? "front" : "rear");
+    snprintf(buf + l, size - l, "%s%s s (%s%s)", *sep, fr_fmt_sig(t, 3, a, sizeof a), model,
+             wheel);
+    *sep = ", ";
+}
+
+void fp_lift_off_title(const fr_vehicle *v, const fr_response *const *r, size_t nr,
+                       const char *base, char *buf, size_t size)
 {
     snprintf(buf, size, "%s", base);
     const char *sep = "; dash-dot: tire lift-off at ";
-    for (size_t i = 0; i < nr; i++) {
-        if (!r[i])
-            continue;
-        for (int w = 0; w < r[i]->wheels; w++) {
-            const double t = r[i]->metrics.lift_off_s[w];
-            if (isnan(t))
-                continue;
-            char a[32];
-            const size_t l = strlen(buf);
-            const char *who = nr > 1 ? (r[i]->wheels == 1 ? " quarter" : " half") : "";
-            snprintf(buf + l, size - l, "%s%s s (%s%s%s)", sep, fr_fmt_sig(t, 3, a, sizeof a),
-                     who + (who[0] ? 1 : 0), who[0] && r[i]->wheels > 1 ? " " : "",
-                     r[i]->wheels == 1 ? (nr > 1 ? "" : "tire") : (w == 0 ? "front" : "rear"));
-            sep = ", ";
+    for (size_t i = 0; i < nr; i++)
+        for (int w = 0; r[i] && w < r[i]->wheels; w++)
+            add_time(buf, size, &sep, r[i]->metrics.lift_off_s[w], r[i], w, nr);
+    sep = "; dotted: travel limit at ";
+    for (size_t i = 0; i < nr; i++)
+        for (int w = 0; r[i] && w < r[i]->wheels; w++) {
+            fr_travel_limits lim;
+            fr_response_travel_limits(r[i], w, travel_key(v, r[i], w, "bump_travel"),
+                                      travel_key(v, r[i], w, "droop_travel"), &lim);
+            add_time(buf, size, &sep, fmin(lim.bump_s, lim.droop_s), r[i], w, nr);
         }
-    }
 }
 
-void fp_lift_off_marks(fr_panel *p, const fr_response *r)
+void fp_lift_off_marks(fr_panel *p, const fr_vehicle *v, const fr_response *r)
 {
     const fr_response_metrics *m = &r->metrics;
-    for (int w = 0; w < r->wheels; w++)
+    for (int w = 0; w < r->wheels; w++) {
         if (!isnan(m->lift_off_s[w])) /* the panel's title says what the line is */
             fr_panel_add_vline(p, m->lift_off_s[w], NULL,
                                &(fr_series_style){ .color = k_lift_off, .width_lpx = 1.5f,
                                                    .line = FR_LINE_DASH_DOT });
+        fr_travel_limits lim;
+        fr_response_travel_limits(r, w, travel_key(v, r, w, "bump_travel"),
+                                  travel_key(v, r, w, "droop_travel"), &lim);
+        const double t = fmin(lim.bump_s, lim.droop_s); /* fmin skips a NaN */
+        if (!isnan(t))
+            fr_panel_add_vline(p, t, NULL,
+                               &(fr_series_style){ .color = k_lift_off, .width_lpx = 1.5f,
+                                                   .line = FR_LINE_DOTTED });
+    }
 }

@@ -83,13 +83,17 @@ void fp_peak_time_scalars(fr_dataset *data, const char *prefix, const fr_respons
  * static_tire_load_n, tire_force_min_n, lift_off_s (null when none), airborne_s and the note
  * <prefix>_[front_|rear_]road_holding ("fail: ..." / "pass: ..."); and an unlabelled dash-dot
  * line on the panel at each lift-off, which fp_lift_off_title names in the panel's title (a
- * label would lie on the curves). */
-void fp_lift_off_data(fr_dataset *data, const char *prefix, const fr_response *r);
-void fp_lift_off_marks(fr_panel *p, const fr_response *r);
+ * label would lie on the curves). Where the vehicle gives bump_travel / droop_travel, also
+ * <prefix>_[front_|rear_]{bump,droop}_stop_s (null: not reached) and _past_m, and the note
+ * <prefix>_[front_|rear_]travel_limits ("fail: ..." / "pass: ..."). */
+void fp_lift_off_data(fr_dataset *data, const fr_vehicle *v, const char *prefix,
+                      const fr_response *r);
+void fp_lift_off_marks(fr_panel *p, const fr_vehicle *v, const fr_response *r);
 /* base, then "; dash-dot: tire lift-off at 0.0395 s (front), 0.245 s (rear)" for the
- * responses r[nr] that lift off (NULL entries skipped; with nr > 1 each names its model). */
-void fp_lift_off_title(const fr_response *const *r, size_t nr, const char *base, char *buf,
-                       size_t size);
+ * responses r[nr] that lift off and "; dotted: travel limit at ..." for those that pass a
+ * travel limit (NULL entries skipped; with nr > 1 each names its model). */
+void fp_lift_off_title(const fr_vehicle *v, const fr_response *const *r, size_t nr,
+                       const char *base, char *buf, size_t size);
 /* fig_pitch_olley_input.c: flat-ride's table of RMS and peak pitch with the bump through
  * spring and damper beside the spring only, for ratios[nr] and the vehicle's own ratio. */
 fr_status fp_olley_input_table(fr_dataset *data, const fr_pitch_plane *pp,

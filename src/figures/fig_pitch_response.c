@@ -46,7 +46,8 @@ static void scaled(const double *x, size_t n, double k, double *out)
         out[i] = x[i] * k;
 }
 
-static void metrics_scalars(fr_dataset *d, const char *prefix, const fr_response *r)
+static void metrics_scalars(fr_dataset *d, const fr_vehicle *v, const char *prefix,
+                            const fr_response *r)
 {
     const fr_response_metrics *m = &r->metrics;
     char key[96];
@@ -85,7 +86,7 @@ static void metrics_scalars(fr_dataset *d, const char *prefix, const fr_response
         S("pitch_min_rad", m->pitch_min_rad, "rad");
     }
 #undef S
-    fp_lift_off_data(d, prefix, r);
+    fp_lift_off_data(d, v, prefix, r);
 }
 
 /* Three stacked panels sharing time: displacements, body acceleration, travel and tire, in
@@ -116,7 +117,7 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
         .share_x = true, .title = "Body acceleration at the c.g.",
         .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = acc->text }, .legend = FR_LEGEND_NONE });
     char t3[256];
-    fp_lift_off_title(&r, 1, "Suspension travel (body - wheel) and tire deflection (wheel - road)",
+    fp_lift_off_title(req->vehicle, &r, 1, "Suspension travel (body - wheel) and tire deflection (wheel - road)",
                       t3, sizeof t3);
     fr_panel *p3 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = t3,
@@ -150,7 +151,7 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
     scaled(r->accel_m_s2, n, 1.0 / acc->si_per_unit, tmp[0]);
     fr_panel_add_line(p2, "body acceleration", r->t_s, tmp[0], n,
                       &(fr_series_style){ .color = k_blue });
-    fp_lift_off_marks(p3, r);
+    fp_lift_off_marks(p3, req->vehicle, r);
     char lab[128], n1[32], n2[32], n3[32], n4[32], n5[32];
     snprintf(lab, sizeof lab, "max %s, min %s %s; RMS %s %s over %s-%s s",
              fr_fmt_fixed(fr_display_from_si(acc, r->metrics.accel_max_m_s2), 2, n1, sizeof n1),
@@ -207,7 +208,7 @@ FP_BUILD(fp_build_step_quarter)
              in.kind == FR_ROAD_STEP ? "step" : "bump");
     st = response_chart(req, title, &r, false, chart_out, err);
     if (st == FR_OK) {
-        metrics_scalars(data, "quarter", &r);
+        metrics_scalars(data, v, "quarter", &r);
         fp_peak_time_scalars(data, "quarter", &r);
         add_series(data, "quarter", &r);
         fr_dataset_add_note(data, "discretisation", "exact zero-order hold (matrix exponential), dt 0.5 ms");
@@ -245,7 +246,7 @@ FP_BUILD(fp_build_step_half)
              in.kind == FR_ROAD_STEP ? "step" : "bump", n2, lag);
     st = response_chart(req, title, &r, true, chart_out, err);
     if (st == FR_OK) {
-        metrics_scalars(data, "half", &r);
+        metrics_scalars(data, v, "half", &r);
         add_series(data, "half", &r);
         fr_dataset_add_scalar(data, "lag_s", l / in.speed_m_per_s, "s", "wheelbase/speed");
         fp_peak_time_scalars(data, "half", &r);
@@ -320,7 +321,7 @@ FP_BUILD(fp_build_random_response)
         .y = { .label = len->text }, .legend = FR_LEGEND_BOTTOM_RIGHT });
     char t2[256];
     const fr_response *lifted[2] = { &rh, has_q ? &rq : NULL };
-    fp_lift_off_title(lifted, 2, "Body acceleration (RMS after the first second)", t2,
+    fp_lift_off_title(v, lifted, 2, "Body acceleration (RMS after the first second)", t2,
                       sizeof t2);
     fr_panel *p2 = fr_chart_add_panel(c, &(fr_panel_spec){
         .share_x = true, .title = t2,
@@ -348,14 +349,14 @@ FP_BUILD(fp_build_random_response)
         scaled(rq.accel_m_s2, n, per_acc, tmp[1]);
         fr_panel_add_line(p2, lab, rq.t_s, tmp[1], n,
                           &(fr_series_style){ .color = k_red, .width_lpx = 1.5f, .line = FR_LINE_DASHED });
-        metrics_scalars(data, "quarter", &rq);
+        metrics_scalars(data, v, "quarter", &rq);
         add_series(data, "quarter", &rq);
     }
-    metrics_scalars(data, "half", &rh);
+    metrics_scalars(data, v, "half", &rh);
     add_series(data, "half", &rh);
-    fp_lift_off_marks(p2, &rh);
+    fp_lift_off_marks(p2, v, &rh);
     if (has_q)
-        fp_lift_off_marks(p2, &rq);
+        fp_lift_off_marks(p2, v, &rq);
     fr_dataset_add_note(data, "road", "ISO 8608 profile from flatride's seeded generator (road.h)");
     fr_fig_study_road_data(&road, roadname, data);
     free(buf);
@@ -432,9 +433,9 @@ FP_BUILD(fp_build_step_metrics)
         else
             fr_dataset_table_number(data, t, lo[k], 4);
     }
-    metrics_scalars(data, "quarter", &rq);
+    metrics_scalars(data, v, "quarter", &rq);
     if (has_half)
-        metrics_scalars(data, "half", &rh);
+        metrics_scalars(data, v, "half", &rh);
     fp_step_timing_tables(data, &rq, has_half ? &rh : NULL, has_half ? &car : NULL, &in, &cfg);
     fr_dataset_add_note(data, "input", in.kind == FR_ROAD_STEP
                                            ? (in.simultaneous ? "road step at t = 0 under both wheels"

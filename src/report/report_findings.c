@@ -208,10 +208,49 @@ static bool lift_off_findings(const fr_vehicle *v, const fr_dataset *ds, char *b
     return any;
 }
 
+/* The travel limits the vehicle gives ("<base>travel_limits" notes that fail): "the front
+ * suspension reaches its bump stop at 0.029 s and goes 26.8 mm past it", appended. */
+static bool travel_findings(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    bool any = false;
+    for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
+        const char *key, *text;
+        fr_dataset_note_at(ds, i, &key, &text);
+        const size_t kl = strlen(key), sl = strlen("travel_limits");
+        if (kl < sl || kl - sl >= 64 || strcmp(key + kl - sl, "travel_limits") != 0 ||
+            strncmp(text, "fail: ", 6) != 0)
+            continue;
+        char base[64], k[96];
+        snprintf(base, sizeof base, "%.*s", (int)(kl - sl), key);
+        const char *wheel = strstr(base, "front") ? "front " : strstr(base, "rear") ? "rear " : "";
+        static const char *const side[2] = { "bump", "droop" };
+        static const char *const stop[2] = { "its bump stop", "full droop" };
+        for (int j = 0; j < 2; j++) {
+            double t, past;
+            snprintf(k, sizeof k, "%s%s_stop_s", base, side[j]);
+            if (!get(ds, k, &t))
+                continue;
+            snprintf(k, sizeof k, "%s%s_past_m", base, side[j]);
+            if (!get(ds, k, &past))
+                continue;
+            char ts[48], ps[48];
+            rp_fmt_si(v, FR_KIND_TIME, t, 3, ts, sizeof ts);
+            rp_fmt_si(v, FR_KIND_LENGTH, past, 3, ps, sizeof ps);
+            const size_t l = strlen(buf);
+            snprintf(buf + l, n - l, "%s%s: the %ssuspension reaches %s at %s and goes %s past it",
+                     l ? "; " : "", strncmp(base, "half", 4) == 0 ? "half car" : "quarter car",
+                     wheel, stop[j], ts, ps);
+            any = true;
+        }
+    }
+    return any;
+}
+
 static bool f_lift_off(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     buf[0] = '\0';
-    if (!lift_off_findings(v, ds, buf, n))
+    const bool travel = travel_findings(v, ds, buf, n);
+    if (!lift_off_findings(v, ds, buf, n) && !travel)
         return false;
     buf[0] = (char)(buf[0] - 'a' + 'A'); /* "Road holding fails, ..." */
     return true;
@@ -248,6 +287,7 @@ static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
             snprintf(buf + l, n - l, "; the body settles within 5%% of the step after %s", st);
     }
     lift_off_findings(v, ds, buf, n);
+    travel_findings(v, ds, buf, n);
     return true;
 }
 

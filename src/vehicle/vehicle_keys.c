@@ -34,6 +34,16 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
     {{sec, name, NULL, FR_KEY_CHOICE, FR_KIND_RATIO, choices, defv, meaning, NO_RANGE}, \
      FR_CHECK_NONE, defv, NULL}
 
+/* Suspension travel from the static position to the bump stop and to full droop: the time
+ * responses say when the linear model's travel goes past them. */
+#define TRAVEL_KEYS(sec)                                                                        \
+    NUM(sec, "bump_travel", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "none",              \
+        "suspension travel from the static position to the bump stop (compression)",           \
+        RANGE(0.01, 0.3, 1e-4, 2)),                                                             \
+    NUM(sec, "droop_travel", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "none",             \
+        "suspension travel from the static position to full droop (rebound)",                  \
+        RANGE(0.01, 0.3, 1e-4, 2))
+
 /* Keys of one end of the car; [front] and [rear] share them. */
 #define END_KEYS(sec)                                                                           \
     NUM(sec, "ride_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL,                     \
@@ -53,7 +63,8 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
         "unsprung mass (or weight) of one wheel", RANGE(5, 500, 0.1, 1e4)),                                             \
     NUM(sec, "corner_weight", NULL, FR_KIND_MASS, FR_CHECK_POSITIVE, NULL,                      \
         "sprung_mass share / 2",                                                               \
-        "static sprung load on one wheel (the course uses the tire load)", RANGE(20, 3000, 1, 1e5))
+        "static sprung load on one wheel (the course uses the tire load)", RANGE(20, 3000, 1, 1e5)), \
+    TRAVEL_KEYS(sec)
 
 static const fr_key_def k_keys[] = {
     /* [vehicle] */
@@ -102,6 +113,7 @@ static const fr_key_def k_keys[] = {
         "suspension damping coefficient (cs)", RANGE(0, 2e4, 0, 1e7)),
     NUM("quarter", "tire_damping", NULL, FR_KIND_DAMPING, FR_CHECK_NONNEG, "0 N*s/m", "0 N*s/m",
         "tire damping coefficient (ct)", RANGE(0, 2e3, 0, 1e7)),
+    TRAVEL_KEYS("quarter"),
     CHOICE("quarter", "corner", "front|rear", "front",
            "end the quarter car is taken from when sprung/unsprung mass and rates are not given here"),
     /* [geometry] (side elevation, imbalance) */

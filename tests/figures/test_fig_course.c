@@ -430,6 +430,16 @@ static void step_lift_off_reported(void **state)
     fr_dataset_destroy(ds);
     ds = build_pitch("step-metrics", v);
     near(row_number(ds, "step_metrics", "wheel lift-off", 2), 0.025, 1e-3, "table row");
+    /* travel limits only where the vehicle gives them; 2 in of bump travel is passed */
+    assert_null(fr_dataset_note_find(ds, "quarter_travel_limits"));
+    fr_dataset_destroy(ds);
+    assert_int_equal(fr_vehicle_set(v, "quarter.bump_travel=2 in", NULL), FR_OK);
+    ds = build_pitch("step-quarter", v);
+    const char *tl = fr_dataset_note_find(ds, "quarter_travel_limits");
+    assert_non_null(tl);
+    assert_non_null(strstr(tl, "fail: the suspension reaches its bump stop at "));
+    near(scalar(ds, "quarter_bump_past_m"), 2.81 * IN_M - 2 * IN_M, 0.01 * IN_M, "past by");
+    assert_true(scalar(ds, "quarter_bump_stop_s") < scalar(ds, "quarter_lift_off_s"));
     fr_dataset_destroy(ds);
     fr_vehicle_destroy(v);
     v = builtin("jaguar"); /* 2 in at the Jaguar's rates: the tire stays on */

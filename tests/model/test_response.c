@@ -213,6 +213,30 @@ static void lift_off_against_static_load(void **state)
     fr_response_free(&r);
 }
 
+/* Travel limits: seed 003's step compresses the suspension 0.1125 m and extends it 0.050 m;
+ * a 0.1 m bump stop is passed by 12.5 mm, a 60 mm droop limit keeps 10 mm of room. */
+static void travel_past_bump_stop_and_droop(void **state)
+{
+    (void)state;
+    fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 0.1 };
+    fr_response_config cfg = fr_response_default_config();
+    cfg.dt_s = 1e-4;
+    fr_response r;
+    assert_int_equal(fr_response_quarter(&seed003, &in, &cfg, &r, NULL), FR_OK);
+    fr_travel_limits lim;
+    fr_response_travel_limits(&r, 0, 0.1, 0.06, &lim);
+    near(lim.bump_past_m, 0.0125, 0.002, "past the bump stop");
+    assert_true(lim.bump_s > 0.0 && lim.bump_s < 0.1);
+    assert_true(r.travel_m[0][(size_t)(lim.bump_s / cfg.dt_s + 0.5)] < -0.1);
+    assert_true(r.travel_m[0][(size_t)(lim.bump_s / cfg.dt_s + 0.5) - 1] >= -0.1);
+    assert_true(isnan(lim.droop_s));
+    near(lim.droop_past_m, 0.050 - 0.06, 0.002, "room to full droop");
+    fr_response_travel_limits(&r, 0, NAN, 0.04, &lim); /* no bump stop given */
+    assert_true(isnan(lim.bump_s) && isnan(lim.bump_past_m));
+    assert_true(lim.droop_s > 0.0);
+    fr_response_free(&r);
+}
+
 static void random_road_is_seeded(void **state)
 {
     (void)state;
@@ -295,6 +319,7 @@ int main(void)
         cmocka_unit_test(half_car_delay_and_bump),
         cmocka_unit_test(random_road_is_seeded),
         cmocka_unit_test(lift_off_against_static_load),
+        cmocka_unit_test(travel_past_bump_stop_and_droop),
         cmocka_unit_test(bad_inputs),
         cmocka_unit_test(settling_time_of_a_decay),
     };
