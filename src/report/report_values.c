@@ -32,11 +32,11 @@ static const struct {
     {"tire_damping_ratio", "tire damping ct/cs"},
     {"road_gain_peak", "largest road gain"},
     {"road_gain_peak_freq", "frequency of the largest road gain"},
-    {"rms_accel", "RMS body acceleration, 0.5-80 Hz"},
+    {"rms_accel", "RMS body acceleration, {band}"},
     {"weighted_rms_accel", "ISO 2631-1 Wk-weighted RMS acceleration"},
-    {"iso_rms", "RMS body acceleration, 0.5-80 Hz"},
+    {"iso_rms", "RMS body acceleration, {band}"},
     {"iso_weighted_rms", "ISO 2631-1 Wk-weighted RMS acceleration"},
-    {"gillespie_rms", "RMS body acceleration, 0.5-80 Hz"},
+    {"gillespie_rms", "RMS body acceleration, {band}"},
     {"gillespie_weighted_rms", "ISO 2631-1 Wk-weighted RMS acceleration"},
     {"speed", "speed"},
     {"sprung_weight", "sprung weight Ws"},
@@ -171,6 +171,26 @@ static const char *name_of_stem(const char *stem)
         if (strcmp(k_names[i].stem, stem) == 0)
             return k_names[i].name;
     return NULL;
+}
+
+/* name with "{band}" replaced by the item's RMS band ("0.5-25 Hz", from its rms_band_low_hz
+ * and rms_band_high_hz), or "the RMS band" when it has none: the band is study.rms_band, not
+ * a fixed 0.5-80 Hz. NULL stays NULL. */
+static const char *band_named(const fr_dataset *ds, const char *name, char *buf, size_t n)
+{
+    const char *at = name ? strstr(name, "{band}") : NULL;
+    if (!at)
+        return name;
+    double lo, hi;
+    char band[64], a[32], b[32];
+    if (ds && fr_dataset_scalar_find(ds, "rms_band_low_hz", &lo) &&
+        fr_dataset_scalar_find(ds, "rms_band_high_hz", &hi) && isfinite(lo) && isfinite(hi))
+        snprintf(band, sizeof band, "%s-%s Hz", fr_fmt_sig(lo, 3, a, sizeof a),
+                 fr_fmt_sig(hi, 3, b, sizeof b));
+    else
+        snprintf(band, sizeof band, "over the RMS band");
+    snprintf(buf, n, "%.*s%s%s", (int)(at - name), name, band, at + strlen("{band}"));
+    return buf;
 }
 
 /* Lengths measured along the body or the road are body scale (ft, m); the others
@@ -309,7 +329,8 @@ void rp_scalar_name(const char *key, const char *description, char *out, size_t 
     char stem[96];
     int idx;
     stem_of(key, stem, sizeof stem, &idx);
-    const char *name = name_of_stem(stem);
+    char named[200];
+    const char *name = band_named(NULL, name_of_stem(stem), named, sizeof named);
     if (name) {
         snprintf(out, n, "%s", name);
     } else if (description && description[0]) {
@@ -361,7 +382,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         stem_of(s.key, stem, sizeof stem, &idx);
         if ((idx > 0 && idx <= FAMILY_MAX_ROWS && n_fam) || !isfinite(s.value))
             continue;
-        const char *name = name_of_stem(stem);
+        char named[200];
+        const char *name = band_named(ds, name_of_stem(stem), named, sizeof named);
         char peak_time[160];
         if (peak_time_name(stem, peak_time, sizeof peak_time))
             name = peak_time[0] ? peak_time : NULL;
@@ -413,7 +435,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
     fr_mval_set_string(c0, "text", "Curve");
     fr_mval_append(cols, c0);
     for (size_t f = 0; f < n_fam; f++) {
-        const char *name = name_of_stem(fam[f]);
+        char named[200];
+        const char *name = band_named(ds, name_of_stem(fam[f]), named, sizeof named);
         char head[200], label[160];
         rp_sentence(name ? name : fam[f], label, sizeof label);
         const char *ut = fam_kind[f] >= 0 ? rp_unit_text(v, fam_kind[f], scale_of_stem(fam[f])) : "";
@@ -521,7 +544,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
     }
     if (best == (size_t)-1 || !summary_n || strcmp(first_label, last_label) == 0)
         return false;
-    const char *name = name_of_stem(fam[best]);
+    char named[200];
+    const char *name = band_named(ds, name_of_stem(fam[best]), named, sizeof named);
     fr_display_scale sc = scale_of_stem(fam[best]);
     char a[64], b[64];
     rp_fmt_scaled(v, fam_kind[best], sc, first[best], 3, a, sizeof a);

@@ -415,6 +415,43 @@ static void test_date_and_base64(void **state)
     }
 }
 
+/* What the report calls a number is what it is: the RMS band in a name is the vehicle's
+ * study.rms_band (it said 0.5-80 Hz whatever the band), and the course car's step response
+ * says its tire leaves the road. */
+static void test_names_and_limits(void **state)
+{
+    (void)state;
+    static const char band_ini[] = "[vehicle]\nname = bandcar\nunits = si\n[quarter]\n"
+                                   "sprung_mass = 300 kg\nunsprung_mass = 40 kg\n"
+                                   "spring_rate = 20 kN/m\ntire_rate = 200 kN/m\n"
+                                   "[study]\nrms_band = 0.5..25 Hz\n";
+    fr_error err = {0};
+    fr_vehicle *v = fr_vehicle_parse(band_ini, strlen(band_ini), "bandcar.ini", &err);
+    assert_non_null(v);
+    fr_report_options o = {.vehicle = v, .templates_dir = TEMPLATES, .fonts_dir = FONTS,
+                           .output_dir = "out/test-names-band", .quiet = true,
+                           .sections = "road"};
+    if (fr_report_build(&o, &err) != FR_OK)
+        fail_msg("%s", err.message);
+    char *html = read_all("out/test-names-band/index.html");
+    assert_non_null(strstr(html, "RMS body acceleration, 0.5-25 Hz"));
+    assert_null(strstr(html, "0.5-80 Hz"));
+    free(html);
+    fr_vehicle_destroy(v);
+    v = fr_vehicle_load_builtin("course", &err);
+    assert_non_null(v);
+    o.vehicle = v;
+    o.output_dir = "out/test-names-course";
+    o.sections = "step";
+    if (fr_report_build(&o, &err) != FR_OK)
+        fail_msg("%s", err.message);
+    html = read_all("out/test-names-course/index.html");
+    assert_non_null(strstr(html, "road holding fails, quarter car: the tire leaves the road at "
+                                 "0.025 s (dynamic load -2514 lb against a static 866 lb)"));
+    free(html);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     fr_error err = {0};
@@ -427,6 +464,7 @@ int main(void)
         cmocka_unit_test(test_self_contained),
         cmocka_unit_test(test_slides_pages),
         cmocka_unit_test(test_output_dir_safety),
+        cmocka_unit_test(test_names_and_limits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
