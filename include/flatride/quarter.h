@@ -90,13 +90,16 @@ fr_status fr_quarter_step_accel(const fr_quarter_car *q, double step_m, const do
 typedef struct fr_guideline {
     const char *name;        /* "sprung frequency", ... */
     const char *unit;        /* SI unit of value/low/high: "Hz" or "m" */
-    double value, low, high; /* pass = low <= value <= high */
+    double value, low, high; /* pass = low <= value <= high; high INFINITY: no upper limit */
     int pass;
+    const char *rule;        /* the rule as a reader checks it, with its source where it has one */
 } fr_guideline;
 
 enum { FR_QUARTER_GUIDELINE_COUNT = 3 };
 /* out[0]: sprung frequency (2-DOF) in 1.0-1.5 Hz; out[1]: wheel hop (2-DOF) "about 10 Hz",
- * accepted 8-15 Hz; out[2]: suspension static deflection ms g/ks in 5-6 in. */
+ * accepted 8-15 Hz; out[2]: suspension static deflection ms g/ks at least 5 in (seed 001: it
+ * "should exceed roughly 6 inches"; seed 004: "around 5-6 in" for highway cars; neither sets
+ * an upper limit, so a softer car does not fail it). */
 fr_status fr_quarter_guidelines(const fr_quarter_car *q, fr_guideline out[FR_QUARTER_GUIDELINE_COUNT],
                                 fr_error *err);
 

@@ -213,16 +213,21 @@ FQ_BUILD(fq_build_frequencies)
     value_row(data, t, "dampers in parallel (unsprung)",
               fr_damper_parallel(q.damping_n_s_per_m, q.tire_damping_n_s_per_m), 6, "N*s/m");
 
-    const char *h3[6] = {"guideline", "value", "lower limit", "upper limit", "unit", "verdict"};
-    const char *u3[6] = {"", "", "", "", "", ""};
-    fr_dataset_add_table(data, "guidelines", "Design guidelines", 6, h3, u3, &t);
+    const char *h3[7] = {"guideline", "value", "lower limit", "upper limit", "unit", "verdict",
+                         "rule"};
+    const char *u3[7] = {"", "", "", "", "", "", ""};
+    fr_dataset_add_table(data, "guidelines", "Design guidelines", 7, h3, u3, &t);
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
         fr_dataset_table_text(data, t, gl[i].name);
         fr_dataset_table_number_sig(data, t, gl[i].value, 6);
         fr_dataset_table_number_sig(data, t, gl[i].low, 6);
-        fr_dataset_table_number_sig(data, t, gl[i].high, 6);
+        if (isfinite(gl[i].high))
+            fr_dataset_table_number_sig(data, t, gl[i].high, 6);
+        else
+            fr_dataset_table_text(data, t, "none");
         fr_dataset_table_text(data, t, gl[i].unit);
         fr_dataset_table_text(data, t, gl[i].pass ? "pass" : "fail");
+        fr_dataset_table_text(data, t, gl[i].rule);
     }
 
     const char *h4[3] = {"road shock", "value", "unit"};

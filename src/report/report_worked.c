@@ -163,8 +163,12 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
             rp_fmt_si(v, kind, g[i].value, 3, val, sizeof val);
             rp_fmt_si(v, kind, g[i].low, 3, lo, sizeof lo);
             rp_fmt_si(v, kind, g[i].high, 3, hi, sizeof hi);
-            snprintf(text, sizeof text, "%s %s: %s the guideline %s to %s", g[i].name, val,
-                     g[i].pass ? "within" : "outside", lo, hi);
+            if (isfinite(g[i].high))
+                snprintf(text, sizeof text, "%s %s: %s the guideline %s to %s", g[i].name, val,
+                         g[i].pass ? "within" : "outside", lo, hi);
+            else /* a minimum only: say the rule and where it comes from */
+                snprintf(text, sizeof text, "%s %s: %s the guideline of at least %s (%s)",
+                         g[i].name, val, g[i].pass ? "meets" : "below", lo, g[i].rule);
             char sentence[1024];
             rp_sentence(text, sentence, sizeof sentence);
             bullet(section, sentence);

@@ -233,8 +233,17 @@ static void guidelines(void **state)
     assert_int_equal(fr_quarter_guidelines(&q, g, NULL), FR_OK);
     assert_true(g[0].pass);                 /* 1.21 Hz in 1.0-1.5 */
     assert_true(g[1].pass);                 /* ~13.6 Hz accepted as "about 10 Hz" */
-    assert_false(g[2].pass);                /* 6.26 in > 6 in */
+    /* 6.26 in: the sources ask for at least about 5-6 in (seed 001 "should exceed roughly
+     * 6 inches", seed 004 "around 5-6 in"); none sets a maximum, so softer passes */
+    assert_true(g[2].pass);
+    assert_true(isinf(g[2].high));
+    qf_near(g[2].low / QF_IN_M, 5.0, 1e-12, "at least 5 in");
+    assert_non_null(strstr(g[2].rule, "seed 001"));
+    assert_non_null(strstr(g[2].rule, "seed 004"));
     qf_near(g[2].value / QF_IN_M, 6.26, 0.005, "static deflection");
+    q.spring_rate_n_per_m /= 4.0; /* 25 in of static deflection: soft, not failed */
+    assert_int_equal(fr_quarter_guidelines(&q, g, NULL), FR_OK);
+    assert_true(g[2].pass);
     fr_quarter_car c = qf_clio();
     assert_int_equal(fr_quarter_guidelines(&c, g, NULL), FR_OK);
     assert_true(g[0].pass);
