@@ -144,27 +144,50 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
     snprintf(title, sizeof title, "Road input acceleration and sprung response, RMS over %s",
              band);
     /* SI columns; the report shows them in the vehicle's display units. */
-    const char *headers[5] = {"speed", "road", "road input RMS", "sprung RMS", "sprung/road"};
-    const char *units[5] = {"m/s", "", "m/s^2", "m/s^2", "1"};
+    /* The road's acceleration PSD rises with frequency (f^(4-w) for a class spectrum), so its
+     * RMS is set by the band's upper edge: the share in the top octave says how much, and
+     * sprung/road is a ratio of RMS values, not a transmissibility. */
+    const char *headers[6] = {"speed", "road", "road input RMS", "share of its mean square in the top octave",
+                              "sprung RMS", "sprung/road RMS ratio (not a transmissibility)"};
+    const char *units[6] = {"m/s", "", "m/s^2", "1", "m/s^2", "1"};
     size_t t;
-    fr_dataset_add_table(data, "road_input", title, 5, headers, units, &t);
+    fr_dataset_add_table(data, "road_input", title, 6, headers, units, &t);
+    double top_share_max = 0.0;
     for (int r = 0; r < 2; r++)
         for (size_t k = 0; k < nv; k++) {
             fr_ride_rms rms;
-            double road_rms;
+            double road_rms, top_rms;
             if ((st = fr_ride_rms_band(q, &roads[r], v[k], lo, hi, &rms, err)) != FR_OK ||
-                (st = fr_road_accel_rms_band(&roads[r], v[k], lo, hi, &road_rms, err)) != FR_OK)
+                (st = fr_road_accel_rms_band(&roads[r], v[k], lo, hi, &road_rms, err)) != FR_OK ||
+                (st = fr_road_accel_rms_band(&roads[r], v[k], fmax(lo, 0.5 * hi), hi, &top_rms,
+                                             err)) != FR_OK)
                 return st;
+            const double top_share = road_rms > 0.0 ? top_rms * top_rms / (road_rms * road_rms) : NAN;
+            top_share_max = fmax(top_share_max, top_share);
             fr_dataset_table_number_sig(data, t, v[k], 6);
             fr_dataset_table_text(data, t, roadname[r]);
             fr_dataset_table_number_sig(data, t, road_rms, 6);
+            fr_dataset_table_number_sig(data, t, top_share, 4);
             fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2, 6);
             fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2 / road_rms, 6);
             char key[64];
             snprintf(key, sizeof key, "%s_%zu_road_accel_rms_m_per_s2", r ? "gillespie" : "iso",
                      k + 1);
             fr_dataset_add_scalar(data, key, road_rms, "m/s^2", roadname[r]);
+            snprintf(key, sizeof key, "%s_%zu_road_accel_top_octave_share",
+                     r ? "gillespie" : "iso", k + 1);
+            fr_dataset_add_scalar(data, key, top_share, "1",
+                                  "share of the road input mean square in the band's top octave");
         }
+    char edge[64], why[400], pc[32];
+    snprintf(edge, sizeof edge, "%s-%s Hz", fr_fmt_sig(0.5 * hi, 3, why, 32),
+             fr_fmt_sig(hi, 3, pc, sizeof pc));
+    snprintf(why, sizeof why,
+             "the road input RMS is set by the band's upper edge: up to %s%% of its mean square "
+             "lies in the top octave %s, so sprung/road is a ratio of RMS values that moves with "
+             "study.rms_band, not a transmissibility (the gain item's road gain is)",
+             fr_fmt_sig(100.0 * top_share_max, 3, pc, sizeof pc), edge);
+    fr_dataset_add_note(data, "road_input_band_edge", why);
     fr_dataset_add_scalar(data, "rms_band_low_hz", lo, "Hz", "study.rms_band");
     fr_dataset_add_scalar(data, "rms_band_high_hz", hi, "Hz", "study.rms_band");
     return FR_OK;

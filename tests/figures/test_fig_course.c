@@ -450,6 +450,26 @@ static void step_lift_off_reported(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* ride-comfort's road input: the RMS road acceleration is set by the band's upper edge (a
+ * class C road at 20 mph: 78 m/s^2 over 0.5-80 Hz, 1 - 2^-3 = 87.5% of its mean square in
+ * 40-80 Hz), so the export says so and does not call sprung/road a transmissibility. */
+static void road_input_band_edge(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("course");
+    fr_dataset *ds = build_quarter("ride-comfort", v);
+    near(scalar(ds, "iso_1_road_accel_top_octave_share"), 0.875, 1e-4, "top octave share");
+    near(scalar(ds, "iso_1_road_accel_rms_m_per_s2"), 78.03, 0.05, "8 g at 20 mph");
+    const char *why = fr_dataset_note_find(ds, "road_input_band_edge");
+    assert_non_null(why);
+    assert_non_null(strstr(why, "not a transmissibility"));
+    const size_t t = fr_dataset_table_find(ds, "road_input");
+    assert_true(t != (size_t)-1);
+    near(fr_dataset_table_cell(ds, t, 0, 3).value, 0.875, 1e-4, "table share column");
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -462,6 +482,7 @@ int main(void)
         cmocka_unit_test(road_psd_preset),
         cmocka_unit_test(undamped_gain_peak_null),
         cmocka_unit_test(step_lift_off_reported),
+        cmocka_unit_test(road_input_band_edge),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
