@@ -71,6 +71,15 @@ fr_status fr_olley_rms_theta(const fr_pitch_plane *p, const fr_olley_config *cfg
 fr_status fr_olley_optimum_ratio(const fr_pitch_plane *p, const fr_olley_config *cfg, double lo,
                                  double hi, double *ratio_out, double *rms_out, fr_error *err);
 
+/* How much of each end's transient is left when the RMS window ends: the larger of
+ * e^(-zeta w tau) at the front (tau = duration) and the rear (tau = duration - l/V), on the
+ * vehicle's own end frequencies. Near 1 (an undamped end) the RMS pitch and the optimum ratio
+ * are decided by the window, not by the car. */
+fr_status fr_olley_window_residual(const fr_pitch_plane *p, const fr_olley_config *cfg,
+                                   double *residual, fr_error *err);
+/* Above this residual flatride says that the window decides the numbers. */
+#define FR_OLLEY_WINDOW_RESIDUAL_MAX 0.05
+
 /* Cross-check: the coupled bounce/pitch body (flatride/multidof.h fr_pitch_plane_system) over
  * the same bump with the wheelbase delay, exact discretisation; zf/zr are the body at the
  * axles, theta the body pitch. Uses the vehicle's own rates. */

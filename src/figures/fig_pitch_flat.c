@@ -41,6 +41,34 @@ static fr_olley_config config_of(const fr_vehicle *v)
     return cfg;
 }
 
+/* How much of the transient the RMS window leaves (scalar window_residual at cfg's speed),
+ * and where that decides the numbers (note window_decides; also checked at slowest_m_per_s,
+ * where the rear wheel's hit comes latest, when it is > 0). */
+static void window_data(fr_dataset *d, const fr_pitch_plane *pp, fr_olley_config cfg,
+                        double slowest_m_per_s)
+{
+    double left = NAN, worst = NAN;
+    if (fr_olley_window_residual(pp, &cfg, &left, NULL) != FR_OK)
+        return;
+    worst = left;
+    if (slowest_m_per_s > 0.0) {
+        cfg.speed_m_per_s = slowest_m_per_s;
+        if (fr_olley_window_residual(pp, &cfg, &worst, NULL) != FR_OK || worst < left)
+            worst = left;
+    }
+    fr_dataset_add_scalar(d, "window_residual", left, "1",
+                          "largest share of an end's transient left when the RMS window ends");
+    if (worst > FR_OLLEY_WINDOW_RESIDUAL_MAX) {
+        char why[300], a[32], b[32];
+        snprintf(why, sizeof why,
+                 "the window decides: %s%% of an end's transient is left when the %s s window "
+                 "ends, so the RMS pitch and the optimum ratio depend on study.duration, not "
+                 "only on the car",
+                 fr_fmt_sig(100.0 * worst, 3, a, sizeof a), fr_fmt_sig(cfg.duration_s, 3, b, sizeof b));
+        fr_dataset_add_note(d, "window_decides", why);
+    }
+}
+
 static void key_for_ratio(char *key, size_t cap, const char *prefix, double ratio, const char *suffix)
 {
     char n[32];
@@ -108,6 +136,7 @@ FP_BUILD(fp_build_flat_ride)
     fr_dataset_add_scalar(data, "mean_end_hz", 0.5 * (r.front_end_hz + r.rear_end_hz), "Hz",
                           "kept constant across the family");
     fr_dataset_add_scalar(data, "window_s", cfg.duration_s, "s", "RMS window from the front hit");
+    window_data(data, &pp, cfg, 0.0);
 
     for (size_t i = 0; i <= nr; i++) {
         double ratio = i < nr ? ratios[i] : own;
@@ -350,6 +379,8 @@ FP_BUILD(fp_build_flat_ride_speed)
     fr_dataset_add_scalar(data, "optimum_ratio_40mph", o40, "1", NULL);
     fr_dataset_add_scalar(data, "optimum_ratio_100mph", o100, "1", NULL);
     fr_dataset_add_scalar(data, "window_s", cfg.duration_s, "s", "RMS window from the front hit");
+    cfg.speed_m_per_s = design_speed;
+    window_data(data, &pp, cfg, v0);
     fr_dataset_add_note(data, "search", "ratio scanned 0.30-1.60 in steps of 0.01, refined by "
                                         "Brent's method (GSL)");
     return fr_fig_finish(c, data, chart_out, err);

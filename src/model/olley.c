@@ -87,6 +87,23 @@ fr_status fr_olley_own_ratio(const fr_pitch_plane *p, double *ff, double *fr, do
     return FR_OK;
 }
 
+fr_status fr_olley_window_residual(const fr_pitch_plane *p, const fr_olley_config *cfg,
+                                   double *residual, fr_error *err)
+{
+    fr_status st = check_cfg(cfg, err);
+    double ff, fr;
+    if (st == FR_OK)
+        st = fr_olley_own_ratio(p, &ff, &fr, NULL, err);
+    if (st != FR_OK)
+        return st;
+    const double lag = (p->cg_to_front_m + p->cg_to_rear_m) / cfg->speed_m_per_s;
+    const double tau_r = fmax(cfg->duration_s - lag, 0.0);
+    const double left_f = exp(-p->front_damping_ratio * two_pi * ff * cfg->duration_s);
+    const double left_r = exp(-p->rear_damping_ratio * two_pi * fr * tau_r);
+    *residual = fmax(left_f, left_r);
+    return FR_OK;
+}
+
 typedef struct ends {
     double ff, fr, zf, zr, l, lag;
     size_t n;

@@ -124,6 +124,11 @@ static bool f_flat_ride_speed(const fr_vehicle *v, const fr_dataset *ds, char *b
     rp_fmt(opt, 3, p, sizeof p);
     rp_fmt_si(v, FR_KIND_SPEED, v_design, 3, s, sizeof s);
     snprintf(buf, n, "Flattest ride at %s needs ff/fr = %s; the car has %s", s, p, o);
+    const char *window = fr_dataset_note_find(ds, "window_decides");
+    if (window) { /* "the window decides: 100% of an end's transient is left ..." */
+        const size_t l = strlen(buf);
+        snprintf(buf + l, n - l, "; but %s", window);
+    }
     return true;
 }
 

@@ -470,6 +470,30 @@ static void road_input_band_edge(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* Olley's optimum of an undamped car (0.957 for the Jaguar) is decided by the 3 s window:
+ * the export says so (window_residual 1, note window_decides); damped, it does not. */
+static void flat_ride_window_decides(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("jaguar");
+    fr_dataset *ds = build_pitch("flat-ride-speed", v);
+    assert_true(scalar(ds, "window_residual") < 0.01);
+    assert_null(fr_dataset_note_find(ds, "window_decides"));
+    fr_dataset_destroy(ds);
+    assert_int_equal(fr_vehicle_set(v, "damping_ratio=0", NULL), FR_OK);
+    ds = build_pitch("flat-ride-speed", v);
+    near(scalar(ds, "optimum_ratio_design_speed"), 0.957, 1e-3, "undamped optimum");
+    near(scalar(ds, "window_residual"), 1.0, 1e-12, "nothing decays");
+    const char *why = fr_dataset_note_find(ds, "window_decides");
+    assert_non_null(why);
+    assert_non_null(strstr(why, "study.duration"));
+    fr_dataset_destroy(ds);
+    ds = build_pitch("flat-ride", v);
+    assert_non_null(fr_dataset_note_find(ds, "window_decides"));
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -483,6 +507,7 @@ int main(void)
         cmocka_unit_test(undamped_gain_peak_null),
         cmocka_unit_test(step_lift_off_reported),
         cmocka_unit_test(road_input_band_edge),
+        cmocka_unit_test(flat_ride_window_decides),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
