@@ -147,8 +147,8 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
     /* The road's acceleration PSD rises with frequency (f^(4-w) for a class spectrum), so its
      * RMS is set by the band's upper edge: the share in the top octave says how much, and
      * sprung/road is a ratio of RMS values, not a transmissibility. */
-    const char *headers[6] = {"speed", "road", "road input RMS", "share of its mean square in the top octave",
-                              "sprung RMS", "sprung/road RMS ratio (not a transmissibility)"};
+    const char *headers[6] = {"speed", "road", "road input RMS", "top-octave share",
+                              "sprung RMS", "sprung/road RMS ratio"};
     const char *units[6] = {"m/s", "", "m/s^2", "1", "m/s^2", "1"};
     size_t t;
     fr_dataset_add_table(data, "road_input", title, 6, headers, units, &t);
