@@ -57,6 +57,14 @@ typedef struct fr_response_metrics {
     double tire_load_max_n[2], tire_load_min_n[2];   /* dynamic tire load kt (zr - zu) + ct (.)' */
     double rms_accel_m_s2;                       /* over [rms_start_s, rms_end_s) */
     double rms_start_s, rms_end_s;               /* the window actually used */
+    /* Wheel lift-off: the linear model lets the tire pull on the road. Its static load (the
+     * quarter car's (ms + mus) g; the half car's per axle, Ms g lr/l + 2 mus g at the front)
+     * plus the dynamic load below -static means the tire has left the road, and the response
+     * after lift_off_s is not physical. */
+    double static_tire_load_n[2];
+    double tire_force_min_n[2];     /* static + the lowest dynamic load; < 0: lift-off */
+    double lift_off_s[2];           /* first sample time with a negative tire force; NaN: none */
+    double airborne_s[2];           /* total time with a negative tire force */
 } fr_response_metrics;
 
 typedef struct fr_response {
@@ -95,6 +103,17 @@ typedef struct fr_response_peak_times {
     double tire_load_max_s[2], tire_load_min_s[2];
 } fr_response_peak_times;
 void fr_response_peak_times_of(const fr_response *r, fr_response_peak_times *out);
+
+/* The travel limits of one wheel's suspension (travel = body - wheel, compression < 0): the
+ * first time the travel goes past the bump stop (below -bump_m) and past full droop (above
+ * droop_m), NaN when it does not, and how far the extreme goes past each limit (> 0 past it;
+ * NaN for a limit not given: bump_m or droop_m NaN or <= 0). response_limits.c */
+typedef struct fr_travel_limits {
+    double bump_s, bump_past_m;
+    double droop_s, droop_past_m;
+} fr_travel_limits;
+void fr_response_travel_limits(const fr_response *r, int wheel, double bump_m, double droop_m,
+                               fr_travel_limits *out);
 
 /* The settling time of y(t) about final: the first sample time after which |y - final| stays
  * within band_frac * |final| to the end of the record (t[0] if it never leaves the band; NaN

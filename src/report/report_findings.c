@@ -31,9 +31,16 @@ static bool f_gain(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
 {
     (void)v;
     double peak, f_peak, hop;
+    char p[32], fp[32], fh[32];
+    const char *unbounded = fr_dataset_note_find(ds, "road_gain_peak_unbounded");
+    if (unbounded && get(ds, "road_gain_peak_freq_hz", &f_peak)) {
+        hz(f_peak, fp, sizeof fp);
+        snprintf(buf, n, "Road gain is unbounded at %s: with no damper the resonance has no "
+                 "finite peak, and the curve's height there is only the frequency grid's", fp);
+        return true;
+    }
     if (!get(ds, "road_gain_peak", &peak) || !get(ds, "road_gain_peak_freq_hz", &f_peak))
         return false;
-    char p[32], fp[32], fh[32];
     rp_fmt(peak, 3, p, sizeof p);
     hz(f_peak, fp, sizeof fp);
     if (get(ds, "hop_freq_exact_hz", &hop)) {
@@ -117,6 +124,11 @@ static bool f_flat_ride_speed(const fr_vehicle *v, const fr_dataset *ds, char *b
     rp_fmt(opt, 3, p, sizeof p);
     rp_fmt_si(v, FR_KIND_SPEED, v_design, 3, s, sizeof s);
     snprintf(buf, n, "Flattest ride at %s needs ff/fr = %s; the car has %s", s, p, o);
+    const char *window = fr_dataset_note_find(ds, "window_decides");
+    if (window) { /* "the window decides: 100% of an end's transient is left ..." */
+        const size_t l = strlen(buf);
+        snprintf(buf + l, n - l, "; but %s", window);
+    }
     return true;
 }
 
@@ -161,6 +173,94 @@ static bool f_modes(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t
     return true;
 }
 
+/* Road holding of the item's time responses: for each "<base>road_holding" note that fails,
+ * "road holding fails, half car: the front tire leaves the road at 0.0391 s (dynamic load
+ * -2041 lbf against a static 1080 lbf)" from the <base> scalars in display units, appended
+ * to buf. True when one failed. */
+static bool lift_off_findings(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    bool any = false;
+    for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
+        const char *key, *text;
+        fr_dataset_note_at(ds, i, &key, &text);
+        const size_t kl = strlen(key), sl = strlen("road_holding");
+        if (kl < sl || kl - sl >= 64 || strcmp(key + kl - sl, "road_holding") != 0 ||
+            strncmp(text, "fail: ", 6) != 0)
+            continue;
+        char base[64], k[96];
+        snprintf(base, sizeof base, "%.*s", (int)(kl - sl), key);
+        double t, dyn, stat;
+        snprintf(k, sizeof k, "%slift_off_s", base);
+        const bool ok_t = get(ds, k, &t);
+        snprintf(k, sizeof k, "%stire_load_min_n", base);
+        const bool ok_d = get(ds, k, &dyn);
+        snprintf(k, sizeof k, "%sstatic_tire_load_n", base);
+        if (!ok_t || !ok_d || !get(ds, k, &stat))
+            continue;
+        char ts[48], ds_[48], ss[48];
+        rp_fmt_si(v, FR_KIND_TIME, t, 3, ts, sizeof ts);
+        rp_fmt_si(v, FR_KIND_FORCE, dyn, 4, ds_, sizeof ds_);
+        rp_fmt_si(v, FR_KIND_FORCE, stat, 4, ss, sizeof ss);
+        const bool half = strncmp(base, "half", 4) == 0;
+        const char *wheel = strstr(base, "front") ? "front " : strstr(base, "rear") ? "rear " : "";
+        const size_t l = strlen(buf);
+        snprintf(buf + l, n - l,
+                 "%sroad holding fails, %s: the %stire leaves the road at %s (dynamic load %s "
+                 "against a static %s), and the linear model is not physical after that",
+                 l ? "; " : "", half ? "half car" : "quarter car", wheel, ts, ds_, ss);
+        any = true;
+    }
+    return any;
+}
+
+/* The travel limits the vehicle gives ("<base>travel_limits" notes that fail): "the front
+ * suspension reaches its bump stop at 0.029 s and goes 26.8 mm past it", appended. */
+static bool travel_findings(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    bool any = false;
+    for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
+        const char *key, *text;
+        fr_dataset_note_at(ds, i, &key, &text);
+        const size_t kl = strlen(key), sl = strlen("travel_limits");
+        if (kl < sl || kl - sl >= 64 || strcmp(key + kl - sl, "travel_limits") != 0 ||
+            strncmp(text, "fail: ", 6) != 0)
+            continue;
+        char base[64], k[96];
+        snprintf(base, sizeof base, "%.*s", (int)(kl - sl), key);
+        const char *wheel = strstr(base, "front") ? "front " : strstr(base, "rear") ? "rear " : "";
+        static const char *const side[2] = { "bump", "droop" };
+        static const char *const stop[2] = { "its bump stop", "full droop" };
+        for (int j = 0; j < 2; j++) {
+            double t, past;
+            snprintf(k, sizeof k, "%s%s_stop_s", base, side[j]);
+            if (!get(ds, k, &t))
+                continue;
+            snprintf(k, sizeof k, "%s%s_past_m", base, side[j]);
+            if (!get(ds, k, &past))
+                continue;
+            char ts[48], ps[48];
+            rp_fmt_si(v, FR_KIND_TIME, t, 3, ts, sizeof ts);
+            rp_fmt_si(v, FR_KIND_LENGTH, past, 3, ps, sizeof ps);
+            const size_t l = strlen(buf);
+            snprintf(buf + l, n - l, "%s%s: the %ssuspension reaches %s at %s and goes %s past it",
+                     l ? "; " : "", strncmp(base, "half", 4) == 0 ? "half car" : "quarter car",
+                     wheel, stop[j], ts, ps);
+            any = true;
+        }
+    }
+    return any;
+}
+
+static bool f_lift_off(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    const bool travel = travel_findings(v, ds, buf, n);
+    if (!lift_off_findings(v, ds, buf, n) && !travel)
+        return false;
+    buf[0] = (char)(buf[0] - 'a' + 'A'); /* "Road holding fails, ..." */
+    return true;
+}
+
 static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double amax, travel;
@@ -191,6 +291,8 @@ static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
         if (isfinite(ts))
             snprintf(buf + l, n - l, "; the body settles within 5%% of the step after %s", st);
     }
+    lift_off_findings(v, ds, buf, n);
+    travel_findings(v, ds, buf, n);
     return true;
 }
 
@@ -247,6 +349,7 @@ static const struct {
     {"flat-ride", f_flat_ride}, {"flat-ride-speed", f_flat_ride_speed},
     {"olley-criteria", f_olley}, {"elevation", f_elevation},    {"modes", f_modes},
     {"step-quarter", f_step},   {"lmv", f_lmv},                  {"ride-comfort", f_comfort},
+    {"step-half", f_lift_off},  {"random-response", f_lift_off}, {"step-metrics", f_lift_off},
 };
 
 bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, bool review,

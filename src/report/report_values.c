@@ -32,11 +32,11 @@ static const struct {
     {"tire_damping_ratio", "tire damping ct/cs"},
     {"road_gain_peak", "largest road gain"},
     {"road_gain_peak_freq", "frequency of the largest road gain"},
-    {"rms_accel", "RMS body acceleration, 0.5-80 Hz"},
+    {"rms_accel", "RMS body acceleration, {band}"},
     {"weighted_rms_accel", "ISO 2631-1 Wk-weighted RMS acceleration"},
-    {"iso_rms", "RMS body acceleration, 0.5-80 Hz"},
+    {"iso_rms", "RMS body acceleration, {band}"},
     {"iso_weighted_rms", "ISO 2631-1 Wk-weighted RMS acceleration"},
-    {"gillespie_rms", "RMS body acceleration, 0.5-80 Hz"},
+    {"gillespie_rms", "RMS body acceleration, {band}"},
     {"gillespie_weighted_rms", "ISO 2631-1 Wk-weighted RMS acceleration"},
     {"speed", "speed"},
     {"sprung_weight", "sprung weight Ws"},
@@ -94,7 +94,9 @@ static const struct {
     {"ride_rate", "ride rate ks kt/(ks + kt)"},
     {"sprung_freq_intermediate", "body frequency, ride rate"},
     {"sprung_freq_eigen", "body frequency (2-DOF eigenvalue)"},
-    {"sprung_freq_damped", "damped body frequency"},
+    {"sprung_freq_damped_simple", "damped body frequency, tire rigid (course, slide 20)"},
+    {"sprung_freq_damped_2dof", "damped body mode (2-DOF): Im(\xce\xbb)/2\xcf\x80"},
+    {"sprung_freq_undamped_2dof", "undamped frequency of the damped body mode: |\xce\xbb|/2\xcf\x80"},
     {"x_factor", "x-factor"},
     {"hop_freq_tire", "wheel-hop frequency, tire alone"},
     {"hop_freq_parallel", "wheel-hop frequency, tire and spring"},
@@ -111,10 +113,37 @@ static const struct {
     {"design_freq_for_deflection", "body frequency for the design static deflection"},
     {"design_mass_for_freq", "sprung mass for the design frequency"},
     {"design_mass_for_deflection", "sprung mass for the design static deflection"},
-    {"shock_window", "time window of the shock peaks: 4 body periods"},
-    {"body_period", "body period 1/fs (2-DOF)"},
+    {"shock_window", "time window of the shock peaks: 4 body periods 1/f1 (2-DOF)"},
+    {"body_period_2dof", "body period 1/f1 (2-DOF eigenvalue)"},
+    {"body_period_simple", "body period 1/fs, tire rigid (slide 24)"},
     {"shock_peak_2dof_undamped_sup", "largest body acceleration over all time, dampers removed"},
     {"dynamic_index", "dynamic index DI = K\xc2\xb2/(lf lr)"},
+    {"window_residual", "share of an end's transient left when the RMS window ends"},
+    /* the limits of the linear time responses (fig_lift_off.c) */
+    {"quarter_static_tire_load", "static tire load (quarter car)"},
+    {"quarter_tire_force_min", "lowest tire force, static + dynamic (quarter car; < 0: off the road)"},
+    {"quarter_lift_off", "wheel lift-off: first time the tire force is below 0 (quarter car)"},
+    {"quarter_airborne", "time with the tire off the road (quarter car)"},
+    {"quarter_bump_stop", "suspension reaches the bump stop (quarter car)"},
+    {"quarter_bump_past", "largest travel past the bump stop (quarter car; < 0: room left)"},
+    {"quarter_droop_stop", "suspension reaches full droop (quarter car)"},
+    {"quarter_droop_past", "largest travel past full droop (quarter car; < 0: room left)"},
+    {"half_front_static_tire_load", "static tire load (half car, front)"},
+    {"half_front_tire_force_min", "lowest tire force, static + dynamic (half car, front; < 0: off the road)"},
+    {"half_front_lift_off", "wheel lift-off: first time the tire force is below 0 (half car, front)"},
+    {"half_front_airborne", "time with the tire off the road (half car, front)"},
+    {"half_front_bump_stop", "suspension reaches the bump stop (half car, front)"},
+    {"half_front_bump_past", "largest travel past the bump stop (half car, front; < 0: room left)"},
+    {"half_front_droop_stop", "suspension reaches full droop (half car, front)"},
+    {"half_front_droop_past", "largest travel past full droop (half car, front; < 0: room left)"},
+    {"half_rear_static_tire_load", "static tire load (half car, rear)"},
+    {"half_rear_tire_force_min", "lowest tire force, static + dynamic (half car, rear; < 0: off the road)"},
+    {"half_rear_lift_off", "wheel lift-off: first time the tire force is below 0 (half car, rear)"},
+    {"half_rear_airborne", "time with the tire off the road (half car, rear)"},
+    {"half_rear_bump_stop", "suspension reaches the bump stop (half car, rear)"},
+    {"half_rear_bump_past", "largest travel past the bump stop (half car, rear; < 0: room left)"},
+    {"half_rear_droop_stop", "suspension reaches full droop (half car, rear)"},
+    {"half_rear_droop_past", "largest travel past full droop (half car, rear; < 0: room left)"},
 };
 
 /* SI-unit suffixes of scalar keys, longest first. */
@@ -168,6 +197,26 @@ static const char *name_of_stem(const char *stem)
         if (strcmp(k_names[i].stem, stem) == 0)
             return k_names[i].name;
     return NULL;
+}
+
+/* name with "{band}" replaced by the item's RMS band ("0.5-25 Hz", from its rms_band_low_hz
+ * and rms_band_high_hz), or "the RMS band" when it has none: the band is study.rms_band, not
+ * a fixed 0.5-80 Hz. NULL stays NULL. */
+static const char *band_named(const fr_dataset *ds, const char *name, char *buf, size_t n)
+{
+    const char *at = name ? strstr(name, "{band}") : NULL;
+    if (!at)
+        return name;
+    double lo, hi;
+    char band[64], a[32], b[32];
+    if (ds && fr_dataset_scalar_find(ds, "rms_band_low_hz", &lo) &&
+        fr_dataset_scalar_find(ds, "rms_band_high_hz", &hi) && isfinite(lo) && isfinite(hi))
+        snprintf(band, sizeof band, "%s-%s Hz", fr_fmt_sig(lo, 3, a, sizeof a),
+                 fr_fmt_sig(hi, 3, b, sizeof b));
+    else
+        snprintf(band, sizeof band, "over the RMS band");
+    snprintf(buf, n, "%.*s%s%s", (int)(at - name), name, band, at + strlen("{band}"));
+    return buf;
 }
 
 /* Lengths measured along the body or the road are body scale (ft, m); the others
@@ -306,7 +355,8 @@ void rp_scalar_name(const char *key, const char *description, char *out, size_t 
     char stem[96];
     int idx;
     stem_of(key, stem, sizeof stem, &idx);
-    const char *name = name_of_stem(stem);
+    char named[200];
+    const char *name = band_named(NULL, name_of_stem(stem), named, sizeof named);
     if (name) {
         snprintf(out, n, "%s", name);
     } else if (description && description[0]) {
@@ -358,7 +408,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         stem_of(s.key, stem, sizeof stem, &idx);
         if ((idx > 0 && idx <= FAMILY_MAX_ROWS && n_fam) || !isfinite(s.value))
             continue;
-        const char *name = name_of_stem(stem);
+        char named[200];
+        const char *name = band_named(ds, name_of_stem(stem), named, sizeof named);
         char peak_time[160];
         if (peak_time_name(stem, peak_time, sizeof peak_time))
             name = peak_time[0] ? peak_time : NULL;
@@ -410,7 +461,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
     fr_mval_set_string(c0, "text", "Curve");
     fr_mval_append(cols, c0);
     for (size_t f = 0; f < n_fam; f++) {
-        const char *name = name_of_stem(fam[f]);
+        char named[200];
+        const char *name = band_named(ds, name_of_stem(fam[f]), named, sizeof named);
         char head[200], label[160];
         rp_sentence(name ? name : fam[f], label, sizeof label);
         const char *ut = fam_kind[f] >= 0 ? rp_unit_text(v, fam_kind[f], scale_of_stem(fam[f])) : "";
@@ -518,7 +570,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
     }
     if (best == (size_t)-1 || !summary_n || strcmp(first_label, last_label) == 0)
         return false;
-    const char *name = name_of_stem(fam[best]);
+    char named[200];
+    const char *name = band_named(ds, name_of_stem(fam[best]), named, sizeof named);
     fr_display_scale sc = scale_of_stem(fam[best]);
     char a[64], b[64];
     rp_fmt_scaled(v, fam_kind[best], sc, first[best], 3, a, sizeof a);

@@ -19,6 +19,7 @@
 #include "flatride/dataset.h"
 #include "flatride/quarter.h"
 #include "flatride/road.h"
+#include "flatride/strbuf.h"
 #include "flatride/vehicle.h"
 
 #define IN_M 0.0254
@@ -119,6 +120,35 @@ static double row_number(const fr_dataset *ds, const char *name, const char *pre
     return NAN;
 }
 
+/* Each name gives the quantity it names (course car, slides 20-25): the course's period 1/fs
+ * of the simple body frequency sits beside amax = ks h/ms, the 2-DOF 1/f1 has its own name,
+ * and the damped frequencies are the course's simple one and the damped 2-DOF mode (the
+ * 2-DOF undamped frequency times sqrt(1 - zeta^2), 1.1622 Hz, was exported as
+ * sprung_freq_damped_hz and is neither). */
+static void course_names_match_numbers(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("course");
+    fr_dataset *ds = build_quarter("frequencies", v);
+    near(scalar(ds, "body_period_simple_s"), 0.8001, 1e-4, "1/fs, slide 24");
+    near(scalar(ds, "body_period_2dof_s"), 0.8208, 1e-4, "1/f1, 2-DOF");
+    near(scalar(ds, "body_period_simple_s"), 1.0 / scalar(ds, "sprung_freq_simple_hz"), 1e-12,
+         "1/fs");
+    near(row_number(ds, "road_shock", "course body period 1/fs", 1), 0.8001, 1e-4, "shock row");
+    near(row_number(ds, "static_damping", "body period 1/f1", 1), 0.8208, 1e-4, "1/f1 row");
+    near(scalar(ds, "sprung_freq_damped_simple_hz"), 1.1923, 1e-4, "course damped fs");
+    near(scalar(ds, "sprung_freq_damped_2dof_hz"), 1.1795, 1e-4, "damped 2-DOF mode");
+    double x;
+    assert_false(fr_dataset_scalar_find(ds, "sprung_freq_damped_hz", &x));
+    assert_false(fr_dataset_scalar_find(ds, "body_period_s", &x));
+    /* no row of the frequencies table holds the hybrid 1.1622 Hz */
+    size_t t = fr_dataset_table_find(ds, "frequencies");
+    for (size_t r = 0; r < fr_dataset_table_rows(ds, t); r++)
+        assert_false(fabs(fr_dataset_table_cell(ds, t, r, 2).value - 1.1622) < 1e-4);
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
 /* The frequencies item: damped modes, x-factor roots, shock window and supremum, design
  * rules (seed 004 s.4.5 prints 377 kg for 1 Hz and 231.5 kg for 6 in on Ks 14900 N/m). */
 static void frequencies_course_quantities(void **state)
@@ -138,7 +168,7 @@ static void frequencies_course_quantities(void **state)
     fr_quarter_eigen_hz(&q, &lo, &hi);
     near(sqrt(q.tire_rate_n_per_m * scalar(ds, "x_factor_hop") / q.unsprung_mass_kg) /
              (2 * M_PI), hi, 1e-9, "x_hop gives the wheel hop");
-    near(scalar(ds, "body_period_s"), 1.0 / lo, 1e-12, "period");
+    near(scalar(ds, "body_period_2dof_s"), 1.0 / lo, 1e-12, "period");
     near(scalar(ds, "shock_window_s"), 4.0 / lo, 1e-12, "window 4 body periods");
     assert_true(scalar(ds, "shock_peak_2dof_undamped_m_per_s2") <=
                 scalar(ds, "shock_peak_2dof_undamped_sup_m_per_s2"));
@@ -147,6 +177,10 @@ static void frequencies_course_quantities(void **state)
     near(scalar(ds, "design_mass_for_freq_kg"), 377.0, 0.5, "seed 004: 377 kg at 1 Hz");
     near(scalar(ds, "design_mass_for_deflection_kg"), 231.5, 0.1, "seed 004: 231.5 kg at 6 in");
     near(row_number(ds, "design_rules", "sprung mass for 1 Hz", 1), 377.0, 0.5, "table kg");
+    /* an SI car shows the 6 in target as the 152.4 mm it computes with, not "152 mm" */
+    near(row_number(ds, "design_rules", "sprung mass for 152.4 mm", 1), 231.5, 0.1, "152.4 mm");
+    near(row_number(ds, "design_rules", "frequency for 152.4 mm static deflection", 1),
+         sqrt(FR_G_STANDARD_M_PER_S2 / 0.1524) / (2 * M_PI), 1e-9, "f for 152.4 mm");
     fr_dataset_destroy(ds);
     /* the targets are study keys */
     assert_int_equal(fr_vehicle_set(v, "study.design_freq=1.5 Hz", NULL), FR_OK);
@@ -339,13 +373,123 @@ static void road_psd_preset(void **state)
     ds = build_quarter("ride-comfort", v);
     near(scalar(ds, "iso_1_rms_m_per_s2"), iso * sqrt(1.0 / (2 * M_PI * 0.16)), 1e-9 * iso,
          "RMS scales by sqrt(thesis/ISO)");
-    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "LMV thesis class C");
+    /* the thesis's form with ISO's levels, named so (not the thesis's own 128.5e-6 for C) */
+    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "ISO 8608 class C, LMV thesis form");
+    const char *levels = fr_dataset_note_find(ds, "road_psd_levels");
+    assert_non_null(levels);
+    assert_non_null(strstr(levels, "ISO 8608's tabulated levels"));
+    assert_non_null(strstr(levels, "128.5"));
+    near(scalar(ds, "road_gd_ref_m3"), 2 * M_PI * 16e-6, 1e-18, "ISO's Phi(1 rad/m) for C");
     near(scalar(ds, "road_ref_wavenumber_cycle_per_m"), 1.0 / (2 * M_PI), 1e-15, "1 rad/m");
     fr_dataset_destroy(ds);
     assert_int_equal(fr_vehicle_set(v, "study.road_waviness=2.5", NULL), FR_OK);
     ds = build_quarter("road-profile", v);
-    assert_string_equal(fr_dataset_note_find(ds, "road_psd"), "LMV thesis class C, w = 2.5");
+    assert_string_equal(fr_dataset_note_find(ds, "road_psd"),
+                        "ISO 8608 class C, LMV thesis form, w = 2.5");
     near(scalar(ds, "road_waviness"), 2.5, 0.0, "waviness key");
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
+/* gain of an undamped car: road_gain_peak is null with its reason (a note and the scalar's
+ * description), never the grid's 1.45e8. */
+static void undamped_gain_peak_null(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("course");
+    assert_int_equal(fr_vehicle_set(v, "quarter.damping_ratio=0", NULL), FR_OK);
+    fr_dataset *ds = build_quarter("gain", v);
+    const double pk = scalar(ds, "road_gain_peak");
+    assert_true(isinf(pk));
+    near(scalar(ds, "road_gain_peak_freq_hz"), scalar(ds, "sprung_freq_exact_hz"), 1e-6,
+         "at the body frequency");
+    const char *why = fr_dataset_note_find(ds, "road_gain_peak_unbounded");
+    assert_non_null(why);
+    assert_non_null(strstr(why, "unbounded"));
+    fr_strbuf out = {0};
+    assert_int_equal(fr_dataset_write_json(ds, &out, NULL), FR_OK);
+    assert_non_null(strstr(fr_strbuf_cstr(&out), "\"road_gain_peak\": null"));
+    fr_strbuf_free(&out);
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
+/* step-quarter of the course car: its tire leaves the road at about 0.025 s, and the data
+ * says so (road_holding fails, lift-off time, lowest tire force); step-metrics' table too. */
+static void step_lift_off_reported(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("course");
+    fr_dataset *ds = build_pitch("step-quarter", v);
+    const char *rh = fr_dataset_note_find(ds, "quarter_road_holding");
+    assert_non_null(rh);
+    assert_int_equal(strncmp(rh, "fail: the tire leaves the road at 0.025 s", 41), 0);
+    near(scalar(ds, "quarter_lift_off_s"), 0.025, 1e-3, "lift-off time");
+    near(scalar(ds, "quarter_static_tire_load_n"), 3852.1, 0.5, "static load");
+    assert_true(scalar(ds, "quarter_tire_force_min_n") < -7000.0);
+    fr_dataset_destroy(ds);
+    ds = build_pitch("step-metrics", v);
+    near(row_number(ds, "step_metrics", "wheel lift-off", 2), 0.025, 1e-3, "table row");
+    /* travel limits only where the vehicle gives them; 2 in of bump travel is passed */
+    assert_null(fr_dataset_note_find(ds, "quarter_travel_limits"));
+    fr_dataset_destroy(ds);
+    assert_int_equal(fr_vehicle_set(v, "quarter.bump_travel=2 in", NULL), FR_OK);
+    ds = build_pitch("step-quarter", v);
+    const char *tl = fr_dataset_note_find(ds, "quarter_travel_limits");
+    assert_non_null(tl);
+    assert_non_null(strstr(tl, "fail: the suspension reaches its bump stop at "));
+    near(scalar(ds, "quarter_bump_past_m"), 2.81 * IN_M - 2 * IN_M, 0.01 * IN_M, "past by");
+    assert_true(scalar(ds, "quarter_bump_stop_s") < scalar(ds, "quarter_lift_off_s"));
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+    v = builtin("jaguar"); /* 2 in at the Jaguar's rates: the tire stays on */
+    ds = build_pitch("step-quarter", v);
+    assert_int_equal(strncmp(fr_dataset_note_find(ds, "quarter_road_holding"), "pass: ", 6), 0);
+    assert_true(isnan(scalar(ds, "quarter_lift_off_s")));
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
+/* ride-comfort's road input: the RMS road acceleration is set by the band's upper edge (a
+ * class C road at 20 mph: 78 m/s^2 over 0.5-80 Hz, 1 - 2^-3 = 87.5% of its mean square in
+ * 40-80 Hz), so the export says so and does not call sprung/road a transmissibility. */
+static void road_input_band_edge(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("course");
+    fr_dataset *ds = build_quarter("ride-comfort", v);
+    near(scalar(ds, "iso_1_road_accel_top_octave_share"), 0.875, 1e-4, "top octave share");
+    near(scalar(ds, "iso_1_road_accel_rms_m_per_s2"), 78.03, 0.05, "8 g at 20 mph");
+    const char *why = fr_dataset_note_find(ds, "road_input_band_edge");
+    assert_non_null(why);
+    assert_non_null(strstr(why, "not a transmissibility"));
+    const size_t t = fr_dataset_table_find(ds, "road_input");
+    assert_true(t != (size_t)-1);
+    near(fr_dataset_table_cell(ds, t, 0, 3).value, 0.875, 1e-4, "table share column");
+    fr_dataset_destroy(ds);
+    fr_vehicle_destroy(v);
+}
+
+/* Olley's optimum of an undamped car (0.957 for the Jaguar) is decided by the 3 s window:
+ * the export says so (window_residual 1, note window_decides); damped, it does not. */
+static void flat_ride_window_decides(void **state)
+{
+    (void)state;
+    fr_vehicle *v = builtin("jaguar");
+    fr_dataset *ds = build_pitch("flat-ride-speed", v);
+    assert_true(scalar(ds, "window_residual") < 0.01);
+    assert_null(fr_dataset_note_find(ds, "window_decides"));
+    fr_dataset_destroy(ds);
+    assert_int_equal(fr_vehicle_set(v, "damping_ratio=0", NULL), FR_OK);
+    ds = build_pitch("flat-ride-speed", v);
+    near(scalar(ds, "optimum_ratio_design_speed"), 0.957, 1e-3, "undamped optimum");
+    near(scalar(ds, "window_residual"), 1.0, 1e-12, "nothing decays");
+    const char *why = fr_dataset_note_find(ds, "window_decides");
+    assert_non_null(why);
+    assert_non_null(strstr(why, "study.duration"));
+    fr_dataset_destroy(ds);
+    ds = build_pitch("flat-ride", v);
+    assert_non_null(fr_dataset_note_find(ds, "window_decides"));
     fr_dataset_destroy(ds);
     fr_vehicle_destroy(v);
 }
@@ -354,11 +498,16 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(frequencies_course_quantities),
+        cmocka_unit_test(course_names_match_numbers),
         cmocka_unit_test(rms_band_and_road_input),
         cmocka_unit_test(modes_export_matrices),
         cmocka_unit_test(step_wheel_timing_and_peak_times),
         cmocka_unit_test(flat_ride_spring_only),
         cmocka_unit_test(road_psd_preset),
+        cmocka_unit_test(undamped_gain_peak_null),
+        cmocka_unit_test(step_lift_off_reported),
+        cmocka_unit_test(road_input_band_edge),
+        cmocka_unit_test(flat_ride_window_decides),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
