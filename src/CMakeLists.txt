@@ -55,7 +55,7 @@ flatride_area(mustache DEPS fr_core)
 flatride_area(figures DEPS fr_model fr_vehicle fr_chart fr_core)
 flatride_area(pipeline DEPS fr_figures fr_render fr_chart fr_model fr_vehicle fr_core)
 flatride_area(report  DEPS fr_mustache fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
-flatride_area(study   DEPS fr_pipeline fr_figures fr_chart fr_model fr_vehicle fr_core)
+flatride_area(study   DEPS fr_pipeline fr_figures fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
 # check's comparisons (hashes, tolerances, the manifest, the HTML diff page) draw nothing and
 # link no renderer; the run that renders every figure is fr_check.
 flatride_area(compare DIR check FILES compare.c ssim.c pixhash.c manifest.c manifest_lock.c html.c

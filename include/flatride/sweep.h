@@ -22,11 +22,15 @@
  * apply) is a gap: its metrics are NaN and its note says why, in one line.
  *
  * Output (fr_sweep_write) is one header, one line per point, one footer, so that the lines of
- * shards (fr_sweep_shard_range) merge back into exactly the unsharded bytes (fr_sweep_merge):
- *   CSV:  "point [of N],front.ride_rate [N/m],pitch_freq_hz [Hz],...,note" then one row per
- *         point, SI values printed to read back exactly, gaps as empty cells;
- *   JSON: {"sweep": {...the keys, metrics, vehicle...},
- *          "points": [
+ * shards (fr_sweep_shard_range) merge back into exactly the unsharded bytes (fr_sweep_merge).
+ * The header holds the study, one JSON object that says what makes points part of it: the
+ * flatride version, the vehicle (name, title, --set words, sha256 of its INI text with the
+ * overrides applied), n_points, each key (SI unit, display unit, n, first, last and the
+ * sha256 of its values) and each metric (name, item, unit):
+ *   CSV:  "# flatride sweep {STUDY}", then "point [of N],front.ride_rate [N/m],
+ *         pitch_freq_hz [Hz],...,note", then one row per point, SI values printed to read
+ *         back exactly, gaps as empty cells;
+ *   JSON: {"sweep": {STUDY}, "points": [
  *          {"point": 0, "x": [20000], "metrics": [1.46, 1.16], "note": null},
  *          ...]}
  */
@@ -73,7 +77,9 @@ size_t fr_sweep_point_count(const fr_sweep *s);
  * one, in point order; their union over k = 1..n is every point exactly once. */
 void fr_sweep_shard_range(size_t points, unsigned k, unsigned n, size_t *begin, size_t *end);
 
-/* Compute points [begin, end). Gaps are not errors; FR_ERR_NOMEM only. */
+/* Compute points [begin, end); memory is taken for that block only (a shard of a huge grid
+ * holds its own points), and values of points outside it read as NaN. A run of another block
+ * replaces the one before. Gaps are not errors; FR_ERR_NOMEM only. */
 fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err);
 
 /* ---- results (valid after fr_sweep_run for its points) ---- */
@@ -108,15 +114,38 @@ void fr_sweep_point_text(const fr_sweep *s, size_t point, char *buf, size_t buf_
 /* Gaps among the points computed so far. */
 size_t fr_sweep_gap_count(const fr_sweep *s);
 
-/* Points [begin, end) as CSV or JSON (see above); header and footer always. */
+/* The --set words the base vehicle was given, recorded in the output's study header (the
+ * vehicle's content hash covers their effect; the words name it). Default: none. */
+fr_status fr_sweep_set_overrides(fr_sweep *s, const char *const *sets, size_t n_sets,
+                                 fr_error *err);
+
+/* Points [begin, end) as CSV or JSON (see above); header and footer always. The points must
+ * lie in the block the last fr_sweep_run computed (FR_ERR_USAGE otherwise). */
 fr_status fr_sweep_write(const fr_sweep *s, fr_sweep_format format, size_t begin, size_t end,
                          fr_strbuf *out, fr_error *err);
 
 /* Merge the outputs of shards (any order, each a whole file's text) into the unsharded
- * output: the headers must agree, every point appear once. `names` label the inputs in
- * messages. The format is recognised from the text. */
+ * output, appended to `out` only when the merge succeeds: the study headers must agree
+ * (else the message names the first member that differs), every point appear once, and every
+ * line be one that fr_sweep_write could have written. `names` label the inputs in messages
+ * ("part2.csv:7: ..."). The format is recognised from the text. FR_ERR_INPUT for any input
+ * that is refused, FR_ERR_USAGE for no input, FR_ERR_NOMEM. */
 fr_status fr_sweep_merge(const char *const *texts, const size_t *lens, const char *const *names,
                          size_t n_inputs, fr_strbuf *out, fr_error *err);
+
+/* The same merge over inputs loaded one at a time (twice each: a pass that checks every line
+ * and notes each input's block of points, then a pass that writes the blocks in point order),
+ * so that memory is one input plus 24 bytes per input, for any number of shards. */
+typedef struct fr_sweep_merge_io {
+    void *ctx;
+    /* Input i's whole text, valid until release(ctx, i) (release may be NULL). */
+    fr_status (*load)(void *ctx, size_t i, const char **text, size_t *len, fr_error *err);
+    void (*release)(void *ctx, size_t i);
+    /* Append merged bytes to the output. Called only after every input passed the first pass. */
+    fr_status (*write)(void *ctx, const char *bytes, size_t n_bytes, fr_error *err);
+} fr_sweep_merge_io;
+fr_status fr_sweep_merge_stream(size_t n_inputs, const char *const *names,
+                                const fr_sweep_merge_io *io, fr_error *err);
 
 /* The chart: first axis on x in the vehicle's unit for that key, metrics on y in the vehicle's
  * unit system (a second y axis for a second unit; more than two units is FR_ERR_USAGE), one

@@ -188,8 +188,10 @@ static fr_status run_sweep(const fr_args *a, fr_error *err)
     }
     fr_sweep *s = fr_sweep_create(veh, err);
     fr_vehicle_destroy(veh);
-    if (!s)
+    if (!s || fr_sweep_set_overrides(s, sets, (size_t)n_sets, err) != FR_OK) {
+        fr_sweep_destroy(s);
         return err->status;
+    }
     fr_status st = a->n_positional > 0
                        ? FR_OK
                        : fr_error_set(err, FR_ERR_USAGE,
@@ -251,41 +253,140 @@ int fr_cmd_sweep(int argc, char **argv)
 
 static const fr_option merge_options[] = {
     {"output", 'o', true, false, "FILE  the merged output (default stdout)"},
+    {"inputs", 0, true, false, "FILE  more shard outputs, one name a line ('-': stdin)"},
     {"help", 'h', false, false, "this text"},
 };
+enum { N_MERGE_OPTIONS = sizeof merge_options / sizeof merge_options[0] };
 
-enum { MERGE_MAX_BYTES = 1 << 30 };
+enum { MERGE_MAX_BYTES = 1 << 30, MERGE_MAX_LIST_BYTES = 1 << 28 };
+
+/* Shard outputs read from files one at a time, the merge written to a stream. */
+typedef struct merge_files {
+    const char *const *names;
+    char *text;  /* the input loaded now */
+    FILE *out;
+    const char *out_name;
+} merge_files;
+
+static fr_status merge_load(void *ctx, size_t i, const char **text, size_t *len, fr_error *err)
+{
+    merge_files *m = ctx;
+    free(m->text);
+    m->text = NULL;
+    if (fr_file_read(m->names[i], MERGE_MAX_BYTES, &m->text, len, err) != FR_OK)
+        return err->status;
+    *text = m->text;
+    return FR_OK;
+}
+
+static void merge_release(void *ctx, size_t i)
+{
+    (void)i;
+    merge_files *m = ctx;
+    free(m->text);
+    m->text = NULL;
+}
+
+static fr_status merge_write(void *ctx, const char *bytes, size_t n, fr_error *err)
+{
+    merge_files *m = ctx;
+    if (fwrite(bytes, 1, n, m->out) != n)
+        return fr_error_set(err, FR_ERR_IO, "%s: %s", m->out_name, strerror(errno));
+    return FR_OK;
+}
+
+/* The positional names, then those of --inputs (one a line, blank lines skipped). The list
+ * file's text is kept in *list_text: the names point into it. */
+static fr_status merge_names(const fr_args *a, char **list_text, const char ***names_out,
+                             size_t *n_out, fr_error *err)
+{
+    const char *list = fr_args_value(a, "inputs");
+    size_t len = 0, n = (size_t)a->n_positional;
+    *list_text = NULL;
+    if (list) {
+        fr_status st = fr_file_read(strcmp(list, "-") == 0 ? "/dev/stdin" : list,
+                                    MERGE_MAX_LIST_BYTES, list_text, &len, err);
+        if (st != FR_OK)
+            return st;
+        for (size_t i = 0; i < len; i++)
+            n += (*list_text)[i] == '\n';
+        n++;
+    }
+    const char **names = malloc((n ? n : 1) * sizeof *names);
+    if (!names)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    size_t k = 0;
+    for (int i = 0; i < a->n_positional; i++)
+        names[k++] = a->positional[i];
+    for (char *p = *list_text, *end = p ? p + len : NULL; p && p < end;) {
+        char *e = memchr(p, '\n', (size_t)(end - p));
+        if (!e)
+            e = end;
+        *e = '\0';
+        if (*p)
+            names[k++] = p;
+        p = e + 1;
+    }
+    *names_out = names;
+    *n_out = k;
+    return FR_OK;
+}
+
+static fr_status run_merge(const fr_args *a, fr_error *err)
+{
+    char *list_text = NULL;
+    const char **names = NULL;
+    size_t n = 0;
+    if (merge_names(a, &list_text, &names, &n, err) != FR_OK)
+        return err->status;
+    fr_status st = n ? FR_OK
+                     : fr_error_set(err, FR_ERR_USAGE,
+                                    "merge needs the shards' outputs (see merge --help)");
+    const char *out = fr_args_value(a, "output");
+    bool to_stdout = !out || strcmp(out, "-") == 0;
+    fr_atomic *file = NULL;
+    if (st == FR_OK && !to_stdout && !(file = fr_atomic_open(out, err)))
+        st = err->status;
+    merge_files m = {.names = names, .out = file ? fr_atomic_stream(file) : stdout,
+                     .out_name = to_stdout ? "stdout" : out};
+    fr_sweep_merge_io io = {.ctx = &m, .load = merge_load, .release = merge_release,
+                            .write = merge_write};
+    if (st == FR_OK)
+        st = fr_sweep_merge_stream(n, names, &io, err);
+    if (st == FR_OK && file) {
+        st = fr_atomic_commit(file, err);
+        file = NULL;
+    }
+    if (st == FR_OK && to_stdout && fflush(stdout) != 0)
+        st = fr_error_set(err, FR_ERR_IO, "stdout: %s", strerror(errno));
+    fr_atomic_abort(file);
+    free(m.text);
+    free(names);
+    free(list_text);
+    return st;
+}
 
 int fr_cmd_merge(int argc, char **argv)
 {
     fr_error err = {0};
     fr_args a;
-    if (fr_args_parse(&a, merge_options, 2, argc, argv, &err) != FR_OK)
+    if (fr_args_parse(&a, merge_options, N_MERGE_OPTIONS, argc, argv, &err) != FR_OK)
         return fr_cli_fail(&err);
     if (fr_args_has(&a, "help")) {
-        puts("usage: flatride merge SHARD_OUTPUT... [-o FILE]\n"
+        puts("usage: flatride merge SHARD_OUTPUT... [--inputs LIST] [-o FILE]\n"
              "Joins the CSV or JSON outputs of `flatride sweep --shard K/N` (in any order) into\n"
-             "exactly the bytes of the unsharded sweep; every point must appear once.");
+             "exactly the bytes of the unsharded sweep; every point must appear once, and every\n"
+             "output be of the same study (the first field that differs is named). For more\n"
+             "shards than a command line holds, list them: printf '%s\\n' part*.csv |\n"
+             "flatride merge --inputs - -o study.csv (inputs are read one at a time).");
+        for (size_t i = 0; i < N_MERGE_OPTIONS; i++) {
+            const fr_option *o = &merge_options[i];
+            if (o->short_name)
+                printf("  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
+            else
+                printf("      --%-8s %s\n", o->long_name, o->help);
+        }
         return FR_EXIT_OK;
     }
-    int n = a.n_positional;
-    if (n == 0) {
-        fr_error_set(&err, FR_ERR_USAGE, "merge needs the shards' outputs (see merge --help)");
-        return fr_cli_fail(&err);
-    }
-    char *texts[FR_ARGS_MAX_POSITIONAL] = {0};
-    size_t lens[FR_ARGS_MAX_POSITIONAL] = {0};
-    fr_status st = FR_OK;
-    for (int i = 0; i < n && st == FR_OK; i++)
-        st = fr_file_read(a.positional[i], MERGE_MAX_BYTES, &texts[i], &lens[i], &err);
-    fr_strbuf sb = {0};
-    if (st == FR_OK)
-        st = fr_sweep_merge((const char *const *)texts, lens, a.positional, (size_t)n, &sb,
-                            &err);
-    if (st == FR_OK)
-        st = write_text(fr_args_value(&a, "output"), &sb, &err);
-    fr_strbuf_free(&sb);
-    for (int i = 0; i < n; i++)
-        free(texts[i]);
-    return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
+    return run_merge(&a, &err) == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "flatride/dataset.h"
+#include "flatride/hash.h"
 #include "flatride/numfmt.h"
 #include "flatride/pipeline.h"
 #include "sweep_private.h"
@@ -16,12 +17,47 @@ fr_sweep *fr_sweep_create(const fr_vehicle *base, fr_error *err)
     fr_sweep *s = calloc(1, sizeof *s);
     if (s)
         s->base = fr_vehicle_clone(base);
-    if (!s || !s->base) {
-        free(s);
+    fr_strbuf ini = {0};
+    if (s && s->base) {
+        fr_error e = {0};
+        if (fr_vehicle_write_ini(s->base, &ini, &e) == FR_OK && !ini.failed)
+            fr_sha256_hex(ini.data, ini.len, s->vehicle_sha256);
+        fr_strbuf_append(&s->overrides, "[]");
+    }
+    bool ok = s && s->base && s->vehicle_sha256[0] && !s->overrides.failed;
+    fr_strbuf_free(&ini);
+    if (!ok) {
+        fr_sweep_destroy(s);
         fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         return NULL;
     }
     return s;
+}
+
+fr_status fr_sweep_set_overrides(fr_sweep *s, const char *const *sets, size_t n_sets,
+                                 fr_error *err)
+{
+    fr_strbuf_reset(&s->overrides);
+    fr_strbuf_append_char(&s->overrides, '[');
+    for (size_t i = 0; i < n_sets; i++) {
+        if (i)
+            fr_strbuf_append(&s->overrides, ", ");
+        fr_strbuf_append_json_string(&s->overrides, sets[i]);
+    }
+    fr_strbuf_append_char(&s->overrides, ']');
+    return s->overrides.failed ? fr_error_set(err, FR_ERR_NOMEM, "out of memory") : FR_OK;
+}
+
+static void free_block(fr_sweep *s)
+{
+    if (s->notes)
+        for (size_t p = s->block_begin; p < s->block_end; p++)
+            free(s->notes[p - s->block_begin]);
+    free(s->notes);
+    free(s->values);
+    s->notes = NULL;
+    s->values = NULL;
+    s->block_begin = s->block_end = 0;
 }
 
 void fr_sweep_destroy(fr_sweep *s)
@@ -30,11 +66,8 @@ void fr_sweep_destroy(fr_sweep *s)
         return;
     for (size_t i = 0; i < s->n_axes; i++)
         fr_sweep_axis_free(&s->axes[i]);
-    if (s->notes)
-        for (size_t p = 0; p < s->n_points; p++)
-            free(s->notes[p]);
-    free(s->notes);
-    free(s->values);
+    free_block(s);
+    fr_strbuf_free(&s->overrides);
     fr_vehicle_destroy(s->base);
     free(s);
 }
@@ -175,17 +208,23 @@ void fr_sweep_shard_range(size_t points, unsigned k, unsigned n, size_t *begin, 
     *end = (size_t)((unsigned long long)points * k / n);
 }
 
-static fr_status allocate(fr_sweep *s, fr_error *err)
+/* Room for points [begin, end) only; a run of another block replaces the one before. */
+static fr_status allocate(fr_sweep *s, size_t begin, size_t end, fr_error *err)
 {
-    if (s->values)
-        return FR_OK;
     if (s->n_axes == 0 || s->n_metrics == 0)
         return fr_error_set(err, FR_ERR_USAGE, "sweep needs a KEY=RANGE and a --metric");
-    size_t nv = s->n_points * s->n_metrics;
-    s->values = malloc(nv * sizeof *s->values);
-    s->notes = calloc(s->n_points, sizeof *s->notes);
-    if (!s->values || !s->notes)
+    if (s->values && s->block_begin == begin && s->block_end == end)
+        return FR_OK;
+    free_block(s);
+    size_t n = end - begin, nv = n * s->n_metrics;
+    s->values = malloc((nv ? nv : 1) * sizeof *s->values);
+    s->notes = calloc(n ? n : 1, sizeof *s->notes);
+    if (!s->values || !s->notes) {
+        free_block(s);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    s->block_begin = begin;
+    s->block_end = end;
     for (size_t i = 0; i < nv; i++)
         s->values[i] = NAN;
     return FR_OK;
@@ -228,10 +267,12 @@ static fr_vehicle *point_vehicle(const fr_sweep *s, size_t p, fr_error *err)
 
 fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
 {
-    if (allocate(s, err) != FR_OK)
-        return err->status;
     if (end > s->n_points)
         end = s->n_points;
+    if (begin > end)
+        begin = end;
+    if (allocate(s, begin, end, err) != FR_OK)
+        return err->status;
     for (size_t p = begin; p < end; p++) {
         fr_error e = {0};
         fr_vehicle *v = point_vehicle(s, p, &e);
@@ -252,7 +293,7 @@ fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
                     continue;
                 double x;
                 if (fr_dataset_scalar_find(data, s->metrics[k].name, &x))
-                    s->values[p * s->n_metrics + k] = x;
+                    s->values[(p - begin) * s->n_metrics + k] = x;
                 else if (!e.message[0])
                     fr_error_set(&e, FR_ERR_INPUT, "%s: no %s at this point",
                                  s->metrics[k].item->name, s->metrics[k].name);
@@ -260,13 +301,14 @@ fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
             fr_dataset_destroy(data);
         }
         fr_vehicle_destroy(v);
-        free(s->notes[p]);
-        s->notes[p] = NULL;
+        char **note = &s->notes[p - begin];
+        free(*note);
+        *note = NULL;
         if (e.status != FR_OK) {
             const char *msg = e.message;
             if (strncmp(msg, "--set: ", 7) == 0)
                 msg += 7;
-            if (!(s->notes[p] = note_dup(msg)))
+            if (!(*note = note_dup(msg)))
                 return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         }
     }
@@ -302,14 +344,17 @@ fr_sweep_metric_view fr_sweep_metric_at(const fr_sweep *s, size_t i)
 
 double fr_sweep_value(const fr_sweep *s, size_t point, size_t metric)
 {
-    if (!s->values || point >= s->n_points || metric >= s->n_metrics)
+    if (!s->values || point < s->block_begin || point >= s->block_end ||
+        metric >= s->n_metrics)
         return NAN;
-    return s->values[point * s->n_metrics + metric];
+    return s->values[(point - s->block_begin) * s->n_metrics + metric];
 }
 
 const char *fr_sweep_note(const fr_sweep *s, size_t point)
 {
-    return s->notes && point < s->n_points ? s->notes[point] : NULL;
+    return s->notes && point >= s->block_begin && point < s->block_end
+               ? s->notes[point - s->block_begin]
+               : NULL;
 }
 
 void fr_sweep_point_text(const fr_sweep *s, size_t point, char *buf, size_t buf_size)
@@ -329,8 +374,8 @@ void fr_sweep_point_text(const fr_sweep *s, size_t point, char *buf, size_t buf_
 size_t fr_sweep_gap_count(const fr_sweep *s)
 {
     size_t n = 0;
-    for (size_t p = 0; s->notes && p < s->n_points; p++)
-        n += s->notes[p] != NULL;
+    for (size_t p = s->block_begin; s->notes && p < s->block_end; p++)
+        n += s->notes[p - s->block_begin] != NULL;
     return n;
 }
 

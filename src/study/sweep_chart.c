@@ -121,7 +121,7 @@ fr_status fr_sweep_chart(const fr_sweep *s, int width_lpx, int height_lpx, doubl
     for (size_t j = 0; j < n2; j++) {
         for (size_t m = 0; m < s->n_metrics; m++) {
             for (size_t i = 0; i < n1; i++)
-                y[i] = to_shown(&sh[m], s->values[(j * n1 + i) * s->n_metrics + m]);
+                y[i] = to_shown(&sh[m], fr_sweep_value(s, j * n1 + i, m));
             /* one axis: a colour per metric; a grid: a colour per value of the second key,
              * a line style per metric */
             size_t colour = ax2 ? j : m;
@@ -223,7 +223,7 @@ fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, d
     size_t nx = ax->n, ny = ay->n;
     double lo = INFINITY, hi = -INFINITY;
     for (size_t p = 0; p < nx * ny; p++) {
-        double v = to_shown(&sh, s->values[p]);
+        double v = to_shown(&sh, fr_sweep_value(s, p, 0));
         if (isfinite(v)) {
             lo = fmin(lo, v);
             hi = fmax(hi, v);
@@ -262,7 +262,7 @@ fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, d
         yv[j] = axis_shown(ay, ay->si[j]);
     for (size_t j = 0; j < ny; j++)
         for (size_t i = 0; i < nx; i++) {
-            double v = to_shown(&sh, s->values[(j * nx + i) * s->n_metrics]);
+            double v = to_shown(&sh, fr_sweep_value(s, j * nx + i, 0));
             if (!isfinite(v))
                 continue; /* a gap stays blank */
             double x0, x1, y0, y1;

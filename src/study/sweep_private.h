@@ -4,6 +4,7 @@
 #define FLATRIDE_SWEEP_PRIVATE_H
 
 #include "flatride/figures.h"
+#include "flatride/hash.h"
 #include "flatride/sweep.h"
 #include "flatride/vehicle.h"
 
@@ -35,9 +36,31 @@ struct fr_sweep {
     fr_sweep_metric metrics[FR_SWEEP_MAX_METRICS];
     size_t n_metrics;
     size_t n_points;            /* product of the axes' counts (0 before the first axis) */
-    double *values;             /* n_points x n_metrics, NaN until computed or in a gap */
-    char **notes;               /* n_points, NULL when not a gap */
+    /* The block of points computed (a shard's own, or all): memory follows the block, so a
+     * shard of a huge grid holds only its points. */
+    size_t block_begin, block_end;
+    double *values;             /* (block_end - block_begin) x n_metrics, NaN until computed
+                                 * or in a gap */
+    char **notes;               /* per point of the block, NULL when not a gap */
+    char vehicle_sha256[FR_SHA256_HEX]; /* of the base vehicle as an INI file (--set applied) */
+    fr_strbuf overrides;        /* the --set words as a JSON array, "[]" when none */
 };
+
+/* ---- the line format shared by the writer (sweep_write.c) and merge (sweep_merge.c) ---- */
+extern const char fr_sweep_csv_study_prefix[]; /* CSV line 1: "# flatride sweep " + study */
+extern const char fr_sweep_json_prefix[];      /* JSON line 1: "{\"sweep\": " + study ... */
+extern const char fr_sweep_json_points[];      /* ... + ", \"points\": [" */
+extern const char fr_sweep_json_footer[];      /* the JSON's last line: "]}" */
+
+/* CSV line 2, the column names. */
+void fr_sweep_csv_columns(const char *const *keys, const char *const *key_units, size_t n_axes,
+                          const char *const *metrics, const char *const *metric_units,
+                          size_t n_metrics, size_t n_points, fr_strbuf *out);
+/* One point's line as the writer writes it, without its end (and a JSON line's comma);
+ * non-finite numbers are gaps, note NULL when the point is not a gap. */
+void fr_sweep_row_text(fr_sweep_format format, size_t point, const double *x, size_t n_axes,
+                       const double *metrics, size_t n_metrics, const char *note,
+                       fr_strbuf *out);
 
 /* Parse one axis spec into ax (values allocated); the key is resolved against v. */
 fr_status fr_sweep_parse_axis(const fr_vehicle *v, const char *spec, fr_sweep_axis *ax,

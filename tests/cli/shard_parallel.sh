@@ -33,7 +33,7 @@ for fmt in csv json; do
     [ ! -e short.$fmt ] || bad "a failed merge left a file"
   fi
 done
-[ "$(wc -l < whole.csv)" -eq 76 ] || bad "whole.csv has $(wc -l < whole.csv) lines, expected 1 + 75"
+[ "$(wc -l < whole.csv)" -eq 77 ] || bad "whole.csv has $(wc -l < whole.csv) lines, expected 2 + 75"
 
 # batch: 6 commands, 3 shards of 2
 cat > jobs.txt <<'JOBS'

@@ -27,9 +27,9 @@ png_size() {
 
 # --- sweep ---
 check sweep_csv_stdout "$bin" sweep front.ride_rate=20..40kN/m:21 --metric pitch_freq_hz,bounce_freq_hz -v jaguar
-[ "$(head -1 out.txt)" = "point [of 21],front.ride_rate [N/m],pitch_freq_hz [Hz],bounce_freq_hz [Hz],note" ] \
+[ "$(sed -n 2p out.txt)" = "point [of 21],front.ride_rate [N/m],pitch_freq_hz [Hz],bounce_freq_hz [Hz],note" ] \
   && ok || bad "sweep CSV header: $(head -1 out.txt)"
-[ "$(wc -l < out.txt)" -eq 22 ] && ok || bad "sweep CSV rows: $(wc -l < out.txt)"
+[ "$(wc -l < out.txt)" -eq 23 ] && ok || bad "sweep CSV rows: $(wc -l < out.txt)"
 grep -q "^20,40000," out.txt && ok || bad "last point is 40 kN/m in SI"
 check sweep_json "$bin" sweep front.ride_rate=20..40kN/m:5 --metric pitch_freq_hz -v jaguar -o s.json
 grep -q '"display_unit": "lb/ft"' s.json && grep -q '"item": "bounce-pitch"' s.json && ok \
@@ -43,7 +43,7 @@ check sweep_map "$bin" sweep front.ride_rate=20..40kN/m:9 rear.ride_rate=30..50k
 status 2 sweep_map_csv "$bin" sweep front.ride_rate=20..40kN/m:9 rear.ride_rate=30..50kN/m:9 --metric pitch_freq_hz --map -o map.csv
 status 2 sweep_map_one_key "$bin" sweep front.ride_rate=20..40kN/m:9 --metric pitch_freq_hz --map -o map1.png
 check sweep_step_list "$bin" sweep speed=20,40,60mph --metric step-metrics.quarter_rms_accel_m_per_s2 -v sedan
-[ "$(wc -l < out.txt)" -eq 4 ] && ok || bad "a 3-value list gives 3 points"
+[ "$(wc -l < out.txt)" -eq 5 ] && ok || bad "a 3-value list gives 3 points"
 # gaps: a note per refused point, the rest computed, exit 0
 check sweep_gaps "$bin" sweep body.cg_to_front=-1..5ft:7 --metric pitch_freq_hz -v jaguar -o gaps.csv
 grep -q "warning: sweep point 0 (body.cg_to_front=-1 ft) is a gap" err.txt && ok || bad "gap warning: $(cat err.txt)"
@@ -68,6 +68,51 @@ status 2 sweep_shard_png "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_
 status 2 sweep_bad_shard "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_freq_hz --shard 3/2
 status 2 sweep_three_units "$bin" sweep front.ride_rate=20..40kN/m --metric pitch_freq_hz,node_pitch_m,dynamic_index -o t.png
 status 1 merge_foreign "$bin" merge out.txt
+# shards of different studies never merge: the first differing field, the file, one line
+"$bin" sweep front.ride_rate=20..40kN/m:6 --metric pitch_freq_hz --shard 1/2 -o m1.csv 2>/dev/null
+"$bin" sweep front.ride_rate=20..50kN/m:6 --metric pitch_freq_hz --shard 2/2 -o m2.csv 2>/dev/null
+status 1 merge_other_range "$bin" merge m1.csv m2.csv -o mixed.csv
+[ "$(cat err.txt)" = "flatride: m2.csv:1: not the same study as m1.csv: keys[0].last differs (50000 here, 40000 there)" ] \
+  && [ ! -e mixed.csv ] && ok || bad "merge of two ranges: $(cat err.txt)"
+"$bin" sweep front.ride_rate=20..40kN/m:6 --metric pitch_freq_hz -v mustang --shard 2/2 -o m3.csv 2>/dev/null
+status 1 merge_other_vehicle "$bin" merge m1.csv m3.csv
+grep -q "m3.csv:1: not the same study as m1.csv: vehicle differs" err.txt && ok || bad "merge of two vehicles: $(cat err.txt)"
+"$bin" sweep front.ride_rate=20..40kN/m:6 --metric pitch_freq_hz --set front.damping_ratio=0.4 --shard 2/2 -o m4.csv 2>/dev/null
+status 1 merge_other_set "$bin" merge m1.csv m4.csv
+grep -q "m4.csv:1: not the same study as m1.csv: set differs" err.txt && ok || bad "merge of two --set: $(cat err.txt)"
+"$bin" vehicle show jaguar | sed 's/^cg_height = .*/cg_height = 22 in/' > jag2.ini
+"$bin" sweep front.ride_rate=20..40kN/m:6 --metric pitch_freq_hz -v jag2.ini --shard 2/2 -o m5.csv 2>/dev/null
+status 1 merge_other_content "$bin" merge m1.csv m5.csv
+grep -q "m5.csv:1: not the same study as m1.csv: vehicle_sha256 differs" err.txt && ok || bad "merge of two vehicle contents: $(cat err.txt)"
+# an empty shard merged alone: a clear error, no output; with its siblings it merges
+"$bin" sweep front.ride_rate=20..40kN/m:2 --metric pitch_freq_hz --shard 1/3 -o e1.json 2>/dev/null
+"$bin" sweep front.ride_rate=20..40kN/m:2 --metric pitch_freq_hz --shard 2/3 -o e2.json 2>/dev/null
+"$bin" sweep front.ride_rate=20..40kN/m:2 --metric pitch_freq_hz --shard 3/3 -o e3.json 2>/dev/null
+"$bin" sweep front.ride_rate=20..40kN/m:2 --metric pitch_freq_hz -o e.json 2>/dev/null
+status 1 merge_empty_shard "$bin" merge e1.json -o em.json
+grep -q "every input is an empty shard" err.txt && [ ! -e em.json ] && ok || bad "empty shard alone: $(cat err.txt)"
+check merge_with_empty "$bin" merge e2.json e1.json e3.json -o em.json
+cmp -s em.json e.json && ok || bad "shards with an empty one merge into the unsharded JSON"
+# merge takes what --shard makes: 1100 shard outputs (more than a command line's 1024
+# arguments) through --inputs, one name a line; each shard file is the unsharded CSV's header
+# and its block of rows, as sweep --shard K/1100 writes it
+check sweep_2200 "$bin" sweep front.ride_rate=20..40kN/m:2200 --metric pitch_freq_hz -o big.csv
+"$bin" sweep front.ride_rate=20..40kN/m:2200 --metric pitch_freq_hz --shard 17/1100 -o s17.csv 2>/dev/null
+mkdir parts
+awk 'NR <= 2 { h = h $0 "\n"; next }
+     { k = int((NR - 3) / 2) + 1; f = sprintf("parts/%04d.csv", k);
+       if (!(k in seen)) { printf "%s", h > f; close(f); seen[k] = 1 } print >> f; close(f) }' big.csv
+cmp -s s17.csv parts/0017.csv && ok || bad "the split shard files are not what sweep --shard writes"
+(cd parts && ls) | sort -r | sed 's|^|parts/|' > list.txt
+check merge_1100 "$bin" merge --inputs list.txt -o merged.csv
+cmp -s merged.csv big.csv && ok || bad "1100 shards merged differ from the unsharded sweep"
+check merge_stdin_list sh -c "'$bin' merge --inputs - < list.txt > merged2.csv"
+cmp -s merged2.csv big.csv && ok || bad "--inputs - reads the names from stdin"
+# a shard's memory follows its block: a 100-point shard of a 3162 x 3162 grid with 8 metrics
+# (the whole grid would take 700 MB) runs in 200 MB of address space
+M=pitch_freq_hz,bounce_freq_hz,node_pitch_m,node_bounce_m,dynamic_index,f1_hz,f2_hz,beat_hz
+check sweep_shard_memory sh -c "ulimit -v 200000; '$bin' sweep front.ride_rate=20..40kN/m:3162 rear.ride_rate=20..40kN/m:3162 --metric $M --shard 1/100000 -o huge.csv"
+[ "$(wc -l < huge.csv)" -eq 101 ] && ok || bad "the shard of the huge grid: $(wc -l < huge.csv) lines"
 
 # --- compare ---
 check compare_gain "$bin" figure gain -v course -v jaguar -o cmp.png --width 800 --height 500
