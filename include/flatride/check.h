@@ -66,7 +66,9 @@ typedef struct fr_check_thresholds {
 fr_check_thresholds fr_check_thresholds_default(void);
 
 typedef struct fr_check_comparison {
-    bool same_size;            /* false: nothing below is computed and passed is false */
+    bool same_size;            /* false: nothing below the sizes is computed, passed is false */
+    int baseline_width_px, baseline_height_px; /* the two images' sizes, always filled */
+    int new_width_px, new_height_px;
     double rms;                /* RMS difference over all channels, 0-255 */
     double ssim;               /* mean SSIM of the luma, 1 = identical */
     double min_window_ssim;    /* worst window's SSIM */

@@ -43,6 +43,10 @@ fr_status fr_check_compare(const fr_check_image *baseline, const fr_check_image 
     if (st != FR_OK)
         return st;
     fr_check_thresholds lim = limits ? *limits : fr_check_thresholds_default();
+    out->baseline_width_px = baseline->width_px;
+    out->baseline_height_px = baseline->height_px;
+    out->new_width_px = new_img->width_px;
+    out->new_height_px = new_img->height_px;
     if (baseline->width_px != new_img->width_px || baseline->height_px != new_img->height_px)
         return FR_OK; /* same_size = false, passed = false */
     out->same_size = true;

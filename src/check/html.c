@@ -76,6 +76,13 @@ static void figure_img(fr_strbuf *out, const char *file, const char *caption)
 static void comparison_table(fr_strbuf *out, const fr_check_result *r)
 {
     const fr_check_comparison *c = &r->cmp;
+    if (!c->same_size) { /* nothing was measured: the sizes are the difference */
+        fr_strbuf_appendf(out, "<p>Not compared: the baseline image is %dx%d, the new image "
+                               "%dx%d.</p>",
+                          c->baseline_width_px, c->baseline_height_px, c->new_width_px,
+                          c->new_height_px);
+        return;
+    }
     fr_strbuf_append(out, "<table class=\"nums\"><tr><th>measure</th><th>value</th>"
                           "<th>limit</th></tr>");
     fr_strbuf_append(out, "<tr><td>RMS difference (0-255)</td><td>");

@@ -129,6 +129,13 @@ static const fr_check_entry *entry_of(const run_ctx *ctx, const fr_check_result 
 
 static void append_numbers(char *msg, size_t cap, const fr_check_comparison *c)
 {
+    if (!c->same_size) { /* no numbers were computed: say why */
+        size_t n = strlen(msg);
+        snprintf(msg + n, cap - n, " (baseline image %dx%d, new image %dx%d: sizes differ)",
+                 c->baseline_width_px, c->baseline_height_px, c->new_width_px,
+                 c->new_height_px);
+        return;
+    }
     char rms[32], ssim[32], win[32];
     fr_fmt_sig(c->rms, 3, rms, sizeof rms);
     fr_fmt_sig(c->ssim, 5, ssim, sizeof ssim);

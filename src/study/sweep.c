@@ -90,11 +90,12 @@ fr_status fr_sweep_add_axis(fr_sweep *s, const char *spec, fr_error *err)
     }
     size_t total = s->n_axes ? s->n_points * ax.n : ax.n;
     if (total > FR_SWEEP_MAX_POINTS) {
+        fr_error_set(err, FR_ERR_USAGE,
+                     "sweep: %zu x %zu = %zu points exceed %d (sweep separate ranges and chart "
+                     "them apart)",
+                     s->n_points, ax.n, total, FR_SWEEP_MAX_POINTS);
         fr_sweep_axis_free(&ax);
-        return fr_error_set(err, FR_ERR_USAGE,
-                            "sweep: %zu x %zu points exceed %d (split the study into shards of "
-                            "separate ranges)",
-                            s->n_points, s->axes[0].n, FR_SWEEP_MAX_POINTS);
+        return FR_ERR_USAGE;
     }
     s->axes[s->n_axes++] = ax;
     s->n_points = total;

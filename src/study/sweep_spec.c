@@ -45,6 +45,14 @@ static bool whole_number(const char *text, double *out)
     return *p == '\0';
 }
 
+/* "more than 10000000 points": the limit in a message. */
+static const char *over_limit(const char *what, char *buf, size_t size)
+{
+    snprintf(buf, size, "%s more than %d %s", what, FR_SWEEP_MAX_POINTS,
+             strcmp(what, "a list of") == 0 ? "values" : "points");
+    return buf;
+}
+
 static fr_status usage(fr_error *err, const char *spec, const char *what)
 {
     return fr_error_set(err, FR_ERR_USAGE,
@@ -66,7 +74,7 @@ static fr_status pick_unit(const char *spec, const char *u1, const char *u2, cha
 static fr_status parse_range(const char *spec, const char *text, const char *dots,
                              fr_sweep_axis *ax, fr_error *err)
 {
-    char left[64], u1[32], u2[32], tail[64];
+    char left[64], u1[32], u2[32], tail[64], limit[64];
     trim_copy(text, (size_t)(dots - text), left, sizeof left);
     const char *p = left;
     double from, to;
@@ -108,7 +116,9 @@ static fr_status parse_range(const char *spec, const char *text, const char *dot
             return usage(err, spec, "a unit on both sides of the count");
         snprintf(u2, sizeof u2, "%s", before[0] ? before : after);
         if (kind == ':') {
-            if (num != floor(num) || num < 2 || num > FR_SWEEP_MAX_POINTS)
+            if (num > FR_SWEEP_MAX_POINTS)
+                return usage(err, spec, over_limit("N is", limit, sizeof limit));
+            if (num != floor(num) || num < 2)
                 return usage(err, spec, "N must be a whole number of points, at least 2");
             count = (long)num;
         } else {
@@ -128,7 +138,7 @@ static fr_status parse_range(const char *spec, const char *text, const char *dot
     if (step > 0) {
         double span = fabs(to - from) / step;
         if (span + 1 > FR_SWEEP_MAX_POINTS)
-            return usage(err, spec, "too many points");
+            return usage(err, spec, over_limit("STEP gives", limit, sizeof limit));
         /* a step that lands on TO within rounding includes TO */
         count = (long)floor(span + 1e-9) + 1;
         if (count < 2)
@@ -154,11 +164,12 @@ static fr_status parse_range(const char *spec, const char *text, const char *dot
 /* A,B,C[unit]: numbers, the unit once after the last. */
 static fr_status parse_list(const char *spec, const char *text, fr_sweep_axis *ax, fr_error *err)
 {
+    char limit[64];
     size_t n = 1;
     for (const char *c = text; *c; c++)
         n += *c == ',';
     if (n > FR_SWEEP_MAX_POINTS)
-        return usage(err, spec, "too many values");
+        return usage(err, spec, over_limit("a list of", limit, sizeof limit));
     ax->values = malloc(n * sizeof *ax->values);
     if (!ax->values)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");

@@ -500,8 +500,12 @@ static fr_status set_targets(const fr_vehicle *v, char *key, size_t targets[8], 
 fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
 {
     char buf[512];
-    if (!assignment || strlen(assignment) >= sizeof buf)
+    if (!assignment)
         return fr_error_set(err, FR_ERR_INPUT, "--set: expected key=value");
+    if (strlen(assignment) >= sizeof buf)
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "--set: %zu characters is too long (at most %zu for key=value)",
+                            strlen(assignment), sizeof buf - 1);
     /* The same check a vehicle file gets, before any of it is echoed in a message. */
     size_t bad_at;
     char what[64];
@@ -517,6 +521,10 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
     trim(buf);
     trim(value);
     char key[128];
+    if (strlen(buf) >= sizeof key)
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "--set: a key of %zu characters is too long (at most %zu)",
+                            strlen(buf), sizeof key - 1);
     lower_copy(buf, key, sizeof key);
 
     size_t targets[8];

@@ -76,4 +76,18 @@ elif grep -q "another" a.err b.err; then
 else
   fail "racing updates: exits $ra/$rb"; cat a.err b.err
 fi
+# A baseline PNG of another size: the message and the diff page give both sizes (no RMS or
+# SSIM was computed, so none is shown). The manifest's pixel hash is changed so that the
+# baseline is consulted on this renderer too.
+mkdir sz && echo "figure gain -v course --width 400 --height 300" >sz/list.txt
+expect 0 "check --update --baseline" "$bin" check --list sz/list.txt --update --baseline sz/bl -o sz/o1
+png=$(ls sz/bl/*.png)
+"$bin" figure gain -v course --width 320 --height 200 -o "$png"
+sed -i 's/"pixel_sha256": "[0-9a-f]*"/"pixel_sha256": "0000000000000000000000000000000000000000000000000000000000000000"/' sz/list.json
+expect 1 "a baseline of another size" "$bin" check --list sz/list.txt --baseline sz/bl -o sz/o2
+grep -q "(baseline image 320x200, new image 400x300: sizes differ)" out.txt \
+  || fail "wrong-size baseline names the two sizes: $(cat out.txt)"
+grep -q "rms 0" out.txt && fail "wrong-size baseline reports numbers it did not compute"
+grep -q "the baseline image is 320x200, the new image 400x300" sz/o2/index.html \
+  || fail "the diff page names the two sizes"
 exit $((fails > 0))
