@@ -377,13 +377,8 @@ static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *de
                                              (size_t)n, &sb, err);
         if (st == FR_OK && sb.failed)
             st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-        if (st == FR_OK) {
-            if (out && strcmp(out, "-") != 0)
-                st = fr_file_write_atomic(out, sb.data, sb.len, err);
-            else if (fwrite(fr_strbuf_cstr(&sb), 1, sb.len, stdout) != sb.len ||
-                     fflush(stdout) != 0)
-                st = fr_error_set(err, FR_ERR_IO, "stdout: %s", strerror(errno));
-        }
+        if (st == FR_OK) /* in a batch, in line order like every other output */
+            st = queue_bytes(s, out, fr_strbuf_cstr(&sb), sb.len, err);
         fr_strbuf_free(&sb);
     }
     for (int i = 0; i < n; i++)
@@ -400,10 +395,19 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         return err->status;
     const char *what = mode == MODE_FIGURE ? "figure" : "data";
     if (fr_args_has(&a, "help")) {
-        print_options(stdout, mode == MODE_FIGURE ? "flatride figure NAME [OPTIONS]"
-                                                  : "flatride data NAME [OPTIONS]",
+        /* through the queue too: a batch line's help comes after the line before's output */
+        char *text = NULL;
+        size_t len = 0;
+        FILE *f = open_memstream(&text, &len);
+        if (!f)
+            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        print_options(f, mode == MODE_FIGURE ? "flatride figure NAME [OPTIONS]"
+                                             : "flatride data NAME [OPTIONS]",
                       mode == MODE_DATA);
-        return FR_OK;
+        fr_status st = fclose(f) == 0 ? queue_bytes(s, NULL, text, len, err)
+                                      : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        free(text);
+        return st;
     }
     if (a.n_positional != 1)
         return fr_error_set(err, FR_ERR_USAGE, "%s needs exactly one NAME (see flatride list)",

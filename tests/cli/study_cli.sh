@@ -127,7 +127,16 @@ grep -q "^pitch_freq_hz,Hz,1.456[0-9]*,1.069[0-9]*," out.txt && ok || bad "a col
 check compare_data_json "$bin" data bounce-pitch -v jaguar -v mustang --format json
 [ "$(grep -c '"figure": "bounce-pitch"' out.txt)" -eq 3 ] && grep -q '"vehicle": "mustang"' out.txt && ok \
   || bad "compare JSON has an object per vehicle"
-# twins get their file names
+# in a batch every line's stdout goes through the ordered queue: a comparison's CSV and a
+# line's --help come after the PNG of the line before
+printf 'figure modes -o - --width 400 --height 300\ndata frequencies -v course -v jaguar -o -\n' > order.txt
+"$bin" batch order.txt > order.out 2>err.txt || bad "batch order.txt: $(cat err.txt)"
+[ "$(head -c 4 order.out | od -An -c | tr -d ' ')" = "211PNG" ] && ok || bad "the comparison CSV overtook the PNG"
+grep -aq "^key,unit,Course quarter car" order.out && ok || bad "the comparison CSV is missing"
+printf 'figure modes -o - --width 400 --height 300\nfigure --help\n' > order2.txt
+"$bin" batch order2.txt > order2.out 2>err.txt || bad "batch order2.txt: $(cat err.txt)"
+[ "$(head -c 4 order2.out | od -An -c | tr -d ' ')" = "211PNG" ] && ok || bad "a line's --help overtook the PNG"
+
 "$bin" vehicle show jaguar > jag.ini
 check compare_twins "$bin" data bounce-pitch -v jaguar -v jag.ini --set front.ride_rate=2000lb/ft
 head -1 out.txt | grep -q "(jaguar),1958 Jaguar XK150S (jag.ini)," && ok || bad "twin names: $(head -1 out.txt)"
