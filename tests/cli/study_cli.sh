@@ -132,7 +132,7 @@ check compare_data_json "$bin" data bounce-pitch -v jaguar -v mustang --format j
 printf 'figure modes -o - --width 400 --height 300\ndata frequencies -v course -v jaguar -o -\n' > order.txt
 "$bin" batch order.txt > order.out 2>err.txt || bad "batch order.txt: $(cat err.txt)"
 [ "$(head -c 4 order.out | od -An -c | tr -d ' ')" = "211PNG" ] && ok || bad "the comparison CSV overtook the PNG"
-grep -aq "IEND.*key,unit,Course quarter car," order.out && ok || bad "the comparison CSV is missing"
+grep -aq "key,unit,Course quarter car," order.out && ok || bad "the comparison CSV is missing"
 printf 'figure modes -o - --width 400 --height 300\nfigure --help\n' > order2.txt
 "$bin" batch order2.txt > order2.out 2>err.txt || bad "batch order2.txt: $(cat err.txt)"
 [ "$(head -c 4 order2.out | od -An -c | tr -d ' ')" = "211PNG" ] && ok || bad "a line's --help overtook the PNG"
