@@ -149,13 +149,20 @@ fr_status fr_sweep_merge_stream(size_t n_inputs, const char *const *names,
 
 /* The chart: first axis on x in the vehicle's unit for that key, metrics on y in the vehicle's
  * unit system (a second y axis for a second unit; more than two units is FR_ERR_USAGE), one
- * curve per metric (and per value of the second axis), the vehicle's own value marked.
- * Caller destroys the chart. */
+ * curve per metric (and per value of the second axis), the vehicle's own value marked where
+ * the study reaches it (it never widens the axes). Beyond fr_sweep_chart_check's limits
+ * FR_ERR_USAGE. Caller destroys the chart. */
 fr_status fr_sweep_chart(const fr_sweep *s, int width_lpx, int height_lpx, double scale,
                          fr_chart **chart_out, fr_error *err);
 
+/* Whether fr_sweep_chart can draw this sweep with curves that can be told apart: a grid has
+ * at most FR_PALETTE_SIZE values of its second key (one colour each) and 4 metrics (one line
+ * style each); FR_ERR_USAGE with the limit otherwise. Usable before the sweep is run. */
+fr_status fr_sweep_chart_check(const fr_sweep *s, fr_error *err);
+
 /* A heat map of one metric over a grid of two keys (FR_ERR_USAGE otherwise): cells coloured
- * by the metric (viridis; gaps blank), the vehicle's own point marked, a colour scale below. */
+ * by the metric (viridis; gaps blank), the vehicle's own point marked when it lies inside the
+ * grid (the axes span the grid only), a colour scale below. */
 fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, double scale,
                              fr_chart **chart_out, fr_error *err);
 

@@ -200,6 +200,9 @@ static fr_status run_sweep(const fr_args *a, fr_error *err)
         st = fr_sweep_add_axis(s, a->positional[i], err);
     if (st == FR_OK)
         st = add_metrics(s, a, err);
+    /* a chart that cannot be drawn is refused before any point is computed */
+    if (st == FR_OK && format == OUT_PNG && !fr_args_has(a, "map"))
+        st = fr_sweep_chart_check(s, err);
     size_t begin = 0, end = 0;
     if (st == FR_OK) {
         fr_sweep_shard_range(fr_sweep_point_count(s), k, n, &begin, &end);

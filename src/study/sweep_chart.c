@@ -51,12 +51,52 @@ static void axis_label(const char *names, const char *unit, char *buf, size_t n)
         buf[0] = '\0';
 }
 
+static const fr_line_style grid_styles[] = {FR_LINE_SOLID, FR_LINE_DASHED, FR_LINE_DOTTED,
+                                            FR_LINE_DASH_DOT};
+enum { GRID_MAX_METRICS = sizeof grid_styles / sizeof grid_styles[0] };
+
+fr_status fr_sweep_chart_check(const fr_sweep *s, fr_error *err)
+{
+    if (s->n_axes < 2)
+        return FR_OK;
+    /* a grid: a colour per value of the second key, a line style per metric; beyond the
+     * palette or the styles two curves would look alike */
+    const fr_sweep_axis *ax2 = &s->axes[1];
+    if (ax2->n > FR_PALETTE_SIZE)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "sweep chart: a grid draws a curve per value of %s, each in its own "
+                            "colour: %zu values, at most %d (give fewer, draw a heat map with "
+                            "--map, or write CSV/JSON)",
+                            ax2->key, ax2->n, FR_PALETTE_SIZE);
+    if (s->n_metrics > GRID_MAX_METRICS)
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "sweep chart: a grid draws each metric in its own line style: %zu "
+                            "metrics, at most %d (chart them separately or write CSV/JSON)",
+                            s->n_metrics, (int)GRID_MAX_METRICS);
+    return FR_OK;
+}
+
+/* The base vehicle's own value of axis a lies within the swept values. */
+static bool vehicle_inside(const fr_sweep_axis *a)
+{
+    if (!a->has_vehicle_value)
+        return false;
+    double lo = a->si[0], hi = a->si[0];
+    for (size_t i = 1; i < a->n; i++) {
+        lo = fmin(lo, a->si[i]);
+        hi = fmax(hi, a->si[i]);
+    }
+    return a->vehicle_si >= lo && a->vehicle_si <= hi;
+}
+
 fr_status fr_sweep_chart(const fr_sweep *s, int width_lpx, int height_lpx, double scale,
                          fr_chart **chart_out, fr_error *err)
 {
     *chart_out = NULL;
     if (!s->values)
         return fr_error_set(err, FR_ERR_USAGE, "sweep: nothing computed yet");
+    if (fr_sweep_chart_check(s, err) != FR_OK)
+        return err->status;
     const fr_sweep_axis *ax = &s->axes[0];
     const fr_sweep_axis *ax2 = s->n_axes > 1 ? &s->axes[1] : NULL;
 
@@ -115,8 +155,6 @@ fr_status fr_sweep_chart(const fr_sweep *s, int width_lpx, int height_lpx, doubl
     }
     for (size_t i = 0; i < n1; i++)
         x[i] = axis_shown(ax, ax->si[i]);
-    static const fr_line_style styles[] = {FR_LINE_SOLID, FR_LINE_DASHED, FR_LINE_DOTTED,
-                                           FR_LINE_DASH_DOT};
     bool sparse = n1 <= 30;
     for (size_t j = 0; j < n2; j++) {
         for (size_t m = 0; m < s->n_metrics; m++) {
@@ -126,7 +164,7 @@ fr_status fr_sweep_chart(const fr_sweep *s, int width_lpx, int height_lpx, doubl
              * a line style per metric */
             size_t colour = ax2 ? j : m;
             fr_series_style st = {.color = fr_chart_palette(colour),
-                                  .line = ax2 ? styles[m % 4] : (right[m] ? FR_LINE_DASHED
+                                  .line = ax2 ? grid_styles[m] : (right[m] ? FR_LINE_DASHED
                                                                           : FR_LINE_SOLID),
                                   .marker = sparse ? FR_MARKER_CIRCLE : FR_MARKER_NONE,
                                   .marker_size_px = 8, .on_y2 = right[m]};
@@ -142,8 +180,9 @@ fr_status fr_sweep_chart(const fr_sweep *s, int width_lpx, int height_lpx, doubl
             }
             fr_panel_add_line(p, label, x, y, n1, &st);
             /* the vehicle's own value on its curve (one key only: on a grid the second key's
-             * own value need not be a curve) */
-            if (!ax2 && ax->has_vehicle_value && isfinite(s->metrics[m].vehicle_value))
+             * own value need not be a curve), when the study reaches it: a study away from
+             * the vehicle keeps its own axes */
+            if (!ax2 && vehicle_inside(ax) && isfinite(s->metrics[m].vehicle_value))
                 fr_panel_add_point(p, axis_shown(ax, ax->vehicle_si),
                                    to_shown(&sh[m], s->metrics[m].vehicle_value), NULL,
                                    &(fr_series_style){.color = fr_chart_palette(colour),
@@ -239,27 +278,38 @@ fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, d
     axis_label(ax->key, ax->display_unit ? ax->display_unit->name : "", xl, sizeof xl);
     axis_label(ay->key, ay->display_unit ? ay->display_unit->name : "", yl, sizeof yl);
     axis_label(m->name, sh.unit_name, bl, sizeof bl);
-    fr_chart *c = fr_chart_create(
-        &(fr_chart_config){.width_lpx = width_lpx, .height_lpx = height_lpx, .scale = scale,
-                           .title = title},
-        err);
-    if (!c)
-        return err->status;
-    fr_panel *p = fr_chart_add_panel(
-        c, &(fr_panel_spec){.x = {.label = xl, .grid = FR_GRID_NONE},
-                            .y = {.label = yl, .grid = FR_GRID_NONE},
-                            .legend = FR_LEGEND_NONE});
-    double *xv = malloc(nx * sizeof *xv), *yv = malloc(ny * sizeof *yv);
+    double *xv = nx && ny ? malloc(nx * sizeof *xv) : NULL;
+    double *yv = xv ? malloc(ny * sizeof *yv) : NULL;
     if (!xv || !yv) {
         free(xv);
         free(yv);
-        fr_chart_destroy(c);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     for (size_t i = 0; i < nx; i++)
         xv[i] = axis_shown(ax, ax->si[i]);
     for (size_t j = 0; j < ny; j++)
         yv[j] = axis_shown(ay, ay->si[j]);
+    /* the axes span the grid's cells exactly: the map fills its plot */
+    double x_lo, x_hi, y_lo, y_hi, lo_edge, hi_edge;
+    cell_edges(xv, nx, 0, &x_lo, &x_hi);
+    cell_edges(xv, nx, nx - 1, &lo_edge, &hi_edge);
+    x_lo = fmin(x_lo, lo_edge), x_hi = fmax(x_hi, hi_edge);
+    cell_edges(yv, ny, 0, &y_lo, &y_hi);
+    cell_edges(yv, ny, ny - 1, &lo_edge, &hi_edge);
+    y_lo = fmin(y_lo, lo_edge), y_hi = fmax(y_hi, hi_edge);
+    fr_chart *c = fr_chart_create(
+        &(fr_chart_config){.width_lpx = width_lpx, .height_lpx = height_lpx, .scale = scale,
+                           .title = title},
+        err);
+    if (!c) {
+        free(xv);
+        free(yv);
+        return err->status;
+    }
+    fr_panel *p = fr_chart_add_panel(
+        c, &(fr_panel_spec){.x = {.label = xl, .grid = FR_GRID_NONE, .min = x_lo, .max = x_hi},
+                            .y = {.label = yl, .grid = FR_GRID_NONE, .min = y_lo, .max = y_hi},
+                            .legend = FR_LEGEND_NONE});
     for (size_t j = 0; j < ny; j++)
         for (size_t i = 0; i < nx; i++) {
             double v = to_shown(&sh, fr_sweep_value(s, j * nx + i, 0));
@@ -275,7 +325,9 @@ fr_status fr_sweep_chart_map(const fr_sweep *s, int width_lpx, int height_lpx, d
                                  &(fr_shape_style){.fill = colour, .stroke = colour,
                                                    .width_lpx = 1.5f});
         }
-    if (ax->has_vehicle_value && ay->has_vehicle_value)
+    /* the vehicle's own point only inside the study: a study away from it keeps the map's
+     * own extent */
+    if (vehicle_inside(ax) && vehicle_inside(ay))
         fr_panel_add_point(p, axis_shown(ax, ax->vehicle_si), axis_shown(ay, ay->vehicle_si),
                            fr_vehicle_name(s->base),
                            &(fr_series_style){.color = {255, 255, 255, 255},

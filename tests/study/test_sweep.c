@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../chart/chart_test_util.h"
 #include "flatride/chart.h"
 #include "flatride/sweep.h"
 #include "flatride/vehicle.h"
@@ -237,6 +238,114 @@ static void test_chart_axes(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* The share of a plot that data of colour `c` (any colour when c is NULL) covers: the bounding
+ * box of the clipped FILL (fills) or STROKE commands inside the first such command's clip
+ * rect, over that rect. */
+static double plot_share(const fr_chart *chart, bool fills, const fr_rgba *c)
+{
+    fr_error err = {0};
+    fr_drawlist *dl = NULL;
+    assert_int_equal(fr_chart_emit(chart, test_fonts(), &dl, &err), FR_OK);
+    fr_rect_px clip = {0}, box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    bool have_clip = false;
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        fr_draw_cmd cmd = fr_drawlist_get(dl, i);
+        fr_rgba col = fills ? cmd.fill : cmd.stroke.color;
+        if (!cmd.clipped || cmd.kind != (fills ? FR_DRAW_FILL : FR_DRAW_STROKE) ||
+            (c && (col.r != c->r || col.g != c->g || col.b != c->b)) ||
+            (!fills && cmd.stroke.snap))
+            continue;
+        if (!have_clip)
+            clip = cmd.clip, have_clip = true;
+        if (memcmp(&cmd.clip, &clip, sizeof clip) != 0)
+            continue;
+        for (size_t k = 0; k < cmd.n_points; k++) {
+            box.x0 = fminf(box.x0, cmd.xy_px[2 * k]);
+            box.x1 = fmaxf(box.x1, cmd.xy_px[2 * k]);
+            box.y0 = fminf(box.y0, cmd.xy_px[2 * k + 1]);
+            box.y1 = fmaxf(box.y1, cmd.xy_px[2 * k + 1]);
+        }
+    }
+    fr_drawlist_destroy(dl);
+    assert_true(have_clip);
+    double w = fmin(box.x1, clip.x1) - fmax(box.x0, clip.x0);
+    double h = fmin(box.y1, clip.y1) - fmax(box.y0, clip.y0);
+    return w > 0 && h > 0 ? w * h / ((clip.x1 - clip.x0) * (clip.y1 - clip.y0)) : 0;
+}
+
+/* A study away from the vehicle's own value keeps its own axes: the map's cells and the
+ * curve fill the plot, the vehicle's point is not drawn out there. */
+static void test_chart_away_from_vehicle(void **state)
+{
+    (void)state;
+    fr_vehicle *v = jaguar(); /* front 34.5 kN/m, rear 41.5 kN/m */
+    fr_error err = {0};
+    fr_sweep *s = sweep_of(v, "front.ride_rate=60..80kN/m:5", &err);
+    assert_int_equal(fr_sweep_add_axis(s, "rear.ride_rate=70..90kN/m:5", &err), FR_OK);
+    assert_int_equal(fr_sweep_add_metric(s, "pitch_freq_hz", &err), FR_OK);
+    assert_int_equal(fr_sweep_run(s, 0, 25, &err), FR_OK);
+    fr_chart *c = NULL;
+    assert_int_equal(fr_sweep_chart_map(s, 800, 500, 1, &c, &err), FR_OK);
+    double share = plot_share(c, true, NULL);
+    if (share < 0.9)
+        fail_msg("the map's cells fill %.1f%% of the plot", 100 * share);
+    fr_chart_destroy(c);
+    fr_sweep_destroy(s);
+    s = sweep_of(v, "front.ride_rate=60..80kN/m:5", &err);
+    assert_int_equal(fr_sweep_add_metric(s, "pitch_freq_hz", &err), FR_OK);
+    assert_int_equal(fr_sweep_run(s, 0, 5, &err), FR_OK);
+    assert_int_equal(fr_sweep_chart(s, 800, 500, 1, &c, &err), FR_OK);
+    fr_rgba first = fr_chart_palette(0);
+    share = plot_share(c, false, &first);
+    if (share < 0.5)
+        fail_msg("the curve spans %.1f%% of the plot", 100 * share);
+    fr_chart_destroy(c);
+    fr_sweep_destroy(s);
+    fr_vehicle_destroy(v);
+}
+
+/* A grid chart tells its curves apart: a colour per value of the second key (at most the
+ * palette), a line style per metric (at most four); beyond that a usage error before any
+ * point is computed. */
+static void test_chart_grid_limits(void **state)
+{
+    (void)state;
+    fr_vehicle *v = jaguar();
+    fr_error err = {0};
+    fr_sweep *s = sweep_of(v, "front.ride_rate=20..40kN/m:3", &err);
+    assert_int_equal(fr_sweep_add_axis(s, "rear.ride_rate=30..50kN/m:9", &err), FR_OK);
+    assert_int_equal(fr_sweep_add_metric(s, "pitch_freq_hz", &err), FR_OK);
+    assert_int_equal(fr_sweep_chart_check(s, &err), FR_ERR_USAGE);
+    assert_non_null(strstr(err.message, "a curve per value of rear.ride_rate, each in its own "
+                                        "colour: 9 values, at most 8"));
+    assert_int_equal(fr_sweep_run(s, 0, 27, &err), FR_OK);
+    fr_chart *c = NULL;
+    fr_error e2 = {0};
+    assert_int_equal(fr_sweep_chart(s, 800, 500, 1, &c, &e2), FR_ERR_USAGE);
+    assert_null(c);
+    fr_sweep_destroy(s);
+    s = sweep_of(v, "front.ride_rate=20..40kN/m:3", &err);
+    assert_int_equal(fr_sweep_add_axis(s, "rear.ride_rate=30..50kN/m:8", &err), FR_OK);
+    static const char *const metrics[] = {"pitch_freq_hz", "bounce_freq_hz", "f1_hz", "f2_hz",
+                                          "beat_hz"};
+    for (int m = 0; m < 4; m++)
+        assert_int_equal(fr_sweep_add_metric(s, metrics[m], &err), FR_OK);
+    assert_int_equal(fr_sweep_chart_check(s, &err), FR_OK);
+    assert_int_equal(fr_sweep_run(s, 0, 24, &err), FR_OK);
+    assert_int_equal(fr_sweep_chart(s, 800, 500, 1, &c, &err), FR_OK);
+    fr_chart_destroy(c);
+    fr_sweep_destroy(s);
+    s = sweep_of(v, "front.ride_rate=20..40kN/m:3", &err);
+    assert_int_equal(fr_sweep_add_axis(s, "rear.ride_rate=30,40kN/m", &err), FR_OK);
+    for (int m = 0; m < 5; m++)
+        assert_int_equal(fr_sweep_add_metric(s, metrics[m], &err), FR_OK);
+    fr_error e3 = {0};
+    assert_int_equal(fr_sweep_chart_check(s, &e3), FR_ERR_USAGE);
+    assert_non_null(strstr(e3.message, "5 metrics, at most 4"));
+    fr_sweep_destroy(s);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -245,6 +354,8 @@ int main(void)
         cmocka_unit_test(test_metric_errors),
         cmocka_unit_test(test_gaps),
         cmocka_unit_test(test_chart_axes),
+        cmocka_unit_test(test_chart_away_from_vehicle),
+        cmocka_unit_test(test_chart_grid_limits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
