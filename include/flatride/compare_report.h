@@ -4,13 +4,15 @@
  * the inputs that differ, every scalar of every item both vehicles have with both values and
  * the change (absolute and %), the text results (verdicts) side by side, and the figures with
  * the two vehicles overlaid (or stacked), written as OUTPUT_DIR/index.html and one PNG per
- * figure from the template "compare".
+ * figure from the template "compare". An item that cannot be made for the pair (it does not
+ * apply, or its model fails for one of them) is left out with its reason, as in a report.
  */
 #ifndef FLATRIDE_COMPARE_REPORT_H
 #define FLATRIDE_COMPARE_REPORT_H
 
 #include <stdbool.h>
 
+#include "flatride/report.h"
 #include "flatride/status.h"
 
 typedef struct fr_vehicle fr_vehicle;
@@ -22,6 +24,13 @@ typedef struct fr_compare_report_options {
     const char *output_dir;             /* NULL = "out/compare" */
     const char *date;                   /* "YYYY-MM-DD"; NULL = SOURCE_DATE_EPOCH or today */
     bool quiet;                         /* no progress on stderr */
+    /* As in fr_report_options: figure files (PNG or SVG), the profile (the base vehicle
+     * decides AUTO: course for a built-in), and the sections kept and left out (params is
+     * the table of inputs that changed); an unknown section id is FR_ERR_USAGE before
+     * anything is written. */
+    fr_report_figures figures;
+    fr_report_profile profile;
+    const char *sections, *skip_sections;
 } fr_compare_report_options;
 
 fr_status fr_compare_report_build(const fr_compare_report_options *opts, fr_error *err);

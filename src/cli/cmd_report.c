@@ -48,7 +48,8 @@ static void print_help(const fr_option *opts, size_t n, const char *synopsis)
 }
 
 /* report -v BASE -v CANDIDATE: the comparison report (templates/compare.mustache). */
-static int compare_report(const fr_args *a, const char *tmpl)
+static int compare_report(const fr_args *a, const char *tmpl, fr_report_figures figures,
+                          fr_report_profile profile)
 {
     fr_error err = {0};
     const char *const *specs, *const *sets;
@@ -75,6 +76,10 @@ static int compare_report(const fr_args *a, const char *tmpl)
         .templates_dir = fr_args_value(a, "templates"),
         .output_dir = fr_args_value(a, "output") ? fr_args_value(a, "output") : "out/compare",
         .quiet = fr_args_has(a, "quiet"),
+        .figures = figures,
+        .profile = profile,
+        .sections = fr_args_value(a, "sections"),
+        .skip_sections = fr_args_value(a, "skip"),
     };
     fr_status st = fr_compare_report_build(&o, &err);
     fr_cli_vehicles_free(&vs);
@@ -138,8 +143,6 @@ int fr_cmd_report(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "--figures: '%s' is not png or svg", figs);
         return fr_cli_fail(&err);
     }
-    if (fr_args_count(&a, "vehicle") > 1)
-        return compare_report(&a, tmpl);
     const char *profile = fr_args_value(&a, "profile");
     fr_report_profile prof = FR_REPORT_PROFILE_AUTO;
     if (profile && strcmp(profile, "course") == 0)
@@ -150,6 +153,10 @@ int fr_cmd_report(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "--profile: '%s' is not course or review", profile);
         return fr_cli_fail(&err);
     }
+    fr_report_figures figures =
+        figs && !strcmp(figs, "svg") ? FR_REPORT_FIGURES_SVG : FR_REPORT_FIGURES_PNG;
+    if (fr_args_count(&a, "vehicle") > 1)
+        return compare_report(&a, tmpl, figures, prof);
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     const char *spec = fr_args_value(&a, "vehicle");
@@ -202,7 +209,7 @@ int fr_cmd_report(int argc, char **argv)
         .templates_dir = fr_args_value(&a, "templates"),
         .output_dir = out,
         .self_contained = fr_args_has(&a, "self-contained"),
-        .figures = figs && !strcmp(figs, "svg") ? FR_REPORT_FIGURES_SVG : FR_REPORT_FIGURES_PNG,
+        .figures = figures,
         .quiet = fr_args_has(&a, "quiet"),
         .input_sha256 = input_sha,
         .stats = &stats,

@@ -66,7 +66,8 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
             break;
         }
         fr_figure_request freq = {.vehicle = v, .width_lpx = width_lpx,
-                                  .height_lpx = height_lpx, .scale = scale};
+                                  .height_lpx = height_lpx, .scale = scale,
+                                  .review = req->review};
         st = def->build(&freq, &charts[i], data_out[i], err);
         if (st == FR_OK && fr_dataset_error(data_out[i])->status != FR_OK)
             st = fr_error_set(err, fr_dataset_error(data_out[i])->status, "%s",
@@ -104,6 +105,8 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
                     warn(warn_ctx, fr_chart_warning_at(charts[i], w));
         if (st == FR_OK)
             st = fr_chart_emit(c, fr_renderer_fontset(r), &dl, err);
+        if (st == FR_OK && req->on_drawlist) /* as fr_item_produce: before drawing */
+            req->on_drawlist(req->on_drawlist_ctx, dl);
         if (st == FR_OK)
             st = fr_renderer_draw(r, dl, image, err);
         if (st != FR_OK)

@@ -19,6 +19,7 @@
 #include "flatride/pipeline.h"
 #include "flatride/render.h"
 #include "flatride/report.h"
+#include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
 #include "report_private.h"
@@ -118,11 +119,14 @@ static void sig(double v, char *buf, size_t n)
 
 /* The scalars of one item in the display units of the comparison's unit system (the data
  * exports stay SI): both values, change, change in %. A length pair shares one scale. */
-static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_dataset *b)
+static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_dataset *b,
+                            bool review)
 {
     fr_mval *list = fr_mval_list();
     for (size_t i = 0; i < fr_dataset_scalar_count(a); i++) {
         fr_scalar_view s = fr_dataset_scalar_at(a, i);
+        if (review && strncmp(s.key, "course_", 7) == 0)
+            continue; /* the course's own (wrong) number: the course profile's, as in a report */
         double cand = NAN;
         fr_dataset_scalar_find(b, s.key, &cand);
         double change = cand - s.value;
@@ -153,7 +157,7 @@ static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_d
         fr_mval_set_string(row, "unit", unit);
         char what[512], name[256];
         rp_scalar_name(s.key, s.description, name, sizeof name);
-        rp_pretty_symbols(name, what, sizeof what);
+        rp_reader_text(name, what, sizeof what, review);
         fr_mval_set_string(row, "description", what);
         fr_mval_set_string(row, "base", vb);
         fr_mval_set_string(row, "candidate", vc);
@@ -192,10 +196,47 @@ static void progress(const fr_compare_report_options *o, const char *name)
         fprintf(stderr, "compare: %s\n", name);
 }
 
+/* An item left out of the comparison, with its reason (one line). */
+static void leave_out(fr_mval *left_out, const fr_figure_def *def, const char *reason)
+{
+    fr_mval *row = fr_mval_object();
+    fr_mval_set_string(row, "name", def->name);
+    fr_mval_set_string(row, "reason", reason);
+    fr_mval_append(left_out, row);
+}
+
+/* --figures svg: the display list of the figure drawn, as the SVG file beside the PNG's. */
+typedef struct svg_capture {
+    fr_vector_writer *writer;
+    fr_strbuf svg;
+    fr_error err;
+} svg_capture;
+
+static void capture_svg(void *ctx, const fr_drawlist *dl)
+{
+    svg_capture *c = ctx;
+    fr_strbuf_reset(&c->svg);
+    fr_vector_render(c->writer, dl, FR_VECTOR_SVG, NULL, &c->svg, &c->err);
+}
+
+/* A failure of one item that leaves the rest of the comparison standing: the vehicle or a
+ * model refuses it, as an item the one-vehicle report leaves out. */
+static bool item_failure(fr_status st)
+{
+    return st == FR_ERR_INPUT || st == FR_ERR_NOT_FOUND || st == FR_ERR_NUMERIC;
+}
+
 fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *err)
 {
     if (!o || !o->base || !o->candidate)
         return fr_error_set(err, FR_ERR_USAGE, "a comparison needs a base and a candidate");
+    if (rp_check_section_list("--sections", o->sections, err) != FR_OK ||
+        rp_check_section_list("--skip", o->skip_sections, err) != FR_OK)
+        return err->status;
+    bool review = o->profile == FR_REPORT_PROFILE_REVIEW ||
+                  (o->profile == FR_REPORT_PROFILE_AUTO &&
+                   strncmp(fr_vehicle_source(o->base), "builtin:", 8) != 0);
+    bool svg = o->figures == FR_REPORT_FIGURES_SVG;
     char templates_dir[4096];
     if (o->templates_dir) {
         snprintf(templates_dir, sizeof templates_dir, "%s", o->templates_dir);
@@ -241,7 +282,10 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_mval_set_string(root, "units", fr_vehicle_unit_system(o->base) == FR_UNITS_IMPERIAL
                                           ? "imperial (in, ft, lb, mph)"
                                           : "SI (mm, m, kg, km/h)");
-    fr_mval *ch = changes(o->base, o->candidate);
+    /* the inputs that changed are the comparison's params section */
+    bool show_changes = rp_section_in(o->sections, o->skip_sections, "params");
+    fr_mval *ch = show_changes ? changes(o->base, o->candidate) : fr_mval_list();
+    fr_mval_set_bool(root, "show_changes", show_changes);
     fr_mval_set_bool(root, "has_changes", fr_mval_length(ch) > 0);
     fr_mval_set(root, "changes", ch);
     fr_mval *items = fr_mval_list(), *figures = fr_mval_list(), *verdicts = fr_mval_list(),
@@ -249,44 +293,67 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
 
     fr_renderer *r = fr_renderer_create(NULL, err);
     fr_image *img = r ? fr_image_create(1, 1, err) : NULL;
-    fr_status st = img ? FR_OK : err->status;
+    svg_capture cap = {0};
+    if (img && svg)
+        cap.writer = fr_vector_writer_create(fr_renderer_fontset(r), err);
+    fr_status st = img && (!svg || cap.writer) ? FR_OK : err->status;
     /* tables first, then figures: the order of `flatride list` within each kind */
     for (int pass = 0; pass < 2 && st == FR_OK; pass++) {
         for (size_t i = 0; i < fr_catalogue_count() && st == FR_OK; i++) {
             const fr_figure_def *def = fr_catalogue_at(i);
-            if ((def->kind == FR_ITEM_TABLE) != (pass == 0) || def->not_in_report)
+            if ((def->kind == FR_ITEM_TABLE) != (pass == 0) || def->not_in_report ||
+                !rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def)))
                 continue;
             fr_error why = {0};
             bool applies = true;
             for (int k = 0; k < 2 && applies; k++)
                 applies = fr_item_applies(def, pair[k], &why) == FR_OK;
             if (!applies) {
-                fr_mval *row = fr_mval_object();
-                fr_mval_set_string(row, "name", def->name);
-                fr_mval_set_string(row, "reason", why.message);
-                fr_mval_append(left_out, row);
+                leave_out(left_out, def, why.message);
                 continue;
             }
             progress(o, def->name);
+            char summary[1024];
+            rp_reader_text(def->summary, summary, sizeof summary, review);
             fr_dataset *data[2] = {NULL, NULL};
             bool draw = def->kind == FR_ITEM_FIGURE;
             fr_item_request req = {.def = def, .vehicle = o->base, .width_lpx = FIGURE_WIDTH_LPX,
                                    .height_lpx = FIGURE_HEIGHT_LPX, .scale = 1,
-                                   .applies_checked = true};
-            st = fr_item_produce_compare(draw ? r : NULL, &req, pair, names, 2,
-                                         draw ? img : NULL, data, NULL, NULL, NULL, err);
+                                   .applies_checked = true, .review = review,
+                                   .on_drawlist = svg ? capture_svg : NULL,
+                                   .on_drawlist_ctx = &cap};
+            fr_error item_err = {0};
+            fr_error_clear(&cap.err);
+            fr_status ist = fr_item_produce_compare(draw ? r : NULL, &req, pair, names, 2,
+                                                    draw ? img : NULL, data, NULL, NULL, NULL,
+                                                    &item_err);
+            if (ist == FR_OK && svg && draw && cap.err.status != FR_OK)
+                ist = fr_error_set(&item_err, cap.err.status, "%s: %s", def->name,
+                                   cap.err.message);
+            if (item_failure(ist)) {
+                leave_out(left_out, def, item_err.message);
+                continue;
+            }
+            if (ist != FR_OK)
+                st = fr_error_set(err, ist, "%s", item_err.message);
             if (st == FR_OK && draw) {
                 char file[256];
-                snprintf(file, sizeof file, "%s.png", def->name);
-                uint8_t *png = NULL;
-                size_t png_len = 0;
-                st = fr_png_encode(img, &png, &png_len, err);
-                if (st == FR_OK)
-                    st = rp_files_write(&files, file, png, png_len, err);
-                free(png);
+                snprintf(file, sizeof file, "%s.%s", def->name, svg ? "svg" : "png");
+                if (svg) {
+                    st = cap.svg.failed
+                             ? fr_error_set(err, FR_ERR_NOMEM, "out of memory")
+                             : rp_files_write(&files, file, cap.svg.data, cap.svg.len, err);
+                } else {
+                    uint8_t *png = NULL;
+                    size_t png_len = 0;
+                    st = fr_png_encode(img, &png, &png_len, err);
+                    if (st == FR_OK)
+                        st = rp_files_write(&files, file, png, png_len, err);
+                    free(png);
+                }
                 fr_mval *f = fr_mval_object();
                 fr_mval_set_string(f, "name", def->name);
-                fr_mval_set_string(f, "summary", def->summary);
+                fr_mval_set_string(f, "summary", summary);
                 fr_mval_set_string(f, "file", file);
                 fr_mval_set_string(f, "base", names[0]);
                 fr_mval_set_string(f, "candidate", names[1]);
@@ -296,8 +363,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             if (st == FR_OK && fr_dataset_scalar_count(data[0]) > 0) {
                 fr_mval *it = fr_mval_object();
                 fr_mval_set_string(it, "name", def->name);
-                fr_mval_set_string(it, "summary", def->summary);
-                fr_mval_set(it, "scalars", scalar_rows(o->base, data[0], data[1]));
+                fr_mval_set_string(it, "summary", summary);
+                fr_mval_set(it, "scalars", scalar_rows(o->base, data[0], data[1], review));
                 fr_mval_append(items, it);
             }
             if (st == FR_OK)
@@ -306,6 +373,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             fr_dataset_destroy(data[1]);
         }
     }
+    fr_strbuf_free(&cap.svg);
+    fr_vector_writer_destroy(cap.writer);
     fr_image_destroy(img);
     fr_renderer_destroy(r);
     fr_mval_set(root, "items", items);

@@ -113,8 +113,7 @@ static bool in_list(const char *list, const char *id)
     return false;
 }
 
-/* Every id of list is a section id; else FR_ERR_USAGE naming it. */
-static fr_status check_list(const char *option, const char *list, fr_error *err)
+fr_status rp_check_section_list(const char *option, const char *list, fr_error *err)
 {
     for (const char *p = list; p && *p;) {
         const char *e = strchr(p, ',');
@@ -132,11 +131,22 @@ static fr_status check_list(const char *option, const char *list, fr_error *err)
     return FR_OK;
 }
 
+bool rp_section_in(const char *sections, const char *skip_sections, const char *id)
+{
+    if (sections && !in_list(sections, id))
+        return false;
+    return !in_list(skip_sections, id);
+}
+
+const char *rp_section_id_of(const fr_figure_def *def)
+{
+    const char *id = rp_plan_section_of(def);
+    return id ? id : "other";
+}
+
 static bool section_wanted(const fr_report_options *o, const char *id)
 {
-    if (o->sections && !in_list(o->sections, id))
-        return false;
-    return !in_list(o->skip_sections, id);
+    return rp_section_in(o->sections, o->skip_sections, id);
 }
 
 /* The review profile's text: the course apparatus removed. " (slide 28)", " (slides 23-25)",
@@ -175,9 +185,7 @@ static void strip_course_refs(const char *in, char *out, size_t n)
     out[w] = '\0';
 }
 
-/* The text as the reader gets it: symbols in Unicode (sqrt( -> √(, w^2 -> ω², mu -> μ) and,
- * in the review profile, no course references. */
-static void reader_text(const char *in, char *out, size_t n, bool review)
+void rp_reader_text(const char *in, char *out, size_t n, bool review)
 {
     char sym[2048];
     rp_pretty_symbols(in, sym, sizeof sym);
@@ -193,7 +201,7 @@ static void text_at(fr_mval *obj, const char *key, bool review)
     const fr_mval *v = fr_mval_get(obj, key);
     char buf[2048];
     if (fr_mval_str(v)) {
-        reader_text(fr_mval_str(v), buf, sizeof buf, review);
+        rp_reader_text(fr_mval_str(v), buf, sizeof buf, review);
         fr_mval_set_string(obj, key, buf);
     } else if (v && fr_mval_kind_of(v) == FR_MVAL_LIST) {
         fr_mval *list = fr_mval_list();
@@ -203,7 +211,7 @@ static void text_at(fr_mval *obj, const char *key, bool review)
                 fr_mval_append(list, fr_mval_copy(fr_mval_item(v, i)));
                 continue;
             }
-            reader_text(t, buf, sizeof buf, review);
+            rp_reader_text(t, buf, sizeof buf, review);
             fr_mval_append(list, fr_mval_string(buf));
         }
         fr_mval_set(obj, key, list);
@@ -840,8 +848,8 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
             return err->status;
         snprintf(templates_dir, sizeof templates_dir, "%s/templates", data);
     }
-    if (check_list("--sections", o->sections, err) != FR_OK ||
-        check_list("--skip", o->skip_sections, err) != FR_OK)
+    if (rp_check_section_list("--sections", o->sections, err) != FR_OK ||
+        rp_check_section_list("--skip", o->skip_sections, err) != FR_OK)
         return err->status;
     if (rp_check_output_dir(out_dir, err) != FR_OK)
         return err->status;

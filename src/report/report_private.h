@@ -102,6 +102,18 @@ void rp_matrix_caption(const fr_vehicle *v, const char *table, bool has_rotation
 void rp_pretty_units(const char *in, char *out, size_t n);
 /* "Im(lambda)/2pi" -> "Im(λ)/2π": Greek letters and 2π as symbols (UTF-8). */
 void rp_pretty_symbols(const char *in, char *out, size_t n);
+/* The text as the reader gets it: symbols in Unicode (sqrt( -> √(, w^2 -> ω², mu -> μ) and,
+ * in the review profile, no course references. */
+void rp_reader_text(const char *in, char *out, size_t n, bool review);
+
+/* Every id of the comma-separated list (NULL: none) is a section id; else FR_ERR_USAGE
+ * naming the option and the id. */
+fr_status rp_check_section_list(const char *option, const char *list, fr_error *err);
+/* Whether section id is kept by --sections (NULL: all) and --skip (NULL: none). */
+bool rp_section_in(const char *sections, const char *skip_sections, const char *id);
+/* The section id an item belongs to ("other" for Further figures). */
+typedef struct fr_figure_def fr_figure_def;
+const char *rp_section_id_of(const fr_figure_def *def);
 /* fr_fmt_sig shorthand. */
 void rp_fmt(double value, int sig, char *buf, size_t n);
 /* "Sprung mass" from "sprung mass": an ordinary first word is capitalised; a symbol ("ds",

@@ -163,6 +163,31 @@ grep -q '"format": "flatride-report"' cmp/manifest.json && ok || bad "comparison
 mkdir -p site && echo mine > site/index.html
 status 1 compare_report_foreign_dir "$bin" report -v jaguar -v soft.ini -o site --quiet
 [ "$(cat site/index.html)" = mine ] && ok || bad "a user's index.html was replaced by the comparison report"
+# an item that fails for one vehicle is left out with its reason, as in a one-vehicle report
+awk '/^\[front\]/{f=1} /^\[rear\]/{f=0} f && /^damping_ratio/ {$0="damping_ratio = 0"} {print}' jag.ini > nodamp.ini
+check compare_report_item_fails "$bin" report -v jaguar -v nodamp.ini -o cmpfail --quiet
+grep -q 'class="left-out">ride-comfort: .*unbounded: damping_ratio = 0' cmpfail/index.html \
+  && [ -s cmpfail/gain.png ] && ok || bad "a failing item is left out with its reason, the rest is built"
+# --sections, --skip (unknown ids refused before anything is written), --figures svg, --profile
+status 2 compare_report_bad_skip "$bin" report -v jaguar -v soft.ini --skip bogus -o cmpbad --quiet
+grep -q "skip: unknown section 'bogus'" err.txt && [ ! -e cmpbad ] && ok || bad "unknown --skip section: $(cat err.txt)"
+status 2 compare_report_bad_sections "$bin" report -v jaguar -v soft.ini --sections pitch,nope -o cmpbad --quiet
+grep -q "sections: unknown section 'nope'" err.txt && [ ! -e cmpbad ] && ok || bad "unknown --sections id: $(cat err.txt)"
+check compare_report_sections_svg "$bin" report -v jaguar -v soft.ini --sections pitch,olley --figures svg -o cmpsvg --quiet
+[ -s cmpsvg/elevation.svg ] && [ ! -e cmpsvg/elevation.png ] && [ ! -e cmpsvg/gain.svg ] && [ ! -e cmpsvg/gain.png ] \
+  && ok || bad "--sections pitch,olley --figures svg: $(ls cmpsvg | tr '\n' ' ')"
+head -c 200 cmpsvg/elevation.svg | grep -q "<svg" && grep -q 'src="elevation.svg"' cmpsvg/index.html \
+  && ok || bad "the comparison's SVG figures"
+grep -q 'id="changed"' cmpsvg/index.html && bad "--sections without params kept the inputs table" || ok
+check compare_report_skip "$bin" report -v jaguar -v soft.ini --skip trans,params -o cmpskip --quiet
+[ ! -e cmpskip/gain.png ] && [ -s cmpskip/elevation.png ] && ! grep -q 'id="changed"' cmpskip/index.html \
+  && ok || bad "--skip trans,params: $(ls cmpskip | tr '\n' ' ')"
+check compare_report_course "$bin" report -v jaguar -v soft.ini -o cmpcourse --quiet
+check compare_report_review "$bin" report -v jaguar -v soft.ini --profile review -o cmpreview --quiet
+grep -q "<code>course_" cmpcourse/index.html && ! grep -q "<code>course_" cmpreview/index.html \
+  && ok || bad "--profile review leaves the course's own numbers out of the comparison"
+grep -q "(slide" cmpcourse/index.html && ! grep -q "(slide" cmpreview/index.html \
+  && ok || bad "--profile review leaves the slide references out of the comparison"
 status 2 report_three "$bin" report -v jaguar -v mustang -v clio -o r
 status 2 report_two_slides "$bin" report -v jaguar -v mustang --template slides -o r
 
