@@ -58,7 +58,10 @@ fr_status fr_args_parse(fr_args *a, const fr_option *options, size_t n_options, 
         if (options_done || w[0] != '-' || w[1] == '\0' ||
             (w[1] >= '0' && w[1] <= '9')) {
             if (a->n_positional >= FR_ARGS_MAX_POSITIONAL)
-                return fr_error_set(err, FR_ERR_USAGE, "too many arguments");
+                return fr_error_set(err, FR_ERR_USAGE,
+                                    "too many arguments (at most %d; merge reads more from "
+                                    "--inputs LIST)",
+                                    FR_ARGS_MAX_POSITIONAL);
             a->positional[a->n_positional++] = w;
             continue;
         }

@@ -106,6 +106,9 @@ cmp -s s17.csv parts/0017.csv && ok || bad "the split shard files are not what s
 (cd parts && ls) | sort -r | sed 's|^|parts/|' > list.txt
 check merge_1100 "$bin" merge --inputs list.txt -o merged.csv
 cmp -s merged.csv big.csv && ok || bad "1100 shards merged differ from the unsharded sweep"
+status 2 merge_1100_arguments "$bin" merge parts/*.csv -o merged3.csv
+grep -q "too many arguments (at most 1024; merge reads more from --inputs LIST)" err.txt \
+  && ok || bad "1100 arguments: $(cat err.txt)"
 check merge_stdin_list sh -c "'$bin' merge --inputs - < list.txt > merged2.csv"
 cmp -s merged2.csv big.csv && ok || bad "--inputs - reads the names from stdin"
 # a shard's memory follows its block: a 100-point shard of a 3162 x 3162 grid with 8 metrics
