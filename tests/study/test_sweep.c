@@ -245,7 +245,9 @@ static double plot_share(const fr_chart *chart, bool fills, const fr_rgba *c)
 {
     fr_error err = {0};
     fr_drawlist *dl = NULL;
-    assert_int_equal(fr_chart_emit(chart, test_fonts(), &dl, &err), FR_OK);
+    fr_fontset *fonts = test_fonts();
+    assert_int_equal(fr_chart_emit(chart, fonts, &dl, &err), FR_OK);
+    fr_fontset_destroy(fonts);
     fr_rect_px clip = {0}, box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
     bool have_clip = false;
     for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
