@@ -19,6 +19,7 @@ static void hostile_text_is_escaped(void **state)
     r[0].verdict = FR_VERDICT_MISMATCH;
     snprintf(r[0].message, sizeof r[0].message, "pixels changed <b>");
     r[0].has_comparison = true;
+    r[0].cmp.same_size = true; /* the numbers below were measured */
     r[0].cmp.rms = 3.25;
     r[0].cmp.ssim = 0.95;
     r[0].cmp.min_window_ssim = 0.125;
@@ -56,6 +57,15 @@ static void hostile_text_is_escaped(void **state)
     assert_non_null(strstr(html, "not compared (no baseline directory given)"));
     /* Mismatch block before the full table. */
     assert_true(strstr(html, "Changes") < strstr(html, "All figures"));
+    fr_strbuf_free(&sb);
+    /* images of two sizes were not measured: the page gives the sizes, not zeros */
+    memset(&r[0].cmp, 0, sizeof r[0].cmp);
+    r[0].cmp.baseline_width_px = 320, r[0].cmp.baseline_height_px = 200;
+    r[0].cmp.new_width_px = 400, r[0].cmp.new_height_px = 300;
+    assert_int_equal(fr_check_page_html(&page, &sb), FR_OK);
+    html = fr_strbuf_cstr(&sb);
+    assert_non_null(strstr(html, "the baseline image is 320x200, the new image 400x300"));
+    assert_null(strstr(html, "RMS difference"));
     fr_strbuf_free(&sb);
 }
 
