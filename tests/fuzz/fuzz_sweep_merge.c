@@ -4,8 +4,8 @@
  * up to FUZZ_MAX_SHARDS shard files separated by a line "%%" (the part before each separator
  * keeps its final newline). A refused merge gives one line; an accepted one is a sweep output
  * as fr_sweep_write writes them (a reader refuses what its writer could not have written):
- * text without NUL bytes, for JSON one JSON document, for CSV rows of the header's number of
- * fields; and flatride reads it back: merged again on its own it gives the same bytes.
+ * text without NUL bytes, for JSON one JSON document, for CSV a study line and then rows of
+ * the header's number of fields; and flatride reads it back: merged again on its own it gives the same bytes.
  */
 #include <stdbool.h>
 #include <stdint.h>
@@ -69,6 +69,11 @@ static bool written_shape(const char *text, size_t len, const char **why)
         return ok;
     }
     const char *p = text, *end = text + len;
+    /* the study line ("# flatride sweep {...}") comes before the column header */
+    if (len > 1 && p[0] == '#') {
+        const char *nl = memchr(p, '\n', len);
+        p = nl ? nl + 1 : end;
+    }
     size_t want = csv_fields(p, end, &p);
     while (p < end)
         if (csv_fields(p, end, &p) != want) {
