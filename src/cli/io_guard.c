@@ -123,10 +123,130 @@ static bool under_dir(const char *input, const struct stat *dir)
     }
 }
 
+/* Where a path is or would be: its parent directory's device and inode and its last name, so
+ * two spellings of a name that does not exist yet ("bl", "./x/../bl") compare equal. */
+typedef struct place {
+    dev_t dev;
+    ino_t ino;
+    char name[256];
+} place;
+
+static bool path_place(const char *path, place *p)
+{
+    char dir[PATH_MAX];
+    size_t len = strlen(path);
+    while (len > 1 && path[len - 1] == '/')
+        len--; /* "bl/" names bl */
+    if (len == 0 || len >= sizeof dir)
+        return false;
+    memcpy(dir, path, len);
+    dir[len] = '\0';
+    char *slash = strrchr(dir, '/');
+    const char *name = slash ? slash + 1 : dir;
+    if (strlen(name) >= sizeof p->name)
+        return false;
+    snprintf(p->name, sizeof p->name, "%s", name);
+    if (slash == dir)
+        snprintf(dir, sizeof dir, "/");
+    else if (slash)
+        *slash = '\0';
+    else
+        snprintf(dir, sizeof dir, ".");
+    struct stat st;
+    if (stat(dir, &st) != 0)
+        return false;
+    p->dev = st.st_dev;
+    p->ino = st.st_ino;
+    return true;
+}
+
+/* path with ".", "..", "//" and a trailing '/' taken out by name alone, as mkdir -p walks it
+ * ("./x/../bl/" -> "bl"); false when it does not fit. */
+static bool lexical_path(const char *path, char *out, size_t size)
+{
+    size_t n = 0;
+    bool absolute = path[0] == '/';
+    if (absolute) {
+        if (size < 2)
+            return false;
+        out[n++] = '/';
+    }
+    const char *p = path;
+    while (*p) {
+        while (*p == '/')
+            p++;
+        const char *e = p;
+        while (*e && *e != '/')
+            e++;
+        size_t len = (size_t)(e - p);
+        if (len == 0 || (len == 1 && p[0] == '.')) {
+            /* nothing */
+        } else if (len == 2 && p[0] == '.' && p[1] == '.' && n > (absolute ? 1u : 0u) &&
+                   !(n >= 2 && out[n - 1] == '.' && out[n - 2] == '.' &&
+                     (n == 2 || out[n - 3] == '/'))) {
+            while (n > (absolute ? 1u : 0u) && out[n - 1] != '/')
+                n--; /* drop the last name */
+            if (n > (absolute ? 1u : 0u))
+                n--; /* and its '/' */
+        } else {
+            if (n > (absolute ? 1u : 0u)) {
+                if (n + 1 >= size)
+                    return false;
+                out[n++] = '/';
+            }
+            if (n + len >= size)
+                return false;
+            memcpy(out + n, p, len);
+            n += len;
+        }
+        p = e;
+    }
+    if (n == 0) {
+        if (size < 2)
+            return false;
+        out[n++] = '.';
+    }
+    out[n] = '\0';
+    return true;
+}
+
+/* Two outputs of one run that are one file or directory (existing: by device and inode; new:
+ * by parent directory and name), or a directory output inside another directory output:
+ * `check --update --baseline bl -o bl` would write the diff page among the baselines. */
+static bool outputs_collide(const fr_io_path *a, const fr_io_path *b)
+{
+    if (strcmp(a->path, "-") == 0 || strcmp(b->path, "-") == 0)
+        return false; /* stdout */
+    struct stat sa, sb;
+    if (stat(a->path, &sa) == 0 && stat(b->path, &sb) == 0) {
+        if (sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino)
+            return true;
+        if (a->shape == FR_IO_DIR && b->shape == FR_IO_DIR && S_ISDIR(sa.st_mode) &&
+            S_ISDIR(sb.st_mode))
+            return under_dir(a->path, &sb) || under_dir(b->path, &sa);
+        return false;
+    }
+    place pa, pb;
+    if (path_place(a->path, &pa) && path_place(b->path, &pb))
+        return pa.dev == pb.dev && pa.ino == pb.ino && strcmp(pa.name, pb.name) == 0;
+    /* a parent that does not exist yet either (created on the way): compare the names */
+    char na[PATH_MAX], nb[PATH_MAX];
+    return lexical_path(a->path, na, sizeof na) && lexical_path(b->path, nb, sizeof nb) &&
+           strcmp(na, nb) == 0;
+}
+
 fr_status fr_io_refuse_overlap(const fr_io_set *s, fr_error *err)
 {
     if (s->failed)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    for (size_t o = 0; o < s->n_out; o++)
+        for (size_t q = o + 1; q < s->n_out; q++)
+            if (outputs_collide(&s->out[o], &s->out[q]))
+                return fr_error_set(err, FR_ERR_USAGE,
+                                    "%s %s and %s %s are one place; each output needs its own "
+                                    "(choose another %s)",
+                                    s->out[o].what, s->out[o].path, s->out[q].what,
+                                    s->out[q].path, s->out[q].what);
     for (size_t o = 0; o < s->n_out; o++) {
         const fr_io_path *out = &s->out[o];
         struct stat ost;

@@ -9,7 +9,8 @@
  * a/../b); an output directory is refused when an input is it or lies under it (compared by
  * device and inode along the input's real path, so a bind mount or a symlinked parent is
  * caught too). Only regular files and directories count as inputs: reading /dev/stdin while
- * writing the same terminal destroys nothing.
+ * writing the same terminal destroys nothing. Two outputs of one run may not be one place
+ * either (`check --update --baseline bl -o bl`), nor one output directory lie in another.
  */
 #ifndef FLATRIDE_CLI_IO_GUARD_H
 #define FLATRIDE_CLI_IO_GUARD_H

@@ -155,6 +155,31 @@ for cmd in $commands; do
   done <<<"$ins"
 done
 
+# ---- two outputs of one run are never one place: every pair of a command's output options
+# (from the table), pointed at one new name, spelt the same and as ./x/../NAME/
+for cmd in $commands; do
+  [ "$cmd" = batch ] && continue
+  example=$(awk -F'\t' -v c="$cmd" '$1 == c && $2 == "example" {print $3}' table.txt)
+  mapfile -t oo < <(awk -F'\t' -v c="$cmd" '$1 == c && ($3 == "out-file" || $3 == "out-dir" || $3 == "manifest" || $3 == "baseline") {print $2, $3}' table.txt)
+  for ((i = 0; i < ${#oo[@]}; i++)); do
+    for ((j = i + 1; j < ${#oo[@]}; j++)); do
+      read -r o1 r1 <<<"${oo[$i]}"
+      read -r o2 r2 <<<"${oo[$j]}"
+      xa=(); { [ "$r1" = manifest ] || [ "$r1" = baseline ] || [ "$r2" = manifest ] || [ "$r2" = baseline ]; } && xa=(--update)
+      for second in same ./x/../same/; do
+        case_no=$((case_no + 1))
+        d=$work/case$case_no && mkdir -p "$d" && cp -r proto "$d/in"
+        # shellcheck disable=SC2086
+        (cd "$d" && timeout 60 "$bin" "$cmd" $example "$o1" same "$o2" "$second" "${xa[@]}" >stdout.txt 2>stderr.txt </dev/null)
+        rc=$?
+        if [ "$rc" != 2 ] || ! grep -q "one place" "$d/stderr.txt" || [ -e "$d/same" ]; then
+          bad "$cmd $o1 same $o2 $second ${xa[*]}: exit $rc: $(head -c 300 "$d/stderr.txt")"
+        else ok; rm -rf "$d"; fi
+      done
+    done
+  done
+done
+
 # ---- inputs a command finds by itself: a check list's vehicle files and its manifest
 d=$work/listcase && mkdir -p "$d/in" && cd "$d" && cp "$work/proto/car.ini" in/car.ini &&
   printf 'figure bench-gain -v in/car.ini --width 200 --height 150\n' >list.txt
