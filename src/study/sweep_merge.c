@@ -471,7 +471,19 @@ static fr_status read_input(const fr_sweep_merge_io *io, const char *const *name
     size_t len, header_len;
     if (io->load(io->ctx, f, &t, &len, err) != FR_OK)
         return err->status;
-    fr_status st = read_header(t, len, names, f, h, &header_len, err);
+    /* a sweep writes text: a NUL byte anywhere (the study line included, which is copied
+     * through) is no shard of flatride's */
+    const char *nul = memchr(t, '\0', len);
+    fr_status st = FR_OK;
+    if (nul) {
+        int line = 1;
+        for (const char *p = t; p < nul; p++)
+            line += *p == '\n';
+        st = fr_error_set_at(err, FR_ERR_INPUT, names[f], line,
+                             "a NUL byte: not a sweep output as flatride writes it");
+    }
+    if (st == FR_OK)
+        st = read_header(t, len, names, f, h, &header_len, err);
     if (st == FR_OK)
         st = read_points(h, t, len, header_len, names[f], b, out, err);
     if (io->release)
