@@ -273,7 +273,11 @@ fr_status fr_sweep_parse_axis(const fr_vehicle *v, const char *spec, fr_sweep_ax
         fr_sweep_axis_free(ax);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
-    /* Each value as --set will read it: the unit is checked here once, with --set's words. */
+    /* Each value as --set will read it: the first through --set's reader (the unit is
+     * checked there, with --set's words), the others through the unit it found, as that
+     * reader converts them (the text "%.17g unit" reads back as the same double); reading
+     * the unit's text again for each of 10^6 points took seconds. */
+    const fr_unit *unit = NULL;
     for (size_t i = 0; i < ax->n; i++) {
         if (t.info->type == FR_KEY_INTEGER) {
             if (ax->unit_text[0] || ax->values[i] != floor(ax->values[i])) {
@@ -285,10 +289,16 @@ fr_status fr_sweep_parse_axis(const fr_vehicle *v, const char *spec, fr_sweep_ax
             ax->si[i] = ax->values[i];
             continue;
         }
+        if (unit && !(ax->values[i] != 0 && fabs(ax->values[i]) < 1e-300)) { /* denormals: the reader's rule */
+            if (fr_unit_to_si_as(unit, ax->kind, ax->values[i], &ax->si[i]) &&
+                isfinite(ax->si[i]))
+                continue;
+            unit = NULL; /* out of range here: let the reader say so in its words */
+        }
         char q[96];
         snprintf(q, sizeof q, "%.17g %s", ax->values[i], ax->unit_text);
         fr_error e = {0};
-        if (fr_quantity_parse(q, ax->kind, &ax->si[i], NULL, &e) != FR_OK) {
+        if (fr_quantity_parse(q, ax->kind, &ax->si[i], &unit, &e) != FR_OK) {
             fr_error_set(err, FR_ERR_INPUT, "sweep: %s %s", ax->key, e.message);
             fr_sweep_axis_free(ax);
             return FR_ERR_INPUT;
