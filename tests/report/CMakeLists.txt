@@ -22,15 +22,25 @@ endif()
 flatride_test(test_report_build SOURCES test_report.c
               LIBS fr_report PkgConfig::FR_CJSON)
 
-# The real-browser test: chromium opens the reports from file:// (skips when absent).
+# One of every kind of HTML document flatride writes (reports in both profiles and unit
+# systems, self-contained, slides, comparison, check pages), written once for the tests
+# below: a ctest fixture, so that -R of any of them writes the documents first.
 find_program(FR_PYTHON3 NAMES python3 PATHS /usr/bin)
 if(FR_PYTHON3)
+  set(FR_DOCUMENTS_DIR ${CMAKE_CURRENT_BINARY_DIR}/documents)
+  add_test(NAME report_documents
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_documents.py
+                   $<TARGET_FILE:flatride> ${FR_DOCUMENTS_DIR} ${CMAKE_SOURCE_DIR}/templates)
+  set_tests_properties(report_documents PROPERTIES FIXTURES_SETUP report_documents TIMEOUT 300
+                       ENVIRONMENT "FLATRIDE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
+  # The real-browser test: chromium opens the documents from file:// (skips when absent).
   add_test(NAME test_report_browser
-           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:flatride>
-                   ${CMAKE_CURRENT_BINARY_DIR}/browser ${CMAKE_SOURCE_DIR}/templates
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py ${FR_DOCUMENTS_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/browser
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(test_report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
-                       LABELS browser ENVIRONMENT "FLATRIDE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+                       LABELS browser FIXTURES_REQUIRED report_documents)
 endif()
 
 # Every number on the report pages read back and checked, in the unit its header or label
