@@ -3,7 +3,9 @@
  * out/check/index.html: one self-contained page (inline CSS, no script, relative links) that
  * works when opened from a CI artifact. Mismatches come first, each with the baseline, the
  * new image and the diff picture side by side and the comparison numbers; every text that
- * came from outside (names, messages, fingerprints) is escaped.
+ * came from outside (names, messages, fingerprints) is escaped. Verdicts are words, their
+ * colour only repeats them; the list of all figures scrolls sideways in a box the keyboard
+ * reaches on a narrow screen.
  */
 #include <string.h>
 
@@ -143,11 +145,16 @@ static void summary_row(fr_strbuf *out, const fr_check_result *r)
     fr_check_html_escape(out, r->message);
     fr_strbuf_append(out, "</td><td>");
     if (r->new_png[0]) {
+        /* the picture is the link's only content: its text names the link */
         fr_strbuf_append(out, "<a href=\"");
         fr_check_html_escape(out, r->new_png);
         fr_strbuf_append(out, "\"><img class=\"thumb\" src=\"");
         fr_check_html_escape(out, r->new_png);
-        fr_strbuf_append(out, "\" alt=\"\"></a>");
+        fr_strbuf_append(out, "\" alt=\"");
+        fr_check_html_escape(out, r->figure);
+        fr_strbuf_append(out, " (");
+        fr_check_html_escape(out, r->vehicle);
+        fr_strbuf_append(out, "), new image\"></a>");
     }
     fr_strbuf_append(out, "</td></tr>\n");
 }
@@ -170,9 +177,10 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
         ".imgs{display:flex;flex-wrap:wrap;gap:12px}figure{margin:0}"
         "figure img{width:min(480px,30vw);border:1px solid #999}\n"
         ".none{width:min(480px,30vw);height:300px;border:1px dashed #999;display:flex;"
-        "align-items:center;justify-content:center;color:#777}\n"
+        "align-items:center;justify-content:center;color:#595959}\n"
         ".veh{font-weight:normal}code{word-break:break-all}\n"
-        "</style></head><body>\n<h1>flatride check</h1>\n");
+        ".scroll{overflow-x:auto}[tabindex]:focus-visible{outline:2px solid #0b5cad}\n"
+        "</style></head><body>\n<main>\n<h1>flatride check</h1>\n");
     size_t n_ok = 0, n_match = 0;
     for (size_t i = 0; i < page->n_results; i++) {
         if (!is_problem(page->results[i].verdict))
@@ -224,10 +232,12 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
             if (is_problem(page->results[i].verdict))
                 result_block(out, &page->results[i]);
     }
-    fr_strbuf_append(out, "<h2>All figures</h2>\n<table><tr><th>figure</th><th>vehicle</th>"
-                          "<th>size</th><th>result</th><th>detail</th><th>image</th></tr>\n");
+    fr_strbuf_append(out, "<h2 id=\"all\">All figures</h2>\n<div class=\"scroll\" tabindex=\"0\" "
+                          "role=\"region\" aria-labelledby=\"all\">\n<table><tr><th>figure</th>"
+                          "<th>vehicle</th><th>size</th><th>result</th><th>detail</th>"
+                          "<th>image</th></tr>\n");
     for (size_t i = 0; i < page->n_results; i++)
         summary_row(out, &page->results[i]);
-    fr_strbuf_append(out, "</table>\n</body></html>\n");
+    fr_strbuf_append(out, "</table>\n</div>\n</main>\n</body></html>\n");
     return out->failed ? FR_ERR_NOMEM : FR_OK;
 }

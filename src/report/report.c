@@ -584,6 +584,12 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                         fr_mval_append(slice, fr_mval_copy(fr_mval_item(rows, r)));
                     fr_mval_set(copy, "rows", slice);
                     fr_mval_set_bool(copy, "dense", true);
+                    /* "Table 1, part 2 of 3": each part's caption, and so the name of its
+                     * box a screen reader lists, differs from the others' */
+                    char label[96];
+                    snprintf(label, sizeof label, "%s, part %zu of %zu",
+                             fr_mval_str(fr_mval_get(it, "label")), part + 1, n_parts);
+                    fr_mval_set_string(copy, "label", label);
                     if (part > 0) { /* ids stay unique: tab-1, tab-1-2, ... */
                         char anchor[64];
                         snprintf(anchor, sizeof anchor, "%s-%zu",

@@ -46,7 +46,9 @@ static void step(worked *w, const char *lhs, const char *rhs, const char *value,
                  const char *note)
 {
     fr_strbuf sb = {0};
-    fr_strbuf_appendf(&sb, "<math display=\"block\"><mrow>%s<mo>=</mo>", lhs);
+    /* display style without block layout: MathML's displaystyle, not the MathML Core CSS
+     * (display: inline math; math-style: normal) that HTML checkers do not know yet */
+    fr_strbuf_appendf(&sb, "<math displaystyle=\"true\"><mrow>%s<mo>=</mo>", lhs);
     if (rhs)
         fr_strbuf_appendf(&sb, "%s<mo>=</mo>", rhs);
     append_value(&sb, value);
@@ -88,6 +90,12 @@ static worked start(fr_mval *section, const char *title)
 {
     fr_mval *o = fr_mval_object();
     fr_mval_set_string(o, "title", title);
+    /* its own id (worked-quarter), so that its box can be named by its title in the report
+     * and on its slide alike */
+    const char *id = fr_mval_str(fr_mval_get(section, "id"));
+    char anchor[64];
+    snprintf(anchor, sizeof anchor, "worked-%s", id ? id : "example");
+    fr_mval_set_string(o, "anchor", anchor);
     worked w = {fr_mval_list()};
     fr_mval_set(o, "steps", w.steps);
     fr_mval_set(section, "worked", o);

@@ -311,7 +311,7 @@ static void test_slides_pages(void **state)
     for (const char *p = strstr(html, "<section class=\"slide"); p; p = strstr(p + 1, "<section class=\"slide"))
         n++;
     char want[64];
-    snprintf(want, sizeof want, "<span>%zu / %zu</span>", n, n);
+    snprintf(want, sizeof want, "-page\">%zu / %zu</span>", n, n);
     if (!strstr(html, want))
         fail_msg("last slide should be numbered %s", want);
     free(html);
