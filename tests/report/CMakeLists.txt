@@ -27,6 +27,7 @@ flatride_test(test_report_build SOURCES test_report.c
 # below: a ctest fixture, so that -R of any of them writes the documents first.
 find_program(FR_PYTHON3 NAMES python3 PATHS /usr/bin)
 if(FR_PYTHON3)
+  include(${CMAKE_SOURCE_DIR}/cmake/FlatrideCheckers.cmake)
   set(FR_DOCUMENTS_DIR ${CMAKE_CURRENT_BINARY_DIR}/documents)
   add_test(NAME report_documents
            COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_documents.py
@@ -41,6 +42,22 @@ if(FR_PYTHON3)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(test_report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
                        LABELS browser FIXTURES_REQUIRED report_documents)
+
+  # The same documents through checkers nobody here wrote (checkers/package-lock.json pins
+  # them; cmake/FlatrideCheckers.cmake installs them into the build tree): axe-core in
+  # chromium, and the W3C Nu HTML Checker. They skip where a checker is absent, except in CI.
+  add_test(NAME test_report_a11y
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/a11y_test.py ${FR_DOCUMENTS_DIR}
+                   ${FR_CHECKERS_DIR}/node_modules/axe-core/axe.min.js
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(test_report_a11y PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                       LABELS browser FIXTURES_REQUIRED report_documents)
+  add_test(NAME test_report_html_valid
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/html_check_test.py ${FR_DOCUMENTS_DIR}
+                   ${FR_CHECKERS_DIR}/node_modules/vnu-jar/build/dist/vnu.jar ${FR_JAVA}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(test_report_html_valid PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       FIXTURES_REQUIRED report_documents)
 endif()
 
 # Every number on the report pages read back and checked, in the unit its header or label
