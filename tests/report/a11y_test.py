@@ -11,7 +11,7 @@ no allow-list. Slides are checked at 1920x1080; the other documents at 1280x900 
 self-contained report, the same markup as the report's) at a phone's 390x844, where more
 tables and equations scroll sideways and where the page itself must not (reflow). Then the
 order a screen reader announces a figure in: its caption first, then the picture, then its
-value list.
+value list; and no keyboard stop is a box of no size (Tab landing on nothing to see).
 Exit 77 (skip) when chromium or axe-core is absent, except under CI (see checkers.py).
 """
 import os
@@ -52,6 +52,25 @@ FIGURE_ORDER_JS = """
     [f.id, Array.from(f.children).map(kind).join(',')]);
 })()
 """
+
+
+# Keyboard stops (links, boxes with tabindex) that are rendered but have no size: Tab would
+# land on something nobody can see.
+HIDDEN_STOPS_JS = """
+Array.from(document.querySelectorAll('a[href], [tabindex]')).filter(e => {
+  if (e.tabIndex < 0 || e.getClientRects().length === 0) return false;  // not a stop
+  const r = e.getBoundingClientRect();
+  return r.width < 1 || r.height < 1;
+}).map(e => e.tagName.toLowerCase() + (e.id ? '#' + e.id : '') +
+             (e.closest('[id]') ? ' in #' + e.closest('[id]').id : ''))
+"""
+
+
+def hidden_stop_problems(browser):
+    stops = browser.evaluate(HIDDEN_STOPS_JS)
+    if not stops:
+        return []
+    return ["%d keyboard stops have no size: %s" % (len(stops), "; ".join(stops[:3]))]
 
 
 def figure_order_problems(browser):
@@ -102,6 +121,7 @@ def main():
                         d["name"], w, h, v["id"], v["impact"], v["count"], v["help"],
                         "\n      ".join(v["nodes"])))
             failures += ["%s: %s" % (d["name"], p) for p in figure_order_problems(browser)]
+            failures += ["%s: %s" % (d["name"], p) for p in hidden_stop_problems(browser)]
             failures += ["%s: %s" % (d["name"], p) for p in problems_in(browser.events)]
     finally:
         browser.close()
