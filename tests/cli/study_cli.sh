@@ -114,7 +114,11 @@ cmp -s merged2.csv big.csv && ok || bad "--inputs - reads the names from stdin"
 # a shard's memory follows its block: a 100-point shard of a 3162 x 3162 grid with 8 metrics
 # (the whole grid would take 700 MB) runs in 200 MB of address space
 M=pitch_freq_hz,bounce_freq_hz,node_pitch_m,node_bounce_m,dynamic_index,f1_hz,f2_hz,beat_hz
-check sweep_shard_memory sh -c "ulimit -v 200000; '$bin' sweep front.ride_rate=20..40kN/m:3162 rear.ride_rate=20..40kN/m:3162 --metric $M --shard 1/100000 -o huge.csv"
+# (AddressSanitizer reserves terabytes of address space for its shadow memory, so under it the
+# limit is left out: the plain build's run of this test holds the limit)
+limit="ulimit -v 200000;"
+if ldd "$bin" 2>/dev/null | grep -q libasan; then limit=""; echo "note: ASan build: the shard's address-space limit is checked in the plain build"; fi
+check sweep_shard_memory sh -c "$limit '$bin' sweep front.ride_rate=20..40kN/m:3162 rear.ride_rate=20..40kN/m:3162 --metric $M --shard 1/100000 -o huge.csv"
 [ "$(wc -l < huge.csv)" -eq 101 ] && ok || bad "the shard of the huge grid: $(wc -l < huge.csv) lines"
 
 # --- compare ---
