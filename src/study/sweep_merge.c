@@ -91,6 +91,19 @@ static void expected_columns(const cJSON *st, const study_header *h, fr_strbuf *
     fr_strbuf_append_char(out, '\n');
 }
 
+/* text[0, len) as one JSON value and nothing after it (cJSON alone stops after the first
+ * value and would take "{...}junk" for "{...}"); NULL otherwise. */
+static cJSON *parse_whole(const char *text, size_t len)
+{
+    const char *end = NULL;
+    cJSON *v = cJSON_ParseWithLengthOpts(text, len, &end, 0);
+    if (v && end != text + len) {
+        cJSON_Delete(v);
+        v = NULL;
+    }
+    return v;
+}
+
 /* Line 1 (and CSV line 2) of an input: its format, the study's text and the header's length. */
 static fr_status split_header(const char *t, size_t len, const char *name, bool *json,
                               const char **study, size_t *study_len, size_t *header_len,
@@ -202,7 +215,7 @@ static fr_status read_header(const char *t, size_t len, const char *const *names
             return fr_error_set_at(err, FR_ERR_INPUT, names[f], 2,
                                    "the column names differ from %s's", names[h->input]);
         }
-        cJSON *other = cJSON_ParseWithLength(study, study_len);
+        cJSON *other = parse_whole(study, study_len);
         char path[256] = "";
         if (!other || !first_difference(h->study, other, path, sizeof path)) {
             cJSON_Delete(other);
@@ -217,7 +230,7 @@ static fr_status read_header(const char *t, size_t len, const char *const *names
                                "not the same study as %s: %s differs (%s here, %s there)",
                                names[h->input], path, theirs, mine);
     }
-    h->study = cJSON_ParseWithLength(study, study_len);
+    h->study = parse_whole(study, study_len);
     if (!h->study || !study_shape(h->study, h)) {
         cJSON_Delete(h->study);
         h->study = NULL;
@@ -297,7 +310,7 @@ static bool json_note(cursor *c, fr_strbuf *note)
 {
     if (c->end - c->p < 3 || c->p[0] != '"' || c->end[-1] != '}')
         return false;
-    cJSON *s = cJSON_ParseWithLength(c->p, (size_t)(c->end - 1 - c->p));
+    cJSON *s = parse_whole(c->p, (size_t)(c->end - 1 - c->p));
     bool ok = cJSON_IsString(s);
     if (ok)
         fr_strbuf_append(note, s->valuestring);
