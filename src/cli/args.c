@@ -192,3 +192,14 @@ fr_status fr_args_image_size(const fr_args *args, int default_w_lpx, int default
     *h_lpx = (int)height;
     return FR_OK;
 }
+
+void fr_args_print_options(FILE *f, const fr_option *options, size_t n_options)
+{
+    for (size_t i = 0; i < n_options; i++) {
+        const fr_option *o = &options[i];
+        if (o->short_name)
+            fprintf(f, "  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
+        else
+            fprintf(f, "      --%-8s %s\n", o->long_name, o->help);
+    }
+}

@@ -11,6 +11,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "flatride/status.h"
 
@@ -54,6 +55,10 @@ typedef struct fr_args {
 /* Parse argv[0..argc) (the words after the subcommand). */
 fr_status fr_args_parse(fr_args *args, const fr_option *options, size_t n_options, int argc,
                         char **argv, fr_error *err);
+
+/* One help line per option ("  -o, --output   FILE  ..."), as every command's --help shows
+ * them. */
+void fr_args_print_options(FILE *f, const fr_option *options, size_t n_options);
 
 bool fr_args_has(const fr_args *args, const char *long_name);
 /* Last value of an option, or NULL. */

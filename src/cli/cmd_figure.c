@@ -296,13 +296,7 @@ static void print_names(FILE *f, const char *heading, fr_item_kind kind)
 static void print_options(FILE *f, const char *synopsis, bool tables)
 {
     fprintf(f, "usage: %s\n", synopsis);
-    for (size_t i = 0; i < N_FIGURE_OPTIONS; i++) {
-        const fr_option *o = &fr_cli_figure_options[i];
-        if (o->short_name)
-            fprintf(f, "  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
-        else
-            fprintf(f, "      --%-8s %s\n", o->long_name, o->help);
-    }
+    fr_args_print_options(f, fr_cli_figure_options, N_FIGURE_OPTIONS);
     print_names(f, "figures", FR_ITEM_FIGURE);
     if (tables)
         print_names(f, "tables", FR_ITEM_TABLE);

@@ -48,13 +48,7 @@ static void sweep_help(void)
          "refuses is a gap with a note, not an error. Example:\n"
          "  flatride sweep front.ride_rate=20..40kN/m:21 --metric pitch_freq_hz,bounce_freq_hz"
          " -v jaguar -o pitch.png");
-    for (size_t i = 0; i < N_SWEEP_OPTIONS; i++) {
-        const fr_option *o = &fr_cli_sweep_options[i];
-        if (o->short_name)
-            printf("  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
-        else
-            printf("      --%-8s %s\n", o->long_name, o->help);
-    }
+    fr_args_print_options(stdout, fr_cli_sweep_options, N_SWEEP_OPTIONS);
 }
 
 typedef enum { OUT_CSV, OUT_JSON, OUT_PNG } out_format;
@@ -398,13 +392,7 @@ int fr_cmd_merge(int argc, char **argv)
              "output be of the same study (the first field that differs is named). For more\n"
              "shards than a command line holds, list them: printf '%s\\n' part*.csv |\n"
              "flatride merge --inputs - -o study.csv (inputs are read one at a time).");
-        for (size_t i = 0; i < fr_cli_merge_n_options; i++) {
-            const fr_option *o = &fr_cli_merge_options[i];
-            if (o->short_name)
-                printf("  -%c, --%-8s %s\n", o->short_name, o->long_name, o->help);
-            else
-                printf("      --%-8s %s\n", o->long_name, o->help);
-        }
+        fr_args_print_options(stdout, fr_cli_merge_options, fr_cli_merge_n_options);
         return FR_EXIT_OK;
     }
     return run_merge(&a, &err) == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
