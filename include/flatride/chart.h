@@ -52,6 +52,7 @@
 
 #include "flatride/draw.h"
 #include "flatride/status.h"
+#include "flatride/title.h"
 
 typedef struct fr_fontset fr_fontset; /* flatride/text.h */
 
@@ -73,6 +74,10 @@ typedef struct fr_chart_config {
                                  scale x the logical size, fonts, lines and margins alike */
     const char *title;        /* figure title above the panels; NULL or "" = none */
     fr_rgba background;       /* a == 0: white (the light theme) */
+    /* The title as fields (flatride/title.h), kept by the chart (a copy) for whoever composes
+     * it again (a comparison names its vehicles); with title NULL the chart's title is their
+     * one-vehicle form. NULL = none. */
+    const fr_title *title_parts;
 } fr_chart_config;
 
 /* Image pixels of a logical size at a scale (0 = 1): round(lpx x scale) per side. FR_ERR_INPUT
@@ -333,6 +338,8 @@ fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *nam
 
 /* The chart's title ("" when none). */
 const char *fr_chart_title(const fr_chart *chart);
+/* Its fields as the builder gave them (fr_chart_config.title_parts); NULL when it gave none. */
+const fr_title *fr_chart_title_parts(const fr_chart *chart);
 
 /* Small multiples: every panel of every chart stacked top to bottom in a chart of the given
  * logical size at the first chart's scale, each chart's first panel titled with names[i].

@@ -83,13 +83,26 @@ fr_chart *fr_chart_create(const fr_chart_config *cfg, fr_error *err)
     }
     chart->cfg = c;
     chart->cfg.title = NULL;
+    char composed[1024];
+    if (!c.title && given.title_parts) {
+        fr_title_compose(given.title_parts, NULL, composed, sizeof composed);
+        c.title = composed;
+    }
+    bool failed = false;
     if (c.title && *c.title) {
         chart->cfg.title = chart_dup_str(c.title);
-        if (!chart->cfg.title) {
-            free(chart);
-            fr_error_set(err, FR_ERR_NOMEM, "out of memory creating a chart");
-            return NULL;
-        }
+        failed = !chart->cfg.title;
+    }
+    if (given.title_parts) {
+        chart->title_parts = fr_title_dup(given.title_parts);
+        failed = failed || !chart->title_parts;
+    }
+    if (failed) {
+        free((char *)chart->cfg.title);
+        fr_title_free(chart->title_parts);
+        free(chart);
+        fr_error_set(err, FR_ERR_NOMEM, "out of memory creating a chart");
+        return NULL;
     }
     return chart;
 }
@@ -128,6 +141,7 @@ void fr_chart_destroy(fr_chart *chart)
         free(chart->warnings[i]);
     free(chart->warnings);
     free((char *)chart->cfg.title);
+    fr_title_free(chart->title_parts);
     free(chart);
 }
 

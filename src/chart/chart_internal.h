@@ -66,6 +66,7 @@ typedef struct chart_cfg {
 
 struct fr_chart {
     chart_cfg cfg;           /* resolved defaults; title points at a copy */
+    fr_title *title_parts;   /* NULL or a copy (fr_chart_config.title_parts) */
     fr_panel **panels;
     size_t n_panels, cap_panels;
     char **warnings;

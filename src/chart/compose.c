@@ -203,3 +203,8 @@ const char *fr_chart_title(const fr_chart *chart)
 {
     return chart && chart->cfg.title ? chart->cfg.title : "";
 }
+
+const fr_title *fr_chart_title_parts(const fr_chart *chart)
+{
+    return chart ? chart->title_parts : NULL;
+}

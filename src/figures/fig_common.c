@@ -11,6 +11,16 @@ fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error
                            err);
 }
 
+fr_chart *fr_fig_chart_titled(const fr_figure_request *req, const fr_title *title,
+                               fr_error *err)
+{
+    return fr_chart_create(&(fr_chart_config){.width_lpx = req->width_lpx,
+                                              .height_lpx = req->height_lpx,
+                                              .scale = req->scale,
+                                              .title_parts = title},
+                           err);
+}
+
 fr_status fr_fig_finish_table(fr_dataset *data, fr_error *err)
 {
     const fr_error *e = fr_dataset_error(data);

@@ -14,6 +14,10 @@
 
 /* A chart of the requested size and scale with this title (NULL and err set on failure). */
 fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error *err);
+/* The same with the title as fields (flatride/title.h): a title that names the vehicle gives
+ * it as .vehicle, so that a comparison can name every vehicle in its place. */
+fr_chart *fr_fig_chart_titled(const fr_figure_request *req, const fr_title *title,
+                               fr_error *err);
 
 /* Hand c to *chart_out when neither the chart nor the data met an error; otherwise destroy
  * c and return that error. */

@@ -492,11 +492,11 @@ FP_BUILD(fp_build_elevation)
         return st;
     elev e;
     elev_frame(&pp, &r, &g, fp_len_of(v), &e);
-    char title[400];
-    snprintf(title, sizeof title, "%s: side elevation with c.g., spring centre, nodes and "
-                                  "centres of percussion",
-             fr_vehicle_title(v));
-    fr_chart *c = fr_fig_chart(req, title, err);
+    fr_chart *c = fr_fig_chart_titled(
+        req, &(fr_title){.text = "side elevation with c.g., spring centre, nodes and centres of "
+                                 "percussion",
+                         .vehicle = fr_vehicle_title(v)},
+        err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
@@ -530,10 +530,10 @@ FP_BUILD(fp_build_pitch_node)
     const double u = L.factor;
     const double l = r.wheelbase_m / u, lf = pp.cg_to_front_m / u;
     const double fo = g.front_overhang_m / u, ro = g.rear_overhang_m / u;
-    char title[400];
-    snprintf(title, sizeof title, "%s: signed vertical displacement along the body in each principal mode",
-             fr_vehicle_title(v));
-    fr_chart *c = fr_fig_chart(req, title, err);
+    fr_chart *c = fr_fig_chart_titled(
+        req, &(fr_title){.text = "signed vertical displacement along the body in each principal mode",
+                         .vehicle = fr_vehicle_title(v)},
+        err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     char xl[64];

@@ -102,14 +102,15 @@ FP_BUILD(fp_build_flat_ride)
         nr = FR_SWEEP_MAX_VALUES;
 
     char title[400], n1[32], n2[32], n3[32];
-    snprintf(title, sizeof title, "%s: Olley's flat ride, %s %s over a %s %s bump",
-             fr_vehicle_title(v), fr_fmt_fixed(cfg.speed_m_per_s / su.factor, 1, n1, sizeof n1),
+    snprintf(title, sizeof title, "Olley's flat ride, %s %s over a %s %s bump",
+             fr_fmt_fixed(cfg.speed_m_per_s / su.factor, 1, n1, sizeof n1),
              su.name, fr_fmt_fixed(cfg.bump_m / L.small_factor, L.small_factor < 0.01 ? 1 : 0, n2, sizeof n2),
              L.small_name);
+    fr_title parts = {.text = title, .vehicle = fr_vehicle_title(v)};
     fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
                                                       .height_lpx = req->height_lpx,
                                                       .scale = req->scale,
-                                                      .title = title },
+                                                      .title_parts = &parts },
                                   err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
@@ -267,12 +268,12 @@ FP_BUILD(fp_build_flat_ride_speed)
         rms_own[i] *= rad_deg;
     }
     char title[400], n1[32], n2[32];
-    snprintf(title, sizeof title, "%s: front/rear frequency ratio for the flattest ride vs speed",
-             fr_vehicle_title(v));
+    fr_title parts = {.text = "front/rear frequency ratio for the flattest ride vs speed",
+                      .vehicle = fr_vehicle_title(v)};
     fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
                                                       .height_lpx = req->height_lpx,
                                                       .scale = req->scale,
-                                                      .title = title },
+                                                      .title_parts = &parts },
                                   err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;

@@ -80,12 +80,12 @@ FP_BUILD(fp_build_modes)
         return st;
 
     char title[400];
-    snprintf(title, sizeof title, "%s: %s modes", fr_vehicle_title(v),
-             full ? "full-car (7 DOF)" : "half-car (4 DOF)");
+    snprintf(title, sizeof title, "%s modes", full ? "full-car (7 DOF)" : "half-car (4 DOF)");
+    fr_title parts = {.text = title, .vehicle = fr_vehicle_title(v)};
     fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
                                                       .height_lpx = req->height_lpx,
                                                       .scale = req->scale,
-                                                      .title = title },
+                                                      .title_parts = &parts },
                                   err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;

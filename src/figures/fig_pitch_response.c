@@ -91,10 +91,10 @@ static void metrics_scalars(fr_dataset *d, const fr_vehicle *v, const char *pref
 
 /* Three stacked panels sharing time: displacements, body acceleration, travel and tire, in
  * the vehicle's display units (mm, m/s² or in, in/s²). */
-static fr_status response_chart(const fr_figure_request *req, const char *title,
+static fr_status response_chart(const fr_figure_request *req, const fr_title *title,
                                 const fr_response *r, bool half, fr_chart **out, fr_error *err)
 {
-    fr_chart *c = fr_fig_chart(req, title, err);
+    fr_chart *c = fr_fig_chart_titled(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     const size_t n = r->n;
@@ -204,9 +204,10 @@ FP_BUILD(fp_build_step_quarter)
     fr_unit_system sys = fr_vehicle_unit_system(v);
     fr_display_format(fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART), in.height_m, 3, n1,
                       sizeof n1);
-    snprintf(title, sizeof title, "%s: quarter car over a %s road %s", fr_vehicle_title(v), n1,
+    snprintf(title, sizeof title, "quarter car over a %s road %s", n1,
              in.kind == FR_ROAD_STEP ? "step" : "bump");
-    st = response_chart(req, title, &r, false, chart_out, err);
+    st = response_chart(req, &(fr_title){.text = title, .vehicle = fr_vehicle_title(v)}, &r,
+                        false, chart_out, err);
     if (st == FR_OK) {
         metrics_scalars(data, v, "quarter", &r);
         fp_peak_time_scalars(data, "quarter", &r);
@@ -242,9 +243,10 @@ FP_BUILD(fp_build_step_half)
         snprintf(lag, sizeof lag, "both wheels at once");
     else
         snprintf(lag, sizeof lag, "rear %s s later", fr_fmt_fixed(l / in.speed_m_per_s, 3, n3, sizeof n3));
-    snprintf(title, sizeof title, "%s: half car, %s %s at %s (%s)", fr_vehicle_title(v), n1,
+    snprintf(title, sizeof title, "half car, %s %s at %s (%s)", n1,
              in.kind == FR_ROAD_STEP ? "step" : "bump", n2, lag);
-    st = response_chart(req, title, &r, true, chart_out, err);
+    st = response_chart(req, &(fr_title){.text = title, .vehicle = fr_vehicle_title(v)}, &r,
+                        true, chart_out, err);
     if (st == FR_OK) {
         metrics_scalars(data, v, "half", &r);
         add_series(data, "half", &r);
@@ -292,10 +294,11 @@ FP_BUILD(fp_build_random_response)
         return st;
     }
     char title[400], n1[32];
-    snprintf(title, sizeof title, "%s: random road, %s at %s m/s (seed %lu)",
-             fr_vehicle_title(v), roadname, fr_fmt_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
-             in.seed);
-    fr_chart *c = fr_fig_chart(req, title, err);
+    snprintf(title, sizeof title, "random road, %s at %s m/s (seed %lu)", roadname,
+             fr_fmt_fixed(in.speed_m_per_s, 1, n1, sizeof n1), in.seed);
+    fr_chart *c = fr_fig_chart_titled(req, &(fr_title){.text = title,
+                                                       .vehicle = fr_vehicle_title(v)},
+                                      err);
     if (!c) {
         fr_response_free(&rh);
         fr_response_free(&rq);
@@ -473,9 +476,11 @@ FP_BUILD(fp_build_lmv)
     if (st != FR_OK)
         return st;
     char title[400], n1[32], n2[32], n3[32];
-    snprintf(title, sizeof title, "%s: kerb vs laden (%s)", fr_vehicle_title(v),
+    snprintf(title, sizeof title, "kerb vs laden (%s)",
              s.is_lmv ? "a low-mass vehicle" : "not a low-mass vehicle");
-    fr_chart *c = fr_fig_chart(req, title, err);
+    fr_chart *c = fr_fig_chart_titled(req, &(fr_title){.text = title,
+                                                       .vehicle = fr_vehicle_title(v)},
+                                      err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     snprintf(title, sizeof title,

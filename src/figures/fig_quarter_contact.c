@@ -161,12 +161,14 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
         break;
     }
     char title[400], vbuf[32], ylab1[64], ylab2[64];
-    snprintf(title, sizeof title, "Road contact vs %s at %s %s: %s", what_text,
-             fr_fmt_sig(nom.speed_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name,
-             fr_vehicle_title(req->vehicle));
+    snprintf(title, sizeof title, "Road contact vs %s at %s %s", what_text,
+             fr_fmt_sig(nom.speed_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name);
     snprintf(ylab1, sizeof ylab1, "Min. dip length l (%s)", u.length.name);
     snprintf(ylab2, sizeof ylab2, "Max. dip depth d (%s)", u.short_len.name);
-    fr_chart *c = fr_fig_chart(req, title, err);
+    fr_chart *c = fr_fig_chart_titled(req, &(fr_title){.text = title,
+                                                       .vehicle = fr_vehicle_title(req->vehicle),
+                                                       .vehicle_form = FR_VEHICLE_TRAIL},
+                                      err);
     if (!c)
         return err->status;
     char t1[128];

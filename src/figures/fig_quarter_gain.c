@@ -66,10 +66,14 @@ FQ_BUILD(fq_build_gain)
     for (int k = 0; k < 3; k++)
         unwrap_deg(rad[k], N, ph[k]);
 
-    char title[400], buf[3][32];
-    snprintf(title, sizeof title, "Quarter-car transmissibility: %s (" ZETA " = %s)",
-             fr_vehicle_title(req->vehicle), fr_fmt_sig(fr_quarter_damping_ratio(&q), 2, buf[0], 32));
-    fr_chart *c = fr_fig_chart(req, title, err);
+    char detail[64], buf[3][32];
+    snprintf(detail, sizeof detail, " (" ZETA " = %s)",
+             fr_fmt_sig(fr_quarter_damping_ratio(&q), 2, buf[0], 32));
+    fr_chart *c = fr_fig_chart_titled(req, &(fr_title){.text = "Quarter-car transmissibility",
+                                                       .vehicle = fr_vehicle_title(req->vehicle),
+                                                       .vehicle_form = FR_VEHICLE_TRAIL,
+                                                       .detail = detail},
+                                      err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(
@@ -176,9 +180,10 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
     double f[N], lo, hi, g[N];
     fq_gain_grid_covering(req->vehicle, marks, n_marks, f, &lo, &hi);
     fq_units u = fq_units_of(req->vehicle);
-    char title[400];
-    snprintf(title, sizeof title, "%s: %s", fam->title, fr_vehicle_title(req->vehicle));
-    fr_chart *c = fr_fig_chart(req, title, err);
+    fr_chart *c = fr_fig_chart_titled(req, &(fr_title){.text = fam->title,
+                                                       .vehicle = fr_vehicle_title(req->vehicle),
+                                                       .vehicle_form = FR_VEHICLE_TRAIL},
+                                      err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(

@@ -50,14 +50,17 @@ FQ_BUILD(fq_build_imbalance)
         csh[i] = course[i] / u.accel.factor;
     }
     char title[400], b1[32], b2[32], b3[32], xlab[48], y1[64], y2[64];
-    snprintf(title, sizeof title, "Wheel imbalance %s %s at %s %s: %s",
+    snprintf(title, sizeof title, "Wheel imbalance %s %s at %s %s",
              fr_fmt_sig(im.mass_kg / u.mass.factor, 3, b1, sizeof b1), u.mass.name,
              fr_fmt_sig(im.radius_m / u.short_len.factor, 3, b2, sizeof b2),
-             u.short_len.name, fr_vehicle_title(req->vehicle));
+             u.short_len.name);
     snprintf(xlab, sizeof xlab, "Vehicle speed (%s)", u.speed.name);
     snprintf(y1, sizeof y1, "Axle force F = m r \xcf\x89\xc2\xb2 (%s)", u.force.name);
     snprintf(y2, sizeof y2, "Sprung acceleration (%s)", u.accel.name);
-    fr_chart *c = fr_fig_chart(req, title, err);
+    fr_chart *c = fr_fig_chart_titled(req, &(fr_title){.text = title,
+                                                       .vehicle = fr_vehicle_title(req->vehicle),
+                                                       .vehicle_form = FR_VEHICLE_TRAIL},
+                                      err);
     if (!c)
         return err->status;
     fr_panel *p1 = fr_chart_add_panel(

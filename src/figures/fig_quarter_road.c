@@ -119,9 +119,12 @@ FQ_BUILD(fq_build_accel_psd)
     hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
     fr_linspace(lo, hi, N, f);
     char title[400];
-    snprintf(title, sizeof title, "Sprung mass acceleration spectrum, Gillespie %s road: %s",
-             s.road_smooth ? "smooth" : "rough", fr_vehicle_title(req->vehicle));
-    fr_chart *c = fr_fig_chart(req, title, err);
+    snprintf(title, sizeof title, "Sprung mass acceleration spectrum, Gillespie %s road",
+             s.road_smooth ? "smooth" : "rough");
+    fr_chart *c = fr_fig_chart_titled(req, &(fr_title){.text = title,
+                                                       .vehicle = fr_vehicle_title(req->vehicle),
+                                                       .vehicle_form = FR_VEHICLE_TRAIL},
+                                      err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(

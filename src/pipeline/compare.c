@@ -3,32 +3,26 @@
  * has no common axes (line art, or axes that differ between the vehicles). */
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "flatride/chart.h"
 #include "flatride/dataset.h"
 #include "flatride/pipeline.h"
+#include "flatride/title.h"
 #include "flatride/vehicle.h"
 
-/* The figure's title without the first vehicle's name, then the vehicles compared:
- * "Quarter-car transmissibility: A (zeta = 0.3)" -> "Quarter-car transmissibility: A vs B". */
-static void compare_title(const char *title, const char *vehicle_title,
-                          const char *const *names, size_t n, bool list_names, char *out,
-                          size_t out_size)
+/* The figure's title for the vehicles compared, composed from the first chart's fields with
+ * the names in the vehicle's place: "Quarter-car transmissibility: A (zeta = 0.3)" is drawn
+ * as "Quarter-car transmissibility: A vs B"; stacked (list_names false), the names are the
+ * panels' and the title names none. A chart given only a plain title keeps it as its text. */
+static void compare_title(const fr_chart *first, const char *const *names, size_t n,
+                          bool list_names, char *out, size_t out_size)
 {
-    char rest[512];
-    const char *at = vehicle_title[0] ? strstr(title, vehicle_title) : NULL;
-    size_t vl = strlen(vehicle_title);
-    if (at == title && strncmp(title + vl, ": ", 2) == 0)
-        snprintf(rest, sizeof rest, "%s", title + vl + 2);     /* "A: what" */
-    else if (at && at - title >= 2 && strncmp(at - 2, ": ", 2) == 0)
-        snprintf(rest, sizeof rest, "%.*s", (int)(at - title - 2), title); /* "what: A ..." */
-    else
-        snprintf(rest, sizeof rest, "%s", title);
-    size_t used = (size_t)snprintf(out, out_size, "%s", rest);
-    for (size_t i = 0; list_names && i < n && used < out_size; i++)
-        used += (size_t)snprintf(out + used, out_size - used, "%s%s", i ? " vs " : ": ",
-                                 names[i]);
+    const fr_title *parts = fr_chart_title_parts(first);
+    fr_title plain = {.text = fr_chart_title(first)};
+    fr_title_compose(parts ? parts : &plain,
+                     &(fr_title_options){.course_ref = true, .vehicle = list_names,
+                                         .vehicles = names, .n_vehicles = n},
+                     out, out_size);
 }
 
 fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
@@ -84,8 +78,7 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
         if (overlaid)
             *overlaid = overlay;
         char title[1024];
-        compare_title(fr_chart_title(charts[0]), fr_vehicle_title(vehicles[0]), names, n,
-                      overlay, title, sizeof title);
+        compare_title(charts[0], names, n, overlay, title, sizeof title);
         if (overlay) {
             c = fr_chart_overlay((const fr_chart *const *)charts, names, n, title, err);
         } else {

@@ -1,0 +1,108 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Titles composed from their fields (flatride/title.h): the one place that decides how a
+ * course reference and a vehicle's name join the words. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flatride/title.h"
+
+typedef struct out_buf {
+    char *p;
+    size_t size, len; /* len counts every byte asked for, as snprintf */
+} out_buf;
+
+static void put(out_buf *b, const char *s)
+{
+    if (!s)
+        return;
+    size_t n = strlen(s);
+    if (b->size && b->len + 1 < b->size) {
+        size_t room = b->size - 1 - b->len;
+        memcpy(b->p + b->len, s, n < room ? n : room);
+    }
+    b->len += n;
+}
+
+static bool has(const char *s)
+{
+    return s && *s;
+}
+
+size_t fr_title_compose(const fr_title *t, const fr_title_options *o, char *out,
+                        size_t out_size)
+{
+    fr_title_options all = {.course_ref = true, .vehicle = true};
+    if (!o)
+        o = &all;
+    out_buf b = {.p = out, .size = out_size};
+    bool compare = o->vehicles && o->n_vehicles > 0;
+    bool own_vehicle = o->vehicle && !compare && has(t->vehicle);
+    bool ref = o->course_ref && has(t->ref);
+    if (own_vehicle && t->vehicle_form == FR_VEHICLE_LEAD) {
+        put(&b, t->vehicle);
+        put(&b, ": ");
+    }
+    if (ref && t->ref_form == FR_REF_LEAD) {
+        put(&b, t->ref);
+        put(&b, ": ");
+    }
+    put(&b, t->text);
+    if (ref && t->ref_form == FR_REF_PAREN) {
+        put(&b, " (");
+        put(&b, t->ref);
+        put(&b, ")");
+    } else if (ref && t->ref_form == FR_REF_COMMA) {
+        put(&b, ", ");
+        put(&b, t->ref);
+    }
+    put(&b, t->after);
+    if (own_vehicle && t->vehicle_form == FR_VEHICLE_TRAIL) {
+        put(&b, ": ");
+        put(&b, t->vehicle);
+        put(&b, t->detail);
+    }
+    for (size_t i = 0; compare && o->vehicle && i < o->n_vehicles; i++) {
+        put(&b, i ? " vs " : ": ");
+        put(&b, o->vehicles[i]);
+    }
+    if (out_size)
+        out[b.len < out_size ? b.len : out_size - 1] = '\0';
+    return b.len;
+}
+
+/* Copy s to *at and advance it; NULL stays NULL. */
+static const char *keep(const char *s, char **at)
+{
+    if (!s)
+        return NULL;
+    size_t n = strlen(s) + 1;
+    memcpy(*at, s, n);
+    const char *kept = *at;
+    *at += n;
+    return kept;
+}
+
+fr_title *fr_title_dup(const fr_title *t)
+{
+    const char *parts[] = {t->text, t->ref, t->after, t->vehicle, t->detail};
+    size_t bytes = sizeof(fr_title);
+    for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
+        bytes += parts[i] ? strlen(parts[i]) + 1 : 0;
+    fr_title *copy = malloc(bytes);
+    if (!copy)
+        return NULL;
+    char *at = (char *)(copy + 1);
+    *copy = *t;
+    copy->text = keep(t->text, &at);
+    copy->ref = keep(t->ref, &at);
+    copy->after = keep(t->after, &at);
+    copy->vehicle = keep(t->vehicle, &at);
+    copy->detail = keep(t->detail, &at);
+    return copy;
+}
+
+void fr_title_free(fr_title *t)
+{
+    free(t);
+}
