@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "flatride/status.h"
+#include "flatride/title.h"
 
 typedef struct fr_vehicle fr_vehicle; /* flatride/vehicle.h */
 typedef struct fr_chart fr_chart;     /* flatride/chart.h */
@@ -40,7 +41,11 @@ typedef struct fr_report_place {
 typedef struct fr_figure_def {
     const char *name;            /* "gain", "elevation", "frequencies", ... */
     fr_item_kind kind;
-    const char *summary;         /* one line for `flatride list` */
+    /* One line for `flatride list` and the report's captions: its words and, as a field of
+     * its own, the course reference it cites (a review composes it without). */
+    fr_title summary;
+    const char *list_note;       /* said after the summary only by `flatride list` ("; its
+                                  * data holds ..."); NULL = none */
     int width_lpx, height_lpx;   /* standard logical size (figures) */
     const char *default_vehicle; /* built-in vehicle the course uses for this item */
     /* FR_OK when the vehicle has what this item needs; otherwise FR_ERR_INPUT and a one-line
@@ -53,6 +58,9 @@ typedef struct fr_figure_def {
     fr_report_place report;      /* its section of the report */
     bool not_in_report;          /* benchmark and showcase entries: never in a report */
 } fr_figure_def;
+
+/* The summary as the reader is shown it: with its course reference or (a review) without. */
+size_t fr_figure_summary(const fr_figure_def *def, bool course_ref, char *out, size_t out_size);
 
 size_t fr_catalogue_count(void);
 const fr_figure_def *fr_catalogue_at(size_t i);

@@ -230,8 +230,10 @@ static fr_status write_vector(session *s, const fr_item_request *req, fr_out_for
                                   NULL, err);
     if (st != FR_OK)
         return st;
-    char title[256];
-    snprintf(title, sizeof title, "%s: %s", req->def->name, req->def->summary);
+    char title[768], summary[512];
+    fr_figure_summary(req->def, true, summary, sizeof summary);
+    snprintf(title, sizeof title, "%s: %s%s", req->def->name, summary,
+             req->def->list_note ? req->def->list_note : "");
     const fr_vector_options opts = {.title = title,
                                     .creator = "flatride " FLATRIDE_VERSION,
                                     .date_utc = has_date ? date : NULL};

@@ -56,8 +56,11 @@ int fr_cmd_list(int argc, char **argv)
         printf("%s%s:\n", g ? "\n" : "", groups[g].heading);
         for (size_t i = 0; i < fr_catalogue_count(); i++) {
             const fr_figure_def *d = fr_catalogue_at(i);
+            char summary[512];
+            fr_figure_summary(d, true, summary, sizeof summary);
             if (d->kind == groups[g].kind)
-                printf("  %-18s %s (default vehicle: %s)\n", d->name, d->summary,
+                printf("  %-18s %s%s (default vehicle: %s)\n", d->name, summary,
+                       d->list_note ? d->list_note : "",
                        d->default_vehicle ? d->default_vehicle : "course");
         }
     }

@@ -17,6 +17,12 @@ static const part_fn parts[] = {
     fr_figures_part_demo,
 };
 
+size_t fr_figure_summary(const fr_figure_def *def, bool course_ref, char *out, size_t out_size)
+{
+    return fr_title_compose(&def->summary, &(fr_title_options){.course_ref = course_ref}, out,
+                            out_size);
+}
+
 size_t fr_catalogue_count(void)
 {
     size_t total = 0;

@@ -7,6 +7,11 @@
 
 #include "flatride/figures.h"
 
+/* A catalogue summary with the course reference it cites, as fields (flatride/title.h):
+ * FIG("gain-unsprung", FR_SUMMARY_REF("road gain for several unsprung masses", "slide 53"), ...) */
+#define FR_SUMMARY_REF(text_, ref_) text_, .ref = ref_
+#define FR_SUMMARY_LEAD_REF(text_, ref_) text_, .ref = ref_, .ref_form = FR_REF_LEAD
+
 const fr_figure_def *fr_figures_part_quarter(size_t *count);  /* fig_quarter.h */
 const fr_figure_def *fr_figures_part_pitch(size_t *count);    /* fig_pitch.h */
 const fr_figure_def *fr_figures_part_basic(size_t *count);    /* bench-gain */

@@ -81,7 +81,7 @@ const fr_figure_def *fr_figures_part_basic(size_t *count)
     static const fr_figure_def defs[] = {
         {.name = "bench-gain",
          .kind = FR_ITEM_FIGURE,
-         .summary = "standard benchmark chart: road gain for three damping ratios",
+         .summary = {.text = "standard benchmark chart: road gain for three damping ratios"},
          .width_lpx = 1600,
          .height_lpx = 1000,
          .default_vehicle = "course",

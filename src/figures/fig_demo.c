@@ -181,7 +181,7 @@ const fr_figure_def *fr_demo_figure(void)
     static const fr_figure_def def = {
         .name = "demo",
         .kind = FR_ITEM_FIGURE,
-        .summary = "chart features: log axis, styles, markers, y2, bands, annotations, drawing",
+        .summary = {.text = "chart features: log axis, styles, markers, y2, bands, annotations, drawing"},
         .width_lpx = 1600,
         .height_lpx = 1000,
         .default_vehicle = "course",

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "catalogue_parts.h"
 #include "fig_pitch.h"
 #include "flatride/display_units.h"
 #include "flatride/multidof.h"
@@ -99,32 +100,43 @@ void fp_mode_shape(double z_m, double theta_rad, double lf_disp, double si_per_d
 }
 
 #define FIG(nm, sum, fn, veh, app, w, h, sec, ord)                                         \
-    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_lpx = w, .height_lpx = h,         \
+    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = {.text = sum}, .width_lpx = w, .height_lpx = h,         \
      .default_vehicle = veh, .applies = app, .build = fn, .report = {sec, ord}}
+/* with a remark only `flatride list` makes */
+#define FIG_NOTE(nm, sum, note, fn, veh, app, w, h, sec, ord)                              \
+    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = {.text = sum}, .list_note = note, .width_lpx = w,     \
+     .height_lpx = h, .default_vehicle = veh, .applies = app, .build = fn, .report = {sec, ord}}
 #define TAB(nm, sum, fn, veh, app, sec, ord)                                               \
-    {.name = nm, .kind = FR_ITEM_TABLE, .summary = sum, .default_vehicle = veh,                \
+    {.name = nm, .kind = FR_ITEM_TABLE, .summary = {.text = sum}, .default_vehicle = veh,                \
      .applies = app, .build = fn, .report = {sec, ord}}
 
 static const fr_figure_def k_defs[] = {
-    TAB("bounce-pitch", "bounce/pitch: a, b, c, DI, principal modes exact and approximate, nodes, "
-                        "spring centre, centres of percussion (slides 97-101)",
+    TAB("bounce-pitch",
+        FR_SUMMARY_REF("bounce/pitch: a, b, c, DI, principal modes exact and approximate, "
+                       "nodes, spring centre, centres of percussion", "slides 97-101"),
         fp_build_bounce_pitch, "jaguar", fp_applies_pitch, "pitch", 1),
     TAB("olley-criteria", "Olley's criteria for a good ride, pass/fail with the numbers",
         fp_build_olley_criteria, "jaguar", fp_applies_pitch, "olley", 3),
-    FIG("elevation", "side elevation with c.g., axles, spring centre, nodes and centres of "
-                     "percussion H, J (slide 102)",
+    FIG("elevation",
+        FR_SUMMARY_REF("side elevation with c.g., axles, spring centre, nodes and centres of "
+                       "percussion H, J", "slide 102"),
         fp_build_elevation, "jaguar", fp_applies_elevation, 1600, 1000, "pitch", 2),
-    FIG("pitch-node", "signed vertical displacement along the body in each principal mode (slide 104)",
+    FIG("pitch-node",
+        FR_SUMMARY_REF("signed vertical displacement along the body in each principal mode",
+                       "slide 104"),
         fp_build_pitch_node, "jaguar", fp_applies_pitch, 1600, 1000, "pitch", 3),
-    FIG("flat-ride", "Olley's flat ride: zf - zr and pitch over a bump for several front/rear "
-                     "frequency ratios (slides 108-110)",
+    FIG("flat-ride",
+        FR_SUMMARY_REF("Olley's flat ride: zf - zr and pitch over a bump for several front/rear "
+                       "frequency ratios", "slides 108-110"),
         fp_build_flat_ride, "jaguar", fp_applies_pitch, 1600, 1000, "olley", 1),
     FIG("flat-ride-speed", "the front/rear frequency ratio that minimises RMS pitch, vs speed",
         fp_build_flat_ride_speed, "jaguar", fp_applies_pitch, 1600, 1000, "olley", 2),
-    FIG("modes", "full-car (or half-car) modes: frequencies and modal participation; its data "
-                 "holds the table of undamped and damped modes",
-        fp_build_modes, "lightcar", fp_applies_half, 1600, 1000, "modes", 1),
-    FIG("step-quarter", "quarter-car response to a road step (seed 003)", fp_build_step_quarter,
+    /* the list says where the mode tables are; the report shows them */
+    FIG_NOTE("modes", "full-car (or half-car) modes: frequencies and modal participation",
+             "; its data holds the table of undamped and damped modes",
+             fp_build_modes, "lightcar", fp_applies_half, 1600, 1000, "modes", 1),
+    FIG("step-quarter", FR_SUMMARY_REF("quarter-car response to a road step", "seed 003"),
+        fp_build_step_quarter,
         "sedan", fp_applies_quarter, 1600, 1000, "step", 1),
     FIG("step-half", "half-car response to a road step, rear wheel delayed by l/V",
         fp_build_step_half, "sedan", fp_applies_half, 1600, 1000, "step", 2),

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "catalogue_parts.h"
 #include "fig_common.h"
 #include "fig_quarter.h"
 #include "flatride/display_units.h"
@@ -116,10 +117,10 @@ void fq_gain_grid_covering(const fr_vehicle *v, const double *marks, size_t n, d
 }
 
 #define FIG(nm, sum, fn, veh, app, sec, ord)                                               \
-    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = sum, .width_lpx = 1600, .height_lpx = 1000,   \
+    {.name = nm, .kind = FR_ITEM_FIGURE, .summary = {.text = sum}, .width_lpx = 1600, .height_lpx = 1000,   \
      .default_vehicle = veh, .applies = app, .build = fn, .report = {sec, ord}}
 #define TAB(nm, sum, fn, veh, app, sec, ord)                                               \
-    {.name = nm, .kind = FR_ITEM_TABLE, .summary = sum, .default_vehicle = veh,                \
+    {.name = nm, .kind = FR_ITEM_TABLE, .summary = {.text = sum}, .default_vehicle = veh,                \
      .applies = app, .build = fn, .report = {sec, ord}}
 
 static const fr_figure_def k_defs[] = {
@@ -127,29 +128,30 @@ static const fr_figure_def k_defs[] = {
         fq_build_frequencies, "course", fq_applies_quarter, "quarter", 1),
     FIG("gain", "road, axle and body gains of the quarter car, natural frequencies marked",
         fq_build_gain, "course", fq_applies_quarter, "trans", 1),
-    FIG("contact-unsprung", "road contact: l_min and d_max vs unsprung weight (slides 28, 31)",
+    FIG("contact-unsprung", FR_SUMMARY_REF("road contact: l_min and d_max vs unsprung weight", "slides 28, 31"),
         fq_build_contact_unsprung, "slide28", fq_applies_contact, "holding", 2),
-    FIG("contact-spring", "road contact: l_min and d_max vs spring rate (slides 29, 32)",
+    FIG("contact-spring", FR_SUMMARY_REF("road contact: l_min and d_max vs spring rate", "slides 29, 32"),
         fq_build_contact_spring, "slide28", fq_applies_contact, "holding", 3),
-    FIG("contact-sprung", "road contact: l_min and d_max vs sprung weight (slides 30, 33)",
+    FIG("contact-sprung", FR_SUMMARY_REF("road contact: l_min and d_max vs sprung weight", "slides 30, 33"),
         fq_build_contact_sprung, "slide28", fq_applies_contact, "holding", 4),
-    TAB("contact-table", "slide 28: road contact parameters as the unsprung weight varies",
+    TAB("contact-table",
+        FR_SUMMARY_LEAD_REF("road contact parameters as the unsprung weight varies", "slide 28"),
         fq_build_contact_table, "slide28", fq_applies_contact, "holding", 1),
     FIG("road-psd", "road elevation PSD: ISO 8608 classes A-H and Gillespie rough/smooth",
         fq_build_road_psd, "course", NULL, "road", 1),
-    FIG("accel-psd", "sprung acceleration spectra at several speeds (slides 51-52)",
+    FIG("accel-psd", FR_SUMMARY_REF("sprung acceleration spectra at several speeds", "slides 51-52"),
         fq_build_accel_psd, "course", fq_applies_quarter, "road", 3),
-    FIG("gain-unsprung", "road gain for several unsprung masses (slide 53)",
+    FIG("gain-unsprung", FR_SUMMARY_REF("road gain for several unsprung masses", "slide 53"),
         fq_build_gain_unsprung, "course", fq_applies_quarter, "trans", 2),
-    FIG("gain-mass-ratio", "road gain for several mass ratios mus/ms (slide 54)",
+    FIG("gain-mass-ratio", FR_SUMMARY_REF("road gain for several mass ratios mus/ms", "slide 54"),
         fq_build_gain_mass_ratio, "course", fq_applies_quarter, "trans", 3),
-    FIG("gain-spring-ratio", "road gain for several spring ratios kt/ks (slide 56)",
+    FIG("gain-spring-ratio", FR_SUMMARY_REF("road gain for several spring ratios kt/ks", "slide 56"),
         fq_build_gain_spring_ratio, "course", fq_applies_quarter, "trans", 4),
-    FIG("gain-damping", "road gain for several damping ratios (slides 57-58)",
+    FIG("gain-damping", FR_SUMMARY_REF("road gain for several damping ratios", "slides 57-58"),
         fq_build_gain_damping, "course", fq_applies_quarter, "trans", 5),
-    FIG("gain-tire-damping", "road gain with tire damping ct = 0 ... 0.2 cs (slides 59-61)",
+    FIG("gain-tire-damping", FR_SUMMARY_REF("road gain with tire damping ct = 0 ... 0.2 cs", "slides 59-61"),
         fq_build_gain_tire_damping, "course", fq_applies_quarter, "trans", 6),
-    FIG("imbalance", "wheel imbalance: axle force and sprung response vs speed (slides 66-68)",
+    FIG("imbalance", FR_SUMMARY_REF("wheel imbalance: axle force and sprung response vs speed", "slides 66-68"),
         fq_build_imbalance, "course", fq_applies_quarter, "imbalance", 1),
     FIG("road-profile", "seeded random road profile of the ISO class and its estimated PSD",
         fq_build_road_profile, "course", NULL, "road", 2),

@@ -309,8 +309,9 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 continue;
             }
             progress(o, def->name);
-            char summary[1024];
-            rp_reader_text(def->summary, summary, sizeof summary, review);
+            char said[1024], summary[1024];
+            fr_figure_summary(def, !review, said, sizeof said); /* the review cites no slides */
+            rp_reader_text(said, summary, sizeof summary, review);
             fr_dataset *data[2] = {NULL, NULL};
             bool draw = def->kind == FR_ITEM_FIGURE;
             fr_item_request req = {.def = def, .vehicle = o->base, .width_lpx = FIGURE_WIDTH_LPX,

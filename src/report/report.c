@@ -23,12 +23,13 @@
 #include "flatride_config.h"
 #include "report_private.h"
 
-typedef fr_status (*worked_fn)(const fr_vehicle *v, fr_mval *section, fr_error *err);
+typedef fr_status (*worked_fn)(const fr_vehicle *v, bool course_ref, fr_mval *section,
+                               fr_error *err);
 
 typedef struct section_def {
     const char *id;
     const char *heading;
-    const char *intro;
+    fr_title intro; /* text NULL: said for the vehicle (modes_intro) */
     worked_fn worked;
 } section_def;
 
@@ -36,50 +37,52 @@ typedef struct section_def {
  * (fr_figure_def.report); entries of no section here go into "Further figures". */
 static const section_def plan[] = {
     {"quarter", "Natural frequencies and damping",
-     "The quarter car - one corner's share of the body on its spring and damper, the wheel on "
-     "its tire - sets the ride frequency the rest of the course builds on.",
+     {.text = "The quarter car - one corner's share of the body on its spring and damper, the "
+              "wheel on its tire - sets the ride frequency the rest of the course builds on."},
      rp_worked_quarter},
     {"shock", "Road shock",
-     "How hard a step in the road hits the body: the course's spring-only estimate beside the "
-     "full two-mass answer.",
+     {.text = "How hard a step in the road hits the body: the course's spring-only estimate "
+              "beside the full two-mass answer."},
      rp_worked_shock},
     {"holding", "Road holding",
-     "A wheel that leaves the road cannot steer or brake. The shortest road wavelength l the "
-     "wheel can follow and the deepest dip d it can follow measure how well the tire stays in "
-     "contact as the unsprung weight, spring rate and sprung weight change (slide 28).",
+     {.text = "A wheel that leaves the road cannot steer or brake. The shortest road wavelength l "
+              "the wheel can follow and the deepest dip d it can follow measure how well the tire "
+              "stays in contact as the unsprung weight, spring rate and sprung weight change",
+      .ref = "slide 28", .after = "."},
      NULL},
     {"trans", "Transmissibility",
-     "The gains from road, axle and body inputs to the body show where the suspension "
-     "isolates and where it amplifies: the body resonance near the ride frequency, wheel hop "
-     "near 10 Hz, and isolation above.",
+     {.text = "The gains from road, axle and body inputs to the body show where the suspension "
+              "isolates and where it amplifies: the body resonance near the ride frequency, wheel "
+              "hop near 10 Hz, and isolation above."},
      NULL},
     {"road", "Road roughness and ride comfort",
-     "A road is a random profile with a falling spectrum. Passed through the suspension's gain "
-     "it gives the body's acceleration spectrum, whose frequency-weighted RMS (ISO 2631-1) "
-     "decides how comfortable the ride is.",
+     {.text = "A road is a random profile with a falling spectrum. Passed through the "
+              "suspension's gain it gives the body's acceleration spectrum, whose "
+              "frequency-weighted RMS (ISO 2631-1) decides how comfortable the ride is."},
      NULL},
     {"imbalance", "Wheel imbalance",
-     "An out-of-balance wheel forces the axle once per revolution; the force grows with the "
-     "square of speed and the body feels it through the axle gain.",
+     {.text = "An out-of-balance wheel forces the axle once per revolution; the force grows with "
+              "the square of speed and the body feels it through the axle gain."},
      NULL},
     {"pitch", "Bounce and pitch",
-     "Front and rear springs couple bounce and pitch. The principal modes, their nodes, the "
-     "spring centre and the conjugate centres of percussion tell where on the car the ride is "
-     "best and how the two motions interact.",
+     {.text = "Front and rear springs couple bounce and pitch. The principal modes, their nodes, "
+              "the spring centre and the conjugate centres of percussion tell where on the car "
+              "the ride is best and how the two motions interact."},
      rp_worked_pitch},
     {"olley", "Olley's flat ride",
-     "The front wheels meet a bump first. If the rear then oscillates faster, it catches up "
-     "and the body bounces flat instead of pitching: Olley's rule of a softer front.",
+     {.text = "The front wheels meet a bump first. If the rear then oscillates faster, it catches "
+              "up and the body bounces flat instead of pitching: Olley's rule of a softer front."},
      NULL},
     {"modes", "Full-car modes",
-     NULL, /* said for the vehicle: a half car has no roll (modes_intro) */
+     {.text = NULL}, /* said for the vehicle: a half car has no roll (modes_intro) */
      NULL},
     {"step", "Step responses",
-     "Time responses of the quarter car and half car to a road step, a bump and a random road, "
-     "with the peaks a designer checks.",
+     {.text = "Time responses of the quarter car and half car to a road step, a bump and a random "
+              "road, with the peaks a designer checks."},
      NULL},
     {"lmv", "Low-mass vehicle",
-     "A light car's ride changes with its load more than a heavy one's: kerb against laden.",
+     {.text = "A light car's ride changes with its load more than a heavy one's: kerb against "
+              "laden."},
      NULL},
 };
 
@@ -350,16 +353,19 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     fr_mval *items = fr_mval_list(), *refs = fr_mval_list(), *notes = fr_mval_list();
     fr_mval_set_string(sec, "id", sd->id);
     fr_mval_set_string(sec, "heading", sd->heading);
-    if (sd->intro)
-        fr_mval_set_string(sec, "intro", sd->intro);
-    else if (strcmp(sd->id, "modes") == 0)
+    char intro[1024];
+    if (sd->intro.text) {
+        fr_title_compose(&sd->intro, &(fr_title_options){.course_ref = !b->review}, intro,
+                         sizeof intro);
+        fr_mval_set_string(sec, "intro", intro);
+    } else if (strcmp(sd->id, "modes") == 0)
         fr_mval_set_string(sec, "intro", modes_intro(v));
     char reason[FR_ERROR_MESSAGE_MAX] = "";
     bool has_worked = false;
     if (sd->worked) {
         fr_error werr = {0};
         double t0 = rp_now_ms();
-        fr_status st = sd->worked(v, sec, &werr);
+        fr_status st = sd->worked(v, !b->review, sec, &werr);
         b->stats.compute_ms += rp_now_ms() - t0;
         if (st == FR_OK)
             has_worked = true;
@@ -764,9 +770,9 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     }
     first[n_plan + 1] = n_all;
 
-    static const section_def further = {"other", "Further figures",
-                                        "Other figures of the catalogue for this vehicle.",
-                                        NULL};
+    static const section_def further = {
+        "other", "Further figures", {.text = "Other figures of the catalogue for this vehicle."},
+        NULL};
     /* The items the sections will build, in their order, for the model thread (only those
      * that apply: the plan asked each once). */
     const fr_figure_def **order = calloc(n_all + 1, sizeof *order);

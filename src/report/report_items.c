@@ -348,8 +348,8 @@ static void add_ref(fr_mval *refs, const char *label, const char *anchor, const 
 /* The dataset's tables as numbered report tables (a table item without tables of its own
  * shows its scalars instead; a figure shows its tables, if any, after the picture). */
 static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *ds,
-                       const char *summary, const char *csv_href, bool scalars_if_none,
-                       fr_mval *items, fr_mval *refs)
+                       const char *said, const char *summary, const char *csv_href,
+                       bool scalars_if_none, fr_mval *items, fr_mval *refs)
 {
     size_t nt = fr_dataset_table_count(ds);
     if (nt == 0 && !scalars_if_none)
@@ -389,7 +389,7 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
         /* One table: the item's summary; several (or a figure's): each one's own title. */
         char what[512];
         snprintf(what, sizeof what, "%s",
-                 nt > 1 || def->kind == FR_ITEM_FIGURE ? fr_dataset_table_title(ds, t) : def->summary);
+                 nt > 1 || def->kind == FR_ITEM_FIGURE ? fr_dataset_table_title(ds, t) : said);
         char *si_note = strstr(what, ", SI: "); /* a matrix: its caption names the units shown */
         if (si_note && rp_matrix_table(fr_dataset_table_name(ds, t)))
             *si_note = '\0';
@@ -401,12 +401,10 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
 fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, fr_mval *refs,
                         fr_error *err)
 {
-    char stem[96], summary[512];
+    char stem[96], said[512], summary[512];
     slug(def->name, stem, sizeof stem);
-    rp_sentence(def->summary, summary, sizeof summary);
-    char *semi = strstr(summary, "; its data"); /* list-only remarks stay out of captions */
-    if (semi)
-        *semi = '\0';
+    fr_figure_summary(def, !b->review, said, sizeof said); /* the review cites no slides */
+    rp_sentence(said, summary, sizeof summary);
     bool is_figure = def->kind == FR_ITEM_FIGURE;
     if (is_figure && b->progress) {
         fprintf(stderr, "\rflatride: figure %zu of %zu (%s)\033[K", ++b->progress_i,
@@ -501,11 +499,12 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
             if (rp_finding(b->vehicle, def->name, ds, b->review, finding, sizeof finding))
                 fr_mval_set_string(it, "finding", finding);
             fr_mval_append(items, it);
-            add_ref(refs, label, anchor, "shows", def->summary);
+            add_ref(refs, label, anchor, "shows", said);
         }
     }
     if (st == FR_OK)
-        add_tables(b, def, ds, summary, fr_strbuf_cstr(&csv_link), !is_figure, items, refs);
+        add_tables(b, def, ds, said, summary, fr_strbuf_cstr(&csv_link), !is_figure, items,
+                   refs);
     fr_strbuf_free(&csv_link);
     if (st == FR_OK && b->writer && dl) {
         size_t n = svg.len;

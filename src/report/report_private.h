@@ -140,10 +140,14 @@ void rp_lower_first(char *text);
 
 /* ---- the worked numbers, straight from the model (report_worked.c) ---- */
 /* Each fills `section` (an object of the report context) with paragraphs, equations and a
- * headline, or returns FR_ERR_INPUT with the reason the vehicle cannot have it. */
-fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err);
-fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err);
-fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err);
+ * headline, or returns FR_ERR_INPUT with the reason the vehicle cannot have it. course_ref:
+ * the text cites the course's slides (the course profile; a review cites none). */
+fr_status rp_worked_quarter(const fr_vehicle *v, bool course_ref, fr_mval *section,
+                           fr_error *err);
+fr_status rp_worked_shock(const fr_vehicle *v, bool course_ref, fr_mval *section,
+                           fr_error *err);
+fr_status rp_worked_pitch(const fr_vehicle *v, bool course_ref, fr_mval *section,
+                           fr_error *err);
 
 /* A paragraph's inline equation: MathML the report itself wrote, between these markers; the
  * rest of the text is plain. rp_para_html gives the paragraph as HTML (text escaped). */

@@ -12,6 +12,7 @@
 
 #include "flatride/pitch.h"
 #include "flatride/quarter.h"
+#include "flatride/title.h"
 #include "flatride/vehicle.h"
 #include "flatride/units.h"
 #include "report_private.h"
@@ -104,8 +105,10 @@ static worked start(fr_mval *section, const char *title)
 
 #define SI(kind, value, buf) rp_fmt_si(v, kind, value, 4, buf, sizeof buf)
 
-fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err)
+fr_status rp_worked_quarter(const fr_vehicle *v, bool course_ref, fr_mval *section,
+                           fr_error *err)
 {
+    (void)course_ref; /* the quarter car's example cites no slide */
     fr_quarter_car q;
     fr_quarter_freqs f;
     if (fr_vehicle_quarter_car(v, &q, err) != FR_OK || fr_quarter_frequencies(&q, &f, err) != FR_OK)
@@ -192,7 +195,8 @@ fr_status rp_worked_quarter(const fr_vehicle *v, fr_mval *section, fr_error *err
     return FR_OK;
 }
 
-fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err)
+fr_status rp_worked_shock(const fr_vehicle *v, bool course_ref, fr_mval *section,
+                           fr_error *err)
 {
     fr_quarter_car q;
     if (fr_vehicle_quarter_car(v, &q, err) != FR_OK)
@@ -209,12 +213,16 @@ fr_status rp_worked_shock(const fr_vehicle *v, fr_mval *section, fr_error *err)
     rp_fmt(s.course_accel_m_per_s2 / FR_G_M_PER_S2, 3, g1, sizeof g1);
     rp_fmt(s.peak_accel_m_per_s2 / FR_G_M_PER_S2, 3, g2, sizeof g2);
     rp_fmt_si(v, FR_KIND_TIME, s.peak_time_s, 3, t, sizeof t);
-    snprintf(text, sizeof text,
-             "A step of %s in the road (slides 23-25). The course's one-mass formula, "
-             MATH_IN(M_SUB("a", "max") "<mo>=</mo><mfrac><mrow>" KS "<mi>h</mi></mrow>" MS
-                     "</mfrac>") ", gives the "
-             "largest body acceleration the spring alone can produce; the two-mass model, with "
-             "its damper and tire, gives the peak the body actually sees.", h);
+    char opening[128];
+    snprintf(opening, sizeof opening, "A step of %s in the road", h);
+    fr_title_compose(
+        &(fr_title){.text = opening, .ref = "slides 23-25",
+                    .after = ". The course's one-mass formula, "
+                    MATH_IN(M_SUB("a", "max") "<mo>=</mo><mfrac><mrow>" KS "<mi>h</mi></mrow>" MS
+                            "</mfrac>") ", gives the "
+                    "largest body acceleration the spring alone can produce; the two-mass "
+                    "model, with its damper and tire, gives the peak the body actually sees."},
+        &(fr_title_options){.course_ref = course_ref}, text, sizeof text);
     para(section, text);
     worked w = start(section, "Road shock for a step");
     char note[160];
@@ -242,7 +250,8 @@ static void node_phrase(const fr_vehicle *v, double node_m, char *buf, size_t si
     }
 }
 
-fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
+fr_status rp_worked_pitch(const fr_vehicle *v, bool course_ref, fr_mval *section,
+                           fr_error *err)
 {
     fr_pitch_plane p;
     fr_pitch_result r;
@@ -278,8 +287,9 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
     double k2_ft2 = r.radius_gyration_sq_m2;
     rp_fmt_long(v, FR_KIND_LENGTH, sqrt(k2_ft2), k2, sizeof k2);
 
-    snprintf(text, sizeof text,
-             "The body is a beam on two axle springs (slides 76-104). Its bounce and pitch are "
+    char rest[2048];
+    snprintf(rest, sizeof rest,
+             ". Its bounce and pitch are "
              "coupled unless " MATH_IN("<mi>b</mi><mo>=</mo><mn>0</mn>") "; the dynamic index "
              MATH_IN("<mi>DI</mi><mo>=</mo><mfrac><msup><mi>K</mi><mn>2</mn></msup><mrow>"
                      M_SUB("l", "f") M_SUB("l", "r") "</mrow></mfrac>")
@@ -291,6 +301,9 @@ fr_status rp_worked_pitch(const fr_vehicle *v, fr_mval *section, fr_error *err)
              r.modes_degenerate ? " The two frequencies coincide: the modes are degenerate, and "
                                   "every combination of bounce and pitch is a mode too."
                                 : "");
+    fr_title_compose(&(fr_title){.text = "The body is a beam on two axle springs",
+                                 .ref = "slides 76-104", .after = rest},
+                     &(fr_title_options){.course_ref = course_ref}, text, sizeof text);
     para(section, text);
     snprintf(text, sizeof text,
              "The spring centre lies %s behind the front axle and %s ahead of the rear. The "
