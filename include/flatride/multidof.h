@@ -15,6 +15,7 @@
 #ifndef FLATRIDE_MULTIDOF_H
 #define FLATRIDE_MULTIDOF_H
 
+#include <stdbool.h>
 #include "flatride/model_params.h"
 #include "flatride/status.h"
 
@@ -23,6 +24,14 @@ enum { FR_MDOF_MAX_DOF = 8, FR_MDOF_MAX_IN = 4 };
 typedef enum fr_dof_kind {
     FR_DOF_BOUNCE, FR_DOF_PITCH, FR_DOF_ROLL, FR_DOF_WHEEL
 } fr_dof_kind;
+
+/* The one home of which coordinates turn: pitch and roll are rotations (rad), bounce and the
+ * wheels translations (m). */
+bool fr_dof_is_rotation(fr_dof_kind kind);
+/* The kind of a coordinate by the name the systems below give it (fr_mdof_system.dof_name:
+ * "bounce", "pitch", "roll", "wheel FL", ...), matched whole; false for a name no system
+ * gives (data that did not come from them). */
+bool fr_dof_kind_named(const char *dof_name, fr_dof_kind *kind);
 
 typedef struct fr_mdof_system {
     int n, m;                                   /* DOF, road inputs */

@@ -18,6 +18,33 @@
 
 static const double two_pi = 6.283185307179586;
 
+/* Every coordinate name the systems below give, with its kind (test_multidof checks that each
+ * system's names are here with the kinds it gives them). */
+static const struct {
+    const char *name;
+    fr_dof_kind kind;
+} k_dof_names[] = {
+    {"sprung", FR_DOF_BOUNCE},      {"bounce", FR_DOF_BOUNCE},   {"pitch", FR_DOF_PITCH},
+    {"roll", FR_DOF_ROLL},          {"wheel", FR_DOF_WHEEL},     {"wheel front", FR_DOF_WHEEL},
+    {"wheel rear", FR_DOF_WHEEL},   {"wheel FL", FR_DOF_WHEEL},  {"wheel FR", FR_DOF_WHEEL},
+    {"wheel RL", FR_DOF_WHEEL},     {"wheel RR", FR_DOF_WHEEL},
+};
+
+bool fr_dof_is_rotation(fr_dof_kind kind)
+{
+    return kind == FR_DOF_PITCH || kind == FR_DOF_ROLL;
+}
+
+bool fr_dof_kind_named(const char *dof_name, fr_dof_kind *kind)
+{
+    for (size_t i = 0; dof_name && i < sizeof k_dof_names / sizeof k_dof_names[0]; i++)
+        if (strcmp(k_dof_names[i].name, dof_name) == 0) {
+            *kind = k_dof_names[i].kind;
+            return true;
+        }
+    return false;
+}
+
 static int pos(double v) { return isfinite(v) && v > 0.0; }
 static int nonneg(double v) { return isfinite(v) && v >= 0.0; }
 

@@ -366,7 +366,7 @@ static void add_tables(rp_build *b, const fr_figure_def *def, const fr_dataset *
             bool rot = false;
             for (size_t r = 0; r < fr_dataset_table_rows(ds, t); r++) {
                 const char *dof = fr_dataset_table_cell(ds, t, r, 0).text;
-                rot = rot || (dof && (strstr(dof, "pitch") || strstr(dof, "roll")));
+                rot = rot || rp_dof_is_rotation(dof);
             }
             rp_matrix_caption(b->vehicle, fr_dataset_table_name(ds, t), rot, caption,
                               sizeof caption);

@@ -14,6 +14,7 @@
 
 #include "report_private.h"
 #include "flatride/display_units.h"
+#include "flatride/multidof.h"
 #include "flatride/numfmt.h"
 #include "flatride/units.h"
 #include "flatride/vehicle.h"
@@ -58,17 +59,16 @@ bool rp_matrix_table(const char *table)
     return find(table) != NULL;
 }
 
-/* pitch and roll are rotations (rad); bounce and the wheels translations (m) */
-static bool rotation(const char *dof)
+bool rp_dof_is_rotation(const char *dof_name)
 {
-    return dof && (strstr(dof, "pitch") || strstr(dof, "roll") || strstr(dof, "Pitch") ||
-                   strstr(dof, "Roll"));
+    fr_dof_kind kind;
+    return fr_dof_kind_named(dof_name, &kind) && fr_dof_is_rotation(kind);
 }
 
 static const block_unit *unit_of(const fr_vehicle *v, const matrix_units *m, const char *row,
                                  const char *col)
 {
-    int b = rotation(row) + rotation(col);
+    int b = rp_dof_is_rotation(row) + rp_dof_is_rotation(col);
     return fr_vehicle_unit_system(v) == FR_UNITS_IMPERIAL ? &m->imperial[b] : &m->si[b];
 }
 

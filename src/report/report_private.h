@@ -112,6 +112,9 @@ void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, const char 
 bool rp_matrix_table(const char *table);
 void rp_matrix_cell(const fr_vehicle *v, const char *table, const char *row_dof,
                     const char *col_dof, double si, char *buf, size_t n);
+/* Whether a matrix row or column (a coordinate named as the model names it) is a rotation:
+ * the model's kind of that name (fr_dof_kind_named). */
+bool rp_dof_is_rotation(const char *dof_name);
 void rp_matrix_caption(const fr_vehicle *v, const char *table, bool has_rotation, char *buf,
                        size_t n);
 /* Units as read: "lb-s^2/ft" -> "lb-s²/ft", "N*s/m" -> "N·s/m" (UTF-8). */
