@@ -18,6 +18,7 @@
 #include "flatride/damping.h"
 #include "flatride/model_params.h"
 #include "flatride/status.h"
+#include "flatride/title.h"
 #include "flatride/units.h" /* exact unit constants */
 
 #define FR_G_STANDARD_M_PER_S2 FR_G_M_PER_S2 /* standard gravity, W = m g (units.h) */
@@ -92,7 +93,8 @@ typedef struct fr_guideline {
     const char *unit;        /* SI unit of value/low/high: "Hz" or "m" */
     double value, low, high; /* pass = low <= value <= high; high INFINITY: no upper limit */
     int pass;
-    const char *rule;        /* the rule as a reader checks it, with its source where it has one */
+    fr_title rule;           /* the rule as a reader checks it, its sources as references
+                              * (fr_title_compose) */
 } fr_guideline;
 
 enum { FR_QUARTER_GUIDELINE_COUNT = 3 };

@@ -51,6 +51,9 @@ typedef struct fr_title {
     fr_vehicle_form vehicle_form;
     const char *detail;  /* said of that one vehicle after its name (" (zeta = 0.3)"); left
                           * out when a comparison names several */
+    /* The text goes on with this one (a sentence citing a second source), composed with the
+     * same options before the vehicle's name; NULL = it ends here. */
+    const struct fr_title *then;
 } fr_title;
 
 typedef struct fr_title_options {
@@ -68,7 +71,8 @@ typedef struct fr_title_options {
 size_t fr_title_compose(const fr_title *t, const fr_title_options *o, char *out,
                         size_t out_size);
 
-/* An owned copy (one allocation; its strings inside it), or NULL when out of memory.
+/* An owned copy (one allocation; its strings and the titles it goes on with inside it), or
+ * NULL when out of memory.
  * fr_title_free(NULL) is a no-op. */
 fr_title *fr_title_dup(const fr_title *t);
 void fr_title_free(fr_title *t);

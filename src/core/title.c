@@ -57,6 +57,13 @@ size_t fr_title_compose(const fr_title *t, const fr_title_options *o, char *out,
         put(&b, t->ref);
     }
     put(&b, t->after);
+    for (const fr_title *next = t->then; next; next = next->then) {
+        size_t at = b.len < out_size ? b.len : (out_size ? out_size - 1 : 0);
+        b.len += fr_title_compose(&(fr_title){.text = next->text, .ref = next->ref,
+                                              .ref_form = next->ref_form, .after = next->after},
+                                  &(fr_title_options){.course_ref = o->course_ref},
+                                  out_size ? out + at : NULL, out_size - at);
+    }
     if (own_vehicle && t->vehicle_form == FR_VEHICLE_TRAIL) {
         put(&b, ": ");
         put(&b, t->vehicle);
@@ -83,22 +90,36 @@ static const char *keep(const char *s, char **at)
     return kept;
 }
 
-fr_title *fr_title_dup(const fr_title *t)
+static size_t bytes_of(const fr_title *t)
 {
     const char *parts[] = {t->text, t->ref, t->after, t->vehicle, t->detail};
     size_t bytes = sizeof(fr_title);
     for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
         bytes += parts[i] ? strlen(parts[i]) + 1 : 0;
+    return bytes;
+}
+
+fr_title *fr_title_dup(const fr_title *t)
+{
+    size_t bytes = 0, n = 0;
+    for (const fr_title *p = t; p; p = p->then, n++)
+        bytes += bytes_of(p);
+    /* the titles first (aligned as an array), then every string */
     fr_title *copy = malloc(bytes);
     if (!copy)
         return NULL;
-    char *at = (char *)(copy + 1);
-    *copy = *t;
-    copy->text = keep(t->text, &at);
-    copy->ref = keep(t->ref, &at);
-    copy->after = keep(t->after, &at);
-    copy->vehicle = keep(t->vehicle, &at);
-    copy->detail = keep(t->detail, &at);
+    char *at = (char *)(copy + n);
+    size_t k = 0;
+    for (const fr_title *p = t; p; p = p->then, k++) {
+        fr_title *c = &copy[k];
+        *c = *p;
+        c->text = keep(p->text, &at);
+        c->ref = keep(p->ref, &at);
+        c->after = keep(p->after, &at);
+        c->vehicle = keep(p->vehicle, &at);
+        c->detail = keep(p->detail, &at);
+        c->then = p->then ? &copy[k + 1] : NULL;
+    }
     return copy;
 }
 

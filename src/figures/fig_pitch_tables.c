@@ -34,16 +34,22 @@ FP_BUILD(fp_build_bounce_pitch)
                           "principal mode whose node lies inside the wheelbase (exact)");
     fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz",
                           "principal mode whose node lies outside the wheelbase (exact)");
+    char approx[64], from_approx[64]; /* the review cites no slide */
+    fr_title_options cite = {.course_ref = !req->review};
+    fr_title_compose(&(fr_title){.text = "course approximation", .ref = "slide 99"}, &cite,
+                     approx, sizeof approx);
+    fr_title_compose(&(fr_title){.text = "from the approximate frequency", .ref = "slide 99"},
+                     &cite, from_approx, sizeof from_approx);
     fr_dataset_add_scalar(data, "pitch_freq_approx_hz", pm->freq_approx_hz, "Hz",
-                          "course approximation (slide 99)");
+                          approx);
     fr_dataset_add_scalar(data, "bounce_freq_approx_hz", bm->freq_approx_hz, "Hz",
-                          "course approximation (slide 99)");
+                          approx);
     fr_dataset_add_scalar(data, "node_pitch_m", pm->node_m, "m", "+ ahead of the c.g.");
     fr_dataset_add_scalar(data, "node_bounce_m", bm->node_m, "m", "+ ahead of the c.g.");
     fr_dataset_add_scalar(data, "node_pitch_approx_m", pm->node_approx_m, "m",
-                          "from the approximate frequency (slide 99)");
+                          from_approx);
     fr_dataset_add_scalar(data, "node_bounce_approx_m", bm->node_approx_m, "m",
-                          "from the approximate frequency (slide 99)");
+                          from_approx);
     fr_dataset_add_scalar(data, "f1_hz", r.modes[0].freq_hz, "Hz", "higher principal frequency");
     fr_dataset_add_scalar(data, "f2_hz", r.modes[1].freq_hz, "Hz", "lower principal frequency");
     fr_dataset_add_scalar(data, "bounce_uncoupled_hz", r.bounce_uncoupled_hz, "Hz", "sqrt(a)/2pi");
@@ -121,8 +127,11 @@ FP_BUILD(fp_build_bounce_pitch)
     static const char *const hdr[5] = { "quantity", "value", "unit", "shown", "course" };
     static const char *const units[5] = { "", "", "", "", "" };
     size_t t = 0;
-    fr_dataset_add_table(data, "bounce_pitch", "Bounce and pitch (exact, with the course's values)",
-                         5, hdr, units, &t);
+    char title[64]; /* the review leaves the course's column out */
+    fr_title_compose(&(fr_title){.text = "Bounce and pitch (exact", .ref = "with the course's values",
+                                 .ref_form = FR_REF_COMMA, .after = ")"},
+                     &(fr_title_options){.course_ref = !req->review}, title, sizeof title);
+    fr_dataset_add_table(data, "bounce_pitch", title, 5, hdr, units, &t);
     char b1[64], b2[160], n1[32], sq[16], acc[24];
     snprintf(sq, sizeof sq, "%s\xc2\xb2", L.name);        /* ft^2 | m^2 */
     snprintf(acc, sizeof acc, "%s/s\xc2\xb2", L.name);    /* ft/s^2 | m/s^2 */

@@ -60,9 +60,11 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     fr_fmt_sig(design_defl_m / u.short_len.factor, 6, db, sizeof db);
     const char *h2[3] = {"design rule", "value", "unit"};
     const char *u2[3] = {"", "", ""};
-    fr_dataset_add_table(data, "design_rules",
-                         "Design rules on the spring rate ks (1-DOF body, slide 10)", 3, h2, u2,
-                         &t);
+    char rules[96];
+    fr_title_compose(&(fr_title){.text = "Design rules on the spring rate ks (1-DOF body",
+                                 .ref = "slide 10", .ref_form = FR_REF_COMMA, .after = ")"},
+                     &(fr_title_options){.course_ref = !req->review}, rules, sizeof rules);
+    fr_dataset_add_table(data, "design_rules", rules, 3, h2, u2, &t);
     snprintf(what, sizeof what, "static deflection for %s Hz: g/(2\xcf\x80 f)\xc2\xb2", fb);
     rule_row(data, t, what, defl_for_f, "m");
     snprintf(what, sizeof what, "frequency for %s %s static deflection: sqrt(g/d)/2\xcf\x80", db,

@@ -172,8 +172,11 @@ FQ_BUILD(fq_build_frequencies)
     /* The course's damped frequency is the simple one times sqrt(1 - zeta^2); the damped body
      * mode of the 2-DOF car is the eigenvalue below. (The 2-DOF undamped frequency times
      * sqrt(1 - zeta^2) is neither and is not shown.) */
-    snprintf(m, sizeof m, "damped, course (slide 20): simple fs sqrt(1 - \xce\xb6\xc2\xb2), \xce\xb6 = %s",
+    char simple[64];
+    snprintf(simple, sizeof simple, ": simple fs sqrt(1 - \xce\xb6\xc2\xb2), \xce\xb6 = %s",
              fr_fmt_sig(zeta, 3, b, sizeof b));
+    fr_title_compose(&(fr_title){.text = "damped, course", .ref = "slide 20", .after = simple},
+                     &(fr_title_options){.course_ref = !req->review}, m, sizeof m);
     freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_simple_hz, zeta));
     snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",
              fr_fmt_sig(dm[0].damping_ratio, 3, b, sizeof b));
@@ -230,16 +233,24 @@ FQ_BUILD(fq_build_frequencies)
             fr_dataset_table_text(data, t, "none");
         fr_dataset_table_text(data, t, gl[i].unit);
         fr_dataset_table_text(data, t, gl[i].pass ? "pass" : "fail");
-        fr_dataset_table_text(data, t, gl[i].rule);
+        char rule[512];
+        fr_title_compose(&gl[i].rule, &(fr_title_options){.course_ref = !req->review}, rule,
+                         sizeof rule);
+        fr_dataset_table_text(data, t, rule);
     }
 
     const char *h4[3] = {"road shock", "value", "unit"};
-    fr_dataset_add_table(data, "road_shock", "Road shock for a step (slides 23-25)", 3, h4, u2,
-                         &t);
+    char shock[64];
+    fr_title_compose(&(fr_title){.text = "Road shock for a step", .ref = "slides 23-25"},
+                     &(fr_title_options){.course_ref = !req->review}, shock, sizeof shock);
+    fr_dataset_add_table(data, "road_shock", shock, 3, h4, u2, &t);
     value_row(data, t, "step height h", s.bump_height_m, 6, "m");
     value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2, 6, "m/s^2");
-    value_row(data, t, "course body period 1/fs, fs = sqrt(ks/ms)/2\xcf\x80 (slide 24)",
-              1.0 / f.sprung_simple_hz, 6, "s");
+    char period[96];
+    fr_title_compose(&(fr_title){.text = "course body period 1/fs, fs = sqrt(ks/ms)/2\xcf\x80",
+                                 .ref = "slide 24"},
+                     &(fr_title_options){.course_ref = !req->review}, period, sizeof period);
+    value_row(data, t, period, 1.0 / f.sprung_simple_hz, 6, "s");
     value_row(data, t, "course 1-DOF on the ride rate: amax = kcs h/ms",
               fr_quarter_shock_ride_rate(&q, s.bump_height_m), 6, "m/s^2");
     value_row(data, t, "exact 2-DOF peak |zs''|, undamped (as the course)",

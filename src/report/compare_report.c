@@ -155,8 +155,8 @@ static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_d
         fr_mval_set_string(row, "key", s.key);
         fr_mval_set_string(row, "unit", unit);
         char what[512], name[256];
-        rp_scalar_name(s.key, s.description, name, sizeof name);
-        rp_reader_text(name, what, sizeof what, review);
+        rp_scalar_name(s.key, s.description, !review, name, sizeof name);
+        rp_pretty_symbols(name, what, sizeof what);
         fr_mval_set_string(row, "description", what);
         fr_mval_set_string(row, "base", vb);
         fr_mval_set_string(row, "candidate", vc);
@@ -311,7 +311,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             progress(o, def->name);
             char said[1024], summary[1024];
             fr_figure_summary(def, !review, said, sizeof said); /* the review cites no slides */
-            rp_reader_text(said, summary, sizeof summary, review);
+            rp_pretty_symbols(said, summary, sizeof summary);
             fr_dataset *data[2] = {NULL, NULL};
             bool draw = def->kind == FR_ITEM_FIGURE;
             fr_item_request req = {.def = def, .vehicle = o->base, .width_lpx = FIGURE_WIDTH_LPX,

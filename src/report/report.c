@@ -154,59 +154,13 @@ static bool section_wanted(const fr_report_options *o, const char *id)
     return rp_section_in(o->sections, o->skip_sections, id);
 }
 
-/* The review profile's text: the course apparatus removed. " (slide 28)", " (slides 23-25)",
- * " (seed 003)" and a leading "slide 28: " go; the rest stays as written. */
-static void strip_course_refs(const char *in, char *out, size_t n)
-{
-    size_t w = 0;
-    for (const char *p = in; *p && w + 1 < n;) {
-        if (strncmp(p, " (slide", 7) == 0 || strncmp(p, " (seed ", 7) == 0) {
-            const char *close = strchr(p, ')');
-            if (close) {
-                p = close + 1;
-                continue;
-            }
-        }
-        if (strncmp(p, ", slide ", 8) == 0 || strncmp(p, ", slides ", 9) == 0) {
-            const char *close = strchr(p, ')'); /* "(1-DOF body, slide 10)" -> "(1-DOF body)" */
-            if (close && close - p < 20) {
-                p = close;
-                continue;
-            }
-        }
-        if (strncmp(p, ", with the course's values", 26) == 0) {
-            p += 26; /* the review leaves the course's column out */
-            continue;
-        }
-        if (p == in && strncmp(p, "slide ", 6) == 0) {
-            const char *colon = strstr(p, ": ");
-            if (colon && colon - p < 16) {
-                p = colon + 2;
-                continue;
-            }
-        }
-        out[w++] = *p++;
-    }
-    out[w] = '\0';
-}
-
-void rp_reader_text(const char *in, char *out, size_t n, bool review)
-{
-    char sym[2048];
-    rp_pretty_symbols(in, sym, sizeof sym);
-    if (review)
-        strip_course_refs(sym, out, n);
-    else
-        snprintf(out, n, "%s", sym);
-}
-
-/* Rewrite the string, or list of strings, at obj[key] as reader_text. */
-static void text_at(fr_mval *obj, const char *key, bool review)
+/* Rewrite the string, or list of strings, at obj[key] with its symbols in Unicode. */
+static void text_at(fr_mval *obj, const char *key)
 {
     const fr_mval *v = fr_mval_get(obj, key);
     char buf[2048];
     if (fr_mval_str(v)) {
-        rp_reader_text(fr_mval_str(v), buf, sizeof buf, review);
+        rp_pretty_symbols(fr_mval_str(v), buf, sizeof buf);
         fr_mval_set_string(obj, key, buf);
     } else if (v && fr_mval_kind_of(v) == FR_MVAL_LIST) {
         fr_mval *list = fr_mval_list();
@@ -216,7 +170,7 @@ static void text_at(fr_mval *obj, const char *key, bool review)
                 fr_mval_append(list, fr_mval_copy(fr_mval_item(v, i)));
                 continue;
             }
-            rp_reader_text(t, buf, sizeof buf, review);
+            rp_pretty_symbols(t, buf, sizeof buf);
             fr_mval_append(list, fr_mval_string(buf));
         }
         fr_mval_set(obj, key, list);
@@ -240,14 +194,15 @@ static bool same_values(const fr_mval *a, const fr_mval *b)
     return true;
 }
 
-/* Every text of a section as the reader gets it (reader_text): symbols in Unicode; in the
- * review profile no slide or seed numbers, nor the course's own numbers in value lists. */
+/* Every text of a section as the reader gets it: symbols in Unicode; in the review profile
+ * not the course's own numbers in value lists. The texts come composed for the profile
+ * (fr_title_compose: a review's cite no slide or seed). */
 static void reader_section(fr_mval *sec, bool review)
 {
     static const char *const sec_keys[] = {"intro", "paras", "headline", "bullets"};
     static const char *const item_keys[] = {"caption", "alt", "finding", "bullets", "text"};
     for (size_t k = 0; k < sizeof sec_keys / sizeof sec_keys[0]; k++)
-        text_at(sec, sec_keys[k], review);
+        text_at(sec, sec_keys[k]);
     /* paragraphs as HTML: their inline equations are MathML */
     const fr_mval *paras = fr_mval_get(sec, "paras");
     if (paras) {
@@ -282,7 +237,7 @@ static void reader_section(fr_mval *sec, bool review)
         for (size_t i = 0; i < fr_mval_length(items); i++) {
             fr_mval *it = (fr_mval *)fr_mval_item(items, i);
             for (size_t k = 0; k < sizeof item_keys / sizeof item_keys[0]; k++)
-                text_at(it, item_keys[k], review);
+                text_at(it, item_keys[k]);
             const fr_mval *keys = fr_mval_get(it, "key_numbers");
             fr_mval *kept = fr_mval_list();
             for (size_t j = 0; j < fr_mval_length(keys); j++) {
@@ -290,23 +245,23 @@ static void reader_section(fr_mval *sec, bool review)
                 if (review && key && strncmp(key, "course_", 7) == 0)
                     continue; /* the course's own (wrong) number: the course profile's */
                 fr_mval *k = fr_mval_copy(fr_mval_item(keys, j));
-                text_at(k, "label", review);
-                text_at(k, "why", review);
+                text_at(k, "label");
+                text_at(k, "why");
                 fr_mval_append(kept, k);
             }
             if (keys)
                 fr_mval_set(it, "key_numbers", kept);
             else
                 fr_mval_destroy(kept);
-            /* table headers and cells: "damped, course (slide 20)", "2 sqrt(ks ms)" */
+            /* table headers and cells: "2 sqrt(ks ms)" -> "2 √(ks ms)" */
             const fr_mval *cols = fr_mval_get(it, "columns");
             for (size_t j = 0; j < fr_mval_length(cols); j++)
-                text_at((fr_mval *)fr_mval_item(cols, j), "text", review);
+                text_at((fr_mval *)fr_mval_item(cols, j), "text");
             const fr_mval *rows = fr_mval_get(it, "rows");
             for (size_t j = 0; j < fr_mval_length(rows); j++) {
                 const fr_mval *cells = fr_mval_get(fr_mval_item(rows, j), "cells");
                 for (size_t c = 0; c < fr_mval_length(cells); c++)
-                    text_at((fr_mval *)fr_mval_item(cells, c), "text", review);
+                    text_at((fr_mval *)fr_mval_item(cells, c), "text");
             }
         }
     }
@@ -641,9 +596,9 @@ static void build_errata(fr_mval *root, const fr_mval *sections)
         fr_mval_set_string(o, "course", e->course);
         fr_mval_set_string(o, "correct", e->correct);
         fr_mval_set_string(o, "why", e->why);
-        text_at(o, "course", false);
-        text_at(o, "correct", false);
-        text_at(o, "why", false);
+        text_at(o, "course");
+        text_at(o, "correct");
+        text_at(o, "why");
         fr_mval_append(list, o);
     }
     fr_mval_set_bool(root, "has_errata", fr_mval_length(list) > 0);

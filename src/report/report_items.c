@@ -314,7 +314,7 @@ static void key_numbers(rp_build *b, const fr_dataset *ds, fr_mval *item)
 {
     fr_mval *bullets = fr_mval_list();
     char summary[512];
-    if (rp_values(b->vehicle, ds, item, summary, sizeof summary))
+    if (rp_values(b->vehicle, ds, !b->review, item, summary, sizeof summary))
         fr_mval_append(bullets, fr_mval_string(summary));
     for (size_t i = 0, n = fr_dataset_note_count(ds); i < n && fr_mval_length(bullets) < 3; i++) {
         const char *key, *text;

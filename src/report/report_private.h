@@ -121,9 +121,6 @@ void rp_matrix_caption(const fr_vehicle *v, const char *table, bool has_rotation
 void rp_pretty_units(const char *in, char *out, size_t n);
 /* "Im(lambda)/2pi" -> "Im(λ)/2π": Greek letters and 2π as symbols (UTF-8). */
 void rp_pretty_symbols(const char *in, char *out, size_t n);
-/* The text as the reader gets it: symbols in Unicode (sqrt( -> √(, w^2 -> ω², mu -> μ) and,
- * in the review profile, no course references. */
-void rp_reader_text(const char *in, char *out, size_t n, bool review);
 
 /* Every id of the comma-separated list (NULL: none) is a section id; else FR_ERR_USAGE
  * naming the option and the id. */
@@ -171,9 +168,11 @@ bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, boo
 /* What the reader calls the scalar key of a dataset: the name of its stem (the key without
  * its index and SI-unit suffix), else its description, else its words; an index follows in
  * parentheses. One naming for value lists and the comparison report. */
-void rp_scalar_name(const char *key, const char *description, char *out, size_t n);
-bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
-               size_t summary_n);
+void rp_scalar_name(const char *key, const char *description, bool course_ref, char *out,
+                    size_t n);
+/* course_ref: names cite the course's slides (the course profile; a review cites none). */
+bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mval *item,
+               char *summary, size_t summary_n);
 
 /* ---- the vehicle parameters table (report_params.c) ---- */
 /* A table object (title, columns, rows) of every numeric key the file gave or derived. */

@@ -15,6 +15,7 @@
 #include "flatride/dataset.h"
 #include "flatride/display_units.h"
 #include "flatride/numfmt.h"
+#include "flatride/title.h"
 #include "flatride/vehicle.h"
 #include "report_private.h"
 
@@ -94,7 +95,6 @@ static const struct {
     {"ride_rate", "ride rate ks kt/(ks + kt)"},
     {"sprung_freq_intermediate", "body frequency, ride rate"},
     {"sprung_freq_eigen", "body frequency (2-DOF eigenvalue)"},
-    {"sprung_freq_damped_simple", "damped body frequency, tire rigid (course, slide 20)"},
     {"sprung_freq_damped_2dof", "damped body mode (2-DOF): Im(\xce\xbb)/2\xcf\x80"},
     {"sprung_freq_undamped_2dof", "undamped frequency of the damped body mode: |\xce\xbb|/2\xcf\x80"},
     {"x_factor", "x-factor"},
@@ -115,7 +115,6 @@ static const struct {
     {"design_mass_for_deflection", "sprung mass for the design static deflection"},
     {"shock_window", "time window of the shock peaks: 4 body periods 1/f1 (2-DOF)"},
     {"body_period_2dof", "body period 1/f1 (2-DOF eigenvalue)"},
-    {"body_period_simple", "body period 1/fs, tire rigid (slide 24)"},
     {"shock_peak_2dof_undamped_sup", "largest body acceleration over all time, dampers removed"},
     {"dynamic_index", "dynamic index DI = K\xc2\xb2/(lf lr)"},
     {"window_residual", "share of an end's transient left when the RMS window ends"},
@@ -197,6 +196,30 @@ static const char *name_of_stem(const char *stem)
         if (strcmp(k_names[i].stem, stem) == 0)
             return k_names[i].name;
     return NULL;
+}
+
+/* Names that cite the course: the reference a field of its own, so that a review names them
+ * without it. */
+static const struct {
+    const char *stem;
+    fr_title name;
+} k_cited_names[] = {
+    {"sprung_freq_damped_simple",
+     {.text = "damped body frequency, tire rigid (course", .ref = "slide 20",
+      .ref_form = FR_REF_COMMA, .after = ")"}},
+    {"body_period_simple", {.text = "body period 1/fs, tire rigid", .ref = "slide 24"}},
+};
+
+/* name_of_stem, with the names that cite the course composed into buf with or without it. */
+static const char *cited_name_of_stem(const char *stem, bool course_ref, char *buf, size_t n)
+{
+    for (size_t i = 0; i < sizeof k_cited_names / sizeof k_cited_names[0]; i++)
+        if (strcmp(k_cited_names[i].stem, stem) == 0) {
+            fr_title_compose(&k_cited_names[i].name,
+                             &(fr_title_options){.course_ref = course_ref}, buf, n);
+            return buf;
+        }
+    return name_of_stem(stem);
 }
 
 /* name with "{band}" replaced by the item's RMS band ("0.5-25 Hz", from its rms_band_low_hz
@@ -350,13 +373,15 @@ static void words_of(const char *stem, char *buf, size_t n)
         buf[w - 1] = '\0';
 }
 
-void rp_scalar_name(const char *key, const char *description, char *out, size_t n)
+void rp_scalar_name(const char *key, const char *description, bool course_ref, char *out,
+                    size_t n)
 {
     char stem[96];
     int idx;
     stem_of(key, stem, sizeof stem, &idx);
-    char named[200];
-    const char *name = band_named(NULL, name_of_stem(stem), named, sizeof named);
+    char named[200], cited[200];
+    const char *name = band_named(
+        NULL, cited_name_of_stem(stem, course_ref, cited, sizeof cited), named, sizeof named);
     if (name) {
         snprintf(out, n, "%s", name);
     } else if (description && description[0]) {
@@ -372,8 +397,8 @@ void rp_scalar_name(const char *key, const char *description, char *out, size_t 
     }
 }
 
-bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
-               size_t summary_n)
+bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mval *item,
+               char *summary, size_t summary_n)
 {
     size_t n = fr_dataset_scalar_count(ds);
     if (summary_n)
@@ -408,8 +433,9 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *s
         stem_of(s.key, stem, sizeof stem, &idx);
         if ((idx > 0 && idx <= FAMILY_MAX_ROWS && n_fam) || !isfinite(s.value))
             continue;
-        char named[200];
-        const char *name = band_named(ds, name_of_stem(stem), named, sizeof named);
+        char named[200], cited[200];
+        const char *name = band_named(
+            ds, cited_name_of_stem(stem, course_ref, cited, sizeof cited), named, sizeof named);
         char peak_time[160];
         if (peak_time_name(stem, peak_time, sizeof peak_time))
             name = peak_time[0] ? peak_time : NULL;

@@ -108,7 +108,6 @@ static worked start(fr_mval *section, const char *title)
 fr_status rp_worked_quarter(const fr_vehicle *v, bool course_ref, fr_mval *section,
                            fr_error *err)
 {
-    (void)course_ref; /* the quarter car's example cites no slide */
     fr_quarter_car q;
     fr_quarter_freqs f;
     if (fr_vehicle_quarter_car(v, &q, err) != FR_OK || fr_quarter_frequencies(&q, &f, err) != FR_OK)
@@ -177,9 +176,13 @@ fr_status rp_worked_quarter(const fr_vehicle *v, bool course_ref, fr_mval *secti
             if (isfinite(g[i].high))
                 snprintf(text, sizeof text, "%s %s: %s the guideline %s to %s", g[i].name, val,
                          g[i].pass ? "within" : "outside", lo, hi);
-            else /* a minimum only: say the rule and where it comes from */
+            else { /* a minimum only: say the rule and (the course profile) its sources */
+                char rule[512];
+                fr_title_compose(&g[i].rule, &(fr_title_options){.course_ref = course_ref}, rule,
+                                 sizeof rule);
                 snprintf(text, sizeof text, "%s %s: %s the guideline of at least %s (%s)",
-                         g[i].name, val, g[i].pass ? "meets" : "below", lo, g[i].rule);
+                         g[i].name, val, g[i].pass ? "meets" : "below", lo, rule);
+            }
             char sentence[1024];
             rp_sentence(text, sentence, sizeof sentence);
             bullet(section, sentence);

@@ -238,8 +238,14 @@ static void guidelines(void **state)
     assert_true(g[2].pass);
     assert_true(isinf(g[2].high));
     qf_near(g[2].low / QF_IN_M, 5.0, 1e-12, "at least 5 in");
-    assert_non_null(strstr(g[2].rule, "seed 001"));
-    assert_non_null(strstr(g[2].rule, "seed 004"));
+    char rule[512];
+    fr_title_compose(&g[2].rule, &(fr_title_options){.course_ref = true}, rule, sizeof rule);
+    assert_string_equal(rule, "at least 5 in: the ride chapter (seed 001) says it should exceed "
+                              "roughly 6 in, the low-mass-vehicle thesis (seed 004) around 5-6 "
+                              "in for highway cars");
+    fr_title_compose(&g[2].rule, &(fr_title_options){.course_ref = false}, rule, sizeof rule);
+    assert_string_equal(rule, "at least 5 in: the ride chapter says it should exceed roughly "
+                              "6 in, the low-mass-vehicle thesis around 5-6 in for highway cars");
     qf_near(g[2].value / QF_IN_M, 6.26, 0.005, "static deflection");
     q.spring_rate_n_per_m /= 4.0; /* 25 in of static deflection: soft, not failed */
     assert_int_equal(fr_quarter_guidelines(&q, g, NULL), FR_OK);
