@@ -40,10 +40,8 @@ FP_BUILD(fp_build_bounce_pitch)
                      approx, sizeof approx);
     fr_title_compose(&(fr_title){.text = "from the approximate frequency", .ref = "slide 99"},
                      &cite, from_approx, sizeof from_approx);
-    fr_dataset_add_scalar(data, "pitch_freq_approx_hz", pm->freq_approx_hz, "Hz",
-                          approx);
-    fr_dataset_add_scalar(data, "bounce_freq_approx_hz", bm->freq_approx_hz, "Hz",
-                          approx);
+    fr_dataset_add_scalar(data, "pitch_freq_approx_hz", pm->freq_approx_hz, "Hz", approx);
+    fr_dataset_add_scalar(data, "bounce_freq_approx_hz", bm->freq_approx_hz, "Hz", approx);
     fr_dataset_add_scalar(data, "node_pitch_m", pm->node_m, "m", "+ ahead of the c.g.");
     fr_dataset_add_scalar(data, "node_bounce_m", bm->node_m, "m", "+ ahead of the c.g.");
     fr_dataset_add_scalar(data, "node_pitch_approx_m", pm->node_approx_m, "m",
@@ -128,8 +126,9 @@ FP_BUILD(fp_build_bounce_pitch)
     static const char *const units[5] = { "", "", "", "", "" };
     size_t t = 0;
     char title[64]; /* the review leaves the course's column out */
-    fr_title_compose(&(fr_title){.text = "Bounce and pitch (exact", .ref = "with the course's values",
-                                 .ref_form = FR_REF_COMMA, .after = ")"},
+    fr_title_compose(&(fr_title){.text = "Bounce and pitch (exact",
+                                 .ref = "with the course's values", .ref_form = FR_REF_COMMA,
+                                 .after = ")"},
                      &(fr_title_options){.course_ref = !req->review}, title, sizeof title);
     fr_dataset_add_table(data, "bounce_pitch", title, 5, hdr, units, &t);
     char b1[64], b2[160], n1[32], sq[16], acc[24];

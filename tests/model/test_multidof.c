@@ -80,6 +80,44 @@ static void matrices_are_symmetric(void **state)
     near(s.input_behind_front_m[2], 2.09, 1e-12, "rear input delay distance");
 }
 
+/* Every system names its coordinates by names fr_dof_kind_named knows, with the kinds the
+ * system gives them; exactly pitch and roll are rotations; other words are no coordinate. */
+static void dof_names_have_their_kinds(void **state)
+{
+    (void)state;
+    fr_full_car c = seed002();
+    fr_quarter_car q = {.sprung_mass_kg = 300, .unsprung_mass_kg = 40,
+                        .spring_rate_n_per_m = 20000, .tire_rate_n_per_m = 200000,
+                        .damping_n_s_per_m = 1500};
+    fr_pitch_plane p = {.sprung_mass_kg = 1200, .pitch_inertia_kg_m2 = 1800,
+                        .cg_to_front_m = 1.2, .cg_to_rear_m = 1.4, .front_rate_n_per_m = 40000,
+                        .rear_rate_n_per_m = 45000, .front_damping_ratio = 0.3,
+                        .rear_damping_ratio = 0.3};
+    fr_mdof_system s[4];
+    assert_int_equal(fr_quarter_car_system(&q, &s[0], NULL), FR_OK);
+    assert_int_equal(fr_half_car_system(&c, &s[1], NULL), FR_OK);
+    assert_int_equal(fr_full_car_system(&c, &s[2], NULL), FR_OK);
+    assert_int_equal(fr_pitch_plane_system(&p, &s[3], NULL), FR_OK);
+    int rotations = 0;
+    for (int k = 0; k < 4; k++)
+        for (int i = 0; i < s[k].n; i++) {
+            fr_dof_kind kind;
+            if (!fr_dof_kind_named(s[k].dof_name[i], &kind))
+                fail_msg("system %d: coordinate '%s' has no kind", k, s[k].dof_name[i]);
+            assert_int_equal(kind, s[k].kind[i]);
+            bool turns = strcmp(s[k].dof_name[i], "pitch") == 0 ||
+                         strcmp(s[k].dof_name[i], "roll") == 0;
+            assert_int_equal(fr_dof_is_rotation(kind), turns);
+            rotations += turns;
+        }
+    assert_int_equal(rotations, 4); /* half: pitch; full: pitch, roll; pitch plane: pitch */
+    fr_dof_kind kind = FR_DOF_WHEEL;
+    assert_false(fr_dof_kind_named("Pitch", &kind));
+    assert_false(fr_dof_kind_named("pitch angle", &kind));
+    assert_false(fr_dof_kind_named("rolling radius", &kind));
+    assert_false(fr_dof_kind_named(NULL, &kind));
+}
+
 static void seed002_modes(void **state)
 {
     (void)state;
@@ -277,6 +315,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(matrices_are_symmetric),
+        cmocka_unit_test(dof_names_have_their_kinds),
         cmocka_unit_test(seed002_modes),
         cmocka_unit_test(half_car_matches_full_car_in_phase_modes),
         cmocka_unit_test(uncoupled_full_car_splits),

@@ -21,6 +21,7 @@ endif()
 
 flatride_test(test_report_build SOURCES test_report.c
               LIBS fr_report PkgConfig::FR_CJSON)
+flatride_test(test_report_titles SOURCES test_report_titles.c LIBS fr_report)
 
 # One of every kind of HTML document flatride writes (reports in both profiles and unit
 # systems, self-contained, slides, comparison, check pages), written once for the tests
