@@ -75,6 +75,8 @@ typedef struct fr_mode {
     double energy[FR_MDOF_MAX_DOF];     /* kinetic-energy fraction per DOF, sums to 1 */
     char label[48];                     /* "bounce", "pitch", "roll", "wheel hop FL",
                                            "front wheel hop (in phase)", ... */
+    fr_dof_kind kind;                   /* what the label names: the body coordinate that
+                                           moves most (bounce, pitch, roll) or a wheel mode */
 } fr_mode;
 
 typedef struct fr_damped_mode {
@@ -84,6 +86,7 @@ typedef struct fr_damped_mode {
     double damping_ratio;               /* -Re(lambda)/|lambda| */
     double energy[FR_MDOF_MAX_DOF];     /* |v_j|^2 M_jj fractions of the displacement part */
     char label[48];
+    fr_dof_kind kind;                   /* as fr_mode.kind */
 } fr_damped_mode;
 
 /* Undamped modes sorted by frequency (n of them) and damped modes (one per conjugate pair,

@@ -73,7 +73,7 @@ double fp_roll_freq_hz(const fr_vehicle *v)
         fr_mdof_modes(&s, m, NULL, NULL, NULL) != FR_OK)
         return NAN;
     for (int i = 0; i < s.n; i++)
-        if (strcmp(m[i].label, "roll") == 0)
+        if (m[i].kind == FR_DOF_ROLL)
             return m[i].freq_hz;
     return NAN;
 }

@@ -239,9 +239,10 @@ fr_status fr_pitch_plane_system(const fr_pitch_plane *p, fr_mdof_system *s, fr_e
     return FR_OK;
 }
 
-/* Label a mode from its kinetic-energy fractions and (real) shape. */
-static void classify(const fr_mdof_system *s, const double *energy, const double *shape,
-                     char *label, size_t cap)
+/* Label a mode from its kinetic-energy fractions and (real) shape; its kind: the body
+ * coordinate the label names, or FR_DOF_WHEEL for a wheel mode. */
+static fr_dof_kind classify(const fr_mdof_system *s, const double *energy, const double *shape,
+                            char *label, size_t cap)
 {
     double body = 0.0, wheels = 0.0;
     int best_body = -1, best_wheel = -1;
@@ -259,13 +260,13 @@ static void classify(const fr_mdof_system *s, const double *energy, const double
     if (best_wheel < 0 || body >= wheels) {
         static const char *const body_names[3] = { "bounce", "pitch", "roll" };
         snprintf(label, cap, "%s", body_names[s->kind[best_body]]);
-        return;
+        return s->kind[best_body];
     }
     /* wheel modes: one corner, or a front/rear pair in or out of phase */
     if (energy[best_wheel] >= 0.75 * wheels) {
         const char *nm = s->dof_name[best_wheel];
         snprintf(label, cap, "wheel hop%s", strncmp(nm, "wheel", 5) == 0 ? nm + 5 : "");
-        return;
+        return FR_DOF_WHEEL;
     }
     if (s->n == 7) {
         double front = energy[3] + energy[4], rear = energy[5] + energy[6];
@@ -274,15 +275,16 @@ static void classify(const fr_mdof_system *s, const double *energy, const double
         if ((front >= rear ? front : rear) >= 0.75 * wheels && shape) {
             snprintf(label, cap, "%s wheel hop (%s)", axle,
                      shape[a] * shape[a + 1] >= 0.0 ? "in phase" : "antiphase");
-            return;
+            return FR_DOF_WHEEL;
         }
     }
     if (s->n == 4 && shape) { /* half car: both wheels take part */
         snprintf(label, cap, "wheel hop front + rear (%s)",
                  shape[2] * shape[3] >= 0.0 ? "in phase" : "antiphase");
-        return;
+        return FR_DOF_WHEEL;
     }
     snprintf(label, cap, "wheel hop (mixed)");
+    return FR_DOF_WHEEL;
 }
 
 double fr_mdof_energy(const fr_mdof_system *s, const double *q, const double *qdot)
@@ -349,7 +351,7 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
             md->shape[i] = big != 0.0 ? gsl_matrix_get(V, i, k) / big : 0.0;
             md->energy[i] = tot > 0.0 ? md->energy[i] / tot : 0.0;
         }
-        classify(s, md->energy, md->shape, md->label, sizeof md->label);
+        md->kind = classify(s, md->energy, md->shape, md->label, sizeof md->label);
     }
 
     if (damped) {
@@ -399,7 +401,7 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
             }
             for (size_t i = 0; i < n; i++)
                 d->energy[i] = tot > 0.0 ? d->energy[i] / tot : 0.0;
-            classify(s, d->energy, shape, d->label, sizeof d->label);
+            d->kind = classify(s, d->energy, shape, d->label, sizeof d->label);
         }
         /* insertion sort by |lambda| (at most 2n entries) */
         for (int i = 1; i < cnt; i++) {

@@ -118,6 +118,34 @@ static void dof_names_have_their_kinds(void **state)
     assert_false(fr_dof_kind_named(NULL, &kind));
 }
 
+/* A mode says what it is as a kind, not only in its label: seed 002's full car has one roll
+ * mode, and it turns; wheel modes are wheel modes. */
+static void modes_have_kinds(void **state)
+{
+    (void)state;
+    fr_full_car c = seed002();
+    fr_mdof_system s;
+    fr_mode m[FR_MDOF_MAX_DOF];
+    fr_damped_mode d[2 * FR_MDOF_MAX_DOF];
+    int nd = 0;
+    assert_int_equal(fr_full_car_system(&c, &s, NULL), FR_OK);
+    assert_int_equal(fr_mdof_modes(&s, m, d, &nd, NULL), FR_OK);
+    int rolls = 0;
+    for (int i = 0; i < s.n; i++) {
+        static const char *const body[3] = {"bounce", "pitch", "roll"};
+        if (m[i].kind == FR_DOF_WHEEL)
+            assert_non_null(strstr(m[i].label, "wheel hop"));
+        else
+            assert_string_equal(m[i].label, body[m[i].kind]);
+        rolls += m[i].kind == FR_DOF_ROLL;
+    }
+    assert_int_equal(rolls, 1);
+    for (int i = 0; i < nd; i++)
+        if (d[i].kind != FR_DOF_WHEEL)
+            assert_true(strcmp(d[i].label, "bounce") == 0 || strcmp(d[i].label, "pitch") == 0 ||
+                        strcmp(d[i].label, "roll") == 0);
+}
+
 static void seed002_modes(void **state)
 {
     (void)state;
@@ -316,6 +344,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(matrices_are_symmetric),
         cmocka_unit_test(dof_names_have_their_kinds),
+        cmocka_unit_test(modes_have_kinds),
         cmocka_unit_test(seed002_modes),
         cmocka_unit_test(half_car_matches_full_car_in_phase_modes),
         cmocka_unit_test(uncoupled_full_car_splits),
