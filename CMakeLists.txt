@@ -72,6 +72,14 @@ foreach(src IN LISTS FLATRIDE_TEMPLATE_FILES)
   list(APPEND staged_templates ${dst})
 endforeach()
 add_custom_target(flatride_stage_templates ALL DEPENDS ${staged_templates})
+# The catalogue's checksum manifest goes beside the fonts, so that an installed `flatride check`
+# finds it from any directory (tests/golden/figures.json is the source tree's copy).
+add_custom_command(OUTPUT ${FLATRIDE_STAGE_DATA}/figures.json
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different
+                           ${CMAKE_SOURCE_DIR}/tests/golden/figures.json ${FLATRIDE_STAGE_DATA}/figures.json
+                   DEPENDS ${CMAKE_SOURCE_DIR}/tests/golden/figures.json
+                   COMMENT "Staging the figure manifest" VERBATIM)
+add_custom_target(flatride_stage_manifest ALL DEPENDS ${FLATRIDE_STAGE_DATA}/figures.json)
 
 # The soname of the OSMesa library that pkg-config found, for dlopen (see gl_context_osmesa.c).
 set(_fr_osmesa_soname libOSMesa.so.8)
@@ -95,3 +103,4 @@ endif()
 
 install(DIRECTORY ${FLATRIDE_STAGE_DATA}/fonts ${FLATRIDE_STAGE_DATA}/templates
         DESTINATION ${FLATRIDE_DATA_SUBDIR})
+install(FILES ${FLATRIDE_STAGE_DATA}/figures.json DESTINATION ${FLATRIDE_DATA_SUBDIR})

@@ -177,15 +177,32 @@ typedef struct fr_figure_def fr_figure_def; /* flatride/figures.h */
 
 /* One line of a user's check list (`flatride check --list FILE`): a figure invocation as in
  * `flatride batch`. The caller parses the line and owns everything pointed to. */
+typedef enum fr_check_output {
+    FR_CHECK_PNG = 0,                /* the figure as a PNG (OSMesa) */
+    FR_CHECK_SVG,                    /* as SVG (cairo): display list + vector file + its PNG */
+    FR_CHECK_PDF,                    /* as PDF, likewise */
+    FR_CHECK_DATA                    /* a `data` line: the data hash alone, nothing drawn */
+} fr_check_output;
+
+enum { FR_CHECK_MAX_VEHICLES = 8 };
+
 typedef struct fr_check_case {
-    const fr_figure_def *def;        /* the figure */
-    const fr_vehicle *vehicle;       /* with the line's --set overrides applied */
+    const fr_figure_def *def;        /* the figure (or, for a data line, the table) */
+    const fr_vehicle *vehicle;       /* with the line's --set overrides applied; the first of
+                                        vehicles[] when the line compares several */
+    fr_check_output output;          /* what the line writes: its -o extension or --format */
+    const fr_vehicle *const *vehicles; /* n_vehicles >= 2: several -v, one figure (overlaid or
+                                        stacked) or one export of them all; else NULL */
+    const char *const *vehicle_names; /* their names in legends */
+    size_t n_vehicles;
     int width_lpx, height_lpx;       /* logical size; 0 = the figure's standard size */
     double scale;                    /* 0 = 1 */
     const char *invocation;          /* the line, normalised: its key in the manifest */
     const char *where;               /* "checks.txt:3", for messages */
-    const char *input_path;          /* the vehicle file as written in the line, or NULL */
-    char input_sha256[FR_SHA256_HEX]; /* sha256 of that file ("" without one) */
+    const char *input_path;          /* the vehicle file as written in the line, or NULL;
+                                        several: joined by ", " */
+    char input_sha256[FR_SHA256_HEX]; /* sha256 of that file ("" without one); several: the
+                                        sha256 of their sha256s, one a line */
 } fr_check_case;
 
 typedef struct fr_check_options {
@@ -202,6 +219,12 @@ typedef struct fr_check_options {
     bool update;                   /* rewrite the manifest from this run */
     bool strict;                   /* CI: a figure whose pixels were not compared (another
                                       renderer, no baseline) fails the run */
+    const char *const *select;     /* n_select patterns (check -k): only figures whose id
+                                      (FIGURE/VEHICLE, or the check-list line) contains one,
+                                      or matches it as a glob (*?[); NULL/0 = all */
+    size_t n_select;
+    const char *junit_path;        /* NULL, or the JUnit XML of the results goes there */
+    const char *json_path;         /* NULL, or the JSON of the results goes there */
     FILE *timing_log;              /* NULL, or gets the display-list hashing time */
     FILE *log;                     /* result lines (mismatches, fingerprint); NULL = stdout */
 } fr_check_options;

@@ -63,6 +63,8 @@ typedef struct fr_check_result {
     bool data_changed, pixels_changed, drawlist_changed;
     bool pixels_compared;               /* by hash or by tolerance against a baseline */
     bool drawlist_compared;             /* the manifest entry had a display-list hash */
+    bool unrecorded;                    /* a mismatch because the manifest or the list lacks
+                                           the figure (nothing was compared) */
     int width_px, height_px;
     bool has_comparison;                /* cmp holds tolerance numbers */
     fr_check_comparison cmp;
@@ -70,6 +72,8 @@ typedef struct fr_check_result {
     char new_png[FR_CHECK_FILE_MAX];    /* file names inside out_dir, "" when absent */
     char base_png[FR_CHECK_FILE_MAX];
     char diff_png[FR_CHECK_FILE_MAX];
+    char new_vector[FR_CHECK_FILE_MAX]; /* an SVG or PDF line: its file, else "" */
+    bool data_only;                     /* a data line: the data hash alone */
 } fr_check_result;
 
 typedef struct fr_check_page {
@@ -83,6 +87,50 @@ typedef struct fr_check_page {
     size_t n_mismatch;
     size_t n_unchecked;                 /* pixels not compared */
 } fr_check_page;
+
+/* What a run found, counted once for every report of it (summary.c). */
+typedef struct fr_check_counts {
+    size_t total;
+    size_t match;            /* verdict match */
+    size_t unchecked;        /* data and display list match, pixels not compared */
+    size_t changed;          /* data, display list or pixels changed */
+    size_t input_changed;    /* a check list's vehicle file was edited */
+    size_t failed;           /* could not be drawn */
+    size_t unrecorded;       /* not in the manifest, or not in the check list */
+    size_t updated;          /* --update */
+    size_t pixels_compared;  /* by hash or against a baseline, whatever the verdict */
+    size_t data_only;        /* data lines: no pixels to compare */
+} fr_check_counts;
+
+void fr_check_count_results(const fr_check_result *results, size_t n, fr_check_counts *out);
+/* "3 of 4 figures match (pixels compared)" or, when not all is well, the breakdown. */
+void fr_check_summary_text(const fr_check_counts *c, char *buf, size_t cap);
+
+/* The components of two renderer fingerprints that differ, e.g. "Mesa 22.3.6 vs 23.2.1;
+ * probe 437a5e337d6033e1 vs 0b1c...": each differing word after the word before it. */
+void fr_check_fingerprint_diff(const char *recorded, const char *current, char *out,
+                               size_t cap);
+
+/* What the machine-readable reports are made from. */
+typedef struct fr_check_report {
+    const char *manifest_path;
+    const char *out_dir;               /* where the page and images are */
+    const char *renderer_fingerprint;
+    const char *renderer_diff;         /* fr_check_fingerprint_diff, or NULL when the same */
+    bool strict;                       /* pixels not compared is then a failure */
+    const fr_check_result *results;
+    size_t n_results;
+    const fr_check_counts *counts;
+} fr_check_report;
+
+/* The verdict as a word ("match", "MISMATCH", "input changed", ...). */
+const char *fr_check_verdict_name(fr_check_verdict v);
+/* JUnit XML: one testcase per result; failures carry the verdict, the message and the paths
+ * of the diff page and images. */
+fr_status fr_check_junit_format(const fr_check_report *rep, fr_strbuf *out);
+/* JSON: {"format": "flatride-check-results", ..., "figures": {ID: {"status", "verdict",
+ * "status_msg", ..., "result_image", "baseline_image", "diff_image", "rms"?}}}. */
+fr_status fr_check_json_format(const fr_check_report *rep, fr_strbuf *out);
 
 /* The report page as HTML (self-contained, relative links, all text escaped). */
 fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out);

@@ -28,15 +28,7 @@ void fr_check_html_escape(fr_strbuf *out, const char *text)
 
 static const char *verdict_word(fr_check_verdict v)
 {
-    switch (v) {
-    case FR_VERDICT_MATCH: return "match";
-    case FR_VERDICT_MISMATCH: return "MISMATCH";
-    case FR_VERDICT_FAILED: return "FAILED";
-    case FR_VERDICT_UNCHECKED: return "pixels not compared";
-    case FR_VERDICT_UPDATED: return "updated";
-    case FR_VERDICT_INPUT_CHANGED: return "input changed";
-    }
-    return "?";
+    return fr_check_verdict_name(v);
 }
 
 static const char *verdict_class(fr_check_verdict v)
@@ -108,9 +100,10 @@ static void comparison_table(fr_strbuf *out, const fr_check_result *r)
                       c->max_abs_diff);
 }
 
-static void result_block(fr_strbuf *out, const fr_check_result *r)
+static void result_block(fr_strbuf *out, const fr_check_result *r, size_t index)
 {
-    fr_strbuf_append(out, "<section class=\"result\"><h2>");
+    /* r<index>: the anchor the JUnit and JSON reports point at */
+    fr_strbuf_appendf(out, "<section class=\"result\" id=\"r%zu\"><h2>", index);
     fr_check_html_escape(out, r->figure);
     fr_strbuf_append(out, " <span class=\"veh\">(");
     fr_check_html_escape(out, r->vehicle);
@@ -132,7 +125,16 @@ static void result_block(fr_strbuf *out, const fr_check_result *r)
     figure_img(out, r->base_png, "baseline");
     figure_img(out, r->new_png, "new");
     figure_img(out, r->diff_png, "difference (red: changed, orange: small)");
-    fr_strbuf_append(out, "</div></section>\n");
+    fr_strbuf_append(out, "</div>");
+    if (r->new_vector[0]) {
+        fr_strbuf_append(out, "<p>The line's vector file (the new image is its display list "
+                              "drawn as PNG): <a href=\"");
+        fr_check_html_escape(out, r->new_vector);
+        fr_strbuf_append(out, "\">");
+        fr_check_html_escape(out, r->new_vector);
+        fr_strbuf_append(out, "</a></p>");
+    }
+    fr_strbuf_append(out, "</section>\n");
 }
 
 static void summary_row(fr_strbuf *out, const fr_check_result *r)
@@ -207,9 +209,16 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
                           "%zu pixels not compared (renderer differs; data and display lists "
                           "judged)</span>.",
                           n_match, page->n_unchecked);
-    else
-        fr_strbuf_appendf(out, "<span class=\"bad\">%zu of %zu figures do not match.</span>",
+    else {
+        fr_check_counts counts;
+        char summary[512];
+        fr_check_count_results(page->results, page->n_results, &counts);
+        fr_check_summary_text(&counts, summary, sizeof summary);
+        fr_strbuf_appendf(out, "<span class=\"bad\">%zu of %zu figures do not match.</span> ",
                           page->n_mismatch, page->n_results);
+        fr_check_html_escape(out, summary);
+        fr_strbuf_append(out, ".");
+    }
     fr_strbuf_append(out, "</p>\n<table><tr><td>manifest</td><td><code>");
     fr_check_html_escape(out, page->manifest_path);
     fr_strbuf_append(out, "</code></td></tr>\n<tr><td>renderer</td><td><code>");
@@ -218,6 +227,12 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
     bool differs = !page->update &&
                    strcmp(page->manifest_fingerprint, page->renderer_fingerprint) != 0;
     if (differs) {
+        char what[1024];
+        fr_check_fingerprint_diff(page->manifest_fingerprint, page->renderer_fingerprint, what,
+                                  sizeof what);
+        fr_strbuf_append(out, "<tr><td class=\"warn\">renderer differs in</td><td>");
+        fr_check_html_escape(out, what);
+        fr_strbuf_append(out, "</td></tr>\n");
         fr_strbuf_append(out, "<tr><td class=\"warn\">manifest renderer (differs)</td><td><code>");
         fr_check_html_escape(out, page->manifest_fingerprint);
         fr_strbuf_append(out, "</code></td></tr>\n<tr><td>pixels</td><td>");
@@ -237,7 +252,7 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
         fr_strbuf_append(out, "<h2>Changes</h2>\n");
         for (size_t i = 0; i < page->n_results; i++)
             if (is_problem(page->results[i].verdict))
-                result_block(out, &page->results[i]);
+                result_block(out, &page->results[i], i);
     }
     fr_strbuf_append(out, "<h2 id=\"all\">All figures</h2>\n<div class=\"scroll\" tabindex=\"0\" "
                           "role=\"region\" aria-labelledby=\"all\">\n<table><tr><th>figure</th>"

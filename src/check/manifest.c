@@ -14,11 +14,13 @@
  *         "vehicle": "course",
  *         "width": 1600,
  *         "height": 1000,
- *         "pixel_sha256": "<64 hex>",
+ *         "pixel_sha256": "<64 hex>",             (none for a check list's data line,
+ *                                                   whose width and height are 0)
  *         "data_sha256": "<64 hex>",
  *         "drawlist_sha256": "<64 hex>",          (optional in older manifests)
  *         "invocation": "figure gain -v ...",     (check lists: the list line; part of the key)
- *         "input": "cars/mycar.ini",              (check lists: the vehicle file, if any)
+ *         "input": "cars/mycar.ini",              (check lists: the vehicle file, if any;
+ *                                                   several: "a.ini, b.ini")
  *         "input_sha256": "<64 hex>",
  *         "tolerance": { "max_rms": 3, ... }      (optional; missing keys take the defaults)
  *       }
@@ -313,11 +315,17 @@ static fr_status load_entry(fr_check_manifest *m, const cJSON *item, size_t inde
     fr_check_entry e = {0};
     e.figure = (char *)figure;
     e.vehicle = (char *)vehicle;
-    st = get_int(item, "width", 1, FR_IMAGE_MAX_SIDE_PX, &e.width_px, path, where, err);
+    /* A check list's data line draws nothing: no pixel hash, size 0 x 0. */
+    const cJSON *inv_item = cJSON_GetObjectItemCaseSensitive(item, "invocation");
+    bool data_line = cJSON_IsString(inv_item) && strncmp(inv_item->valuestring, "data ", 5) == 0;
+    int min_side = data_line ? 0 : 1;
+    st = get_int(item, "width", min_side, FR_IMAGE_MAX_SIDE_PX, &e.width_px, path, where, err);
     if (st == FR_OK)
-        st = get_int(item, "height", 1, FR_IMAGE_MAX_SIDE_PX, &e.height_px, path, where, err);
+        st = get_int(item, "height", min_side, FR_IMAGE_MAX_SIDE_PX, &e.height_px, path, where,
+                     err);
+    pix = NULL;
     if (st == FR_OK)
-        st = get_string(item, "pixel_sha256", &pix, true, path, where, err);
+        st = get_string(item, "pixel_sha256", &pix, !data_line, path, where, err);
     if (st == FR_OK)
         st = get_string(item, "data_sha256", &data, true, path, where, err);
     const char *dlh = NULL, *inv = NULL, *input = NULL, *input_sha = NULL;
@@ -331,11 +339,12 @@ static fr_status load_entry(fr_check_manifest *m, const cJSON *item, size_t inde
         st = get_string(item, "input_sha256", &input_sha, input != NULL, path, where, err);
     if (st != FR_OK)
         return st;
-    if (!is_sha256_hex(pix) || !is_sha256_hex(data) || (dlh && !is_sha256_hex(dlh)) ||
+    if ((pix && !is_sha256_hex(pix)) || !is_sha256_hex(data) || (dlh && !is_sha256_hex(dlh)) ||
         (input_sha && !is_sha256_hex(input_sha)))
         return fr_error_set_at(err, FR_ERR_INPUT, path, 0,
                                "%s: hashes must be 64 lower-case hex digits", where);
-    memcpy(e.pixel_sha256, pix, FR_SHA256_HEX);
+    if (pix)
+        memcpy(e.pixel_sha256, pix, FR_SHA256_HEX);
     memcpy(e.data_sha256, data, FR_SHA256_HEX);
     if (dlh)
         memcpy(e.drawlist_sha256, dlh, FR_SHA256_HEX);
@@ -461,7 +470,8 @@ fr_status fr_check_manifest_format(const fr_check_manifest *m, fr_strbuf *sb)
         fr_strbuf_append_json_string(sb, e->vehicle);
         fr_strbuf_appendf(sb, ",\n      \"width\": %d,\n      \"height\": %d,\n", e->width_px,
                           e->height_px);
-        fr_strbuf_appendf(sb, "      \"pixel_sha256\": \"%s\",\n", e->pixel_sha256);
+        if (e->pixel_sha256[0]) /* none for a data line */
+            fr_strbuf_appendf(sb, "      \"pixel_sha256\": \"%s\",\n", e->pixel_sha256);
         fr_strbuf_appendf(sb, "      \"data_sha256\": \"%s\"", e->data_sha256);
         if (e->drawlist_sha256[0])
             fr_strbuf_appendf(sb, ",\n      \"drawlist_sha256\": \"%s\"", e->drawlist_sha256);

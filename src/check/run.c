@@ -6,6 +6,7 @@
  * mismatch and write the HTML page with the images. With update, record instead of judging.
  */
 #include <dirent.h>
+#include <fnmatch.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,7 +22,9 @@
 #include "flatride/numfmt.h"
 #include "flatride/pipeline.h"
 #include "flatride/render.h"
+#include "flatride/vector.h"
 #include "flatride/vehicle.h"
+#include "flatride/draw.h"
 
 typedef struct run_vehicle {
     fr_vehicle *vehicle;
@@ -35,6 +38,7 @@ typedef struct run_ctx {
     const char *out_dir;
     fr_renderer *renderer;
     fr_image *img;               /* reused for every figure */
+    fr_vector_writer *vector;    /* made for the first SVG or PDF line */
     fr_check_manifest *old;      /* the committed manifest (empty when updating a new one) */
     bool *old_seen;              /* per old entry: rendered in this run */
     fr_check_manifest *next;     /* update: the manifest being written */
@@ -46,6 +50,7 @@ typedef struct run_ctx {
     size_t n_results, cap_results;
     size_t n_mismatch;
     size_t n_unchecked;          /* figures whose pixels were not compared */
+    size_t n_unselected;         /* figures left out by -k */
     int lock_fd;                 /* update: the manifest lock, -1 when none */
     char fingerprint[FR_CHECK_FINGERPRINT_MAX]; /* renderer + probe render */
     double drawlist_hash_ms;     /* total time spent hashing display lists */
@@ -244,33 +249,101 @@ static void hash_drawlist(void *arg, const fr_drawlist *dl)
     h->ctx->n_drawlist_hashes++;
 }
 
+/* The data hash of one or several vehicles' datasets (several: the sha256 of their hashes,
+ * one a line, so one figure of n vehicles has one hash). */
+static fr_status data_hash(fr_dataset *const *ds, size_t n, char hex[FR_SHA256_HEX],
+                           fr_error *err)
+{
+    if (n == 1)
+        return fr_check_data_sha256(ds[0], hex, err);
+    char lines[FR_CHECK_MAX_VEHICLES * FR_SHA256_HEX];
+    size_t len = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (fr_check_data_sha256(ds[i], lines + len, err) != FR_OK)
+            return err->status;
+        len += FR_SHA256_HEX - 1;
+        lines[len++] = '\n';
+    }
+    fr_sha256_hex(lines, len, hex);
+    return FR_OK;
+}
+
 /* Build and render def for v into ctx->img (through the pipeline every command uses) and
- * hash its pixels, data and display list. */
+ * hash its pixels, data and display list. A check-list case brings its vehicles (several:
+ * one compared figure, as `figure -v A -v B` draws it) and its output: a data line computes
+ * without drawing (data hash only). */
+static fr_status write_vector_copy(run_ctx *ctx, const fr_item_request *req,
+                                   fr_check_output output, const char *drawlist_hex,
+                                   const char *file, fr_error *err);
+
 static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const fr_vehicle *v,
-                               const fr_check_case *c, figure_hashes *h, fr_error *err)
+                               const fr_check_case *c, figure_hashes *h,
+                               const char *vector_file, fr_error *err)
 {
     h->ctx = ctx;
     h->drawlist_status = FR_ERR_RENDER;
     snprintf(h->drawlist_err.message, sizeof h->drawlist_err.message, "no display list");
+    bool data_only = c && c->output == FR_CHECK_DATA;
     fr_item_request req = {.def = def,
                            .vehicle = v,
                            .width_lpx = c ? c->width_lpx : 0,
                            .height_lpx = c ? c->height_lpx : 0,
                            .scale = c ? c->scale : 0,
-                           .on_drawlist = hash_drawlist,
+                           .on_drawlist = data_only ? NULL : hash_drawlist,
                            .on_drawlist_ctx = h};
-    fr_dataset *ds = NULL;
-    char *pix_hex = h->pixel, *data_hex = h->data;
-    fr_status st = fr_item_produce(ctx->renderer, &req, ctx->img, &ds, NULL, NULL, NULL, err);
-    if (st == FR_OK && h->drawlist_status != FR_OK)
+    fr_dataset *ds[FR_CHECK_MAX_VEHICLES] = {0};
+    size_t n_ds = c && c->n_vehicles > 1 ? c->n_vehicles : 1;
+    fr_renderer *r = data_only ? NULL : ctx->renderer;
+    fr_image *img = data_only ? NULL : ctx->img;
+    fr_status st =
+        n_ds > 1 ? fr_item_produce_compare(r, &req, c->vehicles, c->vehicle_names, n_ds, img, ds,
+                                           NULL, NULL, NULL, err)
+                 : fr_item_produce(r, &req, img, &ds[0], NULL, NULL, NULL, err);
+    if (st == FR_OK && !data_only && h->drawlist_status != FR_OK)
         st = fr_error_set(err, h->drawlist_status, "%s", h->drawlist_err.message);
-    if (st == FR_OK) {
+    if (st == FR_OK && !data_only) {
         fr_check_image view = view_of(ctx->img);
-        st = fr_check_pixel_sha256(&view, pix_hex, err);
+        st = fr_check_pixel_sha256(&view, h->pixel, err);
+    } else {
+        h->pixel[0] = h->drawlist[0] = '\0';
     }
     if (st == FR_OK)
-        st = fr_check_data_sha256(ds, data_hex, err);
+        st = data_hash(ds, n_ds, h->data, err);
+    for (size_t i = 0; i < n_ds; i++)
+        fr_dataset_destroy(ds[i]);
+    if (st == FR_OK && c && (c->output == FR_CHECK_SVG || c->output == FR_CHECK_PDF))
+        st = write_vector_copy(ctx, &req, c->output, h->drawlist, vector_file, err);
+    return st;
+}
+
+/* An SVG or PDF line: the figure laid out again for the vector writer (the entry point the
+ * figure command writes with) into out_dir/file. Its display list must be the one the PNG was
+ * drawn from, so the PNG's pixels stand for the vector file's (the rasterised comparison). */
+static fr_status write_vector_copy(run_ctx *ctx, const fr_item_request *req,
+                                   fr_check_output output, const char *drawlist_hex,
+                                   const char *file, fr_error *err)
+{
+    const fr_fontset *fs = fr_renderer_fontset(ctx->renderer);
+    if (!ctx->vector && !(ctx->vector = fr_vector_writer_create(fs, err)))
+        return err->status;
+    fr_drawlist *dl = NULL;
+    fr_dataset *ds = NULL;
+    fr_status st = fr_item_layout(fs, req, &dl, &ds, NULL, NULL, NULL, err);
     fr_dataset_destroy(ds);
+    char hex[FR_SHA256_HEX];
+    if (st == FR_OK)
+        st = fr_check_drawlist_sha256(dl, hex, err);
+    if (st == FR_OK && strcmp(hex, drawlist_hex) != 0)
+        st = fr_error_set(err, FR_ERR_RENDER, "the %s's display list is not the PNG's",
+                          output == FR_CHECK_SVG ? "SVG" : "PDF");
+    char path[PATH_MAX_BYTES];
+    if (st == FR_OK)
+        st = join_path(path, ctx->out_dir, file, err);
+    if (st == FR_OK)
+        st = fr_vector_write(ctx->vector, dl, output == FR_CHECK_SVG ? FR_VECTOR_SVG
+                                                                      : FR_VECTOR_PDF,
+                             NULL, path, err);
+    fr_drawlist_destroy(dl);
     return st;
 }
 
@@ -343,6 +416,59 @@ static void describe_change(fr_check_result *r, const fr_check_entry *entry, boo
     }
 }
 
+/* A check-list line whose vehicle file was edited: the edit is named first, then whether the
+ * figure changed with it (a key the figure does not read leaves it as recorded). */
+static void describe_input_change(fr_check_result *r, const fr_check_case *c,
+                                  const fr_check_entry *entry, bool size_changed,
+                                  bool by_tolerance)
+{
+    r->verdict = FR_VERDICT_INPUT_CHANGED;
+    bool figure_changed = r->data_changed || r->pixels_changed || r->drawlist_changed;
+    char what[FR_ERROR_MESSAGE_MAX] = "";
+    if (figure_changed) {
+        fr_check_result tmp = *r;
+        describe_change(&tmp, entry, size_changed, by_tolerance);
+        snprintf(what, sizeof what, "%s", tmp.message);
+    }
+    int n = snprintf(r->message, sizeof r->message,
+                     "input changed, figure %s: %.200s is not the file the manifest was recorded "
+                     "with (sha256 %.12s..., recorded %.12s...)",
+                     figure_changed ? "changed" : "unchanged", c->input_path, c->input_sha256,
+                     entry->input_sha256);
+    size_t used = n < 0 ? 0 : (size_t)n < sizeof r->message ? (size_t)n : sizeof r->message - 1;
+    if (figure_changed)
+        snprintf(r->message + used, sizeof r->message - used, "; the figure: %s", what);
+    else
+        snprintf(r->message + used, sizeof r->message - used, "; data%s%s as recorded",
+                 r->drawlist_compared ? ", display list" : "",
+                 r->data_only         ? ""
+                 : r->pixels_compared ? " and pixels"
+                                      : " (pixels not compared)");
+    used = strlen(r->message);
+    snprintf(r->message + used, sizeof r->message - used,
+             "; record it with --update if the edit is meant");
+    if (r->has_comparison && figure_changed)
+        append_numbers(r->message, sizeof r->message, &r->cmp);
+}
+
+/* A data line: the numbers alone, the same on every renderer. */
+static fr_status judge_data(run_ctx *ctx, fr_check_result *r, const fr_check_case *c,
+                            const fr_check_entry *entry, bool input_changed)
+{
+    if (input_changed) {
+        describe_input_change(r, c, entry, false, false);
+        report_problem(ctx, r);
+    } else if (r->data_changed) {
+        r->verdict = FR_VERDICT_MISMATCH;
+        snprintf(r->message, sizeof r->message, "data changed");
+        report_problem(ctx, r);
+    } else {
+        r->verdict = FR_VERDICT_MATCH;
+        snprintf(r->message, sizeof r->message, "data hash matches (a data line: nothing drawn)");
+    }
+    return FR_OK;
+}
+
 /* Judge one rendered figure against the manifest; write its images. Returns run errors. */
 static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
                        const fr_check_case *c, const figure_hashes *h, fr_error *err)
@@ -384,7 +510,7 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
         else
             snprintf(r->message, sizeof r->message, "unchanged");
         fr_status st = fr_check_manifest_put(ctx->next, &e, err);
-        if (st == FR_OK && ctx->opts->baseline_dir) {
+        if (st == FR_OK && ctx->opts->baseline_dir && !r->data_only) {
             char file[FR_CHECK_FILE_MAX], path[PATH_MAX_BYTES];
             snprintf(file, sizeof file, "%s.png", stem);
             st = join_path(path, ctx->opts->baseline_dir, file, err);
@@ -396,31 +522,28 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
 
     if (!entry) {
         r->verdict = FR_VERDICT_MISMATCH;
+        r->unrecorded = true;
         snprintf(r->message, sizeof r->message,
                  "not in the manifest (record it with flatride check --update)");
         report_problem(ctx, r);
         return FR_OK;
     }
     /* An edited vehicle file changes the figure on purpose: said as such, not as a plot
-     * regression. */
-    if (c && c->input_path && entry->input_path &&
-        strcmp(entry->input_sha256, c->input_sha256) != 0) {
-        r->verdict = FR_VERDICT_INPUT_CHANGED;
-        snprintf(r->message, sizeof r->message,
-                 "input changed: %.200s is not the file the manifest was recorded with "
-                 "(sha256 %.12s..., recorded %.12s...); not a plot regression: record it with "
-                 "--update if the change is meant",
-                 c->input_path, c->input_sha256, entry->input_sha256);
-        report_problem(ctx, r);
-        return FR_OK;
-    }
+     * regression; the figure is still compared, so the page shows what the edit did. */
+    bool input_changed = c && c->input_path && entry->input_path &&
+                         strcmp(entry->input_sha256, c->input_sha256) != 0;
     bool size_changed = entry->width_px != r->width_px || entry->height_px != r->height_px;
     r->data_changed = strcmp(entry->data_sha256, data_hex) != 0;
+    if (r->data_only) /* a data line: nothing drawn, the data hash decides on every machine */
+        return judge_data(ctx, r, c, entry, input_changed);
     /* The display list is compared on every machine; pixels only where they can be. */
     r->drawlist_compared = entry->drawlist_sha256[0] != '\0';
     r->drawlist_changed = r->drawlist_compared && strcmp(entry->drawlist_sha256, h->drawlist);
     bool have_baseline = false;
-    if (ctx->opts->baseline_dir && (!ctx->same_renderer || strcmp(entry->pixel_sha256, pix_hex))) {
+    /* With a baseline, every figure that is not byte for byte as recorded (an edited input
+     * included) is shown beside it. */
+    if (ctx->opts->baseline_dir &&
+        (input_changed || !ctx->same_renderer || strcmp(entry->pixel_sha256, pix_hex))) {
         fr_status st = compare_with_baseline(ctx, r, stem, &limits, err);
         if (st != FR_OK && st != FR_ERR_NOT_FOUND)
             return st;
@@ -435,7 +558,10 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
     } else {
         r->pixels_changed = size_changed;
     }
-    if (r->data_changed || r->pixels_changed || r->drawlist_changed) {
+    if (input_changed) {
+        describe_input_change(r, c, entry, size_changed, !ctx->same_renderer && have_baseline);
+        report_problem(ctx, r);
+    } else if (r->data_changed || r->pixels_changed || r->drawlist_changed) {
         r->verdict = FR_VERDICT_MISMATCH;
         describe_change(r, entry, size_changed, !ctx->same_renderer && have_baseline);
         if (r->has_comparison)
@@ -468,11 +594,57 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
     return FR_OK;
 }
 
+/* Whether -k selects a figure: a pattern with a glob character matches its id, or the
+ * figure name, whole; any other pattern is a substring of the id (as pytest's -k). The id is
+ * the check-list line, else FIGURE/VEHICLE. */
+static bool is_selected(const run_ctx *ctx, const char *figure, const char *vehicle,
+                        const char *invocation)
+{
+    if (!ctx->opts->n_select)
+        return true;
+    char id[2 * FR_CHECK_FILE_MAX];
+    if (invocation)
+        snprintf(id, sizeof id, "%s", invocation);
+    else
+        snprintf(id, sizeof id, "%s/%s", figure, vehicle);
+    for (size_t i = 0; i < ctx->opts->n_select; i++) {
+        const char *p = ctx->opts->select[i];
+        if (strpbrk(p, "*?[") ? fnmatch(p, id, 0) == 0 || fnmatch(p, figure, 0) == 0
+                              : strstr(id, p) != NULL)
+            return true;
+    }
+    return false;
+}
+
+/* A figure -k leaves out: its manifest entry is neither judged nor reported missing, and an
+ * update keeps it as it was. */
+static fr_status skip_unselected(run_ctx *ctx, const char *figure, const char *vehicle,
+                                 const char *invocation, fr_error *err)
+{
+    ctx->n_unselected++;
+    const fr_check_entry *entry =
+        fr_check_manifest_find_case(ctx->old, figure, vehicle, invocation);
+    if (!entry)
+        return FR_OK;
+    ctx->old_seen[entry - fr_check_manifest_at(ctx->old, 0)] = true;
+    return ctx->opts->update ? fr_check_manifest_put(ctx->next, entry, err) : FR_OK;
+}
+
 /* One figure: def for vehicle v, or the check-list line c (then def and v are its). */
 static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const fr_vehicle *v,
                            const fr_check_case *c, fr_error *err)
 {
-    const char *vname = fr_vehicle_name(v);
+    /* several vehicles in one figure: "a+b", as the manifest names the case */
+    char joined[FR_CHECK_NAME_MAX] = "";
+    for (size_t i = 0; c && c->n_vehicles > 1 && i < c->n_vehicles; i++) {
+        size_t used = strlen(joined);
+        snprintf(joined + used, sizeof joined - used, "%s%s", i ? "+" : "",
+                 fr_vehicle_name(c->vehicles[i]));
+    }
+    const char *vname = joined[0] ? joined : fr_vehicle_name(v);
+    bool data_only = c && c->output == FR_CHECK_DATA;
+    if (!is_selected(ctx, def->name, vname, c ? c->invocation : NULL))
+        return skip_unselected(ctx, def->name, vname, c ? c->invocation : NULL, err);
     fr_check_result *r = new_result(ctx, def->name, vname);
     if (!r)
         return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
@@ -490,9 +662,15 @@ static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const fr_vehi
         size_t n = strlen(stem);
         snprintf(stem + n, sizeof stem - n, "--%.10s", ih);
     }
+    r->data_only = data_only;
+    if (data_only)
+        r->width_px = r->height_px = 0;
+    if (c && (c->output == FR_CHECK_SVG || c->output == FR_CHECK_PDF))
+        snprintf(r->new_vector, sizeof r->new_vector, "%s.%s", stem,
+                 c->output == FR_CHECK_SVG ? "svg" : "pdf");
     fr_error fe;
     fr_error_clear(&fe);
-    if (render_figure(ctx, def, v, c, &h, &fe) != FR_OK) {
+    if (render_figure(ctx, def, v, c, &h, r->new_vector, &fe) != FR_OK) {
         /* A figure that cannot be drawn is a finding of the check, not the end of it. */
         r->verdict = FR_VERDICT_FAILED;
         snprintf(r->message, sizeof r->message, "failed: %.1000s", fe.message);
@@ -504,6 +682,8 @@ static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const fr_vehi
             return fr_check_manifest_put(ctx->next, entry, err); /* keep the old record */
         return FR_OK;
     }
+    if (data_only)
+        return judge(ctx, r, stem, c, &h, err);
     r->width_px = ctx->img->width_px;
     r->height_px = ctx->img->height_px;
     snprintf(r->new_png, sizeof r->new_png, "%s.png", stem);
@@ -524,6 +704,11 @@ static fr_status report_unseen(run_ctx *ctx, fr_error *err)
         const fr_check_entry *e = fr_check_manifest_at(ctx->old, i);
         if (ctx->old_seen[i] || !vehicle_selected(ctx, e->vehicle))
             continue;
+        if (!is_selected(ctx, e->figure, e->vehicle, e->invocation)) {
+            if (ctx->opts->update && fr_check_manifest_put(ctx->next, e, err) != FR_OK)
+                return err->status;
+            continue;
+        }
         fr_check_result *r = new_result(ctx, e->figure, e->vehicle);
         if (!r)
             return fr_error_set(err, FR_ERR_NOMEM, "check: out of memory");
@@ -536,6 +721,7 @@ static fr_status report_unseen(run_ctx *ctx, fr_error *err)
             snprintf(r->message, sizeof r->message, "removed (no longer rendered)");
         } else {
             r->verdict = FR_VERDICT_MISMATCH;
+            r->unrecorded = true;
             snprintf(r->message, sizeof r->message,
                      ctx->opts->n_cases
                          ? "in the manifest but not in the check list (line removed or "
@@ -571,6 +757,40 @@ static fr_status write_page(run_ctx *ctx, fr_error *err)
         st = fr_file_write_atomic(path, sb.data, sb.len, err);
     fr_strbuf_free(&sb);
     return st;
+}
+
+/* check --junit FILE / --json FILE, each written atomically. */
+static fr_status write_machine_reports(run_ctx *ctx, fr_error *err)
+{
+    fr_check_counts counts;
+    fr_check_count_results(ctx->results, ctx->n_results, &counts);
+    char diff[1024] = "";
+    if (!ctx->same_renderer && !ctx->opts->update)
+        fr_check_fingerprint_diff(fr_check_manifest_fingerprint(ctx->old), ctx->fingerprint, diff,
+                                  sizeof diff);
+    const fr_check_report rep = {.manifest_path = ctx->manifest_path,
+                                 .out_dir = ctx->out_dir,
+                                 .renderer_fingerprint = ctx->fingerprint,
+                                 .renderer_diff = diff,
+                                 .strict = ctx->opts->strict,
+                                 .results = ctx->results,
+                                 .n_results = ctx->n_results,
+                                 .counts = &counts};
+    const char *paths[2] = {ctx->opts->junit_path, ctx->opts->json_path};
+    for (int k = 0; k < 2; k++) {
+        if (!paths[k])
+            continue;
+        fr_strbuf sb = {0};
+        fr_status st = k == 0 ? fr_check_junit_format(&rep, &sb) : fr_check_json_format(&rep, &sb);
+        if (st != FR_OK)
+            st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", paths[k]);
+        else
+            st = fr_file_write_atomic(paths[k], sb.data, sb.len, err);
+        fr_strbuf_free(&sb);
+        if (st != FR_OK)
+            return st;
+    }
+    return FR_OK;
 }
 
 /* ---------------------------------------------------------------- the run */
@@ -658,16 +878,22 @@ static fr_status run(run_ctx *ctx, fr_error *err)
         return st;
     const char *fp = ctx->fingerprint;
     ctx->same_renderer = strcmp(fp, fr_check_manifest_fingerprint(ctx->old)) == 0;
+    if (ctx->opts->update && ctx->opts->n_select && !ctx->same_renderer &&
+        fr_check_manifest_count(ctx->old))
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "check --update -k: the renderer differs from the manifest's, so "
+                            "every figure must be recorded again (leave out -k)");
     if (!ctx->opts->update && !ctx->same_renderer) {
-        fprintf(ctx->log, "renderer differs from the manifest's: pixel hashes not comparable; %s\n",
+        char what[1024];
+        fr_check_fingerprint_diff(fr_check_manifest_fingerprint(ctx->old), fp, what,
+                                  sizeof what);
+        fprintf(ctx->log, "renderer differs from the manifest's (%s): pixel hashes not "
+                          "comparable; %s\n",
+                what,
                 ctx->opts->baseline_dir ? "comparing pixels with tolerance against the baseline "
                                           "images"
                                         : "pixels not compared (give --baseline DIR); the "
                                           "display-list hashes decide");
-        fprintf(ctx->log, "  manifest: %s\n  this build: %s\n",
-                fr_check_manifest_fingerprint(ctx->old)[0] ? fr_check_manifest_fingerprint(ctx->old)
-                                                           : "(none)",
-                fp);
     }
     for (size_t i = 0; i < ctx->opts->n_cases; i++) {
         const fr_check_case *c = &ctx->opts->cases[i];
@@ -690,6 +916,9 @@ static fr_status run(run_ctx *ctx, fr_error *err)
         }
     }
     st = report_unseen(ctx, err);
+    if (st == FR_OK && ctx->opts->n_select && ctx->n_results == 0)
+        return fr_error_set(err, FR_ERR_USAGE, "-k %s: no figure matches (ids are FIGURE/VEHICLE, "
+                            "or the check-list line)", ctx->opts->select[0]);
     if (st == FR_OK && ctx->opts->update) {
         st = fr_check_manifest_set_fingerprint(ctx->next, fp, err);
         if (st == FR_OK)
@@ -697,6 +926,8 @@ static fr_status run(run_ctx *ctx, fr_error *err)
     }
     if (st == FR_OK)
         st = write_page(ctx, err);
+    if (st == FR_OK)
+        st = write_machine_reports(ctx, err);
     if (st != FR_OK)
         return st;
     char page[PATH_MAX_BYTES];
@@ -705,18 +936,13 @@ static fr_status run(run_ctx *ctx, fr_error *err)
     if (ctx->opts->update) {
         fprintf(ctx->log, "check: %s updated (%zu figures); report %s\n", ctx->manifest_path,
                 ctx->n_results, page);
-    } else if (ctx->n_unchecked == 0) {
-        fprintf(ctx->log, "check: %zu of %zu figures match (pixels compared); report %s\n",
-                ctx->n_results - ctx->n_mismatch, ctx->n_results, page);
     } else {
-        /* Figures whose pixels were not compared are said apart and never counted as
-         * matches. */
-        fprintf(ctx->log,
-                "check: %zu match, %zu pixels not compared (renderer differs; data and display "
-                "lists judged), %zu mismatched, of %zu figures; report %s\n",
-                ctx->n_results - ctx->n_mismatch - ctx->n_unchecked, ctx->n_unchecked,
-                ctx->n_mismatch, ctx->n_results, page);
-        if (ctx->opts->strict)
+        fr_check_counts counts;
+        fr_check_count_results(ctx->results, ctx->n_results, &counts);
+        char summary[512];
+        fr_check_summary_text(&counts, summary, sizeof summary);
+        fprintf(ctx->log, "check: %s; report %s\n", summary, page);
+        if (ctx->opts->strict && ctx->n_unchecked)
             fprintf(ctx->log, "check: --strict: %zu figures were not compared pixel for pixel; "
                               "fails\n",
                     ctx->n_unchecked);
@@ -744,6 +970,7 @@ int fr_check_run(const fr_check_options *opts, fr_error *err)
         fr_vehicle_destroy(ctx.vehicles[i].vehicle);
     free(ctx.vehicles);
     fr_image_destroy(ctx.img);
+    fr_vector_writer_destroy(ctx.vector);
     fr_renderer_destroy(ctx.renderer);
     fr_check_manifest_destroy(ctx.old);
     fr_check_manifest_destroy(ctx.next);

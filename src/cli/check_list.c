@@ -6,6 +6,9 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "commands.h"
+#include "outformat.h"
+#include "flatride/spell.h"
 #include "flatride/strbuf.h"
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
@@ -16,15 +19,35 @@
 
 enum { LIST_MAX_BYTES = 4 << 20, LIST_MAX_WORDS = 128, LIST_MAX_CASES = 10000 };
 
-/* The options a check-list line may carry: those of `flatride figure` that change the
- * figure (the output file is chosen by the check). */
-static const fr_option line_options[] = {
-    {"vehicle", 'v', true, false, "VEHICLE", FR_IO_IN_VEHICLE},
-    {"set", 0, true, true, "KEY=VALUE", FR_IO_NONE},
-    {"width", 0, true, false, "PX", FR_IO_NONE},
-    {"height", 0, true, false, "PX", FR_IO_NONE},
-    {"scale", 0, true, false, "S", FR_IO_NONE},
+/* A check-list line is a `figure` or `data` command as on the command line: it is read with
+ * the very option table those commands use (fr_cli_figure_options), so every option they take
+ * is an option of a line. Each option of that table must be named here with what the check
+ * does with it; an option added to the table and not here is refused with a message saying
+ * so, and tests/check/check_list_options.sh (which reads the table through `figure --help`)
+ * fails until it is. */
+typedef enum line_use {
+    USE_FIGURE,   /* changes what is drawn or computed: part of the case */
+    USE_OUTPUT,   /* chooses the file format (-o's extension, --format): checked as written */
+    USE_REFUSED   /* means nothing to a check */
+} line_use;
+
+static const struct {
+    const char *long_name;
+    line_use use;
+} line_options[] = {
+    {"vehicle", USE_FIGURE}, {"set", USE_FIGURE},    {"width", USE_FIGURE},
+    {"height", USE_FIGURE},  {"scale", USE_FIGURE},  {"units", USE_FIGURE},
+    {"output", USE_OUTPUT},  {"format", USE_OUTPUT}, {"help", USE_REFUSED},
 };
+
+/* The use of an option of the figure table, or -1 when this file does not know it. */
+static int option_use(const char *long_name)
+{
+    for (size_t i = 0; i < sizeof line_options / sizeof line_options[0]; i++)
+        if (strcmp(line_options[i].long_name, long_name) == 0)
+            return (int)line_options[i].use;
+    return -1;
+}
 
 /* Whether fr_cli_split_words would read word differently if written bare. */
 static bool needs_quotes(const char *word)
@@ -72,53 +95,166 @@ static char *normalised(char **words, int n)
     return s;
 }
 
-static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err)
+/* The vehicle files a line names: their paths (joined by ", ") and sha256 (one file: its
+ * sha256; several: the sha256 of their sha256s, one a line). */
+static fr_status hash_inputs(const char *const *specs, int n, fr_check_case *c, fr_error *err)
 {
-    if (strcmp(words[0], "figure") != 0)
-        return fr_error_set(err, FR_ERR_USAGE,
-                            "'%s': a check-list line is a 'figure NAME [options]' invocation",
-                            words[0]);
+    fr_strbuf paths = {0}, hashes = {0};
+    char hex[FR_SHA256_HEX];
+    int files = 0;
+    fr_status st = FR_OK;
+    for (int i = 0; st == FR_OK && i < n; i++) {
+        if (!fr_vehicle_spec_is_file(specs[i]))
+            continue;
+        struct stat sb;
+        if (stat(specs[i], &sb) != 0 || !S_ISREG(sb.st_mode))
+            st = fr_error_set(err, FR_ERR_INPUT, "%s: no such vehicle file", specs[i]);
+        else
+            st = fr_sha256_file_hex(specs[i], hex, err);
+        if (st != FR_OK)
+            break;
+        if (files++)
+            fr_strbuf_append(&paths, ", ");
+        fr_strbuf_append(&paths, specs[i]);
+        fr_strbuf_appendf(&hashes, "%s\n", hex);
+    }
+    if (st == FR_OK && files) {
+        if (paths.failed || hashes.failed || !(c->input_path = fr_str_dup(fr_strbuf_cstr(&paths))))
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        else if (files == 1)
+            memcpy(c->input_sha256, hex, FR_SHA256_HEX);
+        else
+            fr_sha256_hex(hashes.data, hashes.len, c->input_sha256);
+    }
+    fr_strbuf_free(&paths);
+    fr_strbuf_free(&hashes);
+    return st;
+}
+
+/* The first word: figure or data, with a suggestion as on the command line. */
+static fr_status line_command(const char *word, bool *data, fr_error *err)
+{
+    static const char *const commands[] = {"figure", "data"};
+    for (int i = 0; i < 2; i++)
+        if (strcmp(word, commands[i]) == 0) {
+            *data = i == 1;
+            return FR_OK;
+        }
+    const char *near = NULL;
+    size_t best = fr_spell_limit(word) + 1;
+    for (int i = 0; i < 2; i++) {
+        size_t d = fr_edit_distance(word, commands[i]);
+        if (d < best) {
+            best = d;
+            near = commands[i];
+        }
+    }
+    if (near)
+        return fr_error_set(err, FR_ERR_USAGE, "'%s': a check-list line is a 'figure NAME "
+                            "[options]' or 'data NAME [options]' command (did you mean '%s'?)",
+                            word, near);
+    return fr_error_set(err, FR_ERR_USAGE, "'%s': a check-list line is a 'figure NAME [options]' "
+                        "or 'data NAME [options]' command", word);
+}
+
+/* Every option given must be one this file knows (line_options). */
+static fr_status known_options(const fr_args *a, fr_error *err)
+{
+    for (size_t k = 0; k < a->n_options; k++) {
+        if (!a->count[k])
+            continue;
+        const char *name = a->options[k].long_name;
+        int use = option_use(name);
+        if (use < 0)
+            return fr_error_set(err, FR_ERR_USAGE, "--%s: not yet read in a check list "
+                                "(src/cli/check_list.c names what each option does there)", name);
+        if (use == USE_REFUSED)
+            return fr_error_set(err, FR_ERR_USAGE, "--%s: means nothing in a check list", name);
+    }
+    return FR_OK;
+}
+
+static fr_status parse_line(char **words, int n, fr_check_case *c, fr_cli_vehicle_set **set,
+                            fr_error *err)
+{
+    bool data = false;
+    if (line_command(words[0], &data, err) != FR_OK)
+        return err->status;
+    const char *what = data ? "data" : "figure";
     fr_args a;
-    if (fr_args_parse(&a, line_options, sizeof line_options / sizeof line_options[0], n - 1,
-                      words + 1, err) != FR_OK)
+    if (fr_args_parse(&a, fr_cli_figure_options, fr_cli_figure_n_options, n - 1, words + 1,
+                      err) != FR_OK)
+        return err->status;
+    if (known_options(&a, err) != FR_OK)
         return err->status;
     if (a.n_positional != 1)
-        return fr_error_set(err, FR_ERR_USAGE, "figure needs exactly one NAME (see flatride list)");
-    /* `figure NAME -v A -v B` draws A and B overlaid, which a check case (one vehicle, one
-     * manifest entry) cannot record: refused rather than checked as B alone. */
-    if (fr_args_count(&a, "vehicle") > 1)
-        return fr_error_set(err, FR_ERR_USAGE,
-                            "-v given %d times: a check-list line checks one vehicle (write one "
-                            "line per vehicle)",
-                            fr_args_count(&a, "vehicle"));
+        return fr_error_set(err, FR_ERR_USAGE, "%s needs exactly one NAME (see flatride list)",
+                            what);
     const fr_figure_def *def = fr_catalogue_find(a.positional[0]);
-    if (!def)
-        return fr_error_set(err, FR_ERR_USAGE, "unknown figure '%s' (see flatride list)",
-                            a.positional[0]);
-    if (def->kind != FR_ITEM_FIGURE)
-        return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table, not a figure", def->name);
+    if (!def) {
+        const fr_figure_def *near = fr_catalogue_nearest(a.positional[0], !data);
+        if (near)
+            return fr_error_set(err, FR_ERR_USAGE, "unknown %s '%s' (did you mean '%s'?)",
+                                data ? "figure or table" : "figure", a.positional[0], near->name);
+        return fr_error_set(err, FR_ERR_USAGE, "unknown %s '%s' (see flatride list)",
+                            data ? "figure or table" : "figure", a.positional[0]);
+    }
+    if (!data && def->kind != FR_ITEM_FIGURE)
+        return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table: check it with a 'data %s' line",
+                            def->name, def->name);
+    const char *out = fr_args_value(&a, "output"), *format = fr_args_value(&a, "format");
+    if (out && !*out)
+        return fr_error_set(err, FR_ERR_USAGE, "-o '': an empty file name ('-' is stdout)");
     int width = 0, height = 0;
     double scale = 0; /* 0: not given (the case records only what the line says) */
-    if (fr_args_image_size(&a, def->width_lpx, def->height_lpx, &width, &height, &scale, err) !=
-        FR_OK)
-        return err->status;
-    const char *spec = fr_args_value(&a, "vehicle");
-    if (spec && fr_vehicle_spec_is_file(spec)) {
-        struct stat sb;
-        if (stat(spec, &sb) != 0 || !S_ISREG(sb.st_mode))
-            return fr_error_set(err, FR_ERR_INPUT, "%s: no such vehicle file", spec);
-        if (fr_sha256_file_hex(spec, c->input_sha256, err) != FR_OK)
+    if (data) {
+        if (fr_args_has(&a, "width") || fr_args_has(&a, "height") || fr_args_has(&a, "scale"))
+            return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
+        if (format && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
+            return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
+        c->output = FR_CHECK_DATA;
+    } else {
+        if (fr_args_image_size(&a, def->width_lpx, def->height_lpx, &width, &height, &scale,
+                               err) != FR_OK)
             return err->status;
-        c->input_path = fr_str_dup(spec);
-        if (!c->input_path)
-            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        fr_out_format f;
+        if (fr_out_format_choose(format, out, &f, err) != FR_OK)
+            return err->status;
+        c->output = f == FR_OUT_SVG ? FR_CHECK_SVG : f == FR_OUT_PDF ? FR_CHECK_PDF : FR_CHECK_PNG;
     }
+    const char *const *specs;
+    int n_specs = fr_args_values(&a, "vehicle", &specs);
+    if (n_specs > FR_CHECK_MAX_VEHICLES)
+        return fr_error_set(err, FR_ERR_USAGE, "-v given %d times; compare at most %d vehicles",
+                            n_specs, FR_CHECK_MAX_VEHICLES);
+    if (n_specs > 1 && c->output != FR_CHECK_PNG && c->output != FR_CHECK_DATA)
+        return fr_error_set(err, FR_ERR_USAGE, "comparing vehicles draws PNG only (-o FILE.png)");
+    if (hash_inputs(specs, n_specs, c, err) != FR_OK)
+        return err->status;
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
-    fr_vehicle *veh = fr_cli_vehicle(spec, def->default_vehicle, sets, n_sets, err);
-    if (!veh)
-        return err->status;
-    c->vehicle = veh;
+    const char *units = fr_args_value(&a, "units");
+    if (n_specs > 1 || units) {
+        /* several vehicles, or one in a unit system given: as the command puts them */
+        const char *one[1] = {NULL};
+        if (!(*set = calloc(1, sizeof **set)))
+            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        if (fr_cli_vehicles(n_specs ? specs : one, n_specs ? n_specs : 1, def->default_vehicle,
+                            sets, n_sets, units, *set, err) != FR_OK)
+            return err->status;
+        c->vehicle = (*set)->vehicles[0];
+        if (n_specs > 1) {
+            c->vehicles = (const fr_vehicle *const *)(*set)->vehicles;
+            c->vehicle_names = (*set)->names_p;
+            c->n_vehicles = (size_t)n_specs;
+        }
+    } else {
+        fr_vehicle *veh = fr_cli_vehicle(n_specs ? specs[0] : NULL, def->default_vehicle, sets,
+                                         n_sets, err);
+        if (!veh)
+            return err->status;
+        c->vehicle = veh;
+    }
     c->def = def;
     c->width_lpx = width;
     c->height_lpx = height;
@@ -129,9 +265,14 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_error *err
     return FR_OK;
 }
 
-static void free_case(fr_check_case *c)
+static void free_case(fr_check_case *c, fr_cli_vehicle_set *set)
 {
-    fr_vehicle_destroy((fr_vehicle *)c->vehicle);
+    if (set) {
+        fr_cli_vehicles_free(set);
+        free(set);
+    } else {
+        fr_vehicle_destroy((fr_vehicle *)c->vehicle);
+    }
     free((char *)c->invocation);
     free((char *)c->where);
     free((char *)c->input_path);
@@ -140,15 +281,18 @@ static void free_case(fr_check_case *c)
 void fr_cli_check_list_free(fr_cli_check_list *list)
 {
     for (size_t i = 0; i < list->n; i++)
-        free_case(&list->cases[i]);
+        free_case(&list->cases[i], list->sets[i]);
     free(list->cases);
+    free(list->sets);
     list->cases = NULL;
+    list->sets = NULL;
     list->n = 0;
 }
 
 fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_error *err)
 {
     list->cases = NULL;
+    list->sets = NULL;
     list->n = 0;
     struct stat sb;
     if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
@@ -190,12 +334,19 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
                 break;
             }
             list->cases = p;
+            fr_cli_vehicle_set **q = realloc(list->sets, cap * sizeof *q);
+            if (!q) {
+                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+                break;
+            }
+            list->sets = q;
         }
-        fr_check_case *c = &list->cases[list->n++];
+        fr_check_case *c = &list->cases[list->n];
+        list->sets[list->n++] = NULL;
         memset(c, 0, sizeof *c);
         fr_error le;
         fr_error_clear(&le);
-        st = parse_line(words, nw, c, &le);
+        st = parse_line(words, nw, c, &list->sets[list->n - 1], &le);
         if (st == FR_OK) {
             char where[4200];
             snprintf(where, sizeof where, "%s:%d", path, line_no);

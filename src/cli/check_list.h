@@ -1,18 +1,22 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * check_list.h - a user's check list for `flatride check --list FILE`: one figure invocation
- * per line, as in `flatride batch` ("figure gain -v cars/mycar.ini --set damping_ratio=0.25
- * --width 800 --height 500"); blank lines and '#' comments are skipped. Vehicle files are
+ * check_list.h - a user's check list for `flatride check --list FILE`: one `figure` or `data`
+ * invocation per line, as in `flatride batch` ("figure gain -v cars/mycar.ini --set
+ * damping_ratio=0.25 --width 800 --height 500 -o gain.pdf"), read with the commands' own
+ * option table; blank lines and '#' comments are skipped. Vehicle files are
  * paths as written (relative to the current directory, as in batch) and their sha256 is
  * taken, so that a changed input is reported as such.
  */
 #ifndef FLATRIDE_CLI_CHECK_LIST_H
 #define FLATRIDE_CLI_CHECK_LIST_H
 
+#include "cli.h"
 #include "flatride/check.h"
 
 typedef struct fr_cli_check_list {
     fr_check_case *cases;   /* n cases; each owns its vehicle and strings */
+    fr_cli_vehicle_set **sets; /* per case: the vehicles of a line with several -v or --units
+                                  (owned; the case points into it), else NULL */
     size_t n;
 } fr_cli_check_list;
 

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "check_list.h"
@@ -13,6 +14,7 @@
 #include "io_guard.h"
 #include "flatride/compare_report.h"
 #include "flatride/check.h"
+#include "flatride/datadir.h"
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
 #include "flatride/report.h"
@@ -220,6 +222,13 @@ const fr_option fr_cli_check_options[] = {
     {"vehicle", 'v', true, true, "NAME|FILE  only these vehicles (repeatable; a built-in name, else a vehicle file)",
      FR_IO_IN_VEHICLE},
     {"strict", 0, false, false, "fail when any figure's pixels were not compared (for CI)", FR_IO_NONE},
+    {"select", 'k', true, true, "PATTERN  only figures whose id (FIGURE/VEHICLE, or the list "
+                                "line) contains PATTERN or matches it as a glob (repeatable)",
+     FR_IO_NONE},
+    {"junit", 0, true, false, "FILE  write the results as JUnit XML (one testcase per figure)",
+     FR_IO_OUT_FILE},
+    {"json", 0, true, false, "FILE  write the results as JSON (one object per figure)",
+     FR_IO_OUT_FILE},
     {"stats", 0, false, false, "print the display-list hashing time to stderr", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
@@ -241,6 +250,30 @@ static fr_status refuse_foreign_check_page(const char *dir, fr_error *err)
         return FR_OK;
     return fr_error_set(err, FR_ERR_INPUT, "%s is not a page flatride check wrote: refusing to "
                         "replace it; choose another -o directory", path);
+}
+
+/* The catalogue's manifest: tests/golden/figures.json in the source tree (the current
+ * directory), else the one installed beside the fonts (share/flatride/figures.json), so an
+ * installed flatride checks itself from any directory. */
+static fr_status resolve_default_manifest(char *out, size_t cap, fr_error *err)
+{
+    struct stat sb;
+    if (stat(FR_CHECK_DEFAULT_MANIFEST, &sb) == 0) {
+        snprintf(out, cap, "%s", FR_CHECK_DEFAULT_MANIFEST);
+        return FR_OK;
+    }
+    char dir[4096];
+    fr_error e = {0};
+    if (fr_data_dir(dir, sizeof dir, &e) == FR_OK) {
+        snprintf(out, cap, "%s/figures.json", dir);
+        if (stat(out, &sb) == 0)
+            return FR_OK;
+    }
+    return fr_error_set(err, FR_ERR_NOT_FOUND,
+                        "%s: no such file here, and no installed manifest (share/flatride/"
+                        "figures.json beside the fonts): run in flatride's source tree, or pass "
+                        "--manifest FILE (check --list FILE checks figures of your own)",
+                        FR_CHECK_DEFAULT_MANIFEST);
 }
 
 int fr_cmd_check(int argc, char **argv)
@@ -306,6 +339,12 @@ int fr_cmd_check(int argc, char **argv)
             manifest = list_manifest;
         }
     }
+    char installed[4200];
+    if (!manifest && !fr_args_has(&a, "update") &&
+        resolve_default_manifest(installed, sizeof installed, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    if (!manifest && !fr_args_has(&a, "update"))
+        manifest = installed;
     /* Nothing this run reads may be what it writes: `check --baseline bl -o bl` would write
      * each new render over its baseline and then compare it with itself. */
     fr_io_set io = {0};
@@ -327,6 +366,23 @@ int fr_cmd_check(int argc, char **argv)
         fr_cli_check_list_free(&list);
         return fr_cli_fail(&err);
     }
+    const char *const *selects;
+    int n_selects = fr_args_values(&a, "select", &selects);
+    for (int i = 0; i < n_selects; i++)
+        if (!selects[i][0]) {
+            fr_cli_check_list_free(&list);
+            fr_error_set(&err, FR_ERR_USAGE, "-k '': an empty pattern selects every figure; leave "
+                                             "out -k");
+            return fr_cli_fail(&err);
+        }
+    const char *reports[2] = {fr_args_value(&a, "junit"), fr_args_value(&a, "json")};
+    for (int i = 0; i < 2; i++)
+        if (reports[i] && (!reports[i][0] || strcmp(reports[i], "-") == 0)) {
+            fr_cli_check_list_free(&list);
+            fr_error_set(&err, FR_ERR_USAGE, "--%s '%s': give a file name", i ? "json" : "junit",
+                         reports[i]);
+            return fr_cli_fail(&err);
+        }
     fr_check_options o = {
         .manifest_path = manifest,
         .cases = list.cases,
@@ -337,6 +393,10 @@ int fr_cmd_check(int argc, char **argv)
         .n_vehicles = (size_t)n_vehicles,
         .update = fr_args_has(&a, "update"),
         .strict = fr_args_has(&a, "strict"),
+        .select = selects,
+        .n_select = (size_t)n_selects,
+        .junit_path = fr_args_value(&a, "junit"),
+        .json_path = fr_args_value(&a, "json"),
         .timing_log = fr_args_has(&a, "stats") ? stderr : NULL,
         .log = stdout,
     };

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # A user's check list end to end: figure lines with a vehicle file, --set and sizes, recorded
-# with baselines, checked strictly, an edited vehicle file reported as "input changed", a
+# with baselines, checked strictly, an edited vehicle file reported as "input changed" (and
+# whether the figure changed with it, shown beside its baseline), a
 # figure that really changed (same recorded input) failing with a diff page that shows the
 # baseline, and bad lists refused with file:line.
 #
@@ -49,10 +50,19 @@ grep -q "3 of 3 figures match (pixels compared)" out.txt || fail "summary: $(cat
 # An edited vehicle file is an input change, not a plot regression.
 cp cars/mycar.ini mycar.orig
 sed -i 's/^damping_ratio = .*/damping_ratio = 0.45/' cars/mycar.ini
-expect 1 "edited vehicle file fails" "$bin" check --list checks.txt -o out
-grep -q "checks.txt:3: step-quarter (mycar): input changed: cars/mycar.ini" out.txt ||
-  fail "reported as input changed: $(cat out.txt)"
-grep -q "pixels changed" out.txt && fail "an input change is not called a pixel change"
+expect 1 "edited vehicle file fails" "$bin" check --list checks.txt --baseline base -o out
+grep -q "checks.txt:3: step-quarter (mycar): input changed, figure changed: cars/mycar.ini" out.txt ||
+  fail "reported as input changed, with the figure changed: $(cat out.txt)"
+# line 2 sets the damping ratio itself: the edit does not reach its figure
+grep -q "checks.txt:2: gain (mycar): input changed, figure unchanged: cars/mycar.ini" out.txt ||
+  fail "reported as input changed, figure unchanged: $(cat out.txt)"
+grep -q "checks.txt:[0-9]: [a-z-]* (mycar): [dp]" out.txt && fail "an input change is not called a plot regression"
+grep -q "check: 1 of 3 figures match (pixels compared for 3 of 3), 2 input changed" out.txt ||
+  fail "the summary counts what it compared: $(tail -1 out.txt)"
+# the page shows the baseline beside the new image for both, and the diff of the changed one
+grep -q 'step-quarter--mycar--[0-9a-f]*\.baseline\.png' out/index.html || fail "input change: page shows the baseline"
+grep -q 'step-quarter--mycar--[0-9a-f]*\.diff\.png' out/index.html || fail "input change: page shows the diff"
+grep -q 'gain--mycar--[0-9a-f]*\.baseline\.png' out/index.html || fail "unchanged figure: page shows the baseline"
 
 # The same edit with the manifest claiming the file is unchanged stands for a change in the
 # code: the figure fails as changed data and pixels, with a diff page showing the baseline.
@@ -78,7 +88,7 @@ expect 1 "other renderer with --strict fails" "$bin" check --list checks.txt --m
 grep -v slide28 checks.txt >short.txt
 expect 1 "a line missing from the list" "$bin" check --list short.txt --manifest checks.json -o out
 grep -q "not in the check list" out.txt || fail "missing line named"
-printf 'figure gain --output x.png\n' >bad1.txt
+printf 'figure gain --outptu x.png\n' >bad1.txt
 expect 2 "unknown option in a line" "$bin" check --list bad1.txt -o out
 grep -q "bad1.txt:1:" err.txt || fail "bad option located: $(cat err.txt)"
 printf '\nfigure no-such-figure\n' >bad2.txt
@@ -87,8 +97,10 @@ grep -q "bad2.txt:2: unknown figure" err.txt || fail "unknown figure located: $(
 printf 'figure gain -v cars/none.ini\n' >bad3.txt
 expect 1 "missing vehicle file" "$bin" check --list bad3.txt -o out
 grep -q "bad3.txt:1: cars/none.ini: no such vehicle file" err.txt || fail "$(cat err.txt)"
-printf 'data gain\n' >bad4.txt
-expect 2 "a data line" "$bin" check --list bad4.txt -o out
+printf 'report gain\n' >bad4.txt
+expect 2 "a line of another command" "$bin" check --list bad4.txt -o out
+grep -q "bad4.txt:1: 'report': a check-list line is a 'figure NAME \[options\]' or 'data NAME \[options\]' command" err.txt ||
+  fail "other command: $(cat err.txt)"
 printf '# nothing\n' >empty.txt
 expect 1 "a list without figures" "$bin" check --list empty.txt -o out
 expect 2 "-v with --list" "$bin" check --list checks.txt -v course -o out
@@ -106,8 +118,8 @@ for f in CAR.INI carfile; do
 done
 sed -i 's/^damping_ratio = .*/damping_ratio = 0.45/' CAR.INI carfile
 expect 1 "edited CAR.INI and carfile fail" "$bin" check --list words.txt -o out
-grep -q "words.txt:1: gain (upper): input changed: CAR.INI" out.txt || fail "CAR.INI: $(cat out.txt)"
-grep -q "words.txt:2: gain (bare): input changed: carfile" out.txt || fail "carfile: $(cat out.txt)"
+grep -q "words.txt:1: gain (upper): input changed, figure changed: CAR.INI" out.txt || fail "CAR.INI: $(cat out.txt)"
+grep -q "words.txt:2: gain (bare): input changed, figure changed: carfile" out.txt || fail "carfile: $(cat out.txt)"
 
 # A byte order mark (Windows editors) before the first line is read as in a batch file.
 printf '\xef\xbb\xbffigure contact-unsprung -v slide28 --width 400 --height 300\r\n' >bom.txt

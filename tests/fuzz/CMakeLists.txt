@@ -14,14 +14,18 @@ set(fuzz_model_LIBS fr_model)
 set(fuzz_sweep_axis_LIBS fr_study)
 set(fuzz_sweep_merge_LIBS fr_study PkgConfig::FR_CJSON)
 set(cli_dir ${CMAKE_SOURCE_DIR}/src/cli)
-set(fuzz_check_list_SRCS ${cli_dir}/check_list.c ${cli_dir}/common.c ${cli_dir}/args.c)
-set(fuzz_check_list_LIBS fr_figures fr_chart fr_image fr_vehicle fr_core)
+# A check-list line is read with the figure command's option table (cmd_figure.c).
+set(fuzz_check_list_SRCS ${cli_dir}/check_list.c ${cli_dir}/common.c ${cli_dir}/args.c
+    ${cli_dir}/cmd_figure.c ${cli_dir}/batch_read.c ${cli_dir}/io_guard.c ${cli_dir}/outformat.c
+    ${cli_dir}/tune.c)
+set(fuzz_check_list_LIBS fr_study fr_vector fr_pipeline fr_figures fr_render fr_chart fr_image
+    fr_vehicle fr_core)
 set(fuzz_batch_lines_SRCS ${cli_dir}/batch_read.c ${cli_dir}/common.c)
 set(fuzz_batch_lines_LIBS fr_vehicle fr_core)
 # fuzz_<target>(NAME ...): the target's own file, its extra sources, includes and libraries.
 function(fuzz_executable name t)
   add_executable(${name} ${t}.c ${${t}_SRCS} ${ARGN})
-  target_include_directories(${name} PRIVATE ${cli_dir})
+  target_include_directories(${name} PRIVATE ${cli_dir} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${name} PRIVATE ${${t}_LIBS})
 endfunction()
 
