@@ -36,3 +36,8 @@ set_tests_properties(check_cli PROPERTIES TIMEOUT 300)
 # A user's check list end to end (vehicle file, input changes, diff page, bad lists).
 add_test(NAME check_list COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_list.sh $<TARGET_FILE:flatride>)
 set_tests_properties(check_list PROPERTIES TIMEOUT 300)
+add_test(NAME check_list_lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_list_lines.sh $<TARGET_FILE:flatride> ${CMAKE_SOURCE_DIR})
+set_tests_properties(check_list_lines PROPERTIES TIMEOUT 300)
+# generated from the figure command's option table (figure --help)
+add_test(NAME check_list_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_list_options.sh $<TARGET_FILE:flatride>)
+set_tests_properties(check_list_options PROPERTIES TIMEOUT 300)
