@@ -48,6 +48,12 @@ ls out/modes--jaguar--*.svg >/dev/null 2>&1 || fail "the SVG line's SVG is writt
 head -c 5 out/gain--mycar--*.pdf | grep -q '%PDF-' || fail "a PDF"
 grep -q '<svg' out/modes--jaguar--*.svg || fail "an SVG"
 [ -e gain.pdf ] && fail "the line's own -o file is not written by the check"
+if [ $have_python = 1 ]; then
+  python3 "$src/tests/check/junit_gate.py" out/junit.xml >gate.txt || fail "the CI gate passes: $(cat gate.txt)"
+  printf '<testsuites tests="1"><testsuite/></testsuites>' >bad.xml
+  python3 "$src/tests/check/junit_gate.py" bad.xml >gate.txt && fail "the gate refuses counts that disagree"
+  python3 "$src/tests/check/junit_gate.py" missing.xml >gate.txt && fail "the gate refuses a missing file"
+fi
 
 # an edited vehicle: the PDF line, the compare line and the data line change; the SVG does not
 sed -i 's/^spring_rate = .*/spring_rate = 150 lb\/in/' mycar.ini
@@ -80,6 +86,9 @@ assert svg["status"] == "passed" and svg["result_image"].endswith(".png"), svg
 pdf = r["figures"]["figure gain -v mycar.ini --width 400 --height 300 -o gain.pdf"]
 assert pdf["status"] == "failed" and pdf["baseline_image"] and pdf["diff_image"], pdf
 PY
+  python3 "$src/tests/check/junit_gate.py" out/junit.xml >gate.txt && fail "the CI gate fails on failures: $(cat gate.txt)"
+  grep -q "5 testcases, 3 failed or erred" gate.txt || fail "gate: $(cat gate.txt)"
+  grep -q "diff page: out/index.html#r" gate.txt || fail "gate names the diff page: $(cat gate.txt)"
 fi
 cp checks.json checks.recorded
 

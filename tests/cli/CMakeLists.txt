@@ -1,5 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_test(NAME cli_readme_matches_ci COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_matches_ci.sh ${CMAKE_SOURCE_DIR})
+# Every command block of the README run (or, for the root set-up lines, checked against
+# .ci/packages.txt); the engines' examples are run by cli_shard_ssh and cli_shard_slurm.
+add_test(NAME cli_readme_blocks COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_blocks.py $<TARGET_FILE:flatride> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_readme_blocks PROPERTIES LABELS "cli;docs" TIMEOUT 600)
 add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh $<TARGET_FILE:flatride>)
 add_test(NAME cli_shard_parallel COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/shard_parallel.sh $<TARGET_FILE:flatride>)
 add_test(NAME cli_study COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study_cli.sh $<TARGET_FILE:flatride>)
