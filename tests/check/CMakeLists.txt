@@ -6,6 +6,7 @@
 flatride_test(test_check_compare SOURCES test_compare.c LIBS fr_compare)
 flatride_test(test_check_manifest SOURCES test_manifest.c LIBS fr_compare PkgConfig::FR_CJSON)
 flatride_test(test_check_html SOURCES test_html.c LIBS fr_compare)
+flatride_test(test_check_summary SOURCES test_summary.c LIBS fr_compare)
 flatride_test(test_check_datahash SOURCES test_datahash.c LIBS fr_compare)
 
 # The display-list hash (and, with a renderer, the same change seen in the pixels).
