@@ -233,7 +233,10 @@ typedef struct fr_check_options {
 #define FR_CHECK_DEFAULT_OUT_DIR "out/check"
 
 /* Render every catalogue figure (FR_ITEM_FIGURE) for every vehicle it applies to, at its
- * standard size, with one renderer; compare with the manifest; write out_dir/index.html.
+ * standard size (or the cases of a check list: PNG, SVG and PDF lines are drawn as PNG from
+ * their display list, the vector file written beside the page; data lines are computed, not
+ * drawn), with one renderer; compare with the manifest; write out_dir/index.html (and the
+ * JUnit and JSON reports when asked).
  * Writes one line per mismatch to opts->log ("FIGURE (VEHICLE): data changed" or
  * "...: pixels changed, data unchanged"), preceded by a fingerprint line when the
  * renderer differs from the manifest's.

@@ -230,9 +230,9 @@ fr_status fr_check_page_html(const fr_check_page *page, fr_strbuf *out)
         char what[1024];
         fr_check_fingerprint_diff(page->manifest_fingerprint, page->renderer_fingerprint, what,
                                   sizeof what);
-        fr_strbuf_append(out, "<tr><td class=\"warn\">renderer differs in</td><td>");
-        fr_check_html_escape(out, what);
-        fr_strbuf_append(out, "</td></tr>\n");
+        fr_strbuf_append(out, "<tr><td class=\"warn\">renderer differs in</td><td><code>");
+        fr_check_html_escape(out, what); /* in code: long hashes break, the page stays narrow */
+        fr_strbuf_append(out, "</code></td></tr>\n");
         fr_strbuf_append(out, "<tr><td class=\"warn\">manifest renderer (differs)</td><td><code>");
         fr_check_html_escape(out, page->manifest_fingerprint);
         fr_strbuf_append(out, "</code></td></tr>\n<tr><td>pixels</td><td>");

@@ -97,7 +97,24 @@ static char *normalised(char **words, int n)
 
 /* The vehicle files a line names: their paths (joined by ", ") and sha256 (one file: its
  * sha256; several: the sha256 of their sha256s, one a line). */
-static fr_status hash_inputs(const char *const *specs, int n, fr_check_case *c, fr_error *err)
+/* Remember a vehicle file of the list (each once), so that no output of the run replaces it. */
+static fr_status note_file(fr_cli_check_list *list, const char *path, fr_error *err)
+{
+    for (size_t i = 0; i < list->n_files; i++)
+        if (strcmp(list->files[i], path) == 0)
+            return FR_OK;
+    char **p = realloc(list->files, (list->n_files + 1) * sizeof *p);
+    if (!p)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    list->files = p;
+    if (!(list->files[list->n_files] = fr_str_dup(path)))
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    list->n_files++;
+    return FR_OK;
+}
+
+static fr_status hash_inputs(const char *const *specs, int n, fr_check_case *c,
+                             fr_cli_check_list *list, fr_error *err)
 {
     fr_strbuf paths = {0}, hashes = {0};
     char hex[FR_SHA256_HEX];
@@ -111,6 +128,8 @@ static fr_status hash_inputs(const char *const *specs, int n, fr_check_case *c, 
             st = fr_error_set(err, FR_ERR_INPUT, "%s: no such vehicle file", specs[i]);
         else
             st = fr_sha256_file_hex(specs[i], hex, err);
+        if (st == FR_OK)
+            st = note_file(list, specs[i], err);
         if (st != FR_OK)
             break;
         if (files++)
@@ -175,7 +194,7 @@ static fr_status known_options(const fr_args *a, fr_error *err)
 }
 
 static fr_status parse_line(char **words, int n, fr_check_case *c, fr_cli_vehicle_set **set,
-                            fr_error *err)
+                            fr_cli_check_list *list, fr_error *err)
 {
     bool data = false;
     if (line_command(words[0], &data, err) != FR_OK)
@@ -229,7 +248,7 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_cli_vehicl
                             n_specs, FR_CHECK_MAX_VEHICLES);
     if (n_specs > 1 && c->output != FR_CHECK_PNG && c->output != FR_CHECK_DATA)
         return fr_error_set(err, FR_ERR_USAGE, "comparing vehicles draws PNG only (-o FILE.png)");
-    if (hash_inputs(specs, n_specs, c, err) != FR_OK)
+    if (hash_inputs(specs, n_specs, c, list, err) != FR_OK)
         return err->status;
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
@@ -284,8 +303,13 @@ void fr_cli_check_list_free(fr_cli_check_list *list)
         free_case(&list->cases[i], list->sets[i]);
     free(list->cases);
     free(list->sets);
+    for (size_t i = 0; i < list->n_files; i++)
+        free(list->files[i]);
+    free(list->files);
     list->cases = NULL;
     list->sets = NULL;
+    list->files = NULL;
+    list->n_files = 0;
     list->n = 0;
 }
 
@@ -293,6 +317,8 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
 {
     list->cases = NULL;
     list->sets = NULL;
+    list->files = NULL;
+    list->n_files = 0;
     list->n = 0;
     struct stat sb;
     if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
@@ -346,7 +372,7 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
         memset(c, 0, sizeof *c);
         fr_error le;
         fr_error_clear(&le);
-        st = parse_line(words, nw, c, &list->sets[list->n - 1], &le);
+        st = parse_line(words, nw, c, &list->sets[list->n - 1], list, &le);
         if (st == FR_OK) {
             char where[4200];
             snprintf(where, sizeof where, "%s:%d", path, line_no);

@@ -18,6 +18,8 @@ typedef struct fr_cli_check_list {
     fr_cli_vehicle_set **sets; /* per case: the vehicles of a line with several -v or --units
                                   (owned; the case points into it), else NULL */
     size_t n;
+    char **files;              /* every vehicle file the lines read, each once */
+    size_t n_files;
 } fr_cli_check_list;
 
 /* Parse path into list. Errors are "FILE:LINE: what" (usage errors for bad options, input

@@ -358,8 +358,8 @@ int fr_cmd_check(int argc, char **argv)
         else
             fr_io_add_input(&io, "manifest", m, FR_IO_FILE);
     }
-    for (size_t i = 0; i < list.n; i++)
-        fr_io_add_input(&io, "check list's vehicle", list.cases[i].input_path, FR_IO_FILE);
+    for (size_t i = 0; i < list.n_files; i++)
+        fr_io_add_input(&io, "check list's vehicle", list.files[i], FR_IO_FILE);
     fr_status guarded = fr_io_refuse_overlap(&io, &err);
     fr_io_set_free(&io);
     if (guarded != FR_OK) {

@@ -120,6 +120,13 @@ printf 'figure gain -o x.gif\n' >typo5.txt
 expect 2 "an unknown extension" "$bin" check --list typo5.txt -o out
 grep -q "typo5.txt:1: .*png|svg|pdf" err.txt || fail "$(cat err.txt)"
 
+# no output of the run may replace a vehicle file that a compare line reads
+cp mycar.ini second.ini
+printf 'figure gain -v mycar.ini -v second.ini\n' >two.txt
+expect 2 "--junit over a compared line's second vehicle" "$bin" check --list two.txt --update --junit second.ini -o out
+grep -q "refusing to overwrite" err.txt || fail "$(cat err.txt)"
+cmp -s mycar.ini second.ini || fail "second.ini was overwritten"
+
 # another renderer: the component that differs is named, not both fingerprints
 "$bin" vehicle show course | sed 's/^name = .*/name = mycar/' >mycar.ini
 "$bin" check --list checks.txt --update -o out >/dev/null 2>&1
