@@ -121,11 +121,13 @@ static void result_block(fr_strbuf *out, const fr_check_result *r, size_t index)
     fr_strbuf_append(out, "</p>");
     if (r->has_comparison)
         comparison_table(out, r);
-    fr_strbuf_append(out, "<div class=\"imgs\">");
-    figure_img(out, r->base_png, "baseline");
-    figure_img(out, r->new_png, "new");
-    figure_img(out, r->diff_png, "difference (red: changed, orange: small)");
-    fr_strbuf_append(out, "</div>");
+    if (!r->data_only) { /* a data line draws nothing */
+        fr_strbuf_append(out, "<div class=\"imgs\">");
+        figure_img(out, r->base_png, "baseline");
+        figure_img(out, r->new_png, "new");
+        figure_img(out, r->diff_png, "difference (red: changed, orange: small)");
+        fr_strbuf_append(out, "</div>");
+    }
     if (r->new_vector[0]) {
         fr_strbuf_append(out, "<p>The line's vector file (the new image is its display list "
                               "drawn as PNG): <a href=\"");

@@ -210,7 +210,7 @@ int fr_cmd_report(int argc, char **argv)
 }
 
 const fr_option fr_cli_check_options[] = {
-    {"list", 0, true, false, "FILE  check the figure lines of FILE instead of the catalogue",
+    {"list", 0, true, false, "FILE  check the figure and data lines of FILE instead of the catalogue",
      FR_IO_IN_CHECK_LIST},
     {"manifest", 0, true, false, "FILE  checksum manifest (default " FR_CHECK_DEFAULT_MANIFEST
                                  "; with --list, the list's name with .json)", FR_IO_IN_MANIFEST},
