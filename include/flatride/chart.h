@@ -98,6 +98,30 @@ const char *fr_chart_warning_at(const fr_chart *chart, size_t i); /* NULL if out
 int fr_chart_width_px(const fr_chart *chart);
 int fr_chart_height_px(const fr_chart *chart);
 
+/* ---- typesetting for a physical size ------------------------------------------------ */
+
+/* Where legends go, for every panel that has one. */
+typedef enum fr_legend_mode {
+    FR_LEGEND_MODE_AUTO = 0,    /* inside where it covers the least; a strip above the plot
+                                   when it would sit on the data */
+    FR_LEGEND_MODE_INSIDE = 1,  /* inside, even on the data */
+    FR_LEGEND_MODE_OUTSIDE = 2, /* a strip above the plot, in as many columns as fit */
+    FR_LEGEND_MODE_NONE = 3     /* no legend */
+} fr_legend_mode;
+
+/* How the text of a figure made for print is set, applied to a chart already described. */
+typedef struct fr_chart_typeset {
+    float font_lpx;         /* text size of tick labels, legend, axis labels and annotations,
+                               logical px (1/96 in); titles 1.2 x; lines, ticks and margins
+                               in proportion. 0 = the standard sizes for the image size */
+    bool no_title;          /* no figure title (a one-panel chart also loses its panel title,
+                               which is the figure's title there): the caption says it */
+    fr_legend_mode legend;
+} fr_chart_typeset;
+
+/* Applies ts to chart (a copy is kept; ts NULL: no change). Titles dropped are freed. */
+void fr_chart_set_typeset(fr_chart *chart, const fr_chart_typeset *ts);
+
 /* Lay the chart out and append it to a new display list (*out, owned by the caller; left
  * NULL on failure). fonts is used to measure text (flatride/text.h). Deterministic: the same
  * chart and fonts give the same list. Emitting does not change the chart. */

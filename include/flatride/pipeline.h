@@ -36,6 +36,8 @@ typedef struct fr_item_request {
     /* NULL, or the entry's model part already run for this request by fr_item_build (on
      * any thread): fr_item_produce / fr_item_layout then use and consume it. */
     struct fr_item_built *built;
+    /* NULL, or how the figure's text is set for print (fr_chart_set_typeset on its chart) */
+    const struct fr_chart_typeset *typeset;
 } fr_item_request;
 
 typedef struct fr_chart fr_chart; /* flatride/chart.h */

@@ -148,7 +148,7 @@ static void choose_linear(emit_ctx *ctx, axis_layout *a, data_extent ext, bool v
     const fr_axis_spec *s = a->spec;
     const chart_theme *th = &ctx->th;
     double length = fabs(a->p1 - a->p0);
-    double spacing = vertical ? th->tick_px * 3.4 : th->tick_px * 6.5;
+    double spacing = vertical ? th->tick_space_v_px : th->tick_space_h_px;
     int max_int = (int)floor(length / spacing);
     if (max_int > 10)
         max_int = 10;

@@ -62,6 +62,7 @@ typedef struct chart_cfg {
     int width_px, height_px;   /* the image */
     const char *title;         /* NULL or a copy */
     fr_rgba background;
+    fr_chart_typeset typeset;  /* fr_chart_set_typeset's (zero: the standard look) */
 } chart_cfg;
 
 struct fr_chart {

@@ -302,7 +302,9 @@ static fr_status emit_attempt(const fr_chart *chart, const fr_fontset *fonts, co
         return fr_chart_status(chart, err);
     const chart_cfg *cfg = &chart->cfg;
     emit_ctx ctx = {.chart = chart, .fonts = fonts, .err = err};
-    ctx.th = chart_theme_make(cfg->width_lpx, cfg->height_lpx, cfg->scale);
+    ctx.th = cfg->typeset.font_lpx > 0
+                 ? chart_theme_typeset(cfg->typeset.font_lpx, cfg->scale)
+                 : chart_theme_make(cfg->width_lpx, cfg->height_lpx, cfg->scale);
     if (chart->n_panels == 0)
         return fr_error_set(err, FR_ERR_INPUT, "chart has no panel");
     ctx.panels = calloc(chart->n_panels, sizeof *ctx.panels);
@@ -405,9 +407,12 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
     }
     /* A legend that finds no place inside its plot clear of the data moves out, to a strip
      * above the plot (which gets lower for it); the chart is laid out once more. */
+    fr_legend_mode mode = chart->cfg.typeset.legend;
+    for (size_t i = 0; i < chart->n_panels; i++)
+        outside[i] = mode == FR_LEGEND_MODE_OUTSIDE;
     fr_status st = emit_attempt(chart, fonts, outside, crowded, out, err);
     bool again = false;
-    for (size_t i = 0; i < chart->n_panels && st == FR_OK; i++)
+    for (size_t i = 0; i < chart->n_panels && st == FR_OK && mode == FR_LEGEND_MODE_AUTO; i++)
         if (crowded[i])
             again = outside[i] = true;
     if (again) {

@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "flatride/chart.h"
+
 static float crisp(float w)
 {
     /* Snapped strokes are crisp only with whole-pixel widths. */
@@ -42,5 +44,37 @@ chart_theme chart_theme_make(int width_lpx, int height_lpx, double scale)
         .pad_px = 18 * k,
         .gap_px = 8 * k,
     };
+    /* Read from afar: ticks well apart. */
+    t.tick_space_v_px = t.tick_px * 3.4f;
+    t.tick_space_h_px = t.tick_px * 6.5f;
+    return t;
+}
+
+chart_theme chart_theme_typeset(float font_lpx, double scale)
+{
+    /* The standard theme's tick labels are 19 px: everything but the text scales from it. */
+    float k = (float)(font_lpx / 19.0 * scale);
+    float text_px = (float)(font_lpx * scale);
+    chart_theme t = chart_theme_make(FR_CHART_STANDARD_WIDTH_PX, FR_CHART_STANDARD_HEIGHT_PX, 1);
+    t.k = k;
+    t.title_px = 1.2f * text_px;
+    t.panel_title_px = 1.2f * text_px;
+    t.label_px = text_px;
+    t.tick_px = text_px;
+    t.legend_px = text_px;
+    t.annot_px = text_px;
+    t.axis_width_px = crisp(1.6f * k);
+    t.grid_width_px = crisp(1.0f * k);
+    t.tick_len_px = 9 * k;
+    t.minor_tick_len_px = 5 * k;
+    t.line_width_px = 3.0f * k;
+    t.ref_width_px = 2.0f * k;
+    t.shape_width_px = 2.5f * k;
+    t.marker_px = 12 * k;
+    t.pad_px = 18 * k;
+    t.gap_px = 8 * k;
+    /* Read in the hand: matplotlib's tick density (2 text heights apart on y, 3 on x). */
+    t.tick_space_v_px = 2.0f * text_px;
+    t.tick_space_h_px = 3.0f * text_px;
     return t;
 }

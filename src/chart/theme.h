@@ -31,11 +31,18 @@ typedef struct chart_theme {
     float marker_px;         /* default marker diameter */
     float pad_px;            /* outer margin of the image */
     float gap_px;            /* between a tick and its label, a label and the next thing */
+    float tick_space_v_px;   /* least room per labelled tick on a vertical axis */
+    float tick_space_h_px;   /* and on a horizontal one (labels are also checked for overlap) */
 } chart_theme;
 
 /* Sizes for an image of width x height px at a given scale: the standard sizes are for
  * 1600 x 1000 at scale 1; smaller images shrink them (by the square root of the linear size
  * ratio, to at most half), larger images keep them (use scale for HiDPI). */
 chart_theme chart_theme_make(int width_lpx, int height_lpx, double scale);
+
+/* Sizes for text of font_lpx logical px (fr_chart_typeset, a figure for print) at a scale:
+ * tick labels, legend, axis labels and annotations at that size and titles 1.2 x, as
+ * matplotlib sets them; lines, ticks and margins in the standard proportion to the text. */
+chart_theme chart_theme_typeset(float font_lpx, double scale);
 
 #endif

@@ -27,6 +27,7 @@
 #include "flatride/worker.h"
 #include "flatride_config.h"
 #include "outformat.h"
+#include "paper.h"
 
 /* What every command of one process shares: the renderer and the vector writer are made on
  * first use only (SVG and PDF need no GL, only the fonts). In a batch, PNGs are encoded and
@@ -265,6 +266,15 @@ const fr_option fr_cli_figure_options[] = {
     {"width", 0, true, false, "PX  image width (figures)", FR_IO_NONE},
     {"height", 0, true, false, "PX  image height (figures)", FR_IO_NONE},
     {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI", FR_IO_NONE},
+    {"size", 0, true, false, "WxH  physical size, e.g. 3.5inx2.5in, 9x6cm (in, cm, mm, pt, px); "
+                             "text set for it", FR_IO_NONE},
+    {"font-size", 0, true, false, "SIZE  text size, e.g. 8pt (default with --size: 8 pt at 3.5 in "
+                                  "wide to 10 pt at 6.4 in)", FR_IO_NONE},
+    {"dpi", 0, true, false, "N  PNG resolution in dots per inch (default with --size: 300)",
+     FR_IO_NONE},
+    {"no-title", 0, false, false, "no figure title (the caption says it)", FR_IO_NONE},
+    {"legend", 0, true, false, "WHERE  auto|inside|outside|none (outside: above the plot)",
+     FR_IO_NONE},
     {"format", 0, true, false, "FMT  png|svg|pdf (figure; default: from -o's extension), "
                                "csv|json (data)", FR_IO_NONE},
     {"units", 0, true, false, "si|imperial  one unit system for every vehicle (default: the "
@@ -414,15 +424,12 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (mode == MODE_FIGURE && def->kind != FR_ITEM_FIGURE)
         return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table: use flatride data %s", name,
                             name);
-    int width = 0, height = 0; /* 0: the entry's standard size */
-    double scale = 1.0;
+    const char *paper_option;
     if (mode == MODE_DATA && (fr_args_has(&a, "width") || fr_args_has(&a, "height") ||
                               fr_args_has(&a, "scale")))
         return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
-    /* The image size is checked before anything is computed or allocated. */
-    if (mode == MODE_FIGURE && fr_args_image_size(&a, def->width_lpx, def->height_lpx, &width,
-                                                  &height, &scale, err) != FR_OK)
-        return err->status;
+    if (mode == MODE_DATA && fr_paper_any_given(&a, &paper_option))
+        return fr_error_set(err, FR_ERR_USAGE, "--%s is for figures", paper_option);
     const char *format = fr_args_value(&a, "format");
     const char *out = fr_args_value(&a, "output");
     if (out && !*out)
@@ -431,6 +438,14 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (mode == MODE_FIGURE && fr_out_format_choose(format, out,
                                                     &figure_format, err) != FR_OK)
         return err->status;
+    /* The image size is checked before anything is computed or allocated. */
+    fr_paper_look look = {.scale = 1.0}; /* width 0: the entry's standard size */
+    if (mode == MODE_FIGURE && fr_paper_look_from_args(&a, figure_format, def->width_lpx,
+                                                       def->height_lpx, &look, err) != FR_OK)
+        return err->status;
+    int width = look.width_lpx, height = look.height_lpx;
+    double scale = look.scale;
+    const fr_chart_typeset *typeset = look.typeset_on ? &look.typeset : NULL;
     if (!format)
         format = "csv";
     if (mode == MODE_DATA && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
@@ -445,7 +460,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
             return fr_error_set(err, FR_ERR_USAGE,
                                 "comparing vehicles draws PNG only (-o FILE.png)");
         fr_item_request size = {.width_lpx = width, .height_lpx = height,
-                                .scale = scale};
+                                .scale = scale, .typeset = typeset};
         return run_compare(s, mode, def, &a, &size, format, err);
     }
     const char *const *sets;
@@ -474,7 +489,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         return err->status;
     }
     fr_item_request req = {.def = def, .vehicle = veh, .width_lpx = width,
-                           .height_lpx = height, .scale = scale};
+                           .height_lpx = height, .scale = scale, .typeset = typeset};
     fr_dataset *data = NULL;
     char path[4096];
     if (mode == MODE_FIGURE && !out) {

@@ -99,6 +99,7 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
         }
         if (!c)
             st = err->status;
+        fr_chart_set_typeset(c, req->typeset);
         if (st == FR_OK && warn)
             for (size_t i = 0; i < n; i++)
                 for (size_t w = 0; w < fr_chart_warning_count(charts[i]); w++)

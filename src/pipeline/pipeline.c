@@ -66,6 +66,7 @@ void fr_item_build(const fr_item_request *req, fr_item_built *out)
         fr_dataset_destroy(data);
         return;
     }
+    fr_chart_set_typeset(chart, req->typeset);
     out->chart = chart;
     out->data = data;
 }
