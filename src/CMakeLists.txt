@@ -101,3 +101,28 @@ if(FLATRIDE_FAST_EXIT AND NOT FLATRIDE_SANITIZE AND NOT FLATRIDE_FUZZ)
   target_compile_definitions(flatride PRIVATE FLATRIDE_FAST_EXIT=1)
 endif()
 install(TARGETS flatride RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The man page and the shell completions are printed by the binary from its own option tables
+# (help --man, help --completion), so they list exactly what the parser takes.
+set(fr_generated_docs ${FLATRIDE_STAGE_DIR}/share/man/man1/flatride.1
+                      ${FLATRIDE_STAGE_DIR}/share/bash-completion/completions/flatride
+                      ${FLATRIDE_STAGE_DIR}/share/zsh/site-functions/_flatride)
+set(fr_doc_words "--man" "--completion bash" "--completion zsh")
+set(fr_doc_commands "")
+foreach(out words IN ZIP_LISTS fr_generated_docs fr_doc_words)
+  get_filename_component(dir ${out} DIRECTORY)
+  list(APPEND fr_doc_commands
+       COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
+       COMMAND sh -c "\"$0\" help ${words} >\"$1.tmp\" && mv \"$1.tmp\" \"$1\"" $<TARGET_FILE:flatride> ${out})
+endforeach()
+add_custom_command(OUTPUT ${fr_generated_docs} ${fr_doc_commands}
+                   DEPENDS flatride COMMENT "man page and shell completions from the option tables"
+                   VERBATIM)
+add_custom_target(flatride_docs ALL DEPENDS ${fr_generated_docs})
+install(FILES ${FLATRIDE_STAGE_DIR}/share/man/man1/flatride.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${FLATRIDE_STAGE_DIR}/share/bash-completion/completions/flatride
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+install(FILES ${FLATRIDE_STAGE_DIR}/share/zsh/site-functions/_flatride
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/LICENSE
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/flatride)

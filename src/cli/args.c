@@ -8,6 +8,7 @@
 
 #include "flatride/chart.h"
 #include "flatride/image.h"
+#include "flatride/spell.h"
 
 static int find_long(const fr_args *a, const char *name, size_t len)
 {
@@ -24,6 +25,24 @@ static int find_short(const fr_args *a, char c)
         if (a->options[i].short_name == c)
             return (int)i;
     return -1;
+}
+
+static const char *long_name_at(const void *ctx, size_t i)
+{
+    return ((const fr_args *)ctx)->options[i].long_name;
+}
+
+/* "unknown option '--widht' (did you mean '--width'?)", or "(see --help)". */
+static fr_status unknown_long(const fr_args *a, const char *name, size_t len, fr_error *err)
+{
+    char typed[64];
+    snprintf(typed, sizeof typed, "%.*s", (int)(len < 63 ? len : 63), name);
+    const char *near = fr_spell_nearest(typed, long_name_at, a, a->n_options);
+    if (near)
+        return fr_error_set(err, FR_ERR_USAGE, "unknown option '--%.*s' (did you mean '--%s'?)",
+                            (int)len, name, near);
+    return fr_error_set(err, FR_ERR_USAGE, "unknown option '--%.*s' (see --help)", (int)len,
+                        name);
 }
 
 static fr_status store(fr_args *a, int idx, const char *value, fr_error *err)
@@ -73,16 +92,19 @@ fr_status fr_args_parse(fr_args *a, const fr_option *options, size_t n_options, 
             size_t len = eq ? (size_t)(eq - name) : strlen(name);
             idx = find_long(a, name, len);
             if (idx < 0)
-                return fr_error_set(err, FR_ERR_USAGE, "unknown option '%.*s' (see --help)",
-                                    (int)(len + 2), w);
+                return unknown_long(a, name, len, err);
             if (eq)
                 inline_value = eq + 1;
         } else {
-            if (w[2] != '\0')
-                return fr_error_set(err, FR_ERR_USAGE, "unknown option '%s' (see --help)", w);
             idx = find_short(a, w[1]);
             if (idx < 0)
+                return fr_error_set(err, FR_ERR_USAGE, "unknown option '-%c' (see --help)",
+                                    w[1]);
+            /* "-vFILE" is "-v FILE", as getopt reads it; a flag takes no attached word */
+            if (w[2] != '\0' && !options[idx].takes_value)
                 return fr_error_set(err, FR_ERR_USAGE, "unknown option '%s' (see --help)", w);
+            if (w[2] != '\0')
+                inline_value = w + 2;
         }
         const fr_option *o = &options[idx];
         if (!o->takes_value) {

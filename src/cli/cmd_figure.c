@@ -672,6 +672,7 @@ int fr_cmd_batch(int argc, char **argv)
              "--shard K/N runs the K-th of N contiguous blocks of the commands: the shards'\n"
              "files are the unsharded run's, and their standard outputs, joined in K order,\n"
              "are its standard output.");
+        fr_args_print_options(stdout, fr_cli_batch_options, fr_cli_batch_n_options);
         return FR_EXIT_OK;
     }
     if (a.n_positional != 1) {

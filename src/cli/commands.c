@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "flatride/spell.h"
 
 static const fr_cli_command commands[] = {
     {"figure", fr_cmd_figure, fr_cli_figure_options, &fr_cli_figure_n_options, FR_IO_NONE,
@@ -14,6 +15,7 @@ static const fr_cli_command commands[] = {
     {"list", fr_cmd_list, NULL, NULL, FR_IO_NONE, ""},
     {"vehicle", fr_cmd_vehicle, NULL, NULL, FR_IO_NONE, "list"},
     {"--version", fr_cmd_version, NULL, NULL, FR_IO_NONE, ""},
+    {"-V", fr_cmd_version, NULL, NULL, FR_IO_NONE, ""},
     {"version", fr_cmd_version, NULL, NULL, FR_IO_NONE, ""},
     {"report", fr_cmd_report, fr_cli_report_options, &fr_cli_report_n_options, FR_IO_NONE, "-q"},
     {"check", fr_cmd_check, fr_cli_check_options, &fr_cli_check_n_options, FR_IO_NONE, ""},
@@ -36,6 +38,27 @@ const fr_cli_command *fr_cli_command_find(const char *name)
         if (strcmp(commands[i].name, name) == 0)
             return &commands[i];
     return NULL;
+}
+
+size_t fr_cli_command_count(void)
+{
+    return sizeof commands / sizeof commands[0];
+}
+
+const fr_cli_command *fr_cli_command_at(size_t i)
+{
+    return i < fr_cli_command_count() ? &commands[i] : NULL;
+}
+
+static const char *command_name_at(const void *ctx, size_t i)
+{
+    (void)ctx;
+    return commands[i].name[0] == '-' ? NULL : commands[i].name;
+}
+
+const char *fr_cli_command_nearest(const char *name)
+{
+    return fr_spell_nearest(name, command_name_at, NULL, sizeof commands / sizeof commands[0]);
 }
 
 void fr_cli_print_files(FILE *f)

@@ -23,6 +23,11 @@ typedef struct fr_cli_command {
 } fr_cli_command;
 
 const fr_cli_command *fr_cli_command_find(const char *name);
+/* The table in order, aliases ("--version", "-V") included. */
+size_t fr_cli_command_count(void);
+const fr_cli_command *fr_cli_command_at(size_t i);
+/* The command nearest to a misspelt one ("reprot" -> "report"), or NULL. */
+const char *fr_cli_command_nearest(const char *name);
 /* One line per file-naming option, positional role and example, tab-separated:
  * "COMMAND OPTION ROLE once|repeatable", "COMMAND (positional) ROLE", "COMMAND example WORDS". */
 void fr_cli_print_files(FILE *f);

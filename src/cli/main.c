@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "help_docs.h"
 #include "tune.h"
 
 static const char usage[] =
@@ -18,13 +19,15 @@ static const char usage[] =
     "commands:\n"
     "  report  [-v VEHICLE] [--template report|slides] [-o DIR] [--self-contained] [--quiet]\n"
     "          [--set KEY=VALUE ...] [--templates DIR] [--figures png|svg]\n"
+    "          [--profile course|review] [--sections A,B] [--skip A,B] [--stats]\n"
     "                             write a design-review report (default out/report/)\n"
     "  report  -v BASE -v CANDIDATE [-o DIR] [--set KEY=VALUE ...]\n"
     "                             a comparison: inputs changed, every result and its\n"
     "                             change, verdicts, overlaid figures (default out/compare/)\n"
     "  figure  NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [-o FILE.png|.svg|.pdf]\n"
     "          [--format png|svg|pdf] [--width PX] [--height PX] [--scale S]\n"
-    "          [--units si|imperial]\n"
+    "          [--units si|imperial] [--size WxH] [--font-size PT] [--dpi N]\n"
+    "          [--no-title] [--legend auto|inside|outside|none]\n"
     "                             render one figure (default out/NAME.png); several -v\n"
     "                             (up to 8) compare vehicles in one figure\n"
     "  data    NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [--format csv|json] [-o FILE]\n"
@@ -34,20 +37,22 @@ static const char usage[] =
     "                             run one 'figure ...' or 'data ...' command per line in one\n"
     "                             process (one renderer for all)\n"
     "  sweep   KEY=FROM..TO[unit][:N|/STEP] [KEY2=...] --metric NAME[,NAME...] [-v VEHICLE]\n"
-    "          [-o FILE.png|.csv|.json] [--shard K/N]\n"
+    "          [-o FILE.png|.csv|.json] [--shard K/N] [--map] [--width PX] [--height PX]\n"
     "                             a parameter study: metrics vs one key, or a grid of two\n"
     "  sweep   --metrics [-v VEHICLE]\n"
     "                             every scalar that can be a metric, with its unit\n"
-    "  merge   SHARD_OUTPUT... [-o FILE]\n"
+    "  merge   SHARD_OUTPUT... [--inputs LIST] [-o FILE]\n"
     "                             join the outputs of sweep --shard K/N into the unsharded one\n"
     "  check   [--manifest FILE] [--update] [--strict] [--baseline DIR] [-o DIR]\n"
-    "          [-v VEHICLE ...]   compare every figure with the checksum manifest\n"
+    "          [-v VEHICLE ...] [--list FILE] [--stats]\n"
+    "                             compare every figure (or a list's) with the manifest\n"
     "  list                       figures, tables and built-in vehicles\n"
-    "  vehicle list | show NAME | keys\n"
+    "  vehicle list | show NAME|FILE | keys [--format text|json] | check FILE\n"
     "                             built-in vehicles; print one as an editable file; all keys\n"
-    "  --version                  version and renderer fingerprint\n"
+    "  --version, -V              version and renderer fingerprint\n"
     "  help [COMMAND]             this text, or the options of one command\n"
-    "  help --files               every option that names a file: command, option, role\n"
+    "  help --files               every option that names a file: command, option, role\n"    "  help --options             every option of every command, tab-separated\n"
+    "  help --man                 the man page; help --completion bash|zsh: completions\n"
     "  --help                     this text\n"
     "\n"
     "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI). A\n"
@@ -73,6 +78,16 @@ int main(int argc, char **argv)
     char help_flag[] = "--help";
     char *help_argv[1] = {help_flag};
     bool help = !strcmp(cmd, "help") && argc >= 3;
+    if (help && !strcmp(argv[2], "--completion")) {
+        fr_error err = {0};
+        if (argc != 4) {
+            fr_error_set(&err, FR_ERR_USAGE, "usage: flatride help --completion bash|zsh");
+            return fr_cli_fail(&err);
+        }
+        if (fr_cli_print_completion(stdout, argv[3], &err) != FR_OK)
+            return fr_cli_fail(&err);
+        return fr_cli_finish(FR_EXIT_OK);
+    }
     if (help) {
         if (argc > 3) {
             fputs("flatride: usage: flatride help [COMMAND]\n", stderr);
@@ -87,11 +102,23 @@ int main(int argc, char **argv)
         fr_cli_print_files(stdout);
         return fr_cli_finish(FR_EXIT_OK);
     }
+    if (help && !strcmp(cmd, "--options")) {
+        fr_cli_print_option_list(stdout);
+        return fr_cli_finish(FR_EXIT_OK);
+    }
+    if (help && !strcmp(cmd, "--man")) {
+        fr_cli_print_man(stdout);
+        return fr_cli_finish(FR_EXIT_OK);
+    }
     const fr_cli_command *c = fr_cli_command_find(cmd);
     if (c)
         return fr_cli_finish(help ? c->run(1, help_argv) : c->run(argc - 2, argv + 2));
     /* Through fr_error, which keeps control characters of the word off the terminal. */
     fr_error err = {0};
-    fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);
+    const char *near = fr_cli_command_nearest(cmd);
+    if (near)
+        fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (did you mean '%s'?)", cmd, near);
+    else
+        fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);
     return fr_cli_fail(&err);
 }

@@ -33,3 +33,23 @@ size_t fr_spell_limit(const char *name)
 {
     return strlen(name) / 3 + 2;
 }
+
+const char *fr_spell_nearest(const char *typed, const char *(*name_at)(const void *ctx, size_t i),
+                             const void *ctx, size_t n)
+{
+    const char *best = NULL;
+    size_t best_d = fr_spell_limit(typed) + 1;
+    for (size_t i = 0; i < n; i++) {
+        const char *name = name_at(ctx, i);
+        if (!name)
+            continue;
+        size_t d = fr_edit_distance(typed, name);
+        if (d == 0)
+            return NULL;
+        if (d < best_d) {
+            best_d = d;
+            best = name;
+        }
+    }
+    return best;
+}

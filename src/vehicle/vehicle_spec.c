@@ -7,6 +7,7 @@
 #include <strings.h>
 #include <sys/stat.h>
 
+#include "flatride/spell.h"
 #include "flatride/vehicle.h"
 
 static bool is_regular_file(const char *path)
@@ -33,6 +34,12 @@ bool fr_vehicle_spec_is_file(const char *spec)
     return !fr_builtin_find(spec) && is_regular_file(spec);
 }
 
+static const char *builtin_name_at(const void *ctx, size_t i)
+{
+    (void)ctx;
+    return fr_builtin_at(i)->name;
+}
+
 fr_vehicle *fr_vehicle_load_spec(const char *spec, fr_error *err)
 {
     if (fr_vehicle_spec_is_file(spec))
@@ -45,7 +52,15 @@ fr_vehicle *fr_vehicle_load_spec(const char *spec, fr_error *err)
             strncat(names, ", ", sizeof names - strlen(names) - 1);
         strncat(names, fr_builtin_at(i)->name, sizeof names - strlen(names) - 1);
     }
-    fr_error_set(err, FR_ERR_USAGE, "-v %.200s: no such built-in vehicle or file (built-ins: %s)",
-                 spec ? spec : "", names);
+    const char *near = spec ? fr_spell_nearest(spec, builtin_name_at, NULL, fr_builtin_count())
+                            : NULL;
+    if (near)
+        fr_error_set(err, FR_ERR_USAGE,
+                     "-v %.200s: no such built-in vehicle or file (did you mean '%s'?)", spec,
+                     near);
+    else
+        fr_error_set(err, FR_ERR_USAGE,
+                     "-v %.200s: no such built-in vehicle or file (built-ins: %s)",
+                     spec ? spec : "", names);
     return NULL;
 }
