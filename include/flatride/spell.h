@@ -16,4 +16,9 @@ size_t fr_edit_distance(const char *a, const char *b);
  * plus two (so "gian" -> "gain", but "x" suggests nothing far). */
 size_t fr_spell_limit(const char *name);
 
+/* The nearest of n names (name_at(ctx, i), NULLs skipped) to typed within fr_spell_limit,
+ * the first on a tie; NULL when none is near or typed is one of them. */
+const char *fr_spell_nearest(const char *typed, const char *(*name_at)(const void *ctx, size_t i),
+                             const void *ctx, size_t n);
+
 #endif

@@ -32,7 +32,8 @@ while IFS=$'\t' read -r cmd long short metavar text; do
     # the top-level text names each family once, by its long or its short form
     grep -q -- "$long\b" "$work/usage" || { [ -n "$short" ] && grep -q -- "$short\b" "$work/usage"; } ||
         bad "flatride --help lacks $cmd $long"
-    "$bin" help "$cmd" 2>&1 | grep -q -- "$long\b" || bad "flatride help $cmd lacks $long"
+    [ -f "$work/help.$cmd" ] || "$bin" help "$cmd" >"$work/help.$cmd" 2>&1
+    grep -q -- "$long\b" "$work/help.$cmd" || bad "flatride help $cmd lacks $long"
     roff=$(printf '%s' "$long" | sed 's/-/\\\\-/g')
     awk -v c="flatride $cmd" '/^\.SS/ {on = index($0, c " ") || index($0, c "\"")} on' \
         "$work/flatride.1" | grep -q -- "fB$roff\\\\fR" || bad "man page: $cmd lacks $long"
