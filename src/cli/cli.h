@@ -19,6 +19,10 @@ int fr_cli_fail(const fr_error *err);
  * with every --set applied in order. Caller destroys. */
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback_builtin,
                            const char *const *sets, int n_sets, fr_error *err);
+/* The same, its plausible-range warnings on stderr only when warn_on_stderr (--quiet). */
+fr_vehicle *fr_cli_vehicle_warn(const char *spec, const char *fallback_builtin,
+                                const char *const *sets, int n_sets, bool warn_on_stderr,
+                                fr_error *err);
 
 /* Several -v vehicles (each with every --set), in one unit system: `units` ("si" |
  * "imperial") or, when NULL, the first vehicle's. names: the titles, or the file names where

@@ -45,6 +45,8 @@ typedef struct session {
                             * batch file could be read ahead, else those run so far) */
     size_t n_line_inputs, cap_line_inputs;
     bool read_ahead;       /* line_inputs holds every line's (the file was read twice) */
+    bool quiet;            /* batch --quiet: no warnings for any line */
+    bool quiet_line;       /* this line's --quiet */
 } session;
 
 typedef struct png_job {
@@ -175,6 +177,14 @@ static void print_warning(void *ctx, const char *line)
     fprintf(stderr, "flatride: warning: %s: %s\n", (const char *)ctx, line);
 }
 
+typedef void (*warn_fn)(void *ctx, const char *line);
+
+/* Where a figure's warnings go: stderr, or nowhere under --quiet. */
+static warn_fn session_warn(const session *s)
+{
+    return s->quiet || s->quiet_line ? NULL : print_warning;
+}
+
 /* Waits for queued writes; the first write error, if any. */
 static fr_status session_close(session *s, fr_error *err)
 {
@@ -227,7 +237,7 @@ static fr_status write_vector(session *s, const fr_item_request *req, fr_out_for
         return err->status;
     const fr_fontset *fs = s->renderer ? fr_renderer_fontset(s->renderer) : s->fonts;
     fr_drawlist *dl = NULL;
-    fr_status st = fr_item_layout(fs, req, &dl, data, print_warning, (void *)req->def->name,
+    fr_status st = fr_item_layout(fs, req, &dl, data, session_warn(s), (void *)req->def->name,
                                   NULL, err);
     if (st != FR_OK)
         return st;
@@ -279,6 +289,7 @@ const fr_option fr_cli_figure_options[] = {
                                "csv|json (data)", FR_IO_NONE},
     {"units", 0, true, false, "si|imperial  one unit system for every vehicle (default: the "
                               "first vehicle's)", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no warnings on stderr (errors only)", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 enum { N_FIGURE_OPTIONS = sizeof fr_cli_figure_options / sizeof fr_cli_figure_options[0] };
@@ -344,7 +355,7 @@ static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *de
         st = fr_item_produce_compare(mode == MODE_FIGURE ? s->renderer : NULL, &req,
                                      (const fr_vehicle *const *)vs.vehicles, vs.names_p,
                                      (size_t)n, mode == MODE_FIGURE ? s->image : NULL, data,
-                                     NULL, print_warning, (void *)def->name, err);
+                                     NULL, session_warn(s), (void *)def->name, err);
     const char *out = fr_args_value(a, "output");
     if (st == FR_OK && mode == MODE_FIGURE) {
         char path[4096];
@@ -381,6 +392,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (fr_args_parse(&a, fr_cli_figure_options, N_FIGURE_OPTIONS, argc, argv, err) != FR_OK)
         return err->status;
     const char *what = mode == MODE_FIGURE ? "figure" : "data";
+    s->quiet_line = fr_args_has(&a, "quiet");
     if (fr_args_has(&a, "help")) {
         /* through the queue too: a batch line's help comes after the line before's output */
         char *text = NULL;
@@ -465,8 +477,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
-    fr_vehicle *veh = fr_cli_vehicle(fr_args_value(&a, "vehicle"), def->default_vehicle, sets,
-                                     n_sets, err);
+    fr_vehicle *veh = fr_cli_vehicle_warn(fr_args_value(&a, "vehicle"), def->default_vehicle,
+                                          sets, n_sets, session_warn(s) != NULL, err);
     if (!veh)
         return err->status;
     const char *units = fr_args_value(&a, "units");
@@ -507,7 +519,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         return st;
     }
     fr_status st = fr_item_produce(mode == MODE_FIGURE ? s->renderer : NULL, &req,
-                                   mode == MODE_FIGURE ? s->image : NULL, &data, print_warning,
+                                   mode == MODE_FIGURE ? s->image : NULL, &data, session_warn(s),
                                    (void *)name, NULL, err);
     fr_vehicle_destroy(veh);
     if (st != FR_OK)
@@ -655,6 +667,8 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
 
 const fr_option fr_cli_batch_options[] = {
     {"shard", 0, true, false, "K/N  run only shard K of N of the commands", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no warnings on stderr for any line (errors only)",
+     FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 const size_t fr_cli_batch_n_options = sizeof fr_cli_batch_options / sizeof fr_cli_batch_options[0];
@@ -700,7 +714,7 @@ int fr_cmd_batch(int argc, char **argv)
         return fr_cli_fail(&err);
     }
     const char *shown = f == stdin ? "<stdin>" : path;
-    session s = {0};
+    session s = {.quiet = fr_args_has(&a, "quiet")};
     if (f != stdin)
         s.input = path;
     size_t commands = 0, begin = 0, end = (size_t)-1;

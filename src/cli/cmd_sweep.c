@@ -32,6 +32,7 @@ const fr_option fr_cli_sweep_options[] = {
     {"height", 0, true, false, "PX  chart height", FR_IO_NONE},
     {"scale", 0, true, false, "S  chart size factor (2 = HiDPI)", FR_IO_NONE},
     {"map", 0, false, false, "a heat map of one metric over a grid of two keys (.png)", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no warnings on stderr (errors only)", FR_IO_NONE},
     {"metrics", 0, false, false, "list the metrics of the vehicle, with units", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
@@ -104,7 +105,7 @@ static fr_status write_chart(const fr_sweep *s, const fr_args *a, const char *ou
     if ((fr_args_has(a, "map") ? fr_sweep_chart_map(s, w, h, scale, &chart, err)
                                : fr_sweep_chart(s, w, h, scale, &chart, err)) != FR_OK)
         return err->status;
-    for (size_t i = 0; i < fr_chart_warning_count(chart); i++)
+    for (size_t i = 0; !fr_args_has(a, "quiet") && i < fr_chart_warning_count(chart); i++)
         fprintf(stderr, "flatride: warning: sweep chart: %s\n", fr_chart_warning_at(chart, i));
     fr_renderer *r = fr_renderer_create(NULL, err);
     fr_image *img = r ? fr_image_create(1, 1, err) : NULL;
@@ -146,7 +147,8 @@ static fr_status run_sweep(const fr_args *a, fr_error *err)
                             "figure/data -v A -v B)");
     const char *const *sets;
     int n_sets = fr_args_values(a, "set", &sets);
-    fr_vehicle *veh = fr_cli_vehicle(fr_args_value(a, "vehicle"), "jaguar", sets, n_sets, err);
+    fr_vehicle *veh = fr_cli_vehicle_warn(fr_args_value(a, "vehicle"), "jaguar", sets, n_sets,
+                                          !fr_args_has(a, "quiet"), err);
     if (!veh)
         return err->status;
     if (fr_args_has(a, "metrics")) {
@@ -212,7 +214,7 @@ static fr_status run_sweep(const fr_args *a, fr_error *err)
             const char *note = fr_sweep_note(s, p);
             if (!note)
                 continue;
-            if (gaps++ < SHOWN_GAPS) {
+            if (gaps++ < SHOWN_GAPS && !fr_args_has(a, "quiet")) {
                 char where[512];
                 fr_sweep_point_text(s, p, where, sizeof where);
                 fprintf(stderr, "flatride: warning: sweep point %zu (%s) is a gap: %s\n", p,
@@ -220,7 +222,7 @@ static fr_status run_sweep(const fr_args *a, fr_error *err)
                 shown++;
             }
         }
-        if (gaps > shown)
+        if (gaps > shown && !fr_args_has(a, "quiet"))
             fprintf(stderr, "flatride: warning: %zu more gaps (each point's note is in the CSV "
                             "or JSON)\n",
                     gaps - shown);
@@ -256,6 +258,8 @@ int fr_cmd_sweep(int argc, char **argv)
 
 const fr_option fr_cli_merge_options[] = {
     {"output", 'o', true, false, "FILE  the merged output (default stdout)", FR_IO_OUT_FILE},
+    {"quiet", 'q', false, false, "no messages but errors (merge prints none other)",
+     FR_IO_NONE},
     {"inputs", 0, true, false, "FILE  more shard outputs, one name a line ('-': stdin)",
      FR_IO_IN_SHARD},
     {"help", 'h', false, false, "this text", FR_IO_NONE},

@@ -18,6 +18,12 @@ int fr_cli_fail(const fr_error *err)
 fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *const *sets,
                            int n_sets, fr_error *err)
 {
+    return fr_cli_vehicle_warn(spec, fallback, sets, n_sets, true, err);
+}
+
+fr_vehicle *fr_cli_vehicle_warn(const char *spec, const char *fallback, const char *const *sets,
+                                int n_sets, bool warn_on_stderr, fr_error *err)
+{
     const char *name = spec ? spec : (fallback ? fallback : "course");
     fr_vehicle *v = fr_vehicle_load_spec(name, err);
     if (!v)
@@ -30,7 +36,7 @@ fr_vehicle *fr_cli_vehicle(const char *spec, const char *fallback, const char *c
     }
     /* values outside the plausible range load and compute, with a warning each */
     fr_strbuf warn = {0};
-    if (fr_vehicle_warnings(v, &warn) > 0)
+    if (warn_on_stderr && fr_vehicle_warnings(v, &warn) > 0)
         for (const char *p = fr_strbuf_cstr(&warn); *p;) {
             const char *nl = strchr(p, '\n');
             fprintf(stderr, "flatride: %.*s\n", (int)(nl - p), p);

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # flatride vehicle show FILE (a user's file normalised, loadable again to the same text),
 # vehicle check FILE (warnings, derived values, models; exit 0 when it loads, 1 when not) and
-# vehicle keys --format json (every key of the text listing, valid JSON).
+# vehicle keys --format json (every key of the text listing, valid JSON); --quiet silences
+# the warnings of data, batch and sweep.
 #
 # usage: vehicle_cmds.sh FLATRIDE
 set -u
@@ -26,6 +27,16 @@ grep -q "quarter car *yes" check.txt || bad "check: no quarter car line"
 sed 's/^cg_height = .*/cg_height = 90 in/' mycar.ini >tall.ini
 "$bin" vehicle check tall.ini >tall.txt || bad "a file with a warning failed the check"
 grep -q "1 warning" tall.txt && grep -q "cg_height" tall.txt || bad "check: no warning: $(cat tall.txt)"
+# --quiet: the warning goes, the output stays
+"$bin" data frequencies -v tall.ini >loud.csv 2>loud.err
+grep -q "warning: .*cg_height" loud.err || bad "no warning without --quiet"
+"$bin" data frequencies -v tall.ini --quiet >quiet.csv 2>quiet.err
+[ ! -s quiet.err ] || bad "data --quiet: $(cat quiet.err)"
+cmp -s loud.csv quiet.csv || bad "--quiet changed the data"
+printf 'data frequencies -v tall.ini -o b.csv\n' >jobs.txt
+"$bin" batch --quiet jobs.txt 2>quiet.err && [ ! -s quiet.err ] || bad "batch --quiet: $(cat quiet.err)"
+"$bin" sweep front.ride_rate=20..40kN/m:3 --metric pitch_freq_hz -v tall.ini -q -o s.csv 2>quiet.err &&
+    [ ! -s quiet.err ] || bad "sweep -q: $(cat quiet.err)"
 printf '[vehicle]\nname = x\n[body]\nsprung_mass = -3 kg\n' >broken.ini
 "$bin" vehicle check broken.ini >out.txt 2>err.txt
 rc=$?
