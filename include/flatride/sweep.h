@@ -82,6 +82,17 @@ void fr_sweep_shard_range(size_t points, unsigned k, unsigned n, size_t *begin, 
  * replaces the one before. Gaps are not errors; FR_ERR_NOMEM only. */
 fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err);
 
+/* How a run is spread and reported: n_jobs threads (0 or 1: this thread alone; at most 8)
+ * compute points, each into its own slots, so the results are the same bytes for any count;
+ * progress (NULL: none) is called on the calling thread with the points handed out so far. */
+typedef struct fr_sweep_run_opts {
+    size_t n_jobs;
+    void (*progress)(void *ctx, size_t done, size_t total);
+    void *progress_ctx;
+} fr_sweep_run_opts;
+fr_status fr_sweep_run_jobs(fr_sweep *s, size_t begin, size_t end, const fr_sweep_run_opts *opts,
+                            fr_error *err);
+
 /* ---- results (valid after fr_sweep_run for its points) ---- */
 size_t fr_sweep_axis_count(const fr_sweep *s);
 typedef struct fr_sweep_axis_view {

@@ -28,6 +28,7 @@
 #include "flatride_config.h"
 #include "outformat.h"
 #include "paper.h"
+#include "progress.h"
 
 /* What every command of one process shares: the renderer and the vector writer are made on
  * first use only (SVG and PDF need no GL, only the fonts). In a batch, PNGs are encoded and
@@ -47,6 +48,8 @@ typedef struct session {
     bool read_ahead;       /* line_inputs holds every line's (the file was read twice) */
     bool quiet;            /* batch --quiet: no warnings for any line */
     bool quiet_line;       /* this line's --quiet */
+    fr_cli_progress *progress; /* batch: lines done of those to run (NULL: none) */
+    size_t to_run;             /* the number of commands this run runs (0: unknown, stdin) */
 } session;
 
 typedef struct png_job {
@@ -654,6 +657,8 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
             continue;
         snprintf(where, sizeof where, "%s:%d", shown, r->line_no);
         st = run_item(s, mode, n - 1, words + 1, err);
+        if (st == FR_OK && s->progress && s->to_run)
+            fr_cli_progress_update(s->progress, index - begin + 1, s->to_run);
         if (st != FR_OK)
             locate_batch_error(err, shown, r->line_no);
         else if (!s->read_ahead)
@@ -667,7 +672,9 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
 
 const fr_option fr_cli_batch_options[] = {
     {"shard", 0, true, false, "K/N  run only shard K of N of the commands", FR_IO_NONE},
-    {"quiet", 'q', false, false, "no warnings on stderr for any line (errors only)",
+    {"quiet", 'q', false, false, "no warnings or progress on stderr for any line (errors only)",
+     FR_IO_NONE},
+    {"progress", 0, false, false, "show progress on stderr also when it is not a terminal",
      FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
@@ -734,8 +741,16 @@ int fr_cmd_batch(int argc, char **argv)
     if (st == FR_OK && (!(s.images = fr_image_pool_create(&err)) ||
                         !(s.writer = fr_worker_start(2, &err))))
         st = fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
+    /* Progress needs the count of commands: a batch file read ahead has it, stdin not. */
+    fr_cli_progress progress;
+    fr_cli_progress_init(&progress, &a, "batch", "commands");
+    if (s.read_ahead) {
+        s.progress = &progress;
+        s.to_run = (end < commands ? end : commands) - (begin < commands ? begin : commands);
+    }
     if (st == FR_OK)
         st = batch_lines(&s, f, shown, true, begin, end, &commands, &err);
+    fr_cli_progress_end(&progress);
     if (f != stdin)
         fclose(f);
     /* An earlier line's write that failed while a later line ran is the first error. */

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "progress.h"
 #include "commands.h"
 #include "io_guard.h"
 #include "flatride/chart.h"
@@ -32,7 +33,11 @@ const fr_option fr_cli_sweep_options[] = {
     {"height", 0, true, false, "PX  chart height", FR_IO_NONE},
     {"scale", 0, true, false, "S  chart size factor (2 = HiDPI)", FR_IO_NONE},
     {"map", 0, false, false, "a heat map of one metric over a grid of two keys (.png)", FR_IO_NONE},
-    {"quiet", 'q', false, false, "no warnings on stderr (errors only)", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no warnings or progress on stderr (errors only)", FR_IO_NONE},
+    {"jobs", 'j', true, false, "N  threads computing points (default: the cores, at most 8); "
+                               "the output is the same bytes for any N", FR_IO_NONE},
+    {"progress", 0, false, false, "show progress on stderr also when it is not a terminal",
+     FR_IO_NONE},
     {"metrics", 0, false, false, "list the metrics of the vehicle, with units", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
@@ -206,7 +211,14 @@ static fr_status run_sweep(const fr_args *a, fr_error *err)
     size_t begin = 0, end = 0;
     if (st == FR_OK) {
         fr_sweep_shard_range(fr_sweep_point_count(s), k, n, &begin, &end);
-        st = fr_sweep_run(s, begin, end, err);
+        fr_cli_progress progress;
+        fr_cli_progress_init(&progress, a, "sweep", "points");
+        fr_sweep_run_opts opts = {.progress = fr_cli_progress_update,
+                                  .progress_ctx = &progress};
+        st = fr_cli_jobs(a, &opts.n_jobs, err);
+        if (st == FR_OK)
+            st = fr_sweep_run_jobs(s, begin, end, &opts, err);
+        fr_cli_progress_end(&progress);
     }
     if (st == FR_OK) {
         size_t shown = 0, gaps = 0;

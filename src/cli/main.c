@@ -27,17 +27,18 @@ static const char usage[] =
     "  figure  NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [-o FILE.png|.svg|.pdf]\n"
     "          [--format png|svg|pdf] [--width PX] [--height PX] [--scale S]\n"
     "          [--units si|imperial] [--size WxH] [--font-size PT] [--dpi N]\n"
-    "          [--no-title] [--legend auto|inside|outside|none]\n"
+    "          [--no-title] [--legend auto|inside|outside|none] [--quiet]\n"
     "                             render one figure (default out/NAME.png); several -v\n"
     "                             (up to 8) compare vehicles in one figure\n"
     "  data    NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [--format csv|json] [-o FILE]\n"
     "                             the numbers behind a figure or table (default stdout);\n"
     "                             several -v: a column (CSV) or an object (JSON) per vehicle\n"
-    "  batch   [--shard K/N] FILE|-\n"
+    "  batch   [--shard K/N] [--quiet] [--progress] FILE|-\n"
     "                             run one 'figure ...' or 'data ...' command per line in one\n"
     "                             process (one renderer for all)\n"
     "  sweep   KEY=FROM..TO[unit][:N|/STEP] [KEY2=...] --metric NAME[,NAME...] [-v VEHICLE]\n"
     "          [-o FILE.png|.csv|.json] [--shard K/N] [--map] [--width PX] [--height PX]\n"
+    "          [--jobs N] [--progress] [--quiet]\n"
     "                             a parameter study: metrics vs one key, or a grid of two\n"
     "  sweep   --metrics [-v VEHICLE]\n"
     "                             every scalar that can be a metric, with its unit\n"
@@ -58,8 +59,9 @@ static const char usage[] =
     "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI). A\n"
     "built-in name means the built-in even if a file of that name is in the current\n"
     "directory; write ./NAME or NAME.ini for the file. -o - writes to stdout.\n"
-    "Options may come in any order; '--' ends options. Exit status: 0 success, 1 the work\n"
-    "failed, 2 usage error.\n";
+    "Long work (sweep, batch) shows progress on stderr when it is a terminal (--progress: also\n"
+    "in a pipe or log; --quiet: never). Options may come in any order; '--' ends options.\n"
+    "Exit status: 0 success, 1 the work failed, 2 usage error.\n";
 
 int main(int argc, char **argv)
 {

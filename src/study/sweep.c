@@ -10,6 +10,7 @@
 #include "flatride/hash.h"
 #include "flatride/numfmt.h"
 #include "flatride/pipeline.h"
+#include "flatride/worker.h"
 #include "sweep_private.h"
 
 fr_sweep *fr_sweep_create(const fr_vehicle *base, fr_error *err)
@@ -276,7 +277,77 @@ static fr_vehicle *point_vehicle(const fr_sweep *s, size_t p, fr_error *err)
     return v;
 }
 
+/* Point p of the block starting at begin: its values and its note (each point writes only its
+ * own slots, so points may run on any thread in any order). FR_ERR_NOMEM only: any other
+ * failure is the point's gap. */
+static fr_status run_point(fr_sweep *s, size_t begin, size_t p, fr_error *err)
+{
+    fr_error e = {0};
+    fr_vehicle *v = point_vehicle(s, p, &e);
+    if (!v && e.status == FR_ERR_NOMEM)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    /* every item once per point, however many of its scalars are metrics */
+    for (size_t m = 0; v && m < s->n_metrics; m++) {
+        bool done = false;
+        for (size_t j = 0; j < m; j++)
+            done = done || s->metrics[j].item == s->metrics[m].item;
+        if (done)
+            continue;
+        fr_dataset *data = item_data(s->metrics[m].item, v, &e);
+        if (!data)
+            break;
+        for (size_t k = m; k < s->n_metrics; k++) {
+            if (s->metrics[k].item != s->metrics[m].item)
+                continue;
+            double x;
+            if (fr_dataset_scalar_find(data, s->metrics[k].name, &x)) {
+                s->values[(p - begin) * s->n_metrics + k] = x;
+                /* a null metric (unbounded, not defined here) is a gap with its reason,
+                 * which the scalar's description gives */
+                if (!isfinite(x) && !e.message[0])
+                    fr_error_set(&e, FR_ERR_NUMERIC, "%s: %s", s->metrics[k].name,
+                                 scalar_description(data, s->metrics[k].name));
+            } else if (!e.message[0])
+                fr_error_set(&e, FR_ERR_INPUT, "%s: no %s at this point",
+                             s->metrics[k].item->name, s->metrics[k].name);
+        }
+        fr_dataset_destroy(data);
+    }
+    fr_vehicle_destroy(v);
+    char **note = &s->notes[p - begin];
+    free(*note);
+    *note = NULL;
+    if (e.status != FR_OK) {
+        const char *msg = e.message;
+        if (strncmp(msg, "--set: ", 7) == 0)
+            msg += 7;
+        if (!(*note = note_dup(msg)))
+            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    return FR_OK;
+}
+
+typedef struct point_job {
+    fr_sweep *s;
+    size_t begin, first, end; /* the block's start; the points [first, end) of this job */
+} point_job;
+
+static fr_status run_point_job(void *p, fr_error *err)
+{
+    point_job *j = p;
+    for (size_t q = j->first; q < j->end; q++)
+        if (run_point(j->s, j->begin, q, err) != FR_OK)
+            return err->status;
+    return FR_OK;
+}
+
 fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
+{
+    return fr_sweep_run_jobs(s, begin, end, NULL, err);
+}
+
+fr_status fr_sweep_run_jobs(fr_sweep *s, size_t begin, size_t end, const fr_sweep_run_opts *opts,
+                            fr_error *err)
 {
     if (end > s->n_points)
         end = s->n_points;
@@ -284,51 +355,36 @@ fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
         begin = end;
     if (allocate(s, begin, end, err) != FR_OK)
         return err->status;
-    for (size_t p = begin; p < end; p++) {
-        fr_error e = {0};
-        fr_vehicle *v = point_vehicle(s, p, &e);
-        if (!v && e.status == FR_ERR_NOMEM)
-            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-        /* every item once per point, however many of its scalars are metrics */
-        for (size_t m = 0; v && m < s->n_metrics; m++) {
-            bool done = false;
-            for (size_t j = 0; j < m; j++)
-                done = done || s->metrics[j].item == s->metrics[m].item;
-            if (done)
-                continue;
-            fr_dataset *data = item_data(s->metrics[m].item, v, &e);
-            if (!data)
-                break;
-            for (size_t k = m; k < s->n_metrics; k++) {
-                if (s->metrics[k].item != s->metrics[m].item)
-                    continue;
-                double x;
-                if (fr_dataset_scalar_find(data, s->metrics[k].name, &x)) {
-                    s->values[(p - begin) * s->n_metrics + k] = x;
-                    /* a null metric (unbounded, not defined here) is a gap with its reason,
-                     * which the scalar's description gives */
-                    if (!isfinite(x) && !e.message[0])
-                        fr_error_set(&e, FR_ERR_NUMERIC, "%s: %s", s->metrics[k].name,
-                                     scalar_description(data, s->metrics[k].name));
-                } else if (!e.message[0])
-                    fr_error_set(&e, FR_ERR_INPUT, "%s: no %s at this point",
-                                 s->metrics[k].item->name, s->metrics[k].name);
-            }
-            fr_dataset_destroy(data);
-        }
-        fr_vehicle_destroy(v);
-        char **note = &s->notes[p - begin];
-        free(*note);
-        *note = NULL;
-        if (e.status != FR_OK) {
-            const char *msg = e.message;
-            if (strncmp(msg, "--set: ", 7) == 0)
-                msg += 7;
-            if (!(*note = note_dup(msg)))
+    size_t n_jobs = opts && opts->n_jobs > 1 ? opts->n_jobs : 1;
+    /* Small jobs keep the threads evenly busy and the progress fine-grained. */
+    const size_t points_per_job = 4;
+    size_t total = end - begin;
+    fr_worker *w = NULL;
+    if (n_jobs > 1 && total > points_per_job &&
+        !(w = fr_worker_start_threads(n_jobs, 2 * n_jobs, err)))
+        return err->status;
+    for (size_t p = begin; p < end;) {
+        size_t stop = end - p > points_per_job ? p + points_per_job : end;
+        if (w) {
+            point_job *j = malloc(sizeof *j);
+            if (!j) {
+                fr_worker_finish(w, err);
                 return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+            }
+            *j = (point_job){.s = s, .begin = begin, .first = p, .end = stop};
+            fr_worker_submit(w, run_point_job, free, j); /* blocks while the queue is full */
+            if (fr_worker_status(w, err) != FR_OK)
+                break;
+        } else {
+            point_job j = {.s = s, .begin = begin, .first = p, .end = stop};
+            if (run_point_job(&j, err) != FR_OK)
+                return err->status;
         }
+        p = stop;
+        if (opts && opts->progress)
+            opts->progress(opts->progress_ctx, p - begin, total);
     }
-    return FR_OK;
+    return w ? fr_worker_finish(w, err) : FR_OK;
 }
 
 size_t fr_sweep_axis_count(const fr_sweep *s)

@@ -28,3 +28,5 @@ add_test(NAME cli_help_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_docs.s
 set_tests_properties(cli_help_docs PROPERTIES LABELS "cli" TIMEOUT 120)
 add_test(NAME cli_vehicle_cmds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_cmds.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_vehicle_cmds PROPERTIES LABELS "cli" TIMEOUT 60)
+add_test(NAME cli_jobs_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_progress.sh $<TARGET_FILE:flatride>)
+set_tests_properties(cli_jobs_progress PROPERTIES LABELS "cli" TIMEOUT 120)
