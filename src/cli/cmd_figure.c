@@ -20,7 +20,9 @@
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
+#include "flatride/spell.h"
 #include "flatride/sweep.h"
+#include "flatride/tidy.h"
 #include "flatride/utf8.h"
 #include "flatride/vector.h"
 #include "flatride/vehicle.h"
@@ -293,6 +295,9 @@ const fr_option fr_cli_figure_options[] = {
     {"units", 0, true, false, "si|imperial  one unit system for every vehicle (default: the "
                               "first vehicle's)", FR_IO_NONE},
     {"quiet", 'q', false, false, "no warnings on stderr (errors only)", FR_IO_NONE},
+    {"tidy", 0, false, false, "data: series in long form, one row per point (vehicle, series, x, "
+                              "y, ...) for pandas, R, gnuplot", FR_IO_NONE},
+    {"table", 0, true, false, "NAME  data: only the table NAME, as CSV", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 enum { N_FIGURE_OPTIONS = sizeof fr_cli_figure_options / sizeof fr_cli_figure_options[0] };
@@ -327,6 +332,55 @@ static void print_options(FILE *f, const char *synopsis, bool tables)
 }
 
 typedef enum { MODE_FIGURE, MODE_DATA } item_mode;
+
+static const char *table_name_at(const void *ctx, size_t i)
+{
+    return fr_dataset_table_name(ctx, i);
+}
+
+/* One table of a dataset by its name (--table), or a usage error naming the near one or
+ * every table it has. */
+static fr_status find_table(const fr_dataset *ds, const char *name, size_t *t, fr_error *err)
+{
+    *t = fr_dataset_table_find(ds, name);
+    if (*t != (size_t)-1)
+        return FR_OK;
+    size_t n = fr_dataset_table_count(ds);
+    const char *near = fr_spell_nearest(name, table_name_at, ds, n);
+    if (near)
+        return fr_error_set(err, FR_ERR_USAGE, "--table: '%s' has no table '%s' (did you mean "
+                            "'%s'?)", fr_dataset_figure(ds), name, near);
+    char names[512] = "";
+    for (size_t i = 0; i < n; i++) {
+        size_t used = strlen(names);
+        snprintf(names + used, sizeof names - used, "%s%s", i ? ", " : "",
+                 fr_dataset_table_name(ds, i));
+    }
+    return fr_error_set(err, FR_ERR_USAGE, "--table: '%s' has no table '%s' (%s%s)",
+                        fr_dataset_figure(ds), name, n ? "its tables: " : "it has no tables",
+                        names);
+}
+
+/* The export of n datasets (names NULL: one dataset on its own) as the data options ask:
+ * JSON, CSV, the series in long form (--tidy) or one table (--table). */
+static fr_status export_data(const fr_dataset *const *data, const char *const *names, size_t n,
+                             const char *format, const fr_args *a, fr_strbuf *sb, fr_error *err)
+{
+    const char *table = fr_args_value(a, "table");
+    if (fr_args_has(a, "tidy"))
+        return fr_tidy_write_csv(data, names, n, sb, err);
+    if (table) {
+        size_t t;
+        if (find_table(data[0], table, &t, err) != FR_OK)
+            return err->status;
+        return fr_dataset_write_csv_table(data[0], t, sb, err);
+    }
+    if (!names)
+        return strcmp(format, "json") == 0 ? fr_dataset_write_json(data[0], sb, err)
+                                           : fr_dataset_write_csv(data[0], sb, err);
+    return strcmp(format, "json") == 0 ? fr_dataset_write_json_many(data, names, n, sb, err)
+                                       : fr_dataset_write_csv_many(data, names, n, sb, err);
+}
 
 /* `figure NAME -v A -v B ...` / `data NAME -v A -v B ...`: one picture or one export for
  * several vehicles, all in one unit system. */
@@ -371,11 +425,8 @@ static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *de
             st = write_png(s, out, err);
     } else if (st == FR_OK) {
         fr_strbuf sb = {0};
-        st = strcmp(format, "json") == 0
-                 ? fr_dataset_write_json_many((const fr_dataset *const *)data, vs.names_p,
-                                              (size_t)n, &sb, err)
-                 : fr_dataset_write_csv_many((const fr_dataset *const *)data, vs.names_p,
-                                             (size_t)n, &sb, err);
+        st = export_data((const fr_dataset *const *)data, vs.names_p, (size_t)n, format, a, &sb,
+                         err);
         if (st == FR_OK && sb.failed)
             st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         if (st == FR_OK) /* in a batch, in line order like every other output */
@@ -465,6 +516,19 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         format = "csv";
     if (mode == MODE_DATA && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
         return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
+    if (mode == MODE_FIGURE && (fr_args_has(&a, "tidy") || fr_args_has(&a, "table")))
+        return fr_error_set(err, FR_ERR_USAGE, "--%s is for data", fr_args_has(&a, "tidy")
+                                                                       ? "tidy" : "table");
+    if (mode == MODE_DATA && fr_args_has(&a, "tidy") && fr_args_has(&a, "table"))
+        return fr_error_set(err, FR_ERR_USAGE, "--tidy and --table: the long form is for series, "
+                            "--table for one table; give one");
+    if (mode == MODE_DATA && strcmp(format, "json") == 0 &&
+        (fr_args_has(&a, "tidy") || fr_args_has(&a, "table")))
+        return fr_error_set(err, FR_ERR_USAGE, "--%s writes CSV (the JSON names every series and "
+                            "table already)", fr_args_has(&a, "tidy") ? "tidy" : "table");
+    if (mode == MODE_DATA && fr_args_has(&a, "table") && fr_args_count(&a, "vehicle") > 1)
+        return fr_error_set(err, FR_ERR_USAGE, "--table takes one -v (several: the CSV of every "
+                            "table has a vehicle column)");
 
     if (mode == MODE_FIGURE && out && strcmp(out, "-") == 0 && isatty(STDOUT_FILENO))
         return fr_error_set(err, FR_ERR_USAGE, "-o -: refusing to write a PNG to a terminal "
@@ -532,8 +596,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         st = write_png(s, out, err);
     } else {
         fr_strbuf sb = {0};
-        st = strcmp(format, "json") == 0 ? fr_dataset_write_json(data, &sb, err)
-                                         : fr_dataset_write_csv(data, &sb, err);
+        st = export_data((const fr_dataset *const *)&data, NULL, 1, format, &a, &sb, err);
         if (st == FR_OK && sb.failed)
             st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         if (st == FR_OK)

@@ -31,6 +31,7 @@ static const char usage[] =
     "                             render one figure (default out/NAME.png); several -v\n"
     "                             (up to 8) compare vehicles in one figure\n"
     "  data    NAME [-v VEHICLE ...] [--set KEY=VALUE ...] [--format csv|json] [-o FILE]\n"
+    "          [--tidy] [--table NAME]\n"
     "                             the numbers behind a figure or table (default stdout);\n"
     "                             several -v: a column (CSV) or an object (JSON) per vehicle\n"
     "  batch   [--shard K/N] [--quiet] [--progress] FILE|-\n"

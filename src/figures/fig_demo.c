@@ -81,7 +81,11 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     fr_panel_add_line(p, "phase, " ZETA " = 0.3", f, ph, DEMO_POINTS,
                       &(fr_series_style){.color = fr_chart_palette(4), .line = FR_LINE_DASH_DOT,
                                          .width_lpx = 2, .on_y2 = true});
-    fr_dataset_add_series(data, "phase", "frequency", "Hz", f, "phase", "deg", ph, DEMO_POINTS);
+    double ph_rad[DEMO_POINTS]; /* every export is SI: radians (the chart reads degrees) */
+    for (size_t i = 0; i < DEMO_POINTS; i++)
+        ph_rad[i] = ph[i] * M_PI / 180.0;
+    fr_dataset_add_series(data, "phase", "frequency", "Hz", f, "phase", "rad", ph_rad,
+                          DEMO_POINTS);
     /* "Measured" points: the model at 12 frequencies with a fixed scatter. */
     static const double scatter[DEMO_SAMPLES] = {0.03, -0.02, 0.05, -0.04, 0.08, -0.1,
                                                  0.06, -0.05, 0.02, -0.03, 0.01, -0.01};

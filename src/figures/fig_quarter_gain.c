@@ -92,8 +92,12 @@ FQ_BUILD(fq_build_gain)
         fr_panel_add_line(pp, NULL, f, ph[k], N, &st);
         fr_dataset_add_series(data, names[k], "frequency", "Hz", f, keys[k], "1", g[k], N);
     }
-    for (int k = 0; k < 3; k++)
-        fr_dataset_add_series(data, pkeys[k], "frequency", "Hz", f, pkeys[k], "deg", ph[k], N);
+    for (int k = 0; k < 3; k++) {
+        /* every export is SI: the unwrapped phase in radians (the chart reads degrees) */
+        for (size_t i = 0; i < N; i++)
+            rad[k][i] = ph[k][i] * M_PI / 180.0;
+        fr_dataset_add_series(data, pkeys[k], "frequency", "Hz", f, pkeys[k], "rad", rad[k], N);
+    }
     fr_series_style ref = {.line = FR_LINE_DASHED};
     char lab[64];
     if (fr.sprung_eigen_hz >= lo && fr.sprung_eigen_hz <= hi) {

@@ -87,7 +87,7 @@ static void expected_columns(const cJSON *st, const study_header *h, fr_strbuf *
         m[i] = member(o, "name", true)->valuestring;
         mu[i] = member(o, "unit", true)->valuestring;
     }
-    fr_sweep_csv_columns(k, ku, h->n_axes, m, mu, h->n_metrics, h->n_points, out);
+    fr_sweep_csv_columns(k, ku, h->n_axes, m, mu, h->n_metrics, out);
     fr_strbuf_append_char(out, '\n');
 }
 

@@ -55,7 +55,7 @@ extern const char fr_sweep_json_footer[];      /* the JSON's last line: "]}" */
 /* CSV line 2, the column names. */
 void fr_sweep_csv_columns(const char *const *keys, const char *const *key_units, size_t n_axes,
                           const char *const *metrics, const char *const *metric_units,
-                          size_t n_metrics, size_t n_points, fr_strbuf *out);
+                          size_t n_metrics, fr_strbuf *out);
 /* One point's line as the writer writes it, without its end (and a JSON line's comma);
  * non-finite numbers are gaps, note NULL when the point is not a gap. */
 void fr_sweep_row_text(fr_sweep_format format, size_t point, const double *x, size_t n_axes,

@@ -106,9 +106,10 @@ static void study_object(const fr_sweep *s, fr_strbuf *out)
 
 void fr_sweep_csv_columns(const char *const *keys, const char *const *key_units, size_t n_axes,
                           const char *const *metrics, const char *const *metric_units,
-                          size_t n_metrics, size_t n_points, fr_strbuf *out)
+                          size_t n_metrics, fr_strbuf *out)
 {
-    fr_strbuf_appendf(out, "point [of %zu]", n_points);
+    /* a plain id: the count of points is the study line's n_points */
+    fr_strbuf_append(out, "point");
     for (size_t a = 0; a < n_axes; a++) {
         fr_strbuf_append_char(out, ',');
         fr_csv_header(out, keys[a], key_units[a]);
@@ -138,8 +139,7 @@ static void header(const fr_sweep *s, fr_sweep_format format, fr_strbuf *out)
         keys[a] = s->axes[a].key, key_units[a] = axis_si_unit(&s->axes[a]);
     for (size_t m = 0; m < s->n_metrics; m++)
         metrics[m] = s->metrics[m].name, metric_units[m] = s->metrics[m].unit;
-    fr_sweep_csv_columns(keys, key_units, s->n_axes, metrics, metric_units, s->n_metrics,
-                         s->n_points, out);
+    fr_sweep_csv_columns(keys, key_units, s->n_axes, metrics, metric_units, s->n_metrics, out);
     fr_strbuf_append_char(out, '\n');
 }
 

@@ -27,7 +27,7 @@ png_size() {
 
 # --- sweep ---
 check sweep_csv_stdout "$bin" sweep front.ride_rate=20..40kN/m:21 --metric pitch_freq_hz,bounce_freq_hz -v jaguar
-[ "$(sed -n 2p out.txt)" = "point [of 21],front.ride_rate [N/m],pitch_freq_hz [Hz],bounce_freq_hz [Hz],note" ] \
+[ "$(sed -n 2p out.txt)" = "point,front.ride_rate [N/m],pitch_freq_hz [Hz],bounce_freq_hz [Hz],note" ] \
   && ok || bad "sweep CSV header: $(head -1 out.txt)"
 [ "$(wc -l < out.txt)" -eq 23 ] && ok || bad "sweep CSV rows: $(wc -l < out.txt)"
 grep -q "^20,40000," out.txt && ok || bad "last point is 40 kN/m in SI"

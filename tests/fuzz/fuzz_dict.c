@@ -79,7 +79,7 @@ int main(void)
                       "-o |--output |--format |--units |# |\"|'|\r\n|\xef\xbb\xbf");
     /* shard outputs: the CSV header and the JSON lines (fuzz_sweep_merge separates shards
      * with a line "%%") */
-    words("shard", &n, "point [of |,note|{\"sweep\": |\"n_points\": |\"points\": [|"
+    words("shard", &n, "point,|,note|{\"sweep\": |\"n_points\": |\"points\": [|"
                        "{\"point\": |\"x\": [|\"metrics\": [|\"note\": |null|]}|},|\n%%\n");
     return 0;
 }
