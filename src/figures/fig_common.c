@@ -1,6 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "fig_common.h"
 
+#include <stdio.h>
+
+#include "flatride/numfmt.h"
 
 fr_chart *fr_fig_chart(const fr_figure_request *req, const char *title, fr_error *err)
 {
@@ -30,4 +33,13 @@ fr_status fr_fig_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_
     }
     *chart_out = c;
     return FR_OK;
+}
+
+const char *fr_fig_at_speed(const char *what, size_t k, double speed_m_per_s, char *buf,
+                            size_t buf_size)
+{
+    char v[32];
+    snprintf(buf, buf_size, "%s; speeds entry %zu = %s m/s", what, k + 1,
+             fr_fmt_sig(speed_m_per_s, 4, v, sizeof v));
+    return buf;
 }

@@ -22,6 +22,13 @@ fr_status fr_fig_finish(fr_chart *c, fr_dataset *data, fr_chart **chart_out, fr_
 /* The first error the data met, for tables (no chart). */
 fr_status fr_fig_finish_table(fr_dataset *data, fr_error *err);
 
+/* The description of a scalar computed at entry k (0-based) of the study's speeds list, whose
+ * key carries k + 1 ("iso_2_rms_m_per_s2"): what, and which speed that entry is ("ISO 8608
+ * class C; speeds entry 2 = 17.88 m/s"), so that the id stays the same across designs and the
+ * value is still named. */
+const char *fr_fig_at_speed(const char *what, size_t k, double speed_m_per_s, char *buf,
+                            size_t buf_size);
+
 /* The study's road-class spectrum: class study.road_class in the form study.road_psd
  * (iso8608 | lmv_thesis) with waviness study.road_waviness; name gets "ISO 8608 class C" or
  * "ISO 8608 class C, LMV thesis form" (with "w = 2.5" when w is not 2). fig_road_preset.c */

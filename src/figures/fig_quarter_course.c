@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "fig_common.h"
 #include "fig_quarter.h"
 #include "flatride/comfort.h"
 #include "flatride/quarter.h"
@@ -173,11 +174,15 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
             char key[64];
             snprintf(key, sizeof key, "%s_%zu_road_accel_rms_m_per_s2", r ? "gillespie" : "iso",
                      k + 1);
-            fr_dataset_add_scalar(data, key, road_rms, "m/s^2", roadname[r]);
+            char what[160];
+            fr_dataset_add_scalar(data, key, road_rms, "m/s^2",
+                                  fr_fig_at_speed(roadname[r], k, v[k], what, sizeof what));
             snprintf(key, sizeof key, "%s_%zu_road_accel_top_octave_share",
                      r ? "gillespie" : "iso", k + 1);
             fr_dataset_add_scalar(data, key, top_share, "1",
-                                  "share of the road input mean square in the band's top octave");
+                                  fr_fig_at_speed("share of the road input mean square in the "
+                                                  "band's top octave", k, v[k], what,
+                                                  sizeof what));
         }
     char edge[64], why[400], pc[32];
     snprintf(edge, sizeof edge, "%s-%s Hz", fr_fmt_sig(0.5 * hi, 3, why, 32),

@@ -338,9 +338,11 @@ FQ_BUILD(fq_build_ride_comfort)
             char key[64];
             snprintf(key, sizeof key, "%s_%zu_weighted_rms_m_per_s2", r ? "gillespie" : "iso",
                      k + 1);
-            fr_dataset_add_scalar(data, key, rms.weighted_rms_m_per_s2, "m/s^2", roadname[r]);
+            char what[128];
+            fr_fig_at_speed(roadname[r], k, v[k], what, sizeof what);
+            fr_dataset_add_scalar(data, key, rms.weighted_rms_m_per_s2, "m/s^2", what);
             snprintf(key, sizeof key, "%s_%zu_rms_m_per_s2", r ? "gillespie" : "iso", k + 1);
-            fr_dataset_add_scalar(data, key, rms.rms_m_per_s2, "m/s^2", roadname[r]);
+            fr_dataset_add_scalar(data, key, rms.rms_m_per_s2, "m/s^2", what);
             snprintf(key, sizeof key, "%s_%zu_comfort", r ? "gillespie" : "iso", k + 1);
             fr_dataset_add_note(data, key, verdict);
         }

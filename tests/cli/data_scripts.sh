@@ -53,6 +53,16 @@ for s in json.load(open(sys.argv[1]))["series"]:
     if "phase" in s["y"]["name"]:
         assert s["y"]["unit"] == "rad" and max(abs(v) for v in s["y"]["values"]) < 7, s["label"]
 PY
+"$bin" data ride-comfort --format json >rc.json || bad "data ride-comfort"
+python3 - rc.json <<'PY' || bad "list-indexed metrics do not name their speed"
+import json, sys
+d = json.load(open(sys.argv[1]))
+rows = d["tables"][0]["rows"]
+for k in (1, 2):
+    desc = d["scalar_info"]["iso_%d_weighted_rms_m_per_s2" % k]["description"]
+    speed = float(desc.split("speeds entry %d = " % k)[1].split()[0])
+    assert abs(speed - rows[k - 1][0]) < 1e-3 * rows[k - 1][0], (desc, rows[k - 1][0])
+PY
 "$bin" sweep front.ride_rate=20..40kN/m:3 --metric pitch_freq_hz -o s.csv || bad "sweep"
 sed -n 2p s.csv | grep -q '^point,front.ride_rate' || bad "sweep header: $(sed -n 2p s.csv)"
 
