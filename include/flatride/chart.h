@@ -111,9 +111,10 @@ typedef enum fr_legend_mode {
 
 /* How the text of a figure made for print is set, applied to a chart already described. */
 typedef struct fr_chart_typeset {
-    float font_lpx;         /* text size of tick labels, legend, axis labels and annotations,
-                               logical px (1/96 in); titles 1.2 x; lines, ticks and margins
-                               in proportion. 0 = the standard sizes for the image size */
+    float font_lpx;         /* text size of tick labels, legend, axis labels, panel titles and
+                               annotations, logical px (1/96 in); the figure title 1.2 x;
+                               lines, ticks and margins in proportion. 0 = the standard
+                               sizes for the image size */
     bool no_title;          /* no figure title (a one-panel chart also loses its panel title,
                                which is the figure's title there): the caption says it */
     fr_legend_mode legend;

@@ -58,7 +58,7 @@ chart_theme chart_theme_typeset(float font_lpx, double scale)
     chart_theme t = chart_theme_make(FR_CHART_STANDARD_WIDTH_PX, FR_CHART_STANDARD_HEIGHT_PX, 1);
     t.k = k;
     t.title_px = 1.2f * text_px;
-    t.panel_title_px = 1.2f * text_px;
+    t.panel_title_px = text_px;
     t.label_px = text_px;
     t.tick_px = text_px;
     t.legend_px = text_px;

@@ -41,8 +41,9 @@ typedef struct chart_theme {
 chart_theme chart_theme_make(int width_lpx, int height_lpx, double scale);
 
 /* Sizes for text of font_lpx logical px (fr_chart_typeset, a figure for print) at a scale:
- * tick labels, legend, axis labels and annotations at that size and titles 1.2 x, as
- * matplotlib sets them; lines, ticks and margins in the standard proportion to the text. */
+ * tick labels, legend, axis labels, panel titles and annotations at that size, the figure
+ * title 1.2 x, as matplotlib sets them; lines, ticks and margins in the standard proportion
+ * to the text. */
 chart_theme chart_theme_typeset(float font_lpx, double scale);
 
 #endif
