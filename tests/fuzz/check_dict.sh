@@ -21,7 +21,7 @@ fi
 dups=$(cut -d= -f1 "$dict" | sort | uniq -d | head -3)
 [ -z "$dups" ] || { echo "FAIL: duplicate names $dups"; fails=1; }
 for want in 'key_[0-9]*="front.ride_rate"' 'unit_[0-9]*="kN/m"' 'item_[0-9]*="bounce-pitch"' \
-            'vehicle_[0-9]*="jaguar"' 'section_[0-9]*="\[body\]"' 'shard_[0-9]*="point \[of "'; do
+            'vehicle_[0-9]*="jaguar"' 'section_[0-9]*="\[body\]"' 'shard_[0-9]*="point,"'; do
   grep -qx "$want" "$dict" || { echo "FAIL: no entry $want"; fails=1; }
 done
 [ "$fails" = 0 ] && echo "ok: $(wc -l <"$dict") entries"
