@@ -20,13 +20,17 @@
 #include "flatride/fileio.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
+#include "flatride/spell.h"
 #include "flatride/sweep.h"
+#include "flatride/tidy.h"
 #include "flatride/utf8.h"
 #include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "flatride/worker.h"
 #include "flatride_config.h"
 #include "outformat.h"
+#include "paper.h"
+#include "progress.h"
 
 /* What every command of one process shares: the renderer and the vector writer are made on
  * first use only (SVG and PDF need no GL, only the fonts). In a batch, PNGs are encoded and
@@ -44,6 +48,10 @@ typedef struct session {
                             * batch file could be read ahead, else those run so far) */
     size_t n_line_inputs, cap_line_inputs;
     bool read_ahead;       /* line_inputs holds every line's (the file was read twice) */
+    bool quiet;            /* batch --quiet: no warnings for any line */
+    bool quiet_line;       /* this line's --quiet */
+    fr_cli_progress *progress; /* batch: lines done of those to run (NULL: none) */
+    size_t to_run;             /* the number of commands this run runs (0: unknown, stdin) */
 } session;
 
 typedef struct png_job {
@@ -174,6 +182,14 @@ static void print_warning(void *ctx, const char *line)
     fprintf(stderr, "flatride: warning: %s: %s\n", (const char *)ctx, line);
 }
 
+typedef void (*warn_fn)(void *ctx, const char *line);
+
+/* Where a figure's warnings go: stderr, or nowhere under --quiet. */
+static warn_fn session_warn(const session *s)
+{
+    return s->quiet || s->quiet_line ? NULL : print_warning;
+}
+
 /* Waits for queued writes; the first write error, if any. */
 static fr_status session_close(session *s, fr_error *err)
 {
@@ -226,7 +242,7 @@ static fr_status write_vector(session *s, const fr_item_request *req, fr_out_for
         return err->status;
     const fr_fontset *fs = s->renderer ? fr_renderer_fontset(s->renderer) : s->fonts;
     fr_drawlist *dl = NULL;
-    fr_status st = fr_item_layout(fs, req, &dl, data, print_warning, (void *)req->def->name,
+    fr_status st = fr_item_layout(fs, req, &dl, data, session_warn(s), (void *)req->def->name,
                                   NULL, err);
     if (st != FR_OK)
         return st;
@@ -267,10 +283,23 @@ const fr_option fr_cli_figure_options[] = {
     {"width", 0, true, false, "PX  image width (figures)", FR_IO_NONE},
     {"height", 0, true, false, "PX  image height (figures)", FR_IO_NONE},
     {"scale", 0, true, false, "S  size factor for fonts and lines, e.g. 2 for HiDPI", FR_IO_NONE},
+    {"size", 0, true, false, "WxH  physical size, e.g. 3.5inx2.5in, 9x6cm (in, cm, mm, pt, px); "
+                             "text set for it", FR_IO_NONE},
+    {"font-size", 0, true, false, "SIZE  text size, e.g. 8pt (default with --size: 8 pt at 3.5 in "
+                                  "wide to 10 pt at 6.4 in)", FR_IO_NONE},
+    {"dpi", 0, true, false, "N  PNG resolution in dots per inch (default with --size: 300)",
+     FR_IO_NONE},
+    {"no-title", 0, false, false, "no figure title (the caption says it)", FR_IO_NONE},
+    {"legend", 0, true, false, "WHERE  auto|inside|outside|none (outside: above the plot)",
+     FR_IO_NONE},
     {"format", 0, true, false, "FMT  png|svg|pdf (figure; default: from -o's extension), "
                                "csv|json (data)", FR_IO_NONE},
     {"units", 0, true, false, "si|imperial  one unit system for every vehicle (default: the "
                               "first vehicle's)", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no warnings on stderr (errors only)", FR_IO_NONE},
+    {"tidy", 0, false, false, "data: series in long form, one row per point (vehicle, series, x, "
+                              "y, ...) for pandas, R, gnuplot", FR_IO_NONE},
+    {"table", 0, true, false, "NAME  data: only the table NAME, as CSV", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 enum { N_FIGURE_OPTIONS = sizeof fr_cli_figure_options / sizeof fr_cli_figure_options[0] };
@@ -306,6 +335,55 @@ static void print_options(FILE *f, const char *synopsis, bool tables)
 
 typedef enum { MODE_FIGURE, MODE_DATA } item_mode;
 
+static const char *table_name_at(const void *ctx, size_t i)
+{
+    return fr_dataset_table_name(ctx, i);
+}
+
+/* One table of a dataset by its name (--table), or a usage error naming the near one or
+ * every table it has. */
+static fr_status find_table(const fr_dataset *ds, const char *name, size_t *t, fr_error *err)
+{
+    *t = fr_dataset_table_find(ds, name);
+    if (*t != (size_t)-1)
+        return FR_OK;
+    size_t n = fr_dataset_table_count(ds);
+    const char *near = fr_spell_nearest(name, table_name_at, ds, n);
+    if (near)
+        return fr_error_set(err, FR_ERR_USAGE, "--table: '%s' has no table '%s' (did you mean "
+                            "'%s'?)", fr_dataset_figure(ds), name, near);
+    char names[512] = "";
+    for (size_t i = 0; i < n; i++) {
+        size_t used = strlen(names);
+        snprintf(names + used, sizeof names - used, "%s%s", i ? ", " : "",
+                 fr_dataset_table_name(ds, i));
+    }
+    return fr_error_set(err, FR_ERR_USAGE, "--table: '%s' has no table '%s' (%s%s)",
+                        fr_dataset_figure(ds), name, n ? "its tables: " : "it has no tables",
+                        names);
+}
+
+/* The export of n datasets (names NULL: one dataset on its own) as the data options ask:
+ * JSON, CSV, the series in long form (--tidy) or one table (--table). */
+static fr_status export_data(const fr_dataset *const *data, const char *const *names, size_t n,
+                             const char *format, const fr_args *a, fr_strbuf *sb, fr_error *err)
+{
+    const char *table = fr_args_value(a, "table");
+    if (fr_args_has(a, "tidy"))
+        return fr_tidy_write_csv(data, names, n, sb, err);
+    if (table) {
+        size_t t;
+        if (find_table(data[0], table, &t, err) != FR_OK)
+            return err->status;
+        return fr_dataset_write_csv_table(data[0], t, sb, err);
+    }
+    if (!names)
+        return strcmp(format, "json") == 0 ? fr_dataset_write_json(data[0], sb, err)
+                                           : fr_dataset_write_csv(data[0], sb, err);
+    return strcmp(format, "json") == 0 ? fr_dataset_write_json_many(data, names, n, sb, err)
+                                       : fr_dataset_write_csv_many(data, names, n, sb, err);
+}
+
 /* `figure NAME -v A -v B ...` / `data NAME -v A -v B ...`: one picture or one export for
  * several vehicles, all in one unit system. */
 static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *def,
@@ -336,7 +414,7 @@ static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *de
         st = fr_item_produce_compare(mode == MODE_FIGURE ? s->renderer : NULL, &req,
                                      (const fr_vehicle *const *)vs.vehicles, vs.names_p,
                                      (size_t)n, mode == MODE_FIGURE ? s->image : NULL, data,
-                                     NULL, print_warning, (void *)def->name, err);
+                                     NULL, session_warn(s), (void *)def->name, err);
     const char *out = fr_args_value(a, "output");
     if (st == FR_OK && mode == MODE_FIGURE) {
         char path[4096];
@@ -349,11 +427,8 @@ static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *de
             st = write_png(s, out, err);
     } else if (st == FR_OK) {
         fr_strbuf sb = {0};
-        st = strcmp(format, "json") == 0
-                 ? fr_dataset_write_json_many((const fr_dataset *const *)data, vs.names_p,
-                                              (size_t)n, &sb, err)
-                 : fr_dataset_write_csv_many((const fr_dataset *const *)data, vs.names_p,
-                                             (size_t)n, &sb, err);
+        st = export_data((const fr_dataset *const *)data, vs.names_p, (size_t)n, format, a, &sb,
+                         err);
         if (st == FR_OK && sb.failed)
             st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         if (st == FR_OK) /* in a batch, in line order like every other output */
@@ -373,6 +448,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (fr_args_parse(&a, fr_cli_figure_options, N_FIGURE_OPTIONS, argc, argv, err) != FR_OK)
         return err->status;
     const char *what = mode == MODE_FIGURE ? "figure" : "data";
+    s->quiet_line = fr_args_has(&a, "quiet");
     if (fr_args_has(&a, "help")) {
         /* through the queue too: a batch line's help comes after the line before's output */
         char *text = NULL;
@@ -416,15 +492,12 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (mode == MODE_FIGURE && def->kind != FR_ITEM_FIGURE)
         return fr_error_set(err, FR_ERR_USAGE, "'%s' is a table: use flatride data %s", name,
                             name);
-    int width = 0, height = 0; /* 0: the entry's standard size */
-    double scale = 1.0;
+    const char *paper_option;
     if (mode == MODE_DATA && (fr_args_has(&a, "width") || fr_args_has(&a, "height") ||
                               fr_args_has(&a, "scale")))
         return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
-    /* The image size is checked before anything is computed or allocated. */
-    if (mode == MODE_FIGURE && fr_args_image_size(&a, def->width_lpx, def->height_lpx, &width,
-                                                  &height, &scale, err) != FR_OK)
-        return err->status;
+    if (mode == MODE_DATA && fr_paper_any_given(&a, &paper_option))
+        return fr_error_set(err, FR_ERR_USAGE, "--%s is for figures", paper_option);
     const char *format = fr_args_value(&a, "format");
     const char *out = fr_args_value(&a, "output");
     if (out && !*out)
@@ -433,10 +506,31 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
     if (mode == MODE_FIGURE && fr_out_format_choose(format, out,
                                                     &figure_format, err) != FR_OK)
         return err->status;
+    /* The image size is checked before anything is computed or allocated. */
+    fr_paper_look look = {.scale = 1.0}; /* width 0: the entry's standard size */
+    if (mode == MODE_FIGURE && fr_paper_look_from_args(&a, figure_format, def->width_lpx,
+                                                       def->height_lpx, &look, err) != FR_OK)
+        return err->status;
+    int width = look.width_lpx, height = look.height_lpx;
+    double scale = look.scale;
+    const fr_chart_typeset *typeset = look.typeset_on ? &look.typeset : NULL;
     if (!format)
         format = "csv";
     if (mode == MODE_DATA && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
         return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
+    if (mode == MODE_FIGURE && (fr_args_has(&a, "tidy") || fr_args_has(&a, "table")))
+        return fr_error_set(err, FR_ERR_USAGE, "--%s is for data", fr_args_has(&a, "tidy")
+                                                                       ? "tidy" : "table");
+    if (mode == MODE_DATA && fr_args_has(&a, "tidy") && fr_args_has(&a, "table"))
+        return fr_error_set(err, FR_ERR_USAGE, "--tidy and --table: the long form is for series, "
+                            "--table for one table; give one");
+    if (mode == MODE_DATA && strcmp(format, "json") == 0 &&
+        (fr_args_has(&a, "tidy") || fr_args_has(&a, "table")))
+        return fr_error_set(err, FR_ERR_USAGE, "--%s writes CSV (the JSON names every series and "
+                            "table already)", fr_args_has(&a, "tidy") ? "tidy" : "table");
+    if (mode == MODE_DATA && fr_args_has(&a, "table") && fr_args_count(&a, "vehicle") > 1)
+        return fr_error_set(err, FR_ERR_USAGE, "--table takes one -v (several: the CSV of every "
+                            "table has a vehicle column)");
 
     if (mode == MODE_FIGURE && out && strcmp(out, "-") == 0 && isatty(STDOUT_FILENO))
         return fr_error_set(err, FR_ERR_USAGE, "-o -: refusing to write a PNG to a terminal "
@@ -447,13 +541,13 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
             return fr_error_set(err, FR_ERR_USAGE,
                                 "comparing vehicles draws PNG only (-o FILE.png)");
         fr_item_request size = {.width_lpx = width, .height_lpx = height,
-                                .scale = scale};
+                                .scale = scale, .typeset = typeset};
         return run_compare(s, mode, def, &a, &size, format, err);
     }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
-    fr_vehicle *veh = fr_cli_vehicle(fr_args_value(&a, "vehicle"), def->default_vehicle, sets,
-                                     n_sets, err);
+    fr_vehicle *veh = fr_cli_vehicle_warn(fr_args_value(&a, "vehicle"), def->default_vehicle,
+                                          sets, n_sets, session_warn(s) != NULL, err);
     if (!veh)
         return err->status;
     const char *units = fr_args_value(&a, "units");
@@ -476,7 +570,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         return err->status;
     }
     fr_item_request req = {.def = def, .vehicle = veh, .width_lpx = width,
-                           .height_lpx = height, .scale = scale};
+                           .height_lpx = height, .scale = scale, .typeset = typeset};
     fr_dataset *data = NULL;
     char path[4096];
     if (mode == MODE_FIGURE && !out) {
@@ -494,7 +588,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         return st;
     }
     fr_status st = fr_item_produce(mode == MODE_FIGURE ? s->renderer : NULL, &req,
-                                   mode == MODE_FIGURE ? s->image : NULL, &data, print_warning,
+                                   mode == MODE_FIGURE ? s->image : NULL, &data, session_warn(s),
                                    (void *)name, NULL, err);
     fr_vehicle_destroy(veh);
     if (st != FR_OK)
@@ -504,8 +598,7 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         st = write_png(s, out, err);
     } else {
         fr_strbuf sb = {0};
-        st = strcmp(format, "json") == 0 ? fr_dataset_write_json(data, &sb, err)
-                                         : fr_dataset_write_csv(data, &sb, err);
+        st = export_data((const fr_dataset *const *)&data, NULL, 1, format, &a, &sb, err);
         if (st == FR_OK && sb.failed)
             st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         if (st == FR_OK)
@@ -629,6 +722,8 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
             continue;
         snprintf(where, sizeof where, "%s:%d", shown, r->line_no);
         st = run_item(s, mode, n - 1, words + 1, err);
+        if (st == FR_OK && s->progress && s->to_run)
+            fr_cli_progress_update(s->progress, index - begin + 1, s->to_run);
         if (st != FR_OK)
             locate_batch_error(err, shown, r->line_no);
         else if (!s->read_ahead)
@@ -642,6 +737,10 @@ static fr_status batch_lines(session *s, FILE *f, const char *shown, bool run, s
 
 const fr_option fr_cli_batch_options[] = {
     {"shard", 0, true, false, "K/N  run only shard K of N of the commands", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no warnings or progress on stderr for any line (errors only)",
+     FR_IO_NONE},
+    {"progress", 0, false, false, "show progress on stderr also when it is not a terminal",
+     FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 const size_t fr_cli_batch_n_options = sizeof fr_cli_batch_options / sizeof fr_cli_batch_options[0];
@@ -659,6 +758,7 @@ int fr_cmd_batch(int argc, char **argv)
              "--shard K/N runs the K-th of N contiguous blocks of the commands: the shards'\n"
              "files are the unsharded run's, and their standard outputs, joined in K order,\n"
              "are its standard output.");
+        fr_args_print_options(stdout, fr_cli_batch_options, fr_cli_batch_n_options);
         return FR_EXIT_OK;
     }
     if (a.n_positional != 1) {
@@ -686,7 +786,7 @@ int fr_cmd_batch(int argc, char **argv)
         return fr_cli_fail(&err);
     }
     const char *shown = f == stdin ? "<stdin>" : path;
-    session s = {0};
+    session s = {.quiet = fr_args_has(&a, "quiet")};
     if (f != stdin)
         s.input = path;
     size_t commands = 0, begin = 0, end = (size_t)-1;
@@ -706,8 +806,16 @@ int fr_cmd_batch(int argc, char **argv)
     if (st == FR_OK && (!(s.images = fr_image_pool_create(&err)) ||
                         !(s.writer = fr_worker_start(2, &err))))
         st = fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
+    /* Progress needs the count of commands: a batch file read ahead has it, stdin not. */
+    fr_cli_progress progress;
+    fr_cli_progress_init(&progress, &a, "batch", "commands");
+    if (s.read_ahead) {
+        s.progress = &progress;
+        s.to_run = (end < commands ? end : commands) - (begin < commands ? begin : commands);
+    }
     if (st == FR_OK)
         st = batch_lines(&s, f, shown, true, begin, end, &commands, &err);
+    fr_cli_progress_end(&progress);
     if (f != stdin)
         fclose(f);
     /* An earlier line's write that failed while a later line ran is the first error. */
