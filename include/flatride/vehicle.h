@@ -72,6 +72,17 @@ void fr_vehicle_destroy(fr_vehicle *v);                               /* NULL is
  * wheelbase -> cg_to_rear. */
 fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err);
 
+/* fr_vehicle_set of a number key for a sweep's points: "key=written" where written (such as
+ * "35000 N/m") reads as si_value in unit (as the reader found it, NULL for a bare number),
+ * with the same checks, the same replaced keys and the same messages, but without reading
+ * the text again, copying the vehicle or restoring every default: only the keys it gives up
+ * and the derived values are computed again (microseconds, not the whole vehicle). v must
+ * be finalized (loaded, or from fr_vehicle_set / fr_vehicle_set_si). On failure v is left
+ * half-changed: destroy it or replace it with a fresh copy. Keys that are not numbers go
+ * through fr_vehicle_set. */
+fr_status fr_vehicle_set_si(fr_vehicle *v, const char *key, double si_value,
+                            const fr_unit *unit, const char *written, fr_error *err);
+
 typedef struct fr_vehicle_key_info fr_vehicle_key_info; /* below */
 /* Where a --set of `key` lands on this vehicle, without changing it (same resolution and
  * messages as fr_vehicle_set): a sweep uses it to label its axis and mark the vehicle's own

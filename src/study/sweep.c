@@ -253,27 +253,57 @@ static const char *scalar_description(const fr_dataset *data, const char *key)
     return "no finite value at this point";
 }
 
-/* The vehicle at point p with every axis applied, or NULL and the reason. */
-static fr_vehicle *point_vehicle(const fr_sweep *s, size_t p, fr_error *err)
+/* The text of axis a's value at point p as --set reads it: "value unit" (the unit may be
+ * empty); *i_out gets the value's index on the axis. */
+static void axis_text(const fr_sweep *s, size_t p, size_t a, size_t *i_out, char *buf,
+                      size_t buf_size)
 {
-    fr_vehicle *v = fr_vehicle_clone(s->base);
-    if (!v) {
-        fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-        return NULL;
-    }
     size_t rest = p;
+    for (size_t b = 0; b < a; b++)
+        rest /= s->axes[b].n;
+    *i_out = rest % s->axes[a].n;
+    snprintf(buf, buf_size, "%.17g %s", s->axes[a].values[*i_out], s->axes[a].unit_text);
+}
+
+/* Whether every axis can be set on the previous point's vehicle: one target per key (a bare
+ * key's targets depend on what the vehicle has). */
+static bool axes_set_in_place(const fr_sweep *s)
+{
+    for (size_t a = 0; a < s->n_axes; a++)
+        if (s->axes[a].n_targets != 1)
+            return false;
+    return true;
+}
+
+/* Apply every axis of point p to v. In place (fr_vehicle_set_si on the previous point's
+ * vehicle, which every point sets the same keys of, in the same order, so the result does
+ * not depend on the points before): on failure v is spoilt and *v_io is destroyed and set to
+ * NULL. Otherwise a copy of the base vehicle with each --set applied, as a user's run. */
+static fr_status point_vehicle(const fr_sweep *s, size_t p, bool in_place, fr_vehicle **v_io,
+                               fr_error *err)
+{
+    if (!*v_io && !(*v_io = fr_vehicle_clone(s->base)))
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     for (size_t a = 0; a < s->n_axes; a++) {
         const fr_sweep_axis *ax = &s->axes[a];
-        size_t i = rest % ax->n;
-        rest /= ax->n;
-        char set[256];
-        snprintf(set, sizeof set, "%s=%.17g %s", ax->set_key, ax->values[i], ax->unit_text);
-        if (fr_vehicle_set(v, set, err) != FR_OK) {
-            fr_vehicle_destroy(v);
-            return NULL;
+        size_t i;
+        char value[160];
+        axis_text(s, p, a, &i, value, sizeof value);
+        fr_status st;
+        if (in_place) {
+            st = fr_vehicle_set_si(*v_io, ax->set_key, ax->si[i], ax->written_unit, value, err);
+        } else {
+            char set[256];
+            snprintf(set, sizeof set, "%s=%s", ax->set_key, value);
+            st = fr_vehicle_set(*v_io, set, err);
+        }
+        if (st != FR_OK) {
+            fr_vehicle_destroy(*v_io);
+            *v_io = NULL;
+            return st;
         }
     }
-    return v;
+    return FR_OK;
 }
 
 fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
@@ -284,9 +314,16 @@ fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
         begin = end;
     if (allocate(s, begin, end, err) != FR_OK)
         return err->status;
+    bool in_place = axes_set_in_place(s);
+    fr_vehicle *work = NULL; /* in place: the vehicle of the point before */
     for (size_t p = begin; p < end; p++) {
         fr_error e = {0};
-        fr_vehicle *v = point_vehicle(s, p, &e);
+        if (!in_place) {
+            fr_vehicle_destroy(work);
+            work = NULL;
+        }
+        point_vehicle(s, p, in_place, &work, &e);
+        const fr_vehicle *v = work;
         if (!v && e.status == FR_ERR_NOMEM)
             return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         /* every item once per point, however many of its scalars are metrics */
@@ -316,7 +353,6 @@ fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
             }
             fr_dataset_destroy(data);
         }
-        fr_vehicle_destroy(v);
         char **note = &s->notes[p - begin];
         free(*note);
         *note = NULL;
@@ -324,10 +360,13 @@ fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
             const char *msg = e.message;
             if (strncmp(msg, "--set: ", 7) == 0)
                 msg += 7;
-            if (!(*note = note_dup(msg)))
+            if (!(*note = note_dup(msg))) {
+                fr_vehicle_destroy(work);
                 return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+            }
         }
     }
+    fr_vehicle_destroy(work);
     return FR_OK;
 }
 

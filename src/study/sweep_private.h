@@ -17,6 +17,8 @@ typedef struct fr_sweep_axis {
     size_t n;
     double *values;             /* in the spec's unit: the numbers each --set writes */
     double *si;                 /* the same in SI */
+    const fr_unit *written_unit; /* the unit the reader finds in "value unit_text" (NULL: none) */
+    size_t n_targets;           /* keys one --set of set_key lands on (a bare key: several) */
     bool has_vehicle_value;
     double vehicle_si;
 } fr_sweep_axis;

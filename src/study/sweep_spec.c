@@ -249,6 +249,7 @@ fr_status fr_sweep_parse_axis(const fr_vehicle *v, const char *spec, fr_sweep_ax
                             "sweep; vary it with one --set per run)",
                             t.key);
     snprintf(ax->key, sizeof ax->key, "%s", t.key);
+    ax->n_targets = t.n_keys;
     ax->kind = t.info->type == FR_KEY_INTEGER ? FR_KIND_RATIO : t.info->kind;
     ax->display_unit = t.info->type == FR_KEY_INTEGER ? NULL : t.unit;
     ax->has_vehicle_value = !isnan(t.si_value);
@@ -303,6 +304,7 @@ fr_status fr_sweep_parse_axis(const fr_vehicle *v, const char *spec, fr_sweep_ax
             fr_sweep_axis_free(ax);
             return FR_ERR_INPUT;
         }
+        ax->written_unit = unit;
     }
     return FR_OK;
 }

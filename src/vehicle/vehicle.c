@@ -274,7 +274,6 @@ static fr_status check_end(const check_ctx *c, const char *end)
 
 fr_status fr_vehicle_finalize_at(fr_vehicle *v, const char *where, fr_error *err)
 {
-    check_ctx c = {v, where, err};
     for (size_t i = 0; i < v->n_slots; i++)
         if (!v->slots[i].given) {
             fr_status st = fr_vehicle_slot_restore_default(v, i);
@@ -283,6 +282,12 @@ fr_status fr_vehicle_finalize_at(fr_vehicle *v, const char *where, fr_error *err
         }
     if (fr_vehicle_unit_system(v) == FR_UNITS_SI && fr_vehicle_apply_si_defaults(v) != FR_OK)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    return fr_vehicle_check_derive(v, where, err);
+}
+
+fr_status fr_vehicle_check_derive(fr_vehicle *v, const char *where, fr_error *err)
+{
+    check_ctx c = {v, where, err};
     const fr_slot *name = fr_vehicle_slot(v, "vehicle", "name");
     if (!name->given)
         return problem(&c, section_line(v, "vehicle"),

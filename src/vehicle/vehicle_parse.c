@@ -569,6 +569,66 @@ fr_status fr_vehicle_set(fr_vehicle *v, const char *assignment, fr_error *err)
     return FR_OK;
 }
 
+fr_status fr_vehicle_set_si(fr_vehicle *v, const char *key, double si_value,
+                            const fr_unit *unit, const char *written, fr_error *err)
+{
+    char low[128];
+    if (!key || !written || strlen(key) >= sizeof low)
+        return fr_error_set(err, FR_ERR_INPUT, "--set: expected a key");
+    lower_copy(key, low, sizeof low);
+    trim(low);
+    size_t targets[8], nt = 0;
+    const char *name = low;
+    if (set_targets(v, low, targets, &nt, &name, err) != FR_OK)
+        return err->status;
+    for (size_t t = 0; t < nt; t++)
+        if (fr_key_def_at(targets[t])->info.type != FR_KEY_NUMBER) {
+            char assignment[512];
+            snprintf(assignment, sizeof assignment, "%s=%s", key, written);
+            return fr_vehicle_set(v, assignment, err);
+        }
+    /* which slots were given before: a key the set gives up must go back to its default */
+    bool *was_given = malloc(v->n_slots * sizeof *was_given);
+    if (!was_given)
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    for (size_t i = 0; i < v->n_slots; i++)
+        was_given[i] = v->slots[i].given;
+    fr_status st = FR_OK;
+    for (size_t t = 0; st == FR_OK && t < nt; t++) {
+        const fr_key_def *k = fr_key_def_at(targets[t]);
+        fr_error e;
+        fr_error_clear(&e);
+        if (fr_vehicle_check_number(k, written, si_value, &e) != FR_OK) {
+            st = fr_error_set(err, e.status, "--set: %s.%s %s", k->info.section, name,
+                              e.message);
+            break;
+        }
+        fr_slot parsed = {.value = si_value, .unit = unit};
+        char raw[512];
+        raw_value(k, written, raw, sizeof raw);
+        drop_contradicting(v, k->info.section, k->info.name);
+        bool via_alias = k->info.alias && strcmp(name, k->info.alias) == 0;
+        if (store(v, targets[t], &parsed, raw, 0, via_alias) != FR_OK)
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
+    /* every other slot that is not given holds its default already (v is finalized) */
+    for (size_t i = 0; st == FR_OK && i < v->n_slots; i++)
+        if (!v->slots[i].given && (v->slots[i].derived || was_given[i]) &&
+            fr_vehicle_slot_restore_default(v, i) != FR_OK)
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    free(was_given);
+    if (st == FR_OK && fr_vehicle_unit_system(v) == FR_UNITS_SI &&
+        fr_vehicle_apply_si_defaults(v) != FR_OK)
+        st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    if (st != FR_OK)
+        return st;
+    fr_error e;
+    fr_error_clear(&e);
+    if (fr_vehicle_check_derive(v, "--set", &e) != FR_OK)
+        return fr_error_set(err, e.status, "%s", e.message);
+    return FR_OK;
+}
+
 fr_status fr_vehicle_set_target_of(const fr_vehicle *v, const char *key,
                                    fr_vehicle_set_target *out, fr_error *err)
 {

@@ -69,6 +69,13 @@ fr_status fr_vehicle_reset_defaults(fr_vehicle *v);
 fr_status fr_vehicle_finalize(fr_vehicle *v, fr_error *err);
 /* An empty vehicle (all defaults) named after its source; NULL when out of memory. */
 fr_vehicle *fr_vehicle_new_(const char *source);
+/* The second half of fr_vehicle_finalize_at: with every slot that is not given at its
+ * default already, the cross-key checks and the derived values. */
+fr_status fr_vehicle_check_derive(fr_vehicle *v, const char *where, fr_error *err);
+/* The range check fr_vehicle_parse_value makes on a number of key k read as si from text
+ * (which the message shows as the reader would). */
+fr_status fr_vehicle_check_number(const fr_key_def *k, const char *text, double si,
+                                  fr_error *err);
 /* fr_vehicle_finalize with messages "where: problem" (for --set) when where is not NULL. */
 fr_status fr_vehicle_finalize_at(fr_vehicle *v, const char *where, fr_error *err);
 /* Slot of "section.key" (exact names, alias allowed) or NULL. */

@@ -250,6 +250,14 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
     return fr_error_set(err, FR_ERR_INPUT, "has an unsupported type");
 }
 
+fr_status fr_vehicle_check_number(const fr_key_def *k, const char *text, double si,
+                                  fr_error *err)
+{
+    char shown[512];
+    clean_value(text, shown, sizeof shown, true);
+    return check_value(k, si, shown, err);
+}
+
 /* Default of a key into a cleared slot: NaN / empty list / default text when none. */
 static fr_status slot_default(const fr_key_def *k, fr_slot *s)
 {
