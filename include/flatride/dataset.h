@@ -61,6 +61,12 @@ const fr_error *fr_dataset_error(const fr_dataset *ds);
 fr_status fr_dataset_add_scalar(fr_dataset *ds, const char *key, double value, const char *unit,
                                 const char *description);
 
+/* A dataset whose caller reads its scalars only (a sweep's points): a builder that asks may
+ * stop after its scalars and skip formatting notes, series and tables nobody reads. What
+ * is added still goes in. */
+void fr_dataset_set_scalars_only(fr_dataset *ds);
+bool fr_dataset_scalars_only(const fr_dataset *ds);
+
 /* ---- notes: one text value per key (verdicts, band names, model choices) ---- */
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text);
 

@@ -33,6 +33,7 @@ typedef struct fr_item_request {
      * not ask again (the check builds the models the item needs). */
     bool applies_checked;
     bool review; /* fr_figure_request.review */
+    bool scalars_only; /* the caller reads the dataset's scalars only (a sweep's point) */
     /* NULL, or the entry's model part already run for this request by fr_item_build (on
      * any thread): fr_item_produce / fr_item_layout then use and consume it. */
     struct fr_item_built *built;

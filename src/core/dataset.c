@@ -331,6 +331,16 @@ fr_status fr_dataset_table_text(fr_dataset *ds, size_t table_index, const char *
     return add_cell(ds, table_index, FR_CELL_TEXT, NAN, text);
 }
 
+void fr_dataset_set_scalars_only(fr_dataset *ds)
+{
+    ds->scalars_only = true;
+}
+
+bool fr_dataset_scalars_only(const fr_dataset *ds)
+{
+    return ds->scalars_only;
+}
+
 /* ---- accessors ---- */
 
 size_t fr_dataset_scalar_count(const fr_dataset *ds)

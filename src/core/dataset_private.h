@@ -45,6 +45,7 @@ struct fr_dataset {
     size_t n_series, cap_series;
     fr_ds_table *tables;
     size_t n_tables, cap_tables;
+    bool scalars_only; /* fr_dataset_set_scalars_only */
 };
 
 #endif

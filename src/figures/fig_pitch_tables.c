@@ -72,6 +72,8 @@ FP_BUILD(fp_build_bounce_pitch)
                           "slide 101 with its factor 2 (erratum)");
     fr_dataset_add_scalar(data, "front_end_hz", r.front_end_hz, "Hz", "front axle rate on Ms lr/l");
     fr_dataset_add_scalar(data, "rear_end_hz", r.rear_end_hz, "Hz", "rear axle rate on Ms lf/l");
+    if (fr_dataset_scalars_only(data))
+        return FR_OK; /* a sweep's point: the notes and the table are text nobody reads */
     fr_dataset_add_note(data, "mode_1", fr_pitch_mode_kind_name(r.modes[0].kind));
     fr_dataset_add_note(data, "mode_2", fr_pitch_mode_kind_name(r.modes[1].kind));
     if (r.uncoupled)

@@ -52,6 +52,8 @@ void fr_item_build(const fr_item_request *req, fr_item_built *out)
         out->status = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         return;
     }
+    if (req->scalars_only)
+        fr_dataset_set_scalars_only(data);
     fr_figure_request freq = figure_request(req);
     fr_chart *chart = NULL;
     double t0 = now_ms();

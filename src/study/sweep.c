@@ -105,7 +105,7 @@ fr_status fr_sweep_add_axis(fr_sweep *s, const char *spec, fr_error *err)
 /* Data of one item for vehicle v, never drawn. NULL with err when it does not apply. */
 static fr_dataset *item_data(const fr_figure_def *def, const fr_vehicle *v, fr_error *err)
 {
-    fr_item_request req = {.def = def, .vehicle = v};
+    fr_item_request req = {.def = def, .vehicle = v, .scalars_only = true};
     fr_dataset *data = NULL;
     if (fr_item_produce(NULL, &req, NULL, &data, NULL, NULL, NULL, err) != FR_OK)
         return NULL;

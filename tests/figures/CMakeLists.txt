@@ -2,6 +2,7 @@
 flatride_test(test_figures_quarter SOURCES test_fig_quarter.c LIBS fr_figures)
 flatride_test(test_figures_pitch SOURCES test_fig_pitch.c LIBS fr_figures)
 flatride_test(test_figures_quarter_render SOURCES test_fig_quarter_render.c LIBS fr_pipeline)
+flatride_test(test_figures_scalars_only SOURCES test_fig_scalars_only.c LIBS fr_pipeline)
 flatride_test(test_figures_small SOURCES test_fig_small.c LIBS fr_chart_testutil fr_pipeline fr_figures fr_chart fr_render)
 flatride_test(test_figures_course SOURCES test_fig_course.c LIBS fr_figures)
 flatride_test(test_figures_catalogue_spell SOURCES test_catalogue_spell.c LIBS fr_figures)
