@@ -233,11 +233,14 @@ const fr_vehicle_key_info *fr_vehicle_key_at(size_t i)
 
 size_t fr_key_def_find(const char *section, const char *name)
 {
+    /* Every derived value and check of a vehicle looks its keys up here: the first bytes
+     * decide most comparisons without a call (a sweep point makes hundreds of lookups). */
     for (size_t i = 0; i < KEY_COUNT; i++) {
         const fr_vehicle_key_info *k = &k_keys[i].info;
-        if (strcmp(k->section, section) != 0)
+        if (k->section[0] != section[0] || strcmp(k->section, section) != 0)
             continue;
-        if (strcmp(k->name, name) == 0 || (k->alias && strcmp(k->alias, name) == 0))
+        if ((k->name[0] == name[0] && strcmp(k->name, name) == 0) ||
+            (k->alias && k->alias[0] == name[0] && strcmp(k->alias, name) == 0))
             return i;
     }
     return (size_t)-1;
