@@ -3,6 +3,7 @@
 """flatride against gnuplot, PLplot and matplotlib, every workload in one interleaved run.
 
   tests/bench/run_bench.py [--build DIR] [-n ROUNDS] [--no-matplotlib] [--numfmt COUNT]
+                           [--sweep-map POINTS] [--before BUILD]
 
 Workloads (architecture notes, "Benchmark workload"; issue 14's table), each a whole process:
   one    one standard chart (1600x1000, 3 curves x 2000 points)
@@ -10,6 +11,12 @@ Workloads (architecture notes, "Benchmark workload"; issue 14's table), each a w
          `flatride batch`
   report the default report (Jaguar: 21 figures, 12 tables, HTML), `flatride report --stats`
   data   `flatride data gain --format csv`
+  --before BUILD adds another build's flatride (an older commit) to the same rounds and
+  prints each workload before and after.
+  sweep  bench_sweep: the bounce/pitch metrics over 20000 points in one process, as points
+         per second of CPU (one core); --sweep-map POINTS also runs a two-key map of about
+         POINTS points as `flatride sweep --shard K/2` shards through GNU Parallel on two
+         cores, the run a user makes for a big study, and prints its wall time
 Every round runs every command once, in the same order (A B C ... A B C ...), so that the
 drifts of this shared machine hit all of them alike; only ratios within this run mean
 anything. After one warm-up round (Mesa's shader cache and flatride's program cache are
@@ -82,6 +89,11 @@ def main():
     ap.add_argument("--no-matplotlib", action="store_true", help="skip matplotlib (slowest)")
     ap.add_argument("--numfmt", type=int, default=0, metavar="COUNT",
                     help="also compare the number formatter with its reference on COUNT doubles")
+    ap.add_argument("--before", metavar="BUILD",
+                    help="a build directory of an older commit, run in the same rounds")
+    ap.add_argument("--sweep-map", type=int, default=0, metavar="POINTS",
+                    help="also time a two-key sweep map of about POINTS points through GNU "
+                         "Parallel (two shards)")
     a = ap.parse_args()
     flatride = os.path.join(a.build, "stage", "bin", "flatride")
     bench_inproc = os.path.join(a.build, "stage", "bin", "bench_figures")
@@ -102,6 +114,14 @@ def main():
         ("flatride", "data"): [flatride, "data", "gain", "--format", "csv", "-o", f"{out}/gain.csv"],
         ("flatride", "start"): [flatride, "figure", "--help"],
     }
+    if a.before:
+        old = os.path.join(a.before, "stage", "bin", "flatride")
+        if not os.access(old, os.X_OK):
+            sys.exit(f"run_bench: {old} not built")
+        jobs[("before", "one")] = [old, "figure", "bench-gain", "-o", f"{out}/old_gain.png"]
+        jobs[("before", "12")] = [old, "batch", batch12]
+        jobs[("before", "report")] = [old, "report", "--stats", "--quiet", "-o", f"{out}/old_report"]
+        jobs[("before", "data")] = [old, "data", "gain", "--format", "csv", "-o", f"{out}/old_gain.csv"]
     tools = []
     py = "/usr/bin/python3"
     if not os.path.isdir(ANCHORS):
@@ -162,15 +182,15 @@ def main():
 
     goals = [
         ("one standard chart per process", ("flatride", "one"),
-         [(t, "one", t) for t in tools], ("gnuplot", "one"), 0.8, "<= 0.8x gnuplot"),
+         [(t, "one", t) for t in tools], ("gnuplot", "one"), 0.7, "<= 0.7x gnuplot"),
         ("12 charts in one batch", ("flatride", "12"),
-         [(t, "12", t + "-12") for t in tools], ("gnuplot", "12"), 0.3, "<= 0.3x gnuplot"),
+         [(t, "12", t + "-12") for t in tools], ("gnuplot", "12"), 0.25, "<= 0.25x gnuplot"),
         ("default Jaguar report", ("flatride", "report"),
          [(t, "12", t + "-12") for t in tools if t in ("gnuplot", "matplotlib")],
-         ("gnuplot", "12"), 0.6, "<= 0.6x gnuplot-12"),
+         ("gnuplot", "12"), 0.5, "<= 0.5x gnuplot-12"),
         ("data gain --format csv", ("flatride", "data"),
          [(t, "one", t + " one chart") for t in tools if t == "gnuplot"],
-         ("gnuplot", "one"), 0.25, "<= 0.25x gnuplot one chart"),
+         ("gnuplot", "one"), 0.1, "<= 0.1x gnuplot one chart"),
     ]
     print("\n== goals (flatride / other, same run) ==")
     print(f"  {'workload':<32} {'flatride':>9}  {'ratios':<58} {'goal':<28} status")
@@ -187,6 +207,46 @@ def main():
     # always been measured in (150 MiB = 157 MB).
     print(f"  {'report peak memory (max RSS)':<32} {peak:6.1f} MiB  ({peak * 1.048576:.0f} MB){'':<47} "
           f"{'<= 150 MiB':<28} {'met' if peak <= 150 else 'MISSED'}")
+
+    if a.before:
+        print("\n== before and after (same rounds): median s, peak MiB, ratio to gnuplot ==")
+        for load in ("one", "12", "report", "data"):
+            ref = ("gnuplot", "12" if load in ("12", "report") else "one")
+            row = f"  {load:<7}"
+            for who in ("before", "flatride"):
+                q = ratio((who, load), ref)
+                row += (f"  {who if who == 'before' else 'after'} {med(res, (who, load)):6.3f} s "
+                        f"{max(res[(who, load)]['rss']):6.1f} MiB"
+                        + (f" {q:.2f}x" if q is not None else ""))
+            print(row)
+    one_peak = max(res[("flatride", "one")]["rss"])
+    # the goal: half of the 98 MB one chart took before (49 MB = 46.7 MiB)
+    print(f"  {'one chart peak memory (max RSS)':<32} {one_peak:6.1f} MiB  ({one_peak * 1.048576:.0f} MB){'':<47} "
+          f"{'<= 46.7 MiB (49 MB)':<28} {'met' if one_peak <= 46.7 else 'MISSED'}")
+    if ("gnuplot", "one") in res:
+        print(f"  {'(gnuplot one chart peak)':<32} {max(res[('gnuplot', 'one')]['rss']):6.1f} MiB")
+    bench_sweep = os.path.join(a.build, "stage", "bin", "bench_sweep")
+    if os.access(bench_sweep, os.X_OK):
+        p = subprocess.run([bench_sweep, "20000"], capture_output=True, text=True, check=True)
+        m = re.search(r"([0-9.]+) ms CPU \(([0-9.]+) us per point\)", p.stdout)
+        if m:
+            rate = 1e6 / float(m.group(2))
+            print(f"  {'sweep, bounce/pitch metrics':<32} {rate:8.0f} points per CPU second "
+                  f"({m.group(2)} us a point, 20000 points){'':<8} {'>= 100000 per core':<28} "
+                  f"{'met' if rate >= 100000 else 'MISSED'}")
+    if a.sweep_map:
+        side = max(2, int(round(a.sweep_map ** 0.5)))
+        if shutil.which("parallel"):
+            cmd = (f"parallel -j2 '{flatride} sweep front.ride_rate=10..60kN/m:{side} "
+                   f"rear.ride_rate=10..60kN/m:{side} --metric pitch_freq_hz,bounce_freq_hz "
+                   f"--shard {{}}/2 -o {out}/map_{{}}.csv' ::: 1 2")
+            t0 = time.monotonic()
+            subprocess.run(cmd, shell=True, check=True, stderr=subprocess.DEVNULL)
+            wall = time.monotonic() - t0
+            print(f"  {'sweep map, GNU Parallel -j2':<32} {wall:8.2f} s for {side * side} points "
+                  f"({side * side / wall:.0f} points per second on two cores)")
+        else:
+            print("  note: GNU Parallel not installed (apt-get install parallel): map skipped")
 
     print("\n== flatride phase split ==")
     start = med(res, ("flatride", "start"))
