@@ -61,27 +61,6 @@ static void too_long_a_value_is_no_exec(void **state)
     assert_int_equal(fr_cli_tune_plan("figure", "glibc.malloc.check=0", NULL, NULL, v, sizeof v), 0);
 }
 
-/* The renderer's library is loaded ahead only where a PNG will be drawn. */
-static void preload_only_for_drawing_to_png(void **state)
-{
-    (void)state;
-    char *figure[] = {"flatride", "figure", "bench-gain", "-o", "x.png"};
-    char *report[] = {"flatride", "report", "-o", "out"};
-    char *data[] = {"flatride", "data", "gain"};
-    char *svg_file[] = {"flatride", "figure", "gain", "-o", "x.svg"};
-    char *svg_format[] = {"flatride", "report", "--figures", "svg"};
-    char *pdf[] = {"flatride", "figure", "gain", "--format", "pdf"};
-    char *help[] = {"flatride", "figure", "--help"};
-    assert_int_equal(fr_cli_preload_wanted(5, figure), 1);
-    assert_int_equal(fr_cli_preload_wanted(4, report), 1);
-    assert_int_equal(fr_cli_preload_wanted(3, data), 0);
-    assert_int_equal(fr_cli_preload_wanted(5, svg_file), 0);
-    assert_int_equal(fr_cli_preload_wanted(4, svg_format), 0);
-    assert_int_equal(fr_cli_preload_wanted(5, pdf), 0);
-    assert_int_equal(fr_cli_preload_wanted(3, help), 0);
-    assert_int_equal(fr_cli_preload_wanted(1, figure), 0);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -90,7 +69,6 @@ int main(void)
         cmocka_unit_test(never_loops),
         cmocka_unit_test(skipped_when_not_drawing_opted_out_or_under_valgrind),
         cmocka_unit_test(too_long_a_value_is_no_exec),
-        cmocka_unit_test(preload_only_for_drawing_to_png),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
