@@ -51,14 +51,6 @@ typedef struct fr_renderer_options {
 fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err);
 void fr_renderer_destroy(fr_renderer *r); /* NULL is a no-op */
 
-/* Start loading the GL library (libOSMesa and the libLLVM it pulls in: about 70 ms of
- * dynamic loading, relocation and constructors) on a background thread and return at once,
- * so that arguments, vehicle, model and fonts are done meanwhile and the first
- * fr_renderer_create finds the library loaded (the dynamic loader makes it wait for a load
- * still under way). Call it at most once, early, in a process that will draw; a failure is
- * silent here and reported by fr_renderer_create. A process may end while the load runs. */
-void fr_renderer_preload(void);
-
 /* Draw dl into out, which the caller owns (from fr_image_create, any size): it is resized
  * to the display list's size, reusing its buffer when large enough. Any GL failure
  * (incomplete framebuffer, GL error, size above the driver's limit) or a failed display

@@ -7,7 +7,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "flatride/render.h"
 #include "commands.h"
 #include "tune.h"
 
@@ -62,9 +61,6 @@ int main(int argc, char **argv)
     fr_cli_tune_malloc(argc, argv);
     if (argc >= 2 && (fr_cli_command_draws(argv[1]) || !strcmp(argv[1], "sweep")))
         fr_cli_quiet_mesa_cache();
-    /* after the re-exec and Mesa's environment, before anything else runs */
-    if (fr_cli_preload_wanted(argc, argv))
-        fr_renderer_preload();
     /* Over a file-size limit (ulimit -f) a write must fail with EFBIG and be reported like a
      * full disk, with the temporary removed, instead of the signal killing the process. */
     signal(SIGXFSZ, SIG_IGN);

@@ -28,25 +28,6 @@ int fr_cli_command_draws(const char *cmd)
     return 0;
 }
 
-static int ends_with(const char *s, const char *tail)
-{
-    size_t n = strlen(s), t = strlen(tail);
-    return n >= t && strcmp(s + n - t, tail) == 0;
-}
-
-int fr_cli_preload_wanted(int argc, char *const *argv)
-{
-    if (argc < 2 || !fr_cli_command_draws(argv[1]))
-        return 0;
-    for (int i = 2; i < argc; i++) {
-        const char *w = argv[i];
-        if (!strcmp(w, "-h") || !strcmp(w, "--help") || !strcmp(w, "svg") ||
-            !strcmp(w, "pdf") || ends_with(w, ".svg") || ends_with(w, ".pdf"))
-            return 0;
-    }
-    return 1;
-}
-
 int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
                      const char *ld_preload, char *out, size_t cap)
 {

@@ -26,12 +26,6 @@ int fr_cli_tune_plan(const char *cmd, const char *tunables, const char *opt_out,
 /* Whether cmd (argv[1]) is a command that draws, so loads the renderer (libOSMesa). */
 int fr_cli_command_draws(const char *cmd);
 
-/* Whether main should start loading the renderer's library at once (fr_renderer_preload):
- * the command draws, and no word asks for help or names SVG/PDF output (a bare "svg"/"pdf"
- * or a name ending in .svg/.pdf), which cairo writes without GL. A guess from the words
- * only: when it is wrong the cost is the load on another core, never a different result. */
-int fr_cli_preload_wanted(int argc, char *const *argv);
-
 /* Before the renderer's library is loaded: when the directory Mesa would keep its own shader
  * cache in cannot be one (not a directory, not writable, an empty XDG_CACHE_HOME), turn
  * Mesa's cache off (MESA_SHADER_CACHE_DISABLE) so that its "---disabling" line does not

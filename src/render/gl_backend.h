@@ -20,9 +20,6 @@ typedef struct fr_gl_backend {
     /* Make the context current again (before drawing). */
     fr_status (*make_current)(fr_gl_context *ctx, fr_error *err);
     void (*destroy)(fr_gl_context *ctx); /* NULL is a no-op */
-    /* Start loading the library behind the backend on a detached thread (see
-     * fr_renderer_preload); failures are silent, create reports them. */
-    void (*preload)(void);
 } fr_gl_backend;
 
 const fr_gl_backend *fr_gl_backend_osmesa(void);

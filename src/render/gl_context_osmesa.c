@@ -1,14 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The OSMesa context: the only file that knows about OSMesa (see gl_backend.h).
  *
- * libOSMesa is opened with dlopen when the first context is made (or earlier on a thread, by
- * fr_renderer_preload), not linked: it pulls in
+ * libOSMesa is opened with dlopen when the first context is made, not linked: it pulls in
  * libLLVM, whose loading and relocation cost a process about 70 ms and 50 MB before main,
  * which `data`, `list` and the like never need. The library is never closed (Mesa's
  * threads and atexit handlers outlive any one context). */
 #include <GL/osmesa.h>
 #include <dlfcn.h>
-#include <pthread.h>
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
@@ -81,32 +79,9 @@ static void *lookup_gl(const char *name, void *user)
     return dlsym(c->lib, name);
 }
 
-/* The one way the library is opened: the preload and the context open it alike, so the
- * second dlopen only waits for the first (the loader's lock) and counts a reference. */
-static void *open_library(void) { return dlopen(FLATRIDE_OSMESA_LIBRARY, RTLD_LAZY | RTLD_LOCAL); }
-
-static void *preload_thread(void *unused)
-{
-    (void)unused;
-    /* the handle is dropped, not closed: the library stays for the context to find */
-    (void)open_library();
-    return NULL;
-}
-
-static void osmesa_preload(void)
-{
-    pthread_attr_t attr;
-    pthread_t thread;
-    if (pthread_attr_init(&attr) != 0)
-        return;
-    if (pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED) == 0)
-        (void)pthread_create(&thread, &attr, preload_thread, NULL);
-    pthread_attr_destroy(&attr);
-}
-
 static fr_status load_library(fr_gl_context *c, fr_error *err)
 {
-    c->lib = open_library();
+    c->lib = dlopen(FLATRIDE_OSMESA_LIBRARY, RTLD_LAZY | RTLD_LOCAL);
     if (!c->lib) {
         const char *why = dlerror();
         return fr_error_set(err, FR_ERR_RENDER, "cannot load %s (apt-get install libosmesa6): %s",
@@ -167,7 +142,6 @@ static const fr_gl_backend osmesa_backend = {
     .create = osmesa_create,
     .make_current = osmesa_make_current,
     .destroy = osmesa_destroy,
-    .preload = osmesa_preload,
 };
 
 const fr_gl_backend *fr_gl_backend_osmesa(void) { return &osmesa_backend; }

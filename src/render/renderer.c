@@ -273,8 +273,6 @@ fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
     return r;
 }
 
-void fr_renderer_preload(void) { fr_gl_backend_osmesa()->preload(); }
-
 void fr_renderer_destroy(fr_renderer *r)
 {
     if (!r)
