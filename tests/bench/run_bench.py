@@ -225,13 +225,16 @@ def main():
           f"{'<= 46.7 MiB (49 MB)':<28} {'met' if one_peak <= 46.7 else 'MISSED'}")
     if ("gnuplot", "one") in res:
         print(f"  {'(gnuplot one chart peak)':<32} {max(res[('gnuplot', 'one')]['rss']):6.1f} MiB")
-    bench_sweep = os.path.join(a.build, "stage", "bin", "bench_sweep")
-    if os.access(bench_sweep, os.X_OK):
+    for label, build in (("sweep, bounce/pitch metrics", a.build),
+                         ("(before) sweep", a.before)):
+        bench_sweep = os.path.join(build, "stage", "bin", "bench_sweep") if build else ""
+        if not os.access(bench_sweep, os.X_OK):
+            continue
         p = subprocess.run([bench_sweep, "20000"], capture_output=True, text=True, check=True)
         m = re.search(r"([0-9.]+) ms CPU \(([0-9.]+) us per point\)", p.stdout)
         if m:
             rate = 1e6 / float(m.group(2))
-            print(f"  {'sweep, bounce/pitch metrics':<32} {rate:8.0f} points per CPU second "
+            print(f"  {label:<32} {rate:8.0f} points per CPU second "
                   f"({m.group(2)} us a point, 20000 points){'':<8} {'>= 100000 per core':<28} "
                   f"{'met' if rate >= 100000 else 'MISSED'}")
     if a.sweep_map:
