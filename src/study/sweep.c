@@ -106,7 +106,7 @@ fr_status fr_sweep_add_axis(fr_sweep *s, const char *spec, fr_error *err)
 /* Data of one item for vehicle v, never drawn. NULL with err when it does not apply. */
 static fr_dataset *item_data(const fr_figure_def *def, const fr_vehicle *v, fr_error *err)
 {
-    fr_item_request req = {.def = def, .vehicle = v};
+    fr_item_request req = {.def = def, .vehicle = v, .scalars_only = true};
     fr_dataset *data = NULL;
     if (fr_item_produce(NULL, &req, NULL, &data, NULL, NULL, NULL, err) != FR_OK)
         return NULL;
@@ -254,36 +254,72 @@ static const char *scalar_description(const fr_dataset *data, const char *key)
     return "no finite value at this point";
 }
 
-/* The vehicle at point p with every axis applied, or NULL and the reason. */
-static fr_vehicle *point_vehicle(const fr_sweep *s, size_t p, fr_error *err)
+/* The text of axis a's value at point p as --set reads it: "value unit" (the unit may be
+ * empty); *i_out gets the value's index on the axis. */
+static void axis_text(const fr_sweep *s, size_t p, size_t a, size_t *i_out, char *buf,
+                      size_t buf_size)
 {
-    fr_vehicle *v = fr_vehicle_clone(s->base);
-    if (!v) {
-        fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-        return NULL;
-    }
     size_t rest = p;
+    for (size_t b = 0; b < a; b++)
+        rest /= s->axes[b].n;
+    *i_out = rest % s->axes[a].n;
+    snprintf(buf, buf_size, "%.17g %s", s->axes[a].values[*i_out], s->axes[a].unit_text);
+}
+
+/* Whether every axis can be set on the previous point's vehicle: one target per key (a bare
+ * key's targets depend on what the vehicle has). */
+static bool axes_set_in_place(const fr_sweep *s)
+{
+    for (size_t a = 0; a < s->n_axes; a++)
+        if (s->axes[a].n_targets != 1)
+            return false;
+    return true;
+}
+
+/* Apply every axis of point p to v. In place (fr_vehicle_set_si on the previous point's
+ * vehicle, which every point sets the same keys of, in the same order, so the result does
+ * not depend on the points before): on failure v is spoilt and *v_io is destroyed and set to
+ * NULL. Otherwise a copy of the base vehicle with each --set applied, as a user's run. */
+static fr_status point_vehicle(const fr_sweep *s, size_t p, bool in_place, fr_vehicle **v_io,
+                               fr_error *err)
+{
+    if (!*v_io && !(*v_io = fr_vehicle_clone(s->base)))
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     for (size_t a = 0; a < s->n_axes; a++) {
         const fr_sweep_axis *ax = &s->axes[a];
-        size_t i = rest % ax->n;
-        rest /= ax->n;
-        char set[256];
-        snprintf(set, sizeof set, "%s=%.17g %s", ax->set_key, ax->values[i], ax->unit_text);
-        if (fr_vehicle_set(v, set, err) != FR_OK) {
-            fr_vehicle_destroy(v);
-            return NULL;
+        size_t i;
+        char value[160];
+        axis_text(s, p, a, &i, value, sizeof value);
+        fr_status st;
+        if (in_place) {
+            st = fr_vehicle_set_si(*v_io, ax->set_key, ax->si[i], ax->written_unit, value, err);
+        } else {
+            char set[256];
+            snprintf(set, sizeof set, "%s=%s", ax->set_key, value);
+            st = fr_vehicle_set(*v_io, set, err);
+        }
+        if (st != FR_OK) {
+            fr_vehicle_destroy(*v_io);
+            *v_io = NULL;
+            return st;
         }
     }
-    return v;
+    return FR_OK;
 }
 
 /* Point p of the block starting at begin: its values and its note (each point writes only its
  * own slots, so points may run on any thread in any order). FR_ERR_NOMEM only: any other
  * failure is the point's gap. */
-static fr_status run_point(fr_sweep *s, size_t begin, size_t p, fr_error *err)
+static fr_status run_point(fr_sweep *s, size_t begin, size_t p, bool in_place,
+                           fr_vehicle **work, fr_error *err)
 {
     fr_error e = {0};
-    fr_vehicle *v = point_vehicle(s, p, &e);
+    if (!in_place) {
+        fr_vehicle_destroy(*work);
+        *work = NULL;
+    }
+    point_vehicle(s, p, in_place, work, &e);
+    const fr_vehicle *v = *work;
     if (!v && e.status == FR_ERR_NOMEM)
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     /* every item once per point, however many of its scalars are metrics */
@@ -313,7 +349,6 @@ static fr_status run_point(fr_sweep *s, size_t begin, size_t p, fr_error *err)
         }
         fr_dataset_destroy(data);
     }
-    fr_vehicle_destroy(v);
     char **note = &s->notes[p - begin];
     free(*note);
     *note = NULL;
@@ -332,13 +367,18 @@ typedef struct point_job {
     size_t begin, first, end; /* the block's start; the points [first, end) of this job */
 } point_job;
 
+/* A job keeps one working vehicle for its points: set in place where the axes allow it (the
+ * result does not depend on the points before, so jobs may run in any order). */
 static fr_status run_point_job(void *p, fr_error *err)
 {
     point_job *j = p;
-    for (size_t q = j->first; q < j->end; q++)
-        if (run_point(j->s, j->begin, q, err) != FR_OK)
-            return err->status;
-    return FR_OK;
+    bool in_place = axes_set_in_place(j->s);
+    fr_vehicle *work = NULL;
+    fr_status st = FR_OK;
+    for (size_t q = j->first; st == FR_OK && q < j->end; q++)
+        st = run_point(j->s, j->begin, q, in_place, &work, err);
+    fr_vehicle_destroy(work);
+    return st;
 }
 
 fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
