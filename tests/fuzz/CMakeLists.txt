@@ -17,7 +17,7 @@ set(cli_dir ${CMAKE_SOURCE_DIR}/src/cli)
 # A check-list line is read with the figure command's option table (cmd_figure.c).
 set(fuzz_check_list_SRCS ${cli_dir}/check_list.c ${cli_dir}/common.c ${cli_dir}/args.c
     ${cli_dir}/cmd_figure.c ${cli_dir}/batch_read.c ${cli_dir}/io_guard.c ${cli_dir}/outformat.c
-    ${cli_dir}/tune.c)
+    ${cli_dir}/tune.c ${cli_dir}/progress.c ${cli_dir}/paper.c)
 set(fuzz_check_list_LIBS fr_study fr_vector fr_pipeline fr_figures fr_render fr_chart fr_image
     fr_vehicle fr_core)
 set(fuzz_batch_lines_SRCS ${cli_dir}/batch_read.c ${cli_dir}/common.c)
