@@ -57,4 +57,8 @@ fr_status fr_file_read_regular(const char *path, size_t max_bytes, char **out_da
  * fine. */
 fr_status fr_mkdir_p(const char *path, fr_error *err);
 
+/* Remove a directory and everything below it, depth first; symlinks are removed, never
+ * followed. Best effort: an entry that cannot be removed is left (its directory with it). */
+void fr_remove_tree(const char *dir);
+
 #endif

@@ -1,18 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "flatride/pipeline.h"
 
-#include <time.h>
-
 #include "flatride/chart.h"
+#include "flatride/clock.h"
 #include "flatride/dataset.h"
 #include "flatride/vehicle.h"
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
 
 fr_status fr_item_applies(const fr_figure_def *def, const fr_vehicle *vehicle, fr_error *err)
 {
@@ -54,12 +46,12 @@ void fr_item_build(const fr_item_request *req, fr_item_built *out)
     }
     fr_figure_request freq = figure_request(req);
     fr_chart *chart = NULL;
-    double t0 = now_ms();
+    double t0 = fr_clock_ms();
     fr_status st = def->build(&freq, &chart, data, err);
     if (st == FR_OK && fr_dataset_error(data)->status != FR_OK)
         st = fr_error_set(err, fr_dataset_error(data)->status, "%s",
                           fr_dataset_error(data)->message);
-    out->compute_ms = now_ms() - t0;
+    out->compute_ms = fr_clock_ms() - t0;
     out->status = st;
     if (st != FR_OK) {
         fr_chart_destroy(chart);
@@ -138,7 +130,7 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
     built->data = NULL;
     t.compute_ms = built->compute_ms;
     fr_drawlist *dl = NULL;
-    double t1 = now_ms();
+    double t1 = fr_clock_ms();
     if (draw) {
         if (!chart) {
             st = fr_error_set(err, FR_ERR_NUMERIC, "%s: produced no chart", def->name);
@@ -147,7 +139,7 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
                 for (size_t i = 0; i < fr_chart_warning_count(chart); i++)
                     warn(warn_ctx, fr_chart_warning_at(chart, i));
             st = fr_chart_emit(chart, fs, &dl, err);
-            double t2 = now_ms();
+            double t2 = fr_clock_ms();
             t.layout_ms = t2 - t1;
             if (st == FR_OK && req->on_drawlist)
                 req->on_drawlist(req->on_drawlist_ctx, dl);
@@ -157,7 +149,7 @@ static fr_status produce(fr_renderer *r, const fr_fontset *fs, const fr_item_req
             } else if (st == FR_OK) {
                 st = fr_renderer_draw(r, dl, image, err);
             }
-            t.render_ms = now_ms() - t2;
+            t.render_ms = fr_clock_ms() - t2;
         }
     }
     fr_drawlist_destroy(dl);

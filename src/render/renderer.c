@@ -2,10 +2,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "atlas.h"
 #include "build.h"
+#include "flatride/clock.h"
 #include "flatride/datadir.h"
 #include "flatride/render.h"
 #include "gl_api.h"
@@ -54,13 +54,6 @@ struct fr_renderer {
     fr_render_timing timing;
     char fingerprint[1024];
 };
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
-}
 
 static const char *gl_error_name(GLenum e)
 {
@@ -241,7 +234,7 @@ static void make_fingerprint(fr_renderer *r)
 
 fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
 {
-    double t0 = now_ms();
+    double t0 = fr_clock_ms();
     fr_renderer *r = calloc(1, sizeof *r);
     if (!r) {
         fr_error_set(err, FR_ERR_NOMEM, "out of memory for the renderer");
@@ -269,7 +262,7 @@ fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
         return NULL;
     }
     make_fingerprint(r);
-    r->timing.setup_ms = now_ms() - t0;
+    r->timing.setup_ms = fr_clock_ms() - t0;
     return r;
 }
 
@@ -505,11 +498,11 @@ fr_status fr_renderer_draw(fr_renderer *r, const fr_drawlist *dl, fr_image *out,
         return fr_error_set(err, FR_ERR_LIMIT, "render: image %dx%d px exceeds the limit %d",
                             w, h, r->max_side_px < FR_IMAGE_MAX_SIDE_PX ? r->max_side_px
                                                                           : FR_IMAGE_MAX_SIDE_PX);
-    double t0 = now_ms();
+    double t0 = fr_clock_ms();
     st = build_all(r, dl, err);
     if (st != FR_OK)
         return st;
-    double t1 = now_ms();
+    double t1 = fr_clock_ms();
     if ((st = r->backend->make_current(r->ctx, err)) != FR_OK ||
         (st = check_gl("an earlier figure", err)) != FR_OK ||
         (st = ensure_fbo(r, w, h, r->build.has_polygon, err)) != FR_OK ||
@@ -553,14 +546,14 @@ fr_status fr_renderer_draw(fr_renderer *r, const fr_drawlist *dl, fr_image *out,
     if ((st = check_gl("drawing", err)) != FR_OK)
         return st;
     r->stencil_dirty = false;
-    double t2 = now_ms();
+    double t2 = fr_clock_ms();
     if ((st = fr_image_resize(out, w, h, err)) != FR_OK)
         return st;
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, out->pixels);
     if ((st = check_gl("glReadPixels", err)) != FR_OK)
         return st;
-    double t3 = now_ms();
+    double t3 = fr_clock_ms();
     r->timing.build_ms = t1 - t0;
     r->timing.gl_ms = t2 - t1;
     r->timing.readback_ms = t3 - t2;

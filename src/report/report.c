@@ -21,6 +21,7 @@
 #include "flatride/pipeline.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
+#include "flatride/clock.h"
 #include "report_private.h"
 
 typedef fr_status (*worked_fn)(const fr_vehicle *v, fr_mval *section, fr_error *err);
@@ -358,9 +359,9 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     bool has_worked = false;
     if (sd->worked) {
         fr_error werr = {0};
-        double t0 = rp_now_ms();
+        double t0 = fr_clock_ms();
         fr_status st = sd->worked(v, sec, &werr);
-        b->stats.compute_ms += rp_now_ms() - t0;
+        b->stats.compute_ms += fr_clock_ms() - t0;
         if (st == FR_OK)
             has_worked = true;
         else if (st == FR_ERR_INPUT || st == FR_ERR_NOT_FOUND || st == FR_ERR_NUMERIC)
@@ -660,7 +661,7 @@ static fr_status input_sha(const fr_report_options *o, char hex[FR_SHA256_HEX], 
 
 static fr_status start_renderer(rp_build *b, fr_error *err)
 {
-    double t0 = rp_now_ms();
+    double t0 = fr_clock_ms();
     b->renderer = fr_renderer_create(&(fr_renderer_options){.fonts_dir = b->opts->fonts_dir},
                                      err);
     if (!b->renderer)
@@ -670,7 +671,7 @@ static fr_status start_renderer(rp_build *b, fr_error *err)
         if (!b->vector)
             return err->status;
     }
-    b->stats.setup_ms += rp_now_ms() - t0;
+    b->stats.setup_ms += fr_clock_ms() - t0;
     return FR_OK;
 }
 
@@ -923,7 +924,7 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     b.writer = NULL;
     if (st == FR_OK && wst != FR_OK)
         st = fr_error_set(err, wst, "%s", werr.message);
-    double t1 = rp_now_ms();
+    double t1 = fr_clock_ms();
     if (st == FR_OK && fr_mval_failed(root))
         st = fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");
     if (st == FR_OK)
@@ -936,7 +937,7 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         st = rp_dir_build_commit(&dir, err);
     else
         rp_dir_build_abort(&dir);
-    b.stats.html_ms += rp_now_ms() - t1;
+    b.stats.html_ms += fr_clock_ms() - t1;
     b.stats.n_figures = (size_t)b.n_figures; /* as the page counts them (Table 1 included) */
     b.stats.n_tables = (size_t)b.n_tables;
     if (o->stats)

@@ -8,7 +8,6 @@
 #include <fcntl.h>
 #include <limits.h>
 #include <dirent.h>
-#include <ftw.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -261,20 +260,6 @@ fr_status rp_check_output_dir(const char *out_dir, fr_error *err)
     return rp_prove_own_report(out_dir, err);
 }
 
-static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
-{
-    (void)sb;
-    (void)flag;
-    (void)ftw;
-    remove(path);
-    return 0;
-}
-
-void rp_remove_tree(const char *dir)
-{
-    nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
-}
-
 /* A finished report under a build's name must carry the marker while it is there, so that a
  * run killed before removing it leaves something the next run may remove; a report the user
  * keeps under such a name carries none and is never touched. */
@@ -309,7 +294,7 @@ fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error 
 #ifdef RENAME_EXCHANGE
     if (renameat2(AT_FDCWD, tmp_dir, AT_FDCWD, out_dir, RENAME_EXCHANGE) == 0) {
         (void)rp_unmark_build_dir(out_dir, &ignored);
-        rp_remove_tree(tmp_dir); /* now holds the old report */
+        fr_remove_tree(tmp_dir); /* now holds the old report */
         return FR_OK;
     }
 #endif
@@ -340,7 +325,7 @@ fr_status rp_swap_into_place(const char *tmp_dir, const char *out_dir, fr_error 
                             out_dir, strerror(e));
     }
     (void)rp_unmark_build_dir(out_dir, &ignored);
-    rp_remove_tree(old);
+    fr_remove_tree(old);
     free(old);
     return FR_OK;
 }
@@ -375,7 +360,7 @@ fr_status rp_dir_build_commit(rp_dir_build *b, fr_error *err)
 void rp_dir_build_abort(rp_dir_build *b)
 {
     if (b->tmp)
-        rp_remove_tree(b->tmp);
+        fr_remove_tree(b->tmp);
     if (b->lock_fd >= 0)
         close(b->lock_fd);
     free(b->tmp);

@@ -9,9 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <time.h>
 
 #include "flatride/chart.h"
+#include "flatride/clock.h"
 #include "flatride/dataset.h"
 #include "flatride/display_units.h"
 #include "flatride/figures.h"
@@ -22,13 +22,6 @@
 #include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "report_private.h"
-
-double rp_now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
-}
 
 /* File-name stem from a catalogue name: [a-z0-9-] only. */
 static void slug(const char *name, char *buf, size_t n)
@@ -437,9 +430,9 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     if (st != FR_OK)
         goto done;
     if (is_figure && dl) {
-        double t0 = rp_now_ms();
+        double t0 = fr_clock_ms();
         st = fr_vector_render(b->vector, dl, FR_VECTOR_SVG, NULL, &svg, err);
-        b->stats.encode_ms += rp_now_ms() - t0;
+        b->stats.encode_ms += fr_clock_ms() - t0;
         width_px = fr_drawlist_width(dl), height_px = fr_drawlist_height(dl);
         if (st != FR_OK)
             goto done;
@@ -456,12 +449,12 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     if (b->writer) {
         fr_strbuf_append(&csv_link, csv_rel);
     } else {
-        double t1 = rp_now_ms();
+        double t1 = fr_clock_ms();
         st = rp_csv_ensure(ds, &csv, err);
         if (st == FR_OK)
             st = store(b, csv_rel, "text/csv", csv.text.data ? csv.text.data : "", csv.text.len,
                        &csv_link, err);
-        b->stats.data_ms += rp_now_ms() - t1 + csv.ms;
+        b->stats.data_ms += fr_clock_ms() - t1 + csv.ms;
     }
 
     if (st == FR_OK && is_figure) {
@@ -470,11 +463,11 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
         } else if (dl) {
             st = store(b, png_rel, "image/svg+xml", svg.data, svg.len, &href, err);
         } else {
-            double t2 = rp_now_ms();
+            double t2 = fr_clock_ms();
             st = fr_png_encode(b->image, &png, &png_len, err);
             if (st == FR_OK)
                 st = store(b, png_rel, "image/png", png, png_len, &href, err);
-            b->stats.encode_ms += rp_now_ms() - t2;
+            b->stats.encode_ms += fr_clock_ms() - t2;
         }
         if (st == FR_OK) {
             b->n_figures++;

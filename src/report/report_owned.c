@@ -17,6 +17,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "flatride/fileio.h"
 #include "report_private.h"
 
 /* A report's manifest is about 100 bytes per file; a report has a few hundred files. */
@@ -292,7 +293,7 @@ void rp_remove_stale_builds(const char *parent, const char *base)
             continue;
         int fd = lock_stale_own_build(path);
         if (fd >= 0) {
-            rp_remove_tree(path);
+            fr_remove_tree(path);
             close(fd);
         }
     }

@@ -84,8 +84,6 @@ typedef struct rp_dir_build {
 fr_status rp_dir_build_begin(const char *out_dir, rp_dir_build *b, fr_error *err);
 fr_status rp_dir_build_commit(rp_dir_build *b, fr_error *err);
 void rp_dir_build_abort(rp_dir_build *b);
-/* Remove a directory tree (no symlinks followed). */
-void rp_remove_tree(const char *dir);
 
 /* ---- formatting (report_format.c), all through flatride/display_units.h ---- */
 /* SI value of kind (fr_unit_kind or fr_display_extra) in the display unit at scale. */
@@ -244,6 +242,5 @@ typedef struct rp_build {
  * item's build (inputs missing) is returned as is so the caller can leave it out. */
 fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, fr_mval *refs,
                         fr_error *err);
-double rp_now_ms(void);
 
 #endif

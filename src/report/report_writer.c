@@ -14,6 +14,7 @@
 #include "flatride/dataset.h"
 #include "flatride/image.h"
 #include "flatride/worker.h"
+#include "flatride/clock.h"
 #include "report_private.h"
 
 /* Two threads, each encoding one figure, and no job waiting (images are 4.8 MB): PNG
@@ -75,16 +76,16 @@ static fr_status run_job(void *p, fr_error *err)
 {
     job *j = p;
     rp_writer *w = j->writer;
-    double t0 = rp_now_ms();
+    double t0 = fr_clock_ms();
     fr_status st = rp_csv_ensure(j->data, &j->csv, err);
     const fr_strbuf *csv = &j->csv.text;
     if (st == FR_OK)
         st = put(w, j->csv_rel, csv->data ? csv->data : "", csv->len, err);
-    double t1 = rp_now_ms();
+    double t1 = fr_clock_ms();
     add_time(w, &w->data_ms, t1 - t0 + j->csv.ms);
     if (st == FR_OK && j->bytes) {
         st = put(w, j->png_rel, j->bytes, j->n_bytes, err);
-        add_time(w, &w->encode_ms, rp_now_ms() - t1);
+        add_time(w, &w->encode_ms, fr_clock_ms() - t1);
     }
     if (st != FR_OK || !j->image)
         return st;
@@ -94,7 +95,7 @@ static fr_status run_job(void *p, fr_error *err)
     if (st == FR_OK)
         st = put(w, j->png_rel, png, png_len, err);
     free(png);
-    add_time(w, &w->encode_ms, rp_now_ms() - t1);
+    add_time(w, &w->encode_ms, fr_clock_ms() - t1);
     return st;
 }
 
@@ -114,11 +115,11 @@ fr_status rp_csv_ensure(const fr_dataset *data, rp_csv *csv, fr_error *err)
 
 void rp_csv_format(const fr_dataset *data, rp_csv *csv)
 {
-    double t0 = rp_now_ms();
+    double t0 = fr_clock_ms();
     *csv = (rp_csv){0};
     fr_error err = {0}; /* a failure is formatted and reported again by whoever writes it */
     (void)rp_csv_ensure(data, csv, &err);
-    csv->ms = rp_now_ms() - t0;
+    csv->ms = fr_clock_ms() - t0;
 }
 
 void rp_csv_free(rp_csv *csv)

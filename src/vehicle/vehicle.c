@@ -84,6 +84,36 @@ fr_slot *fr_vehicle_slot(const fr_vehicle *v, const char *section, const char *n
     return i == (size_t)-1 ? NULL : &v->slots[i];
 }
 
+/* The key table's SI defaults (si_default_value) for keys the file did not give. */
+fr_status fr_vehicle_apply_si_defaults(fr_vehicle *v)
+{
+    for (size_t at = 0; at < fr_key_def_count(); at++) {
+        const fr_key_def *k = fr_key_def_at(at);
+        fr_slot *s = fr_vehicle_slot(v, k->info.section, k->info.name);
+        if (!k->si_default_value || !s || s->given || s->derived)
+            continue;
+        fr_status st = fr_slot_set_si_default(k, s);
+        if (st != FR_OK)
+            return st;
+    }
+    return FR_OK;
+}
+
+fr_status fr_vehicle_reset_defaults(fr_vehicle *v)
+{
+    for (size_t i = 0; i < v->n_slots; i++) {
+        fr_status st = fr_slot_set_default(fr_key_def_at(i), &v->slots[i]);
+        if (st != FR_OK)
+            return st;
+    }
+    return FR_OK;
+}
+
+fr_status fr_vehicle_slot_restore_default(fr_vehicle *v, size_t i)
+{
+    return fr_slot_set_default(fr_key_def_at(i), &v->slots[i]);
+}
+
 /* "section.key" or a bare key naming exactly one key; (size_t)-1 otherwise. */
 static size_t resolve_key(const char *key)
 {

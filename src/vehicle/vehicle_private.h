@@ -57,10 +57,14 @@ struct fr_vehicle {
 fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot *out,
                                  fr_error *err);
 void fr_slot_clear(fr_slot *s);
+/* Slot s (cleared first) to key k's default: NaN / empty list / empty text when it has none. */
+fr_status fr_slot_set_default(const fr_key_def *k, fr_slot *s);
+/* Slot s (cleared first) to key k's si_default_value (which k must have). */
+fr_status fr_slot_set_si_default(const fr_key_def *k, fr_slot *s);
 /* Put slot i back to its default (not given, not derived). */
 fr_status fr_vehicle_slot_restore_default(fr_vehicle *v, size_t i);
 /* The study defaults of an SI vehicle in SI round numbers (50 km/h, 50 mm, 0.5 kg at
- * 300 mm, 30/60/90/120 km/h) where the file gave none (vehicle_value.c). */
+ * 300 mm, 30/60/90/120 km/h) where the file gave none. */
 fr_status fr_vehicle_apply_si_defaults(fr_vehicle *v);
 /* Reset every slot to its default. */
 fr_status fr_vehicle_reset_defaults(fr_vehicle *v);

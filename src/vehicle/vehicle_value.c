@@ -251,7 +251,7 @@ fr_status fr_vehicle_parse_value(const fr_key_def *k, const char *value, fr_slot
 }
 
 /* Default of a key into a cleared slot: NaN / empty list / default text when none. */
-static fr_status slot_default(const fr_key_def *k, fr_slot *s)
+fr_status fr_slot_set_default(const fr_key_def *k, fr_slot *s)
 {
     fr_slot_clear(s);
     s->value = NAN;
@@ -271,37 +271,15 @@ static fr_status slot_default(const fr_key_def *k, fr_slot *s)
     return FR_OK;
 }
 
-/* The key table's SI defaults (si_default_value) for keys the file did not give. */
-fr_status fr_vehicle_apply_si_defaults(fr_vehicle *v)
+fr_status fr_slot_set_si_default(const fr_key_def *k, fr_slot *s)
 {
-    for (size_t at = 0; at < fr_key_def_count(); at++) {
-        const fr_key_def *k = fr_key_def_at(at);
-        fr_slot *s = fr_vehicle_slot(v, k->info.section, k->info.name);
-        if (!k->si_default_value || !s || s->given || s->derived)
-            continue;
-        fr_error e;
-        fr_error_clear(&e);
-        fr_slot tmp;
-        if (fr_vehicle_parse_value(k, k->si_default_value, &tmp, &e) != FR_OK)
-            return FR_ERR_INPUT; /* a bad default is a bug in the key table (tested) */
-        tmp.unit = NULL;
-        fr_slot_clear(s);
-        *s = tmp;
-    }
+    fr_error e;
+    fr_error_clear(&e);
+    fr_slot tmp;
+    if (fr_vehicle_parse_value(k, k->si_default_value, &tmp, &e) != FR_OK)
+        return FR_ERR_INPUT; /* a bad default is a bug in the key table (tested) */
+    tmp.unit = NULL;
+    fr_slot_clear(s);
+    *s = tmp;
     return FR_OK;
-}
-
-fr_status fr_vehicle_reset_defaults(fr_vehicle *v)
-{
-    for (size_t i = 0; i < v->n_slots; i++) {
-        fr_status st = slot_default(fr_key_def_at(i), &v->slots[i]);
-        if (st != FR_OK)
-            return st;
-    }
-    return FR_OK;
-}
-
-fr_status fr_vehicle_slot_restore_default(fr_vehicle *v, size_t i)
-{
-    return slot_default(fr_key_def_at(i), &v->slots[i]);
 }
