@@ -2,10 +2,11 @@
 # One static library per area, so that each layer links only what it may use ("a <- b": b
 # links a; nothing links upward):
 #   core <- image (libpng); core <- draw <- chart, text <- render (+ image), vector
+#   render, vector <- output (the one interface to both backends)
 #   core <- model (the physics: GSL only)          core <- vehicle (files and units: inih)
 #   core <- mustache (the template engine)          core, draw <- compare (check's comparisons)
-#   model, vehicle, chart <- figures <- pipeline (+ render) <- report (+ mustache, vector),
-#   check (+ compare), study <- cli
+#   model, vehicle, chart <- figures <- pipeline (+ render) <- report (+ mustache, output),
+#   check (+ compare, output), study <- cli
 # The vehicle reader and the physics are siblings: the models take plain parameter structs
 # (model_params.h), so they build, link and fuzz without the INI parser. The reader may come
 # to use the models (vehicle -> model); the models never use the reader.
@@ -47,6 +48,8 @@ flatride_area(chart   DEPS fr_draw fr_text fr_core)
 flatride_area(render  DEPS fr_image fr_draw fr_text fr_core ${CMAKE_DL_LIBS})
 target_include_directories(fr_render PRIVATE ${FR_OSMESA_INCLUDE_DIRS})
 flatride_area(vector  DEPS fr_draw fr_text fr_core PkgConfig::FR_CAIRO_FT PkgConfig::FR_CAIRO_SVG PkgConfig::FR_CAIRO_PDF m)
+# One interface over both figure backends (PNG through render + image, SVG/PDF through vector).
+flatride_area(output  DEPS fr_render fr_vector fr_image fr_draw fr_text fr_core)
 # The ride models (GSL) and the vehicle files with their units (inih) are separate libraries;
 # the models must never link the INI parser.
 flatride_area(model   DEPS fr_core PkgConfig::FR_GSL m)
@@ -54,14 +57,14 @@ flatride_area(vehicle DEPS fr_model fr_core PkgConfig::FR_INIH m)
 flatride_area(mustache DEPS fr_core)
 flatride_area(figures DEPS fr_model fr_vehicle fr_chart fr_core)
 flatride_area(pipeline DEPS fr_figures fr_render fr_chart fr_model fr_vehicle fr_core)
-flatride_area(report  DEPS fr_mustache fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
+flatride_area(report  DEPS fr_mustache fr_output fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
 flatride_area(study   DEPS fr_pipeline fr_figures fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
 # check's comparisons (hashes, tolerances, the manifest, the HTML diff page) draw nothing and
 # link no renderer; the run that renders every figure is fr_check.
 flatride_area(compare DIR check FILES compare.c ssim.c pixhash.c manifest.c manifest_lock.c html.c
               datahash.c dlhash.c DEPS fr_image fr_draw fr_core PkgConfig::FR_CJSON)
 flatride_area(check   FILES run.c fingerprint.c
-              DEPS fr_compare fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
+              DEPS fr_compare fr_output fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
 # src/check is split by list, not by glob: a new file there must be placed in one of the two.
 file(GLOB check_all RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/check CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/check/*.c)
@@ -95,7 +98,7 @@ add_executable(flatride ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.c)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c)
 target_sources(flatride PRIVATE ${cli_srcs})
 target_include_directories(flatride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(flatride PRIVATE fr_study fr_check fr_report fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core)
+target_link_libraries(flatride PRIVATE fr_study fr_check fr_report fr_output fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core)
 add_dependencies(flatride flatride_stage_templates)
 if(FLATRIDE_FAST_EXIT AND NOT FLATRIDE_SANITIZE AND NOT FLATRIDE_FUZZ)
   target_compile_definitions(flatride PRIVATE FLATRIDE_FAST_EXIT=1)

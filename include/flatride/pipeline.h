@@ -104,4 +104,12 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
                                   bool *overlaid, void (*warn)(void *ctx, const char *line),
                                   void *warn_ctx, fr_error *err);
 
+/* As fr_item_produce_compare, but a figure is laid out into *dl_out (caller destroys; NULL
+ * for tables or dl_out NULL) with fs instead of being drawn, for any backend (output.h). */
+fr_status fr_item_layout_compare(const fr_fontset *fs, const fr_item_request *req,
+                                 const fr_vehicle *const *vehicles, const char *const *names,
+                                 size_t n, fr_drawlist **dl_out, fr_dataset **data_out,
+                                 bool *overlaid, void (*warn)(void *ctx, const char *line),
+                                 void *warn_ctx, fr_error *err);
+
 #endif

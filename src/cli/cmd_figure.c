@@ -18,26 +18,23 @@
 #include "tune.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
+#include "flatride/output.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
 #include "flatride/sweep.h"
 #include "flatride/utf8.h"
-#include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "flatride/worker.h"
 #include "flatride_config.h"
 #include "outformat.h"
 
-/* What every command of one process shares: the renderer and the vector writer are made on
- * first use only (SVG and PDF need no GL, only the fonts). In a batch, PNGs are encoded and
- * written on a worker thread while the next figure is drawn. */
+/* What every command of one process shares: one figure backend per format (output.h), each
+ * opened on first use (SVG and PDF need no GL, only the fonts; they borrow the PNG backend's
+ * renderer when it is open). In a batch, figures are encoded and written on a worker thread
+ * while the next one is drawn. */
 typedef struct session {
-    fr_renderer *renderer;
-    fr_image *image;
-    fr_fontset *fonts;     /* the vector writer's when no renderer was made first */
-    fr_vector_writer *vector;
-    fr_worker *writer;     /* NULL: write each PNG before returning */
-    fr_image_pool *images; /* the writer's: drawn images go to its jobs and come back here */
+    fr_output *outputs[3]; /* by fr_output_format */
+    fr_worker *writer;     /* NULL: write each figure before returning */
     const char *where;     /* "file:line" of the batch line being run, for the writer's errors */
     const char *input;     /* the batch file being read (NULL: none, or stdin) */
     char **line_inputs;    /* vehicle files the batch's lines read (every line's when the
@@ -46,65 +43,60 @@ typedef struct session {
     bool read_ahead;       /* line_inputs holds every line's (the file was read twice) */
 } session;
 
-typedef struct png_job {
-    fr_image *image;       /* the drawn image (the session draws on into a recycled one) */
-    fr_image_pool *pool;   /* where the image goes back */
+typedef struct page_job {
+    fr_output_page *page;  /* the drawn figure (the backend draws on into a recycled image) */
     char where[256];
     char path[];
-} png_job;
+} page_job;
 
 static fr_status write_bytes(const char *out, const char *data, size_t n_bytes, fr_error *err);
 
-/* A PNG into path, or onto stdout for "-". */
-static fr_status png_out(const char *path, const fr_image *img, fr_error *err)
+/* A drawn figure into path (atomically), or onto stdout for "-". */
+static fr_status page_out(const char *path, const fr_output_page *page, fr_error *err)
 {
-    if (strcmp(path, "-") != 0)
-        return fr_png_write(path, img, err);
     uint8_t *data;
     size_t len;
-    fr_status st = fr_png_encode(img, &data, &len, err);
+    fr_status st = fr_output_page_encode(page, &data, &len, err);
     if (st == FR_OK)
-        st = write_bytes(NULL, (const char *)data, len, err);
+        st = write_bytes(path, (const char *)data, len, err);
     free(data);
     return st;
 }
 
-static fr_status run_png_job(void *p, fr_error *err)
+static fr_status run_page_job(void *p, fr_error *err)
 {
-    png_job *j = p;
-    fr_status st = png_out(j->path, j->image, err);
+    page_job *j = p;
+    fr_status st = page_out(j->path, j->page, err);
     if (st != FR_OK && j->where[0])
         fr_error_prefix(err, "%s", j->where);
     return st;
 }
 
-static void free_png_job(void *p)
+static void free_page_job(void *p)
 {
-    png_job *j = p;
-    fr_image_pool_give(j->pool, j->image);
+    page_job *j = p;
+    fr_output_page_free(j->page);
     free(j);
 }
 
-static fr_status write_png(session *s, const char *path, fr_error *err)
+/* Write the page (taking it) now, or in a batch on the writer thread in line order. */
+static fr_status write_page(session *s, fr_output_page *page, const char *path, fr_error *err)
 {
-    if (!s->writer)
-        return png_out(path, s->image, err);
+    if (!s->writer) {
+        fr_status st = page_out(path, page, err);
+        fr_output_page_free(page);
+        return st;
+    }
     size_t n = strlen(path) + 1;
-    png_job *j = calloc(1, sizeof *j + n);
-    if (!j)
+    page_job *j = calloc(1, sizeof *j + n);
+    if (!j) {
+        fr_output_page_free(page);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    }
     memcpy(j->path, path, n);
     snprintf(j->where, sizeof j->where, "%s", s->where ? s->where : "");
-    /* The job takes the drawn image; the next figure is drawn into a recycled one. */
-    fr_image *next = fr_image_pool_take(s->images, err);
-    if (!next) {
-        free(j);
-        return err->status;
-    }
-    j->image = s->image;
-    j->pool = s->images;
-    s->image = next;
-    fr_worker_submit(s->writer, run_png_job, free_png_job, j);
+    j->page = page;
+    fr_worker_submit(s->writer, run_page_job, free_page_job, j);
     return FR_OK; /* an earlier line's failed write is the batch loop's to report */
 }
 
@@ -179,82 +171,43 @@ static fr_status session_close(session *s, fr_error *err)
 {
     fr_status st = fr_worker_finish(s->writer, err);
     s->writer = NULL;
-    fr_image_pool_destroy(s->images);
-    s->images = NULL;
     /* Every output is complete now. When the process ends with _exit next, destroying the
-     * GL context, the fonts and the framebuffers would only cost time. */
-    if (!fr_cli_fast_exit()) {
-        fr_vector_writer_destroy(s->vector);
-        fr_fontset_destroy(s->fonts);
-        fr_image_destroy(s->image);
-        fr_renderer_destroy(s->renderer);
+     * GL context, the fonts and the framebuffers would only cost time. The vector backends
+     * may borrow the PNG backend's renderer: they go first. */
+    for (int f = FR_OUTPUT_PDF; f >= FR_OUTPUT_PNG; f--) {
+        if (!fr_cli_fast_exit())
+            fr_output_close(s->outputs[f]);
+        s->outputs[f] = NULL;
     }
-    s->vector = NULL;
-    s->fonts = NULL;
-    s->image = NULL;
-    s->renderer = NULL;
     return st;
 }
 
-static fr_status session_vector(session *s, fr_error *err)
+/* The backend of format, opened on first use. */
+static fr_output *session_output(session *s, fr_output_format format, fr_error *err)
 {
-    if (s->vector)
-        return FR_OK;
-    const fr_fontset *fs = s->renderer ? fr_renderer_fontset(s->renderer) : NULL;
-    if (!fs) {
-        char dir[4096], fonts_dir[4200];
-        if (fr_data_dir(dir, sizeof dir, err) != FR_OK)
-            return err->status;
-        snprintf(fonts_dir, sizeof fonts_dir, "%s/fonts", dir);
-        if (!(s->fonts = fr_fontset_load(fonts_dir, err)))
-            return err->status;
-        fs = s->fonts;
+    if (!s->outputs[format]) {
+        fr_renderer *shared = s->outputs[FR_OUTPUT_PNG]
+                                  ? fr_output_renderer(s->outputs[FR_OUTPUT_PNG])
+                                  : NULL;
+        s->outputs[format] = fr_output_open(format, shared, err);
     }
-    s->vector = fr_vector_writer_create(fs, err);
-    return s->vector ? FR_OK : err->status;
+    return s->outputs[format];
 }
 
-/* Lay the figure out and write it as SVG or PDF (dates from SOURCE_DATE_EPOCH only). */
-static fr_status write_vector(session *s, const fr_item_request *req, fr_out_format format,
-                              const char *path, fr_dataset **data, fr_error *err)
+/* Draw a laid-out figure with o and write it to path (the PDF's title names the entry). */
+static fr_status write_figure(session *s, fr_output *o, const fr_figure_def *def,
+                              const fr_drawlist *dl, const char *path, fr_error *err)
 {
-    char date[21];
-    bool has_date;
-    if (fr_vector_source_date(date, &has_date, err) != FR_OK)
-        return err->status;
-    if (session_vector(s, err) != FR_OK)
-        return err->status;
-    const fr_fontset *fs = s->renderer ? fr_renderer_fontset(s->renderer) : s->fonts;
-    fr_drawlist *dl = NULL;
-    fr_status st = fr_item_layout(fs, req, &dl, data, print_warning, (void *)req->def->name,
-                                  NULL, err);
-    if (st != FR_OK)
-        return st;
     char title[256];
-    snprintf(title, sizeof title, "%s: %s", req->def->name, req->def->summary);
-    const fr_vector_options opts = {.title = title,
-                                    .creator = "flatride " FLATRIDE_VERSION,
-                                    .date_utc = has_date ? date : NULL};
-    fr_strbuf doc = {0};
-    st = fr_vector_render(s->vector, dl, format == FR_OUT_SVG ? FR_VECTOR_SVG : FR_VECTOR_PDF,
-                          &opts, &doc, err);
-    fr_drawlist_destroy(dl);
-    /* a file (atomically) or stdout for "-", in line order in a batch */
-    if (st == FR_OK)
-        st = queue_bytes(s, path, doc.data ? doc.data : "", doc.len, err);
-    fr_strbuf_free(&doc);
-    return st;
-}
-
-static fr_status session_renderer(session *s, fr_error *err)
-{
-    if (s->renderer)
-        return FR_OK;
-    s->renderer = fr_renderer_create(NULL, err);
-    if (!s->renderer)
-        return err->status;
-    s->image = fr_image_create(1, 1, err);
-    return s->image ? FR_OK : err->status;
+    snprintf(title, sizeof title, "%s: %s", def->name, def->summary);
+    const fr_output_meta meta = {.title = title, .creator = "flatride " FLATRIDE_VERSION};
+    fr_output_page *page = NULL;
+    fr_status st = fr_output_draw(o, dl, &meta, &page, err);
+    if (st != FR_OK) {
+        fr_error_prefix(err, "%s", def->name);
+        return st;
+    }
+    return write_page(s, page, path, err);
 }
 
 const fr_option fr_cli_figure_options[] = {
@@ -308,7 +261,7 @@ typedef enum { MODE_FIGURE, MODE_DATA } item_mode;
  * several vehicles, all in one unit system. */
 static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *def,
                              const fr_args *a, const fr_item_request *size, const char *format,
-                             fr_error *err)
+                             fr_output_format figure_format, fr_error *err)
 {
     const char *const *specs, *const *sets;
     int n = fr_args_values(a, "vehicle", &specs);
@@ -325,26 +278,28 @@ static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *de
     if (fr_cli_vehicles(specs, n, def->default_vehicle, sets, n_sets, fr_args_value(a, "units"),
                         &vs, err) != FR_OK)
         return err->status;
-    fr_status st = mode == MODE_FIGURE ? session_renderer(s, err) : FR_OK;
+    fr_output *o = mode == MODE_FIGURE ? session_output(s, figure_format, err) : NULL;
+    fr_status st = mode == MODE_FIGURE && !o ? err->status : FR_OK;
     fr_dataset *data[FR_COMPARE_MAX_VEHICLES] = {0};
+    fr_drawlist *dl = NULL;
     fr_item_request req = *size;
     req.def = def;
     req.vehicle = vs.vehicles[0];
     if (st == FR_OK)
-        st = fr_item_produce_compare(mode == MODE_FIGURE ? s->renderer : NULL, &req,
-                                     (const fr_vehicle *const *)vs.vehicles, vs.names_p,
-                                     (size_t)n, mode == MODE_FIGURE ? s->image : NULL, data,
-                                     NULL, print_warning, (void *)def->name, err);
+        st = fr_item_layout_compare(o ? fr_output_fontset(o) : NULL, &req,
+                                    (const fr_vehicle *const *)vs.vehicles, vs.names_p,
+                                    (size_t)n, o ? &dl : NULL, data, NULL, print_warning,
+                                    (void *)def->name, err);
     const char *out = fr_args_value(a, "output");
     if (st == FR_OK && mode == MODE_FIGURE) {
         char path[4096];
         if (!out) {
             st = fr_mkdir_p("out", err);
-            snprintf(path, sizeof path, "out/%s.png", def->name);
+            snprintf(path, sizeof path, "out/%s.%s", def->name, fr_output_ext(figure_format));
             out = path;
         }
         if (st == FR_OK)
-            st = write_png(s, out, err);
+            st = write_figure(s, o, def, dl, out, err);
     } else if (st == FR_OK) {
         fr_strbuf sb = {0};
         st = strcmp(format, "json") == 0
@@ -358,6 +313,7 @@ static fr_status run_compare(session *s, item_mode mode, const fr_figure_def *de
             st = queue_bytes(s, out, fr_strbuf_cstr(&sb), sb.len, err);
         fr_strbuf_free(&sb);
     }
+    fr_drawlist_destroy(dl);
     for (int i = 0; i < n; i++)
         fr_dataset_destroy(data[i]);
     fr_cli_vehicles_free(&vs);
@@ -441,12 +397,9 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
                             "(redirect stdout to a file or a pipe)");
 
     if (fr_args_count(&a, "vehicle") > 1) {
-        if (mode == MODE_FIGURE && figure_format != FR_OUT_PNG)
-            return fr_error_set(err, FR_ERR_USAGE,
-                                "comparing vehicles draws PNG only (-o FILE.png)");
         fr_item_request size = {.width_lpx = width, .height_lpx = height,
                                 .scale = scale};
-        return run_compare(s, mode, def, &a, &size, format, err);
+        return run_compare(s, mode, def, &a, &size, format, figure_format, err);
     }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
@@ -468,8 +421,8 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
             return err->status;
         }
     }
-    bool vector = mode == MODE_FIGURE && figure_format != FR_OUT_PNG;
-    if (mode == MODE_FIGURE && !vector && session_renderer(s, err) != FR_OK) {
+    fr_output *o = mode == MODE_FIGURE ? session_output(s, figure_format, err) : NULL;
+    if (mode == MODE_FIGURE && !o) {
         fr_vehicle_destroy(veh);
         return err->status;
     }
@@ -485,21 +438,16 @@ static fr_status run_item(session *s, item_mode mode, int argc, char **argv, fr_
         snprintf(path, sizeof path, "out/%s.%s", name, fr_out_format_ext(figure_format));
         out = path;
     }
-    if (vector) {
-        fr_status st = write_vector(s, &req, figure_format, out, &data, err);
-        fr_vehicle_destroy(veh);
-        fr_dataset_destroy(data);
-        return st;
-    }
-    fr_status st = fr_item_produce(mode == MODE_FIGURE ? s->renderer : NULL, &req,
-                                   mode == MODE_FIGURE ? s->image : NULL, &data, print_warning,
-                                   (void *)name, NULL, err);
+    fr_drawlist *dl = NULL;
+    fr_status st = fr_item_layout(o ? fr_output_fontset(o) : NULL, &req, o ? &dl : NULL, &data,
+                                  print_warning, (void *)name, NULL, err);
     fr_vehicle_destroy(veh);
     if (st != FR_OK)
         return st;
 
     if (mode == MODE_FIGURE) {
-        st = write_png(s, out, err);
+        st = write_figure(s, o, def, dl, out, err);
+        fr_drawlist_destroy(dl);
     } else {
         fr_strbuf sb = {0};
         st = strcmp(format, "json") == 0 ? fr_dataset_write_json(data, &sb, err)
@@ -701,8 +649,7 @@ int fr_cmd_batch(int argc, char **argv)
                               strerror(errno));
     }
     /* Two queued images at most: about 10 MB at the standard size. */
-    if (st == FR_OK && (!(s.images = fr_image_pool_create(&err)) ||
-                        !(s.writer = fr_worker_start(2, &err))))
+    if (st == FR_OK && !(s.writer = fr_worker_start(2, &err)))
         st = fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
     if (st == FR_OK)
         st = batch_lines(&s, f, shown, true, begin, end, &commands, &err);

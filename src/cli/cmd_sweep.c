@@ -11,8 +11,7 @@
 #include "flatride/chart.h"
 #include "flatride/draw.h"
 #include "flatride/fileio.h"
-#include "flatride/image.h"
-#include "flatride/render.h"
+#include "flatride/output.h"
 #include "flatride/strbuf.h"
 #include "flatride/sweep.h"
 #include "flatride/vehicle.h"
@@ -106,17 +105,22 @@ static fr_status write_chart(const fr_sweep *s, const fr_args *a, const char *ou
         return err->status;
     for (size_t i = 0; i < fr_chart_warning_count(chart); i++)
         fprintf(stderr, "flatride: warning: sweep chart: %s\n", fr_chart_warning_at(chart, i));
-    fr_renderer *r = fr_renderer_create(NULL, err);
-    fr_image *img = r ? fr_image_create(1, 1, err) : NULL;
+    fr_output *o = fr_output_open(FR_OUTPUT_PNG, NULL, err); /* sweep charts are PNG */
     fr_drawlist *dl = NULL;
-    fr_status st = img ? fr_chart_emit(chart, fr_renderer_fontset(r), &dl, err) : err->status;
+    fr_output_page *page = NULL;
+    fr_status st = o ? fr_chart_emit(chart, fr_output_fontset(o), &dl, err) : err->status;
     if (st == FR_OK)
-        st = fr_renderer_draw(r, dl, img, err);
+        st = fr_output_draw(o, dl, NULL, &page, err);
+    uint8_t *bytes = NULL;
+    size_t n_bytes = 0;
     if (st == FR_OK)
-        st = fr_png_write(out, img, err);
+        st = fr_output_page_encode(page, &bytes, &n_bytes, err);
+    if (st == FR_OK)
+        st = fr_file_write_atomic(out, bytes, n_bytes, err);
+    free(bytes);
+    fr_output_page_free(page);
     fr_drawlist_destroy(dl);
-    fr_image_destroy(img);
-    fr_renderer_destroy(r);
+    fr_output_close(o);
     fr_chart_destroy(chart);
     return st;
 }

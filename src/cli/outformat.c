@@ -9,7 +9,7 @@ enum { N_FORMATS = sizeof names / sizeof names[0] };
 
 const char *fr_out_format_ext(fr_out_format f)
 {
-    return (unsigned)f < N_FORMATS ? names[f] : "png";
+    return fr_output_ext(f);
 }
 
 static int format_of(const char *name)

@@ -3,9 +3,14 @@
 #ifndef FLATRIDE_CLI_OUTFORMAT_H
 #define FLATRIDE_CLI_OUTFORMAT_H
 
+#include "flatride/output.h"
 #include "flatride/status.h"
 
-typedef enum fr_out_format { FR_OUT_PNG, FR_OUT_SVG, FR_OUT_PDF } fr_out_format;
+/* The formats are the figure backends' (flatride/output.h). */
+typedef fr_output_format fr_out_format;
+#define FR_OUT_PNG FR_OUTPUT_PNG
+#define FR_OUT_SVG FR_OUTPUT_SVG
+#define FR_OUT_PDF FR_OUTPUT_PDF
 
 /* The supported formats as the usage text names them: "png|svg|pdf". */
 #define FR_OUT_FORMATS "png|svg|pdf"

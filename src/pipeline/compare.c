@@ -31,11 +31,13 @@ static void compare_title(const char *title, const char *vehicle_title,
                                  names[i]);
 }
 
-fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
-                                  const fr_vehicle *const *vehicles, const char *const *names,
-                                  size_t n, fr_image *image, fr_dataset **data_out,
-                                  bool *overlaid, void (*warn)(void *ctx, const char *line),
-                                  void *warn_ctx, fr_error *err)
+/* Drawn into image with r, or (dl_out not NULL) laid out into *dl_out with fs. */
+static fr_status produce_compare(fr_renderer *r, const fr_fontset *fs, const fr_item_request *req,
+                                 const fr_vehicle *const *vehicles, const char *const *names,
+                                 size_t n, fr_image *image, fr_drawlist **dl_out,
+                                 fr_dataset **data_out, bool *overlaid,
+                                 void (*warn)(void *ctx, const char *line), void *warn_ctx,
+                                 fr_error *err)
 {
     const fr_figure_def *def = req->def;
     for (size_t i = 0; i < n; i++)
@@ -43,8 +45,8 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
     if (n == 0 || n > FR_COMPARE_MAX_VEHICLES)
         return fr_error_set(err, FR_ERR_USAGE, "compare 1..%d vehicles, not %zu",
                             FR_COMPARE_MAX_VEHICLES, n);
-    bool draw = def->kind == FR_ITEM_FIGURE && image;
-    if (draw && !r)
+    bool draw = def->kind == FR_ITEM_FIGURE && (image || dl_out);
+    if (draw && !fs)
         return fr_error_set(err, FR_ERR_USAGE, "%s: drawing a figure needs a renderer",
                             def->name);
     double scale = req->scale > 0 ? req->scale : 1.0;
@@ -104,11 +106,15 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
                 for (size_t w = 0; w < fr_chart_warning_count(charts[i]); w++)
                     warn(warn_ctx, fr_chart_warning_at(charts[i], w));
         if (st == FR_OK)
-            st = fr_chart_emit(c, fr_renderer_fontset(r), &dl, err);
+            st = fr_chart_emit(c, fs, &dl, err);
         if (st == FR_OK && req->on_drawlist) /* as fr_item_produce: before drawing */
             req->on_drawlist(req->on_drawlist_ctx, dl);
-        if (st == FR_OK)
+        if (st == FR_OK && dl_out) {
+            *dl_out = dl;
+            dl = NULL;
+        } else if (st == FR_OK) {
             st = fr_renderer_draw(r, dl, image, err);
+        }
         if (st != FR_OK)
             fr_error_prefix(err, "%s", def->name);
     }
@@ -122,4 +128,26 @@ fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
             data_out[i] = NULL;
         }
     return st;
+}
+
+fr_status fr_item_produce_compare(fr_renderer *r, const fr_item_request *req,
+                                  const fr_vehicle *const *vehicles, const char *const *names,
+                                  size_t n, fr_image *image, fr_dataset **data_out,
+                                  bool *overlaid, void (*warn)(void *ctx, const char *line),
+                                  void *warn_ctx, fr_error *err)
+{
+    return produce_compare(r, r ? fr_renderer_fontset(r) : NULL, req, vehicles, names, n, image,
+                           NULL, data_out, overlaid, warn, warn_ctx, err);
+}
+
+fr_status fr_item_layout_compare(const fr_fontset *fs, const fr_item_request *req,
+                                 const fr_vehicle *const *vehicles, const char *const *names,
+                                 size_t n, fr_drawlist **dl_out, fr_dataset **data_out,
+                                 bool *overlaid, void (*warn)(void *ctx, const char *line),
+                                 void *warn_ctx, fr_error *err)
+{
+    if (dl_out)
+        *dl_out = NULL;
+    return produce_compare(NULL, fs, req, vehicles, names, n, NULL, dl_out, data_out, overlaid,
+                           warn, warn_ctx, err);
 }

@@ -18,7 +18,7 @@
 #include "flatride/pipeline.h"
 #include "flatride/render.h"
 #include "flatride/report.h"
-#include "flatride/vector.h"
+#include "flatride/output.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
 #include "report_private.h"
@@ -204,20 +204,6 @@ static void leave_out(fr_mval *left_out, const fr_figure_def *def, const char *r
     fr_mval_append(left_out, row);
 }
 
-/* --figures svg: the display list of the figure drawn, as the SVG file beside the PNG's. */
-typedef struct svg_capture {
-    fr_vector_writer *writer;
-    fr_strbuf svg;
-    fr_error err;
-} svg_capture;
-
-static void capture_svg(void *ctx, const fr_drawlist *dl)
-{
-    svg_capture *c = ctx;
-    fr_strbuf_reset(&c->svg);
-    fr_vector_render(c->writer, dl, FR_VECTOR_SVG, NULL, &c->svg, &c->err);
-}
-
 /* A failure of one item that leaves the rest of the comparison standing: the vehicle or a
  * model refuses it, as an item the one-vehicle report leaves out. */
 static bool item_failure(fr_status st)
@@ -287,12 +273,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_mval *items = fr_mval_list(), *figures = fr_mval_list(), *verdicts = fr_mval_list(),
             *left_out = fr_mval_list();
 
-    fr_renderer *r = fr_renderer_create(NULL, err);
-    fr_image *img = r ? fr_image_create(1, 1, err) : NULL;
-    svg_capture cap = {0};
-    if (img && svg)
-        cap.writer = fr_vector_writer_create(fr_renderer_fontset(r), err);
-    fr_status st = img && (!svg || cap.writer) ? FR_OK : err->status;
+    fr_output *out = fr_output_open(svg ? FR_OUTPUT_SVG : FR_OUTPUT_PNG, NULL, err);
+    fr_status st = out ? FR_OK : err->status;
     /* tables first, then figures: the order of `flatride list` within each kind */
     for (int pass = 0; pass < 2 && st == FR_OK; pass++) {
         for (size_t i = 0; i < fr_catalogue_count() && st == FR_OK; i++) {
@@ -315,47 +297,47 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             bool draw = def->kind == FR_ITEM_FIGURE;
             fr_item_request req = {.def = def, .vehicle = o->base, .width_lpx = FIGURE_WIDTH_LPX,
                                    .height_lpx = FIGURE_HEIGHT_LPX, .scale = 1,
-                                   .applies_checked = true, .review = review,
-                                   .on_drawlist = svg ? capture_svg : NULL,
-                                   .on_drawlist_ctx = &cap};
+                                   .applies_checked = true, .review = review};
             fr_error item_err = {0};
-            fr_error_clear(&cap.err);
-            fr_status ist = fr_item_produce_compare(draw ? r : NULL, &req, pair, names, 2,
-                                                    draw ? img : NULL, data, NULL, NULL, NULL,
-                                                    &item_err);
-            if (ist == FR_OK && svg && draw && cap.err.status != FR_OK)
-                ist = fr_error_set(&item_err, cap.err.status, "%s: %s", def->name,
-                                   cap.err.message);
+            fr_drawlist *dl = NULL;
+            fr_output_page *page = NULL;
+            fr_status ist = fr_item_layout_compare(fr_output_fontset(out), &req, pair, names, 2,
+                                                   draw ? &dl : NULL, data, NULL, NULL, NULL,
+                                                   &item_err);
+            if (ist == FR_OK && draw) {
+                ist = fr_output_draw(out, dl, NULL, &page, &item_err);
+                if (ist != FR_OK)
+                    fr_error_prefix(&item_err, "%s", def->name);
+            }
+            fr_drawlist_destroy(dl);
             if (item_failure(ist)) {
                 leave_out(left_out, def, item_err.message);
+                fr_dataset_destroy(data[0]); /* layout can succeed and drawing still fail */
+                fr_dataset_destroy(data[1]);
                 continue;
             }
             if (ist != FR_OK)
                 st = fr_error_set(err, ist, "%s", item_err.message);
             if (st == FR_OK && draw) {
                 char file[256];
-                snprintf(file, sizeof file, "%s.%s", def->name, svg ? "svg" : "png");
-                if (svg) {
-                    st = cap.svg.failed
-                             ? fr_error_set(err, FR_ERR_NOMEM, "out of memory")
-                             : rp_files_write(&files, file, cap.svg.data, cap.svg.len, err);
-                } else {
-                    uint8_t *png = NULL;
-                    size_t png_len = 0;
-                    st = fr_png_encode(img, &png, &png_len, err);
-                    if (st == FR_OK)
-                        st = rp_files_write(&files, file, png, png_len, err);
-                    free(png);
-                }
+                snprintf(file, sizeof file, "%s.%s", def->name,
+                         fr_output_ext(fr_output_format_of(out)));
+                uint8_t *bytes = NULL;
+                size_t n_bytes = 0;
+                st = fr_output_page_encode(page, &bytes, &n_bytes, err);
+                if (st == FR_OK)
+                    st = rp_files_write(&files, file, bytes, n_bytes, err);
+                free(bytes);
                 fr_mval *f = fr_mval_object();
                 fr_mval_set_string(f, "name", def->name);
                 fr_mval_set_string(f, "summary", summary);
                 fr_mval_set_string(f, "file", file);
                 fr_mval_set_string(f, "base", names[0]);
                 fr_mval_set_string(f, "candidate", names[1]);
-                fr_mval_set_number(f, "width", img->width_px);
+                fr_mval_set_number(f, "width", fr_output_page_width_px(page));
                 fr_mval_append(figures, f);
             }
+            fr_output_page_free(page);
             if (st == FR_OK && fr_dataset_scalar_count(data[0]) > 0) {
                 fr_mval *it = fr_mval_object();
                 fr_mval_set_string(it, "name", def->name);
@@ -369,10 +351,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             fr_dataset_destroy(data[1]);
         }
     }
-    fr_strbuf_free(&cap.svg);
-    fr_vector_writer_destroy(cap.writer);
-    fr_image_destroy(img);
-    fr_renderer_destroy(r);
+    fr_output_close(out);
     fr_mval_set(root, "items", items);
     fr_mval_set(root, "figures", figures);
     fr_mval_set(root, "verdicts", verdicts);

@@ -16,8 +16,8 @@
 #include "flatride/hash.h"
 #include "flatride/image.h"
 #include "flatride/render.h"
-#include "flatride/vector.h"
 #include "flatride/multidof.h"
+#include "flatride/output.h"
 #include "flatride/pipeline.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
@@ -666,11 +666,11 @@ static fr_status start_renderer(rp_build *b, fr_error *err)
                                      err);
     if (!b->renderer)
         return err->status;
-    if (b->opts->figures == FR_REPORT_FIGURES_SVG) {
-        b->vector = fr_vector_writer_create(fr_renderer_fontset(b->renderer), err);
-        if (!b->vector)
-            return err->status;
-    }
+    b->output = fr_output_open(b->opts->figures == FR_REPORT_FIGURES_SVG ? FR_OUTPUT_SVG
+                                                                         : FR_OUTPUT_PNG,
+                               b->renderer, err);
+    if (!b->output)
+        return err->status;
     b->stats.setup_ms += fr_clock_ms() - t0;
     return FR_OK;
 }
@@ -890,9 +890,8 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
                (o->profile == FR_REPORT_PROFILE_AUTO &&
                 strncmp(fr_vehicle_source(o->vehicle), "builtin:", 8) != 0);
     b.progress = !o->quiet && isatty(STDERR_FILENO);
-    b.image = fr_image_create(1, 1, err);
     fr_mval *root = fr_mval_object();
-    fr_status st = b.image && root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    fr_status st = root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     rp_dir_build dir = {.lock_fd = -1};
     if (st == FR_OK)
         st = rp_dir_build_begin(out_dir, &dir, err);
@@ -944,8 +943,7 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         *o->stats = b.stats;
     fr_mval_destroy(root);
     rp_files_free(&b.files);
-    fr_image_destroy(b.image);
-    fr_vector_writer_destroy(b.vector);
+    fr_output_close(b.output); /* every page is freed: the writer has finished */
     fr_renderer_destroy(b.renderer);
     return st;
 }

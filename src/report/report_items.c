@@ -17,9 +17,9 @@
 #include "flatride/figures.h"
 #include "flatride/image.h"
 #include "flatride/numfmt.h"
+#include "flatride/output.h"
 #include "flatride/pipeline.h"
 #include "flatride/render.h"
-#include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "report_private.h"
 
@@ -415,36 +415,35 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
         req.built = &built; /* produce consumes it */
     fr_dataset *ds = NULL;
     fr_item_timing tm = {0};
-    fr_drawlist *dl = NULL; /* SVG figures: the chart as drawn, for the vector writer */
-    fr_status st = b->vector ? fr_item_layout(fr_renderer_fontset(b->renderer), &req,
-                                              is_figure ? &dl : NULL, &ds, NULL, NULL, &tm, err)
-                             : fr_item_produce(b->renderer, &req, is_figure ? b->image : NULL,
-                                               &ds, NULL, NULL, &tm, err);
+    fr_drawlist *dl = NULL;
+    fr_status st = fr_item_layout(fr_output_fontset(b->output), &req, is_figure ? &dl : NULL,
+                                  &ds, NULL, NULL, &tm, err);
     b->stats.compute_ms += tm.compute_ms;
-    b->stats.render_ms += tm.layout_ms + tm.render_ms;
+    b->stats.render_ms += tm.layout_ms;
     fr_strbuf href = {0};
-    uint8_t *png = NULL;
-    size_t png_len = 0;
-    fr_strbuf svg = {0};
+    fr_output_page *page = NULL; /* the figure drawn by the report's backend */
+    uint8_t *bytes = NULL;
+    size_t n_bytes = 0;
     int width_px = 0, height_px = 0;
     if (st != FR_OK)
         goto done;
-    if (is_figure && dl) {
+    if (is_figure) {
         double t0 = fr_clock_ms();
-        st = fr_vector_render(b->vector, dl, FR_VECTOR_SVG, NULL, &svg, err);
-        b->stats.encode_ms += fr_clock_ms() - t0;
-        width_px = fr_drawlist_width(dl), height_px = fr_drawlist_height(dl);
-        if (st != FR_OK)
+        st = fr_output_draw(b->output, dl, NULL, &page, err);
+        b->stats.render_ms += fr_clock_ms() - t0;
+        if (st != FR_OK) {
+            fr_error_prefix(err, "%s", def->name);
             goto done;
-    } else if (is_figure) {
-        width_px = b->image->width_px, height_px = b->image->height_px;
+        }
+        width_px = fr_output_page_width_px(page), height_px = fr_output_page_height_px(page);
     }
 
     /* The data behind the item: written by a writer thread once the page has what it
      * needs from it, or here when the report embeds its files. */
     char csv_rel[160], png_rel[160];
     snprintf(csv_rel, sizeof csv_rel, "data/%s.csv", stem);
-    snprintf(png_rel, sizeof png_rel, "figures/%s.%s", stem, dl ? "svg" : "png");
+    snprintf(png_rel, sizeof png_rel, "figures/%s.%s", stem,
+             fr_output_ext(fr_output_format_of(b->output)));
     fr_strbuf csv_link = {0};
     if (b->writer) {
         fr_strbuf_append(&csv_link, csv_rel);
@@ -460,13 +459,12 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     if (st == FR_OK && is_figure) {
         if (b->writer) {
             fr_strbuf_append(&href, png_rel);
-        } else if (dl) {
-            st = store(b, png_rel, "image/svg+xml", svg.data, svg.len, &href, err);
         } else {
             double t2 = fr_clock_ms();
-            st = fr_png_encode(b->image, &png, &png_len, err);
+            st = fr_output_page_encode(page, &bytes, &n_bytes, err);
             if (st == FR_OK)
-                st = store(b, png_rel, "image/png", png, png_len, &href, err);
+                st = store(b, png_rel, fr_output_media_type(fr_output_format_of(b->output)),
+                           bytes, n_bytes, &href, err);
             b->stats.encode_ms += fr_clock_ms() - t2;
         }
         if (st == FR_OK) {
@@ -500,20 +498,15 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     if (st == FR_OK)
         add_tables(b, def, ds, summary, fr_strbuf_cstr(&csv_link), !is_figure, items, refs);
     fr_strbuf_free(&csv_link);
-    if (st == FR_OK && b->writer && dl) {
-        size_t n = svg.len;
-        st = rp_writer_submit_bytes(b->writer, ds, &csv, csv_rel, fr_strbuf_take(&svg), n,
-                                    png_rel, err);
+    if (st == FR_OK && b->writer) {
+        st = rp_writer_submit(b->writer, ds, &csv, page, csv_rel, png_rel, err);
         ds = NULL; /* the writer owns both now */
-    } else if (st == FR_OK && b->writer) {
-        st = rp_writer_submit(b->writer, ds, &csv, is_figure ? &b->image : NULL, csv_rel,
-                              png_rel, err);
-        ds = NULL; /* the writer owns it now */
+        page = NULL;
     }
 done:
     rp_csv_free(&csv);
-    free(png);
-    fr_strbuf_free(&svg);
+    free(bytes);
+    fr_output_page_free(page);
     fr_drawlist_destroy(dl);
     fr_strbuf_free(&href);
     fr_dataset_destroy(ds);

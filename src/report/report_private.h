@@ -173,7 +173,8 @@ fr_mval *rp_params_table(const fr_vehicle *v);
 /* ---- one build (report.c, report_items.c) ---- */
 typedef struct fr_image fr_image;
 typedef struct fr_figure_def fr_figure_def;
-typedef struct fr_vector_writer fr_vector_writer;
+typedef struct fr_output fr_output;
+typedef struct fr_output_page fr_output_page;
 
 /* ---- an item's data formatted as CSV ahead of its writing (report_writer.c) ---- */
 typedef struct rp_csv {
@@ -191,19 +192,13 @@ void rp_csv_free(rp_csv *csv);
 typedef struct rp_writer rp_writer;
 /* Start the thread; it alone writes into files until rp_writer_finish. */
 rp_writer *rp_writer_start(rp_files *files, fr_error *err);
-/* Queue data (ownership passes to the writer, also on failure) and the image *image (NULL for
- * tables), to be written as csv_rel and png_rel. csv (NULL or not ready: the writer formats
- * data itself) is data already formatted; the writer takes its text. The writer takes the
- * image itself and puts a recycled one (of unspecified size and pixels: the renderer resizes
- * it) in its place, so no pixels are copied; when no image can be had, *image is NULL and
- * the error is returned. Blocks while both writer threads are busy. */
-fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_image **image,
-                           const char *csv_rel, const char *png_rel, fr_error *err);
-/* As rp_writer_submit for a figure already encoded: bytes (ownership passes to the writer,
- * also on failure; n_bytes of them) are written as fig_rel. */
-fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, rp_csv *csv, const char *csv_rel,
-                                 char *bytes, size_t n_bytes, const char *fig_rel,
-                                 fr_error *err);
+/* Queue data and the drawn figure page (NULL for tables; ownership of both passes to the
+ * writer, also on failure), to be written as csv_rel and fig_rel: the page is encoded on the
+ * writer's thread (output.h) and its image goes back to the backend's pool, so no pixels are
+ * copied. csv (NULL or not ready: the writer formats data itself) is data already formatted;
+ * the writer takes its text. Blocks while both writer threads are busy. */
+fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_output_page *page,
+                           const char *csv_rel, const char *fig_rel, fr_error *err);
 /* Write what is queued, stop the thread, free w (NULL is a no-op); the first write error, if
  * any; adds the thread's time to stats->data_ms and encode_ms. */
 fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
@@ -224,9 +219,8 @@ void rp_prebuild_stop(rp_prebuild *p);
 typedef struct rp_build {
     const fr_report_options *opts;
     const fr_vehicle *vehicle;
-    fr_renderer *renderer;
-    fr_image *image;              /* reused for every figure */
-    fr_vector_writer *vector;     /* SVG figures: the writer; NULL for PNG figures */
+    fr_renderer *renderer;        /* made even for SVG figures: its fingerprint is the page's */
+    fr_output *output;            /* the figures' backend (PNG or SVG), over renderer */
     rp_files files;
     rp_writer *writer;            /* NULL: write in place (self-contained reports) */
     rp_prebuild *prebuild;        /* the items' model parts, built ahead (NULL: inline) */

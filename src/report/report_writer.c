@@ -2,8 +2,8 @@
 /*
  * The report's writer: the CSV and PNG of figure k are made and written on worker threads
  * (flatride/worker.h) while figure k+1 is computed and drawn on the main thread, which owns
- * the GL context. The job takes the drawn image and the renderer draws the next figure into
- * a recycled one (no copy of the pixels). Every file's bytes depend only on its own item, so
+ * the GL context. The job takes the drawn page (flatride/output.h) and the backend draws the
+ * next figure into a recycled image (no copy of the pixels). Every file's bytes depend only on its own item, so
  * the output is the same whatever the timing; the manifest is sorted before it is written.
  */
 #include <pthread.h>
@@ -12,7 +12,7 @@
 #include <string.h>
 
 #include "flatride/dataset.h"
-#include "flatride/image.h"
+#include "flatride/output.h"
 #include "flatride/worker.h"
 #include "flatride/clock.h"
 #include "report_private.h"
@@ -25,7 +25,6 @@ enum { WRITER_THREADS = 2, QUEUE_SLOTS = 2 };
 
 struct rp_writer {
     fr_worker *worker;
-    fr_image_pool *images;  /* the drawn images go to the jobs and come back here */
     pthread_mutex_t lock;   /* guards files and the times */
     rp_files *files;        /* only the workers write into it until rp_writer_finish */
     double data_ms, encode_ms; /* the workers' time, read after they have stopped */
@@ -55,11 +54,9 @@ typedef struct job {
     rp_writer *writer;
     fr_dataset *data;       /* owned */
     rp_csv csv;             /* owned: data formatted ahead, or not ready */
-    fr_image *image;        /* owned, back to the pool after use; NULL for tables and SVG */
-    char *bytes;            /* owned: an encoded figure (SVG), or NULL */
-    size_t n_bytes;
+    fr_output_page *page;   /* owned: the drawn figure, NULL for tables */
     char csv_rel[160];
-    char png_rel[160];      /* the figure's file (PNG, or SVG for bytes) */
+    char fig_rel[160];      /* the figure's file */
 } job;
 
 static void free_job(void *p)
@@ -67,8 +64,7 @@ static void free_job(void *p)
     job *j = p;
     fr_dataset_destroy(j->data);
     rp_csv_free(&j->csv);
-    fr_image_pool_give(j->writer->images, j->image);
-    free(j->bytes);
+    fr_output_page_free(j->page);
     free(j);
 }
 
@@ -83,18 +79,14 @@ static fr_status run_job(void *p, fr_error *err)
         st = put(w, j->csv_rel, csv->data ? csv->data : "", csv->len, err);
     double t1 = fr_clock_ms();
     add_time(w, &w->data_ms, t1 - t0 + j->csv.ms);
-    if (st == FR_OK && j->bytes) {
-        st = put(w, j->png_rel, j->bytes, j->n_bytes, err);
-        add_time(w, &w->encode_ms, fr_clock_ms() - t1);
-    }
-    if (st != FR_OK || !j->image)
+    if (st != FR_OK || !j->page)
         return st;
-    uint8_t *png = NULL;
-    size_t png_len = 0;
-    st = fr_png_encode(j->image, &png, &png_len, err);
+    uint8_t *bytes = NULL;
+    size_t n_bytes = 0;
+    st = fr_output_page_encode(j->page, &bytes, &n_bytes, err);
     if (st == FR_OK)
-        st = put(w, j->png_rel, png, png_len, err);
-    free(png);
+        st = put(w, j->fig_rel, bytes, n_bytes, err);
+    free(bytes);
     add_time(w, &w->encode_ms, fr_clock_ms() - t1);
     return st;
 }
@@ -146,10 +138,8 @@ rp_writer *rp_writer_start(rp_files *files, fr_error *err)
     }
     w->files = files;
     pthread_mutex_init(&w->lock, NULL);
-    w->images = fr_image_pool_create(err);
-    w->worker = w->images ? fr_worker_start_threads(WRITER_THREADS, QUEUE_SLOTS, err) : NULL;
+    w->worker = fr_worker_start_threads(WRITER_THREADS, QUEUE_SLOTS, err);
     if (!w->worker) {
-        fr_image_pool_destroy(w->images);
         pthread_mutex_destroy(&w->lock);
         free(w);
         return NULL;
@@ -157,58 +147,25 @@ rp_writer *rp_writer_start(rp_files *files, fr_error *err)
     return w;
 }
 
-fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_image **image,
-                           const char *csv_rel, const char *png_rel, fr_error *err)
+fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_output_page *page,
+                           const char *csv_rel, const char *fig_rel, fr_error *err)
 {
     job *j = calloc(1, sizeof *j);
     if (!j) {
         fr_dataset_destroy(data);
         if (csv)
             rp_csv_free(csv);
+        fr_output_page_free(page);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     j->writer = w;
     j->data = data;
     take_csv(j, csv);
+    j->page = page;
     snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
-    if (image) {
-        j->image = *image; /* the job takes the drawn image */
-        *image = NULL;
-        snprintf(j->png_rel, sizeof j->png_rel, "%s", png_rel);
-    }
+    snprintf(j->fig_rel, sizeof j->fig_rel, "%s", fig_rel);
     fr_worker_submit(w->worker, run_job, free_job, j);
-    if (image) {
-        /* The next figure is drawn into a recycled image, taken once the job is queued: a
-         * job that finished meanwhile has given its image back, so three images at most
-         * exist (two encoding, one drawing) rather than four. */
-        *image = fr_image_pool_take(w->images, err);
-        if (!*image)
-            return err->status;
-    }
     /* A failed write stops the report at the next item rather than at the end. */
-    return fr_worker_status(w->worker, err);
-}
-
-fr_status rp_writer_submit_bytes(rp_writer *w, fr_dataset *data, rp_csv *csv,
-                                 const char *csv_rel, char *bytes, size_t n_bytes,
-                                 const char *fig_rel, fr_error *err)
-{
-    job *j = calloc(1, sizeof *j);
-    if (!j) {
-        fr_dataset_destroy(data);
-        if (csv)
-            rp_csv_free(csv);
-        free(bytes);
-        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-    }
-    j->writer = w;
-    j->data = data;
-    take_csv(j, csv);
-    j->bytes = bytes;
-    j->n_bytes = n_bytes;
-    snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
-    snprintf(j->png_rel, sizeof j->png_rel, "%s", fig_rel);
-    fr_worker_submit(w->worker, run_job, free_job, j);
     return fr_worker_status(w->worker, err);
 }
 
@@ -217,7 +174,6 @@ fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err)
     if (!w)
         return FR_OK;
     fr_status st = fr_worker_finish(w->worker, err);
-    fr_image_pool_destroy(w->images);
     pthread_mutex_destroy(&w->lock);
     if (stats) {
         stats->data_ms += w->data_ms;

@@ -55,6 +55,28 @@ if ls rep/figures/*.png >/dev/null 2>&1; then fail "report --figures svg wrote P
 [ "$(grep -c 'src="figures/[a-z0-9-]*\.svg"' rep/index.html)" -eq "$n_svg" ] ||
   fail "index.html does not show each SVG once"
 grep -q '"path": "figures/gain.svg"' rep/manifest.json || fail "manifest lacks figures/gain.svg"
+# comparison figures through the same backends: overlaid and stacked, SVG and PDF, the
+# same bytes from figure and batch; the PNG of a comparison as before
+"$bin" figure gain -v jaguar -v clio -o cmp.svg --width 640 --height 400
+"$bin" figure gain -v jaguar -v clio -o cmp.pdf --width 640 --height 400
+"$bin" figure elevation -v jaguar -v clio --format svg -o stacked.svg
+head -c 5 cmp.svg | grep -q '<?xml' || fail "cmp.svg is not XML"
+head -c 5 cmp.pdf | grep -q '%PDF-' || fail "cmp.pdf is not a PDF"
+grep -q 'viewBox="0 0 640 400"' cmp.svg || fail "cmp.svg does not have the figure's size"
+cat > cmp_jobs.txt <<'JOBS'
+figure gain -v jaguar -v clio -o cmp_b.png --width 640 --height 400
+figure gain -v jaguar -v clio -o cmp_b.svg --width 640 --height 400
+figure gain -v jaguar -v clio -o cmp_b.pdf --width 640 --height 400
+JOBS
+"$bin" batch cmp_jobs.txt
+cmp -s cmp.svg cmp_b.svg || fail "comparison SVG from batch differs from figure"
+cmp -s cmp.pdf cmp_b.pdf || fail "comparison PDF from batch differs from figure"
+"$bin" figure gain -v jaguar -v clio -o cmp.png --width 640 --height 400
+cmp -s cmp.png cmp_b.png || fail "comparison PNG from batch differs from figure"
+# the comparison report with SVG figures
+"$bin" report -v jaguar -v clio --figures svg --sections road -o cmprep --quiet
+ls cmprep/*.svg >/dev/null 2>&1 || fail "report -v A -v B --figures svg wrote no SVG"
+if ls cmprep/*.png >/dev/null 2>&1; then fail "comparison report --figures svg wrote PNGs"; fi
 # the version names the library that writes the vector bytes
 "$bin" --version | grep -q '^vector: cairo [0-9]' || fail "--version does not name cairo"
 echo "vector_cli: ok"
