@@ -13,4 +13,9 @@
 
 fr_status fr_data_dir(char *buf, size_t buf_size, fr_error *err);
 
+/* given when not NULL, else fr_data_dir()/name ("fonts", "templates"), into buf: the one
+ * lookup of a data folder that an option may name instead. */
+fr_status fr_data_subdir(const char *given, const char *name, char *buf, size_t buf_size,
+                         fr_error *err);
+
 #endif

@@ -30,6 +30,11 @@ void fr_strbuf_append_char(fr_strbuf *sb, char c);
 void fr_strbuf_appendf(fr_strbuf *sb, const char *fmt, ...) FR_PRINTF(2, 3);
 /* s as a JSON string literal: quotes, backslash, control characters and DEL escaped. */
 void fr_strbuf_append_json_string(fr_strbuf *sb, const char *s);
+/* s (NULL: "") as HTML text or an attribute value in either quotes: & < > " ' escaped. The
+ * one HTML escaper (the templates' {{var}}, the report's paragraphs, the check's page). */
+void fr_strbuf_append_html(fr_strbuf *sb, const char *s);
+/* The first n_bytes of s, escaped as fr_strbuf_append_html. */
+void fr_strbuf_append_html_n(fr_strbuf *sb, const char *s, size_t n_bytes);
 /* Content as a C string ("" when empty); valid until the next append or free. */
 const char *fr_strbuf_cstr(const fr_strbuf *sb);
 /* Hand the allocation to the caller (caller frees); the buffer becomes empty. */

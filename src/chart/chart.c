@@ -8,6 +8,7 @@
 
 #include "chart_internal.h"
 #include "theme.h"
+#include "flatride/grow.h"
 #include "flatride/strbuf.h"
 
 static const fr_rgba okabe_ito[FR_PALETTE_SIZE] = {
@@ -172,15 +173,10 @@ void chart_warn(fr_chart *chart, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
-    if (chart->n_warnings == chart->cap_warnings) {
-        size_t cap = chart->cap_warnings ? chart->cap_warnings * 2 : 8;
-        char **w = realloc(chart->warnings, cap * sizeof *w);
-        if (!w) {
-            chart_nomem(chart);
-            return;
-        }
-        chart->warnings = w;
-        chart->cap_warnings = cap;
+    if (fr_grow((void **)&chart->warnings, &chart->cap_warnings, chart->n_warnings + 1,
+                sizeof *chart->warnings, 8) != FR_OK) {
+        chart_nomem(chart);
+        return;
     }
     char *copy = chart_dup_str(buf);
     if (!copy) {
@@ -240,15 +236,10 @@ fr_panel *fr_chart_add_panel(fr_chart *chart, const fr_panel_spec *spec)
     }
     if (index == 1)
         s.share_x = false;
-    if (chart->n_panels == chart->cap_panels) {
-        size_t cap = chart->cap_panels ? chart->cap_panels * 2 : 4;
-        fr_panel **pp = realloc(chart->panels, cap * sizeof *pp);
-        if (!pp) {
-            chart_nomem(chart);
-            return NULL;
-        }
-        chart->panels = pp;
-        chart->cap_panels = cap;
+    if (fr_grow((void **)&chart->panels, &chart->cap_panels, chart->n_panels + 1,
+                sizeof *chart->panels, 4) != FR_OK) {
+        chart_nomem(chart);
+        return NULL;
     }
     fr_panel *p = calloc(1, sizeof *p);
     if (!p) {
@@ -286,15 +277,9 @@ fr_status chart_usable(const fr_panel *panel)
 chart_item *chart_new_item(fr_panel *p, chart_item_kind kind, const char *label)
 {
     fr_chart *chart = p->chart;
-    if (p->n_items == p->cap_items) {
-        size_t cap = p->cap_items ? p->cap_items * 2 : 8;
-        chart_item *it = realloc(p->items, cap * sizeof *it);
-        if (!it) {
-            chart_nomem(chart);
-            return NULL;
-        }
-        p->items = it;
-        p->cap_items = cap;
+    if (fr_grow((void **)&p->items, &p->cap_items, p->n_items + 1, sizeof *p->items, 8) != FR_OK) {
+        chart_nomem(chart);
+        return NULL;
     }
     chart_item *it = &p->items[p->n_items];
     memset(it, 0, sizeof *it);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "flatride/drawgeom.h"
+#include "flatride/grow.h"
 
 void fbuf_clear(fbuf *b)
 {
@@ -23,19 +24,10 @@ void fbuf_push(fbuf *b, double x, double y)
 {
     if (b->failed)
         return;
-    if (b->n == b->cap) {
-        size_t cap = b->cap ? b->cap * 2 : 64;
-        if (cap > ((size_t)-1) / (2 * sizeof(float))) {
-            b->failed = true;
-            return;
-        }
-        float *v = realloc(b->v, cap * 2 * sizeof(float));
-        if (!v) {
-            b->failed = true;
-            return;
-        }
-        b->v = v;
-        b->cap = cap;
+    /* b->cap counts points, two floats each */
+    if (fr_grow((void **)&b->v, &b->cap, b->n + 1, 2 * sizeof *b->v, 64) != FR_OK) {
+        b->failed = true;
+        return;
     }
     b->v[2 * b->n] = (float)x;
     b->v[2 * b->n + 1] = (float)y;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "paint.h"
+#include "flatride/grow.h"
 
 fr_stroke_style line_stroke(fr_line_style line, float width_px, fr_rgba color)
 {
@@ -92,15 +93,10 @@ void obstacle_add(emit_ctx *ctx, panel_layout *pl, const fbuf *poly)
 {
     if (poly->n < 2)
         return;
-    if (pl->n_obstacles == pl->cap_obstacles) {
-        size_t cap = pl->cap_obstacles ? pl->cap_obstacles * 2 : 8;
-        fbuf *o = realloc(pl->obstacles, cap * sizeof *o);
-        if (!o) {
-            ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing the legend");
-            return;
-        }
-        pl->obstacles = o;
-        pl->cap_obstacles = cap;
+    if (fr_grow((void **)&pl->obstacles, &pl->cap_obstacles, pl->n_obstacles + 1,
+                sizeof *pl->obstacles, 8) != FR_OK) {
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing the legend");
+        return;
     }
     fbuf *dst = &pl->obstacles[pl->n_obstacles++];
     memset(dst, 0, sizeof *dst);

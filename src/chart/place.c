@@ -8,18 +8,13 @@
 #include <string.h>
 
 #include "paint.h"
+#include "flatride/grow.h"
 
 void rect_list_add(emit_ctx *ctx, rect_list *l, fr_rect_px r)
 {
-    if (l->n == l->cap) {
-        size_t cap = l->cap ? l->cap * 2 : 16;
-        fr_rect_px *p = realloc(l->r, cap * sizeof *p);
-        if (!p) {
-            ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
-            return;
-        }
-        l->r = p;
-        l->cap = cap;
+    if (fr_grow((void **)&l->r, &l->cap, l->n + 1, sizeof *l->r, 16) != FR_OK) {
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
+        return;
     }
     l->r[l->n++] = r;
 }
@@ -47,15 +42,9 @@ void place_submit(emit_ctx *ctx, panel_layout *pl, const label_req *req)
 {
     if (!req->text || req->n_spots == 0)
         return;
-    if (pl->n_reqs == pl->cap_reqs) {
-        size_t cap = pl->cap_reqs ? pl->cap_reqs * 2 : 8;
-        label_req *r = realloc(pl->reqs, cap * sizeof *r);
-        if (!r) {
-            ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
-            return;
-        }
-        pl->reqs = r;
-        pl->cap_reqs = cap;
+    if (fr_grow((void **)&pl->reqs, &pl->cap_reqs, pl->n_reqs + 1, sizeof *pl->reqs, 8) != FR_OK) {
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
+        return;
     }
     pl->reqs[pl->n_reqs++] = *req;
 }

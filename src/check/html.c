@@ -14,16 +14,7 @@
 
 void fr_check_html_escape(fr_strbuf *out, const char *text)
 {
-    for (const char *p = text ? text : ""; *p; p++) {
-        switch (*p) {
-        case '&': fr_strbuf_append(out, "&amp;"); break;
-        case '<': fr_strbuf_append(out, "&lt;"); break;
-        case '>': fr_strbuf_append(out, "&gt;"); break;
-        case '"': fr_strbuf_append(out, "&quot;"); break;
-        case '\'': fr_strbuf_append(out, "&#39;"); break;
-        default: fr_strbuf_append_char(out, *p);
-        }
-    }
+    fr_strbuf_append_html(out, text);
 }
 
 static const char *verdict_word(fr_check_verdict v)

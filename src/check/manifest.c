@@ -33,6 +33,7 @@
 #include "check_private.h"
 #include "flatride/draw.h"
 #include "flatride/fileio.h"
+#include "flatride/grow.h"
 #include "flatride/numfmt.h"
 #include "flatride/strbuf.h"
 
@@ -181,18 +182,12 @@ fr_status fr_check_manifest_put(fr_check_manifest *m, const fr_check_entry *e, f
         m->entries[i] = copy;
         return FR_OK;
     }
-    if (m->count == m->cap) {
-        size_t cap = m->cap ? m->cap * 2 : 16;
-        fr_check_entry *p = realloc(m->entries, cap * sizeof *p);
-        if (!p) {
-            free(copy.figure);
-            free(copy.vehicle);
-            free(copy.invocation);
-            free(copy.input_path);
-            return fr_error_set(err, FR_ERR_NOMEM, "manifest: out of memory");
-        }
-        m->entries = p;
-        m->cap = cap;
+    if (fr_grow((void **)&m->entries, &m->cap, m->count + 1, sizeof *m->entries, 16) != FR_OK) {
+        free(copy.figure);
+        free(copy.vehicle);
+        free(copy.invocation);
+        free(copy.input_path);
+        return fr_error_set(err, FR_ERR_NOMEM, "manifest: out of memory");
     }
     memmove(&m->entries[i + 1], &m->entries[i], (m->count - i) * sizeof *m->entries);
     m->entries[i] = copy;

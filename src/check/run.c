@@ -17,6 +17,7 @@
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/figures.h"
+#include "flatride/grow.h"
 #include "flatride/image.h"
 #include "flatride/numfmt.h"
 #include "flatride/pipeline.h"
@@ -95,14 +96,9 @@ static fr_check_image view_of(const fr_image *img)
 
 static fr_check_result *new_result(run_ctx *ctx, const char *figure, const char *vehicle)
 {
-    if (ctx->n_results == ctx->cap_results) {
-        size_t cap = ctx->cap_results ? ctx->cap_results * 2 : 64;
-        fr_check_result *p = realloc(ctx->results, cap * sizeof *p);
-        if (!p)
-            return NULL;
-        ctx->results = p;
-        ctx->cap_results = cap;
-    }
+    if (fr_grow((void **)&ctx->results, &ctx->cap_results, ctx->n_results + 1,
+                sizeof *ctx->results, 64) != FR_OK)
+        return NULL;
     fr_check_result *r = &ctx->results[ctx->n_results++];
     memset(r, 0, sizeof *r);
     copy_name(r->figure, sizeof r->figure, figure);

@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "flatride/strbuf.h"
 #include "flatride/fileio.h"
+#include "flatride/grow.h"
 #include "flatride/hash.h"
 #include "flatride/chart.h"
 #include "flatride/image.h"
@@ -182,14 +183,10 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
                                  LIST_MAX_CASES);
             break;
         }
-        if (list->n == cap) {
-            cap = cap ? 2 * cap : 16;
-            fr_check_case *p = realloc(list->cases, cap * sizeof *p);
-            if (!p) {
-                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-                break;
-            }
-            list->cases = p;
+        if (fr_grow((void **)&list->cases, &cap, list->n + 1, sizeof *list->cases, 16) !=
+            FR_OK) {
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+            break;
         }
         fr_check_case *c = &list->cases[list->n++];
         memset(c, 0, sizeof *c);

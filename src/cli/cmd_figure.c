@@ -18,6 +18,7 @@
 #include "tune.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
+#include "flatride/grow.h"
 #include "flatride/output.h"
 #include "flatride/pipeline.h"
 #include "flatride/strbuf.h"
@@ -522,14 +523,9 @@ static void note_line_inputs(session *s, int argc, char **argv)
             known = strcmp(s->line_inputs[k], specs[i]) == 0;
         if (known || !fr_vehicle_spec_is_file(specs[i]))
             continue;
-        if (s->n_line_inputs == s->cap_line_inputs) {
-            size_t cap = s->cap_line_inputs ? 2 * s->cap_line_inputs : 16;
-            char **p = realloc(s->line_inputs, cap * sizeof *p);
-            if (!p)
-                return;
-            s->line_inputs = p;
-            s->cap_line_inputs = cap;
-        }
+        if (fr_grow((void **)&s->line_inputs, &s->cap_line_inputs, s->n_line_inputs + 1,
+                    sizeof *s->line_inputs, 16) != FR_OK)
+            return;
         char *copy = fr_str_dup(specs[i]);
         if (copy)
             s->line_inputs[s->n_line_inputs++] = copy;

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "flatride/grow.h"
 #include "flatride/vehicle.h"
 
 /* An option's role as this run uses it: input or output, file or directory. A manifest and
@@ -32,15 +33,9 @@ static void add(fr_io_path **list, size_t *n, size_t *cap, bool *failed, const c
 {
     if (!path || !*path || strcmp(path, "-") == 0)
         return; /* stdin, stdout or nothing: no file to lose */
-    if (*n == *cap) {
-        size_t c = *cap ? 2 * *cap : 8;
-        fr_io_path *p = realloc(*list, c * sizeof *p);
-        if (!p) {
-            *failed = true;
-            return;
-        }
-        *list = p;
-        *cap = c;
+    if (fr_grow((void **)list, cap, *n + 1, sizeof **list, 8) != FR_OK) {
+        *failed = true;
+        return;
     }
     fr_io_path *e = &(*list)[(*n)++];
     snprintf(e->what, sizeof e->what, "%s", what);

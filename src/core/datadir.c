@@ -52,3 +52,15 @@ fr_status fr_data_dir(char *buf, size_t n, fr_error *err)
                         "cannot find flatride's data directory (fonts, templates); "
                         "set FLATRIDE_DATA_DIR");
 }
+
+fr_status fr_data_subdir(const char *given, const char *name, char *buf, size_t n, fr_error *err)
+{
+    if (given)
+        return take(buf, n, given, err);
+    char dir[PATH_MAX];
+    if (fr_data_dir(dir, sizeof dir, err) != FR_OK)
+        return err->status;
+    if ((size_t)snprintf(buf, n, "%s/%s", dir, name) >= n)
+        return fr_error_set(err, FR_ERR_LIMIT, "data directory path too long: %s/%s", dir, name);
+    return FR_OK;
+}

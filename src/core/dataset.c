@@ -9,20 +9,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/grow.h"
 #include "flatride/numfmt.h"
 
 /* Grow an array of `elem` bytes to hold one more than *count; false when out of memory. */
 static bool grow(void **items, size_t *cap, size_t count, size_t elem)
 {
-    if (count < *cap)
-        return true;
-    size_t ncap = *cap ? *cap * 2 : 8;
-    void *p = realloc(*items, ncap * elem);
-    if (!p)
-        return false;
-    *items = p;
-    *cap = ncap;
-    return true;
+    return fr_grow(items, cap, count + 1, elem, 8) == FR_OK;
 }
 
 static fr_status fail(fr_dataset *ds, fr_status st, const char *fmt, ...) FR_PRINTF(3, 4);

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #define _GNU_SOURCE /* flock; fopencookie, so that a failed write's errno is kept */
 #include "flatride/fileio.h"
+#include "flatride/grow.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -358,14 +359,11 @@ static fr_status read_file(const char *path, size_t max_bytes, bool regular_only
                 return fr_error_set(err, FR_ERR_LIMIT, "%s: larger than %zu bytes", path,
                                     max_bytes);
             }
-            char *p = realloc(buf, cap * 2);
-            if (!p) {
+            if (fr_grow((void **)&buf, &cap, len + 2, 1, cap) != FR_OK) {
                 free(buf);
                 fclose(f);
                 return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
             }
-            buf = p;
-            cap *= 2;
         }
         size_t got = fread(buf + len, 1, cap - 1 - len, f);
         len += got;

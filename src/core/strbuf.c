@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/grow.h"
+
 void fr_strbuf_free(fr_strbuf *sb)
 {
     free(sb->data);
@@ -28,19 +30,10 @@ bool fr_strbuf_reserve(fr_strbuf *sb, size_t extra)
         sb->failed = true;
         return false;
     }
-    size_t need = sb->len + extra + 1;
-    if (need <= sb->cap)
-        return true;
-    size_t cap = sb->cap ? sb->cap : 64;
-    while (cap < need)
-        cap = cap > SIZE_MAX / 2 ? need : cap * 2;
-    char *p = realloc(sb->data, cap);
-    if (!p) {
+    if (fr_grow((void **)&sb->data, &sb->cap, sb->len + extra + 1, 1, 64) != FR_OK) {
         sb->failed = true;
         return false;
     }
-    sb->data = p;
-    sb->cap = cap;
     return true;
 }
 
@@ -101,6 +94,34 @@ void fr_strbuf_append_json_string(fr_strbuf *sb, const char *s)
         }
     }
     fr_strbuf_append_char(sb, '"');
+}
+
+void fr_strbuf_append_html_n(fr_strbuf *sb, const char *s, size_t n_bytes)
+{
+    const char *run = s, *end = s + n_bytes;
+    for (const char *p = s; p < end; p++) {
+        const char *rep = NULL;
+        switch (*p) {
+        case '&': rep = "&amp;"; break;
+        case '<': rep = "&lt;"; break;
+        case '>': rep = "&gt;"; break;
+        case '"': rep = "&quot;"; break;
+        case '\'': rep = "&#39;"; break;
+        default: break;
+        }
+        if (rep) {
+            fr_strbuf_append_n(sb, run, (size_t)(p - run));
+            fr_strbuf_append(sb, rep);
+            run = p + 1;
+        }
+    }
+    fr_strbuf_append_n(sb, run, (size_t)(end - run));
+}
+
+void fr_strbuf_append_html(fr_strbuf *sb, const char *s)
+{
+    s = s ? s : "";
+    fr_strbuf_append_html_n(sb, s, strlen(s));
 }
 
 const char *fr_strbuf_cstr(const fr_strbuf *sb)

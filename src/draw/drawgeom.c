@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "flatride/drawgeom.h"
+#include "flatride/grow.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -86,18 +87,7 @@ static bool reserve(double **buf, size_t *cap, size_t points)
 {
     if (points > SIZE_MAX / 2 / sizeof(double))
         return false;
-    size_t need = 2 * points;
-    if (need <= *cap)
-        return true;
-    size_t c = *cap ? *cap : 128;
-    while (c < need)
-        c *= 2;
-    double *p = realloc(*buf, c * sizeof *p);
-    if (!p)
-        return false;
-    *buf = p;
-    *cap = c;
-    return true;
+    return fr_grow((void **)buf, cap, 2 * points, sizeof **buf, 128) == FR_OK;
 }
 
 bool fr_clip_polygon(const double lim[4], double **buf, size_t *cap_buf, double **spare,

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "flatride/draw.h"
+#include "flatride/grow.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -58,24 +59,12 @@ void fr_drawlist_destroy(fr_drawlist *dl)
 
 static bool grow(fr_drawlist *dl, void **buf, size_t *cap, size_t need, size_t elem)
 {
-    if (need <= *cap)
-        return true;
-    size_t c = *cap ? *cap : 64;
-    while (c < need) {
-        if (c > ((size_t)-1) / 2 / elem) {
-            fr_error_set(&dl->err, FR_ERR_LIMIT, "display list too large");
-            return false;
-        }
-        c *= 2;
-    }
-    void *p = realloc(*buf, c * elem);
-    if (!p) {
-        fr_error_set(&dl->err, FR_ERR_NOMEM, "out of memory in display list");
-        return false;
-    }
-    *buf = p;
-    *cap = c;
-    return true;
+    fr_status st = fr_grow(buf, cap, need, elem, 64);
+    if (st == FR_ERR_LIMIT)
+        fr_error_set(&dl->err, st, "display list too large");
+    else if (st != FR_OK)
+        fr_error_set(&dl->err, st, "out of memory in display list");
+    return st == FR_OK;
 }
 
 static stored_cmd *push(fr_drawlist *dl, fr_draw_kind kind, const float *xy, size_t n,

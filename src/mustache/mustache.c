@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/grow.h"
 #include "flatride/mustache.h"
 #include "flatride/numfmt.h"
 #include "mustache_parse.h"
@@ -52,14 +53,9 @@ static fr_status push_ctx(renderer *r, const fr_mval *v, const mu_template *t, i
     if (r->n_stack >= RENDER_MAX_STACK)
         return fr_error_set_at(r->err, FR_ERR_LIMIT, t->name, line,
                                "context nested deeper than %d", RENDER_MAX_STACK);
-    if (r->n_stack == r->cap_stack) {
-        size_t cap = r->cap_stack ? r->cap_stack * 2 : 16;
-        const fr_mval **s = realloc(r->stack, cap * sizeof *s);
-        if (!s)
-            return nomem(r);
-        r->stack = s;
-        r->cap_stack = cap;
-    }
+    if (fr_grow((void **)&r->stack, &r->cap_stack, r->n_stack + 1, sizeof *r->stack, 16) !=
+        FR_OK)
+        return nomem(r);
     r->stack[r->n_stack++] = v;
     return FR_OK;
 }
@@ -111,28 +107,6 @@ static bool truthy(const fr_mval *v)
     }
 }
 
-static void append_escaped(fr_strbuf *out, const char *s)
-{
-    const char *run = s;
-    for (; *s; s++) {
-        const char *rep = NULL;
-        switch (*s) {
-        case '&': rep = "&amp;"; break;
-        case '<': rep = "&lt;"; break;
-        case '>': rep = "&gt;"; break;
-        case '"': rep = "&quot;"; break;
-        case '\'': rep = "&#39;"; break;
-        default: break;
-        }
-        if (rep) {
-            fr_strbuf_append_n(out, run, (size_t)(s - run));
-            fr_strbuf_append(out, rep);
-            run = s + 1;
-        }
-    }
-    fr_strbuf_append_n(out, run, (size_t)(s - run));
-}
-
 static void append_value(fr_strbuf *out, const fr_mval *v, bool escape)
 {
     char num[64];
@@ -158,7 +132,7 @@ static void append_value(fr_strbuf *out, const fr_mval *v, bool escape)
         return;
     }
     if (escape)
-        append_escaped(out, s);
+        fr_strbuf_append_html(out, s);
     else
         fr_strbuf_append(out, s);
 }

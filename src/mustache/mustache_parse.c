@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/grow.h"
 #include "flatride/mustache.h"
 
 enum { DELIM_MAX = 16 };
@@ -52,16 +53,9 @@ void mu_template_free(mu_template *tpl)
 static mu_node *push_node(parser *p, mu_kind kind, int line)
 {
     mu_template *t = p->tpl;
-    if (t->n_nodes == t->cap_nodes) {
-        size_t cap = t->cap_nodes ? t->cap_nodes * 2 : 32;
-        if (cap > SIZE_MAX / sizeof(mu_node))
-            return NULL;
-        mu_node *n = realloc(t->nodes, cap * sizeof *n);
-        if (!n)
-            return NULL;
-        t->nodes = n;
-        t->cap_nodes = cap;
-    }
+    if (fr_grow((void **)&t->nodes, &t->cap_nodes, t->n_nodes + 1, sizeof *t->nodes, 32) !=
+        FR_OK)
+        return NULL;
     mu_node *n = &t->nodes[t->n_nodes++];
     *n = (mu_node){.kind = kind, .line = line};
     return n;

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/grow.h"
 #include "flatride/mustache.h"
 
 typedef struct mval_pair {
@@ -98,17 +99,7 @@ void fr_mval_destroy(fr_mval *v)
 /* Room for one more item or pair. */
 static bool grow(fr_mval *v, size_t elem_size, void **array)
 {
-    if (v->n < v->cap)
-        return true;
-    size_t cap = v->cap ? v->cap * 2 : 8;
-    if (cap > SIZE_MAX / elem_size)
-        return false;
-    void *p = realloc(*array, cap * elem_size);
-    if (!p)
-        return false;
-    *array = p;
-    v->cap = cap;
-    return true;
+    return fr_grow(array, &v->cap, v->n + 1, elem_size, 8) == FR_OK;
 }
 
 static fr_status fail(fr_mval *container, fr_mval *v, fr_status status)

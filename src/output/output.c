@@ -62,10 +62,9 @@ static fr_status open_vector(fr_output *o, fr_error *err)
         o->date[0] = '\0';
     const fr_fontset *fs = o->renderer ? fr_renderer_fontset(o->renderer) : NULL;
     if (!fs) {
-        char dir[4096], fonts_dir[4200];
-        if (fr_data_dir(dir, sizeof dir, err) != FR_OK)
+        char fonts_dir[4096];
+        if (fr_data_subdir(NULL, "fonts", fonts_dir, sizeof fonts_dir, err) != FR_OK)
             return err->status;
-        snprintf(fonts_dir, sizeof fonts_dir, "%s/fonts", dir);
         if (!(o->fonts = fr_fontset_load(fonts_dir, err)))
             return err->status;
         fs = o->fonts;

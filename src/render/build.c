@@ -3,6 +3,7 @@
 #include "shaders.h"
 
 #include "flatride/drawgeom.h"
+#include "flatride/grow.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -29,19 +30,11 @@ void rbuild_free(rbuild *b)
 
 static fr_status grow(void **buf, size_t *cap, size_t need, size_t elem, fr_error *err)
 {
-    if (need <= *cap)
-        return FR_OK;
-    size_t c = *cap ? *cap : 1024;
-    while (c < need) {
-        if (c > SIZE_MAX / 2 / elem)
-            return fr_error_set(err, FR_ERR_LIMIT, "render: geometry too large");
-        c *= 2;
-    }
-    void *p = realloc(*buf, c * elem);
-    if (!p)
-        return fr_error_set(err, FR_ERR_NOMEM, "render: out of memory for geometry");
-    *buf = p;
-    *cap = c;
+    fr_status st = fr_grow(buf, cap, need, elem, 1024);
+    if (st == FR_ERR_LIMIT)
+        return fr_error_set(err, st, "render: geometry too large");
+    if (st != FR_OK)
+        return fr_error_set(err, st, "render: out of memory for geometry");
     return FR_OK;
 }
 

@@ -240,15 +240,11 @@ fr_renderer *fr_renderer_create(const fr_renderer_options *opts, fr_error *err)
         fr_error_set(err, FR_ERR_NOMEM, "out of memory for the renderer");
         return NULL;
     }
-    char dir[4096];
-    const char *fonts_dir = opts ? opts->fonts_dir : NULL;
-    if (!fonts_dir) {
-        if (fr_data_dir(dir, sizeof dir - 8, err) != FR_OK) {
-            free(r);
-            return NULL;
-        }
-        strcat(dir, "/fonts");
-        fonts_dir = dir;
+    char fonts_dir[4096];
+    if (fr_data_subdir(opts ? opts->fonts_dir : NULL, "fonts", fonts_dir, sizeof fonts_dir,
+                       err) != FR_OK) {
+        free(r);
+        return NULL;
     }
     r->fonts = fr_fontset_load(fonts_dir, err);
     if (!r->fonts || fr_atlas_init(&r->atlas, err) != FR_OK) {

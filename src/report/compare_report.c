@@ -223,14 +223,9 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                    strncmp(fr_vehicle_source(o->base), "builtin:", 8) != 0);
     bool svg = o->figures == FR_REPORT_FIGURES_SVG;
     char templates_dir[4096];
-    if (o->templates_dir) {
-        snprintf(templates_dir, sizeof templates_dir, "%s", o->templates_dir);
-    } else {
-        char data[4000];
-        if (fr_data_dir(data, sizeof data, err) != FR_OK)
-            return err->status;
-        snprintf(templates_dir, sizeof templates_dir, "%s/templates", data);
-    }
+    if (fr_data_subdir(o->templates_dir, "templates", templates_dir, sizeof templates_dir,
+                       err) != FR_OK)
+        return err->status;
     char date[11];
     if (o->date)
         snprintf(date, sizeof date, "%s", o->date);

@@ -863,14 +863,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     for (size_t n = strlen(out_dir); n > 1 && out_dir[n - 1] == '/'; n--)
         out_dir[n - 1] = '\0'; /* "out/report/" names the same directory */
     char templates_dir[4096];
-    if (o->templates_dir) {
-        snprintf(templates_dir, sizeof templates_dir, "%s", o->templates_dir);
-    } else {
-        char data[4000];
-        if (fr_data_dir(data, sizeof data, err) != FR_OK)
-            return err->status;
-        snprintf(templates_dir, sizeof templates_dir, "%s/templates", data);
-    }
+    if (fr_data_subdir(o->templates_dir, "templates", templates_dir, sizeof templates_dir,
+                       err) != FR_OK)
+        return err->status;
     if (rp_check_section_list("--sections", o->sections, err) != FR_OK ||
         rp_check_section_list("--skip", o->skip_sections, err) != FR_OK)
         return err->status;

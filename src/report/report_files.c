@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "flatride/grow.h"
 #include "flatride/strbuf.h"
 #include "flatride/fileio.h"
 #include "flatride/hash.h"
@@ -51,16 +52,10 @@ fr_status rp_files_put(const char *root, const char *rel, const void *data, size
 
 fr_status rp_files_record(rp_files *f, rp_file *entry, fr_error *err)
 {
-    if (f->n == f->cap) {
-        size_t cap = f->cap ? f->cap * 2 : 32;
-        rp_file *p = realloc(f->files, cap * sizeof *p);
-        if (!p) {
-            free(entry->path);
-            *entry = (rp_file){0};
-            return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-        }
-        f->files = p;
-        f->cap = cap;
+    if (fr_grow((void **)&f->files, &f->cap, f->n + 1, sizeof *f->files, 32) != FR_OK) {
+        free(entry->path);
+        *entry = (rp_file){0};
+        return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     f->files[f->n++] = *entry;
     *entry = (rp_file){0};

@@ -184,22 +184,20 @@ void rp_pretty_symbols(const char *in, char *out, size_t n)
 void rp_para_html(const char *text, fr_strbuf *out)
 {
     bool math = false;
-    for (const char *p = text ? text : ""; *p; p++) {
-        if (*p == RP_MATH_OPEN[0] || *p == RP_MATH_CLOSE[0]) {
-            math = *p == RP_MATH_OPEN[0];
+    const char *run = text ? text : "", *p = run;
+    for (; *p; p++) {
+        if (*p != RP_MATH_OPEN[0] && *p != RP_MATH_CLOSE[0])
             continue;
-        }
-        if (math) {
-            fr_strbuf_append_char(out, *p);
-            continue;
-        }
-        switch (*p) {
-        case '&': fr_strbuf_append(out, "&amp;"); break;
-        case '<': fr_strbuf_append(out, "&lt;"); break;
-        case '>': fr_strbuf_append(out, "&gt;"); break;
-        case '"': fr_strbuf_append(out, "&quot;"); break;
-        case '\'': fr_strbuf_append(out, "&#39;"); break;
-        default: fr_strbuf_append_char(out, *p);
-        }
+        /* a run of text is escaped; a run of markup between the markers is copied */
+        if (math)
+            fr_strbuf_append_n(out, run, (size_t)(p - run));
+        else
+            fr_strbuf_append_html_n(out, run, (size_t)(p - run));
+        math = *p == RP_MATH_OPEN[0];
+        run = p + 1;
     }
+    if (math)
+        fr_strbuf_append_n(out, run, (size_t)(p - run));
+    else
+        fr_strbuf_append_html_n(out, run, (size_t)(p - run));
 }

@@ -7,23 +7,16 @@
 #include <string.h>
 
 #include "flatride/drawgeom.h"
+#include "flatride/grow.h"
 #include "vector_internal.h"
 
 static fr_status grow(void **buf, size_t *cap, size_t need, size_t elem, fr_error *err)
 {
-    if (need <= *cap)
-        return FR_OK;
-    size_t c = *cap ? *cap : 256;
-    while (c < need) {
-        if (c > SIZE_MAX / 2 / elem)
-            return fr_error_set(err, FR_ERR_LIMIT, "vector: path too large");
-        c *= 2;
-    }
-    void *p = realloc(*buf, c * elem);
-    if (!p)
-        return fr_error_set(err, FR_ERR_NOMEM, "vector: out of memory");
-    *buf = p;
-    *cap = c;
+    fr_status st = fr_grow(buf, cap, need, elem, 256);
+    if (st == FR_ERR_LIMIT)
+        return fr_error_set(err, st, "vector: path too large");
+    if (st != FR_OK)
+        return fr_error_set(err, st, "vector: out of memory");
     return FR_OK;
 }
 
