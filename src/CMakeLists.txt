@@ -17,6 +17,7 @@ find_package(Threads REQUIRED)
 # in src/<dir> (dir defaults to name), or from the listed FILES of that directory only.
 function(flatride_area name)
   cmake_parse_arguments(A "" "DIR" "DEPS;FILES" ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY FLATRIDE_AREAS ${name})
   if(NOT A_DIR)
     set(A_DIR ${name})
   endif()
@@ -76,23 +77,40 @@ foreach(f IN LISTS check_all)
   endif()
 endforeach()
 
-# The direction of the layers, checked at configure time: a library below must not link one
-# above it (or the parser a physics library must do without).
-function(flatride_forbid target)
-  get_target_property(direct ${target} LINK_LIBRARIES)
-  foreach(bad IN LISTS ARGN)
-    if(bad IN_LIST direct)
-      message(FATAL_ERROR "${target} must not link ${bad} (see the layer graph in src/CMakeLists.txt)")
-    endif()
-  endforeach()
-endfunction()
-flatride_forbid(fr_model PkgConfig::FR_INIH fr_vehicle fr_figures fr_chart fr_render)
-# The reader may use the models (a damping rule, say); the models never use the reader.
-flatride_forbid(fr_vehicle fr_figures fr_chart fr_render)
-flatride_forbid(fr_image fr_draw fr_render fr_chart)
-flatride_forbid(fr_draw fr_render fr_chart fr_text)
-flatride_forbid(fr_mustache fr_report fr_figures fr_model fr_vehicle fr_render)
-flatride_forbid(fr_compare fr_render fr_pipeline fr_figures fr_chart)
+# The direction of the layers, checked at configure time (cmake/FlatrideLayers.cmake): a
+# library links, directly or through others, only libraries of a lower layer, and includes
+# only its own and lower layers' public headers. Siblings of one layer (the models and the
+# template engine, the renderer and the vector writer) use neither each other nor each other's
+# headers.
+set(FLATRIDE_LAYER_core 0)
+foreach(a image model mustache)
+  set(FLATRIDE_LAYER_${a} 1)
+endforeach()
+# draw takes the image side limit (a constant) from image.h; text its style types from draw.h;
+# the reader may use the models (a damping rule, say), the models never use the reader.
+foreach(a draw vehicle)
+  set(FLATRIDE_LAYER_${a} 2)
+endforeach()
+foreach(a text compare)
+  set(FLATRIDE_LAYER_${a} 3)
+endforeach()
+foreach(a chart render vector)
+  set(FLATRIDE_LAYER_${a} 4)
+endforeach()
+foreach(a output figures)
+  set(FLATRIDE_LAYER_${a} 5)
+endforeach()
+set(FLATRIDE_LAYER_pipeline 6)
+foreach(a report study check)
+  set(FLATRIDE_LAYER_${a} 7)
+endforeach()
+# The physics must do without the INI parser, through any path.
+set(FLATRIDE_FORBID_model PkgConfig::FR_INIH)
+# Known and waiting for its fix: the model headers take unit constants from the vehicle
+# reader's units.h (the constants belong in core).
+set(FLATRIDE_LAYER_EXCEPTIONS model:units.h)
+include(${CMAKE_SOURCE_DIR}/cmake/FlatrideLayers.cmake)
+flatride_layers_check()
 
 add_executable(flatride ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.c)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c)
