@@ -433,7 +433,10 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     char anchor[64];
     snprintf(anchor, sizeof anchor, "sec-%s", sd->id);
     fr_mval_set_string(sec, "anchor", anchor);
-    return fr_mval_append(sections, sec);
+    /* the mval calls say only a status: the message is the report's */
+    if (fr_mval_append(sections, sec) != FR_OK)
+        return fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");
+    return FR_OK;
 }
 
 /* Rows of a table that fit on one slide in the dense style. */

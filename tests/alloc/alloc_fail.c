@@ -3,6 +3,7 @@
  * of live blocks, guarded by one mutex (the report's writer thread allocates too). */
 #include "alloc_fail.h"
 
+#include <errno.h>
 #include <execinfo.h>
 #include <pthread.h>
 #include <stdint.h>
@@ -17,6 +18,8 @@ void *__wrap_calloc(size_t n, size_t size);
 void *__wrap_realloc(void *p, size_t n);
 char *__wrap_strdup(const char *s);
 void __wrap_free(void *p);
+int __real_posix_memalign(void **p, size_t alignment, size_t n);
+int __wrap_posix_memalign(void **p, size_t alignment, size_t n);
 
 extern char __executable_start; /* the linker's: where the (PIE) executable is loaded */
 
@@ -174,6 +177,19 @@ void *__wrap_realloc(void *old, size_t n)
     }
     pthread_mutex_unlock(&lock);
     return p;
+}
+
+int __wrap_posix_memalign(void **out, size_t alignment, size_t n)
+{
+    pthread_mutex_lock(&lock);
+    int rc = ENOMEM;
+    if (may_allocate()) {
+        rc = __real_posix_memalign(out, alignment, n);
+        if (rc == 0)
+            track(*out, n, __builtin_return_address(0));
+    }
+    pthread_mutex_unlock(&lock);
+    return rc;
 }
 
 char *__wrap_strdup(const char *s)

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Allocation fault injection for tests (as SQLite's test harness does): linked with
- * -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=free, every allocation
+ * -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=free,
+ * --wrap=posix_memalign, every allocation
  * the project's code makes goes through a counter; the Nth can be made to fail. Blocks
  * allocated while tracking are remembered, so that the ones still live afterwards (leaks)
  * can be counted and their call sites printed. Allocations inside shared libraries (FreeType,

@@ -1,11 +1,16 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Every out-of-memory path of three jobs, one allocation at a time (as SQLite's tests do):
- * reading a vehicle file, building a figure's chart into a display list (no GL), and
- * assembling a report page (its data and the Mustache render). A counted run gives N, the
+ * Every out-of-memory path of the jobs, one allocation at a time (as SQLite's tests do):
+ * reading a vehicle file, building a figure's chart into a display list (no GL), assembling a
+ * report page (its data and the Mustache render), a figure through each backend (a renderer
+ * of its own: the GL build, the image pool, the PNG encoder; cairo's SVG and PDF), and a
+ * report with figures (its model thread and writer threads). A counted run gives N, the
  * allocations the job makes; then for each n = 1..N a forked child runs the job with the nth
  * allocation failing and must return an error status with a message, free everything it
- * allocated and not crash (a crash, hang, success or leak fails the test and names n).
+ * allocated and not crash (a crash, hang, success or leak fails the test and names n). The two
+ * jobs that start GL in every child (tens of ms each) fail every kth allocation instead, k
+ * spreading about a hundred children over all N (FR_ALLOC_MAX_CHILDREN=M: at most M children
+ * for every job; FR_ALLOC_ALL=1: each allocation of every job).
  */
 #include <setjmp.h>
 #include <stdbool.h>
@@ -17,12 +22,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <cairo.h>
+
 #include "alloc/alloc_fail.h"
 #include "flatride/datadir.h"
 #include "flatride/dataset.h"
 #include "flatride/draw.h"
 #include "flatride/fileio.h"
 #include "flatride/figures.h"
+#include "flatride/output.h"
 #include "flatride/pipeline.h"
 #include "flatride/report.h"
 #include "flatride/strbuf.h"
@@ -44,6 +52,8 @@ typedef struct job {
     job_fn run;
     same_output_fn same_output;
     void *ctx;
+    bool threaded; /* allocations on several threads: their order, and N, vary a little */
+    long max_children; /* 0: FR_ALLOC_MAX_CHILDREN; less for a job that starts GL each time */
 } job;
 
 enum { CHILD_OK = 0, CHILD_SUCCEEDED = 1, CHILD_LEAKED = 2, CHILD_NO_FAILURE = 3,
@@ -68,7 +78,10 @@ static int run_child(const job *j, long n)
     fr_status st = j->run(j->ctx, &e);
     alloc_track_end();
     if (!alloc_failure_happened())
-        return CHILD_NO_FAILURE;
+        return j->threaded && st == FR_OK && j->same_output && j->same_output(j->ctx) &&
+                       alloc_leaks(NULL) == 0
+                   ? CHILD_OK /* n beyond this run's count */
+                   : CHILD_NO_FAILURE;
     if (st == FR_OK && j->same_output && j->same_output(j->ctx) && alloc_leaks(NULL) == 0)
         return CHILD_OK; /* absorbed by a fallback, same output */
     int verdict = st == FR_OK ? CHILD_SUCCEEDED : !e.message[0] ? CHILD_NO_MESSAGE
@@ -101,7 +114,11 @@ static int exercise(const job *j)
     int bad = 0;
     const char *what[] = {"ok", "succeeded anyway", "leaked", "no allocation failed",
                           "no error message", "hung"};
-    for (long n = 1; n <= total; n++) {
+    long most = getenv("FR_ALLOC_MAX_CHILDREN") ? atol(getenv("FR_ALLOC_MAX_CHILDREN")) : 0;
+    if (j->max_children > 0 && (most < 1 || j->max_children < most))
+        most = j->max_children;
+    long stride = getenv("FR_ALLOC_ALL") || most < 1 || total <= most ? 1 : (total + most - 1) / most;
+    for (long n = 1; n <= total; n += stride) {
         fflush(NULL);
         pid_t pid = fork();
         assert_true(pid >= 0);
@@ -119,7 +136,11 @@ static int exercise(const job *j)
             fprintf(stderr, "%s: allocation %ld of %ld failing: %s\n", name, n, total,
                     WEXITSTATUS(status) < 6 ? what[WEXITSTATUS(status)] : "exit status");
     }
-    printf("%s: %ld allocations, each failed once: %d bad\n", name, total, bad);
+    if (stride == 1)
+        printf("%s: %ld allocations, each failed once: %d bad\n", name, total, bad);
+    else
+        printf("%s: %ld allocations, every %ldth failed once: %d bad\n", name, total, stride,
+               bad);
     return bad;
 }
 
@@ -147,7 +168,7 @@ static void vehicle_reader(void **state)
     assert_non_null(src);
     char path[4096];
     snprintf(path, sizeof path, "%s/tests/report/cars/imperial_saloon.ini", src);
-    job j = {"vehicle file", vehicle_job, NULL, path};
+    job j = {"vehicle file", vehicle_job, NULL, path, false, 0};
     assert_int_equal(exercise(&j), 0);
 }
 
@@ -201,7 +222,7 @@ static void chart_build(void **state)
         assert_non_null(c.def);
         char name[64];
         snprintf(name, sizeof name, "chart %s", figures[i][0]);
-        job j = {name, chart_job, NULL, &c};
+        job j = {name, chart_job, NULL, &c, false, 0};
         bad += exercise(&j);
         fr_vehicle_destroy(v);
     }
@@ -263,7 +284,114 @@ static void report_page(void **state)
     r.reference = read_page(r.opts.output_dir, &r.reference_len);
     assert_non_null(r.reference);
     assert_true(r.reference_len > 1000);
-    job j = {"report page", report_job, report_same_output, &r};
+    job j = {"report page", report_job, report_same_output, &r, false, 0};
+    int bad = exercise(&j);
+    free(r.reference);
+    fr_vehicle_destroy(v);
+    assert_int_equal(bad, 0);
+}
+
+/* ---- one figure through each backend, with a renderer (or fonts) of its own ---- */
+
+typedef struct figure_ctx {
+    const fr_vehicle *vehicle;
+    const fr_figure_def *def;
+    fr_output_format format;
+    uint8_t *reference; /* the bytes of a run without failures (untracked) */
+    size_t reference_len;
+    bool same;          /* the last run wrote the reference's bytes */
+} figure_ctx;
+
+static fr_status figure_job(void *ctx, fr_error *err)
+{
+    figure_ctx *c = ctx;
+    c->same = false;
+    fr_output *o = fr_output_open(c->format, NULL, err);
+    if (!o)
+        return err->status;
+    fr_item_request req = {.def = c->def, .vehicle = c->vehicle, .width_lpx = 800,
+                           .height_lpx = 500};
+    fr_drawlist *dl = NULL;
+    fr_dataset *data = NULL;
+    fr_output_page *page = NULL;
+    uint8_t *bytes = NULL;
+    size_t n_bytes = 0;
+    fr_status st = fr_item_layout(fr_output_fontset(o), &req, &dl, &data, NULL, NULL, NULL, err);
+    if (st == FR_OK)
+        st = fr_output_draw(o, dl, NULL, &page, err);
+    if (st == FR_OK)
+        st = fr_output_page_encode(page, &bytes, &n_bytes, err);
+    if (st == FR_OK && !c->reference) {
+        c->reference = bytes; /* the first run's, before any tracking */
+        c->reference_len = n_bytes;
+        bytes = NULL;
+    }
+    c->same = st == FR_OK && n_bytes == c->reference_len &&
+              (!bytes || memcmp(bytes, c->reference, n_bytes) == 0);
+    free(bytes);
+    fr_output_page_free(page);
+    fr_drawlist_destroy(dl);
+    fr_dataset_destroy(data);
+    fr_output_close(o);
+    /* cairo keeps font faces in its caches after the writer lets go (vector_fonts.c): release
+     * them, so that what is left is what the project leaked */
+    if (c->format != FR_OUTPUT_PNG)
+        cairo_debug_reset_static_data();
+    return st;
+}
+
+/* The program cache and huge pages are optional: without them the bytes are the same. */
+static bool figure_same_output(void *ctx)
+{
+    return ((const figure_ctx *)ctx)->same;
+}
+
+static void figure_backends(void **state)
+{
+    (void)state;
+    fr_error e;
+    fr_error_clear(&e);
+    fr_vehicle *v = fr_vehicle_load_builtin("course", &e);
+    assert_non_null(v);
+    const fr_output_format formats[] = {FR_OUTPUT_PNG, FR_OUTPUT_SVG, FR_OUTPUT_PDF};
+    int bad = 0;
+    for (size_t i = 0; i < 3; i++) {
+        figure_ctx c = {v, fr_catalogue_find("gain"), formats[i], NULL, 0, false};
+        assert_non_null(c.def);
+        char name[64];
+        snprintf(name, sizeof name, "%s figure", fr_output_ext(formats[i]));
+        /* a PNG child makes a GL context (tens of ms): every other allocation of it */
+        job j = {name, figure_job, figure_same_output, &c, false,
+                 formats[i] == FR_OUTPUT_PNG ? 110 : 0};
+        bad += exercise(&j);
+        free(c.reference);
+    }
+    fr_vehicle_destroy(v);
+    assert_int_equal(bad, 0);
+}
+
+/* ---- a report with figures: the model thread, the renderer, the writer threads ---- */
+
+static void report_figures(void **state)
+{
+    (void)state;
+    const char *src = getenv("FLATRIDE_SOURCE_DIR");
+    assert_non_null(src);
+    char templates[4096];
+    snprintf(templates, sizeof templates, "%s/templates", src);
+    fr_error e;
+    fr_error_clear(&e);
+    fr_vehicle *v = fr_vehicle_load_builtin("course", &e);
+    assert_non_null(v);
+    /* one section with a few figures, written by the writer threads (not self-contained) */
+    report_ctx r = {.opts = {.vehicle = v, .templates_dir = templates,
+                             .output_dir = "alloc_report_figures", .quiet = true,
+                             .date = "2026-01-01", .sections = "imbalance"}};
+    assert_int_equal(report_job(&r, &e), FR_OK);
+    r.reference = read_page(r.opts.output_dir, &r.reference_len);
+    assert_non_null(r.reference);
+    /* a child renders a report section (GL context, threads): about 80 of them */
+    job j = {"report figures", report_job, report_same_output, &r, true, 80};
     int bad = exercise(&j);
     free(r.reference);
     fr_vehicle_destroy(v);
@@ -276,7 +404,12 @@ int main(void)
         cmocka_unit_test(vehicle_reader),
         cmocka_unit_test(chart_build),
         cmocka_unit_test(report_page),
+        cmocka_unit_test(figure_backends),
+        cmocka_unit_test(report_figures),
     };
+    /* llvmpipe without its rasterizer threads: a child forked from a process that has used
+     * GL (the counted run) then never waits for a thread it did not inherit */
+    setenv("LP_NUM_THREADS", "0", 1);
     if (getenv("FR_ALLOC_ONLY")) /* one job by its test name, when looking into a failure */
         cmocka_set_test_filter(getenv("FR_ALLOC_ONLY"));
     return cmocka_run_group_tests(tests, NULL, NULL);
