@@ -395,6 +395,16 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         fr_mval_destroy(notes);
         return fr_error_set(err, st, "%s", ierr.message);
     }
+    /* An item that could not be added would leave a section that looks empty (and is then
+     * dropped with the failure): out of memory is the report's failure, not a missing item. */
+    if (fr_mval_failed(sec) || fr_mval_failed(items) || fr_mval_failed(refs) ||
+        fr_mval_failed(notes)) {
+        fr_mval_destroy(sec);
+        fr_mval_destroy(items);
+        fr_mval_destroy(refs);
+        fr_mval_destroy(notes);
+        return fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");
+    }
     bool empty = !has_worked && fr_mval_length(items) == 0;
     fr_mval_set_bool(sec, "has_refs", fr_mval_length(refs) > 0);
     fr_mval_set_bool(sec, "has_bullets", fr_mval_length(fr_mval_get(sec, "bullets")) > 0);

@@ -467,6 +467,8 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
                            bytes, n_bytes, &href, err);
             b->stats.encode_ms += fr_clock_ms() - t2;
         }
+        if (st == FR_OK && (href.failed || csv_link.failed)) /* a page without its links */
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         if (st == FR_OK) {
             b->n_figures++;
             b->stats.n_figures++;
