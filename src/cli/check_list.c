@@ -11,6 +11,7 @@
 #include "flatride/spell.h"
 #include "flatride/strbuf.h"
 #include "flatride/fileio.h"
+#include "flatride/grow.h"
 #include "flatride/hash.h"
 #include "flatride/chart.h"
 #include "flatride/image.h"
@@ -331,7 +332,7 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
         free(text);
         return fr_error_set(err, FR_ERR_INPUT, "%s: NUL byte in a check list", path);
     }
-    size_t cap = 0;
+    size_t cap = 0, sets_cap = 0;
     fr_status st = FR_OK;
     int line_no = 0;
     for (char *line = text, *next; st == FR_OK && line && *line; line = next) {
@@ -352,20 +353,12 @@ fr_status fr_cli_check_list_load(const char *path, fr_cli_check_list *list, fr_e
                                  LIST_MAX_CASES);
             break;
         }
-        if (list->n == cap) {
-            cap = cap ? 2 * cap : 16;
-            fr_check_case *p = realloc(list->cases, cap * sizeof *p);
-            if (!p) {
-                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-                break;
-            }
-            list->cases = p;
-            fr_cli_vehicle_set **q = realloc(list->sets, cap * sizeof *q);
-            if (!q) {
-                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-                break;
-            }
-            list->sets = q;
+        if (fr_grow((void **)&list->cases, &cap, list->n + 1, sizeof *list->cases, 16) !=
+                FR_OK ||
+            fr_grow((void **)&list->sets, &sets_cap, list->n + 1, sizeof *list->sets, 16) !=
+                FR_OK) {
+            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+            break;
         }
         fr_check_case *c = &list->cases[list->n];
         list->sets[list->n++] = NULL;

@@ -16,11 +16,12 @@
 #include "flatride/hash.h"
 #include "flatride/image.h"
 #include "flatride/render.h"
-#include "flatride/vector.h"
 #include "flatride/multidof.h"
+#include "flatride/output.h"
 #include "flatride/pipeline.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
+#include "flatride/clock.h"
 #include "report_private.h"
 
 typedef fr_status (*worked_fn)(const fr_vehicle *v, bool course_ref, fr_mval *section,
@@ -319,9 +320,9 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     bool has_worked = false;
     if (sd->worked) {
         fr_error werr = {0};
-        double t0 = rp_now_ms();
+        double t0 = fr_clock_ms();
         fr_status st = sd->worked(v, !b->review, sec, &werr);
-        b->stats.compute_ms += rp_now_ms() - t0;
+        b->stats.compute_ms += fr_clock_ms() - t0;
         if (st == FR_OK)
             has_worked = true;
         else if (st == FR_ERR_INPUT || st == FR_ERR_NOT_FOUND || st == FR_ERR_NUMERIC)
@@ -354,6 +355,16 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         fr_mval_destroy(refs);
         fr_mval_destroy(notes);
         return fr_error_set(err, st, "%s", ierr.message);
+    }
+    /* An item that could not be added would leave a section that looks empty (and is then
+     * dropped with the failure): out of memory is the report's failure, not a missing item. */
+    if (fr_mval_failed(sec) || fr_mval_failed(items) || fr_mval_failed(refs) ||
+        fr_mval_failed(notes)) {
+        fr_mval_destroy(sec);
+        fr_mval_destroy(items);
+        fr_mval_destroy(refs);
+        fr_mval_destroy(notes);
+        return fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");
     }
     bool empty = !has_worked && fr_mval_length(items) == 0;
     fr_mval_set_bool(sec, "has_refs", fr_mval_length(refs) > 0);
@@ -393,7 +404,10 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     char anchor[64];
     snprintf(anchor, sizeof anchor, "sec-%s", sd->id);
     fr_mval_set_string(sec, "anchor", anchor);
-    return fr_mval_append(sections, sec);
+    /* the mval calls say only a status: the message is the report's */
+    if (fr_mval_append(sections, sec) != FR_OK)
+        return fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");
+    return FR_OK;
 }
 
 /* Rows of a table that fit on one slide in the dense style. */
@@ -621,17 +635,17 @@ static fr_status input_sha(const fr_report_options *o, char hex[FR_SHA256_HEX], 
 
 static fr_status start_renderer(rp_build *b, fr_error *err)
 {
-    double t0 = rp_now_ms();
+    double t0 = fr_clock_ms();
     b->renderer = fr_renderer_create(&(fr_renderer_options){.fonts_dir = b->opts->fonts_dir},
                                      err);
     if (!b->renderer)
         return err->status;
-    if (b->opts->figures == FR_REPORT_FIGURES_SVG) {
-        b->vector = fr_vector_writer_create(fr_renderer_fontset(b->renderer), err);
-        if (!b->vector)
-            return err->status;
-    }
-    b->stats.setup_ms += rp_now_ms() - t0;
+    b->output = fr_output_open(b->opts->figures == FR_REPORT_FIGURES_SVG ? FR_OUTPUT_SVG
+                                                                         : FR_OUTPUT_PNG,
+                               b->renderer, err);
+    if (!b->output)
+        return err->status;
+    b->stats.setup_ms += fr_clock_ms() - t0;
     return FR_OK;
 }
 
@@ -823,14 +837,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     for (size_t n = strlen(out_dir); n > 1 && out_dir[n - 1] == '/'; n--)
         out_dir[n - 1] = '\0'; /* "out/report/" names the same directory */
     char templates_dir[4096];
-    if (o->templates_dir) {
-        snprintf(templates_dir, sizeof templates_dir, "%s", o->templates_dir);
-    } else {
-        char data[4000];
-        if (fr_data_dir(data, sizeof data, err) != FR_OK)
-            return err->status;
-        snprintf(templates_dir, sizeof templates_dir, "%s/templates", data);
-    }
+    if (fr_data_subdir(o->templates_dir, "templates", templates_dir, sizeof templates_dir,
+                       err) != FR_OK)
+        return err->status;
     if (rp_check_section_list("--sections", o->sections, err) != FR_OK ||
         rp_check_section_list("--skip", o->skip_sections, err) != FR_OK)
         return err->status;
@@ -850,9 +859,8 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
                (o->profile == FR_REPORT_PROFILE_AUTO &&
                 strncmp(fr_vehicle_source(o->vehicle), "builtin:", 8) != 0);
     b.progress = !o->quiet && isatty(STDERR_FILENO);
-    b.image = fr_image_create(1, 1, err);
     fr_mval *root = fr_mval_object();
-    fr_status st = b.image && root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    fr_status st = root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     rp_dir_build dir = {.lock_fd = -1};
     if (st == FR_OK)
         st = rp_dir_build_begin(out_dir, &dir, err);
@@ -884,7 +892,7 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     b.writer = NULL;
     if (st == FR_OK && wst != FR_OK)
         st = fr_error_set(err, wst, "%s", werr.message);
-    double t1 = rp_now_ms();
+    double t1 = fr_clock_ms();
     if (st == FR_OK && fr_mval_failed(root))
         st = fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");
     if (st == FR_OK)
@@ -897,15 +905,14 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         st = rp_dir_build_commit(&dir, err);
     else
         rp_dir_build_abort(&dir);
-    b.stats.html_ms += rp_now_ms() - t1;
+    b.stats.html_ms += fr_clock_ms() - t1;
     b.stats.n_figures = (size_t)b.n_figures; /* as the page counts them (Table 1 included) */
     b.stats.n_tables = (size_t)b.n_tables;
     if (o->stats)
         *o->stats = b.stats;
     fr_mval_destroy(root);
     rp_files_free(&b.files);
-    fr_image_destroy(b.image);
-    fr_vector_writer_destroy(b.vector);
+    fr_output_close(b.output); /* every page is freed: the writer has finished */
     fr_renderer_destroy(b.renderer);
     return st;
 }

@@ -8,3 +8,4 @@ flatride_test(test_core_numfmt_roundtrip SOURCES test_numfmt_roundtrip.c LIBS fr
 flatride_test(test_core_utf8 SOURCES test_utf8.c LIBS fr_core)
 flatride_test(test_core_spell SOURCES test_spell.c LIBS fr_core)
 flatride_test(test_core_title SOURCES test_title.c LIBS fr_core)
+flatride_test(test_core_grow SOURCES test_grow.c LIBS fr_core)
