@@ -197,6 +197,8 @@ typedef struct fr_check_case {
     size_t n_vehicles;
     int width_lpx, height_lpx;       /* logical size; 0 = the figure's standard size */
     double scale;                    /* 0 = 1 */
+    const struct fr_chart_typeset *typeset; /* --size/--font-size/--legend/--no-title's type, or
+                                        NULL for the figure's own (owned by the case) */
     const char *invocation;          /* the line, normalised: its key in the manifest */
     const char *where;               /* "checks.txt:3", for messages */
     const char *input_path;          /* the vehicle file as written in the line, or NULL;

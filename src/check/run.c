@@ -285,6 +285,7 @@ static fr_status render_figure(run_ctx *ctx, const fr_figure_def *def, const fr_
                            .width_lpx = c ? c->width_lpx : 0,
                            .height_lpx = c ? c->height_lpx : 0,
                            .scale = c ? c->scale : 0,
+                           .typeset = c ? c->typeset : NULL,
                            .on_drawlist = data_only ? NULL : hash_drawlist,
                            .on_drawlist_ctx = h};
     fr_dataset *ds[FR_CHECK_MAX_VEHICLES] = {0};

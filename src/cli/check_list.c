@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "outformat.h"
+#include "paper.h"
 #include "flatride/spell.h"
 #include "flatride/strbuf.h"
 #include "flatride/fileio.h"
@@ -29,7 +30,8 @@ enum { LIST_MAX_BYTES = 4 << 20, LIST_MAX_WORDS = 128, LIST_MAX_CASES = 10000 };
 typedef enum line_use {
     USE_FIGURE,   /* changes what is drawn or computed: part of the case */
     USE_OUTPUT,   /* chooses the file format (-o's extension, --format): checked as written */
-    USE_REFUSED   /* means nothing to a check */
+    USE_REFUSED,  /* means nothing to a check */
+    USE_IGNORED   /* changes only what the command prints on stderr: accepted, no effect */
 } line_use;
 
 static const struct {
@@ -39,6 +41,9 @@ static const struct {
     {"vehicle", USE_FIGURE}, {"set", USE_FIGURE},    {"width", USE_FIGURE},
     {"height", USE_FIGURE},  {"scale", USE_FIGURE},  {"units", USE_FIGURE},
     {"output", USE_OUTPUT},  {"format", USE_OUTPUT}, {"help", USE_REFUSED},
+    {"size", USE_FIGURE},    {"font-size", USE_FIGURE}, {"dpi", USE_FIGURE},
+    {"no-title", USE_FIGURE}, {"legend", USE_FIGURE}, {"tidy", USE_OUTPUT},
+    {"table", USE_OUTPUT},   {"quiet", USE_IGNORED},
 };
 
 /* The use of an option of the figure table, or -1 when this file does not know it. */
@@ -227,19 +232,40 @@ static fr_status parse_line(char **words, int n, fr_check_case *c, fr_cli_vehicl
         return fr_error_set(err, FR_ERR_USAGE, "-o '': an empty file name ('-' is stdout)");
     int width = 0, height = 0;
     double scale = 0; /* 0: not given (the case records only what the line says) */
+    const char *paper_option = NULL;
     if (data) {
         if (fr_args_has(&a, "width") || fr_args_has(&a, "height") || fr_args_has(&a, "scale"))
             return fr_error_set(err, FR_ERR_USAGE, "--width, --height and --scale are for figures");
+        if (fr_paper_any_given(&a, &paper_option))
+            return fr_error_set(err, FR_ERR_USAGE, "--%s is for figures", paper_option);
         if (format && strcmp(format, "csv") != 0 && strcmp(format, "json") != 0)
             return fr_error_set(err, FR_ERR_USAGE, "--format: '%s' is not csv or json", format);
         c->output = FR_CHECK_DATA;
     } else {
-        if (fr_args_image_size(&a, def->width_lpx, def->height_lpx, &width, &height, &scale,
-                               err) != FR_OK)
-            return err->status;
+        if (fr_args_has(&a, "tidy") || fr_args_has(&a, "table"))
+            return fr_error_set(err, FR_ERR_USAGE, "--%s is for data lines",
+                                fr_args_has(&a, "tidy") ? "tidy" : "table");
         fr_out_format f;
         if (fr_out_format_choose(format, out, &f, err) != FR_OK)
             return err->status;
+        /* the figure command's own reading of --width/--height/--scale/--size and type */
+        fr_paper_look look = {.scale = 1.0};
+        if (fr_paper_look_from_args(&a, f, def->width_lpx, def->height_lpx, &look, err) != FR_OK)
+            return err->status;
+        bool sized = fr_args_has(&a, "width") || fr_args_has(&a, "height") ||
+                     fr_args_has(&a, "scale") || fr_paper_any_given(&a, &paper_option);
+        if (sized) {
+            width = look.width_lpx;
+            height = look.height_lpx;
+            scale = look.scale;
+        }
+        if (look.typeset_on) {
+            fr_chart_typeset *ts = malloc(sizeof *ts);
+            if (!ts)
+                return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+            *ts = look.typeset;
+            c->typeset = ts;
+        }
         c->output = f == FR_OUT_SVG ? FR_CHECK_SVG : f == FR_OUT_PDF ? FR_CHECK_PDF : FR_CHECK_PNG;
     }
     const char *const *specs;
@@ -294,6 +320,7 @@ static void free_case(fr_check_case *c, fr_cli_vehicle_set *set)
         fr_vehicle_destroy((fr_vehicle *)c->vehicle);
     }
     free((char *)c->invocation);
+    free((void *)c->typeset);
     free((char *)c->where);
     free((char *)c->input_path);
 }

@@ -26,6 +26,11 @@ sample() {
     PX) echo 320 ;;
     S) echo 1.5 ;;
     FMT) echo pdf ;;
+    WxH) echo 3.5inx2.5in ;;
+    SIZE) echo 8pt ;;
+    N) echo 150 ;;
+    WHERE) echo outside ;;
+    NAME) echo frequencies ;;
     *'|'*) echo "${1%%|*}" ;;   # a choice: its first word
     *) return 1 ;;
   esac
@@ -36,14 +41,22 @@ n=0
 while read -r long meta; do
   n=$((n + 1))
   if [ -z "$meta" ]; then
-    line="figure gain --width 240 --height 160 --$long"
+    line="figure gain --width 480 --height 300 --$long"
   elif value=$(sample "$meta"); then
-    line="figure gain --width 240 --height 160 --$long $value"
+    line="figure gain --width 480 --height 300 --$long $value"
+    [ "$long" = size ] && line="figure gain --$long $value" # a size given one way only
   else
     fail "--$long: no sample value for its metavariable '$meta' (add one to this test)"
     continue
   fi
   printf '%s\n' "$line" >one.txt
+  # an option of data lines only is tried on a data line
+  if ! "$bin" check --list one.txt --update -o out >out.txt 2>err.txt &&
+     grep -q "is for data lines" err.txt; then
+    line="data frequencies --$long${value:+ $value}"
+    printf '%s\n' "$line" >one.txt
+  fi
+  value=
   if "$bin" check --list one.txt --update -o out >out.txt 2>err.txt; then
     echo "ok: --$long is read in a check list"
     printf '%s\n' "$line" >>lines.txt
