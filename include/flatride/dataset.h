@@ -43,6 +43,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "flatride/quantity.h"
 #include "flatride/status.h"
 #include "flatride/strbuf.h"
 
@@ -57,9 +58,25 @@ const char *fr_dataset_vehicle(const fr_dataset *ds);
 /* The first failure of any add (status FR_OK when none). */
 const fr_error *fr_dataset_error(const fr_dataset *ds);
 
-/* ---- scalars: one number with unit and optional description (NULL = none) ---- */
-fr_status fr_dataset_add_scalar(fr_dataset *ds, const char *key, double value, const char *unit,
-                                const char *description);
+/* ---- scalars: one value of a quantity, with an optional note (NULL = none) ----
+ * The key is the quantity's id and the unit its SI unit (flatride/quantity.h); the note says
+ * what this figure's value is (exported as "description"). */
+fr_status fr_dataset_add_scalar(fr_dataset *ds, const fr_quantity *q, double value,
+                                const char *note);
+/* Member `index` (>= 1: the curve or speed it belongs to) of a family of q: key
+ * "<stem>_<index><suffix>" ("rms_accel_2_m_per_s2"). */
+fr_status fr_dataset_add_member(fr_dataset *ds, const fr_quantity *q, int index, double value,
+                                const char *note);
+/* A member of q named by a value rather than an index ("rms_theta_ratio_0_70_rad",
+ * "iso_c_gd_n0_m3"): key must end in q's suffix (FR_ERR_USAGE otherwise); `member` tells the
+ * reader which ("ISO class C"; NULL = none). */
+fr_status fr_dataset_add_member_key(fr_dataset *ds, const fr_quantity *q, const char *key,
+                                    const char *member, double value, const char *note);
+/* A scalar whose key is composed at run time from names that are themselves quantity ids
+ * ("half_front_travel_max_m"): its descriptor is the quantity with that id; a key that names
+ * no quantity fails the dataset (FR_ERR_USAGE). */
+fr_status fr_dataset_add_scalar_id(fr_dataset *ds, const char *id, double value,
+                                   const char *note);
 
 /* ---- notes: one text value per key (verdicts, band names, model choices) ---- */
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text);
@@ -84,13 +101,20 @@ fr_status fr_dataset_table_text(fr_dataset *ds, size_t table_index, const char *
 
 /* ---- accessors (indices in insertion order; pointers stay valid until destroy) ---- */
 typedef struct fr_scalar_view {
+    const fr_quantity *q;                 /* what it is (never NULL for an added scalar) */
     const char *key, *unit, *description; /* description "" when none */
+    const char *member;                   /* a value-named member's text; "" when none */
+    int index;                            /* family member index, 0 when none */
     double value;
 } fr_scalar_view;
 size_t fr_dataset_scalar_count(const fr_dataset *ds);
 fr_scalar_view fr_dataset_scalar_at(const fr_dataset *ds, size_t i);
-/* true and *value when key exists. */
-bool fr_dataset_scalar_find(const fr_dataset *ds, const char *key, double *value);
+/* true and *value when the dataset has q's own value (not a member's). */
+bool fr_dataset_scalar_find(const fr_dataset *ds, const fr_quantity *q, double *value);
+/* true and *value when the dataset has member `index` of q (fr_dataset_add_member). */
+bool fr_dataset_member_find(const fr_dataset *ds, const fr_quantity *q, int index, double *value);
+/* true and *value when a scalar has this key (keys typed by users: sweep metrics). */
+bool fr_dataset_scalar_find_key(const fr_dataset *ds, const char *key, double *value);
 
 size_t fr_dataset_note_count(const fr_dataset *ds);
 void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const char **text);

@@ -21,6 +21,7 @@
 
 #include <stddef.h>
 
+#include "flatride/quantity.h"
 #include "flatride/units.h"
 
 /* A group of lengths whose largest is at least this many metres is shown at body scale. */
@@ -64,6 +65,15 @@ double fr_display_from_si(const fr_display_unit *u, double si);
 /* "7.02 in", "1.12 Hz", "0.3" with `sig` significant digits; "n/a" for NaN, "∞" for
  * infinities. */
 void fr_display_format(const fr_display_unit *u, double si, int sig, char *buf, size_t n);
+
+/* The display kind of a quantity (an fr_unit_kind or fr_display_extra): a weight is
+ * FR_DISPLAY_WEIGHT, so every weight in a document shows in kg (si) or lb (imperial) whatever
+ * table, list or figure it is in; -1 for the kinds shown as they are exported (pure numbers,
+ * phases in degrees, spectral densities). */
+int fr_display_kind_of(const fr_quantity *q);
+/* The display scale of q's values shown one by one: body scale for a length along the body or
+ * the road (FR_QF_BODY_SCALE), else part scale. */
+fr_display_scale fr_display_scale_of(const fr_quantity *q);
 
 /* The kind whose SI spelling is unit in data exports ("N/m", "m/s^2", "m^2", "1/s^2", "N s/m");
  * -1 for none, "1" and unknown units. */

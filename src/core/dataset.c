@@ -76,8 +76,8 @@ void fr_dataset_destroy(fr_dataset *ds)
         return;
     for (size_t i = 0; i < ds->n_scalars; i++) {
         free(ds->scalars[i].key);
-        free(ds->scalars[i].unit);
         free(ds->scalars[i].description);
+        free(ds->scalars[i].member);
     }
     free(ds->scalars);
     for (size_t i = 0; i < ds->n_notes; i++) {
@@ -150,29 +150,68 @@ static fr_status check_key(fr_dataset *ds, const char *key)
     return FR_OK;
 }
 
-fr_status fr_dataset_add_scalar(fr_dataset *ds, const char *key, double value, const char *unit,
-                                const char *description)
+static fr_status add_scalar(fr_dataset *ds, const fr_quantity *q, const char *key, int index,
+                            const char *member, double value, const char *description)
 {
     if (!ds)
         return FR_ERR_USAGE;
+    if (!q)
+        return fail(ds, FR_ERR_USAGE, "scalar '%s' has no quantity", key ? key : "(null)");
     fr_status st = check_key(ds, key);
     if (st != FR_OK)
         return st;
     if (!grow((void **)&ds->scalars, &ds->cap_scalars, ds->n_scalars, sizeof *ds->scalars))
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_scalar *s = &ds->scalars[ds->n_scalars];
+    s->q = q;
     s->key = fr_str_dup(key);
-    s->unit = fr_str_dup(unit);
     s->description = fr_str_dup(description);
+    s->member = fr_str_dup(member);
+    s->index = index;
     s->value = value;
-    if (!s->key || !s->unit || !s->description) {
+    if (!s->key || !s->description || !s->member) {
         free(s->key);
-        free(s->unit);
         free(s->description);
+        free(s->member);
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     }
     ds->n_scalars++;
     return FR_OK;
+}
+
+fr_status fr_dataset_add_scalar(fr_dataset *ds, const fr_quantity *q, double value,
+                                const char *note)
+{
+    return add_scalar(ds, q, q ? q->id : NULL, 0, NULL, value, note);
+}
+
+fr_status fr_dataset_add_member(fr_dataset *ds, const fr_quantity *q, int index, double value,
+                                const char *note)
+{
+    if (!q || index < 1)
+        return fail(ds, FR_ERR_USAGE, "member %d of quantity '%s'", index, q ? q->id : "(null)");
+    char key[160];
+    fr_quantity_member_key(q, index, key, sizeof key);
+    return add_scalar(ds, q, key, index, NULL, value, note);
+}
+
+fr_status fr_dataset_add_member_key(fr_dataset *ds, const fr_quantity *q, const char *key,
+                                    const char *member, double value, const char *note)
+{
+    if (!q || !fr_quantity_key_fits(q, key))
+        return fail(ds, FR_ERR_USAGE, "key '%s' is no member of quantity '%s'",
+                    key ? key : "(null)", q ? q->id : "(null)");
+    return add_scalar(ds, q, key, 0, member, value, note);
+}
+
+fr_status fr_dataset_add_scalar_id(fr_dataset *ds, const char *id, double value,
+                                   const char *note)
+{
+    const fr_quantity *q = fr_quantity_find(id);
+    if (!q)
+        return fail(ds, FR_ERR_USAGE, "no quantity '%s' (flatride/quantity_list.h)",
+                    id ? id : "(null)");
+    return add_scalar(ds, q, id, 0, NULL, value, note);
 }
 
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text)
@@ -340,17 +379,37 @@ size_t fr_dataset_scalar_count(const fr_dataset *ds)
 
 fr_scalar_view fr_dataset_scalar_at(const fr_dataset *ds, size_t i)
 {
-    fr_scalar_view v = {"", "", "", NAN};
+    fr_scalar_view v = {NULL, "", "", "", "", 0, NAN};
     if (i < ds->n_scalars) {
-        v.key = ds->scalars[i].key;
-        v.unit = ds->scalars[i].unit;
-        v.description = ds->scalars[i].description;
-        v.value = ds->scalars[i].value;
+        const fr_ds_scalar *s = &ds->scalars[i];
+        v.q = s->q;
+        v.key = s->key;
+        v.unit = s->q->si_unit;
+        v.description = s->description;
+        v.member = s->member;
+        v.index = s->index;
+        v.value = s->value;
     }
     return v;
 }
 
-bool fr_dataset_scalar_find(const fr_dataset *ds, const char *key, double *value)
+bool fr_dataset_scalar_find(const fr_dataset *ds, const fr_quantity *q, double *value)
+{
+    return q && fr_dataset_scalar_find_key(ds, q->id, value);
+}
+
+bool fr_dataset_member_find(const fr_dataset *ds, const fr_quantity *q, int index, double *value)
+{
+    for (size_t i = 0; q && i < ds->n_scalars; i++)
+        if (ds->scalars[i].q == q && ds->scalars[i].index == index) {
+            if (value)
+                *value = ds->scalars[i].value;
+            return true;
+        }
+    return false;
+}
+
+bool fr_dataset_scalar_find_key(const fr_dataset *ds, const char *key, double *value)
 {
     for (size_t i = 0; i < ds->n_scalars; i++)
         if (strcmp(ds->scalars[i].key, key) == 0) {

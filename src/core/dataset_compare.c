@@ -138,7 +138,7 @@ static void csv_scalars(const fr_dataset *const *ds, const char *const *names, s
             fr_scalar_view sv = fr_dataset_scalar_at(ds[i], k);
             bool earlier = false;
             for (size_t j = 0; j < i && !earlier; j++)
-                earlier = fr_dataset_scalar_find(ds[j], sv.key, NULL);
+                earlier = fr_dataset_scalar_find_key(ds[j], sv.key, NULL);
             if (earlier)
                 continue;
             fr_csv_field(out, sv.key);
@@ -147,7 +147,7 @@ static void csv_scalars(const fr_dataset *const *ds, const char *const *names, s
             for (size_t j = 0; j < n; j++) {
                 double v;
                 fr_strbuf_append_char(out, ',');
-                if (fr_dataset_scalar_find(ds[j], sv.key, &v))
+                if (fr_dataset_scalar_find_key(ds[j], sv.key, &v))
                     csv_number(out, v);
             }
             fr_strbuf_append_char(out, ',');

@@ -6,7 +6,9 @@
 #include "flatride/dataset.h"
 
 typedef struct fr_ds_scalar {
-    char *key, *unit, *description;
+    const fr_quantity *q;
+    char *key, *description, *member;
+    int index;
     double value;
 } fr_ds_scalar;
 

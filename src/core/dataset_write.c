@@ -118,7 +118,7 @@ fr_status fr_dataset_write_json(const fr_dataset *ds, fr_strbuf *out, fr_error *
         fr_strbuf_append(out, i ? ",\n    " : "\n    ");
         fr_strbuf_append_json_string(out, ds->scalars[i].key);
         fr_strbuf_append(out, ": {\"unit\": ");
-        fr_strbuf_append_json_string(out, ds->scalars[i].unit);
+        fr_strbuf_append_json_string(out, ds->scalars[i].q->si_unit);
         fr_strbuf_append(out, ", \"description\": ");
         fr_strbuf_append_json_string(out, ds->scalars[i].description);
         fr_strbuf_append_char(out, '}');
@@ -251,7 +251,7 @@ static void csv_scalars(const fr_dataset *ds, fr_strbuf *out)
         fr_strbuf_append_char(out, ',');
         csv_number(out, ds->scalars[i].value);
         fr_strbuf_append_char(out, ',');
-        fr_csv_field(out, ds->scalars[i].unit);
+        fr_csv_field(out, ds->scalars[i].q->si_unit);
         fr_strbuf_append_char(out, ',');
         fr_csv_field(out, ds->scalars[i].description);
         fr_strbuf_append_char(out, '\n');

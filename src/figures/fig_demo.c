@@ -109,8 +109,8 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     fr_panel_add_point(p, 20, 0.02 + transmissibility(20 / DEMO_FN_HZ, 0.6), "cross",
                        &(fr_series_style){.marker = FR_MARKER_CROSS, .marker_size_px = 14,
                                           .color = fr_chart_palette(1)});
-    fr_dataset_add_scalar(data, "natural_freq_hz", DEMO_FN_HZ, "Hz", "natural frequency");
-    fr_dataset_add_scalar(data, "peak_transmissibility", peak, "1", "at fn, zeta 0.15");
+    fr_dataset_add_scalar(data, &FR_Q_natural_freq_hz, DEMO_FN_HZ, "natural frequency");
+    fr_dataset_add_scalar(data, &FR_Q_peak_transmissibility, peak, "at fn, zeta 0.15");
 }
 
 static void add_elevation_panel(fr_chart *c, fr_dataset *data)
@@ -153,7 +153,7 @@ static void add_elevation_panel(fr_chart *c, fr_dataset *data)
     fr_panel_add_text(p, &(fr_annotation){.text = "front axle", .x = -0.9, .y = 1.3,
                                           .anchor = FR_ANCHOR_LEFT, .arrow = true,
                                           .arrow_x = front_x, .arrow_y = r_wheel_m + 0.05});
-    fr_dataset_add_scalar(data, "wheelbase_m", wheelbase_m, "m", "drawn wheelbase");
+    fr_dataset_add_scalar(data, &FR_Q_wheelbase_m, wheelbase_m, "drawn wheelbase");
 }
 
 static fr_status build_demo(const fr_figure_request *req, fr_chart **chart_out,

@@ -68,12 +68,12 @@ static void travel_data(fr_dataset *d, const fr_vehicle *v, const char *prefix,
         if (isnan(side[i].limit))
             continue;
         snprintf(key, sizeof key, "%s_%s%s_stop_s", prefix, wk, side[i].name);
-        fr_dataset_add_scalar(d, key, side[i].at, "s",
-                              isnan(side[i].at) ? "none (null): the travel stays inside the limit"
-                                                : "first time the travel goes past the limit");
+        fr_dataset_add_scalar_id(d, key, side[i].at,
+                                 isnan(side[i].at) ? "none (null): the travel stays inside the limit"
+                                                   : "first time the travel goes past the limit");
         snprintf(key, sizeof key, "%s_%s%s_past_m", prefix, wk, side[i].name);
-        fr_dataset_add_scalar(d, key, side[i].past, "m",
-                              "largest travel past the limit (< 0: room left)");
+        fr_dataset_add_scalar_id(d, key, side[i].past,
+                                 "largest travel past the limit (< 0: room left)");
         const size_t l = strlen(why);
         fr_fmt_sig(side[i].extreme, 3, b, sizeof b);
         fr_fmt_sig(side[i].limit, 3, c, sizeof c);
@@ -103,19 +103,19 @@ void fp_lift_off_data(fr_dataset *d, const fr_vehicle *v, const char *prefix,
         char key[96], why[320], a[32], b[32], c[32], e[32];
         const bool lifts = !isnan(m->lift_off_s[w]);
         snprintf(key, sizeof key, "%s_%sstatic_tire_load_n", prefix, wk);
-        fr_dataset_add_scalar(d, key, m->static_tire_load_n[w], "N",
-                              r->wheels == 1 ? "(ms + mus) g" : "axle: Ms g share + 2 mus g");
+        fr_dataset_add_scalar_id(d, key, m->static_tire_load_n[w],
+                                 r->wheels == 1 ? "(ms + mus) g" : "axle: Ms g share + 2 mus g");
         snprintf(key, sizeof key, "%s_%stire_force_min_n", prefix, wk);
-        fr_dataset_add_scalar(d, key, m->tire_force_min_n[w], "N",
-                              "static + lowest dynamic tire load; below 0 the tire has left "
-                              "the road");
+        fr_dataset_add_scalar_id(d, key, m->tire_force_min_n[w],
+                                 "static + lowest dynamic tire load; below 0 the tire has left "
+                                 "the road");
         snprintf(key, sizeof key, "%s_%slift_off_s", prefix, wk);
-        fr_dataset_add_scalar(d, key, m->lift_off_s[w], "s",
-                              lifts ? "first time the tire force is below 0 (wheel lift-off)"
-                                    : "none (null): the tire force stays above 0");
+        fr_dataset_add_scalar_id(d, key, m->lift_off_s[w],
+                                 lifts ? "first time the tire force is below 0 (wheel lift-off)"
+                                       : "none (null): the tire force stays above 0");
         snprintf(key, sizeof key, "%s_%sairborne_s", prefix, wk);
-        fr_dataset_add_scalar(d, key, m->airborne_s[w], "s",
-                              "total time with a negative tire force");
+        fr_dataset_add_scalar_id(d, key, m->airborne_s[w],
+                                 "total time with a negative tire force");
         fr_fmt_sig(m->static_tire_load_n[w], 4, b, sizeof b);
         if (lifts) {
             fr_fmt_sig(m->lift_off_s[w], 3, a, sizeof a);

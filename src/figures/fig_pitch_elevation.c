@@ -462,19 +462,19 @@ static void elev_data(fr_dataset *data, const fr_pitch_plane *pp, const fr_pitch
                       const fr_geometry *g, const char *style)
 {
     const fr_pitch_mode *pm = &r->modes[r->pitch_mode], *bm = &r->modes[r->bounce_mode];
-    fr_dataset_add_scalar(data, "wheelbase_m", r->wheelbase_m, "m", NULL);
-    fr_dataset_add_scalar(data, "cg_to_front_m", pp->cg_to_front_m, "m", NULL);
-    fr_dataset_add_scalar(data, "cg_height_m", g->cg_height_m, "m", NULL);
-    fr_dataset_add_scalar(data, "spring_centre_from_front_m", r->spring_centre_alpha_m, "m", NULL);
-    fr_dataset_add_scalar(data, "spring_centre_from_rear_m", r->spring_centre_beta_m, "m", NULL);
-    fr_dataset_add_scalar(data, "node_pitch_m", pm->node_m, "m", "+ ahead of the c.g.");
-    fr_dataset_add_scalar(data, "node_bounce_m", bm->node_m, "m", "+ ahead of the c.g.");
-    fr_dataset_add_scalar(data, "percussion_h_m", r->percussion_h_m, "m", "ahead of the c.g.");
-    fr_dataset_add_scalar(data, "percussion_j_m", r->percussion_j_m, "m", "behind the c.g.");
-    fr_dataset_add_scalar(data, "pitch_freq_hz", r->pitch_freq_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "bounce_freq_hz", r->bounce_freq_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "front_overhang_m", g->front_overhang_m, "m", NULL);
-    fr_dataset_add_scalar(data, "rear_overhang_m", g->rear_overhang_m, "m", NULL);
+    fr_dataset_add_scalar(data, &FR_Q_wheelbase_m, r->wheelbase_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_cg_to_front_m, pp->cg_to_front_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_cg_height_m, g->cg_height_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_spring_centre_from_front_m, r->spring_centre_alpha_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_spring_centre_from_rear_m, r->spring_centre_beta_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_node_pitch_m, pm->node_m, "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, &FR_Q_node_bounce_m, bm->node_m, "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, &FR_Q_percussion_h_m, r->percussion_h_m, "ahead of the c.g.");
+    fr_dataset_add_scalar(data, &FR_Q_percussion_j_m, r->percussion_j_m, "behind the c.g.");
+    fr_dataset_add_scalar(data, &FR_Q_pitch_freq_hz, r->pitch_freq_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_bounce_freq_hz, r->bounce_freq_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_front_overhang_m, g->front_overhang_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_rear_overhang_m, g->rear_overhang_m, NULL);
     fr_dataset_add_note(data, "body_style", style);
 }
 
@@ -592,10 +592,12 @@ FP_BUILD(fp_build_pitch_node)
             if (i < 0 || i >= N - 1)
                 continue;
             double a = amp[m][i] + (amp[m][i + 1] - amp[m][i]) * (t - i);
-            char key[64];
-            snprintf(key, sizeof key, "%s_%s_amplitude", s == 0 ? "seat_front" : "seat_rear",
-                     m == r.pitch_mode ? "pitch" : "bounce"); /* stable keys */
-            fr_dataset_add_scalar(data, key, a, "1", "relative to the mode's largest body amplitude");
+            /* [seat][pitch mode?]: stable keys */
+            static const fr_quantity *const seat_amplitude[2][2] = {
+                {&FR_Q_seat_front_bounce_amplitude, &FR_Q_seat_front_pitch_amplitude},
+                {&FR_Q_seat_rear_bounce_amplitude, &FR_Q_seat_rear_pitch_amplitude}};
+            fr_dataset_add_scalar(data, seat_amplitude[s != 0][m == r.pitch_mode], a,
+                                  "relative to the mode's largest body amplitude");
             char lab[48], nb[32];
             snprintf(lab, sizeof lab, "%s", fr_fmt_fixed(a, 2, nb, sizeof nb));
             fr_panel_add_point(p, xs_d, a, lab,
@@ -603,7 +605,7 @@ FP_BUILD(fp_build_pitch_node)
                                                    .marker = FR_MARKER_CIRCLE, .marker_size_px = 12 });
         }
     }
-    fr_dataset_add_scalar(data, "node_pitch_m", r.modes[r.pitch_mode].node_m, "m", NULL);
-    fr_dataset_add_scalar(data, "node_bounce_m", r.modes[r.bounce_mode].node_m, "m", NULL);
+    fr_dataset_add_scalar(data, &FR_Q_node_pitch_m, r.modes[r.pitch_mode].node_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_node_bounce_m, r.modes[r.bounce_mode].node_m, NULL);
     return fr_fig_finish(c, data, chart_out, err);
 }

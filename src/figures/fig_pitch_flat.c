@@ -56,8 +56,7 @@ static void window_data(fr_dataset *d, const fr_pitch_plane *pp, fr_olley_config
         if (fr_olley_window_residual(pp, &cfg, &worst, NULL) != FR_OK || worst < left)
             worst = left;
     }
-    fr_dataset_add_scalar(d, "window_residual", left, "1",
-                          "largest share of an end's transient left when the RMS window ends");
+    fr_dataset_add_scalar(d, &FR_Q_window_residual, left, "largest share of an end's transient left when the RMS window ends");
     if (worst > FR_OLLEY_WINDOW_RESIDUAL_MAX) {
         char why[300], a[32], b[32];
         snprintf(why, sizeof why,
@@ -127,15 +126,14 @@ FP_BUILD(fp_build_flat_ride)
         .y = { .label = "\xce\xb8 (deg)", .include_zero = true },
         .legend = FR_LEGEND_NONE });
 
-    fr_dataset_add_scalar(data, "speed_m_per_s", cfg.speed_m_per_s, "m/s", NULL);
-    fr_dataset_add_scalar(data, "bump_height_m", cfg.bump_m, "m", NULL);
-    fr_dataset_add_scalar(data, "lag_s", r.wheelbase_m / cfg.speed_m_per_s, "s", "l/V");
-    fr_dataset_add_scalar(data, "own_ratio", own, "1", "the vehicle's ff/fr");
-    fr_dataset_add_scalar(data, "front_end_hz", r.front_end_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "rear_end_hz", r.rear_end_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "mean_end_hz", 0.5 * (r.front_end_hz + r.rear_end_hz), "Hz",
-                          "kept constant across the family");
-    fr_dataset_add_scalar(data, "window_s", cfg.duration_s, "s", "RMS window from the front hit");
+    fr_dataset_add_scalar(data, &FR_Q_speed_m_per_s, cfg.speed_m_per_s, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_bump_height_m, cfg.bump_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_lag_s, r.wheelbase_m / cfg.speed_m_per_s, "l/V");
+    fr_dataset_add_scalar(data, &FR_Q_own_ratio, own, "the vehicle's ff/fr");
+    fr_dataset_add_scalar(data, &FR_Q_front_end_hz, r.front_end_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_rear_end_hz, r.rear_end_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_mean_end_hz, 0.5 * (r.front_end_hz + r.rear_end_hz), "kept constant across the family");
+    fr_dataset_add_scalar(data, &FR_Q_window_s, cfg.duration_s, "RMS window from the front hit");
     window_data(data, &pp, cfg, 0.0);
 
     for (size_t i = 0; i <= nr; i++) {
@@ -181,10 +179,13 @@ FP_BUILD(fp_build_flat_ride)
         fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
         char key[80];
         if (is_own) {
-            fr_dataset_add_scalar(data, "own_rms_theta_rad", tr.rms_theta_rad, "rad", NULL);
+            fr_dataset_add_scalar(data, &FR_Q_own_rms_theta_rad, tr.rms_theta_rad, NULL);
         } else {
             key_for_ratio(key, sizeof key, "rms_theta_ratio", ratio, "rad");
-            fr_dataset_add_scalar(data, key, tr.rms_theta_rad, "rad", NULL);
+            char which[48], nb[32];
+            snprintf(which, sizeof which, "ff/fr = %s", fr_fmt_fixed(ratio, 2, nb, sizeof nb));
+            fr_dataset_add_member_key(data, &FR_Q_rms_theta_ratio_rad, key, which,
+                                      tr.rms_theta_rad, NULL);
         }
         /* data in SI */
         for (size_t k = 0; k < tr.n; k++) {
@@ -207,7 +208,7 @@ FP_BUILD(fp_build_flat_ride)
                  fr_fmt_fixed(tr.rms_theta_rad * rad_deg, 3, n1, sizeof n1));
         fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "zf_minus_zr", "m", tr.dz_m, tr.n);
         fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "theta", "rad", tr.theta_rad, tr.n);
-        fr_dataset_add_scalar(data, "coupled_rms_theta_rad", tr.rms_theta_rad, "rad", NULL);
+        fr_dataset_add_scalar(data, &FR_Q_coupled_rms_theta_rad, tr.rms_theta_rad, NULL);
         for (size_t k = 0; k < tr.n; k++) {
             tr.dz_m[k] /= L.small_factor;
             tr.theta_rad[k] *= rad_deg;
@@ -315,8 +316,8 @@ FP_BUILD(fp_build_flat_ride_speed)
                            &(fr_series_style){ .color = { 0, 114, 178, 255 }, .marker = FR_MARKER_SQUARE,
                                                .marker_size_px = 14 });
         fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief, .priority = FR_PRIORITY_HIGH });
-        fr_dataset_add_scalar(data, "optimum_ratio_design_speed", od, "1", NULL);
-        fr_dataset_add_scalar(data, "design_speed_m_per_s", design_speed, "m/s", NULL);
+        fr_dataset_add_scalar(data, &FR_Q_optimum_ratio_design_speed, od, NULL);
+        fr_dataset_add_scalar(data, &FR_Q_design_speed_m_per_s, design_speed, NULL);
     }
     /* Olley's two statements, at 40 and 100 mph */
     const double s40 = 40 * FR_MPH_M_PER_S / su.factor, s100 = 100 * FR_MPH_M_PER_S / su.factor;
@@ -362,7 +363,7 @@ FP_BUILD(fp_build_flat_ride_speed)
             char brief[64];
             snprintf(brief, sizeof brief, "optimal at %s %s", n2, su.name);
             fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
-            fr_dataset_add_scalar(data, "own_ratio_optimal_speed_m_per_s", s * su.factor, "m/s", NULL);
+            fr_dataset_add_scalar(data, &FR_Q_own_ratio_optimal_speed_m_per_s, s * su.factor, NULL);
             break;
         }
     }
@@ -375,10 +376,10 @@ FP_BUILD(fp_build_flat_ride_speed)
     fr_dataset_add_series(data, "optimum ratio", "speed", "m/s", spd_si, "ratio_ff_fr", "1", opt, N);
     fr_dataset_add_series(data, "rms theta at the optimum", "speed", "m/s", spd_si, "rms_theta", "rad", rr, N);
     fr_dataset_add_series(data, "rms theta at the own ratio", "speed", "m/s", spd_si, "rms_theta", "rad", ro, N);
-    fr_dataset_add_scalar(data, "own_ratio", own, "1", NULL);
-    fr_dataset_add_scalar(data, "optimum_ratio_40mph", o40, "1", NULL);
-    fr_dataset_add_scalar(data, "optimum_ratio_100mph", o100, "1", NULL);
-    fr_dataset_add_scalar(data, "window_s", cfg.duration_s, "s", "RMS window from the front hit");
+    fr_dataset_add_scalar(data, &FR_Q_own_ratio, own, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_optimum_ratio_40mph, o40, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_optimum_ratio_100mph, o100, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_window_s, cfg.duration_s, "RMS window from the front hit");
     cfg.speed_m_per_s = design_speed;
     window_data(data, &pp, cfg, v0);
     fr_dataset_add_note(data, "search", "ratio scanned 0.30-1.60 in steps of 0.01, refined by "

@@ -247,9 +247,8 @@ FP_BUILD(fp_build_modes)
             if (!(key[i] == '_' && o > 0 && out[o - 1] == '_'))
                 out[o++] = key[i];
         out[o] = '\0';
-        double dummy;
-        if (!fr_dataset_scalar_find(data, out, &dummy))
-            fr_dataset_add_scalar(data, out, m[k].freq_hz, "Hz", "undamped natural frequency");
+        if (!fr_dataset_scalar_find_key(data, out, NULL))
+            fr_dataset_add_scalar_id(data, out, m[k].freq_hz, "undamped natural frequency");
     }
     return fr_fig_finish(c, data, chart_out, err);
 }

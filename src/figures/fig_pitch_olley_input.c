@@ -51,12 +51,13 @@ fr_status fp_olley_input_table(fr_dataset *data, const fr_pitch_plane *pp,
         fr_dataset_table_number_sig(data, t, tr[1].peak_theta_rad, 4);
         char key[80];
         if (i == nr) {
-            fr_dataset_add_scalar(data, "spring_only_own_rms_theta_rad", tr[1].rms_theta_rad,
-                                  "rad", "bump through the spring only");
+            fr_dataset_add_scalar(data, &FR_Q_spring_only_own_rms_theta_rad, tr[1].rms_theta_rad, "bump through the spring only");
         } else {
             ratio_key(key, sizeof key, ratio, "spring_only_rms_theta");
-            fr_dataset_add_scalar(data, key, tr[1].rms_theta_rad, "rad",
-                                  "bump through the spring only");
+            char which[48], nb[32];
+            snprintf(which, sizeof which, "ff/fr = %s", fr_fmt_fixed(ratio, 2, nb, sizeof nb));
+            fr_dataset_add_member_key(data, &FR_Q_spring_only_rms_theta_ratio_rad, key, which,
+                                      tr[1].rms_theta_rad, "bump through the spring only");
         }
         fr_olley_trace_free(&tr[0]);
         fr_olley_trace_free(&tr[1]);

@@ -13,7 +13,7 @@ static void time_scalar(fr_dataset *d, const char *prefix, const char *wheel, co
         return;
     char key[96];
     snprintf(key, sizeof key, "%s_%s%s_time_s", prefix, wheel, name);
-    fr_dataset_add_scalar(d, key, t_s, "s", "time of the peak after the front wheel's input");
+    fr_dataset_add_scalar_id(d, key, t_s, "time of the peak after the front wheel's input");
 }
 
 void fp_peak_time_scalars(fr_dataset *data, const char *prefix, const fr_response *r)
@@ -135,19 +135,12 @@ void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_res
                b->tire_load_max_n[1], ps.tire_load_max_s[1]);
     timing_row(data, t, "RMS body acceleration", "m/s^2", a->rms_accel_m_s2, NAN,
                b->rms_accel_m_s2, NAN);
-    fr_dataset_add_scalar(data, "half_simultaneous_sprung_max_m", b->sprung_max_m, "m",
-                          "both wheels at once");
-    fr_dataset_add_scalar(data, "half_simultaneous_pitch_max_rad", b->pitch_max_rad, "rad",
-                          "both wheels at once");
-    fr_dataset_add_scalar(data, "half_simultaneous_pitch_min_rad", b->pitch_min_rad, "rad",
-                          "both wheels at once");
-    fr_dataset_add_scalar(data, "half_simultaneous_accel_max_m_per_s2", b->accel_max_m_s2,
-                          "m/s^2", "both wheels at once");
-    fr_dataset_add_scalar(data, "half_simultaneous_rms_accel_m_per_s2", b->rms_accel_m_s2,
-                          "m/s^2", "both wheels at once");
-    fr_dataset_add_scalar(data, "half_delayed_sprung_max_m", a->sprung_max_m, "m",
-                          "rear wheel after l/V");
-    fr_dataset_add_scalar(data, "half_delayed_pitch_max_rad", a->pitch_max_rad, "rad",
-                          "rear wheel after l/V");
+    fr_dataset_add_scalar(data, &FR_Q_half_simultaneous_sprung_max_m, b->sprung_max_m, "both wheels at once");
+    fr_dataset_add_scalar(data, &FR_Q_half_simultaneous_pitch_max_rad, b->pitch_max_rad, "both wheels at once");
+    fr_dataset_add_scalar(data, &FR_Q_half_simultaneous_pitch_min_rad, b->pitch_min_rad, "both wheels at once");
+    fr_dataset_add_scalar(data, &FR_Q_half_simultaneous_accel_max_m_per_s2, b->accel_max_m_s2, "both wheels at once");
+    fr_dataset_add_scalar(data, &FR_Q_half_simultaneous_rms_accel_m_per_s2, b->rms_accel_m_s2, "both wheels at once");
+    fr_dataset_add_scalar(data, &FR_Q_half_delayed_sprung_max_m, a->sprung_max_m, "rear wheel after l/V");
+    fr_dataset_add_scalar(data, &FR_Q_half_delayed_pitch_max_rad, a->pitch_max_rad, "rear wheel after l/V");
     fr_response_free(&ro);
 }

@@ -51,39 +51,39 @@ static void metrics_scalars(fr_dataset *d, const fr_vehicle *v, const char *pref
 {
     const fr_response_metrics *m = &r->metrics;
     char key[96];
-#define S(name, val, unit)                                                                   \
+#define S(name, val)                                                                         \
     do {                                                                                     \
         snprintf(key, sizeof key, "%s_%s", prefix, name);                                    \
-        fr_dataset_add_scalar(d, key, val, unit, NULL);                                      \
+        fr_dataset_add_scalar_id(d, key, val, NULL);                                         \
     } while (0)
-    S("sprung_max_m", m->sprung_max_m, "m");
-    S("sprung_min_m", m->sprung_min_m, "m");
-    S("accel_max_m_per_s2", m->accel_max_m_s2, "m/s^2");
-    S("accel_min_m_per_s2", m->accel_min_m_s2, "m/s^2");
-    S("rms_accel_m_per_s2", m->rms_accel_m_s2, "m/s^2");
-    S("rms_window_start_s", m->rms_start_s, "s");
-    S("rms_window_end_s", m->rms_end_s, "s");
+    S("sprung_max_m", m->sprung_max_m);
+    S("sprung_min_m", m->sprung_min_m);
+    S("accel_max_m_per_s2", m->accel_max_m_s2);
+    S("accel_min_m_per_s2", m->accel_min_m_s2);
+    S("rms_accel_m_per_s2", m->rms_accel_m_s2);
+    S("rms_window_start_s", m->rms_start_s);
+    S("rms_window_end_s", m->rms_end_s);
     for (int w = 0; w < r->wheels; w++) {
         const char *end = r->wheels == 1 ? "" : (w == 0 ? "front_" : "rear_");
         char nm[64];
         snprintf(nm, sizeof nm, "%sunsprung_max_m", end);
-        S(nm, m->unsprung_max_m[w], "m");
+        S(nm, m->unsprung_max_m[w]);
         snprintf(nm, sizeof nm, "%stravel_max_m", end);
-        S(nm, m->travel_max_m[w], "m");
+        S(nm, m->travel_max_m[w]);
         snprintf(nm, sizeof nm, "%stravel_min_m", end);
-        S(nm, m->travel_min_m[w], "m");
+        S(nm, m->travel_min_m[w]);
         snprintf(nm, sizeof nm, "%swheel_deflection_max_m", end);
-        S(nm, m->wheel_defl_max_m[w], "m");
+        S(nm, m->wheel_defl_max_m[w]);
         snprintf(nm, sizeof nm, "%swheel_deflection_min_m", end);
-        S(nm, m->wheel_defl_min_m[w], "m");
+        S(nm, m->wheel_defl_min_m[w]);
         snprintf(nm, sizeof nm, "%stire_load_max_n", end);
-        S(nm, m->tire_load_max_n[w], "N");
+        S(nm, m->tire_load_max_n[w]);
         snprintf(nm, sizeof nm, "%stire_load_min_n", end);
-        S(nm, m->tire_load_min_n[w], "N");
+        S(nm, m->tire_load_min_n[w]);
     }
     if (r->pitch_rad) {
-        S("pitch_max_rad", m->pitch_max_rad, "rad");
-        S("pitch_min_rad", m->pitch_min_rad, "rad");
+        S("pitch_max_rad", m->pitch_max_rad);
+        S("pitch_min_rad", m->pitch_min_rad);
     }
 #undef S
     fp_lift_off_data(d, v, prefix, r);
@@ -248,7 +248,7 @@ FP_BUILD(fp_build_step_half)
     if (st == FR_OK) {
         metrics_scalars(data, v, "half", &r);
         add_series(data, "half", &r);
-        fr_dataset_add_scalar(data, "lag_s", l / in.speed_m_per_s, "s", "wheelbase/speed");
+        fr_dataset_add_scalar(data, &FR_Q_lag_s, l / in.speed_m_per_s, "wheelbase/speed");
         fp_peak_time_scalars(data, "half", &r);
         fr_dataset_add_note(data, "wheel_timing", in.simultaneous ? "both wheels at t = 0"
                                                                   : "rear wheel after l/V");
@@ -508,16 +508,16 @@ FP_BUILD(fp_build_lmv)
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
     fr_dataset_add_series(data, "kerb", "frequency", "Hz", f, "road_gain", "1", gk, N);
     fr_dataset_add_series(data, "laden", "frequency", "Hz", f, "road_gain", "1", gl, N);
-    fr_dataset_add_scalar(data, "kerb_sprung_hz", s.kerb.sprung_simple_hz, "Hz", "sqrt(ks/ms)/2pi");
-    fr_dataset_add_scalar(data, "laden_sprung_hz", s.laden.sprung_simple_hz, "Hz", "sqrt(ks/ms)/2pi");
-    fr_dataset_add_scalar(data, "kerb_sprung_eigen_hz", s.kerb.sprung_eigen_hz, "Hz", "2-DOF");
-    fr_dataset_add_scalar(data, "laden_sprung_eigen_hz", s.laden.sprung_eigen_hz, "Hz", "2-DOF");
-    fr_dataset_add_scalar(data, "kerb_hop_eigen_hz", s.kerb.hop_eigen_hz, "Hz", "2-DOF");
-    fr_dataset_add_scalar(data, "kerb_static_deflection_m", s.kerb.static_deflection_m, "m", NULL);
-    fr_dataset_add_scalar(data, "laden_static_deflection_m", s.laden.static_deflection_m, "m", NULL);
-    fr_dataset_add_scalar(data, "kerb_damping_ratio", s.kerb.damping_ratio, "1", NULL);
-    fr_dataset_add_scalar(data, "laden_damping_ratio", s.laden.damping_ratio, "1", NULL);
-    fr_dataset_add_scalar(data, "frequency_change", s.freq_change, "1", "kerb/laden - 1");
+    fr_dataset_add_scalar(data, &FR_Q_kerb_sprung_hz, s.kerb.sprung_simple_hz, "sqrt(ks/ms)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_laden_sprung_hz, s.laden.sprung_simple_hz, "sqrt(ks/ms)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_kerb_sprung_eigen_hz, s.kerb.sprung_eigen_hz, "2-DOF");
+    fr_dataset_add_scalar(data, &FR_Q_laden_sprung_eigen_hz, s.laden.sprung_eigen_hz, "2-DOF");
+    fr_dataset_add_scalar(data, &FR_Q_kerb_hop_eigen_hz, s.kerb.hop_eigen_hz, "2-DOF");
+    fr_dataset_add_scalar(data, &FR_Q_kerb_static_deflection_m, s.kerb.static_deflection_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_laden_static_deflection_m, s.laden.static_deflection_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_kerb_damping_ratio, s.kerb.damping_ratio, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_laden_damping_ratio, s.laden.damping_ratio, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_frequency_change, s.freq_change, "kerb/laden - 1");
     fr_dataset_add_note(data, "lmv_verdict", s.is_lmv ? "low-mass vehicle (change > 25%)"
                                                       : "not a low-mass vehicle (change <= 25%)");
     /* the retune table (seed 004 Tables 4.2 and 4.3) */

@@ -30,48 +30,36 @@ FP_BUILD(fp_build_bounce_pitch)
     const fr_pitch_mode *pm = &r.modes[r.pitch_mode], *bm = &r.modes[r.bounce_mode];
     const double lf = L.factor, l2 = L.factor * L.factor;
 
-    fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz",
-                          "principal mode whose node lies inside the wheelbase (exact)");
-    fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz",
-                          "principal mode whose node lies outside the wheelbase (exact)");
-    fr_dataset_add_scalar(data, "pitch_freq_approx_hz", pm->freq_approx_hz, "Hz",
-                          "course approximation (slide 99)");
-    fr_dataset_add_scalar(data, "bounce_freq_approx_hz", bm->freq_approx_hz, "Hz",
-                          "course approximation (slide 99)");
-    fr_dataset_add_scalar(data, "node_pitch_m", pm->node_m, "m", "+ ahead of the c.g.");
-    fr_dataset_add_scalar(data, "node_bounce_m", bm->node_m, "m", "+ ahead of the c.g.");
-    fr_dataset_add_scalar(data, "node_pitch_approx_m", pm->node_approx_m, "m",
-                          "from the approximate frequency (slide 99)");
-    fr_dataset_add_scalar(data, "node_bounce_approx_m", bm->node_approx_m, "m",
-                          "from the approximate frequency (slide 99)");
-    fr_dataset_add_scalar(data, "f1_hz", r.modes[0].freq_hz, "Hz", "higher principal frequency");
-    fr_dataset_add_scalar(data, "f2_hz", r.modes[1].freq_hz, "Hz", "lower principal frequency");
-    fr_dataset_add_scalar(data, "bounce_uncoupled_hz", r.bounce_uncoupled_hz, "Hz", "sqrt(a)/2pi");
-    fr_dataset_add_scalar(data, "pitch_uncoupled_hz", r.pitch_uncoupled_hz, "Hz", "sqrt(c)/2pi");
-    fr_dataset_add_scalar(data, "beat_hz", r.beat_hz, "Hz", "|f1 - f2| (heterodyning)");
-    fr_dataset_add_scalar(data, "a_per_s2", r.a_per_s2, "1/s^2", "(kf + kr)/Ms");
-    fr_dataset_add_scalar(data, "coupling_coefficient_per_s2", r.coupling_b_m_per_s2, "m/s^2",
-                          "b = (kr lr - kf lf)/Ms (per rad of pitch); 0 = uncoupled");
-    fr_dataset_add_scalar(data, "c_per_s2", r.c_per_s2, "1/s^2", "(kf lf^2 + kr lr^2)/J");
-    fr_dataset_add_scalar(data, "radius_gyration_sq_m2", r.radius_gyration_sq_m2, "m^2", "K^2 = J/Ms");
-    fr_dataset_add_scalar(data, "dynamic_index", r.dynamic_index, "1", "K^2/(lf lr)");
-    fr_dataset_add_scalar(data, "wheelbase_m", r.wheelbase_m, "m", NULL);
-    fr_dataset_add_scalar(data, "spring_centre_from_front_m", r.spring_centre_alpha_m, "m",
-                          "alpha = kr l/(kf + kr), behind the front axle");
-    fr_dataset_add_scalar(data, "spring_centre_from_rear_m", r.spring_centre_beta_m, "m",
-                          "beta = kf l/(kf + kr), ahead of the rear axle");
-    fr_dataset_add_scalar(data, "spring_centre_behind_cg_m", r.spring_centre_behind_cg_m, "m",
-                          "e = alpha - lf");
-    fr_dataset_add_scalar(data, "percussion_h_m", r.percussion_h_m, "m", "r: H ahead of the c.g.");
-    fr_dataset_add_scalar(data, "percussion_j_m", r.percussion_j_m, "m", "s = K^2/r: J behind");
-    fr_dataset_add_scalar(data, "freq_about_h_hz", r.freq_about_h_hz, "Hz", "equals the mode with node at H");
-    fr_dataset_add_scalar(data, "freq_about_j_hz", r.freq_about_j_hz, "Hz", "equals the mode with node at J");
-    fr_dataset_add_scalar(data, "course_freq_about_h_hz", r.course_freq_about_h_hz, "Hz",
-                          "slide 101 with its factor 2 on the axle rates (erratum: sqrt(2) high)");
-    fr_dataset_add_scalar(data, "course_freq_about_j_hz", r.course_freq_about_j_hz, "Hz",
-                          "slide 101 with its factor 2 (erratum)");
-    fr_dataset_add_scalar(data, "front_end_hz", r.front_end_hz, "Hz", "front axle rate on Ms lr/l");
-    fr_dataset_add_scalar(data, "rear_end_hz", r.rear_end_hz, "Hz", "rear axle rate on Ms lf/l");
+    fr_dataset_add_scalar(data, &FR_Q_pitch_freq_hz, r.pitch_freq_hz, "principal mode whose node lies inside the wheelbase (exact)");
+    fr_dataset_add_scalar(data, &FR_Q_bounce_freq_hz, r.bounce_freq_hz, "principal mode whose node lies outside the wheelbase (exact)");
+    fr_dataset_add_scalar(data, &FR_Q_pitch_freq_approx_hz, pm->freq_approx_hz, "course approximation (slide 99)");
+    fr_dataset_add_scalar(data, &FR_Q_bounce_freq_approx_hz, bm->freq_approx_hz, "course approximation (slide 99)");
+    fr_dataset_add_scalar(data, &FR_Q_node_pitch_m, pm->node_m, "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, &FR_Q_node_bounce_m, bm->node_m, "+ ahead of the c.g.");
+    fr_dataset_add_scalar(data, &FR_Q_node_pitch_approx_m, pm->node_approx_m, "from the approximate frequency (slide 99)");
+    fr_dataset_add_scalar(data, &FR_Q_node_bounce_approx_m, bm->node_approx_m, "from the approximate frequency (slide 99)");
+    fr_dataset_add_scalar(data, &FR_Q_f1_hz, r.modes[0].freq_hz, "higher principal frequency");
+    fr_dataset_add_scalar(data, &FR_Q_f2_hz, r.modes[1].freq_hz, "lower principal frequency");
+    fr_dataset_add_scalar(data, &FR_Q_bounce_uncoupled_hz, r.bounce_uncoupled_hz, "sqrt(a)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_pitch_uncoupled_hz, r.pitch_uncoupled_hz, "sqrt(c)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_beat_hz, r.beat_hz, "|f1 - f2| (heterodyning)");
+    fr_dataset_add_scalar(data, &FR_Q_a_per_s2, r.a_per_s2, "(kf + kr)/Ms");
+    fr_dataset_add_scalar(data, &FR_Q_coupling_coefficient_per_s2, r.coupling_b_m_per_s2, "b = (kr lr - kf lf)/Ms (per rad of pitch); 0 = uncoupled");
+    fr_dataset_add_scalar(data, &FR_Q_c_per_s2, r.c_per_s2, "(kf lf^2 + kr lr^2)/J");
+    fr_dataset_add_scalar(data, &FR_Q_radius_gyration_sq_m2, r.radius_gyration_sq_m2, "K^2 = J/Ms");
+    fr_dataset_add_scalar(data, &FR_Q_dynamic_index, r.dynamic_index, "K^2/(lf lr)");
+    fr_dataset_add_scalar(data, &FR_Q_wheelbase_m, r.wheelbase_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_spring_centre_from_front_m, r.spring_centre_alpha_m, "alpha = kr l/(kf + kr), behind the front axle");
+    fr_dataset_add_scalar(data, &FR_Q_spring_centre_from_rear_m, r.spring_centre_beta_m, "beta = kf l/(kf + kr), ahead of the rear axle");
+    fr_dataset_add_scalar(data, &FR_Q_spring_centre_behind_cg_m, r.spring_centre_behind_cg_m, "e = alpha - lf");
+    fr_dataset_add_scalar(data, &FR_Q_percussion_h_m, r.percussion_h_m, "r: H ahead of the c.g.");
+    fr_dataset_add_scalar(data, &FR_Q_percussion_j_m, r.percussion_j_m, "s = K^2/r: J behind");
+    fr_dataset_add_scalar(data, &FR_Q_freq_about_h_hz, r.freq_about_h_hz, "equals the mode with node at H");
+    fr_dataset_add_scalar(data, &FR_Q_freq_about_j_hz, r.freq_about_j_hz, "equals the mode with node at J");
+    fr_dataset_add_scalar(data, &FR_Q_course_freq_about_h_hz, r.course_freq_about_h_hz, "slide 101 with its factor 2 on the axle rates (erratum: sqrt(2) high)");
+    fr_dataset_add_scalar(data, &FR_Q_course_freq_about_j_hz, r.course_freq_about_j_hz, "slide 101 with its factor 2 (erratum)");
+    fr_dataset_add_scalar(data, &FR_Q_front_end_hz, r.front_end_hz, "front axle rate on Ms lr/l");
+    fr_dataset_add_scalar(data, &FR_Q_rear_end_hz, r.rear_end_hz, "rear axle rate on Ms lf/l");
     fr_dataset_add_note(data, "mode_1", fr_pitch_mode_kind_name(r.modes[0].kind));
     fr_dataset_add_note(data, "mode_2", fr_pitch_mode_kind_name(r.modes[1].kind));
     if (r.uncoupled)
@@ -228,19 +216,15 @@ FP_BUILD(fp_build_olley_criteria)
         snprintf(key, sizeof key, "criterion_%d", i + 1);
         fr_dataset_add_note(data, key, verdict_text[c->verdict]);
     }
-    fr_dataset_add_scalar(data, "criteria_passed", v.passed, "1", NULL);
-    fr_dataset_add_scalar(data, "criteria_evaluated", v.evaluated, "1", NULL);
-    fr_dataset_add_scalar(data, "front_to_rear_rate_ratio", p.front_rate_n_per_m / p.rear_rate_n_per_m,
-                          "1", "kf/kr (criterion 1 needs <= 0.70)");
-    fr_dataset_add_scalar(data, "spring_centre_behind_cg_fraction",
-                          r.spring_centre_behind_cg_m / r.wheelbase_m, "1",
-                          "e/l (criterion 1 alternative needs >= 0.065)");
-    fr_dataset_add_scalar(data, "bounce_to_pitch_ratio", fr_pitch_bounce_to_pitch_ratio(&r), "1",
-                          r.end_modes ? "criterion 2 needs < 1.2; front and rear end modes "
+    fr_dataset_add_scalar(data, &FR_Q_criteria_passed, v.passed, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_criteria_evaluated, v.evaluated, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_front_to_rear_rate_ratio, p.front_rate_n_per_m / p.rear_rate_n_per_m, "kf/kr (criterion 1 needs <= 0.70)");
+    fr_dataset_add_scalar(data, &FR_Q_spring_centre_behind_cg_fraction, r.spring_centre_behind_cg_m / r.wheelbase_m, "e/l (criterion 1 alternative needs >= 0.065)");
+    fr_dataset_add_scalar(data, &FR_Q_bounce_to_pitch_ratio, fr_pitch_bounce_to_pitch_ratio(&r), r.end_modes ? "criterion 2 needs < 1.2; front and rear end modes "
                                         "(DI near 1): the higher over the lower frequency"
                                       : "criterion 2 needs < 1.2");
-    fr_dataset_add_scalar(data, "pitch_freq_hz", r.pitch_freq_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "bounce_freq_hz", r.bounce_freq_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "roll_freq_hz", roll, "Hz", "none (null, an empty CSV cell) when the vehicle has no roll data");
+    fr_dataset_add_scalar(data, &FR_Q_pitch_freq_hz, r.pitch_freq_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_bounce_freq_hz, r.bounce_freq_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_roll_freq_hz, roll, "none (null, an empty CSV cell) when the vehicle has no roll data");
     return fr_fig_finish_table(data, err);
 }

@@ -52,14 +52,14 @@ fr_status fq_applies_contact(const fr_vehicle *v, fr_error *err)
 
 static void add_nominal_scalars(fr_dataset *data, const fr_contact_row *r)
 {
-    fr_dataset_add_scalar(data, "speed_m_per_s", r->speed_m_per_s, "m/s", "study speed");
-    fr_dataset_add_scalar(data, "sprung_weight_n", r->sprung_weight_n, "N", "Ws");
-    fr_dataset_add_scalar(data, "unsprung_weight_n", r->unsprung_weight_n, "N", "Wus");
-    fr_dataset_add_scalar(data, "spring_rate_n_per_m", r->spring_rate_n_per_m, "N/m", "k");
-    fr_dataset_add_scalar(data, "static_deflection_m", r->static_deflection_m, "m", "Ws/k");
-    fr_dataset_add_scalar(data, "sprung_freq_hz", r->sprung_freq_hz, "Hz", "sqrt(k g/Ws)/2pi");
-    fr_dataset_add_scalar(data, "l_min_m", r->l_min_m, "m", "V pi sqrt(mus/k)");
-    fr_dataset_add_scalar(data, "d_max_m", r->d_max_m, "m", "(Ws + Wus)/k");
+    fr_dataset_add_scalar(data, &FR_Q_speed_m_per_s, r->speed_m_per_s, "study speed");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_weight_n, r->sprung_weight_n, "Ws");
+    fr_dataset_add_scalar(data, &FR_Q_unsprung_weight_n, r->unsprung_weight_n, "Wus");
+    fr_dataset_add_scalar(data, &FR_Q_spring_rate_n_per_m, r->spring_rate_n_per_m, "k");
+    fr_dataset_add_scalar(data, &FR_Q_static_deflection_m, r->static_deflection_m, "Ws/k");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_hz, r->sprung_freq_hz, "sqrt(k g/Ws)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_l_min_m, r->l_min_m, "V pi sqrt(mus/k)");
+    fr_dataset_add_scalar(data, &FR_Q_d_max_m, r->d_max_m, "(Ws + Wus)/k");
 }
 
 enum { DENSE = 151 };
@@ -258,13 +258,10 @@ FQ_BUILD(fq_build_contact_table)
         fr_dataset_table_number_sig(data, t, r.sprung_period_s, 6);
         fr_dataset_table_number_sig(data, t, r.l_min_m, 6);
         fr_dataset_table_number_sig(data, t, r.d_max_m, 6);
-        char key[48];
-        snprintf(key, sizeof key, "l_min_%zu_m", i + 1);
-        fr_dataset_add_scalar(data, key, r.l_min_m, "m", NULL);
-        snprintf(key, sizeof key, "d_max_%zu_m", i + 1);
-        fr_dataset_add_scalar(data, key, r.d_max_m, "m", NULL);
+        fr_dataset_add_member(data, &FR_Q_l_min_m, (int)i + 1, r.l_min_m, NULL);
+        fr_dataset_add_member(data, &FR_Q_d_max_m, (int)i + 1, r.d_max_m, NULL);
     }
-    fr_dataset_add_scalar(data, "speed_m_per_s", cn.v_m_per_s, "m/s", "study speed");
+    fr_dataset_add_scalar(data, &FR_Q_speed_m_per_s, cn.v_m_per_s, "study speed");
     fr_dataset_add_note(data, "gravity",
                         "standard g = 9.80665 m/s^2; slide 28 used g = 386.4 in/s^2, "
                         "hence its fn = 86.04 cpm where standard g gives 86.01");

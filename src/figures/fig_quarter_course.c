@@ -79,40 +79,23 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
 
     double x_ride, x_hop;
     fr_quarter_x_factor_roots(q, &x_ride, &x_hop);
-    fr_dataset_add_scalar(data, "sprung_freq_damped_2dof_hz", dm[0].freq_damped_hz, "Hz",
-                          "body mode of the damped 2-DOF system: Im(lambda)/2pi");
-    fr_dataset_add_scalar(data, "sprung_freq_undamped_2dof_hz", dm[0].freq_undamped_hz, "Hz",
-                          "body mode of the damped 2-DOF system: |lambda|/2pi");
-    fr_dataset_add_scalar(data, "sprung_modal_damping_ratio", dm[0].damping_ratio, "1",
-                          "body mode: -Re(lambda)/|lambda|");
-    fr_dataset_add_scalar(data, "hop_freq_damped_2dof_hz", dm[1].freq_damped_hz, "Hz",
-                          "wheel-hop mode of the damped 2-DOF system: Im(lambda)/2pi");
-    fr_dataset_add_scalar(data, "hop_freq_undamped_2dof_hz", dm[1].freq_undamped_hz, "Hz",
-                          "wheel-hop mode of the damped 2-DOF system: |lambda|/2pi");
-    fr_dataset_add_scalar(data, "hop_modal_damping_ratio", dm[1].damping_ratio, "1",
-                          "wheel-hop mode: -Re(lambda)/|lambda|");
-    fr_dataset_add_scalar(data, "x_factor_hop", x_hop, "1",
-                          "second root of the x-factor quadratic (wheel-hop branch)");
-    fr_dataset_add_scalar(data, "body_period_2dof_s", 1.0 / f->sprung_eigen_hz, "s",
-                          "1/f1, f1 the lower 2-DOF eigenfrequency");
-    fr_dataset_add_scalar(data, "shock_ride_rate_m_per_s2",
-                          fr_quarter_shock_ride_rate(q, s.bump_height_m), "m/s^2", "kcs h/ms");
-    fr_dataset_add_scalar(data, "shock_window_s", shock_window_s, "s",
-                          "time window of shock_peak_2dof*: 4 body periods 1/f1 (2-DOF)");
-    fr_dataset_add_scalar(data, "shock_peak_2dof_undamped_sup_m_per_s2",
-                          fr_quarter_shock_undamped_sup(q, s.bump_height_m), "m/s^2",
-                          "dampers removed, supremum over all time: 2h w1^2 w2^2/(w2^2-w1^2)");
-    fr_dataset_add_scalar(data, "design_freq_hz", design_freq_hz, "Hz", "study.design_freq");
-    fr_dataset_add_scalar(data, "design_static_deflection_m", design_defl_m, "m",
-                          "study.design_static_deflection");
-    fr_dataset_add_scalar(data, "design_deflection_for_freq_m", defl_for_f, "m",
-                          "g/(2 pi f)^2 at design_freq");
-    fr_dataset_add_scalar(data, "design_freq_for_deflection_hz", f_for_defl, "Hz",
-                          "sqrt(g/d)/2pi at design_static_deflection");
-    fr_dataset_add_scalar(data, "design_mass_for_freq_kg", ms_for_f, "kg",
-                          "ks/(2 pi f)^2 at design_freq");
-    fr_dataset_add_scalar(data, "design_mass_for_deflection_kg", ms_for_defl, "kg",
-                          "ks d/g at design_static_deflection");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_damped_2dof_hz, dm[0].freq_damped_hz, "body mode of the damped 2-DOF system: Im(lambda)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_undamped_2dof_hz, dm[0].freq_undamped_hz, "body mode of the damped 2-DOF system: |lambda|/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_modal_damping_ratio, dm[0].damping_ratio, "body mode: -Re(lambda)/|lambda|");
+    fr_dataset_add_scalar(data, &FR_Q_hop_freq_damped_2dof_hz, dm[1].freq_damped_hz, "wheel-hop mode of the damped 2-DOF system: Im(lambda)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_hop_freq_undamped_2dof_hz, dm[1].freq_undamped_hz, "wheel-hop mode of the damped 2-DOF system: |lambda|/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_hop_modal_damping_ratio, dm[1].damping_ratio, "wheel-hop mode: -Re(lambda)/|lambda|");
+    fr_dataset_add_scalar(data, &FR_Q_x_factor_hop, x_hop, "second root of the x-factor quadratic (wheel-hop branch)");
+    fr_dataset_add_scalar(data, &FR_Q_body_period_2dof_s, 1.0 / f->sprung_eigen_hz, "1/f1, f1 the lower 2-DOF eigenfrequency");
+    fr_dataset_add_scalar(data, &FR_Q_shock_ride_rate_m_per_s2, fr_quarter_shock_ride_rate(q, s.bump_height_m), "kcs h/ms");
+    fr_dataset_add_scalar(data, &FR_Q_shock_window_s, shock_window_s, "time window of shock_peak_2dof*: 4 body periods 1/f1 (2-DOF)");
+    fr_dataset_add_scalar(data, &FR_Q_shock_peak_2dof_undamped_sup_m_per_s2, fr_quarter_shock_undamped_sup(q, s.bump_height_m), "dampers removed, supremum over all time: 2h w1^2 w2^2/(w2^2-w1^2)");
+    fr_dataset_add_scalar(data, &FR_Q_design_freq_hz, design_freq_hz, "study.design_freq");
+    fr_dataset_add_scalar(data, &FR_Q_design_static_deflection_m, design_defl_m, "study.design_static_deflection");
+    fr_dataset_add_scalar(data, &FR_Q_design_deflection_for_freq_m, defl_for_f, "g/(2 pi f)^2 at design_freq");
+    fr_dataset_add_scalar(data, &FR_Q_design_freq_for_deflection_hz, f_for_defl, "sqrt(g/d)/2pi at design_static_deflection");
+    fr_dataset_add_scalar(data, &FR_Q_design_mass_for_freq_kg, ms_for_f, "ks/(2 pi f)^2 at design_freq");
+    fr_dataset_add_scalar(data, &FR_Q_design_mass_for_deflection_kg, ms_for_defl, "ks d/g at design_static_deflection");
 }
 
 fr_status fq_rms_band(const fr_vehicle *v, double *lo_hz, double *hi_hz, char *label,
@@ -170,13 +153,12 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
             fr_dataset_table_number_sig(data, t, top_share, 4);
             fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2, 6);
             fr_dataset_table_number_sig(data, t, rms.rms_m_per_s2 / road_rms, 6);
-            char key[64];
-            snprintf(key, sizeof key, "%s_%zu_road_accel_rms_m_per_s2", r ? "gillespie" : "iso",
-                     k + 1);
-            fr_dataset_add_scalar(data, key, road_rms, "m/s^2", roadname[r]);
-            snprintf(key, sizeof key, "%s_%zu_road_accel_top_octave_share",
-                     r ? "gillespie" : "iso", k + 1);
-            fr_dataset_add_scalar(data, key, top_share, "1",
+            fr_dataset_add_member(data, r ? &FR_Q_gillespie_road_accel_rms_m_per_s2
+                                          : &FR_Q_iso_road_accel_rms_m_per_s2,
+                                  (int)k + 1, road_rms, roadname[r]);
+            fr_dataset_add_member(data, r ? &FR_Q_gillespie_road_accel_top_octave_share
+                                          : &FR_Q_iso_road_accel_top_octave_share,
+                                  (int)k + 1, top_share,
                                   "share of the road input mean square in the band's top octave");
         }
     char edge[64], why[400], pc[32];
@@ -188,7 +170,7 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
              "study.rms_band, not a transmissibility (the gain item's road gain is)",
              fr_fmt_sig(100.0 * top_share_max, 3, pc, sizeof pc), edge);
     fr_dataset_add_note(data, "road_input_band_edge", why);
-    fr_dataset_add_scalar(data, "rms_band_low_hz", lo, "Hz", "study.rms_band");
-    fr_dataset_add_scalar(data, "rms_band_high_hz", hi, "Hz", "study.rms_band");
+    fr_dataset_add_scalar(data, &FR_Q_rms_band_low_hz, lo, "study.rms_band");
+    fr_dataset_add_scalar(data, &FR_Q_rms_band_high_hz, hi, "study.rms_band");
     return FR_OK;
 }

@@ -13,12 +13,9 @@
 
 static void add_freq_scalars(fr_dataset *data, const fr_quarter_freqs *f)
 {
-    fr_dataset_add_scalar(data, "sprung_freq_simple_hz", f->sprung_simple_hz, "Hz",
-                          "sqrt(ks/ms)/2pi");
-    fr_dataset_add_scalar(data, "sprung_freq_exact_hz", f->sprung_eigen_hz, "Hz",
-                          "2-DOF eigenfrequency (= course x-factor value)");
-    fr_dataset_add_scalar(data, "hop_freq_exact_hz", f->hop_eigen_hz, "Hz",
-                          "2-DOF wheel-hop eigenfrequency");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_simple_hz, f->sprung_simple_hz, "sqrt(ks/ms)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_exact_hz, f->sprung_eigen_hz, "2-DOF eigenfrequency (= course x-factor value)");
+    fr_dataset_add_scalar(data, &FR_Q_hop_freq_exact_hz, f->hop_eigen_hz, "2-DOF wheel-hop eigenfrequency");
 }
 
 /* Phase unwrapped along the sweep so the curve is continuous, in degrees. */
@@ -107,8 +104,7 @@ FQ_BUILD(fq_build_gain)
         fr_panel_add_vline(pp, fr.hop_eigen_hz, NULL, &ref);
     }
     add_freq_scalars(data, &fr);
-    fr_dataset_add_scalar(data, "damping_ratio", fr_quarter_damping_ratio(&q), "1",
-                          "cs / 2 sqrt(ks ms)");
+    fr_dataset_add_scalar(data, &FR_Q_damping_ratio, fr_quarter_damping_ratio(&q), "cs / 2 sqrt(ks ms)");
     double pk_hz = 0, pk = 0;
     if (fr_quarter_road_gain_peak(&q, lo, hi, &pk_hz, &pk, NULL) == FR_OK) {
         /* an undamped car's peak is unbounded: null (empty in CSV) with the reason, never the
@@ -119,10 +115,8 @@ FQ_BUILD(fq_build_gain)
                      "unbounded: no damper (cs = ct = 0), the road gain is infinite at the "
                      "natural frequency %s Hz",
                      fr_fmt_sig(pk_hz, 4, buf[1], 32));
-        fr_dataset_add_scalar(data, "road_gain_peak", pk, "1",
-                              why[0] ? why : "largest road gain in the band");
-        fr_dataset_add_scalar(data, "road_gain_peak_freq_hz", pk_hz, "Hz",
-                              why[0] ? "the natural frequency where the gain is infinite" : NULL);
+        fr_dataset_add_scalar(data, &FR_Q_road_gain_peak, pk, why[0] ? why : "largest road gain in the band");
+        fr_dataset_add_scalar(data, &FR_Q_road_gain_peak_freq_hz, pk_hz, why[0] ? "the natural frequency where the gain is infinite" : NULL);
         if (why[0])
             fr_dataset_add_note(data, "road_gain_peak_unbounded", why);
     }
@@ -136,8 +130,7 @@ typedef struct family {
     fr_quarter_param param;
     const char *list_key;    /* study list giving the values */
     bool log_y;
-    const char *value_key;   /* dataset scalar prefix for the swept values */
-    const char *value_unit;
+    const fr_quantity *value; /* the swept values' quantity (its members: one per curve) */
 } family;
 
 /* Legend text for one curve. */
@@ -215,13 +208,10 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
         for (int m = 0; m < 2; m++)
             if (fn[m] >= lo && fn[m] <= hi)
                 fr_panel_add_point(p, fn[m], fr_quarter_gain_at(&q, fn[m]).road, NULL, &mk);
-        char key[64];
-        snprintf(key, sizeof key, "%s_%zu%s", fam->value_key, k + 1, fam->value_unit);
-        fr_dataset_add_scalar(data, key, raw[k], "1", lab);
-        snprintf(key, sizeof key, "sprung_freq_exact_%zu_hz", k + 1);
-        fr_dataset_add_scalar(data, key, qf.sprung_eigen_hz, "Hz", lab);
-        snprintf(key, sizeof key, "hop_freq_exact_%zu_hz", k + 1);
-        fr_dataset_add_scalar(data, key, qf.hop_eigen_hz, "Hz", lab);
+        const int curve = (int)k + 1;
+        fr_dataset_add_member(data, fam->value, curve, raw[k], lab);
+        fr_dataset_add_member(data, &FR_Q_sprung_freq_exact_hz, curve, qf.sprung_eigen_hz, lab);
+        fr_dataset_add_member(data, &FR_Q_hop_freq_exact_hz, curve, qf.hop_eigen_hz, lab);
     }
     fr_dataset_add_note(data, "marked_points", "2-DOF natural frequencies of each curve");
     return fr_fig_finish(c, data, chart_out, err);
@@ -254,7 +244,7 @@ FQ_BUILD(fq_build_gain_unsprung)
         val[i] = b.unsprung_mass_kg * (1.0 + raw[i]);
     }
     const family fam = {"Road gain vs unsprung mass", FR_PARAM_UNSPRUNG_MASS,
-                        "study.unsprung_gain_changes", false, "unsprung_change", ""};
+                        "study.unsprung_gain_changes", false, &FR_Q_unsprung_change};
     return family_figure(req, &fam, val, raw, n, label_unsprung, chart_out, data, err);
 }
 
@@ -275,7 +265,7 @@ FQ_BUILD(fq_build_gain_mass_ratio)
 {
     double raw[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.mass_ratios", raw, FR_SWEEP_MAX_VALUES);
-    const family fam = {"Road gain vs mass ratio", FR_PARAM_MASS_RATIO, "study.mass_ratios", true, "mass_ratio", ""};
+    const family fam = {"Road gain vs mass ratio", FR_PARAM_MASS_RATIO, "study.mass_ratios", true, &FR_Q_mass_ratio};
     return family_figure(req, &fam, raw, raw, n, label_mu, chart_out, data, err);
 }
 
@@ -291,7 +281,7 @@ FQ_BUILD(fq_build_gain_spring_ratio)
     double raw[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.spring_ratios", raw, FR_SWEEP_MAX_VALUES);
     const family fam = {"Road gain vs spring ratio", FR_PARAM_SPRING_RATIO,
-                        "study.spring_ratios", false, "spring_ratio", ""};
+                        "study.spring_ratios", false, &FR_Q_spring_ratio};
     return family_figure(req, &fam, raw, raw, n, label_kt, chart_out, data, err);
 }
 
@@ -308,7 +298,7 @@ FQ_BUILD(fq_build_gain_damping)
     double raw[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.damping_ratios", raw, FR_SWEEP_MAX_VALUES);
     const family fam = {"Road gain vs damping ratio", FR_PARAM_DAMPING_RATIO,
-                        "study.damping_ratios", false, "damping_ratio", ""};
+                        "study.damping_ratios", false, &FR_Q_damping_ratio};
     return family_figure(req, &fam, raw, raw, n, label_zeta, chart_out, data, err);
 }
 
@@ -329,6 +319,6 @@ FQ_BUILD(fq_build_gain_tire_damping)
     double raw[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.tire_damping_ratios", raw, FR_SWEEP_MAX_VALUES);
     const family fam = {"Road gain vs tire damping", FR_PARAM_TIRE_DAMPING,
-                        "study.tire_damping_ratios", true, "tire_damping_ratio", ""};
+                        "study.tire_damping_ratios", true, &FR_Q_tire_damping_ratio};
     return family_figure(req, &fam, raw, raw, n, label_ct, chart_out, data, err);
 }

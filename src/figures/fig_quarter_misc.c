@@ -99,14 +99,12 @@ FQ_BUILD(fq_build_imbalance)
                           "m/s^2", acc, N);
     fr_dataset_add_series(data, "slide 68 F/mus form", "speed", "m/s", v, "acceleration",
                           "m/s^2", course, N);
-    fr_dataset_add_scalar(data, "imbalance_mass_kg", im.mass_kg, "kg", NULL);
-    fr_dataset_add_scalar(data, "imbalance_radius_m", im.radius_m, "m", NULL);
-    fr_dataset_add_scalar(data, "rolling_radius_m", im.rolling_radius_m, "m", NULL);
-    fr_dataset_add_scalar(data, "hop_freq_exact_hz", fr.hop_eigen_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "hop_speed_m_per_s", v_hop, "m/s",
-                          "speed at which the wheel turns at the wheel-hop frequency");
-    fr_dataset_add_scalar(data, "course_overstatement", q.sprung_mass_kg / q.unsprung_mass_kg,
-                          "1", "ms/mus: slide 68's F/mus over the correct F/ms");
+    fr_dataset_add_scalar(data, &FR_Q_imbalance_mass_kg, im.mass_kg, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_imbalance_radius_m, im.radius_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_rolling_radius_m, im.rolling_radius_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_hop_freq_exact_hz, fr.hop_eigen_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_hop_speed_m_per_s, v_hop, "speed at which the wheel turns at the wheel-hop frequency");
+    fr_dataset_add_scalar(data, &FR_Q_course_overstatement, q.sprung_mass_kg / q.unsprung_mass_kg, "ms/mus: slide 68's F/mus over the correct F/ms");
     return fr_fig_finish(c, data, chart_out, err);
 }
 
@@ -250,33 +248,25 @@ FQ_BUILD(fq_build_frequencies)
               "undamped 2-DOF supremum over all time: 2h w1\xc2\xb2w2\xc2\xb2/(w2\xc2\xb2-w1\xc2\xb2)",
               fr_quarter_shock_undamped_sup(&q, s.bump_height_m), 6, "m/s^2");
 
-    fr_dataset_add_scalar(data, "sprung_freq_simple_hz", f.sprung_simple_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "sprung_freq_intermediate_hz", f.sprung_intermediate_hz, "Hz",
-                          NULL);
-    fr_dataset_add_scalar(data, "sprung_freq_exact_hz", f.sprung_exact_hz, "Hz",
-                          "course x-factor iteration");
-    fr_dataset_add_scalar(data, "sprung_freq_eigen_hz", f.sprung_eigen_hz, "Hz", "2-DOF");
-    fr_dataset_add_scalar(data, "sprung_freq_damped_simple_hz",
-                          fr_damped_frequency_hz(f.sprung_simple_hz, zeta), "Hz",
-                          "course (slide 20): simple fs sqrt(1 - zeta^2)");
-    fr_dataset_add_scalar(data, "x_factor", f.x_factor, "1", NULL);
-    fr_dataset_add_scalar(data, "hop_freq_tire_hz", f.hop_tire_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "hop_freq_parallel_hz", f.hop_parallel_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "hop_freq_exact_hz", f.hop_eigen_hz, "Hz", "2-DOF");
-    fr_dataset_add_scalar(data, "ride_rate_n_per_m", f.ride_rate_n_per_m, "N/m", NULL);
-    fr_dataset_add_scalar(data, "static_deflection_m", f.static_deflection_m, "m", "ms g/ks");
-    fr_dataset_add_scalar(data, "critical_damping_n_s_per_m", cc, "N*s/m", NULL);
-    fr_dataset_add_scalar(data, "damping_ratio", zeta, "1", NULL);
-    fr_dataset_add_scalar(data, "step_height_m", s.bump_height_m, "m", NULL);
-    fr_dataset_add_scalar(data, "shock_course_m_per_s2", sh.course_accel_m_per_s2, "m/s^2",
-                          "ks h/ms");
-    fr_dataset_add_scalar(data, "body_period_simple_s", 1.0 / f.sprung_simple_hz, "s",
-                          "1/fs, fs = sqrt(ks/ms)/2pi: the course's period (slide 24) behind "
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_simple_hz, f.sprung_simple_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_intermediate_hz, f.sprung_intermediate_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_exact_hz, f.sprung_exact_hz, "course x-factor iteration");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_eigen_hz, f.sprung_eigen_hz, "2-DOF");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_damped_simple_hz, fr_damped_frequency_hz(f.sprung_simple_hz, zeta), "course (slide 20): simple fs sqrt(1 - zeta^2)");
+    fr_dataset_add_scalar(data, &FR_Q_x_factor, f.x_factor, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_hop_freq_tire_hz, f.hop_tire_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_hop_freq_parallel_hz, f.hop_parallel_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_hop_freq_exact_hz, f.hop_eigen_hz, "2-DOF");
+    fr_dataset_add_scalar(data, &FR_Q_ride_rate_n_per_m, f.ride_rate_n_per_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_static_deflection_m, f.static_deflection_m, "ms g/ks");
+    fr_dataset_add_scalar(data, &FR_Q_critical_damping_n_s_per_m, cc, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_damping_ratio, zeta, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_step_height_m, s.bump_height_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_shock_course_m_per_s2, sh.course_accel_m_per_s2, "ks h/ms");
+    fr_dataset_add_scalar(data, &FR_Q_body_period_simple_s, 1.0 / f.sprung_simple_hz, "1/fs, fs = sqrt(ks/ms)/2pi: the course's period (slide 24) behind "
                           "amax = ks h/ms");
-    fr_dataset_add_scalar(data, "shock_peak_2dof_m_per_s2", sh.peak_accel_m_per_s2, "m/s^2",
-                          "ideal step, with the dampers");
-    fr_dataset_add_scalar(data, "shock_peak_2dof_undamped_m_per_s2", sh0.peak_accel_m_per_s2,
-                          "m/s^2", "ideal step, dampers removed");
+    fr_dataset_add_scalar(data, &FR_Q_shock_peak_2dof_m_per_s2, sh.peak_accel_m_per_s2, "ideal step, with the dampers");
+    fr_dataset_add_scalar(data, &FR_Q_shock_peak_2dof_undamped_m_per_s2, sh0.peak_accel_m_per_s2, "ideal step, dampers removed");
     fq_frequencies_more(req, &q, &f, dm, shock_window_s, data);
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
         static const char *const keys[3] = {"guideline_sprung_freq", "guideline_hop_freq",

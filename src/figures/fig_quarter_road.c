@@ -59,11 +59,14 @@ FQ_BUILD(fq_build_road_psd)
         fr_panel_add_line(p, lab, n, y, N, &st);
         fr_dataset_add_series(data, lab, "wavenumber", "cycle/m", n, "elevation_psd", "m^3", y,
                               N);
+        char cls_name[16];
+        snprintf(cls_name, sizeof cls_name, "ISO class %c", 'A' + k);
         snprintf(key, sizeof key, "iso_%c_gd_n0_m3", 'a' + k);
-        fr_dataset_add_scalar(data, key, fr_iso8608_gd_n0_m3(k), "m^3", "Gd(0.1 cycle/m)");
+        fr_dataset_add_member_key(data, &FR_Q_iso_gd_n0_m3, key, cls_name,
+                                  fr_iso8608_gd_n0_m3(k), "Gd(0.1 cycle/m)");
         snprintf(key, sizeof key, "iso_%c_phi_omega0_m3", 'a' + k);
-        fr_dataset_add_scalar(data, key, fr_iso8608_phi_omega0_m3(k), "m^3",
-                              "Phi(1 rad/m)");
+        fr_dataset_add_member_key(data, &FR_Q_iso_phi_omega0_m3, key, cls_name,
+                                  fr_iso8608_phi_omega0_m3(k), "Phi(1 rad/m)");
     }
     static const char *const names[2] = {"Gillespie rough (G0 1.25e-5 ft/cycle)",
                                          "Gillespie smooth (G0 1.25e-6 ft/cycle)"};
@@ -159,15 +162,13 @@ FQ_BUILD(fq_build_accel_psd)
                  fr_fmt_sig(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name);
         fr_dataset_add_series(data, rlab, "frequency", "Hz", f, "road_accel_psd",
                               "(m/s^2)^2/Hz", ya, N);
-        char key[64];
-        snprintf(key, sizeof key, "speed_%zu_m_per_s", k + 1);
-        fr_dataset_add_scalar(data, key, v[k], "m/s", NULL);
-        snprintf(key, sizeof key, "rms_accel_%zu_m_per_s2", k + 1);
-        fr_dataset_add_scalar(data, key, rms.rms_m_per_s2, "m/s^2", band);
-        snprintf(key, sizeof key, "weighted_rms_accel_%zu_m_per_s2", k + 1);
-        fr_dataset_add_scalar(data, key, rms.weighted_rms_m_per_s2, "m/s^2", "ISO 2631-1 Wk");
-        snprintf(key, sizeof key, "road_accel_rms_%zu_m_per_s2", k + 1);
-        fr_dataset_add_scalar(data, key, road_rms, "m/s^2", "road input acceleration, band");
+        const int curve = (int)k + 1;
+        fr_dataset_add_member(data, &FR_Q_speed_m_per_s, curve, v[k], NULL);
+        fr_dataset_add_member(data, &FR_Q_rms_accel_m_per_s2, curve, rms.rms_m_per_s2, band);
+        fr_dataset_add_member(data, &FR_Q_weighted_rms_accel_m_per_s2, curve,
+                              rms.weighted_rms_m_per_s2, "ISO 2631-1 Wk");
+        fr_dataset_add_member(data, &FR_Q_road_accel_rms_m_per_s2, curve, road_rms,
+                              "road input acceleration, band");
     }
     fr_series_style ref = {.line = FR_LINE_DASHED};
     char lab[48], b[32];
@@ -177,13 +178,12 @@ FQ_BUILD(fq_build_accel_psd)
         snprintf(lab, sizeof lab, "fus = %s Hz", fr_fmt_sig(fr.hop_eigen_hz, 3, b, sizeof b));
         fr_panel_add_vline(p, fr.hop_eigen_hz, lab, &ref);
     }
-    fr_dataset_add_scalar(data, "sprung_freq_exact_hz", fr.sprung_eigen_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "hop_freq_exact_hz", fr.hop_eigen_hz, "Hz", NULL);
-    fr_dataset_add_scalar(data, "road_g0_m_per_cycle", road.g0_m_per_cycle, "m/cycle",
-                          "Gillespie slope PSD level");
-    fr_dataset_add_scalar(data, "road_nu0_cycle_per_m", road.nu0_cycles_per_m, "cycle/m", NULL);
-    fr_dataset_add_scalar(data, "rms_band_low_hz", band_lo, "Hz", "study.rms_band");
-    fr_dataset_add_scalar(data, "rms_band_high_hz", band_hi, "Hz", "study.rms_band");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_exact_hz, fr.sprung_eigen_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_hop_freq_exact_hz, fr.hop_eigen_hz, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_road_g0_m_per_cycle, road.g0_m_per_cycle, "Gillespie slope PSD level");
+    fr_dataset_add_scalar(data, &FR_Q_road_nu0_cycle_per_m, road.nu0_cycles_per_m, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_rms_band_low_hz, band_lo, "study.rms_band");
+    fr_dataset_add_scalar(data, &FR_Q_rms_band_high_hz, band_hi, "study.rms_band");
     return fr_fig_finish(c, data, chart_out, err);
 }
 
@@ -281,11 +281,11 @@ FQ_BUILD(fq_build_road_profile)
                               "m^3", tgt, m);
     }
     fr_dataset_add_series(data, "profile", "distance", "m", x, "elevation", "m", z, n);
-    fr_dataset_add_scalar(data, "rms_elevation_m", sqrt(ss / (double)n), "m", NULL);
-    fr_dataset_add_scalar(data, "length_m", length, "m", NULL);
-    fr_dataset_add_scalar(data, "spacing_m", dx, "m", NULL);
-    fr_dataset_add_scalar(data, "seed", (double)s.seed, "1", "gsl_rng_mt19937 seed");
-    fr_dataset_add_scalar(data, "gd_n0_m3", sp.psd.gd_n0_m3, "m^3", "class Gd at road_ref_wavenumber (ISO: 0.1 cycle/m)");
+    fr_dataset_add_scalar(data, &FR_Q_rms_elevation_m, sqrt(ss / (double)n), NULL);
+    fr_dataset_add_scalar(data, &FR_Q_length_m, length, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_spacing_m, dx, NULL);
+    fr_dataset_add_scalar(data, &FR_Q_seed, (double)s.seed, "gsl_rng_mt19937 seed");
+    fr_dataset_add_scalar(data, &FR_Q_gd_n0_m3, sp.psd.gd_n0_m3, "class Gd at road_ref_wavenumber (ISO: 0.1 cycle/m)");
     fr_fig_study_road_data(&sp.psd, roadname, data);
     st = fr_fig_finish(c, data, chart_out, err);
     c = NULL;
@@ -336,11 +336,11 @@ FQ_BUILD(fq_build_ride_comfort)
             const char *verdict = fr_comfort_verdict(rms.weighted_rms_m_per_s2);
             fr_dataset_table_text(data, t, verdict);
             char key[64];
-            snprintf(key, sizeof key, "%s_%zu_weighted_rms_m_per_s2", r ? "gillespie" : "iso",
-                     k + 1);
-            fr_dataset_add_scalar(data, key, rms.weighted_rms_m_per_s2, "m/s^2", roadname[r]);
-            snprintf(key, sizeof key, "%s_%zu_rms_m_per_s2", r ? "gillespie" : "iso", k + 1);
-            fr_dataset_add_scalar(data, key, rms.rms_m_per_s2, "m/s^2", roadname[r]);
+            fr_dataset_add_member(data, r ? &FR_Q_gillespie_weighted_rms_m_per_s2
+                                          : &FR_Q_iso_weighted_rms_m_per_s2,
+                                  (int)k + 1, rms.weighted_rms_m_per_s2, roadname[r]);
+            fr_dataset_add_member(data, r ? &FR_Q_gillespie_rms_m_per_s2 : &FR_Q_iso_rms_m_per_s2,
+                                  (int)k + 1, rms.rms_m_per_s2, roadname[r]);
             snprintf(key, sizeof key, "%s_%zu_comfort", r ? "gillespie" : "iso", k + 1);
             fr_dataset_add_note(data, key, verdict);
         }

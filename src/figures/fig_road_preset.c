@@ -39,11 +39,9 @@ void fr_fig_study_road_data(const fr_road_psd *r, const char *name, fr_dataset *
 {
     const double ref = r->ref_n_cycles_per_m > 0.0 ? r->ref_n_cycles_per_m : 0.1;
     fr_dataset_add_note(data, "road_psd", name);
-    fr_dataset_add_scalar(data, "road_waviness", r->waviness, "1", "Gd ~ n^-w");
-    fr_dataset_add_scalar(data, "road_ref_wavenumber_cycle_per_m", ref, "cycle/m",
-                          "reference wavenumber of the class level");
-    fr_dataset_add_scalar(data, "road_gd_ref_m3", r->gd_n0_m3, "m^3",
-                          "class level Gd at the reference wavenumber");
+    fr_dataset_add_scalar(data, &FR_Q_road_waviness, r->waviness, "Gd ~ n^-w");
+    fr_dataset_add_scalar(data, &FR_Q_road_ref_wavenumber_cycle_per_m, ref, "reference wavenumber of the class level");
+    fr_dataset_add_scalar(data, &FR_Q_road_gd_ref_m3, r->gd_n0_m3, "class level Gd at the reference wavenumber");
     if (ref != 0.1) /* FR_ROAD_PRESET_LMV_THESIS: what is the thesis's and what is not */
         fr_dataset_add_note(data, "road_psd_levels",
                             "the low-mass-vehicle thesis's form (eq. 3.11: Phi in angular "

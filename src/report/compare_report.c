@@ -124,13 +124,13 @@ static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_d
     fr_mval *list = fr_mval_list();
     for (size_t i = 0; i < fr_dataset_scalar_count(a); i++) {
         fr_scalar_view s = fr_dataset_scalar_at(a, i);
-        if (review && strncmp(s.key, "course_", 7) == 0)
+        if (review && (s.q->flags & FR_QF_COURSE))
             continue; /* the course's own (wrong) number: the course profile's, as in a report */
         double cand = NAN;
-        fr_dataset_scalar_find(b, s.key, &cand);
+        fr_dataset_scalar_find_key(b, s.key, &cand);
         double change = cand - s.value;
         double pct = s.value != 0 ? 100.0 * change / fabs(s.value) : NAN;
-        int kind = fr_display_kind_of_quantity(s.unit, s.key);
+        int kind = fr_display_kind_of(s.q);
         double largest = fmax(isfinite(s.value) ? fabs(s.value) : 0, isfinite(cand) ? fabs(cand) : 0);
         fr_display_scale scale = kind == FR_KIND_LENGTH ? fr_display_scale_for(largest) : FR_SCALE_PART;
         const fr_display_unit *du =
@@ -155,7 +155,7 @@ static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_d
         fr_mval_set_string(row, "key", s.key);
         fr_mval_set_string(row, "unit", unit);
         char what[512], name[256];
-        rp_scalar_name(s.key, s.description, name, sizeof name);
+        rp_scalar_name(&s, name, sizeof name);
         rp_reader_text(name, what, sizeof what, review);
         fr_mval_set_string(row, "description", what);
         fr_mval_set_string(row, "base", vb);

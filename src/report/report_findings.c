@@ -16,9 +16,9 @@
 
 typedef bool (*finding_fn)(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n);
 
-static bool get(const fr_dataset *ds, const char *key, double *value)
+static bool get(const fr_dataset *ds, const fr_quantity *q, double *value)
 {
-    return fr_dataset_scalar_find(ds, key, value) && isfinite(*value);
+    return fr_dataset_scalar_find(ds, q, value) && isfinite(*value);
 }
 
 static void hz(double f, char *buf, size_t n)
@@ -33,17 +33,17 @@ static bool f_gain(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
     double peak, f_peak, hop;
     char p[32], fp[32], fh[32];
     const char *unbounded = fr_dataset_note_find(ds, "road_gain_peak_unbounded");
-    if (unbounded && get(ds, "road_gain_peak_freq_hz", &f_peak)) {
+    if (unbounded && get(ds, &FR_Q_road_gain_peak_freq_hz, &f_peak)) {
         hz(f_peak, fp, sizeof fp);
         snprintf(buf, n, "Road gain is unbounded at %s: with no damper the resonance has no "
                  "finite peak, and the curve's height there is only the frequency grid's", fp);
         return true;
     }
-    if (!get(ds, "road_gain_peak", &peak) || !get(ds, "road_gain_peak_freq_hz", &f_peak))
+    if (!get(ds, &FR_Q_road_gain_peak, &peak) || !get(ds, &FR_Q_road_gain_peak_freq_hz, &f_peak))
         return false;
     rp_fmt(peak, 3, p, sizeof p);
     hz(f_peak, fp, sizeof fp);
-    if (get(ds, "hop_freq_exact_hz", &hop)) {
+    if (get(ds, &FR_Q_hop_freq_exact_hz, &hop)) {
         hz(hop, fh, sizeof fh);
         snprintf(buf, n, "Road gain peaks at %s near %s; wheel hop at %s, isolation above", p, fp, fh);
     } else {
@@ -55,7 +55,7 @@ static bool f_gain(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
 static bool f_contact(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double l, d;
-    if (!get(ds, "l_min_m", &l) || !get(ds, "d_max_m", &d))
+    if (!get(ds, &FR_Q_l_min_m, &l) || !get(ds, &FR_Q_d_max_m, &d))
         return false;
     char ls[64], dsb[64];
     rp_fmt_si(v, FR_KIND_LENGTH, l, 3, ls, sizeof ls);
@@ -69,11 +69,11 @@ static bool f_contact(const fr_vehicle *v, const fr_dataset *ds, char *buf, size
 static bool f_imbalance_review(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double vhop, fhop;
-    if (!get(ds, "hop_speed_m_per_s", &vhop))
+    if (!get(ds, &FR_Q_hop_speed_m_per_s, &vhop))
         return false;
     char s[64], f[64];
     rp_fmt_si(v, FR_KIND_SPEED, vhop, 3, s, sizeof s);
-    if (get(ds, "hop_freq_exact_hz", &fhop)) {
+    if (get(ds, &FR_Q_hop_freq_exact_hz, &fhop)) {
         rp_fmt_si(v, FR_KIND_FREQUENCY, fhop, 3, f, sizeof f);
         snprintf(buf, n, "At %s the wheel turns at the %s wheel-hop frequency", s, f);
     } else {
@@ -85,11 +85,11 @@ static bool f_imbalance_review(const fr_vehicle *v, const fr_dataset *ds, char *
 static bool f_imbalance(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double vhop, over;
-    if (!get(ds, "hop_speed_m_per_s", &vhop))
+    if (!get(ds, &FR_Q_hop_speed_m_per_s, &vhop))
         return false;
     char s[64], o[32];
     rp_fmt_si(v, FR_KIND_SPEED, vhop, 3, s, sizeof s);
-    if (get(ds, "course_overstatement", &over)) {
+    if (get(ds, &FR_Q_course_overstatement, &over)) {
         rp_fmt(over, 2, o, sizeof o);
         snprintf(buf, n, "The wheel turns at wheel-hop frequency at %s; F/mus (slide 68) would overstate the body's response %sx", s, o);
     } else {
@@ -102,7 +102,7 @@ static bool f_flat_ride(const fr_vehicle *v, const fr_dataset *ds, char *buf, si
 {
     (void)v;
     double own, ff, fr;
-    if (!get(ds, "own_ratio", &own) || !get(ds, "front_end_hz", &ff) || !get(ds, "rear_end_hz", &fr))
+    if (!get(ds, &FR_Q_own_ratio, &own) || !get(ds, &FR_Q_front_end_hz, &ff) || !get(ds, &FR_Q_rear_end_hz, &fr))
         return false;
     char o[32], a[32], b[32];
     rp_fmt(own, 3, o, sizeof o);
@@ -116,8 +116,8 @@ static bool f_flat_ride(const fr_vehicle *v, const fr_dataset *ds, char *buf, si
 static bool f_flat_ride_speed(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double own, opt, v_design;
-    if (!get(ds, "own_ratio", &own) || !get(ds, "optimum_ratio_design_speed", &opt) ||
-        !get(ds, "design_speed_m_per_s", &v_design))
+    if (!get(ds, &FR_Q_own_ratio, &own) || !get(ds, &FR_Q_optimum_ratio_design_speed, &opt) ||
+        !get(ds, &FR_Q_design_speed_m_per_s, &v_design))
         return false;
     char o[32], p[32], s[64];
     rp_fmt(own, 3, o, sizeof o);
@@ -136,7 +136,7 @@ static bool f_olley(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t
 {
     (void)v;
     double passed, evaluated;
-    if (!get(ds, "criteria_passed", &passed) || !get(ds, "criteria_evaluated", &evaluated))
+    if (!get(ds, &FR_Q_criteria_passed, &passed) || !get(ds, &FR_Q_criteria_evaluated, &evaluated))
         return false;
     snprintf(buf, n, "Olley's criteria: %.0f of %.0f met", passed, evaluated);
     return true;
@@ -145,7 +145,7 @@ static bool f_olley(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t
 static bool f_elevation(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double np, nb;
-    if (!get(ds, "node_pitch_m", &np) || !get(ds, "node_bounce_m", &nb))
+    if (!get(ds, &FR_Q_node_pitch_m, &np) || !get(ds, &FR_Q_node_bounce_m, &nb))
         return false;
     char a[64], b[64];
     rp_fmt_long(v, FR_KIND_LENGTH, fabs(np), a, sizeof a);
@@ -159,12 +159,12 @@ static bool f_modes(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t
 {
     (void)v;
     double b, p, r;
-    if (!get(ds, "bounce_hz", &b) || !get(ds, "pitch_hz", &p))
+    if (!get(ds, &FR_Q_bounce_hz, &b) || !get(ds, &FR_Q_pitch_hz, &p))
         return false;
     char sb[32], sp[32], sr[32];
     hz(b, sb, sizeof sb);
     hz(p, sp, sizeof sp);
-    if (get(ds, "roll_hz", &r)) {
+    if (get(ds, &FR_Q_roll_hz, &r)) {
         hz(r, sr, sizeof sr);
         snprintf(buf, n, "Body modes: bounce %s, pitch %s, roll %s", sb, sp, sr);
     } else {
@@ -173,9 +173,45 @@ static bool f_modes(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t
     return true;
 }
 
-/* Road holding of the item's time responses: for each "<base>road_holding" note that fails,
+/* The wheels of the time responses (fig_lift_off.c): their road-holding and travel-limit
+ * notes and the quantities that explain a failing one. */
+typedef struct wheel_limits {
+    const char *holding_note, *travel_note;
+    bool half;
+    const char *wheel; /* "front ", "rear ", "" */
+    const fr_quantity *lift_off, *tire_load_min, *static_load;
+    const fr_quantity *stop[2], *past[2]; /* bump, droop */
+} wheel_limits;
+
+static const wheel_limits k_wheels[] = {
+    {"quarter_road_holding", "quarter_travel_limits", false, "", &FR_Q_quarter_lift_off_s,
+     &FR_Q_quarter_tire_load_min_n, &FR_Q_quarter_static_tire_load_n,
+     {&FR_Q_quarter_bump_stop_s, &FR_Q_quarter_droop_stop_s},
+     {&FR_Q_quarter_bump_past_m, &FR_Q_quarter_droop_past_m}},
+    {"half_front_road_holding", "half_front_travel_limits", true, "front ",
+     &FR_Q_half_front_lift_off_s, &FR_Q_half_front_tire_load_min_n,
+     &FR_Q_half_front_static_tire_load_n,
+     {&FR_Q_half_front_bump_stop_s, &FR_Q_half_front_droop_stop_s},
+     {&FR_Q_half_front_bump_past_m, &FR_Q_half_front_droop_past_m}},
+    {"half_rear_road_holding", "half_rear_travel_limits", true, "rear ",
+     &FR_Q_half_rear_lift_off_s, &FR_Q_half_rear_tire_load_min_n,
+     &FR_Q_half_rear_static_tire_load_n,
+     {&FR_Q_half_rear_bump_stop_s, &FR_Q_half_rear_droop_stop_s},
+     {&FR_Q_half_rear_bump_past_m, &FR_Q_half_rear_droop_past_m}},
+};
+
+/* The wheel whose road-holding (travel: travel-limit) note is `key`; NULL for other notes. */
+static const wheel_limits *wheel_of_note(const char *key, bool travel)
+{
+    for (size_t i = 0; i < sizeof k_wheels / sizeof k_wheels[0]; i++)
+        if (strcmp(travel ? k_wheels[i].travel_note : k_wheels[i].holding_note, key) == 0)
+            return &k_wheels[i];
+    return NULL;
+}
+
+/* Road holding of the item's time responses: for each road-holding note that fails,
  * "road holding fails, half car: the front tire leaves the road at 0.0391 s (dynamic load
- * -2041 lbf against a static 1080 lbf)" from the <base> scalars in display units, appended
+ * -2041 lbf against a static 1080 lbf)" from the wheel's scalars in display units, appended
  * to buf. True when one failed. */
 static bool lift_off_findings(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
@@ -183,37 +219,28 @@ static bool lift_off_findings(const fr_vehicle *v, const fr_dataset *ds, char *b
     for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
         const char *key, *text;
         fr_dataset_note_at(ds, i, &key, &text);
-        const size_t kl = strlen(key), sl = strlen("road_holding");
-        if (kl < sl || kl - sl >= 64 || strcmp(key + kl - sl, "road_holding") != 0 ||
-            strncmp(text, "fail: ", 6) != 0)
+        const wheel_limits *w = wheel_of_note(key, false);
+        if (!w || strncmp(text, "fail: ", 6) != 0)
             continue;
-        char base[64], k[96];
-        snprintf(base, sizeof base, "%.*s", (int)(kl - sl), key);
         double t, dyn, stat;
-        snprintf(k, sizeof k, "%slift_off_s", base);
-        const bool ok_t = get(ds, k, &t);
-        snprintf(k, sizeof k, "%stire_load_min_n", base);
-        const bool ok_d = get(ds, k, &dyn);
-        snprintf(k, sizeof k, "%sstatic_tire_load_n", base);
-        if (!ok_t || !ok_d || !get(ds, k, &stat))
+        if (!get(ds, w->lift_off, &t) || !get(ds, w->tire_load_min, &dyn) ||
+            !get(ds, w->static_load, &stat))
             continue;
         char ts[48], ds_[48], ss[48];
         rp_fmt_si(v, FR_KIND_TIME, t, 3, ts, sizeof ts);
         rp_fmt_si(v, FR_KIND_FORCE, dyn, 4, ds_, sizeof ds_);
         rp_fmt_si(v, FR_KIND_FORCE, stat, 4, ss, sizeof ss);
-        const bool half = strncmp(base, "half", 4) == 0;
-        const char *wheel = strstr(base, "front") ? "front " : strstr(base, "rear") ? "rear " : "";
         const size_t l = strlen(buf);
         snprintf(buf + l, n - l,
                  "%sroad holding fails, %s: the %stire leaves the road at %s (dynamic load %s "
                  "against a static %s), and the linear model is not physical after that",
-                 l ? "; " : "", half ? "half car" : "quarter car", wheel, ts, ds_, ss);
+                 l ? "; " : "", w->half ? "half car" : "quarter car", w->wheel, ts, ds_, ss);
         any = true;
     }
     return any;
 }
 
-/* The travel limits the vehicle gives ("<base>travel_limits" notes that fail): "the front
+/* The travel limits the vehicle gives (travel-limit notes that fail): "the front
  * suspension reaches its bump stop at 0.029 s and goes 26.8 mm past it", appended. */
 static bool travel_findings(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
@@ -221,30 +248,21 @@ static bool travel_findings(const fr_vehicle *v, const fr_dataset *ds, char *buf
     for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
         const char *key, *text;
         fr_dataset_note_at(ds, i, &key, &text);
-        const size_t kl = strlen(key), sl = strlen("travel_limits");
-        if (kl < sl || kl - sl >= 64 || strcmp(key + kl - sl, "travel_limits") != 0 ||
-            strncmp(text, "fail: ", 6) != 0)
+        const wheel_limits *w = wheel_of_note(key, true);
+        if (!w || strncmp(text, "fail: ", 6) != 0)
             continue;
-        char base[64], k[96];
-        snprintf(base, sizeof base, "%.*s", (int)(kl - sl), key);
-        const char *wheel = strstr(base, "front") ? "front " : strstr(base, "rear") ? "rear " : "";
-        static const char *const side[2] = { "bump", "droop" };
         static const char *const stop[2] = { "its bump stop", "full droop" };
         for (int j = 0; j < 2; j++) {
             double t, past;
-            snprintf(k, sizeof k, "%s%s_stop_s", base, side[j]);
-            if (!get(ds, k, &t))
-                continue;
-            snprintf(k, sizeof k, "%s%s_past_m", base, side[j]);
-            if (!get(ds, k, &past))
+            if (!get(ds, w->stop[j], &t) || !get(ds, w->past[j], &past))
                 continue;
             char ts[48], ps[48];
             rp_fmt_si(v, FR_KIND_TIME, t, 3, ts, sizeof ts);
             rp_fmt_si(v, FR_KIND_LENGTH, past, 3, ps, sizeof ps);
             const size_t l = strlen(buf);
             snprintf(buf + l, n - l, "%s%s: the %ssuspension reaches %s at %s and goes %s past it",
-                     l ? "; " : "", strncmp(base, "half", 4) == 0 ? "half car" : "quarter car",
-                     wheel, stop[j], ts, ps);
+                     l ? "; " : "", w->half ? "half car" : "quarter car", w->wheel, stop[j], ts,
+                     ps);
             any = true;
         }
     }
@@ -264,11 +282,11 @@ static bool f_lift_off(const fr_vehicle *v, const fr_dataset *ds, char *buf, siz
 static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n)
 {
     double amax, travel;
-    if (!get(ds, "quarter_accel_max_m_per_s2", &amax))
+    if (!get(ds, &FR_Q_quarter_accel_max_m_per_s2, &amax))
         return false;
     char a[32], t[64];
     rp_fmt(amax / FR_G_M_PER_S2, 3, a, sizeof a);
-    if (get(ds, "quarter_travel_min_m", &travel)) {
+    if (get(ds, &FR_Q_quarter_travel_min_m, &travel)) {
         rp_fmt_si(v, FR_KIND_LENGTH, fabs(travel), 3, t, sizeof t);
         snprintf(buf, n, "Peak body acceleration %s g, suspension travel up to %s", a, t);
     } else {
@@ -300,8 +318,8 @@ static bool f_lmv(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t n
 {
     (void)v;
     double kerb, laden, change;
-    if (!get(ds, "kerb_sprung_hz", &kerb) || !get(ds, "laden_sprung_hz", &laden) ||
-        !get(ds, "frequency_change", &change))
+    if (!get(ds, &FR_Q_kerb_sprung_hz, &kerb) || !get(ds, &FR_Q_laden_sprung_hz, &laden) ||
+        !get(ds, &FR_Q_frequency_change, &change))
         return false;
     char k[32], l[32], c[32];
     hz(kerb, k, sizeof k);
@@ -316,7 +334,8 @@ static bool f_comfort(const fr_vehicle *v, const fr_dataset *ds, char *buf, size
 {
     double rms;
     const char *verdict = fr_dataset_note_find(ds, "iso_1_comfort");
-    if (!verdict || !get(ds, "iso_1_weighted_rms_m_per_s2", &rms))
+    if (!verdict || !fr_dataset_member_find(ds, &FR_Q_iso_weighted_rms_m_per_s2, 1, &rms) ||
+        !isfinite(rms))
         return false;
     double speed = NAN;
     const char *road = "the first road";

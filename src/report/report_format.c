@@ -71,10 +71,10 @@ bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind)
     return true;
 }
 
-void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, const char *name, char *buf,
-                   size_t n)
+void rp_fmt_scalar(const fr_vehicle *v, double si, const fr_quantity *q, char *buf, size_t n)
 {
-    int kind = fr_display_kind_of_quantity(unit, name);
+    int kind = fr_display_kind_of(q);
+    const char *unit = q ? q->si_unit : "";
     if (kind >= 0) {
         fr_display_scale scale = kind == FR_KIND_LENGTH ? fr_display_scale_for(si) : FR_SCALE_PART;
         rp_fmt_scaled(v, kind, scale, si, 4, buf, n);

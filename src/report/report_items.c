@@ -286,7 +286,7 @@ static fr_mval *scalar_table(rp_build *b, const fr_dataset *ds)
     for (size_t i = 0, n = fr_dataset_scalar_count(ds); i < n; i++) {
         fr_scalar_view s = fr_dataset_scalar_at(ds, i);
         char value[96];
-        rp_fmt_scalar(b->vehicle, s.value, s.unit, s.key, value, sizeof value);
+        rp_fmt_scalar(b->vehicle, s.value, s.q, value, sizeof value);
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         add_cell(cells, s.description[0] ? s.description : s.key, false);

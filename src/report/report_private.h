@@ -10,6 +10,7 @@
 #include "flatride/report.h"
 #include "flatride/status.h"
 #include "flatride/strbuf.h"
+#include "flatride/dataset.h"
 #include "flatride/display_units.h"
 #include "flatride/units.h"
 
@@ -103,9 +104,8 @@ void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, s
 /* The unit kind whose SI spelling is unit ("N/m" -> stiffness); false for none/unknown. */
 bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
 /* A dataset scalar for display: value in vehicle units when the unit is known. */
-/* name (a key, header or label) says whether a force is a weight (fr_display_kind_of_quantity). */
-void rp_fmt_scalar(const fr_vehicle *v, double si, const char *unit, const char *name, char *buf,
-                   size_t n);
+/* The display kind is q's (a weight shows as the mass it weighs). */
+void rp_fmt_scalar(const fr_vehicle *v, double si, const fr_quantity *q, char *buf, size_t n);
 /* The system matrices (report_matrix.c): whether a data table is M, C or K; one entry in the
  * document's unit system with its unit (row and column coordinates decide it); the caption
  * that names the units. */
@@ -164,7 +164,7 @@ bool rp_finding(const fr_vehicle *v, const char *item, const fr_dataset *ds, boo
 /* What the reader calls the scalar key of a dataset: the name of its stem (the key without
  * its index and SI-unit suffix), else its description, else its words; an index follows in
  * parentheses. One naming for value lists and the comparison report. */
-void rp_scalar_name(const char *key, const char *description, char *out, size_t n);
+void rp_scalar_name(const fr_scalar_view *s, char *out, size_t n);
 bool rp_values(const fr_vehicle *v, const fr_dataset *ds, fr_mval *item, char *summary,
                size_t summary_n);
 

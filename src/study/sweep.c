@@ -303,7 +303,7 @@ fr_status fr_sweep_run(fr_sweep *s, size_t begin, size_t end, fr_error *err)
                 if (s->metrics[k].item != s->metrics[m].item)
                     continue;
                 double x;
-                if (fr_dataset_scalar_find(data, s->metrics[k].name, &x)) {
+                if (fr_dataset_scalar_find_key(data, s->metrics[k].name, &x)) {
                     s->values[(p - begin) * s->n_metrics + k] = x;
                     /* a null metric (unbounded, not defined here) is a gap with its reason,
                      * which the scalar's description gives */

@@ -145,3 +145,35 @@ int fr_display_kind_of_quantity(const char *si_unit, const char *name)
         return FR_DISPLAY_WEIGHT;
     return kind;
 }
+
+int fr_display_kind_of(const fr_quantity *q)
+{
+    static const int kinds[FR_QK_COUNT_] = {
+        [FR_QK_NUMBER] = -1,
+        [FR_QK_LENGTH] = FR_KIND_LENGTH,
+        [FR_QK_MASS] = FR_KIND_MASS,
+        [FR_QK_FORCE] = FR_KIND_FORCE,
+        [FR_QK_WEIGHT] = FR_DISPLAY_WEIGHT,
+        [FR_QK_TIME] = FR_KIND_TIME,
+        [FR_QK_SPEED] = FR_KIND_SPEED,
+        [FR_QK_ACCELERATION] = FR_KIND_ACCEL,
+        [FR_QK_FREQUENCY] = FR_KIND_FREQUENCY,
+        [FR_QK_STIFFNESS] = FR_KIND_STIFFNESS,
+        [FR_QK_DAMPING] = FR_KIND_DAMPING,
+        [FR_QK_INERTIA] = FR_KIND_INERTIA,
+        [FR_QK_ANGLE] = FR_KIND_ANGLE,
+        [FR_QK_WAVENUMBER] = FR_KIND_WAVENUMBER,
+        [FR_QK_AREA] = FR_DISPLAY_AREA,
+        [FR_QK_PER_S2] = FR_DISPLAY_PER_S2,
+        [FR_QK_ANGLE_DEG] = -1,
+        [FR_QK_ELEVATION_PSD] = -1,
+        [FR_QK_SLOPE_PSD] = -1,
+        [FR_QK_ACCEL_PSD] = -1,
+    };
+    return q && (unsigned)q->kind < FR_QK_COUNT_ ? kinds[q->kind] : -1;
+}
+
+fr_display_scale fr_display_scale_of(const fr_quantity *q)
+{
+    return q && (q->flags & FR_QF_BODY_SCALE) ? FR_SCALE_BODY : FR_SCALE_PART;
+}

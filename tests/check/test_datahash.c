@@ -24,7 +24,7 @@ static fr_dataset *sample(double scalar, double y1, const char *label, double ce
 {
     fr_dataset *ds = fr_dataset_create("gain", "course");
     assert_non_null(ds);
-    fr_dataset_add_scalar(ds, "sprung_freq_hz", scalar, "Hz", "sprung mass frequency");
+    fr_dataset_add_scalar(ds, &FR_Q_sprung_freq_hz, scalar, "sprung mass frequency");
     fr_dataset_add_note(ds, "comfort_band", "a little uncomfortable");
     const double x[3] = {0.1, 1.0, 10.0}, y[3] = {1.0, y1, 0.05};
     fr_dataset_add_series(ds, label, "frequency", "Hz", x, "gain", "1", y, 3);
@@ -42,11 +42,11 @@ static void known_value_of_documented_message(void **state)
 {
     (void)state;
     fr_dataset *ds = fr_dataset_create("gain", "course");
-    fr_dataset_add_scalar(ds, "freq_hz", 1.18, "Hz", "ignored description");
+    fr_dataset_add_scalar(ds, &FR_Q_pitch_freq_hz, 1.18, "ignored description");
     char got[FR_SHA256_HEX], want[FR_SHA256_HEX];
     hash_of(ds, got);
     /* The message as check.h / datahash.c document it, built by hand. */
-    static const char msg[] = "flatride-data 2\nF\n4:gain6:courseS\n7:freq_hz2:Hz4:1.18";
+    static const char msg[] = "flatride-data 2\nF\n4:gain6:courseS\n13:pitch_freq_hz2:Hz4:1.18";
     fr_sha256_hex(msg, sizeof msg - 1, want);
     assert_string_equal(got, want);
     fr_dataset_destroy(ds);
@@ -162,7 +162,7 @@ static void failed_dataset_is_refused(void **state)
 {
     (void)state;
     fr_dataset *ds = fr_dataset_create("gain", "course");
-    fr_dataset_add_scalar(ds, "Bad Key!", 1, "Hz", NULL); /* not snake_case: sticky error */
+    fr_dataset_add_scalar_id(ds, "Bad Key!", 1, NULL); /* no such quantity: sticky error */
     assert_int_not_equal(fr_dataset_error(ds)->status, FR_OK);
     char h[FR_SHA256_HEX];
     fr_error err;

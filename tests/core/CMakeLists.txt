@@ -7,3 +7,7 @@ flatride_test(test_core_worker SOURCES test_worker.c LIBS fr_core)
 flatride_test(test_core_numfmt_roundtrip SOURCES test_numfmt_roundtrip.c LIBS fr_core m)
 flatride_test(test_core_utf8 SOURCES test_utf8.c LIBS fr_core)
 flatride_test(test_core_spell SOURCES test_spell.c LIBS fr_core)
+flatride_test(test_core_quantity SOURCES test_quantity.c LIBS fr_core)
+add_test(NAME quantity_name_checked
+         COMMAND ${CMAKE_COMMAND} -DCC=${CMAKE_C_COMPILER} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/bad_quantity_name.c
+                 -DINC=${CMAKE_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/quantity_name_check.cmake)

@@ -23,10 +23,10 @@ static fr_dataset *sample(void)
 {
     fr_dataset *ds = fr_dataset_create("gain", "course \"quoted\"");
     assert_non_null(ds);
-    assert_int_equal(fr_dataset_add_scalar(ds, "sprung_freq_exact_hz", 1.0 / 3.0, "Hz",
+    assert_int_equal(fr_dataset_add_scalar(ds, &FR_Q_sprung_freq_exact_hz, 1.0 / 3.0,
                                            "2-DOF eigenfrequency"), FR_OK);
-    assert_int_equal(fr_dataset_add_scalar(ds, "l_min_m", 0.1, "m", NULL), FR_OK);
-    assert_int_equal(fr_dataset_add_scalar(ds, "bad_value_hz", NAN, "Hz", NULL), FR_OK);
+    assert_int_equal(fr_dataset_add_scalar(ds, &FR_Q_l_min_m, 0.1, NULL), FR_OK);
+    assert_int_equal(fr_dataset_add_scalar(ds, &FR_Q_hop_freq_exact_hz, NAN, NULL), FR_OK);
     assert_int_equal(fr_dataset_add_note(ds, "comfort_band", "a little, uncomfortable\n"), FR_OK);
     double x[N_HARD], y1[N_HARD], y2[N_HARD];
     for (size_t i = 0; i < N_HARD; i++) {
@@ -66,7 +66,7 @@ static void test_json_round_trip(void **state)
     cJSON *scalars = cJSON_GetObjectItem(root, "scalars");
     assert_true(cJSON_GetObjectItem(scalars, "sprung_freq_exact_hz")->valuedouble == 1.0 / 3.0);
     assert_true(cJSON_GetObjectItem(scalars, "l_min_m")->valuedouble == 0.1);
-    assert_true(cJSON_IsNull(cJSON_GetObjectItem(scalars, "bad_value_hz")));
+    assert_true(cJSON_IsNull(cJSON_GetObjectItem(scalars, "hop_freq_exact_hz")));
     cJSON *info = cJSON_GetObjectItem(cJSON_GetObjectItem(root, "scalar_info"), "sprung_freq_exact_hz");
     assert_string_equal(cJSON_GetObjectItem(info, "unit")->valuestring, "Hz");
     assert_string_equal(cJSON_GetObjectItem(info, "description")->valuestring,
@@ -197,7 +197,7 @@ static void test_csv_shapes(void **state)
 
     /* scalars only */
     ds = fr_dataset_create("frequencies", "course");
-    fr_dataset_add_scalar(ds, "sprung_freq_simple_hz", 1.1803, "Hz", "simple, ks/ms");
+    fr_dataset_add_scalar(ds, &FR_Q_sprung_freq_simple_hz, 1.1803, "simple, ks/ms");
     assert_int_equal(fr_dataset_write_csv(ds, &sb, NULL), FR_OK);
     assert_string_equal(fr_strbuf_cstr(&sb),
                         "key,value,unit,description\nsprung_freq_simple_hz,1.1803,Hz,\"simple, ks/ms\"\n");
@@ -215,8 +215,10 @@ static void test_accessors_and_errors(void **state)
     assert_string_equal(s.key, "sprung_freq_exact_hz");
     assert_string_equal(s.unit, "Hz");
     double v = 0;
-    assert_true(fr_dataset_scalar_find(ds, "l_min_m", &v) && v == 0.1);
-    assert_false(fr_dataset_scalar_find(ds, "nope", &v));
+    assert_true(fr_dataset_scalar_find(ds, &FR_Q_l_min_m, &v) && v == 0.1);
+    assert_true(fr_dataset_scalar_at(ds, 1).q == &FR_Q_l_min_m);
+    assert_false(fr_dataset_scalar_find(ds, &FR_Q_d_max_m, &v));
+    assert_false(fr_dataset_scalar_find_key(ds, "nope", &v));
     assert_string_equal(fr_dataset_scalar_at(ds, 1).description, "");
     const char *k = NULL, *t = NULL;
     fr_dataset_note_at(ds, 0, &k, &t);
@@ -228,9 +230,9 @@ static void test_accessors_and_errors(void **state)
     assert_true(sv.y[0] == -0.1);
     assert_int_equal(fr_dataset_error(ds)->status, FR_OK);
 
-    /* bad and duplicate keys fail, are remembered, and the writers refuse */
-    assert_int_equal(fr_dataset_add_scalar(ds, "Bad Key", 1, "", NULL), FR_ERR_USAGE);
-    assert_int_equal(fr_dataset_add_scalar(ds, "l_min_m", 1, "m", NULL), FR_ERR_USAGE);
+    /* unknown and duplicate keys fail, are remembered, and the writers refuse */
+    assert_int_equal(fr_dataset_add_scalar_id(ds, "Bad Key", 1, NULL), FR_ERR_USAGE);
+    assert_int_equal(fr_dataset_add_scalar(ds, &FR_Q_l_min_m, 1, NULL), FR_ERR_USAGE);
     assert_int_equal(fr_dataset_add_note(ds, "l_min_m", "x"), FR_ERR_USAGE);
     assert_int_equal(fr_dataset_error(ds)->status, FR_ERR_USAGE);
     assert_non_null(strstr(fr_dataset_error(ds)->message, "Bad Key")); /* the first one */

@@ -90,7 +90,7 @@ static fr_vehicle *builtin(const char *name)
 static double scalar(const fr_dataset *ds, const char *key)
 {
     double x = NAN;
-    if (!fr_dataset_scalar_find(ds, key, &x)) {
+    if (!fr_dataset_scalar_find_key(ds, key, &x)) {
         print_error("no scalar %s\n", key);
         fail();
     }
@@ -139,8 +139,8 @@ static void course_names_match_numbers(void **state)
     near(scalar(ds, "sprung_freq_damped_simple_hz"), 1.1923, 1e-4, "course damped fs");
     near(scalar(ds, "sprung_freq_damped_2dof_hz"), 1.1795, 1e-4, "damped 2-DOF mode");
     double x;
-    assert_false(fr_dataset_scalar_find(ds, "sprung_freq_damped_hz", &x));
-    assert_false(fr_dataset_scalar_find(ds, "body_period_s", &x));
+    assert_false(fr_dataset_scalar_find_key(ds, "sprung_freq_damped_hz", &x));
+    assert_false(fr_dataset_scalar_find_key(ds, "body_period_s", &x));
     /* no row of the frequencies table holds the hybrid 1.1622 Hz */
     size_t t = fr_dataset_table_find(ds, "frequencies");
     for (size_t r = 0; r < fr_dataset_table_rows(ds, t); r++)

@@ -33,7 +33,7 @@ static const fr_figure_def *find(const char *name)
 static double scalar(const fr_dataset *ds, const char *key)
 {
     double v = NAN;
-    if (!fr_dataset_scalar_find(ds, key, &v))
+    if (!fr_dataset_scalar_find_key(ds, key, &v))
         print_error("missing scalar %s\n", key);
     return v;
 }
@@ -133,7 +133,7 @@ static void flat_ride_defaults_and_coupled(void **state)
     near(scalar(ds, "bump_height_m"), 0.0508, 1e-12, "2 in");
     near(scalar(ds, "own_ratio"), 1.1209 / 1.2089, 0.001, "own ratio");
     double dummy;
-    assert_false(fr_dataset_scalar_find(ds, "coupled_rms_theta_rad", &dummy));
+    assert_false(fr_dataset_scalar_find_key(ds, "coupled_rms_theta_rad", &dummy));
     fr_dataset_destroy(ds);
     ds = build("flat-ride", "jaguar", "model=coupled");
     assert_true(scalar(ds, "coupled_rms_theta_rad") > 0.0);

@@ -166,7 +166,7 @@ static void gain_data_match_model(void **state)
     fr_chart *c = NULL;
     fr_dataset *ds = build("gain", v, &c);
     double val;
-    assert_true(fr_dataset_scalar_find(ds, "sprung_freq_exact_hz", &val));
+    assert_true(fr_dataset_scalar_find_key(ds, "sprung_freq_exact_hz", &val));
     assert_true(fabs(val - f.sprung_eigen_hz) < 1e-12);
     assert_true(fabs(val - 1.2183) < 1e-4);
     fr_series_view s = fr_dataset_series_at(ds, 0);
