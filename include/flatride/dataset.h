@@ -20,16 +20,18 @@
  *    "scalars": {"sprung_freq_exact_hz": 1.18, ...},
  *    "scalar_info": {"sprung_freq_exact_hz": {"unit": "Hz", "description": "..."}, ...},
  *    "notes": {"comfort_band": "a little uncomfortable", ...},
- *    "series": [{"label": "road gain", "x": {"name": "frequency", "unit": "Hz", "values": [...]},
- *                "y": {"name": "gain", "unit": "1", "values": [...]}}, ...],
+ *    "series": [{"id": "road_gain", "label": "road gain |zs/zr|",
+ *                "x": {"id": "frequency_hz", "unit": "Hz", "label": "frequency", "values": [...]},
+ *                "y": {"id": "road_gain", "unit": "1", "label": "road gain", "values": [...]}}],
  *    "tables": [{"name": "frequencies", "title": "...", "columns": [{"name": "...", "unit": "..."}],
  *                "rows": [[1.18, "sprung", ...], ...], "display": [["1.18", "sprung"], ...]}]}
  *   Non-finite numbers are written as null. Key order is insertion order.
- * CSV (fr_dataset_write_csv), RFC 4180 quoting, "\n" line ends, header cells "name [unit]":
- *   - with series, all sharing one x (same name, unit and values): wide,
- *       "frequency [Hz],road gain [1],axle gain [1]" then one row per x;
- *   - with series of different x: long, "series,x_name,x_unit,x,y_name,y_unit,y", one row per point;
- *   - without series: each table, header row then rows (numbers exact, text as is), tables
+ * CSV (fr_dataset_write_csv), RFC 4180 quoting, "\n" line ends:
+ *   - with series, all sharing one x (same quantity and values): wide, headed by the stable ids
+ *       "frequency_hz,road_gain,axle_gain" then one row per x;
+ *   - with series of different x: long, "series,x_name,x_unit,x,y_name,y_unit,y" (series id,
+ *     axis quantity ids), one row per point;
+ *   - without series: each table, header row ("name [unit]") then rows (numbers exact, text as is), tables
  *     separated by one empty line;
  *   - with neither: the scalars, "key,value,unit,description".
  *   fr_dataset_write_csv_table / _scalars write one part on its own.
@@ -81,10 +83,14 @@ fr_status fr_dataset_add_scalar_id(fr_dataset *ds, const char *id, double value,
 /* ---- notes: one text value per key (verdicts, band names, model choices) ---- */
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text);
 
-/* ---- series: y(x), n points; arrays are copied ---- */
-fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const char *x_name,
-                                const char *x_unit, const double *x, const char *y_name,
-                                const char *y_unit, const double *y, size_t n);
+/* ---- series: y(x), n points; arrays are copied ----
+ * x and y name the quantities on the axes; label is the human legend text (it may carry
+ * results: "ff/fr = 0.70 (RMS θ 0.246°)"). Exports name the series by a stable id instead:
+ * y's id, with the series' number among those of the same y quantity put before the unit
+ * suffix when there are several ("theta_2_rad", "road_gain_3"; fr_dataset_series_id). */
+fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const fr_quantity *x,
+                                const double *xv, const fr_quantity *y, const double *yv,
+                                size_t n);
 
 /* ---- tables: fixed columns, rows filled cell by cell, left to right ---- */
 /* name: snake_case id (e.g. "frequencies"); title: human heading. headers/units: n_columns
@@ -121,6 +127,7 @@ void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const 
 const char *fr_dataset_note_find(const fr_dataset *ds, const char *key); /* NULL if absent */
 
 typedef struct fr_series_view {
+    const fr_quantity *xq, *yq;
     const char *label;
     const char *x_name, *x_unit, *y_name, *y_unit;
     const double *x, *y;
@@ -128,6 +135,8 @@ typedef struct fr_series_view {
 } fr_series_view;
 size_t fr_dataset_series_count(const fr_dataset *ds);
 fr_series_view fr_dataset_series_at(const fr_dataset *ds, size_t i);
+/* The stable id of series i (see fr_dataset_add_series), truncated to size. */
+void fr_dataset_series_id(const fr_dataset *ds, size_t i, char *buf, size_t size);
 
 typedef enum fr_cell_kind { FR_CELL_EMPTY, FR_CELL_NUMBER, FR_CELL_TEXT } fr_cell_kind;
 typedef struct fr_cell_view {
@@ -164,7 +173,7 @@ void fr_csv_header(fr_strbuf *sb, const char *name, const char *unit);
 /* {"figure": ..., "names": [...], "vehicles": [<fr_dataset_write_json of each>, ...]} */
 fr_status fr_dataset_write_json_many(const fr_dataset *const *ds, const char *const *names,
                                      size_t n, fr_strbuf *out, fr_error *err);
-/* Series on one shared x grid: wide, "x [unit],NAME: label [unit],..."; on different grids:
+/* Series on one shared x grid: wide, "x_id,NAME: series_id,..."; on different grids:
  * long with a first column "vehicle". Without series: the scalars as
  * "key,unit,NAME1,NAME2,...,description" (a column per vehicle), then each table once with
  * a first column "vehicle" and the rows of every vehicle. */

@@ -48,7 +48,7 @@ FR_QUANTITY(cg_to_front, _m, FR_QK_LENGTH, FR_QF_BODY_SCALE,
 FR_QUANTITY(coupled_rms_theta, _rad, FR_QK_ANGLE, 0,
             NULL, "coupled RMS pitch", "", "rad",
             "coupled RMS pitch", "")
-FR_QUANTITY(coupling_coefficient, _per_s2, FR_QK_ACCELERATION, 0,
+FR_QUANTITY(coupling_coefficient, _m_per_s2, FR_QK_ACCELERATION, 0,
             NULL, "coupling coefficient", "", "m/s^2",
             "b = (kr lr - kf lf)/Ms (per rad of pitch); 0 = uncoupled", "")
 FR_QUANTITY(course_freq_about_h, _hz, FR_QK_FREQUENCY, FR_QF_COURSE,
@@ -780,3 +780,83 @@ FR_QUANTITY(x_factor, , FR_QK_NUMBER, 0,
 FR_QUANTITY(x_factor_hop, , FR_QK_NUMBER, 0,
             NULL, "x factor hop", "", "1",
             "second root of the x-factor quadratic (wheel-hop branch)", "")
+/* the axes of exported series */
+FR_QUANTITY(frequency, _hz, FR_QK_FREQUENCY, 0,
+            "frequency", "frequency", "f", "Hz",
+            "frequency of the excitation", "")
+FR_QUANTITY(wavenumber, _cycle_per_m, FR_QK_WAVENUMBER, 0,
+            "wavenumber", "wavenumber", "n", "cycle/m",
+            "road wavenumber, cycles per metre of road", "")
+FR_QUANTITY(time, _s, FR_QK_TIME, 0,
+            "time", "time", "t", "s",
+            "time from the start of the response", "")
+FR_QUANTITY(distance, _m, FR_QK_LENGTH, FR_QF_BODY_SCALE,
+            "distance along the road", "distance", "x", "m",
+            "distance along the road", "")
+FR_QUANTITY(distance_behind_front_axle, _m, FR_QK_LENGTH, FR_QF_BODY_SCALE,
+            "distance behind the front axle", "distance behind front axle", "x", "m",
+            "position along the body, measured back from the front axle", "slide 104")
+FR_QUANTITY(elevation, _m, FR_QK_LENGTH, 0,
+            "road elevation", "elevation", "z", "m",
+            "height of the road under the wheel", "")
+FR_QUANTITY(displacement, _m, FR_QK_LENGTH, 0,
+            "displacement", "displacement", "z", "m",
+            "vertical displacement from the static position", "")
+FR_QUANTITY(acceleration, _m_per_s2, FR_QK_ACCELERATION, 0,
+            "acceleration", "acceleration", "a", "m/s^2",
+            "vertical acceleration", "")
+FR_QUANTITY(force, _n, FR_QK_FORCE, 0,
+            "force", "force", "F", "N",
+            "force on the axle", "slide 66")
+FR_QUANTITY(pitch, _rad, FR_QK_ANGLE, 0,
+            "pitch angle", "pitch", "\xce\xb8", "rad",
+            "pitch angle of the body, nose up positive", "")
+FR_QUANTITY(theta, _rad, FR_QK_ANGLE, 0,
+            "pitch angle", "pitch", "\xce\xb8", "rad",
+            "pitch angle of the body over the bump", "slides 108-110")
+FR_QUANTITY(zf_minus_zr, _m, FR_QK_LENGTH, 0,
+            "front minus rear displacement", "zf - zr", "zf - zr", "m",
+            "front minus rear body displacement over the bump: pitch as Olley plots it",
+            "slides 108-110")
+FR_QUANTITY(rms_theta, _rad, FR_QK_ANGLE, 0,
+            "RMS pitch", "RMS pitch", "\xce\xb8 RMS", "rad",
+            "RMS pitch angle over the bump", "")
+FR_QUANTITY(ratio_ff_fr, , FR_QK_NUMBER, 0,
+            "front/rear frequency ratio", "ff/fr", "ff/fr", "1",
+            "front over rear end frequency", "")
+FR_QUANTITY(relative_amplitude, , FR_QK_NUMBER, 0,
+            "relative amplitude", "relative amplitude", "", "1",
+            "displacement relative to the mode's largest body amplitude", "slide 104")
+FR_QUANTITY(road_gain, , FR_QK_NUMBER, 0,
+            "road gain", "road gain", "zs/zr", "1",
+            "body displacement over road displacement", "")
+FR_QUANTITY(axle_gain, , FR_QK_NUMBER, 0,
+            "axle gain", "axle gain", "ms as/Fus", "1",
+            "body acceleration over the force on the axle, times ms", "")
+FR_QUANTITY(body_gain, , FR_QK_NUMBER, 0,
+            "body gain", "body gain", "ms as/Fs", "1",
+            "body acceleration over the force on the body, times ms", "")
+FR_QUANTITY(transmissibility, , FR_QK_NUMBER, 0,
+            "transmissibility", "transmissibility", "T", "1",
+            "output amplitude over input amplitude of the 1-DOF system", "")
+FR_QUANTITY(phase, _deg, FR_QK_ANGLE_DEG, 0,
+            "phase", "phase", "\xcf\x86", "deg",
+            "phase of the output behind the input", "")
+FR_QUANTITY(road_phase, _deg, FR_QK_ANGLE_DEG, 0,
+            "road phase", "road phase", "\xcf\x86", "deg",
+            "phase of the body behind the road", "")
+FR_QUANTITY(axle_phase, _deg, FR_QK_ANGLE_DEG, 0,
+            "axle phase", "axle phase", "\xcf\x86", "deg",
+            "phase of the wheel behind the road", "")
+FR_QUANTITY(body_phase, _deg, FR_QK_ANGLE_DEG, 0,
+            "body phase", "body phase", "\xcf\x86", "deg",
+            "phase of the body behind the wheel", "")
+FR_QUANTITY(elevation_psd, _m3, FR_QK_ELEVATION_PSD, 0,
+            "elevation PSD", "elevation PSD", "Gd", "m^3",
+            "power spectral density of the road elevation over wavenumber", "ISO 8608")
+FR_QUANTITY(sprung_accel_psd, _m2_per_s3, FR_QK_ACCEL_PSD, 0,
+            "body acceleration PSD", "body acceleration PSD", "", "(m/s^2)^2/Hz",
+            "power spectral density of the body acceleration", "slides 51-52")
+FR_QUANTITY(road_accel_psd, _m2_per_s3, FR_QK_ACCEL_PSD, 0,
+            "road input acceleration PSD", "road acceleration PSD", "", "(m/s^2)^2/Hz",
+            "power spectral density of the road input acceleration at the speed", "")

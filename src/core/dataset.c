@@ -88,10 +88,6 @@ void fr_dataset_destroy(fr_dataset *ds)
     for (size_t i = 0; i < ds->n_series; i++) {
         fr_ds_series *s = &ds->series[i];
         free(s->label);
-        free(s->x_name);
-        free(s->x_unit);
-        free(s->y_name);
-        free(s->y_unit);
         free(s->x);
         free(s->y);
     }
@@ -243,32 +239,28 @@ static double *dup_values(const double *v, size_t n)
     return d;
 }
 
-fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const char *x_name,
-                                const char *x_unit, const double *x, const char *y_name,
-                                const char *y_unit, const double *y, size_t n)
+fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const fr_quantity *x,
+                                const double *xv, const fr_quantity *y, const double *yv,
+                                size_t n)
 {
     if (!ds)
         return FR_ERR_USAGE;
-    if (n > 0 && (!x || !y))
+    if (!x || !y)
+        return fail(ds, FR_ERR_USAGE, "series '%s' has no quantity", label ? label : "");
+    if (n > 0 && (!xv || !yv))
         return fail(ds, FR_ERR_USAGE, "series '%s' has no values", label ? label : "");
     if (!grow((void **)&ds->series, &ds->cap_series, ds->n_series, sizeof *ds->series))
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_series *s = &ds->series[ds->n_series];
     memset(s, 0, sizeof *s);
+    s->xq = x;
+    s->yq = y;
     s->label = fr_str_dup(label);
-    s->x_name = fr_str_dup(x_name);
-    s->x_unit = fr_str_dup(x_unit);
-    s->y_name = fr_str_dup(y_name);
-    s->y_unit = fr_str_dup(y_unit);
-    s->x = dup_values(x, n);
-    s->y = dup_values(y, n);
+    s->x = dup_values(xv, n);
+    s->y = dup_values(yv, n);
     s->n = n;
-    if (!s->label || !s->x_name || !s->x_unit || !s->y_name || !s->y_unit || !s->x || !s->y) {
+    if (!s->label || !s->x || !s->y) {
         free(s->label);
-        free(s->x_name);
-        free(s->x_unit);
-        free(s->y_name);
-        free(s->y_unit);
         free(s->x);
         free(s->y);
         return fail(ds, FR_ERR_NOMEM, "out of memory");
@@ -449,19 +441,41 @@ size_t fr_dataset_series_count(const fr_dataset *ds)
 
 fr_series_view fr_dataset_series_at(const fr_dataset *ds, size_t i)
 {
-    fr_series_view v = {"", "", "", "", "", NULL, NULL, 0};
+    fr_series_view v = {NULL, NULL, "", "", "", "", "", NULL, NULL, 0};
     if (i < ds->n_series) {
         const fr_ds_series *s = &ds->series[i];
+        v.xq = s->xq;
+        v.yq = s->yq;
         v.label = s->label;
-        v.x_name = s->x_name;
-        v.x_unit = s->x_unit;
-        v.y_name = s->y_name;
-        v.y_unit = s->y_unit;
+        v.x_name = s->xq->stem;
+        v.x_unit = s->xq->si_unit;
+        v.y_name = s->yq->stem;
+        v.y_unit = s->yq->si_unit;
         v.x = s->x;
         v.y = s->y;
         v.n = s->n;
     }
     return v;
+}
+
+void fr_dataset_series_id(const fr_dataset *ds, size_t i, char *buf, size_t size)
+{
+    if (i >= ds->n_series) {
+        snprintf(buf, size, "%s", "");
+        return;
+    }
+    const fr_quantity *y = ds->series[i].yq;
+    int number = 0, of = 0;
+    for (size_t k = 0; k < ds->n_series; k++)
+        if (ds->series[k].yq == y) {
+            of++;
+            if (k <= i)
+                number++;
+        }
+    if (of > 1)
+        fr_quantity_member_key(y, number, buf, size);
+    else
+        snprintf(buf, size, "%s", y->id);
 }
 
 size_t fr_dataset_table_count(const fr_dataset *ds)

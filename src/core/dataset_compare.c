@@ -54,7 +54,7 @@ fr_status fr_dataset_write_json_many(const fr_dataset *const *ds, const char *co
     return out->failed ? fr_error_set(err, FR_ERR_NOMEM, "out of memory") : FR_OK;
 }
 
-/* Every series of every vehicle on one x grid (same name, unit and values). */
+/* Every series of every vehicle on one x grid (same quantity and values). */
 static bool shared_x(const fr_dataset *const *ds, size_t n)
 {
     if (fr_dataset_series_count(ds[0]) == 0)
@@ -63,7 +63,7 @@ static bool shared_x(const fr_dataset *const *ds, size_t n)
     for (size_t i = 0; i < n; i++)
         for (size_t s = 0; s < fr_dataset_series_count(ds[i]); s++) {
             fr_series_view b = fr_dataset_series_at(ds[i], s);
-            if (b.n != a.n || strcmp(a.x_name, b.x_name) != 0 || strcmp(a.x_unit, b.x_unit) != 0)
+            if (b.n != a.n || a.xq != b.xq)
                 return false;
             for (size_t k = 0; k < a.n; k++)
                 if (!(a.x[k] == b.x[k]) && !(isnan(a.x[k]) && isnan(b.x[k])))
@@ -76,14 +76,14 @@ static void csv_series_wide(const fr_dataset *const *ds, const char *const *name
                             fr_strbuf *out)
 {
     fr_series_view a = fr_dataset_series_at(ds[0], 0);
-    fr_csv_header(out, a.x_name, a.x_unit);
+    fr_csv_field(out, a.xq->id);
     for (size_t i = 0; i < n; i++)
         for (size_t s = 0; s < fr_dataset_series_count(ds[i]); s++) {
-            fr_series_view v = fr_dataset_series_at(ds[i], s);
-            char name[512];
-            snprintf(name, sizeof name, "%s: %s", names[i], v.label);
+            char id[160], name[512];
+            fr_dataset_series_id(ds[i], s, id, sizeof id);
+            snprintf(name, sizeof name, "%s: %s", names[i], id);
             fr_strbuf_append_char(out, ',');
-            fr_csv_header(out, name, v.y_unit);
+            fr_csv_field(out, name);
         }
     fr_strbuf_append_char(out, '\n');
     for (size_t k = 0; k < a.n; k++) {
@@ -104,15 +104,17 @@ static void csv_series_long(const fr_dataset *const *ds, const char *const *name
     for (size_t i = 0; i < n; i++)
         for (size_t s = 0; s < fr_dataset_series_count(ds[i]); s++) {
             fr_series_view v = fr_dataset_series_at(ds[i], s);
+            char id[160];
+            fr_dataset_series_id(ds[i], s, id, sizeof id);
             for (size_t k = 0; k < v.n; k++) {
-                const char *cells[] = {names[i], v.label, v.x_name, v.x_unit};
+                const char *cells[] = {names[i], id, v.xq->id, v.x_unit};
                 for (size_t c = 0; c < 4; c++) {
                     fr_csv_field(out, cells[c]);
                     fr_strbuf_append_char(out, ',');
                 }
                 csv_number(out, v.x[k]);
                 fr_strbuf_append_char(out, ',');
-                fr_csv_field(out, v.y_name);
+                fr_csv_field(out, v.yq->id);
                 fr_strbuf_append_char(out, ',');
                 fr_csv_field(out, v.y_unit);
                 fr_strbuf_append_char(out, ',');

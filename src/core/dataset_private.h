@@ -17,7 +17,8 @@ typedef struct fr_ds_note {
 } fr_ds_note;
 
 typedef struct fr_ds_series {
-    char *label, *x_name, *x_unit, *y_name, *y_unit;
+    const fr_quantity *xq, *yq;
+    char *label;
     double *x, *y;
     size_t n;
 } fr_ds_series;

@@ -30,13 +30,15 @@ static void json_values(fr_strbuf *sb, const double *v, size_t n)
     fr_strbuf_append_char(sb, ']');
 }
 
-static void json_axis(fr_strbuf *sb, const char *name, const char *unit, const double *v,
-                      size_t n)
+/* An axis: its quantity's id, SI unit and human name, then the values. */
+static void json_axis(fr_strbuf *sb, const fr_quantity *q, const double *v, size_t n)
 {
-    fr_strbuf_append(sb, "{\"name\": ");
-    fr_strbuf_append_json_string(sb, name);
+    fr_strbuf_append(sb, "{\"id\": ");
+    fr_strbuf_append_json_string(sb, q->id);
     fr_strbuf_append(sb, ", \"unit\": ");
-    fr_strbuf_append_json_string(sb, unit);
+    fr_strbuf_append_json_string(sb, q->si_unit);
+    fr_strbuf_append(sb, ", \"label\": ");
+    fr_strbuf_append_json_string(sb, q->name ? q->name : q->short_name);
     fr_strbuf_append(sb, ", \"values\": ");
     json_values(sb, v, n);
     fr_strbuf_append_char(sb, '}');
@@ -133,12 +135,16 @@ fr_status fr_dataset_write_json(const fr_dataset *ds, fr_strbuf *out, fr_error *
     fr_strbuf_append(out, ds->n_notes ? "\n  },\n  \"series\": [" : "},\n  \"series\": [");
     for (size_t i = 0; i < ds->n_series; i++) {
         const fr_ds_series *s = &ds->series[i];
-        fr_strbuf_append(out, i ? ",\n    {\"label\": " : "\n    {\"label\": ");
+        char id[160];
+        fr_dataset_series_id(ds, i, id, sizeof id);
+        fr_strbuf_append(out, i ? ",\n    {\"id\": " : "\n    {\"id\": ");
+        fr_strbuf_append_json_string(out, id);
+        fr_strbuf_append(out, ", \"label\": ");
         fr_strbuf_append_json_string(out, s->label);
         fr_strbuf_append(out, ",\n     \"x\": ");
-        json_axis(out, s->x_name, s->x_unit, s->x, s->n);
+        json_axis(out, s->xq, s->x, s->n);
         fr_strbuf_append(out, ",\n     \"y\": ");
-        json_axis(out, s->y_name, s->y_unit, s->y, s->n);
+        json_axis(out, s->yq, s->y, s->n);
         fr_strbuf_append_char(out, '}');
     }
     fr_strbuf_append(out, ds->n_series ? "\n  ],\n  \"tables\": [" : "],\n  \"tables\": [");
@@ -166,7 +172,7 @@ static void csv_number(fr_strbuf *sb, double v)
 
 static bool same_x(const fr_ds_series *a, const fr_ds_series *b)
 {
-    if (a->n != b->n || strcmp(a->x_name, b->x_name) != 0 || strcmp(a->x_unit, b->x_unit) != 0)
+    if (a->n != b->n || a->xq != b->xq)
         return false;
     for (size_t i = 0; i < a->n; i++)
         if (!(a->x[i] == b->x[i]) && !(isnan(a->x[i]) && isnan(b->x[i])))
@@ -181,10 +187,12 @@ static void csv_series(const fr_dataset *ds, fr_strbuf *out)
         wide = wide && same_x(&ds->series[0], &ds->series[i]);
     if (wide) {
         const fr_ds_series *s0 = &ds->series[0];
-        fr_csv_header(out, s0->x_name, s0->x_unit);
+        fr_csv_field(out, s0->xq->id);
         for (size_t i = 0; i < ds->n_series; i++) {
+            char id[160];
+            fr_dataset_series_id(ds, i, id, sizeof id);
             fr_strbuf_append_char(out, ',');
-            fr_csv_header(out, ds->series[i].label, ds->series[i].y_unit);
+            fr_csv_field(out, id);
         }
         fr_strbuf_append_char(out, '\n');
         for (size_t r = 0; r < s0->n; r++) {
@@ -200,18 +208,20 @@ static void csv_series(const fr_dataset *ds, fr_strbuf *out)
     fr_strbuf_append(out, "series,x_name,x_unit,x,y_name,y_unit,y\n");
     for (size_t i = 0; i < ds->n_series; i++) {
         const fr_ds_series *s = &ds->series[i];
+        char id[160];
+        fr_dataset_series_id(ds, i, id, sizeof id);
         for (size_t r = 0; r < s->n; r++) {
-            fr_csv_field(out, s->label);
+            fr_csv_field(out, id);
             fr_strbuf_append_char(out, ',');
-            fr_csv_field(out, s->x_name);
+            fr_csv_field(out, s->xq->id);
             fr_strbuf_append_char(out, ',');
-            fr_csv_field(out, s->x_unit);
+            fr_csv_field(out, s->xq->si_unit);
             fr_strbuf_append_char(out, ',');
             csv_number(out, s->x[r]);
             fr_strbuf_append_char(out, ',');
-            fr_csv_field(out, s->y_name);
+            fr_csv_field(out, s->yq->id);
             fr_strbuf_append_char(out, ',');
-            fr_csv_field(out, s->y_unit);
+            fr_csv_field(out, s->yq->si_unit);
             fr_strbuf_append_char(out, ',');
             csv_number(out, s->y[r]);
             fr_strbuf_append_char(out, '\n');

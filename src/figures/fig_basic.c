@@ -59,8 +59,7 @@ static fr_status build_bench_gain(const fr_figure_request *req, fr_chart **chart
         char label[32];
         snprintf(label, sizeof label, "\xce\xb6 = %.3g", zeta); /* U+03B6 zeta */
         fr_panel_add_line(p, label, f_hz, gain, BENCH_POINTS, NULL);
-        fr_dataset_add_series(data, label, "frequency", "Hz", f_hz, "road_gain", "1", gain,
-                              BENCH_POINTS);
+        fr_dataset_add_series(data, label, &FR_Q_frequency_hz, f_hz, &FR_Q_road_gain, gain, BENCH_POINTS);
     }
     if (fr_chart_status(c, err) != FR_OK) {
         fr_chart_destroy(c);

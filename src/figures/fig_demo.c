@@ -75,13 +75,12 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
                                              .line = styles[k],
                                              .marker = k == 0 ? FR_MARKER_TRIANGLE : 0,
                                              .marker_every = 50});
-        fr_dataset_add_series(data, label, "frequency", "Hz", f, "transmissibility", "1", t[k],
-                              DEMO_POINTS);
+        fr_dataset_add_series(data, label, &FR_Q_frequency_hz, f, &FR_Q_transmissibility, t[k], DEMO_POINTS);
     }
     fr_panel_add_line(p, "phase, " ZETA " = 0.3", f, ph, DEMO_POINTS,
                       &(fr_series_style){.color = fr_chart_palette(4), .line = FR_LINE_DASH_DOT,
                                          .width_lpx = 2, .on_y2 = true});
-    fr_dataset_add_series(data, "phase", "frequency", "Hz", f, "phase", "deg", ph, DEMO_POINTS);
+    fr_dataset_add_series(data, "phase", &FR_Q_frequency_hz, f, &FR_Q_phase_deg, ph, DEMO_POINTS);
     /* "Measured" points: the model at 12 frequencies with a fixed scatter. */
     static const double scatter[DEMO_SAMPLES] = {0.03, -0.02, 0.05, -0.04, 0.08, -0.1,
                                                  0.06, -0.05, 0.02, -0.03, 0.01, -0.01};
@@ -93,8 +92,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     fr_panel_add_line(p, "test rig", fs, ts, DEMO_SAMPLES,
                       &(fr_series_style){.color = fr_chart_palette(3), .line = FR_LINE_NONE,
                                          .marker = FR_MARKER_SQUARE, .marker_size_px = 11});
-    fr_dataset_add_series(data, "test rig", "frequency", "Hz", fs, "transmissibility", "1", ts,
-                          DEMO_SAMPLES);
+    fr_dataset_add_series(data, "test rig", &FR_Q_frequency_hz, fs, &FR_Q_transmissibility, ts, DEMO_SAMPLES);
     fr_panel_add_hline(p, 1.0, "unity gain", &(fr_series_style){.line = FR_LINE_DASHED});
     fr_panel_set_label_opts(p, &(fr_label_opts){.short_text = "1", .priority = FR_PRIORITY_LOW});
     /* fn is in the panel title too: its label may give way */

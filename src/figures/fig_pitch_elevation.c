@@ -570,8 +570,7 @@ FP_BUILD(fp_build_pitch_node)
         snprintf(brief, sizeof brief, "%s mode, %s Hz%s", fr_pitch_mode_kind_name(md->kind),
                  n1, r.modes_degenerate ? " (repeated frequency)" : "");
         fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
-        fr_dataset_add_series(data, lab, "distance_behind_front_axle", "m", xs, "relative_amplitude",
-                              "1", amp[m], N);
+        fr_dataset_add_series(data, lab, &FR_Q_distance_behind_front_axle_m, xs, &FR_Q_relative_amplitude, amp[m], N);
     }
     fr_panel_add_vline(p, 0.0, "front axle", &(fr_series_style){ .color = k_grey, .line = FR_LINE_DASHED });
     fr_panel_add_vline(p, l, "rear axle", &(fr_series_style){ .color = k_grey, .line = FR_LINE_DASHED });

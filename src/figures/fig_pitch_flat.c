@@ -192,8 +192,8 @@ FP_BUILD(fp_build_flat_ride)
             tr.dz_m[k] *= L.small_factor;
             tr.theta_rad[k] /= rad_deg;
         }
-        fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "zf_minus_zr", "m", tr.dz_m, tr.n);
-        fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "theta", "rad", tr.theta_rad, tr.n);
+        fr_dataset_add_series(data, lab, &FR_Q_time_s, tr.t_s, &FR_Q_zf_minus_zr_m, tr.dz_m, tr.n);
+        fr_dataset_add_series(data, lab, &FR_Q_time_s, tr.t_s, &FR_Q_theta_rad, tr.theta_rad, tr.n);
         fr_olley_trace_free(&tr);
     }
     if (study.model_coupled) {
@@ -206,8 +206,8 @@ FP_BUILD(fp_build_flat_ride)
         char lab[96];
         snprintf(lab, sizeof lab, "coupled 2-DOF body, own rates (RMS \xce\xb8 %s\xc2\xb0)",
                  fr_fmt_fixed(tr.rms_theta_rad * rad_deg, 3, n1, sizeof n1));
-        fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "zf_minus_zr", "m", tr.dz_m, tr.n);
-        fr_dataset_add_series(data, lab, "time", "s", tr.t_s, "theta", "rad", tr.theta_rad, tr.n);
+        fr_dataset_add_series(data, lab, &FR_Q_time_s, tr.t_s, &FR_Q_zf_minus_zr_m, tr.dz_m, tr.n);
+        fr_dataset_add_series(data, lab, &FR_Q_time_s, tr.t_s, &FR_Q_theta_rad, tr.theta_rad, tr.n);
         fr_dataset_add_scalar(data, &FR_Q_coupled_rms_theta_rad, tr.rms_theta_rad, NULL);
         for (size_t k = 0; k < tr.n; k++) {
             tr.dz_m[k] /= L.small_factor;
@@ -373,9 +373,9 @@ FP_BUILD(fp_build_flat_ride_speed)
         rr[i] = rms_opt[i] / rad_deg;
         ro[i] = rms_own[i] / rad_deg;
     }
-    fr_dataset_add_series(data, "optimum ratio", "speed", "m/s", spd_si, "ratio_ff_fr", "1", opt, N);
-    fr_dataset_add_series(data, "rms theta at the optimum", "speed", "m/s", spd_si, "rms_theta", "rad", rr, N);
-    fr_dataset_add_series(data, "rms theta at the own ratio", "speed", "m/s", spd_si, "rms_theta", "rad", ro, N);
+    fr_dataset_add_series(data, "optimum ratio", &FR_Q_speed_m_per_s, spd_si, &FR_Q_ratio_ff_fr, opt, N);
+    fr_dataset_add_series(data, "rms theta at the optimum", &FR_Q_speed_m_per_s, spd_si, &FR_Q_rms_theta_rad, rr, N);
+    fr_dataset_add_series(data, "rms theta at the own ratio", &FR_Q_speed_m_per_s, spd_si, &FR_Q_rms_theta_rad, ro, N);
     fr_dataset_add_scalar(data, &FR_Q_own_ratio, own, NULL);
     fr_dataset_add_scalar(data, &FR_Q_optimum_ratio_40mph, o40, NULL);
     fr_dataset_add_scalar(data, &FR_Q_optimum_ratio_100mph, o100, NULL);

@@ -171,19 +171,19 @@ static void add_series(fr_dataset *d, const char *prefix, const fr_response *r)
 {
     char lab[80];
     snprintf(lab, sizeof lab, "%s body", prefix);
-    fr_dataset_add_series(d, lab, "time", "s", r->t_s, "displacement", "m", r->sprung_m, r->n);
+    fr_dataset_add_series(d, lab, &FR_Q_time_s, r->t_s, &FR_Q_displacement_m, r->sprung_m, r->n);
     snprintf(lab, sizeof lab, "%s body acceleration", prefix);
-    fr_dataset_add_series(d, lab, "time", "s", r->t_s, "acceleration", "m/s^2", r->accel_m_s2, r->n);
+    fr_dataset_add_series(d, lab, &FR_Q_time_s, r->t_s, &FR_Q_acceleration_m_per_s2, r->accel_m_s2, r->n);
     for (int w = 0; w < r->wheels; w++) {
         const char *end = r->wheels == 1 ? "" : (w == 0 ? " front" : " rear");
         snprintf(lab, sizeof lab, "%s wheel%s", prefix, end);
-        fr_dataset_add_series(d, lab, "time", "s", r->t_s, "displacement", "m", r->unsprung_m[w], r->n);
+        fr_dataset_add_series(d, lab, &FR_Q_time_s, r->t_s, &FR_Q_displacement_m, r->unsprung_m[w], r->n);
         snprintf(lab, sizeof lab, "%s road%s", prefix, end);
-        fr_dataset_add_series(d, lab, "time", "s", r->t_s, "elevation", "m", r->road_m[w], r->n);
+        fr_dataset_add_series(d, lab, &FR_Q_time_s, r->t_s, &FR_Q_elevation_m, r->road_m[w], r->n);
     }
     if (r->pitch_rad) {
         snprintf(lab, sizeof lab, "%s pitch", prefix);
-        fr_dataset_add_series(d, lab, "time", "s", r->t_s, "pitch", "rad", r->pitch_rad, r->n);
+        fr_dataset_add_series(d, lab, &FR_Q_time_s, r->t_s, &FR_Q_pitch_rad, r->pitch_rad, r->n);
     }
 }
 
@@ -506,8 +506,8 @@ FP_BUILD(fp_build_lmv)
     fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = k_blue });
     snprintf(brief, sizeof brief, "laden %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
-    fr_dataset_add_series(data, "kerb", "frequency", "Hz", f, "road_gain", "1", gk, N);
-    fr_dataset_add_series(data, "laden", "frequency", "Hz", f, "road_gain", "1", gl, N);
+    fr_dataset_add_series(data, "kerb", &FR_Q_frequency_hz, f, &FR_Q_road_gain, gk, N);
+    fr_dataset_add_series(data, "laden", &FR_Q_frequency_hz, f, &FR_Q_road_gain, gl, N);
     fr_dataset_add_scalar(data, &FR_Q_kerb_sprung_hz, s.kerb.sprung_simple_hz, "sqrt(ks/ms)/2pi");
     fr_dataset_add_scalar(data, &FR_Q_laden_sprung_hz, s.laden.sprung_simple_hz, "sqrt(ks/ms)/2pi");
     fr_dataset_add_scalar(data, &FR_Q_kerb_sprung_eigen_hz, s.kerb.sprung_eigen_hz, "2-DOF");

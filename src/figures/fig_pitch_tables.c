@@ -44,7 +44,7 @@ FP_BUILD(fp_build_bounce_pitch)
     fr_dataset_add_scalar(data, &FR_Q_pitch_uncoupled_hz, r.pitch_uncoupled_hz, "sqrt(c)/2pi");
     fr_dataset_add_scalar(data, &FR_Q_beat_hz, r.beat_hz, "|f1 - f2| (heterodyning)");
     fr_dataset_add_scalar(data, &FR_Q_a_per_s2, r.a_per_s2, "(kf + kr)/Ms");
-    fr_dataset_add_scalar(data, &FR_Q_coupling_coefficient_per_s2, r.coupling_b_m_per_s2, "b = (kr lr - kf lf)/Ms (per rad of pitch); 0 = uncoupled");
+    fr_dataset_add_scalar(data, &FR_Q_coupling_coefficient_m_per_s2, r.coupling_b_m_per_s2, "b = (kr lr - kf lf)/Ms (per rad of pitch); 0 = uncoupled");
     fr_dataset_add_scalar(data, &FR_Q_c_per_s2, r.c_per_s2, "(kf lf^2 + kr lr^2)/J");
     fr_dataset_add_scalar(data, &FR_Q_radius_gyration_sq_m2, r.radius_gyration_sq_m2, "K^2 = J/Ms");
     fr_dataset_add_scalar(data, &FR_Q_dynamic_index, r.dynamic_index, "K^2/(lf lr)");

@@ -98,7 +98,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
 
     double xs[DENSE], xsi[DENSE], l[DENSE], d[DENSE], lsi[DENSE], dsi[DENSE];
     double mx[FR_SWEEP_MAX_VALUES], ml[FR_SWEEP_MAX_VALUES], md[FR_SWEEP_MAX_VALUES];
-    const char *xname, *xunit_si;
+    const fr_quantity *xq;
     char xlabel[96];
     double nominal_x;
     for (int pass = 0; pass < 2; pass++) {
@@ -138,23 +138,20 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     switch (what) {
     case FR_CONTACT_VS_UNSPRUNG:
         what_text = "unsprung weight"; /* a weight, lb or kg */
-        xname = "unsprung_weight";
-        xunit_si = "N";
+        xq = &FR_Q_unsprung_weight_n;
         snprintf(xlabel, sizeof xlabel, "%s (%s)",
                  "Unsprung weight Wus", u.weight.name);
         nominal_x = fq_show_weight(&u, nom.unsprung_weight_n);
         break;
     case FR_CONTACT_VS_SPRING:
         what_text = "spring rate";
-        xname = "spring_rate";
-        xunit_si = "N/m";
+        xq = &FR_Q_spring_rate_n_per_m;
         snprintf(xlabel, sizeof xlabel, "Spring rate k (%s)", u.stiffness.name);
         nominal_x = nom.spring_rate_n_per_m / u.stiffness.factor;
         break;
     default:
         what_text = "sprung weight";
-        xname = "sprung_weight";
-        xunit_si = "N";
+        xq = &FR_Q_sprung_weight_n;
         snprintf(xlabel, sizeof xlabel, "%s (%s)", "Sprung weight Ws",
                  u.weight.name);
         nominal_x = fq_show_weight(&u, nom.sprung_weight_n);
@@ -198,8 +195,8 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     snprintf(nl, sizeof nl, "nominal %s %s", fr_fmt_sig(nominal_x, 4, nb, sizeof nb), xu);
     fr_panel_add_vline(p1, nominal_x, nl, &ref);
     fr_panel_add_vline(p2, nominal_x, NULL, &ref);
-    fr_dataset_add_series(data, "l_min", xname, xunit_si, xsi, "l_min", "m", lsi, DENSE);
-    fr_dataset_add_series(data, "d_max", xname, xunit_si, xsi, "d_max", "m", dsi, DENSE);
+    fr_dataset_add_series(data, "l_min", xq, xsi, &FR_Q_l_min_m, lsi, DENSE);
+    fr_dataset_add_series(data, "d_max", xq, xsi, &FR_Q_d_max_m, dsi, DENSE);
     add_nominal_scalars(data, &nom);
     return fr_fig_finish(c, data, chart_out, err);
 }

@@ -47,8 +47,9 @@ FQ_BUILD(fq_build_gain)
     fq_gain_grid_covering(req->vehicle, marks, 2, f, &lo, &hi);
     static const char *const names[3] = {"road gain |zs/zr|", "axle gain |ms\xc2\xb7" "as/Fus|",
                                          "body gain |ms\xc2\xb7" "as/Fs|"};
-    static const char *const keys[3] = {"road_gain", "axle_gain", "body_gain"};
-    static const char *const pkeys[3] = {"road_phase", "axle_phase", "body_phase"};
+    static const fr_quantity *const gains[3] = {&FR_Q_road_gain, &FR_Q_axle_gain, &FR_Q_body_gain};
+    static const fr_quantity *const phases[3] = {&FR_Q_road_phase_deg, &FR_Q_axle_phase_deg,
+                                                 &FR_Q_body_phase_deg};
     double g[3][N], ph[3][N], rad[3][N];
     fr_gain pt;
     for (size_t i = 0; i < N; i++) {
@@ -87,10 +88,10 @@ FQ_BUILD(fq_build_gain)
         fr_series_style st = {.color = fr_chart_palette((size_t)k)};
         fr_panel_add_line(p, names[k], f, g[k], N, &st);
         fr_panel_add_line(pp, NULL, f, ph[k], N, &st);
-        fr_dataset_add_series(data, names[k], "frequency", "Hz", f, keys[k], "1", g[k], N);
+        fr_dataset_add_series(data, names[k], &FR_Q_frequency_hz, f, gains[k], g[k], N);
     }
     for (int k = 0; k < 3; k++)
-        fr_dataset_add_series(data, pkeys[k], "frequency", "Hz", f, pkeys[k], "deg", ph[k], N);
+        fr_dataset_add_series(data, phases[k]->stem, &FR_Q_frequency_hz, f, phases[k], ph[k], N);
     fr_series_style ref = {.line = FR_LINE_DASHED};
     char lab[64];
     if (fr.sprung_eigen_hz >= lo && fr.sprung_eigen_hz <= hi) {
@@ -200,7 +201,7 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
         fr_series_style st = {.color = fr_chart_palette(k),
                               .line = k >= FR_PALETTE_SIZE ? FR_LINE_DASHED : FR_LINE_SOLID};
         fr_panel_add_line(p, lab, f, g, N, &st);
-        fr_dataset_add_series(data, lab, "frequency", "Hz", f, "road_gain", "1", g, N);
+        fr_dataset_add_series(data, lab, &FR_Q_frequency_hz, f, &FR_Q_road_gain, g, N);
         /* the curve's own natural frequencies, as markers on it */
         fr_series_style mk = {.color = fr_chart_palette(k), .marker = FR_MARKER_CIRCLE,
                               .marker_size_px = 11};

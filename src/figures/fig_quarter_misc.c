@@ -93,12 +93,10 @@ FQ_BUILD(fq_build_imbalance)
         fr_panel_add_vline(p1, v_hop / u.speed.factor, NULL, &ref);
         fr_panel_add_vline(p2, v_hop / u.speed.factor, lab, &ref);
     }
-    fr_dataset_add_series(data, "axle force", "speed", "m/s", v, "force", "N", force, N);
-    fr_dataset_add_series(data, "wheel frequency", "speed", "m/s", v, "frequency", "Hz", fw, N);
-    fr_dataset_add_series(data, "sprung acceleration", "speed", "m/s", v, "acceleration",
-                          "m/s^2", acc, N);
-    fr_dataset_add_series(data, "slide 68 F/mus form", "speed", "m/s", v, "acceleration",
-                          "m/s^2", course, N);
+    fr_dataset_add_series(data, "axle force", &FR_Q_speed_m_per_s, v, &FR_Q_force_n, force, N);
+    fr_dataset_add_series(data, "wheel frequency", &FR_Q_speed_m_per_s, v, &FR_Q_frequency_hz, fw, N);
+    fr_dataset_add_series(data, "sprung acceleration", &FR_Q_speed_m_per_s, v, &FR_Q_acceleration_m_per_s2, acc, N);
+    fr_dataset_add_series(data, "slide 68 F/mus form", &FR_Q_speed_m_per_s, v, &FR_Q_acceleration_m_per_s2, course, N);
     fr_dataset_add_scalar(data, &FR_Q_imbalance_mass_kg, im.mass_kg, NULL);
     fr_dataset_add_scalar(data, &FR_Q_imbalance_radius_m, im.radius_m, NULL);
     fr_dataset_add_scalar(data, &FR_Q_rolling_radius_m, im.rolling_radius_m, NULL);

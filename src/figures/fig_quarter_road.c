@@ -57,8 +57,7 @@ FQ_BUILD(fq_build_road_psd)
         fr_series_style st = {.color = fr_chart_palette((size_t)k),
                               .width_lpx = k == cls ? 5.0f : 2.5f};
         fr_panel_add_line(p, lab, n, y, N, &st);
-        fr_dataset_add_series(data, lab, "wavenumber", "cycle/m", n, "elevation_psd", "m^3", y,
-                              N);
+        fr_dataset_add_series(data, lab, &FR_Q_wavenumber_cycle_per_m, n, &FR_Q_elevation_psd_m3, y, N);
         char cls_name[16];
         snprintf(cls_name, sizeof cls_name, "ISO class %c", 'A' + k);
         snprintf(key, sizeof key, "iso_%c_gd_n0_m3", 'a' + k);
@@ -79,8 +78,7 @@ FQ_BUILD(fq_build_road_psd)
         fr_series_style st = {.color = {40, 40, 40, 255},
                               .line = g ? FR_LINE_DOTTED : FR_LINE_DASHED, .width_lpx = 3};
         fr_panel_add_line(p, names[g], n, y, N, &st);
-        fr_dataset_add_series(data, names[g], "wavenumber", "cycle/m", n, "elevation_psd", "m^3",
-                              y, N);
+        fr_dataset_add_series(data, names[g], &FR_Q_wavenumber_cycle_per_m, n, &FR_Q_elevation_psd_m3, y, N);
     }
     fr_series_style ref = {.line = FR_LINE_DASHED, .width_lpx = 1.5f};
     fr_panel_add_vline(p, 0.1, "n0 = 0.1 cycle/m", &ref);
@@ -151,8 +149,7 @@ FQ_BUILD(fq_build_accel_psd)
         for (int i = 0; i < N; i++)
             y_shown[i] = y[i] / (a_unit * a_unit);
         fr_panel_add_line(p, lab, f, y_shown, N, &st);
-        fr_dataset_add_series(data, lab, "frequency", "Hz", f, "sprung_accel_psd",
-                              "(m/s^2)^2/Hz", y, N);
+        fr_dataset_add_series(data, lab, &FR_Q_frequency_hz, f, &FR_Q_sprung_accel_psd_m2_per_s3, y, N);
         /* the road's own acceleration spectrum at this speed (data only: it rises as f^2 and
          * would flatten the sprung curves on a shared axis) */
         for (int i = 0; i < N; i++)
@@ -160,8 +157,7 @@ FQ_BUILD(fq_build_accel_psd)
         char rlab[112];
         snprintf(rlab, sizeof rlab, "road input at V = %s %s",
                  fr_fmt_sig(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name);
-        fr_dataset_add_series(data, rlab, "frequency", "Hz", f, "road_accel_psd",
-                              "(m/s^2)^2/Hz", ya, N);
+        fr_dataset_add_series(data, rlab, &FR_Q_frequency_hz, f, &FR_Q_road_accel_psd_m2_per_s3, ya, N);
         const int curve = (int)k + 1;
         fr_dataset_add_member(data, &FR_Q_speed_m_per_s, curve, v[k], NULL);
         fr_dataset_add_member(data, &FR_Q_rms_accel_m_per_s2, curve, rms.rms_m_per_s2, band);
@@ -275,12 +271,10 @@ FQ_BUILD(fq_build_road_profile)
     if (m > 0) {
         fr_panel_add_line(p2, "estimated from the profile", nk, est, m, &s1);
         fr_panel_add_line(p2, lab, nk, tgt, m, &s2);
-        fr_dataset_add_series(data, "estimated_psd", "wavenumber", "cycle/m", nk,
-                              "elevation_psd", "m^3", est, m);
-        fr_dataset_add_series(data, "class_psd", "wavenumber", "cycle/m", nk, "elevation_psd",
-                              "m^3", tgt, m);
+        fr_dataset_add_series(data, "estimated_psd", &FR_Q_wavenumber_cycle_per_m, nk, &FR_Q_elevation_psd_m3, est, m);
+        fr_dataset_add_series(data, "class_psd", &FR_Q_wavenumber_cycle_per_m, nk, &FR_Q_elevation_psd_m3, tgt, m);
     }
-    fr_dataset_add_series(data, "profile", "distance", "m", x, "elevation", "m", z, n);
+    fr_dataset_add_series(data, "profile", &FR_Q_distance_m, x, &FR_Q_elevation_m, z, n);
     fr_dataset_add_scalar(data, &FR_Q_rms_elevation_m, sqrt(ss / (double)n), NULL);
     fr_dataset_add_scalar(data, &FR_Q_length_m, length, NULL);
     fr_dataset_add_scalar(data, &FR_Q_spacing_m, dx, NULL);

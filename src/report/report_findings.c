@@ -296,7 +296,7 @@ static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
     fr_series_view body = {0}, road = {0};
     for (size_t i = 0; i < fr_dataset_series_count(ds); i++) {
         fr_series_view s = fr_dataset_series_at(ds, i);
-        if (s.label && strcmp(s.label, "quarter body") == 0 && strcmp(s.y_unit, "m") == 0)
+        if (s.label && strcmp(s.label, "quarter body") == 0 && s.yq == &FR_Q_displacement_m)
             body = s;
         if (s.label && strcmp(s.label, "quarter road") == 0)
             road = s;

@@ -27,7 +27,7 @@ static fr_dataset *sample(double scalar, double y1, const char *label, double ce
     fr_dataset_add_scalar(ds, &FR_Q_sprung_freq_hz, scalar, "sprung mass frequency");
     fr_dataset_add_note(ds, "comfort_band", "a little uncomfortable");
     const double x[3] = {0.1, 1.0, 10.0}, y[3] = {1.0, y1, 0.05};
-    fr_dataset_add_series(ds, label, "frequency", "Hz", x, "gain", "1", y, 3);
+    fr_dataset_add_series(ds, label, &FR_Q_frequency_hz, x, &FR_Q_road_gain, y, 3);
     const char *const headers[2] = {"f", "mode"};
     const char *const units[2] = {"Hz", ""};
     size_t t = 0;
@@ -59,10 +59,10 @@ static void known_value_of_a_series(void **state)
     (void)state;
     fr_dataset *ds = fr_dataset_create("g", "v");
     const double x[3] = {0.1, 1.0, 10.0}, y[3] = {-0.5, 0.000012, 2.5};
-    fr_dataset_add_series(ds, "s", "f", "Hz", x, "gain", "1", y, 3);
+    fr_dataset_add_series(ds, "s", &FR_Q_frequency_hz, x, &FR_Q_road_gain, y, 3);
     char got[FR_SHA256_HEX], want[FR_SHA256_HEX];
     hash_of(ds, got);
-    static const char msg[] = "flatride-data 2\nF\n1:g1:vR\n1:s1:f2:Hz4:gain1:11:3"
+    static const char msg[] = "flatride-data 2\nF\n1:g1:vR\n1:s9:frequency2:Hz9:road_gain1:11:3"
                               "2:e14:10005:100006:1000002:e06:-500001:16:250000";
     fr_sha256_hex(msg, sizeof msg - 1, want);
     assert_string_equal(got, want);

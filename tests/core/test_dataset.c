@@ -34,10 +34,10 @@ static fr_dataset *sample(void)
         y1[i] = k_hard[i];
         y2[i] = -k_hard[i];
     }
-    assert_int_equal(fr_dataset_add_series(ds, "road gain", "frequency", "Hz", x, "gain", "1", y1,
-                                           N_HARD), FR_OK);
-    assert_int_equal(fr_dataset_add_series(ds, "body gain, zeta = 0.3", "frequency", "Hz", x,
-                                           "gain", "1", y2, N_HARD), FR_OK);
+    assert_int_equal(fr_dataset_add_series(ds, "road gain", &FR_Q_frequency_hz, x, &FR_Q_road_gain,
+                                           y1, N_HARD), FR_OK);
+    assert_int_equal(fr_dataset_add_series(ds, "body gain, zeta = 0.3", &FR_Q_frequency_hz, x,
+                                           &FR_Q_road_gain, y2, N_HARD), FR_OK);
     return ds;
 }
 
@@ -77,8 +77,12 @@ static void test_json_round_trip(void **state)
     assert_int_equal(cJSON_GetArraySize(series), 2);
     cJSON *s0 = cJSON_GetArrayItem(series, 0);
     assert_string_equal(cJSON_GetObjectItem(s0, "label")->valuestring, "road gain");
+    assert_string_equal(cJSON_GetObjectItem(s0, "id")->valuestring, "road_gain_1");
+    assert_string_equal(cJSON_GetObjectItem(cJSON_GetArrayItem(series, 1), "id")->valuestring,
+                        "road_gain_2");
     cJSON *sx = cJSON_GetObjectItem(s0, "x"), *sy = cJSON_GetObjectItem(s0, "y");
-    assert_string_equal(cJSON_GetObjectItem(sx, "name")->valuestring, "frequency");
+    assert_string_equal(cJSON_GetObjectItem(sx, "id")->valuestring, "frequency_hz");
+    assert_string_equal(cJSON_GetObjectItem(sx, "label")->valuestring, "frequency");
     assert_string_equal(cJSON_GetObjectItem(sx, "unit")->valuestring, "Hz");
     assert_string_equal(cJSON_GetObjectItem(sy, "unit")->valuestring, "1");
     cJSON *yv = cJSON_GetObjectItem(sy, "values");
@@ -135,7 +139,9 @@ static void test_csv_shapes(void **state)
     fr_strbuf sb = {0};
     assert_int_equal(fr_dataset_write_csv(ds, &sb, NULL), FR_OK);
     const char *csv = fr_strbuf_cstr(&sb);
-    assert_true(strncmp(csv, "frequency [Hz],road gain [1],\"body gain, zeta = 0.3 [1]\"\n", 56) == 0);
+    /* stable ids, not the labels (which may carry results): "zeta = 0.3" stays in the JSON */
+    assert_true(strncmp(csv, "frequency_hz,road_gain_1,road_gain_2\n", 37) == 0);
+    assert_null(strstr(csv, "zeta"));
     assert_int_equal(count_lines(csv), 1 + N_HARD);
     /* numbers read back exactly */
     const char *row = strchr(csv, '\n') + 1;
@@ -146,14 +152,14 @@ static void test_csv_shapes(void **state)
 
     /* long: a series with another x */
     double x2[2] = {1, 2}, y2[2] = {3, 4};
-    assert_int_equal(fr_dataset_add_series(ds, "l_min", "unsprung weight", "kg", x2, "length",
-                                           "m", y2, 2), FR_OK);
+    assert_int_equal(fr_dataset_add_series(ds, "l_min", &FR_Q_imbalance_mass_kg, x2,
+                                           &FR_Q_l_min_m, y2, 2), FR_OK);
     assert_int_equal(fr_dataset_write_csv(ds, &sb, NULL), FR_OK);
     csv = fr_strbuf_cstr(&sb);
     assert_true(strncmp(csv, "series,x_name,x_unit,x,y_name,y_unit,y\n", 39) == 0);
     assert_int_equal(count_lines(csv), 1 + 2 * N_HARD + 2);
-    assert_non_null(strstr(csv, "\nl_min,unsprung weight,kg,2,length,m,4\n"));
-    assert_non_null(strstr(csv, "\n\"body gain, zeta = 0.3\",frequency,Hz,0.5,gain,1,-0.1\n"));
+    assert_non_null(strstr(csv, "\nl_min_m,imbalance_mass_kg,kg,2,l_min_m,m,4\n"));
+    assert_non_null(strstr(csv, "\nroad_gain_2,frequency_hz,Hz,0.5,road_gain,1,-0.1\n"));
     fr_strbuf_free(&sb);
     fr_dataset_destroy(ds);
 

@@ -105,7 +105,7 @@ static void bounce_pitch_table_carries_the_jaguar_numbers(void **state)
     near(scalar(ds, "percussion_h_m") / FT_M, 0.5715, 0.0005, "r");
     near(scalar(ds, "percussion_j_m") / FT_M, 20.41, 0.005, "s");
     near(scalar(ds, "dynamic_index"), 0.646, 0.0005, "DI");
-    near(scalar(ds, "coupling_coefficient_per_s2") / FT_M, 17.185, 0.002, "b");
+    near(scalar(ds, "coupling_coefficient_m_per_s2") / FT_M, 17.185, 0.002, "b");
     near(scalar(ds, "course_freq_about_h_hz"), 2.06, 0.005, "course fh (erratum)");
     assert_true(fr_dataset_table_find(ds, "bounce_pitch") != (size_t)-1);
     fr_dataset_destroy(ds);
