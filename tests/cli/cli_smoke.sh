@@ -58,7 +58,7 @@ check double_dash "$bin" figure -o dd.png -- elevation
 check data_json "$bin" data bounce-pitch --format json -o bp.json
 grep -q '"pitch_freq_hz"' bp.json && grep -q '"figure": *"bounce-pitch"' bp.json && ok || bad "bounce-pitch JSON"
 check data_csv_stdout "$bin" data gain -v course
-head -1 out.txt | grep -q "\[Hz\]" && ok || bad "gain CSV header with units"
+head -1 out.txt | grep -qx "frequency_hz,road_gain,axle_gain,body_gain,road_phase_deg,axle_phase_deg,body_phase_deg" && ok || bad "gain CSV header: stable ids with units"
 
 # A user copies a built-in, edits it, and gets new numbers.
 check vehicle_show "$bin" vehicle show jaguar
