@@ -20,16 +20,18 @@
  *    "scalars": {"sprung_freq_exact_hz": 1.18, ...},
  *    "scalar_info": {"sprung_freq_exact_hz": {"unit": "Hz", "description": "..."}, ...},
  *    "notes": {"comfort_band": "a little uncomfortable", ...},
- *    "series": [{"label": "road gain", "x": {"name": "frequency", "unit": "Hz", "values": [...]},
- *                "y": {"name": "gain", "unit": "1", "values": [...]}}, ...],
+ *    "series": [{"id": "road_gain", "label": "road gain |zs/zr|",
+ *                "x": {"id": "frequency_hz", "unit": "Hz", "label": "frequency", "values": [...]},
+ *                "y": {"id": "road_gain", "unit": "1", "label": "road gain", "values": [...]}}],
  *    "tables": [{"name": "frequencies", "title": "...", "columns": [{"name": "...", "unit": "..."}],
  *                "rows": [[1.18, "sprung", ...], ...], "display": [["1.18", "sprung"], ...]}]}
  *   Non-finite numbers are written as null. Key order is insertion order.
- * CSV (fr_dataset_write_csv), RFC 4180 quoting, "\n" line ends, header cells "name [unit]":
- *   - with series, all sharing one x (same name, unit and values): wide,
- *       "frequency [Hz],road gain [1],axle gain [1]" then one row per x;
- *   - with series of different x: long, "series,x_name,x_unit,x,y_name,y_unit,y", one row per point;
- *   - without series: each table, header row then rows (numbers exact, text as is), tables
+ * CSV (fr_dataset_write_csv), RFC 4180 quoting, "\n" line ends:
+ *   - with series, all sharing one x (same quantity and values): wide, headed by the stable ids
+ *       "frequency_hz,road_gain,axle_gain" then one row per x;
+ *   - with series of different x: long, "series,x_name,x_unit,x,y_name,y_unit,y" (series id,
+ *     axis quantity ids), one row per point;
+ *   - without series: each table, header row ("name [unit]") then rows (numbers exact, text as is), tables
  *     separated by one empty line;
  *   - with neither: the scalars, "key,value,unit,description".
  *   fr_dataset_write_csv_table / _scalars write one part on its own.
@@ -43,6 +45,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "flatride/quantity.h"
 #include "flatride/status.h"
 #include "flatride/strbuf.h"
 
@@ -57,9 +60,25 @@ const char *fr_dataset_vehicle(const fr_dataset *ds);
 /* The first failure of any add (status FR_OK when none). */
 const fr_error *fr_dataset_error(const fr_dataset *ds);
 
-/* ---- scalars: one number with unit and optional description (NULL = none) ---- */
-fr_status fr_dataset_add_scalar(fr_dataset *ds, const char *key, double value, const char *unit,
-                                const char *description);
+/* ---- scalars: one value of a quantity, with an optional note (NULL = none) ----
+ * The key is the quantity's id and the unit its SI unit (flatride/quantity.h); the note says
+ * what this figure's value is (exported as "description"). */
+fr_status fr_dataset_add_scalar(fr_dataset *ds, const fr_quantity *q, double value,
+                                const char *note);
+/* Member `index` (>= 1: the curve or speed it belongs to) of a family of q: key
+ * "<stem>_<index><suffix>" ("rms_accel_2_m_per_s2"). */
+fr_status fr_dataset_add_member(fr_dataset *ds, const fr_quantity *q, int index, double value,
+                                const char *note);
+/* A member of q named by a value rather than an index ("rms_theta_ratio_0_70_rad",
+ * "iso_c_gd_n0_m3"): key must end in q's suffix (FR_ERR_USAGE otherwise); `member` tells the
+ * reader which ("ISO class C"; NULL = none). */
+fr_status fr_dataset_add_member_key(fr_dataset *ds, const fr_quantity *q, const char *key,
+                                    const char *member, double value, const char *note);
+/* A scalar whose key is composed at run time from names that are themselves quantity ids
+ * ("half_front_travel_max_m"): its descriptor is the quantity with that id; a key that names
+ * no quantity fails the dataset (FR_ERR_USAGE). */
+fr_status fr_dataset_add_scalar_id(fr_dataset *ds, const char *id, double value,
+                                   const char *note);
 
 /* A dataset whose caller reads its scalars only (a sweep's points): a builder that asks may
  * stop after its scalars and skip formatting notes, series and tables nobody reads. What
@@ -70,10 +89,14 @@ bool fr_dataset_scalars_only(const fr_dataset *ds);
 /* ---- notes: one text value per key (verdicts, band names, model choices) ---- */
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text);
 
-/* ---- series: y(x), n points; arrays are copied ---- */
-fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const char *x_name,
-                                const char *x_unit, const double *x, const char *y_name,
-                                const char *y_unit, const double *y, size_t n);
+/* ---- series: y(x), n points; arrays are copied ----
+ * x and y name the quantities on the axes; label is the human legend text (it may carry
+ * results: "ff/fr = 0.70 (RMS θ 0.246°)"). Exports name the series by a stable id instead:
+ * y's id, with the series' number among those of the same y quantity put before the unit
+ * suffix when there are several ("theta_2_rad", "road_gain_3"; fr_dataset_series_id). */
+fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const fr_quantity *x,
+                                const double *xv, const fr_quantity *y, const double *yv,
+                                size_t n);
 
 /* ---- tables: fixed columns, rows filled cell by cell, left to right ---- */
 /* name: snake_case id (e.g. "frequencies"); title: human heading. headers/units: n_columns
@@ -90,19 +113,27 @@ fr_status fr_dataset_table_text(fr_dataset *ds, size_t table_index, const char *
 
 /* ---- accessors (indices in insertion order; pointers stay valid until destroy) ---- */
 typedef struct fr_scalar_view {
+    const fr_quantity *q;                 /* what it is (never NULL for an added scalar) */
     const char *key, *unit, *description; /* description "" when none */
+    const char *member;                   /* a value-named member's text; "" when none */
+    int index;                            /* family member index, 0 when none */
     double value;
 } fr_scalar_view;
 size_t fr_dataset_scalar_count(const fr_dataset *ds);
 fr_scalar_view fr_dataset_scalar_at(const fr_dataset *ds, size_t i);
-/* true and *value when key exists. */
-bool fr_dataset_scalar_find(const fr_dataset *ds, const char *key, double *value);
+/* true and *value when the dataset has q's own value (not a member's). */
+bool fr_dataset_scalar_find(const fr_dataset *ds, const fr_quantity *q, double *value);
+/* true and *value when the dataset has member `index` of q (fr_dataset_add_member). */
+bool fr_dataset_member_find(const fr_dataset *ds, const fr_quantity *q, int index, double *value);
+/* true and *value when a scalar has this key (keys typed by users: sweep metrics). */
+bool fr_dataset_scalar_find_key(const fr_dataset *ds, const char *key, double *value);
 
 size_t fr_dataset_note_count(const fr_dataset *ds);
 void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const char **text);
 const char *fr_dataset_note_find(const fr_dataset *ds, const char *key); /* NULL if absent */
 
 typedef struct fr_series_view {
+    const fr_quantity *xq, *yq;
     const char *label;
     const char *x_name, *x_unit, *y_name, *y_unit;
     const double *x, *y;
@@ -110,6 +141,8 @@ typedef struct fr_series_view {
 } fr_series_view;
 size_t fr_dataset_series_count(const fr_dataset *ds);
 fr_series_view fr_dataset_series_at(const fr_dataset *ds, size_t i);
+/* The stable id of series i (see fr_dataset_add_series), truncated to size. */
+void fr_dataset_series_id(const fr_dataset *ds, size_t i, char *buf, size_t size);
 
 typedef enum fr_cell_kind { FR_CELL_EMPTY, FR_CELL_NUMBER, FR_CELL_TEXT } fr_cell_kind;
 typedef struct fr_cell_view {
@@ -146,7 +179,7 @@ void fr_csv_header(fr_strbuf *sb, const char *name, const char *unit);
 /* {"figure": ..., "names": [...], "vehicles": [<fr_dataset_write_json of each>, ...]} */
 fr_status fr_dataset_write_json_many(const fr_dataset *const *ds, const char *const *names,
                                      size_t n, fr_strbuf *out, fr_error *err);
-/* Series on one shared x grid: wide, "x [unit],NAME: label [unit],..."; on different grids:
+/* Series on one shared x grid: wide, "x_id,NAME: series_id,..."; on different grids:
  * long with a first column "vehicle". Without series: the scalars as
  * "key,unit,NAME1,NAME2,...,description" (a column per vehicle), then each table once with
  * a first column "vehicle" and the rows of every vehicle. */

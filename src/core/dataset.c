@@ -69,8 +69,8 @@ void fr_dataset_destroy(fr_dataset *ds)
         return;
     for (size_t i = 0; i < ds->n_scalars; i++) {
         free(ds->scalars[i].key);
-        free(ds->scalars[i].unit);
         free(ds->scalars[i].description);
+        free(ds->scalars[i].member);
     }
     free(ds->scalars);
     for (size_t i = 0; i < ds->n_notes; i++) {
@@ -81,10 +81,6 @@ void fr_dataset_destroy(fr_dataset *ds)
     for (size_t i = 0; i < ds->n_series; i++) {
         fr_ds_series *s = &ds->series[i];
         free(s->label);
-        free(s->x_name);
-        free(s->x_unit);
-        free(s->y_name);
-        free(s->y_unit);
         free(s->x);
         free(s->y);
     }
@@ -143,29 +139,68 @@ static fr_status check_key(fr_dataset *ds, const char *key)
     return FR_OK;
 }
 
-fr_status fr_dataset_add_scalar(fr_dataset *ds, const char *key, double value, const char *unit,
-                                const char *description)
+static fr_status add_scalar(fr_dataset *ds, const fr_quantity *q, const char *key, int index,
+                            const char *member, double value, const char *description)
 {
     if (!ds)
         return FR_ERR_USAGE;
+    if (!q)
+        return fail(ds, FR_ERR_USAGE, "scalar '%s' has no quantity", key ? key : "(null)");
     fr_status st = check_key(ds, key);
     if (st != FR_OK)
         return st;
     if (!grow((void **)&ds->scalars, &ds->cap_scalars, ds->n_scalars, sizeof *ds->scalars))
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_scalar *s = &ds->scalars[ds->n_scalars];
+    s->q = q;
     s->key = fr_str_dup(key);
-    s->unit = fr_str_dup(unit);
     s->description = fr_str_dup(description);
+    s->member = fr_str_dup(member);
+    s->index = index;
     s->value = value;
-    if (!s->key || !s->unit || !s->description) {
+    if (!s->key || !s->description || !s->member) {
         free(s->key);
-        free(s->unit);
         free(s->description);
+        free(s->member);
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     }
     ds->n_scalars++;
     return FR_OK;
+}
+
+fr_status fr_dataset_add_scalar(fr_dataset *ds, const fr_quantity *q, double value,
+                                const char *note)
+{
+    return add_scalar(ds, q, q ? q->id : NULL, 0, NULL, value, note);
+}
+
+fr_status fr_dataset_add_member(fr_dataset *ds, const fr_quantity *q, int index, double value,
+                                const char *note)
+{
+    if (!q || index < 1)
+        return fail(ds, FR_ERR_USAGE, "member %d of quantity '%s'", index, q ? q->id : "(null)");
+    char key[160];
+    fr_quantity_member_key(q, index, key, sizeof key);
+    return add_scalar(ds, q, key, index, NULL, value, note);
+}
+
+fr_status fr_dataset_add_member_key(fr_dataset *ds, const fr_quantity *q, const char *key,
+                                    const char *member, double value, const char *note)
+{
+    if (!q || !fr_quantity_key_fits(q, key))
+        return fail(ds, FR_ERR_USAGE, "key '%s' is no member of quantity '%s'",
+                    key ? key : "(null)", q ? q->id : "(null)");
+    return add_scalar(ds, q, key, 0, member, value, note);
+}
+
+fr_status fr_dataset_add_scalar_id(fr_dataset *ds, const char *id, double value,
+                                   const char *note)
+{
+    const fr_quantity *q = fr_quantity_find(id);
+    if (!q)
+        return fail(ds, FR_ERR_USAGE, "no quantity '%s' (flatride/quantity_list.h)",
+                    id ? id : "(null)");
+    return add_scalar(ds, q, id, 0, NULL, value, note);
 }
 
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text)
@@ -197,32 +232,28 @@ static double *dup_values(const double *v, size_t n)
     return d;
 }
 
-fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const char *x_name,
-                                const char *x_unit, const double *x, const char *y_name,
-                                const char *y_unit, const double *y, size_t n)
+fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const fr_quantity *x,
+                                const double *xv, const fr_quantity *y, const double *yv,
+                                size_t n)
 {
     if (!ds)
         return FR_ERR_USAGE;
-    if (n > 0 && (!x || !y))
+    if (!x || !y)
+        return fail(ds, FR_ERR_USAGE, "series '%s' has no quantity", label ? label : "");
+    if (n > 0 && (!xv || !yv))
         return fail(ds, FR_ERR_USAGE, "series '%s' has no values", label ? label : "");
     if (!grow((void **)&ds->series, &ds->cap_series, ds->n_series, sizeof *ds->series))
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_series *s = &ds->series[ds->n_series];
     memset(s, 0, sizeof *s);
+    s->xq = x;
+    s->yq = y;
     s->label = fr_str_dup(label);
-    s->x_name = fr_str_dup(x_name);
-    s->x_unit = fr_str_dup(x_unit);
-    s->y_name = fr_str_dup(y_name);
-    s->y_unit = fr_str_dup(y_unit);
-    s->x = dup_values(x, n);
-    s->y = dup_values(y, n);
+    s->x = dup_values(xv, n);
+    s->y = dup_values(yv, n);
     s->n = n;
-    if (!s->label || !s->x_name || !s->x_unit || !s->y_name || !s->y_unit || !s->x || !s->y) {
+    if (!s->label || !s->x || !s->y) {
         free(s->label);
-        free(s->x_name);
-        free(s->x_unit);
-        free(s->y_name);
-        free(s->y_unit);
         free(s->x);
         free(s->y);
         return fail(ds, FR_ERR_NOMEM, "out of memory");
@@ -343,17 +374,37 @@ size_t fr_dataset_scalar_count(const fr_dataset *ds)
 
 fr_scalar_view fr_dataset_scalar_at(const fr_dataset *ds, size_t i)
 {
-    fr_scalar_view v = {"", "", "", NAN};
+    fr_scalar_view v = {NULL, "", "", "", "", 0, NAN};
     if (i < ds->n_scalars) {
-        v.key = ds->scalars[i].key;
-        v.unit = ds->scalars[i].unit;
-        v.description = ds->scalars[i].description;
-        v.value = ds->scalars[i].value;
+        const fr_ds_scalar *s = &ds->scalars[i];
+        v.q = s->q;
+        v.key = s->key;
+        v.unit = s->q->si_unit;
+        v.description = s->description;
+        v.member = s->member;
+        v.index = s->index;
+        v.value = s->value;
     }
     return v;
 }
 
-bool fr_dataset_scalar_find(const fr_dataset *ds, const char *key, double *value)
+bool fr_dataset_scalar_find(const fr_dataset *ds, const fr_quantity *q, double *value)
+{
+    return q && fr_dataset_scalar_find_key(ds, q->id, value);
+}
+
+bool fr_dataset_member_find(const fr_dataset *ds, const fr_quantity *q, int index, double *value)
+{
+    for (size_t i = 0; q && i < ds->n_scalars; i++)
+        if (ds->scalars[i].q == q && ds->scalars[i].index == index) {
+            if (value)
+                *value = ds->scalars[i].value;
+            return true;
+        }
+    return false;
+}
+
+bool fr_dataset_scalar_find_key(const fr_dataset *ds, const char *key, double *value)
 {
     for (size_t i = 0; i < ds->n_scalars; i++)
         if (strcmp(ds->scalars[i].key, key) == 0) {
@@ -393,19 +444,41 @@ size_t fr_dataset_series_count(const fr_dataset *ds)
 
 fr_series_view fr_dataset_series_at(const fr_dataset *ds, size_t i)
 {
-    fr_series_view v = {"", "", "", "", "", NULL, NULL, 0};
+    fr_series_view v = {NULL, NULL, "", "", "", "", "", NULL, NULL, 0};
     if (i < ds->n_series) {
         const fr_ds_series *s = &ds->series[i];
+        v.xq = s->xq;
+        v.yq = s->yq;
         v.label = s->label;
-        v.x_name = s->x_name;
-        v.x_unit = s->x_unit;
-        v.y_name = s->y_name;
-        v.y_unit = s->y_unit;
+        v.x_name = s->xq->stem;
+        v.x_unit = s->xq->si_unit;
+        v.y_name = s->yq->stem;
+        v.y_unit = s->yq->si_unit;
         v.x = s->x;
         v.y = s->y;
         v.n = s->n;
     }
     return v;
+}
+
+void fr_dataset_series_id(const fr_dataset *ds, size_t i, char *buf, size_t size)
+{
+    if (i >= ds->n_series) {
+        snprintf(buf, size, "%s", "");
+        return;
+    }
+    const fr_quantity *y = ds->series[i].yq;
+    int number = 0, of = 0;
+    for (size_t k = 0; k < ds->n_series; k++)
+        if (ds->series[k].yq == y) {
+            of++;
+            if (k <= i)
+                number++;
+        }
+    if (of > 1)
+        fr_quantity_member_key(y, number, buf, size);
+    else
+        snprintf(buf, size, "%s", y->id);
 }
 
 size_t fr_dataset_table_count(const fr_dataset *ds)

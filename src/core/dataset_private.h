@@ -6,7 +6,9 @@
 #include "flatride/dataset.h"
 
 typedef struct fr_ds_scalar {
-    char *key, *unit, *description;
+    const fr_quantity *q;
+    char *key, *description, *member;
+    int index;
     double value;
 } fr_ds_scalar;
 
@@ -15,7 +17,8 @@ typedef struct fr_ds_note {
 } fr_ds_note;
 
 typedef struct fr_ds_series {
-    char *label, *x_name, *x_unit, *y_name, *y_unit;
+    const fr_quantity *xq, *yq;
+    char *label;
     double *x, *y;
     size_t n;
 } fr_ds_series;

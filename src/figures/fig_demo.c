@@ -75,8 +75,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
                                              .line = styles[k],
                                              .marker = k == 0 ? FR_MARKER_TRIANGLE : 0,
                                              .marker_every = 50});
-        fr_dataset_add_series(data, label, "frequency", "Hz", f, "transmissibility", "1", t[k],
-                              DEMO_POINTS);
+        fr_dataset_add_series(data, label, &FR_Q_frequency_hz, f, &FR_Q_transmissibility, t[k], DEMO_POINTS);
     }
     fr_panel_add_line(p, "phase, " ZETA " = 0.3", f, ph, DEMO_POINTS,
                       &(fr_series_style){.color = fr_chart_palette(4), .line = FR_LINE_DASH_DOT,
@@ -84,7 +83,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     double ph_rad[DEMO_POINTS]; /* every export is SI: radians (the chart reads degrees) */
     for (size_t i = 0; i < DEMO_POINTS; i++)
         ph_rad[i] = ph[i] * M_PI / 180.0;
-    fr_dataset_add_series(data, "phase", "frequency", "Hz", f, "phase", "rad", ph_rad,
+    fr_dataset_add_series(data, "phase", &FR_Q_frequency_hz, f, &FR_Q_phase_rad, ph_rad,
                           DEMO_POINTS);
     /* "Measured" points: the model at 12 frequencies with a fixed scatter. */
     static const double scatter[DEMO_SAMPLES] = {0.03, -0.02, 0.05, -0.04, 0.08, -0.1,
@@ -97,8 +96,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     fr_panel_add_line(p, "test rig", fs, ts, DEMO_SAMPLES,
                       &(fr_series_style){.color = fr_chart_palette(3), .line = FR_LINE_NONE,
                                          .marker = FR_MARKER_SQUARE, .marker_size_px = 11});
-    fr_dataset_add_series(data, "test rig", "frequency", "Hz", fs, "transmissibility", "1", ts,
-                          DEMO_SAMPLES);
+    fr_dataset_add_series(data, "test rig", &FR_Q_frequency_hz, fs, &FR_Q_transmissibility, ts, DEMO_SAMPLES);
     fr_panel_add_hline(p, 1.0, "unity gain", &(fr_series_style){.line = FR_LINE_DASHED});
     fr_panel_set_label_opts(p, &(fr_label_opts){.short_text = "1", .priority = FR_PRIORITY_LOW});
     /* fn is in the panel title too: its label may give way */
@@ -113,8 +111,8 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     fr_panel_add_point(p, 20, 0.02 + transmissibility(20 / DEMO_FN_HZ, 0.6), "cross",
                        &(fr_series_style){.marker = FR_MARKER_CROSS, .marker_size_px = 14,
                                           .color = fr_chart_palette(1)});
-    fr_dataset_add_scalar(data, "natural_freq_hz", DEMO_FN_HZ, "Hz", "natural frequency");
-    fr_dataset_add_scalar(data, "peak_transmissibility", peak, "1", "at fn, zeta 0.15");
+    fr_dataset_add_scalar(data, &FR_Q_natural_freq_hz, DEMO_FN_HZ, "natural frequency");
+    fr_dataset_add_scalar(data, &FR_Q_peak_transmissibility, peak, "at fn, zeta 0.15");
 }
 
 static void add_elevation_panel(fr_chart *c, fr_dataset *data)
@@ -157,7 +155,7 @@ static void add_elevation_panel(fr_chart *c, fr_dataset *data)
     fr_panel_add_text(p, &(fr_annotation){.text = "front axle", .x = -0.9, .y = 1.3,
                                           .anchor = FR_ANCHOR_LEFT, .arrow = true,
                                           .arrow_x = front_x, .arrow_y = r_wheel_m + 0.05});
-    fr_dataset_add_scalar(data, "wheelbase_m", wheelbase_m, "m", "drawn wheelbase");
+    fr_dataset_add_scalar(data, &FR_Q_wheelbase_m, wheelbase_m, "drawn wheelbase");
 }
 
 static fr_status build_demo(const fr_figure_request *req, fr_chart **chart_out,

@@ -52,14 +52,14 @@ fr_status fq_applies_contact(const fr_vehicle *v, fr_error *err)
 
 static void add_nominal_scalars(fr_dataset *data, const fr_contact_row *r)
 {
-    fr_dataset_add_scalar(data, "speed_m_per_s", r->speed_m_per_s, "m/s", "study speed");
-    fr_dataset_add_scalar(data, "sprung_weight_n", r->sprung_weight_n, "N", "Ws");
-    fr_dataset_add_scalar(data, "unsprung_weight_n", r->unsprung_weight_n, "N", "Wus");
-    fr_dataset_add_scalar(data, "spring_rate_n_per_m", r->spring_rate_n_per_m, "N/m", "k");
-    fr_dataset_add_scalar(data, "static_deflection_m", r->static_deflection_m, "m", "Ws/k");
-    fr_dataset_add_scalar(data, "sprung_freq_hz", r->sprung_freq_hz, "Hz", "sqrt(k g/Ws)/2pi");
-    fr_dataset_add_scalar(data, "l_min_m", r->l_min_m, "m", "V pi sqrt(mus/k)");
-    fr_dataset_add_scalar(data, "d_max_m", r->d_max_m, "m", "(Ws + Wus)/k");
+    fr_dataset_add_scalar(data, &FR_Q_speed_m_per_s, r->speed_m_per_s, "study speed");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_weight_n, r->sprung_weight_n, "Ws");
+    fr_dataset_add_scalar(data, &FR_Q_unsprung_weight_n, r->unsprung_weight_n, "Wus");
+    fr_dataset_add_scalar(data, &FR_Q_spring_rate_n_per_m, r->spring_rate_n_per_m, "k");
+    fr_dataset_add_scalar(data, &FR_Q_static_deflection_m, r->static_deflection_m, "Ws/k");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_hz, r->sprung_freq_hz, "sqrt(k g/Ws)/2pi");
+    fr_dataset_add_scalar(data, &FR_Q_l_min_m, r->l_min_m, "V pi sqrt(mus/k)");
+    fr_dataset_add_scalar(data, &FR_Q_d_max_m, r->d_max_m, "(Ws + Wus)/k");
 }
 
 enum { DENSE = 151 };
@@ -98,7 +98,7 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
 
     double xs[DENSE], xsi[DENSE], l[DENSE], d[DENSE], lsi[DENSE], dsi[DENSE];
     double mx[FR_SWEEP_MAX_VALUES], ml[FR_SWEEP_MAX_VALUES], md[FR_SWEEP_MAX_VALUES];
-    const char *xname, *xunit_si;
+    const fr_quantity *xq;
     char xlabel[96];
     double nominal_x;
     for (int pass = 0; pass < 2; pass++) {
@@ -138,23 +138,20 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     switch (what) {
     case FR_CONTACT_VS_UNSPRUNG:
         what_text = "unsprung weight"; /* a weight, lb or kg */
-        xname = "unsprung_weight";
-        xunit_si = "N";
+        xq = &FR_Q_unsprung_weight_n;
         snprintf(xlabel, sizeof xlabel, "%s (%s)",
                  "Unsprung weight Wus", u.weight.name);
         nominal_x = fq_show_weight(&u, nom.unsprung_weight_n);
         break;
     case FR_CONTACT_VS_SPRING:
         what_text = "spring rate";
-        xname = "spring_rate";
-        xunit_si = "N/m";
+        xq = &FR_Q_spring_rate_n_per_m;
         snprintf(xlabel, sizeof xlabel, "Spring rate k (%s)", u.stiffness.name);
         nominal_x = nom.spring_rate_n_per_m / u.stiffness.factor;
         break;
     default:
         what_text = "sprung weight";
-        xname = "sprung_weight";
-        xunit_si = "N";
+        xq = &FR_Q_sprung_weight_n;
         snprintf(xlabel, sizeof xlabel, "%s (%s)", "Sprung weight Ws",
                  u.weight.name);
         nominal_x = fq_show_weight(&u, nom.sprung_weight_n);
@@ -200,8 +197,8 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     snprintf(nl, sizeof nl, "nominal %s %s", fr_fmt_sig(nominal_x, 4, nb, sizeof nb), xu);
     fr_panel_add_vline(p1, nominal_x, nl, &ref);
     fr_panel_add_vline(p2, nominal_x, NULL, &ref);
-    fr_dataset_add_series(data, "l_min", xname, xunit_si, xsi, "l_min", "m", lsi, DENSE);
-    fr_dataset_add_series(data, "d_max", xname, xunit_si, xsi, "d_max", "m", dsi, DENSE);
+    fr_dataset_add_series(data, "l_min", xq, xsi, &FR_Q_l_min_m, lsi, DENSE);
+    fr_dataset_add_series(data, "d_max", xq, xsi, &FR_Q_d_max_m, dsi, DENSE);
     add_nominal_scalars(data, &nom);
     return fr_fig_finish(c, data, chart_out, err);
 }
@@ -260,13 +257,10 @@ FQ_BUILD(fq_build_contact_table)
         fr_dataset_table_number_sig(data, t, r.sprung_period_s, 6);
         fr_dataset_table_number_sig(data, t, r.l_min_m, 6);
         fr_dataset_table_number_sig(data, t, r.d_max_m, 6);
-        char key[48];
-        snprintf(key, sizeof key, "l_min_%zu_m", i + 1);
-        fr_dataset_add_scalar(data, key, r.l_min_m, "m", NULL);
-        snprintf(key, sizeof key, "d_max_%zu_m", i + 1);
-        fr_dataset_add_scalar(data, key, r.d_max_m, "m", NULL);
+        fr_dataset_add_member(data, &FR_Q_l_min_m, (int)i + 1, r.l_min_m, NULL);
+        fr_dataset_add_member(data, &FR_Q_d_max_m, (int)i + 1, r.d_max_m, NULL);
     }
-    fr_dataset_add_scalar(data, "speed_m_per_s", cn.v_m_per_s, "m/s", "study speed");
+    fr_dataset_add_scalar(data, &FR_Q_speed_m_per_s, cn.v_m_per_s, "study speed");
     fr_dataset_add_note(data, "gravity",
                         "standard g = 9.80665 m/s^2; slide 28 used g = 386.4 in/s^2, "
                         "hence its fn = 86.04 cpm where standard g gives 86.01");

@@ -46,11 +46,11 @@ done
     bad "--table: no suggestion"
 "$bin" figure gain --tidy -o x.png 2>/dev/null && bad "figure took --tidy"
 
-"$bin" data gain | head -1 | grep -q "road_phase \[rad\]" || bad "gain phase is not in rad"
+"$bin" data gain | head -1 | grep -q "road_phase_rad" || bad "gain phase is not in rad"
 python3 - gain.json <<'PY' || bad "gain phase values are not radians"
 import json, sys
 for s in json.load(open(sys.argv[1]))["series"]:
-    if "phase" in s["y"]["name"]:
+    if "phase" in s["y"]["id"]:
         assert s["y"]["unit"] == "rad" and max(abs(v) for v in s["y"]["values"]) < 7, s["label"]
 PY
 "$bin" data ride-comfort --format json >rc.json || bad "data ride-comfort"

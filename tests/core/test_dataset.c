@@ -23,10 +23,10 @@ static fr_dataset *sample(void)
 {
     fr_dataset *ds = fr_dataset_create("gain", "course \"quoted\"");
     assert_non_null(ds);
-    assert_int_equal(fr_dataset_add_scalar(ds, "sprung_freq_exact_hz", 1.0 / 3.0, "Hz",
+    assert_int_equal(fr_dataset_add_scalar(ds, &FR_Q_sprung_freq_exact_hz, 1.0 / 3.0,
                                            "2-DOF eigenfrequency"), FR_OK);
-    assert_int_equal(fr_dataset_add_scalar(ds, "l_min_m", 0.1, "m", NULL), FR_OK);
-    assert_int_equal(fr_dataset_add_scalar(ds, "bad_value_hz", NAN, "Hz", NULL), FR_OK);
+    assert_int_equal(fr_dataset_add_scalar(ds, &FR_Q_l_min_m, 0.1, NULL), FR_OK);
+    assert_int_equal(fr_dataset_add_scalar(ds, &FR_Q_hop_freq_exact_hz, NAN, NULL), FR_OK);
     assert_int_equal(fr_dataset_add_note(ds, "comfort_band", "a little, uncomfortable\n"), FR_OK);
     double x[N_HARD], y1[N_HARD], y2[N_HARD];
     for (size_t i = 0; i < N_HARD; i++) {
@@ -34,10 +34,10 @@ static fr_dataset *sample(void)
         y1[i] = k_hard[i];
         y2[i] = -k_hard[i];
     }
-    assert_int_equal(fr_dataset_add_series(ds, "road gain", "frequency", "Hz", x, "gain", "1", y1,
-                                           N_HARD), FR_OK);
-    assert_int_equal(fr_dataset_add_series(ds, "body gain, zeta = 0.3", "frequency", "Hz", x,
-                                           "gain", "1", y2, N_HARD), FR_OK);
+    assert_int_equal(fr_dataset_add_series(ds, "road gain", &FR_Q_frequency_hz, x, &FR_Q_road_gain,
+                                           y1, N_HARD), FR_OK);
+    assert_int_equal(fr_dataset_add_series(ds, "body gain, zeta = 0.3", &FR_Q_frequency_hz, x,
+                                           &FR_Q_road_gain, y2, N_HARD), FR_OK);
     return ds;
 }
 
@@ -66,7 +66,7 @@ static void test_json_round_trip(void **state)
     cJSON *scalars = cJSON_GetObjectItem(root, "scalars");
     assert_true(cJSON_GetObjectItem(scalars, "sprung_freq_exact_hz")->valuedouble == 1.0 / 3.0);
     assert_true(cJSON_GetObjectItem(scalars, "l_min_m")->valuedouble == 0.1);
-    assert_true(cJSON_IsNull(cJSON_GetObjectItem(scalars, "bad_value_hz")));
+    assert_true(cJSON_IsNull(cJSON_GetObjectItem(scalars, "hop_freq_exact_hz")));
     cJSON *info = cJSON_GetObjectItem(cJSON_GetObjectItem(root, "scalar_info"), "sprung_freq_exact_hz");
     assert_string_equal(cJSON_GetObjectItem(info, "unit")->valuestring, "Hz");
     assert_string_equal(cJSON_GetObjectItem(info, "description")->valuestring,
@@ -77,8 +77,12 @@ static void test_json_round_trip(void **state)
     assert_int_equal(cJSON_GetArraySize(series), 2);
     cJSON *s0 = cJSON_GetArrayItem(series, 0);
     assert_string_equal(cJSON_GetObjectItem(s0, "label")->valuestring, "road gain");
+    assert_string_equal(cJSON_GetObjectItem(s0, "id")->valuestring, "road_gain_1");
+    assert_string_equal(cJSON_GetObjectItem(cJSON_GetArrayItem(series, 1), "id")->valuestring,
+                        "road_gain_2");
     cJSON *sx = cJSON_GetObjectItem(s0, "x"), *sy = cJSON_GetObjectItem(s0, "y");
-    assert_string_equal(cJSON_GetObjectItem(sx, "name")->valuestring, "frequency");
+    assert_string_equal(cJSON_GetObjectItem(sx, "id")->valuestring, "frequency_hz");
+    assert_string_equal(cJSON_GetObjectItem(sx, "label")->valuestring, "frequency");
     assert_string_equal(cJSON_GetObjectItem(sx, "unit")->valuestring, "Hz");
     assert_string_equal(cJSON_GetObjectItem(sy, "unit")->valuestring, "1");
     cJSON *yv = cJSON_GetObjectItem(sy, "values");
@@ -135,7 +139,9 @@ static void test_csv_shapes(void **state)
     fr_strbuf sb = {0};
     assert_int_equal(fr_dataset_write_csv(ds, &sb, NULL), FR_OK);
     const char *csv = fr_strbuf_cstr(&sb);
-    assert_true(strncmp(csv, "frequency [Hz],road gain [1],\"body gain, zeta = 0.3 [1]\"\n", 56) == 0);
+    /* stable ids, not the labels (which may carry results): "zeta = 0.3" stays in the JSON */
+    assert_true(strncmp(csv, "frequency_hz,road_gain_1,road_gain_2\n", 37) == 0);
+    assert_null(strstr(csv, "zeta"));
     assert_int_equal(count_lines(csv), 1 + N_HARD);
     /* numbers read back exactly */
     const char *row = strchr(csv, '\n') + 1;
@@ -146,14 +152,14 @@ static void test_csv_shapes(void **state)
 
     /* long: a series with another x */
     double x2[2] = {1, 2}, y2[2] = {3, 4};
-    assert_int_equal(fr_dataset_add_series(ds, "l_min", "unsprung weight", "kg", x2, "length",
-                                           "m", y2, 2), FR_OK);
+    assert_int_equal(fr_dataset_add_series(ds, "l_min", &FR_Q_imbalance_mass_kg, x2,
+                                           &FR_Q_l_min_m, y2, 2), FR_OK);
     assert_int_equal(fr_dataset_write_csv(ds, &sb, NULL), FR_OK);
     csv = fr_strbuf_cstr(&sb);
     assert_true(strncmp(csv, "series,x_name,x_unit,x,y_name,y_unit,y\n", 39) == 0);
     assert_int_equal(count_lines(csv), 1 + 2 * N_HARD + 2);
-    assert_non_null(strstr(csv, "\nl_min,unsprung weight,kg,2,length,m,4\n"));
-    assert_non_null(strstr(csv, "\n\"body gain, zeta = 0.3\",frequency,Hz,0.5,gain,1,-0.1\n"));
+    assert_non_null(strstr(csv, "\nl_min_m,imbalance_mass_kg,kg,2,l_min_m,m,4\n"));
+    assert_non_null(strstr(csv, "\nroad_gain_2,frequency_hz,Hz,0.5,road_gain,1,-0.1\n"));
     fr_strbuf_free(&sb);
     fr_dataset_destroy(ds);
 
@@ -197,7 +203,7 @@ static void test_csv_shapes(void **state)
 
     /* scalars only */
     ds = fr_dataset_create("frequencies", "course");
-    fr_dataset_add_scalar(ds, "sprung_freq_simple_hz", 1.1803, "Hz", "simple, ks/ms");
+    fr_dataset_add_scalar(ds, &FR_Q_sprung_freq_simple_hz, 1.1803, "simple, ks/ms");
     assert_int_equal(fr_dataset_write_csv(ds, &sb, NULL), FR_OK);
     assert_string_equal(fr_strbuf_cstr(&sb),
                         "key,value,unit,description\nsprung_freq_simple_hz,1.1803,Hz,\"simple, ks/ms\"\n");
@@ -215,8 +221,10 @@ static void test_accessors_and_errors(void **state)
     assert_string_equal(s.key, "sprung_freq_exact_hz");
     assert_string_equal(s.unit, "Hz");
     double v = 0;
-    assert_true(fr_dataset_scalar_find(ds, "l_min_m", &v) && v == 0.1);
-    assert_false(fr_dataset_scalar_find(ds, "nope", &v));
+    assert_true(fr_dataset_scalar_find(ds, &FR_Q_l_min_m, &v) && v == 0.1);
+    assert_true(fr_dataset_scalar_at(ds, 1).q == &FR_Q_l_min_m);
+    assert_false(fr_dataset_scalar_find(ds, &FR_Q_d_max_m, &v));
+    assert_false(fr_dataset_scalar_find_key(ds, "nope", &v));
     assert_string_equal(fr_dataset_scalar_at(ds, 1).description, "");
     const char *k = NULL, *t = NULL;
     fr_dataset_note_at(ds, 0, &k, &t);
@@ -228,9 +236,9 @@ static void test_accessors_and_errors(void **state)
     assert_true(sv.y[0] == -0.1);
     assert_int_equal(fr_dataset_error(ds)->status, FR_OK);
 
-    /* bad and duplicate keys fail, are remembered, and the writers refuse */
-    assert_int_equal(fr_dataset_add_scalar(ds, "Bad Key", 1, "", NULL), FR_ERR_USAGE);
-    assert_int_equal(fr_dataset_add_scalar(ds, "l_min_m", 1, "m", NULL), FR_ERR_USAGE);
+    /* unknown and duplicate keys fail, are remembered, and the writers refuse */
+    assert_int_equal(fr_dataset_add_scalar_id(ds, "Bad Key", 1, NULL), FR_ERR_USAGE);
+    assert_int_equal(fr_dataset_add_scalar(ds, &FR_Q_l_min_m, 1, NULL), FR_ERR_USAGE);
     assert_int_equal(fr_dataset_add_note(ds, "l_min_m", "x"), FR_ERR_USAGE);
     assert_int_equal(fr_dataset_error(ds)->status, FR_ERR_USAGE);
     assert_non_null(strstr(fr_dataset_error(ds)->message, "Bad Key")); /* the first one */
