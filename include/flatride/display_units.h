@@ -78,4 +78,10 @@ int fr_display_kind_of_quantity(const char *si_unit, const char *name);
 /* Whether name calls its quantity a weight (the rule of fr_display_kind_of_quantity). */
 int fr_display_names_weight(const char *name);
 
+/* The parseable unit (flatride/units.h) that a value of `kind` is written in when shown alone
+ * in vehicle-file spelling (`vehicle show`, Table 1, sweep axes): the unit
+ * fr_display_value_unit chooses, found in the parser's table. NULL for an unknown kind.
+ * (display_value_unit.c: the presentation layer asks the parser, never the other way.) */
+const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system);
+
 #endif

@@ -14,7 +14,7 @@
 
 #include "flatride/model_params.h"
 #include "flatride/status.h"
-#include "flatride/units.h" /* exact unit constants */
+#include "flatride/unit_constants.h" /* exact unit constants */
 
 #define FR_IMBALANCE_COURSE_MASS_KG FR_LB_KG
 #define FR_IMBALANCE_COURSE_RADIUS_M 0.3048

@@ -16,7 +16,7 @@
 
 #include "flatride/model_params.h"
 #include "flatride/status.h"
-#include "flatride/units.h" /* FR_IN_M */
+#include "flatride/unit_constants.h" /* FR_IN_M */
 
 #define FR_LMV_FREQ_CHANGE_LIMIT 0.25
 #define FR_LMV_RIDE_LOW_HZ 1.0

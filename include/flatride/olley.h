@@ -20,7 +20,7 @@
 
 #include "flatride/model_params.h"
 #include "flatride/status.h"
-#include "flatride/units.h" /* FR_MPH_M_PER_S */
+#include "flatride/unit_constants.h" /* FR_MPH_M_PER_S */
 
 typedef struct fr_olley_config {
     double speed_m_per_s;   /* V > 0 (default 66.5 mph, half the Jaguar's top speed) */

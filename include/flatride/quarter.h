@@ -18,9 +18,7 @@
 #include "flatride/damping.h"
 #include "flatride/model_params.h"
 #include "flatride/status.h"
-#include "flatride/units.h" /* exact unit constants */
-
-#define FR_G_STANDARD_M_PER_S2 FR_G_M_PER_S2 /* standard gravity, W = m g (units.h) */
+#include "flatride/unit_constants.h" /* FR_G_M_PER_S2: W = m g */
 
 /* FR_OK when every field of q is finite and in range (masses and rates > 0, damping >= 0);
  * otherwise FR_ERR_INPUT naming the first bad field. Every fallible call below checks it. */

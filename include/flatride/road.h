@@ -17,7 +17,7 @@
 #include <stddef.h>
 
 #include "flatride/status.h"
-#include "flatride/units.h" /* FR_FT_M */
+#include "flatride/unit_constants.h" /* FR_FT_M */
 
 #define FR_GILLESPIE_G0_ROUGH_FT   1.25e-5   /* ft/cycle */
 #define FR_GILLESPIE_G0_SMOOTH_FT  1.25e-6   /* ft/cycle */

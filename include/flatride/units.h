@@ -20,13 +20,8 @@
 #include <stddef.h>
 
 #include "flatride/status.h"
+#include "flatride/unit_constants.h" /* the conversion factors (FR_IN_M, ...) */
 
-#define FR_G_M_PER_S2 9.80665   /* standard gravity, exact */
-#define FR_LB_KG 0.45359237     /* avoirdupois pound, exact */
-#define FR_IN_M 0.0254          /* inch, exact */
-#define FR_FT_M 0.3048          /* foot, exact */
-#define FR_LBF_N (FR_LB_KG * FR_G_M_PER_S2) /* pound-force, 4.4482216152605 N exactly */
-#define FR_MPH_M_PER_S 0.44704  /* mile per hour, exact */
 
 typedef enum fr_unit_kind {
     FR_KIND_RATIO,       /* dimensionless: bare number or percent (SI: fraction) */
@@ -89,11 +84,6 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
  * (no blanks before it, no hex, "inf" or "nan"); *end is just after it. False when s does
  * not start with such a number; a number too large for a double reads as infinite. */
 bool fr_number_scan(const char *s, double *value, const char **end);
-
-/* The parseable unit that a value of `kind` is written in when shown alone in vehicle-file
- * spelling (`vehicle show`, Table 1, sweep axes): the unit fr_display_value_unit
- * (flatride/display_units.h) chooses. NULL for an unknown kind. */
-const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system);
 
 /* "imperial" / "si"; parse returns false for anything else. */
 const char *fr_unit_system_name(fr_unit_system system);

@@ -35,8 +35,8 @@ static fr_status get_corner(const fr_vehicle *v, corner *c, fr_error *err)
                             "road contact: masses and spring rate must be > 0");
     fr_study s;
     fr_vehicle_study(v, &s);
-    c->ws_n = q.sprung_mass_kg * FR_G_STANDARD_M_PER_S2;
-    c->wus_n = q.unsprung_mass_kg * FR_G_STANDARD_M_PER_S2;
+    c->ws_n = q.sprung_mass_kg * FR_G_M_PER_S2;
+    c->wus_n = q.unsprung_mass_kg * FR_G_M_PER_S2;
     c->k_n_per_m = q.spring_rate_n_per_m;
     c->v_m_per_s = s.speed_m_per_s;
     if (!(c->v_m_per_s > 0))
@@ -89,11 +89,11 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     }
     fr_contact_row rows[DENSE], mrows[FR_SWEEP_MAX_VALUES], nom;
     if (fr_contact_sweep_rows(what, cn.ws_n, cn.wus_n, cn.k_n_per_m, cn.v_m_per_s,
-                              FR_G_STANDARD_M_PER_S2, fac, DENSE, rows, err) != FR_OK ||
+                              FR_G_M_PER_S2, fac, DENSE, rows, err) != FR_OK ||
         fr_contact_sweep_rows(what, cn.ws_n, cn.wus_n, cn.k_n_per_m, cn.v_m_per_s,
-                              FR_G_STANDARD_M_PER_S2, mk_fac, n_mk, mrows, err) != FR_OK ||
+                              FR_G_M_PER_S2, mk_fac, n_mk, mrows, err) != FR_OK ||
         fr_contact_compute(cn.ws_n, cn.wus_n, cn.k_n_per_m, cn.v_m_per_s,
-                           FR_G_STANDARD_M_PER_S2, &nom, err) != FR_OK)
+                           FR_G_M_PER_S2, &nom, err) != FR_OK)
         return err->status;
 
     double xs[DENSE], xsi[DENSE], l[DENSE], d[DENSE], lsi[DENSE], dsi[DENSE];
@@ -247,7 +247,7 @@ FQ_BUILD(fq_build_contact_table)
                                 "contact-table: an unsprung change of %g%% leaves no wheel",
                                 chg[i] * 100);
         if (fr_contact_compute(cn.ws_n, cn.wus_n * (1.0 + chg[i]), cn.k_n_per_m, cn.v_m_per_s,
-                               FR_G_STANDARD_M_PER_S2, &r, err) != FR_OK)
+                               FR_G_M_PER_S2, &r, err) != FR_OK)
             return err->status;
         fr_dataset_table_number_sig(data, t, r.sprung_weight_n, 6);
         fr_dataset_table_number_sig(data, t, r.unsprung_weight_n, 6);

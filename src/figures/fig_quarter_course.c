@@ -71,11 +71,11 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     snprintf(what, sizeof what, "sprung mass for %s Hz: ks/(2\xcf\x80 f)\xc2\xb2", fb);
     rule_row(data, t, what, ms_for_f, "kg");
     snprintf(what, sizeof what, "sprung weight for %s Hz", fb);
-    rule_row(data, t, what, ms_for_f * FR_G_STANDARD_M_PER_S2, "N");
+    rule_row(data, t, what, ms_for_f * FR_G_M_PER_S2, "N");
     snprintf(what, sizeof what, "sprung mass for %s %s: ks d/g", db, u.short_len.name);
     rule_row(data, t, what, ms_for_defl, "kg");
     snprintf(what, sizeof what, "sprung weight for %s %s", db, u.short_len.name);
-    rule_row(data, t, what, ms_for_defl * FR_G_STANDARD_M_PER_S2, "N");
+    rule_row(data, t, what, ms_for_defl * FR_G_M_PER_S2, "N");
 
     double x_ride, x_hop;
     fr_quarter_x_factor_roots(q, &x_ride, &x_hop);

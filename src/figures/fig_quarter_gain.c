@@ -233,7 +233,7 @@ static void label_unsprung(const fq_units *u, const fr_quarter_car *b, double ra
     char n[32];
     double mus = b->unsprung_mass_kg * (1.0 + raw);
     if (u->imperial)
-        snprintf(buf, size, "Wus = %s lb", fr_fmt_sig(mus * FR_G_STANDARD_M_PER_S2 / u->weight.factor,
+        snprintf(buf, size, "Wus = %s lb", fr_fmt_sig(mus * FR_G_M_PER_S2 / u->weight.factor,
                                                   3, n, sizeof n));
     else
         snprintf(buf, size, "mus = %s kg", fr_fmt_sig(mus, 3, n, sizeof n));

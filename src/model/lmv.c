@@ -16,7 +16,7 @@ static void condition(const fr_quarter_car *q, fr_lmv_condition *c)
     c->hop_simple_hz = sqrt((q->spring_rate_n_per_m + q->tire_rate_n_per_m) / q->unsprung_mass_kg) /
                        two_pi;
     fr_quarter_eigen_hz(q, &c->sprung_eigen_hz, &c->hop_eigen_hz);
-    c->static_deflection_m = q->sprung_mass_kg * FR_G_STANDARD_M_PER_S2 / q->spring_rate_n_per_m;
+    c->static_deflection_m = q->sprung_mass_kg * FR_G_M_PER_S2 / q->spring_rate_n_per_m;
     c->damping_ratio = fr_quarter_damping_ratio(q);
     c->freq_in_range = c->sprung_simple_hz >= FR_LMV_RIDE_LOW_HZ - 1e-12 &&
                        c->sprung_simple_hz <= FR_LMV_RIDE_HIGH_HZ + 1e-12;
@@ -41,7 +41,7 @@ fr_status fr_lmv_analyse(const fr_quarter_car *kerb, double laden_kg, fr_lmv_stu
     out->freq_change = out->kerb.sprung_simple_hz / out->laden.sprung_simple_hz - 1.0;
     out->is_lmv = fabs(out->freq_change) > FR_LMV_FREQ_CHANGE_LIMIT;
     out->mass_for_1hz_kg = kerb->spring_rate_n_per_m / (two_pi * two_pi);
-    out->mass_for_6in_kg = FR_LMV_DEFLECTION_HIGH_M * kerb->spring_rate_n_per_m / FR_G_STANDARD_M_PER_S2;
+    out->mass_for_6in_kg = FR_LMV_DEFLECTION_HIGH_M * kerb->spring_rate_n_per_m / FR_G_M_PER_S2;
     return FR_OK;
 }
 

@@ -93,8 +93,8 @@ fr_status fr_quarter_frequencies(const fr_quarter_car *q, fr_quarter_freqs *out,
     f.hop_tire_hz = hz(kt, mus);
     f.hop_parallel_hz = hz(ks + kt, mus);
     f.ride_rate_n_per_m = kcs;
-    f.static_deflection_m = ms * FR_G_STANDARD_M_PER_S2 / ks;
-    f.static_deflection_total_m = ms * FR_G_STANDARD_M_PER_S2 / kcs;
+    f.static_deflection_m = ms * FR_G_M_PER_S2 / ks;
+    f.static_deflection_total_m = ms * FR_G_M_PER_S2 / kcs;
     *out = f;
     return FR_OK;
 }

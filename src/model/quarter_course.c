@@ -106,7 +106,7 @@ double fr_quarter_shock_ride_rate(const fr_quarter_car *q, double step_m)
 
 double fr_design_static_deflection_m(double freq_hz)
 {
-    return FR_G_STANDARD_M_PER_S2 / pow(2.0 * M_PI * freq_hz, 2);
+    return FR_G_M_PER_S2 / pow(2.0 * M_PI * freq_hz, 2);
 }
 
 double fr_design_mass_for_freq_kg(double rate_n_per_m, double freq_hz)
@@ -116,10 +116,10 @@ double fr_design_mass_for_freq_kg(double rate_n_per_m, double freq_hz)
 
 double fr_design_mass_for_deflection_kg(double rate_n_per_m, double deflection_m)
 {
-    return rate_n_per_m * deflection_m / FR_G_STANDARD_M_PER_S2;
+    return rate_n_per_m * deflection_m / FR_G_M_PER_S2;
 }
 
 double fr_design_freq_for_deflection_hz(double deflection_m)
 {
-    return sqrt(FR_G_STANDARD_M_PER_S2 / deflection_m) / (2.0 * M_PI);
+    return sqrt(FR_G_M_PER_S2 / deflection_m) / (2.0 * M_PI);
 }

@@ -11,7 +11,7 @@
 
 #include "flatride/multidof.h"
 #include "flatride/road.h"
-#include "flatride/units.h"
+#include "flatride/unit_constants.h"
 #include "response_lti.h"
 
 static const double two_pi = 6.283185307179586;

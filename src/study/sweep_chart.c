@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "flatride/chart.h"
+#include "flatride/display_units.h"
 #include "flatride/numfmt.h"
 #include "sweep_private.h"
 

@@ -1,7 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The unit table and "value unit" parsing (flatride/units.h). */
 #include "flatride/units.h"
-#include "flatride/display_units.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -409,16 +408,6 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
     if (unit_out)
         *unit_out = u;
     return FR_OK;
-}
-
-const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system)
-{
-    /* the choice is the presentation layer's; this only finds the parseable unit it names */
-    const char *name = fr_display_value_unit(system, kind);
-    for (size_t i = 0; name && i < UNIT_COUNT; i++)
-        if (strcmp(k_units[i].name, name) == 0 && k_units[i].kind == kind)
-            return &k_units[i];
-    return NULL;
 }
 
 const char *fr_unit_system_name(fr_unit_system system)

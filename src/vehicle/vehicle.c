@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "flatride/damping.h"
+#include "flatride/display_units.h"
 #include "flatride/numfmt.h"
 #include "vehicle_private.h"
 

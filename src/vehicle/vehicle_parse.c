@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flatride/display_units.h"
 #include "flatride/fileio.h"
 #include "flatride/utf8.h"
 #include "flatride/spell.h"

@@ -180,7 +180,7 @@ static void frequencies_course_quantities(void **state)
     /* an SI car shows the 6 in target as the 152.4 mm it computes with, not "152 mm" */
     near(row_number(ds, "design_rules", "sprung mass for 152.4 mm", 1), 231.5, 0.1, "152.4 mm");
     near(row_number(ds, "design_rules", "frequency for 152.4 mm static deflection", 1),
-         sqrt(FR_G_STANDARD_M_PER_S2 / 0.1524) / (2 * M_PI), 1e-9, "f for 152.4 mm");
+         sqrt(FR_G_M_PER_S2 / 0.1524) / (2 * M_PI), 1e-9, "f for 152.4 mm");
     fr_dataset_destroy(ds);
     /* the targets are study keys */
     assert_int_equal(fr_vehicle_set(v, "study.design_freq=1.5 Hz", NULL), FR_OK);
