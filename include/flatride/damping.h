@@ -2,8 +2,9 @@
 /*
  * flatride/damping.h - the damper / damping-ratio relation and each axle's share of the body.
  *
- * The one home of two formulas every model uses:
+ * The one home of three formulas every model uses:
  *   c = 2 zeta sqrt(k m)                 (viscous damper of a mass m on a spring k)
+ *   wd = w sqrt(1 - zeta^2)              (damped natural frequency of that 1-DOF)
  *   m_front = Ms lr / l, m_rear = Ms lf / l   (static share of the sprung mass on an axle,
  *                                              half of it on each wheel)
  * All SI, pure functions, no vehicle file involved (the vehicle reader, the models and the
@@ -27,6 +28,11 @@ double fr_critical_damping(double rate_n_per_m, double mass_kg);
 double fr_damping_ratio(double c_n_s_per_m, double rate_n_per_m, double mass_kg);
 /* The damper that gives damping ratio zeta (>= 0): 2 zeta sqrt(k m) (N*s/m). */
 double fr_damping_coefficient(double zeta, double rate_n_per_m, double mass_kg);
+
+/* Damped natural frequency undamped sqrt(1 - zeta^2) of a 1-DOF, in the unit of `undamped`
+ * (Hz in, Hz out; rad/s in, rad/s out: the factor is dimensionless); 0 when zeta >= 1 (the
+ * mass creeps back without ringing). */
+double fr_damped_frequency(double undamped, double zeta);
 
 /* Static share (kg) of sprung_mass_kg carried by one axle of a body whose c.g. lies
  * cg_to_front_m behind the front axle and cg_to_rear_m ahead of the rear one:

@@ -5,7 +5,11 @@
  * Each end of the car is a damped 1-DOF on its axle rate with its static share of the sprung
  * mass (front Ms lr/l, rear Ms lf/l), excited through spring and damper by a step bump h at
  * t = 0 (front) and t_lag = l/V (rear):
- *     z(tau) = h [1 - e^(-zeta w tau) (cos wd tau - (zeta w/wd) sin wd tau)],  tau >= 0.
+ *     z(tau) = h [1 - e^(-zeta w tau) (cos wd tau - (zeta w/wd) sin wd tau)],  tau >= 0,
+ * or, the course's variant, through the spring only (z'' + 2 zeta w z' + w^2 z = w^2 h):
+ *     z(tau) = h [1 - e^(-zeta w tau) (cos wd tau + (zeta w/wd) sin wd tau)],  tau >= 0,
+ * which starts with zero velocity instead of the damper's kick 2 zeta w h. The two differ in
+ * that one sign only, so one function computes both.
  * theta = (zf - zr)/l (nose up +). A family of front/rear frequency ratios rho = ff/fr keeps
  * the mean (ff + fr)/2 of the vehicle's own end frequencies. RMS theta is taken over the
  * samples t = 0, dt, ..., < duration.
@@ -28,19 +32,17 @@ typedef struct fr_olley_config {
     double duration_s;      /* window from the front hit (default 3 s) */
     double dt_s;            /* sample spacing (default 1 ms) */
     int spring_only;        /* 1: the bump acts through the spring only (the course's variant,
-                               fr_olley_step_response_spring); 0 (default): spring and damper.
+                               fr_olley_step_response); 0 (default): spring and damper.
                                The coupled cross-check always uses spring and damper. */
 } fr_olley_config;
 
 fr_olley_config fr_olley_default_config(void);
 
-/* The closed-form response of one end (0 for tau < 0). freq_hz > 0, zeta in [0, 1). For
- * zeta >= 1 the critically/over-damped forms are used. */
-double fr_olley_step_response(double h_m, double freq_hz, double zeta, double tau_s);
-/* The same end with the bump through the spring only (z'' + 2 zeta w z' + w^2 z = w^2 h):
- *     z(tau) = h [1 - e^(-zeta w tau) (cos wd tau + (zeta w/wd) sin wd tau)],  tau >= 0,
- * which starts with zero velocity instead of the damper's kick 2 zeta w h. (olley_spring.c) */
-double fr_olley_step_response_spring(double h_m, double freq_hz, double zeta, double tau_s);
+/* The closed-form response of one end (0 for tau < 0), the bump through spring and damper
+ * (spring_only 0) or the spring only (1). freq_hz > 0, zeta >= 0; for zeta >= 1 the
+ * critically/over-damped forms are used. */
+double fr_olley_step_response(double h_m, double freq_hz, double zeta, double tau_s,
+                              int spring_only);
 
 typedef struct fr_olley_trace {
     size_t n;                 /* samples */

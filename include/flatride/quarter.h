@@ -53,7 +53,6 @@ double fr_quarter_x_factor(const fr_quarter_car *q, int *iterations);
 void fr_quarter_eigen_hz(const fr_quarter_car *q, double *low_hz, double *high_hz);
 
 /* ---- damping (slides 17-22); c <-> zeta itself is in flatride/damping.h ---- */
-double fr_damped_frequency_hz(double undamped_hz, double zeta);          /* fn sqrt(1-zeta^2); 0 if zeta >= 1 */
 /* Slide 22: the sprung mass sees the suspension and tire dampers in series, the unsprung mass
  * in parallel. Series: cs ct/(cs + ct), continuous down to 0 when either damper is 0 (no tire
  * damper passes no damping force in series: the tire spring alone carries the load). */

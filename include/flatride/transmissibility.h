@@ -57,6 +57,14 @@ fr_quarter_car fr_quarter_vary(const fr_quarter_car *base, fr_quarter_param what
 fr_status fr_quarter_road_gain_peak(const fr_quarter_car *q, double f_lo_hz, double f_hi_hz,
                                     double *peak_hz, double *peak_gain, fr_error *err);
 
+/* The 1-DOF mount (mass on a spring and a viscous damper) excited at its base, at frequency
+ * ratio r = f/fn >= 0 and damping ratio zeta (base_excitation.c):
+ *   |X/Y| = sqrt((1 + (2 zeta r)^2) / ((1 - r^2)^2 + (2 zeta r)^2))
+ *   phase = -atan2(2 zeta r^3, 1 - r^2 + 4 zeta^2 r^2)  (rad, a lag is negative)
+ * 1 at r = 0 and at r = sqrt(2) for every zeta; isolation (< 1) above sqrt(2). */
+double fr_base_transmissibility(double r, double zeta);
+double fr_base_transmissibility_phase_rad(double r, double zeta);
+
 /* n points from lo to hi, evenly spaced in log (lo > 0) or linear. */
 void fr_logspace(double lo, double hi, size_t n, double *out);
 void fr_linspace(double lo, double hi, size_t n, double *out);

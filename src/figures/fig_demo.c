@@ -15,24 +15,17 @@
 
 #include "flatride/chart.h"
 #include "flatride/dataset.h"
+#include "flatride/transmissibility.h"
 
 enum { DEMO_POINTS = 600, DEMO_SAMPLES = 12 };
 
 #define DEMO_FN_HZ 1.2 /* natural frequency of the mount */
 #define ZETA "\xce\xb6" /* U+03B6 */
 
-/* |X/Y| and phase (deg, lag negative) of base excitation at frequency ratio r. */
-static double transmissibility(double r, double zeta)
-{
-    double a = 2 * zeta * r;
-    return sqrt((1 + a * a) / ((1 - r * r) * (1 - r * r) + a * a));
-}
-
+/* Phase (deg, lag negative) of base excitation at frequency ratio r. */
 static double phase_deg(double r, double zeta)
 {
-    double num = 2 * zeta * r * r * r;
-    double den = 1 - r * r + 4 * zeta * zeta * r * r;
-    return -atan2(num, den) * 180 / M_PI;
+    return fr_base_transmissibility_phase_rad(r, zeta) * 180 / M_PI;
 }
 
 static void add_response_panel(fr_chart *c, fr_dataset *data)
@@ -53,7 +46,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
         f[i] = pow(10, -1 + (log10(30) + 1) * i / (DEMO_POINTS - 1));
     for (int k = 0; k < 3; k++)
         for (int i = 0; i < DEMO_POINTS; i++)
-            t[k][i] = transmissibility(f[i] / DEMO_FN_HZ, zetas[k]);
+            t[k][i] = fr_base_transmissibility(f[i] / DEMO_FN_HZ, zetas[k]);
     for (int i = 0; i < DEMO_POINTS; i++) {
         lo[i] = fmin(t[0][i], t[2][i]);
         hi[i] = fmax(t[0][i], t[2][i]);
@@ -88,7 +81,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     double fs[DEMO_SAMPLES], ts[DEMO_SAMPLES];
     for (int i = 0; i < DEMO_SAMPLES; i++) {
         fs[i] = pow(10, -0.7 + 1.7 * i / (DEMO_SAMPLES - 1));
-        ts[i] = transmissibility(fs[i] / DEMO_FN_HZ, 0.3) * (1 + scatter[i]);
+        ts[i] = fr_base_transmissibility(fs[i] / DEMO_FN_HZ, 0.3) * (1 + scatter[i]);
     }
     fr_panel_add_line(p, "test rig", fs, ts, DEMO_SAMPLES,
                       &(fr_series_style){.color = fr_chart_palette(3), .line = FR_LINE_NONE,
@@ -100,13 +93,13 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
     /* fn is in the panel title too: its label may give way */
     fr_panel_add_vline(p, DEMO_FN_HZ, "fn", &(fr_series_style){.line = FR_LINE_DOTTED});
     fr_panel_set_label_opts(p, &(fr_label_opts){.priority = FR_PRIORITY_LOW});
-    double peak = transmissibility(1.0, zetas[0]);
+    double peak = fr_base_transmissibility(1.0, zetas[0]);
     fr_panel_add_text(p, &(fr_annotation){.text = "resonance, " ZETA " = 0.15", .x = 0.18,
                                           .y = 3.0, .arrow = true, .arrow_x = DEMO_FN_HZ * 0.98,
                                           .arrow_y = peak});
     fr_panel_add_point(p, DEMO_FN_HZ * sqrt(2.0), 1.0, "\xe2\x88\x9a" "2 fn",
                        &(fr_series_style){.marker = FR_MARKER_CIRCLE, .marker_size_px = 12});
-    fr_panel_add_point(p, 20, 0.02 + transmissibility(20 / DEMO_FN_HZ, 0.6), "cross",
+    fr_panel_add_point(p, 20, 0.02 + fr_base_transmissibility(20 / DEMO_FN_HZ, 0.6), "cross",
                        &(fr_series_style){.marker = FR_MARKER_CROSS, .marker_size_px = 14,
                                           .color = fr_chart_palette(1)});
     fr_dataset_add_scalar(data, "natural_freq_hz", DEMO_FN_HZ, "Hz", "natural frequency");

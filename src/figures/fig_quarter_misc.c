@@ -171,7 +171,7 @@ FQ_BUILD(fq_build_frequencies)
      * sqrt(1 - zeta^2) is neither and is not shown.) */
     snprintf(m, sizeof m, "damped, course (slide 20): simple fs sqrt(1 - \xce\xb6\xc2\xb2), \xce\xb6 = %s",
              fr_fmt_sig(zeta, 3, b, sizeof b));
-    freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_simple_hz, zeta));
+    freq_row(data, t, "sprung", m, fr_damped_frequency(f.sprung_simple_hz, zeta));
     snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",
              fr_fmt_sig(dm[0].damping_ratio, 3, b, sizeof b));
     freq_row(data, t, "sprung", m, dm[0].freq_damped_hz);
@@ -257,7 +257,7 @@ FQ_BUILD(fq_build_frequencies)
                           "course x-factor iteration");
     fr_dataset_add_scalar(data, "sprung_freq_eigen_hz", f.sprung_eigen_hz, "Hz", "2-DOF");
     fr_dataset_add_scalar(data, "sprung_freq_damped_simple_hz",
-                          fr_damped_frequency_hz(f.sprung_simple_hz, zeta), "Hz",
+                          fr_damped_frequency(f.sprung_simple_hz, zeta), "Hz",
                           "course (slide 20): simple fs sqrt(1 - zeta^2)");
     fr_dataset_add_scalar(data, "x_factor", f.x_factor, "1", NULL);
     fr_dataset_add_scalar(data, "hop_freq_tire_hz", f.hop_tire_hz, "Hz", NULL);

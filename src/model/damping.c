@@ -19,6 +19,13 @@ double fr_damping_coefficient(double zeta, double rate_n_per_m, double mass_kg)
     return zeta * fr_critical_damping(rate_n_per_m, mass_kg);
 }
 
+double fr_damped_frequency(double undamped, double zeta)
+{
+    if (zeta >= 1.0)
+        return 0.0;
+    return undamped * sqrt(1.0 - zeta * zeta);
+}
+
 double fr_axle_share_kg(double sprung_mass_kg, double cg_to_front_m, double cg_to_rear_m,
                         fr_axle axle)
 {

@@ -9,6 +9,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
 
+#include "flatride/damping.h"
 #include "flatride/multidof.h"
 #include "flatride/pitch.h"
 #include "response_lti.h"
@@ -25,20 +26,31 @@ fr_olley_config fr_olley_default_config(void)
     return c;
 }
 
-double fr_olley_step_response(double h, double freq_hz, double zeta, double tau)
+/* The sign in front of the second term of z(tau) (olley.h): - with spring and damper, whose
+ * damper kicks the body up at once, + with the spring only, which starts it at rest. The two
+ * inputs differ in nothing else. */
+static double second_term_sign(int spring_only)
+{
+    return spring_only ? 1.0 : -1.0;
+}
+
+double fr_olley_step_response(double h, double freq_hz, double zeta, double tau,
+                              int spring_only)
 {
     if (tau < 0.0)
         return 0.0;
+    const double sign = second_term_sign(spring_only);
     double w = two_pi * freq_hz;
     double decay = exp(-zeta * w * tau);
     if (zeta < 1.0 - 1e-9) {
-        double wd = w * sqrt(1.0 - zeta * zeta);
-        return h * (1.0 - decay * (cos(wd * tau) - (zeta * w / wd) * sin(wd * tau)));
+        double wd = fr_damped_frequency(w, zeta);
+        return h * (1.0 - decay * (cos(wd * tau) + sign * (zeta * w / wd) * sin(wd * tau)));
     }
     if (zeta <= 1.0 + 1e-9)
-        return h * (1.0 - decay * (1.0 - w * tau));
+        return h * (1.0 - decay * (1.0 + sign * w * tau));
+    /* overdamped: the hyperbolic twin, sqrt(zeta^2 - 1) in place of sqrt(1 - zeta^2) */
     double wd = w * sqrt(zeta * zeta - 1.0);
-    return h * (1.0 - decay * (cosh(wd * tau) - (zeta * w / wd) * sinh(wd * tau)));
+    return h * (1.0 - decay * (cosh(wd * tau) + sign * (zeta * w / wd) * sinh(wd * tau)));
 }
 
 void fr_olley_trace_free(fr_olley_trace *tr)
@@ -150,10 +162,10 @@ typedef struct step_phasor {
 static step_phasor phasor_start(double h, double freq_hz, double zeta, double t0, double dt,
                                 int spring_only)
 {
-    double w = two_pi * freq_hz, wd = w * sqrt(1.0 - zeta * zeta);
+    double w = two_pi * freq_hz, wd = fr_damped_frequency(w, zeta);
     double d0 = exp(-zeta * w * t0), d1 = exp(-zeta * w * dt);
-    /* spring only: the sine term changes sign (olley.h) */
-    const double k = (spring_only ? -1.0 : 1.0) * zeta * w / wd;
+    /* z = h (1 - (re - k im)): k carries the second term's sign (second_term_sign) */
+    const double k = -second_term_sign(spring_only) * zeta * w / wd;
     return (step_phasor){d0 * cos(wd * t0), d0 * sin(wd * t0), d1 * cos(wd * dt),
                          d1 * sin(wd * dt), k, h};
 }
@@ -161,8 +173,7 @@ static step_phasor phasor_start(double h, double freq_hz, double zeta, double t0
 /* One end's response with the input the configuration names. */
 static double end_response(const fr_olley_config *cfg, double freq_hz, double zeta, double tau)
 {
-    return cfg->spring_only ? fr_olley_step_response_spring(cfg->bump_m, freq_hz, zeta, tau)
-                            : fr_olley_step_response(cfg->bump_m, freq_hz, zeta, tau);
+    return fr_olley_step_response(cfg->bump_m, freq_hz, zeta, tau, cfg->spring_only);
 }
 
 static double phasor_next(step_phasor *p)

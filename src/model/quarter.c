@@ -99,13 +99,6 @@ fr_status fr_quarter_frequencies(const fr_quarter_car *q, fr_quarter_freqs *out,
     return FR_OK;
 }
 
-double fr_damped_frequency_hz(double undamped_hz, double zeta)
-{
-    if (zeta >= 1.0)
-        return 0.0;
-    return undamped_hz * sqrt(1.0 - zeta * zeta);
-}
-
 double fr_damper_series(double cs_n_s_per_m, double ct_n_s_per_m)
 {
     if (!(cs_n_s_per_m > 0.0 && ct_n_s_per_m > 0.0)) /* the limit of the product form */

@@ -192,10 +192,26 @@ static void test_given_corner_weight_does_not_change_the_dampers(void **state)
     fr_vehicle_destroy(h);
 }
 
+/* The damped frequency is the imaginary part of the roots of s^2 + 2 zeta w s + w^2 = 0, in
+ * whatever unit w is given (Hz in, Hz out), and 0 where the roots are real. */
+static void test_damped_frequency_is_the_root_imaginary_part(void **state)
+{
+    (void)state;
+    for (double zeta = 0.0; zeta < 0.999; zeta += 0.037) {
+        double w = 7.5, b = 2 * zeta * w, disc = b * b - 4 * w * w; /* < 0: complex roots */
+        double im = sqrt(-disc) / 2;
+        assert_true(fabs(fr_damped_frequency(w, zeta) - im) <= 1e-12 * w);
+        assert_true(fabs(fr_damped_frequency(w / (2 * M_PI), zeta) - im / (2 * M_PI)) <= 1e-12 * w);
+    }
+    assert_true(fr_damped_frequency(3.0, 1.0) == 0.0);
+    assert_true(fr_damped_frequency(3.0, 1.5) == 0.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_ratio_matches_log_decrement),
+        cmocka_unit_test(test_damped_frequency_is_the_root_imaginary_part),
         cmocka_unit_test(test_critical_is_onset_of_overshoot),
         cmocka_unit_test(test_axle_share_is_static_equilibrium),
         cmocka_unit_test(test_axle_share_limits),

@@ -34,16 +34,71 @@ static void closed_form(void **state)
     (void)state;
     /* z(0) = 0, z'(0+) = 2 zeta w h (the damper passes the step), z -> h */
     double h = 0.05, f = 1.2, z = 0.3, w = 2 * M_PI * f, dt = 1e-7;
-    near(fr_olley_step_response(h, f, z, 0.0), 0.0, 1e-15, "z(0)");
-    near(fr_olley_step_response(h, f, z, -1.0), 0.0, 0.0, "z before the hit");
-    near(fr_olley_step_response(h, f, z, dt) / dt, 2 * z * w * h, 1e-4, "z'(0+)");
-    near(fr_olley_step_response(h, f, z, 60.0), h, 1e-12, "final");
+    near(fr_olley_step_response(h, f, z, 0.0, 0), 0.0, 1e-15, "z(0)");
+    near(fr_olley_step_response(h, f, z, -1.0, 0), 0.0, 0.0, "z before the hit");
+    near(fr_olley_step_response(h, f, z, dt, 0) / dt, 2 * z * w * h, 1e-4, "z'(0+)");
+    near(fr_olley_step_response(h, f, z, 60.0, 0), h, 1e-12, "final");
     /* overshoot of a base-excited damped 1-DOF: compare with a fine numerical maximum */
-    near(fr_olley_step_response(h, f, 1.0, 2.0), h * (1 - exp(-w * 2.0) * (1 - w * 2.0)), 1e-15,
+    near(fr_olley_step_response(h, f, 1.0, 2.0, 0), h * (1 - exp(-w * 2.0) * (1 - w * 2.0)), 1e-15,
          "critical damping");
     /* continuity across zeta = 1 */
-    near(fr_olley_step_response(h, f, 0.999999, 0.4), fr_olley_step_response(h, f, 1.000001, 0.4),
+    near(fr_olley_step_response(h, f, 0.999999, 0.4, 0), fr_olley_step_response(h, f, 1.000001, 0.4, 0),
          1e-6, "zeta continuity");
+}
+
+/* The two routes the end response had before they were one function, written out as they
+ * stood (spring and damper: minus before the second term; spring only: plus). */
+static double old_spring_damper(double h, double freq_hz, double zeta, double tau)
+{
+    if (tau < 0.0)
+        return 0.0;
+    double w = 6.283185307179586 * freq_hz, decay = exp(-zeta * w * tau);
+    if (zeta < 1.0 - 1e-9) {
+        double wd = w * sqrt(1.0 - zeta * zeta);
+        return h * (1.0 - decay * (cos(wd * tau) - (zeta * w / wd) * sin(wd * tau)));
+    }
+    if (zeta <= 1.0 + 1e-9)
+        return h * (1.0 - decay * (1.0 - w * tau));
+    double wd = w * sqrt(zeta * zeta - 1.0);
+    return h * (1.0 - decay * (cosh(wd * tau) - (zeta * w / wd) * sinh(wd * tau)));
+}
+
+static double old_spring_only(double h, double freq_hz, double zeta, double tau)
+{
+    if (tau < 0.0)
+        return 0.0;
+    const double w = 2.0 * M_PI * freq_hz, decay = exp(-zeta * w * tau);
+    if (zeta < 1.0 - 1e-9) {
+        const double wd = w * sqrt(1.0 - zeta * zeta);
+        return h * (1.0 - decay * (cos(wd * tau) + (zeta * w / wd) * sin(wd * tau)));
+    }
+    if (zeta <= 1.0 + 1e-9)
+        return h * (1.0 - decay * (1.0 + w * tau));
+    const double wd = w * sqrt(zeta * zeta - 1.0);
+    return h * (1.0 - decay * (cosh(wd * tau) + (zeta * w / wd) * sinh(wd * tau)));
+}
+
+/* The merged end response gives both old routes to the last bit (so no figure changes),
+ * under-, critically and over-damped, before and after the hit. */
+static void merged_end_equals_old_routes(void **state)
+{
+    (void)state;
+    const double zetas[] = {0.0, 0.05, 0.3, 0.7, 0.999, 1.0, 1.3, 2.0};
+    const double freqs[] = {0.8, 1.2, 11.0};
+    for (size_t z = 0; z < sizeof zetas / sizeof zetas[0]; z++)
+        for (size_t f = 0; f < sizeof freqs / sizeof freqs[0]; f++)
+            for (double tau = -0.05; tau < 3.0; tau += 0.0137) {
+                double h = 0.0508;
+                double a = fr_olley_step_response(h, freqs[f], zetas[z], tau, 0);
+                double b = fr_olley_step_response(h, freqs[f], zetas[z], tau, 1);
+                if (a != old_spring_damper(h, freqs[f], zetas[z], tau) ||
+                    b != old_spring_only(h, freqs[f], zetas[z], tau)) {
+                    print_error("zeta %g f %g tau %g: %.17g %.17g, old %.17g %.17g\n", zetas[z],
+                                freqs[f], tau, a, b, old_spring_damper(h, freqs[f], zetas[z], tau),
+                                old_spring_only(h, freqs[f], zetas[z], tau));
+                    fail();
+                }
+            }
 }
 
 static void jaguar_own_ratio_and_family(void **state)
@@ -179,6 +234,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(closed_form),
+        cmocka_unit_test(merged_end_equals_old_routes),
         cmocka_unit_test(jaguar_own_ratio_and_family),
         cmocka_unit_test(optimum_follows_olley),
         cmocka_unit_test(coupled_equals_ends_when_di_is_one),

@@ -155,8 +155,8 @@ static void damping(void **state)
     qf_rel(fr_damping_ratio(fr_damping_coefficient(0.37, k, m), k, m), 0.37, 1e-14, "round trip");
     fr_quarter_freqs f;
     assert_int_equal(fr_quarter_frequencies(&q, &f, NULL), FR_OK);
-    qf_near(fr_damped_frequency_hz(f.sprung_simple_hz, 0.3), 1.1923, 5e-5, "fd 1.192 Hz");
-    assert_true(fr_damped_frequency_hz(1.0, 1.0) == 0.0);
+    qf_near(fr_damped_frequency(f.sprung_simple_hz, 0.3), 1.1923, 5e-5, "fd 1.192 Hz");
+    assert_true(fr_damped_frequency(1.0, 1.0) == 0.0);
     qf_rel(fr_damper_series(100.0, 300.0), 75.0, 1e-14, "series");
     qf_rel(fr_damper_parallel(100.0, 300.0), 400.0, 1e-14, "parallel");
     /* ct = 0: no tire damper, nothing passes in series; continuous as ct -> 0 */

@@ -62,7 +62,7 @@ static void course_car_damped_modes(void **state)
     qf_near(m[1].freq_damped_hz, 13.1, 0.05, "wheel hop damped 13.1 Hz");
     fr_quarter_freqs f;
     assert_int_equal(fr_quarter_frequencies(&q, &f, NULL), FR_OK);
-    const double one_dof = fr_damped_frequency_hz(f.sprung_eigen_hz, 0.3);
+    const double one_dof = fr_damped_frequency(f.sprung_eigen_hz, 0.3);
     qf_near(one_dof, 1.162, 0.0005, "1-DOF fn sqrt(1 - zeta^2)");
     assert_true(fabs(m[0].freq_damped_hz - one_dof) > 0.01);
     /* Vieta: the product of the four roots is ks kt/(ms mus), whatever the damping. */
@@ -285,16 +285,16 @@ static void olley_spring_only_vs_ode(void **state)
         for (int k = 1; k <= 30; k++) {
             const double tk = 0.1 * k;
             assert_int_equal(gsl_odeiv2_driver_apply(d, &t, tk, y), GSL_SUCCESS);
-            qf_near(fr_olley_step_response_spring(h, f, zetas[z], tk), y[0], 1e-9,
+            qf_near(fr_olley_step_response(h, f, zetas[z], tk, 1), y[0], 1e-9,
                     "spring-only closed form vs ODE");
         }
         gsl_odeiv2_driver_free(d);
     }
     const double w = 2 * M_PI * f, zeta = 0.3, wd = w * sqrt(1 - zeta * zeta);
     for (double t = 0.0; t < 3.0; t += 0.07)
-        qf_near(fr_olley_step_response(h, f, zeta, t) - fr_olley_step_response_spring(h, f, zeta, t),
+        qf_near(fr_olley_step_response(h, f, zeta, t, 0) - fr_olley_step_response(h, f, zeta, t, 1),
                 h * 2 * zeta * w / wd * exp(-zeta * w * t) * sin(wd * t), 1e-12, "damper kick");
-    qf_near(fr_olley_step_response_spring(h, f, zeta, -0.1), 0.0, 0.0, "before the bump");
+    qf_near(fr_olley_step_response(h, f, zeta, -0.1, 1), 0.0, 0.0, "before the bump");
 }
 
 /* The spring-only flat ride: the RMS search's phasor route equals the direct trace. */
@@ -317,7 +317,7 @@ static void olley_spring_only_traces(void **state)
         double rms;
         assert_int_equal(fr_olley_rms_theta(&p, &cfg, ratio, &rms, NULL), FR_OK);
         qf_rel(rms, tr.rms_theta_rad, 1e-9, "phasor vs direct");
-        qf_near(tr.zf_m[500], fr_olley_step_response_spring(cfg.bump_m, tr.front_hz, 0.3, 0.5),
+        qf_near(tr.zf_m[500], fr_olley_step_response(cfg.bump_m, tr.front_hz, 0.3, 0.5, 1),
                 1e-15, "front end trace");
         fr_olley_trace_free(&tr);
     }

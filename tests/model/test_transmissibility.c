@@ -201,6 +201,25 @@ static void families(void **state)
     assert_true(fh.hop_eigen_hz < fr.hop_eigen_hz);
 }
 
+/* The base-excited 1-DOF mount against its complex ratio X/Y = (1 + j 2 zeta r) /
+ * (1 - r^2 + j 2 zeta r): magnitude and phase, and the fixed points 1 at r = 0 and sqrt(2). */
+static void base_excited_mount(void **state)
+{
+    (void)state;
+    const double zetas[] = {0.0, 0.15, 0.3, 0.6, 1.0};
+    for (size_t z = 0; z < sizeof zetas / sizeof zetas[0]; z++) {
+        for (double r = 0.0; r < 30.0; r = r * 1.07 + 0.01) {
+            if (zetas[z] == 0.0 && fabs(r - 1.0) < 1e-3)
+                continue; /* undamped resonance: unbounded */
+            double complex h = (1 + I * 2 * zetas[z] * r) / (1 - r * r + I * 2 * zetas[z] * r);
+            qf_rel(fr_base_transmissibility(r, zetas[z]), cabs(h), 1e-12, "|X/Y|");
+            qf_near(fr_base_transmissibility_phase_rad(r, zetas[z]), carg(h), 1e-12, "phase");
+        }
+        qf_near(fr_base_transmissibility(0.0, zetas[z]), 1.0, 1e-15, "1 at r = 0");
+        qf_near(fr_base_transmissibility(sqrt(2.0), zetas[z]), 1.0, 1e-12, "1 at sqrt 2");
+    }
+}
+
 static void magnitudes_match_full(void **state)
 {
     (void)state;
@@ -229,6 +248,7 @@ int main(void)
         cmocka_unit_test(undamped_peak_is_unbounded),
         cmocka_unit_test(limits),             cmocka_unit_test(peaks),
         cmocka_unit_test(families),           cmocka_unit_test(magnitudes_match_full),
+        cmocka_unit_test(base_excited_mount),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
