@@ -14,7 +14,8 @@
  * the mean (ff + fr)/2 of the vehicle's own end frequencies. RMS theta is taken over the
  * samples t = 0, dt, ..., < duration.
  *
- *   fr_olley_config cfg = fr_olley_default_config();   (66.5 mph, 2 in, 3 s, 1 ms)
+ *   fr_olley_config cfg = {.speed_m_per_s = 29.7, .bump_m = 0.0508, .duration_s = 3,
+ *                          .dt_s = 1e-3};   (the study keys: the key table holds the defaults)
  *   fr_olley_trace tr;  fr_olley_traces(&plane, &cfg, 0.9, &tr, &err); ... fr_olley_trace_free(&tr);
  */
 #ifndef FLATRIDE_OLLEY_H
@@ -24,19 +25,19 @@
 
 #include "flatride/model_params.h"
 #include "flatride/status.h"
-#include "flatride/unit_constants.h" /* FR_MPH_M_PER_S */
 
+/* The conditions of a flat-ride run. The model has no defaults of its own: the figures fill
+ * every field from the vehicle's study keys (speed, bump_height, duration,
+ * flat_ride_time_step), whose defaults are the key table's. */
 typedef struct fr_olley_config {
-    double speed_m_per_s;   /* V > 0 (default 66.5 mph, half the Jaguar's top speed) */
-    double bump_m;          /* h (default 2 in) */
-    double duration_s;      /* window from the front hit (default 3 s) */
-    double dt_s;            /* sample spacing (default 1 ms) */
+    double speed_m_per_s;   /* V > 0 */
+    double bump_m;          /* h, non-zero */
+    double duration_s;      /* window from the front hit */
+    double dt_s;            /* sample spacing */
     int spring_only;        /* 1: the bump acts through the spring only (the course's variant,
                                fr_olley_step_response); 0 (default): spring and damper.
                                The coupled cross-check always uses spring and damper. */
 } fr_olley_config;
-
-fr_olley_config fr_olley_default_config(void);
 
 /* The closed-form response of one end (0 for tau < 0), the bump through spring and damper
  * (spring_only 0) or the spring only (1). freq_hz > 0, zeta >= 0; for zeta >= 1 the

@@ -10,7 +10,7 @@
  * (fr_road_profile, seeded), and the model starts at rest on the road.
  *
  *   fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 0.1 };
- *   fr_response_config cfg = fr_response_default_config();
+ *   fr_response_config cfg = { .duration_s = 3, .dt_s = 1e-3 };
  *   fr_response r;  fr_response_quarter(&q, &in, &cfg, &r, &err);  ...  fr_response_free(&r);
  */
 #ifndef FLATRIDE_RESPONSE_H
@@ -38,14 +38,14 @@ typedef struct fr_road_input {
                                       8608 class iso_class */
 } fr_road_input;
 
+/* The model has no defaults of its own: the figures fill every field from the study keys
+ * (duration, time_step, random_*), whose defaults are the key table's. */
 typedef struct fr_response_config {
-    double duration_s;      /* > 0 (default 3 s) */
-    double dt_s;            /* > 0 (default 1 ms) */
-    double rms_start_s;     /* RMS acceleration window [start, end) (default 0 .. duration) */
+    double duration_s;      /* > 0 */
+    double dt_s;            /* > 0 */
+    double rms_start_s;     /* RMS acceleration window [start, end) (0 .. duration: 0, 0) */
     double rms_end_s;       /* <= 0: to the end */
 } fr_response_config;
-
-fr_response_config fr_response_default_config(void);
 
 typedef struct fr_response_metrics {
     double sprung_max_m, sprung_min_m;           /* body at the c.g. */

@@ -144,6 +144,12 @@ typedef struct fr_study {
     uint64_t seed;                 /* 1 */
     double road_length_m;          /* 200 m */
     double duration_s;             /* 3 s */
+    double time_step_s;            /* 0.5 ms: step and bump responses */
+    double peak_time_step_s;       /* 0.1 ms: step-response peak values */
+    double random_time_step_s;     /* 1 ms: random-road responses */
+    double random_duration_min_s;  /* 5 s: shortest random-road record */
+    double random_rms_start_s;     /* 1 s: start-up left out of random-road RMS values */
+    double flat_ride_time_step_s;  /* 1 ms: flat-ride traces */
     double imbalance_mass_kg;      /* 1 lb */
     double imbalance_radius_m;     /* 12 in */
     double freq_min_hz, freq_max_hz;       /* 0.1 .. 25 Hz */
@@ -152,13 +158,14 @@ typedef struct fr_study {
 } fr_study;
 void fr_vehicle_study(const fr_vehicle *v, fr_study *out);
 
-/* Side-elevation geometry, defaults scaled from the wheelbase when absent. */
+/* Side-elevation geometry; a key the file lacks takes the key table's default (the overhangs
+ * a share of the wheelbase: NaN without one). The defaults in the comments are the table's. */
 typedef struct fr_geometry {
     double wheelbase_m;            /* NaN when the vehicle has none */
     double cg_to_front_m;          /* NaN when unknown */
     double cg_height_m;            /* default 0.5 m */
     double wheel_radius_m;         /* default 0.30 m */
-    double rolling_radius_m;       /* default wheel_radius (imbalance: slide 66 uses 14.09 in) */
+    double rolling_radius_m;       /* default wheel_radius (the course car gives slide 67's 14.09 in) */
     double front_overhang_m;       /* default 0.30 x wheelbase */
     double rear_overhang_m;        /* default 0.30 x wheelbase */
     double body_height_m;          /* default 1.40 m */

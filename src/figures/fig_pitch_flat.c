@@ -26,19 +26,18 @@ static speed_unit speed_of(const fr_vehicle *v)
     return (speed_unit){ d->text, d->si_per_unit };
 }
 
+/* The flat ride's conditions, all from the study keys (given or the key table's default). */
 static fr_olley_config config_of(const fr_vehicle *v)
 {
     fr_study s;
     fr_vehicle_study(v, &s);
-    fr_olley_config cfg = fr_olley_default_config();
-    if (s.speed_m_per_s > 0)
-        cfg.speed_m_per_s = s.speed_m_per_s;
-    if (s.bump_height_m != 0 && isfinite(s.bump_height_m))
-        cfg.bump_m = s.bump_height_m;
-    if (s.duration_s > 0)
-        cfg.duration_s = s.duration_s;
-    cfg.spring_only = strcmp(fr_vehicle_text(v, "study.olley_input"), "spring") == 0;
-    return cfg;
+    return (fr_olley_config){
+        .speed_m_per_s = s.speed_m_per_s,
+        .bump_m = s.bump_height_m,
+        .duration_s = s.duration_s,
+        .dt_s = s.flat_ride_time_step_s,
+        .spring_only = strcmp(fr_vehicle_text(v, "study.olley_input"), "spring") == 0,
+    };
 }
 
 /* How much of the transient the RMS window leaves (scalar window_residual at cfg's speed),

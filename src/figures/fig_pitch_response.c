@@ -21,7 +21,8 @@ static const fr_rgba k_green = { 0, 158, 115, 255 };
 static const fr_rgba k_grey = { 110, 110, 110, 255 };
 static const fr_rgba k_orange = { 230, 159, 0, 255 };
 
-/* The study's step (or bump when a bump length is set) at its speed. */
+/* The study's step (or bump when a bump length is set) at its speed, over study.duration at
+ * study.time_step: every condition a study key (given, or the key table's default). */
 static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
 {
     fr_study s;
@@ -29,15 +30,21 @@ static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
     fr_road_input in;
     memset(&in, 0, sizeof in);
     in.kind = s.bump_length_m > 0 ? FR_ROAD_BUMP : FR_ROAD_STEP;
-    in.height_m = isfinite(s.bump_height_m) && s.bump_height_m != 0 ? s.bump_height_m : 0.1;
+    in.height_m = s.bump_height_m;
     in.length_m = s.bump_length_m;
     in.speed_m_per_s = s.speed_m_per_s; /* > 0: the key table's check and default */
     in.simultaneous = strcmp(fr_vehicle_text(v, "study.wheel_timing"), "simultaneous") == 0;
-    *cfg = fr_response_default_config();
-    if (s.duration_s > 0)
-        cfg->duration_s = s.duration_s;
-    cfg->dt_s = 5e-4;
+    *cfg = (fr_response_config){.duration_s = s.duration_s, .dt_s = s.time_step_s};
     return in;
+}
+
+/* The discretisation note of a response sampled at dt_s. */
+static void discretisation_note(fr_dataset *data, double dt_s)
+{
+    char note[96], ms[32];
+    snprintf(note, sizeof note, "exact zero-order hold (matrix exponential), dt %s ms",
+             fr_fmt_sig(dt_s * 1e3, 3, ms, sizeof ms));
+    fr_dataset_add_note(data, "discretisation", note);
 }
 
 static void scaled(const double *x, size_t n, double k, double *out)
@@ -211,7 +218,7 @@ FP_BUILD(fp_build_step_quarter)
         metrics_scalars(data, v, "quarter", &r);
         fp_peak_time_scalars(data, "quarter", &r);
         add_series(data, "quarter", &r);
-        fr_dataset_add_note(data, "discretisation", "exact zero-order hold (matrix exponential), dt 0.5 ms");
+        discretisation_note(data, cfg.dt_s);
         st = fr_fig_finish(*chart_out, data, chart_out, err);
     }
     fr_response_free(&r);
@@ -272,16 +279,17 @@ FP_BUILD(fp_build_random_response)
     fr_road_input in;
     memset(&in, 0, sizeof in);
     in.kind = FR_ROAD_RANDOM;
-    in.iso_class = s.road_class >= 'A' && s.road_class <= 'H' ? s.road_class - 'A' : 2;
+    in.iso_class = s.road_class - 'A'; /* 'A'..'H': the key table's choices */
     in.seed = (unsigned long)s.seed;
     in.speed_m_per_s = s.speed_m_per_s; /* > 0: the key table's check and default */
     char roadname[48];
     const fr_road_psd road = fr_fig_study_road(v, roadname, sizeof roadname);
     in.psd = &road;
-    fr_response_config cfg = fr_response_default_config();
-    cfg.duration_s = s.duration_s > 0 ? fmax(s.duration_s, 5.0) : 5.0;
-    cfg.dt_s = 1e-3;
-    cfg.rms_start_s = 1.0; /* leave out the start-up second */
+    fr_response_config cfg = {
+        .duration_s = fmax(s.duration_s, s.random_duration_min_s),
+        .dt_s = s.random_time_step_s,
+        .rms_start_s = s.random_rms_start_s, /* leave out the start-up */
+    };
     fr_response rh, rq;
     memset(&rq, 0, sizeof rq);
     st = fr_response_half(&car, &in, &cfg, &rh, err);
@@ -375,7 +383,9 @@ FP_BUILD(fp_build_step_metrics)
         return st;
     fr_response_config cfg;
     fr_road_input in = step_input(v, &cfg);
-    cfg.dt_s = 1e-4;
+    fr_study s;
+    fr_vehicle_study(v, &s);
+    cfg.dt_s = s.peak_time_step_s;
     fr_response rq, rh;
     memset(&rh, 0, sizeof rh);
     st = fr_response_quarter(&q, &in, &cfg, &rq, err);

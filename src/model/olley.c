@@ -16,16 +16,6 @@
 
 static const double two_pi = 6.283185307179586;
 
-fr_olley_config fr_olley_default_config(void)
-{
-    fr_olley_config c = {0};
-    c.speed_m_per_s = 66.5 * FR_MPH_M_PER_S;
-    c.bump_m = 2.0 * FR_IN_M;
-    c.duration_s = 3.0;
-    c.dt_s = 0.001;
-    return c;
-}
-
 /* The sign in front of the second term of z(tau) (olley.h): - with spring and damper, whose
  * damper kicks the body up at once, + with the spring only, which starts it at rest. The two
  * inputs differ in nothing else. */

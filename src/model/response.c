@@ -16,12 +16,6 @@
 
 static const double two_pi = 6.283185307179586;
 
-fr_response_config fr_response_default_config(void)
-{
-    fr_response_config c = { 3.0, 0.001, 0.0, 0.0 };
-    return c;
-}
-
 void fr_response_free(fr_response *r)
 {
     if (!r)

@@ -652,6 +652,12 @@ void fr_vehicle_study(const fr_vehicle *v, fr_study *out)
     s.seed = (uint64_t)val_or_default(v, "study", "seed");
     s.road_length_m = val_or_default(v, "study", "road_length");
     s.duration_s = val_or_default(v, "study", "duration");
+    s.time_step_s = val_or_default(v, "study", "time_step");
+    s.peak_time_step_s = val_or_default(v, "study", "peak_time_step");
+    s.random_time_step_s = val_or_default(v, "study", "random_time_step");
+    s.random_duration_min_s = val_or_default(v, "study", "random_duration_min");
+    s.random_rms_start_s = val_or_default(v, "study", "random_rms_start");
+    s.flat_ride_time_step_s = val_or_default(v, "study", "flat_ride_time_step");
     s.imbalance_mass_kg = val_or_default(v, "study", "imbalance_mass");
     s.imbalance_radius_m = val_or_default(v, "study", "imbalance_radius");
     s.freq_min_hz = val_or_default(v, "study", "freq_min");
@@ -668,17 +674,27 @@ static double geo_or(const fr_vehicle *v, const char *sec, const char *name, dou
     return val(v, sec, name, &x) ? x : fallback;
 }
 
+/* A key whose default is a share of another key (the key table's default_factor x
+ * default_of): its value, else that share, NaN when the other key has no value either. */
+static double scaled_or_default(const fr_vehicle *v, const char *sec, const char *name)
+{
+    const fr_key_def *k = fr_key_def_named(sec, name);
+    double of = NAN;
+    if (k && k->default_of && !fr_vehicle_value(v, k->default_of, &of))
+        of = NAN;
+    return geo_or(v, sec, name, k ? k->default_factor * of : NAN);
+}
+
 void fr_vehicle_geometry(const fr_vehicle *v, fr_geometry *out)
 {
     fr_geometry g;
     g.wheelbase_m = geo_or(v, "body", "wheelbase", NAN);
     g.cg_to_front_m = geo_or(v, "body", "cg_to_front", NAN);
-    g.cg_height_m = geo_or(v, "body", "cg_height", 0.5);
+    g.cg_height_m = val_or_default(v, "body", "cg_height");
     g.wheel_radius_m = val_or_default(v, "geometry", "wheel_radius");
     g.rolling_radius_m = geo_or(v, "geometry", "rolling_radius", g.wheel_radius_m);
-    double base = isnan(g.wheelbase_m) ? 2.6 : g.wheelbase_m;
-    g.front_overhang_m = geo_or(v, "geometry", "front_overhang", 0.3 * base);
-    g.rear_overhang_m = geo_or(v, "geometry", "rear_overhang", 0.3 * base);
+    g.front_overhang_m = scaled_or_default(v, "geometry", "front_overhang");
+    g.rear_overhang_m = scaled_or_default(v, "geometry", "rear_overhang");
     g.body_height_m = val_or_default(v, "geometry", "body_height");
     g.ground_clearance_m = val_or_default(v, "geometry", "ground_clearance");
     g.bonnet_height_m = val_or_default(v, "geometry", "bonnet_height");

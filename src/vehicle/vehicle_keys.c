@@ -16,23 +16,29 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
  * range is what road cars have. */
 #define RANGE(smin, smax, hmin, hmax) {smin, smax, hmin, hmax}
 #define NUM(sec, name, alias, kind, check, defv, deft, meaning, range) \
-    {{sec, name, alias, FR_KEY_NUMBER, kind, NULL, deft, meaning, range}, check, defv, NULL}
+    {{sec, name, alias, FR_KEY_NUMBER, kind, NULL, deft, meaning, range}, check, defv, NULL, 0, NULL}
 #define LIST(sec, name, kind, check, defv, meaning, range) \
-    {{sec, name, NULL, FR_KEY_LIST, kind, NULL, defv, meaning, range}, check, defv, NULL}
+    {{sec, name, NULL, FR_KEY_LIST, kind, NULL, defv, meaning, range}, check, defv, NULL, 0, NULL}
 /* A study key whose default for an SI vehicle is a round number in its own units, not the
  * imperial default converted (32/64/97/129 km/h, 0.454 kg at 305 mm). */
 #define NUM_SI(sec, name, kind, check, defv, si_defv, meaning, range) \
     {{sec, name, NULL, FR_KEY_NUMBER, kind, NULL, defv " (SI: " si_defv ")", meaning, range}, \
-     check, defv, si_defv}
+     check, defv, si_defv, 0, NULL}
 #define LIST_SI(sec, name, kind, check, defv, si_defv, meaning, range) \
     {{sec, name, NULL, FR_KEY_LIST, kind, NULL, defv " (SI: " si_defv ")", meaning, range}, \
-     check, defv, si_defv}
+     check, defv, si_defv, 0, NULL}
+/* A length whose default is a share of another key's value ("0.3 x wheelbase"): the factor is
+ * both the value used (fr_key_def.default_factor) and the text shown. */
+#define NUM_SCALED(sec, name, kind, check, factor, of, meaning, range) \
+    {{sec, name, NULL, FR_KEY_NUMBER, kind, NULL, #factor " x " of, meaning, range}, check, NULL, \
+     NULL, factor, of}
 #define NO_RANGE {NAN, NAN, NAN, NAN}
 #define TEXT(sec, name, meaning) \
-    {{sec, name, NULL, FR_KEY_TEXT, FR_KIND_RATIO, NULL, "", meaning, NO_RANGE}, FR_CHECK_NONE, NULL, NULL}
+    {{sec, name, NULL, FR_KEY_TEXT, FR_KIND_RATIO, NULL, "", meaning, NO_RANGE}, FR_CHECK_NONE, NULL, NULL, \
+     0, NULL}
 #define CHOICE(sec, name, choices, defv, meaning) \
     {{sec, name, NULL, FR_KEY_CHOICE, FR_KIND_RATIO, choices, defv, meaning, NO_RANGE}, \
-     FR_CHECK_NONE, defv, NULL}
+     FR_CHECK_NONE, defv, NULL, 0, NULL}
 
 /* Suspension travel from the static position to the bump stop and to full droop: the time
  * responses say when the linear model's travel goes past them. */
@@ -88,7 +94,7 @@ static const fr_key_def k_keys[] = {
         "from corner weights", "c.g. to front axle (lf)", RANGE(0.2, 4, 0.01, 50)),
     NUM("body", "cg_to_rear", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL,
         "from corner weights", "c.g. to rear axle (lr)", RANGE(0.2, 4, 0.01, 50)),
-    NUM("body", "cg_height", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "0.5 m (drawing only)",
+    NUM("body", "cg_height", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "0.5 m", "0.5 m (drawing only)",
         "c.g. height above the ground", RANGE(0.1, 2, 0.001, 20)),
     NUM("body", "track_front", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "",
         "front track (wheel centre to wheel centre)", RANGE(0.5, 3, 0.05, 20)),
@@ -121,10 +127,10 @@ static const fr_key_def k_keys[] = {
         "tire outer radius", RANGE(0.15, 0.6, 0.01, 5)),
     NUM("geometry", "rolling_radius", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL,
         "wheel_radius", "loaded rolling radius (wheel speed for imbalance)", RANGE(0.15, 0.6, 0.01, 5)),
-    NUM("geometry", "front_overhang", NULL, FR_KIND_LENGTH, FR_CHECK_NONNEG, NULL,
-        "0.3 x wheelbase", "front axle to front bumper", RANGE(0, 3, 0, 50)),
-    NUM("geometry", "rear_overhang", NULL, FR_KIND_LENGTH, FR_CHECK_NONNEG, NULL,
-        "0.3 x wheelbase", "rear axle to rear bumper", RANGE(0, 3, 0, 50)),
+    NUM_SCALED("geometry", "front_overhang", FR_KIND_LENGTH, FR_CHECK_NONNEG, 0.3, "wheelbase",
+        "front axle to front bumper", RANGE(0, 3, 0, 50)),
+    NUM_SCALED("geometry", "rear_overhang", FR_KIND_LENGTH, FR_CHECK_NONNEG, 0.3, "wheelbase",
+        "rear axle to rear bumper", RANGE(0, 3, 0, 50)),
     NUM("geometry", "body_height", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "1.40 m", "1.40 m",
         "overall height (ground to roof)", RANGE(0.8, 3, 0.1, 20)),
     NUM("geometry", "ground_clearance", NULL, FR_KIND_LENGTH, FR_CHECK_NONNEG, "0.15 m", "0.15 m",
@@ -150,11 +156,24 @@ static const fr_key_def k_keys[] = {
     NUM("study", "road_nu0", NULL, FR_KIND_WAVENUMBER, FR_CHECK_POSITIVE, "0.05 cycle/ft",
         "0.05 cycle/ft", "Gillespie road PSD cut-on wavenumber", RANGE(0.01, 2, 1e-4, 100)),
     {{"study", "seed", NULL, FR_KEY_INTEGER, FR_KIND_RATIO, NULL, "1",
-      "random seed of road profiles", NO_RANGE}, FR_CHECK_NONNEG, "1", NULL},
+      "random seed of road profiles", NO_RANGE}, FR_CHECK_NONNEG, "1", NULL, 0, NULL},
     NUM("study", "road_length", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, "200 m", "200 m",
         "length of a random road profile", RANGE(10, 5000, 1, 1e5)),
     NUM("study", "duration", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "3 s", "3 s",
         "time window of time responses", RANGE(0.1, 60, 1e-3, 600)),
+    NUM("study", "time_step", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "0.5 ms", "0.5 ms",
+        "sample spacing of the step and bump responses", RANGE(1e-5, 0.01, 1e-6, 0.1)),
+    NUM("study", "peak_time_step", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "0.1 ms", "0.1 ms",
+        "sample spacing of the step responses' peak values (step metrics)",
+        RANGE(1e-5, 0.01, 1e-6, 0.1)),
+    NUM("study", "random_time_step", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "1 ms", "1 ms",
+        "sample spacing of the random-road responses", RANGE(1e-5, 0.01, 1e-6, 0.1)),
+    NUM("study", "random_duration_min", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "5 s", "5 s",
+        "shortest random-road record (duration when that is longer)", RANGE(1, 600, 1e-3, 3600)),
+    NUM("study", "random_rms_start", NULL, FR_KIND_TIME, FR_CHECK_NONNEG, "1 s", "1 s",
+        "start-up time left out of the random-road RMS values", RANGE(0, 60, 0, 600)),
+    NUM("study", "flat_ride_time_step", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "1 ms", "1 ms",
+        "sample spacing of the flat-ride traces and their RMS pitch", RANGE(1e-5, 0.01, 1e-6, 0.1)),
     NUM_SI("study", "imbalance_mass", FR_KIND_MASS, FR_CHECK_POSITIVE, "1 lb", "0.5 kg",
         "wheel imbalance mass (slide 66)", RANGE(1e-3, 1, 1e-6, 100)),
     NUM_SI("study", "imbalance_radius", FR_KIND_LENGTH, FR_CHECK_POSITIVE, "12 in", "300 mm",
@@ -219,6 +238,11 @@ size_t fr_key_def_count(void)
 const fr_key_def *fr_key_def_at(size_t i)
 {
     return i < KEY_COUNT ? &k_keys[i] : NULL;
+}
+
+const fr_key_def *fr_key_def_named(const char *section, const char *name)
+{
+    return fr_key_def_at(fr_key_def_find(section, name));
 }
 
 size_t fr_vehicle_key_count(void)

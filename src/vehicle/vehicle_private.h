@@ -19,12 +19,19 @@ typedef struct fr_key_def {
     fr_key_check check;
     const char *default_value; /* parseable default ("30 mph"), NULL when none or computed */
     const char *si_default_value; /* parseable default of an SI vehicle, NULL: default_value */
+    /* A default that scales another key ("0.3 x wheelbase"): default_factor times the value
+     * of key default_of (a key as --set names it: a bare name or section.key); 0 / NULL when
+     * the default is not one. */
+    double default_factor;
+    const char *default_of;
 } fr_key_def;
 
 size_t fr_key_def_count(void);
 const fr_key_def *fr_key_def_at(size_t i);
 /* Index of section.name (name may be an alias); (size_t)-1 if none. */
 size_t fr_key_def_find(const char *section, const char *name);
+/* The key table's definition of section.name (exact name or alias); NULL if none. */
+const fr_key_def *fr_key_def_named(const char *section, const char *name);
 bool fr_section_known(const char *section);
 /* Sections in file order, NULL-terminated. */
 extern const char *const fr_vehicle_sections[];

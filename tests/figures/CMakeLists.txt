@@ -8,3 +8,4 @@ flatride_test(test_figures_catalogue_spell SOURCES test_catalogue_spell.c LIBS f
 flatride_test(test_figures_exports SOURCES test_fig_exports.c LIBS fr_figures)
 flatride_test(test_figures_degenerate SOURCES test_fig_degenerate.c LIBS fr_chart_testutil fr_pipeline fr_figures fr_chart fr_render)
 flatride_test(test_figures_vehicle_round_trip SOURCES test_vehicle_round_trip.c LIBS fr_figures)
+flatride_test(test_figures_defaults SOURCES test_fig_defaults.c LIBS fr_figures)

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "flatride/olley.h"
+#include "flatride/unit_constants.h"
 
 #define SLUG_KG 14.5939029372
 #define FT_M 0.3048
@@ -27,6 +28,13 @@ static fr_pitch_plane jaguar(void)
     fr_pitch_plane p = { 96.91 * SLUG_KG, 1130.5 * SLUG_KG * FT_M * FT_M, 4.32 * FT_M,
                          4.18 * FT_M, 2364.0 * LBF_N / FT_M, 2841.6 * LBF_N / FT_M, 0.3, 0.3 };
     return p;
+}
+
+/* Slide 108's conditions: 66.5 mph (half the Jaguar's 133 mph), a 2 in bump, 3 s at 1 ms. */
+static fr_olley_config slide_108(void)
+{
+    return (fr_olley_config){.speed_m_per_s = 66.5 * 0.44704, .bump_m = 2 * 0.0254,
+                             .duration_s = 3.0, .dt_s = 1e-3};
 }
 
 static void closed_form(void **state)
@@ -112,7 +120,7 @@ static void jaguar_own_ratio_and_family(void **state)
     near(fr, sqrt(2841.6 / (96.91 * 4.32 / 8.5)) / (2 * M_PI), 1e-9, "fr");
     near(ff, 1.1209, 0.0005, "ff value");
     near(fr, 1.2089, 0.0005, "fr value");
-    fr_olley_config cfg = fr_olley_default_config();
+    fr_olley_config cfg = slide_108();
     near(cfg.speed_m_per_s, 29.728, 0.001, "66.5 mph");
     near(cfg.bump_m, 0.0508, 1e-12, "2 in");
     fr_olley_trace tr;
@@ -143,7 +151,7 @@ static void optimum_follows_olley(void **state)
     /* "for a flat ride at 40 mph use a front end much softer than the rear; at 100 mph almost
      * equal": the optimum ratio ff/fr rises towards 1 with speed */
     fr_pitch_plane p = jaguar();
-    fr_olley_config cfg = fr_olley_default_config();
+    fr_olley_config cfg = slide_108();
     double prev = 0.0;
     double at40 = 0, at100 = 0;
     for (double mph = 30; mph <= 130; mph += 10) {
@@ -176,7 +184,7 @@ static void coupled_equals_ends_when_di_is_one(void **state)
     fr_pitch_plane p = jaguar();
     p.pitch_inertia_kg_m2 = p.sprung_mass_kg * p.cg_to_front_m * p.cg_to_rear_m;
     p.rear_damping_ratio = 0.2;
-    fr_olley_config cfg = fr_olley_default_config();
+    fr_olley_config cfg = slide_108();
     cfg.speed_m_per_s = 27.3; /* lag 0.0949 s: not on the 1 ms grid */
     fr_olley_trace a, b;
     assert_int_equal(fr_olley_traces(&p, &cfg, 0.0, &a, NULL), FR_OK);
@@ -196,7 +204,7 @@ static void coupled_jaguar_close_to_ends(void **state)
 {
     (void)state;
     fr_pitch_plane p = jaguar();
-    fr_olley_config cfg = fr_olley_default_config();
+    fr_olley_config cfg = slide_108();
     fr_olley_trace a, b;
     assert_int_equal(fr_olley_traces(&p, &cfg, 0.0, &a, NULL), FR_OK);
     assert_int_equal(fr_olley_coupled(&p, &cfg, &b, NULL), FR_OK);
@@ -213,14 +221,14 @@ static void bad_inputs(void **state)
 {
     (void)state;
     fr_pitch_plane p = jaguar();
-    fr_olley_config cfg = fr_olley_default_config();
+    fr_olley_config cfg = slide_108();
     fr_olley_trace tr;
     fr_error err;
     cfg.speed_m_per_s = 0.0;
     fr_error_clear(&err);
     assert_int_equal(fr_olley_traces(&p, &cfg, 1.0, &tr, &err), FR_ERR_INPUT);
     assert_non_null(strstr(err.message, "speed"));
-    cfg = fr_olley_default_config();
+    cfg = slide_108();
     p.pitch_inertia_kg_m2 = 0.0;
     fr_error_clear(&err);
     assert_int_equal(fr_olley_coupled(&p, &cfg, &tr, &err), FR_ERR_INPUT);

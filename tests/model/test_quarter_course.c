@@ -226,9 +226,7 @@ static void half_car_wheel_timing(void **state)
     q.damping_n_s_per_m = 1500;
     fr_road_input in = {.kind = FR_ROAD_STEP, .height_m = 0.05, .speed_m_per_s = 10.0,
                         .simultaneous = 1};
-    fr_response_config cfg = fr_response_default_config();
-    cfg.duration_s = 2.0;
-    cfg.dt_s = 1e-3;
+    fr_response_config cfg = {.duration_s = 2.0, .dt_s = 1e-3};
     fr_response rh, rq, rd;
     assert_int_equal(fr_response_half(&c, &in, &cfg, &rh, NULL), FR_OK);
     assert_int_equal(fr_response_quarter(&q, &in, &cfg, &rq, NULL), FR_OK);
@@ -309,7 +307,8 @@ static void olley_spring_only_traces(void **state)
     p.front_rate_n_per_m = 2364.0 * QF_LBF_N / QF_FT_M;
     p.rear_rate_n_per_m = 2841.6 * QF_LBF_N / QF_FT_M;
     p.front_damping_ratio = p.rear_damping_ratio = 0.3;
-    fr_olley_config cfg = fr_olley_default_config();
+    fr_olley_config cfg = {.speed_m_per_s = 66.5 * 0.44704, .bump_m = 2 * 0.0254, .duration_s = 3.0,
+                           .dt_s = 1e-3}; /* slide 108 */
     cfg.spring_only = 1;
     for (double ratio = 0.7; ratio < 1.25; ratio += 0.1) {
         fr_olley_trace tr;

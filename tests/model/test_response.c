@@ -20,6 +20,12 @@ static void near(double got, double want, double tol, const char *what)
     }
 }
 
+/* 3 s at 1 ms, the whole record in the RMS window. */
+static fr_response_config cfg_3s_1ms(void)
+{
+    return (fr_response_config){.duration_s = 3.0, .dt_s = 1e-3};
+}
+
 /* Seed 003 baseline (errata: Table 1's Cs 1000, Kt 190000 are not what its results use). */
 static const fr_quarter_car seed003 = { 400, 40, 21000, 150000, 1500, 0 };
 
@@ -27,7 +33,7 @@ static void seed003_quarter_step(void **state)
 {
     (void)state;
     fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 0.1 };
-    fr_response_config cfg = fr_response_default_config();
+    fr_response_config cfg = cfg_3s_1ms();
     cfg.dt_s = 1e-4;
     fr_response r;
     assert_int_equal(fr_response_quarter(&seed003, &in, &cfg, &r, NULL), FR_OK);
@@ -66,7 +72,7 @@ static void discretisation_independent_of_dt(void **state)
     (void)state;
     /* exact discretisation: a step response sampled on a 10 ms grid equals the 0.1 ms one */
     fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 0.1 };
-    fr_response_config a = fr_response_default_config(), b = a;
+    fr_response_config a = cfg_3s_1ms(), b = a;
     a.dt_s = 0.01;
     b.dt_s = 0.0001;
     fr_response ra, rb;
@@ -94,7 +100,7 @@ static void sine_steady_state_matches_transfer_function(void **state)
 {
     (void)state;
     fr_road_input in = { .kind = FR_ROAD_SINE, .height_m = 0.01, .freq_hz = 1.5 };
-    fr_response_config cfg = fr_response_default_config();
+    fr_response_config cfg = cfg_3s_1ms();
     cfg.duration_s = 12.0;
     fr_response r;
     assert_int_equal(fr_response_quarter(&seed003, &in, &cfg, &r, NULL), FR_OK);
@@ -121,7 +127,7 @@ static void half_car_delay_and_bump(void **state)
     c.tire_rate_front_n_per_m = c.tire_rate_rear_n_per_m = 75000;
     c.unsprung_front_kg = c.unsprung_rear_kg = 20;
     fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 0.1, .speed_m_per_s = 10.0 };
-    fr_response_config cfg = fr_response_default_config();
+    fr_response_config cfg = cfg_3s_1ms();
     fr_response r;
     assert_int_equal(fr_response_half(&c, &in, &cfg, &r, NULL), FR_OK);
     assert_int_equal(r.wheels, 2);
@@ -158,7 +164,7 @@ static void lift_off_against_static_load(void **state)
                                     2266.5 * lb_in,
                                     0.3 * 2.0 * sqrt(117.6 * lb_in * 1.907 * lb_s2_in), 0 };
     fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 2 * 0.0254 };
-    fr_response_config cfg = fr_response_default_config();
+    fr_response_config cfg = cfg_3s_1ms();
     cfg.dt_s = 1e-4;
     fr_response r;
     assert_int_equal(fr_response_quarter(&course, &in, &cfg, &r, NULL), FR_OK);
@@ -182,7 +188,7 @@ static void lift_off_against_static_load(void **state)
     near(r.metrics.airborne_s[0], 0.0, 0.0, "never airborne");
     fr_response_free(&r);
     /* harmonic input at the wheel-hop frequency: 1 mm stays on, 30 mm lifts off */
-    cfg = fr_response_default_config();
+    cfg = cfg_3s_1ms();
     fr_road_input sine = { .kind = FR_ROAD_SINE, .height_m = 0.001, .freq_hz = 10.0 };
     assert_int_equal(fr_response_quarter(&seed003, &sine, &cfg, &r, NULL), FR_OK);
     assert_true(isnan(r.metrics.lift_off_s[0]));
@@ -219,7 +225,7 @@ static void travel_past_bump_stop_and_droop(void **state)
 {
     (void)state;
     fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 0.1 };
-    fr_response_config cfg = fr_response_default_config();
+    fr_response_config cfg = cfg_3s_1ms();
     cfg.dt_s = 1e-4;
     fr_response r;
     assert_int_equal(fr_response_quarter(&seed003, &in, &cfg, &r, NULL), FR_OK);
@@ -241,7 +247,7 @@ static void random_road_is_seeded(void **state)
 {
     (void)state;
     fr_road_input in = { .kind = FR_ROAD_RANDOM, .iso_class = 2, .seed = 42, .speed_m_per_s = 20 };
-    fr_response_config cfg = fr_response_default_config();
+    fr_response_config cfg = cfg_3s_1ms();
     fr_response a, b, c;
     assert_int_equal(fr_response_quarter(&seed003, &in, &cfg, &a, NULL), FR_OK);
     assert_int_equal(fr_response_quarter(&seed003, &in, &cfg, &b, NULL), FR_OK);
@@ -263,7 +269,7 @@ static void bad_inputs(void **state)
     (void)state;
     fr_full_car c = { 0 };
     fr_road_input in = { .kind = FR_ROAD_STEP, .height_m = 0.1, .speed_m_per_s = 0.0 };
-    fr_response_config cfg = fr_response_default_config();
+    fr_response_config cfg = cfg_3s_1ms();
     fr_response r;
     fr_error err;
     fr_error_clear(&err);
