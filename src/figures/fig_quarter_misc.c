@@ -9,15 +9,13 @@
 #include "flatride/quarter.h"
 #include "flatride/transmissibility.h"
 
-/* Rolling radius: geometry.rolling_radius, else geometry.wheel_radius, else slide 67's
- * 14.09 in. */
+/* Rolling radius: geometry.rolling_radius, else geometry.wheel_radius, else the key table's
+ * default wheel_radius (the course car's file gives slide 67's 14.09 in itself). */
 static double rolling_radius(const fr_vehicle *v)
 {
     fr_geometry g;
     fr_vehicle_geometry(v, &g);
-    if (fr_vehicle_has(v, "geometry.rolling_radius") || fr_vehicle_has(v, "geometry.wheel_radius"))
-        return g.rolling_radius_m;
-    return FR_IMBALANCE_COURSE_ROLLING_RADIUS_M;
+    return g.rolling_radius_m;
 }
 
 FQ_BUILD(fq_build_imbalance)

@@ -139,6 +139,13 @@ static fr_dataset *pitch_fig(const char *name, const fr_vehicle *v)
     return build(d, n, name, v);
 }
 
+static fr_dataset *quarter_fig(const char *name, const fr_vehicle *v)
+{
+    size_t n = 0;
+    const fr_figure_def *d = fr_figures_part_quarter(&n);
+    return build(d, n, name, v);
+}
+
 static double scalar(const fr_dataset *ds, const char *key)
 {
     double x = NAN;
@@ -185,6 +192,23 @@ static void geometry_defaults(void **state)
     set(v, "body.cg_height=0.61 m");
     fr_vehicle_geometry(v, &g);
     near(g.cg_height_m, 0.61, 0.0, "given cg height");
+    fr_vehicle_destroy(v);
+}
+
+/* The imbalance figure's rolling radius without geometry keys: the table's wheel_radius
+ * (it was slide 67's 14.09 in, the course car's, for every car). */
+static void imbalance_rolling_radius_default(void **state)
+{
+    (void)state;
+    fr_vehicle *v = load();
+    fr_dataset *ds = quarter_fig("imbalance", v);
+    near(scalar(ds, "rolling_radius_m"), table_default("geometry", "wheel_radius"), 1e-15,
+         "rolling radius");
+    fr_dataset_destroy(ds);
+    set(v, "geometry.wheel_radius=0.33 m");
+    ds = quarter_fig("imbalance", v);
+    near(scalar(ds, "rolling_radius_m"), 0.33, 1e-15, "rolling radius = wheel_radius");
+    fr_dataset_destroy(ds);
     fr_vehicle_destroy(v);
 }
 
@@ -274,6 +298,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(geometry_defaults),
+        cmocka_unit_test(imbalance_rolling_radius_default),
         cmocka_unit_test(flat_ride_defaults),
         cmocka_unit_test(flat_ride_imperial_defaults),
         cmocka_unit_test(step_response_defaults),
