@@ -31,8 +31,12 @@ typedef struct fr_road_psd {
     double nu0_cycles_per_m;    /* Gillespie: n0 in SI (0 = pure slope spectrum) */
     double gd_n0_m3;            /* ISO: Gd(0.1 cycle/m) */
     double waviness;            /* ISO: w (2 in the standard) */
-    double ref_n_cycles_per_m;  /* ISO: reference wavenumber of gd_n0_m3; 0 = 0.1 cycle/m */
+    double ref_n_cycles_per_m;  /* ISO: reference wavenumber of gd_n0_m3; 0 = ISO 8608's n0 */
 } fr_road_psd;
+
+#define FR_ISO8608_N0_CYCLES_PER_M 0.1 /* ISO 8608's reference wavenumber n0 */
+/* The reference wavenumber of an ISO-form spectrum: ref_n_cycles_per_m, or n0 when 0. */
+double fr_road_ref_wavenumber(const fr_road_psd *r);
 
 /* Gillespie model from course (ft) values: fr_road_gillespie_ft(1.25e-5, 0.05). */
 fr_road_psd fr_road_gillespie_ft(double g0_ft_per_cycle, double nu0_cycles_per_ft);

@@ -248,8 +248,8 @@ FP_BUILD(fp_build_flat_ride_speed)
     st = fr_olley_own_ratio(&pp, NULL, NULL, &own, err);
     if (st != FR_OK)
         return st;
-    double v0 = study.speed_min_m_per_s; /* > 0: the key table's check */
-    double v1 = study.speed_max_m_per_s > v0 ? study.speed_max_m_per_s : 130 * FR_MPH_M_PER_S;
+    /* 0 < speed_min < speed_max: the key table's checks and defaults */
+    double v0 = study.speed_min_m_per_s, v1 = study.speed_max_m_per_s;
     enum { N = 23 };
     double spd[N], opt[N], rms_opt[N], rms_own[N];
     const double lo = 0.3, hi = 1.6;

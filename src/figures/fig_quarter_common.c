@@ -69,8 +69,8 @@ void fq_gain_grid(const fr_vehicle *v, double *f_hz, double *f_lo, double *f_hi)
 {
     fr_study s;
     fr_vehicle_study(v, &s);
-    double lo = s.freq_min_hz; /* > 0: the key table's check and default */
-    double hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
+    /* 0 < freq_min < freq_max: the key table's checks and defaults */
+    double lo = s.freq_min_hz, hi = s.freq_max_hz;
     fr_logspace(lo, hi, FQ_GAIN_POINTS, f_hz);
     *f_lo = lo;
     *f_hi = hi;

@@ -29,8 +29,8 @@ FQ_BUILD(fq_build_imbalance)
     fr_vehicle_study(req->vehicle, &s);
     fq_units u = fq_units_of(req->vehicle);
     fr_imbalance im = {s.imbalance_mass_kg, s.imbalance_radius_m, rolling_radius(req->vehicle)};
-    const double vlo = s.speed_min_m_per_s > 0 ? s.speed_min_m_per_s : 0.0;
-    const double vhi = s.speed_max_m_per_s > vlo ? s.speed_max_m_per_s : vlo + 50.0;
+    /* 0 < speed_min < speed_max: the key table's checks and defaults */
+    const double vlo = s.speed_min_m_per_s, vhi = s.speed_max_m_per_s;
     enum { N = 600 };
     double v[N], vs[N], fw[N], force[N], acc[N], course[N], fsh[N], ash[N], csh[N];
     fr_imbalance_point pt[N];

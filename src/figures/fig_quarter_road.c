@@ -14,10 +14,10 @@
 #include "flatride/transmissibility.h"
 
 
+/* 'A'..'H': the key table's choices and default */
 static int class_index(const fr_study *s)
 {
-    int k = s->road_class - 'A';
-    return k >= 0 && k < FR_ISO8608_CLASS_COUNT ? k : 2;
+    return s->road_class - 'A';
 }
 
 static fr_road_psd gillespie_of(const fr_study *s)
@@ -115,8 +115,8 @@ FQ_BUILD(fq_build_accel_psd)
     const double a_unit = u.accel.factor; /* SI per shown unit of acceleration */
     char ylab[96];
     snprintf(ylab, sizeof ylab, "Acceleration PSD ((%s)\xc2\xb2/Hz)", u.accel.name);
-    lo = s.freq_min_hz > 0 ? s.freq_min_hz : 0.1;
-    hi = s.freq_max_hz > lo ? s.freq_max_hz : 25.0;
+    lo = s.freq_min_hz; /* 0 < freq_min < freq_max: the key table's checks and defaults */
+    hi = s.freq_max_hz;
     fr_linspace(lo, hi, N, f);
     char title[400];
     snprintf(title, sizeof title, "Sprung mass acceleration spectrum, Gillespie %s road: %s",
@@ -201,7 +201,7 @@ FQ_BUILD(fq_build_road_profile)
     fr_vehicle_study(req->vehicle, &s);
     const int cls = class_index(&s);
     fq_units u = fq_units_of(req->vehicle);
-    const double length = s.road_length_m > 0 ? s.road_length_m : 200.0;
+    const double length = s.road_length_m; /* > 0: the key table's check and default */
     if (length > 1e5)
         return fr_error_set(err, FR_ERR_LIMIT, "road-profile: study.road_length %g m is above "
                                                "100 km", length);

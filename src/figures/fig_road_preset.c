@@ -12,11 +12,9 @@ fr_road_psd fr_fig_study_road(const fr_vehicle *v, char *name, size_t name_size)
 {
     fr_study s;
     fr_vehicle_study(v, &s);
-    int k = s.road_class - 'A';
-    if (k < 0 || k >= FR_ISO8608_CLASS_COUNT)
-        k = 2;
-    double w = 2.0;
-    fr_vehicle_value(v, "study.road_waviness", &w);
+    int k = s.road_class - 'A'; /* 'A'..'H': the key table's choices and default */
+    double w = NAN;
+    fr_vehicle_value(v, "study.road_waviness", &w); /* given, else the key table's default */
     const int thesis = strcmp(fr_vehicle_text(v, "study.road_psd"), "lmv_thesis") == 0;
     fr_road_psd r = fr_road_class_preset(thesis ? FR_ROAD_PRESET_LMV_THESIS
                                                 : FR_ROAD_PRESET_ISO8608,
@@ -37,7 +35,7 @@ fr_road_psd fr_fig_study_road(const fr_vehicle *v, char *name, size_t name_size)
 
 void fr_fig_study_road_data(const fr_road_psd *r, const char *name, fr_dataset *data)
 {
-    const double ref = r->ref_n_cycles_per_m > 0.0 ? r->ref_n_cycles_per_m : 0.1;
+    const double ref = fr_road_ref_wavenumber(r);
     fr_dataset_add_note(data, "road_psd", name);
     fr_dataset_add_scalar(data, "road_waviness", r->waviness, "1", "Gd ~ n^-w");
     fr_dataset_add_scalar(data, "road_ref_wavenumber_cycle_per_m", ref, "cycle/m",

@@ -49,13 +49,17 @@ char fr_iso8608_classify(double gd_n0_m3)
     return '?';
 }
 
+double fr_road_ref_wavenumber(const fr_road_psd *r)
+{
+    return r->ref_n_cycles_per_m > 0.0 ? r->ref_n_cycles_per_m : FR_ISO8608_N0_CYCLES_PER_M;
+}
+
 double fr_road_psd_spatial(const fr_road_psd *r, double n)
 {
     if (!(n > 0.0))
         return 0.0;
     if (r->model == FR_ROAD_ISO8608)
-        return r->gd_n0_m3 *
-               pow(n / (r->ref_n_cycles_per_m > 0.0 ? r->ref_n_cycles_per_m : 0.1), -r->waviness);
+        return r->gd_n0_m3 * pow(n / fr_road_ref_wavenumber(r), -r->waviness);
     const double a = 2.0 * M_PI * n, ratio = r->nu0_cycles_per_m / n;
     return r->g0_m_per_cycle * (1.0 + ratio * ratio) / (a * a);
 }

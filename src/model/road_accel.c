@@ -25,7 +25,7 @@ fr_status fr_road_accel_rms_band(const fr_road_psd *r, double speed_m_per_s, dou
     double ms;
     if (r->model == FR_ROAD_ISO8608) {
         /* Ga(f) = (2 pi f)^4 Gd(n0) (f/(V n0))^-w / V, n0 the reference (0.1 cycle/m) */
-        const double n0 = r->ref_n_cycles_per_m > 0.0 ? r->ref_n_cycles_per_m : 0.1;
+        const double n0 = fr_road_ref_wavenumber(r);
         ms = pow(2.0 * M_PI, 4) * r->gd_n0_m3 * pow(v * n0, r->waviness) / v *
              power_integral(4.0 - r->waviness, f_lo_hz, f_hi_hz);
     } else {
