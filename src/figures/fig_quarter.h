@@ -29,20 +29,22 @@ typedef struct fq_unit {
     double factor;     /* SI per display unit */
 } fq_unit;
 
+/* The units themselves are the display-units table's (flatride/display_units.h); the fields
+ * name the kind and scale each takes from it. */
 typedef struct fq_units {
     int imperial;
-    fq_unit weight;     /* lb | N (a weight is a force) */
-    fq_unit mass;       /* lb | kg */
-    fq_unit length;     /* ft | m */
-    fq_unit short_len;  /* in | mm */
-    fq_unit stiffness;  /* lb/in | N/mm */
-    fq_unit speed;      /* mph | km/h */
-    fq_unit force;      /* lb | N */
-    fq_unit accel;      /* in/s^2 | m/s^2 */
+    fq_unit weight;     /* FR_DISPLAY_WEIGHT: a weight, shown as the mass it weighs */
+    fq_unit mass;       /* FR_KIND_MASS */
+    fq_unit length;     /* FR_KIND_LENGTH, body scale */
+    fq_unit short_len;  /* FR_KIND_LENGTH, part scale */
+    fq_unit stiffness;  /* FR_KIND_STIFFNESS */
+    fq_unit speed;      /* FR_KIND_SPEED */
+    fq_unit force;      /* FR_KIND_FORCE */
+    fq_unit accel;      /* FR_KIND_ACCEL, part scale */
 } fq_units;
 
 fq_units fq_units_of(const fr_vehicle *v);
-/* Weight shown: lb (imperial) or kg (si, the mass it weighs) from a weight in N. */
+/* Weight shown (in u->weight, the mass it weighs) from a weight in N. */
 double fq_show_weight(const fq_units *u, double weight_n);
 
 /* The vehicle's quarter car, with a message naming the figure when it has none. */

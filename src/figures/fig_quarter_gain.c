@@ -232,11 +232,14 @@ static void label_unsprung(const fq_units *u, const fr_quarter_car *b, double ra
 {
     char n[32];
     double mus = b->unsprung_mass_kg * (1.0 + raw);
+    /* the course speaks of the unsprung weight in pounds, SI texts of the mass */
     if (u->imperial)
-        snprintf(buf, size, "Wus = %s lb", fr_fmt_sig(mus * FR_G_M_PER_S2 / u->weight.factor,
-                                                  3, n, sizeof n));
+        snprintf(buf, size, "Wus = %s %s",
+                 fr_fmt_sig(fq_show_weight(u, mus * FR_G_M_PER_S2), 3, n, sizeof n),
+                 u->weight.name);
     else
-        snprintf(buf, size, "mus = %s kg", fr_fmt_sig(mus, 3, n, sizeof n));
+        snprintf(buf, size, "mus = %s %s", fr_fmt_sig(mus / u->mass.factor, 3, n, sizeof n),
+                 u->mass.name);
 }
 
 FQ_BUILD(fq_build_gain_unsprung)
