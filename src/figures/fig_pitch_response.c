@@ -300,9 +300,12 @@ FP_BUILD(fp_build_random_response)
         return st;
     }
     char title[400], n1[32];
-    snprintf(title, sizeof title, "%s: random road, %s at %s m/s (seed %lu)",
-             fr_vehicle_title(v), roadname, fr_fmt_fixed(in.speed_m_per_s, 1, n1, sizeof n1),
-             in.seed);
+    const fr_display_unit *speed =
+        fr_display_unit_of(fr_vehicle_unit_system(v), FR_KIND_SPEED, FR_SCALE_PART);
+    snprintf(title, sizeof title, "%s: random road, %s at %s %s (seed %lu)",
+             fr_vehicle_title(v), roadname,
+             fr_fmt_fixed(fr_display_from_si(speed, in.speed_m_per_s), 1, n1, sizeof n1),
+             speed->text, in.seed);
     fr_chart *c = fr_fig_chart(req, title, err);
     if (!c) {
         fr_response_free(&rh);
@@ -500,21 +503,26 @@ FP_BUILD(fp_build_lmv)
         .legend = FR_LEGEND_TOP_RIGHT });
     fr_panel_add_vband(p, 1.0, 1.5, "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "ride range" });
-    char lab[128];
-    snprintf(lab, sizeof lab, "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
-             fr_fmt_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fr_fmt_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
+    char lab[128], dfl[32];
+    const fr_unit_system sys = fr_vehicle_unit_system(v);
+    const fr_display_unit *mass = fr_display_unit_of(sys, FR_KIND_MASS, FR_SCALE_PART);
+    const fr_display_unit *defl = fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART);
+    snprintf(lab, sizeof lab, "kerb %s %s: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s",
+             fr_fmt_fixed(fr_display_from_si(mass, q.sprung_mass_kg), 1, n1, sizeof n1), mass->text,
+             fr_fmt_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
              fr_fmt_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
-             fr_fmt_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
+             (fr_display_format(defl, s.kerb.static_deflection_m, 3, dfl, sizeof dfl), dfl));
     fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
     char brief[128]; /* the static deflection stays in the data */
-    snprintf(brief, sizeof brief, "kerb %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
+    snprintf(brief, sizeof brief, "kerb %s %s: f %s Hz, \xce\xb6 %s", n1, mass->text, n2, n3);
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
-    snprintf(lab, sizeof lab, "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
-             fr_fmt_fixed(laden, 1, n1, sizeof n1), fr_fmt_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
+    snprintf(lab, sizeof lab, "laden %s %s: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s",
+             fr_fmt_fixed(fr_display_from_si(mass, laden), 1, n1, sizeof n1), mass->text,
+             fr_fmt_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
              fr_fmt_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
-             fr_fmt_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
+             (fr_display_format(defl, s.laden.static_deflection_m, 3, dfl, sizeof dfl), dfl));
     fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = k_blue });
-    snprintf(brief, sizeof brief, "laden %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
+    snprintf(brief, sizeof brief, "laden %s %s: f %s Hz, \xce\xb6 %s", n1, mass->text, n2, n3);
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
     fr_dataset_add_series(data, "kerb", "frequency", "Hz", f, "road_gain", "1", gk, N);
     fr_dataset_add_series(data, "laden", "frequency", "Hz", f, "road_gain", "1", gl, N);
