@@ -84,4 +84,24 @@ int fr_display_names_weight(const char *name);
  * (display_value_unit.c: the presentation layer asks the parser, never the other way.) */
 const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system);
 
+/* ---- units beyond one kind's (display_units_more.c) ---- */
+/* "imperial" / "SI", as a document names its unit system. */
+const char *fr_display_system_label(fr_unit_system system);
+/* The system and the units a reader meets most: "imperial (in, ft, lb, mph)",
+ * "SI (mm, m, kg, km/h)" (part and body length, mass, speed). */
+void fr_display_system_summary(fr_unit_system system, char *buf, size_t n);
+
+/* The matrices of M q'' + C q' + K q = input. */
+typedef enum fr_display_matrix {
+    FR_MATRIX_MASS,
+    FR_MATRIX_DAMPING,
+    FR_MATRIX_STIFFNESS
+} fr_display_matrix;
+/* The unit of an entry of `matrix` between two coordinates of which `rotations` (0, 1, 2) are
+ * rotations (pitch, roll: rad) and the others displacements (m): 0 is the kind's own unit
+ * (mass, damping, stiffness), 2 in the mass matrix the inertia's; the others are the force (or
+ * moment) unit per radian. NULL for a bad argument. */
+const fr_display_unit *fr_display_matrix_unit(fr_unit_system system, fr_display_matrix matrix,
+                                              int rotations);
+
 #endif

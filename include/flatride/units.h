@@ -85,6 +85,10 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
  * not start with such a number; a number too large for a double reads as infinite. */
 bool fr_number_scan(const char *s, double *value, const char **end);
 
+/* Whether a unit of the table is an imperial one (any of its factors is: lb, slug, in, ft,
+ * mph, mi); the vehicle file's unit system is the one most of its units belong to. */
+bool fr_unit_is_imperial(const fr_unit *u);
+
 /* "imperial" / "si"; parse returns false for anything else. */
 const char *fr_unit_system_name(fr_unit_system system);
 bool fr_unit_system_parse(const char *text, fr_unit_system *out);

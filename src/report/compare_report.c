@@ -275,9 +275,9 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_mval_set_string(root, "base_source", fr_vehicle_source(o->base));
     fr_mval_set_string(root, "candidate_source", fr_vehicle_source(o->candidate));
     fr_mval_set_string(root, "date", date);
-    fr_mval_set_string(root, "units", fr_vehicle_unit_system(o->base) == FR_UNITS_IMPERIAL
-                                          ? "imperial (in, ft, lb, mph)"
-                                          : "SI (mm, m, kg, km/h)");
+    char units[96];
+    fr_display_system_summary(fr_vehicle_unit_system(o->base), units, sizeof units);
+    fr_mval_set_string(root, "units", units);
     /* the inputs that changed are the comparison's params section */
     bool show_changes = rp_section_in(o->sections, o->skip_sections, "params");
     fr_mval *ch = show_changes ? changes(o->base, o->candidate) : fr_mval_list();

@@ -908,7 +908,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         fr_mval_set_string(root, "vehicle_name", fr_vehicle_name(v));
         fr_mval_set_string(root, "vehicle_notes", fr_vehicle_notes(v));
         fr_mval_set_string(root, "source", fr_vehicle_source(v));
-        fr_mval_set_string(root, "units", fr_unit_system_name(fr_vehicle_unit_system(v)));
+        char units[96]; /* as the comparison report names them */
+        fr_display_system_summary(fr_vehicle_unit_system(v), units, sizeof units);
+        fr_mval_set_string(root, "units", units);
         fr_mval_set_string(root, "version", FLATRIDE_VERSION);
         fr_mval_set_string(root, "input_sha256", sha);
         fr_mval_set_string(root, "date", date);

@@ -410,6 +410,21 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
     return FR_OK;
 }
 
+bool fr_unit_is_imperial(const fr_unit *u)
+{
+    /* a unit is imperial when one of its factors is (lb*s^2/in, ft/s, cycle/ft) */
+    static const char *const words[] = {"lb", "lbf", "slug", "in", "ft", "mph", "mi", NULL};
+    char buf[32];
+    snprintf(buf, sizeof buf, "%s", u->name);
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, "*/^0123456789", &save); tok;
+         tok = strtok_r(NULL, "*/^0123456789", &save))
+        for (int i = 0; words[i]; i++)
+            if (strcmp(tok, words[i]) == 0)
+                return true;
+    return false;
+}
+
 const char *fr_unit_system_name(fr_unit_system system)
 {
     return system == FR_UNITS_IMPERIAL ? "imperial" : "si";

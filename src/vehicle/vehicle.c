@@ -369,20 +369,6 @@ const char *fr_vehicle_source(const fr_vehicle *v)
     return v->source;
 }
 
-static bool unit_is_imperial(const fr_unit *u)
-{
-    static const char *const words[] = {"lb", "lbf", "slug", "in", "ft", "mph", "mi", NULL};
-    char buf[32];
-    snprintf(buf, sizeof buf, "%s", u->name);
-    char *save = NULL;
-    for (char *tok = strtok_r(buf, "*/^0123456789", &save); tok;
-         tok = strtok_r(NULL, "*/^0123456789", &save))
-        for (int i = 0; words[i]; i++)
-            if (strcmp(tok, words[i]) == 0)
-                return true;
-    return false;
-}
-
 fr_unit_system fr_vehicle_unit_system(const fr_vehicle *v)
 {
     const fr_slot *u = fr_vehicle_slot(v, "vehicle", "units");
@@ -394,7 +380,7 @@ fr_unit_system fr_vehicle_unit_system(const fr_vehicle *v)
         if (!s->given || !s->unit || s->unit->kind == FR_KIND_RATIO ||
             s->unit->kind == FR_KIND_FREQUENCY || s->unit->kind == FR_KIND_TIME)
             continue;
-        if (unit_is_imperial(s->unit))
+        if (fr_unit_is_imperial(s->unit))
             imperial++;
         else
             si++;

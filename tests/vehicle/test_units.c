@@ -284,6 +284,40 @@ static void test_weight_is_one_kind(void **state)
     assert_true(rel(fr_display_from_si(imp, 2986.0), 2986.0 / (0.45359237 * 9.80665)) < 1e-12);
 }
 
+/* A system's summary and the matrix-entry units come from the display-units layer: the
+ * kind's own unit where one coordinate pair is two displacements, and per radian otherwise;
+ * every one converts as its text says. */
+static void test_system_summary_and_matrix_units(void **state)
+{
+    (void)state;
+    char buf[96];
+    fr_display_system_summary(FR_UNITS_IMPERIAL, buf, sizeof buf);
+    assert_string_equal(buf, "imperial (in, ft, lb, mph)");
+    fr_display_system_summary(FR_UNITS_SI, buf, sizeof buf);
+    assert_string_equal(buf, "SI (mm, m, kg, km/h)");
+    const fr_unit_system sys[2] = {FR_UNITS_SI, FR_UNITS_IMPERIAL};
+    for (int s = 0; s < 2; s++) {
+        assert_ptr_equal(fr_display_matrix_unit(sys[s], FR_MATRIX_STIFFNESS, 0),
+                         fr_display_unit_of(sys[s], FR_KIND_STIFFNESS, FR_SCALE_PART));
+        assert_ptr_equal(fr_display_matrix_unit(sys[s], FR_MATRIX_MASS, 2),
+                         fr_display_unit_of(sys[s], FR_KIND_INERTIA, FR_SCALE_PART));
+        for (int m = FR_MATRIX_MASS; m <= FR_MATRIX_STIFFNESS; m++)
+            for (int r = 1; r <= 2; r++) {
+                const fr_display_unit *u = fr_display_matrix_unit(sys[s], (fr_display_matrix)m, r);
+                assert_non_null(u);
+                assert_true(u->si_per_unit > 0.0);
+                if (!(m == FR_MATRIX_MASS && r == 2))
+                    assert_non_null(strstr(u->text, m == FR_MATRIX_MASS ? "" : "/rad"));
+            }
+        assert_null(fr_display_matrix_unit(sys[s], FR_MATRIX_MASS, 3));
+    }
+    /* a mixed stiffness entry is the force unit per radian */
+    assert_true(fr_display_matrix_unit(FR_UNITS_IMPERIAL, FR_MATRIX_STIFFNESS, 1)->si_per_unit ==
+                fr_display_unit_of(FR_UNITS_IMPERIAL, FR_KIND_FORCE, FR_SCALE_PART)->si_per_unit);
+    assert_true(fr_display_matrix_unit(FR_UNITS_IMPERIAL, FR_MATRIX_STIFFNESS, 2)->si_per_unit ==
+                FR_LBF_N * FR_FT_M);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -294,6 +328,7 @@ int main(void)
         cmocka_unit_test(test_parse_errors),
         cmocka_unit_test(test_display_units),
         cmocka_unit_test(test_weight_is_one_kind),
+        cmocka_unit_test(test_system_summary_and_matrix_units),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
