@@ -705,7 +705,8 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_string(ptab, "anchor", anchor);
     fr_mval_set_string(ptab, "caption",
                        "Vehicle parameters in the report's units: given in the file (as written "
-                       "when that differs), or derived from what it gives (in italics)");
+                       "when that differs), or derived from what it gives or the key table's "
+                       "default where it gives none (in italics)");
     fr_mval_set_bool(ptab, "dense", fr_mval_length(fr_mval_get(ptab, "rows")) > 12);
     fr_mval *pitems = fr_mval_list(), *prefs = fr_mval_list();
     fr_mval_append(pitems, ptab); /* owns ptab from here, also when it fails (frees it) */

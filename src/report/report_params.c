@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The vehicle parameters table: every numeric key the file gave (or that was derived). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,6 +38,36 @@ static fr_display_scale length_scale(const fr_vehicle *v, fr_unit_kind kind, con
     return fr_display_scale_for(si);
 }
 
+/* Whether the file gives any key of section. */
+static bool section_given(const fr_vehicle *v, const char *section)
+{
+    for (size_t i = 0, n = fr_vehicle_key_count(); i < n; i++) {
+        const fr_vehicle_key_info *k = fr_vehicle_key_at(i);
+        char key[128];
+        snprintf(key, sizeof key, "%s.%s", k->section, k->name);
+        if (strcmp(k->section, section) == 0 && fr_vehicle_has(v, key) && !fr_vehicle_derived(v, key))
+            return true;
+    }
+    return false;
+}
+
+/* A key the file lacks whose key-table default the figures use: a number of the body or its
+ * side-elevation geometry (c.g. height, wheel radius, heights) when the file describes the
+ * body. The default's value in SI, or false. The ends' damping_ratio default is not listed: a
+ * given damper replaces it without making it a derived key. */
+static bool used_default(const fr_vehicle *v, const fr_vehicle_key_info *k, const char *key,
+                         double *si)
+{
+    if (k->type != FR_KEY_NUMBER || fr_vehicle_has(v, key) ||
+        (strcmp(k->section, "body") != 0 && strcmp(k->section, "geometry") != 0))
+        return false;
+    const char *described = strcmp(k->section, "geometry") == 0 ? "body" : k->section;
+    if (!section_given(v, k->section) && !section_given(v, described))
+        return false;
+    fr_vehicle_value(v, key, si); /* absent: the default, NaN when it has none */
+    return isfinite(*si);
+}
+
 fr_mval *rp_params_table(const fr_vehicle *v)
 {
     fr_mval *t = fr_mval_object();
@@ -56,6 +87,25 @@ fr_mval *rp_params_table(const fr_vehicle *v)
             continue;
         char key[128], value[256];
         snprintf(key, sizeof key, "%s.%s", k->section, k->name);
+        double def_si = NAN;
+        if (used_default(v, k, key, &def_si)) {
+            rp_fmt_scaled(v, (int)k->kind,
+                          k->kind == FR_KIND_LENGTH ? fr_display_scale_for(def_si) : FR_SCALE_PART,
+                          def_si, 5, value, sizeof value);
+            char meaning[512];
+            rp_pretty_symbols(k->meaning ? k->meaning : "", meaning, sizeof meaning);
+            fr_mval *row = fr_mval_object();
+            fr_mval *cells = fr_mval_list();
+            cell(cells, k->section, false);
+            cell(cells, k->name, false);
+            cell(cells, value, true);
+            cell(cells, "default (not in the file)", false);
+            cell(cells, meaning, false);
+            fr_mval_set_bool(row, "derived", true);
+            fr_mval_set(row, "cells", cells);
+            fr_mval_append(rows, row);
+            continue;
+        }
         if (!fr_vehicle_has(v, key))
             continue;
         /* as written in the file (its own unit spelling, or the derived value's default) */
