@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * flatride/units.h - physical units of vehicle files: parsing "value unit", conversion to and
- * from SI, and the display unit of each kind in a unit system.
+ * from SI. Which unit a reader sees is the presentation layer's (flatride/display_units.h,
+ * which uses this table); this parser never asks it.
  *
  * Every unit belongs to one kind (mass, stiffness, ...) and converts to SI by a factor
  * (si = value * to_si). Frequency's SI unit is Hz (rad/s and cpm convert to it); angle's is rad;
