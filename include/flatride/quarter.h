@@ -19,9 +19,7 @@
 #include "flatride/model_params.h"
 #include "flatride/status.h"
 #include "flatride/title.h"
-#include "flatride/units.h" /* exact unit constants */
-
-#define FR_G_STANDARD_M_PER_S2 FR_G_M_PER_S2 /* standard gravity, W = m g (units.h) */
+#include "flatride/unit_constants.h" /* FR_G_M_PER_S2: W = m g */
 
 /* FR_OK when every field of q is finite and in range (masses and rates > 0, damping >= 0);
  * otherwise FR_ERR_INPUT naming the first bad field. Every fallible call below checks it. */
@@ -56,7 +54,6 @@ double fr_quarter_x_factor(const fr_quarter_car *q, int *iterations);
 void fr_quarter_eigen_hz(const fr_quarter_car *q, double *low_hz, double *high_hz);
 
 /* ---- damping (slides 17-22); c <-> zeta itself is in flatride/damping.h ---- */
-double fr_damped_frequency_hz(double undamped_hz, double zeta);          /* fn sqrt(1-zeta^2); 0 if zeta >= 1 */
 /* Slide 22: the sprung mass sees the suspension and tire dampers in series, the unsprung mass
  * in parallel. Series: cs ct/(cs + ct), continuous down to 0 when either damper is 0 (no tire
  * damper passes no damping force in series: the tire spring alone carries the load). */

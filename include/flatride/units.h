@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * flatride/units.h - physical units of vehicle files: parsing "value unit", conversion to and
- * from SI, and the display unit of each kind in a unit system.
+ * from SI. Which unit a reader sees is the presentation layer's (flatride/display_units.h,
+ * which uses this table); this parser never asks it.
  *
  * Every unit belongs to one kind (mass, stiffness, ...) and converts to SI by a factor
  * (si = value * to_si). Frequency's SI unit is Hz (rad/s and cpm convert to it); angle's is rad;
@@ -20,13 +21,8 @@
 #include <stddef.h>
 
 #include "flatride/status.h"
+#include "flatride/unit_constants.h" /* the conversion factors (FR_IN_M, ...) */
 
-#define FR_G_M_PER_S2 9.80665   /* standard gravity, exact */
-#define FR_LB_KG 0.45359237     /* avoirdupois pound, exact */
-#define FR_IN_M 0.0254          /* inch, exact */
-#define FR_FT_M 0.3048          /* foot, exact */
-#define FR_LBF_N (FR_LB_KG * FR_G_M_PER_S2) /* pound-force, 4.4482216152605 N exactly */
-#define FR_MPH_M_PER_S 0.44704  /* mile per hour, exact */
 
 typedef enum fr_unit_kind {
     FR_KIND_RATIO,       /* dimensionless: bare number or percent (SI: fraction) */
@@ -90,10 +86,9 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
  * not start with such a number; a number too large for a double reads as infinite. */
 bool fr_number_scan(const char *s, double *value, const char **end);
 
-/* The parseable unit that a value of `kind` is written in when shown alone in vehicle-file
- * spelling (`vehicle show`, Table 1, sweep axes): the unit fr_display_value_unit
- * (flatride/display_units.h) chooses. NULL for an unknown kind. */
-const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system);
+/* Whether a unit of the table is an imperial one (any of its factors is: lb, slug, in, ft,
+ * mph, mi); the vehicle file's unit system is the one most of its units belong to. */
+bool fr_unit_is_imperial(const fr_unit *u);
 
 /* "imperial" / "si"; parse returns false for anything else. */
 const char *fr_unit_system_name(fr_unit_system system);

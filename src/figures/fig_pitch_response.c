@@ -21,7 +21,8 @@ static const fr_rgba k_green = { 0, 158, 115, 255 };
 static const fr_rgba k_grey = { 110, 110, 110, 255 };
 static const fr_rgba k_orange = { 230, 159, 0, 255 };
 
-/* The study's step (or bump when a bump length is set) at its speed. */
+/* The study's step (or bump when a bump length is set) at its speed, over study.duration at
+ * study.time_step: every condition a study key (given, or the key table's default). */
 static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
 {
     fr_study s;
@@ -29,15 +30,21 @@ static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
     fr_road_input in;
     memset(&in, 0, sizeof in);
     in.kind = s.bump_length_m > 0 ? FR_ROAD_BUMP : FR_ROAD_STEP;
-    in.height_m = isfinite(s.bump_height_m) && s.bump_height_m != 0 ? s.bump_height_m : 0.1;
+    in.height_m = s.bump_height_m;
     in.length_m = s.bump_length_m;
     in.speed_m_per_s = s.speed_m_per_s; /* > 0: the key table's check and default */
     in.simultaneous = strcmp(fr_vehicle_text(v, "study.wheel_timing"), "simultaneous") == 0;
-    *cfg = fr_response_default_config();
-    if (s.duration_s > 0)
-        cfg->duration_s = s.duration_s;
-    cfg->dt_s = 5e-4;
+    *cfg = (fr_response_config){.duration_s = s.duration_s, .dt_s = s.time_step_s};
     return in;
+}
+
+/* The discretisation note of a response sampled at dt_s. */
+static void discretisation_note(fr_dataset *data, double dt_s)
+{
+    char note[96], ms[32];
+    snprintf(note, sizeof note, "exact zero-order hold (matrix exponential), dt %s ms",
+             fr_fmt_sig(dt_s * 1e3, 3, ms, sizeof ms));
+    fr_dataset_add_note(data, "discretisation", note);
 }
 
 static void scaled(const double *x, size_t n, double k, double *out)
@@ -212,7 +219,7 @@ FP_BUILD(fp_build_step_quarter)
         metrics_scalars(data, v, "quarter", &r);
         fp_peak_time_scalars(data, "quarter", &r);
         add_series(data, "quarter", &r);
-        fr_dataset_add_note(data, "discretisation", "exact zero-order hold (matrix exponential), dt 0.5 ms");
+        discretisation_note(data, cfg.dt_s);
         st = fr_fig_finish(*chart_out, data, chart_out, err);
     }
     fr_response_free(&r);
@@ -274,16 +281,17 @@ FP_BUILD(fp_build_random_response)
     fr_road_input in;
     memset(&in, 0, sizeof in);
     in.kind = FR_ROAD_RANDOM;
-    in.iso_class = s.road_class >= 'A' && s.road_class <= 'H' ? s.road_class - 'A' : 2;
+    in.iso_class = s.road_class - 'A'; /* 'A'..'H': the key table's choices */
     in.seed = (unsigned long)s.seed;
     in.speed_m_per_s = s.speed_m_per_s; /* > 0: the key table's check and default */
     char roadname[48];
     const fr_road_psd road = fr_fig_study_road(v, roadname, sizeof roadname);
     in.psd = &road;
-    fr_response_config cfg = fr_response_default_config();
-    cfg.duration_s = s.duration_s > 0 ? fmax(s.duration_s, 5.0) : 5.0;
-    cfg.dt_s = 1e-3;
-    cfg.rms_start_s = 1.0; /* leave out the start-up second */
+    fr_response_config cfg = {
+        .duration_s = fmax(s.duration_s, s.random_duration_min_s),
+        .dt_s = s.random_time_step_s,
+        .rms_start_s = s.random_rms_start_s, /* leave out the start-up */
+    };
     fr_response rh, rq;
     memset(&rq, 0, sizeof rq);
     st = fr_response_half(&car, &in, &cfg, &rh, err);
@@ -294,8 +302,11 @@ FP_BUILD(fp_build_random_response)
         return st;
     }
     char title[400], n1[32];
-    snprintf(title, sizeof title, "random road, %s at %s m/s (seed %lu)", roadname,
-             fr_fmt_fixed(in.speed_m_per_s, 1, n1, sizeof n1), in.seed);
+    const fr_display_unit *speed =
+        fr_display_unit_of(fr_vehicle_unit_system(v), FR_KIND_SPEED, FR_SCALE_PART);
+    snprintf(title, sizeof title, "random road, %s at %s %s (seed %lu)", roadname,
+             fr_fmt_fixed(fr_display_from_si(speed, in.speed_m_per_s), 1, n1, sizeof n1),
+             speed->text, in.seed);
     fr_chart *c = fr_fig_chart_titled(req, &(fr_title){.text = title,
                                                        .vehicle = fr_vehicle_title(v)},
                                       err);
@@ -378,7 +389,9 @@ FP_BUILD(fp_build_step_metrics)
         return st;
     fr_response_config cfg;
     fr_road_input in = step_input(v, &cfg);
-    cfg.dt_s = 1e-4;
+    fr_study s;
+    fr_vehicle_study(v, &s);
+    cfg.dt_s = s.peak_time_step_s;
     fr_response rq, rh;
     memset(&rh, 0, sizeof rh);
     st = fr_response_quarter(&q, &in, &cfg, &rq, err);
@@ -495,21 +508,26 @@ FP_BUILD(fp_build_lmv)
         .legend = FR_LEGEND_TOP_RIGHT });
     fr_panel_add_vband(p, 1.0, 1.5, "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "ride range" });
-    char lab[128];
-    snprintf(lab, sizeof lab, "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
-             fr_fmt_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fr_fmt_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
+    char lab[128], dfl[32];
+    const fr_unit_system sys = fr_vehicle_unit_system(v);
+    const fr_display_unit *mass = fr_display_unit_of(sys, FR_KIND_MASS, FR_SCALE_PART);
+    const fr_display_unit *defl = fr_display_unit_of(sys, FR_KIND_LENGTH, FR_SCALE_PART);
+    snprintf(lab, sizeof lab, "kerb %s %s: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s",
+             fr_fmt_fixed(fr_display_from_si(mass, q.sprung_mass_kg), 1, n1, sizeof n1), mass->text,
+             fr_fmt_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
              fr_fmt_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
-             fr_fmt_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
+             (fr_display_format(defl, s.kerb.static_deflection_m, 3, dfl, sizeof dfl), dfl));
     fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
     char brief[128]; /* the static deflection stays in the data */
-    snprintf(brief, sizeof brief, "kerb %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
+    snprintf(brief, sizeof brief, "kerb %s %s: f %s Hz, \xce\xb6 %s", n1, mass->text, n2, n3);
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
-    snprintf(lab, sizeof lab, "laden %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
-             fr_fmt_fixed(laden, 1, n1, sizeof n1), fr_fmt_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
+    snprintf(lab, sizeof lab, "laden %s %s: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s",
+             fr_fmt_fixed(fr_display_from_si(mass, laden), 1, n1, sizeof n1), mass->text,
+             fr_fmt_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
              fr_fmt_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
-             fr_fmt_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
+             (fr_display_format(defl, s.laden.static_deflection_m, 3, dfl, sizeof dfl), dfl));
     fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = k_blue });
-    snprintf(brief, sizeof brief, "laden %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
+    snprintf(brief, sizeof brief, "laden %s %s: f %s Hz, \xce\xb6 %s", n1, mass->text, n2, n3);
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
     fr_dataset_add_series(data, "kerb", &FR_Q_frequency_hz, f, &FR_Q_road_gain, gk, N);
     fr_dataset_add_series(data, "laden", &FR_Q_frequency_hz, f, &FR_Q_road_gain, gl, N);

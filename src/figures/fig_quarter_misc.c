@@ -9,15 +9,13 @@
 #include "flatride/quarter.h"
 #include "flatride/transmissibility.h"
 
-/* Rolling radius: geometry.rolling_radius, else geometry.wheel_radius, else slide 67's
- * 14.09 in. */
+/* Rolling radius: geometry.rolling_radius, else geometry.wheel_radius, else the key table's
+ * default wheel_radius (the course car's file gives slide 67's 14.09 in itself). */
 static double rolling_radius(const fr_vehicle *v)
 {
     fr_geometry g;
     fr_vehicle_geometry(v, &g);
-    if (fr_vehicle_has(v, "geometry.rolling_radius") || fr_vehicle_has(v, "geometry.wheel_radius"))
-        return g.rolling_radius_m;
-    return FR_IMBALANCE_COURSE_ROLLING_RADIUS_M;
+    return g.rolling_radius_m;
 }
 
 FQ_BUILD(fq_build_imbalance)
@@ -31,8 +29,8 @@ FQ_BUILD(fq_build_imbalance)
     fr_vehicle_study(req->vehicle, &s);
     fq_units u = fq_units_of(req->vehicle);
     fr_imbalance im = {s.imbalance_mass_kg, s.imbalance_radius_m, rolling_radius(req->vehicle)};
-    const double vlo = s.speed_min_m_per_s > 0 ? s.speed_min_m_per_s : 0.0;
-    const double vhi = s.speed_max_m_per_s > vlo ? s.speed_max_m_per_s : vlo + 50.0;
+    /* 0 < speed_min < speed_max: the key table's checks and defaults */
+    const double vlo = s.speed_min_m_per_s, vhi = s.speed_max_m_per_s;
     enum { N = 600 };
     double v[N], vs[N], fw[N], force[N], acc[N], course[N], fsh[N], ash[N], csh[N];
     fr_imbalance_point pt[N];
@@ -173,7 +171,7 @@ FQ_BUILD(fq_build_frequencies)
              fr_fmt_sig(zeta, 3, b, sizeof b));
     fr_title_compose(&(fr_title){.text = "damped, course", .ref = "slide 20", .after = simple},
                      &(fr_title_options){.course_ref = !req->review}, m, sizeof m);
-    freq_row(data, t, "sprung", m, fr_damped_frequency_hz(f.sprung_simple_hz, zeta));
+    freq_row(data, t, "sprung", m, fr_damped_frequency(f.sprung_simple_hz, zeta));
     snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",
              fr_fmt_sig(dm[0].damping_ratio, 3, b, sizeof b));
     freq_row(data, t, "sprung", m, dm[0].freq_damped_hz);
@@ -264,7 +262,7 @@ FQ_BUILD(fq_build_frequencies)
     fr_dataset_add_scalar(data, &FR_Q_sprung_freq_intermediate_hz, f.sprung_intermediate_hz, NULL);
     fr_dataset_add_scalar(data, &FR_Q_sprung_freq_exact_hz, f.sprung_exact_hz, "course x-factor iteration");
     fr_dataset_add_scalar(data, &FR_Q_sprung_freq_eigen_hz, f.sprung_eigen_hz, "2-DOF");
-    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_damped_simple_hz, fr_damped_frequency_hz(f.sprung_simple_hz, zeta), "course (slide 20): simple fs sqrt(1 - zeta^2)");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_damped_simple_hz, fr_damped_frequency(f.sprung_simple_hz, zeta), "course (slide 20): simple fs sqrt(1 - zeta^2)");
     fr_dataset_add_scalar(data, &FR_Q_x_factor, f.x_factor, NULL);
     fr_dataset_add_scalar(data, &FR_Q_hop_freq_tire_hz, f.hop_tire_hz, NULL);
     fr_dataset_add_scalar(data, &FR_Q_hop_freq_parallel_hz, f.hop_parallel_hz, NULL);

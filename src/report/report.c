@@ -680,7 +680,8 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     fr_mval_set_string(ptab, "anchor", anchor);
     fr_mval_set_string(ptab, "caption",
                        "Vehicle parameters in the report's units: given in the file (as written "
-                       "when that differs), or derived from what it gives (in italics)");
+                       "when that differs), or derived from what it gives or the key table's "
+                       "default where it gives none (in italics)");
     fr_mval_set_bool(ptab, "dense", fr_mval_length(fr_mval_get(ptab, "rows")) > 12);
     fr_mval *pitems = fr_mval_list(), *prefs = fr_mval_list();
     fr_mval_append(pitems, ptab); /* owns ptab from here, also when it fails (frees it) */
@@ -877,7 +878,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         fr_mval_set_string(root, "vehicle_name", fr_vehicle_name(v));
         fr_mval_set_string(root, "vehicle_notes", fr_vehicle_notes(v));
         fr_mval_set_string(root, "source", fr_vehicle_source(v));
-        fr_mval_set_string(root, "units", fr_unit_system_name(fr_vehicle_unit_system(v)));
+        char units[96]; /* as the comparison report names them */
+        fr_display_system_summary(fr_vehicle_unit_system(v), units, sizeof units);
+        fr_mval_set_string(root, "units", units);
         fr_mval_set_string(root, "version", FLATRIDE_VERSION);
         fr_mval_set_string(root, "input_sha256", sha);
         fr_mval_set_string(root, "date", date);

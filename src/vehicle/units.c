@@ -1,7 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The unit table and "value unit" parsing (flatride/units.h). */
 #include "flatride/units.h"
-#include "flatride/display_units.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -411,14 +410,19 @@ fr_status fr_quantity_parse(const char *text, fr_unit_kind want, double *si_out,
     return FR_OK;
 }
 
-const fr_unit *fr_unit_display(fr_unit_kind kind, fr_unit_system system)
+bool fr_unit_is_imperial(const fr_unit *u)
 {
-    /* the choice is the presentation layer's; this only finds the parseable unit it names */
-    const char *name = fr_display_value_unit(system, kind);
-    for (size_t i = 0; name && i < UNIT_COUNT; i++)
-        if (strcmp(k_units[i].name, name) == 0 && k_units[i].kind == kind)
-            return &k_units[i];
-    return NULL;
+    /* a unit is imperial when one of its factors is (lb*s^2/in, ft/s, cycle/ft) */
+    static const char *const words[] = {"lb", "lbf", "slug", "in", "ft", "mph", "mi", NULL};
+    char buf[32];
+    snprintf(buf, sizeof buf, "%s", u->name);
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, "*/^0123456789", &save); tok;
+         tok = strtok_r(NULL, "*/^0123456789", &save))
+        for (int i = 0; words[i]; i++)
+            if (strcmp(tok, words[i]) == 0)
+                return true;
+    return false;
 }
 
 const char *fr_unit_system_name(fr_unit_system system)
