@@ -111,6 +111,20 @@ enum { FR_PALETTE_SIZE = 8 };
 /* Okabe-Ito colour-blind-safe palette in the order series take it: blue, vermillion,
  * bluish green, orange, reddish purple, sky blue, yellow, black; i wraps around. */
 fr_rgba fr_chart_palette(size_t i);
+/* The palette's colours by name: a figure that gives a meaning its own colour (body bounce
+ * blue, pitch vermillion in every figure) names it here instead of repeating the value. */
+enum {
+    FR_HUE_BLUE = 0,
+    FR_HUE_VERMILLION = 1,
+    FR_HUE_GREEN = 2,  /* bluish green */
+    FR_HUE_ORANGE = 3,
+    FR_HUE_PURPLE = 4, /* reddish purple */
+    FR_HUE_SKY = 5,    /* sky blue */
+    FR_HUE_YELLOW = 6,
+    FR_HUE_BLACK = 7
+};
+/* Palette colour i with opacity alpha (0..255): the tint of a band or zone. */
+fr_rgba fr_chart_palette_alpha(size_t i, uint8_t alpha);
 
 /* ---- panels and axes ----------------------------------------------------------------- */
 

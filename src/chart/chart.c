@@ -26,6 +26,13 @@ fr_rgba fr_chart_palette(size_t i)
     return okabe_ito[i % FR_PALETTE_SIZE];
 }
 
+fr_rgba fr_chart_palette_alpha(size_t i, uint8_t alpha)
+{
+    fr_rgba c = fr_chart_palette(i);
+    c.a = alpha;
+    return c;
+}
+
 char *chart_dup_str(const char *s)
 {
     return !s || !*s ? NULL : fr_str_dup(s);

@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "catalogue_parts.h"
+#include "fig_common.h"
 #include "fig_demo.h"
 #include "flatride/chart.h"
 #include "flatride/dataset.h"
@@ -29,11 +30,7 @@ static fr_status build_bench_gain(const fr_figure_request *req, fr_chart **chart
     double f_hz[BENCH_POINTS];
     fr_logspace(0.1, 25.0, BENCH_POINTS, f_hz);
 
-    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = req->width_lpx,
-                                                     .height_lpx = req->height_lpx,
-                                                     .scale = req->scale,
-                                                     .title = "Sprung mass transmissibility"},
-                                  err);
+    fr_chart *c = fr_fig_chart(req, "Sprung mass transmissibility", err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(
@@ -62,12 +59,7 @@ static fr_status build_bench_gain(const fr_figure_request *req, fr_chart **chart
         fr_dataset_add_series(data, label, "frequency", "Hz", f_hz, "road_gain", "1", gain,
                               BENCH_POINTS);
     }
-    if (fr_chart_status(c, err) != FR_OK) {
-        fr_chart_destroy(c);
-        return err->status;
-    }
-    *chart_out = c;
-    return FR_OK;
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 static fr_status bench_applies(const fr_vehicle *v, fr_error *err)

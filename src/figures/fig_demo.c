@@ -60,12 +60,12 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
         ph[i] = phase_deg(f[i] / DEMO_FN_HZ, 0.3);
     }
     /* Background first: the isolation region and the envelope of the damping range. */
-    const fr_fill_style iso = {.color = {0, 158, 115, 28}};
+    const fr_fill_style iso = {.color = fr_chart_palette_alpha(FR_HUE_GREEN, 28)};
     fr_panel_add_vband(p, DEMO_FN_HZ * sqrt(2.0), 30, "isolation", &iso);
     fr_panel_add_band(p, ZETA " 0.15 to 0.6 envelope", f, lo, hi, DEMO_POINTS,
-                      &(fr_fill_style){.color = {86, 180, 233, 60}});
+                      &(fr_fill_style){.color = fr_chart_palette_alpha(FR_HUE_SKY, 60)});
     fr_panel_add_hband(p, 0, 0.5, "comfort zone |X/Y| < 0.5",
-                       &(fr_fill_style){.color = {230, 159, 0, 40}});
+                       &(fr_fill_style){.color = fr_chart_palette_alpha(FR_HUE_ORANGE, 40)});
     for (int k = 0; k < 3; k++) {
         char label[48];
         snprintf(label, sizeof label, ZETA " = %.2g", zetas[k]);
@@ -159,21 +159,12 @@ static void add_elevation_panel(fr_chart *c, fr_dataset *data)
 static fr_status build_demo(const fr_figure_request *req, fr_chart **chart_out,
                             fr_dataset *data, fr_error *err)
 {
-    fr_chart *c = fr_chart_create(&(fr_chart_config){.width_lpx = req->width_lpx,
-                                                     .height_lpx = req->height_lpx,
-                                                     .scale = req->scale,
-                                                     .title = "flatride chart features"},
-                                  err);
+    fr_chart *c = fr_fig_chart(req, "flatride chart features", err);
     if (!c)
         return err->status;
     add_response_panel(c, data);
     add_elevation_panel(c, data);
-    if (fr_chart_status(c, err) != FR_OK) {
-        fr_chart_destroy(c);
-        return err->status;
-    }
-    *chart_out = c;
-    return FR_OK;
+    return fr_fig_finish(c, data, chart_out, err);
 }
 
 const fr_figure_def *fr_demo_figure(void)

@@ -58,20 +58,24 @@ fp_len fp_len_of(const fr_vehicle *v);
 void fp_mode_shape(double z_m, double theta_rad, double lf_disp, double si_per_disp,
                    const double *x_disp, size_t n, double *shape_out);
 
-#define FP_BUILD(name)                                                                      \
-    fr_status name(const fr_figure_request *req, fr_chart **chart_out, fr_dataset *data,     \
-                   fr_error *err)
 /* fig_pitch_tables.c */
-FP_BUILD(fp_build_bounce_pitch);
-FP_BUILD(fp_build_olley_criteria);
+fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err);
+fr_status fp_build_olley_criteria(const fr_figure_request *req, fr_chart **chart_out,
+                                  fr_dataset *data, fr_error *err);
 /* fig_pitch_elevation.c */
-FP_BUILD(fp_build_elevation);
-FP_BUILD(fp_build_pitch_node);
+fr_status fp_build_elevation(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err);
+fr_status fp_build_pitch_node(const fr_figure_request *req, fr_chart **chart_out,
+                              fr_dataset *data, fr_error *err);
 /* fig_pitch_flat.c */
-FP_BUILD(fp_build_flat_ride);
-FP_BUILD(fp_build_flat_ride_speed);
+fr_status fp_build_flat_ride(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err);
+fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **chart_out,
+                                   fr_dataset *data, fr_error *err);
 /* fig_pitch_modes.c */
-FP_BUILD(fp_build_modes);
+fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
+                         fr_dataset *data, fr_error *err);
 /* fig_pitch_matrices.c: M, K and C of the model as tables mass_matrix, stiffness_matrix,
  * damping_matrix (rows and columns in DOF order) and a note on their units. */
 void fp_add_system_matrices(const fr_mdof_system *s, fr_dataset *data);
@@ -103,10 +107,15 @@ void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_res
                            const fr_full_car *car, const fr_road_input *in,
                            const fr_response_config *cfg);
 /* fig_pitch_response.c */
-FP_BUILD(fp_build_step_quarter);
-FP_BUILD(fp_build_step_half);
-FP_BUILD(fp_build_random_response);
-FP_BUILD(fp_build_step_metrics);
-FP_BUILD(fp_build_lmv);
+fr_status fp_build_step_quarter(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err);
+fr_status fp_build_step_half(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err);
+fr_status fp_build_random_response(const fr_figure_request *req, fr_chart **chart_out,
+                                   fr_dataset *data, fr_error *err);
+fr_status fp_build_step_metrics(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err);
+fr_status fp_build_lmv(const fr_figure_request *req, fr_chart **chart_out,
+                       fr_dataset *data, fr_error *err);
 
 #endif

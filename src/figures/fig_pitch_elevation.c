@@ -12,10 +12,6 @@
 static const fr_rgba k_ink = { 40, 40, 40, 255 };
 static const fr_rgba k_body = { 226, 233, 241, 255 };
 static const fr_rgba k_white = { 255, 255, 255, 255 };
-static const fr_rgba k_blue = { 0, 114, 178, 255 };
-static const fr_rgba k_red = { 213, 94, 0, 255 };
-static const fr_rgba k_green = { 0, 158, 115, 255 };
-static const fr_rgba k_purple = { 204, 121, 167, 255 };
 static const fr_rgba k_grey = { 120, 120, 120, 255 };
 static const fr_rgba k_note = { 80, 80, 80, 255 }; /* grey text, still dark enough to read */
 
@@ -298,11 +294,11 @@ static void elev_cg(fr_panel *p, const elev *e)
 static void elev_spring_centre(fr_panel *p, const elev *e)
 {
     double y_mark = e->hcg - 1.9 * cg_radius(e);
-    fr_panel_add_point(p, e->x_sc, y_mark, NULL, &(fr_series_style){ .color = k_green,
+    fr_panel_add_point(p, e->x_sc, y_mark, NULL, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_GREEN),
                                                                      .marker = FR_MARKER_TRIANGLE,
                                                                      .marker_size_px = 16 });
     arrow_text(p, "spring centre SC", "SC", e->x_sc - 0.02 * e->car_len, -0.006 * e->span,
-               FR_ANCHOR_RIGHT | FR_ANCHOR_TOP, e->x_sc, y_mark - 0.012 * e->car_len, k_green,
+               FR_ANCHOR_RIGHT | FR_ANCHOR_TOP, e->x_sc, y_mark - 0.012 * e->car_len, fr_chart_palette(FR_HUE_GREEN),
                FR_PRIORITY_NORMAL);
 }
 
@@ -340,13 +336,13 @@ static void elev_nodes(fr_panel *p, const elev *e, const fr_pitch_result *r)
     node_labels(r, e, lab, shortlab);
     const double xs[2] = { e->x_pn, e->x_bn }, y_label[2] = { e->hroof + 0.09 * e->span,
                                                               e->hroof + 0.04 * e->span };
-    const fr_rgba col[2] = { k_blue, k_red };
+    const fr_rgba col[2] = { fr_chart_palette(FR_HUE_BLUE), fr_chart_palette(FR_HUE_VERMILLION) };
     for (int i = 0; i < 2; i++) {
         double x = xs[i];
         if (isfinite(x) && x >= e->X0 && x <= e->X1) {
             fr_panel_add_circle(p, x, e->hcg, 0.011 * e->span,
                                 &(fr_shape_style){ .fill = k_white, .stroke = col[i], .width_lpx = 3 });
-            fr_panel_add_point(p, x, e->hcg, NULL, &(fr_series_style){ .color = k_purple,
+            fr_panel_add_point(p, x, e->hcg, NULL, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_PURPLE),
                                                                        .marker = FR_MARKER_CROSS,
                                                                        .marker_size_px = 18 });
             double vx[2] = { x, x }, vy[2] = { e->hcg + 0.011 * e->span, y_label[i] - 0.01 * e->span };
@@ -478,7 +474,8 @@ static void elev_data(fr_dataset *data, const fr_pitch_plane *pp, const fr_pitch
     fr_dataset_add_note(data, "body_style", style);
 }
 
-FP_BUILD(fp_build_elevation)
+fr_status fp_build_elevation(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
@@ -516,7 +513,8 @@ FP_BUILD(fp_build_elevation)
     return fr_fig_finish(c, data, chart_out, err);
 }
 
-FP_BUILD(fp_build_pitch_node)
+fr_status fp_build_pitch_node(const fr_figure_request *req, fr_chart **chart_out,
+                              fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
@@ -565,7 +563,7 @@ FP_BUILD(fp_build_pitch_node)
                  fr_fmt_fixed(md->freq_hz, 3, n1, sizeof n1), where,
                  r.modes_degenerate ? "; repeated frequency" : "");
         fr_panel_add_line(p, lab, xs, amp[m], N,
-                          &(fr_series_style){ .color = m == r.pitch_mode ? k_blue : k_red });
+                          &(fr_series_style){ .color = m == r.pitch_mode ? fr_chart_palette(FR_HUE_BLUE) : fr_chart_palette(FR_HUE_VERMILLION) });
         char brief[80]; /* the node stays in the data */
         snprintf(brief, sizeof brief, "%s mode, %s Hz%s", fr_pitch_mode_kind_name(md->kind),
                  n1, r.modes_degenerate ? " (repeated frequency)" : "");
@@ -583,7 +581,7 @@ FP_BUILD(fp_build_pitch_node)
             continue;
         double xs_d = seats[s] / u;
         fr_panel_add_vline(p, xs_d, seat_names[s],
-                           &(fr_series_style){ .color = k_green, .line = FR_LINE_DASH_DOT });
+                           &(fr_series_style){ .color = fr_chart_palette(FR_HUE_GREEN), .line = FR_LINE_DASH_DOT });
         fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "seat", .priority = FR_PRIORITY_LOW });
         for (int m = 0; m < 2; m++) {
             /* interpolate the amplitude at the seat */
@@ -599,7 +597,7 @@ FP_BUILD(fp_build_pitch_node)
             char lab[48], nb[32];
             snprintf(lab, sizeof lab, "%s", fr_fmt_fixed(a, 2, nb, sizeof nb));
             fr_panel_add_point(p, xs_d, a, lab,
-                               &(fr_series_style){ .color = m == r.pitch_mode ? k_blue : k_red,
+                               &(fr_series_style){ .color = m == r.pitch_mode ? fr_chart_palette(FR_HUE_BLUE) : fr_chart_palette(FR_HUE_VERMILLION),
                                                    .marker = FR_MARKER_CIRCLE, .marker_size_px = 12 });
         }
     }

@@ -79,7 +79,8 @@ static void key_for_ratio(char *key, size_t cap, const char *prefix, double rati
     snprintf(key, cap, "%s_%s_%s", prefix, n, suffix);
 }
 
-FP_BUILD(fp_build_flat_ride)
+fr_status fp_build_flat_ride(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
@@ -106,11 +107,7 @@ FP_BUILD(fp_build_flat_ride)
              fr_vehicle_title(v), fr_fmt_fixed(cfg.speed_m_per_s / su.factor, 1, n1, sizeof n1),
              su.name, fr_fmt_fixed(cfg.bump_m / L.small_factor, L.small_factor < 0.01 ? 1 : 0, n2, sizeof n2),
              L.small_name);
-    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
-                                                      .height_lpx = req->height_lpx,
-                                                      .scale = req->scale,
-                                                      .title = title },
-                                  err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     char yl1[64];
@@ -168,10 +165,10 @@ FP_BUILD(fp_build_flat_ride)
         } else {
             /* Distinct hues in ratio order (the palette's sixth, sky blue, is too close to its
              * first for 0.70 beside 1.20); black is the vehicle's own ratio. */
-            static const fr_rgba family[6] = {{0, 114, 178, 255}, {0, 158, 115, 255},
-                                              {230, 159, 0, 255}, {213, 94, 0, 255},
-                                              {204, 121, 167, 255}, {140, 86, 40, 255}};
-            sty.color = i < 6 ? family[i] : fr_chart_palette(i);
+            static const size_t family[5] = { FR_HUE_BLUE, FR_HUE_GREEN, FR_HUE_ORANGE,
+                                              FR_HUE_VERMILLION, FR_HUE_PURPLE };
+            static const fr_rgba brown = { 140, 86, 40, 255 };
+            sty.color = i < 5 ? fr_chart_palette(family[i]) : i == 5 ? brown : fr_chart_palette(i);
             sty.width_lpx = 2.5f;
         }
         fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
@@ -232,7 +229,8 @@ FP_BUILD(fp_build_flat_ride)
     return fr_fig_finish(c, data, chart_out, err);
 }
 
-FP_BUILD(fp_build_flat_ride_speed)
+fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **chart_out,
+                                   fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_pitch_plane pp;
@@ -269,11 +267,7 @@ FP_BUILD(fp_build_flat_ride_speed)
     char title[400], n1[32], n2[32];
     snprintf(title, sizeof title, "%s: front/rear frequency ratio for the flattest ride vs speed",
              fr_vehicle_title(v));
-    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
-                                                      .height_lpx = req->height_lpx,
-                                                      .scale = req->scale,
-                                                      .title = title },
-                                  err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     char xl[64];
@@ -285,21 +279,21 @@ FP_BUILD(fp_build_flat_ride_speed)
         .y = { .label = "Front/rear frequency ratio ff/fr", .min = 0.3, .max = 1.2 },
         .y2 = { .label = "RMS pitch over the window (deg)", .include_zero = true },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
-    fr_panel_add_hband(p, 0.95, 1.05, "front \xe2\x89\x88 rear", &(fr_fill_style){ .color = { 0, 158, 115, 40 } });
+    fr_panel_add_hband(p, 0.95, 1.05, "front \xe2\x89\x88 rear", &(fr_fill_style){ .color = fr_chart_palette_alpha(FR_HUE_GREEN, 40) });
     fr_panel_add_line(p, "optimum ff/fr", spd, opt, N,
-                      &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_lpx = 4,
+                      &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE), .width_lpx = 4,
                                           .marker = FR_MARKER_CIRCLE, .marker_size_px = 10 });
     fr_panel_add_line(p, "RMS pitch at the optimum", spd, rms_opt, N,
-                      &(fr_series_style){ .color = { 0, 114, 178, 255 }, .width_lpx = 2,
+                      &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE), .width_lpx = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "RMS pitch, optimum" });
     fr_panel_add_line(p, "RMS pitch with the vehicle's own ratio",
                       spd, rms_own, N,
-                      &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_lpx = 2,
+                      &(fr_series_style){ .color = fr_chart_palette(FR_HUE_VERMILLION), .width_lpx = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "RMS pitch, own ratio" });
     snprintf(title, sizeof title, "own ff/fr = %s", fr_fmt_fixed(own, 3, n1, sizeof n1));
-    fr_panel_add_hline(p, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 }, .width_lpx = 3 });
+    fr_panel_add_hline(p, own, title, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_VERMILLION), .width_lpx = 3 });
     snprintf(title, sizeof title, "design speed %s %s", fr_fmt_fixed(design_speed / su.factor, 1, n1, sizeof n1),
              su.name);
     fr_panel_add_vline(p, design_speed / su.factor, title,
@@ -312,7 +306,7 @@ FP_BUILD(fp_build_flat_ride_speed)
         snprintf(title, sizeof title, "optimum %s at the design speed", fr_fmt_fixed(od, 3, n1, sizeof n1));
         snprintf(brief, sizeof brief, "optimum %s", n1);
         fr_panel_add_point(p, design_speed / su.factor, od, title,
-                           &(fr_series_style){ .color = { 0, 114, 178, 255 }, .marker = FR_MARKER_SQUARE,
+                           &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE), .marker = FR_MARKER_SQUARE,
                                                .marker_size_px = 14 });
         fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief, .priority = FR_PRIORITY_HIGH });
         fr_dataset_add_scalar(data, "optimum_ratio_design_speed", od, "1", NULL);
@@ -356,7 +350,7 @@ FP_BUILD(fp_build_flat_ride_speed)
             double s = spd[i] + (spd[i + 1] - spd[i]) * (own - opt[i]) / (opt[i + 1] - opt[i]);
             snprintf(title, sizeof title, "own ratio is optimal at %s %s", fr_fmt_fixed(s, 0, n2, sizeof n2),
                      su.name);
-            fr_panel_add_point(p, s, own, title, &(fr_series_style){ .color = { 213, 94, 0, 255 },
+            fr_panel_add_point(p, s, own, title, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_VERMILLION),
                                                                      .marker = FR_MARKER_CIRCLE,
                                                                      .marker_size_px = 16 });
             char brief[64];

@@ -31,20 +31,22 @@ static double key_text_factor(const fr_figure_request *req)
  * rear), grey (rear right). */
 static fr_rgba coordinate_colour(const char *name)
 {
+    enum { GREY = -1 };
     static const struct {
         const char *name;
-        fr_rgba colour;
+        int hue; /* palette index, or GREY */
     } kinds[] = {
-        { "bounce", { 0, 114, 178, 255 } },       { "sprung", { 0, 114, 178, 255 } },
-        { "pitch", { 213, 94, 0, 255 } },         { "roll", { 0, 158, 115, 255 } },
-        { "wheel FL", { 230, 159, 0, 255 } },     { "wheel front", { 230, 159, 0, 255 } },
-        { "wheel", { 230, 159, 0, 255 } },        { "wheel FR", { 86, 180, 233, 255 } },
-        { "wheel RL", { 204, 121, 167, 255 } },   { "wheel rear", { 204, 121, 167, 255 } },
-        { "wheel RR", { 100, 100, 100, 255 } },
+        { "bounce", FR_HUE_BLUE },        { "sprung", FR_HUE_BLUE },
+        { "pitch", FR_HUE_VERMILLION },   { "roll", FR_HUE_GREEN },
+        { "wheel FL", FR_HUE_ORANGE },    { "wheel front", FR_HUE_ORANGE },
+        { "wheel", FR_HUE_ORANGE },       { "wheel FR", FR_HUE_SKY },
+        { "wheel RL", FR_HUE_PURPLE },    { "wheel rear", FR_HUE_PURPLE },
+        { "wheel RR", GREY },
     };
     for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
         if (strcmp(name, kinds[i].name) == 0)
-            return kinds[i].colour;
+            return kinds[i].hue == GREY ? (fr_rgba){ 100, 100, 100, 255 }
+                                        : fr_chart_palette((size_t)kinds[i].hue);
     return (fr_rgba){ 0, 0, 0, 255 };
 }
 
@@ -59,7 +61,8 @@ static void shorten(char *s, size_t size, const char *from, const char *to)
     snprintf(at, size - (size_t)(at - s), "%s%s", to, rest);
 }
 
-FP_BUILD(fp_build_modes)
+fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
+                         fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_full_car car;
@@ -82,11 +85,7 @@ FP_BUILD(fp_build_modes)
     char title[400];
     snprintf(title, sizeof title, "%s: %s modes", fr_vehicle_title(v),
              full ? "full-car (7 DOF)" : "half-car (4 DOF)");
-    fr_chart *c = fr_chart_create(&(fr_chart_config){ .width_lpx = req->width_lpx,
-                                                      .height_lpx = req->height_lpx,
-                                                      .scale = req->scale,
-                                                      .title = title },
-                                  err);
+    fr_chart *c = fr_fig_chart(req, title, err);
     if (!c)
         return err ? err->status : FR_ERR_NOMEM;
     const int n = s.n;

@@ -15,11 +15,7 @@
 #include "flatride/response.h"
 #include "flatride/transmissibility.h"
 
-static const fr_rgba k_blue = { 0, 114, 178, 255 };
-static const fr_rgba k_red = { 213, 94, 0, 255 };
-static const fr_rgba k_green = { 0, 158, 115, 255 };
 static const fr_rgba k_grey = { 110, 110, 110, 255 };
-static const fr_rgba k_orange = { 230, 159, 0, 255 };
 
 /* The study's step (or bump when a bump length is set) at its speed. */
 static fr_road_input step_input(const fr_vehicle *v, fr_response_config *cfg)
@@ -124,14 +120,14 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
         .x = { .label = "Time (s)", .min = 0, .max = tmax }, .y = { .label = len->text },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     scaled(r->sprung_m, n, per_m, tmp[0]);
-    fr_panel_add_line(p1, "body at the c.g.", r->t_s, tmp[0], n, &(fr_series_style){ .color = k_blue });
+    fr_panel_add_line(p1, "body at the c.g.", r->t_s, tmp[0], n, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE) });
     for (int w = 0; w < r->wheels; w++) {
         const char *end = r->wheels == 1 ? "" : (w == 0 ? " front" : " rear");
         char lab[64];
         scaled(r->unsprung_m[w], n, per_m, tmp[1]);
         snprintf(lab, sizeof lab, "wheel%s", end);
         fr_panel_add_line(p1, lab, r->t_s, tmp[1], n,
-                          &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_lpx = 2 });
+                          &(fr_series_style){ .color = w == 0 ? fr_chart_palette(FR_HUE_VERMILLION) : fr_chart_palette(FR_HUE_ORANGE), .width_lpx = 2 });
         scaled(r->road_m[w], n, per_m, tmp[2]);
         snprintf(lab, sizeof lab, "road%s", end);
         fr_panel_add_line(p1, lab, r->t_s, tmp[2], n,
@@ -140,17 +136,17 @@ static fr_status response_chart(const fr_figure_request *req, const char *title,
         scaled(r->travel_m[w], n, per_m, tmp[3]);
         snprintf(lab, sizeof lab, "suspension travel%s", end);
         fr_panel_add_line(p3, lab, r->t_s, tmp[3], n,
-                          &(fr_series_style){ .color = w == 0 ? k_green : k_blue, .width_lpx = 2.5f });
+                          &(fr_series_style){ .color = w == 0 ? fr_chart_palette(FR_HUE_GREEN) : fr_chart_palette(FR_HUE_BLUE), .width_lpx = 2.5f });
         for (size_t k = 0; k < n; k++)
             tmp[3][k] = per_m * (r->unsprung_m[w][k] - r->road_m[w][k]);
         snprintf(lab, sizeof lab, "tire deflection%s", end);
         fr_panel_add_line(p3, lab, r->t_s, tmp[3], n,
-                          &(fr_series_style){ .color = w == 0 ? k_red : k_orange, .width_lpx = 2,
+                          &(fr_series_style){ .color = w == 0 ? fr_chart_palette(FR_HUE_VERMILLION) : fr_chart_palette(FR_HUE_ORANGE), .width_lpx = 2,
                                               .line = FR_LINE_DASHED });
     }
     scaled(r->accel_m_s2, n, 1.0 / acc->si_per_unit, tmp[0]);
     fr_panel_add_line(p2, "body acceleration", r->t_s, tmp[0], n,
-                      &(fr_series_style){ .color = k_blue });
+                      &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE) });
     fp_lift_off_marks(p3, req->vehicle, r);
     char lab[128], n1[32], n2[32], n3[32], n4[32], n5[32];
     snprintf(lab, sizeof lab, "max %s, min %s %s; RMS %s %s over %s-%s s",
@@ -187,7 +183,8 @@ static void add_series(fr_dataset *d, const char *prefix, const fr_response *r)
     }
 }
 
-FP_BUILD(fp_build_step_quarter)
+fr_status fp_build_step_quarter(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_quarter_car q;
@@ -218,7 +215,8 @@ FP_BUILD(fp_build_step_quarter)
     return st;
 }
 
-FP_BUILD(fp_build_step_half)
+fr_status fp_build_step_half(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_full_car car;
@@ -258,7 +256,8 @@ FP_BUILD(fp_build_step_half)
     return st;
 }
 
-FP_BUILD(fp_build_random_response)
+fr_status fp_build_random_response(const fr_figure_request *req, fr_chart **chart_out,
+                                   fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_full_car car;
@@ -332,23 +331,23 @@ FP_BUILD(fp_build_random_response)
                       &(fr_series_style){ .color = k_grey, .width_lpx = 1.5f });
     scaled(rh.road_m[1], n, per_m, tmp[1]);
     fr_panel_add_line(p1, "road, rear wheel (delayed l/V)", rh.t_s, tmp[1], n,
-                      &(fr_series_style){ .color = k_orange, .width_lpx = 1.5f, .line = FR_LINE_DOTTED });
+                      &(fr_series_style){ .color = fr_chart_palette(FR_HUE_ORANGE), .width_lpx = 1.5f, .line = FR_LINE_DOTTED });
     scaled(rh.sprung_m, n, per_m, tmp[2]);
-    fr_panel_add_line(p1, "half car body at the c.g.", rh.t_s, tmp[2], n, &(fr_series_style){ .color = k_blue });
+    fr_panel_add_line(p1, "half car body at the c.g.", rh.t_s, tmp[2], n, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE) });
     char lab[96], n2[32];
     snprintf(lab, sizeof lab, "half car (RMS %s %s)",
              fr_fmt_fixed(rh.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
     scaled(rh.accel_m_s2, n, per_acc, tmp[0]);
-    fr_panel_add_line(p2, lab, rh.t_s, tmp[0], n, &(fr_series_style){ .color = k_blue, .width_lpx = 2 });
+    fr_panel_add_line(p2, lab, rh.t_s, tmp[0], n, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE), .width_lpx = 2 });
     if (has_q) {
         scaled(rq.sprung_m, n, per_m, tmp[2]);
         fr_panel_add_line(p1, "quarter car body", rq.t_s, tmp[2], n,
-                          &(fr_series_style){ .color = k_red, .width_lpx = 2, .line = FR_LINE_DASHED });
+                          &(fr_series_style){ .color = fr_chart_palette(FR_HUE_VERMILLION), .width_lpx = 2, .line = FR_LINE_DASHED });
         snprintf(lab, sizeof lab, "quarter car (RMS %s %s)",
                  fr_fmt_fixed(rq.metrics.rms_accel_m_s2 * per_acc, 3, n2, sizeof n2), acc->text);
         scaled(rq.accel_m_s2, n, per_acc, tmp[1]);
         fr_panel_add_line(p2, lab, rq.t_s, tmp[1], n,
-                          &(fr_series_style){ .color = k_red, .width_lpx = 1.5f, .line = FR_LINE_DASHED });
+                          &(fr_series_style){ .color = fr_chart_palette(FR_HUE_VERMILLION), .width_lpx = 1.5f, .line = FR_LINE_DASHED });
         metrics_scalars(data, v, "quarter", &rq);
         add_series(data, "quarter", &rq);
     }
@@ -365,7 +364,8 @@ FP_BUILD(fp_build_random_response)
     return fr_fig_finish(c, data, chart_out, err);
 }
 
-FP_BUILD(fp_build_step_metrics)
+fr_status fp_build_step_metrics(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err)
 {
     (void)chart_out;
     const fr_vehicle *v = req->vehicle;
@@ -449,7 +449,8 @@ FP_BUILD(fp_build_step_metrics)
     return FR_OK;
 }
 
-FP_BUILD(fp_build_lmv)
+fr_status fp_build_lmv(const fr_figure_request *req, fr_chart **chart_out,
+                       fr_dataset *data, fr_error *err)
 {
     const fr_vehicle *v = req->vehicle;
     fr_quarter_car q;
@@ -488,14 +489,14 @@ FP_BUILD(fp_build_lmv)
         .x = { .label = "Frequency (Hz)", .scale = FR_SCALE_LOG10, .min = 0.3, .max = 25, .grid = FR_GRID_MAJOR_MINOR },
         .y = { .label = "Road gain |zs/zr|", .include_zero = true },
         .legend = FR_LEGEND_TOP_RIGHT });
-    fr_panel_add_vband(p, 1.0, 1.5, "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = { 0, 158, 115, 35 } });
+    fr_panel_add_vband(p, 1.0, 1.5, "1.0-1.5 Hz ride range", &(fr_fill_style){ .color = fr_chart_palette_alpha(FR_HUE_GREEN, 35) });
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "ride range" });
     char lab[128];
     snprintf(lab, sizeof lab, "kerb %s kg: 2-DOF f %s Hz, \xce\xb6 %s, static deflection %s mm",
              fr_fmt_fixed(q.sprung_mass_kg, 1, n1, sizeof n1), fr_fmt_fixed(s.kerb.sprung_eigen_hz, 2, n2, sizeof n2),
              fr_fmt_fixed(s.kerb.damping_ratio, 3, n3, sizeof n3),
              fr_fmt_fixed(s.kerb.static_deflection_m * 1e3, 0, title, 32));
-    fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = k_red });
+    fr_panel_add_line(p, lab, f, gk, N, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_VERMILLION) });
     char brief[128]; /* the static deflection stays in the data */
     snprintf(brief, sizeof brief, "kerb %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
@@ -503,7 +504,7 @@ FP_BUILD(fp_build_lmv)
              fr_fmt_fixed(laden, 1, n1, sizeof n1), fr_fmt_fixed(s.laden.sprung_eigen_hz, 2, n2, sizeof n2),
              fr_fmt_fixed(s.laden.damping_ratio, 3, n3, sizeof n3),
              fr_fmt_fixed(s.laden.static_deflection_m * 1e3, 0, title, 32));
-    fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = k_blue });
+    fr_panel_add_line(p, lab, f, gl, N, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE) });
     snprintf(brief, sizeof brief, "laden %s kg: f %s Hz, \xce\xb6 %s", n1, n2, n3);
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = brief });
     fr_dataset_add_series(data, "kerb", "frequency", "Hz", f, "road_gain", "1", gk, N);

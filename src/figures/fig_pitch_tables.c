@@ -18,7 +18,8 @@ static void row(fr_dataset *d, size_t t, const char *quantity, double si, const 
     fr_dataset_table_text(d, t, course ? course : "");
 }
 
-FP_BUILD(fp_build_bounce_pitch)
+fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err)
 {
     (void)chart_out;
     fr_pitch_plane p;
@@ -200,7 +201,8 @@ FP_BUILD(fp_build_bounce_pitch)
     return fr_fig_finish_table(data, err);
 }
 
-FP_BUILD(fp_build_olley_criteria)
+fr_status fp_build_olley_criteria(const fr_figure_request *req, fr_chart **chart_out,
+                                  fr_dataset *data, fr_error *err)
 {
     (void)chart_out;
     fr_pitch_plane p;

@@ -69,29 +69,42 @@ void fq_gain_grid_covering(const fr_vehicle *v, const double *marks, size_t n, d
                            double *f_lo, double *f_hi);
 
 /* The entries' build functions (fr_figure_def.build), by file. */
-#define FQ_BUILD(name)                                                                      \
-    fr_status name(const fr_figure_request *req, fr_chart **chart_out, fr_dataset *data,     \
-                   fr_error *err)
 /* fig_quarter_gain.c */
-FQ_BUILD(fq_build_gain);
-FQ_BUILD(fq_build_gain_unsprung);
-FQ_BUILD(fq_build_gain_mass_ratio);
-FQ_BUILD(fq_build_gain_spring_ratio);
-FQ_BUILD(fq_build_gain_damping);
-FQ_BUILD(fq_build_gain_tire_damping);
+fr_status fq_build_gain(const fr_figure_request *req, fr_chart **chart_out,
+                        fr_dataset *data, fr_error *err);
+fr_status fq_build_gain_unsprung(const fr_figure_request *req, fr_chart **chart_out,
+                                 fr_dataset *data, fr_error *err);
+fr_status fq_build_gain_mass_ratio(const fr_figure_request *req, fr_chart **chart_out,
+                                   fr_dataset *data, fr_error *err);
+fr_status fq_build_gain_spring_ratio(const fr_figure_request *req, fr_chart **chart_out,
+                                     fr_dataset *data, fr_error *err);
+fr_status fq_build_gain_damping(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err);
+fr_status fq_build_gain_tire_damping(const fr_figure_request *req, fr_chart **chart_out,
+                                     fr_dataset *data, fr_error *err);
 /* fig_quarter_contact.c */
-FQ_BUILD(fq_build_contact_unsprung);
-FQ_BUILD(fq_build_contact_spring);
-FQ_BUILD(fq_build_contact_sprung);
-FQ_BUILD(fq_build_contact_table);
+fr_status fq_build_contact_unsprung(const fr_figure_request *req, fr_chart **chart_out,
+                                    fr_dataset *data, fr_error *err);
+fr_status fq_build_contact_spring(const fr_figure_request *req, fr_chart **chart_out,
+                                  fr_dataset *data, fr_error *err);
+fr_status fq_build_contact_sprung(const fr_figure_request *req, fr_chart **chart_out,
+                                  fr_dataset *data, fr_error *err);
+fr_status fq_build_contact_table(const fr_figure_request *req, fr_chart **chart_out,
+                                 fr_dataset *data, fr_error *err);
 /* fig_quarter_road.c */
-FQ_BUILD(fq_build_road_psd);
-FQ_BUILD(fq_build_accel_psd);
-FQ_BUILD(fq_build_road_profile);
-FQ_BUILD(fq_build_ride_comfort);
+fr_status fq_build_road_psd(const fr_figure_request *req, fr_chart **chart_out,
+                            fr_dataset *data, fr_error *err);
+fr_status fq_build_accel_psd(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err);
+fr_status fq_build_road_profile(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err);
+fr_status fq_build_ride_comfort(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err);
 /* fig_quarter_misc.c */
-FQ_BUILD(fq_build_imbalance);
-FQ_BUILD(fq_build_frequencies);
+fr_status fq_build_imbalance(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err);
+fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_out,
+                               fr_dataset *data, fr_error *err);
 /* fig_quarter_course.c: the frequencies table's damped 2-DOF modes, design rules and the
  * scalars of the quantities the course prints one step from the basic ones. */
 void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,

@@ -204,22 +204,26 @@ static fr_status contact_figure(const fr_figure_request *req, fr_contact_sweep w
     return fr_fig_finish(c, data, chart_out, err);
 }
 
-FQ_BUILD(fq_build_contact_unsprung)
+fr_status fq_build_contact_unsprung(const fr_figure_request *req, fr_chart **chart_out,
+                                    fr_dataset *data, fr_error *err)
 {
     return contact_figure(req, FR_CONTACT_VS_UNSPRUNG, chart_out, data, err);
 }
 
-FQ_BUILD(fq_build_contact_spring)
+fr_status fq_build_contact_spring(const fr_figure_request *req, fr_chart **chart_out,
+                                  fr_dataset *data, fr_error *err)
 {
     return contact_figure(req, FR_CONTACT_VS_SPRING, chart_out, data, err);
 }
 
-FQ_BUILD(fq_build_contact_sprung)
+fr_status fq_build_contact_sprung(const fr_figure_request *req, fr_chart **chart_out,
+                                  fr_dataset *data, fr_error *err)
 {
     return contact_figure(req, FR_CONTACT_VS_SPRUNG, chart_out, data, err);
 }
 
-FQ_BUILD(fq_build_contact_table)
+fr_status fq_build_contact_table(const fr_figure_request *req, fr_chart **chart_out,
+                                 fr_dataset *data, fr_error *err)
 {
     (void)chart_out;
     corner cn = {0};

@@ -37,7 +37,8 @@ static void unwrap_deg(const double *rad, size_t n, double *deg)
     }
 }
 
-FQ_BUILD(fq_build_gain)
+fr_status fq_build_gain(const fr_figure_request *req, fr_chart **chart_out,
+                        fr_dataset *data, fr_error *err)
 {
     fr_quarter_car q;
     fr_quarter_freqs fr;
@@ -239,7 +240,8 @@ static void label_unsprung(const fq_units *u, const fr_quarter_car *b, double ra
         snprintf(buf, size, "mus = %s kg", fr_fmt_sig(mus, 3, n, sizeof n));
 }
 
-FQ_BUILD(fq_build_gain_unsprung)
+fr_status fq_build_gain_unsprung(const fr_figure_request *req, fr_chart **chart_out,
+                                 fr_dataset *data, fr_error *err)
 {
     double raw[FR_SWEEP_MAX_VALUES], val[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.unsprung_gain_changes", raw, FR_SWEEP_MAX_VALUES);
@@ -271,7 +273,8 @@ static void label_mu(const fq_units *u, const fr_quarter_car *b, double raw, cha
     label_ratio(MU " = mus/ms", raw, buf, sz);
 }
 
-FQ_BUILD(fq_build_gain_mass_ratio)
+fr_status fq_build_gain_mass_ratio(const fr_figure_request *req, fr_chart **chart_out,
+                                   fr_dataset *data, fr_error *err)
 {
     double raw[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.mass_ratios", raw, FR_SWEEP_MAX_VALUES);
@@ -286,7 +289,8 @@ static void label_kt(const fq_units *u, const fr_quarter_car *b, double raw, cha
     label_ratio("kt/ks", raw, buf, sz);
 }
 
-FQ_BUILD(fq_build_gain_spring_ratio)
+fr_status fq_build_gain_spring_ratio(const fr_figure_request *req, fr_chart **chart_out,
+                                     fr_dataset *data, fr_error *err)
 {
     double raw[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.spring_ratios", raw, FR_SWEEP_MAX_VALUES);
@@ -303,7 +307,8 @@ static void label_zeta(const fq_units *u, const fr_quarter_car *b, double raw, c
     label_ratio(ZETA, raw, buf, sz);
 }
 
-FQ_BUILD(fq_build_gain_damping)
+fr_status fq_build_gain_damping(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err)
 {
     double raw[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.damping_ratios", raw, FR_SWEEP_MAX_VALUES);
@@ -324,7 +329,8 @@ static void label_ct(const fq_units *u, const fr_quarter_car *b, double raw, cha
         snprintf(buf, sz, "ct = %s cs", fr_fmt_sig(raw, 3, n, sizeof n));
 }
 
-FQ_BUILD(fq_build_gain_tire_damping)
+fr_status fq_build_gain_tire_damping(const fr_figure_request *req, fr_chart **chart_out,
+                                     fr_dataset *data, fr_error *err)
 {
     double raw[FR_SWEEP_MAX_VALUES];
     size_t n = fq_study_list(req->vehicle, "study.tire_damping_ratios", raw, FR_SWEEP_MAX_VALUES);

@@ -20,7 +20,8 @@ static double rolling_radius(const fr_vehicle *v)
     return FR_IMBALANCE_COURSE_ROLLING_RADIUS_M;
 }
 
-FQ_BUILD(fq_build_imbalance)
+fr_status fq_build_imbalance(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err)
 {
     fr_quarter_car q;
     fr_quarter_freqs fr;
@@ -126,7 +127,8 @@ static void value_row(fr_dataset *d, size_t t, const char *what, double si, int 
     fr_dataset_table_text(d, t, unit);
 }
 
-FQ_BUILD(fq_build_frequencies)
+fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_out,
+                               fr_dataset *data, fr_error *err)
 {
     (void)chart_out;
     fr_quarter_car q;

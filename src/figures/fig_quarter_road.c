@@ -30,7 +30,8 @@ static fr_road_psd gillespie_of(const fr_study *s)
     return r;
 }
 
-FQ_BUILD(fq_build_road_psd)
+fr_status fq_build_road_psd(const fr_figure_request *req, fr_chart **chart_out,
+                            fr_dataset *data, fr_error *err)
 {
     fr_study s;
     fr_vehicle_study(req->vehicle, &s);
@@ -91,7 +92,8 @@ static size_t speeds_of(const fr_vehicle *v, double *out, size_t cap)
     return fq_study_list(v, "study.speeds", out, cap);
 }
 
-FQ_BUILD(fq_build_accel_psd)
+fr_status fq_build_accel_psd(const fr_figure_request *req, fr_chart **chart_out,
+                             fr_dataset *data, fr_error *err)
 {
     fr_quarter_car q;
     fr_quarter_freqs fr;
@@ -195,7 +197,8 @@ static size_t next_pow2(size_t n)
     return p;
 }
 
-FQ_BUILD(fq_build_road_profile)
+fr_status fq_build_road_profile(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err)
 {
     fr_study s;
     fr_vehicle_study(req->vehicle, &s);
@@ -298,7 +301,8 @@ done:
     return st;
 }
 
-FQ_BUILD(fq_build_ride_comfort)
+fr_status fq_build_ride_comfort(const fr_figure_request *req, fr_chart **chart_out,
+                                fr_dataset *data, fr_error *err)
 {
     (void)chart_out;
     fr_quarter_car q;
