@@ -295,12 +295,46 @@ typedef struct fr_annotation {
     int priority;               /* FR_PRIORITY_*; 0 = normal */
     int placement;              /* FR_PLACE_* flags */
     int group;                  /* fr_label_opts.group */
+    int stack;                  /* non-zero: a column of text with the other annotations of
+                                   this stack in the panel, set by the chart in the order
+                                   added, each one line beyond the last one shown (measured):
+                                   above it when the first is anchored at its bottom, below
+                                   it otherwise. The first is placed at (x, y); the others keep
+                                   their x and horizontal anchor, their y is the stack's */
+    bool leader;                /* with arrow: a dotted line (no head) from the nearest point
+                                   of the text's box to the tip, a leader to what it names */
 } fr_annotation;
 
 /* Text in data coordinates, optionally with an arrow from the text's box to the tip; drawn
  * on top, clipped to the plot area, placed as described above ((x, y) with the anchor is the
  * first candidate). Not part of the automatic range. */
 fr_status fr_panel_add_text(fr_panel *panel, const fr_annotation *annotation);
+
+/* ---- colour key ------------------------------------------------------------------------ */
+
+typedef enum fr_key_part {
+    FR_KEY_ENTRY = 0,           /* "\u25a0 text" in bold, in the colour it stands for */
+    FR_KEY_CAPTION = 1,         /* before the entries ("coordinate colours:"), grey */
+    FR_KEY_NOTE = 2             /* after them, right-aligned, grey; left out (or shortened with
+                                   its group) when there is no room */
+} fr_key_part;
+
+typedef struct fr_key_entry {
+    const char *text;           /* UTF-8; required */
+    const char *short_text;     /* the short form; NULL = none */
+    fr_rgba color;              /* an entry's colour (a == 0: the panel's next palette colour);
+                                   caption and note: a == 0 = the theme's grey */
+    fr_key_part part;
+    int group;                  /* a note's fr_label_opts.group */
+} fr_key_entry;
+
+/* One part of the panel's colour key, a row across the top of the plot area inside it, for
+ * what a figure draws in colours of its own (bars, shapes): caption, entries and note in the
+ * order added, measured with the fonts at the theme's annotation size and set a space apart.
+ * The entries take their short forms together when the full row does not fit the plot's
+ * width and wrap onto further rows when the short one does not either; they are placed
+ * first (the plot's labels keep clear of them) and never left out. */
+fr_status fr_panel_add_key(fr_panel *panel, const fr_key_entry *entry);
 
 /* ---- drawing mode (line art; usable in any panel, meant for drawing panels) ------------ */
 

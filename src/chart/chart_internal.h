@@ -17,6 +17,8 @@ typedef enum chart_item_kind {
     ITEM_VLINE,
     ITEM_POINT,
     ITEM_TEXT,
+    ITEM_KEY,      /* a part of the colour key (key.c): label, short_label, ann.color,
+                      v[0] = its fr_key_part, group */
     ITEM_POLYGON,
     ITEM_CIRCLE,
     ITEM_ARC,

@@ -54,7 +54,8 @@ static void item_extent(const fr_panel *p, const chart_item *it, data_extent *ex
         extent_add(ex, it->v[0]);
         extent_add(ey, it->v[1]);
         break;
-    case ITEM_TEXT: break;
+    case ITEM_TEXT:
+    case ITEM_KEY: break;
     case ITEM_POLYGON:
         for (size_t i = 0; i < it->n; i++) {
             extent_add(ex, it->x[i]);

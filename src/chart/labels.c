@@ -42,6 +42,8 @@ void annotation_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, si
     q.size_px = a->size_px > 0 ? a->size_px * ctx->th.k : ctx->th.annot_px;
     q.font = a->bold ? FR_FONT_BOLD : FR_FONT_REGULAR;
     q.color = a->color;
+    q.stack = a->stack;
+    q.line_h_px = line_height(ctx, q.font, q.size_px);
     double x = axis_to_px(&pl->x, a->x), y = axis_to_px(ya, a->y);
     if (!(x > -1e6 && x < 1e6 && y > -1e6 && y < 1e6))
         return; /* far outside; clipped anyway */
@@ -50,6 +52,7 @@ void annotation_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, si
         double tx = axis_to_px(&pl->x, a->arrow_x), ty = axis_to_px(ya, a->arrow_y);
         if (!isnan(tx) && !isnan(ty)) {
             q.arrow = true;
+            q.leader = a->leader;
             q.tip_x = tx;
             q.tip_y = ty;
             double h = fmax(10 * ctx->th.k, 3.6 * ctx->th.ref_width_px); /* the head */
@@ -59,7 +62,7 @@ void annotation_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, si
     /* The alternatives: the box turned around the given point, so that it still reads as
      * the label of what is there. */
     if (!(it->placement & FR_PLACE_STILL))
-        spots_around(&q, x, y, ctx->th.gap_px * 0.3, line_height(ctx, q.font, q.size_px));
+        spots_around(&q, x, y, ctx->th.gap_px * 0.3, q.line_h_px);
     place_submit(ctx, pl, &q);
 }
 

@@ -199,19 +199,49 @@ static bool arrow_start(const emit_ctx *ctx, const label_req *q, fr_rect_px box,
     return true;
 }
 
+/* A leader leaves the box at its point nearest the tip (straight down from a label above
+ * the point it names); false when the tip is under the text. */
+static bool leader_start(const emit_ctx *ctx, const label_req *q, fr_rect_px box, double *sx,
+                         double *sy)
+{
+    double g = ctx->th.gap_px * 0.5;
+    *sx = fmin(fmax(q->tip_x, box.x0 - g), box.x1 + g);
+    *sy = fmin(fmax(q->tip_y, box.y0 - g), box.y1 + g);
+    return *sx != q->tip_x || *sy != q->tip_y;
+}
+
+static void draw_leader(emit_ctx *ctx, panel_layout *pl, const label_req *q, double sx, double sy)
+{
+    float w = ctx->th.ref_width_px * 0.75f;
+    double lx[2] = {sx, q->tip_x}, ly[2] = {sy, q->tip_y};
+    fbuf seg = {0};
+    clip_rect cr = plot_grown(&pl->plot, w + 1);
+    clip_polyline(&cr, lx, ly, 2, &seg);
+    fr_stroke_style ss = line_stroke(FR_LINE_DOTTED, w, q->color);
+    emit_stroke(ctx, &seg, &ss);
+    if (seg.failed)
+        ctx_fail(ctx, FR_ERR_NOMEM, "out of memory drawing a leader");
+    fbuf_free(&seg);
+}
+
 static void draw_arrow(emit_ctx *ctx, panel_layout *pl, const label_req *q, fr_rect_px box)
 {
     double sx, sy;
-    if (arrow_start(ctx, q, box, &sx, &sy))
+    if (q->leader) {
+        if (leader_start(ctx, q, box, &sx, &sy))
+            draw_leader(ctx, pl, q, sx, sy);
+    } else if (arrow_start(ctx, q, box, &sx, &sy)) {
         arrow_emit(ctx, pl, sx, sy, q->tip_x, q->tip_y, ctx->th.ref_width_px * 0.9f, q->color,
                    false);
+    }
 }
 
 /* A placed label's arrow is a line the labels placed after it keep off. */
 static void arrow_obstacle(emit_ctx *ctx, panel_layout *pl, const label_req *q, fr_rect_px box)
 {
     double sx, sy;
-    if (!q->arrow || !arrow_start(ctx, q, box, &sx, &sy))
+    if (!q->arrow || !(q->leader ? leader_start(ctx, q, box, &sx, &sy)
+                                 : arrow_start(ctx, q, box, &sx, &sy)))
         return;
     fbuf b = {0};
     fbuf_push(&b, sx, sy);
@@ -228,6 +258,8 @@ typedef struct placed {
     const char *text;
     float size_px;
     int pick;
+    label_spot spot;         /* spot[pick] of the request decided (a stacked one's own) */
+    fr_rect_px box;
 } placed;
 
 static placed decide(emit_ctx *ctx, panel_layout *pl, const label_req *q, bool force_short)
@@ -265,9 +297,10 @@ static placed decide(emit_ctx *ctx, panel_layout *pl, const label_req *q, bool f
     }
     d.used_short = d.text != q->text;
     fr_text_metrics m = ctx_measure(ctx, q->font, d.size_px, d.text);
-    fr_rect_px box = box_at(&m, &q->spot[d.pick]);
-    rect_list_add(ctx, &pl->taken, box);
-    arrow_obstacle(ctx, pl, q, box);
+    d.spot = q->spot[d.pick];
+    d.box = box_at(&m, &d.spot);
+    rect_list_add(ctx, &pl->taken, d.box);
+    arrow_obstacle(ctx, pl, q, d.box);
     return d;
 }
 
@@ -275,7 +308,7 @@ static void emit_placed(emit_ctx *ctx, panel_layout *pl, const label_req *q, con
 {
     if (!d->shown)
         return;
-    const label_spot *s = &q->spot[d->pick];
+    const label_spot *s = &d->spot;
     fr_text_metrics m = ctx_measure(ctx, q->font, d->size_px, d->text);
     label_text(ctx, pl, d->text, s->x, s->y, d->size_px, q->font, s->anchor, q->color);
     if (q->arrow)
@@ -289,8 +322,10 @@ static int by_priority(const void *pa, const void *pb)
     int fa = (a->placement & FR_PLACE_FIXED) != 0, fb = (b->placement & FR_PLACE_FIXED) != 0;
     if (fa != fb)
         return fb - fa;
-    if (a->priority != b->priority)
-        return a->priority > b->priority ? -1 : 1;
+    if (a->sort_priority != b->sort_priority)
+        return a->sort_priority > b->sort_priority ? -1 : 1;
+    if (a->sort_key != b->sort_key)
+        return a->sort_key < b->sort_key ? -1 : 1;
     return a->order < b->order ? -1 : a->order > b->order;
 }
 
@@ -303,17 +338,112 @@ static bool is_forced(const int *forced, size_t n_forced, int g)
     return false;
 }
 
+/* A stack is placed as one: at the priority of its most important member, where its first
+ * member comes in order; within it in the order added, except that members with a leader
+ * come last, nearest what they lead to (their leaders then cross no other row). */
+static void stack_sort_keys(panel_layout *pl)
+{
+    for (size_t i = 0; i < pl->n_reqs; i++) {
+        label_req *q = &pl->reqs[i];
+        q->sort_priority = q->priority;
+        q->sort_key = (double)q->order;
+        if (!q->stack)
+            continue;
+        size_t first = q->order, ahead = 0, count = 0;
+        bool led = q->arrow && q->leader;
+        for (size_t j = 0; j < pl->n_reqs; j++) {
+            const label_req *o = &pl->reqs[j];
+            if (o->stack != q->stack)
+                continue;
+            bool o_led = o->arrow && o->leader;
+            count++;
+            ahead += (o_led < led) || (o_led == led && o->order < q->order);
+            if (o->order < first)
+                first = o->order;
+            if (o->priority > q->sort_priority)
+                q->sort_priority = o->priority;
+        }
+        q->sort_key = (double)first + 0.5 * (double)(ahead + 1) / (double)(count + 1);
+    }
+}
+
+/* The member of q's stack shown last before q (sorted order: members in the order added);
+ * -1 when none. */
+static int stack_last_shown(const panel_layout *pl, const placed *d, size_t i)
+{
+    for (size_t j = i; j-- > 0;)
+        if (pl->reqs[j].stack == pl->reqs[i].stack && d[j].shown)
+            return (int)j;
+    return -1;
+}
+
+/* Is the stack of request i built upwards (its first member added anchored at its bottom)? */
+static bool stack_up(const panel_layout *pl, size_t i)
+{
+    const label_req *first = NULL;
+    for (size_t j = 0; j < pl->n_reqs; j++)
+        if (pl->reqs[j].stack == pl->reqs[i].stack && (!first || pl->reqs[j].order < first->order))
+            first = &pl->reqs[j];
+    return first && (first->spot[0].anchor & FR_ANCHOR_VMASK) == FR_ANCHOR_BOTTOM;
+}
+
+/* A stacked label's spots: a line beyond the box below (or above) it, at its own x and
+ * horizontal anchor; unless it stays still, then with the other horizontal anchors (its box
+ * turned about its x), then the same a line and two lines further on. */
+static void restack(const emit_ctx *ctx, label_req *q, fr_rect_px last, bool up)
+{
+    double gap = ctx->th.gap_px * 0.5, x = q->spot[0].x;
+    int h = q->spot[0].anchor & FR_ANCHOR_HMASK, v = up ? FR_ANCHOR_BOTTOM : FR_ANCHOR_TOP;
+    double y = up ? last.y0 - gap : last.y1 + gap, step = (q->line_h_px + gap) * (up ? -1 : 1);
+    static const int hs[3] = {FR_ANCHOR_LEFT, FR_ANCHOR_CENTER, FR_ANCHOR_RIGHT};
+    q->n_spots = 0;
+    q->spot[q->n_spots++] = (label_spot){x, y, h | v};
+    if (q->placement & FR_PLACE_STILL)
+        return;
+    for (int line = 0; line < 3; line++)
+        for (int k = 0; k < 3; k++)
+            if (line > 0 || hs[k] != h)
+                q->spot[q->n_spots++] = (label_spot){x, y + line * step, hs[k] | v};
+}
+
+/* A stack member left out makes room: the least important member shown below it in its
+ * stack, if less important than it, gives way (yield[j]) for the next pass. The count of
+ * members that newly gave way. */
+static size_t stack_yield(const panel_layout *pl, const placed *d, bool *yield)
+{
+    size_t count = 0;
+    for (size_t i = 0; i < pl->n_reqs; i++) {
+        const label_req *q = &pl->reqs[i];
+        if (!q->stack || d[i].shown || yield[i])
+            continue;
+        int pick = -1;
+        for (size_t j = 0; j < i; j++)
+            if (pl->reqs[j].stack == q->stack && d[j].shown &&
+                pl->reqs[j].priority < q->priority &&
+                (pick < 0 || pl->reqs[j].priority <= pl->reqs[pick].priority))
+                pick = (int)j;
+        if (pick >= 0) {
+            yield[pick] = true;
+            count++;
+        }
+    }
+    return count;
+}
+
 void place_run(emit_ctx *ctx, panel_layout *pl)
 {
     size_t n = pl->n_reqs, taken0 = pl->taken.n, obstacles0 = pl->n_obstacles, n_forced = 0;
+    stack_sort_keys(pl);
     if (n > 1) /* qsort wants a valid base even for no element: reqs is NULL when empty */
         qsort(pl->reqs, n, sizeof *pl->reqs, by_priority);
     placed *d = calloc(n ? n : 1, sizeof *d);
     int *forced = calloc(n ? n : 1, sizeof *forced);
-    if (!d || !forced) {
+    bool *yield = calloc(n ? n : 1, sizeof *yield);
+    if (!d || !forced || !yield) {
         ctx_fail(ctx, FR_ERR_NOMEM, "out of memory placing labels");
         free(d);
         free(forced);
+        free(yield);
         return;
     }
     /* A group whose labels cannot all be shown in full is placed again in short forms (each
@@ -324,6 +454,17 @@ void place_run(emit_ctx *ctx, panel_layout *pl)
             fbuf_free(&pl->obstacles[--pl->n_obstacles]);
         for (size_t i = 0; i < n && ctx->status == FR_OK; i++) {
             const label_req *q = &pl->reqs[i];
+            if (yield[i]) {
+                d[i] = (placed){.shown = false};
+                continue;
+            }
+            label_req stacked;
+            int last = q->stack ? stack_last_shown(pl, d, i) : -1;
+            if (last >= 0) {
+                stacked = *q;
+                restack(ctx, &stacked, d[last].box, stack_up(pl, i));
+                q = &stacked;
+            }
             d[i] = decide(ctx, pl, q, q->group != 0 && is_forced(forced, n_forced, q->group));
         }
         size_t before = n_forced;
@@ -333,12 +474,14 @@ void place_run(emit_ctx *ctx, panel_layout *pl)
                 !is_forced(forced, n_forced, g))
                 forced[n_forced++] = g;
         }
-        if (n_forced == before || ctx->status != FR_OK)
+        size_t yielded = stack_yield(pl, d, yield);
+        if ((n_forced == before && yielded == 0) || ctx->status != FR_OK)
             break;
     }
     for (size_t i = 0; i < n && ctx->status == FR_OK; i++)
         emit_placed(ctx, pl, &pl->reqs[i], &d[i]);
     free(d);
     free(forced);
+    free(yield);
     pl->n_reqs = 0;
 }

@@ -32,7 +32,12 @@ typedef struct label_req {
     int priority, placement, group; /* fr_label_opts */
     size_t order;            /* submission order: ties in priority keep it */
     bool arrow;              /* an arrow from the placed box to (tip_x, tip_y), pixels */
+    bool leader;             /* the arrow drawn as a dotted leader without a head */
     double tip_x, tip_y;
+    int stack;               /* fr_annotation.stack: 0 = none */
+    float line_h_px;         /* a line of the text: the spots around a stacked position */
+    int sort_priority;       /* place_run: the priority, or its stack's highest */
+    double sort_key;         /* place_run: the order, or its place in its stack's */
 } label_req;
 
 /* A growing array of pixel rectangles. */
@@ -53,6 +58,8 @@ void place_submit(emit_ctx *ctx, panel_layout *pl, const label_req *req);
 void spots_around(label_req *req, double x, double y, double d, double line_h_px);
 /* Place and draw every submitted label (and annotation arrows); empties the queue. */
 void place_run(emit_ctx *ctx, panel_layout *pl);
+/* key.c: the panel's colour key, laid out and submitted (placed first, FR_PLACE_FIXED). */
+void key_submit(emit_ctx *ctx, panel_layout *pl);
 /* The box of the first spot of a request (full text). */
 fr_rect_px place_first_box(emit_ctx *ctx, const label_req *req);
 

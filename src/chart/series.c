@@ -184,6 +184,8 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, series_layer layer)
             if (layer == LAYER_LABELS)
                 annotation_submit(ctx, pl, it, i);
             break;
+        case ITEM_KEY: /* the key as a whole: key_submit */
+            break;
         case ITEM_POLYGON:
         case ITEM_CIRCLE:
         case ITEM_ARC:

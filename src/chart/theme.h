@@ -12,6 +12,7 @@
 #define THEME_MINOR_GRID_COLOR ((fr_rgba){238, 238, 238, 255})
 #define THEME_LEGEND_BG ((fr_rgba){255, 255, 255, 255})
 #define THEME_LEGEND_EDGE ((fr_rgba){204, 204, 204, 255})
+#define THEME_NOTE_COLOR ((fr_rgba){70, 70, 70, 255}) /* a key's caption and note */
 
 /* Every size in pixels of the final image. */
 typedef struct chart_theme {
