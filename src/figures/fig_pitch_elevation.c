@@ -330,12 +330,15 @@ static void node_labels(const fr_pitch_result *r, const elev *e, char lab[2][160
 
 /* Nodes and centres of percussion on the axis, each with a leader up to its label; a point
  * off the drawing gets an arrow at the edge with its distance. */
+/* The key line and the node labels under it: one column of text the chart sets line by line
+ * from the top of the drawing. */
+enum { TOP_STACK = 1 };
+
 static void elev_nodes(fr_panel *p, const elev *e, const fr_pitch_result *r)
 {
     char lab[2][160], shortlab[2][80];
     node_labels(r, e, lab, shortlab);
-    const double xs[2] = { e->x_pn, e->x_bn }, y_label[2] = { e->hroof + 0.09 * e->span,
-                                                              e->hroof + 0.04 * e->span };
+    const double xs[2] = { e->x_pn, e->x_bn }, y_top = e->yhi - 0.01 * e->span;
     const fr_rgba col[2] = { fr_chart_palette(FR_HUE_BLUE), fr_chart_palette(FR_HUE_VERMILLION) };
     for (int i = 0; i < 2; i++) {
         double x = xs[i];
@@ -345,25 +348,27 @@ static void elev_nodes(fr_panel *p, const elev *e, const fr_pitch_result *r)
             fr_panel_add_point(p, x, e->hcg, NULL, &(fr_series_style){ .color = fr_chart_palette(FR_HUE_PURPLE),
                                                                        .marker = FR_MARKER_CROSS,
                                                                        .marker_size_px = 18 });
-            double vx[2] = { x, x }, vy[2] = { e->hcg + 0.011 * e->span, y_label[i] - 0.01 * e->span };
-            fr_panel_add_line(p, NULL, vx, vy, 2, &(fr_series_style){ .color = col[i], .width_lpx = 1.5f,
-                                                                      .line = FR_LINE_DOTTED });
             int anchor = x > 0.5 * (e->X0 + e->X1) ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT;
             if (x > e->X0 + 0.35 * e->span && x < e->X0 + 0.65 * e->span)
                 anchor = FR_ANCHOR_CENTER;
-            fr_annotation a = { .text = lab[i], .short_text = shortlab[i], .x = x, .y = y_label[i],
-                                .anchor = anchor | FR_ANCHOR_BOTTOM, .color = col[i], .bold = true,
-                                .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_KEEP };
+            /* a dotted leader down to the node's circle */
+            fr_annotation a = { .text = lab[i], .short_text = shortlab[i], .x = x, .y = y_top,
+                                .anchor = anchor | FR_ANCHOR_TOP, .color = col[i], .bold = true,
+                                .arrow = true, .leader = true, .arrow_x = x,
+                                .arrow_y = e->hcg + 0.011 * e->span,
+                                .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_KEEP,
+                                .stack = TOP_STACK };
             fr_panel_add_text(p, &a);
         } else {
             bool behind = !isfinite(x) || x > e->X1;
             double ex = behind ? e->X1 - 0.02 * e->span : e->X0 + 0.02 * e->span;
             fr_annotation a = { .text = lab[i], .short_text = shortlab[i],
                                 .x = behind ? e->X1 - 0.005 * e->span : e->X0 + 0.005 * e->span,
-                                .y = y_label[i],
-                                .anchor = (behind ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT) | FR_ANCHOR_BOTTOM,
+                                .y = y_top,
+                                .anchor = (behind ? FR_ANCHOR_RIGHT : FR_ANCHOR_LEFT) | FR_ANCHOR_TOP,
                                 .arrow = true, .arrow_x = ex, .arrow_y = e->hcg, .color = col[i],
-                                .bold = true, .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_KEEP };
+                                .bold = true, .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_KEEP,
+                                .stack = TOP_STACK };
             fr_panel_add_text(p, &a);
         }
     }
@@ -379,8 +384,10 @@ static void elev_key(fr_panel *p, const elev *e, const fr_pitch_result *r)
         snprintf(full, sizeof full, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion   (degenerate: one repeated frequency, every point is a node of some mode)");
     else
         snprintf(full, sizeof full, "%s", "\xe2\x97\x8b node   \xc3\x97 centre of percussion (H ahead, J behind: H, J coincide with the nodes)");
-    text(p, full, brief, e->X0 + 0.01 * e->span, e->yhi - 0.01 * e->span,
-         FR_ANCHOR_LEFT | FR_ANCHOR_TOP, k_note, false, FR_PRIORITY_HIGH);
+    fr_panel_add_text(p, &(fr_annotation){ .text = full, .short_text = brief,
+                                           .x = e->X0 + 0.01 * e->span, .y = e->yhi - 0.01 * e->span,
+                                           .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_TOP, .color = k_note,
+                                           .priority = FR_PRIORITY_HIGH, .stack = TOP_STACK });
 }
 
 /* A dimension labelled "name = value unit" (short form "name=value unit": tighter, with
@@ -505,9 +512,9 @@ fr_status fp_build_elevation(const fr_figure_request *req, fr_chart **chart_out,
     elev_body(p, &e);
     elev_axis(p, &e);
     elev_spring_centre(p, &e);
+    elev_key(p, &e, &r); /* the top of the column elev_nodes continues */
     elev_nodes(p, &e, &r);
     elev_cg(p, &e);
-    elev_key(p, &e, &r);
     elev_dimensions(p, &e, &r);
     elev_data(data, &pp, &r, &g, e.style);
     return fr_fig_finish(c, data, chart_out, err);

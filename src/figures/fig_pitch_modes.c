@@ -10,21 +10,6 @@
 #include "fig_pitch.h"
 #include "flatride/multidof.h"
 
-static double scale_of(const fr_figure_request *req)
-{
-    return req->scale > 0 ? req->scale : 1.0;
-}
-
-/* The chart's text size factor for this image (its theme: the square root of the linear
- * size ratio, 0.5 to 1, times the scale). */
-static double key_text_factor(const fr_figure_request *req)
-{
-    double scale = scale_of(req);
-    double ratio = fmin(req->width_lpx / 1600.0, req->height_lpx / 1000.0);
-    double k = ratio >= 1 ? 1 : fmax(sqrt(ratio), 0.5);
-    return k * scale;
-}
-
 /* One colour per coordinate kind, the same for every vehicle and model (Okabe-Ito): body
  * bounce blue, pitch vermillion, roll bluish green; the wheels orange (front left, or the
  * half car's front), sky blue (front right), reddish purple (rear left, or the half car's
@@ -147,52 +132,36 @@ fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
                      fr_fmt_fixed(dm->freq_im_hz, 2, n2, sizeof n2), fr_fmt_fixed(dm->damping_ratio, 2, n3, sizeof n3));
         else
             snprintf(l2, sizeof l2, "%s", s2);
-        /* baselines of name, phase and frequency lines (data units above the bars) */
-        const double y_name = 1.2, y_phase = 1.12, y_freq = 1.035;
-        const float big = n > 4 ? 19 : 23, small = n > 4 ? 18 : 22;
-        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .short_text = s1, .x = k + 1, .y = y_name,
+        /* A column above the bar, set by the chart from its measured lines: the frequencies
+         * just above the bar, the phase over them, the name on top. */
+        const double y_above_bar = 1.035;
+        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .short_text = s2, .x = k + 1, .y = y_above_bar,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
-                                               .bold = true, .size_px = big,
-                                               .priority = FR_PRIORITY_HIGH, .placement = FR_PLACE_STILL,
-                                               .group = 1 });
+                                               .priority = FR_PRIORITY_HIGH,
+                                               .placement = FR_PLACE_STILL, .group = 3, .stack = k + 1 });
         if (l1b[0])
-            fr_panel_add_text(p, &(fr_annotation){ .text = l1b, .short_text = s1b, .x = k + 1, .y = y_phase,
+            fr_panel_add_text(p, &(fr_annotation){ .text = l1b, .short_text = s1b, .x = k + 1, .y = y_above_bar,
                                                    .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
-                                                   .size_px = small, .placement = FR_PLACE_STILL,
-                                                   .group = 2 });
-        fr_panel_add_text(p, &(fr_annotation){ .text = l2, .short_text = s2, .x = k + 1, .y = y_freq,
+                                                   .placement = FR_PLACE_STILL, .group = 2,
+                                                   .stack = k + 1 });
+        fr_panel_add_text(p, &(fr_annotation){ .text = l1, .short_text = s1, .x = k + 1, .y = y_above_bar,
                                                .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_BOTTOM,
-                                               .size_px = small, .priority = FR_PRIORITY_HIGH,
-                                               .placement = FR_PLACE_STILL, .group = 3 });
+                                               .bold = true, .priority = FR_PRIORITY_HIGH,
+                                               .placement = FR_PLACE_STILL, .group = 1,
+                                               .stack = k + 1 });
     }
-    /* colour key along the top, offset from the bars so that it does not read as a label */
-    const double y_key = 1.32;
-    /* What the frequency labels show, in their group: when they take their short forms (the
-     * undamped frequency alone) this says so too. */
-    fr_panel_add_text(p, &(fr_annotation){ .text = "labels: undamped | damped Im(\xce\xbb)/2\xcf\x80, damping ratio \xce\xb6",
-                                           .short_text = "labels: undamped frequency",
-                                           .x = n + 0.5, .y = y_key,
-                                           .anchor = FR_ANCHOR_RIGHT | FR_ANCHOR_MIDDLE,
-                                           .color = { 70, 70, 70, 255 }, .priority = FR_PRIORITY_LOW,
-                                           .placement = FR_PLACE_STILL, .group = 3 });
-    fr_panel_add_text(p, &(fr_annotation){ .text = "coordinate colours:", .x = 0.5, .y = y_key,
-                                           .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
-                                           .color = { 70, 70, 70, 255 }, .priority = FR_PRIORITY_LOW });
-    /* items follow each other by their estimated width (bold 18 px text, about 0.62 em per
-     * character, over a plot about 0.86 of the image wide) */
-    const double char_units = 0.62 * 18 * key_text_factor(req) * (n + 0.2) / (0.86 * req->width_lpx * scale_of(req));
-    double kx = 0.5 + 21 * char_units; /* after "coordinate colours:" */
+    /* The colour key along the top; what the frequency labels show at its end, in their group:
+     * when they take their short forms (the undamped frequency alone) this says so too. */
+    fr_panel_add_key(p, &(fr_key_entry){ .text = "coordinate colours:", .part = FR_KEY_CAPTION });
     for (int j = 0; j < n; j++) {
-        char item[48], brief[48];
         const char *name = s.dof_name[j];
-        snprintf(item, sizeof item, "\xe2\x96\xa0 %s", name);
-        snprintf(brief, sizeof brief, "\xe2\x96\xa0 %s", strncmp(name, "wheel ", 6) == 0 ? name + 6 : name);
-        fr_panel_add_text(p, &(fr_annotation){ .text = item, .short_text = brief, .x = kx, .y = y_key,
-                                               .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_MIDDLE,
-                                               .color = dof_col[j], .bold = true,
-                                               .placement = FR_PLACE_STILL, .group = 4 });
-        kx += (2.0 + (double)strlen(name) + 1.5) * char_units;
+        fr_panel_add_key(p, &(fr_key_entry){ .text = name,
+                                             .short_text = strncmp(name, "wheel ", 6) == 0 ? name + 6 : NULL,
+                                             .color = dof_col[j] });
     }
+    fr_panel_add_key(p, &(fr_key_entry){ .text = "labels: undamped | damped Im(\xce\xbb)/2\xcf\x80, damping ratio \xce\xb6",
+                                         .short_text = "labels: undamped frequency",
+                                         .part = FR_KEY_NOTE, .group = 3 });
 
     /* data */
     fr_dataset_add_note(data, "model", full ? "full car, 7 DOF" : "half car, 4 DOF (no roll data)");
