@@ -12,3 +12,4 @@ flatride_test(test_chart_demo SOURCES test_demo.c LIBS fr_chart_testutil fr_figu
 flatride_test(test_chart_robust SOURCES test_robust.c LIBS fr_chart_testutil fr_chart)
 flatride_test(test_chart_compose SOURCES test_compose.c LIBS fr_chart)
 flatride_test(test_chart_place SOURCES test_place.c LIBS fr_chart_testutil fr_chart)
+flatride_test(test_chart_key_stack SOURCES test_key_stack.c LIBS fr_chart_testutil fr_chart)

@@ -8,3 +8,5 @@ flatride_test(test_figures_catalogue_spell SOURCES test_catalogue_spell.c LIBS f
 flatride_test(test_figures_exports SOURCES test_fig_exports.c LIBS fr_figures)
 flatride_test(test_figures_degenerate SOURCES test_fig_degenerate.c LIBS fr_chart_testutil fr_pipeline fr_figures fr_chart fr_render)
 flatride_test(test_figures_vehicle_round_trip SOURCES test_vehicle_round_trip.c LIBS fr_figures)
+flatride_test(test_figures_key SOURCES test_fig_key.c LIBS fr_chart_testutil fr_figures fr_chart)
+add_test(NAME figures_builder_signatures COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/builder_signatures.sh ${CMAKE_SOURCE_DIR})
