@@ -278,7 +278,6 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
                    false);
     fr_drawlist_clip(ctx->dl, pl->plot);
     series_emit(ctx, pl, LAYER_LABELS); /* labels (with the dimension labels of layer 1) submitted */
-    key_submit(ctx, pl);
     legend_prepare(ctx, pl);
     place_run(ctx, pl);
     if (pl->legend_outside)

@@ -198,6 +198,8 @@ void series_emit(emit_ctx *ctx, panel_layout *pl, series_layer layer)
             break;
         }
     }
+    if (layer == LAYER_LABELS)
+        key_submit(ctx, pl); /* the colour key's parts, laid out together */
     if (s.failed || out.failed)
         ctx_fail(ctx, FR_ERR_NOMEM, "out of memory drawing the chart");
     scratch_free(&s);
