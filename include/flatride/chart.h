@@ -332,7 +332,8 @@ typedef struct fr_key_entry {
  * what a figure draws in colours of its own (bars, shapes): caption, entries and note in the
  * order added, measured with the fonts at the theme's annotation size and set a space apart.
  * The entries take their short forms together when the full row does not fit the plot's
- * width and wrap onto further rows when the short one does not either; they are placed
+ * width; when the short one does not either, the caption is left out, then the entries wrap
+ * onto further rows; they are placed
  * first (the plot's labels keep clear of them) and never left out. */
 fr_status fr_panel_add_key(fr_panel *panel, const fr_key_entry *entry);
 

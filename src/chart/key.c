@@ -118,6 +118,14 @@ void key_submit(emit_ctx *ctx, panel_layout *pl)
     const double sep = size;
     const double left = pl->plot.x0 + th->gap_px, right = pl->plot.x1 - th->gap_px;
     bool brief = row_width(ctx, p, idx, n, size, false, sep) > right - left;
+    if (brief && row_width(ctx, p, idx, n, size, true, sep) > right - left) {
+        /* the caption goes before the entries take a second row (rows cost the plot room) */
+        size_t kept = 0;
+        for (size_t k = 0; k < n; k++)
+            if (part_of(&p->items[idx[k]]) != FR_KEY_CAPTION)
+                idx[kept++] = idx[k];
+        n = kept;
+    }
     fr_text_metrics hm = ctx_measure(ctx, FR_FONT_BOLD, size, "Hg");
     const double row_h = hm.ascent_px + hm.descent_px + th->gap_px * 0.5;
     double x = left, y = pl->plot.y0 + th->gap_px * 0.6;

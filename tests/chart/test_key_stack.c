@@ -90,7 +90,8 @@ static void key_row_em_apart(void **state)
     fr_fontset_destroy(fs);
 }
 
-/* Too narrow for the full row: all short forms; narrower still: more rows, none left out. */
+/* Too narrow for the full row: all short forms; narrower still: the caption goes, then the
+ * entries take more rows, none left out. */
 static void key_shortens_then_wraps(void **state)
 {
     (void)state;
@@ -102,7 +103,8 @@ static void key_shortens_then_wraps(void **state)
         add_key(p);
         fr_drawlist *dl = test_emit(c, fs);
         fr_rect_px b = {0}, first = {0};
-        assert_true(box_of(fs, dl, "colours:", &first, NULL));
+        assert_true(box_of(fs, dl, "\xe2\x96\xa0 bounce", &first, NULL));
+        assert_int_equal(box_of(fs, dl, "colours:", &b, NULL), w == 0);
         size_t rows = 1;
         float last_y = first.y0;
         for (size_t i = 0; i < N_NAMES; i++) {
