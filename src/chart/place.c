@@ -130,6 +130,17 @@ static size_t conflicts(const panel_layout *pl, fr_rect_px b, bool count_all)
     return n;
 }
 
+/* The rows of a stack set before a member (place_run): their boxes and their arrows and
+ * leaders, which the member's text and its own arrow may not cross. */
+enum { GUARD_MAX = 16 };
+typedef struct stack_guard {
+    fr_rect_px box[GUARD_MAX];
+    double seg[GUARD_MAX][4]; /* x0, y0, x1, y1 */
+    size_t n_box, n_seg;
+} stack_guard;
+
+static bool stack_crossing(const emit_ctx *ctx, const label_req *q, fr_rect_px b);
+
 /* Line ink a label may have across its box, as a fraction of the box's width, in the first
  * pass: about one upright crossing of a short label, or a curve clipping a corner. A label
  * with more reads as lying on the line; it tries its short form and a smaller size first. */
@@ -146,7 +157,7 @@ static int best_spot(emit_ctx *ctx, const panel_layout *pl, const label_req *q, 
     int pick = -1;
     for (size_t i = 0; i < q->n_spots; i++) {
         fr_rect_px b = box_at(&m, &q->spot[i]);
-        if (conflicts(pl, b, false))
+        if (conflicts(pl, b, false) || stack_crossing(ctx, q, b))
             continue;
         double under = data_under(pl, b, grow);
         if (clear && under > CLEAR_CROSSING * (b.x1 - b.x0))
@@ -208,6 +219,42 @@ static bool leader_start(const emit_ctx *ctx, const label_req *q, fr_rect_px box
     *sx = fmin(fmax(q->tip_x, box.x0 - g), box.x1 + g);
     *sy = fmin(fmax(q->tip_y, box.y0 - g), box.y1 + g);
     return *sx != q->tip_x || *sy != q->tip_y;
+}
+
+static bool segment_hits(fr_rect_px b, const double s[4])
+{
+    clip_rect r = {b.x0, b.y0, b.x1, b.y1};
+    double x0 = s[0], y0 = s[1], x1 = s[2], y1 = s[3], t0, t1;
+    return clip_segment(&r, &x0, &y0, &x1, &y1, &t0, &t1);
+}
+
+/* Where a label's arrow or leader runs from box b to its tip; false when it has none. */
+static bool pointer_of(const emit_ctx *ctx, const label_req *q, fr_rect_px b, double s[4])
+{
+    if (!q->arrow || !(q->leader ? leader_start(ctx, q, b, &s[0], &s[1])
+                                 : arrow_start(ctx, q, b, &s[0], &s[1])))
+        return false;
+    s[2] = q->tip_x;
+    s[3] = q->tip_y;
+    return true;
+}
+
+/* Would text at box b lie across an arrow or leader of its stack's rows set before it, or its
+ * own arrow or leader run across their text? */
+static bool stack_crossing(const emit_ctx *ctx, const label_req *q, fr_rect_px b)
+{
+    const stack_guard *g = q->guard;
+    if (!g)
+        return false;
+    for (size_t k = 0; k < g->n_seg; k++)
+        if (segment_hits(b, g->seg[k]))
+            return true;
+    double s[4];
+    if (pointer_of(ctx, q, b, s))
+        for (size_t k = 0; k < g->n_box; k++)
+            if (segment_hits(g->box[k], s))
+                return true;
+    return false;
 }
 
 static void draw_leader(emit_ctx *ctx, panel_layout *pl, const label_req *q, double sx, double sy)
@@ -339,8 +386,8 @@ static bool is_forced(const int *forced, size_t n_forced, int g)
 }
 
 /* A stack is placed as one: at the priority of its most important member, where its first
- * member comes in order; within it in the order added, except that members with a leader
- * come last, nearest what they lead to (their leaders then cross no other row). */
+ * member comes in order; within it in the order added, except that members with an arrow or
+ * a leader come last, nearest what they point at (so that it crosses fewer rows). */
 static void stack_sort_keys(panel_layout *pl)
 {
     for (size_t i = 0; i < pl->n_reqs; i++) {
@@ -350,12 +397,12 @@ static void stack_sort_keys(panel_layout *pl)
         if (!q->stack)
             continue;
         size_t first = q->order, ahead = 0, count = 0;
-        bool led = q->arrow && q->leader;
+        bool led = q->arrow;
         for (size_t j = 0; j < pl->n_reqs; j++) {
             const label_req *o = &pl->reqs[j];
             if (o->stack != q->stack)
                 continue;
-            bool o_led = o->arrow && o->leader;
+            bool o_led = o->arrow;
             count++;
             ahead += (o_led < led) || (o_led == led && o->order < q->order);
             if (o->order < first)
@@ -430,6 +477,21 @@ static size_t stack_yield(const panel_layout *pl, const placed *d, bool *yield)
     return count;
 }
 
+/* The rows of request i's stack shown before it, with their arrows and leaders. */
+static void stack_guard_of(const emit_ctx *ctx, const panel_layout *pl, const placed *d,
+                           size_t i, stack_guard *g)
+{
+    g->n_box = g->n_seg = 0;
+    for (size_t j = 0; j < i; j++) {
+        if (pl->reqs[j].stack != pl->reqs[i].stack || !d[j].shown)
+            continue;
+        if (g->n_box < GUARD_MAX)
+            g->box[g->n_box++] = d[j].box;
+        if (g->n_seg < GUARD_MAX && pointer_of(ctx, &pl->reqs[j], d[j].box, g->seg[g->n_seg]))
+            g->n_seg++;
+    }
+}
+
 void place_run(emit_ctx *ctx, panel_layout *pl)
 {
     size_t n = pl->n_reqs, taken0 = pl->taken.n, obstacles0 = pl->n_obstacles, n_forced = 0;
@@ -459,10 +521,13 @@ void place_run(emit_ctx *ctx, panel_layout *pl)
                 continue;
             }
             label_req stacked;
+            stack_guard guard;
             int last = q->stack ? stack_last_shown(pl, d, i) : -1;
             if (last >= 0) {
                 stacked = *q;
                 restack(ctx, &stacked, d[last].box, stack_up(pl, i));
+                stack_guard_of(ctx, pl, d, i, &guard);
+                stacked.guard = &guard;
                 q = &stacked;
             }
             d[i] = decide(ctx, pl, q, q->group != 0 && is_forced(forced, n_forced, q->group));

@@ -38,6 +38,7 @@ typedef struct label_req {
     float line_h_px;         /* a line of the text: the spots around a stacked position */
     int sort_priority;       /* place_run: the priority, or its stack's highest */
     double sort_key;         /* place_run: the order, or its place in its stack's */
+    const struct stack_guard *guard; /* place_run: its stack's rows already set (or NULL) */
 } label_req;
 
 /* A growing array of pixel rectangles. */

@@ -220,6 +220,41 @@ static void leader_dotted_to_tip(void **state)
     fr_fontset_destroy(fs);
 }
 
+/* A row of a stack does not lie across the leader of a row above it: a long text that would
+ * takes its short form, clear of the leader. */
+static void stack_row_clear_of_leader(void **state)
+{
+    (void)state;
+    fr_fontset *fs = test_fonts();
+    fr_panel *p;
+    fr_chart *c = chart_of(800, 500, &p);
+    fr_panel_add_text(p, &(fr_annotation){.text = "key line", .x = 0.02, .y = 0.97,
+                                          .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_TOP,
+                                          .stack = 2});
+    fr_panel_add_text(p, &(fr_annotation){.text = "node here", .x = 0.5, .y = 0.97,
+                                          .anchor = FR_ANCHOR_CENTER | FR_ANCHOR_TOP,
+                                          .arrow = true, .leader = true, .arrow_x = 0.5,
+                                          .arrow_y = 0.1, .placement = FR_PLACE_KEEP,
+                                          .stack = 2});
+    const char *full = "a far point named at length, across the middle of the plot";
+    fr_panel_add_text(p, &(fr_annotation){.text = full, .short_text = "far point",
+                                          .x = 0.02, .y = 0.97,
+                                          .anchor = FR_ANCHOR_LEFT | FR_ANCHOR_TOP,
+                                          .arrow = true, .arrow_x = 0.01, .arrow_y = 0.1,
+                                          .placement = FR_PLACE_KEEP, .stack = 2});
+    fr_drawlist *dl = test_emit(c, fs);
+    fr_rect_px node = {0}, far = {0};
+    assert_true(box_of(fs, dl, "node here", &node, NULL));
+    assert_false(box_of(fs, dl, full, &far, NULL));
+    assert_true(box_of(fs, dl, "far point", &far, NULL));
+    assert_true(far.y0 >= node.y1);                           /* the row below */
+    assert_true(far.x1 < 0.5f * (node.x0 + node.x1));         /* left of the leader */
+    assert_clean(fs, dl);
+    fr_drawlist_destroy(dl);
+    fr_chart_destroy(c);
+    fr_fontset_destroy(fs);
+}
+
 /* A key entry without text is an error of the chart, as for annotations. */
 static void key_usage(void **state)
 {
@@ -239,7 +274,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(key_row_em_apart),       cmocka_unit_test(key_shortens_then_wraps),
         cmocka_unit_test(stack_column_upwards),   cmocka_unit_test(stack_member_gives_way),
-        cmocka_unit_test(leader_dotted_to_tip),   cmocka_unit_test(key_usage),
+        cmocka_unit_test(leader_dotted_to_tip),   cmocka_unit_test(stack_row_clear_of_leader),
+        cmocka_unit_test(key_usage),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
