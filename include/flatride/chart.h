@@ -297,10 +297,13 @@ typedef struct fr_annotation {
     int group;                  /* fr_label_opts.group */
     int stack;                  /* non-zero: a column of text with the other annotations of
                                    this stack in the panel, set by the chart in the order
-                                   added, each one line beyond the last one shown (measured):
-                                   above it when the first is anchored at its bottom, below
-                                   it otherwise. The first is placed at (x, y); the others keep
-                                   their x and horizontal anchor, their y is the stack's */
+                                   added (those with an arrow last), each one line beyond the
+                                   last one shown (measured): above it when the first added is
+                                   anchored at its bottom, below it otherwise. The first is
+                                   placed at (x, y); the others keep their x and horizontal
+                                   anchor, their y is the stack's. No row lies across an arrow
+                                   of a row before it, nor its arrow across their text; a
+                                   member left out lets a less important one below give way */
     bool leader;                /* with arrow: a dotted line (no head) from the nearest point
                                    of the text's box to the tip, a leader to what it names */
 } fr_annotation;

@@ -397,14 +397,14 @@ static void stack_sort_keys(panel_layout *pl)
         if (!q->stack)
             continue;
         size_t first = q->order, ahead = 0, count = 0;
-        bool led = q->arrow;
+        bool points = q->arrow;
         for (size_t j = 0; j < pl->n_reqs; j++) {
             const label_req *o = &pl->reqs[j];
             if (o->stack != q->stack)
                 continue;
-            bool o_led = o->arrow;
+            bool o_points = o->arrow;
             count++;
-            ahead += (o_led < led) || (o_led == led && o->order < q->order);
+            ahead += (o_points < points) || (o_points == points && o->order < q->order);
             if (o->order < first)
                 first = o->order;
             if (o->priority > q->sort_priority)
