@@ -2,8 +2,8 @@
 /* The colour key of `modes` is the chart's (fr_panel_add_key): at every size from 640 x 400 to
  * 1920 x 1080 every coordinate has its entry, each entry stands at least half an em clear of
  * its neighbours in its row ("■ bounce■ pitch" ran together at 800 x 500 when the figure
- * spaced them by an estimate per character, and at 640 x 400 all were left out), and none
- * touches another text. Display lists only. */
+ * spaced them by an estimate per character, and at 640 x 400 all were left out), none touches
+ * another text, and every mode keeps its name above its bar. Display lists only. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -62,16 +62,24 @@ static void check_modes(const fr_fontset *fs, const char *vehicle, int w, int h)
     size_t dof = dof_of(fr_chart_title(c));
     fr_drawlist *dl = test_emit(c, fs);
     key_box keys[16];
-    size_t n = 0;
+    size_t n = 0, names = 0;
     for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
         fr_draw_cmd cmd = fr_drawlist_get(dl, i);
-        if (cmd.kind != FR_DRAW_TEXT || strncmp(cmd.text, "\xe2\x96\xa0 ", 4) != 0)
+        if (cmd.kind != FR_DRAW_TEXT)
+            continue;
+        bool key = strncmp(cmd.text, "\xe2\x96\xa0 ", 4) == 0;
+        /* a mode's name: bold in the plot, not a key entry */
+        names += !key && cmd.text_style.font == FR_FONT_BOLD && cmd.clipped;
+        if (!key)
             continue;
         assert_true(n < sizeof keys / sizeof keys[0]);
         keys[n++] = (key_box){test_text_box(fs, &cmd), cmd.text_style.size_px, cmd.text};
     }
     if (n != dof)
         fail_msg("modes -v %s %dx%d: %zu key entries for %zu coordinates", vehicle, w, h, n, dof);
+    /* the key takes no room the names need: every mode keeps its name above its bar */
+    if (names != dof)
+        fail_msg("modes -v %s %dx%d: %zu mode names for %zu modes", vehicle, w, h, names, dof);
     qsort(keys, n, sizeof *keys, by_row_then_x);
     for (size_t k = 1; k < n; k++) {
         if (fabsf(keys[k].r.y0 - keys[k - 1].r.y0) > 1)
