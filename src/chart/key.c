@@ -15,15 +15,14 @@ static char *part_text(fr_key_part part, const char *text, fr_status *st)
 {
     if (!text || !*text)
         return NULL;
-    if (part != FR_KEY_ENTRY)
-        return chart_dup_str(text);
     size_t n = strlen(text) + sizeof "\xe2\x96\xa0 ";
-    char *s = malloc(n);
+    char *s = part == FR_KEY_ENTRY ? malloc(n) : chart_dup_str(text);
     if (!s) {
         *st = FR_ERR_NOMEM;
         return NULL;
     }
-    snprintf(s, n, "\xe2\x96\xa0 %s", text);
+    if (part == FR_KEY_ENTRY)
+        snprintf(s, n, "\xe2\x96\xa0 %s", text);
     return s;
 }
 
