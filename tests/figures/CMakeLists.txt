@@ -14,3 +14,5 @@ flatride_test(test_figures_defaults SOURCES test_fig_defaults.c LIBS fr_figures)
 flatride_test(test_figures_units SOURCES test_fig_units.c LIBS fr_chart_testutil fr_pipeline fr_figures fr_chart fr_render)
 # Display units live in the display-units layer only (a grep over src/).
 add_test(NAME unit_strings_home COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit_strings_home.sh ${CMAKE_SOURCE_DIR})
+flatride_test(test_figures_key SOURCES test_fig_key.c LIBS fr_chart_testutil fr_figures fr_chart)
+add_test(NAME figures_builder_signatures COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/builder_signatures.sh ${CMAKE_SOURCE_DIR})
