@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "fig_common.h"
+#include "flatride/quantity.h"
 
 #include <stdio.h>
 
@@ -49,7 +50,8 @@ const char *fr_fig_at_speed(const char *what, size_t k, double speed_m_per_s, ch
                             size_t buf_size)
 {
     char v[32];
-    snprintf(buf, buf_size, "%s; speeds entry %zu = %s m/s", what, k + 1,
-             fr_fmt_sig(speed_m_per_s, 4, v, sizeof v));
+    /* a data export's description: SI, in the speed quantity's own unit */
+    snprintf(buf, buf_size, "%s; speeds entry %zu = %s %s", what, k + 1,
+             fr_fmt_sig(speed_m_per_s, 4, v, sizeof v), FR_Q_speed_m_per_s.si_unit);
     return buf;
 }

@@ -10,6 +10,7 @@ src="$1/src"
 found=$(grep -rnE '%s (lb|kg|mm|ft|mph|km/h|m/s|N/mm|lb/in|in/s|cycle/m|cycle/ft)\b|%s in"|\{"(lb|kg|mm|in|ft|mph|km/h)",|"(imperial|SI) \(' \
     --include='*.c' --include='*.h' "$src" |
     grep -v "^$src/vehicle/display_units[a-z_]*\.c:\|^$src/vehicle/units\.c:" |
+    grep -v "^$src/cli/paper\.c:" | # a figure's physical size (--size 9x6cm), not a quantity
     grep -vE '^[^:]+:[0-9]+: *(/\*|\*)' | grep -v 'Olley: ')
 if [ -n "$found" ]; then
     echo "display units outside the display-units layer:" >&2
