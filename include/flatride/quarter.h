@@ -17,6 +17,7 @@
 
 #include "flatride/damping.h"
 #include "flatride/model_params.h"
+#include "flatride/quantity.h"
 #include "flatride/status.h"
 #include "flatride/title.h"
 #include "flatride/unit_constants.h" /* FR_G_M_PER_S2: W = m g */
@@ -87,7 +88,7 @@ fr_status fr_quarter_step_accel(const fr_quarter_car *q, double step_m, const do
 /* ---- design guidelines (course): pass/fail with the numbers ---- */
 typedef struct fr_guideline {
     const char *name;        /* "sprung frequency", ... */
-    const char *unit;        /* SI unit of value/low/high: "Hz" or "m" */
+    const fr_quantity *quantity; /* what value/low/high are (its SI unit, display kind) */
     double value, low, high; /* pass = low <= value <= high; high INFINITY: no upper limit */
     int pass;
     fr_title rule;           /* the rule as a reader checks it, its sources as references

@@ -227,7 +227,7 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
             fr_dataset_table_number_sig(data, t, gl[i].high, 6);
         else
             fr_dataset_table_text(data, t, "none");
-        fr_dataset_table_text(data, t, gl[i].unit);
+        fr_dataset_table_text(data, t, gl[i].quantity->si_unit);
         fr_dataset_table_text(data, t, gl[i].pass ? "pass" : "fail");
         char rule[512];
         fr_title_compose(&gl[i].rule, &(fr_title_options){.course_ref = !req->review}, rule,

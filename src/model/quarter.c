@@ -130,14 +130,15 @@ fr_status fr_quarter_guidelines(const fr_quarter_car *q, fr_guideline out[FR_QUA
     fr_status st = fr_quarter_frequencies(q, &f, err);
     if (st != FR_OK)
         return st;
-    out[0] = (fr_guideline){"sprung frequency", "Hz", f.sprung_eigen_hz, 1.0, 1.5, 0,
+    out[0] = (fr_guideline){"sprung frequency", &FR_Q_sprung_freq_eigen_hz, f.sprung_eigen_hz, 1.0, 1.5, 0,
                             {.text = "1.0 to 1.5 Hz"}};
-    out[1] = (fr_guideline){"wheel hop frequency", "Hz", f.hop_eigen_hz, 8.0, 15.0, 0,
+    out[1] = (fr_guideline){"wheel hop frequency", &FR_Q_hop_freq_exact_hz, f.hop_eigen_hz, 8.0, 15.0, 0,
                             {.text = "about 10 Hz, 8 to 15 Hz accepted"}};
     /* a minimum: the sources ask for at least about 5-6 in and name no maximum */
     static const fr_title thesis = {.text = ", the low-mass-vehicle thesis", .ref = "seed 004",
                                     .after = " around 5-6 in for highway cars"};
-    out[2] = (fr_guideline){"static deflection", "m", f.static_deflection_m, 5.0 * FR_IN_M,
+    out[2] = (fr_guideline){"static deflection", &FR_Q_static_deflection_m,
+                            f.static_deflection_m, 5.0 * FR_IN_M,
                             INFINITY, 0,
                             {.text = "at least 5 in: the ride chapter", .ref = "seed 001",
                              .after = " says it should exceed roughly 6 in", .then = &thesis}};

@@ -168,7 +168,8 @@ fr_status rp_worked_quarter(const fr_vehicle *v, bool course_ref, fr_mval *secti
     fr_guideline g[FR_QUARTER_GUIDELINE_COUNT];
     if (fr_quarter_guidelines(&q, g, NULL) == FR_OK) {
         for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
-            fr_unit_kind kind = strcmp(g[i].unit, "m") == 0 ? FR_KIND_LENGTH : FR_KIND_FREQUENCY;
+            /* the guideline says what its value is: a frequency or a length */
+            fr_unit_kind kind = (fr_unit_kind)fr_display_kind_of(g[i].quantity);
             char val[64], lo[64], hi[64];
             rp_fmt_si(v, kind, g[i].value, 3, val, sizeof val);
             rp_fmt_si(v, kind, g[i].low, 3, lo, sizeof lo);
