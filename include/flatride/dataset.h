@@ -104,6 +104,13 @@ fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const fr_quan
 fr_status fr_dataset_add_table(fr_dataset *ds, const char *name, const char *title,
                                size_t n_columns, const char *const *headers,
                                const char *const *units, size_t *table_index);
+/* Say what each column of table t is: quantities[c] (n_columns entries) describes column c, NULL
+ * for a text column or one whose rows carry their own unit. The report takes the column's
+ * display kind from it, not from the header and unit text; the exports keep writing the header
+ * and unit given above. A descriptor whose SI unit is not the column's unit ("" counts as "1")
+ * is refused (FR_ERR_USAGE), so that the export and the report cannot disagree. */
+fr_status fr_dataset_table_set_quantities(fr_dataset *ds, size_t t,
+                                          const fr_quantity *const *quantities);
 /* Append one cell to the table's current row (a new row starts after n_columns cells).
  * Numbers keep the exact value and a display text: `decimals` digits after the point. */
 fr_status fr_dataset_table_number(fr_dataset *ds, size_t table_index, double value, int decimals);
@@ -157,6 +164,8 @@ const char *fr_dataset_table_title(const fr_dataset *ds, size_t t);
 size_t fr_dataset_table_columns(const fr_dataset *ds, size_t t);
 const char *fr_dataset_table_header(const fr_dataset *ds, size_t t, size_t col);
 const char *fr_dataset_table_unit(const fr_dataset *ds, size_t t, size_t col); /* "" if none */
+/* The descriptor fr_dataset_table_set_quantities gave column col; NULL if none. */
+const fr_quantity *fr_dataset_table_quantity(const fr_dataset *ds, size_t t, size_t col);
 /* Rows, counting a partly filled last row (its missing cells are FR_CELL_EMPTY). */
 size_t fr_dataset_table_rows(const fr_dataset *ds, size_t t);
 fr_cell_view fr_dataset_table_cell(const fr_dataset *ds, size_t t, size_t row, size_t col);

@@ -420,6 +420,33 @@ FR_QUANTITY(lag, _s, FR_QK_TIME, 0,
 FR_QUANTITY(length, _m, FR_QK_LENGTH, FR_QF_BODY_SCALE,
             NULL, "length", "", "m",
             "length", "")
+FR_QUANTITY(lmv_mass_reduction, , FR_QK_NUMBER, FR_QF_UNLISTED,
+            "sprung mass reduction", "lmv mass reduction", "", "1",
+            "share of the sprung mass taken off (LMV retune table)", "")
+FR_QUANTITY(lmv_sprung_mass, _kg, FR_QK_MASS, FR_QF_UNLISTED,
+            "reduced sprung mass ms", "lmv sprung mass", "ms", "kg",
+            "sprung mass after the reduction (LMV retune table)", "")
+FR_QUANTITY(lmv_fixed_sprung_freq, _hz, FR_QK_FREQUENCY, FR_QF_UNLISTED,
+            "body frequency with ks kept", "lmv fixed sprung freq", "f1", "Hz",
+            "body frequency of the reduced mass on the original spring (LMV retune table)", "")
+FR_QUANTITY(lmv_retuned_spring_rate, _n_per_m, FR_QK_STIFFNESS, FR_QF_UNLISTED,
+            "retuned spring rate ks", "lmv retuned spring rate", "ks", "N/m",
+            "spring rate that keeps the body frequency (LMV retune table)", "")
+FR_QUANTITY(lmv_retuned_sprung_freq, _hz, FR_QK_FREQUENCY, FR_QF_UNLISTED,
+            "retuned body frequency", "lmv retuned sprung freq", "f1", "Hz",
+            "body frequency on the retuned spring (LMV retune table)", "")
+FR_QUANTITY(lmv_retuned_hop_freq, _hz, FR_QK_FREQUENCY, FR_QF_UNLISTED,
+            "retuned wheel-hop frequency", "lmv retuned hop freq", "f2", "Hz",
+            "wheel-hop frequency on the retuned spring (LMV retune table)", "")
+FR_QUANTITY(lmv_retuned_sprung_freq_2dof, _hz, FR_QK_FREQUENCY, FR_QF_UNLISTED,
+            "retuned body frequency (2-DOF eigenvalue)", "lmv retuned sprung freq 2dof", "f1", "Hz",
+            "lower 2-DOF eigenfrequency on the retuned spring (LMV retune table)", "")
+FR_QUANTITY(lmv_sprung_to_unsprung_ratio, , FR_QK_NUMBER, FR_QF_UNLISTED,
+            "sprung to unsprung mass ratio ms/mus", "lmv sprung to unsprung ratio", "", "1",
+            "ms/mus after the reduction (LMV retune table)", "")
+FR_QUANTITY(lmv_retuned_damping_ratio, , FR_QK_NUMBER, FR_QF_UNLISTED,
+            "retuned damping ratio", "lmv retuned damping ratio", "", "1",
+            "damping ratio with the damper kept on the retuned spring (LMV retune table)", "")
 FR_QUANTITY(mass_ratio, , FR_QK_NUMBER, 0,
             "mass ratio \xce\xbc = mus/ms", "mass ratio", "", "1",
             "mass ratio \xce\xbc = mus/ms", "")
@@ -441,6 +468,21 @@ FR_QUANTITY(node_pitch_approx, _m, FR_QK_LENGTH, FR_QF_BODY_SCALE,
 FR_QUANTITY(node_pitch, _m, FR_QK_LENGTH, FR_QF_BODY_SCALE,
             "pitch node (+ ahead of the c.g.)", "node pitch", "", "m",
             "+ ahead of the c.g.", "")
+FR_QUANTITY(olley_input_freq_ratio, , FR_QK_NUMBER, FR_QF_UNLISTED,
+            "front to rear frequency ratio ff/fr", "olley input freq ratio", "ff/fr", "1",
+            "ff/fr of a row of the flat-ride bump table", "")
+FR_QUANTITY(olley_input_rms_theta_damped, _rad, FR_QK_ANGLE, FR_QF_UNLISTED,
+            "RMS pitch, spring and damper", "olley input rms theta damped", "", "rad",
+            "RMS pitch over the bump through spring and damper (flat-ride bump table)", "")
+FR_QUANTITY(olley_input_rms_theta_spring, _rad, FR_QK_ANGLE, FR_QF_UNLISTED,
+            "RMS pitch, spring only", "olley input rms theta spring", "", "rad",
+            "RMS pitch over the bump through the spring only (flat-ride bump table)", "")
+FR_QUANTITY(olley_input_peak_theta_damped, _rad, FR_QK_ANGLE, FR_QF_UNLISTED,
+            "peak pitch, spring and damper", "olley input peak theta damped", "", "rad",
+            "largest |pitch| over the bump through spring and damper (flat-ride bump table)", "")
+FR_QUANTITY(olley_input_peak_theta_spring, _rad, FR_QK_ANGLE, FR_QF_UNLISTED,
+            "peak pitch, spring only", "olley input peak theta spring", "", "rad",
+            "largest |pitch| over the bump through the spring only (flat-ride bump table)", "")
 FR_QUANTITY(optimum_ratio_100mph, , FR_QK_NUMBER, 0,
             NULL, "optimum ratio 100mph", "", "1",
             "optimum ratio 100mph", "")
@@ -738,6 +780,15 @@ FR_QUANTITY(sprung_weight, _n, FR_QK_WEIGHT, 0,
 FR_QUANTITY(static_deflection, _m, FR_QK_LENGTH, 0,
             "static deflection Ws/k", "static deflection", "", "m",
             "static deflection Ws/k", "")
+FR_QUANTITY(step_peak_time_quarter, _s, FR_QK_TIME, FR_QF_UNLISTED,
+            "quarter car: time of the step-response peak", "step peak time quarter", "", "s",
+            "time of a step-response peak of the quarter car (peak-times table)", "")
+FR_QUANTITY(step_peak_time_half_front, _s, FR_QK_TIME, FR_QF_UNLISTED,
+            "half car, c.g. or front: time of the step-response peak", "step peak time half front", "", "s",
+            "time of a step-response peak of the half car at the c.g. or the front wheel (peak-times table)", "")
+FR_QUANTITY(step_peak_time_half_rear, _s, FR_QK_TIME, FR_QF_UNLISTED,
+            "half car rear: time of the step-response peak", "step peak time half rear", "", "s",
+            "time of a step-response peak of the half car at the rear wheel (peak-times table)", "")
 FR_QUANTITY(step_height, _m, FR_QK_LENGTH, 0,
             "step height", "step height", "", "m",
             "step height", "")

@@ -58,6 +58,7 @@ static void free_table(fr_ds_table *t)
     }
     free(t->headers);
     free(t->units);
+    free(t->quantities);
     for (size_t i = 0; i < t->n_cells; i++)
         free(t->cells[i].text);
     free(t->cells);
@@ -282,7 +283,8 @@ fr_status fr_dataset_add_table(fr_dataset *ds, const char *name, const char *tit
     t->title = fr_str_dup(title);
     t->headers = calloc(n_columns, sizeof *t->headers);
     t->units = calloc(n_columns, sizeof *t->units);
-    bool ok = t->name && t->title && t->headers && t->units;
+    t->quantities = calloc(n_columns, sizeof *t->quantities);
+    bool ok = t->name && t->title && t->headers && t->units && t->quantities;
     if (ok) {
         t->n_columns = n_columns;
         for (size_t c = 0; c < n_columns; c++) {
@@ -514,6 +516,31 @@ const char *fr_dataset_table_header(const fr_dataset *ds, size_t t, size_t col)
     if (t >= ds->n_tables || col >= ds->tables[t].n_columns)
         return "";
     return ds->tables[t].headers[col];
+}
+
+fr_status fr_dataset_table_set_quantities(fr_dataset *ds, size_t t,
+                                          const fr_quantity *const *quantities)
+{
+    if (!ds || !quantities || t >= ds->n_tables)
+        return FR_ERR_USAGE;
+    fr_ds_table *tab = &ds->tables[t];
+    /* check every column first, so that a refused call leaves the table as it was */
+    for (size_t c = 0; c < tab->n_columns; c++) {
+        const fr_quantity *q = quantities[c];
+        if (q && strcmp(q->si_unit, tab->units[c][0] ? tab->units[c] : "1") != 0)
+            return fail(ds, FR_ERR_USAGE, "table '%s' column '%s': unit '%s' is not %s's '%s'",
+                        tab->name, tab->headers[c], tab->units[c], q->id, q->si_unit);
+    }
+    for (size_t c = 0; c < tab->n_columns; c++)
+        tab->quantities[c] = quantities[c];
+    return FR_OK;
+}
+
+const fr_quantity *fr_dataset_table_quantity(const fr_dataset *ds, size_t t, size_t col)
+{
+    if (t >= ds->n_tables || col >= ds->tables[t].n_columns)
+        return NULL;
+    return ds->tables[t].quantities[col];
 }
 
 const char *fr_dataset_table_unit(const fr_dataset *ds, size_t t, size_t col)

@@ -33,6 +33,7 @@ typedef struct fr_ds_table {
     char *name, *title;
     size_t n_columns;
     char **headers, **units;
+    const fr_quantity **quantities; /* per column; NULL: text, or rows carry their unit */
     fr_ds_cell *cells; /* row-major */
     size_t n_cells, cap_cells;
 } fr_ds_table;

@@ -29,6 +29,11 @@ fr_status fp_olley_input_table(fr_dataset *data, const fr_pitch_plane *pp,
     fr_dataset_add_table(data, "olley_input",
                          "Flat ride: bump through spring and damper beside spring only", 5, hdr,
                          un, &t);
+    static const fr_quantity *const cols[5] = {
+        &FR_Q_olley_input_freq_ratio, &FR_Q_olley_input_rms_theta_damped_rad,
+        &FR_Q_olley_input_rms_theta_spring_rad, &FR_Q_olley_input_peak_theta_damped_rad,
+        &FR_Q_olley_input_peak_theta_spring_rad};
+    fr_dataset_table_set_quantities(data, t, cols);
     for (size_t i = 0; i <= nr; i++) {
         const double ratio = i < nr ? ratios[i] : own;
         if (!(ratio > 0) || !isfinite(ratio))

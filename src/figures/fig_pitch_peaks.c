@@ -80,6 +80,10 @@ void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_res
     fr_dataset_add_table(data, "step_peak_times",
                          "Time of each step-response peak (from the front wheel's input)", 4,
                          hdr, un, &t);
+    static const fr_quantity *const cols[4] = {NULL, &FR_Q_step_peak_time_quarter_s,
+                                               &FR_Q_step_peak_time_half_front_s,
+                                               &FR_Q_step_peak_time_half_rear_s};
+    fr_dataset_table_set_quantities(data, t, cols);
 #define H(x) (rh ? (x) : NAN)
     times_row(data, t, "body displacement max", pq.sprung_max_s, H(ph.sprung_max_s), NAN);
     times_row(data, t, "body acceleration max", pq.accel_max_s, H(ph.accel_max_s), NAN);

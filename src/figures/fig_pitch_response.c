@@ -557,7 +557,14 @@ fr_status fp_build_lmv(const fr_figure_request *req, fr_chart **chart_out,
                                         "ms/mus", "damping ratio" };
     static const char *const un[9] = { "1", "kg", "Hz", "N/m", "Hz", "Hz", "Hz", "1", "1" };
     size_t t = 0;
+    static const fr_quantity *const cols[9] = {
+        &FR_Q_lmv_mass_reduction,         &FR_Q_lmv_sprung_mass_kg,
+        &FR_Q_lmv_fixed_sprung_freq_hz,   &FR_Q_lmv_retuned_spring_rate_n_per_m,
+        &FR_Q_lmv_retuned_sprung_freq_hz, &FR_Q_lmv_retuned_hop_freq_hz,
+        &FR_Q_lmv_retuned_sprung_freq_2dof_hz, &FR_Q_lmv_sprung_to_unsprung_ratio,
+        &FR_Q_lmv_retuned_damping_ratio};
     fr_dataset_add_table(data, "lmv_retune", "Stiffness retune for mass reduction", 9, hdr, un, &t);
+    fr_dataset_table_set_quantities(data, t, cols);
     for (int i = 0; i < 6; i++) {
         fr_dataset_table_number(data, t, rows[i].reduction, 2);
         fr_dataset_table_number(data, t, rows[i].sprung_mass_kg, 1);

@@ -141,8 +141,12 @@ static fr_mval *table_of(rp_build *b, const fr_dataset *ds, size_t t)
         nc = 64;
     double row_len_max = 0; /* the largest length in a table whose rows carry units */
     for (size_t c = 0; c < nc; c++) {
-        col_kind[c] = fr_display_kind_of_quantity(fr_dataset_table_unit(ds, t, c),
-                                                  fr_dataset_table_header(ds, t, c));
+        /* a column the figure described: its descriptor says what it is; the others still
+         * go by their unit and header text */
+        const fr_quantity *cq = fr_dataset_table_quantity(ds, t, c);
+        col_kind[c] = cq ? fr_display_kind_of(cq)
+                         : fr_display_kind_of_quantity(fr_dataset_table_unit(ds, t, c),
+                                                       fr_dataset_table_header(ds, t, c));
         double len_max = 0;
         for (size_t r = 0; r < nr; r++) {
             fr_cell_view cv = fr_dataset_table_cell(ds, t, r, c);

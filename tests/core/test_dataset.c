@@ -254,12 +254,38 @@ static void test_accessors_and_errors(void **state)
     fr_dataset_destroy(NULL);
 }
 
+/* A table column carries the descriptor it was given; one whose SI unit is not the column's unit
+ * is refused and leaves the columns as they were. */
+static void test_table_column_quantities(void **state)
+{
+    (void)state;
+    fr_dataset *ds = fr_dataset_create("freq", "course");
+    const char *headers[] = {"mode", "frequency", "ratio"};
+    const char *units[] = {"", "Hz", ""};
+    size_t t = 99;
+    assert_int_equal(fr_dataset_add_table(ds, "modes", "Modes", 3, headers, units, &t), FR_OK);
+    assert_null(fr_dataset_table_quantity(ds, t, 1)); /* none until said */
+    const fr_quantity *wrong[] = {NULL, &FR_Q_l_min_m, NULL};
+    assert_int_equal(fr_dataset_table_set_quantities(ds, t, wrong), FR_ERR_USAGE);
+    assert_null(fr_dataset_table_quantity(ds, t, 1));
+    const fr_quantity *cols[] = {NULL, &FR_Q_natural_freq_hz, &FR_Q_road_gain};
+    assert_int_equal(fr_dataset_table_set_quantities(ds, t, cols), FR_OK);
+    assert_null(fr_dataset_table_quantity(ds, t, 0));
+    assert_ptr_equal(fr_dataset_table_quantity(ds, t, 1), &FR_Q_natural_freq_hz);
+    assert_ptr_equal(fr_dataset_table_quantity(ds, t, 2), &FR_Q_road_gain);
+    assert_null(fr_dataset_table_quantity(ds, t, 3));
+    assert_null(fr_dataset_table_quantity(ds, 5, 0));
+    assert_int_equal(fr_dataset_table_set_quantities(ds, 5, cols), FR_ERR_USAGE);
+    fr_dataset_destroy(ds);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_json_round_trip),
         cmocka_unit_test(test_csv_shapes),
         cmocka_unit_test(test_accessors_and_errors),
+        cmocka_unit_test(test_table_column_quantities),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
