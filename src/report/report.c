@@ -242,8 +242,7 @@ static void reader_section(fr_mval *sec, bool review)
             const fr_mval *keys = fr_mval_get(it, "key_numbers");
             fr_mval *kept = fr_mval_list();
             for (size_t j = 0; j < fr_mval_length(keys); j++) {
-                const char *key = fr_mval_str(fr_mval_get(fr_mval_item(keys, j), "key"));
-                if (review && key && strncmp(key, "course_", 7) == 0)
+                if (review && fr_mval_num(fr_mval_get(fr_mval_item(keys, j), "course_apparatus")) != 0)
                     continue; /* the course's own (wrong) number: the course profile's */
                 fr_mval *k = fr_mval_copy(fr_mval_item(keys, j));
                 text_at(k, "label");

@@ -201,6 +201,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
         fr_mval_set_string(o, "label", label);
         fr_mval_set_string(o, "value", value);
         fr_mval_set_string(o, "key", s.key);
+        /* the course's apparatus: a review leaves it out after the repeats are merged */
+        fr_mval_set_bool(o, "course_apparatus", (s.q->flags & FR_QF_COURSE) != 0);
         char why[256];
         rp_pretty_symbols(s.description, why, sizeof why);
         char pretty_name[256];
