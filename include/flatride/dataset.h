@@ -143,6 +143,10 @@ size_t fr_dataset_series_count(const fr_dataset *ds);
 fr_series_view fr_dataset_series_at(const fr_dataset *ds, size_t i);
 /* The stable id of series i (see fr_dataset_add_series), truncated to size. */
 void fr_dataset_series_id(const fr_dataset *ds, size_t i, char *buf, size_t size);
+/* The number-th series (1: the first) whose y is the quantity y, counted as the stable ids
+ * count them ("theta_2_rad" is number 2 of theta_rad); false (and *out left alone) if none. */
+bool fr_dataset_series_find(const fr_dataset *ds, const fr_quantity *y, int number,
+                            fr_series_view *out);
 
 typedef enum fr_cell_kind { FR_CELL_EMPTY, FR_CELL_NUMBER, FR_CELL_TEXT } fr_cell_kind;
 typedef struct fr_cell_view {

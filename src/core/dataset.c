@@ -481,6 +481,18 @@ void fr_dataset_series_id(const fr_dataset *ds, size_t i, char *buf, size_t size
         snprintf(buf, size, "%s", y->id);
 }
 
+bool fr_dataset_series_find(const fr_dataset *ds, const fr_quantity *y, int number,
+                            fr_series_view *out)
+{
+    int seen = 0;
+    for (size_t i = 0; i < ds->n_series; i++)
+        if (ds->series[i].yq == y && ++seen == number) {
+            *out = fr_dataset_series_at(ds, i);
+            return true;
+        }
+    return false;
+}
+
 size_t fr_dataset_table_count(const fr_dataset *ds)
 {
     return ds->n_tables;

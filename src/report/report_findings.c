@@ -292,16 +292,10 @@ static bool f_step(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t 
     } else {
         snprintf(buf, n, "Peak body acceleration %s g", a);
     }
-    /* the settling: when the body stays within 5% of the step for good */
+    /* the settling (series found by quantity: body displacement before the wheel's) */
     fr_series_view body = {0}, road = {0};
-    for (size_t i = 0; i < fr_dataset_series_count(ds); i++) {
-        fr_series_view s = fr_dataset_series_at(ds, i);
-        if (s.label && strcmp(s.label, "quarter body") == 0 && s.yq == &FR_Q_displacement_m)
-            body = s;
-        if (s.label && strcmp(s.label, "quarter road") == 0)
-            road = s;
-    }
-    if (body.n && road.n == body.n) {
+    if (fr_dataset_series_find(ds, &FR_Q_displacement_m, 1, &body) &&
+        fr_dataset_series_find(ds, &FR_Q_elevation_m, 1, &road) && body.n && road.n == body.n) {
         double ts = fr_settling_time_s(body.x, body.y, body.n, road.y[road.n - 1], 0.05);
         char st[64];
         size_t l = strlen(buf);
