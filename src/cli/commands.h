@@ -31,6 +31,9 @@ const char *fr_cli_command_nearest(const char *name);
 /* One line per file-naming option, positional role and example, tab-separated:
  * "COMMAND OPTION ROLE once|repeatable", "COMMAND (positional) ROLE", "COMMAND example WORDS". */
 void fr_cli_print_files(FILE *f);
+/* One line per quantity of the descriptor table (flatride/quantity_list.h), tab-separated:
+ * "ID KIND SI_UNIT NAME MEANING REFERENCE" (NAME and REFERENCE may be empty). */
+void fr_cli_print_quantities(FILE *f);
 
 /* The option tables of the commands (defined beside each command). */
 extern const fr_option fr_cli_figure_options[];

@@ -55,6 +55,7 @@ static const char usage[] =
     "  --version, -V              version and renderer fingerprint\n"
     "  help [COMMAND]             this text, or the options of one command\n"
     "  help --files               every option that names a file: command, option, role\n"    "  help --options             every option of every command, tab-separated\n"
+    "  help --quantities          every quantity: id, kind, SI unit, name, meaning, reference\n"
     "  help --man                 the man page; help --completion bash|zsh: completions\n"
     "  --help                     this text\n"
     "\n"
@@ -104,6 +105,10 @@ int main(int argc, char **argv)
     }
     if (help && !strcmp(cmd, "--files")) {
         fr_cli_print_files(stdout);
+        return fr_cli_finish(FR_EXIT_OK);
+    }
+    if (help && !strcmp(cmd, "--quantities")) {
+        fr_cli_print_quantities(stdout);
         return fr_cli_finish(FR_EXIT_OK);
     }
     if (help && !strcmp(cmd, "--options")) {

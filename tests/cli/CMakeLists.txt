@@ -30,6 +30,8 @@ add_test(NAME cli_paper_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_f
 set_tests_properties(cli_paper_figures PROPERTIES LABELS "cli" TIMEOUT 120)
 add_test(NAME cli_help_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_docs.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_help_docs PROPERTIES LABELS "cli" TIMEOUT 120)
+add_test(NAME cli_help_quantities COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_quantities.sh $<TARGET_FILE:flatride> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_help_quantities PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME cli_vehicle_cmds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_cmds.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_vehicle_cmds PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME cli_jobs_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_progress.sh $<TARGET_FILE:flatride>)
