@@ -211,6 +211,26 @@ static void test_csv_shapes(void **state)
     fr_dataset_destroy(ds);
 }
 
+/* The n-th series of a y quantity, numbered as the stable ids number it, whatever its label. */
+static void test_series_find(void **state)
+{
+    (void)state;
+    fr_dataset *ds = fr_dataset_create("step", "t");
+    const double t[2] = {0, 1}, body[2] = {1, 2}, wheel[2] = {3, 4}, road[2] = {5, 6};
+    assert_int_equal(fr_dataset_add_series(ds, "a", &FR_Q_time_s, t, &FR_Q_displacement_m, body, 2), FR_OK);
+    assert_int_equal(fr_dataset_add_series(ds, "b", &FR_Q_time_s, t, &FR_Q_elevation_m, road, 2), FR_OK);
+    assert_int_equal(fr_dataset_add_series(ds, "c", &FR_Q_time_s, t, &FR_Q_displacement_m, wheel, 2), FR_OK);
+    fr_series_view s = {0};
+    assert_true(fr_dataset_series_find(ds, &FR_Q_displacement_m, 2, &s));
+    assert_true(s.yq == &FR_Q_displacement_m && s.n == 2 && s.y[0] == 3);
+    assert_true(fr_dataset_series_find(ds, &FR_Q_elevation_m, 1, &s) && s.y[1] == 6);
+    assert_true(fr_dataset_series_find(ds, &FR_Q_displacement_m, 1, &s) && s.y[0] == 1);
+    assert_false(fr_dataset_series_find(ds, &FR_Q_displacement_m, 3, &s));
+    assert_false(fr_dataset_series_find(ds, &FR_Q_displacement_m, 0, &s));
+    assert_false(fr_dataset_series_find(ds, &FR_Q_pitch_rad, 1, &s));
+    fr_dataset_destroy(ds);
+}
+
 static void test_accessors_and_errors(void **state)
 {
     (void)state;
@@ -260,6 +280,7 @@ int main(void)
         cmocka_unit_test(test_json_round_trip),
         cmocka_unit_test(test_csv_shapes),
         cmocka_unit_test(test_accessors_and_errors),
+        cmocka_unit_test(test_series_find),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
