@@ -68,5 +68,6 @@ int fr_cmd_report(int argc, char **argv);   /* flatride report ... */
 int fr_cmd_check(int argc, char **argv);    /* flatride check ... */
 int fr_cmd_sweep(int argc, char **argv);    /* flatride sweep KEY=RANGE ... --metric ... */
 int fr_cmd_merge(int argc, char **argv);    /* flatride merge SHARD... -o FILE */
+int fr_cmd_help(int argc, char **argv);     /* flatride help --help */
 
 #endif

@@ -5,21 +5,36 @@
 #include <string.h>
 
 #include "cli.h"
+#include "commands.h"
 #include "flatride/render.h"
 #include "flatride/units.h"
 #include "flatride/vector.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
 
+/* version prints on stdout only: --quiet is accepted and changes nothing. */
+const fr_option fr_cli_version_options[] = {
+    {"quiet", 'q', false, false, "no messages on stderr but errors (version prints none other)",
+     FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
+};
+const size_t fr_cli_version_n_options =
+    sizeof fr_cli_version_options / sizeof fr_cli_version_options[0];
+
 int fr_cmd_version(int argc, char **argv)
 {
     fr_error err = {0};
-    if (fr_cli_wants_help(argc, argv)) {
+    fr_args a;
+    if (fr_args_parse(&a, fr_cli_version_options, fr_cli_version_n_options, argc, argv, &err) !=
+        FR_OK)
+        return fr_cli_fail(&err);
+    if (fr_args_has(&a, "help")) {
         puts("usage: flatride --version\nThe version and the renderer fingerprint (Mesa, "
              "FreeType, font hashes) and\nof the SVG/PDF writer (cairo).");
+        fr_args_print_options(stdout, fr_cli_version_options, fr_cli_version_n_options);
         return FR_EXIT_OK;
     }
-    if (argc != 0) {
+    if (a.n_positional != 0) {
         fr_error_set(&err, FR_ERR_USAGE, "--version takes no arguments");
         return fr_cli_fail(&err);
     }
@@ -36,15 +51,28 @@ int fr_cmd_version(int argc, char **argv)
     return FR_EXIT_OK;
 }
 
+/* list prints nothing on stderr but errors: --quiet is accepted (one command line for every
+ * command in a script) and changes nothing. */
+const fr_option fr_cli_list_options[] = {
+    {"quiet", 'q', false, false, "no messages on stderr but errors (list prints none other)",
+     FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
+};
+const size_t fr_cli_list_n_options = sizeof fr_cli_list_options / sizeof fr_cli_list_options[0];
+
 int fr_cmd_list(int argc, char **argv)
 {
-    if (fr_cli_wants_help(argc, argv)) {
-        puts("usage: flatride list\nEvery figure and table (with its default vehicle) and "
-             "every built-in vehicle.");
+    fr_error err = {0};
+    fr_args a;
+    if (fr_args_parse(&a, fr_cli_list_options, fr_cli_list_n_options, argc, argv, &err) != FR_OK)
+        return fr_cli_fail(&err);
+    if (fr_args_has(&a, "help")) {
+        puts("usage: flatride list [--quiet]\nEvery figure and table (with its default vehicle) "
+             "and every built-in vehicle.");
+        fr_args_print_options(stdout, fr_cli_list_options, fr_cli_list_n_options);
         return FR_EXIT_OK;
     }
-    if (argc != 0) {
-        fr_error err = {0};
+    if (a.n_positional != 0) {
         fr_error_set(&err, FR_ERR_USAGE, "list takes no arguments");
         return fr_cli_fail(&err);
     }

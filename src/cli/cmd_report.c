@@ -37,7 +37,8 @@ const fr_option fr_cli_report_options[] = {
     {"sections", 0, true, false, "A,B  only these sections (params, quarter, shock, holding, "
      "trans, road, imbalance, pitch, olley, modes, step, lmv, other)", FR_IO_NONE},
     {"skip", 0, true, false, "A,B  leave these sections out", FR_IO_NONE},
-    {"quiet", 'q', false, false, "no progress on stderr", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no progress or \"Output created\" line on stderr (errors only)",
+     FR_IO_NONE},
     {"stats", 0, false, false, "print the time of each stage on stderr", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
@@ -199,7 +200,7 @@ int fr_cmd_report(int argc, char **argv)
         size_t n = strlen(dir);
         fprintf(stderr, "Output created: %s%sindex.html\n", dir, n && dir[n - 1] == '/' ? "" : "/");
     }
-    if (st == FR_OK && fr_args_has(&a, "stats"))
+    if (st == FR_OK && fr_args_has(&a, "stats") && !o.quiet)
         fprintf(stderr,
                 "report: %zu figures, %zu tables (%zu left out); ms: setup %.1f, compute %.1f, "
                 "render %.1f, PNG %.1f, CSV %.1f, html %.1f\n",
@@ -230,6 +231,8 @@ const fr_option fr_cli_check_options[] = {
     {"json", 0, true, false, "FILE  write the results as JSON (one object per figure)",
      FR_IO_OUT_FILE},
     {"stats", 0, false, false, "print the display-list hashing time to stderr", FR_IO_NONE},
+    {"quiet", 'q', false, false, "no progress or timing on stderr, errors only (the results "
+                                 "stay on stdout)", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 const size_t fr_cli_check_n_options = sizeof fr_cli_check_options / sizeof fr_cli_check_options[0];
@@ -397,7 +400,7 @@ int fr_cmd_check(int argc, char **argv)
         .n_select = (size_t)n_selects,
         .junit_path = fr_args_value(&a, "junit"),
         .json_path = fr_args_value(&a, "json"),
-        .timing_log = fr_args_has(&a, "stats") ? stderr : NULL,
+        .timing_log = fr_args_has(&a, "stats") && !fr_args_has(&a, "quiet") ? stderr : NULL,
         .log = stdout,
     };
     int mismatches = fr_check_run(&o, &err);

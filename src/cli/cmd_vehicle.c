@@ -8,6 +8,7 @@
 #include <cjson/cJSON.h>
 
 #include "cli.h"
+#include "commands.h"
 #include "flatride/strbuf.h"
 #include "flatride/units.h"
 #include "flatride/vehicle.h"
@@ -203,27 +204,47 @@ static fr_status check(const char *spec, fr_error *err)
     return FR_OK;
 }
 
+/* vehicle prints nothing on stderr but errors (warnings of "check" are its output, on
+ * stdout), so --quiet is accepted for a script's uniform command line and changes nothing. */
+const fr_option fr_cli_vehicle_options[] = {
+    {"format", 0, true, false, "text|json  keys: the key list as text (default) or JSON",
+     FR_IO_NONE},
+    {"quiet", 'q', false, false, "no messages on stderr but errors (vehicle prints none other)",
+     FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
+};
+const size_t fr_cli_vehicle_n_options =
+    sizeof fr_cli_vehicle_options / sizeof fr_cli_vehicle_options[0];
+
 int fr_cmd_vehicle(int argc, char **argv)
 {
     fr_error err = {0};
-    if (fr_cli_wants_help(argc, argv)) {
+    fr_args a;
+    if (fr_args_parse(&a, fr_cli_vehicle_options, fr_cli_vehicle_n_options, argc, argv, &err) !=
+        FR_OK)
+        return fr_cli_fail(&err);
+    if (fr_args_has(&a, "help")) {
         puts(usage);
+        fr_args_print_options(stdout, fr_cli_vehicle_options, fr_cli_vehicle_n_options);
         return FR_EXIT_OK;
     }
-    const char *sub = argc > 0 ? argv[0] : "";
+    const char *sub = a.n_positional > 0 ? a.positional[0] : "";
+    const char *format = fr_args_value(&a, "format");
+    bool keys = !strcmp(sub, "keys") && a.n_positional == 1;
     fr_status st = FR_OK;
-    if (!strcmp(sub, "list") && argc == 1) {
+    if (format && !(keys && (!strcmp(format, "json") || !strcmp(format, "text")))) {
+        st = fr_error_set(&err, FR_ERR_USAGE,
+                          "usage: flatride vehicle list | show NAME|FILE | keys [--format "
+                          "text|json] | check FILE");
+    } else if (!strcmp(sub, "list") && a.n_positional == 1) {
         for (size_t i = 0; i < fr_builtin_count(); i++)
             printf("%-12s %s\n", fr_builtin_at(i)->name, fr_builtin_at(i)->summary);
-    } else if (!strcmp(sub, "show") && argc == 2) {
-        st = show(argv[1], &err);
-    } else if (!strcmp(sub, "check") && argc == 2) {
-        st = check(argv[1], &err);
-    } else if (!strcmp(sub, "keys") && argc == 1) {
-        keys_text();
-    } else if (!strcmp(sub, "keys") && argc == 3 && !strcmp(argv[1], "--format") &&
-               (!strcmp(argv[2], "json") || !strcmp(argv[2], "text"))) {
-        if (!strcmp(argv[2], "json"))
+    } else if (!strcmp(sub, "show") && a.n_positional == 2) {
+        st = show(a.positional[1], &err);
+    } else if (!strcmp(sub, "check") && a.n_positional == 2) {
+        st = check(a.positional[1], &err);
+    } else if (keys) {
+        if (format && !strcmp(format, "json"))
             st = keys_json(&err);
         else
             keys_text();

@@ -12,16 +12,19 @@ static const fr_cli_command commands[] = {
     {"data", fr_cmd_data, fr_cli_figure_options, &fr_cli_figure_n_options, FR_IO_NONE,
      "frequencies"},
     {"batch", fr_cmd_batch, fr_cli_batch_options, &fr_cli_batch_n_options, FR_IO_IN_BATCH, ""},
-    {"list", fr_cmd_list, NULL, NULL, FR_IO_NONE, ""},
-    {"vehicle", fr_cmd_vehicle, NULL, NULL, FR_IO_NONE, "list"},
+    {"list", fr_cmd_list, fr_cli_list_options, &fr_cli_list_n_options, FR_IO_NONE, ""},
+    {"vehicle", fr_cmd_vehicle, fr_cli_vehicle_options, &fr_cli_vehicle_n_options, FR_IO_NONE,
+     "list"},
     {"--version", fr_cmd_version, NULL, NULL, FR_IO_NONE, ""},
     {"-V", fr_cmd_version, NULL, NULL, FR_IO_NONE, ""},
-    {"version", fr_cmd_version, NULL, NULL, FR_IO_NONE, ""},
+    {"version", fr_cmd_version, fr_cli_version_options, &fr_cli_version_n_options, FR_IO_NONE,
+     ""},
     {"report", fr_cmd_report, fr_cli_report_options, &fr_cli_report_n_options, FR_IO_NONE, "-q"},
     {"check", fr_cmd_check, fr_cli_check_options, &fr_cli_check_n_options, FR_IO_NONE, ""},
     {"sweep", fr_cmd_sweep, fr_cli_sweep_options, &fr_cli_sweep_n_options, FR_IO_NONE,
      "front.ride_rate=20..40kN/m:3 --metric pitch_freq_hz"},
     {"merge", fr_cmd_merge, fr_cli_merge_options, &fr_cli_merge_n_options, FR_IO_IN_SHARD, ""},
+    {"help", fr_cmd_help, fr_cli_help_options, &fr_cli_help_n_options, FR_IO_NONE, "--options"},
 };
 
 static const char *const role_names[FR_IO_ROLE_COUNT] = {

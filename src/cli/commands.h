@@ -45,5 +45,13 @@ extern const fr_option fr_cli_sweep_options[];
 extern const size_t fr_cli_sweep_n_options;
 extern const fr_option fr_cli_merge_options[];
 extern const size_t fr_cli_merge_n_options;
+extern const fr_option fr_cli_list_options[];
+extern const size_t fr_cli_list_n_options;
+extern const fr_option fr_cli_vehicle_options[];
+extern const size_t fr_cli_vehicle_n_options;
+extern const fr_option fr_cli_version_options[];
+extern const size_t fr_cli_version_n_options;
+extern const fr_option fr_cli_help_options[];
+extern const size_t fr_cli_help_n_options;
 
 #endif

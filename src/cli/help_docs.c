@@ -24,6 +24,8 @@ static const struct {
     {"vehicle", "list | show NAME|FILE | keys [--format text|json] | check FILE",
      "built-in vehicles, a vehicle as an editable file, every key, a file's check"},
     {"version", "", "version and renderer fingerprint (also --version, -V)"},
+    {"help", "[COMMAND | --options | --files | --man | --completion bash|zsh]",
+     "a command's help, or the option tables as a list, man page or completion"},
 };
 
 static const char *summary_of(const char *name, const char **synopsis)

@@ -65,6 +65,80 @@ static const char usage[] =
     "in a pipe or log; --quiet: never). Options may come in any order; '--' ends options.\n"
     "Exit status: 0 success, 1 the work failed, 2 usage error.\n";
 
+/* help prints on stdout only; --quiet is accepted (one command line for every command in a
+ * script) and, as there is nothing else on stderr, changes nothing. */
+const fr_option fr_cli_help_options[] = {
+    {"quiet", 'q', false, false, "no messages on stderr but errors (help prints none other)",
+     FR_IO_NONE},
+    {"help", 'h', false, false, "this text", FR_IO_NONE},
+};
+const size_t fr_cli_help_n_options = sizeof fr_cli_help_options / sizeof fr_cli_help_options[0];
+
+/* flatride help [COMMAND | --options | --files | --man | --completion bash|zsh] [--quiet] */
+int fr_cmd_help(int argc, char **argv)
+{
+    fr_error err = {0};
+    const char *words[4];
+    int n = 0;
+    for (int i = 0; i < argc; i++) {
+        if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q"))
+            continue;
+        if (n == 3) {
+            fr_error_set(&err, FR_ERR_USAGE, "usage: flatride help [COMMAND]");
+            return fr_cli_fail(&err);
+        }
+        words[n++] = argv[i];
+    }
+    if (n == 0) {
+        fputs(usage, stdout);
+        return FR_EXIT_OK;
+    }
+    const char *cmd = words[0];
+    if (!strcmp(cmd, "--completion")) {
+        if (n != 2) {
+            fr_error_set(&err, FR_ERR_USAGE, "usage: flatride help --completion bash|zsh");
+            return fr_cli_fail(&err);
+        }
+        if (fr_cli_print_completion(stdout, words[1], &err) != FR_OK)
+            return fr_cli_fail(&err);
+        return FR_EXIT_OK;
+    }
+    if (n > 1) {
+        fr_error_set(&err, FR_ERR_USAGE, "usage: flatride help [COMMAND]");
+        return fr_cli_fail(&err);
+    }
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
+        puts("usage: flatride help [COMMAND | --options | --files | --man | --completion "
+             "bash|zsh]\nA command's help, or the option tables as a list, man page or "
+             "completion.");
+        fr_args_print_options(stdout, fr_cli_help_options, fr_cli_help_n_options);
+        return FR_EXIT_OK;
+    }
+    if (!strcmp(cmd, "--files")) {
+        fr_cli_print_files(stdout);
+        return FR_EXIT_OK;
+    }
+    if (!strcmp(cmd, "--options")) {
+        fr_cli_print_option_list(stdout);
+        return FR_EXIT_OK;
+    }
+    if (!strcmp(cmd, "--man")) {
+        fr_cli_print_man(stdout);
+        return FR_EXIT_OK;
+    }
+    const fr_cli_command *c = fr_cli_command_find(cmd);
+    char help_flag[] = "--help";
+    char *help_argv[1] = {help_flag};
+    if (c)
+        return c->run(1, help_argv);
+    const char *near = fr_cli_command_nearest(cmd);
+    if (near)
+        fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (did you mean '%s'?)", cmd, near);
+    else
+        fr_error_set(&err, FR_ERR_USAGE, "unknown command '%s' (see flatride --help)", cmd);
+    return fr_cli_fail(&err);
+}
+
 int main(int argc, char **argv)
 {
     fr_cli_tune_malloc(argc, argv);
@@ -78,45 +152,13 @@ int main(int argc, char **argv)
         return FR_EXIT_USAGE;
     }
     const char *cmd = argv[1];
-    /* "help COMMAND" is "COMMAND --help" */
-    char help_flag[] = "--help";
-    char *help_argv[1] = {help_flag};
-    bool help = !strcmp(cmd, "help") && argc >= 3;
-    if (help && !strcmp(argv[2], "--completion")) {
-        fr_error err = {0};
-        if (argc != 4) {
-            fr_error_set(&err, FR_ERR_USAGE, "usage: flatride help --completion bash|zsh");
-            return fr_cli_fail(&err);
-        }
-        if (fr_cli_print_completion(stdout, argv[3], &err) != FR_OK)
-            return fr_cli_fail(&err);
-        return fr_cli_finish(FR_EXIT_OK);
-    }
-    if (help) {
-        if (argc > 3) {
-            fputs("flatride: usage: flatride help [COMMAND]\n", stderr);
-            return FR_EXIT_USAGE;
-        }
-        cmd = argv[2];
-    } else if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
         fputs(usage, stdout);
-        return fr_cli_finish(FR_EXIT_OK);
-    }
-    if (help && !strcmp(cmd, "--files")) {
-        fr_cli_print_files(stdout);
-        return fr_cli_finish(FR_EXIT_OK);
-    }
-    if (help && !strcmp(cmd, "--options")) {
-        fr_cli_print_option_list(stdout);
-        return fr_cli_finish(FR_EXIT_OK);
-    }
-    if (help && !strcmp(cmd, "--man")) {
-        fr_cli_print_man(stdout);
         return fr_cli_finish(FR_EXIT_OK);
     }
     const fr_cli_command *c = fr_cli_command_find(cmd);
     if (c)
-        return fr_cli_finish(help ? c->run(1, help_argv) : c->run(argc - 2, argv + 2));
+        return fr_cli_finish(c->run(argc - 2, argv + 2));
     /* Through fr_error, which keeps control characters of the word off the terminal. */
     fr_error err = {0};
     const char *near = fr_cli_command_nearest(cmd);

@@ -34,5 +34,7 @@ add_test(NAME cli_vehicle_cmds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_
 set_tests_properties(cli_vehicle_cmds PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME cli_jobs_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_progress.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_jobs_progress PROPERTIES LABELS "cli" TIMEOUT 120)
+add_test(NAME cli_quiet_everywhere COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quiet_everywhere.sh $<TARGET_FILE:flatride>)
+set_tests_properties(cli_quiet_everywhere PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME cli_data_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_scripts.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_data_scripts PROPERTIES LABELS "cli" TIMEOUT 120)
