@@ -229,6 +229,10 @@ typedef struct fr_check_options {
     const char *json_path;         /* NULL, or the JSON of the results goes there */
     FILE *timing_log;              /* NULL, or gets the display-list hashing time */
     FILE *log;                     /* result lines (mismatches, fingerprint); NULL = stdout */
+    /* NULL, or called on the calling thread after each catalogue figure (each list line with
+     * cases) with the figures done and their total. */
+    void (*progress)(void *ctx, size_t done, size_t total);
+    void *progress_ctx;
 } fr_check_options;
 
 #define FR_CHECK_DEFAULT_MANIFEST "tests/golden/figures.json"

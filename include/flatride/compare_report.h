@@ -23,7 +23,12 @@ typedef struct fr_compare_report_options {
     const char *templates_dir;          /* NULL = fr_data_dir()/templates */
     const char *output_dir;             /* NULL = "out/compare" */
     const char *date;                   /* "YYYY-MM-DD"; NULL = SOURCE_DATE_EPOCH or today */
-    bool quiet;                         /* no progress on stderr */
+    bool quiet;                         /* no messages on stderr */
+    /* NULL, or called on the calling thread with the items (figures and tables) built so far and their total
+     * (the caller decides where and whether it shows: flatride's rule is a terminal, or
+     * --progress, never --quiet). */
+    void (*progress)(void *ctx, size_t done, size_t total);
+    void *progress_ctx;
     /* As in fr_report_options: figure files (PNG or SVG), the profile (the base vehicle
      * decides AUTO: course for a built-in), and the sections kept and left out (params is
      * the table of inputs that changed); an unknown section id is FR_ERR_USAGE before

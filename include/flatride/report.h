@@ -78,7 +78,12 @@ typedef struct fr_report_options {
      * left is removed by the next run with the same output_dir). */
     FILE *page_stream;
     fr_report_figures figures;     /* file format of the figures */
-    bool quiet;                    /* no progress on stderr */
+    bool quiet;                    /* no messages on stderr */
+    /* NULL, or called on the calling thread with the figures drawn so far and their total
+     * (the caller decides where and whether it shows: flatride's rule is a terminal, or
+     * --progress, never --quiet). */
+    void (*progress)(void *ctx, size_t done, size_t total);
+    void *progress_ctx;
     /* sha256 (hex) of the input file for the footer; NULL = sha256 of the vehicle as an INI
      * file (fr_vehicle_write_ini), which is what a built-in vehicle's text gives. */
     const char *input_sha256;

@@ -892,16 +892,26 @@ static fr_status run(run_ctx *ctx, fr_error *err)
                                         : "pixels not compared (give --baseline DIR); the "
                                           "display-list hashes decide");
     }
-    for (size_t i = 0; i < ctx->opts->n_cases; i++) {
-        const fr_check_case *c = &ctx->opts->cases[i];
+    const fr_check_options *o = ctx->opts;
+    for (size_t i = 0; i < o->n_cases; i++) {
+        const fr_check_case *c = &o->cases[i];
         st = check_one(ctx, c->def, c->vehicle, c, err);
         if (st != FR_OK)
             return st;
+        if (o->progress)
+            o->progress(o->progress_ctx, i + 1, o->n_cases);
     }
-    for (size_t i = 0, n = ctx->opts->n_cases ? 0 : fr_catalogue_count(); i < n; i++) {
+    size_t n_figures = 0, n_done = 0;
+    for (size_t i = 0, n = o->n_cases ? 0 : fr_catalogue_count(); i < n; i++) {
+        const fr_figure_def *def = fr_catalogue_at(i);
+        n_figures += def && def->kind == FR_ITEM_FIGURE && def->build;
+    }
+    for (size_t i = 0, n = o->n_cases ? 0 : fr_catalogue_count(); i < n; i++) {
         const fr_figure_def *def = fr_catalogue_at(i);
         if (!def || def->kind != FR_ITEM_FIGURE || !def->build)
             continue;
+        if (o->progress)
+            o->progress(o->progress_ctx, n_done++, n_figures);
         for (size_t k = 0; k < ctx->n_vehicles; k++) {
             fr_error ae;
             fr_error_clear(&ae);
@@ -912,6 +922,8 @@ static fr_status run(run_ctx *ctx, fr_error *err)
                 return st;
         }
     }
+    if (o->progress && n_figures)
+        o->progress(o->progress_ctx, n_figures, n_figures);
     st = report_unseen(ctx, err);
     if (st == FR_OK && ctx->opts->n_select && ctx->n_results == 0)
         return fr_error_set(err, FR_ERR_USAGE, "-k %s: no figure matches (ids are FIGURE/VEHICLE, "

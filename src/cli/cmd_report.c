@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "io_guard.h"
+#include "progress.h"
 #include "flatride/compare_report.h"
 #include "flatride/check.h"
 #include "flatride/datadir.h"
@@ -37,6 +38,8 @@ const fr_option fr_cli_report_options[] = {
     {"sections", 0, true, false, "A,B  only these sections (params, quarter, shock, holding, "
      "trans, road, imbalance, pitch, olley, modes, step, lmv, other)", FR_IO_NONE},
     {"skip", 0, true, false, "A,B  leave these sections out", FR_IO_NONE},
+    {"progress", 0, false, false, "show progress on stderr also when it is not a terminal",
+     FR_IO_NONE},
     {"quiet", 'q', false, false, "no progress or \"Output created\" line on stderr (errors only)",
      FR_IO_NONE},
     {"stats", 0, false, false, "print the time of each stage on stderr", FR_IO_NONE},
@@ -88,8 +91,13 @@ static int compare_report(const fr_args *a, const char *tmpl, fr_report_figures 
         .profile = profile,
         .sections = fr_args_value(a, "sections"),
         .skip_sections = fr_args_value(a, "skip"),
+        .progress = fr_cli_progress_update,
     };
+    fr_cli_progress progress;
+    fr_cli_progress_init(&progress, a, "compare", "items");
+    o.progress_ctx = &progress;
     fr_status st = fr_compare_report_build(&o, &err);
+    fr_cli_progress_end(&progress);
     fr_cli_vehicles_free(&vs);
     return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }
@@ -192,8 +200,15 @@ int fr_cmd_report(int argc, char **argv)
         .sections = fr_args_value(&a, "sections"),
         .skip_sections = fr_args_value(&a, "skip"),
         .page_stream = to_stdout ? stdout : NULL,
+        .progress = fr_cli_progress_update,
     };
+    fr_cli_progress progress;
+    fr_cli_progress_init(&progress, &a, "report", "figures");
+    o.progress_ctx = &progress;
     fr_status st = fr_report_build(&o, &err);
+    if (st == FR_OK)
+        fr_cli_progress_update(&progress, stats.n_figures, stats.n_figures);
+    fr_cli_progress_end(&progress);
     if (st == FR_OK && !o.quiet && !to_stdout) {
         /* Where the output went, as Quarto says it. */
         const char *dir = o.output_dir && o.output_dir[0] ? o.output_dir : "out/report";
@@ -231,6 +246,8 @@ const fr_option fr_cli_check_options[] = {
     {"json", 0, true, false, "FILE  write the results as JSON (one object per figure)",
      FR_IO_OUT_FILE},
     {"stats", 0, false, false, "print the display-list hashing time to stderr", FR_IO_NONE},
+    {"progress", 0, false, false, "show progress on stderr also when it is not a terminal",
+     FR_IO_NONE},
     {"quiet", 'q', false, false, "no progress or timing on stderr, errors only (the results "
                                  "stay on stdout)", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
@@ -402,8 +419,13 @@ int fr_cmd_check(int argc, char **argv)
         .json_path = fr_args_value(&a, "json"),
         .timing_log = fr_args_has(&a, "stats") && !fr_args_has(&a, "quiet") ? stderr : NULL,
         .log = stdout,
+        .progress = fr_cli_progress_update,
     };
+    fr_cli_progress progress;
+    fr_cli_progress_init(&progress, &a, "check", "figures");
+    o.progress_ctx = &progress;
     int mismatches = fr_check_run(&o, &err);
+    fr_cli_progress_end(&progress);
     fr_cli_check_list_free(&list);
     if (mismatches < 0)
         return fr_cli_fail(&err);

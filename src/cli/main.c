@@ -61,8 +61,9 @@ static const char usage[] =
     "VEHICLE is a built-in name (see 'flatride vehicle list') or a vehicle file (INI). A\n"
     "built-in name means the built-in even if a file of that name is in the current\n"
     "directory; write ./NAME or NAME.ini for the file. -o - writes to stdout.\n"
-    "Long work (sweep, batch) shows progress on stderr when it is a terminal (--progress: also\n"
-    "in a pipe or log; --quiet: never). Options may come in any order; '--' ends options.\n"
+    "Long work (sweep, batch, check, report) shows progress on stderr when it is a terminal\n"
+    "(--progress: also in a pipe or log; --quiet: never). Every command takes --quiet/-q\n"
+    "(errors only on stderr). Options may come in any order; '--' ends options.\n"
     "Exit status: 0 success, 1 the work failed, 2 usage error.\n";
 
 /* help prints on stdout only; --quiet is accepted (one command line for every command in a

@@ -189,10 +189,16 @@ static void verdict_rows(fr_mval *list, const char *item, const fr_dataset *a,
     }
 }
 
-static void progress(const fr_compare_report_options *o, const char *name)
+/* The items the comparison looks at (those it may leave out too), for its progress. */
+static size_t count_items(const fr_compare_report_options *o)
 {
-    if (!o->quiet)
-        fprintf(stderr, "compare: %s\n", name);
+    size_t n = 0;
+    for (size_t i = 0; i < fr_catalogue_count(); i++) {
+        const fr_figure_def *def = fr_catalogue_at(i);
+        n += !def->not_in_report &&
+             rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def));
+    }
+    return n;
 }
 
 /* An item left out of the comparison, with its reason (one line). */
@@ -271,12 +277,15 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_output *out = fr_output_open(svg ? FR_OUTPUT_SVG : FR_OUTPUT_PNG, NULL, err);
     fr_status st = out ? FR_OK : err->status;
     /* tables first, then figures: the order of `flatride list` within each kind */
+    size_t n_items = o->progress ? count_items(o) : 0, n_done = 0;
     for (int pass = 0; pass < 2 && st == FR_OK; pass++) {
         for (size_t i = 0; i < fr_catalogue_count() && st == FR_OK; i++) {
             const fr_figure_def *def = fr_catalogue_at(i);
             if ((def->kind == FR_ITEM_TABLE) != (pass == 0) || def->not_in_report ||
                 !rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def)))
                 continue;
+            if (o->progress)
+                o->progress(o->progress_ctx, n_done++, n_items);
             fr_error why = {0};
             bool applies = true;
             for (int k = 0; k < 2 && applies; k++)
@@ -285,7 +294,6 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 leave_out(left_out, def, why.message);
                 continue;
             }
-            progress(o, def->name);
             char said[1024], summary[1024];
             fr_figure_summary(def, !review, said, sizeof said); /* the review cites no slides */
             rp_pretty_symbols(said, summary, sizeof summary);
@@ -347,6 +355,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             fr_dataset_destroy(data[1]);
         }
     }
+    if (st == FR_OK && o->progress && n_items)
+        o->progress(o->progress_ctx, n_items, n_items);
     fr_output_close(out);
     fr_mval_set(root, "items", items);
     fr_mval_set(root, "figures", figures);

@@ -769,8 +769,6 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
     free(order);
     free(all);
     free(first);
-    if (b->progress && b->progress_i)
-        fputs("\r\033[K", stderr); /* the progress line goes; "Output created" follows */
     if (st != FR_OK) {
         fr_mval_destroy(sections);
         fr_mval_destroy(left_out);
@@ -859,7 +857,6 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     b.review = o->profile == FR_REPORT_PROFILE_REVIEW ||
                (o->profile == FR_REPORT_PROFILE_AUTO &&
                 strncmp(fr_vehicle_source(o->vehicle), "builtin:", 8) != 0);
-    b.progress = !o->quiet && isatty(STDERR_FILENO);
     fr_mval *root = fr_mval_object();
     fr_status st = root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     rp_dir_build dir = {.lock_fd = -1};

@@ -399,11 +399,8 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     fr_figure_summary(def, !b->review, said, sizeof said); /* the review cites no slides */
     rp_sentence(said, summary, sizeof summary);
     bool is_figure = def->kind == FR_ITEM_FIGURE;
-    if (is_figure && b->progress) {
-        fprintf(stderr, "\rflatride: figure %zu of %zu (%s)\033[K", ++b->progress_i,
-                b->progress_n, def->name);
-        fflush(stderr);
-    }
+    if (is_figure && b->opts->progress)
+        b->opts->progress(b->opts->progress_ctx, b->progress_i++, b->progress_n);
     /* the plan asked fr_item_applies already */
     fr_item_request req = {.def = def, .vehicle = b->vehicle, .applies_checked = true,
                               .review = b->review};

@@ -6,7 +6,8 @@
 #
 # usage: jobs_progress.sh FLATRIDE
 set -u
-bin=$1
+bin=$(realpath "$1")
+src=$(realpath "$(dirname "$0")/../..")
 work=$(mktemp -d "${TMPDIR:-/tmp}/flatride-jobs.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -43,6 +44,28 @@ for i in 1 2 3 4; do echo "data frequencies -v jaguar -o d$i.csv"; done >jobs.tx
 [ ! -s berr ] || bad "batch progress in a pipe: $(cat berr)"
 "$bin" batch --progress jobs.txt 2>berr || bad "batch --progress"
 grep -q "^batch: 4/4 commands (100%)" berr || bad "batch --progress: '$(cat berr)'"
+
+# check and report: the same rule (a terminal, or --progress; never in a pipe; never -q)
+(cd "$src" && "$bin" check -k bench-gain -o "$work/ck1") >ck.out 2>ckerr || bad "check: $(cat ckerr)"
+[ ! -s ckerr ] || bad "check progress in a pipe: $(cat ckerr)"
+(cd "$src" && "$bin" check -k bench-gain --progress -o "$work/ck2") >ck.out 2>ckerr || bad "check --progress"
+grep -q "^check: [0-9]*/[0-9]* figures (100%)" ckerr || bad "check --progress: '$(cat ckerr)'"
+(cd "$src" && "$bin" check -k bench-gain --progress -q -o "$work/ck3") >ck.out 2>ckerr
+[ ! -s ckerr ] || bad "check --progress -q printed: $(cat ckerr)"
+"$bin" report --sections params -o rp1 2>rperr || bad "report: $(cat rperr)"
+grep -qv "^Output created" rperr && bad "report progress in a pipe: $(cat rperr)"
+"$bin" report --progress -o rp2 2>rperr || bad "report --progress"
+grep -q "^report: [0-9]*/[0-9]* figures (100%)" rperr || bad "report --progress: '$(cat rperr)'"
+"$bin" report --progress -q -o rp3 2>rperr
+[ ! -s rperr ] || bad "report --progress -q printed: $(cat rperr)"
+"$bin" report -v jaguar -v sedan --sections quarter -o cp1 2>rperr || bad "compare: $(cat rperr)"
+[ ! -s rperr ] || bad "compare progress in a pipe: $(cat rperr)"
+"$bin" report -v jaguar -v sedan --sections quarter --progress -o cp2 2>rperr || bad "compare --progress"
+grep -q "^compare: [0-9]*/[0-9]* items (100%)" rperr || bad "compare --progress: '$(cat rperr)'"
+if command -v script >/dev/null; then
+    script -qec "'$bin' report -o rp4" /dev/null >tty.txt </dev/null
+    grep -q $'\r'"report: [0-9]*/[0-9]* figures" tty.txt || bad "report: no progress on a terminal"
+fi
 
 [ $failed -eq 0 ] || { echo "$failed failed"; exit 1; }
 echo "jobs and progress: all passed"
