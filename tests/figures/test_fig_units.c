@@ -34,7 +34,8 @@ static void figure_text(const char *name, const char *car, const char *units, ch
     fr_chart *c = NULL;
     if (def->build(&req, &c, data, &err) != FR_OK)
         fail_msg("%s -v %s: %s", name, car, err.message);
-    fr_drawlist *dl = test_emit(c, test_fonts());
+    fr_fontset *fs = test_fonts();
+    fr_drawlist *dl = test_emit(c, fs);
     /* the whole title (the drawn one may be cut short with "...") and every drawn text */
     size_t len = (size_t)snprintf(out, cap, "%s\n", fr_chart_title(c));
     for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
@@ -43,6 +44,7 @@ static void figure_text(const char *name, const char *car, const char *units, ch
             len += (size_t)snprintf(out + len, cap - len, "%s\n", t);
     }
     fr_drawlist_destroy(dl);
+    fr_fontset_destroy(fs);
     fr_chart_destroy(c);
     fr_dataset_destroy(data);
     fr_vehicle_destroy(v);
