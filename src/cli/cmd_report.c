@@ -368,6 +368,16 @@ int fr_cmd_check(int argc, char **argv)
     /* Nothing this run reads may be what it writes: `check --baseline bl -o bl` would write
      * each new render over its baseline and then compare it with itself. */
     fr_io_set io = {0};
+    /* the diff page is a file of its own in -o's folder: --junit DIR/index.html would
+     * otherwise replace it (or it them) without a word; added first, so that the message
+     * names the option to change */
+    char page[4200];
+    const char *page_dir = check_out ? check_out : FR_CHECK_DEFAULT_OUT_DIR;
+    size_t page_dir_len = strlen(page_dir);
+    while (page_dir_len > 1 && page_dir[page_dir_len - 1] == '/')
+        page_dir_len--;
+    snprintf(page, sizeof page, "%.*s/index.html", (int)page_dir_len, page_dir);
+    fr_io_add_output(&io, "the diff page", page, FR_IO_FILE);
     fr_io_add_args(&io, &a, FR_IO_NONE);
     if (!check_out)
         fr_io_add_output(&io, "-o", FR_CHECK_DEFAULT_OUT_DIR, FR_IO_DIR);

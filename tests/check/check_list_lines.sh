@@ -42,6 +42,15 @@ expect 0 "record PDF, SVG, compare and data lines" "$bin" check --list checks.tx
 grep -q '"invocation": "data bounce-pitch -v jaguar --format json"' checks.json || fail "data line recorded"
 grep -q '"vehicle": "mycar+course"' checks.json || fail "compare line names both vehicles"
 expect 0 "check them strictly" "$bin" check --list checks.txt --strict -o out --junit out/junit.xml --json out/results.json
+# the diff page is an output of its own: a report file may not take its place
+cp out/index.html page-before.html
+cp out.txt strict-out.txt
+for opt in --junit --json; do
+  expect 2 "$opt onto the diff page is refused" "$bin" check --list checks.txt -o out/ "$opt" out/index.html
+  grep -q "choose another $opt" err.txt || fail "$opt onto the diff page: names the option: $(cat err.txt)"
+done
+cmp -s page-before.html out/index.html || fail "the refused runs left the diff page as it was"
+cp strict-out.txt out.txt # the strict run's output, which the checks below read
 grep -q "check: 5 of 5 figures match (pixels compared), 2 of them data lines" out.txt || fail "summary: $(cat out.txt)"
 ls out/gain--mycar--*.pdf >/dev/null 2>&1 || fail "the PDF line's PDF is written beside the page"
 ls out/modes--jaguar--*.svg >/dev/null 2>&1 || fail "the SVG line's SVG is written beside the page"
