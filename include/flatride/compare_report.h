@@ -2,7 +2,7 @@
 /*
  * flatride/compare_report.h - a design-review comparison of a base and a candidate vehicle:
  * the inputs that differ, every scalar of every item both vehicles have with both values and
- * the change (absolute and %), the text results (verdicts) side by side, and the figures with
+ * the change (absolute, and % where both are positive magnitudes), the verdicts side by side, and the figures with
  * the two vehicles overlaid (or stacked), written as OUTPUT_DIR/index.html and one PNG per
  * figure from the template "compare". An item that cannot be made for the pair (it does not
  * apply, or its model fails for one of them) is left out with its reason, as in a report.
@@ -36,6 +36,10 @@ typedef struct fr_compare_report_options {
     fr_report_figures figures;
     fr_report_profile profile;
     const char *sections, *skip_sections;
+    /* false (the default): like with like, the candidate is evaluated at the base's study
+     * conditions (every [study] key: speed, roads, bump, speed lists, model) and the page says
+     * so; true: each vehicle at its own, and every figure's caption names both. */
+    bool own_conditions;
 } fr_compare_report_options;
 
 fr_status fr_compare_report_build(const fr_compare_report_options *opts, fr_error *err);

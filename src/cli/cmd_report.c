@@ -38,6 +38,9 @@ const fr_option fr_cli_report_options[] = {
     {"sections", 0, true, false, "A,B  only these sections (params, quarter, shock, holding, "
      "trans, road, imbalance, pitch, olley, modes, step, lmv, other)", FR_IO_NONE},
     {"skip", 0, true, false, "A,B  leave these sections out", FR_IO_NONE},
+    {"own-conditions", 0, false, false, "with -v BASE -v CANDIDATE: each vehicle at its own "
+                                        "[study] conditions (default: both at the base's)",
+     FR_IO_NONE},
     {"progress", 0, false, false, "show progress on stderr also when it is not a terminal",
      FR_IO_NONE},
     {"quiet", 'q', false, false, "no progress or \"Output created\" line on stderr (errors only)",
@@ -91,6 +94,7 @@ static int compare_report(const fr_args *a, const char *tmpl, fr_report_figures 
         .profile = profile,
         .sections = fr_args_value(a, "sections"),
         .skip_sections = fr_args_value(a, "skip"),
+        .own_conditions = fr_args_has(a, "own-conditions"),
         .progress = fr_cli_progress_update,
     };
     fr_cli_progress progress;
@@ -98,6 +102,12 @@ static int compare_report(const fr_args *a, const char *tmpl, fr_report_figures 
     o.progress_ctx = &progress;
     fr_status st = fr_compare_report_build(&o, &err);
     fr_cli_progress_end(&progress);
+    if (st == FR_OK && !o.quiet) {
+        /* the one line the report prints too */
+        size_t n_dir = strlen(o.output_dir);
+        fprintf(stderr, "Output created: %s%sindex.html\n", o.output_dir,
+                n_dir && o.output_dir[n_dir - 1] == '/' ? "" : "/");
+    }
     fr_cli_vehicles_free(&vs);
     return st == FR_OK ? FR_EXIT_OK : fr_cli_fail(&err);
 }
@@ -146,6 +156,10 @@ int fr_cmd_report(int argc, char **argv)
         figs && !strcmp(figs, "svg") ? FR_REPORT_FIGURES_SVG : FR_REPORT_FIGURES_PNG;
     if (fr_args_count(&a, "vehicle") > 1)
         return compare_report(&a, tmpl, figures, prof);
+    if (fr_args_has(&a, "own-conditions")) {
+        fr_error_set(&err, FR_ERR_USAGE, "--own-conditions is for a comparison (-v BASE -v CANDIDATE)");
+        return fr_cli_fail(&err);
+    }
     const char *const *sets;
     int n_sets = fr_args_values(&a, "set", &sets);
     const char *spec = fr_args_value(&a, "vehicle");

@@ -21,9 +21,8 @@
 #include "flatride/output.h"
 #include "flatride/vehicle.h"
 #include "flatride_config.h"
+#include "compare_private.h"
 #include "report_private.h"
-
-enum { FIGURE_WIDTH_LPX = 1200, FIGURE_HEIGHT_LPX = 750 };
 
 static bool same_number(double a, double b)
 {
@@ -37,7 +36,15 @@ static void shown_key(const fr_vehicle *v, const fr_vehicle_key_info *k, const c
     if (k->type == FR_KEY_TEXT || k->type == FR_KEY_CHOICE) {
         snprintf(buf, n, "%s", fr_vehicle_text(v, key));
     } else if (!fr_vehicle_has(v, key)) {
-        snprintf(buf, n, "-");
+        double si = NAN;
+        fr_vehicle_value(v, key, &si); /* the key table's default, NaN when it has none */
+        char value[96];
+        if (k->type == FR_KEY_NUMBER && k->kind != FR_KIND_RATIO && isfinite(si)) {
+            rp_fmt_scaled(v, (int)k->kind, scale, si, 5, value, sizeof value);
+            snprintf(buf, n, "%s (default)", value);
+        } else {
+            snprintf(buf, n, "-");
+        }
     } else if (k->type == FR_KEY_NUMBER && k->kind != FR_KIND_RATIO) {
         /* in the comparison's display unit, as every result below */
         double si;
@@ -77,15 +84,41 @@ static bool key_differs(const fr_vehicle *a, const fr_vehicle *b, const fr_vehic
     return !same_number(x, y);
 }
 
-static fr_mval *changes(const fr_vehicle *a, const fr_vehicle *b)
+/* text with every key of the key table it names ("quarter.laden_sprung_mass",
+ * "pitch_inertia") in words ("laden sprung mass", "pitch inertia"): a reader's text. */
+static void words_of_keys(const char *text, char *out, size_t n)
+{
+    size_t w = 0;
+    for (const char *p = text; *p && w + 1 < n; p++) {
+        bool word_start = p == text || !(p[-1] == '_' || p[-1] == '.' ||
+                                         (p[-1] >= 'a' && p[-1] <= 'z'));
+        if (word_start) /* a section's prefix goes: the key's name alone reads as words */
+            for (size_t i = 0; i < fr_vehicle_key_count(); i++) {
+                const char *sec = fr_vehicle_key_at(i)->section;
+                size_t l = strlen(sec);
+                if (strncmp(p, sec, l) == 0 && p[l] == '.' && p[l + 1] >= 'a' && p[l + 1] <= 'z') {
+                    p += l + 1;
+                    break;
+                }
+            }
+        out[w++] = *p == '_' && p > text && p[1] >= 'a' && p[1] <= 'z' ? ' ' : *p;
+    }
+    out[w] = '\0';
+}
+
+/* The inputs that differ, each named by its meaning in the key table (the report's Table 1
+ * column), in the document's display units. A study key the comparison overrides (both cars
+ * at the base's conditions) says so. */
+static fr_mval *changes(const fr_vehicle *a, const fr_vehicle *b, bool at_base_conditions)
 {
     fr_mval *list = fr_mval_list();
     for (size_t i = 0; i < fr_vehicle_key_count(); i++) {
         const fr_vehicle_key_info *k = fr_vehicle_key_at(i);
         char key[128];
         snprintf(key, sizeof key, "%s.%s", k->section, k->name);
-        /* the unit system was made one for the comparison */
-        if (strcmp(key, "vehicle.units") == 0 || !key_differs(a, b, k, key))
+        /* the unit system was made one for the comparison; the name is the title's */
+        if (strcmp(key, "vehicle.units") == 0 || strcmp(key, "vehicle.name") == 0 ||
+            !key_differs(a, b, k, key))
             continue;
         /* both sides of a length at one scale, from the larger */
         double xa = 0, xb = 0;
@@ -96,97 +129,92 @@ static fr_mval *changes(const fr_vehicle *a, const fr_vehicle *b)
         fr_display_scale scale = k->kind == FR_KIND_LENGTH
                                      ? fr_display_scale_for(fmax(fabs(xa), fabs(xb)))
                                      : FR_SCALE_PART;
-        char va[256], vb[256];
+        char va[256], vb[256], name[300], meaning[300];
         shown_key(a, k, key, scale, va, sizeof va);
         shown_key(b, k, key, scale, vb, sizeof vb);
+        char words[300];
+        words_of_keys(k->meaning && k->meaning[0] ? k->meaning : k->name, words, sizeof words);
+        rp_pretty_symbols(words, meaning, sizeof meaning);
+        rp_sentence(meaning, name, sizeof name);
         fr_mval *row = fr_mval_object();
         fr_mval_set_string(row, "key", key);
+        fr_mval_set_string(row, "section", k->section);
+        fr_mval_set_string(row, "name", name);
         fr_mval_set_string(row, "base", va);
         fr_mval_set_string(row, "candidate", vb);
+        if (at_base_conditions && strcmp(k->section, "study") == 0)
+            fr_mval_set_string(row, "note", "not used: both cars at the base's");
         fr_mval_append(list, row);
     }
     return list;
 }
 
-static void sig(double v, char *buf, size_t n)
+/* The candidate at the base's study conditions: a copy with every [study] key that differs
+ * set to the base's value (speed, road, bump, speeds and the other lists, the model), so
+ * that a difference in a result is the design's, not the conditions'. NULL on failure. */
+static fr_vehicle *at_base_conditions(const fr_vehicle *base, const fr_vehicle *cand,
+                                      fr_error *err)
 {
-    if (isnan(v))
-        snprintf(buf, n, "-");
-    else
-        fr_fmt_sig(v, 5, buf, n);
-}
-
-/* The scalars of one item in the display units of the comparison's unit system (the data
- * exports stay SI): both values, change, change in %. A length pair shares one scale. */
-static fr_mval *scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_dataset *b,
-                            bool review)
-{
-    fr_mval *list = fr_mval_list();
-    for (size_t i = 0; i < fr_dataset_scalar_count(a); i++) {
-        fr_scalar_view s = fr_dataset_scalar_at(a, i);
-        if (review && (s.q->flags & FR_QF_COURSE))
-            continue; /* the course's own (wrong) number: the course profile's, as in a report */
-        double cand = NAN;
-        fr_dataset_scalar_find_key(b, s.key, &cand);
-        double change = cand - s.value;
-        double pct = s.value != 0 ? 100.0 * change / fabs(s.value) : NAN;
-        int kind = fr_display_kind_of(s.q);
-        double largest = fmax(isfinite(s.value) ? fabs(s.value) : 0, isfinite(cand) ? fabs(cand) : 0);
-        fr_display_scale scale = kind == FR_KIND_LENGTH ? fr_display_scale_for(largest) : FR_SCALE_PART;
-        const fr_display_unit *du =
-            kind >= 0 ? fr_display_unit_of(fr_vehicle_unit_system(v), kind, scale) : NULL;
-        char unit[64];
-        if (du)
-            snprintf(unit, sizeof unit, "%s", du->text);
-        else if (s.unit[0] && strcmp(s.unit, "1") != 0)
-            rp_pretty_units(s.unit, unit, sizeof unit);
-        else
-            unit[0] = '\0';
-        char vb[64], vc[64], vd[80], vp[64], d[64];
-        sig(du ? fr_display_from_si(du, s.value) : s.value, vb, sizeof vb);
-        sig(du ? fr_display_from_si(du, cand) : cand, vc, sizeof vc);
-        sig(du ? fr_display_from_si(du, change) : change, d, sizeof d);
-        snprintf(vd, sizeof vd, "%s%s", !isnan(change) && change > 0 ? "+" : "", d);
-        if (isnan(pct))
-            snprintf(vp, sizeof vp, "-");
-        else
-            snprintf(vp, sizeof vp, "%+.2f %%", pct);
-        fr_mval *row = fr_mval_object();
-        fr_mval_set_string(row, "key", s.key);
-        fr_mval_set_string(row, "unit", unit);
-        char what[512], name[256];
-        rp_scalar_name(&s, !review, name, sizeof name);
-        rp_pretty_symbols(name, what, sizeof what);
-        fr_mval_set_string(row, "description", what);
-        fr_mval_set_string(row, "base", vb);
-        fr_mval_set_string(row, "candidate", vc);
-        fr_mval_set_string(row, "change", vd);
-        fr_mval_set_string(row, "percent", vp);
-        fr_mval_set_bool(row, "changed", !same_number(s.value, cand));
-        fr_mval_append(list, row);
+    fr_vehicle *v = fr_vehicle_clone(cand);
+    if (!v) {
+        fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+        return NULL;
     }
-    return list;
-}
-
-static void verdict_rows(fr_mval *list, const char *item, const fr_dataset *a,
-                         const fr_dataset *b)
-{
-    for (size_t i = 0; i < fr_dataset_note_count(a); i++) {
-        const char *key, *text;
-        fr_dataset_note_at(a, i, &key, &text);
-        const char *other = fr_dataset_note_find(b, key);
-        /* a verdict is a short result (pass, a comfort band, a mode's name); long notes
-         * explain the method and are the same for both */
-        if (strlen(text) > 60 && (!other || strlen(other) > 60))
+    for (size_t i = 0; i < fr_vehicle_key_count(); i++) {
+        const fr_vehicle_key_info *k = fr_vehicle_key_at(i);
+        char key[128];
+        snprintf(key, sizeof key, "%s.%s", k->section, k->name);
+        if (strcmp(k->section, "study") != 0 || !key_differs(base, v, k, key))
             continue;
-        fr_mval *row = fr_mval_object();
-        fr_mval_set_string(row, "item", item);
-        fr_mval_set_string(row, "key", key);
-        fr_mval_set_string(row, "base", text);
-        fr_mval_set_string(row, "candidate", other ? other : "-");
-        fr_mval_set_bool(row, "changed", !other || strcmp(other, text) != 0);
-        fr_mval_append(list, row);
+        char value[1024] = "", assignment[1200];
+        if (fr_vehicle_has(base, key))
+            fr_vehicle_format_key(base, key, value, sizeof value);
+        if (!value[0] && (k->type == FR_KEY_TEXT || k->type == FR_KEY_CHOICE))
+            snprintf(value, sizeof value, "%s", fr_vehicle_text(base, key));
+        else if (!value[0] && k->type == FR_KEY_LIST) {
+            /* the base's default list, in its display unit */
+            const double *x;
+            size_t n = fr_vehicle_list(base, key, &x);
+            size_t l = 0;
+            for (size_t j = 0; j < n && l < sizeof value; j++) {
+                char one[64];
+                if (k->kind == FR_KIND_RATIO)
+                    fr_fmt_sig(x[j], 12, one, sizeof one);
+                else
+                    rp_fmt_scaled(base, (int)k->kind, FR_SCALE_PART, x[j], 12, one,
+                                  sizeof one);
+                l += (size_t)snprintf(value + l, sizeof value - l, "%s%s", j ? ", " : "", one);
+            }
+        } else if (!value[0]) {
+            double si;
+            fr_vehicle_value(base, key, &si);
+            if (k->type == FR_KEY_INTEGER || k->kind == FR_KIND_RATIO)
+                fr_fmt_sig(si, 12, value, sizeof value);
+            else
+                rp_fmt_scaled(base, (int)k->kind, FR_SCALE_PART, si, 12, value, sizeof value);
+        }
+        snprintf(assignment, sizeof assignment, "%s=%s", key, value);
+        if (fr_vehicle_set(v, assignment, err) != FR_OK) {
+            fr_error_prefix(err, "the base's study conditions for '%s'", fr_vehicle_name(cand));
+            fr_vehicle_destroy(v);
+            return NULL;
+        }
     }
+    return v;
+}
+
+/* The study conditions a result depends on, in words: "50 km/h; ISO 8608 class C road,
+ * Gillespie rough road; a 50 mm bump". */
+static void conditions_text(const fr_vehicle *v, char *buf, size_t n)
+{
+    double speed, bump;
+    fr_vehicle_value(v, "study.speed", &speed);
+    fr_vehicle_value(v, "study.bump_height", &bump);
+    char s[64], h[64];
+    rp_fmt_scaled(v, FR_KIND_SPEED, FR_SCALE_PART, speed, 4, s, sizeof s);
+    rp_fmt_scaled(v, FR_KIND_LENGTH, FR_SCALE_PART, bump, 3, h, sizeof h);
+    snprintf(buf, n, "%s; ISO 8608 class %s road, Gillespie %s road; a %s bump", s,
+             fr_vehicle_text(v, "study.road_class"), fr_vehicle_text(v, "study.road"), h);
 }
 
 /* The items the comparison looks at (those it may leave out too), for its progress. */
@@ -204,9 +232,23 @@ static size_t count_items(const fr_compare_report_options *o)
 /* An item left out of the comparison, with its reason (one line). */
 static void leave_out(fr_mval *left_out, const fr_figure_def *def, const char *reason)
 {
+    char said[1024], pretty[1024], name[1024];
+    fr_figure_summary(def, false, said, sizeof said);
+    rp_pretty_symbols(said, pretty, sizeof pretty);
+    rp_sentence(pretty, name, sizeof name);
+    /* the message names the item by its id and the vehicle ("ride-comfort (Softer front):
+     * ..."); the row names it by its summary already */
+    size_t id_len = strlen(def->name);
+    if (strncmp(reason, def->name, id_len) == 0 && (reason[id_len] == ' ' || reason[id_len] == ':')) {
+        const char *rest = strstr(reason + id_len, ": ");
+        if (rest)
+            reason = rest + 2;
+    }
+    char plain[1024];
+    words_of_keys(reason, plain, sizeof plain);
     fr_mval *row = fr_mval_object();
-    fr_mval_set_string(row, "name", def->name);
-    fr_mval_set_string(row, "reason", reason);
+    fr_mval_set_string(row, "name", name);
+    fr_mval_set_string(row, "reason", plain);
     fr_mval_append(left_out, row);
 }
 
@@ -250,7 +292,17 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     }
     rp_files files = {.root = root_dir}; /* owns root_dir */
-    const fr_vehicle *pair[2] = {o->base, o->candidate};
+    /* like with like: the candidate at the base's study conditions, unless asked otherwise */
+    fr_vehicle *cand_at_base = NULL;
+    if (!o->own_conditions) {
+        cand_at_base = at_base_conditions(o->base, o->candidate, err);
+        if (!cand_at_base) {
+            rp_files_free(&files);
+            rp_dir_build_abort(&build);
+            return err->status;
+        }
+    }
+    const fr_vehicle *pair[2] = {o->base, cand_at_base ? cand_at_base : o->candidate};
     const char *names[2] = {o->base_name ? o->base_name : fr_vehicle_title(o->base),
                             o->candidate_name ? o->candidate_name
                                               : fr_vehicle_title(o->candidate)};
@@ -267,12 +319,30 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_mval_set_string(root, "units", units);
     /* the inputs that changed are the comparison's params section */
     bool show_changes = rp_section_in(o->sections, o->skip_sections, "params");
-    fr_mval *ch = show_changes ? changes(o->base, o->candidate) : fr_mval_list();
+    fr_mval *ch = show_changes ? changes(o->base, o->candidate, !o->own_conditions)
+                               : fr_mval_list();
+    char cond_base[256], cond_cand[256];
+    conditions_text(pair[0], cond_base, sizeof cond_base);
+    conditions_text(pair[1], cond_cand, sizeof cond_cand);
+    bool same_conditions = strcmp(cond_base, cond_cand) == 0;
+    fr_mval_set_bool(root, "own_conditions", o->own_conditions);
+    fr_mval_set_bool(root, "same_conditions", same_conditions);
+    fr_mval_set_string(root, "conditions_base", cond_base);
+    fr_mval_set_string(root, "conditions_candidate", cond_cand);
     fr_mval_set_bool(root, "show_changes", show_changes);
     fr_mval_set_bool(root, "has_changes", fr_mval_length(ch) > 0);
     fr_mval_set(root, "changes", ch);
-    fr_mval *items = fr_mval_list(), *figures = fr_mval_list(), *verdicts = fr_mval_list(),
-            *left_out = fr_mval_list();
+    fr_mval *verdicts = fr_mval_list(), *left_out = fr_mval_list();
+    /* the results in the one-vehicle report's sections, in its order */
+    enum { MAX_SECTIONS = 16 };
+    const char *const *ids = fr_report_section_ids();
+    fr_mval *sec_items[MAX_SECTIONS] = {0}, *sec_figures[MAX_SECTIONS] = {0};
+    size_t n_sections = 0;
+    while (ids[n_sections] && n_sections < MAX_SECTIONS) {
+        sec_items[n_sections] = fr_mval_list();
+        sec_figures[n_sections++] = fr_mval_list();
+    }
+    int n_tables = 0, n_figures = 0;
 
     fr_output *out = fr_output_open(svg ? FR_OUTPUT_SVG : FR_OUTPUT_PNG, NULL, err);
     fr_status st = out ? FR_OK : err->status;
@@ -295,13 +365,18 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 continue;
             }
             char said[1024], summary[1024];
+            char pretty[1024];
+            size_t sec = 0;
+            while (sec + 1 < n_sections && strcmp(ids[sec], rp_section_id_of(def)) != 0)
+                sec++;
             fr_figure_summary(def, !review, said, sizeof said); /* the review cites no slides */
-            rp_pretty_symbols(said, summary, sizeof summary);
+            rp_pretty_symbols(said, pretty, sizeof pretty);
+            rp_sentence(pretty, summary, sizeof summary);
             fr_dataset *data[2] = {NULL, NULL};
             bool draw = def->kind == FR_ITEM_FIGURE;
-            fr_item_request req = {.def = def, .vehicle = o->base, .width_lpx = FIGURE_WIDTH_LPX,
-                                   .height_lpx = FIGURE_HEIGHT_LPX, .scale = 1,
-                                   .applies_checked = true, .review = review};
+            /* the figure options of the one-vehicle report: each item at its own size */
+            fr_item_request req = {.def = def, .vehicle = o->base, .applies_checked = true,
+                                   .review = review};
             fr_error item_err = {0};
             fr_drawlist *dl = NULL;
             fr_output_page *page = NULL;
@@ -332,25 +407,46 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 if (st == FR_OK)
                     st = rp_files_write(&files, file, bytes, n_bytes, err);
                 free(bytes);
+                char label[32], anchor[32], alt[1400], caption[2048];
+                snprintf(label, sizeof label, "Figure %d", ++n_figures);
+                snprintf(anchor, sizeof anchor, "fig-%d", n_figures);
+                snprintf(alt, sizeof alt, "%s: %s, %s and %s", label, summary, names[0], names[1]);
+                if (same_conditions)
+                    snprintf(caption, sizeof caption, "%s", summary);
+                else /* each at its own conditions: the caption names both */
+                    snprintf(caption, sizeof caption, "%s; %s at %s, %s at %s", summary,
+                             names[0], cond_base, names[1], cond_cand);
                 fr_mval *f = fr_mval_object();
                 fr_mval_set_string(f, "name", def->name);
-                fr_mval_set_string(f, "summary", summary);
-                fr_mval_set_string(f, "file", file);
-                fr_mval_set_string(f, "base", names[0]);
-                fr_mval_set_string(f, "candidate", names[1]);
+                fr_mval_set_string(f, "label", label);
+                fr_mval_set_string(f, "anchor", anchor);
+                fr_mval_set_string(f, "caption", caption);
+                fr_mval_set_string(f, "alt", alt);
+                fr_mval_set_string(f, "src", file);
                 fr_mval_set_number(f, "width", fr_output_page_width_px(page));
-                fr_mval_append(figures, f);
+                fr_mval_set_number(f, "height", fr_output_page_height_px(page));
+                fr_mval_append(sec_figures[sec], f);
             }
             fr_output_page_free(page);
             if (st == FR_OK && fr_dataset_scalar_count(data[0]) > 0) {
-                fr_mval *it = fr_mval_object();
-                fr_mval_set_string(it, "name", def->name);
-                fr_mval_set_string(it, "summary", summary);
-                fr_mval_set(it, "scalars", scalar_rows(o->base, data[0], data[1], review));
-                fr_mval_append(items, it);
+                fr_mval *rows = rp_compare_scalar_rows(o->base, data[0], data[1], review);
+                if (fr_mval_length(rows) == 0) {
+                    fr_mval_destroy(rows);
+                } else {
+                    char label[32], anchor[32];
+                    snprintf(label, sizeof label, "Table %d", ++n_tables);
+                    snprintf(anchor, sizeof anchor, "tab-%d", n_tables);
+                    fr_mval *it = fr_mval_object();
+                    fr_mval_set_string(it, "name", def->name);
+                    fr_mval_set_string(it, "label", label);
+                    fr_mval_set_string(it, "anchor", anchor);
+                    fr_mval_set_string(it, "summary", summary);
+                    fr_mval_set(it, "scalars", rows);
+                    fr_mval_append(sec_items[sec], it);
+                }
             }
             if (st == FR_OK)
-                verdict_rows(verdicts, def->name, data[0], data[1]);
+                rp_compare_verdict_rows(verdicts, o->base, summary, data[0], data[1]);
             fr_dataset_destroy(data[0]);
             fr_dataset_destroy(data[1]);
         }
@@ -358,9 +454,24 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     if (st == FR_OK && o->progress && n_items)
         o->progress(o->progress_ctx, n_items, n_items);
     fr_output_close(out);
-    fr_mval_set(root, "items", items);
-    fr_mval_set(root, "figures", figures);
+    fr_mval *sections = fr_mval_list();
+    for (size_t s = 0; s < n_sections; s++) {
+        if (fr_mval_length(sec_items[s]) + fr_mval_length(sec_figures[s]) == 0) {
+            fr_mval_destroy(sec_items[s]);
+            fr_mval_destroy(sec_figures[s]);
+            continue;
+        }
+        fr_mval *sec = fr_mval_object();
+        fr_mval_set_string(sec, "id", ids[s]);
+        fr_mval_set_string(sec, "heading", rp_section_heading(ids[s]));
+        fr_mval_set(sec, "items", sec_items[s]);
+        fr_mval_set(sec, "figures", sec_figures[s]);
+        fr_mval_append(sections, sec);
+    }
+    fr_mval_set(root, "sections", sections);
+    fr_vehicle_destroy(cand_at_base);
     fr_mval_set(root, "verdicts", verdicts);
+    fr_mval_set_bool(root, "has_left_out", fr_mval_length(left_out) > 0);
     fr_mval_set(root, "left_out", left_out);
     if (st == FR_OK && fr_mval_failed(root))
         st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");

@@ -150,6 +150,14 @@ const char *rp_section_id_of(const fr_figure_def *def)
     return id ? id : "other";
 }
 
+const char *rp_section_heading(const char *id)
+{
+    for (size_t s = 0; s < sizeof plan / sizeof plan[0]; s++)
+        if (strcmp(plan[s].id, id) == 0)
+            return plan[s].heading;
+    return strcmp(id, "params") == 0 ? "Vehicle parameters" : "Further figures";
+}
+
 static bool section_wanted(const fr_report_options *o, const char *id)
 {
     return rp_section_in(o->sections, o->skip_sections, id);

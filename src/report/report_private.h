@@ -128,6 +128,8 @@ bool rp_section_in(const char *sections, const char *skip_sections, const char *
 /* The section id an item belongs to ("other" for Further figures). */
 typedef struct fr_figure_def fr_figure_def;
 const char *rp_section_id_of(const fr_figure_def *def);
+/* The report's heading of section id ("Road holding"; "Further figures" for other). */
+const char *rp_section_heading(const char *id);
 /* fr_fmt_sig shorthand. */
 void rp_fmt(double value, int sig, char *buf, size_t n);
 /* "Sprung mass" from "sprung mass": an ordinary first word is capitalised; a symbol ("ds",

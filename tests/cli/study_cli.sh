@@ -155,14 +155,14 @@ status 1 compare_not_applicable "$bin" figure elevation -v jaguar -v course
 # the comparison report: what changed, every scalar with its change, verdicts, figures
 sed 's/^ride_rate = 2364.0 lb\/ft/ride_rate = 1800 lb\/ft/; s/^title = .*/title = Softer front/' jag.ini > soft.ini
 check compare_report "$bin" report -v jaguar -v soft.ini -o cmp --quiet
-grep -q '<td>front.ride_rate</td><td class="num">197 lb/in</td><td class="num">150 lb/in</td>' cmp/index.html \
+grep -q 'data-input="front.ride_rate">197 lb/in</td><td class="n" data-input="front.ride_rate">150 lb/in</td>' cmp/index.html \
   && ok || bad "the report names the changed input"
-grep -q '<code>bounce_freq_hz</code></td><td>Hz</td><td class="num"[^>]*>1.1573</td><td class="num"[^>]*>[0-9.]*</td><td class="num changed">-' cmp/index.html \
+grep -q '<td>Hz</td><td class="n" data-key="bounce_freq_hz" data-side="base">1.157</td><td class="n"[^>]*>[0-9.]*</td><td class="n changed">-' cmp/index.html \
   && ok || bad "a softer front lowers the bounce frequency, with its change"
-grep -q '<td>olley-criteria</td><td>criterion_1</td><td class="changed">fail</td><td class="changed">pass</td>' cmp/index.html \
+grep -q 'data-verdict="criterion_1"><td>Olley&#39;s criterion 1: [^<]*</td><td class="changed">fail</td><td class="changed">pass</td>' cmp/index.html \
   && ok || bad "Olley's first criterion passes with the softer front"
 [ -s cmp/gain.png ] && [ -s cmp/elevation.png ] && ok || bad "the comparison report's figures"
-grep -q '<td>body.wheelbase</td>' cmp/index.html && bad "an unchanged input is listed as changed" || ok
+grep -q 'data-input="body.wheelbase"' cmp/index.html && bad "an unchanged input is listed as changed" || ok
 # The comparison report replaces only what flatride proves it wrote: its own earlier output
 # (a manifest listing every file), never a user's directory.
 check compare_report_rerun "$bin" report -v jaguar -v soft.ini -o cmp --quiet
@@ -173,7 +173,7 @@ status 1 compare_report_foreign_dir "$bin" report -v jaguar -v soft.ini -o site 
 # an item that fails for one vehicle is left out with its reason, as in a one-vehicle report
 awk '/^\[front\]/{f=1} /^\[rear\]/{f=0} f && /^damping_ratio/ {$0="damping_ratio = 0"} {print}' jag.ini > nodamp.ini
 check compare_report_item_fails "$bin" report -v jaguar -v nodamp.ini -o cmpfail --quiet
-grep -q 'class="left-out">ride-comfort: .*unbounded: damping_ratio = 0' cmpfail/index.html \
+grep -q '<li><strong>RMS sprung acceleration, ISO 2631-1 weighted, and comfort verdict</strong> - RMS .*unbounded: damping ratio = 0' cmpfail/index.html \
   && [ -s cmpfail/gain.png ] && ok || bad "a failing item is left out with its reason, the rest is built"
 # --sections, --skip (unknown ids refused before anything is written), --figures svg, --profile
 status 2 compare_report_bad_skip "$bin" report -v jaguar -v soft.ini --skip bogus -o cmpbad --quiet
@@ -191,7 +191,7 @@ check compare_report_skip "$bin" report -v jaguar -v soft.ini --skip trans,param
   && ok || bad "--skip trans,params: $(ls cmpskip | tr '\n' ' ')"
 check compare_report_course "$bin" report -v jaguar -v soft.ini -o cmpcourse --quiet
 check compare_report_review "$bin" report -v jaguar -v soft.ini --profile review -o cmpreview --quiet
-grep -q "<code>course_" cmpcourse/index.html && ! grep -q "<code>course_" cmpreview/index.html \
+grep -q 'data-key="course_' cmpcourse/index.html && ! grep -q 'data-key="course_' cmpreview/index.html \
   && ok || bad "--profile review leaves the course's own numbers out of the comparison"
 grep -q "(slide" cmpcourse/index.html && ! grep -q "(slide" cmpreview/index.html \
   && ok || bad "--profile review leaves the slide references out of the comparison"

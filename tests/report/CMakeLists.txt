@@ -79,3 +79,25 @@ flatride_test(test_report_plan SOURCES test_report_plan.c
               LIBS fr_report fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
 flatride_test(test_report_params SOURCES test_report_params.c LIBS fr_report)
 target_include_directories(test_report_params PRIVATE ${CMAKE_SOURCE_DIR}/src/report)
+
+# The comparison report as a reader sees it: its visible text (no raw keys, no value beside
+# itself, rows named apart, only verdicts as verdicts, % only of magnitudes, the study
+# conditions said, one "Output created" line), and in chromium (no sideways scrolling at 1280
+# and 800 px, figures within the column, printed on A4 with no figure past the page).
+if(FR_PYTHON3)
+  add_test(NAME test_report_compare_text
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_text_test.py $<TARGET_FILE:flatride>
+                   ${CMAKE_CURRENT_BINARY_DIR}/compare-text
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_hatch.ini ${CMAKE_CURRENT_SOURCE_DIR}/cars/imperial_saloon.ini
+                   jaguar sedan
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(test_report_compare_text PROPERTIES TIMEOUT 300)
+  add_test(NAME test_report_compare_browser
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_browser_test.py $<TARGET_FILE:flatride>
+                   ${CMAKE_CURRENT_BINARY_DIR}/compare-browser
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_hatch.ini ${CMAKE_CURRENT_SOURCE_DIR}/cars/imperial_saloon.ini
+                   jaguar clio
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(test_report_compare_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       LABELS browser)
+endif()

@@ -141,8 +141,8 @@ class Page(html.parser.HTMLParser):
 
 
 class Checker:
-    def __init__(self, exe, vehicle, units=None, system=None):
-        self.exe, self.vehicle, self.units = exe, vehicle, units
+    def __init__(self, exe, vehicle, units=None, system=None, sets=()):
+        self.exe, self.vehicle, self.units, self.sets = exe, vehicle, units, list(sets)
         self.system = system or units
         self.cache = {}
         self.failures, self.checked = [], 0
@@ -152,6 +152,8 @@ class Checker:
             cmd = [self.exe, "data", item, "-v", self.vehicle, "--format", "json"]
             if self.units:
                 cmd += ["--set", "vehicle.units=" + self.units]
+            for s in self.sets:
+                cmd += ["--set", s]
             out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
             self.cache[item] = json.loads(out)
         return self.cache[item]
@@ -289,9 +291,23 @@ def unit_system(exe, vehicle):
     return m.group(1) if m else "imperial"
 
 
+def study_keys(exe, vehicle):
+    """The [study] keys the vehicle gives, as --set assignments ("study.speed=66.5 mph")."""
+    shown = subprocess.run([exe, "vehicle", "show", vehicle], capture_output=True, text=True,
+                           check=True).stdout
+    m = re.search(r"^\[study\]\n(.*?)(?=^\[|\Z)", shown, re.M | re.S)
+    sets = []
+    for line in (m.group(1).splitlines() if m else []):
+        kv = re.match(r"^\s*([a-z_0-9]+)\s*=\s*(.*?)\s*$", line)
+        if kv:
+            sets.append("study.%s=%s" % (kv.group(1), kv.group(2)))
+    return sets
+
+
 def check_compare(exe, work, pair):
     """The comparison report of BASE+CANDIDATE: every base and candidate value of its results
-    tables against each vehicle's data, in the unit of the row."""
+    tables against each vehicle's data, in the unit of the row; the candidate's data at the
+    base's study conditions (the base's [study] keys set on it), as the comparison makes it."""
     base, cand = pair.split("+", 1)
     out = os.path.join(work, "compare-" + "-".join(
         os.path.splitext(os.path.basename(x))[0] for x in (base, cand)))
@@ -300,7 +316,9 @@ def check_compare(exe, work, pair):
     with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
         page.feed(f.read())
     units = unit_system(exe, base)
-    ck = {"base": Checker(exe, base, units), "candidate": Checker(exe, cand, units)}
+    # the comparison evaluates the candidate at the base's study conditions
+    ck = {"base": Checker(exe, base, units),
+          "candidate": Checker(exe, cand, units, sets=study_keys(exe, base))}
     failures, checked = [], 0
     for t in page.tables:
         if not t["compare"]:

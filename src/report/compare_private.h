@@ -1,0 +1,28 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The rows of the comparison report (compare_rows.c): what compare_report.c puts in its
+ * tables, named and formatted as the one-vehicle report names and formats them. */
+#ifndef FLATRIDE_COMPARE_PRIVATE_H
+#define FLATRIDE_COMPARE_PRIVATE_H
+
+#include <stdbool.h>
+
+#include "flatride/dataset.h"
+#include "flatride/mustache.h"
+
+typedef struct fr_vehicle fr_vehicle;
+
+/* The scalars of one item, base (a) against candidate (b), in v's display units: a row per
+ * scalar the report's value list would name (its label, or the quantity's name), with both
+ * values, the change, and the change in % when both are positive magnitudes. review: the
+ * course's apparatus is left out and no name cites a slide. */
+fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_dataset *b,
+                                bool review);
+
+/* Append to list a row per verdict of the item (a pass/fail of a guideline or criterion, a
+ * comfort band, the kind of a mode), named in words from the item's own data; notes that
+ * are not verdicts (method, inputs, what a marker means) are not rows. heading: the item's
+ * caption, shown beside each row; v: the units of the names' numbers. */
+void rp_compare_verdict_rows(fr_mval *list, const fr_vehicle *v, const char *heading,
+                             const fr_dataset *a, const fr_dataset *b);
+
+#endif
