@@ -14,9 +14,11 @@ typedef struct fr_vehicle fr_vehicle;
 /* The scalars of one item, base (a) against candidate (b), in v's display units: a row per
  * scalar the report's value list would name (its label, or the quantity's name), with both
  * values, the change, and the change in % when both are positive magnitudes. review: the
- * course's apparatus is left out and no name cites a slide. */
+ * course's apparatus is left out and no name cites a slide. shown (an object, the document's
+ * so far): a row whose quantity and values an earlier table showed is left out, and each row
+ * given is added. */
 fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_dataset *b,
-                                bool review);
+                                bool review, fr_mval *shown);
 
 /* Append to list a row per verdict of the item (a pass/fail of a guideline or criterion, a
  * comfort band, the kind of a mode), named in words from the item's own data; notes that

@@ -86,22 +86,38 @@ static bool key_differs(const fr_vehicle *a, const fr_vehicle *b, const fr_vehic
 
 /* text with every key of the key table it names ("quarter.laden_sprung_mass",
  * "pitch_inertia") in words ("laden sprung mass", "pitch inertia"): a reader's text. */
+static bool ident_char(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+}
+
 static void words_of_keys(const char *text, char *out, size_t n)
 {
     size_t w = 0;
-    for (const char *p = text; *p && w + 1 < n; p++) {
-        bool word_start = p == text || !(p[-1] == '_' || p[-1] == '.' ||
-                                         (p[-1] >= 'a' && p[-1] <= 'z'));
-        if (word_start) /* a section's prefix goes: the key's name alone reads as words */
-            for (size_t i = 0; i < fr_vehicle_key_count(); i++) {
-                const char *sec = fr_vehicle_key_at(i)->section;
-                size_t l = strlen(sec);
-                if (strncmp(p, sec, l) == 0 && p[l] == '.' && p[l + 1] >= 'a' && p[l + 1] <= 'z') {
-                    p += l + 1;
-                    break;
-                }
+    const char *p = text;
+    while (*p && w + 1 < n) {
+        if (p == text || !(ident_char(p[-1]) || p[-1] == '.')) {
+            /* a key of the table here, with or without its section: its name in words */
+            const fr_vehicle_key_info *hit = NULL;
+            size_t len = 0;
+            for (size_t i = 0; i < fr_vehicle_key_count() && !hit; i++) {
+                const fr_vehicle_key_info *k = fr_vehicle_key_at(i);
+                size_t ls = strlen(k->section), ln = strlen(k->name);
+                if (strncmp(p, k->section, ls) == 0 && p[ls] == '.' &&
+                    strncmp(p + ls + 1, k->name, ln) == 0 && !ident_char(p[ls + 1 + ln]))
+                    hit = k, len = ls + 1 + ln;
+                else if (strchr(k->name, '_') && strncmp(p, k->name, ln) == 0 &&
+                         !ident_char(p[ln])) /* a bare one-word key is a word already */
+                    hit = k, len = ln;
             }
-        out[w++] = *p == '_' && p > text && p[1] >= 'a' && p[1] <= 'z' ? ' ' : *p;
+            if (hit) {
+                for (const char *c = hit->name; *c && w + 1 < n; c++)
+                    out[w++] = *c == '_' ? ' ' : *c;
+                p += len;
+                continue;
+            }
+        }
+        out[w++] = *p++;
     }
     out[w] = '\0';
 }
@@ -116,8 +132,9 @@ static fr_mval *changes(const fr_vehicle *a, const fr_vehicle *b, bool at_base_c
         const fr_vehicle_key_info *k = fr_vehicle_key_at(i);
         char key[128];
         snprintf(key, sizeof key, "%s.%s", k->section, k->name);
-        /* the unit system was made one for the comparison; the name is the title's */
+        /* the unit system was made one for the comparison; name and title head the page */
         if (strcmp(key, "vehicle.units") == 0 || strcmp(key, "vehicle.name") == 0 ||
+            strcmp(key, "vehicle.title") == 0 ||
             !key_differs(a, b, k, key))
             continue;
         /* both sides of a length at one scale, from the larger */
@@ -230,22 +247,39 @@ static size_t count_items(const fr_compare_report_options *o)
 }
 
 /* An item left out of the comparison, with its reason (one line). */
-static void leave_out(fr_mval *left_out, const fr_figure_def *def, const char *reason)
+static void leave_out(fr_mval *left_out, const fr_figure_def *def,
+                      const fr_vehicle *const *pair, const char *reason)
 {
     char said[1024], pretty[1024], name[1024];
     fr_figure_summary(def, false, said, sizeof said);
     rp_pretty_symbols(said, pretty, sizeof pretty);
     rp_sentence(pretty, name, sizeof name);
-    /* the message names the item by its id and the vehicle ("ride-comfort (Softer front):
-     * ..."); the row names it by its summary already */
+    /* the message names the item by its id ("ride-comfort (Softer front): ..."), which the
+     * row's summary does in words, and a vehicle by its name ("vehicle 'si_hatch'"), which
+     * the page does by its title */
+    char text[1024];
     size_t id_len = strlen(def->name);
-    if (strncmp(reason, def->name, id_len) == 0 && (reason[id_len] == ' ' || reason[id_len] == ':')) {
-        const char *rest = strstr(reason + id_len, ": ");
-        if (rest)
-            reason = rest + 2;
+    const char *rest = NULL;
+    if (strncmp(reason, def->name, id_len) == 0 && (reason[id_len] == ' ' || reason[id_len] == ':'))
+        rest = strstr(reason + id_len, ": ");
+    if (rest && reason[id_len] == ' ' && reason[id_len + 1] == '(')
+        snprintf(text, sizeof text, "%.*s: %s", (int)(rest - 1 - (reason + id_len + 2)),
+                 reason + id_len + 2, rest + 2);
+    else
+        snprintf(text, sizeof text, "%s", rest ? rest + 2 : reason);
+    for (int k = 0; k < 2; k++) {
+        char quoted[200];
+        snprintf(quoted, sizeof quoted, "vehicle '%s'", fr_vehicle_name(pair[k]));
+        char *at = strstr(text, quoted);
+        if (at) {
+            char tail[1024];
+            snprintf(tail, sizeof tail, "%s", at + strlen(quoted));
+            snprintf(at, sizeof text - (size_t)(at - text), "%s%s", fr_vehicle_title(pair[k]),
+                     tail);
+        }
     }
     char plain[1024];
-    words_of_keys(reason, plain, sizeof plain);
+    words_of_keys(text, plain, sizeof plain);
     fr_mval *row = fr_mval_object();
     fr_mval_set_string(row, "name", name);
     fr_mval_set_string(row, "reason", plain);
@@ -343,6 +377,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
         sec_figures[n_sections++] = fr_mval_list();
     }
     int n_tables = 0, n_figures = 0;
+    fr_mval *shown = fr_mval_object(); /* the rows shown so far (rp_compare_scalar_rows) */
 
     fr_output *out = fr_output_open(svg ? FR_OUTPUT_SVG : FR_OUTPUT_PNG, NULL, err);
     fr_status st = out ? FR_OK : err->status;
@@ -361,7 +396,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             for (int k = 0; k < 2 && applies; k++)
                 applies = fr_item_applies(def, pair[k], &why) == FR_OK;
             if (!applies) {
-                leave_out(left_out, def, why.message);
+                leave_out(left_out, def, pair, why.message);
                 continue;
             }
             char said[1024], summary[1024];
@@ -390,7 +425,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             }
             fr_drawlist_destroy(dl);
             if (item_failure(ist)) {
-                leave_out(left_out, def, item_err.message);
+                leave_out(left_out, def, pair, item_err.message);
                 fr_dataset_destroy(data[0]); /* layout can succeed and drawing still fail */
                 fr_dataset_destroy(data[1]);
                 continue;
@@ -429,7 +464,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             }
             fr_output_page_free(page);
             if (st == FR_OK && fr_dataset_scalar_count(data[0]) > 0) {
-                fr_mval *rows = rp_compare_scalar_rows(o->base, data[0], data[1], review);
+                fr_mval *rows = rp_compare_scalar_rows(o->base, data[0], data[1], review,
+                                                      shown);
                 if (fr_mval_length(rows) == 0) {
                     fr_mval_destroy(rows);
                 } else {
@@ -469,6 +505,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
         fr_mval_append(sections, sec);
     }
     fr_mval_set(root, "sections", sections);
+    fr_mval_destroy(shown);
     fr_vehicle_destroy(cand_at_base);
     fr_mval_set(root, "verdicts", verdicts);
     fr_mval_set_bool(root, "has_left_out", fr_mval_length(left_out) > 0);

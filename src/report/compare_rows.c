@@ -107,7 +107,7 @@ static bool name_taken(const fr_mval *list, const char *label)
 }
 
 fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_dataset *b,
-                                bool review)
+                                bool review, fr_mval *shown)
 {
     fr_mval *named = fr_mval_object(); /* the report's value list of the base's data */
     char unused[8];
@@ -171,6 +171,13 @@ fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const 
             fr_fmt_fixed(pct, fabs(pct) < 10 ? 1 : 0, p, sizeof p);
             snprintf(vp, sizeof vp, "%s%s %%", pct > 0 ? "+" : "", p);
         }
+        /* a value pair an earlier table showed (the nominal point under each road-contact
+         * figure) is not repeated */
+        char seen[400];
+        snprintf(seen, sizeof seen, "%.200s|%.60s|%.60s|%.60s", s.key, vb, vc, unit);
+        if (fr_mval_get(shown, seen))
+            continue;
+        fr_mval_set_bool(shown, seen, true);
         fr_mval *row = fr_mval_object();
         fr_mval_set_string(row, "key", s.key);
         fr_mval_set_string(row, "label", label);

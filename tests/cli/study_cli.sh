@@ -173,7 +173,7 @@ status 1 compare_report_foreign_dir "$bin" report -v jaguar -v soft.ini -o site 
 # an item that fails for one vehicle is left out with its reason, as in a one-vehicle report
 awk '/^\[front\]/{f=1} /^\[rear\]/{f=0} f && /^damping_ratio/ {$0="damping_ratio = 0"} {print}' jag.ini > nodamp.ini
 check compare_report_item_fails "$bin" report -v jaguar -v nodamp.ini -o cmpfail --quiet
-grep -q '<li><strong>RMS sprung acceleration, ISO 2631-1 weighted, and comfort verdict</strong> - RMS .*unbounded: damping ratio = 0' cmpfail/index.html \
+grep -q '<li><strong>RMS sprung acceleration, ISO 2631-1 weighted, and comfort verdict</strong> - 1958 Jaguar XK150S (nodamp.ini): RMS .*unbounded: damping ratio = 0' cmpfail/index.html \
   && [ -s cmpfail/gain.png ] && ok || bad "a failing item is left out with its reason, the rest is built"
 # --sections, --skip (unknown ids refused before anything is written), --figures svg, --profile
 status 2 compare_report_bad_skip "$bin" report -v jaguar -v soft.ini --skip bogus -o cmpbad --quiet
