@@ -156,6 +156,8 @@ static fr_mval *changes(const fr_vehicle *a, const fr_vehicle *b, bool at_base_c
         fr_mval *row = fr_mval_object();
         fr_mval_set_string(row, "key", key);
         fr_mval_set_string(row, "section", k->section);
+        /* a text (the notes, a body style) wraps; a number stays on its line, right-aligned */
+        fr_mval_set_bool(row, "numeric", k->type != FR_KEY_TEXT && k->type != FR_KEY_CHOICE);
         fr_mval_set_string(row, "name", name);
         fr_mval_set_string(row, "base", va);
         fr_mval_set_string(row, "candidate", vb);

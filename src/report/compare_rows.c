@@ -54,8 +54,9 @@ static bool report_label(const fr_vehicle *v, const fr_mval *item, const fr_scal
     for (size_t i = 0; i < fr_mval_length(list); i++) {
         const fr_mval *o = fr_mval_item(list, i);
         const char *k = fr_mval_str(fr_mval_get(o, "key"));
-        if (k && strcmp(k, s->key) == 0) {
-            snprintf(out, n, "%s", fr_mval_str(fr_mval_get(o, "label")));
+        const char *label = fr_mval_str(fr_mval_get(o, "label"));
+        if (k && label && strcmp(k, s->key) == 0) {
+            snprintf(out, n, "%s", label);
             return true;
         }
     }
@@ -106,6 +107,25 @@ static bool name_taken(const fr_mval *list, const char *label)
     return false;
 }
 
+/* Whether q is the parameter a family of curves is drawn for (the study's list of mass
+ * ratios, unsprung weight changes): every member of q in a has its value in b too, and there
+ * are several. At the same study conditions both cars have it by construction; its rows would
+ * only restate the curves' names ("Mass ratio, mus/ms = 0.1: 0.1 and 0.1"). */
+static bool curve_parameter(const fr_dataset *a, const fr_dataset *b, const fr_quantity *q)
+{
+    int members = 0;
+    for (size_t i = 0; i < fr_dataset_scalar_count(a); i++) {
+        fr_scalar_view s = fr_dataset_scalar_at(a, i);
+        if (s.q != q || s.index <= 0)
+            continue;
+        double other = NAN;
+        if (!fr_dataset_scalar_find_key(b, s.key, &other) || !same_value(s.value, other))
+            return false;
+        members++;
+    }
+    return members > 1;
+}
+
 fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const fr_dataset *b,
                                 bool review, fr_mval *shown)
 {
@@ -121,6 +141,8 @@ fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const 
         fr_dataset_scalar_find_key(b, s.key, &cand);
         if (!isfinite(s.value) && !isfinite(cand))
             continue; /* neither car has it (no lift-off, no roll data): nothing to compare */
+        if (s.index > 0 && curve_parameter(a, b, s.q))
+            continue;
         char name[400], label[400];
         if (!report_label(v, named, &s, label, sizeof label)) {
             char plain[400];

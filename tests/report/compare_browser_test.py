@@ -5,10 +5,11 @@
 usage: compare_browser_test.py FLATRIDE_BINARY WORK_DIR BASE CANDIDATE [BASE CANDIDATE ...]
 
 Writes `flatride report -v BASE -v CANDIDATE` for each pair into WORK_DIR and opens it:
-  - at 1280 and at 800 CSS px wide the page does not scroll sideways, and every figure lies
-    within the text column (no <img> wider than main's content box);
-  - printed (print media, A4 text width of 180 mm = 680 CSS px) no figure is wider than the
-    page, and print-to-PDF gives A4 pages (pdfinfo) whose count is at least one per figure
+  - at 1280 and at 800 CSS px wide the page does not scroll sideways, no table's box needs
+    scrolling sideways, and every figure lies within the text column (no <img> wider than
+    main's content box);
+  - printed (print media, A4 text width of 180 mm = 680 CSS px) no figure and no table is
+    wider than the page, and print-to-PDF gives A4 pages (pdfinfo) whose count is at least one per figure
     pair of pages (the figures are on paper, not cut);
   - one screenshot per viewport height of the page at 1280 px in WORK_DIR/<pair>-shots/ for
     people to read page by page.
@@ -37,6 +38,14 @@ FIT_JS = r"""
   const m = main.getBoundingClientRect();
   const right = m.right - parseFloat(cs.paddingRight) + 1;
   const left = m.left + parseFloat(cs.paddingLeft) - 1;
+  // a table that needs its box scrolled sideways hides its last columns
+  document.querySelectorAll('main .scroll').forEach(s => {
+    if (s.scrollWidth > s.clientWidth + 1) {
+      const cap = s.closest('section').querySelector('h2');
+      out.push('a table of "' + (cap ? cap.textContent.trim() : '?') + '" scrolls sideways: ' +
+               s.scrollWidth + ' px in ' + s.clientWidth + ' px');
+    }
+  });
   document.querySelectorAll('main img').forEach(i => {
     const b = i.getBoundingClientRect();
     if (b.right > right || b.left < left)
@@ -99,6 +108,12 @@ def check_pair(browser, exe, work, base, cand):
         " i.getBoundingClientRect().right > 681).map(i => i.getAttribute('src') + ' ' +"
         " Math.round(i.getBoundingClientRect().width) + ' px')")
     failures += ["%s printed: figure %s wider than the page" % (name, w) for w in wide[:5]]
+    # paper does not scroll: a table wider than the page loses its last columns
+    wide = browser.evaluate(
+        "Array.from(document.querySelectorAll('main table')).filter(t =>"
+        " t.getBoundingClientRect().right > 681).map(t => t.closest('section').id + ' ' +"
+        " Math.round(t.getBoundingClientRect().width) + ' px')")
+    failures += ["%s printed: a table of %s wider than the page" % (name, w) for w in wide[:5]]
     browser.send("Emulation.setEmulatedMedia", {"media": ""})
     browser.send("Emulation.clearDeviceMetricsOverride")
     pdf = browser.send("Page.printToPDF", {"preferCSSPageSize": True, "printBackground": True},

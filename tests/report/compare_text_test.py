@@ -7,7 +7,8 @@ usage: compare_text_test.py FLATRIDE_BINARY WORK_DIR BASE CANDIDATE [BASE CANDID
 Writes `flatride report -v BASE -v CANDIDATE` for each pair and reads the page's visible text
 (what a reader sees: no markup, attributes, style or script):
   - no raw key: no snake_case id (iso_1_comfort, static_deflection_m, study.speed);
-  - no value repeated beside itself ("3.23 m (3.23 m)");
+  - no value repeated beside itself ("3.23 m (3.23 m)"), no row name saying a phrase twice
+    ("Mass ratio mus/ms, mus/ms = 0.1");
   - no two rows of one table named alike (seven rows "bump through the spring only"), and
     in the verdicts, only verdicts (pass/fail, a comfort band, a mode's kind);
   - no per cent of a value that crosses zero (a "%" change where base and candidate differ
@@ -98,6 +99,10 @@ def check_pair(exe, work, base, cand):
         rows = t["rows"][1:]  # the header row aside
         n_rows += len(rows)
         names = [" | ".join(r[:2]) if t["section"] == "changed" else r[0] for r in rows if r]
+        for n in names:
+            said_twice = re.search(r"(\S[^,]{5,}), \1", n)
+            if said_twice:
+                failures.append("%s: row %r says %r twice" % (name, n, said_twice.group(1)))
         for dup in sorted({n for n in names if names.count(n) > 1})[:5]:
             failures.append("%s: %d rows named %r in one table" % (name, names.count(dup), dup))
         if t["section"] == "verdicts":
