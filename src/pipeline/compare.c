@@ -3,6 +3,7 @@
  * has no common axes (line art, or axes that differ between the vehicles). */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "flatride/chart.h"
 #include "flatride/dataset.h"
@@ -13,16 +14,50 @@
 /* The figure's title for the vehicles compared, composed from the first chart's fields with
  * the names in the vehicle's place: "Quarter-car transmissibility: A (zeta = 0.3)" is drawn
  * as "Quarter-car transmissibility: A vs B"; stacked (list_names false), the names are the
- * panels' and the title names none. A chart given only a plain title keeps it as its text. */
-static void compare_title(const fr_chart *first, const char *const *names, size_t n,
+ * panels' and the title names none. A chart given only a plain title keeps it as its text.
+ * When the charts' own titles differ (each vehicle at its own study conditions: "... at
+ * 50 km/h", "... at 107 km/h"), the title keeps what they share and names each vehicle's
+ * rest: "Road contact vs unsprung weight at 50 km/h (A), 107 km/h (B)". */
+static void compare_title(const fr_chart *const *charts, const char *const *names, size_t n,
                           bool list_names, char *out, size_t out_size)
 {
-    const fr_title *parts = fr_chart_title_parts(first);
-    fr_title plain = {.text = fr_chart_title(first)};
-    fr_title_compose(parts ? parts : &plain,
-                     &(fr_title_options){.course_ref = true, .vehicle = list_names,
-                                         .vehicles = names, .n_vehicles = n},
-                     out, out_size);
+    char own[FR_COMPARE_MAX_VEHICLES][512];
+    bool differ = false;
+    for (size_t i = 0; i < n && i < FR_COMPARE_MAX_VEHICLES; i++) {
+        const fr_title *parts = fr_chart_title_parts(charts[i]);
+        fr_title plain = {.text = fr_chart_title(charts[i])};
+        fr_title_compose(parts ? parts : &plain, &(fr_title_options){.course_ref = true},
+                         own[i], sizeof own[i]);
+        if (parts) /* its own vehicle's name is not part of what the charts share */
+            fr_title_compose(&(fr_title){.text = parts->text, .ref = parts->ref,
+                                         .ref_form = parts->ref_form, .after = parts->after,
+                                         .then = parts->then},
+                             &(fr_title_options){.course_ref = true}, own[i], sizeof own[i]);
+        differ = differ || (i > 0 && strcmp(own[i], own[0]) != 0);
+    }
+    if (!differ) {
+        const fr_title *parts = fr_chart_title_parts(charts[0]);
+        fr_title plain = {.text = fr_chart_title(charts[0])};
+        fr_title_compose(parts ? parts : &plain,
+                         &(fr_title_options){.course_ref = true, .vehicle = list_names,
+                                             .vehicles = names, .n_vehicles = n},
+                         out, out_size);
+        return;
+    }
+    /* the longest common start, back to a word's end */
+    size_t common = strlen(own[0]);
+    for (size_t i = 1; i < n; i++) {
+        size_t k = 0;
+        while (k < common && own[i][k] == own[0][k])
+            k++;
+        common = k;
+    }
+    while (common > 0 && own[0][common - 1] != ' ')
+        common--;
+    size_t len = (size_t)snprintf(out, out_size, "%.*s", (int)common, own[0]);
+    for (size_t i = 0; i < n && len < out_size; i++)
+        len += (size_t)snprintf(out + len, out_size - len, "%s%s (%s)", i ? ", " : "",
+                                own[i] + common, names[i]);
 }
 
 /* Drawn into image with r, or (dl_out not NULL) laid out into *dl_out with fs. */
@@ -80,7 +115,7 @@ static fr_status produce_compare(fr_renderer *r, const fr_fontset *fs, const fr_
         if (overlaid)
             *overlaid = overlay;
         char title[1024];
-        compare_title(charts[0], names, n, overlay, title, sizeof title);
+        compare_title((const fr_chart *const *)charts, names, n, overlay, title, sizeof title);
         if (overlay) {
             c = fr_chart_overlay((const fr_chart *const *)charts, names, n, title, err);
         } else {

@@ -372,10 +372,12 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     /* the results in the one-vehicle report's sections, in its order */
     enum { MAX_SECTIONS = 16 };
     const char *const *ids = fr_report_section_ids();
-    fr_mval *sec_items[MAX_SECTIONS] = {0}, *sec_figures[MAX_SECTIONS] = {0};
+    fr_mval *sec_items[MAX_SECTIONS] = {0}, *sec_figures[MAX_SECTIONS] = {0},
+            *sec_same[MAX_SECTIONS] = {0};
     size_t n_sections = 0;
     while (ids[n_sections] && n_sections < MAX_SECTIONS) {
         sec_items[n_sections] = fr_mval_list();
+        sec_same[n_sections] = fr_mval_list();
         sec_figures[n_sections++] = fr_mval_list();
     }
     int n_tables = 0, n_figures = 0;
@@ -468,7 +470,17 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             if (st == FR_OK && fr_dataset_scalar_count(data[0]) > 0) {
                 fr_mval *rows = rp_compare_scalar_rows(o->base, data[0], data[1], review,
                                                       shown);
-                if (fr_mval_length(rows) == 0) {
+                bool any_changed = false;
+                for (size_t r = 0; r < fr_mval_length(rows) && !any_changed; r++)
+                    any_changed = fr_mval_num(fr_mval_get(fr_mval_item(rows, r), "changed")) != 0;
+                if (fr_mval_length(rows) > 0 && !any_changed) {
+                    /* the road's spectra, the study's own numbers: one line, not a table of
+                     * equal pairs */
+                    fr_mval *same = fr_mval_object();
+                    fr_mval_set_string(same, "summary", summary);
+                    fr_mval_append(sec_same[sec], same);
+                }
+                if (fr_mval_length(rows) == 0 || !any_changed) {
                     fr_mval_destroy(rows);
                 } else {
                     char label[32], anchor[32];
@@ -494,9 +506,11 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_output_close(out);
     fr_mval *sections = fr_mval_list();
     for (size_t s = 0; s < n_sections; s++) {
-        if (fr_mval_length(sec_items[s]) + fr_mval_length(sec_figures[s]) == 0) {
+        if (fr_mval_length(sec_items[s]) + fr_mval_length(sec_figures[s]) +
+                fr_mval_length(sec_same[s]) == 0) {
             fr_mval_destroy(sec_items[s]);
             fr_mval_destroy(sec_figures[s]);
+            fr_mval_destroy(sec_same[s]);
             continue;
         }
         fr_mval *sec = fr_mval_object();
@@ -504,6 +518,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
         fr_mval_set_string(sec, "heading", rp_section_heading(ids[s]));
         fr_mval_set(sec, "items", sec_items[s]);
         fr_mval_set(sec, "figures", sec_figures[s]);
+        fr_mval_set_bool(sec, "has_same", fr_mval_length(sec_same[s]) > 0);
+        fr_mval_set(sec, "same", sec_same[s]);
         fr_mval_append(sections, sec);
     }
     fr_mval_set(root, "sections", sections);

@@ -74,7 +74,10 @@ static bool report_label(const fr_vehicle *v, const fr_mval *item, const fr_scal
             const char *ut = kind >= 0 ? rp_unit_text(v, kind, fr_display_scale_of(s->q)) : "";
             char column[180], curve[200];
             without_suffix(head ? head : "", ut, column, sizeof column);
-            const char *named = fr_mval_str(fr_mval_get(row, "curve"));
+            /* the member's own description names its curve when it has one: the report's
+             * family table lists members of several quantities by index in one row */
+            const char *named = s->description[0] ? s->description
+                                                  : fr_mval_str(fr_mval_get(row, "curve"));
             curve_words(v, named ? named : "", curve, sizeof curve);
             snprintf(out, n, "%s, %s", column, curve);
             return true;
