@@ -372,25 +372,27 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     /* the results in the one-vehicle report's sections, in its order */
     enum { MAX_SECTIONS = 16 };
     const char *const *ids = fr_report_section_ids();
-    fr_mval *sec_items[MAX_SECTIONS] = {0}, *sec_figures[MAX_SECTIONS] = {0},
-            *sec_same[MAX_SECTIONS] = {0};
+    fr_mval *sec_items[MAX_SECTIONS] = {0}, *sec_same[MAX_SECTIONS] = {0};
     size_t n_sections = 0;
     while (ids[n_sections] && n_sections < MAX_SECTIONS) {
         sec_items[n_sections] = fr_mval_list();
         sec_same[n_sections] = fr_mval_list();
-        sec_figures[n_sections++] = fr_mval_list();
+        n_sections++;
     }
     int n_tables = 0, n_figures = 0;
     fr_mval *shown = fr_mval_object(); /* the rows shown so far (rp_compare_scalar_rows) */
 
     fr_output *out = fr_output_open(svg ? FR_OUTPUT_SVG : FR_OUTPUT_PNG, NULL, err);
     fr_status st = out ? FR_OK : err->status;
-    /* tables first, then figures: the order of `flatride list` within each kind */
+    /* section by section, and in each its tables first, then its figures (each with its
+     * table): the order of `flatride list` within each kind; numbered in that order */
     size_t n_items = o->progress ? count_items(o) : 0, n_done = 0;
+    for (size_t sec_i = 0; sec_i < n_sections && st == FR_OK; sec_i++)
     for (int pass = 0; pass < 2 && st == FR_OK; pass++) {
         for (size_t i = 0; i < fr_catalogue_count() && st == FR_OK; i++) {
             const fr_figure_def *def = fr_catalogue_at(i);
             if ((def->kind == FR_ITEM_TABLE) != (pass == 0) || def->not_in_report ||
+                strcmp(rp_section_id_of(def), ids[sec_i]) != 0 ||
                 !rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def)))
                 continue;
             if (o->progress)
@@ -405,9 +407,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             }
             char said[1024], summary[1024];
             char pretty[1024];
-            size_t sec = 0;
-            while (sec + 1 < n_sections && strcmp(ids[sec], rp_section_id_of(def)) != 0)
-                sec++;
+            size_t sec = sec_i;
             fr_figure_summary(def, !review, said, sizeof said); /* the review cites no slides */
             rp_pretty_symbols(said, pretty, sizeof pretty);
             rp_sentence(pretty, summary, sizeof summary);
@@ -464,7 +464,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 fr_mval_set_string(f, "src", file);
                 fr_mval_set_number(f, "width", fr_output_page_width_px(page));
                 fr_mval_set_number(f, "height", fr_output_page_height_px(page));
-                fr_mval_append(sec_figures[sec], f);
+                fr_mval_set_bool(f, "is_figure", true);
+                fr_mval_append(sec_items[sec], f); /* its table, if any, follows it */
             }
             fr_output_page_free(page);
             if (st == FR_OK && fr_dataset_scalar_count(data[0]) > 0) {
@@ -490,8 +491,15 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                     fr_mval_set_string(it, "name", def->name);
                     fr_mval_set_string(it, "label", label);
                     fr_mval_set_string(it, "anchor", anchor);
-                    fr_mval_set_string(it, "summary", summary);
+                    if (draw) { /* under its figure: the caption would repeat the figure's */
+                        char of[64];
+                        snprintf(of, sizeof of, "The values of Figure %d", n_figures);
+                        fr_mval_set_string(it, "summary", of);
+                    } else {
+                        fr_mval_set_string(it, "summary", summary);
+                    }
                     fr_mval_set(it, "scalars", rows);
+                    fr_mval_set_bool(it, "is_table", true);
                     fr_mval_append(sec_items[sec], it);
                 }
             }
@@ -506,10 +514,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_output_close(out);
     fr_mval *sections = fr_mval_list();
     for (size_t s = 0; s < n_sections; s++) {
-        if (fr_mval_length(sec_items[s]) + fr_mval_length(sec_figures[s]) +
-                fr_mval_length(sec_same[s]) == 0) {
+        if (fr_mval_length(sec_items[s]) + fr_mval_length(sec_same[s]) == 0) {
             fr_mval_destroy(sec_items[s]);
-            fr_mval_destroy(sec_figures[s]);
             fr_mval_destroy(sec_same[s]);
             continue;
         }
@@ -517,7 +523,6 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
         fr_mval_set_string(sec, "id", ids[s]);
         fr_mval_set_string(sec, "heading", rp_section_heading(ids[s]));
         fr_mval_set(sec, "items", sec_items[s]);
-        fr_mval_set(sec, "figures", sec_figures[s]);
         fr_mval_set_bool(sec, "has_same", fr_mval_length(sec_same[s]) > 0);
         fr_mval_set(sec, "same", sec_same[s]);
         fr_mval_append(sections, sec);

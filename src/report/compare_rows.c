@@ -44,11 +44,28 @@ static void curve_words(const fr_vehicle *v, const char *curve, char *out, size_
     snprintf(out, n, "%.*s at %s", (int)(at - curve), curve, speed);
 }
 
+/* Whether the members of q in ds tell their curves apart by their descriptions (a band
+ * such as "0.5-80 Hz" said of every member names none). */
+static bool names_curves(const fr_dataset *ds, const fr_quantity *q)
+{
+    const char *first = NULL;
+    for (size_t i = 0; i < fr_dataset_scalar_count(ds); i++) {
+        fr_scalar_view s = fr_dataset_scalar_at(ds, i);
+        if (s.q != q || s.index <= 0 || !s.description[0])
+            continue;
+        if (!first)
+            first = s.description;
+        else if (strcmp(first, s.description) != 0)
+            return true;
+    }
+    return false;
+}
+
 /* The report's name for scalar key in item (what rp_values made of the dataset): a listed
  * value's label, or a family member's column heading and curve. False when the value list
  * does not show it. */
-static bool report_label(const fr_vehicle *v, const fr_mval *item, const fr_scalar_view *s,
-                         char *out, size_t n)
+static bool report_label(const fr_vehicle *v, const fr_dataset *ds, const fr_mval *item,
+                         const fr_scalar_view *s, char *out, size_t n)
 {
     const fr_mval *list = fr_mval_get(item, "key_numbers");
     for (size_t i = 0; i < fr_mval_length(list); i++) {
@@ -76,8 +93,8 @@ static bool report_label(const fr_vehicle *v, const fr_mval *item, const fr_scal
             without_suffix(head ? head : "", ut, column, sizeof column);
             /* the member's own description names its curve when it has one: the report's
              * family table lists members of several quantities by index in one row */
-            const char *named = s->description[0] ? s->description
-                                                  : fr_mval_str(fr_mval_get(row, "curve"));
+            const char *named = names_curves(ds, s->q) ? s->description
+                                                       : fr_mval_str(fr_mval_get(row, "curve"));
             curve_words(v, named ? named : "", curve, sizeof curve);
             snprintf(out, n, "%s, %s", column, curve);
             return true;
@@ -147,7 +164,7 @@ fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const 
         if (s.index > 0 && curve_parameter(a, b, s.q))
             continue;
         char name[400], label[400];
-        if (!report_label(v, named, &s, label, sizeof label)) {
+        if (!report_label(v, a, named, &s, label, sizeof label)) {
             char plain[400];
             rp_scalar_name(&s, !review, plain, sizeof plain);
             rp_sentence(plain, label, sizeof label);

@@ -70,9 +70,8 @@ def save_shots(browser, out_dir, width, height):
     total = browser.evaluate("document.documentElement.scrollHeight")
     y, n = 0, 0
     while y < total and n < 80:
-        shot = browser.send("Page.captureScreenshot", {
-            "format": "png", "captureBeyondViewport": True,
-            "clip": {"x": 0, "y": y, "width": width, "height": height, "scale": 1}})
+        browser.evaluate("window.scrollTo(0, %d)" % y)
+        shot = browser.send("Page.captureScreenshot", {"format": "png"})
         with open(os.path.join(out_dir, "page-%02d.png" % (n + 1)), "wb") as f:
             f.write(base64.b64decode(shot["data"]))
         y += height
