@@ -305,7 +305,37 @@ static bool verdict_name(const fr_vehicle *v, const fr_dataset *ds, const char *
         snprintf(out, n, "Kind of the mode at the %s", q->name ? q->name : q->meaning);
         return true;
     }
+    /* the step's pass/fail notes: "<model>_[<wheel>_]road_holding" and "..._travel_limits" */
+    const char *what = NULL;
+    size_t l = strlen(key);
+    if (l > 13 && strcmp(key + l - 13, "_road_holding") == 0)
+        what = "the tire stays on the road";
+    else if (l > 14 && strcmp(key + l - 14, "_travel_limits") == 0)
+        what = "the suspension stays within its travel";
+    if (what) {
+        const char *model = strncmp(key, "quarter_", 8) == 0 ? "Quarter car"
+                            : strncmp(key, "half_", 5) == 0  ? "Half car"
+                                                             : NULL;
+        const char *rest = strchr(key, '_') + 1;
+        const char *wheel = strncmp(rest, "front_", 6) == 0  ? ", front wheel"
+                            : strncmp(rest, "rear_", 5) == 0 ? ", rear wheel"
+                                                             : "";
+        if (!model)
+            return false;
+        snprintf(out, n, "%s%s: %s", model, wheel, what);
+        return true;
+    }
     return false;
+}
+
+/* A verdict as its cell shows it: "pass" of "pass: the tire force stays above zero (...)",
+ * whose numbers the item's rows give in the document's units. */
+static void verdict_word(const char *text, char *out, size_t n)
+{
+    if (strncmp(text, "pass: ", 6) == 0 || strncmp(text, "fail: ", 6) == 0)
+        snprintf(out, n, "%.4s", text);
+    else
+        snprintf(out, n, "%s", text);
 }
 
 void rp_compare_verdict_rows(fr_mval *list, const fr_vehicle *v, const char *heading,
@@ -314,18 +344,42 @@ void rp_compare_verdict_rows(fr_mval *list, const fr_vehicle *v, const char *hea
     for (size_t i = 0; i < fr_dataset_note_count(a); i++) {
         const char *key, *text;
         fr_dataset_note_at(a, i, &key, &text);
-        char name[400], pretty[400];
+        char name[400], pretty[700];
         if (!verdict_name(v, a, key, name, sizeof name))
             continue;
         rp_pretty_symbols(name, pretty, sizeof pretty);
         const char *other = fr_dataset_note_find(b, key);
+        char vb[80], vc[80];
+        verdict_word(text, vb, sizeof vb);
+        verdict_word(other ? other : "-", vc, sizeof vc);
+        /* several items judge the same (the step's road holding in the quarter-car, half-car
+         * and metrics items): said once; a different judgement says which item's it is */
+        bool repeat = false, differs = false;
+        for (size_t r = 0; r < fr_mval_length(list); r++) {
+            const fr_mval *o = fr_mval_item(list, r);
+            const char *k = fr_mval_str(fr_mval_get(o, "key"));
+            if (!k || strcmp(k, key) != 0)
+                continue;
+            const char *ob = fr_mval_str(fr_mval_get(o, "base"));
+            const char *oc = fr_mval_str(fr_mval_get(o, "candidate"));
+            if (ob && oc && strcmp(ob, vb) == 0 && strcmp(oc, vc) == 0)
+                repeat = true;
+            else
+                differs = true;
+        }
+        if (repeat)
+            continue;
+        if (differs) {
+            size_t l = strlen(pretty);
+            snprintf(pretty + l, sizeof pretty - l, " (%s)", heading);
+        }
         fr_mval *row = fr_mval_object();
         fr_mval_set_string(row, "item", heading);
         fr_mval_set_string(row, "key", key);
         fr_mval_set_string(row, "name", pretty);
-        fr_mval_set_string(row, "base", text);
-        fr_mval_set_string(row, "candidate", other ? other : "-");
-        fr_mval_set_bool(row, "changed", !other || strcmp(other, text) != 0);
+        fr_mval_set_string(row, "base", vb);
+        fr_mval_set_string(row, "candidate", vc);
+        fr_mval_set_bool(row, "changed", strcmp(vb, vc) != 0);
         fr_mval_append(list, row);
     }
 }
