@@ -27,4 +27,20 @@ fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const 
 void rp_compare_verdict_rows(fr_mval *list, const fr_vehicle *v, const char *heading,
                              const fr_dataset *a, const fr_dataset *b);
 
+/* ---- the inputs (compare_inputs.c) ---- */
+/* A row per key whose value differs between a and b (section, name in words, both values
+ * in the document's display units; a default said as one); at_base_conditions: a [study]
+ * key's row says the candidate's is not used. */
+fr_mval *rp_compare_changes(const fr_vehicle *a, const fr_vehicle *b, bool at_base_conditions);
+/* A copy of cand with every [study] key that differs from base's set to base's value (its
+ * default where base gives none): like with like. NULL (err set) on failure. */
+fr_vehicle *rp_compare_at_base_conditions(const fr_vehicle *base, const fr_vehicle *cand,
+                                          fr_error *err);
+/* The study conditions results depend on, in words: "50 km/h; ISO 8608 class C road,
+ * Gillespie rough road; a 50 mm bump". */
+void rp_compare_conditions_text(const fr_vehicle *v, char *buf, size_t n);
+/* text with every key of the key table it names ("quarter.laden_sprung_mass",
+ * "pitch_inertia") in words ("laden sprung mass", "pitch inertia"). */
+void rp_words_of_keys(const char *text, char *out, size_t n);
+
 #endif

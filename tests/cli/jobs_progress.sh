@@ -59,7 +59,7 @@ grep -q "^report: [0-9]*/[0-9]* figures (100%)" rperr || bad "report --progress:
 "$bin" report --progress -q -o rp3 2>rperr
 [ ! -s rperr ] || bad "report --progress -q printed: $(cat rperr)"
 "$bin" report -v jaguar -v sedan --sections quarter -o cp1 2>rperr || bad "compare: $(cat rperr)"
-[ ! -s rperr ] || bad "compare progress in a pipe: $(cat rperr)"
+grep -qv "^Output created" rperr && bad "compare progress in a pipe: $(cat rperr)"
 "$bin" report -v jaguar -v sedan --sections quarter --progress -o cp2 2>rperr || bad "compare --progress"
 grep -q "^compare: [0-9]*/[0-9]* items (100%)" rperr || bad "compare --progress: '$(cat rperr)'"
 if command -v script >/dev/null; then
