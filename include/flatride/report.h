@@ -124,6 +124,8 @@ typedef struct fr_erratum {
     const char *why;      /* one sentence */
     bool formula;         /* a course formula every report applies, corrected (the review
                              profile's footnotes); false: a number of one source's car */
+    const char *review;   /* the review profile's footnote: the correction in words that hold
+                             for any vehicle (no number of the course's cars); NULL: none */
 } fr_erratum;
 size_t fr_errata_count(void);
 const fr_erratum *fr_erratum_at(size_t i);

@@ -171,7 +171,9 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
     char simple[64];
     snprintf(simple, sizeof simple, ": simple fs sqrt(1 - \xce\xb6\xc2\xb2), \xce\xb6 = %s",
              fr_fmt_sig(zeta, 3, b, sizeof b));
-    fr_title_compose(&(fr_title){.text = "damped, course", .ref = "slide 20", .after = simple},
+    /* a review names the estimate by what it is, not by whose it is */
+    fr_title_compose(&(fr_title){.text = req->review ? "damped, tire rigid" : "damped, course",
+                                 .ref = "slide 20", .after = simple},
                      &(fr_title_options){.course_ref = !req->review}, m, sizeof m);
     freq_row(data, t, "sprung", m, fr_damped_frequency(f.sprung_simple_hz, zeta));
     snprintf(m, sizeof m, "damped 2-DOF mode, modal \xce\xb6 = %s: Im(\xce\xbb)/2\xcf\x80",

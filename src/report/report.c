@@ -291,6 +291,54 @@ static void note_left_out(fr_mval *notes, const fr_figure_def *def, const char *
     append_str(notes, text);
 }
 
+/* A review's entry of the left-out list for one item: its title and the reason in words. */
+static void left_out_item(const fr_vehicle *v, fr_mval *left_out, const fr_figure_def *def,
+                          const char *reason)
+{
+    char title[512], heading[512], plain[FR_ERROR_MESSAGE_MAX];
+    fr_title_compose(&def->summary, &(fr_title_options){.course_ref = false}, title,
+                     sizeof title);
+    rp_sentence(title, heading, sizeof heading);
+    rp_reader_reason(v, reason, plain, sizeof plain);
+    fr_mval *o = fr_mval_object();
+    fr_mval_set_string(o, "heading", heading);
+    fr_mval_set_string(o, "reason", plain);
+    fr_mval_append(left_out, o);
+}
+
+/* The left-out list with the entries of one reason merged: "Bounce and pitch; Olley's flat
+ * ride; ... - the vehicle file gives no pitch moment of inertia", one line per reason, in the
+ * order the reasons first come. */
+static fr_mval *left_out_by_reason(const fr_mval *left_out)
+{
+    fr_mval *merged = fr_mval_list();
+    size_t n = fr_mval_length(left_out);
+    for (size_t i = 0; i < n; i++) {
+        const char *reason = fr_mval_str(fr_mval_get(fr_mval_item(left_out, i), "reason"));
+        bool seen = false;
+        for (size_t j = 0; j < i && !seen; j++)
+            seen = strcmp(reason, fr_mval_str(fr_mval_get(fr_mval_item(left_out, j),
+                                                          "reason"))) == 0;
+        if (seen)
+            continue;
+        fr_strbuf headings = {0};
+        for (size_t j = i; j < n; j++) {
+            const fr_mval *o = fr_mval_item(left_out, j);
+            if (strcmp(reason, fr_mval_str(fr_mval_get(o, "reason"))) != 0)
+                continue;
+            if (headings.len)
+                fr_strbuf_append(&headings, "; ");
+            fr_strbuf_append(&headings, fr_mval_str(fr_mval_get(o, "heading")));
+        }
+        fr_mval *o = fr_mval_object();
+        fr_mval_set_string(o, "heading", fr_strbuf_cstr(&headings));
+        fr_mval_set_string(o, "reason", reason);
+        fr_mval_append(merged, o);
+        fr_strbuf_free(&headings);
+    }
+    return merged;
+}
+
 /* One item of a section and whether it applies to the vehicle (asked once, through the
  * pipeline, when the report is planned). */
 typedef struct plan_item {
@@ -306,6 +354,8 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     const fr_vehicle *v = b->vehicle;
     fr_mval *sec = fr_mval_object();
     fr_mval *items = fr_mval_list(), *refs = fr_mval_list(), *notes = fr_mval_list();
+    /* a review's items left out: listed when the section stays, else the section is */
+    fr_mval *items_out = fr_mval_list();
     fr_mval_set_string(sec, "id", sd->id);
     fr_mval_set_string(sec, "heading", sd->heading);
     char intro[1024];
@@ -331,6 +381,7 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
             fr_mval_destroy(items);
             fr_mval_destroy(refs);
             fr_mval_destroy(notes);
+            fr_mval_destroy(items_out);
             return fr_error_set(err, st, "%s: %s", sd->heading, werr.message);
         }
     }
@@ -343,7 +394,10 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         if (st == FR_OK)
             continue;
         if (st == FR_ERR_INPUT || st == FR_ERR_NOT_FOUND || st == FR_ERR_NUMERIC) {
-            note_left_out(notes, def, ierr.message);
+            if (b->review) /* one list at the top, the item named by its title */
+                left_out_item(v, items_out, def, ierr.message);
+            else
+                note_left_out(notes, def, ierr.message);
             b->stats.n_left_out++;
             if (!reason[0])
                 snprintf(reason, sizeof reason, "%s", ierr.message);
@@ -353,6 +407,7 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         fr_mval_destroy(items);
         fr_mval_destroy(refs);
         fr_mval_destroy(notes);
+        fr_mval_destroy(items_out);
         return fr_error_set(err, st, "%s", ierr.message);
     }
     /* An item that could not be added would leave a section that looks empty (and is then
@@ -363,6 +418,7 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         fr_mval_destroy(items);
         fr_mval_destroy(refs);
         fr_mval_destroy(notes);
+        fr_mval_destroy(items_out);
         return fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");
     }
     bool empty = !has_worked && fr_mval_length(items) == 0;
@@ -373,25 +429,36 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     fr_mval_set(sec, "notes", notes);
     if (empty) {
         fr_mval_destroy(sec);
+        fr_mval_destroy(items_out);
         if (reason[0] || n_defs > 0) {
             fr_mval *o = fr_mval_object();
             fr_mval_set_string(o, "heading", sd->heading);
-            fr_mval_set_string(o, "reason", reason[0] ? reason : "no item applies");
+            char plain[FR_ERROR_MESSAGE_MAX];
+            if (b->review && reason[0])
+                rp_reader_reason(v, reason, plain, sizeof plain);
+            else
+                snprintf(plain, sizeof plain, "%s", reason[0] ? reason : "no item applies");
+            fr_mval_set_string(o, "reason", plain);
             fr_mval_append(left_out, o);
         }
         return FR_OK;
     }
+    for (size_t i = 0; i < fr_mval_length(items_out); i++)
+        fr_mval_append(left_out, fr_mval_copy(fr_mval_item(items_out, i)));
+    fr_mval_destroy(items_out);
     reader_section(sec, b->review);
     if (b->review) {
         /* An erratum is a footnote where the section uses the course's formula. */
         fr_mval *foot = fr_mval_list();
         for (size_t i = 0; i < fr_errata_count(); i++) {
             const fr_erratum *e = fr_erratum_at(i);
-            if (strcmp(e->section, sd->id) != 0 || !e->formula)
+            if (strcmp(e->section, sd->id) != 0 || !e->formula || !e->review)
                 continue;
+            /* in words that hold for this vehicle: the course's quote and its correct value
+             * are numbers of the course's cars (and units) */
             char text[1024];
-            snprintf(text, sizeof text, "Note on a course formula (%s): %s; correct: %s (%s).",
-                     e->source, e->course, e->correct, e->why);
+            snprintf(text, sizeof text, "Note on a course formula this section corrects: %s.",
+                     e->review);
             char pretty[1200];
             rp_pretty_symbols(text, pretty, sizeof pretty);
             fr_mval_append(foot, fr_mval_string(pretty));
@@ -792,6 +859,11 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
              b->n_figures == 1 ? "" : "s", b->n_tables, b->n_tables == 1 ? "" : "s");
     fr_mval_set_string(root, "counts", counts);
     fr_mval_set(root, "sections", sections);
+    if (b->review) {
+        fr_mval *merged = left_out_by_reason(left_out);
+        fr_mval_destroy(left_out);
+        left_out = merged;
+    }
     fr_mval_set_bool(root, "has_left_out", fr_mval_length(left_out) > 0);
     fr_mval_set(root, "left_out", left_out);
     return FR_OK;

@@ -128,6 +128,11 @@ bool rp_section_in(const char *sections, const char *skip_sections, const char *
 /* The section id an item belongs to ("other" for Further figures). */
 typedef struct fr_figure_def fr_figure_def;
 const char *rp_section_id_of(const fr_figure_def *def);
+/* Why an item is left out, for a review's reader (report_reasons.c): the model's "vehicle 'x'
+ * has no body.pitch_inertia (needed for ...)" as "the vehicle file gives no pitch moment of
+ * inertia about the c.g."; any other message as it is. */
+typedef struct fr_vehicle fr_vehicle;
+void rp_reader_reason(const fr_vehicle *v, const char *message, char *out, size_t n);
 /* fr_fmt_sig shorthand. */
 void rp_fmt(double value, int sig, char *buf, size_t n);
 /* "Sprung mass" from "sprung mass": an ordinary first word is capitalised; a symbol ("ds",

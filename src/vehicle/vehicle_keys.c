@@ -54,7 +54,7 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
 #define END_KEYS(sec)                                                                           \
     NUM(sec, "ride_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL,                     \
         "2 ks kt/(ks+kt)",                                                                      \
-        "axle ride rate, both wheels, suspension and tire in series (the course's kf, kr)", RANGE(5e3, 1e6, 1, 1e8)),   \
+        "axle ride rate, both wheels, suspension and tire in series (kf, kr)", RANGE(5e3, 1e6, 1, 1e8)),   \
     NUM(sec, "spring_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL,                   \
         "from ride_rate and tire_rate", "suspension rate at the wheel, per wheel", RANGE(2e3, 5e5, 1, 1e8)),            \
     NUM(sec, "tire_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL, "",                 \
@@ -69,7 +69,7 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
         "unsprung mass (or weight) of one wheel", RANGE(5, 500, 0.1, 1e4)),                                             \
     NUM(sec, "corner_weight", NULL, FR_KIND_MASS, FR_CHECK_POSITIVE, NULL,                      \
         "sprung_mass share / 2",                                                               \
-        "static sprung load on one wheel (the course uses the tire load)", RANGE(20, 3000, 1, 1e5)), \
+        "static sprung load on one wheel", RANGE(20, 3000, 1, 1e5)), \
     TRAVEL_KEYS(sec)
 
 static const fr_key_def k_keys[] = {
