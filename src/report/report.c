@@ -195,6 +195,70 @@ static bool same_values(const fr_mval *a, const fr_mval *b)
     return true;
 }
 
+/* A cell that shows nothing: no value ("") or none (an em dash). */
+static bool cell_empty(const fr_mval *cell)
+{
+    const char *t = fr_mval_str(fr_mval_get(cell, "text"));
+    return !t || !t[0] || strcmp(t, "\xe2\x80\x94") == 0;
+}
+
+/* A table without what the vehicle has no data for: a row with nothing after its label, or
+ * whose value columns are all empty (pitch rows of a car without pitch data), and then a
+ * column empty in every row left (the half car's columns): a table shows what this car has. */
+static void drop_empty(fr_mval *table_item)
+{
+    const fr_mval *cols = fr_mval_get(table_item, "columns");
+    const fr_mval *rows = fr_mval_get(table_item, "rows");
+    size_t nc = fr_mval_length(cols), nr = fr_mval_length(rows);
+    if (!nc || !nr)
+        return;
+    fr_mval *kept_rows = fr_mval_list();
+    for (size_t r = 0; r < nr; r++) {
+        const fr_mval *cells = fr_mval_get(fr_mval_item(rows, r), "cells");
+        bool any = false, any_value = false, has_value_col = false;
+        for (size_t c = 1; c < fr_mval_length(cells) && c < nc; c++) {
+            bool shows = !cell_empty(fr_mval_item(cells, c));
+            any = any || shows;
+            if (fr_mval_num(fr_mval_get(fr_mval_item(cols, c), "numeric")) == 0)
+                continue;
+            has_value_col = true;
+            any_value = any_value || shows;
+        }
+        if (any && (any_value || !has_value_col))
+            fr_mval_append(kept_rows, fr_mval_copy(fr_mval_item(rows, r)));
+    }
+    bool keep_col[64];
+    size_t n_keep = nc < 64 ? nc : 64;
+    for (size_t c = 0; c < n_keep; c++) {
+        keep_col[c] = c == 0;
+        for (size_t r = 0; r < fr_mval_length(kept_rows) && !keep_col[c]; r++) {
+            const fr_mval *cell = fr_mval_item(fr_mval_get(fr_mval_item(kept_rows, r), "cells"), c);
+            keep_col[c] = cell && !cell_empty(cell);
+        }
+    }
+    if (nc > n_keep || fr_mval_length(kept_rows) == 0) { /* nothing to show: leave it whole */
+        fr_mval_destroy(kept_rows);
+        return;
+    }
+    fr_mval *new_cols = fr_mval_list(), *new_rows = fr_mval_list();
+    for (size_t c = 0; c < nc; c++)
+        if (keep_col[c])
+            fr_mval_append(new_cols, fr_mval_copy(fr_mval_item(cols, c)));
+    for (size_t r = 0; r < fr_mval_length(kept_rows); r++) {
+        fr_mval *row = fr_mval_copy(fr_mval_item(kept_rows, r));
+        const fr_mval *cells = fr_mval_get(row, "cells");
+        fr_mval *new_cells = fr_mval_list();
+        for (size_t c = 0; c < fr_mval_length(cells); c++)
+            if (c >= nc || keep_col[c])
+                fr_mval_append(new_cells, fr_mval_copy(fr_mval_item(cells, c)));
+        fr_mval_set(row, "cells", new_cells);
+        fr_mval_append(new_rows, row);
+    }
+    fr_mval_destroy(kept_rows);
+    fr_mval_set(table_item, "columns", new_cols);
+    fr_mval_set(table_item, "rows", new_rows);
+}
+
 /* Every text of a section as the reader gets it: symbols in Unicode; in the review profile
  * not the course's own numbers in value lists. The texts come composed for the profile
  * (fr_title_compose: a review's cite no slide or seed). */
@@ -253,6 +317,8 @@ static void reader_section(fr_mval *sec, bool review)
                 fr_mval_set(it, "key_numbers", kept);
             else
                 fr_mval_destroy(kept);
+            if (fr_mval_get(it, "rows"))
+                drop_empty(it);
             /* table headers and cells: "2 sqrt(ks ms)" -> "2 √(ks ms)" */
             const fr_mval *cols = fr_mval_get(it, "columns");
             for (size_t j = 0; j < fr_mval_length(cols); j++)
