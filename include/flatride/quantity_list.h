@@ -796,8 +796,8 @@ FR_QUANTITY(tire_damping_ratio, , FR_QK_NUMBER, 0,
             "tire damping ct/cs", "tire damping ratio", "", "1",
             "tire damping ct/cs", "")
 FR_QUANTITY(unsprung_change, , FR_QK_NUMBER, 0,
-            "change of unsprung weight", "wheel displacement change", "", "1",
-            "change of unsprung weight", "")
+            "unsprung weight change, a fraction of the vehicle's", "wheel displacement change", "", "1",
+            "change of unsprung weight as a fraction of the vehicle's own (0.5: 50 % heavier)", "")
 FR_QUANTITY(unsprung_weight, _n, FR_QK_WEIGHT, 0,
             "unsprung weight Wus", "wheel displacement weight", "", "N",
             "Wus", "")

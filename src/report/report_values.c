@@ -266,6 +266,7 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
         char curve[128] = "";
         fr_mval *vals = fr_mval_list();
         bool any = false;
+        double row_first = NAN; /* this row's value of the first quantity */
         for (size_t f = 0; f < n_fam; f++) {
             fr_mval *c = fr_mval_object();
             for (size_t i = 0; i < n; i++) {
@@ -284,6 +285,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
                 fr_mval_set_string(c, "key", s.key);
                 if (!curve[0] && s.description[0])
                     snprintf(curve, sizeof curve, "%s", s.description);
+                if (f == 0)
+                    row_first = s.value;
                 if (isnan(first[f]))
                     first[f] = s.value;
                 last[f] = s.value;
@@ -299,9 +302,10 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
             fr_mval_destroy(vals);
             continue;
         }
-        if ((!curve[0] || !distinct) && fam_kind[0] >= 0 && isfinite(last[0]))
-            /* no names: the first quantity tells the curves apart ("32.2 km/h") */
-            rp_fmt_scaled(v, fam_kind[0], fr_display_scale_of(fam[0]), last[0], 3, curve,
+        if ((!curve[0] || !distinct) && fam_kind[0] >= 0 && isfinite(row_first))
+            /* no names: the first quantity tells the curves apart ("32.2 km/h"), by this
+             * row's own value (an earlier row's would name the wrong curve) */
+            rp_fmt_scaled(v, fam_kind[0], fr_display_scale_of(fam[0]), row_first, 3, curve,
                           sizeof curve);
         else if (!curve[0] || !distinct)
             snprintf(curve, sizeof curve, "%d", idx);
@@ -338,7 +342,11 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
     rp_fmt_scaled(v, fam_kind[best], sc, last[best], 3, b, sizeof b);
     char what[160];
     rp_sentence(name ? name : fam[best]->stem, what, sizeof what);
-    snprintf(summary, summary_n, "%s goes from %s (%s) to %s (%s)", what, a, first_label, b,
-             last_label);
+    if (strcmp(a, first_label) == 0 && strcmp(b, last_label) == 0)
+        /* the curves are named by this very quantity: "Speed goes from 20 mph to 80 mph" */
+        snprintf(summary, summary_n, "%s goes from %s to %s", what, a, b);
+    else
+        snprintf(summary, summary_n, "%s goes from %s (%s) to %s (%s)", what, a, first_label,
+                 b, last_label);
     return true;
 }
