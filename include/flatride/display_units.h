@@ -34,6 +34,8 @@ typedef enum fr_display_extra {
     FR_DISPLAY_AREA = FR_KIND_COUNT_, /* m^2: K^2, products of positions */
     FR_DISPLAY_PER_S2,                /* 1/s^2: a and c of the pitch plane */
     FR_DISPLAY_WEIGHT,                /* N of weight, shown as the mass it weighs (kg, lb) */
+    FR_DISPLAY_ELEVATION_PSD,         /* m^3 = m^2/(cycle/m): road elevation PSD over wavenumber */
+    FR_DISPLAY_SLOPE_PSD,             /* m/cycle: road slope PSD level (Gillespie's G0) */
     FR_DISPLAY_KIND_COUNT_
 } fr_display_extra;
 
@@ -69,7 +71,7 @@ void fr_display_format(const fr_display_unit *u, double si, int sig, char *buf, 
 /* The display kind of a quantity (an fr_unit_kind or fr_display_extra): a weight is
  * FR_DISPLAY_WEIGHT, so every weight in a document shows in kg (si) or lb (imperial) whatever
  * table, list or figure it is in; -1 for the kinds shown as they are exported (pure numbers,
- * phases in degrees, spectral densities). */
+ * phases in degrees, acceleration spectral densities). */
 int fr_display_kind_of(const fr_quantity *q);
 /* The display scale of q's values shown one by one: body scale for a length along the body or
  * the road (FR_QF_BODY_SCALE), else part scale. */

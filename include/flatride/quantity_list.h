@@ -130,7 +130,7 @@ FR_QUANTITY(front_wheel_hop_in_phase, _hz, FR_QK_FREQUENCY, 0,
             NULL, "front wheel hop in phase", "", "Hz",
             "front wheel hop in phase", "")
 FR_QUANTITY(gd_n0, _m3, FR_QK_ELEVATION_PSD, 0,
-            "Gd at 0.1 cycle/m", "gd n0", "", "m^3",
+            "class level Gd(n0) at the ISO reference wavenumber", "gd n0", "", "m^3",
             "class Gd at road_ref_wavenumber (ISO: 0.1 cycle/m)", "")
 FR_QUANTITY(gillespie, _rms_m_per_s2, FR_QK_ACCELERATION, 0,
             "RMS body acceleration, {band}", "gillespie RMS", "", "m/s^2",
@@ -369,7 +369,7 @@ FR_QUANTITY(imbalance_radius, _m, FR_QK_LENGTH, 0,
 FR_QUANTITY(iso, _gd_n0_m3, FR_QK_ELEVATION_PSD, 0,
             NULL, "iso a gd n0", "", "m^3",
             "iso a gd n0", "")
-FR_QUANTITY(iso, _phi_omega0_m3, FR_QK_ELEVATION_PSD, 0,
+FR_QUANTITY(iso, _phi_omega0_m3, FR_QK_ELEVATION_PSD, FR_QF_UNLISTED,
             NULL, "iso a phi omega0", "", "m^3",
             "iso a phi omega0", "")
 FR_QUANTITY(iso, _rms_m_per_s2, FR_QK_ACCELERATION, 0,

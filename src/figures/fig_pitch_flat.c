@@ -8,6 +8,7 @@
 #include "fig_common.h"
 #include "fig_pitch.h"
 #include "flatride/display_units.h"
+#include "flatride/numfmt.h"
 #include "flatride/olley.h"
 
 static const fr_rgba k_ink = { 20, 20, 20, 255 };
@@ -24,6 +25,24 @@ static speed_unit speed_of(const fr_vehicle *v)
     const fr_display_unit *d =
         fr_display_unit_of(fr_vehicle_unit_system(v), FR_KIND_SPEED, FR_SCALE_PART);
     return (speed_unit){ d->text, d->si_per_unit };
+}
+
+/* Olley's statement at `mph` (shown at `shown` in su): "Olley: "at 40 mph a front end much
+ * softer than the rear"", or in a document in other units "Olley: "at 40 mph" (64.4 km/h):
+ * a front end ..."; words NULL: the short form "Olley at 40 mph (64.4 km/h)". */
+static void olley_quote(const speed_unit *su, int mph, double shown, const char *words,
+                        char *buf, size_t n)
+{
+    const bool own = su->factor == FR_MPH_M_PER_S; /* the document speaks mph */
+    char v[32] = "";
+    if (!own)
+        fr_fmt_sig(shown, 3, v, sizeof v);
+    if (!words)
+        snprintf(buf, n, own ? "Olley at %d mph" : "Olley at %d mph (%s %s)", mph, v, su->name);
+    else if (own)
+        snprintf(buf, n, "Olley: \"at %d mph %s\"", mph, words);
+    else
+        snprintf(buf, n, "Olley: \"at %d mph\" (%s %s): %s", mph, v, su->name, words);
 }
 
 /* The flat ride's conditions, all from the study keys (given or the key table's default). */
@@ -329,8 +348,12 @@ fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **char
         const double ds = design_speed / su.factor;
         if (ds > x40 && ds < x40 + 0.28 * range)
             x40 = s40 - 0.12 * range;
-        fr_annotation a = { .text = "Olley: \"at 40 mph a front end much softer than the rear\"",
-                            .short_text = "Olley: softer front at 40 mph",
+        /* Olley's words in his unit, the document's beside them where it differs */
+        char t40[128], b40[96];
+        olley_quote(&su, 40, s40, "a front end much softer than the rear", t40, sizeof t40);
+        olley_quote(&su, 40, s40, NULL, b40, sizeof b40);
+        fr_annotation a = { .text = t40,
+                            .short_text = b40,
                             .x = x40, .y = 0.36,
                             .arrow = true, .arrow_x = s40, .arrow_y = o40, .bold = true };
         fr_panel_add_text(p, &a);
@@ -340,8 +363,11 @@ fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **char
     cfg.speed_m_per_s = 100 * FR_MPH_M_PER_S;
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &o100, NULL, NULL) == FR_OK && s100 >= spd[0] &&
         s100 <= spd[N - 1]) {
-        fr_annotation a = { .text = "Olley: \"at 100 mph almost equal\"",
-                            .short_text = "Olley: 100 mph almost equal",
+        char t100[128], b100[96];
+        olley_quote(&su, 100, s100, "almost equal", t100, sizeof t100);
+        olley_quote(&su, 100, s100, NULL, b100, sizeof b100);
+        fr_annotation a = { .text = t100,
+                            .short_text = b100,
                             .x = s100, .y = o100 - 0.2, .anchor = FR_ANCHOR_CENTER,
                             .arrow = true, .arrow_x = s100, .arrow_y = o100, .bold = true };
         fr_panel_add_text(p, &a);

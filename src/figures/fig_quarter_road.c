@@ -7,6 +7,7 @@
 
 #include "fig_common.h"
 #include "fig_quarter.h"
+#include "flatride/display_units.h"
 #include "flatride/units.h"
 #include "flatride/comfort.h"
 #include "flatride/quarter.h"
@@ -37,52 +38,76 @@ fr_status fq_build_road_psd(const fr_figure_request *req, fr_chart **chart_out,
     fr_vehicle_study(req->vehicle, &s);
     const int cls = class_index(&s);
     enum { N = 400 };
-    double n[N], y[N];
+    double n[N], y[N], n_shown[N], y_shown[N];
     fr_logspace(0.01, 10.0, N, n);
+    /* drawn in the document's units (the data stay SI): cycle/ft and ft^2/(cycle/ft) in an
+     * imperial one, as Gillespie writes them */
+    const fr_unit_system sys = fr_vehicle_unit_system(req->vehicle);
+    const fr_display_unit *un = fr_display_unit_of(sys, FR_KIND_WAVENUMBER, FR_SCALE_PART);
+    const fr_display_unit *ug = fr_display_unit_of(sys, FR_DISPLAY_ELEVATION_PSD, FR_SCALE_PART);
+    const fr_display_unit *u0 = fr_display_unit_of(sys, FR_DISPLAY_SLOPE_PSD, FR_SCALE_PART);
+    for (int i = 0; i < N; i++)
+        n_shown[i] = fr_display_from_si(un, n[i]);
+    char xlab[64], ylab[64];
+    snprintf(xlab, sizeof xlab, "Wavenumber n (%s)", un->text);
+    snprintf(ylab, sizeof ylab, "Elevation PSD Gd (%s)", ug->text);
     fr_chart *c = fr_fig_chart(req, "Road roughness: elevation PSD", err);
     if (!c)
         return err->status;
     fr_panel *p = fr_chart_add_panel(
         c, &(fr_panel_spec){
-               .x = {.label = "Wavenumber n (cycle/m)", .scale = FR_SCALE_LOG10, .min = 0.01,
-                     .max = 10.0, .grid = FR_GRID_MAJOR_MINOR},
-               .y = {.label = "Elevation PSD Gd (m\xc2\xb2/(cycle/m))", .scale = FR_SCALE_LOG10,
-                     .min = 1e-9, .max = 1.0, .grid = FR_GRID_MAJOR},
+               .x = {.label = xlab, .scale = FR_SCALE_LOG10, .min = n_shown[0],
+                     .max = n_shown[N - 1], .grid = FR_GRID_MAJOR_MINOR},
+               .y = {.label = ylab, .scale = FR_SCALE_LOG10,
+                     .min = fr_display_from_si(ug, 1e-9), .max = fr_display_from_si(ug, 1.0),
+                     .grid = FR_GRID_MAJOR},
                .legend = FR_LEGEND_BOTTOM_LEFT});
     for (int k = 0; k < FR_ISO8608_CLASS_COUNT; k++) {
         fr_road_psd r = fr_road_iso8608(k);
-        for (int i = 0; i < N; i++)
+        for (int i = 0; i < N; i++) {
             y[i] = fr_road_psd_spatial(&r, n[i]);
+            y_shown[i] = fr_display_from_si(ug, y[i]);
+        }
         char lab[48], key[48];
         snprintf(lab, sizeof lab, "ISO %c%s", 'A' + k, k == cls ? " (study)" : "");
         fr_series_style st = {.color = fr_chart_palette((size_t)k),
                               .width_lpx = k == cls ? 5.0f : 2.5f};
-        fr_panel_add_line(p, lab, n, y, N, &st);
+        fr_panel_add_line(p, lab, n_shown, y_shown, N, &st);
         fr_dataset_add_series(data, lab, &FR_Q_wavenumber_cycle_per_m, n, &FR_Q_elevation_psd_m3, y, N);
         char cls_name[16];
         snprintf(cls_name, sizeof cls_name, "ISO class %c", 'A' + k);
         snprintf(key, sizeof key, "iso_%c_gd_n0_m3", 'a' + k);
         fr_dataset_add_member_key(data, &FR_Q_iso_gd_n0_m3, key, cls_name,
-                                  fr_iso8608_gd_n0_m3(k), "Gd(0.1 cycle/m)");
+                                  fr_iso8608_gd_n0_m3(k), "Gd(n0)");
         snprintf(key, sizeof key, "iso_%c_phi_omega0_m3", 'a' + k);
         fr_dataset_add_member_key(data, &FR_Q_iso_phi_omega0_m3, key, cls_name,
                                   fr_iso8608_phi_omega0_m3(k), "Phi(1 rad/m)");
     }
-    static const char *const names[2] = {"Gillespie rough (G0 1.25e-5 ft/cycle)",
-                                         "Gillespie smooth (G0 1.25e-6 ft/cycle)"};
+    /* the data's series names are stable ids; the legend gives G0 in the document's unit */
+    static const char *const names[2] = {"gillespie_rough", "gillespie_smooth"};
+    static const char *const words[2] = {"rough", "smooth"};
     for (int g = 0; g < 2; g++) {
         fr_study t = s;
         t.road_smooth = g == 1;
         fr_road_psd r = gillespie_of(&t);
-        for (int i = 0; i < N; i++)
+        for (int i = 0; i < N; i++) {
             y[i] = fr_road_psd_spatial(&r, n[i]);
+            y_shown[i] = fr_display_from_si(ug, y[i]);
+        }
+        char g0[48], legend[96];
+        fr_display_format(u0, r.g0_m_per_cycle, 3, g0, sizeof g0);
+        snprintf(legend, sizeof legend, "Gillespie %s (G0 %s)", words[g], g0);
         fr_series_style st = {.color = {40, 40, 40, 255},
                               .line = g ? FR_LINE_DOTTED : FR_LINE_DASHED, .width_lpx = 3};
-        fr_panel_add_line(p, names[g], n, y, N, &st);
+        fr_panel_add_line(p, legend, n_shown, y_shown, N, &st);
         fr_dataset_add_series(data, names[g], &FR_Q_wavenumber_cycle_per_m, n, &FR_Q_elevation_psd_m3, y, N);
     }
     fr_series_style ref = {.line = FR_LINE_DASHED, .width_lpx = 1.5f};
-    fr_panel_add_vline(p, 0.1, "n0 = 0.1 cycle/m", &ref);
+    char n0[64];
+    fr_display_format(un, 0.1, 3, n0, sizeof n0);
+    char n0_label[96];
+    snprintf(n0_label, sizeof n0_label, "n0 = %s", n0);
+    fr_panel_add_vline(p, fr_display_from_si(un, 0.1), n0_label, &ref);
     fr_dataset_add_note(data, "study_road_class", (const char[2]){(char)('A' + cls), 0});
     return fr_fig_finish(c, data, chart_out, err);
 }
@@ -260,12 +285,24 @@ fr_status fq_build_road_profile(const fr_figure_request *req, fr_chart **chart_o
                                   .grid = FR_GRID_MAJOR},
                             .y = {.label = ylab, .grid = FR_GRID_MAJOR},
                             .legend = FR_LEGEND_NONE});
+    /* the spectrum drawn in the document's units (its data stay SI) */
+    const fr_unit_system sys = fr_vehicle_unit_system(req->vehicle);
+    const fr_display_unit *un = fr_display_unit_of(sys, FR_KIND_WAVENUMBER, FR_SCALE_PART);
+    const fr_display_unit *ug = fr_display_unit_of(sys, FR_DISPLAY_ELEVATION_PSD, FR_SCALE_PART);
+    char nlab[64], glab[64];
+    snprintf(nlab, sizeof nlab, "Wavenumber n (%s)", un->text);
+    snprintf(glab, sizeof glab, "Elevation PSD Gd (%s)", ug->text);
+    double nk_shown[SEG / 2], est_shown[SEG / 2], tgt_shown[SEG / 2];
+    for (size_t k = 0; k < m; k++) {
+        nk_shown[k] = fr_display_from_si(un, nk[k]);
+        est_shown[k] = fr_display_from_si(ug, est[k]);
+        tgt_shown[k] = fr_display_from_si(ug, tgt[k]);
+    }
     fr_panel *p2 = fr_chart_add_panel(
         c, &(fr_panel_spec){.title = "PSD of the profile (Welch, Hann, 50% overlap) vs the class",
-                            .x = {.label = "Wavenumber n (cycle/m)", .scale = FR_SCALE_LOG10,
+                            .x = {.label = nlab, .scale = FR_SCALE_LOG10,
                                   .grid = FR_GRID_MAJOR_MINOR},
-                            .y = {.label = "Elevation PSD Gd (m\xc2\xb2/(cycle/m))",
-                                  .scale = FR_SCALE_LOG10, .grid = FR_GRID_MAJOR},
+                            .y = {.label = glab, .scale = FR_SCALE_LOG10, .grid = FR_GRID_MAJOR},
                             .legend = FR_LEGEND_TOP_RIGHT});
     fr_series_style s0 = {.color = fr_chart_palette(0), .width_lpx = 1.5f};
     fr_panel_add_line(p1, "profile", xs, zs, n, &s0);
@@ -275,8 +312,8 @@ fr_status fq_build_road_profile(const fr_figure_request *req, fr_chart **chart_o
     char lab[48];
     snprintf(lab, sizeof lab, "ISO class %c", 'A' + cls);
     if (m > 0) {
-        fr_panel_add_line(p2, "estimated from the profile", nk, est, m, &s1);
-        fr_panel_add_line(p2, lab, nk, tgt, m, &s2);
+        fr_panel_add_line(p2, "estimated from the profile", nk_shown, est_shown, m, &s1);
+        fr_panel_add_line(p2, lab, nk_shown, tgt_shown, m, &s2);
         fr_dataset_add_series(data, "estimated_psd", &FR_Q_wavenumber_cycle_per_m, nk, &FR_Q_elevation_psd_m3, est, m);
         fr_dataset_add_series(data, "class_psd", &FR_Q_wavenumber_cycle_per_m, nk, &FR_Q_elevation_psd_m3, tgt, m);
     }

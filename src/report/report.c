@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "flatride/datadir.h"
+#include "flatride/display_units.h"
 #include "flatride/fileio.h"
 #include "flatride/figures.h"
 #include "flatride/hash.h"
@@ -357,6 +358,26 @@ static void note_left_out(fr_mval *notes, const fr_figure_def *def, const char *
     append_str(notes, text);
 }
 
+/* ISO 8608 defines its class levels in its own unit: said once, with the document's unit
+ * beside it (an imperial report shows them in ft^2/(cycle/ft) everywhere else). */
+static void standard_units_note(const fr_vehicle *v, fr_mval *sec)
+{
+    const fr_unit_system sys = fr_vehicle_unit_system(v);
+    const fr_display_unit *ug = fr_display_unit_of(sys, FR_DISPLAY_ELEVATION_PSD, FR_SCALE_PART);
+    const fr_display_unit *un = fr_display_unit_of(sys, FR_KIND_WAVENUMBER, FR_SCALE_PART);
+    char n0[48], text[320];
+    fr_display_format(un, 0.1, 3, n0, sizeof n0);
+    if (sys == FR_UNITS_IMPERIAL)
+        snprintf(text, sizeof text,
+                 "ISO 8608 defines the class levels Gd(n0) in m\xc2\xb3 at n0 = 0.1 cycle/m; "
+                 "this report gives them in %s at n0 = %s.", ug->text, n0);
+    else
+        snprintf(text, sizeof text,
+                 "ISO 8608 defines the class levels Gd(n0) in m\xc2\xb3 (%s) at n0 = %s, the "
+                 "units of this report.", ug->text, n0);
+    fr_mval_set_string(sec, "standard_note", text);
+}
+
 /* A review's entry of the left-out list for one item: its title and the reason in words. */
 static void left_out_item(const fr_vehicle *v, fr_mval *left_out, const fr_figure_def *def,
                           const char *reason)
@@ -431,6 +452,8 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         fr_mval_set_string(sec, "intro", intro);
     } else if (strcmp(sd->id, "modes") == 0)
         fr_mval_set_string(sec, "intro", modes_intro(v));
+    if (strcmp(sd->id, "road") == 0)
+        standard_units_note(v, sec);
     char reason[FR_ERROR_MESSAGE_MAX] = "";
     bool has_worked = false;
     if (sd->worked) {

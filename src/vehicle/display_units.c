@@ -33,6 +33,8 @@ static const row k_si[FR_DISPLAY_KIND_COUNT_] = {
     [FR_KIND_WAVENUMBER] = SAME("cycle/m", "cycle/m", 1.0),
     [FR_DISPLAY_AREA] = {{"mm^2", "mm\xc2\xb2", 1e-6}, {"m^2", "m\xc2\xb2", 1.0}},
     [FR_DISPLAY_PER_S2] = SAME("1/s^2", "s\xe2\x81\xbb\xc2\xb2", 1.0),
+    [FR_DISPLAY_ELEVATION_PSD] = SAME("m^2/(cycle/m)", "m\xc2\xb2/(cycle/m)", 1.0),
+    [FR_DISPLAY_SLOPE_PSD] = SAME("m/cycle", "m/cycle", 1.0),
 };
 static const row k_imperial[FR_DISPLAY_KIND_COUNT_] = {
     [FR_KIND_RATIO] = SAME("", "", 1.0),
@@ -52,6 +54,10 @@ static const row k_imperial[FR_DISPLAY_KIND_COUNT_] = {
     [FR_DISPLAY_AREA] = {{"in^2", "in\xc2\xb2", FR_IN_M * FR_IN_M},
                          {"ft^2", "ft\xc2\xb2", FR_FT_M * FR_FT_M}},
     [FR_DISPLAY_PER_S2] = SAME("1/s^2", "s\xe2\x81\xbb\xc2\xb2", 1.0),
+    /* as Gillespie writes them: ft^2/(cycle/ft) = ft^3, and G0 in ft/cycle */
+    [FR_DISPLAY_ELEVATION_PSD] = SAME("ft^2/(cycle/ft)", "ft\xc2\xb2/(cycle/ft)",
+                                      FR_FT_M * FR_FT_M * FR_FT_M),
+    [FR_DISPLAY_SLOPE_PSD] = SAME("ft/cycle", "ft/cycle", FR_FT_M),
 };
 #undef SAME
 
@@ -166,8 +172,8 @@ int fr_display_kind_of(const fr_quantity *q)
         [FR_QK_AREA] = FR_DISPLAY_AREA,
         [FR_QK_PER_S2] = FR_DISPLAY_PER_S2,
         [FR_QK_ANGLE_DEG] = -1,
-        [FR_QK_ELEVATION_PSD] = -1,
-        [FR_QK_SLOPE_PSD] = -1,
+        [FR_QK_ELEVATION_PSD] = FR_DISPLAY_ELEVATION_PSD,
+        [FR_QK_SLOPE_PSD] = FR_DISPLAY_SLOPE_PSD,
         [FR_QK_ACCEL_PSD] = -1,
     };
     return q && (unsigned)q->kind < FR_QK_COUNT_ ? kinds[q->kind] : -1;
