@@ -27,22 +27,23 @@ static speed_unit speed_of(const fr_vehicle *v)
     return (speed_unit){ d->text, d->si_per_unit };
 }
 
-/* Olley's statement at `mph` (shown at `shown` in su): "Olley: "at 40 mph a front end much
- * softer than the rear"", or in a document in other units "Olley: "at 40 mph" (64.4 km/h):
- * a front end ..."; words NULL: the short form "Olley at 40 mph (64.4 km/h)". */
-static void olley_quote(const speed_unit *su, int mph, double shown, const char *words,
-                        char *buf, size_t n)
+/* Olley's statement at `mph` (shown at `shown` in su): in an mph document his words as he
+ * wrote them (`own`, short form `own_short`); in another "Olley at 40 mph (64.4 km/h): "a
+ * front end ..."", the document's speed beside his (short form without the words). */
+static void olley_quote(const speed_unit *su, int mph, double shown, const char *own,
+                        const char *own_short, const char *words, bool brief, char *buf,
+                        size_t n)
 {
-    const bool own = su->factor == FR_MPH_M_PER_S; /* the document speaks mph */
-    char v[32] = "";
-    if (!own)
-        fr_fmt_sig(shown, 3, v, sizeof v);
-    if (!words)
-        snprintf(buf, n, own ? "Olley at %d mph" : "Olley at %d mph (%s %s)", mph, v, su->name);
-    else if (own)
-        snprintf(buf, n, "Olley: \"at %d mph %s\"", mph, words);
+    if (su->factor == FR_MPH_M_PER_S) {
+        snprintf(buf, n, "%s", brief ? own_short : own);
+        return;
+    }
+    char v[32];
+    fr_fmt_sig(shown, 3, v, sizeof v);
+    if (brief)
+        snprintf(buf, n, "Olley at %d mph (%s %s)", mph, v, su->name);
     else
-        snprintf(buf, n, "Olley: \"at %d mph\" (%s %s): %s", mph, v, su->name, words);
+        snprintf(buf, n, "Olley at %d mph (%s %s): \"%s\"", mph, v, su->name, words);
 }
 
 /* The flat ride's conditions, all from the study keys (given or the key table's default). */
@@ -350,8 +351,11 @@ fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **char
             x40 = s40 - 0.12 * range;
         /* Olley's words in his unit, the document's beside them where it differs */
         char t40[128], b40[96];
-        olley_quote(&su, 40, s40, "a front end much softer than the rear", t40, sizeof t40);
-        olley_quote(&su, 40, s40, NULL, b40, sizeof b40);
+        static const char *const own40 = "Olley: \"at 40 mph a front end much softer than the rear\"";
+        olley_quote(&su, 40, s40, own40, "Olley: softer front at 40 mph",
+                    "a front end much softer than the rear", false, t40, sizeof t40);
+        olley_quote(&su, 40, s40, own40, "Olley: softer front at 40 mph", NULL, true, b40,
+                    sizeof b40);
         fr_annotation a = { .text = t40,
                             .short_text = b40,
                             .x = x40, .y = 0.36,
@@ -364,8 +368,11 @@ fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **char
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &o100, NULL, NULL) == FR_OK && s100 >= spd[0] &&
         s100 <= spd[N - 1]) {
         char t100[128], b100[96];
-        olley_quote(&su, 100, s100, "almost equal", t100, sizeof t100);
-        olley_quote(&su, 100, s100, NULL, b100, sizeof b100);
+        static const char *const own100 = "Olley: \"at 100 mph almost equal\"";
+        olley_quote(&su, 100, s100, own100, "Olley: 100 mph almost equal", "almost equal", false,
+                    t100, sizeof t100);
+        olley_quote(&su, 100, s100, own100, "Olley: 100 mph almost equal", NULL, true, b100,
+                    sizeof b100);
         fr_annotation a = { .text = t100,
                             .short_text = b100,
                             .x = s100, .y = o100 - 0.2, .anchor = FR_ANCHOR_CENTER,

@@ -135,13 +135,14 @@ fr_status fr_quarter_guidelines(const fr_quarter_car *q, fr_guideline out[FR_QUA
     out[1] = (fr_guideline){"wheel hop frequency", &FR_Q_hop_freq_exact_hz, f.hop_eigen_hz, 8.0, 15.0, 0,
                             {.text = "about 10 Hz, 8 to 15 Hz accepted"}};
     /* a minimum: the sources ask for at least about 5-6 in and name no maximum */
+    /* in words without a unit: the table beside it gives the limit in the document's */
     static const fr_title thesis = {.text = ", the low-mass-vehicle thesis", .ref = "seed 004",
-                                    .after = " around 5-6 in for highway cars"};
+                                    .after = " up to a fifth above it for highway cars"};
     out[2] = (fr_guideline){"static deflection", &FR_Q_static_deflection_m,
                             f.static_deflection_m, 5.0 * FR_IN_M,
                             INFINITY, 0,
-                            {.text = "at least 5 in: the ride chapter", .ref = "seed 001",
-                             .after = " says it should exceed roughly 6 in", .then = &thesis}};
+                            {.text = "no maximum; the ride chapter", .ref = "seed 001",
+                             .after = " asks for about a fifth above this limit", .then = &thesis}};
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++)
         out[i].pass = out[i].value >= out[i].low && out[i].value <= out[i].high;
     return FR_OK;

@@ -7,10 +7,10 @@
 #include "flatride/report.h"
 
 static const fr_erratum errata[] = {
-    {"quarter", "Wiegand slides, slide 20", "critical damping c_c = 4k/m",
-     "c_c = sqrt(4 k m) = 2 sqrt(k m)",
+    {"quarter", "Wiegand slides, slide 20", "critical damping cc = 4k/m",
+     "cc = sqrt(4 k m) = 2 sqrt(k m)",
      "the damping ratio is c / (2 sqrt(k m)); 4k/m is not even a damping coefficient", true,
-     "critical damping is c_c = 2 sqrt(k m), not the 4k/m of the course slides"},
+     "critical damping is cc = 2 sqrt(k m), not the 4k/m of the course slides"},
     {"holding", "Wiegand slides, slide 28", "Wus column as printed; fn = 86.04 cpm",
      "Wus = 145 lb x (1 + change); fn = 86.01 cpm with standard g",
      "the column is rounded for display, and 86.04 cpm is what g = 386.4 in/s^2 gives", false, NULL},

@@ -17,6 +17,16 @@ static void cell(fr_mval *cells, const char *text, bool numeric)
     fr_mval_append(cells, c);
 }
 
+/* A key of the vehicle file, shown as what it is: the spelling the file uses (<code>). */
+static void key_cell(fr_mval *cells, const char *key)
+{
+    fr_mval *c = fr_mval_object();
+    fr_mval_set_string(c, "text", key);
+    fr_mval_set_bool(c, "numeric", false);
+    fr_mval_set_bool(c, "code", true);
+    fr_mval_append(cells, c);
+}
+
 static bool ends_with_unit(const char *text, const char *unit)
 {
     size_t n = strlen(text), u = strlen(unit);
@@ -97,7 +107,7 @@ fr_mval *rp_params_table(const fr_vehicle *v)
             fr_mval *row = fr_mval_object();
             fr_mval *cells = fr_mval_list();
             cell(cells, k->section, false);
-            cell(cells, k->name, false);
+            key_cell(cells, k->name);
             cell(cells, value, true);
             cell(cells, "default (not in the file)", false);
             cell(cells, meaning, false);
@@ -133,7 +143,7 @@ fr_mval *rp_params_table(const fr_vehicle *v)
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         cell(cells, k->section, false);
-        cell(cells, k->name, false);
+        key_cell(cells, k->name);
         cell(cells, value, true);
         cell(cells, source, false);
         char meaning[512];

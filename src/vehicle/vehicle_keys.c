@@ -85,7 +85,7 @@ static const fr_key_def k_keys[] = {
     NUM("body", "pitch_inertia", NULL, FR_KIND_INERTIA, FR_CHECK_POSITIVE, NULL,
         "dynamic_index x Ms lf lr", "pitch moment of inertia about the c.g.", RANGE(10, 1e5, 1e-3, 1e8)),
     NUM("body", "dynamic_index", NULL, FR_KIND_RATIO, FR_CHECK_POSITIVE, NULL, "",
-        "K^2/(lf lr), instead of pitch_inertia", RANGE(0.5, 1.5, 0.05, 20)),
+        "K^2/(lf lr), instead of the pitch inertia", RANGE(0.5, 1.5, 0.05, 20)),
     NUM("body", "roll_inertia", NULL, FR_KIND_INERTIA, FR_CHECK_POSITIVE, NULL, "",
         "roll moment of inertia about the c.g.", RANGE(10, 1e5, 1e-3, 1e8)),
     NUM("body", "wheelbase", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "cg_to_front + cg_to_rear",

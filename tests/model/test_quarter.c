@@ -240,12 +240,14 @@ static void guidelines(void **state)
     qf_near(g[2].low / QF_IN_M, 5.0, 1e-12, "at least 5 in");
     char rule[512];
     fr_title_compose(&g[2].rule, &(fr_title_options){.course_ref = true}, rule, sizeof rule);
-    assert_string_equal(rule, "at least 5 in: the ride chapter (seed 001) says it should exceed "
-                              "roughly 6 in, the low-mass-vehicle thesis (seed 004) around 5-6 "
-                              "in for highway cars");
+    /* in words without a unit (the limit beside it is in the document's) */
+    assert_string_equal(rule, "no maximum; the ride chapter (seed 001) asks for about a fifth "
+                              "above this limit, the low-mass-vehicle thesis (seed 004) up to a "
+                              "fifth above it for highway cars");
     fr_title_compose(&g[2].rule, &(fr_title_options){.course_ref = false}, rule, sizeof rule);
-    assert_string_equal(rule, "at least 5 in: the ride chapter says it should exceed roughly "
-                              "6 in, the low-mass-vehicle thesis around 5-6 in for highway cars");
+    assert_string_equal(rule, "no maximum; the ride chapter asks for about a fifth above this "
+                              "limit, the low-mass-vehicle thesis up to a fifth above it for "
+                              "highway cars");
     qf_near(g[2].value / QF_IN_M, 6.26, 0.005, "static deflection");
     q.spring_rate_n_per_m /= 4.0; /* 25 in of static deflection: soft, not failed */
     assert_int_equal(fr_quarter_guidelines(&q, g, NULL), FR_OK);
