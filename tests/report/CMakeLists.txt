@@ -79,3 +79,14 @@ flatride_test(test_report_plan SOURCES test_report_plan.c
               LIBS fr_report fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
 flatride_test(test_report_params SOURCES test_report_params.c LIBS fr_report)
 target_include_directories(test_report_params PRIVATE ${CMAKE_SOURCE_DIR}/src/report)
+
+# The visible text of one-car reports in both profiles: no raw key, no value said twice, no
+# internal id or other car's number in a review, no empty table column or row.
+if(FR_PYTHON3)
+  add_test(NAME test_report_visible_text
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/visible_text.py $<TARGET_FILE:flatride>
+                   ${CMAKE_CURRENT_BINARY_DIR}/visible ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_hatch.ini
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cars/imperial_saloon.ini
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_van.ini)
+  set_tests_properties(test_report_visible_text PROPERTIES TIMEOUT 300)
+endif()

@@ -9,7 +9,10 @@ and every value list in index.html, converts each shown number from the unit its
 header, row or label states into SI, and compares it with the SI number of the same item
 from `flatride data ITEM --format json` (rtol 1e-3: the page shows 4 significant digits).
 A table whose header names one unit while its numbers are in another (in/s^2 under
-"m/s²") fails, and so does a value list that says what a number is in the wrong unit.
+"m/s²") fails, and so does a value list that says what a number is in the wrong unit, and
+so does a unit of the other system anywhere in the page's visible text (an axis unit in a
+caption, an SI quote in an imperial review), except where a paragraph states a standard's
+own unit beside the document's.
 
 The page says where each number came from: a table cell carries data-ref="row,col" of the
 dataset table named by its <table data-item data-table>, a value carries data-key (the
@@ -40,7 +43,8 @@ DISPLAY = {
     "N·s/m": 1.0, "lb·s/in": LB_KG * G / IN, "kg·m²": 1.0, "lb·ft·s²": LB_KG * G * FT,
     "°": math.pi / 180, "cycle/m": 1.0, "cycle/ft": 1 / FT, "m²": 1.0, "ft²": FT * FT,
     "mm²": 1e-6, "in²": IN * IN, "s⁻²": 1.0, "m³": 1.0, "m/cycle": 1.0, "rad": 1.0,
-    "1/s": 1.0, "deg": math.pi / 180,
+    "1/s": 1.0, "deg": math.pi / 180, "m²/(cycle/m)": 1.0, "ft²/(cycle/ft)": FT ** 3,
+    "ft/cycle": FT,
     # entries of the system matrices (M, C, K): by the kinds of row and column coordinate
     "kg·m": 1.0, "N/rad": 1.0, "N·m/rad": 1.0, "N·s/rad": 1.0, "N·m·s/rad": 1.0,
     "lb·s²": LB_KG * G, "lb/rad": LB_KG * G, "lb·ft/rad": LB_KG * G * FT,
@@ -278,6 +282,39 @@ FOREIGN = {
 }
 
 
+# Units of the other system in the text a reader sees (tables, captions, value lists,
+# paragraphs, notes): distinctive spellings anywhere, short ones after a number or alone in
+# brackets (a header's unit). A paragraph that states a standard's own unit beside the
+# document's (ISO 8608's m³ at 0.1 cycle/m) and the course profile's errata appendix, which
+# quotes each source in the source's units, are the places allowed.
+_ANY = {
+    "imperial": ["cycle/m", "m/cycle", "km/h", "m/s²", "N/mm", "N·s/m", "kg·m²", "m²/(cycle/m)",
+                 "N·m/rad", "N·m·s/rad", "mm²"],
+    "si": ["mph", "cycle/ft", "ft/cycle", "in/s²", "ft/s²", "lb/in", "lb·s/in", "lb·ft·s²",
+           "ft²", "in²", "ft²/(cycle/ft)", "lb·s²", "lb·ft/rad"],
+}
+_SHORT = {"imperial": ["mm", "m", "kg", "N", "m²", "m³"], "si": ["in", "ft", "lb", "lbf"]}
+
+
+def foreign_units_in_text(html_text, system):
+    """(unit, context) for each unit of the other system in the visible text."""
+    from visible_text import Visible
+    page = Visible()
+    page.feed(html_text)
+    text = page.text(without_standard=True)
+    found = []
+    for u in _ANY.get(system, ()):
+        for m in re.finditer(r"(?<![\w/·])%s(?![\w/²³·])" % re.escape(u), text):
+            found.append((u, text[max(0, m.start() - 40):m.end() + 20]))
+    for u in _SHORT.get(system, ()):
+        rx = r"(?:\d\s?|\()%s(?![\w/²³·(])(?!\s?/)" % re.escape(u)
+        for m in re.finditer(rx, text):
+            if m.group(0).startswith("(") and not text[m.end():m.end() + 1] == ")":
+                continue
+            found.append((u, text[max(0, m.start() - 40):m.end() + 20]))
+    return [(u, c.replace("\n", " | ")) for u, c in found]
+
+
 def unit_system(exe, vehicle):
     if os.path.exists(vehicle) and ("/" in vehicle or vehicle.endswith(".ini")):
         with open(vehicle, encoding="utf-8") as f:
@@ -353,6 +390,10 @@ def main():
         with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
             page.feed(f.read())
         ck = Checker(exe, vehicle, system=unit_system(exe, vehicle))
+        with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
+            for unit, where in foreign_units_in_text(f.read(), ck.system):
+                ck.failures.append("%s: %s in the visible text of a %s report: ...%s..." %
+                                   (vehicle, unit, ck.system, where))
         for t in page.tables:
             ck.table(t)
         for item, key, text in page.values:

@@ -35,7 +35,10 @@ class Visible(html.parser.HTMLParser):
         self.hidden = self.code = 0
         self.parts, self.footnotes, self.tables = [], [], []
         self.stack = []
-        self.foot = None
+        self.foot = self.std = None
+        # where a standard's own unit is stated beside the document's, and the errata
+        # appendix, which quotes each source in its units
+        self.standard = []
         self.table = self.row = self.cell = None
 
     def handle_starttag(self, tag, attrs):
@@ -49,8 +52,12 @@ class Visible(html.parser.HTMLParser):
             self.parts.append("\n")
         if tag == "p" and "footnote" in cls:
             self.foot = []
+        if tag == "p" and "standard-unit" in cls:
+            self.std = len(self.parts)
         if tag == "table":
             self.table = []
+            if "errata" in cls:
+                self.std = len(self.parts)  # the course's errata, each in its source's unit
         elif tag == "tr" and self.table is not None:
             self.row = []
         elif tag in ("td", "th") and self.row is not None:
@@ -66,6 +73,9 @@ class Visible(html.parser.HTMLParser):
         if tag == "p" and self.foot is not None:
             self.footnotes.append("".join(self.foot))
             self.foot = None
+        if tag == "p" and self.std is not None:
+            self.standard.append((self.std, len(self.parts)))
+            self.std = None
         if tag in ("td", "th") and self.cell is not None:
             self.row.append("".join(self.cell).strip())
             self.cell = None
@@ -75,6 +85,9 @@ class Visible(html.parser.HTMLParser):
         elif tag == "table" and self.table is not None:
             self.tables.append(self.table)
             self.table = None
+            if self.std is not None:
+                self.standard.append((self.std, len(self.parts)))
+                self.std = None
 
     def handle_data(self, data):
         if self.hidden:
@@ -88,8 +101,12 @@ class Visible(html.parser.HTMLParser):
         if self.foot is not None:
             self.foot.append(data)
 
-    def text(self):
-        return re.sub(r"[ \t]*\n[\s]*", "\n", "".join(self.parts))
+    def text(self, without_standard=False):
+        parts = list(self.parts)
+        if without_standard:
+            for a, b in self.standard:
+                parts[a:b] = [""] * (b - a)
+        return re.sub(r"[ \t]*\n[\s]*", "\n", "".join(parts))
 
 
 RAW_KEY = re.compile(r"(?<![\w./-])[a-z][a-z0-9]*(?:_[a-z0-9]+)+(?![\w/-])")
