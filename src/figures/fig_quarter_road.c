@@ -179,14 +179,20 @@ fr_status fq_build_accel_psd(const fr_figure_request *req, fr_chart **chart_out,
         for (int i = 0; i < N; i++)
             y_shown[i] = y[i] / (a_unit * a_unit);
         fr_panel_add_line(p, lab, f, y_shown, N, &st);
-        fr_dataset_add_series(data, lab, &FR_Q_frequency_hz, f, &FR_Q_sprung_accel_psd_m2_per_s3, y, N);
+        /* the data export is SI: its labels too, whatever the document's units */
+        char dlab[128], s1[32], s2[32];
+        snprintf(dlab, sizeof dlab, "V = %s %s (aw = %s %s)",
+                 fr_fmt_sig(v[k], 4, s1, sizeof s1), FR_Q_speed_m_per_s.si_unit,
+                 fr_fmt_sig(rms.weighted_rms_m_per_s2, 3, s2, sizeof s2),
+                 FR_Q_weighted_rms_accel_m_per_s2.si_unit);
+        fr_dataset_add_series(data, dlab, &FR_Q_frequency_hz, f, &FR_Q_sprung_accel_psd_m2_per_s3, y, N);
         /* the road's own acceleration spectrum at this speed (data only: it rises as f^2 and
          * would flatten the sprung curves on a shared axis) */
         for (int i = 0; i < N; i++)
             ya[i] = fr_road_accel_psd(&road, v[k], f[i]);
         char rlab[112];
         snprintf(rlab, sizeof rlab, "road input at V = %s %s",
-                 fr_fmt_sig(v[k] / u.speed.factor, 3, b1, sizeof b1), u.speed.name);
+                 fr_fmt_sig(v[k], 4, b1, sizeof b1), FR_Q_speed_m_per_s.si_unit);
         fr_dataset_add_series(data, rlab, &FR_Q_frequency_hz, f, &FR_Q_road_accel_psd_m2_per_s3, ya, N);
         const int curve = (int)k + 1;
         fr_dataset_add_member(data, &FR_Q_speed_m_per_s, curve, v[k], NULL);

@@ -87,6 +87,6 @@ if(FR_PYTHON3)
            COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/visible_text.py $<TARGET_FILE:flatride>
                    ${CMAKE_CURRENT_BINARY_DIR}/visible ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_hatch.ini
                    ${CMAKE_CURRENT_SOURCE_DIR}/cars/imperial_saloon.ini
-                   ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_van.ini)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_van.ini course)
   set_tests_properties(test_report_visible_text PROPERTIES TIMEOUT 300)
 endif()

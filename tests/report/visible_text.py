@@ -2,9 +2,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The text a reader of a one-car report sees, checked for what an editor would strike.
 
-usage: visible_text.py FLATRIDE_BINARY WORK_DIR CAR.ini...
+usage: visible_text.py FLATRIDE_BINARY WORK_DIR VEHICLE...
 
-For each vehicle file it builds the report in both profiles (`--profile course` and the
+For each vehicle (a file or a built-in) it builds the report in both profiles (`--profile course` and the
 review, a file's default) and reads the visible text of index.html (no markup, attributes,
 style or script; text inside <code> is a key or file name shown as such and is left alone):
   - no raw key: no snake_case word ("laden_sprung_mass", "iso_1_comfort");
@@ -46,8 +46,9 @@ class Visible(html.parser.HTMLParser):
         cls = (a.get("class") or "").split()
         if tag in HIDDEN:
             self.hidden += 1
-        if tag == "code":
-            self.code += 1
+        if tag == "code" or (tag == "p" and "subtitle" in cls):
+            self.code += 1  # a key, a file name or the file's notes: the user's own words
+            self.stack.append(tag)
         if tag in BLOCK:
             self.parts.append("\n")
         if tag == "p" and "footnote" in cls:
@@ -66,7 +67,8 @@ class Visible(html.parser.HTMLParser):
     def handle_endtag(self, tag):
         if tag in HIDDEN:
             self.hidden -= 1
-        if tag == "code":
+        if self.stack and self.stack[-1] == tag:
+            self.stack.pop()
             self.code -= 1
         if tag in BLOCK:
             self.parts.append("\n")
@@ -176,9 +178,11 @@ def main():
     os.makedirs(work, exist_ok=True)
     failures = []
     for car in sys.argv[3:]:
-        with open(car, encoding="utf-8") as f:
-            m = re.search(r"(?m)^name\s*=\s*(\S+)", f.read())
-        own = [car, os.path.basename(car)] + ([m.group(1)] if m else [])
+        own = [car]
+        if os.path.exists(car):  # a file: its path and name are the user's words
+            with open(car, encoding="utf-8") as f:
+                m = re.search(r"(?m)^name\s*=\s*(\S+)", f.read())
+            own += [os.path.basename(car)] + ([m.group(1)] if m else [])
         for profile in ("course", "review"):
             out = os.path.join(work, "%s-%s" % (os.path.splitext(os.path.basename(car))[0],
                                                 profile))
