@@ -90,3 +90,16 @@ if(FR_PYTHON3)
                    ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_van.ini course)
   set_tests_properties(test_report_visible_text PROPERTIES TIMEOUT 300)
 endif()
+
+# Print is an output of its own: a one-car report printed to PDF in chromium keeps every
+# table's caption with its first row and its last row with the one before, and prints no
+# data links (skips when chromium or pdftotext is absent).
+if(FR_PYTHON3)
+  add_test(NAME test_report_print
+           COMMAND ${FR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/print_test.py $<TARGET_FILE:flatride>
+                   ${CMAKE_CURRENT_BINARY_DIR}/print ${CMAKE_CURRENT_SOURCE_DIR}/cars/si_hatch.ini
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cars/imperial_saloon.ini
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(test_report_print PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                       LABELS browser)
+endif()
