@@ -14,7 +14,7 @@
 static void add_freq_scalars(fr_dataset *data, const fr_quarter_freqs *f)
 {
     fr_dataset_add_scalar(data, &FR_Q_sprung_freq_simple_hz, f->sprung_simple_hz, "sqrt(ks/ms)/2pi");
-    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_exact_hz, f->sprung_eigen_hz, "2-DOF eigenfrequency (= course x-factor value)");
+    fr_dataset_add_scalar(data, &FR_Q_sprung_freq_exact_hz, f->sprung_eigen_hz, "2-DOF eigenfrequency (= the x-factor value)");
     fr_dataset_add_scalar(data, &FR_Q_hop_freq_exact_hz, f->hop_eigen_hz, "2-DOF wheel-hop eigenfrequency");
 }
 

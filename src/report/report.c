@@ -40,10 +40,10 @@ typedef struct section_def {
 static const section_def plan[] = {
     {"quarter", "Natural frequencies and damping",
      {.text = "The quarter car - one corner's share of the body on its spring and damper, the "
-              "wheel on its tire - sets the ride frequency the rest of the course builds on."},
+              "wheel on its tire - sets the ride frequency the rest of the report builds on."},
      rp_worked_quarter},
     {"shock", "Road shock",
-     {.text = "How hard a step in the road hits the body: the course's spring-only estimate "
+     {.text = "How hard a step in the road hits the body: the spring-only estimate "
               "beside the full two-mass answer."},
      rp_worked_shock},
     {"holding", "Road holding",

@@ -136,7 +136,7 @@ fr_status rp_worked_quarter(const fr_vehicle *v, bool course_ref, fr_mval *secti
                      "</mfrac></msqrt>") ", treats the tire as rigid; the intermediate one puts "
              "spring and tire in series, "
              MATH_IN("<mi>RR</mi><mo>=</mo><mfrac><mrow>" KS KT "</mrow><mrow>" KS "<mo>+</mo>"
-                     KT "</mrow></mfrac>") "; the course's exact route iterates the x "
+                     KT "</mrow></mfrac>") "; the exact route iterates the x "
              "factor. All three are checked against the eigenvalues of the two-mass model.",
              ms, ks, mus, kt);
     para(section, text);
@@ -150,7 +150,7 @@ fr_status rp_worked_quarter(const fr_vehicle *v, bool course_ref, fr_mval *secti
          "the usual design value");
     char xf[32], note[160];
     rp_fmt(f.x_factor, 4, xf, sizeof xf);
-    snprintf(note, sizeof note, "course's iteration, " MATH_IN("<mi>x</mi><mo>=</mo><mn>%s</mn>"),
+    snprintf(note, sizeof note, "x-factor iteration, " MATH_IN("<mi>x</mi><mo>=</mo><mn>%s</mn>"),
              xf);
     step(&w, M_SUB("f", "s") "<mtext>(exact)</mtext>",
          INV_2PI "<msqrt><mfrac><mrow>" KT "<mi>x</mi></mrow>" MUS "</mfrac></msqrt>", fs3, note);
@@ -158,8 +158,9 @@ fr_status rp_worked_quarter(const fr_vehicle *v, bool course_ref, fr_mval *secti
          "lower eigenfrequency of the two-mass model: the independent check");
     step(&w, M_SUB("f", "us"), NULL, hop, "wheel hop: upper root of the 2-DOF quartic");
     step(&w, M_SUB("c", "c"), "<mn>2</mn><msqrt>" KS MS "</msqrt>", cc,
-         "critical damping (not the course's "
-         MATH_IN("<mfrac><mrow><mn>4</mn><mi>k</mi></mrow><mi>m</mi></mfrac>") ")");
+         course_ref ? "critical damping (not the course's "
+                      MATH_IN("<mfrac><mrow><mn>4</mn><mi>k</mi></mrow><mi>m</mi></mfrac>") ")"
+                    : "critical damping");
     step(&w, "<mi>\xce\xb6</mi>", "<mfrac>" M_SUB("c", "s") M_SUB("c", "c") "</mfrac>", zeta,
          "damping ratio of the corner");
     step(&w, "<mi>\xce\xb4</mi>", "<mfrac><mrow>" MS "<mi>g</mi></mrow>" KS "</mfrac>", dst,
@@ -221,7 +222,7 @@ fr_status rp_worked_shock(const fr_vehicle *v, bool course_ref, fr_mval *section
     snprintf(opening, sizeof opening, "A step of %s in the road", h);
     fr_title_compose(
         &(fr_title){.text = opening, .ref = "slides 23-25",
-                    .after = ". The course's one-mass formula, "
+                    .after = ". The one-mass formula, "
                     MATH_IN(M_SUB("a", "max") "<mo>=</mo><mfrac><mrow>" KS "<mi>h</mi></mrow>" MS
                             "</mfrac>") ", gives the "
                     "largest body acceleration the spring alone can produce; the two-mass "
