@@ -260,6 +260,7 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
                 distinct = true;
         }
     }
+    bool all_by_first = true; /* every curve named by its value of the first quantity */
     for (int idx = 1; idx <= max_index; idx++) {
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
@@ -302,7 +303,9 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
             fr_mval_destroy(vals);
             continue;
         }
-        if ((!curve[0] || !distinct) && fam_kind[0] >= 0 && isfinite(row_first))
+        const bool by_first = (!curve[0] || !distinct) && fam_kind[0] >= 0 && isfinite(row_first);
+        all_by_first = all_by_first && by_first;
+        if (by_first)
             /* no names: the first quantity tells the curves apart ("32.2 km/h"), by this
              * row's own value (an earlier row's would name the wrong curve) */
             rp_fmt_scaled(v, fam_kind[0], fr_display_scale_of(fam[0]), row_first, 3, curve,
@@ -317,6 +320,27 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
         fr_mval_destroy(cells);
         fr_mval_append(rows, row);
     }
+    if (all_by_first && n_fam > 1 && fr_mval_length(rows) > 0) {
+        /* the curve's name is its value of the first quantity ("20 mph"): a column of the
+         * same numbers beside it would say each twice */
+        fr_mval *cols2 = fr_mval_list();
+        for (size_t c = 0; c < fr_mval_length(cols); c++)
+            if (c != 1)
+                fr_mval_append(cols2, fr_mval_copy(fr_mval_item(cols, c)));
+        fr_mval_set(fam_tab, "columns", cols2);
+        fr_mval *rows2 = fr_mval_list();
+        for (size_t r = 0; r < fr_mval_length(rows); r++) {
+            fr_mval *row = fr_mval_copy(fr_mval_item(rows, r));
+            const fr_mval *vals = fr_mval_get(row, "values");
+            fr_mval *vals2 = fr_mval_list();
+            for (size_t c = 1; c < fr_mval_length(vals); c++)
+                fr_mval_append(vals2, fr_mval_copy(fr_mval_item(vals, c)));
+            fr_mval_set(row, "values", vals2);
+            fr_mval_append(rows2, row);
+        }
+        fr_mval_destroy(rows);
+        rows = rows2;
+    }
     fr_mval_set(fam_tab, "rows", rows);
     fr_mval_set(item, "family", fam_tab);
     fr_mval_set_bool(item, "has_family", true);
@@ -326,6 +350,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
     for (size_t f = 0; f < n_fam; f++) {
         if (fam_kind[f] < 0 || !isfinite(first[f]) || !isfinite(last[f]) || first[f] == 0)
             continue;
+        if (all_by_first && f == 0)
+            continue; /* the curves' own names: "Speed goes from 20 mph to 80 mph" says nothing */
         double change = fabs(last[f] - first[f]) / fabs(first[f]);
         if (change > best_change) {
             best_change = change;
