@@ -76,6 +76,33 @@ static bool says_the_same(const char *a, const char *b)
     return strstr(x, y) || strstr(y, x);
 }
 
+/* Most of the note's words (of four letters or more) are in the name already: "lowest tire
+ * force, static + dynamic (... < 0: off the road)" needs no "(static + lowest dynamic tire
+ * load; below 0 the tire has left the road)". */
+static bool mostly_in(const char *name, const char *note)
+{
+    char n[256];
+    without_the(name, n, sizeof n);
+    int words = 0, found = 0;
+    for (const char *p = note; *p;) {
+        while (*p && !((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z')))
+            p++;
+        const char *w = p;
+        while ((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z'))
+            p++;
+        size_t len = (size_t)(p - w);
+        if (len < 4 || len >= 64)
+            continue;
+        char word[64];
+        for (size_t i = 0; i < len; i++)
+            word[i] = (char)(w[i] >= 'A' && w[i] <= 'Z' ? w[i] - 'A' + 'a' : w[i]);
+        word[len] = '\0';
+        words++;
+        found += strstr(n, word) != NULL;
+    }
+    return words > 0 && 2 * found >= words;
+}
+
 /* A number (not a whole one: those recur by chance) that a table of the dataset shows. */
 static bool in_a_table(const fr_dataset *ds, double x)
 {
@@ -208,8 +235,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
         char pretty_name[256];
         rp_pretty_symbols(name ? name : "", pretty_name, sizeof pretty_name);
         /* a note that repeats the name, or names a key (study.rms_band), says nothing */
-        if (name && why[0] && !says_the_same(pretty_name, why) && !strchr(why, '_') &&
-            !strstr(why, "study."))
+        if (name && why[0] && !says_the_same(pretty_name, why) && !mostly_in(pretty_name, why) &&
+            !strchr(why, '_') && !strstr(why, "study."))
             fr_mval_set_string(o, "why", why);
         fr_mval_append(list, o);
     }
