@@ -201,7 +201,7 @@ static void test_every_builtin(void **state)
                 assert_non_null(strstr(html, "The simple formula, <math><msub><mi>f</mi>"));
                 assert_non_null(strstr(html, "<p class=\"why\">critical damping (not the "
                                              "course&#39;s <math><mfrac>"));
-                assert_non_null(strstr(html, "<p class=\"why\">course&#39;s iteration, "
+                assert_non_null(strstr(html, "<p class=\"why\">x-factor iteration, "
                                              "<math><mi>x</mi><mo>=</mo><mn>"));
             }
             fprintf(stderr, "%-9s %-7s %zu files, %zu links/images\n", bi->name,

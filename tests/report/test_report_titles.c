@@ -65,8 +65,8 @@ static void review_cites_no_course(void **state)
     /* the words stay: composed without the reference, not cut */
     assert_non_null(strstr(review, "Road shock for a step"));
     assert_non_null(strstr(review, "Design rules on the spring rate ks (1-DOF body)"));
-    assert_non_null(strstr(review, "at least 5 in: the ride chapter says it should exceed "
-                                   "roughly 6 in, the low-mass-vehicle thesis around 5-6 in"));
+    assert_non_null(strstr(review, "no maximum; the ride chapter asks for about a fifth above "
+                                   "this limit, the low-mass-vehicle thesis up to a fifth above"));
     free(course);
     free(review);
     fr_vehicle_destroy(v);
