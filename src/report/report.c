@@ -203,9 +203,9 @@ static bool cell_empty(const fr_mval *cell)
     return !t || !t[0] || strcmp(t, "\xe2\x80\x94") == 0;
 }
 
-/* A table without what the vehicle has no data for: a row with nothing after its label, or
- * whose value columns are all empty (pitch rows of a car without pitch data), and then a
- * column empty in every row left (the half car's columns): a table shows what this car has. */
+/* A table without what the vehicle has no data for: a row with nothing after its label but
+ * a unit (pitch rows of a car without pitch data), and then a column empty in every row left
+ * (the half car's columns): a table shows what this car has. */
 static void drop_empty(fr_mval *table_item)
 {
     const fr_mval *cols = fr_mval_get(table_item, "columns");
@@ -216,16 +216,14 @@ static void drop_empty(fr_mval *table_item)
     fr_mval *kept_rows = fr_mval_list();
     for (size_t r = 0; r < nr; r++) {
         const fr_mval *cells = fr_mval_get(fr_mval_item(rows, r), "cells");
-        bool any = false, any_value = false, has_value_col = false;
+        bool any = false; /* a cell after the label shows something, its unit aside */
         for (size_t c = 1; c < fr_mval_length(cells) && c < nc; c++) {
-            bool shows = !cell_empty(fr_mval_item(cells, c));
-            any = any || shows;
-            if (fr_mval_num(fr_mval_get(fr_mval_item(cols, c), "numeric")) == 0)
+            const char *head = fr_mval_str(fr_mval_get(fr_mval_item(cols, c), "text"));
+            if (head && strcmp(head, "Unit") == 0)
                 continue;
-            has_value_col = true;
-            any_value = any_value || shows;
+            any = any || !cell_empty(fr_mval_item(cells, c));
         }
-        if (any && (any_value || !has_value_col))
+        if (any)
             fr_mval_append(kept_rows, fr_mval_copy(fr_mval_item(rows, r)));
     }
     bool keep_col[64];
@@ -350,11 +348,16 @@ static void append_str(fr_mval *list, const char *s)
     fr_mval_append(list, fr_mval_string(s));
 }
 
-static void note_left_out(fr_mval *notes, const fr_figure_def *def, const char *reason)
+/* The course profile's note where an item is left out: named by its title, the reason in
+ * words (as the review's list gives them). */
+static void note_left_out(const fr_vehicle *v, fr_mval *notes, const fr_figure_def *def,
+                          const char *reason)
 {
-    char text[FR_ERROR_MESSAGE_MAX + 128];
-    snprintf(text, sizeof text, "%s '%s' left out: %s.",
-             def->kind == FR_ITEM_FIGURE ? "Figure" : "Table", def->name, reason);
+    char title[512], plain[FR_ERROR_MESSAGE_MAX], text[FR_ERROR_MESSAGE_MAX + 700];
+    fr_title_compose(&def->summary, &(fr_title_options){.course_ref = true}, title,
+                     sizeof title);
+    rp_reader_reason(v, reason, plain, sizeof plain);
+    snprintf(text, sizeof text, "Left out (%s): %s.", title, plain);
     append_str(notes, text);
 }
 
@@ -486,7 +489,7 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
             if (b->review) /* one list at the top, the item named by its title */
                 left_out_item(v, items_out, def, ierr.message);
             else
-                note_left_out(notes, def, ierr.message);
+                note_left_out(v, notes, def, ierr.message);
             b->stats.n_left_out++;
             if (!reason[0])
                 snprintf(reason, sizeof reason, "%s", ierr.message);
@@ -523,7 +526,7 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
             fr_mval *o = fr_mval_object();
             fr_mval_set_string(o, "heading", sd->heading);
             char plain[FR_ERROR_MESSAGE_MAX];
-            if (b->review && reason[0])
+            if (reason[0])
                 rp_reader_reason(v, reason, plain, sizeof plain);
             else
                 snprintf(plain, sizeof plain, "%s", reason[0] ? reason : "no item applies");

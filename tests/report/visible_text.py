@@ -111,7 +111,7 @@ class Visible(html.parser.HTMLParser):
         return re.sub(r"[ \t]*\n[\s]*", "\n", "".join(parts))
 
 
-RAW_KEY = re.compile(r"(?<![\w./-])[a-z][a-z0-9]*(?:_[a-z0-9]+)+(?![\w/-])")
+RAW_KEY = re.compile(r"(?<![\w/-])[a-z][a-z0-9]*(?:_[a-z0-9]+)+(?![\w/-])")
 # a number, optionally with a unit, then the same again in brackets
 NUMBER_UNIT = r"[-\u2212]?\d[\d,]*(?:\.\d+)?(?:e[-+]?\d+)?(?: ?[^\s()\d,;:]+)?"
 REPEAT = re.compile(r"(?<![\w.])(%s) \((\1)\)" % NUMBER_UNIT)
