@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "flatride/datadir.h"
+#include "flatride/display_units.h"
 #include "flatride/fileio.h"
 #include "flatride/figures.h"
 #include "flatride/hash.h"
@@ -39,10 +40,10 @@ typedef struct section_def {
 static const section_def plan[] = {
     {"quarter", "Natural frequencies and damping",
      {.text = "The quarter car - one corner's share of the body on its spring and damper, the "
-              "wheel on its tire - sets the ride frequency the rest of the course builds on."},
+              "wheel on its tire - sets the ride frequency the rest of the report builds on."},
      rp_worked_quarter},
     {"shock", "Road shock",
-     {.text = "How hard a step in the road hits the body: the course's spring-only estimate "
+     {.text = "How hard a step in the road hits the body: the spring-only estimate "
               "beside the full two-mass answer."},
      rp_worked_shock},
     {"holding", "Road holding",
@@ -203,6 +204,68 @@ static bool same_values(const fr_mval *a, const fr_mval *b)
     return true;
 }
 
+/* A cell that shows nothing: no value ("") or none (an em dash). */
+static bool cell_empty(const fr_mval *cell)
+{
+    const char *t = fr_mval_str(fr_mval_get(cell, "text"));
+    return !t || !t[0] || strcmp(t, "\xe2\x80\x94") == 0;
+}
+
+/* A table without what the vehicle has no data for: a row with nothing after its label but
+ * a unit (pitch rows of a car without pitch data), and then a column empty in every row left
+ * (the half car's columns): a table shows what this car has. */
+static void drop_empty(fr_mval *table_item)
+{
+    const fr_mval *cols = fr_mval_get(table_item, "columns");
+    const fr_mval *rows = fr_mval_get(table_item, "rows");
+    size_t nc = fr_mval_length(cols), nr = fr_mval_length(rows);
+    if (!nc || !nr)
+        return;
+    fr_mval *kept_rows = fr_mval_list();
+    for (size_t r = 0; r < nr; r++) {
+        const fr_mval *cells = fr_mval_get(fr_mval_item(rows, r), "cells");
+        bool any = false; /* a cell after the label shows something, its unit aside */
+        for (size_t c = 1; c < fr_mval_length(cells) && c < nc; c++) {
+            const char *head = fr_mval_str(fr_mval_get(fr_mval_item(cols, c), "text"));
+            if (head && strcmp(head, "Unit") == 0)
+                continue;
+            any = any || !cell_empty(fr_mval_item(cells, c));
+        }
+        if (any)
+            fr_mval_append(kept_rows, fr_mval_copy(fr_mval_item(rows, r)));
+    }
+    bool keep_col[64];
+    size_t n_keep = nc < 64 ? nc : 64;
+    for (size_t c = 0; c < n_keep; c++) {
+        keep_col[c] = c == 0;
+        for (size_t r = 0; r < fr_mval_length(kept_rows) && !keep_col[c]; r++) {
+            const fr_mval *cell = fr_mval_item(fr_mval_get(fr_mval_item(kept_rows, r), "cells"), c);
+            keep_col[c] = cell && !cell_empty(cell);
+        }
+    }
+    if (nc > n_keep || fr_mval_length(kept_rows) == 0) { /* nothing to show: leave it whole */
+        fr_mval_destroy(kept_rows);
+        return;
+    }
+    fr_mval *new_cols = fr_mval_list(), *new_rows = fr_mval_list();
+    for (size_t c = 0; c < nc; c++)
+        if (keep_col[c])
+            fr_mval_append(new_cols, fr_mval_copy(fr_mval_item(cols, c)));
+    for (size_t r = 0; r < fr_mval_length(kept_rows); r++) {
+        fr_mval *row = fr_mval_copy(fr_mval_item(kept_rows, r));
+        const fr_mval *cells = fr_mval_get(row, "cells");
+        fr_mval *new_cells = fr_mval_list();
+        for (size_t c = 0; c < fr_mval_length(cells); c++)
+            if (c >= nc || keep_col[c])
+                fr_mval_append(new_cells, fr_mval_copy(fr_mval_item(cells, c)));
+        fr_mval_set(row, "cells", new_cells);
+        fr_mval_append(new_rows, row);
+    }
+    fr_mval_destroy(kept_rows);
+    fr_mval_set(table_item, "columns", new_cols);
+    fr_mval_set(table_item, "rows", new_rows);
+}
+
 /* Every text of a section as the reader gets it: symbols in Unicode; in the review profile
  * not the course's own numbers in value lists. The texts come composed for the profile
  * (fr_title_compose: a review's cite no slide or seed). */
@@ -261,6 +324,8 @@ static void reader_section(fr_mval *sec, bool review)
                 fr_mval_set(it, "key_numbers", kept);
             else
                 fr_mval_destroy(kept);
+            if (fr_mval_get(it, "rows"))
+                drop_empty(it);
             /* table headers and cells: "2 sqrt(ks ms)" -> "2 √(ks ms)" */
             const fr_mval *cols = fr_mval_get(it, "columns");
             for (size_t j = 0; j < fr_mval_length(cols); j++)
@@ -291,12 +356,85 @@ static void append_str(fr_mval *list, const char *s)
     fr_mval_append(list, fr_mval_string(s));
 }
 
-static void note_left_out(fr_mval *notes, const fr_figure_def *def, const char *reason)
+/* The course profile's note where an item is left out: named by its title, the reason in
+ * words (as the review's list gives them). */
+static void note_left_out(const fr_vehicle *v, fr_mval *notes, const fr_figure_def *def,
+                          const char *reason)
 {
-    char text[FR_ERROR_MESSAGE_MAX + 128];
-    snprintf(text, sizeof text, "%s '%s' left out: %s.",
-             def->kind == FR_ITEM_FIGURE ? "Figure" : "Table", def->name, reason);
+    char title[512], plain[FR_ERROR_MESSAGE_MAX], text[FR_ERROR_MESSAGE_MAX + 700];
+    fr_title_compose(&def->summary, &(fr_title_options){.course_ref = true}, title,
+                     sizeof title);
+    rp_reader_reason(v, reason, plain, sizeof plain);
+    snprintf(text, sizeof text, "Left out (%s): %s.", title, plain);
     append_str(notes, text);
+}
+
+/* ISO 8608 defines its class levels in its own unit: said once, with the document's unit
+ * beside it (an imperial report shows them in ft^2/(cycle/ft) everywhere else). */
+static void standard_units_note(const fr_vehicle *v, fr_mval *sec)
+{
+    const fr_unit_system sys = fr_vehicle_unit_system(v);
+    const fr_display_unit *ug = fr_display_unit_of(sys, FR_DISPLAY_ELEVATION_PSD, FR_SCALE_PART);
+    const fr_display_unit *un = fr_display_unit_of(sys, FR_KIND_WAVENUMBER, FR_SCALE_PART);
+    char n0[48], text[320];
+    fr_display_format(un, 0.1, 3, n0, sizeof n0);
+    if (sys == FR_UNITS_IMPERIAL)
+        snprintf(text, sizeof text,
+                 "ISO 8608 defines the class levels Gd(n0) in m\xc2\xb3 at n0 = 0.1 cycle/m; "
+                 "this report gives them in %s at n0 = %s.", ug->text, n0);
+    else
+        snprintf(text, sizeof text,
+                 "ISO 8608 defines the class levels Gd(n0) in m\xc2\xb3 (%s) at n0 = %s, the "
+                 "units of this report.", ug->text, n0);
+    fr_mval_set_string(sec, "standard_note", text);
+}
+
+/* A review's entry of the left-out list for one item: its title and the reason in words. */
+static void left_out_item(const fr_vehicle *v, fr_mval *left_out, const fr_figure_def *def,
+                          const char *reason)
+{
+    char title[512], heading[512], plain[FR_ERROR_MESSAGE_MAX];
+    fr_title_compose(&def->summary, &(fr_title_options){.course_ref = false}, title,
+                     sizeof title);
+    rp_sentence(title, heading, sizeof heading);
+    rp_reader_reason(v, reason, plain, sizeof plain);
+    fr_mval *o = fr_mval_object();
+    fr_mval_set_string(o, "heading", heading);
+    fr_mval_set_string(o, "reason", plain);
+    fr_mval_append(left_out, o);
+}
+
+/* The left-out list with the entries of one reason merged: "Bounce and pitch; Olley's flat
+ * ride; ... - the vehicle file gives no pitch moment of inertia", one line per reason, in the
+ * order the reasons first come. */
+static fr_mval *left_out_by_reason(const fr_mval *left_out)
+{
+    fr_mval *merged = fr_mval_list();
+    size_t n = fr_mval_length(left_out);
+    for (size_t i = 0; i < n; i++) {
+        const char *reason = fr_mval_str(fr_mval_get(fr_mval_item(left_out, i), "reason"));
+        bool seen = false;
+        for (size_t j = 0; j < i && !seen; j++)
+            seen = strcmp(reason, fr_mval_str(fr_mval_get(fr_mval_item(left_out, j),
+                                                          "reason"))) == 0;
+        if (seen)
+            continue;
+        fr_strbuf headings = {0};
+        for (size_t j = i; j < n; j++) {
+            const fr_mval *o = fr_mval_item(left_out, j);
+            if (strcmp(reason, fr_mval_str(fr_mval_get(o, "reason"))) != 0)
+                continue;
+            if (headings.len)
+                fr_strbuf_append(&headings, "; ");
+            fr_strbuf_append(&headings, fr_mval_str(fr_mval_get(o, "heading")));
+        }
+        fr_mval *o = fr_mval_object();
+        fr_mval_set_string(o, "heading", fr_strbuf_cstr(&headings));
+        fr_mval_set_string(o, "reason", reason);
+        fr_mval_append(merged, o);
+        fr_strbuf_free(&headings);
+    }
+    return merged;
 }
 
 /* One item of a section and whether it applies to the vehicle (asked once, through the
@@ -314,6 +452,8 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     const fr_vehicle *v = b->vehicle;
     fr_mval *sec = fr_mval_object();
     fr_mval *items = fr_mval_list(), *refs = fr_mval_list(), *notes = fr_mval_list();
+    /* a review's items left out: listed when the section stays, else the section is */
+    fr_mval *items_out = fr_mval_list();
     fr_mval_set_string(sec, "id", sd->id);
     fr_mval_set_string(sec, "heading", sd->heading);
     char intro[1024];
@@ -323,6 +463,8 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         fr_mval_set_string(sec, "intro", intro);
     } else if (strcmp(sd->id, "modes") == 0)
         fr_mval_set_string(sec, "intro", modes_intro(v));
+    if (strcmp(sd->id, "road") == 0)
+        standard_units_note(v, sec);
     char reason[FR_ERROR_MESSAGE_MAX] = "";
     bool has_worked = false;
     if (sd->worked) {
@@ -339,6 +481,7 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
             fr_mval_destroy(items);
             fr_mval_destroy(refs);
             fr_mval_destroy(notes);
+            fr_mval_destroy(items_out);
             return fr_error_set(err, st, "%s: %s", sd->heading, werr.message);
         }
     }
@@ -351,7 +494,10 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         if (st == FR_OK)
             continue;
         if (st == FR_ERR_INPUT || st == FR_ERR_NOT_FOUND || st == FR_ERR_NUMERIC) {
-            note_left_out(notes, def, ierr.message);
+            if (b->review) /* one list at the top, the item named by its title */
+                left_out_item(v, items_out, def, ierr.message);
+            else
+                note_left_out(v, notes, def, ierr.message);
             b->stats.n_left_out++;
             if (!reason[0])
                 snprintf(reason, sizeof reason, "%s", ierr.message);
@@ -361,6 +507,7 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         fr_mval_destroy(items);
         fr_mval_destroy(refs);
         fr_mval_destroy(notes);
+        fr_mval_destroy(items_out);
         return fr_error_set(err, st, "%s", ierr.message);
     }
     /* An item that could not be added would leave a section that looks empty (and is then
@@ -371,6 +518,7 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
         fr_mval_destroy(items);
         fr_mval_destroy(refs);
         fr_mval_destroy(notes);
+        fr_mval_destroy(items_out);
         return fr_error_set(err, FR_ERR_NOMEM, "report: out of memory");
     }
     bool empty = !has_worked && fr_mval_length(items) == 0;
@@ -381,25 +529,36 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     fr_mval_set(sec, "notes", notes);
     if (empty) {
         fr_mval_destroy(sec);
+        fr_mval_destroy(items_out);
         if (reason[0] || n_defs > 0) {
             fr_mval *o = fr_mval_object();
             fr_mval_set_string(o, "heading", sd->heading);
-            fr_mval_set_string(o, "reason", reason[0] ? reason : "no item applies");
+            char plain[FR_ERROR_MESSAGE_MAX];
+            if (reason[0])
+                rp_reader_reason(v, reason, plain, sizeof plain);
+            else
+                snprintf(plain, sizeof plain, "%s", reason[0] ? reason : "no item applies");
+            fr_mval_set_string(o, "reason", plain);
             fr_mval_append(left_out, o);
         }
         return FR_OK;
     }
+    for (size_t i = 0; i < fr_mval_length(items_out); i++)
+        fr_mval_append(left_out, fr_mval_copy(fr_mval_item(items_out, i)));
+    fr_mval_destroy(items_out);
     reader_section(sec, b->review);
     if (b->review) {
         /* An erratum is a footnote where the section uses the course's formula. */
         fr_mval *foot = fr_mval_list();
         for (size_t i = 0; i < fr_errata_count(); i++) {
             const fr_erratum *e = fr_erratum_at(i);
-            if (strcmp(e->section, sd->id) != 0 || !e->formula)
+            if (strcmp(e->section, sd->id) != 0 || !e->formula || !e->review)
                 continue;
+            /* in words that hold for this vehicle: the course's quote and its correct value
+             * are numbers of the course's cars (and units) */
             char text[1024];
-            snprintf(text, sizeof text, "Note on a course formula (%s): %s; correct: %s (%s).",
-                     e->source, e->course, e->correct, e->why);
+            snprintf(text, sizeof text, "Note on a course formula this section corrects: %s.",
+                     e->review);
             char pretty[1200];
             rp_pretty_symbols(text, pretty, sizeof pretty);
             fr_mval_append(foot, fr_mval_string(pretty));
@@ -800,6 +959,11 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
              b->n_figures == 1 ? "" : "s", b->n_tables, b->n_tables == 1 ? "" : "s");
     fr_mval_set_string(root, "counts", counts);
     fr_mval_set(root, "sections", sections);
+    if (b->review) {
+        fr_mval *merged = left_out_by_reason(left_out);
+        fr_mval_destroy(left_out);
+        left_out = merged;
+    }
     fr_mval_set_bool(root, "has_left_out", fr_mval_length(left_out) > 0);
     fr_mval_set(root, "left_out", left_out);
     return FR_OK;

@@ -76,6 +76,33 @@ static bool says_the_same(const char *a, const char *b)
     return strstr(x, y) || strstr(y, x);
 }
 
+/* Most of the note's words (of four letters or more) are in the name already: "lowest tire
+ * force, static + dynamic (... < 0: off the road)" needs no "(static + lowest dynamic tire
+ * load; below 0 the tire has left the road)". */
+static bool mostly_in(const char *name, const char *note)
+{
+    char n[256];
+    without_the(name, n, sizeof n);
+    int words = 0, found = 0;
+    for (const char *p = note; *p;) {
+        while (*p && !((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z')))
+            p++;
+        const char *w = p;
+        while ((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z'))
+            p++;
+        size_t len = (size_t)(p - w);
+        if (len < 4 || len >= 64)
+            continue;
+        char word[64];
+        for (size_t i = 0; i < len; i++)
+            word[i] = (char)(w[i] >= 'A' && w[i] <= 'Z' ? w[i] - 'A' + 'a' : w[i]);
+        word[len] = '\0';
+        words++;
+        found += strstr(n, word) != NULL;
+    }
+    return words > 0 && 2 * found >= words;
+}
+
 /* A number (not a whole one: those recur by chance) that a table of the dataset shows. */
 static bool in_a_table(const fr_dataset *ds, double x)
 {
@@ -208,8 +235,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
         char pretty_name[256];
         rp_pretty_symbols(name ? name : "", pretty_name, sizeof pretty_name);
         /* a note that repeats the name, or names a key (study.rms_band), says nothing */
-        if (name && why[0] && !says_the_same(pretty_name, why) && !strchr(why, '_') &&
-            !strstr(why, "study."))
+        if (name && why[0] && !says_the_same(pretty_name, why) && !mostly_in(pretty_name, why) &&
+            !strchr(why, '_') && !strstr(why, "study."))
             fr_mval_set_string(o, "why", why);
         fr_mval_append(list, o);
     }
@@ -260,12 +287,14 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
                 distinct = true;
         }
     }
+    bool all_by_first = true; /* every curve named by its value of the first quantity */
     for (int idx = 1; idx <= max_index; idx++) {
         fr_mval *row = fr_mval_object();
         fr_mval *cells = fr_mval_list();
         char curve[128] = "";
         fr_mval *vals = fr_mval_list();
         bool any = false;
+        double row_first = NAN; /* this row's value of the first quantity */
         for (size_t f = 0; f < n_fam; f++) {
             fr_mval *c = fr_mval_object();
             for (size_t i = 0; i < n; i++) {
@@ -284,6 +313,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
                 fr_mval_set_string(c, "key", s.key);
                 if (!curve[0] && s.description[0])
                     snprintf(curve, sizeof curve, "%s", s.description);
+                if (f == 0)
+                    row_first = s.value;
                 if (isnan(first[f]))
                     first[f] = s.value;
                 last[f] = s.value;
@@ -299,9 +330,12 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
             fr_mval_destroy(vals);
             continue;
         }
-        if ((!curve[0] || !distinct) && fam_kind[0] >= 0 && isfinite(last[0]))
-            /* no names: the first quantity tells the curves apart ("32.2 km/h") */
-            rp_fmt_scaled(v, fam_kind[0], fr_display_scale_of(fam[0]), last[0], 3, curve,
+        const bool by_first = (!curve[0] || !distinct) && fam_kind[0] >= 0 && isfinite(row_first);
+        all_by_first = all_by_first && by_first;
+        if (by_first)
+            /* no names: the first quantity tells the curves apart ("32.2 km/h"), by this
+             * row's own value (an earlier row's would name the wrong curve) */
+            rp_fmt_scaled(v, fam_kind[0], fr_display_scale_of(fam[0]), row_first, 3, curve,
                           sizeof curve);
         else if (!curve[0] || !distinct)
             snprintf(curve, sizeof curve, "%d", idx);
@@ -313,6 +347,27 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
         fr_mval_destroy(cells);
         fr_mval_append(rows, row);
     }
+    if (all_by_first && n_fam > 1 && fr_mval_length(rows) > 0) {
+        /* the curve's name is its value of the first quantity ("20 mph"): a column of the
+         * same numbers beside it would say each twice */
+        fr_mval *cols2 = fr_mval_list();
+        for (size_t c = 0; c < fr_mval_length(cols); c++)
+            if (c != 1)
+                fr_mval_append(cols2, fr_mval_copy(fr_mval_item(cols, c)));
+        fr_mval_set(fam_tab, "columns", cols2);
+        fr_mval *rows2 = fr_mval_list();
+        for (size_t r = 0; r < fr_mval_length(rows); r++) {
+            fr_mval *row = fr_mval_copy(fr_mval_item(rows, r));
+            const fr_mval *vals = fr_mval_get(row, "values");
+            fr_mval *vals2 = fr_mval_list();
+            for (size_t c = 1; c < fr_mval_length(vals); c++)
+                fr_mval_append(vals2, fr_mval_copy(fr_mval_item(vals, c)));
+            fr_mval_set(row, "values", vals2);
+            fr_mval_append(rows2, row);
+        }
+        fr_mval_destroy(rows);
+        rows = rows2;
+    }
     fr_mval_set(fam_tab, "rows", rows);
     fr_mval_set(item, "family", fam_tab);
     fr_mval_set_bool(item, "has_family", true);
@@ -322,6 +377,8 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
     for (size_t f = 0; f < n_fam; f++) {
         if (fam_kind[f] < 0 || !isfinite(first[f]) || !isfinite(last[f]) || first[f] == 0)
             continue;
+        if (all_by_first && f == 0)
+            continue; /* the curves' own names: "Speed goes from 20 mph to 80 mph" says nothing */
         double change = fabs(last[f] - first[f]) / fabs(first[f]);
         if (change > best_change) {
             best_change = change;
@@ -338,7 +395,11 @@ bool rp_values(const fr_vehicle *v, const fr_dataset *ds, bool course_ref, fr_mv
     rp_fmt_scaled(v, fam_kind[best], sc, last[best], 3, b, sizeof b);
     char what[160];
     rp_sentence(name ? name : fam[best]->stem, what, sizeof what);
-    snprintf(summary, summary_n, "%s goes from %s (%s) to %s (%s)", what, a, first_label, b,
-             last_label);
+    if (strcmp(a, first_label) == 0 && strcmp(b, last_label) == 0)
+        /* the curves are named by this very quantity: "Speed goes from 20 mph to 80 mph" */
+        snprintf(summary, summary_n, "%s goes from %s to %s", what, a, b);
+    else
+        snprintf(summary, summary_n, "%s goes from %s (%s) to %s (%s)", what, a, first_label,
+                 b, last_label);
     return true;
 }

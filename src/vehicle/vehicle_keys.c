@@ -54,7 +54,7 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
 #define END_KEYS(sec)                                                                           \
     NUM(sec, "ride_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL,                     \
         "2 ks kt/(ks+kt)",                                                                      \
-        "axle ride rate, both wheels, suspension and tire in series (the course's kf, kr)", RANGE(5e3, 1e6, 1, 1e8)),   \
+        "axle ride rate, both wheels, suspension and tire in series (kf, kr)", RANGE(5e3, 1e6, 1, 1e8)),   \
     NUM(sec, "spring_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL,                   \
         "from ride_rate and tire_rate", "suspension rate at the wheel, per wheel", RANGE(2e3, 5e5, 1, 1e8)),            \
     NUM(sec, "tire_rate", NULL, FR_KIND_STIFFNESS, FR_CHECK_POSITIVE, NULL, "",                 \
@@ -69,7 +69,7 @@ const char *const fr_vehicle_sections[] = {"vehicle", "body",     "front", "rear
         "unsprung mass (or weight) of one wheel", RANGE(5, 500, 0.1, 1e4)),                                             \
     NUM(sec, "corner_weight", NULL, FR_KIND_MASS, FR_CHECK_POSITIVE, NULL,                      \
         "sprung_mass share / 2",                                                               \
-        "static sprung load on one wheel (the course uses the tire load)", RANGE(20, 3000, 1, 1e5)), \
+        "static sprung load on one wheel", RANGE(20, 3000, 1, 1e5)), \
     TRAVEL_KEYS(sec)
 
 static const fr_key_def k_keys[] = {
@@ -85,7 +85,7 @@ static const fr_key_def k_keys[] = {
     NUM("body", "pitch_inertia", NULL, FR_KIND_INERTIA, FR_CHECK_POSITIVE, NULL,
         "dynamic_index x Ms lf lr", "pitch moment of inertia about the c.g.", RANGE(10, 1e5, 1e-3, 1e8)),
     NUM("body", "dynamic_index", NULL, FR_KIND_RATIO, FR_CHECK_POSITIVE, NULL, "",
-        "K^2/(lf lr), instead of pitch_inertia", RANGE(0.5, 1.5, 0.05, 20)),
+        "K^2/(lf lr), instead of the pitch inertia", RANGE(0.5, 1.5, 0.05, 20)),
     NUM("body", "roll_inertia", NULL, FR_KIND_INERTIA, FR_CHECK_POSITIVE, NULL, "",
         "roll moment of inertia about the c.g.", RANGE(10, 1e5, 1e-3, 1e8)),
     NUM("body", "wheelbase", NULL, FR_KIND_LENGTH, FR_CHECK_POSITIVE, NULL, "cg_to_front + cg_to_rear",
@@ -175,7 +175,7 @@ static const fr_key_def k_keys[] = {
     NUM("study", "flat_ride_time_step", NULL, FR_KIND_TIME, FR_CHECK_POSITIVE, "1 ms", "1 ms",
         "sample spacing of the flat-ride traces and their RMS pitch", RANGE(1e-5, 0.01, 1e-6, 0.1)),
     NUM_SI("study", "imbalance_mass", FR_KIND_MASS, FR_CHECK_POSITIVE, "1 lb", "0.5 kg",
-        "wheel imbalance mass (slide 66)", RANGE(1e-3, 1, 1e-6, 100)),
+        "wheel imbalance mass", RANGE(1e-3, 1, 1e-6, 100)),
     NUM_SI("study", "imbalance_radius", FR_KIND_LENGTH, FR_CHECK_POSITIVE, "12 in", "300 mm",
         "radius of the imbalance mass", RANGE(0.05, 0.5, 1e-3, 5)),
     NUM("study", "freq_min", NULL, FR_KIND_FREQUENCY, FR_CHECK_POSITIVE, "0.1 Hz", "0.1 Hz",
@@ -193,9 +193,9 @@ static const fr_key_def k_keys[] = {
          "speeds of the acceleration spectra", RANGE(1, 70, 0.01, 300)),
     LIST("study", "unsprung_changes", FR_KIND_RATIO, FR_CHECK_FINITE,
          "-50, -45, -36, -27, -19, 0, 19, 27, 36, 45, 100 percent",
-         "changes of the unsprung weight (slide 28 table; contact figures)", RANGE(-0.9, 5, -0.99, 100)),
+         "changes of the unsprung weight (road-contact figures)", RANGE(-0.9, 5, -0.99, 100)),
     LIST("study", "unsprung_gain_changes", FR_KIND_RATIO, FR_CHECK_FINITE, "-50, -25, 0, 50, 100 percent",
-         "changes of the unsprung mass of the gain-unsprung family (slide 53)", RANGE(-0.9, 5, -0.99, 100)),
+         "changes of the unsprung mass (road gain for several unsprung masses)", RANGE(-0.9, 5, -0.99, 100)),
     LIST("study", "damping_ratios", FR_KIND_RATIO, FR_CHECK_ZETA, "0.1, 0.2, 0.3, 0.5, 0.7",
          "damping ratios of the gain-damping sweep", RANGE(0, 1, 0, 2)),
     LIST("study", "mass_ratios", FR_KIND_RATIO, FR_CHECK_POSITIVE, "0.05, 0.1, 0.15, 0.2, 0.3",
