@@ -409,9 +409,6 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     return FR_OK;
 }
 
-/* Rows of a table that fit on one slide in the dense style. */
-enum { SLIDE_TABLE_ROWS = 12 };
-
 /* A headline stays on one line: longer ones get a smaller size (slides.mustache). */
 static void set_headline(fr_mval *slide, const char *text)
 {
@@ -457,38 +454,129 @@ static size_t text_chars(const fr_mval *cell)
     return n;
 }
 
-/* A table alone on a slide is set as large as the room allows: about 140 pt of type for its
- * rows and header together (a slide body is ~375 pt tall, a row ~2.2 times its type), and
- * no wider than the ~880 pt body (a character ~0.55 of the type, a cell's padding 1.4; a
- * header may take two lines),
- * between the usual 13 pt and 22 pt; beside bullets, or with more than six columns, it
- * keeps the stylesheet's size (0). */
-static double slide_table_pt(const fr_mval *table, size_t rows, bool beside_bullets)
+/* A table on a slide is set in the deck's one table size (style-slides.mustache: 24 px on
+ * the 1280 x 720 logical slide); no table's type is sized to fit it. Instead a slide holds
+ * what fits at that size: a line of the body holds `line_chars` characters (1200 px, or 908
+ * px beside the bullets, at 0.6 em, a wide sans character, each cell 2 more for its padding),
+ * and the body `lines` lines of rows under the caption and a two-line header. A row takes as
+ * many lines as its cells' text needs; columns whose widest cells together exceed a line are
+ * split into groups, each repeating the columns that name the row (those before the first
+ * numeric one); rows that exceed the lines continue on further slides, balanced (6 + 5, not
+ * 10 + 1). */
+typedef struct slide_table_limits {
+    size_t lines, line_chars;
+} slide_table_limits;
+
+static const slide_table_limits k_table_alone = {.lines = 11, .line_chars = 80};
+static const slide_table_limits k_table_beside_bullets = {.lines = 11, .line_chars = 60};
+
+/* Characters of column c's widest cell, its header's included: the browser shares a table's
+ * width out by each column's unwrapped width, so a long header squeezes the text columns. */
+static size_t slide_col_chars(const fr_mval *table, size_t c)
 {
-    const fr_mval *cols = fr_mval_get(table, "columns"), *all = fr_mval_get(table, "rows");
-    size_t nc = fr_mval_length(cols);
-    if (beside_bullets || nc > 6 || nc == 0)
-        return 0;
-    size_t chars = 0;
-    for (size_t c = 0; c < nc; c++) {
-        /* the header may wrap onto two lines here (the stylesheet lets it) */
-        size_t head = text_chars(fr_mval_item(cols, c)), widest = (head + 1) / 2;
-        const char *h = fr_mval_str(fr_mval_get(fr_mval_item(cols, c), "text"));
-        for (size_t run = 0; h && *h; h++) { /* ... but not inside a word */
-            run = *h == ' ' ? 0 : run + 1;
-            widest = run > widest ? run : widest;
-        }
-        for (size_t r = 0; r < fr_mval_length(all); r++) {
-            size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(all, r), "cells"), c));
-            widest = w > widest ? w : widest;
-        }
-        chars += widest;
+    size_t widest = text_chars(fr_mval_item(fr_mval_get(table, "columns"), c));
+    const fr_mval *rows = fr_mval_get(table, "rows");
+    for (size_t r = 0; r < fr_mval_length(rows); r++) {
+        size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(rows, r), "cells"), c));
+        widest = w > widest ? w : widest;
     }
-    double pt = 140.0 / (double)(rows + 1);
-    double by_width = 880.0 / (0.55 * (double)chars + 1.4 * (double)nc);
-    pt = pt < by_width ? pt : by_width;
-    pt = pt > 22.0 ? 22.0 : pt < 13.0 ? 13.0 : pt;
-    return (double)(int)(pt * 2.0) / 2.0;
+    return widest + 2;
+}
+
+/* Lines row r of table takes on a slide showing columns [0, lead) and [c0, c1). */
+static size_t slide_row_lines(const fr_mval *table, size_t r, size_t lead, size_t c0, size_t c1,
+                              const slide_table_limits *lim)
+{
+    const fr_mval *cells = fr_mval_get(fr_mval_item(fr_mval_get(table, "rows"), r), "cells");
+    size_t chars = 0;
+    for (size_t c = 0; c < fr_mval_length(cells); c++)
+        if (c < lead || (c >= c0 && c < c1))
+            chars += text_chars(fr_mval_item(cells, c)) + 2;
+    return chars <= lim->line_chars ? 1 : (chars + lim->line_chars - 1) / lim->line_chars;
+}
+
+/* The columns that name a row: those before the first numeric one (at least one). */
+static size_t slide_lead_cols(const fr_mval *cols)
+{
+    size_t lead = 0;
+    while (lead < fr_mval_length(cols) &&
+           fr_mval_num(fr_mval_get(fr_mval_item(cols, lead), "numeric")) == 0)
+        lead++;
+    return lead == 0 ? 1 : lead >= fr_mval_length(cols) ? fr_mval_length(cols) : lead;
+}
+
+/* The column groups of table beyond its lead columns: starts[0..n]; returns n (>= 1). */
+static size_t slide_col_groups(const fr_mval *table, size_t lead, const slide_table_limits *lim,
+                               size_t *starts, size_t max_groups)
+{
+    size_t nc = fr_mval_length(fr_mval_get(table, "columns")), lead_chars = 0, rest = 0;
+    for (size_t c = 0; c < lead; c++)
+        lead_chars += slide_col_chars(table, c);
+    for (size_t c = lead; c < nc; c++)
+        rest += slide_col_chars(table, c);
+    size_t room = lim->line_chars > lead_chars ? lim->line_chars - lead_chars : 1;
+    size_t n = (rest + room - 1) / room;
+    n = n == 0 ? 1 : n > max_groups ? max_groups : n;
+    size_t target = (rest + n - 1) / n, g = 0, used = 0;
+    starts[0] = lead;
+    for (size_t c = lead; c < nc; c++) {
+        size_t w = slide_col_chars(table, c);
+        if (used > 0 && (used + w > room || used >= target) && g + 1 < max_groups) {
+            starts[++g] = c;
+            used = 0;
+        }
+        used += w;
+    }
+    starts[++g] = nc;
+    return g;
+}
+
+/* The part of table for one slide: rows [r0, r1) and columns [0, lead) and [c0, c1). */
+static fr_mval *slide_table_part(const fr_mval *table, size_t r0, size_t r1, size_t lead,
+                                 size_t c0, size_t c1)
+{
+    fr_mval *copy = fr_mval_copy(table);
+    const fr_mval *cols = fr_mval_get(table, "columns"), *rows = fr_mval_get(table, "rows");
+    fr_mval *part_cols = fr_mval_list(), *part_rows = fr_mval_list();
+    for (size_t c = 0; c < fr_mval_length(cols); c++)
+        if (c < lead || (c >= c0 && c < c1))
+            fr_mval_append(part_cols, fr_mval_copy(fr_mval_item(cols, c)));
+    for (size_t r = r0; r < r1; r++) {
+        const fr_mval *row = fr_mval_item(rows, r), *cells = fr_mval_get(row, "cells");
+        fr_mval *part_row = fr_mval_copy(row), *part_cells = fr_mval_list();
+        for (size_t c = 0; c < fr_mval_length(cells); c++)
+            if (c < lead || (c >= c0 && c < c1))
+                fr_mval_append(part_cells, fr_mval_copy(fr_mval_item(cells, c)));
+        fr_mval_set(part_row, "cells", part_cells);
+        fr_mval_append(part_rows, part_row);
+    }
+    fr_mval_set(copy, "columns", part_cols);
+    fr_mval_set(copy, "rows", part_rows);
+    return copy;
+}
+
+/* The row groups of table on slides showing columns [0, lead) and [c0, c1): starts[0..n]
+ * (starts[n] = the row count); returns n (>= 1). */
+static size_t slide_row_groups(const fr_mval *table, size_t lead, size_t c0, size_t c1,
+                               const slide_table_limits *lim, size_t *starts, size_t max_groups)
+{
+    size_t nr = fr_mval_length(fr_mval_get(table, "rows")), total = 0;
+    for (size_t r = 0; r < nr; r++)
+        total += slide_row_lines(table, r, lead, c0, c1, lim);
+    size_t n = (total + lim->lines - 1) / lim->lines;
+    n = n == 0 ? 1 : n > max_groups ? max_groups : n;
+    size_t target = (total + n - 1) / n, g = 0, used = 0;
+    starts[0] = 0;
+    for (size_t r = 0; r < nr; r++) {
+        size_t l = slide_row_lines(table, r, lead, c0, c1, lim);
+        if (used > 0 && (used + l > lim->lines || used >= target) && g + 1 < max_groups) {
+            starts[++g] = r;
+            used = 0;
+        }
+        used += l;
+    }
+    starts[++g] = nr;
+    return g;
 }
 
 /* The slides: one per figure or table (long tables continue), one per worked example. */
@@ -535,12 +623,30 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
              * example, which needs the slide's width); later items bring their own. */
             const fr_mval *bl = (i == 0 && fr_mval_length(sec_bullets)) ? sec_bullets
                                                                          : fr_mval_get(it, "bullets");
-            /* A long table continues over as many slides as it needs. */
-            const fr_mval *rows = fr_mval_get(it, "rows");
-            size_t n_rows = fr_mval_length(rows);
-            size_t n_parts = n_rows > SLIDE_TABLE_ROWS ? (n_rows + SLIDE_TABLE_ROWS - 1) / SLIDE_TABLE_ROWS : 1;
-            size_t per_part = (n_rows + n_parts - 1) / n_parts; /* balanced: 10 + 10 + 8, not 12 + 12 + 4 */
-            for (size_t part = 0; part < n_parts; part++) {
+            /* A table continues over as many slides as its rows and columns need:
+             * each group of columns in turn, its rows over one slide or more. */
+            const fr_mval *cols = fr_mval_get(it, "columns");
+            size_t nc = fr_mval_length(cols);
+            fr_mval *fresh = fresh_bullets(&seen, bl, head); /* on the first part */
+            bool with_bullets = fr_mval_length(fresh) > 0;
+            const slide_table_limits *lim = with_bullets ? &k_table_beside_bullets : &k_table_alone;
+            enum { MAX_GROUPS = 16 };
+            size_t lead = nc ? slide_lead_cols(cols) : 0;
+            size_t col_starts[MAX_GROUPS + 1] = {0, 0}, n_col_parts = 1;
+            if (nc)
+                n_col_parts = slide_col_groups(it, lead, lim, col_starts, MAX_GROUPS);
+            size_t row_starts[MAX_GROUPS][MAX_GROUPS + 1], n_rows_of[MAX_GROUPS], n_parts = 0;
+            for (size_t g = 0; g < n_col_parts; g++) {
+                n_rows_of[g] = nc ? slide_row_groups(it, lead, col_starts[g], col_starts[g + 1],
+                                                     lim, row_starts[g], MAX_GROUPS)
+                                  : 1;
+                n_parts += n_rows_of[g];
+            }
+            for (size_t part = 0, g = 0, rp = 0; part < n_parts; part++, rp++) {
+                if (rp == n_rows_of[g]) {
+                    g++;
+                    rp = 0;
+                }
                 fr_mval *sl = fr_mval_object();
                 fr_mval_set_number(sl, "page", ++page);
                 fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
@@ -550,24 +656,18 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 else
                     snprintf(h, sizeof h, "%s (continued)", head);
                 set_headline(sl, h);
-                bool has_bullets = false;
                 if (part == 0) {
-                    fr_mval *fresh = fresh_bullets(&seen, bl, head);
-                    has_bullets = fr_mval_length(fresh) > 0;
-                    fr_mval_set_bool(sl, "has_bullets", has_bullets);
+                    fr_mval_set_bool(sl, "has_bullets", with_bullets);
                     fr_mval_set(sl, "bullets", fresh);
                 }
-                fr_mval *copy = fr_mval_copy(it);
-                double pt = slide_table_pt(it, n_parts > 1 ? per_part : n_rows, has_bullets);
-                if (copy && n_rows && pt > 0)
-                    fr_mval_set_number(copy, "slide_pt", pt);
+                fr_mval *copy;
+                if (nc) {
+                    copy = slide_table_part(it, row_starts[g][rp], row_starts[g][rp + 1], lead,
+                                            col_starts[g], col_starts[g + 1]);
+                } else {
+                    copy = fr_mval_copy(it);
+                }
                 if (n_parts > 1 && copy) {
-                    fr_mval *slice = fr_mval_list();
-                    size_t r0 = part * per_part;
-                    for (size_t r = r0; r < n_rows && r < r0 + per_part; r++)
-                        fr_mval_append(slice, fr_mval_copy(fr_mval_item(rows, r)));
-                    fr_mval_set(copy, "rows", slice);
-                    fr_mval_set_bool(copy, "dense", true);
                     /* "Table 1, part 2 of 3": each part's caption, and so the name of its
                      * box a screen reader lists, differs from the others' */
                     char label[96];

@@ -305,6 +305,19 @@ static fr_mval *scalar_table(rp_build *b, const fr_dataset *ds)
     return tab;
 }
 
+/* A slide's bullets say what a result means for the vehicle; the notes on how it was
+ * computed (the model or solver used, the time step, the road generator, the data's units,
+ * the course's own constants such as slide 28's g) stay in the report's table of values. */
+static bool note_is_method(const char *key)
+{
+    static const char *const method[] = {"model", "search", "discretisation", "road",
+                                         "gravity", "road_psd_levels", "marked_points"};
+    for (size_t i = 0; i < sizeof method / sizeof method[0]; i++)
+        if (strcmp(key, method[i]) == 0)
+            return true;
+    return false;
+}
+
 /* The value list (report_values.c) and the slide's bullets: what the curves show across the
  * family, then the item's notes; never a list of bare scalars. */
 static void key_numbers(rp_build *b, const fr_dataset *ds, fr_mval *item)
@@ -316,6 +329,8 @@ static void key_numbers(rp_build *b, const fr_dataset *ds, fr_mval *item)
     for (size_t i = 0, n = fr_dataset_note_count(ds); i < n && fr_mval_length(bullets) < 3; i++) {
         const char *key, *text;
         fr_dataset_note_at(ds, i, &key, &text);
+        if (note_is_method(key))
+            continue;
         if (strncmp(key, "erratum", 7) == 0 && b->review)
             continue;
         if (strcmp(key, "matrix_units") == 0)

@@ -105,6 +105,8 @@ def main():
                              {"width": w, "height": h, "deviceScaleFactor": 1, "mobile": False})
                 browser.evaluate("new Promise(r => requestAnimationFrame(() => "
                                  "requestAnimationFrame(r)))")
+                if d["kind"] == "slides":  # every slide at once: the deck's page without its script
+                    browser.evaluate("document.documentElement.classList.remove('deck-on'); true")
                 t0 = time.time()
                 browser.evaluate(axe + "\n;true")
                 found = browser.evaluate(AXE_RUN)

@@ -18,7 +18,10 @@ over the DevTools protocol (cdp.py):
     content reaches past its footer or edges, every chart is drawn at least 70% as
     wide as the slide, and a short table alone on its slide is set for the room (14 pt or
     more, or 30% of the slide's height) (one screenshot per Jaguar slide in WORK_DIR/slides-shots/;
-    FLATRIDE_SLIDE_SHOTS=all shoots every deck).
+    FLATRIDE_SLIDE_SHOTS=all shoots every deck);
+  - every deck is a deck (deck_checks.py): fits the window at 1280x720 and 800x450, moves
+    by the keyboard, numbers its slides, sets its text in the deck's type scale, and names
+    no command-line option or library.
 Screenshots and the PDF stay in WORK_DIR for people to look at.
 Exit 77 (ctest SKIP_RETURN_CODE) when chromium or pdfinfo is absent.
 """
@@ -34,6 +37,7 @@ import tempfile
 import zlib
 
 from cdp import Browser, find_chromium, problems_in, skip
+import deck_checks
 import report_documents
 
 
@@ -170,13 +174,15 @@ def slide_layout_problems(browser):
 
 
 def save_slide_shots(browser, out_dir):
-    """One 1920x1080 screenshot per slide, for people to look at."""
+    """One 1920x1080 screenshot per slide, for people to look at (each shown in turn)."""
     os.makedirs(out_dir, exist_ok=True)
     rects = browser.evaluate(
         "Array.from(document.querySelectorAll('section.slide')).map(s => {"
         " const r = s.getBoundingClientRect();"
         " return [s.id, r.left + window.scrollX, r.top + window.scrollY, r.width, r.height]; })")
     for sid, x, y, w, h in rects:
+        browser.evaluate("location.hash = '#%s'; new Promise(r => requestAnimationFrame(() =>"
+                         " requestAnimationFrame(r)))" % sid)
         shot = browser.send("Page.captureScreenshot", {
             "format": "png", "captureBeyondViewport": True,
             "clip": {"x": x, "y": y, "width": w, "height": h, "scale": 1920.0 / w}})
@@ -267,6 +273,10 @@ def main():
                     " s.scrollHeight > s.clientHeight + 2).map(s => s.id)")
                 if overflow:
                     failures.append("slides: content overflows on %s" % ", ".join(overflow))
+            if name.startswith("slides"):
+                users_deck = name == "slides-si"  # the course car's and the Jaguar's cite the course
+                failures += ["%s: %s" % (name, p)
+                             for p in deck_checks.deck_problems(browser, users_deck)]
     finally:
         browser.close()
         shutil.rmtree(profile, ignore_errors=True)
