@@ -420,18 +420,53 @@ static void set_headline(fr_mval *slide, const char *text)
         fr_mval_set_string(slide, "headline_class", "long");
 }
 
+/* A headline the audience reads at a glance: at most SLIDE_HEADLINE_CHARS (two lines at
+ * the long headline's 28 px). A longer finding keeps its leading clauses (up to a "; ", or
+ * else a ", ", outside brackets) and gives the rest to rest, the slide's first bullet,
+ * capitalised; rest is "" otherwise. */
+enum { SLIDE_HEADLINE_CHARS = 120 };
+
+static void split_headline(char *head, char *rest, size_t rest_size)
+{
+    rest[0] = '\0';
+    if (strlen(head) <= SLIDE_HEADLINE_CHARS)
+        return;
+    char *cut = NULL, *comma = NULL; /* the last "; " and ", " outside brackets that fit */
+    int depth = 0;
+    for (char *p = head; *p && p - head <= SLIDE_HEADLINE_CHARS; p++) {
+        depth += *p == '(' ? 1 : *p == ')' ? -1 : 0;
+        if (depth == 0 && p[1] == ' ' && (*p == ';' || *p == ','))
+            *(*p == ';' ? &cut : &comma) = p;
+    }
+    cut = cut ? cut : comma;
+    if (!cut)
+        return;
+    snprintf(rest, rest_size, "%s", cut + 2);
+    *cut = '\0';
+    if (rest[0] >= 'a' && rest[0] <= 'z')
+        rest[0] = (char)(rest[0] - 'a' + 'A');
+}
+
 /* Bullets seen so far in the deck: a bullet says its thing once. */
 typedef struct seen_bullets {
     const char *text[256];
     size_t n;
 } seen_bullets;
 
-/* The bullets of bl not yet on an earlier slide and not the headline itself, at most three. */
+/* Characters of bullets the 260 px column holds at the deck's 24 px body size: about 17 a
+ * line, 16 lines of the body's height. */
+enum { SLIDE_BULLET_CHARS = 270 };
+
+/* The bullets of bl not yet on an earlier slide and not the headline itself, at most three
+ * and, after the first, no more than the column holds. */
 static fr_mval *fresh_bullets(seen_bullets *seen, const fr_mval *bl, const char *headline)
 {
     fr_mval *out = fr_mval_list();
+    size_t chars = 0;
     for (size_t i = 0; i < fr_mval_length(bl) && fr_mval_length(out) < 3; i++) {
         const char *t = fr_mval_str(fr_mval_item(bl, i));
+        if (t && fr_mval_length(out) > 0 && chars + strlen(t) > SLIDE_BULLET_CHARS)
+            break;
         bool dup = !t || (headline && strcmp(t, headline) == 0);
         for (size_t k = 0; k < seen->n && !dup; k++)
             dup = strcmp(seen->text[k], t) == 0;
@@ -439,6 +474,7 @@ static fr_mval *fresh_bullets(seen_bullets *seen, const fr_mval *bl, const char 
             continue;
         if (seen->n < sizeof seen->text / sizeof seen->text[0])
             seen->text[seen->n++] = t;
+        chars += strlen(t);
         fr_mval_append(out, fr_mval_string(t));
     }
     return out;
@@ -456,13 +492,13 @@ static size_t text_chars(const fr_mval *cell)
 
 /* A table on a slide is set in the deck's one table size (style-slides.mustache: 24 px on
  * the 1280 x 720 logical slide); no table's type is sized to fit it. Instead a slide holds
- * what fits at that size: a line of the body holds `line_chars` characters (1200 px, or 908
+ * what fits at that size: a line of the body holds `line_chars` characters (1200 px, or 924
  * px beside the bullets, at 0.6 em, a wide sans character, each cell 2 more for its padding),
  * and the body `lines` lines of rows under the caption and a two-line header. A row takes as
  * many lines as its cells' text needs; columns whose widest cells together exceed a line are
  * split into groups, each repeating the columns that name the row (those before the first
- * numeric one); rows that exceed the lines continue on further slides, balanced (6 + 5, not
- * 10 + 1). */
+ * numeric one; a text column wraps, so it counts a quarter line at most); rows that exceed
+ * the lines continue on further slides, balanced (6 + 5, not 10 + 1). */
 typedef struct slide_table_limits {
     size_t lines, line_chars;
 } slide_table_limits;
@@ -470,9 +506,10 @@ typedef struct slide_table_limits {
 static const slide_table_limits k_table_alone = {.lines = 11, .line_chars = 80};
 static const slide_table_limits k_table_beside_bullets = {.lines = 11, .line_chars = 60};
 
-/* Characters of column c's widest cell, its header's included: the browser shares a table's
- * width out by each column's unwrapped width, so a long header squeezes the text columns. */
-static size_t slide_col_chars(const fr_mval *table, size_t c)
+/* Characters of column c's widest cell, its header's included (the browser shares a table's
+ * width out by each column's unwrapped width, so a long header squeezes the text columns);
+ * a text column wraps, so it claims at most a quarter of the line. */
+static size_t slide_col_chars(const fr_mval *table, size_t c, const slide_table_limits *lim)
 {
     size_t widest = text_chars(fr_mval_item(fr_mval_get(table, "columns"), c));
     const fr_mval *rows = fr_mval_get(table, "rows");
@@ -480,6 +517,9 @@ static size_t slide_col_chars(const fr_mval *table, size_t c)
         size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(rows, r), "cells"), c));
         widest = w > widest ? w : widest;
     }
+    const fr_mval *col = fr_mval_item(fr_mval_get(table, "columns"), c);
+    if (fr_mval_num(fr_mval_get(col, "numeric")) == 0 && widest > lim->line_chars / 4)
+        widest = lim->line_chars / 4;
     return widest + 2;
 }
 
@@ -511,16 +551,16 @@ static size_t slide_col_groups(const fr_mval *table, size_t lead, const slide_ta
 {
     size_t nc = fr_mval_length(fr_mval_get(table, "columns")), lead_chars = 0, rest = 0;
     for (size_t c = 0; c < lead; c++)
-        lead_chars += slide_col_chars(table, c);
+        lead_chars += slide_col_chars(table, c, lim);
     for (size_t c = lead; c < nc; c++)
-        rest += slide_col_chars(table, c);
+        rest += slide_col_chars(table, c, lim);
     size_t room = lim->line_chars > lead_chars ? lim->line_chars - lead_chars : 1;
     size_t n = (rest + room - 1) / room;
     n = n == 0 ? 1 : n > max_groups ? max_groups : n;
     size_t target = (rest + n - 1) / n, g = 0, used = 0;
     starts[0] = lead;
     for (size_t c = lead; c < nc; c++) {
-        size_t w = slide_col_chars(table, c);
+        size_t w = slide_col_chars(table, c, lim);
         if (used > 0 && (used + w > room || used >= target) && g + 1 < max_groups) {
             starts[++g] = c;
             used = 0;
@@ -627,7 +667,17 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
              * each group of columns in turn, its rows over one slide or more. */
             const fr_mval *cols = fr_mval_get(it, "columns");
             size_t nc = fr_mval_length(cols);
+            char rest[600];
+            split_headline(head, rest, sizeof rest);
             fr_mval *fresh = fresh_bullets(&seen, bl, head); /* on the first part */
+            if (rest[0]) {
+                fr_mval *with_rest = fr_mval_list();
+                fr_mval_append(with_rest, fr_mval_string(rest));
+                for (size_t k = 0; k < fr_mval_length(fresh) && k < 2; k++)
+                    fr_mval_append(with_rest, fr_mval_copy(fr_mval_item(fresh, k)));
+                fr_mval_destroy(fresh);
+                fresh = with_rest;
+            }
             bool with_bullets = fr_mval_length(fresh) > 0;
             const slide_table_limits *lim = with_bullets ? &k_table_beside_bullets : &k_table_alone;
             enum { MAX_GROUPS = 16 };
