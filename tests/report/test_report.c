@@ -271,7 +271,15 @@ static void test_hostile_text_escaped(void **state)
         char index[256];
         snprintf(index, sizeof index, "%s/index.html", dir);
         char *html = read_all(index);
-        assert_null(strstr(html, "<script"));
+        /* the deck's own inline script is the only one on its page */
+        const char *script = strstr(html, "<script");
+        if (t) {
+            assert_non_null(script);
+            assert_ptr_equal(script, strstr(html, "<script>\n(function () {"));
+            assert_null(strstr(script + 1, "<script"));
+        } else {
+            assert_null(script);
+        }
         assert_null(strstr(html, "<img src=x"));
         assert_null(strstr(html, "alert('t')"));
         assert_non_null(strstr(html, "&lt;script&gt;alert(&#39;t&#39;)&lt;/script&gt; &quot;Evil&quot; &amp; Co {{title}} {{{vehicle_notes}}}"));
