@@ -497,8 +497,9 @@ static size_t text_chars(const fr_mval *cell)
  * and the body `lines` lines of rows under the caption and a two-line header. A row takes as
  * many lines as its cells' text needs; columns whose widest cells together exceed a line are
  * split into groups, each repeating the columns that name the row (those before the first
- * numeric one; a text column wraps, so it counts a quarter line at most); rows that exceed
- * the lines continue on further slides, balanced (6 + 5, not 10 + 1). */
+ * numeric one; a text column wraps, so it counts a quarter line at most), and trailing
+ * groups of text columns only are dropped; rows that exceed the lines continue on further
+ * slides, balanced (6 + 5, not 10 + 1). */
 typedef struct slide_table_limits {
     size_t lines, line_chars;
 } slide_table_limits;
@@ -506,33 +507,58 @@ typedef struct slide_table_limits {
 static const slide_table_limits k_table_alone = {.lines = 11, .line_chars = 80};
 static const slide_table_limits k_table_beside_bullets = {.lines = 11, .line_chars = 60};
 
-/* Characters of column c's widest cell, its header's included (the browser shares a table's
- * width out by each column's unwrapped width, so a long header squeezes the text columns);
- * a text column wraps, so it claims at most a quarter of the line. */
-static size_t slide_col_chars(const fr_mval *table, size_t c, const slide_table_limits *lim)
+/* Characters of column c's widest cell, its header's included: `unwrapped`, its whole header
+ * on one line (what the browser gives a column when the table has room); otherwise the
+ * header over two lines, and a text column at most a quarter of the line (both wrap). */
+static size_t slide_col_chars(const fr_mval *table, size_t c, const slide_table_limits *lim,
+                              bool unwrapped)
 {
-    size_t widest = text_chars(fr_mval_item(fr_mval_get(table, "columns"), c));
+    const fr_mval *col = fr_mval_item(fr_mval_get(table, "columns"), c);
+    size_t head = text_chars(col), widest = unwrapped ? head : (head + 1) / 2;
+    const char *h = fr_mval_str(fr_mval_get(col, "text"));
+    for (size_t run = 0; h && *h && !unwrapped; h++) { /* a header wraps between words only */
+        run = *h == ' ' ? 0 : run + (((unsigned char)*h & 0xc0) != 0x80);
+        widest = run > widest ? run : widest;
+    }
     const fr_mval *rows = fr_mval_get(table, "rows");
     for (size_t r = 0; r < fr_mval_length(rows); r++) {
         size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(rows, r), "cells"), c));
         widest = w > widest ? w : widest;
     }
-    const fr_mval *col = fr_mval_item(fr_mval_get(table, "columns"), c);
-    if (fr_mval_num(fr_mval_get(col, "numeric")) == 0 && widest > lim->line_chars / 4)
+    if (!unwrapped && fr_mval_num(fr_mval_get(col, "numeric")) == 0 && widest > lim->line_chars / 4)
         widest = lim->line_chars / 4;
     return widest + 2;
 }
 
+/* Whether the columns [0, lead) and [c0, c1) of table are wider than a line unwrapped: then
+ * the browser narrows every column below its text, and a text cell of more than a word or
+ * two wraps onto a second line. */
+static bool slide_table_squeezed(const fr_mval *table, size_t lead, size_t c0, size_t c1,
+                                 const slide_table_limits *lim)
+{
+    size_t chars = 0;
+    for (size_t c = 0; c < c1; c++)
+        if (c < lead || c >= c0)
+            chars += slide_col_chars(table, c, lim, true);
+    return chars > lim->line_chars;
+}
+
 /* Lines row r of table takes on a slide showing columns [0, lead) and [c0, c1). */
 static size_t slide_row_lines(const fr_mval *table, size_t r, size_t lead, size_t c0, size_t c1,
-                              const slide_table_limits *lim)
+                              bool squeezed, const slide_table_limits *lim)
 {
+    const fr_mval *cols = fr_mval_get(table, "columns");
     const fr_mval *cells = fr_mval_get(fr_mval_item(fr_mval_get(table, "rows"), r), "cells");
-    size_t chars = 0;
+    size_t chars = 0, lines = 1;
     for (size_t c = 0; c < fr_mval_length(cells); c++)
-        if (c < lead || (c >= c0 && c < c1))
-            chars += text_chars(fr_mval_item(cells, c)) + 2;
-    return chars <= lim->line_chars ? 1 : (chars + lim->line_chars - 1) / lim->line_chars;
+        if (c < lead || (c >= c0 && c < c1)) {
+            size_t n = text_chars(fr_mval_item(cells, c));
+            chars += n + 2;
+            if (squeezed && n > 8 && fr_mval_num(fr_mval_get(fr_mval_item(cols, c), "numeric")) == 0)
+                lines = 2;
+        }
+    size_t by_chars = (chars + lim->line_chars - 1) / lim->line_chars;
+    return by_chars > lines ? by_chars : lines;
 }
 
 /* The columns that name a row: those before the first numeric one (at least one). */
@@ -545,22 +571,31 @@ static size_t slide_lead_cols(const fr_mval *cols)
     return lead == 0 ? 1 : lead >= fr_mval_length(cols) ? fr_mval_length(cols) : lead;
 }
 
+/* Whether the columns [c0, c1) hold text only, no numbers. */
+static bool slide_cols_all_text(const fr_mval *cols, size_t c0, size_t c1)
+{
+    for (size_t c = c0; c < c1; c++)
+        if (fr_mval_num(fr_mval_get(fr_mval_item(cols, c), "numeric")) != 0)
+            return false;
+    return true;
+}
+
 /* The column groups of table beyond its lead columns: starts[0..n]; returns n (>= 1). */
 static size_t slide_col_groups(const fr_mval *table, size_t lead, const slide_table_limits *lim,
                                size_t *starts, size_t max_groups)
 {
     size_t nc = fr_mval_length(fr_mval_get(table, "columns")), lead_chars = 0, rest = 0;
     for (size_t c = 0; c < lead; c++)
-        lead_chars += slide_col_chars(table, c, lim);
+        lead_chars += slide_col_chars(table, c, lim, false);
     for (size_t c = lead; c < nc; c++)
-        rest += slide_col_chars(table, c, lim);
+        rest += slide_col_chars(table, c, lim, false);
     size_t room = lim->line_chars > lead_chars ? lim->line_chars - lead_chars : 1;
     size_t n = (rest + room - 1) / room;
     n = n == 0 ? 1 : n > max_groups ? max_groups : n;
     size_t target = (rest + n - 1) / n, g = 0, used = 0;
     starts[0] = lead;
     for (size_t c = lead; c < nc; c++) {
-        size_t w = slide_col_chars(table, c, lim);
+        size_t w = slide_col_chars(table, c, lim, false);
         if (used > 0 && (used + w > room || used >= target) && g + 1 < max_groups) {
             starts[++g] = c;
             used = 0;
@@ -601,14 +636,15 @@ static size_t slide_row_groups(const fr_mval *table, size_t lead, size_t c0, siz
                                const slide_table_limits *lim, size_t *starts, size_t max_groups)
 {
     size_t nr = fr_mval_length(fr_mval_get(table, "rows")), total = 0;
+    bool squeezed = slide_table_squeezed(table, lead, c0, c1, lim);
     for (size_t r = 0; r < nr; r++)
-        total += slide_row_lines(table, r, lead, c0, c1, lim);
+        total += slide_row_lines(table, r, lead, c0, c1, squeezed, lim);
     size_t n = (total + lim->lines - 1) / lim->lines;
     n = n == 0 ? 1 : n > max_groups ? max_groups : n;
     size_t target = (total + n - 1) / n, g = 0, used = 0;
     starts[0] = 0;
     for (size_t r = 0; r < nr; r++) {
-        size_t l = slide_row_lines(table, r, lead, c0, c1, lim);
+        size_t l = slide_row_lines(table, r, lead, c0, c1, squeezed, lim);
         if (used > 0 && (used + l > lim->lines || used >= target) && g + 1 < max_groups) {
             starts[++g] = r;
             used = 0;
@@ -685,6 +721,11 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             size_t col_starts[MAX_GROUPS + 1] = {0, 0}, n_col_parts = 1;
             if (nc)
                 n_col_parts = slide_col_groups(it, lead, lim, col_starts, MAX_GROUPS);
+            /* Trailing groups of text columns only (explanations: "Meaning", "Rule") are
+             * dropped: the slide keeps the numbers, the report keeps the words. */
+            while (n_col_parts > 1 &&
+                   slide_cols_all_text(cols, col_starts[n_col_parts - 1], col_starts[n_col_parts]))
+                n_col_parts--;
             size_t row_starts[MAX_GROUPS][MAX_GROUPS + 1], n_rows_of[MAX_GROUPS], n_parts = 0;
             for (size_t g = 0; g < n_col_parts; g++) {
                 n_rows_of[g] = nc ? slide_row_groups(it, lead, col_starts[g], col_starts[g + 1],
