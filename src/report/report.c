@@ -495,7 +495,8 @@ static size_t text_chars(const fr_mval *cell)
  * what fits at that size: a line of the body holds `line_chars` characters (1200 px, or 924
  * px beside the bullets, at 0.6 em, a wide sans character, each cell 2 more for its padding),
  * and the body `lines` lines of rows under the caption and a two-line header. A row takes as
- * many lines as its cells' text needs; columns whose widest cells together exceed a line are
+ * many lines as its cells' text needs in the widths the browser gives the columns
+ * (slide_col_widths); columns whose widest cells together exceed a line are
  * split into groups, each repeating the columns that name the row (those before the first
  * numeric one; a text column wraps, so it counts a quarter line at most), and trailing
  * groups of text columns only are dropped; rows that exceed the lines continue on further
@@ -530,35 +531,67 @@ static size_t slide_col_chars(const fr_mval *table, size_t c, const slide_table_
     return widest + 2;
 }
 
-/* Whether the columns [0, lead) and [c0, c1) of table are wider than a line unwrapped: then
- * the browser narrows every column below its text, and a text cell of more than a word or
- * two wraps onto a second line. */
-static bool slide_table_squeezed(const fr_mval *table, size_t lead, size_t c0, size_t c1,
-                                 const slide_table_limits *lim)
+/* Characters of text's longest word (whole text when nowrap). */
+static size_t slide_word_chars(const char *t, bool nowrap)
 {
-    size_t chars = 0;
-    for (size_t c = 0; c < c1; c++)
-        if (c < lead || c >= c0)
-            chars += slide_col_chars(table, c, lim, true);
-    return chars > lim->line_chars;
+    size_t widest = 0, run = 0;
+    for (; t && *t; t++) {
+        run = (*t == ' ' && !nowrap) ? 0 : run + (((unsigned char)*t & 0xc0) != 0x80);
+        widest = run > widest ? run : widest;
+    }
+    return widest;
 }
 
-/* Lines row r of table takes on a slide showing columns [0, lead) and [c0, c1). */
-static size_t slide_row_lines(const fr_mval *table, size_t r, size_t lead, size_t c0, size_t c1,
-                              bool squeezed, const slide_table_limits *lim)
+/* The width in characters the browser gives column c of the shown columns ([0, lead) and
+ * [c0, c1)): the auto table layout gives every column its unwrapped width when they fit a
+ * line, else its narrowest (longest word; a number does not wrap) plus a share of the room
+ * left, in proportion to how much wider it is unwrapped. */
+static void slide_col_widths(const fr_mval *table, size_t lead, size_t c0, size_t c1,
+                             const slide_table_limits *lim, double *width, size_t max_cols)
 {
-    const fr_mval *cols = fr_mval_get(table, "columns");
-    const fr_mval *cells = fr_mval_get(fr_mval_item(fr_mval_get(table, "rows"), r), "cells");
-    size_t chars = 0, lines = 1;
-    for (size_t c = 0; c < fr_mval_length(cells); c++)
-        if (c < lead || (c >= c0 && c < c1)) {
-            size_t n = text_chars(fr_mval_item(cells, c));
-            chars += n + 2;
-            if (squeezed && n > 8 && fr_mval_num(fr_mval_get(fr_mval_item(cols, c), "numeric")) == 0)
-                lines = 2;
+    const fr_mval *cols = fr_mval_get(table, "columns"), *rows = fr_mval_get(table, "rows");
+    double lo[64], hi[64], sum_lo = 0, sum_hi = 0;
+    for (size_t c = 0; c < c1 && c < max_cols && c < 64; c++) {
+        lo[c] = hi[c] = 0;
+        if (c >= lead && c < c0)
+            continue;
+        const fr_mval *col = fr_mval_item(cols, c);
+        bool num = fr_mval_num(fr_mval_get(col, "numeric")) != 0;
+        const char *h = fr_mval_str(fr_mval_get(col, "text"));
+        size_t l = slide_word_chars(h, false), u = text_chars(col);
+        for (size_t r = 0; r < fr_mval_length(rows); r++) {
+            const fr_mval *cell = fr_mval_item(fr_mval_get(fr_mval_item(rows, r), "cells"), c);
+            size_t w = slide_word_chars(fr_mval_str(fr_mval_get(cell, "text")), num);
+            size_t n = text_chars(cell);
+            l = w > l ? w : l;
+            u = n > u ? n : u;
         }
-    size_t by_chars = (chars + lim->line_chars - 1) / lim->line_chars;
-    return by_chars > lines ? by_chars : lines;
+        lo[c] = (double)l + 2;
+        hi[c] = (double)u + 2;
+        sum_lo += lo[c];
+        sum_hi += hi[c];
+    }
+    double line = (double)lim->line_chars;
+    double share = sum_hi <= line ? 1 : sum_hi > sum_lo ? (line - sum_lo) / (sum_hi - sum_lo) : 0;
+    share = share < 0 ? 0 : share;
+    for (size_t c = 0; c < c1 && c < max_cols && c < 64; c++)
+        width[c] = lo[c] + (hi[c] - lo[c]) * share;
+}
+
+/* Lines row r of table takes on a slide whose shown columns have the given widths (0: not
+ * shown): each cell's text over its column's width, the tallest cell's. */
+static size_t slide_row_lines(const fr_mval *table, size_t r, const double *width, size_t nc)
+{
+    const fr_mval *cells = fr_mval_get(fr_mval_item(fr_mval_get(table, "rows"), r), "cells");
+    size_t lines = 1;
+    for (size_t c = 0; c < fr_mval_length(cells) && c < nc; c++) {
+        if (width[c] <= 2)
+            continue;
+        double n = (double)text_chars(fr_mval_item(cells, c)) + 2;
+        size_t l = (size_t)(n / width[c] + 0.999);
+        lines = l > lines ? l : lines;
+    }
+    return lines;
 }
 
 /* The columns that name a row: those before the first numeric one (at least one). */
@@ -636,15 +669,17 @@ static size_t slide_row_groups(const fr_mval *table, size_t lead, size_t c0, siz
                                const slide_table_limits *lim, size_t *starts, size_t max_groups)
 {
     size_t nr = fr_mval_length(fr_mval_get(table, "rows")), total = 0;
-    bool squeezed = slide_table_squeezed(table, lead, c0, c1, lim);
+    double width[64];
+    size_t nc = c1 < 64 ? c1 : 64;
+    slide_col_widths(table, lead, c0, c1, lim, width, nc);
     for (size_t r = 0; r < nr; r++)
-        total += slide_row_lines(table, r, lead, c0, c1, squeezed, lim);
+        total += slide_row_lines(table, r, width, nc);
     size_t n = (total + lim->lines - 1) / lim->lines;
     n = n == 0 ? 1 : n > max_groups ? max_groups : n;
     size_t target = (total + n - 1) / n, g = 0, used = 0;
     starts[0] = 0;
     for (size_t r = 0; r < nr; r++) {
-        size_t l = slide_row_lines(table, r, lead, c0, c1, squeezed, lim);
+        size_t l = slide_row_lines(table, r, width, nc);
         if (used > 0 && (used + l > lim->lines || used >= target) && g + 1 < max_groups) {
             starts[++g] = r;
             used = 0;

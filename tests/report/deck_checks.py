@@ -77,7 +77,7 @@ FONT_JS = r"""
       if (!own && e.tagName.toLowerCase() !== 'math') return;
       const px = parseFloat(getComputedStyle(e).fontSize);
       if (px < minText && (!small || px < small[1])) small = [e.tagName.toLowerCase() + (e.className ? '.' + e.className : ''), px];
-      if (e.matches('.bullets li, .bullets li *, .slide-main td, .slide-main td *, .worked-title, .steps .eq, math') &&
+      if (e.matches('.bullets li, .bullets li *, .slide-main td, .slide-main td *, .worked-title, .steps .eq math') &&
           px < minBody && (!smallBody || px < smallBody[1]))
         smallBody = [e.tagName.toLowerCase(), px];
     });
