@@ -576,9 +576,6 @@ static fr_status build_section(rp_build *b, const section_def *sd, const plan_it
     return FR_OK;
 }
 
-/* Rows of a table that fit on one slide in the dense style. */
-enum { SLIDE_TABLE_ROWS = 12 };
-
 /* A headline stays on one line: longer ones get a smaller size (slides.mustache). */
 static void set_headline(fr_mval *slide, const char *text)
 {
@@ -590,18 +587,53 @@ static void set_headline(fr_mval *slide, const char *text)
         fr_mval_set_string(slide, "headline_class", "long");
 }
 
+/* A headline the audience reads at a glance: at most SLIDE_HEADLINE_CHARS (two lines at
+ * the long headline's 28 px). A longer finding keeps its leading clauses (up to a "; ", or
+ * else a ", ", outside brackets) and gives the rest to rest, the slide's first bullet,
+ * capitalised; rest is "" otherwise. */
+enum { SLIDE_HEADLINE_CHARS = 120 };
+
+static void split_headline(char *head, char *rest, size_t rest_size)
+{
+    rest[0] = '\0';
+    if (strlen(head) <= SLIDE_HEADLINE_CHARS)
+        return;
+    char *cut = NULL, *comma = NULL; /* the last "; " and ", " outside brackets that fit */
+    int depth = 0;
+    for (char *p = head; *p && p - head <= SLIDE_HEADLINE_CHARS; p++) {
+        depth += *p == '(' ? 1 : *p == ')' ? -1 : 0;
+        if (depth == 0 && p[1] == ' ' && (*p == ';' || *p == ','))
+            *(*p == ';' ? &cut : &comma) = p;
+    }
+    cut = cut ? cut : comma;
+    if (!cut)
+        return;
+    snprintf(rest, rest_size, "%s", cut + 2);
+    *cut = '\0';
+    if (rest[0] >= 'a' && rest[0] <= 'z')
+        rest[0] = (char)(rest[0] - 'a' + 'A');
+}
+
 /* Bullets seen so far in the deck: a bullet says its thing once. */
 typedef struct seen_bullets {
     const char *text[256];
     size_t n;
 } seen_bullets;
 
-/* The bullets of bl not yet on an earlier slide and not the headline itself, at most three. */
+/* Characters of bullets the 260 px column holds at the deck's 24 px body size: about 17 a
+ * line, 16 lines of the body's height. */
+enum { SLIDE_BULLET_CHARS = 270 };
+
+/* The bullets of bl not yet on an earlier slide and not the headline itself, at most three
+ * and, after the first, no more than the column holds. */
 static fr_mval *fresh_bullets(seen_bullets *seen, const fr_mval *bl, const char *headline)
 {
     fr_mval *out = fr_mval_list();
+    size_t chars = 0;
     for (size_t i = 0; i < fr_mval_length(bl) && fr_mval_length(out) < 3; i++) {
         const char *t = fr_mval_str(fr_mval_item(bl, i));
+        if (t && fr_mval_length(out) > 0 && chars + strlen(t) > SLIDE_BULLET_CHARS)
+            break;
         bool dup = !t || (headline && strcmp(t, headline) == 0);
         for (size_t k = 0; k < seen->n && !dup; k++)
             dup = strcmp(seen->text[k], t) == 0;
@@ -609,6 +641,7 @@ static fr_mval *fresh_bullets(seen_bullets *seen, const fr_mval *bl, const char 
             continue;
         if (seen->n < sizeof seen->text / sizeof seen->text[0])
             seen->text[seen->n++] = t;
+        chars += strlen(t);
         fr_mval_append(out, fr_mval_string(t));
     }
     return out;
@@ -624,38 +657,204 @@ static size_t text_chars(const fr_mval *cell)
     return n;
 }
 
-/* A table alone on a slide is set as large as the room allows: about 140 pt of type for its
- * rows and header together (a slide body is ~375 pt tall, a row ~2.2 times its type), and
- * no wider than the ~880 pt body (a character ~0.55 of the type, a cell's padding 1.4; a
- * header may take two lines),
- * between the usual 13 pt and 22 pt; beside bullets, or with more than six columns, it
- * keeps the stylesheet's size (0). */
-static double slide_table_pt(const fr_mval *table, size_t rows, bool beside_bullets)
+/* A table on a slide is set in the deck's one table size (style-slides.mustache: 24 px on
+ * the 1280 x 720 logical slide); no table's type is sized to fit it. Instead a slide holds
+ * what fits at that size: a line of the body holds `line_chars` characters (1200 px, or 924
+ * px beside the bullets, at 0.6 em, a wide sans character, each cell 2 more for its padding),
+ * and the body `lines` lines of rows under the caption and a two-line header. A row takes as
+ * many lines as its cells' text needs in the widths the browser gives the columns
+ * (slide_col_widths); columns whose widest cells together exceed a line are
+ * split into groups, each repeating the columns that name the row (those before the first
+ * numeric one; a text column wraps, so it counts a quarter line at most), and trailing
+ * groups of text columns only are dropped; rows that exceed the lines continue on further
+ * slides, balanced (6 + 5, not 10 + 1). */
+typedef struct slide_table_limits {
+    size_t lines, line_chars;
+} slide_table_limits;
+
+static const slide_table_limits k_table_alone = {.lines = 11, .line_chars = 80};
+static const slide_table_limits k_table_beside_bullets = {.lines = 11, .line_chars = 60};
+
+/* Characters of column c's widest cell, its header's included: `unwrapped`, its whole header
+ * on one line (what the browser gives a column when the table has room); otherwise the
+ * header over two lines, and a text column at most a quarter of the line (both wrap). */
+static size_t slide_col_chars(const fr_mval *table, size_t c, const slide_table_limits *lim,
+                              bool unwrapped)
 {
-    const fr_mval *cols = fr_mval_get(table, "columns"), *all = fr_mval_get(table, "rows");
-    size_t nc = fr_mval_length(cols);
-    if (beside_bullets || nc > 6 || nc == 0)
-        return 0;
-    size_t chars = 0;
-    for (size_t c = 0; c < nc; c++) {
-        /* the header may wrap onto two lines here (the stylesheet lets it) */
-        size_t head = text_chars(fr_mval_item(cols, c)), widest = (head + 1) / 2;
-        const char *h = fr_mval_str(fr_mval_get(fr_mval_item(cols, c), "text"));
-        for (size_t run = 0; h && *h; h++) { /* ... but not inside a word */
-            run = *h == ' ' ? 0 : run + 1;
-            widest = run > widest ? run : widest;
-        }
-        for (size_t r = 0; r < fr_mval_length(all); r++) {
-            size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(all, r), "cells"), c));
-            widest = w > widest ? w : widest;
-        }
-        chars += widest;
+    const fr_mval *col = fr_mval_item(fr_mval_get(table, "columns"), c);
+    size_t head = text_chars(col), widest = unwrapped ? head : (head + 1) / 2;
+    const char *h = fr_mval_str(fr_mval_get(col, "text"));
+    for (size_t run = 0; h && *h && !unwrapped; h++) { /* a header wraps between words only */
+        run = *h == ' ' ? 0 : run + (((unsigned char)*h & 0xc0) != 0x80);
+        widest = run > widest ? run : widest;
     }
-    double pt = 140.0 / (double)(rows + 1);
-    double by_width = 880.0 / (0.55 * (double)chars + 1.4 * (double)nc);
-    pt = pt < by_width ? pt : by_width;
-    pt = pt > 22.0 ? 22.0 : pt < 13.0 ? 13.0 : pt;
-    return (double)(int)(pt * 2.0) / 2.0;
+    const fr_mval *rows = fr_mval_get(table, "rows");
+    for (size_t r = 0; r < fr_mval_length(rows); r++) {
+        size_t w = text_chars(fr_mval_item(fr_mval_get(fr_mval_item(rows, r), "cells"), c));
+        widest = w > widest ? w : widest;
+    }
+    if (!unwrapped && fr_mval_num(fr_mval_get(col, "numeric")) == 0 && widest > lim->line_chars / 4)
+        widest = lim->line_chars / 4;
+    return widest + 2;
+}
+
+/* Characters of text's longest word (whole text when nowrap). */
+static size_t slide_word_chars(const char *t, bool nowrap)
+{
+    size_t widest = 0, run = 0;
+    for (; t && *t; t++) {
+        run = (*t == ' ' && !nowrap) ? 0 : run + (((unsigned char)*t & 0xc0) != 0x80);
+        widest = run > widest ? run : widest;
+    }
+    return widest;
+}
+
+/* The width in characters the browser gives column c of the shown columns ([0, lead) and
+ * [c0, c1)): the auto table layout gives every column its unwrapped width when they fit a
+ * line, else its narrowest (longest word; a number does not wrap) plus a share of the room
+ * left, in proportion to how much wider it is unwrapped. */
+static void slide_col_widths(const fr_mval *table, size_t lead, size_t c0, size_t c1,
+                             const slide_table_limits *lim, double *width, size_t max_cols)
+{
+    const fr_mval *cols = fr_mval_get(table, "columns"), *rows = fr_mval_get(table, "rows");
+    double lo[64], hi[64], sum_lo = 0, sum_hi = 0;
+    for (size_t c = 0; c < c1 && c < max_cols && c < 64; c++) {
+        lo[c] = hi[c] = 0;
+        if (c >= lead && c < c0)
+            continue;
+        const fr_mval *col = fr_mval_item(cols, c);
+        bool num = fr_mval_num(fr_mval_get(col, "numeric")) != 0;
+        const char *h = fr_mval_str(fr_mval_get(col, "text"));
+        size_t l = slide_word_chars(h, false), u = text_chars(col);
+        for (size_t r = 0; r < fr_mval_length(rows); r++) {
+            const fr_mval *cell = fr_mval_item(fr_mval_get(fr_mval_item(rows, r), "cells"), c);
+            size_t w = slide_word_chars(fr_mval_str(fr_mval_get(cell, "text")), num);
+            size_t n = text_chars(cell);
+            l = w > l ? w : l;
+            u = n > u ? n : u;
+        }
+        lo[c] = (double)l + 2;
+        hi[c] = (double)u + 2;
+        sum_lo += lo[c];
+        sum_hi += hi[c];
+    }
+    double line = (double)lim->line_chars;
+    double share = sum_hi <= line ? 1 : sum_hi > sum_lo ? (line - sum_lo) / (sum_hi - sum_lo) : 0;
+    share = share < 0 ? 0 : share;
+    for (size_t c = 0; c < c1 && c < max_cols && c < 64; c++)
+        width[c] = lo[c] + (hi[c] - lo[c]) * share;
+}
+
+/* Lines row r of table takes on a slide whose shown columns have the given widths (0: not
+ * shown): each cell's text over its column's width, the tallest cell's. */
+static size_t slide_row_lines(const fr_mval *table, size_t r, const double *width, size_t nc)
+{
+    const fr_mval *cells = fr_mval_get(fr_mval_item(fr_mval_get(table, "rows"), r), "cells");
+    size_t lines = 1;
+    for (size_t c = 0; c < fr_mval_length(cells) && c < nc; c++) {
+        if (width[c] <= 2)
+            continue;
+        double n = (double)text_chars(fr_mval_item(cells, c)) + 2;
+        size_t l = (size_t)(n / width[c] + 0.999);
+        lines = l > lines ? l : lines;
+    }
+    return lines;
+}
+
+/* The columns that name a row: those before the first numeric one (at least one). */
+static size_t slide_lead_cols(const fr_mval *cols)
+{
+    size_t lead = 0;
+    while (lead < fr_mval_length(cols) &&
+           fr_mval_num(fr_mval_get(fr_mval_item(cols, lead), "numeric")) == 0)
+        lead++;
+    return lead == 0 ? 1 : lead >= fr_mval_length(cols) ? fr_mval_length(cols) : lead;
+}
+
+/* Whether the columns [c0, c1) hold text only, no numbers. */
+static bool slide_cols_all_text(const fr_mval *cols, size_t c0, size_t c1)
+{
+    for (size_t c = c0; c < c1; c++)
+        if (fr_mval_num(fr_mval_get(fr_mval_item(cols, c), "numeric")) != 0)
+            return false;
+    return true;
+}
+
+/* The column groups of table beyond its lead columns: starts[0..n]; returns n (>= 1). */
+static size_t slide_col_groups(const fr_mval *table, size_t lead, const slide_table_limits *lim,
+                               size_t *starts, size_t max_groups)
+{
+    size_t nc = fr_mval_length(fr_mval_get(table, "columns")), lead_chars = 0, rest = 0;
+    for (size_t c = 0; c < lead; c++)
+        lead_chars += slide_col_chars(table, c, lim, false);
+    for (size_t c = lead; c < nc; c++)
+        rest += slide_col_chars(table, c, lim, false);
+    size_t room = lim->line_chars > lead_chars ? lim->line_chars - lead_chars : 1;
+    size_t n = (rest + room - 1) / room;
+    n = n == 0 ? 1 : n > max_groups ? max_groups : n;
+    size_t target = (rest + n - 1) / n, g = 0, used = 0;
+    starts[0] = lead;
+    for (size_t c = lead; c < nc; c++) {
+        size_t w = slide_col_chars(table, c, lim, false);
+        if (used > 0 && (used + w > room || used >= target) && g + 1 < max_groups) {
+            starts[++g] = c;
+            used = 0;
+        }
+        used += w;
+    }
+    starts[++g] = nc;
+    return g;
+}
+
+/* The part of table for one slide: rows [r0, r1) and columns [0, lead) and [c0, c1). */
+static fr_mval *slide_table_part(const fr_mval *table, size_t r0, size_t r1, size_t lead,
+                                 size_t c0, size_t c1)
+{
+    fr_mval *copy = fr_mval_copy(table);
+    const fr_mval *cols = fr_mval_get(table, "columns"), *rows = fr_mval_get(table, "rows");
+    fr_mval *part_cols = fr_mval_list(), *part_rows = fr_mval_list();
+    for (size_t c = 0; c < fr_mval_length(cols); c++)
+        if (c < lead || (c >= c0 && c < c1))
+            fr_mval_append(part_cols, fr_mval_copy(fr_mval_item(cols, c)));
+    for (size_t r = r0; r < r1; r++) {
+        const fr_mval *row = fr_mval_item(rows, r), *cells = fr_mval_get(row, "cells");
+        fr_mval *part_row = fr_mval_copy(row), *part_cells = fr_mval_list();
+        for (size_t c = 0; c < fr_mval_length(cells); c++)
+            if (c < lead || (c >= c0 && c < c1))
+                fr_mval_append(part_cells, fr_mval_copy(fr_mval_item(cells, c)));
+        fr_mval_set(part_row, "cells", part_cells);
+        fr_mval_append(part_rows, part_row);
+    }
+    fr_mval_set(copy, "columns", part_cols);
+    fr_mval_set(copy, "rows", part_rows);
+    return copy;
+}
+
+/* The row groups of table on slides showing columns [0, lead) and [c0, c1): starts[0..n]
+ * (starts[n] = the row count); returns n (>= 1). */
+static size_t slide_row_groups(const fr_mval *table, size_t lead, size_t c0, size_t c1,
+                               const slide_table_limits *lim, size_t *starts, size_t max_groups)
+{
+    size_t nr = fr_mval_length(fr_mval_get(table, "rows")), total = 0;
+    double width[64];
+    size_t nc = c1 < 64 ? c1 : 64;
+    slide_col_widths(table, lead, c0, c1, lim, width, nc);
+    for (size_t r = 0; r < nr; r++)
+        total += slide_row_lines(table, r, width, nc);
+    size_t n = (total + lim->lines - 1) / lim->lines;
+    n = n == 0 ? 1 : n > max_groups ? max_groups : n;
+    size_t target = (total + n - 1) / n, g = 0, used = 0;
+    starts[0] = 0;
+    for (size_t r = 0; r < nr; r++) {
+        size_t l = slide_row_lines(table, r, width, nc);
+        if (used > 0 && (used + l > lim->lines || used >= target) && g + 1 < max_groups) {
+            starts[++g] = r;
+            used = 0;
+        }
+        used += l;
+    }
+    starts[++g] = nr;
+    return g;
 }
 
 /* The slides: one per figure or table (long tables continue), one per worked example. */
@@ -702,12 +901,45 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
              * example, which needs the slide's width); later items bring their own. */
             const fr_mval *bl = (i == 0 && fr_mval_length(sec_bullets)) ? sec_bullets
                                                                          : fr_mval_get(it, "bullets");
-            /* A long table continues over as many slides as it needs. */
-            const fr_mval *rows = fr_mval_get(it, "rows");
-            size_t n_rows = fr_mval_length(rows);
-            size_t n_parts = n_rows > SLIDE_TABLE_ROWS ? (n_rows + SLIDE_TABLE_ROWS - 1) / SLIDE_TABLE_ROWS : 1;
-            size_t per_part = (n_rows + n_parts - 1) / n_parts; /* balanced: 10 + 10 + 8, not 12 + 12 + 4 */
-            for (size_t part = 0; part < n_parts; part++) {
+            /* A table continues over as many slides as its rows and columns need:
+             * each group of columns in turn, its rows over one slide or more. */
+            const fr_mval *cols = fr_mval_get(it, "columns");
+            size_t nc = fr_mval_length(cols);
+            char rest[600];
+            split_headline(head, rest, sizeof rest);
+            fr_mval *fresh = fresh_bullets(&seen, bl, head); /* on the first part */
+            if (rest[0]) {
+                fr_mval *with_rest = fr_mval_list();
+                fr_mval_append(with_rest, fr_mval_string(rest));
+                for (size_t k = 0; k < fr_mval_length(fresh) && k < 2; k++)
+                    fr_mval_append(with_rest, fr_mval_copy(fr_mval_item(fresh, k)));
+                fr_mval_destroy(fresh);
+                fresh = with_rest;
+            }
+            bool with_bullets = fr_mval_length(fresh) > 0;
+            const slide_table_limits *lim = with_bullets ? &k_table_beside_bullets : &k_table_alone;
+            enum { MAX_GROUPS = 16 };
+            size_t lead = nc ? slide_lead_cols(cols) : 0;
+            size_t col_starts[MAX_GROUPS + 1] = {0, 0}, n_col_parts = 1;
+            if (nc)
+                n_col_parts = slide_col_groups(it, lead, lim, col_starts, MAX_GROUPS);
+            /* Trailing groups of text columns only (explanations: "Meaning", "Rule") are
+             * dropped: the slide keeps the numbers, the report keeps the words. */
+            while (n_col_parts > 1 &&
+                   slide_cols_all_text(cols, col_starts[n_col_parts - 1], col_starts[n_col_parts]))
+                n_col_parts--;
+            size_t row_starts[MAX_GROUPS][MAX_GROUPS + 1], n_rows_of[MAX_GROUPS], n_parts = 0;
+            for (size_t g = 0; g < n_col_parts; g++) {
+                n_rows_of[g] = nc ? slide_row_groups(it, lead, col_starts[g], col_starts[g + 1],
+                                                     lim, row_starts[g], MAX_GROUPS)
+                                  : 1;
+                n_parts += n_rows_of[g];
+            }
+            for (size_t part = 0, g = 0, rp = 0; part < n_parts; part++, rp++) {
+                if (rp == n_rows_of[g]) {
+                    g++;
+                    rp = 0;
+                }
                 fr_mval *sl = fr_mval_object();
                 fr_mval_set_number(sl, "page", ++page);
                 fr_mval_set_string(sl, "section", fr_mval_str(fr_mval_get(sec, "heading")));
@@ -717,24 +949,18 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 else
                     snprintf(h, sizeof h, "%s (continued)", head);
                 set_headline(sl, h);
-                bool has_bullets = false;
                 if (part == 0) {
-                    fr_mval *fresh = fresh_bullets(&seen, bl, head);
-                    has_bullets = fr_mval_length(fresh) > 0;
-                    fr_mval_set_bool(sl, "has_bullets", has_bullets);
+                    fr_mval_set_bool(sl, "has_bullets", with_bullets);
                     fr_mval_set(sl, "bullets", fresh);
                 }
-                fr_mval *copy = fr_mval_copy(it);
-                double pt = slide_table_pt(it, n_parts > 1 ? per_part : n_rows, has_bullets);
-                if (copy && n_rows && pt > 0)
-                    fr_mval_set_number(copy, "slide_pt", pt);
+                fr_mval *copy;
+                if (nc) {
+                    copy = slide_table_part(it, row_starts[g][rp], row_starts[g][rp + 1], lead,
+                                            col_starts[g], col_starts[g + 1]);
+                } else {
+                    copy = fr_mval_copy(it);
+                }
                 if (n_parts > 1 && copy) {
-                    fr_mval *slice = fr_mval_list();
-                    size_t r0 = part * per_part;
-                    for (size_t r = r0; r < n_rows && r < r0 + per_part; r++)
-                        fr_mval_append(slice, fr_mval_copy(fr_mval_item(rows, r)));
-                    fr_mval_set(copy, "rows", slice);
-                    fr_mval_set_bool(copy, "dense", true);
                     /* "Table 1, part 2 of 3": each part's caption, and so the name of its
                      * box a screen reader lists, differs from the others' */
                     char label[96];
