@@ -87,7 +87,18 @@ void fr_dataset_set_scalars_only(fr_dataset *ds);
 bool fr_dataset_scalars_only(const fr_dataset *ds);
 
 /* ---- notes: one text value per key (verdicts, band names, model choices) ---- */
+/* What a note is to a document; the exports write every note the same way. */
+typedef enum fr_note_role {
+    FR_NOTE_PLAIN,   /* a verdict, a name or a sentence about the result */
+    FR_NOTE_ERRATUM, /* an error of the course the figure corrects: course apparatus, which
+                        the review profile leaves out */
+    FR_NOTE_EXPORT,  /* about the export itself (the SI units of its numbers): a document that
+                        shows display units says its own and leaves it out */
+} fr_note_role;
+/* A note of role FR_NOTE_PLAIN. */
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text);
+fr_status fr_dataset_add_note_as(fr_dataset *ds, fr_note_role role, const char *key,
+                                 const char *text);
 
 /* ---- series: y(x), n points; arrays are copied ----
  * x and y name the quantities on the axes; label is the human legend text (it may carry
@@ -111,6 +122,40 @@ fr_status fr_dataset_add_table(fr_dataset *ds, const char *name, const char *tit
  * is refused (FR_ERR_USAGE), so that the export and the report cannot disagree. */
 fr_status fr_dataset_table_set_quantities(fr_dataset *ds, size_t t,
                                           const fr_quantity *const *quantities);
+/* What a column holds besides values of its quantity (fr_dataset_table_set_role). */
+typedef enum fr_column_role {
+    FR_COLUMN_VALUE,    /* values of the column's quantity, or text (every column at first) */
+    FR_COLUMN_ROW_UNIT, /* the SI unit of the row's value, as text for the exports; what the row
+                           is, the report reads from the row's quantity
+                           (fr_dataset_table_row_quantity), never from this text */
+    FR_COLUMN_SHOWN,    /* the figure's own formatting of the row's value ("7.02 in"): a
+                           document showing its own display units leaves it out */
+    FR_COLUMN_COURSE,   /* the course's own numbers: course apparatus, which the review
+                           profile leaves out */
+} fr_column_role;
+fr_status fr_dataset_table_set_role(fr_dataset *ds, size_t t, size_t col, fr_column_role role);
+/* Say what the row being filled is: the quantity of its values in a table whose rows carry
+ * their own unit (an FR_COLUMN_ROW_UNIT column). The row being filled is the one the next cell
+ * goes in: call it before the row's unit cell. That cell must be q's SI unit ("" counts as
+ * "1"), and a row without a quantity has none ("" or "1"): otherwise FR_ERR_USAGE, so the
+ * report never has to read a unit back from its text. */
+fr_status fr_dataset_table_row_quantity(fr_dataset *ds, size_t t, const fr_quantity *q);
+/* The title's statement of the SI units of a table whose entries each have their own (the
+ * system matrices): exported as "<title>, SI: <units>"; fr_dataset_table_heading is the title
+ * without it. */
+fr_status fr_dataset_table_set_si_units(fr_dataset *ds, size_t t, const char *units);
+/* A table that is a system matrix of M q'' + C q' + K q = input: its first column names the
+ * coordinates, the other columns are the coordinates in the same order, and rotation[i] (n_columns
+ * - 1 entries) says whether coordinate i is a rotation (rad) or a displacement (m), which
+ * decides each entry's unit. */
+typedef enum fr_table_matrix {
+    FR_TABLE_NO_MATRIX,
+    FR_TABLE_MASS_MATRIX,
+    FR_TABLE_DAMPING_MATRIX,
+    FR_TABLE_STIFFNESS_MATRIX
+} fr_table_matrix;
+fr_status fr_dataset_table_set_matrix(fr_dataset *ds, size_t t, fr_table_matrix matrix,
+                                      const bool *rotation);
 /* Append one cell to the table's current row (a new row starts after n_columns cells).
  * Numbers keep the exact value and a display text: `decimals` digits after the point. */
 fr_status fr_dataset_table_number(fr_dataset *ds, size_t table_index, double value, int decimals);
@@ -138,6 +183,7 @@ bool fr_dataset_scalar_find_key(const fr_dataset *ds, const char *key, double *v
 size_t fr_dataset_note_count(const fr_dataset *ds);
 void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const char **text);
 const char *fr_dataset_note_find(const fr_dataset *ds, const char *key); /* NULL if absent */
+fr_note_role fr_dataset_note_role(const fr_dataset *ds, size_t i);
 
 typedef struct fr_series_view {
     const fr_quantity *xq, *yq;
@@ -170,6 +216,16 @@ const char *fr_dataset_table_header(const fr_dataset *ds, size_t t, size_t col);
 const char *fr_dataset_table_unit(const fr_dataset *ds, size_t t, size_t col); /* "" if none */
 /* The descriptor fr_dataset_table_set_quantities gave column col; NULL if none. */
 const fr_quantity *fr_dataset_table_quantity(const fr_dataset *ds, size_t t, size_t col);
+fr_column_role fr_dataset_table_role(const fr_dataset *ds, size_t t, size_t col);
+/* The column with role, or (size_t)-1 when none. */
+size_t fr_dataset_table_role_column(const fr_dataset *ds, size_t t, fr_column_role role);
+/* The quantity fr_dataset_table_row_quantity gave row; NULL if none. */
+const fr_quantity *fr_dataset_table_row_q(const fr_dataset *ds, size_t t, size_t row);
+/* The title without the statement of SI units (fr_dataset_table_set_si_units). */
+const char *fr_dataset_table_heading(const fr_dataset *ds, size_t t);
+fr_table_matrix fr_dataset_table_matrix(const fr_dataset *ds, size_t t);
+/* Whether coordinate i of a matrix table is a rotation (false for other tables). */
+bool fr_dataset_table_rotation(const fr_dataset *ds, size_t t, size_t i);
 /* Rows, counting a partly filled last row (its missing cells are FR_CELL_EMPTY). */
 size_t fr_dataset_table_rows(const fr_dataset *ds, size_t t);
 fr_cell_view fr_dataset_table_cell(const fr_dataset *ds, size_t t, size_t row, size_t col);

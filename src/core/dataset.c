@@ -59,6 +59,10 @@ static void free_table(fr_ds_table *t)
     free(t->headers);
     free(t->units);
     free(t->quantities);
+    free(t->heading);
+    free(t->roles);
+    free(t->row_q);
+    free(t->rotation);
     for (size_t i = 0; i < t->n_cells; i++)
         free(t->cells[i].text);
     free(t->cells);
@@ -204,7 +208,18 @@ fr_status fr_dataset_add_scalar_id(fr_dataset *ds, const char *id, double value,
     return add_scalar(ds, q, id, 0, NULL, value, note);
 }
 
+fr_status fr_ds_fail(fr_dataset *ds, fr_status st, const char *message)
+{
+    return fail(ds, st, "%s", message);
+}
+
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text)
+{
+    return fr_dataset_add_note_as(ds, FR_NOTE_PLAIN, key, text);
+}
+
+fr_status fr_dataset_add_note_as(fr_dataset *ds, fr_note_role role, const char *key,
+                                 const char *text)
 {
     if (!ds)
         return FR_ERR_USAGE;
@@ -216,6 +231,7 @@ fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text)
     fr_ds_note *n = &ds->notes[ds->n_notes];
     n->key = fr_str_dup(key);
     n->text = fr_str_dup(text);
+    n->role = role;
     if (!n->key || !n->text) {
         free(n->key);
         free(n->text);
@@ -284,7 +300,8 @@ fr_status fr_dataset_add_table(fr_dataset *ds, const char *name, const char *tit
     t->headers = calloc(n_columns, sizeof *t->headers);
     t->units = calloc(n_columns, sizeof *t->units);
     t->quantities = calloc(n_columns, sizeof *t->quantities);
-    bool ok = t->name && t->title && t->headers && t->units && t->quantities;
+    t->roles = calloc(n_columns, sizeof *t->roles); /* all FR_COLUMN_VALUE */
+    bool ok = t->name && t->title && t->headers && t->units && t->quantities && t->roles;
     if (ok) {
         t->n_columns = n_columns;
         for (size_t c = 0; c < n_columns; c++) {
@@ -311,6 +328,9 @@ static fr_status add_cell(fr_dataset *ds, size_t ti, fr_cell_kind kind, double v
     if (ti >= ds->n_tables)
         return fail(ds, FR_ERR_USAGE, "no table %zu", ti);
     fr_ds_table *t = &ds->tables[ti];
+    if (fr_ds_row_unit_clash(t, t->n_cells / t->n_columns, t->n_cells % t->n_columns, text))
+        return fail(ds, FR_ERR_USAGE, "table '%s' row %zu: unit '%s' is not its quantity's",
+                    t->name, t->n_cells / t->n_columns + 1, text);
     if (!grow((void **)&t->cells, &t->cap_cells, t->n_cells, sizeof *t->cells))
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     fr_ds_cell *c = &t->cells[t->n_cells];
@@ -429,6 +449,11 @@ void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const 
         *key = ok ? ds->notes[i].key : "";
     if (text)
         *text = ok ? ds->notes[i].text : "";
+}
+
+fr_note_role fr_dataset_note_role(const fr_dataset *ds, size_t i)
+{
+    return i < ds->n_notes ? ds->notes[i].role : FR_NOTE_PLAIN;
 }
 
 const char *fr_dataset_note_find(const fr_dataset *ds, const char *key)

@@ -14,6 +14,7 @@ typedef struct fr_ds_scalar {
 
 typedef struct fr_ds_note {
     char *key, *text;
+    fr_note_role role;
 } fr_ds_note;
 
 typedef struct fr_ds_series {
@@ -30,10 +31,16 @@ typedef struct fr_ds_cell {
 } fr_ds_cell;
 
 typedef struct fr_ds_table {
-    char *name, *title;
+    char *name, *title; /* title: as exported, with the SI-units statement when there is one */
+    char *heading;      /* the title without it; NULL: the title */
     size_t n_columns;
     char **headers, **units;
     const fr_quantity **quantities; /* per column; NULL: text, or rows carry their unit */
+    fr_column_role *roles;          /* per column */
+    const fr_quantity **row_q;      /* per row (fr_dataset_table_row_quantity); NULL: none */
+    size_t cap_row_q;
+    fr_table_matrix matrix;
+    bool *rotation;                 /* matrix tables: per coordinate (n_columns - 1) */
     fr_ds_cell *cells; /* row-major */
     size_t n_cells, cap_cells;
 } fr_ds_table;
@@ -51,5 +58,12 @@ struct fr_dataset {
     size_t n_tables, cap_tables;
     bool scalars_only; /* fr_dataset_set_scalars_only */
 };
+
+/* fail() of dataset.c for the other files of the dataset: record message as ds's first
+ * failure, return st. */
+fr_status fr_ds_fail(fr_dataset *ds, fr_status st, const char *message);
+/* Whether text, put in column col of row of t, is a unit cell that is not its row's
+ * quantity's SI unit (dataset_table.c). */
+bool fr_ds_row_unit_clash(const fr_ds_table *t, size_t row, size_t col, const char *text);
 
 #endif

@@ -13,3 +13,4 @@ flatride_test(test_core_quantity SOURCES test_quantity.c LIBS fr_core)
 add_test(NAME quantity_name_checked
          COMMAND ${CMAKE_COMMAND} -DCC=${CMAKE_C_COMPILER} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/bad_quantity_name.c
                  -DINC=${CMAKE_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/quantity_name_check.cmake)
+flatride_test(test_core_dataset_describe SOURCES test_dataset_describe.c LIBS fr_core)
