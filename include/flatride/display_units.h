@@ -75,19 +75,6 @@ int fr_display_kind_of(const fr_quantity *q);
  * the road (FR_QF_BODY_SCALE), else part scale. */
 fr_display_scale fr_display_scale_of(const fr_quantity *q);
 
-/* The kind whose SI spelling is unit in data exports ("N/m", "m/s^2", "m^2", "1/s^2", "N s/m");
- * -1 for none, "1" and unknown units. */
-int fr_display_kind_of_si(const char *unit);
-
-/* The kind of a named quantity: fr_display_kind_of_si(unit), except that a force the name calls a
- * weight (the word "weight", not "weighted", or a weight symbol W, Ws, Wus, Wf, Wr) is
- * FR_DISPLAY_WEIGHT, so every weight in a document shows in kg (si) or lb (imperial) whatever
- * table, list or figure it is in. name may be a key ("sprung_weight_n"), a header or a label. */
-int fr_display_kind_of_quantity(const char *si_unit, const char *name);
-
-/* Whether name calls its quantity a weight (the rule of fr_display_kind_of_quantity). */
-int fr_display_names_weight(const char *name);
-
 /* The parseable unit (flatride/units.h) that a value of `kind` is written in when shown alone
  * in vehicle-file spelling (`vehicle show`, Table 1, sweep axes): the unit
  * fr_display_value_unit chooses, found in the parser's table. NULL for an unknown kind.

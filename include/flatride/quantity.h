@@ -42,6 +42,9 @@ typedef enum fr_quantity_kind {
     FR_QK_ELEVATION_PSD,/* m^3: elevation PSD over wavenumber (m^2 per cycle/m) */
     FR_QK_SLOPE_PSD,    /* m/cycle: slope PSD level */
     FR_QK_ACCEL_PSD,    /* (m/s^2)^2/Hz */
+    FR_QK_PER_S,        /* 1/s: a decay rate (an eigenvalue's real part) */
+    FR_QK_CPM,          /* a frequency exported in cycles per minute (beside its Hz) */
+    FR_QK_PERCENT,      /* a share exported in per cent ("%") */
     FR_QK_COUNT_
 } fr_quantity_kind;
 

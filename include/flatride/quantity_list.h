@@ -911,3 +911,109 @@ FR_QUANTITY(sprung_accel_psd, _m2_per_s3, FR_QK_ACCEL_PSD, 0,
 FR_QUANTITY(road_accel_psd, _m2_per_s3, FR_QK_ACCEL_PSD, 0,
             "road input acceleration PSD", "road acceleration PSD", "", "(m/s^2)^2/Hz",
             "power spectral density of the road input acceleration at the speed", "")
+/* ---- what the columns and rows of the figures' tables are ---- */
+FR_QUANTITY(frequency, _cpm, FR_QK_CPM, 0,
+            "frequency in cycles per minute", "frequency", "f", "cpm",
+            "the frequency beside it in Hz, times 60", "")
+FR_QUANTITY(road_accel_top_octave_share, , FR_QK_NUMBER, 0,
+            "top-octave share of the road input", "top-octave share", "", "1",
+            "share of the road input mean square in the band's top octave", "")
+FR_QUANTITY(sprung_to_road_rms_ratio, , FR_QK_NUMBER, 0,
+            "sprung/road RMS ratio", "sprung/road RMS ratio", "", "1",
+            "RMS body acceleration over RMS road input acceleration (not a transmissibility)", "")
+FR_QUANTITY(static_deflection_total, _m, FR_QK_LENGTH, 0,
+            "static deflection with tire ms g/RR", "static deflection with tire", "", "m",
+            "ms g/RR, RR the ride rate of spring and tire in series", "")
+FR_QUANTITY(damper, _n_s_per_m, FR_QK_DAMPING, 0,
+            "damper cs", "damper", "cs", "N*s/m",
+            "the damper's rate at the wheel", "")
+FR_QUANTITY(damper_series, _n_s_per_m, FR_QK_DAMPING, 0,
+            "dampers in series", "dampers in series", "", "N*s/m",
+            "cs ct/(cs + ct): damper and tire damper in series (sprung)", "")
+FR_QUANTITY(damper_parallel, _n_s_per_m, FR_QK_DAMPING, 0,
+            "dampers in parallel", "dampers in parallel", "", "N*s/m",
+            "cs + ct: damper and tire damper in parallel (unsprung)", "")
+FR_QUANTITY(body_period_damped_2dof, _s, FR_QK_TIME, 0,
+            "body period of the damped 2-DOF mode 1/fd", "body period damped 2dof", "", "s",
+            "1/fd, fd = Im(lambda)/2pi of the damped body mode", "")
+FR_QUANTITY(shock_peak_time, _s, FR_QK_TIME, 0,
+            "time of the 2-DOF peak", "shock peak time", "", "s",
+            "time of the largest body acceleration after the step", "")
+FR_QUANTITY(mode_freq_damped, _hz, FR_QK_FREQUENCY, 0,
+            "damped frequency Im(\xce\xbb)/2\xcf\x80", "damped frequency", "fd", "Hz",
+            "Im(lambda)/2pi of a mode's eigenvalue", "")
+FR_QUANTITY(mode_freq_undamped, _hz, FR_QK_FREQUENCY, 0,
+            "undamped frequency |\xce\xbb|/2\xcf\x80", "undamped frequency", "fn", "Hz",
+            "|lambda|/2pi of a mode's eigenvalue (the undamped natural frequency)", "")
+FR_QUANTITY(modal_damping_ratio, , FR_QK_NUMBER, 0,
+            "modal damping ratio \xce\xb6", "modal damping ratio", "\xce\xb6", "1",
+            "-Re(lambda)/|lambda| of a mode's eigenvalue", "")
+FR_QUANTITY(eigen_real_part, _per_s, FR_QK_PER_S, 0,
+            "real part Re(\xce\xbb)", "real part", "Re(\xce\xbb)", "1/s",
+            "the decay rate of a mode (negative: it decays)", "")
+FR_QUANTITY(modal_energy_share, , FR_QK_NUMBER, 0,
+            "share of a mode's energy", "energy share", "", "1",
+            "the share of a mode's kinetic energy in one coordinate", "")
+FR_QUANTITY(design_weight_for_freq, _n, FR_QK_WEIGHT, 0,
+            "sprung weight for the design frequency", "design weight for freq", "Ws", "N",
+            "g ks/(2 pi f)^2 at design_freq", "")
+FR_QUANTITY(design_weight_for_deflection, _n, FR_QK_WEIGHT, 0,
+            "sprung weight for the design static deflection", "design weight for deflection",
+            "Ws", "N", "ks d at design_static_deflection", "")
+FR_QUANTITY(unsprung_change, _pct, FR_QK_PERCENT, 0,
+            "change of unsprung weight", "Wus change", "", "%",
+            "change of unsprung weight in per cent", "")
+FR_QUANTITY(contact_period, _s, FR_QK_TIME, 0,
+            "body period T = 1/fn", "body period", "T", "s",
+            "1/fn, fn = sqrt(k g/Ws)/2pi", "")
+FR_QUANTITY(node_product, _m2, FR_QK_AREA, 0,
+            "product of the nodes X1 X2 = -K\xc2\xb2", "node product", "X1 X2", "m^2",
+            "X1 X2, which is -K^2 for the two modes of the pitch plane", "")
+FR_QUANTITY(olley_criterion_value, , FR_QK_NUMBER, 0,
+            "the vehicle's value of an Olley criterion", "criterion value", "", "1",
+            "the ratio an Olley criterion tests", "")
+FR_QUANTITY(olley_criterion_limit, , FR_QK_NUMBER, 0,
+            "the limit of an Olley criterion", "criterion limit", "", "1",
+            "the ratio an Olley criterion allows", "")
+FR_QUANTITY(step_sprung_max, _m, FR_QK_LENGTH, 0,
+            "peak body displacement (c.g.)", "body displacement max", "zs", "m",
+            "the largest body displacement after the step", "")
+FR_QUANTITY(step_unsprung_max, _m, FR_QK_LENGTH, 0,
+            "peak wheel displacement", "wheel displacement max", "zus", "m",
+            "the largest wheel displacement after the step", "")
+FR_QUANTITY(step_accel_max, _m_per_s2, FR_QK_ACCELERATION, 0,
+            "body acceleration max", "body acceleration max", "", "m/s^2",
+            "the largest body acceleration after the step", "")
+FR_QUANTITY(step_accel_min, _m_per_s2, FR_QK_ACCELERATION, 0,
+            "body acceleration min", "body acceleration min", "", "m/s^2",
+            "the most negative body acceleration after the step", "")
+FR_QUANTITY(step_travel_max, _m, FR_QK_LENGTH, 0,
+            "suspension travel max", "suspension travel max", "", "m",
+            "the largest suspension compression after the step", "")
+FR_QUANTITY(step_travel_min, _m, FR_QK_LENGTH, 0,
+            "suspension travel min", "suspension travel min", "", "m",
+            "the largest suspension extension after the step (negative)", "")
+FR_QUANTITY(step_wheel_deflection_max, _m, FR_QK_LENGTH, 0,
+            "wheel deflection max", "wheel deflection max", "", "m",
+            "the largest tire deflection after the step", "")
+FR_QUANTITY(step_wheel_deflection_min, _m, FR_QK_LENGTH, 0,
+            "wheel deflection min", "wheel deflection min", "", "m",
+            "the smallest tire deflection after the step", "")
+FR_QUANTITY(step_tire_load_max, _n, FR_QK_FORCE, 0,
+            "dynamic tire load max", "dynamic tire load max", "", "N",
+            "the largest dynamic tire load after the step", "")
+FR_QUANTITY(step_tire_load_min, _n, FR_QK_FORCE, 0,
+            "dynamic tire load min", "dynamic tire load min", "", "N",
+            "the most negative dynamic tire load after the step", "")
+FR_QUANTITY(step_tire_force_min, _n, FR_QK_FORCE, 0,
+            "lowest tire force", "lowest tire force", "", "N",
+            "static + dynamic tire force at its lowest; < 0: lift-off", "")
+FR_QUANTITY(rms_window_end, _s, FR_QK_TIME, 0,
+            "RMS window end", "RMS window end", "", "s",
+            "the end of the window the RMS body acceleration is taken over (from 0 s)", "")
+FR_QUANTITY(node, _m, FR_QK_LENGTH, FR_QF_BODY_SCALE,
+            "node of a principal mode (+ ahead of the c.g.)", "node", "X", "m",
+            "where a principal mode of the pitch plane does not move", "")
+FR_QUANTITY(step_lift_off, _s, FR_QK_TIME, 0,
+            "wheel lift-off", "wheel lift-off", "", "s",
+            "the first time the tire force falls below 0 after the step (none: it stays on the road)", "")

@@ -22,6 +22,8 @@ static const char *kind_word(fr_quantity_kind kind)
         [FR_QK_AREA] = "area",             [FR_QK_PER_S2] = "per_s2",
         [FR_QK_ANGLE_DEG] = "angle_deg",   [FR_QK_ELEVATION_PSD] = "elevation_psd",
         [FR_QK_SLOPE_PSD] = "slope_psd",   [FR_QK_ACCEL_PSD] = "accel_psd",
+        [FR_QK_PER_S] = "per_s",           [FR_QK_CPM] = "frequency_cpm",
+        [FR_QK_PERCENT] = "percent",
     };
     return (unsigned)kind < FR_QK_COUNT_ && words[kind] ? words[kind] : "?";
 }

@@ -58,6 +58,9 @@ fp_len fp_len_of(const fr_vehicle *v);
 void fp_mode_shape(double z_m, double theta_rad, double lf_disp, double si_per_disp,
                    const double *x_disp, size_t n, double *shape_out);
 
+/* Decimals of a response metric in the step tables, by what it is: forces to the newton, times
+ * to 0.1 s, angles to 1e-5 rad, accelerations to 1e-3 m/s^2, lengths to 0.1 mm. */
+int fp_metric_decimals(const fr_quantity *q);
 /* fig_pitch_tables.c */
 fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_out,
                                 fr_dataset *data, fr_error *err);

@@ -5,9 +5,14 @@
 
 #include "fig_pitch.h"
 
+/* title: what the matrix is; si: the SI units of its entries, which the exported title
+ * states after it; matrix: its kind, which with the coordinates' kinds decides each entry's
+ * unit in a document. */
 static void matrix_table(fr_dataset *data, const fr_mdof_system *s, const char *name,
-                         const char *title, const double (*a)[FR_MDOF_MAX_DOF])
+                         const char *title, const char *si, fr_table_matrix matrix,
+                         const double (*a)[FR_MDOF_MAX_DOF])
 {
+    bool rotation[FR_MDOF_MAX_DOF];
     const char *hdr[1 + FR_MDOF_MAX_DOF];
     const char *un[1 + FR_MDOF_MAX_DOF];
     hdr[0] = "row";
@@ -15,9 +20,12 @@ static void matrix_table(fr_dataset *data, const fr_mdof_system *s, const char *
     for (int j = 0; j < s->n; j++) {
         hdr[1 + j] = s->dof_name[j];
         un[1 + j] = ""; /* mixed per entry: the title and the note name them */
+        rotation[j] = fr_dof_is_rotation(s->kind[j]);
     }
     size_t t = 0;
     fr_dataset_add_table(data, name, title, (size_t)(1 + s->n), hdr, un, &t);
+    fr_dataset_table_set_si_units(data, t, si);
+    fr_dataset_table_set_matrix(data, t, matrix, rotation);
     for (int i = 0; i < s->n; i++) {
         fr_dataset_table_text(data, t, s->dof_name[i]);
         for (int j = 0; j < s->n; j++)
@@ -27,15 +35,14 @@ static void matrix_table(fr_dataset *data, const fr_mdof_system *s, const char *
 
 void fp_add_system_matrices(const fr_mdof_system *s, fr_dataset *data)
 {
-    matrix_table(data, s, "mass_matrix",
-                 "Mass matrix M of M q'' + C q' + K q = road input, SI: kg, kg\xc2\xb7m\xc2\xb2",
-                 s->M);
-    matrix_table(data, s, "stiffness_matrix",
-                 "Stiffness matrix K, SI: N/m, N/rad, N\xc2\xb7m/rad", s->K);
-    matrix_table(data, s, "damping_matrix",
-                 "Damping matrix C, SI: N\xc2\xb7s/m, N\xc2\xb7s/rad, N\xc2\xb7m\xc2\xb7s/rad",
+    matrix_table(data, s, "mass_matrix", "Mass matrix M of M q'' + C q' + K q = road input",
+                 "kg, kg\xc2\xb7m\xc2\xb2", FR_TABLE_MASS_MATRIX, s->M);
+    matrix_table(data, s, "stiffness_matrix", "Stiffness matrix K",
+                 "N/m, N/rad, N\xc2\xb7m/rad", FR_TABLE_STIFFNESS_MATRIX, s->K);
+    matrix_table(data, s, "damping_matrix", "Damping matrix C",
+                 "N\xc2\xb7s/m, N\xc2\xb7s/rad, N\xc2\xb7m\xc2\xb7s/rad", FR_TABLE_DAMPING_MATRIX,
                  s->C);
-    fr_dataset_add_note(data, "matrix_units",
+    fr_dataset_add_note_as(data, FR_NOTE_EXPORT, "matrix_units",
                         "SI; q = bounce (m), pitch (rad, nose up), roll (rad, left up), wheels "
                         "(m): M in kg, kg*m^2; K in N/m, N/rad, N*m/rad; C in N*s/m, N*s/rad, "
                         "N*m*s/rad");

@@ -179,8 +179,12 @@ fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
         un_u[2 + j] = "1";
     }
     size_t t = 0;
+    const fr_quantity *q_u[2 + FR_MDOF_MAX_DOF] = {NULL, &FR_Q_mode_freq_undamped_hz};
+    for (int j = 0; j < n; j++)
+        q_u[2 + j] = &FR_Q_modal_energy_share;
     fr_dataset_add_table(data, "modes_undamped", "Undamped modes (K v = w^2 M v)", (size_t)(2 + n),
                          hdr_u, un_u, &t);
+    fr_dataset_table_set_quantities(data, t, q_u);
     for (int k = 0; k < n; k++) {
         fr_dataset_table_text(data, t, m[k].label);
         fr_dataset_table_number(data, t, m[k].freq_hz, 3);
@@ -190,8 +194,13 @@ fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
     static const char *const hdr_d[5] = { "mode", "Im(lambda)/2pi", "|lambda|/2pi", "damping ratio",
                                           "Re(lambda)" };
     static const char *const un_d[5] = { "", "Hz", "Hz", "1", "1/s" };
+    static const fr_quantity *const q_d[5] = {NULL, &FR_Q_mode_freq_damped_hz,
+                                              &FR_Q_mode_freq_undamped_hz,
+                                              &FR_Q_modal_damping_ratio,
+                                              &FR_Q_eigen_real_part_per_s};
     fr_dataset_add_table(data, "modes_damped", "Damped modes (state-space eigenvalues)", 5, hdr_d,
                          un_d, &t);
+    fr_dataset_table_set_quantities(data, t, q_d);
     for (int k = 0; k < nd; k++) {
         fr_dataset_table_text(data, t, d[k].label);
         fr_dataset_table_number(data, t, d[k].freq_im_hz, 3);

@@ -53,12 +53,31 @@ static void times_row(fr_dataset *d, size_t t, const char *name, double q, doubl
     number_or_blank(d, t, hr, 4);
 }
 
-static void timing_row(fr_dataset *d, size_t t, const char *name, const char *unit, double dv,
-                       double dt, double sv, double st)
+int fp_metric_decimals(const fr_quantity *q)
 {
-    const int dec = unit[0] == 'N' ? 0 : unit[0] == 'r' ? 5 : unit[1] == '/' ? 3 : 4;
+    switch (q->kind) {
+    case FR_QK_FORCE:
+    case FR_QK_WEIGHT:
+        return 0;
+    case FR_QK_TIME:
+        return 1;
+    case FR_QK_ANGLE:
+        return 5;
+    case FR_QK_ACCELERATION:
+        return 3;
+    default:
+        return 4;
+    }
+}
+
+/* One row of the wheel-timing table: q says what it is, its SI unit the unit cell. */
+static void timing_row(fr_dataset *d, size_t t, const char *name, const fr_quantity *q,
+                       double dv, double dt, double sv, double st)
+{
+    const int dec = fp_metric_decimals(q);
+    fr_dataset_table_row_quantity(d, t, q);
     fr_dataset_table_text(d, t, name);
-    fr_dataset_table_text(d, t, unit);
+    fr_dataset_table_text(d, t, q->si_unit);
     fr_dataset_table_number(d, t, dv, dec);
     number_or_blank(d, t, dt, 4);
     fr_dataset_table_number(d, t, sv, dec);
@@ -123,21 +142,24 @@ void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_res
     fr_dataset_add_table(data, "half_car_wheel_timing",
                          "Half car: rear wheel delayed by l/V beside both wheels at once", 6,
                          hdr2, un2, &t);
-    timing_row(data, t, "peak body displacement (c.g.)", "m", a->sprung_max_m, pd.sprung_max_s,
+    static const fr_quantity *const cols2[6] = {NULL, NULL, NULL, &FR_Q_time_s, NULL, &FR_Q_time_s};
+    fr_dataset_table_set_quantities(data, t, cols2);
+    fr_dataset_table_set_role(data, t, 1, FR_COLUMN_ROW_UNIT);
+    timing_row(data, t, "peak body displacement (c.g.)", &FR_Q_half_sprung_max_m, a->sprung_max_m, pd.sprung_max_s,
                b->sprung_max_m, ps.sprung_max_s);
-    timing_row(data, t, "pitch max", "rad", a->pitch_max_rad, pd.pitch_max_s, b->pitch_max_rad,
+    timing_row(data, t, "pitch max", &FR_Q_half_pitch_max_rad, a->pitch_max_rad, pd.pitch_max_s, b->pitch_max_rad,
                ps.pitch_max_s);
-    timing_row(data, t, "pitch min", "rad", a->pitch_min_rad, pd.pitch_min_s, b->pitch_min_rad,
+    timing_row(data, t, "pitch min", &FR_Q_half_pitch_min_rad, a->pitch_min_rad, pd.pitch_min_s, b->pitch_min_rad,
                ps.pitch_min_s);
-    timing_row(data, t, "body acceleration max", "m/s^2", a->accel_max_m_s2, pd.accel_max_s,
+    timing_row(data, t, "body acceleration max", &FR_Q_half_accel_max_m_per_s2, a->accel_max_m_s2, pd.accel_max_s,
                b->accel_max_m_s2, ps.accel_max_s);
-    timing_row(data, t, "body acceleration min", "m/s^2", a->accel_min_m_s2, pd.accel_min_s,
+    timing_row(data, t, "body acceleration min", &FR_Q_half_accel_min_m_per_s2, a->accel_min_m_s2, pd.accel_min_s,
                b->accel_min_m_s2, ps.accel_min_s);
-    timing_row(data, t, "front tire load max", "N", a->tire_load_max_n[0], pd.tire_load_max_s[0],
+    timing_row(data, t, "front tire load max", &FR_Q_half_front_tire_load_max_n, a->tire_load_max_n[0], pd.tire_load_max_s[0],
                b->tire_load_max_n[0], ps.tire_load_max_s[0]);
-    timing_row(data, t, "rear tire load max", "N", a->tire_load_max_n[1], pd.tire_load_max_s[1],
+    timing_row(data, t, "rear tire load max", &FR_Q_half_rear_tire_load_max_n, a->tire_load_max_n[1], pd.tire_load_max_s[1],
                b->tire_load_max_n[1], ps.tire_load_max_s[1]);
-    timing_row(data, t, "RMS body acceleration", "m/s^2", a->rms_accel_m_s2, NAN,
+    timing_row(data, t, "RMS body acceleration", &FR_Q_half_rms_accel_m_per_s2, a->rms_accel_m_s2, NAN,
                b->rms_accel_m_s2, NAN);
     fr_dataset_add_scalar(data, &FR_Q_half_simultaneous_sprung_max_m, b->sprung_max_m, "both wheels at once");
     fr_dataset_add_scalar(data, &FR_Q_half_simultaneous_pitch_max_rad, b->pitch_max_rad, "both wheels at once");

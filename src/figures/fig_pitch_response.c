@@ -405,11 +405,13 @@ fr_status fp_build_step_metrics(const fr_figure_request *req, fr_chart **chart_o
     static const char *const un[5] = { "", "", "", "", "" };
     size_t t = 0;
     fr_dataset_add_table(data, "step_metrics", "Step response metrics", 5, hdr, un, &t);
-#define ROW(name, unit, qv, hf, hr)                                                            \
+    fr_dataset_table_set_role(data, t, 1, FR_COLUMN_ROW_UNIT);
+#define ROW(name, q, qv, hf, hr)                                                               \
     do {                                                                                       \
-        int dec_ = unit[0] == 'N' ? 0 : unit[0] == 's' ? 1 : unit[1] == '/' ? 3 : 4;             \
+        const int dec_ = fp_metric_decimals(q);                                                \
+        fr_dataset_table_row_quantity(data, t, q);                                             \
         fr_dataset_table_text(data, t, name);                                                  \
-        fr_dataset_table_text(data, t, unit);                                                  \
+        fr_dataset_table_text(data, t, (q)->si_unit);                                          \
         fr_dataset_table_number(data, t, qv, dec_);                                            \
         if (has_half) {                                                                        \
             fr_dataset_table_number(data, t, hf, dec_);                                        \
@@ -423,24 +425,25 @@ fr_status fp_build_step_metrics(const fr_figure_request *req, fr_chart **chart_o
         }                                                                                      \
     } while (0)
     const fr_response_metrics *a = &rq.metrics, *b = &rh.metrics;
-    ROW("peak body displacement (c.g.)", "m", a->sprung_max_m, b->sprung_max_m, NAN);
-    ROW("peak wheel displacement", "m", a->unsprung_max_m[0], b->unsprung_max_m[0], b->unsprung_max_m[1]);
-    ROW("body acceleration max", "m/s^2", a->accel_max_m_s2, b->accel_max_m_s2, NAN);
-    ROW("body acceleration min", "m/s^2", a->accel_min_m_s2, b->accel_min_m_s2, NAN);
-    ROW("suspension travel max", "m", a->travel_max_m[0], b->travel_max_m[0], b->travel_max_m[1]);
-    ROW("suspension travel min", "m", a->travel_min_m[0], b->travel_min_m[0], b->travel_min_m[1]);
-    ROW("wheel deflection max", "m", a->wheel_defl_max_m[0], b->wheel_defl_max_m[0], b->wheel_defl_max_m[1]);
-    ROW("wheel deflection min", "m", a->wheel_defl_min_m[0], b->wheel_defl_min_m[0], b->wheel_defl_min_m[1]);
-    ROW("dynamic tire load max", "N", a->tire_load_max_n[0], b->tire_load_max_n[0], b->tire_load_max_n[1]);
-    ROW("dynamic tire load min", "N", a->tire_load_min_n[0], b->tire_load_min_n[0], b->tire_load_min_n[1]);
-    ROW("lowest tire force (static + dynamic; < 0: lift-off)", "N", a->tire_force_min_n[0],
+    ROW("peak body displacement (c.g.)", &FR_Q_step_sprung_max_m, a->sprung_max_m, b->sprung_max_m, NAN);
+    ROW("peak wheel displacement", &FR_Q_step_unsprung_max_m, a->unsprung_max_m[0], b->unsprung_max_m[0], b->unsprung_max_m[1]);
+    ROW("body acceleration max", &FR_Q_step_accel_max_m_per_s2, a->accel_max_m_s2, b->accel_max_m_s2, NAN);
+    ROW("body acceleration min", &FR_Q_step_accel_min_m_per_s2, a->accel_min_m_s2, b->accel_min_m_s2, NAN);
+    ROW("suspension travel max", &FR_Q_step_travel_max_m, a->travel_max_m[0], b->travel_max_m[0], b->travel_max_m[1]);
+    ROW("suspension travel min", &FR_Q_step_travel_min_m, a->travel_min_m[0], b->travel_min_m[0], b->travel_min_m[1]);
+    ROW("wheel deflection max", &FR_Q_step_wheel_deflection_max_m, a->wheel_defl_max_m[0], b->wheel_defl_max_m[0], b->wheel_defl_max_m[1]);
+    ROW("wheel deflection min", &FR_Q_step_wheel_deflection_min_m, a->wheel_defl_min_m[0], b->wheel_defl_min_m[0], b->wheel_defl_min_m[1]);
+    ROW("dynamic tire load max", &FR_Q_step_tire_load_max_n, a->tire_load_max_n[0], b->tire_load_max_n[0], b->tire_load_max_n[1]);
+    ROW("dynamic tire load min", &FR_Q_step_tire_load_min_n, a->tire_load_min_n[0], b->tire_load_min_n[0], b->tire_load_min_n[1]);
+    ROW("lowest tire force (static + dynamic; < 0: lift-off)", &FR_Q_step_tire_force_min_n, a->tire_force_min_n[0],
         b->tire_force_min_n[0], b->tire_force_min_n[1]);
-    ROW("RMS body acceleration", "m/s^2", a->rms_accel_m_s2, b->rms_accel_m_s2, NAN);
-    ROW("RMS window end (from 0 s)", "s", a->rms_end_s, b->rms_end_s, NAN);
+    ROW("RMS body acceleration", &FR_Q_rms_accel_m_per_s2, a->rms_accel_m_s2, b->rms_accel_m_s2, NAN);
+    ROW("RMS window end (from 0 s)", &FR_Q_rms_window_end_s, a->rms_end_s, b->rms_end_s, NAN);
 #undef ROW
     /* the first lift-off, to the sample (blank: the tire stays on the road) */
+    fr_dataset_table_row_quantity(data, t, &FR_Q_step_lift_off_s);
     fr_dataset_table_text(data, t, "wheel lift-off (tire force < 0) at");
-    fr_dataset_table_text(data, t, "s");
+    fr_dataset_table_text(data, t, FR_Q_step_lift_off_s.si_unit);
     const double lo[3] = { a->lift_off_s[0], has_half ? b->lift_off_s[0] : NAN,
                            has_half ? b->lift_off_s[1] : NAN };
     for (int k = 0; k < 3; k++) {

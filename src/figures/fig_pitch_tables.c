@@ -8,12 +8,15 @@
 #include "fig_pitch.h"
 
 /* One row of the bounce-pitch table: quantity, SI value and unit, shown value, course value. */
-static void row(fr_dataset *d, size_t t, const char *quantity, double si, const char *unit,
+/* One row: q says what it is (NULL: a row of text, no unit), its SI unit the unit cell. */
+static void row(fr_dataset *d, size_t t, const char *quantity, double si, const fr_quantity *q,
                 const char *shown, const char *course)
 {
+    if (q)
+        fr_dataset_table_row_quantity(d, t, q);
     fr_dataset_table_text(d, t, quantity);
     fr_dataset_table_number_sig(d, t, si, 6);
-    fr_dataset_table_text(d, t, unit);
+    fr_dataset_table_text(d, t, q ? q->si_unit : "");
     fr_dataset_table_text(d, t, shown);
     fr_dataset_table_text(d, t, course ? course : "");
 }
@@ -98,7 +101,7 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
     /* Where the slide-99 approximation puts this vehicle's bounce node, and which centre of
      * percussion the exact node is (J behind the c.g., H ahead: it depends on the car). */
     if (!isfinite(bm->node_m) || !isfinite(bm->node_approx_m)) {
-        fr_dataset_add_note(data, "erratum_slide_99",
+        fr_dataset_add_note_as(data, FR_NOTE_ERRATUM, "erratum_slide_99",
                             "the approximate frequency of slide 99 gives no finite bounce node "
                             "for this vehicle (uncoupled or dynamic index 1): nothing to compare");
     } else {
@@ -109,9 +112,9 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
                  "the approximate frequency of slide 99 puts the bounce node at %s %s; the exact "
                  "node is at %s %s (+ ahead of the c.g.), the same point as %s", ap, L.name, ex,
                  L.name, bm->node_m < 0 ? "J (behind the c.g.)" : "H (ahead of the c.g.)");
-        fr_dataset_add_note(data, "erratum_slide_99", note);
+        fr_dataset_add_note_as(data, FR_NOTE_ERRATUM, "erratum_slide_99", note);
     }
-    fr_dataset_add_note(data, "erratum_slide_101",
+    fr_dataset_add_note_as(data, FR_NOTE_ERRATUM, "erratum_slide_101",
                         "the factor 2 on kf and kr double-counts axle rates; frequencies about H "
                         "and J equal the principal frequencies");
 
@@ -124,6 +127,9 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
                                  .after = ")"},
                      &(fr_title_options){.course_ref = !req->review}, title, sizeof title);
     fr_dataset_add_table(data, "bounce_pitch", title, 5, hdr, units, &t);
+    fr_dataset_table_set_role(data, t, 2, FR_COLUMN_ROW_UNIT);
+    fr_dataset_table_set_role(data, t, 3, FR_COLUMN_SHOWN);
+    fr_dataset_table_set_role(data, t, 4, FR_COLUMN_COURSE);
     char b1[64], b2[160], n1[32], sq[16], acc[24];
     snprintf(sq, sizeof sq, "%s\xc2\xb2", L.name);        /* ft^2 | m^2 */
     snprintf(acc, sizeof acc, "%s/s\xc2\xb2", L.name);    /* ft/s^2 | m/s^2 */
@@ -131,17 +137,17 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
     (snprintf(b1, sizeof b1, "%s%s%s", fr_fmt_fixed(val, dec, n1, sizeof n1), (unitname)[0] ? " " : "", \
               unitname),                                                                       \
      b1)
-    row(data, t, "a", r.a_per_s2, "1/s^2", SHOW(r.a_per_s2, 2, "1/s\xc2\xb2"), NULL);
-    row(data, t, "b (coupling coefficient)", r.coupling_b_m_per_s2, "m/s^2",
+    row(data, t, "a", r.a_per_s2, &FR_Q_a_per_s2, SHOW(r.a_per_s2, 2, "1/s\xc2\xb2"), NULL);
+    row(data, t, "b (coupling coefficient)", r.coupling_b_m_per_s2, &FR_Q_coupling_coefficient_m_per_s2,
         SHOW(r.coupling_b_m_per_s2 / lf, 3, acc), NULL);
-    row(data, t, "c", r.c_per_s2, "1/s^2", SHOW(r.c_per_s2, 2, "1/s\xc2\xb2"), NULL);
-    row(data, t, "K\xc2\xb2", r.radius_gyration_sq_m2, "m^2",
+    row(data, t, "c", r.c_per_s2, &FR_Q_c_per_s2, SHOW(r.c_per_s2, 2, "1/s\xc2\xb2"), NULL);
+    row(data, t, "K\xc2\xb2", r.radius_gyration_sq_m2, &FR_Q_radius_gyration_sq_m2,
         SHOW(r.radius_gyration_sq_m2 / l2, 4, sq), NULL);
-    row(data, t, "dynamic index K\xc2\xb2/(lf lr)", r.dynamic_index, "1",
+    row(data, t, "dynamic index K\xc2\xb2/(lf lr)", r.dynamic_index, &FR_Q_dynamic_index,
         SHOW(r.dynamic_index, 3, ""), NULL);
-    row(data, t, "uncoupled bounce sqrt(a)/2\xcf\x80", r.bounce_uncoupled_hz, "Hz",
+    row(data, t, "uncoupled bounce sqrt(a)/2\xcf\x80", r.bounce_uncoupled_hz, &FR_Q_bounce_uncoupled_hz,
         SHOW(r.bounce_uncoupled_hz, 3, "Hz"), NULL);
-    row(data, t, "uncoupled pitch sqrt(c)/2\xcf\x80", r.pitch_uncoupled_hz, "Hz",
+    row(data, t, "uncoupled pitch sqrt(c)/2\xcf\x80", r.pitch_uncoupled_hz, &FR_Q_pitch_uncoupled_hz,
         SHOW(r.pitch_uncoupled_hz, 3, "Hz"), NULL);
     for (int m = 0; m < 2; m++) {
         const fr_pitch_mode *md = &r.modes[m];
@@ -152,7 +158,7 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
                      fr_fmt_fixed(md->freq_approx_hz, 3, n1, sizeof n1));
         else
             snprintf(b2, sizeof b2, "approximate formula not defined: %s", r.approx_undefined);
-        row(data, t, q, md->freq_hz, "Hz", SHOW(md->freq_hz, 3, "Hz"), b2);
+        row(data, t, q, md->freq_hz, m ? &FR_Q_f2_hz : &FR_Q_f1_hz, SHOW(md->freq_hz, 3, "Hz"), b2);
         snprintf(q, sizeof q, "node X%d (+ ahead of c.g.)", m + 1);
         if (isfinite(md->node_approx_m))
             snprintf(b2, sizeof b2, "%s %s (from the approximate f%d)",
@@ -163,40 +169,40 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
             snprintf(b2, sizeof b2, "not defined (no approximate f%d)", m + 1);
         const char *shown = isfinite(md->node_m) ? SHOW(md->node_m / lf, 2, L.name)
                                                  : "at infinity (pure bounce: uncoupled)";
-        row(data, t, q, md->node_m, "m", shown, b2);
+        row(data, t, q, md->node_m, &FR_Q_node_m, shown, b2);
     }
     if (r.uncoupled)
-        row(data, t, "X1 X2 = -K\xc2\xb2", NAN, "m^2",
+        row(data, t, "X1 X2 = -K\xc2\xb2", NAN, &FR_Q_node_product_m2,
             "a limit only: X2 is at infinity, X1 at the c.g. (uncoupled)", NULL);
     else
-        row(data, t, "X1 X2 = -K\xc2\xb2", r.modes[0].node_m * r.modes[1].node_m, "m^2",
+        row(data, t, "X1 X2 = -K\xc2\xb2", r.modes[0].node_m * r.modes[1].node_m, &FR_Q_node_product_m2,
             SHOW(r.modes[0].node_m * r.modes[1].node_m / l2, 4, sq), NULL);
     if (r.modes_degenerate)
-        row(data, t, "modes", NAN, "",
+        row(data, t, "modes", NAN, NULL,
             "degenerate: one repeated frequency; every combination of bounce and pitch is a mode "
             "(any point is a node)", NULL);
-    row(data, t, "beat |f1 - f2|", r.beat_hz, "Hz", SHOW(r.beat_hz, 3, "Hz"), NULL);
-    row(data, t, "spring centre \xce\xb1 (behind front axle)", r.spring_centre_alpha_m, "m",
+    row(data, t, "beat |f1 - f2|", r.beat_hz, &FR_Q_beat_hz, SHOW(r.beat_hz, 3, "Hz"), NULL);
+    row(data, t, "spring centre \xce\xb1 (behind front axle)", r.spring_centre_alpha_m, &FR_Q_spring_centre_from_front_m,
         SHOW(r.spring_centre_alpha_m / lf, 2, L.name), NULL);
-    row(data, t, "spring centre \xce\xb2 (ahead of rear axle)", r.spring_centre_beta_m, "m",
+    row(data, t, "spring centre \xce\xb2 (ahead of rear axle)", r.spring_centre_beta_m, &FR_Q_spring_centre_from_rear_m,
         SHOW(r.spring_centre_beta_m / lf, 2, L.name), NULL);
-    row(data, t, "e = \xce\xb1 - lf", r.spring_centre_behind_cg_m, "m",
+    row(data, t, "e = \xce\xb1 - lf", r.spring_centre_behind_cg_m, &FR_Q_spring_centre_behind_cg_m,
         SHOW(r.spring_centre_behind_cg_m / lf, 2, L.name), NULL);
-    row(data, t, "H: r (ahead of c.g.)", r.percussion_h_m, "m",
+    row(data, t, "H: r (ahead of c.g.)", r.percussion_h_m, &FR_Q_percussion_h_m,
         SHOW(r.percussion_h_m / lf, 4, L.name),
         pm->node_m >= 0 ? "= the pitch node" : "= the bounce node");
-    row(data, t, "J: s = K\xc2\xb2/r (behind c.g.)", r.percussion_j_m, "m",
+    row(data, t, "J: s = K\xc2\xb2/r (behind c.g.)", r.percussion_j_m, &FR_Q_percussion_j_m,
         isfinite(r.percussion_j_m) ? SHOW(r.percussion_j_m / lf, 2, L.name)
                                    : "at infinity (e = 0: H is the c.g.)",
         pm->node_m >= 0 ? "= the bounce node" : "= the pitch node");
     snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
              fr_fmt_fixed(r.course_freq_about_h_hz, 2, n1, sizeof n1));
-    row(data, t, "frequency about H", r.freq_about_h_hz, "Hz", SHOW(r.freq_about_h_hz, 3, "Hz"), b2);
+    row(data, t, "frequency about H", r.freq_about_h_hz, &FR_Q_freq_about_h_hz, SHOW(r.freq_about_h_hz, 3, "Hz"), b2);
     snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
              fr_fmt_fixed(r.course_freq_about_j_hz, 2, n1, sizeof n1));
-    row(data, t, "frequency about J", r.freq_about_j_hz, "Hz", SHOW(r.freq_about_j_hz, 3, "Hz"), b2);
-    row(data, t, "front end (kf on Ms lr/l)", r.front_end_hz, "Hz", SHOW(r.front_end_hz, 3, "Hz"), NULL);
-    row(data, t, "rear end (kr on Ms lf/l)", r.rear_end_hz, "Hz", SHOW(r.rear_end_hz, 3, "Hz"), NULL);
+    row(data, t, "frequency about J", r.freq_about_j_hz, &FR_Q_freq_about_j_hz, SHOW(r.freq_about_j_hz, 3, "Hz"), b2);
+    row(data, t, "front end (kf on Ms lr/l)", r.front_end_hz, &FR_Q_front_end_hz, SHOW(r.front_end_hz, 3, "Hz"), NULL);
+    row(data, t, "rear end (kr on Ms lf/l)", r.rear_end_hz, &FR_Q_rear_end_hz, SHOW(r.rear_end_hz, 3, "Hz"), NULL);
 #undef SHOW
     return fr_fig_finish_table(data, err);
 }
@@ -218,6 +224,9 @@ fr_status fp_build_olley_criteria(const fr_figure_request *req, fr_chart **chart
     size_t t = 0;
     fr_dataset_add_table(data, "olley_criteria", "Olley's criteria for a good ride", 5, hdr, units,
                          &t);
+    static const fr_quantity *const cols[5] = {NULL, &FR_Q_olley_criterion_value,
+                                               &FR_Q_olley_criterion_limit, NULL, NULL};
+    fr_dataset_table_set_quantities(data, t, cols);
     static const char *const verdict_text[3] = { "fail", "pass", "not evaluated" };
     for (int i = 0; i < FR_OLLEY_CRITERIA; i++) {
         const fr_olley_criterion *c = &v.criteria[i];

@@ -241,7 +241,12 @@ fr_status fq_build_contact_table(const fr_figure_request *req, fr_chart **chart_
     snprintf(title, sizeof title,
              "Road contact parameters as unsprung weight varies, at %s %s",
              fr_fmt_sig(cn.v_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name);
-    if (fr_dataset_add_table(data, "contact_table", title, 9, headers, units, &t) != FR_OK)
+    static const fr_quantity *const cols[9] = {
+        &FR_Q_sprung_weight_n,     &FR_Q_unsprung_weight_n, &FR_Q_unsprung_change_pct,
+        &FR_Q_spring_rate_n_per_m, &FR_Q_static_deflection_m, &FR_Q_sprung_freq_hz,
+        &FR_Q_contact_period_s,    &FR_Q_l_min_m,            &FR_Q_d_max_m};
+    if (fr_dataset_add_table(data, "contact_table", title, 9, headers, units, &t) != FR_OK ||
+        fr_dataset_table_set_quantities(data, t, cols) != FR_OK)
         return fr_fig_finish_table(data, err);
     for (size_t i = 0; i < n; i++) {
         fr_contact_row r;

@@ -20,11 +20,15 @@ static void mode_row(fr_dataset *d, size_t t, const char *name,
     fr_dataset_table_number_sig(d, t, isnan(m->re_per_s) ? NAN : m->re_per_s, 4);
 }
 
-static void rule_row(fr_dataset *d, size_t t, const char *what, double value_si, const char *unit)
+/* One row of a table whose rows carry their unit: q says what the row is, and its SI unit is
+ * the unit cell. */
+static void rule_row(fr_dataset *d, size_t t, const char *what, double value_si,
+                     const fr_quantity *q)
 {
+    fr_dataset_table_row_quantity(d, t, q);
     fr_dataset_table_text(d, t, what);
     fr_dataset_table_number_sig(d, t, value_si, 6);
-    fr_dataset_table_text(d, t, unit);
+    fr_dataset_table_text(d, t, q->si_unit);
 }
 
 void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
@@ -44,6 +48,10 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
                          "dampers; damped Im(\xce\xbb)/2\xcf\x80, undamped |\xce\xbb|/2\xcf\x80, "
                          "real part Re(\xce\xbb)",
                          5, h1, u1, &t);
+    static const fr_quantity *const c1[5] = {NULL, &FR_Q_mode_freq_damped_hz,
+                                             &FR_Q_mode_freq_undamped_hz, &FR_Q_modal_damping_ratio,
+                                             &FR_Q_eigen_real_part_per_s};
+    fr_dataset_table_set_quantities(data, t, c1);
     mode_row(data, t, "body (sprung)", &dm[0]);
     mode_row(data, t, "wheel hop (unsprung)", &dm[1]);
 
@@ -66,19 +74,21 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
                                  .ref = "slide 10", .ref_form = FR_REF_COMMA, .after = ")"},
                      &(fr_title_options){.course_ref = !req->review}, rules, sizeof rules);
     fr_dataset_add_table(data, "design_rules", rules, 3, h2, u2, &t);
+    fr_dataset_table_set_role(data, t, 2, FR_COLUMN_ROW_UNIT);
     snprintf(what, sizeof what, "static deflection for %s Hz: g/(2\xcf\x80 f)\xc2\xb2", fb);
-    rule_row(data, t, what, defl_for_f, "m");
+    rule_row(data, t, what, defl_for_f, &FR_Q_design_deflection_for_freq_m);
     snprintf(what, sizeof what, "frequency for %s %s static deflection: sqrt(g/d)/2\xcf\x80", db,
              u.short_len.name);
-    rule_row(data, t, what, f_for_defl, "Hz");
+    rule_row(data, t, what, f_for_defl, &FR_Q_design_freq_for_deflection_hz);
     snprintf(what, sizeof what, "sprung mass for %s Hz: ks/(2\xcf\x80 f)\xc2\xb2", fb);
-    rule_row(data, t, what, ms_for_f, "kg");
+    rule_row(data, t, what, ms_for_f, &FR_Q_design_mass_for_freq_kg);
     snprintf(what, sizeof what, "sprung weight for %s Hz", fb);
-    rule_row(data, t, what, ms_for_f * FR_G_M_PER_S2, "N");
+    rule_row(data, t, what, ms_for_f * FR_G_M_PER_S2, &FR_Q_design_weight_for_freq_n);
     snprintf(what, sizeof what, "sprung mass for %s %s: ks d/g", db, u.short_len.name);
-    rule_row(data, t, what, ms_for_defl, "kg");
+    rule_row(data, t, what, ms_for_defl, &FR_Q_design_mass_for_deflection_kg);
     snprintf(what, sizeof what, "sprung weight for %s %s", db, u.short_len.name);
-    rule_row(data, t, what, ms_for_defl * FR_G_M_PER_S2, "N");
+    rule_row(data, t, what, ms_for_defl * FR_G_M_PER_S2,
+             &FR_Q_design_weight_for_deflection_n);
 
     double x_ride, x_hop;
     fr_quarter_x_factor_roots(q, &x_ride, &x_hop);
@@ -137,7 +147,11 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
                               "sprung RMS", "sprung/road RMS ratio"};
     const char *units[6] = {"m/s", "", "m/s^2", "1", "m/s^2", "1"};
     size_t t;
+    static const fr_quantity *const cols[6] = {
+        &FR_Q_speed_m_per_s,         NULL, &FR_Q_road_accel_rms_m_per_s2,
+        &FR_Q_road_accel_top_octave_share, &FR_Q_rms_accel_m_per_s2, &FR_Q_sprung_to_road_rms_ratio};
     fr_dataset_add_table(data, "road_input", title, 6, headers, units, &t);
+    fr_dataset_table_set_quantities(data, t, cols);
     double top_share_max = 0.0;
     for (int r = 0; r < 2; r++)
         for (size_t k = 0; k < nv; k++) {

@@ -2,6 +2,7 @@
 /* Wheel imbalance figure (slides 66-68) and the quarter-car frequencies table (slides 9-25). */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "fig_common.h"
 #include "fig_quarter.h"
@@ -116,12 +117,15 @@ static void freq_row(fr_dataset *d, size_t t, const char *mass, const char *meth
     fr_dataset_table_number(d, t, hz * 60.0, 1);
 }
 
+/* One row of a table whose rows carry their unit: q says what the row is, and its SI unit is
+ * the unit cell ("" for a pure number). */
 static void value_row(fr_dataset *d, size_t t, const char *what, double si, int sig,
-                      const char *unit)
+                      const fr_quantity *q)
 {
+    fr_dataset_table_row_quantity(d, t, q);
     fr_dataset_table_text(d, t, what);
     fr_dataset_table_number_sig(d, t, si, sig);
-    fr_dataset_table_text(d, t, unit);
+    fr_dataset_table_text(d, t, strcmp(q->si_unit, "1") == 0 ? "" : q->si_unit);
 }
 
 fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_out,
@@ -158,6 +162,8 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
     const char *u1[4] = {"", "", "Hz", "cpm"};
     fr_dataset_add_table(data, "frequencies", "Natural frequencies by successive approximation",
                          4, h1, u1, &t);
+    static const fr_quantity *const c1[4] = {NULL, NULL, &FR_Q_frequency_hz, &FR_Q_frequency_cpm};
+    fr_dataset_table_set_quantities(data, t, c1);
     char m[96], b[32];
     freq_row(data, t, "sprung", "simple: sqrt(ks/ms)", f.sprung_simple_hz);
     freq_row(data, t, "sprung", "intermediate: ks, kt in series", f.sprung_intermediate_hz);
@@ -197,29 +203,35 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
     const char *u2[3] = {"", "", ""};
     fr_dataset_add_table(data, "static_damping", "Rates, static deflection and damping", 3, h2,
                          u2, &t);
+    fr_dataset_table_set_role(data, t, 2, FR_COLUMN_ROW_UNIT);
     const double cc = fr_critical_damping(q.spring_rate_n_per_m, q.sprung_mass_kg);
-    value_row(data, t, "ride rate ks kt/(ks+kt)", f.ride_rate_n_per_m, 6, "N/m");
-    value_row(data, t, "static deflection ms g/ks", f.static_deflection_m, 6, "m");
+    value_row(data, t, "ride rate ks kt/(ks+kt)", f.ride_rate_n_per_m, 6, &FR_Q_ride_rate_n_per_m);
+    value_row(data, t, "static deflection ms g/ks", f.static_deflection_m, 6, &FR_Q_static_deflection_m);
     value_row(data, t, "static deflection with tire ms g/RR", f.static_deflection_total_m, 6,
-              "m");
-    value_row(data, t, "critical damping 2 sqrt(ks ms)", cc, 6, "N*s/m");
-    value_row(data, t, "damper cs", q.damping_n_s_per_m, 6, "N*s/m");
-    value_row(data, t, "damping ratio cs/cc", zeta, 6, "");
-    value_row(data, t, "body period 1/f1 (2-DOF eigenvalue)", 1.0 / f.sprung_eigen_hz, 6, "s");
-    value_row(data, t, "body period, damped 2-DOF mode 1/fd", 1.0 / dm[0].freq_damped_hz, 6, "s");
+              &FR_Q_static_deflection_total_m);
+    value_row(data, t, "critical damping 2 sqrt(ks ms)", cc, 6, &FR_Q_critical_damping_n_s_per_m);
+    value_row(data, t, "damper cs", q.damping_n_s_per_m, 6, &FR_Q_damper_n_s_per_m);
+    value_row(data, t, "damping ratio cs/cc", zeta, 6, &FR_Q_damping_ratio);
+    value_row(data, t, "body period 1/f1 (2-DOF eigenvalue)", 1.0 / f.sprung_eigen_hz, 6, &FR_Q_body_period_2dof_s);
+    value_row(data, t, "body period, damped 2-DOF mode 1/fd", 1.0 / dm[0].freq_damped_hz, 6,
+              &FR_Q_body_period_damped_2dof_s);
     /* 0 without a tire damper: the series combination passes nothing (cs ct/(cs+ct) -> 0) */
     value_row(data, t,
               q.tire_damping_n_s_per_m > 0.0 ? "dampers in series (sprung)"
                                               : "dampers in series (sprung): no tire damper",
-              fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m), 6, "N*s/m");
+              fr_damper_series(q.damping_n_s_per_m, q.tire_damping_n_s_per_m), 6,
+              &FR_Q_damper_series_n_s_per_m);
     value_row(data, t, "dampers in parallel (unsprung)",
-              fr_damper_parallel(q.damping_n_s_per_m, q.tire_damping_n_s_per_m), 6, "N*s/m");
+              fr_damper_parallel(q.damping_n_s_per_m, q.tire_damping_n_s_per_m), 6,
+              &FR_Q_damper_parallel_n_s_per_m);
 
     const char *h3[7] = {"guideline", "value", "lower limit", "upper limit", "unit", "verdict",
                          "rule"};
     const char *u3[7] = {"", "", "", "", "", "", ""};
     fr_dataset_add_table(data, "guidelines", "Design guidelines", 7, h3, u3, &t);
+    fr_dataset_table_set_role(data, t, 4, FR_COLUMN_ROW_UNIT);
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
+        fr_dataset_table_row_quantity(data, t, gl[i].quantity);
         fr_dataset_table_text(data, t, gl[i].name);
         fr_dataset_table_number_sig(data, t, gl[i].value, 6);
         fr_dataset_table_number_sig(data, t, gl[i].low, 6);
@@ -240,25 +252,28 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
     fr_title_compose(&(fr_title){.text = "Road shock for a step", .ref = "slides 23-25"},
                      &(fr_title_options){.course_ref = !req->review}, shock, sizeof shock);
     fr_dataset_add_table(data, "road_shock", shock, 3, h4, u2, &t);
-    value_row(data, t, "step height h", s.bump_height_m, 6, "m");
-    value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2, 6, "m/s^2");
+    fr_dataset_table_set_role(data, t, 2, FR_COLUMN_ROW_UNIT);
+    value_row(data, t, "step height h", s.bump_height_m, 6, &FR_Q_step_height_m);
+    value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2, 6,
+              &FR_Q_shock_course_m_per_s2);
     char period[96];
     fr_title_compose(&(fr_title){.text = "course body period 1/fs, fs = sqrt(ks/ms)/2\xcf\x80",
                                  .ref = "slide 24"},
                      &(fr_title_options){.course_ref = !req->review}, period, sizeof period);
-    value_row(data, t, period, 1.0 / f.sprung_simple_hz, 6, "s");
+    value_row(data, t, period, 1.0 / f.sprung_simple_hz, 6, &FR_Q_body_period_simple_s);
     value_row(data, t, "course 1-DOF on the ride rate: amax = kcs h/ms",
-              fr_quarter_shock_ride_rate(&q, s.bump_height_m), 6, "m/s^2");
+              fr_quarter_shock_ride_rate(&q, s.bump_height_m), 6, &FR_Q_shock_ride_rate_m_per_s2);
     value_row(data, t, "exact 2-DOF peak |zs''|, undamped (as the course)",
-              sh0.peak_accel_m_per_s2, 6, "m/s^2");
+              sh0.peak_accel_m_per_s2, 6, &FR_Q_shock_peak_2dof_undamped_m_per_s2);
     value_row(data, t, "exact 2-DOF peak |zs''|, with the dampers", sh.peak_accel_m_per_s2, 6,
-              "m/s^2");
-    value_row(data, t, "time of the 2-DOF peak", sh.peak_time_s, 6, "s");
+              &FR_Q_shock_peak_2dof_m_per_s2);
+    value_row(data, t, "time of the 2-DOF peak", sh.peak_time_s, 6, &FR_Q_shock_peak_time_s);
     value_row(data, t, "time window of the peaks above: 4 body periods 1/f1 (2-DOF)",
-              shock_window_s, 6, "s");
+              shock_window_s, 6, &FR_Q_shock_window_s);
     value_row(data, t,
               "undamped 2-DOF supremum over all time: 2h w1\xc2\xb2w2\xc2\xb2/(w2\xc2\xb2-w1\xc2\xb2)",
-              fr_quarter_shock_undamped_sup(&q, s.bump_height_m), 6, "m/s^2");
+              fr_quarter_shock_undamped_sup(&q, s.bump_height_m), 6,
+              &FR_Q_shock_peak_2dof_undamped_sup_m_per_s2);
 
     fr_dataset_add_scalar(data, &FR_Q_sprung_freq_simple_hz, f.sprung_simple_hz, NULL);
     fr_dataset_add_scalar(data, &FR_Q_sprung_freq_intermediate_hz, f.sprung_intermediate_hz, NULL);

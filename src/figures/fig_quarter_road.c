@@ -323,7 +323,10 @@ fr_status fq_build_ride_comfort(const fr_figure_request *req, fr_chart **chart_o
         return err->status;
     snprintf(title, sizeof title, "Sprung mass RMS acceleration over %s and comfort", band);
     size_t t;
-    if (fr_dataset_add_table(data, "ride_comfort", title, 5, headers, units, &t) != FR_OK)
+    static const fr_quantity *const cols[5] = {&FR_Q_speed_m_per_s, NULL, &FR_Q_rms_accel_m_per_s2,
+                                               &FR_Q_weighted_rms_accel_m_per_s2, NULL};
+    if (fr_dataset_add_table(data, "ride_comfort", title, 5, headers, units, &t) != FR_OK ||
+        fr_dataset_table_set_quantities(data, t, cols) != FR_OK)
         return fr_fig_finish_table(data, err);
     for (int r = 0; r < 2; r++)
         for (size_t k = 0; k < nv; k++) {

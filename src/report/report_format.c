@@ -62,15 +62,6 @@ const char *rp_unit_text(const fr_vehicle *v, int kind, fr_display_scale scale)
     return u ? u->text : "";
 }
 
-bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind)
-{
-    int k = fr_display_kind_of_si(unit);
-    if (k < 0 || k >= FR_KIND_COUNT_)
-        return false;
-    *kind = (fr_unit_kind)k;
-    return true;
-}
-
 void rp_fmt_scalar(const fr_vehicle *v, double si, const fr_quantity *q, char *buf, size_t n)
 {
     int kind = fr_display_kind_of(q);

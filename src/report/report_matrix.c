@@ -8,59 +8,41 @@
  * The data export keeps SI. */
 #include <math.h>
 #include <stdio.h>
-#include <string.h>
 
 #include "report_private.h"
+#include "flatride/dataset.h"
 #include "flatride/display_units.h"
-#include "flatride/multidof.h"
 #include "flatride/numfmt.h"
 #include "flatride/vehicle.h"
 
 enum { TT, TR, RR };
 
 typedef struct matrix_units {
-    const char *table;          /* data table name */
+    fr_table_matrix table;      /* the data table's kind */
     const char *name;           /* "Mass matrix M" */
     fr_display_matrix matrix;   /* its entries' units: the display-units layer's */
 } matrix_units;
 
 static const matrix_units k_matrices[] = {
-    {"mass_matrix", "Mass matrix M", FR_MATRIX_MASS},
-    {"damping_matrix", "Damping matrix C", FR_MATRIX_DAMPING},
-    {"stiffness_matrix", "Stiffness matrix K", FR_MATRIX_STIFFNESS},
+    {FR_TABLE_MASS_MATRIX, "Mass matrix M", FR_MATRIX_MASS},
+    {FR_TABLE_DAMPING_MATRIX, "Damping matrix C", FR_MATRIX_DAMPING},
+    {FR_TABLE_STIFFNESS_MATRIX, "Stiffness matrix K", FR_MATRIX_STIFFNESS},
 };
 
-static const matrix_units *find(const char *table)
+/* Never NULL for a matrix table: the mass matrix's units stand in for an unknown kind. */
+static const matrix_units *find(fr_table_matrix table)
 {
-    for (size_t i = 0; table && i < sizeof k_matrices / sizeof k_matrices[0]; i++)
-        if (strcmp(k_matrices[i].table, table) == 0)
+    for (size_t i = 0; i < sizeof k_matrices / sizeof k_matrices[0]; i++)
+        if (k_matrices[i].table == table)
             return &k_matrices[i];
-    return NULL;
+    return &k_matrices[0];
 }
 
-bool rp_matrix_table(const char *table)
+void rp_matrix_cell(const fr_vehicle *v, fr_table_matrix matrix, int rotations, double si,
+                    char *buf, size_t n)
 {
-    return find(table) != NULL;
-}
-
-bool rp_dof_is_rotation(const char *dof_name)
-{
-    fr_dof_kind kind;
-    return fr_dof_kind_named(dof_name, &kind) && fr_dof_is_rotation(kind);
-}
-
-static const fr_display_unit *unit_of(const fr_vehicle *v, const matrix_units *m,
-                                      const char *row, const char *col)
-{
-    return fr_display_matrix_unit(fr_vehicle_unit_system(v), m->matrix,
-                                  rp_dof_is_rotation(row) + rp_dof_is_rotation(col));
-}
-
-void rp_matrix_cell(const fr_vehicle *v, const char *table, const char *row_dof,
-                    const char *col_dof, double si, char *buf, size_t n)
-{
-    const matrix_units *m = find(table);
-    const fr_display_unit *u = unit_of(v, m, row_dof, col_dof);
+    const fr_display_unit *u =
+        fr_display_matrix_unit(fr_vehicle_unit_system(v), find(matrix)->matrix, rotations);
     double shown = si / u->si_per_unit;
     if (shown == 0.0 || fabs(si) < 1e-9) {
         snprintf(buf, n, "0"); /* no coupling: a unit would only crowd the table */
@@ -71,10 +53,10 @@ void rp_matrix_cell(const fr_vehicle *v, const char *table, const char *row_dof,
     snprintf(buf, n, "%s %s", num, u->text);
 }
 
-void rp_matrix_caption(const fr_vehicle *v, const char *table, bool has_rotation, char *buf,
-                       size_t n)
+void rp_matrix_caption(const fr_vehicle *v, fr_table_matrix matrix, bool has_rotation,
+                       char *buf, size_t n)
 {
-    const matrix_units *m = find(table);
+    const matrix_units *m = find(matrix);
     const fr_unit_system sys = fr_vehicle_unit_system(v);
     const fr_display_unit *u[3] = {fr_display_matrix_unit(sys, m->matrix, TT),
                                    fr_display_matrix_unit(sys, m->matrix, TR),

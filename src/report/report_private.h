@@ -99,22 +99,17 @@ void rp_fmt_si(const fr_vehicle *v, fr_unit_kind kind, double si, int sig, char 
 /* Body-scale lengths (FR_KIND_LENGTH) and accelerations (FR_KIND_ACCEL): ft, ft/s² or m,
  * m/s²; 4 significant digits. */
 void rp_fmt_long(const fr_vehicle *v, fr_unit_kind kind, double si, char *buf, size_t n);
-/* The unit kind whose SI spelling is unit ("N/m" -> stiffness); false for none/unknown. */
-bool rp_kind_of_si_unit(const char *unit, fr_unit_kind *kind);
 /* A dataset scalar for display: value in vehicle units when the unit is known. */
 /* The display kind is q's (a weight shows as the mass it weighs). */
 void rp_fmt_scalar(const fr_vehicle *v, double si, const fr_quantity *q, char *buf, size_t n);
-/* The system matrices (report_matrix.c): whether a data table is M, C or K; one entry in the
- * document's unit system with its unit (row and column coordinates decide it); the caption
+/* The system matrices (report_matrix.c), tables the figure marked as M, C or K
+ * (fr_dataset_table_set_matrix): one entry in the document's unit system with its unit, which
+ * the number of rotations (0, 1, 2) among its row and column coordinates decides; the caption
  * that names the units. */
-bool rp_matrix_table(const char *table);
-void rp_matrix_cell(const fr_vehicle *v, const char *table, const char *row_dof,
-                    const char *col_dof, double si, char *buf, size_t n);
-/* Whether a matrix row or column (a coordinate named as the model names it) is a rotation:
- * the model's kind of that name (fr_dof_kind_named). */
-bool rp_dof_is_rotation(const char *dof_name);
-void rp_matrix_caption(const fr_vehicle *v, const char *table, bool has_rotation, char *buf,
-                       size_t n);
+void rp_matrix_cell(const fr_vehicle *v, fr_table_matrix matrix, int rotations, double si,
+                    char *buf, size_t n);
+void rp_matrix_caption(const fr_vehicle *v, fr_table_matrix matrix, bool has_rotation,
+                       char *buf, size_t n);
 /* Units as read: "lb-s^2/ft" -> "lb-s²/ft", "N*s/m" -> "N·s/m" (UTF-8). */
 void rp_pretty_units(const char *in, char *out, size_t n);
 /* "Im(lambda)/2pi" -> "Im(λ)/2π": Greek letters and 2π as symbols (UTF-8). */
@@ -234,6 +229,16 @@ typedef struct rp_build {
     bool review;                  /* review profile: no slide references, errata as footnotes */
     fr_report_stats stats;
 } rp_build;
+
+/* A dataset's table t as a template table in v's display units (report_table.c); review
+ * leaves out the course's columns (FR_COLUMN_COURSE). */
+fr_mval *rp_table_of(const fr_vehicle *v, bool review, const fr_dataset *ds, size_t t);
+/* The dataset's scalars and notes as one table (items that are tables without tables of
+ * their own). */
+fr_mval *rp_scalar_table(const fr_vehicle *v, const fr_dataset *ds);
+/* Whether note i makes a bullet of the item: a sentence, not a bare value, and neither about
+ * the export (FR_NOTE_EXPORT) nor, in the review, an erratum of the course. */
+bool rp_note_is_bullet(const fr_dataset *ds, size_t i, bool review);
 
 /* Build one catalogue item: write its PNG/CSV (or keep them as data: URIs) and append its
  * figure and/or tables to items, a cross-reference sentence to refs. FR_ERR_INPUT from the

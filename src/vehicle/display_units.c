@@ -100,52 +100,6 @@ void fr_display_format(const fr_display_unit *u, double si, int sig, char *buf, 
         snprintf(buf, n, "%s", num);
 }
 
-int fr_display_kind_of_si(const char *unit)
-{
-    if (!unit || !unit[0] || strcmp(unit, "1") == 0)
-        return -1;
-    for (int k = 1; k < FR_KIND_COUNT_; k++)
-        if (strcmp(unit, fr_unit_kind_si((fr_unit_kind)k)) == 0)
-            return k;
-    static const struct {
-        const char *si;
-        int kind;
-    } extra[] = {
-        {"N s/m", FR_KIND_DAMPING}, {"Ns/m", FR_KIND_DAMPING}, {"N*s/m", FR_KIND_DAMPING},
-        {"m^2", FR_DISPLAY_AREA},   {"1/s^2", FR_DISPLAY_PER_S2}, {"s^-2", FR_DISPLAY_PER_S2},
-        {"m/s2", FR_KIND_ACCEL},    {"kg m^2", FR_KIND_INERTIA},
-    };
-    for (size_t i = 0; i < sizeof extra / sizeof extra[0]; i++)
-        if (strcmp(unit, extra[i].si) == 0)
-            return extra[i].kind;
-    return -1;
-}
-
-int fr_display_names_weight(const char *name)
-{
-    if (!name)
-        return 0;
-    for (const char *p = name; (p = strstr(p, "weight")) != NULL; p += 6)
-        if (strncmp(p + 6, "ed", 2) != 0)
-            return 1; /* "sprung weight", "unsprung_weight_n"; not "weighted RMS" */
-    /* a symbol alone or first: W, Ws, Wus, Wf, Wr (upper-case W, then at most two letters) */
-    if (name[0] != 'W')
-        return 0;
-    size_t n = 1;
-    while (name[n] >= 'a' && name[n] <= 'z')
-        n++;
-    return n <= 3 && (name[n] == '\0' || name[n] == ' ' || name[n] == ',' || name[n] == '_' ||
-                      name[n] == '(');
-}
-
-int fr_display_kind_of_quantity(const char *si_unit, const char *name)
-{
-    int kind = fr_display_kind_of_si(si_unit);
-    if (kind == FR_KIND_FORCE && fr_display_names_weight(name))
-        return FR_DISPLAY_WEIGHT;
-    return kind;
-}
-
 int fr_display_kind_of(const fr_quantity *q)
 {
     static const int kinds[FR_QK_COUNT_] = {
@@ -169,6 +123,9 @@ int fr_display_kind_of(const fr_quantity *q)
         [FR_QK_ELEVATION_PSD] = -1,
         [FR_QK_SLOPE_PSD] = -1,
         [FR_QK_ACCEL_PSD] = -1,
+        [FR_QK_PER_S] = -1,
+        [FR_QK_CPM] = -1,
+        [FR_QK_PERCENT] = -1,
     };
     return q && (unsigned)q->kind < FR_QK_COUNT_ ? kinds[q->kind] : -1;
 }

@@ -1,23 +1,24 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# A name that is not in flatride/quantity_list.h does not compile; the same file naming a real
-# quantity does (so a failure is the unknown name, not the command line).
+# A name that is not in flatride/quantity_list.h does not compile, on every path that names a
+# quantity (a finding's value, a table column, a table row); the same file naming only real
+# quantities does (so a failure is the unknown name, not the command line).
 # -DCC=<compiler> -DSRC=<bad_quantity_name.c> -DINC=<include dir>
-foreach(mode known unknown)
+foreach(path 0 1 2 3)
   set(defs)
-  if(mode STREQUAL known)
-    set(defs -DFR_NAME_IS_KNOWN)
+  if(NOT path EQUAL 0)
+    set(defs -DFR_BAD_PATH=${path})
   endif()
   execute_process(COMMAND ${CC} -std=c11 -fsyntax-only -Werror ${defs} -I${INC} ${SRC}
                   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-  if(mode STREQUAL known AND NOT rc EQUAL 0)
-    message(FATAL_ERROR "a known quantity does not compile:\n${err}")
+  if(path EQUAL 0 AND NOT rc EQUAL 0)
+    message(FATAL_ERROR "known quantities do not compile:\n${err}")
   endif()
-  if(mode STREQUAL unknown)
+  if(NOT path EQUAL 0)
     if(rc EQUAL 0)
-      message(FATAL_ERROR "an unknown quantity name compiled")
+      message(FATAL_ERROR "an unknown quantity name compiled on path ${path}")
     endif()
     if(NOT err MATCHES "FR_Q_pitch_frequency_hz")
-      message(FATAL_ERROR "the unknown name failed for another reason:\n${err}")
+      message(FATAL_ERROR "path ${path}: the unknown name failed for another reason:\n${err}")
     endif()
   endif()
 endforeach()

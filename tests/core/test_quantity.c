@@ -39,6 +39,7 @@ static const char *suffix_of_unit(const char *si)
         {"N*s/m", "_n_s_per_m"}, {"rad", "_rad"},    {"m^2", "_m2"},     {"m^3", "_m3"},
         {"1/s^2", "_per_s2"},   {"cycle/m", "_cycle_per_m"}, {"m/cycle", "_m_per_cycle"},
         {"kg*m^2", "_kg_m2"},    {"deg", "_deg"},   {"(m/s^2)^2/Hz", "_m2_per_s3"},
+        {"1/s", "_per_s"},      {"cpm", "_cpm"},    {"%", "_pct"},
     };
     for (size_t i = 0; i < sizeof k / sizeof k[0]; i++)
         if (strcmp(k[i].si, si) == 0)

@@ -79,3 +79,5 @@ flatride_test(test_report_plan SOURCES test_report_plan.c
               LIBS fr_report fr_pipeline fr_figures fr_render fr_chart fr_model fr_core)
 flatride_test(test_report_params SOURCES test_report_params.c LIBS fr_report)
 target_include_directories(test_report_params PRIVATE ${CMAKE_SOURCE_DIR}/src/report)
+flatride_test(test_report_table SOURCES test_report_table.c LIBS fr_report)
+target_include_directories(test_report_table PRIVATE ${CMAKE_SOURCE_DIR}/src/report)

@@ -260,21 +260,24 @@ static void test_display_units(void **state)
     assert_false(fr_unit_system_parse("cgs", &s));
 }
 
-/* A force named a weight shows as the mass it weighs: 2986 N of sprung weight reads 304.5 kg
- * in SI and 671.3 lb in imperial; a force that is not a weight (a tire load) stays N / lb. */
+/* A weight shows as the mass it weighs: 2986 N of sprung weight reads 304.5 kg in SI and
+ * 671.3 lb in imperial; a force that is not a weight (a tire load) stays N / lb. What a
+ * quantity is, its descriptor says, whatever its name or unit text. */
 static void test_weight_is_one_kind(void **state)
 {
     (void)state;
-    const char *weights[] = {"sprung_weight_n", "Ws", "Wus", "Wus change", "sprung weight for 1 Hz",
-                             "Unsprung weight Wus", "W"};
+    const fr_quantity *weights[] = {&FR_Q_sprung_weight_n, &FR_Q_unsprung_weight_n,
+                                    &FR_Q_design_weight_for_freq_n};
     for (size_t i = 0; i < sizeof weights / sizeof weights[0]; i++)
-        assert_int_equal(fr_display_kind_of_quantity("N", weights[i]), FR_DISPLAY_WEIGHT);
-    const char *forces[] = {"dynamic tire load max", "Wheel load", "iso_1_weighted_rms", "F0", NULL};
+        assert_int_equal(fr_display_kind_of(weights[i]), FR_DISPLAY_WEIGHT);
+    const fr_quantity *forces[] = {&FR_Q_step_tire_load_max_n, &FR_Q_half_front_tire_load_max_n,
+                                   &FR_Q_force_n};
     for (size_t i = 0; i < sizeof forces / sizeof forces[0]; i++)
-        assert_int_equal(fr_display_kind_of_quantity("N", forces[i]), FR_KIND_FORCE);
-    /* only forces: a weighted acceleration or a spring "Wk" in N/m keeps its kind */
-    assert_int_equal(fr_display_kind_of_quantity("m/s^2", "weighted RMS"), FR_KIND_ACCEL);
-    assert_int_equal(fr_display_kind_of_quantity("N/m", "Ws"), FR_KIND_STIFFNESS);
+        assert_int_equal(fr_display_kind_of(forces[i]), FR_KIND_FORCE);
+    /* a weighted acceleration keeps its kind; a share in per cent is shown as exported */
+    assert_int_equal(fr_display_kind_of(&FR_Q_weighted_rms_accel_m_per_s2), FR_KIND_ACCEL);
+    assert_int_equal(fr_display_kind_of(&FR_Q_unsprung_change_pct), -1);
+    assert_int_equal(fr_display_kind_of(NULL), -1);
     const fr_display_unit *si = fr_display_unit_of(FR_UNITS_SI, FR_DISPLAY_WEIGHT, FR_SCALE_PART);
     const fr_display_unit *imp =
         fr_display_unit_of(FR_UNITS_IMPERIAL, FR_DISPLAY_WEIGHT, FR_SCALE_PART);
