@@ -35,6 +35,10 @@ void fr_strbuf_append_json_string(fr_strbuf *sb, const char *s);
 void fr_strbuf_append_html(fr_strbuf *sb, const char *s);
 /* The first n_bytes of s, escaped as fr_strbuf_append_html. */
 void fr_strbuf_append_html_n(fr_strbuf *sb, const char *s, size_t n_bytes);
+/* s (NULL: "") as XML 1.0 text or an attribute value in either quotes (JUnit files): & < > " '
+ * escaped, a line end as &#10; so that an attribute keeps it, the other control characters but
+ * tab dropped (XML 1.0 has none). */
+void fr_strbuf_append_xml(fr_strbuf *sb, const char *s);
 /* Content as a C string ("" when empty); valid until the next append or free. */
 const char *fr_strbuf_cstr(const fr_strbuf *sb);
 /* Hand the allocation to the caller (caller frees); the buffer becomes empty. */

@@ -49,24 +49,6 @@ static void result_id(const fr_check_result *r, char *out, size_t cap)
         snprintf(out, cap, "%s/%s", r->figure, r->vehicle);
 }
 
-static void xml_escape(fr_strbuf *out, const char *text)
-{
-    for (const unsigned char *p = (const unsigned char *)(text ? text : ""); *p; p++) {
-        switch (*p) {
-        case '&': fr_strbuf_append(out, "&amp;"); break;
-        case '<': fr_strbuf_append(out, "&lt;"); break;
-        case '>': fr_strbuf_append(out, "&gt;"); break;
-        case '"': fr_strbuf_append(out, "&quot;"); break;
-        case '\'': fr_strbuf_append(out, "&apos;"); break;
-        case '\n': fr_strbuf_append(out, "&#10;"); break;
-        default:
-            if (*p >= 0x20 || *p == '\t')
-                fr_strbuf_append_char(out, (char)*p);
-            /* other control characters are not XML 1.0: dropped */
-        }
-    }
-}
-
 /* out_dir/file, or "" when file is "". */
 static void out_path(char *dst, size_t cap, const char *out_dir, const char *file)
 {
@@ -93,22 +75,22 @@ fr_status fr_check_junit_format(const fr_check_report *rep, fr_strbuf *out)
                       "errors=\"%zu\" skipped=\"%zu\">\n",
                       rep->n_results, n_fail, n_err, n_skip);
     fr_strbuf_append(out, "  <testsuite name=\"");
-    xml_escape(out, rep->manifest_path);
+    fr_strbuf_append_xml(out, rep->manifest_path);
     fr_strbuf_appendf(out, "\" tests=\"%zu\" failures=\"%zu\" errors=\"%zu\" skipped=\"%zu\">\n",
                       rep->n_results, n_fail, n_err, n_skip);
     fr_strbuf_append(out, "    <properties>\n      <property name=\"summary\" value=\"");
-    xml_escape(out, summary);
+    fr_strbuf_append_xml(out, summary);
     fr_strbuf_append(out, "\"/>\n      <property name=\"renderer\" value=\"");
-    xml_escape(out, rep->renderer_fingerprint);
+    fr_strbuf_append_xml(out, rep->renderer_fingerprint);
     fr_strbuf_append(out, "\"/>\n    </properties>\n");
     for (size_t i = 0; i < rep->n_results; i++) {
         const fr_check_result *r = &rep->results[i];
         char id[FR_CHECK_FILE_MAX + 8];
         result_id(r, id, sizeof id);
         fr_strbuf_append(out, "    <testcase classname=\"flatride.check.");
-        xml_escape(out, r->figure);
+        fr_strbuf_append_xml(out, r->figure);
         fr_strbuf_append(out, "\" name=\"");
-        xml_escape(out, id);
+        fr_strbuf_append_xml(out, id);
         fr_strbuf_append(out, "\"");
         if (r->where[0]) {
             const char *colon = strrchr(r->where, ':');
@@ -116,7 +98,7 @@ fr_status fr_check_junit_format(const fr_check_report *rep, fr_strbuf *out)
             char file[FR_CHECK_FILE_MAX];
             snprintf(file, sizeof file, "%.*s", colon ? (int)(colon - r->where) : (int)strlen(r->where),
                      r->where);
-            xml_escape(out, file);
+            fr_strbuf_append_xml(out, file);
             fr_strbuf_append(out, "\"");
             if (colon)
                 fr_strbuf_appendf(out, " line=\"%ld\"", strtol(colon + 1, NULL, 10));
@@ -130,11 +112,11 @@ fr_status fr_check_junit_format(const fr_check_report *rep, fr_strbuf *out)
                           : strcmp(s, "error") == 0 ? "error"
                                                     : "failure";
         fr_strbuf_appendf(out, ">\n      <%s type=\"", tag);
-        xml_escape(out, fr_check_verdict_name(r->verdict));
+        fr_strbuf_append_xml(out, fr_check_verdict_name(r->verdict));
         fr_strbuf_append(out, "\" message=\"");
-        xml_escape(out, r->message);
+        fr_strbuf_append_xml(out, r->message);
         fr_strbuf_append(out, "\">");
-        xml_escape(out, r->message);
+        fr_strbuf_append_xml(out, r->message);
         fr_strbuf_append(out, "&#10;diff page: ");
         char page[FR_CHECK_FILE_MAX + 64];
         bool has_block = r->verdict == FR_VERDICT_MISMATCH || r->verdict == FR_VERDICT_FAILED ||
@@ -143,7 +125,7 @@ fr_status fr_check_junit_format(const fr_check_report *rep, fr_strbuf *out)
             snprintf(page, sizeof page, "%s/index.html#r%zu", rep->out_dir, i);
         else
             snprintf(page, sizeof page, "%s/index.html", rep->out_dir);
-        xml_escape(out, page);
+        fr_strbuf_append_xml(out, page);
         char img[2 * FR_CHECK_FILE_MAX];
         const char *names[3] = {r->base_png, r->new_png, r->diff_png};
         const char *labels[3] = {"baseline", "new image", "difference"};
@@ -152,7 +134,7 @@ fr_status fr_check_junit_format(const fr_check_report *rep, fr_strbuf *out)
             if (!img[0])
                 continue;
             fr_strbuf_appendf(out, "&#10;%s: ", labels[k]);
-            xml_escape(out, img);
+            fr_strbuf_append_xml(out, img);
         }
         fr_strbuf_appendf(out, "</%s>\n    </testcase>\n", tag);
     }

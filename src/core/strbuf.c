@@ -124,6 +124,24 @@ void fr_strbuf_append_html(fr_strbuf *sb, const char *s)
     fr_strbuf_append_html_n(sb, s, strlen(s));
 }
 
+void fr_strbuf_append_xml(fr_strbuf *sb, const char *s)
+{
+    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
+        switch (*p) {
+        case '&': fr_strbuf_append(sb, "&amp;"); break;
+        case '<': fr_strbuf_append(sb, "&lt;"); break;
+        case '>': fr_strbuf_append(sb, "&gt;"); break;
+        case '"': fr_strbuf_append(sb, "&quot;"); break;
+        case '\'': fr_strbuf_append(sb, "&apos;"); break;
+        case '\n': fr_strbuf_append(sb, "&#10;"); break; /* an attribute keeps its line ends */
+        default:
+            if (*p >= 0x20 || *p == '\t')
+                fr_strbuf_append_char(sb, (char)*p);
+            /* other control characters are not XML 1.0: dropped */
+        }
+    }
+}
+
 const char *fr_strbuf_cstr(const fr_strbuf *sb)
 {
     return sb->data ? sb->data : "";

@@ -14,3 +14,4 @@ add_test(NAME quantity_name_checked
          COMMAND ${CMAKE_COMMAND} -DCC=${CMAKE_C_COMPILER} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/bad_quantity_name.c
                  -DINC=${CMAKE_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/quantity_name_check.cmake)
 flatride_test(test_core_dataset_describe SOURCES test_dataset_describe.c LIBS fr_core)
+flatride_test(test_core_strbuf_xml SOURCES test_strbuf_xml.c LIBS fr_core)
