@@ -71,6 +71,10 @@ void fr_display_format(const fr_display_unit *u, double si, int sig, char *buf, 
  * table, list or figure it is in; -1 for the kinds shown as they are exported (pure numbers,
  * phases in degrees, spectral densities). */
 int fr_display_kind_of(const fr_quantity *q);
+/* The vehicle-file unit kind a value of q is written in (flatride/units.h): a weight is a
+ * force, a pure number a ratio; false for a quantity no vehicle-file unit describes (areas,
+ * 1/s^2, phases in degrees, spectral densities, cpm, per cent), shown as exported. */
+bool fr_display_unit_kind_of(const fr_quantity *q, fr_unit_kind *kind);
 /* The display scale of q's values shown one by one: body scale for a length along the body or
  * the road (FR_QF_BODY_SCALE), else part scale. */
 fr_display_scale fr_display_scale_of(const fr_quantity *q);

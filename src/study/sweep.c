@@ -132,6 +132,7 @@ static bool take_scalar(const fr_dataset *data, const char *name, fr_sweep_metri
         fr_scalar_view sv = fr_dataset_scalar_at(data, k);
         if (strcmp(sv.key, name) != 0)
             continue;
+        m->q = sv.q;
         snprintf(m->unit, sizeof m->unit, "%s", sv.unit);
         snprintf(m->description, sizeof m->description, "%s", sv.description);
         m->vehicle_value = sv.value;

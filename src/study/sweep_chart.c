@@ -21,7 +21,7 @@ typedef struct shown {
 static shown metric_shown(const fr_sweep *s, const fr_sweep_metric *m)
 {
     shown r = {.kind = FR_KIND_RATIO};
-    if (fr_sweep_kind_of_si_unit(m->unit, &r.kind))
+    if (fr_display_unit_kind_of(m->q, &r.kind))
         r.unit = fr_unit_display(r.kind, fr_vehicle_unit_system(s->base));
     snprintf(r.unit_name, sizeof r.unit_name, "%s",
              r.unit ? r.unit->name : (strcmp(m->unit, "1") == 0 ? "" : m->unit));

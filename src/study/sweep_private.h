@@ -5,6 +5,7 @@
 
 #include "flatride/figures.h"
 #include "flatride/hash.h"
+#include "flatride/quantity.h"
 #include "flatride/sweep.h"
 #include "flatride/vehicle.h"
 
@@ -26,6 +27,7 @@ typedef struct fr_sweep_axis {
 typedef struct fr_sweep_metric {
     char name[96];
     const fr_figure_def *item;
+    const fr_quantity *q;       /* what the metric is: its display unit comes from here */
     char unit[32];
     char description[256];
     double vehicle_value;
@@ -69,8 +71,5 @@ fr_status fr_sweep_parse_axis(const fr_vehicle *v, const char *spec, fr_sweep_ax
                               fr_error *err);
 void fr_sweep_axis_free(fr_sweep_axis *ax);
 
-/* The kind whose SI unit string is `si_unit` ("Hz", "m", "N/m", "1" -> ratio); false when
- * the unit is none of them (the value is then shown in SI as it is). */
-bool fr_sweep_kind_of_si_unit(const char *si_unit, fr_unit_kind *kind);
 
 #endif

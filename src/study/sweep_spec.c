@@ -308,18 +308,3 @@ fr_status fr_sweep_parse_axis(const fr_vehicle *v, const char *spec, fr_sweep_ax
     }
     return FR_OK;
 }
-
-bool fr_sweep_kind_of_si_unit(const char *si_unit, fr_unit_kind *kind)
-{
-    if (!si_unit || !si_unit[0] || strcmp(si_unit, "1") == 0) {
-        *kind = FR_KIND_RATIO;
-        return true;
-    }
-    for (int k = 0; k < FR_KIND_COUNT_; k++) {
-        if (k != FR_KIND_RATIO && strcmp(fr_unit_kind_si((fr_unit_kind)k), si_unit) == 0) {
-            *kind = (fr_unit_kind)k;
-            return true;
-        }
-    }
-    return false;
-}

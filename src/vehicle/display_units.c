@@ -100,6 +100,20 @@ void fr_display_format(const fr_display_unit *u, double si, int sig, char *buf, 
         snprintf(buf, n, "%s", num);
 }
 
+bool fr_display_unit_kind_of(const fr_quantity *q, fr_unit_kind *kind)
+{
+    const int k = fr_display_kind_of(q);
+    if (q && q->kind == FR_QK_NUMBER)
+        *kind = FR_KIND_RATIO;
+    else if (k == FR_DISPLAY_WEIGHT)
+        *kind = FR_KIND_FORCE;
+    else if (k >= 0 && k < FR_KIND_COUNT_)
+        *kind = (fr_unit_kind)k;
+    else
+        return false;
+    return true;
+}
+
 int fr_display_kind_of(const fr_quantity *q)
 {
     static const int kinds[FR_QK_COUNT_] = {

@@ -278,6 +278,16 @@ static void test_weight_is_one_kind(void **state)
     assert_int_equal(fr_display_kind_of(&FR_Q_weighted_rms_accel_m_per_s2), FR_KIND_ACCEL);
     assert_int_equal(fr_display_kind_of(&FR_Q_unsprung_change_pct), -1);
     assert_int_equal(fr_display_kind_of(NULL), -1);
+    /* written in vehicle-file units (a sweep's metric): a weight as a force, a number as a ratio,
+     * an area or a share in per cent as exported */
+    fr_unit_kind k = FR_KIND_TIME;
+    assert_true(fr_display_unit_kind_of(&FR_Q_sprung_weight_n, &k) && k == FR_KIND_FORCE);
+    assert_true(fr_display_unit_kind_of(&FR_Q_damping_ratio, &k) && k == FR_KIND_RATIO);
+    assert_true(fr_display_unit_kind_of(&FR_Q_critical_damping_n_s_per_m, &k) &&
+                k == FR_KIND_DAMPING);
+    assert_false(fr_display_unit_kind_of(&FR_Q_radius_gyration_sq_m2, &k));
+    assert_false(fr_display_unit_kind_of(&FR_Q_unsprung_change_pct, &k));
+    assert_false(fr_display_unit_kind_of(NULL, &k));
     const fr_display_unit *si = fr_display_unit_of(FR_UNITS_SI, FR_DISPLAY_WEIGHT, FR_SCALE_PART);
     const fr_display_unit *imp =
         fr_display_unit_of(FR_UNITS_IMPERIAL, FR_DISPLAY_WEIGHT, FR_SCALE_PART);
