@@ -115,6 +115,11 @@ fr_status fr_dataset_add_series(fr_dataset *ds, const char *label, const fr_quan
 fr_status fr_dataset_add_table(fr_dataset *ds, const char *name, const char *title,
                                size_t n_columns, const char *const *headers,
                                const char *const *units, size_t *table_index);
+/* The same with each column's unit its quantity's SI unit (quantities[c] NULL: a text column,
+ * no unit): a table all of whose columns have quantities needs no unit strings of its own. */
+fr_status fr_dataset_add_table_of(fr_dataset *ds, const char *name, const char *title,
+                                  size_t n_columns, const char *const *headers,
+                                  const fr_quantity *const *quantities, size_t *table_index);
 /* Say what each column of table t is: quantities[c] (n_columns entries) describes column c, NULL
  * for a text column or one whose rows carry their own unit. The report takes the column's
  * display kind from it, not from the header and unit text; the exports keep writing the header

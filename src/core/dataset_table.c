@@ -108,6 +108,26 @@ fr_status fr_dataset_table_set_matrix(fr_dataset *ds, size_t t, fr_table_matrix 
     return FR_OK;
 }
 
+fr_status fr_dataset_add_table_of(fr_dataset *ds, const char *name, const char *title,
+                                  size_t n_columns, const char *const *headers,
+                                  const fr_quantity *const *quantities, size_t *table_index)
+{
+    if (!quantities)
+        return fr_dataset_add_table(ds, name, title, n_columns, headers, NULL, table_index);
+    const char *units[64];
+    if (n_columns > sizeof units / sizeof units[0])
+        return fr_ds_fail(ds, FR_ERR_USAGE, "a table of more than 64 columns");
+    for (size_t c = 0; c < n_columns; c++)
+        units[c] = quantities[c] ? quantities[c]->si_unit : "";
+    size_t t = 0;
+    fr_status st = fr_dataset_add_table(ds, name, title, n_columns, headers, units, &t);
+    if (st == FR_OK)
+        st = fr_dataset_table_set_quantities(ds, t, quantities);
+    if (st == FR_OK && table_index)
+        *table_index = t;
+    return st;
+}
+
 /* ---- accessors ---- */
 
 fr_column_role fr_dataset_table_role(const fr_dataset *ds, size_t t, size_t col)

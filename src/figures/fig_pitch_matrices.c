@@ -14,16 +14,13 @@ static void matrix_table(fr_dataset *data, const fr_mdof_system *s, const char *
 {
     bool rotation[FR_MDOF_MAX_DOF];
     const char *hdr[1 + FR_MDOF_MAX_DOF];
-    const char *un[1 + FR_MDOF_MAX_DOF];
     hdr[0] = "row";
-    un[0] = "";
     for (int j = 0; j < s->n; j++) {
-        hdr[1 + j] = s->dof_name[j];
-        un[1 + j] = ""; /* mixed per entry: the title and the note name them */
+        hdr[1 + j] = s->dof_name[j]; /* no unit: mixed per entry, the title names them */
         rotation[j] = fr_dof_is_rotation(s->kind[j]);
     }
     size_t t = 0;
-    fr_dataset_add_table(data, name, title, (size_t)(1 + s->n), hdr, un, &t);
+    fr_dataset_add_table(data, name, title, (size_t)(1 + s->n), hdr, NULL, &t);
     fr_dataset_table_set_si_units(data, t, si);
     fr_dataset_table_set_matrix(data, t, matrix, rotation);
     for (int i = 0; i < s->n; i++) {

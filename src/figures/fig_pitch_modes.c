@@ -167,24 +167,19 @@ fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
     /* data */
     fr_dataset_add_note(data, "model", full ? "full car, 7 DOF" : "half car, 4 DOF (no roll data)");
     const char *hdr_u[2 + FR_MDOF_MAX_DOF];
-    const char *un_u[2 + FR_MDOF_MAX_DOF];
     char names[FR_MDOF_MAX_DOF][32];
     hdr_u[0] = "mode";
-    un_u[0] = "";
     hdr_u[1] = "frequency";
-    un_u[1] = "Hz";
     for (int j = 0; j < n; j++) {
         snprintf(names[j], sizeof names[j], "energy %s", s.dof_name[j]);
         hdr_u[2 + j] = names[j];
-        un_u[2 + j] = "1";
     }
     size_t t = 0;
     const fr_quantity *q_u[2 + FR_MDOF_MAX_DOF] = {NULL, &FR_Q_mode_freq_undamped_hz};
     for (int j = 0; j < n; j++)
         q_u[2 + j] = &FR_Q_modal_energy_share;
-    fr_dataset_add_table(data, "modes_undamped", "Undamped modes (K v = w^2 M v)", (size_t)(2 + n),
-                         hdr_u, un_u, &t);
-    fr_dataset_table_set_quantities(data, t, q_u);
+    fr_dataset_add_table_of(data, "modes_undamped", "Undamped modes (K v = w^2 M v)",
+                            (size_t)(2 + n), hdr_u, q_u, &t);
     for (int k = 0; k < n; k++) {
         fr_dataset_table_text(data, t, m[k].label);
         fr_dataset_table_number(data, t, m[k].freq_hz, 3);
@@ -193,14 +188,12 @@ fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
     }
     static const char *const hdr_d[5] = { "mode", "Im(lambda)/2pi", "|lambda|/2pi", "damping ratio",
                                           "Re(lambda)" };
-    static const char *const un_d[5] = { "", "Hz", "Hz", "1", "1/s" };
     static const fr_quantity *const q_d[5] = {NULL, &FR_Q_mode_freq_damped_hz,
                                               &FR_Q_mode_freq_undamped_hz,
                                               &FR_Q_modal_damping_ratio,
                                               &FR_Q_eigen_real_part_per_s};
-    fr_dataset_add_table(data, "modes_damped", "Damped modes (state-space eigenvalues)", 5, hdr_d,
-                         un_d, &t);
-    fr_dataset_table_set_quantities(data, t, q_d);
+    fr_dataset_add_table_of(data, "modes_damped", "Damped modes (state-space eigenvalues)", 5,
+                            hdr_d, q_d, &t);
     for (int k = 0; k < nd; k++) {
         fr_dataset_table_text(data, t, d[k].label);
         fr_dataset_table_number(data, t, d[k].freq_im_hz, 3);

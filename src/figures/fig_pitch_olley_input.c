@@ -24,16 +24,14 @@ fr_status fp_olley_input_table(fr_dataset *data, const fr_pitch_plane *pp,
     static const char *const hdr[5] = {"ff/fr", "RMS \xce\xb8, spring and damper",
                                        "RMS \xce\xb8, spring only", "peak |\xce\xb8|, spring and damper",
                                        "peak |\xce\xb8|, spring only"};
-    static const char *const un[5] = {"1", "rad", "rad", "rad", "rad"};
-    size_t t = 0;
-    fr_dataset_add_table(data, "olley_input",
-                         "Flat ride: bump through spring and damper beside spring only", 5, hdr,
-                         un, &t);
     static const fr_quantity *const cols[5] = {
         &FR_Q_olley_input_freq_ratio, &FR_Q_olley_input_rms_theta_damped_rad,
         &FR_Q_olley_input_rms_theta_spring_rad, &FR_Q_olley_input_peak_theta_damped_rad,
         &FR_Q_olley_input_peak_theta_spring_rad};
-    fr_dataset_table_set_quantities(data, t, cols);
+    size_t t = 0;
+    fr_dataset_add_table_of(data, "olley_input",
+                            "Flat ride: bump through spring and damper beside spring only", 5,
+                            hdr, cols, &t);
     for (size_t i = 0; i <= nr; i++) {
         const double ratio = i < nr ? ratios[i] : own;
         if (!(ratio > 0) || !isfinite(ratio))

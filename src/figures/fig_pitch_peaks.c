@@ -94,15 +94,13 @@ void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_res
         fr_response_peak_times_of(rh, &ph);
     static const char *const hdr[4] = {"peak", "quarter car", "half car, c.g. or front",
                                        "half car rear"};
-    static const char *const un[4] = {"", "s", "s", "s"};
-    size_t t = 0;
-    fr_dataset_add_table(data, "step_peak_times",
-                         "Time of each step-response peak (from the front wheel's input)", 4,
-                         hdr, un, &t);
     static const fr_quantity *const cols[4] = {NULL, &FR_Q_step_peak_time_quarter_s,
                                                &FR_Q_step_peak_time_half_front_s,
                                                &FR_Q_step_peak_time_half_rear_s};
-    fr_dataset_table_set_quantities(data, t, cols);
+    size_t t = 0;
+    fr_dataset_add_table_of(data, "step_peak_times",
+                            "Time of each step-response peak (from the front wheel's input)", 4,
+                            hdr, cols, &t);
 #define H(x) (rh ? (x) : NAN)
     times_row(data, t, "body displacement max", pq.sprung_max_s, H(ph.sprung_max_s), NAN);
     times_row(data, t, "body acceleration max", pq.accel_max_s, H(ph.accel_max_s), NAN);
@@ -138,12 +136,10 @@ void fp_step_timing_tables(fr_dataset *data, const fr_response *rq, const fr_res
     const fr_response_metrics *a = &del->metrics, *b = &sim->metrics;
     static const char *const hdr2[6] = {"metric", "unit", "rear delayed l/V", "at",
                                         "both wheels at once", "at"};
-    static const char *const un2[6] = {"", "", "", "s", "", "s"};
-    fr_dataset_add_table(data, "half_car_wheel_timing",
-                         "Half car: rear wheel delayed by l/V beside both wheels at once", 6,
-                         hdr2, un2, &t);
     static const fr_quantity *const cols2[6] = {NULL, NULL, NULL, &FR_Q_time_s, NULL, &FR_Q_time_s};
-    fr_dataset_table_set_quantities(data, t, cols2);
+    fr_dataset_add_table_of(data, "half_car_wheel_timing",
+                         "Half car: rear wheel delayed by l/V beside both wheels at once", 6,
+                         hdr2, cols2, &t);
     fr_dataset_table_set_role(data, t, 1, FR_COLUMN_ROW_UNIT);
     timing_row(data, t, "peak body displacement (c.g.)", &FR_Q_half_sprung_max_m, a->sprung_max_m, pd.sprung_max_s,
                b->sprung_max_m, ps.sprung_max_s);

@@ -402,9 +402,8 @@ fr_status fp_build_step_metrics(const fr_figure_request *req, fr_chart **chart_o
                    fr_response_half(&car, &in, &cfg, &rh, NULL) == FR_OK;
     static const char *const hdr[5] = { "metric", "unit", "quarter car",
                                         "half car (c.g. or front)", "half car rear" };
-    static const char *const un[5] = { "", "", "", "", "" };
     size_t t = 0;
-    fr_dataset_add_table(data, "step_metrics", "Step response metrics", 5, hdr, un, &t);
+    fr_dataset_add_table(data, "step_metrics", "Step response metrics", 5, hdr, NULL, &t);
     fr_dataset_table_set_role(data, t, 1, FR_COLUMN_ROW_UNIT);
 #define ROW(name, q, qv, hf, hr)                                                               \
     do {                                                                                       \
@@ -558,7 +557,6 @@ fr_status fp_build_lmv(const fr_figure_request *req, fr_chart **chart_out,
     static const char *const hdr[9] = { "mass reduction", "ms", "f1 with ks kept", "ks retuned",
                                         "f1 retuned", "f2 retuned", "f1 retuned (2-DOF)",
                                         "ms/mus", "damping ratio" };
-    static const char *const un[9] = { "1", "kg", "Hz", "N/m", "Hz", "Hz", "Hz", "1", "1" };
     size_t t = 0;
     static const fr_quantity *const cols[9] = {
         &FR_Q_lmv_mass_reduction,         &FR_Q_lmv_sprung_mass_kg,
@@ -566,8 +564,8 @@ fr_status fp_build_lmv(const fr_figure_request *req, fr_chart **chart_out,
         &FR_Q_lmv_retuned_sprung_freq_hz, &FR_Q_lmv_retuned_hop_freq_hz,
         &FR_Q_lmv_retuned_sprung_freq_2dof_hz, &FR_Q_lmv_sprung_to_unsprung_ratio,
         &FR_Q_lmv_retuned_damping_ratio};
-    fr_dataset_add_table(data, "lmv_retune", "Stiffness retune for mass reduction", 9, hdr, un, &t);
-    fr_dataset_table_set_quantities(data, t, cols);
+    fr_dataset_add_table_of(data, "lmv_retune", "Stiffness retune for mass reduction", 9, hdr, cols,
+                            &t);
     for (int i = 0; i < 6; i++) {
         fr_dataset_table_number(data, t, rows[i].reduction, 2);
         fr_dataset_table_number(data, t, rows[i].sprung_mass_kg, 1);

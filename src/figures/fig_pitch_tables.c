@@ -119,14 +119,13 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
                         "and J equal the principal frequencies");
 
     static const char *const hdr[5] = { "quantity", "value", "unit", "shown", "course" };
-    static const char *const units[5] = { "", "", "", "", "" };
     size_t t = 0;
     char title[64]; /* the review leaves the course's column out */
     fr_title_compose(&(fr_title){.text = "Bounce and pitch (exact",
                                  .ref = "with the course's values", .ref_form = FR_REF_COMMA,
                                  .after = ")"},
                      &(fr_title_options){.course_ref = !req->review}, title, sizeof title);
-    fr_dataset_add_table(data, "bounce_pitch", title, 5, hdr, units, &t);
+    fr_dataset_add_table(data, "bounce_pitch", title, 5, hdr, NULL, &t);
     fr_dataset_table_set_role(data, t, 2, FR_COLUMN_ROW_UNIT);
     fr_dataset_table_set_role(data, t, 3, FR_COLUMN_SHOWN);
     fr_dataset_table_set_role(data, t, 4, FR_COLUMN_COURSE);
@@ -220,9 +219,8 @@ fr_status fp_build_olley_criteria(const fr_figure_request *req, fr_chart **chart
     fr_olley_verdict v;
     fr_pitch_olley_criteria(&p, &r, roll, &v);
     static const char *const hdr[5] = { "criterion", "value", "limit", "verdict", "numbers" };
-    static const char *const units[5] = { "", "", "", "", "" };
     size_t t = 0;
-    fr_dataset_add_table(data, "olley_criteria", "Olley's criteria for a good ride", 5, hdr, units,
+    fr_dataset_add_table(data, "olley_criteria", "Olley's criteria for a good ride", 5, hdr, NULL,
                          &t);
     static const fr_quantity *const cols[5] = {NULL, &FR_Q_olley_criterion_value,
                                                &FR_Q_olley_criterion_limit, NULL, NULL};

@@ -235,7 +235,6 @@ fr_status fq_build_contact_table(const fr_figure_request *req, fr_chart **chart_
     /* SI columns; the report shows them in the vehicle's display units. */
     const char *headers[9] = {"Ws", "Wus", "Wus change", "k", "ds", "fn", "T",
                               "l, shortest road wavelength", "d, deepest dip followed"};
-    const char *units[9] = {"N", "N", "%", "N/m", "m", "Hz", "s", "m", "m"};
     size_t t;
     char vbuf[32], title[160];
     snprintf(title, sizeof title,
@@ -245,8 +244,7 @@ fr_status fq_build_contact_table(const fr_figure_request *req, fr_chart **chart_
         &FR_Q_sprung_weight_n,     &FR_Q_unsprung_weight_n, &FR_Q_unsprung_change_pct,
         &FR_Q_spring_rate_n_per_m, &FR_Q_static_deflection_m, &FR_Q_sprung_freq_hz,
         &FR_Q_contact_period_s,    &FR_Q_l_min_m,            &FR_Q_d_max_m};
-    if (fr_dataset_add_table(data, "contact_table", title, 9, headers, units, &t) != FR_OK ||
-        fr_dataset_table_set_quantities(data, t, cols) != FR_OK)
+    if (fr_dataset_add_table_of(data, "contact_table", title, 9, headers, cols, &t) != FR_OK)
         return fr_fig_finish_table(data, err);
     for (size_t i = 0; i < n; i++) {
         fr_contact_row r;

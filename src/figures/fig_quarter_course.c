@@ -42,16 +42,14 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     /* headers without parentheses: the report appends each column's unit */
     const char *h1[5] = {"mode", "damped frequency", "undamped frequency", "modal damping ratio",
                          "real part"};
-    const char *u1[5] = {"", "Hz", "Hz", "1", "1/s"};
-    fr_dataset_add_table(data, "damped_modes",
-                         "Damped 2-DOF modes: eigenvalues \xce\xbb of the quarter car with its "
-                         "dampers; damped Im(\xce\xbb)/2\xcf\x80, undamped |\xce\xbb|/2\xcf\x80, "
-                         "real part Re(\xce\xbb)",
-                         5, h1, u1, &t);
     static const fr_quantity *const c1[5] = {NULL, &FR_Q_mode_freq_damped_hz,
                                              &FR_Q_mode_freq_undamped_hz, &FR_Q_modal_damping_ratio,
                                              &FR_Q_eigen_real_part_per_s};
-    fr_dataset_table_set_quantities(data, t, c1);
+    fr_dataset_add_table_of(data, "damped_modes",
+                         "Damped 2-DOF modes: eigenvalues \xce\xbb of the quarter car with its "
+                         "dampers; damped Im(\xce\xbb)/2\xcf\x80, undamped |\xce\xbb|/2\xcf\x80, "
+                         "real part Re(\xce\xbb)",
+                         5, h1, c1, &t);
     mode_row(data, t, "body (sprung)", &dm[0]);
     mode_row(data, t, "wheel hop (unsprung)", &dm[1]);
 
@@ -68,12 +66,11 @@ void fq_frequencies_more(const fr_figure_request *req, const fr_quarter_car *q,
     fr_fmt_sig(design_freq_hz, 6, fb, sizeof fb);
     fr_fmt_sig(design_defl_m / u.short_len.factor, 6, db, sizeof db);
     const char *h2[3] = {"design rule", "value", "unit"};
-    const char *u2[3] = {"", "", ""};
     char rules[96];
     fr_title_compose(&(fr_title){.text = "Design rules on the spring rate ks (1-DOF body",
                                  .ref = "slide 10", .ref_form = FR_REF_COMMA, .after = ")"},
                      &(fr_title_options){.course_ref = !req->review}, rules, sizeof rules);
-    fr_dataset_add_table(data, "design_rules", rules, 3, h2, u2, &t);
+    fr_dataset_add_table(data, "design_rules", rules, 3, h2, NULL, &t);
     fr_dataset_table_set_role(data, t, 2, FR_COLUMN_ROW_UNIT);
     snprintf(what, sizeof what, "static deflection for %s Hz: g/(2\xcf\x80 f)\xc2\xb2", fb);
     rule_row(data, t, what, defl_for_f, &FR_Q_design_deflection_for_freq_m);
@@ -145,13 +142,11 @@ fr_status fq_road_input_table(const fr_vehicle *veh, const fr_quarter_car *q,
      * sprung/road is a ratio of RMS values, not a transmissibility. */
     const char *headers[6] = {"speed", "road", "road input RMS", "top-octave share",
                               "sprung RMS", "sprung/road RMS ratio"};
-    const char *units[6] = {"m/s", "", "m/s^2", "1", "m/s^2", "1"};
     size_t t;
     static const fr_quantity *const cols[6] = {
         &FR_Q_speed_m_per_s,         NULL, &FR_Q_road_accel_rms_m_per_s2,
         &FR_Q_road_accel_top_octave_share, &FR_Q_rms_accel_m_per_s2, &FR_Q_sprung_to_road_rms_ratio};
-    fr_dataset_add_table(data, "road_input", title, 6, headers, units, &t);
-    fr_dataset_table_set_quantities(data, t, cols);
+    fr_dataset_add_table_of(data, "road_input", title, 6, headers, cols, &t);
     double top_share_max = 0.0;
     for (int r = 0; r < 2; r++)
         for (size_t k = 0; k < nv; k++) {

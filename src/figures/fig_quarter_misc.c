@@ -2,7 +2,6 @@
 /* Wheel imbalance figure (slides 66-68) and the quarter-car frequencies table (slides 9-25). */
 #include <math.h>
 #include <stdio.h>
-#include <string.h>
 
 #include "fig_common.h"
 #include "fig_quarter.h"
@@ -125,7 +124,7 @@ static void value_row(fr_dataset *d, size_t t, const char *what, double si, int 
     fr_dataset_table_row_quantity(d, t, q);
     fr_dataset_table_text(d, t, what);
     fr_dataset_table_number_sig(d, t, si, sig);
-    fr_dataset_table_text(d, t, strcmp(q->si_unit, "1") == 0 ? "" : q->si_unit);
+    fr_dataset_table_text(d, t, q->kind == FR_QK_NUMBER ? "" : q->si_unit);
 }
 
 fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_out,
@@ -159,11 +158,9 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
 
     size_t t;
     const char *h1[4] = {"mass", "method", "frequency", "frequency"};
-    const char *u1[4] = {"", "", "Hz", "cpm"};
-    fr_dataset_add_table(data, "frequencies", "Natural frequencies by successive approximation",
-                         4, h1, u1, &t);
     static const fr_quantity *const c1[4] = {NULL, NULL, &FR_Q_frequency_hz, &FR_Q_frequency_cpm};
-    fr_dataset_table_set_quantities(data, t, c1);
+    fr_dataset_add_table_of(data, "frequencies", "Natural frequencies by successive approximation",
+                            4, h1, c1, &t);
     char m[96], b[32];
     freq_row(data, t, "sprung", "simple: sqrt(ks/ms)", f.sprung_simple_hz);
     freq_row(data, t, "sprung", "intermediate: ks, kt in series", f.sprung_intermediate_hz);
@@ -200,9 +197,8 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
 
     /* Values in SI with their SI unit per row (the report shows them in display units). */
     const char *h2[3] = {"quantity", "value", "unit"};
-    const char *u2[3] = {"", "", ""};
     fr_dataset_add_table(data, "static_damping", "Rates, static deflection and damping", 3, h2,
-                         u2, &t);
+                         NULL, &t);
     fr_dataset_table_set_role(data, t, 2, FR_COLUMN_ROW_UNIT);
     const double cc = fr_critical_damping(q.spring_rate_n_per_m, q.sprung_mass_kg);
     value_row(data, t, "ride rate ks kt/(ks+kt)", f.ride_rate_n_per_m, 6, &FR_Q_ride_rate_n_per_m);
@@ -227,8 +223,7 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
 
     const char *h3[7] = {"guideline", "value", "lower limit", "upper limit", "unit", "verdict",
                          "rule"};
-    const char *u3[7] = {"", "", "", "", "", "", ""};
-    fr_dataset_add_table(data, "guidelines", "Design guidelines", 7, h3, u3, &t);
+    fr_dataset_add_table(data, "guidelines", "Design guidelines", 7, h3, NULL, &t);
     fr_dataset_table_set_role(data, t, 4, FR_COLUMN_ROW_UNIT);
     for (int i = 0; i < FR_QUARTER_GUIDELINE_COUNT; i++) {
         fr_dataset_table_row_quantity(data, t, gl[i].quantity);
@@ -251,7 +246,7 @@ fr_status fq_build_frequencies(const fr_figure_request *req, fr_chart **chart_ou
     char shock[64];
     fr_title_compose(&(fr_title){.text = "Road shock for a step", .ref = "slides 23-25"},
                      &(fr_title_options){.course_ref = !req->review}, shock, sizeof shock);
-    fr_dataset_add_table(data, "road_shock", shock, 3, h4, u2, &t);
+    fr_dataset_add_table(data, "road_shock", shock, 3, h4, NULL, &t);
     fr_dataset_table_set_role(data, t, 2, FR_COLUMN_ROW_UNIT);
     value_row(data, t, "step height h", s.bump_height_m, 6, &FR_Q_step_height_m);
     value_row(data, t, "course 1-DOF: amax = ks h/ms", sh.course_accel_m_per_s2, 6,

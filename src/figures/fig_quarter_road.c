@@ -316,7 +316,6 @@ fr_status fq_build_ride_comfort(const fr_figure_request *req, fr_chart **chart_o
     snprintf(roadname[1], 48, "Gillespie %s", s.road_smooth ? "smooth" : "rough");
     /* SI columns; the report shows them in the vehicle's display units. */
     const char *headers[5] = {"speed", "road", "RMS a", "Wk-weighted aw", "ISO 2631-1 comfort"};
-    const char *units[5] = {"m/s", "", "m/s^2", "m/s^2", ""};
     double band_lo, band_hi;
     char band[64], title[128];
     if (fq_rms_band(req->vehicle, &band_lo, &band_hi, band, sizeof band, err) != FR_OK)
@@ -325,8 +324,7 @@ fr_status fq_build_ride_comfort(const fr_figure_request *req, fr_chart **chart_o
     size_t t;
     static const fr_quantity *const cols[5] = {&FR_Q_speed_m_per_s, NULL, &FR_Q_rms_accel_m_per_s2,
                                                &FR_Q_weighted_rms_accel_m_per_s2, NULL};
-    if (fr_dataset_add_table(data, "ride_comfort", title, 5, headers, units, &t) != FR_OK ||
-        fr_dataset_table_set_quantities(data, t, cols) != FR_OK)
+    if (fr_dataset_add_table_of(data, "ride_comfort", title, 5, headers, cols, &t) != FR_OK)
         return fr_fig_finish_table(data, err);
     for (int r = 0; r < 2; r++)
         for (size_t k = 0; k < nv; k++) {

@@ -65,7 +65,6 @@ const char *rp_unit_text(const fr_vehicle *v, int kind, fr_display_scale scale)
 void rp_fmt_scalar(const fr_vehicle *v, double si, const fr_quantity *q, char *buf, size_t n)
 {
     int kind = fr_display_kind_of(q);
-    const char *unit = q ? q->si_unit : "";
     if (kind >= 0) {
         fr_display_scale scale = kind == FR_KIND_LENGTH ? fr_display_scale_for(si) : FR_SCALE_PART;
         rp_fmt_scaled(v, kind, scale, si, 4, buf, n);
@@ -73,11 +72,11 @@ void rp_fmt_scalar(const fr_vehicle *v, double si, const fr_quantity *q, char *b
     }
     char num[64], u[64];
     fr_fmt_sig(si, 4, num, sizeof num);
-    if (!unit || !unit[0] || strcmp(unit, "1") == 0) {
+    if (!q || q->kind == FR_QK_NUMBER) {
         snprintf(buf, n, "%s", num);
         return;
     }
-    rp_pretty_units(unit, u, sizeof u);
+    rp_pretty_units(q->si_unit, u, sizeof u);
     snprintf(buf, n, "%s %s", num, u);
 }
 

@@ -45,7 +45,7 @@ static bool lengthlike(int kind)
 static void si_unit_text(const fr_quantity *q, char *buf, size_t n)
 {
     buf[0] = '\0';
-    if (q && strcmp(q->si_unit, "1") != 0)
+    if (q && q->kind != FR_QK_NUMBER)
         rp_pretty_units(q->si_unit, buf, n);
 }
 

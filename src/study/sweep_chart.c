@@ -24,7 +24,7 @@ static shown metric_shown(const fr_sweep *s, const fr_sweep_metric *m)
     if (fr_display_unit_kind_of(m->q, &r.kind))
         r.unit = fr_unit_display(r.kind, fr_vehicle_unit_system(s->base));
     snprintf(r.unit_name, sizeof r.unit_name, "%s",
-             r.unit ? r.unit->name : (strcmp(m->unit, "1") == 0 ? "" : m->unit));
+             r.unit ? r.unit->name : m->q->kind == FR_QK_NUMBER ? "" : m->q->si_unit);
     return r;
 }
 

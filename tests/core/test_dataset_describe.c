@@ -139,6 +139,31 @@ static void test_note_roles(void **state)
     fr_dataset_destroy(ds);
 }
 
+/* A table whose columns all name their quantity needs no unit strings: each column's unit is
+ * its quantity's SI unit in the exports, a text column has none. */
+static void test_units_from_quantities(void **state)
+{
+    (void)state;
+    fr_dataset *ds = fr_dataset_create("t", "v");
+    const char *hdr[3] = {"mode", "frequency", "real part"};
+    const fr_quantity *cols[3] = {NULL, &FR_Q_mode_freq_damped_hz, &FR_Q_eigen_real_part_per_s};
+    size_t t = 9;
+    assert_int_equal(fr_dataset_add_table_of(ds, "modes", "Modes", 3, hdr, cols, &t), FR_OK);
+    assert_int_equal(t, 0);
+    assert_string_equal(fr_dataset_table_unit(ds, t, 0), "");
+    assert_string_equal(fr_dataset_table_unit(ds, t, 1), "Hz");
+    assert_string_equal(fr_dataset_table_unit(ds, t, 2), "1/s");
+    assert_ptr_equal(fr_dataset_table_quantity(ds, t, 2), &FR_Q_eigen_real_part_per_s);
+    fr_dataset_table_text(ds, t, "body");
+    fr_dataset_table_number(ds, t, 1.5, 2);
+    fr_dataset_table_number(ds, t, -2, 1);
+    fr_strbuf sb = {0};
+    assert_int_equal(fr_dataset_write_csv_table(ds, t, &sb, NULL), FR_OK);
+    assert_string_equal(fr_strbuf_cstr(&sb), "mode,frequency [Hz],real part [1/s]\nbody,1.5,-2\n");
+    fr_strbuf_free(&sb);
+    fr_dataset_destroy(ds);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -146,6 +171,7 @@ int main(void)
         cmocka_unit_test(test_row_unit_must_be_the_quantity_s),
         cmocka_unit_test(test_matrix_title_and_rotations),
         cmocka_unit_test(test_note_roles),
+        cmocka_unit_test(test_units_from_quantities),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
