@@ -15,5 +15,6 @@
 #define FR_FT_M 0.3048          /* foot, exact */
 #define FR_LBF_N (FR_LB_KG * FR_G_M_PER_S2) /* pound-force, 4.4482216152605 N exactly */
 #define FR_MPH_M_PER_S 0.44704  /* mile per hour, exact */
+#define FR_TWO_PI 6.283185307179586 /* rad per cycle: 2 pi, the double nearest it (= 2.0 * M_PI) */
 
 #endif

@@ -5,16 +5,15 @@
 #include <string.h>
 
 #include "flatride/quarter.h"
-
-static const double two_pi = 6.283185307179586;
+#include "flatride/unit_constants.h"
 
 static void condition(const fr_quarter_car *q, fr_lmv_condition *c)
 {
     memset(c, 0, sizeof *c);
     c->sprung_mass_kg = q->sprung_mass_kg;
-    c->sprung_simple_hz = sqrt(q->spring_rate_n_per_m / q->sprung_mass_kg) / two_pi;
+    c->sprung_simple_hz = sqrt(q->spring_rate_n_per_m / q->sprung_mass_kg) / FR_TWO_PI;
     c->hop_simple_hz = sqrt((q->spring_rate_n_per_m + q->tire_rate_n_per_m) / q->unsprung_mass_kg) /
-                       two_pi;
+                       FR_TWO_PI;
     fr_quarter_eigen_hz(q, &c->sprung_eigen_hz, &c->hop_eigen_hz);
     c->static_deflection_m = q->sprung_mass_kg * FR_G_M_PER_S2 / q->spring_rate_n_per_m;
     c->damping_ratio = fr_quarter_damping_ratio(q);
@@ -40,7 +39,7 @@ fr_status fr_lmv_analyse(const fr_quarter_car *kerb, double laden_kg, fr_lmv_stu
     condition(&l, &out->laden);
     out->freq_change = out->kerb.sprung_simple_hz / out->laden.sprung_simple_hz - 1.0;
     out->is_lmv = fabs(out->freq_change) > FR_LMV_FREQ_CHANGE_LIMIT;
-    out->mass_for_1hz_kg = kerb->spring_rate_n_per_m / (two_pi * two_pi);
+    out->mass_for_1hz_kg = kerb->spring_rate_n_per_m / (FR_TWO_PI * FR_TWO_PI);
     out->mass_for_6in_kg = FR_LMV_DEFLECTION_HIGH_M * kerb->spring_rate_n_per_m / FR_G_M_PER_S2;
     return FR_OK;
 }

@@ -14,9 +14,8 @@
 
 #include "flatride/damping.h"
 #include "flatride/pitch.h"
+#include "flatride/unit_constants.h"
 #include "response_lti.h"
-
-static const double two_pi = 6.283185307179586;
 
 /* Every coordinate name the systems below give, with its kind (test_multidof checks that each
  * system's names are here with the kinds it gives them). */
@@ -338,7 +337,7 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
         fr_mode *md = &modes[k];
         memset(md, 0, sizeof *md);
         double w2 = gsl_vector_get(ev, k);
-        md->freq_hz = w2 > 0.0 ? sqrt(w2) / two_pi : 0.0;
+        md->freq_hz = w2 > 0.0 ? sqrt(w2) / FR_TWO_PI : 0.0;
         double big = 0.0, tot = 0.0;
         for (size_t i = 0; i < n; i++) {
             double v = gsl_matrix_get(V, i, k);
@@ -380,8 +379,8 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
             memset(d, 0, sizeof *d);
             d->re_per_s = re;
             d->im_rad_s = im > 0.0 ? im : 0.0;
-            d->freq_im_hz = d->im_rad_s / two_pi;
-            d->freq_abs_hz = mag / two_pi;
+            d->freq_im_hz = d->im_rad_s / FR_TWO_PI;
+            d->freq_abs_hz = mag / FR_TWO_PI;
             d->damping_ratio = mag > 0.0 ? -re / mag : 0.0;
             double tot = 0.0, shape[FR_MDOF_MAX_DOF];
             /* the displacement part, rotated so that its largest component is real */

@@ -12,9 +12,8 @@
 #include "flatride/damping.h"
 #include "flatride/multidof.h"
 #include "flatride/pitch.h"
+#include "flatride/unit_constants.h"
 #include "response_lti.h"
-
-static const double two_pi = 6.283185307179586;
 
 /* The sign in front of the second term of z(tau) (olley.h): - with spring and damper, whose
  * damper kicks the body up at once, + with the spring only, which starts it at rest. The two
@@ -30,7 +29,7 @@ double fr_olley_step_response(double h, double freq_hz, double zeta, double tau,
     if (tau < 0.0)
         return 0.0;
     const double sign = second_term_sign(spring_only);
-    double w = two_pi * freq_hz;
+    double w = FR_TWO_PI * freq_hz;
     double decay = exp(-zeta * w * tau);
     if (zeta < 1.0 - 1e-9) {
         double wd = fr_damped_frequency(w, zeta);
@@ -100,8 +99,8 @@ fr_status fr_olley_window_residual(const fr_pitch_plane *p, const fr_olley_confi
         return st;
     const double lag = (p->cg_to_front_m + p->cg_to_rear_m) / cfg->speed_m_per_s;
     const double tau_r = fmax(cfg->duration_s - lag, 0.0);
-    const double left_f = exp(-p->front_damping_ratio * two_pi * ff * cfg->duration_s);
-    const double left_r = exp(-p->rear_damping_ratio * two_pi * fr * tau_r);
+    const double left_f = exp(-p->front_damping_ratio * FR_TWO_PI * ff * cfg->duration_s);
+    const double left_r = exp(-p->rear_damping_ratio * FR_TWO_PI * fr * tau_r);
     *residual = fmax(left_f, left_r);
     return FR_OK;
 }
@@ -152,7 +151,7 @@ typedef struct step_phasor {
 static step_phasor phasor_start(double h, double freq_hz, double zeta, double t0, double dt,
                                 int spring_only)
 {
-    double w = two_pi * freq_hz, wd = fr_damped_frequency(w, zeta);
+    double w = FR_TWO_PI * freq_hz, wd = fr_damped_frequency(w, zeta);
     double d0 = exp(-zeta * w * t0), d1 = exp(-zeta * w * dt);
     /* z = h (1 - (re - k im)): k carries the second term's sign (second_term_sign) */
     const double k = -second_term_sign(spring_only) * zeta * w / wd;

@@ -6,12 +6,11 @@
 #include <string.h>
 
 #include "flatride/damping.h"
+#include "flatride/unit_constants.h"
 #include "gsl_quiet.h"
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
-
-static const double two_pi = 6.283185307179586;
 
 static int finite_pos(double v) { return isfinite(v) && v > 0.0; }
 
@@ -79,9 +78,9 @@ double fr_pitch_freq_about_point_hz(const fr_pitch_plane *p, double p_m)
     double lf = p->cg_to_front_m, lr = p->cg_to_rear_m;
     double k2 = p->pitch_inertia_kg_m2 / p->sprung_mass_kg;
     if (isinf(p_m)) /* pure bounce: the limit of the expression */
-        return sqrt((kf + kr) / p->sprung_mass_kg) / two_pi;
+        return sqrt((kf + kr) / p->sprung_mass_kg) / FR_TWO_PI;
     double num = kf * (lf - p_m) * (lf - p_m) + kr * (lr + p_m) * (lr + p_m);
-    return sqrt(num / (p->sprung_mass_kg * (k2 + p_m * p_m))) / two_pi;
+    return sqrt(num / (p->sprung_mass_kg * (k2 + p_m * p_m))) / FR_TWO_PI;
 }
 
 fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_error *err)
@@ -107,8 +106,8 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
     out->c_per_s2 = c;
     out->radius_gyration_sq_m2 = k2;
     out->dynamic_index = k2 / (lf * lr);
-    out->bounce_uncoupled_hz = sqrt(a) / two_pi;
-    out->pitch_uncoupled_hz = sqrt(c) / two_pi;
+    out->bounce_uncoupled_hz = sqrt(a) / FR_TWO_PI;
+    out->pitch_uncoupled_hz = sqrt(c) / FR_TWO_PI;
     out->uncoupled = uncoupled;
 
     /* w^4 - (a + c) w^2 + ac - b^2/K^2 = 0, written to avoid cancellation. */
@@ -158,8 +157,8 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
     for (int m = 0; m < 2; m++) {
         fr_pitch_mode *md = &out->modes[m];
         md->omega_rad_s = sqrt(wsq[m]);
-        md->freq_hz = md->omega_rad_s / two_pi;
-        md->freq_approx_hz = isfinite(wsq_approx[m]) ? sqrt(wsq_approx[m]) / two_pi : NAN;
+        md->freq_hz = md->omega_rad_s / FR_TWO_PI;
+        md->freq_approx_hz = isfinite(wsq_approx[m]) ? sqrt(wsq_approx[m]) / FR_TWO_PI : NAN;
         if (uncoupled) {
             /* pitch about the c.g. is the c-root, pure bounce the a-root; when they coincide
              * (degenerate) mode 1 is called the pitch mode */
@@ -251,8 +250,8 @@ fr_status fr_pitch_analyse(const fr_pitch_plane *p, fr_pitch_result *out, fr_err
     out->course_freq_about_h_hz = sqrt(2.0) * out->freq_about_h_hz;
     out->course_freq_about_j_hz = sqrt(2.0) * out->freq_about_j_hz;
 
-    out->front_end_hz = sqrt(kf / fr_axle_share_kg(ms, lf, lr, FR_AXLE_FRONT)) / two_pi;
-    out->rear_end_hz = sqrt(kr / fr_axle_share_kg(ms, lf, lr, FR_AXLE_REAR)) / two_pi;
+    out->front_end_hz = sqrt(kf / fr_axle_share_kg(ms, lf, lr, FR_AXLE_FRONT)) / FR_TWO_PI;
+    out->rear_end_hz = sqrt(kr / fr_axle_share_kg(ms, lf, lr, FR_AXLE_REAR)) / FR_TWO_PI;
     return FR_OK;
 }
 
@@ -285,7 +284,7 @@ fr_status fr_pitch_modes_eigen(const fr_pitch_plane *p, double freq_hz[2], doubl
         for (int m = 0; m < 2; m++) {
             double w2 = gsl_vector_get(eval, (size_t)m);
             double z = gsl_matrix_get(evec, 0, (size_t)m), th = gsl_matrix_get(evec, 1, (size_t)m);
-            freq_hz[m] = w2 > 0.0 ? sqrt(w2) / two_pi : NAN;
+            freq_hz[m] = w2 > 0.0 ? sqrt(w2) / FR_TWO_PI : NAN;
             node_m[m] = th != 0.0 ? -z / th : INFINITY;
         }
     }

@@ -14,8 +14,6 @@
 #include "flatride/unit_constants.h"
 #include "response_lti.h"
 
-static const double two_pi = 6.283185307179586;
-
 void fr_response_free(fr_response *r)
 {
     if (!r)
@@ -53,10 +51,10 @@ static double road_at(const road_ctx *c, double tau)
         double x = tau * in->speed_m_per_s;
         if (x <= 0.0 || x >= in->length_m)
             return 0.0;
-        return 0.5 * in->height_m * (1.0 - cos(two_pi * x / in->length_m));
+        return 0.5 * in->height_m * (1.0 - cos(FR_TWO_PI * x / in->length_m));
     }
     case FR_ROAD_SINE:
-        return tau >= 0.0 ? in->height_m * sin(two_pi * in->freq_hz * tau) : 0.0;
+        return tau >= 0.0 ? in->height_m * sin(FR_TWO_PI * in->freq_hz * tau) : 0.0;
     case FR_ROAD_RANDOM: {
         double s = (tau * in->speed_m_per_s - c->profile_x0_m) / c->profile_dx_m;
         if (s <= 0.0)
