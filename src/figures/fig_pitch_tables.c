@@ -6,6 +6,8 @@
 
 #include "fig_common.h"
 #include "fig_pitch.h"
+#include "flatride/display_units.h"
+#include "flatride/vehicle.h"
 
 /* One row of the bounce-pitch table: quantity, SI value and unit, shown value, course value. */
 /* One row: q says what it is (NULL: a row of text, no unit), its SI unit the unit cell. */
@@ -31,6 +33,9 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
     if (st != FR_OK)
         return st;
     fp_len L = fp_len_of(req->vehicle);
+    const char *hz = /* the frequency unit of the "shown" column: the display-units table's */
+        fr_display_unit_of(fr_vehicle_unit_system(req->vehicle), FR_KIND_FREQUENCY,
+                           FR_SCALE_PART)->text;
     const fr_pitch_mode *pm = &r.modes[r.pitch_mode], *bm = &r.modes[r.bounce_mode];
     const double lf = L.factor, l2 = L.factor * L.factor;
 
@@ -145,19 +150,19 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
     row(data, t, "dynamic index K\xc2\xb2/(lf lr)", r.dynamic_index, &FR_Q_dynamic_index,
         SHOW(r.dynamic_index, 3, ""), NULL);
     row(data, t, "uncoupled bounce sqrt(a)/2\xcf\x80", r.bounce_uncoupled_hz, &FR_Q_bounce_uncoupled_hz,
-        SHOW(r.bounce_uncoupled_hz, 3, "Hz"), NULL);
+        SHOW(r.bounce_uncoupled_hz, 3, hz), NULL);
     row(data, t, "uncoupled pitch sqrt(c)/2\xcf\x80", r.pitch_uncoupled_hz, &FR_Q_pitch_uncoupled_hz,
-        SHOW(r.pitch_uncoupled_hz, 3, "Hz"), NULL);
+        SHOW(r.pitch_uncoupled_hz, 3, hz), NULL);
     for (int m = 0; m < 2; m++) {
         const fr_pitch_mode *md = &r.modes[m];
         char q[64];
         snprintf(q, sizeof q, "f%d (%s)", m + 1, fr_pitch_mode_kind_name(md->kind));
         if (isfinite(md->freq_approx_hz))
-            snprintf(b2, sizeof b2, "%s Hz (approximate formula)",
-                     fr_fmt_fixed(md->freq_approx_hz, 3, n1, sizeof n1));
+            snprintf(b2, sizeof b2, "%s %s (approximate formula)",
+                     fr_fmt_fixed(md->freq_approx_hz, 3, n1, sizeof n1), hz);
         else
             snprintf(b2, sizeof b2, "approximate formula not defined: %s", r.approx_undefined);
-        row(data, t, q, md->freq_hz, m ? &FR_Q_f2_hz : &FR_Q_f1_hz, SHOW(md->freq_hz, 3, "Hz"), b2);
+        row(data, t, q, md->freq_hz, m ? &FR_Q_f2_hz : &FR_Q_f1_hz, SHOW(md->freq_hz, 3, hz), b2);
         snprintf(q, sizeof q, "node X%d (+ ahead of c.g.)", m + 1);
         if (isfinite(md->node_approx_m))
             snprintf(b2, sizeof b2, "%s %s (from the approximate f%d)",
@@ -180,7 +185,7 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
         row(data, t, "modes", NAN, NULL,
             "degenerate: one repeated frequency; every combination of bounce and pitch is a mode "
             "(any point is a node)", NULL);
-    row(data, t, "beat |f1 - f2|", r.beat_hz, &FR_Q_beat_hz, SHOW(r.beat_hz, 3, "Hz"), NULL);
+    row(data, t, "beat |f1 - f2|", r.beat_hz, &FR_Q_beat_hz, SHOW(r.beat_hz, 3, hz), NULL);
     row(data, t, "spring centre \xce\xb1 (behind front axle)", r.spring_centre_alpha_m, &FR_Q_spring_centre_from_front_m,
         SHOW(r.spring_centre_alpha_m / lf, 2, L.name), NULL);
     row(data, t, "spring centre \xce\xb2 (ahead of rear axle)", r.spring_centre_beta_m, &FR_Q_spring_centre_from_rear_m,
@@ -194,14 +199,14 @@ fr_status fp_build_bounce_pitch(const fr_figure_request *req, fr_chart **chart_o
         isfinite(r.percussion_j_m) ? SHOW(r.percussion_j_m / lf, 2, L.name)
                                    : "at infinity (e = 0: H is the c.g.)",
         pm->node_m >= 0 ? "= the bounce node" : "= the pitch node");
-    snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
-             fr_fmt_fixed(r.course_freq_about_h_hz, 2, n1, sizeof n1));
-    row(data, t, "frequency about H", r.freq_about_h_hz, &FR_Q_freq_about_h_hz, SHOW(r.freq_about_h_hz, 3, "Hz"), b2);
-    snprintf(b2, sizeof b2, "%s Hz (slide 101's factor 2: erratum)",
-             fr_fmt_fixed(r.course_freq_about_j_hz, 2, n1, sizeof n1));
-    row(data, t, "frequency about J", r.freq_about_j_hz, &FR_Q_freq_about_j_hz, SHOW(r.freq_about_j_hz, 3, "Hz"), b2);
-    row(data, t, "front end (kf on Ms lr/l)", r.front_end_hz, &FR_Q_front_end_hz, SHOW(r.front_end_hz, 3, "Hz"), NULL);
-    row(data, t, "rear end (kr on Ms lf/l)", r.rear_end_hz, &FR_Q_rear_end_hz, SHOW(r.rear_end_hz, 3, "Hz"), NULL);
+    snprintf(b2, sizeof b2, "%s %s (slide 101's factor 2: erratum)",
+             fr_fmt_fixed(r.course_freq_about_h_hz, 2, n1, sizeof n1), hz);
+    row(data, t, "frequency about H", r.freq_about_h_hz, &FR_Q_freq_about_h_hz, SHOW(r.freq_about_h_hz, 3, hz), b2);
+    snprintf(b2, sizeof b2, "%s %s (slide 101's factor 2: erratum)",
+             fr_fmt_fixed(r.course_freq_about_j_hz, 2, n1, sizeof n1), hz);
+    row(data, t, "frequency about J", r.freq_about_j_hz, &FR_Q_freq_about_j_hz, SHOW(r.freq_about_j_hz, 3, hz), b2);
+    row(data, t, "front end (kf on Ms lr/l)", r.front_end_hz, &FR_Q_front_end_hz, SHOW(r.front_end_hz, 3, hz), NULL);
+    row(data, t, "rear end (kr on Ms lf/l)", r.rear_end_hz, &FR_Q_rear_end_hz, SHOW(r.rear_end_hz, 3, hz), NULL);
 #undef SHOW
     return fr_fig_finish_table(data, err);
 }
