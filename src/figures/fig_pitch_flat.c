@@ -235,9 +235,11 @@ fr_status fp_build_flat_ride(const fr_figure_request *req, fr_chart **chart_out,
         fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
         fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
         fr_olley_trace_free(&tr);
-        fr_dataset_add_note(data, "model", "uncoupled ends (closed form) and the coupled body");
+        fr_dataset_add_note_as(data, FR_NOTE_METHOD,
+                               "model", "uncoupled ends (closed form) and the coupled body");
     } else {
-        fr_dataset_add_note(data, "model", "uncoupled ends (closed form); --set model=coupled adds "
+        fr_dataset_add_note_as(data, FR_NOTE_METHOD,
+                               "model", "uncoupled ends (closed form); --set model=coupled adds "
                                            "the coupled 2-DOF body");
     }
     if ((st = fp_olley_input_table(data, &pp, &cfg, ratios, nr, own, err)) != FR_OK) {
@@ -412,7 +414,8 @@ fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **char
     fr_dataset_add_scalar(data, &FR_Q_window_s, cfg.duration_s, "RMS window from the front hit");
     cfg.speed_m_per_s = design_speed;
     window_data(data, &pp, cfg, v0);
-    fr_dataset_add_note(data, "search", "ratio scanned 0.30-1.60 in steps of 0.01, refined by "
+    fr_dataset_add_note_as(data, FR_NOTE_METHOD,
+                           "search", "ratio scanned 0.30-1.60 in steps of 0.01, refined by "
                                         "Brent's method (GSL)");
     return fr_fig_finish(c, data, chart_out, err);
 }

@@ -40,7 +40,7 @@ static void discretisation_note(fr_dataset *data, double dt_s)
     char note[96], ms[32];
     snprintf(note, sizeof note, "exact zero-order hold (matrix exponential), dt %s ms",
              fr_fmt_sig(dt_s * 1e3, 3, ms, sizeof ms));
-    fr_dataset_add_note(data, "discretisation", note);
+    fr_dataset_add_note_as(data, FR_NOTE_METHOD, "discretisation", note);
 }
 
 static void scaled(const double *x, size_t n, double k, double *out)
@@ -370,7 +370,8 @@ fr_status fp_build_random_response(const fr_figure_request *req, fr_chart **char
     fp_lift_off_marks(p2, v, &rh);
     if (has_q)
         fp_lift_off_marks(p2, v, &rq);
-    fr_dataset_add_note(data, "road", "ISO 8608 profile from flatride's seeded generator (road.h)");
+    fr_dataset_add_note_as(data, FR_NOTE_METHOD,
+                           "road", "ISO 8608 profile from flatride's seeded generator (road.h)");
     fr_fig_study_road_data(&road, roadname, data);
     free(buf);
     fr_response_free(&rh);
@@ -402,14 +403,15 @@ fr_status fp_build_step_metrics(const fr_figure_request *req, fr_chart **chart_o
                    fr_response_half(&car, &in, &cfg, &rh, NULL) == FR_OK;
     static const char *const hdr[5] = { "metric", "unit", "quarter car",
                                         "half car (c.g. or front)", "half car rear" };
-    static const char *const un[5] = { "", "", "", "", "" };
     size_t t = 0;
-    fr_dataset_add_table(data, "step_metrics", "Step response metrics", 5, hdr, un, &t);
-#define ROW(name, unit, qv, hf, hr)                                                            \
+    fr_dataset_add_table(data, "step_metrics", "Step response metrics", 5, hdr, NULL, &t);
+    fr_dataset_table_set_role(data, t, 1, FR_COLUMN_ROW_UNIT);
+#define ROW(name, q, qv, hf, hr)                                                               \
     do {                                                                                       \
-        int dec_ = unit[0] == 'N' ? 0 : unit[0] == 's' ? 1 : unit[1] == '/' ? 3 : 4;             \
+        const int dec_ = fp_metric_decimals(q);                                                \
+        fr_dataset_table_row_quantity(data, t, q);                                             \
         fr_dataset_table_text(data, t, name);                                                  \
-        fr_dataset_table_text(data, t, unit);                                                  \
+        fr_dataset_table_text(data, t, (q)->si_unit);                                          \
         fr_dataset_table_number(data, t, qv, dec_);                                            \
         if (has_half) {                                                                        \
             fr_dataset_table_number(data, t, hf, dec_);                                        \
@@ -423,24 +425,25 @@ fr_status fp_build_step_metrics(const fr_figure_request *req, fr_chart **chart_o
         }                                                                                      \
     } while (0)
     const fr_response_metrics *a = &rq.metrics, *b = &rh.metrics;
-    ROW("peak body displacement (c.g.)", "m", a->sprung_max_m, b->sprung_max_m, NAN);
-    ROW("peak wheel displacement", "m", a->unsprung_max_m[0], b->unsprung_max_m[0], b->unsprung_max_m[1]);
-    ROW("body acceleration max", "m/s^2", a->accel_max_m_s2, b->accel_max_m_s2, NAN);
-    ROW("body acceleration min", "m/s^2", a->accel_min_m_s2, b->accel_min_m_s2, NAN);
-    ROW("suspension travel max", "m", a->travel_max_m[0], b->travel_max_m[0], b->travel_max_m[1]);
-    ROW("suspension travel min", "m", a->travel_min_m[0], b->travel_min_m[0], b->travel_min_m[1]);
-    ROW("wheel deflection max", "m", a->wheel_defl_max_m[0], b->wheel_defl_max_m[0], b->wheel_defl_max_m[1]);
-    ROW("wheel deflection min", "m", a->wheel_defl_min_m[0], b->wheel_defl_min_m[0], b->wheel_defl_min_m[1]);
-    ROW("dynamic tire load max", "N", a->tire_load_max_n[0], b->tire_load_max_n[0], b->tire_load_max_n[1]);
-    ROW("dynamic tire load min", "N", a->tire_load_min_n[0], b->tire_load_min_n[0], b->tire_load_min_n[1]);
-    ROW("lowest tire force (static + dynamic; < 0: lift-off)", "N", a->tire_force_min_n[0],
+    ROW("peak body displacement (c.g.)", &FR_Q_step_sprung_max_m, a->sprung_max_m, b->sprung_max_m, NAN);
+    ROW("peak wheel displacement", &FR_Q_step_unsprung_max_m, a->unsprung_max_m[0], b->unsprung_max_m[0], b->unsprung_max_m[1]);
+    ROW("body acceleration max", &FR_Q_step_accel_max_m_per_s2, a->accel_max_m_s2, b->accel_max_m_s2, NAN);
+    ROW("body acceleration min", &FR_Q_step_accel_min_m_per_s2, a->accel_min_m_s2, b->accel_min_m_s2, NAN);
+    ROW("suspension travel max", &FR_Q_step_travel_max_m, a->travel_max_m[0], b->travel_max_m[0], b->travel_max_m[1]);
+    ROW("suspension travel min", &FR_Q_step_travel_min_m, a->travel_min_m[0], b->travel_min_m[0], b->travel_min_m[1]);
+    ROW("wheel deflection max", &FR_Q_step_wheel_deflection_max_m, a->wheel_defl_max_m[0], b->wheel_defl_max_m[0], b->wheel_defl_max_m[1]);
+    ROW("wheel deflection min", &FR_Q_step_wheel_deflection_min_m, a->wheel_defl_min_m[0], b->wheel_defl_min_m[0], b->wheel_defl_min_m[1]);
+    ROW("dynamic tire load max", &FR_Q_step_tire_load_max_n, a->tire_load_max_n[0], b->tire_load_max_n[0], b->tire_load_max_n[1]);
+    ROW("dynamic tire load min", &FR_Q_step_tire_load_min_n, a->tire_load_min_n[0], b->tire_load_min_n[0], b->tire_load_min_n[1]);
+    ROW("lowest tire force (static + dynamic; < 0: lift-off)", &FR_Q_step_tire_force_min_n, a->tire_force_min_n[0],
         b->tire_force_min_n[0], b->tire_force_min_n[1]);
-    ROW("RMS body acceleration", "m/s^2", a->rms_accel_m_s2, b->rms_accel_m_s2, NAN);
-    ROW("RMS window end (from 0 s)", "s", a->rms_end_s, b->rms_end_s, NAN);
+    ROW("RMS body acceleration", &FR_Q_rms_accel_m_per_s2, a->rms_accel_m_s2, b->rms_accel_m_s2, NAN);
+    ROW("RMS window end (from 0 s)", &FR_Q_rms_window_end_s, a->rms_end_s, b->rms_end_s, NAN);
 #undef ROW
     /* the first lift-off, to the sample (blank: the tire stays on the road) */
+    fr_dataset_table_row_quantity(data, t, &FR_Q_step_lift_off_s);
     fr_dataset_table_text(data, t, "wheel lift-off (tire force < 0) at");
-    fr_dataset_table_text(data, t, "s");
+    fr_dataset_table_text(data, t, FR_Q_step_lift_off_s.si_unit);
     const double lo[3] = { a->lift_off_s[0], has_half ? b->lift_off_s[0] : NAN,
                            has_half ? b->lift_off_s[1] : NAN };
     for (int k = 0; k < 3; k++) {
@@ -555,7 +558,6 @@ fr_status fp_build_lmv(const fr_figure_request *req, fr_chart **chart_out,
     static const char *const hdr[9] = { "mass reduction", "ms", "f1 with ks kept", "ks retuned",
                                         "f1 retuned", "f2 retuned", "f1 retuned (2-DOF)",
                                         "ms/mus", "damping ratio" };
-    static const char *const un[9] = { "1", "kg", "Hz", "N/m", "Hz", "Hz", "Hz", "1", "1" };
     size_t t = 0;
     static const fr_quantity *const cols[9] = {
         &FR_Q_lmv_mass_reduction,         &FR_Q_lmv_sprung_mass_kg,
@@ -563,8 +565,8 @@ fr_status fp_build_lmv(const fr_figure_request *req, fr_chart **chart_out,
         &FR_Q_lmv_retuned_sprung_freq_hz, &FR_Q_lmv_retuned_hop_freq_hz,
         &FR_Q_lmv_retuned_sprung_freq_2dof_hz, &FR_Q_lmv_sprung_to_unsprung_ratio,
         &FR_Q_lmv_retuned_damping_ratio};
-    fr_dataset_add_table(data, "lmv_retune", "Stiffness retune for mass reduction", 9, hdr, un, &t);
-    fr_dataset_table_set_quantities(data, t, cols);
+    fr_dataset_add_table_of(data, "lmv_retune", "Stiffness retune for mass reduction", 9, hdr, cols,
+                            &t);
     for (int i = 0; i < 6; i++) {
         fr_dataset_table_number(data, t, rows[i].reduction, 2);
         fr_dataset_table_number(data, t, rows[i].sprung_mass_kg, 1);

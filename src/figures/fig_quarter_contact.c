@@ -235,13 +235,16 @@ fr_status fq_build_contact_table(const fr_figure_request *req, fr_chart **chart_
     /* SI columns; the report shows them in the vehicle's display units. */
     const char *headers[9] = {"Ws", "Wus", "Wus change", "k", "ds", "fn", "T",
                               "l, shortest road wavelength", "d, deepest dip followed"};
-    const char *units[9] = {"N", "N", "%", "N/m", "m", "Hz", "s", "m", "m"};
     size_t t;
     char vbuf[32], title[160];
     snprintf(title, sizeof title,
              "Road contact parameters as unsprung weight varies, at %s %s",
              fr_fmt_sig(cn.v_m_per_s / u.speed.factor, 3, vbuf, sizeof vbuf), u.speed.name);
-    if (fr_dataset_add_table(data, "contact_table", title, 9, headers, units, &t) != FR_OK)
+    static const fr_quantity *const cols[9] = {
+        &FR_Q_sprung_weight_n,     &FR_Q_unsprung_weight_n, &FR_Q_unsprung_change_pct,
+        &FR_Q_spring_rate_n_per_m, &FR_Q_static_deflection_m, &FR_Q_sprung_freq_hz,
+        &FR_Q_contact_period_s,    &FR_Q_l_min_m,            &FR_Q_d_max_m};
+    if (fr_dataset_add_table_of(data, "contact_table", title, 9, headers, cols, &t) != FR_OK)
         return fr_fig_finish_table(data, err);
     for (size_t i = 0; i < n; i++) {
         fr_contact_row r;
@@ -265,7 +268,7 @@ fr_status fq_build_contact_table(const fr_figure_request *req, fr_chart **chart_
         fr_dataset_add_member(data, &FR_Q_d_max_m, (int)i + 1, r.d_max_m, NULL);
     }
     fr_dataset_add_scalar(data, &FR_Q_speed_m_per_s, cn.v_m_per_s, "study speed");
-    fr_dataset_add_note(data, "gravity",
+    fr_dataset_add_note_as(data, FR_NOTE_METHOD, "gravity",
                         "standard g = 9.80665 m/s^2; slide 28 used g = 386.4 in/s^2, "
                         "hence its fn = 86.04 cpm where standard g gives 86.01");
     return fr_fig_finish_table(data, err);

@@ -225,7 +225,8 @@ static fr_status family_figure(const fr_figure_request *req, const family *fam,
         fr_dataset_add_member(data, &FR_Q_sprung_freq_exact_hz, curve, qf.sprung_eigen_hz, lab);
         fr_dataset_add_member(data, &FR_Q_hop_freq_exact_hz, curve, qf.hop_eigen_hz, lab);
     }
-    fr_dataset_add_note(data, "marked_points", "2-DOF natural frequencies of each curve");
+    fr_dataset_add_note_as(data, FR_NOTE_METHOD,
+                           "marked_points", "2-DOF natural frequencies of each curve");
     return fr_fig_finish(c, data, chart_out, err);
 }
 

@@ -41,7 +41,7 @@ void fr_fig_study_road_data(const fr_road_psd *r, const char *name, fr_dataset *
     fr_dataset_add_scalar(data, &FR_Q_road_ref_wavenumber_cycle_per_m, ref, "reference wavenumber of the class level");
     fr_dataset_add_scalar(data, &FR_Q_road_gd_ref_m3, r->gd_n0_m3, "class level Gd at the reference wavenumber");
     if (ref != 0.1) /* FR_ROAD_PRESET_LMV_THESIS: what is the thesis's and what is not */
-        fr_dataset_add_note(data, "road_psd_levels",
+        fr_dataset_add_note_as(data, FR_NOTE_METHOD, "road_psd_levels",
                             "the low-mass-vehicle thesis's form (eq. 3.11: Phi in angular "
                             "wavenumber at Omega0 = 1 rad/m) with ISO 8608's tabulated levels "
                             "Phi(Omega0) = 1, 4, 16, 64 ... e-6 m^3 for A, B, C, D ...; 0.53% "
