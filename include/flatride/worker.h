@@ -33,8 +33,18 @@ fr_worker *fr_worker_start(size_t queue_slots, fr_error *err);
  * is raised to n_threads when lower. */
 fr_worker *fr_worker_start_threads(size_t n_threads, size_t queue_slots, fr_error *err);
 
+/* As fr_worker_start_threads, for jobs whose work is in two parts: run (any number at once,
+ * in any order) and commit (one at a time, in submission order, and only when no earlier job
+ * failed): e.g. PNGs encoded on every thread and written to stdout, or over one another's
+ * files, in the order a single thread would write them. Jobs are released in that order too. */
+fr_worker *fr_worker_start_ordered(size_t n_threads, size_t queue_slots, fr_error *err);
+
 /* Queue job; blocks while the queue is full. Ownership of job passes to the worker. */
 void fr_worker_submit(fr_worker *w, fr_job_run run, fr_job_free release, void *job);
+/* On an ordered worker: run (may be NULL: nothing to do in parallel), then commit (may be
+ * NULL) in submission order. On another worker, commit is not called. */
+void fr_worker_submit_ordered(fr_worker *w, fr_job_run run, fr_job_run commit,
+                              fr_job_free release, void *job);
 
 /* FR_OK so far, or the first job error (copied into err). Does not wait. */
 fr_status fr_worker_status(fr_worker *w, fr_error *err);

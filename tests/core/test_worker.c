@@ -153,6 +153,87 @@ static void threads_keep_the_earliest_error(void **state)
         assert_int_equal(sh.ran[i], 0);
 }
 
+/* Ordered jobs: run on several threads in any order (the later ones sleep less, so they
+ * finish first), committed one at a time in submission order; after a failed job nothing
+ * later is committed, and the error is that job's. */
+typedef struct ojob {
+    pthread_mutex_t *lock;
+    int *committed, *n_committed, *n_freed;
+    int id, fail_run;
+} ojob;
+
+static fr_status orun(void *p, fr_error *err)
+{
+    ojob *j = p;
+    struct timespec ts = {0, (long)(20 - j->id % 20) * 300000L};
+    nanosleep(&ts, NULL);
+    if (j->fail_run)
+        return fr_error_set(err, FR_ERR_IO, "job %d failed", j->id);
+    return FR_OK;
+}
+
+static fr_status ocommit(void *p, fr_error *err)
+{
+    (void)err;
+    ojob *j = p;
+    pthread_mutex_lock(j->lock);
+    j->committed[(*j->n_committed)++] = j->id;
+    pthread_mutex_unlock(j->lock);
+    return FR_OK;
+}
+
+static void orelease(void *p)
+{
+    ojob *j = p;
+    pthread_mutex_lock(j->lock);
+    (*j->n_freed)++;
+    pthread_mutex_unlock(j->lock);
+    free(j);
+}
+
+static void ordered_run(int fail_at, int *committed, int *n_committed, int *n_freed,
+                        fr_error *err, fr_status *st)
+{
+    pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+    fr_worker *w = fr_worker_start_ordered(3, 6, err);
+    assert_non_null(w);
+    for (int i = 0; i < 40; i++) {
+        ojob *j = malloc(sizeof *j);
+        *j = (ojob){&lock, committed, n_committed, n_freed, i, i == fail_at};
+        fr_worker_submit_ordered(w, orun, ocommit, orelease, j);
+    }
+    *st = fr_worker_finish(w, err);
+}
+
+static void ordered_jobs_commit_in_order(void **state)
+{
+    (void)state;
+    int committed[40], n_committed = 0, n_freed = 0;
+    fr_error err = {0};
+    fr_status st;
+    ordered_run(-1, committed, &n_committed, &n_freed, &err, &st);
+    assert_int_equal(st, FR_OK);
+    assert_int_equal(n_committed, 40);
+    assert_int_equal(n_freed, 40);
+    for (int i = 0; i < 40; i++)
+        assert_int_equal(committed[i], i);
+}
+
+static void ordered_jobs_stop_at_a_failure(void **state)
+{
+    (void)state;
+    int committed[40], n_committed = 0, n_freed = 0;
+    fr_error err = {0};
+    fr_status st;
+    ordered_run(7, committed, &n_committed, &n_freed, &err, &st);
+    assert_int_equal(st, FR_ERR_IO);
+    assert_string_equal(err.message, "job 7 failed");
+    assert_int_equal(n_committed, 7);
+    assert_int_equal(n_freed, 40);
+    for (int i = 0; i < 7; i++)
+        assert_int_equal(committed[i], i);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -160,6 +241,8 @@ int main(void)
         cmocka_unit_test(first_error_stops_the_rest),
         cmocka_unit_test(threads_share_the_queue),
         cmocka_unit_test(threads_keep_the_earliest_error),
+        cmocka_unit_test(ordered_jobs_commit_in_order),
+        cmocka_unit_test(ordered_jobs_stop_at_a_failure),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
