@@ -45,14 +45,18 @@ static fr_status unknown_long(const fr_args *a, const char *name, size_t len, fr
                         name);
 }
 
-static fr_status store(fr_args *a, int idx, const char *value, fr_error *err)
+/* typed: the option as the word named it ("-o", "--output"), for the message. */
+static fr_status store(fr_args *a, int idx, const char *typed, const char *value, fr_error *err)
 {
     const fr_option *o = &a->options[idx];
-    if (a->count[idx] > 0 && !o->repeatable && o->takes_value) {
-        /* Later values win, as in most tools; keep one slot, count every time given. */
-        a->values[idx][0] = value;
-        a->count[idx]++;
-        return FR_OK;
+    /* A second value of a one-value option is a mistake more often than an override (a
+     * pasted line, a script's default and the user's choice): the run would silently use one
+     * of them. */
+    if (a->count[idx] > 0 && !o->repeatable) {
+        if (o->takes_value)
+            return fr_error_set(err, FR_ERR_USAGE, "%s given twice (%s, %s); give it once",
+                                typed, a->values[idx][0], value);
+        return fr_error_set(err, FR_ERR_USAGE, "%s given twice; give it once", typed);
     }
     if (a->count[idx] >= FR_ARGS_MAX_REPEAT)
         return fr_error_set(err, FR_ERR_USAGE, "--%s given more than %d times", o->long_name,
@@ -86,6 +90,7 @@ fr_status fr_args_parse(fr_args *a, const fr_option *options, size_t n_options, 
         }
         int idx;
         const char *inline_value = NULL;
+        char typed[72];
         if (w[1] == '-') {
             const char *name = w + 2;
             const char *eq = strchr(name, '=');
@@ -95,6 +100,7 @@ fr_status fr_args_parse(fr_args *a, const fr_option *options, size_t n_options, 
                 return unknown_long(a, name, len, err);
             if (eq)
                 inline_value = eq + 1;
+            snprintf(typed, sizeof typed, "--%.*s", (int)(len < 64 ? len : 64), name);
         } else {
             idx = find_short(a, w[1]);
             if (idx < 0)
@@ -105,12 +111,13 @@ fr_status fr_args_parse(fr_args *a, const fr_option *options, size_t n_options, 
                 return fr_error_set(err, FR_ERR_USAGE, "unknown option '%s' (see --help)", w);
             if (w[2] != '\0')
                 inline_value = w + 2;
+            snprintf(typed, sizeof typed, "-%c", w[1]);
         }
         const fr_option *o = &options[idx];
         if (!o->takes_value) {
             if (inline_value)
                 return fr_error_set(err, FR_ERR_USAGE, "--%s takes no value", o->long_name);
-            if (store(a, idx, "", err) != FR_OK)
+            if (store(a, idx, typed, "", err) != FR_OK)
                 return err->status;
             continue;
         }
@@ -120,7 +127,7 @@ fr_status fr_args_parse(fr_args *a, const fr_option *options, size_t n_options, 
                 return fr_error_set(err, FR_ERR_USAGE, "--%s needs a value", o->long_name);
             value = argv[++i];
         }
-        if (store(a, idx, value, err) != FR_OK)
+        if (store(a, idx, typed, value, err) != FR_OK)
             return err->status;
     }
     return FR_OK;
@@ -142,7 +149,7 @@ const char *fr_args_value(const fr_args *a, const char *name)
     int i = index_of(a, name);
     if (i < 0 || a->count[i] == 0)
         return NULL;
-    return a->options[i].repeatable ? a->values[i][a->count[i] - 1] : a->values[i][0];
+    return a->values[i][a->count[i] - 1];
 }
 
 int fr_args_values(const fr_args *a, const char *name, const char *const **values)
@@ -153,7 +160,7 @@ int fr_args_values(const fr_args *a, const char *name, const char *const **value
         return 0;
     }
     *values = a->values[i];
-    return a->options[i].repeatable || a->count[i] == 0 ? a->count[i] : 1;
+    return a->count[i];
 }
 
 int fr_args_count(const fr_args *a, const char *name)

@@ -4,7 +4,8 @@
  *
  * Each subcommand declares its options in a table; fr_args_parse accepts "--name value",
  * "--name=value", "-x value", flags without values, "--" to end options, and reports an
- * unknown or incomplete option as a usage error (exit 2).
+ * unknown or incomplete option, or one that is not repeatable given twice, as a usage error
+ * (exit 2).
  */
 #ifndef FLATRIDE_CLI_ARGS_H
 #define FLATRIDE_CLI_ARGS_H
@@ -66,7 +67,7 @@ const char *fr_args_value(const fr_args *args, const char *long_name);
 /* All values of a repeatable option. */
 int fr_args_values(const fr_args *args, const char *long_name, const char *const **values);
 
-/* How often an option was given (a non-repeatable one keeps only its last value). */
+/* How often an option was given (a non-repeatable one: 0 or 1). */
 int fr_args_count(const fr_args *args, const char *long_name);
 
 /* Strict number parsing for option values: the whole word, finite, within [min, max]. */

@@ -63,8 +63,8 @@ void fr_cli_print_option_list(FILE *f)
             split_help(o, metavar, sizeof metavar, &text);
             if (o->short_name)
                 snprintf(shortname, sizeof shortname, "-%c", o->short_name);
-            fprintf(f, "%s\t--%s\t%s\t%s\t%s\n", c->name, o->long_name, shortname, metavar,
-                    text);
+            fprintf(f, "%s\t--%s\t%s\t%s\t%s\t%s\n", c->name, o->long_name, shortname,
+                    metavar, text, o->repeatable ? "repeatable" : "once");
         }
     }
 }

@@ -82,7 +82,21 @@ int fr_cmd_help(int argc, char **argv)
     fr_error err = {0};
     const char *words[4];
     int n = 0;
+    /* The words are help's own (a command, --options, ...), its table's options only counted:
+     * given twice is the usage error it is on every command. */
+    int given[sizeof fr_cli_help_options / sizeof fr_cli_help_options[0]] = {0};
     for (int i = 0; i < argc; i++) {
+        size_t k = 0;
+        for (; k < fr_cli_help_n_options; k++) {
+            const fr_option *o = &fr_cli_help_options[k];
+            if ((!strncmp(argv[i], "--", 2) && !strcmp(argv[i] + 2, o->long_name)) ||
+                (argv[i][0] == '-' && argv[i][1] == o->short_name && !argv[i][2]))
+                break;
+        }
+        if (k < fr_cli_help_n_options && given[k]++) {
+            fr_error_set(&err, FR_ERR_USAGE, "%s given twice; give it once", argv[i]);
+            return fr_cli_fail(&err);
+        }
         if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q"))
             continue;
         if (n == 3) {

@@ -40,3 +40,5 @@ add_test(NAME cli_quiet_everywhere COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quie
 set_tests_properties(cli_quiet_everywhere PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME cli_data_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_scripts.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_data_scripts PROPERTIES LABELS "cli" TIMEOUT 120)
+add_test(NAME cli_options_twice COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/options_twice.sh $<TARGET_FILE:flatride>)
+set_tests_properties(cli_options_twice PROPERTIES LABELS "cli" TIMEOUT 120)
