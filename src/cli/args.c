@@ -9,6 +9,7 @@
 #include "flatride/chart.h"
 #include "flatride/image.h"
 #include "flatride/spell.h"
+#include "flatride/units.h"
 
 static int find_long(const fr_args *a, const char *name, size_t len)
 {
@@ -187,10 +188,10 @@ fr_status fr_args_int(const char *option, const char *text, long min, long max, 
 fr_status fr_args_double(const char *option, const char *text, double min, double max,
                          double *out, fr_error *err)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(text, &end);
-    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
+    /* decimal only: strtod would read "0x2" as 2 and take "inf" */
+    const char *end;
+    double v;
+    if (!fr_number_scan(text, &v, &end) || *end != '\0' || !isfinite(v))
         return fr_error_set(err, FR_ERR_USAGE, "--%s: '%s' is not a number", option, text);
     if (v < min || v > max)
         return fr_error_set(err, FR_ERR_USAGE, "--%s: %g is outside %g..%g", option, v, min, max);

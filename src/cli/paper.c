@@ -8,6 +8,8 @@
 #include <string.h>
 
 #include "flatride/image.h"
+#include "flatride/spell.h"
+#include "flatride/units.h"
 
 typedef struct length_unit {
     const char *name;
@@ -27,71 +29,94 @@ static const length_unit *unit_at(const char *p)
     return NULL;
 }
 
-static const length_unit *unit_named(const char *name)
+/* The word of letters at p ("ft" in "3ft"), its length. */
+static int word_len(const char *p)
 {
-    return name ? unit_at(name) : NULL;
+    int n = 0;
+    while (isalpha((unsigned char)p[n]))
+        n++;
+    return n;
 }
 
-fr_status fr_paper_length_in(const char *option, const char *text, const char *default_unit,
-                             double *inches, int *used, fr_error *err)
+/* The whole of text as one length of option's value: a decimal number (no hex, inf or nan:
+ * strtod would read "0x2in" as 2 in) and its unit, or default_unit for a bare number (NULL:
+ * a unit is required). what names the part in messages ("the width"); every message names
+ * the problem itself: no number, no or an unknown unit, text after it, zero, negative. */
+static fr_status length_of(const char *option, const char *what, const char *shown,
+                           const char *text, const char *default_unit, double *inches,
+                           fr_error *err)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(text, &end);
-    if (end == text || errno == ERANGE || !isfinite(v) || *text == '+' || *text == '-' ||
-        isspace((unsigned char)*text))
+    double v;
+    const char *end;
+    if (!fr_number_scan(text, &v, &end) || !isfinite(v))
         return fr_error_set(err, FR_ERR_USAGE,
-                            "--%s: '%s' is not a length (a number and in, cm, mm, pt or px)",
-                            option, text);
+                            "--%s: '%s': %s is not a number (a number and in, cm, mm, pt or px, "
+                            "e.g. 3.5in)", option, shown, what);
     const length_unit *u = unit_at(end);
-    if (u)
+    int letters = word_len(end);
+    if (u && (letters == 2 || end[2] == 'x' || end[2] == 'X'))
         end += 2;
-    else if (!(u = unit_named(default_unit)) || isalpha((unsigned char)*end))
+    else if (letters && *end != 'x' && *end != 'X')
         return fr_error_set(err, FR_ERR_USAGE,
-                            "--%s: '%s' needs a unit: in, cm, mm, pt or px (e.g. 3.5in)",
-                            option, text);
-    if (!(v > 0))
-        return fr_error_set(err, FR_ERR_USAGE, "--%s: '%s' is not a positive length", option,
-                            text);
+                            "--%s: '%s': '%.*s' is not a unit (in, cm, mm, pt or px)", option,
+                            shown, letters, end);
+    else if (!(u = default_unit ? unit_at(default_unit) : NULL))
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "--%s: '%s': %s needs a unit: in, cm, mm, pt or px (e.g. 3.5in)",
+                            option, shown, what);
+    if (*end != '\0')
+        return fr_error_set(err, FR_ERR_USAGE, "--%s: '%s': unexpected '%s' after %s", option,
+                            shown, end, what);
+    if (v == 0)
+        return fr_error_set(err, FR_ERR_USAGE, "--%s: '%s': %s is zero", option, shown, what);
+    if (v < 0)
+        return fr_error_set(err, FR_ERR_USAGE, "--%s: '%s': %s is negative", option, shown, what);
     *inches = v / u->per_in;
-    *used = (int)(end - text);
     return FR_OK;
 }
 
 fr_status fr_paper_size_in(const char *text, double *width_in, double *height_in,
                            fr_error *err)
 {
-    /* The width's unit may be left to the height's: "9x6cm". */
-    char *end;
-    double w = strtod(text, &end);
-    const char *x = end;
-    bool w_has_unit = unit_at(x) != NULL;
-    if (w_has_unit)
-        x += 2;
-    if (end == text || (*x != 'x' && *x != 'X'))
+    /* The width's unit may be left to the height's: "9x6cm". The width is read as far as
+     * its number and unit go, so "0x2in" is a zero width, not the hex number 2. */
+    double w;
+    const char *end;
+    if (!fr_number_scan(text, &w, &end) || !isfinite(w))
         return fr_error_set(err, FR_ERR_USAGE,
                             "--size: '%s' is not WIDTHxHEIGHT with units (e.g. 3.5inx2.5in, "
                             "9x6cm)", text);
+    const char *x = end;
+    const length_unit *w_unit = NULL;
+    int letters = word_len(x);
+    if (letters >= 2 && (w_unit = unit_at(x)) != NULL && (letters == 2 || x[2] == 'x' ||
+                                                          x[2] == 'X'))
+        x += 2;
+    else
+        w_unit = NULL;
+    if (*x != 'x' && *x != 'X') {
+        if (*x == '\0')
+            return fr_error_set(err, FR_ERR_USAGE, "--size: '%s' has no height: give "
+                                "WIDTHxHEIGHT (e.g. 3.5inx2.5in, 9x6cm)", text);
+        int n = word_len(x);
+        if (n > 1 && (x[n - 1] == 'x' || x[n - 1] == 'X'))
+            n--; /* "3ftx2in": the word is "ft" */
+        if (n)
+            return fr_error_set(err, FR_ERR_USAGE,
+                                "--size: '%s': '%.*s' is not a unit (in, cm, mm, pt or px)",
+                                text, n, x);
+        return fr_error_set(err, FR_ERR_USAGE, "--size: '%s': unexpected '%s' after the width "
+                            "(give WIDTHxHEIGHT, e.g. 3.5inx2.5in)", text, x);
+    }
     double h_in;
-    int used;
-    if (fr_paper_length_in("size", x + 1, NULL, &h_in, &used, err) != FR_OK)
+    if (length_of("size", "the height", text, x + 1, NULL, &h_in, err) != FR_OK)
         return err->status;
-    if (x[1 + used] != '\0')
-        return fr_error_set(err, FR_ERR_USAGE, "--size: '%s': unexpected '%s' after the height",
-                            text, x + 1 + used);
-    const char *h_unit = x + 1 + used - 2;
-    char w_text[64];
-    int n = (int)(end - text);
-    if (n >= (int)sizeof w_text - 3)
-        return fr_error_set(err, FR_ERR_USAGE, "--size: '%s' is not WIDTHxHEIGHT", text);
-    memcpy(w_text, text, (size_t)n);
-    memcpy(w_text + n, w_has_unit ? end : h_unit, 2);
-    w_text[n + 2] = '\0';
-    (void)w;
-    double w_in;
-    if (fr_paper_length_in("size", w_text, NULL, &w_in, &used, err) != FR_OK)
-        return err->status;
-    *width_in = w_in;
+    const length_unit *unit = w_unit ? w_unit : unit_at(x + strlen(x) - 2);
+    if (w == 0)
+        return fr_error_set(err, FR_ERR_USAGE, "--size: '%s': the width is zero", text);
+    if (w < 0)
+        return fr_error_set(err, FR_ERR_USAGE, "--size: '%s': the width is negative", text);
+    *width_in = w / unit->per_in;
     *height_in = h_in;
     return FR_OK;
 }
@@ -118,6 +143,11 @@ bool fr_paper_any_given(const fr_args *args, const char **name)
     return false;
 }
 
+static const char *legend_name_at(const void *ctx, size_t i)
+{
+    return ((const char *const *)ctx)[i];
+}
+
 static fr_status legend_mode(const char *text, fr_legend_mode *mode, fr_error *err)
 {
     static const char *const names[] = {
@@ -128,6 +158,11 @@ static fr_status legend_mode(const char *text, fr_legend_mode *mode, fr_error *e
             *mode = (fr_legend_mode)i;
             return FR_OK;
         }
+    const char *near = fr_spell_nearest(text, legend_name_at, names,
+                                        sizeof names / sizeof names[0]);
+    if (near)
+        return fr_error_set(err, FR_ERR_USAGE, "--legend: '%s' is not auto, inside, outside or "
+                            "none (did you mean '%s'?)", text, near);
     return fr_error_set(err, FR_ERR_USAGE,
                         "--legend: '%s' is not auto, inside, outside or none", text);
 }
@@ -185,12 +220,8 @@ fr_status fr_paper_look_from_args(const fr_args *a, fr_out_format format, int st
     double font_pt = 0;
     if (font) {
         double font_in;
-        int used;
-        if (fr_paper_length_in("font-size", font, "pt", &font_in, &used, err) != FR_OK)
+        if (length_of("font-size", "the size", font, font, "pt", &font_in, err) != FR_OK)
             return err->status;
-        if (font[used] != '\0')
-            return fr_error_set(err, FR_ERR_USAGE, "--font-size: '%s' is not a size (e.g. 8pt)",
-                                font);
         font_pt = font_in * FR_PAPER_PT_PER_IN;
         if (font_pt < 4 || font_pt > 72)
             return fr_error_set(err, FR_ERR_USAGE, "--font-size: %g pt is outside 4..72 pt",

@@ -15,12 +15,8 @@
 
 enum { FR_PAPER_LPX_PER_IN = 96, FR_PAPER_PT_PER_IN = 72, FR_PAPER_DEFAULT_DPI = 300 };
 
-/* A length with its unit (in, cm, mm, pt, px) in inches; default_unit (may be NULL: a unit
- * is required) for a bare number. text[*used] is the first character after it. */
-fr_status fr_paper_length_in(const char *option, const char *text, const char *default_unit,
-                             double *inches, int *used, fr_error *err);
-
-/* "WxH" with a unit on each side or on the last only ("3.5inx2.5in", "9x6cm"). */
+/* "WxH" with a unit on each side or on the last only ("3.5inx2.5in", "9x6cm"); a usage
+ * error that names the problem (no height, an unknown unit, a zero or negative side). */
 fr_status fr_paper_size_in(const char *text, double *width_in, double *height_in,
                            fr_error *err);
 

@@ -42,3 +42,5 @@ add_test(NAME cli_data_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_scr
 set_tests_properties(cli_data_scripts PROPERTIES LABELS "cli" TIMEOUT 120)
 add_test(NAME cli_options_twice COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/options_twice.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_options_twice PROPERTIES LABELS "cli" TIMEOUT 120)
+add_test(NAME cli_paper_messages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_messages.sh $<TARGET_FILE:flatride>)
+set_tests_properties(cli_paper_messages PROPERTIES LABELS "cli" TIMEOUT 60)

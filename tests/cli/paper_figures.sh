@@ -50,8 +50,8 @@ refuse() { # WHAT ARGS...
     [ ! -e "$work/x.png" ] || bad "$what: wrote a file"
 }
 refuse "needs a unit" --size 3.5x2.5
-refuse "not WIDTHxHEIGHT" --size 3.5in
-refuse "not a positive length" --size 0inx2in
+refuse "has no height" --size 3.5in
+refuse "the width is zero" --size 0inx2in
 refuse "unexpected" --size 3inx2inx1in
 refuse "give the size one way" --size 3inx2in --width 300
 refuse "not a whole number" --size 3inx2in --dpi many
