@@ -79,9 +79,10 @@ typedef struct fr_report_options {
     FILE *page_stream;
     fr_report_figures figures;     /* file format of the figures */
     bool quiet;                    /* no messages on stderr */
-    /* NULL, or called on the calling thread with the figures drawn so far and their total
-     * (the caller decides where and whether it shows: flatride's rule is a terminal, or
-     * --progress, never --quiet). */
+    /* NULL, or called on the calling thread with the items (figures and tables) built so far
+     * and their total, and once more at the end with done == total (0 of 0 for a selection
+     * with no item); the caller decides where and whether it shows: flatride's rule is a
+     * terminal, or --progress, never --quiet. */
     void (*progress)(void *ctx, size_t done, size_t total);
     void *progress_ctx;
     /* sha256 (hex) of the input file for the footer; NULL = sha256 of the vehicle as an INI

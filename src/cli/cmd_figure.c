@@ -758,6 +758,8 @@ int fr_cmd_batch(int argc, char **argv)
     }
     if (st == FR_OK)
         st = batch_lines(&s, f, shown, true, begin, end, &commands, &err);
+    if (st == FR_OK && s.progress) /* done, also a shard with no command (0 of 0) */
+        fr_cli_progress_update(&progress, s.to_run, s.to_run);
     fr_cli_progress_end(&progress);
     if (f != stdin)
         fclose(f);

@@ -201,13 +201,12 @@ int fr_cmd_report(int argc, char **argv)
         .skip_sections = fr_args_value(&a, "skip"),
         .page_stream = to_stdout ? stdout : NULL,
         .progress = fr_cli_progress_update,
+        .n_jobs = n_jobs,
     };
     fr_cli_progress progress;
-    fr_cli_progress_init(&progress, &a, "report", "figures");
+    fr_cli_progress_init(&progress, &a, "report", "items");
     o.progress_ctx = &progress;
     fr_status st = fr_report_build(&o, &err);
-    if (st == FR_OK)
-        fr_cli_progress_update(&progress, stats.n_figures, stats.n_figures);
     fr_cli_progress_end(&progress);
     if (st == FR_OK && !o.quiet && !to_stdout) {
         /* Where the output went, as Quarto says it. */

@@ -18,16 +18,16 @@ void fr_cli_progress_init(fr_cli_progress *p, const fr_args *args, const char *w
 void fr_cli_progress_update(void *progress, size_t done, size_t total)
 {
     fr_cli_progress *p = progress;
-    if (!p->on || total == 0)
+    if (!p->on)
         return;
-    int tenth = (int)(done * 10 / total);
+    /* Nothing to do is done: a selection with no item still says it finished. */
+    int percent = total ? (int)(done * 100 / total) : 100;
+    int tenth = total ? (int)(done * 10 / total) : 10;
     if (p->in_place) {
-        fprintf(stderr, "\r%s: %zu/%zu %s (%d%%)", p->what, done, total, p->unit,
-                (int)(done * 100 / total));
+        fprintf(stderr, "\r%s: %zu/%zu %s (%d%%)", p->what, done, total, p->unit, percent);
         p->drawn = true;
     } else if (tenth != p->last_tenth) {
-        fprintf(stderr, "%s: %zu/%zu %s (%d%%)\n", p->what, done, total, p->unit,
-                (int)(done * 100 / total));
+        fprintf(stderr, "%s: %zu/%zu %s (%d%%)\n", p->what, done, total, p->unit, percent);
         p->last_tenth = tenth;
     }
     fflush(stderr);

@@ -355,7 +355,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             fr_dataset_destroy(data[1]);
         }
     }
-    if (st == FR_OK && o->progress && n_items)
+    if (st == FR_OK && o->progress) /* 0 of 0 too: a selection with no item is done */
         o->progress(o->progress_ctx, n_items, n_items);
     fr_output_close(out);
     fr_mval_set(root, "items", items);

@@ -733,7 +733,7 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
             all[at] = (plan_item){.def = d};
             all[at].applies = fr_item_applies(d, v, &all[at].why);
             n_all++;
-            if (d->kind == FR_ITEM_FIGURE && all[at].applies == FR_OK)
+            if (all[at].applies == FR_OK)
                 b->progress_n++;
         }
     }
@@ -904,6 +904,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         st = rp_dir_build_commit(&dir, err);
     else
         rp_dir_build_abort(&dir);
+    /* Done, also for a selection with no catalogue item (--sections params: 0 of 0). */
+    if (st == FR_OK && o->progress)
+        o->progress(o->progress_ctx, b.progress_n, b.progress_n);
     b.stats.html_ms += fr_clock_ms() - t1;
     b.stats.n_figures = (size_t)b.n_figures; /* as the page counts them (Table 1 included) */
     b.stats.n_tables = (size_t)b.n_tables;

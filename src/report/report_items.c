@@ -403,7 +403,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     fr_figure_summary(def, !b->review, said, sizeof said); /* the review cites no slides */
     rp_sentence(said, summary, sizeof summary);
     bool is_figure = def->kind == FR_ITEM_FIGURE;
-    if (is_figure && b->opts->progress)
+    if (b->opts->progress) /* every item, so a section of tables shows its progress too */
         b->opts->progress(b->opts->progress_ctx, b->progress_i++, b->progress_n);
     /* the plan asked fr_item_applies already */
     fr_item_request req = {.def = def, .vehicle = b->vehicle, .applies_checked = true,

@@ -230,7 +230,7 @@ typedef struct rp_build {
     rp_writer *writer;            /* NULL: write in place (self-contained reports) */
     rp_prebuild *prebuild;        /* the items' model parts, built ahead (NULL: inline) */
     int n_figures, n_tables;      /* numbering so far */
-    size_t progress_i, progress_n; /* figures begun, of the figures that apply */
+    size_t progress_i, progress_n; /* items begun, of the items (figures, tables) that apply */
     bool review;                  /* review profile: no slide references, errata as footnotes */
     fr_report_stats stats;
 } rp_build;

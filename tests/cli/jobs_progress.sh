@@ -55,7 +55,7 @@ grep -q "^check: [0-9]*/[0-9]* figures (100%)" ckerr || bad "check --progress: '
 "$bin" report --sections params -o rp1 2>rperr || bad "report: $(cat rperr)"
 grep -qv "^Output created" rperr && bad "report progress in a pipe: $(cat rperr)"
 "$bin" report --progress -o rp2 2>rperr || bad "report --progress"
-grep -q "^report: [0-9]*/[0-9]* figures (100%)" rperr || bad "report --progress: '$(cat rperr)'"
+grep -q "^report: [0-9]*/[0-9]* items (100%)" rperr || bad "report --progress: '$(cat rperr)'"
 "$bin" report --progress -q -o rp3 2>rperr
 [ ! -s rperr ] || bad "report --progress -q printed: $(cat rperr)"
 "$bin" report -v jaguar -v sedan --sections quarter -o cp1 2>rperr || bad "compare: $(cat rperr)"
@@ -64,7 +64,7 @@ grep -q "^report: [0-9]*/[0-9]* figures (100%)" rperr || bad "report --progress:
 grep -q "^compare: [0-9]*/[0-9]* items (100%)" rperr || bad "compare --progress: '$(cat rperr)'"
 if command -v script >/dev/null; then
     script -qec "'$bin' report -o rp4" /dev/null >tty.txt </dev/null
-    grep -q $'\r'"report: [0-9]*/[0-9]* figures" tty.txt || bad "report: no progress on a terminal"
+    grep -q $'\r'"report: [0-9]*/[0-9]* items" tty.txt || bad "report: no progress on a terminal"
 fi
 
 [ $failed -eq 0 ] || { echo "$failed failed"; exit 1; }
