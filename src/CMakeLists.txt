@@ -64,7 +64,7 @@ flatride_area(study   DEPS fr_pipeline fr_figures fr_chart fr_model fr_vehicle f
 # link no renderer; the run that renders every figure is fr_check.
 flatride_area(compare DIR check FILES compare.c ssim.c pixhash.c manifest.c manifest_lock.c html.c
               summary.c fpdiff.c results.c datahash.c dlhash.c DEPS fr_image fr_draw fr_core PkgConfig::FR_CJSON)
-flatride_area(check   FILES run.c fingerprint.c
+flatride_area(check   FILES run.c fingerprint.c png_writer.c
               DEPS fr_compare fr_output fr_vector fr_pipeline fr_figures fr_render fr_chart fr_model fr_vehicle fr_core PkgConfig::FR_CJSON)
 # src/check is split by list, not by glob: a new file there must be placed in one of the two.
 file(GLOB check_all RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/check CONFIGURE_DEPENDS

@@ -233,6 +233,9 @@ typedef struct fr_check_options {
      * cases) with the figures done and their total. */
     void (*progress)(void *ctx, size_t done, size_t total);
     void *progress_ctx;
+    /* Threads encoding and writing the images while the next figure is drawn (1..8; 0: one).
+     * The files, the page and the results are the same for every number. */
+    size_t n_jobs;
 } fr_check_options;
 
 #define FR_CHECK_DEFAULT_MANIFEST "tests/golden/figures.json"

@@ -96,6 +96,9 @@ typedef struct fr_report_options {
      * lmv, other. An unknown id is FR_ERR_USAGE. */
     const char *sections;
     const char *skip_sections;
+    /* Threads computing the items' models ahead of drawing, and as many encoding and writing
+     * the files (1..8; 0: two). The bytes written are the same for every number. */
+    size_t n_jobs;
 } fr_report_options;
 
 /* The section ids in report order, NULL-terminated (for --sections and its help). */

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "check_private.h"
+#include "png_writer.h"
 #include "flatride/dataset.h"
 #include "flatride/fileio.h"
 #include "flatride/figures.h"
@@ -38,7 +39,9 @@ typedef struct run_ctx {
     const char *manifest_path;
     const char *out_dir;
     fr_renderer *renderer;
-    fr_image *img;               /* reused for every figure */
+    fr_image *img;               /* the figure being drawn (from png's pool) */
+    fr_check_png_writer *png;    /* writes the images beside the drawing */
+    char baseline_out[4096];     /* update (PATH_MAX_BYTES): where the figure's baseline PNG goes ("": none) */
     fr_vector_writer *vector;    /* made for the first SVG or PDF line */
     fr_check_manifest *old;      /* the committed manifest (empty when updating a new one) */
     bool *old_seen;              /* per old entry: rendered in this run */
@@ -365,12 +368,8 @@ static fr_status compare_with_baseline(run_ctx *ctx, fr_check_result *r, const c
     fr_status st = fr_check_compare(&vb, &vn, limits, &r->cmp, err);
     if (st == FR_OK)
         r->has_comparison = true;
-    /* The baseline is copied next to the page so its links stay relative. */
-    snprintf(r->base_png, sizeof r->base_png, "%s.baseline.png", stem);
-    if (st == FR_OK)
-        st = join_path(path, ctx->out_dir, r->base_png, err);
-    if (st == FR_OK)
-        st = fr_png_write(path, base, err);
+    /* The baseline is copied next to the page so its links stay relative; the diff is made
+     * from it first, as the writer takes it. */
     if (st == FR_OK && r->cmp.same_size) {
         fr_image *diff = fr_image_create(base->width_px, base->height_px, err);
         st = diff ? fr_check_diff_image(&vb, &vn, limits->pixel_tolerance, diff->pixels, err)
@@ -378,11 +377,17 @@ static fr_status compare_with_baseline(run_ctx *ctx, fr_check_result *r, const c
         if (st == FR_OK) {
             snprintf(r->diff_png, sizeof r->diff_png, "%s.diff.png", stem);
             st = join_path(path, ctx->out_dir, r->diff_png, err);
-            if (st == FR_OK)
-                st = fr_png_write(path, diff, err);
         }
-        fr_image_destroy(diff);
+        if (st == FR_OK)
+            st = fr_check_png_writer_submit(ctx->png, diff, false, path, NULL, err);
+        else
+            fr_image_destroy(diff);
     }
+    snprintf(r->base_png, sizeof r->base_png, "%s.baseline.png", stem);
+    if (st == FR_OK)
+        st = join_path(path, ctx->out_dir, r->base_png, err);
+    if (st == FR_OK)
+        return fr_check_png_writer_submit(ctx->png, base, false, path, NULL, err);
     fr_image_destroy(base);
     return st;
 }
@@ -508,11 +513,10 @@ static fr_status judge(run_ctx *ctx, fr_check_result *r, const char *stem,
             snprintf(r->message, sizeof r->message, "unchanged");
         fr_status st = fr_check_manifest_put(ctx->next, &e, err);
         if (st == FR_OK && ctx->opts->baseline_dir && !r->data_only) {
-            char file[FR_CHECK_FILE_MAX], path[PATH_MAX_BYTES];
+            char file[FR_CHECK_FILE_MAX];
             snprintf(file, sizeof file, "%s.png", stem);
-            st = join_path(path, ctx->opts->baseline_dir, file, err);
-            if (st == FR_OK)
-                st = fr_png_write(path, ctx->img, err);
+            /* written with the new render by check_one */
+            st = join_path(ctx->baseline_out, ctx->opts->baseline_dir, file, err);
         }
         return st;
     }
@@ -686,11 +690,18 @@ static fr_status check_one(run_ctx *ctx, const fr_figure_def *def, const fr_vehi
     snprintf(r->new_png, sizeof r->new_png, "%s.png", stem);
     char path[PATH_MAX_BYTES];
     fr_status st = join_path(path, ctx->out_dir, r->new_png, err);
+    ctx->baseline_out[0] = '\0';
     if (st == FR_OK)
-        st = fr_png_write(path, ctx->img, err);
+        st = judge(ctx, r, stem, c, &h, err);
     if (st != FR_OK)
         return st;
-    return judge(ctx, r, stem, c, &h, err);
+    /* The image goes to a writer thread; the next figure is drawn into another. */
+    st = fr_check_png_writer_submit(ctx->png, ctx->img, true, path,
+                                    ctx->baseline_out[0] ? ctx->baseline_out : NULL, err);
+    ctx->img = NULL; /* the writer's now, also on failure */
+    if (st == FR_OK && !(ctx->img = fr_check_png_writer_image(ctx->png, err)))
+        return err->status;
+    return st;
 }
 
 /* Manifest entries of this run's vehicles that nothing rendered (a figure removed or renamed,
@@ -867,7 +878,10 @@ static fr_status run(run_ctx *ctx, fr_error *err)
     ctx->renderer = fr_renderer_create(NULL, err);
     if (!ctx->renderer)
         return err ? err->status : FR_ERR_RENDER;
-    ctx->img = fr_image_create(1, 1, err);
+    ctx->png = fr_check_png_writer_start(ctx->opts->n_jobs ? ctx->opts->n_jobs : 1, err);
+    if (!ctx->png)
+        return err ? err->status : FR_ERR_NOMEM;
+    ctx->img = fr_check_png_writer_image(ctx->png, err);
     if (!ctx->img)
         return err ? err->status : FR_ERR_NOMEM;
     st = fr_check_fingerprint(ctx->renderer, ctx->fingerprint, sizeof ctx->fingerprint, err);
@@ -924,7 +938,11 @@ static fr_status run(run_ctx *ctx, fr_error *err)
     }
     if (o->progress && n_figures)
         o->progress(o->progress_ctx, n_figures, n_figures);
-    st = report_unseen(ctx, err);
+    /* Every image is written before the page that shows them. */
+    st = fr_check_png_writer_finish(ctx->png, err);
+    ctx->png = NULL;
+    if (st == FR_OK)
+        st = report_unseen(ctx, err);
     if (st == FR_OK && ctx->opts->n_select && ctx->n_results == 0)
         return fr_error_set(err, FR_ERR_USAGE, "-k %s: no figure matches (ids are FIGURE/VEHICLE, "
                             "or the check-list line)", ctx->opts->select[0]);
@@ -978,7 +996,9 @@ int fr_check_run(const fr_check_options *opts, fr_error *err)
     for (size_t i = 0; i < ctx.n_vehicles; i++)
         fr_vehicle_destroy(ctx.vehicles[i].vehicle);
     free(ctx.vehicles);
+    fr_error ignored = {0}; /* the run's own error is the one to report */
     fr_image_destroy(ctx.img);
+    (void)fr_check_png_writer_finish(ctx.png, &ignored);
     fr_vector_writer_destroy(ctx.vector);
     fr_renderer_destroy(ctx.renderer);
     fr_check_manifest_destroy(ctx.old);

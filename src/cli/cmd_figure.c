@@ -54,6 +54,8 @@ typedef struct session {
 
 typedef struct page_job {
     fr_output_page *page;  /* the drawn figure (the backend draws on into a recycled image) */
+    uint8_t *bytes;        /* the encoded file, once run */
+    size_t n_bytes;
     char where[256];
     char path[];
 } page_job;
@@ -72,10 +74,24 @@ static fr_status page_out(const char *path, const fr_output_page *page, fr_error
     return st;
 }
 
-static fr_status run_page_job(void *p, fr_error *err)
+/* On any writer thread: the figure encoded (PNG deflate is most of a figure's time). */
+static fr_status encode_page_job(void *p, fr_error *err)
 {
     page_job *j = p;
-    fr_status st = page_out(j->path, j->page, err);
+    fr_status st = fr_output_page_encode(j->page, &j->bytes, &j->n_bytes, err);
+    fr_output_page_free(j->page); /* its image goes back to be drawn into */
+    j->page = NULL;
+    if (st != FR_OK && j->where[0])
+        fr_error_prefix(err, "%s", j->where);
+    return st;
+}
+
+/* In line order: the file written, so stdout and a file two lines write get the bytes one
+ * thread would give them. */
+static fr_status write_page_job(void *p, fr_error *err)
+{
+    page_job *j = p;
+    fr_status st = write_bytes(j->path, (const char *)j->bytes, j->n_bytes, err);
     if (st != FR_OK && j->where[0])
         fr_error_prefix(err, "%s", j->where);
     return st;
@@ -85,6 +101,7 @@ static void free_page_job(void *p)
 {
     page_job *j = p;
     fr_output_page_free(j->page);
+    free(j->bytes);
     free(j);
 }
 
@@ -105,7 +122,7 @@ static fr_status write_page(session *s, fr_output_page *page, const char *path, 
     memcpy(j->path, path, n);
     snprintf(j->where, sizeof j->where, "%s", s->where ? s->where : "");
     j->page = page;
-    fr_worker_submit(s->writer, run_page_job, free_page_job, j);
+    fr_worker_submit_ordered(s->writer, encode_page_job, write_page_job, free_page_job, j);
     return FR_OK; /* an earlier line's failed write is the batch loop's to report */
 }
 
@@ -166,7 +183,7 @@ static fr_status queue_bytes(session *s, const char *out, const char *data, size
     j->n_bytes = n_bytes;
     if (n_bytes)
         memcpy(j->data, data, n_bytes);
-    fr_worker_submit(s->writer, run_bytes_job, free_bytes_job, j);
+    fr_worker_submit_ordered(s->writer, NULL, run_bytes_job, free_bytes_job, j);
     return FR_OK;
 }
 
@@ -685,6 +702,9 @@ const fr_option fr_cli_batch_options[] = {
      FR_IO_NONE},
     {"progress", 0, false, false, "show progress on stderr also when it is not a terminal",
      FR_IO_NONE},
+    {"jobs", 'j', true, false, "N  threads encoding and writing the files while the next figure "
+                               "is drawn (default: the cores, at most 8); same bytes for every N",
+     FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 const size_t fr_cli_batch_n_options = sizeof fr_cli_batch_options / sizeof fr_cli_batch_options[0];
@@ -696,7 +716,7 @@ int fr_cmd_batch(int argc, char **argv)
     if (fr_args_parse(&a, fr_cli_batch_options, fr_cli_batch_n_options, argc, argv, &err) != FR_OK)
         return fr_cli_fail(&err);
     if (fr_args_has(&a, "help")) {
-        puts("usage: flatride batch [--shard K/N] FILE|-\n"
+        puts("usage: flatride batch [--shard K/N] [--jobs N] FILE|-\n"
              "Each line is a 'figure ...' or 'data ...' command as on the command line;\n"
              "blank lines and lines starting with # are skipped. Stops at the first error.\n"
              "--shard K/N runs the K-th of N contiguous blocks of the commands: the shards'\n"
@@ -709,6 +729,9 @@ int fr_cmd_batch(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "batch needs one FILE (or - for standard input)");
         return fr_cli_fail(&err);
     }
+    size_t n_jobs;
+    if (fr_cli_jobs(&a, &n_jobs, &err) != FR_OK)
+        return fr_cli_fail(&err);
     unsigned k = 1, n_shards = 1;
     const char *shard = fr_args_value(&a, "shard");
     if (shard && fr_cli_shard(shard, &k, &n_shards, &err) != FR_OK)
@@ -746,8 +769,9 @@ int fr_cmd_batch(int argc, char **argv)
             st = fr_error_set(&err, FR_ERR_IO, "%s: cannot read twice: %s", shown,
                               strerror(errno));
     }
-    /* Two queued images at most: about 10 MB at the standard size. */
-    if (st == FR_OK && !(s.writer = fr_worker_start(2, &err)))
+    /* One image being encoded per thread and one waiting: about 5 MB each at the standard
+     * size. */
+    if (st == FR_OK && !(s.writer = fr_worker_start_ordered(n_jobs, n_jobs + 1, &err)))
         st = fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
     /* Progress needs the count of commands: a batch file read ahead has it, stdin not. */
     fr_cli_progress progress;

@@ -43,6 +43,9 @@ const fr_option fr_cli_report_options[] = {
     {"quiet", 'q', false, false, "no progress or \"Output created\" line on stderr (errors only)",
      FR_IO_NONE},
     {"stats", 0, false, false, "print the time of each stage on stderr", FR_IO_NONE},
+    {"jobs", 'j', true, false, "N  threads computing the figures ahead and as many encoding "
+                               "and writing them, while one draws (default: the cores, at most "
+                               "8); same bytes for every N", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 const size_t fr_cli_report_n_options = sizeof fr_cli_report_options / sizeof fr_cli_report_options[0];
@@ -122,6 +125,9 @@ int fr_cmd_report(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "report: unexpected argument '%s'", a.positional[0]);
         return fr_cli_fail(&err);
     }
+    size_t n_jobs;
+    if (fr_cli_jobs(&a, &n_jobs, &err) != FR_OK)
+        return fr_cli_fail(&err);
     const char *tmpl = fr_args_value(&a, "template");
     if (tmpl && strcmp(tmpl, "report") != 0 && strcmp(tmpl, "slides") != 0) {
         fr_error_set(&err, FR_ERR_USAGE, "--template: '%s' is not report or slides", tmpl);
@@ -249,6 +255,9 @@ const fr_option fr_cli_check_options[] = {
      FR_IO_NONE},
     {"quiet", 'q', false, false, "no progress or timing on stderr, errors only (the results "
                                  "stay on stdout)", FR_IO_NONE},
+    {"jobs", 'j', true, false, "N  threads encoding and writing the images while the next "
+                               "figure is drawn (default: the cores, at most 8); same bytes for "
+                               "every N", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 const size_t fr_cli_check_n_options = sizeof fr_cli_check_options / sizeof fr_cli_check_options[0];
@@ -310,6 +319,9 @@ int fr_cmd_check(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "check: unexpected argument '%s'", a.positional[0]);
         return fr_cli_fail(&err);
     }
+    size_t n_jobs;
+    if (fr_cli_jobs(&a, &n_jobs, &err) != FR_OK)
+        return fr_cli_fail(&err);
     const char *check_out = fr_args_value(&a, "output");
     if (check_out && (strcmp(check_out, "-") == 0 || !*check_out)) {
         fr_error_set(&err, FR_ERR_USAGE, "check -o '%s': the check writes a directory (a page "
@@ -429,6 +441,7 @@ int fr_cmd_check(int argc, char **argv)
         .timing_log = fr_args_has(&a, "stats") && !fr_args_has(&a, "quiet") ? stderr : NULL,
         .log = stdout,
         .progress = fr_cli_progress_update,
+        .n_jobs = n_jobs,
     };
     fr_cli_progress progress;
     fr_cli_progress_init(&progress, &a, "check", "figures");

@@ -19,7 +19,7 @@ static const char usage[] =
     "commands:\n"
     "  report  [-v VEHICLE] [--template report|slides] [-o DIR] [--self-contained] [--quiet]\n"
     "          [--set KEY=VALUE ...] [--templates DIR] [--figures png|svg]\n"
-    "          [--profile course|review] [--sections A,B] [--skip A,B] [--stats]\n"
+    "          [--profile course|review] [--sections A,B] [--skip A,B] [--stats] [--jobs N]\n"
     "                             write a design-review report (default out/report/)\n"
     "  report  -v BASE -v CANDIDATE [-o DIR] [--set KEY=VALUE ...]\n"
     "                             a comparison: inputs changed, every result and its\n"
@@ -34,7 +34,7 @@ static const char usage[] =
     "          [--tidy] [--table NAME]\n"
     "                             the numbers behind a figure or table (default stdout);\n"
     "                             several -v: a column (CSV) or an object (JSON) per vehicle\n"
-    "  batch   [--shard K/N] [--quiet] [--progress] FILE|-\n"
+    "  batch   [--shard K/N] [--jobs N] [--quiet] [--progress] FILE|-\n"
     "                             run one 'figure ...' or 'data ...' command per line in one\n"
     "                             process (one renderer for all)\n"
     "  sweep   KEY=FROM..TO[unit][:N|/STEP] [KEY2=...] --metric NAME[,NAME...] [-v VEHICLE]\n"
@@ -47,7 +47,7 @@ static const char usage[] =
     "                             join the outputs of sweep --shard K/N into the unsharded one\n"
     "  check   [--manifest FILE] [--update] [--strict] [--baseline DIR] [-o DIR]\n"
     "          [-v VEHICLE ...] [--list FILE] [--stats] [-k|--select PATTERN]\n"
-    "          [--junit FILE] [--json FILE]\n"
+    "          [--junit FILE] [--json FILE] [--jobs N]\n"
     "                             compare every figure (or a list's) with the manifest\n"
     "  list                       figures, tables and built-in vehicles\n"
     "  vehicle list | show NAME|FILE | keys [--format text|json] | check FILE\n"
@@ -64,7 +64,9 @@ static const char usage[] =
     "directory; write ./NAME or NAME.ini for the file. -o - writes to stdout.\n"
     "Long work (sweep, batch, check, report) shows progress on stderr when it is a terminal\n"
     "(--progress: also in a pipe or log; --quiet: never). Every command takes --quiet/-q\n"
-    "(errors only on stderr). Options may come in any order; '--' ends options.\n"
+    "(errors only on stderr). --jobs N (sweep, batch, check, report): N threads, by default\n"
+    "one per core; the output is the same bytes for every N. Options may come in any order;\n"
+    "'--' ends options; an option given twice that is not repeatable is an error.\n"
     "Exit status: 0 success, 1 the work failed, 2 usage error.\n";
 
 /* help prints on stdout only; --quiet is accepted (one command line for every command in a

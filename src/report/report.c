@@ -618,6 +618,12 @@ static void build_errata(fr_mval *root, const fr_mval *sections)
     fr_mval_set(root, "errata", list);
 }
 
+/* The model threads and the writer threads of a build: --jobs N, two by default. */
+static size_t rp_threads(const fr_report_options *o)
+{
+    return o->n_jobs ? o->n_jobs : 2;
+}
+
 static fr_status input_sha(const fr_report_options *o, char hex[FR_SHA256_HEX], fr_error *err)
 {
     if (o->input_sha256) {
@@ -750,7 +756,7 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
         if (all[i].applies == FR_OK)
             order[n_order++] = all[i].def;
     fr_status st = FR_OK;
-    b->prebuild = order ? rp_prebuild_start(v, b->review, order, n_order, err) : NULL;
+    b->prebuild = order ? rp_prebuild_start(v, b->review, order, n_order, rp_threads(b->opts), err) : NULL;
     if (!order)
         st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     else if (!b->prebuild)
@@ -864,7 +870,7 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     if (st == FR_OK && !(b.files.root = fr_str_dup(dir.tmp)))
         st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     if (st == FR_OK && !o->self_contained) {
-        b.writer = rp_writer_start(&b.files, err);
+        b.writer = rp_writer_start(&b.files, rp_threads(o), err);
         if (!b.writer)
             st = err->status;
     }

@@ -5,9 +5,10 @@
  * and only lays out and draws. Without it the main thread computed, drew and waited for the
  * rasteriser in turn, and its chain was the report's wall time. The thread also formats each
  * item's CSV, which would otherwise lengthen the writer threads' chain (PNG deflate), the
- * longest of the three. Items are built in the order the report asks for them; each result
- * depends only on its item, so the output is the same whatever the timing. At most AHEAD
- * results wait (datasets and CSV text of a few MB).
+ * longest of the three. With several threads (report --jobs N), each takes the next item not
+ * yet begun, so items are begun in the order the report asks for them; each result depends
+ * only on its item, so the output is the same whatever the timing and the number of threads.
+ * At most AHEAD + threads results wait (datasets and CSV text of a few MB).
  */
 #include <fenv.h>
 #include <pthread.h>
@@ -20,7 +21,7 @@
 
 /* Three items ahead: the model thread fills the ~50 ms in which the main thread loads
  * libOSMesa and creates the context (one ahead: 4% slower wall time, same peak memory). */
-enum { AHEAD = 3 };
+enum { AHEAD = 3, MAX_THREADS = 8 };
 
 /* One item of the list: what the model thread made of it, once done. */
 typedef struct slot {
@@ -31,7 +32,9 @@ typedef struct slot {
 } slot;
 
 struct rp_prebuild {
-    pthread_t thread;
+    pthread_t threads[MAX_THREADS];
+    size_t n_threads;
+    size_t begun;                  /* items a thread has taken to build */
     pthread_mutex_t lock;
     pthread_cond_t changed;
     const fr_vehicle *vehicle;
@@ -49,11 +52,12 @@ static void *prebuild_main(void *arg)
      * have always been computed: rounding and denormal modes are per thread, and GL drivers
      * may change them on theirs. */
     (void)fesetenv(&p->fenv);
-    for (size_t i = 0; i < p->n; i++) {
+    for (;;) {
         pthread_mutex_lock(&p->lock);
-        while (!p->closing && i >= p->taken + AHEAD)
+        while (!p->closing && p->begun < p->n && p->begun >= p->taken + AHEAD + p->n_threads)
             pthread_cond_wait(&p->changed, &p->lock);
-        bool stop = p->closing;
+        bool stop = p->closing || p->begun >= p->n;
+        size_t i = p->begun++;
         pthread_mutex_unlock(&p->lock);
         if (stop)
             break;
@@ -76,8 +80,9 @@ static void *prebuild_main(void *arg)
 }
 
 rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure_def *const *defs,
-                               size_t n, fr_error *err)
+                               size_t n, size_t n_threads, fr_error *err)
 {
+    n_threads = n_threads < 1 ? 1 : n_threads > MAX_THREADS ? MAX_THREADS : n_threads;
     rp_prebuild *p = calloc(1, sizeof *p);
     slot *items = calloc(n ? n : 1, sizeof *items);
     if (!p || !items) {
@@ -95,7 +100,21 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure
     (void)fegetenv(&p->fenv);
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->changed, NULL);
-    if (pthread_create(&p->thread, NULL, prebuild_main, p) != 0) {
+    for (; p->n_threads < n_threads; p->n_threads++)
+        if (pthread_create(&p->threads[p->n_threads], NULL, prebuild_main, p) != 0)
+            break;
+    if (p->n_threads < n_threads) {
+        pthread_mutex_lock(&p->lock);
+        p->closing = true;
+        pthread_cond_broadcast(&p->changed);
+        pthread_mutex_unlock(&p->lock);
+        for (size_t t = 0; t < p->n_threads; t++)
+            pthread_join(p->threads[t], NULL);
+        for (size_t i = 0; i < n; i++)
+            if (items[i].done) {
+                fr_item_built_release(&items[i].built);
+                rp_csv_free(&items[i].csv);
+            }
         pthread_cond_destroy(&p->changed);
         pthread_mutex_destroy(&p->lock);
         free(items);
@@ -136,7 +155,8 @@ void rp_prebuild_stop(rp_prebuild *p)
     p->closing = true;
     pthread_cond_broadcast(&p->changed);
     pthread_mutex_unlock(&p->lock);
-    pthread_join(p->thread, NULL);
+    for (size_t t = 0; t < p->n_threads; t++)
+        pthread_join(p->threads[t], NULL);
     for (size_t i = 0; i < p->n; i++) /* taken ones are zeroed; unbuilt ones hold nothing */
         if (p->items[i].done) {
             fr_item_built_release(&p->items[i].built);

@@ -195,13 +195,13 @@ void rp_csv_free(rp_csv *csv);
 
 /* ---- the writer threads: CSV and PNG of each item while the next one renders ---- */
 typedef struct rp_writer rp_writer;
-/* Start the thread; it alone writes into files until rp_writer_finish. */
-rp_writer *rp_writer_start(rp_files *files, fr_error *err);
+/* Start n_threads writer threads (1..8); they alone write into files until rp_writer_finish. */
+rp_writer *rp_writer_start(rp_files *files, size_t n_threads, fr_error *err);
 /* Queue data and the drawn figure page (NULL for tables; ownership of both passes to the
  * writer, also on failure), to be written as csv_rel and fig_rel: the page is encoded on the
  * writer's thread (output.h) and its image goes back to the backend's pool, so no pixels are
  * copied. csv (NULL or not ready: the writer formats data itself) is data already formatted;
- * the writer takes its text. Blocks while both writer threads are busy. */
+ * the writer takes its text. Blocks while every writer thread is busy. */
 fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_output_page *page,
                            const char *csv_rel, const char *fig_rel, fr_error *err);
 /* Write what is queued, stop the thread, free w (NULL is a no-op); the first write error, if
@@ -211,9 +211,10 @@ fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
 /* ---- the model thread: each item's model part and CSV, ahead of drawing ---- */
 typedef struct rp_prebuild rp_prebuild;
 typedef struct fr_item_built fr_item_built;
-/* Start building defs[0..n) for v, in that order (the order the report takes them). */
+/* Start building defs[0..n) for v on n_threads threads (1..8), begun in that order (the
+ * order the report takes them). */
 rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure_def *const *defs,
-                               size_t n, fr_error *err);
+                               size_t n, size_t n_threads, fr_error *err);
 /* When def is the next item of the list, wait for it and move it into *out and its CSV into
  * *csv_out (true); else false (the caller builds it itself). NULL p: false. */
 bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out,

@@ -17,11 +17,10 @@
 #include "flatride/clock.h"
 #include "report_private.h"
 
-/* Two threads, each encoding one figure, and no job waiting (images are 4.8 MB): PNG
- * deflate is the longest of the report's chains (~20 ms a figure against ~15 ms of drawing),
- * so with one thread the main thread waited for it while the model thread idled; with two,
- * whichever core is free encodes. */
-enum { WRITER_THREADS = 2, QUEUE_SLOTS = 2 };
+/* One figure being encoded per thread and no job waiting (images are 4.8 MB): PNG deflate
+ * is the longest of the report's chains (~20 ms a figure against ~15 ms of drawing), so with
+ * one thread the main thread waited for it while the model thread idled; with two (the
+ * default on two cores), whichever core is free encodes. Each job writes its own files. */
 
 struct rp_writer {
     fr_worker *worker;
@@ -129,7 +128,7 @@ static void take_csv(job *j, rp_csv *csv)
     *csv = (rp_csv){0};
 }
 
-rp_writer *rp_writer_start(rp_files *files, fr_error *err)
+rp_writer *rp_writer_start(rp_files *files, size_t n_threads, fr_error *err)
 {
     rp_writer *w = calloc(1, sizeof *w);
     if (!w) {
@@ -138,7 +137,7 @@ rp_writer *rp_writer_start(rp_files *files, fr_error *err)
     }
     w->files = files;
     pthread_mutex_init(&w->lock, NULL);
-    w->worker = fr_worker_start_threads(WRITER_THREADS, QUEUE_SLOTS, err);
+    w->worker = fr_worker_start_threads(n_threads, n_threads, err);
     if (!w->worker) {
         pthread_mutex_destroy(&w->lock);
         free(w);

@@ -44,3 +44,5 @@ add_test(NAME cli_options_twice COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/options
 set_tests_properties(cli_options_twice PROPERTIES LABELS "cli" TIMEOUT 120)
 add_test(NAME cli_paper_messages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_messages.sh $<TARGET_FILE:flatride>)
 set_tests_properties(cli_paper_messages PROPERTIES LABELS "cli" TIMEOUT 60)
+add_test(NAME cli_jobs_bytes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_bytes.sh $<TARGET_FILE:flatride>)
+set_tests_properties(cli_jobs_bytes PROPERTIES LABELS "cli" TIMEOUT 300)
