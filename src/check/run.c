@@ -41,7 +41,8 @@ typedef struct run_ctx {
     fr_renderer *renderer;
     fr_image *img;               /* the figure being drawn (from png's pool) */
     fr_check_png_writer *png;    /* writes the images beside the drawing */
-    char baseline_out[4096];     /* update (PATH_MAX_BYTES): where the figure's baseline PNG goes ("": none) */
+    char baseline_out[4096];     /* update: where the figure's baseline PNG goes ("": none;
+                                  * PATH_MAX_BYTES, as join_path writes) */
     fr_vector_writer *vector;    /* made for the first SVG or PDF line */
     fr_check_manifest *old;      /* the committed manifest (empty when updating a new one) */
     bool *old_seen;              /* per old entry: rendered in this run */

@@ -35,6 +35,7 @@ struct rp_prebuild {
     pthread_t threads[MAX_THREADS];
     size_t n_threads;
     size_t begun;                  /* items a thread has taken to build */
+    size_t ahead;                  /* items begun and not taken at most: AHEAD + threads */
     pthread_mutex_t lock;
     pthread_cond_t changed;
     const fr_vehicle *vehicle;
@@ -54,10 +55,10 @@ static void *prebuild_main(void *arg)
     (void)fesetenv(&p->fenv);
     for (;;) {
         pthread_mutex_lock(&p->lock);
-        while (!p->closing && p->begun < p->n && p->begun >= p->taken + AHEAD + p->n_threads)
+        while (!p->closing && p->begun < p->n && p->begun >= p->taken + p->ahead)
             pthread_cond_wait(&p->changed, &p->lock);
         bool stop = p->closing || p->begun >= p->n;
-        size_t i = p->begun++;
+        size_t i = stop ? 0 : p->begun++;
         pthread_mutex_unlock(&p->lock);
         if (stop)
             break;
@@ -97,6 +98,7 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure
     p->n = n;
     p->vehicle = v;
     p->review = review;
+    p->ahead = AHEAD + n_threads; /* set before any thread reads it */
     (void)fegetenv(&p->fenv);
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->changed, NULL);

@@ -92,5 +92,10 @@ grep -q "^report: 0/0 items (100%)$" perr || bad "report -v course --sections pi
 "$bin" report -v jaguar -v sedan --sections params --progress -o p-cmp 2>perr || bad "compare params: $(cat perr)"
 grep -q "^compare: \([0-9]*\)/\1 items (100%)$" perr || bad "compare --sections params --progress: '$(cat perr)'"
 
+# a batch shard with no command is done too
+echo "data frequencies" >one.txt
+"$bin" batch --shard 1/2 --progress one.txt >/dev/null 2>perr || bad "batch --shard 1/2: $(cat perr)"
+grep -q "^batch: 0/0 commands (100%)$" perr || bad "empty batch shard --progress: '$(cat perr)'"
+
 [ $failed -eq 0 ] || { echo "$failed failed"; exit 1; }
 echo "jobs bytes: all passed"
