@@ -9,7 +9,8 @@
 
 #include "flatride/status.h"
 
-/* One line per option of every command: "COMMAND\t--LONG\t-S|\tMETAVAR|\tHELP". */
+/* One line per option of every command:
+ * "COMMAND\t--LONG\t-S|\tMETAVAR|\tHELP\tonce|repeatable". */
 void fr_cli_print_option_list(FILE *f);
 /* The man page flatride(1) in roff, a section per command. */
 void fr_cli_print_man(FILE *f);

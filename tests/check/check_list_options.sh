@@ -44,7 +44,8 @@ while read -r long meta; do
     line="figure gain --width 480 --height 300 --$long"
   elif value=$(sample "$meta"); then
     line="figure gain --width 480 --height 300 --$long $value"
-    [ "$long" = size ] && line="figure gain --$long $value" # a size given one way only
+    # a size given one way only, and an option once (given twice is a usage error)
+    case "$long" in size | width | height) line="figure gain --$long $value" ;; esac
   else
     fail "--$long: no sample value for its metavariable '$meta' (add one to this test)"
     continue
