@@ -46,6 +46,9 @@ const fr_option fr_cli_report_options[] = {
     {"quiet", 'q', false, false, "no progress or \"Output created\" line on stderr (errors only)",
      FR_IO_NONE},
     {"stats", 0, false, false, "print the time of each stage on stderr", FR_IO_NONE},
+    {"jobs", 'j', true, false, "N  threads computing the figures ahead and as many encoding "
+                               "and writing them, while one draws (default: the cores, at most "
+                               "8); same bytes for every N", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 const size_t fr_cli_report_n_options = sizeof fr_cli_report_options / sizeof fr_cli_report_options[0];
@@ -132,6 +135,9 @@ int fr_cmd_report(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "report: unexpected argument '%s'", a.positional[0]);
         return fr_cli_fail(&err);
     }
+    size_t n_jobs;
+    if (fr_cli_jobs(&a, &n_jobs, &err) != FR_OK)
+        return fr_cli_fail(&err);
     const char *tmpl = fr_args_value(&a, "template");
     if (tmpl && strcmp(tmpl, "report") != 0 && strcmp(tmpl, "slides") != 0) {
         fr_error_set(&err, FR_ERR_USAGE, "--template: '%s' is not report or slides", tmpl);
@@ -215,13 +221,12 @@ int fr_cmd_report(int argc, char **argv)
         .skip_sections = fr_args_value(&a, "skip"),
         .page_stream = to_stdout ? stdout : NULL,
         .progress = fr_cli_progress_update,
+        .n_jobs = n_jobs,
     };
     fr_cli_progress progress;
-    fr_cli_progress_init(&progress, &a, "report", "figures");
+    fr_cli_progress_init(&progress, &a, "report", "items");
     o.progress_ctx = &progress;
     fr_status st = fr_report_build(&o, &err);
-    if (st == FR_OK)
-        fr_cli_progress_update(&progress, stats.n_figures, stats.n_figures);
     fr_cli_progress_end(&progress);
     if (st == FR_OK && !o.quiet && !to_stdout) {
         /* Where the output went, as Quarto says it. */
@@ -264,6 +269,9 @@ const fr_option fr_cli_check_options[] = {
      FR_IO_NONE},
     {"quiet", 'q', false, false, "no progress or timing on stderr, errors only (the results "
                                  "stay on stdout)", FR_IO_NONE},
+    {"jobs", 'j', true, false, "N  threads encoding and writing the images while the next "
+                               "figure is drawn (default: the cores, at most 8); same bytes for "
+                               "every N", FR_IO_NONE},
     {"help", 'h', false, false, "this text", FR_IO_NONE},
 };
 const size_t fr_cli_check_n_options = sizeof fr_cli_check_options / sizeof fr_cli_check_options[0];
@@ -325,6 +333,9 @@ int fr_cmd_check(int argc, char **argv)
         fr_error_set(&err, FR_ERR_USAGE, "check: unexpected argument '%s'", a.positional[0]);
         return fr_cli_fail(&err);
     }
+    size_t n_jobs;
+    if (fr_cli_jobs(&a, &n_jobs, &err) != FR_OK)
+        return fr_cli_fail(&err);
     const char *check_out = fr_args_value(&a, "output");
     if (check_out && (strcmp(check_out, "-") == 0 || !*check_out)) {
         fr_error_set(&err, FR_ERR_USAGE, "check -o '%s': the check writes a directory (a page "
@@ -444,6 +455,7 @@ int fr_cmd_check(int argc, char **argv)
         .timing_log = fr_args_has(&a, "stats") && !fr_args_has(&a, "quiet") ? stderr : NULL,
         .log = stdout,
         .progress = fr_cli_progress_update,
+        .n_jobs = n_jobs,
     };
     fr_cli_progress progress;
     fr_cli_progress_init(&progress, &a, "check", "figures");

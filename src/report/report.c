@@ -1011,6 +1011,12 @@ static void build_errata(fr_mval *root, const fr_mval *sections)
     fr_mval_set(root, "errata", list);
 }
 
+/* The model threads and the writer threads of a build: --jobs N, two by default. */
+static size_t rp_threads(const fr_report_options *o)
+{
+    return o->n_jobs ? o->n_jobs : 2;
+}
+
 static fr_status input_sha(const fr_report_options *o, char hex[FR_SHA256_HEX], fr_error *err)
 {
     if (o->input_sha256) {
@@ -1126,7 +1132,7 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
             all[at] = (plan_item){.def = d};
             all[at].applies = fr_item_applies(d, v, &all[at].why);
             n_all++;
-            if (d->kind == FR_ITEM_FIGURE && all[at].applies == FR_OK)
+            if (all[at].applies == FR_OK)
                 b->progress_n++;
         }
     }
@@ -1143,7 +1149,7 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
         if (all[i].applies == FR_OK)
             order[n_order++] = all[i].def;
     fr_status st = FR_OK;
-    b->prebuild = order ? rp_prebuild_start(v, b->review, order, n_order, err) : NULL;
+    b->prebuild = order ? rp_prebuild_start(v, b->review, order, n_order, rp_threads(b->opts), err) : NULL;
     if (!order)
         st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     else if (!b->prebuild)
@@ -1262,7 +1268,7 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     if (st == FR_OK && !(b.files.root = fr_str_dup(dir.tmp)))
         st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     if (st == FR_OK && !o->self_contained) {
-        b.writer = rp_writer_start(&b.files, err);
+        b.writer = rp_writer_start(&b.files, rp_threads(o), err);
         if (!b.writer)
             st = err->status;
     }
@@ -1302,6 +1308,9 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
         st = rp_dir_build_commit(&dir, err);
     else
         rp_dir_build_abort(&dir);
+    /* Done, also for a selection with no catalogue item (--sections params: 0 of 0). */
+    if (st == FR_OK && o->progress)
+        o->progress(o->progress_ctx, b.progress_n, b.progress_n);
     b.stats.html_ms += fr_clock_ms() - t1;
     b.stats.n_figures = (size_t)b.n_figures; /* as the page counts them (Table 1 included) */
     b.stats.n_tables = (size_t)b.n_tables;
