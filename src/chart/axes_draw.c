@@ -118,11 +118,14 @@ void axis_emit(emit_ctx *ctx, panel_layout *pl, const axis_layout *ax, axis_side
                       th->tick_px, FR_FONT_REGULAR, FR_ANCHOR_LEFT | FR_ANCHOR_BASELINE, 0,
                       THEME_TICK_LABEL_COLOR);
     }
-    /* Axis label, shrunk (to at most 0.6) when longer than the plot's side. */
+    /* Axis label, shrunk (to at most 0.6) when longer than the plot's side (a y label:
+     * than the room the stack leaves it, label_rooms). */
     if (!ax->show_label)
         return;
-    float size = text_fit_size(ctx, FR_FONT_REGULAR, th->label_px, ax->spec->label,
-                               side == SIDE_BOTTOM ? r->x1 - r->x0 : r->y1 - r->y0);
+    float room = side == SIDE_BOTTOM ? r->x1 - r->x0
+                 : side == SIDE_LEFT ? pl->y_label_room_px
+                                     : pl->y2_label_room_px;
+    float size = text_fit_size(ctx, FR_FONT_REGULAR, th->label_px, ax->spec->label, room);
     if (side == SIDE_BOTTOM) {
         float y = r->y1 + th->tick_len_px + th->gap_px;
         if (ax->show_tick_labels)

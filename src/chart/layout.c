@@ -236,6 +236,44 @@ static void layout_pass(emit_ctx *ctx, const vsizes *vs, float top_px, float ove
     }
 }
 
+/* The length a side's y labels may take, as matplotlib sets them: centred on their plot and
+ * reaching beyond it into the stack's gaps and a neighbour's span as long as they stay clear
+ * of the neighbours' labels (a short phase panel under a tall gain panel keeps "Phase (deg)"
+ * at full size); shrunk only when that is not enough. Top to bottom, each label stays clear
+ * of the one above as finally set and of the one below at no more than its own plot's
+ * height, so that the one below keeps at least its plot's height too. */
+static void label_rooms(emit_ctx *ctx, bool y2)
+{
+    const chart_theme *th = &ctx->th;
+    float prev_end = -INFINITY; /* where the label above ends */
+    for (size_t i = 0; i < ctx->n_panels; i++) {
+        panel_layout *pl = &ctx->panels[i];
+        const axis_layout *ax = y2 ? &pl->y2 : &pl->y;
+        float h = pl->plot.y1 - pl->plot.y0, c = (pl->plot.y0 + pl->plot.y1) / 2;
+        float *room = y2 ? &pl->y2_label_room_px : &pl->y_label_room_px;
+        *room = h;
+        if ((y2 && !pl->y2.used) || !ax->show_label)
+            continue;
+        float len = ctx_measure(ctx, FR_FONT_REGULAR, th->label_px, ax->spec->label).width_px;
+        float top = i == 0 ? pl->plot.y0 : -INFINITY; /* the legend strip or title above */
+        float bottom = i + 1 == ctx->n_panels ? pl->plot.y1 + pl->bottom_extra_px : INFINITY;
+        top = fmaxf(top, prev_end + th->gap_px);
+        if (i + 1 < ctx->n_panels) {
+            const panel_layout *nx = &ctx->panels[i + 1];
+            const axis_layout *nax = y2 ? &nx->y2 : &nx->y;
+            float nh = nx->plot.y1 - nx->plot.y0, nc = (nx->plot.y0 + nx->plot.y1) / 2;
+            float nlen = 0;
+            if ((!y2 || nx->y2.used) && nax->show_label)
+                nlen = fminf(nh, ctx_measure(ctx, FR_FONT_REGULAR, th->label_px,
+                                             nax->spec->label).width_px);
+            bottom = fminf(bottom, nc - nlen / 2 - th->gap_px);
+        }
+        float half = fminf(c - top, bottom - c);
+        *room = fmaxf(h, fminf(len, 2 * half));
+        prev_end = c + fminf(len, *room) / 2;
+    }
+}
+
 /* How far the first and last x tick labels reach beyond the plot's left and right edges. */
 static void overhangs(emit_ctx *ctx, float *left, float *right)
 {
@@ -347,6 +385,10 @@ static fr_status emit_attempt(const fr_chart *chart, const fr_fontset *fonts, co
             overhangs(&ctx, &ol, &orr);
         if (ctx.status == FR_OK)
             layout_pass(&ctx, &vs, top, ol, orr, true);
+        if (ctx.status == FR_OK) {
+            label_rooms(&ctx, false);
+            label_rooms(&ctx, true);
+        }
     }
     if (ctx.status == FR_OK) {
         ctx.dl = fr_drawlist_create(cfg->width_px, cfg->height_px, cfg->background, err);

@@ -54,6 +54,7 @@ typedef struct panel_layout {
     title_fit title;       /* the panel title as laid out */
     float top_extra_px;    /* above the plot area: title, or half a tick label */
     float bottom_extra_px; /* below: x tick labels and label */
+    float y_label_room_px, y2_label_room_px; /* the length its y (y2) label may take */
     bool group_bottom;     /* lowest panel of its shared-x group */
     int group_first;       /* index of the first panel of its shared-x group */
     fbuf *obstacles;       /* clipped pixel polylines of data, for legend placement */
