@@ -271,19 +271,15 @@ void legend_prepare(emit_ctx *ctx, panel_layout *pl)
             pl->legend_short = false;
         }
     }
-    /* On data for more than a quarter of its width (or on a marker or a label): crowded,
-     * and moved out when a strip above the plot would take less than a third of its height
-     * (a lower plot is worse than a legend over some lines). A plot in a stack of plots is
-     * short, so that even two rows of entries would not pass: there, up to half its height
-     * (the stack's other plots keep theirs), and a legend that only cleared the data by
-     * shrinking below 0.8 of its size (unreadable on a slide) moves out too. */
+    /* On data (more than a tenth of its width of lines under it, or a marker or a label):
+     * crowded, and moved out when a strip above the plot would take less than half of its
+     * height: a lower plot still shows every curve, a legend over them hides some. A legend
+     * that only cleared the data by shrinking below 0.8 of its size (unreadable) moves out
+     * too. */
     const fr_rect_px *r = &pl->plot;
-    size_t plots = 0;
-    for (size_t i = 0; i < ctx->chart->n_panels; i++)
-        plots += !ctx->chart->panels[i]->spec.drawing;
-    double limit = (r->y1 - r->y0) / (plots > 1 ? 2.0 : 3.0);
-    bool tiny = plots > 1 && pl->legend.font_px < ctx->th.legend_px * 0.8f;
-    pl->legend_crowded = !pl->legend_outside && (cover > 0.25 * pl->legend.width || tiny) &&
+    double limit = (r->y1 - r->y0) / 2.0;
+    bool tiny = pl->legend.font_px < ctx->th.legend_px * 0.8f;
+    pl->legend_crowded = !pl->legend_outside && (cover > 0.1 * pl->legend.width || tiny) &&
                          legend_strip_height(ctx, pl, r->x1 - r->x0) < limit;
     pl->legend_x = bx;
     pl->legend_y = by;

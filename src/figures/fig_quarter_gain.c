@@ -92,6 +92,9 @@ fr_status fq_build_gain(const fr_figure_request *req, fr_chart **chart_out,
     for (int k = 0; k < 3; k++) {
         fr_series_style st = {.color = fr_chart_palette((size_t)k)};
         fr_panel_add_line(p, names[k], f, g[k], N, &st);
+        /* the y label says gain, the ratio is in the long form */
+        static const char *const brief[3] = {"road", "axle", "body"};
+        fr_panel_set_label_opts(p, &(fr_label_opts){.short_text = brief[k]});
         fr_panel_add_line(pp, NULL, f, ph[k], N, &st);
         fr_dataset_add_series(data, names[k], &FR_Q_frequency_hz, f, gains[k], g[k], N);
     }

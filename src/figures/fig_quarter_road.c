@@ -79,6 +79,9 @@ fr_status fq_build_road_psd(const fr_figure_request *req, fr_chart **chart_out,
         fr_series_style st = {.color = {40, 40, 40, 255},
                               .line = g ? FR_LINE_DOTTED : FR_LINE_DASHED, .width_lpx = 3};
         fr_panel_add_line(p, names[g], n, y, N, &st);
+        /* a small figure's legend: the slope level is in the data and the long form */
+        fr_panel_set_label_opts(p, &(fr_label_opts){.short_text = g ? "Gillespie smooth"
+                                                                    : "Gillespie rough"});
         fr_dataset_add_series(data, names[g], &FR_Q_wavenumber_cycle_per_m, n, &FR_Q_elevation_psd_m3, y, N);
     }
     fr_series_style ref = {.line = FR_LINE_DASHED, .width_lpx = 1.5f};
