@@ -128,6 +128,32 @@ typedef struct fr_chart_typeset {
 /* Applies ts to chart (a copy is kept; ts NULL: no change). Titles dropped are freed. */
 void fr_chart_set_typeset(fr_chart *chart, const fr_chart_typeset *ts);
 
+/* The least size of text read on its own (tick labels, legend): matplotlib's default,
+ * 10 pt at 100 dpi, in pixels of the display it is seen on. */
+#define FR_CHART_READ_MIN_PX 13.9
+/* Logical px (CSS px) in an inch, and points in an inch. */
+#define FR_CHART_LPX_PER_IN 96.0
+#define FR_CHART_PT_PER_IN 72.0
+
+/* The text size (pt) for a figure of that physical width: 8 pt for one paper column
+ * (3.5 in) or less, matplotlib's 10 pt from its default 6.4 in up, linearly between. */
+double fr_chart_default_font_pt(double width_in);
+
+/* Where a document shows a figure: the width it gives it in logical (CSS) px, the zoom at
+ * which a screen shows those px (1.5: a 1280 px slide on a 1920 px display), and the width
+ * it takes on paper (0: as on screen, 1/96 in a px). */
+typedef struct fr_chart_display {
+    double width_lpx;
+    double screen_zoom;      /* 0 = 1 */
+    double print_width_in;
+    double min_screen_px;    /* least text size in display px; 0 = FR_CHART_READ_MIN_PX */
+} fr_chart_display;
+
+/* The text size (logical px, fr_chart_typeset.font_lpx) of a figure designed for that
+ * display: the paper rule for its width (fr_chart_default_font_pt), raised until the text is
+ * at least min_screen_px on the screen and 10 pt on paper. */
+float fr_chart_display_font_lpx(const fr_chart_display *d);
+
 /* Lay the chart out and append it to a new display list (*out, owned by the caller; left
  * NULL on failure). fonts is used to measure text (flatride/text.h). Deterministic: the same
  * chart and fonts give the same list. Emitting does not change the chart. */
@@ -404,12 +430,20 @@ fr_status fr_panel_add_dimension(fr_panel *panel, double x0, double y0, double x
  * and labels (so the same units). */
 bool fr_chart_can_overlay(const fr_chart *const *charts, size_t n);
 
+/* Marks the line added last to the panel as one that compares across vehicles (the
+ * vehicle's own design among curves of what-if variants): an overlay of several vehicles
+ * draws only a panel's marked lines when it has any, the variants would be a tangle of
+ * curves that no two cars share. FR_ERR_USAGE when the last item is not a line. */
+fr_status fr_panel_mark_compared(fr_panel *panel);
+
 /* One chart with panel k holding panel k of every chart: chart i's lines, reference lines
  * and points take palette colour i, each panel's lines of one chart are told apart by line
  * style (solid, dashed, dotted, dash-dot: the figure's own families), legend entries read
- * "names[i]: label" (names[i] alone for a panel's only line). Bands and text come from the
- * first chart only. Explicit axis ranges widen to hold every chart. title NULL = the first
- * chart's. NULL with FR_ERR_USAGE when !fr_chart_can_overlay. Caller destroys. */
+ * "names[i]: label" (names[i] alone for a panel's only line, unless marked), short forms
+ * "names[i]: short". A panel with lines marked by fr_panel_mark_compared brings only those.
+ * Bands and text come from the first chart only. Explicit axis ranges widen to hold every
+ * chart. title NULL = the first chart's. NULL with FR_ERR_USAGE when !fr_chart_can_overlay.
+ * Caller destroys. */
 fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *names, size_t n,
                            const char *title, fr_error *err);
 

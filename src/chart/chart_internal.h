@@ -45,6 +45,7 @@ typedef struct chart_item {
     int priority;            /* label placement (fr_label_opts) */
     int placement;
     int group;
+    bool compared;           /* LINE: what an overlay of vehicles draws (fr_panel_mark_compared) */
 } chart_item;
 
 struct fr_panel {

@@ -69,6 +69,23 @@ bool fr_chart_can_overlay(const fr_chart *const *charts, size_t n)
     return true;
 }
 
+/* Whether two panels' legends would list the same entries, in the same order. */
+static bool same_entries(const fr_panel *a, const fr_panel *b)
+{
+    size_t i = 0, j = 0;
+    for (;;) {
+        while (i < a->n_items && !(a->items[i].kind == ITEM_LINE && a->items[i].label))
+            i++;
+        while (j < b->n_items && !(b->items[j].kind == ITEM_LINE && b->items[j].label))
+            j++;
+        if (i == a->n_items || j == b->n_items)
+            return i == a->n_items && j == b->n_items;
+        if (!same_label(a->items[i].label, b->items[j].label))
+            return false;
+        i++, j++;
+    }
+}
+
 /* An explicit range of every chart widened to hold all of them; auto stays auto. */
 static void union_range(fr_axis_spec *out, const fr_chart *const *charts, size_t n, size_t k,
                         int which)
@@ -115,9 +132,13 @@ fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *nam
             break;
         for (size_t i = 0; i < n; i++) {
             const fr_panel *src = charts[i]->panels[k];
+            bool marked = false;
+            for (size_t j = 0; j < src->n_items; j++)
+                marked = marked || (src->items[j].kind == ITEM_LINE && src->items[j].compared);
             size_t lines = 0;
             for (size_t j = 0; j < src->n_items; j++)
-                lines += src->items[j].kind == ITEM_LINE && !src->items[j].skipped;
+                lines += src->items[j].kind == ITEM_LINE && !src->items[j].skipped &&
+                         (!marked || src->items[j].compared);
             size_t family = 0;
             for (size_t j = 0; j < src->n_items; j++) {
                 const chart_item *it = &src->items[j];
@@ -126,16 +147,18 @@ fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *nam
                                    it->kind == ITEM_VLINE || it->kind == ITEM_POINT;
                 if (!per_vehicle && i > 0)
                     continue;
-                if (it->kind == ITEM_LINE && it->skipped)
+                if (it->kind == ITEM_LINE && (it->skipped || (marked && !it->compared)))
                     continue;
                 char label[512];
                 const char *lab = NULL;
+                bool named = false; /* the label says the vehicle's name before its own */
                 if (it->kind == ITEM_LINE) {
-                    if (lines <= 1)
+                    if (lines <= 1 && !marked)
                         lab = names[i];
                     else if (it->label) {
                         snprintf(label, sizeof label, "%s: %s", names[i], it->label);
                         lab = label;
+                        named = true;
                     }
                 } else {
                     lab = i == 0 ? it->label : NULL;
@@ -143,6 +166,22 @@ fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *nam
                 chart_item *c = copy_item(p, it, lab);
                 if (!c)
                     break;
+                if (it->kind == ITEM_LINE && c->short_label && (!named || !lab)) {
+                    /* the only line names its vehicle in full: no short form needed */
+                    free(c->short_label);
+                    c->short_label = NULL;
+                } else if (named && c->short_label) {
+                    /* the short form names the vehicle too */
+                    size_t len = strlen(names[i]) + strlen(c->short_label) + 3;
+                    char *sh = malloc(len);
+                    if (!sh) {
+                        chart_nomem(out);
+                        break;
+                    }
+                    snprintf(sh, len, "%s: %s", names[i], c->short_label);
+                    free(c->short_label);
+                    c->short_label = sh;
+                }
                 /* a colour per vehicle; the figure's own families by line style */
                 if (per_vehicle) {
                     c->series.color = fr_chart_palette(i);
@@ -151,6 +190,11 @@ fr_chart *fr_chart_overlay(const fr_chart *const *charts, const char *const *nam
                 }
             }
         }
+        /* A panel the figure gave no legend gets one to name the vehicles, unless the panel
+         * above already names the same curves (flat-ride's pitch under its zf - zr). */
+        if (k > 0 && c0->panels[k]->spec.legend == FR_LEGEND_NONE &&
+            same_entries(out->panels[k - 1], p))
+            p->spec.legend = FR_LEGEND_NONE;
     }
     if (fr_chart_status(out, err) != FR_OK) {
         fr_chart_destroy(out);

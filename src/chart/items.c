@@ -327,3 +327,16 @@ fr_status fr_panel_set_label_opts(fr_panel *panel, const fr_label_opts *opts)
     it->group = opts->group;
     return FR_OK;
 }
+
+fr_status fr_panel_mark_compared(fr_panel *panel)
+{
+    fr_status st = chart_usable(panel);
+    if (st != FR_OK)
+        return st;
+    chart_item *it = panel->n_items ? &panel->items[panel->n_items - 1] : NULL;
+    if (!it || it->kind != ITEM_LINE)
+        return fr_error_set(&panel->chart->err, FR_ERR_USAGE,
+                            "panel %d: only a line is marked for comparisons", panel->index);
+    it->compared = true;
+    return FR_OK;
+}

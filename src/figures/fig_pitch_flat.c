@@ -171,10 +171,14 @@ fr_status fp_build_flat_ride(const fr_figure_request *req, fr_chart **chart_out,
             sty.width_lpx = 2.5f;
         }
         fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
-        char brief[96]; /* the angle is the lower panel's; the full label stays in the data */
-        snprintf(brief, sizeof brief, "%sff/fr %s (RMS %s\xc2\xb0)", is_own ? "own " : "", n1, n3);
+        char brief[96]; /* the RMS angle is the lower panel's; the full label stays in the data */
+        snprintf(brief, sizeof brief, "%s%s (%s\xc2\xb0)", is_own ? "own " : "ff/fr ", n1, n3);
         fr_panel_set_label_opts(p1, &(fr_label_opts){ .short_text = brief });
+        if (is_own) /* two cars compare as designed; the what-if ratios are each car's own */
+            fr_panel_mark_compared(p1);
         fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
+        if (is_own)
+            fr_panel_mark_compared(p2);
         char key[80];
         if (is_own) {
             fr_dataset_add_scalar(data, &FR_Q_own_rms_theta_rad, tr.rms_theta_rad, NULL);
@@ -213,7 +217,9 @@ fr_status fp_build_flat_ride(const fr_figure_request *req, fr_chart **chart_out,
         }
         fr_series_style sty = { .color = k_grey, .width_lpx = 3, .line = FR_LINE_DASHED };
         fr_panel_add_line(p1, lab, tr.t_s, tr.dz_m, tr.n, &sty);
+        fr_panel_mark_compared(p1);
         fr_panel_add_line(p2, lab, tr.t_s, tr.theta_rad, tr.n, &sty);
+        fr_panel_mark_compared(p2);
         fr_olley_trace_free(&tr);
         fr_dataset_add_note(data, "model", "uncoupled ends (closed form) and the coupled body");
     } else {
