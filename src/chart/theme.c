@@ -24,7 +24,7 @@ chart_theme chart_theme_make(int width_lpx, int height_lpx, double scale)
     /* Text read on its own (tick labels, legend, annotations) never goes below matplotlib's
      * default, 10 pt at 100 dpi (13.9 px), at the same image size: small images shrink their
      * margins and lines, not the words. */
-    float floor_px = (float)(13.9 * scale);
+    float floor_px = (float)(FR_CHART_READ_MIN_PX * scale);
     chart_theme t = {
         .k = k,
         .title_px = 30 * k,

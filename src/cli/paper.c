@@ -98,12 +98,7 @@ fr_status fr_paper_size_in(const char *text, double *width_in, double *height_in
 
 double fr_paper_default_font_pt(double width_in)
 {
-    const double column_in = 3.5, column_pt = 8, wide_in = 6.4, wide_pt = 10;
-    if (width_in <= column_in)
-        return column_pt;
-    if (width_in >= wide_in)
-        return wide_pt;
-    return column_pt + (width_in - column_in) * (wide_pt - column_pt) / (wide_in - column_in);
+    return fr_chart_default_font_pt(width_in);
 }
 
 static const char *const paper_options[] = {"size", "font-size", "dpi", "no-title", "legend"};

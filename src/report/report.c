@@ -750,7 +750,7 @@ static fr_status build_context(rp_build *b, fr_mval *root, fr_error *err)
         if (all[i].applies == FR_OK)
             order[n_order++] = all[i].def;
     fr_status st = FR_OK;
-    b->prebuild = order ? rp_prebuild_start(v, b->review, order, n_order, err) : NULL;
+    b->prebuild = order ? rp_prebuild_start(v, b->review, &b->look, order, n_order, err) : NULL;
     if (!order)
         st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     else if (!b->prebuild)
@@ -856,6 +856,8 @@ fr_status fr_report_build(const fr_report_options *o, fr_error *err)
     b.review = o->profile == FR_REPORT_PROFILE_REVIEW ||
                (o->profile == FR_REPORT_PROFILE_AUTO &&
                 strncmp(fr_vehicle_source(o->vehicle), "builtin:", 8) != 0);
+    rp_figure_look_for(strcmp(tmpl, "slides") == 0, o->figures == FR_REPORT_FIGURES_SVG,
+                       &b.look);
     fr_mval *root = fr_mval_object();
     fr_status st = root ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
     rp_dir_build dir = {.lock_fd = -1};

@@ -408,6 +408,7 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
     /* the plan asked fr_item_applies already */
     fr_item_request req = {.def = def, .vehicle = b->vehicle, .applies_checked = true,
                               .review = b->review};
+    rp_figure_look_apply(&b->look, def, &req);
     fr_item_built built;
     rp_csv csv = {0}; /* the data as CSV when the model thread formatted it */
     if (rp_prebuild_take(b->prebuild, def, &built, &csv))
@@ -434,7 +435,9 @@ fr_status rp_build_item(rp_build *b, const fr_figure_def *def, fr_mval *items, f
             fr_error_prefix(err, "%s", def->name);
             goto done;
         }
-        width_px = fr_output_page_width_px(page), height_px = fr_output_page_height_px(page);
+        /* the page's size in CSS px: what the figure is shown at, whatever its pixels */
+        width_px = req.width_lpx ? req.width_lpx : fr_output_page_width_px(page);
+        height_px = req.height_lpx ? req.height_lpx : fr_output_page_height_px(page);
     }
 
     /* The data behind the item: written by a writer thread once the page has what it

@@ -36,6 +36,7 @@ struct rp_prebuild {
     pthread_cond_t changed;
     const fr_vehicle *vehicle;
     bool review;                   /* fr_item_request.review of every item */
+    const rp_figure_look *look;    /* the size of every figure (NULL: standard) */
     slot *items;
     size_t n, taken;
     bool closing;
@@ -60,6 +61,7 @@ static void *prebuild_main(void *arg)
         /* the plan asked fr_item_applies already and gave only the items that apply */
         fr_item_request req = {.def = p->items[i].def, .vehicle = p->vehicle,
                                .applies_checked = true, .review = p->review};
+        rp_figure_look_apply(p->look, p->items[i].def, &req);
         fr_item_built b;
         fr_item_build(&req, &b);
         rp_csv csv = {0};
@@ -75,8 +77,8 @@ static void *prebuild_main(void *arg)
     return NULL;
 }
 
-rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure_def *const *defs,
-                               size_t n, fr_error *err)
+rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const rp_figure_look *look,
+                               const fr_figure_def *const *defs, size_t n, fr_error *err)
 {
     rp_prebuild *p = calloc(1, sizeof *p);
     slot *items = calloc(n ? n : 1, sizeof *items);
@@ -92,6 +94,7 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure
     p->n = n;
     p->vehicle = v;
     p->review = review;
+    p->look = look;
     (void)fegetenv(&p->fenv);
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->changed, NULL);

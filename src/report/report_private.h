@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "flatride/chart.h"
 #include "flatride/mustache.h"
 #include "flatride/report.h"
 #include "flatride/status.h"
@@ -208,12 +209,30 @@ fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_outpu
  * any; adds the thread's time to stats->data_ms and encode_ms. */
 fr_status rp_writer_finish(rp_writer *w, fr_report_stats *stats, fr_error *err);
 
+/* ---- the size figures are drawn at (report_look.c) ---- */
+typedef struct fr_figure_def fr_figure_def;
+typedef struct fr_item_request fr_item_request;
+/* Chosen once per report: the logical width the page shows a figure at, the scale of its
+ * pixels and the text set for that size. */
+typedef struct rp_figure_look {
+    int width_lpx;
+    double scale;
+    fr_chart_typeset typeset;
+} rp_figure_look;
+/* The look of the report's column (slides false) or of a slide's chart; vector: SVG figures. */
+void rp_figure_look_for(bool slides, bool vector, rp_figure_look *look);
+/* Set req's size, scale and typesetting for def (a figure) at that look: the look's width,
+ * the entry's proportions. req->typeset points into look. */
+void rp_figure_look_apply(const rp_figure_look *look, const fr_figure_def *def,
+                          fr_item_request *req);
+
 /* ---- the model thread: each item's model part and CSV, ahead of drawing ---- */
 typedef struct rp_prebuild rp_prebuild;
 typedef struct fr_item_built fr_item_built;
-/* Start building defs[0..n) for v, in that order (the order the report takes them). */
-rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const fr_figure_def *const *defs,
-                               size_t n, fr_error *err);
+/* Start building defs[0..n) for v, in that order (the order the report takes them), each
+ * at look (NULL: the entries' standard size). */
+rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const rp_figure_look *look,
+                               const fr_figure_def *const *defs, size_t n, fr_error *err);
 /* When def is the next item of the list, wait for it and move it into *out and its CSV into
  * *csv_out (true); else false (the caller builds it itself). NULL p: false. */
 bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out,
@@ -232,6 +251,7 @@ typedef struct rp_build {
     int n_figures, n_tables;      /* numbering so far */
     size_t progress_i, progress_n; /* figures begun, of the figures that apply */
     bool review;                  /* review profile: no slide references, errata as footnotes */
+    rp_figure_look look;          /* the size every figure is drawn at */
     fr_report_stats stats;
 } rp_build;
 
