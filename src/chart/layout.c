@@ -214,6 +214,13 @@ static void layout_pass(emit_ctx *ctx, const vsizes *vs, float top_px, float ove
                 right_need = rn;
         }
     }
+    /* a legend moved right of the plots takes a column there */
+    float column = 0;
+    for (size_t i = 0; i < ctx->n_panels; i++)
+        if (ctx->panels[i].legend_right)
+            column = fmaxf(column, legend_column_width(ctx, &ctx->panels[i]));
+    if (column > 0)
+        right_need += 2 * th->gap_px + column;
     float x0 = th->pad_px + fmaxf(left_need, overhang_l);
     float x1 = w - th->pad_px - fmaxf(right_need, overhang_r);
     if (x1 - x0 < 8) {
@@ -242,7 +249,11 @@ static void layout_pass(emit_ctx *ctx, const vsizes *vs, float top_px, float ove
  * at full size); shrunk only when that is not enough. Top to bottom, each label stays clear
  * of the one above as finally set and of the one below at no more than its own plot's
  * height, so that the one below keeps at least its plot's height too. */
-static void label_rooms(emit_ctx *ctx, bool y2)
+/* Neighbouring labels keep this much more than their measured length apart: a label's
+ * drawn length can exceed its measure by a few percent (glyphs from a fallback face). */
+#define LABEL_SLACK 1.12f
+
+static void label_rooms(emit_ctx *ctx, bool y2, float top_px)
 {
     const chart_theme *th = &ctx->th;
     float prev_end = -INFINITY; /* where the label above ends */
@@ -255,22 +266,28 @@ static void label_rooms(emit_ctx *ctx, bool y2)
         if ((y2 && !pl->y2.used) || !ax->show_label)
             continue;
         float len = ctx_measure(ctx, FR_FONT_REGULAR, th->label_px, ax->spec->label).width_px;
-        float top = i == 0 ? pl->plot.y0 : -INFINITY; /* the legend strip or title above */
-        float bottom = i + 1 == ctx->n_panels ? pl->plot.y1 + pl->bottom_extra_px : INFINITY;
+        /* the top panel's up to the figure title, the bottom one's down to the image's
+         * margin: the margin column left of the plots holds nothing else (panel titles and
+         * legend strips stand within the plots' width) */
+        float top = i == 0 ? top_px : -INFINITY;
+        float bottom = i + 1 == ctx->n_panels ? (float)ctx->chart->cfg.height_px - th->pad_px
+                                              : INFINITY;
         top = fmaxf(top, prev_end + th->gap_px);
         if (i + 1 < ctx->n_panels) {
             const panel_layout *nx = &ctx->panels[i + 1];
             const axis_layout *nax = y2 ? &nx->y2 : &nx->y;
             float nh = nx->plot.y1 - nx->plot.y0, nc = (nx->plot.y0 + nx->plot.y1) / 2;
             float nlen = 0;
-            if ((!y2 || nx->y2.used) && nax->show_label)
-                nlen = fminf(nh, ctx_measure(ctx, FR_FONT_REGULAR, th->label_px,
-                                             nax->spec->label).width_px);
-            bottom = fminf(bottom, nc - nlen / 2 - th->gap_px);
+            if ((!y2 || nx->y2.used) && nax->show_label) {
+                float full = ctx_measure(ctx, FR_FONT_REGULAR, th->label_px,
+                                         nax->spec->label).width_px;
+                nlen = fmaxf(fminf(nh, full), 0.6f * full); /* shrunk at most to 0.6 */
+            }
+            bottom = fminf(bottom, nc - nlen * LABEL_SLACK / 2 - th->gap_px);
         }
         float half = fminf(c - top, bottom - c);
         *room = fmaxf(h, fminf(len, 2 * half));
-        prev_end = c + fminf(len, *room) / 2;
+        prev_end = c + fmaxf(fminf(len, *room), 0.6f * len) * LABEL_SLACK / 2;
     }
 }
 
@@ -318,8 +335,8 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
     series_emit(ctx, pl, LAYER_LABELS); /* labels (with the dimension labels of layer 1) submitted */
     legend_prepare(ctx, pl);
     place_run(ctx, pl);
-    if (pl->legend_outside)
-        fr_drawlist_clip_none(ctx->dl); /* above the plot */
+    if (pl->legend_outside || pl->legend_right)
+        fr_drawlist_clip_none(ctx->dl); /* above or beside the plot */
     legend_emit(ctx, pl);
     fr_drawlist_clip_none(ctx->dl);
     if (tmp.failed)
@@ -327,10 +344,11 @@ static void emit_panel(emit_ctx *ctx, panel_layout *pl, const vsizes *vs)
     fbuf_free(&tmp);
 }
 
-/* One layout and emission. outside[i]: panel i's legend goes right of the plots; on return
- * crowded[i] says whether its legend, inside, still sits on data (or markers). */
-static fr_status emit_attempt(const fr_chart *chart, const fr_fontset *fonts, const bool *outside,
-                              bool *crowded, fr_drawlist **out, fr_error *err)
+/* One layout and emission. where[i]: panel i's legend goes inside (0), in a strip above its
+ * plot (1) or in a column right of the plots (2); on return move[i] says where a legend that
+ * inside still sits on data (or markers) would go instead (0: it stays). */
+static fr_status emit_attempt(const fr_chart *chart, const fr_fontset *fonts, const int *where,
+                              int *move, fr_drawlist **out, fr_error *err)
 {
     if (out)
         *out = NULL;
@@ -352,7 +370,8 @@ static fr_status emit_attempt(const fr_chart *chart, const fr_fontset *fonts, co
     for (size_t i = 0; i < ctx.n_panels; i++) {
         panel_layout *pl = &ctx.panels[i];
         pl->panel = chart->panels[i];
-        pl->legend_outside = outside[i];
+        pl->legend_outside = where[i] == 1;
+        pl->legend_right = where[i] == 2;
         panel_extents(&ctx, pl);
         init_axis(&pl->x, &pl->panel->spec.x);
         init_axis(&pl->y, &pl->panel->spec.y);
@@ -386,8 +405,8 @@ static fr_status emit_attempt(const fr_chart *chart, const fr_fontset *fonts, co
         if (ctx.status == FR_OK)
             layout_pass(&ctx, &vs, top, ol, orr, true);
         if (ctx.status == FR_OK) {
-            label_rooms(&ctx, false);
-            label_rooms(&ctx, true);
+            label_rooms(&ctx, false, top);
+            label_rooms(&ctx, true, top);
         }
     }
     if (ctx.status == FR_OK) {
@@ -412,7 +431,7 @@ static fr_status emit_attempt(const fr_chart *chart, const fr_fontset *fonts, co
     }
     for (size_t i = 0; i < ctx.n_panels; i++) {
         panel_layout *pl = &ctx.panels[i];
-        crowded[i] = pl->legend_crowded;
+        move[i] = pl->legend_move;
         for (size_t k = 0; k < pl->n_obstacles; k++)
             fbuf_free(&pl->obstacles[k]);
         free(pl->obstacles);
@@ -440,28 +459,37 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
         return fr_chart_status(chart, err);
     if (chart->n_panels == 0)
         return fr_error_set(err, FR_ERR_INPUT, "chart has no panel");
-    bool *outside = calloc(chart->n_panels, sizeof *outside);
-    bool *crowded = calloc(chart->n_panels, sizeof *crowded);
-    if (!outside || !crowded) {
-        free(outside);
-        free(crowded);
+    int *where = calloc(chart->n_panels, sizeof *where);
+    int *move = calloc(chart->n_panels, sizeof *move);
+    if (!where || !move) {
+        free(where);
+        free(move);
         return fr_error_set(err, FR_ERR_NOMEM, "out of memory laying out the chart");
     }
     /* A legend that finds no place inside its plot clear of the data moves out, to a strip
-     * above the plot (which gets lower for it); the chart is laid out once more. */
+     * above the plot (which gets lower for it) or a column beside the plots (which get
+     * narrower); the chart is laid out once more. */
     fr_legend_mode mode = chart->cfg.typeset.legend;
     for (size_t i = 0; i < chart->n_panels; i++)
-        outside[i] = mode == FR_LEGEND_MODE_OUTSIDE;
-    fr_status st = emit_attempt(chart, fonts, outside, crowded, out, err);
-    bool again = false;
-    for (size_t i = 0; i < chart->n_panels && st == FR_OK && mode == FR_LEGEND_MODE_AUTO; i++)
-        if (crowded[i])
-            again = outside[i] = true;
-    if (again) {
+        where[i] = mode == FR_LEGEND_MODE_OUTSIDE ? 1 : 0;
+    fr_status st = emit_attempt(chart, fonts, where, move, out, err);
+    /* Moving one legend changes the room of the others: at most three layouts, a legend
+     * still on the data joining the column beside the plots once there is one. */
+    for (int attempt = 1; attempt < 3 && st == FR_OK && mode == FR_LEGEND_MODE_AUTO; attempt++) {
+        bool column = false, again = false;
+        for (size_t i = 0; i < chart->n_panels; i++)
+            column = column || where[i] == 2;
+        for (size_t i = 0; i < chart->n_panels; i++)
+            if (where[i] == 0 && move[i]) {
+                where[i] = column ? 2 : move[i];
+                again = true;
+            }
+        if (!again)
+            break;
         fr_drawlist *first = *out;
         *out = NULL;
         fr_error e2 = {0};
-        fr_status st2 = emit_attempt(chart, fonts, outside, crowded, out, &e2);
+        fr_status st2 = emit_attempt(chart, fonts, where, move, out, &e2);
         if (st2 == FR_OK) {
             fr_drawlist_destroy(first);
         } else if (st2 == FR_ERR_NOMEM) {
@@ -469,10 +497,11 @@ fr_status fr_chart_emit(const fr_chart *chart, const fr_fontset *fonts, fr_drawl
             fr_drawlist_destroy(first);
             st = fr_error_set(err, st2, "%s", e2.message);
         } else {
-            *out = first; /* too small for it: keep the first layout */
+            *out = first; /* too small for it: keep the layout before */
+            break;
         }
     }
-    free(outside);
-    free(crowded);
+    free(where);
+    free(move);
     return st;
 }

@@ -34,9 +34,9 @@ typedef struct data_extent {
  * width, and shortened with an ellipsis when even that is too wide. */
 typedef struct title_fit {
     float size_px;
-    int lines;             /* 0 (no title), 1 or 2 */
-    size_t start[2], len[2]; /* each line: bytes of the title it shows */
-    bool ellipsis[2];      /* the line ends in "…" (cut short) */
+    int lines;             /* 0 (no title), 1, 2 or (a very long one) 3 */
+    size_t start[3], len[3]; /* each line: bytes of the title it shows */
+    bool ellipsis[3];      /* the line ends in "…" (cut short) */
     float line_h_px;       /* ascent + descent at size_px */
 } title_fit;
 
@@ -65,6 +65,8 @@ typedef struct panel_layout {
     size_t n_reqs, cap_reqs;
     bool legend_on;        /* the legend, placed before the labels */
     bool legend_outside;   /* in a strip above the plot (it found no clear place inside) */
+    bool legend_right;     /* in a column right of the plots (the strip would be too tall) */
+    int legend_move;       /* crowded: where it would go (1 above, 2 right, 0 nowhere) */
     float legend_strip_px; /* that strip's height */
     double legend_strip_w; /* the width it was measured for */
     bool legend_crowded;   /* inside, the best place still covers data or markers */
@@ -172,6 +174,8 @@ void labels_submit(emit_ctx *ctx, panel_layout *pl, const chart_item *it, size_t
 void legend_prepare(emit_ctx *ctx, panel_layout *pl);
 /* The height of a legend set above a plot max_w_px wide, in as many columns as fit. */
 float legend_strip_height(emit_ctx *ctx, const panel_layout *pl, double max_w_px);
+/* The width of the panel's legend as a column right of the plots (0: no legend). */
+float legend_column_width(emit_ctx *ctx, const panel_layout *pl);
 void legend_emit(emit_ctx *ctx, panel_layout *pl);
 
 #endif

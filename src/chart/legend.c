@@ -171,6 +171,28 @@ static bool legend_place(emit_ctx *ctx, const panel_layout *pl, legend_geom *g, 
         *by_out = roundf(r->y0 - th->gap_px * 0.5f - g->height);
         return true;
     }
+    if (pl->legend_right) {
+        /* one column right of the plots from the top of this one down, as far as the image
+         * goes (the column is free beside the panels below): the first size that fits */
+        legend_geom t = {0};
+        float room = (float)ctx->chart->cfg.height_px - th->pad_px - r->y0;
+        for (size_t i = (size_t)(pl - ctx->panels) + 1; i < ctx->n_panels; i++)
+            if (ctx->panels[i].legend_right) { /* down to the next panel's legend */
+                room = ctx->panels[i].plot.y0 - th->gap_px - r->y0;
+                break;
+            }
+        for (size_t k = 0; k < 3; k++) {
+            legend_measure(ctx, pl, th->legend_px * shrink[k], 1, &t);
+            if (t.rows == 0 || ctx->status != FR_OK)
+                return false;
+            if (t.height <= room)
+                break;
+        }
+        *g = t;
+        *bx_out = roundf((float)ctx->chart->cfg.width_px - th->pad_px - g->width);
+        *by_out = roundf(r->y0);
+        return true;
+    }
     size_t k0 = 0;
     for (; k0 < sizeof shrink / sizeof shrink[0]; k0++) {
         legend_measure(ctx, pl, th->legend_px * shrink[k0], 0, g);
@@ -235,6 +257,17 @@ static bool strip_prefers_short(emit_ctx *ctx, const panel_layout *pl, double ma
     return brief.rows > 0 && (brief.height < full.height - 0.5f || brief.font_px > full.font_px + 0.25f);
 }
 
+float legend_column_width(emit_ctx *ctx, const panel_layout *pl)
+{
+    if (pl->panel->spec.legend == FR_LEGEND_NONE)
+        return 0;
+    panel_layout t = *pl;
+    t.legend_short = has_short_entries(pl);
+    legend_geom g;
+    legend_measure(ctx, &t, ctx->th.legend_px, 1, &g);
+    return g.rows > 0 ? g.width : 0;
+}
+
 float legend_strip_height(emit_ctx *ctx, const panel_layout *pl, double max_w_px)
 {
     panel_layout t = *pl;
@@ -249,13 +282,14 @@ void legend_prepare(emit_ctx *ctx, panel_layout *pl)
     float bx, by;
     double cover;
     /* a strip above the plot takes the short forms when they make it lower */
-    pl->legend_short = pl->legend_outside && strip_prefers_short(ctx, pl, pl->legend_strip_w);
+    pl->legend_short = pl->legend_right ? has_short_entries(pl)
+                       : pl->legend_outside && strip_prefers_short(ctx, pl, pl->legend_strip_w);
     pl->legend_on = legend_place(ctx, pl, &pl->legend, &bx, &by, &cover);
     if (!pl->legend_on)
         return;
     /* The entries' short forms, when the full ones had to shrink or sit on the data and the
      * short ones do better (larger, or clear of more). */
-    if (!pl->legend_outside && has_short_entries(pl) &&
+    if (!pl->legend_outside && !pl->legend_right && has_short_entries(pl) &&
         (pl->legend.font_px < ctx->th.legend_px * 0.85f || cover > 0.25 * pl->legend.width)) {
         legend_geom g2;
         float bx2, by2;
@@ -272,15 +306,23 @@ void legend_prepare(emit_ctx *ctx, panel_layout *pl)
         }
     }
     /* On data (more than a tenth of its width of lines under it, or a marker or a label):
-     * crowded, and moved out when a strip above the plot would take less than half of its
-     * height: a lower plot still shows every curve, a legend over them hides some. A legend
-     * that only cleared the data by shrinking below 0.8 of its size (unreadable) moves out
-     * too. */
+     * crowded, and moved out: to a strip above the plot when that takes less than half of
+     * its height (a lower plot still shows every curve, a legend over them hides some), else
+     * to a column right of the plots when that takes at most 0.4 of the image's width.
+     * A legend that only cleared the data by shrinking below 0.8 of its size (unreadable)
+     * moves out too. */
     const fr_rect_px *r = &pl->plot;
     double limit = (r->y1 - r->y0) / 2.0;
     bool tiny = pl->legend.font_px < ctx->th.legend_px * 0.8f;
-    pl->legend_crowded = !pl->legend_outside && (cover > 0.1 * pl->legend.width || tiny) &&
-                         legend_strip_height(ctx, pl, r->x1 - r->x0) < limit;
+    pl->legend_crowded = !pl->legend_outside && !pl->legend_right &&
+                         (cover > 0.1 * pl->legend.width || tiny);
+    pl->legend_move = 0;
+    if (pl->legend_crowded) {
+        if (legend_strip_height(ctx, pl, r->x1 - r->x0) < limit)
+            pl->legend_move = 1;
+        else if (legend_column_width(ctx, pl) <= ctx->chart->cfg.width_px * 0.4f)
+            pl->legend_move = 2;
+    }
     pl->legend_x = bx;
     pl->legend_y = by;
     rect_list_add(ctx, &pl->taken,

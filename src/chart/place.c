@@ -130,14 +130,50 @@ typedef struct stack_guard {
 
 static bool stack_crossing(const emit_ctx *ctx, const label_req *q, fr_rect_px b);
 
+/* Area of box b on the panel's bands (tinted zones across the plot) other than the label's
+ * own (item `own`), as a share of the box's area: a label there reads as naming the zone. */
+static double band_share(const panel_layout *pl, fr_rect_px b, size_t own)
+{
+    double area = (b.x1 - b.x0) * (b.y1 - b.y0), on = 0;
+    if (!(area > 0) || own >= pl->panel->n_items)
+        return 0;
+    int own_kind = pl->panel->items[own].kind;
+    if (own_kind == ITEM_HBAND || own_kind == ITEM_VBAND)
+        return 0; /* bands' labels keep to their own places, crossing zones as they did */
+    const fr_rect_px *r = &pl->plot;
+    for (size_t j = 0; j < pl->panel->n_items; j++) {
+        const chart_item *it = &pl->panel->items[j];
+        if (j == own || (it->kind != ITEM_HBAND && it->kind != ITEM_VBAND))
+            continue;
+        double p0, p1;
+        fr_rect_px z = *r;
+        if (it->kind == ITEM_HBAND) {
+            if (!band_span_px(item_yaxis(pl, it), it->v[0], it->v[1], r->y0, r->y1, &p0, &p1))
+                continue;
+            z.y0 = (float)p0, z.y1 = (float)p1;
+        } else {
+            if (!band_span_px(&pl->x, it->v[0], it->v[1], r->x0, r->x1, &p0, &p1))
+                continue;
+            z.x0 = (float)p0, z.x1 = (float)p1;
+        }
+        double ox = fmin(b.x1, z.x1) - fmax(b.x0, z.x0), oy = fmin(b.y1, z.y1) - fmax(b.y0, z.y0);
+        if (ox > 0 && oy > 0)
+            on += ox * oy;
+    }
+    return on / area;
+}
+
 /* Line ink a label may have across its box, as a fraction of the box's width, in the first
  * pass: about one upright crossing of a short label, or a curve clipping a corner. A label
  * with more reads as lying on the line; it tries its short form and a smaller size first. */
 #define CLEAR_CROSSING 0.2
+/* In the second pass: more than this reads as lying on the line, and a label that has no
+ * spot with less is shortened or left out (FR_PLACE_KEEP: set at its least bad spot). */
+#define ON_LINE_CROSSING 0.25
 
 /* The best free spot for text: least data underneath, earlier spots preferred by a pixel
- * each; -1 when every spot conflicts (or, when clear, has more line across it than
- * CLEAR_CROSSING of its width). */
+ * each; -1 when every spot conflicts or has more line across it than CLEAR_CROSSING
+ * (clear) or ON_LINE_CROSSING of its width. */
 static int best_spot(emit_ctx *ctx, const panel_layout *pl, const label_req *q, const char *text,
                      bool clear)
 {
@@ -149,9 +185,11 @@ static int best_spot(emit_ctx *ctx, const panel_layout *pl, const label_req *q, 
         if (conflicts(pl, b, false) || stack_crossing(ctx, q, b))
             continue;
         double under = data_under(pl, b, grow);
-        if (clear && under > CLEAR_CROSSING * (b.x1 - b.x0))
+        if (under > (clear ? CLEAR_CROSSING : ON_LINE_CROSSING) * (b.x1 - b.x0))
             continue;
-        double cost = under * 4 + (double)i * ctx->th.k;
+        /* on another's band: as bad as a line along a third of the text */
+        double cost = under * 4 + (double)i * ctx->th.k +
+                      band_share(pl, b, q->order) * (b.x1 - b.x0) * 4 / 3;
         if (cost < best) {
             best = cost;
             pick = (int)i;

@@ -82,7 +82,14 @@ title_fit title_fit_text(emit_ctx *ctx, fr_font_style font, float size_px, const
     float w = widest(ctx, text, &f, size_px);
     if (w > max_w_px && w * 0.85 <= max_w_px) {
         f.size_px = fit_size(ctx, text, &f, size_px, size_px * 0.85f, max_w_px);
-    } else if (w > max_w_px) {
+        /* widths do not scale exactly with the size (hinting): when the floor is still a
+         * little too wide, two lines, not an ellipsis */
+        if (widest(ctx, text, &f, f.size_px) > max_w_px)
+            f.size_px = size_px;
+        else
+            w = max_w_px;
+    }
+    if (w > max_w_px) {
         float best = INFINITY;
         size_t split = 0;
         for (size_t i = 1; i + 1 < len; i++) {
@@ -104,16 +111,26 @@ title_fit title_fit_text(emit_ctx *ctx, fr_font_style font, float size_px, const
         f.size_px = fit_size(ctx, text, &f, size_px, size_px * 0.6f, max_w_px);
     }
     if (f.lines == 2 && widest(ctx, text, &f, f.size_px) > max_w_px) {
-        /* Too long even at the floor: the first line as many words as fit, the rest on the
-         * second line, which ends in the ellipsis. */
-        size_t split = 0;
-        for (size_t i = 1; i + 1 < len; i++)
-            if (text[i] == ' ' && text_width_n(ctx, FR_FONT_BOLD, f.size_px, text, i) <= max_w_px)
-                split = i;
-        if (split > 0) {
-            f.len[0] = split;
-            f.start[1] = split + 1;
-            f.len[1] = len - split - 1;
+        /* Too long even at the floor: a third line, each line as many words as fit, the
+         * last one taking the rest (and the ellipsis only if even that is not enough). */
+        size_t from = 0;
+        f.lines = 0;
+        while (f.lines < 3 && from < len) {
+            int l = f.lines++;
+            f.start[l] = from;
+            f.len[l] = len - from;
+            if (l == 2)
+                break;
+            size_t split = 0;
+            for (size_t i = from + 1; i + 1 < len; i++)
+                if (text[i] == ' ' &&
+                    text_width_n(ctx, FR_FONT_BOLD, f.size_px, text + from, i - from) <= max_w_px)
+                    split = i;
+            if (split == 0 || text_width_n(ctx, FR_FONT_BOLD, f.size_px, text + from,
+                                           len - from) <= max_w_px)
+                break;
+            f.len[l] = split - from;
+            from = split + 1;
         }
     }
     for (int i = 0; i < f.lines; i++)

@@ -59,6 +59,7 @@ static void add_response_panel(fr_chart *c, fr_dataset *data)
                       &(fr_fill_style){.color = fr_chart_palette_alpha(FR_HUE_SKY, 60)});
     fr_panel_add_hband(p, 0, 0.5, "comfort zone |X/Y| < 0.5",
                        &(fr_fill_style){.color = fr_chart_palette_alpha(FR_HUE_ORANGE, 40)});
+    fr_panel_set_label_opts(p, &(fr_label_opts){.short_text = "comfort zone"});
     for (int k = 0; k < 3; k++) {
         char label[48];
         snprintf(label, sizeof label, ZETA " = %.2g", zetas[k]);
