@@ -58,6 +58,8 @@ fr_status fq_build_road_psd(const fr_figure_request *req, fr_chart **chart_out,
         fr_series_style st = {.color = fr_chart_palette((size_t)k),
                               .width_lpx = k == cls ? 5.0f : 2.5f};
         fr_panel_add_line(p, lab, n, y, N, &st);
+        if (k == cls) /* the classes are every car's; what two cars compare is their study's */
+            fr_panel_mark_compared(p);
         fr_dataset_add_series(data, lab, &FR_Q_wavenumber_cycle_per_m, n, &FR_Q_elevation_psd_m3, y, N);
         char cls_name[16];
         snprintf(cls_name, sizeof cls_name, "ISO class %c", 'A' + k);

@@ -16,3 +16,5 @@ flatride_test(test_figures_units SOURCES test_fig_units.c LIBS fr_chart_testutil
 add_test(NAME unit_strings_home COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit_strings_home.sh ${CMAKE_SOURCE_DIR})
 flatride_test(test_figures_key SOURCES test_fig_key.c LIBS fr_chart_testutil fr_figures fr_chart)
 add_test(NAME figures_builder_signatures COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/builder_signatures.sh ${CMAKE_SOURCE_DIR})
+flatride_test(test_figures_legible SOURCES test_fig_legible.c LIBS fr_chart_testutil fr_report fr_pipeline fr_figures fr_chart fr_render)
+target_include_directories(test_figures_legible PRIVATE ${CMAKE_SOURCE_DIR}/src/report)
