@@ -282,11 +282,23 @@ fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **char
         return err ? err->status : FR_ERR_NOMEM;
     char xl[64];
     snprintf(xl, sizeof xl, "Speed (%s)", su.name);
+    /* An optimum at an end of the search [lo, hi] is a bound, not a minimum: drawn apart and
+     * said so, with the axis reaching past the limit so that it does not sit on the floor. */
+    double at_limit[N];
+    bool clamped = false;
+    double y_lo = 0.3, y_hi = 1.2;
+    for (int i = 0; i < N; i++) {
+        bool end = opt[i] <= lo + 1e-3 || opt[i] >= hi - 1e-3;
+        at_limit[i] = end ? opt[i] : NAN;
+        clamped = clamped || end;
+        if (end)
+            y_lo = fmin(y_lo, opt[i] - 0.1), y_hi = fmax(y_hi, opt[i] + 0.1);
+    }
     fr_panel *p = fr_chart_add_panel(c, &(fr_panel_spec){
         .title = "Ratio ff/fr minimising RMS pitch over the bump (mean end frequency kept); "
                  "RMS pitch on the right",
         .x = { .label = xl, .min = spd[0], .max = spd[N - 1] },
-        .y = { .label = "Front/rear frequency ratio ff/fr", .min = 0.3, .max = 1.2 },
+        .y = { .label = "Front/rear frequency ratio ff/fr", .min = y_lo, .max = y_hi },
         .y2 = { .label = "RMS pitch over the window (deg)", .include_zero = true },
         .legend = FR_LEGEND_BOTTOM_RIGHT });
     fr_panel_add_hband(p, 0.95, 1.05, "front \xe2\x89\x88 rear", &(fr_fill_style){ .color = fr_chart_palette_alpha(FR_HUE_GREEN, 40) });
@@ -297,6 +309,19 @@ fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **char
                       &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE), .width_lpx = 2,
                                           .line = FR_LINE_DASHED, .on_y2 = true });
     fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "RMS pitch, optimum" });
+    if (clamped) {
+        char lim[96], a[16], b[16];
+        snprintf(lim, sizeof lim, "at the search limit %s or %s (a bound)",
+                 fr_fmt_fixed(lo, 1, a, sizeof a), fr_fmt_fixed(hi, 1, b, sizeof b));
+        fr_panel_add_line(p, lim, spd, at_limit, N,
+                          &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE),
+                                              .line = FR_LINE_NONE, .marker = FR_MARKER_TRIANGLE,
+                                              .marker_size_px = 16 });
+        fr_panel_set_label_opts(p, &(fr_label_opts){ .short_text = "at the search limit" });
+        fr_panel_add_hline(p, opt[0] <= lo + 1e-3 ? lo : hi, NULL,
+                           &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE), .width_lpx = 1,
+                                               .line = FR_LINE_DOTTED });
+    }
     fr_panel_add_line(p, "RMS pitch with the vehicle's own ratio",
                       spd, rms_own, N,
                       &(fr_series_style){ .color = fr_chart_palette(FR_HUE_VERMILLION), .width_lpx = 2,
@@ -313,8 +338,15 @@ fr_status fp_build_flat_ride_speed(const fr_figure_request *req, fr_chart **char
     cfg.speed_m_per_s = design_speed;
     if (fr_olley_optimum_ratio(&pp, &cfg, lo, hi, &od, &od_rms, NULL) == FR_OK) {
         char brief[64];
-        snprintf(title, sizeof title, "optimum %s at the design speed", fr_fmt_fixed(od, 3, n1, sizeof n1));
-        snprintf(brief, sizeof brief, "optimum %s", n1);
+        if (od <= lo + 1e-3 || od >= hi - 1e-3) { /* a bound, as the triangles say */
+            snprintf(title, sizeof title, "optimum %s %s at the design speed (search limit)",
+                     od <= lo + 1e-3 ? "\xe2\x89\xa4" : "\xe2\x89\xa5", fr_fmt_fixed(od, 2, n1, sizeof n1));
+            snprintf(brief, sizeof brief, "optimum %s %s (limit)",
+                     od <= lo + 1e-3 ? "\xe2\x89\xa4" : "\xe2\x89\xa5", n1);
+        } else {
+            snprintf(title, sizeof title, "optimum %s at the design speed", fr_fmt_fixed(od, 3, n1, sizeof n1));
+            snprintf(brief, sizeof brief, "optimum %s", n1);
+        }
         fr_panel_add_point(p, design_speed / su.factor, od, title,
                            &(fr_series_style){ .color = fr_chart_palette(FR_HUE_BLUE), .marker = FR_MARKER_SQUARE,
                                                .marker_size_px = 14 });

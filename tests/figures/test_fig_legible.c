@@ -435,11 +435,38 @@ static void two_cars_legible(void **state)
                      0);
 }
 
+/* The sedan's flattest-ride optimum sits at the search's lower limit at low speeds: the
+ * figure says so (a bound, not a minimum) instead of drawing it on the axis floor. */
+static void clamped_optimum_said(void **state)
+{
+    (void)state;
+    fr_fontset *fs = test_fonts();
+    fr_vehicle *v = load("sedan");
+    fr_item_request req = {.def = fr_catalogue_find("flat-ride-speed"), .vehicle = v,
+                           .width_lpx = 640, .height_lpx = 400, .scale = 1};
+    fr_drawlist *dl = NULL;
+    fr_dataset *data = NULL;
+    fr_error err = {0};
+    if (fr_item_layout(fs, &req, &dl, &data, NULL, NULL, NULL, &err) != FR_OK)
+        fail_msg("%s", err.message);
+    size_t said = 0;
+    for (size_t i = 0; i < fr_drawlist_count(dl); i++) {
+        fr_draw_cmd c = fr_drawlist_get(dl, i);
+        said += c.kind == FR_DRAW_TEXT && strstr(c.text, "search limit") != NULL;
+    }
+    assert_true(said > 0);
+    fr_drawlist_destroy(dl);
+    fr_dataset_destroy(data);
+    fr_vehicle_destroy(v);
+    fr_fontset_destroy(fs);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(every_figure_legible),
         cmocka_unit_test(two_cars_legible),
+        cmocka_unit_test(clamped_optimum_said),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
