@@ -45,9 +45,11 @@ n=$(find r1 -name '*.png' | wc -l)
 [ "$n" -ge 20 ] && ok || bad "the report wrote only $n PNGs"
 diff -r r1 r2 >diff.txt && ok || bad "report differs with LP_NUM_THREADS=1: $(head -5 diff.txt)"
 mkdir one
+# The report draws its figures for its column (src/report/report_look.c): 784 CSS px wide at
+# the entries' 16:10, at scale 2, with 15.4 px text; a figure command asks for the same look.
 for f in r2/figures/*.png; do
   name=$(basename "$f" .png)
-  echo "figure $name -v jaguar -o one/$name.png"
+  echo "figure $name -v jaguar --size 784pxx490px --font-size 15.4px --dpi 192 -o one/$name.png"
 done >report_figures.txt
 if "$bin" batch report_figures.txt 2>err.txt; then ok; else bad "batch of the report's figures: $(cat err.txt)"; fi
 for f in r2/figures/*.png; do
