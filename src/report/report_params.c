@@ -99,9 +99,11 @@ fr_mval *rp_params_table(const fr_vehicle *v)
         snprintf(key, sizeof key, "%s.%s", k->section, k->name);
         double def_si = NAN;
         if (used_default(v, k, key, &def_si)) {
+            /* a default is a round number in SI (0.15 m): three digits say all it knows, where
+             * five made 5.9055 in of it in an imperial report */
             rp_fmt_scaled(v, (int)k->kind,
                           k->kind == FR_KIND_LENGTH ? fr_display_scale_for(def_si) : FR_SCALE_PART,
-                          def_si, 5, value, sizeof value);
+                          def_si, 3, value, sizeof value);
             char meaning[512];
             rp_pretty_symbols(k->meaning ? k->meaning : "", meaning, sizeof meaning);
             fr_mval *row = fr_mval_object();
