@@ -102,6 +102,17 @@ typedef enum fr_note_role {
 fr_status fr_dataset_add_note(fr_dataset *ds, const char *key, const char *text);
 fr_status fr_dataset_add_note_as(fr_dataset *ds, fr_note_role role, const char *key,
                                  const char *text);
+/* Whether a note is a check's verdict, and which. */
+typedef enum fr_note_verdict {
+    FR_NOTE_NO_VERDICT, /* not a verdict (every note fr_dataset_add_note[_as] adds) */
+    FR_NOTE_PASS,
+    FR_NOTE_FAIL
+} fr_note_verdict;
+/* A note of role FR_NOTE_PLAIN that is the verdict of a check on `about`, the quantity that
+ * names what is judged (the front wheel's lift-off time for its road holding): a document
+ * reads the verdict and what it is about from here, never from the key or the text. */
+fr_status fr_dataset_add_verdict(fr_dataset *ds, const char *key, fr_note_verdict verdict,
+                                 const fr_quantity *about, const char *text);
 
 /* ---- series: y(x), n points; arrays are copied ----
  * x and y name the quantities on the axes; label is the human legend text (it may carry
@@ -192,6 +203,9 @@ size_t fr_dataset_note_count(const fr_dataset *ds);
 void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const char **text);
 const char *fr_dataset_note_find(const fr_dataset *ds, const char *key); /* NULL if absent */
 fr_note_role fr_dataset_note_role(const fr_dataset *ds, size_t i);
+/* Note i's verdict (FR_NOTE_NO_VERDICT for a note that is none, or i out of range); *about, when
+ * about is not NULL, receives the quantity it judges (NULL for none). */
+fr_note_verdict fr_dataset_note_verdict(const fr_dataset *ds, size_t i, const fr_quantity **about);
 
 typedef struct fr_series_view {
     const fr_quantity *xq, *yq;

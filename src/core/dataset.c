@@ -232,12 +232,28 @@ fr_status fr_dataset_add_note_as(fr_dataset *ds, fr_note_role role, const char *
     n->key = fr_str_dup(key);
     n->text = fr_str_dup(text);
     n->role = role;
+    n->verdict = FR_NOTE_NO_VERDICT;
+    n->about = NULL;
     if (!n->key || !n->text) {
         free(n->key);
         free(n->text);
         return fail(ds, FR_ERR_NOMEM, "out of memory");
     }
     ds->n_notes++;
+    return FR_OK;
+}
+
+fr_status fr_dataset_add_verdict(fr_dataset *ds, const char *key, fr_note_verdict verdict,
+                                 const fr_quantity *about, const char *text)
+{
+    if (ds && (verdict == FR_NOTE_NO_VERDICT || !about))
+        return fail(ds, FR_ERR_USAGE, "verdict note '%s' without a verdict or a quantity",
+                    key ? key : "(null)");
+    fr_status st = fr_dataset_add_note_as(ds, FR_NOTE_PLAIN, key, text);
+    if (st != FR_OK)
+        return st;
+    ds->notes[ds->n_notes - 1].verdict = verdict;
+    ds->notes[ds->n_notes - 1].about = about;
     return FR_OK;
 }
 
@@ -454,6 +470,14 @@ void fr_dataset_note_at(const fr_dataset *ds, size_t i, const char **key, const 
 fr_note_role fr_dataset_note_role(const fr_dataset *ds, size_t i)
 {
     return i < ds->n_notes ? ds->notes[i].role : FR_NOTE_PLAIN;
+}
+
+fr_note_verdict fr_dataset_note_verdict(const fr_dataset *ds, size_t i, const fr_quantity **about)
+{
+    const bool ok = i < ds->n_notes;
+    if (about)
+        *about = ok ? ds->notes[i].about : NULL;
+    return ok ? ds->notes[i].verdict : FR_NOTE_NO_VERDICT;
 }
 
 const char *fr_dataset_note_find(const fr_dataset *ds, const char *key)

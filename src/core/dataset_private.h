@@ -15,6 +15,8 @@ typedef struct fr_ds_scalar {
 typedef struct fr_ds_note {
     char *key, *text;
     fr_note_role role;
+    fr_note_verdict verdict;
+    const fr_quantity *about; /* what a verdict judges; NULL for other notes */
 } fr_ds_note;
 
 typedef struct fr_ds_series {

@@ -90,8 +90,11 @@ static void travel_data(fr_dataset *d, const fr_vehicle *v, const char *prefix,
     char text[440];
     snprintf(text, sizeof text, "%s: %s%s", fails ? "fail" : "pass", why,
              fails ? "; the linear model is not physical after that" : "");
+    /* the verdict is about the wheel: its bump-stop time names it */
+    snprintf(key, sizeof key, "%s_%sbump_stop_s", prefix, wk);
+    const fr_quantity *about = fr_quantity_find(key);
     snprintf(key, sizeof key, "%s_%stravel_limits", prefix, wk);
-    fr_dataset_add_note(d, key, text);
+    fr_dataset_add_verdict(d, key, fails ? FR_NOTE_FAIL : FR_NOTE_PASS, about, text);
 }
 
 void fp_lift_off_data(fr_dataset *d, const fr_vehicle *v, const char *prefix,
@@ -131,8 +134,11 @@ void fp_lift_off_data(fr_dataset *d, const fr_vehicle *v, const char *prefix,
             snprintf(why, sizeof why, "pass: the %stire force stays above zero (lowest %s N of "
                      "its static %s N)", wt, c, b);
         }
+        /* the verdict is about the wheel: its lift-off time names it */
+        snprintf(key, sizeof key, "%s_%slift_off_s", prefix, wk);
+        const fr_quantity *about = fr_quantity_find(key);
         snprintf(key, sizeof key, "%s_%sroad_holding", prefix, wk);
-        fr_dataset_add_note(d, key, why);
+        fr_dataset_add_verdict(d, key, lifts ? FR_NOTE_FAIL : FR_NOTE_PASS, about, why);
         travel_data(d, v, prefix, r, w);
     }
 }

@@ -173,10 +173,9 @@ static bool f_modes(const fr_vehicle *v, const fr_dataset *ds, char *buf, size_t
     return true;
 }
 
-/* The wheels of the time responses (fig_lift_off.c): their road-holding and travel-limit
- * notes and the quantities that explain a failing one. */
+/* The wheels of the time responses (fig_lift_off.c): the quantity their road-holding and
+ * travel-limit verdicts are about, and the quantities that explain a failing one. */
 typedef struct wheel_limits {
-    const char *holding_note, *travel_note;
     bool half;
     const char *wheel; /* "front ", "rear ", "" */
     const fr_quantity *lift_off, *tire_load_min, *static_load;
@@ -184,28 +183,30 @@ typedef struct wheel_limits {
 } wheel_limits;
 
 static const wheel_limits k_wheels[] = {
-    {"quarter_road_holding", "quarter_travel_limits", false, "", &FR_Q_quarter_lift_off_s,
-     &FR_Q_quarter_tire_load_min_n, &FR_Q_quarter_static_tire_load_n,
-     {&FR_Q_quarter_bump_stop_s, &FR_Q_quarter_droop_stop_s},
+    {false, "", &FR_Q_quarter_lift_off_s, &FR_Q_quarter_tire_load_min_n,
+     &FR_Q_quarter_static_tire_load_n, {&FR_Q_quarter_bump_stop_s, &FR_Q_quarter_droop_stop_s},
      {&FR_Q_quarter_bump_past_m, &FR_Q_quarter_droop_past_m}},
-    {"half_front_road_holding", "half_front_travel_limits", true, "front ",
-     &FR_Q_half_front_lift_off_s, &FR_Q_half_front_tire_load_min_n,
+    {true, "front ", &FR_Q_half_front_lift_off_s, &FR_Q_half_front_tire_load_min_n,
      &FR_Q_half_front_static_tire_load_n,
      {&FR_Q_half_front_bump_stop_s, &FR_Q_half_front_droop_stop_s},
      {&FR_Q_half_front_bump_past_m, &FR_Q_half_front_droop_past_m}},
-    {"half_rear_road_holding", "half_rear_travel_limits", true, "rear ",
-     &FR_Q_half_rear_lift_off_s, &FR_Q_half_rear_tire_load_min_n,
+    {true, "rear ", &FR_Q_half_rear_lift_off_s, &FR_Q_half_rear_tire_load_min_n,
      &FR_Q_half_rear_static_tire_load_n,
      {&FR_Q_half_rear_bump_stop_s, &FR_Q_half_rear_droop_stop_s},
      {&FR_Q_half_rear_bump_past_m, &FR_Q_half_rear_droop_past_m}},
 };
 
-/* The wheel whose road-holding (travel: travel-limit) note is `key`; NULL for other notes. */
-static const wheel_limits *wheel_of_note(const char *key, bool travel)
+/* The wheel whose failing road-holding (travel: travel-limit) verdict note i is; NULL for a
+ * note that is no failing verdict of that check. A road-holding verdict is about the wheel's
+ * lift-off time, a travel-limit one about its bump-stop time (fig_lift_off.c). */
+static const wheel_limits *failing_wheel(const fr_dataset *ds, size_t i, bool travel)
 {
-    for (size_t i = 0; i < sizeof k_wheels / sizeof k_wheels[0]; i++)
-        if (strcmp(travel ? k_wheels[i].travel_note : k_wheels[i].holding_note, key) == 0)
-            return &k_wheels[i];
+    const fr_quantity *about;
+    if (fr_dataset_note_verdict(ds, i, &about) != FR_NOTE_FAIL)
+        return NULL;
+    for (size_t w = 0; w < sizeof k_wheels / sizeof k_wheels[0]; w++)
+        if (about == (travel ? k_wheels[w].stop[0] : k_wheels[w].lift_off))
+            return &k_wheels[w];
     return NULL;
 }
 
@@ -217,10 +218,8 @@ static bool lift_off_findings(const fr_vehicle *v, const fr_dataset *ds, char *b
 {
     bool any = false;
     for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
-        const char *key, *text;
-        fr_dataset_note_at(ds, i, &key, &text);
-        const wheel_limits *w = wheel_of_note(key, false);
-        if (!w || strncmp(text, "fail: ", 6) != 0)
+        const wheel_limits *w = failing_wheel(ds, i, false);
+        if (!w)
             continue;
         double t, dyn, stat;
         if (!get(ds, w->lift_off, &t) || !get(ds, w->tire_load_min, &dyn) ||
@@ -246,10 +245,8 @@ static bool travel_findings(const fr_vehicle *v, const fr_dataset *ds, char *buf
 {
     bool any = false;
     for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
-        const char *key, *text;
-        fr_dataset_note_at(ds, i, &key, &text);
-        const wheel_limits *w = wheel_of_note(key, true);
-        if (!w || strncmp(text, "fail: ", 6) != 0)
+        const wheel_limits *w = failing_wheel(ds, i, true);
+        if (!w)
             continue;
         static const char *const stop[2] = { "its bump stop", "full droop" };
         for (int j = 0; j < 2; j++) {
