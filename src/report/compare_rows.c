@@ -191,7 +191,7 @@ fr_mval *rp_compare_scalar_rows(const fr_vehicle *v, const fr_dataset *a, const 
         char unit[64];
         if (du)
             snprintf(unit, sizeof unit, "%s", du->text);
-        else if (s.unit[0] && strcmp(s.unit, "1") != 0)
+        else if (s.q->kind != FR_QK_NUMBER) /* a pure number shows no unit */
             rp_pretty_units(s.unit, unit, sizeof unit);
         else
             unit[0] = '\0';
@@ -328,14 +328,24 @@ static bool verdict_name(const fr_vehicle *v, const fr_dataset *ds, const char *
     return false;
 }
 
-/* A verdict as its cell shows it: "pass" of "pass: the tire force stays above zero (...)",
- * whose numbers the item's rows give in the document's units. */
-static void verdict_word(const char *text, char *out, size_t n)
+/* Note `key` of ds as its verdict cell shows it: "pass" or "fail" for a verdict, whose numbers
+ * the item's rows give in the document's units; another note's text as it is; "-" when ds
+ * has no such note. */
+static void verdict_word(const fr_dataset *ds, const char *key, char *out, size_t n)
 {
-    if (strncmp(text, "pass: ", 6) == 0 || strncmp(text, "fail: ", 6) == 0)
-        snprintf(out, n, "%.4s", text);
-    else
-        snprintf(out, n, "%s", text);
+    snprintf(out, n, "-");
+    for (size_t i = 0; i < fr_dataset_note_count(ds); i++) {
+        const char *k, *text;
+        fr_dataset_note_at(ds, i, &k, &text);
+        if (strcmp(k, key) != 0)
+            continue;
+        const fr_note_verdict verdict = fr_dataset_note_verdict(ds, i, NULL);
+        snprintf(out, n, "%s",
+                 verdict == FR_NOTE_PASS   ? "pass"
+                 : verdict == FR_NOTE_FAIL ? "fail"
+                                              : text);
+        return;
+    }
 }
 
 void rp_compare_verdict_rows(fr_mval *list, const fr_vehicle *v, const char *heading,
@@ -348,10 +358,9 @@ void rp_compare_verdict_rows(fr_mval *list, const fr_vehicle *v, const char *hea
         if (!verdict_name(v, a, key, name, sizeof name))
             continue;
         rp_pretty_symbols(name, pretty, sizeof pretty);
-        const char *other = fr_dataset_note_find(b, key);
         char vb[80], vc[80];
-        verdict_word(text, vb, sizeof vb);
-        verdict_word(other ? other : "-", vc, sizeof vc);
+        verdict_word(a, key, vb, sizeof vb);
+        verdict_word(b, key, vc, sizeof vc);
         /* several items judge the same (the step's road holding in the quarter-car, half-car
          * and metrics items): said once; a different judgement says which item's it is */
         bool repeat = false, differs = false;
