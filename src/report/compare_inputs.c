@@ -113,17 +113,6 @@ void rp_words_of_keys(const char *text, char *out, size_t n)
     out[w] = '\0';
 }
 
-/* Whether the file wrote key's length in its system's body-scale unit ("0.8 m", "3.5 ft"). */
-static bool written_at_body_scale(const fr_vehicle *v, const char *key)
-{
-    char written[128];
-    fr_vehicle_format_key(v, key, written, sizeof written);
-    const char *unit =
-        fr_display_unit_of(fr_vehicle_unit_system(v), FR_KIND_LENGTH, FR_SCALE_BODY)->text;
-    size_t n = strlen(written), u = strlen(unit);
-    return n > u && written[n - u - 1] == ' ' && strcmp(written + n - u, unit) == 0;
-}
-
 /* The inputs that differ, each named by its meaning in the key table (the report's Table 1
  * column), in the document's display units. A study key the comparison overrides (both cars
  * at the base's conditions) says so. */
@@ -148,8 +137,9 @@ fr_mval *rp_compare_changes(const fr_vehicle *a, const fr_vehicle *b, bool at_ba
         fr_display_scale scale = k->kind == FR_KIND_LENGTH
                                      ? fr_display_scale_for(fmax(fabs(xa), fabs(xb)))
                                      : FR_SCALE_PART;
-        if (k->kind == FR_KIND_LENGTH && (written_at_body_scale(a, key) ||
-                                          written_at_body_scale(b, key)))
+        fr_display_scale wa = FR_SCALE_PART, wb = FR_SCALE_PART;
+        if (k->kind == FR_KIND_LENGTH && ((rp_written_scale(a, key, &wa) && wa == FR_SCALE_BODY) ||
+                                          (rp_written_scale(b, key, &wb) && wb == FR_SCALE_BODY)))
             scale = FR_SCALE_BODY; /* as the report's Table 1 keeps 0.8 m as 0.8 m */
         char va[256], vb[256], name[300], meaning[300];
         shown_key(a, k, key, scale, va, sizeof va);

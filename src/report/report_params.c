@@ -27,25 +27,33 @@ static void key_cell(fr_mval *cells, const char *key)
     fr_mval_append(cells, c);
 }
 
-static bool ends_with_unit(const char *text, const char *unit)
+bool rp_written_scale(const fr_vehicle *v, const char *key, fr_display_scale *scale)
 {
-    size_t n = strlen(text), u = strlen(unit);
-    return u && n > u && text[n - u - 1] == ' ' && strcmp(text + n - u, unit) == 0;
+    fr_vehicle_set_target t;
+    fr_error err;
+    fr_error_clear(&err);
+    if (fr_vehicle_set_target_of(v, key, &t, &err) != FR_OK || !t.present || !t.unit ||
+        t.info->kind != FR_KIND_LENGTH)
+        return false;
+    const fr_unit_system sys = fr_vehicle_unit_system(v);
+    const fr_display_scale scales[2] = {FR_SCALE_BODY, FR_SCALE_PART};
+    for (int i = 0; i < 2; i++)
+        if (t.unit == fr_unit_find(fr_display_unit_of(sys, FR_KIND_LENGTH, scales[i])->ascii)) {
+            *scale = scales[i];
+            return true;
+        }
+    return false;
 }
 
 /* A length written in one of the system's two display units keeps it (51.5 in stays 51.5
  * in beside an 8.5 ft wheelbase); any other is shown at the scale rule's choice. */
-static fr_display_scale length_scale(const fr_vehicle *v, fr_unit_kind kind, const char *written,
+static fr_display_scale length_scale(const fr_vehicle *v, fr_unit_kind kind, const char *key,
                                      double si)
 {
     if (kind != FR_KIND_LENGTH)
         return FR_SCALE_PART;
-    fr_unit_system sys = fr_vehicle_unit_system(v);
-    if (ends_with_unit(written, fr_display_unit_of(sys, kind, FR_SCALE_BODY)->text))
-        return FR_SCALE_BODY;
-    if (ends_with_unit(written, fr_display_unit_of(sys, kind, FR_SCALE_PART)->text))
-        return FR_SCALE_PART;
-    return fr_display_scale_for(si);
+    fr_display_scale scale;
+    return rp_written_scale(v, key, &scale) ? scale : fr_display_scale_for(si);
 }
 
 /* Whether the file gives any key of section. */
@@ -128,7 +136,7 @@ fr_mval *rp_params_table(const fr_vehicle *v)
          * alone takes its own scale (0.55 m -> 550 mm, 2.5 m) */
         double si;
         if (k->type == FR_KEY_NUMBER && k->kind != FR_KIND_RATIO && fr_vehicle_value(v, key, &si))
-            rp_fmt_scaled(v, (int)k->kind, length_scale(v, k->kind, written, si), si, 5, value,
+            rp_fmt_scaled(v, (int)k->kind, length_scale(v, k->kind, key, si), si, 5, value,
                           sizeof value);
         else
             snprintf(value, sizeof value, "%s", written);

@@ -156,6 +156,13 @@ fr_status rp_worked_pitch(const fr_vehicle *v, bool course_ref, fr_mval *section
 #define RP_MATH_CLOSE "\x02"
 void rp_para_html(const char *text, fr_strbuf *out);
 
+/* ---- the vehicle's inputs (report_params.c) ---- */
+/* True when vehicle key is a length the vehicle has in one of its unit system's two display
+ * units (body scale: m, ft; part scale: mm, in), *scale which: the unit it was written in
+ * (whatever its spelling: "0.8 metres" is in m), or for a derived value the display unit it
+ * is given in. Never read back from the written text. */
+bool rp_written_scale(const fr_vehicle *v, const char *key, fr_display_scale *scale);
+
 /* ---- findings of items (report_findings.c) ---- */
 typedef struct fr_dataset fr_dataset;
 /* A one-line finding for catalogue item `item` from its data; false when there is none. */

@@ -127,3 +127,5 @@ if(FR_PYTHON3)
   set_tests_properties(test_report_print PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                        LABELS browser)
 endif()
+flatride_test(test_report_verdicts SOURCES test_report_verdicts.c LIBS fr_report)
+target_include_directories(test_report_verdicts PRIVATE ${CMAKE_SOURCE_DIR}/src/report)

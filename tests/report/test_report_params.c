@@ -64,10 +64,36 @@ static void defaults_used_are_listed(void **state)
     fr_vehicle_destroy(v);
 }
 
+/* A length keeps the display unit it was written in whatever its spelling: "0.8 metres" and
+ * "0.8m" are in m as "0.8 m" is (not 800 mm, "given as 0.8m"); a unit that is no display unit
+ * (cm) leaves the scale rule to choose. */
+static void written_unit_not_text(void **state)
+{
+    (void)state;
+    fr_error err = {0};
+    fr_vehicle *v = fr_vehicle_parse(bare_ini, strlen(bare_ini), "bare.ini", &err);
+    assert_non_null(v);
+    assert_int_equal(fr_vehicle_set(v, "body.cg_height=0.8 metres", &err), FR_OK);
+    assert_int_equal(fr_vehicle_set(v, "body.cg_to_front=0.9m", &err), FR_OK);
+    assert_int_equal(fr_vehicle_set(v, "body.cg_to_rear=140 cm", &err), FR_OK);
+    fr_mval *t = rp_params_table(v);
+    const char *value = NULL, *source = NULL;
+    assert_true(row_of(t, "body", "cg_height", &value, &source));
+    assert_string_equal(value, "0.8 m");
+    assert_true(row_of(t, "body", "cg_to_front", &value, &source));
+    assert_string_equal(value, "0.9 m");
+    assert_string_equal(source, "given");
+    assert_true(row_of(t, "body", "cg_to_rear", &value, &source));
+    assert_string_equal(value, "1.4 m");
+    fr_mval_destroy(t);
+    fr_vehicle_destroy(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(defaults_used_are_listed),
+        cmocka_unit_test(written_unit_not_text),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
