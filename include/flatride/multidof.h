@@ -17,6 +17,7 @@
 
 #include <stdbool.h>
 #include "flatride/model_params.h"
+#include "flatride/quantity.h"
 #include "flatride/status.h"
 
 enum { FR_MDOF_MAX_DOF = 8, FR_MDOF_MAX_IN = 4 };
@@ -28,10 +29,6 @@ typedef enum fr_dof_kind {
 /* The one home of which coordinates turn: pitch and roll are rotations (rad), bounce and the
  * wheels translations (m). */
 bool fr_dof_is_rotation(fr_dof_kind kind);
-/* The kind of a coordinate by the name the systems below give it (fr_mdof_system.dof_name:
- * "bounce", "pitch", "roll", "wheel FL", ...), matched whole; false for a name no system
- * gives (data that did not come from them). */
-bool fr_dof_kind_named(const char *dof_name, fr_dof_kind *kind);
 
 typedef struct fr_mdof_system {
     int n, m;                                   /* DOF, road inputs */
@@ -42,6 +39,8 @@ typedef struct fr_mdof_system {
     double Cr[FR_MDOF_MAX_DOF][FR_MDOF_MAX_IN]; /* tire damping onto the wheels */
     fr_dof_kind kind[FR_MDOF_MAX_DOF];
     const char *dof_name[FR_MDOF_MAX_DOF];      /* "bounce", "pitch", "roll", "wheel FL", ... */
+    const fr_quantity *hop_freq[FR_MDOF_MAX_DOF]; /* a wheel DOF: the frequency of its own hop
+                                                     mode (&FR_Q_wheel_hop_fl_hz); NULL else */
     /* per input: distance behind the front axle (0 front, wheelbase rear) and the wheel DOF
      * it drives (for tire deflection and load) */
     double input_behind_front_m[FR_MDOF_MAX_IN];
@@ -77,6 +76,9 @@ typedef struct fr_mode {
                                            "front wheel hop (in phase)", ... */
     fr_dof_kind kind;                   /* what the label names: the body coordinate that
                                            moves most (bounce, pitch, roll) or a wheel mode */
+    const fr_quantity *freq;            /* the quantity freq_hz is (&FR_Q_bounce_hz,
+                                           &FR_Q_front_wheel_hop_in_phase_hz, ...): what the
+                                           label says, as a descriptor; never NULL */
 } fr_mode;
 
 typedef struct fr_damped_mode {
@@ -87,6 +89,7 @@ typedef struct fr_damped_mode {
     double energy[FR_MDOF_MAX_DOF];     /* |v_j|^2 M_jj fractions of the displacement part */
     char label[48];
     fr_dof_kind kind;                   /* as fr_mode.kind */
+    const fr_quantity *freq;            /* as fr_mode.freq */
 } fr_damped_mode;
 
 /* Undamped modes sorted by frequency (n of them) and damped modes (one per conjugate pair,

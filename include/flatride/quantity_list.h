@@ -804,6 +804,15 @@ FR_QUANTITY(unsprung_weight, _n, FR_QK_WEIGHT, 0,
 FR_QUANTITY(weighted_rms_accel, _m_per_s2, FR_QK_ACCELERATION, 0,
             "ISO 2631-1 Wk-weighted RMS acceleration", "weighted RMS body acceleration", "aw", "m/s^2",
             "ISO 2631-1 Wk-weighted RMS acceleration", "")
+FR_QUANTITY(wheel_hop, _hz, FR_QK_FREQUENCY, 0,
+            NULL, "wheel hop", "fus", "Hz",
+            "wheel hop", "")
+FR_QUANTITY(wheel_hop_fl, _hz, FR_QK_FREQUENCY, 0,
+            NULL, "wheel hop FL", "fus", "Hz",
+            "wheel hop FL", "")
+FR_QUANTITY(wheel_hop_fr, _hz, FR_QK_FREQUENCY, 0,
+            NULL, "wheel hop FR", "fus", "Hz",
+            "wheel hop FR", "")
 FR_QUANTITY(wheel_hop_front, _hz, FR_QK_FREQUENCY, 0,
             NULL, "wheel hop front", "fus", "Hz",
             "wheel hop front", "")
@@ -813,9 +822,18 @@ FR_QUANTITY(wheel_hop_front_rear_antiphase, _hz, FR_QK_FREQUENCY, 0,
 FR_QUANTITY(wheel_hop_front_rear_in_phase, _hz, FR_QK_FREQUENCY, 0,
             NULL, "wheel hop front rear in phase", "fus", "Hz",
             "wheel hop front rear in phase", "")
+FR_QUANTITY(wheel_hop_mixed, _hz, FR_QK_FREQUENCY, 0,
+            NULL, "wheel hop mixed", "fus", "Hz",
+            "wheel hop mixed", "")
 FR_QUANTITY(wheel_hop_rear, _hz, FR_QK_FREQUENCY, 0,
             NULL, "wheel hop rear", "fus", "Hz",
             "wheel hop rear", "")
+FR_QUANTITY(wheel_hop_rl, _hz, FR_QK_FREQUENCY, 0,
+            NULL, "wheel hop RL", "fus", "Hz",
+            "wheel hop RL", "")
+FR_QUANTITY(wheel_hop_rr, _hz, FR_QK_FREQUENCY, 0,
+            NULL, "wheel hop RR", "fus", "Hz",
+            "wheel hop RR", "")
 FR_QUANTITY(wheelbase, _m, FR_QK_LENGTH, FR_QF_BODY_SCALE,
             NULL, "wheelbase", "l", "m",
             "drawn wheelbase", "")

@@ -103,10 +103,10 @@ fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
                                                     .width_lpx = 1 });
             y += e;
         }
-        /* the matching damped mode: same label, else the same rank */
+        /* the matching damped mode: the same quantity, else the same rank */
         const fr_damped_mode *dm = k < nd ? &d[k] : NULL;
         for (int q = 0; q < nd; q++)
-            if (strcmp(d[q].label, m[k].label) == 0) {
+            if (d[q].freq == m[k].freq) {
                 dm = &d[q];
                 break;
             }
@@ -203,24 +203,10 @@ fr_status fp_build_modes(const fr_figure_request *req, fr_chart **chart_out,
         fr_dataset_table_number(data, t, d[k].re_per_s, 3);
     }
     fp_add_system_matrices(&s, data);
-    for (int k = 0; k < n; k++) {
-        char key[64];
-        snprintf(key, sizeof key, "%s_hz", m[k].label);
-        for (char *q = key; *q; q++) {
-            if (*q >= 'A' && *q <= 'Z')
-                *q = (char)(*q - 'A' + 'a');
-            if (!((*q >= 'a' && *q <= 'z') || (*q >= '0' && *q <= '9')))
-                *q = '_';
-        }
-        /* collapse runs of '_' so the key stays snake_case */
-        char out[64];
-        size_t o = 0;
-        for (size_t i = 0; key[i] && o + 1 < sizeof out; i++)
-            if (!(key[i] == '_' && o > 0 && out[o - 1] == '_'))
-                out[o++] = key[i];
-        out[o] = '\0';
-        if (!fr_dataset_scalar_find_key(data, out, NULL))
-            fr_dataset_add_scalar_id(data, out, m[k].freq_hz, "undamped natural frequency");
-    }
+    /* each mode's frequency under the quantity the model says it is (two modes of one kind:
+     * the lower) */
+    for (int k = 0; k < n; k++)
+        if (!fr_dataset_scalar_find(data, m[k].freq, NULL))
+            fr_dataset_add_scalar(data, m[k].freq, m[k].freq_hz, "undamped natural frequency");
     return fr_fig_finish(c, data, chart_out, err);
 }

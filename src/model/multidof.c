@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "flatride/quantity.h"
 #include "gsl_quiet.h"
 #include <gsl/gsl_complex.h>
 #include <gsl/gsl_complex_math.h>
@@ -17,31 +18,9 @@
 #include "flatride/unit_constants.h"
 #include "response_lti.h"
 
-/* Every coordinate name the systems below give, with its kind (test_multidof checks that each
- * system's names are here with the kinds it gives them). */
-static const struct {
-    const char *name;
-    fr_dof_kind kind;
-} k_dof_names[] = {
-    {"sprung", FR_DOF_BOUNCE},      {"bounce", FR_DOF_BOUNCE},   {"pitch", FR_DOF_PITCH},
-    {"roll", FR_DOF_ROLL},          {"wheel", FR_DOF_WHEEL},     {"wheel front", FR_DOF_WHEEL},
-    {"wheel rear", FR_DOF_WHEEL},   {"wheel FL", FR_DOF_WHEEL},  {"wheel FR", FR_DOF_WHEEL},
-    {"wheel RL", FR_DOF_WHEEL},     {"wheel RR", FR_DOF_WHEEL},
-};
-
 bool fr_dof_is_rotation(fr_dof_kind kind)
 {
     return kind == FR_DOF_PITCH || kind == FR_DOF_ROLL;
-}
-
-bool fr_dof_kind_named(const char *dof_name, fr_dof_kind *kind)
-{
-    for (size_t i = 0; dof_name && i < sizeof k_dof_names / sizeof k_dof_names[0]; i++)
-        if (strcmp(k_dof_names[i].name, dof_name) == 0) {
-            *kind = k_dof_names[i].kind;
-            return true;
-        }
-    return false;
 }
 
 static int pos(double v) { return isfinite(v) && v > 0.0; }
@@ -136,6 +115,7 @@ fr_status fr_quarter_car_system(const fr_quarter_car *q, fr_mdof_system *s, fr_e
     s->kind[1] = FR_DOF_WHEEL;
     s->dof_name[0] = "sprung";
     s->dof_name[1] = "wheel";
+    s->hop_freq[1] = &FR_Q_wheel_hop_hz;
     s->input_name[0] = "road";
     add_corner(s, 1, 0.0, 0.0, 1, 0, q->spring_rate_n_per_m, q->damping_n_s_per_m,
                q->tire_rate_n_per_m, q->tire_damping_n_s_per_m);
@@ -156,9 +136,11 @@ fr_status fr_half_car_system(const fr_full_car *c, fr_mdof_system *s, fr_error *
     s->M[3][3] = 2.0 * c->unsprung_rear_kg;
     const fr_dof_kind kinds[4] = { FR_DOF_BOUNCE, FR_DOF_PITCH, FR_DOF_WHEEL, FR_DOF_WHEEL };
     const char *names[4] = { "bounce", "pitch", "wheel front", "wheel rear" };
+    const fr_quantity *hops[4] = { NULL, NULL, &FR_Q_wheel_hop_front_hz, &FR_Q_wheel_hop_rear_hz };
     for (int i = 0; i < 4; i++) {
         s->kind[i] = kinds[i];
         s->dof_name[i] = names[i];
+        s->hop_freq[i] = hops[i];
     }
     s->input_name[0] = "front";
     s->input_name[1] = "rear";
@@ -188,10 +170,13 @@ fr_status fr_full_car_system(const fr_full_car *c, fr_mdof_system *s, fr_error *
     s->M[5][5] = s->M[6][6] = c->unsprung_rear_kg;
     const char *names[7] = { "bounce", "pitch", "roll", "wheel FL", "wheel FR", "wheel RL",
                              "wheel RR" };
+    const fr_quantity *hops[7] = { NULL, NULL, NULL, &FR_Q_wheel_hop_fl_hz, &FR_Q_wheel_hop_fr_hz,
+                                   &FR_Q_wheel_hop_rl_hz, &FR_Q_wheel_hop_rr_hz };
     const char *inames[4] = { "FL", "FR", "RL", "RR" };
     for (int i = 0; i < 7; i++) {
         s->kind[i] = i < 3 ? (fr_dof_kind)i : FR_DOF_WHEEL;
         s->dof_name[i] = names[i];
+        s->hop_freq[i] = hops[i];
     }
     double l = c->cg_to_front_m + c->cg_to_rear_m;
     for (int k = 0; k < 4; k++) {
@@ -239,9 +224,10 @@ fr_status fr_pitch_plane_system(const fr_pitch_plane *p, fr_mdof_system *s, fr_e
 }
 
 /* Label a mode from its kinetic-energy fractions and (real) shape; its kind: the body
- * coordinate the label names, or FR_DOF_WHEEL for a wheel mode. */
+ * coordinate the label names, or FR_DOF_WHEEL for a wheel mode; *freq: the quantity its
+ * frequency is, chosen with the label so that no caller reads it back from the words. */
 static fr_dof_kind classify(const fr_mdof_system *s, const double *energy, const double *shape,
-                            char *label, size_t cap)
+                            char *label, size_t cap, const fr_quantity **freq)
 {
     double body = 0.0, wheels = 0.0;
     int best_body = -1, best_wheel = -1;
@@ -258,13 +244,17 @@ static fr_dof_kind classify(const fr_mdof_system *s, const double *energy, const
     }
     if (best_wheel < 0 || body >= wheels) {
         static const char *const body_names[3] = { "bounce", "pitch", "roll" };
+        static const fr_quantity *const body_freq[3] = { &FR_Q_bounce_hz, &FR_Q_pitch_hz,
+                                                         &FR_Q_roll_hz };
         snprintf(label, cap, "%s", body_names[s->kind[best_body]]);
+        *freq = body_freq[s->kind[best_body]];
         return s->kind[best_body];
     }
     /* wheel modes: one corner, or a front/rear pair in or out of phase */
     if (energy[best_wheel] >= 0.75 * wheels) {
         const char *nm = s->dof_name[best_wheel];
         snprintf(label, cap, "wheel hop%s", strncmp(nm, "wheel", 5) == 0 ? nm + 5 : "");
+        *freq = s->hop_freq[best_wheel];
         return FR_DOF_WHEEL;
     }
     if (s->n == 7) {
@@ -272,17 +262,25 @@ static fr_dof_kind classify(const fr_mdof_system *s, const double *energy, const
         int a = front >= rear ? 3 : 5;
         const char *axle = front >= rear ? "front" : "rear";
         if ((front >= rear ? front : rear) >= 0.75 * wheels && shape) {
-            snprintf(label, cap, "%s wheel hop (%s)", axle,
-                     shape[a] * shape[a + 1] >= 0.0 ? "in phase" : "antiphase");
+            const bool in_phase = shape[a] * shape[a + 1] >= 0.0;
+            snprintf(label, cap, "%s wheel hop (%s)", axle, in_phase ? "in phase" : "antiphase");
+            *freq = front >= rear
+                        ? (in_phase ? &FR_Q_front_wheel_hop_in_phase_hz
+                                    : &FR_Q_front_wheel_hop_antiphase_hz)
+                        : (in_phase ? &FR_Q_rear_wheel_hop_in_phase_hz
+                                    : &FR_Q_rear_wheel_hop_antiphase_hz);
             return FR_DOF_WHEEL;
         }
     }
     if (s->n == 4 && shape) { /* half car: both wheels take part */
-        snprintf(label, cap, "wheel hop front + rear (%s)",
-                 shape[2] * shape[3] >= 0.0 ? "in phase" : "antiphase");
+        const bool in_phase = shape[2] * shape[3] >= 0.0;
+        snprintf(label, cap, "wheel hop front + rear (%s)", in_phase ? "in phase" : "antiphase");
+        *freq = in_phase ? &FR_Q_wheel_hop_front_rear_in_phase_hz
+                         : &FR_Q_wheel_hop_front_rear_antiphase_hz;
         return FR_DOF_WHEEL;
     }
     snprintf(label, cap, "wheel hop (mixed)");
+    *freq = &FR_Q_wheel_hop_mixed_hz;
     return FR_DOF_WHEEL;
 }
 
@@ -350,7 +348,7 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
             md->shape[i] = big != 0.0 ? gsl_matrix_get(V, i, k) / big : 0.0;
             md->energy[i] = tot > 0.0 ? md->energy[i] / tot : 0.0;
         }
-        md->kind = classify(s, md->energy, md->shape, md->label, sizeof md->label);
+        md->kind = classify(s, md->energy, md->shape, md->label, sizeof md->label, &md->freq);
     }
 
     if (damped) {
@@ -400,7 +398,7 @@ fr_status fr_mdof_modes(const fr_mdof_system *s, fr_mode *modes, fr_damped_mode 
             }
             for (size_t i = 0; i < n; i++)
                 d->energy[i] = tot > 0.0 ? d->energy[i] / tot : 0.0;
-            d->kind = classify(s, d->energy, shape, d->label, sizeof d->label);
+            d->kind = classify(s, d->energy, shape, d->label, sizeof d->label, &d->freq);
         }
         /* insertion sort by |lambda| (at most 2n entries) */
         for (int i = 1; i < cnt; i++) {

@@ -46,8 +46,9 @@ static void near(double got, double want, double tol, const char *what)
     }
 }
 
-/* Build one entry for a built-in vehicle; returns the dataset (caller destroys). */
-static fr_dataset *build(const char *item, const char *vehicle, const char *set)
+/* Build one entry for a built-in vehicle with the assignments sets (NULL-terminated, or
+ * NULL); returns the dataset (caller destroys). */
+static fr_dataset *build_sets(const char *item, const char *vehicle, const char *const *sets)
 {
     const fr_figure_def *d = find(item);
     assert_non_null(d);
@@ -55,8 +56,8 @@ static fr_dataset *build(const char *item, const char *vehicle, const char *set)
     fr_error_clear(&err);
     fr_vehicle *v = fr_vehicle_load_builtin(vehicle, &err);
     assert_non_null(v);
-    if (set)
-        assert_int_equal(fr_vehicle_set(v, set, &err), FR_OK);
+    for (size_t i = 0; sets && sets[i]; i++)
+        assert_int_equal(fr_vehicle_set(v, sets[i], &err), FR_OK);
     if (d->applies && d->applies(v, &err) != FR_OK) {
         print_error("%s does not apply to %s: %s\n", item, vehicle, err.message);
         fail();
@@ -77,6 +78,12 @@ static fr_dataset *build(const char *item, const char *vehicle, const char *set)
     fr_chart_destroy(c);
     fr_vehicle_destroy(v);
     return ds;
+}
+
+static fr_dataset *build(const char *item, const char *vehicle, const char *set)
+{
+    const char *const sets[2] = {set, NULL};
+    return build_sets(item, vehicle, sets);
 }
 
 static void every_entry_builds_for_its_vehicle(void **state)
@@ -161,6 +168,21 @@ static void modes_and_steps(void **state)
     ds = build("lmv", "lmv", NULL);
     assert_string_equal(fr_dataset_note_find(ds, "lmv_verdict"), "low-mass vehicle (change > 25%)");
     near(scalar(ds, "laden_damping_ratio"), 0.1375, 1e-4, "laden zeta (erratum)");
+    fr_dataset_destroy(ds);
+}
+
+/* A full car whose axles are alike has wheel modes that are neither one wheel nor one axle
+ * ("wheel hop (mixed)"): the figure keys each mode's frequency by the quantity the model
+ * gives it, not by its label's words, so such a mode still has one and the figure builds. */
+static void modes_keyed_by_quantity_not_label(void **state)
+{
+    (void)state;
+    static const char *const alike[] = {"body.cg_to_rear=0.8 m", "rear.spring_rate=15000 N/m",
+                                        "rear.damper=1189 N*s/m", "rear.unsprung_mass=41 kg",
+                                        NULL};
+    fr_dataset *ds = build_sets("modes", "lightcar", alike);
+    assert_true(scalar(ds, "wheel_hop_mixed_hz") > 5.0);
+    assert_true(scalar(ds, "roll_hz") > 0.5);
     fr_dataset_destroy(ds);
 }
 
@@ -300,6 +322,7 @@ int main(void)
         cmocka_unit_test(olley_table_verdicts),
         cmocka_unit_test(flat_ride_defaults_and_coupled),
         cmocka_unit_test(modes_and_steps),
+        cmocka_unit_test(modes_keyed_by_quantity_not_label),
         cmocka_unit_test(elevation_for_other_vehicles),
         cmocka_unit_test(pitch_node_signed_shape),
         cmocka_unit_test(refuses_vehicles_without_inputs),

@@ -80,9 +80,9 @@ static void matrices_are_symmetric(void **state)
     near(s.input_behind_front_m[2], 2.09, 1e-12, "rear input delay distance");
 }
 
-/* Every system names its coordinates by names fr_dof_kind_named knows, with the kinds the
- * system gives them; exactly pitch and roll are rotations; other words are no coordinate. */
-static void dof_names_have_their_kinds(void **state)
+/* Every system says what each coordinate is by its kind: exactly pitch and roll turn, and a
+ * wheel (and only a wheel) names the quantity of its own hop mode's frequency. */
+static void dofs_have_their_kinds(void **state)
 {
     (void)state;
     fr_full_car c = seed002();
@@ -101,21 +101,53 @@ static void dof_names_have_their_kinds(void **state)
     int rotations = 0;
     for (int k = 0; k < 4; k++)
         for (int i = 0; i < s[k].n; i++) {
-            fr_dof_kind kind;
-            if (!fr_dof_kind_named(s[k].dof_name[i], &kind))
-                fail_msg("system %d: coordinate '%s' has no kind", k, s[k].dof_name[i]);
-            assert_int_equal(kind, s[k].kind[i]);
-            bool turns = strcmp(s[k].dof_name[i], "pitch") == 0 ||
-                         strcmp(s[k].dof_name[i], "roll") == 0;
-            assert_int_equal(fr_dof_is_rotation(kind), turns);
+            const bool turns = s[k].kind[i] == FR_DOF_PITCH || s[k].kind[i] == FR_DOF_ROLL;
+            assert_int_equal(fr_dof_is_rotation(s[k].kind[i]), turns);
             rotations += turns;
+            if ((s[k].kind[i] == FR_DOF_WHEEL) != (s[k].hop_freq[i] != NULL))
+                fail_msg("system %d: coordinate '%s' and its hop quantity disagree", k,
+                         s[k].dof_name[i]);
+            if (s[k].hop_freq[i])
+                assert_int_equal(s[k].hop_freq[i]->kind, FR_QK_FREQUENCY);
         }
     assert_int_equal(rotations, 4); /* half: pitch; full: pitch, roll; pitch plane: pitch */
-    fr_dof_kind kind = FR_DOF_WHEEL;
-    assert_false(fr_dof_kind_named("Pitch", &kind));
-    assert_false(fr_dof_kind_named("pitch angle", &kind));
-    assert_false(fr_dof_kind_named("rolling radius", &kind));
-    assert_false(fr_dof_kind_named(NULL, &kind));
+    assert_ptr_equal(s[2].hop_freq[3], &FR_Q_wheel_hop_fl_hz);
+    assert_ptr_equal(s[1].hop_freq[3], &FR_Q_wheel_hop_rear_hz);
+}
+
+/* Each mode names the quantity of its frequency whatever its label says: a full car whose
+ * axles are alike has wheel modes that are neither one wheel nor one axle ("wheel hop
+ * (mixed)"), and they still have a frequency quantity; the body modes are bounce, pitch, roll. */
+static void modes_name_their_quantity(void **state)
+{
+    (void)state;
+    fr_full_car c = seed002();
+    c.cg_to_rear_m = c.cg_to_front_m;
+    c.unsprung_rear_kg = c.unsprung_front_kg;
+    c.spring_rear_n_per_m = c.spring_front_n_per_m;
+    c.damper_rear_n_s_per_m = c.damper_front_n_s_per_m;
+    c.tire_rate_rear_n_per_m = c.tire_rate_front_n_per_m;
+    c.tire_damping_rear_n_s_per_m = c.tire_damping_front_n_s_per_m;
+    c.half_track_rear_m = c.half_track_front_m;
+    fr_mdof_system s;
+    assert_int_equal(fr_full_car_system(&c, &s, NULL), FR_OK);
+    fr_mode m[FR_MDOF_MAX_DOF];
+    fr_damped_mode d[FR_MDOF_MAX_DOF];
+    int nd = 0;
+    assert_int_equal(fr_mdof_modes(&s, m, d, &nd, NULL), FR_OK);
+    int body = 0;
+    for (int k = 0; k < s.n; k++) {
+        assert_non_null(m[k].freq);
+        assert_int_equal(m[k].freq->kind, FR_QK_FREQUENCY);
+        if (m[k].kind != FR_DOF_WHEEL) {
+            const fr_quantity *want[3] = {&FR_Q_bounce_hz, &FR_Q_pitch_hz, &FR_Q_roll_hz};
+            assert_ptr_equal(m[k].freq, want[m[k].kind]);
+            body++;
+        }
+    }
+    assert_int_equal(body, 3);
+    for (int k = 0; k < nd; k++)
+        assert_non_null(d[k].freq);
 }
 
 /* A mode says what it is as a kind, not only in its label: seed 002's full car has one roll
@@ -343,7 +375,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(matrices_are_symmetric),
-        cmocka_unit_test(dof_names_have_their_kinds),
+        cmocka_unit_test(dofs_have_their_kinds),
+        cmocka_unit_test(modes_name_their_quantity),
         cmocka_unit_test(modes_have_kinds),
         cmocka_unit_test(seed002_modes),
         cmocka_unit_test(half_car_matches_full_car_in_phase_modes),
