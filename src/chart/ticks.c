@@ -60,6 +60,92 @@ static void widen_degenerate(double *dmin, double *dmax)
     }
 }
 
+/* Minor ticks per major step: quarters of a 2 x 10^n step, fifths otherwise. */
+static int minor_divisions(double step)
+{
+    double lead = step / pow(10.0, floor(log10(step) + RANGE_EPS));
+    return fabs(lead - 2.0) < 1e-6 ? 4 : 5;
+}
+
+/* The share of [lo, hi] the data [dmin, dmax] span. */
+static double fill_share(double dmin, double dmax, double lo, double hi)
+{
+    return (dmax - dmin) / (hi - lo);
+}
+
+/* [dmin, dmax] rounded out to multiples of unit (a value within rounding of one stays). */
+static void round_out(double dmin, double dmax, double unit, double *lo, double *hi)
+{
+    double span = dmax - dmin;
+    double l = floor(dmin / unit + RANGE_EPS) * unit;
+    double h = ceil(dmax / unit - RANGE_EPS) * unit;
+    if (l > dmin + RANGE_EPS * span)
+        l -= unit;
+    if (h < dmax - RANGE_EPS * span)
+        h += unit;
+    *lo = l;
+    *hi = h;
+}
+
+/* The range rounded out to multiples of the smallest nice step that keeps it within
+ * max_intervals (the house rule: both ends on labelled ticks). false when the arithmetic
+ * leaves doubles. */
+static bool range_on_majors(double dmin, double dmax, int max_intervals, double *lo, double *hi,
+                            double *step)
+{
+    double span = dmax - dmin; /* the layout rejects data whose span overflows */
+    /* Rounding out can add an interval at each end; ask for fewer when that exceeds the
+     * budget. */
+    int budget = max_intervals < 1 ? 1 : max_intervals;
+    for (;;) {
+        double s = chart_nice_step(span, budget), l, h;
+        round_out(dmin, dmax, s, &l, &h);
+        *step = s;
+        if (!isfinite(l) || !isfinite(h) || !(h > l))
+            return false;
+        *lo = l;
+        *hi = h;
+        if ((h - l) / s <= max_intervals * (1 + RANGE_EPS) || budget == 1)
+            return true;
+        budget--;
+    }
+}
+
+/* Rounding to whole steps can leave the data a small share of the axis (+-1000 for a peak of
+ * 365 when only one interval fits, 0..400 for data at 99..201). Then: the smallest nice step
+ * with the data filling at least half of the range, its ends on majors (at most `limit`
+ * intervals) when that suffices, else on minor ticks with two to limit + 1 labelled majors
+ * inside (an axis reads by its labels, and no more of them than the budget's). false when
+ * no step does. */
+static bool range_filled(double dmin, double dmax, int limit, double *lo, double *hi,
+                         double *step)
+{
+    double span = dmax - dmin;
+    /* from a step finer than the budget allows (its ends on minors can hold fewer majors)
+     * up to ones too coarse for two majors */
+    double s = chart_nice_step(span, 2 * limit + 2);
+    for (int k = 0; k < 9; k++) {
+        double l, h;
+        round_out(dmin, dmax, s, &l, &h);
+        if (isfinite(l) && isfinite(h) && h > l && (h - l) / s <= limit * (1 + RANGE_EPS) &&
+            fill_share(dmin, dmax, l, h) >= 0.5) {
+            *lo = l, *hi = h, *step = s;
+            return true;
+        }
+        double m = s / minor_divisions(s);
+        round_out(dmin, dmax, m, &l, &h);
+        double majors = floor(h / s + RANGE_EPS) - ceil(l / s - RANGE_EPS) + 1;
+        if (isfinite(l) && isfinite(h) && h > l && majors >= 2 && majors <= limit + 1 &&
+            fill_share(dmin, dmax, l, h) >= 0.5) {
+            *lo = l, *hi = h, *step = s;
+            return true;
+        }
+        /* the next nice step: 1 -> 2 -> 5 -> 10 */
+        s *= minor_divisions(s) == 4 ? 2.5 : 2.0;
+    }
+    return false;
+}
+
 void chart_auto_range_linear(double dmin, double dmax, int max_intervals, bool include_zero,
                              double *lo, double *hi, double *step)
 {
@@ -79,32 +165,18 @@ void chart_auto_range_linear(double dmin, double dmax, int max_intervals, bool i
             dmax = 0;
     }
     widen_degenerate(&dmin, &dmax);
-    double span = dmax - dmin; /* the layout rejects data whose span overflows */
-    /* Rounding out can add an interval at each end; ask for fewer when that exceeds the
-     * budget. */
-    int budget = max_intervals < 1 ? 1 : max_intervals;
-    for (;;) {
-        double s = chart_nice_step(span, budget);
-        double l = floor(dmin / s + RANGE_EPS) * s;
-        double h = ceil(dmax / s - RANGE_EPS) * s;
-        if (l > dmin + RANGE_EPS * span)
-            l -= s;
-        if (h < dmax - RANGE_EPS * span)
-            h += s;
-        if (!isfinite(l) || !isfinite(h) || !(h > l)) {
-            *lo = dmin;
-            *hi = dmax;
-            *step = s;
-            return;
-        }
-        if ((h - l) / s <= max_intervals * (1 + RANGE_EPS) || budget == 1) {
-            *lo = l;
-            *hi = h;
-            *step = s;
-            return;
-        }
-        budget--;
+    if (!range_on_majors(dmin, dmax, max_intervals, lo, hi, step)) {
+        *lo = dmin;
+        *hi = dmax;
+        return;
     }
+    if (fill_share(dmin, dmax, *lo, *hi) >= 0.5)
+        return;
+    /* One interval cannot hold data on both sides of a tick: two are the least. */
+    int limit = max_intervals < 2 ? 2 : max_intervals;
+    double l, h, s;
+    if (range_filled(dmin, dmax, limit, &l, &h, &s))
+        *lo = l, *hi = h, *step = s;
 }
 
 /* m x 10^d computed so that decimal values come out as the nearest double (0.1, not
@@ -274,9 +346,7 @@ void chart_ticks_linear(double lo, double hi, double step, chart_ticks *out)
         return;
     if (!(step > 0) || !isfinite(step) || span / step > CHART_TICKS_MAX / 8.0)
         step = chart_nice_step(span, CHART_TICKS_MAX / 8);
-    double lead = step / pow(10.0, floor(log10(step) + RANGE_EPS));
-    int sub = fabs(lead - 2.0) < 1e-6 ? 4 : 5;
-    double minor = step / sub;
+    double minor = step / minor_divisions(step);
     double k0 = ceil(lo / minor - RANGE_EPS);
     double k1 = floor(hi / minor + RANGE_EPS);
     double max_abs = fmax(fabs(lo), fabs(hi));

@@ -29,7 +29,10 @@ int chart_step_decimals(double step);
 
 /* Automatic linear range: the data range [dmin, dmax] widened to multiples of a nice step
  * giving at most max_intervals intervals; a degenerate range (dmin == dmax) is widened
- * around its value first. Writes the range and the step. */
+ * around its value first. When that leaves the data less than half of the range, a step
+ * whose range they fill at least half of (ends on majors or on minor ticks, two labelled
+ * majors at the least, two intervals' worth when max_intervals is 1). Writes the range and
+ * the step. */
 void chart_auto_range_linear(double dmin, double dmax, int max_intervals, bool include_zero,
                              double *lo, double *hi, double *step);
 

@@ -162,6 +162,42 @@ static void auto_ranges(void **state)
     assert_float_equal(hi, 10, 1e-12);
 }
 
+/* The data fill at least half of an automatic range, for any data and tick budget, with at
+ * least two labelled majors inside and no more than the budget's intervals hold (two
+ * intervals at the least: data either side of a tick need them). A +-365 peak on an axis with room for one interval
+ * gets +-500, not +-1000. */
+static void auto_ranges_filled(void **state)
+{
+    (void)state;
+    double lo, hi, step;
+    chart_auto_range_linear(-365, 365, 1, false, &lo, &hi, &step);
+    assert_float_equal(lo, -500, 1e-9);
+    assert_float_equal(hi, 500, 1e-9);
+    chart_auto_range_linear(-661, 300, 2, false, &lo, &hi, &step);
+    assert_true(hi < 1000 && lo >= -1000 && (300 - -661) / (hi - lo) >= 0.5);
+    size_t cases = 0;
+    for (double a = -1000; a <= 1000; a += 37.3) {
+        for (double w = 0.9; w < 3000; w *= 1.61) {
+            for (int n = 1; n <= 10; n++) {
+                for (int z = 0; z < 2; z++) {
+                    double dmin = a, dmax = a + w;
+                    chart_auto_range_linear(dmin, dmax, n, z, &lo, &hi, &step);
+                    if (z)
+                        dmin = fmin(dmin, 0), dmax = fmax(dmax, 0);
+                    double fill = (dmax - dmin) / (hi - lo);
+                    double majors = floor(hi / step + 1e-9) - ceil(lo / step - 1e-9) + 1;
+                    if (fill < 0.5 || majors < 2 || majors > (n < 2 ? 2 : n) + 1 ||
+                        lo > dmin + 1e-9 * w || hi < dmax - 1e-9 * w)
+                        fail_msg("%g..%g in %d: %g..%g step %g (fill %.2f, %g majors)", dmin,
+                                 dmax, n, lo, hi, step, fill, majors);
+                    cases++;
+                }
+            }
+        }
+    }
+    assert_true(cases > 10000);
+}
+
 static void log_decades(void **state)
 {
     (void)state;
@@ -222,6 +258,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(nice_steps),  cmocka_unit_test(clean_labels),
         cmocka_unit_test(linear_ticks_and_minors), cmocka_unit_test(auto_ranges),
+        cmocka_unit_test(auto_ranges_filled),
         cmocka_unit_test(log_decades),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

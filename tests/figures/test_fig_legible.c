@@ -37,6 +37,9 @@
 #define LINE_CROSS_MAX 0.25
 /* A label on a band: this share of its box inside the band's area. */
 #define BAND_OVERLAP_MAX 0.2
+/* The data's share of a plot's height (an automatic range fits its data: no +-1000 axis
+ * for a peak of 365). */
+#define AXIS_FILL_MIN 0.5
 
 typedef struct size_case {
     const char *name;
@@ -50,6 +53,7 @@ typedef struct size_case {
 typedef struct tally {
     size_t cases, legend_on_data, ellipsis, small_ticks, shrunk_labels, on_band, on_line;
     size_t overlay_faults;
+    size_t thin_axes; /* plots whose data fill less than AXIS_FILL_MIN of their height */
     size_t paper_faults; /* legends on data, cut titles, labels on bands in a paper column */
 } tally;
 
@@ -177,6 +181,83 @@ static bool too_long_neighbour(const fr_fontset *fs, const fr_drawlist *dl, size
             return true;
     }
     return false;
+}
+
+static bool same_rect(fr_rect_px a, fr_rect_px b)
+{
+    return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;
+}
+
+/* Figures whose y axes start at zero on purpose (a length or depth reads against 0): their
+ * data are counted from the zero tick. */
+static bool y_from_zero(const char *figure)
+{
+    static const char *const set[] = {"contact-unsprung", "contact-spring", "contact-sprung"};
+    for (size_t i = 0; i < sizeof set / sizeof set[0]; i++)
+        if (strcmp(figure, set[i]) == 0)
+            return true;
+    return false;
+}
+
+/* The y of the tick labelled "0" (or "0.0") left of plot, within the plot; NaN when there is
+ * none. */
+static double zero_tick_y(const fr_drawlist *dl, fr_rect_px plot)
+{
+    for (size_t j = 0; j < fr_drawlist_count(dl); j++) {
+        fr_draw_cmd c = fr_drawlist_get(dl, j);
+        if (c.kind == FR_DRAW_TEXT && same_rgba(c.text_style.color, k_tick_color) &&
+            c.text_style.rotation_deg == 0 && c.xy_px[0] < plot.x0 &&
+            fabs(c.xy_px[1] - fmin(fmax(c.xy_px[1], plot.y0), plot.y1)) < c.text_style.size_px &&
+            c.text[0] == '0' && strspn(c.text, "0.") == strlen(c.text))
+            return fmin(fmax(c.xy_px[1], plot.y0), plot.y1); /* the label sits by its tick */
+    }
+    return NAN;
+}
+
+/* Height share of the plot clipped to `plot` that its curves and markers span (strokes of
+ * three or more points that are not grid lines: reference lines and ticks are two points). */
+static double data_fill(const fr_drawlist *dl, fr_rect_px plot, bool from_zero)
+{
+    double y0 = INFINITY, y1 = -INFINITY;
+    double zero = from_zero ? zero_tick_y(dl, plot) : NAN;
+    if (!isnan(zero))
+        y0 = y1 = zero;
+    for (size_t j = 0; j < fr_drawlist_count(dl); j++) {
+        fr_draw_cmd s = fr_drawlist_get(dl, j);
+        if (s.kind != FR_DRAW_STROKE || !s.clipped || !same_rect(s.clip, plot) ||
+            s.n_points < 3 || is_grid(s.stroke.color))
+            continue;
+        for (size_t k = 0; k < s.n_points; k++) {
+            double y = s.xy_px[2 * k + 1];
+            if (isfinite(y) && y >= plot.y0 - 1 && y <= plot.y1 + 1)
+                y0 = fmin(y0, y), y1 = fmax(y1, y);
+        }
+    }
+    return y1 > y0 ? (y1 - y0) / (plot.y1 - plot.y0) : 1;
+}
+
+/* Each plot of the list (a distinct clip rect of data strokes), its data's share of the
+ * height. */
+static void check_fill(const fr_drawlist *dl, const char *figure, const char *what, tally *t)
+{
+    fr_rect_px seen[16];
+    size_t n_seen = 0;
+    for (size_t j = 0; j < fr_drawlist_count(dl) && n_seen < 16; j++) {
+        fr_draw_cmd s = fr_drawlist_get(dl, j);
+        if (s.kind != FR_DRAW_STROKE || !s.clipped || s.n_points < 3 || is_grid(s.stroke.color))
+            continue;
+        bool known = false;
+        for (size_t k = 0; k < n_seen; k++)
+            known = known || same_rect(seen[k], s.clip);
+        if (known)
+            continue;
+        seen[n_seen++] = s.clip;
+        double fill = data_fill(dl, s.clip, y_from_zero(figure));
+        if (fill < AXIS_FILL_MIN) {
+            fprintf(stderr, "%s: the data fill %.2f of plot %zu's height\n", what, fill, n_seen);
+            t->thin_axes++;
+        }
+    }
 }
 
 static void check_list(const fr_fontset *fs, const fr_drawlist *dl, const size_case *sz,
@@ -333,6 +414,7 @@ static void every_figure_legible(void **state)
                 snprintf(what, sizeof what, "%s -v %s %s", def->name,
                          vi < fr_builtin_count() ? vname : "long_title", sizes[s].name);
                 check_list(fs, dl, &sizes[s], what, &t);
+                check_fill(dl, def->name, what, &t);
                 fr_drawlist_destroy(dl);
                 fr_dataset_destroy(data);
             }
@@ -342,13 +424,13 @@ static void every_figure_legible(void **state)
     fr_fontset_destroy(fs);
     fprintf(stderr,
             "%zu layouts: %zu legends on data, %zu texts cut, %zu small tick labels, %zu shrunk "
-            "axis labels, %zu labels on bands, %zu on lines; in a paper column %zu legends on "
-            "data, cut titles or labels on bands\n",
+            "axis labels, %zu labels on bands, %zu on lines, %zu plots their data fill less than "
+            "half of; in a paper column %zu legends on data, cut titles or labels on bands\n",
             t.cases, t.legend_on_data, t.ellipsis, t.small_ticks, t.shrunk_labels, t.on_band,
-            t.on_line, t.paper_faults);
+            t.on_line, t.thin_axes, t.paper_faults);
     assert_true(t.cases > 300);
     assert_int_equal(t.legend_on_data + t.ellipsis + t.small_ticks + t.shrunk_labels + t.on_band +
-                         t.on_line,
+                         t.on_line + t.thin_axes,
                      0);
 }
 
@@ -402,6 +484,7 @@ static void two_cars_legible(void **state)
             snprintf(what, sizeof what, "%s -v %s -v %s %s", figs[f][0], figs[f][1], figs[f][2],
                      sizes[s].name);
             check_list(fs, dl, &sizes[s], what, &t);
+            check_fill(dl, figs[f][0], what, &t);
             size_t named, unnamed;
             overlay_entries(dl, names, 2, &named, &unnamed);
             /* the legend names each car, and an overlay is a few curves a car, not a tangle */
@@ -427,11 +510,12 @@ static void two_cars_legible(void **state)
     fr_fontset_destroy(fs);
     fprintf(stderr,
             "%zu overlays: %zu legends on data, %zu texts cut, %zu small tick labels, %zu shrunk "
-            "axis labels, %zu labels on bands, %zu on lines, %zu tangled or unnamed\n",
+            "axis labels, %zu labels on bands, %zu on lines, %zu thin axes, %zu tangled or "
+            "unnamed\n",
             t.cases, t.legend_on_data, t.ellipsis, t.small_ticks, t.shrunk_labels, t.on_band,
-            t.on_line, t.overlay_faults);
+            t.on_line, t.thin_axes, t.overlay_faults);
     assert_int_equal(t.legend_on_data + t.ellipsis + t.small_ticks + t.shrunk_labels + t.on_band +
-                         t.on_line + t.overlay_faults,
+                         t.on_line + t.thin_axes + t.overlay_faults,
                      0);
 }
 
