@@ -40,6 +40,9 @@ typedef struct fr_compare_report_options {
      * conditions (every [study] key: speed, roads, bump, speed lists, model) and the page says
      * so; true: each vehicle at its own, and every figure's caption names both. */
     bool own_conditions;
+    /* As in fr_report_options: threads encoding and writing the figures (1..8; 0: two). The
+     * bytes written are the same for every number. */
+    size_t n_jobs;
 } fr_compare_report_options;
 
 fr_status fr_compare_report_build(const fr_compare_report_options *opts, fr_error *err);

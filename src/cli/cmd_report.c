@@ -66,7 +66,7 @@ static void print_help(const fr_option *opts, size_t n, const char *synopsis)
 
 /* report -v BASE -v CANDIDATE: the comparison report (templates/compare.mustache). */
 static int compare_report(const fr_args *a, const char *tmpl, fr_report_figures figures,
-                          fr_report_profile profile)
+                          fr_report_profile profile, size_t n_jobs)
 {
     fr_error err = {0};
     const char *const *specs, *const *sets;
@@ -98,6 +98,7 @@ static int compare_report(const fr_args *a, const char *tmpl, fr_report_figures 
         .sections = fr_args_value(a, "sections"),
         .skip_sections = fr_args_value(a, "skip"),
         .own_conditions = fr_args_has(a, "own-conditions"),
+        .n_jobs = n_jobs,
         .progress = fr_cli_progress_update,
     };
     fr_cli_progress progress;
@@ -161,7 +162,7 @@ int fr_cmd_report(int argc, char **argv)
     fr_report_figures figures =
         figs && !strcmp(figs, "svg") ? FR_REPORT_FIGURES_SVG : FR_REPORT_FIGURES_PNG;
     if (fr_args_count(&a, "vehicle") > 1)
-        return compare_report(&a, tmpl, figures, prof);
+        return compare_report(&a, tmpl, figures, prof, n_jobs);
     if (fr_args_has(&a, "own-conditions")) {
         fr_error_set(&err, FR_ERR_USAGE, "--own-conditions is for a comparison (-v BASE -v CANDIDATE)");
         return fr_cli_fail(&err);

@@ -173,6 +173,13 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
 
     fr_output *out = fr_output_open(svg ? FR_OUTPUT_SVG : FR_OUTPUT_PNG, NULL, err);
     fr_status st = out ? FR_OK : err->status;
+    /* as the one-vehicle report: figure k is encoded and written on the writer's threads
+     * while figure k+1 is computed and drawn here (each file's bytes are its own item's) */
+    rp_writer *writer = NULL;
+    if (st == FR_OK) {
+        writer = rp_writer_start(&files, o->n_jobs ? o->n_jobs : 2, err);
+        st = writer ? FR_OK : err->status;
+    }
     /* section by section, and in each its tables first, then its figures (each with its
      * table): the order of `flatride list` within each kind; numbered in that order */
     size_t n_items = o->progress ? count_items(o) : 0, n_done = 0;
@@ -229,12 +236,6 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 char file[256];
                 snprintf(file, sizeof file, "%s.%s", def->name,
                          fr_output_ext(fr_output_format_of(out)));
-                uint8_t *bytes = NULL;
-                size_t n_bytes = 0;
-                st = fr_output_page_encode(page, &bytes, &n_bytes, err);
-                if (st == FR_OK)
-                    st = rp_files_write(&files, file, bytes, n_bytes, err);
-                free(bytes);
                 char label[32], anchor[32], alt[1400], caption[2048];
                 snprintf(label, sizeof label, "Figure %d", ++n_figures);
                 snprintf(anchor, sizeof anchor, "fig-%d", n_figures);
@@ -255,6 +256,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 fr_mval_set_number(f, "height", fr_output_page_height_px(page));
                 fr_mval_set_bool(f, "is_figure", true);
                 fr_mval_append(sec_items[sec], f); /* its table, if any, follows it */
+                st = rp_writer_submit(writer, NULL, NULL, page, NULL, file, err);
+                page = NULL; /* the writer owns it now */
             }
             fr_output_page_free(page);
             if (st == FR_OK && fr_dataset_scalar_count(data[0]) > 0) {
@@ -298,6 +301,11 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             fr_dataset_destroy(data[1]);
         }
     }
+    /* every figure written (or the first write error) before the page and the manifest */
+    fr_error werr = {0};
+    fr_status wst = rp_writer_finish(writer, NULL, &werr);
+    if (st == FR_OK && wst != FR_OK)
+        st = fr_error_set(err, wst, "%s", werr.message);
     if (st == FR_OK && o->progress) /* 0 of 0 too: a selection with no item is done */
         o->progress(o->progress_ctx, n_items, n_items);
     fr_output_close(out);

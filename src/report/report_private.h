@@ -204,7 +204,8 @@ rp_writer *rp_writer_start(rp_files *files, size_t n_threads, fr_error *err);
  * writer, also on failure), to be written as csv_rel and fig_rel: the page is encoded on the
  * writer's thread (output.h) and its image goes back to the backend's pool, so no pixels are
  * copied. csv (NULL or not ready: the writer formats data itself) is data already formatted;
- * the writer takes its text. Blocks while every writer thread is busy. */
+ * the writer takes its text; csv_rel NULL: no CSV is written (data may be NULL). Blocks while
+ * every writer thread is busy. */
 fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_output_page *page,
                            const char *csv_rel, const char *fig_rel, fr_error *err);
 /* Write what is queued, stop the thread, free w (NULL is a no-op); the first write error, if

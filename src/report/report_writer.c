@@ -72,10 +72,13 @@ static fr_status run_job(void *p, fr_error *err)
     job *j = p;
     rp_writer *w = j->writer;
     double t0 = fr_clock_ms();
-    fr_status st = rp_csv_ensure(j->data, &j->csv, err);
-    const fr_strbuf *csv = &j->csv.text;
-    if (st == FR_OK)
-        st = put(w, j->csv_rel, csv->data ? csv->data : "", csv->len, err);
+    fr_status st = FR_OK;
+    if (j->csv_rel[0]) { /* the comparison report writes figures only */
+        st = rp_csv_ensure(j->data, &j->csv, err);
+        const fr_strbuf *csv = &j->csv.text;
+        if (st == FR_OK)
+            st = put(w, j->csv_rel, csv->data ? csv->data : "", csv->len, err);
+    }
     double t1 = fr_clock_ms();
     add_time(w, &w->data_ms, t1 - t0 + j->csv.ms);
     if (st != FR_OK || !j->page)
@@ -161,7 +164,7 @@ fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_outpu
     j->data = data;
     take_csv(j, csv);
     j->page = page;
-    snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel);
+    snprintf(j->csv_rel, sizeof j->csv_rel, "%s", csv_rel ? csv_rel : "");
     snprintf(j->fig_rel, sizeof j->fig_rel, "%s", fig_rel);
     fr_worker_submit(w->worker, run_job, free_job, j);
     /* A failed write stops the report at the next item rather than at the end. */

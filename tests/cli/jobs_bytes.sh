@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# batch, check and report --jobs N write the same bytes for every N: every file, stdout and
+# batch, check, report and the comparison report --jobs N write the same bytes for every N: every file, stdout and
 # the machine-readable results, compared for --jobs 1 and --jobs 3 (images encoded on several
 # threads, written in line order where two lines write one file or stdout). A bad N is a
 # usage error. report --progress shows its progress for every section selection, a section of
@@ -66,6 +66,14 @@ for n in 1 3; do
 done
 diff -r r1 r3 >/dev/null || bad "report: --jobs 1 and --jobs 3 differ: $(diff -rq r1 r3 | head -3)"
 [ "$(find r1 -name '*.png' | wc -l)" -ge 10 ] || bad "report: only $(find r1 -name '*.png' | wc -l) figures"
+
+# ---- the comparison report: every file of the directory (figures encoded on the writer's threads)
+for n in 1 3; do
+    "$bin" report --jobs $n -v jaguar -v clio -o "rc$n" -q 2>"rc$n.err" ||
+        bad "report -v jaguar -v clio --jobs $n: $(cat "rc$n.err")"
+done
+diff -r rc1 rc3 >/dev/null || bad "compare: --jobs 1 and --jobs 3 differ: $(diff -rq rc1 rc3 | head -3)"
+[ "$(find rc1 -name '*.png' | wc -l)" -ge 10 ] || bad "compare: only $(find rc1 -name '*.png' | wc -l) figures"
 
 # ---- a bad N: one line, exit 2, nothing written
 for cmd in "batch jobs.txt" "check -o badck" "report -o badrp"; do
