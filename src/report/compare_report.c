@@ -25,14 +25,19 @@
 #include "compare_private.h"
 #include "report_private.h"
 
-/* The items the comparison looks at (those it may leave out too), for its progress. */
-static size_t count_items(const fr_compare_report_options *o)
+/* The items the comparison builds, for its progress: as the one-vehicle report counts, those
+ * of the sections kept that apply (here to both vehicles), not those it leaves out. */
+static size_t count_items(const fr_compare_report_options *o, const fr_vehicle *const *pair)
 {
     size_t n = 0;
     for (size_t i = 0; i < fr_catalogue_count(); i++) {
         const fr_figure_def *def = fr_catalogue_at(i);
-        n += !def->not_in_report &&
-             rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def));
+        if (def->not_in_report ||
+            !rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def)))
+            continue;
+        fr_error why = {0};
+        n += fr_item_applies(def, pair[0], &why) == FR_OK &&
+             fr_item_applies(def, pair[1], &why) == FR_OK;
     }
     return n;
 }
@@ -182,7 +187,7 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     }
     /* section by section, and in each its tables first, then its figures (each with its
      * table): the order of `flatride list` within each kind; numbered in that order */
-    size_t n_items = o->progress ? count_items(o) : 0, n_done = 0;
+    size_t n_items = o->progress ? count_items(o, pair) : 0, n_done = 0;
     for (size_t sec_i = 0; sec_i < n_sections && st == FR_OK; sec_i++)
     for (int pass = 0; pass < 2 && st == FR_OK; pass++) {
         for (size_t i = 0; i < fr_catalogue_count() && st == FR_OK; i++) {
@@ -191,8 +196,6 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 strcmp(rp_section_id_of(def), ids[sec_i]) != 0 ||
                 !rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def)))
                 continue;
-            if (o->progress)
-                o->progress(o->progress_ctx, n_done++, n_items);
             fr_error why = {0};
             bool applies = true;
             for (int k = 0; k < 2 && applies; k++)
@@ -201,6 +204,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
                 leave_out(left_out, def, pair, why.message);
                 continue;
             }
+            if (o->progress)
+                o->progress(o->progress_ctx, n_done++, n_items);
             char said[1024], summary[1024];
             char pretty[1024];
             size_t sec = sec_i;
@@ -306,8 +311,6 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     fr_status wst = rp_writer_finish(writer, NULL, &werr);
     if (st == FR_OK && wst != FR_OK)
         st = fr_error_set(err, wst, "%s", werr.message);
-    if (st == FR_OK && o->progress) /* 0 of 0 too: a selection with no item is done */
-        o->progress(o->progress_ctx, n_items, n_items);
     fr_output_close(out);
     fr_mval *sections = fr_mval_list();
     for (size_t s = 0; s < n_sections; s++) {
@@ -344,6 +347,10 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
         st = rp_dir_build_commit(&build, err);
     else
         rp_dir_build_abort(&build);
+    /* done once the directory is in place, 0 of 0 too (a selection with no item), as the
+     * one-vehicle report says it */
+    if (st == FR_OK && o->progress)
+        o->progress(o->progress_ctx, n_items, n_items);
     rp_files_free(&files);
     fr_strbuf_free(&html);
     fr_mval_destroy(root);

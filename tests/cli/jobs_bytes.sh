@@ -4,7 +4,7 @@
 # the machine-readable results, compared for --jobs 1 and --jobs 3 (images encoded on several
 # threads, written in line order where two lines write one file or stdout). A bad N is a
 # usage error. report --progress shows its progress for every section selection, a section of
-# tables only included (it counts items, figures and tables).
+# tables only included (it counts items, figures and tables), and the comparison counts alike.
 #
 # usage: jobs_bytes.sh FLATRIDE
 set -u
@@ -99,6 +99,14 @@ done
 grep -q "^report: 0/0 items (100%)$" perr || bad "report -v course --sections pitch --progress: '$(cat perr)'"
 "$bin" report -v jaguar -v sedan --sections params --progress -o p-cmp 2>perr || bad "compare params: $(cat perr)"
 grep -q "^compare: \([0-9]*\)/\1 items (100%)$" perr || bad "compare --sections params --progress: '$(cat perr)'"
+# the comparison counts as the report does: the items it builds, not those left out (items
+# that apply to jaguar but not to course), and says 100% once its directory is written
+"$bin" report -v course --progress -o p-one 2>perr || bad "course: $(cat perr)"
+one=$(sed -n 's|^report: \([0-9]*\)/\1 items (100%)$|\1|p' perr)
+"$bin" report -v course -v jaguar --progress -o p-two 2>perr || bad "course vs jaguar: $(cat perr)"
+two=$(sed -n 's|^compare: \([0-9]*\)/\1 items (100%)$|\1|p' perr)
+[ -n "$one" ] && [ "$one" = "$two" ] && [ -f p-two/index.html ] ||
+    bad "compare -v course -v jaguar --progress counts '$two' items, report -v course '$one'"
 
 # a batch shard with no command is done too
 echo "data frequencies" >one.txt
