@@ -35,7 +35,8 @@ typedef struct fr_item_request {
     bool review; /* fr_figure_request.review */
     bool scalars_only; /* the caller reads the dataset's scalars only (a sweep's point) */
     /* NULL, or the entry's model part already run for this request by fr_item_build (on
-     * any thread): fr_item_produce / fr_item_layout then use and consume it. */
+     * any thread): fr_item_produce / fr_item_layout then use and consume it. For the
+     * *_compare functions, one per vehicle (req->vehicle ignored there), taken over too. */
     struct fr_item_built *built;
     /* NULL, or how the figure's text is set for print (fr_chart_set_typeset on its chart) */
     const struct fr_chart_typeset *typeset;

@@ -85,24 +85,34 @@ static fr_status produce_compare(fr_renderer *r, const fr_fontset *fs, const fr_
     fr_status st = FR_OK;
     for (size_t i = 0; i < n && st == FR_OK; i++) {
         const fr_vehicle *v = vehicles[i];
-        if (!req->applies_checked && fr_item_applies(def, v, err) != FR_OK) {
+        if (req->built) { /* run ahead by fr_item_build, one per vehicle: taken over */
+            fr_item_built *b = &req->built[i];
+            data_out[i] = b->data;
+            charts[i] = b->chart;
+            b->data = NULL;
+            b->chart = NULL;
+            st = b->status;
+            if (st != FR_OK)
+                *err = b->err;
+        } else if (!req->applies_checked && fr_item_applies(def, v, err) != FR_OK) {
             fr_error_prefix(err, "%s: not available for vehicle '%s'", def->name,
                             fr_vehicle_name(v));
             st = err->status;
             break;
+        } else {
+            data_out[i] = fr_dataset_create(def->name, fr_vehicle_name(v));
+            if (!data_out[i]) {
+                st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+                break;
+            }
+            fr_figure_request freq = {.vehicle = v, .width_lpx = width_lpx,
+                                      .height_lpx = height_lpx, .scale = scale,
+                                      .review = req->review};
+            st = def->build(&freq, &charts[i], data_out[i], err);
+            if (st == FR_OK && fr_dataset_error(data_out[i])->status != FR_OK)
+                st = fr_error_set(err, fr_dataset_error(data_out[i])->status, "%s",
+                                  fr_dataset_error(data_out[i])->message);
         }
-        data_out[i] = fr_dataset_create(def->name, fr_vehicle_name(v));
-        if (!data_out[i]) {
-            st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-            break;
-        }
-        fr_figure_request freq = {.vehicle = v, .width_lpx = width_lpx,
-                                  .height_lpx = height_lpx, .scale = scale,
-                                  .review = req->review};
-        st = def->build(&freq, &charts[i], data_out[i], err);
-        if (st == FR_OK && fr_dataset_error(data_out[i])->status != FR_OK)
-            st = fr_error_set(err, fr_dataset_error(data_out[i])->status, "%s",
-                              fr_dataset_error(data_out[i])->message);
         if (st == FR_OK && draw && !charts[i])
             st = fr_error_set(err, FR_ERR_NUMERIC, "%s: produced no chart", def->name);
         if (st != FR_OK)

@@ -25,20 +25,33 @@
 #include "compare_private.h"
 #include "report_private.h"
 
-/* The items the comparison builds, for its progress: as the one-vehicle report counts, those
- * of the sections kept that apply (here to both vehicles), not those it leaves out. */
-static size_t count_items(const fr_compare_report_options *o, const fr_vehicle *const *pair)
+/* Whether def is an item of section sec's pass (0: tables, 1: figures) that the options keep. */
+static bool item_of(const fr_compare_report_options *o, const fr_figure_def *def,
+                    const char *sec, int pass)
+{
+    return (def->kind == FR_ITEM_TABLE) == (pass == 0) && !def->not_in_report &&
+           strcmp(rp_section_id_of(def), sec) == 0 &&
+           rp_section_in(o->sections, o->skip_sections, sec);
+}
+
+/* The items the comparison builds, in its order, into defs (room for the catalogue): those
+ * of the sections kept that apply to both vehicles. Their count is the progress's total, as
+ * the one-vehicle report counts, and their models are built ahead in this order. */
+static size_t plan_items(const fr_compare_report_options *o, const fr_vehicle *const *pair,
+                         const char *const *ids, size_t n_sections,
+                         const fr_figure_def **defs)
 {
     size_t n = 0;
-    for (size_t i = 0; i < fr_catalogue_count(); i++) {
-        const fr_figure_def *def = fr_catalogue_at(i);
-        if (def->not_in_report ||
-            !rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def)))
-            continue;
-        fr_error why = {0};
-        n += fr_item_applies(def, pair[0], &why) == FR_OK &&
-             fr_item_applies(def, pair[1], &why) == FR_OK;
-    }
+    for (size_t sec_i = 0; sec_i < n_sections; sec_i++)
+        for (int pass = 0; pass < 2; pass++)
+            for (size_t i = 0; i < fr_catalogue_count(); i++) {
+                const fr_figure_def *def = fr_catalogue_at(i);
+                fr_error why = {0};
+                if (item_of(o, def, ids[sec_i], pass) &&
+                    fr_item_applies(def, pair[0], &why) == FR_OK &&
+                    fr_item_applies(def, pair[1], &why) == FR_OK)
+                    defs[n++] = def;
+            }
     return n;
 }
 
@@ -187,14 +200,23 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
     }
     /* section by section, and in each its tables first, then its figures (each with its
      * table): the order of `flatride list` within each kind; numbered in that order */
-    size_t n_items = o->progress ? count_items(o, pair) : 0, n_done = 0;
+    const fr_figure_def **plan = calloc(fr_catalogue_count() + 1, sizeof *plan);
+    if (!plan && st == FR_OK)
+        st = fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+    size_t n_items = plan ? plan_items(o, pair, ids, n_sections, plan) : 0, n_done = 0;
+    /* as the one-vehicle report: the models of the next items are computed on other threads
+     * while this one lays out and draws (each result depends only on its item) */
+    rp_prebuild *prebuild = NULL;
+    if (st == FR_OK) {
+        prebuild = rp_prebuild_start_pair(pair, review, plan, n_items,
+                                          o->n_jobs ? o->n_jobs : 2, err);
+        st = prebuild ? FR_OK : err->status;
+    }
     for (size_t sec_i = 0; sec_i < n_sections && st == FR_OK; sec_i++)
     for (int pass = 0; pass < 2 && st == FR_OK; pass++) {
         for (size_t i = 0; i < fr_catalogue_count() && st == FR_OK; i++) {
             const fr_figure_def *def = fr_catalogue_at(i);
-            if ((def->kind == FR_ITEM_TABLE) != (pass == 0) || def->not_in_report ||
-                strcmp(rp_section_id_of(def), ids[sec_i]) != 0 ||
-                !rp_section_in(o->sections, o->skip_sections, rp_section_id_of(def)))
+            if (!item_of(o, def, ids[sec_i], pass))
                 continue;
             fr_error why = {0};
             bool applies = true;
@@ -215,14 +237,20 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             fr_dataset *data[2] = {NULL, NULL};
             bool draw = def->kind == FR_ITEM_FIGURE;
             /* the figure options of the one-vehicle report: each item at its own size */
+            fr_item_built built[2] = {{0}, {0}};
+            rp_csv no_csv; /* the pair's threads format none */
+            bool ahead = rp_prebuild_take(prebuild, def, &built[0], &no_csv) &&
+                         rp_prebuild_take(prebuild, def, &built[1], &no_csv);
             fr_item_request req = {.def = def, .vehicle = o->base, .applies_checked = true,
-                                   .review = review};
+                                   .review = review, .built = ahead ? built : NULL};
             fr_error item_err = {0};
             fr_drawlist *dl = NULL;
             fr_output_page *page = NULL;
             fr_status ist = fr_item_layout_compare(fr_output_fontset(out), &req, pair, names, 2,
                                                    draw ? &dl : NULL, data, NULL, NULL, NULL,
                                                    &item_err);
+            fr_item_built_release(&built[0]); /* what the layout did not take */
+            fr_item_built_release(&built[1]);
             if (ist == FR_OK && draw) {
                 ist = fr_output_draw(out, dl, NULL, &page, &item_err);
                 if (ist != FR_OK)
@@ -306,6 +334,8 @@ fr_status fr_compare_report_build(const fr_compare_report_options *o, fr_error *
             fr_dataset_destroy(data[1]);
         }
     }
+    rp_prebuild_stop(prebuild);
+    free(plan);
     /* every figure written (or the first write error) before the page and the manifest */
     fr_error werr = {0};
     fr_status wst = rp_writer_finish(writer, NULL, &werr);

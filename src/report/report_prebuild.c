@@ -8,7 +8,9 @@
  * longest of the three. With several threads (report --jobs N), each takes the next item not
  * yet begun, so items are begun in the order the report asks for them; each result depends
  * only on its item, so the output is the same whatever the timing and the number of threads.
- * At most AHEAD + threads results wait (datasets and CSV text of a few MB).
+ * At most AHEAD + threads results wait (datasets and CSV text of a few MB). The comparison
+ * report uses the same threads for its two vehicles: each item for the base, then for the
+ * candidate, with no CSV (it writes none).
  */
 #include <fenv.h>
 #include <pthread.h>
@@ -26,6 +28,7 @@ enum { AHEAD = 3, MAX_THREADS = 8 };
 /* One item of the list: what the model thread made of it, once done. */
 typedef struct slot {
     const fr_figure_def *def;
+    const fr_vehicle *vehicle;
     fr_item_built built;
     rp_csv csv;  /* the item's data as CSV (not ready where formatting failed) */
     bool done;
@@ -38,8 +41,8 @@ struct rp_prebuild {
     size_t ahead;                  /* items begun and not taken at most: AHEAD + threads */
     pthread_mutex_t lock;
     pthread_cond_t changed;
-    const fr_vehicle *vehicle;
     bool review;                   /* fr_item_request.review of every item */
+    bool csv;                      /* format each item's data as CSV too */
     const rp_figure_look *look;    /* the size of every figure (NULL: standard) */
     slot *items;
     size_t n, taken;
@@ -64,13 +67,13 @@ static void *prebuild_main(void *arg)
         if (stop)
             break;
         /* the plan asked fr_item_applies already and gave only the items that apply */
-        fr_item_request req = {.def = p->items[i].def, .vehicle = p->vehicle,
+        fr_item_request req = {.def = p->items[i].def, .vehicle = p->items[i].vehicle,
                                .applies_checked = true, .review = p->review};
         rp_figure_look_apply(p->look, p->items[i].def, &req);
         fr_item_built b;
         fr_item_build(&req, &b);
         rp_csv csv = {0};
-        if (b.status == FR_OK && b.data)
+        if (p->csv && b.status == FR_OK && b.data)
             rp_csv_format(b.data, &csv);
         pthread_mutex_lock(&p->lock);
         p->items[i].built = b;
@@ -82,10 +85,12 @@ static void *prebuild_main(void *arg)
     return NULL;
 }
 
-rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const rp_figure_look *look,
-                               const fr_figure_def *const *defs, size_t n, size_t n_threads,
-                               fr_error *err)
+/* Slot i is defs[i / n_vehicles] for vehicles[i % n_vehicles]. */
+static rp_prebuild *start(const fr_vehicle *const *vehicles, size_t n_vehicles, bool review,
+                          const rp_figure_look *look, bool csv, const fr_figure_def *const *defs,
+                          size_t n_defs, size_t n_threads, fr_error *err)
 {
+    size_t n = n_defs * n_vehicles;
     n_threads = n_threads < 1 ? 1 : n_threads > MAX_THREADS ? MAX_THREADS : n_threads;
     rp_prebuild *p = calloc(1, sizeof *p);
     slot *items = calloc(n ? n : 1, sizeof *items);
@@ -95,12 +100,14 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const rp_figure
         fr_error_set(err, FR_ERR_NOMEM, "out of memory");
         return NULL;
     }
-    for (size_t i = 0; i < n; i++)
-        items[i].def = defs[i];
+    for (size_t i = 0; i < n; i++) {
+        items[i].def = defs[i / n_vehicles];
+        items[i].vehicle = vehicles[i % n_vehicles];
+    }
     p->items = items;
     p->n = n;
-    p->vehicle = v;
     p->review = review;
+    p->csv = csv;
     p->ahead = AHEAD + n_threads; /* set before any thread reads it */
     p->look = look;
     (void)fegetenv(&p->fenv);
@@ -129,6 +136,20 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const rp_figure
         return NULL;
     }
     return p;
+}
+
+rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const rp_figure_look *look,
+                               const fr_figure_def *const *defs, size_t n, size_t n_threads,
+                               fr_error *err)
+{
+    return start(&v, 1, review, look, true, defs, n, n_threads, err);
+}
+
+rp_prebuild *rp_prebuild_start_pair(const fr_vehicle *const *pair, bool review,
+                                    const fr_figure_def *const *defs, size_t n,
+                                    size_t n_threads, fr_error *err)
+{
+    return start(pair, 2, review, NULL, false, defs, n, n_threads, err);
 }
 
 bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out,

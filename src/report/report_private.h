@@ -239,6 +239,11 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const rp_figure
                                fr_error *err);
 /* When def is the next item of the list, wait for it and move it into *out and its CSV into
  * *csv_out (true); else false (the caller builds it itself). NULL p: false. */
+/* The same for the comparison report: defs[0..n) for pair[0], each followed by the same for
+ * pair[1], at the entries' standard size, without CSV; taken in that order. */
+rp_prebuild *rp_prebuild_start_pair(const fr_vehicle *const *pair, bool review,
+                                    const fr_figure_def *const *defs, size_t n,
+                                    size_t n_threads, fr_error *err);
 bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out,
                       rp_csv *csv_out);
 /* Stop the thread and free what was built and not taken (NULL is a no-op). */
