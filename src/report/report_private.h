@@ -211,7 +211,8 @@ rp_writer *rp_writer_start(rp_files *files, size_t n_threads, fr_error *err);
  * writer, also on failure), to be written as csv_rel and fig_rel: the page is encoded on the
  * writer's thread (output.h) and its image goes back to the backend's pool, so no pixels are
  * copied. csv (NULL or not ready: the writer formats data itself) is data already formatted;
- * the writer takes its text. Blocks while every writer thread is busy. */
+ * the writer takes its text; csv_rel NULL: no CSV is written (data may be NULL). Blocks while
+ * every writer thread is busy. */
 fr_status rp_writer_submit(rp_writer *w, fr_dataset *data, rp_csv *csv, fr_output_page *page,
                            const char *csv_rel, const char *fig_rel, fr_error *err);
 /* Write what is queued, stop the thread, free w (NULL is a no-op); the first write error, if
@@ -245,6 +246,11 @@ rp_prebuild *rp_prebuild_start(const fr_vehicle *v, bool review, const rp_figure
                                fr_error *err);
 /* When def is the next item of the list, wait for it and move it into *out and its CSV into
  * *csv_out (true); else false (the caller builds it itself). NULL p: false. */
+/* The same for the comparison report: defs[0..n) for pair[0], each followed by the same for
+ * pair[1], at the entries' standard size, without CSV; taken in that order. */
+rp_prebuild *rp_prebuild_start_pair(const fr_vehicle *const *pair, bool review,
+                                    const fr_figure_def *const *defs, size_t n,
+                                    size_t n_threads, fr_error *err);
 bool rp_prebuild_take(rp_prebuild *p, const fr_figure_def *def, fr_item_built *out,
                       rp_csv *csv_out);
 /* Stop the thread and free what was built and not taken (NULL is a no-op). */

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# batch, check and report --jobs N write the same bytes for every N: every file, stdout and
+# batch, check, report and the comparison report --jobs N write the same bytes for every N: every file, stdout and
 # the machine-readable results, compared for --jobs 1 and --jobs 3 (images encoded on several
 # threads, written in line order where two lines write one file or stdout). A bad N is a
 # usage error. report --progress shows its progress for every section selection, a section of
-# tables only included (it counts items, figures and tables).
+# tables only included (it counts items, figures and tables), and the comparison counts alike.
 #
 # usage: jobs_bytes.sh FLATRIDE
 set -u
@@ -67,6 +67,14 @@ done
 diff -r r1 r3 >/dev/null || bad "report: --jobs 1 and --jobs 3 differ: $(diff -rq r1 r3 | head -3)"
 [ "$(find r1 -name '*.png' | wc -l)" -ge 10 ] || bad "report: only $(find r1 -name '*.png' | wc -l) figures"
 
+# ---- the comparison report: every file of the directory (figures encoded on the writer's threads)
+for n in 1 3; do
+    "$bin" report --jobs $n -v jaguar -v clio -o "rc$n" -q 2>"rc$n.err" ||
+        bad "report -v jaguar -v clio --jobs $n: $(cat "rc$n.err")"
+done
+diff -r rc1 rc3 >/dev/null || bad "compare: --jobs 1 and --jobs 3 differ: $(diff -rq rc1 rc3 | head -3)"
+[ "$(find rc1 -name '*.png' | wc -l)" -ge 10 ] || bad "compare: only $(find rc1 -name '*.png' | wc -l) figures"
+
 # ---- a bad N: one line, exit 2, nothing written
 for cmd in "batch jobs.txt" "check -o badck" "report -o badrp"; do
     for n in 0 -1 x 9 2.5 ""; do
@@ -91,6 +99,14 @@ done
 grep -q "^report: 0/0 items (100%)$" perr || bad "report -v course --sections pitch --progress: '$(cat perr)'"
 "$bin" report -v jaguar -v sedan --sections params --progress -o p-cmp 2>perr || bad "compare params: $(cat perr)"
 grep -q "^compare: \([0-9]*\)/\1 items (100%)$" perr || bad "compare --sections params --progress: '$(cat perr)'"
+# the comparison counts as the report does: the items it builds, not those left out (items
+# that apply to jaguar but not to course), and says 100% once its directory is written
+"$bin" report -v course --progress -o p-one 2>perr || bad "course: $(cat perr)"
+one=$(sed -n 's|^report: \([0-9]*\)/\1 items (100%)$|\1|p' perr)
+"$bin" report -v course -v jaguar --progress -o p-two 2>perr || bad "course vs jaguar: $(cat perr)"
+two=$(sed -n 's|^compare: \([0-9]*\)/\1 items (100%)$|\1|p' perr)
+[ -n "$one" ] && [ "$one" = "$two" ] && [ -f p-two/index.html ] ||
+    bad "compare -v course -v jaguar --progress counts '$two' items, report -v course '$one'"
 
 # a batch shard with no command is done too
 echo "data frequencies" >one.txt
