@@ -897,6 +897,9 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
                 snprintf(head, sizeof head, "%s", finding);
             else
                 snprintf(head, sizeof head, "%s", fr_mval_str(fr_mval_get(it, "caption")));
+            /* a headline taken from the caption: the caption under the chart or over the
+             * table says its rest, so the rest is not a bullet too */
+            const bool head_is_caption = !first && !finding;
             /* The section's bullets go with its first chart or table (not beside the worked
              * example, which needs the slide's width); later items bring their own. */
             const fr_mval *bl = (i == 0 && fr_mval_length(sec_bullets)) ? sec_bullets
@@ -908,7 +911,7 @@ static void build_slides(fr_mval *root, const fr_mval *sections, const char *dec
             char rest[600];
             split_headline(head, rest, sizeof rest);
             fr_mval *fresh = fresh_bullets(&seen, bl, head); /* on the first part */
-            if (rest[0]) {
+            if (rest[0] && !head_is_caption) {
                 fr_mval *with_rest = fr_mval_list();
                 fr_mval_append(with_rest, fr_mval_string(rest));
                 for (size_t k = 0; k < fr_mval_length(fresh) && k < 2; k++)
